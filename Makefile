@@ -1,0 +1,46 @@
+# LandingGear: two commands on a fresh machine
+#   make validate   build the FMUs and run the published reference cases
+#   make test       run the test suite
+PYTHON ?= python3
+VENV   := .venv
+BIN    := $(VENV)/bin
+STAMP  := $(VENV)/.installed
+JOBS   ?= 2
+
+.PHONY: help setup check test fmus validate bench clean
+
+help:
+	@echo "make setup     create .venv and install the landinggear package with its pinned dependencies"
+	@echo "make check     compile every library class with rumoca and lint annotations"
+	@echo "make test      run the pytest suite"
+	@echo "make fmus      build FMI 2.0 FMUs (ME+CS) of every example into fmus/"
+	@echo "make validate  build the FMUs and run every published case; writes validation/report.md"
+	@echo "make bench     build, run and sweep benchmarks; writes bench/RESULTS.md"
+	@echo "make clean     remove build output (fmus/*.fmu, build/, validation output)"
+
+$(STAMP): pyproject.toml
+	@command -v gcc >/dev/null || (echo "gcc is needed to build FMUs: apt-get install -y gcc" && exit 1)
+	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install -q --upgrade pip
+	$(BIN)/python -m pip install -q -e ".[test]"
+	touch $(STAMP)
+
+setup: $(STAMP)
+
+check: setup
+	$(BIN)/landinggear check
+
+test: setup
+	$(BIN)/python -m pytest -q -n $(JOBS) tests
+
+fmus: setup
+	$(BIN)/landinggear build --jobs $(JOBS)
+
+validate: fmus
+	$(BIN)/landinggear validate
+
+bench: fmus
+	$(BIN)/landinggear bench
+
+clean:
+	rm -rf build fmus/*.fmu fmus/manifest.json validation/*.png .pytest_cache

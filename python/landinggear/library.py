@@ -1,0 +1,199 @@
+"""Where the Modelica library lives, what classes it has, and how to compile them with rumoca."""
+
+from __future__ import annotations
+
+import functools
+import hashlib
+import os
+import re
+from dataclasses import dataclass
+from pathlib import Path
+
+REPO_ROOT = Path(__file__).resolve().parents[2]
+MODELICA_ROOT = Path(os.environ.get("LANDINGGEAR_MODELICA", REPO_ROOT / "modelica"))
+LIBRARY_DIR = MODELICA_ROOT / "LandingGear"
+LIBRARY_FILE = LIBRARY_DIR / "package.mo"
+FMU_DIR = Path(os.environ.get("LANDINGGEAR_FMUS", REPO_ROOT / "fmus"))
+
+
+class LibraryError(RuntimeError):
+    """A model could not be found or compiled; the message says which and why."""
+
+
+@dataclass(frozen=True)
+class ClassInfo:
+    name: str  # full name, e.g. LandingGear.Hydraulic.Orifice
+    restriction: str  # model, block, connector, record, function, package, type
+    partial: bool
+    file: Path
+    line: int
+
+
+_CLASS_RE = re.compile(
+    r"^\s*(?P<partial>partial\s+)?(?:(?:encapsulated|replaceable|final|expandable|impure|pure|operator)\s+)*"
+    r"(?P<kind>model|block|connector|record|function|package|type|class)\s+"
+    r"(?P<name>[A-Za-z_][A-Za-z0-9_]*)\b(?P<rest>.*)$"
+)
+_END_RE = re.compile(r"^\s*end\s+(?P<name>[A-Za-z_][A-Za-z0-9_]*)\s*;")
+
+
+def _strip_comments_and_strings(text: str) -> str:
+    """Blank out comments and string literals, keeping line structure."""
+    out = []
+    i, n = 0, len(text)
+    while i < n:
+        c = text[i]
+        if text.startswith("//", i):
+            j = text.find("\n", i)
+            j = n if j < 0 else j
+            i = j
+        elif text.startswith("/*", i):
+            j = text.find("*/", i + 2)
+            j = n if j < 0 else j + 2
+            out.append("\n" * text.count("\n", i, j))
+            i = j
+        elif c == '"':
+            j = i + 1
+            while j < n and text[j] != '"':
+                j += 2 if text[j] == "\\" else 1
+            out.append('""' + "\n" * text.count("\n", i, j))
+            i = j + 1
+        else:
+            out.append(c)
+            i += 1
+    return "".join(out)
+
+
+def _scan_file(path: Path, prefix: str) -> list[ClassInfo]:
+    text = _strip_comments_and_strings(path.read_text(encoding="utf-8"))
+    stack: list[str] = []
+    found: list[ClassInfo] = []
+    for lineno, line in enumerate(text.splitlines(), 1):
+        m = _CLASS_RE.match(line)
+        if m and not re.match(r"\s*=", m.group("rest")) and "end " + m.group("name") not in line:
+            stack.append(m.group("name"))
+            found.append(
+                ClassInfo(".".join([prefix, *stack]) if prefix else ".".join(stack), m.group("kind"),
+                          bool(m.group("partial")), path, lineno)
+            )
+            continue
+        if m:  # short class definition: type X = Real(...), connector RealInput = input Real
+            full = ".".join([prefix, *stack, m.group("name")]) if prefix else ".".join([*stack, m.group("name")])
+            found.append(ClassInfo(full, m.group("kind"), bool(m.group("partial")), path, lineno))
+            continue
+        e = _END_RE.match(line)
+        if e and stack and stack[-1] == e.group("name"):
+            stack.pop()
+    return found
+
+
+@functools.lru_cache(maxsize=4)
+def _classes_cached(root: str, stamp: str) -> tuple[ClassInfo, ...]:
+    base = Path(root)
+    result: list[ClassInfo] = []
+    for path in sorted(base.rglob("*.mo")):
+        rel = path.relative_to(base.parent)
+        parts = list(rel.with_suffix("").parts)
+        if parts[-1] == "package":
+            parts = parts[:-1]
+        prefix = ".".join(parts[:-1])
+        result.extend(_scan_file(path, prefix))
+    return tuple(result)
+
+
+def library_stamp(root: Path = LIBRARY_DIR) -> str:
+    """A hash of every .mo and package.order file of the library (changes when any source changes)."""
+    h = hashlib.sha256()
+    for path in sorted(list(root.rglob("*.mo")) + list(root.rglob("package.order"))):
+        h.update(str(path.relative_to(root)).encode())
+        h.update(path.read_bytes())
+    return h.hexdigest()
+
+
+def classes(root: Path = LIBRARY_DIR) -> list[ClassInfo]:
+    """Every class of the library, found by scanning its files."""
+    return list(_classes_cached(str(root), library_stamp(root)))
+
+
+def models(prefix: str = "LandingGear", include_partial: bool = False) -> list[str]:
+    """Full names of the models and blocks under ``prefix``."""
+    return [c.name for c in classes()
+            if c.restriction in ("model", "block", "class")
+            and (include_partial or not c.partial)
+            and (c.name == prefix or c.name.startswith(prefix + "."))]
+
+
+def example_models() -> list[str]:
+    """The models of LandingGear.Examples (what `landinggear build` builds by default)."""
+    return models("LandingGear.Examples")
+
+
+@functools.lru_cache(maxsize=1)
+def session():
+    """One rumoca session with the library on its path (cached)."""
+    import rumoca
+
+    return rumoca.Session([str(MODELICA_ROOT)])
+
+
+def load(model: str, file: Path | str | None = None):
+    """Compile ``model`` with rumoca. ``file`` is a user's own .mo file (library still on the path)."""
+    import rumoca
+
+    known = {c.name for c in classes()}
+    if file is None and model not in known:
+        import difflib
+
+        close = difflib.get_close_matches(model, sorted(known), n=5, cutoff=0.5)
+        hint = f" Did you mean: {', '.join(close)}?" if close else ""
+        raise LibraryError(f"unknown model '{model}'.{hint}")
+    if file is None:
+        file = LIBRARY_FILE
+    else:
+        file = Path(file).resolve()
+        sess = rumoca.Session([str(MODELICA_ROOT), str(file.parent)])
+        try:
+            return sess.load(str(file), model=model)
+        except rumoca.RumocaError as exc:
+            raise LibraryError(f"{model}: {format_rumoca_error(exc)}") from exc
+    try:
+        return session().load(str(file), model=model)
+    except rumoca.RumocaError as exc:
+        raise LibraryError(f"{model}: {format_rumoca_error(exc)}") from exc
+
+
+def format_rumoca_error(exc) -> str:
+    """The compiler's message with the source locations it gave."""
+    parts = [str(exc).strip()]
+    for d in getattr(exc, "diagnostics", []) or []:
+        loc = f"{d.file}:{d.line}:{d.column}" if d.file else ""
+        msg = f"{loc} {d.level}: {d.message}".strip()
+        if msg not in parts[0]:
+            parts.append(msg)
+    return "\n".join(parts)
+
+
+_EXPERIMENT_RE = re.compile(r"experiment\s*\((?P<args>[^)]*)\)", re.S)
+
+
+def experiment(model: str) -> dict[str, float]:
+    """The experiment annotation of ``model`` (StopTime, Interval, Tolerance, StartTime), if any."""
+    info = next((c for c in classes() if c.name == model), None)
+    if info is None:
+        return {}
+    lines = info.file.read_text(encoding="utf-8").splitlines()
+    short = model.rsplit(".", 1)[-1]
+    body = []
+    for line in lines[info.line - 1:]:
+        body.append(line)
+        if re.match(rf"^\s*end\s+{short}\s*;", line):
+            break
+    m = None
+    for m in _EXPERIMENT_RE.finditer("\n".join(body)):
+        pass
+    if m is None:
+        return {}
+    out = {}
+    for key, val in re.findall(r"(\w+)\s*=\s*([-+0-9.eE]+)", m.group("args")):
+        out[key] = float(val)
+    return out
