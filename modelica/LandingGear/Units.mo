@@ -64,15 +64,15 @@ package Units "SI units with the display units engineers use (bar, psi, km/h, de
 
   package Conversions "Conversions from the non-SI units engineers quote into SI"
     extends LandingGear.Icons.Package;
-    constant Real psi = 6894.757293168 "1 psi in Pa";
-    constant Real bar = 1e5 "1 bar in Pa";
-    constant Real kmh = 1/3.6 "1 km/h in m/s";
-    constant Real litrePerMinute = 1e-3/60 "1 L/min in m3/s";
-    constant Real degC0 = 273.15 "0 degC in K";
-    constant Real rpm = 2*3.14159265358979323846/60 "1 rev/min in rad/s";
-    constant Real inch = 0.0254 "1 in in m";
-    constant Real lbf = 4.4482216152605 "1 lbf in N";
-    constant Real knot = 1852/3600 "1 kn in m/s";
+    constant Pressure psi = 6894.757293168 "1 psi in Pa";
+    constant Pressure bar = 1e5 "1 bar in Pa";
+    constant Velocity kmh = 1/3.6 "1 km/h in m/s";
+    constant VolumeFlowRate litrePerMinute = 1e-3/60 "1 L/min in m3/s";
+    constant Temperature degC0 = 273.15 "0 degC in K";
+    constant AngularVelocity rpm = 2*3.14159265358979323846/60 "1 rev/min in rad/s";
+    constant Length inch = 0.0254 "1 in in m";
+    constant Force lbf = 4.4482216152605 "1 lbf in N";
+    constant Velocity knot = 1852/3600 "1 kn in m/s";
 
     function from_psi "Pressure in psi to Pa"
       extends LandingGear.Icons.Function;
