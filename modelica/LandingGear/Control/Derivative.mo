@@ -1,0 +1,25 @@
+within LandingGear.Control;
+block Derivative "Filtered derivative k*s/(T*s + 1)"
+  extends LandingGear.Interfaces.Signals.SISO;
+  parameter Real k = 1 "gain (s)";
+  parameter LandingGear.Units.Time T = 0.01 "filter time constant (> 0)";
+  parameter Boolean steadyStateInit = true "= true: filter state starts at u (y(0) = 0); false: x = x_start";
+  parameter Real x_start = 0 "initial filter state (steadyStateInit = false)";
+  Real x "filter state (low-pass filtered u)";
+initial equation
+  assert(T > 0, getInstanceName() + ": T must be > 0, got " + String(T));
+  if steadyStateInit then
+    x = u;
+  else
+    x = x_start;
+  end if;
+equation
+  T*der(x) = u - x;
+  y = k*(u - x)/T;
+  annotation (Icon(coordinateSystem(preserveAspectRatio=true, extent={{-100,-100},{100,100}}),
+    graphics={Line(points={{-80,-70},{-70,60},{-60,10},{-40,-40},{0,-65},{80,-70}}, color={0,0,127}, smooth=Smooth.Bezier),
+      Line(points={{-80,-80},{-80,80}}, color={192,192,192}), Line(points={{-90,-70},{80,-70}}, color={192,192,192}), Text(extent={{0,60},{80,0}}, textString="DT1", textColor={0,0,0}), Text(extent={{-150,150},{150,110}}, textString="%name", textColor={0,0,255})}),
+    Documentation(info="<html><p>Realisable derivative <code>y = k*s/(T*s + 1) * u</code>: state
+<code>T*der(x) = u - x</code>, output <code>y = k*(u - x)/T</code>. For signals slower than T it is
+k*der(u). <code>T &le; 0</code> is rejected.</p></html>"));
+end Derivative;
