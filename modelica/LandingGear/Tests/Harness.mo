@@ -1,0 +1,61 @@
+within LandingGear.Tests;
+package Harness "Tiny models for the harness tests: run, sweep, failures, timeouts, terminate()"
+  extends LandingGear.Icons.Package;
+
+  type Surface = enumeration(
+      dry "dry runway",
+      wet "wet runway",
+      ice "icy runway") "Runway surface of the harness test model (exposed as an enumeration parameter)";
+
+  model DampedDrop "Mass on a linear spring-damper released with an initial speed (harness test model)"
+    extends LandingGear.Icons.TestCase;
+    parameter LandingGear.Units.Mass m = 100 "mass (> 0)";
+    parameter LandingGear.Units.TranslationalSpringConstant k = 1e5 "spring stiffness (> 0)";
+    parameter LandingGear.Units.TranslationalDampingConstant d = 2e3 "damping coefficient (>= 0)";
+    parameter LandingGear.Units.Velocity v0 = 3 "initial velocity";
+    parameter Surface runway = Surface.dry "runway surface; selects the friction coefficient mu";
+    parameter Boolean hang = false "true: add a 1e9 rad/s forcing that makes every integrator crawl (timeout tests)";
+    parameter LandingGear.Units.Time tStop = 1e10 "terminate() the simulation when time reaches tStop";
+    parameter LandingGear.Units.AngularFrequency wHang = if hang then 1e9 else 0 "frequency of the hang forcing";
+    output LandingGear.Units.Position x(start=0, fixed=true) "position of the mass";
+    output LandingGear.Units.Velocity v(start=v0, fixed=true) "velocity of the mass";
+    output LandingGear.Units.FrictionCoefficient mu "friction coefficient of the selected runway";
+    output LandingGear.Units.Energy energy "mechanical energy m*v^2/2 + k*x^2/2";
+    LandingGear.Units.Position z(start=0, fixed=true) "state driven by the hang forcing (zero unless hang)";
+  initial equation
+    assert(m > 0, getInstanceName() + ": m must be > 0, got " + String(m));
+    assert(k > 0, getInstanceName() + ": k must be > 0, got " + String(k));
+    assert(d >= 0, getInstanceName() + ": d must be >= 0, got " + String(d));
+  equation
+    der(x) = v;
+    m*der(v) = -k*x - d*v;
+    der(z) = wHang*cos(wHang*time);
+    mu = if runway == Surface.dry then 0.8 elseif runway == Surface.wet then 0.5 else 0.05;
+    energy = 0.5*m*v^2 + 0.5*k*x^2;
+    when time >= tStop then
+      terminate("DampedDrop reached tStop");
+    end when;
+    annotation (experiment(StopTime=0.2, Interval=0.002),
+      Icon(graphics={Line(points={{0,60},{0,20}}, color={0,0,0}),
+        Line(points={{-20,20},{20,20}}, color={0,0,0}),
+        Rectangle(extent={{-30,0},{30,-50}}, lineColor={0,0,0}, fillColor={160,160,164}, fillPattern=FillPattern.Solid),
+        Text(extent={{-150,150},{150,110}}, textString="%name", textColor={0,0,255})}),
+      Documentation(info="<html>
+<p>A mass <code>m</code> on a linear spring <code>k</code> and damper <code>d</code>, released from
+<code>x = 0</code> with velocity <code>v0</code>:</p>
+<pre>  m*der(v) = -k*x - d*v,   der(x) = v</pre>
+<p>Closed form (underdamped, zeta = d/(2 sqrt(k m)) &lt; 1): with w0 = sqrt(k/m), wd = w0 sqrt(1 - zeta^2),
+<code>x(t) = v0/wd exp(-zeta w0 t) sin(wd t)</code>. The harness tests compare the FMU's final
+<code>x</code> with it. <code>runway</code> is an enumeration parameter (dry 0.8, wet 0.5, ice 0.05 for
+<code>mu</code>) to test that the harness maps literal names. <code>hang=true</code> adds the forcing
+<code>der(z) = wHang cos(wHang t)</code> with wHang = 1e9 rad/s, which forces any error-controlled
+integrator into steps of about 1e-10 s, so the run never finishes in practice (the sweep timeout test).
+<code>tStop</code> ends the run by <code>terminate()</code>. <code>m &le; 0</code>, <code>k &le; 0</code>
+or <code>d &lt; 0</code> fail at initialization with an assert (the failing-run test).</p>
+</html>"));
+  end DampedDrop;
+
+  annotation (Documentation(info="<html><p>Tiny models that the harness tests (run, sweep, co-simulation
+plumbing) build to FMUs: cheap to build and to run, with an enumeration parameter, a parameter that
+fails an assert, a parameter that makes the run hang, and a terminate().</p></html>"));
+end Harness;
