@@ -1,0 +1,511 @@
+"""`landinggear validate`: run every published case of the seeds and write validation/report.md.
+
+Cases live in ``python/landinggear/data/cases/*.toml`` (one file per topic): each ``[[case]]``
+names a model, its parameters, an output and the published value with a tolerance; entries
+without ``published`` are predictions of results the seeds withhold. ``[[comparison]]`` entries
+compare two models on the same outputs (e.g. the bond-graph drawing against the component
+drawing), and ``[[plot]]`` entries draw the figures the papers show.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+import time
+import tomllib
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from . import library, mosource
+
+CASES_DIR = Path(__file__).resolve().parent / "data" / "cases"
+DEFAULT_OUT = library.REPO_ROOT / "validation"
+
+
+class CaseError(ValueError):
+    """A malformed case file; the message names the file and the field."""
+
+
+@dataclass
+class Case:
+    id: str
+    title: str
+    seed: str
+    model: str
+    parameters: dict
+    output: str
+    published: float | None
+    unit: str
+    tolerance: float | None
+    abs_tolerance: float | None
+    kind: str
+    stop_time: float | None
+    source: str
+    note: str = ""
+
+    @property
+    def key(self):
+        return run_key(self.model, self.parameters, self.stop_time)
+
+
+@dataclass
+class Comparison:
+    id: str
+    title: str
+    seed: str
+    model: str
+    reference_model: str
+    parameters: dict
+    outputs: list[str]
+    tolerance: float
+    stop_time: float | None
+    source: str
+
+
+@dataclass
+class Plot:
+    id: str
+    title: str
+    model: str
+    parameters: dict
+    x: str
+    y: list[str]
+    stop_time: float | None
+    source: str
+    ylabel: str = ""
+
+
+@dataclass
+class Outcome:
+    case: Case
+    ours: float | None = None
+    error: str | None = None
+
+    @property
+    def difference(self) -> float | None:
+        if self.ours is None or self.case.published is None:
+            return None
+        return self.ours - self.case.published
+
+    @property
+    def relative(self) -> float | None:
+        d = self.difference
+        if d is None or self.case.published == 0:
+            return None
+        return d / abs(self.case.published)
+
+    @property
+    def status(self) -> str:
+        if self.error:
+            return "error"
+        if self.case.published is None:
+            return "prediction"
+        d = abs(self.difference)
+        if self.case.abs_tolerance is not None:
+            return "pass" if d <= self.case.abs_tolerance else "fail"
+        tol = self.case.tolerance if self.case.tolerance is not None else 0.10
+        return "pass" if d <= tol * abs(self.case.published) else "fail"
+
+
+def run_key(model: str, parameters: dict, stop_time):
+    return model, tuple(sorted((k, str(v)) for k, v in parameters.items())), stop_time
+
+
+def _req(entry: dict, name: str, fname: str, where: str):
+    if name not in entry:
+        raise CaseError(f"{fname}: {where} has no '{name}' field")
+    return entry[name]
+
+
+def load_cases(directory: Path | None = None) -> tuple[list[Case], list[Comparison], list[Plot]]:
+    """Read every case file; malformed entries fail naming the file and field."""
+    directory = Path(directory) if directory is not None else CASES_DIR
+    cases, comparisons, plots = [], [], []
+    seen = set()
+    for path in sorted(directory.glob("*.toml")):
+        try:
+            data = tomllib.loads(path.read_text())
+        except tomllib.TOMLDecodeError as exc:
+            raise CaseError(f"{path.name}: {exc}") from exc
+        for i, e in enumerate(data.get("case", [])):
+            where = f"case #{i + 1} ({e.get('id', '?')})"
+            cid = _req(e, "id", path.name, where)
+            if cid in seen:
+                raise CaseError(f"{path.name}: duplicate case id '{cid}'")
+            seen.add(cid)
+            kind = e.get("kind", "value")
+            if kind not in ("value", "max", "min"):
+                raise CaseError(f"{path.name}: {where}: kind must be value, max or min, got '{kind}'")
+            pub = e.get("published")
+            cases.append(Case(
+                id=cid, title=e.get("title", cid), seed=str(e.get("seed", "")),
+                model=_req(e, "model", path.name, where), parameters=dict(e.get("parameters", {})),
+                output=_req(e, "output", path.name, where),
+                published=None if pub is None else float(pub), unit=e.get("unit", ""),
+                tolerance=e.get("tolerance"), abs_tolerance=e.get("abs_tolerance"), kind=kind,
+                stop_time=e.get("stop_time"), source=path.name, note=e.get("note", "")))
+        for i, e in enumerate(data.get("comparison", [])):
+            where = f"comparison #{i + 1} ({e.get('id', '?')})"
+            comparisons.append(Comparison(
+                id=_req(e, "id", path.name, where), title=e.get("title", e.get("id")), seed=str(e.get("seed", "")),
+                model=_req(e, "model", path.name, where),
+                reference_model=_req(e, "reference_model", path.name, where),
+                parameters=dict(e.get("parameters", {})), outputs=list(_req(e, "outputs", path.name, where)),
+                tolerance=float(e.get("tolerance", 0.05)), stop_time=e.get("stop_time"), source=path.name))
+        for i, e in enumerate(data.get("plot", [])):
+            where = f"plot #{i + 1} ({e.get('id', '?')})"
+            y = _req(e, "y", path.name, where)
+            plots.append(Plot(
+                id=_req(e, "id", path.name, where), title=e.get("title", e.get("id")),
+                model=_req(e, "model", path.name, where), parameters=dict(e.get("parameters", {})),
+                x=e.get("x", "time"), y=[y] if isinstance(y, str) else list(y), stop_time=e.get("stop_time"),
+                source=path.name, ylabel=e.get("ylabel", "")))
+    return cases, comparisons, plots
+
+
+# ---------------------------------------------------------------- running models
+
+def enum_literals(model: str, parameter: str) -> list[str] | None:
+    """The literals of the enumeration type of ``model``'s parameter, or None if it is not one."""
+    classes = _classes()
+    cls = classes.get(model)
+    if cls is None:
+        return None
+    for c in [cls, *mosource.ancestors(classes, cls)]:
+        for comp in c.components:
+            if comp.name == parameter:
+                t = mosource.resolve(classes, comp.type_name, c.name)
+                seen = 0
+                while t is not None and t.short and t.short_base != "enumeration" and seen < 10:
+                    t = mosource.resolve(classes, t.short_base, t.scope)
+                    seen += 1
+                if t is not None and t.short_base == "enumeration":
+                    return t.enumeration
+                return None
+    return None
+
+
+_CLASSES = {}
+
+
+def _classes():
+    stamp = library.library_stamp()
+    if stamp not in _CLASSES:
+        _CLASSES.clear()
+        _CLASSES[stamp] = mosource.parse_library(library.LIBRARY_DIR)
+    return _CLASSES[stamp]
+
+
+def numeric_parameters(model: str, parameters: dict) -> dict[str, float]:
+    """Parameters as numbers: enumeration literals become their 1-based index, booleans 0/1."""
+    out = {}
+    for k, v in parameters.items():
+        if isinstance(v, bool):
+            out[k] = 1.0 if v else 0.0
+        elif isinstance(v, str):
+            lits = enum_literals(model, k)
+            if not lits or v not in lits:
+                hint = f" (literals: {', '.join(lits)})" if lits else ""
+                raise CaseError(f"{model}: parameter {k} = '{v}' is not a known literal{hint}")
+            out[k] = float(lits.index(v) + 1)
+        else:
+            out[k] = float(v)
+    return out
+
+
+class RumocaBackend:
+    name = "rumoca"
+
+    def simulate(self, model, parameters, stop_time):
+        from .simulate import simulate
+
+        tr = simulate(model, stop_time=stop_time, params=numeric_parameters(model, parameters))
+        return tr.time, tr.values
+
+
+class FmuBackend:
+    """Runs the example's FMU (Co-Simulation) with fmpy; needs landinggear.build."""
+
+    name = "fmu"
+
+    def __init__(self):
+        from . import build  # noqa: F401  (fails when the FMU export is not available)
+
+    def simulate(self, model, parameters, stop_time):
+        import fmpy
+
+        from .build import ensure_fmu
+
+        fmu = ensure_fmu(model)
+        md = fmpy.read_model_description(str(fmu))
+        if stop_time is None:
+            exp = md.defaultExperiment
+            stop_time = float(exp.stopTime) if exp is not None and exp.stopTime else 1.0
+        res = fmpy.simulate_fmu(str(fmu), stop_time=stop_time, fmi_type="CoSimulation",
+                                start_values=numeric_parameters(model, parameters),
+                                output=[v.name for v in md.modelVariables if v.type in ("Real", "Integer", "Boolean")],
+                                output_interval=stop_time / 500.0)
+        names = [n for n in res.dtype.names if n != "time"]
+        return np.asarray(res["time"], float), {n: np.asarray(res[n], float) for n in names}
+
+
+def make_backend(name: str):
+    if name == "rumoca":
+        return RumocaBackend()
+    if name == "fmu":
+        return FmuBackend()
+    try:
+        return FmuBackend()
+    except ImportError:
+        return RumocaBackend()
+
+
+def _value(time_values, output: str, kind: str) -> float:
+    _, values = time_values
+    if output not in values:
+        import difflib
+
+        close = difflib.get_close_matches(output, list(values), n=4, cutoff=0.4)
+        raise KeyError(f"no variable '{output}'" + (f" (closest: {', '.join(close)})" if close else ""))
+    arr = values[output]
+    if kind == "max":
+        return float(np.max(arr))
+    if kind == "min":
+        return float(np.min(arr))
+    return float(arr[-1])
+
+
+def run(backend, cases, comparisons, plots, progress=None):
+    """Simulate each distinct (model, parameters, stop time) once; evaluate every case."""
+    keys = {}
+    for c in cases:
+        keys.setdefault(c.key, (c.model, c.parameters, c.stop_time))
+    for c in comparisons:
+        for m in (c.model, c.reference_model):
+            k = run_key(m, c.parameters, c.stop_time)
+            keys.setdefault(k, (m, c.parameters, c.stop_time))
+    for p in plots:
+        k = run_key(p.model, p.parameters, p.stop_time)
+        keys.setdefault(k, (p.model, p.parameters, p.stop_time))
+    results, errors, seconds = {}, {}, {}
+    for i, (k, (model, params, stop)) in enumerate(keys.items()):
+        if progress:
+            progress(i, len(keys), model, params)
+        t0 = time.perf_counter()
+        try:
+            results[k] = backend.simulate(model, params, stop)
+        except Exception as exc:  # recorded per run, never loses the others
+            errors[k] = f"{type(exc).__name__}: {exc}"
+        seconds[k] = time.perf_counter() - t0
+    outcomes = []
+    for c in cases:
+        if c.key in errors:
+            outcomes.append(Outcome(c, error=errors[c.key]))
+            continue
+        try:
+            outcomes.append(Outcome(c, ours=_value(results[c.key], c.output, c.kind)))
+        except KeyError as exc:
+            outcomes.append(Outcome(c, error=str(exc)))
+    comp_rows = []
+    for c in comparisons:
+        ka, kb = run_key(c.model, c.parameters, c.stop_time), run_key(c.reference_model, c.parameters, c.stop_time)
+        for out in c.outputs:
+            row = {"comparison": c, "output": out, "a": None, "b": None, "error": None}
+            if ka in errors or kb in errors:
+                row["error"] = errors.get(ka) or errors.get(kb)
+            else:
+                try:
+                    row["a"] = _value(results[ka], out, "value")
+                    row["b"] = _value(results[kb], out, "value")
+                except KeyError as exc:
+                    row["error"] = str(exc)
+            comp_rows.append(row)
+    return outcomes, comp_rows, results, errors, seconds
+
+
+# ---------------------------------------------------------------- report
+
+def _fmt(x, unit=""):
+    if x is None:
+        return "–"
+    if isinstance(x, float) and (abs(x) >= 1e5 or (0 < abs(x) < 1e-3)):
+        s = f"{x:.4g}"
+    else:
+        s = f"{x:.4g}"
+    return f"{s} {unit}".strip()
+
+
+def _plot(plot: Plot, data, out_dir: Path) -> Path | None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    t, values = data
+    xs = t if plot.x == "time" else values.get(plot.x)
+    if xs is None:
+        return None
+    fig, ax = plt.subplots(figsize=(6.4, 3.6), dpi=110)
+    for name in plot.y:
+        if name in values:
+            ax.plot(xs, np.broadcast_to(values[name], np.shape(xs)), label=name)
+    ax.set_xlabel("time [s]" if plot.x == "time" else plot.x)
+    if plot.ylabel:
+        ax.set_ylabel(plot.ylabel)
+    ax.set_title(plot.title, fontsize=10)
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    path = out_dir / f"{plot.id}.png"
+    fig.savefig(path)
+    plt.close(fig)
+    return path
+
+
+def write_report(out_dir: Path, backend_name: str, outcomes, comp_rows, plots, results, errors, seconds) -> Path:
+    out_dir.mkdir(parents=True, exist_ok=True)
+    lines = ["# Validation of the LandingGear library against the published cases", ""]
+    n_pass = sum(o.status == "pass" for o in outcomes)
+    n_fail = sum(o.status == "fail" for o in outcomes)
+    n_err = sum(o.status == "error" for o in outcomes)
+    n_pred = sum(o.status == "prediction" for o in outcomes)
+    lines += [
+        f"Simulated with: **{backend_name}**. Runs: {len(results) + len(errors)} "
+        f"({len(errors)} failed), {sum(seconds.values()):.1f} s of simulation in all.",
+        "",
+        f"**{n_pass} published values reproduced within tolerance, {n_fail} outside, {n_err} not computed; "
+        f"{n_pred} predictions of results the seeds withhold.**",
+        "",
+        "Each published number of the seed documents is compared with the final (or extreme) value of the "
+        "corresponding output of the example model. Tolerances are relative unless given in absolute units. "
+        "Predictions are values the seeds withhold: the models must predict them from physics, so they are "
+        "reported without a reference.",
+        "",
+    ]
+    by_seed: dict[str, list[Outcome]] = {}
+    for o in outcomes:
+        by_seed.setdefault(o.case.source, []).append(o)
+    for source, group in by_seed.items():
+        lines += [f"## {source.removesuffix('.toml').replace('_', ' ').title()}", "",
+                  "| case | seed | model output | published | ours | difference | tolerance | status |",
+                  "|---|---|---|---|---|---|---|---|"]
+        for o in group:
+            c = o.case
+            tol = (f"±{_fmt(c.abs_tolerance, c.unit)}" if c.abs_tolerance is not None
+                   else (f"±{100 * (c.tolerance if c.tolerance is not None else 0.10):.0f} %"
+                         if c.published is not None else "–"))
+            diff = "–" if o.relative is None else f"{_fmt(o.difference, c.unit)} ({100 * o.relative:+.1f} %)"
+            status = {"pass": "✅ pass", "fail": "❌ FAIL", "error": "⚠️ error", "prediction": "prediction"}[o.status]
+            lines.append(f"| {c.title} | {c.seed} | `{c.model.rsplit('.', 1)[-1]}.{c.output}`"
+                         f"{' (' + c.kind + ')' if c.kind != 'value' else ''} | {_fmt(c.published, c.unit)} | "
+                         f"{_fmt(o.ours, c.unit)} | {diff} | {tol} | {status} |")
+        errs = [o for o in group if o.error]
+        if errs:
+            lines.append("")
+            for o in errs:
+                lines.append(f"- `{o.case.id}`: {o.error.splitlines()[0][:300]}")
+        notes = [o for o in group if o.case.note]
+        if notes:
+            lines.append("")
+            for o in notes:
+                lines.append(f"- `{o.case.id}`: {o.case.note}")
+        lines.append("")
+    if comp_rows:
+        lines += ["## Model-to-model comparisons", "",
+                  "| comparison | output | model | reference model | difference | status |", "|---|---|---|---|---|---|"]
+        for r in comp_rows:
+            c = r["comparison"]
+            if r["error"]:
+                lines.append(f"| {c.title} | {r['output']} | – | – | – | ⚠️ {r['error'].splitlines()[0][:120]} |")
+                continue
+            rel = (r["a"] - r["b"]) / abs(r["b"]) if r["b"] else float("inf")
+            ok = abs(rel) <= c.tolerance
+            lines.append(f"| {c.title} | {r['output']} | {_fmt(r['a'])} | {_fmt(r['b'])} | {100 * rel:+.2f} % | "
+                         f"{'✅ within' if ok else '❌ outside'} ±{100 * c.tolerance:.0f} % |")
+        lines.append("")
+    figs = []
+    for p in plots:
+        k = run_key(p.model, p.parameters, p.stop_time)
+        if k in results:
+            path = _plot(p, results[k], out_dir)
+            if path:
+                figs.append((p, path))
+    if figs:
+        lines += ["## Figures", ""]
+        for p, path in figs:
+            lines += [f"### {p.title}", "", f"![{p.title}]({path.name})", ""]
+    report = out_dir / "report.md"
+    tmp = report.with_suffix(".md.tmp")
+    tmp.write_text("\n".join(lines) + "\n")
+    tmp.replace(report)
+    return report
+
+
+def validate(out_dir: Path = DEFAULT_OUT, backend: str = "auto", only: str | None = None, progress=None) -> dict:
+    cases, comparisons, plots = load_cases()
+    if only:
+        cases = [c for c in cases if only in c.id or only in c.model]
+        comparisons = [c for c in comparisons if only in c.id or only in c.model]
+        plots = [p for p in plots if only in p.id or only in p.model]
+    be = make_backend(backend)
+    outcomes, comp_rows, results, errors, seconds = run(be, cases, comparisons, plots, progress)
+    report = write_report(Path(out_dir), be.name, outcomes, comp_rows, plots, results, errors, seconds)
+    comp_fail = [r for r in comp_rows if r["error"] or (
+        r["b"] and abs((r["a"] - r["b"]) / r["b"]) > r["comparison"].tolerance)]
+    return {
+        "backend": be.name,
+        "report": str(report),
+        "cases": [{"id": o.case.id, "model": o.case.model, "output": o.case.output, "published": o.case.published,
+                   "ours": o.ours, "status": o.status, "error": o.error} for o in outcomes],
+        "comparisons": [{"id": r["comparison"].id, "output": r["output"], "model": r["a"], "reference": r["b"],
+                         "error": r["error"]} for r in comp_rows],
+        "failed": [o.case.id for o in outcomes if o.status in ("fail", "error")] + [r["comparison"].id for r in comp_fail],
+    }
+
+
+def register(sub) -> None:
+    p = sub.add_parser(
+        "validate",
+        help="run every published case and write validation/report.md",
+        description="Run every published case of the seeds (python/landinggear/data/cases/*.toml), compare with "
+                    "the published numbers, write validation/report.md with the figures, and exit non-zero when a "
+                    "case leaves its tolerance.\n\nExample:\n  landinggear validate --json validation.json\n"
+                    "  landinggear validate --only antiskid --backend rumoca",
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    p.add_argument("--json", default=None, metavar="FILE", help="also write the results as JSON")
+    p.add_argument("--out", default=str(DEFAULT_OUT), help="output folder (default validation/)")
+    p.add_argument("--backend", choices=["auto", "fmu", "rumoca"], default="auto",
+                   help="run the FMUs (default when the FMU export is available) or rumoca's simulator")
+    p.add_argument("--only", default=None, help="only cases whose id or model contains this text")
+    p.set_defaults(func=_main)
+
+
+def _main(args) -> int:
+    def progress(i, n, model, params):
+        ps = ", ".join(f"{k}={v}" for k, v in params.items())
+        print(f"[{i + 1}/{n}] {model}({ps})", file=sys.stderr, flush=True)
+
+    try:
+        res = validate(Path(args.out), args.backend, args.only, progress)
+    except CaseError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    if args.json:
+        path = Path(args.json)
+        tmp = path.with_suffix(path.suffix + ".tmp")
+        tmp.write_text(json.dumps(res, indent=2))
+        tmp.replace(path)
+    for c in res["cases"]:
+        ours = "error" if c["ours"] is None else f"{c['ours']:.4g}"
+        pub = "withheld" if c["published"] is None else f"{c['published']:.4g}"
+        print(f"{c['status']:>10}  {c['id']}: published {pub}, ours {ours}" + (f"  ({c['error'][:200]})" if c["error"] else ""))
+    print(f"report: {res['report']}")
+    if res["failed"]:
+        print(f"{len(res['failed'])} case(s) outside tolerance or not computed: {', '.join(res['failed'])}", file=sys.stderr)
+        return 1
+    return 0

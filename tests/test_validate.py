@@ -1,0 +1,110 @@
+"""The validation runner: cases, enumeration literals, tolerances, report, malformed files."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+
+from landinggear import validate
+
+MODEL = "LandingGear.Tests.Validation.CoastDown"
+
+
+def _write(tmp_path, text):
+    d = tmp_path / "cases"
+    d.mkdir()
+    (d / "coast.toml").write_text(text)
+    return d
+
+
+def test_enumeration_literals_map_to_indices():
+    assert validate.enum_literals(MODEL, "surface") == ["dry", "wet", "ice"]
+    assert validate.numeric_parameters(MODEL, {"surface": "wet", "v0": 20}) == {"surface": 2.0, "v0": 20.0}
+    with pytest.raises(validate.CaseError, match="literals: dry, wet, ice"):
+        validate.numeric_parameters(MODEL, {"surface": "snow"})
+
+
+def test_cases_pass_fail_and_predict(tmp_path, monkeypatch):
+    g = 9.81
+    d = _write(tmp_path, f"""
+[[case]]
+id = "dry-stop-time"
+model = "{MODEL}"
+parameters = {{ surface = "dry" }}
+output = "stopTime"
+published = {20 / (0.8 * g)}
+tolerance = 0.01
+[[case]]
+id = "wet-distance"
+model = "{MODEL}"
+parameters = {{ surface = "wet" }}
+output = "stopDistance"
+published = {400 / (2 * 0.5 * g)}
+abs_tolerance = 0.2
+[[case]]
+id = "wet-wrong"
+model = "{MODEL}"
+parameters = {{ surface = "wet" }}
+output = "stopDistance"
+published = 30.0
+tolerance = 0.05
+[[case]]
+id = "ice-prediction"
+model = "{MODEL}"
+parameters = {{ surface = "ice" }}
+output = "stopTime"
+stop_time = 25
+[[plot]]
+id = "coast"
+model = "{MODEL}"
+parameters = {{ surface = "dry" }}
+y = ["v"]
+""")
+    monkeypatch.setattr(validate, "CASES_DIR", d)
+    cases, comps, plots = validate.load_cases(d)
+    assert len(cases) == 4 and len(plots) == 1
+    res = validate.validate(tmp_path / "out", backend="rumoca")
+    status = {c["id"]: c["status"] for c in res["cases"]}
+    assert status == {"dry-stop-time": "pass", "wet-distance": "pass", "wet-wrong": "fail",
+                      "ice-prediction": "prediction"}
+    ours = {c["id"]: c["ours"] for c in res["cases"]}
+    assert math.isclose(ours["ice-prediction"], 20 / (0.1 * g), rel_tol=2e-3)
+    assert res["failed"] == ["wet-wrong"]
+    report = (tmp_path / "out" / "report.md").read_text()
+    assert "wet-wrong" not in report or "FAIL" in report
+    assert "❌ FAIL" in report and "prediction" in report
+    assert (tmp_path / "out" / "coast.png").stat().st_size > 1000
+
+
+def test_failing_run_is_recorded(tmp_path, monkeypatch):
+    d = _write(tmp_path, f"""
+[[case]]
+id = "bad-parameter"
+model = "{MODEL}"
+parameters = {{ v0 = -1 }}
+output = "stopTime"
+published = 1.0
+[[case]]
+id = "good"
+model = "{MODEL}"
+output = "stopTime"
+published = {20 / (0.8 * 9.81)}
+""")
+    monkeypatch.setattr(validate, "CASES_DIR", d)
+    res = validate.validate(tmp_path / "out", backend="rumoca")
+    by_id = {c["id"]: c for c in res["cases"]}
+    assert by_id["bad-parameter"]["status"] == "error"
+    assert "v0 must be > 0, got v0 = -1" in by_id["bad-parameter"]["error"]
+    assert by_id["good"]["status"] == "pass"
+
+
+def test_malformed_case_names_the_field(tmp_path):
+    d = _write(tmp_path, f"""
+[[case]]
+id = "no-output"
+model = "{MODEL}"
+published = 1.0
+""")
+    with pytest.raises(validate.CaseError, match="coast.toml: case #1 \\(no-output\\) has no 'output' field"):
+        validate.load_cases(d)
