@@ -31,7 +31,7 @@ check: setup
 	$(BIN)/landinggear check
 
 test: setup
-	$(BIN)/python -m pytest -q -n $(JOBS) tests
+	$(BIN)/python -m pytest -q -n $(JOBS) --dist loadfile tests
 
 fmus: setup
 	$(BIN)/landinggear build --jobs $(JOBS)
