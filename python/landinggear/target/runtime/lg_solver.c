@@ -1,0 +1,784 @@
+/*
+ * lg_solver.c -- embedded stiff ODE integrator with root finding for the
+ * LandingGear FMI 2.0 Co-Simulation runtime (see lg_solver.h for the API).
+ *
+ * Why this method
+ * ---------------
+ * Landing-gear models couple hydraulic volumes (dp/dt = beta/V * sum(Q), with
+ * beta ~ 1.5e9 Pa, so eigenvalues of 1e5..1e7 1/s) to slow mechanics (~1 1/s)
+ * and are hybrid: they are restarted at every event.  We want
+ *   - L-stability (stiff modes damped in one step, no ringing after events),
+ *   - a one-step method (restarting after an event costs nothing, no order
+ *     ramp-up as in BDF),
+ *   - no nonlinear iteration to diverge (robust on the non-smooth right-hand
+ *     sides of orifices, contacts, friction),
+ *   - a continuous extension for locating events,
+ *   - moderate accuracy (rtol 1e-4..1e-8) at low cost for small systems.
+ * RODAS4 (E. Hairer, G. Wanner, Solving Ordinary Differential Equations II,
+ * Springer 1996, Sect. IV.7; coefficients of their code RODAS, METH=1) meets
+ * all of these: 6 stages, order 4 with an embedded order-3 solution (the
+ * difference is the last stage increment, so err = k6), stiffly accurate and
+ * L-stable, dense output of order 3.  Per step: one Jacobian, one LU of
+ * W = I/(gamma h) - J, six linear solves, six rhs evaluations.  Rosenbrock
+ * methods need the Jacobian of the current step's starting point; it is
+ * reused for all retries of a rejected step (only W is refactorised), which is
+ * the reuse this method family allows.
+ *
+ * Implementation outline
+ * ----------------------
+ *  - Stage equations in the form without matrix-vector products:
+ *      W k_i = f(t + c_i h, x + sum_j a_ij k_j) + sum_j (c_ij / h) k_j
+ *              + h d_i df/dt,      W = I/(gamma h) - J,  gamma = 1/4.
+ *  - J by forward differences, column by column, with increments
+ *    max(sqrt(eps)|x_j|, minInc * (atol_j + rtol|x_j|)) and
+ *    minInc = 1000 |h| eps nx ||f||  (as in CVODE's difference quotient);
+ *    df/dt by a forward difference too.
+ *  - LU with partial pivoting (row swaps), singular W -> retry with h/4.
+ *  - Error: weighted RMS norm of k6 with weights atol_i + rtol max(|x0|,|x1|).
+ *  - Step-size control: fac = err^(-1/4) with safety 0.9, limits [1/5, 6],
+ *    plus the predictive (Gustafsson) controller on accepted steps as in
+ *    Hairer's codes; no increase right after a rejection.
+ *  - Initial step: Hairer's estimate (explicit Euler probe) unless set.
+ *  - Steps never go past t_stop: a step that would is clipped to end exactly
+ *    on t_stop (and when within two steps the remaining interval is split in
+ *    halves), the unclipped size is kept for the next call, so small
+ *    communication steps do not ruin step-size selection.  Inputs may change
+ *    between calls.
+ *  - An rhs error at a trial state (stages, Jacobian) is treated as a
+ *    rejected step (h/4, at most 10 times in a row); at the accepted state it
+ *    is fatal.
+ *  - Roots: after each accepted step the indicators at its end are compared
+ *    with those at its start; an indicator with a nonzero reference sign
+ *    crosses when it takes the opposite sign or becomes 0.  An indicator that
+ *    is exactly 0 at a restart is not crossing; its first nonzero value
+ *    becomes the reference.  The earliest crossing of all indicators is
+ *    located by the Illinois variant of regula falsi on the dense output
+ *    (the next trial point is the earliest secant estimate over all crossing
+ *    indicators, with the stale endpoint's value halved when one side is kept
+ *    twice, and clamped away from the bracket ends), until the bracket is
+ *    below ttol = 100 eps (|t| + |h|) (1e-12 s or better for |t| < 10 s).
+ *    The right end of the bracket is returned.
+ *  - nx == 0: time moves in segments (of the max step, if set) and the
+ *    indicators, functions of t only, are checked on each segment.
+ */
+#include "lg_solver.h"
+
+#include <float.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* ---- RODAS4 coefficients (Hairer & Wanner, RODAS, METH = 1) ------------ */
+#define R_GAMMA 0.25
+#define R_C2 0.386
+#define R_C3 0.21
+#define R_C4 0.63
+#define R_D1 0.25
+#define R_D2 (-0.1043)
+#define R_D3 0.1035
+#define R_D4 (-0.3620000000000023e-01)
+#define R_A21 1.544
+#define R_A31 0.9466785280815826
+#define R_A32 0.2557011698983284
+#define R_A41 3.314825187068521
+#define R_A42 2.896124015972201
+#define R_A43 0.9986419139977817
+#define R_A51 1.221224509226641
+#define R_A52 6.019134481288629
+#define R_A53 12.53708332932087
+#define R_A54 (-0.6878860361058950)
+#define R_C21 (-5.6688)
+#define R_C31 (-2.430093356833875)
+#define R_C32 (-0.2063599157091915)
+#define R_C41 (-0.1073529058151375)
+#define R_C42 (-9.594562251023355)
+#define R_C43 (-20.47028614809616)
+#define R_C51 7.496443313967647
+#define R_C52 (-10.24680431464352)
+#define R_C53 (-33.99990352819905)
+#define R_C54 11.70890893206160
+#define R_C61 8.083246795921522
+#define R_C62 (-7.981132988064893)
+#define R_C63 (-31.52159432874371)
+#define R_C64 16.31930543123136
+#define R_C65 (-6.058818238834054)
+/* dense output: x(t0 + s h) = (1-s) x0 + s (x1 + (1-s) (q1 + s q2)) */
+#define R_D21 10.12623508344586
+#define R_D22 (-7.487995877610167)
+#define R_D23 (-34.80091861555747)
+#define R_D24 (-7.992771707568823)
+#define R_D25 1.025137723295662
+#define R_D31 (-0.6762803392801253)
+#define R_D32 6.087714651680015
+#define R_D33 16.43084320892478
+#define R_D34 24.76722511418386
+#define R_D35 (-6.594389125716872)
+
+/* ---- controller constants ---------------------------------------------- */
+#define SAFE 0.9
+#define FAC_MIN 0.2   /* hnew >= FAC_MIN * h */
+#define FAC_MAX 6.0   /* hnew <= FAC_MAX * h */
+#define MAX_RHS_FAIL 10
+#define MAX_REJECT 60
+
+struct lg_solver {
+    int nx, nz;
+    lg_rhs_fn f;
+    lg_ind_fn g;
+    void *user;
+    double rtol;
+    double *atol;          /* nx */
+    double hmax;           /* <= 0: none */
+    double hinit_user;     /* <= 0: automatic */
+    long max_steps;
+
+    int initialized;
+    double t;              /* integration front */
+    double *y;             /* state at t */
+    int have_interp;       /* the last step [tprev, t] has a dense output */
+    double tprev, hlast;
+    double *yprev, *q1, *q2;
+    double tcur;           /* time of the state last given to the user */
+    double hnext;          /* proposed next step (0: estimate) */
+    int first_step;        /* no accepted step since reset (for Gustafsson) */
+    double h_acc_old, err_acc_old;
+
+    /* work */
+    double *k[6], *yt, *ft, *f0, *dfdt, *ew, *J, *W, *xi;
+    int *piv;
+    double *zcur, *zlo, *zhi, *zmid, *zt;
+
+    lg_solver_stats st;
+    char msg[512];
+};
+
+/* ---- helpers ------------------------------------------------------------ */
+
+static int finite_d(double v) { return v == v && v - v == 0.0; }
+static double dmax(double a, double b) { return a > b ? a : b; }
+static double dmin(double a, double b) { return a < b ? a : b; }
+
+static void set_msg(lg_solver *s, const char *fmt, ...) {
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(s->msg, sizeof s->msg, fmt, ap);
+    va_end(ap);
+    s->msg[sizeof s->msg - 1] = '\0';
+}
+
+static int call_f(lg_solver *s, double t, const double *x, double *dx) {
+    int i, rc;
+    s->st.n_rhs++;
+    rc = s->f(s->user, t, x, dx);
+    if (rc != 0) return rc;
+    for (i = 0; i < s->nx; i++)
+        if (!finite_d(dx[i])) return -1000 - i; /* non-finite derivative */
+    return 0;
+}
+
+static int call_g(lg_solver *s, double t, const double *x, double *z) {
+    if (s->nz <= 0) return 0;
+    s->st.n_ind++;
+    return s->g(s->user, t, x, z);
+}
+
+/* weights 1/(atol_i + rtol*max(|a_i|,|b_i|)) into ew */
+static void weights(lg_solver *s, const double *a, const double *b) {
+    int i;
+    for (i = 0; i < s->nx; i++) {
+        double m = fabs(a[i]);
+        if (b && fabs(b[i]) > m) m = fabs(b[i]);
+        s->ew[i] = 1.0 / (s->atol[i] + s->rtol * m);
+    }
+}
+
+static double wrms(const lg_solver *s, const double *v) {
+    int i;
+    double sum = 0.0;
+    if (s->nx == 0) return 0.0;
+    for (i = 0; i < s->nx; i++) {
+        double e = v[i] * s->ew[i];
+        sum += e * e;
+    }
+    return sqrt(sum / s->nx);
+}
+
+/* LU with partial pivoting, in place, row-major n x n; 0 ok, 1 singular */
+static int lu_factor(double *a, int n, int *piv) {
+    int i, j, k;
+    for (k = 0; k < n; k++) {
+        int p = k;
+        double amax = fabs(a[k * n + k]);
+        for (i = k + 1; i < n; i++) {
+            double v = fabs(a[i * n + k]);
+            if (v > amax) { amax = v; p = i; }
+        }
+        piv[k] = p;
+        if (amax == 0.0 || !finite_d(amax)) return 1;
+        if (p != k)
+            for (j = 0; j < n; j++) {
+                double tmp = a[k * n + j];
+                a[k * n + j] = a[p * n + j];
+                a[p * n + j] = tmp;
+            }
+        {
+            double inv = 1.0 / a[k * n + k];
+            for (i = k + 1; i < n; i++) {
+                double l = a[i * n + k] * inv;
+                a[i * n + k] = l;
+                if (l != 0.0)
+                    for (j = k + 1; j < n; j++) a[i * n + j] -= l * a[k * n + j];
+            }
+        }
+    }
+    return 0;
+}
+
+static void lu_solve(const double *a, int n, const int *piv, double *b) {
+    int i, j;
+    for (i = 0; i < n; i++) {
+        int p = piv[i];
+        if (p != i) { double tmp = b[i]; b[i] = b[p]; b[p] = tmp; }
+    }
+    for (i = 1; i < n; i++) {
+        double sum = b[i];
+        for (j = 0; j < i; j++) sum -= a[i * n + j] * b[j];
+        b[i] = sum;
+    }
+    for (i = n - 1; i >= 0; i--) {
+        double sum = b[i];
+        for (j = i + 1; j < n; j++) sum -= a[i * n + j] * b[j];
+        b[i] = sum / a[i * n + i];
+    }
+}
+
+/* state at time t within [tprev, t_front] into out */
+static void interp(const lg_solver *s, double t, double *out) {
+    int i;
+    if (!s->have_interp || t >= s->t) {
+        for (i = 0; i < s->nx; i++) out[i] = s->y[i];
+        return;
+    }
+    if (t <= s->tprev) {
+        for (i = 0; i < s->nx; i++) out[i] = s->yprev[i];
+        return;
+    }
+    {
+        double th = (t - s->tprev) / s->hlast, th1 = 1.0 - th;
+        for (i = 0; i < s->nx; i++)
+            out[i] = th1 * s->yprev[i] +
+                     th * (s->y[i] + th1 * (s->q1[i] + th * s->q2[i]));
+    }
+}
+
+/* ---- creation ----------------------------------------------------------- */
+
+static double *alloc_d(int n) {
+    return (double *)calloc((size_t)(n > 0 ? n : 1), sizeof(double));
+}
+
+lg_solver *lg_solver_new(int nx, int nz, lg_rhs_fn f, lg_ind_fn g, void *user,
+                         double rtol, double atol) {
+    lg_solver *s;
+    int i, ok = 1;
+    if (nx < 0 || nz < 0 || (nx > 0 && !f) || (nz > 0 && !g)) return NULL;
+    if (!(rtol > 0.0) || !(atol > 0.0)) return NULL;
+    s = (lg_solver *)calloc(1, sizeof *s);
+    if (!s) return NULL;
+    s->nx = nx;
+    s->nz = nz;
+    s->f = f;
+    s->g = g;
+    s->user = user;
+    s->rtol = rtol;
+    s->hmax = 0.0;
+    s->hinit_user = 0.0;
+    s->max_steps = 1000000L;
+#define AL(p, n) do { (p) = alloc_d(n); if (!(p)) ok = 0; } while (0)
+    AL(s->atol, nx);
+    AL(s->y, nx);
+    AL(s->yprev, nx);
+    AL(s->q1, nx);
+    AL(s->q2, nx);
+    for (i = 0; i < 6; i++) AL(s->k[i], nx);
+    AL(s->yt, nx);
+    AL(s->ft, nx);
+    AL(s->f0, nx);
+    AL(s->dfdt, nx);
+    AL(s->ew, nx);
+    AL(s->xi, nx);
+    AL(s->J, nx * nx);
+    AL(s->W, nx * nx);
+    AL(s->zcur, nz);
+    AL(s->zlo, nz);
+    AL(s->zhi, nz);
+    AL(s->zmid, nz);
+    AL(s->zt, nz);
+#undef AL
+    s->piv = (int *)calloc((size_t)(nx > 0 ? nx : 1), sizeof(int));
+    if (!s->piv) ok = 0;
+    if (!ok) { lg_solver_free(s); return NULL; }
+    for (i = 0; i < nx; i++) s->atol[i] = atol;
+    s->msg[0] = '\0';
+    return s;
+}
+
+void lg_solver_free(lg_solver *s) {
+    int i;
+    if (!s) return;
+    free(s->atol); free(s->y); free(s->yprev); free(s->q1); free(s->q2);
+    for (i = 0; i < 6; i++) free(s->k[i]);
+    free(s->yt); free(s->ft); free(s->f0); free(s->dfdt); free(s->ew);
+    free(s->xi); free(s->J); free(s->W); free(s->piv);
+    free(s->zcur); free(s->zlo); free(s->zhi); free(s->zmid); free(s->zt);
+    free(s);
+}
+
+const char *lg_solver_error(const lg_solver *s) { return s ? s->msg : "null solver"; }
+
+void lg_solver_get_stats(const lg_solver *s, lg_solver_stats *st) {
+    if (s && st) *st = s->st;
+}
+
+void lg_solver_clear_stats(lg_solver *s) {
+    if (s) memset(&s->st, 0, sizeof s->st);
+}
+
+void lg_solver_set_max_step(lg_solver *s, double h) { if (s) s->hmax = h > 0.0 ? h : 0.0; }
+void lg_solver_set_initial_step(lg_solver *s, double h) { if (s) s->hinit_user = h > 0.0 ? h : 0.0; }
+void lg_solver_set_max_steps(lg_solver *s, long n) { if (s) s->max_steps = n > 0 ? n : 1000000L; }
+
+void lg_solver_set_atol_vector(lg_solver *s, const double *atol) {
+    int i;
+    if (!s || !atol) return;
+    for (i = 0; i < s->nx; i++)
+        if (atol[i] > 0.0) s->atol[i] = atol[i];
+}
+
+void lg_solver_set_tolerances(lg_solver *s, double rtol, double atol) {
+    int i;
+    if (!s) return;
+    if (rtol > 0.0) s->rtol = rtol;
+    if (atol > 0.0)
+        for (i = 0; i < s->nx; i++) s->atol[i] = atol;
+}
+
+double lg_solver_get_time(const lg_solver *s) { return s ? s->tcur : 0.0; }
+
+/* ---- reset -------------------------------------------------------------- */
+
+void lg_solver_reset(lg_solver *s, double t, const double *x) {
+    int i;
+    if (!s) return;
+    s->st.n_resets++;
+    s->t = t;
+    s->tcur = t;
+    s->tprev = t;
+    s->have_interp = 0;
+    for (i = 0; i < s->nx; i++) s->y[i] = x ? x[i] : 0.0;
+    s->hnext = 0.0;
+    s->first_step = 1;
+    s->h_acc_old = 0.0;
+    s->err_acc_old = 1.0;
+    s->msg[0] = '\0';
+    s->initialized = 1;
+    if (s->nz > 0) {
+        if (call_g(s, t, s->y, s->zcur) != 0) {
+            set_msg(s, "event indicator evaluation failed at t=%.17g (reset)", t);
+            s->initialized = 0;
+        }
+    }
+}
+
+/* ---- step --------------------------------------------------------------- */
+
+/* initial step estimate (Hairer & Wanner, order 4); f0 holds f(t, y) */
+static double initial_step(lg_solver *s, double span) {
+    int i;
+    double d0, d1, d2, h0, h1, h;
+    weights(s, s->y, NULL);
+    d0 = wrms(s, s->y);
+    d1 = wrms(s, s->f0);
+    if (d0 < 1e-5 || d1 < 1e-5) h0 = 1e-6;
+    else h0 = 0.01 * d0 / d1;
+    if (s->hmax > 0.0) h0 = dmin(h0, s->hmax);
+    if (span > 0.0) h0 = dmin(h0, span);
+    for (i = 0; i < s->nx; i++) s->yt[i] = s->y[i] + h0 * s->f0[i];
+    if (call_f(s, s->t + h0, s->yt, s->ft) != 0) return h0 * 1e-2;
+    for (i = 0; i < s->nx; i++) s->ft[i] -= s->f0[i];
+    d2 = wrms(s, s->ft) / h0;
+    if (dmax(d1, d2) <= 1e-15) h1 = dmax(1e-6, h0 * 1e-3);
+    else h1 = pow(0.01 / dmax(d1, d2), 0.2);
+    h = dmin(100.0 * h0, h1);
+    if (s->hmax > 0.0) h = dmin(h, s->hmax);
+    return h;
+}
+
+/* Jacobian J = df/dx at (t, y) with f0 = f(t, y), and dfdt. 0 ok */
+static int jacobian(lg_solver *s, double h) {
+    const double srur = sqrt(DBL_EPSILON);
+    int n = s->nx, i, j, rc;
+    double fnorm, mininc, dt;
+    s->st.n_jac++;
+    weights(s, s->y, NULL);
+    fnorm = wrms(s, s->f0);
+    mininc = (fnorm != 0.0) ? 1000.0 * fabs(h) * DBL_EPSILON * n * fnorm : 1.0;
+    for (i = 0; i < n; i++) s->yt[i] = s->y[i];
+    for (j = 0; j < n; j++) {
+        double yj = s->y[j];
+        double inc = dmax(srur * fabs(yj), mininc / s->ew[j]);
+        if (!(inc > 0.0)) inc = srur;
+        s->yt[j] = yj + inc;
+        inc = s->yt[j] - yj; /* exactly representable increment */
+        rc = call_f(s, s->t, s->yt, s->ft);
+        s->yt[j] = yj;
+        if (rc != 0) return rc;
+        for (i = 0; i < n; i++) s->J[i * n + j] = (s->ft[i] - s->f0[i]) / inc;
+    }
+    dt = srur * dmax(fabs(s->t), 1.0);
+    {
+        double t2 = s->t + dt;
+        dt = t2 - s->t;
+        rc = call_f(s, t2, s->y, s->ft);
+        if (rc != 0) return rc;
+    }
+    for (i = 0; i < n; i++) s->dfdt[i] = (s->ft[i] - s->f0[i]) / dt;
+    return 0;
+}
+
+/* One accepted RODAS4 step from (t, y) toward t_stop.  On success the front
+ * moves to the new time with the dense output of the step. */
+static int rodas_step(lg_solver *s, double t_stop, long *attempts) {
+    const int n = s->nx;
+    int i, rc, rhs_fail = 0, reject_count = 0, rejected = 0;
+    double h, hwant, err, tnew;
+    double *k1 = s->k[0], *k2 = s->k[1], *k3 = s->k[2], *k4 = s->k[3],
+           *k5 = s->k[4], *k6 = s->k[5];
+    double span = t_stop - s->t;
+
+    rc = call_f(s, s->t, s->y, s->f0);
+    if (rc != 0) {
+        set_msg(s, "rhs evaluation failed (code %d) at the accepted state t=%.17g", rc, s->t);
+        return LG_SOLVER_ERROR;
+    }
+    if (s->hnext <= 0.0)
+        s->hnext = s->hinit_user > 0.0 ? s->hinit_user : initial_step(s, span);
+    hwant = s->hnext;
+    if (s->hmax > 0.0) hwant = dmin(hwant, s->hmax);
+
+    rc = jacobian(s, hwant);
+    if (rc != 0) {
+        set_msg(s, "rhs evaluation failed (code %d) in the Jacobian at t=%.17g", rc, s->t);
+        return LG_SOLVER_ERROR;
+    }
+
+    for (;;) {
+        int clipped = 0;
+        double hmin = 16.0 * DBL_EPSILON * dmax(fabs(s->t), 1e-3);
+        if (++(*attempts) > s->max_steps) {
+            set_msg(s, "too many steps (%ld) in one advance call at t=%.17g", s->max_steps, s->t);
+            return LG_SOLVER_ERROR;
+        }
+        h = hwant;
+        if (h >= span) { h = span; clipped = 1; }
+        else if (2.0 * h > span) { h = 0.5 * span; clipped = 1; }
+        tnew = clipped && h == span ? t_stop : s->t + h;
+        if (h < hmin) {
+            set_msg(s, "step size underflow (h=%.3g) at t=%.17g", h, s->t);
+            return LG_SOLVER_ERROR;
+        }
+
+        /* W = I/(gamma h) - J */
+        {
+            double dg = 1.0 / (R_GAMMA * h);
+            for (i = 0; i < n * n; i++) s->W[i] = -s->J[i];
+            for (i = 0; i < n; i++) s->W[i * n + i] += dg;
+        }
+        s->st.n_lu++;
+        if (lu_factor(s->W, n, s->piv) != 0) {
+            s->st.n_rejected++;
+            if (++reject_count > MAX_REJECT) {
+                set_msg(s, "iteration matrix singular at t=%.17g", s->t);
+                return LG_SOLVER_ERROR;
+            }
+            hwant = 0.25 * h;
+            rejected = 1;
+            continue;
+        }
+
+        /* stages */
+        for (i = 0; i < n; i++) k1[i] = s->f0[i] + h * R_D1 * s->dfdt[i];
+        lu_solve(s->W, n, s->piv, k1);
+
+        for (i = 0; i < n; i++) s->yt[i] = s->y[i] + R_A21 * k1[i];
+        rc = call_f(s, s->t + R_C2 * h, s->yt, s->ft);
+        if (rc != 0) goto rhs_failed;
+        for (i = 0; i < n; i++) k2[i] = s->ft[i] + h * R_D2 * s->dfdt[i] + R_C21 * k1[i] / h;
+        lu_solve(s->W, n, s->piv, k2);
+
+        for (i = 0; i < n; i++) s->yt[i] = s->y[i] + R_A31 * k1[i] + R_A32 * k2[i];
+        rc = call_f(s, s->t + R_C3 * h, s->yt, s->ft);
+        if (rc != 0) goto rhs_failed;
+        for (i = 0; i < n; i++)
+            k3[i] = s->ft[i] + h * R_D3 * s->dfdt[i] + (R_C31 * k1[i] + R_C32 * k2[i]) / h;
+        lu_solve(s->W, n, s->piv, k3);
+
+        for (i = 0; i < n; i++)
+            s->yt[i] = s->y[i] + R_A41 * k1[i] + R_A42 * k2[i] + R_A43 * k3[i];
+        rc = call_f(s, s->t + R_C4 * h, s->yt, s->ft);
+        if (rc != 0) goto rhs_failed;
+        for (i = 0; i < n; i++)
+            k4[i] = s->ft[i] + h * R_D4 * s->dfdt[i] +
+                    (R_C41 * k1[i] + R_C42 * k2[i] + R_C43 * k3[i]) / h;
+        lu_solve(s->W, n, s->piv, k4);
+
+        for (i = 0; i < n; i++)
+            s->yt[i] = s->y[i] + R_A51 * k1[i] + R_A52 * k2[i] + R_A53 * k3[i] + R_A54 * k4[i];
+        rc = call_f(s, tnew, s->yt, s->ft);
+        if (rc != 0) goto rhs_failed;
+        for (i = 0; i < n; i++)
+            k5[i] = s->ft[i] + (R_C51 * k1[i] + R_C52 * k2[i] + R_C53 * k3[i] + R_C54 * k4[i]) / h;
+        lu_solve(s->W, n, s->piv, k5);
+
+        for (i = 0; i < n; i++) s->yt[i] += k5[i];
+        rc = call_f(s, tnew, s->yt, s->ft);
+        if (rc != 0) goto rhs_failed;
+        for (i = 0; i < n; i++)
+            k6[i] = s->ft[i] + (R_C61 * k1[i] + R_C62 * k2[i] + R_C63 * k3[i] +
+                                R_C64 * k4[i] + R_C65 * k5[i]) / h;
+        lu_solve(s->W, n, s->piv, k6);
+
+        /* x1 = yt + k6 in xi; error = k6 */
+        for (i = 0; i < n; i++) s->xi[i] = s->yt[i] + k6[i];
+        weights(s, s->y, s->xi);
+        err = wrms(s, k6);
+        if (!finite_d(err)) {
+            s->st.n_rejected++;
+            if (++reject_count > MAX_REJECT) {
+                set_msg(s, "non-finite solution, too many step failures at t=%.17g", s->t);
+                return LG_SOLVER_ERROR;
+            }
+            hwant = 0.25 * h;
+            rejected = 1;
+            continue;
+        }
+
+        {
+            double fac = pow(err, 0.25) / SAFE; /* h_new = h / fac */
+            fac = dmax(1.0 / FAC_MAX, dmin(1.0 / FAC_MIN, fac));
+            if (err <= 1.0) {
+                double hnew;
+                if (!s->first_step && s->h_acc_old > 0.0) {
+                    double facp = (s->h_acc_old / h) *
+                                  pow(err * err / s->err_acc_old, 0.25) / SAFE;
+                    facp = dmax(1.0 / FAC_MAX, dmin(1.0 / FAC_MIN, facp));
+                    if (facp > fac) fac = facp;
+                }
+                hnew = h / fac;
+                if (rejected && hnew > h) hnew = h;
+                /* a step clipped to t_stop keeps the step size it would have had */
+                if (clipped && !rejected && hnew < hwant) hnew = hwant;
+                if (s->hmax > 0.0) hnew = dmin(hnew, s->hmax);
+                s->first_step = 0;
+                s->h_acc_old = h;
+                s->err_acc_old = dmax(1e-2, err);
+                /* accept */
+                for (i = 0; i < n; i++) {
+                    s->yprev[i] = s->y[i];
+                    s->q1[i] = R_D21 * k1[i] + R_D22 * k2[i] + R_D23 * k3[i] +
+                               R_D24 * k4[i] + R_D25 * k5[i];
+                    s->q2[i] = R_D31 * k1[i] + R_D32 * k2[i] + R_D33 * k3[i] +
+                               R_D34 * k4[i] + R_D35 * k5[i];
+                    s->y[i] = s->xi[i];
+                }
+                s->tprev = s->t;
+                s->t = tnew;
+                s->hlast = tnew - s->tprev;
+                s->have_interp = 1;
+                s->hnext = hnew;
+                s->st.n_steps++;
+                s->st.h_last = s->hlast;
+                s->st.h_next = hnew;
+                return LG_SOLVER_OK;
+            }
+            s->st.n_rejected++;
+            if (++reject_count > MAX_REJECT) {
+                set_msg(s, "too many error test failures (h=%.3g) at t=%.17g", h, s->t);
+                return LG_SOLVER_ERROR;
+            }
+            hwant = h / fac;
+            rejected = 1;
+            continue;
+        }
+
+    rhs_failed:
+        s->st.n_rejected++;
+        if (++rhs_fail > MAX_RHS_FAIL) {
+            set_msg(s, "rhs evaluation failed (code %d) %d times in a row near t=%.17g "
+                       "(last trial step h=%.3g)", rc, rhs_fail, s->t, h);
+            return LG_SOLVER_ERROR;
+        }
+        hwant = 0.25 * h;
+        rejected = 1;
+    }
+}
+
+/* ---- roots -------------------------------------------------------------- */
+
+static int sgn(double v) { return v > 0.0 ? 1 : (v < 0.0 ? -1 : 0); }
+
+/* does indicator i cross between values a (reference) and b? */
+static int crosses(double a, double b) {
+    int sa = sgn(a);
+    return sa != 0 && sgn(b) != sa;
+}
+
+static int ind_at(lg_solver *s, double t, double *z) {
+    interp(s, t, s->xi);
+    if (call_g(s, t, s->xi, z) != 0) {
+        set_msg(s, "event indicator evaluation failed at t=%.17g", t);
+        return LG_SOLVER_ERROR;
+    }
+    return 0;
+}
+
+/* Check (tcur, tb] for crossings relative to zcur.  Returns LG_SOLVER_OK (no
+ * crossing: tcur = tb, zcur = z(tb)), LG_SOLVER_ROOT (tcur = root, x, dirs
+ * filled) or LG_SOLVER_ERROR. */
+static int check_roots(lg_solver *s, double tb, double *x, int *root_dir) {
+    int i, any = 0, nz = s->nz;
+    double tlo, thi, ttol;
+    int side = 0, sideprev = -1;
+    double alpha = 1.0;
+    if (nz == 0) { s->tcur = tb; return LG_SOLVER_OK; }
+    if (ind_at(s, tb, s->zhi)) return LG_SOLVER_ERROR;
+    for (i = 0; i < nz; i++)
+        if (crosses(s->zcur[i], s->zhi[i])) { any = 1; break; }
+    if (!any) {
+        for (i = 0; i < nz; i++) {
+            /* a zero reference is replaced by the first nonzero value */
+            s->zcur[i] = s->zhi[i];
+        }
+        s->tcur = tb;
+        return LG_SOLVER_OK;
+    }
+    /* locate the earliest crossing in [tlo, thi] */
+    tlo = s->tcur;
+    thi = tb;
+    memcpy(s->zlo, s->zcur, (size_t)nz * sizeof(double));
+    ttol = 100.0 * DBL_EPSILON * (fabs(tb) + fabs(tb - s->tcur));
+    if (ttol < 1e-300) ttol = 1e-300;
+    while (thi - tlo > ttol) {
+        double tmid = thi, w = thi - tlo;
+        int found = 0;
+        if (sideprev == side) alpha = (side == 2) ? alpha * 2.0 : alpha * 0.5;
+        else alpha = 1.0;
+        /* earliest secant estimate among crossing indicators */
+        for (i = 0; i < nz; i++) {
+            if (!crosses(s->zlo[i], s->zhi[i])) continue;
+            {
+                double gl = alpha * s->zlo[i], gh = s->zhi[i];
+                double tc = (gh == gl) ? thi : thi - w * gh / (gh - gl);
+                if (tc < tmid) tmid = tc;
+            }
+        }
+        /* keep the trial point away from the ends */
+        if (tmid - tlo < 0.5 * ttol) {
+            double frac = w / ttol;
+            tmid = tlo + (frac > 5.0 ? 0.1 : 0.5 / frac) * w;
+        }
+        if (thi - tmid < 0.5 * ttol) {
+            double frac = w / ttol;
+            tmid = thi - (frac > 5.0 ? 0.1 : 0.5 / frac) * w;
+        }
+        if (!(tmid > tlo && tmid < thi)) tmid = 0.5 * (tlo + thi);
+        if (!(tmid > tlo && tmid < thi)) break; /* no representable midpoint */
+        if (ind_at(s, tmid, s->zmid)) return LG_SOLVER_ERROR;
+        for (i = 0; i < nz; i++)
+            if (crosses(s->zlo[i], s->zmid[i])) { found = 1; break; }
+        sideprev = side;
+        if (found) {
+            thi = tmid;
+            memcpy(s->zhi, s->zmid, (size_t)nz * sizeof(double));
+            side = 1;
+        } else {
+            tlo = tmid;
+            memcpy(s->zlo, s->zmid, (size_t)nz * sizeof(double));
+            side = 2;
+        }
+    }
+    if (root_dir)
+        for (i = 0; i < nz; i++)
+            root_dir[i] = crosses(s->zlo[i], s->zhi[i]) ? (s->zlo[i] < 0.0 ? 1 : -1) : 0;
+    s->tcur = thi;
+    memcpy(s->zcur, s->zhi, (size_t)nz * sizeof(double));
+    interp(s, thi, x ? x : s->xi);
+    s->st.n_roots++;
+    return LG_SOLVER_ROOT;
+}
+
+/* ---- advance ------------------------------------------------------------ */
+
+int lg_solver_advance(lg_solver *s, double t_stop, double *t_reached, double *x,
+                      int *root_dir) {
+    long attempts = 0;
+    int i, rc;
+    if (!s) return LG_SOLVER_ERROR;
+    if (root_dir)
+        for (i = 0; i < s->nz; i++) root_dir[i] = 0;
+    if (!s->initialized) {
+        if (!s->msg[0]) set_msg(s, "lg_solver_advance called before lg_solver_reset");
+        return LG_SOLVER_ERROR;
+    }
+    if (!finite_d(t_stop) || t_stop < s->tcur) {
+        set_msg(s, "t_stop=%.17g is before the current time %.17g", t_stop, s->tcur);
+        return LG_SOLVER_ERROR;
+    }
+    s->msg[0] = '\0';
+    /* reference indicator values at the current time (inputs may have changed) */
+    if (s->nz > 0) {
+        double *zsave = s->zt;
+        if (ind_at(s, s->tcur, zsave)) return LG_SOLVER_ERROR;
+        for (i = 0; i < s->nz; i++) {
+            /* keep a zero reference (restart/root) zero until it moves */
+            s->zcur[i] = (s->zcur[i] == 0.0 && fabs(zsave[i]) == 0.0) ? 0.0 : zsave[i];
+        }
+    }
+    for (;;) {
+        double tb;
+        if (s->tcur >= t_stop) {
+            if (x) interp(s, t_stop, x);
+            if (t_reached) *t_reached = t_stop;
+            return LG_SOLVER_OK;
+        }
+        if (s->tcur < s->t) {
+            /* left-over part of the last step (after a root) */
+            tb = dmin(s->t, t_stop);
+            rc = check_roots(s, tb, x, root_dir);
+            if (rc == LG_SOLVER_ROOT) { if (t_reached) *t_reached = s->tcur; return rc; }
+            if (rc != LG_SOLVER_OK) return rc;
+            continue;
+        }
+        if (s->nx == 0) {
+            if (++attempts > s->max_steps) {
+                set_msg(s, "too many steps (%ld) in one advance call at t=%.17g", s->max_steps, s->t);
+                return LG_SOLVER_ERROR;
+            }
+            tb = t_stop;
+            if (s->hmax > 0.0 && s->t + s->hmax < t_stop) tb = s->t + s->hmax;
+            s->tprev = s->t;
+            s->t = tb;
+            s->hlast = tb - s->tprev;
+            s->have_interp = 0;
+            s->st.n_steps++;
+        } else {
+            rc = rodas_step(s, t_stop, &attempts);
+            if (rc != LG_SOLVER_OK) return rc;
+        }
+        rc = check_roots(s, s->t, x, root_dir);
+        if (rc == LG_SOLVER_ROOT) { if (t_reached) *t_reached = s->tcur; return rc; }
+        if (rc != LG_SOLVER_OK) return rc;
+    }
+}

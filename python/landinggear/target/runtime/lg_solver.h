@@ -1,0 +1,115 @@
+/*
+ * lg_solver.h -- embedded stiff ODE integrator with root finding for the
+ * LandingGear FMI 2.0 Co-Simulation runtime.
+ *
+ * Self-contained C99 (libm only), reentrant: all state lives in the lg_solver
+ * object, so any number of FMU instances may integrate in one process (also
+ * from different threads, one thread per object).
+ *
+ * Method: RODAS4 (Hairer & Wanner), a 6-stage L-stable, stiffly accurate
+ * Rosenbrock method of order 4 with an embedded order-3 error estimate and
+ * a continuous (dense) output of order 3; finite-difference Jacobian; LU with
+ * partial pivoting; event location by Illinois on the dense output.  See the
+ * comment block at the top of lg_solver.c for the rationale and details.
+ *
+ * Typical use (one communication step of fmi2DoStep):
+ *
+ *     lg_solver *s = lg_solver_new(nx, nz, rhs, ind, comp, rtol, atol);
+ *     lg_solver_reset(s, t0, x0);
+ *     for (;;) {
+ *         int rc = lg_solver_advance(s, t_comm_end, &t, x, dirs);
+ *         if (rc == LG_SOLVER_OK) break;                  // t == t_comm_end
+ *         if (rc == LG_SOLVER_ERROR) fail(lg_solver_error(s));
+ *         // LG_SOLVER_ROOT: handle the event at t, then restart:
+ *         lg_solver_reset(s, t, x_after_event);
+ *     }
+ */
+#ifndef LG_SOLVER_H
+#define LG_SOLVER_H
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define LG_SOLVER_OK 0
+#define LG_SOLVER_ROOT 1
+#define LG_SOLVER_ERROR (-1)
+
+/* dx = f(t, x); return 0 when ok, nonzero on error (the solver first retries
+ * with a smaller step when the failing evaluation was at a trial state, and
+ * gives LG_SOLVER_ERROR when it cannot recover). */
+typedef int (*lg_rhs_fn)(void *user, double t, const double *x, double *dx);
+/* event indicators z[0..nz-1] at (t, x); return 0 when ok, nonzero on error. */
+typedef int (*lg_ind_fn)(void *user, double t, const double *x, double *z);
+
+typedef struct lg_solver lg_solver;
+
+/* Create a solver for nx >= 0 states and nz >= 0 indicators (g may be NULL
+ * when nz == 0).  rtol > 0, atol > 0 (scalar; see lg_solver_set_atol_vector).
+ * Returns NULL on invalid arguments or out of memory. */
+lg_solver *lg_solver_new(int nx, int nz, lg_rhs_fn f, lg_ind_fn g, void *user,
+                         double rtol, double atol);
+
+/* (Re)start from (t, x): discards step history, re-evaluates the indicators;
+ * an indicator exactly 0 at this point is not a crossing (its first nonzero
+ * value becomes the reference sign).  x may be NULL when nx == 0. */
+void lg_solver_reset(lg_solver *s, double t, const double *x);
+
+/* Integrate from the current time toward t_stop (>= current time).
+ * LG_SOLVER_OK:    *t_reached == t_stop exactly, x = state there.  The solver
+ *                  never integrates past t_stop (steps are clipped), so inputs
+ *                  may change between calls.
+ * LG_SOLVER_ROOT:  some z_i changed sign (or became 0) first at *t_reached;
+ *                  the root is bracketed to ~1e-12 s (relative to |t|), and
+ *                  *t_reached is the right end of the bracket, i.e. the
+ *                  indicator already has its new sign (or is 0) there.
+ *                  x = state at *t_reached; root_dir[i] = +1 (z_i went - to
+ *                  +/0), -1 (+ to -/0), 0 (no crossing).  Calling advance
+ *                  again without reset continues from *t_reached.
+ * LG_SOLVER_ERROR: message via lg_solver_error.
+ * root_dir may be NULL. */
+int lg_solver_advance(lg_solver *s, double t_stop, double *t_reached, double *x,
+                      int *root_dir);
+
+/* Last error message ("" when none). */
+const char *lg_solver_error(const lg_solver *s);
+
+void lg_solver_free(lg_solver *s);
+
+/* ---- additions (optional settings and statistics) ---------------------- */
+
+/* Statistics accumulated since lg_solver_new (resets do not clear them). */
+typedef struct lg_solver_stats {
+    long n_steps;      /* accepted steps */
+    long n_rejected;   /* rejected step attempts (error test, rhs failure, singular W) */
+    long n_rhs;        /* rhs evaluations (including the Jacobian's) */
+    long n_jac;        /* finite-difference Jacobians */
+    long n_lu;         /* LU factorisations */
+    long n_ind;        /* indicator evaluations */
+    long n_roots;      /* LG_SOLVER_ROOT returns */
+    long n_resets;     /* lg_solver_reset calls */
+    double h_last;     /* last accepted step size */
+    double h_next;     /* proposed next step size */
+} lg_solver_stats;
+
+void lg_solver_get_stats(const lg_solver *s, lg_solver_stats *st);
+void lg_solver_clear_stats(lg_solver *s);
+
+/* Upper bound on the step size (default: unbounded).  Also the segment length
+ * used to scan indicators when nx == 0.  h <= 0 removes the bound. */
+void lg_solver_set_max_step(lg_solver *s, double h);
+/* Initial step after each reset (default <= 0: automatic estimate). */
+void lg_solver_set_initial_step(lg_solver *s, double h);
+/* Maximum number of step attempts per lg_solver_advance call (default 1e6). */
+void lg_solver_set_max_steps(lg_solver *s, long n);
+/* Per-state absolute tolerances (copied); overrides the scalar atol. */
+void lg_solver_set_atol_vector(lg_solver *s, const double *atol);
+/* Relative and scalar absolute tolerance. */
+void lg_solver_set_tolerances(lg_solver *s, double rtol, double atol);
+/* Current time (time of the state last returned / reset). */
+double lg_solver_get_time(const lg_solver *s);
+
+#ifdef __cplusplus
+}
+#endif
+#endif /* LG_SOLVER_H */

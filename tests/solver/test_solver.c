@@ -1,0 +1,361 @@
+/* Tests of the embedded CS solver (lg_solver).  Usage: test_solver CASE|all
+ * Each case prints one line "<case> PASS|FAIL <measured numbers>" and the
+ * program exits nonzero when any case fails. */
+#include "lg_solver.h"
+#include "problems.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static int report(const char *name, int ok, const char *fmt, ...);
+#include <stdarg.h>
+static int report(const char *name, int ok, const char *fmt, ...) {
+    va_list ap;
+    printf("%s %s ", name, ok ? "PASS" : "FAIL");
+    va_start(ap, fmt);
+    vprintf(fmt, ap);
+    va_end(ap);
+    printf("\n");
+    fflush(stdout);
+    return ok;
+}
+
+static double relerr(double a, double b) { return fabs(a - b) / fabs(b); }
+
+/* ---------------------------------------------------------------------- */
+static int t_decay(void) {
+    double x = 1.0, t, worst = 0.0;
+    int k, ok = 1;
+    lg_solver_stats st;
+    lg_solver *s = lg_solver_new(1, 0, decay_rhs, NULL, NULL, 1e-7, 1e-12);
+    lg_solver_reset(s, 0.0, &x);
+    for (k = 1; k <= 10; k++) {
+        int rc = lg_solver_advance(s, (double)k, &t, &x, NULL);
+        double e = relerr(x, exp(-t));
+        if (rc != LG_SOLVER_OK || t != (double)k) ok = 0;
+        if (e > worst) worst = e;
+    }
+    lg_solver_get_stats(s, &st);
+    ok = ok && worst < 1e-5;
+    lg_solver_free(s);
+    return report("decay", ok, "max_rel_err=%.3e steps=%ld rhs=%ld", worst, st.n_steps, st.n_rhs);
+}
+
+static int t_oscillator(void) {
+    double x[2] = {1.0, 0.0}, t, e0 = 0.5, drift, perr;
+    const double T = 20.0 * acos(-1.0); /* 10 periods */
+    int rc, ok;
+    lg_solver_stats st;
+    lg_solver *s = lg_solver_new(2, 0, osc_rhs, NULL, NULL, 1e-8, 1e-10);
+    lg_solver_reset(s, 0.0, x);
+    rc = lg_solver_advance(s, T, &t, x, NULL);
+    drift = fabs(0.5 * (x[0] * x[0] + x[1] * x[1]) - e0) / e0;
+    perr = fabs(x[0] - 1.0) + fabs(x[1]);
+    lg_solver_get_stats(s, &st);
+    ok = rc == LG_SOLVER_OK && t == T && drift < 1e-6 && perr < 1e-5;
+    lg_solver_free(s);
+    return report("oscillator", ok, "energy_rel_drift=%.3e state_err=%.3e steps=%ld", drift, perr,
+                  st.n_steps);
+}
+
+static int t_robertson(void) {
+    double y[3] = {1.0, 0.0, 0.0}, t, e[3];
+    int rc, ok, i;
+    lg_solver_stats st;
+    lg_solver *s = lg_solver_new(3, 0, rober_rhs, NULL, NULL, 1e-6, 1e-12);
+    lg_solver_reset(s, 0.0, y);
+    rc = lg_solver_advance(s, 40.0, &t, y, NULL);
+    lg_solver_get_stats(s, &st);
+    for (i = 0; i < 3; i++) e[i] = relerr(y[i], ROBER_REF[i]);
+    ok = rc == LG_SOLVER_OK && e[0] < 1e-4 && e[1] < 1e-4 && e[2] < 1e-4 && st.n_steps < 300;
+    lg_solver_free(s);
+    return report("robertson", ok, "y=(%.7f, %.6e, %.7f) rel_err=(%.1e, %.1e, %.1e) steps=%ld rejected=%ld rhs=%ld",
+                  y[0], y[1], y[2], e[0], e[1], e[2], st.n_steps, st.n_rejected, st.n_rhs);
+}
+
+static int t_hydraulic(void) {
+    double x[2] = {0.0, 0.0}, t, ex[2], lam[2], ep, ev, worst = 0.0;
+    long explicit_steps;
+    int k, ok = 1;
+    lg_solver_stats st;
+    lg_solver *s = lg_solver_new(2, 0, hyd_rhs, NULL, (void *)&HYD, 1e-6, 1e-6);
+    lg_solver_reset(s, 0.0, x);
+    for (k = 1; k <= 5; k++) {
+        int rc = lg_solver_advance(s, (double)k, &t, x, NULL);
+        hyd_exact(&HYD, t, ex, lam);
+        ep = relerr(x[0], ex[0]);
+        ev = relerr(x[1], ex[1]);
+        if (rc != LG_SOLVER_OK) ok = 0;
+        if (ep > worst) worst = ep;
+        if (ev > worst) worst = ev;
+    }
+    lg_solver_get_stats(s, &st);
+    /* explicit Euler / RK stability bound: h < ~2/|lambda_max| */
+    explicit_steps = (long)(5.0 / (2.0 / fabs(lam[0])));
+    ok = ok && worst < 1e-4 && st.n_steps < 2000 && explicit_steps > 1000000L;
+    lg_solver_free(s);
+    return report("hydraulic", ok, "lambda=(%.4g, %.4g) p(5)=%.6g max_rel_err=%.2e steps=%ld "
+                  "rhs=%ld explicit_steps>=%ld", lam[0], lam[1], x[0], worst, st.n_steps, st.n_rhs,
+                  explicit_steps);
+}
+
+static int t_vdp(void) {
+    double mu = 1000.0, y[2] = {2.0, 0.0}, t, e0, e1;
+    int rc, ok;
+    lg_solver_stats st;
+    lg_solver *s = lg_solver_new(2, 0, vdp_rhs, NULL, &mu, 1e-6, 1e-8);
+    lg_solver_reset(s, 0.0, y);
+    rc = lg_solver_advance(s, 3000.0, &t, y, NULL);
+    lg_solver_get_stats(s, &st);
+    e0 = fabs(y[0] - VDP_REF[0]);
+    e1 = fabs(y[1] - VDP_REF[1]);
+    ok = rc == LG_SOLVER_OK && e0 < 1e-3 && e1 < 1e-5 && st.n_steps < 5000;
+    lg_solver_free(s);
+    return report("vdp1000", ok, "y(3000)=(%.8f, %.6e) abs_err=(%.1e, %.1e) steps=%ld rejected=%ld rhs=%ld",
+                  y[0], y[1], e0, e1, st.n_steps, st.n_rejected, st.n_rhs);
+}
+
+static int t_falling_ball(void) {
+    double x[2] = {1.0, 0.0}, t, err;
+    int dir = 0, rc, ok;
+    lg_solver *s = lg_solver_new(2, 1, ball_rhs, ball_ind, NULL, 1e-6, 1e-8);
+    lg_solver_reset(s, 0.0, x);
+    rc = lg_solver_advance(s, 10.0, &t, x, &dir);
+    err = fabs(t - sqrt(2.0 / G_ACC));
+    ok = rc == LG_SOLVER_ROOT && err < 1e-9 && dir == -1 && x[0] <= 0.0 && fabs(x[0]) < 1e-8;
+    lg_solver_free(s);
+    return report("falling_ball", ok, "t_root=%.15f err=%.2e dir=%d h=%.2e", t, err, dir, x[0]);
+}
+
+/* several indicators: earliest returned, simultaneous ones together */
+static int multi_ind(void *u, double t, const double *x, double *z) {
+    (void)u;
+    z[0] = x[0];          /* ground: sqrt(2/g) */
+    z[1] = x[0] - 0.5;    /* half height: sqrt(1/g) */
+    z[2] = t - 10.0;      /* time, much later */
+    z[3] = 2.0 * x[0];    /* same root as z[0] */
+    z[4] = -x[1] - 2.0;   /* speed reaches 2 m/s: 2/g -- earliest */
+    return 0;
+}
+static int t_multi(void) {
+    double x[2] = {1.0, 0.0}, t[3];
+    int d[3][5], rc[3], ok, i;
+    lg_solver *s = lg_solver_new(2, 5, ball_rhs, multi_ind, NULL, 1e-8, 1e-10);
+    lg_solver_reset(s, 0.0, x);
+    for (i = 0; i < 3; i++) rc[i] = lg_solver_advance(s, 5.0, &t[i], x, d[i]);
+    /* order: speed 2 m/s at 2/g, half height at sqrt(1/g), ground (z0, z3 together) at sqrt(2/g) */
+    ok = rc[0] == LG_SOLVER_ROOT && fabs(t[0] - 2.0 / G_ACC) < 1e-9 && d[0][4] == 1 &&
+         d[0][0] == 0 && d[0][1] == 0 && d[0][2] == 0 && d[0][3] == 0;
+    ok = ok && rc[1] == LG_SOLVER_ROOT && fabs(t[1] - sqrt(1.0 / G_ACC)) < 1e-9 &&
+         d[1][1] == -1 && d[1][0] == 0 && d[1][2] == 0 && d[1][3] == 0 && d[1][4] == 0;
+    ok = ok && rc[2] == LG_SOLVER_ROOT && fabs(t[2] - sqrt(2.0 / G_ACC)) < 1e-9 &&
+         d[2][0] == -1 && d[2][3] == -1 && d[2][1] == 0 && d[2][2] == 0 && d[2][4] == 0;
+    lg_solver_free(s);
+    return report("multi_indicator", ok, "roots t=(%.12f %.12f %.12f) dirs=(%d%d%d%d%d | %d%d%d%d%d | %d%d%d%d%d)",
+                  t[0], t[1], t[2], d[0][0], d[0][1], d[0][2], d[0][3], d[0][4], d[1][0], d[1][1],
+                  d[1][2], d[1][3], d[1][4], d[2][0], d[2][1], d[2][2], d[2][3], d[2][4]);
+}
+
+/* many small communication steps vs one call */
+static int t_comm_steps(void) {
+    double mu = 5.0, ya[2] = {2.0, 0.0}, yb[2] = {2.0, 0.0}, t, diff;
+    int k, ok = 1, rc;
+    lg_solver_stats sa, sb;
+    lg_solver *a = lg_solver_new(2, 0, vdp_rhs, NULL, &mu, 1e-8, 1e-10);
+    lg_solver *b = lg_solver_new(2, 0, vdp_rhs, NULL, &mu, 1e-8, 1e-10);
+    lg_solver_reset(a, 0.0, ya);
+    lg_solver_reset(b, 0.0, yb);
+    rc = lg_solver_advance(a, 10.0, &t, ya, NULL);
+    if (rc != LG_SOLVER_OK || t != 10.0) ok = 0;
+    for (k = 1; k <= 1000; k++) {
+        double tk = k * 0.01;
+        rc = lg_solver_advance(b, tk, &t, yb, NULL);
+        if (rc != LG_SOLVER_OK || t != tk) ok = 0;
+    }
+    lg_solver_get_stats(a, &sa);
+    lg_solver_get_stats(b, &sb);
+    diff = fabs(ya[0] - yb[0]) + fabs(ya[1] - yb[1]);
+    ok = ok && diff < 1e-5;
+    lg_solver_free(a);
+    lg_solver_free(b);
+    return report("comm_steps", ok, "|one call - 1000 calls|=%.2e steps one=%ld many=%ld", diff,
+                  sa.n_steps, sb.n_steps);
+}
+
+/* bouncing ball with restitution 0.8, reset after each impact */
+static int t_bouncing(void) {
+    const double e = 0.8;
+    double x[2] = {1.0, 0.0}, t = 0.0, tex[3], err = 0.0, timp[3] = {0, 0, 0};
+    double t1 = sqrt(2.0 / G_ACC), v1 = G_ACC * t1;
+    int n = 0, guard = 0, dir, ok;
+    lg_solver *s = lg_solver_new(2, 1, ball_rhs, ball_ind, NULL, 1e-8, 1e-10);
+    tex[0] = t1;
+    tex[1] = t1 + 2.0 * e * v1 / G_ACC;
+    tex[2] = tex[1] + 2.0 * e * e * v1 / G_ACC;
+    lg_solver_reset(s, 0.0, x);
+    while (n < 3 && guard++ < 20) {
+        int rc = lg_solver_advance(s, 5.0, &t, x, &dir);
+        if (rc != LG_SOLVER_ROOT) break;
+        if (dir == -1) { /* impact: reinit v, keep h as it is (like reinit in Modelica) */
+            timp[n++] = t;
+            x[1] = -e * x[1];
+            lg_solver_reset(s, t, x);
+        } /* dir == +1: h leaving the ground (harmless event); continue without reset */
+    }
+    for (dir = 0; dir < 3; dir++) {
+        double d = fabs(timp[dir] - tex[dir]);
+        if (d > err) err = d;
+    }
+    ok = n == 3 && err < 1e-8;
+    lg_solver_free(s);
+    return report("bouncing_ball", ok, "impacts=(%.12f %.12f %.12f) exact=(%.12f %.12f %.12f) max_err=%.2e",
+                  timp[0], timp[1], timp[2], tex[0], tex[1], tex[2], err);
+}
+
+/* error paths */
+static int bad_rhs(void *u, double t, const double *x, double *dx) {
+    (void)u;
+    dx[0] = -x[0];
+    return t > 0.5 ? 7 : 0;
+}
+static int nan_rhs(void *u, double t, const double *x, double *dx) {
+    (void)u; (void)x;
+    dx[0] = t > 0.5 ? sqrt(-1.0 - t) : 1.0;
+    return 0;
+}
+static int t_errors(void) {
+    double x = 1.0, t = -1.0;
+    int rc1, rc2, rc3, rc4, ok;
+    char m1[512], m2[512], m3[512];
+    lg_solver *s = lg_solver_new(1, 0, bad_rhs, NULL, NULL, 1e-6, 1e-8);
+    rc3 = lg_solver_advance(s, 1.0, &t, &x, NULL); /* before reset */
+    strcpy(m3, lg_solver_error(s));
+    lg_solver_reset(s, 0.0, &x);
+    rc1 = lg_solver_advance(s, 1.0, &t, &x, NULL);
+    strcpy(m1, lg_solver_error(s));
+    lg_solver_free(s);
+    s = lg_solver_new(1, 0, nan_rhs, NULL, NULL, 1e-6, 1e-8);
+    x = 0.0;
+    lg_solver_reset(s, 0.0, &x);
+    rc2 = lg_solver_advance(s, 1.0, &t, &x, NULL);
+    strcpy(m2, lg_solver_error(s));
+    rc4 = lg_solver_advance(s, 0.25, &t, &x, NULL) == LG_SOLVER_ERROR; /* cannot go back in time */
+    ok = rc1 == LG_SOLVER_ERROR && strlen(m1) > 10 && strstr(m1, "rhs") != NULL &&
+         rc2 == LG_SOLVER_ERROR && strlen(m2) > 10 && rc3 == LG_SOLVER_ERROR && strlen(m3) > 10 && rc4 &&
+         lg_solver_new(1, 0, NULL, NULL, NULL, 1e-6, 1e-8) == NULL &&
+         lg_solver_new(1, 0, bad_rhs, NULL, NULL, -1.0, 1e-8) == NULL;
+    report("errors", ok, "rhs_error=\"%s\" nan=\"%s\" no_reset=\"%s\"", m1, m2, m3);
+    lg_solver_free(s);
+    return ok;
+}
+
+/* rhs failing at trial states only (domain error) is recovered by smaller steps */
+static int dom_rhs(void *u, double t, const double *x, double *dx) {
+    (void)u; (void)t;
+    if (x[0] < 0.0) return 1; /* sqrt domain */
+    dx[0] = -1000.0 * sqrt(x[0]);
+    return 0;
+}
+static int t_rhs_recover(void) {
+    /* x' = -1000 sqrt(x), x(0)=1: x = (1 - 500 t)^2 until 0.002; stop before */
+    double x = 1.0, t, ex;
+    int rc, ok;
+    lg_solver *s = lg_solver_new(1, 0, dom_rhs, NULL, NULL, 1e-8, 1e-12);
+    lg_solver_reset(s, 0.0, &x);
+    lg_solver_set_initial_step(s, 1.0);  /* first trial step hits the domain error */
+    rc = lg_solver_advance(s, 0.0015, &t, &x, NULL);
+    ex = (1.0 - 500.0 * 0.0015) * (1.0 - 500.0 * 0.0015);
+    ok = rc == LG_SOLVER_OK && relerr(x, ex) < 1e-5;
+    lg_solver_free(s);
+    return report("rhs_recover", ok, "rc=%d x=%.10f exact=%.10f", rc, x, ex);
+}
+
+/* no continuous states: time-only indicator */
+static int time_ind(void *u, double t, const double *x, double *z) {
+    (void)u; (void)x;
+    z[0] = sin(2.0 * acos(-1.0) * t) - 0.5; /* roots at 1/12, 5/12, ... */
+    return 0;
+}
+static int t_nx0(void) {
+    double t1, t2, t3;
+    int d = 0, rc1, rc2, rc3, ok;
+    lg_solver *s = lg_solver_new(0, 1, NULL, time_ind, NULL, 1e-6, 1e-8);
+    lg_solver_reset(s, 0.0, NULL);
+    lg_solver_set_max_step(s, 0.1);
+    rc1 = lg_solver_advance(s, 1.0, &t1, NULL, &d);
+    ok = rc1 == LG_SOLVER_ROOT && fabs(t1 - 1.0 / 12.0) < 1e-10 && d == 1;
+    rc2 = lg_solver_advance(s, 1.0, &t2, NULL, &d);
+    ok = ok && rc2 == LG_SOLVER_ROOT && fabs(t2 - 5.0 / 12.0) < 1e-10 && d == -1;
+    lg_solver_reset(s, 0.5, NULL);
+    rc3 = lg_solver_advance(s, 0.75, &t3, NULL, &d);
+    ok = ok && rc3 == LG_SOLVER_OK && t3 == 0.75;
+    lg_solver_free(s);
+    return report("nx0", ok, "roots=(%.14f %.14f) then ok at %.3f", t1, t2, t3);
+}
+
+/* zero indicator at a restart is not a crossing */
+static int t_zero_start(void) {
+    double x[2] = {0.0, 3.0}, t;
+    int d = 0, rc, ok;
+    lg_solver *s = lg_solver_new(2, 1, ball_rhs, ball_ind, NULL, 1e-8, 1e-10);
+    lg_solver_reset(s, 0.0, x); /* h = 0 exactly, moving up */
+    rc = lg_solver_advance(s, 2.0, &t, x, &d);
+    /* the next root is the landing at 2 v / g */
+    ok = rc == LG_SOLVER_ROOT && fabs(t - 6.0 / G_ACC) < 1e-9 && d == -1;
+    lg_solver_free(s);
+    return report("zero_at_start", ok, "rc=%d t=%.12f exact=%.12f dir=%d", rc, t, 6.0 / G_ACC, d);
+}
+
+/* two instances interleaved give the same results as each alone (reentrancy) */
+static int t_reentrant(void) {
+    double mu1 = 1000.0, mu2 = 10.0, a[2] = {2.0, 0.0}, b[2] = {2.0, 0.0};
+    double ra[2] = {2.0, 0.0}, rb[2] = {2.0, 0.0}, t;
+    int k, ok;
+    lg_solver *s1 = lg_solver_new(2, 0, vdp_rhs, NULL, &mu1, 1e-6, 1e-8);
+    lg_solver *s2 = lg_solver_new(2, 0, vdp_rhs, NULL, &mu2, 1e-6, 1e-8);
+    lg_solver_reset(s1, 0.0, ra);
+    lg_solver_advance(s1, 100.0, &t, ra, NULL);
+    lg_solver_reset(s2, 0.0, rb);
+    lg_solver_advance(s2, 100.0, &t, rb, NULL);
+    lg_solver_reset(s1, 0.0, a);
+    lg_solver_reset(s2, 0.0, b);
+    for (k = 1; k <= 100; k++) {
+        lg_solver_advance(s1, k * 1.0, &t, a, NULL);
+        lg_solver_advance(s2, k * 1.0, &t, b, NULL);
+    }
+    ok = fabs(a[0] - ra[0]) < 1e-5 && fabs(b[0] - rb[0]) < 1e-5;
+    lg_solver_free(s1);
+    lg_solver_free(s2);
+    return report("reentrant", ok, "diff=(%.1e, %.1e)", fabs(a[0] - ra[0]), fabs(b[0] - rb[0]));
+}
+
+typedef int (*case_fn)(void);
+static const struct { const char *name; case_fn fn; } CASES[] = {
+    {"decay", t_decay},           {"oscillator", t_oscillator},
+    {"robertson", t_robertson},   {"hydraulic", t_hydraulic},
+    {"vdp1000", t_vdp},           {"falling_ball", t_falling_ball},
+    {"multi_indicator", t_multi}, {"comm_steps", t_comm_steps},
+    {"bouncing_ball", t_bouncing}, {"errors", t_errors},
+    {"rhs_recover", t_rhs_recover}, {"nx0", t_nx0},
+    {"zero_at_start", t_zero_start}, {"reentrant", t_reentrant},
+};
+
+int main(int argc, char **argv) {
+    size_t i, n = sizeof CASES / sizeof CASES[0];
+    int failed = 0, ran = 0;
+    const char *which = argc > 1 ? argv[1] : "all";
+    for (i = 0; i < n; i++) {
+        if (strcmp(which, "all") == 0 || strcmp(which, CASES[i].name) == 0) {
+            ran++;
+            if (!CASES[i].fn()) failed++;
+        }
+    }
+    if (strcmp(which, "list") == 0) {
+        for (i = 0; i < n; i++) printf("%s\n", CASES[i].name);
+        return 0;
+    }
+    if (!ran) { fprintf(stderr, "unknown case %s\n", which); return 2; }
+    return failed ? 1 : 0;
+}

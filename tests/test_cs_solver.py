@@ -1,0 +1,94 @@
+"""Embedded Co-Simulation solver (python/landinggear/target/runtime/lg_solver.c).
+
+Compiles the C test drivers in tests/solver/ with gcc and runs each case; the
+numbers each case checks (closed forms and reference solutions) are in
+tests/solver/test_solver.c.
+"""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+RUNTIME = ROOT / "python" / "landinggear" / "target" / "runtime"
+SOLVER_DIR = ROOT / "tests" / "solver"
+
+CASES = [
+    "decay",
+    "oscillator",
+    "robertson",
+    "hydraulic",
+    "vdp1000",
+    "falling_ball",
+    "multi_indicator",
+    "comm_steps",
+    "bouncing_ball",
+    "errors",
+    "rhs_recover",
+    "nx0",
+    "zero_at_start",
+    "reentrant",
+]
+
+pytestmark = pytest.mark.skipif(shutil.which("gcc") is None, reason="gcc not on PATH")
+
+
+def _build(tmp: Path, main: str, extra: tuple[str, ...] = ()) -> Path:
+    exe = tmp / Path(main).stem
+    cmd = [
+        "gcc", "-std=c99", "-O2", "-Wall", "-Wextra", "-pedantic", "-Werror", *extra,
+        f"-I{RUNTIME}", str(SOLVER_DIR / main), str(RUNTIME / "lg_solver.c"), "-lm", "-o", str(exe),
+    ]
+    res = subprocess.run(cmd, capture_output=True, text=True)
+    assert res.returncode == 0, res.stderr
+    return exe
+
+
+@pytest.fixture(scope="session")
+def test_exe(tmp_path_factory):
+    return _build(tmp_path_factory.mktemp("lg_solver"), "test_solver.c")
+
+
+def test_case_list_matches(test_exe):
+    out = subprocess.run([str(test_exe), "list"], capture_output=True, text=True, check=True).stdout
+    assert out.split() == CASES
+
+
+@pytest.mark.parametrize("case", CASES)
+def test_solver_case(test_exe, case):
+    res = subprocess.run([str(test_exe), case], capture_output=True, text=True, timeout=60)
+    line = res.stdout.strip()
+    print(line)
+    assert res.returncode == 0 and f"{case} PASS" in line, line + res.stderr
+
+
+def test_header_compiles_as_cxx_and_c89_style_warnings(tmp_path):
+    """The runtime is compiled on other platforms: the header must be valid C++ too, and the
+    source must build with strict flags (no VLAs, no GNU extensions)."""
+    if shutil.which("g++") is not None:
+        src = tmp_path / "h.cpp"
+        src.write_text('#include "lg_solver.h"\nint main() { return lg_solver_new(0, 0, 0, 0, 0, 1e-6, 1e-6) ? 0 : 1; }\n')
+        res = subprocess.run(["g++", "-fsyntax-only", f"-I{RUNTIME}", str(src)], capture_output=True, text=True)
+        assert res.returncode == 0, res.stderr
+    res = subprocess.run(
+        ["gcc", "-std=c99", "-Wall", "-Wextra", "-pedantic", "-Werror", "-Wvla", "-Wshadow",
+         "-c", str(RUNTIME / "lg_solver.c"), "-o", str(tmp_path / "s.o")],
+        capture_output=True, text=True)
+    assert res.returncode == 0, res.stderr
+    nm = shutil.which("nm")
+    if nm:
+        syms = subprocess.run([nm, str(tmp_path / "s.o")], capture_output=True, text=True).stdout
+        # reentrancy: no writable global or static data (B/D/b/d sections)
+        data = [ln for ln in syms.splitlines() if len(ln.split()) == 3 and ln.split()[1] in "BDbdCc"]
+        assert not data, data
+
+
+def test_bench_runs(tmp_path):
+    exe = _build(tmp_path, "bench_solver.c")
+    res = subprocess.run([str(exe)], capture_output=True, text=True, timeout=120)
+    assert res.returncode == 0, res.stdout + res.stderr
+    assert "robertson" in res.stdout and "hydraulic" in res.stdout
