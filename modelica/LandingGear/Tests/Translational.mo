@@ -1,0 +1,118 @@
+within LandingGear.Tests;
+package Translational "Verification models of LandingGear.Mechanical.Translational"
+  extends LandingGear.Icons.TestsPackage;
+
+  model MassSpring "Mass on a spring: period 2*pi*sqrt(m/c)"
+    extends LandingGear.Icons.TestCase;
+    parameter LandingGear.Units.Mass m = 10 "mass";
+    parameter LandingGear.Units.TranslationalSpringConstant c = 1e4 "spring constant";
+    LandingGear.Mechanical.Translational.Fixed fixed
+      annotation (Placement(transformation(extent={{-80,-10},{-60,10}})));
+    LandingGear.Mechanical.Translational.Spring spring(c=c)
+      annotation (Placement(transformation(extent={{-40,-10},{-20,10}})));
+    LandingGear.Mechanical.Translational.Mass mass(m=m, s(start=0.01, fixed=true), v(start=0, fixed=true))
+      annotation (Placement(transformation(extent={{0,-10},{20,10}})));
+  equation
+    connect(fixed.flange, spring.flange_a) annotation (Line(points={{-70,0},{-40,0}}, color={0,127,0}));
+    connect(spring.flange_b, mass.flange_a) annotation (Line(points={{-20,0},{0,0}}, color={0,127,0}));
+    annotation (experiment(StopTime=1, Interval=0.0005),
+      Documentation(info="<html><p>Released from s = 10 mm at rest: s(t) = 0.01*cos(2*pi*t/T),
+T = 2*pi*sqrt(m/c) = 0.19869 s for m = 10 kg, c = 1e4 N/m.</p></html>"));
+  end MassSpring;
+
+  model DamperEnergy "Moving mass stopped by a damper: dissipated energy = initial kinetic energy"
+    extends LandingGear.Icons.TestCase;
+    parameter LandingGear.Units.Velocity v0 = 2 "initial speed";
+    LandingGear.Mechanical.Translational.Fixed fixed
+      annotation (Placement(transformation(extent={{-80,-10},{-60,10}})));
+    LandingGear.Mechanical.Translational.Damper damper(d=50)
+      annotation (Placement(transformation(extent={{-40,-10},{-20,10}})));
+    LandingGear.Mechanical.Translational.Mass mass(m=5, s(start=0, fixed=true), v(start=v0, fixed=true))
+      annotation (Placement(transformation(extent={{0,-10},{20,10}})));
+    LandingGear.Units.Energy E_diss(start=0, fixed=true) "energy dissipated by the damper";
+  equation
+    der(E_diss) = damper.lossPower;
+    connect(fixed.flange, damper.flange_a) annotation (Line(points={{-70,0},{-40,0}}, color={0,127,0}));
+    connect(damper.flange_b, mass.flange_a) annotation (Line(points={{-20,0},{0,0}}, color={0,127,0}));
+    annotation (experiment(StopTime=3, Interval=0.005),
+      Documentation(info="<html><p>m = 5 kg at v0 = 2 m/s, d = 50 N.s/m (time constant 0.1 s):
+after 3 s the damper has dissipated m*v0^2/2 = 10 J and the mass has travelled m*v0/d = 0.2 m.</p></html>"));
+  end DamperEnergy;
+
+  model Friction "Mass with stiction under a constant force"
+    extends LandingGear.Icons.TestCase;
+    parameter LandingGear.Units.Force F = 11 "applied force";
+    LandingGear.Mechanical.Translational.ConstantForce force(f_constant=F)
+      annotation (Placement(transformation(extent={{-60,-10},{-40,10}})));
+    LandingGear.Mechanical.Translational.MassWithFriction body(m=2, F_coulomb=10, F_static=12, s(start=0, fixed=true))
+      annotation (Placement(transformation(extent={{0,-10},{20,10}})));
+  equation
+    connect(force.flange, body.flange_a) annotation (Line(points={{-40,0},{0,0}}, color={0,127,0}));
+    annotation (experiment(StopTime=1, Interval=0.01),
+      Documentation(info="<html><p>m = 2 kg, F_coulomb = 10 N, F_static = 12 N. F = 11 N &lt;
+F_static: the body stays stuck (v = 0, friction force -11 N). F = 20 N: it breaks away and
+accelerates at (20 - 10)/2 = 5 m/s2.</p></html>"));
+  end Friction;
+
+  model FrictionStickSlip "Mass with stiction under an oscillating force: sticks, slips, reverses"
+    extends LandingGear.Icons.TestCase;
+    LandingGear.Mechanical.Translational.Force force
+      annotation (Placement(transformation(extent={{-60,-10},{-40,10}})));
+    LandingGear.Mechanical.Translational.MassWithFriction body(m=1, F_coulomb=8, F_static=10, s(start=0, fixed=true), useHeatPort=false)
+      annotation (Placement(transformation(extent={{0,-10},{20,10}})));
+    LandingGear.Units.Energy E_fric(start=0, fixed=true) "energy dissipated by friction";
+  equation
+    force.f = 4 + 11*sin(2*time);
+    der(E_fric) = body.lossPower;
+    connect(force.flange, body.flange_a) annotation (Line(points={{-40,0},{0,0}}, color={0,127,0}));
+    annotation (experiment(StopTime=8, Interval=0.01),
+      Documentation(info="<html><p>Force 4 + 11 sin(2t) N on 1 kg with F_coulomb = 8 N,
+F_static = 10 N: the body breaks away when the force reaches 10 N, slides, sticks again when its
+speed returns to zero, and repeats; the friction force never exceeds F_static while stuck.</p></html>"));
+  end FrictionStickSlip;
+
+  model Gap "Mass resting on an elasto-gap contact under its weight"
+    extends LandingGear.Icons.TestCase;
+    LandingGear.Mechanical.Translational.Fixed ground
+      annotation (Placement(transformation(extent={{-80,-10},{-60,10}})));
+    LandingGear.Mechanical.Translational.ElastoGap gap(c=1e5, d=2e3, s_rel0=0.1)
+      annotation (Placement(transformation(extent={{-40,-10},{-20,10}})));
+    LandingGear.Mechanical.Translational.Mass mass(m=10, s(start=0.15, fixed=true), v(start=0, fixed=true))
+      annotation (Placement(transformation(extent={{0,-10},{20,10}})));
+    LandingGear.Mechanical.Translational.ConstantForce weight(f_constant=-98.1)
+      annotation (Placement(transformation(extent={{60,-10},{40,10}})));
+  equation
+    connect(ground.flange, gap.flange_a) annotation (Line(points={{-70,0},{-40,0}}, color={0,127,0}));
+    connect(gap.flange_b, mass.flange_a) annotation (Line(points={{-20,0},{0,0}}, color={0,127,0}));
+    connect(weight.flange, mass.flange_b) annotation (Line(points={{40,0},{20,0}}, color={0,127,0}));
+    annotation (experiment(StopTime=3, Interval=0.002),
+      Documentation(info="<html><p>A 10 kg mass falls 50 mm onto a contact (c = 1e5 N/m,
+s_rel0 = 0.1 m). At rest the contact carries the weight: f = -98.1 N, compression 98.1/1e5 =
+0.981 mm, so s = 0.1 - 0.000981 m. While the gap is open the force is zero.</p></html>"));
+  end Gap;
+
+  model Stops "Mass pushed against its upper elastic stop"
+    extends LandingGear.Icons.TestCase;
+    LandingGear.Mechanical.Translational.ConstantForce force(f_constant=1000)
+      annotation (Placement(transformation(extent={{-60,-10},{-40,10}})));
+    LandingGear.Mechanical.Translational.MassWithStops body(m=1, s_min=-0.1, s_max=0.1, c_stop=1e6, d_stop=2e3,
+      s(start=0, fixed=true), v(start=0, fixed=true))
+      annotation (Placement(transformation(extent={{0,-10},{20,10}})));
+  equation
+    connect(force.flange, body.flange_a) annotation (Line(points={{-40,0},{0,0}}, color={0,127,0}));
+    annotation (experiment(StopTime=1, Interval=0.002),
+      Documentation(info="<html><p>1000 N pushes the 1 kg body against the stop at s_max = 0.1 m
+(c_stop = 1e6 N/m): it rests at s = 0.1 + 1000/1e6 = 0.101 m.</p></html>"));
+  end Stops;
+
+  model BadMass "Mass with m <= 0: initialisation must fail naming the mass and the value"
+    extends LandingGear.Icons.TestCase;
+    LandingGear.Mechanical.Translational.Mass mass(m=-1, s(start=0, fixed=true), v(start=0, fixed=true))
+      annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
+    annotation (experiment(StopTime=0.1, Interval=0.01),
+      Documentation(info="<html><p>Expected error: <code>mass: m must be &gt; 0, got -1</code>.</p></html>"));
+  end BadMass;
+
+  annotation (Documentation(info="<html><p>Verification models of the translational components,
+each checked by <code>tests/test_mechanical.py</code> against a closed-form result.</p></html>"));
+end Translational;
