@@ -1,0 +1,176 @@
+"""One run of a model: through its FMU with fmpy (Co-Simulation or Model Exchange with CVODE), or
+through rumoca's own simulator (no FMU needed). Both return a :class:`RunResult`.
+
+This module is imported in the isolated child process of every sweep run, so it keeps its imports
+light (fmpy, numpy) and imports rumoca/the build only when asked to.
+"""
+
+from __future__ import annotations
+
+import re
+import time as _time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+
+STATUS_OK = "ok"
+STATUS_TERMINATED = "terminated"  # the model called terminate() before the stop time
+STATUS_FAILED = "failed"
+
+
+@dataclass
+class RunResult:
+    model: str
+    parameters: dict
+    status: str
+    final: dict = field(default_factory=dict)  # every output variable at the end of the run
+    error: str | None = None
+    wall_seconds: float = 0.0
+    stop_time: float | None = None
+    end_time: float | None = None
+    backend: str = ""
+    time: np.ndarray | None = None
+    values: dict = field(default_factory=dict)  # trajectories of the recorded variables
+    log: list = field(default_factory=list)
+
+    def to_json(self) -> dict:
+        return {"model": self.model, "parameters": self.parameters, "final": self.final,
+                "status": self.status, "wall_seconds": round(self.wall_seconds, 6),
+                "error": self.error, "backend": self.backend, "stop_time": self.stop_time,
+                "end_time": self.end_time}
+
+    def frame(self):
+        """The trajectories as a pandas DataFrame (time first)."""
+        import pandas as pd
+
+        cols = {"time": self.time}
+        for n, v in self.values.items():
+            cols[n] = np.broadcast_to(np.asarray(v, float), self.time.shape)
+        return pd.DataFrame(cols)
+
+
+def _clean(x):
+    if isinstance(x, (np.bool_, bool)):
+        return bool(x)
+    if isinstance(x, np.integer):
+        return int(x)
+    return float(x)
+
+
+_ASSERT_RE = re.compile(r"(assert\w*[^:]*:|assertion[^:]*:)\s*(?P<msg>.+)", re.I)
+
+
+def explain_fmu_error(model: str, exc: Exception, log: list[str]) -> str:
+    """fmpy's 'fmi2X failed with status 3 (error)' plus the model's own message from the FMU log."""
+    msgs = [m for m in log if m.strip()]
+    errs = [m for m in msgs if re.search(r"assert|error|fail|invalid|must", m, re.I)] or msgs
+    detail = "; ".join(dict.fromkeys(e.strip() for e in errs[-3:]))
+    base = str(exc).strip() or type(exc).__name__
+    where = ""
+    if re.search(r"assert", detail, re.I) or re.search(r"must be", detail):
+        where = " Fix the parameter named in the message (see the model's documentation for its valid range)."
+    elif not detail:
+        where = " Rerun with --log to see the FMU's messages, or try --interface me / the rumoca backend."
+    return f"{model}: {base}{': ' + detail if detail else ''}.{where}"
+
+
+def run_fmu(fmu: Path | str, model: str, parameters: dict | None = None, stop_time: float | None = None,
+            interface: str = "cs", output_interval: float | None = None, outputs: list[str] | None = None,
+            record: list[str] | None = None, unzipdir: str | None = None, timeout: float | None = None,
+            relative_tolerance: float | None = None, md=None) -> RunResult:
+    """Run ``fmu`` with fmpy. ``parameters`` must already be converted (see ModelInfo.resolve).
+
+    ``record``: variables to record over time (default: outputs, states and parameters are not
+    needed; ``None`` records every output). Never raises for FMU failures: they give status "failed".
+    """
+    import fmpy
+    from fmpy import read_model_description
+
+    params = dict(parameters or {})
+    log: list[str] = []
+
+    def logger(component, instance, status, category, message):
+        try:
+            log.append(message.decode("utf-8", "replace") if isinstance(message, bytes) else str(message))
+        except Exception:  # pragma: no cover - never let logging break a run
+            pass
+
+    t0 = _time.perf_counter()
+    if md is None:
+        md = read_model_description(str(fmu), validate=False)
+    if outputs is None:
+        outputs = [v.name for v in md.modelVariables if v.causality == "output"]
+    if stop_time is None:
+        exp = md.defaultExperiment
+        stop_time = float(exp.stopTime) if exp is not None and exp.stopTime else 1.0
+    stop_time = float(stop_time)
+    if output_interval is None:
+        exp = md.defaultExperiment
+        step = float(exp.stepSize) if exp is not None and exp.stepSize else None
+        output_interval = step if step and stop_time / step <= 20000 else stop_time / 500.0
+    rec = list(dict.fromkeys([*(record or []), *outputs]))
+    fmi_type = {"cs": "CoSimulation", "me": "ModelExchange"}[interface]
+    res = RunResult(model, _json_params(params), STATUS_FAILED, stop_time=stop_time,
+                    backend=f"fmu-{interface}", log=log)
+    try:
+        out = fmpy.simulate_fmu(str(unzipdir or fmu), validate=False, stop_time=stop_time,
+                                fmi_type=fmi_type, start_values=params, output=rec,
+                                output_interval=output_interval, logger=logger, debug_logging=False,
+                                relative_tolerance=relative_tolerance, timeout=timeout,
+                                model_description=md)
+    except Exception as exc:  # fmpy raises plain Exception / FMICallException on fmi2Error
+        res.error = explain_fmu_error(model, exc, log)
+        res.wall_seconds = _time.perf_counter() - t0
+        return res
+    res.wall_seconds = _time.perf_counter() - t0
+    res.time = np.asarray(out["time"], float)
+    res.values = {n: np.asarray(out[n]) for n in out.dtype.names if n != "time"}
+    res.final = {n: _clean(res.values[n][-1]) for n in outputs if n in res.values}
+    res.end_time = float(res.time[-1]) if len(res.time) else 0.0
+    finished = res.end_time >= stop_time - 1e-9 * max(1.0, abs(stop_time))
+    if timeout is not None and not finished and res.wall_seconds >= timeout:
+        res.status, res.error = STATUS_FAILED, f"{model}: timeout after {timeout:g} s at t={res.end_time:g}"
+    else:
+        res.status = STATUS_OK if finished else STATUS_TERMINATED
+        if not finished:
+            why = next((m for m in reversed(log) if "terminat" in m.lower()), "terminate() called")
+            res.error = None
+            res.log.append(f"terminated at t={res.end_time:g}: {why}")
+    return res
+
+
+def run_rumoca(model: str, parameters: dict | None = None, stop_time: float | None = None,
+               output_interval: float | None = None, outputs: list[str] | None = None,
+               file: str | None = None) -> RunResult:
+    """Run ``model`` with rumoca's simulator (the development backend, no FMU)."""
+    from .. import library
+    from ..simulate import SimulationFailed, simulate
+
+    params = {k: (float(v) if isinstance(v, (bool, int, float)) else v) for k, v in (parameters or {}).items()}
+    t0 = _time.perf_counter()
+    res = RunResult(model, _json_params(parameters or {}), STATUS_FAILED, backend="rumoca")
+    try:
+        tr = simulate(model, stop_time=stop_time, params=params, dt=output_interval, file=file)
+    except (SimulationFailed, library.LibraryError) as exc:
+        res.error = str(exc)
+        res.wall_seconds = _time.perf_counter() - t0
+        return res
+    res.wall_seconds = _time.perf_counter() - t0
+    res.time, res.values = tr.time, tr.values
+    res.end_time = float(tr.time[-1])
+    res.stop_time = stop_time if stop_time is not None else library.experiment(model).get("StopTime", 1.0)
+    if outputs is None:
+        from .model import from_rumoca
+
+        outputs = from_rumoca(model, file=file).outputs
+    res.final = {n: _clean(tr.values[n][-1]) for n in outputs if n in tr.values}
+    res.status = STATUS_TERMINATED if tr.termination else STATUS_OK
+    if tr.termination:
+        res.log.append(f"terminated at t={res.end_time:g}: {tr.termination}")
+    return res
+
+
+def _json_params(params: dict) -> dict:
+    return {k: _clean(v) if not isinstance(v, str) else v for k, v in params.items()}

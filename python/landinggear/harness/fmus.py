@@ -1,0 +1,33 @@
+"""Getting the FMU of a model: helper-3's ``landinggear.build.ensure_fmu`` (build if missing or stale)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from .model import HarnessError
+
+
+def have_build() -> bool:
+    try:
+        from ..build import ensure_fmu  # noqa: F401
+    except ImportError:
+        return False
+    return True
+
+
+def ensure(model: str, file: str | Path | None = None, quiet: bool = False) -> Path:
+    """The FMU of ``model`` (built if missing or stale)."""
+    try:
+        from .. import build
+    except ImportError as exc:
+        raise HarnessError("the FMU export (landinggear.build) is not installed in this checkout; "
+                           "use --backend rumoca to run with rumoca's simulator instead") from exc
+    try:
+        if file is not None:
+            return Path(build.build_fmu(model, file=file))
+        return Path(build.ensure_fmu(model))
+    except HarnessError:
+        raise
+    except Exception as exc:  # build errors carry the model, construct and location
+        raise HarnessError(f"could not build the FMU of {model}: {exc}\n"
+                           f"Run `landinggear build {model}` to see the full build log.") from exc

@@ -1,0 +1,155 @@
+"""`landinggear run`: one run of a model's FMU with fmpy (Co-Simulation by default)."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from .harness import fmus, io
+from .harness.backends import STATUS_FAILED, RunResult, run_fmu, run_rumoca
+from .harness.model import HarnessError, ModelInfo, from_fmu, from_rumoca
+
+BACKENDS = ("auto", "fmu", "rumoca")
+
+
+def pick_backend(backend: str) -> str:
+    if backend == "auto":
+        return "fmu" if fmus.have_build() else "rumoca"
+    if backend not in BACKENDS:
+        raise HarnessError(f"unknown backend '{backend}'; use one of {', '.join(BACKENDS)}")
+    return backend
+
+
+def model_info(model: str, backend: str = "auto", fmu: str | Path | None = None,
+               file: str | Path | None = None) -> tuple[ModelInfo, Path | None]:
+    """What ``model`` exposes, and its FMU (None for the rumoca backend)."""
+    backend = pick_backend(backend) if fmu is None else "fmu"
+    if backend == "fmu":
+        path = Path(fmu) if fmu else fmus.ensure(model, file=file)
+        if not path.exists():
+            raise HarnessError(f"FMU {path} does not exist; build it with `landinggear build {model}`")
+        return from_fmu(path, model), path
+    return from_rumoca(model, file=file), None
+
+
+def run(model: str, parameters: dict | None = None, stop_time: float | None = None, interface: str = "cs",
+        backend: str = "auto", fmu: str | Path | None = None, output_interval: float | None = None,
+        record: list[str] | None = None, file: str | Path | None = None,
+        timeout: float | None = None) -> RunResult:
+    """Run ``model`` once and return its :class:`RunResult` (never raises for a failing run: its
+    status is "failed" and ``error`` says why). Unknown names raise :class:`HarnessError`.
+
+    ``parameters`` take numbers, booleans, or enumeration literal names (``{"runway": "wet"}``).
+    """
+    if interface not in ("cs", "me"):
+        raise HarnessError(f"--interface must be cs or me, got '{interface}'")
+    info, path = model_info(model, backend, fmu, file)
+    values = info.resolve(parameters)
+    if path is not None:
+        res = run_fmu(path, model, values, stop_time=stop_time, interface=interface,
+                      output_interval=output_interval, outputs=info.outputs, record=record, timeout=timeout)
+    else:
+        res = run_rumoca(model, values, stop_time=stop_time, output_interval=output_interval,
+                         outputs=info.outputs, file=file)
+    res.parameters = dict(parameters or {})  # as the user gave them (literal names stay names)
+    return res
+
+
+def parse_sets(items: list[str] | None) -> dict[str, str]:
+    out: dict[str, str] = {}
+    for item in items or []:
+        if "=" not in item:
+            raise HarnessError(f"--set expects NAME=VALUE, got '{item}' (example: --set runway=wet)")
+        k, v = item.split("=", 1)
+        out[k.strip()] = v.strip()
+    return out
+
+
+def write_outputs(res: RunResult, out: str | None = None, json_file: str | None = None,
+                  plot: str | None = None) -> list[str]:
+    written = []
+    if out and res.time is not None:
+        io.atomic_write_table(out, res.frame())
+        written.append(out)
+    if json_file:
+        io.atomic_write_json(json_file, res.to_json())
+        written.append(json_file)
+    if plot and res.time is not None:
+        from .plot import plot_timeseries
+
+        plot_timeseries(res.frame(), None, plot, title=res.model)
+        written.append(plot)
+    return written
+
+
+EPILOG = """Examples:
+  landinggear run LandingGear.Examples.DropTest --set sinkSpeed=3.5 --json drop.json
+  landinggear run LandingGear.Examples.AntiSkidLanding --set runway=wet --out wet.parquet --plot wet.png
+  landinggear run LandingGear.Tests.Harness.DampedDrop --interface me --stop-time 0.5
+  landinggear run LandingGear.Examples.DropTest --list      # parameters and outputs"""
+
+
+def register(sub) -> None:
+    p = sub.add_parser("run", help="run a model's FMU once with fmpy (builds it if needed)",
+                       description="Run a library model's FMU once with fmpy (Co-Simulation by default; "
+                                   "the FMU is built first if missing or stale) and print every output's "
+                                   "final value.", epilog=EPILOG,
+                       formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("model", help="full model name, e.g. LandingGear.Examples.DropTest")
+    p.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
+                   help="set a parameter (repeatable); enumerations take literal names, Booleans true/false")
+    p.add_argument("--stop-time", type=float, default=None, help="stop time [s] (default: the experiment annotation)")
+    p.add_argument("--interface", choices=("cs", "me"), default="cs",
+                   help="cs: the FMU's own integrator (default); me: Model Exchange with fmpy's CVODE")
+    p.add_argument("--backend", choices=BACKENDS, default="auto",
+                   help="fmu, rumoca (its own simulator, no FMU) or auto (fmu when the FMU export is available)")
+    p.add_argument("--fmu", default=None, help="use this FMU file instead of building one")
+    p.add_argument("--file", default=None, help="a .mo file of your own that defines MODEL")
+    p.add_argument("--output-interval", type=float, default=None, help="output interval [s]")
+    p.add_argument("--out", default=None, help="write the time history to FILE.csv or FILE.parquet")
+    p.add_argument("--json", default=None, dest="json_file", help="write {model, parameters, final, status, wall_seconds}")
+    p.add_argument("--plot", default=None, help="plot the outputs over time to FILE.png")
+    p.add_argument("--list", action="store_true", help="list the model's parameters and outputs, then exit")
+    p.add_argument("--log", action="store_true", help="print the FMU's log messages")
+    p.set_defaults(func=_main)
+
+
+def _list(info: ModelInfo) -> None:
+    print(f"{info.model} ({info.source})")
+    print("parameters:")
+    for n, v in info.parameters.items():
+        extra = f"  [{', '.join(v.literals)}]" if v.literals else ""
+        print(f"  {n:30s} {v.type:8s} = {v.start}{extra}")
+    print("outputs:", ", ".join(info.outputs) or "(none)")
+    if info.inputs:
+        print("inputs:", ", ".join(info.inputs))
+
+
+def _main(args) -> int:
+    try:
+        if args.list:
+            info, _ = model_info(args.model, args.backend, args.fmu, args.file)
+            _list(info)
+            return 0
+        print(f"{args.model}: running ({args.backend if args.fmu is None else 'fmu'}, {args.interface}) ...",
+              file=sys.stderr, flush=True)
+        res = run(args.model, parse_sets(args.set), args.stop_time, args.interface, args.backend, args.fmu,
+                  args.output_interval, file=args.file)
+    except HarnessError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    if args.log:
+        for m in res.log:
+            print(f"  log: {m}", file=sys.stderr)
+    written = write_outputs(res, args.out, args.json_file, args.plot)
+    if res.status == STATUS_FAILED:
+        print(f"error: {res.error}", file=sys.stderr)
+        return 1
+    width = max([len(n) for n in res.final] + [6])
+    print(f"{res.model}: {res.status} at t={res.end_time:g} s in {res.wall_seconds:.3f} s ({res.backend})")
+    for n, v in res.final.items():
+        print(f"  {n:{width}s} = {v:.6g}" if isinstance(v, float) else f"  {n:{width}s} = {v}")
+    for w in written:
+        print(f"  -> {w}")
+    return 0

@@ -1,0 +1,479 @@
+"""`landinggear sweep`: grid / random / Latin-hypercube designs over any parameters, on Dask.
+
+Every run executes in its own child process (a crashing or hanging FMU fails that run only) on a
+Dask worker (a LocalCluster by default, or an existing cluster). One row per run is appended as runs
+finish: to a journal (``OUT.journal.jsonl``, fsync'ed per row) and to the table OUT (.parquet or .csv,
+rewritten atomically), so a sweep killed at any moment leaves a readable table and ``--resume``
+reruns nothing that finished.
+"""
+
+from __future__ import annotations
+
+import argparse
+import itertools
+import json
+import math
+import os
+import shutil
+import sys
+import tempfile
+import time
+import tomllib
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from .harness import io
+from .harness.model import HarnessError
+
+DESIGNS = ("grid", "random", "lhs")
+TOP_KEYS = {"model", "design", "samples", "seed", "parameters", "run", "runs", "file", "outputs", "name"}
+RUN_KEYS = {"stop_time", "timeout_s", "interface", "output_interval", "backend"}
+META_COLS = ("run_id", "status", "error", "wall_seconds", "run_seconds", "end_time", "worker",
+             "peak_rss_mb", "key")
+
+
+class SpecError(HarnessError):
+    """A malformed sweep spec; the message names the field."""
+
+
+@dataclass
+class Spec:
+    path: str
+    model: str
+    design: str = "grid"
+    samples: int | None = None
+    seed: int = 0
+    parameters: dict = field(default_factory=dict)  # name -> fixed value | list | {min, max, n, log}
+    runs: list = field(default_factory=list)  # explicit extra runs (tables of values)
+    stop_time: float | None = None
+    timeout_s: float = 60.0
+    interface: str = "cs"
+    output_interval: float | None = None
+    backend: str = "auto"
+    file: str | None = None
+    outputs: list | None = None
+
+
+def _err(path, fld, msg) -> SpecError:
+    return SpecError(f"{path}: {fld}: {msg}")
+
+
+def _is_num(x) -> bool:
+    return isinstance(x, (int, float)) and not isinstance(x, bool)
+
+
+def parse_spec(data: dict, path: str = "<spec>") -> Spec:
+    unknown = set(data) - TOP_KEYS
+    if unknown:
+        import difflib
+
+        k = sorted(unknown)[0]
+        close = difflib.get_close_matches(k, TOP_KEYS, n=1)
+        raise _err(path, k, f"unknown field{' (did you mean ' + close[0] + '?)' if close else ''}; "
+                            f"allowed: {', '.join(sorted(TOP_KEYS))}")
+    if "model" not in data:
+        raise _err(path, "model", 'missing; add e.g. model = "LandingGear.Examples.DropTest"')
+    if not isinstance(data["model"], str) or not data["model"]:
+        raise _err(path, "model", f"must be a model name string, got {data['model']!r}")
+    design = data.get("design", "grid")
+    if design not in DESIGNS:
+        raise _err(path, "design", f"must be one of {', '.join(DESIGNS)}, got {design!r}")
+    samples = data.get("samples")
+    if design in ("random", "lhs"):
+        if samples is None:
+            raise _err(path, "samples", f"required for design = \"{design}\" (number of runs)")
+        if not isinstance(samples, int) or isinstance(samples, bool) or samples < 1:
+            raise _err(path, "samples", f"must be a positive integer, got {samples!r}")
+    seed = data.get("seed", 0)
+    if not isinstance(seed, int) or isinstance(seed, bool):
+        raise _err(path, "seed", f"must be an integer, got {seed!r}")
+    params = data.get("parameters", {})
+    if not isinstance(params, dict):
+        raise _err(path, "parameters", "must be a table: [parameters] name = value | [values] | {min=, max=}")
+    for name, val in params.items():
+        fld = f"parameters.{name}"
+        if isinstance(val, list):
+            if not val:
+                raise _err(path, fld, "an empty list; give at least one value")
+            if any(isinstance(v, (list, dict)) for v in val):
+                raise _err(path, fld, "list entries must be numbers, booleans or literal names")
+        elif isinstance(val, dict):
+            bad = set(val) - {"min", "max", "n", "log", "values"}
+            if bad:
+                raise _err(path, f"{fld}.{sorted(bad)[0]}", "unknown key; a range has min, max, and optionally n, log")
+            if "values" in val:
+                if not isinstance(val["values"], list) or not val["values"]:
+                    raise _err(path, f"{fld}.values", "must be a non-empty list")
+                continue
+            for k in ("min", "max"):
+                if k not in val:
+                    raise _err(path, f"{fld}.{k}", "missing; a range is { min = a, max = b }")
+                if not _is_num(val[k]):
+                    raise _err(path, f"{fld}.{k}", f"must be a number, got {val[k]!r}")
+            if not val["min"] < val["max"]:
+                raise _err(path, fld, f"needs min < max, got min={val['min']}, max={val['max']}")
+            if val.get("log") and val["min"] <= 0:
+                raise _err(path, f"{fld}.log", "a log range needs min > 0")
+            if "n" in val and (not isinstance(val["n"], int) or val["n"] < 1):
+                raise _err(path, f"{fld}.n", f"must be a positive integer, got {val['n']!r}")
+            if design == "grid" and "n" not in val:
+                raise _err(path, fld, "a range in a grid design needs n (number of points), e.g. "
+                                      "{ min = 0.08, max = 0.15, n = 5 }")
+        elif not (_is_num(val) or isinstance(val, (str, bool))):
+            raise _err(path, fld, f"must be a value, a list or a range table, got {val!r}")
+    runs = data.get("runs", [])
+    if not isinstance(runs, list) or any(not isinstance(r, dict) for r in runs):
+        raise _err(path, "runs", "must be an array of tables: [[runs]] name = value ...")
+    run = data.get("run", {})
+    if not isinstance(run, dict):
+        raise _err(path, "run", "must be a table [run] with stop_time, timeout_s, interface, ...")
+    bad = set(run) - RUN_KEYS
+    if bad:
+        raise _err(path, f"run.{sorted(bad)[0]}", f"unknown key; allowed: {', '.join(sorted(RUN_KEYS))}")
+    for k in ("stop_time", "timeout_s", "output_interval"):
+        if k in run and (not _is_num(run[k]) or run[k] <= 0):
+            raise _err(path, f"run.{k}", f"must be a positive number, got {run[k]!r}")
+    if run.get("interface", "cs") not in ("cs", "me"):
+        raise _err(path, "run.interface", f"must be cs or me, got {run['interface']!r}")
+    if run.get("backend", "auto") not in ("auto", "fmu", "rumoca"):
+        raise _err(path, "run.backend", f"must be auto, fmu or rumoca, got {run['backend']!r}")
+    if design == "grid" and not params and not runs:
+        raise _err(path, "parameters", "empty: nothing to sweep")
+    outs = data.get("outputs")
+    if outs is not None and (not isinstance(outs, list) or not all(isinstance(o, str) for o in outs)):
+        raise _err(path, "outputs", "must be a list of output names")
+    return Spec(path, data["model"], design, samples, seed, dict(params), list(runs),
+                run.get("stop_time"), float(run.get("timeout_s", 60.0)), run.get("interface", "cs"),
+                run.get("output_interval"), run.get("backend", "auto"), data.get("file"), outs)
+
+
+def load_spec(path: str | Path) -> Spec:
+    path = Path(path)
+    if not path.exists():
+        raise SpecError(f"{path}: no such file (see `landinggear sweep --help` for the format)")
+    try:
+        data = tomllib.loads(path.read_text(encoding="utf-8"))
+    except tomllib.TOMLDecodeError as exc:
+        raise SpecError(f"{path}: not valid TOML: {exc}") from exc
+    return parse_spec(data, str(path))
+
+
+def _range_values(r: dict, n: int):
+    import numpy as np
+
+    if "values" in r:
+        return list(r["values"])
+    if r.get("log"):
+        return list(np.geomspace(r["min"], r["max"], n))
+    return list(np.linspace(r["min"], r["max"], n))
+
+
+def design(spec: Spec) -> list[dict]:
+    """The list of runs: parameter dicts (values as the user wrote them; literals stay names)."""
+    import numpy as np
+
+    fixed = {k: v for k, v in spec.parameters.items() if not isinstance(v, (list, dict))}
+    varying = {k: v for k, v in spec.parameters.items() if isinstance(v, (list, dict))}
+    runs: list[dict] = []
+    if spec.design == "grid":
+        axes = []
+        for k, v in varying.items():
+            axes.append(v if isinstance(v, list) else _range_values(v, v.get("n", 0)))
+        for combo in itertools.product(*axes) if axes else ([()] if fixed else []):
+            runs.append({**fixed, **dict(zip(varying, combo))})
+    else:
+        n, d = spec.samples, len(varying)
+        rng = np.random.default_rng(spec.seed)
+        if spec.design == "lhs" and d:
+            from scipy.stats import qmc
+
+            u = qmc.LatinHypercube(d=d, seed=spec.seed).random(n)
+        else:
+            u = rng.random((n, d))
+        for i in range(n):
+            row = dict(fixed)
+            for j, (k, v) in enumerate(varying.items()):
+                x = float(u[i, j])
+                if isinstance(v, list) or "values" in v:
+                    vals = v if isinstance(v, list) else v["values"]
+                    row[k] = vals[min(int(x * len(vals)), len(vals) - 1)]
+                elif v.get("log"):
+                    row[k] = float(math.exp(math.log(v["min"]) + x * (math.log(v["max"]) - math.log(v["min"]))))
+                else:
+                    row[k] = float(v["min"] + x * (v["max"] - v["min"]))
+            runs.append(row)
+    for extra in spec.runs:
+        runs.append({**fixed, **extra})
+    return [{k: (v.item() if hasattr(v, "item") else v) for k, v in r.items()} for r in runs]
+
+
+def run_key(run_id: int, params: dict) -> str:
+    return f"{run_id}:{json.dumps(params, sort_keys=True, default=str)}"
+
+
+# ---------------------------------------------------------------- results table
+class Results:
+    """Rows appended as runs finish: a journal (fsync per row) and the table, rewritten atomically."""
+
+    def __init__(self, out: Path, resume: bool, min_interval: float = 0.5):
+        self.out = Path(out)
+        self.journal = self.out.with_name(self.out.name + ".journal.jsonl")
+        self.rows: list[dict] = []
+        self.min_interval = min_interval
+        self._last = 0.0
+        if resume:
+            self.rows = self._read_existing()
+        else:
+            for p in (self.out, self.journal):
+                if p.exists():
+                    p.unlink()
+        self.out.parent.mkdir(parents=True, exist_ok=True)
+        self._fh = open(self.journal, "a", encoding="utf-8")
+        if resume and self.rows and not self.journal.stat().st_size:
+            for r in self.rows:  # table without journal (e.g. copied): seed the journal
+                self._fh.write(json.dumps(r, default=str) + "\n")
+            self._fh.flush()
+
+    def _read_existing(self) -> list[dict]:
+        rows: dict[str, dict] = {}
+        if self.out.exists():
+            try:
+                df = io.read_table(self.out)
+                for r in df.to_dict("records"):
+                    rows[r["key"]] = {k: v for k, v in r.items() if not _isnan(v)}
+            except Exception:
+                pass
+        if self.journal.exists():
+            with open(self.journal, encoding="utf-8") as fh:
+                for line in fh:
+                    try:
+                        r = json.loads(line)
+                    except json.JSONDecodeError:  # a line cut by a kill
+                        continue
+                    rows[r["key"]] = r
+        return list(rows.values())
+
+    @property
+    def done(self) -> set[str]:
+        return {r["key"] for r in self.rows}
+
+    def add(self, row: dict) -> None:
+        self.rows.append(row)
+        self._fh.write(json.dumps(row, default=str) + "\n")
+        self._fh.flush()
+        os.fsync(self._fh.fileno())
+        if time.monotonic() - self._last >= self.min_interval:
+            self.flush()
+
+    def frame(self):
+        import pandas as pd
+
+        df = pd.DataFrame(self.rows)
+        if not len(df):
+            return df
+        df = df.sort_values("run_id").reset_index(drop=True)
+        first = ["run_id", "status"]
+        return df[first + [c for c in df.columns if c not in first]]
+
+    def flush(self) -> None:
+        df = self.frame()
+        if len(df):
+            for c in df.columns:  # object columns: None for missing, strings if any value is one
+                if df[c].dtype == object:
+                    vals = [x for x in df[c] if x is not None and not _isnan(x)]
+                    as_str = any(isinstance(x, str) for x in vals) and not all(isinstance(x, str) for x in vals)
+                    df[c] = df[c].map(lambda x: None if x is None or _isnan(x)
+                                      else (str(x) if as_str and not isinstance(x, str) else x)).astype(object)
+            io.atomic_write_table(self.out, df)
+        self._last = time.monotonic()
+
+    def close(self) -> None:
+        self.flush()
+        self._fh.close()
+
+
+def _isnan(v) -> bool:
+    return isinstance(v, float) and math.isnan(v)
+
+
+# ---------------------------------------------------------------- the sweep
+def _row(run_id: int, params: dict, res: dict, outputs: list[str]) -> dict:
+    row = {"run_id": run_id, **params}
+    final = res.get("final") or {}
+    for o in outputs:
+        col = o if o not in params else f"out.{o}"
+        v = final.get(o)
+        row[col] = float(v) if isinstance(v, (int, float)) else (None if v is None else v)
+    for k in ("status", "error", "wall_seconds", "run_seconds", "end_time", "worker", "peak_rss_mb"):
+        row[k] = res.get(k)
+    row["key"] = run_key(run_id, params)
+    return row
+
+
+def make_client(scheduler: str | None, workers: int):
+    import logging
+
+    from dask.distributed import Client, LocalCluster
+
+    if scheduler:
+        try:
+            return Client(scheduler, timeout="20s"), None
+        except Exception as exc:
+            raise HarnessError(f"cannot reach the Dask scheduler at {scheduler}: {exc}. Start one with "
+                               f"`dask scheduler` and workers with `dask worker {scheduler}` (each worker needs "
+                               f"the landinggear package and the FMU path)") from exc
+    cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
+                           dashboard_address=None, silence_logs=logging.ERROR)
+    return Client(cluster), cluster
+
+
+def sweep(spec: Spec | str | Path, out: str | Path = "results.parquet", scheduler: str | None = None,
+          workers: int = 2, resume: bool = False, progress: bool = True, plot: bool = True,
+          fmu: str | Path | None = None, overwrite: bool = True):
+    """Run the design of ``spec``; returns the results DataFrame (also written to ``out``)."""
+    from .run import model_info, pick_backend
+
+    if not isinstance(spec, Spec):
+        spec = load_spec(spec)
+    out = Path(out)
+    if not resume and not overwrite and out.exists():
+        raise HarnessError(f"{out} exists: use --resume to continue that sweep, or --overwrite to start over")
+    runs = design(spec)
+    backend = "fmu" if fmu else pick_backend(spec.backend)
+    info, path = model_info(spec.model, backend, fmu, spec.file)
+    outputs = spec.outputs or info.outputs
+    for o in outputs:
+        if o not in info.variables:
+            from .harness.model import unknown_name_message
+
+            raise SpecError(f"{spec.path}: outputs: " + unknown_name_message(spec.model, o, info.outputs, "output"))
+    tasks = []
+    for i, params in enumerate(runs):
+        try:
+            values = info.resolve(params)
+        except HarnessError as exc:
+            raise SpecError(f"{spec.path}: parameters: {exc}") from None
+        tasks.append((i, params, values))
+    results = Results(out, resume)
+    done = results.done
+    todo = [t for t in tasks if run_key(t[0], t[1]) not in done]
+    unzipdir = None
+    if path is not None:
+        from fmpy import extract
+
+        unzipdir = tempfile.mkdtemp(prefix="lg-sweep-", dir=out.parent if out.parent.exists() else None)
+        extract(str(path), unzipdir=unzipdir)
+    base = {"backend": "fmu" if path is not None else "rumoca", "fmu": str(path) if path else None,
+            "unzipdir": unzipdir, "model": spec.model, "stop_time": spec.stop_time,
+            "interface": spec.interface, "output_interval": spec.output_interval, "outputs": outputs,
+            "timeout_s": spec.timeout_s}
+    if progress:
+        print(f"sweep {spec.model}: {len(tasks)} runs ({spec.design}), {len(tasks) - len(todo)} already done, "
+              f"{len(todo)} to run on {scheduler or f'{workers} local workers'} -> {out}", file=sys.stderr)
+    client = cluster = None
+    try:
+        if todo:
+            from dask.distributed import as_completed
+
+            from .harness.isolate import run_isolated
+
+            client, cluster = make_client(scheduler, workers)
+            futures = {}
+            for i, params, values in todo:
+                f = client.submit(run_isolated, {**base, "values": values}, pure=False, key=f"lg-run-{i}-{os.getpid()}-{time.time_ns()}")
+                futures[f] = (i, params)
+            bar = None
+            if progress:
+                from tqdm import tqdm
+
+                bar = tqdm(total=len(tasks), initial=len(tasks) - len(todo), unit="run", file=sys.stderr,
+                           dynamic_ncols=True)
+            nfail = 0
+            for f in as_completed(futures):
+                i, params = futures[f]
+                try:
+                    res = f.result()
+                except Exception as exc:  # the worker itself died
+                    res = {"status": "failed", "error": f"worker error: {type(exc).__name__}: {exc}"}
+                results.add(_row(i, params, res, outputs))
+                nfail += res.get("status") == "failed"
+                if bar is not None:
+                    bar.update(1)
+                    bar.set_postfix(failed=nfail)
+            if bar is not None:
+                bar.close()
+    finally:
+        results.close()
+        if client is not None:
+            client.close()
+        if cluster is not None:
+            cluster.close()
+        if unzipdir:
+            shutil.rmtree(unzipdir, ignore_errors=True)
+    df = results.frame()
+    if plot and len(df):
+        from .plot import plot_sweep
+
+        varying = [k for k, v in spec.parameters.items() if isinstance(v, (list, dict))]
+        try:
+            plot_sweep(df, varying, outputs, out.with_suffix(".png"), title=spec.model)
+        except Exception as exc:  # a plot must never lose a sweep
+            print(f"warning: summary plot failed: {exc}", file=sys.stderr)
+    return df
+
+
+EPILOG = """Example spec (sweep.toml):
+  model = "LandingGear.Examples.AntiSkidLanding"
+  design = "grid"            # grid | random | lhs
+  samples = 100              # for random and lhs
+  seed = 1
+  [parameters]
+  aircraftMass = [13500, 17400, 30000]         # a list: grid values (random/lhs: picked uniformly)
+  runway = ["dry", "wet"]                      # enumeration literals by name
+  slipSetpoint = { min = 0.08, max = 0.15 }    # a range for random/lhs (grid: add n = 5; log = true)
+  supplyPressure = 2.07e7                      # a single value: fixed
+  [[runs]]                                     # extra explicit runs, appended to the design
+  aircraftMass = 20000
+  [run]
+  stop_time = 40
+  timeout_s = 60           # per run; a run that takes longer is killed and recorded as failed
+  interface = "cs"         # cs | me
+
+Examples:
+  landinggear sweep sweep.toml --out results.parquet --workers 4
+  landinggear sweep sweep.toml --out results.parquet --resume         # after an interruption
+  landinggear sweep sweep.toml --scheduler tcp://10.0.0.5:8786         # an existing Dask cluster"""
+
+
+def register(sub) -> None:
+    p = sub.add_parser("sweep", help="run a design of experiments over parameters on Dask",
+                       description="Run a grid, random or Latin-hypercube design over a model's parameters "
+                                   "on Dask, each run isolated in a child process with a timeout; one row per "
+                                   "run appended to OUT as runs finish; a summary plot OUT.png.",
+                       epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("spec", help="the sweep spec (TOML), see below")
+    p.add_argument("--out", default="results.parquet", help="results table, .parquet or .csv (default results.parquet)")
+    p.add_argument("--scheduler", default=None, metavar="ADDRESS", help="an existing Dask scheduler, e.g. tcp://host:8786")
+    p.add_argument("--workers", type=int, default=2, help="local worker processes (default 2)")
+    p.add_argument("--resume", action="store_true", help="continue a sweep: rerun nothing already in OUT")
+    p.add_argument("--overwrite", action="store_true", help="start over even if OUT exists")
+    p.add_argument("--fmu", default=None, help="use this FMU file instead of building the model")
+    p.add_argument("--no-plot", action="store_true", help="skip the summary plot")
+    p.set_defaults(func=_main)
+
+
+def _main(args) -> int:
+    try:
+        df = sweep(args.spec, args.out, args.scheduler, args.workers, args.resume, plot=not args.no_plot,
+                   fmu=args.fmu, overwrite=args.overwrite)
+    except HarnessError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    counts = df["status"].value_counts().to_dict() if len(df) else {}
+    print(f"{len(df)} runs: " + ", ".join(f"{v} {k}" for k, v in sorted(counts.items())) + f" -> {args.out}")
+    failed = df[df["status"] == "failed"] if len(df) else df
+    for _, r in failed.head(10).iterrows():
+        print(f"  run {int(r['run_id'])} failed: {r['error']}")
+    if len(failed) > 10:
+        print(f"  ... and {len(failed) - 10} more (see the error column of {args.out})")
+    return 0
