@@ -1,0 +1,232 @@
+"""`landinggear build`: FMI 2.0 FMUs (Model Exchange + Co-Simulation) of library models.
+
+Python API (used by the harness):
+
+    from landinggear.build import build_fmu, ensure_fmu
+    path = ensure_fmu("LandingGear.Examples.DropTest")      # build if missing or stale
+    path = build_fmu("My.Model", file="my/Model.mo", force=True)
+
+Compilers: ``rumoca`` (our own FMI target, always available), ``omc`` (OpenModelica's
+buildModelFMU, when omc is on PATH), ``auto`` (omc when on PATH, otherwise rumoca).
+Every build is registered in ``<out>/manifest.json``; an FMU whose model sources, build
+options and target sources are unchanged is not rebuilt.
+"""
+
+from __future__ import annotations
+
+import argparse
+import contextlib
+import fcntl
+import hashlib
+import json
+import os
+import sys
+import time
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from pathlib import Path
+
+from . import library
+from .fmu import BuildError, build_rumoca_fmu, target_hash
+from .fmu import omc as _omc
+
+MANIFEST = "manifest.json"
+
+
+def _resolve_compiler(compiler: str) -> str:
+    if compiler == "auto":
+        return "omc" if _omc.omc_path() else "rumoca"
+    if compiler not in ("rumoca", "omc"):
+        raise BuildError(f"unknown compiler '{compiler}' (auto, rumoca or omc)")
+    return compiler
+
+
+def _compiler_version(compiler: str) -> str:
+    if compiler == "omc":
+        return _omc.omc_version()
+    import rumoca
+
+    return f"rumoca {rumoca.version()}"
+
+
+def source_hash(model: str, file: Path | str | None, compiler: str, opt: str) -> str:
+    h = hashlib.sha256()
+    h.update(library.library_stamp().encode())
+    h.update(f"|{model}|{compiler}|{opt}|".encode())
+    if file is not None:
+        h.update(Path(file).read_bytes())
+    if compiler == "rumoca":
+        h.update(target_hash().encode())
+    return h.hexdigest()
+
+
+@contextlib.contextmanager
+def _locked(out_dir: Path):
+    out_dir.mkdir(parents=True, exist_ok=True)
+    with open(out_dir / ".manifest.lock", "w") as fh:
+        fcntl.flock(fh, fcntl.LOCK_EX)
+        try:
+            yield
+        finally:
+            fcntl.flock(fh, fcntl.LOCK_UN)
+
+
+def read_manifest(out_dir: Path | str = library.FMU_DIR) -> dict:
+    p = Path(out_dir) / MANIFEST
+    if not p.exists():
+        return {"fmus": {}}
+    try:
+        data = json.loads(p.read_text())
+    except json.JSONDecodeError:
+        return {"fmus": {}}
+    data.setdefault("fmus", {})
+    return data
+
+
+def _update_manifest(out_dir: Path, model: str, entry: dict | None) -> None:
+    with _locked(out_dir):
+        data = read_manifest(out_dir)
+        if entry is None:
+            data["fmus"].pop(model, None)
+        else:
+            data["fmus"][model] = entry
+        tmp = out_dir / (MANIFEST + f".{os.getpid()}.tmp")
+        tmp.write_text(json.dumps(data, indent=2, sort_keys=True) + "\n")
+        tmp.replace(out_dir / MANIFEST)
+
+
+def fmu_path_for(model: str, out_dir: Path | str = library.FMU_DIR) -> Path:
+    return Path(out_dir) / f"{model}.fmu"
+
+
+def is_current(model: str, out_dir: Path | str = library.FMU_DIR, file=None, compiler: str = "auto",
+               opt: str = "-O2") -> bool:
+    out_dir = Path(out_dir)
+    comp = _resolve_compiler(compiler)
+    entry = read_manifest(out_dir)["fmus"].get(model)
+    path = fmu_path_for(model, out_dir)
+    return bool(entry and path.exists() and entry.get("source_hash") == source_hash(model, file, comp, opt))
+
+
+def build_fmu(model: str, out_dir: Path | str = library.FMU_DIR, file: Path | str | None = None,
+              force: bool = False, compiler: str = "auto", opt: str = "-O2") -> Path:
+    """Build the FMU of ``model`` into ``out_dir/<model>.fmu`` (skipped when up to date)."""
+    out_dir = Path(out_dir)
+    comp = _resolve_compiler(compiler)
+    path = fmu_path_for(model, out_dir)
+    shash = source_hash(model, file, comp, opt)
+    entry = read_manifest(out_dir)["fmus"].get(model)
+    if not force and entry and path.exists() and entry.get("source_hash") == shash:
+        return path
+    t0 = time.perf_counter()
+    messages = ""
+    if comp == "rumoca":
+        res = build_rumoca_fmu(model, path, file=file, opt=opt)
+        counts = {"states": res.n_states, "event_indicators": res.n_event_indicators,
+                  "variables": res.n_variables}
+    else:
+        try:
+            _, messages = _omc.build_omc_fmu(model, path, library.LIBRARY_FILE,
+                                             Path(file).resolve() if file else None)
+        except _omc.OmcError as exc:
+            raise BuildError(str(exc)) from exc
+        counts = _counts_from_fmu(path)
+    entry = {
+        "model": model,
+        "compiler": comp,
+        "compiler_version": _compiler_version(comp),
+        "source_hash": shash,
+        "library_stamp": library.library_stamp(),
+        "options": {"opt": opt, "file": str(file) if file else None},
+        "fmu": str(path),
+        "build_seconds": round(time.perf_counter() - t0, 3),
+        "built_at": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
+        **counts,
+    }
+    if messages:
+        entry["messages"] = messages
+    _update_manifest(out_dir, model, entry)
+    return path
+
+
+def ensure_fmu(model: str, out_dir: Path | str = library.FMU_DIR, file: Path | str | None = None,
+               compiler: str = "rumoca", opt: str = "-O2") -> Path:
+    """The FMU of ``model``, built first if missing or stale."""
+    return build_fmu(model, out_dir=out_dir, file=file, force=False, compiler=compiler, opt=opt)
+
+
+def _counts_from_fmu(path: Path) -> dict:
+    try:
+        from fmpy import read_model_description
+
+        md = read_model_description(str(path))
+        return {"states": len(md.derivatives), "event_indicators": md.numberOfEventIndicators,
+                "variables": len(md.modelVariables)}
+    except Exception:  # noqa: BLE001 -- counts are informative only
+        return {"states": None, "event_indicators": None, "variables": None}
+
+
+def _build_one(args):
+    model, out_dir, file, force, compiler, opt = args
+    t0 = time.perf_counter()
+    try:
+        was = is_current(model, out_dir, file, compiler, opt) and not force
+        path = build_fmu(model, out_dir, file, force, compiler, opt)
+        return model, str(path), None, time.perf_counter() - t0, was
+    except (BuildError, library.LibraryError) as exc:
+        return model, None, str(exc), time.perf_counter() - t0, False
+    except Exception as exc:  # noqa: BLE001 -- report, keep building the others
+        return model, None, f"{type(exc).__name__}: {exc}", time.perf_counter() - t0, False
+
+
+def register(sub) -> None:
+    p = sub.add_parser(
+        "build",
+        help="build FMI 2.0 FMUs (Model Exchange + Co-Simulation) of library models",
+        description="Build FMI 2.0 FMUs (ME + CS) of models into OUT/<model>.fmu and register them in "
+                    "OUT/manifest.json. Without MODEL: every model of LandingGear.Examples. Up-to-date "
+                    "FMUs are skipped.\n\nExamples:\n  landinggear build\n  landinggear build "
+                    "LandingGear.Examples.DropTest --compiler rumoca\n  landinggear build My.Gear "
+                    "--file my/Gear.mo --out myfmus",
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    p.add_argument("models", nargs="*", metavar="MODEL", help="full model names (default: all examples)")
+    p.add_argument("--compiler", choices=["auto", "rumoca", "omc"], default="auto",
+                   help="auto: omc when on PATH, else rumoca (default)")
+    p.add_argument("--out", default=str(library.FMU_DIR), help="output directory (default: fmus/)")
+    p.add_argument("--jobs", "-j", type=int, default=1, help="parallel builds")
+    p.add_argument("--file", default=None, help="a .mo file of your own that defines MODEL")
+    p.add_argument("--force", action="store_true", help="rebuild even when up to date")
+    p.add_argument("--opt", default="-O2", help="C optimisation flag (default -O2)")
+    p.set_defaults(func=_main)
+
+
+def _main(args) -> int:
+    models = args.models or library.example_models()
+    if not models:
+        print("no models to build (LandingGear.Examples is empty)", file=sys.stderr)
+        return 1
+    if args.file and not args.models:
+        print("--file needs the MODEL name(s) it defines", file=sys.stderr)
+        return 2
+    out_dir = Path(args.out)
+    try:
+        comp = _resolve_compiler(args.compiler)
+    except BuildError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    jobs = [(m, out_dir, args.file, args.force, comp, args.opt) for m in models]
+    failures = 0
+    if args.jobs > 1 and len(jobs) > 1:
+        with ProcessPoolExecutor(max_workers=args.jobs) as ex:
+            futs = [ex.submit(_build_one, j) for j in jobs]
+            results = [f.result() for f in as_completed(futs)]
+    else:
+        results = [_build_one(j) for j in jobs]
+    for model, path, err, secs, was in sorted(results):
+        if err:
+            failures += 1
+            print(f"FAILED {model}: {err}", file=sys.stderr)
+        else:
+            print(f"{'up to date' if was else 'built':>10}  {model} -> {path} ({secs:.1f} s, {comp})")
+    print(f"{len(results) - failures} FMU(s) ok, {failures} failed; manifest: {out_dir / MANIFEST}")
+    return 1 if failures else 0

@@ -1,0 +1,178 @@
+"""FMI 2.0 (Model Exchange + Co-Simulation) export of LandingGear models.
+
+Pipeline (rumoca compiler): rumoca compiles the model to its checked Solve IR; our own target
+(``landinggear/target``: target.toml + ir.jinja) dumps that IR as JSON; :mod:`.modelgen`
+translates it into ``model.c``; gcc compiles it together with the generic FMI runtime
+(``target/runtime/lg_fmi2.c``) and the embedded stiff solver (``lg_solver.c``) into
+``binaries/linux64/<id>.so``; :mod:`.xml` writes ``modelDescription.xml``; all C sources go
+into ``sources/``.  The OpenModelica path is in :mod:`.omc`.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import re
+import shutil
+import subprocess
+import tempfile
+import uuid
+import zipfile
+from dataclasses import dataclass
+from pathlib import Path
+
+from .cgen import UnsupportedConstruct
+
+TARGET_DIR = Path(__file__).resolve().parents[1] / "target"
+RUNTIME_DIR = TARGET_DIR / "runtime"
+RUNTIME_FILES = ["lg_fmi2.c", "lg_model.h", "lg_solver.c", "lg_solver.h"]
+FMI_HEADERS = ["fmi2Functions.h", "fmi2FunctionTypes.h", "fmi2TypesPlatform.h"]
+
+
+class BuildError(RuntimeError):
+    """The FMU could not be built; the message names the model and the reason."""
+
+
+@dataclass
+class BuildResult:
+    model: str
+    path: Path
+    n_states: int
+    n_event_indicators: int
+    n_variables: int
+    guid: str
+
+
+def fmi_header_dir() -> Path:
+    import fmpy
+
+    d = Path(fmpy.__file__).resolve().parent / "c-code"
+    if not (d / "fmi2Functions.h").exists():
+        raise BuildError(f"FMI 2.0 headers not found in {d}")
+    return d
+
+
+def target_hash() -> str:
+    """Hash of everything that determines the generated FMU besides the model source."""
+    h = hashlib.sha256()
+    for p in sorted(list(TARGET_DIR.rglob("*")) + list(Path(__file__).resolve().parent.glob("*.py"))):
+        if p.is_file() and "__pycache__" not in p.parts:
+            h.update(p.name.encode())
+            h.update(p.read_bytes())
+    return h.hexdigest()
+
+
+def identifier_for(model: str) -> str:
+    return re.sub(r"[^A-Za-z0-9_]", "_", model)
+
+
+def render_ir(m) -> dict:
+    """Render our target for a loaded rumoca Model and parse the IR dump."""
+    import rumoca
+
+    try:
+        text = m.render(str(TARGET_DIR))
+    except (rumoca.RumocaError, RuntimeError) as exc:
+        raise BuildError(f"{m.name}: rumoca could not lower the model for FMU export: {exc}") from exc
+    return json.loads(text)
+
+
+def _param_values(m) -> dict:
+    out = {}
+    try:
+        for p in m.parameters:
+            if p.value is not None:
+                out[p.name] = p.value
+    except Exception:  # noqa: BLE001 -- metadata only
+        pass
+    return out
+
+
+def _enum_info(m, dae) -> dict:
+    """Enumeration literal names by variable name (best effort, from the DAE types)."""
+    info = {}
+    types = {vt["id"]: vt for vt in dae.get("value_types", [])}
+    for v in dae.get("variables", []):
+        vt = types.get(v.get("value_type_id"), {}).get("value_type", {})
+        if vt.get("scalar") == "enumeration" or vt.get("enumeration"):
+            lits = vt.get("enumeration", {}).get("literals") if isinstance(vt.get("enumeration"), dict) else None
+            info[v["name"]] = lits or []
+    return info
+
+
+def make_locator(file_hint: Path | None):
+    """Map a rumoca span to 'file:line:col' when the source can be identified by its text."""
+    def locate(span):
+        try:
+            start = span["start"]
+        except (TypeError, KeyError):
+            return "unknown location"
+        return f"source offset {start}"
+    return locate
+
+
+def generate_sources(model: str, out_dir: Path, file: Path | str | None = None):
+    """Compile ``model`` with rumoca and write the C sources of its FMU to ``out_dir``."""
+    from .. import library
+    from . import modelgen
+
+    m = library.load(model, file=file)
+    ir = render_ir(m)
+    ident = identifier_for(model)
+    try:
+        src, info = modelgen.generate(ir, model, ident, _param_values(m), locate=make_locator(None),
+                                      enum_info=_enum_info(m, ir["dae"]))
+    except UnsupportedConstruct as exc:
+        raise BuildError(str(exc)) from exc
+    out_dir.mkdir(parents=True, exist_ok=True)
+    (out_dir / "model.c").write_text(src)
+    for f in RUNTIME_FILES:
+        shutil.copy2(RUNTIME_DIR / f, out_dir / f)
+    hd = fmi_header_dir()
+    for f in FMI_HEADERS:
+        shutil.copy2(hd / f, out_dir / f)
+    return m, ir, info
+
+
+def compile_so(src_dir: Path, so_path: Path, opt: str = "-O2") -> None:
+    cc = os.environ.get("CC", "gcc")
+    if shutil.which(cc) is None:
+        raise BuildError(f"C compiler '{cc}' not found (apt-get install gcc)")
+    so_path.parent.mkdir(parents=True, exist_ok=True)
+    cmd = [cc, opt, "-shared", "-fPIC", "-std=c99", "-D_POSIX_C_SOURCE=200809L", "-fvisibility=default",
+           "-I", str(src_dir), "-o", str(so_path),
+           str(src_dir / "model.c"), str(src_dir / "lg_fmi2.c"), str(src_dir / "lg_solver.c"), "-lm"]
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    if r.returncode != 0:
+        raise BuildError(f"gcc failed for {so_path.name}:\n{r.stderr[-4000:]}")
+
+
+def build_rumoca_fmu(model: str, fmu_path: Path, file: Path | str | None = None, opt: str = "-O2",
+                     description: str | None = None) -> BuildResult:
+    """Build ``fmu_path`` (an FMI 2.0 ME+CS FMU of ``model``) with rumoca + gcc."""
+    from . import xml
+
+    fmu_path = Path(fmu_path)
+    with tempfile.TemporaryDirectory(prefix="lgfmu_") as tmp:
+        tmp = Path(tmp)
+        src = tmp / "sources"
+        m, ir, info = generate_sources(model, src, file=file)
+        ident = info.identifier
+        compile_so(src, tmp / "binaries" / "linux64" / f"{ident}.so", opt)
+        guid = "{" + str(uuid.uuid5(uuid.NAMESPACE_URL, "landinggear:" + model + ":" +
+                                    hashlib.sha256((src / "model.c").read_bytes()).hexdigest())) + "}"
+        from .. import library as _lib
+        exp = _lib.experiment(model) if file is None else {}
+        (tmp / "modelDescription.xml").write_text(xml.model_description(info, guid, exp, description))
+        (src / "buildDescription.txt").write_text(
+            "Rebuild on another platform:\n  cc -O2 -shared -fPIC -std=c99 -I. -o " + ident +
+            ".so model.c lg_fmi2.c lg_solver.c -lm\n")
+        fmu_path.parent.mkdir(parents=True, exist_ok=True)
+        part = fmu_path.with_suffix(".fmu.part")
+        with zipfile.ZipFile(part, "w", zipfile.ZIP_DEFLATED) as z:
+            for p in sorted(tmp.rglob("*")):
+                if p.is_file():
+                    z.write(p, p.relative_to(tmp).as_posix())
+        part.replace(fmu_path)
+    return BuildResult(model, fmu_path, info.nx, info.nz, len(info.variables), guid)
