@@ -32,6 +32,8 @@ CASES = [
     "nx0",
     "zero_at_start",
     "reentrant",
+    "relief_valve",
+    "atol_vector",
 ]
 
 pytestmark = pytest.mark.skipif(shutil.which("gcc") is None, reason="gcc not on PATH")

@@ -331,6 +331,95 @@ static int t_reentrant(void) {
     return report("reentrant", ok, "diff=(%.1e, %.1e)", fabs(a[0] - ra[0]), fabs(b[0] - rb[0]));
 }
 
+
+/* stiff hybrid: pumped hydraulic volume (beta/V = 1e12) with a relief valve
+ * that opens at p = pc (event), then p -> pc + Q/Kv with lambda = -1e6 */
+typedef struct { int open; long nrhs; } relief_state;
+#define RV_K 1e12
+#define RV_Q 1e-4
+#define RV_PC 1e7
+#define RV_KV 1e-6
+static int relief_rhs(void *u, double t, const double *x, double *dx) {
+    relief_state *r = (relief_state *)u;
+    (void)t;
+    r->nrhs++;
+    dx[0] = RV_K * (RV_Q - (r->open ? RV_KV * (x[0] - RV_PC) : 0.0));
+    return 0;
+}
+static int relief_ind(void *u, double t, const double *x, double *z) {
+    (void)u; (void)t;
+    z[0] = x[0] - RV_PC;
+    return 0;
+}
+static int relief_jac(void *u, double t, const double *x, double *J) {
+    relief_state *r = (relief_state *)u;
+    (void)t; (void)x;
+    J[0] = r->open ? -RV_K * RV_KV : 0.0;
+    return 0;
+}
+static int t_relief(void) {
+    relief_state r = {0, 0};
+    double p = 0.0, t = 0.0, t_open = -1.0, pex, err, ex2;
+    int k, rc, dir, ok = 1, use_jac;
+    long steps[2] = {0, 0}, rhs[2] = {0, 0};
+    double errs[2] = {0, 0};
+    for (use_jac = 0; use_jac < 2; use_jac++) {
+        lg_solver_stats st;
+        lg_solver *s = lg_solver_new(1, 1, relief_rhs, relief_ind, &r, 1e-8, 1e-6);
+        if (use_jac) lg_solver_set_jacobian(s, relief_jac);
+        r.open = 0;
+        r.nrhs = 0;
+        p = 0.0;
+        lg_solver_reset(s, 0.0, &p);
+        for (k = 1; k <= 20; k++) {
+            double tk = 0.01 * k;
+            while ((rc = lg_solver_advance(s, tk, &t, &p, &dir)) == LG_SOLVER_ROOT) {
+                if (dir == 1 && !r.open) { r.open = 1; t_open = t; }
+                lg_solver_reset(s, t, &p);
+            }
+            if (rc != LG_SOLVER_OK) ok = 0;
+        }
+        pex = RV_PC + RV_Q / RV_KV * (1.0 - exp(-RV_K * RV_KV * (t - 0.1)));
+        err = fabs(p - pex);
+        ex2 = fabs(t_open - 0.1);
+        lg_solver_get_stats(s, &st);
+        steps[use_jac] = st.n_steps;
+        rhs[use_jac] = r.nrhs;
+        errs[use_jac] = err;
+        ok = ok && r.open && ex2 < 1e-10 && err < 1.0 && st.n_steps < 300 && st.n_roots == 1;
+        lg_solver_free(s);
+    }
+    ok = ok && rhs[1] < rhs[0];
+    return report("relief_valve", ok, "t_open=%.13f p(0.2)-pc=%.6f (exact %.6f) err=(fd %.2e, jac %.2e) "
+                  "steps=(fd %ld, jac %ld) rhs=(fd %ld, jac %ld)", t_open, p - RV_PC, RV_Q / RV_KV,
+                  errs[0], errs[1], steps[0], steps[1], rhs[0], rhs[1]);
+}
+
+/* per-state absolute tolerance: a tiny, fast component is resolved only with its own atol */
+static int two_decay_rhs(void *u, double t, const double *x, double *dx) {
+    (void)u; (void)t;
+    dx[0] = -x[0];
+    dx[1] = -10.0 * x[1];
+    return 0;
+}
+static int t_atol_vector(void) {
+    double x[2] = {1.0, 1e-6}, t, e_coarse, e_fine, atol[2] = {1e-4, 1e-14};
+    lg_solver *s = lg_solver_new(2, 0, two_decay_rhs, NULL, NULL, 1e-4, 1e-4);
+    int ok;
+    lg_solver_reset(s, 0.0, x);
+    lg_solver_advance(s, 1.0, &t, x, NULL);
+    e_coarse = relerr(x[1], 1e-6 * exp(-10.0));
+    x[0] = 1.0; x[1] = 1e-6;
+    lg_solver_set_atol_vector(s, atol);
+    lg_solver_reset(s, 0.0, x);
+    lg_solver_advance(s, 1.0, &t, x, NULL);
+    e_fine = relerr(x[1], 1e-6 * exp(-10.0));
+    ok = e_fine < 1e-3 && e_coarse > 10.0 * e_fine;
+    lg_solver_free(s);
+    return report("atol_vector", ok, "rtol 1e-4, rel_err(x2(1)): scalar atol 1e-4 -> %.2e, atol_2 1e-14 -> %.2e",
+                  e_coarse, e_fine);
+}
+
 typedef int (*case_fn)(void);
 static const struct { const char *name; case_fn fn; } CASES[] = {
     {"decay", t_decay},           {"oscillator", t_oscillator},
@@ -340,6 +429,7 @@ static const struct { const char *name; case_fn fn; } CASES[] = {
     {"bouncing_ball", t_bouncing}, {"errors", t_errors},
     {"rhs_recover", t_rhs_recover}, {"nx0", t_nx0},
     {"zero_at_start", t_zero_start}, {"reentrant", t_reentrant},
+    {"relief_valve", t_relief},   {"atol_vector", t_atol_vector},
 };
 
 int main(int argc, char **argv) {

@@ -120,13 +120,14 @@
 #define SAFE 0.9
 #define FAC_MIN 0.2   /* hnew >= FAC_MIN * h */
 #define FAC_MAX 6.0   /* hnew <= FAC_MAX * h */
-#define MAX_RHS_FAIL 10
+#define MAX_RHS_FAIL 12
 #define MAX_REJECT 60
 
 struct lg_solver {
     int nx, nz;
     lg_rhs_fn f;
     lg_ind_fn g;
+    lg_jac_fn jac;         /* optional analytic Jacobian */
     void *user;
     double rtol;
     double *atol;          /* nx */
@@ -144,11 +145,13 @@ struct lg_solver {
     double hnext;          /* proposed next step (0: estimate) */
     int first_step;        /* no accepted step since reset (for Gustafsson) */
     double h_acc_old, err_acc_old;
+    int rhs_fail_streak;   /* rhs failures at trial states without a clean step between */
+    int last_rhs_rc;       /* code of the last such failure (0: none) */
 
     /* work */
     double *k[6], *yt, *ft, *f0, *dfdt, *ew, *J, *W, *xi;
     int *piv;
-    double *zcur, *zlo, *zhi, *zmid, *zt;
+    double *zcur, *zlo, *zhi, *zmid;
 
     lg_solver_stats st;
     char msg[512];
@@ -176,6 +179,14 @@ static int call_f(lg_solver *s, double t, const double *x, double *dx) {
     for (i = 0; i < s->nx; i++)
         if (!finite_d(dx[i])) return -1000 - i; /* non-finite derivative */
     return 0;
+}
+
+/* text for an rhs return code */
+static const char *rc_text(int rc, char *buf, size_t n) {
+    if (rc <= -1000) snprintf(buf, n, "non-finite derivative dx[%d]", -1000 - rc);
+    else snprintf(buf, n, "error code %d", rc);
+    buf[n - 1] = '\0';
+    return buf;
 }
 
 static int call_g(lg_solver *s, double t, const double *x, double *z) {
@@ -315,7 +326,6 @@ lg_solver *lg_solver_new(int nx, int nz, lg_rhs_fn f, lg_ind_fn g, void *user,
     AL(s->zlo, nz);
     AL(s->zhi, nz);
     AL(s->zmid, nz);
-    AL(s->zt, nz);
 #undef AL
     s->piv = (int *)calloc((size_t)(nx > 0 ? nx : 1), sizeof(int));
     if (!s->piv) ok = 0;
@@ -332,7 +342,7 @@ void lg_solver_free(lg_solver *s) {
     for (i = 0; i < 6; i++) free(s->k[i]);
     free(s->yt); free(s->ft); free(s->f0); free(s->dfdt); free(s->ew);
     free(s->xi); free(s->J); free(s->W); free(s->piv);
-    free(s->zcur); free(s->zlo); free(s->zhi); free(s->zmid); free(s->zt);
+    free(s->zcur); free(s->zlo); free(s->zhi); free(s->zmid);
     free(s);
 }
 
@@ -367,6 +377,8 @@ void lg_solver_set_tolerances(lg_solver *s, double rtol, double atol) {
 
 double lg_solver_get_time(const lg_solver *s) { return s ? s->tcur : 0.0; }
 
+void lg_solver_set_jacobian(lg_solver *s, lg_jac_fn jac) { if (s) s->jac = jac; }
+
 /* ---- reset -------------------------------------------------------------- */
 
 void lg_solver_reset(lg_solver *s, double t, const double *x) {
@@ -382,6 +394,8 @@ void lg_solver_reset(lg_solver *s, double t, const double *x) {
     s->first_step = 1;
     s->h_acc_old = 0.0;
     s->err_acc_old = 1.0;
+    s->rhs_fail_streak = 0;
+    s->last_rhs_rc = 0;
     s->msg[0] = '\0';
     s->initialized = 1;
     if (s->nz > 0) {
@@ -416,35 +430,57 @@ static double initial_step(lg_solver *s, double span) {
     return h;
 }
 
-/* Jacobian J = df/dx at (t, y) with f0 = f(t, y), and dfdt. 0 ok */
+/* Jacobian J = df/dx at (t, y) with f0 = f(t, y), and dfdt. 0 ok.
+ * A failing perturbed evaluation is retried with the opposite increment
+ * (states at a domain boundary, e.g. sqrt(x) at x = 0). */
 static int jacobian(lg_solver *s, double h) {
     const double srur = sqrt(DBL_EPSILON);
-    int n = s->nx, i, j, rc;
+    int n = s->nx, i, j, rc = 0;
     double fnorm, mininc, dt;
     s->st.n_jac++;
     weights(s, s->y, NULL);
-    fnorm = wrms(s, s->f0);
-    mininc = (fnorm != 0.0) ? 1000.0 * fabs(h) * DBL_EPSILON * n * fnorm : 1.0;
-    for (i = 0; i < n; i++) s->yt[i] = s->y[i];
-    for (j = 0; j < n; j++) {
-        double yj = s->y[j];
-        double inc = dmax(srur * fabs(yj), mininc / s->ew[j]);
-        if (!(inc > 0.0)) inc = srur;
-        s->yt[j] = yj + inc;
-        inc = s->yt[j] - yj; /* exactly representable increment */
-        rc = call_f(s, s->t, s->yt, s->ft);
-        s->yt[j] = yj;
+    if (s->jac) {
+        rc = s->jac(s->user, s->t, s->y, s->J);
         if (rc != 0) return rc;
-        for (i = 0; i < n; i++) s->J[i * n + j] = (s->ft[i] - s->f0[i]) / inc;
+        for (i = 0; i < n * n; i++)
+            if (!finite_d(s->J[i])) return -1000 - i / (n > 0 ? n : 1);
+    } else {
+        fnorm = wrms(s, s->f0);
+        mininc = (fnorm != 0.0) ? 1000.0 * fabs(h) * DBL_EPSILON * n * fnorm : 1.0;
+        for (i = 0; i < n; i++) s->yt[i] = s->y[i];
+        for (j = 0; j < n; j++) {
+            double yj = s->y[j];
+            double inc = dmax(srur * fabs(yj), mininc / s->ew[j]);
+            int pass;
+            if (!(inc > 0.0)) inc = srur;
+            for (pass = 0; pass < 2; pass++) {
+                double d = pass == 0 ? inc : -inc;
+                s->yt[j] = yj + d;
+                d = s->yt[j] - yj; /* exactly representable increment */
+                rc = call_f(s, s->t, s->yt, s->ft);
+                if (rc == 0) {
+                    for (i = 0; i < n; i++) s->J[i * n + j] = (s->ft[i] - s->f0[i]) / d;
+                    break;
+                }
+            }
+            s->yt[j] = yj;
+            if (rc != 0) return rc;
+        }
     }
     dt = srur * dmax(fabs(s->t), 1.0);
     {
-        double t2 = s->t + dt;
-        dt = t2 - s->t;
-        rc = call_f(s, t2, s->y, s->ft);
+        int pass;
+        for (pass = 0; pass < 2; pass++) {
+            double t2 = pass == 0 ? s->t + dt : s->t - dt;
+            double d = t2 - s->t;
+            rc = call_f(s, t2, s->y, s->ft);
+            if (rc == 0) {
+                for (i = 0; i < n; i++) s->dfdt[i] = (s->ft[i] - s->f0[i]) / d;
+                break;
+            }
+        }
         if (rc != 0) return rc;
     }
-    for (i = 0; i < n; i++) s->dfdt[i] = (s->ft[i] - s->f0[i]) / dt;
     return 0;
 }
 
@@ -457,10 +493,12 @@ static int rodas_step(lg_solver *s, double t_stop, long *attempts) {
     double *k1 = s->k[0], *k2 = s->k[1], *k3 = s->k[2], *k4 = s->k[3],
            *k5 = s->k[4], *k6 = s->k[5];
     double span = t_stop - s->t;
+    char buf[64];
 
     rc = call_f(s, s->t, s->y, s->f0);
     if (rc != 0) {
-        set_msg(s, "rhs evaluation failed (code %d) at the accepted state t=%.17g", rc, s->t);
+        set_msg(s, "rhs evaluation failed (%s) at the accepted state t=%.17g",
+                rc_text(rc, buf, sizeof buf), s->t);
         return LG_SOLVER_ERROR;
     }
     if (s->hnext <= 0.0)
@@ -470,7 +508,8 @@ static int rodas_step(lg_solver *s, double t_stop, long *attempts) {
 
     rc = jacobian(s, hwant);
     if (rc != 0) {
-        set_msg(s, "rhs evaluation failed (code %d) in the Jacobian at t=%.17g", rc, s->t);
+        set_msg(s, "%s evaluation failed (%s) at t=%.17g", s->jac ? "Jacobian" : "rhs (Jacobian)",
+                rc_text(rc, buf, sizeof buf), s->t);
         return LG_SOLVER_ERROR;
     }
 
@@ -486,7 +525,12 @@ static int rodas_step(lg_solver *s, double t_stop, long *attempts) {
         else if (2.0 * h > span) { h = 0.5 * span; clipped = 1; }
         tnew = clipped && h == span ? t_stop : s->t + h;
         if (h < hmin) {
-            set_msg(s, "step size underflow (h=%.3g) at t=%.17g", h, s->t);
+            if (s->last_rhs_rc != 0)
+                set_msg(s, "rhs evaluation failed (%s) at trial states beyond t=%.17g: "
+                           "step size underflow (h=%.3g)", rc_text(s->last_rhs_rc, buf, sizeof buf),
+                        s->t, h);
+            else
+                set_msg(s, "step size underflow (h=%.3g) at t=%.17g", h, s->t);
             return LG_SOLVER_ERROR;
         }
 
@@ -598,6 +642,7 @@ static int rodas_step(lg_solver *s, double t_stop, long *attempts) {
                 s->hlast = tnew - s->tprev;
                 s->have_interp = 1;
                 s->hnext = hnew;
+                if (rhs_fail == 0) { s->rhs_fail_streak = 0; s->last_rhs_rc = 0; }
                 s->st.n_steps++;
                 s->st.h_last = s->hlast;
                 s->st.h_next = hnew;
@@ -615,9 +660,12 @@ static int rodas_step(lg_solver *s, double t_stop, long *attempts) {
 
     rhs_failed:
         s->st.n_rejected++;
-        if (++rhs_fail > MAX_RHS_FAIL) {
-            set_msg(s, "rhs evaluation failed (code %d) %d times in a row near t=%.17g "
-                       "(last trial step h=%.3g)", rc, rhs_fail, s->t, h);
+        rhs_fail++;
+        s->last_rhs_rc = rc;
+        if (++s->rhs_fail_streak > MAX_RHS_FAIL) {
+            set_msg(s, "rhs evaluation failed (%s) %d times near t=%.17g "
+                       "(last trial step h=%.3g)", rc_text(rc, buf, sizeof buf),
+                    s->rhs_fail_streak, s->t, h);
             return LG_SOLVER_ERROR;
         }
         hwant = 0.25 * h;
@@ -739,12 +787,8 @@ int lg_solver_advance(lg_solver *s, double t_stop, double *t_reached, double *x,
     s->msg[0] = '\0';
     /* reference indicator values at the current time (inputs may have changed) */
     if (s->nz > 0) {
-        double *zsave = s->zt;
-        if (ind_at(s, s->tcur, zsave)) return LG_SOLVER_ERROR;
-        for (i = 0; i < s->nz; i++) {
-            /* keep a zero reference (restart/root) zero until it moves */
-            s->zcur[i] = (s->zcur[i] == 0.0 && fabs(zsave[i]) == 0.0) ? 0.0 : zsave[i];
-        }
+        /* a zero value stays a zero reference (not a crossing) until it moves */
+        if (ind_at(s, s->tcur, s->zcur)) return LG_SOLVER_ERROR;
     }
     for (;;) {
         double tb;

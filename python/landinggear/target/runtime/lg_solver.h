@@ -106,6 +106,10 @@ void lg_solver_set_max_steps(lg_solver *s, long n);
 void lg_solver_set_atol_vector(lg_solver *s, const double *atol);
 /* Relative and scalar absolute tolerance. */
 void lg_solver_set_tolerances(lg_solver *s, double rtol, double atol);
+/* Optional analytic Jacobian: J[i*nx + j] = d f_i / d x_j (row-major) at
+ * (t, x); return 0 when ok.  NULL (default): forward differences. */
+typedef int (*lg_jac_fn)(void *user, double t, const double *x, double *J);
+void lg_solver_set_jacobian(lg_solver *s, lg_jac_fn jac);
 /* Current time (time of the state last returned / reset). */
 double lg_solver_get_time(const lg_solver *s);
 
