@@ -160,9 +160,9 @@ static int t_multi(void) {
 
 /* many small communication steps vs one call */
 static int t_comm_steps(void) {
-    double mu = 5.0, ya[2] = {2.0, 0.0}, yb[2] = {2.0, 0.0}, t, diff;
+    double mu = 5.0, ya[2] = {2.0, 0.0}, yb[2] = {2.0, 0.0}, t = 0.0, diff, diff2;
     int k, ok = 1, rc;
-    lg_solver_stats sa, sb;
+    lg_solver_stats sa, sb, sc;
     lg_solver *a = lg_solver_new(2, 0, vdp_rhs, NULL, &mu, 1e-8, 1e-10);
     lg_solver *b = lg_solver_new(2, 0, vdp_rhs, NULL, &mu, 1e-8, 1e-10);
     lg_solver_reset(a, 0.0, ya);
@@ -178,10 +178,24 @@ static int t_comm_steps(void) {
     lg_solver_get_stats(b, &sb);
     diff = fabs(ya[0] - yb[0]) + fabs(ya[1] - yb[1]);
     ok = ok && diff < 1e-5;
+    /* as the FMU does: reset at every communication point (same state) */
+    yb[0] = 2.0; yb[1] = 0.0;
+    lg_solver_clear_stats(b);
+    t = 0.0;
+    lg_solver_reset(b, 0.0, yb);
+    for (k = 1; k <= 1000; k++) {
+        double tk = k * 0.01;
+        lg_solver_reset(b, t, yb);
+        rc = lg_solver_advance(b, tk, &t, yb, NULL);
+        if (rc != LG_SOLVER_OK || t != tk) ok = 0;
+    }
+    lg_solver_get_stats(b, &sc);
+    diff2 = fabs(ya[0] - yb[0]) + fabs(ya[1] - yb[1]);
+    ok = ok && diff2 < 1e-5 && sc.n_steps < 2 * sb.n_steps;
     lg_solver_free(a);
     lg_solver_free(b);
-    return report("comm_steps", ok, "|one call - 1000 calls|=%.2e steps one=%ld many=%ld", diff,
-                  sa.n_steps, sb.n_steps);
+    return report("comm_steps", ok, "|one call - 1000 calls|=%.2e, with resets %.2e; steps one=%ld "
+                  "many=%ld many+resets=%ld", diff, diff2, sa.n_steps, sb.n_steps, sc.n_steps);
 }
 
 /* bouncing ball with restitution 0.8, reset after each impact */

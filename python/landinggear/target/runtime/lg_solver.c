@@ -147,6 +147,7 @@ struct lg_solver {
     double h_acc_old, err_acc_old;
     int rhs_fail_streak;   /* rhs failures at trial states without a clean step between */
     int last_rhs_rc;       /* code of the last such failure (0: none) */
+    int z_fresh;           /* zcur evaluated by reset, not yet used */
 
     /* work */
     double *k[6], *yt, *ft, *f0, *dfdt, *ew, *J, *W, *xi;
@@ -382,26 +383,41 @@ void lg_solver_set_jacobian(lg_solver *s, lg_jac_fn jac) { if (s) s->jac = jac; 
 /* ---- reset -------------------------------------------------------------- */
 
 void lg_solver_reset(lg_solver *s, double t, const double *x) {
-    int i;
+    int i, same = 0;
     if (!s) return;
     s->st.n_resets++;
+    /* A restart at the current time with the current state (e.g. at every
+     * communication point, or an event that only switched a mode) keeps the
+     * proposed step size: the first step is then checked by the error test
+     * like any other.  After a state jump the step size is estimated anew. */
+    if (s->initialized && t == s->tcur && s->hnext > 0.0) {
+        same = 1;
+        interp(s, t, s->xi);
+        for (i = 0; i < s->nx; i++)
+            if (!x || x[i] != s->xi[i]) { same = 0; break; }
+    }
     s->t = t;
     s->tcur = t;
     s->tprev = t;
     s->have_interp = 0;
     for (i = 0; i < s->nx; i++) s->y[i] = x ? x[i] : 0.0;
-    s->hnext = 0.0;
-    s->first_step = 1;
-    s->h_acc_old = 0.0;
-    s->err_acc_old = 1.0;
+    if (!same) {
+        s->hnext = 0.0;
+        s->first_step = 1;
+        s->h_acc_old = 0.0;
+        s->err_acc_old = 1.0;
+    }
     s->rhs_fail_streak = 0;
     s->last_rhs_rc = 0;
     s->msg[0] = '\0';
     s->initialized = 1;
+    s->z_fresh = 0;
     if (s->nz > 0) {
         if (call_g(s, t, s->y, s->zcur) != 0) {
             set_msg(s, "event indicator evaluation failed at t=%.17g (reset)", t);
             s->initialized = 0;
+        } else {
+            s->z_fresh = 1;
         }
     }
 }
@@ -786,10 +802,11 @@ int lg_solver_advance(lg_solver *s, double t_stop, double *t_reached, double *x,
     }
     s->msg[0] = '\0';
     /* reference indicator values at the current time (inputs may have changed) */
-    if (s->nz > 0) {
+    if (s->nz > 0 && !s->z_fresh) {
         /* a zero value stays a zero reference (not a crossing) until it moves */
         if (ind_at(s, s->tcur, s->zcur)) return LG_SOLVER_ERROR;
     }
+    s->z_fresh = 0;
     for (;;) {
         double tb;
         if (s->tcur >= t_stop) {

@@ -52,7 +52,10 @@ lg_solver *lg_solver_new(int nx, int nz, lg_rhs_fn f, lg_ind_fn g, void *user,
 
 /* (Re)start from (t, x): discards step history, re-evaluates the indicators;
  * an indicator exactly 0 at this point is not a crossing (its first nonzero
- * value becomes the reference sign).  x may be NULL when nx == 0. */
+ * value becomes the reference sign).  x may be NULL when nx == 0.
+ * When t and x equal the current time and state (a restart at a
+ * communication point, or an event that changed no state), the proposed step
+ * size is kept; otherwise the initial step is estimated anew. */
 void lg_solver_reset(lg_solver *s, double t, const double *x);
 
 /* Integrate from the current time toward t_stop (>= current time).
