@@ -1,0 +1,50 @@
+within LandingGear.ShockAbsorbers;
+block StrutEfficiency "Shock-absorber efficiency over the first compression stroke, eta = integral F ds/(F_max s_max) (seed 000 eq. 5.2)"
+  extends LandingGear.Interfaces.Signals.Block;
+  parameter LandingGear.Units.Length strokeThreshold = 1e-3 "stroke beyond which a reversal ends the first compression";
+  parameter LandingGear.Units.Time T = 1e-6 "tracking time constant of the force maximum";
+  LandingGear.Interfaces.Signals.RealInput force(unit="N") "strut force"
+    annotation (Placement(transformation(extent={{-140,40},{-100,80}})));
+  LandingGear.Interfaces.Signals.RealInput stroke(unit="m") "strut stroke"
+    annotation (Placement(transformation(extent={{-140,-20},{-100,20}})));
+  LandingGear.Interfaces.Signals.RealInput strokeRate(unit="m/s") "strut stroke rate der(stroke)"
+    annotation (Placement(transformation(extent={{-140,-80},{-100,-40}})));
+  LandingGear.Interfaces.Signals.RealOutput efficiency(unit="1") "efficiency of the first compression"
+    annotation (Placement(transformation(extent={{100,50},{120,70}})));
+  LandingGear.Interfaces.Signals.RealOutput energy(unit="J") "energy absorbed in the first compression"
+    annotation (Placement(transformation(extent={{100,10},{120,30}})));
+  LandingGear.Interfaces.Signals.RealOutput strokeMax(unit="m") "maximum stroke of the first compression"
+    annotation (Placement(transformation(extent={{100,-30},{120,-10}})));
+  LandingGear.Interfaces.Signals.RealOutput forceMax(unit="N") "maximum force of the first compression"
+    annotation (Placement(transformation(extent={{100,-70},{120,-50}})));
+  Boolean compressionEnded(start=false, fixed=true) "the first compression stroke has ended";
+  LandingGear.Units.Energy work(start=0, fixed=true) "integral of F ds while compressing";
+  LandingGear.Units.Force forceHeld(start=0, fixed=true) "running maximum of the force";
+  discrete LandingGear.Units.Length strokeAtEnd(start=0, fixed=true) "stroke at the end of the first compression";
+equation
+  der(work) = if compressionEnded then 0 else force*strokeRate;
+  der(forceHeld) = if compressionEnded then 0 else noEvent(max(force - forceHeld, 0))/T;
+  when stroke > strokeThreshold and strokeRate < 0 then
+    compressionEnded = true;
+    strokeAtEnd = stroke;
+  end when;
+  strokeMax = if compressionEnded then strokeAtEnd else max(stroke, 0);
+  forceMax = if compressionEnded then forceHeld else max(force, forceHeld);
+  energy = work;
+  efficiency = if forceMax*strokeMax > 1e-12 then work/(forceMax*strokeMax) else 0;
+  annotation (Icon(graphics={
+      Line(points={{-80,-70},{-80,70}}, color={0,0,0}), Line(points={{-80,-70},{80,-70}}, color={0,0,0}),
+      Polygon(points={{-80,-70},{-60,40},{-20,30},{40,35},{60,-70},{-80,-70}}, lineColor={0,0,127},
+        fillColor={170,213,255}, fillPattern=FillPattern.Solid),
+      Rectangle(extent={{-80,40},{60,-70}}, lineColor={255,0,0}, pattern=LinePattern.Dash),
+      Text(extent={{-40,0},{40,-40}}, textString="eta", textColor={0,0,0})}),
+    Documentation(info="<html>
+<p>Efficiency of a shock absorber (seed 000 eq. 5.2, seed 004 footnote of &sect;4.2): the energy absorbed
+during the first compression divided by the maximum force times the maximum stroke,</p>
+<pre>  eta = integral(F ds)/(F_max*s_max)</pre>
+<p>The work <code>integral F der(s) dt</code> and the running maximum of the force are accumulated until
+the stroke first reverses (<code>strokeRate &lt; 0</code> after <code>strokeThreshold</code>), the
+stroke is sampled at that event (exact maximum). An ideal rigid-plastic absorber has eta = 1, a
+linear spring 0.5.</p>
+</html>"));
+end StrutEfficiency;

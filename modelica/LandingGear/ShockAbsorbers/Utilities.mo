@@ -1,0 +1,85 @@
+within LandingGear.ShockAbsorbers;
+package Utilities "Functions and blocks shared by the shock-absorber models (tables, orifice law, peak hold)"
+  extends LandingGear.Icons.Package;
+
+  function interpolate "Linear interpolation in a two-column table, constant beyond the ends"
+    extends LandingGear.Icons.Function;
+    input Real table[:, 2] "rows {x, y}, x strictly increasing";
+    input Real x "abscissa";
+    output Real y "interpolated ordinate";
+  protected
+    Integer n "number of rows";
+    Integer i "interval index";
+  algorithm
+    n := size(table, 1);
+    i := 1;
+    for k in 1:n - 1 loop
+      i := if x > table[k, 1] then k else i;
+    end for;
+    y := if n == 1 or x <= table[1, 1] then table[1, 2] elseif x >= table[n, 1] then table[n, 2]
+      else table[i, 2] + (table[i + 1, 2] - table[i, 2])*(x - table[i, 1])/(table[i + 1, 1] - table[i, 1]);
+    annotation (Documentation(info="<html><p>Piecewise-linear interpolation in <code>table</code>
+(first column abscissa, second ordinate), held constant outside the table (DADS curve elements with
+<code>SLOPE.LEFT = SLOPE.RIGHT = 0</code>, seed 004 PRESSCU/EMERCU).</p></html>"));
+  end interpolate;
+
+  function firstOpening "Smallest abscissa of a table after which the ordinate becomes positive"
+    extends LandingGear.Icons.Function;
+    input Real table[:, 2] "rows {x, y}";
+    output Real x0 "last abscissa with y <= 0 before the first y > 0 (valve cracking value)";
+  protected
+    Boolean closed "no positive ordinate met yet";
+  algorithm
+    x0 := table[size(table, 1), 1];
+    closed := true;
+    for k in 1:size(table, 1) loop
+      x0 := if closed and table[k, 2] <= 0 then table[k, 1] else x0;
+      closed := closed and table[k, 2] <= 0;
+    end for;
+    annotation (Documentation(info="<html><p>Cracking pressure of a valve given as area-vs-pressure
+table: the abscissa of the last zero-area point before the area becomes positive
+(170 bar for PRESSCU, 230 bar for EMERCU, seed 004).</p></html>"));
+  end firstOpening;
+
+  function orificeFlow "Turbulent orifice flow with a laminar region around zero pressure drop"
+    extends LandingGear.Icons.Function;
+    input LandingGear.Units.PressureDifference dp "pressure drop upstream - downstream";
+    input LandingGear.Units.Area A "orifice area (>= 0)";
+    input Real Cd "discharge coefficient";
+    input LandingGear.Units.Density rho "oil density";
+    input LandingGear.Units.PressureDifference dpLaminar "pressure drop of the laminar-turbulent transition";
+    output LandingGear.Units.VolumeFlowRate Q "volume flow, positive from upstream to downstream";
+  algorithm
+    Q := Cd*A*sqrt(2/rho)*dp/sqrt(sqrt(dp*dp + dpLaminar*dpLaminar));
+    annotation (Documentation(info="<html><p>Bernoulli orifice law of seed 004 &sect;2.2,
+<code>dp = rho/2*(Q/(Cd*A))^2</code>, solved for the flow and regularised:</p>
+<pre>  Q = Cd*A*sqrt(2/rho)*dp/(dp^2 + dpLaminar^2)^(1/4)</pre>
+<p>For <code>|dp| &gt;&gt; dpLaminar</code> it is the turbulent law
+<code>Q = Cd*A*sqrt(2|dp|/rho)*sign(dp)</code>; around zero it is linear (laminar), so the flow is
+smooth and its derivative finite.</p></html>"));
+  end orificeFlow;
+
+  block PeakHold "Running maximum of a signal (exact at the peak, no events)"
+    extends LandingGear.Interfaces.Signals.SISO;
+    parameter LandingGear.Units.Time T = 1e-6 "tracking time constant while the input rises";
+    Real yState(start=0) "held maximum";
+  initial equation
+    assert(T > 0, getInstanceName() + ": T must be > 0, got " + String(T));
+    yState = u;
+  equation
+    der(yState) = noEvent(max(u - yState, 0))/T;
+    y = max(u, yState);
+    annotation (Icon(graphics={Line(points={{-80,-60},{-40,20},{0,60},{40,10},{80,-40}}, color={0,0,127}),
+      Line(points={{-80,60},{80,60}}, color={255,0,0}, pattern=LinePattern.Dash),
+      Text(extent={{-150,150},{150,110}}, textString="%name", textColor={0,0,255})}),
+      Documentation(info="<html><p>Running maximum <code>y(t) = max over [0,t] of u</code>. The held
+value <code>yState</code> follows the input with time constant <code>T</code> while the input is
+above it (<code>der(yState) = max(u - yState, 0)/T</code>, continuous, so no event is needed), and
+the output is <code>y = max(u, yState)</code>, which is exactly the current input while it rises
+and therefore exact at the peak itself.</p></html>"));
+  end PeakHold;
+
+  annotation (Documentation(info="<html><p>Table interpolation, the regularised orifice law and a
+running-maximum block used by <code>OleoPneumaticStrut</code>, <code>CrashTube</code> and the
+landing-impact examples.</p></html>"));
+end Utilities;

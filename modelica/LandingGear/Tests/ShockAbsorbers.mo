@@ -1,0 +1,162 @@
+within LandingGear.Tests;
+package ShockAbsorbers "Verification models of LandingGear.ShockAbsorbers (checked by tests/test_shock_absorbers.py)"
+  extends LandingGear.Icons.Package;
+
+  model PrescribedMotion "Test driver: flange moved with a speed interpolated in a time table"
+    extends LandingGear.Interfaces.Translational.PartialOneFlange;
+    parameter Real speedTable[:, 2] = [0, 0; 1, 0] "rows {time [s], speed [m/s]}";
+    parameter LandingGear.Units.Position s_start = 0 "initial position";
+    LandingGear.Units.Position s(start=s_start, fixed=true) "flange position";
+    LandingGear.Units.Velocity v "flange speed";
+  equation
+    v = LandingGear.ShockAbsorbers.Utilities.interpolate(speedTable, time);
+    der(s) = v;
+    flange.s = s;
+    annotation (Icon(graphics={Rectangle(extent={{-80,30},{80,-30}}, lineColor={0,127,0}, fillColor={215,215,215},
+        fillPattern=FillPattern.Solid), Text(extent={{-70,25},{70,-25}}, textString="v(t)"),
+        Text(extent={{-150,90},{150,50}}, textString="%name", textColor={0,0,255})}),
+      Documentation(info="<html><p>Moves its flange with the speed <code>speedTable(time)</code>
+(linear interpolation); position is a state starting at <code>s_start</code>.</p></html>"));
+  end PrescribedMotion;
+
+  model GasSpring "Slow compression to 0.2 m: gas force vs the polytropic law (seed 002 eq. 10)"
+    extends LandingGear.Icons.TestCase;
+    LandingGear.Airframe.Vertical.Ground ground annotation (Placement(transformation(extent={{-60,-60},{-40,-40}})));
+    LandingGear.ShockAbsorbers.OleoPneumaticStrut strut(pistonArea=5e-3, gasPressureExtended=30e5,
+      gasVolumeExtended=2e-3, polytropicExponent=1.3, mainOrificeArea=1e-4, strokeMax=0.3)
+      annotation (Placement(transformation(extent={{-10,-10},{10,10}}, rotation=90)));
+    PrescribedMotion drive(speedTable=[0, -0.1; 2, -0.1; 2.001, 0; 3, 0])
+      annotation (Placement(transformation(extent={{-10,40},{10,60}}, rotation=-90)));
+  equation
+    connect(ground.flange, strut.flange_a) annotation (Line(points={{-40,-50},{0,-50},{0,-10}}, color={0,127,0}));
+    connect(strut.flange_b, drive.flange) annotation (Line(points={{0,10},{0,40}}, color={0,127,0}));
+    annotation (experiment(StopTime=2.5, Interval=0.01), Documentation(info="<html><p>The strut is
+closed at 0.1 m/s to 0.2 m and held. Checked: <code>gasForce = A*(P0*(V0/(V0 - A*s))^n - pAtm)</code>
+(seed 002 eq. 10) with the small stroke taken by the oil compressibility removed.</p></html>"));
+  end GasSpring;
+
+  model OrificeDamping "Constant closing and opening speed: damping force vs rho*A^3*v^2/(2*Cd^2*Ao^2)"
+    extends LandingGear.Icons.TestCase;
+    LandingGear.Airframe.Vertical.Ground ground annotation (Placement(transformation(extent={{-60,-60},{-40,-40}})));
+    LandingGear.ShockAbsorbers.OleoPneumaticStrut strut(pistonArea=5e-3, gasPressureExtended=30e5,
+      gasVolumeExtended=20e-3, polytropicExponent=1.3, mainOrificeArea=2e-4, mainOrificeAreaExtension=1e-4,
+      strokeMax=0.5)
+      annotation (Placement(transformation(extent={{-10,-10},{10,10}}, rotation=90)));
+    PrescribedMotion drive(speedTable=[0, -2; 0.05, -2; 0.051, 1; 0.2, 1])
+      annotation (Placement(transformation(extent={{-10,40},{10,60}}, rotation=-90)));
+  equation
+    connect(ground.flange, strut.flange_a) annotation (Line(points={{-40,-50},{0,-50},{0,-10}}, color={0,127,0}));
+    connect(strut.flange_b, drive.flange) annotation (Line(points={{0,10},{0,40}}, color={0,127,0}));
+    annotation (experiment(StopTime=0.1, Interval=1e-4), Documentation(info="<html><p>Closing at
+2 m/s for 50 ms (compression orifice 2 cm<sup>2</sup>), then opening at 1 m/s (extension orifice
+1 cm<sup>2</sup>). Checked: <code>dampingForce = rho*A^3*v|v|/(2*Cd^2*Ao^2)</code> (seed 002 eq. 11)
+in both directions.</p></html>"));
+  end OrificeDamping;
+
+  model StaticEquilibrium "Mass resting on the strut: equilibrium stroke vs the inverted gas law"
+    extends LandingGear.Icons.TestCase;
+    LandingGear.Airframe.Vertical.Ground ground annotation (Placement(transformation(extent={{-60,-60},{-40,-40}})));
+    LandingGear.ShockAbsorbers.OleoPneumaticStrut strut(pistonArea=5e-3, gasPressureExtended=30e5,
+      gasVolumeExtended=2e-3, polytropicExponent=1.3, mainOrificeArea=5e-6, dpLaminar=1e6, strokeMax=0.3,
+      lengthExtended=0.3)
+      annotation (Placement(transformation(extent={{-10,-10},{10,10}}, rotation=90)));
+    LandingGear.Airframe.Vertical.VerticalAirframe body(mass=5000, liftRatio=0, sinkSpeedStart=0, s_start=0.3
+      - (30e5 - 101325)*5e-3/1e8)
+      annotation (Placement(transformation(extent={{-10,40},{10,60}}, rotation=-90)));
+  equation
+    connect(ground.flange, strut.flange_a) annotation (Line(points={{-40,-50},{0,-50},{0,-10}}, color={0,127,0}));
+    connect(strut.flange_b, body.flange) annotation (Line(points={{0,10},{0,40}}, color={0,127,0}));
+    annotation (experiment(StopTime=6, Interval=0.01), Documentation(info="<html><p>A 5000 kg mass
+released on the extended strut settles (heavily damped orifice). Checked: equilibrium stroke
+<code>s = V0/A*(1 - (P0/P)^(1/n)) + V1*(P - P0)/(beta*A)</code> with
+<code>P = M*g/A + pAtm</code>.</p></html>"));
+  end StaticEquilibrium;
+
+  model ReliefValve "Fast closing with the PRESSCU relief valve: valve opens, damping force limited"
+    extends LandingGear.Icons.TestCase;
+    LandingGear.Airframe.Vertical.Ground ground annotation (Placement(transformation(extent={{-60,-60},{-40,-40}})));
+    LandingGear.ShockAbsorbers.OleoPneumaticStrut strut(pistonArea=3e-3, gasPressureExtended=30e5,
+      gasVolumeExtended=20e-3, mainOrificeArea=1e-4, useReliefValve=true, strokeMax=0.5)
+      annotation (Placement(transformation(extent={{-10,-10},{10,10}}, rotation=90)));
+    PrescribedMotion drive(speedTable=[0, -5; 1, -5])
+      annotation (Placement(transformation(extent={{-10,40},{10,60}}, rotation=-90)));
+  equation
+    connect(ground.flange, strut.flange_a) annotation (Line(points={{-40,-50},{0,-50},{0,-10}}, color={0,127,0}));
+    connect(strut.flange_b, drive.flange) annotation (Line(points={{0,10},{0,40}}, color={0,127,0}));
+    annotation (experiment(StopTime=0.04, Interval=1e-4), Documentation(info="<html><p>Closing at 5 m/s:
+without the valve the orifice pressure drop would be 222 bar; the relief valve (seed 004 PRESSCU)
+opens and the drop settles where <code>rho/2*(A*v/(Cd*(Ao + A_relief(dp))))^2 = dp</code>.</p></html>"));
+  end ReliefValve;
+
+  model EmergencyValve "Fast closing with the EMERCU emergency valve: stroke without gas compression"
+    extends LandingGear.Icons.TestCase;
+    LandingGear.Airframe.Vertical.Ground ground annotation (Placement(transformation(extent={{-60,-60},{-40,-40}})));
+    LandingGear.ShockAbsorbers.OleoPneumaticStrut strut(pistonArea=5e-3, gasPressureExtended=30e5,
+      gasVolumeExtended=20e-3, mainOrificeArea=1e-4, useEmergencyValve=true, strokeMax=0.5)
+      annotation (Placement(transformation(extent={{-10,-10},{10,10}}, rotation=90)));
+    PrescribedMotion drive(speedTable=[0, -4; 1, -4])
+      annotation (Placement(transformation(extent={{-10,40},{10,60}}, rotation=-90)));
+  equation
+    connect(ground.flange, strut.flange_a) annotation (Line(points={{-40,-50},{0,-50},{0,-10}}, color={0,127,0}));
+    connect(strut.flange_b, drive.flange) annotation (Line(points={{0,10},{0,40}}, color={0,127,0}));
+    annotation (experiment(StopTime=0.04, Interval=1e-4), Documentation(info="<html><p>Closing at 4 m/s:
+without the valve P1 would reach about 38 MPa; the emergency valve (seed 004 EMERCU, 230 bar)
+opens, and the flow splits so that <code>A*v = Q_main(P1 - P2) + Q_em(P1)</code>.</p></html>"));
+  end EmergencyValve;
+
+  model CrashTubeCrush "Crash tube pushed 50 mm, then released to 20 mm: plateau force and permanent crush"
+    extends LandingGear.Icons.TestCase;
+    LandingGear.Airframe.Vertical.Ground ground annotation (Placement(transformation(extent={{-60,-60},{-40,-40}})));
+    LandingGear.ShockAbsorbers.CrashTube tube(stiffness=5e7, crushForce=130e3)
+      annotation (Placement(transformation(extent={{-10,-10},{10,10}}, rotation=90)));
+    PrescribedMotion drive(speedTable=[0, -1; 0.05, -1; 0.0501, 1; 0.08, 1; 0.0801, 0; 1, 0])
+      annotation (Placement(transformation(extent={{-10,40},{10,60}}, rotation=-90)));
+  equation
+    connect(ground.flange, tube.flange_a) annotation (Line(points={{-40,-50},{0,-50},{0,-10}}, color={0,127,0}));
+    connect(tube.flange_b, drive.flange) annotation (Line(points={{0,10},{0,40}}, color={0,127,0}));
+    annotation (experiment(StopTime=0.1, Interval=1e-4), Documentation(info="<html><p>Shortened at
+1 m/s by 50 mm, then lengthened by 30 mm. Checked: force on the plateau = 130 kN; crush = 50 mm -
+130 kN/k; after unloading the crush stays and the force is zero (tube no longer touching in
+tension would need a gap; here the tube is pulled: F = k*(x - c)).</p></html>"));
+  end CrashTubeCrush;
+
+  model EfficiencyRectangle "Ideal rigid-plastic absorber: constant force over the stroke, efficiency 1"
+    extends LandingGear.Icons.TestCase;
+    LandingGear.ShockAbsorbers.StrutEfficiency eff annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
+    Real s(start=0, fixed=true) "stroke";
+    Real v "stroke rate";
+    Real F "force";
+    Real etaTriangle "efficiency of a linear spring F = k*s";
+    LandingGear.ShockAbsorbers.StrutEfficiency effLinear annotation (Placement(transformation(extent={{-10,-50},{10,-30}})));
+  equation
+    v = if time < 0.5 then 1 else -1;
+    der(s) = v;
+    F = 1000;
+    eff.force = F;
+    eff.stroke = s;
+    eff.strokeRate = v;
+    effLinear.force = 1e4*s;
+    effLinear.stroke = s;
+    effLinear.strokeRate = v;
+    etaTriangle = effLinear.efficiency;
+    annotation (experiment(StopTime=0.8, Interval=1e-3), Documentation(info="<html><p>Constant force
+1 kN over a 0.5 m stroke: eta = 1 (seed 000 eq. 5.2, the ideal stiff-plastic absorber); a linear
+spring over the same stroke: eta = 0.5.</p></html>"));
+  end EfficiencyRectangle;
+
+  model BadGasVolume "Invalid parameter: gas volume <= 0 must fail at initialisation"
+    extends LandingGear.Icons.TestCase;
+    LandingGear.Airframe.Vertical.Ground ground annotation (Placement(transformation(extent={{-60,-60},{-40,-40}})));
+    LandingGear.ShockAbsorbers.OleoPneumaticStrut strut(gasVolumeExtended=-1e-3)
+      annotation (Placement(transformation(extent={{-10,-10},{10,10}}, rotation=90)));
+    PrescribedMotion drive annotation (Placement(transformation(extent={{-10,40},{10,60}}, rotation=-90)));
+  equation
+    connect(ground.flange, strut.flange_a) annotation (Line(points={{-40,-50},{0,-50},{0,-10}}, color={0,127,0}));
+    connect(strut.flange_b, drive.flange) annotation (Line(points={{0,10},{0,40}}, color={0,127,0}));
+    annotation (experiment(StopTime=0.01, Interval=1e-3), Documentation(info="<html><p>Must stop with
+'gasVolumeExtended must be &gt; 0'.</p></html>"));
+  end BadGasVolume;
+
+  annotation (Documentation(info="<html><p>Closed-form checks of the oleo-pneumatic strut (gas spring,
+orifice law, equilibrium, valves), the crash tube and the efficiency block.</p></html>"));
+end ShockAbsorbers;
