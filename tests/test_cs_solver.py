@@ -34,6 +34,7 @@ CASES = [
     "reentrant",
     "relief_valve",
     "atol_vector",
+    "tiny_span",
 ]
 
 pytestmark = pytest.mark.skipif(shutil.which("gcc") is None, reason="gcc not on PATH")

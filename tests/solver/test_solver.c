@@ -306,6 +306,11 @@ static int t_nx0(void) {
     rc3 = lg_solver_advance(s, 0.75, &t3, NULL, &d);
     ok = ok && rc3 == LG_SOLVER_OK && t3 == 0.75;
     lg_solver_free(s);
+    /* nothing at all */
+    s = lg_solver_new(0, 0, NULL, NULL, NULL, 1e-6, 1e-8);
+    lg_solver_reset(s, 0.0, NULL);
+    ok = ok && lg_solver_advance(s, 2.5, &t3, NULL, NULL) == LG_SOLVER_OK && t3 == 2.5;
+    lg_solver_free(s);
     return report("nx0", ok, "roots=(%.14f %.14f) then ok at %.3f", t1, t2, t3);
 }
 
@@ -434,6 +439,22 @@ static int t_atol_vector(void) {
                   e_coarse, e_fine);
 }
 
+/* targets a few ulps ahead (time events computed with rounding) and t_stop == t */
+static int t_tiny_span(void) {
+    double x[2] = {1.0, 0.0}, t, t0 = 0.3, t1;
+    int rc1, rc2, rc3, ok;
+    lg_solver *s = lg_solver_new(2, 1, ball_rhs, ball_ind, NULL, 1e-8, 1e-10);
+    lg_solver_reset(s, 0.0, x);
+    rc1 = lg_solver_advance(s, t0, &t, x, NULL);
+    t1 = nextafter(nextafter(t0, 1.0), 1.0);
+    rc2 = lg_solver_advance(s, t1, &t, x, NULL);
+    ok = rc1 == LG_SOLVER_OK && rc2 == LG_SOLVER_OK && t == t1;
+    rc3 = lg_solver_advance(s, t1, &t, x, NULL);
+    ok = ok && rc3 == LG_SOLVER_OK && t == t1 && fabs(x[0] - (1.0 - 0.5 * G_ACC * t1 * t1)) < 1e-9;
+    lg_solver_free(s);
+    return report("tiny_span", ok, "rc=(%d %d %d) t=%.17g h=%.12f", rc1, rc2, rc3, t, x[0]);
+}
+
 typedef int (*case_fn)(void);
 static const struct { const char *name; case_fn fn; } CASES[] = {
     {"decay", t_decay},           {"oscillator", t_oscillator},
@@ -444,6 +465,7 @@ static const struct { const char *name; case_fn fn; } CASES[] = {
     {"rhs_recover", t_rhs_recover}, {"nx0", t_nx0},
     {"zero_at_start", t_zero_start}, {"reentrant", t_reentrant},
     {"relief_valve", t_relief},   {"atol_vector", t_atol_vector},
+    {"tiny_span", t_tiny_span},
 };
 
 int main(int argc, char **argv) {

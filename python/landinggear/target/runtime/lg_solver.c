@@ -307,7 +307,7 @@ lg_solver *lg_solver_new(int nx, int nz, lg_rhs_fn f, lg_ind_fn g, void *user,
     s->rtol = rtol;
     s->hmax = 0.0;
     s->hinit_user = 0.0;
-    s->max_steps = 1000000L;
+    s->max_steps = 200000L;
 #define AL(p, n) do { (p) = alloc_d(n); if (!(p)) ok = 0; } while (0)
     AL(s->atol, nx);
     AL(s->y, nx);
@@ -359,7 +359,7 @@ void lg_solver_clear_stats(lg_solver *s) {
 
 void lg_solver_set_max_step(lg_solver *s, double h) { if (s) s->hmax = h > 0.0 ? h : 0.0; }
 void lg_solver_set_initial_step(lg_solver *s, double h) { if (s) s->hinit_user = h > 0.0 ? h : 0.0; }
-void lg_solver_set_max_steps(lg_solver *s, long n) { if (s) s->max_steps = n > 0 ? n : 1000000L; }
+void lg_solver_set_max_steps(lg_solver *s, long n) { if (s) s->max_steps = n > 0 ? n : 200000L; }
 
 void lg_solver_set_atol_vector(lg_solver *s, const double *atol) {
     int i;
@@ -689,6 +689,30 @@ static int rodas_step(lg_solver *s, double t_stop, long *attempts) {
     }
 }
 
+/* explicit Euler over a span of a few ulps of t (no Jacobian, no error test) */
+static int micro_step(lg_solver *s, double t_stop) {
+    int i, rc;
+    char buf[64];
+    rc = call_f(s, s->t, s->y, s->f0);
+    if (rc != 0) {
+        set_msg(s, "rhs evaluation failed (%s) at the accepted state t=%.17g",
+                rc_text(rc, buf, sizeof buf), s->t);
+        return LG_SOLVER_ERROR;
+    }
+    for (i = 0; i < s->nx; i++) {
+        s->yprev[i] = s->y[i];
+        s->q1[i] = 0.0;
+        s->q2[i] = 0.0;
+        s->y[i] += (t_stop - s->t) * s->f0[i];
+    }
+    s->tprev = s->t;
+    s->t = t_stop;
+    s->hlast = t_stop - s->tprev;
+    s->have_interp = 1;
+    s->st.n_steps++;
+    return LG_SOLVER_OK;
+}
+
 /* ---- roots -------------------------------------------------------------- */
 
 static int sgn(double v) { return v > 0.0 ? 1 : (v < 0.0 ? -1 : 0); }
@@ -700,11 +724,17 @@ static int crosses(double a, double b) {
 }
 
 static int ind_at(lg_solver *s, double t, double *z) {
+    int i;
     interp(s, t, s->xi);
     if (call_g(s, t, s->xi, z) != 0) {
         set_msg(s, "event indicator evaluation failed at t=%.17g", t);
         return LG_SOLVER_ERROR;
     }
+    for (i = 0; i < s->nz; i++)
+        if (!finite_d(z[i])) {
+            set_msg(s, "event indicator z[%d] is not finite at t=%.17g", i, t);
+            return LG_SOLVER_ERROR;
+        }
     return 0;
 }
 
@@ -834,6 +864,11 @@ int lg_solver_advance(lg_solver *s, double t_stop, double *t_reached, double *x,
             s->hlast = tb - s->tprev;
             s->have_interp = 0;
             s->st.n_steps++;
+        } else if (t_stop - s->t <= 64.0 * DBL_EPSILON * dmax(fabs(s->t), 1e-3)) {
+            /* a sliver below any meaningful step (e.g. a time event a few ulps
+             * ahead): one explicit Euler step, linear interpolation */
+            rc = micro_step(s, t_stop);
+            if (rc != LG_SOLVER_OK) return rc;
         } else {
             rc = rodas_step(s, t_stop, &attempts);
             if (rc != LG_SOLVER_OK) return rc;

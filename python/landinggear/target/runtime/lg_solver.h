@@ -103,7 +103,7 @@ void lg_solver_clear_stats(lg_solver *s);
 void lg_solver_set_max_step(lg_solver *s, double h);
 /* Initial step after each reset (default <= 0: automatic estimate). */
 void lg_solver_set_initial_step(lg_solver *s, double h);
-/* Maximum number of step attempts per lg_solver_advance call (default 1e6). */
+/* Maximum number of step attempts per lg_solver_advance call (default 2e5). */
 void lg_solver_set_max_steps(lg_solver *s, long n);
 /* Per-state absolute tolerances (copied); overrides the scalar atol. */
 void lg_solver_set_atol_vector(lg_solver *s, const double *atol);
