@@ -48,3 +48,73 @@ def test_bad_volume(sim):
 def test_bad_orifice(sim):
     with pytest.raises(SimulationFailed, match=r"orifice: A must be > 0, got 0"):
         sim(H + "BadOrifice")
+
+
+def test_accumulator_polytropic_pressure(sim):
+    tr = sim(H + "AccumulatorCharge")
+    # 0.5 L into 1 L of gas precharged at 50 bar: p = p0*(V0/(V0 - dV))^n
+    assert tr.final("accumulator.p") == pytest.approx(5e6 * (1e-3 / 0.5e-3) ** 1.4, rel=1e-4)  # 131.95 bar
+    assert tr.final("accumulator.V_oil") == pytest.approx(5e-4, rel=1e-4)
+
+
+def test_line_time_constant(sim):
+    tr = sim(H + "LineFilling")
+    r = 128 * RHO * NU * 5 / (math.pi * 0.002**4)
+    c = math.pi * 0.002**2 / 4 * 5 / BETA
+    tau = r * c  # 1.5867 ms
+    for t in (0.5 * tau, tau, 2 * tau):
+        expected = 1e5 + 1e7 * (1 - math.exp(-t / tau))
+        assert tr.at("pressure.p", t) == pytest.approx(expected, rel=5e-3)
+    # 63.2 % of the step at t = tau
+    assert (tr.at("pressure.p", tau) - 1e5) / 1e7 == pytest.approx(1 - math.exp(-1), abs=3e-3)
+
+
+def test_relief_valve_cracking_and_hysteresis(sim):
+    tr = sim(H + "ReliefHysteresis")
+    t, x = tr.time, tr["relief.x"]
+    rising, falling = t < 1.0, t >= 1.0
+    t_crack = t[rising][np.argmax(x[rising] > 1e-3)]
+    t_full = t[rising][np.argmax(x[rising] > 0.999)]
+    t_unfull = t[falling][np.argmax(x[falling] < 0.999)]
+    t_reseat = t[falling][np.argmax(x[falling] < 1e-3)]
+    # dp = 2e7*t rising, 2e7*(2 - t) falling
+    assert 2e7 * t_crack == pytest.approx(1e7, rel=5e-3)            # cracks at 100 bar
+    assert 2e7 * t_full == pytest.approx(1.5e7, rel=5e-3)           # full open at 150 bar
+    assert 2e7 * (2 - t_unfull) == pytest.approx(1.3e7, rel=5e-3)   # starts closing at 130 bar
+    assert 2e7 * (2 - t_reseat) == pytest.approx(0.8e7, rel=5e-3)   # reseats at 80 bar
+    # full-open flow at dp = 200 bar
+    assert tr.at("relief.q", 1.0) == pytest.approx(0.7e-6 * math.sqrt(2 * 2e7 / RHO), rel=5e-3)
+
+
+def test_check_valve(sim):
+    tr = sim(H + "CheckValveFlow")
+    assert abs(tr.at("check.q", 0.5)) < 1e-9  # reverse: closed (leakage only)
+    assert tr.final("check.q") == pytest.approx(0.7e-6 * math.sqrt(2e6 / RHO), rel=3e-3)
+
+
+def test_servo_valve_spool_dynamics(sim):
+    tr = sim(H + "ServoValveStep")
+    zeta, wn = 0.3, 2 * math.pi * 50
+    x, t = tr["valve.x"], tr.time
+    i = int(np.argmax(x))
+    overshoot = math.exp(-zeta * math.pi / math.sqrt(1 - zeta**2))  # 37.23 %
+    t_peak = math.pi / (wn * math.sqrt(1 - zeta**2))                # 10.48 ms
+    assert x[i] == pytest.approx(0.5 * (1 + overshoot), rel=2e-3)
+    assert t[i] - 0.01 == pytest.approx(t_peak, abs=2e-4)
+    assert tr.final("valve.x") == pytest.approx(0.5, rel=1e-4)
+    # P->A at 100 bar through half the land area
+    assert tr.final("valve.q_PA") == pytest.approx(0.7 * 1e-6 * math.sqrt(2 * 1e7 / RHO), rel=2e-3)
+    assert tr.final("load.q") == pytest.approx(-tr.final("valve.q_PA"), rel=1e-6)
+
+
+@pytest.mark.parametrize("dp,x,force", [
+    (3e5, 0.0, 0.0),                                        # below preload/A = 5 bar: no motion
+    (5.25e5, (525 - 500) / 1e4, 0.0),                       # between 5 and 5.5 bar: in the gap
+    (1e6, None, (1000 - 500 - 1e4 * 0.005) / (1 + 1e4 / 1e7)),  # beyond the gap: 449.55 N
+])
+def test_actuator_preload_and_gap(sim, dp, x, force):
+    tr = sim(H + "ActuatorStatic", params={"dp": dp})
+    if x is not None:
+        assert tr.final("actuator.x") == pytest.approx(x, abs=2e-5)
+    assert tr.final("forceSensor.f") == pytest.approx(force, abs=0.05, rel=1e-3)
+    assert tr.final("actuator.p") == pytest.approx(101325 + dp, rel=1e-4)

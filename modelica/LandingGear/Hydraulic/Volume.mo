@@ -6,6 +6,8 @@ model Volume "Compressible oil volume with optional entrained air"
   parameter LandingGear.Units.PolytropicExponent n_air = 1.0 "polytropic exponent of the air bubbles (1 = isothermal)";
   parameter LandingGear.Units.AbsolutePressure p_atm = 101325 "pressure at which x_air is given";
   parameter LandingGear.Units.AbsolutePressure p_start = 101325 "initial pressure";
+  parameter Boolean fixInitialPressure = true "= false if the port pressure is imposed from outside (e.g. a pressure source connected directly)"
+    annotation (Evaluate=true, choices(checkBox=true));
   LandingGear.Interfaces.Hydraulic.PortA port "hydraulic port (any number of connections)"
     annotation (Placement(transformation(extent={{-10,-110},{10,-90}})));
   LandingGear.Units.Pressure p "pressure in the volume";
@@ -17,7 +19,9 @@ protected
 initial equation
   assert(V > 0, getInstanceName() + ": V must be > 0, got " + String(V));
   assert(x_air >= 0 and x_air < 1, getInstanceName() + ": x_air must be in [0, 1), got " + String(x_air));
-  p = p_start;
+  if fixInitialPressure then
+    p = p_start;
+  end if;
 equation
   port.p = p;
   q = port.q;

@@ -62,6 +62,117 @@ dp = beta*dV/V = 1.5e9*1e-6/1e-3 = 15 bar (pressure 1 bar to 16 bar).</p></html>
       Documentation(info="<html><p>Expected error: <code>orifice: A must be &gt; 0, got 0</code>.</p></html>"));
   end BadOrifice;
 
+  model AccumulatorCharge "Gas accumulator charged with a known oil volume"
+    extends LandingGear.Icons.TestCase;
+    LandingGear.Hydraulic.FlowSource pump(q=5e-4)
+      annotation (Placement(transformation(extent={{-60,-10},{-40,10}})));
+    LandingGear.Hydraulic.GasAccumulator accumulator(p_precharge=5e6, V_gas0=1e-3, n=1.4)
+      annotation (Placement(transformation(extent={{0,10},{20,30}})));
+  equation
+    connect(pump.port, accumulator.port) annotation (Line(points={{-40,0},{10,0},{10,10}}, color={0,0,255}));
+    annotation (experiment(StopTime=1, Interval=0.01),
+      Documentation(info="<html><p>Precharge 50 bar, V_gas0 = 1 L, n = 1.4, starting empty at the
+precharge pressure; 0.5 L of oil in 1 s halves the gas volume: p = 50 bar*2^1.4 = 131.95 bar.</p></html>"));
+  end AccumulatorCharge;
+
+  model LineFilling "Line closed at its end filled from a pressure step: time constant R*C"
+    extends LandingGear.Icons.TestCase;
+    LandingGear.Hydraulic.PressureSource supply(p=1.01e7)
+      annotation (Placement(transformation(extent={{-80,-10},{-60,10}})));
+    LandingGear.Hydraulic.Line line(L=5, D=0.002, useInertance=false, p_start=1e5)
+      annotation (Placement(transformation(extent={{-20,-10},{0,10}})));
+    LandingGear.Hydraulic.PressureSensor pressure
+      annotation (Placement(transformation(extent={{30,0},{50,20}})));
+  equation
+    connect(supply.port, line.port_a) annotation (Line(points={{-60,0},{-20,0}}, color={0,0,255}));
+    connect(line.port_b, pressure.port) annotation (Line(points={{0,0},{40,0}}, color={0,0,255}));
+    annotation (experiment(StopTime=0.02, Interval=0.0001),
+      Documentation(info="<html><p>L = 5 m, D = 2 mm: R = 128*rho*nu*L/(pi*D^4) = 1.5152e11 Pa.s/m3,
+C = pi*D^2/4*L/beta = 1.0472e-14 m3/Pa, tau = R*C = 1.5867 ms. Closed end: p(t) = 1e5 + 1e7*(1 - exp(-t/tau)).</p></html>"));
+  end LineFilling;
+
+  model ReliefHysteresis "Relief valve under a rising then falling pressure"
+    extends LandingGear.Icons.TestCase;
+    LandingGear.Hydraulic.PressureSource supply(useInput=true)
+      annotation (Placement(transformation(extent={{-80,-10},{-60,10}})));
+    LandingGear.Hydraulic.ReliefValve relief(p_crack=1e7, p_full=1.5e7, dp_hys=2e6, A_max=1e-6, T_valve=1e-4)
+      annotation (Placement(transformation(extent={{-20,-10},{0,10}})));
+    LandingGear.Hydraulic.Tank tank(p=1e5)
+      annotation (Placement(transformation(extent={{30,-30},{50,-10}})));
+  equation
+    supply.p_in = 1e5 + 2e7*(if time < 1 then time else 2 - time);
+    connect(supply.port, relief.port_a) annotation (Line(points={{-60,0},{-20,0}}, color={0,0,255}));
+    connect(relief.port_b, tank.port) annotation (Line(points={{0,0},{40,0},{40,-10}}, color={0,0,255}));
+    annotation (experiment(StopTime=2, Interval=0.001),
+      Documentation(info="<html><p>dp rises at 200 bar/s to 200 bar and falls back. Rising, the valve
+cracks at 100 bar (t = 0.5 s) and is fully open at 150 bar (t = 0.75 s); falling, it stays fully
+open down to 150 - 20 = 130 bar (t = 1.35 s) and reseats at 100 - 20 = 80 bar (t = 1.6 s).</p></html>"));
+  end ReliefHysteresis;
+
+  model CheckValveFlow "Check valve forward and reverse"
+    extends LandingGear.Icons.TestCase;
+    LandingGear.Hydraulic.PressureSource supply(useInput=true)
+      annotation (Placement(transformation(extent={{-80,-10},{-60,10}})));
+    LandingGear.Hydraulic.CheckValve check(A_max=1e-6, dp_crack=1e5, dp_open=3e5)
+      annotation (Placement(transformation(extent={{-20,-10},{0,10}})));
+    LandingGear.Hydraulic.Tank tank(p=1e5)
+      annotation (Placement(transformation(extent={{30,-30},{50,-10}})));
+  equation
+    supply.p_in = 1e5 + 1e6*(if time < 1 then -1 else 1);
+    connect(supply.port, check.port_a) annotation (Line(points={{-60,0},{-20,0}}, color={0,0,255}));
+    connect(check.port_b, tank.port) annotation (Line(points={{0,0},{40,0},{40,-10}}, color={0,0,255}));
+    annotation (experiment(StopTime=2, Interval=0.01),
+      Documentation(info="<html><p>Reverse 10 bar: closed, only leakage. Forward 10 bar (above
+dp_open = 3 bar): fully open, q = Cd*A_max*sqrt(2*1e6/rho) = 3.3955e-5 m3/s.</p></html>"));
+  end CheckValveFlow;
+
+  model ServoValveStep "Servo-valve spool step response and steady flow P->A"
+    extends LandingGear.Icons.TestCase;
+    LandingGear.Hydraulic.PressureSource supply(p=2.07e7)
+      annotation (Placement(transformation(extent={{-80,-50},{-60,-30}})));
+    LandingGear.Hydraulic.ServoValve3Way valve(A_max=2e-6, A_leak=0, f_n=50, zeta=0.3)
+      annotation (Placement(transformation(extent={{-20,-10},{0,10}})));
+    LandingGear.Hydraulic.PressureSource load(p=1.07e7)
+      annotation (Placement(transformation(extent={{40,30},{20,50}})));
+    LandingGear.Hydraulic.Tank tank(p=1e5)
+      annotation (Placement(transformation(extent={{20,-60},{40,-40}})));
+  equation
+    valve.u = if time < 0.01 then 0 else 0.5;
+    connect(supply.port, valve.port_P) annotation (Line(points={{-60,-40},{-16,-40},{-16,-10}}, color={0,0,255}));
+    connect(valve.port_T, tank.port) annotation (Line(points={{-4,-10},{-4,-30},{30,-30},{30,-40}}, color={0,0,255}));
+    connect(valve.port_A, load.port) annotation (Line(points={{-10,10},{-10,40},{20,40}}, color={0,0,255}));
+    annotation (experiment(StopTime=0.2, Interval=0.0001),
+      Documentation(info="<html><p>Step of the command to 0.5 at t = 0.01 s, f_n = 50 Hz, zeta = 0.3:
+overshoot exp(-zeta*pi/sqrt(1-zeta^2)) = 37.23 % (peak x = 0.6862) at t_p = pi/(w_n*sqrt(1-zeta^2)) =
+10.48 ms after the step. Then P->A at 100 bar through 0.5*A_max: q = 0.7*1e-6*sqrt(2*1e7/850) = 1.0738e-4 m3/s.</p></html>"));
+  end ServoValveStep;
+
+  model ActuatorStatic "Single-acting actuator: preload, gap, and force on a fixed load"
+    extends LandingGear.Icons.TestCase;
+    parameter LandingGear.Units.PressureDifference dp = 1e6 "chamber pressure above ambient";
+    LandingGear.Hydraulic.PressureSource supply(p=101325 + dp)
+      annotation (Placement(transformation(extent={{-80,-10},{-60,10}})));
+    LandingGear.Hydraulic.Orifice restrictor(A=1e-5)
+      annotation (Placement(transformation(extent={{-50,-10},{-30,10}})));
+    LandingGear.Hydraulic.SingleActingActuator actuator(A_p=1e-3, F_preload=500, k_spring=1e4, gap=0.005,
+      c_contact=1e7, m_piston=0.1, d_piston=200)
+      annotation (Placement(transformation(extent={{-20,-10},{0,10}})));
+    LandingGear.Mechanical.Translational.ForceSensor forceSensor
+      annotation (Placement(transformation(extent={{20,-10},{40,10}})));
+    LandingGear.Mechanical.Translational.Fixed wall
+      annotation (Placement(transformation(extent={{50,-10},{70,10}})));
+  equation
+    connect(supply.port, restrictor.port_a) annotation (Line(points={{-60,0},{-50,0}}, color={0,0,255}));
+    connect(restrictor.port_b, actuator.port) annotation (Line(points={{-30,0},{-26,0},{-26,-20},{-18,-20},{-18,-10}}, color={0,0,255}));
+    connect(actuator.flange, forceSensor.flange_a) annotation (Line(points={{0,0},{20,0}}, color={0,127,0}));
+    connect(forceSensor.flange_b, wall.flange) annotation (Line(points={{40,0},{60,0}}, color={0,127,0}));
+    annotation (experiment(StopTime=0.5, Interval=0.001),
+      Documentation(info="<html><p>A_p = 10 cm2, preload 500 N, spring 1e4 N/m, gap 5 mm. The piston
+moves when dp*A_p &gt; 500 N (dp &gt; 5 bar) and reaches the load at dp = (500 + 1e4*0.005)/A_p =
+5.5 bar. dp = 5.25 bar: x = (525 - 500)/1e4 = 2.5 mm, no load force. dp = 10 bar: the load gets
+F = (1000 - 500 - 50)/(1 + 1e4/1e7) = 449.55 N.</p></html>"));
+  end ActuatorStatic;
+
   annotation (Documentation(info="<html><p>Verification models of the hydraulic components,
 each checked by <code>tests/test_hydraulic.py</code> against a hand-worked number.</p></html>"));
 end Hydraulic;
