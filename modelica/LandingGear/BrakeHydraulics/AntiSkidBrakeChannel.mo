@@ -1,0 +1,127 @@
+within LandingGear.BrakeHydraulics;
+model AntiSkidBrakeChannel "One braked main wheel with its anti-skid loop: controller, servo valve, line, actuator, disc brake, heat sink, tyre (seed 001 Fig. 1-2)"
+  import LandingGear.Tyres.Friction;
+  // tyre and wheel
+  parameter Friction.FrictionLaw law = Friction.FrictionLaw.burckhardt "tyre-runway friction law" annotation (Dialog(group="Tyre"));
+  parameter Friction.RunwayCondition runway = Friction.RunwayCondition.dry "runway condition" annotation (Dialog(group="Tyre"));
+  parameter LandingGear.Units.Length R = 0.3 "rolling radius" annotation (Dialog(group="Tyre"));
+  parameter LandingGear.Units.Inertia J = 1.5 "wheel, tyre and rotor inertia" annotation (Dialog(group="Tyre"));
+  parameter Real muRoll = 0.02 "rolling friction factor" annotation (Dialog(group="Tyre"));
+  // controller
+  parameter LandingGear.Units.SlipRatio slipSetpoint = 0.14 "slip set point" annotation (Dialog(group="Anti-skid"));
+  parameter LandingGear.Units.Time pilotDelay = 1 "control starts this long after touchdown" annotation (Dialog(group="Anti-skid"));
+  parameter Real kp = 10 "controller gain" annotation (Dialog(group="Anti-skid"));
+  parameter Boolean withI = false "integral action" annotation (Dialog(group="Anti-skid"));
+  parameter LandingGear.Units.Time Ti = 1 "integral time" annotation (Dialog(group="Anti-skid"));
+  parameter LandingGear.Units.Time Td = 0 "derivative time" annotation (Dialog(group="Anti-skid"));
+  // servo valve and line
+  parameter LandingGear.Units.AngularFrequency wn = 2*3.14159265358979*50 "spool natural frequency" annotation (Dialog(group="Servo valve"));
+  parameter LandingGear.Units.DampingRatio zeta = 0.7 "spool damping ratio" annotation (Dialog(group="Servo valve"));
+  parameter LandingGear.Units.VolumeFlowRate qNom = 10/60000 "rated flow per land at dpNom" annotation (Dialog(group="Servo valve"));
+  parameter LandingGear.Units.PressureDifference dpNom = 7e6 "rated pressure drop" annotation (Dialog(group="Servo valve"));
+  parameter LandingGear.Units.HydraulicResistance RLine = 2e10 "actuator line resistance" annotation (Dialog(group="Servo valve"));
+  parameter LandingGear.Units.Volume VLine = 5e-5 "actuator line volume" annotation (Dialog(group="Servo valve"));
+  parameter LandingGear.Units.BulkModulus beta = 1.2e9 "effective bulk modulus" annotation (Dialog(group="Servo valve"));
+  // actuator
+  parameter LandingGear.Units.Area APiston = 7.5e-3 "total piston area" annotation (Dialog(group="Actuator"));
+  parameter LandingGear.Units.Volume V0 = 2e-5 "chamber dead volume" annotation (Dialog(group="Actuator"));
+  parameter LandingGear.Units.Mass mPiston = 1 "moving mass" annotation (Dialog(group="Actuator"));
+  parameter LandingGear.Units.TranslationalDampingConstant dPiston = 2e4 "piston damping" annotation (Dialog(group="Actuator"));
+  parameter LandingGear.Units.TranslationalSpringConstant kSpring = 2e5 "return-spring rate" annotation (Dialog(group="Actuator"));
+  parameter LandingGear.Units.Force F0 = 2000 "return-spring preload" annotation (Dialog(group="Actuator"));
+  parameter LandingGear.Units.Length gap = 1e-3 "running clearance" annotation (Dialog(group="Actuator"));
+  parameter LandingGear.Units.TranslationalSpringConstant kContact = 5e7 "disc-stack stiffness" annotation (Dialog(group="Actuator"));
+  // brake and heat sink
+  parameter Integer nFaces = 4 "friction faces" annotation (Dialog(group="Brake"));
+  parameter LandingGear.Units.Length rMean = 0.1 "mean friction radius" annotation (Dialog(group="Brake"));
+  parameter LandingGear.Units.FrictionCoefficient muDisc = 0.3 "disc friction coefficient at T_ref" annotation (Dialog(group="Brake"));
+  parameter Real fade(unit="1/K") = 0 "relative friction fade per kelvin" annotation (Dialog(group="Brake"));
+  parameter LandingGear.Units.Mass mSink = 20 "heat-sink mass" annotation (Dialog(group="Brake"));
+  parameter LandingGear.Units.SpecificHeatCapacity cv = 460 "heat-sink specific heat" annotation (Dialog(group="Brake"));
+  parameter LandingGear.Units.CoefficientOfHeatTransfer H = 50 "convection coefficient" annotation (Dialog(group="Brake"));
+  parameter LandingGear.Units.Area ADisc = 0.3 "disc surface area" annotation (Dialog(group="Brake"));
+  parameter LandingGear.Units.Emissivity eps = 0.6 "emissivity" annotation (Dialog(group="Brake"));
+  parameter LandingGear.Units.Temperature T_amb = 288.15 "ambient and initial disc temperature" annotation (Dialog(group="Brake"));
+
+  LandingGear.Interfaces.Hydraulic.PortA port_P "supply of the hydraulic system"
+    annotation (Placement(transformation(extent={{-110,-70},{-90,-50}})));
+  LandingGear.Interfaces.Hydraulic.PortA port_T "return of the hydraulic system"
+    annotation (Placement(transformation(extent={{-110,-100},{-90,-80}})));
+  LandingGear.Interfaces.Translational.Flange_b axle "wheel axle (to the aircraft)"
+    annotation (Placement(transformation(extent={{90,-10},{110,10}})));
+  LandingGear.Interfaces.Signals.RealInput N(unit="N") "normal force on the tyre"
+    annotation (Placement(transformation(extent={{-140,40},{-100,80}})));
+  LandingGear.Interfaces.Signals.RealOutput slip "slip ratio of the wheel"
+    annotation (Placement(transformation(extent={{100,70},{120,90}})));
+  LandingGear.Interfaces.Signals.RealOutput wheelSpeed(unit="m/s") "wheel circumferential speed"
+    annotation (Placement(transformation(extent={{100,50},{120,70}})));
+  LandingGear.Interfaces.Signals.RealOutput pressure(unit="Pa") "brake (line) pressure at the actuator"
+    annotation (Placement(transformation(extent={{100,30},{120,50}})));
+  LandingGear.Interfaces.Signals.RealOutput discTemperature(unit="K") "disc temperature"
+    annotation (Placement(transformation(extent={{100,-50},{120,-30}})));
+  LandingGear.Interfaces.Signals.BooleanOutput active "anti-skid control active"
+    annotation (Placement(transformation(extent={{100,-90},{120,-70}})));
+
+  LandingGear.Controllers.AntiSkid.SlipController controller(slipSetpoint=slipSetpoint,
+    pilotDelay=pilotDelay, kp=kp, withI=withI, Ti=Ti, Td=Td) "anti-skid controller"
+    annotation (Placement(transformation(extent={{-80,60},{-60,80}})));
+  LandingGear.BrakeHydraulics.BrakeServoValve valve(wn=wn, zeta=zeta, qNom=qNom, dpNom=dpNom) "3-way servo valve"
+    annotation (Placement(transformation(extent={{-60,-20},{-40,0}})));
+  LandingGear.BrakeHydraulics.BrakeLine line(R=RLine, V=VLine, beta=beta) "actuator line"
+    annotation (Placement(transformation(extent={{-40,20},{-20,40}})));
+  LandingGear.BrakeHydraulics.BrakeActuator actuator(A=APiston, V0=V0, beta=beta, m=mPiston, d=dPiston,
+    kSpring=kSpring, F0=F0, gap=gap, kContact=kContact) "brake pistons"
+    annotation (Placement(transformation(extent={{-10,20},{10,40}})));
+  LandingGear.Brakes.ForceDiscBrake brake(nFaces=nFaces, rMean=rMean, muDisc=muDisc, fade=fade, T_ref=T_amb) "disc brake"
+    annotation (Placement(transformation(extent={{30,-10},{50,10}})));
+  LandingGear.Brakes.HeatSink heatSink(m=mSink, cv=cv, H=H, ADisc=ADisc, eps=eps, T_amb=T_amb, T_start=T_amb) "disc stack heat sink"
+    annotation (Placement(transformation(extent={{30,-50},{50,-30}})));
+  LandingGear.Mechanical.Rotational.Fixed stator "stator discs keyed to the axle"
+    annotation (Placement(transformation(extent={{60,-10},{80,10}})));
+  LandingGear.Tyres.WheelContact wheel(law=law, runway=runway, R=R, J=J, muRoll=muRoll) "tyre on the runway"
+    annotation (Placement(transformation(extent={{0,-10},{20,10}})));
+equation
+  connect(port_P, valve.port_P) annotation (Line(points={{-100,-60},{-56,-60},{-56,-20}}, color={0,0,255}));
+  connect(port_T, valve.port_T) annotation (Line(points={{-100,-90},{-44,-90},{-44,-20}}, color={0,0,255}));
+  connect(valve.port_A, line.port_a) annotation (Line(points={{-50,0},{-50,30},{-40,30}}, color={0,0,255}));
+  connect(line.port_b, actuator.port) annotation (Line(points={{-20,30},{-10,30}}, color={0,0,255}));
+  connect(controller.y, valve.u) annotation (Line(points={{-59,70},{-70,70},{-70,-10},{-62,-10}}, color={0,0,127}));
+  connect(wheel.slip, controller.slip) annotation (Line(points={{21,-6},{26,-6},{26,90},{-90,90},{-90,70},{-82,70}}, color={0,0,127}));
+  connect(actuator.fClamp, brake.fClamp) annotation (Line(points={{11,30},{40,30},{40,12}}, color={0,0,127}));
+  connect(wheel.flange, brake.flange_a) annotation (Line(points={{10,0},{30,0}}, color={0,0,0}));
+  connect(brake.flange_b, stator.flange) annotation (Line(points={{50,0},{80,0}}, color={0,0,0}));
+  connect(brake.heatPort, heatSink.port) annotation (Line(points={{40,-10},{40,-30}}, color={191,0,0}));
+  connect(wheel.axle, axle) annotation (Line(points={{20,6},{24,6},{24,-20},{100,-20},{100,0}}, color={0,127,0}));
+  connect(N, wheel.N) annotation (Line(points={{-120,60},{-96,60},{-96,-30},{10,-30},{10,-12}}, color={0,0,127}));
+  connect(wheel.slip, slip) annotation (Line(points={{21,-6},{90,-6},{90,80},{110,80}}, color={0,0,127}));
+  connect(wheel.wheelSpeed, wheelSpeed) annotation (Line(points={{21,-2},{88,-2},{88,60},{110,60}}, color={0,0,127}));
+  connect(actuator.pressure, pressure) annotation (Line(points={{11,24},{86,24},{86,40},{110,40}}, color={0,0,127}));
+  connect(heatSink.T, discTemperature) annotation (Line(points={{51,-40},{110,-40}}, color={0,0,127}));
+  connect(controller.active, active) annotation (Line(points={{-59,64},{-54,64},{-54,-80},{110,-80}}, color={255,0,255}));
+  annotation (Icon(coordinateSystem(preserveAspectRatio=true, extent={{-100,-100},{100,100}}),
+    graphics={Rectangle(extent={{-100,100},{100,-100}}, lineColor={0,0,0}, fillColor={245,245,245}, fillPattern=FillPattern.Solid),
+      Ellipse(extent={{10,50},{90,-30}}, lineColor={0,0,0}, fillColor={64,64,64}, fillPattern=FillPattern.Solid),
+      Ellipse(extent={{34,26},{66,-6}}, lineColor={0,0,0}, fillColor={255,128,0}, fillPattern=FillPattern.Solid),
+      Rectangle(extent={{-80,30},{-30,-10}}, lineColor={0,0,0}, fillColor={255,255,255}, fillPattern=FillPattern.Solid),
+      Line(points={{-30,10},{34,10}}, color={0,0,255}),
+      Line(points={{-90,-60},{-60,-60},{-60,-10}}, color={0,0,255}),
+      Line(points={{-90,-90},{-50,-90},{-50,-10}}, color={0,0,255}),
+      Text(extent={{-80,80},{0,40}}, textString="ABS", textColor={0,0,127}),
+      Text(extent={{-150,140},{150,105}}, textString="%name", textColor={0,0,255})}),
+    Documentation(info="<html>
+<p>The \"wheel and braking system\" subgroup of seed 001 &sect;2 (repeated once per main wheel):</p>
+<ul>
+<li><a href=\"modelica://LandingGear.Controllers.AntiSkid.SlipController\">SlipController</a>: slip
+set-point control starting <code>pilotDelay</code> (1&nbsp;s) after touchdown;</li>
+<li><a href=\"modelica://LandingGear.BrakeHydraulics.BrakeServoValve\">BrakeServoValve</a> between the
+supply and return of its hydraulic system, and the actuator
+<a href=\"modelica://LandingGear.BrakeHydraulics.BrakeLine\">BrakeLine</a>;</li>
+<li><a href=\"modelica://LandingGear.BrakeHydraulics.BrakeActuator\">BrakeActuator</a> with return
+spring and 1&nbsp;mm gap, whose contact force clamps the
+<a href=\"modelica://LandingGear.Brakes.ForceDiscBrake\">ForceDiscBrake</a> (temperature-dependent
+friction, heat into the <a href=\"modelica://LandingGear.Brakes.HeatSink\">HeatSink</a>);</li>
+<li><a href=\"modelica://LandingGear.Tyres.WheelContact\">WheelContact</a>: wheel inertia and
+tyre-runway friction versus slip, axle connected to the aircraft.</li>
+</ul>
+</html>"));
+end AntiSkidBrakeChannel;

@@ -1,0 +1,37 @@
+within LandingGear.BrakeHydraulics;
+model BrakeLine "Hydraulic brake line: laminar pressure loss and oil compressibility (seed 001 §4 R/C, seed 002 eq. 20)"
+  LandingGear.Interfaces.Hydraulic.PortA port_a "inlet" annotation (Placement(transformation(extent={{-110,-10},{-90,10}})));
+  LandingGear.Interfaces.Hydraulic.PortB port_b "outlet" annotation (Placement(transformation(extent={{90,-10},{110,10}})));
+  parameter LandingGear.Units.HydraulicResistance R = 2e10 "total laminar resistance of the line (> 0)";
+  parameter LandingGear.Units.Volume V = 5e-5 "oil volume of the line (> 0)";
+  parameter LandingGear.Units.BulkModulus beta = 1.2e9 "effective bulk modulus of oil and hose (> 0)";
+  parameter LandingGear.Units.Pressure p_start = 101325 "initial line pressure";
+  LandingGear.Units.Pressure pm(start=p_start, fixed=true) "pressure in the middle of the line";
+  LandingGear.Units.VolumeFlowRate q "flow into port_a";
+  LandingGear.Units.VolumeFlowRate q_b "flow out of port_b";
+  Real Tu(unit="s") "time constant R*V/beta (seed 002 eq. 20 T_u, line to a fixed pressure)";
+initial equation
+  assert(R > 0, getInstanceName() + ": R must be > 0, got " + String(R));
+  assert(V > 0, getInstanceName() + ": V must be > 0, got " + String(V));
+  assert(beta > 0, getInstanceName() + ": beta must be > 0, got " + String(beta));
+equation
+  port_a.q = q;
+  q = 2*(port_a.p - pm)/R;
+  q_b = 2*(pm - port_b.p)/R;
+  port_b.q = -q_b;
+  V/beta*der(pm) = q - q_b;
+  Tu = R*V/beta;
+  annotation (Icon(coordinateSystem(preserveAspectRatio=true, extent={{-100,-100},{100,100}}),
+    graphics={Rectangle(extent={{-90,20},{90,-20}}, lineColor={0,0,255}, fillColor={170,213,255}, fillPattern=FillPattern.Solid),
+      Line(points={{-60,0},{-40,10},{-20,-10},{0,10},{20,-10},{40,10},{60,0}}, color={0,0,255}),
+      Text(extent={{-150,70},{150,30}}, textString="%name", textColor={0,0,255})}),
+    Documentation(info="<html>
+<p>A brake line (supply, return or actuator line of seed 001 &sect;4: resistances R2, R3, R8 and
+capacitances C, C6, C7) as a symmetric pi of two laminar halves and one compressible volume:</p>
+<pre>  q_a = 2*(p_a - p_m)/R,   q_b = 2*(p_m - p_b)/R
+  V/beta*der(p_m) = q_a - q_b</pre>
+<p>Between a pressure source and a closed end this is the first-order lag of seed 002 eq. 20,
+G2 = Ku/(Tu*s + 1), with Ku = 1 and Tu = (R/2)*V/beta. Two lines or a line and a volume can be
+connected directly (the ports carry no state).</p>
+</html>"));
+end BrakeLine;

@@ -1,0 +1,76 @@
+within LandingGear.Controllers;
+package AntiSkid "Slip-ratio anti-skid controllers (seed 001, seed 000 fig. 5.21)"
+  extends LandingGear.Icons.Package;
+
+  block SlipController "Slip-ratio PID anti-skid controller with pilot-reaction delay (seed 001 §2-§4, seed 000 fig. 5.21)"
+    extends LandingGear.Interfaces.Signals.Block;
+    parameter LandingGear.Units.SlipRatio slipSetpoint = 0.14 "slip-ratio set point (0 < . < 1)";
+    parameter LandingGear.Units.Time tTouchdown = 0 "time of touchdown";
+    parameter LandingGear.Units.Time pilotDelay = 1 "pilot reaction time: control starts pilotDelay after touchdown (>= 0)";
+    parameter Real kp = 10 "proportional gain: valve command per unit slip error (> 0)";
+    parameter Boolean withI = false "= true: integral action" annotation (Evaluate=true, choices(checkBox=true));
+    parameter LandingGear.Units.Time Ti = 1 "integral time (withI)" annotation (Dialog(enable=withI));
+    parameter LandingGear.Units.Time Td = 0 "derivative time (0: no derivative action)";
+    parameter Real uOff = -1 "valve command before the control starts (-1: brakes vented to return)";
+    parameter Real uMax = 1 "command limit (servo-valve full opening)";
+    LandingGear.Interfaces.Signals.RealInput slip "measured slip ratio of the wheel"
+      annotation (Placement(transformation(extent={{-140,-20},{-100,20}})));
+    LandingGear.Interfaces.Signals.RealOutput y "servo-valve command, -uMax .. uMax"
+      annotation (Placement(transformation(extent={{100,-10},{120,10}})));
+    LandingGear.Interfaces.Signals.BooleanOutput active "true while the anti-skid control acts"
+      annotation (Placement(transformation(extent={{100,-70},{120,-50}})));
+    parameter Real Nd = 10 "derivative filter: time constant Td/Nd (> 0)";
+    LandingGear.Units.SlipRatio slipError "slipSetpoint - slip while active, else 0";
+    Real I(start=0, fixed=true) "integral part (slip units)";
+    Real D "derivative part (slip units)";
+    Real yUnlimited "kp*(slipError + I + D) before the limit";
+  protected
+    Real xD(start=0, fixed=true) "state of the derivative filter (follows the slip)";
+  initial equation
+    assert(slipSetpoint > 0 and slipSetpoint < 1, getInstanceName() + ": slipSetpoint must be in (0, 1), got " + String(slipSetpoint));
+    assert(pilotDelay >= 0, getInstanceName() + ": pilotDelay must be >= 0, got " + String(pilotDelay));
+    assert(kp > 0, getInstanceName() + ": kp must be > 0, got " + String(kp));
+    assert(not withI or Ti > 0, getInstanceName() + ": Ti must be > 0, got " + String(Ti));
+    assert(Td >= 0, getInstanceName() + ": Td must be >= 0, got " + String(Td));
+    assert(Nd > 0, getInstanceName() + ": Nd must be > 0, got " + String(Nd));
+  equation
+    active = time >= tTouchdown + pilotDelay;
+    slipError = if active then slipSetpoint - slip else 0;
+    if Td > 0 then
+      der(xD) = (slip - xD)*Nd/Td;
+      D = if active then -Nd*(slip - xD) else 0;
+    else
+      der(xD) = 0;
+      D = 0;
+    end if;
+    yUnlimited = kp*(slipError + I + D);
+    der(I) = if withI and active then (slipError + (y - yUnlimited)/kp)/Ti else 0;
+    y = if active then min(max(yUnlimited, -uMax), uMax) else uOff;
+    annotation (Icon(coordinateSystem(preserveAspectRatio=true, extent={{-100,-100},{100,100}}),
+      graphics={Line(points={{-80,-60},{-60,-60},{-40,40},{-20,10},{0,25},{20,18},{80,20}}, color={0,0,127}, thickness=0.5),
+        Line(points={{-80,20},{80,20}}, color={255,0,0}, pattern=LinePattern.Dash),
+        Text(extent={{-90,90},{90,50}}, textString="slip PID", textColor={0,0,0}),
+        Text(extent={{-90,-70},{90,-95}}, textString="set %slipSetpoint", textColor={0,0,0})}),
+      Documentation(info="<html>
+<p>Anti-skid slip controller of seed 001: \"a proportional controller, which activates the servo
+valve based on the error signal between the system slip and the set point after one second of
+waiting, corresponding to the pilot's reaction time\" (&sect;2), a PID in the bond-graph version
+(&sect;4); the block diagram is seed 000 fig. 5.21 (SR, kp, kd, ki, I_abs).</p>
+<pre>  active = time &ge; tTouchdown + pilotDelay
+  e      = slipSetpoint - slip                  (while active, else 0)
+  y      = kp*(e + I + D) limited to &plusmn;uMax   (while active),   y = uOff before
+  der(I) = (e + (y - y_unlimited)/kp)/Ti        (withI)
+  D      = -Td*s/(1 + s*Td/Nd)*slip             (Td &gt; 0)</pre>
+<p>A positive command opens the servo valve to the supply (more brake pressure, more slip), a
+negative command vents the brake to return. Because the valve integrates its flow into the
+brake volume, the proportional controller already has integral action on the pressure; the
+integral part (with back-calculation anti-windup) and the derivative part (on the measured slip,
+filtered with Td/Nd) are optional (<code>withI</code>, <code>Td</code>). Before activation the error is
+held at zero, so the controller starts from rest. (The equations are written out here rather than
+instantiating <code>Control.PID</code>: with the PID block inside the wheel loop rumoca 0.10.2 failed
+to initialise the model.)</p>
+</html>"));
+  end SlipController;
+
+  annotation (Documentation(info="<html><p>Slip-ratio anti-skid control (seed 001, seed 000 &sect;5.16).</p></html>"));
+end AntiSkid;

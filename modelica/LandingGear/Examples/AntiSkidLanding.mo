@@ -1,0 +1,168 @@
+within LandingGear.Examples;
+model AntiSkidLanding "Seed 001: anti-skid landing run of a 13.5 t business jet, four braked wheels, two hydraulic systems"
+  extends LandingGear.Icons.Example;
+  import LandingGear.Tyres.Friction;
+  parameter LandingGear.Units.Mass aircraftMass = 13500 "landing mass (seed 001: 13,500 kg; MTOW 17,400 kg)";
+  parameter LandingGear.Units.SlipRatio slipSetpoint = 0.14 "anti-skid slip set point (seed 001 §3.1: 0.14)";
+  parameter Friction.RunwayCondition runway = Friction.RunwayCondition.dry "runway condition (dry, wet, snow, ice)";
+  parameter Integer failedSystem = 0 "failed hydraulic system: 0 none, 1 (inner wheels) or 2 (outer wheels)";
+  parameter LandingGear.Units.Pressure supplyPressure = 2.07e7 "hydraulic supply pressure (3000 psi)";
+  parameter LandingGear.Units.Velocity touchdownSpeed = 61.7 "ground speed at touchdown";
+  parameter LandingGear.Units.Velocity stopSpeed = 15/3.6 "stop condition (seed 001: 15 km/h)";
+  parameter Friction.FrictionLaw law = Friction.FrictionLaw.burckhardt "tyre-runway friction law (seed 001: Burckhardt)";
+  parameter AntiSkidData data "open parameters (see AntiSkidData)"
+    annotation (Placement(transformation(extent={{-90,70},{-70,90}})));
+
+  output LandingGear.Units.Time stopTime "time from touchdown to 15 km/h";
+  output LandingGear.Units.Distance stopDistance "distance from touchdown to 15 km/h";
+  output LandingGear.Units.Velocity finalSpeed "aircraft speed at the end of the run";
+  output LandingGear.Units.Pressure linePressureMax "highest brake line pressure of the four brakes";
+  output LandingGear.Units.Temperature discTemperatureMax "highest disc temperature of the four brakes";
+  output LandingGear.Units.SlipRatio slipMean "mean slip of the four wheels while controlled";
+  output LandingGear.Units.Velocity aircraftSpeed "aircraft ground speed";
+  output LandingGear.Units.Velocity wheelSpeed "circumferential speed of the left inner wheel";
+  output LandingGear.Units.SlipRatio slip "slip ratio of the left inner wheel";
+  output LandingGear.Units.Pressure linePressure "brake line pressure of the left inner wheel";
+  output LandingGear.Units.Temperature discTemperature "disc temperature of the left inner wheel";
+  output LandingGear.Units.Acceleration deceleration "aircraft deceleration";
+
+  LandingGear.Airframe.Longitudinal.LongitudinalAircraft aircraft(M=aircraftMass, v_start=touchdownSpeed,
+    S=data.wingArea, CL=data.CL, CD=data.CD, rho=data.rho, nWheels=4, vStop=stopSpeed) "aircraft mass, lift and drag (seed 001 eq. 3-5)"
+    annotation (Placement(transformation(extent={{60,-10},{80,10}})));
+  LandingGear.Hydraulic.PressureSource supply1(p=if failedSystem == 1 then data.pReturn else supplyPressure)
+    "hydraulic system 1 (inner wheels)"
+    annotation (Placement(transformation(extent={{-100,30},{-80,50}})));
+  LandingGear.Hydraulic.PressureSource supply2(p=if failedSystem == 2 then data.pReturn else supplyPressure)
+    "hydraulic system 2 (outer wheels)"
+    annotation (Placement(transformation(extent={{-100,-50},{-80,-30}})));
+  LandingGear.Hydraulic.Tank tank1(p=data.pReturn) "return of system 1"
+    annotation (Placement(transformation(extent={{-100,0},{-80,20}})));
+  LandingGear.Hydraulic.Tank tank2(p=data.pReturn) "return of system 2"
+    annotation (Placement(transformation(extent={{-100,-80},{-80,-60}})));
+  LandingGear.BrakeHydraulics.BrakeLine supplyLine1(R=data.RSupply, V=data.VSupply, beta=data.beta, p_start=supply1.p) "supply line 1"
+    annotation (Placement(transformation(extent={{-70,30},{-50,50}})));
+  LandingGear.BrakeHydraulics.BrakeLine supplyLine2(R=data.RSupply, V=data.VSupply, beta=data.beta, p_start=supply2.p) "supply line 2"
+    annotation (Placement(transformation(extent={{-70,-50},{-50,-30}})));
+  LandingGear.BrakeHydraulics.BrakeLine returnLine1(R=data.RSupply, V=data.VSupply, beta=data.beta, p_start=data.pReturn) "return line 1"
+    annotation (Placement(transformation(extent={{-50,10},{-70,30}})));
+  LandingGear.BrakeHydraulics.BrakeLine returnLine2(R=data.RSupply, V=data.VSupply, beta=data.beta, p_start=data.pReturn) "return line 2"
+    annotation (Placement(transformation(extent={{-50,-70},{-70,-50}})));
+  LandingGear.BrakeHydraulics.AntiSkidBrakeChannel innerLeft(law=law, runway=runway, R=data.R, J=data.J, muRoll=data.muRoll,
+    slipSetpoint=slipSetpoint, kp=data.kp, withI=data.withI, Ti=data.Ti, Td=data.Td, wn=data.wn, zeta=data.zeta,
+    qNom=data.qNom, dpNom=data.dpNom, RLine=data.RLine, VLine=data.VLine, beta=data.beta, APiston=data.APiston,
+    V0=data.V0, mPiston=data.mPiston, dPiston=data.dPiston, kSpring=data.kSpring, F0=data.F0, gap=data.gap,
+    kContact=data.kContact, nFaces=data.nFaces, rMean=data.rMean, muDisc=data.muDisc, fade=data.fade,
+    mSink=data.mSink, cv=data.cv, H=data.H, ADisc=data.ADisc, eps=data.eps, T_amb=data.T_amb) "left inner wheel (system 1)"
+    annotation (Placement(transformation(extent={{-20,40},{0,60}})));
+  LandingGear.BrakeHydraulics.AntiSkidBrakeChannel innerRight(law=law, runway=runway, R=data.R, J=data.J, muRoll=data.muRoll,
+    slipSetpoint=slipSetpoint, kp=data.kp, withI=data.withI, Ti=data.Ti, Td=data.Td, wn=data.wn, zeta=data.zeta,
+    qNom=data.qNom, dpNom=data.dpNom, RLine=data.RLine, VLine=data.VLine, beta=data.beta, APiston=data.APiston,
+    V0=data.V0, mPiston=data.mPiston, dPiston=data.dPiston, kSpring=data.kSpring, F0=data.F0, gap=data.gap,
+    kContact=data.kContact, nFaces=data.nFaces, rMean=data.rMean, muDisc=data.muDisc, fade=data.fade,
+    mSink=data.mSink, cv=data.cv, H=data.H, ADisc=data.ADisc, eps=data.eps, T_amb=data.T_amb) "right inner wheel (system 1)"
+    annotation (Placement(transformation(extent={{-20,10},{0,30}})));
+  LandingGear.BrakeHydraulics.AntiSkidBrakeChannel outerLeft(law=law, runway=runway, R=data.R, J=data.J, muRoll=data.muRoll,
+    slipSetpoint=slipSetpoint, kp=data.kp, withI=data.withI, Ti=data.Ti, Td=data.Td, wn=data.wn, zeta=data.zeta,
+    qNom=data.qNom, dpNom=data.dpNom, RLine=data.RLine, VLine=data.VLine, beta=data.beta, APiston=data.APiston,
+    V0=data.V0, mPiston=data.mPiston, dPiston=data.dPiston, kSpring=data.kSpring, F0=data.F0, gap=data.gap,
+    kContact=data.kContact, nFaces=data.nFaces, rMean=data.rMean, muDisc=data.muDisc, fade=data.fade,
+    mSink=data.mSink, cv=data.cv, H=data.H, ADisc=data.ADisc, eps=data.eps, T_amb=data.T_amb) "left outer wheel (system 2)"
+    annotation (Placement(transformation(extent={{-20,-30},{0,-10}})));
+  LandingGear.BrakeHydraulics.AntiSkidBrakeChannel outerRight(law=law, runway=runway, R=data.R, J=data.J, muRoll=data.muRoll,
+    slipSetpoint=slipSetpoint, kp=data.kp, withI=data.withI, Ti=data.Ti, Td=data.Td, wn=data.wn, zeta=data.zeta,
+    qNom=data.qNom, dpNom=data.dpNom, RLine=data.RLine, VLine=data.VLine, beta=data.beta, APiston=data.APiston,
+    V0=data.V0, mPiston=data.mPiston, dPiston=data.dPiston, kSpring=data.kSpring, F0=data.F0, gap=data.gap,
+    kContact=data.kContact, nFaces=data.nFaces, rMean=data.rMean, muDisc=data.muDisc, fade=data.fade,
+    mSink=data.mSink, cv=data.cv, H=data.H, ADisc=data.ADisc, eps=data.eps, T_amb=data.T_amb) "right outer wheel (system 2)"
+    annotation (Placement(transformation(extent={{-20,-60},{0,-40}})));
+  LandingGear.Units.Time tRun(start=0, fixed=true) "time run while above the stop speed";
+  LandingGear.Units.Distance sRun(start=0, fixed=true) "distance run while above the stop speed";
+  Real slipIntegral(start=0, fixed=true, unit="s") "time integral of the mean slip while controlled";
+  LandingGear.Units.Time tControlled(start=0, fixed=true) "time under anti-skid control";
+  LandingGear.Units.Pressure pTrackMax(start=data.pReturn, fixed=true) "running maximum of the line pressures";
+  LandingGear.Units.Temperature TTrackMax(start=data.T_amb, fixed=true) "running maximum of the disc temperatures";
+  LandingGear.Units.Pressure pMaxNow "largest of the four line pressures now";
+  LandingGear.Units.Temperature TMaxNow "largest of the four disc temperatures now";
+  Boolean running "aircraft still above the stop speed";
+protected
+  parameter LandingGear.Units.Time tTrack = 1e-3 "time constant of the running-maximum trackers";
+initial equation
+  assert(failedSystem >= 0 and failedSystem <= 2, getInstanceName() + ": failedSystem must be 0, 1 or 2, got " + String(failedSystem));
+  assert(aircraftMass > 0, getInstanceName() + ": aircraftMass must be > 0, got " + String(aircraftMass));
+  assert(touchdownSpeed > stopSpeed, getInstanceName() + ": touchdownSpeed must be > stopSpeed, got " + String(touchdownSpeed));
+equation
+  connect(supply1.port, supplyLine1.port_a) annotation (Line(points={{-80,40},{-70,40}}, color={0,0,255}));
+  connect(supply2.port, supplyLine2.port_a) annotation (Line(points={{-80,-40},{-70,-40}}, color={0,0,255}));
+  connect(returnLine1.port_b, tank1.port) annotation (Line(points={{-70,20},{-90,20}}, color={0,0,255}));
+  connect(returnLine2.port_b, tank2.port) annotation (Line(points={{-70,-60},{-90,-60}}, color={0,0,255}));
+  connect(supplyLine1.port_b, innerLeft.port_P) annotation (Line(points={{-50,40},{-30,40},{-30,44},{-20,44}}, color={0,0,255}));
+  connect(supplyLine1.port_b, innerRight.port_P) annotation (Line(points={{-50,40},{-30,40},{-30,14},{-20,14}}, color={0,0,255}));
+  connect(returnLine1.port_a, innerLeft.port_T) annotation (Line(points={{-50,20},{-34,20},{-34,41},{-20,41}}, color={0,0,255}));
+  connect(returnLine1.port_a, innerRight.port_T) annotation (Line(points={{-50,20},{-34,20},{-34,11},{-20,11}}, color={0,0,255}));
+  connect(supplyLine2.port_b, outerLeft.port_P) annotation (Line(points={{-50,-40},{-30,-40},{-30,-26},{-20,-26}}, color={0,0,255}));
+  connect(supplyLine2.port_b, outerRight.port_P) annotation (Line(points={{-50,-40},{-30,-40},{-30,-56},{-20,-56}}, color={0,0,255}));
+  connect(returnLine2.port_a, outerLeft.port_T) annotation (Line(points={{-50,-60},{-36,-60},{-36,-29},{-20,-29}}, color={0,0,255}));
+  connect(returnLine2.port_a, outerRight.port_T) annotation (Line(points={{-50,-60},{-36,-60},{-36,-59},{-20,-59}}, color={0,0,255}));
+  connect(innerLeft.axle, aircraft.flange) annotation (Line(points={{0,50},{40,50},{40,0},{60,0}}, color={0,127,0}));
+  connect(innerRight.axle, aircraft.flange) annotation (Line(points={{0,20},{40,20},{40,0},{60,0}}, color={0,127,0}));
+  connect(outerLeft.axle, aircraft.flange) annotation (Line(points={{0,-20},{40,-20},{40,0},{60,0}}, color={0,127,0}));
+  connect(outerRight.axle, aircraft.flange) annotation (Line(points={{0,-50},{40,-50},{40,0},{60,0}}, color={0,127,0}));
+  connect(aircraft.normalForce, innerLeft.N) annotation (Line(points={{81,6},{90,6},{90,90},{-30,90},{-30,56},{-22,56}}, color={0,0,127}));
+  connect(aircraft.normalForce, innerRight.N) annotation (Line(points={{81,6},{90,6},{90,90},{-30,90},{-30,26},{-22,26}}, color={0,0,127}));
+  connect(aircraft.normalForce, outerLeft.N) annotation (Line(points={{81,6},{90,6},{90,90},{-30,90},{-30,-14},{-22,-14}}, color={0,0,127}));
+  connect(aircraft.normalForce, outerRight.N) annotation (Line(points={{81,6},{90,6},{90,90},{-30,90},{-30,-44},{-22,-44}}, color={0,0,127}));
+  running = aircraft.v > stopSpeed;
+  der(tRun) = if running then 1 else 0;
+  der(sRun) = if running then aircraft.v else 0;
+  der(slipIntegral) = if running and innerLeft.active then (innerLeft.slip + innerRight.slip + outerLeft.slip + outerRight.slip)/4 else 0;
+  der(tControlled) = if running and innerLeft.active then 1 else 0;
+  pMaxNow = max(max(innerLeft.pressure, innerRight.pressure), max(outerLeft.pressure, outerRight.pressure));
+  TMaxNow = max(max(innerLeft.discTemperature, innerRight.discTemperature), max(outerLeft.discTemperature, outerRight.discTemperature));
+  der(pTrackMax) = noEvent(if pMaxNow > pTrackMax then (pMaxNow - pTrackMax)/tTrack else 0);
+  der(TTrackMax) = noEvent(if TMaxNow > TTrackMax then (TMaxNow - TTrackMax)/tTrack else 0);
+  stopTime = tRun;
+  stopDistance = sRun;
+  finalSpeed = aircraft.v;
+  linePressureMax = pTrackMax;
+  discTemperatureMax = TTrackMax;
+  slipMean = slipIntegral/noEvent(max(tControlled, 1e-6));
+  aircraftSpeed = aircraft.v;
+  wheelSpeed = innerLeft.wheelSpeed;
+  slip = innerLeft.slip;
+  linePressure = innerLeft.pressure;
+  discTemperature = innerLeft.discTemperature;
+  deceleration = -aircraft.a;
+  when not running then
+    terminate("aircraft below the stop speed (seed 001: 15 km/h)");
+  end when;
+  annotation (experiment(StopTime=60, Interval=0.01, Tolerance=1e-6),
+    Diagram(coordinateSystem(preserveAspectRatio=false, extent={{-100,-100},{100,100}}),
+      graphics={Text(extent={{-60,98},{60,88}}, textString="Seed 001: 4 braked wheels, systems 1 (inner) and 2 (outer)")}),
+    Documentation(info="<html>
+<p>Landing run of the business jet of seed 001 (&sect;2, &sect;3): a 13,500 kg aircraft touches down at
+61.7 m/s on four braked main wheels. Hydraulic system 1 (3000 psi) feeds the inner wheels, system 2
+the outer wheels, each through its own supply and return lines. Each wheel has its own anti-skid
+channel (<a href=\"modelica://LandingGear.BrakeHydraulics.AntiSkidBrakeChannel\">AntiSkidBrakeChannel</a>):
+slip controller starting 1 s after touchdown (pilot reaction), 3-way servo valve, line, actuator with
+return spring and 1 mm gap, multi-disc brake with temperature-dependent friction and heat sink, and
+the tyre with the Burckhardt friction law (seed 001 eq. 2). The aircraft
+(<a href=\"modelica://LandingGear.Airframe.Longitudinal.LongitudinalAircraft\">LongitudinalAircraft</a>)
+carries 85 % of its weight on the main gear, lift reduced to 20 % by the spoilers (eq. 3), drag
+(eq. 4) and the constant friction force of eq. 5. The run ends (terminate) when the speed falls
+below 15 km/h; the outputs hold their values at that moment.</p>
+<p>Parameters: <code>aircraftMass</code>, <code>slipSetpoint</code>, <code>runway</code> (dry, wet,
+snow, ice), <code>failedSystem</code> (0 none; 1 or 2: that system's supply pressure drops to the
+return pressure), <code>supplyPressure</code>, <code>touchdownSpeed</code>. The values the seed
+leaves open are in <a href=\"modelica://LandingGear.Examples.AntiSkidData\">AntiSkidData</a> (with
+their sources; the piston area and heat-sink mass are calibrated to the dry case).</p>
+<p>Outputs: <code>stopTime</code>, <code>stopDistance</code> (time and distance to 15 km/h),
+<code>finalSpeed</code>, <code>linePressureMax</code>, <code>discTemperatureMax</code>,
+<code>slipMean</code> (mean of the four wheel slips while controlled), and the time histories
+<code>aircraftSpeed</code>, <code>wheelSpeed</code>, <code>slip</code>, <code>linePressure</code>,
+<code>discTemperature</code> of the left inner wheel.</p>
+<p>Published (seed 001 &sect;3.1, dry, set point 0.14): 7.6 s and 287 m (Amesim reference of
+Kiametis-Filho: 7.6 s and 279 m), line pressure about 1.24e7 Pa (1800 psi), disc temperature about
+334 K. Tables 1-3 and &sect;3.5 (set points, runways, masses, failed system) are withheld in the seed
+and are predictions of this model.</p>
+</html>"));
+end AntiSkidLanding;
