@@ -35,6 +35,8 @@ CASES = [
     "relief_valve",
     "atol_vector",
     "tiny_span",
+    "dense_root",
+    "tol_proportional",
 ]
 
 pytestmark = pytest.mark.skipif(shutil.which("gcc") is None, reason="gcc not on PATH")

@@ -455,6 +455,60 @@ static int t_tiny_span(void) {
     return report("tiny_span", ok, "rc=(%d %d %d) t=%.17g h=%.12f", rc1, rc2, rc3, t, x[0]);
 }
 
+/* roots inside steps of a non-polynomial solution: the dense output is accurate */
+static int decay_ind(void *u, double t, const double *x, double *z) {
+    (void)u; (void)t;
+    z[0] = x[0] - 0.5;
+    z[1] = x[0] - 0.1;
+    return 0;
+}
+static int t_dense_root(void) {
+    double x = 1.0, t[2], e[2], tol[3] = {1e-4, 1e-6, 1e-8}, errs[3];
+    int i, j, ok = 1;
+    long steps[3];
+    for (j = 0; j < 3; j++) {
+        lg_solver_stats st;
+        lg_solver *s = lg_solver_new(1, 2, decay_rhs, decay_ind, NULL, tol[j], tol[j] * 1e-4);
+        x = 1.0;
+        lg_solver_reset(s, 0.0, &x);
+        for (i = 0; i < 2; i++)
+            if (lg_solver_advance(s, 10.0, &t[i], &x, NULL) != LG_SOLVER_ROOT) ok = 0;
+        e[0] = fabs(t[0] - log(2.0));
+        e[1] = fabs(t[1] - log(10.0));
+        errs[j] = e[0] > e[1] ? e[0] : e[1];
+        lg_solver_get_stats(s, &st);
+        steps[j] = st.n_steps;
+        lg_solver_free(s);
+        /* error of the located root time follows the tolerance */
+        if (errs[j] > 20.0 * tol[j]) ok = 0;
+    }
+    return report("dense_root", ok, "root time err (ln2, ln10) at rtol 1e-4/1e-6/1e-8: %.1e %.1e %.1e, steps %ld %ld %ld",
+                  errs[0], errs[1], errs[2], steps[0], steps[1], steps[2]);
+}
+
+/* global error is proportional to the tolerance (method order and controller consistent) */
+static int t_tol_proportional(void) {
+    double tol[3] = {1e-5, 1e-7, 1e-9}, err[3], mu = 1.0;
+    int j, ok;
+    for (j = 0; j < 3; j++) {
+        double y[2] = {2.0, 0.0}, t, yr[2] = {2.0, 0.0};
+        lg_solver *s = lg_solver_new(2, 0, vdp_rhs, NULL, &mu, tol[j], tol[j]);
+        lg_solver *r = lg_solver_new(2, 0, vdp_rhs, NULL, &mu, 1e-12, 1e-12);
+        lg_solver_reset(s, 0.0, y);
+        lg_solver_advance(s, 5.0, &t, y, NULL);
+        lg_solver_reset(r, 0.0, yr);
+        lg_solver_advance(r, 5.0, &t, yr, NULL);
+        err[j] = fabs(y[0] - yr[0]) + fabs(y[1] - yr[1]);
+        lg_solver_free(s);
+        lg_solver_free(r);
+    }
+    /* each factor 100 in tolerance gives a factor 20..500 in error */
+    ok = err[0] / err[1] > 20.0 && err[0] / err[1] < 500.0 && err[1] / err[2] > 20.0 &&
+         err[1] / err[2] < 500.0 && err[2] < 1e-7;
+    return report("tol_proportional", ok, "vdp(mu=1) err at t=5 for rtol 1e-5/1e-7/1e-9: %.2e %.2e %.2e",
+                  err[0], err[1], err[2]);
+}
+
 typedef int (*case_fn)(void);
 static const struct { const char *name; case_fn fn; } CASES[] = {
     {"decay", t_decay},           {"oscillator", t_oscillator},
@@ -465,7 +519,8 @@ static const struct { const char *name; case_fn fn; } CASES[] = {
     {"rhs_recover", t_rhs_recover}, {"nx0", t_nx0},
     {"zero_at_start", t_zero_start}, {"reentrant", t_reentrant},
     {"relief_valve", t_relief},   {"atol_vector", t_atol_vector},
-    {"tiny_span", t_tiny_span},
+    {"tiny_span", t_tiny_span},   {"dense_root", t_dense_root},
+    {"tol_proportional", t_tol_proportional},
 };
 
 int main(int argc, char **argv) {
