@@ -53,13 +53,32 @@ def fmi_header_dir() -> Path:
     return d
 
 
+_SHARED_RUNTIME = ("lg_solver.c", "lg_solver.h")  # written by another helper; use its committed state
+
+
+def runtime_bytes(name: str) -> bytes:
+    """Content of a runtime file; the solver files come from git HEAD when the working copy is
+    a checkout (so a half-edited working file of a concurrent session cannot break builds)."""
+    path = RUNTIME_DIR / name
+    if name in _SHARED_RUNTIME and os.environ.get("LANDINGGEAR_SOLVER_WORKTREE") != "1":
+        try:
+            repo = TARGET_DIR.parents[2]
+            rel = path.relative_to(repo).as_posix()
+            r = subprocess.run(["git", "-C", str(repo), "show", f"HEAD:{rel}"], capture_output=True, timeout=30)
+            if r.returncode == 0 and r.stdout:
+                return r.stdout
+        except (OSError, ValueError, subprocess.SubprocessError):
+            pass
+    return path.read_bytes()
+
+
 def target_hash() -> str:
     """Hash of everything that determines the generated FMU besides the model source."""
     h = hashlib.sha256()
     for p in sorted(list(TARGET_DIR.rglob("*")) + list(Path(__file__).resolve().parent.glob("*.py"))):
         if p.is_file() and "__pycache__" not in p.parts:
             h.update(p.name.encode())
-            h.update(p.read_bytes())
+            h.update(runtime_bytes(p.name) if p.parent == RUNTIME_DIR else p.read_bytes())
     return h.hexdigest()
 
 
@@ -128,7 +147,7 @@ def generate_sources(model: str, out_dir: Path, file: Path | str | None = None):
     out_dir.mkdir(parents=True, exist_ok=True)
     (out_dir / "model.c").write_text(src)
     for f in RUNTIME_FILES:
-        shutil.copy2(RUNTIME_DIR / f, out_dir / f)
+        (out_dir / f).write_bytes(runtime_bytes(f))
     hd = fmi_header_dir()
     for f in FMI_HEADERS:
         shutil.copy2(hd / f, out_dir / f)
@@ -140,7 +159,7 @@ def compile_so(src_dir: Path, so_path: Path, opt: str = "-O2") -> None:
     if shutil.which(cc) is None:
         raise BuildError(f"C compiler '{cc}' not found (apt-get install gcc)")
     so_path.parent.mkdir(parents=True, exist_ok=True)
-    cmd = [cc, opt, "-shared", "-fPIC", "-std=c99", "-D_POSIX_C_SOURCE=200809L", "-fvisibility=default",
+    cmd = [cc, opt, "-shared", "-fPIC", "-std=gnu99", "-fvisibility=default",
            "-I", str(src_dir), "-o", str(so_path),
            str(src_dir / "model.c"), str(src_dir / "lg_fmi2.c"), str(src_dir / "lg_solver.c"), "-lm"]
     r = subprocess.run(cmd, capture_output=True, text=True)
@@ -166,7 +185,7 @@ def build_rumoca_fmu(model: str, fmu_path: Path, file: Path | str | None = None,
         exp = _lib.experiment(model) if file is None else {}
         (tmp / "modelDescription.xml").write_text(xml.model_description(info, guid, exp, description))
         (src / "buildDescription.txt").write_text(
-            "Rebuild on another platform:\n  cc -O2 -shared -fPIC -std=c99 -I. -o " + ident +
+            "Rebuild on another platform:\n  cc -O2 -shared -fPIC -std=gnu99 -I. -o " + ident +
             ".so model.c lg_fmi2.c lg_solver.c -lm\n")
         fmu_path.parent.mkdir(parents=True, exist_ok=True)
         part = fmu_path.with_suffix(".fmu.part")

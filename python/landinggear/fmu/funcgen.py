@@ -1,8 +1,394 @@
-"""Translate Modelica functions (from rumoca's DAE IR) into C functions."""
+"""Translate Modelica functions (rumoca's DAE IR: SSA definitions, folds for loops) into C.
+
+rumoca lowers a function's algorithm into SSA *definitions* (one per assignment of a value),
+``for`` loops into *folds* (loop-carried parameter definitions, update definitions and output
+definitions), and ``if`` statements into conditional expressions.  Each definition becomes a
+C local; a fold becomes a C ``for`` loop.  Array-valued locals are supported element-wise
+for the expression kinds below; anything else raises UnsupportedConstruct.
+"""
 
 from __future__ import annotations
+
+from .cgen import cnum
+
+_BINOP = {
+    "add": "+", "subtract": "-", "multiply": "*", "divide": "/",
+    "less": "<", "less_equal": "<=", "greater": ">", "greater_equal": ">=",
+    "equal": "==", "not_equal": "!=", "and": "&&", "or": "||",
+    "elementwise_add": "+", "elementwise_subtract": "-", "elementwise_multiply": "*",
+    "elementwise_divide": "/",
+}
+_FUN1 = {
+    "abs": "fabs", "sqrt": "sqrt", "sin": "sin", "cos": "cos", "tan": "tan", "asin": "asin",
+    "acos": "acos", "atan": "atan", "sinh": "sinh", "cosh": "cosh", "tanh": "tanh", "exp": "exp",
+    "log": "log", "log10": "log10", "floor": "floor", "ceil": "ceil", "sign": "lg_sign",
+    "integer": "floor", "noEvent": "", "no_event": "", "smooth": None,
+}
+
+
+class _FnCtx:
+    def __init__(self, dae, fn, ctx, names):
+        self.dae = dae
+        self.E = dae["expressions"]
+        self.types = {vt["id"]: vt["value_type"] for vt in dae.get("value_types", [])}
+        self.fn = fn
+        self.ctx = ctx
+        self.names = names
+        self.domains = {d["id"]: d for d in dae.get("domains", [])}
+        self.defs = {d["ordinal"]: d for d in fn.get("definitions", [])}
+        self.folds = {f["ordinal"]: f for f in fn.get("folds", [])}
+        self.values = {v["ordinal"]: v for v in fn.get("values", [])}
+        self.params = {p["ordinal"]: p for p in fn.get("parameters", [])}
+        self.tmpn = 0
+
+    def fail(self, what, eid=None):
+        span = None
+        if eid is not None:
+            span = (self.E[eid].get("provenance") or {}).get("span")
+        self.ctx.where = f"function {self.fn['name']}"
+        self.ctx.fail(what, span)
+
+    def vtype(self, tid):
+        return self.types.get(tid, {"scalar": "real", "dimensions": []})
+
+    def dims_of_value(self, ordinal):
+        return self.vtype(self.values[ordinal]["value_type"]).get("dimensions") or []
+
+    def dims_of_param(self, ordinal):
+        return self.vtype(self.params[ordinal]["value_type"]).get("dimensions") or []
+
+    def edims(self, eid):
+        return (self.E[eid].get("value_type") or {}).get("dimensions") or []
+
+    # -- expressions ----------------------------------------------------------------------------
+    def base_ref(self, eid):
+        """(C pointer expression, dims) of an array-valued reference."""
+        op = self.E[eid]["operation"]
+        k = op["kind"]
+        if k == "coordinate":
+            c = op["coordinate"]
+            if c["kind"] == "function_parameter":
+                return f"a{c['ordinal']}", self.dims_of_param(c["ordinal"])
+            self.fail(f"array reference {c['kind']}", eid)
+        if k == "function_value":
+            return f"d{op['definition']}", self.dims_of_value(op["value"])
+        if k in ("function_fold_parameter", "function_fold_output"):
+            return f"d{op['definition']}", self.edims(eid)
+        self.fail(f"array-valued expression '{k}'", eid)
+
+    def expr(self, eid, elem=None):
+        """C expression (double) of expression eid; elem = flat element index for arrays."""
+        e = self.E[eid]
+        op = e["operation"]
+        k = op["kind"]
+        dims = self.edims(eid)
+        if k == "literal":
+            v = op["value"]
+            (vk, vv), = v.items() if isinstance(v, dict) else (("real", v),)
+            if vk == "boolean":
+                return "1.0" if vv else "0.0"
+            if vk in ("real", "integer"):
+                return cnum(vv)
+            self.fail(f"literal of kind {vk}", eid)
+        if k == "coordinate":
+            c = op["coordinate"]
+            if c["kind"] == "function_parameter":
+                pd = self.dims_of_param(c["ordinal"])
+                if pd:
+                    if elem is None:
+                        self.fail("whole-array use of a function input", eid)
+                    return f"a{c['ordinal']}[{elem}]"
+                return f"a{c['ordinal']}"
+            if c["kind"] == "binder":
+                return f"((double)b{c['domain']}_{c['ordinal']})"
+            self.fail(f"reference to {c['kind']}", eid)
+        if k in ("function_value", "function_fold_parameter", "function_fold_output"):
+            d = op["definition"]
+            if dims:
+                if elem is None:
+                    self.fail("whole-array use of an array local", eid)
+                return f"d{d}[{elem}]"
+            return f"d{d}"
+        if k == "binary":
+            o = op["operator"]
+            if o == "power" or o == "elementwise_power":
+                return f"pow({self.expr(op['lhs'], elem)}, {self.expr(op['rhs'], elem)})"
+            if o not in _BINOP:
+                self.fail(f"operator {o}", eid)
+            if o in ("multiply",) and (self.edims(op["lhs"]) and self.edims(op["rhs"])):
+                self.fail("matrix/vector product in a function", eid)
+            le = self.expr(op["lhs"], elem if self.edims(op["lhs"]) else None)
+            re_ = self.expr(op["rhs"], elem if self.edims(op["rhs"]) else None)
+            return f"((double)({le} {_BINOP[o]} {re_}))"
+        if k == "unary":
+            o = op["operator"]
+            a = self.expr(op["operand"] if "operand" in op else op["argument"], elem)
+            if o in ("minus", "negate", "neg"):
+                return f"(-{a})"
+            if o == "not":
+                return f"((double)!({a}))"
+            if o == "plus":
+                return a
+            self.fail(f"unary operator {o}", eid)
+        if k == "conditional":
+            ops = op["operands"]
+            if len(ops) % 2 != 1:
+                self.fail("conditional expression layout", eid)
+            out = self.expr(ops[-1], elem)
+            for i in range(len(ops) - 3, -1, -2):
+                out = f"(({self.expr(ops[i])}) != 0.0 ? {self.expr(ops[i + 1], elem)} : {out})"
+            return out
+        if k == "index":
+            ptr, bdims = self.base_ref(op["base"])
+            subs = op["subscripts"]
+            if len(subs) != len(bdims):
+                self.fail("slice of an array in a function", eid)
+            flat = "0"
+            for s, dsz in zip(subs, bdims):
+                if s.get("kind") != "index":
+                    self.fail(f"subscript {s.get('kind')}", eid)
+                flat = f"(({flat})*{dsz} + ((int)({self.expr(s['expression'])}) - 1))"
+            return f"{ptr}[{flat}]"
+        if k == "builtin":
+            return self.builtin(eid, op, elem)
+        if k == "call":
+            return self.call(eid, op)
+        if k == "array":
+            if elem is None:
+                self.fail("array constructor in scalar context", eid)
+            items = op.get("elements") or op.get("operands") or []
+            # flat element of a (possibly nested) constructor
+            if isinstance(elem, int):
+                sub = self._array_elem(op, eid, elem)
+                return sub
+            self.fail("array constructor indexed by a loop variable", eid)
+        if k == "string_conversion":
+            self.fail("String() inside a function", eid)
+        self.fail(f"expression kind '{k}'", eid)
+
+    def _array_elem(self, op, eid, elem):
+        items = op.get("elements") or op.get("operands") or []
+        dims = self.edims(eid)
+        inner = 1
+        for d in dims[1:]:
+            inner *= d
+        i, rest = divmod(elem, inner) if inner else (elem, 0)
+        sub = items[i]
+        if self.edims(sub):
+            return self.expr(sub, rest)
+        return self.expr(sub)
+
+    def builtin(self, eid, op, elem):
+        name = op["builtin"]
+        args = op.get("arguments", [])
+        if name in ("sum", "product", "min", "max") and len(args) == 1:
+            a = args[0]
+            ae = self.E[a]["operation"]
+            if ae["kind"] == "comprehension":
+                dom = self.domains[ae["domain"]]["domain"]["binders"]
+                body = self.expr(ae["body"])
+                init = {"sum": "0.0", "product": "1.0", "min": "INFINITY", "max": "(-INFINITY)"}[name]
+                upd = {"sum": "acc += v;", "product": "acc *= v;", "min": "if (v < acc) acc = v;",
+                       "max": "if (v > acc) acc = v;"}[name]
+                loops, close = "", ""
+                for b in dom:
+                    var = f"b{ae['domain']}_{b['id']}"
+                    step = b.get("step", 1)
+                    cmp_ = "<=" if step > 0 else ">="
+                    loops += f"for (int {var} = {b['lower']}; {var} {cmp_} {b['upper']}; {var} += {step}) "
+                return f"({{ double acc = {init}; {loops}{{ double v = {body}; {upd} }} acc; }})"
+            n = 1
+            for d in self.edims(a):
+                n *= d
+            if n == 0:
+                self.fail(f"{name}() of an empty array", eid)
+            terms = [self.expr(a, i) for i in range(n)]
+            if name == "sum":
+                return "(" + " + ".join(terms) + ")"
+            if name == "product":
+                return "(" + " * ".join(terms) + ")"
+            f = "fmin" if name == "min" else "fmax"
+            out = terms[0]
+            for t in terms[1:]:
+                out = f"{f}({out}, {t})"
+            return out
+        if name in ("min", "max") and len(args) == 2:
+            f = "fmin" if name == "min" else "fmax"
+            return f"{f}({self.expr(args[0], elem)}, {self.expr(args[1], elem)})"
+        if name in ("div",) and len(args) == 2:
+            return f"trunc({self.expr(args[0])} / {self.expr(args[1])})"
+        if name in ("mod",) and len(args) == 2:
+            return f"lg_mod({self.expr(args[0])}, {self.expr(args[1])})"
+        if name in ("rem",) and len(args) == 2:
+            return f"fmod({self.expr(args[0])}, {self.expr(args[1])})"
+        if name in ("atan2",) and len(args) == 2:
+            return f"atan2({self.expr(args[0])}, {self.expr(args[1])})"
+        if name in ("smooth",) and len(args) == 2:
+            return self.expr(args[1], elem)
+        if name in ("noEvent", "no_event", "homotopy") and args:
+            return self.expr(args[0], elem)
+        if name in ("pre",):
+            self.fail("pre() inside a function", eid)
+        if name in ("size",) and len(args) >= 1:
+            d = self.edims(args[0])
+            if len(args) == 2:
+                idx = self.E[args[1]]["operation"]
+                if idx.get("kind") == "literal":
+                    (vk, vv), = idx["value"].items()
+                    return cnum(d[int(vv) - 1])
+            self.fail("size() with a non-constant dimension", eid)
+        if name in _FUN1 and len(args) == 1:
+            f = _FUN1[name]
+            if f is None:
+                self.fail(f"builtin {name}", eid)
+            return f"{f}({self.expr(args[0], elem)})"
+        if name in ("exp", "log") and len(args) == 1:
+            return f"{name}({self.expr(args[0], elem)})"
+        self.fail(f"builtin {name}()", eid)
+
+    def call(self, eid, op):
+        fid = op.get("function")
+        if fid is None or fid not in self.names:
+            self.fail("call of an unknown function", eid)
+        callee = next(f for f in self.dae["functions"] if f["id"] == fid)
+        if len(callee.get("results", [])) != 1 or self._fn_out_dims(callee):
+            self.fail(f"call of {callee['name']} (several or array outputs) inside an expression", eid)
+        args = []
+        for i, a in enumerate(op.get("arguments", [])):
+            if isinstance(a, dict):
+                a = a.get("expression", a.get("value"))
+            pd = self.vtype(callee["parameters"][i]["value_type"]).get("dimensions") or []
+            if pd:
+                args.append(self._array_arg(a, pd, eid))
+            else:
+                args.append(self.expr(a))
+        return f"{self.names[fid]}_v({', '.join(args)})"
+
+    def _array_arg(self, a, pd, eid):
+        op = self.E[a]["operation"]
+        if op["kind"] == "coordinate" and op["coordinate"]["kind"] == "function_parameter":
+            return f"a{op['coordinate']['ordinal']}"
+        if op["kind"] in ("function_value", "function_fold_parameter", "function_fold_output"):
+            return f"d{op['definition']}"
+        n = 1
+        for d in pd:
+            n *= d
+        elems = ", ".join(self.expr(a, i) for i in range(n))
+        return f"(const double[{n}]){{{elems}}}"
+
+    def _fn_out_dims(self, fn):
+        outs = [v for v in fn.get("values", []) if v.get("role") == "output"]
+        return any(self.vtype(v["value_type"]).get("dimensions") for v in outs)
+
+    # -- statements -----------------------------------------------------------------------------
+    def def_dims(self, d):
+        return self.dims_of_value(self.defs[d]["target"])
+
+    def assign(self, d, ind):
+        rhs = self.defs[d]["rhs"]
+        dims = self.def_dims(d)
+        rk = self.E[rhs]["operation"]["kind"]
+        if rk in ("function_fold_parameter", "function_fold_output"):
+            return []  # set by the loop code
+        if not dims:
+            return [f"{ind}d{d} = {self.expr(rhs)};"]
+        n = 1
+        for x in dims:
+            n *= x
+        # array definition: element-wise (through a temporary, the rhs may read the old value)
+        out = [f"{ind}{{ double tmp[{n}];"]
+        for i in range(n):
+            out.append(f"{ind}  tmp[{i}] = {self.expr(rhs, i)};")
+        out.append(f"{ind}  memcpy(d{d}, tmp, sizeof tmp); }}")
+        return out
+
+    def copy(self, dst, src, ind):
+        if self.def_dims(dst):
+            return [f"{ind}memcpy(d{dst}, d{src}, sizeof d{dst});"]
+        return [f"{ind}d{dst} = d{src};"]
+
+    def statements(self, stmts, ind):
+        out = []
+        for s in stmts:
+            k = s["kind"]
+            if k == "assignment":
+                out += self.assign(s["definition"], ind)
+            elif k == "assignment_group":
+                out += self.statements(s["statements"], ind)
+            elif k == "for":
+                f = self.folds[s["fold"]]
+                for p, i0 in zip(f["parameter_definitions"], f["initial_definitions"]):
+                    out += self.copy(p, i0, ind)
+                binders = self.domains[f["domain"]]["domain"]["binders"]
+                loop_ind = ind
+                for b in binders:
+                    var = f"b{f['domain']}_{b['id']}"
+                    step = b.get("step", 1)
+                    cmp_ = "<=" if step > 0 else ">="
+                    out.append(f"{loop_ind}for (int {var} = {b['lower']}; {var} {cmp_} {b['upper']}; {var} += {step}) {{")
+                    loop_ind += "  "
+                out += self.statements(s["statements"], loop_ind)
+                for p, u in zip(f["parameter_definitions"], f["update_definitions"]):
+                    out += self.copy(p, u, loop_ind)
+                for _ in binders:
+                    loop_ind = loop_ind[:-2]
+                    out.append(f"{loop_ind}}}")
+                for o, p in zip(f["output_definitions"], f["parameter_definitions"]):
+                    out += self.copy(o, p, ind)
+            else:
+                span = (s.get("provenance") or {}).get("span")
+                self.ctx.where = f"function {self.fn['name']}"
+                self.ctx.fail(f"'{k}' statement", span)
+        return out
 
 
 def generate(dae: dict, ctx):
     """Return (C source, {function id: C name}) for the functions of the model."""
-    return "", {}
+    fns = dae.get("functions", []) or []
+    names = {f["id"]: f"lgf_{f['id']}" for f in fns}
+    protos, bodies = [], []
+    for fn in fns:
+        if fn.get("external"):
+            ctx.where = f"function {fn['name']}"
+            ctx.fail("external function", (fn.get("declaration") or {}).get("span"))
+        fc = _FnCtx(dae, fn, ctx, names)
+        cname = names[fn["id"]]
+        params = []
+        for p in fn.get("parameters", []):
+            if fc.dims_of_param(p["ordinal"]):
+                params.append(f"const double *a{p['ordinal']}")
+            else:
+                params.append(f"double a{p['ordinal']}")
+        outs = [v for v in fn.get("values", []) if v.get("role") == "output"]
+        results = fn.get("results", [])
+        oparams = [f"double *o{i}" for i in range(len(results))]
+        sig = f"static void {cname}({', '.join(params + oparams) or 'void'})"
+        protos.append(sig + ";")
+        body = [sig, "{"]
+        for d, dd in sorted(fc.defs.items()):
+            dims = fc.def_dims(d)
+            if dims:
+                n = 1
+                for x in dims:
+                    n *= x
+                body.append(f"  double d{d}[{n}] = {{0}};")
+            else:
+                body.append(f"  double d{d} = 0.0;")
+        body += fc.statements(fn.get("statements", []), "  ")
+        for i, r in enumerate(results):
+            dims = fc.def_dims(r)
+            if dims:
+                body.append(f"  memcpy(o{i}, d{r}, sizeof d{r});")
+            else:
+                body.append(f"  *o{i} = d{r};")
+        for p in fn.get("parameters", []):
+            body.append(f"  (void)a{p['ordinal']};")
+        body.append("}")
+        if len(results) == 1 and not fc._fn_out_dims(fn):
+            vsig = f"static double {cname}_v({', '.join(params) or 'void'})"
+            protos.append(vsig + ";")
+            args = ", ".join(f"a{p['ordinal']}" for p in fn.get("parameters", []))
+            body.append(vsig + " { double r; " + f"{cname}({args + ', ' if args else ''}&r); return r; }}")
+        del outs
+        bodies.append("\n".join(body))
+    return "\n".join(protos) + "\n\n" + "\n\n".join(bodies) + "\n", names

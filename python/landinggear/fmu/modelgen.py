@@ -193,6 +193,18 @@ def generate(ir: dict, model: str, identifier: str, param_values: dict, locate=N
     tk = [_slotpair(s) for s in dtargets]
     _int_array(out, "lg_disc_kind", [k for k, _ in tk])
     _int_array(out, "lg_disc_index", [i for _, i in tk])
+    # rows of clocked (sample) partitions are active only while their clock ticks
+    slot_clock = {}
+    var_by_id = {v["id"]: v for v in dae["variables"]}
+    for own in (dae.get("systems", {}).get("clocks", {}) or {}).get("ownerships", []):
+        v = var_by_id.get(own.get("variable"))
+        if v is None:
+            continue
+        for sname in v.get("scalar_names") or [v["name"]]:
+            b = solve["layout"]["bindings"].get(sname)
+            if b is not None:
+                slot_clock[_slotpair(b)] = own.get("clock", 0)
+    _int_array(out, "lg_disc_clock", [slot_clock.get(p, -1) for p in tk])
     modes = {"EventEntry": 0, "Fixed": 1, "FollowCurrent": 2}
     _int_array(out, "lg_disc_mode", [modes.get(m, 2) for m in dis.get("pre_modes", [])])
     pre = L.get("pre_param_bindings", [])
@@ -316,7 +328,7 @@ def generate(ir: dict, model: str, identifier: str, param_values: dict, locate=N
             else:
                 caus = "output" if a.get("causality") == "output" or role == "output" else (
                     "input" if role == "input" else "local")
-                var = "continuous" if (kind == "Y" and typ == "Real") else "discrete"
+                var = "continuous" if (typ == "Real" and (kind == "Y" or role == "input")) else "discrete"
                 if role == "state":
                     initial = "calculated" if idx in calc_states else "exact"
                 elif caus == "output":
@@ -372,7 +384,7 @@ def generate(ir: dict, model: str, identifier: str, param_values: dict, locate=N
     out.append(f"    {len(blocks)}, {len(iblocks)}, {n_init_rows}, {len(pre)}, {len(ste)}, {n_dyn}, {len(periods)}, {len(info.variables)},")
     out.append("    lg_deriv, lg_residual_prog, lg_row_prog, lg_block_rows, lg_block_vars, lg_block_off,")
     out.append("    lg_init_update, lg_init_residual_prog, lg_init_row_prog, lg_iblock_rows, lg_iblock_vars, lg_iblock_off,")
-    out.append("    lg_runtime_assign, lg_discrete, lg_disc_kind, lg_disc_index, lg_disc_mode,")
+    out.append("    lg_runtime_assign, lg_discrete, lg_disc_kind, lg_disc_index, lg_disc_mode, lg_disc_clock,")
     out.append("    lg_pre_dest, lg_pre_kind, lg_pre_src,")
     out.append("    lg_roots, lg_rel_mem, lg_rel_dom, lg_time_events, lg_dyn_time,")
     out.append("    lg_action_cond, lg_action_msg, lg_action_kind,")

@@ -49,6 +49,7 @@ typedef struct {
     double tstop;
     int stop_defined;
     int nclk_active;
+    double clk_last[64];
     lg_solver *solver;
     char msg[1024];
 } inst_t;
@@ -279,12 +280,13 @@ static int check_actions(inst_t *c, int asserts_only)
 
 static int pre_is_entry(int b)
 {
-    /* a pre() slot whose source is committed by an EventEntry row keeps its entry value */
+    /* pre() follows the iteration only for FollowCurrent rows; EventEntry and Fixed rows (and
+     * variables no discrete row writes) keep the value snapshot at event entry */
     int k;
     for (k = 0; k < M->ndisc; k++)
         if (M->disc_kind[k] == M->pre_kind[b] && M->disc_index[k] == M->pre_src[b])
-            return M->disc_mode[k] == 0;
-    return 0;
+            return M->disc_mode[k] != 2;
+    return 1;
 }
 
 static void snapshot_pre(inst_t *c, int entry)
@@ -304,7 +306,9 @@ static int event_iteration(inst_t *c, int *xchanged)
     int nact = M->nclocks < 64 ? M->nclocks : 64;
     *xchanged = 0;
     for (i = 0; i < nact; i++) {
-        act[i] = clock_ticks(i, c->t);
+        double tol = 1e-9 * (fabs(c->t) > 1.0 ? fabs(c->t) : 1.0);
+        act[i] = clock_ticks(i, c->t) && !(c->clk_last[i] >= c->t - tol);
+        if (act[i]) c->clk_last[i] = c->t;
         c->P[M->clock_act[i]] = act[i] ? 1.0 : 0.0;
     }
     for (pass = 0; pass < 2; pass++) {
@@ -316,14 +320,20 @@ static int event_iteration(inst_t *c, int *xchanged)
             refresh_relations(c);
             c->dirty = 1;
             if (compute(c)) return -1;
+            /* assert/terminate conditions see the edges of this pass (before the commit) */
+            if (check_actions(c, 0)) return -1;
             if (M->ndisc) M->discrete(c->t, c->Y, c->P, c->dout);
             for (k = 0; k < M->ndisc; k++) {
+                int ck = M->disc_clock[k];
+                if (ck >= 0 && (ck >= nact || !act[ck])) continue;
+                {
                 double *dst = M->disc_kind[k] == 0 ? &c->Y[M->disc_index[k]] : &c->P[M->disc_index[k]];
                 double v = c->dout[k];
                 if (v != *dst && !(isnan(v) && isnan(*dst))) {
                     if (M->disc_kind[k] == 0 && M->disc_index[k] < M->nx) *xchanged = 1;
                     *dst = v;
                     changed = 1;
+                }
                 }
             }
             c->dirty = 1;
@@ -344,7 +354,7 @@ static int event_iteration(inst_t *c, int *xchanged)
         }
     }
     if (compute(c)) return -1;
-    if (check_actions(c, 0)) return -1;
+    if (check_actions(c, 1)) return -1;
     if (M->nz) {
         M->roots(c->t, c->Y, c->P, c->z);
         memcpy(c->zpre, c->z, sizeof(double) * M->nz);
@@ -373,7 +383,6 @@ static int initialize(inst_t *c)
     }
     if (M->initial_event_p >= 0) c->P[M->initial_event_p] = 1.0;
     /* relation memories and discrete variables start consistent with the initial state */
-    if (check_actions(c, 1)) return -1;
     if (event_iteration(c, &xch)) return -1;
     if (M->initial_event_p >= 0) {
         c->P[M->initial_event_p] = 0.0;
@@ -406,6 +415,10 @@ static void reset_values(inst_t *c)
     c->error = 0;
     c->next_time = INFINITY;
     c->state = ST_INSTANTIATED;
+    {
+        int i;
+        for (i = 0; i < 64; i++) c->clk_last[i] = -INFINITY;
+    }
 }
 
 fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2String guid,
