@@ -97,3 +97,17 @@ def test_bench_runs(tmp_path):
     res = subprocess.run([str(exe)], capture_output=True, text=True, timeout=120)
     assert res.returncode == 0, res.stdout + res.stderr
     assert "robertson" in res.stdout and "hydraulic" in res.stdout
+
+
+def test_cases_under_sanitizers(tmp_path):
+    """All cases again with AddressSanitizer/UBSan: no out-of-bounds access, leak or UB."""
+    try:
+        exe = _build(tmp_path, "test_solver.c", ("-fsanitize=address,undefined", "-fno-omit-frame-pointer",
+                                                 "-O1", "-g"))
+    except AssertionError as exc:  # toolchain without sanitizer runtimes
+        pytest.skip(f"sanitizers unavailable: {str(exc)[:200]}")
+    res = subprocess.run([str(exe), "all"], capture_output=True, text=True, timeout=120,
+                         env={"ASAN_OPTIONS": "detect_leaks=1", "UBSAN_OPTIONS": "halt_on_error=1",
+                              "PATH": "/usr/bin:/bin"})
+    assert res.returncode == 0, res.stdout[-2000:] + res.stderr[-3000:]
+    assert res.stdout.count(" PASS ") == len(CASES)
