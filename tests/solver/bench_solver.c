@@ -1,6 +1,9 @@
 /* Benchmark of the embedded CS solver: steps, rhs evaluations and CPU time per
- * test problem and tolerance.  Prints a Markdown table (used by `make bench`).
- * Usage: bench_solver [repeats]  */
+ * test problem and tolerance.  Prints Markdown tables (used by `make bench`).
+ * Build and run from the repository root:
+ *   gcc -std=c99 -O2 -Ipython/landinggear/target/runtime tests/solver/bench_solver.c \
+ *       python/landinggear/target/runtime/lg_solver.c -lm -o build/bench_solver
+ *   build/bench_solver [repeats]  */
 #include "lg_solver.h"
 #include "problems.h"
 
@@ -61,6 +64,28 @@ static double run(const problem *p, double rtol, double atol, lg_solver_stats *s
     return err;
 }
 
+/* the FMU pattern: reset at each communication point, advance by dt */
+static double run_comm(const problem *p, double rtol, double atol, double dt, lg_solver_stats *st,
+                       int *ok) {
+    double x[3], t = 0.0, ex[2];
+    int i, k, n = (int)(p->t_end / dt + 0.5);
+    lg_solver *s = lg_solver_new(p->nx, p->nz, p->f, p->g, p->user, rtol, atol);
+    for (i = 0; i < p->nx; i++) x[i] = p->x0[i];
+    *ok = 1;
+    for (k = 1; k <= n; k++) {
+        lg_solver_reset(s, t, x);
+        if (lg_solver_advance(s, k * dt, &t, x, NULL) != LG_SOLVER_OK) { *ok = 0; break; }
+    }
+    lg_solver_get_stats(s, st);
+    lg_solver_free(s);
+    if (p->f == hyd_rhs) {
+        hyd_exact(&HYD, t, ex, NULL);
+        return fmax(fabs(x[0] - ex[0]) / fabs(ex[0]), fabs(x[1] - ex[1]) / fabs(ex[1]));
+    }
+    if (p->f == vdp_rhs) return fabs(x[0] - VDP_REF[0]);
+    return -1.0;
+}
+
 int main(int argc, char **argv) {
     problem P[6];
     const double tols[3] = {1e-4, 1e-6, 1e-8};
@@ -87,6 +112,24 @@ int main(int argc, char **argv) {
             printf("| %s | %.0e | %ld | %ld | %ld | %ld | %ld | %.2e%s | %.3f |\n", P[i].name, tols[j],
                    st.n_steps, st.n_rejected, st.n_rhs, st.n_jac, st.n_roots, err,
                    ok ? "" : " (ERROR)", ms);
+        }
+    }
+    printf("\nCommunication steps (reset + advance per step, as fmi2DoStep does):\n\n");
+    printf("| problem | rtol | comm step | comm steps | solver steps | rhs evals | error | ms/run |\n");
+    printf("|---|---|---|---|---|---|---|---|\n");
+    {
+        const double dts[2] = {1e-3, 1e-2};
+        for (i = 3; i <= 4; i++) {
+            for (j = 0; j < 2; j++) {
+                lg_solver_stats st;
+                int ok = 1;
+                double err = 0.0, ms, dt = dts[j] * (i == 4 ? 100.0 : 1.0);
+                clock_t c0 = clock();
+                for (r = 0; r < reps; r++) err = run_comm(&P[i], 1e-6, 1e-8, dt, &st, &ok);
+                ms = 1000.0 * (double)(clock() - c0) / CLOCKS_PER_SEC / reps;
+                printf("| %s | 1e-06 | %g | %ld | %ld | %ld | %.2e%s | %.3f |\n", P[i].name, dt,
+                       st.n_resets, st.n_steps, st.n_rhs, err, ok ? "" : " (ERROR)", ms);
+            }
         }
     }
     return 0;
