@@ -169,6 +169,7 @@ def test_logic_blocks_touchdown_delay(sim):
     ("PIDLoops", {"pid_pi.Ti": 0.0}, "pid_pi: Ti must be > 0, got 0"),
     ("PIDLoops", {"pid_aw.Ti": -1.0}, "pid_aw: Ti must be > 0, got -1"),
     ("FirstOrderStep", {"lag.T": -0.5}, "lag: T must be > 0, got -0.5"),
+    ("PIDDerivative", {"der1.T": 0.0}, "der1: T must be > 0, got 0"),
     ("SecondOrderStep", {"pt2.w": 0.0}, "pt2: w must be > 0, got 0"),
     ("SampleHoldClock", {"zoh.samplePeriod": 0.0}, "zoh: samplePeriod must be > 0, got 0"),
 ])

@@ -75,6 +75,7 @@ def test_prescribed_heat_flow_and_temperature(sim):
 
 @pytest.mark.parametrize("model, params, needle", [
     ("CapacitorEnergy", {"cap.C": -3.0}, "cap: C must be > 0, got -3"),
+    ("CapacitorEnergy", {"cap.C": 0.0}, "cap: C must be > 0, got 0"),
     ("ConductorSteadyState", {"wall.G": -2.0}, "wall: G must be >= 0, got -2"),
     ("ConvectionCooling", {"conv.A": 0.0}, "conv: A must be > 0, got 0"),
     ("Radiation", {"rad.eps": 1.5}, "rad: eps must be in [0, 1], got 1.5"),

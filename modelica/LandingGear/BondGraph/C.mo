@@ -9,8 +9,8 @@ initial equation
   assert(C > 0, getInstanceName() + ": C must be > 0, got " + String(C));
 equation
   der(q) = f;
-  e = q/C;
-  E = q^2/(2*C);
+  e = q/(if C > 0 then C else 1);
+  E = q^2/(2*(if C > 0 then C else 1));
   annotation (Icon(coordinateSystem(preserveAspectRatio=true, extent={{-100,-100},{100,100}}),
     graphics={Rectangle(extent={{-90,60},{90,-60}}, lineColor={0,0,0}, fillColor={255,255,255}, fillPattern=FillPattern.Solid, radius=20),
       Text(extent={{-80,50},{80,-50}}, textString="C", textColor={0,0,0}), Text(extent={{-150,110},{150,70}}, textString="%name", textColor={0,0,255})}),

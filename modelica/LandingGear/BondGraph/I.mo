@@ -9,8 +9,8 @@ initial equation
   assert(I > 0, getInstanceName() + ": I must be > 0, got " + String(I));
 equation
   der(p) = e;
-  f = p/I;
-  E = p^2/(2*I);
+  f = p/(if I > 0 then I else 1);
+  E = p^2/(2*(if I > 0 then I else 1));
   annotation (Icon(coordinateSystem(preserveAspectRatio=true, extent={{-100,-100},{100,100}}),
     graphics={Rectangle(extent={{-90,60},{90,-60}}, lineColor={0,0,0}, fillColor={255,255,255}, fillPattern=FillPattern.Solid, radius=20),
       Text(extent={{-80,50},{80,-50}}, textString="I", textColor={0,0,0}), Text(extent={{-150,110},{150,70}}, textString="%name", textColor={0,0,255})}),

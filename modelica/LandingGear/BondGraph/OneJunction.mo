@@ -1,7 +1,7 @@
 within LandingGear.BondGraph;
 model OneJunction "1-junction: common flow, signed efforts sum to zero"
   parameter Integer n(min=1) = 3 "number of bonds";
-  parameter Real s[n] = cat(1, {1}, -ones(n - 1))
+  parameter Real s[n](each unit="1") = cat(1, {1}, -ones(n - 1))
     "bond orientation: +1 bond points into the junction (power in), -1 bond points out of it";
   LandingGear.Interfaces.BondGraph.BondPort ports[n] "bonds" annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
   Real f "common flow (flow along bonds pointing out of the junction)";

@@ -7,13 +7,16 @@ model HeatCapacitor "Lumped thermal capacitance (heat storage) with one temperat
   LandingGear.Units.Energy E "stored heat relative to T_start, C*(T - T_start)";
   LandingGear.Interfaces.Thermal.HeatPort_a port "heat port"
     annotation (Placement(transformation(extent={{-10,-110},{10,-90}})));
+protected
+  parameter LandingGear.Units.HeatCapacity C_checked = if C > 0 then C else 1
+    "C, replaced by 1 when invalid so that initialization reaches the assert on C";
 initial equation
   assert(C > 0, getInstanceName() + ": C must be > 0, got " + String(C));
 equation
   T = port.T;
   der_T = der(T);
-  C*der(T) = port.Q_flow;
-  E = C*(T - T_start);
+  C_checked*der(T) = port.Q_flow;
+  E = C_checked*(T - T_start);
   annotation (Icon(coordinateSystem(preserveAspectRatio=true, extent={{-100,-100},{100,100}}),
     graphics={Ellipse(extent={{-80,80},{80,-80}}, lineColor={191,0,0}, fillColor={255,170,120},
       fillPattern=FillPattern.Solid), Line(points={{0,-80},{0,-90}}, color={191,0,0}),
