@@ -56,7 +56,7 @@
  *    (the next trial point is the earliest secant estimate over all crossing
  *    indicators, with the stale endpoint's value halved when one side is kept
  *    twice, and clamped away from the bracket ends), until the bracket is
- *    below ttol = 100 eps (|t| + |h|) (1e-12 s or better for |t| < 10 s).
+ *    below ttol = 100 eps (|t| + |h|) (2e-13 s or better for |t| < 10 s).
  *    The right end of the bracket is returned.
  *  - nx == 0: time moves in segments (of the max step, if set) and the
  *    indicators, functions of t only, are checked on each segment.
@@ -446,10 +446,10 @@ static double initial_step(lg_solver *s, double span) {
     return h;
 }
 
-/* Jacobian J = df/dx at (t, y) with f0 = f(t, y), and dfdt. 0 ok.
+/* Jacobian J = df/dx at (t, y) with f0 = f(t, y), and df/dt. 0 ok.
  * A failing perturbed evaluation is retried with the opposite increment
  * (states at a domain boundary, e.g. sqrt(x) at x = 0). */
-static int jacobian(lg_solver *s, double h) {
+static int jacobian(lg_solver *s, double h, double span) {
     const double srur = sqrt(DBL_EPSILON);
     int n = s->nx, i, j, rc = 0;
     double fnorm, mininc, dt;
@@ -483,7 +483,9 @@ static int jacobian(lg_solver *s, double h) {
             if (rc != 0) return rc;
         }
     }
+    /* forward in time and not beyond t_stop (time events sit there) */
     dt = srur * dmax(fabs(s->t), 1.0);
+    if (span > 0.0 && dt > 0.5 * span) dt = 0.5 * span;
     {
         int pass;
         for (pass = 0; pass < 2; pass++) {
@@ -522,7 +524,7 @@ static int rodas_step(lg_solver *s, double t_stop, long *attempts) {
     hwant = s->hnext;
     if (s->hmax > 0.0) hwant = dmin(hwant, s->hmax);
 
-    rc = jacobian(s, hwant);
+    rc = jacobian(s, hwant, span);
     if (rc != 0) {
         set_msg(s, "%s evaluation failed (%s) at t=%.17g", s->jac ? "Jacobian" : "rhs (Jacobian)",
                 rc_text(rc, buf, sizeof buf), s->t);

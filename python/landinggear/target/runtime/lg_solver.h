@@ -63,8 +63,9 @@ void lg_solver_reset(lg_solver *s, double t, const double *x);
  *                  never integrates past t_stop (steps are clipped), so inputs
  *                  may change between calls.
  * LG_SOLVER_ROOT:  some z_i changed sign (or became 0) first at *t_reached;
- *                  the root is bracketed to ~1e-12 s (relative to |t|), and
- *                  *t_reached is the right end of the bracket, i.e. the
+ *                  the root (on the dense output) is bracketed to
+ *                  100 eps (|t| + |h|), about 4e-14 s at t = 1 s and 2e-11 s at
+ *                  t = 1000 s, and *t_reached is the right end of the bracket, i.e. the
  *                  indicator already has its new sign (or is 0) there.
  *                  x = state at *t_reached; root_dir[i] = +1 (z_i went - to
  *                  +/0), -1 (+ to -/0), 0 (no crossing).  Calling advance
