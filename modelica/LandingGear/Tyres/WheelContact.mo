@@ -23,6 +23,7 @@ model WheelContact "Braked wheel on the runway: wheel inertia, slip, friction la
   LandingGear.Units.Velocity v "axle (aircraft) speed";
   LandingGear.Units.AngularVelocity w(start=w_start, fixed=true) "wheel angular speed";
   LandingGear.Units.Angle phi(start=0, fixed=true) "wheel rotation angle";
+  LandingGear.Units.AngularAcceleration a_w "wheel angular acceleration";
   LandingGear.Units.FrictionCoefficient mu(min=-2) "longitudinal friction coefficient";
   LandingGear.Units.Force Fx "ground friction force on the tyre, positive backwards (braking)";
   LandingGear.Units.Torque tauRoll "rolling-resistance moment N*x_c on the wheel (seed 000 eq. 5.14)";
@@ -45,7 +46,8 @@ equation
   Fx = mu*N;
   xc = muRoll*R;
   tauRoll = N*xc*w/sqrt(w*w + w_eps*w_eps);
-  J*der(w) = Fx*R - tauRoll + flange.tau;
+  a_w = der(w);
+  J*a_w = Fx*R - tauRoll + flange.tau;
   axle.f = Fx;
   slipPower = Fx*(v - w*R);
   annotation (Icon(coordinateSystem(preserveAspectRatio=true, extent={{-100,-100},{100,100}}),

@@ -1,0 +1,88 @@
+"""Disc brakes, heat sink and brake hydraulics (servo valve, line, actuator with gap)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from landinggear.simulate import SimulationFailed
+
+B = "LandingGear.Tests.Brakes."
+H = "LandingGear.Tests.BrakeHydraulics."
+
+
+def test_brake_torque_from_pressure(sim):
+    tr = sim(B + "BrakeTorque")
+    tau = 0.3 * 4 * 7e-3 * (1e7 - 5e5) * 0.1 * 20 / math.sqrt(20 ** 2 + 0.05 ** 2)  # seed 000 eq. 5.19
+    assert tr.final("brake.tau") == pytest.approx(-tau, rel=1e-6)  # 7980 N.m, retarding the wheel
+    assert tr.final("brake.lossPower") == pytest.approx(tau * 20, rel=1e-6)
+
+
+def test_no_torque_below_return_spring_threshold(sim):
+    tr = sim(B + "BrakeTorque", params={"pTest": 4e5})  # below P0 = 5e5 Pa (seed 002 eq. 22)
+    assert abs(tr.final("brake.tau")) < 1e-9
+
+
+def test_friction_fade_with_temperature(sim):
+    tr = sim(B + "BrakeFade")
+    assert tr.final("brake.mu") == pytest.approx(0.3 * (1 - 1e-3 * 300), rel=1e-9)
+    assert tr.final("brake.tau") == pytest.approx(-0.21 * 4 * 7e-3 * 1e7 * 0.1, rel=1e-5)
+
+
+def test_brake_energy_equals_heat(sim):
+    tr = sim(B + "BrakeEnergyBalance")
+    e_brake = tr.final("E_brake")
+    kinetic = 0.5 * 5 * (100 ** 2 - tr.final("wheel.w") ** 2)
+    assert e_brake == pytest.approx(kinetic, rel=1e-3)  # 25 kJ
+    assert e_brake == pytest.approx(tr.final("sink.E_stored") + tr.final("sink.E_lost"), rel=1e-4)
+    assert tr.final("sink.E_stored") == pytest.approx(5 * 460 * (tr.final("sink.T") - 288.15), rel=1e-9)
+    assert 0 < tr.final("sink.E_lost") < 0.2 * e_brake
+    # the wheel stops at about J*w0/tau = 5*100/420 = 1.19 s
+    t_stop = tr.time[np.argmax(tr["wheel.w"] < 1.0)]
+    assert t_stop == pytest.approx(5 * 99 / 420, rel=0.05)
+
+
+def test_bad_brake_rejected(sim):
+    with pytest.raises(SimulationFailed, match="nFaces must be >= 1"):
+        sim(B + "BadFaces")
+
+
+def test_actuator_clamp_force_after_gap(sim):
+    tr = sim(H + "ActuatorGap")
+    f = ((1e7 - 101325) * 7e-3 - 2000 - 2e5 * 1e-3) / (1 + 2e5 / 5e7)
+    assert tr.final("actuator.fClamp") == pytest.approx(f, rel=1e-4)  # 66823 N
+    assert tr.final("actuator.x") == pytest.approx(1e-3 + f / 5e7, rel=1e-4)
+
+
+def test_actuator_below_gap_pressure(sim):
+    tr = sim(H + "ActuatorGap", params={"pTest": 3e5})  # below P0 = 415611 Pa
+    assert tr.final("actuator.fClamp") == 0.0
+    assert abs(tr.final("actuator.x")) < 1e-4
+
+
+def test_valve_centred_divides_pressure(sim):
+    tr = sim(H + "ValveDivider")
+    assert tr.final("line.pm") == pytest.approx((2.07e7 + 101325) / 2, rel=1e-4)
+
+
+def test_spool_second_order_step(sim):
+    tr = sim(H + "SpoolStep")
+    x = tr["valve.x"]
+    zeta, wn = 0.5, 100.0
+    assert x.max() == pytest.approx(0.5 * (1 + math.exp(-math.pi * zeta / math.sqrt(1 - zeta ** 2))), rel=2e-3)
+    assert tr.time[np.argmax(x)] == pytest.approx(math.pi / (wn * math.sqrt(1 - zeta ** 2)), abs=1e-3)
+    assert x[-1] == pytest.approx(0.5, rel=1e-3)
+    k = (10 / 60000) / math.sqrt(7e6)
+    assert tr.final("valve.qPA") == pytest.approx(k * 0.505 * math.sqrt(2.07e7 - 1e7), rel=2e-3)
+
+
+def test_line_first_order_lag(sim):
+    tr = sim(H + "LineLag")
+    assert tr.at("line.pm", 5e-4) == pytest.approx(1e7 * (1 - math.exp(-1)), rel=2e-3)
+
+
+def test_bad_gap_rejected(sim):
+    with pytest.raises(SimulationFailed, match="gap must be >= 0"):
+        sim(H + "BadGap")
