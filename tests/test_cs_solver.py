@@ -37,6 +37,7 @@ CASES = [
     "tiny_span",
     "dense_root",
     "tol_proportional",
+    "sparsity",
 ]
 
 pytestmark = pytest.mark.skipif(shutil.which("gcc") is None, reason="gcc not on PATH")

@@ -509,6 +509,58 @@ static int t_tol_proportional(void) {
                   err[0], err[1], err[2]);
 }
 
+/* hydraulic line of NL volumes (laminar resistances) ending on a piston/mass:
+ * tridiagonal Jacobian, stiff (K G = 1e5 1/s) */
+#define NL 30
+static int line_rhs(void *u, double t, const double *x, double *dx) {
+    const double K = 1e12, G = 1e-7, A = 1e-3, m = 5.0, c = 200.0;
+    const double ps = t < 0.05 ? 0.0 : 2e6; /* pressure step at the inlet */
+    int i;
+    (void)u;
+    for (i = 0; i < NL; i++) {
+        double qin = G * ((i == 0 ? ps : x[i - 1]) - x[i]);
+        double qout = i + 1 < NL ? G * (x[i] - x[i + 1]) : A * x[NL];
+        dx[i] = K * (qin - qout);
+    }
+    dx[NL] = (A * x[NL - 1] - c * x[NL]) / m; /* piston velocity */
+    return 0;
+}
+static int t_sparsity(void) {
+    unsigned char pat[(NL + 1) * (NL + 1)];
+    double xa[NL + 1], xb[NL + 1], t, diff = 0.0;
+    int i, j, groups, ok, rca, rcb;
+    lg_solver_stats sa, sb;
+    lg_solver *a = lg_solver_new(NL + 1, 0, line_rhs, NULL, NULL, 1e-6, 1e-3);
+    lg_solver *b = lg_solver_new(NL + 1, 0, line_rhs, NULL, NULL, 1e-6, 1e-3);
+    memset(pat, 0, sizeof pat);
+    for (i = 0; i <= NL; i++)
+        for (j = 0; j <= NL; j++)
+            if (abs(i - j) <= 1) pat[i * (NL + 1) + j] = 1;
+    groups = lg_solver_set_sparsity(b, pat);
+    for (i = 0; i <= NL; i++) xa[i] = xb[i] = 0.0;
+    lg_solver_reset(a, 0.0, xa);
+    lg_solver_reset(b, 0.0, xb);
+    rca = lg_solver_advance(a, 0.05, &t, xa, NULL);
+    rcb = lg_solver_advance(b, 0.05, &t, xb, NULL);
+    lg_solver_reset(a, 0.05, xa);  /* time event of the inlet step */
+    lg_solver_reset(b, 0.05, xb);
+    rca |= lg_solver_advance(a, 0.5, &t, xa, NULL);
+    rcb |= lg_solver_advance(b, 0.5, &t, xb, NULL);
+    lg_solver_get_stats(a, &sa);
+    lg_solver_get_stats(b, &sb);
+    for (i = 0; i <= NL; i++) {
+        double d = fabs(xa[i] - xb[i]) / (fabs(xa[i]) + 1e-3);
+        if (d > diff) diff = d;
+    }
+    /* steady state: Q = ps / (NL/G + c/A^2) = 2e6 / (3e8 + 2e8) = 4e-3 m3/s, v = Q/A = 4 m/s */
+    ok = rca == LG_SOLVER_OK && rcb == LG_SOLVER_OK && groups == 3 && diff < 1e-5 &&
+         sb.n_rhs * 3 < sa.n_rhs && fabs(xb[NL] - 4.0) < 1e-4;
+    lg_solver_free(a);
+    lg_solver_free(b);
+    return report("sparsity", ok, "groups=%d max_rel_diff(dense, grouped)=%.1e rhs dense=%ld grouped=%ld "
+                  "steps %ld/%ld v_piston=%.6f", groups, diff, sa.n_rhs, sb.n_rhs, sa.n_steps, sb.n_steps, xb[NL]);
+}
+
 typedef int (*case_fn)(void);
 static const struct { const char *name; case_fn fn; } CASES[] = {
     {"decay", t_decay},           {"oscillator", t_oscillator},
@@ -520,7 +572,7 @@ static const struct { const char *name; case_fn fn; } CASES[] = {
     {"zero_at_start", t_zero_start}, {"reentrant", t_reentrant},
     {"relief_valve", t_relief},   {"atol_vector", t_atol_vector},
     {"tiny_span", t_tiny_span},   {"dense_root", t_dense_root},
-    {"tol_proportional", t_tol_proportional},
+    {"tol_proportional", t_tol_proportional}, {"sparsity", t_sparsity},
 };
 
 int main(int argc, char **argv) {

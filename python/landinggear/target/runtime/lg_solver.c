@@ -128,6 +128,9 @@ struct lg_solver {
     lg_rhs_fn f;
     lg_ind_fn g;
     lg_jac_fn jac;         /* optional analytic Jacobian */
+    unsigned char *pattern;/* optional Jacobian sparsity (nx*nx), NULL: dense */
+    int *color;            /* column groups for the difference quotients */
+    int ngroups;
     void *user;
     double rtol;
     double *atol;          /* nx */
@@ -343,6 +346,7 @@ void lg_solver_free(lg_solver *s) {
     for (i = 0; i < 6; i++) free(s->k[i]);
     free(s->yt); free(s->ft); free(s->f0); free(s->dfdt); free(s->ew);
     free(s->xi); free(s->J); free(s->W); free(s->piv);
+    free(s->pattern); free(s->color);
     free(s->zcur); free(s->zlo); free(s->zhi); free(s->zmid);
     free(s);
 }
@@ -379,6 +383,43 @@ void lg_solver_set_tolerances(lg_solver *s, double rtol, double atol) {
 double lg_solver_get_time(const lg_solver *s) { return s ? s->tcur : 0.0; }
 
 void lg_solver_set_jacobian(lg_solver *s, lg_jac_fn jac) { if (s) s->jac = jac; }
+
+int lg_solver_set_sparsity(lg_solver *s, const unsigned char *pattern) {
+    int n, i, j, k, c;
+    if (!s) return -1;
+    n = s->nx;
+    free(s->pattern);
+    free(s->color);
+    s->pattern = NULL;
+    s->color = NULL;
+    s->ngroups = 0;
+    if (!pattern || n == 0) return 0;
+    s->pattern = (unsigned char *)malloc((size_t)n * (size_t)n);
+    s->color = (int *)malloc((size_t)n * sizeof(int));
+    if (!s->pattern || !s->color) {
+        free(s->pattern); free(s->color);
+        s->pattern = NULL; s->color = NULL;
+        return -1;
+    }
+    for (i = 0; i < n * n; i++) s->pattern[i] = pattern[i] ? 1 : 0;
+    for (i = 0; i < n; i++) s->pattern[i * n + i] = 1; /* keep the diagonal */
+    /* greedy colouring: column j joins the first group none of whose columns
+     * has a nonzero in a row where column j has one */
+    for (j = 0; j < n; j++) {
+        for (c = 0;; c++) {
+            int clash = 0;
+            for (k = 0; k < j && !clash; k++) {
+                if (s->color[k] != c) continue;
+                for (i = 0; i < n; i++)
+                    if (s->pattern[i * n + j] && s->pattern[i * n + k]) { clash = 1; break; }
+            }
+            if (!clash) break;
+        }
+        s->color[j] = c;
+        if (c + 1 > s->ngroups) s->ngroups = c + 1;
+    }
+    return s->ngroups;
+}
 
 /* ---- reset -------------------------------------------------------------- */
 
@@ -461,25 +502,38 @@ static int jacobian(lg_solver *s, double h, double span) {
         for (i = 0; i < n * n; i++)
             if (!finite_d(s->J[i])) return -1000 - i / (n > 0 ? n : 1);
     } else {
+        double *incs = s->k[5]; /* scratch: the stages are computed later */
+        int ng = (s->pattern && s->ngroups > 0) ? s->ngroups : n, gi;
         fnorm = wrms(s, s->f0);
         mininc = (fnorm != 0.0) ? 1000.0 * fabs(h) * DBL_EPSILON * n * fnorm : 1.0;
         for (i = 0; i < n; i++) s->yt[i] = s->y[i];
         for (j = 0; j < n; j++) {
-            double yj = s->y[j];
-            double inc = dmax(srur * fabs(yj), mininc / s->ew[j]);
+            incs[j] = dmax(srur * fabs(s->y[j]), mininc / s->ew[j]);
+            if (!(incs[j] > 0.0)) incs[j] = srur;
+        }
+        /* one rhs evaluation per group of structurally orthogonal columns
+         * (without a sparsity pattern every column is its own group) */
+        for (gi = 0; gi < ng; gi++) {
             int pass;
-            if (!(inc > 0.0)) inc = srur;
             for (pass = 0; pass < 2; pass++) {
-                double d = pass == 0 ? inc : -inc;
-                s->yt[j] = yj + d;
-                d = s->yt[j] - yj; /* exactly representable increment */
-                rc = call_f(s, s->t, s->yt, s->ft);
-                if (rc == 0) {
-                    for (i = 0; i < n; i++) s->J[i * n + j] = (s->ft[i] - s->f0[i]) / d;
-                    break;
+                for (j = 0; j < n; j++) {
+                    if (ng != n ? s->color[j] != gi : j != gi) continue;
+                    s->yt[j] = s->y[j] + (pass == 0 ? incs[j] : -incs[j]);
                 }
+                rc = call_f(s, s->t, s->yt, s->ft);
+                for (j = 0; j < n; j++) {
+                    double d;
+                    if (ng != n ? s->color[j] != gi : j != gi) continue;
+                    d = s->yt[j] - s->y[j]; /* exactly representable increment */
+                    s->yt[j] = s->y[j];
+                    if (rc != 0) continue;
+                    for (i = 0; i < n; i++) {
+                        if (ng != n && !s->pattern[i * n + j]) s->J[i * n + j] = 0.0;
+                        else s->J[i * n + j] = (s->ft[i] - s->f0[i]) / d;
+                    }
+                }
+                if (rc == 0) break;
             }
-            s->yt[j] = yj;
             if (rc != 0) return rc;
         }
     }

@@ -114,6 +114,13 @@ void lg_solver_set_tolerances(lg_solver *s, double rtol, double atol);
  * (t, x); return 0 when ok.  NULL (default): forward differences. */
 typedef int (*lg_jac_fn)(void *user, double t, const double *x, double *J);
 void lg_solver_set_jacobian(lg_solver *s, lg_jac_fn jac);
+/* Optional structural sparsity of df/dx for the difference quotients:
+ * pattern[i*nx + j] != 0 where f_i may depend on x_j (copied; the diagonal is
+ * always included).  Columns that share no row are perturbed together, so a
+ * Jacobian costs one rhs evaluation per group instead of one per state.
+ * An entry missing from the pattern is taken as 0: give a superset.
+ * Returns the number of groups (0 for NULL: dense again), -1 on failure. */
+int lg_solver_set_sparsity(lg_solver *s, const unsigned char *pattern);
 /* Current time (time of the state last returned / reset). */
 double lg_solver_get_time(const lg_solver *s);
 
