@@ -118,3 +118,22 @@ def test_actuator_preload_and_gap(sim, dp, x, force):
         assert tr.final("actuator.x") == pytest.approx(x, abs=2e-5)
     assert tr.final("forceSensor.f") == pytest.approx(force, abs=0.05, rel=1e-3)
     assert tr.final("actuator.p") == pytest.approx(101325 + dp, rel=1e-4)
+
+
+def test_laminar_resistance_and_variable_orifice(sim):
+    tr = sim(H + "ResistancesInParallel")
+    assert tr.final("laminar.q") == pytest.approx(2e6 / 1e10, rel=1e-9)
+    q_turb = 0.7e-6 * math.sqrt(2 * 2e6 / RHO)  # 4.802e-5 m3/s
+    assert tr.final("orifice.q") == pytest.approx(q_turb, rel=2e-3)
+    assert tr.final("variableOrifice.q") == pytest.approx(tr.final("orifice.q"), rel=1e-9)
+
+
+def test_entrained_air_bulk_modulus(sim):
+    tr = sim(H + "AiryVolume")
+    p, beta_eff = tr["volume.p"], tr["volume.beta_eff"]
+    for k in (0, int(np.argmax(p > 1e6))):
+        x = 0.01 / 0.99 * 101325 / p[k]
+        assert beta_eff[k] == pytest.approx((1 + x) / (1 / BETA + x / p[k]), rel=1e-6)
+    assert beta_eff[0] == pytest.approx(1.0065e7, rel=1e-3)   # 100 times softer at 1 atm
+    t10 = tr.time[int(np.argmax(p > 1e6))]
+    assert t10 == pytest.approx(9.58, rel=0.015)               # vs 0.6 s without air

@@ -112,3 +112,56 @@ def test_rolling_wheel(sim):
 def test_bad_inertia_fails_with_name_and_value(sim):
     with pytest.raises(SimulationFailed, match=r"inertia: J must be > 0, got -0.5"):
         sim(R + "BadInertia")
+
+
+def test_spring_damper_and_motion_sensors(sim):
+    tr = sim(T + "SpringDamperSensors")
+    wd = math.sqrt(99.0)
+    for t in (0.5, 1.0, 1.5):
+        expected = 0.1 * math.exp(-t) * (math.cos(wd * t) + math.sin(wd * t) / wd)
+        assert tr.at("positionSensor.s", t) == pytest.approx(expected, abs=2e-5)
+    # sensors agree with Newton: a = -(c*s + d*v)/m
+    s, v = tr.at("mass.s", 1.0), tr.at("mass.v", 1.0)
+    assert tr.at("speedSensor.v", 1.0) == pytest.approx(v, rel=1e-9)
+    assert tr.at("accelerationSensor.a", 1.0) == pytest.approx(-(100 * s + 2 * v), rel=1e-6)
+    assert np.all(tr["springDamper.lossPower"] >= -1e-12)
+
+
+def test_prescribed_position_and_speed(sim):
+    tr = sim(T + "PrescribedMotion")
+    w = 2 * math.pi * 10
+    assert tr.final("mass.s") == pytest.approx(0.2 - 2 * 0.2 / w, abs=1e-6)  # ramp lag 2*v/w
+    assert tr.final("forceSensor.f") == pytest.approx(40 * 0.5, rel=1e-6)  # d*v = 20 N
+
+
+def test_rotational_spring_damper_equivalence_and_period(sim):
+    tr = sim(R + "TorsionOscillators")
+    assert np.max(np.abs(tr["inertia1.phi"] - tr["inertia2.phi"])) < 1e-9
+    zeta, wn = 0.05, 20.0
+    period = _period_from_upcrossings(tr.time, tr["inertia1.phi"])
+    assert period == pytest.approx(2 * math.pi / (wn * math.sqrt(1 - zeta**2)), rel=2e-3)
+    # envelope exp(-zeta*wn*t): the peak near t = 1 s is about 0.1*exp(-1)
+    late = (tr.time > 0.9) & (tr.time < 0.9 + period)
+    assert np.max(tr["inertia1.phi"][late]) == pytest.approx(0.1 * math.exp(-zeta * wn * 0.95), rel=0.05)
+
+
+def test_rack_and_prescribed_angle(sim):
+    tr = sim(R + "RackDrive")
+    assert tr.final("slider.v") == pytest.approx(0.1 * 100 / 2 * 1.0, rel=1e-6)  # 5 m/s
+    assert tr.final("slider.s") == pytest.approx(2.5, rel=1e-6)
+    assert tr.final("rack.flangeR.phi") == pytest.approx(100 * 2.5, rel=1e-6)
+    assert tr.final("inertia.phi") == pytest.approx(2 - 2 * 2 / (2 * math.pi * 10), abs=1e-6)
+
+
+def test_friction_rigidly_coupled_stick_slip(sim):
+    tr = sim(R + "FrictionRigid")
+    stuck = tr["bearing.stuck"] > 0.5
+    w, tf = tr["rotor.w"], tr["bearing.tau_fric"]
+    assert stuck.any() and (~stuck).any()
+    assert np.max(np.abs(w[stuck])) < 1e-6
+    assert np.max(np.abs(tf[stuck])) <= 6.0 + 1e-6
+    assert np.allclose(np.abs(tf[~stuck & (np.abs(w) > 1e-3)]), 3.0)
+    assert np.min(w) < -0.5 and np.max(w) > 0.5  # slips both ways
+    # while sliding forward J_total*a = tau - 3
+    i = int(np.argmax(w))
+    assert tr["bearing.a"][i] == pytest.approx(0.0, abs=1e-3 * 20)

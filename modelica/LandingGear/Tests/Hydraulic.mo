@@ -39,6 +39,48 @@ dp_tr = rho/2*(lambda_crit*nu/Dh)^2 = 0.655 bar): q = Cd*A*2*Dh*dp/(rho*lambda_c
 dp = beta*dV/V = 1.5e9*1e-6/1e-3 = 15 bar (pressure 1 bar to 16 bar).</p></html>"));
   end VolumePressureRise;
 
+  model ResistancesInParallel "Laminar resistance, fixed and variable orifice between two pressures"
+    extends LandingGear.Icons.TestCase;
+    LandingGear.Hydraulic.PressureSource supply(p=2.1e6)
+      annotation (Placement(transformation(extent={{-80,-10},{-60,10}})));
+    LandingGear.Hydraulic.LaminarResistance laminar(R=1e10)
+      annotation (Placement(transformation(extent={{-20,30},{0,50}})));
+    LandingGear.Hydraulic.Orifice orifice(A=1e-6)
+      annotation (Placement(transformation(extent={{-20,-10},{0,10}})));
+    LandingGear.Hydraulic.VariableOrifice variableOrifice
+      annotation (Placement(transformation(extent={{-20,-50},{0,-30}})));
+    LandingGear.Hydraulic.Tank tank(p=1e5)
+      annotation (Placement(transformation(extent={{40,-70},{60,-50}})));
+  equation
+    variableOrifice.A = 1e-6;
+    connect(supply.port, laminar.port_a) annotation (Line(points={{-60,0},{-40,0},{-40,40},{-20,40}}, color={0,0,255}));
+    connect(supply.port, orifice.port_a) annotation (Line(points={{-60,0},{-20,0}}, color={0,0,255}));
+    connect(supply.port, variableOrifice.port_a) annotation (Line(points={{-60,0},{-40,0},{-40,-40},{-20,-40}}, color={0,0,255}));
+    connect(laminar.port_b, tank.port) annotation (Line(points={{0,40},{50,40},{50,-50}}, color={0,0,255}));
+    connect(orifice.port_b, tank.port) annotation (Line(points={{0,0},{50,0},{50,-50}}, color={0,0,255}));
+    connect(variableOrifice.port_b, tank.port) annotation (Line(points={{0,-40},{50,-40},{50,-50}}, color={0,0,255}));
+    annotation (experiment(StopTime=0.01, Interval=0.001),
+      Documentation(info="<html><p>dp = 20 bar. Laminar R = 1e10 Pa.s/m3: q = 2e-4 m3/s. The fixed
+and the variable orifice (input area 1 mm2) pass the same flow 0.7e-6*sqrt(2*2e6/850) = 4.802e-5 m3/s
+(0.1 % less through the laminar correction).</p></html>"));
+  end ResistancesInParallel;
+
+  model AiryVolume "Volume with entrained air: pressure-dependent effective bulk modulus"
+    extends LandingGear.Icons.TestCase;
+    LandingGear.Hydraulic.FlowSource pump(q=1e-6)
+      annotation (Placement(transformation(extent={{-60,-10},{-40,10}})));
+    LandingGear.Hydraulic.Volume volume(V=1e-3, x_air=0.01, n_air=1, p_start=101325)
+      annotation (Placement(transformation(extent={{0,10},{20,30}})));
+  equation
+    connect(pump.port, volume.port) annotation (Line(points={{-40,0},{10,0},{10,10}}, color={0,0,255}));
+    annotation (experiment(StopTime=20, Interval=0.01),
+      Documentation(info="<html><p>1 % air at 1 atm, isothermal. At p = 10 bar: X = 0.01/0.99*101325/1e6 =
+1.0235e-3 and beta_eff = (1 + X)/(1/beta + X/p) = 5.923e8 Pa (2.5 times softer than the oil).
+At 1 atm beta_eff = 1.0e7 Pa. The air volume is V*x_air = 10 cm3; compressing it isothermally
+to 10 bar frees 10*(1 - 0.101325) = 8.99 cm3, and the oil itself takes 0.99e-3*8.99e5/1.5e9 = 0.59 cm3,
+so about 9.58 cm3 of oil (9.58 s) must be pumped to reach 10 bar (0.6 s without air).</p></html>"));
+  end AiryVolume;
+
   model BadVolume "Volume with V < 0: initialisation must fail naming the volume and the value"
     extends LandingGear.Icons.TestCase;
     LandingGear.Hydraulic.Volume volume(V=-1e-3)

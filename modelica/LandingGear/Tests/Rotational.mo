@@ -81,6 +81,75 @@ equivalent inertia is J + m*R^2 = 2.5 kg.m2, so the wheel accelerates at 12 rad/
 6 m/s2; after 1 s v = 6 m/s.</p></html>"));
   end RollingWheel;
 
+  model TorsionOscillators "Spring-damper element and spring + damper in parallel give the same motion"
+    extends LandingGear.Icons.TestCase;
+    LandingGear.Mechanical.Rotational.Fixed fixed
+      annotation (Placement(transformation(extent={{-80,-10},{-60,10}})));
+    LandingGear.Mechanical.Rotational.SpringDamper springDamper(c=4, d=0.02)
+      annotation (Placement(transformation(extent={{-40,20},{-20,40}})));
+    LandingGear.Mechanical.Rotational.Inertia inertia1(J=0.01, phi(start=0.1, fixed=true), w(start=0, fixed=true))
+      annotation (Placement(transformation(extent={{0,20},{20,40}})));
+    LandingGear.Mechanical.Rotational.Spring spring(c=4)
+      annotation (Placement(transformation(extent={{-40,-20},{-20,0}})));
+    LandingGear.Mechanical.Rotational.Damper damper(d=0.02)
+      annotation (Placement(transformation(extent={{-40,-50},{-20,-30}})));
+    LandingGear.Mechanical.Rotational.Inertia inertia2(J=0.01, phi(start=0.1, fixed=true), w(start=0, fixed=true))
+      annotation (Placement(transformation(extent={{0,-30},{20,-10}})));
+  equation
+    connect(fixed.flange, springDamper.flange_a) annotation (Line(points={{-70,0},{-50,0},{-50,30},{-40,30}}, color={0,0,0}));
+    connect(springDamper.flange_b, inertia1.flange_a) annotation (Line(points={{-20,30},{0,30}}, color={0,0,0}));
+    connect(fixed.flange, spring.flange_a) annotation (Line(points={{-70,0},{-50,0},{-50,-10},{-40,-10}}, color={0,0,0}));
+    connect(fixed.flange, damper.flange_a) annotation (Line(points={{-70,0},{-50,0},{-50,-40},{-40,-40}}, color={0,0,0}));
+    connect(spring.flange_b, inertia2.flange_a) annotation (Line(points={{-20,-10},{-10,-10},{-10,-20},{0,-20}}, color={0,0,0}));
+    connect(damper.flange_b, inertia2.flange_a) annotation (Line(points={{-20,-40},{-10,-40},{-10,-20},{0,-20}}, color={0,0,0}));
+    annotation (experiment(StopTime=2, Interval=0.001),
+      Documentation(info="<html><p>J = 0.01 kg.m2, c = 4 N.m/rad, d = 0.02 N.m.s/rad: w_n = 20 rad/s,
+zeta = d/(2*sqrt(c*J)) = 0.05, damped period 2*pi/(w_n*sqrt(1 - zeta^2)) = 0.31455 s, amplitude decay
+exp(-zeta*w_n*t) = exp(-t). Both oscillators move identically.</p></html>"));
+  end TorsionOscillators;
+
+  model RackDrive "Torque through a rack (IdealGearR2T) accelerates a mass; prescribed angle"
+    extends LandingGear.Icons.TestCase;
+    LandingGear.Mechanical.Rotational.ConstantTorque motor(tau_constant=0.1)
+      annotation (Placement(transformation(extent={{-80,20},{-60,40}})));
+    LandingGear.Mechanical.Rotational.IdealGearR2T rack(ratio=100)
+      annotation (Placement(transformation(extent={{-40,20},{-20,40}})));
+    LandingGear.Mechanical.Translational.Mass slider(m=2, s(start=0, fixed=true), v(start=0, fixed=true))
+      annotation (Placement(transformation(extent={{0,20},{20,40}})));
+    LandingGear.Mechanical.Rotational.Position position(f_crit=10)
+      annotation (Placement(transformation(extent={{-80,-30},{-60,-10}})));
+    LandingGear.Mechanical.Rotational.Inertia inertia(J=1)
+      annotation (Placement(transformation(extent={{-40,-30},{-20,-10}})));
+  equation
+    position.phi_ref = 2*time;
+    connect(motor.flange, rack.flangeR) annotation (Line(points={{-60,30},{-40,30}}, color={0,0,0}));
+    connect(rack.flangeT, slider.flange_a) annotation (Line(points={{-20,30},{0,30}}, color={0,127,0}));
+    connect(position.flange, inertia.flange_a) annotation (Line(points={{-60,-20},{-40,-20}}, color={0,0,0}));
+    annotation (experiment(StopTime=1, Interval=0.001),
+      Documentation(info="<html><p>0.1 N.m through ratio 100 rad/m gives 10 N on 2 kg: a = 5 m/s2,
+v(1) = 5 m/s, s(1) = 2.5 m, pinion angle 100*s = 250 rad. The angle source follows 2 rad/s with the
+lag 2*2/(2*pi*10) = 0.06366 rad.</p></html>"));
+  end RackDrive;
+
+  model FrictionRigid "Inertia rigidly coupled to a friction inertia, oscillating torque: stick-slip"
+    extends LandingGear.Icons.TestCase;
+    LandingGear.Mechanical.Rotational.Torque drive
+      annotation (Placement(transformation(extent={{-80,-10},{-60,10}})));
+    LandingGear.Mechanical.Rotational.Inertia rotor(J=0.4, phi(start=0, fixed=true), w(start=0, fixed=true))
+      annotation (Placement(transformation(extent={{-40,-10},{-20,10}})));
+    LandingGear.Mechanical.Rotational.InertiaWithFriction bearing(J=0.1, tau_coulomb=3, tau_static=6)
+      annotation (Placement(transformation(extent={{0,-10},{20,10}})));
+  equation
+    drive.tau = 0.5 + 7*sin(2*time);
+    connect(drive.flange, rotor.flange_a) annotation (Line(points={{-60,0},{-40,0}}, color={0,0,0}));
+    connect(rotor.flange_b, bearing.flange_a) annotation (Line(points={{-20,0},{0,0}}, color={0,0,0}));
+    annotation (experiment(StopTime=6, Interval=0.005),
+      Documentation(info="<html><p>Total inertia 0.5 kg.m2. The drive torque 0.5 + 7 sin(2t) exceeds the
+break-away torque 6 N.m in both directions, so the shaft slips forward and backward and sticks in
+between; while stuck the friction torque equals the drive torque and stays within 6 N.m; sliding
+it is 3 N.m.</p></html>"));
+  end FrictionRigid;
+
   model BadInertia "Inertia with J <= 0: initialisation must fail naming the inertia and the value"
     extends LandingGear.Icons.TestCase;
     LandingGear.Mechanical.Rotational.Inertia inertia(J=-0.5, phi(start=0, fixed=true), w(start=0, fixed=true))

@@ -105,6 +105,58 @@ s_rel0 = 0.1 m). At rest the contact carries the weight: f = -98.1 N, compressio
 (c_stop = 1e6 N/m): it rests at s = 0.1 + 1000/1e6 = 0.101 m.</p></html>"));
   end Stops;
 
+  model SpringDamperSensors "Damped oscillator with position, speed and acceleration sensors"
+    extends LandingGear.Icons.TestCase;
+    LandingGear.Mechanical.Translational.Fixed fixed
+      annotation (Placement(transformation(extent={{-80,-10},{-60,10}})));
+    LandingGear.Mechanical.Translational.SpringDamper springDamper(c=100, d=2)
+      annotation (Placement(transformation(extent={{-40,-10},{-20,10}})));
+    LandingGear.Mechanical.Translational.Mass mass(m=1, s(start=0.1, fixed=true), v(start=0, fixed=true))
+      annotation (Placement(transformation(extent={{0,-10},{20,10}})));
+    LandingGear.Mechanical.Translational.PositionSensor positionSensor
+      annotation (Placement(transformation(extent={{60,20},{40,40}})));
+    LandingGear.Mechanical.Translational.SpeedSensor speedSensor
+      annotation (Placement(transformation(extent={{60,-10},{40,10}})));
+    LandingGear.Mechanical.Translational.AccelerationSensor accelerationSensor
+      annotation (Placement(transformation(extent={{60,-40},{40,-20}})));
+  equation
+    connect(fixed.flange, springDamper.flange_a) annotation (Line(points={{-70,0},{-40,0}}, color={0,127,0}));
+    connect(springDamper.flange_b, mass.flange_a) annotation (Line(points={{-20,0},{0,0}}, color={0,127,0}));
+    connect(mass.flange_b, positionSensor.flange) annotation (Line(points={{20,0},{30,0},{30,30},{40,30}}, color={0,127,0}));
+    connect(mass.flange_b, speedSensor.flange) annotation (Line(points={{20,0},{40,0}}, color={0,127,0}));
+    connect(mass.flange_b, accelerationSensor.flange) annotation (Line(points={{20,0},{30,0},{30,-30},{40,-30}}, color={0,127,0}));
+    annotation (experiment(StopTime=2, Interval=0.001),
+      Documentation(info="<html><p>m = 1 kg, c = 100 N/m, d = 2 N.s/m, released from 0.1 m:
+s(t) = 0.1*exp(-t)*(cos(wd*t) + sin(wd*t)/wd), wd = sqrt(99) rad/s.</p></html>"));
+  end SpringDamperSensors;
+
+  model PrescribedMotion "Position and speed sources with a force sensor"
+    extends LandingGear.Icons.TestCase;
+    LandingGear.Mechanical.Translational.Position position(f_crit=10)
+      annotation (Placement(transformation(extent={{-80,20},{-60,40}})));
+    LandingGear.Mechanical.Translational.Mass mass(m=2)
+      annotation (Placement(transformation(extent={{-40,20},{-20,40}})));
+    LandingGear.Mechanical.Translational.Speed speed(f_crit=50)
+      annotation (Placement(transformation(extent={{-80,-40},{-60,-20}})));
+    LandingGear.Mechanical.Translational.ForceSensor forceSensor
+      annotation (Placement(transformation(extent={{-40,-40},{-20,-20}})));
+    LandingGear.Mechanical.Translational.Damper damper(d=40)
+      annotation (Placement(transformation(extent={{0,-40},{20,-20}})));
+    LandingGear.Mechanical.Translational.Fixed fixed
+      annotation (Placement(transformation(extent={{30,-40},{50,-20}})));
+  equation
+    position.s_ref = 0.2*time;
+    speed.v_ref = 0.5;
+    connect(position.flange, mass.flange_a) annotation (Line(points={{-60,30},{-40,30}}, color={0,127,0}));
+    connect(speed.flange, forceSensor.flange_a) annotation (Line(points={{-60,-30},{-40,-30}}, color={0,127,0}));
+    connect(forceSensor.flange_b, damper.flange_b) annotation (Line(points={{-20,-30},{-10,-30},{-10,-50},{24,-50},{24,-30},{20,-30}}, color={0,127,0}));
+    connect(damper.flange_a, fixed.flange) annotation (Line(points={{0,-30},{-4,-30},{-4,-10},{40,-10},{40,-30}}, color={0,127,0}));
+    annotation (experiment(StopTime=1, Interval=0.001),
+      Documentation(info="<html><p>Position source following a ramp of 0.2 m/s through a critically
+damped filter (w = 2*pi*10): steady lag 2*0.2/w = 6.366 mm, so s(1) = 0.2 - 0.006366 m.
+Speed source at 0.5 m/s pushing a damper d = 40 N.s/m: the force sensor reads 40*0.5 = 20 N.</p></html>"));
+  end PrescribedMotion;
+
   model BadMass "Mass with m <= 0: initialisation must fail naming the mass and the value"
     extends LandingGear.Icons.TestCase;
     LandingGear.Mechanical.Translational.Mass mass(m=-1, s(start=0, fixed=true), v(start=0, fixed=true))

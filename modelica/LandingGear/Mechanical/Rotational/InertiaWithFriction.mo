@@ -13,9 +13,11 @@ model InertiaWithFriction "Inertia with Coulomb friction and stiction against gr
   LandingGear.Units.Torque sa "mode curve parameter: friction torque when stuck, J*a when sliding";
   Boolean stuck(start=true) "= true while the body sticks";
   Integer dir(start=0) "sliding direction: +1 forward, -1 backward, 0 stuck";
+protected
+  parameter LandingGear.Units.Time t_check = 1e-9 "time of the start-up break-away check";
 initial equation
-  pre(stuck) = abs(w) <= 0 and abs(tau_ext) <= tau_static;
-  pre(dir) = if w > 0 then 1 elseif w < 0 then -1 elseif tau_ext > tau_static then 1 elseif tau_ext < -tau_static then -1 else 0;
+  pre(stuck) = abs(w) <= 0;
+  pre(dir) = if w > 0 then 1 elseif w < 0 then -1 else 0;
   assert(J > 0, getInstanceName() + ": J must be > 0, got " + String(J));
   assert(tau_static >= tau_coulomb, getInstanceName() + ": tau_static must be >= tau_coulomb, got tau_static=" + String(tau_static));
 equation
@@ -25,10 +27,13 @@ equation
   J*a = tau_ext + tau_fric;
   a = if stuck then 0 else sa/J;
   tau_fric = if stuck then sa else -tau_coulomb*dir - d*w;
+  // the time event just after the start re-checks break-away for a body that starts at rest
+  // under a force above the static limit (no edge would be seen otherwise)
   when {pre(stuck) and sa > tau_static, pre(stuck) and sa < -tau_static,
-        not pre(stuck) and pre(dir)*w < 0 and pre(dir)*a < 0} then
-    stuck = not pre(stuck);
-    dir = if pre(stuck) then (if sa > 0 then -1 else 1) else 0;
+        not pre(stuck) and pre(dir)*w < 0 and pre(dir)*a < 0, time >= t_check} then
+    stuck = if pre(stuck) then abs(sa) <= tau_static else (pre(dir)*w < 0 and pre(dir)*a < 0);
+    dir = if pre(stuck) then (if abs(sa) <= tau_static then 0 elseif sa > 0 then -1 else 1)
+          elseif (pre(dir)*w < 0 and pre(dir)*a < 0) then 0 else pre(dir);
   end when;
   lossPower = -tau_fric*w;
   annotation (

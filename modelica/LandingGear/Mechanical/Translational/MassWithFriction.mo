@@ -13,9 +13,11 @@ model MassWithFriction "Sliding mass with Coulomb friction and stiction against 
   LandingGear.Units.Force sa "mode curve parameter: friction force when stuck, m*a when sliding";
   Boolean stuck(start=true) "= true while the body sticks";
   Integer dir(start=0) "sliding direction: +1 forward, -1 backward, 0 stuck";
+protected
+  parameter LandingGear.Units.Time t_check = 1e-9 "time of the start-up break-away check";
 initial equation
-  pre(stuck) = abs(v) <= 0 and abs(f_ext) <= F_static;
-  pre(dir) = if v > 0 then 1 elseif v < 0 then -1 elseif f_ext > F_static then 1 elseif f_ext < -F_static then -1 else 0;
+  pre(stuck) = abs(v) <= 0;
+  pre(dir) = if v > 0 then 1 elseif v < 0 then -1 else 0;
   assert(m > 0, getInstanceName() + ": m must be > 0, got " + String(m));
   assert(F_static >= F_coulomb, getInstanceName() + ": F_static must be >= F_coulomb, got F_static=" + String(F_static));
 equation
@@ -25,10 +27,13 @@ equation
   m*a = f_ext + f_fric;
   a = if stuck then 0 else sa/m;
   f_fric = if stuck then sa else -F_coulomb*dir - d*v;
+  // the time event just after the start re-checks break-away for a body that starts at rest
+  // under a force above the static limit (no edge would be seen otherwise)
   when {pre(stuck) and sa > F_static, pre(stuck) and sa < -F_static,
-        not pre(stuck) and pre(dir)*v < 0 and pre(dir)*a < 0} then
-    stuck = not pre(stuck);
-    dir = if pre(stuck) then (if sa > 0 then -1 else 1) else 0;
+        not pre(stuck) and pre(dir)*v < 0 and pre(dir)*a < 0, time >= t_check} then
+    stuck = if pre(stuck) then abs(sa) <= F_static else (pre(dir)*v < 0 and pre(dir)*a < 0);
+    dir = if pre(stuck) then (if abs(sa) <= F_static then 0 elseif sa > 0 then -1 else 1)
+          elseif (pre(dir)*v < 0 and pre(dir)*a < 0) then 0 else pre(dir);
   end when;
   lossPower = -f_fric*v;
   annotation (
