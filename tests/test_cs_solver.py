@@ -95,7 +95,7 @@ def test_header_compiles_as_cxx_and_c89_style_warnings(tmp_path):
 
 def test_bench_runs(tmp_path):
     exe = _build(tmp_path, "bench_solver.c")
-    res = subprocess.run([str(exe)], capture_output=True, text=True, timeout=120)
+    res = subprocess.run([str(exe), "1"], capture_output=True, text=True, timeout=120)
     assert res.returncode == 0, res.stdout + res.stderr
     assert "robertson" in res.stdout and "hydraulic" in res.stdout
 

@@ -32,7 +32,11 @@
  *  - J by forward differences, column by column, with increments
  *    max(sqrt(eps)|x_j|, minInc * (atol_j + rtol|x_j|)) and
  *    minInc = 1000 |h| eps nx ||f||  (as in CVODE's difference quotient);
- *    df/dt by a forward difference too.
+ *    a failing perturbed evaluation is retried with the opposite increment.
+ *    With a sparsity pattern (lg_solver_set_sparsity) structurally orthogonal
+ *    columns are perturbed together (greedy column colouring, Curtis-Powell-
+ *    Reid), one rhs evaluation per group.  Or an analytic Jacobian callback.
+ *    df/dt by a forward difference that stays before t_stop.
  *  - LU with partial pivoting (row swaps), singular W -> retry with h/4.
  *  - Error: weighted RMS norm of k6 with weights atol_i + rtol max(|x0|,|x1|).
  *  - Step-size control: fac = err^(-1/4) with safety 0.9, limits [1/5, 6],
@@ -44,9 +48,15 @@
  *    halves), the unclipped size is kept for the next call, so small
  *    communication steps do not ruin step-size selection.  Inputs may change
  *    between calls.
- *  - An rhs error at a trial state (stages, Jacobian) is treated as a
- *    rejected step (h/4, at most 10 times in a row); at the accepted state it
- *    is fatal.
+ *  - A reset at the current time with the current state (what fmi2DoStep
+ *    does at every communication point) keeps the proposed step size; a
+ *    reset after a state jump re-estimates it.
+ *  - A span of a few ulps of t (a time event computed with rounding) is
+ *    crossed by one explicit Euler step instead of failing with underflow.
+ *  - An rhs error (or a non-finite derivative) at a trial state is treated as
+ *    a rejected step (h/4; after 12 such failures without a clean step in
+ *    between, or at step-size underflow, LG_SOLVER_ERROR naming the rhs
+ *    failure); at the accepted state it is fatal at once.
  *  - Roots: after each accepted step the indicators at its end are compared
  *    with those at its start; an indicator with a nonzero reference sign
  *    crosses when it takes the opposite sign or becomes 0.  An indicator that
