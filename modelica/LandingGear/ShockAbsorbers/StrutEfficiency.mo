@@ -2,7 +2,7 @@ within LandingGear.ShockAbsorbers;
 block StrutEfficiency "Shock-absorber efficiency over the first compression stroke, eta = integral F ds/(F_max s_max) (seed 000 eq. 5.2)"
   extends LandingGear.Interfaces.Signals.Block;
   parameter LandingGear.Units.Length strokeThreshold = 1e-3 "stroke beyond which a reversal ends the first compression";
-  parameter LandingGear.Units.Time T = 1e-6 "tracking time constant of the force maximum";
+  parameter LandingGear.Units.Time T = 1e-4 "tracking time constant of the force maximum";
   LandingGear.Interfaces.Signals.RealInput force(unit="N") "strut force"
     annotation (Placement(transformation(extent={{-140,40},{-100,80}})));
   LandingGear.Interfaces.Signals.RealInput stroke(unit="m") "strut stroke"

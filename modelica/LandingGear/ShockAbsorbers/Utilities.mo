@@ -61,7 +61,7 @@ smooth and its derivative finite.</p></html>"));
 
   block PeakHold "Running maximum of a signal (exact at the peak, no events)"
     extends LandingGear.Interfaces.Signals.SISO;
-    parameter LandingGear.Units.Time T = 1e-6 "tracking time constant while the input rises";
+    parameter LandingGear.Units.Time T = 1e-4 "tracking time constant while the input rises";
     Real yState(start=0) "held maximum";
   initial equation
     assert(T > 0, getInstanceName() + ": T must be > 0, got " + String(T));

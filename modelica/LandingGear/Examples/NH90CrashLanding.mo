@@ -1,0 +1,11 @@
+within LandingGear.Examples;
+model NH90CrashLanding "NH90 TTH crash landing: 8700 kg, 6.0 or 11.0 m/s, lift equal to the weight, nose crash tube (seed 004 4.2)"
+  extends NH90PartialLanding(helicopterMass=8700, sinkSpeed=11.0, liftRatio=1, crashTubeFitted=true);
+  annotation (experiment(StopTime=0.3, Interval=2e-4, Tolerance=1e-6),
+    Documentation(info="<html><p>Crash landing of the tactical transport TTH version (seed 004 &sect;4.2):
+8700 kg, level landing with lift equal to the weight, crash tube (130 kN) in the nose gear;
+<code>sinkSpeed</code> 6.0 or 11.0 m/s (default 11.0). Published: at 11 m/s the main-gear emergency
+valve (230 bar) opens, the main tyres bottom, the nose relief valve opens, and the fuselage is down to
+8.5 m/s after about 0.064 s with about 65 mm of crash-tube crush; at 6 m/s the crash tube crushes
+nearly 10 mm and the emergency valve hardly opens. See <code>NH90PartialLanding</code>.</p></html>"));
+end NH90CrashLanding;
