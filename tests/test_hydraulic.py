@@ -137,3 +137,23 @@ def test_entrained_air_bulk_modulus(sim):
     assert beta_eff[0] == pytest.approx(1.0065e7, rel=1e-3)   # 100 times softer at 1 atm
     t10 = tr.time[int(np.argmax(p > 1e6))]
     assert t10 == pytest.approx(9.58, rel=0.015)               # vs 0.6 s without air
+
+
+def test_line_inertance_ringing(sim):
+    tr = sim(H + "LineRinging")
+    area = math.pi * 0.002**2 / 4
+    r = 128 * RHO * NU * 5 / (math.pi * 0.002**4)
+    c = area * 5 / BETA
+    i_ = RHO * 5 / area
+    wn, zeta = 1 / math.sqrt(i_ * c), r / 2 * math.sqrt(c / i_)  # 265.7 rad/s, 0.2108
+    p = tr["pressure.p"]
+    k = int(np.argmax(p))
+    assert (p[k] - 1e5) / 1e7 - 1 == pytest.approx(math.exp(-zeta * math.pi / math.sqrt(1 - zeta**2)), rel=2e-3)
+    assert tr.time[k] == pytest.approx(math.pi / (wn * math.sqrt(1 - zeta**2)), abs=5e-5)
+    assert tr.final("pressure.p") == pytest.approx(1.01e7, rel=1e-3)
+
+
+def test_orifice_heat_port(sim):
+    tr = sim(H + "OrificeHeating")
+    q = 0.7e-6 * math.sqrt(2 * 1e7 / RHO)
+    assert tr.final("body.T") - 293.15 == pytest.approx(1e7 * q * 1.0 / 1000, rel=1e-3)  # 1.0737 K

@@ -81,6 +81,42 @@ to 10 bar frees 10*(1 - 0.101325) = 8.99 cm3, and the oil itself takes 0.99e-3*8
 so about 9.58 cm3 of oil (9.58 s) must be pumped to reach 10 bar (0.6 s without air).</p></html>"));
   end AiryVolume;
 
+  model LineRinging "Line with inertance closed at its end: R-I-C step response"
+    extends LandingGear.Icons.TestCase;
+    LandingGear.Hydraulic.PressureSource supply(p=1.01e7)
+      annotation (Placement(transformation(extent={{-80,-10},{-60,10}})));
+    LandingGear.Hydraulic.Line line(L=5, D=0.002, useInertance=true, p_start=1e5)
+      annotation (Placement(transformation(extent={{-20,-10},{0,10}})));
+    LandingGear.Hydraulic.PressureSensor pressure
+      annotation (Placement(transformation(extent={{30,0},{50,20}})));
+  equation
+    connect(supply.port, line.port_a) annotation (Line(points={{-60,0},{-20,0}}, color={0,0,255}));
+    connect(line.port_b, pressure.port) annotation (Line(points={{0,0},{40,0}}, color={0,0,255}));
+    annotation (experiment(StopTime=0.15, Interval=0.00002),
+      Documentation(info="<html><p>Same line as LineFilling with the inertance I = rho*L/A = 1.3528e9 kg/m4:
+I*C*p'' + R*C*p' + p = p_s, w_n = 1/sqrt(I*C) = 265.7 rad/s, zeta = R/2*sqrt(C/I) = 0.2108: overshoot
+exp(-zeta*pi/sqrt(1-zeta^2)) = 50.8 % at t_p = pi/(w_n*sqrt(1-zeta^2)) = 12.09 ms.</p></html>"));
+  end LineRinging;
+
+  model OrificeHeating "Orifice losses heat a capacitor through the heat port"
+    extends LandingGear.Icons.TestCase;
+    LandingGear.Hydraulic.PressureSource high(p=1.01e7)
+      annotation (Placement(transformation(extent={{-80,-10},{-60,10}})));
+    LandingGear.Hydraulic.Orifice orifice(A=1e-6, useHeatPort=true)
+      annotation (Placement(transformation(extent={{-20,-10},{0,10}})));
+    LandingGear.Hydraulic.Tank tank(p=1e5)
+      annotation (Placement(transformation(extent={{40,-30},{60,-10}})));
+    LandingGear.Thermal.HeatCapacitor body(C=1000, T_start=293.15)
+      annotation (Placement(transformation(extent={{-20,-60},{0,-40}})));
+  equation
+    connect(high.port, orifice.port_a) annotation (Line(points={{-60,0},{-20,0}}, color={0,0,255}));
+    connect(orifice.port_b, tank.port) annotation (Line(points={{0,0},{50,0},{50,-10}}, color={0,0,255}));
+    connect(orifice.heatPort, body.port) annotation (Line(points={{-10,-10},{-10,-40}}, color={191,0,0}));
+    annotation (experiment(StopTime=1, Interval=0.01),
+      Documentation(info="<html><p>100 bar across 1 mm2 passes 1.0738e-4 m3/s and dissipates
+dp*q = 1073.7 W; in 1 s a 1000 J/K body warms by 1.0737 K.</p></html>"));
+  end OrificeHeating;
+
   model BadVolume "Volume with V < 0: initialisation must fail naming the volume and the value"
     extends LandingGear.Icons.TestCase;
     LandingGear.Hydraulic.Volume volume(V=-1e-3)
