@@ -3,7 +3,7 @@ record AntiSkidData "Open parameters of the seed-001 business-jet anti-skid land
   extends LandingGear.Icons.Record;
   // airframe
   parameter LandingGear.Units.Area wingArea = 45 "wing reference area (Embraer Legacy 500 class: about 45 m2)";
-  parameter Real CL = 1.0 "lift coefficient on ground, landing flaps (before the 80 % spoiler dump)";
+  parameter Real CL = 1.3 "lift coefficient on ground, landing flaps, before the 80 % spoiler dump (chosen in 1.0-1.4 with the dry case in view)";
   parameter Real CD = 0.10 "drag coefficient on ground, flaps and spoilers deployed";
   parameter LandingGear.Units.Density rho = 1.225 "air density (ISA sea level)";
   // tyre and wheel
@@ -26,7 +26,7 @@ record AntiSkidData "Open parameters of the seed-001 business-jet anti-skid land
   parameter LandingGear.Units.BulkModulus beta = 1.2e9 "effective bulk modulus of oil and hoses";
   parameter LandingGear.Units.Pressure pReturn = 101325 "return pressure";
   // brake actuator
-  parameter LandingGear.Units.Area APiston = 7.0e-3 "total piston area per brake (calibrated: line pressure 1.24e7 Pa)";
+  parameter LandingGear.Units.Area APiston = 6.9e-3 "total piston area per brake (calibrated: line pressure 1.24e7 Pa)";
   parameter LandingGear.Units.Volume V0 = 2e-5 "piston chamber dead volume";
   parameter LandingGear.Units.Mass mPiston = 1 "moving mass of pistons and pressure plate";
   parameter LandingGear.Units.TranslationalDampingConstant dPiston = 2e4 "piston damping";
@@ -39,7 +39,7 @@ record AntiSkidData "Open parameters of the seed-001 business-jet anti-skid land
   parameter LandingGear.Units.Length rMean = 0.10 "mean friction radius";
   parameter LandingGear.Units.FrictionCoefficient muDisc = 0.3 "disc friction coefficient (seed 000: about 0.3)";
   parameter Real fade(unit="1/K") = -5e-4 "relative friction fade per kelvin";
-  parameter LandingGear.Units.Mass mSink = 240 "heat-sink mass (calibrated: disc temperature 334 K)";
+  parameter LandingGear.Units.Mass mSink = 232 "heat-sink mass (calibrated: disc temperature 334 K)";
   parameter LandingGear.Units.SpecificHeatCapacity cv = 460 "specific heat (steel)";
   parameter LandingGear.Units.CoefficientOfHeatTransfer H = 50 "convection coefficient";
   parameter LandingGear.Units.Area ADisc = 0.3 "disc surface area";
@@ -51,21 +51,28 @@ seed 001 does not give (it refers to Kiametis-Filho for them). The aircraft of s
 landing, MTOW 17,400 kg, four main wheels, two hydraulic systems of 3000 psi) is in the class of
 the Embraer Legacy 450/500, whose published data set the airframe and tyre values:</p>
 <ul>
-<li>wing area 45 m2, CL 1.0 and CD 0.10 on ground: typical values for a mid-size business jet
-with landing flaps and spoilers deployed (lift coefficient at zero-pitch on ground, drag including
-the spoilers);</li>
+<li>wing area 45 m2 and CD 0.10 on ground: typical values for a mid-size business jet with
+landing flaps and spoilers deployed (drag including the spoilers); CL on ground 1.3 (before the
+80 % lift dump of eq. 3), see the calibration note;</li>
 <li>main tyres of about 0.6 m diameter: rolling radius 0.30 m, wheel+tyre+rotor inertia
 1.2 kg.m2;</li>
-<li>servo valve: 10 L/min per land at 70 bar, 50 Hz spool bandwidth (typical aircraft brake
-servo valve); line losses and volumes for a few metres of 3/8 in hose;</li>
+<li>servo valve: 50 Hz spool bandwidth, 0.7 damping; line losses and volumes for a few metres of
+3/8 in hose;</li>
 <li>brake: 2 rotors / 4 friction faces, mean radius 0.10 m, disc friction 0.3 (seed 000 &sect;5.12),
 1 mm running clearance and a 2 kN return spring (seed 001 &sect;4).</li>
 </ul>
-<p><b>Calibrated to the dry case of seed 001 &sect;3.1</b> (the only calibration): the total piston
-area <code>APiston</code> (sets the line pressure, published 1.24e7 Pa) and the heat-sink mass
-<code>mSink</code> (sets the disc temperature, published 334 K). The heat capacity needed for only
+<p><b>Calibrated to the dry case of seed 001 &sect;3.1</b> (and nothing else): the total piston
+area <code>APiston</code> (sets the line pressure, published 1.24e7 Pa), the heat-sink mass
+<code>mSink</code> (sets the disc temperature, published 334 K), the servo-valve rated flow
+<code>qNom</code> = 1.2 L/min per land at 70 bar (sets how fast the brake pressure builds; chosen so
+that the slip reaches the set point about 0.5-0.7 s after the control starts, as seed 001 &sect;3.1
+reports) and the ground lift coefficient <code>CL</code> = 1.3 (picked in the plausible range 1.0-1.4;
+with CL = 1.0 the dry run takes 7.29 s and 277 m instead of 7.41 s and 282 m). The heat capacity needed for only
 46 K of heating from the 25 MJ landing energy is about 110 kJ/K per brake, far above a real
 20-30 kg steel heat sink; the reference model evidently lumps a much larger thermal mass. The
-stopping time and distance are not calibrated: they follow from the friction law.</p>
+remaining gap to the published stopping time (7.6 s) comes from the friction law: with the published
+Burckhardt dry constants the tyres give mu = 1.16 at slip 0.14, a deceleration of about 9 m/s2,
+while 7.6 s implies about 8.5 m/s2 on average. All other cases (set points, runways, masses,
+failed system) are predictions with these values.</p>
 </html>"));
 end AntiSkidData;

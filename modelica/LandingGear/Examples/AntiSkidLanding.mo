@@ -1,15 +1,14 @@
 within LandingGear.Examples;
 model AntiSkidLanding "Seed 001: anti-skid landing run of a 13.5 t business jet, four braked wheels, two hydraulic systems"
   extends LandingGear.Icons.Example;
-  import LandingGear.Tyres.Friction;
   parameter LandingGear.Units.Mass aircraftMass = 13500 "landing mass (seed 001: 13,500 kg; MTOW 17,400 kg)";
   parameter LandingGear.Units.SlipRatio slipSetpoint = 0.14 "anti-skid slip set point (seed 001 §3.1: 0.14)";
-  parameter Friction.RunwayCondition runway = Friction.RunwayCondition.dry "runway condition (dry, wet, snow, ice)";
+  parameter LandingGear.Tyres.Friction.RunwayCondition runway = LandingGear.Tyres.Friction.RunwayCondition.dry "runway condition (dry, wet, snow, ice)";
   parameter Integer failedSystem = 0 "failed hydraulic system: 0 none, 1 (inner wheels) or 2 (outer wheels)";
   parameter LandingGear.Units.Pressure supplyPressure = 2.07e7 "hydraulic supply pressure (3000 psi)";
   parameter LandingGear.Units.Velocity touchdownSpeed = 61.7 "ground speed at touchdown";
   parameter LandingGear.Units.Velocity stopSpeed = 15/3.6 "stop condition (seed 001: 15 km/h)";
-  parameter Friction.FrictionLaw law = Friction.FrictionLaw.burckhardt "tyre-runway friction law (seed 001: Burckhardt)";
+  parameter LandingGear.Tyres.Friction.FrictionLaw law = LandingGear.Tyres.Friction.FrictionLaw.burckhardt "tyre-runway friction law (seed 001: Burckhardt)";
   parameter AntiSkidData data "open parameters (see AntiSkidData)"
     annotation (Placement(transformation(extent={{-90,70},{-70,90}})));
 
