@@ -38,6 +38,7 @@ CASES = [
     "dense_root",
     "tol_proportional",
     "sparsity",
+    "zero_at_end",
 ]
 
 pytestmark = pytest.mark.skipif(shutil.which("gcc") is None, reason="gcc not on PATH")

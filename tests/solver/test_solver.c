@@ -561,6 +561,34 @@ static int t_sparsity(void) {
                   "steps %ld/%ld v_piston=%.6f", groups, diff, sa.n_rhs, sb.n_rhs, sa.n_steps, sb.n_steps, xb[NL]);
 }
 
+/* an indicator exactly 0 at the end of a step (time event at a communication
+ * point written as an indicator): root there, found without a search */
+static int clock_ind(void *u, double t, const double *x, double *z) {
+    (void)u; (void)x;
+    z[0] = t - 0.5;
+    z[1] = x[0] - 0.25; /* decay: ln 4 later */
+    return 0;
+}
+static int t_zero_at_end(void) {
+    double x = 1.0, t1, t2, t3;
+    int d1[2], d2[2], rc1, rc2, rc3, ok;
+    long nind;
+    lg_solver_stats st;
+    lg_solver *s = lg_solver_new(1, 2, decay_rhs, clock_ind, NULL, 1e-8, 1e-12);
+    lg_solver_reset(s, 0.0, &x);
+    rc1 = lg_solver_advance(s, 0.5, &t1, &x, d1);
+    lg_solver_get_stats(s, &st);
+    nind = st.n_ind;
+    rc2 = lg_solver_advance(s, 0.5, &t2, &x, d2); /* again: z0 == 0 is now the reference */
+    rc3 = lg_solver_advance(s, 2.0, &t3, &x, d2);
+    ok = rc1 == LG_SOLVER_ROOT && t1 == 0.5 && d1[0] == 1 && d1[1] == 0 && nind < 25 &&
+         rc2 == LG_SOLVER_OK && t2 == 0.5 && rc3 == LG_SOLVER_ROOT &&
+         fabs(t3 - log(4.0)) < 1e-7 && d2[1] == -1 && d2[0] == 0;
+    lg_solver_free(s);
+    return report("zero_at_end", ok, "root at %.17g dir=%d after %ld indicator calls; next root %.10f (ln4 %.10f)",
+                  t1, d1[0], nind, t3, log(4.0));
+}
+
 typedef int (*case_fn)(void);
 static const struct { const char *name; case_fn fn; } CASES[] = {
     {"decay", t_decay},           {"oscillator", t_oscillator},
@@ -573,6 +601,7 @@ static const struct { const char *name; case_fn fn; } CASES[] = {
     {"relief_valve", t_relief},   {"atol_vector", t_atol_vector},
     {"tiny_span", t_tiny_span},   {"dense_root", t_dense_root},
     {"tol_proportional", t_tol_proportional}, {"sparsity", t_sparsity},
+    {"zero_at_end", t_zero_at_end},
 };
 
 int main(int argc, char **argv) {

@@ -783,11 +783,17 @@ static int micro_step(lg_solver *s, double t_stop) {
 
 static int sgn(double v) { return v > 0.0 ? 1 : (v < 0.0 ? -1 : 0); }
 
-/* does indicator i cross between values a (reference) and b? */
+/* indicator crossing between a (reference, earlier) and b (later): it
+ * changes sign strictly, or it becomes exactly 0 */
 static int crosses(double a, double b) {
     int sa = sgn(a);
     return sa != 0 && sgn(b) != sa;
 }
+static int strict_change(double a, double b) {
+    int sa = sgn(a);
+    return sa != 0 && sgn(b) == -sa;
+}
+static int becomes_zero(double a, double b) { return a != 0.0 && b == 0.0; }
 
 static int ind_at(lg_solver *s, double t, double *z) {
     int i;
@@ -824,23 +830,27 @@ static int check_roots(lg_solver *s, double tb, double *x, int *root_dir) {
         s->tcur = tb;
         return LG_SOLVER_OK;
     }
-    /* locate the earliest crossing in [tlo, thi] */
+    /* locate the earliest crossing in [tlo, thi]: strict sign changes are
+     * bracketed; an indicator met exactly at 0 ends the search there */
     tlo = s->tcur;
     thi = tb;
     memcpy(s->zlo, s->zcur, (size_t)nz * sizeof(double));
     ttol = 100.0 * DBL_EPSILON * (fabs(tb) + fabs(tb - s->tcur));
     if (ttol < 1e-300) ttol = 1e-300;
-    while (thi - tlo > ttol) {
+    any = 0;
+    for (i = 0; i < nz; i++)
+        if (strict_change(s->zlo[i], s->zhi[i])) { any = 1; break; }
+    while (any && thi - tlo > ttol) {
         double tmid = thi, w = thi - tlo;
-        int found = 0;
+        int found = 0, zero = 0;
         if (sideprev == side) alpha = (side == 2) ? alpha * 2.0 : alpha * 0.5;
         else alpha = 1.0;
-        /* earliest secant estimate among crossing indicators */
+        /* earliest secant estimate among strictly changing indicators */
         for (i = 0; i < nz; i++) {
-            if (!crosses(s->zlo[i], s->zhi[i])) continue;
+            if (!strict_change(s->zlo[i], s->zhi[i])) continue;
             {
                 double gl = alpha * s->zlo[i], gh = s->zhi[i];
-                double tc = (gh == gl) ? thi : thi - w * gh / (gh - gl);
+                double tc = thi - w * gh / (gh - gl);
                 if (tc < tmid) tmid = tc;
             }
         }
@@ -856,13 +866,16 @@ static int check_roots(lg_solver *s, double tb, double *x, int *root_dir) {
         if (!(tmid > tlo && tmid < thi)) tmid = 0.5 * (tlo + thi);
         if (!(tmid > tlo && tmid < thi)) break; /* no representable midpoint */
         if (ind_at(s, tmid, s->zmid)) return LG_SOLVER_ERROR;
-        for (i = 0; i < nz; i++)
-            if (crosses(s->zlo[i], s->zmid[i])) { found = 1; break; }
+        for (i = 0; i < nz; i++) {
+            if (strict_change(s->zlo[i], s->zmid[i])) found = 1;
+            else if (becomes_zero(s->zlo[i], s->zmid[i])) zero = 1;
+        }
         sideprev = side;
-        if (found) {
+        if (found || zero) {
             thi = tmid;
             memcpy(s->zhi, s->zmid, (size_t)nz * sizeof(double));
             side = 1;
+            if (!found) break; /* exactly on a root */
         } else {
             tlo = tmid;
             memcpy(s->zlo, s->zmid, (size_t)nz * sizeof(double));
