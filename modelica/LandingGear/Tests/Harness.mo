@@ -14,14 +14,15 @@ package Harness "Tiny models for the harness tests: run, sweep, failures, timeou
     parameter LandingGear.Units.TranslationalDampingConstant d = 2e3 "damping coefficient (>= 0)";
     parameter LandingGear.Units.Velocity v0 = 3 "initial velocity";
     parameter Surface runway = Surface.dry "runway surface; selects the friction coefficient mu";
-    parameter Boolean hang = false "true: add a 1e9 rad/s forcing that makes every integrator crawl (timeout tests)";
+    parameter Boolean flag = false "a Boolean parameter (output flagOut mirrors it; tests Boolean parameter handling)";
     parameter LandingGear.Units.Time tStop = 1e10 "terminate() the simulation when time reaches tStop";
-    parameter LandingGear.Units.AngularFrequency wHang = if hang then 1e9 else 0 "frequency of the hang forcing";
+    parameter LandingGear.Units.AngularFrequency wHang = 0 "frequency of a forcing of z; 3e5 rad/s makes every integrator crawl (timeout tests)";
     output LandingGear.Units.Position x(start=0, fixed=true) "position of the mass";
     output LandingGear.Units.Velocity v(start=v0, fixed=true) "velocity of the mass";
     output LandingGear.Units.FrictionCoefficient mu "friction coefficient of the selected runway";
     output LandingGear.Units.Energy energy "mechanical energy m*v^2/2 + k*x^2/2";
     LandingGear.Units.Position z(start=0, fixed=true) "state driven by the hang forcing (zero unless hang)";
+    output Real flagOut "1 if flag else 0";
   initial equation
     assert(m > 0, getInstanceName() + ": m must be > 0, got " + String(m));
     assert(k > 0, getInstanceName() + ": k must be > 0, got " + String(k));
@@ -30,6 +31,7 @@ package Harness "Tiny models for the harness tests: run, sweep, failures, timeou
     der(x) = v;
     m*der(v) = -k*x - d*v;
     der(z) = wHang*cos(wHang*time);
+    flagOut = if flag then 1 else 0;
     mu = if runway == Surface.dry then 0.8 elseif runway == Surface.wet then 0.5 else 0.05;
     energy = 0.5*m*v^2 + 0.5*k*x^2;
     when time >= tStop then
@@ -47,9 +49,10 @@ package Harness "Tiny models for the harness tests: run, sweep, failures, timeou
 <p>Closed form (underdamped, zeta = d/(2 sqrt(k m)) &lt; 1): with w0 = sqrt(k/m), wd = w0 sqrt(1 - zeta^2),
 <code>x(t) = v0/wd exp(-zeta w0 t) sin(wd t)</code>. The harness tests compare the FMU's final
 <code>x</code> with it. <code>runway</code> is an enumeration parameter (dry 0.8, wet 0.5, ice 0.05 for
-<code>mu</code>) to test that the harness maps literal names. <code>hang=true</code> adds the forcing
-<code>der(z) = wHang cos(wHang t)</code> with wHang = 1e9 rad/s, which forces any error-controlled
-integrator into steps of about 1e-10 s, so the run never finishes in practice (the sweep timeout test).
+<code>mu</code>) to test that the harness maps literal names. <code>wHang = 3e5</code> adds the forcing
+<code>der(z) = wHang cos(wHang t)</code>, which forces any error-controlled integrator into steps of
+about 1e-8 s, so a run of 0.2 s takes minutes (the sweep timeout test). <code>flag</code> is a Boolean
+parameter mirrored by <code>flagOut</code>.
 <code>tStop</code> ends the run by <code>terminate()</code>. <code>m &le; 0</code>, <code>k &le; 0</code>
 or <code>d &lt; 0</code> fail at initialization with an assert (the failing-run test).</p>
 </html>"));

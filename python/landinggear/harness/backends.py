@@ -63,17 +63,20 @@ _ASSERT_RE = re.compile(r"(assert\w*[^:]*:|assertion[^:]*:)\s*(?P<msg>.+)", re.I
 
 
 def explain_fmu_error(model: str, exc: Exception, log: list[str]) -> str:
-    """fmpy's 'fmi2X failed with status 3 (error)' plus the model's own message from the FMU log."""
-    msgs = [m for m in log if m.strip()]
-    errs = [m for m in msgs if re.search(r"assert|error|fail|invalid|must", m, re.I)] or msgs
-    detail = "; ".join(dict.fromkeys(e.strip() for e in errs[-3:]))
-    base = str(exc).strip() or type(exc).__name__
-    where = ""
-    if re.search(r"assert", detail, re.I) or re.search(r"must be", detail):
-        where = " Fix the parameter named in the message (see the model's documentation for its valid range)."
-    elif not detail:
-        where = " Rerun with --log to see the FMU's messages, or try --interface me / the rumoca backend."
-    return f"{model}: {base}{': ' + detail if detail else ''}.{where}"
+    """The model's own message from the FMU log (e.g. its assert), plus the FMI call that failed."""
+    msgs = [m.strip() for m in log if m.strip()]
+    errs = [m for m in msgs if re.search(r"assert|error|fail|invalid|must|terminat", m, re.I)] or msgs
+    detail = "; ".join(dict.fromkeys(errs[-3:]))
+    base = (str(exc).strip() or type(exc).__name__).rstrip(".")
+    call = re.match(r"(fmi2\w+) failed with status (\d+) \((\w+)\)", base)
+    if call:
+        base = f"{call.group(1)} returned fmi2{call.group(3).capitalize()}"
+    if detail:
+        hint = (" Fix the parameter named in the message (see the model's documentation for its valid range)."
+                if re.search(r"assert|must be", detail, re.I) else "")
+        return f"{model}: {detail} ({base}).{hint}"
+    return (f"{model}: {base}, and the FMU logged no message. Rerun with `landinggear run {model} --log`, "
+            f"or try --interface me or --backend rumoca to narrow it down.")
 
 
 def run_fmu(fmu: Path | str, model: str, parameters: dict | None = None, stop_time: float | None = None,

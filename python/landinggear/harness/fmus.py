@@ -29,5 +29,14 @@ def ensure(model: str, file: str | Path | None = None, quiet: bool = False) -> P
     except HarnessError:
         raise
     except Exception as exc:  # build errors carry the model, construct and location
+        stale = Path(build.fmu_path_for(model)) if file is None and hasattr(build, "fmu_path_for") else None
+        if stale is not None and stale.exists():
+            import sys
+
+            first = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+            print(f"warning: rebuilding the FMU of {model} failed ({first}); using the existing FMU "
+                  f"{stale}, which may be stale. Run `landinggear build {model}` for the full log.",
+                  file=sys.stderr)
+            return stale
         raise HarnessError(f"could not build the FMU of {model}: {exc}\n"
                            f"Run `landinggear build {model}` to see the full build log.") from exc

@@ -1,67 +1,146 @@
-"""Run one task in a child process with a timeout (what every Dask worker executes)."""
+"""Run one task in a child process with a timeout (what every Dask worker executes).
+
+By default each Dask worker keeps one persistent child (``child --serve``) and sends it one task at
+a time; a run that exceeds its timeout gets the child killed (and a fresh one started for the next
+run); a run that crashes the child (segfault in an FMU) is reported with the signal. With
+``isolation = "run"`` every run gets a fresh process (slower: ~0.5 s of Python start-up per run).
+"""
 
 from __future__ import annotations
 
 import json
 import os
+import select
 import signal
 import socket
 import subprocess
 import sys
+import threading
 import time
 
 from .child import MARK
 
+_lock = threading.Lock()
+_child: subprocess.Popen | None = None
+_buf = b""
 
-def run_isolated(task: dict) -> dict:
-    """Execute ``task`` (see :mod:`.child`) in a fresh Python process; never raises.
 
-    Returns the child's result plus ``worker`` (host:pid) and ``wall_seconds`` measured here; a
-    timeout or a crash gives status "failed" with the reason.
-    """
-    timeout = task.get("timeout_s")
-    t0 = time.perf_counter()
+def _spawn(serve: bool) -> subprocess.Popen:
     env = dict(os.environ)
     env.setdefault("OMP_NUM_THREADS", "1")
-    proc = subprocess.Popen([sys.executable, "-m", "landinggear.harness.child"], stdin=subprocess.PIPE,
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env,
-                            start_new_session=True)
-    worker = f"{socket.gethostname()}:{os.getpid()}"
-    try:
-        out, err = proc.communicate(json.dumps(task), timeout=timeout)
-    except subprocess.TimeoutExpired:
-        _kill(proc)
-        return {"status": "failed", "final": {}, "worker": worker, "peak_rss_mb": None,
-                "wall_seconds": time.perf_counter() - t0,
-                "error": f"timeout: no result after {timeout:g} s (the run was killed; raise [run] "
-                         f"timeout_s if the model is just slow)"}
-    wall = time.perf_counter() - t0
-    line = next((ln for ln in reversed(out.splitlines()) if ln.startswith(MARK)), None)
-    if line is None:
-        if proc.returncode and proc.returncode < 0:
-            try:
-                sig = signal.Signals(-proc.returncode).name
-            except ValueError:
-                sig = str(-proc.returncode)
-            why = f"crashed with signal {sig}"
-        else:
-            why = f"exited with code {proc.returncode} without a result"
-        tail = " | ".join(err.strip().splitlines()[-3:])
-        return {"status": "failed", "final": {}, "worker": worker, "peak_rss_mb": None,
-                "wall_seconds": wall, "error": f"the run {why}{': ' + tail if tail else ''}"}
-    res = json.loads(line[len(MARK):])
-    res["worker"] = worker
-    res["run_seconds"] = res.get("wall_seconds")
-    res["wall_seconds"] = wall
-    return res
+    args = [sys.executable, "-m", "landinggear.harness.child"] + (["--serve"] if serve else [])
+    return subprocess.Popen(args, stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                            env=env, start_new_session=True, bufsize=0)
 
 
-def _kill(proc: subprocess.Popen) -> None:
+def _kill(proc: subprocess.Popen) -> str:
     try:
         os.killpg(proc.pid, signal.SIGKILL)
     except (ProcessLookupError, PermissionError):
         proc.kill()
+    err = b""
     try:
-        proc.communicate(timeout=5)
+        _, err = proc.communicate(timeout=5)
     except Exception:
         pass
+    return (err or b"").decode("utf-8", "replace")
+
+
+def _died(proc: subprocess.Popen, err: str) -> str:
+    rc = proc.poll()
+    if rc is not None and rc < 0:
+        try:
+            sig = signal.Signals(-rc).name
+        except ValueError:
+            sig = str(-rc)
+        why = f"crashed with signal {sig}"
+    else:
+        why = f"exited with code {rc} without a result"
+    tail = " | ".join(err.strip().splitlines()[-3:])
+    return f"the run {why}{': ' + tail if tail else ''}"
+
+
+def _fail(worker, t0, error) -> dict:
+    return {"status": "failed", "final": {}, "worker": worker, "peak_rss_mb": None,
+            "wall_seconds": time.perf_counter() - t0, "error": error}
+
+
+def _timeout_msg(timeout) -> str:
+    return (f"timeout: no result after {timeout:g} s (the run was killed; raise [run] timeout_s "
+            f"if the model is just slow)")
+
+
+def run_isolated(task: dict) -> dict:
+    """Execute ``task`` (see :mod:`.child`) in a child process; never raises.
+
+    Returns the child's result plus ``worker`` (host:pid) and ``wall_seconds`` measured here; a
+    timeout or a crash gives status "failed" with the reason.
+    """
+    worker = f"{socket.gethostname()}:{os.getpid()}"
+    if task.get("isolation", "worker") == "run":
+        return _run_fresh(task, worker)
+    with _lock:
+        return _run_persistent(task, worker)
+
+
+def _run_persistent(task: dict, worker: str) -> dict:
+    global _child, _buf
+    timeout = task.get("timeout_s")
+    t0 = time.perf_counter()
+    if _child is None or _child.poll() is not None:
+        _child, _buf = _spawn(True), b""
+    proc = _child
+    try:
+        proc.stdin.write((json.dumps(task) + "\n").encode())
+        proc.stdin.flush()
+    except (BrokenPipeError, OSError):
+        err = _kill(proc)
+        _child = None
+        return _fail(worker, t0, _died(proc, err))
+    deadline = None if timeout is None else t0 + timeout
+    fd = proc.stdout.fileno()
+    while True:
+        nl = _buf.find(b"\n")
+        if nl >= 0:
+            line, _buf = _buf[:nl].decode("utf-8", "replace"), _buf[nl + 1:]
+            if not line.startswith(MARK):
+                continue  # stray output of an FMU
+            res = json.loads(line[len(MARK):])
+            res["worker"] = worker
+            res["run_seconds"] = res.get("wall_seconds")
+            res["wall_seconds"] = time.perf_counter() - t0
+            return res
+        remaining = None if deadline is None else deadline - time.perf_counter()
+        if remaining is not None and remaining <= 0:
+            _kill(proc)
+            _child = None
+            return _fail(worker, t0, _timeout_msg(timeout))
+        ready, _, _ = select.select([fd], [], [], remaining)
+        if not ready:
+            continue
+        chunk = os.read(fd, 65536)
+        if not chunk:  # the child died
+            err = _kill(proc)
+            _child = None
+            return _fail(worker, t0, _died(proc, err))
+        _buf += chunk
+
+
+def _run_fresh(task: dict, worker: str) -> dict:
+    timeout = task.get("timeout_s")
+    t0 = time.perf_counter()
+    proc = _spawn(False)
+    try:
+        out, err = proc.communicate(json.dumps(task).encode(), timeout=timeout)
+    except subprocess.TimeoutExpired:
+        _kill(proc)
+        return _fail(worker, t0, _timeout_msg(timeout))
+    out, err = out.decode("utf-8", "replace"), err.decode("utf-8", "replace")
+    line = next((ln for ln in reversed(out.splitlines()) if ln.startswith(MARK)), None)
+    if line is None:
+        return _fail(worker, t0, _died(proc, err))
+    res = json.loads(line[len(MARK):])
+    res["worker"] = worker
+    res["run_seconds"] = res.get("wall_seconds")
+    res["wall_seconds"] = time.perf_counter() - t0
+    return res

@@ -1,0 +1,526 @@
+"""`landinggear cosim`: couple several Co-Simulation FMUs through their inputs and outputs with a
+fixed-step master (Jacobi or Gauss-Seidel), write the system as SSP 1.0, and measure the
+co-simulation error against the monolithic FMU for a range of communication steps.
+
+System file (TOML)::
+
+    name = "DropTestSplit"
+    stop_time = 0.15
+    step = 1e-4
+    method = "jacobi"                      # jacobi | gauss-seidel
+    [components.airframe]                  # components, in Gauss-Seidel order
+    model = "LandingGear.Examples.CoSim.StrutAirframe"
+    parameters = { sinkSpeed = 3.0 }
+    fmu = "path/to/other-tool.fmu"         # optional: an FMU from another tool instead of a model
+    [components.tyre]
+    model = "LandingGear.Examples.CoSim.Tyre"
+    [[connections]]
+    from = "airframe.vAxle"
+    to = "tyre.vAxle"
+    [reference]                            # optional: the monolithic model
+    model = "LandingGear.Examples.CoSim.DropTestMonolithic"
+    compare = { "airframe.stroke" = "stroke" }
+    [study]
+    steps = [2e-3, 1e-3, 5e-4]
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import shutil
+import sys
+import tempfile
+import time
+import tomllib
+import zipfile
+from dataclasses import dataclass, field
+from pathlib import Path
+from xml.sax.saxutils import quoteattr
+
+import numpy as np
+
+from .harness import io
+from .harness.model import HarnessError, ModelInfo, from_fmu, unknown_name_message
+
+METHODS = ("jacobi", "gauss-seidel")
+SYSTEMS_DIR = Path(__file__).parent / "data" / "cosim"
+
+
+class SystemError_(HarnessError):
+    """A malformed system file; the message names the field."""
+
+
+@dataclass
+class Component:
+    name: str
+    model: str
+    parameters: dict = field(default_factory=dict)
+    fmu: Path | None = None
+    info: ModelInfo | None = None
+
+
+@dataclass
+class Connection:
+    src: str
+    src_var: str
+    dst: str
+    dst_var: str
+
+
+@dataclass
+class System:
+    name: str
+    components: dict
+    connections: list
+    stop_time: float
+    step: float
+    method: str = "jacobi"
+    reference: str | None = None
+    reference_parameters: dict = field(default_factory=dict)
+    compare: dict = field(default_factory=dict)
+    steps: list = field(default_factory=list)
+    path: str = "<system>"
+
+
+def _e(path, fld, msg):
+    return SystemError_(f"{path}: {fld}: {msg}")
+
+
+def load_system(path: str | Path) -> System:
+    p = Path(path)
+    if not p.exists() and (SYSTEMS_DIR / p.name).exists():
+        p = SYSTEMS_DIR / p.name
+    if not p.exists():
+        shipped = ", ".join(sorted(x.name for x in SYSTEMS_DIR.glob("*.toml")))
+        raise SystemError_(f"{path}: no such file (shipped systems: {shipped})")
+    try:
+        d = tomllib.loads(p.read_text(encoding="utf-8"))
+    except tomllib.TOMLDecodeError as exc:
+        raise SystemError_(f"{p}: not valid TOML: {exc}") from exc
+    allowed = {"name", "stop_time", "step", "method", "components", "connections", "reference", "study"}
+    for k in d:
+        if k not in allowed:
+            raise _e(p, k, f"unknown field; allowed: {', '.join(sorted(allowed))}")
+    comps = d.get("components")
+    if not isinstance(comps, dict) or len(comps) < 2:
+        raise _e(p, "components", "needs at least two [components.NAME] tables with model = \"...\"")
+    components = {}
+    for name, c in comps.items():
+        if not isinstance(c, dict) or ("model" not in c and "fmu" not in c):
+            raise _e(p, f"components.{name}.model", "missing: the library model (or fmu = \"file.fmu\")")
+        bad = set(c) - {"model", "parameters", "fmu"}
+        if bad:
+            raise _e(p, f"components.{name}.{sorted(bad)[0]}", "unknown key (model, parameters, fmu)")
+        if not isinstance(c.get("parameters", {}), dict):
+            raise _e(p, f"components.{name}.parameters", "must be a table { name = value }")
+        fmu = Path(c["fmu"]) if "fmu" in c else None
+        if fmu is not None and not fmu.is_absolute():
+            fmu = (p.parent / fmu).resolve()
+        components[name] = Component(name, c.get("model", fmu.stem if fmu else name), dict(c.get("parameters", {})), fmu)
+    conns = []
+    for i, c in enumerate(d.get("connections", [])):
+        for k in ("from", "to"):
+            v = c.get(k)
+            if not isinstance(v, str) or "." not in v:
+                raise _e(p, f"connections[{i}].{k}", f"must be \"component.variable\", got {v!r}")
+        (s, sv), (t, tv) = c["from"].split(".", 1), c["to"].split(".", 1)
+        for comp, fld in ((s, "from"), (t, "to")):
+            if comp not in components:
+                raise _e(p, f"connections[{i}].{fld}", unknown_name_message("the system", comp, components, "component"))
+        conns.append(Connection(s, sv, t, tv))
+    if not conns:
+        raise _e(p, "connections", "none: add [[connections]] from = \"a.y\", to = \"b.u\"")
+    stop = d.get("stop_time", 1.0)
+    step = d.get("step", stop / 1000.0)
+    for k, v in (("stop_time", stop), ("step", step)):
+        if not isinstance(v, (int, float)) or isinstance(v, bool) or v <= 0:
+            raise _e(p, k, f"must be a positive number, got {v!r}")
+    method = d.get("method", "jacobi")
+    if method not in METHODS:
+        raise _e(p, "method", f"must be jacobi or gauss-seidel, got {method!r}")
+    ref = d.get("reference", {})
+    study = d.get("study", {})
+    steps = study.get("steps", [])
+    if not isinstance(steps, list) or not all(isinstance(x, (int, float)) and x > 0 for x in steps):
+        raise _e(p, "study.steps", "must be a list of positive step sizes")
+    compare = ref.get("compare", {})
+    for sysvar in compare:
+        comp = sysvar.split(".", 1)[0]
+        if "." not in sysvar or comp not in components:
+            raise _e(p, f"reference.compare.{sysvar}", "keys must be \"component.variable\" of the system")
+    return System(d.get("name", p.stem), components, conns, float(stop), float(step), method,
+                  ref.get("model"), dict(ref.get("parameters", {})), dict(compare), [float(x) for x in steps], str(p))
+
+
+def prepare(system: System, progress: bool = True) -> None:
+    """Build (if needed) every component's FMU and read what it exposes; check the connections."""
+    from .harness import fmus
+
+    for c in system.components.values():
+        if c.fmu is None:
+            if progress:
+                print(f"  FMU of {c.name}: {c.model}", file=sys.stderr, flush=True)
+            c.fmu = fmus.ensure(c.model)
+        c.info = from_fmu(c.fmu, c.model)
+        if c.info.variables and not _has_cs(c.fmu):
+            raise HarnessError(f"{c.fmu} has no Co-Simulation interface; rebuild it as a CS FMU")
+        c.values = c.info.resolve(c.parameters)
+    for cn in system.connections:
+        src, dst = system.components[cn.src], system.components[cn.dst]
+        if cn.src_var not in src.info.variables:
+            raise HarnessError(f"{system.path}: connection from {cn.src}.{cn.src_var}: " +
+                               unknown_name_message(src.model, cn.src_var, src.info.outputs, "output"))
+        if cn.dst_var not in dst.info.inputs:
+            raise HarnessError(f"{system.path}: connection to {cn.dst}.{cn.dst_var}: " +
+                               unknown_name_message(dst.model, cn.dst_var, dst.info.inputs, "input"))
+
+
+def _has_cs(fmu) -> bool:
+    from fmpy import read_model_description
+
+    return read_model_description(str(fmu), validate=False).coSimulation is not None
+
+
+class _Slave:
+    """One CS FMU instance driven by the master."""
+
+    def __init__(self, comp: Component, start: float, stop: float):
+        from fmpy import extract, read_model_description
+        from fmpy.fmi2 import FMU2Slave
+
+        self.comp = comp
+        self.md = read_model_description(str(comp.fmu), validate=False)
+        self.unzip = extract(str(comp.fmu))
+        self.vars = {v.name: v for v in self.md.modelVariables}
+        self.log: list[str] = []
+
+        def logger(env, inst, status, cat, msg):
+            self.log.append(msg.decode("utf-8", "replace") if isinstance(msg, bytes) else str(msg))
+
+        from fmpy.fmi2 import fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, fmi2CallbackAllocateMemoryTYPE, \
+            fmi2CallbackFreeMemoryTYPE
+        from fmpy import calloc, free
+
+        cb = fmi2CallbackFunctions()
+        cb.logger = fmi2CallbackLoggerTYPE(logger)
+        cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+        cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+        try:
+            from fmpy.logging import addLoggerProxy
+            from ctypes import byref
+
+            addLoggerProxy(byref(cb))
+        except Exception:
+            pass
+        self._cb = cb
+        self.fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=self.unzip,
+                             modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=comp.name)
+        self.fmu.instantiate(callbacks=cb, loggingOn=False)
+        self.fmu.setupExperiment(startTime=start, stopTime=stop)
+        for n, v in getattr(comp, "values", {}).items():
+            self.set(n, v)
+
+    def get(self, name: str):
+        v = self.vars[name]
+        if v.type == "Real":
+            return self.fmu.getReal([v.valueReference])[0]
+        if v.type in ("Integer", "Enumeration"):
+            return self.fmu.getInteger([v.valueReference])[0]
+        if v.type == "Boolean":
+            return bool(self.fmu.getBoolean([v.valueReference])[0])
+        raise HarnessError(f"{self.comp.name}.{name}: type {v.type} cannot be coupled")
+
+    def set(self, name: str, value) -> None:
+        v = self.vars[name]
+        if v.type == "Real":
+            self.fmu.setReal([v.valueReference], [float(value)])
+        elif v.type in ("Integer", "Enumeration"):
+            self.fmu.setInteger([v.valueReference], [int(value)])
+        elif v.type == "Boolean":
+            self.fmu.setBoolean([v.valueReference], [bool(value)])
+        else:
+            raise HarnessError(f"{self.comp.name}.{name}: type {v.type} cannot be set")
+
+    def close(self) -> None:
+        try:
+            self.fmu.terminate()
+            self.fmu.freeInstance()
+        except Exception:
+            pass
+        shutil.rmtree(self.unzip, ignore_errors=True)
+
+
+@dataclass
+class CoSimResult:
+    time: np.ndarray
+    values: dict  # "component.variable" -> array
+    step: float
+    method: str
+    wall_seconds: float
+
+    def frame(self):
+        import pandas as pd
+
+        return pd.DataFrame({"time": self.time, **self.values})
+
+
+def cosimulate(system: System, step: float | None = None, method: str | None = None,
+               stop_time: float | None = None) -> CoSimResult:
+    """Run the coupled system with a fixed communication step; record every output of every component."""
+    step = float(step or system.step)
+    method = method or system.method
+    stop = float(stop_time or system.stop_time)
+    if method not in METHODS:
+        raise HarnessError(f"--method must be jacobi or gauss-seidel, got '{method}'")
+    if any(c.info is None for c in system.components.values()):
+        prepare(system, progress=False)
+    order = list(system.components)
+    into = {n: [c for c in system.connections if c.dst == n] for n in order}
+    t0 = time.perf_counter()
+    slaves = {n: _Slave(system.components[n], 0.0, stop) for n in order}
+    recorded = {n: [v for v in system.components[n].info.outputs] for n in order}
+    rec: dict[str, list] = {f"{n}.{v}": [] for n in order for v in recorded[n]}
+    times: list[float] = []
+
+    def feed(name: str) -> None:
+        for c in into[name]:
+            slaves[name].set(c.dst_var, slaves[c.src].get(c.src_var))
+
+    def record(t: float) -> None:
+        times.append(t)
+        for n in order:
+            for v in recorded[n]:
+                rec[f"{n}.{v}"].append(slaves[n].get(v))
+
+    try:
+        for s in slaves.values():
+            s.fmu.enterInitializationMode()
+        for _ in range(len(order)):  # settle the coupled initial values (feedthrough chains)
+            for n in order:
+                feed(n)
+        for s in slaves.values():
+            s.fmu.exitInitializationMode()
+        for n in order:
+            feed(n)
+        record(0.0)
+        nsteps = int(round(stop / step))
+        for k in range(nsteps):
+            t = k * step
+            h = min(step, stop - t) if k == nsteps - 1 else step
+            if method == "jacobi":
+                for n in order:  # inputs at t (outputs of feedthrough parts updated in order)
+                    feed(n)
+                for n in order:
+                    _do_step(slaves[n], t, h)
+            else:
+                for n in order:  # each part sees the parts before it already at t+h
+                    feed(n)
+                    _do_step(slaves[n], t, h)
+            for n in order:
+                feed(n)
+            record(t + h)
+    finally:
+        for s in slaves.values():
+            s.close()
+    return CoSimResult(np.asarray(times), {k: np.asarray(v, float) for k, v in rec.items()}, step, method,
+                       time.perf_counter() - t0)
+
+
+def _do_step(slave: _Slave, t: float, h: float) -> None:
+    try:
+        slave.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+    except Exception as exc:
+        msg = "; ".join(m for m in slave.log[-3:] if m.strip())
+        raise HarnessError(f"{slave.comp.name} ({slave.comp.model}) failed in doStep at t={t:g}: {exc}"
+                           f"{': ' + msg if msg else ''}. Try a smaller --step, or run the part alone with "
+                           f"`landinggear run {slave.comp.model}`") from exc
+
+
+def reference_run(system: System, dt: float | None = None):
+    """The monolithic FMU's trajectories of the compared variables (fine output grid)."""
+    from .run import run
+
+    if not system.reference:
+        raise HarnessError(f"{system.path}: no [reference] model to compare with")
+    dt = dt or min(system.steps + [system.step]) / 4.0
+    res = run(system.reference, system.reference_parameters, stop_time=system.stop_time, backend="fmu",
+              output_interval=dt, record=list(system.compare.values()))
+    if res.status == "failed":
+        raise HarnessError(f"reference {system.reference} failed: {res.error}")
+    return res
+
+
+def errors_against(result: CoSimResult, ref, compare: dict) -> dict:
+    """Max abs error of each compared variable over the run, relative to the reference's max abs."""
+    out = {}
+    for sysvar, refvar in compare.items():
+        r = np.interp(result.time, ref.time, np.asarray(ref.values[refvar], float))
+        scale = max(np.max(np.abs(ref.values[refvar])), 1e-300)
+        out[sysvar] = float(np.max(np.abs(result.values[sysvar] - r)) / scale)
+    return out
+
+
+def study(system: System, steps: list | None = None, method: str | None = None, progress: bool = True) -> list[dict]:
+    """Co-simulation error against the monolithic reference for each step size."""
+    steps = sorted(steps or system.steps or [system.step * 4, system.step * 2, system.step], reverse=True)
+    ref = reference_run(system, dt=min(steps) / 4.0)
+    rows, prev = [], None
+    it = steps
+    if progress:
+        from tqdm import tqdm
+
+        it = tqdm(steps, desc="step study", unit="step", file=sys.stderr)
+    for h in it:
+        res = cosimulate(system, h, method)
+        err = errors_against(res, ref, system.compare)
+        e = max(err.values()) if err else float("nan")
+        row = {"step": h, "error": e, **{f"error[{k}]": v for k, v in err.items()}, "wall_seconds": res.wall_seconds}
+        if prev is not None and e > 0 and prev["error"] > 0:
+            row["order"] = math.log(prev["error"] / e) / math.log(prev["step"] / h)
+            row["error_ratio"] = prev["error"] / e
+        rows.append(row)
+        prev = row
+    return rows
+
+
+# ---------------------------------------------------------------- SSP 1.0
+SSD_NS = "http://ssp-standard.org/SSP1/SystemStructureDescription"
+SSC_NS = "http://ssp-standard.org/SSP1/SystemStructureCommon"
+SSV_NS = "http://ssp-standard.org/SSP1/SystemStructureParameterValues"
+
+
+def _ssc_type(vtype: str) -> str:
+    return {"Real": "ssc:Real", "Integer": "ssc:Integer", "Boolean": "ssc:Boolean", "String": "ssc:String",
+            "Enumeration": "ssc:Integer"}.get(vtype, "ssc:Real")
+
+
+def ssd_xml(system: System, sources: dict) -> str:
+    q = quoteattr
+    lines = ['<?xml version="1.0" encoding="UTF-8"?>',
+             f'<ssd:SystemStructureDescription xmlns:ssd="{SSD_NS}" xmlns:ssc="{SSC_NS}" xmlns:ssv="{SSV_NS}" '
+             f'version="1.0" name={q(system.name)} generationTool="landinggear cosim">',
+             f'  <ssd:System name={q(system.name)}>',
+             '    <ssd:Elements>']
+    for n, c in system.components.items():
+        lines.append(f'      <ssd:Component name={q(n)} type="application/x-fmu-sharedlibrary" source={q(sources[n])}>')
+        lines.append('        <ssd:Connectors>')
+        for vname, v in c.info.variables.items():
+            if v.causality in ("input", "output") or (v.causality == "parameter" and vname in c.parameters):
+                kind = v.causality
+                lines.append(f'          <ssd:Connector name={q(vname)} kind="{kind}"><{_ssc_type(v.type)}/></ssd:Connector>')
+        lines.append('        </ssd:Connectors>')
+        if c.parameters:
+            lines.append('        <ssd:ParameterBindings>')
+            lines.append('          <ssd:ParameterBinding>')
+            lines.append('            <ssd:ParameterValues>')
+            lines.append(f'              <ssv:ParameterSet version="1.0" name={q(n + "-parameters")}>')
+            lines.append('                <ssv:Parameters>')
+            for pn, pv in getattr(c, "values", c.parameters).items():
+                var = c.info.variables[pn]
+                if var.type == "Boolean":
+                    val = f'<ssv:Boolean value="{str(bool(pv)).lower()}"/>'
+                elif var.type in ("Integer", "Enumeration") or var.literals:
+                    val = f'<ssv:Integer value="{int(pv)}"/>'
+                else:
+                    val = f'<ssv:Real value="{float(pv)!r}"/>'
+                lines.append(f'                  <ssv:Parameter name={q(pn)}>{val}</ssv:Parameter>')
+            lines.append('                </ssv:Parameters>')
+            lines.append('              </ssv:ParameterSet>')
+            lines.append('            </ssd:ParameterValues>')
+            lines.append('          </ssd:ParameterBinding>')
+            lines.append('        </ssd:ParameterBindings>')
+        lines.append('      </ssd:Component>')
+    lines.append('    </ssd:Elements>')
+    lines.append('    <ssd:Connections>')
+    for c in system.connections:
+        lines.append(f'      <ssd:Connection startElement={q(c.src)} startConnector={q(c.src_var)} '
+                     f'endElement={q(c.dst)} endConnector={q(c.dst_var)}/>')
+    lines.append('    </ssd:Connections>')
+    lines.append('  </ssd:System>')
+    lines.append(f'  <ssd:DefaultExperiment startTime="0.0" stopTime="{system.stop_time!r}"/>')
+    lines.append('</ssd:SystemStructureDescription>')
+    return "\n".join(lines) + "\n"
+
+
+def write_ssp(system: System, out: str | Path) -> Path:
+    """The system as an SSP 1.0 archive: SystemStructure.ssd + resources/<model>.fmu."""
+    if any(c.info is None for c in system.components.values()):
+        prepare(system, progress=False)
+    out = Path(out)
+    sources, files = {}, {}
+    for n, c in system.components.items():
+        res = f"resources/{Path(c.fmu).name}"
+        sources[n] = res
+        files[res] = Path(c.fmu)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(suffix=".ssp.tmp", dir=out.parent)
+    import os
+
+    os.close(fd)
+    try:
+        with zipfile.ZipFile(tmp, "w", zipfile.ZIP_DEFLATED) as z:
+            z.writestr("SystemStructure.ssd", ssd_xml(system, sources))
+            for arc, src in files.items():
+                z.write(src, arc)
+        os.replace(tmp, out)
+    finally:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+    return out
+
+
+# ---------------------------------------------------------------- CLI
+EPILOG = """Examples:
+  landinggear cosim droptest.toml                           # the shipped split drop test
+  landinggear cosim droptest.toml --step 5e-4 --method gauss-seidel --ssp droptest.ssp --out cosim.csv
+  landinggear cosim my_system.toml --steps 1e-3 5e-4 2.5e-4 --no-study
+
+The shipped systems live in python/landinggear/data/cosim/ (a bare file name finds them)."""
+
+
+def register(sub) -> None:
+    p = sub.add_parser("cosim", help="co-simulate several FMUs with a fixed-step master; write SSP",
+                       description="Couple Co-Simulation FMUs through their inputs and outputs with a fixed-step "
+                                   "master, write the system as SSP 1.0, and report the co-simulation error "
+                                   "against the monolithic reference FMU for a range of step sizes.\n\n" +
+                                   (__doc__ or "").split("System file (TOML)::", 1)[-1],
+                       epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("system", help="system file (TOML), or the name of a shipped one (droptest.toml)")
+    p.add_argument("--step", type=float, default=None, help="communication step [s] (default: the file's step)")
+    p.add_argument("--method", choices=METHODS, default=None, help="jacobi (default) or gauss-seidel")
+    p.add_argument("--ssp", default=None, help="write the system as an SSP 1.0 archive")
+    p.add_argument("--out", default=None, help="write the co-simulation trajectories (.csv/.parquet)")
+    p.add_argument("--steps", nargs="+", type=float, default=None, help="step sizes of the error study")
+    p.add_argument("--no-study", action="store_true", help="skip the error study against the reference")
+    p.add_argument("--json", default=None, dest="json_file", help="write the error study as JSON")
+    p.set_defaults(func=_main)
+
+
+def _main(args) -> int:
+    try:
+        system = load_system(args.system)
+        print(f"{system.name}: {len(system.components)} FMUs, {len(system.connections)} connections", file=sys.stderr)
+        prepare(system)
+        res = cosimulate(system, args.step, args.method)
+        print(f"co-simulated to t={res.time[-1]:g} s with step {res.step:g} ({res.method}) in {res.wall_seconds:.2f} s")
+        if args.out:
+            io.atomic_write_table(args.out, res.frame())
+            print(f"  -> {args.out}")
+        if args.ssp:
+            print(f"  -> {write_ssp(system, args.ssp)} (SSP 1.0)")
+        if not args.no_study and system.reference and system.compare:
+            rows = study(system, args.steps, args.method)
+            print(f"\nerror against {system.reference} (max abs error / max abs value):")
+            print(f"  {'step [s]':>10s}  {'error':>10s}  {'ratio':>6s}  {'order':>5s}")
+            for r in rows:
+                ratio = f"{r['error_ratio']:6.2f}" if "error_ratio" in r else "      "
+                order = f"{r['order']:5.2f}" if "order" in r else "     "
+                print(f"  {r['step']:10.3g}  {r['error']:10.3e}  {ratio}  {order}")
+            if args.json_file:
+                io.atomic_write_json(args.json_file, {"system": system.name, "method": args.method or system.method,
+                                                      "study": rows})
+    except HarnessError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    return 0
