@@ -5,7 +5,9 @@ model ZeroJunction "0-junction: common effort, flows into the junction sum to ze
     annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
   Real e "common effort";
 equation
-  ports.e = fill(e, n);
+  for i in 1:n loop
+    ports[i].e = e;
+  end for;
   sum(ports.f) = 0;
   annotation (Icon(coordinateSystem(preserveAspectRatio=true, extent={{-100,-100},{100,100}}),
     graphics={Ellipse(extent={{-60,60},{60,-60}}, lineColor={0,0,0}, fillColor={255,255,255}, fillPattern=FillPattern.Solid),

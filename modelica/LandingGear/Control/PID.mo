@@ -36,7 +36,11 @@ initial equation
   assert(yMax >= yMin, getInstanceName() + ": yMax must be >= yMin, got yMax = " + String(yMax)
     + ", yMin = " + String(yMin));
   I = xi_start;
-  xD = e_d;
+  if withD then
+    xD = e_d;
+  else
+    xD = 0;
+  end if;
 equation
   e = u_s - u_m;
   P = wp*u_s - u_m;

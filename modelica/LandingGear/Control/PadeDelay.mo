@@ -14,9 +14,12 @@ initial equation
   assert(n >= 1 and n <= 4, getInstanceName() + ": n must be in 1..4, got " + String(n));
   der(x) = zeros(n);
 equation
-  der(x[1]) = (u - a[2:n + 1]*x)/a[1];
-  der(x[2:n]) = x[1:n - 1];
-  y = c*x + d*u;
+  if n == 1 then
+    der(x) = {(u - sum(a[2:n + 1] .* x))/a[1]};
+  else
+    der(x) = cat(1, {(u - sum(a[2:n + 1] .* x))/a[1]}, x[1:n - 1]);
+  end if;
+  y = sum(c .* x) + d*u;
   annotation (Icon(coordinateSystem(preserveAspectRatio=true, extent={{-100,-100},{100,100}}),
     graphics={Line(points={{-80,-60},{-20,-60},{-20,40},{20,40},{20,-60},{80,-60}}, color={0,0,127}, thickness=1),
       Text(extent={{-80,90},{80,50}}, textString="Pade %n", textColor={0,0,0}), Text(extent={{-150,150},{150,110}}, textString="%name", textColor={0,0,255})}),

@@ -24,9 +24,12 @@ initial equation
     x = x_start;
   end if;
 equation
-  der(x[1]) = (u - a[2:na]*x)/a[1];
-  der(x[2:nx]) = x[1:nx - 1];
-  y = c*x + d*u;
+  if nx == 1 then
+    der(x) = {(u - sum(a[2:na] .* x))/a[1]};
+  else
+    der(x) = cat(1, {(u - sum(a[2:na] .* x))/a[1]}, x[1:nx - 1]);
+  end if;
+  y = sum(c .* x) + d*u;
   annotation (Icon(coordinateSystem(preserveAspectRatio=true, extent={{-100,-100},{100,100}}),
     graphics={Line(points={{-80,0},{80,0}}, color={0,0,127}),
       Text(extent={{-90,70},{90,10}}, textString="b(s)", textColor={0,0,0}),
@@ -36,6 +39,6 @@ descending powers, realised in controllable canonical form: with <code>v</code> 
 a(s)&middot;v = u and states <code>x = {v^(n-1), ..., v', v}</code>,</p>
 <pre>  der(x[1]) = (u - a[2:n+1]*x)/a[1],   der(x[i]) = x[i-1] (i = 2..n)
   y = (bb[2:n+1] - d*a[2:n+1])*x + d*u,   d = bb[1]/a[1]</pre>
-<p>where <code>bb</code> is b padded with leading zeros to the size of a. Vector equations only (no
-algorithm loops). Example: b = {1}, a = {T, 1} is a first-order lag with time constant T.</p></html>"));
+<p>where <code>bb</code> is b padded with leading zeros to the size of a. Written as one vector equation for
+<code>der(x)</code> with element-wise products (no algorithm loops, no matrix products). Example: b = {1}, a = {T, 1} is a first-order lag with time constant T.</p></html>"));
 end TransferFunction;
