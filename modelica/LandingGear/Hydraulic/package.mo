@@ -1,5 +1,21 @@
 within LandingGear;
 package Hydraulic "Hydraulic components: sources, volumes, orifices, lines, valves, actuators, accumulators"
   extends LandingGear.Icons.Package;
-  annotation (Documentation(info="<html><p>Hydraulic components: sources, volumes, orifices, lines, valves, actuators, accumulators.</p></html>"));
+  annotation (Documentation(info="<html>
+<p>Lumped hydraulic components in the style of Amesim / hydraulic bond graphs (effort: pressure,
+flow: volume flow rate). Conventions:</p>
+<ul>
+<li>Port pressures are <b>absolute</b> [Pa]; <code>Tank</code> defaults to 101325 Pa; components that
+need an ambient pressure (actuator, air in a volume) have a parameter for it.</li>
+<li>Flows are positive into a component (<code>Interfaces.Hydraulic.Port</code>).</li>
+<li>Every component takes the fluid as <code>parameter Hydraulic.OilProperties oil</code>
+(MIL-H-5606 defaults).</li>
+<li>Storage (C): <code>Volume</code>, <code>Line</code>, <code>GasAccumulator</code>, the actuator
+chamber; they fix their initial pressure unless <code>fixInitialPressure = false</code> (needed when
+a pressure source is connected to them directly).</li>
+<li>Resistance (R): <code>Orifice</code>, <code>VariableOrifice</code>, <code>LaminarResistance</code>,
+valves; the orifice law with a smooth laminar transition is the function <code>orificeFlow</code>.
+Dissipated power goes to the optional heat port.</li>
+</ul>
+<p>Verification models: <code>LandingGear.Tests.Hydraulic</code>.</p></html>"));
 end Hydraulic;

@@ -1,5 +1,14 @@
 within LandingGear.Mechanical;
 package Rotational "Rotational mechanics: inertias, springs, dampers, friction, gears, sources, sensors"
   extends LandingGear.Icons.Package;
-  annotation (Documentation(info="<html><p>Rotational mechanics: inertias, springs, dampers, friction, gears, sources, sensors.</p></html>"));
+  annotation (Documentation(info="<html>
+<p>One-dimensional rotational mechanics on <code>Interfaces.Rotational.Flange</code> (angle phi,
+cut torque tau). Bodies: <code>Inertia</code>, <code>InertiaWithFriction</code> (bearing friction
+with stiction, hybrid stuck/sliding). Compliant: <code>Spring</code>, <code>Damper</code>,
+<code>SpringDamper</code>. Transmissions: <code>IdealGear</code>, <code>IdealGearR2T</code>
+(rack/screw, rotation to translation), <code>IdealRollingWheel</code> (radius R). Sources:
+<code>Fixed</code>, <code>Torque</code>, <code>ConstantTorque</code>, <code>Position</code>,
+<code>Speed</code>. Sensors: <code>AngleSensor</code>, <code>SpeedSensor</code>,
+<code>TorqueSensor</code>, <code>PowerSensor</code>.</p>
+<p>Verification models: <code>LandingGear.Tests.Rotational</code>.</p></html>"));
 end Rotational;

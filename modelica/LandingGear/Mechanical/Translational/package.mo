@@ -1,5 +1,15 @@
 within LandingGear.Mechanical;
 package Translational "Translational mechanics: masses, springs, dampers, stops, friction, sources, sensors"
   extends LandingGear.Icons.Package;
-  annotation (Documentation(info="<html><p>Translational mechanics: masses, springs, dampers, stops, friction, sources, sensors.</p></html>"));
+  annotation (Documentation(info="<html>
+<p>One-dimensional translational mechanics on <code>Interfaces.Translational.Flange</code>
+(position s, cut force f, positive along +s acting on the component). Bodies: <code>Mass</code>,
+<code>MassWithStops</code> (elastic end stops), <code>MassWithFriction</code> (Coulomb friction with
+stiction, hybrid stuck/sliding). Compliant: <code>Spring</code>, <code>Damper</code>,
+<code>SpringDamper</code>, <code>ElastoGap</code> (one-sided contact). Sources: <code>Fixed</code>,
+<code>Force</code>, <code>ConstantForce</code>, <code>Position</code>, <code>Speed</code>. Sensors:
+<code>PositionSensor</code>, <code>SpeedSensor</code>, <code>AccelerationSensor</code>,
+<code>ForceSensor</code>. Rotation-translation transmissions (rack, wheel) are in
+<code>Mechanical.Rotational</code> (<code>IdealGearR2T</code>, <code>IdealRollingWheel</code>).</p>
+<p>Verification models: <code>LandingGear.Tests.Translational</code>.</p></html>"));
 end Translational;
