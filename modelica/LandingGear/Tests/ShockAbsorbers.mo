@@ -84,7 +84,7 @@ released on the extended strut settles (heavily damped orifice). Checked: equili
     connect(ground.flange, strut.flange_a) annotation (Line(points={{-40,-50},{0,-50},{0,-10}}, color={0,127,0}));
     connect(strut.flange_b, drive.flange) annotation (Line(points={{0,10},{0,40}}, color={0,127,0}));
     annotation (experiment(StopTime=0.04, Interval=1e-4), Documentation(info="<html><p>Closing at 5 m/s:
-without the valve the orifice pressure drop would be 222 bar; the relief valve (seed 004 PRESSCU)
+without the valve the orifice pressure drop would be 195 bar; the relief valve (seed 004 PRESSCU)
 opens and the drop settles where <code>rho/2*(A*v/(Cd*(Ao + A_relief(dp))))^2 = dp</code>.</p></html>"));
   end ReliefValve;
 

@@ -1,0 +1,108 @@
+"""Landing-impact examples: seed 000 drop test (energy balance, eq. 5.7) and the seed 004 NH90 cases."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+G = 9.80665
+
+
+@pytest.fixture(scope="module")
+def drop(sim):
+    return sim("LandingGear.Examples.DropTest")
+
+
+@pytest.fixture(scope="module")
+def nh90(sim):
+    return {
+        "hard": sim("LandingGear.Examples.NH90HardLanding"),
+        "crash6": sim("LandingGear.Examples.NH90CrashLanding", params={"sinkSpeed": 6.0}),
+        "crash11": sim("LandingGear.Examples.NH90CrashLanding"),
+    }
+
+
+def _trapz(y, x):
+    return float(np.sum(0.5 * (y[1:] + y[:-1]) * np.diff(x)))
+
+
+def test_drop_energy_balance(drop):
+    """Up to the maximum stroke: kinetic + potential energy released + lift work = integral of strut and tyre forces."""
+    tr = drop
+    i = int(np.argmax(tr["stroke"]))
+    t = tr.time[: i + 1]
+    M, m, v0 = 4000.0, 120.0, 3.05
+    va = tr["airframe.v"][: i + 1]
+    vg = tr["gear.v"][: i + 1]
+    za = tr["airframe.s"][: i + 1]
+    zg = tr["gear.s"][: i + 1]
+    released = (0.5 * (M + m) * v0**2 - 0.5 * M * va[-1] ** 2 - 0.5 * m * vg[-1] ** 2
+                + M * G * (za[0] - za[-1]) + m * G * (zg[0] - zg[-1]))
+    lift = _trapz(tr["airframe.lift"][: i + 1] * va, t)  # negative: lift opposes the descent
+    strut = _trapz(tr["strutForce"][: i + 1], tr["stroke"][: i + 1])
+    tyre = _trapz(tr["tyreForce"][: i + 1], tr["tyreDeflection"][: i + 1])
+    assert released + lift == pytest.approx(strut + tyre, rel=0.02)
+    # the integrals the model keeps agree with the trajectory integrals
+    assert tr["strutWork"][i] == pytest.approx(strut, rel=0.01)
+    # hand check of the order of magnitude: the strut takes most of 1/2 M v^2 = 18.6 kJ plus the net gravity work
+    assert 0.5 * M * v0**2 < strut < 0.5 * M * v0**2 + M * G * tr["stroke"][i]
+
+
+def test_drop_outputs_and_eq_5_7(drop):
+    tr = drop
+    s_max, n, eta = tr.final("strokeMax"), tr.final("loadFactorMax"), tr.final("efficiency")
+    assert s_max == pytest.approx(tr["stroke"].max(), rel=1e-3)
+    assert s_max < 0.35  # within the structural stroke
+    assert n == pytest.approx(1 + tr["strutForce"].max() / (4000 * G), rel=1e-3)
+    assert 0.6 < eta < 0.95
+    # eq. 5.7 evaluated with the simulated n and eta
+    est = 3.05**2 / (2 * G * (eta * (n - 1) - 1 / 3))
+    assert tr.final("strokeEstimate") == pytest.approx(est, rel=1e-3)
+    # eq. 5.7 neglects the tyre: it estimates the total travel (strut + tyre) and exceeds the strut stroke
+    i = int(np.argmax(tr["stroke"]))
+    travel = tr["stroke"][i] + tr["tyreDeflection"][i]
+    assert tr.final("strokeEstimate") == pytest.approx(travel, rel=0.1)
+    assert tr.final("strokeEstimate") > s_max
+
+
+def test_drop_sink_speed_trend(sim, drop):
+    slow = sim("LandingGear.Examples.DropTest", params={"sinkSpeed": 2.0})
+    assert slow.final("strokeMax") < drop.final("strokeMax")
+    assert slow.final("loadFactorMax") < drop.final("loadFactorMax")
+
+
+def test_nh90_hard_landing_no_valve_no_bottoming(nh90):
+    """Seed 004 4.1: hard landing (NFH, 4 m/s, lift 2/3): no valve opens, no tyre bottoming."""
+    tr = nh90["hard"]
+    assert tr.final("emergencyValveOpened") == 0.0
+    assert tr.final("reliefValveOpened") == 0.0
+    assert tr.final("tyreBottomed") == 0.0
+    assert tr.final("crashTubeCrush") == pytest.approx(0.0, abs=1e-6)
+    assert tr.final("mainChamberPressureMax") < 230e5
+    assert tr["noseStroke"].max() < 0.40 and tr["mainStroke"].max() < 0.35  # no strut bottoming
+
+
+def test_nh90_crash_11(nh90):
+    """Seed 004 4.2, 11 m/s: emergency valve (230 bar) opens, relief valve opens, tyres bottom, tube crushes."""
+    tr = nh90["crash11"]
+    assert tr.final("emergencyValveOpened") == 1.0
+    assert tr.final("reliefValveOpened") == 1.0
+    assert tr.final("mainTyreBottomed") == 1.0
+    assert tr.final("mainChamberPressureMax") > 230e5
+    t85 = tr.final("timeTo8p5")
+    assert 0.03 < t85 < 0.1  # published about 0.064 s
+    assert tr.at("fuselageSinkSpeed", t85) == pytest.approx(8.5, abs=0.05)
+    assert 0.03 < tr.final("crashTubeCrush") < 0.1  # published about 65 mm
+    assert tr.final("crashTubeCrush") == pytest.approx(tr.at("crashTubeCrushTotal", t85), abs=2e-3)
+    # the crash tube limits the nose strut force while it crushes
+    crushing = (tr.time < t85) & (np.gradient(tr["crashTubeCrushTotal"], tr.time) > 0.5)
+    assert np.all(np.abs(tr["crashTube.force"][crushing] - 130e3) < 0.05 * 130e3)
+
+
+def test_nh90_crash_6_vs_11(nh90):
+    """Seed 004 4.2: at 6 m/s the tube crushes much less than at 11 m/s; the emergency valve opens."""
+    c6, c11 = nh90["crash6"], nh90["crash11"]
+    assert c6.final("timeTo8p5") == 0.0  # never above 8.5 m/s
+    assert 0.0 < c6.final("crashTubeCrush") < c11.final("crashTubeCrushTotal")
+    assert c6.final("emergencyValveOpened") == 1.0
+    assert c6.final("mainGearForceMax") < c11.final("mainGearForceMax")

@@ -1,0 +1,152 @@
+"""Closed-form checks of LandingGear.ShockAbsorbers and LandingGear.Tyres.Vertical."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from scipy.optimize import brentq
+
+from landinggear.simulate import SimulationFailed
+
+P_ATM = 101325.0
+RHO = 850.0
+CD = 0.7
+BETA = 1.5e9
+PRESSCU = [(0.0, 0.0), (17e6, 0.0), (19e6, 150e-6), (50e6, 150e-6)]
+EMERCU = [(0.0, 0.0), (23e6, 0.0), (28e6, 100e-6), (30e6, 100e-6), (35e6, 499e-6), (50e6, 499e-6)]
+
+
+def table(tab, x):
+    xs, ys = zip(*tab)
+    return float(np.interp(x, xs, ys))
+
+
+def test_gas_spring_polytropic(sim):
+    """Gas force at 0.2 m stroke = A*(P0*(V0/(V0 - A*s))^n - pAtm) (seed 002 eq. 10)."""
+    tr = sim("LandingGear.Tests.ShockAbsorbers.GasSpring")
+    A, p0, V0, n, V1 = 5e-3, 30e5, 2e-3, 1.3, 1e-3
+    s = tr.final("strut.stroke")
+    assert s == pytest.approx(0.2, abs=1e-3)
+    # the oil compressibility takes V1*(P - P0)/beta of the displaced volume: solve for the gas pressure
+    p2 = brentq(lambda p: V0 * (1 - (p0 / p) ** (1 / n)) + V1 * (p - p0) / BETA - A * s, p0, 1e8)
+    assert tr.final("strut.gasForce") == pytest.approx(A * (p2 - P_ATM), rel=2e-3)
+    # and the pure eq. 10 (incompressible oil) within 1 %
+    eq10 = A * (p0 * (V0 / (V0 - A * s)) ** n - P_ATM)
+    assert tr.final("strut.gasForce") == pytest.approx(eq10, rel=1e-2)
+    # at rest the oil pressure equals the gas pressure: no damping force
+    assert abs(tr.final("strut.dampingForce")) < 10.0
+
+
+def test_orifice_damping_both_directions(sim):
+    """F_h = rho*A^3*v|v|/(2*Cd^2*Ao^2) (seed 002 eq. 11): compression 2 m/s through 2 cm2, extension 1 m/s through 1 cm2."""
+    tr = sim("LandingGear.Tests.ShockAbsorbers.OrificeDamping")
+    A = 5e-3
+
+    def fh(v, ao):
+        return RHO * A**3 * v * abs(v) / (2 * CD**2 * ao**2)
+
+    assert tr.at("strut.dampingForce", 0.045) == pytest.approx(fh(2.0, 2e-4), rel=0.01)
+    assert tr.at("strut.dampingForce", 0.095) == pytest.approx(fh(-1.0, 1e-4), rel=0.01)
+    assert fh(2.0, 2e-4) == pytest.approx(10842, rel=1e-3)  # hand value
+
+
+def test_static_equilibrium_stroke(sim):
+    """5000 kg at rest: s = V0/A*(1 - (P0/P)^(1/n)) + V1*(P - P0)/(beta*A), P = M g/A + pAtm."""
+    tr = sim("LandingGear.Tests.ShockAbsorbers.StaticEquilibrium")
+    A, p0, V0, n, V1, M = 5e-3, 30e5, 2e-3, 1.3, 1e-3, 5000.0
+    p = M * 9.80665 / A + P_ATM
+    s_eq = V0 / A * (1 - (p0 / p) ** (1 / n)) + V1 * (p - p0) / (BETA * A)
+    assert tr.final("strut.stroke") == pytest.approx(s_eq, abs=5e-4)
+    assert tr.final("strut.force") == pytest.approx(M * 9.80665, rel=2e-3)
+    assert abs(tr.final("body.v")) < 1e-3
+
+
+def test_relief_valve_limits_pressure(sim):
+    """PRESSCU relief valve in parallel with the main orifice: dp settles where Bernoulli holds with Ao + A_r(dp)."""
+    tr = sim("LandingGear.Tests.ShockAbsorbers.ReliefValve")
+    A, ao, v = 3e-3, 1e-4, 5.0
+    q = A * v
+    dp_closed = RHO / 2 * (q / (CD * ao)) ** 2
+    assert dp_closed == pytest.approx(195e5, rel=0.01)  # without the valve: 195 bar, above full opening
+    dp = brentq(lambda d: RHO / 2 * (q / (CD * (ao + table(PRESSCU, d)))) ** 2 - d, 1e5, 60e6)
+    assert 17e6 < dp < 19e6  # partially open
+    assert tr.final("strut.dampingForce") == pytest.approx(A * dp, rel=0.01)
+    assert tr.final("strut.reliefValveOpened") == 1.0
+    assert tr.final("strut.emergencyValveOpened") == 0.0
+
+
+def test_emergency_valve_flow_split(sim):
+    """EMERCU emergency valve: A*v = Q_main(P1 - P2) + Q_em(P1); the discharged oil is stroke without gas compression."""
+    tr = sim("LandingGear.Tests.ShockAbsorbers.EmergencyValve")
+    A, ao, v = 5e-3, 1e-4, 4.0
+    p2 = tr.final("strut.gasPressure")
+
+    def balance(p1):
+        qm = CD * ao * math.sqrt(2 * (p1 - p2) / RHO)
+        qe = CD * table(EMERCU, p1 - P_ATM) * math.sqrt(2 * (p1 - P_ATM) / RHO)
+        return qm + qe - A * v
+
+    p1 = brentq(balance, p2 + 1.0, 50e6)
+    assert p1 > 23e6
+    assert tr.final("strut.chamberPressure") == pytest.approx(p1, rel=0.01)
+    assert tr.final("strut.emergencyValveOpened") == 1.0
+    stroke = tr.final("strut.stroke")
+    gas_stroke = tr.final("strut.oilTransferred") / A
+    oil_compression = 1e-3 * (tr.final("strut.chamberPressure") - 30e5) / BETA / A
+    assert tr.final("strut.emergencyStroke") == pytest.approx(stroke - gas_stroke - oil_compression, abs=2e-4)
+    assert tr.final("strut.emergencyStroke") > 0.02
+
+
+def test_crash_tube_plateau_and_irreversibility(sim):
+    tr = sim("LandingGear.Tests.ShockAbsorbers.CrashTubeCrush")
+    k, fc = 5e7, 130e3
+    # elastic start: 1 mm compression -> 50 kN
+    assert tr.at("tube.force", 0.001) == pytest.approx(k * 0.001, rel=0.02)
+    # plateau at the crush force while crushing at 1 m/s (viscoplastic overstress k*tau*v = 100 N)
+    assert tr.at("tube.force", 0.03) == pytest.approx(fc, rel=0.01)
+    assert tr.at("tube.force", 0.049) == pytest.approx(fc, rel=0.01)
+    crush = tr.at("tube.crush", 0.055)
+    assert crush == pytest.approx(0.05 - fc / k, abs=2e-4)
+    # unloading: the crush stays, the force follows the elastic line
+    assert tr.final("tube.crush") == pytest.approx(crush, abs=1e-6)
+    assert tr.final("tube.force") == pytest.approx(k * (0.02 - crush), rel=0.01)
+    assert tr.final("tube.energyAbsorbed") == pytest.approx(fc * crush, rel=0.01)
+
+
+def test_efficiency_rectangle_and_triangle(sim):
+    """Seed 000 eq. 5.2: ideal rigid-plastic absorber eta = 1, linear spring 0.5."""
+    tr = sim("LandingGear.Tests.ShockAbsorbers.EfficiencyRectangle")
+    assert tr.final("eff.efficiency") == pytest.approx(1.0, abs=5e-3)
+    assert tr.final("etaTriangle") == pytest.approx(0.5, abs=5e-3)
+    assert tr.final("eff.strokeMax") == pytest.approx(0.5, abs=2e-3)
+    assert tr.final("eff.energy") == pytest.approx(500.0, rel=5e-3)
+
+
+def test_bad_gas_volume_rejected(sim):
+    with pytest.raises(SimulationFailed, match="gasVolumeExtended must be > 0"):
+        sim("LandingGear.Tests.ShockAbsorbers.BadGasVolume")
+
+
+def test_tyre_linear_bottoming_no_pull(sim):
+    """Seed 004 tyre: F = T*d below bottoming, T*dRB + R*(d - dRB) beyond; no force off the ground."""
+    tr = sim("LandingGear.Tests.TyresVertical.LinearBottoming")
+    assert tr.at("tyre.normalForce", 0.05) == pytest.approx(2 * 8e5 * 0.05, rel=1e-3)
+    assert tr.at("tyre.normalForce", 0.12) == pytest.approx(2 * (8e5 * 0.1 + 2e7 * 0.02), rel=2e-3)
+    assert tr.at("tyre.tyreBottomed", 0.09) == 0.0
+    assert tr.final("tyre.tyreBottomed") == 1.0
+    assert tr.final("tyre.deflection") < 0
+    assert tr.final("tyre.normalForce") == 0.0
+    assert tr.at("tyre.rollingRadius", 0.05) == pytest.approx(0.334 - 0.05 / 3, abs=1e-6)
+
+
+def test_tyre_esdu(sim):
+    """Seed 002 eq. 2: F = 2.4*(p0 + 0.08 pr)*sqrt(W D)*(d - 0.03 W), quadratic start below 0.06 W."""
+    tr = sim("LandingGear.Tests.TyresVertical.ESDU")
+    W, D, p = 0.2, 0.668, 9e5
+    c = (p + 0.08 * p) * W * math.sqrt(W * D)
+    assert tr.final("tyre.deflection") == pytest.approx(0.05, abs=1e-6)
+    assert tr.final("tyre.normalForce") == pytest.approx(2.4 * (p + 0.08 * p) * math.sqrt(W * D) * (0.05 - 0.03 * W), rel=1e-3)
+    assert tr.at("tyre.normalForce", 0.15) == pytest.approx(c * 20 * (0.005 / W) ** 2, rel=1e-3)
+    assert tr.final("tyre.tyrePressure") == pytest.approx(p * (1 + 1.5 * 0.05**2 / (W * D)), rel=1e-6)
