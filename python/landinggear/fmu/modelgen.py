@@ -205,6 +205,8 @@ def generate(ir: dict, model: str, identifier: str, param_values: dict, locate=N
             if b is not None:
                 slot_clock[_slotpair(b)] = own.get("clock", 0)
     _int_array(out, "lg_disc_clock", [slot_clock.get(p, -1) for p in tk])
+    user_slots = {_slotpair(b) for b in solve["layout"]["bindings"].values()}
+    _int_array(out, "lg_disc_internal", [0 if p in user_slots else 1 for p in tk])
     modes = {"EventEntry": 0, "Fixed": 1, "FollowCurrent": 2}
     _int_array(out, "lg_disc_mode", [modes.get(m, 2) for m in dis.get("pre_modes", [])])
     pre = L.get("pre_param_bindings", [])
@@ -298,6 +300,12 @@ def generate(ir: dict, model: str, identifier: str, param_values: dict, locate=N
         starts = a.get("start_values") or a.get("binding_values")
         if role == "parameter" and a.get("binding_values") is not None:
             starts = a.get("binding_values")
+        if starts is None:
+            for key in (("binding", "start") if role == "parameter" else ("start", "binding")):
+                if a.get(key) is not None:
+                    starts = _const_eval(dae["expressions"], a[key])
+                    if starts is not None:
+                        break
         for si, sname in enumerate(v.get("scalar_names") or [v["name"]]):
             b = bindings.get(sname)
             if b is None:
@@ -384,7 +392,7 @@ def generate(ir: dict, model: str, identifier: str, param_values: dict, locate=N
     out.append(f"    {len(blocks)}, {len(iblocks)}, {n_init_rows}, {len(pre)}, {len(ste)}, {n_dyn}, {len(periods)}, {len(info.variables)},")
     out.append("    lg_deriv, lg_residual_prog, lg_row_prog, lg_block_rows, lg_block_vars, lg_block_off,")
     out.append("    lg_init_update, lg_init_residual_prog, lg_init_row_prog, lg_iblock_rows, lg_iblock_vars, lg_iblock_off,")
-    out.append("    lg_runtime_assign, lg_discrete, lg_disc_kind, lg_disc_index, lg_disc_mode, lg_disc_clock,")
+    out.append("    lg_runtime_assign, lg_discrete, lg_disc_kind, lg_disc_index, lg_disc_mode, lg_disc_clock, lg_disc_internal,")
     out.append("    lg_pre_dest, lg_pre_kind, lg_pre_src,")
     out.append("    lg_roots, lg_rel_mem, lg_rel_dom, lg_time_events, lg_dyn_time,")
     out.append("    lg_action_cond, lg_action_msg, lg_action_kind,")
@@ -393,6 +401,39 @@ def generate(ir: dict, model: str, identifier: str, param_values: dict, locate=N
     out.append(f"    {L.get('initial_event_parameter_index') if L.get('initial_event_parameter_index') is not None else -1},")
     out.append("};")
     return "\n".join(out) + "\n", info
+
+
+def _const_eval(E, eid):
+    """Flat list of values of a constant (literal) expression, or None."""
+    try:
+        op = E[eid]["operation"]
+    except (IndexError, KeyError, TypeError):
+        return None
+    k = op.get("kind")
+    if k == "literal":
+        v = op.get("value")
+        if isinstance(v, dict) and len(v) == 1:
+            (vk, vv), = v.items()
+            if vk in ("real", "integer"):
+                return [float(vv)]
+            if vk == "boolean":
+                return [1.0 if vv else 0.0]
+            if vk in ("enumeration", "enum") and isinstance(vv, dict):
+                idx = vv.get("index", vv.get("ordinal"))
+                return [float(idx)] if idx is not None else None
+        return None
+    if k == "unary" and op.get("operator") in ("minus", "negate", "neg"):
+        inner = _const_eval(E, op.get("operand", op.get("argument")))
+        return [-x for x in inner] if inner else None
+    if k == "array":
+        out = []
+        for item in op.get("elements") or op.get("operands") or []:
+            sub = _const_eval(E, item)
+            if sub is None:
+                return None
+            out += sub
+        return out
+    return None
 
 
 def _num(vals, i):

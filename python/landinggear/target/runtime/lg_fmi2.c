@@ -50,6 +50,9 @@ typedef struct {
     int stop_defined;
     int nclk_active;
     double clk_last[64];
+    double *zscale, *zlast;
+    int init_mode;
+    int *zcross;
     lg_solver *solver;
     char msg[1024];
 } inst_t;
@@ -244,15 +247,48 @@ static int clock_ticks(int i, double t)
     return fabs(ph + k * per - t) <= tol;
 }
 
-static void refresh_relations(inst_t *c)
+static double zeps(inst_t *c, int i) { return 1e-10 * (1.0 + c->zscale[i]); }
+
+/* remember the indicators at the last accepted point (completed step, end of an event) */
+static void track_signs(inst_t *c, const double *z, int at_event)
+{
+    int i;
+    for (i = 0; i < M->nz; i++) {
+        double a = fabs(z[i]);
+        if (!isfinite(a)) continue;
+        if (a > c->zscale[i]) c->zscale[i] = a;
+        /* at the end of an event: always; at an accepted step only when clearly off zero (an
+         * integrator may report the step that ends on a root before it enters event mode) */
+        if (at_event || a > zeps(c, i)) c->zlast[i] = z[i];
+        if (at_event) c->zcross[i] = 0;
+    }
+}
+
+/* Relation memories from the indicators (relation true <=> z < 0).  Outside the numerical band
+ * around zero the sign decides.  Inside it (a root located on either side of zero):
+ *   mode 0 (first pass of an event): an indicator that was clearly on one side at the last
+ *          accepted point, or that the CS solver saw cross, takes the side it crosses to;
+ *          otherwise the memory is kept (repeated event calls at the same point);
+ *   mode 1 (later passes): plain sign rule when a state was reinitialised, else kept;
+ *   mode 2 (initialization): plain sign rule. */
+static void refresh_relations(inst_t *c, int mode)
 {
     int i;
     if (M->nz == 0) return;
     M->roots(c->t, c->Y, c->P, c->z);
     for (i = 0; i < M->nz; i++) {
         int m = M->rel_mem[i];
+        double z = c->z[i], eps = zeps(c, i);
+        double plain = (z < 0.0 || (z == 0.0 && M->rel_dom[i])) ? 1.0 : 0.0;
         if (m < 0) continue;
-        c->P[m] = (c->z[i] < 0.0 || (c->z[i] == 0.0 && M->rel_dom[i])) ? 1.0 : 0.0;
+        if (fabs(z) > eps || mode == 2) { c->P[m] = plain; continue; }
+        if (mode == 0) {
+            int dir = c->zcross[i];
+            if (!dir && fabs(c->zlast[i]) > eps) dir = c->zlast[i] > 0 ? -1 : 1;
+            if (dir) c->P[m] = dir < 0 ? 1.0 : 0.0;
+        } else if (mode == 3) {
+            c->P[m] = plain;
+        }
     }
 }
 
@@ -317,7 +353,7 @@ static int event_iteration(inst_t *c, int *xchanged)
             int changed = 0;
             c->dirty = 1;
             if (compute(c)) return -1;
-            refresh_relations(c);
+            refresh_relations(c, c->init_mode ? 2 : (it == 0 && pass == 0 ? 0 : (*xchanged ? 3 : 1)));
             c->dirty = 1;
             if (compute(c)) return -1;
             /* assert/terminate conditions see the edges of this pass (before the commit) */
@@ -355,9 +391,20 @@ static int event_iteration(inst_t *c, int *xchanged)
     }
     if (compute(c)) return -1;
     if (check_actions(c, 1)) return -1;
+    if (c->logging && M->nz) {
+        int j;
+        char buf[512];
+        size_t pos = 0;
+        M->roots(c->t, c->Y, c->P, c->z);
+        for (j = 0; j < M->nz && pos < sizeof buf - 40; j++)
+            pos += (size_t)snprintf(buf + pos, sizeof buf - pos, " z%d=%.3g(%s)", j, c->z[j],
+                                    M->rel_mem[j] >= 0 && c->P[M->rel_mem[j]] != 0.0 ? "true" : "false");
+        logmsg(c, fmi2OK, "logEvents", "event at t=%.12g:%s", c->t, buf);
+    }
     if (M->nz) {
         M->roots(c->t, c->Y, c->P, c->z);
         memcpy(c->zpre, c->z, sizeof(double) * M->nz);
+        track_signs(c, c->z, 1);
     }
     c->next_time = next_time_event(c, c->t);
     return 0;
@@ -382,12 +429,32 @@ static int initialize(inst_t *c)
         if (compute(c)) return -1;
     }
     if (M->initial_event_p >= 0) c->P[M->initial_event_p] = 1.0;
-    /* relation memories and discrete variables start consistent with the initial state */
-    if (event_iteration(c, &xch)) return -1;
+    /* when-conditions true at the start do not fire: settle the internal condition memories
+     * (rows whose targets are no model variable) to their current values first */
+    {
+        int it, k;
+        for (it = 0; it < MAX_EVENT_ITER; it++) {
+            int changed = 0;
+            c->dirty = 1;
+            if (compute(c)) return -1;
+            refresh_relations(c, 2);
+            if (M->ndisc) M->discrete(c->t, c->Y, c->P, c->dout);
+            for (k = 0; k < M->ndisc; k++) {
+                double *dst;
+                if (!M->disc_internal[k] || M->disc_kind[k] != 1) continue;
+                dst = &c->P[M->disc_index[k]];
+                if (c->dout[k] != *dst && !(isnan(c->dout[k]) && isnan(*dst))) { *dst = c->dout[k]; changed = 1; }
+            }
+            if (!changed) break;
+        }
+    }
+    c->init_mode = 1;
+    if (event_iteration(c, &xch)) { c->init_mode = 0; return -1; }
     if (M->initial_event_p >= 0) {
         c->P[M->initial_event_p] = 0.0;
-        if (event_iteration(c, &xch)) return -1;
+        if (event_iteration(c, &xch)) { c->init_mode = 0; return -1; }
     }
+    c->init_mode = 0;
     return 0;
 }
 
@@ -415,6 +482,9 @@ static void reset_values(inst_t *c)
     c->error = 0;
     c->next_time = INFINITY;
     c->state = ST_INSTANTIATED;
+    if (c->zcross) memset(c->zcross, 0, sizeof(int) * (size_t)(M->nz + 1));
+    if (c->zlast) memset(c->zlast, 0, sizeof(double) * (size_t)(M->nz + 1));
+    if (c->zscale) memset(c->zscale, 0, sizeof(double) * (size_t)(M->nz + 1));
     {
         int i;
         for (i = 0; i < 64; i++) c->clk_last[i] = -INFINITY;
@@ -444,6 +514,9 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
     c->xsave = (double *)xcalloc(c, (size_t)M->nx + 1, sizeof(double));
     c->z = (double *)xcalloc(c, (size_t)M->nz + 1, sizeof(double));
     c->zpre = (double *)xcalloc(c, (size_t)M->nz + 1, sizeof(double));
+    c->zscale = (double *)xcalloc(c, (size_t)M->nz + 1, sizeof(double));
+    c->zlast = (double *)xcalloc(c, (size_t)M->nz + 1, sizeof(double));
+    c->zcross = (int *)xcalloc(c, (size_t)M->nz + 1, sizeof(int));
     {
         int nr = M->ny > M->ninitrows ? M->ny : M->ninitrows;
         c->res = (double *)xcalloc(c, (size_t)nr + 1, sizeof(double));
@@ -472,7 +545,7 @@ void fmi2FreeInstance(fmi2Component comp)
     inst_t *c = (inst_t *)comp;
     if (!c) return;
     if (c->solver) lg_solver_free(c->solver);
-    xfree(c, c->Y); xfree(c, c->P); xfree(c, c->dx); xfree(c, c->xsave); xfree(c, c->z); xfree(c, c->zpre);
+    xfree(c, c->Y); xfree(c, c->P); xfree(c, c->dx); xfree(c, c->xsave); xfree(c, c->z); xfree(c, c->zpre); xfree(c, c->zscale); xfree(c, c->zlast); xfree(c, c->zcross);
     xfree(c, c->res); xfree(c, c->work); xfree(c, c->jac); xfree(c, c->piv); xfree(c, c->dout);
     xfree(c, c->name);
     if (c->cb.freeMemory) c->cb.freeMemory(c);
@@ -739,6 +812,10 @@ fmi2Status fmi2CompletedIntegratorStep(fmi2Component comp, fmi2Boolean noSetFMUS
     *terminateSimulation = fmi2False;
     if (compute(c)) return fail(c);
     if (check_actions(c, 1)) return fail(c);
+    if (M->nz) {
+        M->roots(c->t, c->Y, c->P, c->z);
+        track_signs(c, c->z, 0);
+    }
     return fmi2OK;
 }
 
@@ -875,6 +952,11 @@ fmi2Status fmi2DoStep(fmi2Component comp, fmi2Real currentCommunicationPoint, fm
         c->dirty = 1;
         if (rc == LG_SOLVER_OK && !time_ev) break;
         if (rc == LG_SOLVER_OK && time_ev) c->t = target;
+        if (rc == LG_SOLVER_ROOT && dirs) {
+            int j;
+            for (j = 0; j < M->nz; j++)
+                c->zcross[j] = dirs[j]; /* +1: - to +, -1: + to - */
+        }
         if (event_iteration(c, &xch)) { xfree(c, dirs); return fail(c); }
         if (++nev > 100000) {
             snprintf(c->msg, sizeof c->msg, "t=%g: more than 100000 events in one communication step (chattering?)", c->t);
@@ -890,6 +972,10 @@ fmi2Status fmi2DoStep(fmi2Component comp, fmi2Real currentCommunicationPoint, fm
     c->dirty = 1;
     if (compute(c)) return fail(c);
     if (check_actions(c, 1)) return fail(c);
+    if (M->nz) {
+        M->roots(c->t, c->Y, c->P, c->z);
+        track_signs(c, c->z, 0);
+    }
     return fmi2OK;
 }
 

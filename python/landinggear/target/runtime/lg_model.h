@@ -18,7 +18,7 @@ typedef struct lg_model {
     const int *init_row_prog, *iblock_rows, *iblock_vars, *iblock_off;
     void (*runtime_assign)(double t, const double *Y, double *P);
     void (*discrete)(double t, const double *Y, const double *P, double *out);
-    const int *disc_kind, *disc_index, *disc_mode, *disc_clock;
+    const int *disc_kind, *disc_index, *disc_mode, *disc_clock, *disc_internal;
     const int *pre_dest, *pre_kind, *pre_src;
     void (*roots)(double t, const double *Y, const double *P, double *z);
     const int *rel_mem, *rel_dom;

@@ -1,0 +1,204 @@
+within LandingGear.Tests;
+package Hybrid "Hybrid test models for the FMU export (events, reinit, sampling, hysteresis, stiction, relief valve, terminate, algebraic loop)"
+  extends LandingGear.Icons.Package;
+
+  model BouncingBall "Ball bouncing on the ground: state event with reinit(v, -e*pre(v)) and a bounce counter"
+    extends LandingGear.Icons.TestCase;
+    parameter LandingGear.Units.Length h0 = 1 "drop height";
+    parameter Real e(unit="1") = 0.8 "coefficient of restitution (0 < e <= 1)";
+    parameter LandingGear.Units.Acceleration g = 9.81 "gravity";
+    output LandingGear.Units.Position h(start=h0, fixed=true) "height of the ball";
+    output LandingGear.Units.Velocity v(start=0, fixed=true) "velocity of the ball (up positive)";
+    output Integer bounces(start=0, fixed=true) "number of bounces so far";
+    output Boolean falling "true while the ball moves down";
+  initial equation
+    assert(e > 0 and e <= 1, getInstanceName() + ": e must be in (0, 1], got " + String(e));
+  equation
+    der(h) = v;
+    der(v) = -g;
+    falling = v < 0;
+    when h < 0 then
+      reinit(v, -e*pre(v));
+      bounces = pre(bounces) + 1;
+    end when;
+    annotation (experiment(StopTime=2.5, Interval=0.005),
+      Icon(graphics={Ellipse(extent={{-30,70},{30,10}}, lineColor={0,0,0}, fillColor={255,0,0}, fillPattern=FillPattern.Solid),
+        Line(points={{-80,-60},{80,-60}}, color={0,0,0}, thickness=1),
+        Text(extent={{-150,150},{150,110}}, textString="%name", textColor={0,0,255})}),
+      Documentation(info="<html><p>Free fall <code>der(h) = v, der(v) = -g</code> from <code>h0</code>; at each
+contact (<code>h &lt; 0</code>, a state event) the velocity is reinitialised to <code>-e*pre(v)</code>.
+Closed form: first impact at <code>t1 = sqrt(2 h0/g)</code> with speed <code>v1 = g t1</code>; the
+n-th flight after it lasts <code>2 e^n v1/g</code>. <code>e</code> outside (0, 1] fails at initialization.</p></html>"));
+  end BouncingBall;
+
+  model SampledPI "First-order plant under a sampled PI controller (sample(), pre(), discrete Real states)"
+    extends LandingGear.Icons.TestCase;
+    parameter LandingGear.Units.Time Ts = 0.05 "sample period (> 0)";
+    parameter Real kp = 2 "proportional gain";
+    parameter LandingGear.Units.Time Ti = 0.5 "integral time (> 0)";
+    parameter LandingGear.Units.Time tau = 0.2 "plant time constant (> 0)";
+    parameter Real ref = 1 "set-point";
+    output Real y(start=0, fixed=true) "plant output";
+    discrete output Real u(start=0, fixed=true) "controller output (held between samples)";
+    discrete Real integral(start=0, fixed=true) "integral of the sampled error";
+    discrete Integer ticks(start=0, fixed=true) "number of samples taken";
+  initial equation
+    assert(Ts > 0, getInstanceName() + ": Ts must be > 0, got " + String(Ts));
+  equation
+    tau*der(y) = -y + u;
+    when sample(0, Ts) then
+      integral = pre(integral) + Ts*(ref - y);
+      u = kp*((ref - y) + integral/Ti);
+      ticks = pre(ticks) + 1;
+    end when;
+    annotation (experiment(StopTime=2, Interval=0.01),
+      Icon(graphics={Line(points={{-80,-40},{-40,-40},{-40,0},{0,0},{0,30},{40,30},{40,40},{80,40}}, color={0,0,127}),
+        Text(extent={{-150,150},{150,110}}, textString="%name", textColor={0,0,255})}),
+      Documentation(info="<html><p>Plant <code>tau*der(y) = -y + u</code>; every <code>Ts</code> the controller
+samples <code>e = ref - y</code>, integrates <code>I := pre(I) + Ts*e</code> and holds
+<code>u = kp*(e + I/Ti)</code> until the next sample. With integral action the output settles at
+<code>ref</code>.</p></html>"));
+  end SampledPI;
+
+  model HysteresisRelay "Thermostat: heater switched on below T_low and off above T_high (when/elsewhen with hysteresis)"
+    extends LandingGear.Icons.TestCase;
+    parameter LandingGear.Units.HeatCapacity C = 1000 "heat capacity (> 0)";
+    parameter LandingGear.Units.ThermalConductance G = 10 "loss conductance to ambient";
+    parameter LandingGear.Units.HeatFlowRate Qheat = 500 "heater power";
+    parameter LandingGear.Units.Temperature Tamb = 280 "ambient temperature";
+    parameter LandingGear.Units.Temperature Tlow = 290 "switch-on temperature";
+    parameter LandingGear.Units.Temperature Thigh = 300 "switch-off temperature (> Tlow)";
+    output LandingGear.Units.Temperature T(start=285, fixed=true) "temperature";
+    output Boolean on(start=true, fixed=true) "heater state";
+    output Integer switches(start=0, fixed=true) "number of switchings";
+  initial equation
+    assert(Thigh > Tlow, getInstanceName() + ": Thigh must be > Tlow, got " + String(Thigh));
+  equation
+    C*der(T) = (if on then Qheat else 0) - G*(T - Tamb);
+    when T > Thigh then
+      on = false;
+      switches = pre(switches) + 1;
+    elsewhen T < Tlow then
+      on = true;
+      switches = pre(switches) + 1;
+    end when;
+    annotation (experiment(StopTime=2000, Interval=2),
+      Icon(graphics={Line(points={{-60,-40},{20,-40},{20,40},{60,40}}, color={0,0,127}),
+        Line(points={{-20,-40},{-20,40},{60,40}}, color={0,0,127}, pattern=LinePattern.Dash),
+        Text(extent={{-150,150},{150,110}}, textString="%name", textColor={0,0,255})}),
+      Documentation(info="<html><p><code>C*der(T) = Q - G*(T - Tamb)</code>, <code>Q = Qheat</code> while
+<code>on</code>. The heater switches off when <code>T &gt; Thigh</code> and on again when
+<code>T &lt; Tlow</code>. Heating from Tlow to Thigh takes
+<code>C/G*ln((Tss - Tlow)/(Tss - Thigh))</code> with <code>Tss = Tamb + Qheat/G</code>.</p></html>"));
+  end HysteresisRelay;
+
+  model StickSlip "Mass on a moving belt held by a spring: Coulomb stick-slip with stuck/sliding mode logic"
+    extends LandingGear.Icons.TestCase;
+    parameter LandingGear.Units.Mass m = 1 "mass (> 0)";
+    parameter LandingGear.Units.TranslationalSpringConstant k = 100 "spring to the wall";
+    parameter LandingGear.Units.Velocity vBelt = 0.2 "belt speed";
+    parameter LandingGear.Units.Force Fs = 10 "static friction limit";
+    parameter LandingGear.Units.Force Fc = 6 "sliding (Coulomb) friction";
+    output LandingGear.Units.Position x(start=0, fixed=true) "position of the mass";
+    output LandingGear.Units.Velocity v(start=0.2, fixed=true) "velocity of the mass";
+    output Boolean stuck(start=true, fixed=true) "true while the mass moves with the belt";
+    LandingGear.Units.Velocity vrel "velocity relative to the belt";
+    LandingGear.Units.Force f "friction force on the mass";
+  initial equation
+    assert(Fc <= Fs, getInstanceName() + ": Fc must be <= Fs, got " + String(Fc));
+  equation
+    vrel = v - vBelt;
+    der(x) = v;
+    m*der(v) = if stuck then 0 else -k*x + f;
+    f = if stuck then k*x else -Fc*(if vrel > 0 then 1 else -1);
+    when {pre(stuck) and k*x > Fs, pre(stuck) and k*x < -Fs} then
+      stuck = false;
+    elsewhen not pre(stuck) and vrel > 0 then
+      stuck = true;
+    end when;
+    when stuck then
+      reinit(v, vBelt);
+    end when;
+    annotation (experiment(StopTime=3, Interval=0.005),
+      Icon(graphics={Rectangle(extent={{-30,20},{30,-20}}, lineColor={0,0,0}, fillColor={160,160,164}, fillPattern=FillPattern.Solid),
+        Line(points={{-90,-30},{90,-30}}, color={0,0,0}, thickness=1),
+        Line(points={{-90,0},{-30,0}}, color={0,0,0}),
+        Text(extent={{-150,150},{150,110}}, textString="%name", textColor={0,0,255})}),
+      Documentation(info="<html><p>A mass on a belt moving at <code>vBelt</code>, tied to a wall by a spring
+<code>k</code>. While <b>stuck</b> it moves with the belt until the spring force exceeds the static limit
+<code>|k x| &gt; Fs</code> (first break-away at <code>t = Fs/(k vBelt)</code>); while <b>sliding</b>,
+<code>m der(v) = -k x - Fc sign(v - vBelt)</code> until the relative speed returns to zero, when it
+sticks again (<code>reinit(v, vBelt)</code>).</p></html>"));
+  end StickSlip;
+
+  model ReliefVolume "Pumped oil volume with a pressure relief valve (stiff: bulk modulus 1.5e9 Pa)"
+    extends LandingGear.Icons.TestCase;
+    parameter LandingGear.Units.Volume V = 1e-3 "oil volume (> 0)";
+    parameter LandingGear.Units.BulkModulus beta = 1.5e9 "oil bulk modulus";
+    parameter LandingGear.Units.VolumeFlowRate qPump = 1e-4 "pump flow";
+    parameter LandingGear.Units.Pressure pCrack = 2e7 "relief valve cracking pressure";
+    parameter Real kValve(unit="m3/(s.Pa)") = 1e-10 "relief valve gain above cracking";
+    parameter Real kLeak(unit="m3/(s.Pa)") = 1e-13 "laminar leakage";
+    output LandingGear.Units.Pressure p(start=1e5, fixed=true) "pressure in the volume";
+    output LandingGear.Units.VolumeFlowRate qRelief "flow through the relief valve";
+    output Boolean open "true while the relief valve is open";
+  initial equation
+    assert(V > 0, getInstanceName() + ": V must be > 0, got " + String(V));
+  equation
+    open = p > pCrack;
+    qRelief = if open then kValve*(p - pCrack) else 0;
+    V/beta*der(p) = qPump - qRelief - kLeak*p;
+    annotation (experiment(StopTime=0.5, Interval=0.001),
+      Icon(graphics={Rectangle(extent={{-60,40},{60,-40}}, lineColor={0,0,0}, fillColor={255,170,85}, fillPattern=FillPattern.Solid),
+        Polygon(points={{60,0},{90,20},{90,-20},{60,0}}, lineColor={0,0,0}),
+        Text(extent={{-150,150},{150,110}}, textString="%name", textColor={0,0,255})}),
+      Documentation(info="<html><p><code>V/beta der(p) = qPump - qRelief - kLeak p</code>, relief flow
+<code>qRelief = kValve (p - pCrack)</code> while <code>p &gt; pCrack</code> (a state event). The valve cracks
+at about <code>t = V/beta (pCrack - p0)/qPump</code> (leakage aside) and the pressure settles at
+<code>p = (qPump + kValve pCrack)/(kValve + kLeak)</code>. The time constant <code>V/(beta kValve)</code>
+is 6.7 ms against a 0.5 s run: a stiff system.</p></html>"));
+  end ReliefVolume;
+
+  model TerminateOnGround "Projectile whose simulation ends by terminate() when it hits the ground"
+    extends LandingGear.Icons.TestCase;
+    parameter LandingGear.Units.Velocity v0 = 10 "initial upward speed";
+    parameter LandingGear.Units.Acceleration g = 9.81 "gravity";
+    output LandingGear.Units.Position h(start=0.5, fixed=true) "height";
+    output LandingGear.Units.Velocity v(start=v0, fixed=true) "velocity";
+  equation
+    der(h) = v;
+    der(v) = -g;
+    when h < 0 then
+      terminate("projectile hit the ground");
+    end when;
+    annotation (experiment(StopTime=5, Interval=0.01),
+      Icon(graphics={Line(points={{-80,-60},{-40,20},{0,50},{40,20},{80,-60}}, color={0,0,0}, smooth=Smooth.Bezier),
+        Text(extent={{-150,150},{150,110}}, textString="%name", textColor={0,0,255})}),
+      Documentation(info="<html><p>Ballistic flight from <code>h = 0.5</code> m with <code>v0</code>; the run
+ends by <code>terminate()</code> at <code>t = (v0 + sqrt(v0^2 + 2 g 0.5))/g</code>, before StopTime.</p></html>"));
+  end TerminateOnGround;
+
+  model AlgebraicLoop "Nonlinear algebraic loop (solved by Newton in the FMU) coupled to a state"
+    extends LandingGear.Icons.TestCase;
+    parameter Real a = 2 "loop coupling";
+    output Real x(start=1, fixed=true) "state";
+    output Real y "first loop unknown";
+    output Real z "second loop unknown";
+  equation
+    der(x) = -x + 0.5*y;
+    y + a*sin(z) = x;
+    z - 0.3*y^3 = 0.2*x;
+    annotation (experiment(StopTime=3, Interval=0.01),
+      Icon(graphics={Ellipse(extent={{-50,50},{50,-50}}, lineColor={0,0,0}),
+        Polygon(points={{50,0},{40,20},{60,20},{50,0}}, lineColor={0,0,0}, fillColor={0,0,0}, fillPattern=FillPattern.Solid),
+        Text(extent={{-150,150},{150,110}}, textString="%name", textColor={0,0,255})}),
+      Documentation(info="<html><p><code>y + a sin(z) = x</code> and <code>z - 0.3 y^3 = 0.2 x</code> form a
+nonlinear algebraic loop in (y, z) solved at every evaluation; <code>der(x) = -x + 0.5 y</code>.
+The residuals of both loop equations must vanish along the trajectory.</p></html>"));
+  end AlgebraicLoop;
+
+  annotation (Documentation(info="<html><p>Small hybrid models exercising the FMU export: state events
+with reinit, sampled control, hysteresis, stick-slip friction, a stiff relief-valve volume, terminate()
+and a nonlinear algebraic loop. The FMU tests (tests/test_fmu_*.py) compare Model Exchange and
+Co-Simulation results with rumoca's own simulation.</p></html>"));
+end Hybrid;
