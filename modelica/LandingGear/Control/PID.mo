@@ -13,6 +13,11 @@ block PID "PID controller: filtered derivative, setpoint weights, output limits 
   parameter Real wp = 1 "setpoint weight of the proportional part";
   parameter Real wd = 0 "setpoint weight of the derivative part";
   parameter Real xi_start = 0 "initial value of the integral part (in units of the error)";
+  parameter Boolean steadyDerivativeInit = false
+    "= true: the derivative filter starts at its input (no derivative kick at t = 0); false: xD = xd_start"
+    annotation (Dialog(enable=withD));
+  parameter Real xd_start = 0 "initial state of the derivative filter (steadyDerivativeInit = false)"
+    annotation (Dialog(enable=withD and not steadyDerivativeInit));
   LandingGear.Interfaces.Signals.RealInput u_s "setpoint (reference)"
     annotation (Placement(transformation(extent={{-140,-20},{-100,20}})));
   LandingGear.Interfaces.Signals.RealInput u_m "measured value"
@@ -36,8 +41,10 @@ initial equation
   assert(yMax >= yMin, getInstanceName() + ": yMax must be >= yMin, got yMax = " + String(yMax)
     + ", yMin = " + String(yMin));
   I = xi_start;
-  if withD then
+  if withD and steadyDerivativeInit then
     xD = e_d;
+  elseif withD then
+    xD = xd_start;
   else
     xD = 0;
   end if;
@@ -70,7 +77,11 @@ equation
   y       = min(max(y_unlim, yMin), yMax)</pre>
 <p>Anti-windup by back-calculation: while the output is limited, the integral part is pulled
 back with the time constant <code>Ni*Ti</code> so that it does not wind up and the controller
-leaves the limit without delay. The derivative filter starts in steady state (no kick at t = 0).
+leaves the limit without delay. The derivative filter state starts at <code>xd_start</code> (default 0;
+a non-zero <code>wd*u_s(0) - u_m(0)</code> then gives a short derivative kick that decays with Td/N).
+<code>steadyDerivativeInit = true</code> starts the filter at its input instead (no kick); this couples
+the initialization to the measured value, which rumoca 0.10.2 cannot always initialise inside a
+nonlinear loop (e.g. the slip of a braked wheel), hence the default.
 <code>withI = false</code> gives a P (or PD) controller with the classical steady-state error
 1/(1 + kp*K) on a plant of static gain K. Seed 001: the anti-skid servo-valve current is set by a
 proportional (&sect;2) or PID (&sect;4) controller on the slip error.</p>

@@ -62,8 +62,8 @@ package Control "Verification models of LandingGear.Control against closed-form 
     extends LandingGear.Icons.TestCase;
     LandingGear.Control.Ramp ramp(height=2, duration=1) annotation (Placement(transformation(extent={{-60,-10},{-40,10}})));
     LandingGear.Control.Constant zero(k=0) annotation (Placement(transformation(extent={{-60,-50},{-40,-30}})));
-    LandingGear.Control.PID pid(kp=1, withI=false, Td=0.1, N=10, wp=0, wd=1) annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
-    LandingGear.Control.Derivative der1(k=0.1, T=0.01) annotation (Placement(transformation(extent={{-10,30},{10,50}})));
+    LandingGear.Control.PID pid(kp=1, withI=false, Td=0.1, N=10, wp=0, wd=1, steadyDerivativeInit=true) annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
+    LandingGear.Control.Derivative der1(k=0.1, T=0.01, steadyStateInit=true) annotation (Placement(transformation(extent={{-10,30},{10,50}})));
   equation
     connect(ramp.y, pid.u_s) annotation (Line(points={{-50,0},{0,0}}));
     connect(zero.y, pid.u_m) annotation (Line(points={{-50,-40},{0,0}}));
