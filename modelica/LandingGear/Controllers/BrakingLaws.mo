@@ -1,0 +1,406 @@
+within LandingGear.Controllers;
+package BrakingLaws "Braking control laws of seed 002 (deceleration, reference-speed PBM, PBM + fuzzy) and auto-brake (seed 000 5.16)"
+  extends LandingGear.Icons.Package;
+
+  type Law = enumeration(
+      deceleration "bang-bang on the aircraft deceleration (seed 002 eq. 13)",
+      pbm "reference speed / speed difference with pressure-bias modulation (seed 002 eq. 14-18)",
+      pbmFuzzy "PBM combined with the Mamdani fuzzy controller (seed 002 section 5)")
+    "Braking control law of seed 002";
+
+  type AutoBrakeLevel = enumeration(
+      LOW "low preset deceleration",
+      MED "medium preset deceleration",
+      MAX "maximum preset deceleration")
+    "Auto-brake deceleration preset selected by the crew (seed 000 5.16)";
+
+  block DecelerationSensor "Deceleration from a speed signal: filtered derivative a = -dv/dt"
+    extends LandingGear.Interfaces.Signals.SISO;
+    parameter LandingGear.Units.Time Tf = 0.05 "filter time constant of the derivative (> 0)";
+    Real vf(start=0) "filtered speed [m/s]";
+  initial equation
+    assert(Tf > 0, getInstanceName() + ": Tf must be > 0, got " + String(Tf));
+    vf = u;
+  equation
+    der(vf) = (u - vf)/Tf;
+    y = -(u - vf)/Tf;
+    annotation (Icon(graphics={
+        Line(points={{-80,60},{-20,20},{40,-20},{80,-60}}, color={0,0,127}, thickness=0.5),
+        Text(extent={{-90,-20},{90,-80}}, textString="-d/dt", textColor={0,0,0}),
+        Rectangle(extent={{-100,-100},{100,100}}, lineColor={0,0,127}),
+        Text(extent={{-150,150},{150,110}}, textString="%name", textColor={0,0,255})}),
+      Documentation(info="<html><p>Deceleration computed from a speed signal by the filtered
+derivative <code>y = -s/(Tf*s + 1) u</code>: <code>der(vf) = (u - vf)/Tf</code>,
+<code>y = -(u - vf)/Tf</code>. For a speed falling at a constant rate <code>a</code> the output settles
+to <code>a</code> with the time constant <code>Tf</code>. This is how the deceleration braking system of
+seed 002 (section 3.1) &quot;detects the forward velocity through the velocity sensor and calculates
+the deceleration&quot;.</p></html>"));
+  end DecelerationSensor;
+
+  block DecelerationLaw "Seed 002 eq. 13: brake torque on/off on the deceleration error, with hysteresis"
+    extends LandingGear.Interfaces.Signals.SISO;
+    parameter LandingGear.Units.Acceleration aSet = 5 "deceleration threshold (seed 002: 5 m/s2)";
+    parameter LandingGear.Units.Acceleration hysteresis = 0.2
+      "width of the hysteresis band around aSet (not published; 0 gives eq. 13 literally)";
+    parameter LandingGear.Units.Torque brakeTorqueOn = 13000
+      "brake torque while braking (seed 002 eq. 13: 13000 N.m; the text says 10000 N.m)";
+    parameter LandingGear.Units.Time tStart = 1 "braking starts at this time (seed 002: 1 s after touchdown)";
+    Boolean braking(start=true, fixed=true) "true while the torque is applied";
+    LandingGear.Units.Acceleration error "deceleration error aSet - u";
+  initial equation
+    assert(hysteresis >= 0, getInstanceName() + ": hysteresis must be >= 0, got " + String(hysteresis));
+    assert(brakeTorqueOn >= 0, getInstanceName() + ": brakeTorqueOn must be >= 0, got " + String(brakeTorqueOn));
+  equation
+    error = aSet - u;
+    when error < -hysteresis/2 then
+      braking = false;
+    elsewhen error > hysteresis/2 then
+      braking = true;
+    end when;
+    y = if braking and time >= tStart then brakeTorqueOn else 0;
+    annotation (Icon(graphics={
+        Line(points={{-80,-60},{0,-60},{0,60},{80,60}}, color={0,0,127}, thickness=0.5),
+        Line(points={{-80,60},{-8,60},{-8,-60}}, color={0,0,127}, pattern=LinePattern.Dash),
+        Text(extent={{-90,-66},{90,-96}}, textString="a < %aSet", textColor={0,0,0}),
+        Rectangle(extent={{-100,-100},{100,100}}, lineColor={0,0,127}),
+        Text(extent={{-150,150},{150,110}}, textString="%name", textColor={0,0,255})}),
+      Documentation(info="<html><p>Deceleration braking control law of seed 002 (section 3.1, eq. 13):</p>
+<pre>  Mb = brakeTorqueOn   if a &lt; aSet
+  Mb = 0               if a &ge; aSet</pre>
+<p>Input <code>u</code>: measured aircraft deceleration [m/s2] (see <code>DecelerationSensor</code>);
+output <code>y</code>: brake torque demand [N.m]. Published values: <code>aSet = 5 m/s2</code>,
+<code>brakeTorqueOn = 13000 N.m</code> (eq. 13; the sentence before it says 10000 N.m &mdash; the
+equation value is used). Braking starts at <code>tStart</code> (1 s after touchdown in seed 002).</p>
+<p>A pure comparator chatters at the event rate of the solver, so the law switches on when the error
+<code>aSet - a</code> exceeds <code>+hysteresis/2</code> and off when it falls below
+<code>-hysteresis/2</code> (on below 4.9 m/s2, off above 5.1 m/s2 with the default 0.2 m/s2). The
+hysteresis is not published; <code>hysteresis = 0</code> gives eq. 13 literally.</p></html>"));
+  end DecelerationLaw;
+
+  partial block PartialReferenceSpeed "Reference speed, comparator, P and D modules and PBM integrator of seed 002 eq. 14-18"
+    extends LandingGear.Interfaces.Signals.SISO;
+    parameter LandingGear.Units.Acceleration aRef = 7 "reference deceleration a_r (eq. 14)";
+    parameter Real kTrack(unit="1/s") = 200 "tracking rate of the reference speed when the wheel is faster (eq. 14)";
+    parameter Real Kc(unit="V.s/m") = 1 "comparator gain (eq. 15)";
+    parameter Real Kp = 0.5 "proportional coefficient (eq. 16)";
+    parameter LandingGear.Units.Time KD = 0.02 "differential coefficient (eq. 17)";
+    parameter LandingGear.Units.Time Td = 0.01 "filter time constant of the derivative module (> 0)";
+    parameter Real dVT1(unit="V") = 0.5 "PBM threshold dV_T1 (eq. 18)";
+    parameter Real dVT2(unit="V") = 2 "PBM threshold dV_T2 (eq. 18)";
+    parameter Real Ki(unit="1/s") = 5 "integration rate of the first PBM mode (eq. 18 has 1/s)";
+    parameter Real K1(unit="V/s") = 40 "PBM release rate above dV_T2 (eq. 18)";
+    parameter Real K2(unit="V/s2") = 10 "PBM re-apply acceleration at zero speed difference (eq. 18)";
+    parameter Real Vmax(unit="V") = 10 "anti-skid voltage that releases the brake fully";
+    parameter LandingGear.Units.Time tauReset = 0.002 "decay time of the mode-3 ramp rate outside mode 3";
+    parameter LandingGear.Units.Pressure pMax = 2.0684e7
+      "metered pressure at zero anti-skid voltage (B of eq. 21; 3000 psi)";
+    parameter LandingGear.Units.Time tStart = 1 "braking starts at this time";
+    parameter LandingGear.Units.Velocity vStart = 77 "initial reference speed";
+    LandingGear.Units.Velocity vRef(start=vStart, fixed=true) "reference speed v_r (eq. 14)";
+    LandingGear.Units.Velocity e "speed difference v_r - v_w";
+    Real dVc(unit="V") "comparator output (eq. 15)";
+    Real dVp(unit="V") "proportional module (eq. 16)";
+    Real dVD(unit="V") "derivative module (eq. 17)";
+    Real xD(unit="V", start=0) "state of the filtered derivative";
+    Real VI(unit="V", start=Vmax, fixed=true) "PBM output V_I (eq. 18)";
+    Real rateI(unit="V/s", start=0, fixed=true) "rate of the double integral of the third PBM mode";
+    Real e1(unit="V") "dVc - dV_T1";
+    Integer mode "PBM mode: 1 integrate, 2 fast release, 3 re-apply";
+    Real dVIraw(unit="V/s") "PBM rate before the voltage limits";
+    Real Vextra(unit="V") "additional anti-skid voltage (fuzzy term in FuzzyPBM)";
+    Real V(unit="V") "total anti-skid voltage";
+    LandingGear.Units.Pressure pCommand "metered pressure command (eq. 21: B + A*V, A = -pMax/Vmax)";
+    Boolean active "braking enabled (time >= tStart)";
+  initial equation
+    assert(aRef > 0, getInstanceName() + ": aRef must be > 0, got " + String(aRef));
+    assert(Td > 0, getInstanceName() + ": Td must be > 0, got " + String(Td));
+    assert(Vmax > 0, getInstanceName() + ": Vmax must be > 0, got " + String(Vmax));
+    assert(dVT2 > 0, getInstanceName() + ": dVT2 must be > 0, got " + String(dVT2));
+    xD = dVc;
+  equation
+    active = time >= tStart;
+    // eq. 14: the reference falls at aRef and is pulled up to the wheel speed when the wheel is faster
+    der(vRef) = -aRef + kTrack*noEvent(max(u - vRef, 0));
+    e = vRef - u;
+    dVc = Kc*e;
+    dVp = Kp*dVc;
+    der(xD) = (dVc - xD)/Td;
+    dVD = KD*(dVc - xD)/Td;
+    e1 = dVc - dVT1;
+    mode = if e1 > dVT2 then 2 elseif e1 > 0 then 1 else 3;
+    dVIraw = if mode == 2 then K1 elseif mode == 1 then Ki*e1 else -rateI;
+    der(VI) = if not active then 0 elseif VI <= 0 and dVIraw < 0 or VI >= Vmax and dVIraw > 0 then 0 else dVIraw;
+    // double integral of mode 3; outside mode 3 the rate decays to zero within a few ms, so that it
+    // restarts from zero at the next entry (a reinit at the mode change trips rumoca 0.10.2's event sampler)
+    der(rateI) = if mode == 3 then (if active and VI > 0 then K2 else 0) else -rateI/tauReset;
+    V = VI + dVp + dVD + Vextra;
+    pCommand = if active then min(max(pMax*(1 - V/Vmax), 0), pMax) else 0;
+    y = pCommand;
+    annotation (Documentation(info="<html><p>Common part of the reference-speed / speed-difference
+laws of seed 002 section 4.1 (input <code>u</code>: wheel linear speed [m/s]; output <code>y</code>:
+metered brake-pressure command [Pa]):</p>
+<ul>
+<li>eq. 14, reference speed: <code>v_r</code> falls at the reference deceleration <code>aRef</code>; when the
+wheel is faster it follows the wheel (<code>der(v_r) = -aRef + kTrack*max(v_w - v_r, 0)</code>, a
+fast continuous tracking instead of the instantaneous reset).</li>
+<li>eq. 15, comparator: <code>dVc = Kc (v_r - v_w)</code>; eq. 16 <code>dVp = Kp dVc</code>; eq. 17
+<code>dVD = KD d(dVc)/dt</code> (derivative filtered with <code>Td</code>).</li>
+<li>eq. 18, PBM: with <code>e1 = dVc - dV_T1</code>, <code>dV_I/dt = Ki e1</code> for
+<code>0 &lt; e1 &le; dV_T2</code>, <code>dV_I/dt = K1</code> for <code>e1 &gt; dV_T2</code>, and
+<code>V_I = V_0''' - &#8748;K2 dt dt</code> (a re-apply ramp whose rate grows at K2, restarted at zero
+each time the mode is entered: outside mode 3 the rate decays to zero with <code>tauReset</code> = 2 ms) for <code>e1 &le; 0</code>. <code>V_I</code> is held in <code>[0, Vmax]</code>.</li>
+<li>eq. 21: the anti-skid voltage <code>V = V_I + dVp + dVD</code> lowers the pressure:
+<code>p = B + A V</code> with <code>B = pMax</code>, <code>A = -pMax/Vmax</code>, limited to
+<code>[0, pMax]</code>. (The linear map is applied before the valve dynamics of eq. 19-20, which is the
+same thing for a unit static gain.)</li></ul>
+<p>The gains and thresholds are not published in seed 002; the defaults are chosen so that a skid
+(speed difference above about 0.5 m/s) releases the brake within a few tenths of a second.</p></html>"));
+  end PartialReferenceSpeed;
+
+  block ReferenceSpeedPBM "Seed 002 eq. 14-18: reference speed / speed difference law with pressure-bias modulation"
+    extends PartialReferenceSpeed;
+  equation
+    Vextra = 0;
+    annotation (Icon(graphics={
+        Rectangle(extent={{-100,-100},{100,100}}, lineColor={0,0,127}),
+        Line(points={{-80,70},{80,-50}}, color={0,0,127}, pattern=LinePattern.Dash),
+        Line(points={{-80,70},{-40,40},{-30,46},{0,18},{10,24},{40,-4},{50,2},{80,-26}}, color={0,0,0}),
+        Text(extent={{-90,-40},{90,-90}}, textString="PBM", textColor={0,0,127}),
+        Text(extent={{-150,150},{150,110}}, textString="%name", textColor={0,0,255})}),
+      Documentation(info="<html><p>Reference-speed / speed-difference braking law with PBM
+(pressure-bias modulation) of seed 002 section 4.1, eq. 14-18 and 21: see
+<code>PartialReferenceSpeed</code> for the equations. Input: wheel linear speed <code>u</code> [m/s]
+(eq. 7, <code>v_w = omega R_g</code>); output: metered brake-pressure command <code>y</code> [Pa] that
+goes to the servo valve (eq. 19) and the line (eq. 20).</p></html>"));
+  end ReferenceSpeedPBM;
+
+  block FuzzyPBM "Seed 002 section 5: PBM law plus a Mamdani fuzzy controller on the speed difference and its rate"
+    extends PartialReferenceSpeed;
+    parameter Real Ke(unit="s/m") = 3 "scale of the speed difference onto the universe [-3, 3]";
+    parameter Real Kde(unit="s2/m") = 0.1 "scale of the rate of the speed difference onto [-3, 3]";
+    parameter Real Ku(unit="V") = 1.5 "anti-skid voltage per unit of the fuzzy output";
+    parameter Real sigma = 0.5 "standard deviation of the Gaussian input memberships (universe units)";
+    parameter Real halfWidth = 1 "half base of the triangular output memberships (universe units)";
+    parameter Integer nGrid = 61 "points of the discretised output universe";
+    Real eN "normalised speed difference";
+    Real deN "normalised rate of the speed difference";
+    Real uFuzzy "defuzzified output on [-3, 3]";
+  initial equation
+    assert(nGrid >= 3, getInstanceName() + ": nGrid must be >= 3, got " + String(nGrid));
+    assert(sigma > 0, getInstanceName() + ": sigma must be > 0, got " + String(sigma));
+  equation
+    eN = min(max(Ke*e, -3), 3);
+    deN = min(max(Kde*(dVc - xD)/(Kc*Td), -3), 3);
+    uFuzzy = if active then fuzzyMamdani(eN, deN, sigma, halfWidth, nGrid) else 0;
+    Vextra = Ku*uFuzzy;
+    annotation (Icon(graphics={
+        Rectangle(extent={{-100,-100},{100,100}}, lineColor={0,0,127}),
+        Line(points={{-90,-20},{-60,40},{-30,-20}}, color={0,0,0}),
+        Line(points={{-50,-20},{-20,40},{10,-20}}, color={0,0,0}),
+        Line(points={{-10,-20},{20,40},{50,-20}}, color={0,0,0}),
+        Line(points={{30,-20},{60,40},{90,-20}}, color={0,0,0}),
+        Text(extent={{-90,-40},{90,-90}}, textString="PBM+fuzzy", textColor={0,0,127}),
+        Text(extent={{-150,150},{150,110}}, textString="%name", textColor={0,0,255})}),
+      Documentation(info="<html><p>Combined braking law of seed 002 section 5: the PBM law
+(<code>PartialReferenceSpeed</code>, eq. 14-18) plus the output of a two-input Mamdani fuzzy
+controller whose inputs are the speed difference <code>e = v_r - v_w</code> and its rate
+<code>e' = de/dt</code> (section 5.1) and whose output adds to the anti-skid voltage:
+<code>V = V_I + dVp + dVD + Ku*U</code>.</p>
+<p>The inputs are scaled by <code>Ke</code>, <code>Kde</code> onto the universe [-3, 3] and saturated;
+the inference is in <code>fuzzyMamdani</code> (seven Gaussian input sets NB..PB, seven triangular output
+sets, rule base of Table 2, min implication, max aggregation, centroid, eq. 26). Seed 002 gives the
+membership shapes only as a figure (Fig. 10); centres at -3..3, <code>sigma</code> and
+<code>halfWidth</code> are our choice.</p></html>"));
+  end FuzzyPBM;
+
+  function gaussMF "Gaussian membership exp(-(x - c)^2/(2 sigma^2))"
+    extends LandingGear.Icons.Function;
+    input Real x "input";
+    input Real c "centre";
+    input Real sigma "standard deviation";
+    output Real mu "membership in [0, 1]";
+  algorithm
+    mu := exp(-(x - c)^2/(2*sigma^2));
+    annotation (Documentation(info="<html><p>Gaussian membership function
+<code>mu = exp(-(x - c)^2/(2 sigma^2))</code> (the input memberships of seed 002 Fig. 10).</p></html>"));
+  end gaussMF;
+
+  function triMF "Triangular membership with peak at c and half base w"
+    extends LandingGear.Icons.Function;
+    input Real x "input";
+    input Real c "centre (peak)";
+    input Real w "half base (> 0)";
+    output Real mu "membership in [0, 1]";
+  algorithm
+    mu := max(0, 1 - abs(x - c)/w);
+    annotation (Documentation(info="<html><p>Triangular membership function
+<code>mu = max(0, 1 - |x - c|/w)</code> (the output memberships of seed 002 Fig. 10).</p></html>"));
+  end triMF;
+
+  function fuzzyMamdani "Mamdani inference with the rule base of seed 002 Table 2 and centroid defuzzification"
+    extends LandingGear.Icons.Function;
+    input Real e "normalised speed difference on [-3, 3]";
+    input Real de "normalised rate of the speed difference on [-3, 3]";
+    input Real sigma = 0.5 "standard deviation of the Gaussian input sets";
+    input Real halfWidth = 1 "half base of the triangular output sets";
+    input Integer nGrid = 61 "points of the discretised output universe [-3, 3]";
+    input Real wMin = 1e-6 "rules that fire weaker than this are skipped (speed only)";
+    output Real u "centroid of the aggregated output set";
+  protected
+    constant Integer rules[7, 7] = {
+      {0, 0, 1, 1, 5, 0, 0},
+      {0, 3, 2, 2, 5, 5, 0},
+      {2, 2, 3, 3, 4, 6, 6},
+      {1, 2, 3, 4, 5, 6, 7},
+      {2, 2, 4, 5, 5, 6, 6},
+      {0, 3, 3, 6, 6, 5, 0},
+      {0, 0, 3, 7, 7, 0, 0}}
+      "Table 2: rules[i, j] = output set (1 NB .. 7 PB, 0 no rule) for e' set i and e set j";
+    Real muE[7] "memberships of e";
+    Real muDe[7] "memberships of e'";
+    Real strength[7] "strongest firing of the rules that conclude each output set (max aggregation)";
+    Integer r "conclusion of a rule";
+    Real wij "firing strength of a rule";
+    Real x "grid point";
+    Real agg "aggregated membership at x";
+    Real clipped "output membership clipped at the firing strength";
+    Real num;
+    Real den;
+  algorithm
+    for k in 1:7 loop
+      muE[k] := gaussMF(e, k - 4, sigma);
+      muDe[k] := gaussMF(de, k - 4, sigma);
+      strength[k] := 0;
+    end for;
+    // firing strength min(mu_e', mu_e) (if-expressions: rumoca 0.10.2 rejects min/max of indexed
+    // array elements); rules with the same conclusion are merged by max, which is exactly the max
+    // aggregation of their clipped output sets
+    for i in 1:7 loop
+      for j in 1:7 loop
+        r := rules[i, j];
+        if r > 0 then
+          wij := if muDe[i] < muE[j] then muDe[i] else muE[j];
+          // max(r, 1): rumoca's structural check does not see the guard r > 0
+          if wij > strength[max(r, 1)] then
+            strength[max(r, 1)] := wij;
+          end if;
+        end if;
+      end for;
+    end for;
+    num := 0;
+    den := 0;
+    for k in 1:nGrid loop
+      x := -3 + 6*(k - 1)/(nGrid - 1);
+      agg := 0;
+      for m in 1:7 loop
+        if strength[m] > wMin then
+          clipped := triMF(x, m - 4, halfWidth);
+          clipped := if strength[m] < clipped then strength[m] else clipped;
+          agg := if clipped > agg then clipped else agg;
+        end if;
+      end for;
+      num := num + x*agg;
+      den := den + agg;
+    end for;
+    u := if den > 1e-12 then num/den else 0;
+    annotation (Documentation(info="<html><p>Two-input Mamdani fuzzy controller of seed 002 section 5.1:</p>
+<ul><li>seven sets NB, NM, NS, ZE, PS, PM, PB for <code>e</code>, <code>e'</code> and the output
+<code>U</code>, centred at -3, -2, ..., 3;</li>
+<li>Gaussian input memberships (<code>gaussMF</code>, standard deviation <code>sigma</code>), triangular
+output memberships (<code>triMF</code>, half base <code>halfWidth</code>);</li>
+<li>rule base of Table 2 (rows <code>e'</code>, columns <code>e</code>; blank cells have no rule),
+firing strength <code>min(mu_e'(i), mu_e(j))</code>, min implication, max aggregation (rules with the
+same conclusion merge into the strongest one, which gives the same aggregated set);</li>
+<li>centre of area (eq. 26) <code>u = sum(x A(x))/sum(A(x))</code> on <code>nGrid</code> equally spaced
+points of [-3, 3]. Output sets firing below <code>wMin</code> are left out (a speed-up that changes
+the centroid by less than about wMin).</li></ul></html>"));
+  end fuzzyMamdani;
+
+  block AutoBrake "Auto-brake (seed 000 5.16): PI control of the aircraft deceleration to a crew-selected preset"
+    extends LandingGear.Interfaces.Signals.SISO;
+    parameter AutoBrakeLevel level = AutoBrakeLevel.MED "preset selected before landing";
+    parameter LandingGear.Units.Acceleration aLow = 1.7 "LOW deceleration";
+    parameter LandingGear.Units.Acceleration aMed = 3.0 "MED deceleration";
+    parameter LandingGear.Units.Acceleration aMax = 6.0 "MAX deceleration";
+    parameter Real jerk(unit="m/s3") = 3 "rate at which the set-point rises after activation";
+    parameter LandingGear.Units.Time tStart = 2 "activation time (a few seconds after touchdown)";
+    parameter Real kP(unit="Pa.s2/m") = 1e6 "proportional gain";
+    parameter Real kI(unit="Pa.s/m") = 5e6 "integral gain";
+    parameter LandingGear.Units.Pressure pMax = 2.0684e7 "maximum pressure command";
+    final parameter LandingGear.Units.Acceleration aPreset =
+      if level == AutoBrakeLevel.LOW then aLow elseif level == AutoBrakeLevel.MED then aMed else aMax
+      "selected deceleration";
+    LandingGear.Units.Acceleration aTarget "ramped set-point";
+    LandingGear.Units.Acceleration error "aTarget - measured deceleration";
+    Real xI(unit="Pa", start=0, fixed=true) "integral part";
+    LandingGear.Units.Pressure pUnlimited "PI output before the limits";
+  initial equation
+    assert(aLow > 0 and aMed >= aLow and aMax >= aMed, getInstanceName()
+      + ": presets must satisfy 0 < aLow <= aMed <= aMax, got aLow = " + String(aLow) + ", aMed = "
+      + String(aMed) + ", aMax = " + String(aMax));
+    assert(kI >= 0, getInstanceName() + ": kI must be >= 0, got " + String(kI));
+  equation
+    aTarget = if time < tStart then 0 else min(aPreset, jerk*(time - tStart));
+    error = aTarget - u;
+    pUnlimited = kP*error + xI;
+    der(xI) = if time < tStart then 0 elseif pUnlimited >= pMax and error > 0 or pUnlimited <= 0 and error < 0 then 0 else kI*error;
+    y = if time < tStart then 0 else min(max(pUnlimited, 0), pMax);
+    annotation (Icon(graphics={
+        Rectangle(extent={{-100,-100},{100,100}}, lineColor={0,0,127}),
+        Text(extent={{-90,70},{90,10}}, textString="AUTO", textColor={0,0,127}),
+        Text(extent={{-90,-10},{90,-70}}, textString="%level", textColor={0,0,0}),
+        Text(extent={{-150,150},{150,110}}, textString="%name", textColor={0,0,255})}),
+      Documentation(info="<html><p>Auto-brake of seed 000 section 5.16: &quot;a pre-set braking
+deceleration is automatically applied&quot; a few seconds after touchdown, with the intensity preset by
+the crew. Input <code>u</code>: measured aircraft deceleration [m/s2]; output <code>y</code>: brake
+pressure command [Pa] (the anti-skid stays in series downstream).</p>
+<p>Set-point <code>aTarget</code> rises at <code>jerk</code> from <code>tStart</code> to the preset
+(<code>LOW</code> 1.7, <code>MED</code> 3.0, <code>MAX</code> 6.0 m/s2 by default &mdash; typical
+airliner presets, not from the seeds). PI law <code>p = kP e + kI &int;e dt</code> with
+<code>e = aTarget - a</code>, limited to <code>[0, pMax]</code> with conditional integration
+(anti-windup). In steady state the deceleration equals the preset.</p></html>"));
+  end AutoBrake;
+
+  function selectLaw "The command of the selected law"
+    extends LandingGear.Icons.Function;
+    input Law law "selected law";
+    input Real uDeceleration "command of the deceleration law";
+    input Real uPBM "command of the PBM law";
+    input Real uFuzzy "command of the PBM + fuzzy law";
+    output Real y "command of the selected law";
+  algorithm
+    y := if law == Law.deceleration then uDeceleration elseif law == Law.pbm then uPBM else uFuzzy;
+    annotation (Documentation(info="<html><p>Returns the input that belongs to <code>law</code>. (A
+function, so that rumoca 0.10.2 keeps <code>law</code> a tunable parameter; an if-expression on the
+enumeration in an equation makes it structural.)</p></html>"));
+  end selectLaw;
+
+  block LawSelector "Selects the pressure command of the active braking law"
+    extends LandingGear.Interfaces.Signals.Block;
+    parameter Law law = Law.deceleration "active braking law";
+    LandingGear.Interfaces.Signals.RealInput uDeceleration "command of the deceleration law"
+      annotation (Placement(transformation(extent={{-140,40},{-100,80}})));
+    LandingGear.Interfaces.Signals.RealInput uPBM "command of the PBM law"
+      annotation (Placement(transformation(extent={{-140,-20},{-100,20}})));
+    LandingGear.Interfaces.Signals.RealInput uFuzzy "command of the PBM + fuzzy law"
+      annotation (Placement(transformation(extent={{-140,-80},{-100,-40}})));
+    LandingGear.Interfaces.Signals.RealOutput y "command of the active law"
+      annotation (Placement(transformation(extent={{100,-10},{120,10}})));
+  equation
+    y = selectLaw(law, uDeceleration, uPBM, uFuzzy);
+    annotation (Icon(graphics={
+        Line(points={{-100,60},{-40,60},{40,0},{100,0}}, color={0,0,127}, thickness=0.5),
+        Line(points={{-100,0},{-40,0}}, color={0,0,127}),
+        Line(points={{-100,-60},{-40,-60}}, color={0,0,127}),
+        Ellipse(extent={{36,4},{44,-4}}, lineColor={0,0,127}, fillColor={0,0,127}, fillPattern=FillPattern.Solid),
+        Text(extent={{-150,150},{150,110}}, textString="%name", textColor={0,0,255})}),
+      Documentation(info="<html><p><code>y</code> = the input of the law selected by the parameter
+<code>law</code> (deceleration, pbm, pbmFuzzy). All three laws run in parallel, so the law can be
+changed without recompiling.</p></html>"));
+  end LawSelector;
+
+  annotation (Documentation(info="<html><p>The braking control laws compared in seed 002 (deceleration
+bang-bang law, eq. 13; reference-speed / speed-difference law with pressure-bias modulation,
+eq. 14-18; PBM combined with a Mamdani fuzzy controller, section 5, Table 2) and the auto-brake of
+seed 000 section 5.16.</p></html>"));
+end BrakingLaws;

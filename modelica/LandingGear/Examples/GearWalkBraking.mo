@@ -1,0 +1,136 @@
+within LandingGear.Examples;
+model GearWalkBraking "Seed 002: gear walk of a half-axle main gear braked from 77 m/s under three control laws"
+  extends LandingGear.Icons.Example;
+  import LandingGear.Controllers.BrakingLaws.Law;
+  import LandingGear.Airframe.GearLeg.Runway;
+  parameter Law law = Law.deceleration "braking control law";
+  parameter Runway runway = Runway.dry "runway condition";
+  parameter LandingGear.Units.FrictionCoefficient discFriction = 0.25 "friction coefficient of the brake discs (seed 002: 0.25)";
+  parameter LandingGear.Units.TranslationalSpringConstant strutStiffness = 1.04e6
+    "equivalent longitudinal stiffness of the strut (seed 002: 1.04e6 N/m)";
+  parameter LandingGear.Units.Velocity stopSpeed = 1 "the aircraft counts as stopped below this ground speed";
+  parameter GearWalkData data "aircraft, gear, brake and controller data"
+    annotation (Placement(transformation(extent={{-140,80},{-120,100}})));
+  constant LandingGear.Units.Acceleration g = 9.80665;
+  final parameter LandingGear.Units.Length rollingRadius = data.tyreDiameter/2
+    - LandingGear.Airframe.GearLeg.tyreDeflectionSeed002(data.mainGearShare*data.aircraftShare*g,
+      data.tyrePressure, data.tyrePressure, data.tyreWidth, data.tyreDiameter)
+    "rolling radius: D/2 minus the seed 002 eq. 2 deflection at the static load";
+
+  LandingGear.Airframe.GearLeg.AircraftShare aircraft(m=data.aircraftShare, mainGearShare=data.mainGearShare,
+    S=data.wingAreaShare, CD=data.CD, CL=data.CL, vStart=data.touchdownSpeed)
+    annotation (Placement(transformation(extent={{-20,60},{20,100}})));
+  LandingGear.Airframe.GearLeg.GearLegForeAft leg(k=strutStiffness, c=data.legDamping, mAxle=data.axleMass,
+    vStart=data.touchdownSpeed)
+    annotation (Placement(transformation(extent={{40,60},{80,100}})));
+  LandingGear.Airframe.GearLeg.HalfAxleWheel wheel(J=data.wheelInertia, R=rollingRadius, runway=runway)
+    annotation (Placement(transformation(extent={{80,-20},{120,20}})));
+  LandingGear.Controllers.BrakingLaws.DecelerationSensor decelerationSensor(Tf=data.decelerationFilter)
+    annotation (Placement(transformation(extent={{-120,20},{-100,40}})));
+  LandingGear.Controllers.BrakingLaws.DecelerationLaw decelerationLaw(aSet=data.aSet,
+    hysteresis=data.hysteresis, brakeTorqueOn=data.brakeTorqueOn,
+    tStart=if law == Law.deceleration then data.tBrake else 1e6)
+    annotation (Placement(transformation(extent={{-90,20},{-70,40}})));
+  LandingGear.Control.Gain torqueToPressure(k=1/(0.25*data.nSurfaces*data.pistonArea
+    *(data.discOuterRadius + data.discInnerRadius)/2))
+    "pressure that gives the demanded torque with the nominal disc friction 0.25"
+    annotation (Placement(transformation(extent={{-60,20},{-40,40}})));
+  LandingGear.Controllers.BrakingLaws.ReferenceSpeedPBM pbm(aRef=data.aRef, pMax=data.maxPressure,
+    tStart=if law == Law.pbm then data.tBrake else 1e6, vStart=data.touchdownSpeed)
+    "(the laws that are not selected stay inactive: fewer events)"
+    annotation (Placement(transformation(extent={{-60,-20},{-40,0}})));
+  LandingGear.Controllers.BrakingLaws.FuzzyPBM pbmFuzzy(aRef=data.aRef, pMax=data.maxPressure,
+    tStart=if law == Law.pbmFuzzy then data.tBrake else 1e6, vStart=data.touchdownSpeed)
+    annotation (Placement(transformation(extent={{-60,-60},{-40,-40}})));
+  LandingGear.Controllers.BrakingLaws.LawSelector selector(law=law)
+    annotation (Placement(transformation(extent={{-20,-20},{0,0}})));
+  LandingGear.Airframe.GearLeg.BrakeActuator actuator(wn=2*3.14159265358979*data.valveFrequency,
+    Kv=data.valveDamping, Tu=data.lineTimeConstant)
+    annotation (Placement(transformation(extent={{10,-20},{30,0}})));
+  LandingGear.Airframe.GearLeg.DiscBrakeTorque brake(discFriction=discFriction, nSurfaces=data.nSurfaces,
+    pistonArea=data.pistonArea, Ro=data.discOuterRadius, Ri=data.discInnerRadius, P0=data.returnSpringPressure)
+    annotation (Placement(transformation(extent={{40,-20},{60,0}})));
+
+  output LandingGear.Units.Time stopTime "time at which the ground speed falls below stopSpeed (current time until then)";
+  output LandingGear.Units.Length axleDisplacement "fore-aft deflection of the axle (aft < 0)";
+  output LandingGear.Units.Acceleration axleAcceleration "fore-aft acceleration of the axle";
+  output LandingGear.Units.Torque brakeTorque "brake torque";
+  output LandingGear.Units.SlipRatio slip "slip ratio of the braked wheel";
+  LandingGear.Units.Velocity aircraftSpeed "ground speed of the aircraft";
+  LandingGear.Units.Velocity wheelSpeed "wheel linear speed omega*R";
+  LandingGear.Units.Pressure brakePressure "brake pressure";
+  LandingGear.Units.Acceleration deceleration "measured aircraft deceleration";
+  Real axleAccelerationG(unit="1") "axle acceleration in g";
+  Real axleAccelerationLate(unit="m/s2") "|axle acceleration| from 1 s after the start of braking (0 before)";
+  LandingGear.Units.SlipRatio slipMean "mean slip while braking";
+  LandingGear.Units.Length gearWalkAmplitude "mean amplitude of the axle oscillation while braking";
+  LandingGear.Units.Length deflectionTrend(start=0, fixed=true) "0.3 s low-pass of the axle deflection";
+  Boolean stopped(start=false, fixed=true) "ground speed has fallen below stopSpeed";
+  Boolean brakingPhase "braking and not yet stopped";
+  discrete LandingGear.Units.Time tStop(start=0, fixed=true) "time of stop";
+  Real slipIntegral(start=0, fixed=true) "integral of the slip while braking";
+  Real amplitudeIntegral(start=0, fixed=true) "integral of |deflection - trend| while braking";
+  LandingGear.Units.Time brakingDuration(start=0, fixed=true) "time spent in the braking phase";
+equation
+  connect(aircraft.flange, leg.flange_a) annotation (Line(points={{20,80},{40,80}}, color={0,127,0}));
+  connect(leg.flange_b, wheel.flange) annotation (Line(points={{80,80},{100,80},{100,20}}, color={0,127,0}));
+  connect(aircraft.gearLoad, wheel.normalForce) annotation (Line(points={{-22,68},{-30,68},{-30,50},{70,50},{70,-12},{76,-12}}, color={0,0,127}));
+  connect(decelerationSensor.y, decelerationLaw.u) annotation (Line(points={{-99,30},{-92,30}}, color={0,0,127}));
+  connect(decelerationLaw.y, torqueToPressure.u) annotation (Line(points={{-69,30},{-62,30}}, color={0,0,127}));
+  connect(torqueToPressure.y, selector.uDeceleration) annotation (Line(points={{-39,30},{-30,30},{-30,-4},{-22,-4}}, color={0,0,127}));
+  connect(wheel.wheelSpeed, pbm.u) annotation (Line(points={{122,12},{130,12},{130,-80},{-70,-80},{-70,-10},{-62,-10}}, color={0,0,127}));
+  connect(wheel.wheelSpeed, pbmFuzzy.u) annotation (Line(points={{122,12},{130,12},{130,-80},{-70,-80},{-70,-50},{-62,-50}}, color={0,0,127}));
+  connect(pbm.y, selector.uPBM) annotation (Line(points={{-39,-10},{-22,-10}}, color={0,0,127}));
+  connect(pbmFuzzy.y, selector.uFuzzy) annotation (Line(points={{-39,-50},{-30,-50},{-30,-16},{-22,-16}}, color={0,0,127}));
+  connect(selector.y, actuator.u) annotation (Line(points={{1,-10},{8,-10}}, color={0,0,127}));
+  connect(actuator.y, brake.u) annotation (Line(points={{31,-10},{38,-10}}, color={0,0,127}));
+  connect(brake.y, wheel.brakeTorque) annotation (Line(points={{61,-10},{70,-10},{70,0},{76,0}}, color={0,0,127}));
+
+  // velocity sensor of the deceleration law: the aircraft ground speed (seed 002 3.1), or the braked
+  // wheel's speed transducer (data.decelerationFromWheel)
+  decelerationSensor.u = if data.decelerationFromWheel then wheel.wheelSpeed else aircraft.speed;
+  aircraftSpeed = aircraft.v;
+  wheelSpeed = wheel.wheelSpeed;
+  brakePressure = actuator.y;
+  deceleration = decelerationSensor.y;
+  axleDisplacement = leg.deflection;
+  axleAcceleration = leg.aAxle;
+  axleAccelerationG = axleAcceleration/g;
+  brakeTorque = brake.y;
+  slip = wheel.slip;
+  when aircraftSpeed < stopSpeed then
+    stopped = true;
+    tStop = time;
+  end when;
+  stopTime = if stopped then tStop else time;
+  brakingPhase = time >= data.tBrake and not stopped;
+  axleAccelerationLate = if time >= data.tBrake + 1 and not stopped then abs(axleAcceleration) else 0;
+  der(deflectionTrend) = (axleDisplacement - deflectionTrend)/0.3;
+  der(slipIntegral) = if brakingPhase then slip else 0;
+  der(amplitudeIntegral) = if brakingPhase then noEvent(abs(axleDisplacement - deflectionTrend)) else 0;
+  der(brakingDuration) = if brakingPhase then 1 else 0;
+  slipMean = slipIntegral/max(brakingDuration, 1e-3);
+  gearWalkAmplitude = 3.14159265358979/2*amplitudeIntegral/max(brakingDuration, 1e-3);
+  annotation (
+    experiment(StopTime=30, Interval=0.01, Tolerance=1e-6),
+    Diagram(coordinateSystem(extent={{-140,-100},{140,100}})),
+    Documentation(info="<html><p>Seed 002 (sections 3-6): a half-axle main landing gear braked from
+77 m/s on a dry, wet or icy runway under one of three braking control laws:</p>
+<ul><li><code>law = deceleration</code>: the original bang-bang law on the aircraft deceleration, eq. 13
+(13000 N.m below 5 m/s2, nothing above; <code>Controllers.BrakingLaws.DecelerationLaw</code>);</li>
+<li><code>law = pbm</code>: reference speed / speed difference with pressure-bias modulation,
+eq. 14-18 (<code>ReferenceSpeedPBM</code>);</li>
+<li><code>law = pbmFuzzy</code>: PBM plus the Mamdani fuzzy controller of Table 2 (<code>FuzzyPBM</code>).</li></ul>
+<p>Plant: the aircraft share (seed 000 eq. 5.9, drag and lift) pulls the axle through the fore-aft
+compliance of the leg (<code>GearLegForeAft</code>, <code>strutStiffness</code> = 1.04e6 N/m); the wheel
+(seed 002 eq. 4-8, magic-formula friction eq. 5a-c) spins up from rest at touchdown (t = 0) and is braked
+from <code>tBrake</code> = 1 s by the disc brake (eq. 22, <code>discFriction</code> = 0.25) through the
+servo valve (eq. 19) and the line (eq. 20). The vertical load is the static share of weight minus lift
+(no strut dynamics). The data that seed 002 leaves open are in <code>GearWalkData</code>, with their
+sources.</p>
+<p>Outputs: <code>stopTime</code> (ground speed below 1 m/s), <code>axleDisplacement</code> (fore-aft
+deflection, m), <code>axleAcceleration</code> (m/s2), <code>brakeTorque</code>, <code>slip</code>; for the
+validation also <code>slipMean</code>, <code>gearWalkAmplitude</code> (pi/2 times the mean absolute
+deviation of the deflection from its 0.3 s trend while braking) and <code>axleAccelerationLate</code>.
+Published: the deceleration law stops the aircraft in about 20 s (Fig. 6a) with the slip near 0.05.</p></html>"));
+end GearWalkBraking;

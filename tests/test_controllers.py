@@ -1,0 +1,104 @@
+"""Seed 002 braking laws and the seed 000 auto-brake (LandingGear.Controllers.BrakingLaws)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from landinggear.simulate import SimulationFailed
+
+T = "LandingGear.Tests.Controllers."
+
+
+def test_deceleration_law_switches_at_thresholds(sim):
+    tr = sim(T + "DecelerationLawSwitching")
+    # off when a = 3 + t passes 5 + 0.1 (t = 2.1 s); on again when a = 7 - (t - 4) falls below 4.9 (t = 6.1 s)
+    assert tr.final("tOff") == pytest.approx(2.1, abs=0.02)
+    assert tr.final("tOn") == pytest.approx(6.1, abs=0.02)
+    assert tr.at("law.y", 0.3) == 0.0  # before tStart = 0.5 s
+    assert tr.at("law.y", 1.0) == pytest.approx(13000.0)  # eq. 13 torque
+    assert tr.at("law.y", 3.0) == 0.0
+    assert tr.at("law.y", 7.5) == pytest.approx(13000.0)
+
+
+def _pbm_value(tr, name, t):
+    i = int(np.argmin(np.abs(tr.time - t)))
+    return float(tr[name][i])
+
+
+def test_pbm_integrating_mode(sim):
+    tr = sim(T + "PBMSpeedDifference")
+    # mode 3 from t = 0.5 s: V_I = 10 - K2 (t - 0.5)^2 / 2 -> 5 V at t = 1.5 s
+    assert _pbm_value(tr, "pbm.VI", 1.0) == pytest.approx(10 - 5 * 0.5**2, abs=1e-3)
+    assert _pbm_value(tr, "pbm.VI", 1.5) == pytest.approx(5.0, abs=1e-2)
+    # e = 1.5 m/s: e1 = 1.5 - 0.5 = 1.0 V (mode 1) -> dV_I/dt = Ki e1 = 5 V/s; V_I(1.9) = 7 V
+    assert _pbm_value(tr, "pbm.mode", 1.8) == 1
+    assert _pbm_value(tr, "pbm.VI", 1.9) == pytest.approx(7.0, abs=1e-2)
+    # V = V_I + Kp dVc = 7 + 0.75; p = pMax (1 - V/Vmax)
+    p_hand = 2.0684e7 * (1 - 7.75 / 10)
+    assert _pbm_value(tr, "pbm.y", 1.9) == pytest.approx(p_hand, rel=2e-3)
+
+
+def test_pbm_fast_release_mode(sim):
+    tr = sim(T + "PBMSpeedDifference", params={"dv": 3.0})
+    # e1 = 3 - 0.5 = 2.5 V > dV_T2 = 2 V: V_I rises at K1 = 40 V/s from 5 V
+    assert _pbm_value(tr, "pbm.mode", 1.52) == 2
+    assert _pbm_value(tr, "pbm.VI", 1.55) == pytest.approx(5 + 40 * 0.05, abs=2e-2)
+    assert _pbm_value(tr, "pbm.VI", 1.8) == pytest.approx(10.0, abs=1e-6)  # held at Vmax
+    assert _pbm_value(tr, "pbm.y", 1.8) == 0.0  # brake fully released
+
+
+RULES = np.array([
+    [0, 0, 1, 1, 5, 0, 0],
+    [0, 3, 2, 2, 5, 5, 0],
+    [2, 2, 3, 3, 4, 6, 6],
+    [1, 2, 3, 4, 5, 6, 7],
+    [2, 2, 4, 5, 5, 6, 6],
+    [0, 3, 3, 6, 6, 5, 0],
+    [0, 0, 3, 7, 7, 0, 0],
+])  # seed 002 Table 2: rows e', columns e, 1 = NB .. 7 = PB, 0 = no rule
+
+
+def mamdani(e, de, sigma=0.5, half=1.0, n=61):
+    centres = np.arange(-3, 4)
+    mu_e = np.exp(-(e - centres) ** 2 / (2 * sigma**2))
+    mu_de = np.exp(-(de - centres) ** 2 / (2 * sigma**2))
+    x = np.linspace(-3, 3, n)
+    agg = np.zeros_like(x)
+    for i in range(7):
+        for j in range(7):
+            r = RULES[i, j]
+            if r:
+                w = min(mu_de[i], mu_e[j])
+                tri = np.maximum(0, 1 - np.abs(x - centres[r - 1]) / half)
+                agg = np.maximum(agg, np.minimum(w, tri))
+    return float((x * agg).sum() / agg.sum())
+
+
+def test_fuzzy_centroids_match_numpy(sim):
+    tr = sim(T + "FuzzyInference")
+    pairs = [(0.0, 0.0), (1.3, -0.4), (-2.2, 2.6)]
+    for k, (e, de) in enumerate(pairs, 1):
+        ours = tr.final(f"u{k}")
+        assert ours == pytest.approx(mamdani(e, de), abs=1e-5), (e, de)
+    assert abs(tr.final("u1")) < 1e-9  # symmetric rule base: zero in, zero out
+    assert tr.final("u2") > 0.5  # positive speed difference -> release
+
+
+def test_fuzzy_extra_pair(sim):
+    tr = sim(T + "FuzzyInference", params={"e1": 2.7, "de1": 0.2})
+    assert tr.final("u1") == pytest.approx(mamdani(2.7, 0.2), abs=1e-5)
+
+
+@pytest.mark.parametrize("level, a_set", [(2, 3.0), (1, 1.7)])
+def test_autobrake_holds_preset(sim, level, a_set):
+    tr = sim(T + "AutoBrakeMass", params={"level": level})
+    late = tr.time > 6.0
+    assert np.mean(tr["deceleration"][late]) == pytest.approx(a_set, rel=0.01)
+    assert tr.at("p", 0.9) == 0.0  # armed, not yet active
+    assert tr.at("deceleration", 0.9) == pytest.approx(200 * tr.at("v", 0.9) / 20000, rel=1e-3)  # drag only
+
+
+def test_autobrake_rejects_bad_presets(sim):
+    with pytest.raises(SimulationFailed, match="aLow <= aMed"):
+        sim(T + "BadAutoBrake")

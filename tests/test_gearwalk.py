@@ -1,0 +1,95 @@
+"""Fore-aft gear-leg compliance, the seed 002 plant parts and Examples.GearWalkBraking."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from landinggear.simulate import SimulationFailed
+
+T = "LandingGear.Tests.GearWalk."
+K, M = 1.04e6, 200.0
+F_N = math.sqrt(K / M) / (2 * math.pi)  # 11.477 Hz
+
+
+def _upward_crossings(t, x):
+    i = np.where((x[:-1] < 0) & (x[1:] >= 0))[0]
+    return t[i] - x[i] * (t[i + 1] - t[i]) / (x[i + 1] - x[i])
+
+
+def test_leg_natural_frequency(sim):
+    tr = sim(T + "LegFreeVibration")
+    x = tr["leg.deflection"]
+    tc = _upward_crossings(tr.time, x)
+    period = np.mean(np.diff(tc))
+    assert 1 / period == pytest.approx(F_N, rel=5e-3)
+    assert np.max(np.abs(x[tr.time > 0.4])) == pytest.approx(0.01, rel=2e-2)  # undamped: amplitude kept
+
+
+def test_leg_damping_log_decrement(sim):
+    zeta = 0.05
+    c = 2 * zeta * math.sqrt(K * M)
+    tr = sim(T + "LegFreeVibration", params={"c": c})
+    x = tr["leg.deflection"]
+    # successive positive peaks shrink by exp(-2 pi zeta / sqrt(1 - zeta^2)) = 0.7301
+    peaks = [x[i] for i in range(1, len(x) - 1) if x[i] > x[i - 1] and x[i] >= x[i + 1] and x[i] > 0]
+    ratio = np.mean(np.array(peaks[1:4]) / np.array(peaks[0:3]))
+    assert ratio == pytest.approx(math.exp(-2 * math.pi * zeta / math.sqrt(1 - zeta**2)), rel=0.02)
+
+
+def test_brake_chain_torque(sim):
+    tr = sim(T + "BrakeChain")
+    k = 0.25 * 6 * 5.77e-3 * (0.19 + 0.12) / 2
+    assert tr.final("brake.y") == pytest.approx(k * 9.6899e6, rel=2e-3)
+    assert k * 9.6899e6 == pytest.approx(13000, rel=1e-3)
+    assert tr.at("brake.y", 0.09) == 0.0
+    # below the return-spring pressure P0 = 0.5 MPa the brake gives no torque (eq. 22)
+    i = np.where((tr["actuator.y"] > 1e4) & (tr["actuator.y"] < 4.9e5))[0]
+    assert len(i) > 0 and np.all(tr["brake.y"][i] == 0.0)
+
+
+def test_friction_curves(sim):
+    tr = sim(T + "FrictionCurves")
+    s1, s2 = 0.05, 0.15
+    assert tr.final("muDry1") == pytest.approx(0.8 * math.sin(1.5344 * math.atan(14.0326 * s1)), rel=1e-9)
+    assert tr.final("muDry1") == pytest.approx(0.6455, abs=5e-4)
+    assert tr.final("muWet1") == pytest.approx(0.4 * math.sin(2.0192 * math.atan(8.2098 * s1)), rel=1e-9)
+    assert tr.final("muIcy1") == pytest.approx(0.2 * math.sin(2.0875 * math.atan(7.201788 * s1)), rel=1e-9)
+    assert tr.final("muDry2") == pytest.approx(0.8 * math.sin(1.5344 * math.atan(14.0326 * s2)), rel=1e-9)
+    assert tr.final("muIcyNeg") == pytest.approx(-0.2 * math.sin(2.0875 * math.atan(7.201788 * s2)), rel=1e-9)
+
+
+def test_leg_rejects_negative_stiffness(sim):
+    with pytest.raises(SimulationFailed, match="k must be > 0"):
+        sim(T + "BadLeg")
+
+
+@pytest.fixture(scope="session")
+def gearwalk_deceleration(sim):
+    # the long run: once per session, coarse output
+    return sim("LandingGear.Examples.GearWalkBraking", stop_time=25, dt=0.02)
+
+
+def test_gearwalk_deceleration_law_stops_in_20s(gearwalk_deceleration):
+    tr = gearwalk_deceleration
+    assert tr.final("stopTime") == pytest.approx(20.0, rel=0.10)  # seed 002 3.2: "stop completely in 20 s"
+    assert tr.final("aircraftSpeed") < 1.0
+
+
+def test_gearwalk_outputs_physical(gearwalk_deceleration):
+    tr = gearwalk_deceleration
+    for name in ("stopTime", "axleDisplacement", "axleAcceleration", "brakeTorque", "slip"):
+        assert name in tr
+    braking = (tr.time > 2) & (tr.time < 15)
+    # eq. 13 never gives more than 13000 N.m; with mu_m = 0.25 the torque is the commanded one
+    assert tr["brakeTorque"].max() == pytest.approx(13000, rel=2e-3)
+    # braking pulls the axle aft: mean deflection = -(mu N)/k, with mu N = torque / R in quasi-steady rolling
+    mean_def = np.mean(tr["axleDisplacement"][braking])
+    n_static = 0.9 * 9500 * 9.80665  # GearWalkData: 90 % of the 9500 kg share on the wheel
+    delta = n_static / (2.4 * (1.0e6 + 0.08 * 1.0e6) * math.sqrt(0.31 * 0.86)) + 0.03 * 0.31  # seed 002 eq. 2
+    force = np.mean(tr["brakeTorque"][braking]) / (0.86 / 2 - delta)
+    assert mean_def == pytest.approx(-force / 1.04e6, rel=0.05)
+    # slip small and positive while braking (Fig. 6c: around 0.05, well under the 0.15 optimum)
+    assert 0.0 < np.mean(tr["slip"][braking]) < 0.15
