@@ -46,3 +46,9 @@ def test_failed_system_is_predicted_slower(sim, dry):
 def test_bad_failed_system_rejected(sim):
     with pytest.raises(SimulationFailed, match="failedSystem must be 0, 1 or 2"):
         sim(EX, stop_time=0.1, params={"failedSystem": 3})
+
+
+def test_bond_graph_drawing_matches_component_model(sim, dry):
+    bg = sim("LandingGear.Examples.AntiSkidLandingBondGraph", stop_time=20)
+    for out in ("stopTime", "stopDistance", "linePressureMax", "discTemperatureMax", "slipMean"):
+        assert bg.final(out) == pytest.approx(dry.final(out), rel=0.03), out

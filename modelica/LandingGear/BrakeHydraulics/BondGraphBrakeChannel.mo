@@ -1,0 +1,266 @@
+within LandingGear.BrakeHydraulics;
+model BondGraphBrakeChannel "One braked wheel with its anti-skid loop drawn as the bond graph of seed 001 §4"
+  import LandingGear.Tyres.Friction;
+  parameter Friction.FrictionLaw law = Friction.FrictionLaw.burckhardt "tyre-runway friction law" annotation (Dialog(group="Tyre"));
+  parameter Friction.RunwayCondition runway = Friction.RunwayCondition.dry "runway condition" annotation (Dialog(group="Tyre"));
+  parameter LandingGear.Units.Length R = 0.3 "rolling radius" annotation (Dialog(group="Tyre"));
+  parameter LandingGear.Units.Inertia J = 1.2 "total inertia of wheel, tyre and rotor discs" annotation (Dialog(group="Tyre"));
+  parameter LandingGear.Units.Inertia JDisc = 0.4 "rotor-disc share of J (disc inertia I)" annotation (Dialog(group="Tyre"));
+  parameter Real muRoll = 0.02 "rolling friction factor (R5)" annotation (Dialog(group="Tyre"));
+  parameter LandingGear.Units.RotationalSpringConstant kLink = 5e5 "disc-tyre link stiffness (C k_rel)" annotation (Dialog(group="Tyre"));
+  parameter LandingGear.Units.RotationalDampingConstant dLink = 200 "disc-tyre link damping" annotation (Dialog(group="Tyre"));
+  parameter LandingGear.Units.Torque TCoulomb = 1 "bearing Coulomb friction (Stribeck MR)" annotation (Dialog(group="Tyre"));
+  parameter LandingGear.Units.Torque TStatic = 2 "bearing break-away friction (Stribeck MR)" annotation (Dialog(group="Tyre"));
+  parameter LandingGear.Units.AngularVelocity wStribeck = 1 "Stribeck speed" annotation (Dialog(group="Tyre"));
+  parameter LandingGear.Units.AngularVelocity w_eps = 0.05 "regularisation speed of the Coulomb torques" annotation (Dialog(group="Tyre"));
+  parameter LandingGear.Units.SlipRatio slipSetpoint = 0.14 "slip set point" annotation (Dialog(group="Anti-skid"));
+  parameter LandingGear.Units.Time pilotDelay = 1 "control starts this long after touchdown" annotation (Dialog(group="Anti-skid"));
+  parameter Real kp = 10 "controller gain" annotation (Dialog(group="Anti-skid"));
+  parameter Boolean withI = false "integral action" annotation (Dialog(group="Anti-skid"));
+  parameter LandingGear.Units.Time Ti = 1 "integral time" annotation (Dialog(group="Anti-skid"));
+  parameter LandingGear.Units.Time Td = 0 "derivative time" annotation (Dialog(group="Anti-skid"));
+  parameter LandingGear.Units.AngularFrequency wn = 2*3.14159265358979*50 "spool natural frequency" annotation (Dialog(group="Servo valve"));
+  parameter LandingGear.Units.DampingRatio zeta = 0.7 "spool damping ratio" annotation (Dialog(group="Servo valve"));
+  parameter LandingGear.Units.VolumeFlowRate qNom = 1.2/60000 "rated flow per land at dpNom" annotation (Dialog(group="Servo valve"));
+  parameter LandingGear.Units.PressureDifference dpNom = 7e6 "rated pressure drop" annotation (Dialog(group="Servo valve"));
+  parameter Real xLeak = 0.005 "underlap of each land" annotation (Dialog(group="Servo valve"));
+  parameter LandingGear.Units.HydraulicResistance RLine = 2e10 "actuator line resistance R8" annotation (Dialog(group="Servo valve"));
+  parameter LandingGear.Units.Volume VLine = 5e-5 "actuator line volume (C6)" annotation (Dialog(group="Servo valve"));
+  parameter LandingGear.Units.BulkModulus beta = 1.2e9 "effective bulk modulus" annotation (Dialog(group="Servo valve"));
+  parameter LandingGear.Units.Pressure pReturn = 101325 "return pressure (initial pressure)" annotation (Dialog(group="Servo valve"));
+  parameter LandingGear.Units.Area APiston = 6.9e-3 "total piston area" annotation (Dialog(group="Actuator"));
+  parameter LandingGear.Units.Volume V0 = 2e-5 "chamber dead volume" annotation (Dialog(group="Actuator"));
+  parameter LandingGear.Units.Mass mPiston = 1 "moving mass (I2)" annotation (Dialog(group="Actuator"));
+  parameter LandingGear.Units.TranslationalDampingConstant dPiston = 2e4 "piston damping (R4)" annotation (Dialog(group="Actuator"));
+  parameter LandingGear.Units.TranslationalSpringConstant kSpring = 2e5 "return-spring rate (C1)" annotation (Dialog(group="Actuator"));
+  parameter LandingGear.Units.Force F0 = 2000 "return-spring preload" annotation (Dialog(group="Actuator"));
+  parameter LandingGear.Units.Length gap = 1e-3 "running clearance" annotation (Dialog(group="Actuator"));
+  parameter LandingGear.Units.TranslationalSpringConstant kContact = 5e7 "disc-stack stiffness" annotation (Dialog(group="Actuator"));
+  parameter Real alphaContact(unit="s/m") = 0.5 "Hunt-Crossley damping factor of the contact" annotation (Dialog(group="Actuator"));
+  parameter Integer nFaces = 4 "friction faces" annotation (Dialog(group="Brake"));
+  parameter LandingGear.Units.Length rMean = 0.1 "mean friction radius" annotation (Dialog(group="Brake"));
+  parameter LandingGear.Units.FrictionCoefficient muDisc = 0.3 "disc friction coefficient at T_amb" annotation (Dialog(group="Brake"));
+  parameter Real fade(unit="1/K") = 0 "relative friction fade per kelvin" annotation (Dialog(group="Brake"));
+  parameter LandingGear.Units.Mass mSink = 232 "heat-sink mass" annotation (Dialog(group="Brake"));
+  parameter LandingGear.Units.SpecificHeatCapacity cv = 460 "heat-sink specific heat" annotation (Dialog(group="Brake"));
+  parameter LandingGear.Units.CoefficientOfHeatTransfer H = 50 "convection coefficient" annotation (Dialog(group="Brake"));
+  parameter LandingGear.Units.Area ADisc = 0.3 "disc surface area" annotation (Dialog(group="Brake"));
+  parameter LandingGear.Units.Temperature T_amb = 288.15 "ambient and initial disc temperature" annotation (Dialog(group="Brake"));
+
+  LandingGear.Interfaces.BondGraph.BondPort supply "bond from the supply node of the hydraulic system"
+    annotation (Placement(transformation(extent={{-110,30},{-90,50}})));
+  LandingGear.Interfaces.BondGraph.BondPort ret "bond to the return node of the hydraulic system"
+    annotation (Placement(transformation(extent={{-110,0},{-90,20}})));
+  LandingGear.Interfaces.BondGraph.BondPort axle "bond from the aircraft 1-junction (flow = aircraft speed)"
+    annotation (Placement(transformation(extent={{-110,-30},{-90,-10}})));
+  LandingGear.Interfaces.Signals.RealInput N(unit="N") "normal force on the tyre"
+    annotation (Placement(transformation(extent={{-140,-80},{-100,-40}})));
+  LandingGear.Interfaces.Signals.RealInput v(unit="m/s") "aircraft speed"
+    annotation (Placement(transformation(extent={{-140,-100},{-100,-60}})));
+  LandingGear.Interfaces.Signals.RealOutput slip "slip ratio"
+    annotation (Placement(transformation(extent={{100,70},{120,90}})));
+  LandingGear.Interfaces.Signals.RealOutput wheelSpeed(unit="m/s") "tyre circumferential speed"
+    annotation (Placement(transformation(extent={{100,50},{120,70}})));
+  LandingGear.Interfaces.Signals.RealOutput pressure(unit="Pa") "piston chamber (brake) pressure"
+    annotation (Placement(transformation(extent={{100,30},{120,50}})));
+  LandingGear.Interfaces.Signals.RealOutput discTemperature(unit="K") "disc temperature"
+    annotation (Placement(transformation(extent={{100,-50},{120,-30}})));
+  LandingGear.Interfaces.Signals.BooleanOutput active "anti-skid control active"
+    annotation (Placement(transformation(extent={{100,-90},{120,-70}})));
+  LandingGear.Controllers.AntiSkid.SlipController controller(slipSetpoint=slipSetpoint, pilotDelay=pilotDelay, kp=kp, withI=withI, Ti=Ti, Td=Td) "PID on the slip (electrical domain)"
+    annotation (Placement(transformation(extent={{-98,72},{-82,88}})));
+  LandingGear.BondGraph.MSf current "servo-valve current, i = controller output"
+    annotation (Placement(transformation(extent={{-78,72},{-62,88}})));
+  LandingGear.BondGraph.GY motor(r=1) "torque motor: force = r*i (GY)"
+    annotation (Placement(transformation(extent={{-58,72},{-42,88}})));
+  LandingGear.BondGraph.OneJunction jSpool(n=4, s={1, -1, -1, -1}) "spool velocity (1-junction)"
+    annotation (Placement(transformation(extent={{-38,72},{-22,88}})));
+  LandingGear.BondGraph.I spoolMass(I=1/wn^2) "spool inertia I1 (normalised stroke)"
+    annotation (Placement(transformation(extent={{-38,92},{-22,108}})));
+  LandingGear.BondGraph.R spoolDamping(R=2*zeta/wn) "spool damping R1"
+    annotation (Placement(transformation(extent={{-18,92},{-2,108}})));
+  LandingGear.BondGraph.C spoolSpring(C=1) "spool centring spring C1 (its displacement is the spool position)"
+    annotation (Placement(transformation(extent={{-18,72},{-2,88}})));
+  LandingGear.BondGraph.OneJunction jPA(n=3, s={1, -1, -1}) "flow supply -> control port"
+    annotation (Placement(transformation(extent={{-78,32},{-62,48}})));
+  LandingGear.BrakeHydraulics.BondGraphOrifice landPA(qNom=qNom, dpNom=dpNom) "valve land P-A (MR)"
+    annotation (Placement(transformation(extent={{-78,52},{-62,68}})));
+  LandingGear.BondGraph.ZeroJunction nodeA(n=4) "control port pressure (0-junction)"
+    annotation (Placement(transformation(extent={{-58,32},{-42,48}})));
+  LandingGear.BondGraph.C lineVolume(C=VLine/beta, q_start=VLine/beta*pReturn) "actuator line compressibility C6"
+    annotation (Placement(transformation(extent={{-58,52},{-42,68}})));
+  LandingGear.BondGraph.OneJunction jAT(n=3, s={1, -1, -1}) "flow control port -> return"
+    annotation (Placement(transformation(extent={{-58,2},{-42,18}})));
+  LandingGear.BrakeHydraulics.BondGraphOrifice landAT(qNom=qNom, dpNom=dpNom) "valve land A-T (MR)"
+    annotation (Placement(transformation(extent={{-38,2},{-22,18}})));
+  LandingGear.BondGraph.OneJunction jLine(n=3, s={1, -1, -1}) "actuator line flow"
+    annotation (Placement(transformation(extent={{-38,32},{-22,48}})));
+  LandingGear.BondGraph.R lineLoss(R=RLine) "actuator line loss R8"
+    annotation (Placement(transformation(extent={{-38,52},{-22,68}})));
+  LandingGear.BondGraph.ZeroJunction nodeC(n=3) "piston chamber pressure (0-junction)"
+    annotation (Placement(transformation(extent={{-18,32},{-2,48}})));
+  LandingGear.BondGraph.C chamber(C=(V0 + APiston*gap)/beta, q_start=(V0 + APiston*gap)/beta*pReturn) "piston chamber compressibility C7"
+    annotation (Placement(transformation(extent={{-18,52},{-2,68}})));
+  LandingGear.BondGraph.TF area(m=1/APiston) "piston area: force = p*A, flow = A*v"
+    annotation (Placement(transformation(extent={{2,32},{18,48}})));
+  LandingGear.BondGraph.OneJunction jPiston(n=5, s={1, -1, -1, -1, -1}) "piston velocity (1-junction)"
+    annotation (Placement(transformation(extent={{22,32},{38,48}})));
+  LandingGear.BondGraph.I pistonMass(I=mPiston) "piston inertia I2"
+    annotation (Placement(transformation(extent={{22,52},{38,68}})));
+  LandingGear.BondGraph.R pistonDamping(R=dPiston) "piston damping R4"
+    annotation (Placement(transformation(extent={{42,52},{58,68}})));
+  LandingGear.BondGraph.C returnSpring(C=1/kSpring) "return spring C1 (its displacement is the piston stroke)"
+    annotation (Placement(transformation(extent={{42,32},{58,48}})));
+  LandingGear.BondGraph.MSe pistonLoad "spring preload, back pressure and disc contact after the 1 mm gap"
+    annotation (Placement(transformation(extent={{42,12},{58,28}})));
+  LandingGear.BondGraph.OneJunction jDisc(n=4, s={1, -1, -1, -1}) "disc (rotor) speed"
+    annotation (Placement(transformation(extent={{22,-28},{38,-12}})));
+  LandingGear.BondGraph.I discInertia(I=JDisc) "rotor disc inertia I"
+    annotation (Placement(transformation(extent={{22,-8},{38,8}})));
+  LandingGear.BondGraph.MR brake "brake friction torque (modulated by clamp force and disc temperature)"
+    annotation (Placement(transformation(extent={{42,-28},{58,-12}})));
+  LandingGear.BondGraph.MR stribeck "bearing Stribeck friction MR"
+    annotation (Placement(transformation(extent={{42,-8},{58,8}})));
+  LandingGear.BondGraph.MSf heat "brake power into the disc body"
+    annotation (Placement(transformation(extent={{62,-28},{78,-12}})));
+  LandingGear.BondGraph.ZeroJunction nodeTh(n=3) "disc temperature (0-junction, pseudo bond)"
+    annotation (Placement(transformation(extent={{62,-48},{78,-32}})));
+  LandingGear.BondGraph.C discHeat(C=mSink*cv, q_start=mSink*cv*T_amb) "disc body heat capacity C"
+    annotation (Placement(transformation(extent={{82,-48},{98,-32}})));
+  LandingGear.BondGraph.OneJunction jConv(n=3, s={1, -1, -1}) "convection heat flow"
+    annotation (Placement(transformation(extent={{62,-68},{78,-52}})));
+  LandingGear.BondGraph.R convection(R=1/(H*ADisc)) "convection with air R"
+    annotation (Placement(transformation(extent={{82,-68},{98,-52}})));
+  LandingGear.BondGraph.Se ambient(e0=T_amb) "ambient air temperature"
+    annotation (Placement(transformation(extent={{62,-88},{78,-72}})));
+  LandingGear.BondGraph.ZeroJunction link(n=3) "disc-tyre link torque"
+    annotation (Placement(transformation(extent={{2,-28},{18,-12}})));
+  LandingGear.BondGraph.OneJunction jLink(n=3, s={1, -1, -1}) "disc-tyre relative speed"
+    annotation (Placement(transformation(extent={{2,-8},{18,8}})));
+  LandingGear.BondGraph.C linkStiffness(C=1/kLink) "disc-tyre link stiffness C k_rel"
+    annotation (Placement(transformation(extent={{-18,-8},{-2,8}})));
+  LandingGear.BondGraph.R linkDamping(R=dLink) "disc-tyre link damping"
+    annotation (Placement(transformation(extent={{-18,12},{-2,28}})));
+  LandingGear.BondGraph.OneJunction jTyre(n=4, s={1, -1, -1, -1}) "tyre speed"
+    annotation (Placement(transformation(extent={{-18,-28},{-2,-12}})));
+  LandingGear.BondGraph.I tyreInertia(I=J - JDisc) "wheel and tyre inertia I3"
+    annotation (Placement(transformation(extent={{-18,-48},{-2,-32}})));
+  LandingGear.BondGraph.MR rolling "rolling resistance moment N*mu_R*R (R5)"
+    annotation (Placement(transformation(extent={{2,-48},{18,-32}})));
+  LandingGear.BondGraph.TF rollingRadius(m=1/R) "rolling radius: v = omega*R, torque = F*R"
+    annotation (Placement(transformation(extent={{-38,-28},{-22,-12}})));
+  LandingGear.BondGraph.ZeroJunction contact(n=3) "ground force (0-junction): slip velocity v - omega*R"
+    annotation (Placement(transformation(extent={{-58,-28},{-42,-12}})));
+  LandingGear.Tyres.BondGraphTyreContact tyreContact(law=law, runway=runway) "tyre-runway friction (friction coeff table)"
+    annotation (Placement(transformation(extent={{-58,-48},{-42,-32}})));
+  LandingGear.Units.Position spool "spool position, limited to -1..1";
+  LandingGear.Units.Position stroke "piston stroke (return-spring displacement)";
+  LandingGear.Units.Force fClamp "clamping force on the disc stack";
+  LandingGear.Units.FrictionCoefficient mu "disc friction coefficient at the disc temperature";
+  LandingGear.Units.Torque brakeTorqueMax "sliding brake torque mu*nFaces*fClamp*rMean";
+  LandingGear.Units.AngularVelocity wDisc "rotor disc speed";
+  LandingGear.Units.AngularVelocity wTyre "tyre speed";
+initial equation
+  assert(JDisc > 0 and JDisc < J, getInstanceName() + ": JDisc must be in (0, J), got " + String(JDisc));
+equation
+  spool = noEvent(min(max(spoolSpring.q, -1), 1));
+  landPA.opening = noEvent(max(spool, 0)) + xLeak;
+  landAT.opening = noEvent(max(-spool, 0)) + xLeak;
+  stroke = returnSpring.q;
+  fClamp = noEvent(max(0, kContact*max(stroke - gap, 0)*(1 + alphaContact*jPiston.f)));
+  pistonLoad.u = F0 + pReturn*APiston + fClamp + kContact*noEvent(min(stroke, 0));
+  mu = noEvent(max(0.05, muDisc*(1 + fade*(discHeat.e - T_amb))));
+  brakeTorqueMax = mu*nFaces*fClamp*rMean;
+  wDisc = jDisc.f;
+  wTyre = jTyre.f;
+  brake.u = brakeTorqueMax/sqrt(wDisc*wDisc + w_eps*w_eps);
+  stribeck.u = (TCoulomb + (TStatic - TCoulomb)*exp(-(wDisc/wStribeck)^2))/sqrt(wDisc*wDisc + w_eps*w_eps);
+  rolling.u = N*muRoll*R/sqrt(wTyre*wTyre + w_eps*w_eps);
+  heat.u = brake.P_loss;
+  slip = tyreContact.slip;
+  wheelSpeed = wTyre*R;
+  pressure = nodeC.e;
+  discTemperature = discHeat.e;
+  active = controller.active;
+  connect(current.port, motor.port_a) annotation (Line(points={{-70,80},{-70,80},{-50,80}}, color={255,170,0}));
+  connect(motor.port_b, jSpool.ports[1]) annotation (Line(points={{-50,80},{-50,80},{-30,80}}, color={255,170,0}));
+  connect(jSpool.ports[2], spoolMass.port) annotation (Line(points={{-30,80},{-30,100},{-30,100}}, color={255,170,0}));
+  connect(jSpool.ports[3], spoolDamping.port) annotation (Line(points={{-30,80},{-30,100},{-10,100}}, color={255,170,0}));
+  connect(jSpool.ports[4], spoolSpring.port) annotation (Line(points={{-30,80},{-30,80},{-10,80}}, color={255,170,0}));
+  connect(supply, jPA.ports[1]) annotation (Line(points={{-100,40},{-100,40},{-70,40}}, color={255,170,0}));
+  connect(jPA.ports[2], landPA.port) annotation (Line(points={{-70,40},{-70,60},{-70,60}}, color={255,170,0}));
+  connect(jPA.ports[3], nodeA.ports[1]) annotation (Line(points={{-70,40},{-70,40},{-50,40}}, color={255,170,0}));
+  connect(nodeA.ports[2], lineVolume.port) annotation (Line(points={{-50,40},{-50,60},{-50,60}}, color={255,170,0}));
+  connect(nodeA.ports[3], jAT.ports[1]) annotation (Line(points={{-50,40},{-50,10},{-50,10}}, color={255,170,0}));
+  connect(jAT.ports[2], landAT.port) annotation (Line(points={{-50,10},{-50,10},{-30,10}}, color={255,170,0}));
+  connect(jAT.ports[3], ret) annotation (Line(points={{-50,10},{-50,10},{-100,10}}, color={255,170,0}));
+  connect(nodeA.ports[4], jLine.ports[1]) annotation (Line(points={{-50,40},{-50,40},{-30,40}}, color={255,170,0}));
+  connect(jLine.ports[2], lineLoss.port) annotation (Line(points={{-30,40},{-30,60},{-30,60}}, color={255,170,0}));
+  connect(jLine.ports[3], nodeC.ports[1]) annotation (Line(points={{-30,40},{-30,40},{-10,40}}, color={255,170,0}));
+  connect(nodeC.ports[2], chamber.port) annotation (Line(points={{-10,40},{-10,60},{-10,60}}, color={255,170,0}));
+  connect(nodeC.ports[3], area.port_a) annotation (Line(points={{-10,40},{-10,40},{10,40}}, color={255,170,0}));
+  connect(area.port_b, jPiston.ports[1]) annotation (Line(points={{10,40},{10,40},{30,40}}, color={255,170,0}));
+  connect(jPiston.ports[2], pistonMass.port) annotation (Line(points={{30,40},{30,60},{30,60}}, color={255,170,0}));
+  connect(jPiston.ports[3], pistonDamping.port) annotation (Line(points={{30,40},{30,60},{50,60}}, color={255,170,0}));
+  connect(jPiston.ports[4], returnSpring.port) annotation (Line(points={{30,40},{30,40},{50,40}}, color={255,170,0}));
+  connect(jPiston.ports[5], pistonLoad.port) annotation (Line(points={{30,40},{30,20},{50,20}}, color={255,170,0}));
+  connect(link.ports[2], jDisc.ports[1]) annotation (Line(points={{10,-20},{10,-20},{30,-20}}, color={255,170,0}));
+  connect(jDisc.ports[2], discInertia.port) annotation (Line(points={{30,-20},{30,0},{30,0}}, color={255,170,0}));
+  connect(jDisc.ports[3], brake.port) annotation (Line(points={{30,-20},{30,-20},{50,-20}}, color={255,170,0}));
+  connect(jDisc.ports[4], stribeck.port) annotation (Line(points={{30,-20},{30,0},{50,0}}, color={255,170,0}));
+  connect(heat.port, nodeTh.ports[1]) annotation (Line(points={{70,-20},{70,-40},{70,-40}}, color={255,170,0}));
+  connect(nodeTh.ports[2], discHeat.port) annotation (Line(points={{70,-40},{70,-40},{90,-40}}, color={255,170,0}));
+  connect(nodeTh.ports[3], jConv.ports[1]) annotation (Line(points={{70,-40},{70,-60},{70,-60}}, color={255,170,0}));
+  connect(jConv.ports[2], convection.port) annotation (Line(points={{70,-60},{70,-60},{90,-60}}, color={255,170,0}));
+  connect(jConv.ports[3], ambient.port) annotation (Line(points={{70,-60},{70,-80},{70,-80}}, color={255,170,0}));
+  connect(jTyre.ports[4], link.ports[1]) annotation (Line(points={{-10,-20},{-10,-20},{10,-20}}, color={255,170,0}));
+  connect(link.ports[3], jLink.ports[1]) annotation (Line(points={{10,-20},{10,0},{10,0}}, color={255,170,0}));
+  connect(jLink.ports[2], linkStiffness.port) annotation (Line(points={{10,0},{10,0},{-10,0}}, color={255,170,0}));
+  connect(jLink.ports[3], linkDamping.port) annotation (Line(points={{10,0},{10,20},{-10,20}}, color={255,170,0}));
+  connect(rollingRadius.port_b, jTyre.ports[1]) annotation (Line(points={{-30,-20},{-30,-20},{-10,-20}}, color={255,170,0}));
+  connect(jTyre.ports[2], tyreInertia.port) annotation (Line(points={{-10,-20},{-10,-40},{-10,-40}}, color={255,170,0}));
+  connect(jTyre.ports[3], rolling.port) annotation (Line(points={{-10,-20},{-10,-40},{10,-40}}, color={255,170,0}));
+  connect(axle, contact.ports[1]) annotation (Line(points={{-100,-20},{-100,-20},{-50,-20}}, color={255,170,0}));
+  connect(contact.ports[2], rollingRadius.port_a) annotation (Line(points={{-50,-20},{-50,-20},{-30,-20}}, color={255,170,0}));
+  connect(contact.ports[3], tyreContact.port) annotation (Line(points={{-50,-20},{-50,-40},{-50,-40}}, color={255,170,0}));
+  connect(controller.y, current.u) annotation (Line(points={{-90,80},{-90,80},{-70,80}}, color={0,0,127}));
+  connect(tyreContact.slip, controller.slip) annotation (Line(points={{-50,-40},{-50,80},{-90,80}}, color={0,0,127}));
+  connect(N, tyreContact.N) annotation (Line(points={{-100,-60},{-100,-40},{-50,-40}}, color={0,0,127}));
+  connect(v, tyreContact.v) annotation (Line(points={{-100,-80},{-100,-40},{-50,-40}}, color={0,0,127}));
+  annotation (Icon(coordinateSystem(preserveAspectRatio=true, extent={{-100,-100},{100,100}}),
+    graphics={Rectangle(extent={{-100,100},{100,-100}}, lineColor={0,0,0}, fillColor={255,245,230}, fillPattern=FillPattern.Solid),
+      Text(extent={{-90,60},{90,0}}, textString="BG", textColor={255,128,0}),
+      Text(extent={{-90,-10},{90,-60}}, textString="0 1 I C R", textColor={0,0,0}),
+      Text(extent={{-150,140},{150,105}}, textString="%name", textColor={0,0,255})}),
+    Diagram(coordinateSystem(preserveAspectRatio=false, extent={{-100,-100},{100,100}})),
+    Documentation(info="<html>
+<p>One braked wheel of seed 001 drawn as the bond graph of &sect;4 (Fig. 5-8) with the elements of
+<a href=\"modelica://LandingGear.BondGraph\">LandingGear.BondGraph</a>:</p>
+<ul>
+<li><b>Electrical/spool</b>: the PID output is the current of an MSf; the torque motor GY turns
+it into force on the spool 1-junction with the spool inertia I1, damping R1 and centring spring C1
+(normalised stroke: I1 = 1/wn^2, R1 = 2*zeta/wn, C1 = 1, so the spool position, the displacement of
+C1, follows the command with the second-order dynamics of seed 002 eq. 19).</li>
+<li><b>Hydraulic</b>: supply bond &rarr; 1-junction with the land P-A (MR, turbulent orifice
+modulated by the spool position) &rarr; 0-junction of the control port with the line
+capacitance C6 &rarr; land A-T (MR) &rarr; return bond; control port &rarr; line loss R8 &rarr;
+0-junction of the piston chamber with C7 &rarr; TF (piston area).</li>
+<li><b>Actuator</b>: piston 1-junction with inertia I2, damping R4, return spring C1 and an MSe
+that carries the spring preload, the back pressure and the disc contact after the 1 mm gap
+(seed 001 uses an MSf that stops the contact patch; a stiff Hunt-Crossley contact is used here so
+that the model stays index 1). The body stiffness C5/R5 of the actuator is not drawn.</li>
+<li><b>Disc and thermal</b>: the brake is an MR on the disc 1-junction (disc inertia I, bearing
+Stribeck MR) whose resistance is mu(T)*nFaces*fClamp*rMean/sqrt(w^2 + w_eps^2); its dissipated power
+enters the thermal 0-junction (MSf) with the disc heat capacity C and the convection R to the
+ambient Se (pseudo bonds T, Q). Radiation is not drawn (below 60 W at 334 K).</li>
+<li><b>Tyre</b>: disc and tyre are linked by the stiffness C k_rel (with a damping R); the tyre
+1-junction has the inertia I3 and the rolling-resistance R5; a TF of modulus 1/R leads to the
+ground 0-junction whose third bond is the tyre-runway friction (friction coeff table) and whose
+first bond comes from the aircraft 1-junction.</li>
+</ul>
+<p>Same physics and parameters as
+<a href=\"modelica://LandingGear.BrakeHydraulics.AntiSkidBrakeChannel\">AntiSkidBrakeChannel</a> except the
+split of the wheel inertia into disc and tyre with an elastic link, the bearing friction, the line
+drawn as R-C instead of R/2-C-R/2, the constant chamber volume and the missing radiation.</p>
+</html>"));
+end BondGraphBrakeChannel;
