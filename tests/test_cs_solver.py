@@ -39,6 +39,7 @@ CASES = [
     "tol_proportional",
     "sparsity",
     "zero_at_end",
+    "drop_test",
 ]
 
 pytestmark = pytest.mark.skipif(shutil.which("gcc") is None, reason="gcc not on PATH")

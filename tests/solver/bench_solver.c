@@ -86,6 +86,30 @@ static double run_comm(const problem *p, double rtol, double atol, double dt, lg
     return -1.0;
 }
 
+static double run_drop(double rtol, lg_solver_stats *st) {
+    drop_mode md = {0, 0};
+    double x[5], t = 0.0, err = 0.0, atol[5];
+    int d[2], i, k, rc;
+    lg_solver *s = lg_solver_new(5, 2, drop_rhs, drop_ind, &md, rtol, rtol);
+    for (i = 0; i < 4; i++) atol[i] = rtol * 1e-2;
+    atol[4] = rtol * 1e4; /* pressure nominal 1e6 Pa */
+    lg_solver_set_atol_vector(s, atol);
+    drop_init(x);
+    lg_solver_reset(s, 0.0, x);
+    for (k = 0; k < 3; k++) {
+        while ((rc = lg_solver_advance(s, DROP_REF_T[k], &t, x, d)) == LG_SOLVER_ROOT) {
+            for (i = 0; i < 2; i++)
+                if (d[i]) drop_event(&md, i, d[i]);
+            lg_solver_reset(s, t, x);
+        }
+        if (rc != LG_SOLVER_OK) { err = -1.0; break; }
+        for (i = 0; i < 5; i++) err = fmax(err, fabs(x[i] - DROP_REF_X[k][i]) / DROP_SCALE[i]);
+    }
+    lg_solver_get_stats(s, st);
+    lg_solver_free(s);
+    return err;
+}
+
 int main(int argc, char **argv) {
     problem P[6];
     const double tols[3] = {1e-4, 1e-6, 1e-8};
@@ -131,6 +155,18 @@ int main(int argc, char **argv) {
                        st.n_resets, st.n_steps, st.n_rhs, err, ok ? "" : " (ERROR)", ms);
             }
         }
+    }
+    printf("\nToy drop test (oleo strut with oil compressibility, tyre contact and metering-pin events, 0..1 s):\n\n");
+    printf("| rtol | steps | rejected | rhs evals | roots | max state err / scale | ms/run |\n");
+    printf("|---|---|---|---|---|---|---|\n");
+    for (j = 0; j < 3; j++) {
+        double errx = 0.0, ms;
+        lg_solver_stats st;
+        clock_t c0 = clock();
+        for (r = 0; r < reps; r++) errx = run_drop(tols[j], &st);
+        ms = 1000.0 * (double)(clock() - c0) / CLOCKS_PER_SEC / reps;
+        printf("| %.0e | %ld | %ld | %ld | %ld | %.2e | %.3f |\n", tols[j], st.n_steps, st.n_rejected,
+               st.n_rhs, st.n_roots, errx, ms);
     }
     return 0;
 }

@@ -88,4 +88,75 @@ static int ball_ind(void *u, double t, const double *x, double *z) {
     return 0;
 }
 
+/* Toy drop test (stiff and hybrid, like the landing-gear models): airframe
+ * mass M at z (velocity w) on an oleo strut of length d = z - y over the
+ * wheel mass m at y (velocity u), tyre spring/damper in contact (y < 0).
+ * States x = (z, w, y, u, p): p is the oil pressure in the chamber of volume
+ * V = V0 + A (d - d0) (bulk modulus beta); oil flows through an orifice
+ * (regularised square-root law) to the gas spring at p_g(d) (polytropic).
+ * Modes: contact (1) or airborne (0), switched by the indicator z0 = y;
+ * metering pin (orifice area halved) while the stroke exceeds 0.15 m,
+ * indicator z1 = d - (d0 - 0.15).
+ * Same equations in tests/solver/make_refs.py (scipy reference). */
+typedef struct { int contact, pin; } drop_mode;
+#define DROP_M 2000.0
+#define DROP_m 100.0
+#define DROP_A 0.01
+#define DROP_BETA 1.5e9
+#define DROP_V0 3e-3
+#define DROP_VG0 3e-3
+#define DROP_D0 0.5
+#define DROP_KO 1e-5
+#define DROP_PREG 1e3
+#define DROP_KT 5e5
+#define DROP_CT 500.0
+static double drop_pg(double d) {
+    double p0 = DROP_M * G_ACC / DROP_A;
+    return p0 * pow(DROP_VG0 / (DROP_VG0 + DROP_A * (d - DROP_D0)), 1.3);
+}
+static int drop_rhs(void *u, double t, const double *x, double *dx) {
+    const drop_mode *md = (const drop_mode *)u;
+    double d = x[0] - x[2], dd = x[1] - x[3];
+    double V = DROP_V0 + DROP_A * (d - DROP_D0);
+    double dp = x[4] - drop_pg(d);
+    double Q = (md->pin ? 0.5 : 1.0) * DROP_KO * dp / sqrt(fabs(dp) + DROP_PREG);
+    double Ft = md->contact ? -DROP_KT * x[2] - DROP_CT * x[3] : 0.0;
+    (void)t;
+    if (V <= 0.0) return 1;
+    dx[0] = x[1];
+    dx[1] = x[4] * DROP_A / DROP_M - G_ACC;
+    dx[2] = x[3];
+    dx[3] = (-x[4] * DROP_A + Ft) / DROP_m - G_ACC;
+    dx[4] = DROP_BETA / V * (-DROP_A * dd - Q);
+    return 0;
+}
+static int drop_ind(void *u, double t, const double *x, double *z) {
+    (void)u; (void)t;
+    z[0] = x[2];
+    z[1] = x[0] - x[2] - (DROP_D0 - 0.15);
+    return 0;
+}
+/* apply the event of indicator i with direction dir */
+static void drop_event(drop_mode *md, int i, int dir) {
+    if (i == 0) md->contact = dir < 0;
+    else md->pin = dir < 0;
+}
+/* initial state: wheel 5 mm above the ground, both masses sinking at 3 m/s,
+ * strut at d0 + 5 mm with the static pressure */
+static void drop_init(double *x) {
+    x[0] = DROP_D0 + 0.005; x[1] = -3.0; x[2] = 0.005; x[3] = -3.0; x[4] = drop_pg(DROP_D0);
+}
+
+/* scipy Radau, rtol 1e-12, events as terminal events (tests/solver/make_refs.py) */
+static const double DROP_EV_T[3] = {0.0015814678940285357, 0.119893646853702, 0.2676076964280311};
+static const int DROP_EV_I[3] = {0, 1, 1};
+static const int DROP_EV_DIR[3] = {-1, -1, 1};
+static const double DROP_REF_T[3] = {0.1, 0.5, 1.0};
+static const double DROP_REF_X[3][5] = {
+    {0.24492167119419778, -1.6897027618934743, -0.13497127088018954, -0.036705946551551676, 6545838.750303372},
+    {0.6001374911955213, 0.5795248875611174, -0.016210650504018532, -0.173194866614178, 710374.107292013},
+    {0.44353344005914924, -0.589388011489932, -0.048202645297088835, -0.06115223786395476, 2313957.352549831}};
+/* error scale per state: 1 cm, 1 cm/s, 1 cm, 1 cm/s, 1 kPa */
+static const double DROP_SCALE[5] = {0.01, 0.01, 0.01, 0.01, 1e3};
+
 #endif

@@ -589,6 +589,65 @@ static int t_zero_at_end(void) {
                   t1, d1[0], nind, t3, log(4.0));
 }
 
+/* toy drop test (stiff oleo strut, tyre contact and metering-pin events) vs an
+ * independent scipy Radau reference; one run with one advance per 0.1 s and
+ * one with the FMU pattern (reset + advance every 1 ms) */
+static int drop_run(double dt, int reset_each, double *ev_t, int *nev, double xs[3][5], long *steps) {
+    drop_mode md = {0, 0};
+    double x[5], t = 0.0, atol[5] = {1e-8, 1e-8, 1e-8, 1e-8, 1e-2};
+    int d[2], i, k, n = (int)(1.0 / dt + 0.5), kref = 0, ok = 1;
+    lg_solver_stats st;
+    lg_solver *s = lg_solver_new(5, 2, drop_rhs, drop_ind, &md, 1e-6, 1e-8);
+    lg_solver_set_atol_vector(s, atol);
+    drop_init(x);
+    *nev = 0;
+    lg_solver_reset(s, 0.0, x);
+    for (k = 1; k <= n; k++) {
+        double tk = k == n ? 1.0 : k * dt;
+        int rc;
+        if (reset_each) lg_solver_reset(s, t, x);
+        while ((rc = lg_solver_advance(s, tk, &t, x, d)) == LG_SOLVER_ROOT) {
+            for (i = 0; i < 2; i++)
+                if (d[i]) {
+                    drop_event(&md, i, d[i]);
+                    if (*nev < 8) { ev_t[*nev] = t; ev_t[8 + *nev] = i; ev_t[16 + *nev] = d[i]; }
+                    (*nev)++;
+                }
+            lg_solver_reset(s, t, x);
+        }
+        if (rc != LG_SOLVER_OK) { ok = 0; break; }
+        if (kref < 3 && fabs(t - DROP_REF_T[kref]) < 1e-9) {
+            for (i = 0; i < 5; i++) xs[kref][i] = x[i];
+            kref++;
+        }
+    }
+    lg_solver_get_stats(s, &st);
+    *steps = st.n_steps;
+    lg_solver_free(s);
+    return ok && kref == 3;
+}
+static int t_drop(void) {
+    double ev[2][24], xs[2][3][5], ev_err = 0.0, x_err = 0.0;
+    int nev[2], ok = 1, r, i, k;
+    long steps[2];
+    ok = drop_run(0.1, 0, ev[0], &nev[0], xs[0], &steps[0]) && drop_run(1e-3, 1, ev[1], &nev[1], xs[1], &steps[1]);
+    for (r = 0; r < 2 && ok; r++) {
+        if (nev[r] != 3) { ok = 0; break; }
+        for (i = 0; i < 3; i++) {
+            ev_err = fmax(ev_err, fabs(ev[r][i] - DROP_EV_T[i]));
+            if ((int)ev[r][8 + i] != DROP_EV_I[i] || (int)ev[r][16 + i] != DROP_EV_DIR[i]) ok = 0;
+        }
+        for (k = 0; k < 3; k++)
+            for (i = 0; i < 5; i++)
+                x_err = fmax(x_err, fabs(xs[r][k][i] - DROP_REF_X[k][i]) / DROP_SCALE[i]);
+    }
+    /* errors in units of the scales (1 cm, 1 cm/s, 1 kPa): 1e-3 = 10 um, 10 Pa */
+    ok = ok && ev_err < 1e-6 && x_err < 1e-3 && steps[0] < 2000;
+    return report("drop_test", ok, "events=%d/%d max_event_time_err=%.1e max_state_err/scale=%.1e "
+                  "steps=%ld (0.1 s calls) %ld (1 ms calls with reset) p(1)=%.6e (ref %.6e)",
+                  nev[0], nev[1], ev_err, x_err, steps[0], steps[1], xs[0][2][4], DROP_REF_X[2][4]);
+}
+
 typedef int (*case_fn)(void);
 static const struct { const char *name; case_fn fn; } CASES[] = {
     {"decay", t_decay},           {"oscillator", t_oscillator},
@@ -601,7 +660,7 @@ static const struct { const char *name; case_fn fn; } CASES[] = {
     {"relief_valve", t_relief},   {"atol_vector", t_atol_vector},
     {"tiny_span", t_tiny_span},   {"dense_root", t_dense_root},
     {"tol_proportional", t_tol_proportional}, {"sparsity", t_sparsity},
-    {"zero_at_end", t_zero_at_end},
+    {"zero_at_end", t_zero_at_end}, {"drop_test", t_drop},
 };
 
 int main(int argc, char **argv) {
