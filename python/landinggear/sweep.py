@@ -347,6 +347,14 @@ def sweep(spec: Spec | str | Path, out: str | Path = "results.parquet", schedule
             from .harness.model import unknown_name_message
 
             raise SpecError(f"{spec.path}: outputs: " + unknown_name_message(spec.model, o, info.outputs, "output"))
+    settable = set(info.parameters) | set(info.inputs)
+    named = [(f"parameters.{n}", n) for n in spec.parameters] + \
+        [(f"runs[{j}].{n}", n) for j, r in enumerate(spec.runs) for n in r]
+    for fld, n in named:
+        if n not in settable:
+            from .harness.model import unknown_name_message
+
+            raise SpecError(f"{spec.path}: {fld}: " + unknown_name_message(spec.model, n, settable))
     tasks = []
     for i, params in enumerate(runs):
         try:
