@@ -74,13 +74,17 @@ def test_solver_case(test_exe, case):
     assert res.returncode == 0 and f"{case} PASS" in line, line + res.stderr
 
 
-def test_header_compiles_as_cxx_and_c89_style_warnings(tmp_path):
+def test_portable_build_and_no_global_state(tmp_path):
     """The runtime is compiled on other platforms: the header must be valid C++ too, and the
     source must build with strict flags (no VLAs, no GNU extensions)."""
     if shutil.which("g++") is not None:
         src = tmp_path / "h.cpp"
         src.write_text('#include "lg_solver.h"\nint main() { return lg_solver_new(0, 0, 0, 0, 0, 1e-6, 1e-6) ? 0 : 1; }\n')
         res = subprocess.run(["g++", "-fsyntax-only", f"-I{RUNTIME}", str(src)], capture_output=True, text=True)
+        assert res.returncode == 0, res.stderr
+        # the source itself also compiles as C++ (casts on malloc, no C-only constructs)
+        res = subprocess.run(["g++", "-x", "c++", "-fsyntax-only", "-Wall", "-Wextra", "-Werror",
+                              str(RUNTIME / "lg_solver.c")], capture_output=True, text=True)
         assert res.returncode == 0, res.stderr
     res = subprocess.run(
         ["gcc", "-std=c99", "-Wall", "-Wextra", "-pedantic", "-Werror", "-Wvla", "-Wshadow",
