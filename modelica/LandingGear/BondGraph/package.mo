@@ -1,5 +1,26 @@
 within LandingGear;
 package BondGraph "Bond-graph elements, junctions and adapters to the domain connectors"
   extends LandingGear.Icons.Package;
-  annotation (Documentation(info="<html><p>Bond-graph elements, junctions and adapters to the domain connectors.</p></html>"));
+  annotation (Documentation(info="<html>
+<p>Acausal bond graphs on <code>Interfaces.BondGraph.BondPort</code> (effort e, flow f positive into
+the element, power e*f), as in the 20-sim model of seed 001 &sect;4:</p>
+<ul>
+<li>sources <code>Se(e0)</code>, <code>Sf(f0)</code>, <code>MSe</code>, <code>MSf</code> (input u);</li>
+<li>storage <code>C(C, q_start)</code> (der(q) = f, e = q/C), <code>I(I, p_start)</code> (der(p) = e,
+f = p/I); dissipation <code>R(R)</code>, <code>MR</code> (input u);</li>
+<li>two-ports <code>TF(m)</code>/<code>MTF</code> (e1 = m*e2, f2 = m*f1), <code>GY(r)</code>/<code>MGY</code>
+(e1 = r*f2, e2 = r*f1);</li>
+<li>junctions <code>ZeroJunction(n)</code> (common effort; connecting ports at one point is also a
+0-junction) and <code>OneJunction(n, s)</code> (common flow, bond orientation s[i] = +1 in / -1 out);</li>
+<li>sensors <code>EffortSensor</code>, <code>FlowSensor</code>;</li>
+<li>adapters <code>HydraulicAdapter</code>, <code>TranslationalAdapter</code>,
+<code>RotationalAdapter</code>, <code>ThermalAdapter</code>: the domain network appears to the bond graph
+as one more element whose bond points into it, so e*f leaving the bond graph is the power entering
+the domain connector.</li>
+</ul>
+<p>The elements are domain-generic, so their parameters (C, I, R, m, r, e0, f0) take the units of
+the domain they are used in. Verified in <code>LandingGear.Tests.BondGraph</code>: the series RLC
+against its closed form and against a translational mass-spring-damper, mixed bond-graph/domain
+models, and energy balances across the adapters.</p>
+</html>"));
 end BondGraph;

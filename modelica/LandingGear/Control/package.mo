@@ -1,5 +1,27 @@
 within LandingGear;
 package Control "Signal blocks: math, continuous, discrete, nonlinear, sources, logical"
   extends LandingGear.Icons.Package;
-  annotation (Documentation(info="<html><p>Signal blocks: math, continuous, discrete, nonlinear, sources, logical.</p></html>"));
+  annotation (Documentation(info="<html>
+<p>Causal blocks on <code>Interfaces.Signals</code> connectors (u, u1, u2, y):</p>
+<ul>
+<li>math: <code>Gain(k)</code>, <code>Add(k1, k2)</code>, <code>Sum(nin, k)</code>, <code>Product</code>,
+<code>Feedback</code> (y = u1 - u2);</li>
+<li>continuous: <code>Integrator(k, y_start, useLimits, yMax, yMin, useReset, y_reset)</code>,
+<code>Derivative(k, T)</code>, <code>PID(kp, withI, Ti, Td, withD, N, yMax, yMin, Ni, wp, wd)</code> with
+inputs u_s/u_m, <code>FirstOrder(k, T)</code>, <code>SecondOrder(k, w, D)</code>,
+<code>TransferFunction(b, a)</code>;</li>
+<li>nonlinear: <code>Limiter(uMax, uMin)</code>, <code>DeadZone(uMax, uMin)</code>,
+<code>Hysteresis(uLow, uHigh)</code> (Boolean y and Real y_real), <code>Table1D(table)</code>;</li>
+<li>discrete and delays: <code>SampleHold(samplePeriod, startTime)</code>,
+<code>FixedDelay(delayTime)</code> (exact, <code>delay()</code>), <code>PadeDelay(delayTime, n)</code>;</li>
+<li>sources: <code>Constant</code>, <code>Step</code>, <code>Ramp</code>, <code>Sine</code>,
+<code>TimeTable</code>, <code>ContinuousClock</code> (not <code>Clock</code>: a built-in type name of
+Modelica 3.3);</li>
+<li>logic: <code>GreaterThreshold</code>, <code>LessThreshold</code>, <code>Greater</code>,
+<code>And</code>, <code>Or</code>, <code>Not</code>, <code>Switch</code> (y = if u2 then u1 else u3),
+<code>BooleanConstant</code>, <code>BooleanStep</code>, <code>Timer</code>, <code>OnDelay</code>
+(the 1 s pilot reaction time of seed 001).</li>
+</ul>
+<p>Verified in <code>LandingGear.Tests.Control</code> (tests/test_control.py).</p>
+</html>"));
 end Control;

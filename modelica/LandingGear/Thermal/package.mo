@@ -1,5 +1,21 @@
 within LandingGear;
 package Thermal "Lumped thermal components: capacitors, conduction, convection, radiation, sources, sensors"
   extends LandingGear.Icons.Package;
-  annotation (Documentation(info="<html><p>Lumped thermal components: capacitors, conduction, convection, radiation, sources, sensors.</p></html>"));
+  annotation (Documentation(info="<html>
+<p>Lumped-parameter heat transfer with the connector <code>Interfaces.Thermal.HeatPort</code>
+(temperature T [K], heat flow Q_flow [W] positive into the component):</p>
+<ul>
+<li><code>HeatCapacitor(C, T_start)</code>: C*der(T) = port.Q_flow (brake heat sink, disc stack);</li>
+<li><code>ThermalConductor(G)</code>: Q_flow = G*(T_a - T_b);</li>
+<li><code>Convection(h, A | useGcInput, Gc_in)</code>: Q_flow = Gc*(T_solid - T_fluid), Gc = h*A;</li>
+<li><code>BodyRadiation(eps, A)</code>: Q_flow = eps*sigma*A*(T_a^4 - T_b^4);</li>
+<li><code>FixedTemperature(T)</code>, <code>PrescribedTemperature</code> (input T),
+<code>FixedHeatFlow(Q_flow)</code>, <code>PrescribedHeatFlow</code> (input Q_flow): boundaries; the
+heat-flow sources push Q_flow into the connected component;</li>
+<li><code>TemperatureSensor</code> (output T), <code>HeatFlowSensor</code> (output Q_flow, in series).</li>
+</ul>
+<p>Seed 001 &sect;4 models the disc temperature with exactly these elements: disc body heat capacity
+(C), convection with air (R) and the braking heat input. Verified in
+<code>LandingGear.Tests.Thermal</code> (tests/test_thermal.py).</p>
+</html>"));
 end Thermal;
