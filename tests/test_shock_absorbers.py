@@ -52,6 +52,21 @@ def test_orifice_damping_both_directions(sim):
     assert fh(2.0, 2e-4) == pytest.approx(10842, rel=1e-3)  # hand value
 
 
+def test_metering_pin(sim):
+    """Metering pin: the compression orifice area is interpolated in stroke (2 -> 1 cm2 over 0.1 m)."""
+    tr = sim("LandingGear.Tests.ShockAbsorbers.MeteringPin")
+    A = 5e-3
+
+    def fh(ao):
+        return RHO * A**3 * 4.0 / (2 * CD**2 * ao**2)
+
+    t = float(np.interp(0.05, tr["strut.stroke"], tr.time))
+    assert tr.at("strut.orificeArea", t) == pytest.approx(1.5e-4, rel=1e-3)
+    assert tr.at("strut.dampingForce", t) == pytest.approx(fh(1.5e-4), rel=0.02)
+    assert tr.final("strut.dampingForce") == pytest.approx(fh(1e-4), rel=0.01)
+    assert fh(1.5e-4) == pytest.approx(19274, rel=1e-3)
+
+
 def test_static_equilibrium_stroke(sim):
     """5000 kg at rest: s = V0/A*(1 - (P0/P)^(1/n)) + V1*(P - P0)/(beta*A), P = M g/A + pAtm."""
     tr = sim("LandingGear.Tests.ShockAbsorbers.StaticEquilibrium")

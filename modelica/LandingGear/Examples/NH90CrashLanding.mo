@@ -7,5 +7,9 @@ model NH90CrashLanding "NH90 TTH crash landing: 8700 kg, 6.0 or 11.0 m/s, lift e
 <code>sinkSpeed</code> 6.0 or 11.0 m/s (default 11.0). Published: at 11 m/s the main-gear emergency
 valve (230 bar) opens, the main tyres bottom, the nose relief valve opens, and the fuselage is down to
 8.5 m/s after about 0.064 s with about 65 mm of crash-tube crush; at 6 m/s the crash tube crushes
-nearly 10 mm and the emergency valve hardly opens. See <code>NH90PartialLanding</code>.</p></html>"));
+nearly 10 mm and the emergency valve hardly opens. See <code>NH90PartialLanding</code>.</p>
+<p>The fuselage contact with the ground that takes over at 8.5 m/s in the 11 m/s case is not modelled:
+beyond that point (about 0.06 s) the gear alone stops the helicopter, the crash tube reaches its real
+230 mm and the results are no longer meaningful, so the 11 m/s cases are evaluated up to 0.1 s (the
+DADS ENDING.TIME); the 6 m/s case needs the full 0.3 s.</p></html>"));
 end NH90CrashLanding;

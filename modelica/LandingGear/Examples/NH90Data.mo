@@ -19,10 +19,14 @@ record NH90Data "NH90 tricycle landing gear: DADS deck values (seed 004) and the
     "(lever of the arm CG / lever of the axle)^2 = (0.412/0.590)^2, arm mass seen at the axle";
   parameter LandingGear.Units.DimensionlessRatio pistonMassFactor = 0.61
     "(1/leverRatio)^2, piston mass seen at the axle";
-  parameter Real reliefValveTable[:, 2] = [0, 0; 17e6, 0; 19e6, 150e-6; 50e6, 150e-6]
-    "PRESSCU: nose relief valve area [m2] vs P1 - P2 [Pa]";
-  parameter Real emergencyValveTable[:, 2] = [0, 0; 23e6, 0; 28e6, 100e-6; 30e6, 100e-6; 35e6, 499e-6; 50e6, 499e-6]
-    "EMERCU: main emergency valve area [m2] vs P1 [Pa]";
+  parameter LandingGear.Units.PressureDifference reliefValvePressures[:] = {0, 17e6, 19e6, 50e6}
+    "PRESSCU: P1 - P2 of the nose relief valve table";
+  parameter LandingGear.Units.Area reliefValveAreas[size(reliefValvePressures, 1)] = {0, 0, 150e-6, 150e-6}
+    "PRESSCU: nose relief valve areas";
+  parameter LandingGear.Units.PressureDifference emergencyValvePressures[:] = {0, 23e6, 28e6, 30e6, 35e6, 50e6}
+    "EMERCU: P1 of the main emergency valve table";
+  parameter LandingGear.Units.Area emergencyValveAreas[size(emergencyValvePressures, 1)] = {0, 0, 100e-6, 100e-6, 499e-6, 499e-6}
+    "EMERCU: main emergency valve areas (two stages)";
   parameter LandingGear.Units.Force crushForce = 130e3 "crash tube collapse load (seed 004 3.5, 4.2)";
   parameter LandingGear.Units.Length crushStrokeMax = 0.23 "real effective crash tube stroke (seed 004 4.2)";
   // ---- Open values (not in seed 004): design rules stated in the documentation ----

@@ -55,7 +55,7 @@ partial model NH90PartialLanding "NH90 level landing: planar fuselage (heave + p
     polytropicExponent=data.polytropicExponent, pAtm=pAtm, oilDensity=data.oilDensity,
     dischargeCoefficient=data.dischargeCoefficient, bulkModulus=data.bulkModulus, oilVolume=data.noseOilVolume,
     mainOrificeArea=noseOrifice, mainOrificeAreaExtension=data.extensionAreaRatio*noseOrifice,
-    useReliefValve=true, reliefValveTable=data.reliefValveTable)
+    useReliefValve=true, reliefValvePressures=data.reliefValvePressures, reliefValveAreas=data.reliefValveAreas)
     annotation (Placement(transformation(extent={{-70,-20},{-50,0}}, rotation=90)));
   LandingGear.Airframe.Vertical.UnsprungMass noseWheel(mass=data.noseUnsprungMass, s_start=data.noseTyreRadius,
     v_start=-sinkSpeed) annotation (Placement(transformation(extent={{-70,-50},{-50,-30}}, rotation=90)));
@@ -70,7 +70,8 @@ partial model NH90PartialLanding "NH90 level landing: planar fuselage (heave + p
     polytropicExponent=data.polytropicExponent, pAtm=pAtm, oilDensity=data.oilDensity,
     dischargeCoefficient=data.dischargeCoefficient, bulkModulus=data.bulkModulus, oilVolume=data.mainOilVolume,
     mainOrificeArea=mainOrifice, mainOrificeAreaExtension=data.extensionAreaRatio*mainOrifice,
-    useEmergencyValve=true, emergencyValveTable=data.emergencyValveTable)
+    useEmergencyValve=true, emergencyValvePressures=data.emergencyValvePressures,
+    emergencyValveAreas=data.emergencyValveAreas)
     annotation (Placement(transformation(extent={{70,10},{90,30}}, rotation=90)));
   LandingGear.Airframe.Vertical.TrailingArm trailingArm(leverRatio=data.leverRatio)
     annotation (Placement(transformation(extent={{30,10},{50,30}})));

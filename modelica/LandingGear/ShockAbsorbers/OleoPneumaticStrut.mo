@@ -18,18 +18,23 @@ model OleoPneumaticStrut
   parameter SI.Volume oilVolume = 1e-3 "oil volume of the lower chamber (compressibility)";
   parameter SI.Area mainOrificeArea = 1e-4 "main orifice area in compression (without metering pin)";
   parameter SI.Area mainOrificeAreaExtension = mainOrificeArea "effective main orifice area in extension (direction-dependent valve)";
-  parameter Boolean useMeteringPin = false "= true: compression orifice area from meteringPinTable(stroke)";
-  parameter Real meteringPinTable[:, 2] = [0, 1e-4; 1, 1e-4] "rows {stroke [m], orifice area [m2]}";
+  parameter Boolean useMeteringPin = false "= true: compression orifice area from meteringPinAreas(stroke)";
+  parameter SI.Length meteringPinStrokes[:] = {0, 1} "metering pin table: strokes";
+  parameter SI.Area meteringPinAreas[size(meteringPinStrokes, 1)] = {1e-4, 1e-4} "metering pin table: orifice areas at those strokes";
   parameter SI.Area recoilArea = 0 "annular area of the recoil/snubber chamber (0: none), A_hs in seed 002 eq. 11";
   parameter SI.Area recoilOrificeAreaCompression = 1e-3 "recoil (snubber) orifice area when the strut closes";
   parameter SI.Area recoilOrificeAreaExtension = 5e-5 "recoil (snubber) orifice area when the strut extends";
   parameter Real recoilDischargeCoefficient(unit="1") = 0.7 "discharge coefficient of the recoil orifices";
   parameter Boolean useReliefValve = false "= true: pressure-relief valve in parallel with the main orifice";
-  parameter Real reliefValveTable[:, 2] = [0, 0; 17e6, 0; 19e6, 150e-6; 50e6, 150e-6]
-    "rows {P1 - P2 [Pa], valve area [m2]} (seed 004 PRESSCU)";
+  parameter SI.PressureDifference reliefValvePressures[:] = {0, 17e6, 19e6, 50e6}
+    "relief valve table: P1 - P2 (seed 004 PRESSCU, x scaled 1e6)";
+  parameter SI.Area reliefValveAreas[size(reliefValvePressures, 1)] = {0, 0, 150e-6, 150e-6}
+    "relief valve table: open areas (seed 004 PRESSCU, y scaled 1e-6)";
   parameter Boolean useEmergencyValve = false "= true: emergency valve from the lower chamber into a cavity";
-  parameter Real emergencyValveTable[:, 2] = [0, 0; 23e6, 0; 28e6, 100e-6; 30e6, 100e-6;
-    35e6, 499e-6; 50e6, 499e-6] "rows {P1 - pAtm [Pa], valve area [m2]} (seed 004 EMERCU, two stages)";
+  parameter SI.PressureDifference emergencyValvePressures[:] = {0, 23e6, 28e6, 30e6, 35e6, 50e6}
+    "emergency valve table: P1 - pAtm (seed 004 EMERCU, x scaled 1e6)";
+  parameter SI.Area emergencyValveAreas[size(emergencyValvePressures, 1)] = {0, 0, 100e-6, 100e-6, 499e-6, 499e-6}
+    "emergency valve table: open areas, two stages (seed 004 EMERCU, y scaled 1e-6)";
   parameter SI.PressureDifference dpLaminar = 1e5 "laminar-turbulent transition pressure drop of the orifices";
   parameter SI.TranslationalSpringConstant stopStiffness = 1e8 "structural end-stop stiffness k_l (seed 002 eq. 12)";
   parameter SI.Force frictionForce = 0 "constant bearing friction force";
@@ -61,8 +66,8 @@ model OleoPneumaticStrut
   Boolean emergencyValveOpen "emergency valve currently open";
   Boolean emergencyValveOpened(start=false, fixed=true) "emergency valve has opened at least once";
 protected
-  parameter SI.PressureDifference reliefCracking = Utilities.firstOpening(reliefValveTable) "relief valve cracking pressure";
-  parameter SI.PressureDifference emergencyCracking = Utilities.firstOpening(emergencyValveTable) "emergency valve cracking pressure";
+  parameter SI.PressureDifference reliefCracking = Utilities.firstOpening(reliefValvePressures, reliefValveAreas) "relief valve cracking pressure";
+  parameter SI.PressureDifference emergencyCracking = Utilities.firstOpening(emergencyValvePressures, emergencyValveAreas) "emergency valve cracking pressure";
   SI.PressureDifference dpMain "P1 - P2";
   SI.Force f1 "force of one strut";
 initial equation
@@ -99,12 +104,12 @@ equation
   gasPressure = gasPressureExtended*(gasVolumeExtended/gasVolume)^polytropicExponent;
   // orifices and valves between lower chamber (P1) and gas chamber (P2) (seed 004 Bernoulli law)
   dpMain = chamberPressure - gasPressure;
-  orificeArea = noEvent(if dpMain >= 0 then (if useMeteringPin then Utilities.interpolate(meteringPinTable, stroke)
+  orificeArea = noEvent(if dpMain >= 0 then (if useMeteringPin then Utilities.interpolate(meteringPinStrokes, meteringPinAreas, stroke)
     else mainOrificeArea) else mainOrificeAreaExtension);
   mainFlow = Utilities.orificeFlow(dpMain, orificeArea, dischargeCoefficient, oilDensity, dpLaminar);
-  reliefValveArea = if useReliefValve then Utilities.interpolate(reliefValveTable, dpMain) else 0;
+  reliefValveArea = if useReliefValve then Utilities.interpolate(reliefValvePressures, reliefValveAreas, dpMain) else 0;
   reliefFlow = Utilities.orificeFlow(dpMain, reliefValveArea, dischargeCoefficient, oilDensity, dpLaminar);
-  emergencyValveArea = if useEmergencyValve then Utilities.interpolate(emergencyValveTable, chamberPressure - pAtm) else 0;
+  emergencyValveArea = if useEmergencyValve then Utilities.interpolate(emergencyValvePressures, emergencyValveAreas, chamberPressure - pAtm) else 0;
   emergencyFlow = Utilities.orificeFlow(chamberPressure - pAtm, emergencyValveArea, dischargeCoefficient, oilDensity, dpLaminar);
   der(oilTransferred) = mainFlow + reliefFlow;
   der(emergencyVolume) = emergencyFlow;
@@ -161,7 +166,7 @@ acts on both flanges.</p>
   Q = Cd*A_o*sqrt(2*|dp|/rho)*sign(dp)          (regularised below dpLaminar)</pre>
 <p>so that at a steady closing speed <code>v</code> the damping force is exactly the quadratic law of
 seed 002 eq. 11, <code>F_h = rho*A^3*v|v|/(2*Cd^2*A_o^2)</code>, with <code>A_o</code> the
-compression area (<code>mainOrificeArea</code>, or <code>meteringPinTable(stroke)</code> with the
+compression area (<code>mainOrificeArea</code>, or <code>meteringPinAreas(stroke)</code> with the
 metering pin) and <code>mainOrificeAreaExtension</code> in extension (the direction-dependent valve of
 the NH90 struts, seed 004). The recoil / snubber chamber (seed 003, seed 002 eq. 11 second term)
 adds <code>rho*A_hs^3*v|v|/(2*Cd_s^2*A_n^2)</code> with different areas for closing and extending.</p>

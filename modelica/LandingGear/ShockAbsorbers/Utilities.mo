@@ -2,39 +2,42 @@ within LandingGear.ShockAbsorbers;
 package Utilities "Functions and blocks shared by the shock-absorber models (tables, orifice law, peak hold)"
   extends LandingGear.Icons.Package;
 
-  function interpolate "Linear interpolation in a two-column table, constant beyond the ends"
+  function interpolate "Linear interpolation in a table given as abscissa and ordinate vectors, constant beyond the ends"
     extends LandingGear.Icons.Function;
-    input Real table[:, 2] "rows {x, y}, x strictly increasing";
+    input Real xs[:] "abscissae, strictly increasing";
+    input Real ys[size(xs, 1)] "ordinates";
     input Real x "abscissa";
     output Real y "interpolated ordinate";
   protected
-    Integer n "number of rows";
+    Integer n "number of points";
     Integer i "interval index";
   algorithm
-    n := size(table, 1);
+    n := size(xs, 1);
     i := 1;
     for k in 1:n - 1 loop
-      i := if x > table[k, 1] then k else i;
+      i := if x > xs[k] then k else i;
     end for;
-    y := if n == 1 or x <= table[1, 1] then table[1, 2] elseif x >= table[n, 1] then table[n, 2]
-      else table[i, 2] + (table[i + 1, 2] - table[i, 2])*(x - table[i, 1])/(table[i + 1, 1] - table[i, 1]);
-    annotation (Documentation(info="<html><p>Piecewise-linear interpolation in <code>table</code>
-(first column abscissa, second ordinate), held constant outside the table (DADS curve elements with
-<code>SLOPE.LEFT = SLOPE.RIGHT = 0</code>, seed 004 PRESSCU/EMERCU).</p></html>"));
+    y := if n == 1 or x <= xs[1] then ys[1] elseif x >= xs[n] then ys[n]
+      else ys[i] + (ys[i + 1] - ys[i])*(x - xs[i])/(xs[i + 1] - xs[i]);
+    annotation (Documentation(info="<html><p>Piecewise-linear interpolation of the points
+<code>(xs[i], ys[i])</code>, held constant outside the table (DADS curve elements with
+<code>SLOPE.LEFT = SLOPE.RIGHT = 0</code>, seed 004 PRESSCU/EMERCU). Written with a for loop and
+if-expressions (rumoca 0.10.2 rejects while loops and if statements in functions).</p></html>"));
   end interpolate;
 
-  function firstOpening "Smallest abscissa of a table after which the ordinate becomes positive"
+  function firstOpening "Abscissa after which the ordinate of a table first becomes positive"
     extends LandingGear.Icons.Function;
-    input Real table[:, 2] "rows {x, y}";
+    input Real xs[:] "abscissae";
+    input Real ys[size(xs, 1)] "ordinates";
     output Real x0 "last abscissa with y <= 0 before the first y > 0 (valve cracking value)";
   protected
     Boolean closed "no positive ordinate met yet";
   algorithm
-    x0 := table[size(table, 1), 1];
+    x0 := xs[size(xs, 1)];
     closed := true;
-    for k in 1:size(table, 1) loop
-      x0 := if closed and table[k, 2] <= 0 then table[k, 1] else x0;
-      closed := closed and table[k, 2] <= 0;
+    for k in 1:size(xs, 1) loop
+      x0 := if closed and ys[k] <= 0 then xs[k] else x0;
+      closed := closed and ys[k] <= 0;
     end for;
     annotation (Documentation(info="<html><p>Cracking pressure of a valve given as area-vs-pressure
 table: the abscissa of the last zero-area point before the area becomes positive

@@ -4,18 +4,20 @@ package ShockAbsorbers "Verification models of LandingGear.ShockAbsorbers (check
 
   model PrescribedMotion "Test driver: flange moved with a speed interpolated in a time table"
     extends LandingGear.Interfaces.Translational.PartialOneFlange;
-    parameter Real speedTable[:, 2] = [0, 0; 1, 0] "rows {time [s], speed [m/s]}";
+    parameter LandingGear.Units.Time times[:] = {0, 1} "time points of the speed table";
+    parameter LandingGear.Units.Velocity speeds[size(times, 1)] = {0, 0} "speeds at those times";
     parameter LandingGear.Units.Position s_start = 0 "initial position";
     LandingGear.Units.Position s(start=s_start, fixed=true) "flange position";
     LandingGear.Units.Velocity v "flange speed";
   equation
-    v = LandingGear.ShockAbsorbers.Utilities.interpolate(speedTable, time);
+    v = LandingGear.ShockAbsorbers.Utilities.interpolate(times, speeds, time);
     der(s) = v;
     flange.s = s;
     annotation (Icon(graphics={Rectangle(extent={{-80,30},{80,-30}}, lineColor={0,127,0}, fillColor={215,215,215},
         fillPattern=FillPattern.Solid), Text(extent={{-70,25},{70,-25}}, textString="v(t)"),
         Text(extent={{-150,90},{150,50}}, textString="%name", textColor={0,0,255})}),
-      Documentation(info="<html><p>Moves its flange with the speed <code>speedTable(time)</code>
+      experiment(StopTime=1, Interval=0.01),
+      Documentation(info="<html><p>Moves its flange with the speed <code>speeds(time)</code>
 (linear interpolation); position is a state starting at <code>s_start</code>.</p></html>"));
   end PrescribedMotion;
 
@@ -25,7 +27,7 @@ package ShockAbsorbers "Verification models of LandingGear.ShockAbsorbers (check
     LandingGear.ShockAbsorbers.OleoPneumaticStrut strut(pistonArea=5e-3, gasPressureExtended=30e5,
       gasVolumeExtended=2e-3, polytropicExponent=1.3, mainOrificeArea=1e-4, strokeMax=0.3)
       annotation (Placement(transformation(extent={{-10,-10},{10,10}}, rotation=90)));
-    PrescribedMotion drive(speedTable=[0, -0.1; 2, -0.1; 2.001, 0; 3, 0])
+    PrescribedMotion drive(times={0, 2, 2.001, 3}, speeds={-0.1, -0.1, 0, 0})
       annotation (Placement(transformation(extent={{-10,40},{10,60}}, rotation=-90)));
   equation
     connect(ground.flange, strut.flange_a) annotation (Line(points={{-40,-50},{0,-50},{0,-10}}, color={0,127,0}));
@@ -42,7 +44,7 @@ closed at 0.1 m/s to 0.2 m and held. Checked: <code>gasForce = A*(P0*(V0/(V0 - A
       gasVolumeExtended=20e-3, polytropicExponent=1.3, mainOrificeArea=2e-4, mainOrificeAreaExtension=1e-4,
       strokeMax=0.5)
       annotation (Placement(transformation(extent={{-10,-10},{10,10}}, rotation=90)));
-    PrescribedMotion drive(speedTable=[0, -2; 0.05, -2; 0.051, 1; 0.2, 1])
+    PrescribedMotion drive(times={0, 0.05, 0.051, 0.2}, speeds={-2, -2, 1, 1})
       annotation (Placement(transformation(extent={{-10,40},{10,60}}, rotation=-90)));
   equation
     connect(ground.flange, strut.flange_a) annotation (Line(points={{-40,-50},{0,-50},{0,-10}}, color={0,127,0}));
@@ -52,6 +54,24 @@ closed at 0.1 m/s to 0.2 m and held. Checked: <code>gasForce = A*(P0*(V0/(V0 - A
 1 cm<sup>2</sup>). Checked: <code>dampingForce = rho*A^3*v|v|/(2*Cd^2*Ao^2)</code> (seed 002 eq. 11)
 in both directions.</p></html>"));
   end OrificeDamping;
+
+  model MeteringPin "Constant closing speed with a metering pin: orifice area and damping force follow the stroke"
+    extends LandingGear.Icons.TestCase;
+    LandingGear.Airframe.Vertical.Ground ground annotation (Placement(transformation(extent={{-60,-60},{-40,-40}})));
+    LandingGear.ShockAbsorbers.OleoPneumaticStrut strut(pistonArea=5e-3, gasPressureExtended=30e5,
+      gasVolumeExtended=20e-3, polytropicExponent=1.3, useMeteringPin=true, meteringPinStrokes={0, 0.1},
+      meteringPinAreas={2e-4, 1e-4}, strokeMax=0.5)
+      annotation (Placement(transformation(extent={{-10,-10},{10,10}}, rotation=90)));
+    PrescribedMotion drive(times={0, 1}, speeds={-2, -2})
+      annotation (Placement(transformation(extent={{-10,40},{10,60}}, rotation=-90)));
+  equation
+    connect(ground.flange, strut.flange_a) annotation (Line(points={{-40,-50},{0,-50},{0,-10}}, color={0,127,0}));
+    connect(strut.flange_b, drive.flange) annotation (Line(points={{0,10},{0,40}}, color={0,127,0}));
+    annotation (experiment(StopTime=0.06, Interval=1e-4), Documentation(info="<html><p>Closing at
+2 m/s with a metering pin that reduces the orifice from 2 to 1 cm<sup>2</sup> over the first 0.1 m.
+Checked: at 0.05 m the area is 1.5 cm<sup>2</sup> and the damping force
+<code>rho*A^3*v^2/(2*Cd^2*Ao^2)</code> = 19.3 kN; beyond 0.1 m it is 43.4 kN.</p></html>"));
+  end MeteringPin;
 
   model StaticEquilibrium "Mass resting on the strut: equilibrium stroke vs the inverted gas law"
     extends LandingGear.Icons.TestCase;
@@ -78,7 +98,7 @@ released on the extended strut settles (heavily damped orifice). Checked: equili
     LandingGear.ShockAbsorbers.OleoPneumaticStrut strut(pistonArea=3e-3, gasPressureExtended=30e5,
       gasVolumeExtended=20e-3, mainOrificeArea=1e-4, useReliefValve=true, strokeMax=0.5)
       annotation (Placement(transformation(extent={{-10,-10},{10,10}}, rotation=90)));
-    PrescribedMotion drive(speedTable=[0, -5; 1, -5])
+    PrescribedMotion drive(times={0, 1}, speeds={-5, -5})
       annotation (Placement(transformation(extent={{-10,40},{10,60}}, rotation=-90)));
   equation
     connect(ground.flange, strut.flange_a) annotation (Line(points={{-40,-50},{0,-50},{0,-10}}, color={0,127,0}));
@@ -94,7 +114,7 @@ opens and the drop settles where <code>rho/2*(A*v/(Cd*(Ao + A_relief(dp))))^2 = 
     LandingGear.ShockAbsorbers.OleoPneumaticStrut strut(pistonArea=5e-3, gasPressureExtended=30e5,
       gasVolumeExtended=20e-3, mainOrificeArea=1e-4, useEmergencyValve=true, strokeMax=0.5)
       annotation (Placement(transformation(extent={{-10,-10},{10,10}}, rotation=90)));
-    PrescribedMotion drive(speedTable=[0, -4; 1, -4])
+    PrescribedMotion drive(times={0, 1}, speeds={-4, -4})
       annotation (Placement(transformation(extent={{-10,40},{10,60}}, rotation=-90)));
   equation
     connect(ground.flange, strut.flange_a) annotation (Line(points={{-40,-50},{0,-50},{0,-10}}, color={0,127,0}));
@@ -109,7 +129,7 @@ opens, and the flow splits so that <code>A*v = Q_main(P1 - P2) + Q_em(P1)</code>
     LandingGear.Airframe.Vertical.Ground ground annotation (Placement(transformation(extent={{-60,-60},{-40,-40}})));
     LandingGear.ShockAbsorbers.CrashTube tube(stiffness=5e7, crushForce=130e3)
       annotation (Placement(transformation(extent={{-10,-10},{10,10}}, rotation=90)));
-    PrescribedMotion drive(speedTable=[0, -1; 0.05, -1; 0.0501, 1; 0.08, 1; 0.0801, 0; 1, 0])
+    PrescribedMotion drive(times={0, 0.05, 0.0501, 0.08, 0.0801, 1}, speeds={-1, -1, 1, 1, 0, 0})
       annotation (Placement(transformation(extent={{-10,40},{10,60}}, rotation=-90)));
   equation
     connect(ground.flange, tube.flange_a) annotation (Line(points={{-40,-50},{0,-50},{0,-10}}, color={0,127,0}));
