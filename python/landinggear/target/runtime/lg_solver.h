@@ -87,7 +87,7 @@ typedef struct lg_solver_stats {
     long n_steps;      /* accepted steps */
     long n_rejected;   /* rejected step attempts (error test, rhs failure, singular W) */
     long n_rhs;        /* rhs evaluations (including the Jacobian's) */
-    long n_jac;        /* finite-difference Jacobians */
+    long n_jac;        /* Jacobian evaluations (difference quotients or callback) */
     long n_lu;         /* LU factorisations */
     long n_ind;        /* indicator evaluations */
     long n_roots;      /* LG_SOLVER_ROOT returns */
@@ -106,7 +106,8 @@ void lg_solver_set_max_step(lg_solver *s, double h);
 void lg_solver_set_initial_step(lg_solver *s, double h);
 /* Maximum number of step attempts per lg_solver_advance call (default 2e5). */
 void lg_solver_set_max_steps(lg_solver *s, long n);
-/* Per-state absolute tolerances (copied); overrides the scalar atol. */
+/* Per-state absolute tolerances (copied; entries <= 0 keep their value);
+ * overrides the scalar atol. */
 void lg_solver_set_atol_vector(lg_solver *s, const double *atol);
 /* Relative and scalar absolute tolerance. */
 void lg_solver_set_tolerances(lg_solver *s, double rtol, double atol);
