@@ -118,6 +118,11 @@ def test_transformer_gyrator_zero_junction_and_modulated_elements(sim):
     assert tr.final("mgy.f1") == pytest.approx(4.5)
     assert tr.final("mgy.e2") == pytest.approx(9.0)
     assert tr.final("rc.e") == pytest.approx(6.0)  # MSf 3 into R 2
+    # 1-junction orientation: two sources in series (s = +1, +1) drive R 3 (s = -1): e_R = 2 + 1
+    assert tr.final("rs.e") == pytest.approx(3.0)
+    assert tr.final("rs.f") == pytest.approx(1.0)
+    assert tr.final("seA.f") == pytest.approx(-1.0)  # the flow leaves both sources
+    assert tr.final("seB.f") == pytest.approx(-1.0)
 
 
 @pytest.mark.parametrize("model, params, needle", [

@@ -174,6 +174,10 @@ package BondGraph "Verification models of LandingGear.BondGraph against closed f
     LandingGear.BondGraph.MR mr2 annotation (Placement(transformation(extent={{10,-60},{30,-40}})));
     LandingGear.BondGraph.MSf msf annotation (Placement(transformation(extent={{-90,-90},{-70,-70}})));
     LandingGear.BondGraph.R rc(R=2) annotation (Placement(transformation(extent={{10,-90},{30,-70}})));
+    LandingGear.BondGraph.Se seA(e0=2) annotation (Placement(transformation(extent={{-90,-120},{-70,-100}})));
+    LandingGear.BondGraph.Se seB(e0=1) annotation (Placement(transformation(extent={{-90,-150},{-70,-130}})));
+    LandingGear.BondGraph.OneJunction series(n=3, s={1, 1, -1}) annotation (Placement(transformation(extent={{-30,-130},{-10,-110}})));
+    LandingGear.BondGraph.R rs(R=3) annotation (Placement(transformation(extent={{10,-130},{30,-110}})));
   equation
     connect(se1.port, f1.port_a) annotation (Line(points={{-80,80},{-50,80}}));
     connect(f1.port_b, tf.port_a) annotation (Line(points={{-50,80},{-20,80}}));
@@ -196,8 +200,11 @@ package BondGraph "Verification models of LandingGear.BondGraph against closed f
     connect(three.y, mr2.u) annotation (Line(points={{-110,-80},{20,-50}}));
     connect(three.y, msf.u) annotation (Line(points={{-110,-80},{-80,-80}}));
     connect(msf.port, rc.port) annotation (Line(points={{-80,-80},{20,-80}}));
+    connect(seA.port, series.ports[1]) annotation (Line(points={{-80,-110},{-20,-120}}));
+    connect(seB.port, series.ports[2]) annotation (Line(points={{-80,-140},{-20,-120}}));
+    connect(series.ports[3], rs.port) annotation (Line(points={{-20,-120},{20,-120}}));
     annotation (experiment(StopTime=1, Interval=0.01),
-      Documentation(info="<html><p>Static two-ports and junctions: Se 6 - TF(m = 2) - R 3 gives e2 = 3, f2 = 1, f1 = 0.5; Se 6 - GY(r = 2) - R 3 gives f2 = 3, e2 = 9, f1 = 4.5; Sf 3 into a 0-junction with R 1 and R 2 gives e = 2, flows 2 and 1. The modulated MSe, MTF, MGY, MR and MSf with the same constants give the same numbers.</p></html>"));
+      Documentation(info="<html><p>Static two-ports and junctions: Se 6 - TF(m = 2) - R 3 gives e2 = 3, f2 = 1, f1 = 0.5; Se 6 - GY(r = 2) - R 3 gives f2 = 3, e2 = 9, f1 = 4.5; Sf 3 into a 0-junction with R 1 and R 2 gives e = 2, flows 2 and 1. The modulated MSe, MTF, MGY, MR and MSf with the same constants give the same numbers. Two effort sources 2 and 1 with bonds into a 1-junction (s = {1, 1, -1}) drive R 3: e_R = 3, f = 1.</p></html>"));
   end TwoPortsAndJunctions;
 
   annotation (Documentation(info="<html><p>Verification models of LandingGear.BondGraph against closed forms and against the domain libraries</p></html>"));
