@@ -118,3 +118,10 @@ def test_cases_under_sanitizers(tmp_path):
                               "PATH": "/usr/bin:/bin"})
     assert res.returncode == 0, res.stdout[-2000:] + res.stderr[-3000:]
     assert res.stdout.count(" PASS ") == len(CASES)
+
+
+def test_threads(tmp_path):
+    """Instances running concurrently in POSIX threads give bit-identical results."""
+    exe = _build(tmp_path, "test_threads.c", ("-pthread", "-Wno-unused-function", "-D_POSIX_C_SOURCE=200809L"))
+    res = subprocess.run([str(exe)], capture_output=True, text=True, timeout=60)
+    assert res.returncode == 0 and "threads PASS" in res.stdout, res.stdout + res.stderr
