@@ -65,6 +65,17 @@ def test_drop_outputs_and_eq_5_7(drop):
     assert tr.final("strokeEstimate") > s_max
 
 
+def test_drop_lift_from_trajectory(drop):
+    """Seed 000 eq. 5.9-5.10: L proportional to alpha = alpha_A + vz/v; with alpha_A = vz0/(2 v) the lift is
+    the weight at touchdown and one third of it when the sink speed is zero (eq. 5.6)."""
+    tr = drop
+    W = 4000 * G
+    assert tr["airframe.lift"][0] == pytest.approx(W, rel=1e-6)
+    i = int(np.argmax(tr["airframe.sinkSpeed"] < 0))  # first time the sink speed changes sign
+    t0 = float(np.interp(0.0, [tr["airframe.sinkSpeed"][i], tr["airframe.sinkSpeed"][i - 1]], [tr.time[i], tr.time[i - 1]]))
+    assert tr.at("airframe.lift", t0) == pytest.approx(W / 3, rel=2e-3)
+
+
 def test_drop_sink_speed_trend(sim, drop):
     slow = sim("LandingGear.Examples.DropTest", params={"sinkSpeed": 2.0})
     assert slow.final("strokeMax") < drop.final("strokeMax")

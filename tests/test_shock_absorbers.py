@@ -67,6 +67,25 @@ def test_metering_pin(sim):
     assert fh(1.5e-4) == pytest.approx(19274, rel=1e-3)
 
 
+def test_recoil_chamber_and_friction(sim):
+    """Seed 002 eq. 11 second term: rho*A_hs^3*v|v|/(2*Cd^2*A_n^2), small area in extension; friction opposes v."""
+    tr = sim("LandingGear.Tests.ShockAbsorbers.RecoilChamber")
+    ahs = 2e-3
+
+    def fr(v, an):
+        return RHO * ahs**3 * v * abs(v) / (2 * CD**2 * an**2)
+
+    assert fr(-1.0, 4e-5) == pytest.approx(-4337, rel=1e-3)  # hand value
+    assert tr.at("strut.recoilForce", 0.015) == pytest.approx(fr(1.0, 1e-3), rel=0.01)
+    assert tr.at("strut.recoilForce", 0.06) == pytest.approx(fr(-1.0, 4e-5), rel=0.01)
+    assert tr.at("strut.frictionForceActual", 0.015) == pytest.approx(500.0, rel=1e-3)
+    assert tr.at("strut.frictionForceActual", 0.06) == pytest.approx(-500.0, rel=1e-3)
+    # total force = gas + damping (main + recoil) + friction
+    t = 0.06
+    total = tr.at("strut.gasForce", t) + tr.at("strut.dampingForce", t) + tr.at("strut.frictionForceActual", t)
+    assert tr.at("strut.force", t) == pytest.approx(total, rel=1e-6, abs=1.0)
+
+
 def test_static_equilibrium_stroke(sim):
     """5000 kg at rest: s = V0/A*(1 - (P0/P)^(1/n)) + V1*(P - P0)/(beta*A), P = M g/A + pAtm."""
     tr = sim("LandingGear.Tests.ShockAbsorbers.StaticEquilibrium")

@@ -73,6 +73,26 @@ Checked: at 0.05 m the area is 1.5 cm<sup>2</sup> and the damping force
 <code>rho*A^3*v^2/(2*Cd^2*Ao^2)</code> = 19.3 kN; beyond 0.1 m it is 43.4 kN.</p></html>"));
   end MeteringPin;
 
+  model RecoilChamber "Extension at 1 m/s with a recoil/snubber chamber and seal friction: both added to the main orifice"
+    extends LandingGear.Icons.TestCase;
+    LandingGear.Airframe.Vertical.Ground ground annotation (Placement(transformation(extent={{-60,-60},{-40,-40}})));
+    LandingGear.ShockAbsorbers.OleoPneumaticStrut strut(pistonArea=5e-3, gasPressureExtended=30e5,
+      gasVolumeExtended=20e-3, polytropicExponent=1.3, mainOrificeArea=2e-4, recoilArea=2e-3,
+      recoilOrificeAreaCompression=1e-3, recoilOrificeAreaExtension=4e-5, frictionForce=500,
+      lengthExtended=0.3, strokeMax=0.5)
+      annotation (Placement(transformation(extent={{-10,-10},{10,10}}, rotation=90)));
+    PrescribedMotion drive(s_start=0.1, times={0, 0.02, 0.021, 1}, speeds={-1, -1, 1, 1})
+      annotation (Placement(transformation(extent={{-10,40},{10,60}}, rotation=-90)));
+  equation
+    connect(ground.flange, strut.flange_a) annotation (Line(points={{-40,-50},{0,-50},{0,-10}}, color={0,127,0}));
+    connect(strut.flange_b, drive.flange) annotation (Line(points={{0,10},{0,40}}, color={0,127,0}));
+    annotation (experiment(StopTime=0.08, Interval=1e-4), Documentation(info="<html><p>Strut closed
+at 1 m/s for 20 ms, then opened at 1 m/s, with a recoil (snubber) chamber of 20 cm<sup>2</sup>
+(seed 003, seed 002 eq. 11 second term): closing through 10 cm<sup>2</sup> gives 6.9 N, extending
+through 0.4 cm<sup>2</sup> gives 4.34 kN on top of the main orifice; the bearing friction adds
+500 N against the motion.</p></html>"));
+  end RecoilChamber;
+
   model StaticEquilibrium "Mass resting on the strut: equilibrium stroke vs the inverted gas law"
     extends LandingGear.Icons.TestCase;
     LandingGear.Airframe.Vertical.Ground ground annotation (Placement(transformation(extent={{-60,-60},{-40,-40}})));
