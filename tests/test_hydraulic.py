@@ -61,7 +61,7 @@ def test_line_time_constant(sim):
     tr = sim(H + "LineFilling")
     r = 128 * RHO * NU * 5 / (math.pi * 0.002**4)
     c = math.pi * 0.002**2 / 4 * 5 / BETA
-    tau = r * c  # 1.5867 ms
+    tau = r / 2 * c  # T-line: only the inlet half of R fills C: 0.7933 ms
     for t in (0.5 * tau, tau, 2 * tau):
         expected = 1e5 + 1e7 * (1 - math.exp(-t / tau))
         assert tr.at("pressure.p", t) == pytest.approx(expected, rel=5e-3)
@@ -145,7 +145,8 @@ def test_line_inertance_ringing(sim):
     r = 128 * RHO * NU * 5 / (math.pi * 0.002**4)
     c = area * 5 / BETA
     i_ = RHO * 5 / area
-    wn, zeta = 1 / math.sqrt(i_ * c), r / 2 * math.sqrt(c / i_)  # 265.7 rad/s, 0.2108
+    # closed end: the inlet half (R/2, I/2) of the T-line drives C
+    wn, zeta = 1 / math.sqrt(i_ / 2 * c), r / 4 * math.sqrt(2 * c / i_)  # 375.7 rad/s, 0.1490
     p = tr["pressure.p"]
     k = int(np.argmax(p))
     assert (p[k] - 1e5) / 1e7 - 1 == pytest.approx(math.exp(-zeta * math.pi / math.sqrt(1 - zeta**2)), rel=2e-3)
@@ -157,3 +158,10 @@ def test_orifice_heat_port(sim):
     tr = sim(H + "OrificeHeating")
     q = 0.7e-6 * math.sqrt(2 * 1e7 / RHO)
     assert tr.final("body.T") - 293.15 == pytest.approx(1e7 * q * 1.0 / 1000, rel=1e-3)  # 1.0737 K
+
+
+def test_line_into_volume_conserves_oil(sim):
+    tr = sim(H + "LineIntoVolume")
+    assert tr.final("chamber.p") == pytest.approx(1.01e7, rel=1e-4)
+    stored = (math.pi * 0.002**2 / 4 * 2 + 1e-5) * 1e7 / BETA  # 1.0855e-7 m3
+    assert tr.final("V_in") == pytest.approx(stored, rel=1e-3)

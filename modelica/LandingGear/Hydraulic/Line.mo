@@ -7,6 +7,8 @@ model Line "Lumped hydraulic line: laminar resistance, inertance and compressibi
     annotation (Evaluate=true, choices(checkBox=true));
   parameter LandingGear.Units.AbsolutePressure p_start = 101325 "initial pressure";
   parameter LandingGear.Units.VolumeFlowRate q_start = 0 "initial flow (with inertance)";
+  parameter Boolean fixInitialPressure = true "= false if the line pressure is imposed from outside"
+    annotation (Evaluate=true, choices(checkBox=true));
   final parameter LandingGear.Units.Area A = 3.14159265358979*D^2/4 "flow section";
   final parameter LandingGear.Units.Volume V = A*L "oil volume of the line";
   final parameter LandingGear.Units.HydraulicResistance R = 128*oil.rho*oil.nu*L/(3.14159265358979*D^4)
@@ -14,36 +16,52 @@ model Line "Lumped hydraulic line: laminar resistance, inertance and compressibi
   final parameter LandingGear.Units.HydraulicInertance I = oil.rho*L/A "fluid inertance";
   LandingGear.Interfaces.Hydraulic.PortA port_a "inlet"
     annotation (Placement(transformation(extent={{-110,-10},{-90,10}})));
-  LandingGear.Interfaces.Hydraulic.PortB port_b "outlet (side of the lumped volume)"
+  LandingGear.Interfaces.Hydraulic.PortB port_b "outlet"
     annotation (Placement(transformation(extent={{90,-10},{110,10}})));
-  LandingGear.Units.VolumeFlowRate q "flow through the resistance, port_a to the volume";
-  LandingGear.Units.Pressure p "pressure of the lumped volume (= port_b.p)";
+  LandingGear.Units.VolumeFlowRate q_a "flow from port_a into the lumped volume";
+  LandingGear.Units.VolumeFlowRate q_b "flow from the lumped volume out of port_b";
+  LandingGear.Units.Pressure p "pressure of the lumped volume (middle of the line)";
 initial equation
   assert(L > 0, getInstanceName() + ": L must be > 0, got " + String(L));
   assert(D > 0, getInstanceName() + ": D must be > 0, got " + String(D));
-  p = p_start;
+  if fixInitialPressure then
+    p = p_start;
+  end if;
   if useInertance then
-    q = q_start;
+    q_a = q_start;
+  end if;
+  if useInertance then
+    q_b = q_start;
   end if;
 equation
-  port_a.q = q;
+  port_a.q = q_a;
+  port_b.q = -q_b;
   if useInertance then
-    I*der(q) = port_a.p - p - R*q;
+    I/2*der(q_a) = port_a.p - p - R/2*q_a;
   else
-    port_a.p - p = R*q;
+    port_a.p - p = R/2*q_a;
   end if;
-  V/oil.beta*der(p) = q + port_b.q;
-  port_b.p = p;
+  if useInertance then
+    I/2*der(q_b) = p - port_b.p - R/2*q_b;
+  else
+    p - port_b.p = R/2*q_b;
+  end if;
+  V/oil.beta*der(p) = q_a - q_b;
   annotation (
     Icon(coordinateSystem(preserveAspectRatio=true, extent={{-100,-100},{100,100}}), graphics={
       Rectangle(extent={{-90,15},{90,-15}}, lineColor={0,0,255}, fillColor={170,213,255}, fillPattern=FillPattern.HorizontalCylinder),
       Text(extent={{-150,70},{150,30}}, textString="%name", textColor={0,0,255}),
       Text(extent={{-150,-30},{150,-60}}, textString="L=%L")}),
     Documentation(info="<html><p>One lumped segment of a hydraulic line (seed: brake line between
-servo-valve and brake; an R-I-C bond-graph element chain):</p>
-<pre>  I*der(q) = port_a.p - p - R*q        (or R*q = port_a.p - p without inertance)
-  C*der(p) = q + port_b.q,   port_b.p = p
+servo-valve and brake), drawn as a T: half the resistance and inertance on each side of the
+lumped compressibility, so either port may face a pressure source, a valve or a volume:</p>
+<pre>  I/2*der(q_a) = port_a.p - p - R/2*q_a        (R/2*q_a = port_a.p - p without inertance)
+  I/2*der(q_b) = p - port_b.p - R/2*q_b
+  C*der(p) = q_a - q_b
   R = 128*rho*nu*L/(pi*D^4),  I = rho*L/A,  C = A*L/beta</pre>
-<p>Without inertance, a line fed by a pressure step and closed at port_b fills with the time
-constant <code>tau = R*C</code>. For long lines chain several segments.</p></html>"));
+<p>Fed by a pressure step and closed at port_b (no inertance) the line fills with the time
+constant <code>tau = R*C/2</code>; with inertance it rings at <code>w_n = 1/sqrt(I*C/2)</code>
+with damping <code>zeta = R/4*sqrt(2*C/I)</code>. A dead end or a flow source at a port with
+inertance, or two lines in series, constrain an inertance flow: the tool reduces the index
+(rumoca does); start such a line with <code>q_start = 0</code> or the imposed flow.</p></html>"));
 end Line;

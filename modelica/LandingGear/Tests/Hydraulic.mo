@@ -88,14 +88,15 @@ so about 9.58 cm3 of oil (9.58 s) must be pumped to reach 10 bar (0.6 s without 
     LandingGear.Hydraulic.Line line(L=5, D=0.002, useInertance=true, p_start=1e5)
       annotation (Placement(transformation(extent={{-20,-10},{0,10}})));
     LandingGear.Hydraulic.PressureSensor pressure
-      annotation (Placement(transformation(extent={{30,0},{50,20}})));
+      annotation (Placement(transformation(extent={{50,0},{70,20}})));
   equation
     connect(supply.port, line.port_a) annotation (Line(points={{-60,0},{-20,0}}, color={0,0,255}));
-    connect(line.port_b, pressure.port) annotation (Line(points={{0,0},{40,0}}, color={0,0,255}));
+    connect(line.port_b, pressure.port) annotation (Line(points={{0,0},{60,0}}, color={0,0,255}));
     annotation (experiment(StopTime=0.15, Interval=0.00002),
-      Documentation(info="<html><p>Same line as LineFilling with the inertance I = rho*L/A = 1.3528e9 kg/m4:
-I*C*p'' + R*C*p' + p = p_s, w_n = 1/sqrt(I*C) = 265.7 rad/s, zeta = R/2*sqrt(C/I) = 0.2108: overshoot
-exp(-zeta*pi/sqrt(1-zeta^2)) = 50.8 % at t_p = pi/(w_n*sqrt(1-zeta^2)) = 12.09 ms.</p></html>"));
+      Documentation(info="<html><p>Same line as LineFilling with the inertance I = rho*L/A = 1.3528e9 kg/m4,
+closed at port_b, so only the port_a half of the T-line carries flow:
+(I/2)*C*p'' + (R/2)*C*p' + p = p_s, w_n = 1/sqrt(I*C/2) = 375.7 rad/s, zeta = R/4*sqrt(2*C/I) = 0.1490:
+overshoot exp(-zeta*pi/sqrt(1-zeta^2)) = 62.3 % at t_p = pi/(w_n*sqrt(1-zeta^2)) = 8.456 ms.</p></html>"));
   end LineRinging;
 
   model OrificeHeating "Orifice losses heat a capacitor through the heat port"
@@ -153,7 +154,7 @@ dp*q = 1073.7 W; in 1 s a 1000 J/K body warms by 1.0737 K.</p></html>"));
 precharge pressure; 0.5 L of oil in 1 s halves the gas volume: p = 50 bar*2^1.4 = 131.95 bar.</p></html>"));
   end AccumulatorCharge;
 
-  model LineFilling "Line closed at its end filled from a pressure step: time constant R*C"
+  model LineFilling "Line closed at its end filled from a pressure step: time constant R*C/2"
     extends LandingGear.Icons.TestCase;
     LandingGear.Hydraulic.PressureSource supply(p=1.01e7)
       annotation (Placement(transformation(extent={{-80,-10},{-60,10}})));
@@ -166,8 +167,28 @@ precharge pressure; 0.5 L of oil in 1 s halves the gas volume: p = 50 bar*2^1.4 
     connect(line.port_b, pressure.port) annotation (Line(points={{0,0},{40,0}}, color={0,0,255}));
     annotation (experiment(StopTime=0.02, Interval=0.0001),
       Documentation(info="<html><p>L = 5 m, D = 2 mm: R = 128*rho*nu*L/(pi*D^4) = 1.5152e11 Pa.s/m3,
-C = pi*D^2/4*L/beta = 1.0472e-14 m3/Pa, tau = R*C = 1.5867 ms. Closed end: p(t) = 1e5 + 1e7*(1 - exp(-t/tau)).</p></html>"));
+C = pi*D^2/4*L/beta = 1.0472e-14 m3/Pa. Closed end: only the inlet half R/2 fills C, tau = R*C/2 = 0.7933 ms,
+p(t) = 1e5 + 1e7*(1 - exp(-t/tau)).</p></html>"));
   end LineFilling;
+
+  model LineIntoVolume "Line with inertance feeding a volume: oil conservation"
+    extends LandingGear.Icons.TestCase;
+    LandingGear.Hydraulic.PressureSource supply(p=1.01e7)
+      annotation (Placement(transformation(extent={{-80,-10},{-60,10}})));
+    LandingGear.Hydraulic.Line line(L=2, D=0.002, useInertance=true, p_start=1e5)
+      annotation (Placement(transformation(extent={{-20,-10},{0,10}})));
+    LandingGear.Hydraulic.Volume chamber(V=1e-5, p_start=1e5)
+      annotation (Placement(transformation(extent={{20,10},{40,30}})));
+    LandingGear.Units.Volume V_in(start=0, fixed=true) "oil volume that entered the line";
+  equation
+    der(V_in) = line.q_a;
+    connect(supply.port, line.port_a) annotation (Line(points={{-60,0},{-20,0}}, color={0,0,255}));
+    connect(line.port_b, chamber.port) annotation (Line(points={{0,0},{30,0},{30,10}}, color={0,0,255}));
+    annotation (experiment(StopTime=0.3, Interval=0.0001),
+      Documentation(info="<html><p>A line (L = 2 m, D = 2 mm, with inertance) fills a 10 cm3 chamber
+from 1 to 101 bar. At rest both are at the supply pressure and the oil that entered equals the
+compression of the line oil and the chamber oil: (A*L + V)*dp/beta = (6.2832e-6 + 1e-5)*1e7/1.5e9 = 1.0855e-7 m3.</p></html>"));
+  end LineIntoVolume;
 
   model ReliefHysteresis "Relief valve under a rising then falling pressure"
     extends LandingGear.Icons.TestCase;
