@@ -6,12 +6,12 @@ model LongitudinalAircraft "Aircraft as a point mass on the runway: lift, drag, 
   parameter LandingGear.Units.Mass M = 13500 "aircraft mass (> 0)";
   parameter LandingGear.Units.Velocity v_start = 61.7 "ground speed at t = 0 (touchdown)";
   parameter LandingGear.Units.Area S = 45 "wing reference area (> 0)";
-  parameter Real CL = 1.0 "lift coefficient in the landing configuration, on ground";
-  parameter Real CD = 0.1 "drag coefficient in the landing configuration, spoilers deployed (>= 0)";
+  parameter Real CL(unit="1") = 1.0 "lift coefficient in the landing configuration, on ground";
+  parameter Real CD(unit="1") = 0.1 "drag coefficient in the landing configuration, spoilers deployed (>= 0)";
   parameter LandingGear.Units.Density rho = 1.225 "air density (> 0)";
   parameter LandingGear.Units.DimensionlessRatio mainGearShare = 0.85 "share of the weight on the main gear (seed 001 eq. 3)";
   parameter LandingGear.Units.DimensionlessRatio liftRemaining = 0.2 "share of the lift left by the spoilers (seed 001: spoilers dump 80 %)";
-  parameter Real frictionFactor = 0.015 "constant friction force factor F_F = frictionFactor*M*g (seed 001 eq. 5: 0.1*0.15)";
+  parameter Real frictionFactor(unit="1") = 0.015 "constant friction force factor F_F = frictionFactor*M*g (seed 001 eq. 5: 0.1*0.15)";
   parameter Integer nWheels = 4 "number of main wheels sharing the normal force (>= 1)";
   parameter LandingGear.Units.Velocity vStop = 15/3.6 "stop condition: speed below which the landing run is over";
   parameter LandingGear.Units.Velocity v_eps = 0.1 "regularisation speed of the constant friction force (> 0)";

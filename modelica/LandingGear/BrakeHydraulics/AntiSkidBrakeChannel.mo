@@ -6,11 +6,11 @@ model AntiSkidBrakeChannel "One braked main wheel with its anti-skid loop: contr
   parameter Friction.RunwayCondition runway = Friction.RunwayCondition.dry "runway condition" annotation (Dialog(group="Tyre"));
   parameter LandingGear.Units.Length R = 0.3 "rolling radius" annotation (Dialog(group="Tyre"));
   parameter LandingGear.Units.Inertia J = 1.5 "wheel, tyre and rotor inertia" annotation (Dialog(group="Tyre"));
-  parameter Real muRoll = 0.02 "rolling friction factor" annotation (Dialog(group="Tyre"));
+  parameter Real muRoll(unit="1") = 0.02 "rolling friction factor" annotation (Dialog(group="Tyre"));
   // controller
   parameter LandingGear.Units.SlipRatio slipSetpoint = 0.14 "slip set point" annotation (Dialog(group="Anti-skid"));
   parameter LandingGear.Units.Time pilotDelay = 1 "control starts this long after touchdown" annotation (Dialog(group="Anti-skid"));
-  parameter Real kp = 10 "controller gain" annotation (Dialog(group="Anti-skid"));
+  parameter Real kp(unit="1") = 10 "controller gain" annotation (Dialog(group="Anti-skid"));
   parameter Boolean withI = false "integral action" annotation (Dialog(group="Anti-skid"));
   parameter LandingGear.Units.Time Ti = 1 "integral time" annotation (Dialog(group="Anti-skid"));
   parameter LandingGear.Units.Time Td = 0 "derivative time" annotation (Dialog(group="Anti-skid"));

@@ -6,7 +6,7 @@ model BondGraphBrakeChannel "One braked wheel with its anti-skid loop drawn as t
   parameter LandingGear.Units.Length R = 0.3 "rolling radius" annotation (Dialog(group="Tyre"));
   parameter LandingGear.Units.Inertia J = 1.2 "total inertia of wheel, tyre and rotor discs" annotation (Dialog(group="Tyre"));
   parameter LandingGear.Units.Inertia JDisc = 0.4 "rotor-disc share of J (disc inertia I)" annotation (Dialog(group="Tyre"));
-  parameter Real muRoll = 0.02 "rolling friction factor (R5)" annotation (Dialog(group="Tyre"));
+  parameter Real muRoll(unit="1") = 0.02 "rolling friction factor (R5)" annotation (Dialog(group="Tyre"));
   parameter LandingGear.Units.RotationalSpringConstant kLink = 5e5 "disc-tyre link stiffness (C k_rel)" annotation (Dialog(group="Tyre"));
   parameter LandingGear.Units.RotationalDampingConstant dLink = 200 "disc-tyre link damping" annotation (Dialog(group="Tyre"));
   parameter LandingGear.Units.Torque TCoulomb = 1 "bearing Coulomb friction (Stribeck MR)" annotation (Dialog(group="Tyre"));
@@ -15,7 +15,7 @@ model BondGraphBrakeChannel "One braked wheel with its anti-skid loop drawn as t
   parameter LandingGear.Units.AngularVelocity w_eps = 0.05 "regularisation speed of the Coulomb torques" annotation (Dialog(group="Tyre"));
   parameter LandingGear.Units.SlipRatio slipSetpoint = 0.14 "slip set point" annotation (Dialog(group="Anti-skid"));
   parameter LandingGear.Units.Time pilotDelay = 1 "control starts this long after touchdown" annotation (Dialog(group="Anti-skid"));
-  parameter Real kp = 10 "controller gain" annotation (Dialog(group="Anti-skid"));
+  parameter Real kp(unit="1") = 10 "controller gain" annotation (Dialog(group="Anti-skid"));
   parameter Boolean withI = false "integral action" annotation (Dialog(group="Anti-skid"));
   parameter LandingGear.Units.Time Ti = 1 "integral time" annotation (Dialog(group="Anti-skid"));
   parameter LandingGear.Units.Time Td = 0 "derivative time" annotation (Dialog(group="Anti-skid"));
@@ -23,7 +23,7 @@ model BondGraphBrakeChannel "One braked wheel with its anti-skid loop drawn as t
   parameter LandingGear.Units.DampingRatio zeta = 0.7 "spool damping ratio" annotation (Dialog(group="Servo valve"));
   parameter LandingGear.Units.VolumeFlowRate qNom = 1.2/60000 "rated flow per land at dpNom" annotation (Dialog(group="Servo valve"));
   parameter LandingGear.Units.PressureDifference dpNom = 7e6 "rated pressure drop" annotation (Dialog(group="Servo valve"));
-  parameter Real xLeak = 0.005 "underlap of each land" annotation (Dialog(group="Servo valve"));
+  parameter Real xLeak(unit="1") = 0.005 "underlap of each land" annotation (Dialog(group="Servo valve"));
   parameter LandingGear.Units.HydraulicResistance RLine = 2e10 "actuator line resistance R8" annotation (Dialog(group="Servo valve"));
   parameter LandingGear.Units.Volume VLine = 5e-5 "actuator line volume (C6)" annotation (Dialog(group="Servo valve"));
   parameter LandingGear.Units.BulkModulus beta = 1.2e9 "effective bulk modulus" annotation (Dialog(group="Servo valve"));

@@ -2,10 +2,10 @@ within LandingGear.BrakeHydraulics;
 model BrakeServoValve "3-way pressure-control servo valve with second-order spool dynamics (seed 001 §4, seed 002 eq. 19)"
   parameter LandingGear.Units.AngularFrequency wn = 2*3.14159265358979*50 "spool natural frequency (> 0)";
   parameter LandingGear.Units.DampingRatio zeta = 0.7 "spool damping ratio (> 0)";
-  parameter Real Ks = 1 "static gain from command to spool position (seed 002 eq. 19 K_s)";
+  parameter Real Ks(unit="1") = 1 "static gain from command to spool position (seed 002 eq. 19 K_s)";
   parameter LandingGear.Units.VolumeFlowRate qNom = 10/60000 "flow of a fully open land at dpNom (> 0)";
   parameter LandingGear.Units.PressureDifference dpNom = 7e6 "pressure drop at which qNom is rated (> 0)";
-  parameter Real xLeak = 0.005 "underlap/leakage opening of each land, fraction of full opening (>= 0)";
+  parameter Real xLeak(unit="1") = 0.005 "underlap/leakage opening of each land, fraction of full opening (>= 0)";
   parameter LandingGear.Units.PressureDifference dpTurb = 1e5 "laminar-turbulent transition pressure drop (> 0)";
   LandingGear.Interfaces.Hydraulic.PortA port_P "supply port (pressure line)"
     annotation (Placement(transformation(extent={{-70,-110},{-50,-90}})));
@@ -22,8 +22,6 @@ model BrakeServoValve "3-way pressure-control servo valve with second-order spoo
   Real xs "spool position limited to the stroke -1..1";
   LandingGear.Units.VolumeFlowRate qPA "flow supply -> control port";
   LandingGear.Units.VolumeFlowRate qAT "flow control port -> return";
-protected
-  parameter Real k = qNom/sqrt(dpNom) "flow gain of a fully open land";
 initial equation
   assert(wn > 0, getInstanceName() + ": wn must be > 0, got " + String(wn));
   assert(zeta > 0, getInstanceName() + ": zeta must be > 0, got " + String(zeta));
@@ -36,8 +34,8 @@ equation
   der(vx) = wn*wn*(Ks*u - x) - 2*zeta*wn*vx;
   xs = noEvent(min(max(x, -1), 1));
   spool = xs;
-  qPA = regularisedOrificeFlow(port_P.p - port_A.p, k*(noEvent(max(xs, 0)) + xLeak), dpTurb);
-  qAT = regularisedOrificeFlow(port_A.p - port_T.p, k*(noEvent(max(-xs, 0)) + xLeak), dpTurb);
+  qPA = regularisedOrificeFlow(port_P.p - port_A.p, qNom/sqrt(dpNom)*(noEvent(max(xs, 0)) + xLeak), dpTurb);
+  qAT = regularisedOrificeFlow(port_A.p - port_T.p, qNom/sqrt(dpNom)*(noEvent(max(-xs, 0)) + xLeak), dpTurb);
   port_P.q = qPA;
   port_T.q = -qAT;
   port_A.q = qAT - qPA;

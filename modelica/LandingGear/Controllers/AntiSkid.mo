@@ -7,19 +7,19 @@ package AntiSkid "Slip-ratio anti-skid controllers (seed 001, seed 000 fig. 5.21
     parameter LandingGear.Units.SlipRatio slipSetpoint = 0.14 "slip-ratio set point (0 < . < 1)";
     parameter LandingGear.Units.Time tTouchdown = 0 "time of touchdown";
     parameter LandingGear.Units.Time pilotDelay = 1 "pilot reaction time: control starts pilotDelay after touchdown (>= 0)";
-    parameter Real kp = 10 "proportional gain: valve command per unit slip error (> 0)";
+    parameter Real kp(unit="1") = 10 "proportional gain: valve command per unit slip error (> 0)";
     parameter Boolean withI = false "= true: integral action" annotation (Evaluate=true, choices(checkBox=true));
     parameter LandingGear.Units.Time Ti = 1 "integral time (withI)" annotation (Dialog(enable=withI));
     parameter LandingGear.Units.Time Td = 0 "derivative time (0: no derivative action)";
-    parameter Real uOff = -1 "valve command before the control starts (-1: brakes vented to return)";
-    parameter Real uMax = 1 "command limit (servo-valve full opening)";
+    parameter Real uOff(unit="1") = -1 "valve command before the control starts (-1: brakes vented to return)";
+    parameter Real uMax(unit="1") = 1 "command limit (servo-valve full opening)";
     LandingGear.Interfaces.Signals.RealInput slip "measured slip ratio of the wheel"
       annotation (Placement(transformation(extent={{-140,-20},{-100,20}})));
     LandingGear.Interfaces.Signals.RealOutput y "servo-valve command, -uMax .. uMax"
       annotation (Placement(transformation(extent={{100,-10},{120,10}})));
     LandingGear.Interfaces.Signals.BooleanOutput active "true while the anti-skid control acts"
       annotation (Placement(transformation(extent={{100,-70},{120,-50}})));
-    parameter Real Nd = 10 "derivative filter: time constant Td/Nd (> 0)";
+    parameter Real Nd(unit="1") = 10 "derivative filter: time constant Td/Nd (> 0)";
     LandingGear.Units.SlipRatio slipError "slipSetpoint - slip while active, else 0";
     Real I(start=0, fixed=true) "integral part (slip units)";
     Real D "derivative part (slip units)";

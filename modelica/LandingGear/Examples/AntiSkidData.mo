@@ -3,15 +3,15 @@ record AntiSkidData "Open parameters of the seed-001 business-jet anti-skid land
   extends LandingGear.Icons.Record;
   // airframe
   parameter LandingGear.Units.Area wingArea = 45 "wing reference area (Embraer Legacy 500 class: about 45 m2)";
-  parameter Real CL = 1.3 "lift coefficient on ground, landing flaps, before the 80 % spoiler dump (chosen in 1.0-1.4 with the dry case in view)";
-  parameter Real CD = 0.10 "drag coefficient on ground, flaps and spoilers deployed";
+  parameter Real CL(unit="1") = 1.3 "lift coefficient on ground, landing flaps, before the 80 % spoiler dump (chosen in 1.0-1.4 with the dry case in view)";
+  parameter Real CD(unit="1") = 0.10 "drag coefficient on ground, flaps and spoilers deployed";
   parameter LandingGear.Units.Density rho = 1.225 "air density (ISA sea level)";
   // tyre and wheel
   parameter LandingGear.Units.Length R = 0.30 "rolling radius (22 in class main tyre, 0.56-0.60 m diameter)";
   parameter LandingGear.Units.Inertia J = 1.2 "polar inertia of wheel, tyre and rotors";
-  parameter Real muRoll = 0.02 "rolling friction factor (seed 000 eq. 5.13)";
+  parameter Real muRoll(unit="1") = 0.02 "rolling friction factor (seed 000 eq. 5.13)";
   // anti-skid and servo valve
-  parameter Real kp = 10 "slip controller gain (valve command per unit slip error)";
+  parameter Real kp(unit="1") = 10 "slip controller gain (valve command per unit slip error)";
   parameter Boolean withI = false "integral action of the slip controller";
   parameter LandingGear.Units.Time Ti = 1 "integral time (withI)";
   parameter LandingGear.Units.Time Td = 0 "derivative time";

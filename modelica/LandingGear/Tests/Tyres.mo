@@ -5,7 +5,7 @@ package Tyres "Verification models of LandingGear.Tyres (friction laws, wheel co
   model FrictionLaws "Burckhardt and magic-formula friction at a given slip, peak slip"
     extends LandingGear.Icons.TestCase;
     import LandingGear.Tyres.Friction;
-    parameter Real slipTest = 0.14 "slip at which the laws are evaluated";
+    parameter Real slipTest(unit="1") = 0.14 "slip at which the laws are evaluated";
     parameter Friction.RunwayCondition runway = Friction.RunwayCondition.dry "runway";
     Real muBurckhardt "Burckhardt mu(slipTest) with the runway constants";
     Real muBurckhardtNegative "Burckhardt mu(-slipTest) (odd extension)";

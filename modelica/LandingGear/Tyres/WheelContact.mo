@@ -3,10 +3,10 @@ model WheelContact "Braked wheel on the runway: wheel inertia, slip, friction la
   import LandingGear.Tyres.Friction;
   parameter Friction.FrictionLaw law = Friction.FrictionLaw.burckhardt "tyre-runway friction law";
   parameter Friction.RunwayCondition runway = Friction.RunwayCondition.dry "runway condition";
-  parameter Real frictionScale = 1 "multiplier on the friction coefficient (> 0)";
+  parameter Real frictionScale(unit="1") = 1 "multiplier on the friction coefficient (> 0)";
   parameter LandingGear.Units.Length R = 0.3 "rolling radius R_R (> 0)";
   parameter LandingGear.Units.Inertia J = 1.5 "polar inertia of wheel, tyre and rotor discs (> 0)";
-  parameter Real muRoll = 0.02 "rolling friction factor mu_R (seed 000 eq. 5.13), >= 0";
+  parameter Real muRoll(unit="1") = 0.02 "rolling friction factor mu_R (seed 000 eq. 5.13), >= 0";
   parameter LandingGear.Units.Velocity v_eps = 1 "speed below which the slip denominator is held (> 0)";
   parameter LandingGear.Units.AngularVelocity w_eps = 0.1 "angular speed regularising the rolling-resistance moment (> 0)";
   parameter LandingGear.Units.AngularVelocity w_start = 0 "wheel speed at t = 0 (0: spin-up at touchdown)";
