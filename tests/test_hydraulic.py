@@ -165,3 +165,12 @@ def test_line_into_volume_conserves_oil(sim):
     assert tr.final("chamber.p") == pytest.approx(1.01e7, rel=1e-4)
     stored = (math.pi * 0.002**2 / 4 * 2 + 1e-5) * 1e7 / BETA  # 1.0855e-7 m3
     assert tr.final("V_in") == pytest.approx(stored, rel=1e-3)
+
+
+def test_servo_valve_drives_actuator_apply_and_release(sim):
+    tr = sim(H + "ServoActuator")
+    applied = (3e6 * 1e-3 - 500 - 1e4 * 0.005) / (1 + 1e4 / 1e7)  # 2447.55 N
+    assert tr.at("forceSensor.f", 0.19) == pytest.approx(applied, rel=2e-3)
+    assert tr.at("actuator.p", 0.19) == pytest.approx(101325 + 3e6, rel=1e-3)
+    assert tr.final("forceSensor.f") == pytest.approx(0.0, abs=1e-6)
+    assert tr.final("actuator.x") == pytest.approx(-500 / 1e8, abs=2e-6)  # back on its stop

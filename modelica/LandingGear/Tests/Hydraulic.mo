@@ -246,6 +246,37 @@ overshoot exp(-zeta*pi/sqrt(1-zeta^2)) = 37.23 % (peak x = 0.6862) at t_p = pi/(
 10.48 ms after the step. Then P->A at 100 bar through 0.5*A_max: q = 0.7*1e-6*sqrt(2*1e7/850) = 1.0738e-4 m3/s.</p></html>"));
   end ServoValveStep;
 
+  model ServoActuator "Servo valve driving a single-acting actuator against a wall: apply and release"
+    extends LandingGear.Icons.TestCase;
+    LandingGear.Hydraulic.PressureSource supply(p=101325 + 3e6)
+      annotation (Placement(transformation(extent={{-90,-50},{-70,-30}})));
+    LandingGear.Hydraulic.Tank tank
+      annotation (Placement(transformation(extent={{-10,-70},{10,-50}})));
+    LandingGear.Hydraulic.ServoValve3Way valve(A_max=2e-6, f_n=80, zeta=0.7)
+      annotation (Placement(transformation(extent={{-50,-10},{-30,10}})));
+    LandingGear.Hydraulic.Line line(L=1, D=0.004, useInertance=true)
+      annotation (Placement(transformation(extent={{-30,30},{-10,50}})));
+    LandingGear.Hydraulic.SingleActingActuator actuator(A_p=1e-3, F_preload=500, k_spring=1e4, gap=0.005)
+      annotation (Placement(transformation(extent={{10,30},{30,50}})));
+    LandingGear.Mechanical.Translational.ForceSensor forceSensor
+      annotation (Placement(transformation(extent={{40,30},{60,50}})));
+    LandingGear.Mechanical.Translational.Fixed wall
+      annotation (Placement(transformation(extent={{70,30},{90,50}})));
+  equation
+    valve.u = if time < 0.2 then 1 else -1;
+    connect(supply.port, valve.port_P) annotation (Line(points={{-70,-40},{-46,-40},{-46,-10}}, color={0,0,255}));
+    connect(valve.port_T, tank.port) annotation (Line(points={{-34,-10},{-34,-40},{0,-40},{0,-50}}, color={0,0,255}));
+    connect(valve.port_A, line.port_a) annotation (Line(points={{-40,10},{-40,40},{-30,40}}, color={0,0,255}));
+    connect(line.port_b, actuator.port) annotation (Line(points={{-10,40},{0,40},{0,24},{12,24},{12,30}}, color={0,0,255}));
+    connect(actuator.flange, forceSensor.flange_a) annotation (Line(points={{30,40},{40,40}}, color={0,127,0}));
+    connect(forceSensor.flange_b, wall.flange) annotation (Line(points={{60,40},{80,40}}, color={0,127,0}));
+    annotation (experiment(StopTime=0.4, Interval=0.001),
+      Documentation(info="<html><p>Command +1 (P to A) for 0.2 s: the chamber reaches the supply
+pressure (30 bar above ambient) and the piston presses the wall with
+(3e6*1e-3 - 500 - 1e4*0.005)/(1 + 1e4/1e7) = 2447.55 N. Command -1 (A to T): the chamber vents to
+the tank, the return spring pulls the piston back to x = 0 and the force vanishes.</p></html>"));
+  end ServoActuator;
+
   model ActuatorStatic "Single-acting actuator: preload, gap, and force on a fixed load"
     extends LandingGear.Icons.TestCase;
     parameter LandingGear.Units.PressureDifference dp = 1e6 "chamber pressure above ambient";
