@@ -165,3 +165,12 @@ def test_friction_rigidly_coupled_stick_slip(sim):
     # while sliding forward J_total*a = tau - 3
     i = int(np.argmax(w))
     assert tr["bearing.a"][i] == pytest.approx(0.0, abs=1e-3 * 20)
+
+
+def test_friction_stops_sliding_mass_and_heats(sim):
+    tr = sim(T + "FrictionHeating")
+    t_stop = tr.time[int(np.argmax(tr["body.stuck"] > 0.5))]
+    assert t_stop == pytest.approx(2 * 3 / 10, abs=2e-3)              # m*v0/F = 0.6 s
+    assert tr.final("body.s") == pytest.approx(2 * 3**2 / (2 * 10), rel=1e-4)  # 0.9 m
+    assert abs(tr.final("body.v")) < 1e-9                               # stays stuck
+    assert tr.final("pad.T") - 293.15 == pytest.approx(0.5 * 2 * 3**2 / 9, rel=1e-4)  # 1 K

@@ -71,6 +71,21 @@ F_static = 10 N: the body breaks away when the force reaches 10 N, slides, stick
 speed returns to zero, and repeats; the friction force never exceeds F_static while stuck.</p></html>"));
   end FrictionStickSlip;
 
+  model FrictionHeating "Sliding mass stopped by Coulomb friction heats a body through the heat port"
+    extends LandingGear.Icons.TestCase;
+    LandingGear.Mechanical.Translational.MassWithFriction body(m=2, F_coulomb=10, F_static=12,
+      useHeatPort=true, s(start=0, fixed=true), v(start=3, fixed=true))
+      annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
+    LandingGear.Thermal.HeatCapacitor pad(C=9, T_start=293.15)
+      annotation (Placement(transformation(extent={{-10,-50},{10,-30}})));
+  equation
+    connect(body.heatPort, pad.port) annotation (Line(points={{0,-10},{0,-30}}, color={191,0,0}));
+    annotation (experiment(StopTime=1, Interval=0.001),
+      Documentation(info="<html><p>2 kg sliding at 3 m/s against 10 N of Coulomb friction stops after
+m*v0/F = 0.6 s and m*v0^2/(2*F) = 0.9 m, and stays stuck. All its kinetic energy, 9 J, goes
+through the heat port into a 9 J/K body: +1 K.</p></html>"));
+  end FrictionHeating;
+
   model Gap "Mass resting on an elasto-gap contact under its weight"
     extends LandingGear.Icons.TestCase;
     LandingGear.Mechanical.Translational.Fixed ground
