@@ -1,5 +1,21 @@
 within LandingGear;
 package BrakeHydraulics "Brake hydraulic systems: supply, servo valve, lines, brake actuator"
   extends LandingGear.Icons.Package;
-  annotation (Documentation(info="<html><p>Brake hydraulic systems: supply, servo valve, lines, brake actuator.</p></html>"));
+  annotation (Documentation(info="<html>
+<p>Brake hydraulics of seed 001 &sect;2 and &sect;4 and seed 002 eq. 19-22 (3000 psi supply and return
+come from <code>Hydraulic.PressureSource</code> and <code>Hydraulic.Tank</code>):</p>
+<ul>
+<li><a href=\"modelica://LandingGear.BrakeHydraulics.BrakeServoValve\">BrakeServoValve</a>: 3-way
+pressure servo valve with second-order spool dynamics;</li>
+<li><a href=\"modelica://LandingGear.BrakeHydraulics.BrakeLine\">BrakeLine</a>: line loss and
+compressibility (first-order lag of seed 002 eq. 20);</li>
+<li><a href=\"modelica://LandingGear.BrakeHydraulics.BrakeActuator\">BrakeActuator</a>: pistons with
+return spring, 1 mm running clearance and disc-stack contact;</li>
+<li><a href=\"modelica://LandingGear.BrakeHydraulics.AntiSkidBrakeChannel\">AntiSkidBrakeChannel</a>:
+one braked wheel with its anti-skid loop (controller, valve, line, actuator, brake, heat sink,
+tyre), and its bond-graph drawing
+<a href=\"modelica://LandingGear.BrakeHydraulics.BondGraphBrakeChannel\">BondGraphBrakeChannel</a>
+with the valve land element <a href=\"modelica://LandingGear.BrakeHydraulics.BondGraphOrifice\">BondGraphOrifice</a>.</li>
+</ul>
+</html>"));
 end BrakeHydraulics;

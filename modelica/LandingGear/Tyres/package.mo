@@ -1,5 +1,18 @@
 within LandingGear;
 package Tyres "Tyre vertical models, rolling resistance and tyre-runway friction"
   extends LandingGear.Icons.Package;
-  annotation (Documentation(info="<html><p>Tyre vertical models, rolling resistance and tyre-runway friction.</p></html>"));
+  annotation (Documentation(info="<html>
+<p>Tyre models of the library:</p>
+<ul>
+<li><a href=\"modelica://LandingGear.Tyres.Friction\">Friction</a>: the runway-condition enumeration
+(dry, wet, snow, ice, icy), the Burckhardt law with its published constants (seed 001 eq. 2) and the
+magic formula with the constants of seed 002 eq. 5a-5c;</li>
+<li><a href=\"modelica://LandingGear.Tyres.WheelContact\">WheelContact</a>: braked wheel on the runway
+(wheel inertia, slip ratio regularised at low speed, friction law, rolling resistance of seed 000
+eq. 5.13-5.14, spin-up at touchdown);</li>
+<li><a href=\"modelica://LandingGear.Tyres.BondGraphTyreContact\">BondGraphTyreContact</a>: the same
+friction as a bond-graph resistance (seed 001 &sect;4);</li>
+<li><code>Vertical</code>: vertical tyre force from deflection.</li>
+</ul>
+</html>"));
 end Tyres;
