@@ -704,8 +704,12 @@ static int rodas_step(lg_solver *s, double t_stop, long *attempts) {
                 }
                 hnew = h / fac;
                 if (rejected && hnew > h) hnew = h;
-                /* a step clipped to t_stop keeps the step size it would have had */
-                if (clipped && !rejected && hnew < hwant) hnew = hwant;
+                /* a step clipped to t_stop keeps the step size it would have
+                 * had, as far as its error allows (without the growth limit) */
+                if (clipped && !rejected && hnew < hwant) {
+                    double hok = err > 0.0 ? SAFE * h * pow(err, -0.25) : hwant;
+                    hnew = dmax(hnew, dmin(hwant, hok));
+                }
                 if (s->hmax > 0.0) hnew = dmin(hnew, s->hmax);
                 s->first_step = 0;
                 s->h_acc_old = h;
