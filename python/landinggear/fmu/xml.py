@@ -125,7 +125,8 @@ def model_description(info, guid: str, experiment: dict | None = None, descripti
             L.append(f'      <Unknown index="{index[vr]}"/>')
         L.append("    </Derivatives>")
     init_unknowns = [v for v in info.variables
-                     if (v.causality in ("output", "calculatedParameter"))
+                     if (v.causality == "output" and v.initial in ("approx", "calculated"))
+                     or v.causality == "calculatedParameter"
                      or (v.derivative_of is not None)
                      or (v.kind == "Y" and v.index < info.nx and v.initial in ("approx", "calculated"))]
     if init_unknowns:

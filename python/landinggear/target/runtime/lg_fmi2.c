@@ -289,6 +289,8 @@ static void refresh_relations(inst_t *c, int mode)
         } else if (mode == 3) {
             c->P[m] = plain;
         }
+        if (c->logging)
+            logmsg(c, fmi2OK, "logEvents", "relation %d in band at t=%.12g: z=%g zlast=%g mode %d -> %g", i, c->t, z, c->zlast[i], mode, c->P[m]);
     }
 }
 
@@ -953,9 +955,19 @@ fmi2Status fmi2DoStep(fmi2Component comp, fmi2Real currentCommunicationPoint, fm
         if (rc == LG_SOLVER_OK && !time_ev) break;
         if (rc == LG_SOLVER_OK && time_ev) c->t = target;
         if (rc == LG_SOLVER_ROOT && dirs) {
-            int j;
-            for (j = 0; j < M->nz; j++)
+            int j, real = 0;
+            M->roots(c->t, c->Y, c->P, c->z);
+            for (j = 0; j < M->nz; j++) {
+                /* an indicator that only moves inside the band around zero (e.g. from -1e-13
+                 * to 0 right after the event that put it there) has not crossed */
+                if (dirs[j] && fabs(c->z[j]) <= zeps(c, j) && fabs(c->zlast[j]) <= zeps(c, j)) dirs[j] = 0;
                 c->zcross[j] = dirs[j]; /* +1: - to +, -1: + to - */
+                if (dirs[j]) real = 1;
+            }
+            if (!real && !time_ev) {
+                if (c->t >= tend - tol) break;
+                continue;
+            }
         }
         if (event_iteration(c, &xch)) { xfree(c, dirs); return fail(c); }
         if (++nev > 100000) {

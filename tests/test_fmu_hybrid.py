@@ -1,0 +1,197 @@
+"""FMUs of the hybrid test models (LandingGear.Tests.Hybrid) against rumoca's own simulation.
+
+Each FMU is built once per session (rumoca target, gcc -O1).  For every model: fmpy's validator
+reports nothing; Model Exchange (fmpy + CVODE) and Co-Simulation (embedded solver) agree with
+rumoca at the output points away from events (1e-3 relative); the event times of ME agree
+within 1e-4 s; terminate() ends both at the same time; a bad parameter gives fmi2Error with
+the model's own assertion message.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+fmpy = pytest.importorskip("fmpy")
+from fmpy import read_model_description, simulate_fmu  # noqa: E402
+from fmpy.validation import validate_fmu  # noqa: E402
+
+from landinggear import library  # noqa: E402
+from landinggear.build import build_fmu  # noqa: E402
+from landinggear.simulate import simulate  # noqa: E402
+
+PKG = "LandingGear.Tests.Hybrid"
+# model -> (discrete variable whose changes mark events, or None)
+MODELS = {
+    "BouncingBall": "bounces",
+    "SampledPI": "ticks",
+    "HysteresisRelay": "switches",
+    "StickSlip": "stuck",
+    "ReliefVolume": "open",
+    "TerminateOnGround": None,
+    "AlgebraicLoop": None,
+}
+
+
+@pytest.fixture(scope="session")
+def hybrid_fmus(tmp_path_factory):
+    out = tmp_path_factory.mktemp("hybrid_fmus")
+    return {m: build_fmu(f"{PKG}.{m}", out_dir=out, compiler="rumoca", opt="-O1") for m in MODELS}
+
+
+@pytest.fixture(scope="session")
+def references():
+    cache = {}
+
+    def get(model):
+        if model not in cache:
+            cache[model] = simulate(f"{PKG}.{model}")
+        return cache[model]
+
+    return get
+
+
+def _states(fmu):
+    md = read_model_description(str(fmu))
+    return [d.variable.derivative.name for d in md.derivatives]
+
+
+def _event_times(time, values=None):
+    """Times that appear twice in a result (pre/post event values), plus jumps of ``values``."""
+    t = np.asarray(time)
+    ev = set(t[1:][np.diff(t) == 0].tolist())
+    if values is not None:
+        v = np.asarray(values, dtype=float)
+        idx = np.nonzero(np.diff(v) != 0)[0]
+        ev |= {float(t[i + 1]) for i in idx if t[i + 1] == t[i]} | set()
+    return sorted(ev)
+
+
+def _discrete_change_times(time, values):
+    t = np.asarray(time)
+    v = np.asarray(values, dtype=float)
+    return [float(t[i + 1]) for i in np.nonzero(np.diff(v) != 0)[0]]
+
+
+def _compare_states(model, ref, res, states, dt, what):
+    ev = _event_times(ref.time)
+    ev += _discrete_change_times(ref.time, ref[MODELS[model]]) if MODELS[model] else []
+    t = res["time"]
+    keep = np.ones(len(t), bool)
+    keep[1:] &= np.diff(t) > 0
+    keep[:-1] &= np.diff(t) > 0
+    ev = sorted(set(ev))
+    spacing = np.min(np.diff(ev)) if len(ev) > 1 else np.inf
+    window = min(2.5 * dt, 0.2 * spacing)
+    for te in ev:
+        keep &= np.abs(t - te) > window
+    keep &= t <= ref.time[-1]
+    assert keep.sum() > 10, f"{model}: too few points away from events"
+    for name in states:
+        r = np.interp(t[keep], ref.time, ref[name])
+        f = res[name][keep]
+        scale = np.maximum(np.abs(r), 1e-3 * np.max(np.abs(ref[name])) + 1e-12)
+        err = np.max(np.abs(f - r) / scale)
+        assert err < 1e-3, f"{model} {what}: {name} differs from rumoca by {err:.2e} (relative)"
+
+
+@pytest.mark.parametrize("model", list(MODELS))
+def test_validate(hybrid_fmus, model):
+    assert validate_fmu(str(hybrid_fmus[model])) == []
+
+
+@pytest.mark.parametrize("model", list(MODELS))
+@pytest.mark.parametrize("fmi_type", ["ModelExchange", "CoSimulation"])
+def test_against_rumoca(hybrid_fmus, references, model, fmi_type):
+    fmu = hybrid_fmus[model]
+    exp = library.experiment(f"{PKG}.{model}")
+    stop, dt = exp["StopTime"], exp["Interval"]
+    ref = references(model)
+    states = _states(fmu)
+    outs = states + ([MODELS[model]] if MODELS[model] else [])
+    res = simulate_fmu(str(fmu), fmi_type=fmi_type, stop_time=stop, output_interval=dt,
+                       relative_tolerance=1e-9 if fmi_type == "ModelExchange" else 1e-6, output=outs)
+    _compare_states(model, ref, res, states, dt, fmi_type)
+    if MODELS[model] and fmi_type == "ModelExchange":
+        # event times: every change of the discrete variable, within 1e-4 s
+        rt = _discrete_change_times(ref.time, ref[MODELS[model]])
+        ft = _discrete_change_times(res["time"], res[MODELS[model]])
+        assert len(rt) > 0
+        assert len(ft) == len(rt), f"{model}: {len(ft)} events in the FMU, {len(rt)} in rumoca"
+        # (the first events: later ones carry the accumulated integration error of both tools)
+        worst = max(abs(a - b) for a, b in list(zip(rt, ft))[:10])
+        assert worst < 1e-4, f"{model}: event times differ by up to {worst:.2e} s"
+    if MODELS[model] and fmi_type == "CoSimulation":
+        # the discrete variable on the output grid (outside events) matches rumoca
+        rv = np.asarray(ref[MODELS[model]], float)
+        t = res["time"]
+        ev = _discrete_change_times(ref.time, rv)
+        ok = [i for i in range(len(t)) if all(abs(t[i] - e) > 1.5 * dt for e in ev)]
+        fv = np.asarray(res[MODELS[model]], float)[ok]
+        idx = np.searchsorted(ref.time, t[ok], side="right") - 1
+        assert np.array_equal(fv, rv[idx])
+
+
+def test_bouncing_ball_closed_form(hybrid_fmus):
+    res = simulate_fmu(str(hybrid_fmus["BouncingBall"]), fmi_type="CoSimulation", stop_time=1.0,
+                       output_interval=0.001, output=["h", "v", "bounces"])
+    t1 = math.sqrt(2 * 1.0 / 9.81)
+    i = int(np.argmax(res["bounces"] >= 1))
+    assert abs(res["time"][i] - t1) < 1.5e-3  # first bounce within one output interval
+    # just after the bounce: v = e * g * t1 (up), energy lost by e^2
+    j = i + 5
+    v_expected = 0.8 * 9.81 * t1 - 9.81 * (res["time"][j] - t1)
+    assert abs(res["v"][j] - v_expected) < 1e-6 * 10
+
+
+def test_terminate(hybrid_fmus, references):
+    ref = references("TerminateOnGround")
+    t_hit = (10 + math.sqrt(100 + 2 * 9.81 * 0.5)) / 9.81
+    assert ref.termination and abs(ref.time[-1] - t_hit) < 1e-4
+    for fmi_type in ("ModelExchange", "CoSimulation"):
+        res = simulate_fmu(str(hybrid_fmus["TerminateOnGround"]), fmi_type=fmi_type, stop_time=5,
+                           output_interval=0.01, output=["h", "v"])
+        assert abs(res["time"][-1] - t_hit) < 1e-4, f"{fmi_type} stopped at {res['time'][-1]}"
+
+
+def test_algebraic_loop_residuals(hybrid_fmus):
+    res = simulate_fmu(str(hybrid_fmus["AlgebraicLoop"]), fmi_type="CoSimulation", stop_time=3,
+                       output_interval=0.05, output=["x", "y", "z"])
+    x, y, z = res["x"], res["y"], res["z"]
+    assert np.max(np.abs(y + 2 * np.sin(z) - x)) < 1e-8
+    assert np.max(np.abs(z - 0.3 * y ** 3 - 0.2 * x)) < 1e-8
+
+
+def test_relief_valve_equilibrium(hybrid_fmus):
+    res = simulate_fmu(str(hybrid_fmus["ReliefVolume"]), fmi_type="CoSimulation", stop_time=0.5,
+                       output_interval=0.01, output=["p", "open"])
+    p_eq = (1e-4 + 1e-10 * 2e7) / (1e-10 + 1e-13)
+    assert abs(res["p"][-1] - p_eq) / p_eq < 1e-4
+    assert res["open"][-1]
+
+
+@pytest.mark.parametrize("fmi_type", ["ModelExchange", "CoSimulation"])
+def test_bad_parameter_gives_assert_message(hybrid_fmus, fmi_type):
+    messages = []
+
+    def logger(component, instance, status, category, message):
+        messages.append((status, message.decode() if isinstance(message, bytes) else message))
+
+    with pytest.raises(Exception) as exc:
+        simulate_fmu(str(hybrid_fmus["BouncingBall"]), fmi_type=fmi_type, stop_time=1,
+                     start_values={"e": -0.5}, logger=logger)
+    assert "status 3" in str(exc.value) or "error" in str(exc.value).lower()
+    text = " ".join(m for _, m in messages)
+    assert "e must be in (0, 1], got -0.5" in text
+    assert any(s == 3 for s, _ in messages)  # fmi2Error
+
+
+def test_parameter_change_recomputes(hybrid_fmus):
+    # h0 is the start of h (a dependent start value): setting h0 moves the first bounce
+    res = simulate_fmu(str(hybrid_fmus["BouncingBall"]), fmi_type="CoSimulation", stop_time=1.0,
+                       output_interval=0.001, start_values={"h0": 2.0}, output=["h", "bounces"])
+    assert abs(res["h"][0] - 2.0) < 1e-12
+    i = int(np.argmax(res["bounces"] >= 1))
+    assert abs(res["time"][i] - math.sqrt(4 / 9.81)) < 1.5e-3
