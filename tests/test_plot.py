@@ -14,9 +14,9 @@ from landinggear.plot import plot
 def test_plot_time_history_from_a_real_run(tmp_path):
     from landinggear.build import ensure_fmu
 
-    ensure_fmu("LandingGear.Tests.Harness.DampedDrop")
+    fmu = ensure_fmu("LandingGear.Tests.Harness.DampedDrop")
     csv = tmp_path / "run.csv"
-    assert main(["run", "LandingGear.Tests.Harness.DampedDrop", "--out", str(csv)]) == 0
+    assert main(["run", "LandingGear.Tests.Harness.DampedDrop", "--out", str(csv), "--fmu", str(fmu)]) == 0
     png = tmp_path / "run.png"
     assert main(["plot", str(csv), "--vars", "x", "v", "--out", str(png)]) == 0
     assert png.stat().st_size > 5000

@@ -47,13 +47,13 @@ def test_run_json_content(fmu, tmp_path, capsys):
 def test_enumeration_literals(fmu):
     info = from_fmu(fmu, M)
     assert info.parameters["runway"].literals == ["dry", "wet", "ice"]
-    assert run(M, {"runway": "ice"}, stop_time=0.02).final["mu"] == pytest.approx(0.05)
-    assert run(M, {"runway": "Surface.wet"}, stop_time=0.02).final["mu"] == pytest.approx(0.5)
-    assert run(M, {"runway": 1}, stop_time=0.02).final["mu"] == pytest.approx(0.8)
+    assert run(M, {"runway": "ice"}, stop_time=0.02, fmu=fmu).final["mu"] == pytest.approx(0.05)
+    assert run(M, {"runway": "Surface.wet"}, stop_time=0.02, fmu=fmu).final["mu"] == pytest.approx(0.5)
+    assert run(M, {"runway": 1}, stop_time=0.02, fmu=fmu).final["mu"] == pytest.approx(0.8)
 
 
 def test_unknown_parameter_lists_closest(fmu, capsys):
-    rc = main(["run", M, "--set", "runwy=wet"])
+    rc = main(["run", M, "--set", "runwy=wet", "--fmu", str(fmu)])
     err = capsys.readouterr().err
     assert rc == 2
     assert "has no parameter 'runwy'" in err and "Closest: runway" in err
@@ -61,22 +61,22 @@ def test_unknown_parameter_lists_closest(fmu, capsys):
 
 def test_unknown_literal_lists_literals(fmu):
     with pytest.raises(HarnessError, match=r"'slush' is not a literal of runway \(one of: dry, wet, ice\)"):
-        run(M, {"runway": "slush"})
+        run(M, {"runway": "slush"}, fmu=fmu)
     with pytest.raises(HarnessError, match="Did you mean wet"):
-        run(M, {"runway": "wett"})
+        run(M, {"runway": "wett"}, fmu=fmu)
 
 
 def test_assert_becomes_clear_error(fmu, capsys):
-    res = run(M, {"m": -1})
+    res = run(M, {"m": -1}, fmu=fmu)
     assert res.status == "failed"
     assert "m must be > 0, got -1" in res.error and "fmi2Error" in res.error
-    rc = main(["run", M, "--set", "m=-1"])
+    rc = main(["run", M, "--set", "m=-1", "--fmu", str(fmu)])
     assert rc == 1 and "m must be > 0, got -1" in capsys.readouterr().err
 
 
 def test_me_agrees_with_cs_and_closed_form(fmu):
-    cs = run(M, stop_time=0.2, interface="cs")
-    me = run(M, stop_time=0.2, interface="me")
+    cs = run(M, stop_time=0.2, interface="cs", fmu=fmu)
+    me = run(M, stop_time=0.2, interface="me", fmu=fmu)
     assert me.backend == "fmu-me" and cs.backend == "fmu-cs"
     amp = 3.0 / 30.0
     for r in (cs, me):
@@ -87,7 +87,7 @@ def test_out_csv_and_plot(fmu, tmp_path):
     import pandas as pd
 
     csv, png = tmp_path / "r.csv", tmp_path / "r.png"
-    assert main(["run", M, "--out", str(csv), "--plot", str(png), "--stop-time", "0.1"]) == 0
+    assert main(["run", M, "--out", str(csv), "--plot", str(png), "--stop-time", "0.1", "--fmu", str(fmu)]) == 0
     df = pd.read_csv(csv)
     assert df["time"].iloc[-1] == pytest.approx(0.1) and "x" in df
     assert df["x"].iloc[-1] == pytest.approx(closed_form_x(0.1), abs=2e-4)
@@ -108,6 +108,6 @@ def test_boolean_and_number_conversion():
 @pytest.mark.xfail(reason="the rumoca FMU target (landinggear.fmu) does not yet stop at terminate(): "
                           "runs continue to the stop time", strict=False)
 def test_terminate_is_honoured(fmu):
-    res = run(M, {"tStop": 0.05}, stop_time=0.2)
+    res = run(M, {"tStop": 0.05}, stop_time=0.2, fmu=fmu)
     assert res.status == "terminated"
     assert res.end_time == pytest.approx(0.05, abs=0.003)

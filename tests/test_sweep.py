@@ -50,7 +50,7 @@ def sweep50(fmu, tmp_path_factory):
     spec.write_text(SPEC50)
     out = d / "results.parquet"
     t0 = time.perf_counter()
-    df = sweep(spec, out, workers=2, progress=False)
+    df = sweep(spec, out, workers=2, progress=False, fmu=fmu)
     return df, out, time.perf_counter() - t0
 
 
@@ -105,7 +105,7 @@ def test_unknown_parameter_in_spec_fails_before_running(fmu, tmp_path):
     spec = tmp_path / "s.toml"
     spec.write_text(f'model = "{M}"\n[parameters]\nrunwey = ["dry", "wet"]\n')
     with pytest.raises(SpecError, match="parameters.runwey: .* has no parameter 'runwey'. Closest: runway"):
-        sweep(spec, tmp_path / "r.parquet", progress=False)
+        sweep(spec, tmp_path / "r.parquet", progress=False, fmu=fmu)
 
 
 def test_designs():
@@ -137,10 +137,11 @@ def test_resume_after_kill(fmu, tmp_path):
     spec = tmp_path / "spec.toml"
     # each run takes ~0.2 s (a mild forcing), so the sweep is still running when we kill it
     spec.write_text(f'model = "{M}"\n[parameters]\nk = {{ min = 5e4, max = 2e5, n = 10 }}\n'
-                    f'd = [500, 1000, 2000, 3000, 4000]\nwHang = 1e4\n[run]\nstop_time = 0.05\ntimeout_s = 20\n')
+                    f'd = [500, 1000, 2000, 3000, 4000]\nwHang = 1e4\n[run]\nstop_time = 0.04\ntimeout_s = 20\n')
     out = tmp_path / "results.parquet"
     journal = out.with_name(out.name + ".journal.jsonl")
-    cmd = [sys.executable, "-m", "landinggear", "sweep", str(spec), "--out", str(out), "--workers", "2", "--no-plot"]
+    cmd = [sys.executable, "-m", "landinggear", "sweep", str(spec), "--out", str(out), "--workers", "2", "--no-plot",
+           "--fmu", str(fmu)]
     proc = subprocess.Popen(cmd, cwd=REPO, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
                             start_new_session=True)
     try:
@@ -160,7 +161,7 @@ def test_resume_after_kill(fmu, tmp_path):
         assert len(pd.read_parquet(out)) <= n_before
     before = {json.loads(line)["run_id"]: json.loads(line) for line in journal.read_text().splitlines()
               if line.strip().endswith("}")}
-    df = sweep(spec, out, workers=2, resume=True, progress=False, plot=False)
+    df = sweep(spec, out, workers=2, resume=True, progress=False, plot=False, fmu=fmu)
     assert len(df) == 50 and df["run_id"].is_unique and sorted(df["run_id"]) == list(range(50))
     assert (df["status"] == "ok").all()
     assert len(pd.read_parquet(out)) == 50
@@ -170,6 +171,6 @@ def test_resume_after_kill(fmu, tmp_path):
         assert again.loc[rid, "worker"] == row["worker"]
         assert again.loc[rid, "wall_seconds"] == pytest.approx(row["wall_seconds"])
     # resuming a finished sweep runs nothing
-    t0 = time.perf_counter()
-    df2 = sweep(spec, out, workers=2, resume=True, progress=False, plot=False)
-    assert len(df2) == 50 and time.perf_counter() - t0 < 10
+    df2 = sweep(spec, out, workers=2, resume=True, progress=False, plot=False, fmu=fmu)
+    assert len(df2) == 50 and list(df2["worker"]) == list(df["worker"])
+    assert list(df2["wall_seconds"]) == list(df["wall_seconds"])
