@@ -2,12 +2,6 @@ within LandingGear.Airframe;
 package GearLeg "Fore-aft compliance of a main-gear leg and the half-axle gear-walk plant of seed 002"
   extends LandingGear.Icons.Package;
 
-  type Runway = enumeration(
-      dry "dry runway (seed 002 eq. 5a)",
-      wet "wet runway (seed 002 eq. 5b)",
-      icy "icy runway (seed 002 eq. 5c)")
-    "Runway condition of seed 002";
-
   model GearLegForeAft "Fore-aft compliance of the gear leg: axle mass on a spring-damper to the airframe"
     extends LandingGear.Interfaces.Translational.PartialTwoFlanges;
     parameter LandingGear.Units.TranslationalSpringConstant k = 1.04e6
@@ -65,28 +59,6 @@ The 72..92 Hz first longitudinal mode of seed 002 Table 1 is a mode of the flexi
 one-degree-of-freedom model does not represent.</p></html>"));
   end GearLegForeAft;
 
-  function frictionSeed002 "Tyre-runway friction coefficient vs slip, seed 002 eq. 5a-5c"
-    extends LandingGear.Icons.Function;
-    input Real slip "slip ratio (v_x - v_w)/v_x";
-    input Runway runway = Runway.dry "runway condition";
-    output Real mu "friction coefficient (odd in slip)";
-  algorithm
-    if runway == Runway.dry then
-      mu := 0.8*sin(1.5344*atan(14.0326*slip));
-    elseif runway == Runway.wet then
-      mu := 0.4*sin(2.0192*atan(8.2098*slip));
-    else
-      mu := 0.2*sin(2.0875*atan(7.201788*slip));
-    end if;
-    annotation (Documentation(info="<html><p>Magic-formula friction of seed 002 eq. 5 (Pacejka,
-eq. 1, with E = 0):</p>
-<pre>  dry: mu = 0.8 sin(1.5344 atan(14.0326 s))
-  wet: mu = 0.4 sin(2.0192 atan(8.2098 s))
-  icy: mu = 0.2 sin(2.0875 atan(7.201788 s))</pre>
-<p>Private copy for the gear-walk plant of seed 002 (the library's tyre-friction package did not
-exist when this was written).</p></html>"));
-  end frictionSeed002;
-
   function tyreDeflectionSeed002 "Tyre deflection under load, seed 002 eq. 2"
     extends LandingGear.Icons.Function;
     input LandingGear.Units.Force F "vertical tyre force";
@@ -104,7 +76,8 @@ exist when this was written).</p></html>"));
   model HalfAxleWheel "Braked wheel with seed 002 slip friction (eq. 4-8) on the axle flange"
     parameter LandingGear.Units.Inertia J = 10 "rotational inertia of wheel, tyre and brake rotors";
     parameter LandingGear.Units.Length R = 0.37 "rolling radius R_g";
-    parameter Runway runway = Runway.dry "runway condition";
+    parameter LandingGear.Tyres.Friction.RunwayCondition runway = LandingGear.Tyres.Friction.RunwayCondition.dry
+      "runway condition (seed 002: dry, wet, icy)";
     parameter LandingGear.Units.AngularVelocity omegaStart = 0 "wheel speed at touchdown (0: spin-up)";
     parameter LandingGear.Units.Velocity vEps = 1 "slip is computed with max(v_x, vEps) (slip defined at rest)";
     parameter LandingGear.Units.AngularVelocity omegaEps = 0.5 "regularisation of the brake torque sign near lock";
@@ -131,7 +104,7 @@ exist when this was written).</p></html>"));
     vx = der(flange.s);
     wheelSpeed = omega*R;
     slip = (vx - wheelSpeed)/noEvent(max(vx, vEps));
-    mu = frictionSeed002(slip, runway);
+    mu = LandingGear.Tyres.Friction.frictionCoefficient(slip, LandingGear.Tyres.Friction.FrictionLaw.magicFormula, runway);
     Fx = -mu*normalForce;
     flange.f = -Fx;
     frictionTorque = mu*normalForce*R;
@@ -145,22 +118,23 @@ exist when this was written).</p></html>"));
         Text(extent={{-150,-92},{150,-122}}, textString="%name", textColor={0,0,255})}),
       Documentation(info="<html><p>Braked wheel of the seed 002 half-axle gear (section 2.2):</p>
 <pre>  slip  s = (v_x - omega R)/v_x                       (eq. 4; v_x is the axle ground speed)
-  mu    = magic formula of the runway                   (eq. 5a-c, frictionSeed002)
+  mu    = magic formula of the runway                   (eq. 5a-c, Tyres.Friction.frictionCoefficient)
   J der(omega) = M_f - M_b,  M_f = mu N R              (eq. 6-8)
   F_x   = -mu N  acting on the axle (backwards when braking)</pre>
 <p>The slip uses <code>max(v_x, vEps)</code> so it stays defined when the aircraft stops, and the brake
 torque changes sign smoothly across <code>|omega| &lt; omegaEps</code> (regularised Coulomb friction of
 the discs), so a locked wheel does not spin backwards. The wheel's translational mass belongs to the
-axle mass of <code>GearLegForeAft</code>. A private stand-in for the library's tyre-contact component,
-which did not exist when this was written.</p></html>"));
+axle mass of <code>GearLegForeAft</code>. The friction law is the library's
+<code>Tyres.Friction.frictionCoefficient</code> with the magic-formula constants of seed 002; the wheel
+itself is a compact stand-in for <code>Tyres.WheelContact</code> with the slip taken at the axle speed.</p></html>"));
   end HalfAxleWheel;
 
   block BrakeActuator "Servo valve (seed 002 eq. 19) and brake line (eq. 20) from pressure command to brake pressure"
     extends LandingGear.Interfaces.Signals.SISO;
-    parameter Real Ks = 1 "static gain of the servo valve";
-    parameter Real Kv = 0.7 "damping ratio of the servo valve";
+    parameter Real Ks(unit="1") = 1 "static gain of the servo valve";
+    parameter Real Kv(unit="1") = 0.7 "damping ratio of the servo valve";
     parameter LandingGear.Units.AngularFrequency wn = 2*3.14159265358979*40 "natural frequency of the servo valve";
-    parameter Real Ku = 1 "static gain of the line";
+    parameter Real Ku(unit="1") = 1 "static gain of the line";
     parameter LandingGear.Units.Time Tu = 0.02 "time constant of the line";
     parameter LandingGear.Units.Pressure pNominal = 1e7 "scale of the internal states (numerics only)";
     Real xValve(start=0, fixed=true) "valve output / pNominal";
@@ -224,10 +198,10 @@ A private stand-in for the library's Brakes classes.</p></html>"));
   model AircraftShare "Share of the aircraft carried by one braked main wheel: longitudinal mass, drag and lift"
     extends LandingGear.Interfaces.Translational.PartialOneFlange;
     parameter LandingGear.Units.Mass m = 8000 "aircraft mass decelerated by this wheel";
-    parameter Real mainGearShare = 0.9 "share of (weight - lift) carried by this main wheel";
+    parameter Real mainGearShare(unit="1") = 0.9 "share of (weight - lift) carried by this main wheel";
     parameter LandingGear.Units.Area S = 30 "reference wing area of this share";
-    parameter Real CD = 0.08 "drag coefficient on the ground (flaps, spoilers)";
-    parameter Real CL = 0.2 "lift coefficient on the ground after lift dump";
+    parameter Real CD(unit="1") = 0.08 "drag coefficient on the ground (flaps, spoilers)";
+    parameter Real CL(unit="1") = 0.2 "lift coefficient on the ground after lift dump";
     parameter LandingGear.Units.Density rho = 1.225 "air density";
     parameter LandingGear.Units.Velocity vStart = 77 "speed at touchdown";
     constant LandingGear.Units.Acceleration g = 9.80665;
@@ -269,6 +243,7 @@ outputs are the ground speed (the velocity sensor of seed 002 section 3.1) and t
 main-gear leg (seed 002, equivalent longitudinal stiffness 1.04e6 N/m), through which brake torque
 oscillations become gear walk. The other classes are the remaining parts of the seed 002 half-axle
 gear-walk plant (magic-formula wheel, servo valve and line, disc brake, aircraft share); they are
-self-contained stand-ins written for <code>Examples.GearWalkBraking</code> while the library's Tyres,
-Brakes and BrakeHydraulics packages were being written.</p></html>"));
+compact stand-ins written for <code>Examples.GearWalkBraking</code> while the library's Tyres,
+Brakes and BrakeHydraulics packages were being written (the wheel uses the friction law of
+<code>Tyres.Friction</code>).</p></html>"));
 end GearLeg;

@@ -1,10 +1,10 @@
 within LandingGear.Examples;
 model GearWalkBraking "Seed 002: gear walk of a half-axle main gear braked from 77 m/s under three control laws"
   extends LandingGear.Icons.Example;
-  import LandingGear.Controllers.BrakingLaws.Law;
-  import LandingGear.Airframe.GearLeg.Runway;
-  parameter Law law = Law.deceleration "braking control law";
-  parameter Runway runway = Runway.dry "runway condition";
+  parameter LandingGear.Controllers.BrakingLaws.Law law = LandingGear.Controllers.BrakingLaws.Law.deceleration
+    "braking control law";
+  parameter LandingGear.Tyres.Friction.RunwayCondition runway = LandingGear.Tyres.Friction.RunwayCondition.dry
+    "runway condition (seed 002: dry, wet, icy; snow and ice are also accepted)";
   parameter LandingGear.Units.FrictionCoefficient discFriction = 0.25 "friction coefficient of the brake discs (seed 002: 0.25)";
   parameter LandingGear.Units.TranslationalSpringConstant strutStiffness = 1.04e6
     "equivalent longitudinal stiffness of the strut (seed 002: 1.04e6 N/m)";
@@ -29,18 +29,18 @@ model GearWalkBraking "Seed 002: gear walk of a half-axle main gear braked from 
     annotation (Placement(transformation(extent={{-120,20},{-100,40}})));
   LandingGear.Controllers.BrakingLaws.DecelerationLaw decelerationLaw(aSet=data.aSet,
     hysteresis=data.hysteresis, brakeTorqueOn=data.brakeTorqueOn,
-    tStart=if law == Law.deceleration then data.tBrake else 1e6)
+    tStart=if law == LandingGear.Controllers.BrakingLaws.Law.deceleration then data.tBrake else 1e6)
     annotation (Placement(transformation(extent={{-90,20},{-70,40}})));
   LandingGear.Control.Gain torqueToPressure(k=1/(0.25*data.nSurfaces*data.pistonArea
     *(data.discOuterRadius + data.discInnerRadius)/2))
     "pressure that gives the demanded torque with the nominal disc friction 0.25"
     annotation (Placement(transformation(extent={{-60,20},{-40,40}})));
   LandingGear.Controllers.BrakingLaws.ReferenceSpeedPBM pbm(aRef=data.aRef, pMax=data.maxPressure,
-    tStart=if law == Law.pbm then data.tBrake else 1e6, vStart=data.touchdownSpeed)
+    tStart=if law == LandingGear.Controllers.BrakingLaws.Law.pbm then data.tBrake else 1e6, vStart=data.touchdownSpeed)
     "(the laws that are not selected stay inactive: fewer events)"
     annotation (Placement(transformation(extent={{-60,-20},{-40,0}})));
   LandingGear.Controllers.BrakingLaws.FuzzyPBM pbmFuzzy(aRef=data.aRef, pMax=data.maxPressure,
-    tStart=if law == Law.pbmFuzzy then data.tBrake else 1e6, vStart=data.touchdownSpeed)
+    tStart=if law == LandingGear.Controllers.BrakingLaws.Law.pbmFuzzy then data.tBrake else 1e6, vStart=data.touchdownSpeed)
     annotation (Placement(transformation(extent={{-60,-60},{-40,-40}})));
   LandingGear.Controllers.BrakingLaws.LawSelector selector(law=law)
     annotation (Placement(transformation(extent={{-20,-20},{0,0}})));

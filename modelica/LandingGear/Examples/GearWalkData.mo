@@ -8,13 +8,14 @@ record GearWalkData "Parameters of the seed 002 half-axle main gear that the pap
   parameter LandingGear.Units.Torque brakeTorqueOn = 13000 "torque of eq. 13";
   // Aircraft (open): a 16 t class twin with single-wheel half-axle main gears
   parameter LandingGear.Units.Mass aircraftShare = 9500 "half of the aircraft mass, decelerated by one main wheel";
-  parameter Real mainGearShare = 0.9 "share of weight - lift on the main wheel (seed 000 5.12)";
+  parameter Real mainGearShare(unit="1") = 0.9 "share of weight - lift on the main wheel (seed 000 5.12)";
   parameter LandingGear.Units.Area wingAreaShare = 30 "half wing area";
-  parameter Real CD = 0.08 "ground drag coefficient";
-  parameter Real CL = 0.2 "ground lift coefficient after lift dump";
+  parameter Real CD(unit="1") = 0.08 "ground drag coefficient";
+  parameter Real CL(unit="1") = 0.2 "ground lift coefficient after lift dump";
   // Gear leg (stiffness published; mass and damping open)
   parameter LandingGear.Units.Mass axleMass = 200 "effective fore-aft axle mass";
-  parameter LandingGear.Units.TranslationalDampingConstant legDamping = 1500 "leg damping (about 5 % of critical)";
+  parameter LandingGear.Units.TranslationalDampingConstant legDamping = 4000
+    "leg damping (14 % of critical; calibrated to the touchdown rebound of seed 002 Fig. 5)";
   // Tyre and wheel (open): 34 x 12 in class tyre, seed 002 eq. 2 for the rolling radius
   parameter LandingGear.Units.Length tyreDiameter = 0.86 "tyre outer diameter D";
   parameter LandingGear.Units.Length tyreWidth = 0.31 "tyre section width W";
@@ -29,7 +30,7 @@ record GearWalkData "Parameters of the seed 002 half-axle main gear that the pap
   parameter LandingGear.Units.Pressure maxPressure = 2.0684e7 "3000 psi supply";
   // Valve and line (open)
   parameter LandingGear.Units.Frequency valveFrequency = 40 "servo-valve natural frequency (eq. 19)";
-  parameter Real valveDamping = 0.7 "servo-valve damping (eq. 19)";
+  parameter Real valveDamping(unit="1") = 0.7 "servo-valve damping (eq. 19)";
   parameter LandingGear.Units.Time lineTimeConstant = 0.02 "line time constant (eq. 20)";
   // Controllers (open)
   parameter LandingGear.Units.Time decelerationFilter = 0.05 "filter of the measured deceleration";

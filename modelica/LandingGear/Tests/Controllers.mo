@@ -46,12 +46,12 @@ V = 7.75 V and the pressure command is pMax (1 - 0.775).</p></html>"));
 
   model FuzzyInference "Mamdani inference of seed 002 Table 2 evaluated at fixed input pairs"
     extends LandingGear.Icons.TestCase;
-    parameter Real e1 = 0 "first pair: e";
-    parameter Real de1 = 0 "first pair: e'";
-    parameter Real e2 = 1.3 "second pair: e";
-    parameter Real de2 = -0.4 "second pair: e'";
-    parameter Real e3 = -2.2 "third pair: e";
-    parameter Real de3 = 2.6 "third pair: e'";
+    parameter Real e1(unit="1") = 0 "first pair: e";
+    parameter Real de1(unit="1") = 0 "first pair: e'";
+    parameter Real e2(unit="1") = 1.3 "second pair: e";
+    parameter Real de2(unit="1") = -0.4 "second pair: e'";
+    parameter Real e3(unit="1") = -2.2 "third pair: e";
+    parameter Real de3(unit="1") = 2.6 "third pair: e'";
     Real u1 "output for pair 1";
     Real u2 "output for pair 2";
     Real u3 "output for pair 3";

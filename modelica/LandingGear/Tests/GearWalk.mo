@@ -31,10 +31,10 @@ c = 0 the amplitude stays 10 mm.</p></html>"));
 so 13000 N.m at 9.69 MPa once the valve and the line have settled.</p></html>"));
   end BrakeChain;
 
-  model FrictionCurves "Seed 002 eq. 5a-c evaluated at fixed slips"
+  model FrictionCurves "Seed 002 eq. 5a-c (as used by HalfAxleWheel) evaluated at fixed slips"
     extends LandingGear.Icons.TestCase;
-    parameter Real slip1 = 0.05 "first slip";
-    parameter Real slip2 = 0.15 "second slip";
+    parameter Real slip1(unit="1") = 0.05 "first slip";
+    parameter Real slip2(unit="1") = 0.15 "second slip";
     Real muDry1 "dry, slip1";
     Real muWet1 "wet, slip1";
     Real muIcy1 "icy, slip1";
@@ -43,11 +43,16 @@ so 13000 N.m at 9.69 MPa once the valve and the line have settled.</p></html>"))
     Real x(start=0, fixed=true) "dummy state";
   equation
     der(x) = 1;
-    muDry1 = LandingGear.Airframe.GearLeg.frictionSeed002(slip1, LandingGear.Airframe.GearLeg.Runway.dry);
-    muWet1 = LandingGear.Airframe.GearLeg.frictionSeed002(slip1, LandingGear.Airframe.GearLeg.Runway.wet);
-    muIcy1 = LandingGear.Airframe.GearLeg.frictionSeed002(slip1, LandingGear.Airframe.GearLeg.Runway.icy);
-    muDry2 = LandingGear.Airframe.GearLeg.frictionSeed002(slip2, LandingGear.Airframe.GearLeg.Runway.dry);
-    muIcyNeg = LandingGear.Airframe.GearLeg.frictionSeed002(-slip2, LandingGear.Airframe.GearLeg.Runway.icy);
+    muDry1 = LandingGear.Tyres.Friction.frictionCoefficient(slip1, LandingGear.Tyres.Friction.FrictionLaw.magicFormula,
+      LandingGear.Tyres.Friction.RunwayCondition.dry);
+    muWet1 = LandingGear.Tyres.Friction.frictionCoefficient(slip1, LandingGear.Tyres.Friction.FrictionLaw.magicFormula,
+      LandingGear.Tyres.Friction.RunwayCondition.wet);
+    muIcy1 = LandingGear.Tyres.Friction.frictionCoefficient(slip1, LandingGear.Tyres.Friction.FrictionLaw.magicFormula,
+      LandingGear.Tyres.Friction.RunwayCondition.icy);
+    muDry2 = LandingGear.Tyres.Friction.frictionCoefficient(slip2, LandingGear.Tyres.Friction.FrictionLaw.magicFormula,
+      LandingGear.Tyres.Friction.RunwayCondition.dry);
+    muIcyNeg = LandingGear.Tyres.Friction.frictionCoefficient(-slip2, LandingGear.Tyres.Friction.FrictionLaw.magicFormula,
+      LandingGear.Tyres.Friction.RunwayCondition.icy);
     annotation (experiment(StopTime=0.1, Interval=0.05),
       Documentation(info="<html><p>Hand result: dry at slip 0.05: 0.8 sin(1.5344 atan(0.70163)) = 0.6455.</p></html>"));
   end FrictionCurves;
