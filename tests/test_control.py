@@ -128,6 +128,22 @@ def test_delay_shift(sim):
     assert np.max(np.abs(tr["pade.y"][t > 1.0] - np.sin(math.pi * (t[t > 1.0] - 0.3)))) < 5e-3
 
 
+@pytest.mark.parametrize("order", [1, 2])
+def test_pade_delay_is_the_closed_form_all_pass(sim, order):
+    # Pade delay = all-pass Q(-sT)/Q(sT): gain 1, phase -2*arg(Q(j*w*T)); sine w = pi, T = 0.3
+    tr = sim(P + "DelayShift", params={"pade.n": order})
+    wT = math.pi * 0.3
+    q = complex(1.0, wT / 2) if order == 1 else complex(1.0 - wT**2 / 12, wT / 2)
+    phase = -2.0 * math.atan2(q.imag, q.real)
+    t = tr.time
+    late = t > 1.5  # start transient decayed
+    exact = np.sin(math.pi * t[late] + phase)
+    assert np.max(np.abs(tr["pade.y"][late] - exact)) < 2e-3
+    # and the order-1 phase error against the true delay is visible (0.059 rad)
+    if order == 1:
+        assert np.max(np.abs(tr["pade.y"][late] - np.sin(math.pi * (t[late] - 0.3)))) > 0.05
+
+
 def test_static_blocks_and_sources(sim):
     tr = sim(P + "StaticBlocks")
     for t in (0.25, 0.75, 1.5):
