@@ -47,7 +47,7 @@ def references():
 
     def get(model):
         if model not in cache:
-            cache[model] = simulate(f"{PKG}.{model}")
+            cache[model] = simulate(f"{PKG}.{model}", rtol=1e-9, atol=1e-10)
         return cache[model]
 
     return get
