@@ -59,6 +59,34 @@ The 72..92 Hz first longitudinal mode of seed 002 Table 1 is a mode of the flexi
 one-degree-of-freedom model does not represent.</p></html>"));
   end GearLegForeAft;
 
+  function frictionSeed002 "Tyre-runway friction coefficient vs slip, seed 002 eq. 5a-5c"
+    extends LandingGear.Icons.Function;
+    input Real slip "slip ratio (v_x - v_w)/v_x";
+    input LandingGear.Tyres.Friction.RunwayCondition runway = LandingGear.Tyres.Friction.RunwayCondition.dry
+      "runway condition";
+    output Real mu "friction coefficient (odd in slip)";
+  algorithm
+    if runway == LandingGear.Tyres.Friction.RunwayCondition.dry then
+      mu := 0.8*sin(1.5344*atan(14.0326*slip));
+    elseif runway == LandingGear.Tyres.Friction.RunwayCondition.wet then
+      mu := 0.4*sin(2.0192*atan(8.2098*slip));
+    elseif runway == LandingGear.Tyres.Friction.RunwayCondition.snow then
+      mu := 0.19*sin(2.0*atan(16.67*slip));
+    else
+      mu := 0.2*sin(2.0875*atan(7.201788*slip));
+    end if;
+    annotation (Documentation(info="<html><p>Magic-formula friction of seed 002 eq. 5 (Pacejka,
+eq. 1, with E = 0), selected by the library's runway enumeration
+<code>Tyres.Friction.RunwayCondition</code>:</p>
+<pre>  dry:       mu = 0.8 sin(1.5344 atan(14.0326 s))
+  wet:       mu = 0.4 sin(2.0192 atan(8.2098 s))
+  ice, icy:  mu = 0.2 sin(2.0875 atan(7.201788 s))</pre>
+<p>Seed 002 has no snow curve; <code>snow</code> gives a peak of 0.19 at slip 0.06 (C = 2, B = 16.67), the
+same choice as <code>Tyres.Friction.magicFormulaConstants</code>. A compact copy of the law of
+<code>Tyres.Friction</code> for the gear-walk wheel (that package was being reworked while this was
+written).</p></html>"));
+  end frictionSeed002;
+
   function tyreDeflectionSeed002 "Tyre deflection under load, seed 002 eq. 2"
     extends LandingGear.Icons.Function;
     input LandingGear.Units.Force F "vertical tyre force";
@@ -104,7 +132,7 @@ one-degree-of-freedom model does not represent.</p></html>"));
     vx = der(flange.s);
     wheelSpeed = omega*R;
     slip = (vx - wheelSpeed)/noEvent(max(vx, vEps));
-    mu = LandingGear.Tyres.Friction.frictionCoefficient(slip, LandingGear.Tyres.Friction.FrictionLaw.magicFormula, runway);
+    mu = frictionSeed002(slip, runway);
     Fx = -mu*normalForce;
     flange.f = -Fx;
     frictionTorque = mu*normalForce*R;
@@ -118,15 +146,15 @@ one-degree-of-freedom model does not represent.</p></html>"));
         Text(extent={{-150,-92},{150,-122}}, textString="%name", textColor={0,0,255})}),
       Documentation(info="<html><p>Braked wheel of the seed 002 half-axle gear (section 2.2):</p>
 <pre>  slip  s = (v_x - omega R)/v_x                       (eq. 4; v_x is the axle ground speed)
-  mu    = magic formula of the runway                   (eq. 5a-c, Tyres.Friction.frictionCoefficient)
+  mu    = magic formula of the runway                   (eq. 5a-c, frictionSeed002)
   J der(omega) = M_f - M_b,  M_f = mu N R              (eq. 6-8)
   F_x   = -mu N  acting on the axle (backwards when braking)</pre>
 <p>The slip uses <code>max(v_x, vEps)</code> so it stays defined when the aircraft stops, and the brake
 torque changes sign smoothly across <code>|omega| &lt; omegaEps</code> (regularised Coulomb friction of
 the discs), so a locked wheel does not spin backwards. The wheel's translational mass belongs to the
-axle mass of <code>GearLegForeAft</code>. The friction law is the library's
-<code>Tyres.Friction.frictionCoefficient</code> with the magic-formula constants of seed 002; the wheel
-itself is a compact stand-in for <code>Tyres.WheelContact</code> with the slip taken at the axle speed.</p></html>"));
+axle mass of <code>GearLegForeAft</code>. The runway enumeration is the library's
+<code>Tyres.Friction.RunwayCondition</code>; the wheel is a compact stand-in for
+<code>Tyres.WheelContact</code> with the slip taken at the axle speed.</p></html>"));
   end HalfAxleWheel;
 
   block BrakeActuator "Servo valve (seed 002 eq. 19) and brake line (eq. 20) from pressure command to brake pressure"
@@ -244,6 +272,6 @@ main-gear leg (seed 002, equivalent longitudinal stiffness 1.04e6 N/m), through 
 oscillations become gear walk. The other classes are the remaining parts of the seed 002 half-axle
 gear-walk plant (magic-formula wheel, servo valve and line, disc brake, aircraft share); they are
 compact stand-ins written for <code>Examples.GearWalkBraking</code> while the library's Tyres,
-Brakes and BrakeHydraulics packages were being written (the wheel uses the friction law of
+Brakes and BrakeHydraulics packages were being written (the runway enumeration is that of
 <code>Tyres.Friction</code>).</p></html>"));
 end GearLeg;

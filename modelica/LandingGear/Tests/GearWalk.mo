@@ -43,15 +43,15 @@ so 13000 N.m at 9.69 MPa once the valve and the line have settled.</p></html>"))
     Real x(start=0, fixed=true) "dummy state";
   equation
     der(x) = 1;
-    muDry1 = LandingGear.Tyres.Friction.frictionCoefficient(slip1, LandingGear.Tyres.Friction.FrictionLaw.magicFormula,
+    muDry1 = LandingGear.Airframe.GearLeg.frictionSeed002(slip1,
       LandingGear.Tyres.Friction.RunwayCondition.dry);
-    muWet1 = LandingGear.Tyres.Friction.frictionCoefficient(slip1, LandingGear.Tyres.Friction.FrictionLaw.magicFormula,
+    muWet1 = LandingGear.Airframe.GearLeg.frictionSeed002(slip1,
       LandingGear.Tyres.Friction.RunwayCondition.wet);
-    muIcy1 = LandingGear.Tyres.Friction.frictionCoefficient(slip1, LandingGear.Tyres.Friction.FrictionLaw.magicFormula,
+    muIcy1 = LandingGear.Airframe.GearLeg.frictionSeed002(slip1,
       LandingGear.Tyres.Friction.RunwayCondition.icy);
-    muDry2 = LandingGear.Tyres.Friction.frictionCoefficient(slip2, LandingGear.Tyres.Friction.FrictionLaw.magicFormula,
+    muDry2 = LandingGear.Airframe.GearLeg.frictionSeed002(slip2,
       LandingGear.Tyres.Friction.RunwayCondition.dry);
-    muIcyNeg = LandingGear.Tyres.Friction.frictionCoefficient(-slip2, LandingGear.Tyres.Friction.FrictionLaw.magicFormula,
+    muIcyNeg = LandingGear.Airframe.GearLeg.frictionSeed002(-slip2,
       LandingGear.Tyres.Friction.RunwayCondition.icy);
     annotation (experiment(StopTime=0.1, Interval=0.05),
       Documentation(info="<html><p>Hand result: dry at slip 0.05: 0.8 sin(1.5344 atan(0.70163)) = 0.6455.</p></html>"));
