@@ -52,9 +52,10 @@ def test_convection_time_constant(sim):
         expected = 300.0 + 100.0 * math.exp(-t / tau)
         assert tr.at("body.T", t) == pytest.approx(expected, abs=0.02)
         assert tr.at("body2.T", t) == pytest.approx(expected, abs=0.02)
+        assert tr.at("body3.T", t) == pytest.approx(expected, abs=0.02)
     assert tr.at("body.T", 50.0) == pytest.approx(336.788, abs=0.02)
     assert tr.at("conv.Q_flow", 0.0) == pytest.approx(2000.0, rel=1e-6)
-    assert tr.final("conv2.Gc") == pytest.approx(20.0)
+    assert tr.final("conv2.Gc_used") == pytest.approx(20.0)
 
 
 def test_radiation_heat_flow(sim):

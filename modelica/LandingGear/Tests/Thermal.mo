@@ -50,14 +50,18 @@ package Thermal "Verification models of LandingGear.Thermal against closed-form 
     LandingGear.Thermal.HeatCapacitor body2(C=1000, T_start=400) annotation (Placement(transformation(extent={{-50,-30},{-30,-10}})));
     LandingGear.Thermal.Convection conv2(useGcInput=true) annotation (Placement(transformation(extent={{-10,-30},{10,-10}})));
     LandingGear.Control.Constant hA(k=20) annotation (Placement(transformation(extent={{-10,-60},{10,-40}})));
+    LandingGear.Thermal.HeatCapacitor body3(C=1000, T_start=400) annotation (Placement(transformation(extent={{-50,-90},{-30,-70}})));
+    LandingGear.Thermal.Convection conv3(Gc=20) annotation (Placement(transformation(extent={{-10,-90},{10,-70}})));
   equation
     connect(body.port, conv.port_a) annotation (Line(points={{-40,20},{0,20}}));
     connect(conv.port_b, air.port) annotation (Line(points={{0,20},{40,0}}));
     connect(body2.port, conv2.port_a) annotation (Line(points={{-40,-20},{0,-20}}));
     connect(conv2.port_b, air.port) annotation (Line(points={{0,-20},{40,0}}));
     connect(hA.y, conv2.Gc_in) annotation (Line(points={{0,-50},{0,-20}}));
+    connect(body3.port, conv3.port_a) annotation (Line(points={{-40,-80},{0,-80}}));
+    connect(conv3.port_b, air.port) annotation (Line(points={{0,-80},{40,0}}));
     annotation (experiment(StopTime=100, Interval=0.1),
-      Documentation(info="<html><p>A heat capacitor C = 1000 J/K at 400 K cools by convection h*A = 10 W/(m2.K) * 2 m2 to air at 300 K: T = 300 + 100*exp(-t/tau), tau = C/(h*A) = 50 s. A second, identical body uses the conductance input Gc_in = 20 W/K.</p></html>"));
+      Documentation(info="<html><p>A heat capacitor C = 1000 J/K at 400 K cools by convection h*A = 10 W/(m2.K) * 2 m2 to air at 300 K: T = 300 + 100*exp(-t/tau), tau = C/(h*A) = 50 s. A second, identical body uses the conductance input Gc_in = 20 W/K, a third the parameter Gc = 20 W/K.</p></html>"));
   end ConvectionCooling;
 
   model Radiation "Grey-body radiation eps = 0"
