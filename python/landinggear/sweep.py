@@ -379,6 +379,7 @@ def sweep(spec: Spec | str | Path, out: str | Path = "results.parquet", schedule
         print(f"sweep {spec.model}: {len(tasks)} runs ({spec.design}), {len(tasks) - len(todo)} already done, "
               f"{len(todo)} to run on {scheduler or f'{workers} local workers'} -> {out}", file=sys.stderr)
     client = cluster = None
+    timing = {"runs": 0, "runs_seconds": 0.0}
     try:
         if todo:
             from dask.distributed import as_completed
@@ -386,6 +387,8 @@ def sweep(spec: Spec | str | Path, out: str | Path = "results.parquet", schedule
             from .harness.isolate import run_isolated
 
             client, cluster = make_client(scheduler, workers)
+            client.wait_for_workers(1 if scheduler else workers, timeout=60)
+            t_submit = time.perf_counter()
             futures = {}
             for i, params, values in todo:
                 f = client.submit(run_isolated, {**base, "values": values}, pure=False, key=f"lg-run-{i}-{os.getpid()}-{time.time_ns()}")
@@ -410,6 +413,8 @@ def sweep(spec: Spec | str | Path, out: str | Path = "results.parquet", schedule
                     bar.set_postfix(failed=nfail)
             if bar is not None:
                 bar.close()
+            timing["runs_seconds"] = time.perf_counter() - t_submit
+            timing["runs"] = len(todo)
     finally:
         results.close()
         if client is not None:
@@ -419,6 +424,7 @@ def sweep(spec: Spec | str | Path, out: str | Path = "results.parquet", schedule
         if unzipdir:
             shutil.rmtree(unzipdir, ignore_errors=True)
     df = results.frame()
+    df.attrs["timing"] = timing  # wall time from the first submission to the last result
     if plot and len(df):
         from .plot import plot_sweep
 
