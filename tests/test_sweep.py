@@ -174,3 +174,28 @@ def test_resume_after_kill(fmu, tmp_path):
     df2 = sweep(spec, out, workers=2, resume=True, progress=False, plot=False, fmu=fmu)
     assert len(df2) == 50 and list(df2["worker"]) == list(df["worker"])
     assert list(df2["wall_seconds"]) == list(df["wall_seconds"])
+
+
+def test_sweep_on_an_existing_scheduler(fmu, tmp_path):
+    """--scheduler ADDRESS: the runs go to a cluster the user started (here a separate LocalCluster)."""
+    from dask.distributed import LocalCluster
+
+    spec = tmp_path / "s.toml"
+    spec.write_text(f'model = "{M}"\ndesign = "random"\nsamples = 6\nseed = 2\n[parameters]\n'
+                    f'k = {{ min = 5e4, max = 2e5 }}\nrunway = ["dry", "ice"]\n[run]\nstop_time = 0.05\n')
+    with LocalCluster(n_workers=1, threads_per_worker=1, processes=True, dashboard_address=None) as cluster:
+        df = sweep(spec, tmp_path / "r.csv", scheduler=cluster.scheduler_address, progress=False, plot=False, fmu=fmu)
+    assert len(df) == 6 and (df["status"] == "ok").all()
+    assert set(df["mu"]) <= {0.8, 0.05} and all(5e4 <= k <= 2e5 for k in df["k"])
+    assert len(pd.read_csv(tmp_path / "r.csv")) == 6
+
+
+def test_cli_sweep_refuses_to_overwrite(fmu, tmp_path, capsys):
+    from landinggear.cli import main
+
+    spec = tmp_path / "s.toml"
+    spec.write_text(f'model = "{M}"\n[parameters]\nk = [1e5]\n[run]\nstop_time = 0.02\n')
+    out = tmp_path / "r.parquet"
+    out.write_text("x")
+    assert main(["sweep", str(spec), "--out", str(out), "--fmu", str(fmu)]) == 2
+    assert "use --resume" in capsys.readouterr().err

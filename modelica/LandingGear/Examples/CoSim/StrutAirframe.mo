@@ -29,7 +29,8 @@ equation
   axleMass*der(vUnsprung) = -axleMass*g - fStrut + fTyre;
   vAxle = vUnsprung;
   stroke = s;
-  annotation (Icon(graphics={
+  annotation (experiment(StopTime=0.15, Interval=0.001),
+    Icon(graphics={
       Rectangle(extent={{-60,90},{60,50}}, lineColor={0,0,0}, fillColor={200,200,200}, fillPattern=FillPattern.Solid),
       Line(points={{0,50},{0,30},{-20,20},{20,0},{-20,-20},{0,-30},{0,-50}}, color={0,0,0}),
       Rectangle(extent={{-30,-50},{30,-80}}, lineColor={0,0,0}, fillColor={120,120,120}, fillPattern=FillPattern.Solid),

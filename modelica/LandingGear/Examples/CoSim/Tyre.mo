@@ -17,7 +17,8 @@ equation
   der(delta) = -vAxle;
   fTyre = noEvent(max(0, tyreStiffness*delta - tyreDamping*vAxle));
   deflection = delta;
-  annotation (Icon(graphics={
+  annotation (experiment(StopTime=0.15, Interval=0.001),
+    Icon(graphics={
       Ellipse(extent={{-60,60},{60,-60}}, lineColor={0,0,0}, fillColor={64,64,64}, fillPattern=FillPattern.Solid),
       Ellipse(extent={{-25,25},{25,-25}}, lineColor={0,0,0}, fillColor={200,200,200}, fillPattern=FillPattern.Solid),
       Line(points={{-90,-70},{90,-70}}, color={0,0,0}),
