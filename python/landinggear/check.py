@@ -22,6 +22,7 @@ from . import library, mosource
 BUILTIN_NO_UNIT = {"Integer", "Boolean", "String"}
 COMPILED = ("model", "block", "class")
 SIGNAL_PACKAGES = ("LandingGear.Control.", "LandingGear.Interfaces.Signals.")
+GENERIC_DOMAIN_PACKAGES = ("LandingGear.BondGraph.",)
 
 
 def _has(ann: str, key: str) -> bool:
@@ -72,8 +73,10 @@ def lint(classes: dict[str, mosource.ClassDef]) -> list[dict]:
             add(cls, "example/test model without experiment annotation")
         if cls.restriction in ("function", "record", "type"):
             continue
-        # generic signal blocks: their parameters take the unit of the signal they act on
-        generic_signal = cls.restriction == "block" and cls.name.startswith(SIGNAL_PACKAGES)
+        # generic signal blocks and bond-graph elements: their parameters take the unit of the
+        # signal or domain they are used in
+        generic_signal = ((cls.restriction == "block" and cls.name.startswith(SIGNAL_PACKAGES))
+                          or cls.name.startswith(GENERIC_DOMAIN_PACKAGES))
         protected = {c.name for c in cls.components if c.protected}
         for comp in cls.components:
             target = mosource.resolve(classes, comp.type_name, cls.name)
