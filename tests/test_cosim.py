@@ -19,6 +19,13 @@ def system():
     return s
 
 
+@pytest.fixture(scope="session")
+def antiskid():
+    s = load_system("antiskid.toml")
+    prepare(s, progress=False)
+    return s
+
+
 @pytest.mark.parametrize("method", ["jacobi", "gauss-seidel"])
 def test_cosim_converges_first_order(system, method):
     steps = [1e-3, 5e-4, 2.5e-4]
@@ -28,6 +35,18 @@ def test_cosim_converges_first_order(system, method):
     for r in rows[1:]:  # halving the step halves the error: a first-order master
         assert 1.7 < r["error_ratio"] < 2.4, rows
     assert errs[-1] < 0.02  # 2 % of the peak values at h = 0.25 ms
+
+
+@pytest.mark.parametrize("method", ["jacobi", "gauss-seidel"])
+def test_antiskid_split_converges(antiskid, method):
+    """Controller FMU (Controllers.AntiSkid.SlipController) + braked-wheel FMU against the monolithic model."""
+    rows = study(antiskid, [1e-3, 5e-4, 2.5e-4], method, progress=False)
+    for r in rows[1:]:
+        assert 1.7 < r["error_ratio"] < 2.4, rows
+    assert rows[-1]["error"] < 0.01
+    res = cosimulate(antiskid, 2.5e-4, method)
+    slip = res.values["wheel.slip"][res.time > 1.5]
+    assert np.all(np.abs(slip - 0.14) < 0.005)  # the controller holds the set point through the FMU boundary
 
 
 def test_cosim_matches_monolithic_peak(system):
