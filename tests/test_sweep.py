@@ -137,7 +137,7 @@ def test_resume_after_kill(fmu, tmp_path):
     spec = tmp_path / "spec.toml"
     # each run takes ~0.2 s (a mild forcing), so the sweep is still running when we kill it
     spec.write_text(f'model = "{M}"\n[parameters]\nk = {{ min = 5e4, max = 2e5, n = 10 }}\n'
-                    f'd = [500, 1000, 2000, 3000, 4000]\nwHang = 1e4\n[run]\nstop_time = 0.04\ntimeout_s = 20\n')
+                    f'd = [500, 1000, 2000, 3000, 4000]\nwHang = 1e4\n[run]\nstop_time = 0.08\ntimeout_s = 20\n')
     out = tmp_path / "results.parquet"
     journal = out.with_name(out.name + ".journal.jsonl")
     cmd = [sys.executable, "-m", "landinggear", "sweep", str(spec), "--out", str(out), "--workers", "2", "--no-plot",

@@ -14,9 +14,7 @@ import itertools
 import json
 import math
 import os
-import shutil
 import sys
-import tempfile
 import time
 import tomllib
 from dataclasses import dataclass, field
@@ -365,14 +363,14 @@ def sweep(spec: Spec | str | Path, out: str | Path = "results.parquet", schedule
     results = Results(out, resume)
     done = results.done
     todo = [t for t in tasks if run_key(t[0], t[1]) not in done]
-    unzipdir = None
+    blob = sha = None
     if path is not None:
-        from fmpy import extract
+        import hashlib
 
-        unzipdir = tempfile.mkdtemp(prefix="lg-sweep-", dir=out.parent if out.parent.exists() else None)
-        extract(str(path), unzipdir=unzipdir)
+        blob = Path(path).read_bytes()
+        sha = hashlib.sha256(blob).hexdigest()
     base = {"backend": "fmu" if path is not None else "rumoca", "fmu": str(path) if path else None,
-            "unzipdir": unzipdir, "model": spec.model, "stop_time": spec.stop_time,
+            "fmu_sha": sha, "model": spec.model, "stop_time": spec.stop_time,
             "interface": spec.interface, "output_interval": spec.output_interval, "outputs": outputs,
             "timeout_s": spec.timeout_s}
     if progress:
@@ -389,9 +387,11 @@ def sweep(spec: Spec | str | Path, out: str | Path = "results.parquet", schedule
             client, cluster = make_client(scheduler, workers)
             client.wait_for_workers(1 if scheduler else workers, timeout=60)
             t_submit = time.perf_counter()
+            blob_f = client.scatter(blob, broadcast=True) if blob is not None else None
             futures = {}
             for i, params, values in todo:
-                f = client.submit(run_isolated, {**base, "values": values}, pure=False, key=f"lg-run-{i}-{os.getpid()}-{time.time_ns()}")
+                f = client.submit(run_isolated, {**base, "values": values}, blob_f, pure=False,
+                                  key=f"lg-run-{i}-{os.getpid()}-{time.time_ns()}")
                 futures[f] = (i, params)
             bar = None
             if progress:
@@ -421,8 +421,6 @@ def sweep(spec: Spec | str | Path, out: str | Path = "results.parquet", schedule
             client.close()
         if cluster is not None:
             cluster.close()
-        if unzipdir:
-            shutil.rmtree(unzipdir, ignore_errors=True)
     df = results.frame()
     df.attrs["timing"] = timing  # wall time from the first submission to the last result
     if plot and len(df):

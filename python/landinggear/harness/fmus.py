@@ -39,4 +39,5 @@ def ensure(model: str, file: str | Path | None = None, quiet: bool = False) -> P
                   file=sys.stderr)
             return stale
         raise HarnessError(f"could not build the FMU of {model}: {exc}\n"
-                           f"Run `landinggear build {model}` to see the full build log.") from exc
+                           f"Run `landinggear build {model}` to see the full build log, or run the model with "
+                           f"rumoca's simulator instead: --backend rumoca.") from exc

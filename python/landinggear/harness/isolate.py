@@ -70,13 +70,41 @@ def _timeout_msg(timeout) -> str:
             f"if the model is just slow)")
 
 
-def run_isolated(task: dict) -> dict:
+def _local_fmu(blob: bytes, sha: str) -> str:
+    """Unpack the FMU sent with the task into this machine's cache (once per FMU and machine)."""
+    import tempfile
+    import zipfile
+    from io import BytesIO
+
+    root = os.path.join(tempfile.gettempdir(), f"landinggear-fmu-{sha[:16]}")
+    done = os.path.join(root, ".complete")
+    if not os.path.exists(done):
+        tmp = f"{root}.{os.getpid()}.tmp"
+        with zipfile.ZipFile(BytesIO(blob)) as z:
+            z.extractall(tmp)
+        try:
+            os.rename(tmp, root)
+        except OSError:  # another worker of this machine was first
+            import shutil
+
+            shutil.rmtree(tmp, ignore_errors=True)
+        open(done, "w").close()
+    return root
+
+
+def run_isolated(task: dict, fmu_blob: bytes | None = None) -> dict:
     """Execute ``task`` (see :mod:`.child`) in a child process; never raises.
 
-    Returns the child's result plus ``worker`` (host:pid) and ``wall_seconds`` measured here; a
-    timeout or a crash gives status "failed" with the reason.
+    ``fmu_blob``: the FMU's bytes (scattered once to every worker by the sweep), so workers on other
+    machines need no shared file system. Returns the child's result plus ``worker`` (host:pid) and
+    ``wall_seconds`` measured here; a timeout or a crash gives status "failed" with the reason.
     """
     worker = f"{socket.gethostname()}:{os.getpid()}"
+    if fmu_blob is not None and task.get("fmu_sha"):
+        try:
+            task = {**task, "unzipdir": _local_fmu(fmu_blob, task["fmu_sha"])}
+        except Exception as exc:
+            return _fail(worker, time.perf_counter(), f"could not unpack the FMU on {worker}: {exc}")
     if task.get("isolation", "worker") == "run":
         return _run_fresh(task, worker)
     with _lock:
