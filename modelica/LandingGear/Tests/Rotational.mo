@@ -158,6 +158,98 @@ it is 3 N.m.</p></html>"));
       Documentation(info="<html><p>Expected error: <code>inertia: J must be &gt; 0, got -0.5</code>.</p></html>"));
   end BadInertia;
 
+  model ClutchTwoInertias "Driven inertia J1 coupled to a free inertia J2 by a clutch: stick or slip"
+    extends LandingGear.Icons.TestCase;
+    parameter LandingGear.Units.Torque T = 20 "torque driving J1";
+    parameter LandingGear.Units.Force fN = 100 "clutch normal force";
+    LandingGear.Mechanical.Rotational.ConstantTorque drive(tau_constant=T)
+      annotation (Placement(transformation(extent={{-80,-10},{-60,10}})));
+    LandingGear.Mechanical.Rotational.Inertia J1(J=0.4, phi(start=0, fixed=true), w(start=0, fixed=true))
+      annotation (Placement(transformation(extent={{-50,-10},{-30,10}})));
+    LandingGear.Mechanical.Rotational.Clutch clutch(mu_coulomb=0.3, mu_static=0.4, r_eff=0.1, nSurfaces=2,
+      useHeatPort=true)
+      annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
+    LandingGear.Mechanical.Rotational.Inertia J2(J=0.1, phi(start=0, fixed=true), w(start=0, fixed=true))
+      annotation (Placement(transformation(extent={{30,-10},{50,10}})));
+    LandingGear.Thermal.FixedTemperature ambient
+      annotation (Placement(transformation(extent={{30,-50},{10,-30}})));
+    LandingGear.Units.Energy W_drive(start=0, fixed=true) "work of the drive torque";
+    LandingGear.Units.Energy Q_heat(start=0, fixed=true) "heat that left through the clutch heat port";
+    LandingGear.Units.Energy E_kin "kinetic energy of both inertias";
+  equation
+    clutch.fn = fN;
+    der(W_drive) = T*J1.w;
+    der(Q_heat) = -clutch.heatPort.Q_flow;
+    E_kin = 0.5*J1.J*J1.w^2 + 0.5*J2.J*J2.w^2;
+    connect(drive.flange, J1.flange_a) annotation (Line(points={{-60,0},{-50,0}}, color={0,0,0}));
+    connect(J1.flange_b, clutch.flange_a) annotation (Line(points={{-30,0},{-10,0}}, color={0,0,0}));
+    connect(clutch.flange_b, J2.flange_a) annotation (Line(points={{10,0},{30,0}}, color={0,0,0}));
+    connect(clutch.heatPort, ambient.port) annotation (Line(points={{0,-10},{0,-40},{10,-40}}, color={191,0,0}));
+    annotation (experiment(StopTime=0.5, Interval=0.001),
+      Documentation(info="<html><p>J1 = 0.4, J2 = 0.1 kg.m2; clutch limits tau_coulomb = 0.3*0.1*2*fN =
+6 N.m and tau_static = 8 N.m at fN = 100 N. Stuck, both accelerate at T/(J1+J2) and the clutch
+transmits T*J2/(J1+J2) = 0.2*T, so it sticks for T &le; 40 N.m (T = 20: 40 rad/s2). Above (T = 60):
+J1 at (T - 6)/J1 = 135 rad/s2, J2 at 6/J2 = 60 rad/s2; heat 6*(135 - 60)*t^2/2 and
+W_drive = E_kin + Q_heat.</p></html>"));
+  end ClutchTwoInertias;
+
+  model BearingStickSlip "Inertia on a bearing with friction pulled through a spring at constant speed: stick-slip"
+    extends LandingGear.Icons.TestCase;
+    parameter LandingGear.Units.AngularVelocity w0 = 1 "drive speed";
+    LandingGear.Mechanical.Rotational.Speed drive(f_crit=200)
+      annotation (Placement(transformation(extent={{-80,-10},{-60,10}})));
+    LandingGear.Mechanical.Rotational.Spring spring(c=100)
+      annotation (Placement(transformation(extent={{-50,-10},{-30,10}})));
+    LandingGear.Mechanical.Rotational.Inertia body(J=0.1, phi(start=0, fixed=true), w(start=0, fixed=true))
+      annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
+    LandingGear.Mechanical.Rotational.BearingFriction bearing(tau_coulomb=3, tau_static=5, useHeatPort=true)
+      annotation (Placement(transformation(extent={{30,-10},{50,10}})));
+    LandingGear.Mechanical.Rotational.Fixed ground
+      annotation (Placement(transformation(extent={{30,-50},{50,-30}})));
+    LandingGear.Thermal.FixedTemperature ambient
+      annotation (Placement(transformation(extent={{80,-50},{60,-30}})));
+    LandingGear.Units.Energy W_drive(start=0, fixed=true) "work of the drive on the spring";
+    LandingGear.Units.Energy Q_heat(start=0, fixed=true) "heat that left through the bearing heat port";
+    LandingGear.Units.Energy E_stored "kinetic energy of the body and elastic energy of the spring";
+    Integer nModeChanges(start=0, fixed=true) "number of stuck/sliding changes of the bearing";
+  equation
+    drive.w_ref = w0;
+    der(W_drive) = -drive.flange.tau*drive.w;
+    der(Q_heat) = -bearing.heatPort.Q_flow;
+    E_stored = 0.5*body.J*body.w^2 + 0.5*spring.c*spring.phi_rel^2;
+    when change(bearing.stuck) then
+      nModeChanges = pre(nModeChanges) + 1;
+    end when;
+    connect(drive.flange, spring.flange_a) annotation (Line(points={{-60,0},{-50,0}}, color={0,0,0}));
+    connect(spring.flange_b, body.flange_a) annotation (Line(points={{-30,0},{-10,0}}, color={0,0,0}));
+    connect(body.flange_b, bearing.flange_a) annotation (Line(points={{10,0},{30,0}}, color={0,0,0}));
+    connect(bearing.support, ground.flange) annotation (Line(points={{34,-10},{34,-40},{40,-40}}, color={0,0,0}));
+    connect(bearing.heatPort, ambient.port) annotation (Line(points={{40,-10},{40,-20},{56,-20},{56,-40},{60,-40}}, color={191,0,0}));
+    annotation (experiment(StopTime=2, Interval=0.0005),
+      Documentation(info="<html><p>Drive at w0 = 1 rad/s, spring c = 100 N.m/rad, body J = 0.1 kg.m2,
+bearing tau_coulomb = 3, tau_static = 5 N.m. Stuck phase: the spring torque rises from
+2*tau_coulomb - tau_static = 1 N.m to 5 N.m, lasting 2*(tau_static - tau_coulomb)/(c*w0) = 0.04 s;
+slip phase: half-free oscillation at omega = sqrt(c/J) about tau_coulomb/c lasting
+(2*pi - 2*theta)/omega = 0.163 s with theta = atan((tau_static - tau_coulomb)*omega/(c*w0)).
+Two mode changes per cycle; W_drive = E_stored + Q_heat.</p></html>"));
+  end BearingStickSlip;
+
+  model BadClutch "Clutch with mu_static < mu_coulomb: initialisation must fail naming it"
+    extends LandingGear.Icons.TestCase;
+    LandingGear.Mechanical.Rotational.Clutch clutch(mu_coulomb=0.5, mu_static=0.4)
+      annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
+    LandingGear.Mechanical.Rotational.Inertia J1(J=1, phi(start=0, fixed=true), w(start=0, fixed=true))
+      annotation (Placement(transformation(extent={{-50,-10},{-30,10}})));
+    LandingGear.Mechanical.Rotational.Fixed ground
+      annotation (Placement(transformation(extent={{30,-10},{50,10}})));
+  equation
+    clutch.fn = 10;
+    connect(J1.flange_b, clutch.flange_a) annotation (Line(points={{-30,0},{-10,0}}, color={0,0,0}));
+    connect(clutch.flange_b, ground.flange) annotation (Line(points={{10,0},{40,0}}, color={0,0,0}));
+    annotation (experiment(StopTime=0.1, Interval=0.01),
+      Documentation(info="<html><p>Expected error: <code>clutch: mu_static must be &gt;= mu_coulomb</code>.</p></html>"));
+  end BadClutch;
+
   annotation (Documentation(info="<html><p>Verification models of the rotational components,
 each checked by <code>tests/test_mechanical.py</code> against a closed-form result.</p></html>"));
 end Rotational;

@@ -180,6 +180,77 @@ Speed source at 0.5 m/s pushing a damper d = 40 N.s/m: the force sensor reads 40
       Documentation(info="<html><p>Expected error: <code>mass: m must be &gt; 0, got -1</code>.</p></html>"));
   end BadMass;
 
+  model CoulombTwoMasses "Driven mass m1 coupled to a free mass m2 by massless Coulomb friction: stick or slip"
+    extends LandingGear.Icons.TestCase;
+    parameter LandingGear.Units.Force F = 24 "force driving m1";
+    LandingGear.Mechanical.Translational.ConstantForce drive(f_constant=F)
+      annotation (Placement(transformation(extent={{-80,-10},{-60,10}})));
+    LandingGear.Mechanical.Translational.Mass m1(m=2, s(start=0, fixed=true), v(start=0, fixed=true))
+      annotation (Placement(transformation(extent={{-50,-10},{-30,10}})));
+    LandingGear.Mechanical.Translational.CoulombFriction friction(F_coulomb=10, F_static=12, useHeatPort=true)
+      annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
+    LandingGear.Mechanical.Translational.Mass m2(m=1, s(start=0, fixed=true), v(start=0, fixed=true))
+      annotation (Placement(transformation(extent={{30,-10},{50,10}})));
+    LandingGear.Thermal.FixedTemperature ambient
+      annotation (Placement(transformation(extent={{30,-50},{10,-30}})));
+    LandingGear.Units.Energy W_drive(start=0, fixed=true) "work of the drive force";
+    LandingGear.Units.Energy Q_heat(start=0, fixed=true) "heat that left through the friction heat port";
+    LandingGear.Units.Energy E_kin "kinetic energy of both masses";
+  equation
+    der(W_drive) = F*m1.v;
+    der(Q_heat) = -friction.heatPort.Q_flow;
+    E_kin = 0.5*m1.m*m1.v^2 + 0.5*m2.m*m2.v^2;
+    connect(drive.flange, m1.flange_a) annotation (Line(points={{-60,0},{-50,0}}, color={0,127,0}));
+    connect(m1.flange_b, friction.flange_a) annotation (Line(points={{-30,0},{-10,0}}, color={0,127,0}));
+    connect(friction.flange_b, m2.flange_a) annotation (Line(points={{10,0},{30,0}}, color={0,127,0}));
+    connect(friction.heatPort, ambient.port) annotation (Line(points={{0,-10},{0,-40},{10,-40}}, color={191,0,0}));
+    annotation (experiment(StopTime=0.5, Interval=0.001),
+      Documentation(info="<html><p>m1 = 2 kg, m2 = 1 kg, F_coulomb = 10 N, F_static = 12 N. Stuck,
+both accelerate at F/(m1+m2) and the friction transmits F*m2/(m1+m2) = F/3, so it sticks for
+F &le; 36 N under a slowly applied force; the force here is a step, which makes the stiction
+spring overshoot (up to about 25 %), so the stuck check uses F = 24 N (8 m/s2, 8 N transmitted).
+F = 60 N slips: m1 at (60 - 10)/2 = 25 m/s2, m2 at 10 m/s2; heat
+10*(25 - 10)*t^2/2 and W_drive = E_kin + Q_heat.</p></html>"));
+  end CoulombTwoMasses;
+
+  model CoulombNormalForce "Mass on the ground with friction scaled by a normal-force input, pulled by a ramp force"
+    extends LandingGear.Icons.TestCase;
+    parameter Real rate(unit="N/s") = 10 "slope of the pulling force";
+    LandingGear.Mechanical.Translational.Fixed ground
+      annotation (Placement(transformation(extent={{-60,-10},{-40,10}})));
+    LandingGear.Mechanical.Translational.CoulombFriction friction(useNormalForceInput=true, mu_coulomb=0.3, mu_static=0.4)
+      annotation (Placement(transformation(extent={{-30,-10},{-10,10}})));
+    LandingGear.Mechanical.Translational.Mass body(m=2, s(start=0, fixed=true), v(start=0, fixed=true))
+      annotation (Placement(transformation(extent={{10,-10},{30,10}})));
+    LandingGear.Mechanical.Translational.Force pull
+      annotation (Placement(transformation(extent={{60,-10},{40,10}})));
+  equation
+    friction.fN = 100;
+    pull.f = rate*time;
+    connect(ground.flange, friction.flange_a) annotation (Line(points={{-50,0},{-30,0}}, color={0,127,0}));
+    connect(friction.flange_b, body.flange_a) annotation (Line(points={{-10,0},{10,0}}, color={0,127,0}));
+    connect(pull.flange, body.flange_b) annotation (Line(points={{40,0},{30,0}}, color={0,127,0}));
+    annotation (experiment(StopTime=6, Interval=0.01),
+      Documentation(info="<html><p>Normal force 100 N, mu 0.3/0.4: F_coulomb = 30 N, F_static = 40 N.
+The pull 10*t N breaks the body away at t = 4 s; then a = (10 t - 30)/2, so
+v(t) = (5 t^2 - 30 t + 40)/2, v(6) = 20 m/s and s(6) = 0.5*[5 t^3/3 - 15 t^2 + 40 t] from 4 to 6 = 50/3 m.</p></html>"));
+  end CoulombNormalForce;
+
+  model BadCoulombFriction "CoulombFriction with F_static < F_coulomb: initialisation must fail naming it"
+    extends LandingGear.Icons.TestCase;
+    LandingGear.Mechanical.Translational.Fixed ground
+      annotation (Placement(transformation(extent={{-60,-10},{-40,10}})));
+    LandingGear.Mechanical.Translational.CoulombFriction friction(F_coulomb=10, F_static=5)
+      annotation (Placement(transformation(extent={{-30,-10},{-10,10}})));
+    LandingGear.Mechanical.Translational.Mass body(m=1, s(start=0, fixed=true), v(start=0, fixed=true))
+      annotation (Placement(transformation(extent={{10,-10},{30,10}})));
+  equation
+    connect(ground.flange, friction.flange_a) annotation (Line(points={{-50,0},{-30,0}}, color={0,127,0}));
+    connect(friction.flange_b, body.flange_a) annotation (Line(points={{-10,0},{10,0}}, color={0,127,0}));
+    annotation (experiment(StopTime=0.1, Interval=0.01),
+      Documentation(info="<html><p>Expected error: <code>friction: F_static must be &gt;= F_coulomb, got F_static=5</code>.</p></html>"));
+  end BadCoulombFriction;
+
   annotation (Documentation(info="<html><p>Verification models of the translational components,
 each checked by <code>tests/test_mechanical.py</code> against a closed-form result.</p></html>"));
 end Translational;

@@ -4,7 +4,10 @@ package Rotational "Rotational mechanics: inertias, springs, dampers, friction, 
   annotation (Documentation(info="<html>
 <p>One-dimensional rotational mechanics on <code>Interfaces.Rotational.Flange</code> (angle phi,
 cut torque tau). Bodies: <code>Inertia</code>, <code>InertiaWithFriction</code> (bearing friction
-with stiction, hybrid stuck/sliding). Compliant: <code>Spring</code>, <code>Damper</code>,
+with stiction, hybrid stuck/sliding). Massless friction (stick/slip with a stiction spring while
+stuck, see <code>PartialFriction</code>): <code>BearingFriction</code> (shaft to support),
+<code>Clutch</code> (between two flanges, normal-force input; a brake with one flange fixed).
+Compliant: <code>Spring</code>, <code>Damper</code>,
 <code>SpringDamper</code>. Transmissions: <code>IdealGear</code>, <code>IdealGearR2T</code>
 (rack/screw, rotation to translation), <code>IdealRollingWheel</code> (radius R). Sources:
 <code>Fixed</code>, <code>Torque</code>, <code>ConstantTorque</code>, <code>Position</code>,
