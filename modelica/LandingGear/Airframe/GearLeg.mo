@@ -10,26 +10,40 @@ package GearLeg "Fore-aft compliance of a main-gear leg and the half-axle gear-w
     parameter LandingGear.Units.Mass mAxle = 200 "effective fore-aft mass at the axle (wheel, brake, lower leg)";
     parameter LandingGear.Units.Length x0 = 0 "initial deflection (axle ahead of its rest position > 0)";
     parameter LandingGear.Units.Velocity vStart = 0 "initial forward speed of the axle (= that of the airframe)";
+    parameter LandingGear.Units.Position sAttachmentStart = 0 "initial position of the attachment (flange_a)";
+    parameter Boolean useAttachmentSpeed = false
+      "= true: the attachment speed comes from the input attachmentSpeed (else der(flange_a.s))";
     final parameter LandingGear.Units.Frequency naturalFrequency = sqrt(abs(k)/max(mAxle, 1e-9))/(2*3.14159265358979)
       "undamped natural frequency sqrt(k/m)/(2 pi) of the axle on a fixed airframe";
     LandingGear.Units.Length deflection "fore-aft deflection s_axle - s_attachment";
-    LandingGear.Units.Position sAxle "absolute axle position (= flange_b.s)";
-    LandingGear.Units.Velocity vAxle(start=vStart) "absolute axle speed";
+    LandingGear.Units.Position sAxle(start=sAttachmentStart + x0, fixed=true) "absolute axle position (= flange_b.s)";
+    LandingGear.Units.Velocity vAxle(start=vStart, fixed=true) "absolute axle speed";
     LandingGear.Units.Acceleration aAxle "absolute axle acceleration";
+    LandingGear.Interfaces.Signals.RealOutput axleSpeed "absolute axle speed [m/s] (for the wheel)"
+      annotation (Placement(transformation(extent={{100,-70},{120,-50}})));
+    LandingGear.Interfaces.Signals.RealInput attachmentSpeed if useAttachmentSpeed
+      "speed of the airframe attachment [m/s] (useAttachmentSpeed = true)"
+      annotation (Placement(transformation(extent={{-140,-80},{-100,-40}})));
+  protected
+    LandingGear.Interfaces.Signals.RealInput vAttachment "speed of the attachment (internal)";
+  public
     LandingGear.Units.Force legForce "force of the leg on the axle (spring + damper)";
   initial equation
     assert(k > 0, getInstanceName() + ": k must be > 0, got " + String(k));
     assert(mAxle > 0, getInstanceName() + ": mAxle must be > 0, got " + String(mAxle));
     assert(c >= 0, getInstanceName() + ": c must be >= 0, got " + String(c));
-    deflection = x0;
-    vAxle = vStart;
   equation
     sAxle = flange_b.s;
     deflection = flange_b.s - flange_a.s;
     vAxle = der(sAxle);
     aAxle = der(vAxle);
+    axleSpeed = vAxle;
     // relative speed from the absolute speeds (no der(deflection): keeps the DAE index 1)
-    legForce = -k*deflection - c*(vAxle - der(flange_a.s));
+    connect(attachmentSpeed, vAttachment);
+    if not useAttachmentSpeed then
+      vAttachment = der(flange_a.s);
+    end if;
+    legForce = -k*deflection - c*(vAxle - vAttachment);
     mAxle*aAxle = legForce + flange_b.f;
     flange_a.f = legForce;
     annotation (Icon(graphics={
@@ -51,6 +65,10 @@ is tied to the attachment by the equivalent longitudinal stiffness <code>k</code
 <pre>  x = s_axle - s_attachment
   mAxle der(v_axle) = -k x - c der(x) + F_axle
   F_attachment = -k x - c der(x)   (cut force acting on the leg at flange_a)</pre>
+<p>The damper needs the attachment speed: <code>der(flange_a.s)</code>, or, with
+<code>useAttachmentSpeed = true</code>, the signal <code>attachmentSpeed</code> (e.g. the airframe's speed
+output), which keeps the model free of alias position states and the FMU export free of algebraic
+loops through the tyre friction. <code>axleSpeed</code> gives the axle speed to the wheel.</p>
 <p>On a fixed airframe the axle oscillates at <code>f = sqrt(k/mAxle)/(2 pi)</code>
 (<code>naturalFrequency</code>; 11.5 Hz for 200 kg). Seed 002 does not give the mass; Fig. 4 and 5
 (touchdown: about &plusmn;20 g for a deflection of -0.06..+0.03 m) imply
@@ -62,22 +80,23 @@ one-degree-of-freedom model does not represent.</p></html>"));
   function frictionSeed002 "Tyre-runway friction coefficient vs slip, seed 002 eq. 5a-5c"
     extends LandingGear.Icons.Function;
     input Real slip "slip ratio (v_x - v_w)/v_x";
-    input LandingGear.Tyres.Friction.RunwayCondition runway = LandingGear.Tyres.Friction.RunwayCondition.dry
-      "runway condition";
+    input Integer runway = 1 "runway condition as Integer(Tyres.Friction.RunwayCondition): 1 dry, 2 wet, 3 snow, 4 ice, 5 icy";
     output Real mu "friction coefficient (odd in slip)";
   algorithm
-    if runway == LandingGear.Tyres.Friction.RunwayCondition.dry then
+    // an Integer input: rumoca 0.10.2 cannot export enumeration literals inside functions to C, and
+    // Integer(enumeration) inside a function breaks its simulator
+    if runway == 1 then
       mu := 0.8*sin(1.5344*atan(14.0326*slip));
-    elseif runway == LandingGear.Tyres.Friction.RunwayCondition.wet then
+    elseif runway == 2 then
       mu := 0.4*sin(2.0192*atan(8.2098*slip));
-    elseif runway == LandingGear.Tyres.Friction.RunwayCondition.snow then
+    elseif runway == 3 then
       mu := 0.19*sin(2.0*atan(16.67*slip));
     else
       mu := 0.2*sin(2.0875*atan(7.201788*slip));
     end if;
     annotation (Documentation(info="<html><p>Magic-formula friction of seed 002 eq. 5 (Pacejka,
-eq. 1, with E = 0), selected by the library's runway enumeration
-<code>Tyres.Friction.RunwayCondition</code>:</p>
+eq. 1, with E = 0), selected by the index of the library's runway enumeration
+<code>Tyres.Friction.RunwayCondition</code> (<code>Integer(runway)</code>):</p>
 <pre>  dry:       mu = 0.8 sin(1.5344 atan(14.0326 s))
   wet:       mu = 0.4 sin(2.0192 atan(8.2098 s))
   ice, icy:  mu = 0.2 sin(2.0875 atan(7.201788 s))</pre>
@@ -108,6 +127,7 @@ written).</p></html>"));
       "runway condition (seed 002: dry, wet, icy)";
     parameter LandingGear.Units.AngularVelocity omegaStart = 0 "wheel speed at touchdown (0: spin-up)";
     parameter LandingGear.Units.Velocity vEps = 1 "slip is computed with max(v_x, vEps) (slip defined at rest)";
+    final parameter Integer runwayIndex = Integer(runway) "index of the runway literal (passed to frictionSeed002)";
     parameter LandingGear.Units.AngularVelocity omegaEps = 0.5 "regularisation of the brake torque sign near lock";
     LandingGear.Interfaces.Translational.Flange_a flange "axle (the ground force acts here)"
       annotation (Placement(transformation(extent={{-10,90},{10,110}})));
@@ -120,6 +140,8 @@ written).</p></html>"));
     LandingGear.Interfaces.Signals.RealOutput slip "slip ratio (eq. 4)"
       annotation (Placement(transformation(extent={{100,-10},{120,10}})));
     LandingGear.Units.AngularVelocity omega(start=omegaStart, fixed=true) "wheel angular speed";
+    LandingGear.Interfaces.Signals.RealInput axleSpeed "forward speed of the axle over the ground [m/s]"
+      annotation (Placement(transformation(extent={{-140,40},{-100,80}})));
     LandingGear.Units.Velocity vx "forward speed of the axle over the ground";
     LandingGear.Units.FrictionCoefficient mu(min=-1) "tyre-runway friction coefficient";
     LandingGear.Units.Force Fx "ground force on the tyre, positive forward";
@@ -129,10 +151,12 @@ written).</p></html>"));
     assert(J > 0, getInstanceName() + ": J must be > 0, got " + String(J));
     assert(R > 0, getInstanceName() + ": R must be > 0, got " + String(R));
   equation
-    vx = der(flange.s);
+    // the axle speed comes as a signal from GearLegForeAft.axleSpeed (the same as der(flange.s)); taking
+    // der(flange.s) here makes rumoca 0.10.2 keep an alias state and an algebraic loop through the friction
+    vx = axleSpeed;
     wheelSpeed = omega*R;
     slip = (vx - wheelSpeed)/noEvent(max(vx, vEps));
-    mu = frictionSeed002(slip, runway);
+    mu = frictionSeed002(slip, runwayIndex);
     Fx = -mu*normalForce;
     flange.f = -Fx;
     frictionTorque = mu*normalForce*R;
@@ -145,7 +169,7 @@ written).</p></html>"));
         Line(points={{-100,-90},{100,-90}}, color={0,0,0}),
         Text(extent={{-150,-92},{150,-122}}, textString="%name", textColor={0,0,255})}),
       Documentation(info="<html><p>Braked wheel of the seed 002 half-axle gear (section 2.2):</p>
-<pre>  slip  s = (v_x - omega R)/v_x                       (eq. 4; v_x is the axle ground speed)
+<pre>  slip  s = (v_x - omega R)/v_x                       (eq. 4; v_x = axleSpeed, the axle ground speed)
   mu    = magic formula of the runway                   (eq. 5a-c, frictionSeed002)
   J der(omega) = M_f - M_b,  M_f = mu N R              (eq. 6-8)
   F_x   = -mu N  acting on the axle (backwards when braking)</pre>
@@ -237,14 +261,13 @@ A private stand-in for the library's Brakes classes.</p></html>"));
       annotation (Placement(transformation(extent={{-100,50},{-120,70}})));
     LandingGear.Interfaces.Signals.RealOutput gearLoad "vertical load on the main wheel [N]"
       annotation (Placement(transformation(extent={{-100,-70},{-120,-50}})));
-    LandingGear.Units.Position s "position";
+    LandingGear.Units.Position s(start=0, fixed=true) "position";
     LandingGear.Units.Velocity v(start=vStart, fixed=true) "ground speed";
     LandingGear.Units.Acceleration a "acceleration";
     LandingGear.Units.Force drag "aerodynamic drag";
     LandingGear.Units.Force lift "aerodynamic lift";
   initial equation
     assert(m > 0, getInstanceName() + ": m must be > 0, got " + String(m));
-    s = 0;
   equation
     s = flange.s;
     v = der(s);

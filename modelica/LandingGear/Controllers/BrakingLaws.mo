@@ -17,10 +17,10 @@ package BrakingLaws "Braking control laws of seed 002 (deceleration, reference-s
   block DecelerationSensor "Deceleration from a speed signal: filtered derivative a = -dv/dt"
     extends LandingGear.Interfaces.Signals.SISO;
     parameter LandingGear.Units.Time Tf = 0.05 "filter time constant of the derivative (> 0)";
-    Real vf(start=0) "filtered speed [m/s]";
+    parameter LandingGear.Units.Velocity vStart = 0 "initial filtered speed (set it to the initial input)";
+    Real vf(start=vStart, fixed=true) "filtered speed [m/s]";
   initial equation
     assert(Tf > 0, getInstanceName() + ": Tf must be > 0, got " + String(Tf));
-    vf = u;
   equation
     der(vf) = (u - vf)/Tf;
     y = -(u - vf)/Tf;
@@ -32,7 +32,8 @@ package BrakingLaws "Braking control laws of seed 002 (deceleration, reference-s
       Documentation(info="<html><p>Deceleration computed from a speed signal by the filtered
 derivative <code>y = -s/(Tf*s + 1) u</code>: <code>der(vf) = (u - vf)/Tf</code>,
 <code>y = -(u - vf)/Tf</code>. For a speed falling at a constant rate <code>a</code> the output settles
-to <code>a</code> with the time constant <code>Tf</code>. This is how the deceleration braking system of
+to <code>a</code> with the time constant <code>Tf</code>; the filter starts at <code>vStart</code> (give it
+the initial speed to start without a transient). This is how the deceleration braking system of
 seed 002 (section 3.1) &quot;detects the forward velocity through the velocity sensor and calculates
 the deceleration&quot;.</p></html>"));
   end DecelerationSensor;
@@ -101,11 +102,11 @@ hysteresis is not published; <code>hysteresis = 0</code> gives eq. 13 literally.
     Real dVc(unit="V") "comparator output (eq. 15)";
     Real dVp(unit="V") "proportional module (eq. 16)";
     Real dVD(unit="V") "derivative module (eq. 17)";
-    Real xD(unit="V", start=0) "state of the filtered derivative";
+    Real xD(unit="V", start=0, fixed=true) "state of the filtered derivative (the comparator output at t = 0 is 0 when vStart is the initial wheel speed)";
     Real VI(unit="V", start=Vmax, fixed=true) "PBM output V_I (eq. 18)";
     Real rateI(unit="V/s", start=0, fixed=true) "rate of the double integral of the third PBM mode";
     Real e1(unit="V") "dVc - dV_T1";
-    Integer mode "PBM mode: 1 integrate, 2 fast release, 3 re-apply";
+    Real mode "PBM mode: 1 integrate, 2 fast release, 3 re-apply";
     Real dVIraw(unit="V/s") "PBM rate before the voltage limits";
     Real Vextra(unit="V") "additional anti-skid voltage (fuzzy term in FuzzyPBM)";
     Real V(unit="V") "total anti-skid voltage";
@@ -116,7 +117,6 @@ hysteresis is not published; <code>hysteresis = 0</code> gives eq. 13 literally.
     assert(Td > 0, getInstanceName() + ": Td must be > 0, got " + String(Td));
     assert(Vmax > 0, getInstanceName() + ": Vmax must be > 0, got " + String(Vmax));
     assert(dVT2 > 0, getInstanceName() + ": dVT2 must be > 0, got " + String(dVT2));
-    xD = dVc;
   equation
     active = time >= tStart;
     // eq. 14: the reference falls at aRef and is pulled up to the wheel speed when the wheel is faster
@@ -128,11 +128,11 @@ hysteresis is not published; <code>hysteresis = 0</code> gives eq. 13 literally.
     dVD = KD*(dVc - xD)/Td;
     e1 = dVc - dVT1;
     mode = if e1 > dVT2 then 2 elseif e1 > 0 then 1 else 3;
-    dVIraw = if mode == 2 then K1 elseif mode == 1 then Ki*e1 else -rateI;
+    dVIraw = if e1 > dVT2 then K1 elseif e1 > 0 then Ki*e1 else -rateI;
     der(VI) = if not active then 0 elseif VI <= 0 and dVIraw < 0 or VI >= Vmax and dVIraw > 0 then 0 else dVIraw;
     // double integral of mode 3; outside mode 3 the rate decays to zero within a few ms, so that it
     // restarts from zero at the next entry (a reinit at the mode change trips rumoca 0.10.2's event sampler)
-    der(rateI) = if mode == 3 then (if active and VI > 0 then K2 else 0) else -rateI/tauReset;
+    der(rateI) = if e1 <= 0 then (if active and VI > 0 then K2 else 0) else -rateI/tauReset;
     V = VI + dVp + dVD + Vextra;
     pCommand = if active then min(max(pMax*(1 - V/Vmax), 0), pMax) else 0;
     y = pCommand;
@@ -237,6 +237,20 @@ membership shapes only as a figure (Fig. 10); centres at -3..3, <code>sigma</cod
 <code>mu = max(0, 1 - |x - c|/w)</code> (the output memberships of seed 002 Fig. 10).</p></html>"));
   end triMF;
 
+  function clippedMax "Max aggregation of one output set clipped at its firing strength"
+    extends LandingGear.Icons.Function;
+    input Real agg "aggregated membership so far";
+    input Real strength "firing strength of the output set";
+    input Real mu "membership of the output set at the grid point";
+    input Real wMin "sets firing weaker than this are left out";
+    output Real y "max(agg, min(strength, mu))";
+  algorithm
+    y := if strength > wMin then max(agg, min(strength, mu)) else agg;
+    annotation (Documentation(info="<html><p>Mamdani min implication and max aggregation at one point
+of the output universe: <code>y = max(agg, min(strength, mu))</code>, skipping sets that fire below
+<code>wMin</code>.</p></html>"));
+  end clippedMax;
+
   function fuzzyMamdani "Mamdani inference with the rule base of seed 002 Table 2 and centroid defuzzification"
     extends LandingGear.Icons.Function;
     input Real e "normalised speed difference on [-3, 3]";
@@ -256,33 +270,52 @@ membership shapes only as a figure (Fig. 10); centres at -3..3, <code>sigma</cod
       {0, 3, 3, 6, 6, 5, 0},
       {0, 0, 3, 7, 7, 0, 0}}
       "Table 2: rules[i, j] = output set (1 NB .. 7 PB, 0 no rule) for e' set i and e set j";
-    Real muE[7] "memberships of e";
-    Real muDe[7] "memberships of e'";
-    Real strength[7] "strongest firing of the rules that conclude each output set (max aggregation)";
+    // scalars instead of arrays: the FMU code generator turns array-filling loops into comprehensions
+    // it cannot translate, and rumoca 0.10.2 rejects min/max of indexed array elements
+    Real s1 "strongest firing of the rules concluding NB (max aggregation)";
+    Real s2 "... NM";
+    Real s3 "... NS";
+    Real s4 "... ZE";
+    Real s5 "... PS";
+    Real s6 "... PM";
+    Real s7 "... PB";
     Integer r "conclusion of a rule";
+    Real muDe "membership of e' in its set i";
+    Real muE "membership of e in its set j";
     Real wij "firing strength of a rule";
     Real x "grid point";
     Real agg "aggregated membership at x";
-    Real clipped "output membership clipped at the firing strength";
     Real num;
     Real den;
   algorithm
-    for k in 1:7 loop
-      muE[k] := gaussMF(e, k - 4, sigma);
-      muDe[k] := gaussMF(de, k - 4, sigma);
-      strength[k] := 0;
-    end for;
-    // firing strength min(mu_e', mu_e) (if-expressions: rumoca 0.10.2 rejects min/max of indexed
-    // array elements); rules with the same conclusion are merged by max, which is exactly the max
-    // aggregation of their clipped output sets
+    s1 := 0;
+    s2 := 0;
+    s3 := 0;
+    s4 := 0;
+    s5 := 0;
+    s6 := 0;
+    s7 := 0;
     for i in 1:7 loop
+      muDe := gaussMF(de, i - 4, sigma);
       for j in 1:7 loop
         r := rules[i, j];
         if r > 0 then
-          wij := if muDe[i] < muE[j] then muDe[i] else muE[j];
-          // max(r, 1): rumoca's structural check does not see the guard r > 0
-          if wij > strength[max(r, 1)] then
-            strength[max(r, 1)] := wij;
+          muE := gaussMF(e, j - 4, sigma);
+          wij := if muDe < muE then muDe else muE;
+          if r == 1 then
+            s1 := if wij > s1 then wij else s1;
+          elseif r == 2 then
+            s2 := if wij > s2 then wij else s2;
+          elseif r == 3 then
+            s3 := if wij > s3 then wij else s3;
+          elseif r == 4 then
+            s4 := if wij > s4 then wij else s4;
+          elseif r == 5 then
+            s5 := if wij > s5 then wij else s5;
+          elseif r == 6 then
+            s6 := if wij > s6 then wij else s6;
+          else
+            s7 := if wij > s7 then wij else s7;
           end if;
         end if;
       end for;
@@ -291,14 +324,13 @@ membership shapes only as a figure (Fig. 10); centres at -3..3, <code>sigma</cod
     den := 0;
     for k in 1:nGrid loop
       x := -3 + 6*(k - 1)/(nGrid - 1);
-      agg := 0;
-      for m in 1:7 loop
-        if strength[m] > wMin then
-          clipped := triMF(x, m - 4, halfWidth);
-          clipped := if strength[m] < clipped then strength[m] else clipped;
-          agg := if clipped > agg then clipped else agg;
-        end if;
-      end for;
+      agg := clippedMax(0, s1, triMF(x, -3, halfWidth), wMin);
+      agg := clippedMax(agg, s2, triMF(x, -2, halfWidth), wMin);
+      agg := clippedMax(agg, s3, triMF(x, -1, halfWidth), wMin);
+      agg := clippedMax(agg, s4, triMF(x, 0, halfWidth), wMin);
+      agg := clippedMax(agg, s5, triMF(x, 1, halfWidth), wMin);
+      agg := clippedMax(agg, s6, triMF(x, 2, halfWidth), wMin);
+      agg := clippedMax(agg, s7, triMF(x, 3, halfWidth), wMin);
       num := num + x*agg;
       den := den + agg;
     end for;
@@ -361,23 +393,15 @@ airliner presets, not from the seeds). PI law <code>p = kP e + kI &int;e dt</cod
 (anti-windup). In steady state the deceleration equals the preset.</p></html>"));
   end AutoBrake;
 
-  function selectLaw "The command of the selected law"
-    extends LandingGear.Icons.Function;
-    input Law law "selected law";
-    input Real uDeceleration "command of the deceleration law";
-    input Real uPBM "command of the PBM law";
-    input Real uFuzzy "command of the PBM + fuzzy law";
-    output Real y "command of the selected law";
-  algorithm
-    y := if law == Law.deceleration then uDeceleration elseif law == Law.pbm then uPBM else uFuzzy;
-    annotation (Documentation(info="<html><p>Returns the input that belongs to <code>law</code>. (A
-function, so that rumoca 0.10.2 keeps <code>law</code> a tunable parameter; an if-expression on the
-enumeration in an equation makes it structural.)</p></html>"));
-  end selectLaw;
-
   block LawSelector "Selects the pressure command of the active braking law"
     extends LandingGear.Interfaces.Signals.Block;
     parameter Law law = Law.deceleration "active braking law";
+    final parameter Integer lawIndex = Integer(law) "index of the law: 1 deceleration, 2 pbm, 3 pbmFuzzy";
+    // Lagrange weights of the index (1 for the selected law, 0 for the others): keeps `law` a tunable
+    // parameter in rumoca 0.10.2 (an if-expression on it is structural) and exports to C
+    final parameter Real w1 = (2 - lawIndex)*(3 - lawIndex)/2 "weight of the deceleration law";
+    final parameter Real w2 = (lawIndex - 1)*(3 - lawIndex) "weight of the PBM law";
+    final parameter Real w3 = (lawIndex - 1)*(lawIndex - 2)/2 "weight of the PBM + fuzzy law";
     LandingGear.Interfaces.Signals.RealInput uDeceleration "command of the deceleration law"
       annotation (Placement(transformation(extent={{-140,40},{-100,80}})));
     LandingGear.Interfaces.Signals.RealInput uPBM "command of the PBM law"
@@ -387,7 +411,7 @@ enumeration in an equation makes it structural.)</p></html>"));
     LandingGear.Interfaces.Signals.RealOutput y "command of the active law"
       annotation (Placement(transformation(extent={{100,-10},{120,10}})));
   equation
-    y = selectLaw(law, uDeceleration, uPBM, uFuzzy);
+    y = w1*uDeceleration + w2*uPBM + w3*uFuzzy;
     annotation (Icon(graphics={
         Line(points={{-100,60},{-40,60},{40,0},{100,0}}, color={0,0,127}, thickness=0.5),
         Line(points={{-100,0},{-40,0}}, color={0,0,127}),
@@ -395,8 +419,10 @@ enumeration in an equation makes it structural.)</p></html>"));
         Ellipse(extent={{36,4},{44,-4}}, lineColor={0,0,127}, fillColor={0,0,127}, fillPattern=FillPattern.Solid),
         Text(extent={{-150,150},{150,110}}, textString="%name", textColor={0,0,255})}),
       Documentation(info="<html><p><code>y</code> = the input of the law selected by the parameter
-<code>law</code> (deceleration, pbm, pbmFuzzy). All three laws run in parallel, so the law can be
-changed without recompiling.</p></html>"));
+<code>law</code> (deceleration, pbm, pbmFuzzy), written as <code>y = w1 u1 + w2 u2 + w3 u3</code> with
+the Lagrange weights of <code>Integer(law)</code> (exactly 1 for the selected law and 0 for the others)
+so that the law stays a tunable parameter. All three laws are in the model, so the law can be changed
+without recompiling.</p></html>"));
   end LawSelector;
 
   annotation (Documentation(info="<html><p>The braking control laws compared in seed 002 (deceleration

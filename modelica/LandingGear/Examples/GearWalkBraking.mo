@@ -21,11 +21,12 @@ model GearWalkBraking "Seed 002: gear walk of a half-axle main gear braked from 
     S=data.wingAreaShare, CD=data.CD, CL=data.CL, vStart=data.touchdownSpeed)
     annotation (Placement(transformation(extent={{-20,60},{20,100}})));
   LandingGear.Airframe.GearLeg.GearLegForeAft leg(k=strutStiffness, c=data.legDamping, mAxle=data.axleMass,
-    vStart=data.touchdownSpeed)
+    vStart=data.touchdownSpeed, useAttachmentSpeed=true)
     annotation (Placement(transformation(extent={{40,60},{80,100}})));
   LandingGear.Airframe.GearLeg.HalfAxleWheel wheel(J=data.wheelInertia, R=rollingRadius, runway=runway)
     annotation (Placement(transformation(extent={{80,-20},{120,20}})));
-  LandingGear.Controllers.BrakingLaws.DecelerationSensor decelerationSensor(Tf=data.decelerationFilter)
+  LandingGear.Controllers.BrakingLaws.DecelerationSensor decelerationSensor(Tf=data.decelerationFilter,
+    vStart=if data.decelerationFromWheel then 0 else data.touchdownSpeed)
     annotation (Placement(transformation(extent={{-120,20},{-100,40}})));
   LandingGear.Controllers.BrakingLaws.DecelerationLaw decelerationLaw(aSet=data.aSet,
     hysteresis=data.hysteresis, brakeTorqueOn=data.brakeTorqueOn,
@@ -74,6 +75,8 @@ model GearWalkBraking "Seed 002: gear walk of a half-axle main gear braked from 
 equation
   connect(aircraft.flange, leg.flange_a) annotation (Line(points={{20,80},{40,80}}, color={0,127,0}));
   connect(leg.flange_b, wheel.flange) annotation (Line(points={{80,80},{100,80},{100,20}}, color={0,127,0}));
+  connect(aircraft.speed, leg.attachmentSpeed) annotation (Line(points={{-22,92},{-30,92},{-30,56},{30,56},{30,68},{36,68}}, color={0,0,127}));
+  connect(leg.axleSpeed, wheel.axleSpeed) annotation (Line(points={{82,68},{90,68},{90,30},{70,30},{70,12},{76,12}}, color={0,0,127}));
   connect(aircraft.gearLoad, wheel.normalForce) annotation (Line(points={{-22,68},{-30,68},{-30,50},{70,50},{70,-12},{76,-12}}, color={0,0,127}));
   connect(decelerationSensor.y, decelerationLaw.u) annotation (Line(points={{-99,30},{-92,30}}, color={0,0,127}));
   connect(decelerationLaw.y, torqueToPressure.u) annotation (Line(points={{-69,30},{-62,30}}, color={0,0,127}));

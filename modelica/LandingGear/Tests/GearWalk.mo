@@ -44,15 +44,15 @@ so 13000 N.m at 9.69 MPa once the valve and the line have settled.</p></html>"))
   equation
     der(x) = 1;
     muDry1 = LandingGear.Airframe.GearLeg.frictionSeed002(slip1,
-      LandingGear.Tyres.Friction.RunwayCondition.dry);
+      1); // Integer(RunwayCondition.dry)
     muWet1 = LandingGear.Airframe.GearLeg.frictionSeed002(slip1,
-      LandingGear.Tyres.Friction.RunwayCondition.wet);
+      2); // Integer(RunwayCondition.wet)
     muIcy1 = LandingGear.Airframe.GearLeg.frictionSeed002(slip1,
-      LandingGear.Tyres.Friction.RunwayCondition.icy);
+      5); // Integer(RunwayCondition.icy)
     muDry2 = LandingGear.Airframe.GearLeg.frictionSeed002(slip2,
-      LandingGear.Tyres.Friction.RunwayCondition.dry);
+      1); // Integer(RunwayCondition.dry)
     muIcyNeg = LandingGear.Airframe.GearLeg.frictionSeed002(-slip2,
-      LandingGear.Tyres.Friction.RunwayCondition.icy);
+      5); // Integer(RunwayCondition.icy)
     annotation (experiment(StopTime=0.1, Interval=0.05),
       Documentation(info="<html><p>Hand result: dry at slip 0.05: 0.8 sin(1.5344 atan(0.70163)) = 0.6455.</p></html>"));
   end FrictionCurves;
