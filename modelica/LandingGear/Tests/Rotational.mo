@@ -171,20 +171,23 @@ it is 3 N.m.</p></html>"));
       annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
     LandingGear.Mechanical.Rotational.Inertia J2(J=0.1, phi(start=0, fixed=true), w(start=0, fixed=true))
       annotation (Placement(transformation(extent={{30,-10},{50,10}})));
+    LandingGear.Thermal.HeatFlowSensor heatFlow "heat leaving the clutch"
+      annotation (Placement(transformation(extent={{-10,-50},{10,-30}})));
     LandingGear.Thermal.FixedTemperature ambient
-      annotation (Placement(transformation(extent={{30,-50},{10,-30}})));
+      annotation (Placement(transformation(extent={{50,-50},{30,-30}})));
     LandingGear.Units.Energy W_drive(start=0, fixed=true) "work of the drive torque";
     LandingGear.Units.Energy Q_heat(start=0, fixed=true) "heat that left through the clutch heat port";
     LandingGear.Units.Energy E_kin "kinetic energy of both inertias";
   equation
     clutch.fn = fN;
     der(W_drive) = T*J1.w;
-    der(Q_heat) = -clutch.heatPort.Q_flow;
+    der(Q_heat) = heatFlow.Q_flow;
     E_kin = 0.5*J1.J*J1.w^2 + 0.5*J2.J*J2.w^2;
     connect(drive.flange, J1.flange_a) annotation (Line(points={{-60,0},{-50,0}}, color={0,0,0}));
     connect(J1.flange_b, clutch.flange_a) annotation (Line(points={{-30,0},{-10,0}}, color={0,0,0}));
     connect(clutch.flange_b, J2.flange_a) annotation (Line(points={{10,0},{30,0}}, color={0,0,0}));
-    connect(clutch.heatPort, ambient.port) annotation (Line(points={{0,-10},{0,-40},{10,-40}}, color={191,0,0}));
+    connect(clutch.heatPort, heatFlow.port_a) annotation (Line(points={{0,-10},{0,-20},{-20,-20},{-20,-40},{-10,-40}}, color={191,0,0}));
+    connect(heatFlow.port_b, ambient.port) annotation (Line(points={{10,-40},{30,-40}}, color={191,0,0}));
     annotation (experiment(StopTime=0.5, Interval=0.001),
       Documentation(info="<html><p>J1 = 0.4, J2 = 0.1 kg.m2; clutch limits tau_coulomb = 0.3*0.1*2*fN =
 6 N.m and tau_static = 8 N.m at fN = 100 N. Stuck, both accelerate at T/(J1+J2) and the clutch
@@ -206,8 +209,10 @@ W_drive = E_kin + Q_heat.</p></html>"));
       annotation (Placement(transformation(extent={{30,-10},{50,10}})));
     LandingGear.Mechanical.Rotational.Fixed ground
       annotation (Placement(transformation(extent={{30,-50},{50,-30}})));
+    LandingGear.Thermal.HeatFlowSensor heatFlow "heat leaving the bearing"
+      annotation (Placement(transformation(extent={{50,-80},{70,-60}})));
     LandingGear.Thermal.FixedTemperature ambient
-      annotation (Placement(transformation(extent={{80,-50},{60,-30}})));
+      annotation (Placement(transformation(extent={{100,-80},{80,-60}})));
     LandingGear.Units.Energy W_drive(start=0, fixed=true) "work of the drive on the spring";
     LandingGear.Units.Energy Q_heat(start=0, fixed=true) "heat that left through the bearing heat port";
     LandingGear.Units.Energy E_stored "kinetic energy of the body and elastic energy of the spring";
@@ -215,7 +220,7 @@ W_drive = E_kin + Q_heat.</p></html>"));
   equation
     drive.w_ref = w0;
     der(W_drive) = -drive.flange.tau*drive.w;
-    der(Q_heat) = -bearing.heatPort.Q_flow;
+    der(Q_heat) = heatFlow.Q_flow;
     E_stored = 0.5*body.J*body.w^2 + 0.5*spring.c*spring.phi_rel^2;
     when change(bearing.stuck) then
       nModeChanges = pre(nModeChanges) + 1;
@@ -224,7 +229,8 @@ W_drive = E_kin + Q_heat.</p></html>"));
     connect(spring.flange_b, body.flange_a) annotation (Line(points={{-30,0},{-10,0}}, color={0,0,0}));
     connect(body.flange_b, bearing.flange_a) annotation (Line(points={{10,0},{30,0}}, color={0,0,0}));
     connect(bearing.support, ground.flange) annotation (Line(points={{34,-10},{34,-40},{40,-40}}, color={0,0,0}));
-    connect(bearing.heatPort, ambient.port) annotation (Line(points={{40,-10},{40,-20},{56,-20},{56,-40},{60,-40}}, color={191,0,0}));
+    connect(bearing.heatPort, heatFlow.port_a) annotation (Line(points={{40,-10},{40,-20},{46,-20},{46,-70},{50,-70}}, color={191,0,0}));
+    connect(heatFlow.port_b, ambient.port) annotation (Line(points={{70,-70},{80,-70}}, color={191,0,0}));
     annotation (experiment(StopTime=2, Interval=0.0005),
       Documentation(info="<html><p>Drive at w0 = 1 rad/s, spring c = 100 N.m/rad, body J = 0.1 kg.m2,
 bearing tau_coulomb = 3, tau_static = 5 N.m. Stuck phase: the spring torque rises from

@@ -191,19 +191,22 @@ Speed source at 0.5 m/s pushing a damper d = 40 N.s/m: the force sensor reads 40
       annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
     LandingGear.Mechanical.Translational.Mass m2(m=1, s(start=0, fixed=true), v(start=0, fixed=true))
       annotation (Placement(transformation(extent={{30,-10},{50,10}})));
+    LandingGear.Thermal.HeatFlowSensor heatFlow "heat leaving the friction element"
+      annotation (Placement(transformation(extent={{-10,-50},{10,-30}})));
     LandingGear.Thermal.FixedTemperature ambient
-      annotation (Placement(transformation(extent={{30,-50},{10,-30}})));
+      annotation (Placement(transformation(extent={{50,-50},{30,-30}})));
     LandingGear.Units.Energy W_drive(start=0, fixed=true) "work of the drive force";
     LandingGear.Units.Energy Q_heat(start=0, fixed=true) "heat that left through the friction heat port";
     LandingGear.Units.Energy E_kin "kinetic energy of both masses";
   equation
     der(W_drive) = F*m1.v;
-    der(Q_heat) = -friction.heatPort.Q_flow;
+    der(Q_heat) = heatFlow.Q_flow;
     E_kin = 0.5*m1.m*m1.v^2 + 0.5*m2.m*m2.v^2;
     connect(drive.flange, m1.flange_a) annotation (Line(points={{-60,0},{-50,0}}, color={0,127,0}));
     connect(m1.flange_b, friction.flange_a) annotation (Line(points={{-30,0},{-10,0}}, color={0,127,0}));
     connect(friction.flange_b, m2.flange_a) annotation (Line(points={{10,0},{30,0}}, color={0,127,0}));
-    connect(friction.heatPort, ambient.port) annotation (Line(points={{0,-10},{0,-40},{10,-40}}, color={191,0,0}));
+    connect(friction.heatPort, heatFlow.port_a) annotation (Line(points={{0,-10},{0,-20},{-20,-20},{-20,-40},{-10,-40}}, color={191,0,0}));
+    connect(heatFlow.port_b, ambient.port) annotation (Line(points={{10,-40},{30,-40}}, color={191,0,0}));
     annotation (experiment(StopTime=0.5, Interval=0.001),
       Documentation(info="<html><p>m1 = 2 kg, m2 = 1 kg, F_coulomb = 10 N, F_static = 12 N. Stuck,
 both accelerate at F/(m1+m2) and the friction transmits F*m2/(m1+m2) = F/3, so it sticks for
