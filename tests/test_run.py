@@ -35,7 +35,7 @@ def test_run_json_content(fmu, tmp_path, capsys):
     data = json.loads(out.read_text())
     assert {"model", "parameters", "final", "status", "wall_seconds"} <= set(data)
     assert data["model"] == M and data["status"] == "ok"
-    assert data["parameters"] == {"runway": "wet", "k": "2e5"}
+    assert data["parameters"] == {"runway": "wet", "k": 2e5}
     outputs = {v.name for v in from_fmu(fmu).variables.values() if v.causality == "output"}
     assert set(data["final"]) == outputs and {"x", "v", "mu", "energy"} <= outputs
     amp = 3.0 / math.sqrt(2e5 / 100.0)
@@ -111,3 +111,9 @@ def test_terminate_is_honoured(fmu):
     res = run(M, {"tStop": 0.05}, stop_time=0.2, fmu=fmu)
     assert res.status == "terminated"
     assert res.end_time == pytest.approx(0.05, abs=0.003)
+
+
+@pytest.mark.parametrize("interface", ["cs", "me"])
+def test_boolean_parameter_by_name(fmu, interface):
+    assert run(M, {"flag": "true"}, stop_time=0.02, interface=interface, fmu=fmu).final["flagOut"] == 1
+    assert run(M, {"flag": False}, stop_time=0.02, interface=interface, fmu=fmu).final["flagOut"] == 0

@@ -52,7 +52,9 @@ def run(model: str, parameters: dict | None = None, stop_time: float | None = No
     else:
         res = run_rumoca(model, values, stop_time=stop_time, output_interval=output_interval,
                          outputs=info.outputs, file=file)
-    res.parameters = dict(parameters or {})  # as the user gave them (literal names stay names)
+    # converted values (numbers, booleans), but enumeration literals stay names as the user gave them
+    res.parameters = {k: (str(parameters[k]).split(".")[-1] if isinstance(parameters[k], str)
+                          and info.variables[k].literals else values[k]) for k in values}
     return res
 
 
