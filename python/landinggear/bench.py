@@ -120,7 +120,9 @@ def bench_examples(rebuild: bool, log) -> list[dict]:
     manifest = build.read_manifest().get("fmus", {}) if hasattr(build, "read_manifest") else {}
     from tqdm import tqdm
 
-    for model in tqdm(models, desc="examples", unit="model", file=sys.stderr):
+    bar = tqdm(models, desc="examples", unit="model", file=sys.stderr)
+    for model in bar:
+        bar.set_postfix_str(model.rsplit(".", 1)[-1])
         row = {"model": model}
         try:
             if rebuild:
@@ -228,7 +230,7 @@ def report(single, sweeps, examples, solver, seconds) -> str:
     return "\n".join(L) + "\n"
 
 
-def bench(runs: int = 40, repeats: int = 5, examples: bool = True, rebuild: bool = True,
+def bench(runs: int = 40, repeats: int = 5, examples: bool = True, rebuild: bool = False,
           out: Path | str = RESULTS, log=None) -> str:
     log = log or (lambda msg: print(msg, file=sys.stderr, flush=True))
     t0 = time.perf_counter()
@@ -256,15 +258,16 @@ def register(sub) -> None:
     p.add_argument("--runs", type=int, default=40, help="runs per sweep (default 40)")
     p.add_argument("--repeats", type=int, default=5, help="repetitions of each single run (default 5)")
     p.add_argument("--no-examples", action="store_true", help="skip the per-example table")
-    p.add_argument("--no-rebuild", action="store_true",
-                   help="take build times from fmus/manifest.json instead of rebuilding every example")
+    p.add_argument("--rebuild", action="store_true",
+                   help="rebuild every example to measure its build time (default: the build seconds that "
+                        "fmus/manifest.json recorded when `make fmus` built the current FMU)")
     p.add_argument("--out", default=str(RESULTS), help="Markdown file (default bench/RESULTS.md)")
     p.set_defaults(func=_main)
 
 
 def _main(args) -> int:
     try:
-        text = bench(args.runs, args.repeats, not args.no_examples, not args.no_rebuild, args.out)
+        text = bench(args.runs, args.repeats, not args.no_examples, args.rebuild, args.out)
     except HarnessError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
