@@ -75,5 +75,21 @@ a section height of 0.9 W, rim stiffness 2e7 N/m (seed 004 &sect;3.3 model);</li
 <li>crash tube elastic stiffness 5e7 N/m (2.6 mm elastic deflection at 130 kN), oil density 850 kg/m<sup>3</sup>,
 Cd 0.7, bulk modulus 1.5 GPa.</li>
 </ul>
+<p>Sensitivity of the crash results to the open data (one change at a time; published 0.064 s, 65 mm,
+nearly 10 mm):</p>
+<table border=\"1\" cellspacing=\"0\" cellpadding=\"2\">
+<tr><th>change</th><th>11 m/s: time to 8.5 m/s</th><th>11 m/s: crush</th><th>6 m/s: crush</th></tr>
+<tr><td>none</td><td>0.058 s</td><td>62 mm</td><td>3.6 mm</td></tr>
+<tr><td>static pressure 50 / 70 bar</td><td>0.052 / 0.062 s</td><td>86 / 106 mm</td><td>0 / 28 mm</td></tr>
+<tr><td>orifice sized for 200 / 400 bar</td><td>0.059 / 0.058 s</td><td>77 / 59 mm</td><td>15 / 1.6 mm</td></tr>
+<tr><td>tyre pressures -20 / +20 %</td><td>0.059 / 0.057 s</td><td>70 / 57 mm</td><td>18 / 4.8 mm</td></tr>
+<tr><td>crash tube stiffness 2.5e7 N/m</td><td>0.058 s</td><td>59 mm</td><td>3.0 mm</td></tr>
+<tr><td>polytropic exponent 1.2</td><td>0.058 s</td><td>61 mm</td><td>3.2 mm</td></tr>
+<tr><td>bottoming at 85 % of the section</td><td>0.059 s</td><td>52 mm</td><td>2.0 mm</td></tr>
+</table>
+<p>The time to 8.5 m/s is robust (it is set by the 130 kN crash load and the main-gear energy absorption);
+the crush at 6 m/s, which happens only when the nose oleo reaches the end of its stroke, is not: it
+depends on strut data the seed does not give. The hard-landing flags stay as published in every variant
+except the 400 bar orifice, which opens the nose relief valve.</p>
 </html>"));
 end NH90Data;

@@ -1,5 +1,19 @@
 within LandingGear;
 package ShockAbsorbers "Oleo-pneumatic shock absorbers, valves and crash tubes"
   extends LandingGear.Icons.Package;
-  annotation (Documentation(info="<html><p>Oleo-pneumatic shock absorbers, valves and crash tubes.</p></html>"));
+  annotation (Documentation(info="<html>
+<p>Vertical energy absorbers of the landing gear:</p>
+<ul>
+<li><code>OleoPneumaticStrut</code>: polytropic gas spring (seed 002 eq. 10, seed 000 eq. 5.1),
+compressible lower oil chamber with direction-dependent main orifice (seed 002 eq. 11, seed 004),
+optional metering pin (area vs stroke), recoil/snubber chamber (seed 003), pressure-relief valve in
+parallel with the main orifice (PRESSCU) and two-stage emergency valve (EMERCU) of seed 004,
+structural end stops (seed 002 eq. 12), seal and bearing friction;</li>
+<li><code>CrashTube</code>: elastic-plastic load limiter with permanent crush (seed 004 &sect;2.4, 3.5);</li>
+<li><code>StrutEfficiency</code>: efficiency of the first compression (seed 000 eq. 5.2);</li>
+<li><code>Utilities</code>: table interpolation, the regularised orifice law, a running-maximum block.</li>
+</ul>
+<p>Verification models: <code>LandingGear.Tests.ShockAbsorbers</code>; examples:
+<code>LandingGear.Examples.DropTest</code>, <code>NH90HardLanding</code>, <code>NH90CrashLanding</code>.</p>
+</html>"));
 end ShockAbsorbers;
