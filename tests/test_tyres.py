@@ -95,3 +95,11 @@ def test_coast_down_with_rolling_wheels(sim):
     expected = -(_drag_friction(v) + 4 * 0.02 * _normal(v)) / 13500
     expected /= 1 + 4 * 1.2 / (0.3 ** 2 * 13500)  # the wheels' inertia adds to the mass
     assert tr.at("aircraft.a", 1.0) == pytest.approx(expected, rel=5e-3)
+
+
+@pytest.mark.parametrize("law", [1, 2])
+@pytest.mark.parametrize("runway", [1, 2, 3, 4, 5])
+def test_friction_curve_block_matches_functions(sim, law, runway):
+    tr = sim(T + "FrictionCurveConsistency", params={"law": law, "runway": runway})
+    assert abs(tr["difference"]).max() < 1e-12
+    assert abs(tr["muFunction"]).max() > 0.04  # not trivially zero

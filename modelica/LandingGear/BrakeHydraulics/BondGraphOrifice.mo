@@ -11,7 +11,7 @@ initial equation
   assert(qNom > 0, getInstanceName() + ": qNom must be > 0, got " + String(qNom));
   assert(dpNom > 0, getInstanceName() + ": dpNom must be > 0, got " + String(dpNom));
 equation
-  f = LandingGear.BrakeHydraulics.regularisedOrificeFlow(e, qNom/sqrt(dpNom)*opening, dpTurb);
+  f = qNom/sqrt(dpNom)*opening*e/sqrt(sqrt(e*e + dpTurb*dpTurb));
   P_loss = e*f;
   annotation (Icon(coordinateSystem(preserveAspectRatio=true, extent={{-100,-100},{100,100}}),
     graphics={Rectangle(extent={{-80,40},{80,-40}}, lineColor={0,0,0}, fillColor={255,255,255}, fillPattern=FillPattern.Solid),

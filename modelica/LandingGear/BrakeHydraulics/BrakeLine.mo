@@ -1,7 +1,7 @@
 within LandingGear.BrakeHydraulics;
 model BrakeLine "Hydraulic brake line: laminar pressure loss and oil compressibility (seed 001 §4 R/C, seed 002 eq. 20)"
-  LandingGear.Interfaces.Hydraulic.PortA port_a "inlet" annotation (Placement(transformation(extent={{-110,-10},{-90,10}})));
-  LandingGear.Interfaces.Hydraulic.PortB port_b "outlet" annotation (Placement(transformation(extent={{90,-10},{110,10}})));
+  LandingGear.Interfaces.Hydraulic.PortA port_a(p(start=p_start, nominal=1e7)) "inlet" annotation (Placement(transformation(extent={{-110,-10},{-90,10}})));
+  LandingGear.Interfaces.Hydraulic.PortB port_b(p(start=p_start, nominal=1e7)) "outlet" annotation (Placement(transformation(extent={{90,-10},{110,10}})));
   parameter LandingGear.Units.HydraulicResistance R = 2e10 "total laminar resistance of the line (> 0)";
   parameter LandingGear.Units.Volume V = 5e-5 "oil volume of the line (> 0)";
   parameter LandingGear.Units.BulkModulus beta = 1.2e9 "effective bulk modulus of oil and hose (> 0)";

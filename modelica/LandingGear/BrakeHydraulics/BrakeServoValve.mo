@@ -22,6 +22,8 @@ model BrakeServoValve "3-way pressure-control servo valve with second-order spoo
   Real xs "spool position limited to the stroke -1..1";
   LandingGear.Units.VolumeFlowRate qPA "flow supply -> control port";
   LandingGear.Units.VolumeFlowRate qAT "flow control port -> return";
+  LandingGear.Units.PressureDifference dpPA "pressure drop supply -> control port";
+  LandingGear.Units.PressureDifference dpAT "pressure drop control port -> return";
 initial equation
   assert(wn > 0, getInstanceName() + ": wn must be > 0, got " + String(wn));
   assert(zeta > 0, getInstanceName() + ": zeta must be > 0, got " + String(zeta));
@@ -34,8 +36,10 @@ equation
   der(vx) = wn*wn*(Ks*u - x) - 2*zeta*wn*vx;
   xs = noEvent(min(max(x, -1), 1));
   spool = xs;
-  qPA = regularisedOrificeFlow(port_P.p - port_A.p, qNom/sqrt(dpNom)*(noEvent(max(xs, 0)) + xLeak), dpTurb);
-  qAT = regularisedOrificeFlow(port_A.p - port_T.p, qNom/sqrt(dpNom)*(noEvent(max(-xs, 0)) + xLeak), dpTurb);
+  dpPA = port_P.p - port_A.p;
+  dpAT = port_A.p - port_T.p;
+  qPA = qNom/sqrt(dpNom)*(noEvent(max(xs, 0)) + xLeak)*dpPA/sqrt(sqrt(dpPA*dpPA + dpTurb*dpTurb));
+  qAT = qNom/sqrt(dpNom)*(noEvent(max(-xs, 0)) + xLeak)*dpAT/sqrt(sqrt(dpAT*dpAT + dpTurb*dpTurb));
   port_P.q = qPA;
   port_T.q = -qAT;
   port_A.q = qAT - qPA;
@@ -57,8 +61,10 @@ return line\"). The spool follows the command through the second-order dynamics 
   xs  = min(max(x, -1), 1)
   qPA = k*(max(xs, 0) + xLeak)*sqrt(|pP - pA|)*sign(pP - pA)
   qAT = k*(max(-xs, 0) + xLeak)*sqrt(|pA - pT|)*sign(pA - pT),   k = qNom/sqrt(dpNom)</pre>
-<p>(square roots regularised below <code>dpTurb</code>, see
-<a href=\"modelica://LandingGear.BrakeHydraulics.regularisedOrificeFlow\">regularisedOrificeFlow</a>).
+<p>(square roots regularised below <code>dpTurb</code> as in
+<a href=\"modelica://LandingGear.BrakeHydraulics.regularisedOrificeFlow\">regularisedOrificeFlow</a>, written
+out in the equations because the FMU code generator of the project cannot yet translate several call
+sites of one function).
 The small underlap <code>xLeak</code> of both lands makes the centred valve a pressure divider, so the
 control pressure is always defined. Commands beyond &plusmn;1 saturate the spool.</p>
 </html>"));

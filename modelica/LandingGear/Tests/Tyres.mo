@@ -15,17 +15,13 @@ package Tyres "Verification models of LandingGear.Tyres (friction laws, wheel co
     Real c1 "Burckhardt c1 of the runway";
     Real c2 "Burckhardt c2 of the runway";
     Real c3 "Burckhardt c3 of the runway";
-  protected
-    Friction.BurckhardtCoefficients k = Friction.burckhardtConstants(runway);
   equation
-    c1 = k.c1;
-    c2 = k.c2;
-    c3 = k.c3;
+    (c1, c2, c3) = Friction.burckhardtConstants(runway);
     muBurckhardt = Friction.frictionCoefficient(slipTest, Friction.FrictionLaw.burckhardt, runway);
     muBurckhardtNegative = Friction.frictionCoefficient(-slipTest, Friction.FrictionLaw.burckhardt, runway);
     muMagic = Friction.frictionCoefficient(slipTest, Friction.FrictionLaw.magicFormula, runway);
-    slipPeak = Friction.burckhardtPeakSlip(k.c1, k.c2, k.c3);
-    muPeak = Friction.burckhardtFriction(slipPeak, k.c1, k.c2, k.c3);
+    slipPeak = Friction.burckhardtPeakSlip(c1, c2, c3);
+    muPeak = Friction.burckhardtFriction(slipPeak, c1, c2, c3);
     annotation (experiment(StopTime=0.01, Interval=0.01), Documentation(info="<html><p>Dry, slip 0.14:
 Burckhardt mu = 1.2801*(1 - exp(-23.99*0.14)) - 0.52*0.14 = 1.1628, peak at ln(1.2801*23.99/0.52)/23.99
 = 0.1700; magic formula (seed 002 eq. 5a) 0.8*sin(1.5344*atan(14.0326*0.14)) = 0.7945.</p></html>"));
@@ -133,6 +129,25 @@ wheels settle (a few ms), the deceleration is (D + F_F + 4*mu_R*N)/M + 4*J*a_w/(
 at 61.7 m/s 0.92439 + 4*0.02*22896.1/13500 = 1.0601 m/s2 plus the small wheel-inertia term
 4*1.2/(0.3^2*13500) = 0.40 % of it.</p></html>"));
   end CoastDownWheels;
+
+  model FrictionCurveConsistency "Block FrictionCurve against the functions of Tyres.Friction"
+    extends LandingGear.Icons.TestCase;
+    parameter LandingGear.Tyres.Friction.RunwayCondition runway = LandingGear.Tyres.Friction.RunwayCondition.dry "runway";
+    parameter LandingGear.Tyres.Friction.FrictionLaw law = LandingGear.Tyres.Friction.FrictionLaw.burckhardt "law";
+    LandingGear.Tyres.FrictionCurve curve(law=law, runway=runway) "block under test"
+      annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
+    Real slip "slip ramp -1 .. 1";
+    Real muFunction "frictionCoefficient(slip, law, runway)";
+    Real difference "curve.y - muFunction";
+  equation
+    slip = -1 + 2*time;
+    curve.u = slip;
+    muFunction = LandingGear.Tyres.Friction.frictionCoefficient(slip, law, runway);
+    difference = curve.y - muFunction;
+    annotation (experiment(StopTime=1, Interval=0.01), Documentation(info="<html><p>The block
+selects its constants by parameter bindings (for the FMU export), the functions by if-branches; the
+difference must be zero over the slip range -1..1 for every law and runway.</p></html>"));
+  end FrictionCurveConsistency;
 
   annotation (Documentation(info="<html><p>Verification models of the tyre friction laws, the wheel
 contact and the longitudinal aircraft; checked by <code>tests/test_tyres.py</code>.</p></html>"));

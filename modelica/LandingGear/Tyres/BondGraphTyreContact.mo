@@ -11,11 +11,14 @@ model BondGraphTyreContact "Bond-graph R element of the tyre-runway contact: fri
   LandingGear.Interfaces.Signals.RealOutput slip "slip ratio f/max(|v|, v_eps)"
     annotation (Placement(transformation(extent={{100,-10},{120,10}})));
   LandingGear.Units.Power P_loss "power dissipated in the contact patch";
+  LandingGear.Tyres.FrictionCurve curve(final law=law, final runway=runway) "mu(slip)"
+    annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
 initial equation
   assert(v_eps > 0, getInstanceName() + ": v_eps must be > 0, got " + String(v_eps));
 equation
   slip = f/noEvent(max(abs(v), v_eps));
-  e = LandingGear.Tyres.Friction.frictionCoefficient(slip, law, runway)*N;
+  curve.u = slip;
+  e = curve.y*N;
   P_loss = e*f;
   annotation (Icon(coordinateSystem(preserveAspectRatio=true, extent={{-100,-100},{100,100}}),
     graphics={Rectangle(extent={{-80,40},{80,-40}}, lineColor={0,0,0}, fillColor={255,255,255}, fillPattern=FillPattern.Solid),

@@ -86,20 +86,23 @@ snow: 0.060, 0.19.</p></html>"));
   function burckhardtConstants "Published Burckhardt constants for a runway condition"
     extends LandingGear.Icons.Function;
     input RunwayCondition runway "runway condition";
-    output BurckhardtCoefficients k "constants c1, c2, c3";
+    output Real c1 "Burckhardt constant c1";
+    output Real c2 "Burckhardt constant c2";
+    output Real c3 "Burckhardt constant c3";
   algorithm
     if runway == RunwayCondition.dry then
-      k := BurckhardtCoefficients(c1=1.2801, c2=23.99, c3=0.52);
+      c1 := 1.2801; c2 := 23.99; c3 := 0.52;
     elseif runway == RunwayCondition.wet then
-      k := BurckhardtCoefficients(c1=0.857, c2=33.822, c3=0.347);
+      c1 := 0.857; c2 := 33.822; c3 := 0.347;
     elseif runway == RunwayCondition.snow then
-      k := BurckhardtCoefficients(c1=0.1946, c2=94.129, c3=0.0646);
+      c1 := 0.1946; c2 := 94.129; c3 := 0.0646;
     else
-      k := BurckhardtCoefficients(c1=0.05, c2=306.39, c3=0.0);
+      c1 := 0.05; c2 := 306.39; c3 := 0.0;
     end if;
     annotation (Documentation(info="<html>
 <p>The constants of Burckhardt (M. Burckhardt, <i>Fahrwerktechnik: Radschlupf-Regelsysteme</i>,
-Vogel, 1993), the set that Kiametis-Filho and seed 001 use for eq. 2:</p>
+Vogel, 1993), the set that Kiametis-Filho and seed 001 use for eq. 2
+(<code>(c1, c2, c3) := burckhardtConstants(runway)</code>):</p>
 <table border=\"1\" cellpadding=\"2\">
 <tr><th>runway</th><th>c1</th><th>c2</th><th>c3</th><th>peak slip</th><th>peak mu</th></tr>
 <tr><td>dry (asphalt)</td><td>1.2801</td><td>23.99</td><td>0.52</td><td>0.170</td><td>1.17</td></tr>
@@ -107,6 +110,8 @@ Vogel, 1993), the set that Kiametis-Filho and seed 001 use for eq. 2:</p>
 <tr><td>snow</td><td>0.1946</td><td>94.129</td><td>0.0646</td><td>0.060</td><td>0.19</td></tr>
 <tr><td>ice / icy</td><td>0.05</td><td>306.39</td><td>0</td><td>&ndash;</td><td>0.05</td></tr>
 </table>
+<p>(Multiple outputs rather than a record: the FMU code generator of rumoca 0.10.2 cannot
+translate record constructors inside functions.)</p>
 </html>"));
   end burckhardtConstants;
 
@@ -135,19 +140,22 @@ Odd in s; the peak D is reached where C*atan(B*s) = pi/2.</p>
   function magicFormulaConstants "Seed 002 magic-formula constants for a runway condition"
     extends LandingGear.Icons.Function;
     input RunwayCondition runway "runway condition";
-    output MagicFormulaCoefficients k "constants B, C, D, E";
+    output Real B "stiffness factor";
+    output Real C "shape factor";
+    output Real D "peak value";
+    output Real E "curvature factor";
   algorithm
     if runway == RunwayCondition.dry then
-      k := MagicFormulaCoefficients(B=14.0326, C=1.5344, D=0.8, E=0);
+      B := 14.0326; C := 1.5344; D := 0.8; E := 0;
     elseif runway == RunwayCondition.wet then
-      k := MagicFormulaCoefficients(B=8.2098, C=2.0192, D=0.4, E=0);
+      B := 8.2098; C := 2.0192; D := 0.4; E := 0;
     elseif runway == RunwayCondition.snow then
-      k := MagicFormulaCoefficients(B=16.67, C=2.0, D=0.19, E=0);
+      B := 16.67; C := 2.0; D := 0.19; E := 0;
     else
-      k := MagicFormulaCoefficients(B=7.201788, C=2.0875, D=0.2, E=0);
+      B := 7.201788; C := 2.0875; D := 0.2; E := 0;
     end if;
     annotation (Documentation(info="<html>
-<p>Seed 002 eq. 5a-5c:</p>
+<p>Seed 002 eq. 5a-5c (<code>(B, C, D, E) := magicFormulaConstants(runway)</code>):</p>
 <pre>  dry:  mu = 0.8*sin(1.5344*atan(14.0326*s))     (5a)
   wet:  mu = 0.4*sin(2.0192*atan(8.2098*s))      (5b)
   icy:  mu = 0.2*sin(2.0875*atan(7.201788*s))    (5c)</pre>
@@ -165,15 +173,14 @@ Odd in s; the peak D is reached where C*atan(B*s) = pi/2.</p>
     input Real scale = 1 "multiplier on the friction coefficient";
     output Real mu "friction coefficient";
   protected
-    BurckhardtCoefficients kb;
-    MagicFormulaCoefficients km;
+    Real c1, c2, c3, B, C, D, E;
   algorithm
     if law == FrictionLaw.burckhardt then
-      kb := burckhardtConstants(runway);
-      mu := scale*burckhardtFriction(slip, kb.c1, kb.c2, kb.c3);
+      (c1, c2, c3) := burckhardtConstants(runway);
+      mu := scale*burckhardtFriction(slip, c1, c2, c3);
     else
-      km := magicFormulaConstants(runway);
-      mu := scale*magicFormulaFriction(slip, km.B, km.C, km.D, km.E);
+      (B, C, D, E) := magicFormulaConstants(runway);
+      mu := scale*magicFormulaFriction(slip, B, C, D, E);
     end if;
     annotation (Documentation(info="<html><p>Dispatches to
 <a href=\"modelica://LandingGear.Tyres.Friction.burckhardtFriction\">burckhardtFriction</a> or

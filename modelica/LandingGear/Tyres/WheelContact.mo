@@ -29,6 +29,8 @@ model WheelContact "Braked wheel on the runway: wheel inertia, slip, friction la
   LandingGear.Units.Torque tauRoll "rolling-resistance moment N*x_c on the wheel (seed 000 eq. 5.14)";
   LandingGear.Units.Length xc "centre-of-pressure offset x_c = mu_R*R (seed 000 eq. 5.14)";
   LandingGear.Units.Power slipPower "power dissipated in the contact patch Fx*(v - omega*R)";
+  LandingGear.Tyres.FrictionCurve curve(final law=law, final runway=runway, final scale=frictionScale) "mu(slip)"
+    annotation (Placement(transformation(extent={{-60,-60},{-40,-40}})));
 initial equation
   assert(R > 0, getInstanceName() + ": R must be > 0, got " + String(R));
   assert(J > 0, getInstanceName() + ": J must be > 0, got " + String(J));
@@ -42,7 +44,8 @@ equation
   w = der(phi);
   wheelSpeed = w*R;
   slip = (v - w*R)/noEvent(max(abs(v), v_eps));
-  mu = Friction.frictionCoefficient(slip, law, runway, frictionScale);
+  curve.u = slip;
+  mu = curve.y;
   Fx = mu*N;
   xc = muRoll*R;
   tauRoll = N*xc*w/sqrt(w*w + w_eps*w_eps);
