@@ -257,5 +257,5 @@ Two mode changes per cycle; W_drive = E_stored + Q_heat.</p></html>"));
   end BadClutch;
 
   annotation (Documentation(info="<html><p>Verification models of the rotational components,
-each checked by <code>tests/test_mechanical.py</code> against a closed-form result.</p></html>"));
+each checked by <code>tests/test_mechanical.py</code> or <code>tests/test_friction.py</code> against a closed-form result.</p></html>"));
 end Rotational;

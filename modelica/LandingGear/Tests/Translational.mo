@@ -227,8 +227,10 @@ F = 60 N slips: m1 at (60 - 10)/2 = 25 m/s2, m2 at 10 m/s2; heat
       annotation (Placement(transformation(extent={{10,-10},{30,10}})));
     LandingGear.Mechanical.Translational.Force pull
       annotation (Placement(transformation(extent={{60,-10},{40,10}})));
+    LandingGear.Control.Constant normalForce(k=100) "normal force [N]"
+      annotation (Placement(transformation(extent={{-60,30},{-40,50}})));
   equation
-    friction.fN = 100;
+    connect(normalForce.y, friction.fN) annotation (Line(points={{-39,40},{-20,40},{-20,12}}, color={0,0,127}));
     pull.f = rate*time;
     connect(ground.flange, friction.flange_a) annotation (Line(points={{-50,0},{-30,0}}, color={0,127,0}));
     connect(friction.flange_b, body.flange_a) annotation (Line(points={{-10,0},{10,0}}, color={0,127,0}));
@@ -255,5 +257,5 @@ v(t) = (5 t^2 - 30 t + 40)/2, v(6) = 20 m/s and s(6) = 0.5*[5 t^3/3 - 15 t^2 + 4
   end BadCoulombFriction;
 
   annotation (Documentation(info="<html><p>Verification models of the translational components,
-each checked by <code>tests/test_mechanical.py</code> against a closed-form result.</p></html>"));
+each checked by <code>tests/test_mechanical.py</code> or <code>tests/test_friction.py</code> against a closed-form result.</p></html>"));
 end Translational;

@@ -3,7 +3,7 @@ model IdealGear "Ideal gear without inertia, friction or backlash"
   extends LandingGear.Interfaces.Rotational.PartialTwoFlanges;
   parameter Real ratio(unit="1") = 1 "transmission ratio flange_a.phi/flange_b.phi";
 initial equation
-  assert(ratio <> 0, getInstanceName() + ": ratio must be non-zero, got " + String(ratio));
+  assert(abs(ratio) > 0, getInstanceName() + ": ratio must be non-zero, got " + String(ratio));
 equation
   flange_a.phi = ratio*flange_b.phi;
   0 = ratio*flange_a.tau + flange_b.tau;

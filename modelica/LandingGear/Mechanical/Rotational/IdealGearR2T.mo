@@ -6,7 +6,7 @@ model IdealGearR2T "Ideal rack and pinion / ball screw: rotation to translation"
   LandingGear.Interfaces.Translational.Flange_b flangeT "translational flange"
     annotation (Placement(transformation(extent={{90,-10},{110,10}})));
 initial equation
-  assert(ratio <> 0, getInstanceName() + ": ratio must be non-zero, got " + String(ratio));
+  assert(abs(ratio) > 0, getInstanceName() + ": ratio must be non-zero, got " + String(ratio));
 equation
   flangeR.phi = ratio*flangeT.s;
   0 = ratio*flangeR.tau + flangeT.f;
