@@ -72,9 +72,11 @@ def test_bearing_stick_slip_cycle(sim):
     assert tr.final("Q_heat") == pytest.approx(tc * tr.final("body.phi"), rel=0.02)
 
 
-def test_coulomb_friction_sticks_below_breakaway(sim):
-    # m1 = 2, m2 = 1, F = 24: transmitted F/3 = 8 N < 12: a = 8 m/s2
-    tr = sim(T + "CoulombTwoMasses")
+@pytest.mark.parametrize("s2_start", [0.0, 0.3])
+def test_coulomb_friction_sticks_below_breakaway(sim, s2_start):
+    # m1 = 2, m2 = 1, F = 24: transmitted F/3 = 8 N < 12: a = 8 m/s2 (an initial offset of the
+    # flanges does not preload the stiction spring)
+    tr = sim(T + "CoulombTwoMasses", params={"s2_start": s2_start})
     assert np.all(tr["friction.stuck"] > 0.5)
     assert tr.final("m1.v") == pytest.approx(8 * 0.5, rel=1e-4)
     assert tr.final("m2.v") == pytest.approx(8 * 0.5, rel=1e-4)
@@ -110,3 +112,18 @@ def test_coulomb_friction_normal_force_input(sim):
 def test_friction_bad_parameters(sim, model, message):
     with pytest.raises(SimulationFailed, match=message):
         sim(model)
+
+
+@pytest.mark.parametrize("phi2_start", [0.0, 0.5])
+def test_clutch_engagement_locks_at_common_speed(sim, phi2_start):
+    # T = 0, J2 starts at 10 rad/s: slides from the start, relative deceleration 6*(1/0.4 + 1/0.1)
+    # = 75 rad/s2, locks at t = 10/75 s at 0.1*10/0.5 = 2 rad/s; heat = 5 - 1 = 4 J
+    tr = sim(R + "ClutchTwoInertias", params={"T": 0.0, "w2_start": 10.0, "phi2_start": phi2_start})
+    stuck = tr["clutch.stuck"] > 0.5
+    assert not stuck[0] and stuck[-1]
+    assert np.count_nonzero(np.diff(stuck.astype(int))) == 1          # locks once, stays locked
+    assert tr.time[np.argmax(stuck)] == pytest.approx(10 / 75, abs=2e-3)
+    assert tr.final("J1.w") == pytest.approx(2.0, rel=1e-3)
+    assert tr.final("J2.w") == pytest.approx(2.0, rel=1e-3)
+    assert tr.final("Q_heat") == pytest.approx(4.0, rel=2e-3)
+    assert abs(tr.final("clutch.tau")) < 1e-3                         # nothing to transmit

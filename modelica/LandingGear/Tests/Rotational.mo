@@ -162,6 +162,8 @@ it is 3 N.m.</p></html>"));
     extends LandingGear.Icons.TestCase;
     parameter LandingGear.Units.Torque T = 20 "torque driving J1";
     parameter LandingGear.Units.Force fN = 100 "clutch normal force";
+    parameter LandingGear.Units.AngularVelocity w2_start = 0 "initial speed of J2";
+    parameter LandingGear.Units.Angle phi2_start = 0 "initial angle of J2";
     LandingGear.Mechanical.Rotational.ConstantTorque drive(tau_constant=T)
       annotation (Placement(transformation(extent={{-80,-10},{-60,10}})));
     LandingGear.Mechanical.Rotational.Inertia J1(J=0.4, phi(start=0, fixed=true), w(start=0, fixed=true))
@@ -169,7 +171,7 @@ it is 3 N.m.</p></html>"));
     LandingGear.Mechanical.Rotational.Clutch clutch(mu_coulomb=0.3, mu_static=0.4, r_eff=0.1, nSurfaces=2,
       useHeatPort=true)
       annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
-    LandingGear.Mechanical.Rotational.Inertia J2(J=0.1, phi(start=0, fixed=true), w(start=0, fixed=true))
+    LandingGear.Mechanical.Rotational.Inertia J2(J=0.1, phi(start=phi2_start, fixed=true), w(start=w2_start, fixed=true))
       annotation (Placement(transformation(extent={{30,-10},{50,10}})));
     LandingGear.Thermal.HeatFlowSensor heatFlow "heat leaving the clutch"
       annotation (Placement(transformation(extent={{-10,-50},{10,-30}})));
@@ -193,7 +195,10 @@ it is 3 N.m.</p></html>"));
 6 N.m and tau_static = 8 N.m at fN = 100 N. Stuck, both accelerate at T/(J1+J2) and the clutch
 transmits T*J2/(J1+J2) = 0.2*T, so it sticks for T &le; 40 N.m (T = 20: 40 rad/s2). Above (T = 60):
 J1 at (T - 6)/J1 = 135 rad/s2, J2 at 6/J2 = 60 rad/s2; heat 6*(135 - 60)*t^2/2 and
-W_drive = E_kin + Q_heat.</p></html>"));
+W_drive = E_kin + Q_heat. Engagement (T = 0, w2_start = 10 rad/s): the clutch slides from the start,
+the relative speed falls at 6*(1/J1 + 1/J2) = 75 rad/s2, so it locks at t = 10/75 s at the common
+speed J2*w2_start/(J1+J2) = 2 rad/s; the heat is the kinetic energy lost, 5 - 1 = 4 J. An initial
+angle offset phi2_start does not preload the stiction spring.</p></html>"));
   end ClutchTwoInertias;
 
   model BearingStickSlip "Inertia on a bearing with friction pulled through a spring at constant speed: stick-slip"

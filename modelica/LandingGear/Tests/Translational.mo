@@ -183,13 +183,14 @@ Speed source at 0.5 m/s pushing a damper d = 40 N.s/m: the force sensor reads 40
   model CoulombTwoMasses "Driven mass m1 coupled to a free mass m2 by massless Coulomb friction: stick or slip"
     extends LandingGear.Icons.TestCase;
     parameter LandingGear.Units.Force F = 24 "force driving m1";
+    parameter LandingGear.Units.Position s2_start = 0 "initial position of m2 (no preload of the stiction spring)";
     LandingGear.Mechanical.Translational.ConstantForce drive(f_constant=F)
       annotation (Placement(transformation(extent={{-80,-10},{-60,10}})));
     LandingGear.Mechanical.Translational.Mass m1(m=2, s(start=0, fixed=true), v(start=0, fixed=true))
       annotation (Placement(transformation(extent={{-50,-10},{-30,10}})));
     LandingGear.Mechanical.Translational.CoulombFriction friction(F_coulomb=10, F_static=12, useHeatPort=true)
       annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
-    LandingGear.Mechanical.Translational.Mass m2(m=1, s(start=0, fixed=true), v(start=0, fixed=true))
+    LandingGear.Mechanical.Translational.Mass m2(m=1, s(start=s2_start, fixed=true), v(start=0, fixed=true))
       annotation (Placement(transformation(extent={{30,-10},{50,10}})));
     LandingGear.Thermal.HeatFlowSensor heatFlow "heat leaving the friction element"
       annotation (Placement(transformation(extent={{-10,-50},{10,-30}})));

@@ -13,16 +13,23 @@ partial model PartialFriction "Massless stick/slip friction logic on a relative 
   LandingGear.Units.Torque tau_static_used "break-away (static) friction torque in use, >= tau_coulomb_used";
   LandingGear.Units.Torque tau_spring "elastic part of the stiction torque";
   LandingGear.Units.Torque tau_stick "stiction torque (spring and damper), the friction torque while stuck";
-  Boolean stuck(start=true, fixed=true) "= true while the surfaces stick";
-  Integer dir(start=0, fixed=true) "sliding direction: +1 forward (w_rel > 0), -1 backward, 0 stuck";
-  discrete LandingGear.Units.Angle phi_0(start=0, fixed=true) "anchor of the stiction spring (set when sticking)";
+  Boolean stuck(start=true) "= true while the surfaces stick";
+  Integer dir(start=0) "sliding direction: +1 forward (w_rel > 0), -1 backward, 0 stuck";
+  discrete LandingGear.Units.Angle phi_0(start=0) "anchor of the stiction spring, from phi_rel_start (set when sticking)";
+protected
+  parameter LandingGear.Units.Angle phi_rel_start(fixed=false) "relative angle at the start (origin of phi_0)";
 initial equation
+  // stuck at the start if the surfaces start at the same speed, else sliding; spring unloaded
+  pre(stuck) = not (w_rel > 0 or w_rel < 0);
+  pre(dir) = if w_rel > 0 then 1 elseif w_rel < 0 then -1 else 0;
+  pre(phi_0) = 0;
+  phi_rel_start = phi_rel;
   assert(c_stick > 0, getInstanceName() + ": c_stick must be > 0, got " + String(c_stick));
   assert(d_stick >= 0, getInstanceName() + ": d_stick must be >= 0, got " + String(d_stick));
   assert(d >= 0, getInstanceName() + ": d must be >= 0, got " + String(d));
 equation
   w_rel = der(phi_rel);
-  tau_spring = c_stick*(phi_rel - phi_0);
+  tau_spring = c_stick*(phi_rel - phi_rel_start - phi_0);
   tau_stick = tau_spring + d_stick*w_rel;
   tau = if stuck then tau_stick else tau_coulomb_used*dir + d*w_rel;
   // break-away needs the relative speed in the direction of the torque (hysteresis: no switch back
@@ -32,19 +39,22 @@ equation
         not pre(stuck) and pre(dir)*w_rel < 0} then
     stuck = not pre(stuck);
     dir = if pre(stuck) then (if tau_stick > 0 then 1 else -1) else 0;
-    phi_0 = if pre(stuck) then pre(phi_0) else phi_rel - pre(dir)*tau_coulomb_used/c_stick;
+    phi_0 = if pre(stuck) then pre(phi_0) else phi_rel - phi_rel_start - pre(dir)*tau_coulomb_used/c_stick;
   end when;
   lossPower = tau*w_rel;
   annotation (Documentation(info="<html><p>Common stick/slip logic of the massless rotational
 friction elements (<code>BearingFriction</code>, <code>Clutch</code>). The extending model defines
 <code>phi_rel</code>, the connector torques from <code>tau</code>, and the friction limits
-<code>tau_coulomb_used</code> and <code>tau_static_used</code>.</p>
+<code>tau_coulomb_used</code> and <code>tau_static_used</code>. At the start the surfaces stick
+(spring unloaded) if their relative speed is zero, else they slide. (The anchor is counted from the
+initial relative angle <code>phi_rel_start</code>, a parameter with <code>fixed=false</code>: rumoca
+0.10.2 does not initialise a discrete variable from a continuous one, <code>pre(phi_0) = phi_rel</code>.)</p>
 <ul>
 <li><b>Sliding</b> (<code>stuck = false</code>, <code>dir = sign(w_rel)</code>):
 <code>tau = tau_coulomb*dir + d*w_rel</code>.</li>
 <li><b>Sticking</b> begins when <code>w_rel</code> reverses (crosses zero against <code>dir</code>).
 The surfaces are then held by a stiff spring-damper anchored at the sticking point,
-<code>tau = c_stick*(phi_rel - phi_0) + d_stick*w_rel</code>; the anchor is set so that the torque
+<code>tau = c_stick*(phi_rel - phi_rel_start - phi_0) + d_stick*w_rel</code>; the anchor is set so that the torque
 is continuous (<code>tau_coulomb*dir</code>) at the change.</li>
 <li><b>Break-away</b> when the stiction torque <code>|tau|</code> exceeds <code>tau_static</code>
 while the surfaces creep in its direction; sliding starts in that direction.</li>

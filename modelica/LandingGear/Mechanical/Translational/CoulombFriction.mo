@@ -28,12 +28,18 @@ model CoulombFriction "Massless Coulomb friction with stiction between two flang
   LandingGear.Units.Force F_static_used "break-away friction force in use";
   LandingGear.Units.Force f_spring "elastic part of the stiction force";
   LandingGear.Units.Force f_stick "stiction force (spring and damper), the friction force while stuck";
-  Boolean stuck(start=true, fixed=true) "= true while the surfaces stick";
-  Integer dir(start=0, fixed=true) "sliding direction: +1 forward (v_rel > 0), -1 backward, 0 stuck";
-  discrete LandingGear.Units.Length s_0(start=0, fixed=true) "anchor of the stiction spring (set when sticking)";
+  Boolean stuck(start=true) "= true while the surfaces stick";
+  Integer dir(start=0) "sliding direction: +1 forward (v_rel > 0), -1 backward, 0 stuck";
+  discrete LandingGear.Units.Length s_0(start=0) "anchor of the stiction spring, from s_rel_start (set when sticking)";
 protected
+  parameter LandingGear.Units.Length s_rel_start(fixed=false) "relative position at the start (origin of s_0)";
   LandingGear.Interfaces.Signals.RealInput fN_internal(unit="N") "fN, or 1 without the input";
 initial equation
+  // stuck at the start if the surfaces start at the same speed, else sliding; spring unloaded
+  pre(stuck) = not (v_rel > 0 or v_rel < 0);
+  pre(dir) = if v_rel > 0 then 1 elseif v_rel < 0 then -1 else 0;
+  pre(s_0) = 0;
+  s_rel_start = s_rel;
   assert(useNormalForceInput or F_static >= F_coulomb, getInstanceName() + ": F_static must be >= F_coulomb, got F_static=" + String(F_static));
   assert(useNormalForceInput or F_coulomb >= 0, getInstanceName() + ": F_coulomb must be >= 0, got " + String(F_coulomb));
   assert(not useNormalForceInput or mu_static >= mu_coulomb, getInstanceName() + ": mu_static must be >= mu_coulomb, got mu_static=" + String(mu_static));
@@ -51,7 +57,7 @@ equation
   v_rel = der(s_rel);
   flange_b.f = f;
   flange_a.f = -f;
-  f_spring = c_stick*(s_rel - s_0);
+  f_spring = c_stick*(s_rel - s_rel_start - s_0);
   f_stick = f_spring + d_stick*v_rel;
   f = if stuck then f_stick else F_coulomb_used*dir + d*v_rel;
   // break-away needs the relative speed in the direction of the force (no switch back in the
@@ -61,7 +67,7 @@ equation
         not pre(stuck) and pre(dir)*v_rel < 0} then
     stuck = not pre(stuck);
     dir = if pre(stuck) then (if f_stick > 0 then 1 else -1) else 0;
-    s_0 = if pre(stuck) then pre(s_0) else s_rel - pre(dir)*F_coulomb_used/c_stick;
+    s_0 = if pre(stuck) then pre(s_0) else s_rel - s_rel_start - pre(dir)*F_coulomb_used/c_stick;
   end when;
   lossPower = f*v_rel;
   annotation (
@@ -79,12 +85,13 @@ equation
 <ul>
 <li><b>Sliding</b> (<code>dir = sign(v_rel)</code>): <code>f = F_coulomb*dir + d*v_rel</code>.</li>
 <li><b>Sticking</b> begins when <code>v_rel</code> reverses; the surfaces are held by a stiff
-spring-damper anchored at the sticking point, <code>f = c_stick*(s_rel - s_0) + d_stick*v_rel</code>,
+spring-damper anchored at the sticking point, <code>f = c_stick*(s_rel - s_rel_start - s_0) + d_stick*v_rel</code>,
 the anchor chosen so that the force is continuous (<code>F_coulomb*dir</code>).</li>
 <li><b>Break-away</b> when <code>|f| &gt; F_static</code> with <code>v_rel</code> in the direction of
 <code>f</code>; sliding starts in that direction.</li>
 </ul>
-<p>With <code>useNormalForceInput = true</code>: <code>F_coulomb = mu_coulomb*max(fN,0)</code>,
+<p>At the start the surfaces stick (stiction spring unloaded) if their relative speed is zero,
+else they slide. With <code>useNormalForceInput = true</code>: <code>F_coulomb = mu_coulomb*max(fN,0)</code>,
 <code>F_static = mu_static*max(fN,0)</code>.</p>
 <p>Why a stiction spring: the ideal formulation (relative acceleration zero while stuck, force an
 unknown) changes the index of the system at each mode change and rumoca 0.10.2 does not converge its
