@@ -399,9 +399,9 @@ airliner presets, not from the seeds). PI law <code>p = kP e + kI &int;e dt</cod
     final parameter Integer lawIndex = Integer(law) "index of the law: 1 deceleration, 2 pbm, 3 pbmFuzzy";
     // Lagrange weights of the index (1 for the selected law, 0 for the others): keeps `law` a tunable
     // parameter in rumoca 0.10.2 (an if-expression on it is structural) and exports to C
-    final parameter Real w1 = (2 - lawIndex)*(3 - lawIndex)/2 "weight of the deceleration law";
-    final parameter Real w2 = (lawIndex - 1)*(3 - lawIndex) "weight of the PBM law";
-    final parameter Real w3 = (lawIndex - 1)*(lawIndex - 2)/2 "weight of the PBM + fuzzy law";
+    final parameter Real w1(unit="1") = (2 - lawIndex)*(3 - lawIndex)/2 "weight of the deceleration law";
+    final parameter Real w2(unit="1") = (lawIndex - 1)*(3 - lawIndex) "weight of the PBM law";
+    final parameter Real w3(unit="1") = (lawIndex - 1)*(lawIndex - 2)/2 "weight of the PBM + fuzzy law";
     LandingGear.Interfaces.Signals.RealInput uDeceleration "command of the deceleration law"
       annotation (Placement(transformation(extent={{-140,40},{-100,80}})));
     LandingGear.Interfaces.Signals.RealInput uPBM "command of the PBM law"

@@ -125,12 +125,16 @@ equation
 eq. 14-18 (<code>ReferenceSpeedPBM</code>);</li>
 <li><code>law = pbmFuzzy</code>: PBM plus the Mamdani fuzzy controller of Table 2 (<code>FuzzyPBM</code>).</li></ul>
 <p>Plant: the aircraft share (seed 000 eq. 5.9, drag and lift) pulls the axle through the fore-aft
-compliance of the leg (<code>GearLegForeAft</code>, <code>strutStiffness</code> = 1.04e6 N/m); the wheel
+compliance of the leg (<code>GearLegForeAft</code>, <code>strutStiffness</code> = 1.04e6 N/m; its damper
+takes the airframe speed as a signal); the wheel
 (seed 002 eq. 4-8, magic-formula friction eq. 5a-c) spins up from rest at touchdown (t = 0) and is braked
 from <code>tBrake</code> = 1 s by the disc brake (eq. 22, <code>discFriction</code> = 0.25) through the
 servo valve (eq. 19) and the line (eq. 20). The vertical load is the static share of weight minus lift
-(no strut dynamics). The data that seed 002 leaves open are in <code>GearWalkData</code>, with their
-sources.</p>
+(no strut dynamics). The deceleration law differentiates the aircraft ground speed (seed 002 3.1:
+&quot;detects the forward velocity through the velocity sensor&quot;); <code>data.decelerationFromWheel</code>
+switches it to the braked wheel's speed. Only the selected law is active (the others get a start time
+of 1e6 s). The data that seed 002 leaves open are in <code>GearWalkData</code>, with their sources; the
+aircraft share and the leg damping are calibrated on the 20 s stop and on the touchdown rebound.</p>
 <p>Outputs: <code>stopTime</code> (ground speed below 1 m/s), <code>axleDisplacement</code> (fore-aft
 deflection, m), <code>axleAcceleration</code> (m/s2), <code>brakeTorque</code>, <code>slip</code>; for the
 validation also <code>slipMean</code>, <code>gearWalkAmplitude</code> (pi/2 times the mean absolute

@@ -7,7 +7,7 @@ record GearWalkData "Parameters of the seed 002 half-axle main gear that the pap
   parameter LandingGear.Units.Acceleration aSet = 5 "deceleration threshold of eq. 13";
   parameter LandingGear.Units.Torque brakeTorqueOn = 13000 "torque of eq. 13";
   // Aircraft (open): a 16 t class twin with single-wheel half-axle main gears
-  parameter LandingGear.Units.Mass aircraftShare = 9500 "half of the aircraft mass, decelerated by one main wheel";
+  parameter LandingGear.Units.Mass aircraftShare = 9500 "half of the aircraft mass, decelerated by one main wheel (calibrated on the 20 s stop)";
   parameter Real mainGearShare(unit="1") = 0.9 "share of weight - lift on the main wheel (seed 000 5.12)";
   parameter LandingGear.Units.Area wingAreaShare = 30 "half wing area";
   parameter Real CD(unit="1") = 0.08 "ground drag coefficient";
@@ -44,15 +44,19 @@ the touchdown speed (77 m/s), the start of braking (1 s), the thresholds and tor
 disc friction (0.25, also top-level). Everything else is chosen for a 16 t class aircraft with
 single-wheel half-axle main gears:</p>
 <ul>
-<li>aircraft share 8000 kg with 90 % of weight - lift on the main wheel (seed 000 5.12), drag and lift
-of a 30 m2 half-wing with spoilers out (CD 0.08, CL 0.2);</li>
-<li>axle mass 200 kg and about 5 % damping: Fig. 4-5 of seed 002 (touchdown: &plusmn;20 g for -0.06 m)
-imply a fore-aft frequency near 10 Hz, which 200 kg on 1.04e6 N/m gives (11.5 Hz);</li>
+<li>aircraft share 9500 kg (a 19 t class aircraft) with 90 % of weight - lift on the main wheel (seed 000
+5.12), drag and lift of a 30 m2 half-wing with spoilers out (CD 0.08, CL 0.2). <b>Calibrated</b>: the
+share is chosen so that the deceleration law stops in the published 20 s (19.7 s);</li>
+<li>axle mass 200 kg: Fig. 4-5 of seed 002 (touchdown: &plusmn;20 g for -0.06 m) imply a fore-aft
+frequency near 10 Hz, which 200 kg on 1.04e6 N/m gives (11.5 Hz); leg damping 4000 N.s/m (14 % of
+critical), <b>calibrated</b> on the +0.03 m touchdown rebound of Fig. 5;</li>
 <li>tyre 0.86 m x 0.31 m at 1.0 MPa; the rolling radius is D/2 minus the eq. 2 deflection at the static load;
 wheel inertia 10 kg.m2;</li>
 <li>brake: 6 friction surfaces, 5.77e-3 m2 of pistons, R = 0.19 m, r = 0.12 m, P0 = 0.5 MPa, 3000 psi
 supply: 13000 N.m at 9.7 MPa with mu_m = 0.25;</li>
 <li>servo valve 40 Hz, damping 0.7; line 20 ms (eq. 19-20 coefficients are not published);</li>
-<li>deceleration measured by a 50 ms filtered derivative of the ground speed, 0.2 m/s2 hysteresis;
-PBM reference deceleration 7 m/s2 (just above what the dry runway allows).</li></ul></html>"));
+<li>deceleration measured by a 50 ms filtered derivative of the aircraft ground speed (or of the
+braked wheel's speed with <code>decelerationFromWheel = true</code>), 0.2 m/s2 hysteresis; PBM reference
+deceleration 7 m/s2 (just above what the dry runway allows); PBM and fuzzy gains are the defaults of
+<code>Controllers.BrakingLaws</code>.</li></ul></html>"));
 end GearWalkData;
