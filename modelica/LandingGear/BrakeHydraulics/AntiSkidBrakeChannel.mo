@@ -67,7 +67,7 @@ model AntiSkidBrakeChannel "One braked main wheel with its anti-skid loop: contr
     annotation (Placement(transformation(extent={{-80,60},{-60,80}})));
   LandingGear.BrakeHydraulics.BrakeServoValve valve(wn=wn, zeta=zeta, qNom=qNom, dpNom=dpNom) "3-way servo valve"
     annotation (Placement(transformation(extent={{-60,-20},{-40,0}})));
-  LandingGear.BrakeHydraulics.BrakeLine line(R=RLine, V=VLine, beta=beta) "actuator line"
+  LandingGear.BrakeHydraulics.BrakeLine line(R=RLine, V=VLine, beta=beta, layout=1) "actuator line (volume at the valve)"
     annotation (Placement(transformation(extent={{-40,20},{-20,40}})));
   LandingGear.BrakeHydraulics.BrakeActuator actuator(A=APiston, V0=V0, beta=beta, m=mPiston, d=dPiston,
     kSpring=kSpring, F0=F0, gap=gap, kContact=kContact) "brake pistons"

@@ -6,18 +6,29 @@ model BrakeLine "Hydraulic brake line: laminar pressure loss and oil compressibi
   parameter LandingGear.Units.Volume V = 5e-5 "oil volume of the line (> 0)";
   parameter LandingGear.Units.BulkModulus beta = 1.2e9 "effective bulk modulus of oil and hose (> 0)";
   parameter LandingGear.Units.Pressure p_start = 101325 "initial line pressure";
+  parameter Integer layout = 0 "where the volume sits: 0 middle (R/2-V-R/2), 1 at port_a (V-R), 2 at port_b (R-V)"
+    annotation (Evaluate=true, choices(choice=0 "middle", choice=1 "at port_a", choice=2 "at port_b"));
   LandingGear.Units.Pressure pm(start=p_start, fixed=true) "pressure in the middle of the line";
   LandingGear.Units.VolumeFlowRate q "flow into port_a";
   LandingGear.Units.VolumeFlowRate q_b "flow out of port_b";
   Real Tu(unit="s") "time constant R*V/beta (seed 002 eq. 20 T_u, line to a fixed pressure)";
 initial equation
+  assert(layout >= 0 and layout <= 2, getInstanceName() + ": layout must be 0, 1 or 2, got " + String(layout));
   assert(R > 0, getInstanceName() + ": R must be > 0, got " + String(R));
   assert(V > 0, getInstanceName() + ": V must be > 0, got " + String(V));
   assert(beta > 0, getInstanceName() + ": beta must be > 0, got " + String(beta));
 equation
   port_a.q = q;
-  q = 2*(port_a.p - pm)/R;
-  q_b = 2*(pm - port_b.p)/R;
+  if layout == 1 then
+    port_a.p = pm;
+    q_b = (pm - port_b.p)/R;
+  elseif layout == 2 then
+    q = (port_a.p - pm)/R;
+    port_b.p = pm;
+  else
+    q = 2*(port_a.p - pm)/R;
+    q_b = 2*(pm - port_b.p)/R;
+  end if;
   port_b.q = -q_b;
   V/beta*der(pm) = q - q_b;
   Tu = R*V/beta;
@@ -31,7 +42,11 @@ capacitances C, C6, C7) as a symmetric pi of two laminar halves and one compress
 <pre>  q_a = 2*(p_a - p_m)/R,   q_b = 2*(p_m - p_b)/R
   V/beta*der(p_m) = q_a - q_b</pre>
 <p>Between a pressure source and a closed end this is the first-order lag of seed 002 eq. 20,
-G2 = Ku/(Tu*s + 1), with Ku = 1 and Tu = (R/2)*V/beta. Two lines or a line and a volume can be
-connected directly (the ports carry no state).</p>
+G2 = Ku/(Tu*s + 1), with Ku = 1 and Tu = (R/2)*V/beta. With the default layout (0) the ports carry no
+state, so lines and volumes can be connected directly. <code>layout = 1</code> puts the volume at
+<code>port_a</code> (port_a.p is the state, the whole R towards port_b), <code>layout = 2</code> at
+<code>port_b</code>: a valve port connected to such a state port has explicit flows, without the
+nonlinear algebraic loop \"orifice flow = line flow\" (which the FMU runtime of the project cannot
+always solve). Do not connect a state port to a pressure source or to another state port.</p>
 </html>"));
 end BrakeLine;

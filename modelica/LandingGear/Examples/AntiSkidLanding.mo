@@ -38,13 +38,13 @@ model AntiSkidLanding "Seed 001: anti-skid landing run of a 13.5 t business jet,
     annotation (Placement(transformation(extent={{-100,0},{-80,20}})));
   LandingGear.Hydraulic.Tank tank2(p=data.pReturn) "return of system 2"
     annotation (Placement(transformation(extent={{-100,-80},{-80,-60}})));
-  LandingGear.BrakeHydraulics.BrakeLine supplyLine1(R=data.RSupply, V=data.VSupply, beta=data.beta, p_start=supply1.p) "supply line 1"
+  LandingGear.BrakeHydraulics.BrakeLine supplyLine1(R=data.RSupply, V=data.VSupply, beta=data.beta, p_start=supply1.p, layout=2) "supply line 1"
     annotation (Placement(transformation(extent={{-70,30},{-50,50}})));
-  LandingGear.BrakeHydraulics.BrakeLine supplyLine2(R=data.RSupply, V=data.VSupply, beta=data.beta, p_start=supply2.p) "supply line 2"
+  LandingGear.BrakeHydraulics.BrakeLine supplyLine2(R=data.RSupply, V=data.VSupply, beta=data.beta, p_start=supply2.p, layout=2) "supply line 2"
     annotation (Placement(transformation(extent={{-70,-50},{-50,-30}})));
-  LandingGear.BrakeHydraulics.BrakeLine returnLine1(R=data.RSupply, V=data.VSupply, beta=data.beta, p_start=data.pReturn) "return line 1"
+  LandingGear.BrakeHydraulics.BrakeLine returnLine1(R=data.RSupply, V=data.VSupply, beta=data.beta, p_start=data.pReturn, layout=1) "return line 1"
     annotation (Placement(transformation(extent={{-50,10},{-70,30}})));
-  LandingGear.BrakeHydraulics.BrakeLine returnLine2(R=data.RSupply, V=data.VSupply, beta=data.beta, p_start=data.pReturn) "return line 2"
+  LandingGear.BrakeHydraulics.BrakeLine returnLine2(R=data.RSupply, V=data.VSupply, beta=data.beta, p_start=data.pReturn, layout=1) "return line 2"
     annotation (Placement(transformation(extent={{-50,-70},{-70,-50}})));
   LandingGear.BrakeHydraulics.AntiSkidBrakeChannel innerLeft(law=law, runway=runway, R=data.R, J=data.J, muRoll=data.muRoll,
     slipSetpoint=slipSetpoint, kp=data.kp, withI=data.withI, Ti=data.Ti, Td=data.Td, wn=data.wn, zeta=data.zeta,
