@@ -86,3 +86,9 @@ def test_line_first_order_lag(sim):
 def test_bad_gap_rejected(sim):
     with pytest.raises(SimulationFailed, match="gap must be >= 0"):
         sim(H + "BadGap")
+
+
+def test_line_with_volume_at_closed_end(sim):
+    tr = sim(H + "LineLag", params={"layout": 2})
+    assert tr.at("line.pm", 1e-3) == pytest.approx(1e7 * (1 - math.exp(-1)), rel=2e-3)
+    assert tr.at("line.port_b.p", 1e-3) == pytest.approx(tr.at("line.pm", 1e-3), rel=1e-9)

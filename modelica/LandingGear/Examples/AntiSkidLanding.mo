@@ -163,5 +163,21 @@ their sources; the piston area and heat-sink mass are calibrated to the dry case
 Kiametis-Filho: 7.6 s and 279 m), line pressure about 1.24e7 Pa (1800 psi), disc temperature about
 334 K. Tables 1-3 and &sect;3.5 (set points, runways, masses, failed system) are withheld in the seed
 and are predictions of this model.</p>
+<p><b>Results</b> (rumoca, and the FMU in co-simulation gives the same numbers):</p>
+<table border=\"1\" cellpadding=\"2\">
+<tr><th>case</th><th>stopTime</th><th>stopDistance</th><th>linePressureMax</th><th>discTemperatureMax</th><th>slipMean</th></tr>
+<tr><td>dry, 0.14 (published 7.6 s, 287 m, 1.24e7 Pa, 334 K)</td><td>7.41 s</td><td>282 m</td><td>1.242e7 Pa</td><td>333.9 K</td><td>0.127</td></tr>
+<tr><td>wet, 0.08</td><td>10.3 s</td><td>376 m</td><td>8.3e6 Pa</td><td>335 K</td><td>0.075</td></tr>
+<tr><td>snow, 0.03</td><td>32.7 s</td><td>1065 m</td><td>2.1e6 Pa</td><td>324 K</td><td>0.030</td></tr>
+<tr><td>17,400 kg</td><td>7.42 s</td><td>&ndash;</td><td>1.60e7 Pa</td><td>&ndash;</td><td>0.124</td></tr>
+<tr><td>30,000 kg</td><td>9.11 s</td><td>&ndash;</td><td>2.07e7 Pa (supply)</td><td>&ndash;</td><td>0.050</td></tr>
+<tr><td>system 1 failed</td><td>12.7 s</td><td>453 m</td><td>1.26e7 Pa</td><td>373 K</td><td>0.067</td></tr>
+</table>
+<p>With the set point the stopping distance falls from 310 m (0.08) to 281 m (0.15): the dry
+Burckhardt curve peaks at slip 0.17, so all set points up to 0.15 are on its stable side. The mass has
+little effect on the stopping time while the brakes can follow (the tyre force grows with the
+weight); at 30 t the line pressure saturates at the supply and the slip falls to 0.05, so the run is
+brake-torque limited. With one system failed the two braked wheels carry the whole load at the same
+slip, so the stop takes about 1.7 times longer and their discs heat more.</p>
 </html>"));
 end AntiSkidLanding;

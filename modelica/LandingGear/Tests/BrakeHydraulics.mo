@@ -66,15 +66,17 @@ qNom/sqrt(dpNom)*(0.5 + 0.005)*sqrt(2.07e7 - 1e7) minus the leak to return.</p><
 
   model LineLag "Brake line filled from a pressure source: first-order lag (seed 002 eq. 20)"
     extends LandingGear.Icons.TestCase;
+    parameter Integer layout = 0 "BrakeLine layout: 0 middle, 2 volume at the closed end";
     LandingGear.Hydraulic.PressureSource supply(p=1e7) "pressure step at t = 0"
       annotation (Placement(transformation(extent={{-60,-10},{-40,10}})));
-    LandingGear.BrakeHydraulics.BrakeLine line(R=2e10, V=5e-5, beta=1e9, p_start=0) "closed line"
+    LandingGear.BrakeHydraulics.BrakeLine line(R=2e10, V=5e-5, beta=1e9, p_start=0, layout=layout) "closed line"
       annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
   equation
     connect(supply.port, line.port_a) annotation (Line(points={{-40,0},{-10,0}}, color={0,0,255}));
     annotation (experiment(StopTime=0.01, Interval=1e-5), Documentation(info="<html><p>Closed end:
 the volume fills through R/2, time constant (R/2)*V/beta = 1e10*5e-14 = 5e-4 s, so
-p_m(5e-4) = 1e7*(1 - exp(-1)) = 6.3212e6 Pa.</p></html>"));
+p_m(5e-4) = 1e7*(1 - exp(-1)) = 6.3212e6 Pa. With layout = 2 (volume at the closed port_b) the
+whole R is in front of the volume: time constant 1e-3 s.</p></html>"));
   end LineLag;
 
   model SlipControllerDelay "Anti-skid controller: vented before the pilot delay, proportional after"
