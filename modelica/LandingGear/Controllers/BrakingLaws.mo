@@ -131,7 +131,7 @@ hysteresis is not published; <code>hysteresis = 0</code> gives eq. 13 literally.
     dVIraw = if e1 > dVT2 then K1 elseif e1 > 0 then Ki*e1 else -rateI;
     der(VI) = if not active then 0 elseif VI <= 0 and dVIraw < 0 or VI >= Vmax and dVIraw > 0 then 0 else dVIraw;
     // double integral of mode 3; outside mode 3 the rate decays to zero within a few ms, so that it
-    // restarts from zero at the next entry (a reinit at the mode change trips rumoca 0.10.2's event sampler)
+    // restarts from zero at the next entry (continuous, instead of a reinit at every mode change)
     der(rateI) = if e1 <= 0 then (if active and VI > 0 then K2 else 0) else -rateI/tauReset;
     V = VI + dVp + dVD + Vextra;
     pCommand = if active then min(max(pMax*(1 - V/Vmax), 0), pMax) else 0;
