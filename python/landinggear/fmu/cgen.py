@@ -74,6 +74,7 @@ class Ctx:
     spans: list = field(default_factory=list)
     fn_names: dict = field(default_factory=dict)  # DAE function id -> C name
     locate: object = None  # callable(span) -> "file:line:col"
+    fn_resolve: object = None  # callable(owner, site) -> C name, for call sites of other tables
 
     def fail(self, what: str, span=None):
         loc = self.locate(span) if (self.locate and span) else "unknown location"
@@ -155,6 +156,8 @@ class ProgEmitter:
                 for i in range(a["count"]):
                     lines.append(f"{indent}{R(a['dst_start'] + i)} = " + tpl.format(
                         a=R(a['arg_start'] + i * stride)) + ";")
+            elif kind == "Move":
+                lines.append(f"{indent}{R(a['dst'])} = {R(a['src'])};")
             elif kind == "TensorCopy" or kind == "Copy":
                 src = a.get("src_start", a.get("src"))
                 cnt = a.get("count", 1)
@@ -234,9 +237,13 @@ class ProgEmitter:
     def _call(self, a, R, indent):
         site = a["site"]
         owner = site.get("owner")
-        name = self.ctx.fn_names.get(owner)
+        # call-site owners are not function ids: the callee is identified by its signature
+        name = self.ctx.fn_resolve(owner, site) if self.ctx.fn_resolve is not None else None
+        if isinstance(name, tuple):
+            self.ctx.fail(f"call of a function whose signature is shared by {', '.join(name)} "
+                          "(cannot tell which one is called)", self.span)
         if name is None:
-            self.ctx.fail(f"call of function #{owner}", self.span)
+            self.ctx.fail(f"call of function #{owner} (no function with its signature)", self.span)
         ins = site["inputs"]
         args = []
         for st, inp in zip(a["input_starts"], ins):

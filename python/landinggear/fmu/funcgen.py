@@ -89,6 +89,10 @@ class _FnCtx:
                 return "1.0" if vv else "0.0"
             if vk in ("real", "integer"):
                 return cnum(vv)
+            if vk == "enumeration" and isinstance(vv, (int, float)):
+                return cnum(vv)
+            if vk == "enumeration" and isinstance(vv, dict) and "index" in vv:
+                return cnum(vv["index"])
             self.fail(f"literal of kind {vk}", eid)
         if k == "coordinate":
             c = op["coordinate"]

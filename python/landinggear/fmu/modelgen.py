@@ -66,6 +66,7 @@ def generate(ir: dict, model: str, identifier: str, param_values: dict, locate=N
     # ---- functions ------------------------------------------------------------------
     fn_src, fn_names = funcgen.generate(dae, ctx)
     ctx.fn_names = fn_names
+    ctx.fn_resolve = lambda owner, site: _resolve_call(dae, fn_names, owner, site)
     out.append(fn_src)
 
     def emit_block(fname, block, what, sinkfmt, sig, per_program_commit=None):
@@ -162,12 +163,14 @@ def generate(ir: dict, model: str, identifier: str, param_values: dict, locate=N
         else:
             ctx.fail("implicit initial equations without a solvable unknown set")
     for b in iblocks:
-        ys = b["y_indices"]
+        if "unknowns" in b:
+            ys = [_slotpair(u) for u in b["unknowns"]]
+        else:
+            ys = [y if isinstance(y, tuple) else (0, y) for y in b["y_indices"]]
         if len(ys) != len(b["rows"]):
             ctx.fail("non-square block of initial equations")
         ib_rows += b["rows"]
-        for y in ys:
-            ib_vars.append(y[1] if isinstance(y, tuple) and y[0] == 0 else (y if isinstance(y, int) else -1 - y[1]))
+        ib_vars += [i if k == 0 else -1 - i for k, i in ys]
         ib_off.append(len(ib_rows))
     _int_array(out, "lg_iblock_rows", ib_rows)
     _int_array(out, "lg_iblock_vars", ib_vars)
@@ -363,7 +366,15 @@ def generate(ir: dict, model: str, identifier: str, param_values: dict, locate=N
     names = L.get("solver_maps", {}).get("names", [])
     for i in range(nx):
         if i not in state_vr:
-            raise UnsupportedConstruct(f"{model}: state slot {i} ({names[i] if i < len(names) else '?'}) has no variable")
+            # a state rumoca introduced itself (e.g. a state coordinate of a selected subset)
+            nm = (names[i] if i < len(names) else f"x{i}").replace("$", "_")
+            vv = Var(nm, vr, "Y", i, "Real", "local", "continuous",
+                     None if (0, i) in init_targets else ystart[i],
+                     "calculated" if (0, i) in init_targets else "exact",
+                     description="state introduced by the compiler")
+            info.variables.append(vv)
+            state_vr[i] = vr
+            vr += 1
         sname = next(x.name for x in info.variables if x.vr == state_vr[i])
         info.variables.append(Var(f"der({sname})", vr, "D", i, "Real", "local", "continuous",
                                   None, "calculated", derivative_of=state_vr[i],
@@ -403,6 +414,37 @@ def generate(ir: dict, model: str, identifier: str, param_values: dict, locate=N
     return "\n".join(out) + "\n", info
 
 
+def _signature(dae, fn):
+    types = {vt["id"]: vt["value_type"] for vt in dae.get("value_types", [])}
+    kind = {"real": "real", "integer": "integer", "boolean": "boolean"}
+    ins = tuple((tuple(types.get(p["value_type"], {}).get("dimensions") or []),
+                 kind.get(types.get(p["value_type"], {}).get("scalar"), "integer"))
+                for p in fn.get("parameters", []))
+    outs = tuple(tuple(types.get(v["value_type"], {}).get("dimensions") or [])
+                 for v in fn.get("values", []) if v.get("role") == "output")
+    return ins, outs
+
+
+def _resolve_call(dae, names, owner, site):
+    """The C function of a PureCall site, found by the callee's signature (input shapes and
+    scalar kinds, output shapes); a tuple of names when several functions share it."""
+    fns = dae.get("functions", []) or []
+    kind = {"real": "real", "integer": "integer", "boolean": "boolean"}
+    ins = tuple((tuple(i.get("dimensions") or []), kind.get((i.get("scalar") or {}).get("kind"), "integer"))
+                for i in site.get("inputs", []))
+    outs = tuple(tuple((o.get("value_type") or {}).get("dimensions") or []) for o in site.get("outputs", []))
+    cands = [f for f in fns if _signature(dae, f) == (ins, outs)]
+    if not cands:  # enumeration/integer kinds may be reported differently: shapes only
+        cands = [f for f in fns if tuple(d for d, _ in _signature(dae, f)[0]) == tuple(d for d, _ in ins)
+                 and _signature(dae, f)[1] == outs]
+    distinct = sorted({f["name"] for f in cands})
+    if len(distinct) == 1:
+        return names.get(cands[0]["id"])
+    if len(distinct) > 1:
+        return tuple(distinct)
+    return None
+
+
 def _const_eval(E, eid):
     """Flat list of values of a constant (literal) expression, or None."""
     try:
@@ -418,6 +460,8 @@ def _const_eval(E, eid):
                 return [float(vv)]
             if vk == "boolean":
                 return [1.0 if vv else 0.0]
+            if vk == "enumeration" and isinstance(vv, (int, float)):
+                return [float(vv)]
             if vk in ("enumeration", "enum") and isinstance(vv, dict):
                 idx = vv.get("index", vv.get("ordinal"))
                 return [float(idx)] if idx is not None else None

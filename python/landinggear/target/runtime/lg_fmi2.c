@@ -52,6 +52,9 @@ typedef struct {
     double clk_last[64];
     double *zscale, *zlast;
     int init_mode;
+    int refresh_in_rows;
+    double *iwork, *ijac;
+    int *ipiv;
     int *zcross;
     lg_solver *solver;
     char msg[1024];
@@ -121,9 +124,20 @@ typedef void (*res_prog_fn)(int, double, const double *, const double *, double 
 
 static double *var_ptr(inst_t *c, int v) { return v >= 0 ? &c->Y[v] : &c->P[-1 - v]; }
 
+static int compute(inst_t *c);
+
 static void eval_rows(inst_t *c, res_prog_fn fn, const int *row_prog, const int *rows, int n, double *F)
 {
     int i;
+    if (c->refresh_in_rows) {
+        /* initial equations: the algebraic variables follow the unknowns being solved for */
+        int bad;
+        c->refresh_in_rows = 0;
+        c->dirty = 1;
+        bad = compute(c);
+        c->refresh_in_rows = 1;
+        if (bad) { for (i = 0; i < n; i++) F[i] = NAN; return; }
+    }
     for (i = 0; i < n; i++) {
         int r = rows[i];
         int pr = row_prog[r];
@@ -147,8 +161,10 @@ static double norm_inf(const double *v, int n)
 /* Solve F(y_vars) = 0 for one block; 0 on success. */
 static int solve_block(inst_t *c, res_prog_fn fn, const int *row_prog, const int *rows, const int *vars, int n)
 {
-    double *F = c->work, *Fn = c->work + n, *dy = c->work + 2 * n, *y0 = c->work + 3 * n;
-    double *J = c->jac;
+    double *W = c->refresh_in_rows ? c->iwork : c->work;
+    double *F = W, *Fn = W + n, *dy = W + 2 * n, *y0 = W + 3 * n;
+    double *J = c->refresh_in_rows ? c->ijac : c->jac;
+    int *piv = c->refresh_in_rows ? c->ipiv : c->piv;
     int it, i, j;
     eval_rows(c, fn, row_prog, rows, n, F);
     if (norm_inf(F, n) == 0.0) return 0;
@@ -166,7 +182,7 @@ static int solve_block(inst_t *c, res_prog_fn fn, const int *row_prog, const int
         }
         for (i = 0; i < n; i++) dy[i] = -F[i];
         for (j = 0; j < n; j++) y0[j] = *var_ptr(c, vars[j]);
-        if (lu_solve(n, J, dy, c->piv) != 0) {
+        if (lu_solve(n, J, dy, piv) != 0) {
             /* singular Jacobian: small steepest-descent-like perturbation fallback */
             for (j = 0; j < n; j++) dy[j] = -F[j < n ? j : 0] * 1e-3;
         }
@@ -422,7 +438,10 @@ static int initialize(inst_t *c)
     if (compute(c)) return -1;
     for (b = 0; b < M->niblocks; b++) {
         int o = M->iblock_off[b], n = M->iblock_off[b + 1] - o;
-        int rc = solve_block(c, M->init_residual_prog, M->init_row_prog, M->iblock_rows + o, M->iblock_vars + o, n);
+        int rc;
+        c->refresh_in_rows = 1;
+        rc = solve_block(c, M->init_residual_prog, M->init_row_prog, M->iblock_rows + o, M->iblock_vars + o, n);
+        c->refresh_in_rows = 0;
         if (rc) {
             snprintf(c->msg, sizeof c->msg, "initial equations (block %d, %d unknowns) could not be solved", b, n);
             return -1;
@@ -530,6 +549,9 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
         for (b = 0; b < M->niblocks; b++) if (M->iblock_off[b + 1] - M->iblock_off[b] > nb) nb = M->iblock_off[b + 1] - M->iblock_off[b];
         c->jac = (double *)xcalloc(c, (size_t)nb * nb, sizeof(double));
         c->piv = (int *)xcalloc(c, (size_t)nb, sizeof(int));
+        c->ijac = (double *)xcalloc(c, (size_t)nb * nb, sizeof(double));
+        c->ipiv = (int *)xcalloc(c, (size_t)nb, sizeof(int));
+        c->iwork = (double *)xcalloc(c, 4 * (size_t)nb + 4, sizeof(double));
     }
     {
         int nd = M->ndisc;
@@ -548,7 +570,7 @@ void fmi2FreeInstance(fmi2Component comp)
     if (!c) return;
     if (c->solver) lg_solver_free(c->solver);
     xfree(c, c->Y); xfree(c, c->P); xfree(c, c->dx); xfree(c, c->xsave); xfree(c, c->z); xfree(c, c->zpre); xfree(c, c->zscale); xfree(c, c->zlast); xfree(c, c->zcross);
-    xfree(c, c->res); xfree(c, c->work); xfree(c, c->jac); xfree(c, c->piv); xfree(c, c->dout);
+    xfree(c, c->res); xfree(c, c->work); xfree(c, c->jac); xfree(c, c->piv); xfree(c, c->ijac); xfree(c, c->ipiv); xfree(c, c->iwork); xfree(c, c->dout);
     xfree(c, c->name);
     if (c->cb.freeMemory) c->cb.freeMemory(c);
     else free(c);
