@@ -198,7 +198,7 @@ J1 at (T - 6)/J1 = 135 rad/s2, J2 at 6/J2 = 60 rad/s2; heat 6*(135 - 60)*t^2/2 a
 W_drive = E_kin + Q_heat. Engagement (T = 0, w2_start = 10 rad/s): the clutch slides from the start,
 the relative speed falls at 6*(1/J1 + 1/J2) = 75 rad/s2, so it locks at t = 10/75 s at the common
 speed J2*w2_start/(J1+J2) = 2 rad/s; the heat is the kinetic energy lost, 5 - 1 = 4 J. An initial
-angle offset phi2_start does not preload the stiction spring.</p></html>"));
+angle offset phi2_start changes nothing.</p></html>"));
   end ClutchTwoInertias;
 
   model BearingStickSlip "Inertia on a bearing with friction pulled through a spring at constant speed: stick-slip"
@@ -244,6 +244,39 @@ slip phase: half-free oscillation at omega = sqrt(c/J) about tau_coulomb/c lasti
 (2*pi - 2*theta)/omega = 0.163 s with theta = atan((tau_static - tau_coulomb)*omega/(c*w0)).
 Two mode changes per cycle; W_drive = E_stored + Q_heat.</p></html>"));
   end BearingStickSlip;
+
+  model BearingReversal "Oscillating torque on an inertia in a friction bearing: stick, slip both ways; same as InertiaWithFriction"
+    extends LandingGear.Icons.TestCase;
+    LandingGear.Mechanical.Rotational.Torque drive
+      annotation (Placement(transformation(extent={{-80,-10},{-60,10}})));
+    LandingGear.Mechanical.Rotational.Inertia rotor(J=0.5, phi(start=0, fixed=true), w(start=0, fixed=true))
+      annotation (Placement(transformation(extent={{-40,-10},{-20,10}})));
+    LandingGear.Mechanical.Rotational.BearingFriction bearing(tau_coulomb=3, tau_static=6)
+      annotation (Placement(transformation(extent={{0,-10},{20,10}})));
+    LandingGear.Mechanical.Rotational.Fixed ground
+      annotation (Placement(transformation(extent={{-20,-50},{0,-30}})));
+    LandingGear.Mechanical.Rotational.Torque drive2
+      annotation (Placement(transformation(extent={{-80,-90},{-60,-70}})));
+    LandingGear.Mechanical.Rotational.InertiaWithFriction reference(J=0.5, tau_coulomb=3, tau_static=6, phi(start=0, fixed=true))
+      annotation (Placement(transformation(extent={{-40,-90},{-20,-70}})));
+    Integer nModeChanges(start=0, fixed=true) "number of stuck/sliding changes of the bearing";
+  equation
+    drive.tau = 0.5 + 7*sin(2*time);
+    drive2.tau = 0.5 + 7*sin(2*time);
+    when change(bearing.stuck) then
+      nModeChanges = pre(nModeChanges) + 1;
+    end when;
+    connect(drive.flange, rotor.flange_a) annotation (Line(points={{-60,0},{-40,0}}, color={0,0,0}));
+    connect(rotor.flange_b, bearing.flange_a) annotation (Line(points={{-20,0},{0,0}}, color={0,0,0}));
+    connect(bearing.support, ground.flange) annotation (Line(points={{4,-10},{4,-40},{-10,-40}}, color={0,0,0}));
+    connect(drive2.flange, reference.flange_a) annotation (Line(points={{-60,-80},{-40,-80}}, color={0,0,0}));
+    annotation (experiment(StopTime=6, Interval=0.005),
+      Documentation(info="<html><p>J = 0.5 kg.m2 (rotor) in a massless bearing, tau_coulomb = 3 N.m,
+tau_static = 6 N.m, drive 0.5 + 7 sin(2t) N.m: the torque exceeds 6 N.m in both directions, so the
+shaft slips forward and backward and sticks in between; while stuck the bearing holds the drive
+torque (|tau| &le; 6 N.m), sliding it is 3 N.m. The body with friction
+<code>InertiaWithFriction</code> under the same torque must move the same way.</p></html>"));
+  end BearingReversal;
 
   model BadClutch "Clutch with mu_static < mu_coulomb: initialisation must fail naming it"
     extends LandingGear.Icons.TestCase;

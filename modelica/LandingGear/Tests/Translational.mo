@@ -182,8 +182,8 @@ Speed source at 0.5 m/s pushing a damper d = 40 N.s/m: the force sensor reads 40
 
   model CoulombTwoMasses "Driven mass m1 coupled to a free mass m2 by massless Coulomb friction: stick or slip"
     extends LandingGear.Icons.TestCase;
-    parameter LandingGear.Units.Force F = 24 "force driving m1";
-    parameter LandingGear.Units.Position s2_start = 0 "initial position of m2 (no preload of the stiction spring)";
+    parameter LandingGear.Units.Force F = 30 "force driving m1";
+    parameter LandingGear.Units.Position s2_start = 0 "initial position of m2";
     LandingGear.Mechanical.Translational.ConstantForce drive(f_constant=F)
       annotation (Placement(transformation(extent={{-80,-10},{-60,10}})));
     LandingGear.Mechanical.Translational.Mass m1(m=2, s(start=0, fixed=true), v(start=0, fixed=true))
@@ -211,9 +211,7 @@ Speed source at 0.5 m/s pushing a damper d = 40 N.s/m: the force sensor reads 40
     annotation (experiment(StopTime=0.5, Interval=0.001),
       Documentation(info="<html><p>m1 = 2 kg, m2 = 1 kg, F_coulomb = 10 N, F_static = 12 N. Stuck,
 both accelerate at F/(m1+m2) and the friction transmits F*m2/(m1+m2) = F/3, so it sticks for
-F &le; 36 N under a slowly applied force; the force here is a step, which makes the stiction
-spring overshoot (up to about 25 %), so the stuck check uses F = 24 N (8 m/s2, 8 N transmitted).
-F = 60 N slips: m1 at (60 - 10)/2 = 25 m/s2, m2 at 10 m/s2; heat
+F &le; 36 N (F = 30: 10 m/s2, 10 N transmitted). F = 60 N slips: m1 at (60 - 10)/2 = 25 m/s2, m2 at 10 m/s2; heat
 10*(25 - 10)*t^2/2 and W_drive = E_kin + Q_heat.</p></html>"));
   end CoulombTwoMasses;
 

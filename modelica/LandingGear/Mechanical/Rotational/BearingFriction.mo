@@ -31,7 +31,7 @@ equation
 (connect it to <code>Fixed</code> for a ground bearing). The friction torque on the shaft is
 <code>-tau</code> with, while sliding, <code>tau = tau_coulomb*sign(w_rel) + d*w_rel</code>,
 <code>w_rel = der(phi - support.phi)</code>; it holds the shaft up to <code>tau_static</code> while
-stuck (stiction spring of <code>PartialFriction</code>, deflection &le; tau_static/c_stick). Body with
+stuck (stuck mode of <code>PartialFriction</code>: relative acceleration zero). Body with
 inertia and friction in one: <code>InertiaWithFriction</code>. Friction power <code>tau*w_rel</code>
 leaves through the heat port.</p></html>"));
 end BearingFriction;

@@ -39,6 +39,6 @@ brake). Friction limits:</p>
 <p>While sliding the transmitted torque is <code>tau = tau_coulomb*sign(w_rel) + d*w_rel</code>
 (acting on <code>flange_b</code>, opposite on <code>flange_a</code>), with
 <code>w_rel = der(flange_b.phi - flange_a.phi)</code>; stuck, the two flanges turn together held by
-the stiction spring of <code>PartialFriction</code> (deflection &le; tau_static/c_stick). The friction
+the stuck mode of <code>PartialFriction</code> (relative acceleration zero). The friction
 power <code>tau*w_rel</code> leaves through the heat port.</p></html>"));
 end Clutch;

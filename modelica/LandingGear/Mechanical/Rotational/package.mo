@@ -4,7 +4,7 @@ package Rotational "Rotational mechanics: inertias, springs, dampers, friction, 
   annotation (Documentation(info="<html>
 <p>One-dimensional rotational mechanics on <code>Interfaces.Rotational.Flange</code> (angle phi,
 cut torque tau). Bodies: <code>Inertia</code>, <code>InertiaWithFriction</code> (bearing friction
-with stiction, hybrid stuck/sliding). Massless friction (stick/slip with a stiction spring while
+with stiction, hybrid stuck/sliding). Massless friction (stuck/sliding hybrid, relative acceleration zero while
 stuck, see <code>PartialFriction</code>): <code>BearingFriction</code> (shaft to support),
 <code>Clutch</code> (between two flanges, normal-force input; a brake with one flange fixed).
 Compliant: <code>Spring</code>, <code>Damper</code>,

@@ -1,5 +1,5 @@
 within LandingGear.Mechanical.Translational;
-model CoulombFriction "Massless Coulomb friction with stiction between two flanges (stiction spring while stuck)"
+model CoulombFriction "Massless Coulomb friction with stiction between two flanges (stuck/sliding hybrid)"
   extends LandingGear.Interfaces.Translational.PartialTwoFlanges;
   extends LandingGear.Interfaces.Thermal.PartialConditionalHeatPort;
   parameter Boolean useNormalForceInput = false
@@ -14,10 +14,6 @@ model CoulombFriction "Massless Coulomb friction with stiction between two flang
   parameter LandingGear.Units.FrictionCoefficient mu_static(min=0) = 0.4 "static friction coefficient, >= mu_coulomb (useNormalForceInput = true)"
     annotation (Dialog(enable=useNormalForceInput));
   parameter LandingGear.Units.TranslationalDampingConstant d(min=0) = 0 "viscous friction coefficient while sliding";
-  parameter LandingGear.Units.TranslationalSpringConstant c_stick(min=0) = 1e6
-    "stiffness of the stiction spring while stuck (max. elastic deflection F_static/c_stick)";
-  parameter LandingGear.Units.TranslationalDampingConstant d_stick(min=0) = 1000
-    "damping of the stiction spring while stuck (about 2*sqrt(c_stick*m_eff) for critical damping)";
   LandingGear.Interfaces.Signals.RealInput fN(unit="N") if useNormalForceInput
     "normal force pressing the surfaces (negative values count as 0)"
     annotation (Placement(transformation(extent={{-20,-20},{20,20}}, rotation=-90, origin={0,120})));
@@ -26,25 +22,22 @@ model CoulombFriction "Massless Coulomb friction with stiction between two flang
   LandingGear.Units.Force f "friction force transmitted, acting on flange_b (opposite on flange_a)";
   LandingGear.Units.Force F_coulomb_used "sliding friction force in use";
   LandingGear.Units.Force F_static_used "break-away friction force in use";
-  LandingGear.Units.Force f_spring "elastic part of the stiction force";
-  LandingGear.Units.Force f_stick "stiction force (spring and damper), the friction force while stuck";
+  LandingGear.Units.Acceleration a_rel "relative acceleration der(v_rel)";
+  Real sa(unit="1") "mode curve parameter: force [N] while stuck, relative acceleration [m/s2] while sliding";
   Boolean stuck(start=true) "= true while the surfaces stick";
   Integer dir(start=0) "sliding direction: +1 forward (v_rel > 0), -1 backward, 0 stuck";
-  discrete LandingGear.Units.Length s_0(start=0) "anchor of the stiction spring, from s_rel_start (set when sticking)";
 protected
-  parameter LandingGear.Units.Length s_rel_start(fixed=false) "relative position at the start (origin of s_0)";
+  constant LandingGear.Units.Force unitForce = 1 "1 N";
+  constant LandingGear.Units.Acceleration unitAcceleration = 1 "1 m/s2";
+  parameter LandingGear.Units.Time t_check = 1e-9 "time of the start-up break-away check";
   LandingGear.Interfaces.Signals.RealInput fN_internal(unit="N") "fN, or 1 without the input";
 initial equation
-  // stuck at the start if the surfaces start at the same speed, else sliding; spring unloaded
+  // stuck at the start if the surfaces start at the same speed, else sliding
   pre(stuck) = not (v_rel > 0 or v_rel < 0);
   pre(dir) = if v_rel > 0 then 1 elseif v_rel < 0 then -1 else 0;
-  pre(s_0) = 0;
-  s_rel_start = s_rel;
   assert(useNormalForceInput or F_static >= F_coulomb, getInstanceName() + ": F_static must be >= F_coulomb, got F_static=" + String(F_static));
   assert(useNormalForceInput or F_coulomb >= 0, getInstanceName() + ": F_coulomb must be >= 0, got " + String(F_coulomb));
   assert(not useNormalForceInput or mu_static >= mu_coulomb, getInstanceName() + ": mu_static must be >= mu_coulomb, got mu_static=" + String(mu_static));
-  assert(c_stick > 0, getInstanceName() + ": c_stick must be > 0, got " + String(c_stick));
-  assert(d_stick >= 0, getInstanceName() + ": d_stick must be >= 0, got " + String(d_stick));
   assert(d >= 0, getInstanceName() + ": d must be >= 0, got " + String(d));
 equation
   connect(fN, fN_internal);
@@ -57,17 +50,17 @@ equation
   v_rel = der(s_rel);
   flange_b.f = f;
   flange_a.f = -f;
-  f_spring = c_stick*(s_rel - s_rel_start - s_0);
-  f_stick = f_spring + d_stick*v_rel;
-  f = if stuck then f_stick else F_coulomb_used*dir + d*v_rel;
-  // break-away needs the relative speed in the direction of the force (no switch back in the
-  // same instant); sticking needs a reversal of the relative speed
-  when {pre(stuck) and f_stick > F_static_used and v_rel > 0,
-        pre(stuck) and f_stick < -F_static_used and v_rel < 0,
-        not pre(stuck) and pre(dir)*v_rel < 0} then
-    stuck = not pre(stuck);
-    dir = if pre(stuck) then (if f_stick > 0 then 1 else -1) else 0;
-    s_0 = if pre(stuck) then pre(s_0) else s_rel - s_rel_start - pre(dir)*F_coulomb_used/c_stick;
+  a_rel = der(v_rel);
+  a_rel = if stuck then 0 else sa*unitAcceleration;
+  f = if stuck then sa*unitForce else F_coulomb_used*dir + d*v_rel;
+  // break-away: the holding force leaves [-F_static, F_static]; sticking: v_rel reverses while
+  // decelerating (the acceleration condition keeps the mode from switching back at break-away);
+  // the time event just after the start re-checks break-away under a load present from t = 0
+  when {pre(stuck) and sa*unitForce > F_static_used, pre(stuck) and sa*unitForce < -F_static_used,
+        not pre(stuck) and pre(dir)*v_rel < 0 and pre(dir)*a_rel < 0, time >= t_check} then
+    stuck = if pre(stuck) then abs(sa*unitForce) <= F_static_used else (pre(dir)*v_rel < 0 and pre(dir)*a_rel < 0);
+    dir = if pre(stuck) then (if abs(sa*unitForce) <= F_static_used then 0 elseif sa > 0 then 1 else -1)
+          elseif (pre(dir)*v_rel < 0 and pre(dir)*a_rel < 0) then 0 else pre(dir);
   end when;
   lossPower = f*v_rel;
   annotation (
@@ -83,24 +76,24 @@ equation
 <code>f</code> acts on <code>flange_b</code>, <code>-f</code> on <code>flange_a</code>;
 <code>v_rel = der(flange_b.s - flange_a.s)</code>.</p>
 <ul>
+<li><b>Stuck</b>: <code>a_rel = 0</code>; the friction force <code>f</code> is an unknown, whatever
+keeps the surfaces together.</li>
+<li><b>Break-away</b> when <code>|f| &gt; F_static</code>; sliding starts in the direction of
+<code>f</code>.</li>
 <li><b>Sliding</b> (<code>dir = sign(v_rel)</code>): <code>f = F_coulomb*dir + d*v_rel</code>.</li>
-<li><b>Sticking</b> begins when <code>v_rel</code> reverses; the surfaces are held by a stiff
-spring-damper anchored at the sticking point, <code>f = c_stick*(s_rel - s_rel_start - s_0) + d_stick*v_rel</code>,
-the anchor chosen so that the force is continuous (<code>F_coulomb*dir</code>).</li>
-<li><b>Break-away</b> when <code>|f| &gt; F_static</code> with <code>v_rel</code> in the direction of
-<code>f</code>; sliding starts in that direction.</li>
+<li><b>Sticking</b> when <code>v_rel</code> crosses zero while decelerating; if the holding force is
+then above <code>F_static</code> the surfaces slide on in the other direction at the same instant.</li>
 </ul>
-<p>At the start the surfaces stick (stiction spring unloaded) if their relative speed is zero,
-else they slide. With <code>useNormalForceInput = true</code>: <code>F_coulomb = mu_coulomb*max(fN,0)</code>,
+<p>With <code>useNormalForceInput = true</code>: <code>F_coulomb = mu_coulomb*max(fN,0)</code>,
 <code>F_static = mu_static*max(fN,0)</code>.</p>
-<p>Why a stiction spring: the ideal formulation (relative acceleration zero while stuck, force an
-unknown) changes the index of the system at each mode change and rumoca 0.10.2 does not converge its
-event iteration on it. Error bound: while stuck the relative position differs from the ideal lock by
-at most <code>F_static/c_stick</code> (default 1e6 N/m: 12 &micro;m at 12 N), and under a force rising
-at <code>df/dt</code> the surfaces creep at <code>(df/dt)/c_stick</code>. The stuck oscillation has the
-frequency <code>sqrt(c_stick/m_eff)</code>, damped by <code>d_stick</code>. Hysteresis (the band between
-<code>F_static</code> and <code>F_coulomb</code>, and the speed-direction conditions) prevents
-chattering. The power <code>f*v_rel</code> (including the small power of the stiction spring, whose
-stored energy is at most <code>F_static^2/(2*c_stick)</code>) leaves through the heat port. Rotational
-counterparts: <code>Rotational.BearingFriction</code>, <code>Rotational.Clutch</code>.</p></html>"));
+<p>One curve parameter <code>sa</code> (force while stuck, relative acceleration while sliding;
+the MSL friction formulation reduced to two explicit modes) keeps the equation structure fixed. No
+chattering: break-away needs <code>|f| &gt; F_static</code>, sliding ends only at a reversal of
+<code>v_rel</code> with a deceleration, and at break-away the relative acceleration has the sliding
+direction. At the start the surfaces stick if their relative speed is zero, else they slide; a time
+event at <code>t_check</code> = 1 ns re-checks break-away for a load above <code>F_static</code> at
+t = 0 (rumoca does not fire a when-condition that is already true at the start). Friction power
+<code>f*v_rel</code> (zero while stuck) leaves through the heat port. Limitation (as in the MSL): two
+stuck friction elements in parallel or in a rigid loop make the holding forces indeterminate.
+Rotational counterparts: <code>Rotational.BearingFriction</code>, <code>Rotational.Clutch</code>.</p></html>"));
 end CoulombFriction;

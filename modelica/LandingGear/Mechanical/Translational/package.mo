@@ -6,7 +6,7 @@ package Translational "Translational mechanics: masses, springs, dampers, stops,
 (position s, cut force f, positive along +s acting on the component). Bodies: <code>Mass</code>,
 <code>MassWithStops</code> (elastic end stops), <code>MassWithFriction</code> (Coulomb friction with
 stiction, hybrid stuck/sliding). Massless friction between two flanges: <code>CoulombFriction</code>
-(stick/slip with a stiction spring while stuck, optional normal-force input). Compliant: <code>Spring</code>, <code>Damper</code>,
+(stuck/sliding hybrid, relative acceleration zero while stuck, optional normal-force input). Compliant: <code>Spring</code>, <code>Damper</code>,
 <code>SpringDamper</code>, <code>ElastoGap</code> (one-sided contact). Sources: <code>Fixed</code>,
 <code>Force</code>, <code>ConstantForce</code>, <code>Position</code>, <code>Speed</code>. Sensors:
 <code>PositionSensor</code>, <code>SpeedSensor</code>, <code>AccelerationSensor</code>,
