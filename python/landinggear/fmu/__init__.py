@@ -120,14 +120,59 @@ def _enum_info(m, dae) -> dict:
     return info
 
 
-def make_locator(file_hint: Path | None):
-    """Map a rumoca span to 'file:line:col' when the source can be identified by its text."""
+def make_locator(ir: dict, file_hint: Path | None = None):
+    """Map a rumoca span {source, start, end} to 'file:line:col'.
+
+    rumoca identifies a source by a hash; we find the file by checking, for the variables
+    declared in that source, that the library file's text at the declaration span holds the
+    variable's name."""
+    from .. import library
+
+    samples: dict = {}
+    for v in ir.get("dae", {}).get("variables", []):
+        sp = (v.get("declaration") or {}).get("span") or {}
+        src = sp.get("source")
+        if src is None:
+            continue
+        last = v["name"].split(".")[-1].split("[")[0]
+        samples.setdefault(src, []).append((last, sp.get("start", 0), sp.get("end", 0)))
+    files = ([Path(file_hint)] if file_hint else []) + sorted(library.LIBRARY_DIR.rglob("*.mo"))
+    cache: dict = {}
+
+    def find(src):
+        if src in cache:
+            return cache[src]
+        found = None
+        checks = samples.get(src, [])[:5]
+        if checks:
+            for f in files:
+                try:
+                    text = f.read_bytes()
+                except OSError:
+                    continue
+                if all(name.encode() in text[a:b + len(name) + 1] for name, a, b in checks):
+                    found = (f, text)
+                    break
+        cache[src] = found
+        return found
+
     def locate(span):
         try:
-            start = span["start"]
+            src, start = span["source"], span["start"]
         except (TypeError, KeyError):
             return "unknown location"
-        return f"source offset {start}"
+        hit = find(src)
+        if not hit:
+            return f"source offset {start}"
+        f, text = hit
+        line = text.count(b"\n", 0, start) + 1
+        col = start - (text.rfind(b"\n", 0, start) + 1) + 1
+        try:
+            rel = f.relative_to(library.REPO_ROOT)
+        except ValueError:
+            rel = f
+        return f"{rel}:{line}:{col}"
+
     return locate
 
 
@@ -136,11 +181,14 @@ def generate_sources(model: str, out_dir: Path, file: Path | str | None = None):
     from .. import library
     from . import modelgen
 
-    m = library.load(model, file=file)
+    try:
+        m = library.load(model, file=file)
+    except library.LibraryError as exc:
+        raise BuildError(str(exc)) from exc
     ir = render_ir(m)
     ident = identifier_for(model)
     try:
-        src, info = modelgen.generate(ir, model, ident, _param_values(m), locate=make_locator(None),
+        src, info = modelgen.generate(ir, model, ident, _param_values(m), locate=make_locator(ir, Path(file) if file else None),
                                       enum_info=_enum_info(m, ir["dae"]))
     except UnsupportedConstruct as exc:
         raise BuildError(str(exc)) from exc

@@ -1,0 +1,121 @@
+"""`landinggear build`: manifest, incremental builds, user files, failures that name the construct,
+and the OpenModelica path (skipped when omc is absent)."""
+
+from __future__ import annotations
+
+import json
+import shutil
+import textwrap
+
+import pytest
+
+fmpy = pytest.importorskip("fmpy")
+from fmpy import read_model_description, simulate_fmu  # noqa: E402
+from fmpy.validation import validate_fmu  # noqa: E402
+
+from landinggear import build as lgbuild  # noqa: E402
+from landinggear.cli import main  # noqa: E402
+from landinggear.fmu import BuildError  # noqa: E402
+
+MODEL = "LandingGear.Tests.Hybrid.AlgebraicLoop"
+
+
+def test_cli_build_manifest_and_incremental(tmp_path, capsys):
+    out = tmp_path / "fmus"
+    assert main(["build", MODEL, "--out", str(out), "--compiler", "rumoca", "--opt=-O1"]) == 0
+    fmu = out / f"{MODEL}.fmu"
+    assert fmu.exists()
+    man = json.loads((out / "manifest.json").read_text())
+    e = man["fmus"][MODEL]
+    assert e["compiler"] == "rumoca" and e["compiler_version"].startswith("rumoca 0.10")
+    assert e["states"] == 1 and e["event_indicators"] == 0 and e["variables"] >= 4
+    assert e["fmu"] == str(fmu) and e["build_seconds"] > 0 and len(e["source_hash"]) == 64
+    md = read_model_description(str(fmu))
+    assert md.modelExchange is not None and md.coSimulation is not None
+    assert md.coSimulation.canHandleVariableCommunicationStepSize
+    names = {v.name: v for v in md.modelVariables}
+    assert names["a"].causality == "parameter" and names["x"].causality == "output"
+    capsys.readouterr()
+    mtime = fmu.stat().st_mtime_ns
+    assert main(["build", MODEL, "--out", str(out), "--compiler", "rumoca", "--opt=-O1"]) == 0
+    assert "up to date" in capsys.readouterr().out
+    assert fmu.stat().st_mtime_ns == mtime
+    # a change of build options rebuilds
+    assert main(["build", MODEL, "--out", str(out), "--compiler", "rumoca", "--opt=-O0"]) == 0
+    assert "built" in capsys.readouterr().out
+
+
+def test_fmu_contains_sources_and_binary(tmp_path):
+    import zipfile
+
+    fmu = lgbuild.build_fmu(MODEL, out_dir=tmp_path, compiler="rumoca", opt="-O1")
+    names = zipfile.ZipFile(fmu).namelist()
+    ident = MODEL.replace(".", "_")
+    assert f"binaries/linux64/{ident}.so" in names
+    for f in ("model.c", "lg_fmi2.c", "lg_solver.c", "lg_model.h", "fmi2Functions.h"):
+        assert f"sources/{f}" in names
+    assert "modelDescription.xml" in names
+
+
+def test_user_file_with_library_on_path(tmp_path):
+    src = tmp_path / "MyGear.mo"
+    src.write_text(textwrap.dedent("""
+        model MyGear "user model using a library function"
+          parameter Real tab[3, 2] = {{0, 0}, {1, 2}, {2, 3}};
+          Real x(start = 0, fixed = true);
+          output Real y;
+        equation
+          der(x) = 1;
+          y = LandingGear.Control.Internal.interpolate(tab, x);
+        end MyGear;
+    """))
+    fmu = lgbuild.build_fmu("MyGear", out_dir=tmp_path / "out", file=src, compiler="rumoca", opt="-O1")
+    assert validate_fmu(str(fmu)) == []
+    res = simulate_fmu(str(fmu), fmi_type="CoSimulation", stop_time=1.5, output_interval=0.25, output=["y"])
+    # piecewise-linear table: y(0.5) = 1, y(1.5) = 2.5
+    assert abs(res["y"][2] - 1.0) < 1e-9 and abs(res["y"][-1] - 2.5) < 1e-9
+
+
+def test_compile_failure_is_a_build_error_naming_the_model(tmp_path):
+    src = tmp_path / "Bad.mo"
+    src.write_text("model Bad\n  Real x(start = 1, fixed = true);\nequation\n  der(x) = -x;\nend Bad;\n")
+    with pytest.raises(BuildError) as exc:
+        lgbuild.build_fmu("Nope", out_dir=tmp_path, file=src, compiler="rumoca")
+    assert "Nope" in str(exc.value)
+
+
+def test_untranslatable_construct_names_model_construct_and_location():
+    from landinggear.fmu.cgen import Ctx, ProgEmitter, UnsupportedConstruct
+
+    ctx = Ctx("My.Model", "derivative equations", locate=lambda span: f"Model.mo:{span['line']}")
+    em = ProgEmitter(ctx, {"line": 12})
+    with pytest.raises(UnsupportedConstruct) as exc:
+        em.program([{"LoadP": {"dst": 0, "index": 0}}, {"Random": {"dst": 1}}], lambda k, e: "")
+    msg = str(exc.value)
+    assert "My.Model" in msg and "operation Random" in msg and "Model.mo:12" in msg
+
+
+def test_ensure_fmu_rebuilds_only_when_stale(tmp_path):
+    p1 = lgbuild.ensure_fmu(MODEL, out_dir=tmp_path, opt="-O1")
+    t1 = p1.stat().st_mtime_ns
+    p2 = lgbuild.ensure_fmu(MODEL, out_dir=tmp_path, opt="-O1")
+    assert p1 == p2 and p2.stat().st_mtime_ns == t1
+    assert lgbuild.is_current(MODEL, tmp_path, compiler="rumoca", opt="-O1")
+
+
+def test_omc_script(tmp_path):
+    from landinggear.fmu import omc
+
+    s = omc.mos_script("LandingGear.Examples.DropTest", tmp_path / "package.mo", tmp_path)
+    assert 'buildModelFMU(LandingGear.Examples.DropTest, version="2.0", fmuType="me_cs"' in s
+    assert "loadFile(" in s
+
+
+@pytest.mark.omc
+@pytest.mark.skipif(shutil.which("omc") is None, reason="OpenModelica's omc is not on PATH")
+def test_omc_build(tmp_path):
+    fmu = lgbuild.build_fmu("LandingGear.Tests.Hybrid.BouncingBall", out_dir=tmp_path, compiler="omc")
+    man = json.loads((tmp_path / "manifest.json").read_text())
+    assert man["fmus"]["LandingGear.Tests.Hybrid.BouncingBall"]["compiler"] == "omc"
+    res = simulate_fmu(str(fmu), stop_time=1.0, output=["h"])
+    assert res["h"][-1] < 1.0
