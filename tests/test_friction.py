@@ -40,6 +40,15 @@ def test_clutch_slips_above_breakaway(sim):
     assert np.count_nonzero(np.diff(st.astype(int))) == 1
 
 
+def test_clutch_mu_table(sim):
+    # mu = 0.3 - 0.001|w_rel|: du/dt = 75 + 0.25 u, u = w1 - w2 = 300 (exp(t/4) - 1)
+    tr = sim(R + "ClutchMuTable")
+    u = tr.final("J1.w") - tr.final("J2.w")
+    assert u == pytest.approx(300 * (math.exp(0.125) - 1), rel=1e-4)   # 39.944 (37.5 if constant)
+    assert tr.final("clutch.mu_used") == pytest.approx(0.3 - 0.001 * u, rel=1e-6)
+    assert tr.final("W_drive") == pytest.approx(tr.final("E_kin") + tr.final("Q_heat"), rel=1e-5)
+
+
 def _mode_intervals(t, stuck):
     ch = np.where(np.diff(stuck.astype(int)) != 0)[0]
     tc = t[ch + 1]

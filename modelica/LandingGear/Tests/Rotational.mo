@@ -201,6 +201,15 @@ speed J2*w2_start/(J1+J2) = 2 rad/s; the heat is the kinetic energy lost, 5 - 1 
 angle offset phi2_start changes nothing.</p></html>"));
   end ClutchTwoInertias;
 
+  model ClutchMuTable "ClutchTwoInertias slipping with a sliding friction coefficient falling with speed (mu table)"
+    extends LandingGear.Tests.Rotational.ClutchTwoInertias(T=60,
+      clutch(useMuTable=true, mu_table={{0, 0.3}, {100, 0.2}}));
+    annotation (experiment(StopTime=0.5, Interval=0.001),
+      Documentation(info="<html><p>mu = 0.3 - 0.001*|w_rel|, so tau_coulomb = 6 - 0.02*u with
+u = w1 - w2. Then du/dt = T/J1 - tau_coulomb*(1/J1 + 1/J2) = 75 + 0.25*u and
+u(t) = 300*(exp(0.25 t) - 1): u(0.5) = 39.944 rad/s (37.5 with a constant mu).</p></html>"));
+  end ClutchMuTable;
+
   model BearingStickSlip "Inertia on a bearing with friction pulled through a spring at constant speed: stick-slip"
     extends LandingGear.Icons.TestCase;
     parameter LandingGear.Units.AngularVelocity w0 = 1 "drive speed";

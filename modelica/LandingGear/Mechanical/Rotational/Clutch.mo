@@ -3,15 +3,23 @@ model Clutch "Friction clutch/brake between two flanges, normal force input, Cou
   extends LandingGear.Interfaces.Rotational.PartialTwoFlanges;
   extends LandingGear.Mechanical.Rotational.PartialFriction;
   parameter LandingGear.Units.FrictionCoefficient mu_coulomb(min=0) = 0.3 "sliding friction coefficient";
-  parameter LandingGear.Units.FrictionCoefficient mu_static(min=0) = 0.4 "static (break-away) friction coefficient, >= mu_coulomb";
+  parameter LandingGear.Units.FrictionCoefficient mu_static(min=0) = 0.4 "static (break-away) friction coefficient, >= sliding coefficient";
+  parameter Boolean useMuTable = false "= true: sliding friction coefficient from mu_table(|w_rel|) instead of mu_coulomb"
+    annotation (Evaluate=true, choices(checkBox=true));
+  parameter Real mu_table[:, 2] = {{0, 0.3}, {100, 0.25}}
+    "sliding friction coefficient vs relative speed, rows {|w_rel| [rad/s], mu} (useMuTable = true)"
+    annotation (Dialog(enable=useMuTable));
   parameter LandingGear.Units.Length r_eff(min=0) = 0.1 "effective friction radius";
   parameter Integer nSurfaces(min=1) = 2 "number of friction surfaces";
   LandingGear.Interfaces.Signals.RealInput fn(unit="N") "normal force pressing the surfaces (negative values count as 0)"
     annotation (Placement(transformation(extent={{-20,-20},{20,20}}, rotation=-90, origin={0,120})));
   LandingGear.Units.Force fn_used "normal force in use, max(fn, 0)";
+  LandingGear.Units.FrictionCoefficient mu_used "sliding friction coefficient in use";
 initial equation
   assert(mu_coulomb >= 0, getInstanceName() + ": mu_coulomb must be >= 0, got " + String(mu_coulomb));
-  assert(mu_static >= mu_coulomb, getInstanceName() + ": mu_static must be >= mu_coulomb, got mu_static=" + String(mu_static));
+  assert(useMuTable or mu_static >= mu_coulomb, getInstanceName() + ": mu_static must be >= mu_coulomb, got mu_static=" + String(mu_static));
+  assert(not useMuTable or mu_static >= LandingGear.Control.Internal.interpolate(mu_table, 0),
+    getInstanceName() + ": mu_static must be >= mu_table at zero speed, got mu_static=" + String(mu_static));
   assert(r_eff > 0, getInstanceName() + ": r_eff must be > 0, got " + String(r_eff));
   assert(nSurfaces >= 1, getInstanceName() + ": nSurfaces must be >= 1, got " + String(nSurfaces));
 equation
@@ -19,7 +27,8 @@ equation
   flange_b.tau = tau;
   flange_a.tau = -tau;
   fn_used = max(fn, 0);
-  tau_coulomb_used = mu_coulomb*r_eff*nSurfaces*fn_used;
+  mu_used = if useMuTable then LandingGear.Control.Internal.interpolate(mu_table, abs(w_rel)) else mu_coulomb;
+  tau_coulomb_used = mu_used*r_eff*nSurfaces*fn_used;
   tau_static_used = mu_static*r_eff*nSurfaces*fn_used;
   annotation (
     Icon(coordinateSystem(preserveAspectRatio=true, extent={{-100,-100},{100,100}}), graphics={
@@ -34,11 +43,15 @@ equation
 between <code>flange_a</code> and <code>flange_b</code>, pressed by the normal force <code>fn</code>
 [N] (seed: brake torque = &mu; &middot; F<sub>N</sub> &middot; r<sub>eff</sub> &middot; n of the disc
 brake). Friction limits:</p>
-<ul><li>sliding: <code>tau_coulomb = mu_coulomb*r_eff*nSurfaces*max(fn,0)</code></li>
+<ul><li>sliding: <code>tau_coulomb = mu*r_eff*nSurfaces*max(fn,0)</code> with <code>mu = mu_coulomb</code>,
+or with <code>useMuTable = true</code> <code>mu</code> interpolated linearly in <code>mu_table</code> at
+<code>|w_rel|</code> (e.g. a fade of the lining with sliding speed)</li>
 <li>break-away: <code>tau_static = mu_static*r_eff*nSurfaces*max(fn,0)</code></li></ul>
 <p>While sliding the transmitted torque is <code>tau = tau_coulomb*sign(w_rel) + d*w_rel</code>
 (acting on <code>flange_b</code>, opposite on <code>flange_a</code>), with
 <code>w_rel = der(flange_b.phi - flange_a.phi)</code>; stuck, the two flanges turn together held by
 the stuck mode of <code>PartialFriction</code> (relative acceleration zero). The friction
-power <code>tau*w_rel</code> leaves through the heat port.</p></html>"));
+power <code>tau*w_rel</code> leaves through the heat port. For a hydraulic brake or clutch the normal
+force is the piston pressure times the piston area (a <code>Control.Gain</code> in front of
+<code>fn</code>).</p></html>"));
 end Clutch;
