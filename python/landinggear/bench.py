@@ -220,10 +220,12 @@ def report(single, sweeps, examples, solver, seconds) -> str:
         for r in examples:
             ru = r.get("rumoca_s")
             notes = "; ".join(str(r[k]) for k in ("error", "cs_error", "me_error", "rumoca_error") if k in r)
-            L.append(f"| `{r['model']}` | {_f(r.get('build_s'), '{:.1f}')} | {_f(r.get('cs_s'), '{:.3f}')} | "
-                     f"{_f(r.get('me_s'), '{:.3f}')} | {_f(ru, '{:.3f}')} | "
-                     f"{_f(r['cs_s'] / ru if ru and 'cs_s' in r else None, '{:.2f}')} | "
-                     f"{_f(r['me_s'] / ru if ru and 'me_s' in r else None, '{:.2f}')} | {notes.replace('|', '/')} |")
+            cs = "failed" if "cs_error" in r else _f(r.get("cs_s"), "{:.3f}")
+            me = "failed" if "me_error" in r else _f(r.get("me_s"), "{:.3f}")
+            cs_ratio = "—" if "cs_error" in r or not ru or "cs_s" not in r else f"{r['cs_s'] / ru:.2f}"
+            me_ratio = "—" if "me_error" in r or not ru or "me_s" not in r else f"{r['me_s'] / ru:.2f}"
+            L.append(f"| `{r['model']}` | {_f(r.get('build_s'), '{:.1f}')} | {cs} | {me} | {_f(ru, '{:.3f}')} | "
+                     f"{cs_ratio} | {me_ratio} | {notes.replace('|', '/')} |")
         L.append("")
     if solver:
         L += ["## Embedded CS solver (tests/solver/bench_solver.c)", "", solver, ""]
