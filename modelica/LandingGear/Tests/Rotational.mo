@@ -203,7 +203,7 @@ angle offset phi2_start changes nothing.</p></html>"));
 
   model ClutchMuTable "ClutchTwoInertias slipping with a sliding friction coefficient falling with speed (mu table)"
     extends LandingGear.Tests.Rotational.ClutchTwoInertias(T=60,
-      clutch(useMuTable=true, mu_table={{0, 0.3}, {100, 0.2}}));
+      clutch(useMuTable=true, w_table={0, 100}, mu_table={0.3, 0.2}));
     annotation (experiment(StopTime=0.5, Interval=0.001),
       Documentation(info="<html><p>mu = 0.3 - 0.001*|w_rel|, so tau_coulomb = 6 - 0.02*u with
 u = w1 - w2. Then du/dt = T/J1 - tau_coulomb*(1/J1 + 1/J2) = 75 + 0.25*u and

@@ -6,8 +6,11 @@ model Clutch "Friction clutch/brake between two flanges, normal force input, Cou
   parameter LandingGear.Units.FrictionCoefficient mu_static(min=0) = 0.4 "static (break-away) friction coefficient, >= sliding coefficient";
   parameter Boolean useMuTable = false "= true: sliding friction coefficient from mu_table(|w_rel|) instead of mu_coulomb"
     annotation (Evaluate=true, choices(checkBox=true));
-  parameter Real mu_table[:, 2] = {{0, 0.3}, {100, 0.25}}
-    "sliding friction coefficient vs relative speed, rows {|w_rel| [rad/s], mu} (useMuTable = true)"
+  parameter LandingGear.Units.AngularVelocity w_table[:] = {0, 100}
+    "relative speeds |w_rel| of the mu table, increasing (useMuTable = true)"
+    annotation (Dialog(enable=useMuTable));
+  parameter LandingGear.Units.FrictionCoefficient mu_table[size(w_table, 1)] = {0.3, 0.25}
+    "sliding friction coefficients at w_table (useMuTable = true)"
     annotation (Dialog(enable=useMuTable));
   parameter LandingGear.Units.Length r_eff(min=0) = 0.1 "effective friction radius";
   parameter Integer nSurfaces(min=1) = 2 "number of friction surfaces";
@@ -18,7 +21,7 @@ model Clutch "Friction clutch/brake between two flanges, normal force input, Cou
 initial equation
   assert(mu_coulomb >= 0, getInstanceName() + ": mu_coulomb must be >= 0, got " + String(mu_coulomb));
   assert(useMuTable or mu_static >= mu_coulomb, getInstanceName() + ": mu_static must be >= mu_coulomb, got mu_static=" + String(mu_static));
-  assert(not useMuTable or mu_static >= LandingGear.Control.Internal.interpolate(mu_table, 0),
+  assert(not useMuTable or mu_static >= LandingGear.Control.Internal.interpolate(transpose({w_table, mu_table}), 0),
     getInstanceName() + ": mu_static must be >= mu_table at zero speed, got mu_static=" + String(mu_static));
   assert(r_eff > 0, getInstanceName() + ": r_eff must be > 0, got " + String(r_eff));
   assert(nSurfaces >= 1, getInstanceName() + ": nSurfaces must be >= 1, got " + String(nSurfaces));
@@ -27,7 +30,7 @@ equation
   flange_b.tau = tau;
   flange_a.tau = -tau;
   fn_used = max(fn, 0);
-  mu_used = if useMuTable then LandingGear.Control.Internal.interpolate(mu_table, abs(w_rel)) else mu_coulomb;
+  mu_used = if useMuTable then LandingGear.Control.Internal.interpolate(transpose({w_table, mu_table}), abs(w_rel)) else mu_coulomb;
   tau_coulomb_used = mu_used*r_eff*nSurfaces*fn_used;
   tau_static_used = mu_static*r_eff*nSurfaces*fn_used;
   annotation (
@@ -44,8 +47,8 @@ between <code>flange_a</code> and <code>flange_b</code>, pressed by the normal f
 [N] (seed: brake torque = &mu; &middot; F<sub>N</sub> &middot; r<sub>eff</sub> &middot; n of the disc
 brake). Friction limits:</p>
 <ul><li>sliding: <code>tau_coulomb = mu*r_eff*nSurfaces*max(fn,0)</code> with <code>mu = mu_coulomb</code>,
-or with <code>useMuTable = true</code> <code>mu</code> interpolated linearly in <code>mu_table</code> at
-<code>|w_rel|</code> (e.g. a fade of the lining with sliding speed)</li>
+or with <code>useMuTable = true</code> <code>mu</code> interpolated linearly in <code>mu_table</code> over
+<code>w_table</code> at <code>|w_rel|</code> (e.g. a fade of the lining with sliding speed)</li>
 <li>break-away: <code>tau_static = mu_static*r_eff*nSurfaces*max(fn,0)</code></li></ul>
 <p>While sliding the transmitted torque is <code>tau = tau_coulomb*sign(w_rel) + d*w_rel</code>
 (acting on <code>flange_b</code>, opposite on <code>flange_a</code>), with
