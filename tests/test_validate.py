@@ -108,3 +108,23 @@ published = 1.0
 """)
     with pytest.raises(validate.CaseError, match="coast.toml: case #1 \\(no-output\\) has no 'output' field"):
         validate.load_cases(d)
+
+
+def test_enumeration_with_descriptions_and_import_alias(tmp_path):
+    from landinggear import mosource
+
+    lib = tmp_path / "Lib"
+    lib.mkdir()
+    (lib / "package.mo").write_text('''within;
+package Lib
+  type Surface = enumeration(dry "dry (asphalt, concrete)", wet "wet, 3 mm water") "runway (dry, wet)";
+  model M
+    import S = Lib.Surface;
+    parameter S surface = S.wet;
+  end M;
+end Lib;
+''')
+    classes = mosource.parse_library(lib)
+    assert classes["Lib.Surface"].enumeration == ["dry", "wet"]
+    comp = classes["Lib.M"].components[0]
+    assert mosource.resolve(classes, comp.type_name, "Lib.M").name == "Lib.Surface"

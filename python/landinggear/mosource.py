@@ -76,6 +76,7 @@ class ClassDef:
     connects: list[Connect] = field(default_factory=list)
     children: list[str] = field(default_factory=list)
     enumeration: list[str] = field(default_factory=list)
+    imports: dict[str, str] = field(default_factory=dict)  # short name -> full name
 
     @property
     def short_name(self) -> str:
@@ -188,6 +189,7 @@ def _parse_class(r: _Reader, scope: str, out: list[ClassDef]) -> ClassDef | None
     out.append(cls)
     if r.text() == "=":  # short class definition
         r.next()
+        first = r.i
         rest = r.skip_to_semicolon()
         cls.short = True
         cls.short_text = rest
@@ -195,8 +197,18 @@ def _parse_class(r: _Reader, scope: str, out: list[ClassDef]) -> ClassDef | None
         cls.short_base = re.sub(r"\s+", "", m.group(1)) if m else ""
         if cls.short_base.startswith("enumeration"):
             cls.short_base = "enumeration"
-            inner = rest[rest.find("(") + 1: rest.rfind(")")] if "(" in rest else ""
-            cls.enumeration = [w for w in re.findall(r"(?:^|,)\s*([A-Za-z_]\w*)", inner)]
+            # literals: identifiers right after '(' or ',' at depth 1 (description strings are tokens too)
+            depth, prev = 0, ""
+            for tok in r.t[first:r.i]:
+                if tok.text == "(":
+                    depth += 1
+                elif tok.text == ")":
+                    depth -= 1
+                    if depth == 0:
+                        break
+                elif depth == 1 and tok.kind == "ident" and prev in ("(", ","):
+                    cls.enumeration.append(tok.text)
+                prev = tok.text
         ann = re.search(r"\bannotation\s*\((.*)\)\s*;?\s*$", rest, re.S)
         cls.annotation = ann.group(1) if ann else ""
         return cls
@@ -255,7 +267,13 @@ def _parse_body(r: _Reader, cls: ClassDef, out: list[ClassDef]) -> None:
                 r.skip_to_semicolon()
             continue
         if s == "import":
-            r.skip_to_semicolon()
+            text = r.skip_to_semicolon().replace(" ", "")[len("import"):].rstrip(";")
+            text = re.sub(r'".*"$', "", text)
+            if "=" in text:
+                alias, target = text.split("=", 1)
+                cls.imports[alias] = target
+            elif not text.endswith(".*"):
+                cls.imports[text.rsplit(".", 1)[-1]] = text
             continue
         if s == "extends":
             r.next()
@@ -384,6 +402,10 @@ def resolve(classes: dict[str, ClassDef], name: str, scope: str) -> ClassDef | N
     parts = scope.split(".") if scope else []
     while True:
         base = ".".join(parts)
+        owner = classes.get(base)
+        if owner is not None and first in owner.imports:
+            target = owner.imports[first] + (f".{rest}" if rest else "")
+            return classes.get(target)
         cand = f"{base}.{first}" if base else first
         if cand in classes:
             full = f"{cand}.{rest}" if rest else cand
