@@ -77,6 +77,7 @@ class Plot:
     stop_time: float | None
     source: str
     ylabel: str = ""
+    xlabel: str = ""
 
 
 @dataclass
@@ -163,8 +164,14 @@ def load_cases(directory: Path | None = None) -> tuple[list[Case], list[Comparis
                 id=_req(e, "id", path.name, where), title=e.get("title", e.get("id")),
                 model=_req(e, "model", path.name, where), parameters=dict(e.get("parameters", {})),
                 x=e.get("x", "time"), y=[y] if isinstance(y, str) else list(y), stop_time=e.get("stop_time"),
-                source=path.name, ylabel=e.get("ylabel", "")))
+                source=path.name, ylabel=e.get("ylabel", ""), xlabel=e.get("xlabel", "")))
+        if "report" in data:
+            SECTIONS[path.name] = dict(data["report"])
     return cases, comparisons, plots
+
+
+# optional prose per case file: [report] title = "...", text = "..." (markdown)
+SECTIONS: dict[str, dict] = {}
 
 
 # ---------------------------------------------------------------- running models
@@ -332,11 +339,8 @@ def run(backend, cases, comparisons, plots, progress=None):
 def _fmt(x, unit=""):
     if x is None:
         return "–"
-    if isinstance(x, float) and (abs(x) >= 1e5 or (0 < abs(x) < 1e-3)):
-        s = f"{x:.4g}"
-    else:
-        s = f"{x:.4g}"
-    return f"{s} {unit}".strip()
+    unit = "" if unit in ("1", "-") else unit
+    return f"{x:.4g} {unit}".strip()
 
 
 def _plot(plot: Plot, data, out_dir: Path) -> Path | None:
@@ -353,7 +357,7 @@ def _plot(plot: Plot, data, out_dir: Path) -> Path | None:
     for name in plot.y:
         if name in values:
             ax.plot(xs, np.broadcast_to(values[name], np.shape(xs)), label=name)
-    ax.set_xlabel("time [s]" if plot.x == "time" else plot.x)
+    ax.set_xlabel(plot.xlabel or ("time [s]" if plot.x == "time" else plot.x))
     if plot.ylabel:
         ax.set_ylabel(plot.ylabel)
     ax.set_title(plot.title, fontsize=10)
@@ -390,7 +394,11 @@ def write_report(out_dir: Path, backend_name: str, outcomes, comp_rows, plots, r
     for o in outcomes:
         by_seed.setdefault(o.case.source, []).append(o)
     for source, group in by_seed.items():
-        lines += [f"## {source.removesuffix('.toml').replace('_', ' ').title()}", "",
+        sec = SECTIONS.get(source, {})
+        lines += [f"## {sec.get('title') or source.removesuffix('.toml').replace('_', ' ').title()}", ""]
+        if sec.get("text"):
+            lines += [sec["text"].strip(), ""]
+        lines += [
                   "| case | seed | model output | published | ours | difference | tolerance | status |",
                   "|---|---|---|---|---|---|---|---|"]
         for o in group:
