@@ -199,3 +199,14 @@ def test_cli_sweep_refuses_to_overwrite(fmu, tmp_path, capsys):
     out.write_text("x")
     assert main(["sweep", str(spec), "--out", str(out), "--fmu", str(fmu)]) == 2
     assert "use --resume" in capsys.readouterr().err
+
+
+def test_crashing_run_is_recorded_and_the_worker_recovers(fmu):
+    """A run whose process dies (segfault) fails with the signal; the next run gets a fresh child."""
+    from landinggear.harness.isolate import run_isolated
+
+    crash = run_isolated({"backend": "_selftest_crash", "timeout_s": 20})
+    assert crash["status"] == "failed" and "crashed with signal SIGSEGV" in crash["error"]
+    ok = run_isolated({"backend": "fmu", "fmu": str(fmu), "model": M, "values": {"k": 1e5},
+                       "stop_time": 0.02, "outputs": ["x"], "timeout_s": 20})
+    assert ok["status"] == "ok" and "x" in ok["final"]

@@ -17,6 +17,11 @@ MARK = "@@RESULT@@ "
 def execute(task: dict) -> dict:
     from .backends import run_fmu, run_rumoca
 
+    if task.get("backend") == "_selftest_crash":  # used by the tests: a run that segfaults
+        import os
+        import signal
+
+        os.kill(os.getpid(), signal.SIGSEGV)
     if task.get("backend", "fmu") == "fmu":
         res = run_fmu(task["fmu"], task["model"], task.get("values"), stop_time=task.get("stop_time"),
                       interface=task.get("interface", "cs"), output_interval=task.get("output_interval"),
