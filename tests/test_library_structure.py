@@ -138,3 +138,118 @@ def test_within_and_class_name_match_the_path(f):
 
 def test_structure_walk_found_the_library():
     assert len(DIRS) >= 15 and len(FILES) >= 150
+
+
+# --- portability lints that OpenModelica would flag (cheap, text based) ---------------------------
+
+def _code(f: Path) -> str:
+    return _strip(f.read_text())
+
+
+def test_files_are_utf8_without_bom():
+    bad = []
+    for f in FILES + [d / "package.order" for d in DIRS]:
+        raw = f.read_bytes()
+        try:
+            raw.decode("utf-8")
+        except UnicodeDecodeError:
+            bad.append(f"{f}: not UTF-8")
+        if raw.startswith(b"\xef\xbb\xbf"):
+            bad.append(f"{f}: BOM")
+        if b"\r" in raw:
+            bad.append(f"{f}: CR line ends")
+    assert not bad, "\n".join(bad)
+
+
+def test_no_vendor_annotations_and_no_msl():
+    bad = []
+    for f in FILES:
+        t = _code(f)
+        for m in re.finditer(r"\b__[A-Za-z]\w*", t):
+            bad.append(f"{f}:{t.count(chr(10), 0, m.start()) + 1}: vendor annotation {m.group(0)}")
+        for m in re.finditer(r"(?<![\w.])Modelica\.\w+", t):
+            bad.append(f"{f}:{t.count(chr(10), 0, m.start()) + 1}: MSL reference {m.group(0)} (library is MSL-free)")
+    assert not bad, "\n".join(bad)
+
+
+_COND_DECL = re.compile(r"^\s*(?:[\w.]+\s+)*?[A-Z][\w.]*\s+([a-zA-Z_]\w*)\s*"
+                        r"(\((?:[^()]|\((?:[^()]|\([^()]*\))*\))*\))?\s+if\s", re.M)
+_COMP_DECL = re.compile(r"^\s*(?:(?:parameter|constant|discrete|input|output|flow|final|inner|outer|replaceable)\s+)*"
+                        r"([A-Z][\w.]*)\s*(?:\[[^\]]*\])?\s+([a-zA-Z_]\w*)\b", re.M)
+
+
+def _class_texts() -> dict[str, str]:
+    """Qualified class name -> its own text (nested classes included), from the files."""
+    out = {}
+
+    def scan(text, scope):
+        pos = 0
+        for m in re.finditer(rf"^\s*{_PREFIXES}{_RESTR}\s+([A-Za-z_]\w*)\b", text, re.M):
+            if m.start() < pos:
+                continue
+            name = m.group(1)
+            q = f"{scope}.{name}" if scope else name
+            rest = text[m.end():]
+            short = re.match(r"\s*=\s*([^;]*);", rest)
+            if short:
+                out[q] = "extends " + short.group(1).split('"')[0].strip() + ";"
+                pos = m.end() + short.end()
+                continue
+            end = re.search(rf"\bend\s+{name}\s*;", rest)
+            if not end:
+                continue
+            out[q] = rest[:end.start()]
+            scan(out[q], q)
+            pos = m.end() + end.end()
+
+    for f in FILES:
+        parts = list(f.relative_to(ROOT.parent).with_suffix("").parts)
+        if parts[-1] == "package":
+            parts = parts[:-1]
+        scan(_code(f), ".".join(parts[:-1]))
+    return out
+
+
+def _resolve(name: str, scope: str, classes: dict[str, str]) -> str | None:
+    name = re.sub(r"^(input|output)\s+", "", name).split("(")[0].strip()
+    if name in classes:
+        return name
+    while scope:
+        if f"{scope}.{name}" in classes:
+            return f"{scope}.{name}"
+        scope = scope.rpartition(".")[0]
+    return None
+
+
+def _conditional_members(q: str, classes: dict[str, str], depth: int = 0) -> set[str]:
+    text = classes.get(q, "")
+    names = {m.group(1) for m in _COND_DECL.finditer(text)}
+    for m in re.finditer(r"\bextends\s+([\w.]+)", text):
+        b = _resolve(m.group(1), q, classes) or _resolve(m.group(1), q.rpartition(".")[0], classes)
+        if b and b != q and depth < 20:
+            names |= _conditional_members(b, classes, depth + 1)
+    return names
+
+
+def test_conditional_components_only_in_connect():
+    """Spec 4.4.5: a conditional component may only be modified or used in connect()."""
+    classes = _class_texts()
+    assert "LandingGear.Interfaces.Thermal.PartialConditionalHeatPort" in classes
+    assert "heatPort" in _conditional_members("LandingGear.Mechanical.Rotational.Clutch", classes)
+    bad = []
+    for q, text in classes.items():
+        scope = q.rpartition(".")[0]
+        comps = {m.group(2): m.group(1) for m in _COMP_DECL.finditer(text)}
+        lines = [ln for ln in text.splitlines() if "connect(" not in ln]
+        body = "\n".join(lines)
+        # a subcomponent's conditional member: comp.member
+        for m in re.finditer(r"(?<![\w.])([a-zA-Z_]\w*)\.([a-zA-Z_]\w*)\b", body):
+            typ = comps.get(m.group(1))
+            cls = _resolve(typ, q, classes) or _resolve(typ, scope, classes) if typ else None
+            if cls and m.group(2) in _conditional_members(cls, classes):
+                bad.append(f"{q}: {m.group(0)}")
+        # the class's own conditional members in its equations
+        for n in {m.group(1) for m in _COND_DECL.finditer(text)}:
+            for m in re.finditer(rf"^(?!\s*(?:[\w.]+\s+)*?[A-Z][\w.]*\s+{n}\b).*(?<![\w.]){n}\b(?!\s*\()", body, re.M):
+                bad.append(f"{q}: {m.group(0).strip()[:100]}")
+    assert not bad, "conditional component used outside connect:\n" + "\n".join(sorted(set(bad)))

@@ -198,8 +198,10 @@ compression of the line oil and the chamber oil: (A*L + V)*dp/beta = (6.2832e-6 
       annotation (Placement(transformation(extent={{-20,-10},{0,10}})));
     LandingGear.Hydraulic.Tank tank(p=1e5)
       annotation (Placement(transformation(extent={{30,-30},{50,-10}})));
+    LandingGear.Control.TimeTable pressure(table={{0, 1e5}, {1, 2.01e7}, {2, 1e5}}) "supply pressure [Pa]"
+      annotation (Placement(transformation(extent={{-100,30},{-80,50}})));
   equation
-    supply.p_in = 1e5 + 2e7*(if time < 1 then time else 2 - time);
+    connect(pressure.y, supply.p_in) annotation (Line(points={{-79,40},{-70,40},{-70,12}}, color={0,0,127}));
     connect(supply.port, relief.port_a) annotation (Line(points={{-60,0},{-20,0}}, color={0,0,255}));
     connect(relief.port_b, tank.port) annotation (Line(points={{0,0},{40,0},{40,-10}}, color={0,0,255}));
     annotation (experiment(StopTime=2, Interval=0.001),
@@ -216,8 +218,10 @@ open down to 150 - 20 = 130 bar (t = 1.35 s) and reseats at 100 - 20 = 80 bar (t
       annotation (Placement(transformation(extent={{-20,-10},{0,10}})));
     LandingGear.Hydraulic.Tank tank(p=1e5)
       annotation (Placement(transformation(extent={{30,-30},{50,-10}})));
+    LandingGear.Control.Step pressure(offset=1e5 - 1e6, height=2e6, startTime=1) "supply pressure [Pa]"
+      annotation (Placement(transformation(extent={{-100,30},{-80,50}})));
   equation
-    supply.p_in = 1e5 + 1e6*(if time < 1 then -1 else 1);
+    connect(pressure.y, supply.p_in) annotation (Line(points={{-79,40},{-70,40},{-70,12}}, color={0,0,127}));
     connect(supply.port, check.port_a) annotation (Line(points={{-60,0},{-20,0}}, color={0,0,255}));
     connect(check.port_b, tank.port) annotation (Line(points={{0,0},{40,0},{40,-10}}, color={0,0,255}));
     annotation (experiment(StopTime=2, Interval=0.01),
