@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pytest
 
@@ -19,6 +21,12 @@ def test_deceleration_law_switches_at_thresholds(sim):
     assert tr.at("law.y", 1.0) == pytest.approx(13000.0)  # eq. 13 torque
     assert tr.at("law.y", 3.0) == 0.0
     assert tr.at("law.y", 7.5) == pytest.approx(13000.0)
+
+
+def test_deceleration_sensor_first_order(sim):
+    tr = sim(T + "DecelerationSensorRamp")
+    assert tr.at("sensor.y", 0.05) == pytest.approx(4 * (1 - math.exp(-1)), rel=2e-3)
+    assert tr.final("sensor.y") == pytest.approx(4.0, rel=1e-4)
 
 
 def _pbm_value(tr, name, t):

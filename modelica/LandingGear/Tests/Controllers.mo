@@ -25,6 +25,17 @@ start delay) until the deceleration passes 5.1 m/s2 at t = 2.1 s; back on when i
 4.9 m/s2 at t = 4 + 2.1 = 6.1 s.</p></html>"));
   end DecelerationLawSwitching;
 
+  model DecelerationSensorRamp "Filtered derivative of a speed falling at 4 m/s2"
+    extends LandingGear.Icons.TestCase;
+    LandingGear.Controllers.BrakingLaws.DecelerationSensor sensor(Tf=0.05, vStart=60)
+      annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
+  equation
+    sensor.u = 60 - 4*time;
+    annotation (experiment(StopTime=1, Interval=0.001),
+      Documentation(info="<html><p>Hand result: y = 4 (1 - exp(-t/Tf)) m/s2, i.e. 2.528 m/s2 at
+t = Tf = 0.05 s and 4.000 m/s2 at t = 1 s.</p></html>"));
+  end DecelerationSensorRamp;
+
   model PBMSpeedDifference "Reference-speed PBM law driven by a prescribed wheel speed"
     extends LandingGear.Icons.TestCase;
     parameter LandingGear.Units.Velocity dv = 1.5 "step in speed difference at t = 1.5 s";
