@@ -110,6 +110,8 @@ def test_every_class_is_listed(d):
     files = [p.stem for p in d.glob("*.mo") if p.name != "package.mo"]
     subdirs = [p.name for p in d.iterdir() if p.is_dir() and (p / "package.mo").is_file()]
     nested = _nested_in_package(d)
+    clash = sorted((set(files) | set(subdirs)) & nested | set(files) & set(subdirs))
+    assert not clash, f"{_qualified(d)}: class defined twice (file, directory or inside package.mo): {clash}"
     unlisted = sorted(n for n in [*files, *subdirs, *nested] if n not in order)
     assert not unlisted, f"{_qualified(d)}: not in package.order: {unlisted}"
 
