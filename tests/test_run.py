@@ -105,12 +105,15 @@ def test_boolean_and_number_conversion():
         convert_value("M", r, "stiff")
 
 
-@pytest.mark.xfail(reason="the rumoca FMU target (landinggear.fmu) does not yet stop at terminate(): "
-                          "runs continue to the stop time", strict=False)
-def test_terminate_is_honoured(fmu):
-    res = run(M, {"tStop": 0.05}, stop_time=0.2, fmu=fmu)
+@pytest.mark.parametrize("interface", ["cs", "me"])
+def test_terminate_is_honoured(fmu, interface, tmp_path):
+    res = run(M, {"tStop": 0.05}, stop_time=0.2, fmu=fmu, interface=interface)
     assert res.status == "terminated"
-    assert res.end_time == pytest.approx(0.05, abs=0.003)
+    assert res.end_time == pytest.approx(0.05, abs=1e-6)
+    assert res.final["x"] == pytest.approx(closed_form_x(0.05), abs=2e-3 * 0.1)  # values at the terminate time
+    js = tmp_path / "t.json"
+    assert main(["run", M, "--set", "tStop=0.05", "--fmu", str(fmu), "--interface", interface, "--json", str(js)]) == 0
+    assert json.loads(js.read_text())["status"] == "terminated"
 
 
 @pytest.mark.parametrize("interface", ["cs", "me"])

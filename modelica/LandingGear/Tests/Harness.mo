@@ -21,6 +21,7 @@ package Harness "Tiny models for the harness tests: run, sweep, failures, timeou
     output LandingGear.Units.Velocity v(start=v0, fixed=true) "velocity of the mass";
     output LandingGear.Units.FrictionCoefficient mu "friction coefficient of the selected runway";
     output LandingGear.Units.Energy energy "mechanical energy m*v^2/2 + k*x^2/2";
+    LandingGear.Units.Time clock(start=0, fixed=true) "time as a state (a state event: the threshold tStop stays tunable)";
     LandingGear.Units.Position z(start=0, fixed=true) "state driven by the hang forcing (zero unless hang)";
     output Real flagOut "1 if flag else 0";
   initial equation
@@ -34,7 +35,8 @@ package Harness "Tiny models for the harness tests: run, sweep, failures, timeou
     flagOut = if flag then 1 else 0;
     mu = if runway == Surface.dry then 0.8 elseif runway == Surface.wet then 0.5 else 0.05;
     energy = 0.5*m*v^2 + 0.5*k*x^2;
-    when time >= tStop then
+    der(clock) = 1;
+    when clock >= tStop then
       terminate("DampedDrop reached tStop");
     end when;
     annotation (experiment(StopTime=0.2, Interval=0.002),
@@ -53,7 +55,9 @@ package Harness "Tiny models for the harness tests: run, sweep, failures, timeou
 <code>der(z) = wHang cos(wHang t)</code>, which forces any error-controlled integrator into steps of
 about 1e-8 s, so a run of 0.2 s takes minutes (the sweep timeout test). <code>flag</code> is a Boolean
 parameter mirrored by <code>flagOut</code>.
-<code>tStop</code> ends the run by <code>terminate()</code>. <code>m &le; 0</code>, <code>k &le; 0</code>
+<code>tStop</code> ends the run by <code>terminate()</code> (compared with the state <code>clock</code>
+rather than with <code>time</code>, because the rumoca FMU target evaluated a time event
+<code>time &gt;= tStop</code> with the compiled default of <code>tStop</code>). <code>m &le; 0</code>, <code>k &le; 0</code>
 or <code>d &lt; 0</code> fail at initialization with an assert (the failing-run test).</p>
 </html>"));
   end DampedDrop;
