@@ -197,3 +197,43 @@ def experiment(model: str) -> dict[str, float]:
     for key, val in re.findall(r"(\w+)\s*=\s*([-+0-9.eE]+)", m.group("args")):
         out[key] = float(val)
     return out
+
+
+_PARSED: dict[str, dict] = {}
+
+
+def parsed_classes() -> dict:
+    """The library's classes as read by :mod:`landinggear.mosource` (cached per source stamp)."""
+    from . import mosource
+
+    stamp = library_stamp()
+    if stamp not in _PARSED:
+        _PARSED.clear()
+        _PARSED[stamp] = mosource.parse_library(LIBRARY_DIR)
+    return _PARSED[stamp]
+
+
+def declared_type(model: str, component: str):
+    """The class (mosource.ClassDef) or builtin name ('Real', 'Integer', 'Boolean', 'String') that
+    ``component`` of ``model`` is declared with, following short-class definitions; None if unknown."""
+    from . import mosource
+
+    classes = parsed_classes()
+    cls = classes.get(model)
+    if cls is None:
+        return None
+    for c in [cls, *mosource.ancestors(classes, cls)]:
+        for comp in c.components:
+            if comp.name != component:
+                continue
+            if comp.type_name in ("Real", "Integer", "Boolean", "String"):
+                return comp.type_name
+            t = mosource.resolve(classes, comp.type_name, c.name)
+            seen = 0
+            while t is not None and t.short and t.short_base != "enumeration" and seen < 10:
+                if t.short_base in ("Real", "Integer", "Boolean", "String"):
+                    return t.short_base
+                t = mosource.resolve(classes, t.short_base, t.scope)
+                seen += 1
+            return t
+    return None

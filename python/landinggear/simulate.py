@@ -90,7 +90,13 @@ def simulate(model: str, stop_time: float | None = None, params: dict[str, float
             raise library.LibraryError(f"{model} has no parameter '{name}'.{hint}")
     structural = [n for n in params if m.parameters[n].kind == "structural"]
     if structural:
-        m = m.with_params(recompile=True, **{n: params.pop(n) for n in structural})
+        # recompiling needs the declared Python type: True/False for Boolean, int for Integer
+        typed = {}
+        for n in structural:
+            value = params.pop(n)
+            kind = library.declared_type(model, n) if file is None else None
+            typed[n] = bool(value) if kind == "Boolean" else int(value) if kind == "Integer" else value
+        m = m.with_params(recompile=True, **typed)
     cfg = rumoca.SimConfig(solver=solver, rtol=rtol if rtol is not None else exp.get("Tolerance"), atol=atol)
     try:
         res = m.simulate((0.0, float(stop_time)), dt=dt, config=cfg, params=params or None)

@@ -178,33 +178,10 @@ SECTIONS: dict[str, dict] = {}
 
 def enum_literals(model: str, parameter: str) -> list[str] | None:
     """The literals of the enumeration type of ``model``'s parameter, or None if it is not one."""
-    classes = _classes()
-    cls = classes.get(model)
-    if cls is None:
-        return None
-    for c in [cls, *mosource.ancestors(classes, cls)]:
-        for comp in c.components:
-            if comp.name == parameter:
-                t = mosource.resolve(classes, comp.type_name, c.name)
-                seen = 0
-                while t is not None and t.short and t.short_base != "enumeration" and seen < 10:
-                    t = mosource.resolve(classes, t.short_base, t.scope)
-                    seen += 1
-                if t is not None and t.short_base == "enumeration":
-                    return t.enumeration
-                return None
+    t = library.declared_type(model, parameter)
+    if t is not None and not isinstance(t, str) and t.short_base == "enumeration":
+        return t.enumeration
     return None
-
-
-_CLASSES = {}
-
-
-def _classes():
-    stamp = library.library_stamp()
-    if stamp not in _CLASSES:
-        _CLASSES.clear()
-        _CLASSES[stamp] = mosource.parse_library(library.LIBRARY_DIR)
-    return _CLASSES[stamp]
 
 
 def numeric_parameters(model: str, parameters: dict) -> dict[str, float]:
@@ -252,10 +229,12 @@ class FmuBackend:
         if stop_time is None:
             exp = md.defaultExperiment
             stop_time = float(exp.stopTime) if exp is not None and exp.stopTime else 1.0
+        exp = md.defaultExperiment
+        interval = float(exp.stepSize) if exp is not None and exp.stepSize else stop_time / 500.0
         res = fmpy.simulate_fmu(str(fmu), stop_time=stop_time, fmi_type="CoSimulation",
                                 start_values=numeric_parameters(model, parameters),
                                 output=[v.name for v in md.modelVariables if v.type in ("Real", "Integer", "Boolean")],
-                                output_interval=stop_time / 500.0)
+                                output_interval=interval)
         names = [n for n in res.dtype.names if n != "time"]
         return np.asarray(res["time"], float), {n: np.asarray(res[n], float) for n in names}
 
