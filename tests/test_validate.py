@@ -128,3 +128,12 @@ end Lib;
     assert classes["Lib.Surface"].enumeration == ["dry", "wet"]
     comp = classes["Lib.M"].components[0]
     assert mosource.resolve(classes, comp.type_name, "Lib.M").name == "Lib.Surface"
+
+
+def test_structural_boolean_parameter_recompiles():
+    from landinggear.simulate import simulate
+
+    tr = simulate(MODEL, stop_time=1.0, params={"frictionless": 1.0})
+    assert tr.final("v") == pytest.approx(20.0)
+    tr = simulate(MODEL, stop_time=1.0, params={"frictionless": 0.0})
+    assert tr.final("v") == pytest.approx(20.0 - 0.8 * 9.81, rel=1e-3)

@@ -12,6 +12,8 @@ package Validation "Models that exercise the validation runner"
     parameter Surface surface = Surface.dry "runway surface";
     parameter LandingGear.Units.Velocity v0(min=0) = 20 "initial speed";
     parameter LandingGear.Units.Acceleration g = 9.81 "gravity";
+    parameter Boolean frictionless = false "= true: no friction at all (a structural switch)"
+      annotation (Evaluate=true, choices(checkBox=true));
     final parameter LandingGear.Units.FrictionCoefficient mu =
       if surface == Surface.dry then 0.8 else if surface == Surface.wet then 0.5 else 0.1
       "friction coefficient of the surface";
@@ -23,7 +25,11 @@ package Validation "Models that exercise the validation runner"
     assert(v0 > 0, getInstanceName() + ": v0 must be > 0, got v0 = " + String(v0) + " m/s");
   equation
     der(x) = v;
-    der(v) = if v > 0 then -mu*g else 0;
+    if frictionless then
+      der(v) = 0;
+    else
+      der(v) = if v > 0 then -mu*g else 0;
+    end if;
     der(stopTime) = if v > 0 then 1 else 0;
     stopDistance = x;
     annotation (experiment(StopTime=10, Interval=0.001),
