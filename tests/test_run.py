@@ -120,3 +120,15 @@ def test_terminate_is_honoured(fmu, interface, tmp_path):
 def test_boolean_parameter_by_name(fmu, interface):
     assert run(M, {"flag": "true"}, stop_time=0.02, interface=interface, fmu=fmu).final["flagOut"] == 1
     assert run(M, {"flag": False}, stop_time=0.02, interface=interface, fmu=fmu).final["flagOut"] == 0
+
+
+def test_final_holds_the_top_level_outputs_only():
+    """Outputs of sub-components (controller.y, wheel.slip) are not the model's outputs."""
+    from landinggear.build import ensure_fmu
+
+    model = "LandingGear.Examples.CoSim.AntiSkidMonolithic"
+    res = run(model, stop_time=0.05, fmu=ensure_fmu(model))
+    assert res.status == "ok"
+    assert set(res.final) == {"slip", "aircraftSpeed", "wheelSpeed", "pressure", "command"}
+    assert res.final["aircraftSpeed"] == pytest.approx(61.7, abs=0.01)  # no braking before the pilot delay
+    assert res.final["command"] == -1

@@ -62,7 +62,7 @@ def _clean(x):
 _ASSERT_RE = re.compile(r"(assert\w*[^:]*:|assertion[^:]*:)\s*(?P<msg>.+)", re.I)
 
 
-def explain_fmu_error(model: str, exc: Exception, log: list[str]) -> str:
+def explain_fmu_error(model: str, exc: Exception, log: list[str], interface: str = "cs") -> str:
     """The model's own message from the FMU log (e.g. its assert), plus the FMI call that failed."""
     msgs = [m.strip() for m in log if m.strip()]
     errs = [m for m in msgs if re.search(r"assert|error|fail|invalid|must|terminat", m, re.I)] or msgs
@@ -75,8 +75,9 @@ def explain_fmu_error(model: str, exc: Exception, log: list[str]) -> str:
         hint = (" Fix the parameter named in the message (see the model's documentation for its valid range)."
                 if re.search(r"assert|must be", detail, re.I) else "")
         return f"{model}: {detail} ({base}).{hint}"
+    other = "me" if interface == "cs" else "cs"
     return (f"{model}: {base}, and the FMU logged no message. Rerun with `landinggear run {model} --log`, "
-            f"or try --interface me or --backend rumoca to narrow it down.")
+            f"or try --interface {other} or --backend rumoca to narrow it down.")
 
 
 def run_fmu(fmu: Path | str, model: str, parameters: dict | None = None, stop_time: float | None = None,
@@ -124,7 +125,7 @@ def run_fmu(fmu: Path | str, model: str, parameters: dict | None = None, stop_ti
                                 relative_tolerance=relative_tolerance, timeout=timeout,
                                 model_description=md)
     except Exception as exc:  # fmpy raises plain Exception / FMICallException on fmi2Error
-        res.error = explain_fmu_error(model, exc, log)
+        res.error = explain_fmu_error(model, exc, log, interface)
         res.wall_seconds = _time.perf_counter() - t0
         return res
     res.wall_seconds = _time.perf_counter() - t0

@@ -44,7 +44,12 @@ class ModelInfo:
 
     @property
     def outputs(self) -> list[str]:
-        return [n for n, v in self.variables.items() if v.causality == "output"]
+        """The model's output variables. Outputs of sub-components (``wheel.slip``: some exporters
+        mark nested output connectors causality="output" too) are left out when the model has
+        top-level outputs, as FMI 2.0 means them."""
+        outs = [n for n, v in self.variables.items() if v.causality == "output"]
+        top = [n for n in outs if "." not in n.split("[", 1)[0]]
+        return top or outs
 
     @property
     def inputs(self) -> list[str]:
