@@ -73,6 +73,11 @@ def test_ssp_export_is_valid_and_runs_in_fmpy(system, tmp_path):
     ssd = read_ssd(str(ssp), validate=True)  # against the SSP 1.0 XML schema shipped with fmpy
     assert {e.name for e in ssd.system.elements} == {"airframe", "tyre"}
     assert len(ssd.system.connections) == 2
+    airframe = next(e for e in ssd.system.elements if e.name == "airframe")
+    kinds = {c.name: c.kind for c in airframe.connectors}
+    assert kinds["fTyre"] == "input" and kinds["vAxle"] == "output" and kinds["sinkSpeed"] == "parameter"
+    params = {p.name: float(p.value) for p in airframe.parameterBindings[0].parameterValues[0].parameters}
+    assert params == {"sinkSpeed": 3.0, "liftRatio": 1.0}
     # another master (fmpy's SSP simulator) runs the archive and gets our result
     theirs = simulate_ssp(str(ssp), stop_time=system.stop_time, step_size=1e-4)
     ours = cosimulate(system, 1e-4, "jacobi")
