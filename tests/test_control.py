@@ -121,8 +121,8 @@ def test_delay_shift(sim):
     t = tr.time
     late = t > 0.35
     exact = np.sin(math.pi * (t[late] - 0.3))
-    assert np.max(np.abs(tr["delay.y"][late] - exact)) < 2e-3
-    assert np.max(np.abs(tr["delay.y"][t < 0.29])) < 1e-9  # u(0) = 0 before the delay has elapsed
+    assert np.max(np.abs(tr["fixedDelay.y"][late] - exact)) < 2e-3
+    assert np.max(np.abs(tr["fixedDelay.y"][t < 0.29])) < 1e-9  # u(0) = 0 before the delay has elapsed
     assert tr.at("delayStep.y", 0.49) == 0.0 and tr.at("delayStep.y", 0.51) == 1.0
     # third-order Pade: close to the exact delay for this slow sine after the start transient
     assert np.max(np.abs(tr["pade.y"][t > 1.0] - np.sin(math.pi * (t[t > 1.0] - 0.3)))) < 5e-3

@@ -110,12 +110,12 @@ package Control "Verification models of LandingGear.Control against closed-form 
   model DelayShift "FixedDelay 0"
     extends LandingGear.Icons.TestCase;
     LandingGear.Control.Sine sine(amplitude=1, f=0.5) annotation (Placement(transformation(extent={{-50,10},{-30,30}})));
-    LandingGear.Control.FixedDelay delay(delayTime=0.3) annotation (Placement(transformation(extent={{0,30},{20,50}})));
+    LandingGear.Control.FixedDelay fixedDelay(delayTime=0.3) annotation (Placement(transformation(extent={{0,30},{20,50}})));
     LandingGear.Control.PadeDelay pade(delayTime=0.3, n=3) annotation (Placement(transformation(extent={{0,-10},{20,10}})));
     LandingGear.Control.Step step(startTime=0.2) annotation (Placement(transformation(extent={{-50,-50},{-30,-30}})));
     LandingGear.Control.FixedDelay delayStep(delayTime=0.3) annotation (Placement(transformation(extent={{0,-50},{20,-30}})));
   equation
-    connect(sine.y, delay.u) annotation (Line(points={{-40,20},{10,40}}));
+    connect(sine.y, fixedDelay.u) annotation (Line(points={{-40,20},{10,40}}));
     connect(sine.y, pade.u) annotation (Line(points={{-40,20},{10,0}}));
     connect(step.y, delayStep.u) annotation (Line(points={{-40,-40},{10,-40}}));
     annotation (experiment(StopTime=3, Interval=0.001),
