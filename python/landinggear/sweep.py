@@ -361,6 +361,12 @@ def sweep(spec: Spec | str | Path, out: str | Path = "results.parquet", schedule
             raise SpecError(f"{spec.path}: parameters: {exc}") from None
         tasks.append((i, params, values))
     results = Results(out, resume)
+    valid = {run_key(i, p) for i, p, _ in tasks}
+    stale = [r for r in results.rows if r.get("key") not in valid]
+    if stale:
+        print(f"warning: {len(stale)} rows of {out} are not runs of this spec (the spec changed?); "
+              f"they are dropped from the table", file=sys.stderr)
+        results.rows = [r for r in results.rows if r.get("key") in valid]
     done = results.done
     todo = [t for t in tasks if run_key(t[0], t[1]) not in done]
     blob = sha = None
