@@ -62,12 +62,15 @@ are not legible in our copy).</p></html>"));
   equation
     deflection = radius - s_rel;
     deflectionRate = -v_rel;
-    contact = deflection > 0;
+    // contact starts with zero deflection at touchdown: the force is continuous in the deflection, so the
+    // contact switch is written without an event (an event indicator that starts at exactly zero is
+    // not seen by every FMU master); bottoming still generates an event for the latched flag
+    contact = noEvent(deflection > 0);
     bottoming = deflection > bottomingDeflection;
-    elasticForce = nTyres*(if not contact then 0 elseif bottoming then bottomingForce
+    elasticForce = nTyres*noEvent(if deflection <= 0 then 0 elseif deflection > bottomingDeflection then bottomingForce
       + rimStiffness*(deflection - bottomingDeflection) elseif useESDU then esduForce(deflection, width, 2*radius,
       inflationPressure, ratedPressure) else stiffness*deflection);
-    normalForce = if contact then max(elasticForce + nTyres*damping*deflectionRate, 0) else 0;
+    normalForce = noEvent(if deflection > 0 then max(elasticForce + nTyres*damping*deflectionRate, 0) else 0);
     f = -normalForce;
     rollingRadius = radius - max(deflection, 0)/3;
     tyrePressure = inflationPressure*(1 + 1.5*max(deflection, 0)^2/(width*2*radius));
@@ -89,7 +92,10 @@ above it). Deflection <code>delta = radius - (flange_b.s - flange_a.s)</code>.</
 <code>F = 2.4 (p0 + 0.08 pr) sqrt(W D) (delta - 0.03 W)</code> with a C1 quadratic start (see
 <code>esduForce</code>); the rim stiffness applies beyond bottoming as well.</li>
 <li>Damping <code>c*der(delta)</code>; the force acts only in contact (<code>delta &gt; 0</code>) and never
-pulls (<code>F = max(F_el + c der(delta), 0)</code>).</li>
+pulls (<code>F = max(F_el + c der(delta), 0)</code>). The force is a continuous function of the
+deflection, so contact and the bottoming kink are handled without events (a touchdown starts at
+exactly zero deflection); only the latched <code>tyreBottomed</code> flag uses an event. With damping
+the force jumps by <code>c der(delta)</code> at first contact.</li>
 <li>Outputs: <code>normalForce</code>, <code>rollingRadius = R - delta/3</code>, internal pressure
 <code>p = p0 (1 + 1.5 delta^2/(W D))</code> (seed 002 eq. 3, seed 000 eq. 5.12c), <code>bottoming</code>
 and the latched <code>tyreBottomed</code>.</li>
