@@ -109,6 +109,26 @@ def generate(ir: dict, model: str, identifier: str, param_values: dict, locate=N
     out.append("    default: break;\n    }\n}\n")
     blocks = cont["algebraic_projection_plan"]["blocks"]
     _int_array(out, "lg_row_prog", row_prog)
+    # scalar blocks whose residual is  y - f  or  f - y  (y not in f): assign y = f directly
+    explicit = []
+    out.append("static void lg_explicit(int prog, double t, double *Y, const double *P)")
+    out.append("{\n    (void)t; (void)Y; (void)P;\n    switch (prog) {")
+    for b in blocks:
+        e = -1
+        if len(b["rows"]) == 1 and len(b["y_indices"]) == 1 and row_prog[b["rows"][0]] >= 0:
+            pi = row_prog[b["rows"][0]]
+            res_reg = _explicit_form(progs[pi], b["y_indices"][0])
+            if res_reg is not None and len(per[pi]) == 1:
+                e = pi
+                em = ProgEmitter(ctx, spans[pi])
+                ops = [op for op in progs[pi] if "StoreOutput" not in op]
+                out.append(f"    case {pi}: {{")
+                out.extend(em.program(ops, lambda k, x: "", "        "))
+                out.append(f"        Y[{b['y_indices'][0]}] = r[{res_reg}];")
+                out.append("        break; }")
+        explicit.append(e)
+    out.append("    default: break;\n    }\n}\n")
+    _int_array(out, "lg_block_explicit", explicit)
     brow, bvar, boff = [], [], [0]
     for b in blocks:
         if len(b["rows"]) != len(b["y_indices"]):
@@ -401,7 +421,7 @@ def generate(ir: dict, model: str, identifier: str, param_values: dict, locate=N
     out.append("const lg_model LG_MODEL = {")
     out.append(f"    {cstr(model)}, {nx}, {ny}, {npar}, {nz}, {len(dtargets)}, {len(actions)},")
     out.append(f"    {len(blocks)}, {len(iblocks)}, {n_init_rows}, {len(pre)}, {len(ste)}, {n_dyn}, {len(periods)}, {len(info.variables)},")
-    out.append("    lg_deriv, lg_residual_prog, lg_row_prog, lg_block_rows, lg_block_vars, lg_block_off,")
+    out.append("    lg_deriv, lg_residual_prog, lg_row_prog, lg_block_rows, lg_block_vars, lg_block_off, lg_explicit, lg_block_explicit,")
     out.append("    lg_init_update, lg_init_residual_prog, lg_init_row_prog, lg_iblock_rows, lg_iblock_vars, lg_iblock_off,")
     out.append("    lg_runtime_assign, lg_discrete, lg_disc_kind, lg_disc_index, lg_disc_mode, lg_disc_clock, lg_disc_internal,")
     out.append("    lg_pre_dest, lg_pre_kind, lg_pre_src,")
@@ -412,6 +432,40 @@ def generate(ir: dict, model: str, identifier: str, param_values: dict, locate=N
     out.append(f"    {L.get('initial_event_parameter_index') if L.get('initial_event_parameter_index') is not None else -1},")
     out.append("};")
     return "\n".join(out) + "\n", info
+
+
+def _explicit_form(ops, y):
+    """Register holding f when the program computes  Y[y] - f  or  f - Y[y]  with Y[y] loaded
+    once and used only there; None otherwise."""
+    loads = [op["LoadY"]["dst"] for op in ops if "LoadY" in op and op["LoadY"]["index"] == y]
+    if len(loads) != 1 or any("TensorLoad" in op and op["TensorLoad"]["input"] == "Y" and
+                              op["TensorLoad"]["input_start"] <= y < op["TensorLoad"]["input_start"] +
+                              op["TensorLoad"]["count"] for op in ops):
+        return None
+    if any(k not in ("LoadY", "LoadP", "LoadTime", "Const", "Binary", "Compare", "Unary", "Select",
+                     "StoreOutput", "PureCall", "Move") for op in ops for k in op):
+        return None
+    if not ops or "StoreOutput" not in ops[-1] or len(ops) < 2 or "Binary" not in ops[-2]:
+        return None
+    last = ops[-2]["Binary"]
+    if last["op"] != "Sub" or ops[-1]["StoreOutput"]["src"] != last["dst"]:
+        return None
+    ry = loads[0]
+    # the loaded register must feed only the final subtraction
+    for op in ops[:-2]:
+        (k, a), = op.items()
+        for key in ("lhs", "rhs", "arg", "src", "cond", "if_true", "if_false"):
+            if a.get(key) == ry:
+                return None
+        if k == "PureCall" and ry in range(min(a["input_starts"]), max(a["input_starts"]) + 8):
+            return None
+        if k != "LoadY" and (a.get("dst") == ry or a.get("dst_start") == ry):
+            return None
+    if last["lhs"] == ry and last["rhs"] != ry:
+        return last["rhs"]  # y - f = 0  ->  y = f
+    if last["rhs"] == ry and last["lhs"] != ry:
+        return last["lhs"]  # f - y = 0  ->  y = f
+    return None
 
 
 def _signature(dae, fn):

@@ -53,6 +53,7 @@ typedef struct {
     double *zscale, *zlast;
     int init_mode;
     int refresh_in_rows;
+    int need_reset;
     double *iwork, *ijac;
     int *ipiv;
     int *zcross;
@@ -215,7 +216,12 @@ static int compute(inst_t *c)
     M->runtime_assign(c->t, c->Y, c->P);
     for (b = 0; b < M->nblocks; b++) {
         int o = M->block_off[b], n = M->block_off[b + 1] - o;
-        int rc = solve_block(c, M->residual_prog, M->row_prog, M->block_rows + o, M->block_vars + o, n);
+        int rc;
+        if (M->block_explicit[b] >= 0) {
+            M->explicit_prog(M->block_explicit[b], c->t, c->Y, c->P);
+            continue;
+        }
+        rc = solve_block(c, M->residual_prog, M->row_prog, M->block_rows + o, M->block_vars + o, n);
         if (rc == 2) {
             snprintf(c->msg, sizeof c->msg, "t=%g: algebraic system (block %d, %d unknowns) has no finite solution", c->t, b, n);
             return -1;
@@ -744,6 +750,7 @@ static fmi2Status set_value(inst_t *c, fmi2ValueReference vr, double v)
     else if (k == 1) c->P[i] = v;
     else return fmi2Error;
     c->dirty = 1;
+    c->need_reset = 1;
     return fmi2OK;
 }
 
@@ -955,8 +962,12 @@ fmi2Status fmi2DoStep(fmi2Component comp, fmi2Real currentCommunicationPoint, fm
     tend = currentCommunicationPoint + communicationStepSize;
     x = c->xsave;
     memcpy(x, c->Y, sizeof(double) * M->nx);
-    /* inputs or parameters may have been set since the last step: restart from here */
-    lg_solver_reset(c->solver, currentCommunicationPoint, x);
+    /* restart only when inputs/parameters were set or the master moved the time */
+    if (c->need_reset || fabs(lg_solver_get_time(c->solver) - currentCommunicationPoint) >
+                             1e-12 * (fabs(currentCommunicationPoint) > 1 ? fabs(currentCommunicationPoint) : 1)) {
+        lg_solver_reset(c->solver, currentCommunicationPoint, x);
+        c->need_reset = 0;
+    }
     c->t = currentCommunicationPoint;
     if (M->nz) dirs = (int *)xcalloc(c, (size_t)M->nz, sizeof(int));
     for (;;) {
