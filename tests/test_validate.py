@@ -50,6 +50,19 @@ output = "stopDistance"
 published = 30.0
 tolerance = 0.05
 [[case]]
+id = "wet-known"
+model = "{MODEL}"
+parameters = {{ surface = "wet" }}
+output = "stopDistance"
+published = 30.0
+deviation = "a documented reason"
+[[case]]
+id = "dry-unexpected"
+model = "{MODEL}"
+output = "stopTime"
+published = {20 / (0.8 * g)}
+deviation = "said to fail, but passes"
+[[case]]
 id = "ice-prediction"
 model = "{MODEL}"
 parameters = {{ surface = "ice" }}
@@ -63,17 +76,20 @@ y = ["v"]
 """)
     monkeypatch.setattr(validate, "CASES_DIR", d)
     cases, comps, plots = validate.load_cases(d)
-    assert len(cases) == 4 and len(plots) == 1
+    assert len(cases) == 6 and len(plots) == 1
     res = validate.validate(tmp_path / "out", backend="rumoca")
     status = {c["id"]: c["status"] for c in res["cases"]}
     assert status == {"dry-stop-time": "pass", "wet-distance": "pass", "wet-wrong": "fail",
+                      "wet-known": "known deviation", "dry-unexpected": "unexpected pass",
                       "ice-prediction": "prediction"}
     ours = {c["id"]: c["ours"] for c in res["cases"]}
     assert math.isclose(ours["ice-prediction"], 20 / (0.1 * g), rel_tol=2e-3)
-    assert res["failed"] == ["wet-wrong"]
+    assert res["failed"] == ["wet-wrong", "dry-unexpected"]
+    assert res["known_deviations"] == ["wet-known"]
     report = (tmp_path / "out" / "report.md").read_text()
     assert "wet-wrong" not in report or "FAIL" in report
     assert "❌ FAIL" in report and "prediction" in report
+    assert "Known deviation: a documented reason" in report
     assert (tmp_path / "out" / "coast.png").stat().st_size > 1000
 
 

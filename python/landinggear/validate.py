@@ -46,6 +46,7 @@ class Case:
     stop_time: float | None
     source: str
     note: str = ""
+    deviation: str = ""  # a documented, understood deviation from the published value (an xfail)
 
     @property
     def key(self):
@@ -107,9 +108,13 @@ class Outcome:
             return "prediction"
         d = abs(self.difference)
         if self.case.abs_tolerance is not None:
-            return "pass" if d <= self.case.abs_tolerance else "fail"
-        tol = self.case.tolerance if self.case.tolerance is not None else 0.10
-        return "pass" if d <= tol * abs(self.case.published) else "fail"
+            ok = d <= self.case.abs_tolerance
+        else:
+            tol = self.case.tolerance if self.case.tolerance is not None else 0.10
+            ok = d <= tol * abs(self.case.published)
+        if self.case.deviation:
+            return "unexpected pass" if ok else "known deviation"
+        return "pass" if ok else "fail"
 
 
 def run_key(model: str, parameters: dict, stop_time):
@@ -148,7 +153,8 @@ def load_cases(directory: Path | None = None) -> tuple[list[Case], list[Comparis
                 output=_req(e, "output", path.name, where),
                 published=None if pub is None else float(pub), unit=e.get("unit", ""),
                 tolerance=e.get("tolerance"), abs_tolerance=e.get("abs_tolerance"), kind=kind,
-                stop_time=e.get("stop_time"), source=path.name, note=e.get("note", "")))
+                stop_time=e.get("stop_time"), source=path.name, note=e.get("note", ""),
+                deviation=e.get("deviation", "")))
         for i, e in enumerate(data.get("comparison", [])):
             where = f"comparison #{i + 1} ({e.get('id', '?')})"
             comparisons.append(Comparison(
@@ -356,17 +362,20 @@ def write_report(out_dir: Path, backend_name: str, outcomes, comp_rows, plots, r
     n_fail = sum(o.status == "fail" for o in outcomes)
     n_err = sum(o.status == "error" for o in outcomes)
     n_pred = sum(o.status == "prediction" for o in outcomes)
+    n_dev = sum(o.status == "known deviation" for o in outcomes)
     lines += [
         f"Simulated with: **{backend_name}**. Runs: {len(results) + len(errors)} "
         f"({len(errors)} failed), {sum(seconds.values()):.1f} s of simulation in all.",
         "",
-        f"**{n_pass} published values reproduced within tolerance, {n_fail} outside, {n_err} not computed; "
-        f"{n_pred} predictions of results the seeds withhold.**",
+        f"**{n_pass} published values reproduced within tolerance, {n_fail} outside, {n_dev} outside as known "
+        f"and explained deviations, {n_err} not computed; {n_pred} predictions of results the seeds withhold.**",
         "",
         "Each published number of the seed documents is compared with the final (or extreme) value of the "
         "corresponding output of the example model. Tolerances are relative unless given in absolute units. "
         "Predictions are values the seeds withhold: the models must predict them from physics, so they are "
-        "reported without a reference.",
+        "reported without a reference. A known deviation is a published value the model does not reach, "
+        "with the reason found; it is listed below its table and does not fail the run, but one that starts "
+        "to pass is flagged (unexpected pass) so the explanation is revisited.",
         "",
     ]
     by_seed: dict[str, list[Outcome]] = {}
@@ -386,7 +395,8 @@ def write_report(out_dir: Path, backend_name: str, outcomes, comp_rows, plots, r
                    else (f"±{100 * (c.tolerance if c.tolerance is not None else 0.10):.0f} %"
                          if c.published is not None else "–"))
             diff = "–" if o.relative is None else f"{_fmt(o.difference, c.unit)} ({100 * o.relative:+.1f} %)"
-            status = {"pass": "✅ pass", "fail": "❌ FAIL", "error": "⚠️ error", "prediction": "prediction"}[o.status]
+            status = {"pass": "✅ pass", "fail": "❌ FAIL", "error": "⚠️ error", "prediction": "prediction",
+                      "known deviation": "❌ known deviation", "unexpected pass": "✅ unexpected pass"}[o.status]
             lines.append(f"| {c.title} | {c.seed} | `{c.model.rsplit('.', 1)[-1]}.{c.output}`"
                          f"{' (' + c.kind + ')' if c.kind != 'value' else ''} | {_fmt(c.published, c.unit)} | "
                          f"{_fmt(o.ours, c.unit)} | {diff} | {tol} | {status} |")
@@ -395,11 +405,13 @@ def write_report(out_dir: Path, backend_name: str, outcomes, comp_rows, plots, r
             lines.append("")
             for o in errs:
                 lines.append(f"- `{o.case.id}`: {o.error.splitlines()[0][:300]}")
-        notes = [o for o in group if o.case.note]
+        notes = [o for o in group if o.case.note or o.case.deviation]
         if notes:
             lines.append("")
             for o in notes:
-                lines.append(f"- `{o.case.id}`: {o.case.note}")
+                text = " ".join(x for x in (o.case.note, f"Known deviation: {o.case.deviation}"
+                                            if o.case.deviation else "") if x)
+                lines.append(f"- `{o.case.id}`: {text}")
         lines.append("")
     if comp_rows:
         lines += ["## Model-to-model comparisons", "",
@@ -450,7 +462,9 @@ def validate(out_dir: Path = DEFAULT_OUT, backend: str = "auto", only: str | Non
                    "ours": o.ours, "status": o.status, "error": o.error} for o in outcomes],
         "comparisons": [{"id": r["comparison"].id, "output": r["output"], "model": r["a"], "reference": r["b"],
                          "error": r["error"]} for r in comp_rows],
-        "failed": [o.case.id for o in outcomes if o.status in ("fail", "error")] + [r["comparison"].id for r in comp_fail],
+        "failed": [o.case.id for o in outcomes if o.status in ("fail", "error", "unexpected pass")]
+                  + [r["comparison"].id for r in comp_fail],
+        "known_deviations": [o.case.id for o in outcomes if o.status == "known deviation"],
     }
 
 
