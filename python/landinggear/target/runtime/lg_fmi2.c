@@ -625,7 +625,7 @@ fmi2Status fmi2ExitInitializationMode(fmi2Component comp)
         {
             double *at = (double *)xcalloc(c, (size_t)M->nx + 1, sizeof(double));
             int i;
-            for (i = 0; i < M->nx; i++) at[i] = c->rtol * 1e-2 * M->x_nominal[i];
+            for (i = 0; i < M->nx; i++) at[i] = c->rtol * M->x_nominal[i];
             if (M->nx) lg_solver_set_atol_vector(c->solver, at);
             xfree(c, at);
         }
@@ -642,6 +642,12 @@ fmi2Status fmi2Terminate(fmi2Component comp)
     inst_t *c = (inst_t *)comp;
     if (!c) return fmi2Error;
     c->state = ST_TERMINATED;
+    if (c->solver && c->logging) {
+        lg_solver_stats st;
+        lg_solver_get_stats(c->solver, &st);
+        logmsg(c, fmi2OK, "logEvents", "solver: %ld steps, %ld rejected, %ld rhs, %ld jacobians, %ld LU, %ld indicator evaluations, %ld roots, %ld resets",
+               st.n_steps, st.n_rejected, st.n_rhs, st.n_jac, st.n_lu, st.n_ind, st.n_roots, st.n_resets);
+    }
     return fmi2OK;
 }
 
