@@ -29,7 +29,7 @@ runway = "wet"
 [[runs]]
 m = -1              # fails its assert at initialization
 [[runs]]
-wHang = 3e5         # a forcing that makes the run take minutes: killed at the timeout
+wHang = 1e6         # a forcing that makes the run take ~20 s or more: killed at the timeout
 [run]
 stop_time = 0.2
 timeout_s = 3
@@ -135,9 +135,9 @@ def _journal_rows(path: Path) -> int:
 
 def test_resume_after_kill(fmu, tmp_path):
     spec = tmp_path / "spec.toml"
-    # each run takes ~0.2 s (a mild forcing), so the sweep is still running when we kill it
+    # each run takes ~0.3 s (a mild forcing), so the sweep is still running when we kill it
     spec.write_text(f'model = "{M}"\n[parameters]\nk = {{ min = 5e4, max = 2e5, n = 10 }}\n'
-                    f'd = [500, 1000, 2000, 3000, 4000]\nwHang = 1e4\n[run]\nstop_time = 0.08\ntimeout_s = 20\n')
+                    f'd = [500, 1000, 2000, 3000, 4000]\nwHang = 1e5\n[run]\nstop_time = 0.08\ntimeout_s = 20\n')
     out = tmp_path / "results.parquet"
     journal = out.with_name(out.name + ".journal.jsonl")
     cmd = [sys.executable, "-m", "landinggear", "sweep", str(spec), "--out", str(out), "--workers", "2", "--no-plot",

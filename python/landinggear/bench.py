@@ -83,27 +83,32 @@ def bench_single(repeats: int, log) -> list[dict]:
 
 
 def bench_sweep(n_runs: int, log) -> list[dict]:
+    """Two workloads: tiny runs (the harness overhead dominates) and ~0.2 s runs (the FMU dominates;
+    a forcing wHang in the test model makes its integrator take small steps)."""
     from .harness.fmus import ensure
     from .sweep import parse_spec, sweep
 
     fmu = ensure(SWEEP_MODEL)
     rows = []
-    for workers in (1, 2):
-        spec = parse_spec({"model": SWEEP_MODEL, "design": "lhs", "samples": n_runs, "seed": 1,
-                           "parameters": {"k": {"min": 5e4, "max": 2e5}, "d": {"min": 500.0, "max": 4000.0}},
-                           "run": {"stop_time": 0.2, "timeout_s": 30}}, "bench")
-        with tempfile.TemporaryDirectory() as d:
-            log(f"sweep: {n_runs} runs of {SWEEP_MODEL} on {workers} worker(s)")
-            t0 = time.perf_counter()
-            df = sweep(spec, Path(d) / "r.parquet", workers=workers, progress=True, plot=False, fmu=fmu)
-            total = time.perf_counter() - t0
-        tm = df.attrs.get("timing", {})
-        mem = df.groupby("worker")["peak_rss_mb"].max()
-        rows.append({"workers": workers, "runs": len(df), "ok": int((df["status"] == "ok").sum()),
-                     "runs_seconds": tm.get("runs_seconds", total), "total_seconds": total,
-                     "runs_per_s": len(df) / tm.get("runs_seconds", total),
-                     "peak_mb": float(mem.max()) if len(mem) else float("nan"),
-                     "median_run_s": float(df["run_seconds"].median())})
+    for label, extra in (("tiny runs", {}), ("0.2 s runs", {"wHang": 1e5})):
+        for workers in (1, 2):
+            spec = parse_spec({"model": SWEEP_MODEL, "design": "lhs", "samples": n_runs, "seed": 1,
+                               "parameters": {"k": {"min": 5e4, "max": 2e5}, "d": {"min": 500.0, "max": 4000.0},
+                                              **extra},
+                               "run": {"stop_time": 0.2 if not extra else 0.08, "timeout_s": 60}}, "bench")
+            with tempfile.TemporaryDirectory() as d:
+                log(f"sweep ({label}): {n_runs} runs of {SWEEP_MODEL} on {workers} worker(s)")
+                t0 = time.perf_counter()
+                df = sweep(spec, Path(d) / "r.parquet", workers=workers, progress=True, plot=False, fmu=fmu)
+                total = time.perf_counter() - t0
+            tm = df.attrs.get("timing", {})
+            mem = df.groupby("worker")["peak_rss_mb"].max()
+            rows.append({"workload": label, "workers": workers, "runs": len(df),
+                         "ok": int((df["status"] == "ok").sum()),
+                         "runs_seconds": tm.get("runs_seconds", total), "total_seconds": total,
+                         "runs_per_s": len(df) / tm.get("runs_seconds", total),
+                         "peak_mb": float(mem.max()) if len(mem) else float("nan"),
+                         "median_run_s": float(df["run_seconds"].median())})
     return rows
 
 
@@ -193,16 +198,23 @@ def report(single, sweeps, examples, solver, seconds) -> str:
          f"{seconds:.0f} s in total.", ""]
     if sweeps:
         L += ["## Sweep throughput", "",
-              f"Latin-hypercube sweep of `{SWEEP_MODEL}` (0.2 s of simulated time per run), each run in an "
-              "isolated child process on a Dask LocalCluster worker; runs/s from the first submission to "
-              "the last result (cluster start-up excluded, shown in the total).", "",
-              "| workers | runs | ok | runs/s | run phase [s] | total incl. cluster start [s] | median run [s] | peak memory per worker [MB] |",
-              "|---:|---:|---:|---:|---:|---:|---:|---:|"]
+              f"Latin-hypercube sweeps of `{SWEEP_MODEL}`, each run in an isolated child process on a Dask "
+              "LocalCluster worker; runs/s from the first submission to the last result (cluster start-up "
+              "excluded, shown in the total). *Tiny runs* (~15 ms of FMU time) measure the harness overhead; "
+              "*0.2 s runs* (a fast forcing, `wHang = 1e5`, makes the FMU's integrator work) measure scaling "
+              "when the FMU dominates. Peak memory is the largest resident set of a worker's run process.", "",
+              "| workload | workers | runs | ok | runs/s | run phase [s] | total incl. cluster start [s] | median run [s] | peak memory per worker [MB] |",
+              "|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
         for r in sweeps:
-            L.append(f"| {r['workers']} | {r['runs']} | {r['ok']} | {r['runs_per_s']:.1f} | {r['runs_seconds']:.2f} | "
-                     f"{r['total_seconds']:.2f} | {_f(r['median_run_s'], '{:.4f}')} | {_f(r['peak_mb'], '{:.0f}')} |")
-        if len(sweeps) == 2:
-            L += ["", f"Scaling ratio 2 workers / 1 worker: **{sweeps[1]['runs_per_s'] / sweeps[0]['runs_per_s']:.2f}**"]
+            L.append(f"| {r['workload']} | {r['workers']} | {r['runs']} | {r['ok']} | {r['runs_per_s']:.1f} | "
+                     f"{r['runs_seconds']:.2f} | {r['total_seconds']:.2f} | {_f(r['median_run_s'], '{:.4f}')} | "
+                     f"{_f(r['peak_mb'], '{:.0f}')} |")
+        L.append("")
+        for label in dict.fromkeys(r["workload"] for r in sweeps):
+            pair = [r for r in sweeps if r["workload"] == label]
+            if len(pair) == 2:
+                L.append(f"- scaling ratio 2 workers / 1 worker, {label}: "
+                         f"**{pair[1]['runs_per_s'] / pair[0]['runs_per_s']:.2f}**")
         L.append("")
     if single:
         base = single[0]["seconds"]

@@ -16,7 +16,7 @@ package Harness "Tiny models for the harness tests: run, sweep, failures, timeou
     parameter Surface runway = Surface.dry "runway surface; selects the friction coefficient mu";
     parameter Boolean flag = false "a Boolean parameter (output flagOut mirrors it; tests Boolean parameter handling)";
     parameter LandingGear.Units.Time tStop = 1e10 "terminate() the simulation when time reaches tStop";
-    parameter LandingGear.Units.AngularFrequency wHang = 0 "frequency of a forcing of z; 3e5 rad/s makes every integrator crawl (timeout tests)";
+    parameter LandingGear.Units.AngularFrequency wHang = 0 "frequency of a forcing of z; 1e6 rad/s makes every integrator crawl (timeout tests)";
     output LandingGear.Units.Position x(start=0, fixed=true) "position of the mass";
     output LandingGear.Units.Velocity v(start=v0, fixed=true) "velocity of the mass";
     output LandingGear.Units.FrictionCoefficient mu "friction coefficient of the selected runway";
@@ -51,9 +51,9 @@ package Harness "Tiny models for the harness tests: run, sweep, failures, timeou
 <p>Closed form (underdamped, zeta = d/(2 sqrt(k m)) &lt; 1): with w0 = sqrt(k/m), wd = w0 sqrt(1 - zeta^2),
 <code>x(t) = v0/wd exp(-zeta w0 t) sin(wd t)</code>. The harness tests compare the FMU's final
 <code>x</code> with it. <code>runway</code> is an enumeration parameter (dry 0.8, wet 0.5, ice 0.05 for
-<code>mu</code>) to test that the harness maps literal names. <code>wHang = 3e5</code> adds the forcing
+<code>mu</code>) to test that the harness maps literal names. <code>wHang = 1e6</code> adds the forcing
 <code>der(z) = wHang cos(wHang t)</code>, which forces any error-controlled integrator into steps of
-about 1e-8 s, so a run of 0.2 s takes minutes (the sweep timeout test). <code>flag</code> is a Boolean
+a few 1e-8 s, so a run of 0.2 s takes tens of seconds (the sweep timeout test). <code>flag</code> is a Boolean
 parameter mirrored by <code>flagOut</code>.
 <code>tStop</code> ends the run by <code>terminate()</code> (compared with the state <code>clock</code>
 rather than with <code>time</code>, because the rumoca FMU target evaluated a time event
