@@ -14,6 +14,12 @@ K, M = 1.04e6, 200.0
 F_N = math.sqrt(K / M) / (2 * math.pi)  # 11.477 Hz
 
 
+def _tmean(t, y, mask):
+    """Time-weighted mean over a window (the output grid also holds the event instants)."""
+    tt, yy = t[mask], y[mask]
+    return float(np.trapezoid(yy, tt) / (tt[-1] - tt[0]))
+
+
 def _upward_crossings(t, x):
     i = np.where((x[:-1] < 0) & (x[1:] >= 0))[0]
     return t[i] - x[i] * (t[i + 1] - t[i]) / (x[i + 1] - x[i])
@@ -66,10 +72,24 @@ def test_leg_rejects_negative_stiffness(sim):
         sim(T + "BadLeg")
 
 
+def test_touchdown_impact_load(sim):
+    tr = sim(T + "TouchdownImpactLoad")
+    n_static = 0.9 * 5500 * 9.80665  # 48543 N
+    assert tr.at("aircraft.gearLoad", 0.1) == pytest.approx(2.1 * n_static, rel=2e-3)
+    assert tr.at("aircraft.gearLoad", 0.05) == pytest.approx((1 + 1.1 * math.sin(math.pi / 4)) * n_static, rel=2e-3)
+    assert tr.at("aircraft.gearLoad", 0.3) == pytest.approx(n_static, rel=1e-9)
+    assert tr.final("aircraft.v") == pytest.approx(77.0, rel=1e-9)
+
+
+def test_impact_rejects_factor_below_one(sim):
+    with pytest.raises(SimulationFailed, match="impactLoadFactor must be >= 1"):
+        sim(T + "BadImpact")
+
+
 @pytest.fixture(scope="session")
 def gearwalk_deceleration(sim):
-    # the long run: once per session, coarse output
-    return sim("LandingGear.Examples.GearWalkBraking", stop_time=25, dt=0.02)
+    # the long run: once per session; 200 Hz output resolves the ~10 Hz torque switching
+    return sim("LandingGear.Examples.GearWalkBraking", stop_time=25, dt=0.005)
 
 
 def test_gearwalk_deceleration_law_stops_in_20s(gearwalk_deceleration):
@@ -85,11 +105,33 @@ def test_gearwalk_outputs_physical(gearwalk_deceleration):
     braking = (tr.time > 2) & (tr.time < 15)
     # eq. 13 never gives more than 13000 N.m; with mu_m = 0.25 the torque is the commanded one
     assert tr["brakeTorque"].max() == pytest.approx(13000, rel=2e-3)
-    # braking pulls the axle aft: mean deflection = -(mu N)/k, with mu N = torque / R in quasi-steady rolling
-    mean_def = np.mean(tr["axleDisplacement"][braking])
-    n_static = 0.9 * 9500 * 9.80665  # GearWalkData: 90 % of the 9500 kg share on the wheel
+    # braking pulls the axle aft: mean deflection = -(mean tyre force)/k, and in the mean (the wheel speed
+    # follows the aircraft) the tyre force is the mean brake torque / R
+    mean_def = _tmean(tr.time, tr["axleDisplacement"], braking)
+    n_static = 0.9 * 5500 * 9.80665  # GearWalkData: 90 % of the 5500 kg share on the wheel
     delta = n_static / (2.4 * (1.0e6 + 0.08 * 1.0e6) * math.sqrt(0.31 * 0.86)) + 0.03 * 0.31  # seed 002 eq. 2
-    force = np.mean(tr["brakeTorque"][braking]) / (0.86 / 2 - delta)
+    force = _tmean(tr.time, tr["brakeTorque"], braking) / (0.86 / 2 - delta)
     assert mean_def == pytest.approx(-force / 1.04e6, rel=0.05)
     # slip small and positive while braking (Fig. 6c: around 0.05, well under the 0.15 optimum)
-    assert 0.0 < np.mean(tr["slip"][braking]) < 0.15
+    assert 0.0 < _tmean(tr.time, tr["slip"], braking) < 0.15
+
+
+def test_gearwalk_deceleration_law_chatters_near_leg_mode(gearwalk_deceleration):
+    """Seed 002 Fig. 6(d-f): eq. 13 switches at high frequency and the gear walk grows to about 20 g.
+
+    The sensed airframe deceleration carries the leg force k x / m, so the relay closes a loop around
+    the leg mode sqrt(k/m_axle)/(2 pi) = 11.48 Hz; with the valve and line lags the loop oscillates a
+    little below it."""
+    tr = gearwalk_deceleration
+    t, on = tr.time, tr["brakeTorque"] > 6500
+    window = (t > 5) & (t < 15)
+    cycles = np.sum(on[window][1:] & ~on[window][:-1])  # torque rises
+    f_switch = cycles / 10.0
+    assert 0.6 * F_N < f_switch < F_N
+    # duty cycle near one half: the mean torque is about half of 13000 N.m
+    assert 0.4 < _tmean(t, on.astype(float), window) < 0.7
+    # the gear walk grows during the stop (Fig. 6f: "increases gradually and ... reaches 20 g")
+    early = np.max(np.abs(tr["axleAcceleration"][(t > 2) & (t < 5)]))
+    late = np.max(np.abs(tr["axleAcceleration"][(t > 15) & (t < 20)]))
+    assert late > 1.2 * early
+    assert late == pytest.approx(196.1, rel=0.15)

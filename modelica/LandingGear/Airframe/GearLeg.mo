@@ -256,6 +256,9 @@ A private stand-in for the library's Brakes classes.</p></html>"));
     parameter Real CL(unit="1") = 0.2 "lift coefficient on the ground after lift dump";
     parameter LandingGear.Units.Density rho = 1.225 "air density";
     parameter LandingGear.Units.Velocity vStart = 77 "speed at touchdown";
+    parameter Real impactLoadFactor(unit="1") = 1
+      "peak wheel load of the touchdown impact / static wheel load (1: no impact)";
+    parameter LandingGear.Units.Time impactDuration = 0.3 "duration of the half-sine touchdown impact pulse (> 0)";
     constant LandingGear.Units.Acceleration g = 9.80665;
     LandingGear.Interfaces.Signals.RealOutput speed "ground speed [m/s]"
       annotation (Placement(transformation(extent={{-100,50},{-120,70}})));
@@ -266,8 +269,11 @@ A private stand-in for the library's Brakes classes.</p></html>"));
     LandingGear.Units.Acceleration a "acceleration";
     LandingGear.Units.Force drag "aerodynamic drag";
     LandingGear.Units.Force lift "aerodynamic lift";
+    Real impactFactor(unit="1") "wheel load / static wheel load (touchdown impact pulse)";
   initial equation
     assert(m > 0, getInstanceName() + ": m must be > 0, got " + String(m));
+    assert(impactLoadFactor >= 1, getInstanceName() + ": impactLoadFactor must be >= 1, got " + String(impactLoadFactor));
+    assert(impactDuration > 0, getInstanceName() + ": impactDuration must be > 0, got " + String(impactDuration));
   equation
     s = flange.s;
     v = der(s);
@@ -275,7 +281,8 @@ A private stand-in for the library's Brakes classes.</p></html>"));
     drag = 0.5*rho*S*CD*v*abs(v);
     lift = 0.5*rho*S*CL*v^2;
     m*a = flange.f - drag;
-    gearLoad = mainGearShare*max(m*g - lift, 0);
+    impactFactor = if time < impactDuration then 1 + (impactLoadFactor - 1)*sin(3.14159265358979*time/impactDuration) else 1;
+    gearLoad = impactFactor*mainGearShare*max(m*g - lift, 0);
     speed = v;
     annotation (Icon(graphics={
         Polygon(points={{-90,0},{-60,20},{60,20},{90,0},{60,-20},{-60,-20},{-90,0}}, lineColor={0,0,0},
@@ -287,7 +294,11 @@ A private stand-in for the library's Brakes classes.</p></html>"));
 (seed 000 eq. 5.9): <code>m der(v) = F_gear - D</code>, drag <code>D = rho S CD v|v|/2</code>, lift
 <code>L = rho S CL v^2/2</code>; the main wheel carries <code>mainGearShare (m g - L)</code> (seed 000
 5.12: about 90 % of the weight in static conditions). The flange is the gear-leg attachment; the
-outputs are the ground speed (the velocity sensor of seed 002 section 3.1) and the vertical load.</p></html>"));
+outputs are the ground speed (the velocity sensor of seed 002 section 3.1) and the vertical load.</p>
+<p>Touchdown impact: during the first <code>impactDuration</code> the wheel load is multiplied by
+<code>1 + (impactLoadFactor - 1) sin(pi t/impactDuration)</code>, a half-sine strut impact load (the
+spin-up at touchdown happens under the impact load, not under the static weight);
+<code>impactLoadFactor = 1</code> switches it off.</p></html>"));
   end AircraftShare;
 
   annotation (Documentation(info="<html><p><code>GearLegForeAft</code> is the fore-aft compliance of a

@@ -18,7 +18,8 @@ model GearWalkBraking "Seed 002: gear walk of a half-axle main gear braked from 
     "rolling radius: D/2 minus the seed 002 eq. 2 deflection at the static load";
 
   LandingGear.Airframe.GearLeg.AircraftShare aircraft(m=data.aircraftShare, mainGearShare=data.mainGearShare,
-    S=data.wingAreaShare, CD=data.CD, CL=data.CL, vStart=data.touchdownSpeed)
+    S=data.wingAreaShare, CD=data.CD, CL=data.CL, vStart=data.touchdownSpeed,
+    impactLoadFactor=data.impactLoadFactor, impactDuration=data.impactDuration)
     annotation (Placement(transformation(extent={{-20,60},{20,100}})));
   LandingGear.Airframe.GearLeg.GearLegForeAft leg(k=strutStiffness, c=data.legDamping, mAxle=data.axleMass,
     vStart=data.touchdownSpeed, useAttachmentSpeed=true)
@@ -26,7 +27,7 @@ model GearWalkBraking "Seed 002: gear walk of a half-axle main gear braked from 
   LandingGear.Airframe.GearLeg.HalfAxleWheel wheel(J=data.wheelInertia, R=rollingRadius, runway=runway)
     annotation (Placement(transformation(extent={{80,-20},{120,20}})));
   LandingGear.Controllers.BrakingLaws.DecelerationSensor decelerationSensor(Tf=data.decelerationFilter,
-    vStart=if data.decelerationFromWheel then 0 else data.touchdownSpeed)
+    vStart=if data.decelerationSensing == 3 then 0 else data.touchdownSpeed)
     annotation (Placement(transformation(extent={{-120,20},{-100,40}})));
   LandingGear.Controllers.BrakingLaws.DecelerationLaw decelerationLaw(aSet=data.aSet,
     hysteresis=data.hysteresis, brakeTorqueOn=data.brakeTorqueOn,
@@ -89,9 +90,11 @@ equation
   connect(actuator.y, brake.u) annotation (Line(points={{31,-10},{38,-10}}, color={0,0,127}));
   connect(brake.y, wheel.brakeTorque) annotation (Line(points={{61,-10},{70,-10},{70,0},{76,0}}, color={0,0,127}));
 
-  // velocity sensor of the deceleration law: the aircraft ground speed (seed 002 3.1), or the braked
-  // wheel's speed transducer (data.decelerationFromWheel)
-  decelerationSensor.u = if data.decelerationFromWheel then wheel.wheelSpeed else aircraft.speed;
+  // velocity sensor of the deceleration law (seed 002 3.1): the airframe ground speed (data.decelerationSensing
+  // = 1, default), the axle's fore-aft speed (2) or the braked wheel's speed (3); Lagrange weights keep it tunable
+  decelerationSensor.u = (2 - data.decelerationSensing)*(3 - data.decelerationSensing)/2*aircraft.speed
+    + (data.decelerationSensing - 1)*(3 - data.decelerationSensing)*leg.vAxle
+    + (data.decelerationSensing - 1)*(data.decelerationSensing - 2)/2*wheel.wheelSpeed;
   aircraftSpeed = aircraft.v;
   wheelSpeed = wheel.wheelSpeed;
   brakePressure = actuator.y;
@@ -125,19 +128,41 @@ equation
 eq. 14-18 (<code>ReferenceSpeedPBM</code>);</li>
 <li><code>law = pbmFuzzy</code>: PBM plus the Mamdani fuzzy controller of Table 2 (<code>FuzzyPBM</code>).</li></ul>
 <p>Plant: the aircraft share (seed 000 eq. 5.9, drag and lift) pulls the axle through the fore-aft
-compliance of the leg (<code>GearLegForeAft</code>, <code>strutStiffness</code> = 1.04e6 N/m; its damper
-takes the airframe speed as a signal); the wheel
-(seed 002 eq. 4-8, magic-formula friction eq. 5a-c) spins up from rest at touchdown (t = 0) and is braked
+compliance of the leg (<code>GearLegForeAft</code>, <code>strutStiffness</code> = 1.04e6 N/m, 200 kg axle:
+11.5 Hz; its damper takes the airframe speed as a signal); the wheel
+(seed 002 eq. 4-8, magic-formula friction eq. 5a-c) spins up from rest at touchdown (t = 0) under the
+strut's impact load (a 0.2 s half sine up to 2.1 times the static wheel load) and is braked
 from <code>tBrake</code> = 1 s by the disc brake (eq. 22, <code>discFriction</code> = 0.25) through the
-servo valve (eq. 19) and the line (eq. 20). The vertical load is the static share of weight minus lift
-(no strut dynamics). The deceleration law differentiates the aircraft ground speed (seed 002 3.1:
-&quot;detects the forward velocity through the velocity sensor&quot;); <code>data.decelerationFromWheel</code>
-switches it to the braked wheel's speed. Only the selected law is active (the others get a start time
-of 1e6 s). The data that seed 002 leaves open are in <code>GearWalkData</code>, with their sources; the
-aircraft share and the leg damping are calibrated on the 20 s stop and on the touchdown rebound.</p>
+servo valve (eq. 19) and the line (eq. 20). After the impact the vertical load is the static share of
+weight minus lift (no strut dynamics). Only the selected law is active (the others get a start time
+of 1e6 s). The data that seed 002 leaves open are in <code>GearWalkData</code>, with their sources and
+the four calibrations (aircraft share on the 20 s stop, impact load on the -0.06 m spin-up
+deflection, leg damping on the +0.03 m rebound, PBM reference deceleration on the PBM slip).</p>
+<p><b>Gear-walk mechanism of the deceleration law.</b> The law differentiates the airframe ground speed
+(seed 002 3.1: &quot;detects the forward velocity through the velocity sensor and calculates the
+deceleration&quot;) with a 10 ms filter. The airframe is pulled by the leg, so its deceleration carries the
+leg-force oscillation (k x/m: 1 mm of gear walk is 0.19 m/s2 on the 5500 kg share). The brake-on
+step overshoots the 5 m/s2 threshold, the torque is switched off, the axle springs forward, the
+torque comes back: the relay, the valve and line lags and the 11.5 Hz leg mode form a loop that
+oscillates near 10 Hz (the torque &quot;fluctuates at very high frequency&quot;, Fig. 6d) and pumps the
+gear walk up during the stop: the peak axle acceleration grows from 12 g (2-5 s) to 19.5 g (15-20 s),
+as in Fig. 6(f). The duty cycle of the torque is then near 0.5, which sets the share that stops in
+about 20 s (21.7 s) and gives the slip of 0.03 (Fig. 6c: around 0.05). With a slower sensor (20 ms or
+more) the loop does not start and the law never switches (a 9500 kg share at full torque stays below
+5 m/s2); a 9500 kg share with the 10 ms sensor chatters as well but stops in 27 s.</p>
+<p><b>PBM (eq. 14-18).</b> Eq. 14 makes the reference an estimate of the aircraft speed that falls at the
+constant a_r and is reset only when the wheel is faster; the PBM holds the wheel near
+v_r - dV_T1. The reference deceleration must lie just below the peak-friction deceleration: then
+the slip settles on the stable side of the friction peak and rises during the stop (0.07 at 2-5 s,
+0.11 at 5-10 s, mean 0.18, Fig. 8c &quot;keeps increasing ... 0.1 to 0.2&quot;). In the last two seconds
+the constant reference gap makes the slip large and the wheel locks just before the stop.</p>
+<p><b>PBM + fuzzy.</b> The fuzzy term adds release voltage whenever the speed difference or its rate
+is positive; the brake torque then cycles, every release lets the wheel spin up above the reference,
+which resets it to the aircraft speed (eq. 14), and the slip stays near 0.04 instead of the published
+0.15 (not reproduced: the membership functions of Fig. 10 and the gains are not published). This law
+is a limit cycle: its numbers depend on the integrator.</p>
 <p>Outputs: <code>stopTime</code> (ground speed below 1 m/s), <code>axleDisplacement</code> (fore-aft
 deflection, m), <code>axleAcceleration</code> (m/s2), <code>brakeTorque</code>, <code>slip</code>; for the
 validation also <code>slipMean</code>, <code>gearWalkAmplitude</code> (pi/2 times the mean absolute
-deviation of the deflection from its 0.3 s trend while braking) and <code>axleAccelerationLate</code>.
-Published: the deceleration law stops the aircraft in about 20 s (Fig. 6a) with the slip near 0.05.</p></html>"));
+deviation of the deflection from its 0.3 s trend while braking) and <code>axleAccelerationLate</code>.</p></html>"));
 end GearWalkBraking;

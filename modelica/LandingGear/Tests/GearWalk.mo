@@ -69,5 +69,25 @@ so 13000 N.m at 9.69 MPa once the valve and the line have settled.</p></html>"))
       Documentation(info="<html><p>Must fail: k = -1.</p></html>"));
   end BadLeg;
 
+  model TouchdownImpactLoad "Aircraft share without drag and lift: the half-sine touchdown impact on the wheel load"
+    extends LandingGear.Icons.TestCase;
+    parameter Real impactLoadFactor(unit="1") = 2.1 "peak load / static load";
+    LandingGear.Airframe.GearLeg.AircraftShare aircraft(m=5500, mainGearShare=0.9, CD=0, CL=0, vStart=77,
+      impactLoadFactor=impactLoadFactor, impactDuration=0.2)
+      annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
+    annotation (experiment(StopTime=0.4, Interval=0.001),
+      Documentation(info="<html><p>Hand result: static wheel load 0.9*5500*9.80665 = 48543 N; at
+t = 0.1 s (the middle of the 0.2 s pulse) 2.1 times that, 101941 N; at t = 0.05 s
+(1 + 1.1 sin(pi/4)) = 1.7778 times; from 0.2 s on the static load; the speed stays 77 m/s (no force).</p></html>"));
+  end TouchdownImpactLoad;
+
+  model BadImpact "Impact load factor below 1 rejected at initialization"
+    extends LandingGear.Icons.TestCase;
+    LandingGear.Airframe.GearLeg.AircraftShare aircraft(impactLoadFactor=0.5)
+      annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
+    annotation (experiment(StopTime=0.1, Interval=0.01),
+      Documentation(info="<html><p>Must fail: impactLoadFactor = 0.5.</p></html>"));
+  end BadImpact;
+
   annotation (Documentation(info="<html><p>Checks of <code>Airframe.GearLeg</code> (tests/test_gearwalk.py).</p></html>"));
 end GearWalk;
