@@ -8,7 +8,7 @@ equation
   for i in 1:n loop
     ports[i].e = e;
   end for;
-  sum(ports.f) = 0;
+  sum(ports[i].f for i in 1:n) = 0;
   annotation (Icon(coordinateSystem(preserveAspectRatio=true, extent={{-100,-100},{100,100}}),
     graphics={Ellipse(extent={{-60,60},{60,-60}}, lineColor={0,0,0}, fillColor={255,255,255}, fillPattern=FillPattern.Solid),
       Text(extent={{-40,40},{40,-40}}, textString="0", textColor={0,0,0}), Text(extent={{-150,110},{150,70}}, textString="%name", textColor={0,0,255})}),

@@ -36,7 +36,7 @@ model BondGraphBrakeChannel "One braked wheel with its anti-skid loop drawn as t
   parameter LandingGear.Units.Force F0 = 2000 "return-spring preload" annotation (Dialog(group="Actuator"));
   parameter LandingGear.Units.Length gap = 1e-3 "running clearance" annotation (Dialog(group="Actuator"));
   parameter LandingGear.Units.TranslationalSpringConstant kContact = 5e7 "disc-stack stiffness" annotation (Dialog(group="Actuator"));
-  parameter Real alphaContact(unit="s/m") = 0.5 "Hunt-Crossley damping factor of the contact" annotation (Dialog(group="Actuator"));
+  parameter LandingGear.Units.TranslationalDampingConstant dBody = 2e4 "damping along the actuator body and disc stack (R5, > 0)" annotation (Dialog(group="Actuator"));
   parameter Integer nFaces = 4 "friction faces" annotation (Dialog(group="Brake"));
   parameter LandingGear.Units.Length rMean = 0.1 "mean friction radius" annotation (Dialog(group="Brake"));
   parameter LandingGear.Units.FrictionCoefficient muDisc = 0.3 "disc friction coefficient at T_amb" annotation (Dialog(group="Brake"));
@@ -45,6 +45,7 @@ model BondGraphBrakeChannel "One braked wheel with its anti-skid loop drawn as t
   parameter LandingGear.Units.SpecificHeatCapacity cv = 460 "heat-sink specific heat" annotation (Dialog(group="Brake"));
   parameter LandingGear.Units.CoefficientOfHeatTransfer H = 50 "convection coefficient" annotation (Dialog(group="Brake"));
   parameter LandingGear.Units.Area ADisc = 0.3 "disc surface area" annotation (Dialog(group="Brake"));
+  parameter LandingGear.Units.Emissivity eps = 0.6 "disc emissivity (radiation)" annotation (Dialog(group="Brake"));
   parameter LandingGear.Units.Temperature T_amb = 288.15 "ambient and initial disc temperature" annotation (Dialog(group="Brake"));
 
   LandingGear.Interfaces.BondGraph.BondPort supply "bond from the supply node of the hydraulic system"
@@ -73,7 +74,7 @@ model BondGraphBrakeChannel "One braked wheel with its anti-skid loop drawn as t
     annotation (Placement(transformation(extent={{-78,72},{-62,88}})));
   LandingGear.BondGraph.GY motor(r=1) "torque motor: force = r*i (GY)"
     annotation (Placement(transformation(extent={{-58,72},{-42,88}})));
-  LandingGear.BondGraph.OneJunction jSpool(n=4, s={1, -1, -1, -1}) "spool velocity (1-junction)"
+  LandingGear.BondGraph.OneJunction jSpool(n=4, s={1, -1, -1, -1}, strongBond=2) "spool velocity (1-junction)"
     annotation (Placement(transformation(extent={{-38,72},{-22,88}})));
   LandingGear.BondGraph.I spoolMass(I=1/wn^2) "spool inertia I1 (normalised stroke)"
     annotation (Placement(transformation(extent={{-38,92},{-22,108}})));
@@ -81,7 +82,7 @@ model BondGraphBrakeChannel "One braked wheel with its anti-skid loop drawn as t
     annotation (Placement(transformation(extent={{-18,92},{-2,108}})));
   LandingGear.BondGraph.C spoolSpring(C=1) "spool centring spring C1 (its displacement is the spool position)"
     annotation (Placement(transformation(extent={{-18,72},{-2,88}})));
-  LandingGear.BondGraph.OneJunction jPA(n=3, s={1, -1, -1}) "flow supply -> control port"
+  LandingGear.BondGraph.OneJunction jPA(n=3, s={1, -1, -1}, strongBond=2) "flow supply -> control port"
     annotation (Placement(transformation(extent={{-78,32},{-62,48}})));
   LandingGear.BrakeHydraulics.BondGraphOrifice landPA(qNom=qNom, dpNom=dpNom) "valve land P-A (MR)"
     annotation (Placement(transformation(extent={{-78,52},{-62,68}})));
@@ -89,11 +90,11 @@ model BondGraphBrakeChannel "One braked wheel with its anti-skid loop drawn as t
     annotation (Placement(transformation(extent={{-58,32},{-42,48}})));
   LandingGear.BondGraph.C lineVolume(C=VLine/beta, q_start=VLine/beta*pReturn) "actuator line compressibility C6"
     annotation (Placement(transformation(extent={{-58,52},{-42,68}})));
-  LandingGear.BondGraph.OneJunction jAT(n=3, s={1, -1, -1}) "flow control port -> return"
+  LandingGear.BondGraph.OneJunction jAT(n=3, s={1, -1, -1}, strongBond=2) "flow control port -> return"
     annotation (Placement(transformation(extent={{-58,2},{-42,18}})));
   LandingGear.BrakeHydraulics.BondGraphOrifice landAT(qNom=qNom, dpNom=dpNom) "valve land A-T (MR)"
     annotation (Placement(transformation(extent={{-38,2},{-22,18}})));
-  LandingGear.BondGraph.OneJunction jLine(n=3, s={1, -1, -1}) "actuator line flow"
+  LandingGear.BondGraph.OneJunction jLine(n=3, s={1, -1, -1}, strongBond=2) "actuator line flow"
     annotation (Placement(transformation(extent={{-38,32},{-22,48}})));
   LandingGear.BondGraph.R lineLoss(R=RLine) "actuator line loss R8"
     annotation (Placement(transformation(extent={{-38,52},{-22,68}})));
@@ -103,7 +104,7 @@ model BondGraphBrakeChannel "One braked wheel with its anti-skid loop drawn as t
     annotation (Placement(transformation(extent={{-18,52},{-2,68}})));
   LandingGear.BondGraph.TF area(m=1/APiston) "piston area: force = p*A, flow = A*v"
     annotation (Placement(transformation(extent={{2,32},{18,48}})));
-  LandingGear.BondGraph.OneJunction jPiston(n=5, s={1, -1, -1, -1, -1}) "piston velocity (1-junction)"
+  LandingGear.BondGraph.OneJunction jPiston(n=6, s={1, -1, -1, -1, -1, -1}, strongBond=2) "piston velocity (1-junction)"
     annotation (Placement(transformation(extent={{22,32},{38,48}})));
   LandingGear.BondGraph.I pistonMass(I=mPiston) "piston inertia I2"
     annotation (Placement(transformation(extent={{22,52},{38,68}})));
@@ -111,9 +112,19 @@ model BondGraphBrakeChannel "One braked wheel with its anti-skid loop drawn as t
     annotation (Placement(transformation(extent={{42,52},{58,68}})));
   LandingGear.BondGraph.C returnSpring(C=1/kSpring) "return spring C1 (its displacement is the piston stroke)"
     annotation (Placement(transformation(extent={{42,32},{58,48}})));
-  LandingGear.BondGraph.MSe pistonLoad "spring preload, back pressure and disc contact after the 1 mm gap"
+  LandingGear.BondGraph.MSe pistonLoad "spring preload, back pressure and retracted end stop"
     annotation (Placement(transformation(extent={{42,12},{58,28}})));
-  LandingGear.BondGraph.OneJunction jDisc(n=4, s={1, -1, -1, -1}) "disc (rotor) speed"
+  LandingGear.BondGraph.ZeroJunction bodyNode(n=3) "force along the actuator body (0-junction between piston and contact patch)"
+    annotation (Placement(transformation(extent={{62,12},{78,28}})));
+  LandingGear.BondGraph.OneJunction jBody(n=3, s={1, -1, -1}, strongBond=1) "compression rate of the actuator body"
+    annotation (Placement(transformation(extent={{62,32},{78,48}})));
+  LandingGear.BondGraph.C bodyStiffness(C=1/kContact) "actuator body and disc-stack stiffness C5"
+    annotation (Placement(transformation(extent={{82,32},{98,48}})));
+  LandingGear.BondGraph.R bodyDamping(R=dBody) "actuator body damping R5"
+    annotation (Placement(transformation(extent={{82,52},{98,68}})));
+  LandingGear.BondGraph.MSf contactPatch "MSf1: contact-patch speed, zero once the 1 mm gap has closed"
+    annotation (Placement(transformation(extent={{82,12},{98,28}})));
+  LandingGear.BondGraph.OneJunction jDisc(n=4, s={1, -1, -1, -1}, strongBond=2) "disc (rotor) speed"
     annotation (Placement(transformation(extent={{22,-28},{38,-12}})));
   LandingGear.BondGraph.I discInertia(I=JDisc) "rotor disc inertia I"
     annotation (Placement(transformation(extent={{22,-8},{38,8}})));
@@ -123,25 +134,29 @@ model BondGraphBrakeChannel "One braked wheel with its anti-skid loop drawn as t
     annotation (Placement(transformation(extent={{42,-8},{58,8}})));
   LandingGear.BondGraph.MSf heat "brake power into the disc body"
     annotation (Placement(transformation(extent={{62,-28},{78,-12}})));
-  LandingGear.BondGraph.ZeroJunction nodeTh(n=3) "disc temperature (0-junction, pseudo bond)"
+  LandingGear.BondGraph.ZeroJunction nodeTh(n=4) "disc temperature (0-junction, pseudo bond)"
     annotation (Placement(transformation(extent={{62,-48},{78,-32}})));
   LandingGear.BondGraph.C discHeat(C=mSink*cv, q_start=mSink*cv*T_amb) "disc body heat capacity C"
     annotation (Placement(transformation(extent={{82,-48},{98,-32}})));
-  LandingGear.BondGraph.OneJunction jConv(n=3, s={1, -1, -1}) "convection heat flow"
+  LandingGear.BondGraph.OneJunction jConv(n=3, s={1, -1, -1}, strongBond=2) "convection heat flow"
     annotation (Placement(transformation(extent={{62,-68},{78,-52}})));
   LandingGear.BondGraph.R convection(R=1/(H*ADisc)) "convection with air R"
     annotation (Placement(transformation(extent={{82,-68},{98,-52}})));
   LandingGear.BondGraph.Se ambient(e0=T_amb) "ambient air temperature"
     annotation (Placement(transformation(extent={{62,-88},{78,-72}})));
+  LandingGear.BondGraph.OneJunction jRad(n=3, s={1, -1, -1}, strongBond=2) "radiated heat flow"
+    annotation (Placement(transformation(extent={{82,-88},{98,-72}})));
+  LandingGear.BondGraph.MR radiation "radiation to the surroundings (nonlinear R)"
+    annotation (Placement(transformation(extent={{82,-28},{98,-12}})));
   LandingGear.BondGraph.ZeroJunction link(n=3) "disc-tyre link torque"
     annotation (Placement(transformation(extent={{2,-28},{18,-12}})));
-  LandingGear.BondGraph.OneJunction jLink(n=3, s={1, -1, -1}) "disc-tyre relative speed"
+  LandingGear.BondGraph.OneJunction jLink(n=3, s={1, -1, -1}, strongBond=1) "disc-tyre relative speed"
     annotation (Placement(transformation(extent={{2,-8},{18,8}})));
   LandingGear.BondGraph.C linkStiffness(C=1/kLink) "disc-tyre link stiffness C k_rel"
     annotation (Placement(transformation(extent={{-18,-8},{-2,8}})));
   LandingGear.BondGraph.R linkDamping(R=dLink) "disc-tyre link damping"
     annotation (Placement(transformation(extent={{-18,12},{-2,28}})));
-  LandingGear.BondGraph.OneJunction jTyre(n=4, s={1, -1, -1, -1}) "tyre speed"
+  LandingGear.BondGraph.OneJunction jTyre(n=4, s={1, -1, -1, -1}, strongBond=2) "tyre speed"
     annotation (Placement(transformation(extent={{-18,-28},{-2,-12}})));
   LandingGear.BondGraph.I tyreInertia(I=J - JDisc) "wheel and tyre inertia I3"
     annotation (Placement(transformation(extent={{-18,-48},{-2,-32}})));
@@ -156,19 +171,31 @@ model BondGraphBrakeChannel "One braked wheel with its anti-skid loop drawn as t
   LandingGear.Units.Position spool "spool position, limited to -1..1";
   LandingGear.Units.Position stroke "piston stroke (return-spring displacement)";
   LandingGear.Units.Force fClamp "clamping force on the disc stack";
+  LandingGear.Units.Position xPatch(start=0, fixed=true) "contact-patch position (pressure-plate end of the actuator body)";
+  LandingGear.Units.Velocity vPatch "contact-patch speed imposed by MSf1";
+  Boolean inContact "contact patch on the disc stack (1 mm gap closed)";
   LandingGear.Units.FrictionCoefficient mu "disc friction coefficient at the disc temperature";
   LandingGear.Units.Torque brakeTorqueMax "sliding brake torque mu*nFaces*fClamp*rMean";
   LandingGear.Units.AngularVelocity wDisc "rotor disc speed";
   LandingGear.Units.AngularVelocity wTyre "tyre speed";
 initial equation
   assert(JDisc > 0 and JDisc < J, getInstanceName() + ": JDisc must be in (0, J), got " + String(JDisc));
+  assert(dBody > 0, getInstanceName() + ": dBody must be > 0, got " + String(dBody));
+  assert(kContact > 0, getInstanceName() + ": kContact must be > 0, got " + String(kContact));
 equation
   spool = noEvent(min(max(spoolSpring.q, -1), 1));
   landPA.opening = noEvent(max(spool, 0)) + xLeak;
   landAT.opening = noEvent(max(-spool, 0)) + xLeak;
   stroke = returnSpring.q;
-  fClamp = noEvent(max(0, kContact*max(stroke - gap, 0)*(1 + alphaContact*jPiston.f)));
-  pistonLoad.u = F0 + pReturn*APiston + fClamp + kContact*noEvent(min(stroke, 0));
+  // MSf1: the contact patch is free (massless: the body force relaxes to zero) until it reaches the
+  // disc stack 1 mm away; then it stops. It leaves the discs when the body would have to pull.
+  der(xPatch) = vPatch;
+  inContact = xPatch >= gap and bodyStiffness.q*kContact + dBody*jPiston.f >= 0;
+  vPatch = if inContact then 0 else jPiston.f + kContact/dBody*bodyStiffness.q;
+  contactPatch.u = -vPatch;
+  fClamp = if inContact then noEvent(max(0, bodyNode.e)) else 0;
+  pistonLoad.u = F0 + pReturn*APiston + kContact*noEvent(min(stroke, 0));
+  radiation.u = 1/noEvent(max(eps*5.670374419e-8*ADisc*(discHeat.e + T_amb)*(discHeat.e^2 + T_amb^2), 1e-12));
   mu = noEvent(max(0.05, muDisc*(1 + fade*(discHeat.e - T_amb))));
   brakeTorqueMax = mu*nFaces*fClamp*rMean;
   wDisc = jDisc.f;
@@ -204,6 +231,11 @@ equation
   connect(jPiston.ports[3], pistonDamping.port) annotation (Line(points={{30,40},{30,60},{50,60}}, color={255,170,0}));
   connect(jPiston.ports[4], returnSpring.port) annotation (Line(points={{30,40},{30,40},{50,40}}, color={255,170,0}));
   connect(jPiston.ports[5], pistonLoad.port) annotation (Line(points={{30,40},{30,20},{50,20}}, color={255,170,0}));
+  connect(jPiston.ports[6], bodyNode.ports[1]) annotation (Line(points={{30,40},{30,30},{70,30},{70,20}}, color={255,170,0}));
+  connect(bodyNode.ports[2], jBody.ports[1]) annotation (Line(points={{70,20},{70,40}}, color={255,170,0}));
+  connect(jBody.ports[2], bodyStiffness.port) annotation (Line(points={{70,40},{90,40}}, color={255,170,0}));
+  connect(jBody.ports[3], bodyDamping.port) annotation (Line(points={{70,40},{70,60},{90,60}}, color={255,170,0}));
+  connect(bodyNode.ports[3], contactPatch.port) annotation (Line(points={{70,20},{90,20}}, color={255,170,0}));
   connect(link.ports[2], jDisc.ports[1]) annotation (Line(points={{10,-20},{10,-20},{30,-20}}, color={255,170,0}));
   connect(jDisc.ports[2], discInertia.port) annotation (Line(points={{30,-20},{30,0},{30,0}}, color={255,170,0}));
   connect(jDisc.ports[3], brake.port) annotation (Line(points={{30,-20},{30,-20},{50,-20}}, color={255,170,0}));
@@ -213,6 +245,9 @@ equation
   connect(nodeTh.ports[3], jConv.ports[1]) annotation (Line(points={{70,-40},{70,-60},{70,-60}}, color={255,170,0}));
   connect(jConv.ports[2], convection.port) annotation (Line(points={{70,-60},{70,-60},{90,-60}}, color={255,170,0}));
   connect(jConv.ports[3], ambient.port) annotation (Line(points={{70,-60},{70,-80},{70,-80}}, color={255,170,0}));
+  connect(nodeTh.ports[4], jRad.ports[1]) annotation (Line(points={{70,-40},{80,-40},{80,-80},{90,-80}}, color={255,170,0}));
+  connect(jRad.ports[2], radiation.port) annotation (Line(points={{90,-80},{100,-80},{100,-20},{90,-20}}, color={255,170,0}));
+  connect(jRad.ports[3], ambient.port) annotation (Line(points={{90,-80},{90,-90},{70,-90},{70,-80}}, color={255,170,0}));
   connect(jTyre.ports[4], link.ports[1]) annotation (Line(points={{-10,-20},{-10,-20},{10,-20}}, color={255,170,0}));
   connect(link.ports[3], jLink.ports[1]) annotation (Line(points={{10,-20},{10,0},{10,0}}, color={255,170,0}));
   connect(jLink.ports[2], linkStiffness.port) annotation (Line(points={{10,0},{10,0},{-10,0}}, color={255,170,0}));
@@ -245,14 +280,31 @@ C1, follows the command with the second-order dynamics of seed 002 eq. 19).</li>
 modulated by the spool position) &rarr; 0-junction of the control port with the line
 capacitance C6 &rarr; land A-T (MR) &rarr; return bond; control port &rarr; line loss R8 &rarr;
 0-junction of the piston chamber with C7 &rarr; TF (piston area).</li>
-<li><b>Actuator</b>: piston 1-junction with inertia I2, damping R4, return spring C1 and an MSe
-that carries the spring preload, the back pressure and the disc contact after the 1 mm gap
-(seed 001 uses an MSf that stops the contact patch; a stiff Hunt-Crossley contact is used here so
-that the model stays index 1). The body stiffness C5/R5 of the actuator is not drawn.</li>
+<li><b>Actuator</b> (seed 001 Fig. 6): piston 1-junction with inertia I2, damping R4, return
+spring C1 and an MSe for the spring preload, the back pressure and the retracted end stop. The
+actuator has two points, the hydraulic side (the piston) and the contact patch: between them a
+0-junction (the body force) and a 1-junction with the body stiffness C5 (C = 1/kContact, the
+actuator body and disc stack) and damping R5 (dBody); the patch speed is imposed by the modulated
+flow source <b>MSf1</b>:
+<pre>  der(xPatch) = vPatch
+  inContact   = xPatch &gt;= gap and kContact*q5 + dBody*vPiston &gt;= 0
+  vPatch      = if inContact then 0 else vPiston + kContact/dBody*q5
+  fClamp      = if inContact then max(0, e_body) else 0</pre>
+While the 1 mm gap is open the patch moves with the piston (a free, massless patch: the body
+force <code>kContact*q5 + dBody*der(q5)</code> is zero, any compression q5 relaxes with
+dBody/kContact); once the patch reaches the discs it stops (vPatch = 0) and the body is compressed
+by the piston, so the clamp force is the effort of the body 0-junction. The patch leaves the
+discs when the body would have to pull (kContact*q5 + dBody*vPiston &lt; 0); at that instant the
+free patch speed is zero, so vPatch is continuous on release and no chattering can occur. The
+stroke needed for a clamp force F is gap + F/kContact, as in the Hunt-Crossley contact of
+<a href="modelica://LandingGear.BrakeHydraulics.BrakeActuator">BrakeActuator</a>, whose
+nonlinear contact damping is replaced by the linear R5.</li>
 <li><b>Disc and thermal</b>: the brake is an MR on the disc 1-junction (disc inertia I, bearing
 Stribeck MR) whose resistance is mu(T)*nFaces*fClamp*rMean/sqrt(w^2 + w_eps^2); its dissipated power
-enters the thermal 0-junction (MSf) with the disc heat capacity C and the convection R to the
-ambient Se (pseudo bonds T, Q). Radiation is not drawn (below 60 W at 334 K).</li>
+enters the thermal 0-junction (MSf) with the disc heat capacity C, the convection R to the
+ambient Se and, on a second 1-junction to the same Se, the radiation as a nonlinear MR
+(seed 000 eq. 5.17b: Q = eps*sigma*A*(T^4 - T_amb^4), so the resistance is
+1/(eps*sigma*A*(T + T_amb)*(T^2 + T_amb^2)), finite at T = T_amb); pseudo bonds T, Q.</li>
 <li><b>Tyre</b>: disc and tyre are linked by the stiffness C k_rel (with a damping R); the tyre
 1-junction has the inertia I3 and the rolling-resistance R5; a TF of modulus 1/R leads to the
 ground 0-junction whose third bond is the tyre-runway friction (friction coeff table) and whose
@@ -261,6 +313,11 @@ first bond comes from the aircraft 1-junction.</li>
 <p>Same physics and parameters as
 <a href=\"modelica://LandingGear.BrakeHydraulics.AntiSkidBrakeChannel\">AntiSkidBrakeChannel</a> except the
 split of the wheel inertia into disc and tyre with an elastic link, the bearing friction, the line
-drawn as R-C instead of R/2-C-R/2, the constant chamber volume and the missing radiation.</p>
+drawn as R-C instead of R/2-C-R/2, the constant chamber volume and the linear body damping R5
+instead of the Hunt-Crossley contact damping.</p>
+<p>Every 1-junction names its strong bond (<code>strongBond</code>, the causal stroke of the
+20-sim drawing: the I, or the R fed by efforts), so that the effort balance is written explicitly
+for the effort the junction determines (see
+<a href="modelica://LandingGear.BondGraph.OneJunction">OneJunction</a>).</p>
 </html>"));
 end BondGraphBrakeChannel;

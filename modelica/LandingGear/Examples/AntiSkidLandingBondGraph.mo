@@ -27,7 +27,7 @@ model AntiSkidLandingBondGraph "Seed 001 §4: the anti-skid landing drawn as a b
 
   LandingGear.BondGraph.Se supply1(e0=if failedSystem == 1 then data.pReturn else supplyPressure) "Se - supply, hydraulic system 1"
     annotation (Placement(transformation(extent={{-98,62},{-82,78}})));
-  LandingGear.BondGraph.OneJunction jSupply1(n=3, s={1, -1, -1}) "supply line flow, system 1"
+  LandingGear.BondGraph.OneJunction jSupply1(n=3, s={1, -1, -1}, strongBond=2) "supply line flow, system 1"
     annotation (Placement(transformation(extent={{-78,62},{-62,78}})));
   LandingGear.BondGraph.R supplyLoss1(R=data.RSupply) "supply line loss R2, system 1"
     annotation (Placement(transformation(extent={{-78,82},{-62,98}})));
@@ -39,7 +39,7 @@ model AntiSkidLandingBondGraph "Seed 001 §4: the anti-skid landing drawn as a b
     annotation (Placement(transformation(extent={{-58,22},{-42,38}})));
   LandingGear.BondGraph.C returnVolume1(C=data.VSupply/data.beta, q_start=data.VSupply/data.beta*data.pReturn) "return line compressibility, system 1"
     annotation (Placement(transformation(extent={{-58,2},{-42,18}})));
-  LandingGear.BondGraph.OneJunction jReturn1(n=3, s={1, -1, -1}) "return line flow, system 1"
+  LandingGear.BondGraph.OneJunction jReturn1(n=3, s={1, -1, -1}, strongBond=2) "return line flow, system 1"
     annotation (Placement(transformation(extent={{-78,22},{-62,38}})));
   LandingGear.BondGraph.R returnLoss1(R=data.RSupply) "return line loss R3, system 1"
     annotation (Placement(transformation(extent={{-78,2},{-62,18}})));
@@ -47,7 +47,7 @@ model AntiSkidLandingBondGraph "Seed 001 §4: the anti-skid landing drawn as a b
     annotation (Placement(transformation(extent={{-98,22},{-82,38}})));
   LandingGear.BondGraph.Se supply2(e0=if failedSystem == 2 then data.pReturn else supplyPressure) "Se - supply, hydraulic system 2"
     annotation (Placement(transformation(extent={{-98,-38},{-82,-22}})));
-  LandingGear.BondGraph.OneJunction jSupply2(n=3, s={1, -1, -1}) "supply line flow, system 2"
+  LandingGear.BondGraph.OneJunction jSupply2(n=3, s={1, -1, -1}, strongBond=2) "supply line flow, system 2"
     annotation (Placement(transformation(extent={{-78,-38},{-62,-22}})));
   LandingGear.BondGraph.R supplyLoss2(R=data.RSupply) "supply line loss R2, system 2"
     annotation (Placement(transformation(extent={{-78,-18},{-62,-2}})));
@@ -59,21 +59,21 @@ model AntiSkidLandingBondGraph "Seed 001 §4: the anti-skid landing drawn as a b
     annotation (Placement(transformation(extent={{-58,-78},{-42,-62}})));
   LandingGear.BondGraph.C returnVolume2(C=data.VSupply/data.beta, q_start=data.VSupply/data.beta*data.pReturn) "return line compressibility, system 2"
     annotation (Placement(transformation(extent={{-58,-98},{-42,-82}})));
-  LandingGear.BondGraph.OneJunction jReturn2(n=3, s={1, -1, -1}) "return line flow, system 2"
+  LandingGear.BondGraph.OneJunction jReturn2(n=3, s={1, -1, -1}, strongBond=2) "return line flow, system 2"
     annotation (Placement(transformation(extent={{-78,-78},{-62,-62}})));
   LandingGear.BondGraph.R returnLoss2(R=data.RSupply) "return line loss R3, system 2"
     annotation (Placement(transformation(extent={{-78,-98},{-62,-82}})));
   LandingGear.BondGraph.Se return2(e0=data.pReturn) "Se - return, system 2"
     annotation (Placement(transformation(extent={{-98,-78},{-82,-62}})));
-  LandingGear.BrakeHydraulics.BondGraphBrakeChannel innerLeft(law=law, runway=runway, R=data.R, J=data.J, muRoll=data.muRoll, slipSetpoint=slipSetpoint, kp=data.kp, withI=data.withI, Ti=data.Ti, Td=data.Td, wn=data.wn, zeta=data.zeta, qNom=data.qNom, dpNom=data.dpNom, RLine=data.RLine, VLine=data.VLine, beta=data.beta, pReturn=data.pReturn, APiston=data.APiston, V0=data.V0, mPiston=data.mPiston, dPiston=data.dPiston, kSpring=data.kSpring, F0=data.F0, gap=data.gap, kContact=data.kContact, nFaces=data.nFaces, rMean=data.rMean, muDisc=data.muDisc, fade=data.fade, mSink=data.mSink, cv=data.cv, H=data.H, ADisc=data.ADisc, T_amb=data.T_amb) "left inner wheel (system 1)"
+  LandingGear.BrakeHydraulics.BondGraphBrakeChannel innerLeft(law=law, runway=runway, R=data.R, J=data.J, muRoll=data.muRoll, slipSetpoint=slipSetpoint, kp=data.kp, withI=data.withI, Ti=data.Ti, Td=data.Td, wn=data.wn, zeta=data.zeta, qNom=data.qNom, dpNom=data.dpNom, RLine=data.RLine, VLine=data.VLine, beta=data.beta, pReturn=data.pReturn, APiston=data.APiston, V0=data.V0, mPiston=data.mPiston, dPiston=data.dPiston, kSpring=data.kSpring, F0=data.F0, gap=data.gap, kContact=data.kContact, nFaces=data.nFaces, rMean=data.rMean, muDisc=data.muDisc, fade=data.fade, mSink=data.mSink, cv=data.cv, H=data.H, ADisc=data.ADisc, eps=data.eps, T_amb=data.T_amb) "left inner wheel (system 1)"
     annotation (Placement(transformation(extent={{-18,62},{-2,78}})));
-  LandingGear.BrakeHydraulics.BondGraphBrakeChannel innerRight(law=law, runway=runway, R=data.R, J=data.J, muRoll=data.muRoll, slipSetpoint=slipSetpoint, kp=data.kp, withI=data.withI, Ti=data.Ti, Td=data.Td, wn=data.wn, zeta=data.zeta, qNom=data.qNom, dpNom=data.dpNom, RLine=data.RLine, VLine=data.VLine, beta=data.beta, pReturn=data.pReturn, APiston=data.APiston, V0=data.V0, mPiston=data.mPiston, dPiston=data.dPiston, kSpring=data.kSpring, F0=data.F0, gap=data.gap, kContact=data.kContact, nFaces=data.nFaces, rMean=data.rMean, muDisc=data.muDisc, fade=data.fade, mSink=data.mSink, cv=data.cv, H=data.H, ADisc=data.ADisc, T_amb=data.T_amb) "right inner wheel (system 1)"
+  LandingGear.BrakeHydraulics.BondGraphBrakeChannel innerRight(law=law, runway=runway, R=data.R, J=data.J, muRoll=data.muRoll, slipSetpoint=slipSetpoint, kp=data.kp, withI=data.withI, Ti=data.Ti, Td=data.Td, wn=data.wn, zeta=data.zeta, qNom=data.qNom, dpNom=data.dpNom, RLine=data.RLine, VLine=data.VLine, beta=data.beta, pReturn=data.pReturn, APiston=data.APiston, V0=data.V0, mPiston=data.mPiston, dPiston=data.dPiston, kSpring=data.kSpring, F0=data.F0, gap=data.gap, kContact=data.kContact, nFaces=data.nFaces, rMean=data.rMean, muDisc=data.muDisc, fade=data.fade, mSink=data.mSink, cv=data.cv, H=data.H, ADisc=data.ADisc, eps=data.eps, T_amb=data.T_amb) "right inner wheel (system 1)"
     annotation (Placement(transformation(extent={{-18,22},{-2,38}})));
-  LandingGear.BrakeHydraulics.BondGraphBrakeChannel outerLeft(law=law, runway=runway, R=data.R, J=data.J, muRoll=data.muRoll, slipSetpoint=slipSetpoint, kp=data.kp, withI=data.withI, Ti=data.Ti, Td=data.Td, wn=data.wn, zeta=data.zeta, qNom=data.qNom, dpNom=data.dpNom, RLine=data.RLine, VLine=data.VLine, beta=data.beta, pReturn=data.pReturn, APiston=data.APiston, V0=data.V0, mPiston=data.mPiston, dPiston=data.dPiston, kSpring=data.kSpring, F0=data.F0, gap=data.gap, kContact=data.kContact, nFaces=data.nFaces, rMean=data.rMean, muDisc=data.muDisc, fade=data.fade, mSink=data.mSink, cv=data.cv, H=data.H, ADisc=data.ADisc, T_amb=data.T_amb) "left outer wheel (system 2)"
+  LandingGear.BrakeHydraulics.BondGraphBrakeChannel outerLeft(law=law, runway=runway, R=data.R, J=data.J, muRoll=data.muRoll, slipSetpoint=slipSetpoint, kp=data.kp, withI=data.withI, Ti=data.Ti, Td=data.Td, wn=data.wn, zeta=data.zeta, qNom=data.qNom, dpNom=data.dpNom, RLine=data.RLine, VLine=data.VLine, beta=data.beta, pReturn=data.pReturn, APiston=data.APiston, V0=data.V0, mPiston=data.mPiston, dPiston=data.dPiston, kSpring=data.kSpring, F0=data.F0, gap=data.gap, kContact=data.kContact, nFaces=data.nFaces, rMean=data.rMean, muDisc=data.muDisc, fade=data.fade, mSink=data.mSink, cv=data.cv, H=data.H, ADisc=data.ADisc, eps=data.eps, T_amb=data.T_amb) "left outer wheel (system 2)"
     annotation (Placement(transformation(extent={{-18,-38},{-2,-22}})));
-  LandingGear.BrakeHydraulics.BondGraphBrakeChannel outerRight(law=law, runway=runway, R=data.R, J=data.J, muRoll=data.muRoll, slipSetpoint=slipSetpoint, kp=data.kp, withI=data.withI, Ti=data.Ti, Td=data.Td, wn=data.wn, zeta=data.zeta, qNom=data.qNom, dpNom=data.dpNom, RLine=data.RLine, VLine=data.VLine, beta=data.beta, pReturn=data.pReturn, APiston=data.APiston, V0=data.V0, mPiston=data.mPiston, dPiston=data.dPiston, kSpring=data.kSpring, F0=data.F0, gap=data.gap, kContact=data.kContact, nFaces=data.nFaces, rMean=data.rMean, muDisc=data.muDisc, fade=data.fade, mSink=data.mSink, cv=data.cv, H=data.H, ADisc=data.ADisc, T_amb=data.T_amb) "right outer wheel (system 2)"
+  LandingGear.BrakeHydraulics.BondGraphBrakeChannel outerRight(law=law, runway=runway, R=data.R, J=data.J, muRoll=data.muRoll, slipSetpoint=slipSetpoint, kp=data.kp, withI=data.withI, Ti=data.Ti, Td=data.Td, wn=data.wn, zeta=data.zeta, qNom=data.qNom, dpNom=data.dpNom, RLine=data.RLine, VLine=data.VLine, beta=data.beta, pReturn=data.pReturn, APiston=data.APiston, V0=data.V0, mPiston=data.mPiston, dPiston=data.dPiston, kSpring=data.kSpring, F0=data.F0, gap=data.gap, kContact=data.kContact, nFaces=data.nFaces, rMean=data.rMean, muDisc=data.muDisc, fade=data.fade, mSink=data.mSink, cv=data.cv, H=data.H, ADisc=data.ADisc, eps=data.eps, T_amb=data.T_amb) "right outer wheel (system 2)"
     annotation (Placement(transformation(extent={{-18,-78},{-2,-62}})));
-  LandingGear.BondGraph.OneJunction jAircraft(n=7, s=fill(-1, 7)) "aircraft speed (1-junction)"
+  LandingGear.BondGraph.OneJunction jAircraft(n=7, s=fill(-1, 7), strongBond=1) "aircraft speed (1-junction)"
     annotation (Placement(transformation(extent={{42,-8},{58,8}})));
   LandingGear.BondGraph.I aircraftInertia(I=aircraftMass, p_start=aircraftMass*touchdownSpeed) "aircraft inertia I5"
     annotation (Placement(transformation(extent={{62,12},{78,28}})));
@@ -180,7 +180,8 @@ capacitance C, shared by the two brake channels of the system; the return side m
 R3 and Se - return. Each wheel is a
 <a href=\"modelica://LandingGear.BrakeHydraulics.BondGraphBrakeChannel\">BondGraphBrakeChannel</a>
 (PID &rarr; GY &rarr; spool I1/R1/C1; valve lands MR; actuator line R8 with C6, C7; piston TF, I2, R4,
-C1, contact after the 1 mm gap; disc MR brake, disc inertia I, Stribeck MR, thermal C and R; link
+C1; actuator body C5/R5 and the contact patch MSf1 that stops once the 1 mm gap has closed; disc MR
+brake, disc inertia I, Stribeck MR, thermal C, convection R and radiation MR; link
 C k_rel; tyre I3, R5, TF 1/R; tyre-runway friction). The aircraft is the 1-junction of the
 aircraft speed with the inertia I5, the drag R7 (eq. 4) and the constant friction (eq. 5); its four
 remaining bonds go to the ground 0-junctions of the wheels. Normal force per wheel (eq. 3) and
@@ -190,7 +191,9 @@ and outputs as AntiSkidLanding. Seed 001 proposed the bond graph but never ran i
 studies will involve simulating Bond Graph model and comparing it to Amesim results\"); the
 validation compares the two drawings (case <code>antiskid-bondgraph-vs-components</code>).
 Differences in the physics: the wheel inertia is split into a rotor disc (0.4 kg.m2) and the tyre
-joined by a torsional stiffness, bearing friction is added, radiation is not drawn, the chamber
-volume is constant.</p>
+joined by a torsional stiffness, bearing friction is added, the chamber volume is constant and the
+contact damping is the linear body damping R5. Result (rumoca, dry case): 7.406 s, 282.0 m,
+1.242e7 Pa, 333.9 K, mean slip 0.1275, within 0.03 % of AntiSkidLanding; the FMU (Co-Simulation)
+reproduces the rumoca run within 1e-5 (<code>tests/test_bondgraph.py</code>).</p>
 </html>"));
 end AntiSkidLandingBondGraph;
