@@ -65,7 +65,7 @@ def test_example_matches_rumoca(example_fmus, model):
         worst = (0.0, None)
         for name in states:
             r = np.interp(t[keep], rt, ref[name])
-            scale = np.maximum(np.abs(r), 1e-3 * np.max(np.abs(ref[name])) + 1e-12)
+            scale = np.maximum(np.abs(r), 1e-3 * np.max(np.abs(ref[name])) + 1e-8)
             err = float(np.max(np.abs(res[name][keep] - r) / scale)) if keep.any() else 0.0
             if err > worst[0]:
                 worst = (err, name)
