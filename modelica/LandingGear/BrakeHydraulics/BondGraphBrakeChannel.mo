@@ -297,7 +297,7 @@ by the piston, so the clamp force is the effort of the body 0-junction. The patc
 discs when the body would have to pull (kContact*q5 + dBody*vPiston &lt; 0); at that instant the
 free patch speed is zero, so vPatch is continuous on release and no chattering can occur. The
 stroke needed for a clamp force F is gap + F/kContact, as in the Hunt-Crossley contact of
-<a href="modelica://LandingGear.BrakeHydraulics.BrakeActuator">BrakeActuator</a>, whose
+<a href=\"modelica://LandingGear.BrakeHydraulics.BrakeActuator\">BrakeActuator</a>, whose
 nonlinear contact damping is replaced by the linear R5.</li>
 <li><b>Disc and thermal</b>: the brake is an MR on the disc 1-junction (disc inertia I, bearing
 Stribeck MR) whose resistance is mu(T)*nFaces*fClamp*rMean/sqrt(w^2 + w_eps^2); its dissipated power
@@ -318,6 +318,6 @@ instead of the Hunt-Crossley contact damping.</p>
 <p>Every 1-junction names its strong bond (<code>strongBond</code>, the causal stroke of the
 20-sim drawing: the I, or the R fed by efforts), so that the effort balance is written explicitly
 for the effort the junction determines (see
-<a href="modelica://LandingGear.BondGraph.OneJunction">OneJunction</a>).</p>
+<a href=\"modelica://LandingGear.BondGraph.OneJunction\">OneJunction</a>).</p>
 </html>"));
 end BondGraphBrakeChannel;

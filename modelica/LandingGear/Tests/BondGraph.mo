@@ -207,5 +207,45 @@ package BondGraph "Verification models of LandingGear.BondGraph against closed f
       Documentation(info="<html><p>Static two-ports and junctions: Se 6 - TF(m = 2) - R 3 gives e2 = 3, f2 = 1, f1 = 0.5; Se 6 - GY(r = 2) - R 3 gives f2 = 3, e2 = 9, f1 = 4.5; Sf 3 into a 0-junction with R 1 and R 2 gives e = 2, flows 2 and 1. The modulated MSe, MTF, MGY, MR and MSf with the same constants give the same numbers. Two effort sources 2 and 1 with bonds into a 1-junction (s = {1, 1, -1}) drive R 3: e_R = 3, f = 1.</p></html>"));
   end TwoPortsAndJunctions;
 
+  model StrongBond "1-junction written for its strong bond: three RC charges (R = 1e11 Pa.s/m3, C = V/beta) from a 200 bar supply with the loss R at bond 1, 2 and 3, and a fourth line already at 200 bar"
+    extends LandingGear.Icons.TestCase;
+    LandingGear.BondGraph.Se supplyA(e0=2e7) annotation (Placement(transformation(extent={{-70,50},{-50,70}})));
+    LandingGear.BondGraph.OneJunction jA(n=3, s={1, -1, -1}, strongBond=2) annotation (Placement(transformation(extent={{-30,50},{-10,70}})));
+    LandingGear.BondGraph.R lossA(R=1e11) annotation (Placement(transformation(extent={{-30,68},{-10,78}})));
+    LandingGear.BondGraph.C chamberA(C=1e-3/1.5e9, q_start=1e5*1e-3/1.5e9) annotation (Placement(transformation(extent={{10,50},{30,70}})));
+    LandingGear.BondGraph.Se supplyB(e0=2e7) annotation (Placement(transformation(extent={{-70,10},{-50,30}})));
+    LandingGear.BondGraph.OneJunction jB(n=3, s={-1, 1, -1}, strongBond=1) annotation (Placement(transformation(extent={{-30,10},{-10,30}})));
+    LandingGear.BondGraph.R lossB(R=1e11) annotation (Placement(transformation(extent={{-30,28},{-10,38}})));
+    LandingGear.BondGraph.C chamberB(C=1e-3/1.5e9, q_start=1e5*1e-3/1.5e9) annotation (Placement(transformation(extent={{10,10},{30,30}})));
+    LandingGear.BondGraph.Se supplyC(e0=2e7) annotation (Placement(transformation(extent={{-70,-30},{-50,-10}})));
+    LandingGear.BondGraph.OneJunction jC(n=3, s={1, -1, -1}, strongBond=3) annotation (Placement(transformation(extent={{-30,-30},{-10,-10}})));
+    LandingGear.BondGraph.R lossC(R=1e11) annotation (Placement(transformation(extent={{-30,-12},{-10,-2}})));
+    LandingGear.BondGraph.C chamberC(C=1e-3/1.5e9, q_start=1e5*1e-3/1.5e9) annotation (Placement(transformation(extent={{10,-30},{30,-10}})));
+    LandingGear.BondGraph.Se supplyE(e0=2e7) annotation (Placement(transformation(extent={{-70,-70},{-50,-50}})));
+    LandingGear.BondGraph.OneJunction jE(n=3, s={1, -1, -1}, strongBond=2) annotation (Placement(transformation(extent={{-30,-70},{-10,-50}})));
+    LandingGear.BondGraph.R lossE(R=1e11) annotation (Placement(transformation(extent={{-30,-52},{-10,-42}})));
+    LandingGear.BondGraph.C chamberE(C=1e-3/1.5e9, q_start=2e7*1e-3/1.5e9) annotation (Placement(transformation(extent={{10,-70},{30,-50}})));
+  equation
+    connect(supplyA.port, jA.ports[1]) annotation (Line(points={{-60,60},{-20,60}}));
+    connect(jA.ports[2], lossA.port) annotation (Line(points={{-20,60},{-20,73}}));
+    connect(jA.ports[3], chamberA.port) annotation (Line(points={{-20,60},{20,60}}));
+    connect(supplyB.port, jB.ports[2]) annotation (Line(points={{-60,20},{-20,20}}));
+    connect(jB.ports[1], lossB.port) annotation (Line(points={{-20,20},{-20,33}}));
+    connect(jB.ports[3], chamberB.port) annotation (Line(points={{-20,20},{20,20}}));
+    connect(supplyC.port, jC.ports[1]) annotation (Line(points={{-60,-20},{-20,-20}}));
+    connect(jC.ports[3], lossC.port) annotation (Line(points={{-20,-20},{-20,-7}}));
+    connect(jC.ports[2], chamberC.port) annotation (Line(points={{-20,-20},{20,-20}}));
+    connect(supplyE.port, jE.ports[1]) annotation (Line(points={{-60,-60},{-20,-60}}));
+    connect(jE.ports[2], lossE.port) annotation (Line(points={{-20,-60},{-20,-47}}));
+    connect(jE.ports[3], chamberE.port) annotation (Line(points={{-20,-60},{20,-60}}));
+    annotation (experiment(StopTime=0.3, Interval=0.0005),
+      Documentation(info="<html><p>OneJunction with <code>strongBond</code> = 2, 1 and 3 (the loss R
+at the middle, first and last bond, with the bond orientations s that go with it): each chamber
+charges from 1 bar as p = p_s - (p_s - p0)*exp(-t/(R*C)), R*C = 0.0667 s, whichever bond carries the
+R. The fourth line starts at the supply pressure (200 bar): the pressure drop across its loss is
+zero and the chamber stays at 200 bar. That case made the FMU's Newton iteration fail when the drop
+was an iteration variable (the symmetric form, strongBond = 0).</p></html>"));
+  end StrongBond;
+
   annotation (Documentation(info="<html><p>Verification models of LandingGear.BondGraph against closed forms and against the domain libraries</p></html>"));
 end BondGraph;
