@@ -48,7 +48,37 @@ def test_bad_failed_system_rejected(sim):
         sim(EX, stop_time=0.1, params={"failedSystem": 3})
 
 
-def test_bond_graph_drawing_matches_component_model(sim, dry):
-    bg = sim("LandingGear.Examples.AntiSkidLandingBondGraph", stop_time=20)
+@pytest.fixture(scope="module")
+def bg(sim):
+    return sim("LandingGear.Examples.AntiSkidLandingBondGraph", stop_time=20)
+
+
+def test_bond_graph_drawing_matches_component_model(bg, dry):
     for out in ("stopTime", "stopDistance", "linePressureMax", "discTemperatureMax", "slipMean"):
         assert bg.final(out) == pytest.approx(dry.final(out), rel=0.03), out
+
+
+def test_bond_graph_actuator_gap_msf1_and_body_stiffness(bg):
+    """Seed 001 Fig. 6: the contact patch (MSf1) stops 1 mm out; the clamp force is the C5/R5 body force."""
+    import numpy as np
+
+    gap, k = 1e-3, 5e7
+    x, fc, stroke = bg["innerLeft.xPatch"], bg["innerLeft.fClamp"], bg["innerLeft.stroke"]
+    assert x.max() == pytest.approx(gap, rel=1e-6)  # the patch never passes the disc stack
+    assert np.all(fc[x < 0.999 * gap] == 0.0)  # no clamp force while the gap is open
+    assert bg.at("innerLeft.fClamp", 0.8) == 0.0  # brakes vented before the pilot delay
+    f4 = bg.at("innerLeft.fClamp", 4.0)
+    assert f4 > 5e4
+    # clamped: stroke = gap + body compression, the body force ~ kContact*compression (R5 small when steady)
+    q5 = bg.at("innerLeft.bodyStiffness.q", 4.0)
+    assert bg.at("innerLeft.stroke", 4.0) == pytest.approx(gap + q5, rel=1e-3)
+    assert f4 == pytest.approx(k * q5, rel=0.05)
+    assert stroke.max() < gap + 2.07e7 * 6.9e-3 / k  # never beyond the full-supply compression
+
+
+def test_bond_graph_disc_radiation(bg):
+    """Radiation MR: Q = eps*sigma*A*(T^4 - T_amb^4) with eps 0.6, A 0.3 m2 (seed 000 eq. 5.17b)."""
+    T, Ta = bg.final("innerLeft.discHeat.e"), 288.15
+    q = 0.6 * 5.670374419e-8 * 0.3 * (T**4 - Ta**4)
+    assert bg.final("innerLeft.jRad.f") == pytest.approx(q, rel=1e-4)
+    assert bg.final("innerLeft.jConv.f") == pytest.approx(50 * 0.3 * (T - Ta), rel=1e-4)

@@ -125,6 +125,22 @@ def test_transformer_gyrator_zero_junction_and_modulated_elements(sim):
     assert tr.final("seB.f") == pytest.approx(-1.0)
 
 
+def test_one_junction_strong_bond_forms(sim):
+    """strongBond = 2, 1, 3 write the effort balance for a different bond: same RC charge."""
+    tr = sim(P + "StrongBond")
+    ps, p0, tau = 2e7, 1e5, 1e11 * 1e-3 / 1.5e9
+    for t in (0.02, 0.0667, 0.2):
+        p = ps - (ps - p0) * math.exp(-t / tau)
+        # rumoca's absolute tolerance on the tiny charges q = C*p (1e-8 m3) costs ~0.2 %
+        assert tr.at("chamberA.e", t) == pytest.approx(p, rel=3e-3), t
+        for x in "BC":  # the three forms are the same equation
+            assert tr.at(f"chamber{x}.e", t) == pytest.approx(tr.at("chamberA.e", t), rel=1e-9), (x, t)
+        assert tr.at("chamberE.e", t) == pytest.approx(ps, rel=1e-9)
+    # the strong bond of jB is bond 1 (the loss, s = -1): it carries the junction flow out
+    assert tr.at("lossB.f", 0.05) == pytest.approx(tr.at("jB.f", 0.05), rel=1e-9)
+    assert tr.at("lossB.f", 0.05) == pytest.approx((ps - tr.at("chamberB.e", 0.05)) / 1e11, rel=1e-6)
+
+
 @pytest.mark.parametrize("model, params, needle", [
     ("SeriesRLC", {"capacitor.C": -1.0}, "capacitor: C must be > 0, got -1"),
     ("SeriesRLC", {"inductor.I": 0.0}, "inductor: I must be > 0, got 0"),
@@ -134,3 +150,44 @@ def test_bad_parameters_fail_at_initialisation(sim, model, params, needle):
     with pytest.raises(SimulationFailed) as err:
         sim(P + model, params=params)
     assert needle in str(err.value)
+
+
+# ---- FMU of the bond-graph landing (rumoca target): same outputs as rumoca's own simulation ----
+
+BG = "LandingGear.Examples.AntiSkidLandingBondGraph"
+BG_OUTPUTS = ("stopTime", "stopDistance", "finalSpeed", "linePressureMax", "discTemperatureMax", "slipMean")
+
+
+@pytest.fixture(scope="module")
+def bg_fmus(tmp_path_factory):
+    pytest.importorskip("fmpy")
+    from landinggear.build import build_fmu
+
+    out = tmp_path_factory.mktemp("bondgraph_fmus")
+    return {m: build_fmu(m, out_dir=out, compiler="rumoca") for m in (BG, P + "StrongBond")}
+
+
+@pytest.mark.slow
+def test_bond_graph_landing_fmu_matches_rumoca(sim, bg_fmus):
+    from fmpy import simulate_fmu
+
+    res = simulate_fmu(str(bg_fmus[BG]), fmi_type="CoSimulation", stop_time=20, output_interval=0.05,
+                       relative_tolerance=1e-4, output=list(BG_OUTPUTS))
+    ref = sim(BG, stop_time=20)
+    for out in BG_OUTPUTS:
+        assert float(res[out][-1]) == pytest.approx(ref.final(out), rel=0.01), out
+    # terminated at 15 km/h like the rumoca run
+    assert float(res["time"][-1]) == pytest.approx(ref.final("stopTime"), rel=1e-3)
+
+
+@pytest.mark.slow
+def test_strong_bond_junction_fmu_at_zero_pressure_drop(bg_fmus):
+    """The FMU's Newton iteration failed on a zero drop between 200 bar efforts (strongBond = 0)."""
+    from fmpy import simulate_fmu
+
+    res = simulate_fmu(str(bg_fmus[P + "StrongBond"]), fmi_type="CoSimulation", stop_time=0.2,
+                       output_interval=0.01, output=["chamberA.e", "chamberB.e", "chamberC.e", "chamberE.e"])
+    p = 2e7 - (2e7 - 1e5) * math.exp(-0.2 / (1e11 * 1e-3 / 1.5e9))
+    for x in "ABC":
+        assert float(res[f"chamber{x}.e"][-1]) == pytest.approx(p, rel=3e-3), x
+    assert float(res["chamberE.e"][-1]) == pytest.approx(2e7, rel=1e-9)

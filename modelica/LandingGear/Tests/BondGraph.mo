@@ -238,7 +238,7 @@ package BondGraph "Verification models of LandingGear.BondGraph against closed f
     connect(supplyE.port, jE.ports[1]) annotation (Line(points={{-60,-60},{-20,-60}}));
     connect(jE.ports[2], lossE.port) annotation (Line(points={{-20,-60},{-20,-47}}));
     connect(jE.ports[3], chamberE.port) annotation (Line(points={{-20,-60},{20,-60}}));
-    annotation (experiment(StopTime=0.3, Interval=0.0005),
+    annotation (experiment(StopTime=0.3, Interval=0.0005, Tolerance=1e-8),
       Documentation(info="<html><p>OneJunction with <code>strongBond</code> = 2, 1 and 3 (the loss R
 at the middle, first and last bond, with the bond orientations s that go with it): each chamber
 charges from 1 bar as p = p_s - (p_s - p0)*exp(-t/(R*C)), R*C = 0.0667 s, whichever bond carries the
