@@ -99,6 +99,7 @@ def test_nh90_crash_11(nh90):
     assert tr.final("emergencyValveOpened") == 1.0
     assert tr.final("reliefValveOpened") == 1.0
     assert tr.final("mainTyreBottomed") == 1.0
+    assert tr.final("noseTyreBottomed") == 1.0
     assert tr.final("mainChamberPressureMax") > 230e5
     t85 = tr.final("timeTo8p5")
     assert 0.03 < t85 < 0.1  # published about 0.064 s
@@ -108,6 +109,54 @@ def test_nh90_crash_11(nh90):
     # the crash tube limits the nose strut force while it crushes
     crushing = (tr.time < t85) & (np.gradient(tr["crashTubeCrushTotal"], tr.time) > 0.5)
     assert np.all(np.abs(tr["crashTube.force"][crushing] - 130e3) < 0.05 * 130e3)
+
+
+def _deck_main_unsprung_mass():
+    """Seed 004 deck: kinetic energy of the trailing-arm bodies per unit axle vertical speed (arm rate w about
+    REV TRAILINGARM; TIRE MAIN has no friction, so the axle moves fore-aft too)."""
+    pivot = np.array([7.880, 1.065])
+    axle, arm_cg, lower = np.array([8.470, 0.413]), np.array([8.292, 0.565]), np.array([8.242, 0.665])
+    upper_pivot, upper_cg = np.array([8.813, 2.600]), np.array([8.501, 1.543])
+    lever = (axle - pivot)[0]                       # vertical axle speed per unit w
+    r2 = lambda p: float(np.sum((p - pivot) ** 2))  # |velocity|^2 per unit w^2
+    # strut swing: transverse speed of the lower attachment / strut length
+    u = (upper_pivot - lower) / np.linalg.norm(upper_pivot - lower)
+    r = lower - pivot
+    v_lower = np.array([-r[1], r[0]])
+    v_t = v_lower - np.dot(v_lower, u) * u
+    swing = np.linalg.norm(v_t) / np.linalg.norm(upper_pivot - lower)
+    m_eff = (60.6 * r2(axle) + 43.2 * r2(arm_cg) + 1.0 + 11.4 * r2(lower)
+             + 24.2 * (swing * np.linalg.norm(upper_cg - upper_pivot)) ** 2) / lever**2
+    ratio = lever / np.dot(v_lower, u)
+    return m_eff, ratio
+
+
+def test_nh90_deck_trailing_arm(nh90):
+    """Main unsprung mass and lever ratio of the model agree with the deck joint coordinates."""
+    m_eff, ratio = _deck_main_unsprung_mass()
+    assert ratio == pytest.approx(1.282, rel=1e-3)
+    assert m_eff == pytest.approx(200.7, rel=0.01)
+    tr = nh90["crash6"]
+    assert 2 * tr["mainWheel.kineticEnergy"][0] / 6.0**2 == pytest.approx(m_eff, rel=0.01)  # touchdown at 6 m/s
+    # lever: strut stroke rate = wheel speed relative to the fuselage / ratio (small angles)
+    i = len(tr.time) // 10
+    rel = tr["mainWheel.v"][i] - np.gradient(tr["fuselage.flangeMain.s"], tr.time)[i]
+    assert np.gradient(tr["mainStroke"], tr.time)[i] == pytest.approx(rel / ratio, rel=0.02)  # closing: wheel rises
+
+
+def test_nh90_crash_6(nh90):
+    """Seed 004 4.2, 6 m/s: emergency valve hardly opens, relief valve closed, main tyres do not bottom, nose tyres
+    bottom and the crash tube crushes nearly 10 mm (the nose orifice is calibrated to that number)."""
+    tr = nh90["crash6"]
+    assert tr.final("emergencyValveOpened") == 1.0
+    assert 230e5 < tr.final("mainChamberPressureMax") < 280e5  # below the full first stage of EMERCU
+    assert tr.final("reliefValveOpened") == 0.0
+    assert (tr["noseChamberPressure"] - tr["noseGasPressure"]).max() < 170e5
+    assert tr.final("mainTyreBottomed") == 0.0
+    assert tr.final("noseTyreBottomed") == 1.0
+    assert tr.final("crashTubeCrush") == pytest.approx(0.010, rel=0.1)
+    # the retract-actuator (emergency) travel adds to the main strut stroke: the strut stop is not hit
+    assert tr["mainStroke"].max() < 0.35 + tr.final("emergencyStroke")
 
 
 def test_nh90_crash_6_vs_11(nh90):

@@ -184,3 +184,18 @@ def test_tyre_esdu(sim):
     assert tr.final("tyre.normalForce") == pytest.approx(2.4 * (p + 0.08 * p) * math.sqrt(W * D) * (0.05 - 0.03 * W), rel=1e-3)
     assert tr.at("tyre.normalForce", 0.15) == pytest.approx(c * 20 * (0.005 / W) ** 2, rel=1e-3)
     assert tr.final("tyre.tyrePressure") == pytest.approx(p * (1 + 1.5 * 0.05**2 / (W * D)), rel=1e-6)
+
+
+@pytest.mark.parametrize("extends", [False, True])
+def test_emergency_stroke_extends_stop(sim, extends):
+    """Seed 004 fig. 3.2: the retract-actuator travel (emergency valve) adds to the strut stroke, so the compression
+    stop moves to strokeMax + emergencyStroke; without the option the stop stays at strokeMax."""
+    tr = sim("LandingGear.Tests.ShockAbsorbers.EmergencyValve",
+             params={"strut.strokeMax": 0.1, "strut.emergencyStrokeExtendsStop": extends})
+    em = tr.final("strut.emergencyStroke")
+    assert em > 0.02
+    limit = 0.1 + em if extends else 0.1
+    assert tr.final("strut.strokeLimit") == pytest.approx(limit, abs=1e-9)
+    stroke = tr.final("strut.stroke")  # 4 m/s for 0.04 s = 0.16 m
+    assert stroke == pytest.approx(0.16, abs=1e-3)
+    assert tr.final("strut.stopForce") == pytest.approx(1e8 * max(stroke - limit, 0.0), rel=1e-6, abs=1.0)

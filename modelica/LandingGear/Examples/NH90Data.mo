@@ -2,23 +2,31 @@ within LandingGear.Examples;
 record NH90Data "NH90 tricycle landing gear: DADS deck values (seed 004) and the open strut and tyre data"
   extends LandingGear.Icons.Record;
   // ---- Seed 004 appendix A (2D_TTH_1100 input deck) ----
-  parameter LandingGear.Units.Length yCG = 6.800 "fuselage centre of gravity (DADS y, aft positive)";
-  parameter LandingGear.Units.Length yNoseWheel = 2.637 "nose wheel axle";
-  parameter LandingGear.Units.Length yMainWheel = 8.470 "main wheel axle";
-  parameter LandingGear.Units.Inertia pitchInertia = 50000 "fuselage pitch inertia (INERTIA.XXL)";
-  parameter LandingGear.Units.Mass noseUnsprungMass = 27.0 + 11.4 "nose wheels + sliding member";
-  parameter LandingGear.Units.Mass innerCylinderMass = 1.0 "inner cylinder between crash tube and nose oleo";
-  parameter LandingGear.Units.Mass mainWheelMass = 60.6 "main wheels (both main gears in the 2D model)";
-  parameter LandingGear.Units.Mass trailingArmMass = 43.2 "trailing arms";
-  parameter LandingGear.Units.Mass mainPistonMass = 11.4 "lower main (oleo piston)";
-  parameter LandingGear.Units.Length noseTyreRadius = 0.258 "nose tyre radius (TIRE NOSE)";
-  parameter LandingGear.Units.Length mainTyreRadius = 0.334 "main tyre radius (TIRE MAIN)";
+  parameter LandingGear.Units.Length yCG = 6.800 "FUSELAGE CENTER.OF.GRAVITY (0, 6.800, 2.793) (DADS y, aft positive)";
+  parameter LandingGear.Units.Length yNoseWheel = 2.637 "WHEELNOSE / REV WHEELNOSE (0, 2.637, 0.232): 0.076 m behind the oleo axis y = 2.561 (TTH trail 0.0762, seed 004 2.1)";
+  parameter LandingGear.Units.Length yMainWheel = 8.470 "WHEELMAIN / REV WHEELMAIN (0, 8.470, 0.413)";
+  parameter LandingGear.Units.Inertia pitchInertia = 50000 "FUSELAGE INERTIA.XXL 50000 (x is the lateral axis of the deck, so XX is pitch)";
+  parameter LandingGear.Units.Mass noseUnsprungMass = 27.0 + 11.4 "WHEELNOSE 27.0 (twin wheels) + SLIDING MEMBER 11.4";
+  parameter LandingGear.Units.Mass innerCylinderMass = 1.0 "INNER CYLINDER 1.0 (between TR CRASHTUBE and TR OLEONOSE)";
+  parameter LandingGear.Units.Mass mainWheelMass = 60.6 "WHEELMAIN 60.6 (both main wheels in the 2-D model)";
+  parameter LandingGear.Units.Mass trailingArmMass = 43.2 "TRAILINGARM 43.2, CG (8.292, 0.565), INERTIA 1.0";
+  parameter LandingGear.Units.Mass mainPistonMass = 11.4 "LOWERMAIN 11.4 (main oleo piston)";
+  parameter LandingGear.Units.Length noseTyreRadius = 0.258 "TIRE NOSE RADIUS 0.258 (= IC_Z_WHEELNOSE: touching at t = 0)";
+  parameter LandingGear.Units.Length mainTyreRadius = 0.334 "TIRE MAIN RADIUS 0.334 (= IC Z WHEELMAIN: touching at t = 0)";
   parameter LandingGear.Units.DimensionlessRatio leverRatio = 1.282
     "main wheel travel / main oleo stroke, from the trailing-arm joint coordinates";
-  parameter LandingGear.Units.DimensionlessRatio armMassFactor = 0.49
-    "(lever of the arm CG / lever of the axle)^2 = (0.412/0.590)^2, arm mass seen at the axle";
-  parameter LandingGear.Units.DimensionlessRatio pistonMassFactor = 0.61
-    "(1/leverRatio)^2, piston mass seen at the axle";
+  parameter LandingGear.Units.Mass upperMainMass = 24.2 "upper main (oleo cylinder, pivots on the fuselage at (8.813, 2.600))";
+  // Kinetic energy of the trailing-arm bodies per unit axle vertical speed, T = 1/2 m_eff v_axle^2, with
+  // v_axle = 0.590*w for an arm rate w about the pivot REV TRAILINGARM (7.880, 1.065). The tyre has
+  // FRICTION.COEFF 0.0 in TIRE MAIN, so the axle also moves fore-aft (0.652*w) and that motion has mass too.
+  parameter LandingGear.Units.DimensionlessRatio wheelMassFactor = 2.221
+    "|r|^2/r_y^2 = (0.590^2 + 0.652^2)/0.590^2: axle (8.470, 0.413) moves 0.590 up and 0.652 aft per unit arm rotation";
+  parameter LandingGear.Units.DimensionlessRatio armMassFactor = 1.272
+    "TRAILINGARM CG (8.292, 0.565): (0.412^2 + 0.500^2)/0.590^2 = 1.206, plus INERTIA 1.0/(43.2*0.590^2) = 0.067";
+  parameter LandingGear.Units.DimensionlessRatio pistonMassFactor = 0.836
+    "LOWERMAIN moves with REV LOWERMAIN (8.242, 0.665): (0.362^2 + 0.400^2)/0.590^2";
+  parameter LandingGear.Units.DimensionlessRatio upperMainMassFactor = 0.068
+    "UPPERMAIN swings about its pivot at 0.139*w (CG 1.102 m from it): 24.2*(0.1536/0.590)^2/24.2";
   parameter LandingGear.Units.PressureDifference reliefValvePressures[:] = {0, 17e6, 19e6, 50e6}
     "PRESSCU: P1 - P2 of the nose relief valve table";
   parameter LandingGear.Units.Area reliefValveAreas[size(reliefValvePressures, 1)] = {0, 0, 150e-6, 150e-6}
@@ -27,7 +35,7 @@ record NH90Data "NH90 tricycle landing gear: DADS deck values (seed 004) and the
     "EMERCU: P1 of the main emergency valve table";
   parameter LandingGear.Units.Area emergencyValveAreas[size(emergencyValvePressures, 1)] = {0, 0, 100e-6, 100e-6, 499e-6, 499e-6}
     "EMERCU: main emergency valve areas (two stages)";
-  parameter LandingGear.Units.Force crushForce = 130e3 "crash tube collapse load (seed 004 3.5, 4.2)";
+  parameter LandingGear.Units.Force crushForce = 130e3 "NORMAL FORCE spring 2.6e6 N/m x (500 - 499.5) m = 1.3 MN times FRIC CRASHTUBE 0.1 = 130 kN (seed 004 3.5, 4.2)";
   parameter LandingGear.Units.Length crushStrokeMax = 0.23 "real effective crash tube stroke (seed 004 4.2)";
   // ---- Open values (not in seed 004): design rules stated in the documentation ----
   parameter LandingGear.Units.Mass designMass = 9100 "mass for which the struts are designed (NFH, heaviest)";
@@ -37,6 +45,10 @@ record NH90Data "NH90 tricycle landing gear: DADS deck values (seed 004) and the
   parameter LandingGear.Units.PolytropicExponent polytropicExponent = 1.35 "separated gas and oil: almost adiabatic (seed 004 2.2)";
   parameter LandingGear.Units.PressureDifference designDampingPressure = 300e5
     "orifice pressure drop at a closing speed equal to the 4 m/s hard-landing sink speed";
+  parameter LandingGear.Units.AbsolutePressure noseStaticPressure = 50e5 "nose oleo pressure at the static position (larger piston than the main oleos)";
+  parameter Real noseCompressionRatio = 5 "nose gas volume ratio extended / fully closed (steep end of the gas curve, seed 004 4.2)";
+  parameter LandingGear.Units.PressureDifference noseDesignDampingPressure = 133e5
+    "nose orifice pressure drop at a closing speed of 4 m/s: CALIBRATED to the 6 m/s crash-tube crush (nearly 10 mm)";
   parameter LandingGear.Units.Velocity designSinkSpeed = 4.0 "hard-landing limit sink speed (seed 004 table 4.1)";
   parameter Real extensionAreaRatio = 0.3 "extension / compression orifice area (recoil valve)";
   parameter LandingGear.Units.Length noseStrokeMax = 0.40 "nose oleo stroke";
@@ -50,46 +62,77 @@ record NH90Data "NH90 tricycle landing gear: DADS deck values (seed 004) and the
   parameter LandingGear.Units.Length noseTyreWidth = 0.17 "nose tyre section width";
   parameter LandingGear.Units.Length mainTyreWidth = 0.21 "main tyre section width";
   parameter LandingGear.Units.Pressure noseTyrePressure = 7e5 "nose tyre inflation pressure (= rated)";
-  parameter LandingGear.Units.Pressure mainTyrePressure = 8e5 "main tyre inflation pressure (= rated)";
+  parameter LandingGear.Units.Pressure mainTyrePressure = 11e5 "main tyre inflation pressure (= rated)";
   parameter Real sectionAspectRatio = 0.9 "section height / width";
   parameter Real bottomingFraction = 0.75 "bottoming deflection / section height";
-  parameter LandingGear.Units.TranslationalSpringConstant rimStiffness = 2e7 "stiffness after bottoming, per tyre";
+  parameter LandingGear.Units.TranslationalSpringConstant rimStiffness = 5e6 "stiffness after bottoming, per tyre (rim and tyre material)";
   annotation (Documentation(info="<html>
-<p>Data of the NH90 landing examples. <b>From seed 004</b> (appendix A, 2D_TTH_1100): the 2-D geometry
-(CG 6.800 m, nose axle 2.637 m, main axle 8.470 m), fuselage pitch inertia 50000 kg m<sup>2</sup>, the body
-masses (nose wheels 27 kg, sliding member 11.4 kg, inner cylinder 1 kg, main wheels 60.6 kg, trailing
-arms 43.2 kg, lower main 11.4 kg), tyre radii 0.258/0.334 m, the trailing-arm joints (lever ratio
-1.282, see <code>Airframe.Vertical.TrailingArm</code>), the PRESSCU and EMERCU valve curves
-(x scaled 1e6 to Pa, y scaled 1e-6 to m<sup>2</sup>), the crash-tube load 130 kN and its real stroke 230 mm.</p>
-<p><b>Not in seed 004</b> (the strut data sit in the user subroutine UFRC10, the tyre data in the TIRE
-subroutine). They are chosen with textbook design rules, not fitted to the published results:</p>
-<ul>
-<li>struts designed for the heaviest version (9100 kg): static pressure 80 bar at 65 % of the stroke
-(seed 000 &sect;5.5), gas compression ratio 6 over the stroke, n = 1.35 (separator, seed 004 &sect;2.2);
-stroke 0.30 m for both oleos (main wheel travel 0.385 m);</li>
-<li>main orifice sized for a 100 bar pressure drop at a closing speed equal to the 4 m/s hard-landing
-sink speed (wheel speed divided by the lever ratio on the main gear), extension area 30 % of it;</li>
-<li>tyres: linear stiffness from the ESDU slope of seed 002 eq. 2, <code>2.4 (p0 + 0.08 pr) sqrt(W D)</code>,
-with assumed widths 0.17/0.21 m and pressures 7/8 bar (5.4e5 and 7.8e5 N/m per tyre), bottoming at 75 % of
-a section height of 0.9 W, rim stiffness 2e7 N/m (seed 004 &sect;3.3 model);</li>
-<li>crash tube elastic stiffness 5e7 N/m (2.6 mm elastic deflection at 130 kN), oil density 850 kg/m<sup>3</sup>,
-Cd 0.7, bulk modulus 1.5 GPa.</li>
-</ul>
-<p>Sensitivity of the crash results to the open data (one change at a time; published 0.064 s, 65 mm,
-nearly 10 mm):</p>
+<p>Data of the NH90 landing examples.</p>
+<h4>Checked against the seed 004 input deck (appendix A, 2D_TTH_1100)</h4>
 <table border=\"1\" cellspacing=\"0\" cellpadding=\"2\">
-<tr><th>change</th><th>11 m/s: time to 8.5 m/s</th><th>11 m/s: crush</th><th>6 m/s: crush</th></tr>
-<tr><td>none</td><td>0.058 s</td><td>62 mm</td><td>3.6 mm</td></tr>
-<tr><td>static pressure 50 / 70 bar</td><td>0.052 / 0.062 s</td><td>86 / 106 mm</td><td>0 / 28 mm</td></tr>
-<tr><td>orifice sized for 200 / 400 bar</td><td>0.059 / 0.058 s</td><td>77 / 59 mm</td><td>15 / 1.6 mm</td></tr>
-<tr><td>tyre pressures -20 / +20 %</td><td>0.059 / 0.057 s</td><td>70 / 57 mm</td><td>18 / 4.8 mm</td></tr>
-<tr><td>crash tube stiffness 2.5e7 N/m</td><td>0.058 s</td><td>59 mm</td><td>3.0 mm</td></tr>
-<tr><td>polytropic exponent 1.2</td><td>0.058 s</td><td>61 mm</td><td>3.2 mm</td></tr>
-<tr><td>bottoming at 85 % of the section</td><td>0.059 s</td><td>52 mm</td><td>2.0 mm</td></tr>
+<tr><th>deck</th><th>value</th><th>in the model</th></tr>
+<tr><td>SYSTEM.DATA GRAVITY.SEA.LEVEL, Z.GRAVITY</td><td>9.80665, -1</td><td>g = 9.80665 downwards</td></tr>
+<tr><td>ENDING.TIME (the 11 m/s deck)</td><td>0.1 s</td><td>11 m/s cases evaluated up to 0.1 s</td></tr>
+<tr><td>FUSELAGE MASS, CG, INERTIA.XXL</td><td>8500 kg, y = 6.800 m, 50000 kg m<sup>2</sup></td><td>pitch inertia 50000 about the CG at 6.800 m;
+sprung mass = helicopter mass - unsprung masses (MAIN FITTING 26.6, DUMMY1/2, UPPERMAIN move with the fuselage)</td></tr>
+<tr><td>sum of all body masses</td><td>8707.4 kg</td><td>TTH 8700 kg (seed 004 4.2)</td></tr>
+<tr><td>WHEELNOSE, SLIDING MEMBER, INNER CYLINDER</td><td>27.0, 11.4, 1.0 kg</td><td>nose unsprung 38.4 kg below the oleo, 1 kg between oleo and crash tube</td></tr>
+<tr><td>nose axle / oleo axis</td><td>y = 2.637 / 2.561</td><td>ground force at 2.637 (trail 0.076 m = the TTH trail of seed 004 2.1); the deck wheelbase is 8.470 - 2.637 = 5.833 m (not the 6.10 m of 2.1: the deck is used)</td></tr>
+<tr><td>TR OLEONOSE, OLEO1 free length, IC DIS OLEONOSE</td><td>vertical, 0.400 m, 0.400 m</td><td>vertical nose oleo fully extended at touchdown; the TSDA is 0.400 m long, so the stroke is below 0.40 m (noseStrokeMax 0.40 is that bound)</td></tr>
+<tr><td>DRAGBRACE TSDA</td><td>1e7 N/m, 1e6 N s/m</td><td>not modelled: with the axle 0.092 m ahead of REV MAIN FITTING (2.545, 1.046) and the brace 0.265 m above it, 130 kN moves the axle 0.16 mm</td></tr>
+<tr><td>NORMAL FORCE TSDA, FRIC CRASHTUBE</td><td>2.6e6 N/m x 0.5 m, mu 0.1 static = dynamic</td><td>crush force 130 kN; the deck tube is rigid-plastic (stiction), ours has a 5e7 N/m elastic part (2.6 mm)</td></tr>
+<tr><td>trailing arm: REV TRAILINGARM, REV LOWERMAIN, REV WHEELMAIN, REV UPPERMAIN</td><td>(7.880, 1.065), (8.242, 0.665), (8.470, 0.413), (8.813, 2.600)</td><td>lever ratio 0.590/0.4604 = 1.282 (<code>TrailingArm</code>); the oleo line passes through all three of its points</td></tr>
+<tr><td>WHEELMAIN, TRAILINGARM, LOWERMAIN, UPPERMAIN</td><td>60.6, 43.2, 11.4, 24.2 kg</td><td><b>corrected</b>: main unsprung mass at the axle with the same kinetic energy as the deck bodies.
+TIRE MAIN has FRICTION.COEFF 0, so the axle moves 0.652 aft for 0.590 up and that motion counts:
+2.221*60.6 + 1.272*43.2 + 0.836*11.4 + 0.068*24.2 = 200.7 kg (was 88.7 kg, vertical motion only)</td></tr>
+<tr><td>TIRE NOSE / TIRE MAIN</td><td>RADIUS 0.258 / 0.334, VERTICAL.STIFF and DAMPING.CONSTANT 0</td><td>radii used; stiffness in the user tyre subroutine (open), no tyre damping (seed 004 3.3)</td></tr>
+<tr><td>IC Z WHEELMAIN, IC_Z_WHEELNOSE</td><td>0.334, 0.258 with TIME.DERIVATIVE -11.0</td><td>both tyres touch at t = 0, every body at the sink speed; the drawn axle heights (0.232, 0.413) imply about 1 deg nose-up at assembly, neglected (level landing)</td></tr>
+<tr><td>OLEO2 free length, IC DIS OLEOMAIN</td><td>0.73504 m</td><td>main oleo fully extended at touchdown</td></tr>
+<tr><td>PRESSCU (SCALE.X 1e6, SCALE.Y 1e-6)</td><td>0/0, 17/0, 19/150, 50/150</td><td>nose relief valve: area (m<sup>2</sup>) vs P1 - P2 (Pa)</td></tr>
+<tr><td>EMERCU</td><td>0/0, 23/0, 28/100, 30/100, 35/499, 50/499</td><td>main emergency valve: area vs P1; its oil leaves into the retract-actuator cavity and the travel adds to the strut stroke (fig. 3.2: <code>emergencyStrokeExtendsStop</code>, <b>corrected</b>: the stop used to stay at 0.35 m)</td></tr>
+<tr><td>FRC48 lift at the fuselage CG</td><td>ratio x weight</td><td><code>liftRatio*helicopterMass*g</code> at the CG</td></tr>
 </table>
-<p>The time to 8.5 m/s is robust (it is set by the 130 kN crash load and the main-gear energy absorption);
-the crush at 6 m/s, which happens only when the nose oleo reaches the end of its stroke, is not: it
-depends on strut data the seed does not give. The hard-landing flags stay as published in every variant
-except the 400 bar orifice, which opens the nose relief valve.</p>
+<p>The 8.5 m/s of the 11 m/s case is the sink speed of the fuselage centre of gravity (&sect;4.2: 'to decelerate
+the fuselage to 8.5 m/s takes about 0.064 seconds'). Gear of each published statement: relief valve and crash
+tube = nose gear; emergency valve and 'no bottoming at 6.0 m/s' = main gear (fig. 4.3a); the 6.0 m/s crush is
+reached 'due to a combination of tire bottoming and the steep gas spring', so the nose tyre bottoms at 6 m/s.</p>
+<h4>Not in seed 004 (the strut data are in the user subroutine UFRC10, the tyre data in TIRE)</h4>
+<ul>
+<li>main oleos designed for the heaviest version (9100 kg): 60 bar static at 65 % of a 0.35 m stroke
+(seed 000 &sect;5.5), compression ratio 4, n = 1.35 (separator: almost adiabatic, seed 004 &sect;2.2), orifice
+for 300 bar at a closing speed of 4 m/s/1.282, extension area 30 %;</li>
+<li>nose oleo: stroke 0.40 m (the deck bound), 50 bar static at 65 % (a larger piston than the main oleos:
+the nose has to take the kinetic energy of its 2160 kg effective mass, 1/(1/M + x<sub>nose</sub><sup>2</sup>/J), on its own,
+because the main gear sits near the centre of percussion of the nose point), compression ratio 5 (the steep
+end of the gas curve that reaches the 130 kN at 6 m/s, &sect;4.2), orifice <b>calibrated</b>: 133 bar at a
+closing speed of 4 m/s, fitted to the one number 'nearly 10 mm' of crush at 6 m/s; all other results are
+predictions;</li>
+<li>tyres: linear stiffness from the ESDU slope of seed 002 eq. 2, <code>2.4 (p0 + 0.08 pr) sqrt(W D)</code>,
+widths 0.17/0.21 m, pressures 7/11 bar (5.4e5 and 1.07e6 N/m per tyre), bottoming at 75 % of a section height
+of 0.9 W (nose 61.7 kN, main 152 kN per tyre), rim stiffness 5e6 N/m per tyre (seed 004 &sect;3.3 law). The main
+tyre must carry the main gear load of the emergency-valve pressure without bottoming at 6 m/s
+(2 x A x 230 bar / 1.282 = 244 kN plus the unsprung inertia), which 8 bar (bottoming at 220 kN) did not;</li>
+<li>crash tube elastic stiffness 5e7 N/m, oil density 850 kg/m<sup>3</sup>, Cd 0.7, bulk modulus 1.5 GPa.</li>
+</ul>
+<h4>What the published statements require, and the remaining deviation</h4>
+<p>At 6 m/s the nose point must absorb about 40 kJ in 0.40 m with P1 - P2 below the 170 bar of PRESSCU
+(relief closed) and the force below 130 kN except for 'nearly 10 mm' at the end; at 11 m/s the same strut must
+let the crash tube crush only 65 mm before 8.5 m/s, i.e. close at high speed with the relief valve open
+without exceeding 130 kN. A larger nose piston or orifice helps the first and hurts the second. With the
+fixed orifice plus PRESSCU valve the two crush numbers lie on one trade-off curve (values with the other
+data as above):</p>
+<table border=\"1\" cellspacing=\"0\" cellpadding=\"2\">
+<tr><th>nose static / orifice design pressure</th><th>6 m/s crush</th><th>6 m/s max P1 - P2</th><th>11 m/s crush at 8.5 m/s</th></tr>
+<tr><td>60 bar / 300 bar (previous nose data, 8 bar main tyres, rim 2e7 N/m)</td><td>1.6 mm (relief opens, main tyres bottom)</td><td>183 bar</td><td>60 mm</td></tr>
+<tr><td>50 bar / 130 bar</td><td>11.4 mm</td><td>162 bar</td><td>74.5 mm</td></tr>
+<tr><td><b>50 bar / 133 bar (chosen)</b></td><td><b>10.2 mm</b></td><td>164 bar</td><td><b>75 mm</b></td></tr>
+<tr><td>52 bar / 135 bar</td><td>12 mm</td><td>168 bar</td><td>70 mm</td></tr>
+<tr><td>52 bar / 138 bar</td><td>10.4 mm (relief opens)</td><td>170 bar</td><td>71 mm</td></tr>
+</table>
+<p>Both crush numbers within 10 % need P1 - P2 within 1 % of the relief cracking pressure at 6 m/s, which we do
+not consider a defensible fit; we keep the calibrated 6 m/s crush and report the 11 m/s crush as a
+prediction (+16 %). The time to 8.5 m/s (0.058 s, published 0.064 s) is robust: it is set by the 130 kN crash
+load and the main gear at the emergency-valve pressure. Reproducing both would need the UFRC10 strut data (a
+metering pin or the recoil-chamber areas) that the seed does not give.</p>
 </html>"));
 end NH90Data;

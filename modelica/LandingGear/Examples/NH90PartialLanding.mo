@@ -11,23 +11,28 @@ partial model NH90PartialLanding "NH90 level landing: planar fuselage (heave + p
   final parameter LandingGear.Units.Length xNose = data.yCG - data.yNoseWheel "nose gear ahead of the CG";
   final parameter LandingGear.Units.Length xMain = data.yCG - data.yMainWheel "main gear ahead of the CG (< 0)";
   final parameter Real noseShare = -xMain/(xNose - xMain) "static share of the weight on the nose gear";
-  final parameter LandingGear.Units.Mass mainUnsprungMass = data.mainWheelMass + data.armMassFactor*data.trailingArmMass
-    + data.pistonMassFactor*data.mainPistonMass "main unsprung mass seen at the axles";
+  final parameter LandingGear.Units.Mass mainUnsprungMass = data.wheelMassFactor*data.mainWheelMass
+    + data.armMassFactor*data.trailingArmMass + data.pistonMassFactor*data.mainPistonMass
+    + data.upperMainMassFactor*data.upperMainMass
+    "main unsprung mass seen at the axles (same kinetic energy as the trailing-arm bodies of the deck)";
   final parameter LandingGear.Units.Mass fuselageMass = helicopterMass - data.noseUnsprungMass - data.innerCylinderMass
     - mainUnsprungMass "sprung mass";
   // strut design (see NH90Data)
   final parameter LandingGear.Units.Force noseStaticForce = data.designMass*g*noseShare - data.noseUnsprungMass*g;
   final parameter LandingGear.Units.Force mainStaticForce = data.leverRatio*(data.designMass*g*(1 - noseShare)
     - mainUnsprungMass*g)/2 "per main oleo";
-  final parameter LandingGear.Units.Area noseArea = noseStaticForce/(data.staticPressure - pAtm);
+  final parameter LandingGear.Units.Area noseArea = noseStaticForce/(data.noseStaticPressure - pAtm);
   final parameter LandingGear.Units.Area mainArea = mainStaticForce/(data.staticPressure - pAtm);
-  final parameter Real volumeFactor = data.compressionRatio/(data.compressionRatio - 1) "V0/(A s_max)";
-  final parameter LandingGear.Units.Volume noseV0 = volumeFactor*noseArea*data.noseStrokeMax;
+  final parameter Real noseVolumeFactor = data.noseCompressionRatio/(data.noseCompressionRatio - 1) "nose V0/(A s_max)";
+  final parameter Real volumeFactor = data.compressionRatio/(data.compressionRatio - 1) "main V0/(A s_max)";
+  final parameter LandingGear.Units.Volume noseV0 = noseVolumeFactor*noseArea*data.noseStrokeMax;
   final parameter LandingGear.Units.Volume mainV0 = volumeFactor*mainArea*data.mainStrokeMax;
+  final parameter LandingGear.Units.AbsolutePressure noseP0 = data.noseStaticPressure
+    /(noseVolumeFactor/(noseVolumeFactor - data.staticStrokeFraction))^data.polytropicExponent "nose extended gas pressure";
   final parameter LandingGear.Units.AbsolutePressure p0 = data.staticPressure
-    /(volumeFactor/(volumeFactor - data.staticStrokeFraction))^data.polytropicExponent "extended gas pressure";
+    /(volumeFactor/(volumeFactor - data.staticStrokeFraction))^data.polytropicExponent "main extended gas pressure";
   final parameter LandingGear.Units.Area noseOrifice = noseArea*data.designSinkSpeed
-    /(data.dischargeCoefficient*sqrt(2*data.designDampingPressure/data.oilDensity));
+    /(data.dischargeCoefficient*sqrt(2*data.noseDesignDampingPressure/data.oilDensity));
   final parameter LandingGear.Units.Area mainOrifice = mainArea*data.designSinkSpeed/data.leverRatio
     /(data.dischargeCoefficient*sqrt(2*data.designDampingPressure/data.oilDensity));
   final parameter LandingGear.Units.TranslationalSpringConstant noseTyreStiffness = 2.4*1.08*data.noseTyrePressure
@@ -38,7 +43,7 @@ partial model NH90PartialLanding "NH90 level landing: planar fuselage (heave + p
   final parameter LandingGear.Units.Position z0 = 2.0 "height of the CG and of the gear attachment points at touchdown";
   final parameter LandingGear.Units.Length noseStrutLength = 0.5 "nose oleo flange distance at full extension";
   final parameter LandingGear.Units.Position zInner0 = data.noseTyreRadius + noseStrutLength
-    + noseArea*(p0 - pAtm)/1e8 "inner cylinder height (strut on its extension stop)";
+    + noseArea*(noseP0 - pAtm)/1e8 "inner cylinder height (strut on its extension stop)";
   final parameter LandingGear.Units.Length mainStrutLength = (z0 - data.mainTyreRadius)/data.leverRatio
     - mainArea*(p0 - pAtm)/1e8 "main oleo length at full extension";
 
@@ -51,7 +56,7 @@ partial model NH90PartialLanding "NH90 level landing: planar fuselage (heave + p
   LandingGear.Airframe.Vertical.UnsprungMass innerCylinder(mass=data.innerCylinderMass, s_start=zInner0,
     v_start=-sinkSpeed) annotation (Placement(transformation(extent={{-70,10},{-50,30}}, rotation=90)));
   LandingGear.ShockAbsorbers.OleoPneumaticStrut noseStrut(lengthExtended=noseStrutLength,
-    strokeMax=data.noseStrokeMax, pistonArea=noseArea, gasPressureExtended=p0, gasVolumeExtended=noseV0,
+    strokeMax=data.noseStrokeMax, pistonArea=noseArea, gasPressureExtended=noseP0, gasVolumeExtended=noseV0,
     polytropicExponent=data.polytropicExponent, pAtm=pAtm, oilDensity=data.oilDensity,
     dischargeCoefficient=data.dischargeCoefficient, bulkModulus=data.bulkModulus, oilVolume=data.noseOilVolume,
     mainOrificeArea=noseOrifice, mainOrificeAreaExtension=data.extensionAreaRatio*noseOrifice,
@@ -70,7 +75,7 @@ partial model NH90PartialLanding "NH90 level landing: planar fuselage (heave + p
     polytropicExponent=data.polytropicExponent, pAtm=pAtm, oilDensity=data.oilDensity,
     dischargeCoefficient=data.dischargeCoefficient, bulkModulus=data.bulkModulus, oilVolume=data.mainOilVolume,
     mainOrificeArea=mainOrifice, mainOrificeAreaExtension=data.extensionAreaRatio*mainOrifice,
-    useEmergencyValve=true, emergencyValvePressures=data.emergencyValvePressures,
+    useEmergencyValve=true, emergencyStrokeExtendsStop=true, emergencyValvePressures=data.emergencyValvePressures,
     emergencyValveAreas=data.emergencyValveAreas)
     annotation (Placement(transformation(extent={{70,10},{90,30}}, rotation=90)));
   LandingGear.Airframe.Vertical.TrailingArm trailingArm(leverRatio=data.leverRatio)
@@ -96,8 +101,8 @@ partial model NH90PartialLanding "NH90 level landing: planar fuselage (heave + p
     "crash tube crush: at the moment the fuselage is down to 8.5 m/s if it started faster, else the current crush";
   output Boolean tyreBottomed "a nose or main tyre has bottomed";
   output LandingGear.Units.Time timeTo8p5(start=0, fixed=true) "time at which the fuselage sink speed drops to 8.5 m/s (0: never above)";
-  Boolean noseTyreBottomed "a nose tyre has bottomed";
-  Boolean mainTyreBottomed "a main tyre has bottomed";
+  output Boolean noseTyreBottomed "a nose tyre has bottomed";
+  output Boolean mainTyreBottomed "a main tyre has bottomed";
   LandingGear.Units.Velocity fuselageSinkSpeed "sink speed of the fuselage centre of gravity";
   LandingGear.Units.Force noseStrutForce "nose oleo force";
   LandingGear.Units.Force mainStrutForce "main oleo force (both struts)";

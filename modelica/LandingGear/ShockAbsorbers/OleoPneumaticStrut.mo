@@ -35,6 +35,9 @@ model OleoPneumaticStrut
     "emergency valve table: P1 - pAtm (seed 004 EMERCU, x scaled 1e6)";
   parameter SI.Area emergencyValveAreas[size(emergencyValvePressures, 1)] = {0, 0, 100e-6, 100e-6, 499e-6, 499e-6}
     "emergency valve table: open areas, two stages (seed 004 EMERCU, y scaled 1e-6)";
+  parameter Boolean emergencyStrokeExtendsStop = false
+    "= true: the emergency-valve stroke is extra travel of a unit in series (retract actuator, seed 004 fig. 3.2): compression stop at strokeMax + emergencyStroke"
+    annotation (Dialog(enable=useEmergencyValve));
   parameter SI.PressureDifference dpLaminar = 1e5 "laminar-turbulent transition pressure drop of the orifices";
   parameter SI.TranslationalSpringConstant stopStiffness = 1e8 "structural end-stop stiffness k_l (seed 002 eq. 12)";
   parameter SI.Force frictionForce = 0 "constant bearing friction force";
@@ -59,6 +62,7 @@ model OleoPneumaticStrut
   SI.Force dampingForce "hydraulic damping force (main orifice, valves, recoil chamber)";
   SI.Force recoilForce "damping force of the recoil/snubber chamber";
   SI.Force stopForce "structural end-stop force (seed 002 eq. 12)";
+  SI.Length strokeLimit "stroke of the compression end stop (strokeMax, plus emergencyStroke if it extends the stop)";
   SI.Force frictionForceActual "seal and bearing friction force";
   SI.Force force "total strut force, > 0 pushing the flanges apart";
   Boolean reliefValveOpen "relief valve currently open";
@@ -122,7 +126,8 @@ equation
     else
       oilDensity*recoilArea^3*strokeRate*abs(strokeRate)/(2*recoilDischargeCoefficient^2*recoilOrificeAreaExtension^2));
   // structural end stops (seed 002 eq. 12)
-  stopForce = if stroke < 0 then stopStiffness*stroke elseif stroke > strokeMax then stopStiffness*(stroke - strokeMax) else 0;
+  strokeLimit = if emergencyStrokeExtendsStop then strokeMax + emergencyStroke else strokeMax;
+  stopForce = if stroke < 0 then stopStiffness*stroke elseif stroke > strokeLimit then stopStiffness*(stroke - strokeLimit) else 0;
   // seal (pressure dependent) and bearing friction, regularised Coulomb law
   frictionForceActual = (frictionForce + sealFrictionCoefficient*pistonArea*abs(chamberPressure - pAtm))
     *tanh(strokeRate/frictionVelocity);
@@ -181,7 +186,10 @@ compress the gas and never comes back (<code>emergencyStroke</code>). <code>reli
 and <code>emergencyValveOpened</code> latch once the cracking pressure has been exceeded.</p>
 <h4>End stops and friction</h4>
 <p>Structural stops (seed 002 eq. 12): <code>F_l = k_l*s</code> for <code>s &lt; 0</code>,
-<code>k_l*(s - s_max)</code> for <code>s &gt; s_max</code>. Seal and bearing friction
+<code>k_l*(s - s_max)</code> for <code>s &gt; s_max</code>; with <code>emergencyStrokeExtendsStop</code>
+the compression stop moves to <code>s_max + emergencyStroke</code> (the emergency valve empties a unit in
+series, the NH90 main-gear retract actuator, whose travel adds to that of the strut: seed 004 &sect;3.3,
+fig. 3.2). Seal and bearing friction
 <code>(F_f0 + mu_seal*A*|P1 - pAtm|)*tanh(v/v_f)</code> (a regularised Coulomb law; stiction of the
 strut is not modelled).</p>
 <p><code>nParallel</code> identical struts can be lumped into one element (e.g. both main gears of a
