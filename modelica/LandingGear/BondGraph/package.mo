@@ -11,7 +11,9 @@ f = p/I); dissipation <code>R(R)</code>, <code>MR</code> (input u);</li>
 <li>two-ports <code>TF(m)</code>/<code>MTF</code> (e1 = m*e2, f2 = m*f1), <code>GY(r)</code>/<code>MGY</code>
 (e1 = r*f2, e2 = r*f1);</li>
 <li>junctions <code>ZeroJunction(n)</code> (common effort; connecting ports at one point is also a
-0-junction) and <code>OneJunction(n, s)</code> (common flow, bond orientation s[i] = +1 in / -1 out);</li>
+0-junction) and <code>OneJunction(n, s, strongBond)</code> (common flow, bond orientation s[i] = +1
+in / -1 out; <code>strongBond</code> = the bond that sets the flow, the causal stroke, so that the
+effort balance is written explicitly for the effort the junction determines);</li>
 <li>sensors <code>EffortSensor</code>, <code>FlowSensor</code>;</li>
 <li>adapters <code>HydraulicAdapter</code>, <code>TranslationalAdapter</code>,
 <code>RotationalAdapter</code>, <code>ThermalAdapter</code>: the domain network appears to the bond graph
@@ -21,6 +23,10 @@ the domain connector.</li>
 <p>The elements are domain-generic, so their parameters (C, I, R, m, r, e0, f0) take the units of
 the domain they are used in. Verified in <code>LandingGear.Tests.BondGraph</code>: the series RLC
 against its closed form and against a translational mass-spring-damper, mixed bond-graph/domain
-models, and energy balances across the adapters.</p>
+models, energy balances across the adapters, and the strong-bond forms of the 1-junction.</p>
+<p>All elements use scalar equations, for-equations and reductions <code>sum(... for i in 1:n)</code>
+only, so that the FMU export (<code>landinggear build</code>, rumoca target) translates them; the
+seed-001 landing drawn with them, <a href=\"modelica://LandingGear.Examples.AntiSkidLandingBondGraph\">AntiSkidLandingBondGraph</a>,
+builds to an FMU whose Co-Simulation run reproduces rumoca's.</p>
 </html>"));
 end BondGraph;
