@@ -19,10 +19,13 @@ def _write(tmp_path, text):
 
 
 def test_enumeration_literals_map_to_indices():
-    assert validate.enum_literals(MODEL, "surface") == ["dry", "wet", "ice"]
-    assert validate.numeric_parameters(MODEL, {"surface": "wet", "v0": 20}) == {"surface": 2.0, "v0": 20.0}
-    with pytest.raises(validate.CaseError, match="literals: dry, wet, ice"):
-        validate.numeric_parameters(MODEL, {"surface": "snow"})
+    from landinggear.harness.model import HarnessError, from_rumoca
+
+    info = from_rumoca(MODEL)
+    assert info.variables["surface"].literals == ["dry", "wet", "ice"]
+    assert info.resolve({"surface": "wet", "v0": 20}) == {"surface": 2, "v0": 20.0}
+    with pytest.raises(HarnessError, match="one of: dry, wet, ice"):
+        info.resolve({"surface": "snow"})
 
 
 def test_cases_pass_fail_and_predict(tmp_path, monkeypatch):

@@ -213,27 +213,42 @@ def parsed_classes() -> dict:
     return _PARSED[stamp]
 
 
-def declared_type(model: str, component: str):
-    """The class (mosource.ClassDef) or builtin name ('Real', 'Integer', 'Boolean', 'String') that
-    ``component`` of ``model`` is declared with, following short-class definitions; None if unknown."""
+BUILTIN_TYPES = ("Real", "Integer", "Boolean", "String")
+
+
+def _resolve_type(classes, type_name: str, scope: str):
+    """A builtin name, or the mosource.ClassDef of ``type_name`` following short-class aliases."""
+    from . import mosource
+
+    if type_name in BUILTIN_TYPES:
+        return type_name
+    t = mosource.resolve(classes, type_name, scope)
+    seen = 0
+    while t is not None and t.short and t.short_base != "enumeration" and seen < 10:
+        if t.short_base in BUILTIN_TYPES:
+            return t.short_base
+        t = mosource.resolve(classes, t.short_base, t.scope)
+        seen += 1
+    return t
+
+
+def declarations(model: str) -> dict[str, tuple[list[str], object]]:
+    """Top-level components of ``model``, own and inherited: name -> (prefixes, type), where type is
+    'Real'/'Integer'/'Boolean'/'String', a mosource.ClassDef (e.g. an enumeration), or None."""
     from . import mosource
 
     classes = parsed_classes()
     cls = classes.get(model)
     if cls is None:
-        return None
-    for c in [cls, *mosource.ancestors(classes, cls)]:
+        return {}
+    out: dict[str, tuple[list[str], object]] = {}
+    for c in reversed([cls, *mosource.ancestors(classes, cls)]):  # own declarations win
         for comp in c.components:
-            if comp.name != component:
-                continue
-            if comp.type_name in ("Real", "Integer", "Boolean", "String"):
-                return comp.type_name
-            t = mosource.resolve(classes, comp.type_name, c.name)
-            seen = 0
-            while t is not None and t.short and t.short_base != "enumeration" and seen < 10:
-                if t.short_base in ("Real", "Integer", "Boolean", "String"):
-                    return t.short_base
-                t = mosource.resolve(classes, t.short_base, t.scope)
-                seen += 1
-            return t
-    return None
+            if not comp.protected:
+                out[comp.name] = (comp.prefixes, _resolve_type(classes, comp.type_name, c.name))
+    return out
+
+
+def declared_type(model: str, component: str):
+    """The type ``component`` of ``model`` is declared with (see :func:`declarations`); None if unknown."""
+    return declarations(model).get(component, ([], None))[1]

@@ -11,16 +11,15 @@ from __future__ import annotations
 
 import argparse
 import json
-import math
 import sys
 import time
 import tomllib
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
-from . import library, mosource
+from . import library
 
 CASES_DIR = Path(__file__).resolve().parent / "data" / "cases"
 DEFAULT_OUT = library.REPO_ROOT / "validation"
@@ -182,78 +181,25 @@ SECTIONS: dict[str, dict] = {}
 
 # ---------------------------------------------------------------- running models
 
-def enum_literals(model: str, parameter: str) -> list[str] | None:
-    """The literals of the enumeration type of ``model``'s parameter, or None if it is not one."""
-    t = library.declared_type(model, parameter)
-    if t is not None and not isinstance(t, str) and t.short_base == "enumeration":
-        return t.enumeration
-    return None
+class Backend:
+    """Runs a model through the harness (``landinggear.run.run``): its FMU, or rumoca's simulator."""
+
+    def __init__(self, name: str = "auto"):
+        from .run import pick_backend
+
+        self.name = pick_backend(name)
+
+    def simulate(self, model, parameters, stop_time, record=None):
+        from .run import run as run_model
+
+        res = run_model(model, parameters, stop_time=stop_time, backend=self.name, record=record)
+        if res.status == "failed":
+            raise RuntimeError(res.error or "the run failed")
+        return res.time, res.values
 
 
-def numeric_parameters(model: str, parameters: dict) -> dict[str, float]:
-    """Parameters as numbers: enumeration literals become their 1-based index, booleans 0/1."""
-    out = {}
-    for k, v in parameters.items():
-        if isinstance(v, bool):
-            out[k] = 1.0 if v else 0.0
-        elif isinstance(v, str):
-            lits = enum_literals(model, k)
-            if not lits or v not in lits:
-                hint = f" (literals: {', '.join(lits)})" if lits else ""
-                raise CaseError(f"{model}: parameter {k} = '{v}' is not a known literal{hint}")
-            out[k] = float(lits.index(v) + 1)
-        else:
-            out[k] = float(v)
-    return out
-
-
-class RumocaBackend:
-    name = "rumoca"
-
-    def simulate(self, model, parameters, stop_time):
-        from .simulate import simulate
-
-        tr = simulate(model, stop_time=stop_time, params=numeric_parameters(model, parameters))
-        return tr.time, tr.values
-
-
-class FmuBackend:
-    """Runs the example's FMU (Co-Simulation) with fmpy; needs landinggear.build."""
-
-    name = "fmu"
-
-    def __init__(self):
-        from . import build  # noqa: F401  (fails when the FMU export is not available)
-
-    def simulate(self, model, parameters, stop_time):
-        import fmpy
-
-        from .build import ensure_fmu
-
-        fmu = ensure_fmu(model)
-        md = fmpy.read_model_description(str(fmu))
-        if stop_time is None:
-            exp = md.defaultExperiment
-            stop_time = float(exp.stopTime) if exp is not None and exp.stopTime else 1.0
-        exp = md.defaultExperiment
-        interval = float(exp.stepSize) if exp is not None and exp.stepSize else stop_time / 500.0
-        res = fmpy.simulate_fmu(str(fmu), stop_time=stop_time, fmi_type="CoSimulation",
-                                start_values=numeric_parameters(model, parameters),
-                                output=[v.name for v in md.modelVariables if v.type in ("Real", "Integer", "Boolean")],
-                                output_interval=interval)
-        names = [n for n in res.dtype.names if n != "time"]
-        return np.asarray(res["time"], float), {n: np.asarray(res[n], float) for n in names}
-
-
-def make_backend(name: str):
-    if name == "rumoca":
-        return RumocaBackend()
-    if name == "fmu":
-        return FmuBackend()
-    try:
-        return FmuBackend()
-    except ImportError:
-        return RumocaBackend()
+def make_backend(name: str) -> Backend:
+    return Backend(name)
 
 
 def _value(time_values, output: str, kind: str) -> float:
@@ -273,23 +219,28 @@ def _value(time_values, output: str, kind: str) -> float:
 
 def run(backend, cases, comparisons, plots, progress=None):
     """Simulate each distinct (model, parameters, stop time) once; evaluate every case."""
-    keys = {}
+    keys: dict = {}
+    needed: dict = {}
+
+    def want(key, model, params, stop, names):
+        keys.setdefault(key, (model, params, stop))
+        needed.setdefault(key, set()).update(names)
+
     for c in cases:
-        keys.setdefault(c.key, (c.model, c.parameters, c.stop_time))
+        want(c.key, c.model, c.parameters, c.stop_time, [c.output])
     for c in comparisons:
         for m in (c.model, c.reference_model):
-            k = run_key(m, c.parameters, c.stop_time)
-            keys.setdefault(k, (m, c.parameters, c.stop_time))
+            want(run_key(m, c.parameters, c.stop_time), m, c.parameters, c.stop_time, c.outputs)
     for p in plots:
-        k = run_key(p.model, p.parameters, p.stop_time)
-        keys.setdefault(k, (p.model, p.parameters, p.stop_time))
+        want(run_key(p.model, p.parameters, p.stop_time), p.model, p.parameters, p.stop_time,
+             [*p.y, *([] if p.x == "time" else [p.x])])
     results, errors, seconds = {}, {}, {}
     for i, (k, (model, params, stop)) in enumerate(keys.items()):
         if progress:
             progress(i, len(keys), model, params)
         t0 = time.perf_counter()
         try:
-            results[k] = backend.simulate(model, params, stop)
+            results[k] = backend.simulate(model, params, stop, record=sorted(needed[k]))
         except Exception as exc:  # recorded per run, never loses the others
             errors[k] = f"{type(exc).__name__}: {exc}"
         seconds[k] = time.perf_counter() - t0

@@ -9,7 +9,6 @@ the mapping comes from the FMU's TypeDefinitions when it has them, else from the
 from __future__ import annotations
 
 import difflib
-import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -155,131 +154,24 @@ def from_rumoca(model: str, file: str | Path | None = None) -> ModelInfo:
         info.variables[n] = VarInfo(n, "Real", "input", "continuous")
     for n in list(m.outputs.names if hasattr(m.outputs, "names") else m.outputs):
         info.variables[n] = VarInfo(n, "Real", "output", "continuous")
-    for n, decl in declared_types(model).items():  # states declared `output` are outputs too
-        if decl.get("prefix") == "output" and n not in info.variables:
+    for n, (prefixes, _) in library.declarations(model).items():  # states declared `output` are outputs too
+        if "output" in prefixes and n not in info.variables:
             info.variables[n] = VarInfo(n, "Real", "output", "continuous")
     _add_source_literals(info)
     return info
 
 
 def _add_source_literals(info: ModelInfo) -> None:
-    """Types from the library source: Boolean parameters, enumeration literals."""
-    try:
-        decls = declared_types(info.model)
-    except Exception:  # a model not in the library (user file): no source info
-        return
-    for name, d in decls.items():
+    """Types from the library source: Boolean and Integer parameters, enumeration literals."""
+    for name, (_, t) in library.declarations(info.model).items():  # {} for a user's own file
         var = info.variables.get(name)
         if var is None:
             continue
-        if d["type"] == "Boolean" and var.type in ("Real", "Integer"):
+        if t == "Boolean" and var.type in ("Real", "Integer"):
             var.type = "Boolean"
-        elif d["type"] == "Integer" and var.type == "Real":
+        elif t == "Integer" and var.type == "Real":
             var.type = "Integer"
-        elif var.literals is None:
-            lits = enumeration_literals(d["type"], d["scope"])
-            if lits:
-                var.literals = lits
-                if var.type == "Real":
-                    var.type = "Integer"
-
-
-# ---------------------------------------------------------------- library source scanning
-_DECL_RE = re.compile(
-    r"(?<![\w.])(?P<prefix>parameter|output|input|constant)?\s*"
-    r"(?:(?:final|discrete|flow|stream|replaceable|inner|outer)\s+)*"
-    r"(?P<type>[A-Za-z_][\w.]*)\s+(?P<name>[A-Za-z_]\w*)\s*(?=[(=;\"\[]|annotation|\s)"
-)
-_KEYWORDS = {"model", "block", "package", "record", "connector", "function", "type", "extends", "import",
-             "within", "equation", "algorithm", "end", "if", "then", "else", "elseif", "for", "loop",
-             "when", "while", "annotation", "initial", "public", "protected", "der", "connect", "assert",
-             "partial", "encapsulated", "return", "and", "or", "not", "in"}
-
-
-def _class_body(full: str) -> tuple[str, str] | None:
-    info = next((c for c in library.classes() if c.name == full), None)
-    if info is None:
-        return None
-    text = library._strip_comments_and_strings(info.file.read_text(encoding="utf-8"))
-    lines = text.splitlines()
-    short = full.rsplit(".", 1)[-1]
-    body = []
-    for line in lines[info.line - 1:]:
-        body.append(line)
-        if re.match(rf"^\s*end\s+{short}\s*;", line):
-            break
-    return "\n".join(body), full.rsplit(".", 1)[0]
-
-
-def _resolve_class(name: str, scope: str) -> str | None:
-    known = {c.name for c in library.classes()}
-    parts = scope.split(".")
-    for i in range(len(parts), 0, -1):
-        cand = ".".join(parts[:i]) + "." + name
-        if cand in known:
-            return cand
-    return name if name in known else None
-
-
-def declared_types(model: str, _seen=None) -> dict[str, dict]:
-    """Top-level component declarations of ``model`` (own and inherited): name -> {type, scope, prefix}."""
-    _seen = _seen or set()
-    if model in _seen:
-        return {}
-    _seen.add(model)
-    got = _class_body(model)
-    if got is None:
-        raise HarnessError(f"{model} is not a class of the library")
-    body, scope = got
-    # the body without nested class definitions (crudely: keep depth-1 declarations)
-    out: dict[str, dict] = {}
-    for m in re.finditer(r"^\s*extends\s+([A-Za-z_][\w.]*)", body, re.M):
-        base = _resolve_class(m.group(1), model)
-        if base:
-            try:
-                out.update(declared_types(base, _seen))
-            except HarnessError:
-                pass
-    depth = 0
-    for line in body.splitlines()[1:]:
-        if re.match(r"^\s*(?:partial\s+)?(?:model|block|record|package|function|connector|type)\s+\w+\s*(?!=)", line) \
-                and not re.search(r"=\s*enumeration|=\s*\w", line.split('"')[0]):
-            depth += 1
-            continue
-        if re.match(r"^\s*end\s+\w+\s*;", line):
-            depth = max(0, depth - 1)
-            continue
-        if depth:
-            continue
-        m = _DECL_RE.match(line.strip())
-        if not m or m.group("type") in _KEYWORDS or m.group("name") in _KEYWORDS:
-            continue
-        out[m.group("name")] = {"type": m.group("type"), "scope": model, "prefix": m.group("prefix") or ""}
-    return out
-
-
-def enumeration_literals(type_name: str, scope: str) -> list[str] | None:
-    """Literals of enumeration type ``type_name`` as seen from class ``scope``, else None."""
-    if type_name in ("Real", "Integer", "Boolean", "String"):
-        return None
-    full = _resolve_class(type_name, scope)
-    if full is None:
-        return None
-    info = next((c for c in library.classes() if c.name == full), None)
-    if info is None or info.restriction != "type":
-        return None
-    raw = info.file.read_text(encoding="utf-8")
-    lines = raw.splitlines()
-    text = "\n".join(lines[info.line - 1:])
-    m = re.search(r"=\s*enumeration\s*\(", text)
-    if not m:
-        # a short type alias of another enumeration: type X = Other;
-        a = re.match(r"[^=]*=\s*([A-Za-z_][\w.]*)\s*[;(\"]", text)
-        return enumeration_literals(a.group(1), full) if a else None
-    depth, i = 1, m.end()
-    while i < len(text) and depth:
-        depth += {"(": 1, ")": -1}.get(text[i], 0)
-        i += 1
-    inner = library._strip_comments_and_strings(text[m.end():i - 1])
-    lits = [tok.strip().split()[0] for tok in inner.split(",") if tok.strip()]
-    return [re.sub(r'"".*', "", lit) for lit in lits] or None
+        elif var.literals is None and getattr(t, "short_base", "") == "enumeration" and t.enumeration:
+            var.literals = list(t.enumeration)
+            if var.type == "Real":
+                var.type = "Integer"
