@@ -850,7 +850,15 @@ fmi2Status fmi2CompletedIntegratorStep(fmi2Component comp, fmi2Boolean noSetFMUS
     if (compute(c)) return fail(c);
     if (check_actions(c, 1)) return fail(c);
     if (M->nz) {
+        int i;
         M->roots(c->t, c->Y, c->P, c->z);
+        /* a relation whose indicator left zero without a sign change (e.g. exactly 0 at the
+         * start, which integrators do not report as a root) is caught here as a step event */
+        for (i = 0; i < M->nz; i++) {
+            int m = M->rel_mem[i];
+            if (m >= 0 && fabs(c->z[i]) > zeps(c, i) && ((c->z[i] < 0.0) != (c->P[m] != 0.0)))
+                *enterEventMode = fmi2True;
+        }
         track_signs(c, c->z, 0);
     }
     return fmi2OK;
