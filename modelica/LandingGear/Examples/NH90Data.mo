@@ -128,7 +128,12 @@ data as above):</p>
 <tr><td><b>50 bar / 133 bar (chosen)</b></td><td><b>10.2 mm</b></td><td>164 bar</td><td><b>75 mm</b></td></tr>
 <tr><td>52 bar / 135 bar</td><td>12 mm</td><td>168 bar</td><td>70 mm</td></tr>
 <tr><td>52 bar / 138 bar</td><td>10.4 mm (relief opens)</td><td>170 bar</td><td>71 mm</td></tr>
+<tr><td>50 bar / 125 bar, nose tyres 8 bar</td><td>14 mm (nose tyres no longer bottom)</td><td>164 bar</td><td>62 mm</td></tr>
+<tr><td>50 bar / 128 bar, nose tyres 7.5 bar</td><td>11.7 mm</td><td>164 bar</td><td>77 mm</td></tr>
 </table>
+<p>A stiffer nose tyre brings the 11 m/s crush to the published 65 mm (its early bottoming at 11 m/s drives
+the crash tube), but then the nose tyres stop bottoming at 6 m/s, which the seed states ('a combination of
+tire bottoming and the steep gas spring').</p>
 <p>Both crush numbers within 10 % need P1 - P2 within 1 % of the relief cracking pressure at 6 m/s, which we do
 not consider a defensible fit; we keep the calibrated 6 m/s crush and report the 11 m/s crush as a
 prediction (+16 %). The time to 8.5 m/s (0.058 s, published 0.064 s) is robust: it is set by the 130 kN crash

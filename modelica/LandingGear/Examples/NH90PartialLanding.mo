@@ -168,7 +168,9 @@ to a planar model: the fuselage in heave and pitch (<code>PlanarFuselage</code>,
 the CG), the nose gear as a chain fuselage - crash tube - inner cylinder - oleo (relief valve PRESSCU)
 - nose wheels - twin tyres, and both main gears lumped into one trailing-arm gear
 (<code>TrailingArm</code>, lever 1.282) with two oleos (emergency valve EMERCU, which represents the
-retract actuator as extra stroke, seed 004 fig. 3.2) and two tyres. All bodies start at the sink speed
+retract actuator as extra stroke, seed 004 fig. 3.2, so the strut stop moves with the emergency stroke) and two
+tyres. The main unsprung mass at the axles has the kinetic energy of the deck's trailing-arm bodies, including
+the fore-aft motion of the frictionless main wheels (200.7 kg for 115.2 kg of bodies; see <code>NH90Data</code>). All bodies start at the sink speed
 with the wheels touching the ground and the struts on their extension stops. A per-gear vertical
 model would miss the pitch coupling that loads the nose gear; the fore-aft compliance of the nose gear
 (drag brace TSDA) and forward speed are not needed for the vertical level landings.</p>
