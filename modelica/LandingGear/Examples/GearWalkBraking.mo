@@ -131,7 +131,7 @@ eq. 14-18 (<code>ReferenceSpeedPBM</code>);</li>
 compliance of the leg (<code>GearLegForeAft</code>, <code>strutStiffness</code> = 1.04e6 N/m, 200 kg axle:
 11.5 Hz; its damper takes the airframe speed as a signal); the wheel
 (seed 002 eq. 4-8, magic-formula friction eq. 5a-c) spins up from rest at touchdown (t = 0) under the
-strut's impact load (a 0.2 s half sine up to 2.1 times the static wheel load) and is braked
+strut's impact load (a 0.2 s half sine up to 2.2 times the static wheel load) and is braked
 from <code>tBrake</code> = 1 s by the disc brake (eq. 22, <code>discFriction</code> = 0.25) through the
 servo valve (eq. 19) and the line (eq. 20). After the impact the vertical load is the static share of
 weight minus lift (no strut dynamics). Only the selected law is active (the others get a start time

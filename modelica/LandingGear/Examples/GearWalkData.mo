@@ -13,7 +13,7 @@ record GearWalkData "Parameters of the seed 002 half-axle main gear that the pap
   parameter LandingGear.Units.Area wingAreaShare = 17.4 "half wing area (wing loading 316 kg/m2)";
   parameter Real CD(unit="1") = 0.08 "ground drag coefficient";
   parameter Real CL(unit="1") = 0.2 "ground lift coefficient after lift dump";
-  parameter Real impactLoadFactor(unit="1") = 2.1
+  parameter Real impactLoadFactor(unit="1") = 2.2
     "peak wheel load of the touchdown impact / static wheel load (calibrated on the -0.06 m spin-up deflection of Fig. 5)";
   parameter LandingGear.Units.Time impactDuration = 0.2 "duration of the half-sine touchdown impact of the strut";
   // Gear leg (stiffness published; mass and damping open)
@@ -59,8 +59,8 @@ switched by the gear-walk oscillation of the sensed deceleration), and 20 s at a
 means N of about 55 kN) points to the same share. (The previous 9500 kg was calibrated on the same stop
 time with a law that never switched.)</li>
 <li>touchdown impact: at touchdown the wheel load is not the static weight minus lift but the strut's
-impact load; it is modelled as a half sine of 0.2 s peaking at 2.1 times the static wheel load
-(a main-gear impact load factor of about 2 with lift still near the weight), <b>calibrated</b> on the
+impact load; it is modelled as a half sine of 0.2 s peaking at 2.2 times the static wheel load
+(a main-gear impact load factor of about 2 with lift still near the weight; 2.1 gives -0.059 m and -14.8 g, 2.2 gives -0.060 m and -15.5 g), <b>calibrated</b> on the
 -0.06 m spin-up deflection of Fig. 5 (spin-up drag 0.8 N(t) on the 1.04e6 N/m leg);</li>
 <li>axle mass 200 kg: Fig. 4-5 of seed 002 (touchdown: &plusmn;20 g for -0.06 m) imply a fore-aft
 frequency near 10 Hz, which 200 kg on 1.04e6 N/m gives (11.5 Hz; typical gear-walk frequencies are
