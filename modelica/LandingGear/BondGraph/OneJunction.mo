@@ -4,7 +4,8 @@ model OneJunction "1-junction: common flow, signed efforts sum to zero"
   parameter Real s[n](each unit="1") = cat(1, {1}, -ones(n - 1))
     "bond orientation: +1 bond points into the junction (power in), -1 bond points out of it";
   parameter Integer strongBond(min=0) = 0
-    "bond that sets the common flow (the causal stroke of the 1-junction: e.g. an I, or an R fed by efforts); 0: not given";
+    "bond that sets the common flow (the causal stroke of the 1-junction: e.g. an I, or an R fed by efforts); 0: not given"
+    annotation (Evaluate=true);
   LandingGear.Interfaces.BondGraph.BondPort ports[n] "bonds" annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
   Real f "common flow (flow along bonds pointing out of the junction)";
 initial equation
