@@ -135,3 +135,20 @@ def test_gearwalk_deceleration_law_chatters_near_leg_mode(gearwalk_deceleration)
     late = np.max(np.abs(tr["axleAcceleration"][(t > 15) & (t < 20)]))
     assert late > 1.2 * early
     assert late == pytest.approx(196.1, rel=0.15)
+
+
+def test_gearwalk_pbm_wheel_follows_reference(sim):
+    """Eq. 14-18 with a_r = 6.3 m/s2 (GearWalkData): the reference falls at a_r, the PBM holds the wheel
+    dV_T1/Kc = 0.5 m/s below it, so the wheel decelerates at a_r; a_r is below the peak-friction
+    deceleration, so the reference stays under the aircraft speed and the slip rises during the stop
+    (Fig. 8c) while staying on the stable side of the dry friction peak (slip 0.117) until 8 s."""
+    tr = sim("LandingGear.Examples.GearWalkBraking", stop_time=9, dt=0.01, params={"law": 2})
+    t = tr.time
+    assert (tr.at("wheelSpeed", 3) - tr.at("wheelSpeed", 8)) / 5 == pytest.approx(6.3, rel=0.02)
+    gap = tr["pbm.vRef"] - tr["wheelSpeed"]
+    assert _tmean(t, gap, (t > 3) & (t < 8)) == pytest.approx(0.5, abs=0.1)
+    track = (t > 2) & (t < 8)
+    assert np.all(tr["pbm.vRef"][track] < tr["aircraftSpeed"][track])
+    early = _tmean(t, tr["slip"], (t > 2) & (t < 5))
+    late = _tmean(t, tr["slip"], (t > 5) & (t < 8))
+    assert early < late < 0.117
