@@ -10,14 +10,13 @@ Lint rules (what makes the library pleasant in OMEdit and honest about units):
 from __future__ import annotations
 
 import argparse
-import json
 import re
 import sys
 import time
 from concurrent.futures import ProcessPoolExecutor
-from pathlib import Path
 
 from . import library, mosource
+from .harness.io import atomic_write_json
 
 BUILTIN_NO_UNIT = {"Integer", "Boolean", "String"}
 COMPILED = ("model", "block", "class")
@@ -164,10 +163,7 @@ def _main(args) -> int:
     if sys.stderr.isatty():
         print(file=sys.stderr)
     if args.json:
-        path = Path(args.json)
-        tmp = path.with_suffix(path.suffix + ".tmp")
-        tmp.write_text(json.dumps(report, indent=2))
-        tmp.replace(path)
+        atomic_write_json(args.json, report)
     for f in report["failed"]:
         print(f"FAILED {f['class']}: {f['message']}")
     for p in report["annotation_problems"]:

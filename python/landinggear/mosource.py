@@ -149,6 +149,21 @@ class _Reader:
             parts.append(self.next().text)
         return ".".join(parts)
 
+    def expression(self) -> str:
+        """Read an expression up to the ',' / ';' / annotation / description string that ends a declaration."""
+        start = self.i
+        depth = 0
+        while not self.eof():
+            t = self.text()
+            if t in "([{":
+                depth += 1
+            elif t in ")]}":
+                depth -= 1
+            elif depth == 0 and (t in (",", ";", "annotation") or self.peek().kind == "string"):
+                break
+            self.next()
+        return " ".join(tok.text for tok in self.t[start:self.i])
+
     def skip_to_semicolon(self) -> str:
         start = self.i
         depth = 0
@@ -319,33 +334,11 @@ def _parse_component(r: _Reader, cls: ClassDef, protected: bool) -> None:
             r.balanced()
         if r.text() == "(":
             mod += r.balanced()
-        if r.text() in ("=", ":="):
+        if r.text() in ("=", ":="):  # binding: its expression may itself be an if-expression
             r.next()
-            start = r.i
-            depth = 0
-            while not r.eof():
-                t = r.text()
-                if t in "([{":
-                    depth += 1
-                elif t in ")]}":
-                    depth -= 1
-                elif depth == 0 and t in (",", ";", "annotation") or (depth == 0 and r.peek().kind == "string"):
-                    break
-                elif depth == 0 and t == "if" and False:
-                    break
-                r.next()
-            mod += " = " + " ".join(x.text for x in r.t[start:r.i])
-        if r.text() == "if":
-            depth = 0
-            while not r.eof():
-                t = r.text()
-                if t in "([{":
-                    depth += 1
-                elif t in ")]}":
-                    depth -= 1
-                elif depth == 0 and (t in (",", ";", "annotation") or r.peek().kind == "string"):
-                    break
-                r.next()
+            mod += " = " + r.expression()
+        if r.text() == "if":  # condition of a conditional component
+            r.expression()
         while r.peek() and r.peek().kind == "string":
             r.next()
             if r.text() == "+":

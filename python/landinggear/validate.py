@@ -10,7 +10,6 @@ drawing), and ``[[plot]]`` entries draw the figures the papers show.
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 import time
 import tomllib
@@ -20,6 +19,7 @@ from pathlib import Path
 import numpy as np
 
 from . import library
+from .harness.io import atomic_write_json, atomic_write_text
 
 CASES_DIR = Path(__file__).resolve().parent / "data" / "cases"
 DEFAULT_OUT = library.REPO_ROOT / "validation"
@@ -389,9 +389,7 @@ def write_report(out_dir: Path, backend_name: str, outcomes, comp_rows, plots, r
         for p, path in figs:
             lines += [f"### {p.title}", "", f"![{p.title}]({path.name})", ""]
     report = out_dir / "report.md"
-    tmp = report.with_suffix(".md.tmp")
-    tmp.write_text("\n".join(lines) + "\n")
-    tmp.replace(report)
+    atomic_write_text(report, "\n".join(lines) + "\n")
     return report
 
 
@@ -448,10 +446,7 @@ def _main(args) -> int:
         print(f"error: {exc}", file=sys.stderr)
         return 2
     if args.json:
-        path = Path(args.json)
-        tmp = path.with_suffix(path.suffix + ".tmp")
-        tmp.write_text(json.dumps(res, indent=2))
-        tmp.replace(path)
+        atomic_write_json(args.json, res)
     for c in res["cases"]:
         ours = "error" if c["ours"] is None else f"{c['ours']:.4g}"
         pub = "withheld" if c["published"] is None else f"{c['published']:.4g}"
