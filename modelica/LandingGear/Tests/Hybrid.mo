@@ -197,6 +197,40 @@ nonlinear algebraic loop in (y, z) solved at every evaluation; <code>der(x) = -x
 The residuals of both loop equations must vanish along the trajectory.</p></html>"));
   end AlgebraicLoop;
 
+  model TimeEventParameters "Time events whose thresholds are parameters: when time >= tStop terminate, if time >= tOn, sample(tStart, period)"
+    extends LandingGear.Icons.TestCase;
+    parameter LandingGear.Units.Time tOn = 0.2 "switch-on time of the rate of x";
+    parameter LandingGear.Units.Time delay = 0.1 "delay after tOn at which the rate of z switches on";
+    parameter LandingGear.Units.Time tStop = 0.9 "the simulation ends by terminate() here";
+    parameter LandingGear.Units.Time tStart = 0.25 "first sample instant";
+    parameter LandingGear.Units.Time period = 0.1 "sample period (> 0)";
+    output Real x(start=0, fixed=true) "max(0, time - tOn)";
+    output Real z(start=0, fixed=true) "max(0, time - tOn - delay)";
+    discrete output Integer ticks(start=0, fixed=true) "number of samples taken";
+    discrete output Real lastTick(start=-1, fixed=true) "time of the last sample";
+  initial equation
+    assert(period > 0, getInstanceName() + ": period must be > 0, got " + String(period));
+  equation
+    der(x) = if time >= tOn then 1 else 0;
+    der(z) = if time - tOn >= delay then 1 else 0;
+    when sample(tStart, period) then
+      ticks = pre(ticks) + 1;
+      lastTick = time;
+    end when;
+    when time >= tStop then
+      terminate("tStop reached");
+    end when;
+    annotation (experiment(StopTime=2, Interval=0.01),
+      Icon(graphics={Line(points={{-80,-60},{-20,-60},{-20,40},{80,40}}, color={0,0,127}),
+        Line(points={{40,-80},{40,80}}, color={255,0,0}, pattern=LinePattern.Dash),
+        Text(extent={{-150,150},{150,110}}, textString="%name", textColor={0,0,255})}),
+      Documentation(info="<html><p>Every time event here has a <em>parameter</em> threshold, so an FMU must
+evaluate the event instants from the parameter values set before initialization, not from the
+compiled defaults. Closed form: <code>x = max(0, t - tOn)</code>, <code>z = max(0, t - tOn - delay)</code>,
+samples at <code>tStart + k*period</code> (<code>ticks</code> counts them, <code>lastTick</code> is the
+latest), and the run ends at <code>t = tStop</code> by <code>terminate()</code>.</p></html>"));
+  end TimeEventParameters;
+
   annotation (Documentation(info="<html><p>Small hybrid models exercising the FMU export: state events
 with reinit, sampled control, hysteresis, stick-slip friction, a stiff relief-valve volume, terminate()
 and a nonlinear algebraic loop. The FMU tests (tests/test_fmu_*.py) compare Model Exchange and

@@ -173,6 +173,15 @@ def make_locator(ir: dict, file_hint: Path | None = None):
             rel = f
         return f"{rel}:{line}:{col}"
 
+    def text(span):
+        """The source text of a span (None when the file is unknown)."""
+        try:
+            hit = find(span["source"])
+            return hit[1][span["start"]:span["end"]].decode("utf-8", "replace") if hit else None
+        except (TypeError, KeyError):
+            return None
+
+    locate.text = text
     return locate
 
 

@@ -254,11 +254,21 @@ def generate(ir: dict, model: str, identifier: str, param_values: dict, locate=N
     for sr in ev.get("scheduled_root_conditions", []):
         pass  # roots that are sampled in time are still located as roots
     # dynamic time events
-    emit_block("lg_dyn_time", ev.get("dynamic_time_event_rhs"), "time events",
+    emit_block("lg_dyn_time_ir", ev.get("dynamic_time_event_rhs"), "time events",
                lambda i, e: f"out[{i}] = {e};",
                "double t, const double *Y, const double *P, double *out")
     dprogs, douts, _ = block_programs(ev.get("dynamic_time_event_rhs"), "time events", ctx)
     n_dyn = (max(douts) + 1) if douts else 0
+    # time comparisons with parameter expressions: rumoca lists them in scheduled_time_events
+    # folded with the default parameter values; evaluate them from the current P at run time
+    # (the folded defaults stay in lg_time_events: an extra event instant changes nothing)
+    pthr = parametric_time_thresholds(solve)
+    out.append("static void lg_dyn_time(double t, const double *Y, const double *P, double *out)\n{")
+    out.append("    lg_dyn_time_ir(t, Y, P, out);")
+    for k, e in enumerate(pthr):
+        out.append(f"    out[{n_dyn + k}] = {e};")
+    out.append("}\n")
+    n_dyn += len(pthr)
     # actions (assert / terminate)
     actions = ev.get("actions", [])
     emit_block("lg_action_cond", ev.get("action_conditions"), "assert/terminate conditions",
@@ -296,12 +306,26 @@ def generate(ir: dict, model: str, identifier: str, param_values: dict, locate=N
         pr, ph = lat.get("period"), lat.get("phase")
         periods.append(_frac(pr))
         phases.append(_frac(ph))
+    # sample(start, interval) with parameter arguments: rumoca folds them into the lattice
+    # with the default values; re-evaluate the arguments from P at run time
+    clock_exprs = _clock_param_exprs(dae, solve, per_sched, locate, ctx)
     acts = clk.get("activation_parameter_indices", [])
     if len(acts) != len(periods):
         ctx.where = "clocks"
         ctx.fail("clock schedule without activation slot")
-    _dbl_array(out, "lg_clock_period", periods)
-    _dbl_array(out, "lg_clock_phase", phases)
+    _dbl_array(out, "lg_clock_period0", periods)
+    _dbl_array(out, "lg_clock_phase0", phases)
+    out.append("static void lg_clock_sched(int i, const double *P, double *per, double *ph)\n{\n    (void)P;")
+    out.append("    *per = lg_clock_period0[i]; *ph = lg_clock_phase0[i];")
+    out.append("    switch (i) {")
+    for i, (pe, ph) in clock_exprs.items():
+        out.append(f"    case {i}:")
+        if pe is not None:
+            out.append(f"        *per = {pe};")
+        if ph is not None:
+            out.append(f"        *ph = {ph};")
+        out.append("        break;")
+    out.append("    default: break;\n    }\n}\n")
     _int_array(out, "lg_clock_act", acts)
 
     # ---- variables ------------------------------------------------------------------
@@ -427,7 +451,7 @@ def generate(ir: dict, model: str, identifier: str, param_values: dict, locate=N
     out.append("    lg_pre_dest, lg_pre_kind, lg_pre_src,")
     out.append("    lg_roots, lg_rel_mem, lg_rel_dom, lg_time_events, lg_dyn_time,")
     out.append("    lg_action_cond, lg_action_msg, lg_action_kind,")
-    out.append("    lg_clock_period, lg_clock_phase, lg_clock_act,")
+    out.append("    lg_clock_sched, lg_clock_act,")
     out.append("    lg_p_start, lg_y_start, lg_var_kind, lg_var_index, lg_var_type, lg_var_settable, lg_x_nominal,")
     out.append(f"    {L.get('initial_event_parameter_index') if L.get('initial_event_parameter_index') is not None else -1},")
     out.append("};")
@@ -559,3 +583,164 @@ def _int_array(out, name, vals):
 def _dbl_array(out, name, vals):
     vals = list(vals) or [0.0]
     out.append(f"static const double {name}[{len(vals)}] = {{{', '.join(cnum(v) for v in vals)}}};")
+
+
+_OPNAMES = {"LoadY", "LoadP", "LoadTime", "Const", "Binary", "Compare", "Unary", "Select", "StoreOutput",
+            "Move", "Copy", "LoadSeed", "PureCall", "TensorLoad", "TensorBinary", "TensorUnary",
+            "TensorCopy", "TensorConcatenate", "FunctionConditional", "StoreOutputRange"}
+
+
+def _iter_programs(node):
+    """Every register program (list of single-key op dicts) anywhere in an IR subtree."""
+    if isinstance(node, list):
+        if node and all(isinstance(o, dict) and len(o) == 1 and next(iter(o)) in _OPNAMES for o in node):
+            yield node
+            return
+        for x in node:
+            yield from _iter_programs(x)
+    elif isinstance(node, dict):
+        for k, v in node.items():
+            if k.endswith("_plan"):
+                continue  # the same programs in the verbose form
+            yield from _iter_programs(v)
+
+
+_SCALAR_OPS = {"LoadY", "LoadP", "LoadTime", "LoadSeed", "Const", "Binary", "Compare", "Unary", "Select",
+               "Move", "Copy"}
+
+
+def parametric_time_thresholds(solve: dict) -> list[str]:
+    """C expressions (of P) of the thresholds of every comparison of time with an expression
+    of parameters (``time >= tStop``, ``time - t0 > delay`` ...).
+
+    rumoca folds such thresholds with the *default* parameter values into
+    ``scheduled_time_events``; an FMU whose parameters were changed would then miss (or
+    misplace) the event.  The runtime evaluates these expressions from the current P instead,
+    after initialization and after every event."""
+    from .cgen import _BIN, _UN
+
+    found: list[str] = []
+    for prog in _iter_programs(solve):
+        R: dict[int, tuple] = {}
+        for op in prog:
+            (kind, a), = op.items()
+            d = a.get("dst") if isinstance(a, dict) else None
+            val = None
+            if kind == "LoadP":
+                val = ("p", f"P[{a['index']}]")
+            elif kind == "Const":
+                val = ("p", cnum(a["value"]))
+            elif kind == "LoadTime":
+                val = ("t", None)
+            elif kind in ("Move", "Copy") and "src" in a and a.get("count", 1) == 1:
+                val = R.get(a["src"])
+            elif kind == "Unary":
+                x = R.get(a["arg"])
+                tpl = _UN.get(a["op"])
+                if x and x[0] == "p" and tpl:
+                    val = ("p", tpl.format(a=x[1]))
+            elif kind == "Binary":
+                x, y, op_ = R.get(a["lhs"]), R.get(a["rhs"]), a["op"]
+                if x and y:
+                    if x[0] == "p" and y[0] == "p" and _BIN.get(op_):
+                        val = ("p", _BIN[op_].format(a=x[1], b=y[1]))
+                    elif op_ in ("Add", "Sub") and x[0] == "t" and y[0] == "p":
+                        off = y[1] if op_ == "Add" else f"(-{y[1]})"
+                        val = ("t", off if x[1] is None else f"({x[1]} + {off})")
+                    elif op_ == "Add" and x[0] == "p" and y[0] == "t":
+                        val = ("t", x[1] if y[1] is None else f"({y[1]} + {x[1]})")
+            elif kind == "Select":
+                c_, x, y = R.get(a["cond"]), R.get(a["if_true"]), R.get(a["if_false"])
+                if c_ and x and y and c_[0] == x[0] == y[0] == "p":
+                    val = ("p", f"(({c_[1]}) != 0.0 ? {x[1]} : {y[1]})")
+            elif kind == "Compare":
+                x, y = R.get(a["lhs"]), R.get(a["rhs"])
+                if x and y and {x[0], y[0]} == {"t", "p"}:
+                    tt, pp = (x, y) if x[0] == "t" else (y, x)
+                    thr = pp[1] if tt[1] is None else f"({pp[1]} - {tt[1]})"
+                    if "P[" in thr and thr not in found:
+                        found.append(thr)
+            if kind in _SCALAR_OPS and d is not None and (kind not in ("Move", "Copy") or a.get("count", 1) == 1):
+                if val is None:
+                    R.pop(d, None)
+                else:
+                    R[d] = val
+            elif kind not in ("StoreOutput", "StoreOutputRange"):
+                R.clear()  # calls, tensor ops, multi-register copies: forget everything (conservative)
+    return found
+
+
+def _clock_param_exprs(dae, solve, per_sched, locate, ctx) -> dict:
+    """{clock index: (period C expr | None, phase C expr | None)} for sample() clocks whose
+    arguments are parameter expressions (read back from the source text of the clock)."""
+    import ast
+
+    res = {}
+    clocks = ((dae.get("systems", {}) or {}).get("clocks", {}) or {}).get("clocks", [])
+    text_of = getattr(locate, "text", None)
+    bindings = solve["layout"]["bindings"]
+    names = {v["id"]: v["name"] for v in dae["variables"]}
+    owners = {}
+    for own in ((dae.get("systems", {}) or {}).get("clocks", {}) or {}).get("ownerships", []):
+        owners.setdefault(own.get("clock"), []).append(names.get(own.get("variable"), ""))
+    for i, _ in enumerate(per_sched):
+        if i >= len(clocks):
+            break
+        span = (clocks[i].get("provenance") or {}).get("span")
+        txt = text_of(span) if (text_of and span) else None
+        if not txt:
+            continue
+        try:
+            call = ast.parse(txt.strip(), mode="eval").body
+        except SyntaxError:
+            call = None
+        if not (isinstance(call, ast.Call) and getattr(call.func, "id", "") == "sample" and len(call.args) == 2):
+            ctx.where = "clocks"
+            ctx.fail(f"clock '{txt.strip()[:60]}'", span)
+        if all(isinstance(a, ast.Constant) or (isinstance(a, ast.UnaryOp) and isinstance(a.operand, ast.Constant))
+               for a in call.args):
+            continue
+        # scopes to resolve names in: the prefixes of the variables the clock owns
+        prefixes = []
+        for n in owners.get(clocks[i].get("id", i), []):
+            parts = n.split(".")[:-1]
+            for k in range(len(parts), -1, -1):
+                pre = ".".join(parts[:k])
+                if pre not in prefixes:
+                    prefixes.append(pre)
+        if not prefixes:
+            prefixes = [""]
+
+        def cexpr(node):
+            if isinstance(node, ast.Constant) and isinstance(node.value, (int, float)):
+                return cnum(float(node.value))
+            if isinstance(node, (ast.Name, ast.Attribute)):
+                parts = []
+                x = node
+                while isinstance(x, ast.Attribute):
+                    parts.append(x.attr)
+                    x = x.value
+                if not isinstance(x, ast.Name):
+                    raise ValueError
+                parts.append(x.id)
+                nm = ".".join(reversed(parts))
+                for pre in prefixes:
+                    b = bindings.get(f"{pre}.{nm}" if pre else nm)
+                    if b is not None and "P" in b:
+                        return f"P[{b['P']['index']}]"
+                raise ValueError(nm)
+            if isinstance(node, ast.BinOp):
+                op = {ast.Add: "+", ast.Sub: "-", ast.Mult: "*", ast.Div: "/"}.get(type(node.op))
+                if op is None:
+                    raise ValueError
+                return f"({cexpr(node.left)} {op} {cexpr(node.right)})"
+            if isinstance(node, ast.UnaryOp) and isinstance(node.op, (ast.USub, ast.UAdd)):
+                return f"({'-' if isinstance(node.op, ast.USub) else ''}{cexpr(node.operand)})"
+            raise ValueError
+        try:
+            ph, pe = (cexpr(a) for a in call.args)
+        except ValueError:
+            ctx.where = "clocks"
+            ctx.fail(f"sample() argument that is not an expression of parameters in '{txt.strip()[:60]}'", span)
+        res[i] = (pe, ph)
+    return res

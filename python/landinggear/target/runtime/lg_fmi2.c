@@ -249,8 +249,9 @@ static double next_time_event(inst_t *c, double t)
             if (c->dout[i] > t + tol && c->dout[i] < nt) nt = c->dout[i];
     }
     for (i = 0; i < M->nclocks; i++) {
-        double per = M->clock_period[i], ph = M->clock_phase[i], k, tk;
-        if (per <= 0) continue;
+        double per, ph, k, tk;
+        M->clock_sched(i, c->P, &per, &ph);
+        if (!(per > 0)) continue;
         k = ceil((t + tol - ph) / per);
         if (k < 0) k = 0;
         tk = ph + k * per;
@@ -260,11 +261,12 @@ static double next_time_event(inst_t *c, double t)
     return nt;
 }
 
-static int clock_ticks(int i, double t)
+static int clock_ticks(inst_t *c, int i, double t)
 {
-    double per = M->clock_period[i], ph = M->clock_phase[i], k;
+    double per, ph, k;
     double tol = 1e-9 * (fabs(t) > 1.0 ? fabs(t) : 1.0);
-    if (per <= 0 || t < ph - tol) return 0;
+    M->clock_sched(i, c->P, &per, &ph);
+    if (!(per > 0) || t < ph - tol) return 0;
     k = floor((t - ph) / per + 0.5);
     return fabs(ph + k * per - t) <= tol;
 }
@@ -367,7 +369,7 @@ static int event_iteration(inst_t *c, int *xchanged)
     *xchanged = 0;
     for (i = 0; i < nact; i++) {
         double tol = 1e-9 * (fabs(c->t) > 1.0 ? fabs(c->t) : 1.0);
-        act[i] = clock_ticks(i, c->t) && !(c->clk_last[i] >= c->t - tol);
+        act[i] = clock_ticks(c, i, c->t) && !(c->clk_last[i] >= c->t - tol);
         if (act[i]) c->clk_last[i] = c->t;
         c->P[M->clock_act[i]] = act[i] ? 1.0 : 0.0;
     }

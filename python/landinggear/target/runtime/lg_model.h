@@ -29,7 +29,7 @@ typedef struct lg_model {
     void (*action_cond)(double t, const double *Y, const double *P, double *out);
     void (*action_msg)(int i, double t, const double *Y, const double *P, char *buf, size_t n);
     const int *action_kind;
-    const double *clock_period, *clock_phase;
+    void (*clock_sched)(int i, const double *P, double *period, double *phase);
     const int *clock_act;
     const double *p_start, *y_start;
     const int *var_kind, *var_index, *var_type, *var_settable;
