@@ -15,6 +15,7 @@ options and target sources are unchanged is not rebuilt.
 from __future__ import annotations
 
 import argparse
+import multiprocessing
 import contextlib
 import fcntl
 import hashlib
@@ -217,7 +218,8 @@ def _main(args) -> int:
     jobs = [(m, out_dir, args.file, args.force, comp, args.opt) for m in models]
     failures = 0
     if args.jobs > 1 and len(jobs) > 1:
-        with ProcessPoolExecutor(max_workers=args.jobs) as ex:
+        # spawn, not fork: a forked child inherits rumoca's locks from a threaded parent and can hang
+        with ProcessPoolExecutor(max_workers=args.jobs, mp_context=multiprocessing.get_context("spawn")) as ex:
             futs = [ex.submit(_build_one, j) for j in jobs]
             results = [f.result() for f in as_completed(futs)]
     else:

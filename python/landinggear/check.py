@@ -10,6 +10,7 @@ Lint rules (what makes the library pleasant in OMEdit and honest about units):
 from __future__ import annotations
 
 import argparse
+import multiprocessing
 import re
 import sys
 import time
@@ -106,7 +107,8 @@ def _compile_one(name: str) -> tuple[str, str | None, float]:
 def compile_all(names: list[str], jobs: int = 1, progress=None) -> list[dict]:
     failed = []
     if jobs > 1:
-        with ProcessPoolExecutor(jobs) as pool:
+        # spawn, not fork: a forked child inherits rumoca's locks from a threaded parent and can hang
+        with ProcessPoolExecutor(jobs, mp_context=multiprocessing.get_context("spawn")) as pool:
             results = pool.map(_compile_one, names, chunksize=4)
             for name, err, _ in results:
                 if progress:
