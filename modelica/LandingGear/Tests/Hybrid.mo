@@ -34,10 +34,10 @@ n-th flight after it lasts <code>2 e^n v1/g</code>. <code>e</code> outside (0, 1
   model SampledPI "First-order plant under a sampled PI controller (sample(), pre(), discrete Real states)"
     extends LandingGear.Icons.TestCase;
     parameter LandingGear.Units.Time Ts = 0.05 "sample period (> 0)";
-    parameter Real kp = 2 "proportional gain";
+    parameter Real kp(unit="1") = 2 "proportional gain";
     parameter LandingGear.Units.Time Ti = 0.5 "integral time (> 0)";
     parameter LandingGear.Units.Time tau = 0.2 "plant time constant (> 0)";
-    parameter Real ref = 1 "set-point";
+    parameter Real ref(unit="1") = 1 "set-point (the plant output is dimensionless)";
     output Real y(start=0, fixed=true) "plant output";
     discrete output Real u(start=0, fixed=true) "controller output (held between samples)";
     discrete Real integral(start=0, fixed=true) "integral of the sampled error";
@@ -180,7 +180,7 @@ ends by <code>terminate()</code> at <code>t = (v0 + sqrt(v0^2 + 2 g 0.5))/g</cod
 
   model AlgebraicLoop "Nonlinear algebraic loop (solved by Newton in the FMU) coupled to a state"
     extends LandingGear.Icons.TestCase;
-    parameter Real a = 2 "loop coupling";
+    parameter Real a(unit="1") = 2 "loop coupling";
     output Real x(start=1, fixed=true) "state";
     output Real y "first loop unknown";
     output Real z "second loop unknown";
