@@ -37,7 +37,7 @@ fmus: setup
 	$(BIN)/landinggear build --jobs $(JOBS)
 
 validate: fmus
-	$(BIN)/landinggear validate
+	$(BIN)/landinggear validate --jobs $(JOBS)
 
 bench: fmus
 	$(BIN)/landinggear bench

@@ -96,7 +96,7 @@ y = ["v"]
     assert (tmp_path / "out" / "coast.png").stat().st_size > 1000
 
 
-def test_failing_run_is_recorded(tmp_path, monkeypatch):
+def test_failing_run_is_recorded(tmp_path):
     d = _write(tmp_path, f"""
 [[case]]
 id = "bad-parameter"
@@ -110,8 +110,7 @@ model = "{MODEL}"
 output = "stopTime"
 published = {20 / (0.8 * 9.81)}
 """)
-    monkeypatch.setattr(validate, "CASES_DIR", d)
-    res = validate.validate(tmp_path / "out", backend="rumoca")
+    res = validate.validate(tmp_path / "out", backend="rumoca", jobs=2, cases_dir=d)  # two worker processes
     by_id = {c["id"]: c for c in res["cases"]}
     assert by_id["bad-parameter"]["status"] == "error"
     assert "v0 must be > 0, got v0 = -1" in by_id["bad-parameter"]["error"]

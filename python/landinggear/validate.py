@@ -217,7 +217,18 @@ def _value(time_values, output: str, kind: str) -> float:
     return float(arr[-1])
 
 
-def run(backend, cases, comparisons, plots, progress=None):
+def _simulate_task(task):
+    """One run, in this process or a pool worker: ('ok', (time, values), s) or ('error', message, s)."""
+    backend_name, model, params, stop, record = task
+    t0 = time.perf_counter()
+    try:
+        data = Backend(backend_name).simulate(model, params, stop, record=record)
+        return "ok", data, time.perf_counter() - t0
+    except Exception as exc:  # recorded per run, never loses the others
+        return "error", f"{type(exc).__name__}: {exc}", time.perf_counter() - t0
+
+
+def run(backend, cases, comparisons, plots, progress=None, jobs: int = 1):
     """Simulate each distinct (model, parameters, stop time) once; evaluate every case."""
     keys: dict = {}
     needed: dict = {}
@@ -235,15 +246,34 @@ def run(backend, cases, comparisons, plots, progress=None):
         want(run_key(p.model, p.parameters, p.stop_time), p.model, p.parameters, p.stop_time,
              [*p.y, *([] if p.x == "time" else [p.x])])
     results, errors, seconds = {}, {}, {}
-    for i, (k, (model, params, stop)) in enumerate(keys.items()):
-        if progress:
-            progress(i, len(keys), model, params)
-        t0 = time.perf_counter()
-        try:
-            results[k] = backend.simulate(model, params, stop, record=sorted(needed[k]))
-        except Exception as exc:  # recorded per run, never loses the others
-            errors[k] = f"{type(exc).__name__}: {exc}"
-        seconds[k] = time.perf_counter() - t0
+    if backend.name == "fmu":  # build what is missing or stale once, before runs share the FMUs
+        from .build import ensure_fmu
+
+        for model in dict.fromkeys(m for m, _, _ in keys.values()):
+            try:
+                ensure_fmu(model)
+            except Exception as exc:  # the runs of this model will report it
+                print(f"warning: {model}: {exc}", file=sys.stderr)
+    tasks = [(k, (backend.name, model, params, stop, sorted(needed[k]))) for k, (model, params, stop) in keys.items()]
+    if jobs > 1 and len(tasks) > 1:
+        import multiprocessing
+        from concurrent.futures import ProcessPoolExecutor
+
+        ctx = multiprocessing.get_context("spawn")
+        with ProcessPoolExecutor(jobs, mp_context=ctx) as pool:
+            done = pool.map(_simulate_task, [t for _, t in tasks])
+            for i, ((k, task), (status, value, secs)) in enumerate(zip(tasks, done)):
+                if progress:
+                    progress(i, len(tasks), task[1], task[2])
+                (results if status == "ok" else errors)[k] = value
+                seconds[k] = secs
+    else:
+        for i, (k, task) in enumerate(tasks):
+            if progress:
+                progress(i, len(tasks), task[1], task[2])
+            status, value, secs = _simulate_task(task)
+            (results if status == "ok" else errors)[k] = value
+            seconds[k] = secs
     outcomes = []
     for c in cases:
         if c.key in errors:
@@ -393,14 +423,15 @@ def write_report(out_dir: Path, backend_name: str, outcomes, comp_rows, plots, r
     return report
 
 
-def validate(out_dir: Path = DEFAULT_OUT, backend: str = "auto", only: str | None = None, progress=None) -> dict:
-    cases, comparisons, plots = load_cases()
+def validate(out_dir: Path = DEFAULT_OUT, backend: str = "auto", only: str | None = None, progress=None,
+             jobs: int = 1, cases_dir: Path | None = None) -> dict:
+    cases, comparisons, plots = load_cases(cases_dir)
     if only:
         cases = [c for c in cases if only in c.id or only in c.model]
         comparisons = [c for c in comparisons if only in c.id or only in c.model]
         plots = [p for p in plots if only in p.id or only in p.model]
     be = make_backend(backend)
-    outcomes, comp_rows, results, errors, seconds = run(be, cases, comparisons, plots, progress)
+    outcomes, comp_rows, results, errors, seconds = run(be, cases, comparisons, plots, progress, jobs=jobs)
     report = write_report(Path(out_dir), be.name, outcomes, comp_rows, plots, results, errors, seconds)
     comp_fail = [r for r in comp_rows if r["error"] or (
         r["b"] and abs((r["a"] - r["b"]) / r["b"]) > r["comparison"].tolerance)]
@@ -432,6 +463,7 @@ def register(sub) -> None:
     p.add_argument("--backend", choices=["auto", "fmu", "rumoca"], default="auto",
                    help="run the FMUs (default when the FMU export is available) or rumoca's simulator")
     p.add_argument("--only", default=None, help="only cases whose id or model contains this text")
+    p.add_argument("--jobs", type=int, default=1, help="runs in parallel processes (default 1)")
     p.set_defaults(func=_main)
 
 
@@ -441,7 +473,7 @@ def _main(args) -> int:
         print(f"[{i + 1}/{n}] {model}({ps})", file=sys.stderr, flush=True)
 
     try:
-        res = validate(Path(args.out), args.backend, args.only, progress)
+        res = validate(Path(args.out), args.backend, args.only, progress, jobs=max(1, args.jobs))
     except CaseError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
