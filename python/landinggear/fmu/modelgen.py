@@ -442,6 +442,14 @@ def generate(ir: dict, model: str, identifier: str, param_values: dict, locate=N
             nominals[v.index] = abs(v.nominal)
     _dbl_array(out, "lg_x_nominal", nominals)
 
+    # structural pattern of d(der x)/dx for the CS solver's grouped difference quotients
+    pat = state_jacobian_pattern(solve, nx, ctx) if nx else None
+    if pat is not None:
+        flat = [0] * (nx * nx)
+        for i, cols in enumerate(pat):
+            for j in cols:
+                flat[i * nx + j] = 1
+        out.append(f"static const unsigned char lg_jac_pattern[{nx * nx}] = {{" + ",".join(map(str, flat)) + "};")
     out.append("const lg_model LG_MODEL = {")
     out.append(f"    {cstr(model)}, {nx}, {ny}, {npar}, {nz}, {len(dtargets)}, {len(actions)},")
     out.append(f"    {len(blocks)}, {len(iblocks)}, {n_init_rows}, {len(pre)}, {len(ste)}, {n_dyn}, {len(periods)}, {len(info.variables)},")
@@ -454,6 +462,7 @@ def generate(ir: dict, model: str, identifier: str, param_values: dict, locate=N
     out.append("    lg_clock_sched, lg_clock_act,")
     out.append("    lg_p_start, lg_y_start, lg_var_kind, lg_var_index, lg_var_type, lg_var_settable, lg_x_nominal,")
     out.append(f"    {L.get('initial_event_parameter_index') if L.get('initial_event_parameter_index') is not None else -1},")
+    out.append("    lg_jac_pattern," if pat is not None else "    NULL,")
     out.append("};")
     return "\n".join(out) + "\n", info
 
@@ -744,3 +753,91 @@ def _clock_param_exprs(dae, solve, per_sched, locate, ctx) -> dict:
             ctx.fail(f"sample() argument that is not an expression of parameters in '{txt.strip()[:60]}'", span)
         res[i] = (pe, ph)
     return res
+
+
+def _prog_loads(ops):
+    """(Y indices, P indices, exact) read by a register program (nested ops included)."""
+    ys, ps = set(), set()
+
+    def walk(x):
+        if isinstance(x, dict):
+            for k, v in x.items():
+                if k == "LoadY" and isinstance(v, dict):
+                    ys.add(v["index"])
+                elif k == "LoadP" and isinstance(v, dict):
+                    ps.add(v["index"])
+                elif k == "TensorLoad" and isinstance(v, dict):
+                    tgt = ys if v.get("input") == "Y" else ps if v.get("input") == "P" else None
+                    if tgt is not None:
+                        for i in range(v.get("count", 1) * max(v.get("lanes", 1), 1)):
+                            tgt.add(v["input_start"] + i)
+                walk(v)
+        elif isinstance(x, list):
+            for v in x:
+                walk(v)
+    walk(ops)
+    return ys, ps
+
+
+def state_jacobian_pattern(solve: dict, nx: int, ctx) -> list[list[int]] | None:
+    """Rows: for each derivative dx_i the set of states it may depend on (a superset), traced
+    through the runtime assignments and the algebraic blocks of one rhs evaluation."""
+    cont = solve["continuous"]
+    dep: dict = {("Y", j): {j} for j in range(nx)}
+
+    def deps_of(ops):
+        ys, ps = _prog_loads(ops)
+        s = set()
+        for y in ys:
+            s |= dep.get(("Y", y), set())
+        for p in ps:
+            s |= dep.get(("P", p), set())
+        return s
+
+    rblock = cont["residual"] if cont.get("residual") else cont["implicit_rhs"]
+    progs, outs, _ = block_programs(rblock, "algebraic equations", ctx)
+    per = split_outputs(progs, outs)
+    row_prog = {}
+    for pi, o in enumerate(per):
+        for r in o:
+            row_prog[r] = pi
+    blocks = cont["algebraic_projection_plan"]["blocks"]
+    dis = solve["discrete"]
+    rprogs, routs, _ = block_programs(dis.get("runtime_assignment_rhs"), "runtime assignments", ctx)
+    rper = split_outputs(rprogs, routs)
+    rtargets = dis.get("runtime_assignment_targets", [])
+    for _ in range(50):
+        changed = False
+
+        def add(key, s):
+            nonlocal changed
+            cur = dep.setdefault(key, set())
+            if not s <= cur:
+                cur |= s
+                changed = True
+
+        for p, o in zip(rprogs, rper):
+            s = deps_of(p)
+            for k in o:
+                (kind, v), = rtargets[k].items()
+                add((kind, v["index"]), s)
+        for b in blocks:
+            s = set()
+            for r in b["rows"]:
+                if r not in row_prog:
+                    return None
+                s |= deps_of(progs[row_prog[r]])
+            for y in b["y_indices"]:
+                add(("Y", y if isinstance(y, int) else _slotpair(y)[1]), s)
+        if not changed:
+            break
+    else:
+        return None
+    dprogs, douts, _ = block_programs(cont["derivative_rhs"], "derivative equations", ctx)
+    rows = [set() for _ in range(nx)]
+    for p, o in zip(dprogs, split_outputs(dprogs, douts)):
+        s = deps_of(p)
+        for i in o:
+            if i < nx:
+                rows[i] |= s
+    return [sorted(r) for r in rows]

@@ -631,6 +631,16 @@ fmi2Status fmi2ExitInitializationMode(fmi2Component comp)
             if (M->nx) lg_solver_set_atol_vector(c->solver, at);
             xfree(c, at);
         }
+        /* structural sparsity of the Jacobian from the generator: columns that share no row
+         * are perturbed together (LG_DENSE_JACOBIAN=1 in the environment: dense, for
+         * diagnosis and benchmarks) */
+        if (M->jac_pattern && M->nx > 1) {
+            const char *dense = getenv("LG_DENSE_JACOBIAN");
+            if (!(dense && dense[0] == '1')) {
+                int ng = lg_solver_set_sparsity(c->solver, M->jac_pattern);
+                if (c->logging) logmsg(c, fmi2OK, "logEvents", "solver: %d Jacobian column groups for %d states", ng, M->nx);
+            }
+        }
         lg_solver_reset(c->solver, c->t, c->Y);
         c->state = ST_STEP;
     } else {

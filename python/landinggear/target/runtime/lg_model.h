@@ -35,6 +35,7 @@ typedef struct lg_model {
     const int *var_kind, *var_index, *var_type, *var_settable;
     const double *x_nominal;
     int initial_event_p;
+    const unsigned char *jac_pattern; /* nx*nx row-major structural d(der x)/dx, or NULL */
 } lg_model;
 
 extern const lg_model LG_MODEL;
