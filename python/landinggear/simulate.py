@@ -88,15 +88,28 @@ def simulate(model: str, stop_time: float | None = None, params: dict[str, float
             close = difflib.get_close_matches(name, sorted(known), n=5, cutoff=0.4)
             hint = f" Closest: {', '.join(close)}." if close else ""
             raise library.LibraryError(f"{model} has no parameter '{name}'.{hint}")
-    structural = [n for n in params if m.parameters[n].kind == "structural"]
-    if structural:
-        # recompiling needs the declared Python type: True/False for Boolean, int for Integer
-        typed = {}
-        for n in structural:
-            value = params.pop(n)
+    if params:
+        # Recompile with the new values rather than overriding them at simulation time: rumoca folds
+        # parameters into scheduled time events (`time >= tOn`) at compile time, so an override
+        # would leave those events at the defaults. Recompiling needs the declared Python type;
+        # enumeration values cannot be recompiled, so they stay simulation-time overrides.
+        typed, overrides = {}, {}
+        for n, value in params.items():
             kind = library.declared_type(model, n) if file is None else None
-            typed[n] = bool(value) if kind == "Boolean" else int(value) if kind == "Integer" else value
-        m = m.with_params(recompile=True, **typed)
+            if getattr(kind, "short_base", "") == "enumeration":
+                overrides[n] = value
+            elif kind == "Boolean":
+                typed[n] = bool(value)
+            elif kind == "Integer":
+                typed[n] = int(round(value))
+            else:
+                typed[n] = float(value)
+        if typed:
+            try:
+                m = m.with_params(recompile=True, **typed)
+            except rumoca.RumocaError as exc:
+                raise SimulationFailed(f"{model}: {library.format_rumoca_error(exc)}") from exc
+        params = overrides
     cfg = rumoca.SimConfig(solver=solver, rtol=rtol if rtol is not None else exp.get("Tolerance"), atol=atol)
     try:
         res = m.simulate((0.0, float(stop_time)), dt=dt, config=cfg, params=params or None)
