@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import math
 import sys
 from pathlib import Path
 
@@ -37,6 +36,13 @@ def plot_timeseries(df, variables, out, title: str | None = None, x: str = "time
     axes[-1, 0].set_xlabel("time [s]" if x == "time" else x)
     if title:
         fig.suptitle(title, fontsize=10)
+    return save_figure(fig, out)
+
+
+def save_figure(fig, out) -> Path:
+    """Lay out, write (creating the folder) and close a matplotlib figure."""
+    import matplotlib.pyplot as plt
+
     fig.tight_layout()
     out = Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
@@ -84,12 +90,7 @@ def plot_sweep(df, parameters, outputs, out, title: str | None = None) -> Path:
             ax.grid(alpha=0.3)
     n_ok, n_fail = len(ok), len(failed)
     fig.suptitle(f"{title or 'sweep'}: {n_ok} runs ok, {n_fail} failed", fontsize=10)
-    fig.tight_layout()
-    out = Path(out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(out, dpi=110)
-    plt.close(fig)
-    return out
+    return save_figure(fig, out)
 
 
 def _numeric(s) -> bool:

@@ -20,6 +20,7 @@ import numpy as np
 
 from . import library
 from .harness.io import atomic_write_json, atomic_write_text
+from .plot import save_figure
 
 CASES_DIR = Path(__file__).resolve().parent / "data" / "cases"
 DEFAULT_OUT = library.REPO_ROOT / "validation"
@@ -329,11 +330,7 @@ def _plot(plot: Plot, data, out_dir: Path) -> Path | None:
     ax.set_title(plot.title, fontsize=10)
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=8)
-    fig.tight_layout()
-    path = out_dir / f"{plot.id}.png"
-    fig.savefig(path)
-    plt.close(fig)
-    return path
+    return save_figure(fig, out_dir / f"{plot.id}.png")
 
 
 def write_report(out_dir: Path, backend_name: str, outcomes, comp_rows, plots, results, errors, seconds) -> Path:
