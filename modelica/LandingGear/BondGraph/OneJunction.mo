@@ -9,7 +9,7 @@ model OneJunction "1-junction: common flow, signed efforts sum to zero"
   LandingGear.Interfaces.BondGraph.BondPort ports[n] "bonds" annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
   Real f "common flow (flow along bonds pointing out of the junction)";
 initial equation
-  assert(min(abs(s)) == 1 and max(abs(s)) == 1, getInstanceName() + ": every s[i] must be +1 or -1, got s[1] = " + String(s[1]));
+  assert(max(abs(abs(s) - ones(n))) < 1e-12, getInstanceName() + ": every s[i] must be +1 or -1, got s[1] = " + String(s[1]));
   assert(strongBond >= 0 and strongBond <= n, getInstanceName() + ": strongBond must be in 0..n, got " + String(strongBond));
 equation
   for i in 1:n loop
