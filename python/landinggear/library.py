@@ -250,5 +250,13 @@ def declarations(model: str) -> dict[str, tuple[list[str], object]]:
 
 
 def declared_type(model: str, component: str):
-    """The type ``component`` of ``model`` is declared with (see :func:`declarations`); None if unknown."""
-    return declarations(model).get(component, ([], None))[1]
+    """The type ``component`` of ``model`` is declared with (see :func:`declarations`); None if unknown.
+    A dotted name (``pade.n``, ``wheel[1].mu``) is followed through the component types."""
+    scope = model
+    t = None
+    for part in re.sub(r"\[[^\]]*\]", "", component).split("."):
+        if scope is None:
+            return None
+        t = declarations(scope).get(part, ([], None))[1]
+        scope = getattr(t, "name", None)
+    return t

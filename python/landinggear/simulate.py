@@ -104,12 +104,20 @@ def simulate(model: str, stop_time: float | None = None, params: dict[str, float
                 typed[n] = int(round(value))
             else:
                 typed[n] = float(value)
-        if typed:
-            try:
+        try:
+            if typed:
                 m = m.with_params(recompile=True, **typed)
-            except rumoca.RumocaError as exc:
-                raise SimulationFailed(f"{model}: {library.format_rumoca_error(exc)}") from exc
-        params = overrides
+            params = overrides
+        except rumoca.RumocaError:
+            # a value the compiler rejects (e.g. a zero sample period): override at simulation time
+            # instead, where the model's own assert gives its message
+            structural = [n for n in typed if m.parameters[n].kind == "structural"]
+            if structural:
+                try:
+                    m = m.with_params(recompile=True, **{n: typed[n] for n in structural})
+                except rumoca.RumocaError as exc:
+                    raise SimulationFailed(f"{model}: {library.format_rumoca_error(exc)}") from exc
+            params = {**overrides, **{n: float(v) for n, v in typed.items() if n not in structural}}
     cfg = rumoca.SimConfig(solver=solver, rtol=rtol if rtol is not None else exp.get("Tolerance"), atol=atol)
     try:
         res = m.simulate((0.0, float(stop_time)), dt=dt, config=cfg, params=params or None)
