@@ -460,7 +460,7 @@ EPILOG = """Example spec (sweep.toml):
 Examples:
   landinggear sweep sweep.toml --out results.parquet --workers 4
   landinggear sweep sweep.toml --out results.parquet --resume         # after an interruption
-  landinggear sweep sweep.toml --scheduler tcp://10.0.0.5:8786         # an existing Dask cluster"""
+  landinggear sweep sweep.toml --scheduler tcp://scheduler-host:8786         # an existing Dask cluster"""
 
 
 def register(sub) -> None:
