@@ -6,7 +6,6 @@ import functools
 import hashlib
 import os
 import re
-from dataclasses import dataclass
 from pathlib import Path
 
 REPO_ROOT = Path(__file__).resolve().parents[2]
@@ -20,87 +19,6 @@ class LibraryError(RuntimeError):
     """A model could not be found or compiled; the message says which and why."""
 
 
-@dataclass(frozen=True)
-class ClassInfo:
-    name: str  # full name, e.g. LandingGear.Hydraulic.Orifice
-    restriction: str  # model, block, connector, record, function, package, type
-    partial: bool
-    file: Path
-    line: int
-
-
-_CLASS_RE = re.compile(
-    r"^\s*(?P<partial>partial\s+)?(?:(?:encapsulated|replaceable|final|expandable|impure|pure|operator)\s+)*"
-    r"(?P<kind>model|block|connector|record|function|package|type|class)\s+"
-    r"(?P<name>[A-Za-z_][A-Za-z0-9_]*)\b(?P<rest>.*)$"
-)
-_END_RE = re.compile(r"^\s*end\s+(?P<name>[A-Za-z_][A-Za-z0-9_]*)\s*;")
-
-
-def _strip_comments_and_strings(text: str) -> str:
-    """Blank out comments and string literals, keeping line structure."""
-    out = []
-    i, n = 0, len(text)
-    while i < n:
-        c = text[i]
-        if text.startswith("//", i):
-            j = text.find("\n", i)
-            j = n if j < 0 else j
-            i = j
-        elif text.startswith("/*", i):
-            j = text.find("*/", i + 2)
-            j = n if j < 0 else j + 2
-            out.append("\n" * text.count("\n", i, j))
-            i = j
-        elif c == '"':
-            j = i + 1
-            while j < n and text[j] != '"':
-                j += 2 if text[j] == "\\" else 1
-            out.append('""' + "\n" * text.count("\n", i, j))
-            i = j + 1
-        else:
-            out.append(c)
-            i += 1
-    return "".join(out)
-
-
-def _scan_file(path: Path, prefix: str) -> list[ClassInfo]:
-    text = _strip_comments_and_strings(path.read_text(encoding="utf-8"))
-    stack: list[str] = []
-    found: list[ClassInfo] = []
-    for lineno, line in enumerate(text.splitlines(), 1):
-        m = _CLASS_RE.match(line)
-        if m and not re.match(r"\s*=", m.group("rest")) and "end " + m.group("name") not in line:
-            stack.append(m.group("name"))
-            found.append(
-                ClassInfo(".".join([prefix, *stack]) if prefix else ".".join(stack), m.group("kind"),
-                          bool(m.group("partial")), path, lineno)
-            )
-            continue
-        if m:  # short class definition: type X = Real(...), connector RealInput = input Real
-            full = ".".join([prefix, *stack, m.group("name")]) if prefix else ".".join([*stack, m.group("name")])
-            found.append(ClassInfo(full, m.group("kind"), bool(m.group("partial")), path, lineno))
-            continue
-        e = _END_RE.match(line)
-        if e and stack and stack[-1] == e.group("name"):
-            stack.pop()
-    return found
-
-
-@functools.lru_cache(maxsize=4)
-def _classes_cached(root: str, stamp: str) -> tuple[ClassInfo, ...]:
-    base = Path(root)
-    result: list[ClassInfo] = []
-    for path in sorted(base.rglob("*.mo")):
-        rel = path.relative_to(base.parent)
-        parts = list(rel.with_suffix("").parts)
-        if parts[-1] == "package":
-            parts = parts[:-1]
-        prefix = ".".join(parts[:-1])
-        result.extend(_scan_file(path, prefix))
-    return tuple(result)
-
-
 def library_stamp(root: Path = LIBRARY_DIR) -> str:
     """A hash of every .mo and package.order file of the library (changes when any source changes)."""
     h = hashlib.sha256()
@@ -110,9 +28,9 @@ def library_stamp(root: Path = LIBRARY_DIR) -> str:
     return h.hexdigest()
 
 
-def classes(root: Path = LIBRARY_DIR) -> list[ClassInfo]:
-    """Every class of the library, found by scanning its files."""
-    return list(_classes_cached(str(root), library_stamp(root)))
+def classes() -> list:
+    """Every class of the library (mosource.ClassDef: name, restriction, partial, file, line, ...)."""
+    return list(parsed_classes().values())
 
 
 def models(prefix: str = "LandingGear", include_partial: bool = False) -> list[str]:
@@ -173,30 +91,15 @@ def format_rumoca_error(exc) -> str:
     return "\n".join(parts)
 
 
-_EXPERIMENT_RE = re.compile(r"experiment\s*\((?P<args>[^)]*)\)", re.S)
-
-
 def experiment(model: str) -> dict[str, float]:
     """The experiment annotation of ``model`` (StopTime, Interval, Tolerance, StartTime), if any."""
-    info = next((c for c in classes() if c.name == model), None)
-    if info is None:
-        return {}
-    lines = info.file.read_text(encoding="utf-8").splitlines()
-    short = model.rsplit(".", 1)[-1]
-    body = []
-    for line in lines[info.line - 1:]:
-        body.append(line)
-        if re.match(rf"^\s*end\s+{short}\s*;", line):
-            break
+    cls = parsed_classes().get(model)
     m = None
-    for m in _EXPERIMENT_RE.finditer("\n".join(body)):
+    for m in re.finditer(r"experiment\s*\((?P<args>[^)]*)\)", cls.annotation if cls else ""):
         pass
     if m is None:
         return {}
-    out = {}
-    for key, val in re.findall(r"(\w+)\s*=\s*([-+0-9.eE]+)", m.group("args")):
-        out[key] = float(val)
-    return out
+    return {key: float(val) for key, val in re.findall(r"(\w+)\s*=\s*([-+0-9.eE]+)", m.group("args"))}
 
 
 _PARSED: dict[str, dict] = {}
