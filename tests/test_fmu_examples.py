@@ -18,11 +18,7 @@ from landinggear.simulate import simulate  # noqa: E402
 
 EXAMPLES = library.example_models()
 HORIZON = 0.15  # seconds of each example compared with rumoca (keeps the suite fast)
-# known discrepancies (reported to the lead; CS agrees with rumoca for these)
-KNOWN_ME = {
-    "LandingGear.Examples.AntiSkidLandingBondGraph":
-        "ME with fmpy/CVODE: innerLeft.pistonMass.p starts moving ~15 ms late (CS matches rumoca)",
-}
+RTOL = 1e-8  # of both integrators; a state's absolute tolerance is RTOL * its nominal value
 
 
 @pytest.fixture(scope="session")
@@ -56,11 +52,12 @@ def test_example_matches_rumoca(example_fmus, model):
     stop = min(exp.get("StopTime", 1.0), HORIZON)
     dt = min(exp.get("Interval", stop / 100), stop / 50)
     ref = simulate(model, stop_time=stop, dt=dt, rtol=1e-8, atol=1e-10)
-    states = [d.variable.derivative.name for d in md.derivatives]
-    states = [s for s in states if s in ref]
+    nominal = {d.variable.derivative.name: float(d.variable.derivative.nominal or 1.0)
+               for d in md.derivatives}
+    states = [s for s in nominal if s in ref]
     for fmi_type in ("ModelExchange", "CoSimulation"):
         res = simulate_fmu(fmu, fmi_type=fmi_type, stop_time=stop, output_interval=dt,
-                           relative_tolerance=1e-8, output=states)
+                           relative_tolerance=RTOL, output=states)
         t = res["time"]
         keep = np.ones(len(t), bool)
         keep[1:] &= np.diff(t) > 0
@@ -71,9 +68,40 @@ def test_example_matches_rumoca(example_fmus, model):
         for name in states:
             r = np.interp(t[keep], rt, ref[name])
             scale = np.maximum(np.abs(r), 1e-3 * np.max(np.abs(ref[name])) + 1e-8)
-            err = float(np.max(np.abs(res[name][keep] - r) / scale)) if keep.any() else 0.0
+            # relative error beyond ten times the absolute tolerance the integrators work to (a state
+            # that decays to 1e-4 of its peak is only known to that absolute level)
+            excess = np.maximum(np.abs(res[name][keep] - r) - 10 * RTOL * nominal[name], 0.0)
+            err = float(np.max(excess / scale)) if keep.any() else 0.0
             if err > worst[0]:
                 worst = (err, name)
-        if fmi_type == "ModelExchange" and model in KNOWN_ME and worst[0] >= 1e-3:
-            pytest.xfail(KNOWN_ME[model])
         assert worst[0] < 1e-3, f"{model} {fmi_type}: {worst[1]} differs from rumoca by {worst[0]:.2e}"
+
+
+# the dry anti-skid landing as documented in AntiSkidData (calibration note): 7.41 s, 282 m
+FULL_RUN_VALUES = {
+    "LandingGear.Examples.AntiSkidLanding": {"stopTime": 7.41, "stopDistance": 282.0},
+    "LandingGear.Examples.AntiSkidLandingBondGraph": {"stopTime": 7.41, "stopDistance": 282.0},
+}
+
+
+@pytest.mark.parametrize("model", EXAMPLES)
+def test_example_full_run_model_exchange_fmpy_defaults(example_fmus, model):
+    """What a user does first: simulate_fmu(fmu) in ME with fmpy's default CVODE settings
+    (500 steps per output interval, tolerance and step of the DefaultExperiment) runs the whole
+    experiment (to its StopTime, or to the model's own terminate)."""
+    built, errors = example_fmus
+    assert model in built, f"{model} did not build: {errors.get(model)}"
+    fmu = str(built[model])
+    md = read_model_description(fmu)
+    if any(v.causality == "input" for v in md.modelVariables):
+        pytest.skip("top-level inputs (co-simulation part)")
+    expected = FULL_RUN_VALUES.get(model, {})
+    res = simulate_fmu(fmu, fmi_type="ModelExchange", output=list(expected) or None)
+    stop = float(md.defaultExperiment.stopTime)
+    assert res["time"][-1] > 0
+    if model in FULL_RUN_VALUES:  # these end by terminate() once the aircraft is at 15 km/h
+        assert res["time"][-1] < stop
+    else:
+        assert res["time"][-1] == pytest.approx(stop, rel=1e-9)
+    for name, value in expected.items():
+        assert res[name][-1] == pytest.approx(value, rel=5e-3), name

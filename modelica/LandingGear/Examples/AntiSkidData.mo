@@ -29,7 +29,7 @@ record AntiSkidData "Open parameters of the seed-001 business-jet anti-skid land
   parameter LandingGear.Units.Area APiston = 6.9e-3 "total piston area per brake (calibrated: line pressure 1.24e7 Pa)";
   parameter LandingGear.Units.Volume V0 = 2e-5 "piston chamber dead volume";
   parameter LandingGear.Units.Mass mPiston = 1 "moving mass of pistons and pressure plate";
-  parameter LandingGear.Units.TranslationalDampingConstant dPiston = 2e4 "piston damping";
+  parameter LandingGear.Units.TranslationalDampingConstant dPiston = 2e5 "piston damping: seals and pressure plate (about 1.8 x critical for the piston on its oil column, see the note)";
   parameter LandingGear.Units.TranslationalSpringConstant kSpring = 2e5 "return-spring rate";
   parameter LandingGear.Units.Force F0 = 2000 "return-spring preload";
   parameter LandingGear.Units.Length gap = 1e-3 "running clearance (seed 001 §4: 1 mm)";
@@ -58,6 +58,12 @@ landing flaps and spoilers deployed (drag including the spoilers); CL on ground 
 1.2 kg.m2;</li>
 <li>servo valve: 50 Hz spool bandwidth, 0.7 damping; line losses and volumes for a few metres of
 3/8 in hose;</li>
+<li>piston damping 2e5 N.s/m: the piston (1 kg) on the oil column of its chamber (stiffness
+beta*APiston^2/V0 = 2.9e9 N/m) is an 8.6 kHz mode, far above the 50 Hz valve and the wheel
+dynamics. With 2e4 N.s/m it was damped at 0.18 only, a lightly damped stiff pair that BDF
+integrators such as CVODE can follow only with steps of about 20 us (fmpy stopped at mxstep); at
+2e5 N.s/m (damping ratio about 1.8) the mode is two real, fast, decaying roots and the
+published outputs move by less than 0.05 % (dry stop 7.408 s instead of 7.407 s);</li>
 <li>brake: 2 rotors / 4 friction faces, mean radius 0.10 m, disc friction 0.3 (seed 000 &sect;5.12),
 1 mm running clearance and a 2 kN return spring (seed 001 &sect;4).</li>
 </ul>
