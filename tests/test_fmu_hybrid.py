@@ -32,6 +32,7 @@ MODELS = {
     "ReliefVolume": "open",
     "TerminateOnGround": None,
     "AlgebraicLoop": None,
+    "LargeEffortDifference": None,
 }
 
 
@@ -195,3 +196,22 @@ def test_parameter_change_recomputes(hybrid_fmus):
     assert abs(res["h"][0] - 2.0) < 1e-12
     i = int(np.argmax(res["bounces"] >= 1))
     assert abs(res["time"][i] - math.sqrt(4 / 9.81)) < 1.5e-3
+
+
+@pytest.mark.parametrize("fmi_type", ["ModelExchange", "CoSimulation"])
+def test_small_difference_of_large_efforts(hybrid_fmus, fmi_type):
+    """ps = p + dp is solved exactly (affine in dp); ps = pn + dn + dn^3/c^2 by Newton, whose
+    difference step must see a 1e3 Pa unknown crossing zero next to 2e7 Pa terms."""
+    res = simulate_fmu(str(hybrid_fmus["LargeEffortDifference"]), fmi_type=fmi_type,
+                       relative_tolerance=1e-9, output=["ps", "p", "dp", "pn", "dn"])
+    t = res["time"]
+    assert t[-1] == pytest.approx(2.0)
+    P0, A, k, w, c = 2e7, 1e3, 10.0, 2 * math.pi, 1e3
+    p = P0 + A * k / (k * k + w * w) * (k * np.sin(w * t) - w * np.cos(w * t) + w * np.exp(-k * t))
+    # p to the integrator's tolerance (1e-9 of 2e7 Pa, with some global error growth)
+    assert np.max(np.abs(res["p"] - p)) < 0.2
+    # both algebraic equations hold to the rounding of their 2e7 Pa terms (4e-9 Pa per ulp)
+    assert np.max(np.abs(res["ps"] - res["p"] - res["dp"])) < 1e-7
+    assert np.max(np.abs(res["ps"] - res["pn"] - res["dn"] - res["dn"] ** 3 / c**2)) < 1e-7
+    # dn crosses zero (amplitude several hundred pascals both ways)
+    assert res["dn"].min() < -400 and res["dn"].max() > 400

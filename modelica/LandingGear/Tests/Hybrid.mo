@@ -231,6 +231,38 @@ samples at <code>tStart + k*period</code> (<code>ticks</code> counts them, <code
 latest), and the run ends at <code>t = tStop</code> by <code>terminate()</code>.</p></html>"));
   end TimeEventParameters;
 
+  model LargeEffortDifference "Small differences of large pressures: ps = p + dp (linear) and ps = pn + dn + dn^3/c^2 (nonlinear), dp and dn crossing zero"
+    extends LandingGear.Icons.TestCase;
+    parameter LandingGear.Units.Pressure P0 = 2e7 "mean supply pressure";
+    parameter LandingGear.Units.Pressure A = 1e3 "amplitude of the supply pressure";
+    parameter LandingGear.Units.Frequency f = 1 "frequency of the supply pressure";
+    parameter Real k(unit="1/s") = 10 "relaxation rate of p and pn";
+    parameter LandingGear.Units.Pressure c = 1e3 "pressure scale of the cubic term";
+    LandingGear.Units.Pressure ps "supply pressure P0 + A sin(2 pi f t)";
+    output LandingGear.Units.Pressure p(start=2e7, fixed=true) "pressure following ps through the linear difference";
+    output LandingGear.Units.Pressure dp "ps - p (a linear equation in dp)";
+    output LandingGear.Units.Pressure pn(start=2e7, fixed=true) "pressure following ps through the cubic difference";
+    output LandingGear.Units.Pressure dn "solves ps = pn + dn + dn^3/c^2 (a nonlinear equation in dn)";
+  initial equation
+    assert(c > 0, getInstanceName() + ": c must be > 0, got " + String(c));
+  equation
+    ps = P0 + A*sin(2*3.14159265358979*f*time);
+    ps = p + dp;
+    der(p) = k*dp;
+    ps = pn + dn + dn^3/c^2;
+    der(pn) = k*dn;
+    annotation (experiment(StopTime=2, Interval=0.005),
+      Icon(graphics={Line(points={{-80,0},{-40,40},{0,0},{40,-40},{80,0}}, color={0,0,127}, smooth=Smooth.Bezier),
+        Line(points={{-80,-60},{80,-60}}, color={0,0,0}),
+        Text(extent={{-150,150},{150,110}}, textString="%name", textColor={0,0,255})}),
+      Documentation(info="<html><p>Two algebraic unknowns that are small differences of large efforts
+(2e7 Pa supply, differences of 1e3 Pa crossing zero twice a period). A finite-difference Newton
+step scaled by the unknown alone (about 1e-12 Pa near zero) cannot be seen against the 2e7 Pa terms
+(their rounding is 4e-9 Pa). Closed form of the linear branch, with w = 2 pi f and p(0) = P0:
+<code>p = P0 + A k/(k^2 + w^2) (k sin wt - w cos wt + w e^(-kt))</code>, <code>dp = ps - p</code>.
+The nonlinear branch must satisfy <code>ps = pn + dn + dn^3/c^2</code> to rounding along the run.</p></html>"));
+  end LargeEffortDifference;
+
   annotation (Documentation(info="<html><p>Small hybrid models exercising the FMU export: state events
 with reinit, sampled control, hysteresis, stick-slip friction, a stiff relief-valve volume, terminate()
 and a nonlinear algebraic loop. The FMU tests (tests/test_fmu_*.py) compare Model Exchange and

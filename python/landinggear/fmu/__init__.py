@@ -53,23 +53,9 @@ def fmi_header_dir() -> Path:
     return d
 
 
-_SHARED_RUNTIME = ("lg_solver.c", "lg_solver.h")  # written by another helper; use its committed state
-
-
 def runtime_bytes(name: str) -> bytes:
-    """Content of a runtime file; the solver files come from git HEAD when the working copy is
-    a checkout (so a half-edited working file of a concurrent session cannot break builds)."""
-    path = RUNTIME_DIR / name
-    if name in _SHARED_RUNTIME and os.environ.get("LANDINGGEAR_SOLVER_WORKTREE") != "1":
-        try:
-            repo = TARGET_DIR.parents[2]
-            rel = path.relative_to(repo).as_posix()
-            r = subprocess.run(["git", "-C", str(repo), "show", f"HEAD:{rel}"], capture_output=True, timeout=30)
-            if r.returncode == 0 and r.stdout:
-                return r.stdout
-        except (OSError, ValueError, subprocess.SubprocessError):
-            pass
-    return path.read_bytes()
+    """Content of a runtime file of the target."""
+    return (RUNTIME_DIR / name).read_bytes()
 
 
 def target_hash() -> str:

@@ -109,25 +109,27 @@ def generate(ir: dict, model: str, identifier: str, param_values: dict, locate=N
     out.append("    default: break;\n    }\n}\n")
     blocks = cont["algebraic_projection_plan"]["blocks"]
     _int_array(out, "lg_row_prog", row_prog)
-    # scalar blocks whose residual is  y - f  or  f - y  (y not in f): assign y = f directly
+    # scalar blocks whose residual is affine in its unknown along one path (y - f, f - y, y + d,
+    # k*y - f, (y - a)/k ...; y appears once): solved exactly by undoing the path (a Newton
+    # iteration on  f - y  loses y when f and y are large and their difference is small)
     explicit = []
-    out.append("static void lg_explicit(int prog, double t, double *Y, const double *P)")
+    out.append("static int lg_explicit(int prog, double t, double *Y, const double *P)")
     out.append("{\n    (void)t; (void)Y; (void)P;\n    switch (prog) {")
     for b in blocks:
         e = -1
         if len(b["rows"]) == 1 and len(b["y_indices"]) == 1 and row_prog[b["rows"][0]] >= 0:
             pi = row_prog[b["rows"][0]]
-            res_reg = _explicit_form(progs[pi], b["y_indices"][0])
-            if res_reg is not None and len(per[pi]) == 1:
+            path = affine_path(progs[pi], b["y_indices"][0])
+            if path is not None and len(per[pi]) == 1:
                 e = pi
                 em = ProgEmitter(ctx, spans[pi])
                 ops = [op for op in progs[pi] if "StoreOutput" not in op]
                 out.append(f"    case {pi}: {{")
                 out.extend(em.program(ops, lambda k, x: "", "        "))
-                out.append(f"        Y[{b['y_indices'][0]}] = r[{res_reg}];")
-                out.append("        break; }")
+                out.extend(_inverse_lines(path, b["y_indices"][0], "        "))
+                out.append("        }")
         explicit.append(e)
-    out.append("    default: break;\n    }\n}\n")
+    out.append("    default: break;\n    }\n    return 1;\n}\n")
     _int_array(out, "lg_block_explicit", explicit)
     brow, bvar, boff = [], [], [0]
     for b in blocks:
@@ -467,38 +469,99 @@ def generate(ir: dict, model: str, identifier: str, param_values: dict, locate=N
     return "\n".join(out) + "\n", info
 
 
-def _explicit_form(ops, y):
-    """Register holding f when the program computes  Y[y] - f  or  f - Y[y]  with Y[y] loaded
-    once and used only there; None otherwise."""
-    loads = [op["LoadY"]["dst"] for op in ops if "LoadY" in op and op["LoadY"]["index"] == y]
-    if len(loads) != 1 or any("TensorLoad" in op and op["TensorLoad"]["input"] == "Y" and
-                              op["TensorLoad"]["input_start"] <= y < op["TensorLoad"]["input_start"] +
-                              op["TensorLoad"]["count"] for op in ops):
-        return None
-    if any(k not in ("LoadY", "LoadP", "LoadTime", "Const", "Binary", "Compare", "Unary", "Select",
-                     "StoreOutput", "PureCall", "Move") for op in ops for k in op):
-        return None
-    if not ops or "StoreOutput" not in ops[-1] or len(ops) < 2 or "Binary" not in ops[-2]:
-        return None
-    last = ops[-2]["Binary"]
-    if last["op"] != "Sub" or ops[-1]["StoreOutput"]["src"] != last["dst"]:
-        return None
-    ry = loads[0]
-    # the loaded register must feed only the final subtraction
-    for op in ops[:-2]:
-        (k, a), = op.items()
-        for key in ("lhs", "rhs", "arg", "src", "cond", "if_true", "if_false"):
-            if a.get(key) == ry:
+_AFFINE_BINARY = ("Add", "Sub", "Mul", "Div")
+
+
+def _reads(kind, a):
+    if kind in ("Binary", "Compare"):
+        return [a["lhs"], a["rhs"]]
+    if kind == "Unary":
+        return [a["arg"]]
+    if kind == "Select":
+        return [a["cond"], a["if_true"], a["if_false"]]
+    if kind in ("Move", "StoreOutput"):
+        return [a["src"]]
+    if kind == "PureCall":
+        return [st + i for st, inp in zip(a["input_starts"], a["site"]["inputs"])
+                for i in range(inp.get("scalar_count", 1))]
+    return []
+
+
+def _writes(kind, a):
+    if kind == "PureCall":
+        n = sum(o["value_type"].get("scalar_count", 1) for o in a["site"]["outputs"])
+        return list(range(a["dst_start"], a["dst_start"] + n))
+    return [a["dst"]] if "dst" in a else []
+
+
+def affine_path(ops, y):
+    """The chain of operations from the only load of Y[y] to the residual output when the
+    residual is affine in Y[y] along it (each step adds, subtracts, multiplies or divides by a
+    value that does not depend on y, or negates); None otherwise.  Entries: (kind, args, side)
+    with side the operand slot ("lhs", "rhs", "arg", "src") that carries y."""
+    path, live, used, loaded = [], {}, set(), False
+    for op in ops:
+        (kind, a), = op.items()
+        if kind not in ("LoadY", "LoadP", "LoadTime", "Const", "Binary", "Compare", "Unary",
+                        "Select", "Move", "PureCall", "StoreOutput"):
+            return None
+        reads = _reads(kind, a)
+        tainted = [r for r in reads if r in live or r in used]
+        if kind == "LoadY" and a["index"] == y:
+            if loaded:
                 return None
-        if k == "PureCall" and ry in range(min(a["input_starts"]), max(a["input_starts"]) + 8):
-            return None
-        if k != "LoadY" and (a.get("dst") == ry or a.get("dst_start") == ry):
-            return None
-    if last["lhs"] == ry and last["rhs"] != ry:
-        return last["rhs"]  # y - f = 0  ->  y = f
-    if last["rhs"] == ry and last["lhs"] != ry:
-        return last["lhs"]  # f - y = 0  ->  y = f
-    return None
+            loaded = True
+            path.append((kind, a, None))
+        elif tainted:
+            r = tainted[0]
+            if len(tainted) != 1 or reads.count(r) != 1 or r in used or live[r] != len(path) - 1:
+                return None  # y used twice, or a branch of the path
+            used.add(r)
+            del live[r]
+            if not ((kind == "Binary" and a["op"] in _AFFINE_BINARY) or kind in ("Move", "StoreOutput")
+                    or (kind == "Unary" and a["op"] in ("Neg", "Identity"))):
+                return None
+            side = next(k for k in ("lhs", "rhs", "arg", "src") if a.get(k) == r)
+            if kind == "Binary" and a["op"] == "Div" and side == "rhs":
+                return None  # y in a denominator
+            path.append((kind, a, side))
+            if kind == "StoreOutput":
+                continue
+        for w in _writes(kind, a):
+            live.pop(w, None)
+            used.discard(w)
+        if path and path[-1][1] is a and kind != "StoreOutput":
+            live[a["dst"]] = len(path) - 1
+    if len(path) < 2 or path[-1][0] != "StoreOutput":
+        return None
+    return path
+
+
+def _inverse_lines(path, y, ind):
+    """C lines that solve residual = 0 for Y[y] by undoing the affine path backwards
+    (returns 1 -- use Newton -- when a factor is zero or the result is not finite)."""
+    lines = [f"{ind}double v = 0.0;"]
+    for kind, a, side in reversed(path[1:-1]):
+        if kind != "Binary":
+            if kind == "Unary" and a["op"] == "Neg":
+                lines.append(f"{ind}v = -v;")
+            continue
+        other = f"r[{a['rhs'] if side == 'lhs' else a['lhs']}]"
+        op = a["op"]
+        if op == "Add":
+            lines.append(f"{ind}v = v - {other};")
+        elif op == "Sub":
+            lines.append(f"{ind}v = v + {other};" if side == "lhs" else f"{ind}v = {other} - v;")
+        elif op == "Mul":
+            lines.append(f"{ind}if ({other} == 0.0) return 1;")
+            lines.append(f"{ind}v = v / {other};")
+        else:  # Div, y in the numerator
+            lines.append(f"{ind}if ({other} == 0.0) return 1;")
+            lines.append(f"{ind}v = v * {other};")
+    lines.append(f"{ind}if (!isfinite(v)) return 1;")
+    lines.append(f"{ind}Y[{y}] = v;")
+    lines.append(f"{ind}return 0;")
+    return lines
 
 
 def _signature(dae, fn):

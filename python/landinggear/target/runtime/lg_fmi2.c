@@ -57,6 +57,7 @@ typedef struct {
     double *iwork, *ijac;
     int *ipiv;
     int *zcross;
+    double *ysc;        /* per Y entry: largest |value| on a converged Newton solution */
     lg_solver *solver;
     char msg[1024];
 } inst_t;
@@ -159,11 +160,19 @@ static double norm_inf(const double *v, int n)
     return m;
 }
 
-/* Solve F(y_vars) = 0 for one block; 0 on success. */
+/* Solve F(y_vars) = 0 for one block by Newton; 0 on success, 1 no convergence, 2 not finite.
+ *
+ * Finite-difference Jacobian: the step of an unknown is 1e-7 of the larger of its value and of
+ * the largest value it has had on a converged solution (ysc), so an unknown that is a small
+ * difference of large efforts (p = 2e7 Pa, dp near 0) is not stepped by 1e-12, a change its
+ * residual cannot show against the rounding of its 2e7 terms.  A column that still does not
+ * change is retried with steps 1e3, 1e6 and 1e9 times larger.  Converged when the Newton step is
+ * below 1e-9 relative, or below the resolution of the difference quotient while the residual
+ * cannot be decreased further (the rounding floor of the residual). */
 static int solve_block(inst_t *c, res_prog_fn fn, const int *row_prog, const int *rows, const int *vars, int n)
 {
     double *W = c->refresh_in_rows ? c->iwork : c->work;
-    double *F = W, *Fn = W + n, *dy = W + 2 * n, *y0 = W + 3 * n;
+    double *F = W, *Fn = W + n, *dy = W + 2 * n, *y0 = W + 3 * n, *hs = W + 4 * n;
     double *J = c->refresh_in_rows ? c->ijac : c->jac;
     int *piv = c->refresh_in_rows ? c->ipiv : c->piv;
     int it, i, j;
@@ -171,15 +180,27 @@ static int solve_block(inst_t *c, res_prog_fn fn, const int *row_prog, const int
     if (norm_inf(F, n) == 0.0) return 0;
     for (it = 0; it < 60; it++) {
         double fn0 = norm_inf(F, n), lam = 1.0, stepmax = 0.0;
-        int ok = 0;
+        int ok = 0, resolved = 1;
         for (j = 0; j < n; j++) {
             double *y = var_ptr(c, vars[j]);
-            double yj = *y;
-            double h = 1e-7 * (fabs(yj) > 1e-5 ? fabs(yj) : 1e-5);
-            *y = yj + h;
-            eval_rows(c, fn, row_prog, rows, n, Fn);
-            *y = yj;
-            for (i = 0; i < n; i++) J[i * n + j] = (Fn[i] - F[i]) / h;
+            double yj = *y, mag = fabs(yj);
+            double h;
+            int tries;
+            if (vars[j] >= 0 && c->ysc[vars[j]] > mag) mag = c->ysc[vars[j]];
+            h = 1e-7 * (mag > 1e-5 ? mag : 1e-5);
+            for (tries = 0;; tries++) {
+                int moved = 0;
+                *y = yj + h;
+                eval_rows(c, fn, row_prog, rows, n, Fn);
+                *y = yj;
+                for (i = 0; i < n; i++) {
+                    J[i * n + j] = (Fn[i] - F[i]) / h;
+                    if (Fn[i] != F[i]) moved = 1;
+                }
+                if (moved || tries == 3) break;
+                h *= 1e3;
+            }
+            hs[j] = h;
         }
         for (i = 0; i < n; i++) dy[i] = -F[i];
         for (j = 0; j < n; j++) y0[j] = *var_ptr(c, vars[j]);
@@ -192,6 +213,15 @@ static int solve_block(inst_t *c, res_prog_fn fn, const int *row_prog, const int
             eval_rows(c, fn, row_prog, rows, n, Fn);
             if (norm_inf(Fn, n) < fn0 || norm_inf(Fn, n) == 0.0) { ok = 1; break; }
         }
+        for (j = 0; j < n; j++)
+            if (!(fabs(dy[j]) <= 10.0 * hs[j])) resolved = 0;
+        if (!ok && resolved && isfinite(fn0)) {
+            /* the full step is within the resolution of the Jacobian and cannot lower the
+             * residual: y0 is the solution to rounding */
+            for (j = 0; j < n; j++) *var_ptr(c, vars[j]) = y0[j];
+            eval_rows(c, fn, row_prog, rows, n, F);
+            goto converged;
+        }
         if (!ok) {
             /* no decrease: take the full Newton step anyway (may leave a local plateau) */
             for (j = 0; j < n; j++) *var_ptr(c, vars[j]) = y0[j] + dy[j];
@@ -203,10 +233,14 @@ static int solve_block(inst_t *c, res_prog_fn fn, const int *row_prog, const int
             double s = fabs(lam * dy[j]) / (fabs(y0[j]) + 1e-9);
             if (s > stepmax) stepmax = s;
         }
-        if (norm_inf(F, n) == 0.0 || (stepmax < 1e-11 && isfinite(norm_inf(F, n)))) return 0;
-        if (stepmax < 1e-9 && it > 0 && isfinite(norm_inf(F, n))) return 0;
+        if (norm_inf(F, n) == 0.0 || (stepmax < 1e-11 && isfinite(norm_inf(F, n)))) goto converged;
+        if (stepmax < 1e-9 && it > 0 && isfinite(norm_inf(F, n))) goto converged;
     }
     return isfinite(norm_inf(F, n)) ? 1 : 2;
+converged:
+    for (j = 0; j < n; j++)
+        if (vars[j] >= 0 && fabs(c->Y[vars[j]]) > c->ysc[vars[j]]) c->ysc[vars[j]] = fabs(c->Y[vars[j]]);
+    return 0;
 }
 
 static int compute(inst_t *c)
@@ -217,10 +251,8 @@ static int compute(inst_t *c)
     for (b = 0; b < M->nblocks; b++) {
         int o = M->block_off[b], n = M->block_off[b + 1] - o;
         int rc;
-        if (M->block_explicit[b] >= 0) {
-            M->explicit_prog(M->block_explicit[b], c->t, c->Y, c->P);
+        if (M->block_explicit[b] >= 0 && M->explicit_prog(M->block_explicit[b], c->t, c->Y, c->P) == 0)
             continue;
-        }
         rc = solve_block(c, M->residual_prog, M->row_prog, M->block_rows + o, M->block_vars + o, n);
         if (rc == 2) {
             snprintf(c->msg, sizeof c->msg, "t=%g: algebraic system (block %d, %d unknowns) has no finite solution", c->t, b, n);
@@ -550,7 +582,8 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
         int nr = M->ny > M->ninitrows ? M->ny : M->ninitrows;
         c->res = (double *)xcalloc(c, (size_t)nr + 1, sizeof(double));
     }
-    c->work = (double *)xcalloc(c, 4 * (size_t)n + 4 + 4 * (size_t)M->ninitrows, sizeof(double));
+    c->work = (double *)xcalloc(c, 5 * (size_t)n + 5 + 5 * (size_t)M->ninitrows, sizeof(double));
+    c->ysc = (double *)xcalloc(c, (size_t)M->ny + 1, sizeof(double));
     {
         int nb = 1, b;
         for (b = 0; b < M->nblocks; b++) if (M->block_off[b + 1] - M->block_off[b] > nb) nb = M->block_off[b + 1] - M->block_off[b];
@@ -559,7 +592,7 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
         c->piv = (int *)xcalloc(c, (size_t)nb, sizeof(int));
         c->ijac = (double *)xcalloc(c, (size_t)nb * nb, sizeof(double));
         c->ipiv = (int *)xcalloc(c, (size_t)nb, sizeof(int));
-        c->iwork = (double *)xcalloc(c, 4 * (size_t)nb + 4, sizeof(double));
+        c->iwork = (double *)xcalloc(c, 5 * (size_t)nb + 5, sizeof(double));
     }
     {
         int nd = M->ndisc;
@@ -578,7 +611,7 @@ void fmi2FreeInstance(fmi2Component comp)
     if (!c) return;
     if (c->solver) lg_solver_free(c->solver);
     xfree(c, c->Y); xfree(c, c->P); xfree(c, c->dx); xfree(c, c->xsave); xfree(c, c->z); xfree(c, c->zpre); xfree(c, c->zscale); xfree(c, c->zlast); xfree(c, c->zcross);
-    xfree(c, c->res); xfree(c, c->work); xfree(c, c->jac); xfree(c, c->piv); xfree(c, c->ijac); xfree(c, c->ipiv); xfree(c, c->iwork); xfree(c, c->dout);
+    xfree(c, c->res); xfree(c, c->work); xfree(c, c->jac); xfree(c, c->piv); xfree(c, c->ijac); xfree(c, c->ipiv); xfree(c, c->iwork); xfree(c, c->dout); xfree(c, c->ysc);
     xfree(c, c->name);
     if (c->cb.freeMemory) c->cb.freeMemory(c);
     else free(c);

@@ -13,7 +13,7 @@ typedef struct lg_model {
     void (*deriv)(double t, const double *Y, const double *P, double *dx);
     void (*residual_prog)(int prog, double t, const double *Y, const double *P, double *res);
     const int *row_prog, *block_rows, *block_vars, *block_off;
-    void (*explicit_prog)(int prog, double t, double *Y, const double *P);
+    int (*explicit_prog)(int prog, double t, double *Y, const double *P); /* 0: solved; else Newton */
     const int *block_explicit;
     void (*init_update)(double t, double *Y, double *P);
     void (*init_residual_prog)(int prog, double t, const double *Y, const double *P, double *res);
