@@ -29,11 +29,12 @@ def model_description(info, guid: str, experiment: dict | None = None, descripti
              f'description={_q(desc)} generationTool={_q("landinggear " + __version__ + " (rumoca target)")} '
              f'generationDateAndTime="{now}" variableNamingConvention="structured" '
              f'numberOfEventIndicators="{info.nz}">')
-    L.append(f'  <ModelExchange modelIdentifier={_q(ident)} canGetAndSetFMUstate="false" '
-             f'canSerializeFMUstate="false" canNotUseMemoryManagementFunctions="false"/>')
+    L.append(f'  <ModelExchange modelIdentifier={_q(ident)} canGetAndSetFMUstate="true" '
+             f'canSerializeFMUstate="true" providesDirectionalDerivative="true" '
+             f'canNotUseMemoryManagementFunctions="false"/>')
     L.append(f'  <CoSimulation modelIdentifier={_q(ident)} canHandleVariableCommunicationStepSize="true" '
              f'canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" '
-             f'canGetAndSetFMUstate="false" canSerializeFMUstate="false" '
+             f'canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" '
              f'canNotUseMemoryManagementFunctions="false"/>')
     units = sorted({v.unit for v in info.variables if v.unit})
     if units:

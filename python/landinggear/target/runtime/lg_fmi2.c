@@ -805,17 +805,461 @@ fmi2Status fmi2SetString(fmi2Component comp, const fmi2ValueReference vr[], size
     return nvr == 0 ? fmi2OK : fmi2Error;
 }
 
-fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate *s) { (void)c; (void)s; return fmi2Error; }
-fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate s) { (void)c; (void)s; return fmi2Error; }
-fmi2Status fmi2FreeFMUstate(fmi2Component c, fmi2FMUstate *s) { (void)c; (void)s; return fmi2Error; }
-fmi2Status fmi2SerializedFMUstateSize(fmi2Component c, fmi2FMUstate s, size_t *n) { (void)c; (void)s; (void)n; return fmi2Error; }
-fmi2Status fmi2SerializeFMUstate(fmi2Component c, fmi2FMUstate s, fmi2Byte b[], size_t n) { (void)c; (void)s; (void)b; (void)n; return fmi2Error; }
-fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte b[], size_t n, fmi2FMUstate *s) { (void)c; (void)b; (void)n; (void)s; return fmi2Error; }
-fmi2Status fmi2GetDirectionalDerivative(fmi2Component c, const fmi2ValueReference u[], size_t nu,
-                                        const fmi2ValueReference z[], size_t nz, const fmi2Real dv[], fmi2Real dz[])
+/* ---- FMU state: get / set / free / serialize ------------------------------------------------
+ *
+ * An FMUstate is one allocation: a small box followed by the serialized image of the instance,
+ * so serializing is a copy and deserializing a check plus a copy.  Image (native byte order):
+ *   header  magic "LGFMI2S", format version, byte-order mark, total size, fingerprint of the
+ *           model structure (FNV-1a of name, sizes, variable and relation tables), the sizes,
+ *           FMU type (ME/CS), model name, size of the solver snapshot;
+ *   body    mode and flags (dirty, terminate, error, stop_defined, nclk_active, init_mode,
+ *           need_reset), t, next time event, rtol, tstop, clk_last[64], Y (states, algebraics,
+ *           inputs), P (parameters, discrete variables, pre() snapshots, relation memories, clock
+ *           activations), the indicator tracking z, zpre, zscale, zlast, zcross;
+ *   solver  for Co-Simulation after initialization: the embedded RODAS4 solver's snapshot
+ *           (lg_solver_state_get: front, dense output of the last step, step-size controller,
+ *           indicator references), so a restored CS instance continues bit for bit as the
+ *           original did (no solver restart, which would change the step sequence).
+ * Everything else in inst_t is scratch (rebuilt on every evaluation) or a setting of the
+ * instance (callbacks, name, logging).  A field added to inst_t that carries information from
+ * one call to the next must be added to st_body. */
+
+#define ST_VERSION 1u
+#define ST_BOM 0x01020304u
+#define ST_TAG 0x4c47464d55535431ull
+
+typedef struct {
+    char magic[8];
+    unsigned int version, bom;
+    unsigned long long total, fingerprint;
+    int nx, ny, np, nz, nclocks, nvars, fmu_type, solver_n;
+    char model[128];
+} st_header;
+
+typedef struct {
+    unsigned long long tag;
+    size_t n;           /* bytes of the image that follows */
+} st_box;
+
+static unsigned char *st_image(st_box *b) { return (unsigned char *)(b + 1); }
+
+static unsigned long long st_fnv(unsigned long long h, const void *p, size_t n)
 {
-    (void)c; (void)u; (void)nu; (void)z; (void)nz; (void)dv; (void)dz;
+    const unsigned char *b = (const unsigned char *)p;
+    size_t i;
+    if (!p) return h;
+    for (i = 0; i < n; i++) { h ^= b[i]; h *= 1099511628211ull; }
+    return h;
+}
+
+static unsigned long long st_fingerprint(void)
+{
+    unsigned long long h = 1469598103934665603ull;
+    int sz[13];
+    sz[0] = M->nx; sz[1] = M->ny; sz[2] = M->np; sz[3] = M->nz; sz[4] = M->ndisc; sz[5] = M->nact;
+    sz[6] = M->nblocks; sz[7] = M->niblocks; sz[8] = M->npre; sz[9] = M->ntimeev; sz[10] = M->ndyntime;
+    sz[11] = M->nclocks; sz[12] = M->nvars;
+    h = st_fnv(h, M->name, strlen(M->name));
+    h = st_fnv(h, sz, sizeof sz);
+    if (M->nvars > 0) {
+        h = st_fnv(h, M->var_kind, sizeof(int) * (size_t)M->nvars);
+        h = st_fnv(h, M->var_index, sizeof(int) * (size_t)M->nvars);
+        h = st_fnv(h, M->var_type, sizeof(int) * (size_t)M->nvars);
+    }
+    if (M->nz > 0) h = st_fnv(h, M->rel_mem, sizeof(int) * (size_t)M->nz);
+    if (M->npre > 0) h = st_fnv(h, M->pre_dest, sizeof(int) * (size_t)M->npre);
+    return h;
+}
+
+/* read (load) or write the body; with b->p == NULL only count the bytes */
+typedef struct { unsigned char *p; size_t n; } st_buf;
+
+static void st_io(st_buf *b, void *v, size_t n, int load)
+{
+    if (n == 0) return;
+    if (b->p) {
+        if (load) memcpy(v, b->p + b->n, n);
+        else memcpy(b->p + b->n, v, n);
+    }
+    b->n += n;
+}
+
+static void st_body(inst_t *c, st_buf *b, int load)
+{
+    int fl[10];
+    double sc[4];
+    size_t nz = (size_t)M->nz;
+    fl[0] = c->state; fl[1] = c->dirty; fl[2] = c->terminate; fl[3] = c->error; fl[4] = c->stop_defined;
+    fl[5] = c->nclk_active; fl[6] = c->init_mode; fl[7] = c->need_reset; fl[8] = c->refresh_in_rows; fl[9] = 0;
+    sc[0] = c->t; sc[1] = c->next_time; sc[2] = c->rtol; sc[3] = c->tstop;
+    st_io(b, fl, sizeof fl, load);
+    st_io(b, sc, sizeof sc, load);
+    st_io(b, c->clk_last, sizeof c->clk_last, load);
+    st_io(b, c->Y, sizeof(double) * (size_t)M->ny, load);
+    st_io(b, c->P, sizeof(double) * (size_t)M->np, load);
+    st_io(b, c->z, sizeof(double) * nz, load);
+    st_io(b, c->zpre, sizeof(double) * nz, load);
+    st_io(b, c->zscale, sizeof(double) * nz, load);
+    st_io(b, c->zlast, sizeof(double) * nz, load);
+    st_io(b, c->zcross, sizeof(int) * nz, load);
+    if (load && b->p) {
+        c->state = fl[0]; c->dirty = fl[1]; c->terminate = fl[2]; c->error = fl[3]; c->stop_defined = fl[4];
+        c->nclk_active = fl[5]; c->init_mode = fl[6]; c->need_reset = fl[7]; c->refresh_in_rows = fl[8];
+        c->t = sc[0]; c->next_time = sc[1]; c->rtol = sc[2]; c->tstop = sc[3];
+    }
+}
+
+static size_t st_body_size(inst_t *c)
+{
+    st_buf b = {NULL, 0};
+    st_body(c, &b, 0);
+    return b.n;
+}
+
+static void st_fill_header(inst_t *c, st_header *h, size_t total, int solver_n)
+{
+    memset(h, 0, sizeof *h);
+    memcpy(h->magic, "LGFMI2S", 8);
+    h->version = ST_VERSION;
+    h->bom = ST_BOM;
+    h->total = (unsigned long long)total;
+    h->fingerprint = st_fingerprint();
+    h->nx = M->nx; h->ny = M->ny; h->np = M->np; h->nz = M->nz; h->nclocks = M->nclocks; h->nvars = M->nvars;
+    h->fmu_type = (int)c->type;
+    h->solver_n = solver_n;
+    strncpy(h->model, M->name, sizeof h->model - 1);
+}
+
+static fmi2Status st_error(inst_t *c, const char *fn, const char *fmt, ...)
+{
+    char buf[800];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(buf, sizeof buf, fmt, ap);
+    va_end(ap);
+    snprintf(c->msg, sizeof c->msg, "%s: %s", fn, buf);
+    logmsg(c, fmi2Error, "logStatusError", "%s", c->msg);
     return fmi2Error;
+}
+
+/* 0 when image (n bytes) is an FMU state of this model and FMU type, else -1 with the reason logged */
+static int st_check(inst_t *c, const char *fn, const unsigned char *img, size_t n, st_header *h)
+{
+    char name[sizeof h->model + 1];
+    if (!img || n < sizeof *h) {
+        st_error(c, fn, "%lu bytes are no FMU state of this FMU (too short for the header)", (unsigned long)n);
+        return -1;
+    }
+    memcpy(h, img, sizeof *h);
+    if (memcmp(h->magic, "LGFMI2S", 8) != 0) {
+        st_error(c, fn, "the data is no FMU state of a LandingGear rumoca-target FMU (bad magic)");
+        return -1;
+    }
+    if (h->bom != ST_BOM) {
+        st_error(c, fn, "the FMU state was serialized on a platform of another byte order");
+        return -1;
+    }
+    if (h->version != ST_VERSION) {
+        st_error(c, fn, "FMU state format version %u, this FMU reads version %u", h->version, ST_VERSION);
+        return -1;
+    }
+    memcpy(name, h->model, sizeof h->model);
+    name[sizeof h->model] = 0;
+    if (h->fingerprint != st_fingerprint() || h->nx != M->nx || h->ny != M->ny || h->np != M->np ||
+        h->nz != M->nz || h->nclocks != M->nclocks || h->nvars != M->nvars || strcmp(name, M->name) != 0) {
+        st_error(c, fn, "the FMU state belongs to another model: '%s' (%d states, %d variables, %d indicators), "
+                 "this FMU is '%s' (%d states, %d variables, %d indicators)",
+                 name, h->nx, h->nvars, h->nz, M->name, M->nx, M->nvars, M->nz);
+        return -1;
+    }
+    if (h->fmu_type != (int)c->type) {
+        st_error(c, fn, "the FMU state was taken of a %s instance, this instance is %s",
+                 h->fmu_type == fmi2CoSimulation ? "Co-Simulation" : "Model Exchange",
+                 c->type == fmi2CoSimulation ? "Co-Simulation" : "Model Exchange");
+        return -1;
+    }
+    if (h->solver_n < 0 || h->total != (unsigned long long)n ||
+        n != sizeof *h + st_body_size(c) + sizeof(double) * (size_t)h->solver_n) {
+        st_error(c, fn, "FMU state of %lu bytes is truncated or corrupt (header says %llu)", (unsigned long)n, h->total);
+        return -1;
+    }
+    return 0;
+}
+
+static st_box *st_alloc(inst_t *c, size_t n)
+{
+    st_box *b = (st_box *)xcalloc(c, sizeof(st_box) + n, 1);
+    if (!b) return NULL;
+    b->tag = ST_TAG;
+    b->n = n;
+    return b;
+}
+
+static int st_valid_box(const st_box *b) { return b && b->tag == ST_TAG; }
+
+fmi2Status fmi2GetFMUstate(fmi2Component comp, fmi2FMUstate *FMUstate)
+{
+    inst_t *c = (inst_t *)comp;
+    st_box *box;
+    st_header h;
+    st_buf b;
+    int sn = c && c->solver ? (int)lg_solver_state_size(c->solver) : 0;
+    size_t n;
+    if (!c) return fmi2Error;
+    if (!FMUstate) return st_error(c, "fmi2GetFMUstate", "FMUstate pointer is NULL");
+    n = sizeof h + st_body_size(c) + sizeof(double) * (size_t)sn;
+    box = (st_box *)*FMUstate;
+    if (st_valid_box(box) && box->n != n) { box->tag = 0; xfree(c, box); box = NULL; }
+    if (!st_valid_box(box)) box = st_alloc(c, n);   /* NULL on entry: a new state */
+    if (!box) return st_error(c, "fmi2GetFMUstate", "out of memory (%lu bytes)", (unsigned long)n);
+    st_fill_header(c, &h, n, sn);
+    memcpy(st_image(box), &h, sizeof h);
+    b.p = st_image(box) + sizeof h;
+    b.n = 0;
+    st_body(c, &b, 0);
+    if (sn) lg_solver_state_get(c->solver, (double *)(void *)(b.p + b.n));
+    *FMUstate = box;
+    return fmi2OK;
+}
+
+/* a solver as fmi2ExitInitializationMode creates it (tolerances from c->rtol) */
+static lg_solver *st_new_solver(inst_t *c)
+{
+    lg_solver *s = lg_solver_new(M->nx, M->nz, cs_rhs, M->nz ? cs_ind : NULL, c, c->rtol, c->rtol * 1e-2);
+    int i;
+    if (!s) return NULL;
+    if (M->nx) {
+        double *at = (double *)xcalloc(c, (size_t)M->nx + 1, sizeof(double));
+        if (!at) { lg_solver_free(s); return NULL; }
+        for (i = 0; i < M->nx; i++) at[i] = c->rtol * M->x_nominal[i];
+        lg_solver_set_atol_vector(s, at);
+        xfree(c, at);
+    }
+    if (M->jac_pattern && M->nx > 1) {
+        const char *dense = getenv("LG_DENSE_JACOBIAN");
+        if (!(dense && dense[0] == '1')) lg_solver_set_sparsity(s, M->jac_pattern);
+    }
+    return s;
+}
+
+static fmi2Status st_apply(inst_t *c, const char *fn, const unsigned char *img, size_t n)
+{
+    st_header h;
+    st_buf b;
+    double rtol_now = c->rtol, *snap = NULL;
+    if (st_check(c, fn, img, n, &h)) return fmi2Error;
+    if (h.solver_n > 0) {
+        /* the solver snapshot is copied out first: img may not be aligned for doubles */
+        snap = (double *)xcalloc(c, (size_t)h.solver_n, sizeof(double));
+        if (!snap) return st_error(c, fn, "out of memory");
+        memcpy(snap, img + sizeof h + st_body_size(c), sizeof(double) * (size_t)h.solver_n);
+    }
+    b.p = (unsigned char *)img + sizeof h;
+    b.n = 0;
+    st_body(c, &b, 1);
+    if (h.solver_n > 0) {
+        if (c->solver && (c->rtol != rtol_now || lg_solver_state_size(c->solver) != (size_t)h.solver_n)) {
+            lg_solver_free(c->solver);
+            c->solver = NULL;
+        }
+        if (!c->solver) c->solver = st_new_solver(c);
+        if (!c->solver || lg_solver_state_set(c->solver, snap, (size_t)h.solver_n) != 0) {
+            xfree(c, snap);
+            snprintf(c->msg, sizeof c->msg, "%s: cannot restore the ODE solver of the FMU state", fn);
+            return fail(c);
+        }
+        xfree(c, snap);
+    } else if (c->solver) {
+        /* a state taken before the end of initialization: fmi2ExitInitializationMode creates the
+         * solver again */
+        if (c->state == ST_INSTANTIATED || c->state == ST_INIT) {
+            lg_solver_free(c->solver);
+            c->solver = NULL;
+        } else {
+            lg_solver_reset(c->solver, c->t, c->Y);
+        }
+    }
+    return fmi2OK;
+}
+
+fmi2Status fmi2SetFMUstate(fmi2Component comp, fmi2FMUstate FMUstate)
+{
+    inst_t *c = (inst_t *)comp;
+    st_box *box = (st_box *)FMUstate;
+    if (!c) return fmi2Error;
+    if (!st_valid_box(box)) return st_error(c, "fmi2SetFMUstate", "not an FMUstate of this FMU (NULL or freed)");
+    return st_apply(c, "fmi2SetFMUstate", st_image(box), box->n);
+}
+
+fmi2Status fmi2FreeFMUstate(fmi2Component comp, fmi2FMUstate *FMUstate)
+{
+    inst_t *c = (inst_t *)comp;
+    st_box *box;
+    if (!c) return fmi2Error;
+    if (!FMUstate || !*FMUstate) return fmi2OK;   /* NULL: ignored */
+    box = (st_box *)*FMUstate;
+    if (!st_valid_box(box)) return st_error(c, "fmi2FreeFMUstate", "not an FMUstate of this FMU");
+    box->tag = 0;
+    xfree(c, box);
+    *FMUstate = NULL;
+    return fmi2OK;
+}
+
+fmi2Status fmi2SerializedFMUstateSize(fmi2Component comp, fmi2FMUstate FMUstate, size_t *size)
+{
+    inst_t *c = (inst_t *)comp;
+    st_box *box = (st_box *)FMUstate;
+    if (!c) return fmi2Error;
+    if (!st_valid_box(box) || !size) return st_error(c, "fmi2SerializedFMUstateSize", "not an FMUstate of this FMU");
+    *size = box->n;
+    return fmi2OK;
+}
+
+fmi2Status fmi2SerializeFMUstate(fmi2Component comp, fmi2FMUstate FMUstate, fmi2Byte serializedState[], size_t size)
+{
+    inst_t *c = (inst_t *)comp;
+    st_box *box = (st_box *)FMUstate;
+    if (!c) return fmi2Error;
+    if (!st_valid_box(box)) return st_error(c, "fmi2SerializeFMUstate", "not an FMUstate of this FMU");
+    if (!serializedState || size < box->n)
+        return st_error(c, "fmi2SerializeFMUstate", "buffer of %lu bytes, the FMU state needs %lu",
+                        (unsigned long)size, (unsigned long)box->n);
+    memcpy(serializedState, st_image(box), box->n);
+    return fmi2OK;
+}
+
+fmi2Status fmi2DeSerializeFMUstate(fmi2Component comp, const fmi2Byte serializedState[], size_t size,
+                                   fmi2FMUstate *FMUstate)
+{
+    inst_t *c = (inst_t *)comp;
+    st_header h;
+    st_box *box;
+    if (!c) return fmi2Error;
+    if (!FMUstate) return st_error(c, "fmi2DeSerializeFMUstate", "FMUstate pointer is NULL");
+    if (st_check(c, "fmi2DeSerializeFMUstate", (const unsigned char *)serializedState, size, &h)) return fmi2Error;
+    /* always a new copy (*FMUstate on entry is not read: importers may pass anything) */
+    box = st_alloc(c, size);
+    if (!box) return st_error(c, "fmi2DeSerializeFMUstate", "out of memory (%lu bytes)", (unsigned long)size);
+    memcpy(st_image(box), serializedState, size);
+    *FMUstate = box;
+    return fmi2OK;
+}
+
+/* ---- directional derivatives ---------------------------------------------------------------
+ *
+ * dvUnknown = J dvKnown with J = d(unknowns)/d(knowns).  Unknowns: any Real variable (state
+ * derivatives, outputs, algebraics, states); knowns: continuous states and settable variables
+ * (inputs; parameters too, but their dependent parameters are not recomputed).  Central
+ * difference along the direction dvKnown on the runtime's compute path (runtime assignments,
+ * explicit and Newton blocks, derivatives): the step h makes each perturbed known move by at most
+ * cbrt(eps) * max(|value|, nominal) (nominal: the state's nominal, else 1); when one side fails
+ * (domain boundary) a one-sided difference.  Relations stay frozen (event mode semantics).  The
+ * instance is restored exactly afterwards (Y, P, time, dirty flag): nothing observable changes. */
+
+static int dd_known_ok(fmi2ValueReference vr)
+{
+    int k = M->var_kind[vr], i = M->var_index[vr];
+    if (k == 0 && i < M->nx) return 1;
+    return (k == 0 || k == 1) && M->var_settable[vr];
+}
+
+static double *dd_ptr(inst_t *c, fmi2ValueReference vr)
+{
+    return M->var_kind[vr] == 0 ? &c->Y[M->var_index[vr]] : &c->P[M->var_index[vr]];
+}
+
+fmi2Status fmi2GetDirectionalDerivative(fmi2Component comp, const fmi2ValueReference vUnknown_ref[], size_t nUnknown,
+                                        const fmi2ValueReference vKnown_ref[], size_t nKnown,
+                                        const fmi2Real dvKnown[], fmi2Real dvUnknown[])
+{
+    static const char *fn = "fmi2GetDirectionalDerivative";
+    inst_t *c = (inst_t *)comp;
+    size_t i, j, ny = (size_t)M->ny, np = (size_t)M->np;
+    double *Ysave, *Psave, *Ybase, *Pbase, *fp, *fm, h = INFINITY;
+    double tsave;
+    int dirty_save, okp = 0, okm = 0, side;
+    fmi2Status st = fmi2OK;
+    if (!c) return fmi2Error;
+    if (nUnknown == 0) return fmi2OK;
+    for (i = 0; i < nUnknown; i++) {
+        if (check_vr(c, vUnknown_ref[i])) return fmi2Error;
+        if (M->var_type[vUnknown_ref[i]] != 0)
+            return st_error(c, fn, "unknown with value reference %u is not a Real variable", (unsigned)vUnknown_ref[i]);
+    }
+    for (j = 0; j < nKnown; j++) {
+        if (check_vr(c, vKnown_ref[j])) return fmi2Error;
+        if (!dd_known_ok(vKnown_ref[j]) || M->var_type[vKnown_ref[j]] != 0)
+            return st_error(c, fn, "known with value reference %u is neither a continuous state nor a Real input/parameter",
+                            (unsigned)vKnown_ref[j]);
+    }
+    Ysave = (double *)xcalloc(c, 2 * (ny + np) + 2 * nUnknown + 2, sizeof(double));
+    if (!Ysave) return st_error(c, fn, "out of memory");
+    Psave = Ysave + ny;
+    Ybase = Psave + np;
+    Pbase = Ybase + ny;
+    fp = Pbase + np;
+    fm = fp + nUnknown + 1;
+    memcpy(Ysave, c->Y, sizeof(double) * ny);
+    memcpy(Psave, c->P, sizeof(double) * np);
+    tsave = c->t;
+    dirty_save = c->dirty;
+    /* base point: the values a fmi2GetReal would see now */
+    if (c->state == ST_INSTANTIATED || c->state == ST_INIT) {
+        M->init_update(c->t, c->Y, c->P);
+        c->dirty = 1;
+    }
+    if (compute(c)) { st = st_error(c, fn, "%s", c->msg); goto done; }
+    memcpy(Ybase, c->Y, sizeof(double) * ny);
+    memcpy(Pbase, c->P, sizeof(double) * np);
+    for (j = 0; j < nKnown; j++) {
+        fmi2ValueReference vr = vKnown_ref[j];
+        double x = *dd_ptr(c, vr), nom = 1.0, sc;
+        if (dvKnown[j] == 0.0) continue;
+        if (!isfinite(dvKnown[j])) { st = st_error(c, fn, "dvKnown[%lu] is not finite", (unsigned long)j); goto done; }
+        if (M->var_kind[vr] == 0 && M->var_index[vr] < M->nx && M->x_nominal[M->var_index[vr]] > 0)
+            nom = M->x_nominal[M->var_index[vr]];
+        sc = fabs(x) > nom ? fabs(x) : nom;
+        sc = 6.0554544523933429e-6 * sc / fabs(dvKnown[j]); /* cbrt(DBL_EPSILON) */
+        if (sc < h) h = sc;
+    }
+    if (!isfinite(h)) {
+        for (i = 0; i < nUnknown; i++) dvUnknown[i] = 0.0;
+        goto done;
+    }
+    for (side = 1; side >= -1; side -= 2) {
+        double *f = side > 0 ? fp : fm;
+        int bad;
+        memcpy(c->Y, Ybase, sizeof(double) * ny);
+        memcpy(c->P, Pbase, sizeof(double) * np);
+        for (j = 0; j < nKnown; j++) *dd_ptr(c, vKnown_ref[j]) += side * h * dvKnown[j];
+        c->dirty = 1;
+        bad = compute(c);
+        for (i = 0; !bad && i < nUnknown; i++) {
+            f[i] = get_value(c, vUnknown_ref[i]);
+            if (!isfinite(f[i])) bad = 1;
+        }
+        if (side > 0) okp = !bad;
+        else okm = !bad;
+    }
+    if (!okp || !okm) {
+        /* one-sided difference from the base point */
+        double *f = okp ? fp : fm, sgn = okp ? 1.0 : -1.0;
+        if (!okp && !okm) { st = st_error(c, fn, "the model cannot be evaluated near the current point: %s", c->msg); goto done; }
+        memcpy(c->Y, Ybase, sizeof(double) * ny);
+        memcpy(c->P, Pbase, sizeof(double) * np);
+        c->dirty = 1;
+        if (compute(c)) { st = st_error(c, fn, "%s", c->msg); goto done; }
+        for (i = 0; i < nUnknown; i++) dvUnknown[i] = sgn * (f[i] - get_value(c, vUnknown_ref[i])) / h;
+    } else {
+        for (i = 0; i < nUnknown; i++) dvUnknown[i] = (fp[i] - fm[i]) / (2.0 * h);
+    }
+done:
+    memcpy(c->Y, Ysave, sizeof(double) * ny);
+    memcpy(c->P, Psave, sizeof(double) * np);
+    c->t = tsave;
+    c->dirty = dirty_save;
+    xfree(c, Ysave);
+    return st;
 }
 
 /* ---- Model Exchange -------------------------------------------------------------------------- */

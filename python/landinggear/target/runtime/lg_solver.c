@@ -961,3 +961,67 @@ int lg_solver_advance(lg_solver *s, double t_stop, double *t_reached, double *x,
         if (rc != LG_SOLVER_OK) return rc;
     }
 }
+
+/* ---- state snapshot ----------------------------------------------------- */
+
+#define SNAP_SCALARS 17
+
+size_t lg_solver_state_size(const lg_solver *s) {
+    if (!s) return 0;
+    return (size_t)SNAP_SCALARS + 4 * (size_t)s->nx + (size_t)s->nz;
+}
+
+void lg_solver_state_get(const lg_solver *s, double *buf) {
+    double *b = buf;
+    if (!s || !buf) return;
+    *b++ = (double)s->nx;
+    *b++ = (double)s->nz;
+    *b++ = (double)s->initialized;
+    *b++ = s->t;
+    *b++ = (double)s->have_interp;
+    *b++ = s->tprev;
+    *b++ = s->hlast;
+    *b++ = s->tcur;
+    *b++ = s->hnext;
+    *b++ = (double)s->first_step;
+    *b++ = s->h_acc_old;
+    *b++ = s->err_acc_old;
+    *b++ = (double)s->rhs_fail_streak;
+    *b++ = (double)s->last_rhs_rc;
+    *b++ = (double)s->z_fresh;
+    *b++ = 0.0; /* reserved */
+    *b++ = 0.0;
+    memcpy(b, s->y, (size_t)s->nx * sizeof(double)); b += s->nx;
+    memcpy(b, s->yprev, (size_t)s->nx * sizeof(double)); b += s->nx;
+    memcpy(b, s->q1, (size_t)s->nx * sizeof(double)); b += s->nx;
+    memcpy(b, s->q2, (size_t)s->nx * sizeof(double)); b += s->nx;
+    memcpy(b, s->zcur, (size_t)s->nz * sizeof(double));
+}
+
+int lg_solver_state_set(lg_solver *s, const double *buf, size_t n) {
+    const double *b = buf;
+    if (!s || !buf || n != lg_solver_state_size(s)) return -1;
+    if (b[0] != (double)s->nx || b[1] != (double)s->nz) return -1;
+    b += 2;
+    s->initialized = (int)*b++;
+    s->t = *b++;
+    s->have_interp = (int)*b++;
+    s->tprev = *b++;
+    s->hlast = *b++;
+    s->tcur = *b++;
+    s->hnext = *b++;
+    s->first_step = (int)*b++;
+    s->h_acc_old = *b++;
+    s->err_acc_old = *b++;
+    s->rhs_fail_streak = (int)*b++;
+    s->last_rhs_rc = (int)*b++;
+    s->z_fresh = (int)*b++;
+    b += 2;
+    memcpy(s->y, b, (size_t)s->nx * sizeof(double)); b += s->nx;
+    memcpy(s->yprev, b, (size_t)s->nx * sizeof(double)); b += s->nx;
+    memcpy(s->q1, b, (size_t)s->nx * sizeof(double)); b += s->nx;
+    memcpy(s->q2, b, (size_t)s->nx * sizeof(double)); b += s->nx;
+    memcpy(s->zcur, b, (size_t)s->nz * sizeof(double));
+    s->msg[0] = '\0';
+    return 0;
+}

@@ -125,6 +125,22 @@ int lg_solver_set_sparsity(lg_solver *s, const unsigned char *pattern);
 /* Current time (time of the state last returned / reset). */
 double lg_solver_get_time(const lg_solver *s);
 
+/* ---- state snapshot (fmi2GetFMUstate / fmi2SetFMUstate) ----------------- */
+
+/* A snapshot of everything lg_solver_advance continues from: integration
+ * front and state, dense output of the last step, current time, proposed step
+ * size and controller history, indicator references, failure streak.  Not in
+ * it: settings (tolerances, max step, sparsity, Jacobian callback) and the
+ * statistics.  Restoring a snapshot reproduces the continuation bit for bit.
+ * lg_solver_state_size: number of doubles of a snapshot of s.
+ * lg_solver_state_get: writes lg_solver_state_size(s) doubles to buf.
+ * lg_solver_state_set: restores a snapshot of n doubles; -1 (nothing changed)
+ * when it was taken of a solver with other nx / nz or n does not match. */
+#include <stddef.h>
+size_t lg_solver_state_size(const lg_solver *s);
+void lg_solver_state_get(const lg_solver *s, double *buf);
+int lg_solver_state_set(lg_solver *s, const double *buf, size_t n);
+
 #ifdef __cplusplus
 }
 #endif
