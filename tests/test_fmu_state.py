@@ -48,9 +48,11 @@ MODELS = {
 #           a parameter changed in the continuation that is rolled back)
 ROLLBACK = {
     "BouncingBall": (0.3, 0.8, 0.01, ["h", "v"], "bounces", ("g", 5.0)),      # bounce at 0.4515 s
-    "ReliefVolume": (0.1, 0.2, 0.002, ["p", "qRelief"], "open", ("qPump", 2e-4)),  # opens ~0.133 s
-    "SampledPI": (0.12, 0.4, 0.01, ["y", "u", "integral"], None, ("kp", 5.0)),  # ticks every 0.05 s
+    "ReliefVolume": (0.1, 0.3, 0.02, ["p", "qRelief"], "open", ("qPump", 2e-4)),  # opens ~0.133 s
+    "SampledPI": (0.12, 0.4, 0.02, ["y", "u", "integral"], None, ("kp", 5.0)),  # ticks every 0.05 s
 }
+# (communication steps longer than the solver's steps, so that a solver restart instead of the
+# restored solver snapshot would show: it changes the results by 1e-9..1e-11 relative here)
 
 
 @pytest.fixture(scope="session")
@@ -170,6 +172,9 @@ def test_cs_rollback(fmus, key):
     assert not np.array_equal(first[-1, 1:], at_t1[:len(outs)])
     a.f.setFMUstate(s)
     assert a.all_reals() == at_t1
+    s_again = a.f.getFMUstate()
+    assert a.f.serializeFMUstate(s_again) == a.f.serializeFMUstate(s)   # everything restored
+    a.f.freeFMUstate(s_again)
     again, _ = _cs_run(a, t, t2, dt, outs, disc)
     assert np.array_equal(again, expected), f"{key}: restored continuation differs by " \
         f"{np.max(np.abs(again - expected)):.3g}"
@@ -295,7 +300,7 @@ class MERunner:
             self.i.f.getEventIndicators(self.pz, self.i.nz)
         self.zprev[:] = self.z
 
-    def run(self, t_end, h, outs):
+    def run(self, t_end, h, outs, disc=None):
         f, nx, nz = self.i.f, self.i.nx, self.i.nz
         rows = []
         while self.t < t_end - 1e-12:
@@ -317,7 +322,7 @@ class MERunner:
                 self.event()
             else:
                 self.zprev[:] = self.z
-            rows.append([self.t] + self.i.get(outs))
+            rows.append([self.t] + self.i.get(outs) + ([self.i.get_discrete(disc)] if disc else []))
         return np.array(rows)
 
 
@@ -327,22 +332,24 @@ def test_me_state_restore(fmus, key):
     h = 1e-3
     ref = MERunner(Instance(fmus[key], "ME", "ref"))
     ref.start()
-    ref.run(t1, h, outs)
-    expected = ref.run(t2, h, outs)
+    ref.run(t1, h, outs, disc)
+    expected = ref.run(t2, h, outs, disc)
     ref.i.close()
+    if disc:
+        assert expected[-1, -1] != expected[0, -1], f"{key}: no event between t1 and t2"
 
     r = MERunner(Instance(fmus[key], "ME", "a"))
     r.start()
-    r.run(t1, h, outs)
+    r.run(t1, h, outs, disc)
     at_t1 = r.i.all_reals()
     nt1 = r.next_time
     s = r.i.f.getFMUstate()
-    r.run(t2, 0.7 * h, outs)             # elsewhere
+    r.run(t2, 0.7 * h, outs, disc)             # elsewhere
     r.i.f.setFMUstate(s)
     r.t, r.next_time = t1, nt1           # the importer's own time and next-event bookkeeping
     r.sync()
     assert r.i.all_reals() == at_t1
-    again = r.run(t2, h, outs)
+    again = r.run(t2, h, outs, disc)
     assert np.array_equal(again, expected)
     blob = r.i.f.serializeFMUstate(s)
     r.i.f.freeFMUstate(s)
@@ -351,7 +358,7 @@ def test_me_state_restore(fmus, key):
     r.i.f.freeFMUstate(s2)
     r.t, r.next_time = t1, nt1
     r.sync()
-    again2 = r.run(t2, h, outs)
+    again2 = r.run(t2, h, outs, disc)
     assert np.array_equal(again2, expected)
     r.i.close()
     if key == "BouncingBall":
