@@ -1017,7 +1017,14 @@ fmi2Status fmi2GetFMUstate(fmi2Component comp, fmi2FMUstate *FMUstate)
     b.p = st_image(box) + sizeof h;
     b.n = 0;
     st_body(c, &b, 0);
-    if (sn) lg_solver_state_get(c->solver, (double *)(void *)(b.p + b.n));
+    if (sn) {
+        /* through an aligned buffer: the image offset need not be a multiple of 8 */
+        double *snap = (double *)xcalloc(c, (size_t)sn, sizeof(double));
+        if (!snap) { box->tag = 0; xfree(c, box); *FMUstate = NULL; return st_error(c, "fmi2GetFMUstate", "out of memory"); }
+        lg_solver_state_get(c->solver, snap);
+        memcpy(b.p + b.n, snap, sizeof(double) * (size_t)sn);
+        xfree(c, snap);
+    }
     *FMUstate = box;
     return fmi2OK;
 }
