@@ -935,6 +935,7 @@ static void st_body(inst_t *c, st_buf *b, int load)
     st_io(b, c->zscale, sizeof(double) * nz, load);
     st_io(b, c->zlast, sizeof(double) * nz, load);
     st_io(b, c->zcross, sizeof(int) * nz, load);
+    st_io(b, c->ysc, sizeof(double) * (size_t)M->ny, load);
     if (load && b->p) {
         c->state = fl[0]; c->dirty = fl[1]; c->terminate = fl[2]; c->error = fl[3]; c->stop_defined = fl[4];
         c->nclk_active = fl[5]; c->init_mode = fl[6]; c->need_reset = fl[7]; c->refresh_in_rows = fl[8];
