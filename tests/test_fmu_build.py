@@ -119,3 +119,57 @@ def test_omc_build(tmp_path):
     assert man["fmus"]["LandingGear.Tests.Hybrid.BouncingBall"]["compiler"] == "omc"
     res = simulate_fmu(str(fmu), stop_time=1.0, output=["h"])
     assert res["h"][-1] < 1.0
+
+
+def test_function_reductions_in_standard_c(tmp_path):
+    """A user function with reductions (sum/product/max over comprehensions, one nested in another
+    loop's body) builds to sources that are standard C99: they compile with -pedantic-errors."""
+    import shutil
+    import subprocess
+    import zipfile
+
+    src = tmp_path / "Reduce.mo"
+    src.write_text(textwrap.dedent("""
+        function energy "sum of squares, scaled by the largest weight"
+          input Real x[4];
+          input Real w[4];
+          output Real e;
+        algorithm
+          e := sum(w[i]*x[i]^2 for i in 1:4) / max(w[i] for i in 1:4);
+        end energy;
+        function nested "sum over i of the product over j <= i of x[j]"
+          input Real x[3];
+          output Real s;
+        algorithm
+          s := 0;
+          for i in 1:3 loop
+            s := s + product(x[j] for j in 1:3) / 3;
+          end for;
+        end nested;
+        model Reduce "user model calling functions with reductions"
+          parameter Real a = 2;
+          Real x(start = 0, fixed = true);
+          output Real e;
+          output Real s;
+        equation
+          der(x) = 1;
+          e = energy({x, a, 1, 3}, {1, 2, 4, 0.5});
+          s = nested({a, x + 1, 3});
+        end Reduce;
+    """))
+    fmu = lgbuild.build_fmu("Reduce", out_dir=tmp_path / "out", file=src, compiler="rumoca", opt="-O1")
+    res = simulate_fmu(str(fmu), fmi_type="CoSimulation", stop_time=1.0, output_interval=0.5, output=["e", "s"])
+    # by hand at x = 1: (1*1 + 2*4 + 4*1 + 0.5*9)/4 = 17.5/4; s = 3 * (2*2*3)/3 = 12
+    assert res["e"][-1] == pytest.approx(17.5 / 4, rel=1e-12)
+    assert res["s"][-1] == pytest.approx(12.0, rel=1e-12)
+    if shutil.which("gcc") is None:
+        pytest.skip("gcc not on PATH")
+    d = tmp_path / "src"
+    with zipfile.ZipFile(fmu) as z:
+        z.extractall(d)
+    for c in ("model.c", "lg_fmi2.c", "lg_solver.c"):
+        r = subprocess.run(["gcc", "-std=c99", "-pedantic-errors", "-Wall", "-fsyntax-only", "-I",
+                            str(d / "sources"), str(d / "sources" / c)], capture_output=True, text=True)
+        assert r.returncode == 0, f"{c}: {r.stderr[:2000]}"
+    text = (d / "sources" / "model.c").read_text()
+    assert "({" not in text  # no GNU statement expressions

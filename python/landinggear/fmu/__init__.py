@@ -202,7 +202,7 @@ def compile_so(src_dir: Path, so_path: Path, opt: str = "-O2") -> None:
     if shutil.which(cc) is None:
         raise BuildError(f"C compiler '{cc}' not found (apt-get install gcc)")
     so_path.parent.mkdir(parents=True, exist_ok=True)
-    cmd = [cc, opt, "-shared", "-fPIC", "-std=gnu99", "-fvisibility=default",
+    cmd = [cc, opt, "-shared", "-fPIC", "-std=c99", "-fvisibility=default",
            "-I", str(src_dir), "-o", str(so_path),
            str(src_dir / "model.c"), str(src_dir / "lg_fmi2.c"), str(src_dir / "lg_solver.c"), "-lm"]
     r = subprocess.run(cmd, capture_output=True, text=True)
@@ -228,7 +228,7 @@ def build_rumoca_fmu(model: str, fmu_path: Path, file: Path | str | None = None,
         exp = _lib.experiment(model) if file is None else {}
         (tmp / "modelDescription.xml").write_text(xml.model_description(info, guid, exp, description))
         (src / "buildDescription.txt").write_text(
-            "Rebuild on another platform:\n  cc -O2 -shared -fPIC -std=gnu99 -I. -o " + ident +
+            "Rebuild on another platform:\n  cc -O2 -shared -fPIC -std=c99 -I. -o " + ident +
             ".so model.c lg_fmi2.c lg_solver.c -lm\n")
         fmu_path.parent.mkdir(parents=True, exist_ok=True)
         part = fmu_path.with_suffix(".fmu.part")

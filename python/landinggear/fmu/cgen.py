@@ -88,6 +88,7 @@ class ProgEmitter:
         self.ctx = ctx
         self.span = span
         self.n = 0
+        self._folds = []  # enclosing inlined for-loops: (outer register fn, carried, index vars, capture start)
 
     def tmp(self, prefix="r"):
         self.n += 1
@@ -170,6 +171,19 @@ class ProgEmitter:
                 lines.extend(self._fcond(a, R, indent, reg))
             elif kind == "PureCall":
                 lines.extend(self._call(a, R, indent))
+            elif kind == "FunctionFold":
+                lines.extend(self._fold(a, R, indent))
+            elif kind in ("LoadFoldIndex", "LoadFoldCarried", "LoadFoldCapture") and self._folds:
+                outer, carried, ivars, cap0 = self._folds[-1]
+                if kind == "LoadFoldIndex":
+                    if a["dimension"] >= len(ivars):
+                        self.ctx.fail("loop index of an outer loop inside an inlined for-loop", self.span)
+                    val = f"(double){ivars[a['dimension']]}"
+                elif kind == "LoadFoldCarried":
+                    val = f"{carried}[{a['index']}]"
+                else:
+                    val = outer(cap0 + a["index"])
+                lines.append(f"{indent}{R(a['dst'])} = {val};")
             else:
                 self.ctx.fail(f"operation {kind}", self.span)
         return lines
@@ -208,6 +222,42 @@ class ProgEmitter:
                 for j in range(sc):
                     out.append(f"{indent}{R(a['dst_start'] + i * cols + c0 + j)} = {R(s['start'] + i * sc + j)};")
             c0 += sc
+        return out
+
+    def _fold(self, a, R, indent):
+        """An inlined for-loop (rumoca's FunctionFold): carried values start from registers
+        initial_start.., the update program runs once per index tuple of the loop domain (reading
+        the index, the carried values and captured outer registers) and its outputs become the
+        new carried values; at the end they are the fold's results (dst_start..)."""
+        prog = a["program"]
+        binders = prog["domain"]["binders"]
+        nc = prog["carried_count"]
+        for b in binders:
+            if not all(isinstance(b.get(k, 1), int) for k in ("lower", "upper", "step")):
+                self.ctx.fail("inlined for-loop with a non-constant range", self.span)
+        fc, nw = self.tmp("fc"), self.tmp("fn")
+        out = [f"{indent}{{ double {fc}[{max(nc, 1)}];"]
+        out += [f"{indent}  {fc}[{k}] = {R(a['initial_start'] + k)};" for k in range(nc)]
+        ind, ivars = indent + "  ", []
+        for b in binders:
+            v = self.tmp("fi")
+            ivars.append(v)
+            step = b.get("step", 1)
+            cmp_ = "<=" if step > 0 else ">="
+            out.append(f"{ind}for (int {v} = {b['lower']}; {v} {cmp_} {b['upper']}; {v} += {step}) {{")
+            ind += "  "
+        out.append(f"{ind}double {nw}[{max(nc, 1)}];")
+        self._folds.append((R, fc, ivars, a["capture_start"]))
+        try:
+            out += self.program(prog["update"], lambda k, e: f"{nw}[{k}] = {e};", ind, self.tmp("u"))
+        finally:
+            self._folds.pop()
+        out += [f"{ind}{fc}[{k}] = {nw}[{k}];" for k in range(nc)]
+        for _ in binders:
+            ind = ind[:-2]
+            out.append(f"{ind}}}")
+        out += [f"{indent}  {R(a['dst_start'] + k)} = {fc}[{k}];" for k in range(nc)]
+        out.append(f"{indent}}}")
         return out
 
     def _fcond(self, a, R, indent, reg):
@@ -280,6 +330,9 @@ def _reg_count(ops) -> int:
                 cnt = max(cnt, sum(a["program"].get("target_widths", [1])))
             if kind == "PureCall":
                 cnt = sum(o["value_type"].get("scalar_count", 1) for o in a["site"]["outputs"])
+            if kind == "FunctionFold":
+                cnt = a["program"]["carried_count"]
+                m = max(m, a["initial_start"] + cnt - 1, a["capture_start"] + a["program"]["capture_count"] - 1)
             m = max(m, a["dst_start"] + cnt - 1)
         if kind == "StoreOutputRange":
             m = max(m, a["start"] + (a["count"] - 1) * a["stride"])

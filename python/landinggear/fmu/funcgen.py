@@ -41,6 +41,8 @@ class _FnCtx:
         self.params = {p["ordinal"]: p for p in fn.get("parameters", [])}
         self.tmpn = 0
 
+    pre: list = []  # statements the expression being generated needs before it (reductions)
+
     def fail(self, what, eid=None):
         span = None
         if eid is not None:
@@ -190,17 +192,24 @@ class _FnCtx:
             ae = self.E[a]["operation"]
             if ae["kind"] == "comprehension":
                 dom = self.domains[ae["domain"]]["domain"]["binders"]
+                # standard C (no statement expressions): the reduction is accumulated by
+                # statements placed before the statement that uses it (self.pre)
+                outer, self.pre = self.pre, []
                 body = self.expr(ae["body"])
+                inner, self.pre = self.pre, outer
+                acc = f"acc{len(self.pre)}_{eid}"
                 init = {"sum": "0.0", "product": "1.0", "min": "INFINITY", "max": "(-INFINITY)"}[name]
-                upd = {"sum": "acc += v;", "product": "acc *= v;", "min": "if (v < acc) acc = v;",
-                       "max": "if (v > acc) acc = v;"}[name]
-                loops, close = "", ""
+                upd = {"sum": f"{acc} += v;", "product": f"{acc} *= v;", "min": f"if (v < {acc}) {acc} = v;",
+                       "max": f"if (v > {acc}) {acc} = v;"}[name]
+                loops = ""
                 for b in dom:
                     var = f"b{ae['domain']}_{b['id']}"
                     step = b.get("step", 1)
                     cmp_ = "<=" if step > 0 else ">="
                     loops += f"for (int {var} = {b['lower']}; {var} {cmp_} {b['upper']}; {var} += {step}) "
-                return f"({{ double acc = {init}; {loops}{{ double v = {body}; {upd} }} acc; }})"
+                self.pre.append(f"double {acc} = {init};")
+                self.pre.append(f"{loops}{{ {' '.join(inner)} double v = {body}; {upd} }}")
+                return acc
             n = 1
             for d in self.edims(a):
                 n *= d
@@ -294,8 +303,10 @@ class _FnCtx:
         rk = self.E[rhs]["operation"]["kind"]
         if rk in ("function_fold_parameter", "function_fold_output"):
             return []  # set by the loop code
+        self.pre = []
         if not dims:
-            return [f"{ind}d{d} = {self.expr(rhs)};"]
+            line = f"{ind}d{d} = {self.expr(rhs)};"
+            return self._with_pre([line], ind)
         n = 1
         for x in dims:
             n *= x
@@ -304,7 +315,14 @@ class _FnCtx:
         for i in range(n):
             out.append(f"{ind}  tmp[{i}] = {self.expr(rhs, i)};")
         out.append(f"{ind}  memcpy(d{d}, tmp, sizeof tmp); }}")
-        return out
+        return self._with_pre(out, ind)
+
+    def _with_pre(self, lines, ind):
+        """Statements (reductions) the expressions of lines need first, in a block of their own."""
+        if not self.pre:
+            return lines
+        pre, self.pre = self.pre, []
+        return [f"{ind}{{"] + [f"{ind}  {p}" for p in pre] + ["  " + x for x in lines] + [f"{ind}}}"]
 
     def copy(self, dst, src, ind):
         if self.def_dims(dst):
