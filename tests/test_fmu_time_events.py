@@ -40,7 +40,30 @@ def test_parameter_time_events(fmu, fmi_type, params):
                      output=["x", "z", "ticks", "lastTick"])
     ref = closed_form(p)
     assert r["time"][-1] == pytest.approx(ref["time"], abs=1e-6), "terminate() at tStop"
-    assert r["x"][-1] == pytest.approx(ref["x"], abs=2e-4), "rate of x switches on at tOn"
-    assert r["z"][-1] == pytest.approx(ref["z"], abs=2e-4), "rate of z switches on at tOn + delay"
+    assert r["x"][-1] == pytest.approx(ref["x"], abs=1e-12), "rate of x switches on at tOn"
+    assert r["z"][-1] == pytest.approx(ref["z"], abs=1e-12), "rate of z switches on at tOn + delay"
     assert int(r["ticks"][-1]) == ref["ticks"]
     assert r["lastTick"][-1] == pytest.approx(ref["lastTick"], abs=1e-6)
+
+
+AFFINE = "LandingGear.Tests.Hybrid.AffineTimeThresholds"
+
+
+@pytest.fixture(scope="module")
+def affine_fmu(tmp_path_factory):
+    return build_fmu(AFFINE, out_dir=tmp_path_factory.mktemp("te_affine"), compiler="rumoca", opt="-O1")
+
+
+@pytest.mark.parametrize("fmi_type", ["ModelExchange", "CoSimulation"])
+@pytest.mark.parametrize("params", [{}, {"k": 4.0}, {"tp": 0.75, "q": 0.25}], ids=["defaults", "k", "tp-q"])
+def test_affine_time_thresholds(affine_fmu, fmi_type, params):
+    """k*time >= p and tp - time < q placed from the parameters set (not rumoca's folded
+    defaults), and the steps that end or start at the event see the relation's value on their
+    side: the ramps start exactly at p/k, q/k and tp - q (values exact in binary)."""
+    p = {"k": 2.0, "p": 1.0, "tp": 1.0, "q": 0.5, **params}
+    r = simulate_fmu(str(affine_fmu), fmi_type=fmi_type, stop_time=1.0, start_values=params,
+                     output_interval=0.01, output=["a", "b", "c"])
+    assert r["a"][-1] == pytest.approx(1.0 - p["p"] / p["k"], abs=1e-12)
+    assert r["c"][-1] == pytest.approx(1.0 - (p["tp"] - p["q"]), abs=1e-12)
+    # the relation on a function call is a state event, located by root finding
+    assert r["b"][-1] == pytest.approx(1.0 - p["q"] / p["k"], abs=1e-9)

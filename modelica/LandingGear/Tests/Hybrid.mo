@@ -231,6 +231,44 @@ samples at <code>tStart + k*period</code> (<code>ticks</code> counts them, <code
 latest), and the run ends at <code>t = tStop</code> by <code>terminate()</code>.</p></html>"));
   end TimeEventParameters;
 
+  function rampOfTime "k*t (a relation on it is a state event: the FMU finds it by root finding)"
+    extends LandingGear.Icons.Function;
+    input Real t "time";
+    input Real k "slope";
+    output Real y "k*t";
+  algorithm
+    y := k*t;
+    annotation (Documentation(info="<html><p><code>y = k t</code>, used inside a relation of
+<a href=\"modelica://LandingGear.Tests.Hybrid.AffineTimeThresholds\">AffineTimeThresholds</a>.</p></html>"));
+  end rampOfTime;
+
+  model AffineTimeThresholds "Time events written k*time >= p and p - time < q, and a relation on a function of time"
+    extends LandingGear.Icons.TestCase;
+    parameter Real k(unit="1/s") = 2 "slope of the scaled time";
+    parameter Real p(unit="1") = 1 "threshold of k*time";
+    parameter LandingGear.Units.Time tp = 1 "time of p - time < q";
+    parameter LandingGear.Units.Time q = 0.5 "threshold of tp - time";
+    output Real a(start=0, fixed=true) "max(0, t - p/k)";
+    output Real b(start=0, fixed=true) "max(0, t - q/k)";
+    output Real c(start=0, fixed=true) "max(0, t - (tp - q))";
+  initial equation
+    assert(k > 0, getInstanceName() + ": k must be > 0, got " + String(k));
+  equation
+    der(a) = if k*time >= p then 1 else 0;
+    der(b) = if rampOfTime(time, k) >= q*1 then 1 else 0;
+    der(c) = if tp - time < q then 1 else 0;
+    annotation (experiment(StopTime=1, Interval=0.01),
+      Icon(graphics={Line(points={{-80,-60},{0,-60},{0,40},{80,40}}, color={0,0,127}),
+        Line(points={{-80,-80},{80,80}}, color={255,0,0}, pattern=LinePattern.Dash),
+        Text(extent={{-150,150},{150,110}}, textString="%name", textColor={0,0,255})}),
+      Documentation(info="<html><p>Relations on affine functions of time are time events whose instants
+depend on parameters: <code>k*time &gt;= p</code> at <code>p/k</code>, <code>tp - time &lt; q</code> from
+<code>tp - q</code> on. The relation on <code>rampOfTime(time, k)</code> is a state event at
+<code>q/k</code>. Closed form: <code>a = max(0, t - p/k)</code>, <code>b = max(0, t - q/k)</code>,
+<code>c = max(0, t - (tp - q))</code>; an FMU evaluates the continuous equations at the left
+limit up to a pending time event and at the right limit from it on, so a, b, c are exact.</p></html>"));
+  end AffineTimeThresholds;
+
   model LargeEffortDifference "Small differences of large pressures: ps = p + dp (linear) and ps = pn + dn + dn^3/c^2 (nonlinear), dp and dn crossing zero"
     extends LandingGear.Icons.TestCase;
     parameter LandingGear.Units.Pressure P0 = 2e7 "mean supply pressure";

@@ -681,9 +681,20 @@ _SCALAR_OPS = {"LoadY", "LoadP", "LoadTime", "LoadSeed", "Const", "Binary", "Com
                "Move", "Copy"}
 
 
+def _lin_shift(x, off):
+    """(time*scale + offset) + off"""
+    return ("t", off if x[1] is None else f"({x[1]} + {off})", x[2])
+
+
+def _lin_scale(x, k):
+    """(time*scale + offset) * k"""
+    return ("t", None if x[1] is None else f"({x[1]} * {k})", k if x[2] is None else f"({x[2]} * {k})")
+
+
 def parametric_time_thresholds(solve: dict) -> list[str]:
-    """C expressions (of P) of the thresholds of every comparison of time with an expression
-    of parameters (``time >= tStop``, ``time - t0 > delay`` ...).
+    """C expressions (of P) of the thresholds of every comparison of an affine function of time
+    with an expression of parameters (``time >= tStop``, ``time - t0 > delay``,
+    ``k*time >= p``, ``p - time < q`` ...).
 
     rumoca folds such thresholds with the *default* parameter values into
     ``scheduled_time_events``; an FMU whose parameters were changed would then miss (or
@@ -703,7 +714,7 @@ def parametric_time_thresholds(solve: dict) -> list[str]:
             elif kind == "Const":
                 val = ("p", cnum(a["value"]))
             elif kind == "LoadTime":
-                val = ("t", None)
+                val = ("t", None, None)  # time*scale + offset (None: scale 1, offset 0)
             elif kind in ("Move", "Copy") and "src" in a and a.get("count", 1) == 1:
                 val = R.get(a["src"])
             elif kind == "Unary":
@@ -711,16 +722,25 @@ def parametric_time_thresholds(solve: dict) -> list[str]:
                 tpl = _UN.get(a["op"])
                 if x and x[0] == "p" and tpl:
                     val = ("p", tpl.format(a=x[1]))
+                elif x and x[0] == "t" and a["op"] == "Neg":
+                    val = _lin_scale(x, "(-1.0)")
             elif kind == "Binary":
                 x, y, op_ = R.get(a["lhs"]), R.get(a["rhs"]), a["op"]
                 if x and y:
                     if x[0] == "p" and y[0] == "p" and _BIN.get(op_):
                         val = ("p", _BIN[op_].format(a=x[1], b=y[1]))
-                    elif op_ in ("Add", "Sub") and x[0] == "t" and y[0] == "p":
-                        off = y[1] if op_ == "Add" else f"(-{y[1]})"
-                        val = ("t", off if x[1] is None else f"({x[1]} + {off})")
-                    elif op_ == "Add" and x[0] == "p" and y[0] == "t":
-                        val = ("t", x[1] if y[1] is None else f"({y[1]} + {x[1]})")
+                    elif x[0] == "t" and y[0] == "p" and op_ in ("Add", "Sub"):
+                        val = _lin_shift(x, y[1] if op_ == "Add" else f"(-{y[1]})")
+                    elif x[0] == "p" and y[0] == "t" and op_ == "Add":
+                        val = _lin_shift(y, x[1])
+                    elif x[0] == "p" and y[0] == "t" and op_ == "Sub":  # p - (a t + b)
+                        val = _lin_shift(_lin_scale(y, "(-1.0)"), x[1])
+                    elif x[0] == "t" and y[0] == "p" and op_ == "Mul":
+                        val = _lin_scale(x, y[1])
+                    elif x[0] == "p" and y[0] == "t" and op_ == "Mul":
+                        val = _lin_scale(y, x[1])
+                    elif x[0] == "t" and y[0] == "p" and op_ == "Div":
+                        val = _lin_scale(x, f"(1.0 / {y[1]})")
             elif kind == "Select":
                 c_, x, y = R.get(a["cond"]), R.get(a["if_true"]), R.get(a["if_false"])
                 if c_ and x and y and c_[0] == x[0] == y[0] == "p":
@@ -729,7 +749,10 @@ def parametric_time_thresholds(solve: dict) -> list[str]:
                 x, y = R.get(a["lhs"]), R.get(a["rhs"])
                 if x and y and {x[0], y[0]} == {"t", "p"}:
                     tt, pp = (x, y) if x[0] == "t" else (y, x)
+                    # scale*t + offset = threshold  ->  t = (threshold - offset)/scale
                     thr = pp[1] if tt[1] is None else f"({pp[1]} - {tt[1]})"
+                    if tt[2] is not None:
+                        thr = f"({thr} / {tt[2]})"
                     if "P[" in thr and thr not in found:
                         found.append(thr)
             if kind in _SCALAR_OPS and d is not None and (kind not in ("Move", "Copy") or a.get("count", 1) == 1):

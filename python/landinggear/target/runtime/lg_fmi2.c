@@ -57,6 +57,8 @@ typedef struct {
     double *iwork, *ijac;
     int *ipiv;
     int *zcross;
+    int in_event;       /* the event iteration is running (relations on time take their new value) */
+    double t_event;     /* time of the last event after initialization (-inf: none) */
     double *ysc;        /* per Y entry: largest |value| on a converged Newton solution */
     lg_solver *solver;
     char msg[1024];
@@ -243,10 +245,24 @@ converged:
     return 0;
 }
 
-static int compute(inst_t *c)
+/* The time the continuous equations see.  Relations on time (time >= tOn, k*time >= p) have
+ * no memory in the model: evaluated live at the instant of a pending time event they would
+ * already give their value after the event.  Until the event is handled (event mode / the
+ * event iteration of DoStep) the model is evaluated at the left limit, the largest double below
+ * the event time, so the step that ends at the event integrates the old right-hand side (an
+ * importer's trial point beyond a pending time event sees that left limit too). */
+static double eval_time(inst_t *c)
+{
+    if (!c->in_event && c->t >= c->next_time) return nextafter(c->next_time, -INFINITY);
+    /* at the instant of the last event (handling it, and the first point of the integration
+     * that leaves it) the right limit: p - time < q is true from a time event at p - q on */
+    if (c->t == c->t_event) return nextafter(c->t, INFINITY);
+    return c->t;
+}
+
+static int compute_at(inst_t *c)
 {
     int b;
-    if (!c->dirty) return 0;
     M->runtime_assign(c->t, c->Y, c->P);
     for (b = 0; b < M->nblocks; b++) {
         int o = M->block_off[b], n = M->block_off[b + 1] - o;
@@ -263,8 +279,19 @@ static int compute(inst_t *c)
             return -1;
         }
     }
-    c->dirty = 0;
     return 0;
+}
+
+static int compute(inst_t *c)
+{
+    double t = c->t;
+    int rc;
+    if (!c->dirty) return 0;
+    c->t = eval_time(c);
+    rc = compute_at(c);
+    c->t = t;
+    if (rc == 0) c->dirty = 0;
+    return rc;
 }
 
 /* ---- events ------------------------------------------------------------------------------ */
@@ -393,7 +420,21 @@ static void snapshot_pre(inst_t *c, int entry)
 }
 
 /* Event iteration at c->t; *xchanged set when a continuous state was reinitialised. */
+static int event_iteration_body(inst_t *c, int *xchanged);
+
 static int event_iteration(inst_t *c, int *xchanged)
+{
+    int rc;
+    c->in_event = 1;
+    c->dirty = 1;
+    c->t_event = c->init_mode ? -INFINITY : c->t;
+    rc = event_iteration_body(c, xchanged);
+    c->in_event = 0;
+    c->dirty = 1;
+    return rc;
+}
+
+static int event_iteration_body(inst_t *c, int *xchanged)
 {
     int it, k, pass, i;
     int act[64];
@@ -542,6 +583,7 @@ static void reset_values(inst_t *c)
     c->terminate = 0;
     c->error = 0;
     c->next_time = INFINITY;
+    c->t_event = -INFINITY;
     c->state = ST_INSTANTIATED;
     if (c->zcross) memset(c->zcross, 0, sizeof(int) * (size_t)(M->nz + 1));
     if (c->zlast) memset(c->zlast, 0, sizeof(double) * (size_t)(M->nz + 1));
@@ -721,7 +763,7 @@ static double get_value(inst_t *c, fmi2ValueReference vr)
     int k = M->var_kind[vr], i = M->var_index[vr];
     if (k == 0) return c->Y[i];
     if (k == 1) return c->P[i];
-    M->deriv(c->t, c->Y, c->P, c->dx);
+    M->deriv(eval_time(c), c->Y, c->P, c->dx);
     return c->dx[i];
 }
 
@@ -920,11 +962,11 @@ static void st_io(st_buf *b, void *v, size_t n, int load)
 static void st_body(inst_t *c, st_buf *b, int load)
 {
     int fl[10];
-    double sc[4];
+    double sc[5];
     size_t nz = (size_t)M->nz;
     fl[0] = c->state; fl[1] = c->dirty; fl[2] = c->terminate; fl[3] = c->error; fl[4] = c->stop_defined;
     fl[5] = c->nclk_active; fl[6] = c->init_mode; fl[7] = c->need_reset; fl[8] = c->refresh_in_rows; fl[9] = 0;
-    sc[0] = c->t; sc[1] = c->next_time; sc[2] = c->rtol; sc[3] = c->tstop;
+    sc[0] = c->t; sc[1] = c->next_time; sc[2] = c->rtol; sc[3] = c->tstop; sc[4] = c->t_event;
     st_io(b, fl, sizeof fl, load);
     st_io(b, sc, sizeof sc, load);
     st_io(b, c->clk_last, sizeof c->clk_last, load);
@@ -939,7 +981,7 @@ static void st_body(inst_t *c, st_buf *b, int load)
     if (load && b->p) {
         c->state = fl[0]; c->dirty = fl[1]; c->terminate = fl[2]; c->error = fl[3]; c->stop_defined = fl[4];
         c->nclk_active = fl[5]; c->init_mode = fl[6]; c->need_reset = fl[7]; c->refresh_in_rows = fl[8];
-        c->t = sc[0]; c->next_time = sc[1]; c->rtol = sc[2]; c->tstop = sc[3];
+        c->t = sc[0]; c->next_time = sc[1]; c->rtol = sc[2]; c->tstop = sc[3]; c->t_event = sc[4];
     }
 }
 
@@ -1386,7 +1428,7 @@ fmi2Status fmi2GetDerivatives(fmi2Component comp, fmi2Real dx[], size_t nx)
     if (!c) return fmi2Error;
     if ((int)nx != M->nx) return fmi2Error;
     if (compute(c)) return fail(c);
-    M->deriv(c->t, c->Y, c->P, dx);
+    M->deriv(eval_time(c), c->Y, c->P, dx);
     return fmi2OK;
 }
 
@@ -1428,7 +1470,7 @@ static int cs_rhs(void *user, double t, const double *x, double *dx)
     memcpy(c->Y, x, sizeof(double) * M->nx);
     c->dirty = 1;
     if (compute(c)) return 1;
-    M->deriv(t, c->Y, c->P, dx);
+    M->deriv(eval_time(c), c->Y, c->P, dx);
     {
         int i;
         for (i = 0; i < M->nx; i++) if (!isfinite(dx[i])) return 1;
