@@ -1,6 +1,7 @@
 """Embedded Co-Simulation solver (python/landinggear/target/runtime/lg_solver.c).
 
-Compiles the C test drivers in tests/solver/ with gcc and runs each case; the
+Compiles the C test drivers in tests/solver/ with gcc and runs each case with both
+methods (the default Rosenbrock-W method ROS34PW2 and RODAS4); the
 numbers each case checks (closed forms and reference solutions) are in
 tests/solver/test_solver.c.
 """
@@ -40,7 +41,10 @@ CASES = [
     "sparsity",
     "zero_at_end",
     "drop_test",
+    "w_order",
+    "prothero_robinson",
 ]
+METHODS = ["ros34pw2", "rodas4"]  # the default (Rosenbrock-W, Jacobian reuse) and RODAS4
 
 pytestmark = pytest.mark.skipif(shutil.which("gcc") is None, reason="gcc not on PATH")
 
@@ -66,9 +70,10 @@ def test_case_list_matches(test_exe):
     assert out.split() == CASES
 
 
+@pytest.mark.parametrize("method", METHODS)
 @pytest.mark.parametrize("case", CASES)
-def test_solver_case(test_exe, case):
-    res = subprocess.run([str(test_exe), case], capture_output=True, text=True, timeout=60)
+def test_solver_case(test_exe, case, method):
+    res = subprocess.run([str(test_exe), case, method], capture_output=True, text=True, timeout=60)
     line = res.stdout.strip()
     print(line)
     assert res.returncode == 0 and f"{case} PASS" in line, line + res.stderr

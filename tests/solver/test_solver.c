@@ -9,6 +9,21 @@
 #include <stdlib.h>
 #include <string.h>
 
+/* integration method of every solver of the run: test_solver CASE [rodas4|ros34pw2] */
+static int test_method = LG_SOLVER_ROS34PW2;
+static lg_solver *new_solver(int nx, int nz, lg_rhs_fn f, lg_ind_fn g, void *user, double rtol,
+                             double atol) {
+    lg_solver *s = lg_solver_new(nx, nz, f, g, user, rtol, atol);
+    if (s) lg_solver_set_method(s, test_method);
+    return s;
+}
+#define lg_solver_new new_solver
+/* step-count limits are efficiency guards: the order-3 W-method takes about
+ * 3-6 times the steps of RODAS4 on these small, cheap problems (4 instead of
+ * 6 rhs evaluations per step and a Jacobian only every LG_SOLVER_JAC_AGE
+ * steps or after a rejection; W_TOL makes it as accurate as RODAS4) */
+#define RODAS (test_method == LG_SOLVER_RODAS4)
+
 static int report(const char *name, int ok, const char *fmt, ...);
 #include <stdarg.h>
 static int report(const char *name, int ok, const char *fmt, ...) {
@@ -69,7 +84,7 @@ static int t_robertson(void) {
     rc = lg_solver_advance(s, 40.0, &t, y, NULL);
     lg_solver_get_stats(s, &st);
     for (i = 0; i < 3; i++) e[i] = relerr(y[i], ROBER_REF[i]);
-    ok = rc == LG_SOLVER_OK && e[0] < 1e-4 && e[1] < 1e-4 && e[2] < 1e-4 && st.n_steps < 300;
+    ok = rc == LG_SOLVER_OK && e[0] < 1e-4 && e[1] < 1e-4 && e[2] < 1e-4 && st.n_steps < (RODAS ? 300 : 800);
     lg_solver_free(s);
     return report("robertson", ok, "y=(%.7f, %.6e, %.7f) rel_err=(%.1e, %.1e, %.1e) steps=%ld rejected=%ld rhs=%ld",
                   y[0], y[1], y[2], e[0], e[1], e[2], st.n_steps, st.n_rejected, st.n_rhs);
@@ -111,7 +126,7 @@ static int t_vdp(void) {
     lg_solver_get_stats(s, &st);
     e0 = fabs(y[0] - VDP_REF[0]);
     e1 = fabs(y[1] - VDP_REF[1]);
-    ok = rc == LG_SOLVER_OK && e0 < 1e-3 && e1 < 1e-5 && st.n_steps < 5000;
+    ok = rc == LG_SOLVER_OK && e0 < 1e-3 && e1 < 1e-5 && st.n_steps < (RODAS ? 5000 : 12000);
     lg_solver_free(s);
     return report("vdp1000", ok, "y(3000)=(%.8f, %.6e) abs_err=(%.1e, %.1e) steps=%ld rejected=%ld rhs=%ld",
                   y[0], y[1], e0, e1, st.n_steps, st.n_rejected, st.n_rhs);
@@ -502,9 +517,13 @@ static int t_tol_proportional(void) {
         lg_solver_free(s);
         lg_solver_free(r);
     }
-    /* each factor 100 in tolerance gives a factor 20..500 in error */
-    ok = err[0] / err[1] > 20.0 && err[0] / err[1] < 500.0 && err[1] / err[2] > 20.0 &&
-         err[1] / err[2] < 500.0 && err[2] < 1e-7;
+    /* each factor 100 in tolerance gives a factor 20..500 in error (W-method:
+     * 20..1500, its error falls faster than the tolerance at loose rtol) */
+    {
+        double hi = RODAS ? 500.0 : 1500.0;
+        ok = err[0] / err[1] > 20.0 && err[0] / err[1] < hi && err[1] / err[2] > 20.0 &&
+             err[1] / err[2] < hi && err[2] < 1e-7;
+    }
     return report("tol_proportional", ok, "vdp(mu=1) err at t=5 for rtol 1e-5/1e-7/1e-9: %.2e %.2e %.2e",
                   err[0], err[1], err[2]);
 }
@@ -553,12 +572,16 @@ static int t_sparsity(void) {
         if (d > diff) diff = d;
     }
     /* steady state: Q = ps / (NL/G + c/A^2) = 2e6 / (3e8 + 2e8) = 4e-3 m3/s, v = Q/A = 4 m/s */
+    /* same steps and Jacobians; each Jacobian costs NL+1 rhs evaluations dense and
+     * 3 grouped: the totals differ by exactly n_jac * (NL + 1 - 3) */
     ok = rca == LG_SOLVER_OK && rcb == LG_SOLVER_OK && groups == 3 && diff < 1e-5 &&
-         sb.n_rhs * 3 < sa.n_rhs && fabs(xb[NL] - 4.0) < 1e-4;
+         sa.n_jac == sb.n_jac && sa.n_steps == sb.n_steps &&
+         sa.n_rhs - sb.n_rhs == sa.n_jac * (NL + 1 - groups) && fabs(xb[NL] - 4.0) < 1e-4;
     lg_solver_free(a);
     lg_solver_free(b);
     return report("sparsity", ok, "groups=%d max_rel_diff(dense, grouped)=%.1e rhs dense=%ld grouped=%ld "
-                  "steps %ld/%ld v_piston=%.6f", groups, diff, sa.n_rhs, sb.n_rhs, sa.n_steps, sb.n_steps, xb[NL]);
+                  "steps %ld/%ld jacobians %ld/%ld v_piston=%.6f", groups, diff, sa.n_rhs, sb.n_rhs, sa.n_steps, sb.n_steps,
+                  sa.n_jac, sb.n_jac, xb[NL]);
 }
 
 /* an indicator exactly 0 at the end of a step (time event at a communication
@@ -578,14 +601,14 @@ static int t_zero_at_end(void) {
     lg_solver_reset(s, 0.0, &x);
     rc1 = lg_solver_advance(s, 0.5, &t1, &x, d1);
     lg_solver_get_stats(s, &st);
-    nind = st.n_ind;
+    nind = st.n_ind - st.n_steps; /* one call per step; the rest would be a search */
     rc2 = lg_solver_advance(s, 0.5, &t2, &x, d2); /* again: z0 == 0 is now the reference */
     rc3 = lg_solver_advance(s, 2.0, &t3, &x, d2);
-    ok = rc1 == LG_SOLVER_ROOT && t1 == 0.5 && d1[0] == 1 && d1[1] == 0 && nind < 25 &&
+    ok = rc1 == LG_SOLVER_ROOT && t1 == 0.5 && d1[0] == 1 && d1[1] == 0 && nind < 4 &&
          rc2 == LG_SOLVER_OK && t2 == 0.5 && rc3 == LG_SOLVER_ROOT &&
          fabs(t3 - log(4.0)) < 1e-7 && d2[1] == -1 && d2[0] == 0;
     lg_solver_free(s);
-    return report("zero_at_end", ok, "root at %.17g dir=%d after %ld indicator calls; next root %.10f (ln4 %.10f)",
+    return report("zero_at_end", ok, "root at %.17g dir=%d after %ld indicator calls beyond one per step; next root %.10f (ln4 %.10f)",
                   t1, d1[0], nind, t3, log(4.0));
 }
 
@@ -642,10 +665,107 @@ static int t_drop(void) {
                 x_err = fmax(x_err, fabs(xs[r][k][i] - DROP_REF_X[k][i]) / DROP_SCALE[i]);
     }
     /* errors in units of the scales (1 cm, 1 cm/s, 1 kPa): 1e-3 = 10 um, 10 Pa */
-    ok = ok && ev_err < 1e-6 && x_err < 1e-3 && steps[0] < 2000;
+    ok = ok && ev_err < 1e-6 && x_err < 1e-3 && steps[0] < (RODAS ? 2000 : 6000);
     return report("drop_test", ok, "events=%d/%d max_event_time_err=%.1e max_state_err/scale=%.1e "
                   "steps=%ld (0.1 s calls) %ld (1 ms calls with reset) p(1)=%.6e (ref %.6e)",
                   nev[0], nev[1], ev_err, x_err, steps[0], steps[1], xs[0][2][4], DROP_REF_X[2][4]);
+}
+
+/* W-method property: fixed steps (h = 1/16, 1/32, 1/64 over [0, 1], forced
+ * by max/initial step and a loose tolerance) on a nonlinear non-autonomous
+ * problem; the analytic Jacobian callback returns the exact Jacobian (reused
+ * over up to LG_SOLVER_JAC_AGE steps, so the matrix differs from step to
+ * step and between the runs) or a constant matrix with O(1) errors.
+ * ROS34PW2 is of order 3 for any matrix: halving h divides the error at t = 1
+ * by 2^3 = 8.  Checked: order log2(e(1/16)/e(1/64))/2 in 2.7..3.3 for both,
+ * and with the constant matrix (the same one at all h) each ratio in
+ * 6.5..9.5.  Reference: RODAS4 at rtol = atol = 1e-13. */
+static int nl_rhs(void *u, double t, const double *y, double *dy) {
+    (void)u;
+    dy[0] = -y[1] + sin(t) * y[0];
+    dy[1] = y[0] - 0.5 * y[1] * y[1] + cos(2.0 * t);
+    return 0;
+}
+static int nl_jac(void *u, double t, const double *y, double *J) {
+    if (u && *(const double *)u != 0.0) { /* a constant, wrong matrix */
+        J[0] = 0.7; J[1] = -1.3; J[2] = 1.2; J[3] = 1.1;
+    } else {
+        J[0] = sin(t); J[1] = -1.0; J[2] = 1.0; J[3] = -y[1];
+    }
+    return 0;
+}
+static int t_w_order(void) {
+    double yref[2] = {1.0, 0.5}, t, err[2][3], ratio[2][2], order[2], wrong[2] = {0.0, 1.0};
+    int k, w, ok = test_method == LG_SOLVER_ROS34PW2 ? 1 : -1;
+    long jacs[2] = {0, 0}, steps[2] = {0, 0};
+    lg_solver *r;
+    if (ok < 0) return report("w_order", 1, "(ROS34PW2 only)");
+    r = lg_solver_new(2, 0, nl_rhs, NULL, NULL, 1e-13, 1e-13);
+    lg_solver_set_method(r, LG_SOLVER_RODAS4);
+    lg_solver_reset(r, 0.0, yref);
+    lg_solver_advance(r, 1.0, &t, yref, NULL);
+    lg_solver_free(r);
+    for (w = 0; w < 2; w++) {
+        for (k = 0; k < 3; k++) {
+            double y[2] = {1.0, 0.5}, h = 0.0625 / (double)(1 << k);
+            lg_solver_stats st;
+            lg_solver *s = lg_solver_new(2, 0, nl_rhs, NULL, &wrong[w], 1.0, 1.0);
+            lg_solver_set_jacobian(s, nl_jac);
+            lg_solver_set_max_step(s, h);
+            lg_solver_set_initial_step(s, h);
+            lg_solver_reset(s, 0.0, y);
+            if (lg_solver_advance(s, 1.0, &t, y, NULL) != LG_SOLVER_OK) ok = 0;
+            lg_solver_get_stats(s, &st);
+            /* exactly 1/h steps, none rejected */
+            if (st.n_steps != (long)(16 << k) || st.n_rejected != 0) ok = 0;
+            jacs[w] += st.n_jac;
+            steps[w] += st.n_steps;
+            err[w][k] = hypot(y[0] - yref[0], y[1] - yref[1]);
+            lg_solver_free(s);
+        }
+        for (k = 0; k < 2; k++) {
+            ratio[w][k] = err[w][k] / err[w][k + 1];
+            if (w == 1 && !(ratio[w][k] > 6.5 && ratio[w][k] < 9.5)) ok = 0;
+        }
+        order[w] = log2(err[w][0] / err[w][2]) / 2.0;
+        if (!(order[w] > 2.7 && order[w] < 3.3)) ok = 0;
+        if (jacs[w] * 10 > steps[w]) ok = 0; /* the Jacobian was reused */
+    }
+    return report("w_order", ok, "err(h=1/16,1/32,1/64) exact J %.2e %.2e %.2e ratios %.2f %.2f order %.2f; "
+                  "wrong J %.2e %.2e %.2e ratios %.2f %.2f order %.2f; jacobians/steps %ld/%ld %ld/%ld",
+                  err[0][0], err[0][1], err[0][2], ratio[0][0], ratio[0][1], order[0], err[1][0],
+                  err[1][1], err[1][2], ratio[1][0], ratio[1][1], order[1], jacs[0], steps[0], jacs[1],
+                  steps[1]);
+}
+
+/* Prothero-Robinson, stiff: y' = lam (y - phi) + phi', phi = sin t, lam = -1e6,
+ * y(0) = phi(0) + 1: y = sin t + exp(lam t).  rtol 1e-6, atol 1e-8 to t = 10
+ * with a communication step of 0.01 (1000 advance calls): |y - sin t| at each
+ * call < 1e-6 (rtol * |y|max = 1e-6); the Jacobian is constant, so it is
+ * evaluated rarely (< one per 10 steps), and an explicit method would need
+ * > 5e6 steps (h < 2/|lam|). */
+static int pr_rhs(void *u, double t, const double *y, double *dy) {
+    (void)u;
+    dy[0] = -1e6 * (y[0] - sin(t)) + cos(t);
+    return 0;
+}
+static int t_prothero(void) {
+    double y = 1.0, t = 0.0, worst = 0.0;
+    int k, ok = 1;
+    lg_solver_stats st;
+    lg_solver *s = lg_solver_new(1, 0, pr_rhs, NULL, NULL, 1e-6, 1e-8);
+    lg_solver_reset(s, 0.0, &y);
+    for (k = 1; k <= 1000; k++) {
+        double tk = 0.01 * k, e;
+        if (lg_solver_advance(s, tk, &t, &y, NULL) != LG_SOLVER_OK || t != tk) ok = 0;
+        e = fabs(y - sin(t) - exp(-1e6 * t));
+        if (e > worst) worst = e;
+    }
+    lg_solver_get_stats(s, &st);
+    ok = ok && worst < 1e-6 && st.n_steps < 20000 && (RODAS || st.n_jac * 10 < st.n_steps);
+    lg_solver_free(s);
+    return report("prothero_robinson", ok, "max|y - exact|=%.2e steps=%ld rejected=%ld jacobians=%ld LU=%ld rhs=%ld",
+                  worst, st.n_steps, st.n_rejected, st.n_jac, st.n_lu, st.n_rhs);
 }
 
 typedef int (*case_fn)(void);
@@ -661,12 +781,18 @@ static const struct { const char *name; case_fn fn; } CASES[] = {
     {"tiny_span", t_tiny_span},   {"dense_root", t_dense_root},
     {"tol_proportional", t_tol_proportional}, {"sparsity", t_sparsity},
     {"zero_at_end", t_zero_at_end}, {"drop_test", t_drop},
+    {"w_order", t_w_order},       {"prothero_robinson", t_prothero},
 };
 
 int main(int argc, char **argv) {
     size_t i, n = sizeof CASES / sizeof CASES[0];
     int failed = 0, ran = 0;
     const char *which = argc > 1 ? argv[1] : "all";
+    if (argc > 2 && strcmp(argv[2], "rodas4") == 0) test_method = LG_SOLVER_RODAS4;
+    else if (argc > 2 && strcmp(argv[2], "ros34pw2") != 0) {
+        fprintf(stderr, "unknown method %s (rodas4 | ros34pw2)\n", argv[2]);
+        return 2;
+    }
     for (i = 0; i < n; i++) {
         if (strcmp(which, "all") == 0 || strcmp(which, CASES[i].name) == 0) {
             ran++;

@@ -641,6 +641,12 @@ fmi2Status fmi2ExitInitializationMode(fmi2Component comp)
                 if (c->logging) logmsg(c, fmi2OK, "logEvents", "solver: %d Jacobian column groups for %d states", ng, M->nx);
             }
         }
+        /* method: the Rosenbrock-W method with Jacobian reuse (default), or RODAS4 with a
+         * Jacobian every step (LG_CS_METHOD=rodas4 in the environment, for comparison) */
+        {
+            const char *meth = getenv("LG_CS_METHOD");
+            if (meth && strcmp(meth, "rodas4") == 0) lg_solver_set_method(c->solver, LG_SOLVER_RODAS4);
+        }
         lg_solver_reset(c->solver, c->t, c->Y);
         c->state = ST_STEP;
     } else {
@@ -1036,6 +1042,7 @@ fmi2Status fmi2DoStep(fmi2Component comp, fmi2Real currentCommunicationPoint, fm
         }
         memcpy(x, c->Y, sizeof(double) * M->nx);
         lg_solver_reset(c->solver, c->t, x);
+        lg_solver_refresh_jacobian(c->solver); /* the event may have switched modes */
         if (c->terminate) { xfree(c, dirs); return fmi2Discard; }
         if (c->t >= tend - tol) break;
     }

@@ -24,6 +24,22 @@
  * reused for all retries of a rejected step (only W is refactorised), which is
  * the reuse this method family allows.
  *
+ * The default method is a Rosenbrock-W method (ROS34PW2, Rang & Angermann
+ * 2005: 4 stages, order 3 with an embedded order-2 solution, L-stable,
+ * stiffly accurate).  A W-method keeps its order with ANY matrix in place of
+ * the Jacobian (checked: orders 3/2 with exact, zero and perturbed matrices),
+ * so the difference-quotient Jacobian and the LU of W are reused over many
+ * steps; accuracy is guarded by the error estimate, stability by refreshing
+ * J after every rejected step and after LG_SOLVER_JAC_AGE accepted steps.
+ * On the FMUs the right-hand side (with its algebraic Newton solves) is
+ * expensive and its difference quotients are noisy, which made RODAS4 take
+ * small steps: AntiSkidLanding went from 462k rhs evaluations (RODAS4) to
+ * ~64k.  Per step: 4 rhs evaluations (the last one, f at the new point, is
+ * also the next step's f0 and the end slope of the cubic Hermite dense
+ * output), no Jacobian, and an LU only when h changed (growth below 1.2x is
+ * not taken, to keep the LU).  RODAS4 stays selectable
+ * (lg_solver_set_method).
+ *
  * Implementation outline
  * ----------------------
  *  - Stage equations in the form without matrix-vector products:
@@ -126,6 +142,53 @@
 #define R_D34 24.76722511418386
 #define R_D35 (-6.594389125716872)
 
+/* ---- ROS34PW2 coefficients ---------------------------------------------
+ * J. Rang, L. Angermann, New Rosenbrock W-methods of order 3 for partial
+ * differential algebraic equations of index 1, BIT 45 (2005) 761-787.
+ * Classical form: gamma = 0.435866521508459,
+ *   alpha21 = 0.871733043016918, alpha31 = 0.844570600153694,
+ *   alpha32 = -0.112990642364842, alpha43 = 1 (alpha41 = alpha42 = 0);
+ *   gamma21 = -0.871733043016918, gamma31 = -0.903380570130441,
+ *   gamma32 = 0.054180672388095, gamma41 = 0.242123807060953,
+ *   gamma42 = -1.223250583904515, gamma43 = 0.545260255335102;
+ *   b  = (0.242123807060953, -1.223250583904515, 1.545260255335102, gamma),
+ *   b^ = (0.378109031458194, -0.096042292212423, 0.5, 0.217933260754230).
+ * Below in the form without matrix-vector products (u = Gamma k):
+ *   a = alpha Gamma^-1, c = diag(1/gamma) - Gamma^-1, m = b Gamma^-1,
+ *   e = (b - b^) Gamma^-1 (computed from the numbers above); stiffly accurate:
+ *   m = (a41, a42, a43, 1).  Stage times c_i = sum_j alpha_ij, df/dt weights
+ *   gamma_i = sum_j gamma_ij (gamma_4 = 0). */
+#define W_GAMMA 0.435866521508459
+#define W_A21 2.0
+#define W_A31 1.4192173174557632
+#define W_A32 (-0.25923221167297006)
+#define W_A41 4.1847604823191640
+#define W_A42 (-0.28519201735549415)
+#define W_A43 2.2942803602790414
+#define W_C21 (-4.5885607205580827)
+#define W_C31 (-4.1847604823191640)
+#define W_C32 0.28519201735549415
+#define W_C41 (-6.3681792001283579)
+#define W_C42 (-6.7956209444668341)
+#define W_C43 2.8700986043310541
+#define W_E1 0.27774994764796634
+#define W_E2 (-1.4032398951760015)
+#define W_E3 1.772630127667552
+#define W_E4 0.5
+#define W_ALPHA2 0.871733043016918
+#define W_ALPHA3 0.731579957788852
+#define W_G1 W_GAMMA
+#define W_G2 (-W_GAMMA)
+#define W_G3 (-0.41333337623388705)
+/* keep the step size (and the LU of W) when the controller proposes a growth
+ * below this factor */
+#define W_KEEP_H 1.2
+/* the error test asks for err <= W_TOL * tolerance: an order-3 method at the
+ * user's tolerance would be less accurate than RODAS4 was (measured on the
+ * cases of tests/solver/test_solver.c); with 1/4 its global errors are at or
+ * below those of RODAS4 at the same rtol/atol */
+#define W_TOL 0.25
+
 /* ---- controller constants ---------------------------------------------- */
 #define SAFE 0.9
 #define FAC_MIN 0.2   /* hnew >= FAC_MIN * h */
@@ -147,6 +210,12 @@ struct lg_solver {
     double hmax;           /* <= 0: none */
     double hinit_user;     /* <= 0: automatic */
     long max_steps;
+    int method;            /* LG_SOLVER_ROS34PW2 | LG_SOLVER_RODAS4 */
+    int jac_ok;            /* J, dfdt stored (W-method reuse) */
+    int jac_age;           /* accepted steps since J was evaluated */
+    int lu_ok;             /* W holds the LU of I/(gamma h_lu) - J */
+    double h_lu;
+    int f0_ok;             /* f0 = f(t, y) at the front */
 
     int initialized;
     double t;              /* integration front */
@@ -321,6 +390,7 @@ lg_solver *lg_solver_new(int nx, int nz, lg_rhs_fn f, lg_ind_fn g, void *user,
     s->hmax = 0.0;
     s->hinit_user = 0.0;
     s->max_steps = 200000L;
+    s->method = LG_SOLVER_ROS34PW2;
 #define AL(p, n) do { (p) = alloc_d(n); if (!(p)) ok = 0; } while (0)
     AL(s->atol, nx);
     AL(s->y, nx);
@@ -392,7 +462,31 @@ void lg_solver_set_tolerances(lg_solver *s, double rtol, double atol) {
 
 double lg_solver_get_time(const lg_solver *s) { return s ? s->tcur : 0.0; }
 
-void lg_solver_set_jacobian(lg_solver *s, lg_jac_fn jac) { if (s) s->jac = jac; }
+void lg_solver_set_jacobian(lg_solver *s, lg_jac_fn jac) {
+    if (!s) return;
+    s->jac = jac;
+    s->jac_ok = 0;
+    s->lu_ok = 0;
+}
+
+int lg_solver_set_method(lg_solver *s, int method) {
+    if (!s || (method != LG_SOLVER_ROS34PW2 && method != LG_SOLVER_RODAS4)) return -1;
+    if (method != s->method) {
+        s->method = method;
+        s->jac_ok = 0;
+        s->lu_ok = 0;
+        s->f0_ok = 0;
+        s->hnext = 0.0; /* the step size of the other method's controller */
+        s->first_step = 1;
+    }
+    return 0;
+}
+
+void lg_solver_refresh_jacobian(lg_solver *s) {
+    if (!s) return;
+    s->jac_ok = 0;
+    s->lu_ok = 0;
+}
 
 int lg_solver_set_sparsity(lg_solver *s, const unsigned char *pattern) {
     int n, i, j, k, c;
@@ -411,6 +505,8 @@ int lg_solver_set_sparsity(lg_solver *s, const unsigned char *pattern) {
         s->pattern = NULL; s->color = NULL;
         return -1;
     }
+    s->jac_ok = 0;
+    s->lu_ok = 0;
     for (i = 0; i < n * n; i++) s->pattern[i] = pattern[i] ? 1 : 0;
     for (i = 0; i < n; i++) s->pattern[i * n + i] = 1; /* keep the diagonal */
     /* greedy colouring: column j joins the first group none of whose columns
@@ -452,7 +548,13 @@ void lg_solver_reset(lg_solver *s, double t, const double *x) {
     s->tprev = t;
     s->have_interp = 0;
     for (i = 0; i < s->nx; i++) s->y[i] = x ? x[i] : 0.0;
+    /* the stored Jacobian stays after a reset at the same point (the W-method
+     * keeps its order with any Jacobian; inputs may have changed); f(t, y) is
+     * evaluated anew */
+    s->f0_ok = 0;
     if (!same) {
+        s->jac_ok = 0;
+        s->lu_ok = 0;
         s->hnext = 0.0;
         s->first_step = 1;
         s->h_acc_old = 0.0;
@@ -588,6 +690,9 @@ static int rodas_step(lg_solver *s, double t_stop, long *attempts) {
     hwant = s->hnext;
     if (s->hmax > 0.0) hwant = dmin(hwant, s->hmax);
 
+    s->f0_ok = 0; /* f0 is used below and then left behind */
+    s->jac_ok = 0;
+    s->lu_ok = 0;
     rc = jacobian(s, hwant, span);
     if (rc != 0) {
         set_msg(s, "%s evaluation failed (%s) at t=%.17g", s->jac ? "Jacobian" : "rhs (Jacobian)",
@@ -759,6 +864,206 @@ static int rodas_step(lg_solver *s, double t_stop, long *attempts) {
     }
 }
 
+/* One accepted ROS34PW2 step from (t, y) toward t_stop (W-method: the stored
+ * Jacobian and LU are reused while they serve).  On success the front moves
+ * to the new time with a cubic Hermite dense output, and f0 = f(t_new, y_new)
+ * is kept for the next step. */
+static int w_step(lg_solver *s, double t_stop, long *attempts) {
+    const int n = s->nx;
+    int i, rc, rhs_fail = 0, reject_count = 0, rejected = 0;
+    double h, hwant, err, tnew;
+    double *u1 = s->k[0], *u2 = s->k[1], *u3 = s->k[2], *u4 = s->k[3], *ev = s->k[4],
+           *f1 = s->k[5];
+    double span = t_stop - s->t;
+    char buf[64];
+
+    if (!s->f0_ok) {
+        rc = call_f(s, s->t, s->y, s->f0);
+        if (rc != 0) {
+            set_msg(s, "rhs evaluation failed (%s) at the accepted state t=%.17g",
+                    rc_text(rc, buf, sizeof buf), s->t);
+            return LG_SOLVER_ERROR;
+        }
+        s->f0_ok = 1;
+    }
+    if (s->hnext <= 0.0)
+        s->hnext = s->hinit_user > 0.0 ? s->hinit_user : initial_step(s, span);
+    hwant = s->hnext;
+    if (s->hmax > 0.0) hwant = dmin(hwant, s->hmax);
+
+    for (;;) {
+        int clipped = 0;
+        double hmin = 16.0 * DBL_EPSILON * dmax(fabs(s->t), 1e-3);
+        if (!s->jac_ok) {
+            rc = jacobian(s, hwant, span);
+            if (rc != 0) {
+                set_msg(s, "%s evaluation failed (%s) at t=%.17g", s->jac ? "Jacobian" : "rhs (Jacobian)",
+                        rc_text(rc, buf, sizeof buf), s->t);
+                return LG_SOLVER_ERROR;
+            }
+            s->jac_ok = 1;
+            s->jac_age = 0;
+            s->lu_ok = 0;
+        }
+        if (++(*attempts) > s->max_steps) {
+            set_msg(s, "too many steps (%ld) in one advance call at t=%.17g", s->max_steps, s->t);
+            return LG_SOLVER_ERROR;
+        }
+        h = hwant;
+        if (h >= span) { h = span; clipped = 1; }
+        else if (2.0 * h > span) { h = 0.5 * span; clipped = 1; }
+        tnew = clipped && h == span ? t_stop : s->t + h;
+        if (h < hmin) {
+            if (s->last_rhs_rc != 0)
+                set_msg(s, "rhs evaluation failed (%s) at trial states beyond t=%.17g: "
+                           "step size underflow (h=%.3g)", rc_text(s->last_rhs_rc, buf, sizeof buf),
+                        s->t, h);
+            else
+                set_msg(s, "step size underflow (h=%.3g) at t=%.17g", h, s->t);
+            return LG_SOLVER_ERROR;
+        }
+
+        /* W = I/(gamma h) - J, factorised only when h or J changed */
+        if (!s->lu_ok || h != s->h_lu) {
+            double dg = 1.0 / (W_GAMMA * h);
+            for (i = 0; i < n * n; i++) s->W[i] = -s->J[i];
+            for (i = 0; i < n; i++) s->W[i * n + i] += dg;
+            s->st.n_lu++;
+            s->lu_ok = 0;
+            if (lu_factor(s->W, n, s->piv) != 0) {
+                s->st.n_rejected++;
+                if (++reject_count > MAX_REJECT) {
+                    set_msg(s, "iteration matrix singular at t=%.17g", s->t);
+                    return LG_SOLVER_ERROR;
+                }
+                if (s->jac_age > 0) s->jac_ok = 0;
+                hwant = 0.25 * h;
+                rejected = 1;
+                continue;
+            }
+            s->lu_ok = 1;
+            s->h_lu = h;
+        }
+
+        /* stages */
+        for (i = 0; i < n; i++) u1[i] = s->f0[i] + h * W_G1 * s->dfdt[i];
+        lu_solve(s->W, n, s->piv, u1);
+
+        for (i = 0; i < n; i++) s->yt[i] = s->y[i] + W_A21 * u1[i];
+        rc = call_f(s, s->t + W_ALPHA2 * h, s->yt, s->ft);
+        if (rc != 0) goto rhs_failed;
+        for (i = 0; i < n; i++) u2[i] = s->ft[i] + h * W_G2 * s->dfdt[i] + W_C21 * u1[i] / h;
+        lu_solve(s->W, n, s->piv, u2);
+
+        for (i = 0; i < n; i++) s->yt[i] = s->y[i] + W_A31 * u1[i] + W_A32 * u2[i];
+        rc = call_f(s, s->t + W_ALPHA3 * h, s->yt, s->ft);
+        if (rc != 0) goto rhs_failed;
+        for (i = 0; i < n; i++)
+            u3[i] = s->ft[i] + h * W_G3 * s->dfdt[i] + (W_C31 * u1[i] + W_C32 * u2[i]) / h;
+        lu_solve(s->W, n, s->piv, u3);
+
+        for (i = 0; i < n; i++)
+            s->yt[i] = s->y[i] + W_A41 * u1[i] + W_A42 * u2[i] + W_A43 * u3[i];
+        rc = call_f(s, tnew, s->yt, s->ft);
+        if (rc != 0) goto rhs_failed;
+        for (i = 0; i < n; i++)
+            u4[i] = s->ft[i] + (W_C41 * u1[i] + W_C42 * u2[i] + W_C43 * u3[i]) / h;
+        lu_solve(s->W, n, s->piv, u4);
+
+        /* x1 = stage-4 point + u4 (stiffly accurate) in xi; error: order 3 - order 2 */
+        for (i = 0; i < n; i++) {
+            s->xi[i] = s->yt[i] + u4[i];
+            ev[i] = W_E1 * u1[i] + W_E2 * u2[i] + W_E3 * u3[i] + W_E4 * u4[i];
+        }
+        weights(s, s->y, s->xi);
+        err = wrms(s, ev) / W_TOL;
+        if (!finite_d(err)) {
+            s->st.n_rejected++;
+            if (++reject_count > MAX_REJECT) {
+                set_msg(s, "non-finite solution, too many step failures at t=%.17g", s->t);
+                return LG_SOLVER_ERROR;
+            }
+            if (s->jac_age > 0) s->jac_ok = 0;
+            hwant = 0.25 * h;
+            rejected = 1;
+            continue;
+        }
+
+        {
+            double fac = pow(err, 1.0 / 3.0) / SAFE; /* h_new = h / fac */
+            fac = dmax(1.0 / FAC_MAX, dmin(1.0 / FAC_MIN, fac));
+            if (err <= 1.0) {
+                double hnew, hl = tnew - s->t;
+                /* f at the new point: the Hermite dense output and the next step's f0 */
+                rc = call_f(s, tnew, s->xi, f1);
+                if (rc != 0) goto rhs_failed;
+                if (!s->first_step && s->h_acc_old > 0.0) {
+                    double facp = (s->h_acc_old / h) *
+                                  pow(err * err / s->err_acc_old, 1.0 / 3.0) / SAFE;
+                    facp = dmax(1.0 / FAC_MAX, dmin(1.0 / FAC_MIN, facp));
+                    if (facp > fac) fac = facp;
+                }
+                hnew = h / fac;
+                if (rejected && hnew > h) hnew = h;
+                if (clipped && !rejected && hnew < hwant) {
+                    double hok = err > 0.0 ? SAFE * h * pow(err, -1.0 / 3.0) : hwant;
+                    hnew = dmax(hnew, dmin(hwant, hok));
+                }
+                /* a small growth is not worth a new LU */
+                if (!clipped && hnew > h && hnew < W_KEEP_H * h) hnew = h;
+                if (s->hmax > 0.0) hnew = dmin(hnew, s->hmax);
+                s->first_step = 0;
+                s->h_acc_old = h;
+                s->err_acc_old = dmax(1e-2, err);
+                /* accept: x(t0 + th hl) = (1-th) y0 + th y1 + th (1-th) (q1 + th q2) */
+                for (i = 0; i < n; i++) {
+                    double d = s->xi[i] - s->y[i];
+                    s->yprev[i] = s->y[i];
+                    s->q1[i] = hl * s->f0[i] - d;
+                    s->q2[i] = 2.0 * d - hl * (s->f0[i] + f1[i]);
+                    s->y[i] = s->xi[i];
+                    s->f0[i] = f1[i];
+                }
+                s->f0_ok = 1;
+                s->tprev = s->t;
+                s->t = tnew;
+                s->hlast = tnew - s->tprev;
+                s->have_interp = 1;
+                s->hnext = hnew;
+                if (++s->jac_age >= LG_SOLVER_JAC_AGE) s->jac_ok = 0;
+                if (rhs_fail == 0) { s->rhs_fail_streak = 0; s->last_rhs_rc = 0; }
+                s->st.n_steps++;
+                s->st.h_last = s->hlast;
+                s->st.h_next = hnew;
+                return LG_SOLVER_OK;
+            }
+            s->st.n_rejected++;
+            if (++reject_count > MAX_REJECT) {
+                set_msg(s, "too many error test failures (h=%.3g) at t=%.17g", h, s->t);
+                return LG_SOLVER_ERROR;
+            }
+            /* a rejection with an old Jacobian: evaluate it anew before shrinking further */
+            hwant = h / fac;
+            if (s->jac_age > 0) s->jac_ok = 0;
+            rejected = 1;
+            continue;
+        }
+
+    rhs_failed:
+        s->st.n_rejected++;
+        rhs_fail++;
+        s->last_rhs_rc = rc;
+        if (++s->rhs_fail_streak > MAX_RHS_FAIL) {
+            set_msg(s, "rhs evaluation failed (%s) %d times near t=%.17g "
+                       "(last trial step h=%.3g)", rc_text(rc, buf, sizeof buf),
+                    s->rhs_fail_streak, s->t, h);
+            return LG_SOLVER_ERROR;
+        }
+        hwant = 0.25 * h;
+        rejected = 1;
+    }
+}
+
 /* explicit Euler over a span of a few ulps of t (no Jacobian, no error test) */
 static int micro_step(lg_solver *s, double t_stop) {
     int i, rc;
@@ -775,6 +1080,7 @@ static int micro_step(lg_solver *s, double t_stop) {
         s->q2[i] = 0.0;
         s->y[i] += (t_stop - s->t) * s->f0[i];
     }
+    s->f0_ok = 0;
     s->tprev = s->t;
     s->t = t_stop;
     s->hlast = t_stop - s->tprev;
@@ -920,6 +1226,8 @@ int lg_solver_advance(lg_solver *s, double t_stop, double *t_reached, double *x,
         if (ind_at(s, s->tcur, s->zcur)) return LG_SOLVER_ERROR;
     }
     s->z_fresh = 0;
+    /* inputs may have changed since the last call: f(t, y) is evaluated anew */
+    s->f0_ok = 0;
     for (;;) {
         double tb;
         if (s->tcur >= t_stop) {
@@ -953,7 +1261,8 @@ int lg_solver_advance(lg_solver *s, double t_stop, double *t_reached, double *x,
             rc = micro_step(s, t_stop);
             if (rc != LG_SOLVER_OK) return rc;
         } else {
-            rc = rodas_step(s, t_stop, &attempts);
+            rc = s->method == LG_SOLVER_RODAS4 ? rodas_step(s, t_stop, &attempts)
+                                               : w_step(s, t_stop, &attempts);
             if (rc != LG_SOLVER_OK) return rc;
         }
         rc = check_roots(s, s->t, x, root_dir);

@@ -6,10 +6,14 @@
  * object, so any number of FMU instances may integrate in one process (also
  * from different threads, one thread per object).
  *
- * Method: RODAS4 (Hairer & Wanner), a 6-stage L-stable, stiffly accurate
- * Rosenbrock method of order 4 with an embedded order-3 error estimate and
- * a continuous (dense) output of order 3; finite-difference Jacobian; LU with
- * partial pivoting; event location by Illinois on the dense output.  See the
+ * Method: ROS34PW2 (Rang & Angermann), a 4-stage L-stable, stiffly accurate
+ * Rosenbrock-W method of order 3 (embedded order 2) that reuses its
+ * finite-difference Jacobian and LU over many steps, with a cubic Hermite
+ * dense output (default); or RODAS4 (Hairer & Wanner), a 6-stage L-stable,
+ * stiffly accurate Rosenbrock method of order 4 with an embedded order-3
+ * error estimate, a dense output of order 3 and a Jacobian every step (see
+ * lg_solver_set_method).  LU with partial pivoting; event location by
+ * Illinois on the dense output.  See the
  * comment block at the top of lg_solver.c for the rationale and details.
  *
  * Typical use (one communication step of fmi2DoStep):
@@ -122,6 +126,24 @@ void lg_solver_set_jacobian(lg_solver *s, lg_jac_fn jac);
  * An entry missing from the pattern is taken as 0: give a superset.
  * Returns the number of groups (0 for NULL: dense again), -1 on failure. */
 int lg_solver_set_sparsity(lg_solver *s, const unsigned char *pattern);
+/* Integration method.
+ * LG_SOLVER_ROS34PW2 (default): Rang & Angermann's 4-stage L-stable, stiffly
+ *   accurate Rosenbrock-W method of order 3 (embedded order 2), which keeps
+ *   its order with any approximation of the Jacobian: the difference-quotient
+ *   Jacobian and the LU of W are reused over many steps (refreshed after a
+ *   rejected step, after LG_SOLVER_JAC_AGE steps, and after a reset to a new
+ *   state or lg_solver_refresh_jacobian); dense output: cubic Hermite.
+ * LG_SOLVER_RODAS4: RODAS4 (order 4, a new Jacobian every step).
+ * Returns 0, or -1 for an unknown method (the method is then unchanged).
+ * Takes effect at the next step. */
+#define LG_SOLVER_ROS34PW2 0
+#define LG_SOLVER_RODAS4 1
+#define LG_SOLVER_JAC_AGE 30
+int lg_solver_set_method(lg_solver *s, int method);
+/* Forget the stored Jacobian: the next step evaluates a new one (call after
+ * the right-hand side changed its form, e.g. an event switched a mode
+ * without changing the state; a reset to a new state does this itself). */
+void lg_solver_refresh_jacobian(lg_solver *s);
 /* Current time (time of the state last returned / reset). */
 double lg_solver_get_time(const lg_solver *s);
 
