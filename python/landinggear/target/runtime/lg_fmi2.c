@@ -641,11 +641,22 @@ fmi2Status fmi2ExitInitializationMode(fmi2Component comp)
                 if (c->logging) logmsg(c, fmi2OK, "logEvents", "solver: %d Jacobian column groups for %d states", ng, M->nx);
             }
         }
-        /* method: the Rosenbrock-W method with Jacobian reuse (default), or RODAS4 with a
-         * Jacobian every step (LG_CS_METHOD=rodas4 in the environment, for comparison) */
+        /* method: with algebraic blocks solved by Newton inside the rhs, the difference-quotient
+         * Jacobian carries the Newton tolerance as noise; RODAS4 (which needs the exact Jacobian
+         * for its order) then takes many small steps, the Rosenbrock-W method ROS34PW2 (any
+         * Jacobian keeps its order) does not and reuses the Jacobian over many steps.  Without
+         * implicit blocks RODAS4 (order 4) is as cheap and more accurate.  LG_CS_METHOD=rodas4 or
+         * ros34pw2 in the environment overrides the choice (diagnosis, benchmarks). */
         {
             const char *meth = getenv("LG_CS_METHOD");
-            if (meth && strcmp(meth, "rodas4") == 0) lg_solver_set_method(c->solver, LG_SOLVER_RODAS4);
+            int b, implicit = 0;
+            for (b = 0; b < M->nblocks; b++)
+                if (M->block_explicit[b] < 0) { implicit = 1; break; }
+            if (meth && strcmp(meth, "rodas4") == 0) implicit = 0;
+            else if (meth && strcmp(meth, "ros34pw2") == 0) implicit = 1;
+            lg_solver_set_method(c->solver, implicit ? LG_SOLVER_ROS34PW2 : LG_SOLVER_RODAS4);
+            if (c->logging)
+                logmsg(c, fmi2OK, "logEvents", "solver: %s", implicit ? "ROS34PW2 (Rosenbrock-W, Jacobian reuse)" : "RODAS4");
         }
         lg_solver_reset(c->solver, c->t, c->Y);
         c->state = ST_STEP;
