@@ -690,49 +690,55 @@ static fmi2Status fail(inst_t *c)
 static int cs_rhs(void *user, double t, const double *x, double *dx);
 static int cs_ind(void *user, double t, const double *x, double *z);
 
+/* The embedded solver of a Co-Simulation instance: tolerances from c->rtol (absolute: rtol
+ * times the state nominals), the structural sparsity of the Jacobian from the generator
+ * (columns that share no row are perturbed together; LG_DENSE_JACOBIAN=1 in the environment:
+ * dense, for diagnosis and benchmarks) and the method. */
+static lg_solver *new_solver(inst_t *c)
+{
+    lg_solver *s = lg_solver_new(M->nx, M->nz, cs_rhs, M->nz ? cs_ind : NULL, c, c->rtol, c->rtol * 1e-2);
+    int ngroups = M->nx; /* rhs evaluations per difference-quotient Jacobian */
+    const char *meth = getenv("LG_CS_METHOD");
+    int i, w;
+    if (!s) return NULL;
+    if (M->nx) {
+        double *at = (double *)xcalloc(c, (size_t)M->nx + 1, sizeof(double));
+        if (!at) { lg_solver_free(s); return NULL; }
+        for (i = 0; i < M->nx; i++) at[i] = c->rtol * M->x_nominal[i];
+        lg_solver_set_atol_vector(s, at);
+        xfree(c, at);
+    }
+    if (M->jac_pattern && M->nx > 1) {
+        const char *dense = getenv("LG_DENSE_JACOBIAN");
+        if (!(dense && dense[0] == '1')) {
+            ngroups = lg_solver_set_sparsity(s, M->jac_pattern);
+            if (c->logging) logmsg(c, fmi2OK, "logEvents", "solver: %d Jacobian column groups for %d states", ngroups, M->nx);
+        }
+    }
+    /* method: RODAS4 (order 4) needs the exact Jacobian of every step; the Rosenbrock-W
+     * method ROS34PW2 (order 3, any matrix keeps its order) reuses one over many steps.
+     * When a Jacobian costs 5 or more rhs evaluations, its reuse wins (measured on the
+     * examples, CS run time RODAS4 / ROS34PW2: AntiSkidLanding 4.5 / 0.82 s, DropTest
+     * 0.29 / 0.04 s, NH90HardLanding 0.14 / 0.10 s; GearWalkBraking 0.72 / 1.42 s is the
+     * exception: smooth, where the higher order takes longer steps); small systems keep
+     * RODAS4.  LG_CS_METHOD=rodas4 or ros34pw2 in the environment overrides the choice. */
+    w = ngroups >= 5;
+    if (meth && strcmp(meth, "rodas4") == 0) w = 0;
+    else if (meth && strcmp(meth, "ros34pw2") == 0) w = 1;
+    lg_solver_set_method(s, w ? LG_SOLVER_ROS34PW2 : LG_SOLVER_RODAS4);
+    if (c->logging)
+        logmsg(c, fmi2OK, "logEvents", "solver: %s", w ? "ROS34PW2 (Rosenbrock-W, Jacobian reuse)" : "RODAS4");
+    return s;
+}
+
 fmi2Status fmi2ExitInitializationMode(fmi2Component comp)
 {
     inst_t *c = (inst_t *)comp;
     if (!c) return fmi2Error;
     if (initialize(c)) return fail(c);
     if (c->type == fmi2CoSimulation) {
-        double atol = c->rtol * 1e-2;
-        c->solver = lg_solver_new(M->nx, M->nz, cs_rhs, M->nz ? cs_ind : NULL, c, c->rtol, atol);
+        c->solver = new_solver(c);
         if (!c->solver) { snprintf(c->msg, sizeof c->msg, "cannot create the ODE solver"); return fail(c); }
-        {
-            double *at = (double *)xcalloc(c, (size_t)M->nx + 1, sizeof(double));
-            int i;
-            for (i = 0; i < M->nx; i++) at[i] = c->rtol * M->x_nominal[i];
-            if (M->nx) lg_solver_set_atol_vector(c->solver, at);
-            xfree(c, at);
-        }
-        /* structural sparsity of the Jacobian from the generator: columns that share no row
-         * are perturbed together (LG_DENSE_JACOBIAN=1 in the environment: dense, for
-         * diagnosis and benchmarks) */
-        if (M->jac_pattern && M->nx > 1) {
-            const char *dense = getenv("LG_DENSE_JACOBIAN");
-            if (!(dense && dense[0] == '1')) {
-                int ng = lg_solver_set_sparsity(c->solver, M->jac_pattern);
-                if (c->logging) logmsg(c, fmi2OK, "logEvents", "solver: %d Jacobian column groups for %d states", ng, M->nx);
-            }
-        }
-        /* method: with algebraic blocks solved by Newton inside the rhs, the difference-quotient
-         * Jacobian carries the Newton tolerance as noise; RODAS4 (which needs the exact Jacobian
-         * for its order) then takes many small steps, the Rosenbrock-W method ROS34PW2 (any
-         * Jacobian keeps its order) does not and reuses the Jacobian over many steps.  Without
-         * implicit blocks RODAS4 (order 4) is as cheap and more accurate.  LG_CS_METHOD=rodas4 or
-         * ros34pw2 in the environment overrides the choice (diagnosis, benchmarks). */
-        {
-            const char *meth = getenv("LG_CS_METHOD");
-            int b, implicit = 0;
-            for (b = 0; b < M->nblocks; b++)
-                if (M->block_explicit[b] < 0) { implicit = 1; break; }
-            if (meth && strcmp(meth, "rodas4") == 0) implicit = 0;
-            else if (meth && strcmp(meth, "ros34pw2") == 0) implicit = 1;
-            lg_solver_set_method(c->solver, implicit ? LG_SOLVER_ROS34PW2 : LG_SOLVER_RODAS4);
-            if (c->logging)
-                logmsg(c, fmi2OK, "logEvents", "solver: %s", implicit ? "ROS34PW2 (Rosenbrock-W, Jacobian reuse)" : "RODAS4");
-        }
         lg_solver_reset(c->solver, c->t, c->Y);
         c->state = ST_STEP;
     } else {
@@ -1122,26 +1128,6 @@ fmi2Status fmi2GetFMUstate(fmi2Component comp, fmi2FMUstate *FMUstate)
     return fmi2OK;
 }
 
-/* a solver as fmi2ExitInitializationMode creates it (tolerances from c->rtol) */
-static lg_solver *st_new_solver(inst_t *c)
-{
-    lg_solver *s = lg_solver_new(M->nx, M->nz, cs_rhs, M->nz ? cs_ind : NULL, c, c->rtol, c->rtol * 1e-2);
-    int i;
-    if (!s) return NULL;
-    if (M->nx) {
-        double *at = (double *)xcalloc(c, (size_t)M->nx + 1, sizeof(double));
-        if (!at) { lg_solver_free(s); return NULL; }
-        for (i = 0; i < M->nx; i++) at[i] = c->rtol * M->x_nominal[i];
-        lg_solver_set_atol_vector(s, at);
-        xfree(c, at);
-    }
-    if (M->jac_pattern && M->nx > 1) {
-        const char *dense = getenv("LG_DENSE_JACOBIAN");
-        if (!(dense && dense[0] == '1')) lg_solver_set_sparsity(s, M->jac_pattern);
-    }
-    return s;
-}
-
 static fmi2Status st_apply(inst_t *c, const char *fn, const unsigned char *img, size_t n)
 {
     st_header h;
@@ -1162,7 +1148,7 @@ static fmi2Status st_apply(inst_t *c, const char *fn, const unsigned char *img, 
             lg_solver_free(c->solver);
             c->solver = NULL;
         }
-        if (!c->solver) c->solver = st_new_solver(c);
+        if (!c->solver) c->solver = new_solver(c);
         if (!c->solver || lg_solver_state_set(c->solver, snap, (size_t)h.solver_n) != 0) {
             xfree(c, snap);
             snprintf(c->msg, sizeof c->msg, "%s: cannot restore the ODE solver of the FMU state", fn);
