@@ -173,3 +173,178 @@ def test_function_reductions_in_standard_c(tmp_path):
         assert r.returncode == 0, f"{c}: {r.stderr[:2000]}"
     text = (d / "sources" / "model.c").read_text()
     assert "({" not in text  # no GNU statement expressions
+
+
+LOOP_BOUNDS = """
+function sumTo "1 + 2 + ... + n"
+  input Integer n = 5;
+  output Real s;
+algorithm
+  s := 0;
+  for k in 1:n loop
+    s := s + k;
+  end for;
+end sumTo;
+function series "sum over k = 1..n of y_k k/(k + x) with y_k = x (1 + ... + k)"
+  input Real x;
+  input Integer n = 5;
+  output Real s;
+protected
+  Real y;
+algorithm
+  s := 0;
+  y := 0;
+  for k in 2 - 1:n loop
+    y := y + x*k;
+    s := s + y*k/(k + x);
+  end for;
+end series;
+model LoopBounds "for-loop ranges of functions set by a tunable parameter"
+  parameter Integer m = 3;
+  Real x(start = 0, fixed = true);
+  output Real s1;
+  output Real s2;
+equation
+  der(x) = 1;
+  s1 = sumTo(m);
+  s2 = series(x, m);
+end LoopBounds;
+"""
+
+
+def _series(x, n):
+    s = y = 0.0
+    for k in range(1, n + 1):
+        y += x * k
+        s += y * k / (k + x)
+    return s
+
+
+def test_function_loop_range_follows_a_changed_parameter(tmp_path):
+    """rumoca 0.10.2 unrolls `for k in 1:n` with n's compile-time value; the FMU evaluates the
+    range from the argument, so changing the tunable parameter m changes the loop count.
+    (simulate() recompiles with the new value, which rumoca then folds correctly.)"""
+    from landinggear.simulate import simulate
+
+    src = tmp_path / "LoopBounds.mo"
+    src.write_text(LOOP_BOUNDS)
+    fmu = lgbuild.build_fmu("LoopBounds", out_dir=tmp_path / "out", file=src, compiler="rumoca", opt="-O1")
+    for m in (3, 5, 7):
+        for fmi_type in ("ModelExchange", "CoSimulation"):
+            r = simulate_fmu(str(fmu), fmi_type=fmi_type, stop_time=1.0, start_values={"m": m}, output=["s1", "s2"])
+            assert r["s1"][-1] == pytest.approx(m * (m + 1) / 2, rel=1e-12), (m, fmi_type)
+            assert r["s2"][-1] == pytest.approx(_series(1.0, m), rel=1e-9), (m, fmi_type)
+    tr = simulate("LoopBounds", file=src, stop_time=1.0, params={"m": 5})
+    assert tr.final("s1") == pytest.approx(15.0) and tr.final("s2") == pytest.approx(_series(1.0, 5), rel=1e-6)
+
+
+INDEXED = """
+function firstN "sum of the first n elements (rumoca makes it a reduction over 1:n)"
+  input Real a[5];
+  input Integer n;
+  output Real s;
+algorithm
+  s := 0;
+  for k in 1:n loop
+    s := s + a[k];
+  end for;
+end firstN;
+function firstNw "weighted sum of the first n elements (stays a function of the FMU code)"
+  input Real a[5];
+  input Real x;
+  input Integer n;
+  output Real s;
+protected
+  Real w;
+algorithm
+  s := 0;
+  w := 0;
+  for k in 1:n loop
+    w := w + x;
+    s := s + w*a[k]/(1 + x);
+  end for;
+end firstNw;
+function nestedN "n times the product of x over 3 (rumoca inlines the loop: a FunctionFold in the equations)"
+  input Real x[3];
+  input Integer n;
+  output Real s;
+algorithm
+  s := 0;
+  for i in 1:n loop
+    s := s + product(x[j] for j in 1:3) / 3;
+  end for;
+end nestedN;
+function repeatAdd "x added n times (stays a function: the range follows the argument)"
+  input Real x;
+  input Integer n;
+  output Real s;
+algorithm
+  s := 0;
+  for i in 1:n loop
+    s := s + x;
+  end for;
+end repeatAdd;
+model Reduced
+  parameter Integer m = 3;
+  Real x(start = 0, fixed = true);
+  output Real s;
+equation
+  der(x) = 1;
+  s = firstN({1, 2, 3, 4, x}, m);
+end Reduced;
+model Inlined
+  parameter Integer m = 3;
+  Real x(start = 0, fixed = true);
+  output Real s;
+equation
+  der(x) = 1;
+  s = nestedN({2, x + 1, 3}, m);
+end Inlined;
+model Repeated
+  parameter Integer m = 3;
+  Real x(start = 0, fixed = true);
+  output Real s;
+equation
+  der(x) = 1;
+  s = repeatAdd(2*x, m);
+end Repeated;
+model Called
+  parameter Integer m = 3;
+  Real x(start = 0, fixed = true);
+  output Real sw;
+equation
+  der(x) = 1;
+  sw = firstNw({1, 2, 3, 4, 5}, x, m);
+end Called;
+"""
+
+
+def test_function_loop_range_of_an_input_indexing_an_array(tmp_path):
+    """A range set by an input whose iterator indexes an array cannot follow the argument
+    safely: a function of the FMU code fails the build naming function, range and line. A loop
+    rumoca inlined into the equations makes the parameter a constant of the FMU (setting it is
+    an error)."""
+    src = tmp_path / "Indexed.mo"
+    src.write_text(INDEXED)
+    with pytest.raises(BuildError) as exc:
+        lgbuild.build_fmu("Called", out_dir=tmp_path / "out", file=src, compiler="rumoca", opt="-O1")
+    msg = str(exc.value)
+    assert "1:n" in msg and "firstNw" in msg and "Indexed.mo:22" in msg
+    with pytest.raises(BuildError) as exc:
+        lgbuild.build_fmu("Reduced", out_dir=tmp_path / "out", file=src, compiler="rumoca", opt="-O1")
+    assert "1:n" in str(exc.value) and "firstN" in str(exc.value)
+    fmu = lgbuild.build_fmu("Inlined", out_dir=tmp_path / "out", file=src, compiler="rumoca", opt="-O1")
+    assert validate_fmu(str(fmu)) == []
+    md = read_model_description(str(fmu))
+    m = next(v for v in md.modelVariables if v.name == "m")
+    assert (m.causality, m.variability) == ("local", "constant")
+    r = simulate_fmu(str(fmu), fmi_type="CoSimulation", stop_time=1.0, output=["s"])
+    assert r["s"][-1] == pytest.approx(12.0)  # 3 * (2*2*3)/3 at x = 1
+    with pytest.raises(Exception):
+        simulate_fmu(str(fmu), fmi_type="CoSimulation", stop_time=1.0, start_values={"m": 5})
+    # a scalar loop of a function of the FMU code: m stays tunable and the count follows it
+    fmu = lgbuild.build_fmu("Repeated", out_dir=tmp_path / "out", file=src, compiler="rumoca", opt="-O1")
+    m = next(v for v in read_model_description(str(fmu)).modelVariables if v.name == "m")
+    assert m.variability == "tunable"
+    r = simulate_fmu(str(fmu), fmi_type="CoSimulation", stop_time=1.0, start_values={"m": 5}, output=["s"])
+    assert r["s"][-1] == pytest.approx(10.0)  # 5 times 2*x at x = 1

@@ -94,7 +94,10 @@ def simulate(model: str, stop_time: float | None = None, params: dict[str, float
         # enumeration values cannot be recompiled, so they stay simulation-time overrides.
         typed, overrides = {}, {}
         for n, value in params.items():
-            kind = library.declared_type(model, n) if file is None else None
+            if file is None:
+                kind = library.declared_type(model, n)
+            else:  # a user's file: an integral value is passed as an Integer (rumoca takes it for a Real too)
+                kind = "Integer" if float(value).is_integer() else None
             if getattr(kind, "short_base", "") == "enumeration":
                 overrides[n] = value
             elif kind == "Boolean":

@@ -83,6 +83,52 @@ def render_ir(m) -> dict:
     return json.loads(text)
 
 
+def _fold_ranges(node, out):
+    """(lower, upper, step) of every inlined for-loop (rumoca FunctionFold) in an IR tree."""
+    if isinstance(node, dict):
+        ff = node.get("FunctionFold")
+        if isinstance(ff, dict):
+            for b in ff.get("program", {}).get("domain", {}).get("binders", []):
+                out.append((b.get("lower"), b.get("upper"), b.get("step", 1)))
+        for v in node.values():
+            _fold_ranges(v, out)
+    elif isinstance(node, list):
+        for v in node:
+            _fold_ranges(v, out)
+    return out
+
+
+def structural_loop_parameters(m, ir) -> set:
+    """Integer parameters that set the range of a for-loop rumoca inlined into the equations.
+
+    rumoca 0.10.2 inlines a function with a for-loop into the equations with the loop range
+    evaluated at compile time; an FMU whose such parameter is changed would silently keep the
+    old loop count.  Each tunable Integer parameter is probed (recompiled with value + 1): those
+    that change an inlined loop range are exported as constants of the FMU (not settable; rebuild
+    to change them)."""
+    ranges = _fold_ranges(ir.get("solve"), [])
+    if not ranges:
+        return set()
+    names = [v["name"] for v in ir["dae"]["variables"] if v["role"] == "parameter"
+             and (v.get("value_type") or {}).get("scalar") == "integer"
+             and (v.get("attributes") or {}).get("tunable")]
+    found = set()
+    for n in names:
+        try:
+            v0 = int(round(float(m.parameters[n].value)))
+        except Exception:  # noqa: BLE001 -- not a plain parameter of the model (record field...)
+            continue
+        for dv in (1, -1):
+            try:
+                other = render_ir(m.with_params(recompile=True, **{n: v0 + dv}))
+            except Exception:  # noqa: BLE001 -- the value is rejected: try the other side
+                continue
+            if sorted(map(str, _fold_ranges(other.get("solve"), []))) != sorted(map(str, ranges)):
+                found.add(n)
+            break
+    return found
+
+
 def _param_values(m) -> dict:
     out = {}
     try:
@@ -182,9 +228,10 @@ def generate_sources(model: str, out_dir: Path, file: Path | str | None = None):
         raise BuildError(str(exc)) from exc
     ir = render_ir(m)
     ident = identifier_for(model)
+    structural = structural_loop_parameters(m, ir)
     try:
         src, info = modelgen.generate(ir, model, ident, _param_values(m), locate=make_locator(ir, Path(file) if file else None),
-                                      enum_info=_enum_info(m, ir["dae"]))
+                                      enum_info=_enum_info(m, ir["dae"]), structural=structural)
     except UnsupportedConstruct as exc:
         raise BuildError(str(exc)) from exc
     out_dir.mkdir(parents=True, exist_ok=True)

@@ -202,11 +202,11 @@ class _FnCtx:
                 upd = {"sum": f"{acc} += v;", "product": f"{acc} *= v;", "min": f"if (v < {acc}) {acc} = v;",
                        "max": f"if (v > {acc}) {acc} = v;"}[name]
                 loops = ""
-                for b in dom:
+                dspan = (self.domains[ae["domain"]].get("provenance") or {}).get("span")
+                for b, (lo, up, st) in zip(dom, self.loop_bounds(dspan, dom, ae["domain"])):
                     var = f"b{ae['domain']}_{b['id']}"
-                    step = b.get("step", 1)
-                    cmp_ = "<=" if step > 0 else ">="
-                    loops += f"for (int {var} = {b['lower']}; {var} {cmp_} {b['upper']}; {var} += {step}) "
+                    cmp_ = "<=" if b.get("step", 1) > 0 else ">="
+                    loops += f"for (int {var} = {lo}; {var} {cmp_} {up}; {var} += {st}) "
                 self.pre.append(f"double {acc} = {init};")
                 self.pre.append(f"{loops}{{ {' '.join(inner)} double v = {body}; {upd} }}")
                 return acc
@@ -329,6 +329,122 @@ class _FnCtx:
             return [f"{ind}memcpy(d{dst}, d{src}, sizeof d{dst});"]
         return [f"{ind}d{dst} = d{src};"]
 
+    def _children(self, op):
+        for key in ("lhs", "rhs", "operand", "base", "body"):
+            if isinstance(op.get(key), int):
+                yield op[key]
+        for key in ("arguments", "operands", "elements"):
+            for x in op.get(key) or []:
+                if isinstance(x, int):
+                    yield x
+        for sub in op.get("subscripts") or []:
+            if isinstance(sub.get("expression"), int):
+                yield sub["expression"]
+        if op.get("kind") == "function_value" and op.get("definition") in self.defs:
+            yield self.defs[op["definition"]]["rhs"]
+
+    def _uses_binder(self, eid, dom, seen):
+        if eid in seen:
+            return False
+        seen.add(eid)
+        op = self.E[eid]["operation"]
+        c = op.get("coordinate") or {}
+        if op["kind"] == "coordinate" and c.get("kind") == "binder" and c.get("domain") == dom:
+            return True
+        return any(self._uses_binder(x, dom, seen) for x in self._children(op))
+
+    def indexes_with(self, dom):
+        """True when an array subscript in this function depends on an iterator of domain dom."""
+        seen = set()
+        todo = [d["rhs"] for d in self.defs.values() if isinstance(d.get("rhs"), int)]
+        while todo:
+            eid = todo.pop()
+            if eid in seen:
+                continue
+            seen.add(eid)
+            op = self.E[eid]["operation"]
+            if op["kind"] == "index" and any(
+                    self._uses_binder(sub["expression"], dom, set()) for sub in op.get("subscripts") or []
+                    if isinstance(sub.get("expression"), int)):
+                return True
+            todo.extend(self._children(op))
+        return False
+
+    def loop_bounds(self, span, binders, dom=None):
+        """C bounds (lower, upper, step) of the iterators of a for statement.
+
+        rumoca 0.10.2 unrolls a for-loop of a function with its range evaluated at compile time,
+        so ``for k in 1:n`` with an input ``n`` keeps the compile-time value of the argument
+        (silently wrong when the argument is a tunable parameter changed in the FMU).  The range
+        is read back from the source: a bound that is an expression of scalar inputs is
+        evaluated at run time.  Other ranges keep the folded bounds, unless the range
+        names an input and its iterator indexes an array: then the build fails rather than risk an
+        index out of range."""
+        import ast
+        import re
+
+        folded = [(str(b["lower"]), str(b["upper"]), str(b.get("step", 1))) for b in binders]
+        text_of = getattr(self.ctx.locate, "text", None)
+        if not span or text_of is None:
+            return folded
+        # the span of a loop domain is its range expression ("1:nGrid")
+        txt = text_of(span)
+        if not txt or len(binders) != 1:
+            return folded
+        iters = [f"k in {txt}"]
+        inputs = {p.get("name"): p for p in self.fn.get("parameters", [])}
+        has_arrays = dom is None or self.indexes_with(dom)
+        out = []
+        for it, fb in zip(iters, folded):
+            im = re.match(r"\s*(\w+)\s+in\s+(.+)$", it, re.S)
+            if not im:
+                return folded
+            parts = [x.strip() for x in im.group(2).split(":")]
+            if len(parts) not in (2, 3):
+                return folded
+            if len(parts) == 2:
+                parts = [parts[0], "1", parts[1]]
+            used = set()
+
+            def cexpr(node):
+                if isinstance(node, ast.Constant) and isinstance(node.value, int):
+                    return str(node.value)
+                if isinstance(node, ast.Name):
+                    p = inputs.get(node.id)
+                    if p is None or self.dims_of_param(p["ordinal"]):
+                        raise ValueError(node.id)
+                    used.add(node.id)
+                    return f"(int)floor(a{p['ordinal']} + 0.5)"
+                if isinstance(node, ast.BinOp) and type(node.op) in (ast.Add, ast.Sub, ast.Mult):
+                    op = {ast.Add: "+", ast.Sub: "-", ast.Mult: "*"}[type(node.op)]
+                    return f"({cexpr(node.left)} {op} {cexpr(node.right)})"
+                if isinstance(node, ast.UnaryOp) and isinstance(node.op, ast.USub):
+                    return f"(-{cexpr(node.operand)})"
+                raise ValueError(ast.dump(node))
+
+            try:
+                lo, st, up = (cexpr(ast.parse(x, mode="eval").body) for x in parts)
+            except (ValueError, SyntaxError):
+                # constants, size(), locals: rumoca's folded value is the value
+                names = set(re.findall(r"[A-Za-z_]\w*", im.group(2))) & set(inputs)
+                if names:
+                    self.ctx.where = f"function {self.fn['name']}"
+                    self.ctx.fail(f"for-loop range '{im.group(2).strip()}' that depends on the input(s) "
+                                  f"{', '.join(sorted(names))} through more than + - * (rumoca 0.10.2 fixes "
+                                  "it at compile time)", span)
+                out.append(fb)
+                continue
+            if used and has_arrays:
+                self.ctx.where = f"function {self.fn['name']}"
+                self.ctx.fail(f"for-loop range '{im.group(2).strip()}' set by the input(s) {', '.join(sorted(used))} "
+                              "whose iterator indexes an array (rumoca 0.10.2 fixes the range at compile time; "
+                              "use size() of the array or constants)", span)
+            if st != fb[2] and not used:
+                out.append(fb)
+            else:
+                out.append((lo, up, st) if used else fb)
+        return out
+
     def statements(self, stmts, ind):
         out = []
         for s in stmts:
@@ -342,12 +458,13 @@ class _FnCtx:
                 for p, i0 in zip(f["parameter_definitions"], f["initial_definitions"]):
                     out += self.copy(p, i0, ind)
                 binders = self.domains[f["domain"]]["domain"]["binders"]
+                dspan = (self.domains[f["domain"]].get("provenance") or s.get("provenance") or {}).get("span")
+                bounds = self.loop_bounds(dspan, binders, f["domain"])
                 loop_ind = ind
-                for b in binders:
+                for b, (lo, up, step) in zip(binders, bounds):
                     var = f"b{f['domain']}_{b['id']}"
-                    step = b.get("step", 1)
-                    cmp_ = "<=" if step > 0 else ">="
-                    out.append(f"{loop_ind}for (int {var} = {b['lower']}; {var} {cmp_} {b['upper']}; {var} += {step}) {{")
+                    cmp_ = "<=" if b.get("step", 1) > 0 else ">="
+                    out.append(f"{loop_ind}for (int {var} = {lo}; {var} {cmp_} {up}; {var} += {step}) {{")
                     loop_ind += "  "
                 out += self.statements(s["statements"], loop_ind)
                 for p, u in zip(f["parameter_definitions"], f["update_definitions"]):

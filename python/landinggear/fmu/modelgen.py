@@ -51,7 +51,9 @@ def _slotpair(s):
 
 
 def generate(ir: dict, model: str, identifier: str, param_values: dict, locate=None,
-             enum_info: dict | None = None) -> tuple[str, ModelInfo]:
+             enum_info: dict | None = None, structural: set | None = None) -> tuple[str, ModelInfo]:
+    """C source of the model table; ``structural``: parameters exported as constants (their
+    value is built into the code: see fmu.structural_loop_parameters)."""
     solve = ir["solve"]
     dae = ir["dae"]
     L = solve["solve_layout"]
@@ -376,7 +378,12 @@ def generate(ir: dict, model: str, identifier: str, param_values: dict, locate=N
             enum_lits = enum_info.get(v["name"])
             if enum_lits:
                 typ = "Enumeration"
-            if role == "parameter":
+            if role == "parameter" and v["name"] in (structural or ()):
+                caus, var, initial = "local", "constant", "exact"
+                desc0 = a.get("description") or ""
+                a = {**a, "description": (desc0 + " " if desc0 else "") +
+                     "(constant of this FMU: it sets a loop range built into the code; rebuild to change it)"}
+            elif role == "parameter":
                 caus = "calculatedParameter" if idx in calc_params else "parameter"
                 var = "tunable" if a.get("tunable") and caus == "parameter" else "fixed"
                 initial = "calculated" if caus == "calculatedParameter" else "exact"
