@@ -38,7 +38,8 @@
  * also the next step's f0 and the end slope of the cubic Hermite dense
  * output), no Jacobian, and an LU only when h changed (growth below 1.2x is
  * not taken, to keep the LU).  RODAS4 stays selectable
- * (lg_solver_set_method).
+ * (lg_solver_set_method).  Both share one step routine (rosenbrock_step) and
+ * one table-driven stage routine (rosenbrock_stages).
  *
  * Implementation outline
  * ----------------------
@@ -668,8 +669,6 @@ static int jacobian(lg_solver *s, double h, double span) {
     return 0;
 }
 
-/* One accepted RODAS4 step from (t, y) toward t_stop.  On success the front
- * moves to the new time with the dense output of the step. */
 /* A Rosenbrock (or W-) method in the usual form (Hairer & Wanner IV.7): stage i solves
  *   (I/(gamma h) - J) k_i = f(t + alpha_i h, y + sum_j a_ij k_j) + gam_i h df/dt + sum_j c_ij k_j / h
  * a and c are lower triangular (row-major, ns x ns); alpha_i = 1 means the end point tnew. */
@@ -737,189 +736,40 @@ static int rosenbrock_stages(lg_solver *s, const rtableau *T, double h, double t
     return 0;
 }
 
-static int rodas_step(lg_solver *s, double t_stop, long *attempts) {
-    const rtableau tab = {6, RODAS4_ALPHA, RODAS4_GAM, RODAS4_A, RODAS4_C}; /* (no relocated global data) */
+/* One accepted step from (t, y) toward t_stop.
+ *  RODAS4: a new Jacobian at the start of every step (the method needs the exact one for its
+ *    order); error = the last stage increment; dense output of order 3 from the stages.
+ *  ROS34PW2 (W-method): the stored Jacobian and LU are reused while they serve (a new Jacobian
+ *    after a rejection with an old one, or after LG_SOLVER_JAC_AGE accepted steps); error =
+ *    order 3 - order 2 solution; cubic Hermite dense output, and f0 = f(t_new, y_new) is kept for
+ *    the next step.
+ * On success the front moves to the new time. */
+static int rosenbrock_step(lg_solver *s, double t_stop, long *attempts) {
+    const int w = s->method != LG_SOLVER_RODAS4;
+    const rtableau tab = w ? (rtableau){4, W_ALPHA, W_GAMS, W_AT, W_CT}
+                           : (rtableau){6, RODAS4_ALPHA, RODAS4_GAM, RODAS4_A, RODAS4_C};
+    const double gamma = w ? W_GAMMA : R_GAMMA, expo = w ? 1.0 / 3.0 : 0.25;
     const int n = s->nx;
     int i, rc, rhs_fail = 0, reject_count = 0, rejected = 0;
     double h, hwant, err, tnew;
-    double *k1 = s->k[0], *k2 = s->k[1], *k3 = s->k[2], *k4 = s->k[3],
-           *k5 = s->k[4], *k6 = s->k[5];
+    double **k = s->k, *ev = s->k[4], *f1 = s->k[5];
     double span = t_stop - s->t;
     char buf[64];
 
-    rc = call_f(s, s->t, s->y, s->f0);
-    if (rc != 0) {
-        set_msg(s, "rhs evaluation failed (%s) at the accepted state t=%.17g",
-                rc_text(rc, buf, sizeof buf), s->t);
-        return LG_SOLVER_ERROR;
-    }
-    if (s->hnext <= 0.0)
-        s->hnext = s->hinit_user > 0.0 ? s->hinit_user : initial_step(s, span);
-    hwant = s->hnext;
-    if (s->hmax > 0.0) hwant = dmin(hwant, s->hmax);
-
-    s->f0_ok = 0; /* f0 is used below and then left behind */
-    s->jac_ok = 0;
-    s->lu_ok = 0;
-    rc = jacobian(s, hwant, span);
-    if (rc != 0) {
-        set_msg(s, "%s evaluation failed (%s) at t=%.17g", s->jac ? "Jacobian" : "rhs (Jacobian)",
-                rc_text(rc, buf, sizeof buf), s->t);
-        return LG_SOLVER_ERROR;
-    }
-
-    for (;;) {
-        int clipped = 0;
-        double hmin = 16.0 * DBL_EPSILON * dmax(fabs(s->t), 1e-3);
-        if (++(*attempts) > s->max_steps) {
-            set_msg(s, "too many steps (%ld) in one advance call at t=%.17g", s->max_steps, s->t);
-            return LG_SOLVER_ERROR;
-        }
-        h = hwant;
-        if (h >= span) { h = span; clipped = 1; }
-        else if (2.0 * h > span) { h = 0.5 * span; clipped = 1; }
-        tnew = clipped && h == span ? t_stop : s->t + h;
-        if (h < hmin) {
-            if (s->last_rhs_rc != 0)
-                set_msg(s, "rhs evaluation failed (%s) at trial states beyond t=%.17g: "
-                           "step size underflow (h=%.3g)", rc_text(s->last_rhs_rc, buf, sizeof buf),
-                        s->t, h);
-            else
-                set_msg(s, "step size underflow (h=%.3g) at t=%.17g", h, s->t);
-            return LG_SOLVER_ERROR;
-        }
-
-        /* W = I/(gamma h) - J */
-        {
-            double dg = 1.0 / (R_GAMMA * h);
-            for (i = 0; i < n * n; i++) s->W[i] = -s->J[i];
-            for (i = 0; i < n; i++) s->W[i * n + i] += dg;
-        }
-        s->st.n_lu++;
-        if (lu_factor(s->W, n, s->piv) != 0) {
-            s->st.n_rejected++;
-            if (++reject_count > MAX_REJECT) {
-                set_msg(s, "iteration matrix singular at t=%.17g", s->t);
-                return LG_SOLVER_ERROR;
-            }
-            hwant = 0.25 * h;
-            rejected = 1;
-            continue;
-        }
-
-        rc = rosenbrock_stages(s, &tab, h, tnew);
-        if (rc != 0) goto rhs_failed;
-
-        /* x1 = yt + k6 in xi; error = k6 */
-        for (i = 0; i < n; i++) s->xi[i] = s->yt[i] + k6[i];
-        weights(s, s->y, s->xi);
-        err = wrms(s, k6);
-        if (!finite_d(err)) {
-            s->st.n_rejected++;
-            if (++reject_count > MAX_REJECT) {
-                set_msg(s, "non-finite solution, too many step failures at t=%.17g", s->t);
-                return LG_SOLVER_ERROR;
-            }
-            hwant = 0.25 * h;
-            rejected = 1;
-            continue;
-        }
-
-        {
-            double fac = pow(err, 0.25) / SAFE; /* h_new = h / fac */
-            fac = dmax(1.0 / FAC_MAX, dmin(1.0 / FAC_MIN, fac));
-            if (err <= 1.0) {
-                double hnew;
-                if (!s->first_step && s->h_acc_old > 0.0) {
-                    double facp = (s->h_acc_old / h) *
-                                  pow(err * err / s->err_acc_old, 0.25) / SAFE;
-                    facp = dmax(1.0 / FAC_MAX, dmin(1.0 / FAC_MIN, facp));
-                    if (facp > fac) fac = facp;
-                }
-                hnew = h / fac;
-                if (rejected && hnew > h) hnew = h;
-                /* a step clipped to t_stop keeps the step size it would have
-                 * had, as far as its error allows (without the growth limit) */
-                if (clipped && !rejected && hnew < hwant) {
-                    double hok = err > 0.0 ? SAFE * h * pow(err, -0.25) : hwant;
-                    hnew = dmax(hnew, dmin(hwant, hok));
-                }
-                if (s->hmax > 0.0) hnew = dmin(hnew, s->hmax);
-                s->first_step = 0;
-                s->h_acc_old = h;
-                s->err_acc_old = dmax(1e-2, err);
-                /* accept */
-                for (i = 0; i < n; i++) {
-                    s->yprev[i] = s->y[i];
-                    s->q1[i] = R_D21 * k1[i] + R_D22 * k2[i] + R_D23 * k3[i] +
-                               R_D24 * k4[i] + R_D25 * k5[i];
-                    s->q2[i] = R_D31 * k1[i] + R_D32 * k2[i] + R_D33 * k3[i] +
-                               R_D34 * k4[i] + R_D35 * k5[i];
-                    s->y[i] = s->xi[i];
-                }
-                s->tprev = s->t;
-                s->t = tnew;
-                s->hlast = tnew - s->tprev;
-                s->have_interp = 1;
-                s->hnext = hnew;
-                if (rhs_fail == 0) { s->rhs_fail_streak = 0; s->last_rhs_rc = 0; }
-                s->st.n_steps++;
-                s->st.h_last = s->hlast;
-                s->st.h_next = hnew;
-                return LG_SOLVER_OK;
-            }
-            s->st.n_rejected++;
-            if (++reject_count > MAX_REJECT) {
-                set_msg(s, "too many error test failures (h=%.3g) at t=%.17g", h, s->t);
-                return LG_SOLVER_ERROR;
-            }
-            hwant = h / fac;
-            rejected = 1;
-            continue;
-        }
-
-    rhs_failed:
-        s->st.n_rejected++;
-        rhs_fail++;
-        s->last_rhs_rc = rc;
-        if (++s->rhs_fail_streak > MAX_RHS_FAIL) {
-            set_msg(s, "rhs evaluation failed (%s) %d times near t=%.17g "
-                       "(last trial step h=%.3g)", rc_text(rc, buf, sizeof buf),
-                    s->rhs_fail_streak, s->t, h);
-            return LG_SOLVER_ERROR;
-        }
-        hwant = 0.25 * h;
-        rejected = 1;
-    }
-}
-
-/* One accepted ROS34PW2 step from (t, y) toward t_stop (W-method: the stored
- * Jacobian and LU are reused while they serve).  On success the front moves
- * to the new time with a cubic Hermite dense output, and f0 = f(t_new, y_new)
- * is kept for the next step. */
-static int w_step(lg_solver *s, double t_stop, long *attempts) {
-    const rtableau tab = {4, W_ALPHA, W_GAMS, W_AT, W_CT};
-    const int n = s->nx;
-    int i, rc, rhs_fail = 0, reject_count = 0, rejected = 0;
-    double h, hwant, err, tnew;
-    double *u1 = s->k[0], *u2 = s->k[1], *u3 = s->k[2], *u4 = s->k[3], *ev = s->k[4],
-           *f1 = s->k[5];
-    double span = t_stop - s->t;
-    char buf[64];
-
-    if (!s->f0_ok) {
+    if (!(w && s->f0_ok)) {
         rc = call_f(s, s->t, s->y, s->f0);
         if (rc != 0) {
             set_msg(s, "rhs evaluation failed (%s) at the accepted state t=%.17g",
                     rc_text(rc, buf, sizeof buf), s->t);
             return LG_SOLVER_ERROR;
         }
-        s->f0_ok = 1;
+        s->f0_ok = w; /* RODAS4 leaves f0 behind (its stages overwrite nothing it needs) */
     }
     if (s->hnext <= 0.0)
         s->hnext = s->hinit_user > 0.0 ? s->hinit_user : initial_step(s, span);
     hwant = s->hnext;
     if (s->hmax > 0.0) hwant = dmin(hwant, s->hmax);
+    if (!w) s->jac_ok = 0;
 
     for (;;) {
         int clipped = 0;
@@ -955,7 +805,7 @@ static int w_step(lg_solver *s, double t_stop, long *attempts) {
 
         /* W = I/(gamma h) - J, factorised only when h or J changed */
         if (!s->lu_ok || h != s->h_lu) {
-            double dg = 1.0 / (W_GAMMA * h);
+            double dg = 1.0 / (gamma * h);
             for (i = 0; i < n * n; i++) s->W[i] = -s->J[i];
             for (i = 0; i < n; i++) s->W[i * n + i] += dg;
             s->st.n_lu++;
@@ -978,13 +828,19 @@ static int w_step(lg_solver *s, double t_stop, long *attempts) {
         rc = rosenbrock_stages(s, &tab, h, tnew);
         if (rc != 0) goto rhs_failed;
 
-        /* x1 = stage-4 point + u4 (stiffly accurate) in xi; error: order 3 - order 2 */
-        for (i = 0; i < n; i++) {
-            s->xi[i] = s->yt[i] + u4[i];
-            ev[i] = W_E1 * u1[i] + W_E2 * u2[i] + W_E3 * u3[i] + W_E4 * u4[i];
+        /* x1 = last stage point + last increment (both methods are stiffly accurate) */
+        if (w) {
+            for (i = 0; i < n; i++) {
+                s->xi[i] = s->yt[i] + k[3][i];
+                ev[i] = W_E1 * k[0][i] + W_E2 * k[1][i] + W_E3 * k[2][i] + W_E4 * k[3][i];
+            }
+            weights(s, s->y, s->xi);
+            err = wrms(s, ev) / W_TOL;
+        } else {
+            for (i = 0; i < n; i++) s->xi[i] = s->yt[i] + k[5][i];
+            weights(s, s->y, s->xi);
+            err = wrms(s, k[5]);
         }
-        weights(s, s->y, s->xi);
-        err = wrms(s, ev) / W_TOL;
         if (!finite_d(err)) {
             s->st.n_rejected++;
             if (++reject_count > MAX_REJECT) {
@@ -998,47 +854,58 @@ static int w_step(lg_solver *s, double t_stop, long *attempts) {
         }
 
         {
-            double fac = pow(err, 1.0 / 3.0) / SAFE; /* h_new = h / fac */
+            double fac = pow(err, expo) / SAFE; /* h_new = h / fac */
             fac = dmax(1.0 / FAC_MAX, dmin(1.0 / FAC_MIN, fac));
             if (err <= 1.0) {
                 double hnew, hl = tnew - s->t;
-                /* f at the new point: the Hermite dense output and the next step's f0 */
-                rc = call_f(s, tnew, s->xi, f1);
-                if (rc != 0) goto rhs_failed;
+                if (w) {
+                    /* f at the new point: the Hermite dense output and the next step's f0 */
+                    rc = call_f(s, tnew, s->xi, f1);
+                    if (rc != 0) goto rhs_failed;
+                }
                 if (!s->first_step && s->h_acc_old > 0.0) {
-                    double facp = (s->h_acc_old / h) *
-                                  pow(err * err / s->err_acc_old, 1.0 / 3.0) / SAFE;
+                    double facp = (s->h_acc_old / h) * pow(err * err / s->err_acc_old, expo) / SAFE;
                     facp = dmax(1.0 / FAC_MAX, dmin(1.0 / FAC_MIN, facp));
                     if (facp > fac) fac = facp;
                 }
                 hnew = h / fac;
                 if (rejected && hnew > h) hnew = h;
+                /* a step clipped to t_stop keeps the step size it would have
+                 * had, as far as its error allows (without the growth limit) */
                 if (clipped && !rejected && hnew < hwant) {
-                    double hok = err > 0.0 ? SAFE * h * pow(err, -1.0 / 3.0) : hwant;
+                    double hok = err > 0.0 ? SAFE * h * pow(err, -expo) : hwant;
                     hnew = dmax(hnew, dmin(hwant, hok));
                 }
-                /* a small growth is not worth a new LU */
-                if (!clipped && hnew > h && hnew < W_KEEP_H * h) hnew = h;
+                /* W-method: a small growth is not worth a new LU */
+                if (w && !clipped && hnew > h && hnew < W_KEEP_H * h) hnew = h;
                 if (s->hmax > 0.0) hnew = dmin(hnew, s->hmax);
                 s->first_step = 0;
                 s->h_acc_old = h;
                 s->err_acc_old = dmax(1e-2, err);
-                /* accept: x(t0 + th hl) = (1-th) y0 + th y1 + th (1-th) (q1 + th q2) */
+                /* accept; dense output x(t0 + th hl) = (1-th) y0 + th y1 + th (1-th) (q1 + th q2) */
                 for (i = 0; i < n; i++) {
-                    double d = s->xi[i] - s->y[i];
                     s->yprev[i] = s->y[i];
-                    s->q1[i] = hl * s->f0[i] - d;
-                    s->q2[i] = 2.0 * d - hl * (s->f0[i] + f1[i]);
+                    if (w) {
+                        double d = s->xi[i] - s->y[i];
+                        s->q1[i] = hl * s->f0[i] - d;
+                        s->q2[i] = 2.0 * d - hl * (s->f0[i] + f1[i]);
+                        s->f0[i] = f1[i];
+                    } else {
+                        s->q1[i] = R_D21 * k[0][i] + R_D22 * k[1][i] + R_D23 * k[2][i] +
+                                   R_D24 * k[3][i] + R_D25 * k[4][i];
+                        s->q2[i] = R_D31 * k[0][i] + R_D32 * k[1][i] + R_D33 * k[2][i] +
+                                   R_D34 * k[3][i] + R_D35 * k[4][i];
+                    }
                     s->y[i] = s->xi[i];
-                    s->f0[i] = f1[i];
                 }
-                s->f0_ok = 1;
+                s->f0_ok = w;
                 s->tprev = s->t;
                 s->t = tnew;
                 s->hlast = tnew - s->tprev;
                 s->have_interp = 1;
                 s->hnext = hnew;
-                if (++s->jac_age >= LG_SOLVER_JAC_AGE) s->jac_ok = 0;
+                if (w && ++s->jac_age >= LG_SOLVER_JAC_AGE) s->jac_ok = 0;
+                if (!w) s->jac_ok = 0;
                 if (rhs_fail == 0) { s->rhs_fail_streak = 0; s->last_rhs_rc = 0; }
                 s->st.n_steps++;
                 s->st.h_last = s->hlast;
@@ -1269,8 +1136,7 @@ int lg_solver_advance(lg_solver *s, double t_stop, double *t_reached, double *x,
             rc = micro_step(s, t_stop);
             if (rc != LG_SOLVER_OK) return rc;
         } else {
-            rc = s->method == LG_SOLVER_RODAS4 ? rodas_step(s, t_stop, &attempts)
-                                               : w_step(s, t_stop, &attempts);
+            rc = rosenbrock_step(s, t_stop, &attempts);
             if (rc != LG_SOLVER_OK) return rc;
         }
         rc = check_roots(s, s->t, x, root_dir);
