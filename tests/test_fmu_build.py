@@ -4,6 +4,7 @@ and the OpenModelica path (skipped when omc is absent)."""
 from __future__ import annotations
 
 import json
+import math
 import shutil
 import textwrap
 
@@ -348,3 +349,42 @@ def test_function_loop_range_of_an_input_indexing_an_array(tmp_path):
     assert m.variability == "tunable"
     r = simulate_fmu(str(fmu), fmi_type="CoSimulation", stop_time=1.0, start_values={"m": 5}, output=["s"])
     assert r["s"][-1] == pytest.approx(10.0)  # 5 times 2*x at x = 1
+
+
+def test_string_parameter(tmp_path):
+    """A String parameter is a String of the FMU: its start value in modelDescription.xml,
+    readable with fmi2GetString, settable before initialization and refused after."""
+    from fmpy import extract
+    from fmpy.fmi2 import FMU2Slave
+
+    src = tmp_path / "Labelled.mo"
+    src.write_text(textwrap.dedent("""
+        model Labelled "a labelled exponential decay"
+          parameter String label = "nose gear";
+          parameter Real k = 2;
+          Real x(start = 1, fixed = true);
+        equation
+          der(x) = -k*x;
+        end Labelled;
+    """))
+    fmu = lgbuild.build_fmu("Labelled", out_dir=tmp_path / "out", file=src, compiler="rumoca", opt="-O1")
+    assert validate_fmu(str(fmu)) == []
+    md = read_model_description(str(fmu))
+    v = next(v for v in md.modelVariables if v.name == "label")
+    assert (v.type, v.start, v.causality, v.variability) == ("String", "nose gear", "parameter", "fixed")
+    s = FMU2Slave(guid=md.guid, unzipDirectory=extract(str(fmu)), modelIdentifier=md.coSimulation.modelIdentifier,
+                  instanceName="s")
+    s.instantiate()
+    assert s.getString([v.valueReference]) == [b"nose gear"]
+    s.setString([v.valueReference], ["main gear"])
+    s.setupExperiment(startTime=0)
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    assert s.getString([v.valueReference]) == [b"main gear"]
+    with pytest.raises(Exception):
+        s.setString([v.valueReference], ["too late"])
+    s.doStep(0.0, 0.5)
+    x = next(w for w in md.modelVariables if w.name == "x")
+    assert s.getReal([x.valueReference])[0] == pytest.approx(math.exp(-1.0), rel=1e-5)
+    s.terminate()
+    s.freeInstance()

@@ -12,9 +12,9 @@ from . import funcgen
 class Var:
     name: str
     vr: int
-    kind: str  # Y, P, D
+    kind: str  # Y, P, D, S (string table)
     index: int
-    type: str  # Real, Integer, Boolean, Enumeration
+    type: str  # Real, Integer, Boolean, Enumeration, String
     causality: str  # parameter, calculatedParameter, input, output, local
     variability: str  # fixed, tunable, continuous, discrete
     start: float | None = None
@@ -26,6 +26,7 @@ class Var:
     max: float | None = None
     nominal: float | None = None
     enum_literals: list | None = None
+    text: str | None = None  # start value of a String
 
 
 @dataclass
@@ -344,10 +345,28 @@ def generate(ir: dict, model: str, identifier: str, param_values: dict, locate=N
     calc_states = {i for k, i in init_targets if k == 0}
     state_vr = {}
     enum_info = enum_info or {}
+    strings = []  # start values of the String variables (the runtime's string table)
     for v in dae["variables"]:
         a = v.get("attributes") or {}
         role = v["role"]
         vt = (v.get("value_type") or {}).get("scalar", "real")
+        if vt == "string":
+            text = _string_literal(dae, a.get("binding"))
+            if text is None:
+                text = _string_literal(dae, a.get("start"))
+            span = (v.get("declaration") or {}).get("span")
+            if role not in ("parameter", "constant") or (v.get("value_type") or {}).get("dimensions"):
+                ctx.where = "variables"
+                ctx.fail(f"String variable {v['name']} that is not a scalar parameter or constant", span)
+            if text is None:
+                ctx.where = "variables"
+                ctx.fail(f"String parameter {v['name']} whose value is not a literal", span)
+            caus, var = ("parameter", "fixed") if role == "parameter" else ("local", "constant")
+            info.variables.append(Var(v["name"], vr, "S", len(strings), "String", caus, var, None, "exact",
+                                      description=a.get("description"), text=text))
+            strings.append(text)
+            vr += 1
+            continue
         starts = a.get("start_values") or a.get("binding_values")
         if role == "parameter" and a.get("binding_values") is not None:
             starts = a.get("binding_values")
@@ -437,8 +456,8 @@ def generate(ir: dict, model: str, identifier: str, param_values: dict, locate=N
         vr += 1
     _dbl_array(out, "lg_p_start", pstart)
     _dbl_array(out, "lg_y_start", ystart)
-    kinds = {"Y": 0, "P": 1, "D": 2}
-    types = {"Real": 0, "Integer": 1, "Boolean": 2, "Enumeration": 1}
+    kinds = {"Y": 0, "P": 1, "D": 2, "S": 3}
+    types = {"Real": 0, "Integer": 1, "Boolean": 2, "Enumeration": 1, "String": 3}
     _int_array(out, "lg_var_kind", [kinds[v.kind] for v in info.variables])
     _int_array(out, "lg_var_index", [v.index for v in info.variables])
     _int_array(out, "lg_var_type", [types[v.type] for v in info.variables])
@@ -450,6 +469,8 @@ def generate(ir: dict, model: str, identifier: str, param_values: dict, locate=N
         if v.kind == "Y" and v.index < nx and v.nominal:
             nominals[v.index] = abs(v.nominal)
     _dbl_array(out, "lg_x_nominal", nominals)
+    out.append(f"static const char *const lg_str_start[{max(len(strings), 1)}] = {{"
+               + ", ".join(cstr(x) for x in strings or [""]) + "};")
 
     # structural pattern of d(der x)/dx for the CS solver's grouped difference quotients
     pat = state_jacobian_pattern(solve, nx, ctx) if nx else None
@@ -472,6 +493,7 @@ def generate(ir: dict, model: str, identifier: str, param_values: dict, locate=N
     out.append("    lg_p_start, lg_y_start, lg_var_kind, lg_var_index, lg_var_type, lg_var_settable, lg_x_nominal,")
     out.append(f"    {L.get('initial_event_parameter_index') if L.get('initial_event_parameter_index') is not None else -1},")
     out.append("    lg_jac_pattern," if pat is not None else "    NULL,")
+    out.append(f"    {len(strings)}, lg_str_start,")
     out.append("};")
     return "\n".join(out) + "\n", info
 
@@ -569,6 +591,16 @@ def _inverse_lines(path, y, ind):
     lines.append(f"{ind}Y[{y}] = v;")
     lines.append(f"{ind}return 0;")
     return lines
+
+
+def _string_literal(dae, eid):
+    """The text of a String literal expression (None if eid is not one)."""
+    if not isinstance(eid, int):
+        return None
+    op = dae["expressions"][eid]["operation"]
+    if op.get("kind") == "literal" and isinstance(op.get("value"), dict) and "string" in op["value"]:
+        return op["value"]["string"]
+    return None
 
 
 def _signature(dae, fn):

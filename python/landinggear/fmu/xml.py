@@ -104,7 +104,9 @@ def model_description(info, guid: str, experiment: dict | None = None, descripti
             else:
                 v.type = "Integer"
         need_start = v.start is not None and (v.initial in ("exact", "approx") or v.causality == "input")
-        if need_start:
+        if v.type == "String":
+            ta.append(f"start={_q(v.text or '')}")
+        elif need_start:
             if v.type == "Real":
                 ta.append(f'start="{_num(v.start)}"')
             elif v.type == "Boolean":

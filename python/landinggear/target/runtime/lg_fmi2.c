@@ -60,6 +60,7 @@ typedef struct {
     int in_event;       /* the event iteration is running (relations on time take their new value) */
     double t_event;     /* time of the last event after initialization (-inf: none) */
     double *ysc;        /* per Y entry: largest |value| on a converged Newton solution */
+    char **S;           /* values of the String parameters and constants (M->nstr) */
     lg_solver *solver;
     char msg[1024];
 } inst_t;
@@ -574,8 +575,25 @@ fmi2Status fmi2SetDebugLogging(fmi2Component comp, fmi2Boolean on, size_t n, con
     return fmi2OK;
 }
 
+static char *dup_string(inst_t *c, const char *v)
+{
+    char *d = (char *)xcalloc(c, strlen(v ? v : "") + 1, 1);
+    if (d) strcpy(d, v ? v : "");
+    return d;
+}
+
+static void reset_strings(inst_t *c)
+{
+    int i;
+    for (i = 0; i < M->nstr; i++) {
+        if (c->S[i]) xfree(c, c->S[i]);
+        c->S[i] = dup_string(c, M->str_start[i]);
+    }
+}
+
 static void reset_values(inst_t *c)
 {
+    if (c->S) reset_strings(c);
     memcpy(c->P, M->p_start, sizeof(double) * M->np);
     memcpy(c->Y, M->y_start, sizeof(double) * M->ny);
     c->t = 0.0;
@@ -626,6 +644,7 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
     }
     c->work = (double *)xcalloc(c, 5 * (size_t)n + 5 + 5 * (size_t)M->ninitrows, sizeof(double));
     c->ysc = (double *)xcalloc(c, (size_t)M->ny + 1, sizeof(double));
+    c->S = (char **)xcalloc(c, (size_t)M->nstr + 1, sizeof(char *));
     {
         int nb = 1, b;
         for (b = 0; b < M->nblocks; b++) if (M->block_off[b + 1] - M->block_off[b] > nb) nb = M->block_off[b + 1] - M->block_off[b];
@@ -654,6 +673,11 @@ void fmi2FreeInstance(fmi2Component comp)
     if (c->solver) lg_solver_free(c->solver);
     xfree(c, c->Y); xfree(c, c->P); xfree(c, c->dx); xfree(c, c->xsave); xfree(c, c->z); xfree(c, c->zpre); xfree(c, c->zscale); xfree(c, c->zlast); xfree(c, c->zcross);
     xfree(c, c->res); xfree(c, c->work); xfree(c, c->jac); xfree(c, c->piv); xfree(c, c->ijac); xfree(c, c->ipiv); xfree(c, c->iwork); xfree(c, c->dout); xfree(c, c->ysc);
+    if (c->S) {
+        int i;
+        for (i = 0; i < M->nstr; i++) if (c->S[i]) xfree(c, c->S[i]);
+        xfree(c, c->S);
+    }
     xfree(c, c->name);
     if (c->cb.freeMemory) c->cb.freeMemory(c);
     else free(c);
@@ -786,6 +810,7 @@ static double get_value(inst_t *c, fmi2ValueReference vr)
     int k = M->var_kind[vr], i = M->var_index[vr];
     if (k == 0) return c->Y[i];
     if (k == 1) return c->P[i];
+    if (k == 3) return NAN; /* a String (fmi2GetString) */
     M->deriv(eval_time(c), c->Y, c->P, c->dx);
     return c->dx[i];
 }
@@ -848,8 +873,18 @@ fmi2Status fmi2GetBoolean(fmi2Component comp, const fmi2ValueReference vr[], siz
 
 fmi2Status fmi2GetString(fmi2Component comp, const fmi2ValueReference vr[], size_t nvr, fmi2String value[])
 {
-    (void)comp; (void)vr; (void)value;
-    return nvr == 0 ? fmi2OK : fmi2Error;
+    inst_t *c = (inst_t *)comp;
+    size_t i;
+    if (!c) return fmi2Error;
+    for (i = 0; i < nvr; i++) {
+        if (check_vr(c, vr[i])) return fmi2Error;
+        if (M->var_kind[vr[i]] != 3) {
+            logmsg(c, fmi2Error, "logStatusError", "value reference %u is not a String", (unsigned)vr[i]);
+            return fmi2Error;
+        }
+        value[i] = c->S[M->var_index[vr[i]]];
+    }
+    return fmi2OK;
 }
 
 static fmi2Status set_value(inst_t *c, fmi2ValueReference vr, double v)
@@ -897,10 +932,29 @@ fmi2Status fmi2SetBoolean(fmi2Component comp, const fmi2ValueReference vr[], siz
     return fmi2OK;
 }
 
+/* String parameters have variability "fixed": settable until initialization ends.  The
+ * equations do not read them (rumoca folds String values into the code); an importer sees the
+ * value it set. */
 fmi2Status fmi2SetString(fmi2Component comp, const fmi2ValueReference vr[], size_t nvr, const fmi2String value[])
 {
-    (void)comp; (void)vr; (void)value;
-    return nvr == 0 ? fmi2OK : fmi2Error;
+    inst_t *c = (inst_t *)comp;
+    size_t i;
+    if (!c) return fmi2Error;
+    for (i = 0; i < nvr; i++) {
+        char *d;
+        if (check_vr(c, vr[i])) return fmi2Error;
+        if (M->var_kind[vr[i]] != 3 || !M->var_settable[vr[i]] ||
+            !(c->state == ST_INSTANTIATED || c->state == ST_INIT)) {
+            logmsg(c, fmi2Error, "logStatusError", "value reference %u: not a String parameter that can be set now",
+                   (unsigned)vr[i]);
+            return fmi2Error;
+        }
+        d = dup_string(c, value[i]);
+        if (!d) return fmi2Error;
+        xfree(c, c->S[M->var_index[vr[i]]]);
+        c->S[M->var_index[vr[i]]] = d;
+    }
+    return fmi2OK;
 }
 
 /* ---- FMU state: get / set / free / serialize ------------------------------------------------

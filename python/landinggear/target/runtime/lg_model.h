@@ -36,6 +36,8 @@ typedef struct lg_model {
     const double *x_nominal;
     int initial_event_p;
     const unsigned char *jac_pattern; /* nx*nx row-major structural d(der x)/dx, or NULL */
+    int nstr;                         /* String parameters and constants (var_kind 3) */
+    const char *const *str_start;     /* their start values */
 } lg_model;
 
 extern const lg_model LG_MODEL;
