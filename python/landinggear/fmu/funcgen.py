@@ -426,7 +426,10 @@ class _FnCtx:
                 lo, st, up = (cexpr(ast.parse(x, mode="eval").body) for x in parts)
             except (ValueError, SyntaxError):
                 # constants, size(), locals: rumoca's folded value is the value
-                names = set(re.findall(r"[A-Za-z_]\w*", im.group(2))) & set(inputs)
+                # sizes of array inputs are fixed at compile time; scalar inputs are not
+                bare = re.sub(r"\bsize\s*\([^()]*\)", "0", im.group(2))
+                names = {x for x in set(re.findall(r"[A-Za-z_]\w*", bare)) & set(inputs)
+                         if not self.dims_of_param(inputs[x]["ordinal"])}
                 if names:
                     self.ctx.where = f"function {self.fn['name']}"
                     self.ctx.fail(f"for-loop range '{im.group(2).strip()}' that depends on the input(s) "

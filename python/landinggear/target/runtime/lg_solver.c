@@ -670,7 +670,75 @@ static int jacobian(lg_solver *s, double h, double span) {
 
 /* One accepted RODAS4 step from (t, y) toward t_stop.  On success the front
  * moves to the new time with the dense output of the step. */
+/* A Rosenbrock (or W-) method in the usual form (Hairer & Wanner IV.7): stage i solves
+ *   (I/(gamma h) - J) k_i = f(t + alpha_i h, y + sum_j a_ij k_j) + gam_i h df/dt + sum_j c_ij k_j / h
+ * a and c are lower triangular (row-major, ns x ns); alpha_i = 1 means the end point tnew. */
+typedef struct {
+    int ns;
+    const double *alpha, *gam, *a, *c;
+} rtableau;
+
+static const double RODAS4_ALPHA[6] = {0.0, R_C2, R_C3, R_C4, 1.0, 1.0};
+static const double RODAS4_GAM[6] = {R_D1, R_D2, R_D3, R_D4, 0.0, 0.0};
+static const double RODAS4_A[36] = {
+    0, 0, 0, 0, 0, 0,
+    R_A21, 0, 0, 0, 0, 0,
+    R_A31, R_A32, 0, 0, 0, 0,
+    R_A41, R_A42, R_A43, 0, 0, 0,
+    R_A51, R_A52, R_A53, R_A54, 0, 0,
+    R_A51, R_A52, R_A53, R_A54, 1.0, 0};
+static const double RODAS4_C[36] = {
+    0, 0, 0, 0, 0, 0,
+    R_C21, 0, 0, 0, 0, 0,
+    R_C31, R_C32, 0, 0, 0, 0,
+    R_C41, R_C42, R_C43, 0, 0, 0,
+    R_C51, R_C52, R_C53, R_C54, 0, 0,
+    R_C61, R_C62, R_C63, R_C64, R_C65, 0};
+
+static const double W_ALPHA[4] = {0.0, W_ALPHA2, W_ALPHA3, 1.0};
+static const double W_GAMS[4] = {W_G1, W_G2, W_G3, 0.0};
+static const double W_AT[16] = {
+    0, 0, 0, 0,
+    W_A21, 0, 0, 0,
+    W_A31, W_A32, 0, 0,
+    W_A41, W_A42, W_A43, 0};
+static const double W_CT[16] = {
+    0, 0, 0, 0,
+    W_C21, 0, 0, 0,
+    W_C31, W_C32, 0, 0,
+    W_C41, W_C42, W_C43, 0};
+
+/* The stages k[0..ns-1] of a step of size h from (t, y) with f0 = f(t, y) and the LU of
+ * W = I/(gamma h) - J in s->W; yt ends at the last stage point.  0 ok, else the rhs code. */
+static int rosenbrock_stages(lg_solver *s, const rtableau *T, double h, double tnew) {
+    const int n = s->nx;
+    int st, j, i, rc;
+    for (st = 0; st < T->ns; st++) {
+        const double *a = T->a + st * T->ns, *c = T->c + st * T->ns;
+        double *k = s->k[st];
+        const double *f = s->f0;
+        if (st > 0) {
+            for (i = 0; i < n; i++) {
+                double v = s->y[i];
+                for (j = 0; j < st; j++) v += a[j] * s->k[j][i];
+                s->yt[i] = v;
+            }
+            rc = call_f(s, T->alpha[st] == 1.0 ? tnew : s->t + T->alpha[st] * h, s->yt, s->ft);
+            if (rc != 0) return rc;
+            f = s->ft;
+        }
+        for (i = 0; i < n; i++) {
+            double v = 0.0;
+            for (j = 0; j < st; j++) v += c[j] * s->k[j][i];
+            k[i] = f[i] + h * T->gam[st] * s->dfdt[i] + v / h;
+        }
+        lu_solve(s->W, n, s->piv, k);
+    }
+    return 0;
+}
+
 static int rodas_step(lg_solver *s, double t_stop, long *attempts) {
+    const rtableau tab = {6, RODAS4_ALPHA, RODAS4_GAM, RODAS4_A, RODAS4_C}; /* (no relocated global data) */
     const int n = s->nx;
     int i, rc, rhs_fail = 0, reject_count = 0, rejected = 0;
     double h, hwant, err, tnew;
@@ -739,47 +807,8 @@ static int rodas_step(lg_solver *s, double t_stop, long *attempts) {
             continue;
         }
 
-        /* stages */
-        for (i = 0; i < n; i++) k1[i] = s->f0[i] + h * R_D1 * s->dfdt[i];
-        lu_solve(s->W, n, s->piv, k1);
-
-        for (i = 0; i < n; i++) s->yt[i] = s->y[i] + R_A21 * k1[i];
-        rc = call_f(s, s->t + R_C2 * h, s->yt, s->ft);
+        rc = rosenbrock_stages(s, &tab, h, tnew);
         if (rc != 0) goto rhs_failed;
-        for (i = 0; i < n; i++) k2[i] = s->ft[i] + h * R_D2 * s->dfdt[i] + R_C21 * k1[i] / h;
-        lu_solve(s->W, n, s->piv, k2);
-
-        for (i = 0; i < n; i++) s->yt[i] = s->y[i] + R_A31 * k1[i] + R_A32 * k2[i];
-        rc = call_f(s, s->t + R_C3 * h, s->yt, s->ft);
-        if (rc != 0) goto rhs_failed;
-        for (i = 0; i < n; i++)
-            k3[i] = s->ft[i] + h * R_D3 * s->dfdt[i] + (R_C31 * k1[i] + R_C32 * k2[i]) / h;
-        lu_solve(s->W, n, s->piv, k3);
-
-        for (i = 0; i < n; i++)
-            s->yt[i] = s->y[i] + R_A41 * k1[i] + R_A42 * k2[i] + R_A43 * k3[i];
-        rc = call_f(s, s->t + R_C4 * h, s->yt, s->ft);
-        if (rc != 0) goto rhs_failed;
-        for (i = 0; i < n; i++)
-            k4[i] = s->ft[i] + h * R_D4 * s->dfdt[i] +
-                    (R_C41 * k1[i] + R_C42 * k2[i] + R_C43 * k3[i]) / h;
-        lu_solve(s->W, n, s->piv, k4);
-
-        for (i = 0; i < n; i++)
-            s->yt[i] = s->y[i] + R_A51 * k1[i] + R_A52 * k2[i] + R_A53 * k3[i] + R_A54 * k4[i];
-        rc = call_f(s, tnew, s->yt, s->ft);
-        if (rc != 0) goto rhs_failed;
-        for (i = 0; i < n; i++)
-            k5[i] = s->ft[i] + (R_C51 * k1[i] + R_C52 * k2[i] + R_C53 * k3[i] + R_C54 * k4[i]) / h;
-        lu_solve(s->W, n, s->piv, k5);
-
-        for (i = 0; i < n; i++) s->yt[i] += k5[i];
-        rc = call_f(s, tnew, s->yt, s->ft);
-        if (rc != 0) goto rhs_failed;
-        for (i = 0; i < n; i++)
-            k6[i] = s->ft[i] + (R_C61 * k1[i] + R_C62 * k2[i] + R_C63 * k3[i] +
-                                R_C64 * k4[i] + R_C65 * k5[i]) / h;
-        lu_solve(s->W, n, s->piv, k6);
 
         /* x1 = yt + k6 in xi; error = k6 */
         for (i = 0; i < n; i++) s->xi[i] = s->yt[i] + k6[i];
@@ -869,6 +898,7 @@ static int rodas_step(lg_solver *s, double t_stop, long *attempts) {
  * to the new time with a cubic Hermite dense output, and f0 = f(t_new, y_new)
  * is kept for the next step. */
 static int w_step(lg_solver *s, double t_stop, long *attempts) {
+    const rtableau tab = {4, W_ALPHA, W_GAMS, W_AT, W_CT};
     const int n = s->nx;
     int i, rc, rhs_fail = 0, reject_count = 0, rejected = 0;
     double h, hwant, err, tnew;
@@ -945,30 +975,8 @@ static int w_step(lg_solver *s, double t_stop, long *attempts) {
             s->h_lu = h;
         }
 
-        /* stages */
-        for (i = 0; i < n; i++) u1[i] = s->f0[i] + h * W_G1 * s->dfdt[i];
-        lu_solve(s->W, n, s->piv, u1);
-
-        for (i = 0; i < n; i++) s->yt[i] = s->y[i] + W_A21 * u1[i];
-        rc = call_f(s, s->t + W_ALPHA2 * h, s->yt, s->ft);
+        rc = rosenbrock_stages(s, &tab, h, tnew);
         if (rc != 0) goto rhs_failed;
-        for (i = 0; i < n; i++) u2[i] = s->ft[i] + h * W_G2 * s->dfdt[i] + W_C21 * u1[i] / h;
-        lu_solve(s->W, n, s->piv, u2);
-
-        for (i = 0; i < n; i++) s->yt[i] = s->y[i] + W_A31 * u1[i] + W_A32 * u2[i];
-        rc = call_f(s, s->t + W_ALPHA3 * h, s->yt, s->ft);
-        if (rc != 0) goto rhs_failed;
-        for (i = 0; i < n; i++)
-            u3[i] = s->ft[i] + h * W_G3 * s->dfdt[i] + (W_C31 * u1[i] + W_C32 * u2[i]) / h;
-        lu_solve(s->W, n, s->piv, u3);
-
-        for (i = 0; i < n; i++)
-            s->yt[i] = s->y[i] + W_A41 * u1[i] + W_A42 * u2[i] + W_A43 * u3[i];
-        rc = call_f(s, tnew, s->yt, s->ft);
-        if (rc != 0) goto rhs_failed;
-        for (i = 0; i < n; i++)
-            u4[i] = s->ft[i] + (W_C41 * u1[i] + W_C42 * u2[i] + W_C43 * u3[i]) / h;
-        lu_solve(s->W, n, s->piv, u4);
 
         /* x1 = stage-4 point + u4 (stiffly accurate) in xi; error: order 3 - order 2 */
         for (i = 0; i < n; i++) {
