@@ -104,7 +104,7 @@ def test_nh90_crash_11(nh90):
     t85 = tr.final("timeTo8p5")
     assert 0.03 < t85 < 0.1  # published about 0.064 s
     assert tr.at("fuselageSinkSpeed", t85) == pytest.approx(8.5, abs=0.05)
-    assert 0.03 < tr.final("crashTubeCrush") < 0.1  # published about 65 mm
+    assert tr.final("crashTubeCrush") == pytest.approx(0.065, rel=0.1)  # published 65 mm (a prediction, not calibrated)
     assert tr.final("crashTubeCrush") == pytest.approx(tr.at("crashTubeCrushTotal", t85), abs=2e-3)
     # the crash tube limits the nose strut force while it crushes
     crushing = (tr.time < t85) & (np.gradient(tr["crashTubeCrushTotal"], tr.time) > 0.5)
@@ -166,3 +166,41 @@ def test_nh90_crash_6_vs_11(nh90):
     assert 0.0 < c6.final("crashTubeCrush") < c11.final("crashTubeCrushTotal")
     assert c6.final("emergencyValveOpened") == 1.0
     assert c6.final("mainGearForceMax") < c11.final("mainGearForceMax")
+
+
+def test_nh90_nose_metering_pin_law(nh90):
+    """Nose orifice in compression: constant-load metering-pin law a(s) = a0*sqrt((F_L - Fg(0))/(F_L - Fg(s))) with
+    F_L = 130 kN, Fg(s) = A*(P0*(V0/(V0 - A*s))^n - pAtm) and a0 from 144.5 bar at a closing speed of 4 m/s."""
+    tr = nh90["crash11"]
+    p_atm, n, rho, cd, fl = 101325.0, 1.35, 850.0, 0.7, 130e3
+    a = tr["noseStrut.gasForce"][0] / (tr["noseGasPressure"][0] - p_atm)  # piston area from the extended state
+    p0, v0 = tr["noseGasPressure"][0], tr["noseStrut.gasVolume"][0]
+    assert a == pytest.approx(5.139e-3, rel=1e-3)  # 25.2 kN static nose load / (50 bar - pAtm)
+    assert v0 / a == pytest.approx(0.5, rel=1e-6)  # compression ratio 5 over 0.40 m
+    a0 = a * 4.0 / (cd * np.sqrt(2 * 144.5e5 / rho))
+
+    def fg(s):
+        return a * (p0 * (v0 / (v0 - a * s)) ** n - p_atm)
+
+    def law(s):
+        return a0 * np.sqrt((fl - fg(0.0)) / (fl - fg(s)))
+
+    # hand values: Fg(0.4) = A*(P0*5^1.35 - pAtm) = 83.2 kN, so the area opens by sqrt(121.0/46.8) = 1.61
+    assert fg(0.4) == pytest.approx(83.2e3, rel=2e-3)
+    assert law(0.4) / a0 == pytest.approx(1.608, rel=2e-3)
+    s, area = tr["noseStroke"], tr["noseStrut.orificeArea"]
+    comp = (tr["noseChamberPressure"] >= tr["noseGasPressure"]) & (s > 0.0) & (s < 0.4)
+    assert comp.sum() > 100 and s[comp].max() > 0.39
+    # 21-point table, linear interpolation: within 1 % of the closed form everywhere on the stroke
+    assert np.max(np.abs(area[comp] / law(s[comp]) - 1)) < 0.01
+    # the area opens up in the last quarter of the stroke: by 11 % at 0.3 m and 61 % at 0.4 m
+    assert law(0.3) / a0 == pytest.approx(1.113, rel=2e-3)
+
+
+def test_nh90_fixed_orifice_misses_11ms_crush(sim):
+    """The former fixed orifice (133 bar at 4 m/s, calibrated on the same 6 m/s crush) gives 75 mm at 11 m/s: outside
+    the published 65 mm +-10 %; the metering pin is what brings it in (NH90Data)."""
+    tr = sim("LandingGear.Examples.NH90CrashLanding", stop_time=0.1,
+             params={"data.noseMeteringPin": False, "data.noseDesignDampingPressure": 133e5})
+    assert tr.final("crashTubeCrush") == pytest.approx(0.0755, rel=0.03)
+    assert tr.final("crashTubeCrush") > 0.065 * 1.1

@@ -9,11 +9,11 @@ valve (230 bar) opens, the main tyres bottom, the nose relief valve opens, and t
 8.5 m/s after about 0.064 s with about 65 mm of crash-tube crush; at 6 m/s the crash tube crushes
 nearly 10 mm, the emergency valve hardly opens, the relief valve stays closed and the main tyres do not bottom.
 See <code>NH90PartialLanding</code>.</p>
-<p>Ours (rumoca): 11 m/s: both valves open, nose and main tyres bottom, 8.5 m/s at 0.058 s with 75 mm of crush
-(a prediction, +16 %); 6 m/s: emergency valve opens (P1 257 bar), relief valve closed (P1 - P2 164 bar), main
-tyres not bottomed, nose tyres bottomed, 10.2 mm of crush (the nose orifice is calibrated to this number).
-Why the two crush numbers cannot both be met with a fixed orifice plus the PRESSCU valve: see
-<code>NH90Data</code>.</p>
+<p>Ours (rumoca): 11 m/s: both valves open, nose and main tyres bottom, 8.5 m/s at 0.058 s with 66.9 mm of crush
+(a prediction); 6 m/s: emergency valve opens (P1 257 bar), relief valve closed (P1 - P2 168.5 bar), main
+tyres not bottomed, nose tyres bottomed, 10.05 mm of crush (the scale of the nose metering pin is calibrated to this
+number). The nose orifice follows a constant-load metering-pin law whose design load is the 130 kN crash-tube load;
+why a fixed orifice cannot meet both crush numbers and what else was measured: see <code>NH90Data</code>.</p>
 <p>The fuselage contact with the ground that takes over at 8.5 m/s in the 11 m/s case is not modelled:
 beyond that point (about 0.06 s) the gear alone stops the helicopter, the crash tube reaches its real
 230 mm and the results are no longer meaningful, so the 11 m/s cases are evaluated up to 0.1 s (the

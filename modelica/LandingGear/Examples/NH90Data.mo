@@ -47,8 +47,13 @@ record NH90Data "NH90 tricycle landing gear: DADS deck values (seed 004) and the
     "orifice pressure drop at a closing speed equal to the 4 m/s hard-landing sink speed";
   parameter LandingGear.Units.AbsolutePressure noseStaticPressure = 50e5 "nose oleo pressure at the static position (larger piston than the main oleos)";
   parameter Real noseCompressionRatio = 5 "nose gas volume ratio extended / fully closed (steep end of the gas curve, seed 004 4.2)";
-  parameter LandingGear.Units.PressureDifference noseDesignDampingPressure = 133e5
-    "nose orifice pressure drop at a closing speed of 4 m/s: CALIBRATED to the 6 m/s crash-tube crush (nearly 10 mm)";
+  parameter LandingGear.Units.PressureDifference noseDesignDampingPressure = 144.5e5
+    "nose orifice pressure drop at a closing speed of 4 m/s with the full-extension (metering-pin) area: CALIBRATED to the 6 m/s crash-tube crush (nearly 10 mm)";
+  parameter Boolean noseMeteringPin = true
+    "= true: nose orifice area follows the constant-load metering-pin law of NH90PartialLanding; false: fixed orifice (the previous formulation)";
+  parameter LandingGear.Units.Force noseMeteringPinLoad = crushForce
+    "design load F_L of the nose metering pin: the crash-tube load (design rule, not calibrated; see the documentation)";
+  parameter Integer noseMeteringPinPoints(min=2) = 21 "points of the metering-pin area table (denser towards full stroke)";
   parameter LandingGear.Units.Velocity designSinkSpeed = 4.0 "hard-landing limit sink speed (seed 004 table 4.1)";
   parameter Real extensionAreaRatio = 0.3 "extension / compression orifice area (recoil valve)";
   parameter LandingGear.Units.Length noseStrokeMax = 0.40 "nose oleo stroke";
@@ -104,9 +109,10 @@ for 300 bar at a closing speed of 4 m/s/1.282, extension area 30 %;</li>
 <li>nose oleo: stroke 0.40 m (the deck bound), 50 bar static at 65 % (a larger piston than the main oleos:
 the nose has to take the kinetic energy of its 2160 kg effective mass, 1/(1/M + x<sub>nose</sub><sup>2</sup>/J), on its own,
 because the main gear sits near the centre of percussion of the nose point), compression ratio 5 (the steep
-end of the gas curve that reaches the 130 kN at 6 m/s, &sect;4.2), orifice <b>calibrated</b>: 133 bar at a
-closing speed of 4 m/s, fitted to the one number 'nearly 10 mm' of crush at 6 m/s; all other results are
-predictions;</li>
+end of the gas curve, &sect;4.2), main orifice shaped by a <b>metering pin</b> with the constant-load law below
+(design load = the 130 kN crash-tube load, not fitted), its full-extension area <b>calibrated</b>: 144.5 bar at a
+closing speed of 4 m/s (a<sub>0</sub> = 159 mm<sup>2</sup>, 256 mm<sup>2</sup> at full stroke), fitted to the one
+number 'nearly 10 mm' of crush at 6 m/s; all other results, the 11 m/s crush included, are predictions;</li>
 <li>tyres: linear stiffness from the ESDU slope of seed 002 eq. 2, <code>2.4 (p0 + 0.08 pr) sqrt(W D)</code>,
 widths 0.17/0.21 m, pressures 7/11 bar (5.4e5 and 1.07e6 N/m per tyre), bottoming at 75 % of a section height
 of 0.9 W (nose 61.7 kN, main 152 kN per tyre), rim stiffness 5e6 N/m per tyre (seed 004 &sect;3.3 law). The main
@@ -114,30 +120,67 @@ tyre must carry the main gear load of the emergency-valve pressure without botto
 (2 x A x 230 bar / 1.282 = 244 kN plus the unsprung inertia), which 8 bar (bottoming at 220 kN) did not;</li>
 <li>crash tube elastic stiffness 5e7 N/m, oil density 850 kg/m<sup>3</sup>, Cd 0.7, bulk modulus 1.5 GPa.</li>
 </ul>
-<h4>What the published statements require, and the remaining deviation</h4>
-<p>At 6 m/s the nose point must absorb about 40 kJ in 0.40 m with P1 - P2 below the 170 bar of PRESSCU
-(relief closed) and the force below 130 kN except for 'nearly 10 mm' at the end; at 11 m/s the same strut must
-let the crash tube crush only 65 mm before 8.5 m/s, i.e. close at high speed with the relief valve open
-without exceeding 130 kN. A larger nose piston or orifice helps the first and hurts the second. With the
-fixed orifice plus PRESSCU valve the two crush numbers lie on one trade-off curve (values with the other
-data as above):</p>
+<h4>Nose metering pin: constant-load law (design rule)</h4>
+<p>Seed 004 &sect;4.2 asks two things of the nose gear that pull the orifice in opposite directions: at 6 m/s the
+strut must absorb about 40 kJ in 0.40 m with P1 - P2 below the 170 bar of PRESSCU (relief closed) and the force
+below 130 kN except for 'nearly 10 mm' of crush at the end; at 11 m/s the same strut must let the crash tube crush
+only 65 mm before the fuselage is down to 8.5 m/s. Measured sensitivities (+10 % orifice area in one band of stroke,
+everything else as with the former fixed orifice) show that the two cases depend on different parts of the stroke:</p>
 <table border=\"1\" cellspacing=\"0\" cellpadding=\"2\">
-<tr><th>nose static / orifice design pressure</th><th>6 m/s crush</th><th>6 m/s max P1 - P2</th><th>11 m/s crush at 8.5 m/s</th></tr>
-<tr><td>60 bar / 300 bar (previous nose data, 8 bar main tyres, rim 2e7 N/m)</td><td>1.6 mm (relief opens, main tyres bottom)</td><td>183 bar</td><td>60 mm</td></tr>
-<tr><td>50 bar / 130 bar</td><td>11.4 mm</td><td>162 bar</td><td>74.5 mm</td></tr>
-<tr><td><b>50 bar / 133 bar (chosen)</b></td><td><b>10.2 mm</b></td><td>164 bar</td><td><b>75 mm</b></td></tr>
-<tr><td>52 bar / 135 bar</td><td>12 mm</td><td>168 bar</td><td>70 mm</td></tr>
-<tr><td>52 bar / 138 bar</td><td>10.4 mm (relief opens)</td><td>170 bar</td><td>71 mm</td></tr>
-<tr><td>50 bar / 125 bar, nose tyres 8 bar</td><td>14 mm (nose tyres no longer bottom)</td><td>164 bar</td><td>62 mm</td></tr>
-<tr><td>50 bar / 128 bar, nose tyres 7.5 bar</td><td>11.7 mm</td><td>164 bar</td><td>77 mm</td></tr>
+<tr><th>+10 % area over the stroke band</th><th>0 - 0.1 m</th><th>0.1 - 0.2 m</th><th>0.2 - 0.3 m</th><th>0.3 - 0.4 m</th></tr>
+<tr><td>6 m/s crush</td><td>+5.1 mm</td><td>+5.0 mm</td><td>+3.7 mm</td><td>+1.4 mm</td></tr>
+<tr><td>11 m/s crush at 8.5 m/s</td><td>-2.1 mm</td><td>+0.3 mm</td><td>+0.1 mm</td><td>-5.1 mm</td></tr>
 </table>
-<p>A stiffer nose tyre brings the 11 m/s crush to the published 65 mm (its early bottoming at 11 m/s drives
-the crash tube), but then the nose tyres stop bottoming at 6 m/s, which the seed states ('a combination of
-tire bottoming and the steep gas spring').</p>
-<p>Both crush numbers within 10 % need P1 - P2 within 1 % of the relief cracking pressure at 6 m/s, which we do
-not consider a defensible fit; we keep the calibrated 6 m/s crush and report the 11 m/s crush as a
-prediction (+16 %). The time to 8.5 m/s (0.058 s, published 0.064 s) is robust: it is set by the 130 kN crash
-load and the main gear at the emergency-valve pressure. Reproducing both would need the UFRC10 strut data (a
-metering pin or the recoil-chamber areas) that the seed does not give.</p>
+<p>At 6 m/s (and 4 m/s) the strut reaches the last quarter of its stroke slowly (below 3.7 m/s), so the area there
+costs little energy; at 11 m/s the strut runs into that quarter at 4 - 9 m/s with its force held at 130 kN by the
+crash tube, while the gas pressure rises and closes the relief valve (P1 - P2 = 130 kN/A - P2 falls below 170 bar),
+so the main orifice alone sets how fast the strut can stroke and how much is left for the tube. A fixed orifice
+cannot serve both; a metering pin, the standard way of shaping an oleo's orifice along the stroke (seed 003 slides
+'Telescopic landing gear': orifice plate and metering pin, and 'velocity squared damping, variable area orifice'),
+can. The design rule for the pin profile is the classical flat-load one of oleo design practice (not spelled out in the seeds): choose the area so that the strut load
+gas force + hydraulic force equals a design load at a design closing speed. Here the design case is the crash:
+the nose gear, limited to 130 kN on a 2160 kg effective mass, slows the fuselage by only about 60 m/s<sup>2</sup>
+(11 to 8.5 m/s before fuselage contact), so the design closing speed is constant, and the design load is the load
+the strut must not exceed, the crash-tube load F<sub>L</sub> = 130 kN. With the hydraulic force of seed 002 eq. 11,
+F<sub>h</sub> = rho A<sup>3</sup> v<sup>2</sup>/(2 Cd<sup>2</sup> a<sup>2</sup>), constant v and
+F<sub>h</sub> = F<sub>L</sub> - F<sub>g</sub>(s):</p>
+<pre>  a(s) = a0*sqrt((F_L - Fg(0))/(F_L - Fg(s))),   Fg(s) = A*(P0*(V0/(V0 - A*s))^n - pAtm)</pre>
+<p>(<code>NH90PartialLanding.noseMeteringPinAreas</code>, 21 points, linear interpolation; the area grows by 1 % to
+0.1 m, 4 % to 0.2 m, 11 % to 0.3 m and 61 % to 0.40 m, where the gas force is 83 kN). The pin leaves only its scale
+a<sub>0</sub> free, which is calibrated on the one number as before (6 m/s crush); F<sub>L</sub> is the deck's
+130 kN (120 kN would give 65.6 mm at 11 m/s instead of 66.9 mm: the result does not hang on it). The NFH strut
+has the same pin (commonality of the two versions, &sect;2.1). The 6 m/s P1 - P2 peak is 168.5 bar, 1.5 bar under
+the relief cracking pressure: the valve is meant to open only beyond the 6 m/s emergency case, so a design
+with the 6 m/s damping just under PRESSCU is what &sect;4.2 describes, but the margin is small.</p>
+<h4>Other formulations measured (each with the 6 m/s crush recalibrated to 10 mm unless said)</h4>
+<table border=\"1\" cellspacing=\"0\" cellpadding=\"2\">
+<tr><th>formulation</th><th>6 m/s crush</th><th>6 m/s max P1 - P2</th><th>11 m/s crush at 8.5 m/s</th></tr>
+<tr><td>fixed orifice, 133 bar at 4 m/s (the former formulation)</td><td>10.2 mm</td><td>164 bar</td><td>75.5 mm</td></tr>
+<tr><td>fixed orifice, other nose static pressures, orifices and nose tyre pressures (former table)</td><td>10.4 - 14 mm</td><td>164 - 170 bar</td><td>62 - 77 mm, each time one of the 6 m/s statements lost</td></tr>
+<tr><td>metering pin with the area decreasing linearly along the stroke, +-10 % / +-20 %</td><td>10.2 / 9.9 mm</td><td>158 / 155 bar</td><td>78.2 / 81.7 mm</td></tr>
+<tr><td>flat-load pin designed on the 6 m/s landing (decelerating closing speed)</td><td colspan=\"3\">its area falls from 167 to 134 mm<sup>2</sup> between 0.2 and 0.38 m: the decreasing kind of the row above</td></tr>
+<tr><td>area increasing linearly along the stroke, +-10 % / +-20 %</td><td>10.1 / 10.1 mm</td><td>169.3 / 172.3 bar (relief opens)</td><td>72.3 / 70.3 mm</td></tr>
+<tr><td>area increasing linearly over the last quarter only, to 1.4 times (a second free number)</td><td>10.0 mm</td><td>166 bar</td><td>66.2 mm</td></tr>
+<tr><td>bearing friction 5 kN, not recalibrated</td><td>0.1 mm</td><td>161 bar</td><td>89.2 mm (friction takes part of the 130 kN)</td></tr>
+<tr><td>seal friction 5 % of A (P1 - pAtm), not recalibrated</td><td>2.6 mm</td><td>160 bar</td><td>93.2 mm</td></tr>
+<tr><td>rigid-plastic crash tube as the deck's friction element (2e8 N/m, same overstress)</td><td>10.1 mm</td><td>165 bar</td><td>77.0 mm</td></tr>
+<tr><td>relief valve poppet lag 1 ms / 3 ms</td><td>unchanged</td><td>unchanged</td><td>74.5 / 74.8 mm</td></tr>
+<tr><td>relief valve reseating 10 / 20 / 30 bar below the PRESSCU curve (hysteresis, not in the deck)</td><td>unchanged</td><td>unchanged</td><td>71.4 / 68.5 / 63.6 mm</td></tr>
+<tr><td>steeper nose gas spring, compression ratio 6 / 8 / 10</td><td>10.2 / 10.1 / 9.9 mm</td><td>164 / 162 / 167 bar</td><td>78.7 / 82.3 / 86.7 mm</td></tr>
+<tr><td><b>constant-load metering pin, F<sub>L</sub> = 130 kN (chosen)</b></td><td><b>10.05 mm</b></td><td>168.5 bar</td><td><b>66.9 mm</b></td></tr>
+</table>
+<p>A velocity-dependent discharge coefficient does not separate the cases: the orifice Reynolds number
+(14 mm orifice, jet speed sqrt(2 dp/rho) = 110 - 240 m/s, MIL-PRF-5606 about 1.4e-5 m<sup>2</sup>/s) is 1e5 - 2.4e5 in
+both landings, where the Cd of a sharp-edged orifice is constant; cavitation choking at the highest pressure drops
+would lower the flow at 11 m/s and raise the crush. The recoil areas do not act in compression ('P3 equal to P1,
+the recoil orifice area is very large', &sect;4.1). Relief-valve hysteresis would work too, but PRESSCU gives one
+curve and the reseat pressure would be a second fitted number; the metering pin needs none.</p>
+<h4>Remaining differences</h4>
+<p>The time to 8.5 m/s is 0.058 s (published about 0.064 s): it is set by the 130 kN crash load and the main gear
+at the emergency-valve pressure, and the crush is taken at that moment (the nose strut has 0.388 m of stroke and
+the tyres 0.117 m of deflection then). At 6 m/s our nose strut touches its 0.40 m stop (0.4005 m) while the tyres
+bottom, and the stop carries part of the 130 kN; table 4.1 permits shock-absorber or tyre bottoming at 6 m/s, not
+both at once. A steeper gas spring avoids the stop (compression ratio 10: 0.392 m) but raises the 11 m/s crush
+(table above); the UFRC10 gas data that would settle this are not in the seed.</p>
 </html>"));
 end NH90Data;

@@ -8,5 +8,6 @@ relief valve of the nose gear and the emergency valve of the main gear do not op
 bottom (smooth tyre forces). See <code>NH90PartialLanding</code> for the model. The geometry and
 masses are those of the only published deck (TTH, 2D_TTH_1100) with the NFH mass; the NFH nose gear has no trail
 and the NFH wheelbase is 6.18 m instead of 6.10 m (&sect;2.1), which is not modelled. Ours: nose P1 - P2 at most
-90 bar, main P1 185 bar, nose stroke 0.395 of 0.40 m, no tyre bottoming.</p></html>"));
+94 bar, main P1 185 bar, nose stroke 0.395 of 0.40 m, no tyre bottoming (same nose strut and metering pin
+as the TTH, see <code>NH90Data</code>).</p></html>"));
 end NH90HardLanding;

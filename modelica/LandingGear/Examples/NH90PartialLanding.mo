@@ -33,6 +33,17 @@ partial model NH90PartialLanding "NH90 level landing: planar fuselage (heave + p
     /(volumeFactor/(volumeFactor - data.staticStrokeFraction))^data.polytropicExponent "main extended gas pressure";
   final parameter LandingGear.Units.Area noseOrifice = noseArea*data.designSinkSpeed
     /(data.dischargeCoefficient*sqrt(2*data.noseDesignDampingPressure/data.oilDensity));
+  // nose metering pin: constant-load law a(s) = a0*sqrt((F_L - Fg(0))/(F_L - Fg(s))) (see NH90Data)
+  final parameter Integer nPin = data.noseMeteringPinPoints "points of the nose metering-pin table";
+  final parameter LandingGear.Units.Length noseGasVolumeFactor = noseV0/noseArea "nose V0/A";
+  final parameter LandingGear.Units.Length noseMeteringPinStrokes[nPin] = {data.noseStrokeMax*(1 - ((nPin - i)/(nPin - 1))^1.5)
+    for i in 1:nPin} "nose metering-pin table: strokes (denser towards full stroke, where the law curves)";
+  final parameter LandingGear.Units.Force noseMeteringPinGasForces[nPin] = {noseArea*(noseP0*(noseGasVolumeFactor
+    /(noseGasVolumeFactor - noseMeteringPinStrokes[i]))^data.polytropicExponent - pAtm) for i in 1:nPin}
+    "nose gas force A*(P2(s) - pAtm) at those strokes (incompressible oil)";
+  final parameter LandingGear.Units.Area noseMeteringPinAreas[nPin] = {noseOrifice*sqrt((data.noseMeteringPinLoad
+    - noseMeteringPinGasForces[1])/(data.noseMeteringPinLoad - noseMeteringPinGasForces[i])) for i in 1:nPin}
+    "nose metering-pin table: orifice areas (noseOrifice at full extension)";
   final parameter LandingGear.Units.Area mainOrifice = mainArea*data.designSinkSpeed/data.leverRatio
     /(data.dischargeCoefficient*sqrt(2*data.designDampingPressure/data.oilDensity));
   final parameter LandingGear.Units.TranslationalSpringConstant noseTyreStiffness = 2.4*1.08*data.noseTyrePressure
@@ -60,6 +71,7 @@ partial model NH90PartialLanding "NH90 level landing: planar fuselage (heave + p
     polytropicExponent=data.polytropicExponent, pAtm=pAtm, oilDensity=data.oilDensity,
     dischargeCoefficient=data.dischargeCoefficient, bulkModulus=data.bulkModulus, oilVolume=data.noseOilVolume,
     mainOrificeArea=noseOrifice, mainOrificeAreaExtension=data.extensionAreaRatio*noseOrifice,
+    useMeteringPin=data.noseMeteringPin, meteringPinStrokes=noseMeteringPinStrokes, meteringPinAreas=noseMeteringPinAreas,
     useReliefValve=true, reliefValvePressures=data.reliefValvePressures, reliefValveAreas=data.reliefValveAreas)
     annotation (Placement(transformation(extent={{-70,-20},{-50,0}}, rotation=90)));
   LandingGear.Airframe.Vertical.UnsprungMass noseWheel(mass=data.noseUnsprungMass, s_start=data.noseTyreRadius,
@@ -118,6 +130,11 @@ partial model NH90PartialLanding "NH90 level landing: planar fuselage (heave + p
   LandingGear.Units.Length emergencyStroke "main oleo stroke given by the emergency valve";
   Boolean reached8p5(start=false, fixed=true) "fuselage has been decelerated to 8.5 m/s";
   discrete LandingGear.Units.Length crushAt8p5(start=0, fixed=true) "crash tube crush at 8.5 m/s";
+initial equation
+  assert(data.noseMeteringPinLoad > noseMeteringPinGasForces[nPin], getInstanceName()
+    + ": data.noseMeteringPinLoad must exceed the nose gas force at full stroke ("
+    + String(noseMeteringPinGasForces[nPin]) + " N), got " + String(data.noseMeteringPinLoad));
+  assert(nPin >= 2, getInstanceName() + ": data.noseMeteringPinPoints must be >= 2, got " + String(nPin));
 equation
   connect(fuselage.flangeNose, crashTube.flange_b) annotation (Line(points={{-20,60},{-60,60}}, color={0,127,0}));
   connect(crashTube.flange_a, innerCylinder.flange_b) annotation (Line(points={{-60,40},{-60,30}}, color={0,127,0}));
@@ -165,8 +182,9 @@ equation
     Documentation(info="<html>
 <p>Level landing of the NH90 on its tricycle gear, reduced from the 2-D DADS model of seed 004 &sect;3
 to a planar model: the fuselage in heave and pitch (<code>PlanarFuselage</code>, small angles, lift at
-the CG), the nose gear as a chain fuselage - crash tube - inner cylinder - oleo (relief valve PRESSCU)
-- nose wheels - twin tyres, and both main gears lumped into one trailing-arm gear
+the CG), the nose gear as a chain fuselage - crash tube - inner cylinder - oleo (relief valve PRESSCU, main orifice shaped by
+a metering pin with the constant-load law <code>a(s) = a0*sqrt((F_L - Fg(0))/(F_L - Fg(s)))</code>, F_L the crash-tube
+load, tabulated in <code>noseMeteringPinAreas</code>) - nose wheels - twin tyres, and both main gears lumped into one trailing-arm gear
 (<code>TrailingArm</code>, lever 1.282) with two oleos (emergency valve EMERCU, which represents the
 retract actuator as extra stroke, seed 004 fig. 3.2, so the strut stop moves with the emergency stroke) and two
 tyres. The main unsprung mass at the axles has the kinetic energy of the deck's trailing-arm bodies, including
