@@ -204,3 +204,11 @@ def test_nh90_fixed_orifice_misses_11ms_crush(sim):
              params={"data.noseMeteringPin": False, "data.noseDesignDampingPressure": 133e5})
     assert tr.final("crashTubeCrush") == pytest.approx(0.0755, rel=0.03)
     assert tr.final("crashTubeCrush") > 0.065 * 1.1
+
+
+def test_nh90_metering_pin_load_below_gas_force_rejected(sim):
+    """The pin law needs F_L above the gas force at full stroke (83 kN): 50 kN stops at initialisation."""
+    from landinggear.simulate import SimulationFailed
+
+    with pytest.raises(SimulationFailed, match="noseMeteringPinLoad must exceed the nose gas force at full stroke"):
+        sim("LandingGear.Examples.NH90CrashLanding", stop_time=0.01, params={"data.noseMeteringPinLoad": 50e3})

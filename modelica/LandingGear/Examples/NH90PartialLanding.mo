@@ -41,9 +41,10 @@ partial model NH90PartialLanding "NH90 level landing: planar fuselage (heave + p
   final parameter LandingGear.Units.Force noseMeteringPinGasForces[nPin] = {noseArea*(noseP0*(noseGasVolumeFactor
     /(noseGasVolumeFactor - noseMeteringPinStrokes[i]))^data.polytropicExponent - pAtm) for i in 1:nPin}
     "nose gas force A*(P2(s) - pAtm) at those strokes (incompressible oil)";
-  final parameter LandingGear.Units.Area noseMeteringPinAreas[nPin] = {noseOrifice*sqrt((data.noseMeteringPinLoad
-    - noseMeteringPinGasForces[1])/(data.noseMeteringPinLoad - noseMeteringPinGasForces[i])) for i in 1:nPin}
-    "nose metering-pin table: orifice areas (noseOrifice at full extension)";
+  final parameter LandingGear.Units.Area noseMeteringPinAreas[nPin] = {noseOrifice*sqrt(max(data.noseMeteringPinLoad
+    - noseMeteringPinGasForces[1], 1)/max(data.noseMeteringPinLoad - noseMeteringPinGasForces[i], 1)) for i in 1:nPin}
+    "nose metering-pin table: orifice areas (noseOrifice at full extension; max(.., 1 N) keeps the table finite
+    until the assert on noseMeteringPinLoad has reported a load below the gas force)";
   final parameter LandingGear.Units.Area mainOrifice = mainArea*data.designSinkSpeed/data.leverRatio
     /(data.dischargeCoefficient*sqrt(2*data.designDampingPressure/data.oilDensity));
   final parameter LandingGear.Units.TranslationalSpringConstant noseTyreStiffness = 2.4*1.08*data.noseTyrePressure
