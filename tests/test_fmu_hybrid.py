@@ -180,9 +180,14 @@ def test_bad_parameter_gives_assert_message(hybrid_fmus, fmi_type):
     def logger(component, instance, status, category, message):
         messages.append((status, message.decode() if isinstance(message, bytes) else message))
 
-    with pytest.raises(Exception) as exc:
-        simulate_fmu(str(hybrid_fmus["BouncingBall"]), fmi_type=fmi_type, stop_time=1,
-                     start_values={"e": -0.5}, logger=logger)
+    from landinggear.harness.backends import restore_fmpy_logger_proxy
+
+    try:
+        with pytest.raises(Exception) as exc:
+            simulate_fmu(str(hybrid_fmus["BouncingBall"]), fmi_type=fmi_type, stop_time=1,
+                         start_values={"e": -0.5}, logger=logger)
+    finally:
+        restore_fmpy_logger_proxy()  # fmpy's proxy would keep pointing at the freed logger
     assert "status 3" in str(exc.value) or "error" in str(exc.value).lower()
     text = " ".join(m for _, m in messages)
     assert "e must be in (0, 1], got -0.5" in text
@@ -215,3 +220,65 @@ def test_small_difference_of_large_efforts(hybrid_fmus, fmi_type):
     assert np.max(np.abs(res["ps"] - res["pn"] - res["dn"] - res["dn"] ** 3 / c**2)) < 1e-7
     # dn crosses zero (amplitude several hundred pascals both ways)
     assert res["dn"].min() < -400 and res["dn"].max() > 400
+
+
+def test_logging_after_a_harness_run_does_not_crash(hybrid_fmus, tmp_path):
+    """fmpy.simulate_fmu(logger=...) leaves fmpy's process-wide logger proxy pointing at a freed
+    callback; the harness points it back at a permanent one, so an FMU that logs later through
+    fmpy's default callbacks works (run in a child process: the failure is a segfault)."""
+    import subprocess
+    import sys
+
+    script = tmp_path / "after_run.py"
+    script.write_text(f"""
+import gc
+from fmpy import read_model_description, extract
+from fmpy.fmi2 import FMU2Slave
+from landinggear.harness.backends import run_fmu
+fmu = {str(hybrid_fmus["BouncingBall"])!r}
+for _ in range(3):
+    r = run_fmu(fmu, "BouncingBall", parameters={{"e": -0.5}}, stop_time=0.1)
+    assert r.error and "e must be in (0, 1]" in r.error, r.error
+gc.collect()
+md = read_model_description(fmu)
+s = FMU2Slave(guid=md.guid, unzipDirectory=extract(fmu), modelIdentifier=md.coSimulation.modelIdentifier,
+              instanceName="later")
+s.instantiate()
+e = next(v for v in md.modelVariables if v.name == "e")
+s.setReal([e.valueReference], [-0.5])
+s.setupExperiment(startTime=0)
+s.enterInitializationMode()
+try:
+    s.exitInitializationMode()   # the assert logs through fmpy's default callbacks
+except Exception:
+    pass
+print("survived")
+""")
+    r = subprocess.run([sys.executable, str(script)], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0 and "survived" in r.stdout, r.stderr[-2000:]
+
+
+@pytest.fixture(scope="module")
+def friction_fmu(tmp_path_factory):
+    return build_fmu("LandingGear.Tests.Rotational.FrictionRigid", out_dir=tmp_path_factory.mktemp("friction"),
+                     compiler="rumoca", opt="-O1")
+
+
+@pytest.mark.parametrize("fmi_type", ["ModelExchange", "CoSimulation"])
+def test_stick_slip_with_pre_in_the_root_function(friction_fmu, fmi_type):
+    """InertiaWithFriction sticks again when `pre(dir)*w < 0`: a root function with pre() in it,
+    which must see the direction set at the break-away event (pre(v) = v between events). The
+    drive 0.5 + 7 sin(2t) breaks away at 6 N.m both ways: stuck -> |w| = 0 and |friction| <= 6,
+    sliding -> friction 3 N.m, slipping forward and backward; w(6 s) = -3.659 rad/s (rumoca)."""
+    r = simulate_fmu(str(friction_fmu), fmi_type=fmi_type, output_interval=0.005,
+                     output=["rotor.w", "bearing.stuck", "bearing.tau_fric"])
+    stuck = r["bearing.stuck"] > 0.5
+    w, tf = r["rotor.w"], r["bearing.tau_fric"]
+    assert stuck.any() and (~stuck).any()
+    assert np.max(np.abs(w[stuck])) < 1e-6
+    assert np.max(np.abs(tf[stuck])) <= 6.0 + 1e-6
+    assert np.allclose(np.abs(tf[~stuck & (np.abs(w) > 1e-3)]), 3.0)
+    assert np.min(w) < -0.5 and np.max(w) > 0.5
+    # it sticks at least three times (forward slip, backward slip, forward again)
+    assert int(np.sum(np.diff(stuck.astype(int)) == 1)) >= 2
+    assert w[-1] == pytest.approx(-3.6587, abs=2e-3)

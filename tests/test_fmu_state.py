@@ -80,11 +80,8 @@ class Instance:
         cb.logger = fmi2CallbackLoggerTYPE(logger)
         cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
         cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-        try:
-            from fmpy.logging import addLoggerProxy
-            addLoggerProxy(ctypes.byref(cb))
-        except Exception:  # pragma: no cover - the proxy formats the varargs; without it "%s"
-            pass
+        # (no fmpy.logging.addLoggerProxy: it replaces one process-wide logger; our FMUs pass the
+        # message already formatted)
         self._cb = cb
         self.f.instantiate(callbacks=cb)
         self.nx = self.md.numberOfContinuousStates

@@ -206,13 +206,9 @@ class _Slave:
         cb.logger = fmi2CallbackLoggerTYPE(logger)
         cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
         cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-        try:
-            from fmpy.logging import addLoggerProxy
-            from ctypes import byref
-
-            addLoggerProxy(byref(cb))
-        except Exception:
-            pass
+        # no fmpy.logging.addLoggerProxy: it keeps ONE global Python logger for the whole process,
+        # so a proxied logger of an instance that is gone later crashes any FMU that logs; our
+        # FMUs pass the message already formatted
         self._cb = cb
         self.fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=self.unzip,
                              modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=comp.name)

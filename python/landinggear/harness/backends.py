@@ -128,6 +128,8 @@ def run_fmu(fmu: Path | str, model: str, parameters: dict | None = None, stop_ti
         res.error = explain_fmu_error(model, exc, log, interface)
         res.wall_seconds = _time.perf_counter() - t0
         return res
+    finally:
+        restore_fmpy_logger_proxy()
     res.wall_seconds = _time.perf_counter() - t0
     res.time = np.asarray(out["time"], float)
     res.values = {n: np.asarray(out[n]) for n in out.dtype.names if n != "time"}
@@ -143,6 +145,38 @@ def run_fmu(fmu: Path | str, model: str, parameters: dict | None = None, stop_ti
             res.error = None
             res.log.append(f"terminated at t={res.end_time:g}: {why}")
     return res
+
+
+_PERMANENT_LOGGER = None
+
+
+def _print_log(env, instance, status, category, message):
+    from fmpy.fmi2 import printLogMessage
+
+    printLogMessage(env, instance, status, category, message)
+
+
+def restore_fmpy_logger_proxy() -> None:
+    """Point fmpy's process-wide native logger proxy back at a callback that lives as long as
+    the process.
+
+    fmpy.simulate_fmu(logger=...) wraps the logger in a ctypes callback that is freed when the
+    call returns, and its native proxy (fmpy.logging, one global per process) keeps pointing at
+    it; the next FMU that logs through fmpy's default callbacks then jumps into freed memory (a
+    segmentation fault far from the cause)."""
+    global _PERMANENT_LOGGER
+    try:
+        from ctypes import byref
+
+        from fmpy.fmi2 import fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
+        from fmpy.logging import addLoggerProxy
+    except Exception:  # noqa: BLE001 -- no native proxy on this platform: nothing to repair
+        return
+    if _PERMANENT_LOGGER is None:
+        _PERMANENT_LOGGER = fmi2CallbackLoggerTYPE(_print_log)
+    cb = fmi2CallbackFunctions()
+    cb.logger = _PERMANENT_LOGGER
+    addLoggerProxy(byref(cb))
 
 
 def run_rumoca(model: str, parameters: dict | None = None, stop_time: float | None = None,

@@ -67,16 +67,25 @@ typedef struct {
 
 /* ------------------------------------------------------------------------------------ */
 
+/* The message goes to the importer's logger already formatted, as the format string with no
+ * arguments ('%' doubled): importers that cannot read variadic arguments (Python ctypes
+ * loggers) get the text, C importers that format it get the same text. */
 static void logmsg(inst_t *c, fmi2Status st, const char *cat, const char *fmt, ...)
 {
-    char buf[2048];
+    char buf[2048], esc[4096];
+    size_t i, j = 0;
     va_list ap;
     if (!c->cb.logger) return;
     if (st == fmi2OK && !c->logging) return;
     va_start(ap, fmt);
     vsnprintf(buf, sizeof buf, fmt, ap);
     va_end(ap);
-    c->cb.logger(c->cb.componentEnvironment, c->name, st, cat, "%s", buf);
+    for (i = 0; buf[i] && j + 2 < sizeof esc; i++) {
+        if (buf[i] == '%') esc[j++] = '%';
+        esc[j++] = buf[i];
+    }
+    esc[j] = 0;
+    c->cb.logger(c->cb.componentEnvironment, c->name, st, cat, esc);
 }
 
 static void *xcalloc(inst_t *c, size_t n, size_t sz)
@@ -489,6 +498,10 @@ static int event_iteration_body(inst_t *c, int *xchanged)
             for (i = 0; i < nact; i++) act[i] = 0;
         }
     }
+    /* leaving the event: pre(v) = v until the next one (root functions such as
+     * pre(dir)*w < 0 must see the new dir while integrating) */
+    snapshot_pre(c, 1);
+    c->dirty = 1;
     if (compute(c)) return -1;
     if (check_actions(c, 1)) return -1;
     if (c->logging && M->nz) {
