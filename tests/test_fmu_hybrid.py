@@ -282,3 +282,17 @@ def test_stick_slip_with_pre_in_the_root_function(friction_fmu, fmi_type):
     # it sticks at least three times (forward slip, backward slip, forward again)
     assert int(np.sum(np.diff(stuck.astype(int)) == 1)) >= 2
     assert w[-1] == pytest.approx(-3.6587, abs=2e-3)
+
+
+@pytest.mark.parametrize("fmi_type", ["ModelExchange", "CoSimulation"])
+def test_torn_algebraic_block(tmp_path_factory, fmi_type):
+    """BrakeHydraulics.ValveDivider has a 7-unknown algebraic block (valve land flows and
+    pressures) that rumoca tears to one unknown: the FMU solves Newton on the tear unknown with
+    the six causal steps exact (a Newton on all seven, pressures of 1e7 Pa next to flows of
+    1e-9 m3/s, did not converge). Closed form: the centred valve divides the pressure,
+    p = (pS + pT)/2 = 10400662.5 Pa."""
+    fmu = build_fmu("LandingGear.Tests.BrakeHydraulics.ValveDivider", out_dir=tmp_path_factory.mktemp("divider"),
+                    compiler="rumoca", opt="-O1")
+    r = simulate_fmu(str(fmu), fmi_type=fmi_type, output=["line.pm"])
+    assert r["time"][-1] == pytest.approx(10.0)
+    assert r["line.pm"][-1] == pytest.approx((2.07e7 + 101325) / 2, abs=1.0)

@@ -118,20 +118,44 @@ def generate(ir: dict, model: str, identifier: str, param_values: dict, locate=N
     explicit = []
     out.append("static int lg_explicit(int prog, double t, double *Y, const double *P)")
     out.append("{\n    (void)t; (void)Y; (void)P;\n    switch (prog) {")
+    emitted = set()
+
+    def emit_explicit(row, y):
+        """Case of lg_explicit solving row for Y[y] exactly; its program index, or -1."""
+        pi = row_prog[row] if 0 <= row < len(row_prog) else -1
+        if pi < 0 or len(per[pi]) != 1:
+            return -1
+        if pi in emitted:
+            return pi
+        path = affine_path(progs[pi], y)
+        if path is None:
+            return -1
+        em = ProgEmitter(ctx, spans[pi])
+        ops = [op for op in progs[pi] if "StoreOutput" not in op]
+        out.append(f"    case {pi}: {{")
+        out.extend(em.program(ops, lambda k, x: "", "        "))
+        out.extend(_inverse_lines(path, y, "        "))
+        out.append("        }")
+        emitted.add(pi)
+        return pi
+
+    # coupled blocks rumoca tore (causal steps solving one unknown each, residual rows for the
+    # tear unknowns): Newton on the tear unknowns only, the causal steps solved exactly in order
+    torn = []  # per block: (tear Y indices, causal program ids, residual rows) or None
     for b in blocks:
         e = -1
-        if len(b["rows"]) == 1 and len(b["y_indices"]) == 1 and row_prog[b["rows"][0]] >= 0:
-            pi = row_prog[b["rows"][0]]
-            path = affine_path(progs[pi], b["y_indices"][0])
-            if path is not None and len(per[pi]) == 1:
-                e = pi
-                em = ProgEmitter(ctx, spans[pi])
-                ops = [op for op in progs[pi] if "StoreOutput" not in op]
-                out.append(f"    case {pi}: {{")
-                out.extend(em.program(ops, lambda k, x: "", "        "))
-                out.extend(_inverse_lines(path, b["y_indices"][0], "        "))
-                out.append("        }")
+        if len(b["rows"]) == 1 and len(b["y_indices"]) == 1:
+            e = emit_explicit(b["rows"][0], b["y_indices"][0])
         explicit.append(e)
+        tr = b.get("tearing") or {}
+        steps, resid, tvars = tr.get("causal_steps") or [], tr.get("residual_rows") or [], tr.get("tear_y_indices") or []
+        t = None
+        if len(b["rows"]) > 1 and steps and resid and len(resid) == len(tvars) and \
+                len(steps) + len(resid) == len(b["rows"]):
+            cp = [emit_explicit(st["row"], st["y_index"]) for st in steps]
+            if all(x >= 0 for x in cp):
+                t = (list(tvars), cp, list(resid))
+        torn.append(t)
     out.append("    default: break;\n    }\n    return 1;\n}\n")
     _int_array(out, "lg_block_explicit", explicit)
     brow, bvar, boff = [], [], [0]
@@ -144,6 +168,21 @@ def generate(ir: dict, model: str, identifier: str, param_values: dict, locate=N
     _int_array(out, "lg_block_rows", brow)
     _int_array(out, "lg_block_vars", bvar)
     _int_array(out, "lg_block_off", boff)
+    tv, tc, trr, toff, coff, roff = [], [], [], [0], [0], [0]
+    for t in torn:
+        if t is not None:
+            tv += t[0]
+            tc += t[1]
+            trr += t[2]
+        toff.append(len(tv))
+        coff.append(len(tc))
+        roff.append(len(trr))
+    _int_array(out, "lg_tear_vars", tv)
+    _int_array(out, "lg_tear_off", toff)
+    _int_array(out, "lg_tear_causal", tc)
+    _int_array(out, "lg_tear_causal_off", coff)
+    _int_array(out, "lg_tear_rows", trr)
+    _int_array(out, "lg_tear_rows_off", roff)
 
     # ---- initialization -------------------------------------------------------------
     ini = solve["initialization"]
@@ -494,6 +533,7 @@ def generate(ir: dict, model: str, identifier: str, param_values: dict, locate=N
     out.append(f"    {L.get('initial_event_parameter_index') if L.get('initial_event_parameter_index') is not None else -1},")
     out.append("    lg_jac_pattern," if pat is not None else "    NULL,")
     out.append(f"    {len(strings)}, lg_str_start,")
+    out.append("    lg_tear_vars, lg_tear_off, lg_tear_causal, lg_tear_causal_off, lg_tear_rows, lg_tear_rows_off,")
     out.append("};")
     return "\n".join(out) + "\n", info
 

@@ -58,6 +58,7 @@ typedef struct {
     int *ipiv;
     int *zcross;
     int in_event;       /* the event iteration is running (relations on time take their new value) */
+    int torn_block;     /* block whose tear unknowns solve_block is solving (-1: none) */
     double t_event;     /* time of the last event after initialization (-inf: none) */
     double *ysc;        /* per Y entry: largest |value| on a converged Newton solution */
     char **S;           /* values of the String parameters and constants (M->nstr) */
@@ -151,6 +152,15 @@ static void eval_rows(inst_t *c, res_prog_fn fn, const int *row_prog, const int 
         bad = compute(c);
         c->refresh_in_rows = 1;
         if (bad) { for (i = 0; i < n; i++) F[i] = NAN; return; }
+    }
+    if (c->torn_block >= 0) {
+        /* the causal steps of a torn block follow the tear unknowns, in order, exactly */
+        int b = c->torn_block, k;
+        for (k = M->tear_causal_off[b]; k < M->tear_causal_off[b + 1]; k++)
+            if (M->explicit_prog(M->tear_causal[k], c->t, c->Y, c->P) != 0) {
+                for (i = 0; i < n; i++) F[i] = NAN;
+                return;
+            }
     }
     for (i = 0; i < n; i++) {
         int r = rows[i];
@@ -279,7 +289,16 @@ static int compute_at(inst_t *c)
         int rc;
         if (M->block_explicit[b] >= 0 && M->explicit_prog(M->block_explicit[b], c->t, c->Y, c->P) == 0)
             continue;
-        rc = solve_block(c, M->residual_prog, M->row_prog, M->block_rows + o, M->block_vars + o, n);
+        rc = 1;
+        if (M->tear_off[b + 1] > M->tear_off[b]) {
+            /* Newton on the tear unknowns; on failure, on all unknowns of the block */
+            c->torn_block = b;
+            rc = solve_block(c, M->residual_prog, M->row_prog, M->tear_rows + M->tear_rows_off[b],
+                             M->tear_vars + M->tear_off[b], M->tear_off[b + 1] - M->tear_off[b]);
+            c->torn_block = -1;
+        }
+        if (rc != 0)
+            rc = solve_block(c, M->residual_prog, M->row_prog, M->block_rows + o, M->block_vars + o, n);
         if (rc == 2) {
             snprintf(c->msg, sizeof c->msg, "t=%g: algebraic system (block %d, %d unknowns) has no finite solution", c->t, b, n);
             return -1;
@@ -675,6 +694,7 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
         c->dout = (double *)xcalloc(c, (size_t)nd + 1, sizeof(double));
     }
     c->rtol = 1e-6;
+    c->torn_block = -1;
     reset_values(c);
     return c;
 }

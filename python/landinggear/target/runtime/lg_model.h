@@ -38,6 +38,10 @@ typedef struct lg_model {
     const unsigned char *jac_pattern; /* nx*nx row-major structural d(der x)/dx, or NULL */
     int nstr;                         /* String parameters and constants (var_kind 3) */
     const char *const *str_start;     /* their start values */
+    /* torn blocks (rumoca's tearing): block b has tear_off[b+1]-tear_off[b] tear unknowns
+     * (0: solve all its unknowns together), causal steps (explicit_prog ids, in order) and
+     * residual rows */
+    const int *tear_vars, *tear_off, *tear_causal, *tear_causal_off, *tear_rows, *tear_rows_off;
 } lg_model;
 
 extern const lg_model LG_MODEL;
