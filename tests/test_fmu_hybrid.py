@@ -296,3 +296,23 @@ def test_torn_algebraic_block(tmp_path_factory, fmi_type):
     r = simulate_fmu(str(fmu), fmi_type=fmi_type, output=["line.pm"])
     assert r["time"][-1] == pytest.approx(10.0)
     assert r["line.pm"][-1] == pytest.approx((2.07e7 + 101325) / 2, abs=1.0)
+
+
+def test_break_away_located_exactly_on_the_limit(tmp_path_factory):
+    """Rotational.BearingStickSlip: the spring load reaches tau_static linearly in time, so
+    CVODE (fmpy, Model Exchange) locates the break-away root exactly on |tau| = tau_static. The
+    friction's mode equations read the Boolean conditions that fired the event (not a comparison
+    evaluated again on the boundary, which kept the bearing stuck for ever). Checked: the body
+    breaks away and stick-slips (19 mode changes), the drive's work equals heat plus stored
+    energy, and ME follows CS."""
+    fmu = build_fmu("LandingGear.Tests.Rotational.BearingStickSlip", out_dir=tmp_path_factory.mktemp("bss"),
+                    compiler="rumoca", opt="-O1")
+    out = ["body.w", "W_drive", "Q_heat", "E_stored", "nModeChanges"]
+    me = simulate_fmu(str(fmu), fmi_type="ModelExchange", relative_tolerance=1e-9, output=out)
+    cs = simulate_fmu(str(fmu), fmi_type="CoSimulation", relative_tolerance=1e-9, output=out)
+    for r in (me, cs):
+        assert int(r["nModeChanges"][-1]) == 19
+        assert r["W_drive"][-1] == pytest.approx(r["Q_heat"][-1] + r["E_stored"][-1], rel=1e-6)
+    assert me["body.w"][-1] == pytest.approx(cs["body.w"][-1], rel=1e-5)
+    default = simulate_fmu(str(fmu), fmi_type="ModelExchange", output=["nModeChanges"])
+    assert default["nModeChanges"][-1] > 10  # with fmpy's defaults too: it does not stay stuck

@@ -12,6 +12,12 @@ partial model PartialFriction "Massless stick/slip friction logic on a relative 
   Boolean stuck(start=true) "= true while the surfaces stick";
   Integer dir(start=0) "sliding direction: +1 forward (w_rel > 0), -1 backward, 0 stuck";
 protected
+  // the mode conditions as Boolean variables used by the when-condition AND its body: at an event
+  // located exactly on |tau| = tau_static the body must see the condition that fired it (a
+  // comparison written again in the body would be evaluated on the boundary and keep the mode)
+  Boolean breakForward "stuck and the holding torque above +tau_static";
+  Boolean breakBackward "stuck and the holding torque below -tau_static";
+  Boolean sticks "sliding, and w_rel reverses while decelerating";
   constant LandingGear.Units.Torque unitTorque = 1 "1 N.m";
   constant LandingGear.Units.AngularAcceleration unitAngularAcceleration = 1 "1 rad/s2";
   parameter LandingGear.Units.Time t_check = 1e-9 "time of the start-up break-away check";
@@ -28,11 +34,13 @@ equation
   // break-away: the holding torque leaves [-tau_static, tau_static]; sticking: w_rel reverses while
   // decelerating (the acceleration condition keeps the mode from switching back at break-away);
   // the time event just after the start re-checks break-away under a load present from t = 0
-  when {pre(stuck) and sa*unitTorque > tau_static_used, pre(stuck) and sa*unitTorque < -tau_static_used,
-        not pre(stuck) and pre(dir)*w_rel < 0 and pre(dir)*a_rel < 0, time >= t_check} then
-    stuck = if pre(stuck) then abs(sa*unitTorque) <= tau_static_used else (pre(dir)*w_rel < 0 and pre(dir)*a_rel < 0);
-    dir = if pre(stuck) then (if abs(sa*unitTorque) <= tau_static_used then 0 elseif sa > 0 then 1 else -1)
-          elseif (pre(dir)*w_rel < 0 and pre(dir)*a_rel < 0) then 0 else pre(dir);
+  breakForward = pre(stuck) and sa*unitTorque > tau_static_used;
+  breakBackward = pre(stuck) and sa*unitTorque < -tau_static_used;
+  sticks = not pre(stuck) and pre(dir)*w_rel < 0 and pre(dir)*a_rel < 0;
+  when {breakForward, breakBackward, sticks, time >= t_check} then
+    stuck = if pre(stuck) then not (breakForward or breakBackward) else sticks;
+    dir = if pre(stuck) then (if breakForward then 1 elseif breakBackward then -1 else 0)
+          elseif sticks then 0 else pre(dir);
   end when;
   lossPower = tau*w_rel;
   annotation (Documentation(info="<html><p>Common stick/slip logic of the massless rotational

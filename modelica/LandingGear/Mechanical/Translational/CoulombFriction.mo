@@ -27,6 +27,12 @@ model CoulombFriction "Massless Coulomb friction with stiction between two flang
   Boolean stuck(start=true) "= true while the surfaces stick";
   Integer dir(start=0) "sliding direction: +1 forward (v_rel > 0), -1 backward, 0 stuck";
 protected
+  // the mode conditions as Boolean variables used by the when-condition AND its body: at an event
+  // located exactly on the break-away limit the body must see the condition that fired it (a
+  // comparison written again in the body is evaluated on the boundary and keeps the old mode)
+  Boolean breakForward "stuck and the holding force above +F_static";
+  Boolean breakBackward "stuck and the holding force below -F_static";
+  Boolean sticks "sliding, and v_rel reverses while decelerating";
   constant LandingGear.Units.Force unitForce = 1 "1 N";
   constant LandingGear.Units.Acceleration unitAcceleration = 1 "1 m/s2";
   parameter LandingGear.Units.Time t_check = 1e-9 "time of the start-up break-away check";
@@ -56,11 +62,13 @@ equation
   // break-away: the holding force leaves [-F_static, F_static]; sticking: v_rel reverses while
   // decelerating (the acceleration condition keeps the mode from switching back at break-away);
   // the time event just after the start re-checks break-away under a load present from t = 0
-  when {pre(stuck) and sa*unitForce > F_static_used, pre(stuck) and sa*unitForce < -F_static_used,
-        not pre(stuck) and pre(dir)*v_rel < 0 and pre(dir)*a_rel < 0, time >= t_check} then
-    stuck = if pre(stuck) then abs(sa*unitForce) <= F_static_used else (pre(dir)*v_rel < 0 and pre(dir)*a_rel < 0);
-    dir = if pre(stuck) then (if abs(sa*unitForce) <= F_static_used then 0 elseif sa > 0 then 1 else -1)
-          elseif (pre(dir)*v_rel < 0 and pre(dir)*a_rel < 0) then 0 else pre(dir);
+  breakForward = pre(stuck) and sa*unitForce > F_static_used;
+  breakBackward = pre(stuck) and sa*unitForce < -F_static_used;
+  sticks = not pre(stuck) and pre(dir)*v_rel < 0 and pre(dir)*a_rel < 0;
+  when {breakForward, breakBackward, sticks, time >= t_check} then
+    stuck = if pre(stuck) then not (breakForward or breakBackward) else sticks;
+    dir = if pre(stuck) then (if breakForward then 1 elseif breakBackward then -1 else 0)
+          elseif sticks then 0 else pre(dir);
   end when;
   lossPower = f*v_rel;
   annotation (

@@ -14,6 +14,12 @@ model MassWithFriction "Sliding mass with Coulomb friction and stiction against 
   Boolean stuck(start=true) "= true while the body sticks";
   Integer dir(start=0) "sliding direction: +1 forward, -1 backward, 0 stuck";
 protected
+  // the mode conditions as Boolean variables used by the when-condition AND its body: at an event
+  // located exactly on the break-away limit the body must see the condition that fired it (a
+  // comparison written again in the body is evaluated on the boundary and keeps the old mode)
+  Boolean breakForward "stuck and the holding force above +F_static";
+  Boolean breakBackward "stuck and the holding force below -F_static";
+  Boolean sticks "sliding, and v reverses while decelerating";
   parameter LandingGear.Units.Time t_check = 1e-9 "time of the start-up break-away check";
 initial equation
   pre(stuck) = abs(v) <= 0;
@@ -29,11 +35,13 @@ equation
   f_fric = if stuck then sa else -F_coulomb*dir - d*v;
   // the time event just after the start re-checks break-away for a body that starts at rest
   // under a force above the static limit (no edge would be seen otherwise)
-  when {pre(stuck) and sa > F_static, pre(stuck) and sa < -F_static,
-        not pre(stuck) and pre(dir)*v < 0 and pre(dir)*a < 0, time >= t_check} then
-    stuck = if pre(stuck) then abs(sa) <= F_static else (pre(dir)*v < 0 and pre(dir)*a < 0);
-    dir = if pre(stuck) then (if abs(sa) <= F_static then 0 elseif sa > 0 then -1 else 1)
-          elseif (pre(dir)*v < 0 and pre(dir)*a < 0) then 0 else pre(dir);
+  breakForward = pre(stuck) and sa > F_static;
+  breakBackward = pre(stuck) and sa < -F_static;
+  sticks = not pre(stuck) and pre(dir)*v < 0 and pre(dir)*a < 0;
+  when {breakForward, breakBackward, sticks, time >= t_check} then
+    stuck = if pre(stuck) then not (breakForward or breakBackward) else sticks;
+    dir = if pre(stuck) then (if breakForward then -1 elseif breakBackward then 1 else 0)
+          elseif sticks then 0 else pre(dir);
   end when;
   lossPower = -f_fric*v;
   annotation (
