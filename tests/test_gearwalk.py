@@ -152,3 +152,25 @@ def test_gearwalk_pbm_wheel_follows_reference(sim):
     early = _tmean(t, tr["slip"], (t > 2) & (t < 5))
     late = _tmean(t, tr["slip"], (t > 5) & (t < 8))
     assert early < late < 0.117
+
+
+def test_gearwalk_fuzzy_keeps_wet_wheel_rolling(sim):
+    """Seed 002 6.1: the combined law stops on a wet runway. a_r = 6.3 m/s2 (GearWalkData) is far above
+    the wet peak-friction deceleration (mu 0.4: about 3.5 m/s2), so the eq. 14 reference runs away from
+    the aircraft: with the PBM alone the slip climbs past the wet friction peak (0.12) towards a lock,
+    while the fuzzy releases keep pulling the reference back to the wheel (eq. 14) and the slip small.
+    This is what bounds the fuzzy gains from below (with Ku = 0.3 V the wet wheel locks, GearWalkData)."""
+    model = "LandingGear.Examples.GearWalkBraking"
+    fuzzy = sim(model, stop_time=8, dt=0.01, params={"law": 3, "runway": 2})
+    pbm = sim(model, stop_time=8, dt=0.01, params={"law": 2, "runway": 2})
+    for tr in (fuzzy, pbm):
+        assert tr.final("aircraftSpeed") > 50  # neither has stopped: the window is the braked roll
+    t = fuzzy.time
+    w = (t > 3) & (t < 8)
+    assert _tmean(t, fuzzy["slip"], w) < 0.08
+    assert np.max(fuzzy["slip"][w]) < 0.1
+    gap_fuzzy = _tmean(t, fuzzy["aircraftSpeed"] - fuzzy["pbmFuzzy.vRef"], w)
+    assert 0 < gap_fuzzy < 4.0  # the reference stays near the aircraft speed
+    tp = pbm.time
+    assert pbm.final("slip") > 0.3  # PBM alone: past the peak, on the way to a lock
+    assert _tmean(tp, pbm["aircraftSpeed"] - pbm["pbm.vRef"], (tp > 3) & (tp < 8)) > 3 * gap_fuzzy

@@ -210,7 +210,19 @@ controller whose inputs are the speed difference <code>e = v_r - v_w</code> and 
 the inference is in <code>fuzzyMamdani</code> (seven Gaussian input sets NB..PB, seven triangular output
 sets, rule base of Table 2, min implication, max aggregation, centroid, eq. 26). Seed 002 gives the
 membership shapes only as a figure (Fig. 10); centres at -3..3, <code>sigma</code> and
-<code>halfWidth</code> are our choice.</p></html>"));
+<code>halfWidth</code> are our choice.</p>
+<p>Reading of section 5 (checked): the fuzzy output is an anti-skid voltage like the PBM output (both are
+&quot;the input of the brake apparatus&quot;, whose pressure falls as the current rises, section 4.1.2), so
+the two add; Table 2 concludes PB (release) for a large positive <code>e</code> (wheel well below the
+reference) at <code>e' = ZE</code>, so a positive <code>U</code> releases; the reference is the eq. 14
+one of section 4 (&quot;the same as Section 4&quot;). Centring <code>e</code> on the PBM threshold
+(<code>e - dV_T1/Kc</code>) instead changes nothing measurable (the integrator absorbs static offsets).</p>
+<p>Gains and widths (<code>Ke</code>, <code>Kde</code>, <code>Ku</code>, <code>sigma</code>,
+<code>halfWidth</code>) are not published and not calibrated: in <code>Examples.GearWalkBraking</code>
+no setting gives both the slip near 0.15 and the 5 g of Fig. 11 while the wet-runway stop of section
+6.1 still works (see <code>Examples.GearWalkData</code> for the scan). The defaults are strong enough
+to keep the wheel rolling when <code>aRef</code> exceeds the runway's peak-friction deceleration (wet,
+icy), at the price of frequent reference resets on a dry runway (slip near 0.04).</p></html>"));
   end FuzzyPBM;
 
   function gaussMF "Gaussian membership exp(-(x - c)^2/(2 sigma^2))"

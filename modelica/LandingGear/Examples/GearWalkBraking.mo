@@ -160,7 +160,11 @@ the constant reference gap makes the slip large and the wheel locks just before 
 is positive; the brake torque then cycles, every release lets the wheel spin up above the reference,
 which resets it to the aircraft speed (eq. 14), and the slip stays near 0.04 instead of the published
 0.15 (not reproduced: the membership functions of Fig. 10 and the gains are not published). This law
-is a limit cycle: its numbers depend on the integrator.</p>
+is a limit cycle: its numbers depend on the integrator; its peak acceleration after 2 s comes from the
+last second of the stop (below about 3 m/s the wheel locks and releases), 33 m/s2 with rumoca's
+integrator. Weaker fuzzy gains raise the dry-runway slip only to about 0.11
+before the wet-runway wheel locks (<code>GearWalkData</code> has the scan): in the middle of the stop the
+slip is set by the eq. 14 reference deceleration, not by the fuzzy term, which can only lower it.</p>
 <p>Outputs: <code>stopTime</code> (ground speed below 1 m/s), <code>axleDisplacement</code> (fore-aft
 deflection, m), <code>axleAcceleration</code> (m/s2), <code>brakeTorque</code>, <code>slip</code>; for the
 validation also <code>slipMean</code>, <code>gearWalkAmplitude</code> (pi/2 times the mean absolute

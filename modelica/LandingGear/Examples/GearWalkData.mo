@@ -80,5 +80,27 @@ wheel at v_r - dV_T1, so the aircraft is held near a_r if a_r is below the peak-
 deceleration (about 6.6 m/s2 here) and the slip rises as the reference gap stays while the speed falls;
 with a_r above it (7 m/s2) the reference drifts below the aircraft speed and the wheel locks, with
 6.0 m/s2 the slip stays near 0.08. PBM and fuzzy gains are the defaults of
-<code>Controllers.BrakingLaws</code>.</li></ul></html>"));
+<code>Controllers.BrakingLaws</code>.</li>
+<li>fuzzy gains of the combined law (<code>FuzzyPBM</code>: input scales <code>Ke</code> = 3 s/m,
+<code>Kde</code> = 0.1 s2/m, output gain <code>Ku</code> = 1.5 V, Gaussian width <code>sigma</code> = 0.5,
+triangle half base <code>halfWidth</code> = 1; Fig. 10 gives neither universes nor gains): <b>not
+calibrated</b>. A sequential scan against the two published numbers of Fig. 11 (mean slip 0.15 &plusmn;
+0.03, peak axle acceleration after 2 s 49 m/s2 &plusmn; 25 %) found no setting that meets both and
+still stops on the wet runway (seed 002 6.1). Dry-runway results (rumoca; slip mean, late peak, gear-walk
+amplitude), Ke = 3 and Kde = 0.1 unless stated: Ku = 1.5 (kept): 0.043, 33 m/s2, 1.1 mm;
+Ku = 1.0: 0.061, 32 m/s2; Ku = 0.75: 0.073, 54 m/s2; Ku = 0.5: 0.087, 69 m/s2; Ku = 0.4: 0.095, 60 m/s2,
+1.7 mm; Ku = 0.3: 0.107, 58 m/s2; Ku = 0.3 with Kde = 0.06: 0.118, 61 m/s2, 2.0 mm (FMU: 0.107); Ku = 0.3
+with Kde &le; 0.045 or Ku &le; 0.15: 0.178 and 6.7 m/s2 (the fuzzy term is inactive, as the PBM law);
+Ku = 1.5 with Kde = 0.01, with Ke = 1 or with sigma = 0.7: slip 0.048-0.059, 40-41 m/s2. On the wet
+runway the wheel stops in 25-33 s for Ku &ge; 0.4 and locks for Ku = 0.3 (slip 0.84, no stop in 45 s:
+the PBM alone lets the reference run away, a_r = 6.3 m/s2 being far above the wet peak-friction
+deceleration). Reasons: between 3 and 8 s the slip is 0.088 for every gain set that does not chatter,
+because the PBM integrator absorbs any static fuzzy voltage and the slip is set by a_r and the friction
+curve (eq. 14 holds the wheel at v_r - dV_T1 with v_r falling at a_r); the fuzzy term can only lower it,
+since each release that lets the wheel overtake the reference resets it (eq. 14). A mean above 0.12 then
+comes only from the last seconds, where either the wheel locks as with the PBM law (0.178, no
+acceleration peak) or the fuzzy term catches the runaway near 12 m/s (0.10-0.12, with wheel lock/release
+spikes of 57-74 m/s2 below 3 m/s, which depend on the integrator) - a switch between Kde = 0.045 and
+0.05, not a trend to calibrate on. The defaults are kept: they stop the aircraft on the wet and
+icy runways too (seed 002 6.1).</li></ul></html>"));
 end GearWalkData;
