@@ -105,3 +105,24 @@ def test_example_full_run_model_exchange_fmpy_defaults(example_fmus, model):
         assert res["time"][-1] == pytest.approx(stop, rel=1e-9)
     for name, value in expected.items():
         assert res[name][-1] == pytest.approx(value, rel=5e-3), name
+
+
+def test_gearwalk_cs_brake_relation_follows_the_pressure(example_fmus):
+    """GearWalkBraking, PBM + fuzzy law, Co-Simulation: the disc brake gives torque when the line
+    pressure is at or above P0 = 5e5 Pa (y = if u >= P0 then k*u else 0). The pressure touches P0
+    at t = 1.2028 s and rises again at once; the CS FMU used to drop that second crossing as
+    numerical jitter and kept the torque off while the pressure climbed to 10 MPa."""
+    from landinggear.run import run
+
+    built, errors = example_fmus
+    model = "LandingGear.Examples.GearWalkBraking"
+    assert model in built, errors.get(model)
+    r = run(model, {"law": "pbmFuzzy"}, stop_time=2.2, record=["brakeTorque", "actuator.y"], interface="cs",
+            fmu=built[model])
+    assert r.status == "ok", r.error
+    p, torque = np.asarray(r.values["actuator.y"]), np.asarray(r.values["brakeTorque"])
+    on = p > 1.01 * 5e5
+    assert on.sum() > 50
+    assert np.all(torque[on] > 0)
+    k = torque[on] / p[on]  # torque per pascal, constant
+    assert np.allclose(k, k[0], rtol=1e-6)

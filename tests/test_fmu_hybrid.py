@@ -316,3 +316,15 @@ def test_break_away_located_exactly_on_the_limit(tmp_path_factory):
     assert me["body.w"][-1] == pytest.approx(cs["body.w"][-1], rel=1e-5)
     default = simulate_fmu(str(fmu), fmi_type="ModelExchange", output=["nModeChanges"])
     assert default["nModeChanges"][-1] > 10  # with fmpy's defaults too: it does not stay stuck
+
+
+@pytest.mark.parametrize("fmi_type", ["ModelExchange", "CoSimulation"])
+def test_second_crossing_right_after_an_event(tmp_path_factory, fmi_type):
+    """The indicator is next to zero after the first event and crosses back 20 us later: a real
+    crossing, not the numerical jitter of the event that put it there (the CS FMU used to drop
+    it and kept y >= 1 false: GearWalkBraking's brake torque stayed off for 0.7 s)."""
+    # (rumoca 0.10.2's own simulator misses both events of this model: compared with the closed form)
+    fmu = build_fmu(f"{PKG}.TouchAndReturn", out_dir=tmp_path_factory.mktemp("touch"), compiler="rumoca", opt="-O1")
+    r = simulate_fmu(str(fmu), fmi_type=fmi_type, output=["above", "changes"])
+    assert int(r["changes"][-1]) == 2
+    assert r["above"][-1] == pytest.approx(1 - 2 * math.sqrt(1e-4 / 1e6), abs=1e-7)

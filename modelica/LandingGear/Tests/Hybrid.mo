@@ -269,6 +269,29 @@ depend on parameters: <code>k*time &gt;= p</code> at <code>p/k</code>, <code>tp 
 limit up to a pending time event and at the right limit from it on, so a, b, c are exact.</p></html>"));
   end AffineTimeThresholds;
 
+  model TouchAndReturn "A signal that dips just below its threshold and comes straight back: two state events 20 us apart"
+    extends LandingGear.Icons.TestCase;
+    parameter Real K(unit="1/s2") = 1e6 "curvature of y at its minimum";
+    parameter Real depth(unit="1") = 1e-4 "how far y dips below the threshold 1";
+    Real y "1 + K (t - 0.5)^2 - depth";
+    output Real above(start=0, fixed=true) "time spent with y >= 1";
+    discrete output Integer changes(start=0, fixed=true) "number of changes of y >= 1";
+  equation
+    y = 1 + K*(time - 0.5)^2 - depth;
+    der(above) = if y >= 1 then 1 else 0;
+    when {y < 1, y >= 1} then
+      changes = pre(changes) + 1;
+    end when;
+    annotation (experiment(StopTime=1, Interval=0.01),
+      Icon(graphics={Line(points={{-80,60},{-40,0},{-20,-10},{0,0},{40,60}}, color={0,0,127}, smooth=Smooth.Bezier),
+        Line(points={{-80,-4},{80,-4}}, color={255,0,0}, pattern=LinePattern.Dash),
+        Text(extent={{-150,150},{150,110}}, textString="%name", textColor={0,0,255})}),
+      Documentation(info="<html><p><code>y &lt; 1</code> for <code>|t - 0.5| &lt; sqrt(depth/K)</code>
+(20 us): the event of the first crossing leaves its indicator next to zero and the second crossing
+follows within the next integrator step (as a brake pressure that touches its threshold and rises
+again). Closed form: <code>above(1) = 1 - 2 sqrt(depth/K)</code> = 0.99998, <code>changes = 2</code>.</p></html>"));
+  end TouchAndReturn;
+
   model LargeEffortDifference "Small differences of large pressures: ps = p + dp (linear) and ps = pn + dn + dn^3/c^2 (nonlinear), dp and dn crossing zero"
     extends LandingGear.Icons.TestCase;
     parameter LandingGear.Units.Pressure P0 = 2e7 "mean supply pressure";

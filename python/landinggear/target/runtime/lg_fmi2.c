@@ -1632,11 +1632,16 @@ fmi2Status fmi2DoStep(fmi2Component comp, fmi2Real currentCommunicationPoint, fm
         if (rc == LG_SOLVER_OK && time_ev) c->t = target;
         if (rc == LG_SOLVER_ROOT && dirs) {
             int j, real = 0;
+            /* ... unless the step goes on clearly past zero: a pressure that touches its threshold
+             * at an event and turns back through it right away crosses for real */
+            const double *zend = lg_solver_root_step_end(c->solver);
             M->roots(c->t, c->Y, c->P, c->z);
             for (j = 0; j < M->nz; j++) {
                 /* an indicator that only moves inside the band around zero (e.g. from -1e-13
                  * to 0 right after the event that put it there) has not crossed */
-                if (dirs[j] && fabs(c->z[j]) <= zeps(c, j) && fabs(c->zlast[j]) <= zeps(c, j)) dirs[j] = 0;
+                if (dirs[j] && fabs(c->z[j]) <= zeps(c, j) && fabs(c->zlast[j]) <= zeps(c, j) &&
+                    !(zend && fabs(zend[j]) > zeps(c, j)))
+                    dirs[j] = 0;
                 c->zcross[j] = dirs[j]; /* +1: - to +, -1: + to - */
                 if (dirs[j]) real = 1;
             }

@@ -236,6 +236,7 @@ struct lg_solver {
     double *k[6], *yt, *ft, *f0, *dfdt, *ew, *J, *W, *xi;
     int *piv;
     double *zcur, *zlo, *zhi, *zmid;
+    double *zend;          /* indicators at the end of the step of the last root */
 
     lg_solver_stats st;
     char msg[512];
@@ -411,6 +412,7 @@ lg_solver *lg_solver_new(int nx, int nz, lg_rhs_fn f, lg_ind_fn g, void *user,
     AL(s->zlo, nz);
     AL(s->zhi, nz);
     AL(s->zmid, nz);
+    AL(s->zend, nz);
 #undef AL
     s->piv = (int *)calloc((size_t)(nx > 0 ? nx : 1), sizeof(int));
     if (!s->piv) ok = 0;
@@ -428,7 +430,7 @@ void lg_solver_free(lg_solver *s) {
     free(s->yt); free(s->ft); free(s->f0); free(s->dfdt); free(s->ew);
     free(s->xi); free(s->J); free(s->W); free(s->piv);
     free(s->pattern); free(s->color);
-    free(s->zcur); free(s->zlo); free(s->zhi); free(s->zmid);
+    free(s->zcur); free(s->zlo); free(s->zhi); free(s->zmid); free(s->zend);
     free(s);
 }
 
@@ -1005,6 +1007,7 @@ static int check_roots(lg_solver *s, double tb, double *x, int *root_dir) {
     double alpha = 1.0;
     if (nz == 0) { s->tcur = tb; return LG_SOLVER_OK; }
     if (ind_at(s, tb, s->zhi)) return LG_SOLVER_ERROR;
+    memcpy(s->zend, s->zhi, (size_t)nz * sizeof(double));
     for (i = 0; i < nz; i++)
         if (crosses(s->zcur[i], s->zhi[i])) { any = 1; break; }
     if (!any) {
@@ -1153,6 +1156,8 @@ size_t lg_solver_state_size(const lg_solver *s) {
     if (!s) return 0;
     return (size_t)SNAP_SCALARS + 4 * (size_t)s->nx + (size_t)s->nz;
 }
+
+const double *lg_solver_root_step_end(const lg_solver *s) { return s && s->nz ? s->zend : NULL; }
 
 void lg_solver_state_get(const lg_solver *s, double *buf) {
     double *b = buf;
