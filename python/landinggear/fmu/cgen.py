@@ -167,6 +167,21 @@ class ProgEmitter:
                     lines.append(f"{indent}{R(dst + i)} = {R(src + i)};")
             elif kind == "TensorConcatenate":
                 lines.extend(self._concat(a, R, indent))
+            elif kind == "TensorTranspose":
+                # the result is rows x columns (row-major, blocks of element_width scalars: the
+                # first two dimensions swap); the source is columns x rows
+                if a.get("lanes", 1) != 1:
+                    self.ctx.fail("tensor transpose with lanes", self.span)
+                rows, cols, w = a["rows"], a["columns"], a.get("element_width", 1)
+                dst, src = a.get("dst_start", a.get("dst")), a["src_start"]
+                n = rows * cols * w
+                if dst < src + n and src < dst + n:
+                    self.ctx.fail("in-place tensor transpose", self.span)
+                for i in range(rows):
+                    for j in range(cols):
+                        for e in range(w):
+                            lines.append(f"{indent}{R(dst + (i * cols + j) * w + e)} = "
+                                         f"{R(src + (j * rows + i) * w + e)};")
             elif kind == "FunctionConditional":
                 lines.extend(self._fcond(a, R, indent, reg))
             elif kind == "PureCall":
@@ -325,6 +340,9 @@ def _reg_count(ops) -> int:
                 cnt = 1
                 for d in a["dimensions"]:
                     cnt *= d
+            if kind == "TensorTranspose":
+                cnt = a["rows"] * a["columns"] * a.get("element_width", 1)
+                m = max(m, a["src_start"] + cnt - 1)
             if kind == "FunctionConditional":
                 cnt = a["program"]["result_count"]
                 cnt = max(cnt, sum(a["program"].get("target_widths", [1])))
