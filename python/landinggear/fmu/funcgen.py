@@ -9,6 +9,8 @@ for the expression kinds below; anything else raises UnsupportedConstruct.
 
 from __future__ import annotations
 
+import json
+
 from .cgen import cnum
 
 _BINOP = {
@@ -40,6 +42,7 @@ class _FnCtx:
         self.values = {v["ordinal"]: v for v in fn.get("values", [])}
         self.params = {p["ordinal"]: p for p in fn.get("parameters", [])}
         self.tmpn = 0
+        self.helpers = set()  # (function id, output number) of the _o<k> wrappers in use
 
     pre: list = []  # statements the expression being generated needs before it (reductions)
 
@@ -145,7 +148,11 @@ class _FnCtx:
                 out = f"(({self.expr(ops[i])}) != 0.0 ? {self.expr(ops[i + 1], elem)} : {out})"
             return out
         if k == "index":
-            ptr, bdims = self.base_ref(op["base"])
+            bop = self.E[op["base"]]["operation"]
+            if bop["kind"] == "call":
+                ptr, bdims = None, self.edims(op["base"])
+            else:
+                ptr, bdims = self.base_ref(op["base"])
             subs = op["subscripts"]
             if len(subs) != len(bdims):
                 self.fail("slice of an array in a function", eid)
@@ -154,11 +161,13 @@ class _FnCtx:
                 if s.get("kind") != "index":
                     self.fail(f"subscript {s.get('kind')}", eid)
                 flat = f"(({flat})*{dsz} + ((int)({self.expr(s['expression'])}) - 1))"
+            if ptr is None:
+                return self.call(op["base"], bop, flat)
             return f"{ptr}[{flat}]"
         if k == "builtin":
             return self.builtin(eid, op, elem)
         if k == "call":
-            return self.call(eid, op)
+            return self.call(eid, op, elem if dims else None)
         if k == "array":
             if elem is None:
                 self.fail("array constructor in scalar context", eid)
@@ -259,13 +268,33 @@ class _FnCtx:
             return f"{name}({self.expr(args[0], elem)})"
         self.fail(f"builtin {name}()", eid)
 
-    def call(self, eid, op):
+    def call(self, eid, op, elem=None):
+        """A call in an expression.  A function with one scalar output is called through its
+        ``_v`` wrapper; one output of a function with several (or array) outputs, the form
+        rumoca gives ``(a, b) := f(x)`` and ``f(x)[i]``, through a wrapper ``_o<k>`` that calls the
+        function into temporaries and returns output k (element ``elem`` of an array output)."""
         fid = op.get("function")
         if fid is None or fid not in self.names:
             self.fail("call of an unknown function", eid)
         callee = next(f for f in self.dae["functions"] if f["id"] == fid)
-        if len(callee.get("results", [])) != 1 or self._fn_out_dims(callee):
-            self.fail(f"call of {callee['name']} (several or array outputs) inside an expression", eid)
+        nres = len(callee.get("results", []))
+        single = nres == 1 and not self._fn_out_dims(callee)
+        k = op.get("output", 0 if nres == 1 else None)
+        if not single:
+            if not isinstance(k, int) or not 0 <= k < nres:
+                self.fail(f"call of {callee['name']} (several outputs) without a selected output", eid)
+            odims = result_dims(self.dae, callee, self.types)[k]
+            if odims and elem is None:
+                self.fail(f"whole-array use of the array output of {callee['name']}", eid)
+        args = self._call_args(callee, op, eid)
+        if single:
+            return f"{self.names[fid]}_v({', '.join(args)})"
+        self.helpers.add((fid, k))
+        if odims:
+            args.append(f"(int)({elem})")
+        return f"{self.names[fid]}_o{k}({', '.join(args)})"
+
+    def _call_args(self, callee, op, eid):
         args = []
         for i, a in enumerate(op.get("arguments", [])):
             if isinstance(a, dict):
@@ -275,7 +304,50 @@ class _FnCtx:
                 args.append(self._array_arg(a, pd, eid))
             else:
                 args.append(self.expr(a))
-        return f"{self.names[fid]}_v({', '.join(args)})"
+        return args
+
+    def _multi_call(self, dnums, ind):
+        """Definitions dnums whose right-hand sides are outputs of one call of a function with
+        several (or array) outputs, ``(a, b, c) := f(x)`` or ``v := f(x)``: the function is called
+        once into temporaries, then the targets are set (they may be arguments of the call).
+        None when they are not of that form."""
+        rhs = [self.E[self.defs[d]["rhs"]] for d in dnums]
+        ops = [r["operation"] for r in rhs]
+        if any(o["kind"] != "call" or not isinstance(o.get("output"), int) for o in ops):
+            return None
+        fid = ops[0].get("function")
+        key = lambda o: (o.get("function"), json.dumps(o.get("arguments")))  # noqa: E731
+        if fid not in self.names or any(key(o) != key(ops[0]) for o in ops):
+            return None
+        outs = [o["output"] for o in ops]
+        if len(set(outs)) != len(outs):
+            return None
+        callee = next(f for f in self.dae["functions"] if f["id"] == fid)
+        if len(callee.get("results", [])) == 1 and not self._fn_out_dims(callee):
+            return None
+        rdims = result_dims(self.dae, callee, self.types)
+        for d, k in zip(dnums, outs):
+            if not 0 <= k < len(rdims) or list(self.def_dims(d)) != list(rdims[k]):
+                return None
+        self.pre = []
+        args = self._call_args(callee, ops[0], self.defs[dnums[0]]["rhs"])
+        self.tmpn += 1
+        t = f"m{self.tmpn}_"
+        locs, oargs = [], []
+        for i, dd in enumerate(rdims):
+            n = 1
+            for x in dd:
+                n *= x
+            locs.append(f"double {t}{i}[{max(n, 1)}];" if dd else f"double {t}{i};")
+            oargs.append(f"{t}{i}" if dd else f"&{t}{i}")
+        out = [f"{ind}{{ {' '.join(locs)}", f"{ind}  {self.names[fid]}({', '.join(args + oargs)});"]
+        for d, k in zip(dnums, outs):
+            if rdims[k]:
+                out.append(f"{ind}  memcpy(d{d}, {t}{k}, sizeof d{d});")
+            else:
+                out.append(f"{ind}  d{d} = {t}{k};")
+        out[-1] += " }"
+        return self._with_pre(out, ind)
 
     def _array_arg(self, a, pd, eid):
         op = self.E[a]["operation"]
@@ -303,6 +375,10 @@ class _FnCtx:
         rk = self.E[rhs]["operation"]["kind"]
         if rk in ("function_fold_parameter", "function_fold_output"):
             return []  # set by the loop code
+        if rk == "call":
+            one = self._multi_call([d], ind)
+            if one is not None:
+                return one
         self.pre = []
         if not dims:
             line = f"{ind}d{d} = {self.expr(rhs)};"
@@ -455,7 +531,11 @@ class _FnCtx:
             if k == "assignment":
                 out += self.assign(s["definition"], ind)
             elif k == "assignment_group":
-                out += self.statements(s["statements"], ind)
+                sub = s["statements"]
+                grp = None
+                if len(sub) > 1 and all(x["kind"] == "assignment" for x in sub):
+                    grp = self._multi_call([x["definition"] for x in sub], ind)
+                out += grp if grp is not None else self.statements(sub, ind)
             elif k == "for":
                 f = self.folds[s["fold"]]
                 for p, i0 in zip(f["parameter_definitions"], f["initial_definitions"]):
@@ -484,11 +564,57 @@ class _FnCtx:
         return out
 
 
+def result_dims(dae, fn, types=None):
+    """Dimensions of each output of function fn (in the order of its results)."""
+    if types is None:
+        types = {vt["id"]: vt["value_type"] for vt in dae.get("value_types", [])}
+    defs = {d["ordinal"]: d for d in fn.get("definitions", [])}
+    vals = {v["ordinal"]: v for v in fn.get("values", [])}
+    out = []
+    for i, r in enumerate(fn.get("results", [])):
+        tid = None
+        if r in defs and defs[r]["target"] in vals:
+            tid = vals[defs[r]["target"]]["value_type"]
+        elif i < len(fn.get("result_types") or []):
+            tid = fn["result_types"][i]
+        out.append(list((types.get(tid) or {}).get("dimensions") or []))
+    return out
+
+
+def _output_wrapper(dae, fn, k, cname, types):
+    """``static double <cname>_o<k>(inputs[, int e])``: output k (element e) of fn."""
+    params, args = [], []
+    for p in fn.get("parameters", []):
+        pd = (types.get(p["value_type"]) or {}).get("dimensions") or []
+        params.append(f"const double *a{p['ordinal']}" if pd else f"double a{p['ordinal']}")
+        args.append(f"a{p['ordinal']}")
+    dims = result_dims(dae, fn, types)
+    locs, oargs = [], []
+    for i, d in enumerate(dims):
+        n = 1
+        for x in d:
+            n *= x
+        if d:
+            locs.append(f"double o{i}[{max(n, 1)}];")
+            oargs.append(f"o{i}")
+        else:
+            locs.append(f"double o{i};")
+            oargs.append(f"&o{i}")
+    if dims[k]:
+        params.append("int e")
+    sig = f"static double {cname}_o{k}({', '.join(params) or 'void'})"
+    ret = f"o{k}[e]" if dims[k] else f"o{k}"
+    body = f"{sig} {{ {' '.join(locs)} {cname}({', '.join(args + oargs)}); return {ret}; }}"
+    return sig + ";", body
+
+
 def generate(dae: dict, ctx):
     """Return (C source, {function id: C name}) for the functions of the model."""
     fns = dae.get("functions", []) or []
     names = {f["id"]: f"lgf_{f['id']}" for f in fns}
     protos, bodies = [], []
+    types = {vt["id"]: vt["value_type"] for vt in dae.get("value_types", [])}
+    helpers = set()
     for fn in fns:
         if fn.get("external"):
             ctx.where = f"function {fn['name']}"
@@ -533,4 +659,10 @@ def generate(dae: dict, ctx):
             body.append(vsig + " { double r; " + f"{cname}({args + ', ' if args else ''}&r); return r; }}")
         del outs
         bodies.append("\n".join(body))
+        helpers |= fc.helpers
+    byid = {f["id"]: f for f in fns}
+    for fid, k in sorted(helpers):
+        proto, body = _output_wrapper(dae, byid[fid], k, names[fid], types)
+        protos.append(proto)
+        bodies.append(body)
     return "\n".join(protos) + "\n\n" + "\n\n".join(bodies) + "\n", names

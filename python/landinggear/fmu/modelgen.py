@@ -626,11 +626,17 @@ def _resolve_call(dae, names, owner, site):
     if not cands:  # enumeration/integer kinds may be reported differently: shapes only
         cands = [f for f in fns if tuple(d for d, _ in _signature(dae, f)[0]) == tuple(d for d, _ in ins)
                  and _signature(dae, f)[1] == outs]
-    distinct = sorted({f["name"] for f in cands})
+    # rumoca may hold one function twice, under its full name and under the short name a call
+    # inside its package used (same declaration): those are one function
+    def ident(f):
+        sp = (f.get("declaration") or {}).get("span")
+        return (sp.get("source"), sp.get("start"), sp.get("end")) if sp else f["name"]
+
+    distinct = {ident(f): f["name"] for f in cands}
     if len(distinct) == 1:
         return names.get(cands[0]["id"])
     if len(distinct) > 1:
-        return tuple(distinct)
+        return tuple(sorted(distinct.values()))
     return None
 
 
