@@ -35,9 +35,10 @@ def test_clutch_slips_above_breakaway(sim):
     assert tr.final("Q_heat") == pytest.approx(6 * 75 * t**2 / 2, rel=1e-6)
     # energy balance: drive work = kinetic energy + heat through the heat port
     assert tr.final("W_drive") == pytest.approx(tr.final("E_kin") + tr.final("Q_heat"), rel=1e-6)
-    # one mode change only (break-away), never back
+    # breaks away at the start (t = 0, or the start-up check at 1e-9 s) and never sticks again
     st = tr["clutch.stuck"] > 0.5
-    assert np.count_nonzero(np.diff(st.astype(int))) == 1
+    assert not st[np.asarray(tr.time) > 1e-9].any()
+    assert np.count_nonzero(np.diff(st.astype(int))) <= 1
 
 
 def test_clutch_mu_table(sim):
