@@ -75,3 +75,61 @@ def test_pattern_covers_fd_jacobian(model, tmp_path):
                 pytest.fail(f"{model}: d(der x[{i}])/dx[{j}] = {J[i, j]:.3g} is not in the pattern")
     assert offdiag > 0, "no coupling seen: the check would not catch a missing entry"
     assert nnz < nx * nx, "the pattern is not sparser than dense (test would not exercise grouping)"
+
+
+@pytest.mark.parametrize("model", ["LandingGear.Examples.DropTest", "LandingGear.Examples.CoSim.BrakedWheel"])
+def test_model_structure_dependencies(model, tmp_path):
+    """modelDescription.xml lists, for every derivative and output, the states and inputs it
+    depends on: perturbing any state or input NOT listed must leave it exactly unchanged
+    (through the Model Exchange interface, at the initial point), and the lists must be sparse."""
+    fmu = build_fmu(model, out_dir=tmp_path, compiler="rumoca", opt="-O1")
+    md = read_model_description(str(fmu))
+    ms = md.modelStructure if hasattr(md, "modelStructure") else None
+    unknowns = list(md.outputs) + list(md.derivatives)
+    assert unknowns and all(u.dependencies is not None for u in unknowns)
+    states = [d.variable.derivative for d in md.derivatives]
+    inputs = [v for v in md.modelVariables if v.causality == "input"]
+    m = FMU2Model(guid=md.guid, unzipDirectory=extract(str(fmu)), modelIdentifier=md.modelExchange.modelIdentifier,
+                  instanceName="deps")
+    m.instantiate()
+    m.setupExperiment(startTime=0.0)
+    m.enterInitializationMode()
+    m.exitInitializationMode()
+    m.enterContinuousTimeMode()
+    nx = len(states)
+    buf = np.zeros(nx)
+    m.getContinuousStates(buf.ctypes.data_as(ctypes.POINTER(ctypes.c_double)), nx)
+    x0 = buf.copy()
+
+    def values():
+        x = np.ascontiguousarray(x_cur, dtype=float)
+        m.setContinuousStates(x.ctypes.data_as(ctypes.POINTER(ctypes.c_double)), nx)
+        d = np.zeros(nx)
+        m.getDerivatives(d.ctypes.data_as(ctypes.POINTER(ctypes.c_double)), nx)
+        outs = m.getReal([u.variable.valueReference for u in md.outputs]) if md.outputs else []
+        return list(outs) + list(d)
+
+    x_cur = x0.copy()
+    base = values()
+    knowns = [("x", j, s) for j, s in enumerate(states)] + [("u", 0, v) for v in inputs]
+    listed_total, checked = 0, 0
+    for kind, j, var in knowns:
+        x_cur = x0.copy()
+        if kind == "x":
+            x_cur[j] += 1e-3 * max(abs(x0[j]), 1.0)
+        else:
+            u0 = m.getReal([var.valueReference])[0]
+            m.setReal([var.valueReference], [u0 + 1e-3 * max(abs(u0), 1.0)])
+        now = values()
+        if kind == "u":
+            m.setReal([var.valueReference], [u0])
+        for k, u in enumerate(unknowns):
+            deps = {d.valueReference for d in u.dependencies}
+            if var.valueReference in deps:
+                listed_total += 1
+                continue
+            checked += 1
+            assert now[k] == base[k], f"{model}: {u.variable.name} changes with {var.name}, which is not listed"
+    m.terminate()
+    m.freeInstance()
+    assert checked > 0 and listed_total < len(knowns) * len(unknowns)

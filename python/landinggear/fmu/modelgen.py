@@ -42,6 +42,7 @@ class ModelInfo:
     outputs: list[int] = field(default_factory=list)  # vrs
     derivatives: list[int] = field(default_factory=list)  # vrs
     enum_types: dict = field(default_factory=dict)
+    dependencies: dict = field(default_factory=dict)  # vr of a derivative/output -> vrs it depends on
     n_time_events: int = 0
     n_clocks: int = 0
 
@@ -513,6 +514,33 @@ def generate(ir: dict, model: str, identifier: str, param_values: dict, locate=N
 
     # structural pattern of d(der x)/dx for the CS solver's grouped difference quotients
     pat = state_jacobian_pattern(solve, nx, ctx) if nx else None
+    # ModelStructure dependencies (states and inputs) of the derivatives and the outputs
+    seeds = {(v.kind, v.index): ("u", v.vr) for v in info.variables if v.causality == "input" and v.kind in ("Y", "P")}
+    full = state_jacobian_pattern(solve, nx, ctx, seeds=seeds, full=True)
+    if full is not None:
+        rows, dep = full
+        svrs = set(info.states)
+        state_vr_of = {v.index: v.vr for v in info.variables if v.kind == "Y" and v.index < nx and v.vr in svrs}
+        def known_vrs(ks):
+            out_ = set()
+            for k in ks:
+                if isinstance(k, int):
+                    if k not in state_vr_of:
+                        return None
+                    out_.add(state_vr_of[k])
+                else:
+                    out_.add(k[1])
+            return sorted(out_)
+        for v in info.variables:
+            if v.derivative_of is not None and v.kind == "D":
+                info.dependencies[v.vr] = known_vrs(rows[v.index]) if v.index < len(rows) else None
+            elif v.vr in info.outputs and v.kind in ("Y", "P"):
+                if v.kind == "Y" and v.index < nx:
+                    info.dependencies[v.vr] = [state_vr_of[v.index]] if v.index in state_vr_of else None
+                elif v.kind == "Y":
+                    info.dependencies[v.vr] = known_vrs(dep.get(("Y", v.index), set()))
+                else:  # a discrete output: no continuous dependency
+                    info.dependencies[v.vr] = []
     if pat is not None:
         flat = [0] * (nx * nx)
         for i, cols in enumerate(pat):
@@ -950,11 +978,17 @@ def _prog_loads(ops):
     return ys, ps
 
 
-def state_jacobian_pattern(solve: dict, nx: int, ctx) -> list[list[int]] | None:
+def state_jacobian_pattern(solve: dict, nx: int, ctx, seeds: dict | None = None, full: bool = False):
     """Rows: for each derivative dx_i the set of states it may depend on (a superset), traced
-    through the runtime assignments and the algebraic blocks of one rhs evaluation."""
+    through the runtime assignments and the algebraic blocks of one rhs evaluation.
+
+    ``seeds``: more independent quantities, {("Y"|"P", index): key} (inputs); with ``full`` the
+    result is (rows, dep) with dep[("Y"|"P", index)] = the states (ints) and seed keys that
+    slot depends on."""
     cont = solve["continuous"]
     dep: dict = {("Y", j): {j} for j in range(nx)}
+    for slot_, key in (seeds or {}).items():
+        dep.setdefault(slot_, set()).add(key)
 
     def deps_of(ops):
         ys, ps = _prog_loads(ops)
@@ -1011,4 +1045,6 @@ def state_jacobian_pattern(solve: dict, nx: int, ctx) -> list[list[int]] | None:
         for i in o:
             if i < nx:
                 rows[i] |= s
+    if full:
+        return rows, dep
     return [sorted(r) for r in rows]

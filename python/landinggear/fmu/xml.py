@@ -117,15 +117,23 @@ def model_description(info, guid: str, experiment: dict | None = None, descripti
         L.append("    </ScalarVariable>")
     L.append("  </ModelVariables>")
     L.append("  <ModelStructure>")
+    def unknown(vr):
+        """<Unknown> with the states and inputs it depends on, when the analysis found them
+        (no attribute: depends on all, as FMI 2.0 reads its absence)."""
+        deps = info.dependencies.get(vr)
+        if deps is None:
+            return f'      <Unknown index="{index[vr]}"/>'
+        return f'      <Unknown index="{index[vr]}" dependencies="{" ".join(str(index[d]) for d in deps)}"/>'
+
     if info.outputs:
         L.append("    <Outputs>")
         for vr in info.outputs:
-            L.append(f'      <Unknown index="{index[vr]}"/>')
+            L.append(unknown(vr))
         L.append("    </Outputs>")
     if info.derivatives:
         L.append("    <Derivatives>")
         for vr in info.derivatives:
-            L.append(f'      <Unknown index="{index[vr]}"/>')
+            L.append(unknown(vr))
         L.append("    </Derivatives>")
     init_unknowns = [v for v in info.variables
                      if (v.causality == "output" and v.initial in ("approx", "calculated"))
