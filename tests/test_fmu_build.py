@@ -8,6 +8,7 @@ import math
 import shutil
 import textwrap
 
+import numpy as np
 import pytest
 
 fmpy = pytest.importorskip("fmpy")
@@ -388,3 +389,37 @@ def test_string_parameter(tmp_path):
     assert s.getReal([x.valueReference])[0] == pytest.approx(math.exp(-1.0), rel=1e-5)
     s.terminate()
     s.freeInstance()
+
+
+def test_pade_delay_and_delay_operator(tmp_path):
+    """Control.PadeDelay exports (one call of padePolynomials: rumoca's per-call copies of a
+    function with folded constant arguments cannot be told apart at an FMU call site, so such a
+    call fails the build instead of calling the wrong copy); its third-order output of sin(pi t)
+    follows sin(pi (t - 0.3)) within 5e-3 after the start transient. delay() itself has no
+    buffer in the target: the build fails naming it."""
+    src = tmp_path / "Delays.mo"
+    src.write_text(textwrap.dedent("""
+        model PadeOnly
+          LandingGear.Control.Sine sine(amplitude=1, f=0.5);
+          LandingGear.Control.PadeDelay pade(delayTime=0.3, n=3);
+          output Real y = pade.y;
+        equation
+          connect(sine.y, pade.u);
+        end PadeOnly;
+        model ExactDelay
+          LandingGear.Control.Sine sine(amplitude=1, f=0.5);
+          LandingGear.Control.FixedDelay fixed(delayTime=0.3);
+          output Real y = fixed.y;
+        equation
+          connect(sine.y, fixed.u);
+        end ExactDelay;
+    """))
+    fmu = lgbuild.build_fmu("PadeOnly", out_dir=tmp_path / "out", file=src, compiler="rumoca", opt="-O1")
+    for fmi_type in ("ModelExchange", "CoSimulation"):
+        r = simulate_fmu(str(fmu), fmi_type=fmi_type, stop_time=4, output_interval=0.01, output=["y"])
+        late = r["time"] > 1.5
+        err = np.max(np.abs(r["y"][late] - np.sin(math.pi * (r["time"][late] - 0.3))))
+        assert err < 5e-3, (fmi_type, err)
+    with pytest.raises(BuildError) as exc:
+        lgbuild.build_fmu("ExactDelay", out_dir=tmp_path / "out", file=src, compiler="rumoca", opt="-O1")
+    assert "delay()" in str(exc.value) and "FixedDelay.mo" in str(exc.value)

@@ -5,12 +5,10 @@ block PadeDelay "Time delay approximated by a Pade transfer function of order n 
   parameter Integer n(min=1, max=4) = 2 "order of the approximation (1..4)";
   Real x[n](each start=0) "states x[k] = (k-1)-th derivative of the canonical variable v, a(s)*v = u";
 protected
-  parameter Real a[5] = {LandingGear.Control.Internal.padeCoefficient(n, 0, delayTime, false), LandingGear.Control.Internal.padeCoefficient(n, 1, delayTime, false),
-    LandingGear.Control.Internal.padeCoefficient(n, 2, delayTime, false), LandingGear.Control.Internal.padeCoefficient(n, 3, delayTime, false), LandingGear.Control.Internal.padeCoefficient(n, 4, delayTime, false)}
-    "denominator coefficients of s^0 .. s^4 (zero above n)";
-  parameter Real b[5] = {LandingGear.Control.Internal.padeCoefficient(n, 0, delayTime, true), LandingGear.Control.Internal.padeCoefficient(n, 1, delayTime, true),
-    LandingGear.Control.Internal.padeCoefficient(n, 2, delayTime, true), LandingGear.Control.Internal.padeCoefficient(n, 3, delayTime, true), LandingGear.Control.Internal.padeCoefficient(n, 4, delayTime, true)}
-    "numerator coefficients of s^0 .. s^4 (zero above n)";
+  parameter Real c[2, 5] = LandingGear.Control.Internal.padePolynomials(n, delayTime)
+    "denominator (row 1) and numerator (row 2) coefficients of s^0 .. s^4 (zero above n)";
+  parameter Real a[5] = c[1, :] "denominator coefficients of s^0 .. s^4";
+  parameter Real b[5] = c[2, :] "numerator coefficients of s^0 .. s^4";
   parameter Real d = b[n + 1]/a[n + 1] "direct feedthrough";
 initial equation
   assert(delayTime > 0, getInstanceName() + ": delayTime must be > 0, got " + String(delayTime));

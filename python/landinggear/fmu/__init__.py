@@ -168,6 +168,10 @@ def make_locator(ir: dict, file_hint: Path | None = None):
             continue
         last = v["name"].split(".")[-1].split("[")[0]
         samples.setdefault(src, []).append((last, sp.get("start", 0), sp.get("end", 0)))
+    for f in ir.get("dae", {}).get("functions", []) or []:  # files that hold only functions
+        sp = (f.get("declaration") or {}).get("span") or {}
+        if sp.get("source") is not None:
+            samples.setdefault(sp["source"], []).append((f["name"].split(".")[-1], sp.get("start", 0), sp.get("end", 0)))
     files = ([Path(file_hint)] if file_hint else []) + sorted(library.LIBRARY_DIR.rglob("*.mo"))
     cache: dict = {}
 

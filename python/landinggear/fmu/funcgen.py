@@ -496,6 +496,11 @@ class _FnCtx:
                     return f"({cexpr(node.left)} {op} {cexpr(node.right)})"
                 if isinstance(node, ast.UnaryOp) and isinstance(node.op, ast.USub):
                     return f"(-{cexpr(node.operand)})"
+                if (isinstance(node, ast.Call) and isinstance(node.func, ast.Name) and node.func.id in ("min", "max")
+                        and len(node.args) == 2 and not node.keywords):
+                    a_, b_ = (cexpr(x) for x in node.args)
+                    cmp = "<" if node.func.id == "min" else ">"
+                    return f"(({a_}) {cmp} ({b_}) ? ({a_}) : ({b_}))"
                 raise ValueError(ast.dump(node))
 
             try:
@@ -509,7 +514,7 @@ class _FnCtx:
                 if names:
                     self.ctx.where = f"function {self.fn['name']}"
                     self.ctx.fail(f"for-loop range '{im.group(2).strip()}' that depends on the input(s) "
-                                  f"{', '.join(sorted(names))} through more than + - * (rumoca 0.10.2 fixes "
+                                  f"{', '.join(sorted(names))} through more than + - * min max (rumoca 0.10.2 fixes "
                                   "it at compile time)", span)
                 out.append(fb)
                 continue
