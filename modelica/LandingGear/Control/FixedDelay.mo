@@ -13,5 +13,6 @@ equation
     Documentation(info="<html><p><code>y = delay(u, delayTime)</code>, the built-in Modelica delay
 operator (supported by rumoca 0.10.2 and by OpenModelica). Before <code>t = delayTime</code> the
 output is the initial input u(0). For a finite-dimensional approximation (linearisation, FMU
-targets without delay buffers) use <code>PadeDelay</code>.</p></html>"));
+targets without delay buffers such as this library's rumoca target, whose build stops at
+<code>delay()</code>) use <code>PadeDelay</code>.</p></html>"));
 end FixedDelay;
