@@ -20,6 +20,18 @@ from landinggear.fmu.cgen import Ctx  # noqa: E402
 from landinggear.fmu.modelgen import state_jacobian_pattern  # noqa: E402
 
 
+def _continuous_time_instance(fmu, md, name):
+    """A Model Exchange instance of fmu, initialised and in Continuous-Time Mode at t = 0."""
+    m = FMU2Model(guid=md.guid, unzipDirectory=extract(str(fmu)), modelIdentifier=md.modelExchange.modelIdentifier,
+                  instanceName=name)
+    m.instantiate()
+    m.setupExperiment(startTime=0.0)
+    m.enterInitializationMode()
+    m.exitInitializationMode()
+    m.enterContinuousTimeMode()
+    return m
+
+
 @pytest.mark.parametrize("model", ["LandingGear.Examples.DropTest", "LandingGear.Examples.GearWalkBraking"])
 def test_pattern_covers_fd_jacobian(model, tmp_path):
     ir = render_ir(library.load(model))
@@ -29,14 +41,7 @@ def test_pattern_covers_fd_jacobian(model, tmp_path):
     nnz = sum(len(r) for r in pat)
     fmu = build_fmu(model, out_dir=tmp_path, compiler="rumoca", opt="-O1")
     md = read_model_description(str(fmu))
-    unzip = extract(str(fmu))
-    m = FMU2Model(guid=md.guid, unzipDirectory=unzip, modelIdentifier=md.modelExchange.modelIdentifier,
-                  instanceName="jac")
-    m.instantiate()
-    m.setupExperiment(startTime=0.0)
-    m.enterInitializationMode()
-    m.exitInitializationMode()
-    m.enterContinuousTimeMode()
+    m = _continuous_time_instance(fmu, md, "jac")
     assert md.numberOfContinuousStates == nx
     buf = np.zeros(nx)
     dbuf = np.zeros(nx)
@@ -84,18 +89,11 @@ def test_model_structure_dependencies(model, tmp_path):
     (through the Model Exchange interface, at the initial point), and the lists must be sparse."""
     fmu = build_fmu(model, out_dir=tmp_path, compiler="rumoca", opt="-O1")
     md = read_model_description(str(fmu))
-    ms = md.modelStructure if hasattr(md, "modelStructure") else None
     unknowns = list(md.outputs) + list(md.derivatives)
     assert unknowns and all(u.dependencies is not None for u in unknowns)
     states = [d.variable.derivative for d in md.derivatives]
     inputs = [v for v in md.modelVariables if v.causality == "input"]
-    m = FMU2Model(guid=md.guid, unzipDirectory=extract(str(fmu)), modelIdentifier=md.modelExchange.modelIdentifier,
-                  instanceName="deps")
-    m.instantiate()
-    m.setupExperiment(startTime=0.0)
-    m.enterInitializationMode()
-    m.exitInitializationMode()
-    m.enterContinuousTimeMode()
+    m = _continuous_time_instance(fmu, md, "deps")
     nx = len(states)
     buf = np.zeros(nx)
     m.getContinuousStates(buf.ctypes.data_as(ctypes.POINTER(ctypes.c_double)), nx)
