@@ -43,8 +43,7 @@ class _FnCtx:
         self.params = {p["ordinal"]: p for p in fn.get("parameters", [])}
         self.tmpn = 0
         self.helpers = set()  # (function id, output number) of the _o<k> wrappers in use
-
-    pre: list = []  # statements the expression being generated needs before it (reductions)
+        self.pre = []  # statements the expression being generated needs before it (reductions)
 
     def fail(self, what, eid=None):
         span = None
@@ -464,70 +463,60 @@ class _FnCtx:
         if not span or text_of is None:
             return folded
         # the span of a loop domain is its range expression ("1:nGrid")
-        txt = text_of(span)
-        if not txt or len(binders) != 1:
+        rng = text_of(span)
+        if not rng or len(binders) != 1:
             return folded
-        iters = [f"k in {txt}"]
+        parts = [x.strip() for x in rng.split(":")]
+        if len(parts) not in (2, 3):
+            return folded
+        if len(parts) == 2:
+            parts = [parts[0], "1", parts[1]]
         inputs = {p.get("name"): p for p in self.fn.get("parameters", [])}
-        has_arrays = dom is None or self.indexes_with(dom)
-        out = []
-        for it, fb in zip(iters, folded):
-            im = re.match(r"\s*(\w+)\s+in\s+(.+)$", it, re.S)
-            if not im:
-                return folded
-            parts = [x.strip() for x in im.group(2).split(":")]
-            if len(parts) not in (2, 3):
-                return folded
-            if len(parts) == 2:
-                parts = [parts[0], "1", parts[1]]
-            used = set()
+        used = set()
 
-            def cexpr(node):
-                if isinstance(node, ast.Constant) and isinstance(node.value, int):
-                    return str(node.value)
-                if isinstance(node, ast.Name):
-                    p = inputs.get(node.id)
-                    if p is None or self.dims_of_param(p["ordinal"]):
-                        raise ValueError(node.id)
-                    used.add(node.id)
-                    return f"(int)floor(a{p['ordinal']} + 0.5)"
-                if isinstance(node, ast.BinOp) and type(node.op) in (ast.Add, ast.Sub, ast.Mult):
-                    op = {ast.Add: "+", ast.Sub: "-", ast.Mult: "*"}[type(node.op)]
-                    return f"({cexpr(node.left)} {op} {cexpr(node.right)})"
-                if isinstance(node, ast.UnaryOp) and isinstance(node.op, ast.USub):
-                    return f"(-{cexpr(node.operand)})"
-                if (isinstance(node, ast.Call) and isinstance(node.func, ast.Name) and node.func.id in ("min", "max")
-                        and len(node.args) == 2 and not node.keywords):
-                    a_, b_ = (cexpr(x) for x in node.args)
-                    cmp = "<" if node.func.id == "min" else ">"
-                    return f"(({a_}) {cmp} ({b_}) ? ({a_}) : ({b_}))"
-                raise ValueError(ast.dump(node))
+        def cexpr(node):
+            if isinstance(node, ast.Constant) and isinstance(node.value, int):
+                return str(node.value)
+            if isinstance(node, ast.Name):
+                p = inputs.get(node.id)
+                if p is None or self.dims_of_param(p["ordinal"]):
+                    raise ValueError(node.id)
+                used.add(node.id)
+                return f"(int)floor(a{p['ordinal']} + 0.5)"
+            if isinstance(node, ast.BinOp) and type(node.op) in (ast.Add, ast.Sub, ast.Mult):
+                op = {ast.Add: "+", ast.Sub: "-", ast.Mult: "*"}[type(node.op)]
+                return f"({cexpr(node.left)} {op} {cexpr(node.right)})"
+            if isinstance(node, ast.UnaryOp) and isinstance(node.op, ast.USub):
+                return f"(-{cexpr(node.operand)})"
+            if (isinstance(node, ast.Call) and isinstance(node.func, ast.Name) and node.func.id in ("min", "max")
+                    and len(node.args) == 2 and not node.keywords):
+                a_, b_ = (cexpr(x) for x in node.args)
+                cmp = "<" if node.func.id == "min" else ">"
+                return f"(({a_}) {cmp} ({b_}) ? ({a_}) : ({b_}))"
+            raise ValueError(ast.dump(node))
 
-            try:
-                lo, st, up = (cexpr(ast.parse(x, mode="eval").body) for x in parts)
-            except (ValueError, SyntaxError):
-                # constants, size(), locals: rumoca's folded value is the value
-                # sizes of array inputs are fixed at compile time; scalar inputs are not
-                bare = re.sub(r"\bsize\s*\([^()]*\)", "0", im.group(2))
-                names = {x for x in set(re.findall(r"[A-Za-z_]\w*", bare)) & set(inputs)
-                         if not self.dims_of_param(inputs[x]["ordinal"])}
-                if names:
-                    self.ctx.where = f"function {self.fn['name']}"
-                    self.ctx.fail(f"for-loop range '{im.group(2).strip()}' that depends on the input(s) "
-                                  f"{', '.join(sorted(names))} through more than + - * min max (rumoca 0.10.2 fixes "
-                                  "it at compile time)", span)
-                out.append(fb)
-                continue
-            if used and has_arrays:
+        try:
+            lo, st, up = (cexpr(ast.parse(x, mode="eval").body) for x in parts)
+        except (ValueError, SyntaxError):
+            # constants, size(), locals: rumoca's folded value is the value; sizes of array
+            # inputs are fixed at compile time, scalar inputs are not
+            bare = re.sub(r"\bsize\s*\([^()]*\)", "0", rng)
+            names = {x for x in set(re.findall(r"[A-Za-z_]\w*", bare)) & set(inputs)
+                     if not self.dims_of_param(inputs[x]["ordinal"])}
+            if names:
                 self.ctx.where = f"function {self.fn['name']}"
-                self.ctx.fail(f"for-loop range '{im.group(2).strip()}' set by the input(s) {', '.join(sorted(used))} "
-                              "whose iterator indexes an array (rumoca 0.10.2 fixes the range at compile time; "
-                              "use size() of the array or constants)", span)
-            if st != fb[2] and not used:
-                out.append(fb)
-            else:
-                out.append((lo, up, st) if used else fb)
-        return out
+                self.ctx.fail(f"for-loop range '{rng.strip()}' that depends on the input(s) "
+                              f"{', '.join(sorted(names))} through more than + - * min max (rumoca 0.10.2 fixes "
+                              "it at compile time)", span)
+            return folded
+        if not used:
+            return folded
+        if dom is None or self.indexes_with(dom):
+            self.ctx.where = f"function {self.fn['name']}"
+            self.ctx.fail(f"for-loop range '{rng.strip()}' set by the input(s) {', '.join(sorted(used))} "
+                          "whose iterator indexes an array (rumoca 0.10.2 fixes the range at compile time; "
+                          "use size() of the array or constants)", span)
+        return [(lo, up, st)]
 
     def statements(self, stmts, ind):
         out = []
@@ -614,10 +603,12 @@ def _output_wrapper(dae, fn, k, cname, types):
 
 
 def generate(dae: dict, ctx):
-    """Return (C source, {function id: C name}) for the functions of the model."""
+    """Return (C source, {function id: C name}, {function id: its C code with its own name
+    blanked}) for the functions of the model (the last to tell rumoca's copies of a function
+    apart)."""
     fns = dae.get("functions", []) or []
     names = {f["id"]: f"lgf_{f['id']}" for f in fns}
-    protos, bodies = [], []
+    protos, bodies, code = [], [], {}
     types = {vt["id"]: vt["value_type"] for vt in dae.get("value_types", [])}
     helpers = set()
     for fn in fns:
@@ -664,10 +655,11 @@ def generate(dae: dict, ctx):
             body.append(vsig + " { double r; " + f"{cname}({args + ', ' if args else ''}&r); return r; }}")
         del outs
         bodies.append("\n".join(body))
+        code[fn["id"]] = bodies[-1].replace(cname, "SELF")
         helpers |= fc.helpers
     byid = {f["id"]: f for f in fns}
     for fid, k in sorted(helpers):
         proto, body = _output_wrapper(dae, byid[fid], k, names[fid], types)
         protos.append(proto)
         bodies.append(body)
-    return "\n".join(protos) + "\n\n" + "\n\n".join(bodies) + "\n", names
+    return "\n".join(protos) + "\n\n" + "\n\n".join(bodies) + "\n", names, code
