@@ -614,13 +614,20 @@ static char *dup_string(inst_t *c, const char *v)
     return d;
 }
 
-static void reset_strings(inst_t *c)
+static void free_strings(inst_t *c)
 {
     int i;
     for (i = 0; i < M->nstr; i++) {
         if (c->S[i]) xfree(c, c->S[i]);
-        c->S[i] = dup_string(c, M->str_start[i]);
+        c->S[i] = NULL;
     }
+}
+
+static void reset_strings(inst_t *c)
+{
+    int i;
+    free_strings(c);
+    for (i = 0; i < M->nstr; i++) c->S[i] = dup_string(c, M->str_start[i]);
 }
 
 static void reset_values(inst_t *c)
@@ -707,8 +714,7 @@ void fmi2FreeInstance(fmi2Component comp)
     xfree(c, c->Y); xfree(c, c->P); xfree(c, c->dx); xfree(c, c->xsave); xfree(c, c->z); xfree(c, c->zpre); xfree(c, c->zscale); xfree(c, c->zlast); xfree(c, c->zcross);
     xfree(c, c->res); xfree(c, c->work); xfree(c, c->jac); xfree(c, c->piv); xfree(c, c->ijac); xfree(c, c->ipiv); xfree(c, c->iwork); xfree(c, c->dout); xfree(c, c->ysc);
     if (c->S) {
-        int i;
-        for (i = 0; i < M->nstr; i++) if (c->S[i]) xfree(c, c->S[i]);
+        free_strings(c);
         xfree(c, c->S);
     }
     xfree(c, c->name);
