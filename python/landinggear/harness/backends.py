@@ -150,12 +150,6 @@ def run_fmu(fmu: Path | str, model: str, parameters: dict | None = None, stop_ti
 _PERMANENT_LOGGER = None
 
 
-def _print_log(env, instance, status, category, message):
-    from fmpy.fmi2 import printLogMessage
-
-    printLogMessage(env, instance, status, category, message)
-
-
 def restore_fmpy_logger_proxy() -> None:
     """Point fmpy's process-wide native logger proxy back at a callback that lives as long as
     the process.
@@ -168,12 +162,12 @@ def restore_fmpy_logger_proxy() -> None:
     try:
         from ctypes import byref
 
-        from fmpy.fmi2 import fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
+        from fmpy.fmi2 import fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, printLogMessage
         from fmpy.logging import addLoggerProxy
     except Exception:  # noqa: BLE001 -- no native proxy on this platform: nothing to repair
         return
     if _PERMANENT_LOGGER is None:
-        _PERMANENT_LOGGER = fmi2CallbackLoggerTYPE(_print_log)
+        _PERMANENT_LOGGER = fmi2CallbackLoggerTYPE(printLogMessage)  # fmpy's own default logger
     cb = fmi2CallbackFunctions()
     cb.logger = _PERMANENT_LOGGER
     addLoggerProxy(byref(cb))
