@@ -33,6 +33,19 @@ def example_fmus(tmp_path_factory):
     return built, errors
 
 
+def _standalone(example_fmus, model):
+    """(FMU path, model description) of an example that runs on its own; skips the co-simulation
+    parts with top-level inputs (rumoca's simulate needs their input values; the co-simulation
+    tests cover them)."""
+    built, errors = example_fmus
+    assert model in built, f"{model} did not build: {errors.get(model)}"
+    fmu = str(built[model])
+    md = read_model_description(fmu)
+    if any(v.causality == "input" for v in md.modelVariables):
+        pytest.skip("top-level inputs: a co-simulation part (covered by the co-simulation tests)")
+    return fmu, md
+
+
 @pytest.mark.parametrize("model", EXAMPLES)
 def test_example_builds_and_validates(example_fmus, model):
     built, errors = example_fmus
@@ -42,12 +55,7 @@ def test_example_builds_and_validates(example_fmus, model):
 
 @pytest.mark.parametrize("model", EXAMPLES)
 def test_example_matches_rumoca(example_fmus, model):
-    built, errors = example_fmus
-    assert model in built, f"{model} did not build: {errors.get(model)}"
-    fmu = str(built[model])
-    md = read_model_description(fmu)
-    if any(v.causality == "input" for v in md.modelVariables):
-        pytest.skip("top-level inputs: rumoca's simulate needs input values (covered by the co-simulation tests)")
+    fmu, md = _standalone(example_fmus, model)
     exp = library.experiment(model)
     stop = min(exp.get("StopTime", 1.0), HORIZON)
     dt = min(exp.get("Interval", stop / 100), stop / 50)
@@ -89,12 +97,7 @@ def test_example_full_run_model_exchange_fmpy_defaults(example_fmus, model):
     """What a user does first: simulate_fmu(fmu) in ME with fmpy's default CVODE settings
     (500 steps per output interval, tolerance and step of the DefaultExperiment) runs the whole
     experiment (to its StopTime, or to the model's own terminate)."""
-    built, errors = example_fmus
-    assert model in built, f"{model} did not build: {errors.get(model)}"
-    fmu = str(built[model])
-    md = read_model_description(fmu)
-    if any(v.causality == "input" for v in md.modelVariables):
-        pytest.skip("top-level inputs (co-simulation part)")
+    fmu, md = _standalone(example_fmus, model)
     expected = FULL_RUN_VALUES.get(model, {})
     res = simulate_fmu(fmu, fmi_type="ModelExchange", output=list(expected) or None)
     stop = float(md.defaultExperiment.stopTime)
