@@ -31,10 +31,12 @@
  * so the difference-quotient Jacobian and the LU of W are reused over many
  * steps; accuracy is guarded by the error estimate, stability by refreshing
  * J after every rejected step and after LG_SOLVER_JAC_AGE accepted steps.
- * On the FMUs the right-hand side (with its algebraic Newton solves) is
- * expensive and its difference quotients are noisy, which made RODAS4 take
- * small steps: AntiSkidLanding went from 462k rhs evaluations (RODAS4) to
- * ~64k.  Per step: 4 rhs evaluations (the last one, f at the new point, is
+ * On the FMUs the right-hand side (with its algebraic solves) is expensive
+ * and a difference-quotient Jacobian costs one rhs evaluation per column
+ * group; with Newton-solved blocks its quotients are also noisy, which made
+ * RODAS4 take small steps: AntiSkidLanding went from 462k rhs evaluations
+ * (RODAS4) to ~64k, and it stays about 5x faster after its blocks became
+ * exact (the FMU runtime picks the method by Jacobian cost).  Per step: 4 rhs evaluations (the last one, f at the new point, is
  * also the next step's f0 and the end slope of the cubic Hermite dense
  * output), no Jacobian, and an LU only when h changed (growth below 1.2x is
  * not taken, to keep the LU).  RODAS4 stays selectable
