@@ -20,6 +20,7 @@ help:
 
 $(STAMP): pyproject.toml
 	@command -v gcc >/dev/null || (echo "gcc is needed to build FMUs: apt-get install -y gcc" && exit 1)
+	@$(PYTHON) -c 'import sys; sys.exit(0 if sys.version_info >= (3, 11) else "Python >= 3.11 is needed (pyproject.toml requires-python); set PYTHON=python3.11")'
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install -q --upgrade pip
 	$(BIN)/python -m pip install -q -e ".[test]"
