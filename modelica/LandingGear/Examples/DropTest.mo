@@ -13,18 +13,18 @@ model DropTest "Two-body drop test of a main gear (seed 000 5.6-5.8): stroke, lo
   LandingGear.Airframe.Vertical.VerticalAirframe airframe(mass=aircraftMass, liftRatio=liftRatio,
     liftFromTrajectory=data.liftFromTrajectory, pitchAngle=data.pitchAngle, forwardSpeed=data.forwardSpeed,
     sinkSpeedStart=sinkSpeed, s_start=data.tyreRadius + strutLength - preloadStroke)
-    annotation (Placement(transformation(extent={{-10,60},{10,80}}, rotation=-90)));
+    annotation (Placement(transformation(origin={0,70}, extent={{-10,-10},{10,10}}, rotation=-90)));
   LandingGear.ShockAbsorbers.OleoPneumaticStrut strut(lengthExtended=strutLength, strokeMax=data.strokeMax,
     pistonArea=data.pistonArea, gasPressureExtended=data.gasPressureExtended,
     gasVolumeExtended=data.gasVolumeExtended, polytropicExponent=data.polytropicExponent,
     mainOrificeArea=data.mainOrificeArea, mainOrificeAreaExtension=data.mainOrificeAreaExtension,
     oilVolume=data.oilVolume, dischargeCoefficient=data.dischargeCoefficient, oilDensity=data.oilDensity)
-    annotation (Placement(transformation(extent={{-10,20},{10,40}}, rotation=90)));
+    annotation (Placement(transformation(origin={0,30}, extent={{-10,-10},{10,10}}, rotation=90)));
   LandingGear.Airframe.Vertical.UnsprungMass gear(mass=data.gearMass, s_start=data.tyreRadius, v_start=-sinkSpeed)
-    annotation (Placement(transformation(extent={{-10,-20},{10,0}}, rotation=90)));
+    annotation (Placement(transformation(origin={0,-10}, extent={{-10,-10},{10,10}}, rotation=90)));
   LandingGear.Tyres.Vertical.TyreVertical tyre(radius=data.tyreRadius, stiffness=data.tyreStiffness,
     bottomingDeflection=data.tyreBottomingDeflection, rimStiffness=data.rimStiffness)
-    annotation (Placement(transformation(extent={{-10,-60},{10,-40}}, rotation=90)));
+    annotation (Placement(transformation(origin={0,-50}, extent={{-10,-10},{10,10}}, rotation=90)));
   LandingGear.Airframe.Vertical.Ground ground annotation (Placement(transformation(extent={{-10,-90},{10,-70}})));
   LandingGear.ShockAbsorbers.StrutEfficiency eff annotation (Placement(transformation(extent={{40,20},{60,40}})));
   LandingGear.ShockAbsorbers.Utilities.PeakHold loadFactorPeak annotation (Placement(transformation(extent={{40,-20},{60,0}})));

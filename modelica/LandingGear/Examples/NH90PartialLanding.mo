@@ -64,9 +64,9 @@ partial model NH90PartialLanding "NH90 level landing: planar fuselage (heave + p
     annotation (Placement(transformation(extent={{-20,60},{20,100}})));
   LandingGear.ShockAbsorbers.CrashTube crashTube(lengthUndeformed=z0 - zInner0, stiffness=data.crashTubeStiffness,
     crushForce=if crashTubeFitted then data.crushForce else 1e10, crushStrokeMax=data.crushStrokeMax)
-    annotation (Placement(transformation(extent={{-70,40},{-50,60}}, rotation=90)));
+    annotation (Placement(transformation(origin={-60,50}, extent={{-10,-10},{10,10}}, rotation=90)));
   LandingGear.Airframe.Vertical.UnsprungMass innerCylinder(mass=data.innerCylinderMass, s_start=zInner0,
-    v_start=-sinkSpeed) annotation (Placement(transformation(extent={{-70,10},{-50,30}}, rotation=90)));
+    v_start=-sinkSpeed) annotation (Placement(transformation(origin={-60,20}, extent={{-10,-10},{10,10}}, rotation=90)));
   LandingGear.ShockAbsorbers.OleoPneumaticStrut noseStrut(lengthExtended=noseStrutLength,
     strokeMax=data.noseStrokeMax, pistonArea=noseArea, gasPressureExtended=noseP0, gasVolumeExtended=noseV0,
     polytropicExponent=data.polytropicExponent, pAtm=pAtm, oilDensity=data.oilDensity,
@@ -74,14 +74,14 @@ partial model NH90PartialLanding "NH90 level landing: planar fuselage (heave + p
     mainOrificeArea=noseOrifice, mainOrificeAreaExtension=data.extensionAreaRatio*noseOrifice,
     useMeteringPin=data.noseMeteringPin, meteringPinStrokes=noseMeteringPinStrokes, meteringPinAreas=noseMeteringPinAreas,
     useReliefValve=true, reliefValvePressures=data.reliefValvePressures, reliefValveAreas=data.reliefValveAreas)
-    annotation (Placement(transformation(extent={{-70,-20},{-50,0}}, rotation=90)));
+    annotation (Placement(transformation(origin={-60,-10}, extent={{-10,-10},{10,10}}, rotation=90)));
   LandingGear.Airframe.Vertical.UnsprungMass noseWheel(mass=data.noseUnsprungMass, s_start=data.noseTyreRadius,
-    v_start=-sinkSpeed) annotation (Placement(transformation(extent={{-70,-50},{-50,-30}}, rotation=90)));
+    v_start=-sinkSpeed) annotation (Placement(transformation(origin={-60,-40}, extent={{-10,-10},{10,10}}, rotation=90)));
   LandingGear.Tyres.Vertical.TyreVertical noseTyre(nTyres=2, radius=data.noseTyreRadius, stiffness=noseTyreStiffness,
     bottomingDeflection=data.bottomingFraction*data.sectionAspectRatio*data.noseTyreWidth,
     rimStiffness=data.rimStiffness, width=data.noseTyreWidth, inflationPressure=data.noseTyrePressure,
     ratedPressure=data.noseTyrePressure)
-    annotation (Placement(transformation(extent={{-70,-80},{-50,-60}}, rotation=90)));
+    annotation (Placement(transformation(origin={-60,-70}, extent={{-10,-10},{10,10}}, rotation=90)));
   LandingGear.Airframe.Vertical.Ground groundNose annotation (Placement(transformation(extent={{-70,-100},{-50,-80}})));
   LandingGear.ShockAbsorbers.OleoPneumaticStrut mainStrut(nParallel=2, lengthExtended=mainStrutLength,
     strokeMax=data.mainStrokeMax, pistonArea=mainArea, gasPressureExtended=p0, gasVolumeExtended=mainV0,
@@ -90,16 +90,16 @@ partial model NH90PartialLanding "NH90 level landing: planar fuselage (heave + p
     mainOrificeArea=mainOrifice, mainOrificeAreaExtension=data.extensionAreaRatio*mainOrifice,
     useEmergencyValve=true, emergencyStrokeExtendsStop=true, emergencyValvePressures=data.emergencyValvePressures,
     emergencyValveAreas=data.emergencyValveAreas)
-    annotation (Placement(transformation(extent={{70,10},{90,30}}, rotation=90)));
+    annotation (Placement(transformation(origin={80,20}, extent={{-10,-10},{10,10}}, rotation=90)));
   LandingGear.Airframe.Vertical.TrailingArm trailingArm(leverRatio=data.leverRatio)
     annotation (Placement(transformation(extent={{30,10},{50,30}})));
   LandingGear.Airframe.Vertical.UnsprungMass mainWheel(mass=mainUnsprungMass, s_start=data.mainTyreRadius,
-    v_start=-sinkSpeed) annotation (Placement(transformation(extent={{30,-50},{50,-30}}, rotation=90)));
+    v_start=-sinkSpeed) annotation (Placement(transformation(origin={40,-40}, extent={{-10,-10},{10,10}}, rotation=90)));
   LandingGear.Tyres.Vertical.TyreVertical mainTyre(nTyres=2, radius=data.mainTyreRadius, stiffness=mainTyreStiffness,
     bottomingDeflection=data.bottomingFraction*data.sectionAspectRatio*data.mainTyreWidth,
     rimStiffness=data.rimStiffness, width=data.mainTyreWidth, inflationPressure=data.mainTyrePressure,
     ratedPressure=data.mainTyrePressure)
-    annotation (Placement(transformation(extent={{30,-80},{50,-60}}, rotation=90)));
+    annotation (Placement(transformation(origin={40,-70}, extent={{-10,-10},{10,10}}, rotation=90)));
   LandingGear.Airframe.Vertical.Ground groundMain annotation (Placement(transformation(extent={{30,-100},{50,-80}})));
   LandingGear.ShockAbsorbers.Utilities.PeakHold noseForcePeak annotation (Placement(transformation(extent={{-30,-50},{-10,-30}})));
   LandingGear.ShockAbsorbers.Utilities.PeakHold mainForcePeak annotation (Placement(transformation(extent={{0,-50},{20,-30}})));

@@ -26,9 +26,9 @@ package ShockAbsorbers "Verification models of LandingGear.ShockAbsorbers (check
     LandingGear.Airframe.Vertical.Ground ground annotation (Placement(transformation(extent={{-60,-60},{-40,-40}})));
     LandingGear.ShockAbsorbers.OleoPneumaticStrut strut(pistonArea=5e-3, gasPressureExtended=30e5,
       gasVolumeExtended=2e-3, polytropicExponent=1.3, mainOrificeArea=1e-4, strokeMax=0.3)
-      annotation (Placement(transformation(extent={{-10,-10},{10,10}}, rotation=90)));
+      annotation (Placement(transformation(origin={0,0}, extent={{-10,-10},{10,10}}, rotation=90)));
     PrescribedMotion drive(times={0, 2, 2.001, 3}, speeds={-0.1, -0.1, 0, 0})
-      annotation (Placement(transformation(extent={{-10,40},{10,60}}, rotation=-90)));
+      annotation (Placement(transformation(origin={0,50}, extent={{-10,-10},{10,10}}, rotation=-90)));
   equation
     connect(ground.flange, strut.flange_a) annotation (Line(points={{-40,-50},{0,-50},{0,-10}}, color={0,127,0}));
     connect(strut.flange_b, drive.flange) annotation (Line(points={{0,10},{0,40}}, color={0,127,0}));
@@ -43,9 +43,9 @@ closed at 0.1 m/s to 0.2 m and held. Checked: <code>gasForce = A*(P0*(V0/(V0 - A
     LandingGear.ShockAbsorbers.OleoPneumaticStrut strut(pistonArea=5e-3, gasPressureExtended=30e5,
       gasVolumeExtended=20e-3, polytropicExponent=1.3, mainOrificeArea=2e-4, mainOrificeAreaExtension=1e-4,
       strokeMax=0.5)
-      annotation (Placement(transformation(extent={{-10,-10},{10,10}}, rotation=90)));
+      annotation (Placement(transformation(origin={0,0}, extent={{-10,-10},{10,10}}, rotation=90)));
     PrescribedMotion drive(times={0, 0.05, 0.051, 0.2}, speeds={-2, -2, 1, 1})
-      annotation (Placement(transformation(extent={{-10,40},{10,60}}, rotation=-90)));
+      annotation (Placement(transformation(origin={0,50}, extent={{-10,-10},{10,10}}, rotation=-90)));
   equation
     connect(ground.flange, strut.flange_a) annotation (Line(points={{-40,-50},{0,-50},{0,-10}}, color={0,127,0}));
     connect(strut.flange_b, drive.flange) annotation (Line(points={{0,10},{0,40}}, color={0,127,0}));
@@ -61,9 +61,9 @@ in both directions.</p></html>"));
     LandingGear.ShockAbsorbers.OleoPneumaticStrut strut(pistonArea=5e-3, gasPressureExtended=30e5,
       gasVolumeExtended=20e-3, polytropicExponent=1.3, useMeteringPin=true, meteringPinStrokes={0, 0.1},
       meteringPinAreas={2e-4, 1e-4}, strokeMax=0.5)
-      annotation (Placement(transformation(extent={{-10,-10},{10,10}}, rotation=90)));
+      annotation (Placement(transformation(origin={0,0}, extent={{-10,-10},{10,10}}, rotation=90)));
     PrescribedMotion drive(times={0, 1}, speeds={-2, -2})
-      annotation (Placement(transformation(extent={{-10,40},{10,60}}, rotation=-90)));
+      annotation (Placement(transformation(origin={0,50}, extent={{-10,-10},{10,10}}, rotation=-90)));
   equation
     connect(ground.flange, strut.flange_a) annotation (Line(points={{-40,-50},{0,-50},{0,-10}}, color={0,127,0}));
     connect(strut.flange_b, drive.flange) annotation (Line(points={{0,10},{0,40}}, color={0,127,0}));
@@ -80,9 +80,9 @@ Checked: at 0.05 m the area is 1.5 cm<sup>2</sup> and the damping force
       gasVolumeExtended=20e-3, polytropicExponent=1.3, mainOrificeArea=2e-4, recoilArea=2e-3,
       recoilOrificeAreaCompression=1e-3, recoilOrificeAreaExtension=4e-5, frictionForce=500,
       lengthExtended=0.3, strokeMax=0.5)
-      annotation (Placement(transformation(extent={{-10,-10},{10,10}}, rotation=90)));
+      annotation (Placement(transformation(origin={0,0}, extent={{-10,-10},{10,10}}, rotation=90)));
     PrescribedMotion drive(s_start=0.1, times={0, 0.02, 0.021, 1}, speeds={-1, -1, 1, 1})
-      annotation (Placement(transformation(extent={{-10,40},{10,60}}, rotation=-90)));
+      annotation (Placement(transformation(origin={0,50}, extent={{-10,-10},{10,10}}, rotation=-90)));
   equation
     connect(ground.flange, strut.flange_a) annotation (Line(points={{-40,-50},{0,-50},{0,-10}}, color={0,127,0}));
     connect(strut.flange_b, drive.flange) annotation (Line(points={{0,10},{0,40}}, color={0,127,0}));
@@ -99,10 +99,10 @@ through 0.4 cm<sup>2</sup> gives 4.34 kN on top of the main orifice; the bearing
     LandingGear.ShockAbsorbers.OleoPneumaticStrut strut(pistonArea=5e-3, gasPressureExtended=30e5,
       gasVolumeExtended=2e-3, polytropicExponent=1.3, mainOrificeArea=5e-6, dpLaminar=1e6, strokeMax=0.3,
       lengthExtended=0.3)
-      annotation (Placement(transformation(extent={{-10,-10},{10,10}}, rotation=90)));
+      annotation (Placement(transformation(origin={0,0}, extent={{-10,-10},{10,10}}, rotation=90)));
     LandingGear.Airframe.Vertical.VerticalAirframe body(mass=5000, liftRatio=0, sinkSpeedStart=0, s_start=0.3
       - (30e5 - 101325)*5e-3/1e8)
-      annotation (Placement(transformation(extent={{-10,40},{10,60}}, rotation=-90)));
+      annotation (Placement(transformation(origin={0,50}, extent={{-10,-10},{10,10}}, rotation=-90)));
   equation
     connect(ground.flange, strut.flange_a) annotation (Line(points={{-40,-50},{0,-50},{0,-10}}, color={0,127,0}));
     connect(strut.flange_b, body.flange) annotation (Line(points={{0,10},{0,40}}, color={0,127,0}));
@@ -117,9 +117,9 @@ released on the extended strut settles (heavily damped orifice). Checked: equili
     LandingGear.Airframe.Vertical.Ground ground annotation (Placement(transformation(extent={{-60,-60},{-40,-40}})));
     LandingGear.ShockAbsorbers.OleoPneumaticStrut strut(pistonArea=3e-3, gasPressureExtended=30e5,
       gasVolumeExtended=20e-3, mainOrificeArea=1e-4, useReliefValve=true, strokeMax=0.5)
-      annotation (Placement(transformation(extent={{-10,-10},{10,10}}, rotation=90)));
+      annotation (Placement(transformation(origin={0,0}, extent={{-10,-10},{10,10}}, rotation=90)));
     PrescribedMotion drive(times={0, 1}, speeds={-5, -5})
-      annotation (Placement(transformation(extent={{-10,40},{10,60}}, rotation=-90)));
+      annotation (Placement(transformation(origin={0,50}, extent={{-10,-10},{10,10}}, rotation=-90)));
   equation
     connect(ground.flange, strut.flange_a) annotation (Line(points={{-40,-50},{0,-50},{0,-10}}, color={0,127,0}));
     connect(strut.flange_b, drive.flange) annotation (Line(points={{0,10},{0,40}}, color={0,127,0}));
@@ -133,9 +133,9 @@ opens and the drop settles where <code>rho/2*(A*v/(Cd*(Ao + A_relief(dp))))^2 = 
     LandingGear.Airframe.Vertical.Ground ground annotation (Placement(transformation(extent={{-60,-60},{-40,-40}})));
     LandingGear.ShockAbsorbers.OleoPneumaticStrut strut(pistonArea=5e-3, gasPressureExtended=30e5,
       gasVolumeExtended=20e-3, mainOrificeArea=1e-4, useEmergencyValve=true, strokeMax=0.5)
-      annotation (Placement(transformation(extent={{-10,-10},{10,10}}, rotation=90)));
+      annotation (Placement(transformation(origin={0,0}, extent={{-10,-10},{10,10}}, rotation=90)));
     PrescribedMotion drive(times={0, 1}, speeds={-4, -4})
-      annotation (Placement(transformation(extent={{-10,40},{10,60}}, rotation=-90)));
+      annotation (Placement(transformation(origin={0,50}, extent={{-10,-10},{10,10}}, rotation=-90)));
   equation
     connect(ground.flange, strut.flange_a) annotation (Line(points={{-40,-50},{0,-50},{0,-10}}, color={0,127,0}));
     connect(strut.flange_b, drive.flange) annotation (Line(points={{0,10},{0,40}}, color={0,127,0}));
@@ -148,9 +148,9 @@ opens, and the flow splits so that <code>A*v = Q_main(P1 - P2) + Q_em(P1)</code>
     extends LandingGear.Icons.TestCase;
     LandingGear.Airframe.Vertical.Ground ground annotation (Placement(transformation(extent={{-60,-60},{-40,-40}})));
     LandingGear.ShockAbsorbers.CrashTube tube(stiffness=5e7, crushForce=130e3)
-      annotation (Placement(transformation(extent={{-10,-10},{10,10}}, rotation=90)));
+      annotation (Placement(transformation(origin={0,0}, extent={{-10,-10},{10,10}}, rotation=90)));
     PrescribedMotion drive(times={0, 0.05, 0.0501, 0.08, 0.0801, 1}, speeds={-1, -1, 1, 1, 0, 0})
-      annotation (Placement(transformation(extent={{-10,40},{10,60}}, rotation=-90)));
+      annotation (Placement(transformation(origin={0,50}, extent={{-10,-10},{10,10}}, rotation=-90)));
   equation
     connect(ground.flange, tube.flange_a) annotation (Line(points={{-40,-50},{0,-50},{0,-10}}, color={0,127,0}));
     connect(tube.flange_b, drive.flange) annotation (Line(points={{0,10},{0,40}}, color={0,127,0}));
@@ -188,8 +188,8 @@ spring over the same stroke: eta = 0.5.</p></html>"));
     extends LandingGear.Icons.TestCase;
     LandingGear.Airframe.Vertical.Ground ground annotation (Placement(transformation(extent={{-60,-60},{-40,-40}})));
     LandingGear.ShockAbsorbers.OleoPneumaticStrut strut(gasVolumeExtended=-1e-3)
-      annotation (Placement(transformation(extent={{-10,-10},{10,10}}, rotation=90)));
-    PrescribedMotion drive annotation (Placement(transformation(extent={{-10,40},{10,60}}, rotation=-90)));
+      annotation (Placement(transformation(origin={0,0}, extent={{-10,-10},{10,10}}, rotation=90)));
+    PrescribedMotion drive annotation (Placement(transformation(origin={0,50}, extent={{-10,-10},{10,10}}, rotation=-90)));
   equation
     connect(ground.flange, strut.flange_a) annotation (Line(points={{-40,-50},{0,-50},{0,-10}}, color={0,127,0}));
     connect(strut.flange_b, drive.flange) annotation (Line(points={{0,10},{0,40}}, color={0,127,0}));

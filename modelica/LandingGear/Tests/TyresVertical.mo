@@ -7,10 +7,10 @@ package TyresVertical "Verification models of LandingGear.Tyres.Vertical (checke
     LandingGear.Airframe.Vertical.Ground ground annotation (Placement(transformation(extent={{-60,-60},{-40,-40}})));
     LandingGear.Tyres.Vertical.TyreVertical tyre(radius=0.334, stiffness=8e5, bottomingDeflection=0.1,
       rimStiffness=2e7, nTyres=2)
-      annotation (Placement(transformation(extent={{-10,-10},{10,10}}, rotation=90)));
+      annotation (Placement(transformation(origin={0,0}, extent={{-10,-10},{10,10}}, rotation=90)));
     LandingGear.Tests.ShockAbsorbers.PrescribedMotion axle(s_start=0.334,
       times={0, 0.12, 0.1201, 0.3}, speeds={-1, -1, 1, 1})
-      annotation (Placement(transformation(extent={{-10,40},{10,60}}, rotation=-90)));
+      annotation (Placement(transformation(origin={0,50}, extent={{-10,-10},{10,10}}, rotation=-90)));
   equation
     connect(ground.flange, tyre.flange_a) annotation (Line(points={{-40,-50},{0,-50},{0,-10}}, color={0,127,0}));
     connect(tyre.flange_b, axle.flange) annotation (Line(points={{0,10},{0,40}}, color={0,127,0}));
@@ -25,9 +25,9 @@ package TyresVertical "Verification models of LandingGear.Tyres.Vertical (checke
     LandingGear.Airframe.Vertical.Ground ground annotation (Placement(transformation(extent={{-60,-60},{-40,-40}})));
     LandingGear.Tyres.Vertical.TyreVertical tyre(radius=0.334, useESDU=true, width=0.2, inflationPressure=9e5,
       ratedPressure=9e5, bottomingDeflection=0.12)
-      annotation (Placement(transformation(extent={{-10,-10},{10,10}}, rotation=90)));
+      annotation (Placement(transformation(origin={0,0}, extent={{-10,-10},{10,10}}, rotation=90)));
     LandingGear.Tests.ShockAbsorbers.PrescribedMotion axle(s_start=0.334 + 0.01, times={0, 1}, speeds={-0.1, -0.1})
-      annotation (Placement(transformation(extent={{-10,40},{10,60}}, rotation=-90)));
+      annotation (Placement(transformation(origin={0,50}, extent={{-10,-10},{10,10}}, rotation=-90)));
   equation
     connect(ground.flange, tyre.flange_a) annotation (Line(points={{-40,-50},{0,-50},{0,-10}}, color={0,127,0}));
     connect(tyre.flange_b, axle.flange) annotation (Line(points={{0,10},{0,40}}, color={0,127,0}));
