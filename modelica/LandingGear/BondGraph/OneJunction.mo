@@ -6,7 +6,7 @@ model OneJunction "1-junction: common flow, signed efforts sum to zero"
   parameter Integer strongBond(min=0) = 0
     "bond that sets the common flow (the causal stroke of the 1-junction: e.g. an I, or an R fed by efforts); 0: not given"
     annotation (Evaluate=true);
-  LandingGear.Interfaces.BondGraph.BondPort ports[n] "bonds" annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
+  LandingGear.Interfaces.BondGraph.BondPort ports[n] "bonds" annotation (Placement(transformation(extent={{-10,-10},{10,10}}), iconTransformation(extent={{-5,-5},{5,5}})));
   Real f "common flow (flow along bonds pointing out of the junction)";
 initial equation
   assert(max(abs(abs(s) - ones(n))) < 1e-12, getInstanceName() + ": every s[i] must be +1 or -1, got s[1] = " + String(s[1]));
@@ -29,7 +29,7 @@ equation
   end if;
   annotation (Icon(coordinateSystem(preserveAspectRatio=true, extent={{-100,-100},{100,100}}),
     graphics={Ellipse(extent={{-60,60},{60,-60}}, lineColor={0,0,0}, fillColor={255,255,255}, fillPattern=FillPattern.Solid),
-      Text(extent={{-40,40},{40,-40}}, textString="1", textColor={0,0,0}), Text(extent={{-150,110},{150,70}}, textString="%name", textColor={0,0,255})}),
+      Text(extent={{-36,58},{36,6}}, textString="1", textColor={0,0,0}), Text(extent={{-150,110},{150,70}}, textString="%name", textColor={0,0,255})}),
     Documentation(info="<html>
 <p>1-junction with <code>n</code> bonds and bond orientations <code>s[i]</code>:</p>
 <pre>  ports[i].f = s[i]*f            (common flow magnitude)

@@ -13,10 +13,10 @@ package BondGraph "Verification models of LandingGear.BondGraph against closed f
     LandingGear.Units.Energy W_source(start=0, fixed=true) "energy delivered by the source";
     LandingGear.Units.Energy W_R(start=0, fixed=true) "energy dissipated in R";
   equation
-    connect(source.port, mesh.ports[1]) annotation (Line(points={{-60,0},{-10,0}}));
-    connect(mesh.ports[2], resistor.port) annotation (Line(points={{-10,0},{40,40}}));
-    connect(mesh.ports[3], inductor.port) annotation (Line(points={{-10,0},{40,0}}));
-    connect(mesh.ports[4], capacitor.port) annotation (Line(points={{-10,0},{40,-40}}));
+    connect(source.port, mesh.ports[1]) annotation (Line(points={{-70,0},{-10,0}}));
+    connect(mesh.ports[2], resistor.port) annotation (Line(points={{-10,0},{30,0},{30,40}}));
+    connect(mesh.ports[3], inductor.port) annotation (Line(points={{-10,0},{30,0}}));
+    connect(mesh.ports[4], capacitor.port) annotation (Line(points={{-10,0},{30,0},{30,-40}}));
     der(W_source) = -source.e*source.f;
     der(W_R) = resistor.P_loss;
     annotation (experiment(StopTime=10, Interval=0.005),
@@ -33,12 +33,12 @@ package BondGraph "Verification models of LandingGear.BondGraph against closed f
     LandingGear.Mechanical.Translational.Fixed ground annotation (Placement(transformation(extent={{60,-10},{80,10}})));
     LandingGear.Units.Length x = -spring.s_rel "spring compression (analogue of the charge)";
   equation
-    connect(forceValue.y, force.f) annotation (Line(points={{-80,0},{-50,0}}));
-    connect(force.flange, mass.flange_a) annotation (Line(points={{-50,0},{-10,0}}));
-    connect(mass.flange_b, spring.flange_a) annotation (Line(points={{-10,0},{30,20}}));
-    connect(mass.flange_b, damper.flange_a) annotation (Line(points={{-10,0},{30,-20}}));
-    connect(spring.flange_b, ground.flange) annotation (Line(points={{30,20},{70,0}}));
-    connect(damper.flange_b, ground.flange) annotation (Line(points={{30,-20},{70,0}}));
+    connect(forceValue.y, force.f) annotation (Line(points={{-69,0},{-62,0}}));
+    connect(force.flange, mass.flange_a) annotation (Line(points={{-40,0},{-20,0}}));
+    connect(mass.flange_b, spring.flange_a) annotation (Line(points={{0,0},{20,0},{20,20}}));
+    connect(mass.flange_b, damper.flange_a) annotation (Line(points={{0,0},{20,0},{20,-20}}));
+    connect(spring.flange_b, ground.flange) annotation (Line(points={{40,20},{70,20},{70,0}}));
+    connect(damper.flange_b, ground.flange) annotation (Line(points={{40,-20},{70,-20},{70,0}}));
     annotation (experiment(StopTime=10, Interval=0.005),
       Documentation(info="<html><p>The series RLC of SeriesRLC drawn with LandingGear.Mechanical.Translational: force F = E = 1 N on a mass m = L = 1 kg, spring c = 1/C = 4 N/m and damper d = R = 0.5 N.s/m to ground, from rest. The velocity equals the loop current and the spring deflection the charge.</p></html>"));
   end MassSpringDamper;
@@ -61,16 +61,16 @@ package BondGraph "Verification models of LandingGear.BondGraph against closed f
     mass.s = 0;
     inertia.phi = 0;
   equation
-    connect(source.port, mesh.ports[1]) annotation (Line(points={{-60,40},{-20,40}}));
-    connect(mesh.ports[2], resistor.port) annotation (Line(points={{-20,40},{20,70}}));
-    connect(mesh.ports[3], capacitor.port) annotation (Line(points={{-20,40},{20,40}}));
-    connect(mesh.ports[4], toFlange.port) annotation (Line(points={{-20,40},{20,10}}));
-    connect(toFlange.flange, mass.flange_a) annotation (Line(points={{20,10},{60,10}}));
-    connect(source2.port, mesh2.ports[1]) annotation (Line(points={{-60,-40},{-20,-40}}));
-    connect(mesh2.ports[2], resistor2.port) annotation (Line(points={{-20,-40},{20,-10}}));
-    connect(mesh2.ports[3], capacitor2.port) annotation (Line(points={{-20,-40},{20,-40}}));
-    connect(mesh2.ports[4], toShaft.port) annotation (Line(points={{-20,-40},{20,-70}}));
-    connect(toShaft.flange, inertia.flange_a) annotation (Line(points={{20,-70},{60,-70}}));
+    connect(source.port, mesh.ports[1]) annotation (Line(points={{-70,40},{-20,40}}));
+    connect(mesh.ports[2], resistor.port) annotation (Line(points={{-20,40},{10,40},{10,70}}));
+    connect(mesh.ports[3], capacitor.port) annotation (Line(points={{-20,40},{10,40}}));
+    connect(mesh.ports[4], toFlange.port) annotation (Line(points={{-20,40},{10,40},{10,10}}));
+    connect(toFlange.flange, mass.flange_a) annotation (Line(points={{30,10},{50,10}}));
+    connect(source2.port, mesh2.ports[1]) annotation (Line(points={{-70,-40},{-20,-40}}));
+    connect(mesh2.ports[2], resistor2.port) annotation (Line(points={{-20,-40},{10,-40},{10,-10}}));
+    connect(mesh2.ports[3], capacitor2.port) annotation (Line(points={{-20,-40},{10,-40}}));
+    connect(mesh2.ports[4], toShaft.port) annotation (Line(points={{-20,-40},{10,-40},{10,-70}}));
+    connect(toShaft.flange, inertia.flange_a) annotation (Line(points={{30,-70},{50,-70}}));
     annotation (experiment(StopTime=10, Interval=0.005),
       Documentation(info="<html><p>The same RLC drawn both ways at once: Se, R and C are bond-graph elements on a 1-junction, the inertance is a translational Mass (m = 1 kg) behind a TranslationalAdapter, and a second loop uses a rotational Inertia (J = 1 kg.m2) behind a RotationalAdapter. Mass velocity and inertia speed must equal the closed-form current.</p></html>"));
   end MixedRLC;
@@ -90,12 +90,12 @@ package BondGraph "Verification models of LandingGear.BondGraph against closed f
     LandingGear.Units.Energy W_mech "kinetic + spring energy of the mechanical side";
     LandingGear.Units.Power P_flange "power into the mechanical network at the flange, -flange.f*v";
   equation
-    connect(source.port, node.ports[1]) annotation (Line(points={{-60,0},{-20,0}}));
-    connect(node.ports[2], loss.port) annotation (Line(points={{-20,0},{-20,40}}));
-    connect(node.ports[3], adapter.port) annotation (Line(points={{-20,0},{20,0}}));
-    connect(adapter.flange, mass.flange_a) annotation (Line(points={{20,0},{50,0}}));
-    connect(mass.flange_b, spring.flange_a) annotation (Line(points={{50,0},{80,0}}));
-    connect(spring.flange_b, ground.flange) annotation (Line(points={{80,0},{110,0}}));
+    connect(source.port, node.ports[1]) annotation (Line(points={{-70,0},{-20,0}}));
+    connect(node.ports[2], loss.port) annotation (Line(points={{-20,0},{-30,0},{-30,40}}));
+    connect(node.ports[3], adapter.port) annotation (Line(points={{-20,0},{10,0}}));
+    connect(adapter.flange, mass.flange_a) annotation (Line(points={{30,0},{40,0}}));
+    connect(mass.flange_b, spring.flange_a) annotation (Line(points={{60,0},{70,0}}));
+    connect(spring.flange_b, ground.flange) annotation (Line(points={{90,0},{110,0}}));
     der(W_source) = -source.e*source.f;
     der(W_loss) = loss.P_loss;
     der(W_adapter) = adapter.P;
@@ -118,13 +118,13 @@ package BondGraph "Verification models of LandingGear.BondGraph against closed f
     LandingGear.Hydraulic.Volume volume(V=1e-3, oil(beta=1.5e9), p_start=1e5) annotation (Placement(transformation(extent={{50,-30},{70,-10}})));
     LandingGear.Units.Energy W_adapter(start=0, fixed=true) "energy through the adapter";
   equation
-    connect(supply.port, line.ports[1]) annotation (Line(points={{-60,20},{-20,20}}));
-    connect(line.ports[2], orifice.port) annotation (Line(points={{-20,20},{-20,50}}));
-    connect(line.ports[3], chamber.port) annotation (Line(points={{-20,20},{20,20}}));
-    connect(supply2.port, line2.ports[1]) annotation (Line(points={{-60,-20},{-20,-20}}));
-    connect(line2.ports[2], orifice2.port) annotation (Line(points={{-20,-20},{-20,10}}));
-    connect(line2.ports[3], adapter.port) annotation (Line(points={{-20,-20},{20,-20}}));
-    connect(adapter.port_h, volume.port) annotation (Line(points={{20,-20},{60,-20}}));
+    connect(supply.port, line.ports[1]) annotation (Line(points={{-70,20},{-20,20}}));
+    connect(line.ports[2], orifice.port) annotation (Line(points={{-20,20},{-30,20},{-30,50}}));
+    connect(line.ports[3], chamber.port) annotation (Line(points={{-20,20},{10,20}}));
+    connect(supply2.port, line2.ports[1]) annotation (Line(points={{-70,-20},{-20,-20}}));
+    connect(line2.ports[2], orifice2.port) annotation (Line(points={{-20,-20},{-30,-20},{-30,10}}));
+    connect(line2.ports[3], adapter.port) annotation (Line(points={{-20,-20},{10,-20}}));
+    connect(adapter.port_h, volume.port) annotation (Line(points={{30,-20},{60,-20},{60,-30}}));
     der(W_adapter) = adapter.P;
     annotation (experiment(StopTime=0.3, Interval=0.0005),
       Documentation(info="<html><p>Hydraulic RC charge drawn both ways: a supply Se = 100 bar through a resistance R = 1e11 Pa.s/m3 fills (a) a bond-graph capacitance C = V/beta and (b) a LandingGear.Hydraulic.Volume (V = 1 L, beta = 1.5e9 Pa) behind a HydraulicAdapter, both from 1 bar: p = p_s - (p_s - p0)*exp(-t/(R*C)), R*C = 0.0667 s. The energy through the adapter equals V/beta*(p^2 - p0^2)/2.</p></html>"));
@@ -140,10 +140,10 @@ package BondGraph "Verification models of LandingGear.BondGraph against closed f
     LandingGear.Thermal.HeatCapacitor body2(C=100, T_start=300) annotation (Placement(transformation(extent={{30,-30},{50,-10}})));
     LandingGear.Units.Energy W_bond(start=0, fixed=true) "integral of e*f on the true bond";
   equation
-    connect(heat.port, pseudo.port) annotation (Line(points={{-40,20},{0,20}}));
-    connect(pseudo.port_h, body.port) annotation (Line(points={{0,20},{40,20}}));
-    connect(entropy.port, trueBond.port) annotation (Line(points={{-40,-20},{0,-20}}));
-    connect(trueBond.port_h, body2.port) annotation (Line(points={{0,-20},{40,-20}}));
+    connect(heat.port, pseudo.port) annotation (Line(points={{-50,20},{-10,20}}));
+    connect(pseudo.port_h, body.port) annotation (Line(points={{10,20},{40,20},{40,10}}));
+    connect(entropy.port, trueBond.port) annotation (Line(points={{-50,-20},{-10,-20}}));
+    connect(trueBond.port_h, body2.port) annotation (Line(points={{10,-20},{40,-20},{40,-30}}));
     der(W_bond) = trueBond.port.e*trueBond.port.f;
     annotation (experiment(StopTime=10, Interval=0.01),
       Documentation(info="<html><p>Thermal adapter: (a) pseudo-bond, a flow source of 100 W of heat into a HeatCapacitor C = 50 J/K at 300 K: T = 300 + 2*t; (b) true bond, an entropy flow source 0.5 W/K into C = 100 J/K at 300 K: C*dT/dt = T*0.5, T = 300*exp(0.005*t).</p></html>"));
@@ -179,30 +179,30 @@ package BondGraph "Verification models of LandingGear.BondGraph against closed f
     LandingGear.BondGraph.OneJunction series(n=3, s={1, 1, -1}) annotation (Placement(transformation(extent={{-30,-130},{-10,-110}})));
     LandingGear.BondGraph.R rs(R=3) annotation (Placement(transformation(extent={{10,-130},{30,-110}})));
   equation
-    connect(se1.port, f1.port_a) annotation (Line(points={{-80,80},{-50,80}}));
-    connect(f1.port_b, tf.port_a) annotation (Line(points={{-50,80},{-20,80}}));
-    connect(tf.port_b, r1.port) annotation (Line(points={{-20,80},{20,80}}));
-    connect(tf.port_b, e2.port) annotation (Line(points={{-20,80},{20,100}}));
-    connect(se2.port, gy.port_a) annotation (Line(points={{-80,50},{-20,50}}));
-    connect(gy.port_b, r2.port) annotation (Line(points={{-20,50},{20,50}}));
-    connect(sf.port, node.ports[1]) annotation (Line(points={{-80,20},{-20,20}}));
-    connect(node.ports[2], ra.port) annotation (Line(points={{-20,20},{20,30}}));
-    connect(node.ports[3], rb.port) annotation (Line(points={{-20,20},{20,10}}));
-    connect(six.y, mse1.u) annotation (Line(points={{-110,-20},{-80,-20}}));
-    connect(mse1.port, mtf.port_a) annotation (Line(points={{-80,-20},{-20,-20}}));
-    connect(two.y, mtf.m) annotation (Line(points={{-110,-50},{-20,-20}}));
-    connect(mtf.port_b, mr1.port) annotation (Line(points={{-20,-20},{20,-20}}));
-    connect(three.y, mr1.u) annotation (Line(points={{-110,-80},{20,-20}}));
-    connect(six.y, mse2.u) annotation (Line(points={{-110,-20},{-80,-50}}));
-    connect(mse2.port, mgy.port_a) annotation (Line(points={{-80,-50},{-20,-50}}));
-    connect(two.y, mgy.r) annotation (Line(points={{-110,-50},{-20,-50}}));
-    connect(mgy.port_b, mr2.port) annotation (Line(points={{-20,-50},{20,-50}}));
-    connect(three.y, mr2.u) annotation (Line(points={{-110,-80},{20,-50}}));
-    connect(three.y, msf.u) annotation (Line(points={{-110,-80},{-80,-80}}));
-    connect(msf.port, rc.port) annotation (Line(points={{-80,-80},{20,-80}}));
-    connect(seA.port, series.ports[1]) annotation (Line(points={{-80,-110},{-20,-120}}));
-    connect(seB.port, series.ports[2]) annotation (Line(points={{-80,-140},{-20,-120}}));
-    connect(series.ports[3], rs.port) annotation (Line(points={{-20,-120},{20,-120}}));
+    connect(se1.port, f1.port_a) annotation (Line(points={{-90,80},{-60,80}}));
+    connect(f1.port_b, tf.port_a) annotation (Line(points={{-40,80},{-30,80}}));
+    connect(tf.port_b, r1.port) annotation (Line(points={{-10,80},{10,80}}));
+    connect(tf.port_b, e2.port) annotation (Line(points={{-10,80},{10,80},{10,100}}));
+    connect(se2.port, gy.port_a) annotation (Line(points={{-90,50},{-30,50}}));
+    connect(gy.port_b, r2.port) annotation (Line(points={{-10,50},{10,50}}));
+    connect(sf.port, node.ports[1]) annotation (Line(points={{-90,20},{-20,20}}));
+    connect(node.ports[2], ra.port) annotation (Line(points={{-20,20},{10,20},{10,30}}));
+    connect(node.ports[3], rb.port) annotation (Line(points={{-20,20},{10,20},{10,10}}));
+    connect(six.y, mse1.u) annotation (Line(points={{-99,-20},{-80,-20},{-80,-10}}));
+    connect(mse1.port, mtf.port_a) annotation (Line(points={{-90,-20},{-30,-20}}));
+    connect(two.y, mtf.m) annotation (Line(points={{-99,-50},{-20,-50},{-20,-10}}));
+    connect(mtf.port_b, mr1.port) annotation (Line(points={{-10,-20},{10,-20}}));
+    connect(three.y, mr1.u) annotation (Line(points={{-99,-80},{20,-80},{20,-10}}));
+    connect(six.y, mse2.u) annotation (Line(points={{-99,-20},{-80,-20},{-80,-40}}));
+    connect(mse2.port, mgy.port_a) annotation (Line(points={{-90,-50},{-30,-50}}));
+    connect(two.y, mgy.r) annotation (Line(points={{-99,-50},{-20,-50},{-20,-40}}));
+    connect(mgy.port_b, mr2.port) annotation (Line(points={{-10,-50},{10,-50}}));
+    connect(three.y, mr2.u) annotation (Line(points={{-99,-80},{20,-80},{20,-40}}));
+    connect(three.y, msf.u) annotation (Line(points={{-99,-80},{-80,-80},{-80,-70}}));
+    connect(msf.port, rc.port) annotation (Line(points={{-90,-80},{10,-80}}));
+    connect(seA.port, series.ports[1]) annotation (Line(points={{-90,-110},{-20,-110},{-20,-120}}));
+    connect(seB.port, series.ports[2]) annotation (Line(points={{-90,-140},{-20,-140},{-20,-120}}));
+    connect(series.ports[3], rs.port) annotation (Line(points={{-20,-120},{10,-120}}));
     annotation (experiment(StopTime=1, Interval=0.01),
       Documentation(info="<html><p>Static two-ports and junctions: Se 6 - TF(m = 2) - R 3 gives e2 = 3, f2 = 1, f1 = 0.5; Se 6 - GY(r = 2) - R 3 gives f2 = 3, e2 = 9, f1 = 4.5; Sf 3 into a 0-junction with R 1 and R 2 gives e = 2, flows 2 and 1. The modulated MSe, MTF, MGY, MR and MSf with the same constants give the same numbers. Two effort sources 2 and 1 with bonds into a 1-junction (s = {1, 1, -1}) drive R 3: e_R = 3, f = 1.</p></html>"));
   end TwoPortsAndJunctions;
@@ -226,18 +226,18 @@ package BondGraph "Verification models of LandingGear.BondGraph against closed f
     LandingGear.BondGraph.R lossE(R=1e11) annotation (Placement(transformation(extent={{-30,-52},{-10,-42}})));
     LandingGear.BondGraph.C chamberE(C=1e-3/1.5e9, q_start=2e7*1e-3/1.5e9) annotation (Placement(transformation(extent={{10,-70},{30,-50}})));
   equation
-    connect(supplyA.port, jA.ports[1]) annotation (Line(points={{-60,60},{-20,60}}));
-    connect(jA.ports[2], lossA.port) annotation (Line(points={{-20,60},{-20,73}}));
-    connect(jA.ports[3], chamberA.port) annotation (Line(points={{-20,60},{20,60}}));
-    connect(supplyB.port, jB.ports[2]) annotation (Line(points={{-60,20},{-20,20}}));
-    connect(jB.ports[1], lossB.port) annotation (Line(points={{-20,20},{-20,33}}));
-    connect(jB.ports[3], chamberB.port) annotation (Line(points={{-20,20},{20,20}}));
-    connect(supplyC.port, jC.ports[1]) annotation (Line(points={{-60,-20},{-20,-20}}));
-    connect(jC.ports[3], lossC.port) annotation (Line(points={{-20,-20},{-20,-7}}));
-    connect(jC.ports[2], chamberC.port) annotation (Line(points={{-20,-20},{20,-20}}));
-    connect(supplyE.port, jE.ports[1]) annotation (Line(points={{-60,-60},{-20,-60}}));
-    connect(jE.ports[2], lossE.port) annotation (Line(points={{-20,-60},{-20,-47}}));
-    connect(jE.ports[3], chamberE.port) annotation (Line(points={{-20,-60},{20,-60}}));
+    connect(supplyA.port, jA.ports[1]) annotation (Line(points={{-70,60},{-20,60}}));
+    connect(jA.ports[2], lossA.port) annotation (Line(points={{-20,60},{-30,60},{-30,73}}));
+    connect(jA.ports[3], chamberA.port) annotation (Line(points={{-20,60},{10,60}}));
+    connect(supplyB.port, jB.ports[2]) annotation (Line(points={{-70,20},{-20,20}}));
+    connect(jB.ports[1], lossB.port) annotation (Line(points={{-20,20},{-30,20},{-30,33}}));
+    connect(jB.ports[3], chamberB.port) annotation (Line(points={{-20,20},{10,20}}));
+    connect(supplyC.port, jC.ports[1]) annotation (Line(points={{-70,-20},{-20,-20}}));
+    connect(jC.ports[3], lossC.port) annotation (Line(points={{-20,-20},{-30,-20},{-30,-7}}));
+    connect(jC.ports[2], chamberC.port) annotation (Line(points={{-20,-20},{10,-20}}));
+    connect(supplyE.port, jE.ports[1]) annotation (Line(points={{-70,-60},{-20,-60}}));
+    connect(jE.ports[2], lossE.port) annotation (Line(points={{-20,-60},{-30,-60},{-30,-47}}));
+    connect(jE.ports[3], chamberE.port) annotation (Line(points={{-20,-60},{10,-60}}));
     annotation (experiment(StopTime=0.3, Interval=0.0005, Tolerance=1e-8),
       Documentation(info="<html><p>OneJunction with <code>strongBond</code> = 2, 1 and 3 (the loss R
 at the middle, first and last bond, with the bond orientations s that go with it): each chamber

@@ -18,7 +18,7 @@ package Brakes "Verification models of LandingGear.Brakes"
     wheel.w_ref = 20;
     brake.p = pTest;
     connect(wheel.flange, brake.flange_a) annotation (Line(points={{-40,0},{-10,0}}, color={0,0,0}));
-    connect(brake.flange_b, axle.flange) annotation (Line(points={{10,0},{60,0}}, color={0,0,0}));
+    connect(brake.flange_b, axle.flange) annotation (Line(points={{10,0},{50,0}}, color={0,0,0}));
     connect(disc.port, brake.heatPort) annotation (Line(points={{-10,-40},{0,-40},{0,-10}}, color={191,0,0}));
     annotation (experiment(StopTime=0.1, Interval=0.01), Documentation(info="<html><p>p = 1e7 Pa:
 tau = mu*nFaces*APiston*(p - P0)*rMean = 0.3*4*7e-3*(1e7 - 5e5)*0.1 = 7980 N.m (times
@@ -40,7 +40,7 @@ tau = mu*nFaces*APiston*(p - P0)*rMean = 0.3*4*7e-3*(1e7 - 5e5)*0.1 = 7980 N.m (
     wheel.w_ref = 20;
     brake.p = 1e7;
     connect(wheel.flange, brake.flange_a) annotation (Line(points={{-40,0},{-10,0}}, color={0,0,0}));
-    connect(brake.flange_b, axle.flange) annotation (Line(points={{10,0},{60,0}}, color={0,0,0}));
+    connect(brake.flange_b, axle.flange) annotation (Line(points={{10,0},{50,0}}, color={0,0,0}));
     connect(disc.port, brake.heatPort) annotation (Line(points={{-10,-40},{0,-40},{0,-10}}, color={191,0,0}));
     annotation (experiment(StopTime=0.1, Interval=0.01), Documentation(info="<html><p>300 K above
 T_ref with fade -1e-3/K: mu = 0.3*(1 - 0.3) = 0.21.</p></html>"));
@@ -63,7 +63,7 @@ T_ref with fade -1e-3/K: mu = 0.3*(1 - 0.3) = 0.21.</p></html>"));
     brake.p = 1e6;
     der(E_brake) = brake.lossPower;
     connect(wheel.flange_b, brake.flange_a) annotation (Line(points={{-40,0},{-10,0}}, color={0,0,0}));
-    connect(brake.flange_b, axle.flange) annotation (Line(points={{10,0},{60,0}}, color={0,0,0}));
+    connect(brake.flange_b, axle.flange) annotation (Line(points={{10,0},{50,0}}, color={0,0,0}));
     connect(brake.heatPort, sink.port) annotation (Line(points={{0,-10},{0,-40}}, color={191,0,0}));
     annotation (experiment(StopTime=4, Interval=0.01), Documentation(info="<html><p>A 5 kg.m2
 flywheel at 100 rad/s (25 kJ) is braked by a 5e5 Pa effective pressure (about 420 N.m), stops in
@@ -83,8 +83,8 @@ and the temperature rise 25 kJ/(5*460) = 10.9 K minus the small losses.</p></htm
       annotation (Placement(transformation(extent={{-30,-50},{-10,-30}})));
   equation
     brake.p = 1e6;
-    connect(hub.flange, brake.flange_a) annotation (Line(points={{-40,0},{-10,0}}, color={0,0,0}));
-    connect(brake.flange_b, axle.flange) annotation (Line(points={{10,0},{60,0}}, color={0,0,0}));
+    connect(hub.flange, brake.flange_a) annotation (Line(points={{-50,0},{-10,0}}, color={0,0,0}));
+    connect(brake.flange_b, axle.flange) annotation (Line(points={{10,0},{50,0}}, color={0,0,0}));
     connect(disc.port, brake.heatPort) annotation (Line(points={{-10,-40},{0,-40},{0,-10}}, color={191,0,0}));
     annotation (experiment(StopTime=0.01, Interval=0.001), Documentation(info="<html><p>Must fail
 at initialization with \"nFaces must be &gt;= 1\".</p></html>"));

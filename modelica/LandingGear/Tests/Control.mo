@@ -8,8 +8,8 @@ package Control "Verification models of LandingGear.Control against closed-form 
     LandingGear.Control.FirstOrder lag(k=2, T=0.5) annotation (Placement(transformation(extent={{-10,10},{10,30}})));
     LandingGear.Control.TransferFunction tf(b={2}, a={0.5, 1}) annotation (Placement(transformation(extent={{-10,-30},{10,-10}})));
   equation
-    connect(step.y, lag.u) annotation (Line(points={{-50,0},{0,20}}));
-    connect(step.y, tf.u) annotation (Line(points={{-50,0},{0,-20}}));
+    connect(step.y, lag.u) annotation (Line(points={{-39,0},{-12,0},{-12,20}}));
+    connect(step.y, tf.u) annotation (Line(points={{-39,0},{-12,0},{-12,-20}}));
     annotation (experiment(StopTime=3, Interval=0.005),
       Documentation(info="<html><p>Unit step into FirstOrder(k = 2, T = 0.5): y = 2*(1 - exp(-t/T)), 63.2 % of the final value at t = T. TransferFunction(b = {2}, a = {0.5, 1}) must give the same response.</p></html>"));
   end FirstOrderStep;
@@ -20,8 +20,8 @@ package Control "Verification models of LandingGear.Control against closed-form 
     LandingGear.Control.SecondOrder pt2(w=10, D=0.3) annotation (Placement(transformation(extent={{-10,10},{10,30}})));
     LandingGear.Control.TransferFunction tf(b={100}, a={1, 6, 100}) annotation (Placement(transformation(extent={{-10,-30},{10,-10}})));
   equation
-    connect(step.y, pt2.u) annotation (Line(points={{-50,0},{0,20}}));
-    connect(step.y, tf.u) annotation (Line(points={{-50,0},{0,-20}}));
+    connect(step.y, pt2.u) annotation (Line(points={{-39,0},{-12,0},{-12,20}}));
+    connect(step.y, tf.u) annotation (Line(points={{-39,0},{-12,0},{-12,-20}}));
     annotation (experiment(StopTime=2, Interval=0.001),
       Documentation(info="<html><p>Unit step into SecondOrder(w = 10 rad/s, D = 0.3): overshoot exp(-pi*D/sqrt(1 - D^2)) = 37.2 % at t = pi/(w*sqrt(1 - D^2)) = 0.329 s. TransferFunction(b = {100}, a = {1, 6, 100}) is the same system.</p></html>"));
   end SecondOrderStep;
@@ -40,20 +40,20 @@ package Control "Verification models of LandingGear.Control against closed-form 
     LandingGear.Control.PID pid_wind(kp=1, Ti=0.2, yMax=0.4, Ni=1e6) annotation (Placement(transformation(extent={{-30,-60},{-10,-40}})));
     LandingGear.Control.FirstOrder plant_wind(k=2, T=0.5) annotation (Placement(transformation(extent={{20,-60},{40,-40}})));
   equation
-    connect(up.y, setpoint.u1) annotation (Line(points={{-90,20},{-60,0}}));
-    connect(down.y, setpoint.u2) annotation (Line(points={{-90,-20},{-60,0}}));
-    connect(setpoint.y, pid_p.u_s) annotation (Line(points={{-60,0},{-20,40}}));
-    connect(pid_p.y, plant_p.u) annotation (Line(points={{-20,40},{30,40}}));
-    connect(plant_p.y, pid_p.u_m) annotation (Line(points={{30,40},{-20,40}}));
-    connect(setpoint.y, pid_pi.u_s) annotation (Line(points={{-60,0},{-20,10}}));
-    connect(pid_pi.y, plant_pi.u) annotation (Line(points={{-20,10},{30,10}}));
-    connect(plant_pi.y, pid_pi.u_m) annotation (Line(points={{30,10},{-20,10}}));
-    connect(setpoint.y, pid_aw.u_s) annotation (Line(points={{-60,0},{-20,-20}}));
-    connect(pid_aw.y, plant_aw.u) annotation (Line(points={{-20,-20},{30,-20}}));
-    connect(plant_aw.y, pid_aw.u_m) annotation (Line(points={{30,-20},{-20,-20}}));
-    connect(setpoint.y, pid_wind.u_s) annotation (Line(points={{-60,0},{-20,-50}}));
-    connect(pid_wind.y, plant_wind.u) annotation (Line(points={{-20,-50},{30,-50}}));
-    connect(plant_wind.y, pid_wind.u_m) annotation (Line(points={{30,-50},{-20,-50}}));
+    connect(up.y, setpoint.u1) annotation (Line(points={{-79,20},{-72,20},{-72,6}}));
+    connect(down.y, setpoint.u2) annotation (Line(points={{-79,-20},{-72,-20},{-72,-6}}));
+    connect(setpoint.y, pid_p.u_s) annotation (Line(points={{-49,0},{-32,0},{-32,40}}));
+    connect(pid_p.y, plant_p.u) annotation (Line(points={{-9,40},{18,40}}));
+    connect(plant_p.y, pid_p.u_m) annotation (Line(points={{41,40},{-20,40},{-20,28}}));
+    connect(setpoint.y, pid_pi.u_s) annotation (Line(points={{-49,0},{-32,0},{-32,10}}));
+    connect(pid_pi.y, plant_pi.u) annotation (Line(points={{-9,10},{18,10}}));
+    connect(plant_pi.y, pid_pi.u_m) annotation (Line(points={{41,10},{-20,10},{-20,-2}}));
+    connect(setpoint.y, pid_aw.u_s) annotation (Line(points={{-49,0},{-32,0},{-32,-20}}));
+    connect(pid_aw.y, plant_aw.u) annotation (Line(points={{-9,-20},{18,-20}}));
+    connect(plant_aw.y, pid_aw.u_m) annotation (Line(points={{41,-20},{-20,-20},{-20,-32}}));
+    connect(setpoint.y, pid_wind.u_s) annotation (Line(points={{-49,0},{-32,0},{-32,-50}}));
+    connect(pid_wind.y, plant_wind.u) annotation (Line(points={{-9,-50},{18,-50}}));
+    connect(plant_wind.y, pid_wind.u_m) annotation (Line(points={{41,-50},{-20,-50},{-20,-62}}));
     annotation (experiment(StopTime=7, Interval=0.005),
       Documentation(info="<html><p>Four loops on the plant 2/(0.5 s + 1), setpoint 1 from t = 0 to 5 s, then 0: P only (kp = 4, steady-state error 1/(1 + kp*K) = 1/9); PI (kp = 1, Ti = 0.2 s) reaches the setpoint; PI with output limit 0.4 and anti-windup Ni = 0.9 (integral settles at 0.4/kp + 0.2*Ni - 0.2 = 0.38 and leaves the limit at once when the setpoint drops); the same with almost no tracking (Ni = 1e6) winds up.</p></html>"));
   end PIDLoops;
@@ -65,9 +65,9 @@ package Control "Verification models of LandingGear.Control against closed-form 
     LandingGear.Control.PID pid(kp=1, withI=false, Td=0.1, N=10, wp=0, wd=1, steadyDerivativeInit=true) annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
     LandingGear.Control.Derivative der1(k=0.1, T=0.01, steadyStateInit=true) annotation (Placement(transformation(extent={{-10,30},{10,50}})));
   equation
-    connect(ramp.y, pid.u_s) annotation (Line(points={{-50,0},{0,0}}));
-    connect(zero.y, pid.u_m) annotation (Line(points={{-50,-40},{0,0}}));
-    connect(ramp.y, der1.u) annotation (Line(points={{-50,0},{0,40}}));
+    connect(ramp.y, pid.u_s) annotation (Line(points={{-39,0},{-12,0}}));
+    connect(zero.y, pid.u_m) annotation (Line(points={{-39,-40},{0,-40},{0,-12}}));
+    connect(ramp.y, der1.u) annotation (Line(points={{-39,0},{-12,0},{-12,40}}));
     annotation (experiment(StopTime=0.2, Interval=0.0005),
       Documentation(info="<html><p>PID with only derivative action visible: kp = 1, no integral, Td = 0.1 s, N = 10, wp = 0, wd = 1 on a setpoint ramp of slope 2 (u_m = 0): D = Td*2*(1 - exp(-t*N/Td)) -> 0.2, so y = kp*D = 0.2*(1 - exp(-100 t)). The Derivative block k = 0.1, T = 0.01 gives the same.</p></html>"));
   end PIDDerivative;
@@ -80,9 +80,9 @@ package Control "Verification models of LandingGear.Control against closed-form 
     LandingGear.Control.Sine sine(amplitude=1, f=1) annotation (Placement(transformation(extent={{-60,-50},{-40,-30}})));
     LandingGear.Control.Integrator free annotation (Placement(transformation(extent={{-10,-50},{10,-30}})));
   equation
-    connect(one.y, itg.u) annotation (Line(points={{-50,20},{0,20}}));
-    connect(resetAt1.y, itg.reset) annotation (Line(points={{-50,-10},{0,20}}));
-    connect(sine.y, free.u) annotation (Line(points={{-50,-40},{0,-40}}));
+    connect(one.y, itg.u) annotation (Line(points={{-39,20},{-12,20}}));
+    connect(resetAt1.y, itg.reset) annotation (Line(points={{-39,-10},{6,-10},{6,8}}));
+    connect(sine.y, free.u) annotation (Line(points={{-39,-40},{-12,-40}}));
     annotation (experiment(StopTime=1.5, Interval=0.001),
       Documentation(info="<html><p>Integrator k = 2 of a unit input, limited to [-0.5, 0.5] (reached at t = 0.25 s, then held), reset to y_reset = -0.2 by a Boolean step at t = 1 s (then y = -0.2 + 2*(t - 1) up to the limit). A second, free integrator of sin(2*pi*t) gives (1 - cos(2*pi*t))/(2*pi).</p></html>"));
   end IntegratorLimitsReset;
@@ -92,7 +92,7 @@ package Control "Verification models of LandingGear.Control against closed-form 
     LandingGear.Control.Sine sine(amplitude=1, f=1) annotation (Placement(transformation(extent={{-50,-10},{-30,10}})));
     LandingGear.Control.Hysteresis relay(uLow=-0.5, uHigh=0.5, yLow=-1, yHigh=3) annotation (Placement(transformation(extent={{0,-10},{20,10}})));
   equation
-    connect(sine.y, relay.u) annotation (Line(points={{-40,0},{10,0}}));
+    connect(sine.y, relay.u) annotation (Line(points={{-29,0},{-2,0}}));
     annotation (experiment(StopTime=1.5, Interval=0.001),
       Documentation(info="<html><p>Relay uLow = -0.5, uHigh = 0.5 on sin(2*pi*t): switches on at t = 1/12 s (sin = 0.5 rising), off at 7/12 s (sin = -0.5 falling), on again at 13/12 s.</p></html>"));
   end HysteresisSwitching;
@@ -102,7 +102,7 @@ package Control "Verification models of LandingGear.Control against closed-form 
     LandingGear.Control.ContinuousClock clock annotation (Placement(transformation(extent={{-50,-10},{-30,10}})));
     LandingGear.Control.SampleHold zoh(samplePeriod=0.1, startTime=0.05, y_start=-1) annotation (Placement(transformation(extent={{0,-10},{20,10}})));
   equation
-    connect(clock.y, zoh.u) annotation (Line(points={{-40,0},{10,0}}));
+    connect(clock.y, zoh.u) annotation (Line(points={{-29,0},{-2,0}}));
     annotation (experiment(StopTime=0.5, Interval=0.001),
       Documentation(info="<html><p>Sample-and-hold of the clock signal (y = t) with period 0.1 s from t = 0.05 s: the output is the time of the last sample, y_start = -1 before the first one.</p></html>"));
   end SampleHoldClock;
@@ -115,9 +115,9 @@ package Control "Verification models of LandingGear.Control against closed-form 
     LandingGear.Control.Step step(startTime=0.2) annotation (Placement(transformation(extent={{-50,-50},{-30,-30}})));
     LandingGear.Control.FixedDelay delayStep(delayTime=0.3) annotation (Placement(transformation(extent={{0,-50},{20,-30}})));
   equation
-    connect(sine.y, fixedDelay.u) annotation (Line(points={{-40,20},{10,40}}));
-    connect(sine.y, pade.u) annotation (Line(points={{-40,20},{10,0}}));
-    connect(step.y, delayStep.u) annotation (Line(points={{-40,-40},{10,-40}}));
+    connect(sine.y, fixedDelay.u) annotation (Line(points={{-29,20},{-2,20},{-2,40}}));
+    connect(sine.y, pade.u) annotation (Line(points={{-29,20},{-2,20},{-2,0}}));
+    connect(step.y, delayStep.u) annotation (Line(points={{-29,-40},{-2,-40}}));
     annotation (experiment(StopTime=3, Interval=0.001),
       Documentation(info="<html><p>FixedDelay 0.3 s and PadeDelay (order 3) of sin(2*pi*0.5*t) and of a step at t = 0.2 s: the exact delay gives sin(pi*(t - 0.3)) after 0.3 s (0 before) and the step at 0.5 s; the Pade approximation follows the slow sine closely.</p></html>"));
   end DelayShift;
@@ -141,24 +141,24 @@ package Control "Verification models of LandingGear.Control against closed-form 
     LandingGear.Control.Sine sine(amplitude=2, f=0.25, phase=0.5, offset=1, startTime=0.5) annotation (Placement(transformation(extent={{10,-30},{30,-10}})));
     LandingGear.Control.ContinuousClock clock(offset=10, startTime=1) annotation (Placement(transformation(extent={{10,-50},{30,-30}})));
   equation
-    connect(ramp.y, gain.u) annotation (Line(points={{-80,0},{-30,80}}));
-    connect(ramp.y, add.u1) annotation (Line(points={{-80,0},{-30,60}}));
-    connect(one.y, add.u2) annotation (Line(points={{-80,-40},{-30,60}}));
-    connect(ramp.y, sum3.u[1]) annotation (Line(points={{-80,0},{-30,40}}));
-    connect(one.y, sum3.u[2]) annotation (Line(points={{-80,-40},{-30,40}}));
-    connect(ramp.y, sum3.u[3]) annotation (Line(points={{-80,0},{-30,40}}));
-    connect(ramp.y, prod.u1) annotation (Line(points={{-80,0},{-30,20}}));
-    connect(ramp.y, prod.u2) annotation (Line(points={{-80,0},{-30,20}}));
-    connect(ramp.y, fb.u1) annotation (Line(points={{-80,0},{-30,0}}));
-    connect(one.y, fb.u2) annotation (Line(points={{-80,-40},{-30,0}}));
-    connect(fb.y, lim.u) annotation (Line(points={{-30,0},{-30,-20}}));
-    connect(fb.y, dz.u) annotation (Line(points={{-30,0},{-30,-40}}));
-    connect(ramp.y, tab.u) annotation (Line(points={{-80,0},{20,60}}));
-    connect(ramp.y, above1.u) annotation (Line(points={{-80,0},{20,40}}));
-    connect(ramp.y, neg.u) annotation (Line(points={{-80,0},{20,20}}));
-    connect(ramp.y, sw.u1) annotation (Line(points={{-80,0},{60,20}}));
-    connect(above1.y, sw.u2) annotation (Line(points={{20,40},{60,20}}));
-    connect(neg.y, sw.u3) annotation (Line(points={{20,20},{60,20}}));
+    connect(ramp.y, gain.u) annotation (Line(points={{-69,0},{-42,0},{-42,80}}));
+    connect(ramp.y, add.u1) annotation (Line(points={{-69,0},{-42,0},{-42,66}}));
+    connect(one.y, add.u2) annotation (Line(points={{-69,-40},{-42,-40},{-42,54}}));
+    connect(ramp.y, sum3.u[1]) annotation (Line(points={{-69,0},{-42,0},{-42,40}}));
+    connect(one.y, sum3.u[2]) annotation (Line(points={{-69,-40},{-42,-40},{-42,40}}));
+    connect(ramp.y, sum3.u[3]) annotation (Line(points={{-69,0},{-42,0},{-42,40}}));
+    connect(ramp.y, prod.u1) annotation (Line(points={{-69,0},{-42,0},{-42,26}}));
+    connect(ramp.y, prod.u2) annotation (Line(points={{-69,0},{-42,0},{-42,14}}));
+    connect(ramp.y, fb.u1) annotation (Line(points={{-69,0},{-42,0},{-42,6}}));
+    connect(one.y, fb.u2) annotation (Line(points={{-69,-40},{-42,-40},{-42,-6}}));
+    connect(fb.y, lim.u) annotation (Line(points={{-19,0},{-42,0},{-42,-20}}));
+    connect(fb.y, dz.u) annotation (Line(points={{-19,0},{-42,0},{-42,-40}}));
+    connect(ramp.y, tab.u) annotation (Line(points={{-69,0},{8,0},{8,60}}));
+    connect(ramp.y, above1.u) annotation (Line(points={{-69,0},{8,0},{8,40}}));
+    connect(ramp.y, neg.u) annotation (Line(points={{-69,0},{8,0},{8,20}}));
+    connect(ramp.y, sw.u1) annotation (Line(points={{-69,0},{48,0},{48,28}}));
+    connect(above1.y, sw.u2) annotation (Line(points={{31,40},{48,40},{48,20}}));
+    connect(neg.y, sw.u3) annotation (Line(points={{31,20},{48,20},{48,12}}));
     annotation (experiment(StopTime=2, Interval=0.001),
       Documentation(info="<html><p>Sources and static blocks on a ramp r = 2*t (0..4 over 2 s): Gain 3, Add 1*r - 2*1, Sum {1, 2, 3}, Product r*r, Feedback r - 1, Limiter [-1, 2], DeadZone [-0.5, 0.5], TimeTable {{0, 0}, {1, 2}, {3, -2}}, Table1D on r, Switch (r > 1 selects r, else -r), Sine and ContinuousClock.</p></html>"));
   end StaticBlocks;
@@ -177,16 +177,16 @@ package Control "Verification models of LandingGear.Control against closed-form 
     LandingGear.Control.Greater later annotation (Placement(transformation(extent={{-30,60},{-10,80}})));
     LandingGear.Control.LessThreshold early(threshold=1) annotation (Placement(transformation(extent={{-30,80},{-10,100}})));
   equation
-    connect(touchdown.y, reaction.u) annotation (Line(points={{-60,20},{-20,20}}));
-    connect(touchdown.y, timer.u) annotation (Line(points={{-60,20},{-20,-10}}));
-    connect(touchdown.y, notTd.u) annotation (Line(points={{-60,20},{20,20}}));
-    connect(reaction.y, and1.u1) annotation (Line(points={{-20,20},{20,-10}}));
-    connect(yes.y, and1.u2) annotation (Line(points={{-60,-40},{20,-10}}));
-    connect(notTd.y, or1.u1) annotation (Line(points={{20,20},{20,-40}}));
-    connect(reaction.y, or1.u2) annotation (Line(points={{-20,20},{20,-40}}));
-    connect(clock.y, later.u1) annotation (Line(points={{-60,60},{-20,70}}));
-    connect(two.y, later.u2) annotation (Line(points={{-60,90},{-20,70}}));
-    connect(clock.y, early.u) annotation (Line(points={{-60,60},{-20,90}}));
+    connect(touchdown.y, reaction.u) annotation (Line(points={{-49,20},{-32,20}}));
+    connect(touchdown.y, timer.u) annotation (Line(points={{-49,20},{-32,20},{-32,-10}}));
+    connect(touchdown.y, notTd.u) annotation (Line(points={{-49,20},{8,20}}));
+    connect(reaction.y, and1.u1) annotation (Line(points={{-9,20},{8,20},{8,-4}}));
+    connect(yes.y, and1.u2) annotation (Line(points={{-49,-40},{8,-40},{8,-16}}));
+    connect(notTd.y, or1.u1) annotation (Line(points={{31,20},{8,20},{8,-34}}));
+    connect(reaction.y, or1.u2) annotation (Line(points={{-9,20},{8,20},{8,-46}}));
+    connect(clock.y, later.u1) annotation (Line(points={{-49,60},{-32,60},{-32,76}}));
+    connect(two.y, later.u2) annotation (Line(points={{-49,90},{-32,90},{-32,64}}));
+    connect(clock.y, early.u) annotation (Line(points={{-49,60},{-32,60},{-32,90}}));
     annotation (experiment(StopTime=3, Interval=0.001),
       Documentation(info="<html><p>Touchdown logic: a Boolean step at t = 0.5 s, on-delayed by 1 s (true from 1.5 s, the seed 001 pilot reaction time), its timer, Not, And, Or, Greater, LessThreshold and BooleanConstant.</p></html>"));
   end LogicBlocks;

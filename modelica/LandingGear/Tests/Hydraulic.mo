@@ -112,7 +112,7 @@ overshoot exp(-zeta*pi/sqrt(1-zeta^2)) = 62.3 % at t_p = pi/(w_n*sqrt(1-zeta^2))
   equation
     connect(high.port, orifice.port_a) annotation (Line(points={{-60,0},{-20,0}}, color={0,0,255}));
     connect(orifice.port_b, tank.port) annotation (Line(points={{0,0},{50,0},{50,-10}}, color={0,0,255}));
-    connect(orifice.heatPort, body.port) annotation (Line(points={{-10,-10},{-10,-40}}, color={191,0,0}));
+    connect(orifice.heatPort, body.port) annotation (Line(points={{-10,-10},{-10,-60}}, color={191,0,0}));
     annotation (experiment(StopTime=1, Interval=0.01),
       Documentation(info="<html><p>100 bar across 1 mm2 passes 1.0738e-4 m3/s and dissipates
 dp*q = 1073.7 W; in 1 s a 1000 J/K body warms by 1.0737 K.</p></html>"));
@@ -201,7 +201,7 @@ compression of the line oil and the chamber oil: (A*L + V)*dp/beta = (6.2832e-6 
     LandingGear.Control.TimeTable pressure(table={{0, 1e5}, {1, 2.01e7}, {2, 1e5}}) "supply pressure [Pa]"
       annotation (Placement(transformation(extent={{-100,30},{-80,50}})));
   equation
-    connect(pressure.y, supply.p_in) annotation (Line(points={{-79,40},{-70,40},{-70,12}}, color={0,0,127}));
+    connect(pressure.y, supply.p_in) annotation (Line(points={{-79,40},{-82,40},{-82,0}}, color={0,0,127}));
     connect(supply.port, relief.port_a) annotation (Line(points={{-60,0},{-20,0}}, color={0,0,255}));
     connect(relief.port_b, tank.port) annotation (Line(points={{0,0},{40,0},{40,-10}}, color={0,0,255}));
     annotation (experiment(StopTime=2, Interval=0.001),
@@ -221,7 +221,7 @@ open down to 150 - 20 = 130 bar (t = 1.35 s) and reseats at 100 - 20 = 80 bar (t
     LandingGear.Control.Step pressure(offset=1e5 - 1e6, height=2e6, startTime=1) "supply pressure [Pa]"
       annotation (Placement(transformation(extent={{-100,30},{-80,50}})));
   equation
-    connect(pressure.y, supply.p_in) annotation (Line(points={{-79,40},{-70,40},{-70,12}}, color={0,0,127}));
+    connect(pressure.y, supply.p_in) annotation (Line(points={{-79,40},{-82,40},{-82,0}}, color={0,0,127}));
     connect(supply.port, check.port_a) annotation (Line(points={{-60,0},{-20,0}}, color={0,0,255}));
     connect(check.port_b, tank.port) annotation (Line(points={{0,0},{40,0},{40,-10}}, color={0,0,255}));
     annotation (experiment(StopTime=2, Interval=0.01),

@@ -10,9 +10,9 @@ package Thermal "Verification models of LandingGear.Thermal against closed-form 
     LandingGear.Thermal.TemperatureSensor thermometer annotation (Placement(transformation(extent={{40,-10},{60,10}})));
     LandingGear.Units.Energy E_in(start=0, fixed=true) "heat that entered the capacitor";
   equation
-    connect(heater.port, meter.port_a) annotation (Line(points={{-40,0},{-10,0}}));
-    connect(meter.port_b, cap.port) annotation (Line(points={{-10,0},{20,0}}));
-    connect(cap.port, thermometer.port) annotation (Line(points={{20,0},{50,0}}));
+    connect(heater.port, meter.port_a) annotation (Line(points={{-30,0},{-20,0}}));
+    connect(meter.port_b, cap.port) annotation (Line(points={{0,0},{20,0},{20,-10}}));
+    connect(cap.port, thermometer.port) annotation (Line(points={{20,-10},{40,-10},{40,0}}));
     der(E_in) = meter.Q_flow;
     annotation (experiment(StopTime=2, Interval=0.01),
       Documentation(info="<html><p>A constant heat flow Q = 1000 W enters a heat capacitor C = 500 J/K for 2 s: E = 2000 J, so T rises by E/C = 4 K (300 K to 304 K).</p></html>"));
@@ -24,8 +24,8 @@ package Thermal "Verification models of LandingGear.Thermal against closed-form 
     LandingGear.Thermal.ThermalConductor wall(G=5) annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
     LandingGear.Thermal.FixedTemperature cold(T=300) annotation (Placement(transformation(extent={{30,-10},{50,10}})));
   equation
-    connect(hot.port, wall.port_a) annotation (Line(points={{-40,0},{0,0}}));
-    connect(wall.port_b, cold.port) annotation (Line(points={{0,0},{40,0}}));
+    connect(hot.port, wall.port_a) annotation (Line(points={{-30,0},{-10,0}}));
+    connect(wall.port_b, cold.port) annotation (Line(points={{10,0},{50,0}}));
     annotation (experiment(StopTime=1, Interval=0.01),
       Documentation(info="<html><p>Conduction G = 5 W/K between fixed temperatures 400 K and 300 K: Q_flow = G*(T_a - T_b) = 500 W.</p></html>"));
   end ConductorSteadyState;
@@ -36,8 +36,8 @@ package Thermal "Verification models of LandingGear.Thermal against closed-form 
     LandingGear.Thermal.ThermalConductor wall(G=2) annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
     LandingGear.Thermal.HeatCapacitor c2(C=300, T_start=300) annotation (Placement(transformation(extent={{30,-10},{50,10}})));
   equation
-    connect(c1.port, wall.port_a) annotation (Line(points={{-40,0},{0,0}}));
-    connect(wall.port_b, c2.port) annotation (Line(points={{0,0},{40,0}}));
+    connect(c1.port, wall.port_a) annotation (Line(points={{-40,-10},{-10,-10},{-10,0}}));
+    connect(wall.port_b, c2.port) annotation (Line(points={{10,0},{40,0},{40,-10}}));
     annotation (experiment(StopTime=300, Interval=0.5),
       Documentation(info="<html><p>Two heat capacitors C1 = 100 J/K (400 K) and C2 = 300 J/K (300 K) joined by G = 2 W/K: the common final temperature is (C1*T1 + C2*T2)/(C1 + C2) = 325 K, reached with the time constant C1*C2/(G*(C1 + C2)) = 37.5 s.</p></html>"));
   end ConductorTransient;
@@ -53,13 +53,13 @@ package Thermal "Verification models of LandingGear.Thermal against closed-form 
     LandingGear.Thermal.HeatCapacitor body3(C=1000, T_start=400) annotation (Placement(transformation(extent={{-50,-90},{-30,-70}})));
     LandingGear.Thermal.Convection conv3(Gc=20) annotation (Placement(transformation(extent={{-10,-90},{10,-70}})));
   equation
-    connect(body.port, conv.port_a) annotation (Line(points={{-40,20},{0,20}}));
-    connect(conv.port_b, air.port) annotation (Line(points={{0,20},{40,0}}));
-    connect(body2.port, conv2.port_a) annotation (Line(points={{-40,-20},{0,-20}}));
-    connect(conv2.port_b, air.port) annotation (Line(points={{0,-20},{40,0}}));
-    connect(hA.y, conv2.Gc_in) annotation (Line(points={{0,-50},{0,-20}}));
-    connect(body3.port, conv3.port_a) annotation (Line(points={{-40,-80},{0,-80}}));
-    connect(conv3.port_b, air.port) annotation (Line(points={{0,-80},{40,0}}));
+    connect(body.port, conv.port_a) annotation (Line(points={{-40,10},{-10,10},{-10,20}}));
+    connect(conv.port_b, air.port) annotation (Line(points={{10,20},{50,20},{50,0}}));
+    connect(body2.port, conv2.port_a) annotation (Line(points={{-40,-30},{-10,-30},{-10,-20}}));
+    connect(conv2.port_b, air.port) annotation (Line(points={{10,-20},{50,-20},{50,0}}));
+    connect(hA.y, conv2.Gc_in) annotation (Line(points={{11,-50},{0,-50},{0,-8}}));
+    connect(body3.port, conv3.port_a) annotation (Line(points={{-40,-90},{-10,-90},{-10,-80}}));
+    connect(conv3.port_b, air.port) annotation (Line(points={{10,-80},{50,-80},{50,0}}));
     annotation (experiment(StopTime=100, Interval=0.1),
       Documentation(info="<html><p>A heat capacitor C = 1000 J/K at 400 K cools by convection h*A = 10 W/(m2.K) * 2 m2 to air at 300 K: T = 300 + 100*exp(-t/tau), tau = C/(h*A) = 50 s. A second, identical body uses the conductance input Gc_in = 20 W/K, a third the parameter Gc = 20 W/K.</p></html>"));
   end ConvectionCooling;
@@ -70,8 +70,8 @@ package Thermal "Verification models of LandingGear.Thermal against closed-form 
     LandingGear.Thermal.BodyRadiation rad(eps=0.8, A=0.5) annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
     LandingGear.Thermal.FixedTemperature ambient(T=300) annotation (Placement(transformation(extent={{30,-10},{50,10}})));
   equation
-    connect(disc.port, rad.port_a) annotation (Line(points={{-40,0},{0,0}}));
-    connect(rad.port_b, ambient.port) annotation (Line(points={{0,0},{40,0}}));
+    connect(disc.port, rad.port_a) annotation (Line(points={{-30,0},{-10,0}}));
+    connect(rad.port_b, ambient.port) annotation (Line(points={{10,0},{50,0}}));
     annotation (experiment(StopTime=1, Interval=0.01),
       Documentation(info="<html><p>Grey-body radiation eps = 0.8, A = 0.5 m2 from a surface at 800 K to surroundings at 300 K: Q_flow = eps*sigma*A*(800^4 - 300^4) = 9106.6 W.</p></html>"));
   end Radiation;
@@ -86,11 +86,11 @@ package Thermal "Verification models of LandingGear.Thermal against closed-form 
     LandingGear.Thermal.ThermalConductor contact(G=1e3) annotation (Placement(transformation(extent={{-10,-30},{10,-10}})));
     LandingGear.Thermal.HeatCapacitor follower(C=1, T_start=300) annotation (Placement(transformation(extent={{30,-30},{50,-10}})));
   equation
-    connect(qRamp.y, heater.Q_flow) annotation (Line(points={{-70,20},{-40,20}}));
-    connect(heater.port, cap.port) annotation (Line(points={{-40,20},{0,20}}));
-    connect(tRamp.y, wallT.T) annotation (Line(points={{-70,-20},{-40,-20}}));
-    connect(wallT.port, contact.port_a) annotation (Line(points={{-40,-20},{0,-20}}));
-    connect(contact.port_b, follower.port) annotation (Line(points={{0,-20},{40,-20}}));
+    connect(qRamp.y, heater.Q_flow) annotation (Line(points={{-59,20},{-52,20}}));
+    connect(heater.port, cap.port) annotation (Line(points={{-30,20},{0,20},{0,10}}));
+    connect(tRamp.y, wallT.T) annotation (Line(points={{-59,-20},{-52,-20}}));
+    connect(wallT.port, contact.port_a) annotation (Line(points={{-30,-20},{-10,-20}}));
+    connect(contact.port_b, follower.port) annotation (Line(points={{10,-20},{40,-20},{40,-30}}));
     annotation (experiment(StopTime=2, Interval=0.01),
       Documentation(info="<html><p>A heat capacitor C = 200 J/K fed by a prescribed heat flow ramp Q = 100*t W (from 0 to 2 s): T rises by 100*t^2/(2*C), 1 K at t = 2 s. A second capacitor tied to a prescribed temperature through G = 1e3 W/K follows it.</p></html>"));
   end PrescribedSources;

@@ -79,7 +79,7 @@ speed returns to zero, and repeats; the friction force never exceeds F_static wh
     LandingGear.Thermal.HeatCapacitor pad(C=9, T_start=293.15)
       annotation (Placement(transformation(extent={{-10,-50},{10,-30}})));
   equation
-    connect(body.heatPort, pad.port) annotation (Line(points={{0,-10},{0,-30}}, color={191,0,0}));
+    connect(body.heatPort, pad.port) annotation (Line(points={{0,-10},{0,-50}}, color={191,0,0}));
     annotation (experiment(StopTime=1, Interval=0.001),
       Documentation(info="<html><p>2 kg sliding at 3 m/s against 10 N of Coulomb friction stops after
 m*v0/F = 0.6 s and m*v0^2/(2*F) = 0.9 m, and stays stuck. All its kinetic energy, 9 J, goes

@@ -61,7 +61,7 @@ equation
       Line(points={{40,60},{90,60}}, color={0,127,0}),
       Line(points={{-30,-92},{30,-92}}, color={255,0,0}, arrow={Arrow.Filled,Arrow.None}),
       Text(extent={{-150,130},{150,90}}, textString="%name", textColor={0,0,255}),
-      Text(extent={{-100,-40},{100,-70}}, textString="%runway", textColor={255,255,255})}),
+      Text(extent={{-36,16},{36,-16}}, textString="%runway", textColor={0,0,0})}),
     Documentation(info="<html>
 <p>A braked main wheel rolling on the runway. The model holds the wheel inertia (wheel, tyre and
 rotor discs) so that the wheel can be spun up from rest at touchdown; the brake (or nothing)
