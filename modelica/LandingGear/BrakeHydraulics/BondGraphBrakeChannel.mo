@@ -49,125 +49,125 @@ model BondGraphBrakeChannel "One braked wheel with its anti-skid loop drawn as t
   parameter LandingGear.Units.Temperature T_amb = 288.15 "ambient and initial disc temperature" annotation (Dialog(group="Brake"));
 
   LandingGear.Interfaces.BondGraph.BondPort supply "bond from the supply node of the hydraulic system"
-    annotation (Placement(transformation(extent={{-110,30},{-90,50}})));
+    annotation (Placement(transformation(origin={-200,30}, extent={{-10,-10},{10,10}}), iconTransformation(origin={-100,50}, extent={{-10,-10},{10,10}})));
   LandingGear.Interfaces.BondGraph.BondPort ret "bond to the return node of the hydraulic system"
-    annotation (Placement(transformation(extent={{-110,0},{-90,20}})));
+    annotation (Placement(transformation(origin={-200,0}, extent={{-10,-10},{10,10}}), iconTransformation(origin={-100,-50}, extent={{-10,-10},{10,10}})));
   LandingGear.Interfaces.BondGraph.BondPort axle "bond from the aircraft 1-junction (flow = aircraft speed)"
-    annotation (Placement(transformation(extent={{-110,-30},{-90,-10}})));
+    annotation (Placement(transformation(origin={-200,-45}, extent={{-10,-10},{10,10}}), iconTransformation(origin={100,0}, extent={{-10,-10},{10,10}})));
   LandingGear.Interfaces.Signals.RealInput N(unit="N") "normal force on the tyre"
-    annotation (Placement(transformation(extent={{-140,-80},{-100,-40}})));
+    annotation (Placement(transformation(origin={-200,-60}, extent={{-6,-6},{6,6}}), iconTransformation(origin={-40,-120}, extent={{-20,-20},{20,20}}, rotation=90)));
   LandingGear.Interfaces.Signals.RealInput v(unit="m/s") "aircraft speed"
-    annotation (Placement(transformation(extent={{-140,-100},{-100,-60}})));
+    annotation (Placement(transformation(origin={-200,-100}, extent={{-6,-6},{6,6}}), iconTransformation(origin={40,-120}, extent={{-20,-20},{20,20}}, rotation=90)));
   LandingGear.Interfaces.Signals.RealOutput slip "slip ratio"
-    annotation (Placement(transformation(extent={{100,70},{120,90}})));
+    annotation (Placement(transformation(origin={200,90}, extent={{-6,-6},{6,6}}), iconTransformation(origin={110,80}, extent={{-10,-10},{10,10}})));
   LandingGear.Interfaces.Signals.RealOutput wheelSpeed(unit="m/s") "tyre circumferential speed"
-    annotation (Placement(transformation(extent={{100,50},{120,70}})));
+    annotation (Placement(transformation(origin={200,70}, extent={{-6,-6},{6,6}}), iconTransformation(origin={110,60}, extent={{-10,-10},{10,10}})));
   LandingGear.Interfaces.Signals.RealOutput pressure(unit="Pa") "piston chamber (brake) pressure"
-    annotation (Placement(transformation(extent={{100,30},{120,50}})));
+    annotation (Placement(transformation(origin={200,50}, extent={{-6,-6},{6,6}}), iconTransformation(origin={110,40}, extent={{-10,-10},{10,10}})));
   LandingGear.Interfaces.Signals.RealOutput discTemperature(unit="K") "disc temperature"
-    annotation (Placement(transformation(extent={{100,-50},{120,-30}})));
+    annotation (Placement(transformation(origin={200,-50}, extent={{-6,-6},{6,6}}), iconTransformation(origin={110,-40}, extent={{-10,-10},{10,10}})));
   LandingGear.Interfaces.Signals.BooleanOutput active "anti-skid control active"
-    annotation (Placement(transformation(extent={{100,-90},{120,-70}})));
+    annotation (Placement(transformation(origin={200,-90}, extent={{-6,-6},{6,6}}), iconTransformation(origin={110,-80}, extent={{-10,-10},{10,10}})));
   LandingGear.Controllers.AntiSkid.SlipController controller(slipSetpoint=slipSetpoint, pilotDelay=pilotDelay, kp=kp, withI=withI, Ti=Ti, Td=Td) "PID on the slip (electrical domain)"
-    annotation (Placement(transformation(extent={{-98,72},{-82,88}})));
+    annotation (Placement(transformation(origin={-168,90}, extent={{-10,-10},{10,10}})));
   LandingGear.BondGraph.MSf current "servo-valve current, i = controller output"
-    annotation (Placement(transformation(extent={{-78,72},{-62,88}})));
+    annotation (Placement(transformation(origin={-135,90}, extent={{8,-8},{-8,8}})));
   LandingGear.BondGraph.GY motor(r=1) "torque motor: force = r*i (GY)"
-    annotation (Placement(transformation(extent={{-58,72},{-42,88}})));
+    annotation (Placement(transformation(origin={-105,90}, extent={{-10,-10},{10,10}})));
   LandingGear.BondGraph.OneJunction jSpool(n=4, s={1, -1, -1, -1}, strongBond=2) "spool velocity (1-junction)"
-    annotation (Placement(transformation(extent={{-38,72},{-22,88}})));
+    annotation (Placement(transformation(origin={-75,90}, extent={{-6,-6},{6,6}})));
   LandingGear.BondGraph.I spoolMass(I=1/wn^2) "spool inertia I1 (normalised stroke)"
-    annotation (Placement(transformation(extent={{-38,92},{-22,108}})));
+    annotation (Placement(transformation(origin={-50,108}, extent={{-10,-10},{10,10}})));
   LandingGear.BondGraph.R spoolDamping(R=2*zeta/wn) "spool damping R1"
-    annotation (Placement(transformation(extent={{-18,92},{-2,108}})));
+    annotation (Placement(transformation(origin={-50,90}, extent={{-10,-10},{10,10}})));
   LandingGear.BondGraph.C spoolSpring(C=1) "spool centring spring C1 (its displacement is the spool position)"
-    annotation (Placement(transformation(extent={{-18,72},{-2,88}})));
+    annotation (Placement(transformation(origin={-50,72}, extent={{-10,-10},{10,10}})));
   LandingGear.BondGraph.OneJunction jPA(n=3, s={1, -1, -1}, strongBond=2) "flow supply -> control port"
-    annotation (Placement(transformation(extent={{-78,32},{-62,48}})));
+    annotation (Placement(transformation(origin={-170,30}, extent={{-6,-6},{6,6}})));
   LandingGear.BrakeHydraulics.BondGraphOrifice landPA(qNom=qNom, dpNom=dpNom) "valve land P-A (MR)"
-    annotation (Placement(transformation(extent={{-78,52},{-62,68}})));
+    annotation (Placement(transformation(origin={-150,50}, extent={{-10,-10},{10,10}})));
   LandingGear.BondGraph.ZeroJunction nodeA(n=4) "control port pressure (0-junction)"
-    annotation (Placement(transformation(extent={{-58,32},{-42,48}})));
+    annotation (Placement(transformation(origin={-130,30}, extent={{-6,-6},{6,6}})));
   LandingGear.BondGraph.C lineVolume(C=VLine/beta, q_start=VLine/beta*pReturn) "actuator line compressibility C6"
-    annotation (Placement(transformation(extent={{-58,52},{-42,68}})));
+    annotation (Placement(transformation(origin={-110,50}, extent={{-10,-10},{10,10}})));
   LandingGear.BondGraph.OneJunction jAT(n=3, s={1, -1, -1}, strongBond=2) "flow control port -> return"
-    annotation (Placement(transformation(extent={{-58,2},{-42,18}})));
+    annotation (Placement(transformation(origin={-130,0}, extent={{-6,-6},{6,6}})));
   LandingGear.BrakeHydraulics.BondGraphOrifice landAT(qNom=qNom, dpNom=dpNom) "valve land A-T (MR)"
-    annotation (Placement(transformation(extent={{-38,2},{-22,18}})));
+    annotation (Placement(transformation(origin={-105,0}, extent={{-10,-10},{10,10}})));
   LandingGear.BondGraph.OneJunction jLine(n=3, s={1, -1, -1}, strongBond=2) "actuator line flow"
-    annotation (Placement(transformation(extent={{-38,32},{-22,48}})));
+    annotation (Placement(transformation(origin={-90,30}, extent={{-6,-6},{6,6}})));
   LandingGear.BondGraph.R lineLoss(R=RLine) "actuator line loss R8"
-    annotation (Placement(transformation(extent={{-38,52},{-22,68}})));
+    annotation (Placement(transformation(origin={-70,50}, extent={{-10,-10},{10,10}})));
   LandingGear.BondGraph.ZeroJunction nodeC(n=3) "piston chamber pressure (0-junction)"
-    annotation (Placement(transformation(extent={{-18,32},{-2,48}})));
+    annotation (Placement(transformation(origin={-50,30}, extent={{-6,-6},{6,6}})));
   LandingGear.BondGraph.C chamber(C=(V0 + APiston*gap)/beta, q_start=(V0 + APiston*gap)/beta*pReturn) "piston chamber compressibility C7"
-    annotation (Placement(transformation(extent={{-18,52},{-2,68}})));
+    annotation (Placement(transformation(origin={-30,50}, extent={{-10,-10},{10,10}})));
   LandingGear.BondGraph.TF area(m=1/APiston) "piston area: force = p*A, flow = A*v"
-    annotation (Placement(transformation(extent={{2,32},{18,48}})));
+    annotation (Placement(transformation(origin={-15,30}, extent={{-10,-10},{10,10}})));
   LandingGear.BondGraph.OneJunction jPiston(n=6, s={1, -1, -1, -1, -1, -1}, strongBond=2) "piston velocity (1-junction)"
-    annotation (Placement(transformation(extent={{22,32},{38,48}})));
+    annotation (Placement(transformation(origin={20,30}, extent={{-6,-6},{6,6}})));
   LandingGear.BondGraph.I pistonMass(I=mPiston) "piston inertia I2"
-    annotation (Placement(transformation(extent={{22,52},{38,68}})));
+    annotation (Placement(transformation(origin={45,66}, extent={{-10,-10},{10,10}})));
   LandingGear.BondGraph.R pistonDamping(R=dPiston) "piston damping R4"
-    annotation (Placement(transformation(extent={{42,52},{58,68}})));
+    annotation (Placement(transformation(origin={45,48}, extent={{-10,-10},{10,10}})));
   LandingGear.BondGraph.C returnSpring(C=1/kSpring) "return spring C1 (its displacement is the piston stroke)"
-    annotation (Placement(transformation(extent={{42,32},{58,48}})));
+    annotation (Placement(transformation(origin={45,14}, extent={{-10,-10},{10,10}})));
   LandingGear.BondGraph.MSe pistonLoad "spring preload, back pressure and retracted end stop"
-    annotation (Placement(transformation(extent={{42,12},{58,28}})));
+    annotation (Placement(transformation(origin={45,-10}, extent={{-10,-10},{10,10}})));
   LandingGear.BondGraph.ZeroJunction bodyNode(n=3) "force along the actuator body (0-junction between piston and contact patch)"
-    annotation (Placement(transformation(extent={{62,12},{78,28}})));
+    annotation (Placement(transformation(origin={80,30}, extent={{-6,-6},{6,6}})));
   LandingGear.BondGraph.OneJunction jBody(n=3, s={1, -1, -1}, strongBond=1) "compression rate of the actuator body"
-    annotation (Placement(transformation(extent={{62,32},{78,48}})));
+    annotation (Placement(transformation(origin={120,30}, extent={{-6,-6},{6,6}})));
   LandingGear.BondGraph.C bodyStiffness(C=1/kContact) "actuator body and disc-stack stiffness C5"
-    annotation (Placement(transformation(extent={{82,32},{98,48}})));
+    annotation (Placement(transformation(origin={150,42}, extent={{-10,-10},{10,10}})));
   LandingGear.BondGraph.R bodyDamping(R=dBody) "actuator body damping R5"
-    annotation (Placement(transformation(extent={{82,52},{98,68}})));
+    annotation (Placement(transformation(origin={150,18}, extent={{-10,-10},{10,10}})));
   LandingGear.BondGraph.MSf contactPatch "MSf1: contact-patch speed, zero once the 1 mm gap has closed"
-    annotation (Placement(transformation(extent={{82,12},{98,28}})));
+    annotation (Placement(transformation(origin={110,2}, extent={{-10,-10},{10,10}})));
   LandingGear.BondGraph.OneJunction jDisc(n=4, s={1, -1, -1, -1}, strongBond=2) "disc (rotor) speed"
-    annotation (Placement(transformation(extent={{22,-28},{38,-12}})));
+    annotation (Placement(transformation(origin={-15,-45}, extent={{-6,-6},{6,6}})));
   LandingGear.BondGraph.I discInertia(I=JDisc) "rotor disc inertia I"
-    annotation (Placement(transformation(extent={{22,-8},{38,8}})));
+    annotation (Placement(transformation(origin={10,-22}, extent={{-10,-10},{10,10}})));
   LandingGear.BondGraph.MR brake "brake friction torque (modulated by clamp force and disc temperature)"
-    annotation (Placement(transformation(extent={{42,-28},{58,-12}})));
+    annotation (Placement(transformation(origin={10,-45}, extent={{-10,-10},{10,10}})));
   LandingGear.BondGraph.MR stribeck "bearing Stribeck friction MR"
-    annotation (Placement(transformation(extent={{42,-8},{58,8}})));
+    annotation (Placement(transformation(origin={10,-68}, extent={{-10,-10},{10,10}})));
   LandingGear.BondGraph.MSf heat "brake power into the disc body"
-    annotation (Placement(transformation(extent={{62,-28},{78,-12}})));
+    annotation (Placement(transformation(origin={45,-80}, extent={{8,-8},{-8,8}})));
   LandingGear.BondGraph.ZeroJunction nodeTh(n=4) "disc temperature (0-junction, pseudo bond)"
-    annotation (Placement(transformation(extent={{62,-48},{78,-32}})));
+    annotation (Placement(transformation(origin={80,-80}, extent={{-6,-6},{6,6}})));
   LandingGear.BondGraph.C discHeat(C=mSink*cv, q_start=mSink*cv*T_amb) "disc body heat capacity C"
-    annotation (Placement(transformation(extent={{82,-48},{98,-32}})));
+    annotation (Placement(transformation(origin={105,-62}, extent={{-10,-10},{10,10}})));
   LandingGear.BondGraph.OneJunction jConv(n=3, s={1, -1, -1}, strongBond=2) "convection heat flow"
-    annotation (Placement(transformation(extent={{62,-68},{78,-52}})));
+    annotation (Placement(transformation(origin={115,-80}, extent={{-6,-6},{6,6}})));
   LandingGear.BondGraph.R convection(R=1/(H*ADisc)) "convection with air R"
-    annotation (Placement(transformation(extent={{82,-68},{98,-52}})));
+    annotation (Placement(transformation(origin={140,-68}, extent={{-10,-10},{10,10}})));
   LandingGear.BondGraph.Se ambient(e0=T_amb) "ambient air temperature"
-    annotation (Placement(transformation(extent={{62,-88},{78,-72}})));
+    annotation (Placement(transformation(origin={155,-88}, extent={{-10,-10},{10,10}})));
   LandingGear.BondGraph.OneJunction jRad(n=3, s={1, -1, -1}, strongBond=2) "radiated heat flow"
-    annotation (Placement(transformation(extent={{82,-88},{98,-72}})));
+    annotation (Placement(transformation(origin={115,-104}, extent={{-6,-6},{6,6}})));
   LandingGear.BondGraph.MR radiation "radiation to the surroundings (nonlinear R)"
-    annotation (Placement(transformation(extent={{82,-28},{98,-12}})));
+    annotation (Placement(transformation(origin={140,-110}, extent={{-10,-10},{10,10}})));
   LandingGear.BondGraph.ZeroJunction link(n=3) "disc-tyre link torque"
-    annotation (Placement(transformation(extent={{2,-28},{18,-12}})));
+    annotation (Placement(transformation(origin={-55,-45}, extent={{-6,-6},{6,6}})));
   LandingGear.BondGraph.OneJunction jLink(n=3, s={1, -1, -1}, strongBond=1) "disc-tyre relative speed"
-    annotation (Placement(transformation(extent={{2,-8},{18,8}})));
+    annotation (Placement(transformation(origin={-55,-15}, extent={{-6,-6},{6,6}})));
   LandingGear.BondGraph.C linkStiffness(C=1/kLink) "disc-tyre link stiffness C k_rel"
-    annotation (Placement(transformation(extent={{-18,-8},{-2,8}})));
+    annotation (Placement(transformation(origin={-30,-5}, extent={{-10,-10},{10,10}})));
   LandingGear.BondGraph.R linkDamping(R=dLink) "disc-tyre link damping"
-    annotation (Placement(transformation(extent={{-18,12},{-2,28}})));
+    annotation (Placement(transformation(origin={-30,-25}, extent={{-10,-10},{10,10}})));
   LandingGear.BondGraph.OneJunction jTyre(n=4, s={1, -1, -1, -1}, strongBond=2) "tyre speed"
-    annotation (Placement(transformation(extent={{-18,-28},{-2,-12}})));
+    annotation (Placement(transformation(origin={-105,-45}, extent={{-6,-6},{6,6}})));
   LandingGear.BondGraph.I tyreInertia(I=J - JDisc) "wheel and tyre inertia I3"
-    annotation (Placement(transformation(extent={{-18,-48},{-2,-32}})));
+    annotation (Placement(transformation(origin={-80,-62}, extent={{-10,-10},{10,10}})));
   LandingGear.BondGraph.MR rolling "rolling resistance moment N*mu_R*R (R5)"
-    annotation (Placement(transformation(extent={{2,-48},{18,-32}})));
+    annotation (Placement(transformation(origin={-80,-88}, extent={{-10,-10},{10,10}})));
   LandingGear.BondGraph.TF rollingRadius(m=1/R) "rolling radius: v = omega*R, torque = F*R"
-    annotation (Placement(transformation(extent={{-38,-28},{-22,-12}})));
+    annotation (Placement(transformation(origin={-140,-45}, extent={{-10,-10},{10,10}})));
   LandingGear.BondGraph.ZeroJunction contact(n=3) "ground force (0-junction): slip velocity v - omega*R"
-    annotation (Placement(transformation(extent={{-58,-28},{-42,-12}})));
+    annotation (Placement(transformation(origin={-170,-45}, extent={{-6,-6},{6,6}})));
   LandingGear.Tyres.BondGraphTyreContact tyreContact(law=law, runway=runway) "tyre-runway friction (friction coeff table)"
-    annotation (Placement(transformation(extent={{-58,-48},{-42,-32}})));
+    annotation (Placement(transformation(origin={-140,-85}, extent={{-10,-10},{10,10}})));
   LandingGear.Units.Position spool "spool position, limited to -1..1";
   LandingGear.Units.Position stroke "piston stroke (return-spring displacement)";
   LandingGear.Units.Force fClamp "clamping force on the disc stack";
@@ -209,65 +209,65 @@ equation
   pressure = nodeC.e;
   discTemperature = discHeat.e;
   active = controller.active;
-  connect(current.port, motor.port_a) annotation (Line(points={{-70,80},{-70,80},{-50,80}}, color={255,170,0}));
-  connect(motor.port_b, jSpool.ports[1]) annotation (Line(points={{-50,80},{-50,80},{-30,80}}, color={255,170,0}));
-  connect(jSpool.ports[2], spoolMass.port) annotation (Line(points={{-30,80},{-30,100},{-30,100}}, color={255,170,0}));
-  connect(jSpool.ports[3], spoolDamping.port) annotation (Line(points={{-30,80},{-30,100},{-10,100}}, color={255,170,0}));
-  connect(jSpool.ports[4], spoolSpring.port) annotation (Line(points={{-30,80},{-30,80},{-10,80}}, color={255,170,0}));
-  connect(supply, jPA.ports[1]) annotation (Line(points={{-100,40},{-100,40},{-70,40}}, color={255,170,0}));
-  connect(jPA.ports[2], landPA.port) annotation (Line(points={{-70,40},{-70,60},{-70,60}}, color={255,170,0}));
-  connect(jPA.ports[3], nodeA.ports[1]) annotation (Line(points={{-70,40},{-70,40},{-50,40}}, color={255,170,0}));
-  connect(nodeA.ports[2], lineVolume.port) annotation (Line(points={{-50,40},{-50,60},{-50,60}}, color={255,170,0}));
-  connect(nodeA.ports[3], jAT.ports[1]) annotation (Line(points={{-50,40},{-50,10},{-50,10}}, color={255,170,0}));
-  connect(jAT.ports[2], landAT.port) annotation (Line(points={{-50,10},{-50,10},{-30,10}}, color={255,170,0}));
-  connect(jAT.ports[3], ret) annotation (Line(points={{-50,10},{-50,10},{-100,10}}, color={255,170,0}));
-  connect(nodeA.ports[4], jLine.ports[1]) annotation (Line(points={{-50,40},{-50,40},{-30,40}}, color={255,170,0}));
-  connect(jLine.ports[2], lineLoss.port) annotation (Line(points={{-30,40},{-30,60},{-30,60}}, color={255,170,0}));
-  connect(jLine.ports[3], nodeC.ports[1]) annotation (Line(points={{-30,40},{-30,40},{-10,40}}, color={255,170,0}));
-  connect(nodeC.ports[2], chamber.port) annotation (Line(points={{-10,40},{-10,60},{-10,60}}, color={255,170,0}));
-  connect(nodeC.ports[3], area.port_a) annotation (Line(points={{-10,40},{-10,40},{10,40}}, color={255,170,0}));
-  connect(area.port_b, jPiston.ports[1]) annotation (Line(points={{10,40},{10,40},{30,40}}, color={255,170,0}));
-  connect(jPiston.ports[2], pistonMass.port) annotation (Line(points={{30,40},{30,60},{30,60}}, color={255,170,0}));
-  connect(jPiston.ports[3], pistonDamping.port) annotation (Line(points={{30,40},{30,60},{50,60}}, color={255,170,0}));
-  connect(jPiston.ports[4], returnSpring.port) annotation (Line(points={{30,40},{30,40},{50,40}}, color={255,170,0}));
-  connect(jPiston.ports[5], pistonLoad.port) annotation (Line(points={{30,40},{30,20},{50,20}}, color={255,170,0}));
-  connect(jPiston.ports[6], bodyNode.ports[1]) annotation (Line(points={{30,40},{30,30},{70,30},{70,20}}, color={255,170,0}));
-  connect(bodyNode.ports[2], jBody.ports[1]) annotation (Line(points={{70,20},{70,40}}, color={255,170,0}));
-  connect(jBody.ports[2], bodyStiffness.port) annotation (Line(points={{70,40},{90,40}}, color={255,170,0}));
-  connect(jBody.ports[3], bodyDamping.port) annotation (Line(points={{70,40},{70,60},{90,60}}, color={255,170,0}));
-  connect(bodyNode.ports[3], contactPatch.port) annotation (Line(points={{70,20},{90,20}}, color={255,170,0}));
-  connect(link.ports[2], jDisc.ports[1]) annotation (Line(points={{10,-20},{10,-20},{30,-20}}, color={255,170,0}));
-  connect(jDisc.ports[2], discInertia.port) annotation (Line(points={{30,-20},{30,0},{30,0}}, color={255,170,0}));
-  connect(jDisc.ports[3], brake.port) annotation (Line(points={{30,-20},{30,-20},{50,-20}}, color={255,170,0}));
-  connect(jDisc.ports[4], stribeck.port) annotation (Line(points={{30,-20},{30,0},{50,0}}, color={255,170,0}));
-  connect(heat.port, nodeTh.ports[1]) annotation (Line(points={{70,-20},{70,-40},{70,-40}}, color={255,170,0}));
-  connect(nodeTh.ports[2], discHeat.port) annotation (Line(points={{70,-40},{70,-40},{90,-40}}, color={255,170,0}));
-  connect(nodeTh.ports[3], jConv.ports[1]) annotation (Line(points={{70,-40},{70,-60},{70,-60}}, color={255,170,0}));
-  connect(jConv.ports[2], convection.port) annotation (Line(points={{70,-60},{70,-60},{90,-60}}, color={255,170,0}));
-  connect(jConv.ports[3], ambient.port) annotation (Line(points={{70,-60},{70,-80},{70,-80}}, color={255,170,0}));
-  connect(nodeTh.ports[4], jRad.ports[1]) annotation (Line(points={{70,-40},{80,-40},{80,-80},{90,-80}}, color={255,170,0}));
-  connect(jRad.ports[2], radiation.port) annotation (Line(points={{90,-80},{100,-80},{100,-20},{90,-20}}, color={255,170,0}));
-  connect(jRad.ports[3], ambient.port) annotation (Line(points={{90,-80},{90,-90},{70,-90},{70,-80}}, color={255,170,0}));
-  connect(jTyre.ports[4], link.ports[1]) annotation (Line(points={{-10,-20},{-10,-20},{10,-20}}, color={255,170,0}));
-  connect(link.ports[3], jLink.ports[1]) annotation (Line(points={{10,-20},{10,0},{10,0}}, color={255,170,0}));
-  connect(jLink.ports[2], linkStiffness.port) annotation (Line(points={{10,0},{10,0},{-10,0}}, color={255,170,0}));
-  connect(jLink.ports[3], linkDamping.port) annotation (Line(points={{10,0},{10,20},{-10,20}}, color={255,170,0}));
-  connect(rollingRadius.port_b, jTyre.ports[1]) annotation (Line(points={{-30,-20},{-30,-20},{-10,-20}}, color={255,170,0}));
-  connect(jTyre.ports[2], tyreInertia.port) annotation (Line(points={{-10,-20},{-10,-40},{-10,-40}}, color={255,170,0}));
-  connect(jTyre.ports[3], rolling.port) annotation (Line(points={{-10,-20},{-10,-40},{10,-40}}, color={255,170,0}));
-  connect(axle, contact.ports[1]) annotation (Line(points={{-100,-20},{-100,-20},{-50,-20}}, color={255,170,0}));
-  connect(contact.ports[2], rollingRadius.port_a) annotation (Line(points={{-50,-20},{-50,-20},{-30,-20}}, color={255,170,0}));
-  connect(contact.ports[3], tyreContact.port) annotation (Line(points={{-50,-20},{-50,-40},{-50,-40}}, color={255,170,0}));
-  connect(controller.y, current.u) annotation (Line(points={{-90,80},{-90,80},{-70,80}}, color={0,0,127}));
-  connect(tyreContact.slip, controller.slip) annotation (Line(points={{-50,-40},{-50,80},{-90,80}}, color={0,0,127}));
-  connect(N, tyreContact.N) annotation (Line(points={{-100,-60},{-100,-40},{-50,-40}}, color={0,0,127}));
-  connect(v, tyreContact.v) annotation (Line(points={{-100,-80},{-100,-40},{-50,-40}}, color={0,0,127}));
+  connect(current.port, motor.port_a) annotation (Line(points={{-127,90},{-115,90}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(motor.port_b, jSpool.ports[1]) annotation (Line(points={{-95,90},{-75,90}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(jSpool.ports[2], spoolMass.port) annotation (Line(points={{-75,90},{-60,108}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(jSpool.ports[3], spoolDamping.port) annotation (Line(points={{-75,90},{-60,90}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(jSpool.ports[4], spoolSpring.port) annotation (Line(points={{-75,90},{-60,72}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(supply, jPA.ports[1]) annotation (Line(points={{-200,30},{-170,30}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(jPA.ports[2], landPA.port) annotation (Line(points={{-170,30},{-160,50}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(jPA.ports[3], nodeA.ports[1]) annotation (Line(points={{-170,30},{-130,30}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(nodeA.ports[2], lineVolume.port) annotation (Line(points={{-130,30},{-120,50}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(nodeA.ports[3], jAT.ports[1]) annotation (Line(points={{-130,30},{-130,0}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(jAT.ports[2], landAT.port) annotation (Line(points={{-130,0},{-115,0}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(jAT.ports[3], ret) annotation (Line(points={{-130,0},{-200,0}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(nodeA.ports[4], jLine.ports[1]) annotation (Line(points={{-130,30},{-90,30}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(jLine.ports[2], lineLoss.port) annotation (Line(points={{-90,30},{-80,50}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(jLine.ports[3], nodeC.ports[1]) annotation (Line(points={{-90,30},{-50,30}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(nodeC.ports[2], chamber.port) annotation (Line(points={{-50,30},{-40,50}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(nodeC.ports[3], area.port_a) annotation (Line(points={{-50,30},{-25,30}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(area.port_b, jPiston.ports[1]) annotation (Line(points={{-5,30},{20,30}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(jPiston.ports[2], pistonMass.port) annotation (Line(points={{20,30},{35,66}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(jPiston.ports[3], pistonDamping.port) annotation (Line(points={{20,30},{35,48}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(jPiston.ports[4], returnSpring.port) annotation (Line(points={{20,30},{35,14}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(jPiston.ports[5], pistonLoad.port) annotation (Line(points={{20,30},{35,-10}}, color={255,170,0}, arrow={Arrow.Half,Arrow.None}, arrowSize=5));
+  connect(jPiston.ports[6], bodyNode.ports[1]) annotation (Line(points={{20,30},{80,30}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(bodyNode.ports[2], jBody.ports[1]) annotation (Line(points={{80,30},{120,30}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(jBody.ports[2], bodyStiffness.port) annotation (Line(points={{120,30},{140,42}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(jBody.ports[3], bodyDamping.port) annotation (Line(points={{120,30},{140,18}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(bodyNode.ports[3], contactPatch.port) annotation (Line(points={{80,30},{100,2}}, color={255,170,0}, arrow={Arrow.Half,Arrow.None}, arrowSize=5));
+  connect(link.ports[2], jDisc.ports[1]) annotation (Line(points={{-55,-45},{-15,-45}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(jDisc.ports[2], discInertia.port) annotation (Line(points={{-15,-45},{0,-22}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(jDisc.ports[3], brake.port) annotation (Line(points={{-15,-45},{0,-45}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(jDisc.ports[4], stribeck.port) annotation (Line(points={{-15,-45},{0,-68}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(heat.port, nodeTh.ports[1]) annotation (Line(points={{53,-80},{80,-80}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(nodeTh.ports[2], discHeat.port) annotation (Line(points={{80,-80},{95,-62}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(nodeTh.ports[3], jConv.ports[1]) annotation (Line(points={{80,-80},{115,-80}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(jConv.ports[2], convection.port) annotation (Line(points={{115,-80},{130,-68}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(jConv.ports[3], ambient.port) annotation (Line(points={{115,-80},{145,-88}}, color={255,170,0}, arrow={Arrow.Half,Arrow.None}, arrowSize=5));
+  connect(nodeTh.ports[4], jRad.ports[1]) annotation (Line(points={{80,-80},{115,-104}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(jRad.ports[2], radiation.port) annotation (Line(points={{115,-104},{130,-110}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(jRad.ports[3], ambient.port) annotation (Line(points={{115,-104},{145,-88}}, color={255,170,0}, arrow={Arrow.Half,Arrow.None}, arrowSize=5));
+  connect(jTyre.ports[4], link.ports[1]) annotation (Line(points={{-105,-45},{-55,-45}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(link.ports[3], jLink.ports[1]) annotation (Line(points={{-55,-45},{-55,-15}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(jLink.ports[2], linkStiffness.port) annotation (Line(points={{-55,-15},{-40,-5}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(jLink.ports[3], linkDamping.port) annotation (Line(points={{-55,-15},{-40,-25}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(rollingRadius.port_b, jTyre.ports[1]) annotation (Line(points={{-130,-45},{-105,-45}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(jTyre.ports[2], tyreInertia.port) annotation (Line(points={{-105,-45},{-90,-62}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(jTyre.ports[3], rolling.port) annotation (Line(points={{-105,-45},{-90,-88}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(axle, contact.ports[1]) annotation (Line(points={{-200,-45},{-170,-45}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(contact.ports[2], rollingRadius.port_a) annotation (Line(points={{-170,-45},{-150,-45}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(contact.ports[3], tyreContact.port) annotation (Line(points={{-170,-45},{-150,-85}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(controller.y, current.u) annotation (Line(points={{-157,90},{-151,90},{-151,104},{-135,104},{-135,98}}, color={0,0,127}));
+  connect(tyreContact.slip, controller.slip) annotation (Line(points={{-129,-85},{-124,-85},{-124,-116},{-186,-116},{-186,90},{-180,90}}, color={0,0,127}));
+  connect(N, tyreContact.N) annotation (Line(points={{-200,-60},{-144,-60},{-144,-73}}, color={0,0,127}));
+  connect(v, tyreContact.v) annotation (Line(points={{-200,-100},{-120,-100},{-120,-65},{-136,-65},{-136,-73}}, color={0,0,127}));
   annotation (Icon(coordinateSystem(preserveAspectRatio=true, extent={{-100,-100},{100,100}}),
     graphics={Rectangle(extent={{-100,100},{100,-100}}, lineColor={0,0,0}, fillColor={255,245,230}, fillPattern=FillPattern.Solid),
       Text(extent={{-90,60},{90,0}}, textString="BG", textColor={255,128,0}),
       Text(extent={{-90,-10},{90,-60}}, textString="0 1 I C R", textColor={0,0,0}),
       Text(extent={{-150,140},{150,105}}, textString="%name", textColor={0,0,255})}),
-    Diagram(coordinateSystem(preserveAspectRatio=false, extent={{-100,-100},{100,100}})),
+    Diagram(coordinateSystem(preserveAspectRatio=false, extent={{-200,-120},{200,120}})),
     Documentation(info="<html>
 <p>One braked wheel of seed 001 drawn as the bond graph of &sect;4 (Fig. 5-8) with the elements of
 <a href=\"modelica://LandingGear.BondGraph\">LandingGear.BondGraph</a>:</p>

@@ -10,7 +10,7 @@ model AntiSkidLandingBondGraph "Seed 001 §4: the anti-skid landing drawn as a b
   parameter LandingGear.Units.Velocity stopSpeed = 15/3.6 "stop condition (seed 001: 15 km/h)";
   parameter LandingGear.Tyres.Friction.FrictionLaw law = LandingGear.Tyres.Friction.FrictionLaw.burckhardt "tyre-runway friction law";
   parameter AntiSkidData data "open parameters (the same record as AntiSkidLanding)"
-    annotation (Placement(transformation(extent={{-98,82},{-82,98}})));
+    annotation (Placement(transformation(origin={88,88}, extent={{-8,-8},{8,8}})));
   parameter LandingGear.Units.Acceleration g = 9.81 "gravity";
 
   output LandingGear.Units.Time stopTime "time from touchdown to 15 km/h";
@@ -26,61 +26,61 @@ model AntiSkidLandingBondGraph "Seed 001 §4: the anti-skid landing drawn as a b
   output LandingGear.Units.Temperature discTemperature "disc temperature of the left inner wheel";
 
   LandingGear.BondGraph.Se supply1(e0=if failedSystem == 1 then data.pReturn else supplyPressure) "Se - supply, hydraulic system 1"
-    annotation (Placement(transformation(extent={{-98,62},{-82,78}})));
+    annotation (Placement(transformation(origin={-90,76}, extent={{6,-6},{-6,6}})));
   LandingGear.BondGraph.OneJunction jSupply1(n=3, s={1, -1, -1}, strongBond=2) "supply line flow, system 1"
-    annotation (Placement(transformation(extent={{-78,62},{-62,78}})));
+    annotation (Placement(transformation(origin={-72,76}, extent={{-5,-5},{5,5}})));
   LandingGear.BondGraph.R supplyLoss1(R=data.RSupply) "supply line loss R2, system 1"
-    annotation (Placement(transformation(extent={{-78,82},{-62,98}})));
+    annotation (Placement(transformation(origin={-58,88}, extent={{-6,-6},{6,6}})));
   LandingGear.BondGraph.ZeroJunction nodeS1(n=4) "supply pressure node, system 1"
-    annotation (Placement(transformation(extent={{-58,62},{-42,78}})));
+    annotation (Placement(transformation(origin={-45,76}, extent={{-5,-5},{5,5}})));
   LandingGear.BondGraph.C supplyVolume1(C=data.VSupply/data.beta, q_start=data.VSupply/data.beta*supply1.e0) "supply line compressibility C, system 1"
-    annotation (Placement(transformation(extent={{-58,82},{-42,98}})));
+    annotation (Placement(transformation(origin={-30,88}, extent={{-6,-6},{6,6}})));
   LandingGear.BondGraph.ZeroJunction nodeT1(n=4) "return pressure node, system 1"
-    annotation (Placement(transformation(extent={{-58,22},{-42,38}})));
+    annotation (Placement(transformation(origin={-30,24}, extent={{-5,-5},{5,5}})));
   LandingGear.BondGraph.C returnVolume1(C=data.VSupply/data.beta, q_start=data.VSupply/data.beta*data.pReturn) "return line compressibility, system 1"
-    annotation (Placement(transformation(extent={{-58,2},{-42,18}})));
+    annotation (Placement(transformation(origin={-45,10}, extent={{6,-6},{-6,6}})));
   LandingGear.BondGraph.OneJunction jReturn1(n=3, s={1, -1, -1}, strongBond=2) "return line flow, system 1"
-    annotation (Placement(transformation(extent={{-78,22},{-62,38}})));
+    annotation (Placement(transformation(origin={-62,24}, extent={{-5,-5},{5,5}})));
   LandingGear.BondGraph.R returnLoss1(R=data.RSupply) "return line loss R3, system 1"
-    annotation (Placement(transformation(extent={{-78,2},{-62,18}})));
+    annotation (Placement(transformation(origin={-75,10}, extent={{6,-6},{-6,6}})));
   LandingGear.BondGraph.Se return1(e0=data.pReturn) "Se - return, system 1"
-    annotation (Placement(transformation(extent={{-98,22},{-82,38}})));
+    annotation (Placement(transformation(origin={-90,24}, extent={{6,-6},{-6,6}})));
   LandingGear.BondGraph.Se supply2(e0=if failedSystem == 2 then data.pReturn else supplyPressure) "Se - supply, hydraulic system 2"
-    annotation (Placement(transformation(extent={{-98,-38},{-82,-22}})));
+    annotation (Placement(transformation(origin={-90,-18}, extent={{6,-6},{-6,6}})));
   LandingGear.BondGraph.OneJunction jSupply2(n=3, s={1, -1, -1}, strongBond=2) "supply line flow, system 2"
-    annotation (Placement(transformation(extent={{-78,-38},{-62,-22}})));
+    annotation (Placement(transformation(origin={-72,-18}, extent={{-5,-5},{5,5}})));
   LandingGear.BondGraph.R supplyLoss2(R=data.RSupply) "supply line loss R2, system 2"
-    annotation (Placement(transformation(extent={{-78,-18},{-62,-2}})));
+    annotation (Placement(transformation(origin={-58,-6}, extent={{-6,-6},{6,6}})));
   LandingGear.BondGraph.ZeroJunction nodeS2(n=4) "supply pressure node, system 2"
-    annotation (Placement(transformation(extent={{-58,-38},{-42,-22}})));
+    annotation (Placement(transformation(origin={-45,-18}, extent={{-5,-5},{5,5}})));
   LandingGear.BondGraph.C supplyVolume2(C=data.VSupply/data.beta, q_start=data.VSupply/data.beta*supply2.e0) "supply line compressibility C, system 2"
-    annotation (Placement(transformation(extent={{-58,-18},{-42,-2}})));
+    annotation (Placement(transformation(origin={-30,-6}, extent={{-6,-6},{6,6}})));
   LandingGear.BondGraph.ZeroJunction nodeT2(n=4) "return pressure node, system 2"
-    annotation (Placement(transformation(extent={{-58,-78},{-42,-62}})));
+    annotation (Placement(transformation(origin={-30,-70}, extent={{-5,-5},{5,5}})));
   LandingGear.BondGraph.C returnVolume2(C=data.VSupply/data.beta, q_start=data.VSupply/data.beta*data.pReturn) "return line compressibility, system 2"
-    annotation (Placement(transformation(extent={{-58,-98},{-42,-82}})));
+    annotation (Placement(transformation(origin={-45,-84}, extent={{6,-6},{-6,6}})));
   LandingGear.BondGraph.OneJunction jReturn2(n=3, s={1, -1, -1}, strongBond=2) "return line flow, system 2"
-    annotation (Placement(transformation(extent={{-78,-78},{-62,-62}})));
+    annotation (Placement(transformation(origin={-62,-70}, extent={{-5,-5},{5,5}})));
   LandingGear.BondGraph.R returnLoss2(R=data.RSupply) "return line loss R3, system 2"
-    annotation (Placement(transformation(extent={{-78,-98},{-62,-82}})));
+    annotation (Placement(transformation(origin={-75,-84}, extent={{6,-6},{-6,6}})));
   LandingGear.BondGraph.Se return2(e0=data.pReturn) "Se - return, system 2"
-    annotation (Placement(transformation(extent={{-98,-78},{-82,-62}})));
+    annotation (Placement(transformation(origin={-90,-70}, extent={{6,-6},{-6,6}})));
   LandingGear.BrakeHydraulics.BondGraphBrakeChannel innerLeft(law=law, runway=runway, R=data.R, J=data.J, muRoll=data.muRoll, slipSetpoint=slipSetpoint, kp=data.kp, withI=data.withI, Ti=data.Ti, Td=data.Td, wn=data.wn, zeta=data.zeta, qNom=data.qNom, dpNom=data.dpNom, RLine=data.RLine, VLine=data.VLine, beta=data.beta, pReturn=data.pReturn, APiston=data.APiston, V0=data.V0, mPiston=data.mPiston, dPiston=data.dPiston, kSpring=data.kSpring, F0=data.F0, gap=data.gap, kContact=data.kContact, nFaces=data.nFaces, rMean=data.rMean, muDisc=data.muDisc, fade=data.fade, mSink=data.mSink, cv=data.cv, H=data.H, ADisc=data.ADisc, eps=data.eps, T_amb=data.T_amb) "left inner wheel (system 1)"
-    annotation (Placement(transformation(extent={{-18,62},{-2,78}})));
+    annotation (Placement(transformation(origin={0,70}, extent={{-12,-12},{12,12}})));
   LandingGear.BrakeHydraulics.BondGraphBrakeChannel innerRight(law=law, runway=runway, R=data.R, J=data.J, muRoll=data.muRoll, slipSetpoint=slipSetpoint, kp=data.kp, withI=data.withI, Ti=data.Ti, Td=data.Td, wn=data.wn, zeta=data.zeta, qNom=data.qNom, dpNom=data.dpNom, RLine=data.RLine, VLine=data.VLine, beta=data.beta, pReturn=data.pReturn, APiston=data.APiston, V0=data.V0, mPiston=data.mPiston, dPiston=data.dPiston, kSpring=data.kSpring, F0=data.F0, gap=data.gap, kContact=data.kContact, nFaces=data.nFaces, rMean=data.rMean, muDisc=data.muDisc, fade=data.fade, mSink=data.mSink, cv=data.cv, H=data.H, ADisc=data.ADisc, eps=data.eps, T_amb=data.T_amb) "right inner wheel (system 1)"
-    annotation (Placement(transformation(extent={{-18,22},{-2,38}})));
+    annotation (Placement(transformation(origin={0,30}, extent={{-12,-12},{12,12}})));
   LandingGear.BrakeHydraulics.BondGraphBrakeChannel outerLeft(law=law, runway=runway, R=data.R, J=data.J, muRoll=data.muRoll, slipSetpoint=slipSetpoint, kp=data.kp, withI=data.withI, Ti=data.Ti, Td=data.Td, wn=data.wn, zeta=data.zeta, qNom=data.qNom, dpNom=data.dpNom, RLine=data.RLine, VLine=data.VLine, beta=data.beta, pReturn=data.pReturn, APiston=data.APiston, V0=data.V0, mPiston=data.mPiston, dPiston=data.dPiston, kSpring=data.kSpring, F0=data.F0, gap=data.gap, kContact=data.kContact, nFaces=data.nFaces, rMean=data.rMean, muDisc=data.muDisc, fade=data.fade, mSink=data.mSink, cv=data.cv, H=data.H, ADisc=data.ADisc, eps=data.eps, T_amb=data.T_amb) "left outer wheel (system 2)"
-    annotation (Placement(transformation(extent={{-18,-38},{-2,-22}})));
+    annotation (Placement(transformation(origin={0,-24}, extent={{-12,-12},{12,12}})));
   LandingGear.BrakeHydraulics.BondGraphBrakeChannel outerRight(law=law, runway=runway, R=data.R, J=data.J, muRoll=data.muRoll, slipSetpoint=slipSetpoint, kp=data.kp, withI=data.withI, Ti=data.Ti, Td=data.Td, wn=data.wn, zeta=data.zeta, qNom=data.qNom, dpNom=data.dpNom, RLine=data.RLine, VLine=data.VLine, beta=data.beta, pReturn=data.pReturn, APiston=data.APiston, V0=data.V0, mPiston=data.mPiston, dPiston=data.dPiston, kSpring=data.kSpring, F0=data.F0, gap=data.gap, kContact=data.kContact, nFaces=data.nFaces, rMean=data.rMean, muDisc=data.muDisc, fade=data.fade, mSink=data.mSink, cv=data.cv, H=data.H, ADisc=data.ADisc, eps=data.eps, T_amb=data.T_amb) "right outer wheel (system 2)"
-    annotation (Placement(transformation(extent={{-18,-78},{-2,-62}})));
+    annotation (Placement(transformation(origin={0,-64}, extent={{-12,-12},{12,12}})));
   LandingGear.BondGraph.OneJunction jAircraft(n=7, s=fill(-1, 7), strongBond=1) "aircraft speed (1-junction)"
-    annotation (Placement(transformation(extent={{42,-8},{58,8}})));
+    annotation (Placement(transformation(origin={45,3}, extent={{-5,-5},{5,5}})));
   LandingGear.BondGraph.I aircraftInertia(I=aircraftMass, p_start=aircraftMass*touchdownSpeed) "aircraft inertia I5"
-    annotation (Placement(transformation(extent={{62,12},{78,28}})));
+    annotation (Placement(transformation(origin={75,25}, extent={{-8,-8},{8,8}})));
   LandingGear.BondGraph.MR drag "aerodynamic drag R7 (eq. 4)"
-    annotation (Placement(transformation(extent={{62,-8},{78,8}})));
+    annotation (Placement(transformation(origin={75,3}, extent={{-8,-8},{8,8}})));
   LandingGear.BondGraph.MR runwayFriction "constant friction force (eq. 5)"
-    annotation (Placement(transformation(extent={{62,-28},{78,-12}})));
+    annotation (Placement(transformation(origin={75,-19}, extent={{-8,-8},{8,8}})));
   LandingGear.Units.Velocity v "aircraft speed (flow of the aircraft 1-junction)";
   LandingGear.Units.Force lift "lift, 0.5*rho*CL*S*v^2 (seed 000 eq. 5.9)";
   LandingGear.Units.Force normalForce "normal force per main wheel (seed 001 eq. 3)";
@@ -137,40 +137,43 @@ equation
   when not running then
     terminate("aircraft below the stop speed (seed 001: 15 km/h)");
   end when;
-  connect(supply1.port, jSupply1.ports[1]) annotation (Line(points={{-90,70},{-90,70},{-70,70}}, color={255,170,0}));
-  connect(jSupply1.ports[2], supplyLoss1.port) annotation (Line(points={{-70,70},{-70,90},{-70,90}}, color={255,170,0}));
-  connect(jSupply1.ports[3], nodeS1.ports[1]) annotation (Line(points={{-70,70},{-70,70},{-50,70}}, color={255,170,0}));
-  connect(nodeS1.ports[2], supplyVolume1.port) annotation (Line(points={{-50,70},{-50,90},{-50,90}}, color={255,170,0}));
-  connect(nodeT1.ports[3], returnVolume1.port) annotation (Line(points={{-50,30},{-50,10},{-50,10}}, color={255,170,0}));
-  connect(nodeT1.ports[4], jReturn1.ports[1]) annotation (Line(points={{-50,30},{-50,30},{-70,30}}, color={255,170,0}));
-  connect(jReturn1.ports[2], returnLoss1.port) annotation (Line(points={{-70,30},{-70,10},{-70,10}}, color={255,170,0}));
-  connect(jReturn1.ports[3], return1.port) annotation (Line(points={{-70,30},{-70,30},{-90,30}}, color={255,170,0}));
-  connect(supply2.port, jSupply2.ports[1]) annotation (Line(points={{-90,-30},{-90,-30},{-70,-30}}, color={255,170,0}));
-  connect(jSupply2.ports[2], supplyLoss2.port) annotation (Line(points={{-70,-30},{-70,-10},{-70,-10}}, color={255,170,0}));
-  connect(jSupply2.ports[3], nodeS2.ports[1]) annotation (Line(points={{-70,-30},{-70,-30},{-50,-30}}, color={255,170,0}));
-  connect(nodeS2.ports[2], supplyVolume2.port) annotation (Line(points={{-50,-30},{-50,-10},{-50,-10}}, color={255,170,0}));
-  connect(nodeT2.ports[3], returnVolume2.port) annotation (Line(points={{-50,-70},{-50,-90},{-50,-90}}, color={255,170,0}));
-  connect(nodeT2.ports[4], jReturn2.ports[1]) annotation (Line(points={{-50,-70},{-50,-70},{-70,-70}}, color={255,170,0}));
-  connect(jReturn2.ports[2], returnLoss2.port) annotation (Line(points={{-70,-70},{-70,-90},{-70,-90}}, color={255,170,0}));
-  connect(jReturn2.ports[3], return2.port) annotation (Line(points={{-70,-70},{-70,-70},{-90,-70}}, color={255,170,0}));
-  connect(nodeS1.ports[3], innerLeft.supply) annotation (Line(points={{-50,70},{-50,70},{-10,70}}, color={255,170,0}));
-  connect(innerLeft.ret, nodeT1.ports[1]) annotation (Line(points={{-10,70},{-10,30},{-50,30}}, color={255,170,0}));
-  connect(jAircraft.ports[4], innerLeft.axle) annotation (Line(points={{50,0},{50,70},{-10,70}}, color={255,170,0}));
-  connect(nodeS1.ports[4], innerRight.supply) annotation (Line(points={{-50,70},{-50,30},{-10,30}}, color={255,170,0}));
-  connect(innerRight.ret, nodeT1.ports[2]) annotation (Line(points={{-10,30},{-10,30},{-50,30}}, color={255,170,0}));
-  connect(jAircraft.ports[5], innerRight.axle) annotation (Line(points={{50,0},{50,30},{-10,30}}, color={255,170,0}));
-  connect(nodeS2.ports[3], outerLeft.supply) annotation (Line(points={{-50,-30},{-50,-30},{-10,-30}}, color={255,170,0}));
-  connect(outerLeft.ret, nodeT2.ports[1]) annotation (Line(points={{-10,-30},{-10,-70},{-50,-70}}, color={255,170,0}));
-  connect(jAircraft.ports[6], outerLeft.axle) annotation (Line(points={{50,0},{50,-30},{-10,-30}}, color={255,170,0}));
-  connect(nodeS2.ports[4], outerRight.supply) annotation (Line(points={{-50,-30},{-50,-70},{-10,-70}}, color={255,170,0}));
-  connect(outerRight.ret, nodeT2.ports[2]) annotation (Line(points={{-10,-70},{-10,-70},{-50,-70}}, color={255,170,0}));
-  connect(jAircraft.ports[7], outerRight.axle) annotation (Line(points={{50,0},{50,-70},{-10,-70}}, color={255,170,0}));
-  connect(jAircraft.ports[1], aircraftInertia.port) annotation (Line(points={{50,0},{50,20},{70,20}}, color={255,170,0}));
-  connect(jAircraft.ports[2], drag.port) annotation (Line(points={{50,0},{50,0},{70,0}}, color={255,170,0}));
-  connect(jAircraft.ports[3], runwayFriction.port) annotation (Line(points={{50,0},{50,-20},{70,-20}}, color={255,170,0}));
+  connect(supply1.port, jSupply1.ports[1]) annotation (Line(points={{-84,76},{-72,76}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(jSupply1.ports[2], supplyLoss1.port) annotation (Line(points={{-72,76},{-64,88}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(jSupply1.ports[3], nodeS1.ports[1]) annotation (Line(points={{-72,76},{-45,76}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(nodeS1.ports[2], supplyVolume1.port) annotation (Line(points={{-45,76},{-36,88}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(nodeT1.ports[3], returnVolume1.port) annotation (Line(points={{-30,24},{-39,10}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(nodeT1.ports[4], jReturn1.ports[1]) annotation (Line(points={{-30,24},{-62,24}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(jReturn1.ports[2], returnLoss1.port) annotation (Line(points={{-62,24},{-69,10}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(jReturn1.ports[3], return1.port) annotation (Line(points={{-62,24},{-84,24}}, color={255,170,0}, arrow={Arrow.Half,Arrow.None}, arrowSize=5));
+  connect(supply2.port, jSupply2.ports[1]) annotation (Line(points={{-84,-18},{-72,-18}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(jSupply2.ports[2], supplyLoss2.port) annotation (Line(points={{-72,-18},{-64,-6}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(jSupply2.ports[3], nodeS2.ports[1]) annotation (Line(points={{-72,-18},{-45,-18}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(nodeS2.ports[2], supplyVolume2.port) annotation (Line(points={{-45,-18},{-36,-6}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(nodeT2.ports[3], returnVolume2.port) annotation (Line(points={{-30,-70},{-39,-84}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(nodeT2.ports[4], jReturn2.ports[1]) annotation (Line(points={{-30,-70},{-62,-70}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(jReturn2.ports[2], returnLoss2.port) annotation (Line(points={{-62,-70},{-69,-84}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(jReturn2.ports[3], return2.port) annotation (Line(points={{-62,-70},{-84,-70}}, color={255,170,0}, arrow={Arrow.Half,Arrow.None}, arrowSize=5));
+  connect(nodeS1.ports[3], innerLeft.supply) annotation (Line(points={{-45,76},{-12,76}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(innerLeft.ret, nodeT1.ports[1]) annotation (Line(points={{-12,64},{-30,64},{-30,24}}, color={255,170,0}, arrow={Arrow.Half,Arrow.None}, arrowSize=5));
+  connect(jAircraft.ports[4], innerLeft.axle) annotation (Line(points={{45,3},{12,70}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(nodeS1.ports[4], innerRight.supply) annotation (Line(points={{-45,76},{-45,36},{-12,36}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(innerRight.ret, nodeT1.ports[2]) annotation (Line(points={{-12,24},{-30,24}}, color={255,170,0}, arrow={Arrow.Half,Arrow.None}, arrowSize=5));
+  connect(jAircraft.ports[5], innerRight.axle) annotation (Line(points={{45,3},{12,30}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(nodeS2.ports[3], outerLeft.supply) annotation (Line(points={{-45,-18},{-12,-18}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(outerLeft.ret, nodeT2.ports[1]) annotation (Line(points={{-12,-30},{-30,-30},{-30,-70}}, color={255,170,0}, arrow={Arrow.Half,Arrow.None}, arrowSize=5));
+  connect(jAircraft.ports[6], outerLeft.axle) annotation (Line(points={{45,3},{12,-24}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(nodeS2.ports[4], outerRight.supply) annotation (Line(points={{-45,-18},{-45,-58},{-12,-58}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(outerRight.ret, nodeT2.ports[2]) annotation (Line(points={{-12,-70},{-30,-70}}, color={255,170,0}, arrow={Arrow.Half,Arrow.None}, arrowSize=5));
+  connect(jAircraft.ports[7], outerRight.axle) annotation (Line(points={{45,3},{12,-64}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(jAircraft.ports[1], aircraftInertia.port) annotation (Line(points={{45,3},{67,25}}, color={255,170,0}, arrow={Arrow.Half,Arrow.None}, arrowSize=5));
+  connect(jAircraft.ports[2], drag.port) annotation (Line(points={{45,3},{67,3}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(jAircraft.ports[3], runwayFriction.port) annotation (Line(points={{45,3},{67,-19}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
   annotation (experiment(StopTime=60, Interval=0.01, Tolerance=1e-6),
     Diagram(coordinateSystem(preserveAspectRatio=false, extent={{-100,-100},{100,100}}),
-      graphics={Text(extent={{-60,98},{60,88}}, textString="Seed 001 Fig. 5: bond graph of the anti-skid landing")}),
+      graphics={Text(extent={{-100,-92},{20,-100}}, textString="Seed 001 Fig. 5: bond graph of the anti-skid landing"),
+        Text(extent={{24,-40},{100,-46}}, textString="N, v of the channels: eq. 3 and the aircraft speed,", textColor={0,0,127}),
+        Text(extent={{24,-47},{100,-53}}, textString="u of drag and runwayFriction: eq. 4, 5", textColor={0,0,127}),
+        Text(extent={{24,-54},{100,-60}}, textString="(set in the equation section)", textColor={0,0,127})}),
     Documentation(info="<html>
 <p>The system of <a href=\"modelica://LandingGear.Examples.AntiSkidLanding\">AntiSkidLanding</a> drawn
 as the bond graph of seed 001 &sect;4 (Fig. 5) with the elements of
