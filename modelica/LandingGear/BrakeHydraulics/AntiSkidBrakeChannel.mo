@@ -66,38 +66,38 @@ model AntiSkidBrakeChannel "One braked main wheel with its anti-skid loop: contr
     pilotDelay=pilotDelay, kp=kp, withI=withI, Ti=Ti, Td=Td) "anti-skid controller"
     annotation (Placement(transformation(extent={{-80,60},{-60,80}})));
   LandingGear.BrakeHydraulics.BrakeServoValve valve(wn=wn, zeta=zeta, qNom=qNom, dpNom=dpNom) "3-way servo valve"
-    annotation (Placement(transformation(extent={{-60,-20},{-40,0}})));
+    annotation (Placement(transformation(origin={-50,-30}, extent={{-10,-10},{10,10}})));
   LandingGear.BrakeHydraulics.BrakeLine line(R=RLine, V=VLine, beta=beta, layout=1) "actuator line (volume at the valve)"
     annotation (Placement(transformation(extent={{-40,20},{-20,40}})));
   LandingGear.BrakeHydraulics.BrakeActuator actuator(A=APiston, V0=V0, beta=beta, m=mPiston, d=dPiston,
     kSpring=kSpring, F0=F0, gap=gap, kContact=kContact) "brake pistons"
     annotation (Placement(transformation(extent={{-10,20},{10,40}})));
   LandingGear.Brakes.ForceDiscBrake brake(nFaces=nFaces, rMean=rMean, muDisc=muDisc, fade=fade, T_ref=T_amb) "disc brake"
-    annotation (Placement(transformation(extent={{30,-10},{50,10}})));
+    annotation (Placement(transformation(origin={40,0}, extent={{10,-10},{-10,10}})));
   LandingGear.Brakes.HeatSink heatSink(m=mSink, cv=cv, H=H, ADisc=ADisc, eps=eps, T_amb=T_amb, T_start=T_amb) "disc stack heat sink"
-    annotation (Placement(transformation(extent={{30,-50},{50,-30}})));
+    annotation (Placement(transformation(origin={40,-40}, extent={{-10,-10},{10,10}})));
   LandingGear.Mechanical.Rotational.Fixed stator "stator discs keyed to the axle"
-    annotation (Placement(transformation(extent={{60,-10},{80,10}})));
+    annotation (Placement(transformation(origin={10,0}, extent={{-10,-10},{10,10}})));
   LandingGear.Tyres.WheelContact wheel(law=law, runway=runway, R=R, J=J, muRoll=muRoll) "tyre on the runway"
-    annotation (Placement(transformation(extent={{0,-10},{20,10}})));
+    annotation (Placement(transformation(origin={72,0}, extent={{-10,-10},{10,10}})));
 equation
-  connect(port_P, valve.port_P) annotation (Line(points={{-100,-60},{-56,-60},{-56,-20}}, color={0,0,255}));
-  connect(port_T, valve.port_T) annotation (Line(points={{-100,-90},{-44,-90},{-44,-20}}, color={0,0,255}));
-  connect(valve.port_A, line.port_a) annotation (Line(points={{-50,0},{-50,30},{-40,30}}, color={0,0,255}));
+  connect(port_P, valve.port_P) annotation (Line(points={{-100,-60},{-56,-60},{-56,-40}}, color={0,0,255}));
+  connect(port_T, valve.port_T) annotation (Line(points={{-100,-90},{-44,-90},{-44,-40}}, color={0,0,255}));
+  connect(valve.port_A, line.port_a) annotation (Line(points={{-50,-20},{-50,30},{-40,30}}, color={0,0,255}));
   connect(line.port_b, actuator.port) annotation (Line(points={{-20,30},{-10,30}}, color={0,0,255}));
-  connect(controller.y, valve.u) annotation (Line(points={{-59,70},{-70,70},{-70,-10},{-62,-10}}, color={0,0,127}));
-  connect(wheel.slip, controller.slip) annotation (Line(points={{21,-6},{26,-6},{26,90},{-90,90},{-90,70},{-82,70}}, color={0,0,127}));
+  connect(controller.y, valve.u) annotation (Line(points={{-59,70},{-56,70},{-56,50},{-70,50},{-70,-30},{-62,-30}}, color={0,0,127}));
+  connect(wheel.slip, controller.slip) annotation (Line(points={{83,-6},{96,-6},{96,90},{-90,90},{-90,70},{-82,70}}, color={0,0,127}));
   connect(actuator.fClamp, brake.fClamp) annotation (Line(points={{11,30},{40,30},{40,12}}, color={0,0,127}));
-  connect(wheel.flange, brake.flange_a) annotation (Line(points={{10,0},{30,0}}, color={0,0,0}));
-  connect(brake.flange_b, stator.flange) annotation (Line(points={{50,0},{80,0}}, color={0,0,0}));
+  connect(wheel.flange, brake.flange_a) annotation (Line(points={{72,0},{50,0}}, color={0,0,0}));
+  connect(brake.flange_b, stator.flange) annotation (Line(points={{30,0},{10,0}}, color={0,0,0}));
   connect(brake.heatPort, heatSink.port) annotation (Line(points={{40,-10},{40,-30}}, color={191,0,0}));
-  connect(wheel.axle, axle) annotation (Line(points={{20,6},{24,6},{24,-20},{100,-20},{100,0}}, color={0,127,0}));
-  connect(N, wheel.N) annotation (Line(points={{-120,60},{-96,60},{-96,-30},{10,-30},{10,-12}}, color={0,0,127}));
-  connect(wheel.slip, slip) annotation (Line(points={{21,-6},{90,-6},{90,80},{110,80}}, color={0,0,127}));
-  connect(wheel.wheelSpeed, wheelSpeed) annotation (Line(points={{21,-2},{88,-2},{88,60},{110,60}}, color={0,0,127}));
+  connect(wheel.axle, axle) annotation (Line(points={{82,6},{100,6},{100,0}}, color={0,127,0}));
+  connect(N, wheel.N) annotation (Line(points={{-120,60},{-86,60},{-86,-48},{72,-48},{72,-12}}, color={0,0,127}));
+  connect(wheel.slip, slip) annotation (Line(points={{83,-6},{96,-6},{96,80},{110,80}}, color={0,0,127}));
+  connect(wheel.wheelSpeed, wheelSpeed) annotation (Line(points={{83,-2},{92,-2},{92,60},{110,60}}, color={0,0,127}));
   connect(actuator.pressure, pressure) annotation (Line(points={{11,24},{86,24},{86,40},{110,40}}, color={0,0,127}));
   connect(heatSink.T, discTemperature) annotation (Line(points={{51,-40},{110,-40}}, color={0,0,127}));
-  connect(controller.active, active) annotation (Line(points={{-59,64},{-54,64},{-54,-80},{110,-80}}, color={255,0,255}));
+  connect(controller.active, active) annotation (Line(points={{-59,64},{-16,64},{-16,-80},{110,-80}}, color={255,0,255}));
   annotation (Icon(coordinateSystem(preserveAspectRatio=true, extent={{-100,-100},{100,100}}),
     graphics={Rectangle(extent={{-100,100},{100,-100}}, lineColor={0,0,0}, fillColor={245,245,245}, fillPattern=FillPattern.Solid),
       Ellipse(extent={{10,50},{90,-30}}, lineColor={0,0,0}, fillColor={64,64,64}, fillPattern=FillPattern.Solid),
