@@ -4,7 +4,11 @@ Lint rules (what makes the library pleasant in OMEdit and honest about units):
 - every non-partial class (but types) has an Icon (its own or inherited) and a Documentation annotation;
 - every component of a model/block/connector type has a Placement, every connect a Line;
 - every Real parameter has a unit (through a Units type or a ``unit=`` modifier);
-- every model of Examples and Tests has an experiment annotation.
+- every model of Examples and Tests has an experiment annotation;
+- every diagram is drawn right under the specification's placement semantics (``diagram``: line ends on
+  their connectors, no overlapping placements, no rotated placement without ``origin``, parts inside
+  the coordinate system, no line through a component it does not connect, no lines of different
+  connection sets on top of each other).
 """
 
 from __future__ import annotations
@@ -16,7 +20,7 @@ import sys
 import time
 from concurrent.futures import ProcessPoolExecutor
 
-from . import library, mosource
+from . import diagram, library, mosource
 from .harness.io import atomic_write_json
 
 BUILTIN_NO_UNIT = {"Integer", "Boolean", "String"}
@@ -92,6 +96,7 @@ def lint(classes: dict[str, mosource.ClassDef]) -> list[dict]:
                 continue  # internal wiring of a conditional connector, not drawn
             if not _has(con.annotation, "Line"):
                 add(cls, f"connect({con.a}, {con.b}) has no Line annotation (line {con.line})")
+    problems.extend(diagram.library_problems(classes))
     return problems
 
 

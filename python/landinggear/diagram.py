@@ -13,7 +13,8 @@ puts the centre of its extent in the component class's Icon layer, carried into 
 by the component's own transformation. A connector of the class itself sits at the centre of its
 ``transformation`` in the Diagram layer. From these positions :func:`diagram_problems` finds line ends
 off their connector, overlapping placements, rotated placements without ``origin``, components outside
-the coordinate system, and lines that run through a component they do not connect.
+the coordinate system, lines that run through a component they do not connect, and lines of
+different connection sets drawn on top of each other.
 """
 
 from __future__ import annotations
@@ -366,6 +367,34 @@ def _shrunk(b: Box, share: float = 0.1) -> Box:
     return (b[0][0] + share * w, b[0][1] + share * h), (b[1][0] - share * w, b[1][1] - share * h)
 
 
+def _collinear_length(pa: list[Point], pb: list[Point]) -> float:
+    """Length two polylines run on top of each other (horizontal and vertical segments)."""
+    total = 0.0
+    for a0, a1 in zip(pa, pa[1:]):
+        for b0, b1 in zip(pb, pb[1:]):
+            for k in (0, 1):  # k = 1: both horizontal (same y); k = 0: both vertical (same x)
+                o = 1 - k
+                if a0[k] == a1[k] == b0[k] == b1[k]:
+                    lo = max(min(a0[o], a1[o]), min(b0[o], b1[o]))
+                    hi = min(max(a0[o], a1[o]), max(b0[o], b1[o]))
+                    total += max(0.0, hi - lo)
+    return total
+
+
+def _connection_sets(connects: list[mosource.Connect]) -> dict[str, str]:
+    """Representative of each connector's connection set (union-find over the connect equations)."""
+    parent: dict[str, str] = {}
+
+    def find(x: str) -> str:
+        while parent.setdefault(x, x) != x:
+            parent[x] = parent[parent[x]]
+            x = parent[x]
+        return x
+    for con in connects:
+        parent[find(con.a)] = find(con.b)
+    return {x: find(x) for x in list(parent)}
+
+
 def diagram_problems(classes: dict[str, mosource.ClassDef], cls: mosource.ClassDef,
                      geo: Geometry | None = None) -> list[str]:
     """What is wrong with the Diagram layer of ``cls``, one message per fault (empty: nothing)."""
@@ -405,6 +434,14 @@ def diagram_problems(classes: dict[str, mosource.ClassDef], cls: mosource.ClassD
                           and any(_segment_crosses(u, v, _shrunk(b)) for u, v in zip(pts, pts[1:]))})
         if crossed:
             problems.append(f"connect({con.a}, {con.b}) (line {con.line}) runs through {', '.join(crossed)}")
+    drawn = [(con, geo.line_points(con)) for con in cls.connects]
+    drawn = [(con, pts) for con, pts in drawn if len(pts) >= 2]
+    sets = _connection_sets([con for con, _ in drawn])
+    for i, (ca, pa) in enumerate(drawn):
+        for cb, pb in drawn[i + 1:]:
+            if sets[ca.a] != sets[cb.a] and _collinear_length(pa, pb) > 0.5:
+                problems.append(f"connect({ca.a}, {ca.b}) (line {ca.line}) and connect({cb.a}, {cb.b}) "
+                                f"(line {cb.line}) of different connection sets are drawn on top of each other")
     return problems
 
 
