@@ -93,5 +93,10 @@ package Icons "Icons shared by the classes of the library"
       Documentation(info="<html><p>Icon for a verification model.</p></html>"));
   end TestCase;
 
-  annotation (Documentation(info="<html><p>Icons that the classes of the library extend.</p></html>"));
+  annotation (Icon(coordinateSystem(preserveAspectRatio=false, extent={{-100,-100},{100,100}}),
+    graphics={Ellipse(extent={{-70,70},{-10,10}}, lineColor={0,0,0}, fillColor={255,170,0}, fillPattern=FillPattern.Solid),
+      Rectangle(extent={{10,70},{70,10}}, lineColor={0,0,0}, fillColor={0,128,255}, fillPattern=FillPattern.Solid),
+      Polygon(points={{-70,-70},{-40,-10},{-10,-70},{-70,-70}}, lineColor={0,0,0}, fillColor={0,127,0}, fillPattern=FillPattern.Solid),
+      Rectangle(extent={{10,-10},{70,-70}}, lineColor={0,0,0}, fillColor={191,0,0}, fillPattern=FillPattern.Solid, radius=15)}),
+    Documentation(info="<html><p>Icons that the classes of the library extend.</p></html>"));
 end Icons;

@@ -1,7 +1,9 @@
 within LandingGear;
 package BrakeHydraulics "Brake hydraulic systems: supply, servo valve, lines, brake actuator"
   extends LandingGear.Icons.Package;
-  annotation (Documentation(info="<html>
+  annotation (Icon(coordinateSystem(preserveAspectRatio=false, extent={{-100,-100},{100,100}}),
+    graphics={Rectangle(extent={{-80,40},{0,-40}}, lineColor={0,0,0}, fillColor={160,160,164}, fillPattern=FillPattern.Solid), Rectangle(extent={{-74,34},{-30,-34}}, lineColor={0,0,0}, fillColor={0,128,255}, fillPattern=FillPattern.Solid), Rectangle(extent={{-30,34},{-18,-34}}, lineColor={0,0,0}, fillColor={96,96,96}, fillPattern=FillPattern.Solid), Rectangle(extent={{-18,8},{30,-8}}, lineColor={0,0,0}, fillColor={210,210,210}, fillPattern=FillPattern.Solid), Rectangle(extent={{30,70},{46,-70}}, lineColor={0,0,0}, fillColor={255,128,0}, fillPattern=FillPattern.Solid), Rectangle(extent={{54,60},{70,-60}}, lineColor={0,0,0}, fillColor={128,128,128}, fillPattern=FillPattern.Solid)}),
+    Documentation(info="<html>
 <p>Brake hydraulics of seed 001 &sect;2 and &sect;4 and seed 002 eq. 19-22 (3000 psi supply and return
 come from <code>Hydraulic.PressureSource</code> and <code>Hydraulic.Tank</code>):</p>
 <ul>

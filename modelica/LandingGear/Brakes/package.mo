@@ -1,7 +1,9 @@
 within LandingGear;
 package Brakes "Multi-disc brakes with temperature-dependent friction and heat sink"
   extends LandingGear.Icons.Package;
-  annotation (Documentation(info="<html>
+  annotation (Icon(coordinateSystem(preserveAspectRatio=false, extent={{-100,-100},{100,100}}),
+    graphics={Rectangle(extent={{-62,60},{-46,-60}}, lineColor={0,0,0}, fillColor={128,128,128}, fillPattern=FillPattern.Solid), Rectangle(extent={{-38,70},{-22,-70}}, lineColor={0,0,0}, fillColor={255,128,0}, fillPattern=FillPattern.Solid), Rectangle(extent={{-14,60},{2,-60}}, lineColor={0,0,0}, fillColor={128,128,128}, fillPattern=FillPattern.Solid), Rectangle(extent={{10,70},{26,-70}}, lineColor={0,0,0}, fillColor={255,128,0}, fillPattern=FillPattern.Solid), Rectangle(extent={{34,60},{50,-60}}, lineColor={0,0,0}, fillColor={128,128,128}, fillPattern=FillPattern.Solid), Line(points={{-80,0},{80,0}}, color={0,0,0}, pattern=LinePattern.DashDot)}),
+    Documentation(info="<html>
 <p>Aircraft multi-disc brakes (seed 000 &sect;5.10-5.12, seed 001 &sect;2, seed 002 eq. 22):</p>
 <ul>
 <li><a href=\"modelica://LandingGear.Brakes.MultiDiscBrake\">MultiDiscBrake</a>: torque

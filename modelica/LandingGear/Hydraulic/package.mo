@@ -1,7 +1,9 @@
 within LandingGear;
 package Hydraulic "Hydraulic components: sources, volumes, orifices, lines, valves, actuators, accumulators"
   extends LandingGear.Icons.Package;
-  annotation (Documentation(info="<html>
+  annotation (Icon(coordinateSystem(preserveAspectRatio=false, extent={{-100,-100},{100,100}}),
+    graphics={Polygon(points={{0,76},{-46,6},{-52,-24},{-40,-52},{-16,-66},{16,-66},{40,-52},{52,-24},{46,6},{0,76}}, lineColor={0,0,160}, fillColor={0,128,255}, fillPattern=FillPattern.Solid, smooth=Smooth.Bezier), Ellipse(extent={{-30,-14},{-12,-40}}, lineColor={200,230,255}, fillColor={200,230,255}, fillPattern=FillPattern.Solid)}),
+    Documentation(info="<html>
 <p>Lumped hydraulic components in the style of Amesim / hydraulic bond graphs (effort: pressure,
 flow: volume flow rate). Conventions:</p>
 <ul>

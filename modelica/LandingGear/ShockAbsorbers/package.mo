@@ -1,7 +1,9 @@
 within LandingGear;
 package ShockAbsorbers "Oleo-pneumatic shock absorbers, valves and crash tubes"
   extends LandingGear.Icons.Package;
-  annotation (Documentation(info="<html>
+  annotation (Icon(coordinateSystem(preserveAspectRatio=false, extent={{-100,-100},{100,100}}),
+    graphics={Rectangle(extent={{-30,80},{30,-10}}, lineColor={0,0,0}, fillColor={160,160,164}, fillPattern=FillPattern.Solid), Rectangle(extent={{-24,74},{24,30}}, lineColor={0,0,0}, fillColor={170,213,255}, fillPattern=FillPattern.Solid), Rectangle(extent={{-24,30},{24,-4}}, lineColor={0,0,0}, fillColor={255,170,85}, fillPattern=FillPattern.Solid), Rectangle(extent={{-10,0},{10,-80}}, lineColor={0,0,0}, fillColor={210,210,210}, fillPattern=FillPattern.Solid)}),
+    Documentation(info="<html>
 <p>Vertical energy absorbers of the landing gear:</p>
 <ul>
 <li><code>OleoPneumaticStrut</code>: polytropic gas spring (seed 002 eq. 10, seed 000 eq. 5.1),

@@ -1,7 +1,9 @@
 within LandingGear;
 package Tyres "Tyre vertical models, rolling resistance and tyre-runway friction"
   extends LandingGear.Icons.Package;
-  annotation (Documentation(info="<html>
+  annotation (Icon(coordinateSystem(preserveAspectRatio=false, extent={{-100,-100},{100,100}}),
+    graphics={Ellipse(extent={{-70,70},{70,-70}}, lineColor={0,0,0}, fillColor={64,64,64}, fillPattern=FillPattern.Solid), Ellipse(extent={{-32,32},{32,-32}}, lineColor={0,0,0}, fillColor={200,200,200}, fillPattern=FillPattern.Solid), Line(points={{-90,-76},{90,-76}}, color={0,0,0}, thickness=0.5)}),
+    Documentation(info="<html>
 <p>Tyre models of the library:</p>
 <ul>
 <li><a href=\"modelica://LandingGear.Tyres.Friction\">Friction</a>: the runway-condition enumeration
