@@ -77,8 +77,8 @@ equation
   connect(aircraft.flange, leg.flange_a) annotation (Line(points={{20,80},{40,80}}, color={0,127,0}));
   connect(leg.flange_b, wheel.flange) annotation (Line(points={{80,80},{100,80},{100,20}}, color={0,127,0}));
   connect(aircraft.speed, leg.attachmentSpeed) annotation (Line(points={{-22,92},{-30,92},{-30,56},{30,56},{30,68},{36,68}}, color={0,0,127}));
-  connect(leg.axleSpeed, wheel.axleSpeed) annotation (Line(points={{82,68},{90,68},{90,30},{70,30},{70,12},{76,12}}, color={0,0,127}));
-  connect(aircraft.gearLoad, wheel.normalForce) annotation (Line(points={{-22,68},{-30,68},{-30,50},{70,50},{70,-12},{76,-12}}, color={0,0,127}));
+  connect(leg.axleSpeed, wheel.axleSpeed) annotation (Line(points={{82,68},{90,68},{90,30},{73,30},{73,12},{76,12}}, color={0,0,127}));
+  connect(aircraft.gearLoad, wheel.normalForce) annotation (Line(points={{-22,68},{-26,68},{-26,50},{64,50},{64,-12},{76,-12}}, color={0,0,127}));
   connect(decelerationSensor.y, decelerationLaw.u) annotation (Line(points={{-99,30},{-92,30}}, color={0,0,127}));
   connect(decelerationLaw.y, torqueToPressure.u) annotation (Line(points={{-69,30},{-62,30}}, color={0,0,127}));
   connect(torqueToPressure.y, selector.uDeceleration) annotation (Line(points={{-39,30},{-30,30},{-30,-4},{-22,-4}}, color={0,0,127}));
@@ -88,7 +88,7 @@ equation
   connect(pbmFuzzy.y, selector.uFuzzy) annotation (Line(points={{-39,-50},{-30,-50},{-30,-16},{-22,-16}}, color={0,0,127}));
   connect(selector.y, actuator.u) annotation (Line(points={{1,-10},{8,-10}}, color={0,0,127}));
   connect(actuator.y, brake.u) annotation (Line(points={{31,-10},{38,-10}}, color={0,0,127}));
-  connect(brake.y, wheel.brakeTorque) annotation (Line(points={{61,-10},{70,-10},{70,0},{76,0}}, color={0,0,127}));
+  connect(brake.y, wheel.brakeTorque) annotation (Line(points={{61,-10},{68,-10},{68,0},{76,0}}, color={0,0,127}));
 
   // velocity sensor of the deceleration law (seed 002 3.1): the airframe ground speed (data.decelerationSensing
   // = 1, default), the axle's fore-aft speed (2) or the braked wheel's speed (3); Lagrange weights keep it tunable
