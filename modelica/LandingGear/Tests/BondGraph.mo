@@ -4,19 +4,19 @@ package BondGraph "Verification models of LandingGear.BondGraph against closed f
 
   model SeriesRLC "Series RLC circuit as a bond graph: Se - 1-junction - R, I, C (E = 1, R = 0"
     extends LandingGear.Icons.TestCase;
-    LandingGear.BondGraph.Se source(e0=1) annotation (Placement(transformation(extent={{-70,-10},{-50,10}})));
+    LandingGear.BondGraph.Se source(e0=1) annotation (Placement(transformation(origin={-60,0}, extent={{10,-10},{-10,10}})));
     LandingGear.BondGraph.OneJunction mesh(n=4, s={1, -1, -1, -1}) annotation (Placement(transformation(extent={{-20,-10},{0,10}})));
-    LandingGear.BondGraph.R resistor(R=0.5) annotation (Placement(transformation(extent={{30,30},{50,50}})));
-    LandingGear.BondGraph.I inductor(I=1) annotation (Placement(transformation(extent={{30,-10},{50,10}})));
-    LandingGear.BondGraph.C capacitor(C=0.25) annotation (Placement(transformation(extent={{30,-50},{50,-30}})));
+    LandingGear.BondGraph.R resistor(R=0.5) annotation (Placement(transformation(origin={40,40}, extent={{-10,-10},{10,10}})));
+    LandingGear.BondGraph.I inductor(I=1) annotation (Placement(transformation(origin={40,0}, extent={{-10,-10},{10,10}})));
+    LandingGear.BondGraph.C capacitor(C=0.25) annotation (Placement(transformation(origin={40,-40}, extent={{-10,-10},{10,10}})));
     Real i = inductor.f "loop current (common flow of the 1-junction)";
     LandingGear.Units.Energy W_source(start=0, fixed=true) "energy delivered by the source";
     LandingGear.Units.Energy W_R(start=0, fixed=true) "energy dissipated in R";
   equation
-    connect(source.port, mesh.ports[1]) annotation (Line(points={{-70,0},{-10,0}}));
-    connect(mesh.ports[2], resistor.port) annotation (Line(points={{-10,0},{30,0},{30,40}}));
+    connect(source.port, mesh.ports[1]) annotation (Line(points={{-50,0},{-10,0}}));
+    connect(mesh.ports[2], resistor.port) annotation (Line(points={{-10,0},{30,40}}));
     connect(mesh.ports[3], inductor.port) annotation (Line(points={{-10,0},{30,0}}));
-    connect(mesh.ports[4], capacitor.port) annotation (Line(points={{-10,0},{30,0},{30,-40}}));
+    connect(mesh.ports[4], capacitor.port) annotation (Line(points={{-10,0},{30,-40}}));
     der(W_source) = -source.e*source.f;
     der(W_R) = resistor.P_loss;
     annotation (experiment(StopTime=10, Interval=0.005),
@@ -45,31 +45,31 @@ package BondGraph "Verification models of LandingGear.BondGraph against closed f
 
   model MixedRLC "The same RLC drawn both ways at once: Se, R and C are bond-graph elements on a 1-junction, the inertance is a translational Mass (m = 1 kg) behind a TranslationalAdapter, and a second loop uses a rotational Inertia (J = 1 kg"
     extends LandingGear.Icons.TestCase;
-    LandingGear.BondGraph.Se source(e0=1) annotation (Placement(transformation(extent={{-70,30},{-50,50}})));
+    LandingGear.BondGraph.Se source(e0=1) annotation (Placement(transformation(origin={-60,40}, extent={{10,-10},{-10,10}})));
     LandingGear.BondGraph.OneJunction mesh(n=4, s={1, -1, -1, -1}) annotation (Placement(transformation(extent={{-30,30},{-10,50}})));
-    LandingGear.BondGraph.R resistor(R=0.5) annotation (Placement(transformation(extent={{10,60},{30,80}})));
-    LandingGear.BondGraph.C capacitor(C=0.25) annotation (Placement(transformation(extent={{10,30},{30,50}})));
+    LandingGear.BondGraph.R resistor(R=0.5) annotation (Placement(transformation(origin={20,70}, extent={{-10,-10},{10,10}})));
+    LandingGear.BondGraph.C capacitor(C=0.25) annotation (Placement(transformation(origin={20,40}, extent={{-10,-10},{10,10}})));
     LandingGear.BondGraph.TranslationalAdapter toFlange annotation (Placement(transformation(extent={{10,0},{30,20}})));
     LandingGear.Mechanical.Translational.Mass mass(m=1, v(start=0, fixed=true)) annotation (Placement(transformation(extent={{50,0},{70,20}})));
-    LandingGear.BondGraph.Se source2(e0=1) annotation (Placement(transformation(extent={{-70,-50},{-50,-30}})));
+    LandingGear.BondGraph.Se source2(e0=1) annotation (Placement(transformation(origin={-60,-40}, extent={{10,-10},{-10,10}})));
     LandingGear.BondGraph.OneJunction mesh2(n=4, s={1, -1, -1, -1}) annotation (Placement(transformation(extent={{-30,-50},{-10,-30}})));
-    LandingGear.BondGraph.R resistor2(R=0.5) annotation (Placement(transformation(extent={{10,-20},{30,0}})));
-    LandingGear.BondGraph.C capacitor2(C=0.25) annotation (Placement(transformation(extent={{10,-50},{30,-30}})));
+    LandingGear.BondGraph.R resistor2(R=0.5) annotation (Placement(transformation(origin={20,-10}, extent={{-10,-10},{10,10}})));
+    LandingGear.BondGraph.C capacitor2(C=0.25) annotation (Placement(transformation(origin={20,-40}, extent={{-10,-10},{10,10}})));
     LandingGear.BondGraph.RotationalAdapter toShaft annotation (Placement(transformation(extent={{10,-80},{30,-60}})));
     LandingGear.Mechanical.Rotational.Inertia inertia(J=1, w(start=0, fixed=true)) annotation (Placement(transformation(extent={{50,-80},{70,-60}})));
   initial equation
     mass.s = 0;
     inertia.phi = 0;
   equation
-    connect(source.port, mesh.ports[1]) annotation (Line(points={{-70,40},{-20,40}}));
-    connect(mesh.ports[2], resistor.port) annotation (Line(points={{-20,40},{10,40},{10,70}}));
+    connect(source.port, mesh.ports[1]) annotation (Line(points={{-50,40},{-20,40}}));
+    connect(mesh.ports[2], resistor.port) annotation (Line(points={{-20,40},{10,70}}));
     connect(mesh.ports[3], capacitor.port) annotation (Line(points={{-20,40},{10,40}}));
-    connect(mesh.ports[4], toFlange.port) annotation (Line(points={{-20,40},{10,40},{10,10}}));
+    connect(mesh.ports[4], toFlange.port) annotation (Line(points={{-20,40},{10,10}}));
     connect(toFlange.flange, mass.flange_a) annotation (Line(points={{30,10},{50,10}}));
-    connect(source2.port, mesh2.ports[1]) annotation (Line(points={{-70,-40},{-20,-40}}));
-    connect(mesh2.ports[2], resistor2.port) annotation (Line(points={{-20,-40},{10,-40},{10,-10}}));
+    connect(source2.port, mesh2.ports[1]) annotation (Line(points={{-50,-40},{-20,-40}}));
+    connect(mesh2.ports[2], resistor2.port) annotation (Line(points={{-20,-40},{10,-10}}));
     connect(mesh2.ports[3], capacitor2.port) annotation (Line(points={{-20,-40},{10,-40}}));
-    connect(mesh2.ports[4], toShaft.port) annotation (Line(points={{-20,-40},{10,-40},{10,-70}}));
+    connect(mesh2.ports[4], toShaft.port) annotation (Line(points={{-20,-40},{10,-70}}));
     connect(toShaft.flange, inertia.flange_a) annotation (Line(points={{30,-70},{50,-70}}));
     annotation (experiment(StopTime=10, Interval=0.005),
       Documentation(info="<html><p>The same RLC drawn both ways at once: Se, R and C are bond-graph elements on a 1-junction, the inertance is a translational Mass (m = 1 kg) behind a TranslationalAdapter, and a second loop uses a rotational Inertia (J = 1 kg.m2) behind a RotationalAdapter. Mass velocity and inertia speed must equal the closed-form current.</p></html>"));
@@ -77,25 +77,25 @@ package BondGraph "Verification models of LandingGear.BondGraph against closed f
 
   model AdapterEnergy "Energy balance across the translational adapter: an effort source e0 = 2 N drives, through a resistance R = 1 N"
     extends LandingGear.Icons.TestCase;
-    LandingGear.BondGraph.Se source(e0=2) annotation (Placement(transformation(extent={{-70,-10},{-50,10}})));
+    LandingGear.BondGraph.Se source(e0=2) annotation (Placement(transformation(origin={-60,0}, extent={{10,-10},{-10,10}})));
     LandingGear.BondGraph.OneJunction node(n=3) annotation (Placement(transformation(extent={{-30,-10},{-10,10}})));
-    LandingGear.BondGraph.R loss(R=1) annotation (Placement(transformation(extent={{-30,30},{-10,50}})));
-    LandingGear.BondGraph.TranslationalAdapter adapter annotation (Placement(transformation(extent={{10,-10},{30,10}})));
-    LandingGear.Mechanical.Translational.Mass mass(m=0.5, s(start=0, fixed=true), v(start=0, fixed=true)) annotation (Placement(transformation(extent={{40,-10},{60,10}})));
-    LandingGear.Mechanical.Translational.Spring spring(c=8) annotation (Placement(transformation(extent={{70,-10},{90,10}})));
-    LandingGear.Mechanical.Translational.Fixed ground annotation (Placement(transformation(extent={{100,-10},{120,10}})));
+    LandingGear.BondGraph.R loss(R=1) annotation (Placement(transformation(origin={8,35}, extent={{-10,-10},{10,10}})));
+    LandingGear.BondGraph.TranslationalAdapter adapter annotation (Placement(transformation(origin={15,0}, extent={{-10,-10},{10,10}})));
+    LandingGear.Mechanical.Translational.Mass mass(m=0.5, s(start=0, fixed=true), v(start=0, fixed=true)) annotation (Placement(transformation(origin={42,0}, extent={{-10,-10},{10,10}})));
+    LandingGear.Mechanical.Translational.Spring spring(c=8) annotation (Placement(transformation(origin={66,0}, extent={{-10,-10},{10,10}})));
+    LandingGear.Mechanical.Translational.Fixed ground annotation (Placement(transformation(origin={90,0}, extent={{-8,-8},{8,8}})));
     LandingGear.Units.Energy W_source(start=0, fixed=true) "energy delivered by the source";
     LandingGear.Units.Energy W_loss(start=0, fixed=true) "energy dissipated in R";
     LandingGear.Units.Energy W_adapter(start=0, fixed=true) "energy through the adapter";
     LandingGear.Units.Energy W_mech "kinetic + spring energy of the mechanical side";
     LandingGear.Units.Power P_flange "power into the mechanical network at the flange, -flange.f*v";
   equation
-    connect(source.port, node.ports[1]) annotation (Line(points={{-70,0},{-20,0}}));
-    connect(node.ports[2], loss.port) annotation (Line(points={{-20,0},{-30,0},{-30,40}}));
-    connect(node.ports[3], adapter.port) annotation (Line(points={{-20,0},{10,0}}));
-    connect(adapter.flange, mass.flange_a) annotation (Line(points={{30,0},{40,0}}));
-    connect(mass.flange_b, spring.flange_a) annotation (Line(points={{60,0},{70,0}}));
-    connect(spring.flange_b, ground.flange) annotation (Line(points={{90,0},{110,0}}));
+    connect(source.port, node.ports[1]) annotation (Line(points={{-50,0},{-20,0}}));
+    connect(node.ports[2], loss.port) annotation (Line(points={{-20,0},{-2,35}}));
+    connect(node.ports[3], adapter.port) annotation (Line(points={{-20,0},{5,0}}));
+    connect(adapter.flange, mass.flange_a) annotation (Line(points={{25,0},{32,0}}));
+    connect(mass.flange_b, spring.flange_a) annotation (Line(points={{52,0},{56,0}}));
+    connect(spring.flange_b, ground.flange) annotation (Line(points={{76,0},{90,0}}));
     der(W_source) = -source.e*source.f;
     der(W_loss) = loss.P_loss;
     der(W_adapter) = adapter.P;
@@ -107,24 +107,24 @@ package BondGraph "Verification models of LandingGear.BondGraph against closed f
 
   model HydraulicRC "Hydraulic RC charge drawn both ways: a supply Se = 100 bar through a resistance R = 1e11 Pa"
     extends LandingGear.Icons.TestCase;
-    LandingGear.BondGraph.Se supply(e0=1e7) annotation (Placement(transformation(extent={{-70,10},{-50,30}})));
-    LandingGear.BondGraph.OneJunction line(n=3) annotation (Placement(transformation(extent={{-30,10},{-10,30}})));
-    LandingGear.BondGraph.R orifice(R=1e11) annotation (Placement(transformation(extent={{-30,40},{-10,60}})));
-    LandingGear.BondGraph.C chamber(C=1e-3/1.5e9, q_start=1e5*1e-3/1.5e9) annotation (Placement(transformation(extent={{10,10},{30,30}})));
-    LandingGear.BondGraph.Se supply2(e0=1e7) annotation (Placement(transformation(extent={{-70,-30},{-50,-10}})));
-    LandingGear.BondGraph.OneJunction line2(n=3) annotation (Placement(transformation(extent={{-30,-30},{-10,-10}})));
-    LandingGear.BondGraph.R orifice2(R=1e11) annotation (Placement(transformation(extent={{-30,0},{-10,20}})));
-    LandingGear.BondGraph.HydraulicAdapter adapter annotation (Placement(transformation(extent={{10,-30},{30,-10}})));
-    LandingGear.Hydraulic.Volume volume(V=1e-3, oil(beta=1.5e9), p_start=1e5) annotation (Placement(transformation(extent={{50,-30},{70,-10}})));
+    LandingGear.BondGraph.Se supply(e0=1e7) annotation (Placement(transformation(origin={-60,40}, extent={{10,-10},{-10,10}})));
+    LandingGear.BondGraph.OneJunction line(n=3) annotation (Placement(transformation(origin={-20,40}, extent={{-10,-10},{10,10}})));
+    LandingGear.BondGraph.R orifice(R=1e11) annotation (Placement(transformation(origin={10,65}, extent={{-10,-10},{10,10}})));
+    LandingGear.BondGraph.C chamber(C=1e-3/1.5e9, q_start=1e5*1e-3/1.5e9) annotation (Placement(transformation(origin={20,40}, extent={{-10,-10},{10,10}})));
+    LandingGear.BondGraph.Se supply2(e0=1e7) annotation (Placement(transformation(origin={-60,-30}, extent={{10,-10},{-10,10}})));
+    LandingGear.BondGraph.OneJunction line2(n=3) annotation (Placement(transformation(origin={-20,-30}, extent={{-10,-10},{10,10}})));
+    LandingGear.BondGraph.R orifice2(R=1e11) annotation (Placement(transformation(origin={10,-5}, extent={{-10,-10},{10,10}})));
+    LandingGear.BondGraph.HydraulicAdapter adapter annotation (Placement(transformation(origin={20,-30}, extent={{-10,-10},{10,10}})));
+    LandingGear.Hydraulic.Volume volume(V=1e-3, oil(beta=1.5e9), p_start=1e5) annotation (Placement(transformation(origin={60,-30}, extent={{-10,-10},{10,10}})));
     LandingGear.Units.Energy W_adapter(start=0, fixed=true) "energy through the adapter";
   equation
-    connect(supply.port, line.ports[1]) annotation (Line(points={{-70,20},{-20,20}}));
-    connect(line.ports[2], orifice.port) annotation (Line(points={{-20,20},{-30,20},{-30,50}}));
-    connect(line.ports[3], chamber.port) annotation (Line(points={{-20,20},{10,20}}));
-    connect(supply2.port, line2.ports[1]) annotation (Line(points={{-70,-20},{-20,-20}}));
-    connect(line2.ports[2], orifice2.port) annotation (Line(points={{-20,-20},{-30,-20},{-30,10}}));
-    connect(line2.ports[3], adapter.port) annotation (Line(points={{-20,-20},{10,-20}}));
-    connect(adapter.port_h, volume.port) annotation (Line(points={{30,-20},{60,-20},{60,-30}}));
+    connect(supply.port, line.ports[1]) annotation (Line(points={{-50,40},{-20,40}}));
+    connect(line.ports[2], orifice.port) annotation (Line(points={{-20,40},{0,65}}));
+    connect(line.ports[3], chamber.port) annotation (Line(points={{-20,40},{10,40}}));
+    connect(supply2.port, line2.ports[1]) annotation (Line(points={{-50,-30},{-20,-30}}));
+    connect(line2.ports[2], orifice2.port) annotation (Line(points={{-20,-30},{0,-5}}));
+    connect(line2.ports[3], adapter.port) annotation (Line(points={{-20,-30},{10,-30}}));
+    connect(adapter.port_h, volume.port) annotation (Line(points={{30,-30},{40,-30},{40,-50},{60,-50},{60,-40}}));
     der(W_adapter) = adapter.P;
     annotation (experiment(StopTime=0.3, Interval=0.0005),
       Documentation(info="<html><p>Hydraulic RC charge drawn both ways: a supply Se = 100 bar through a resistance R = 1e11 Pa.s/m3 fills (a) a bond-graph capacitance C = V/beta and (b) a LandingGear.Hydraulic.Volume (V = 1 L, beta = 1.5e9 Pa) behind a HydraulicAdapter, both from 1 bar: p = p_s - (p_s - p0)*exp(-t/(R*C)), R*C = 0.0667 s. The energy through the adapter equals V/beta*(p^2 - p0^2)/2.</p></html>"));
@@ -209,34 +209,34 @@ package BondGraph "Verification models of LandingGear.BondGraph against closed f
 
   model StrongBond "1-junction written for its strong bond: three RC charges (R = 1e11 Pa.s/m3, C = V/beta) from a 200 bar supply with the loss R at bond 1, 2 and 3, and a fourth line already at 200 bar"
     extends LandingGear.Icons.TestCase;
-    LandingGear.BondGraph.Se supplyA(e0=2e7) annotation (Placement(transformation(extent={{-70,50},{-50,70}})));
+    LandingGear.BondGraph.Se supplyA(e0=2e7) annotation (Placement(transformation(origin={-60,60}, extent={{10,-10},{-10,10}})));
     LandingGear.BondGraph.OneJunction jA(n=3, s={1, -1, -1}, strongBond=2) annotation (Placement(transformation(extent={{-30,50},{-10,70}})));
-    LandingGear.BondGraph.R lossA(R=1e11) annotation (Placement(transformation(extent={{-30,68},{-10,78}})));
-    LandingGear.BondGraph.C chamberA(C=1e-3/1.5e9, q_start=1e5*1e-3/1.5e9) annotation (Placement(transformation(extent={{10,50},{30,70}})));
-    LandingGear.BondGraph.Se supplyB(e0=2e7) annotation (Placement(transformation(extent={{-70,10},{-50,30}})));
+    LandingGear.BondGraph.R lossA(R=1e11) annotation (Placement(transformation(origin={-20,73}, extent={{-10,-5},{10,5}})));
+    LandingGear.BondGraph.C chamberA(C=1e-3/1.5e9, q_start=1e5*1e-3/1.5e9) annotation (Placement(transformation(origin={20,60}, extent={{-10,-10},{10,10}})));
+    LandingGear.BondGraph.Se supplyB(e0=2e7) annotation (Placement(transformation(origin={-60,20}, extent={{10,-10},{-10,10}})));
     LandingGear.BondGraph.OneJunction jB(n=3, s={-1, 1, -1}, strongBond=1) annotation (Placement(transformation(extent={{-30,10},{-10,30}})));
-    LandingGear.BondGraph.R lossB(R=1e11) annotation (Placement(transformation(extent={{-30,28},{-10,38}})));
-    LandingGear.BondGraph.C chamberB(C=1e-3/1.5e9, q_start=1e5*1e-3/1.5e9) annotation (Placement(transformation(extent={{10,10},{30,30}})));
-    LandingGear.BondGraph.Se supplyC(e0=2e7) annotation (Placement(transformation(extent={{-70,-30},{-50,-10}})));
+    LandingGear.BondGraph.R lossB(R=1e11) annotation (Placement(transformation(origin={-20,33}, extent={{-10,-5},{10,5}})));
+    LandingGear.BondGraph.C chamberB(C=1e-3/1.5e9, q_start=1e5*1e-3/1.5e9) annotation (Placement(transformation(origin={20,20}, extent={{-10,-10},{10,10}})));
+    LandingGear.BondGraph.Se supplyC(e0=2e7) annotation (Placement(transformation(origin={-60,-20}, extent={{10,-10},{-10,10}})));
     LandingGear.BondGraph.OneJunction jC(n=3, s={1, -1, -1}, strongBond=3) annotation (Placement(transformation(extent={{-30,-30},{-10,-10}})));
-    LandingGear.BondGraph.R lossC(R=1e11) annotation (Placement(transformation(extent={{-30,-12},{-10,-2}})));
-    LandingGear.BondGraph.C chamberC(C=1e-3/1.5e9, q_start=1e5*1e-3/1.5e9) annotation (Placement(transformation(extent={{10,-30},{30,-10}})));
-    LandingGear.BondGraph.Se supplyE(e0=2e7) annotation (Placement(transformation(extent={{-70,-70},{-50,-50}})));
+    LandingGear.BondGraph.R lossC(R=1e11) annotation (Placement(transformation(origin={-20,-7}, extent={{-10,-5},{10,5}})));
+    LandingGear.BondGraph.C chamberC(C=1e-3/1.5e9, q_start=1e5*1e-3/1.5e9) annotation (Placement(transformation(origin={20,-20}, extent={{-10,-10},{10,10}})));
+    LandingGear.BondGraph.Se supplyE(e0=2e7) annotation (Placement(transformation(origin={-60,-60}, extent={{10,-10},{-10,10}})));
     LandingGear.BondGraph.OneJunction jE(n=3, s={1, -1, -1}, strongBond=2) annotation (Placement(transformation(extent={{-30,-70},{-10,-50}})));
-    LandingGear.BondGraph.R lossE(R=1e11) annotation (Placement(transformation(extent={{-30,-52},{-10,-42}})));
-    LandingGear.BondGraph.C chamberE(C=1e-3/1.5e9, q_start=2e7*1e-3/1.5e9) annotation (Placement(transformation(extent={{10,-70},{30,-50}})));
+    LandingGear.BondGraph.R lossE(R=1e11) annotation (Placement(transformation(origin={-20,-47}, extent={{-10,-5},{10,5}})));
+    LandingGear.BondGraph.C chamberE(C=1e-3/1.5e9, q_start=2e7*1e-3/1.5e9) annotation (Placement(transformation(origin={20,-60}, extent={{-10,-10},{10,10}})));
   equation
-    connect(supplyA.port, jA.ports[1]) annotation (Line(points={{-70,60},{-20,60}}));
-    connect(jA.ports[2], lossA.port) annotation (Line(points={{-20,60},{-30,60},{-30,73}}));
+    connect(supplyA.port, jA.ports[1]) annotation (Line(points={{-50,60},{-20,60}}));
+    connect(jA.ports[2], lossA.port) annotation (Line(points={{-20,60},{-30,73}}));
     connect(jA.ports[3], chamberA.port) annotation (Line(points={{-20,60},{10,60}}));
-    connect(supplyB.port, jB.ports[2]) annotation (Line(points={{-70,20},{-20,20}}));
-    connect(jB.ports[1], lossB.port) annotation (Line(points={{-20,20},{-30,20},{-30,33}}));
+    connect(supplyB.port, jB.ports[2]) annotation (Line(points={{-50,20},{-20,20}}));
+    connect(jB.ports[1], lossB.port) annotation (Line(points={{-20,20},{-30,33}}));
     connect(jB.ports[3], chamberB.port) annotation (Line(points={{-20,20},{10,20}}));
-    connect(supplyC.port, jC.ports[1]) annotation (Line(points={{-70,-20},{-20,-20}}));
-    connect(jC.ports[3], lossC.port) annotation (Line(points={{-20,-20},{-30,-20},{-30,-7}}));
+    connect(supplyC.port, jC.ports[1]) annotation (Line(points={{-50,-20},{-20,-20}}));
+    connect(jC.ports[3], lossC.port) annotation (Line(points={{-20,-20},{-30,-7}}));
     connect(jC.ports[2], chamberC.port) annotation (Line(points={{-20,-20},{10,-20}}));
-    connect(supplyE.port, jE.ports[1]) annotation (Line(points={{-70,-60},{-20,-60}}));
-    connect(jE.ports[2], lossE.port) annotation (Line(points={{-20,-60},{-30,-60},{-30,-47}}));
+    connect(supplyE.port, jE.ports[1]) annotation (Line(points={{-50,-60},{-20,-60}}));
+    connect(jE.ports[2], lossE.port) annotation (Line(points={{-20,-60},{-30,-47}}));
     connect(jE.ports[3], chamberE.port) annotation (Line(points={{-20,-60},{10,-60}}));
     annotation (experiment(StopTime=0.3, Interval=0.0005, Tolerance=1e-8),
       Documentation(info="<html><p>OneJunction with <code>strongBond</code> = 2, 1 and 3 (the loss R
