@@ -28,32 +28,32 @@ package Control "Verification models of LandingGear.Control against closed-form 
 
   model PIDLoops "Four loops on the plant 2/(0"
     extends LandingGear.Icons.TestCase;
-    LandingGear.Control.Step up(height=1, startTime=0) annotation (Placement(transformation(extent={{-100,10},{-80,30}})));
-    LandingGear.Control.Step down(height=-1, startTime=5) annotation (Placement(transformation(extent={{-100,-30},{-80,-10}})));
-    LandingGear.Control.Add setpoint annotation (Placement(transformation(extent={{-70,-10},{-50,10}})));
-    LandingGear.Control.PID pid_p(kp=4, withI=false) annotation (Placement(transformation(extent={{-30,30},{-10,50}})));
-    LandingGear.Control.FirstOrder plant_p(k=2, T=0.5) annotation (Placement(transformation(extent={{20,30},{40,50}})));
-    LandingGear.Control.PID pid_pi(kp=1, Ti=0.2) annotation (Placement(transformation(extent={{-30,0},{-10,20}})));
-    LandingGear.Control.FirstOrder plant_pi(k=2, T=0.5) annotation (Placement(transformation(extent={{20,0},{40,20}})));
-    LandingGear.Control.PID pid_aw(kp=1, Ti=0.2, yMax=0.4, Ni=0.9) annotation (Placement(transformation(extent={{-30,-30},{-10,-10}})));
-    LandingGear.Control.FirstOrder plant_aw(k=2, T=0.5) annotation (Placement(transformation(extent={{20,-30},{40,-10}})));
-    LandingGear.Control.PID pid_wind(kp=1, Ti=0.2, yMax=0.4, Ni=1e6) annotation (Placement(transformation(extent={{-30,-60},{-10,-40}})));
-    LandingGear.Control.FirstOrder plant_wind(k=2, T=0.5) annotation (Placement(transformation(extent={{20,-60},{40,-40}})));
+    LandingGear.Control.Step up(height=1, startTime=0) annotation (Placement(transformation(origin={-88,28}, extent={{-10,-10},{10,10}})));
+    LandingGear.Control.Step down(height=-1, startTime=5) annotation (Placement(transformation(origin={-88,-12}, extent={{-10,-10},{10,10}})));
+    LandingGear.Control.Add setpoint annotation (Placement(transformation(origin={-60,8}, extent={{-10,-10},{10,10}})));
+    LandingGear.Control.PID pid_p(kp=4, withI=false) annotation (Placement(transformation(origin={-20,60}, extent={{-10,-10},{10,10}})));
+    LandingGear.Control.FirstOrder plant_p(k=2, T=0.5) annotation (Placement(transformation(origin={30,60}, extent={{-10,-10},{10,10}})));
+    LandingGear.Control.PID pid_pi(kp=1, Ti=0.2) annotation (Placement(transformation(origin={-20,25}, extent={{-10,-10},{10,10}})));
+    LandingGear.Control.FirstOrder plant_pi(k=2, T=0.5) annotation (Placement(transformation(origin={30,25}, extent={{-10,-10},{10,10}})));
+    LandingGear.Control.PID pid_aw(kp=1, Ti=0.2, yMax=0.4, Ni=0.9) annotation (Placement(transformation(origin={-20,-10}, extent={{-10,-10},{10,10}})));
+    LandingGear.Control.FirstOrder plant_aw(k=2, T=0.5) annotation (Placement(transformation(origin={30,-10}, extent={{-10,-10},{10,10}})));
+    LandingGear.Control.PID pid_wind(kp=1, Ti=0.2, yMax=0.4, Ni=1e6) annotation (Placement(transformation(origin={-20,-45}, extent={{-10,-10},{10,10}})));
+    LandingGear.Control.FirstOrder plant_wind(k=2, T=0.5) annotation (Placement(transformation(origin={30,-45}, extent={{-10,-10},{10,10}})));
   equation
-    connect(up.y, setpoint.u1) annotation (Line(points={{-79,20},{-72,20},{-72,6}}));
-    connect(down.y, setpoint.u2) annotation (Line(points={{-79,-20},{-72,-20},{-72,-6}}));
-    connect(setpoint.y, pid_p.u_s) annotation (Line(points={{-49,0},{-32,0},{-32,40}}));
-    connect(pid_p.y, plant_p.u) annotation (Line(points={{-9,40},{18,40}}));
-    connect(plant_p.y, pid_p.u_m) annotation (Line(points={{41,40},{-20,40},{-20,28}}));
-    connect(setpoint.y, pid_pi.u_s) annotation (Line(points={{-49,0},{-32,0},{-32,10}}));
-    connect(pid_pi.y, plant_pi.u) annotation (Line(points={{-9,10},{18,10}}));
-    connect(plant_pi.y, pid_pi.u_m) annotation (Line(points={{41,10},{-20,10},{-20,-2}}));
-    connect(setpoint.y, pid_aw.u_s) annotation (Line(points={{-49,0},{-32,0},{-32,-20}}));
-    connect(pid_aw.y, plant_aw.u) annotation (Line(points={{-9,-20},{18,-20}}));
-    connect(plant_aw.y, pid_aw.u_m) annotation (Line(points={{41,-20},{-20,-20},{-20,-32}}));
-    connect(setpoint.y, pid_wind.u_s) annotation (Line(points={{-49,0},{-32,0},{-32,-50}}));
-    connect(pid_wind.y, plant_wind.u) annotation (Line(points={{-9,-50},{18,-50}}));
-    connect(plant_wind.y, pid_wind.u_m) annotation (Line(points={{41,-50},{-20,-50},{-20,-62}}));
+    connect(up.y, setpoint.u1) annotation (Line(points={{-77,28},{-74,28},{-74,14},{-72,14}}));
+    connect(down.y, setpoint.u2) annotation (Line(points={{-77,-12},{-74,-12},{-74,2},{-72,2}}));
+    connect(setpoint.y, pid_p.u_s) annotation (Line(points={{-49,8},{-40,8},{-40,60},{-32,60}}));
+    connect(pid_p.y, plant_p.u) annotation (Line(points={{-9,60},{18,60}}));
+    connect(plant_p.y, pid_p.u_m) annotation (Line(points={{41,60},{48,60},{48,44},{-20,44},{-20,48}}));
+    connect(setpoint.y, pid_pi.u_s) annotation (Line(points={{-49,8},{-40,8},{-40,25},{-32,25}}));
+    connect(pid_pi.y, plant_pi.u) annotation (Line(points={{-9,25},{18,25}}));
+    connect(plant_pi.y, pid_pi.u_m) annotation (Line(points={{41,25},{48,25},{48,9},{-20,9},{-20,13}}));
+    connect(setpoint.y, pid_aw.u_s) annotation (Line(points={{-49,8},{-40,8},{-40,-10},{-32,-10}}));
+    connect(pid_aw.y, plant_aw.u) annotation (Line(points={{-9,-10},{18,-10}}));
+    connect(plant_aw.y, pid_aw.u_m) annotation (Line(points={{41,-10},{48,-10},{48,-26},{-20,-26},{-20,-22}}));
+    connect(setpoint.y, pid_wind.u_s) annotation (Line(points={{-49,8},{-40,8},{-40,-45},{-32,-45}}));
+    connect(pid_wind.y, plant_wind.u) annotation (Line(points={{-9,-45},{18,-45}}));
+    connect(plant_wind.y, pid_wind.u_m) annotation (Line(points={{41,-45},{48,-45},{48,-61},{-20,-61},{-20,-57}}));
     annotation (experiment(StopTime=7, Interval=0.005),
       Documentation(info="<html><p>Four loops on the plant 2/(0.5 s + 1), setpoint 1 from t = 0 to 5 s, then 0: P only (kp = 4, steady-state error 1/(1 + kp*K) = 1/9); PI (kp = 1, Ti = 0.2 s) reaches the setpoint; PI with output limit 0.4 and anti-windup Ni = 0.9 (integral settles at 0.4/kp + 0.2*Ni - 0.2 = 0.38 and leaves the limit at once when the setpoint drops); the same with almost no tracking (Ni = 1e6) winds up.</p></html>"));
   end PIDLoops;
@@ -165,28 +165,28 @@ package Control "Verification models of LandingGear.Control against closed-form 
 
   model LogicBlocks "Touchdown logic: a Boolean step at t = 0"
     extends LandingGear.Icons.TestCase;
-    LandingGear.Control.BooleanStep touchdown(startTime=0.5) annotation (Placement(transformation(extent={{-70,10},{-50,30}})));
-    LandingGear.Control.OnDelay reaction(delayTime=1) annotation (Placement(transformation(extent={{-30,10},{-10,30}})));
-    LandingGear.Control.Timer timer annotation (Placement(transformation(extent={{-30,-20},{-10,0}})));
-    LandingGear.Control.Not notTd annotation (Placement(transformation(extent={{10,10},{30,30}})));
-    LandingGear.Control.BooleanConstant yes(k=true) annotation (Placement(transformation(extent={{-70,-50},{-50,-30}})));
-    LandingGear.Control.And and1 annotation (Placement(transformation(extent={{10,-20},{30,0}})));
-    LandingGear.Control.Or or1 annotation (Placement(transformation(extent={{10,-50},{30,-30}})));
-    LandingGear.Control.ContinuousClock clock annotation (Placement(transformation(extent={{-70,50},{-50,70}})));
-    LandingGear.Control.Constant two(k=2) annotation (Placement(transformation(extent={{-70,80},{-50,100}})));
-    LandingGear.Control.Greater later annotation (Placement(transformation(extent={{-30,60},{-10,80}})));
-    LandingGear.Control.LessThreshold early(threshold=1) annotation (Placement(transformation(extent={{-30,80},{-10,100}})));
+    LandingGear.Control.BooleanStep touchdown(startTime=0.5) annotation (Placement(transformation(origin={-70,0}, extent={{-10,-10},{10,10}})));
+    LandingGear.Control.OnDelay reaction(delayTime=1) annotation (Placement(transformation(origin={-20,30}, extent={{-10,-10},{10,10}})));
+    LandingGear.Control.Timer timer annotation (Placement(transformation(origin={-20,0}, extent={{-10,-10},{10,10}})));
+    LandingGear.Control.Not notTd annotation (Placement(transformation(origin={-20,-30}, extent={{-10,-10},{10,10}})));
+    LandingGear.Control.BooleanConstant yes(k=true) annotation (Placement(transformation(origin={-70,-60}, extent={{-10,-10},{10,10}})));
+    LandingGear.Control.And and1 annotation (Placement(transformation(origin={30,10}, extent={{-10,-10},{10,10}})));
+    LandingGear.Control.Or or1 annotation (Placement(transformation(origin={30,-30}, extent={{-10,-10},{10,10}})));
+    LandingGear.Control.ContinuousClock clock annotation (Placement(transformation(origin={-70,60}, extent={{-10,-10},{10,10}})));
+    LandingGear.Control.Constant two(k=2) annotation (Placement(transformation(origin={-70,88}, extent={{-10,-10},{10,10}})));
+    LandingGear.Control.Greater later annotation (Placement(transformation(origin={-20,80}, extent={{-10,-10},{10,10}})));
+    LandingGear.Control.LessThreshold early(threshold=1) annotation (Placement(transformation(origin={30,55}, extent={{-10,-10},{10,10}})));
   equation
-    connect(touchdown.y, reaction.u) annotation (Line(points={{-49,20},{-32,20}}));
-    connect(touchdown.y, timer.u) annotation (Line(points={{-49,20},{-32,20},{-32,-10}}));
-    connect(touchdown.y, notTd.u) annotation (Line(points={{-49,20},{8,20}}));
-    connect(reaction.y, and1.u1) annotation (Line(points={{-9,20},{8,20},{8,-4}}));
-    connect(yes.y, and1.u2) annotation (Line(points={{-49,-40},{8,-40},{8,-16}}));
-    connect(notTd.y, or1.u1) annotation (Line(points={{31,20},{8,20},{8,-34}}));
-    connect(reaction.y, or1.u2) annotation (Line(points={{-9,20},{8,20},{8,-46}}));
-    connect(clock.y, later.u1) annotation (Line(points={{-49,60},{-32,60},{-32,76}}));
-    connect(two.y, later.u2) annotation (Line(points={{-49,90},{-32,90},{-32,64}}));
-    connect(clock.y, early.u) annotation (Line(points={{-49,60},{-32,60},{-32,90}}));
+    connect(touchdown.y, reaction.u) annotation (Line(points={{-59,0},{-40,0},{-40,30},{-32,30}}));
+    connect(touchdown.y, timer.u) annotation (Line(points={{-59,0},{-32,0}}));
+    connect(touchdown.y, notTd.u) annotation (Line(points={{-59,0},{-40,0},{-40,-30},{-32,-30}}));
+    connect(reaction.y, and1.u1) annotation (Line(points={{-9,30},{5,30},{5,16},{18,16}}));
+    connect(yes.y, and1.u2) annotation (Line(points={{-59,-60},{10,-60},{10,4},{18,4}}));
+    connect(notTd.y, or1.u1) annotation (Line(points={{-9,-30},{-2,-30},{-2,-24},{18,-24}}));
+    connect(reaction.y, or1.u2) annotation (Line(points={{-9,30},{5,30},{5,-36},{18,-36}}));
+    connect(clock.y, later.u1) annotation (Line(points={{-59,60},{-44,60},{-44,86},{-32,86}}));
+    connect(two.y, later.u2) annotation (Line(points={{-59,88},{-50,88},{-50,74},{-32,74}}));
+    connect(clock.y, early.u) annotation (Line(points={{-59,60},{-44,60},{-44,55},{18,55}}));
     annotation (experiment(StopTime=3, Interval=0.001),
       Documentation(info="<html><p>Touchdown logic: a Boolean step at t = 0.5 s, on-delayed by 1 s (true from 1.5 s, the seed 001 pilot reaction time), its timer, Not, And, Or, Greater, LessThreshold and BooleanConstant.</p></html>"));
   end LogicBlocks;
