@@ -222,7 +222,7 @@ u(t) = 300*(exp(0.25 t) - 1): u(0.5) = 39.944 rad/s (37.5 with a constant mu).</
     LandingGear.Mechanical.Rotational.BearingFriction bearing(tau_coulomb=3, tau_static=5, useHeatPort=true)
       annotation (Placement(transformation(extent={{30,-10},{50,10}})));
     LandingGear.Mechanical.Rotational.Fixed ground
-      annotation (Placement(transformation(extent={{30,-50},{50,-30}})));
+      annotation (Placement(transformation(origin={16,-40}, extent={{-10,-10},{10,10}})));
     LandingGear.Thermal.HeatFlowSensor heatFlow "heat leaving the bearing"
       annotation (Placement(transformation(extent={{50,-80},{70,-60}})));
     LandingGear.Thermal.FixedTemperature ambient
@@ -242,8 +242,8 @@ u(t) = 300*(exp(0.25 t) - 1): u(0.5) = 39.944 rad/s (37.5 with a constant mu).</
     connect(drive.flange, spring.flange_a) annotation (Line(points={{-60,0},{-50,0}}, color={0,0,0}));
     connect(spring.flange_b, body.flange_a) annotation (Line(points={{-30,0},{-10,0}}, color={0,0,0}));
     connect(body.flange_b, bearing.flange_a) annotation (Line(points={{10,0},{30,0}}, color={0,0,0}));
-    connect(bearing.support, ground.flange) annotation (Line(points={{34,-10},{34,-40},{40,-40}}, color={0,0,0}));
-    connect(bearing.heatPort, heatFlow.port_a) annotation (Line(points={{40,-10},{40,-20},{46,-20},{46,-70},{50,-70}}, color={191,0,0}));
+    connect(bearing.support, ground.flange) annotation (Line(points={{34,-10},{34,-24},{16,-24},{16,-40}}, color={0,0,0}));
+    connect(bearing.heatPort, heatFlow.port_a) annotation (Line(points={{40,-10},{40,-70},{50,-70}}, color={191,0,0}));
     connect(heatFlow.port_b, ambient.port) annotation (Line(points={{70,-70},{80,-70}}, color={191,0,0}));
     annotation (experiment(StopTime=2, Interval=0.0005),
       Documentation(info="<html><p>Drive at w0 = 1 rad/s, spring c = 100 N.m/rad, body J = 0.1 kg.m2,
