@@ -12,7 +12,7 @@ from pathlib import Path
 
 import pytest
 
-from landinggear import check, diagram, mosource
+from landinggear import check, diagram, library, mosource
 
 LIB = """
 within;
@@ -38,6 +38,13 @@ package Lib
     annotation(Icon(coordinateSystem(extent={{-50,-50},{50,50}}), graphics={Rectangle(extent={{-50,50},{50,-50}})}),
       Documentation(info="<html>s</html>"));
   end Small;
+  model Named "element with its name above"
+    extends PartialTwo;
+  equation
+    a.q + b.q = 0; a.p = b.p;
+    annotation(Icon(graphics={Rectangle(extent={{-100,50},{100,-50}}), Text(extent={{-100,90},{100,60}}, textString="%name")}),
+      Documentation(info="<html>n</html>"));
+  end Named;
   model D "the diagram under test"
     P outer annotation(Placement(transformation(extent={{-110,-10},{-90,10}})));
     @BODY@
@@ -188,3 +195,17 @@ def test_check_lint_reports_diagram_problems(tmp_path):
         """)
     text = "\n".join(f"{p['class']}: {p['problem']}" for p in check.lint(classes))
     assert "Lib.D: diagram: 'e' is rotated by -90 degrees" in text
+
+
+def test_covered_name_label_is_found(tmp_path):
+    # n1's label spans y = 6..9; n2's icon (its whole -100..100 frame) starts at y = 8: a third covered
+    problems = _problems(tmp_path, """
+        Named n1 annotation(Placement(transformation(extent={{-10,-10},{10,10}})));
+        Named n2 annotation(Placement(transformation(extent={{-10,8},{10,28}})));
+        """)
+    assert len(problems) == 1 and "the name label of 'n1' is 33% covered by 'n2'" in problems[0]
+
+
+def test_the_library_diagrams_are_right():
+    problems = diagram.library_problems(mosource.parse_library(library.LIBRARY_DIR))
+    assert problems == [], "\n".join(f"{p['class']}: {p['problem']}" for p in problems)

@@ -14,7 +14,7 @@ by the component's own transformation. A connector of the class itself sits at t
 ``transformation`` in the Diagram layer. From these positions :func:`diagram_problems` finds line ends
 off their connector, overlapping placements, rotated placements without ``origin``, components outside
 the coordinate system, lines that run through a component they do not connect, and lines of
-different connection sets drawn on top of each other.
+different connection sets drawn on top of each other, and name labels covered by another component.
 """
 
 from __future__ import annotations
@@ -219,6 +219,14 @@ def _rotate_about(p: Point, degrees: float, origin: Point) -> Point:
     return (origin[0] + c * p[0] - s * p[1], origin[1] + s * p[0] + c * p[1])
 
 
+def _map_box(t: Transformation, box: Box, frame: Box) -> Box:
+    """Axis-aligned bounding box of ``box`` (in the placed class's frame) in the enclosing diagram."""
+    (x1, y1), (x2, y2) = box
+    pts = [t.apply(q, frame) for q in ((x1, y1), (x2, y1), (x2, y2), (x1, y2))]
+    xs, ys = [q[0] for q in pts], [q[1] for q in pts]
+    return (min(xs), min(ys)), (max(xs), max(ys))
+
+
 # --- the library's classes as the diagram sees them -----------------------------------------------
 
 @dataclass
@@ -301,6 +309,20 @@ class Geometry:
 
     def box(self, p: Placed) -> Box:
         return p.transformation.box(self.frame(p.cls, "Icon"))
+
+    def name_label(self, p: Placed) -> Box | None:
+        """Where the ``%name`` text of the placed component's icon lands (own or inherited Icon)."""
+        if p.cls is None:
+            return None
+        for c in self.chain(p.cls):
+            icon = self.annotation(c.annotation).get("Icon")
+            graphics = icon.get("graphics") if isinstance(icon, dict) else None
+            for g in graphics if isinstance(graphics, list) else []:
+                if isinstance(g, dict) and g.get("__call__") == "Text" and "%name" in str(g.get("textString")):
+                    ext = _extent(g.get("extent"))
+                    if ext is not None:
+                        return _map_box(p.transformation, ext, self.frame(p.cls, "Icon"))
+        return None
 
     def connector_position(self, cls: mosource.ClassDef, ref: str, placed: dict[str, Placed]) -> Point | None:
         """Where connector ``ref`` of a connect equation of ``cls`` sits in its diagram."""
@@ -416,6 +438,19 @@ def diagram_problems(classes: dict[str, mosource.ClassDef], cls: mosource.ClassD
             if frac > OVERLAP_FRACTION:
                 problems.append(f"placements of '{a.name}' and '{b.name}' overlap ({frac:.0%} of the smaller, "
                                 f"line {a.line if a.owner == cls.name else b.line})")
+    for p in own:
+        label = None if p.is_connector else geo.name_label(p)
+        if label is None:
+            continue
+        area = (label[1][0] - label[0][0]) * (label[1][1] - label[0][1])
+        for q, bq in boxes:
+            if q is p or area <= 0:
+                continue
+            w = min(label[1][0], bq[1][0]) - max(label[0][0], bq[0][0])
+            h = min(label[1][1], bq[1][1]) - max(label[0][1], bq[0][1])
+            if w > 0 and h > 0 and w * h / area > OVERLAP_FRACTION:
+                problems.append(f"the name label of '{p.name}' is {w * h / area:.0%} covered by '{q.name}' "
+                                f"(line {p.line})")
     for con in cls.connects:
         pts = geo.line_points(con)
         if len(pts) < 2:

@@ -86,16 +86,16 @@ equation
   connect(valve.port_A, line.port_a) annotation (Line(points={{-50,-20},{-50,30},{-40,30}}, color={0,0,255}));
   connect(line.port_b, actuator.port) annotation (Line(points={{-20,30},{-10,30}}, color={0,0,255}));
   connect(controller.y, valve.u) annotation (Line(points={{-59,70},{-56,70},{-56,50},{-70,50},{-70,-30},{-62,-30}}, color={0,0,127}));
-  connect(wheel.slip, controller.slip) annotation (Line(points={{83,-6},{96,-6},{96,90},{-90,90},{-90,70},{-82,70}}, color={0,0,127}));
+  connect(wheel.slip, controller.slip) annotation (Line(points={{83,-6},{88,-6},{88,90},{-90,90},{-90,70},{-82,70}}, color={0,0,127}));
   connect(actuator.fClamp, brake.fClamp) annotation (Line(points={{11,30},{40,30},{40,12}}, color={0,0,127}));
   connect(wheel.flange, brake.flange_a) annotation (Line(points={{72,0},{50,0}}, color={0,0,0}));
   connect(brake.flange_b, stator.flange) annotation (Line(points={{30,0},{10,0}}, color={0,0,0}));
   connect(brake.heatPort, heatSink.port) annotation (Line(points={{40,-10},{40,-30}}, color={191,0,0}));
   connect(wheel.axle, axle) annotation (Line(points={{82,6},{100,6},{100,0}}, color={0,127,0}));
-  connect(N, wheel.N) annotation (Line(points={{-120,60},{-86,60},{-86,-48},{72,-48},{72,-12}}, color={0,0,127}));
-  connect(wheel.slip, slip) annotation (Line(points={{83,-6},{96,-6},{96,80},{110,80}}, color={0,0,127}));
-  connect(wheel.wheelSpeed, wheelSpeed) annotation (Line(points={{83,-2},{92,-2},{92,60},{110,60}}, color={0,0,127}));
-  connect(actuator.pressure, pressure) annotation (Line(points={{11,24},{86,24},{86,40},{110,40}}, color={0,0,127}));
+  connect(N, wheel.N) annotation (Line(points={{-120,60},{-86,60},{-86,-56},{72,-56},{72,-12}}, color={0,0,127}));
+  connect(wheel.slip, slip) annotation (Line(points={{83,-6},{88,-6},{88,80},{110,80}}, color={0,0,127}));
+  connect(wheel.wheelSpeed, wheelSpeed) annotation (Line(points={{83,-2},{85,-2},{85,60},{110,60}}, color={0,0,127}));
+  connect(actuator.pressure, pressure) annotation (Line(points={{11,24},{78,24},{78,40},{110,40}}, color={0,0,127}));
   connect(heatSink.T, discTemperature) annotation (Line(points={{51,-40},{110,-40}}, color={0,0,127}));
   connect(controller.active, active) annotation (Line(points={{-59,64},{-16,64},{-16,-80},{110,-80}}, color={255,0,255}));
   annotation (Icon(coordinateSystem(preserveAspectRatio=true, extent={{-100,-100},{100,100}}),

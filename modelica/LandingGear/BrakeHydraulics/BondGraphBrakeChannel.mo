@@ -69,19 +69,19 @@ model BondGraphBrakeChannel "One braked wheel with its anti-skid loop drawn as t
   LandingGear.Interfaces.Signals.BooleanOutput active "anti-skid control active"
     annotation (Placement(transformation(origin={200,-90}, extent={{-6,-6},{6,6}}), iconTransformation(origin={110,-80}, extent={{-10,-10},{10,10}})));
   LandingGear.Controllers.AntiSkid.SlipController controller(slipSetpoint=slipSetpoint, pilotDelay=pilotDelay, kp=kp, withI=withI, Ti=Ti, Td=Td) "PID on the slip (electrical domain)"
-    annotation (Placement(transformation(origin={-168,90}, extent={{-10,-10},{10,10}})));
+    annotation (Placement(transformation(origin={-168,88}, extent={{-10,-10},{10,10}})));
   LandingGear.BondGraph.MSf current "servo-valve current, i = controller output"
-    annotation (Placement(transformation(origin={-135,90}, extent={{8,-8},{-8,8}})));
+    annotation (Placement(transformation(origin={-135,88}, extent={{8,-8},{-8,8}})));
   LandingGear.BondGraph.GY motor(r=1) "torque motor: force = r*i (GY)"
-    annotation (Placement(transformation(origin={-105,90}, extent={{-10,-10},{10,10}})));
+    annotation (Placement(transformation(origin={-105,88}, extent={{-10,-10},{10,10}})));
   LandingGear.BondGraph.OneJunction jSpool(n=4, s={1, -1, -1, -1}, strongBond=2) "spool velocity (1-junction)"
-    annotation (Placement(transformation(origin={-75,90}, extent={{-6,-6},{6,6}})));
+    annotation (Placement(transformation(origin={-75,88}, extent={{-6,-6},{6,6}})));
   LandingGear.BondGraph.I spoolMass(I=1/wn^2) "spool inertia I1 (normalised stroke)"
-    annotation (Placement(transformation(origin={-50,108}, extent={{-10,-10},{10,10}})));
+    annotation (Placement(transformation(origin={-50,110}, extent={{-10,-10},{10,10}})));
   LandingGear.BondGraph.R spoolDamping(R=2*zeta/wn) "spool damping R1"
-    annotation (Placement(transformation(origin={-50,90}, extent={{-10,-10},{10,10}})));
+    annotation (Placement(transformation(origin={-50,88}, extent={{-10,-10},{10,10}})));
   LandingGear.BondGraph.C spoolSpring(C=1) "spool centring spring C1 (its displacement is the spool position)"
-    annotation (Placement(transformation(origin={-50,72}, extent={{-10,-10},{10,10}})));
+    annotation (Placement(transformation(origin={-50,66}, extent={{-10,-10},{10,10}})));
   LandingGear.BondGraph.OneJunction jPA(n=3, s={1, -1, -1}, strongBond=2) "flow supply -> control port"
     annotation (Placement(transformation(origin={-170,30}, extent={{-6,-6},{6,6}})));
   LandingGear.BrakeHydraulics.BondGraphOrifice landPA(qNom=qNom, dpNom=dpNom) "valve land P-A (MR)"
@@ -107,7 +107,7 @@ model BondGraphBrakeChannel "One braked wheel with its anti-skid loop drawn as t
   LandingGear.BondGraph.OneJunction jPiston(n=6, s={1, -1, -1, -1, -1, -1}, strongBond=2) "piston velocity (1-junction)"
     annotation (Placement(transformation(origin={20,30}, extent={{-6,-6},{6,6}})));
   LandingGear.BondGraph.I pistonMass(I=mPiston) "piston inertia I2"
-    annotation (Placement(transformation(origin={45,66}, extent={{-10,-10},{10,10}})));
+    annotation (Placement(transformation(origin={45,70}, extent={{-10,-10},{10,10}})));
   LandingGear.BondGraph.R pistonDamping(R=dPiston) "piston damping R4"
     annotation (Placement(transformation(origin={45,48}, extent={{-10,-10},{10,10}})));
   LandingGear.BondGraph.C returnSpring(C=1/kSpring) "return spring C1 (its displacement is the piston stroke)"
@@ -209,11 +209,11 @@ equation
   pressure = nodeC.e;
   discTemperature = discHeat.e;
   active = controller.active;
-  connect(current.port, motor.port_a) annotation (Line(points={{-127,90},{-115,90}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
-  connect(motor.port_b, jSpool.ports[1]) annotation (Line(points={{-95,90},{-75,90}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
-  connect(jSpool.ports[2], spoolMass.port) annotation (Line(points={{-75,90},{-60,108}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
-  connect(jSpool.ports[3], spoolDamping.port) annotation (Line(points={{-75,90},{-60,90}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
-  connect(jSpool.ports[4], spoolSpring.port) annotation (Line(points={{-75,90},{-60,72}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(current.port, motor.port_a) annotation (Line(points={{-127,88},{-115,88}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(motor.port_b, jSpool.ports[1]) annotation (Line(points={{-95,88},{-75,88}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(jSpool.ports[2], spoolMass.port) annotation (Line(points={{-75,88},{-60,110}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(jSpool.ports[3], spoolDamping.port) annotation (Line(points={{-75,88},{-60,88}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(jSpool.ports[4], spoolSpring.port) annotation (Line(points={{-75,88},{-60,66}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
   connect(supply, jPA.ports[1]) annotation (Line(points={{-200,30},{-170,30}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
   connect(jPA.ports[2], landPA.port) annotation (Line(points={{-170,30},{-160,50}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
   connect(jPA.ports[3], nodeA.ports[1]) annotation (Line(points={{-170,30},{-130,30}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
@@ -227,7 +227,7 @@ equation
   connect(nodeC.ports[2], chamber.port) annotation (Line(points={{-50,30},{-40,50}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
   connect(nodeC.ports[3], area.port_a) annotation (Line(points={{-50,30},{-25,30}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
   connect(area.port_b, jPiston.ports[1]) annotation (Line(points={{-5,30},{20,30}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
-  connect(jPiston.ports[2], pistonMass.port) annotation (Line(points={{20,30},{35,66}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
+  connect(jPiston.ports[2], pistonMass.port) annotation (Line(points={{20,30},{35,70}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
   connect(jPiston.ports[3], pistonDamping.port) annotation (Line(points={{20,30},{35,48}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
   connect(jPiston.ports[4], returnSpring.port) annotation (Line(points={{20,30},{35,14}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
   connect(jPiston.ports[5], pistonLoad.port) annotation (Line(points={{20,30},{35,-10}}, color={255,170,0}, arrow={Arrow.Half,Arrow.None}, arrowSize=5));
@@ -258,8 +258,8 @@ equation
   connect(axle, contact.ports[1]) annotation (Line(points={{-200,-45},{-170,-45}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
   connect(contact.ports[2], rollingRadius.port_a) annotation (Line(points={{-170,-45},{-150,-45}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
   connect(contact.ports[3], tyreContact.port) annotation (Line(points={{-170,-45},{-150,-85}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
-  connect(controller.y, current.u) annotation (Line(points={{-157,90},{-151,90},{-151,104},{-135,104},{-135,98}}, color={0,0,127}));
-  connect(tyreContact.slip, controller.slip) annotation (Line(points={{-129,-85},{-124,-85},{-124,-116},{-186,-116},{-186,90},{-180,90}}, color={0,0,127}));
+  connect(controller.y, current.u) annotation (Line(points={{-157,88},{-151,88},{-151,102},{-135,102},{-135,96}}, color={0,0,127}));
+  connect(tyreContact.slip, controller.slip) annotation (Line(points={{-129,-85},{-124,-85},{-124,-116},{-186,-116},{-186,88},{-180,88}}, color={0,0,127}));
   connect(N, tyreContact.N) annotation (Line(points={{-200,-60},{-144,-60},{-144,-73}}, color={0,0,127}));
   connect(v, tyreContact.v) annotation (Line(points={{-200,-100},{-120,-100},{-120,-65},{-136,-65},{-136,-73}}, color={0,0,127}));
   annotation (Icon(coordinateSystem(preserveAspectRatio=true, extent={{-100,-100},{100,100}}),
