@@ -147,7 +147,9 @@ def register(sub) -> None:
         "check",
         help="compile every non-partial model/block with rumoca and lint annotations",
         description="Load the library with rumoca, compile every non-partial model and block, and lint "
-                    "annotations (Icon, Documentation, Placement, Line, units, experiment).\n\n"
+                    "annotations (Icon, Documentation, Placement, Line, units, experiment) and the diagrams "
+                    "(connector positions by MLS 18.3: line ends, overlaps, rotation without origin, parts "
+                    "outside, lines through components or on top of other connection sets, covered labels).\n\n"
                     "Example:\n  landinggear check --json check.json\n  landinggear check --only LandingGear.Hydraulic",
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
