@@ -239,7 +239,9 @@ package BondGraph "Verification models of LandingGear.BondGraph against closed f
     connect(supplyE.port, jE.ports[1]) annotation (Line(points={{-50,-60},{-20,-60}}));
     connect(jE.ports[2], lossE.port) annotation (Line(points={{-20,-60},{-5,-38}}));
     connect(jE.ports[3], chamberE.port) annotation (Line(points={{-20,-60},{10,-60}}));
-    annotation (experiment(StopTime=0.3, Interval=0.0005, Tolerance=1e-8),
+    annotation (Diagram(coordinateSystem(preserveAspectRatio=false, extent={{-100,-100},{100,100}}),
+      graphics={Line(points={{-26,-62.2},{-26,-57.8}}, color={0,0,0}, thickness=0.75), Line(points={{-26,-22.2},{-26,-17.8}}, color={0,0,0}, thickness=0.75), Line(points={{-26,17.8},{-26,22.2}}, color={0,0,0}, thickness=0.75), Line(points={{-26,57.8},{-26,62.2}}, color={0,0,0}, thickness=0.75), Line(points={{-14,-57.8},{-14,-62.2}}, color={0,0,0}, thickness=0.75), Line(points={{-14,-17.8},{-14,-22.2}}, color={0,0,0}, thickness=0.75), Line(points={{-14,22.2},{-14,17.8}}, color={0,0,0}, thickness=0.75), Line(points={{-14,62.2},{-14,57.8}}, color={0,0,0}, thickness=0.75), Line(points={{-4.2,-40.73},{-7.83,-38.25}}, color={0,0,0}, thickness=0.75), Line(points={{-4.2,-0.73},{-7.83,1.75}}, color={0,0,0}, thickness=0.75), Line(points={{-4.2,39.27},{-7.83,41.75}}, color={0,0,0}, thickness=0.75), Line(points={{-4.2,79.27},{-7.83,81.75}}, color={0,0,0}, thickness=0.75)}),
+      experiment(StopTime=0.3, Interval=0.0005, Tolerance=1e-8),
       Documentation(info="<html><p>OneJunction with <code>strongBond</code> = 2, 1 and 3 (the loss R
 at the middle, first and last bond, with the bond orientations s that go with it): each chamber
 charges from 1 bar as p = p_s - (p_s - p0)*exp(-t/(R*C)), R*C = 0.0667 s, whichever bond carries the
