@@ -209,3 +209,25 @@ def test_covered_name_label_is_found(tmp_path):
 def test_the_library_diagrams_are_right():
     problems = diagram.library_problems(mosource.parse_library(library.LIBRARY_DIR))
     assert problems == [], "\n".join(f"{p['class']}: {p['problem']}" for p in problems)
+
+
+def test_line_through_the_class_connector_glyph_is_found(tmp_path):
+    # the class connector 'outer' spans -110..-90 x -10..10; the line from e1 to e2 passes over it
+    problems = _problems(tmp_path, """
+        Two e1 annotation(Placement(transformation(extent={{-80,30},{-60,50}})));
+        Two e2 annotation(Placement(transformation(extent={{-80,-50},{-60,-30}})));
+      equation
+        connect(e1.a, e2.a) annotation(Line(points={{-80,40},{-100,40},{-100,-40},{-80,-40}}));
+        """)
+    assert len(problems) == 1 and "runs through outer" in problems[0]
+
+
+def test_line_point_outside_the_coordinate_system_is_found(tmp_path):
+    # a detour beyond y = 100; the end on the class's own connector may sit on the boundary
+    problems = _problems(tmp_path, """
+        Two e1 annotation(Placement(transformation(extent={{-60,-10},{-40,10}})));
+      equation
+        connect(outer, e1.b) annotation(Line(points={{-100,0},{-100,110},{-30,110},{-30,0},{-40,0}}));
+        """)
+    assert [p for p in problems if "outside" in p] == problems and len(problems) == 2
+    assert "point {-100,110} lies outside" in problems[0]

@@ -12,8 +12,8 @@ A connector of a component sits where its ``iconTransformation`` (else its ``tra
 puts the centre of its extent in the component class's Icon layer, carried into the enclosing diagram
 by the component's own transformation. A connector of the class itself sits at the centre of its
 ``transformation`` in the Diagram layer. From these positions :func:`diagram_problems` finds line ends
-off their connector, overlapping placements, rotated placements without ``origin``, components outside
-the coordinate system, lines that run through a component they do not connect, and lines of
+off their connector, overlapping placements, rotated placements without ``origin``, components and line
+points outside the coordinate system (the class's own boundary connectors excepted), lines that run through a component they do not connect, and lines of
 different connection sets drawn on top of each other, and name labels covered by another component.
 """
 
@@ -464,8 +464,16 @@ def diagram_problems(classes: dict[str, mosource.ClassDef], cls: mosource.ClassD
                 problems.append(f"connect({con.a}, {con.b}) (line {con.line}): {which} point "
                                 f"{{{end[0]:g},{end[1]:g}}} is {d:.1f} units off {ref} at "
                                 f"{{{pos[0]:.1f},{pos[1]:.1f}}}")
+        own_connector_ends = [k for k, ref in ((0, con.a), (len(pts) - 1, con.b))
+                              if "." not in ref and ref.split("[")[0] in by_name]
+        for k, q in enumerate(pts):
+            if k not in own_connector_ends and not _inside((q, q), frame):
+                problems.append(f"connect({con.a}, {con.b}) (line {con.line}): point {{{q[0]:g},{q[1]:g}}} "
+                                f"lies outside the diagram's coordinate system")
         ends = {con.a.split(".")[0].split("[")[0], con.b.split(".")[0].split("[")[0]}
-        crossed = sorted({p.name for p, b in boxes if p.name not in ends and not p.is_connector
+        # obstacles: the other components, and the class's own connectors (its boundary glyphs)
+        crossed = sorted({p.name for p, b in boxes if p.name not in ends
+                          and (not p.is_connector or p.owner == cls.name)
                           and any(_segment_crosses(u, v, _shrunk(b)) for u, v in zip(pts, pts[1:]))})
         if crossed:
             problems.append(f"connect({con.a}, {con.b}) (line {con.line}) runs through {', '.join(crossed)}")
