@@ -12,9 +12,10 @@ A connector of a component sits where its ``iconTransformation`` (else its ``tra
 puts the centre of its extent in the component class's Icon layer, carried into the enclosing diagram
 by the component's own transformation. A connector of the class itself sits at the centre of its
 ``transformation`` in the Diagram layer. From these positions :func:`diagram_problems` finds line ends
-off their connector, overlapping placements, rotated placements without ``origin``, components and line
-points outside the coordinate system (the class's own boundary connectors excepted), lines that run through a component they do not connect, and lines of
-different connection sets drawn on top of each other, and name labels covered by another component.
+off their connector, overlapping placements, components and line points outside the coordinate system
+(the class's own boundary connectors excepted), lines that run through a component they do not
+connect, lines of different connection sets drawn on top of each other and name labels covered by
+another component; :func:`rotation_problems` finds rotated placements without ``origin``.
 """
 
 from __future__ import annotations
