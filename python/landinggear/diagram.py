@@ -208,10 +208,7 @@ class Transformation:
 
     def box(self, frame: Box = DEFAULT_EXTENT) -> Box:
         """Axis-aligned bounding box of the placed frame."""
-        (fx1, fy1), (fx2, fy2) = frame
-        pts = [self.apply(q, frame) for q in ((fx1, fy1), (fx2, fy1), (fx2, fy2), (fx1, fy2))]
-        xs, ys = [q[0] for q in pts], [q[1] for q in pts]
-        return (min(xs), min(ys)), (max(xs), max(ys))
+        return _map_box(self, frame, frame)
 
 
 def _rotate_about(p: Point, degrees: float, origin: Point) -> Point:
