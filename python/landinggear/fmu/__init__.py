@@ -224,20 +224,24 @@ def make_locator(ir: dict, file_hint: Path | None = None):
 def generate_sources(model: str, out_dir: Path, file: Path | str | None = None):
     """Compile ``model`` with rumoca and write the C sources of its FMU to ``out_dir``."""
     from .. import library
-    from . import modelgen
+    from . import algorithms, modelgen
 
     try:
-        m = library.load(model, file=file)
-    except library.LibraryError as exc:
+        prepared = algorithms.load(model, file=file)  # algorithm sections taken over (fmu.algorithms)
+    except (library.LibraryError, UnsupportedConstruct) as exc:
         raise BuildError(str(exc)) from exc
-    ir = render_ir(m)
-    ident = identifier_for(model)
-    structural = structural_loop_parameters(m, ir)
+    m = prepared.model
     try:
+        ir = render_ir(m)
+        ident = identifier_for(model)
+        structural = structural_loop_parameters(m, ir)
         src, info = modelgen.generate(ir, model, ident, _param_values(m), locate=make_locator(ir, Path(file) if file else None),
-                                      enum_info=_enum_info(m, ir["dae"]), structural=structural)
+                                      enum_info=_enum_info(m, ir["dae"]), structural=structural,
+                                      algorithms=prepared.plans)
     except UnsupportedConstruct as exc:
         raise BuildError(str(exc)) from exc
+    finally:
+        prepared.cleanup()
     out_dir.mkdir(parents=True, exist_ok=True)
     (out_dir / "model.c").write_text(src)
     for f in RUNTIME_FILES:

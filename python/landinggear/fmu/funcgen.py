@@ -611,12 +611,24 @@ def generate(dae: dict, ctx):
     protos, bodies, code = [], [], {}
     types = {vt["id"]: vt["value_type"] for vt in dae.get("value_types", [])}
     helpers = set()
+    algorithms = getattr(ctx, "algorithms", None) or {}
+    if any(f["name"].rsplit(".", 1)[-1] in algorithms for f in fns):
+        from .algorithms import C_HELPERS
+        protos.append(C_HELPERS)
     for fn in fns:
         if fn.get("external"):
             ctx.where = f"function {fn['name']}"
             ctx.fail("external function", (fn.get("declaration") or {}).get("span"))
         fc = _FnCtx(dae, fn, ctx, names)
         cname = names[fn["id"]]
+        plan = algorithms.get(fn["name"].rsplit(".", 1)[-1])
+        if plan is not None:  # a model's algorithm section: its own translation (fmu.algorithms)
+            dims = [fc.dims_of_param(p["ordinal"]) for p in fn.get("parameters", [])]
+            fname = fn["name"].rsplit(".", 1)[-1]
+            bodies.append(plan.c_function(fname, cname, dims))
+            protos.append(bodies[-1].split("\n", 1)[0] + ";")
+            code[fn["id"]] = bodies[-1].replace(cname, "SELF")
+            continue
         params = []
         for p in fn.get("parameters", []):
             if fc.dims_of_param(p["ordinal"]):

@@ -53,9 +53,11 @@ def _slotpair(s):
 
 
 def generate(ir: dict, model: str, identifier: str, param_values: dict, locate=None,
-             enum_info: dict | None = None, structural: set | None = None) -> tuple[str, ModelInfo]:
+             enum_info: dict | None = None, structural: set | None = None,
+             algorithms: dict | None = None) -> tuple[str, ModelInfo]:
     """C source of the model table; ``structural``: parameters exported as constants (their
-    value is built into the code: see fmu.structural_loop_parameters)."""
+    value is built into the code: see fmu.structural_loop_parameters); ``algorithms``: the
+    algorithm sections the build took over, by generated function name (fmu.algorithms)."""
     solve = ir["solve"]
     dae = ir["dae"]
     L = solve["solve_layout"]
@@ -63,6 +65,7 @@ def generate(ir: dict, model: str, identifier: str, param_values: dict, locate=N
     ny = solve["layout"]["y_scalars"]
     npar = max(solve["layout"]["p_scalars"], L["compiled_parameter_len"])
     ctx = Ctx(model, "model", locate=locate)
+    ctx.algorithms = algorithms or {}
     delays = ((dae.get("systems") or {}).get("temporal") or {}).get("delays") or []
     if delays:
         # rumoca's solve IR leaves delayed values to the host (an unfilled parameter slot): the
