@@ -1,0 +1,144 @@
+"""Algorithm sections of models through the FMU build (landinggear.fmu.algorithms), checked
+against closed forms in ME and CS and, where rumoca compiles the model, against rumoca's
+simulator.  Models: LandingGear.Tests.Algorithms."""
+
+from __future__ import annotations
+
+import math
+import textwrap
+
+import numpy as np
+import pytest
+
+fmpy = pytest.importorskip("fmpy")
+from fmpy import simulate_fmu  # noqa: E402
+
+from landinggear import build as lgbuild  # noqa: E402
+from landinggear.fmu import BuildError  # noqa: E402
+
+PKG = "LandingGear.Tests.Algorithms."
+BOTH = ("ModelExchange", "CoSimulation")
+
+
+@pytest.fixture(scope="module")
+def fmus(tmp_path_factory):
+    out = tmp_path_factory.mktemp("alg")
+    cache = {}
+
+    def get(name):
+        if name not in cache:
+            cache[name] = lgbuild.build_fmu(PKG + name, out_dir=out, compiler="rumoca", opt="-O1")
+        return cache[name]
+    return get
+
+
+def run(fmu, fmi_type, outs, stop, interval=0.01, **kw):
+    return simulate_fmu(str(fmu), fmi_type=fmi_type, stop_time=stop, output=outs, output_interval=interval, **kw)
+
+
+def at(res, name, t):
+    i = int(np.argmin(abs(res["time"] - t)))
+    assert abs(res["time"][i] - t) < 1e-9
+    return float(res[name][i])
+
+
+@pytest.mark.parametrize("fmi_type", BOTH)
+def test_when_statement_with_pre_and_reassignment(fmus, fmi_type):
+    """y := pre(y) + 0.5; y := 2 y at each sample: y = 2^n - 1 (rumoca's Solve IR kept only the
+    first assignment: the FMU gave y = n/2)."""
+    r = run(fmus("WhenCounter"), fmi_type, ["n", "y", "x"], 0.95)
+    for t, n in ((0.05, 1), (0.45, 5), (0.95, 10)):
+        assert at(r, "n", t) == n
+        assert at(r, "y", t) == 2 ** n - 1
+    # x = integral of y: 0.1 (1 + 3 + ... + 511) + 0.05 * 1023
+    assert r["x"][-1] == pytest.approx(0.1 * (2 ** 10 - 11) + 0.05 * 1023, rel=1e-9)
+
+
+def test_when_statement_matches_rumoca(fmus):
+    from landinggear.simulate import simulate
+
+    tr = simulate(PKG + "WhenCounter", stop_time=0.95)
+    r = run(fmus("WhenCounter"), "CoSimulation", ["y"], 0.95)
+    assert tr.final("y") == r["y"][-1] == 1023
+
+
+@pytest.mark.parametrize("fmi_type", BOTH)
+def test_elsewhen_first_firing_branch_wins(fmus, fmi_type):
+    r = run(fmus("Elsewhen"), fmi_type, ["k", "tHit"], 1.0)
+    for t, k in ((0.2, 0), (0.3, 1), (0.6, 2), (0.8, 12), (1.0, 12)):
+        assert at(r, "k", t) == k, (t, fmi_type)
+    assert r["tHit"][-1] == pytest.approx(0.25, abs=1e-6)
+
+
+@pytest.mark.parametrize("fmi_type", BOTH)
+def test_for_loop_sums_follow_the_tunable_range(fmus, fmi_type):
+    fmu = fmus("ForSum")
+    for n in (5, 8):
+        r = run(fmu, fmi_type, ["s", "q", "x"], 1.0, start_values={"n": n})
+        assert at(r, "s", 0.5) == pytest.approx(n * (n + 1) / 2 * 0.5, rel=1e-12)
+        assert r["q"][-1] == n * (n + 1) * (2 * n + 1) / 6
+        assert r["x"][-1] == pytest.approx(n * (n + 1) / 4, rel=1e-5)  # the integrator's tolerance
+
+
+@pytest.mark.parametrize("fmi_type", BOTH)
+def test_while_loops(fmus, fmi_type):
+    fmu = fmus("WhileLoops")
+    r = run(fmu, fmi_type, ["r", "z", "c"], 1.0)
+    assert r["r"][-1] == math.isqrt(2026) == 45
+    for t in (0.0, 0.25, 1.0):
+        assert at(r, "z", t) == pytest.approx(math.sqrt(1 + t), abs=1e-10)
+    for t in (0.05, 0.2, 0.5, 0.9):
+        assert at(r, "c", t) == math.ceil(math.log2(1 + 10 * t)), (t, fmi_type)
+    r = run(fmu, fmi_type, ["r"], 0.1, start_values={"m": 99})
+    assert r["r"][-1] == 9
+
+
+@pytest.mark.parametrize("fmi_type", BOTH)
+def test_if_elseif_in_an_algorithm(fmus, fmi_type):
+    r = run(fmus("IfElseif"), fmi_type, ["y", "x", "high"], 1.0)
+    for t, y in ((0.1, 1), (0.29, 1), (0.31, 2), (0.59, 2), (0.61, 3), (1.0, 3)):
+        assert at(r, "y", t) == y
+    for t in (0.2, 0.45, 0.7, 1.0):
+        assert at(r, "x", t) == pytest.approx(min(t, 0.5), abs=1e-6)
+        assert at(r, "high", t) == (t > 0.5)
+
+
+@pytest.mark.parametrize("fmi_type", BOTH)
+def test_algorithm_outputs_used_by_equations(fmus, fmi_type):
+    r = run(fmus("Oscillator"), fmi_type, ["x", "v", "energy"], 1.0, relative_tolerance=1e-8)
+    t = r["time"]
+    assert np.max(abs(r["x"] - np.cos(6 * t))) < 1e-4
+    assert np.max(abs(r["v"] + 6 * np.sin(6 * t))) < 1e-3
+    assert np.max(abs(r["energy"] - 1)) < 1e-4
+
+
+@pytest.mark.parametrize("fmi_type", BOTH)
+def test_two_instances_of_a_block_with_an_algorithm(fmus, fmi_type):
+    r = run(fmus("TwoBlocks"), fmi_type, ["y3", "y5"], 1.0)
+    for t in (0.3, 1.0):
+        u = t / 2
+        assert at(r, "y3", t) == pytest.approx(sum(u ** k for k in range(1, 4)), rel=1e-12)
+        assert at(r, "y5", t) == pytest.approx(sum(u ** k for k in range(1, 6)), rel=1e-12)
+
+
+def test_unsupported_construct_names_model_construct_and_line(tmp_path):
+    src = tmp_path / "UserAlg.mo"
+    src.write_text(textwrap.dedent("""
+        function twice
+          input Real x;
+          output Real y;
+        algorithm
+          y := 2*x;
+        end twice;
+        model UserAlg
+          Real y;
+        algorithm
+          y := 1;
+          y := twice(time);
+        end UserAlg;
+    """))
+    with pytest.raises(BuildError) as exc:
+        lgbuild.build_fmu("UserAlg", out_dir=tmp_path / "out", file=src, compiler="rumoca")
+    msg = str(exc.value)
+    assert "UserAlg" in msg and "`twice`" in msg and "UserAlg.mo:12" in msg  # the line of the call
+    assert "ToDae" not in msg and "SSA" not in msg
