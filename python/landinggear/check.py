@@ -96,9 +96,12 @@ def lint(classes: dict[str, mosource.ClassDef]) -> list[dict]:
 
 
 def _compile_one(name: str) -> tuple[str, str | None, float]:
+    from .fmu import algorithms
+
     t0 = time.perf_counter()
     try:
-        library.load(name)
+        # a model with algorithm sections compiles as the FMU build gives it to rumoca
+        algorithms.load(name).cleanup()
         return name, None, time.perf_counter() - t0
     except Exception as exc:  # the compiler's message, whatever rumoca raised
         return name, str(exc), time.perf_counter() - t0

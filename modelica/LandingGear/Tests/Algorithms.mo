@@ -203,7 +203,8 @@ equations. Closed form: <code>x = cos(w t)</code>, <code>v = -w sin(w t)</code>,
       p := p*u;
       y := y + p;
     end for;
-    annotation (Icon(graphics={Rectangle(extent={{-100,100},{100,-100}}, lineColor={0,0,127}, fillColor={255,255,255}, fillPattern=FillPattern.Solid),
+    annotation (experiment(StopTime=1, Interval=0.01),
+      Icon(graphics={Rectangle(extent={{-100,100},{100,-100}}, lineColor={0,0,127}, fillColor={255,255,255}, fillPattern=FillPattern.Solid),
         Text(extent={{-80,40},{80,-40}}, textString="sum u^k", textColor={0,0,127}),
         Text(extent={{-150,140},{150,100}}, textString="%name", textColor={0,0,255})}),
       Documentation(info="<html><p><code>y = u + u^2 + ... + u^n = u (1 - u^n)/(1 - u)</code>,
