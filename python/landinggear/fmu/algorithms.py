@@ -1332,6 +1332,7 @@ _SCAN: dict = {}
 
 
 def library_sections() -> list[Section]:
+    """The algorithm sections of the library's models and blocks (cached per library version)."""
     from .. import library
 
     stamp = library.library_stamp()
@@ -1341,11 +1342,65 @@ def library_sections() -> list[Section]:
     return _SCAN[stamp]
 
 
+def _plans(sections: list[Section], classes: dict, first_index: int):
+    """Plans of the sections (generated functions numbered from ``first_index``), and the
+    message of each class whose section cannot be translated (that section stays as written)."""
+    plans, errors, index, texts = [], {}, first_index, {}
+    for sec in sections:
+        if sec.file not in texts:
+            texts[sec.file] = sec.file.read_text(encoding="utf-8")
+        try:
+            p = Plan(sec, index, classes, texts[sec.file])
+        except AlgorithmError as exc:
+            errors.setdefault(sec.cls, str(exc))
+            continue
+        index += p.n_functions()
+        plans.append(p)
+    return plans, errors, index
+
+
+@dataclass
+class _Tree:
+    """The library with its algorithm sections rewritten, in a temporary directory (one per
+    library version and process: every model that uses such a class loads from it)."""
+
+    tmp: object
+    root: Path
+    plans: list
+    errors: dict
+    next_index: int
+    session: object
+
+
+_TREE: dict = {}
+
+
+def _library_tree(classes: dict) -> _Tree:
+    import rumoca
+
+    from .. import library
+
+    stamp = library.library_stamp()
+    if stamp not in _TREE:
+        _TREE.clear()
+        plans, errors, nxt = _plans(_scan_tree(library.LIBRARY_DIR), classes, 1)
+        tmp = tempfile.TemporaryDirectory(prefix="lgalg_")
+        root = Path(tmp.name) / "modelica"
+        shutil.copytree(library.MODELICA_ROOT, root, ignore=shutil.ignore_patterns("__pycache__"))
+        by_file: dict = {}
+        for p in plans:
+            by_file.setdefault(p.sec.file, []).append(p)
+        for f, ps in by_file.items():
+            (root / f.relative_to(library.MODELICA_ROOT)).write_text(_rewrite(ps[0].text, ps), encoding="utf-8")
+        _TREE[stamp] = _Tree(tmp, root, plans, errors, nxt, rumoca.Session([str(root)]))
+    return _TREE[stamp]
+
+
 @dataclass
 class Prepared:
     model: object  # the rumoca Model
-    plans: dict  # function short name -> Plan
-    tmp: object = None  # the TemporaryDirectory the rewritten sources live in
+    plans: dict  # generated function name -> Plan
+    tmp: object = None  # a TemporaryDirectory of this load only (a user's rewritten file)
 
     def cleanup(self):
         if self.tmp is not None:
@@ -1362,13 +1417,13 @@ def _rewrite(text: str, plans: list[Plan]) -> str:
 def load(model: str, file: Path | str | None = None) -> Prepared:
     """The rumoca Model of ``model`` for the FMU build, with the algorithm sections of the classes
     it uses taken over (their plans by generated function name).  A model that uses none is
-    loaded as it stands (:func:`landinggear.library.load`)."""
+    loaded as it stands (:func:`landinggear.library.load`); a section the build cannot translate
+    fails here with its class, construct and line."""
     import rumoca
 
     from .. import library, mosource
 
     classes = dict(library.parsed_classes())
-    sections = list(library_sections())
     user_sections = []
     if file is not None:
         file = Path(file).resolve()
@@ -1376,37 +1431,26 @@ def load(model: str, file: Path | str | None = None) -> Prepared:
             classes[c.name] = c
         user_sections = scan_file(file)
     used = _used_classes(classes, model)
-    mine = [s for s in sections + user_sections if s.cls in used]
-    if not mine:
+    if not any(s.cls in used for s in library_sections() + user_sections):
         return Prepared(library.load(model, file=file), {})
-    plans, by_file, index = {}, {}, 1
-    for sec in mine:
-        p = Plan(sec, index, classes, sec.file.read_text(encoding="utf-8"))
-        index += p.n_functions()
-        for m in p.modes:
-            plans[m.fname] = p
-        by_file.setdefault(sec.file, []).append(p)
-    tmp = tempfile.TemporaryDirectory(prefix="lgalg_")
-    root = Path(tmp.name) / "modelica"
-    shutil.copytree(library.MODELICA_ROOT, root, ignore=shutil.ignore_patterns("*.fmu", "__pycache__"))
-    user_copy = None
-    for f, ps in by_file.items():
-        if file is not None and f == file:
-            user_copy = Path(tmp.name) / "user" / f.name
-            user_copy.parent.mkdir()
-            dest = user_copy
-        else:
-            dest = root / f.relative_to(library.MODELICA_ROOT)
-        dest.write_text(_rewrite(f.read_text(encoding="utf-8"), ps), encoding="utf-8")
-    if file is not None and user_copy is None:
-        user_copy = Path(tmp.name) / "user" / file.name
-        user_copy.parent.mkdir()
-        shutil.copy2(file, user_copy)
-    roots = [str(root)] + ([str(user_copy.parent)] if user_copy else [])
-    sess = rumoca.Session(roots)
+    tree = _library_tree(dict(library.parsed_classes()))
+    user_plans, user_errors, _ = _plans(user_sections, classes, tree.next_index)
+    for cls, msg in list(tree.errors.items()) + list(user_errors.items()):
+        if cls in used:
+            raise AlgorithmError(msg)
+    plans = {m.fname: p for p in tree.plans + user_plans for m in p.modes}
     try:
-        m = sess.load(str(user_copy) if user_copy else str(root / "LandingGear" / "package.mo"), model=model)
+        if file is None:
+            return Prepared(tree.session.load(str(tree.root / "LandingGear" / "package.mo"), model=model), plans)
+        tmp = tempfile.TemporaryDirectory(prefix="lgalg_user_")
+        copy = Path(tmp.name) / file.name
+        copy.write_text(_rewrite(file.read_text(encoding="utf-8"), user_plans) if user_plans
+                        else file.read_text(encoding="utf-8"), encoding="utf-8")
+        try:
+            m = rumoca.Session([str(tree.root), tmp.name]).load(str(copy), model=model)
+        except BaseException:
+            tmp.cleanup()
+            raise
+        return Prepared(m, plans, tmp)
     except rumoca.RumocaError as exc:
-        tmp.cleanup()
         raise library.LibraryError(f"{model}: {library.format_rumoca_error(exc)}") from exc
-    return Prepared(m, plans, tmp)
