@@ -142,3 +142,57 @@ def test_unsupported_construct_names_model_construct_and_line(tmp_path):
     msg = str(exc.value)
     assert "UserAlg" in msg and "`twice`" in msg and "UserAlg.mo:12" in msg  # the line of the call
     assert "ToDae" not in msg and "SSA" not in msg
+
+
+SPLIT = """
+model Split "two algorithm sections in one class, each with one variable (rumoca compiles it too)"
+  parameter Real t1 = 0.3;
+  Real x(start = 0, fixed = true);
+  Real y;
+  Real g;
+algorithm
+  if time < t1 then
+    y := 1;
+  elseif time < 0.6 then
+    y := 2;
+  else
+    y := 3;
+  end if;
+algorithm
+  if x < 0.5 then
+    g := 1 + y;
+  else
+    g := 0;
+  end if;
+equation
+  der(x) = g;
+end Split;
+"""
+
+
+@pytest.mark.parametrize("fmi_type", BOTH)
+def test_two_sections_of_a_user_model_match_rumoca(tmp_path, fmi_type):
+    """Two algorithm sections in one class of a user's file; rumoca's simulator runs the same
+    model (each section sets one variable), and both follow the closed form: y = 1, 2, 3 and
+    x = 2t up to x = 0.5 (t = 0.25), then held."""
+    from landinggear.simulate import simulate
+
+    src = tmp_path / "Split.mo"
+    src.write_text(SPLIT)
+    fmu = lgbuild.build_fmu("Split", out_dir=tmp_path / "out", file=src, compiler="rumoca", opt="-O1")
+    r = run(fmu, fmi_type, ["x", "y", "g"], 1.0)
+    tr = simulate("Split", file=src, stop_time=1.0)
+    for t, y, x in ((0.1, 1, 0.2), (0.2, 1, 0.4), (0.4, 2, 0.5), (0.8, 3, 0.5)):
+        assert at(r, "y", t) == y and tr.at("y", t) == y
+        assert at(r, "x", t) == pytest.approx(x, abs=1e-6)
+        assert tr.at("x", t) == pytest.approx(x, abs=1e-3)
+
+
+def test_elsewhen_matches_rumoca(fmus):
+    from landinggear.simulate import simulate
+
+    tr = simulate(PKG + "Elsewhen", stop_time=1.0)
+    r = run(fmus("Elsewhen"), "CoSimulation", ["k", "tHit"], 1.0)
+    for t in (0.2, 0.3, 0.6, 0.8, 1.0):
+        assert tr.at("k", t) == at(r, "k", t)
+    assert tr.final("tHit") == pytest.approx(r["tHit"][-1], abs=1e-6)
