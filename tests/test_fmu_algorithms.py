@@ -133,15 +133,27 @@ def test_unsupported_construct_names_model_construct_and_line(tmp_path):
         model UserAlg
           Real y;
         algorithm
-          y := 1;
-          y := twice(time);
+          y := 1 + time;
+          y := twice(y);
         end UserAlg;
+        model UserCall
+          Real y;
+        algorithm
+          y := 1;
+          for k in 1:3 loop
+            y := y + twice(time);
+          end for;
+        end UserCall;
     """))
     with pytest.raises(BuildError) as exc:
         lgbuild.build_fmu("UserAlg", out_dir=tmp_path / "out", file=src, compiler="rumoca")
     msg = str(exc.value)
     assert "UserAlg" in msg and "`twice`" in msg and "UserAlg.mo:12" in msg  # the line of the call
     assert "ToDae" not in msg and "SSA" not in msg
+    # a call on values the section does not compute is evaluated by rumoca in the call's arguments
+    fmu = lgbuild.build_fmu("UserCall", out_dir=tmp_path / "out", file=src, compiler="rumoca", opt="-O1")
+    r = run(fmu, "CoSimulation", ["y"], 1.0)
+    assert at(r, "y", 0.5) == pytest.approx(1 + 3 * 2 * 0.5, rel=1e-12)
 
 
 SPLIT = """

@@ -25,7 +25,10 @@ one its start value; a when statement (MLS 11.2.7) runs when one of its conditio
 (``c and not pre(c)``), at initialization only when its condition holds ``initial()``, and the
 first branch of ``elsewhen`` that fires wins.  Relations inside ``while`` loops, in ``noEvent``,
 or that read a value the section computes (a loop index, an assigned variable) do not generate
-events: they are evaluated where they stand.  Anything else the translation does not handle
+events: they are evaluated where they stand.  The other relations, ``edge``/``change``/
+``initial``, ``der``, ``pre`` of other variables and calls of other functions on values the
+section does not compute are evaluated by rumoca in the call's arguments (so relations keep
+their events).  Anything else the translation does not handle
 fails the build with the class, the construct and its file and line.
 
 The first input of every generated function, ``time`` repeated n + 1 times, gives it a signature no other
@@ -557,9 +560,9 @@ def scan_file(path: Path, scope: str = "") -> list[Section]:
         j = i
         while j < len(toks) and toks[j].text in CLASS_PREFIXES:
             j += 1
-        if j < len(toks) and toks[j].text in CLASS_KEYWORDS and (j == i or j > i) and \
-                (i == 0 or toks[i - 1].text in (";", "public", "protected", "equation", "algorithm") or
-                 toks[i - 1].kind == "string" or toks[i - 1].text in CLASS_PREFIXES or toks[i - 1].text == ")"):
+        # a class starts an element: after `;`, a section keyword, a description or at the top
+        starts_element = i == 0 or toks[i - 1].text in (";", "public", "protected") or toks[i - 1].kind == "string"
+        if j < len(toks) and toks[j].text in CLASS_KEYWORDS and starts_element:
             r = toks[j].text
             k = j + 1
             if r in ("operator", "expandable") and k < len(toks) and toks[k].text in CLASS_KEYWORDS:
@@ -960,8 +963,8 @@ class Plan:
                     self._expr_inputs(a, iters, no_event)
                 return
             if f not in C_FUN1 and f not in C_FUN2:
-                self.fail(f"a call of `{f}` (the FMU build translates Modelica's numeric built-in functions "
-                          "in an algorithm section; call your own functions from an equation)", e.line)
+                self._function_call(e, iters)
+                return
             for a in e.args:
                 self._expr_inputs(a, iters, no_event)
             return
@@ -979,6 +982,28 @@ class Plan:
             self.fail("`end` in a subscript", e.line)
         for a in e.args:
             self._expr_inputs(a, iters, no_event)
+
+    def _function_call(self, e: Node, iters):
+        """A call of a function other than a numeric built-in: evaluated in the call's arguments
+        (rumoca translates it there) when it reads no value the section computes."""
+        from .. import library, mosource
+
+        f = e.value
+        bad = self._reads_local(e, iters)
+        if bad:
+            self.fail(f"a call of `{f}` on `{bad}`, a value the section computes (the FMU build "
+                      "translates Modelica's numeric built-in functions only; call the function in an "
+                      "equation, or on values the section does not assign)", e.line)
+        fn = mosource.resolve(self.scope.classes, f, self.scope.cls.name) if self.scope.cls else None
+        outs = [c for c in (fn.components if fn else []) if "output" in c.prefixes]
+        kind = _kind(library._resolve_type(self.scope.classes, outs[0].type_name, fn.name)) if outs else "real"
+        if fn is None or fn.restriction != "function" or not outs or kind in ("string", "other") \
+                or self._is_array_decl(outs[0]):
+            self.fail(f"a call of `{f}` (not a function of a scalar Real, Integer or Boolean result "
+                      "that the build can find)", e.line)
+        txt = self.text[e.start:e.end]
+        self._add_arg("expr:" + txt, f"if {txt} then 1 else 0" if kind == "boolean" else
+                      (f"Integer({txt})" if kind == "enum" else txt))
 
     def _input_kind(self, nm):
         hit = self.scope.component(nm.split("."))
@@ -1249,7 +1274,7 @@ class Plan:
                 if len(e.args) != 2:
                     self.where.fail(f"`{f}` with {len(e.args)} arguments", e.line)
                 return f"{C_FUN2[f]}({self.c(e.args[0])}, {self.c(e.args[1])})"
-            self.where.fail(f"a call of `{f}`", e.line)
+            return f"a{self.arg_of['expr:' + self.text[e.start:e.end]]}"  # see _function_call
         if k == "un":
             a = self.c(e.args[0])
             return {"not": f"(double)(({a}) == 0.0)", "-": f"(-{a})", "+": f"({a})"}[e.value]
