@@ -208,3 +208,88 @@ def test_elsewhen_matches_rumoca(fmus):
     for t in (0.2, 0.3, 0.6, 0.8, 1.0):
         assert tr.at("k", t) == at(r, "k", t)
     assert tr.final("tHit") == pytest.approx(r["tHit"][-1], abs=1e-6)
+
+
+INHERITED = """
+model Base "an algorithm in a base class, reading an array parameter by index"
+  parameter Real w[4] = {1, 2, 3, 4};
+  parameter Integer i0 = 2;
+  Real y;
+  discrete Real z(start = 1, fixed = true);
+algorithm
+  y := 0;
+  for k in i0:size(w, 1) loop
+    y := y + w[k]*time;
+  end for;
+  when time >= 0.5 then
+    z := pre(z) + sum(w);
+  end when;
+end Base;
+model Derived
+  extends Base(i0 = 3);
+end Derived;
+model BadIndex
+  parameter Real w[2] = {1, 2};
+  parameter Integer j = 3;
+  Real y;
+algorithm
+  y := w[j]*time;
+end BadIndex;
+"""
+
+
+def test_inherited_algorithm_array_reads_and_standard_c(tmp_path, capfd):
+    """An algorithm section inherited with a modified parameter, reading an array by a loop index
+    (y = (3 + 4) t for i0 = 3) and its sum (z = 1 + 10 from t = 0.5); an index out of range stops
+    the FMU with the model's message; the generated model.c is standard C99."""
+    import shutil
+    import subprocess
+    import zipfile
+
+    src = tmp_path / "Inherited.mo"
+    src.write_text(INHERITED)
+    fmu = lgbuild.build_fmu("Derived", out_dir=tmp_path / "out", file=src, compiler="rumoca", opt="-O1")
+    for fmi_type in BOTH:
+        r = run(fmu, fmi_type, ["y", "z"], 1.0)
+        assert at(r, "y", 0.4) == pytest.approx(7 * 0.4, rel=1e-12)
+        assert at(r, "z", 0.4) == 1 and at(r, "z", 0.6) == 11
+    bad = lgbuild.build_fmu("BadIndex", out_dir=tmp_path / "out", file=src, compiler="rumoca", opt="-O1")
+    with pytest.raises(Exception, match="status 3"):
+        run(bad, "CoSimulation", ["y"], 1.0)
+    assert "BadIndex (" in capfd.readouterr().out  # "... an array index of the algorithm is out of range"
+    if shutil.which("gcc") is None:
+        pytest.skip("gcc not on PATH")
+    with zipfile.ZipFile(fmu) as z:
+        z.extractall(tmp_path / "x")
+    d = tmp_path / "x" / "sources"
+    r = subprocess.run(["gcc", "-std=c99", "-pedantic-errors", "-Wall", "-fsyntax-only", "-I", str(d),
+                        str(d / "model.c")], capture_output=True, text=True)
+    assert r.returncode == 0 and "lgAlgorithm" not in r.stderr, r.stderr[:2000]
+
+
+def test_scan_records_an_unsupported_section_and_goes_on(tmp_path):
+    """A section the build cannot translate is recorded with its message (raised only when a
+    model uses the class); the classes after it are still found."""
+    from landinggear.fmu import algorithms
+
+    f = tmp_path / "P.mo"
+    f.write_text(textwrap.dedent("""
+        package P
+        model A
+          Real y;
+        algorithm
+          y := if time > 1 then 1 else 2;
+          (y) := f(time);
+        equation
+        end A;
+        model B "description"
+          Real z;
+        algorithm
+          z := time;
+        end B;
+        end P;
+    """))
+    secs = algorithms.scan_file(f)
+    assert [(s.cls, s.line) for s in secs] == [("P.A", 5), ("P.B", 12)]
+    assert "P.A" in secs[0].error and "P.mo:7" in secs[0].error and "(a, b) := f(...)" in secs[0].error
+    assert secs[1].error is None and [st.kind for st in secs[1].statements] == ["assign"]

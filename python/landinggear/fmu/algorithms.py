@@ -541,7 +541,7 @@ def scan_file(path: Path, scope: str = "") -> list[Section]:
     toks = tokenize(text)
     out: list[Section] = []
     stack: list[tuple[str, str]] = []  # (full name, restriction)
-    i = 0
+    i, opened = 0, -1
     if toks and toks[0].text == "within":
         j = 1
         parts = []
@@ -561,7 +561,8 @@ def scan_file(path: Path, scope: str = "") -> list[Section]:
         while j < len(toks) and toks[j].text in CLASS_PREFIXES:
             j += 1
         # a class starts an element: after `;`, a section keyword, a description or at the top
-        starts_element = i == 0 or toks[i - 1].text in (";", "public", "protected") or toks[i - 1].kind == "string"
+        starts_element = (i == 0 or toks[i - 1].text in (";", "public", "protected") or toks[i - 1].kind == "string"
+                          or i - 1 == opened)
         if j < len(toks) and toks[j].text in CLASS_KEYWORDS and starts_element:
             r = toks[j].text
             k = j + 1
@@ -575,6 +576,7 @@ def scan_file(path: Path, scope: str = "") -> list[Section]:
                     continue
                 outer = stack[-1][0] if stack else scope
                 stack.append((f"{outer}.{name}" if outer else name, r))
+                opened = k  # the class name: an element may follow it directly
                 i = k + 1
                 continue
         if s == "algorithm" and stack and not (i > 0 and toks[i - 1].text == "initial") \
@@ -591,7 +593,8 @@ def scan_file(path: Path, scope: str = "") -> list[Section]:
                 depth = 0
                 while p.i < len(toks):
                     t = toks[p.i].text
-                    if t in ("if", "for", "while", "when") and (p.i == 0 or toks[p.i - 1].text != "end"):
+                    if t in ("if", "for", "while", "when") and toks[p.i - 1].text in (
+                            ";", "loop", "algorithm", "then", "else"):  # a statement, not an if-expression
                         depth += 1
                     elif t == "end" and p.i + 1 < len(toks) and toks[p.i + 1].text in ("if", "for", "while", "when"):
                         depth -= 1
@@ -916,6 +919,8 @@ class Plan:
             subs_parts = [i for i, (_, subs) in enumerate(e.parts) if subs]
             if subs_parts and subs_parts != [len(e.parts) - 1]:
                 self.fail(f"a subscripted component path `{self.text[e.start:e.end]}`", e.line)
+            if subs_parts:
+                self.needs_status = True  # an index out of range stops the FMU (lga_ix)
             self._input(nm, e, len(e.parts[-1][1]) if subs_parts else 0)
             return
         if k == "call":
@@ -1131,7 +1136,7 @@ class Plan:
         n_out = len(m.outputs) + (1 if m.status else 0)
         params += [f"double *o{j}" for j in range(n_out)]
         lines = [f"static void {cname}({', '.join(params)})", "{",
-                 "    const double t_ = a0[0];", "    int st_ = 0;", "    (void)t_;"]
+                 "    const double t_ = a0[0];", "    int st_ = 0;", "    (void)t_; (void)st_;"]
         for j, o in enumerate(self.outputs.values()):
             o.local = f"v{j}"
             lines.append(f"    double v{j} = a{m.init_arg[o.name]}; /* {o.name} */")
@@ -1304,9 +1309,11 @@ class Plan:
 
 
 C_HELPERS = """
-static int lga_ix(double i, int n, int *st) { int k = (int)i - 1; if (k < 0 || k >= n || (double)(k + 1) != i) { *st = -1; return 0; } return k; }
-static double lga_sum(const double *a, int n) { double s = 0.0; int i; for (i = 0; i < n; ++i) s += a[i]; return s; }
-static double lga_product(const double *a, int n) { double s = 1.0; int i; for (i = 0; i < n; ++i) s *= a[i]; return s; }
+/* algorithm sections (landinggear.fmu.algorithms): a 1-based index checked against its extent
+   (st = -1 when out of range: the model's assert on the status then stops the FMU), sum, product */
+static inline int lga_ix(double i, int n, int *st) { int k = (int)i - 1; if (k < 0 || k >= n || (double)(k + 1) != i) { *st = -1; return 0; } return k; }
+static inline double lga_sum(const double *a, int n) { double s = 0.0; int i; for (i = 0; i < n; ++i) s += a[i]; return s; }
+static inline double lga_product(const double *a, int n) { double s = 1.0; int i; for (i = 0; i < n; ++i) s *= a[i]; return s; }
 """
 
 
