@@ -8,7 +8,7 @@ from pathlib import Path
 
 from .harness import fmus, io
 from .harness.backends import STATUS_FAILED, RunResult, run_fmu, run_rumoca
-from .harness.model import HarnessError, ModelInfo, from_fmu, from_rumoca
+from .harness.model import HarnessError, ModelInfo, check_binaries, check_experiment, from_fmu, from_rumoca
 
 BACKENDS = ("auto", "fmu", "rumoca")
 
@@ -21,22 +21,36 @@ def pick_backend(backend: str) -> str:
     return backend
 
 
-def model_info(model: str, backend: str = "auto", fmu: str | Path | None = None,
-               file: str | Path | None = None) -> tuple[ModelInfo, Path | None]:
-    """What ``model`` exposes, and its FMU (None for the rumoca backend)."""
+def model_info(model: str | None, backend: str = "auto", fmu: str | Path | None = None,
+               file: str | Path | None = None, runnable: bool = True) -> tuple[ModelInfo, Path | None]:
+    """What ``model`` exposes, and its FMU (None for the rumoca backend).
+
+    With ``fmu`` (a file of any exporter) the model name is the FMU's own (``model`` may be None);
+    ``runnable`` also checks that the FMU has binaries for this machine."""
     backend = pick_backend(backend) if fmu is None else "fmu"
     if backend == "fmu":
+        if not fmu and not model:
+            raise HarnessError("give a MODEL name or --fmu FILE")
         path = Path(fmu) if fmu else fmus.ensure(model, file=file)
         if not path.exists():
-            raise HarnessError(f"FMU {path} does not exist; build it with `landinggear build {model}`")
-        return from_fmu(path, model), path
+            raise HarnessError(f"FMU {path} does not exist" + ("" if fmu else
+                               f"; build it with `landinggear build {model}`"))
+        if runnable:
+            check_binaries(path)
+        info = from_fmu(path, None if fmu else model)
+        if fmu and model and model != info.model:
+            print(f"note: {path.name} holds the model {info.model}; results are reported as {info.model}, "
+                  f"not {model}", file=sys.stderr)
+        return info, path
+    if not model:
+        raise HarnessError("give a MODEL name (or --fmu FILE)")
     return from_rumoca(model, file=file), None
 
 
-def run(model: str, parameters: dict | None = None, stop_time: float | None = None, interface: str = "cs",
+def run(model: str | None, parameters: dict | None = None, stop_time: float | None = None, interface: str = "cs",
         backend: str = "auto", fmu: str | Path | None = None, output_interval: float | None = None,
         record: list[str] | None = None, file: str | Path | None = None,
-        timeout: float | None = None) -> RunResult:
+        timeout: float | None = None, start_time: float | None = None) -> RunResult:
     """Run ``model`` once and return its :class:`RunResult` (never raises for a failing run: its
     status is "failed" and ``error`` says why). Unknown names raise :class:`HarnessError`.
 
@@ -44,18 +58,38 @@ def run(model: str, parameters: dict | None = None, stop_time: float | None = No
     """
     if interface not in ("cs", "me"):
         raise HarnessError(f"--interface must be cs or me, got '{interface}'")
+    check_experiment(start_time, stop_time, output_interval, timeout, label=lambda k: "--" + k.replace("_", "-"))
     info, path = model_info(model, backend, fmu, file)
+    model = info.model
     values = info.resolve(parameters)
     if path is not None:
-        res = run_fmu(path, model, values, stop_time=stop_time, interface=interface,
+        _check_default_start(path, start_time, stop_time)
+        res = run_fmu(path, model, values, stop_time=stop_time, interface=interface, start_time=start_time,
                       output_interval=output_interval, outputs=info.outputs, record=record, timeout=timeout)
     else:
+        if start_time not in (None, 0, 0.0):
+            raise HarnessError("--start-time needs the fmu backend (rumoca's simulator starts at 0)")
         res = run_rumoca(model, values, stop_time=stop_time, output_interval=output_interval,
                          outputs=info.outputs, file=file)
     # converted values (numbers, booleans), but enumeration literals stay names as the user gave them
     res.parameters = {k: (str(parameters[k]).split(".")[-1] if isinstance(parameters[k], str)
                           and info.variables[k].literals else values[k]) for k in values}
     return res
+
+
+def _check_default_start(path, start_time, stop_time) -> None:
+    """A stop time before the FMU's default start time (or the reverse) is refused up front."""
+    from fmpy import read_model_description
+
+    exp = read_model_description(str(path), validate=False).defaultExperiment
+    start = start_time if start_time is not None else (float(exp.startTime) if exp is not None and exp.startTime
+                                                       else 0.0)
+    stop = stop_time if stop_time is not None else (float(exp.stopTime) if exp is not None and exp.stopTime
+                                                    else start + 1.0)
+    if start >= stop:
+        raise HarnessError(f"the start time ({start:g} s{'' if start_time is not None else ', the FMU default'}) "
+                           f"must be before the stop time ({stop:g} s"
+                           f"{'' if stop_time is not None else ', the FMU default'}); set --start-time/--stop-time")
 
 
 def parse_sets(items: list[str] | None) -> dict[str, str]:
@@ -98,10 +132,14 @@ def register(sub) -> None:
                                    "the FMU is built first if missing or stale) and print every output's "
                                    "final value.", epilog=EPILOG,
                        formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("model", help="full model name, e.g. LandingGear.Examples.DropTest")
+    p.add_argument("model", nargs="?", default=None,
+                   help="full model name, e.g. LandingGear.Examples.DropTest (optional with --fmu: the FMU's "
+                        "own model name is used)")
     p.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
                    help="set a parameter (repeatable); enumerations take literal names, Booleans true/false")
     p.add_argument("--stop-time", type=float, default=None, help="stop time [s] (default: the experiment annotation)")
+    p.add_argument("--start-time", type=float, default=None, help="start time [s] (default: the FMU's, else 0)")
+    p.add_argument("--timeout", type=float, default=None, help="stop the run as failed after this many seconds")
     p.add_argument("--interface", choices=("cs", "me"), default="cs",
                    help="cs: the FMU's own integrator (default); me: Model Exchange with fmpy's CVODE")
     p.add_argument("--backend", choices=BACKENDS, default="auto",
@@ -131,13 +169,13 @@ def _list(info: ModelInfo) -> None:
 def _main(args) -> int:
     try:
         if args.list:
-            info, _ = model_info(args.model, args.backend, args.fmu, args.file)
+            info, _ = model_info(args.model, args.backend, args.fmu, args.file, runnable=False)
             _list(info)
             return 0
-        print(f"{args.model}: running ({args.backend if args.fmu is None else 'fmu'}, {args.interface}) ...",
+        print(f"{args.model or args.fmu}: running ({args.backend if args.fmu is None else 'fmu'}, {args.interface}) ...",
               file=sys.stderr, flush=True)
         res = run(args.model, parse_sets(args.set), args.stop_time, args.interface, args.backend, args.fmu,
-                  args.output_interval, file=args.file)
+                  args.output_interval, file=args.file, timeout=args.timeout, start_time=args.start_time)
     except HarnessError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2

@@ -24,8 +24,10 @@ from .harness import io
 from .harness.model import HarnessError
 
 DESIGNS = ("grid", "random", "lhs")
-TOP_KEYS = {"model", "design", "samples", "seed", "parameters", "run", "runs", "file", "outputs", "name"}
-RUN_KEYS = {"stop_time", "timeout_s", "interface", "output_interval", "backend"}
+TOP_KEYS = {"model", "design", "samples", "seed", "parameters", "run", "runs", "file", "outputs", "name", "fmu"}
+RUN_KEYS = {"start_time", "stop_time", "timeout_s", "interface", "output_interval", "backend"}
+CHUNK_SECONDS = 0.25  # a Dask task carries about this much run time (its runs' rows land together)
+MAX_CHUNK = 512
 META_COLS = ("run_id", "status", "error", "wall_seconds", "run_seconds", "end_time", "worker",
              "peak_rss_mb", "key")
 
@@ -44,6 +46,8 @@ class Spec:
     parameters: dict = field(default_factory=dict)  # name -> fixed value | list | {min, max, n, log}
     runs: list = field(default_factory=list)  # explicit extra runs (tables of values)
     stop_time: float | None = None
+    start_time: float | None = None
+    fmu: str | None = None  # an FMU file (relative to the spec) instead of building the model
     timeout_s: float = 60.0
     interface: str = "cs"
     output_interval: float | None = None
@@ -69,9 +73,12 @@ def parse_spec(data: dict, path: str = "<spec>") -> Spec:
         close = difflib.get_close_matches(k, TOP_KEYS, n=1)
         raise _err(path, k, f"unknown field{' (did you mean ' + close[0] + '?)' if close else ''}; "
                             f"allowed: {', '.join(sorted(TOP_KEYS))}")
-    if "model" not in data:
-        raise _err(path, "model", 'missing; add e.g. model = "LandingGear.Examples.DropTest"')
-    if not isinstance(data["model"], str) or not data["model"]:
+    if "fmu" in data and (not isinstance(data["fmu"], str) or not data["fmu"]):
+        raise _err(path, "fmu", f"must be the path of an FMU file, got {data['fmu']!r}")
+    if "model" not in data and "fmu" not in data:
+        raise _err(path, "model", 'missing; add e.g. model = "LandingGear.Examples.DropTest" '
+                                  '(or fmu = "path/to/Model.fmu")')
+    if "model" in data and (not isinstance(data["model"], str) or not data["model"]):
         raise _err(path, "model", f"must be a model name string, got {data['model']!r}")
     design = data.get("design", "grid")
     if design not in DESIGNS:
@@ -131,6 +138,12 @@ def parse_spec(data: dict, path: str = "<spec>") -> Spec:
     for k in ("stop_time", "timeout_s", "output_interval"):
         if k in run and (not _is_num(run[k]) or run[k] <= 0):
             raise _err(path, f"run.{k}", f"must be a positive number, got {run[k]!r}")
+    if "start_time" in run:
+        if not _is_num(run["start_time"]):
+            raise _err(path, "run.start_time", f"must be a number, got {run['start_time']!r}")
+        if "stop_time" in run and run["start_time"] >= run["stop_time"]:
+            raise _err(path, "run.start_time", f"({run['start_time']!r}) must be before run.stop_time "
+                                               f"({run['stop_time']!r})")
     if run.get("interface", "cs") not in ("cs", "me"):
         raise _err(path, "run.interface", f"must be cs or me, got {run['interface']!r}")
     if run.get("backend", "auto") not in ("auto", "fmu", "rumoca"):
@@ -140,9 +153,13 @@ def parse_spec(data: dict, path: str = "<spec>") -> Spec:
     outs = data.get("outputs")
     if outs is not None and (not isinstance(outs, list) or not all(isinstance(o, str) for o in outs)):
         raise _err(path, "outputs", "must be a list of output names")
-    return Spec(path, data["model"], design, samples, seed, dict(params), list(runs),
-                run.get("stop_time"), float(run.get("timeout_s", 60.0)), run.get("interface", "cs"),
-                run.get("output_interval"), run.get("backend", "auto"), data.get("file"), outs)
+    fmu = data.get("fmu")
+    if fmu is not None and not Path(fmu).is_absolute() and path != "<spec>":
+        fmu = str((Path(path).parent / fmu).resolve())
+    return Spec(path, data.get("model", ""), design, samples, seed, dict(params), list(runs),
+                run.get("stop_time"), run.get("start_time"), fmu, float(run.get("timeout_s", 60.0)),
+                run.get("interface", "cs"), run.get("output_interval"), run.get("backend", "auto"),
+                data.get("file"), outs)
 
 
 def load_spec(path: str | Path) -> Spec:
@@ -219,6 +236,7 @@ class Results:
         self.rows: list[dict] = []
         self.min_interval = min_interval
         self._last = 0.0
+        self._cost = 0.0  # seconds the last rewrite of the table took
         if resume:
             self.rows = self._read_existing()
         else:
@@ -256,11 +274,16 @@ class Results:
         return {r["key"] for r in self.rows}
 
     def add(self, row: dict) -> None:
-        self.rows.append(row)
-        self._fh.write(json.dumps(row, default=str) + "\n")
+        self.add_many([row])
+
+    def add_many(self, rows: list[dict]) -> None:
+        """Append rows to the journal (one write and fsync for all) and, at most every
+        ``min_interval`` (or ten times as long as the last rewrite took), rewrite the table."""
+        self.rows.extend(rows)
+        self._fh.write("".join(json.dumps(row, default=str) + "\n" for row in rows))
         self._fh.flush()
         os.fsync(self._fh.fileno())
-        if time.monotonic() - self._last >= self.min_interval:
+        if time.monotonic() - self._last >= max(self.min_interval, 10 * self._cost):
             self.flush()
 
     def frame(self):
@@ -274,6 +297,7 @@ class Results:
         return df[first + [c for c in df.columns if c not in first]]
 
     def flush(self) -> None:
+        t0 = time.monotonic()
         df = self.frame()
         if len(df):
             for c in df.columns:  # object columns: None for missing, strings if any value is one
@@ -284,6 +308,7 @@ class Results:
                                       else (str(x) if as_str and not isinstance(x, str) else x)).astype(object)
             io.atomic_write_table(self.out, df)
         self._last = time.monotonic()
+        self._cost = self._last - t0
 
     def close(self) -> None:
         self.flush()
@@ -325,6 +350,111 @@ def make_client(scheduler: str | None, workers: int):
     return Client(cluster), cluster
 
 
+def chunk_size(remaining: int, workers: int, run_seconds: float | None) -> int:
+    """Runs per Dask task: about CHUNK_SECONDS of run time (one run while nothing is measured yet),
+    and at most half of each worker's share of what is left, so that the last tasks are small and
+    the workers finish together."""
+    if run_seconds is None:
+        return 1
+    by_time = int(CHUNK_SECONDS / max(run_seconds, 1e-6))
+    share = math.ceil(remaining / (2 * max(workers, 1)))
+    return max(1, min(MAX_CHUNK, by_time, share))
+
+
+def _check_times(spec: Spec, fmu) -> None:
+    """The spec's times against the FMU's default experiment (a start time after the stop time)."""
+    start, stop = spec.start_time, spec.stop_time
+    if fmu is not None:
+        from fmpy import read_model_description
+
+        exp = read_model_description(str(fmu), validate=False).defaultExperiment
+        if start is None and exp is not None and exp.startTime is not None:
+            start = float(exp.startTime)
+        if stop is None and exp is not None and exp.stopTime is not None:
+            stop = float(exp.stopTime)
+    from .harness.model import check_experiment
+
+    try:
+        check_experiment(start, stop, spec.output_interval, spec.timeout_s,
+                         label=lambda k: "run." + ("timeout_s" if k == "timeout" else k))
+    except HarnessError as exc:
+        raise SpecError(f"{spec.path}: {exc} (the FMU's default experiment fills in what the spec leaves out)"
+                        if fmu is not None else f"{spec.path}: {exc}") from None
+
+
+def _warm_workers(client, base: dict, blob_f) -> int:
+    """Start every worker's run process and load the FMU in it (in parallel); the number of workers."""
+    from .harness.isolate import warm
+
+    addrs = list(client.scheduler_info().get("workers", {}))
+    if base.get("backend") == "fmu":
+        futs = [client.submit(warm, base, blob_f, workers=[a], allow_other_workers=False, pure=False,
+                              key=f"lg-warm-{k}-{os.getpid()}-{time.time_ns()}") for k, a in enumerate(addrs)]
+        for f in futs:
+            try:
+                f.result(timeout=120)
+            except Exception:  # noqa: BLE001 -- a failure to load shows again, with its reason, in the runs
+                pass
+    return max(1, len(addrs))
+
+
+def _dispatch(client, todo: list, base: dict, blob_f, nworkers: int, outputs: list, results: "Results",
+              progress: bool, total: int) -> None:
+    """Submit the runs in chunks (see chunk_size), two chunks in flight per worker; append each
+    chunk's rows as it finishes."""
+    import statistics
+    from collections import deque
+
+    from dask.distributed import as_completed
+
+    from .harness.isolate import run_chunk
+
+    pending = deque(todo)
+    inflight: dict = {}
+    recent: deque = deque(maxlen=64)  # seconds per run of the last runs
+    ac = as_completed()
+
+    def submit_next():
+        n = chunk_size(len(pending), nworkers, statistics.median(recent) if recent else None)
+        chunk = [pending.popleft() for _ in range(min(n, len(pending)))]
+        f = client.submit(run_chunk, base, [(i, values) for i, _, values in chunk], blob_f, pure=False,
+                          key=f"lg-runs-{chunk[0][0]}-{os.getpid()}-{time.time_ns()}")
+        inflight[f] = chunk
+        ac.add(f)
+
+    for _ in range(2 * nworkers):
+        if pending:
+            submit_next()
+    bar = None
+    if progress:
+        from tqdm import tqdm
+
+        bar = tqdm(total=total, initial=total - len(todo), unit="run", file=sys.stderr, dynamic_ncols=True)
+    nfail = 0
+    for f in ac:
+        chunk = inflight.pop(f)
+        try:
+            pairs = f.result()
+        except Exception as exc:  # the worker itself died
+            err = {"status": "failed", "error": f"worker error: {type(exc).__name__}: {exc}"}
+            pairs = [(i, err) for i, _, _ in chunk]
+        params_of = {i: p for i, p, _ in chunk}
+        results.add_many([_row(i, params_of[i], res, outputs) for i, res in pairs])
+        for _, res in pairs:
+            nfail += res.get("status") == "failed"
+            if res.get("wall_seconds") is not None and res.get("status") != "failed":
+                recent.append(float(res["wall_seconds"]))
+        if not recent and pairs:  # every run failed so far: size the chunks by their time anyway
+            recent.extend(float(r.get("wall_seconds") or 0.0) for _, r in pairs)
+        if pending:
+            submit_next()
+        if bar is not None:
+            bar.update(len(pairs))
+            bar.set_postfix(failed=nfail)
+    if bar is not None:
+        bar.close()
+
+
 def sweep(spec: Spec | str | Path, out: str | Path = "results.parquet", scheduler: str | None = None,
           workers: int = 2, resume: bool = False, progress: bool = True, plot: bool = True,
           fmu: str | Path | None = None, overwrite: bool = True):
@@ -337,8 +467,11 @@ def sweep(spec: Spec | str | Path, out: str | Path = "results.parquet", schedule
     if not resume and not overwrite and out.exists():
         raise HarnessError(f"{out} exists: use --resume to continue that sweep, or --overwrite to start over")
     runs = design(spec)
+    fmu = fmu or spec.fmu
     backend = "fmu" if fmu else pick_backend(spec.backend)
     info, path = model_info(spec.model, backend, fmu, spec.file)
+    spec.model = info.model  # with an FMU file: the FMU's model name
+    _check_times(spec, path)
     outputs = spec.outputs or info.outputs
     for o in outputs:
         if o not in info.variables:
@@ -376,49 +509,24 @@ def sweep(spec: Spec | str | Path, out: str | Path = "results.parquet", schedule
         blob = Path(path).read_bytes()
         sha = hashlib.sha256(blob).hexdigest()
     base = {"backend": "fmu" if path is not None else "rumoca", "fmu": str(path) if path else None,
-            "fmu_sha": sha, "model": spec.model, "stop_time": spec.stop_time,
+            "fmu_sha": sha, "model": spec.model, "stop_time": spec.stop_time, "start_time": spec.start_time,
             "interface": spec.interface, "output_interval": spec.output_interval, "outputs": outputs,
             "timeout_s": spec.timeout_s}
     if progress:
         print(f"sweep {spec.model}: {len(tasks)} runs ({spec.design}), {len(tasks) - len(todo)} already done, "
               f"{len(todo)} to run on {scheduler or f'{workers} local workers'} -> {out}", file=sys.stderr)
     client = cluster = None
-    timing = {"runs": 0, "runs_seconds": 0.0}
+    timing = {"runs": 0, "runs_seconds": 0.0, "startup_seconds": 0.0}
     try:
         if todo:
-            from dask.distributed import as_completed
-
-            from .harness.isolate import run_isolated
-
             client, cluster = make_client(scheduler, workers)
             client.wait_for_workers(1 if scheduler else workers, timeout=60)
-            t_submit = time.perf_counter()
+            t_start = time.perf_counter()
             blob_f = client.scatter(blob, broadcast=True) if blob is not None else None
-            futures = {}
-            for i, params, values in todo:
-                f = client.submit(run_isolated, {**base, "values": values}, blob_f, pure=False,
-                                  key=f"lg-run-{i}-{os.getpid()}-{time.time_ns()}")
-                futures[f] = (i, params)
-            bar = None
-            if progress:
-                from tqdm import tqdm
-
-                bar = tqdm(total=len(tasks), initial=len(tasks) - len(todo), unit="run", file=sys.stderr,
-                           dynamic_ncols=True)
-            nfail = 0
-            for f in as_completed(futures):
-                i, params = futures[f]
-                try:
-                    res = f.result()
-                except Exception as exc:  # the worker itself died
-                    res = {"status": "failed", "error": f"worker error: {type(exc).__name__}: {exc}"}
-                results.add(_row(i, params, res, outputs))
-                nfail += res.get("status") == "failed"
-                if bar is not None:
-                    bar.update(1)
-                    bar.set_postfix(failed=nfail)
-            if bar is not None:
-                bar.close()
+            nworkers = _warm_workers(client, base, blob_f)
+            t_submit = time.perf_counter()
+            timing["startup_seconds"] = t_submit - t_start
+            _dispatch(client, todo, base, blob_f, nworkers, outputs, results, progress, len(tasks))
             timing["runs_seconds"] = time.perf_counter() - t_submit
             timing["runs"] = len(todo)
     finally:

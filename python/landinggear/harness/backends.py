@@ -83,68 +83,22 @@ def explain_fmu_error(model: str, exc: Exception, log: list[str], interface: str
 def run_fmu(fmu: Path | str, model: str, parameters: dict | None = None, stop_time: float | None = None,
             interface: str = "cs", output_interval: float | None = None, outputs: list[str] | None = None,
             record: list[str] | None = None, unzipdir: str | None = None, timeout: float | None = None,
-            relative_tolerance: float | None = None, md=None) -> RunResult:
-    """Run ``fmu`` with fmpy. ``parameters`` must already be converted (see ModelInfo.resolve).
+            relative_tolerance: float | None = None, md=None, start_time: float | None = None) -> RunResult:
+    """Run ``fmu`` once. ``parameters`` must already be converted (see ModelInfo.resolve).
 
-    ``record``: variables to record over time (default: outputs, states and parameters are not
-    needed; ``None`` records every output). Never raises for FMU failures: they give status "failed".
+    ``record``: variables to record over time besides ``outputs`` (``None``: every output).
+    Never raises for FMU failures: they give status "failed". One run of a
+    :class:`~.runner.FMUSession` (the FMU instantiated for this run and freed after it).
     """
-    import fmpy
-    from fmpy import read_model_description
+    from .runner import FMUSession
 
-    params = dict(parameters or {})
-    log: list[str] = []
-
-    def logger(component, instance, status, category, message):
-        try:
-            log.append(message.decode("utf-8", "replace") if isinstance(message, bytes) else str(message))
-        except Exception:  # pragma: no cover - never let logging break a run
-            pass
-
-    t0 = _time.perf_counter()
-    if md is None:
-        md = read_model_description(str(fmu), validate=False)
-    if outputs is None:
-        outputs = [v.name for v in md.modelVariables if v.causality == "output"]
-    if stop_time is None:
-        exp = md.defaultExperiment
-        stop_time = float(exp.stopTime) if exp is not None and exp.stopTime else 1.0
-    stop_time = float(stop_time)
-    if output_interval is None:
-        exp = md.defaultExperiment
-        step = float(exp.stepSize) if exp is not None and exp.stepSize else None
-        output_interval = step if step and stop_time / step <= 20000 else stop_time / 500.0
-    rec = list(dict.fromkeys([*(record or []), *outputs]))
-    fmi_type = {"cs": "CoSimulation", "me": "ModelExchange"}[interface]
-    res = RunResult(model, _json_params(params), STATUS_FAILED, stop_time=stop_time,
-                    backend=f"fmu-{interface}", log=log)
+    session = FMUSession(fmu, interface, unzipdir=unzipdir, md=md)
     try:
-        out = fmpy.simulate_fmu(str(unzipdir or fmu), validate=False, stop_time=stop_time,
-                                fmi_type=fmi_type, start_values=params, output=rec,
-                                output_interval=output_interval, logger=logger, debug_logging=False,
-                                relative_tolerance=relative_tolerance, timeout=timeout,
-                                model_description=md)
-    except Exception as exc:  # fmpy raises plain Exception / FMICallException on fmi2Error
-        res.error = explain_fmu_error(model, exc, log, interface)
-        res.wall_seconds = _time.perf_counter() - t0
-        return res
+        return session.run(model, parameters, stop_time=stop_time, output_interval=output_interval,
+                           outputs=outputs, record=record, relative_tolerance=relative_tolerance,
+                           timeout=timeout, start_time=start_time)
     finally:
-        restore_fmpy_logger_proxy()
-    res.wall_seconds = _time.perf_counter() - t0
-    res.time = np.asarray(out["time"], float)
-    res.values = {n: np.asarray(out[n]) for n in out.dtype.names if n != "time"}
-    res.final = {n: _clean(res.values[n][-1]) for n in outputs if n in res.values}
-    res.end_time = float(res.time[-1]) if len(res.time) else 0.0
-    finished = res.end_time >= stop_time - 1e-9 * max(1.0, abs(stop_time))
-    if timeout is not None and not finished and res.wall_seconds >= timeout:
-        res.status, res.error = STATUS_FAILED, f"{model}: timeout after {timeout:g} s at t={res.end_time:g}"
-    else:
-        res.status = STATUS_OK if finished else STATUS_TERMINATED
-        if not finished:
-            why = next((m for m in reversed(log) if "terminat" in m.lower()), "terminate() called")
-            res.error = None
-            res.log.append(f"terminated at t={res.end_time:g}: {why}")
-    return res
+        session.close()
 
 
 _PERMANENT_LOGGER = None

@@ -1,31 +1,57 @@
-"""The isolated child process of sweep runs: ``python -m landinggear.harness.child < task.json``
+"""The isolated run process of sweeps: ``python -m landinggear.harness.child < task.json``
 (one run), or ``... --serve`` (one task per stdin line; the Dask worker keeps it alive between runs).
 
-It prints one line ``@@RESULT@@ {json}`` per run on stdout. Running each run in its own process means a
-crashing FMU (segfault) or a hanging one (killed at the timeout) only fails that run.
+It prints one line ``@@RESULT@@ {json}`` per run on its original stdout; the FMU's own prints are sent
+to stderr (fd 1 is pointed at stderr), so they can never cut a result line. A serving process keeps
+each FMU it has run loaded and instantiated (:class:`~.runner.FMUSession`, ``fmi2Reset`` between
+runs), so a run costs only the FMU's own work. Running in a separate process means a crashing FMU
+(segfault) or a hanging one (killed at the timeout) only fails that run; the Dask worker starts a
+fresh process for the next.
 """
 
 from __future__ import annotations
 
 import json
+import os
 import resource
 import sys
+from collections import OrderedDict
 
 MARK = "@@RESULT@@ "
+MAX_SESSIONS = 4  # FMUs kept loaded per run process (least recently used freed first)
+_SESSIONS: OrderedDict = OrderedDict()
+
+
+def session_for(task: dict):
+    """The loaded FMU of ``task`` (instantiated once per run process and interface)."""
+    from .runner import FMUSession
+
+    key = (task.get("unzipdir") or task["fmu"], task.get("interface", "cs"))
+    s = _SESSIONS.pop(key, None)
+    if s is None:
+        s = FMUSession(task["fmu"] if not task.get("unzipdir") else task["unzipdir"], key[1],
+                       unzipdir=task.get("unzipdir"))
+    _SESSIONS[key] = s
+    while len(_SESSIONS) > MAX_SESSIONS:
+        _SESSIONS.popitem(last=False)[1].close()
+    return s
 
 
 def execute(task: dict) -> dict:
-    from .backends import run_fmu, run_rumoca
+    from .backends import run_rumoca
 
     if task.get("backend") == "_selftest_crash":  # used by the tests: a run that segfaults
-        import os
         import signal
 
         os.kill(os.getpid(), signal.SIGSEGV)
     if task.get("backend", "fmu") == "fmu":
-        res = run_fmu(task["fmu"], task["model"], task.get("values"), stop_time=task.get("stop_time"),
-                      interface=task.get("interface", "cs"), output_interval=task.get("output_interval"),
-                      outputs=task.get("outputs"), unzipdir=task.get("unzipdir"))
+        session = session_for(task)
+        if task.get("warm"):  # load and instantiate the FMU before the first run (sweep start-up)
+            session.load()
+            return {"status": "ok", "error": None, "final": {}, "wall_seconds": 0.0, "end_time": None}
+        res = session.run(task["model"], task.get("values"), stop_time=task.get("stop_time"),
+                          output_interval=task.get("output_interval"), outputs=task.get("outputs"),
+                          start_time=task.get("start_time"), trajectories=False)
     else:
         res = run_rumoca(task["model"], task.get("values"), stop_time=task.get("stop_time"),
                          output_interval=task.get("output_interval"), outputs=task.get("outputs"))
@@ -42,18 +68,27 @@ def _one(task: dict) -> dict:
     return out
 
 
+def _result_channel():
+    """The original stdout for results; fd 1 (C printf, Python print) goes to stderr from now on."""
+    sys.stdout.flush()
+    fd = os.dup(1)
+    os.dup2(2, 1)
+    return os.fdopen(fd, "w", buffering=1)
+
+
 def main() -> int:
+    results = _result_channel()
     if "--serve" in sys.argv:  # persistent child: one task per stdin line, one result per stdout line
         for line in sys.stdin:
             if not line.strip():
                 continue
             out = _one(json.loads(line))
-            sys.stdout.write(MARK + json.dumps(out) + "\n")
-            sys.stdout.flush()
+            results.write(MARK + json.dumps(out) + "\n")
+            results.flush()
         return 0
     out = _one(json.loads(sys.stdin.read()))
-    sys.stdout.write(MARK + json.dumps(out) + "\n")
-    sys.stdout.flush()
+    results.write(MARK + json.dumps(out) + "\n")
+    results.flush()
     return 0
 
 

@@ -1,9 +1,13 @@
-"""Run one task in a child process with a timeout (what every Dask worker executes).
+"""Run tasks in a child process with a timeout (what every Dask worker executes).
 
-By default each Dask worker keeps one persistent child (``child --serve``) and sends it one task at
-a time; a run that exceeds its timeout gets the child killed (and a fresh one started for the next
-run); a run that crashes the child (segfault in an FMU) is reported with the signal. With
+By default each Dask worker keeps one persistent run process (``child --serve``, which keeps the FMU
+loaded and instantiated between runs) and sends it one task at a time; a run that exceeds its
+timeout gets the process killed (and a fresh one started for the next run); a run that crashes it
+(segfault in an FMU) is reported with the signal. A Dask task carries a chunk of runs
+(:func:`run_chunk`), so the scheduler's cost per task is shared by the runs of the chunk. With
 ``isolation = "run"`` every run gets a fresh process (slower: ~0.5 s of Python start-up per run).
+The run process's stderr goes to a file (never a pipe nobody reads, which a chatty FMU would fill
+and block on); its last lines are quoted when the process dies.
 """
 
 from __future__ import annotations
@@ -23,14 +27,53 @@ from .child import MARK
 _lock = threading.Lock()
 _child: subprocess.Popen | None = None
 _buf = b""
+_ERR_KEEP = 1 << 20  # the stderr file of the persistent process is emptied beyond this size
+
+
+def _err_file() -> int:
+    """An unlinked temporary file in append mode for a run process's stderr."""
+    import tempfile
+
+    fd, path = tempfile.mkstemp(prefix="landinggear-run-", suffix=".err")
+    os.close(fd)
+    fd = os.open(path, os.O_RDWR | os.O_APPEND)
+    os.unlink(path)
+    return fd
 
 
 def _spawn(serve: bool) -> subprocess.Popen:
     env = dict(os.environ)
     env.setdefault("OMP_NUM_THREADS", "1")
     args = [sys.executable, "-m", "landinggear.harness.child"] + (["--serve"] if serve else [])
-    return subprocess.Popen(args, stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                            env=env, start_new_session=True, bufsize=0)
+    err = _err_file()
+    try:
+        proc = subprocess.Popen(args, stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=err,
+                                env=env, start_new_session=True, bufsize=0)
+    except BaseException:
+        os.close(err)
+        raise
+    proc.err_fd = err
+    return proc
+
+
+def _err_tail(proc: subprocess.Popen, n: int = 4096) -> str:
+    fd = getattr(proc, "err_fd", None)
+    if fd is None:
+        return ""
+    try:
+        size = os.fstat(fd).st_size
+        return os.pread(fd, n, max(0, size - n)).decode("utf-8", "replace")
+    except OSError:
+        return ""
+
+
+def _trim_err(proc: subprocess.Popen) -> None:
+    fd = getattr(proc, "err_fd", None)
+    try:
+        if fd is not None and os.fstat(fd).st_size > _ERR_KEEP:
+            os.ftruncate(fd, 0)
+    except OSError:
+        pass
 
 
 def _kill(proc: subprocess.Popen) -> str:
@@ -38,12 +81,19 @@ def _kill(proc: subprocess.Popen) -> str:
         os.killpg(proc.pid, signal.SIGKILL)
     except (ProcessLookupError, PermissionError):
         proc.kill()
-    err = b""
     try:
-        _, err = proc.communicate(timeout=5)
+        proc.communicate(timeout=5)
     except Exception:
         pass
-    return (err or b"").decode("utf-8", "replace")
+    err = _err_tail(proc)
+    fd = getattr(proc, "err_fd", None)
+    if fd is not None:
+        try:
+            os.close(fd)
+        except OSError:
+            pass
+        proc.err_fd = None
+    return err
 
 
 def _died(proc: subprocess.Popen, err: str) -> str:
@@ -111,13 +161,28 @@ def run_isolated(task: dict, fmu_blob: bytes | None = None) -> dict:
         return _run_persistent(task, worker)
 
 
+def run_chunk(base: dict, runs: list, fmu_blob: bytes | None = None) -> list:
+    """Execute the runs ``[(run_id, values), ...]`` of one Dask task, one after another in this
+    worker's run process; returns ``[(run_id, result), ...]``. A run that crashes or hangs fails
+    alone: the process is replaced and the chunk goes on."""
+    return [(rid, run_isolated({**base, "values": values}, fmu_blob)) for rid, values in runs]
+
+
+def warm(base: dict, fmu_blob: bytes | None = None) -> dict:
+    """Start this worker's run process and load the FMU (a sweep's start-up, before the runs)."""
+    return run_isolated({**base, "warm": True, "values": {}}, fmu_blob)
+
+
 def _run_persistent(task: dict, worker: str) -> dict:
     global _child, _buf
     timeout = task.get("timeout_s")
     t0 = time.perf_counter()
     if _child is None or _child.poll() is not None:
+        if _child is not None:
+            _kill(_child)
         _child, _buf = _spawn(True), b""
     proc = _child
+    _trim_err(proc)
     try:
         proc.stdin.write((json.dumps(task) + "\n").encode())
         proc.stdin.flush()
@@ -159,11 +224,12 @@ def _run_fresh(task: dict, worker: str) -> dict:
     t0 = time.perf_counter()
     proc = _spawn(False)
     try:
-        out, err = proc.communicate(json.dumps(task).encode(), timeout=timeout)
+        out, _ = proc.communicate(json.dumps(task).encode(), timeout=timeout)
     except subprocess.TimeoutExpired:
         _kill(proc)
         return _fail(worker, t0, _timeout_msg(timeout))
-    out, err = out.decode("utf-8", "replace"), err.decode("utf-8", "replace")
+    err = _kill(proc)  # already exited: collects its stderr and closes the file
+    out = out.decode("utf-8", "replace")
     line = next((ln for ln in reversed(out.splitlines()) if ln.startswith(MARK)), None)
     if line is None:
         return _fail(worker, t0, _died(proc, err))

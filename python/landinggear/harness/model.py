@@ -175,3 +175,74 @@ def _add_source_literals(info: ModelInfo) -> None:
             var.literals = list(t.enumeration)
             if var.type == "Real":
                 var.type = "Integer"
+
+
+# ---------------------------------------------------------------- experiment settings
+def check_experiment(start_time=None, stop_time=None, output_interval=None, timeout=None,
+                     label=lambda key: key, where: str = "") -> None:
+    """Refuse settings that cannot describe a run, naming the setting and its value: a stop time
+    that is not > 0, a start time not before the stop time, an output interval or timeout that is
+    not > 0. ``label`` turns a key (stop_time, ...) into the name the user wrote (--stop-time,
+    run.stop_time); ``where`` prefixes the message (a file name)."""
+    pre = f"{where}: " if where else ""
+
+    def bad(key, value, need):
+        return HarnessError(f"{pre}{label(key)} {need}, got {value!r}")
+
+    for key, value in (("start_time", start_time), ("stop_time", stop_time),
+                       ("output_interval", output_interval), ("timeout", timeout)):
+        if value is not None and (isinstance(value, bool) or not isinstance(value, (int, float))
+                                  or value != value or value in (float("inf"), float("-inf"))):
+            raise bad(key, value, "must be a finite number")
+    if stop_time is not None and stop_time <= 0:
+        raise bad("stop_time", stop_time, "must be > 0 (the end of the run, in seconds)")
+    if output_interval is not None and output_interval <= 0:
+        raise bad("output_interval", output_interval, "must be > 0")
+    if timeout is not None and timeout <= 0:
+        raise bad("timeout", timeout, "must be > 0 seconds")
+    if start_time is not None and stop_time is not None and start_time >= stop_time:
+        raise HarnessError(f"{pre}{label('start_time')} ({start_time!r}) must be before "
+                           f"{label('stop_time')} ({stop_time!r})")
+
+
+def check_binaries(fmu: Path | str, interface: str | None = None) -> None:
+    """Refuse an FMU that cannot run on this machine, saying why: no binaries at all (a
+    source-only FMU), or binaries for other platforms only."""
+    import zipfile
+
+    import fmpy
+    from fmpy import read_model_description
+
+    path = Path(fmu)
+    try:
+        if path.is_dir():
+            names = [str(p.relative_to(path)).replace("\\", "/") for p in path.rglob("*")]
+        else:
+            with zipfile.ZipFile(path) as z:
+                names = z.namelist()
+    except (OSError, zipfile.BadZipFile) as exc:
+        raise HarnessError(f"{path}: not an FMU (a zip archive with modelDescription.xml): {exc}") from None
+    if "modelDescription.xml" not in names:
+        raise HarnessError(f"{path}: not an FMU: it has no modelDescription.xml")
+    md = read_model_description(str(path), validate=False)
+    ids = {k.modelIdentifier for k in (md.coSimulation, md.modelExchange) if k is not None}
+    fmi3 = md.fmiVersion.startswith("3")
+    here = fmpy.platform_tuple if fmi3 else fmpy.platform
+    libs: dict[str, list[str]] = {}
+    for n in names:
+        parts = n.split("/")
+        if len(parts) == 3 and parts[0] == "binaries" and parts[2]:
+            libs.setdefault(parts[1], []).append(parts[2])
+    ext = fmpy.sharedLibraryExtension
+    ok = [p for p, files in libs.items() if any(f == i + ext for f in files for i in ids)]
+    if here in ok:
+        return
+    has_src = any(n.startswith("sources/") and n.endswith(".c") for n in names)
+    rebuild = (" It carries its C sources: compile them for this platform (see sources/ in the FMU) or ask "
+               "its exporter for a " + here + " binary.") if has_src else \
+        f" Export it again on (or for) {here}."
+    if not libs:
+        raise HarnessError(f"{path.name} ({md.modelName}, FMI {md.fmiVersion}) has no binaries: it cannot run "
+                           f"here.{rebuild}")
+    raise HarnessError(f"{path.name} ({md.modelName}, FMI {md.fmiVersion}) has binaries for "
+                       f"{', '.join(sorted(libs))} only, not for this machine ({here}).{rebuild}")

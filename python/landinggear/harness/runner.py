@@ -1,0 +1,335 @@
+"""An FMU loaded and instantiated once, run many times (``fmi2Reset`` between runs).
+
+:class:`FMUSession` is what ``landinggear run`` uses for one run and what a sweep's run process
+keeps between runs: loading the shared library and instantiating cost more than a small run, so a
+sweep worker pays them once per FMU. Co-Simulation of FMI 2.0 FMUs is driven by our own loop (the
+same communication points and FMI call sequence as ``fmpy.simulate_fmu``, so the results are the
+same); Model Exchange (fmpy's CVODE) and FMI 3.0 go through ``fmpy.simulate_fmu`` on the kept
+instance. Every output type is recorded: Real, Integer and Boolean as numbers, String as text,
+Enumeration as its literal name.
+"""
+
+from __future__ import annotations
+
+import math
+import shutil
+import time as _time
+from pathlib import Path
+
+import numpy as np
+
+from .backends import STATUS_FAILED, STATUS_OK, STATUS_TERMINATED, RunResult, _clean, _json_params, \
+    explain_fmu_error
+
+_LOG: list[str] = []  # the log of the run in progress (one run at a time per process)
+_LOGGER = None  # the ctypes callback of _log_message; lives as long as the process
+
+
+def _log_message(env, instance, status, category, message):
+    try:
+        _LOG.append(message.decode("utf-8", "replace") if isinstance(message, bytes) else str(message))
+    except Exception:  # pragma: no cover - never let logging break a run
+        pass
+
+
+def _fmi3_log_message(env, status, category, message):
+    _log_message(env, None, status, category, message)
+
+
+def _fmi2_callbacks():
+    """Callbacks whose logger outlives every instance: fmpy's native proxy (which formats the
+    printf-style messages of other exporters' FMUs) keeps one global Python logger per process, so
+    it always points at this one."""
+    global _LOGGER
+    from ctypes import byref
+
+    from fmpy import calloc, free
+    from fmpy.fmi2 import fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE, \
+        fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
+
+    if _LOGGER is None:
+        _LOGGER = fmi2CallbackLoggerTYPE(_log_message)
+    cb = fmi2CallbackFunctions()
+    cb.logger = _LOGGER
+    cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+    cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+    try:
+        from fmpy.logging import addLoggerProxy
+
+        addLoggerProxy(byref(cb))
+    except Exception:  # noqa: BLE001 -- no native proxy on this platform: the plain callback logs
+        pass
+    return cb
+
+
+def default_output_interval(md, stop_time: float, start_time: float = 0.0) -> float:
+    exp = md.defaultExperiment
+    step = float(exp.stepSize) if exp is not None and exp.stepSize else None
+    span = stop_time - start_time
+    return step if step and span / step <= 20000 else span / 500.0
+
+
+class FMUSession:
+    """One FMU, instantiated at the first run and reset (``fmi2Reset``) for every further run.
+
+    A run that fails (an FMI error, a timeout) drops the instance; the next run instantiates a
+    fresh one. ``close()`` frees it and removes the unpacked FMU if this session unpacked it.
+    """
+
+    def __init__(self, fmu: Path | str, interface: str = "cs", unzipdir: str | None = None, md=None):
+        from fmpy import extract, read_model_description
+
+        self.fmu = str(fmu)
+        self.interface = interface
+        self.md = md or read_model_description(str(unzipdir or fmu), validate=False)
+        self._own_dir = unzipdir is None
+        self.unzipdir = unzipdir or extract(str(fmu))
+        self.fmi3 = self.md.fmiVersion.startswith("3")
+        self.vars = {v.name: v for v in self.md.modelVariables}
+        self.inst = None
+        self._fresh = False
+        self.runs = 0
+        self.instantiations = 0
+        self._kind = {"cs": self.md.coSimulation, "me": self.md.modelExchange}[interface]
+        if self._kind is None:
+            from .model import HarnessError
+
+            have = "Model Exchange" if interface == "cs" else "Co-Simulation"
+            self.close()
+            raise HarnessError(f"{fmu} has no {'Co-Simulation' if interface == 'cs' else 'Model Exchange'} "
+                               f"interface, only {have}: use --interface {'me' if interface == 'cs' else 'cs'} "
+                               f"(sweeps: [run] interface = \"{'me' if interface == 'cs' else 'cs'}\")")
+
+    # ------------------------------------------------------------ instance
+    def _instantiate(self):
+        from fmpy.fmi2 import FMU2Model, FMU2Slave
+
+        if self.fmi3:
+            from fmpy.simulation import instantiate_fmu
+
+            from fmpy.fmi3 import fmi3LogMessageCallback  # noqa: F401  (fails early without fmi3)
+            inst = instantiate_fmu(self.unzipdir, self.md, {"cs": "CoSimulation", "me": "ModelExchange"}[
+                self.interface], logger=_fmi3_log_message, require_functions=False)
+        else:
+            cls = FMU2Slave if self.interface == "cs" else FMU2Model
+            inst = cls(guid=self.md.guid, unzipDirectory=self.unzipdir, requireFunctions=False,
+                       modelIdentifier=self._kind.modelIdentifier, instanceName=self._kind.modelIdentifier)
+            inst.instantiate(callbacks=_fmi2_callbacks(), loggingOn=False)
+        self.instantiations += 1
+        return inst
+
+    def load(self) -> None:
+        """Load and instantiate the FMU now (a sweep's start-up), not at the first run."""
+        if self.inst is None:
+            self.inst, self._fresh = self._instantiate(), True
+
+    def _ready_instance(self):
+        """The instance, in the state fmi2Instantiate leaves it in: fresh, or reset after a run."""
+        if self.inst is not None and not self._fresh:
+            try:
+                self.inst.reset()
+            except Exception:  # noqa: BLE001 -- an FMU whose reset fails gets a fresh instance
+                self._drop()
+        self.load()
+        self._fresh = False
+        return self.inst
+
+    def _drop(self) -> None:
+        inst, self.inst = self.inst, None
+        if inst is not None:
+            try:
+                inst.freeInstance()
+            except Exception:  # noqa: BLE001 -- an instance in error may refuse to be freed
+                pass
+
+    def close(self) -> None:
+        self._drop()
+        if self._own_dir:
+            shutil.rmtree(self.unzipdir, ignore_errors=True)
+
+    # ------------------------------------------------------------ one run
+    def run(self, model: str, values: dict | None = None, stop_time: float | None = None,
+            output_interval: float | None = None, outputs: list[str] | None = None,
+            record: list[str] | None = None, relative_tolerance: float | None = None,
+            timeout: float | None = None, trajectories: bool = True, start_time: float | None = None) -> RunResult:
+        """One run; never raises for FMU failures (status "failed" with the reason).
+
+        ``trajectories=False`` (sweeps) keeps only the final values of ``outputs``."""
+        md = self.md
+        exp = md.defaultExperiment
+        if outputs is None:
+            outputs = [v.name for v in md.modelVariables if v.causality == "output"]
+        if start_time is None:
+            start_time = float(exp.startTime) if exp is not None and exp.startTime else 0.0
+        if stop_time is None:
+            stop_time = float(exp.stopTime) if exp is not None and exp.stopTime else start_time + 1.0
+        stop_time = float(stop_time)
+        if output_interval is None:
+            output_interval = default_output_interval(md, stop_time, start_time)
+        from .model import check_experiment
+
+        check_experiment(start_time, stop_time, output_interval, timeout)
+        if relative_tolerance is None and exp is not None and exp.tolerance is not None:
+            relative_tolerance = float(exp.tolerance)
+        rec = [n for n in dict.fromkeys([*(record or []), *outputs]) if n in self.vars] if trajectories \
+            else [n for n in outputs if n in self.vars]
+        params = dict(values or {})
+        res = RunResult(model, _json_params(params), STATUS_FAILED, stop_time=stop_time,
+                        backend=f"fmu-{self.interface}", log=[])
+        _LOG.clear()
+        t0 = _time.perf_counter()
+        self.runs += 1
+        try:
+            inst = self._ready_instance()
+            if self.interface == "cs" and not self.fmi3:
+                times, cols, finished_early = self._cs2(inst, params, start_time, stop_time, output_interval,
+                                                        rec, relative_tolerance, timeout, t0, trajectories)
+            else:
+                times, cols = self._fmpy(inst, params, start_time, stop_time, output_interval, rec,
+                                         relative_tolerance, timeout)
+        except Exception as exc:  # fmpy raises plain Exception / FMICallException on fmi2Error
+            res.log = list(_LOG)
+            res.error = explain_fmu_error(model, exc, res.log, self.interface)
+            res.wall_seconds = _time.perf_counter() - t0
+            self._drop()
+            return res
+        res.log = list(_LOG)
+        res.wall_seconds = _time.perf_counter() - t0
+        res.time = np.asarray(times, float)
+        res.values = {n: self._named(n, cols[n]) for n in rec if n in cols}
+        res.final = {n: _final(res.values[n][-1]) for n in outputs if n in res.values and len(res.values[n])}
+        res.end_time = float(res.time[-1]) if len(res.time) else start_time
+        finished = res.end_time >= stop_time - 1e-9 * max(1.0, abs(stop_time))
+        if timeout is not None and not finished and res.wall_seconds >= timeout:
+            res.status, res.error = STATUS_FAILED, f"{model}: timeout after {timeout:g} s at t={res.end_time:g}"
+            self._drop()
+        else:
+            res.status = STATUS_OK if finished else STATUS_TERMINATED
+            if not finished:
+                why = next((m for m in reversed(res.log) if "terminat" in m.lower()), "terminate() called")
+                res.log.append(f"terminated at t={res.end_time:g}: {why}")
+        return res
+
+    def _named(self, name: str, column) -> np.ndarray:
+        """Enumeration values as literal names, strings as str; numbers as they are."""
+        v = self.vars[name]
+        if v.type == "Enumeration" and v.declaredType is not None and getattr(v.declaredType, "items", None):
+            names = {int(it.value): it.name for it in v.declaredType.items}
+            return np.asarray([names.get(int(x), str(int(x))) for x in column], dtype=object)
+        if v.type == "String":
+            return np.asarray(list(column), dtype=object)
+        return np.asarray(column)
+
+    def _getters(self, inst, names: list[str]):
+        """[(names, getter)] per FMI type, each getter returning the values of its names."""
+        groups: dict[str, list] = {}
+        for n in names:
+            t = self.vars[n].type
+            t = "Integer" if t == "Enumeration" else t
+            groups.setdefault(t, []).append(n)
+        out = []
+        for t, ns in groups.items():
+            vrs = [self.vars[n].valueReference for n in ns]
+            get = getattr(inst, "get" + t)
+            if t == "String":
+                out.append((ns, lambda vrs=vrs, get=get: [s.decode("utf-8", "replace") if isinstance(s, bytes)
+                                                          else s for s in get(vrs)]))
+            else:
+                out.append((ns, lambda vrs=vrs, get=get: get(vrs)))
+        return out
+
+    def _cs2(self, inst, params, start, stop, interval, rec, tol, timeout, t0, trajectories):
+        """FMI 2.0 Co-Simulation: the communication points and call sequence of fmpy.simulate_fmu."""
+        from fmpy.fmi1 import FMICallException
+        from fmpy.fmi2 import fmi2Discard, fmi2LastSuccessfulTime, fmi2Terminated
+        from fmpy.simulation import apply_start_values, settable_in_initialization_mode, \
+            settable_in_instantiated
+
+        md = self.md
+        inst.setupExperiment(tolerance=tol, startTime=start, stopTime=stop)
+        left = apply_start_values(inst, md, params, settable=settable_in_instantiated)
+        inst.enterInitializationMode()
+        left = apply_start_values(inst, md, left, settable=settable_in_initialization_mode)
+        inst.exitInitializationMode()
+        if left:
+            raise ValueError("the start values of " + ", ".join(left) + " could not be set")
+        getters = self._getters(inst, rec)
+        times: list[float] = []
+        rows: list[list] = []
+
+        def sample(t):
+            times.append(t)
+            row = []
+            for _, get in getters:
+                row.extend(get())
+            rows.append(row)
+
+        if trajectories:
+            sample(start)
+        variable = bool(md.coSimulation.canHandleVariableCommunicationStepSize)
+        t, n, early = start, 0, False
+        while not (t > stop or math.isclose(t, stop)):
+            if timeout is not None and _time.perf_counter() - t0 > timeout:
+                break
+            regular = start + (n + 1) * interval
+            nxt = regular
+            if nxt > stop and not math.isclose(nxt, stop):
+                if not variable:
+                    break
+                nxt = stop
+            try:
+                inst.doStep(currentCommunicationPoint=t, communicationStepSize=nxt - t)
+                t = nxt
+            except FMICallException as exc:
+                if exc.status == fmi2Discard and inst.getBooleanStatus(fmi2Terminated):
+                    t = inst.getRealStatus(fmi2LastSuccessfulTime)
+                    early = True
+                    if trajectories:
+                        sample(t)
+                    break
+                raise
+            if trajectories:
+                sample(t)
+            if math.isclose(t, regular):
+                n += 1
+        if not trajectories:
+            sample(t)
+        inst.terminate()
+        names = [n for ns, _ in getters for n in ns]
+        cols = {n: [r[i] for r in rows] for i, n in enumerate(names)}
+        return times, cols, early
+
+    def _fmpy(self, inst, params, start, stop, interval, rec, tol, timeout):
+        """Model Exchange (fmpy's CVODE) and FMI 3.0: fmpy.simulate_fmu on the kept instance.
+        fmpy's recorder leaves String variables out: they are sampled after every step here."""
+        import fmpy
+
+        strings = [n for n in rec if self.vars[n].type == "String"]
+        numeric = [n for n in rec if n not in strings]
+        str_rows: list[list] = []
+        str_get = self._getters(inst, strings)[0][1] if strings else None
+
+        def step_finished(t, recorder):
+            while len(str_rows) < len(recorder.rows):  # rows recorded since the last step
+                str_rows.append(str_get())
+            return True
+
+        out = fmpy.simulate_fmu(self.unzipdir, validate=False, start_time=start, stop_time=stop,
+                                fmi_type={"cs": "CoSimulation", "me": "ModelExchange"}[self.interface],
+                                start_values=params, output=numeric, output_interval=interval,
+                                relative_tolerance=tol, timeout=timeout, model_description=self.md,
+                                fmu_instance=inst, step_finished=step_finished if strings else None)
+        cols = {n: list(out[n]) for n in out.dtype.names if n != "time"}
+        if strings:
+            if len(str_rows) < len(out):  # the last rows (after the final step): values at the end
+                tail = str_get()
+                str_rows.extend([tail] * (len(out) - len(str_rows)))
+            for i, n in enumerate(strings):
+                cols[n] = [r[i] for r in str_rows[:len(out)]]
+        return list(out["time"]), cols
+
+
+def _final(x):
+    if isinstance(x, str):
+        return x
+    return _clean(x)
