@@ -82,33 +82,47 @@ def bench_single(repeats: int, log) -> list[dict]:
     return rows
 
 
-def bench_sweep(n_runs: int, log) -> list[dict]:
-    """Two workloads: tiny runs (the harness overhead dominates) and ~0.2 s runs (the FMU dominates;
-    a forcing wHang in the test model makes its integrator take small steps)."""
+def bench_sweep(n_runs: int, log, tiny_runs: int = 2000, rounds: int = 3) -> list[dict]:
+    """Two workloads: tiny runs (the harness overhead dominates; ``tiny_runs`` of them, enough to
+    last seconds at hundreds of runs/s) and ~0.2 s runs (the FMU dominates; a forcing wHang in the
+    test model makes its integrator take small steps). Each workload runs on 1 and 2 workers,
+    alternating, ``rounds`` times; the best round of each counts (the machine is shared: the best
+    round is the one least disturbed by other load)."""
+    import os
+
     from .harness.fmus import ensure
     from .sweep import parse_spec, sweep
 
     fmu = ensure(SWEEP_MODEL)
     rows = []
-    for label, extra in (("tiny runs", {}), ("0.2 s runs", {"wHang": 1e5})):
-        for workers in (1, 2):
-            spec = parse_spec({"model": SWEEP_MODEL, "design": "lhs", "samples": n_runs, "seed": 1,
-                               "parameters": {"k": {"min": 5e4, "max": 2e5}, "d": {"min": 500.0, "max": 4000.0},
-                                              **extra},
-                               "run": {"stop_time": 0.2 if not extra else 0.08, "timeout_s": 60}}, "bench")
-            with tempfile.TemporaryDirectory() as d:
-                log(f"sweep ({label}): {n_runs} runs of {SWEEP_MODEL} on {workers} worker(s)")
-                t0 = time.perf_counter()
-                df = sweep(spec, Path(d) / "r.parquet", workers=workers, progress=True, plot=False, fmu=fmu)
-                total = time.perf_counter() - t0
-            tm = df.attrs.get("timing", {})
-            mem = df.groupby("worker")["peak_rss_mb"].max()
-            rows.append({"workload": label, "workers": workers, "runs": len(df),
-                         "ok": int((df["status"] == "ok").sum()),
-                         "runs_seconds": tm.get("runs_seconds", total), "total_seconds": total,
-                         "runs_per_s": len(df) / tm.get("runs_seconds", total),
-                         "peak_mb": float(mem.max()) if len(mem) else float("nan"),
-                         "median_run_s": float(df["run_seconds"].median())})
+    for label, extra, n in (("tiny runs", {}, tiny_runs or n_runs), ("0.2 s runs", {"wHang": 1e5}, n_runs)):
+        best: dict[int, dict] = {}
+        for rnd in range(rounds):
+            for workers in (1, 2):
+                spec = parse_spec({"model": SWEEP_MODEL, "design": "lhs", "samples": n, "seed": 1 + rnd,
+                                   "parameters": {"k": {"min": 5e4, "max": 2e5}, "d": {"min": 500.0, "max": 4000.0},
+                                                  **extra},
+                                   "run": {"stop_time": 0.2 if not extra else 0.08, "timeout_s": 60}}, "bench")
+                with tempfile.TemporaryDirectory() as d:
+                    log(f"sweep ({label}, round {rnd + 1}/{rounds}): {n} runs of {SWEEP_MODEL} on {workers} worker(s)")
+                    load = os.getloadavg()[0]
+                    t0 = time.perf_counter()
+                    df = sweep(spec, Path(d) / "r.parquet", workers=workers, progress=False, plot=False, fmu=fmu)
+                    total = time.perf_counter() - t0
+                tm = df.attrs.get("timing", {})
+                mem = df.groupby("worker")["peak_rss_mb"].max()
+                phase = tm.get("runs_seconds", total)
+                row = {"workload": label, "workers": workers, "runs": len(df), "rounds": rounds,
+                       "ok": int((df["status"] == "ok").sum()), "load": load,
+                       "runs_seconds": phase, "total_seconds": total,
+                       "startup_seconds": tm.get("startup_seconds", float("nan")),
+                       "runs_per_s": len(df) / phase,
+                       "busy": float(df["run_seconds"].sum()) / (workers * phase),
+                       "peak_mb": float(mem.max()) if len(mem) else float("nan"),
+                       "median_run_s": float(df["run_seconds"].median())}
+                if workers not in best or row["runs_per_s"] > best[workers]["runs_per_s"]:
+                    best[workers] = row
+        rows += [best[1], best[2]]
     return rows
 
 
@@ -198,23 +212,34 @@ def report(single, sweeps, examples, solver, seconds) -> str:
          f"{seconds:.0f} s in total.", ""]
     if sweeps:
         L += ["## Sweep throughput", "",
-              f"Latin-hypercube sweeps of `{SWEEP_MODEL}`, each run in an isolated child process on a Dask "
-              "LocalCluster worker; runs/s from the first submission to the last result (cluster start-up "
-              "excluded, shown in the total). *Tiny runs* (~15 ms of FMU time) measure the harness overhead; "
-              "*0.2 s runs* (a fast forcing, `wHang = 1e5`, makes the FMU's integrator work) measure scaling "
-              "when the FMU dominates. Peak memory is the largest resident set of a worker's run process.", "",
-              "| workload | workers | runs | ok | runs/s | run phase [s] | total incl. cluster start [s] | median run [s] | peak memory per worker [MB] |",
-              "|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
+              f"Latin-hypercube sweeps of `{SWEEP_MODEL}` on a Dask LocalCluster. Each worker keeps one isolated "
+              "run process that loads and instantiates the FMU once (fmi2Reset between runs) and is replaced "
+              "when a run crashes or hangs; a Dask task carries a chunk of about 0.25 s of runs. runs/s from "
+              "the first submission to the last result; the start-up (cluster, run processes, loading the "
+              "FMU) is in the total only. *Tiny runs* (well under 1 ms of FMU time) measure the harness "
+              "overhead; *0.2 s runs* (a fast forcing, `wHang = 1e5`, makes the FMU's integrator work) "
+              "measure scaling when the FMU dominates. Each row is the best of "
+              f"{sweeps[0].get('rounds', 1)} alternating rounds (the machine is shared; *load* is its 1-minute "
+              "load average when the row started). *busy* = summed run time / (workers x run phase): the "
+              "share of the workers' time spent inside runs. Peak memory is the largest resident set of a "
+              "worker's run process.", "",
+              "| workload | workers | runs | ok | runs/s | run phase [s] | start-up [s] | total [s] | median run [s] | busy | load | peak memory per worker [MB] |",
+              "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
         for r in sweeps:
             L.append(f"| {r['workload']} | {r['workers']} | {r['runs']} | {r['ok']} | {r['runs_per_s']:.1f} | "
-                     f"{r['runs_seconds']:.2f} | {r['total_seconds']:.2f} | {_f(r['median_run_s'], '{:.4f}')} | "
-                     f"{_f(r['peak_mb'], '{:.0f}')} |")
+                     f"{r['runs_seconds']:.2f} | {_f(r.get('startup_seconds'), '{:.2f}')} | {r['total_seconds']:.2f} | "
+                     f"{_f(r['median_run_s'], '{:.4f}')} | {_f(r.get('busy'), '{:.2f}')} | "
+                     f"{_f(r.get('load'), '{:.1f}')} | {_f(r['peak_mb'], '{:.0f}')} |")
         L.append("")
         for label in dict.fromkeys(r["workload"] for r in sweeps):
             pair = [r for r in sweeps if r["workload"] == label]
             if len(pair) == 2:
                 L.append(f"- scaling ratio 2 workers / 1 worker, {label}: "
                          f"**{pair[1]['runs_per_s'] / pair[0]['runs_per_s']:.2f}**")
+        tiny = [r for r in sweeps if r["workload"] == "tiny runs"]
+        if tiny:
+            L.append(f"- tiny runs per second per worker: **{tiny[0]['runs_per_s']:.0f}** (1 worker), "
+                     f"**{tiny[-1]['runs_per_s'] / tiny[-1]['workers']:.0f}** (2 workers)")
         L.append("")
     if single:
         base = single[0]["seconds"]
@@ -245,10 +270,10 @@ def report(single, sweeps, examples, solver, seconds) -> str:
 
 
 def bench(runs: int = 40, repeats: int = 5, examples: bool = True, rebuild: bool = False,
-          out: Path | str = RESULTS, log=None) -> str:
+          out: Path | str = RESULTS, log=None, tiny_runs: int = 2000, rounds: int = 3) -> str:
     log = log or (lambda msg: print(msg, file=sys.stderr, flush=True))
     t0 = time.perf_counter()
-    sweeps = bench_sweep(runs, log) if runs else []
+    sweeps = bench_sweep(runs, log, tiny_runs, rounds) if runs else []
     single = bench_single(repeats, log) if repeats else []
     ex = bench_examples(rebuild, log) if examples else []
     solver = bench_solver(log)
@@ -269,7 +294,9 @@ def register(sub) -> None:
                                    "FMU-ME, rumoca, scipy), per-example build and run times, and the CS solver; "
                                    "print the tables and write bench/RESULTS.md.",
                        epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--runs", type=int, default=40, help="runs per sweep (default 40)")
+    p.add_argument("--runs", type=int, default=40, help="runs per sweep of 0.2 s runs (default 40)")
+    p.add_argument("--tiny-runs", type=int, default=2000, help="runs per sweep of tiny runs (default 2000)")
+    p.add_argument("--rounds", type=int, default=3, help="alternating 1/2-worker rounds per sweep workload (default 3)")
     p.add_argument("--repeats", type=int, default=5, help="repetitions of each single run (default 5)")
     p.add_argument("--no-examples", action="store_true", help="skip the per-example table")
     p.add_argument("--rebuild", action="store_true",
@@ -281,7 +308,8 @@ def register(sub) -> None:
 
 def _main(args) -> int:
     try:
-        text = bench(args.runs, args.repeats, not args.no_examples, args.rebuild, args.out)
+        text = bench(args.runs, args.repeats, not args.no_examples, args.rebuild, args.out,
+                     tiny_runs=args.tiny_runs, rounds=args.rounds)
     except HarnessError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2

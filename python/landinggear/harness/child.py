@@ -82,7 +82,14 @@ def main() -> int:
         for line in sys.stdin:
             if not line.strip():
                 continue
-            out = _one(json.loads(line))
+            msg = json.loads(line)
+            if "runs" in msg:  # a chunk: {"base": task without values, "runs": [values, ...]}
+                for values in msg["runs"]:
+                    out = _one({**msg["base"], "values": values})
+                    results.write(MARK + json.dumps(out) + "\n")
+                    results.flush()
+                continue
+            out = _one(msg)
             results.write(MARK + json.dumps(out) + "\n")
             results.flush()
         return 0

@@ -142,6 +142,12 @@ def _local_fmu(blob: bytes, sha: str) -> str:
     return root
 
 
+def _unpacked(task: dict, fmu_blob, worker: str) -> dict:
+    if fmu_blob is not None and task.get("fmu_sha"):
+        return {**task, "unzipdir": _local_fmu(fmu_blob, task["fmu_sha"])}
+    return task
+
+
 def run_isolated(task: dict, fmu_blob: bytes | None = None) -> dict:
     """Execute ``task`` (see :mod:`.child`) in a child process; never raises.
 
@@ -149,23 +155,30 @@ def run_isolated(task: dict, fmu_blob: bytes | None = None) -> dict:
     machines need no shared file system. Returns the child's result plus ``worker`` (host:pid) and
     ``wall_seconds`` measured here; a timeout or a crash gives status "failed" with the reason.
     """
-    worker = f"{socket.gethostname()}:{os.getpid()}"
-    if fmu_blob is not None and task.get("fmu_sha"):
-        try:
-            task = {**task, "unzipdir": _local_fmu(fmu_blob, task["fmu_sha"])}
-        except Exception as exc:
-            return _fail(worker, time.perf_counter(), f"could not unpack the FMU on {worker}: {exc}")
-    if task.get("isolation", "worker") == "run":
-        return _run_fresh(task, worker)
-    with _lock:
-        return _run_persistent(task, worker)
+    return run_chunk({k: v for k, v in task.items() if k != "values"}, [(None, task.get("values"))],
+                     fmu_blob)[0][1]
 
 
 def run_chunk(base: dict, runs: list, fmu_blob: bytes | None = None) -> list:
-    """Execute the runs ``[(run_id, values), ...]`` of one Dask task, one after another in this
-    worker's run process; returns ``[(run_id, result), ...]``. A run that crashes or hangs fails
-    alone: the process is replaced and the chunk goes on."""
-    return [(rid, run_isolated({**base, "values": values}, fmu_blob)) for rid, values in runs]
+    """Execute the runs ``[(run_id, values), ...]`` of one Dask task in this worker's run process;
+    returns ``[(run_id, result), ...]``. The chunk goes to the process in one message and the
+    results stream back one line per run, each run with its own timeout. A run that crashes or
+    hangs fails alone: the process is killed, a fresh one started, and the rest of the chunk goes on."""
+    worker = f"{socket.gethostname()}:{os.getpid()}"
+    try:
+        base = _unpacked(base, fmu_blob, worker)
+    except Exception as exc:
+        return [(rid, _fail(worker, time.perf_counter(), f"could not unpack the FMU on {worker}: {exc}"))
+                for rid, _ in runs]
+    if base.get("isolation", "worker") == "run":
+        return [(rid, _run_fresh({**base, "values": values}, worker)) for rid, values in runs]
+    out: list = []
+    with _lock:
+        while len(out) < len(runs):
+            rest = runs[len(out):]
+            got = _stream(base, [v for _, v in rest], worker)
+            out.extend((rid, res) for (rid, _), res in zip(rest, got))
+    return out
 
 
 def warm(base: dict, fmu_blob: bytes | None = None) -> dict:
@@ -173,9 +186,11 @@ def warm(base: dict, fmu_blob: bytes | None = None) -> dict:
     return run_isolated({**base, "warm": True, "values": {}}, fmu_blob)
 
 
-def _run_persistent(task: dict, worker: str) -> dict:
+def _stream(base: dict, values: list, worker: str) -> list:
+    """Send the runs to the persistent process; collect their results until all are in, or until a
+    run times out or kills the process (that run is the last result: failed, with the reason)."""
     global _child, _buf
-    timeout = task.get("timeout_s")
+    timeout = base.get("timeout_s")
     t0 = time.perf_counter()
     if _child is None or _child.poll() is not None:
         if _child is not None:
@@ -183,31 +198,36 @@ def _run_persistent(task: dict, worker: str) -> dict:
         _child, _buf = _spawn(True), b""
     proc = _child
     _trim_err(proc)
+    results: list = []
     try:
-        proc.stdin.write((json.dumps(task) + "\n").encode())
+        proc.stdin.write((json.dumps({"base": base, "runs": values}) + "\n").encode())
         proc.stdin.flush()
     except (BrokenPipeError, OSError):
         err = _kill(proc)
         _child = None
-        return _fail(worker, t0, _died(proc, err))
-    deadline = None if timeout is None else t0 + timeout
+        return [_fail(worker, t0, _died(proc, err))]
     fd = proc.stdout.fileno()
-    while True:
+    while len(results) < len(values):
+        deadline = None if timeout is None else t0 + timeout
         nl = _buf.find(b"\n")
         if nl >= 0:
             line, _buf = _buf[:nl].decode("utf-8", "replace"), _buf[nl + 1:]
             if not line.startswith(MARK):
-                continue  # stray output of an FMU
+                continue  # not a result line
             res = json.loads(line[len(MARK):])
+            now = time.perf_counter()
             res["worker"] = worker
             res["run_seconds"] = res.get("wall_seconds")
-            res["wall_seconds"] = time.perf_counter() - t0
-            return res
+            res["wall_seconds"] = now - t0
+            results.append(res)
+            t0 = now  # the next run's time (and timeout) starts here
+            continue
         remaining = None if deadline is None else deadline - time.perf_counter()
         if remaining is not None and remaining <= 0:
             _kill(proc)
             _child = None
-            return _fail(worker, t0, _timeout_msg(timeout))
+            results.append(_fail(worker, t0, _timeout_msg(timeout)))
+            return results
         ready, _, _ = select.select([fd], [], [], remaining)
         if not ready:
             continue
@@ -215,8 +235,10 @@ def _run_persistent(task: dict, worker: str) -> dict:
         if not chunk:  # the child died
             err = _kill(proc)
             _child = None
-            return _fail(worker, t0, _died(proc, err))
+            results.append(_fail(worker, t0, _died(proc, err)))
+            return results
         _buf += chunk
+    return results
 
 
 def _run_fresh(task: dict, worker: str) -> dict:
