@@ -81,6 +81,7 @@ class System:
     compare: dict = field(default_factory=dict)
     steps: list = field(default_factory=list)
     path: str = "<system>"
+    start_time: float = 0.0
 
 
 def _e(path, fld, msg):
@@ -98,7 +99,7 @@ def load_system(path: str | Path) -> System:
         d = tomllib.loads(p.read_text(encoding="utf-8"))
     except tomllib.TOMLDecodeError as exc:
         raise SystemError_(f"{p}: not valid TOML: {exc}") from exc
-    allowed = {"name", "stop_time", "step", "method", "components", "connections", "reference", "study"}
+    allowed = {"name", "start_time", "stop_time", "step", "method", "components", "connections", "reference", "study"}
     for k in d:
         if k not in allowed:
             raise _e(p, k, f"unknown field; allowed: {', '.join(sorted(allowed))}")
@@ -132,10 +133,17 @@ def load_system(path: str | Path) -> System:
     if not conns:
         raise _e(p, "connections", "none: add [[connections]] from = \"a.y\", to = \"b.u\"")
     stop = d.get("stop_time", 1.0)
-    step = d.get("step", stop / 1000.0)
+    start = d.get("start_time", 0.0)
+    if not isinstance(start, (int, float)) or isinstance(start, bool):
+        raise _e(p, "start_time", f"must be a number, got {start!r}")
+    step = d.get("step", (stop - start) / 1000.0 if isinstance(stop, (int, float)) else 1e-3)
     for k, v in (("stop_time", stop), ("step", step)):
         if not isinstance(v, (int, float)) or isinstance(v, bool) or v <= 0:
             raise _e(p, k, f"must be a positive number, got {v!r}")
+    if start >= stop:
+        raise _e(p, "start_time", f"({start!r}) must be before stop_time ({stop!r})")
+    if step > stop - start:
+        raise _e(p, "step", f"({step!r}) is longer than the run (stop_time - start_time = {stop - start!r})")
     method = d.get("method", "jacobi")
     if method not in METHODS:
         raise _e(p, "method", f"must be jacobi or gauss-seidel, got {method!r}")
@@ -150,21 +158,32 @@ def load_system(path: str | Path) -> System:
         if "." not in sysvar or comp not in components:
             raise _e(p, f"reference.compare.{sysvar}", "keys must be \"component.variable\" of the system")
     return System(d.get("name", p.stem), components, conns, float(stop), float(step), method,
-                  ref.get("model"), dict(ref.get("parameters", {})), dict(compare), [float(x) for x in steps], str(p))
+                  ref.get("model"), dict(ref.get("parameters", {})), dict(compare), [float(x) for x in steps], str(p),
+                  float(start))
 
 
 def prepare(system: System, progress: bool = True) -> None:
     """Build (if needed) every component's FMU and read what it exposes; check the connections."""
     from .harness import fmus
+    from .harness.model import check_binaries
 
     for c in system.components.values():
-        if c.fmu is None:
+        own = c.fmu is None
+        if own:
             if progress:
                 print(f"  FMU of {c.name}: {c.model}", file=sys.stderr, flush=True)
             c.fmu = fmus.ensure(c.model)
-        c.info = from_fmu(c.fmu, c.model)
-        if c.info.variables and not _has_cs(c.fmu):
-            raise HarnessError(f"{c.fmu} has no Co-Simulation interface; rebuild it as a CS FMU")
+        elif not Path(c.fmu).exists():
+            raise HarnessError(f"{system.path}: components.{c.name}.fmu: {c.fmu} does not exist")
+        check_binaries(c.fmu)
+        c.info = from_fmu(c.fmu, c.model if own else None)
+        c.model = c.info.model  # an FMU file's own model name
+        if not _has_cs(c.fmu):
+            raise HarnessError(f"{system.path}: components.{c.name}: {Path(c.fmu).name} has no Co-Simulation "
+                               f"interface (Model Exchange only); the co-simulation master needs CS FMUs")
+        if _fmi_version(c.fmu).startswith("3"):
+            raise HarnessError(f"{system.path}: components.{c.name}: {Path(c.fmu).name} is an FMI 3.0 FMU; "
+                               f"`landinggear cosim` couples FMI 2.0 FMUs only (run and sweep take FMI 3.0)")
         c.values = c.info.resolve(c.parameters)
     for cn in system.connections:
         src, dst = system.components[cn.src], system.components[cn.dst]
@@ -174,6 +193,17 @@ def prepare(system: System, progress: bool = True) -> None:
         if cn.dst_var not in dst.info.inputs:
             raise HarnessError(f"{system.path}: connection to {cn.dst}.{cn.dst_var}: " +
                                unknown_name_message(dst.model, cn.dst_var, dst.info.inputs, "input"))
+        ts, td = src.info.variables[cn.src_var].type, dst.info.variables[cn.dst_var].type
+        if (ts == "String") != (td == "String"):
+            raise HarnessError(f"{system.path}: connection {cn.src}.{cn.src_var} -> {cn.dst}.{cn.dst_var}: a "
+                               f"{ts} cannot drive a {td} (Strings connect to Strings only; numbers, Booleans "
+                               f"and enumerations to each other)")
+
+
+def _fmi_version(fmu) -> str:
+    from fmpy import read_model_description
+
+    return read_model_description(str(fmu), validate=False).fmiVersion
 
 
 def _has_cs(fmu) -> bool:
@@ -225,7 +255,18 @@ class _Slave:
             return self.fmu.getInteger([v.valueReference])[0]
         if v.type == "Boolean":
             return bool(self.fmu.getBoolean([v.valueReference])[0])
-        raise HarnessError(f"{self.comp.name}.{name}: type {v.type} cannot be coupled")
+        if v.type == "String":
+            s = self.fmu.getString([v.valueReference])[0]
+            return s.decode("utf-8", "replace") if isinstance(s, bytes) else s
+        raise HarnessError(f"{self.comp.name}.{name}: type {v.type} cannot be read")
+
+    def value(self, name: str):
+        """A recorded value: enumerations as their literal names, Strings as text."""
+        x = self.get(name)
+        lits = self.comp.info.variables[name].literals if self.comp.info is not None else None
+        if self.vars[name].type == "Enumeration" and lits and 1 <= int(x) <= len(lits):
+            return lits[int(x) - 1]
+        return x
 
     def set(self, name: str, value) -> None:
         v = self.vars[name]
@@ -235,6 +276,8 @@ class _Slave:
             self.fmu.setInteger([v.valueReference], [int(value)])
         elif v.type == "Boolean":
             self.fmu.setBoolean([v.valueReference], [bool(value)])
+        elif v.type == "String":
+            self.fmu.setString([v.valueReference], [str(value)])
         else:
             raise HarnessError(f"{self.comp.name}.{name}: type {v.type} cannot be set")
 
@@ -264,9 +307,15 @@ class CoSimResult:
 def cosimulate(system: System, step: float | None = None, method: str | None = None,
                stop_time: float | None = None) -> CoSimResult:
     """Run the coupled system with a fixed communication step; record every output of every component."""
-    step = float(step or system.step)
+    step = float(system.step if step is None else step)
     method = method or system.method
-    stop = float(stop_time or system.stop_time)
+    stop = float(system.stop_time if stop_time is None else stop_time)
+    start = float(system.start_time)
+    from .harness.model import check_experiment
+
+    check_experiment(start, stop, step, label=lambda k: {"output_interval": "the step"}.get(k, k))
+    if step > stop - start:
+        raise HarnessError(f"the step ({step:g} s) is longer than the run ({stop - start:g} s)")
     if method not in METHODS:
         raise HarnessError(f"--method must be jacobi or gauss-seidel, got '{method}'")
     if any(c.info is None for c in system.components.values()):
@@ -274,7 +323,7 @@ def cosimulate(system: System, step: float | None = None, method: str | None = N
     order = list(system.components)
     into = {n: [c for c in system.connections if c.dst == n] for n in order}
     t0 = time.perf_counter()
-    slaves = {n: _Slave(system.components[n], 0.0, stop) for n in order}
+    slaves = {n: _Slave(system.components[n], start, stop) for n in order}
     recorded = {n: [v for v in system.components[n].info.outputs] for n in order}
     rec: dict[str, list] = {f"{n}.{v}": [] for n in order for v in recorded[n]}
     times: list[float] = []
@@ -287,7 +336,7 @@ def cosimulate(system: System, step: float | None = None, method: str | None = N
         times.append(t)
         for n in order:
             for v in recorded[n]:
-                rec[f"{n}.{v}"].append(slaves[n].get(v))
+                rec[f"{n}.{v}"].append(slaves[n].value(v))
 
     try:
         for s in slaves.values():
@@ -299,11 +348,11 @@ def cosimulate(system: System, step: float | None = None, method: str | None = N
             s.fmu.exitInitializationMode()
         for n in order:
             feed(n)
-        record(0.0)
-        nsteps = int(round(stop / step))
+        record(start)
+        nsteps = max(1, int(round((stop - start) / step)))
         for k in range(nsteps):
-            t = k * step
-            h = min(step, stop - t) if k == nsteps - 1 else step
+            t = start + k * step
+            h = step if k < nsteps - 1 or math.isclose(stop - t, step) else stop - t
             if method == "jacobi":
                 for n in order:  # inputs at t (outputs of feedthrough parts updated in order)
                     feed(n)
@@ -319,8 +368,15 @@ def cosimulate(system: System, step: float | None = None, method: str | None = N
     finally:
         for s in slaves.values():
             s.close()
-    return CoSimResult(np.asarray(times), {k: np.asarray(v, float) for k, v in rec.items()}, step, method,
+    return CoSimResult(np.asarray(times), {k: _column(v) for k, v in rec.items()}, step, method,
                        time.perf_counter() - t0)
+
+
+def _column(values: list) -> np.ndarray:
+    """Numbers as floats; Strings and enumeration literals as text."""
+    if any(isinstance(x, str) for x in values):
+        return np.asarray(values, dtype=object)
+    return np.asarray(values, float)
 
 
 def _do_step(slave: _Slave, t: float, h: float) -> None:

@@ -56,10 +56,12 @@ def run(model: str | None, parameters: dict | None = None, stop_time: float | No
 
     ``parameters`` take numbers, booleans, or enumeration literal names (``{"runway": "wet"}``).
     """
-    if interface not in ("cs", "me"):
-        raise HarnessError(f"--interface must be cs or me, got '{interface}'")
+    if interface not in ("cs", "me", "auto"):
+        raise HarnessError(f"--interface must be cs, me or auto, got '{interface}'")
     check_experiment(start_time, stop_time, output_interval, timeout, label=lambda k: "--" + k.replace("_", "-"))
     info, path = model_info(model, backend, fmu, file)
+    if interface == "auto":
+        interface = "cs" if path is None or _has_interface(path, "cs") else "me"
     model = info.model
     values = info.resolve(parameters)
     if path is not None:
@@ -75,6 +77,13 @@ def run(model: str | None, parameters: dict | None = None, stop_time: float | No
     res.parameters = {k: (str(parameters[k]).split(".")[-1] if isinstance(parameters[k], str)
                           and info.variables[k].literals else values[k]) for k in values}
     return res
+
+
+def _has_interface(path, interface: str) -> bool:
+    from fmpy import read_model_description
+
+    md = read_model_description(str(path), validate=False)
+    return (md.coSimulation if interface == "cs" else md.modelExchange) is not None
 
 
 def _check_default_start(path, start_time, stop_time) -> None:
@@ -140,8 +149,9 @@ def register(sub) -> None:
     p.add_argument("--stop-time", type=float, default=None, help="stop time [s] (default: the experiment annotation)")
     p.add_argument("--start-time", type=float, default=None, help="start time [s] (default: the FMU's, else 0)")
     p.add_argument("--timeout", type=float, default=None, help="stop the run as failed after this many seconds")
-    p.add_argument("--interface", choices=("cs", "me"), default="cs",
-                   help="cs: the FMU's own integrator (default); me: Model Exchange with fmpy's CVODE")
+    p.add_argument("--interface", choices=("cs", "me", "auto"), default="auto",
+                   help="cs: the FMU's own integrator; me: Model Exchange with fmpy's CVODE; auto (default): "
+                        "cs if the FMU has it, else me")
     p.add_argument("--backend", choices=BACKENDS, default="auto",
                    help="fmu, rumoca (its own simulator, no FMU) or auto (fmu when the FMU export is available)")
     p.add_argument("--fmu", default=None, help="use this FMU file instead of building one")

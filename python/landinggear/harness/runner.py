@@ -218,6 +218,8 @@ class FMUSession:
             return np.asarray([names.get(int(x), str(int(x))) for x in column], dtype=object)
         if v.type == "String":
             return np.asarray(list(column), dtype=object)
+        if v.type == "Boolean":
+            return np.asarray(column, dtype=bool)
         return np.asarray(column)
 
     def _getters(self, inst, names: list[str]):
