@@ -19,18 +19,34 @@ def _plt():
     return plt
 
 
+def default_signals(df, x: str = "time", n: int = 6) -> list[str]:
+    """What to plot when nothing is named: the first ``n`` numeric columns that change over the run
+    (then constant numeric ones if none change). Text columns (Strings, enumeration literals) only
+    when asked for."""
+    cols = [c for c in df.columns if c != x and _numeric(df[c])]
+    varying = [c for c in cols if df[c].nunique(dropna=True) > 1]
+    return (varying or cols)[:n]
+
+
 def plot_timeseries(df, variables, out, title: str | None = None, x: str = "time") -> Path:
-    """One panel per variable against ``x`` (default time)."""
+    """One panel per variable against ``x`` (default time); text columns (Strings, enumeration
+    literals) as steps between their values."""
     plt = _plt()
     cols = [c for c in df.columns if c != x]
-    variables = list(variables) if variables else cols[:6]
+    variables = list(variables) if variables else default_signals(df, x)
     for v in variables:
         if v not in df.columns:
             raise HarnessError(unknown_name_message(title or "the result", v, cols, "column"))
+    if not variables:
+        raise HarnessError(f"{title or 'the result'}: no numeric column to plot; name columns with --vars "
+                           f"(it has: {', '.join(cols[:20])})")
     n = len(variables)
     fig, axes = plt.subplots(n, 1, figsize=(7, 1.9 * n + 0.8), sharex=True, squeeze=False)
     for ax, v in zip(axes[:, 0], variables):
-        ax.plot(df[x], df[v], lw=1.4)
+        if _numeric(df[v]):
+            ax.plot(df[x], df[v].astype(float), lw=1.4)
+        else:
+            ax.step(df[x], df[v].astype(str), where="post", lw=1.4)
         ax.set_ylabel(v)
         ax.grid(alpha=0.3)
     axes[-1, 0].set_xlabel("time [s]" if x == "time" else x)

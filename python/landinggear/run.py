@@ -111,8 +111,23 @@ def parse_sets(items: list[str] | None) -> dict[str, str]:
     return out
 
 
+def plot_signals(model: str, info: ModelInfo, variables: list[str] | None = None) -> list[str] | None:
+    """What `run --plot` draws: ``variables`` if given, else the signals the model's documentation
+    names ("Signals:" paragraph), else None (the plot picks the outputs that vary)."""
+    from .harness.model import documented_signals
+
+    if variables:
+        for v in variables:
+            if v not in info.variables:
+                from .harness.model import unknown_name_message
+
+                raise HarnessError(unknown_name_message(model, v, info.variables, "variable"))
+        return list(variables)
+    return [s for s in documented_signals(model) if s in info.variables] or None
+
+
 def write_outputs(res: RunResult, out: str | None = None, json_file: str | None = None,
-                  plot: str | None = None) -> list[str]:
+                  plot: str | None = None, variables: list[str] | None = None) -> list[str]:
     written = []
     if out and res.time is not None:
         io.atomic_write_table(out, res.frame())
@@ -123,7 +138,7 @@ def write_outputs(res: RunResult, out: str | None = None, json_file: str | None 
     if plot and res.time is not None:
         from .plot import plot_timeseries
 
-        plot_timeseries(res.frame(), None, plot, title=res.model)
+        plot_timeseries(res.frame(), variables, plot, title=res.model)
         written.append(plot)
     return written
 
@@ -159,7 +174,9 @@ def register(sub) -> None:
     p.add_argument("--output-interval", type=float, default=None, help="output interval [s]")
     p.add_argument("--out", default=None, help="write the time history to FILE.csv or FILE.parquet")
     p.add_argument("--json", default=None, dest="json_file", help="write {model, parameters, final, status, wall_seconds}")
-    p.add_argument("--plot", default=None, help="plot the outputs over time to FILE.png")
+    p.add_argument("--plot", default=None, help="plot over time to FILE.png: the signals the model's documentation "
+                                                "names (e.g. speeds, slip, pressure, temperature), else the outputs that vary")
+    p.add_argument("--vars", nargs="+", default=None, help="with --plot: these variables instead (recorded too)")
     p.add_argument("--list", action="store_true", help="list the model's parameters and outputs, then exit")
     p.add_argument("--log", action="store_true", help="print the FMU's log messages")
     p.set_defaults(func=_main)
@@ -184,15 +201,20 @@ def _main(args) -> int:
             return 0
         print(f"{args.model or args.fmu}: running ({args.backend if args.fmu is None else 'fmu'}, {args.interface}) ...",
               file=sys.stderr, flush=True)
+        signals = None
+        if args.plot or args.vars:
+            info, _ = model_info(args.model, args.backend, args.fmu, args.file, runnable=False)
+            signals = plot_signals(info.model, info, args.vars)
         res = run(args.model, parse_sets(args.set), args.stop_time, args.interface, args.backend, args.fmu,
-                  args.output_interval, file=args.file, timeout=args.timeout, start_time=args.start_time)
+                  args.output_interval, record=signals, file=args.file, timeout=args.timeout,
+                  start_time=args.start_time)
     except HarnessError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
     if args.log:
         for m in res.log:
             print(f"  log: {m}", file=sys.stderr)
-    written = write_outputs(res, args.out, args.json_file, args.plot)
+    written = write_outputs(res, args.out, args.json_file, args.plot, signals)
     if res.status == STATUS_FAILED:
         print(f"error: {res.error}", file=sys.stderr)
         return 1

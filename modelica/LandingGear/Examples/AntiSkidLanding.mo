@@ -159,6 +159,8 @@ their sources; the piston area and heat-sink mass are calibrated to the dry case
 <code>slipMean</code> (mean of the four wheel slips while controlled), and the time histories
 <code>aircraftSpeed</code>, <code>wheelSpeed</code>, <code>slip</code>, <code>linePressure</code>,
 <code>discTemperature</code> of the left inner wheel.</p>
+<p>Signals (what <code>landinggear run --plot</code> draws): <code>aircraftSpeed</code>,
+<code>wheelSpeed</code>, <code>slip</code>, <code>linePressure</code>, <code>discTemperature</code>.</p>
 <p>Published (seed 001 &sect;3.1, dry, set point 0.14): 7.6 s and 287 m (Amesim reference of
 Kiametis-Filho: 7.6 s and 279 m), line pressure about 1.24e7 Pa (1800 psi), disc temperature about
 334 K. Tables 1-3 and &sect;3.5 (set points, runways, masses, failed system) are withheld in the seed

@@ -195,5 +195,7 @@ joined by a torsional stiffness, bearing friction is added, the chamber volume i
 contact damping is the linear body damping R5. Result (rumoca, dry case): 7.406 s, 282.0 m,
 1.242e7 Pa, 333.9 K, mean slip 0.1275, within 0.03 % of AntiSkidLanding; the FMU (Co-Simulation)
 reproduces the rumoca run within 1e-5 (<code>tests/test_bondgraph.py</code>).</p>
+<p>Signals (what <code>landinggear run --plot</code> draws): <code>aircraftSpeed</code>,
+<code>wheelSpeed</code>, <code>slip</code>, <code>linePressure</code>, <code>discTemperature</code>.</p>
 </html>"));
 end AntiSkidLandingBondGraph;

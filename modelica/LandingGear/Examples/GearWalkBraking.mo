@@ -168,5 +168,7 @@ slip is set by the eq. 14 reference deceleration, not by the fuzzy term, which c
 <p>Outputs: <code>stopTime</code> (ground speed below 1 m/s), <code>axleDisplacement</code> (fore-aft
 deflection, m), <code>axleAcceleration</code> (m/s2), <code>brakeTorque</code>, <code>slip</code>; for the
 validation also <code>slipMean</code>, <code>gearWalkAmplitude</code> (pi/2 times the mean absolute
-deviation of the deflection from its 0.3 s trend while braking) and <code>axleAccelerationLate</code>.</p></html>"));
+deviation of the deflection from its 0.3 s trend while braking) and <code>axleAccelerationLate</code>.</p>
+<p>Signals (what <code>landinggear run --plot</code> draws): <code>axleDisplacement</code>,
+<code>axleAcceleration</code>, <code>brakeTorque</code>, <code>slip</code>.</p></html>"));
 end GearWalkBraking;

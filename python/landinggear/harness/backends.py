@@ -47,7 +47,10 @@ class RunResult:
 
         cols = {"time": self.time}
         for n, v in self.values.items():
-            cols[n] = np.broadcast_to(np.asarray(v, float), self.time.shape)
+            v = np.asarray(v)
+            if v.dtype.kind not in "OUS":  # numbers and Booleans as floats; text (Strings, literals) as is
+                v = v.astype(float)
+            cols[n] = np.broadcast_to(v, self.time.shape)
         return pd.DataFrame(cols)
 
 

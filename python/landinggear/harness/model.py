@@ -246,3 +246,21 @@ def check_binaries(fmu: Path | str, interface: str | None = None) -> None:
                            f"here.{rebuild}")
     raise HarnessError(f"{path.name} ({md.modelName}, FMI {md.fmiVersion}) has binaries for "
                        f"{', '.join(sorted(libs))} only, not for this machine ({here}).{rebuild}")
+
+
+def documented_signals(model: str) -> list[str]:
+    """The signals a library model's documentation names for plotting: the ``<code>`` names of
+    its "Signals:" paragraph (own or inherited documentation); [] for other models."""
+    import re
+
+    from .. import mosource
+
+    classes = library.parsed_classes()
+    cls = classes.get(model)
+    if cls is None:
+        return []
+    for c in [cls, *mosource.ancestors(classes, cls)]:
+        m = re.search(r"<p>\s*Signals\b[^:]*:(?P<body>.*?)</p>", c.annotation or "", re.S)
+        if m:
+            return re.findall(r"<code>\s*([A-Za-z_][\w.\[\]]*)\s*</code>", m.group("body"))
+    return []
