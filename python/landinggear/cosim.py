@@ -136,12 +136,13 @@ def load_system(path: str | Path) -> System:
     start = d.get("start_time", 0.0)
     if not isinstance(start, (int, float)) or isinstance(start, bool):
         raise _e(p, "start_time", f"must be a number, got {start!r}")
-    step = d.get("step", (stop - start) / 1000.0 if isinstance(stop, (int, float)) else 1e-3)
-    for k, v in (("stop_time", stop), ("step", step)):
-        if not isinstance(v, (int, float)) or isinstance(v, bool) or v <= 0:
-            raise _e(p, k, f"must be a positive number, got {v!r}")
+    if not isinstance(stop, (int, float)) or isinstance(stop, bool) or stop <= 0:
+        raise _e(p, "stop_time", f"must be a positive number, got {stop!r}")
     if start >= stop:
         raise _e(p, "start_time", f"({start!r}) must be before stop_time ({stop!r})")
+    step = d.get("step", (stop - start) / 1000.0)
+    if not isinstance(step, (int, float)) or isinstance(step, bool) or step <= 0:
+        raise _e(p, "step", f"must be a positive number, got {step!r}")
     if step > stop - start:
         raise _e(p, "step", f"({step!r}) is longer than the run (stop_time - start_time = {stop - start!r})")
     method = d.get("method", "jacobi")

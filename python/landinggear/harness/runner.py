@@ -303,31 +303,35 @@ class FMUSession:
 
     def _fmpy(self, inst, params, start, stop, interval, rec, tol, timeout):
         """Model Exchange (fmpy's CVODE) and FMI 3.0: fmpy.simulate_fmu on the kept instance.
-        fmpy's recorder leaves String variables out: they are sampled after every step here."""
+        fmpy's recorder leaves String variables out: while it runs, its Recorder class is replaced
+        by one that also reads the Strings at every sample (the same rows, the same times)."""
         import fmpy
+        import fmpy.simulation as fsim
 
         strings = [n for n in rec if self.vars[n].type == "String"]
         numeric = [n for n in rec if n not in strings]
-        str_rows: list[list] = []
+        text_rows: list[list] = []
         str_get = self._getters(inst, strings)[0][1] if strings else None
+        plain = fsim.Recorder
 
-        def step_finished(t, recorder):
-            while len(str_rows) < len(recorder.rows):  # rows recorded since the last step
-                str_rows.append(str_get())
-            return True
+        class TextRecorder(plain):
+            def sample(self, time, force=False):
+                super().sample(time, force)
+                text_rows.append(str_get())
 
-        out = fmpy.simulate_fmu(self.unzipdir, validate=False, start_time=start, stop_time=stop,
-                                fmi_type={"cs": "CoSimulation", "me": "ModelExchange"}[self.interface],
-                                start_values=params, output=numeric, output_interval=interval,
-                                relative_tolerance=tol, timeout=timeout, model_description=self.md,
-                                fmu_instance=inst, step_finished=step_finished if strings else None)
-        cols = {n: list(out[n]) for n in out.dtype.names if n != "time"}
         if strings:
-            if len(str_rows) < len(out):  # the last rows (after the final step): values at the end
-                tail = str_get()
-                str_rows.extend([tail] * (len(out) - len(str_rows)))
-            for i, n in enumerate(strings):
-                cols[n] = [r[i] for r in str_rows[:len(out)]]
+            fsim.Recorder = TextRecorder
+        try:
+            out = fmpy.simulate_fmu(self.unzipdir, validate=False, start_time=start, stop_time=stop,
+                                    fmi_type={"cs": "CoSimulation", "me": "ModelExchange"}[self.interface],
+                                    start_values=params, output=numeric, output_interval=interval,
+                                    relative_tolerance=tol, timeout=timeout, model_description=self.md,
+                                    fmu_instance=inst)
+        finally:
+            fsim.Recorder = plain
+        cols = {n: list(out[n]) for n in out.dtype.names if n != "time"}
+        for i, n in enumerate(strings):
+            cols[n] = [r[i] for r in text_rows]
         return list(out["time"]), cols
 
 
