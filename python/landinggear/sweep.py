@@ -1,10 +1,12 @@
 """`landinggear sweep`: grid / random / Latin-hypercube designs over any parameters, on Dask.
 
-Every run executes in its own child process (a crashing or hanging FMU fails that run only) on a
-Dask worker (a LocalCluster by default, or an existing cluster). One row per run is appended as runs
-finish: to a journal (``OUT.journal.jsonl``, fsync'ed per row) and to the table OUT (.parquet or .csv,
-rewritten atomically), so a sweep killed at any moment leaves a readable table and ``--resume``
-reruns nothing that finished.
+Every run executes in a run process apart from the Dask worker (a LocalCluster by default, or an
+existing cluster): a crashing or hanging FMU fails that run only, and the process is replaced. The
+run process keeps the FMU loaded and instantiated between runs (fmi2Reset), and a Dask task carries
+a chunk of runs (:func:`chunk_size`), so a small run costs little more than the FMU's own work. One
+row per run is appended as chunks finish: to a journal (``OUT.journal.jsonl``, fsync'ed per chunk)
+and to the table OUT (.parquet or .csv, rewritten atomically), so a sweep killed at any moment
+leaves a readable table and ``--resume`` reruns nothing that finished.
 """
 
 from __future__ import annotations
@@ -549,7 +551,7 @@ def sweep(spec: Spec | str | Path, out: str | Path = "results.parquet", schedule
 
 
 EPILOG = """Example spec (sweep.toml):
-  model = "LandingGear.Examples.AntiSkidLanding"
+  model = "LandingGear.Examples.AntiSkidLanding"   # or: fmu = "Other.fmu" (any FMI 2.0 FMU)
   design = "grid"            # grid | random | lhs
   samples = 100              # for random and lhs
   seed = 1
@@ -561,7 +563,7 @@ EPILOG = """Example spec (sweep.toml):
   [[runs]]                                     # extra explicit runs, appended to the design
   aircraftMass = 20000
   [run]
-  stop_time = 40
+  stop_time = 40           # > 0; start_time (default: the FMU's, else 0) must be before it
   timeout_s = 60           # per run; a run that takes longer is killed and recorded as failed
   interface = "cs"         # cs | me
 

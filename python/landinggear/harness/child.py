@@ -59,12 +59,26 @@ def execute(task: dict) -> dict:
             "wall_seconds": res.wall_seconds, "end_time": res.end_time}
 
 
-def _one(task: dict) -> dict:
+_RSS = {"mb": None, "at": 0.0}
+
+
+def _peak_rss_mb(now: bool) -> float:
+    """The process's peak resident set so far. getrusage can cost milliseconds (more than a small
+    run), so within a chunk it is read at most every 0.5 s and always for the chunk's last run."""
+    import time
+
+    t = time.monotonic()
+    if now or _RSS["mb"] is None or t - _RSS["at"] > 0.5:
+        _RSS["mb"], _RSS["at"] = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0, t
+    return _RSS["mb"]
+
+
+def _one(task: dict, last: bool = True) -> dict:
     try:
         out = execute(task)
     except Exception as exc:  # anything unexpected still becomes a failed run with its reason
         out = {"status": "failed", "error": f"{type(exc).__name__}: {exc}", "final": {}, "wall_seconds": 0.0}
-    out["peak_rss_mb"] = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
+    out["peak_rss_mb"] = _peak_rss_mb(last)
     return out
 
 
@@ -84,8 +98,9 @@ def main() -> int:
                 continue
             msg = json.loads(line)
             if "runs" in msg:  # a chunk: {"base": task without values, "runs": [values, ...]}
-                for values in msg["runs"]:
-                    out = _one({**msg["base"], "values": values})
+                n = len(msg["runs"])
+                for k, values in enumerate(msg["runs"]):
+                    out = _one({**msg["base"], "values": values}, last=k == n - 1)
                     results.write(MARK + json.dumps(out) + "\n")
                     results.flush()
                 continue

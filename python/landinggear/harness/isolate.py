@@ -1,7 +1,7 @@
 """Run tasks in a child process with a timeout (what every Dask worker executes).
 
 By default each Dask worker keeps one persistent run process (``child --serve``, which keeps the FMU
-loaded and instantiated between runs) and sends it one task at a time; a run that exceeds its
+loaded and instantiated between runs) and sends it one chunk of runs at a time; a run that exceeds its
 timeout gets the process killed (and a fresh one started for the next run); a run that crashes it
 (segfault in an FMU) is reported with the signal. A Dask task carries a chunk of runs
 (:func:`run_chunk`), so the scheduler's cost per task is shared by the runs of the chunk. With
@@ -142,7 +142,7 @@ def _local_fmu(blob: bytes, sha: str) -> str:
     return root
 
 
-def _unpacked(task: dict, fmu_blob, worker: str) -> dict:
+def _unpacked(task: dict, fmu_blob) -> dict:
     if fmu_blob is not None and task.get("fmu_sha"):
         return {**task, "unzipdir": _local_fmu(fmu_blob, task["fmu_sha"])}
     return task
@@ -166,7 +166,7 @@ def run_chunk(base: dict, runs: list, fmu_blob: bytes | None = None) -> list:
     hangs fails alone: the process is killed, a fresh one started, and the rest of the chunk goes on."""
     worker = f"{socket.gethostname()}:{os.getpid()}"
     try:
-        base = _unpacked(base, fmu_blob, worker)
+        base = _unpacked(base, fmu_blob)
     except Exception as exc:
         return [(rid, _fail(worker, time.perf_counter(), f"could not unpack the FMU on {worker}: {exc}"))
                 for rid, _ in runs]

@@ -196,8 +196,11 @@ class FMUSession:
         res.log = list(_LOG)
         res.wall_seconds = _time.perf_counter() - t0
         res.time = np.asarray(times, float)
-        res.values = {n: self._named(n, cols[n]) for n in rec if n in cols}
-        res.final = {n: _final(res.values[n][-1]) for n in outputs if n in res.values and len(res.values[n])}
+        if trajectories:
+            res.values = {n: self._named(n, cols[n]) for n in rec if n in cols}
+            res.final = {n: _final(res.values[n][-1]) for n in outputs if n in res.values and len(res.values[n])}
+        else:  # a sweep run: only the final values, without building arrays
+            res.final = {n: _final(self._named(n, cols[n][-1:])[0]) for n in outputs if n in cols and cols[n]}
         res.end_time = float(res.time[-1]) if len(res.time) else start_time
         finished = res.end_time >= stop_time - 1e-9 * max(1.0, abs(stop_time))
         if timeout is not None and not finished and res.wall_seconds >= timeout:
