@@ -82,7 +82,7 @@ def test_sweep_rows_equal_single_runs(fmu, tmp_path):
 
 def test_chunk_size():
     assert chunk_size(1000, 2, None) == 1  # nothing measured yet: one run
-    assert chunk_size(1000, 1, 0.001) == 250  # about 0.25 s of runs
+    assert chunk_size(10000, 1, 0.001) == 500  # about CHUNK_SECONDS = 0.5 s of runs
     assert chunk_size(1000, 1, 1e-7) == 500  # at most half of the worker's share of what is left
     assert chunk_size(100000, 1, 1e-7) == 512  # and at most MAX_CHUNK
     assert chunk_size(10, 2, 0.001) == 3  # the tail: ceil(10 / 4)

@@ -214,7 +214,7 @@ def report(single, sweeps, examples, solver, seconds) -> str:
         L += ["## Sweep throughput", "",
               f"Latin-hypercube sweeps of `{SWEEP_MODEL}` on a Dask LocalCluster. Each worker keeps one isolated "
               "run process that loads and instantiates the FMU once (fmi2Reset between runs) and is replaced "
-              "when a run crashes or hangs; a Dask task carries a chunk of about 0.25 s of runs. runs/s from "
+              "when a run crashes or hangs; a Dask task carries a chunk of about 0.5 s of runs. runs/s from "
               "the first submission to the last result; the start-up (cluster, run processes, loading the "
               "FMU) is in the total only. *Tiny runs* (well under 1 ms of FMU time) measure the harness "
               "overhead; *0.2 s runs* (a fast forcing, `wHang = 1e5`, makes the FMU's integrator work) "

@@ -28,7 +28,7 @@ from .harness.model import HarnessError
 DESIGNS = ("grid", "random", "lhs")
 TOP_KEYS = {"model", "design", "samples", "seed", "parameters", "run", "runs", "file", "outputs", "name", "fmu"}
 RUN_KEYS = {"start_time", "stop_time", "timeout_s", "interface", "output_interval", "backend"}
-CHUNK_SECONDS = 0.25  # a Dask task carries about this much run time (its runs' rows land together)
+CHUNK_SECONDS = 0.5  # a Dask task carries about this much run time (its runs' rows land together)
 MAX_CHUNK = 512
 META_COLS = ("run_id", "status", "error", "wall_seconds", "run_seconds", "end_time", "worker",
              "peak_rss_mb", "key")
@@ -232,7 +232,7 @@ def run_key(run_id: int, params: dict) -> str:
 class Results:
     """Rows appended as runs finish: a journal (fsync per row) and the table, rewritten atomically."""
 
-    def __init__(self, out: Path, resume: bool, min_interval: float = 0.5):
+    def __init__(self, out: Path, resume: bool, min_interval: float = 1.0):
         self.out = Path(out)
         self.journal = self.out.with_name(self.out.name + ".journal.jsonl")
         self.rows: list[dict] = []
@@ -347,8 +347,13 @@ def make_client(scheduler: str | None, workers: int):
             raise HarnessError(f"cannot reach the Dask scheduler at {scheduler}: {exc}. Start one with "
                                f"`dask scheduler` and workers with `dask worker {scheduler}` (each worker needs "
                                f"the landinggear package and the FMU path)") from exc
-    cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                           dashboard_address=None, silence_logs=logging.ERROR)
+    import dask
+
+    # the sweep keeps two chunks in flight per worker itself: the scheduler hands both to the worker
+    # at once (no round trip through the scheduler between chunks)
+    with dask.config.set({"distributed.scheduler.worker-saturation": float("inf")}):
+        cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
+                               dashboard_address=None, silence_logs=logging.ERROR)
     return Client(cluster), cluster
 
 
