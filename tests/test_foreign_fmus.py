@@ -12,7 +12,7 @@ import math
 import numpy as np
 import pandas as pd
 import pytest
-from foreign.build import build_fmu
+from foreign.build import build_fmu, build_fmu3
 
 from landinggear.cli import main
 from landinggear.cosim import SystemError_, cosimulate, load_system, prepare
@@ -27,6 +27,7 @@ def fmus(tmp_path_factory):
     out = {k: build_fmu(k, d) for k in ("strings", "fixedstep", "terminator")}
     out["nobin"] = build_fmu("fixedstep", d, binaries=None)
     out["win64"] = build_fmu("fixedstep", d, binaries="win64")
+    out["fmi3"] = build_fmu3(d)
     return out
 
 
@@ -91,6 +92,9 @@ def test_fixed_step_cs_only_fmu(fmus, capsys):
         run(None, fmu=f, interface="me")
     bad = run(None, fmu=f, output_interval=0.015)  # not a whole number of internal steps: the FMU refuses
     assert bad.status == "failed" and "not a multiple of the internal step 0.01" in bad.error
+    short = run(None, fmu=f, stop_time=0.155)  # no variable communication step: 15 steps, then it must stop
+    assert short.status == "failed" and "stopped at t=0.15, short of the stop time 0.155" in short.error
+    assert short.final["x"] == pytest.approx(0.98 ** 15, rel=1e-12) and short.final["steps"] == 15
 
 
 # ---------------------------------------------------------------- terminate early
@@ -148,6 +152,33 @@ def test_run_chunk_isolates_each_run(fmus):
     for i, a in ((0, 1.0), (2, 2.0), (4, 3.0)):
         assert out[i]["final"]["x"] == pytest.approx((1 - a * 0.01) ** 100, rel=1e-12)
     assert out[3]["wall_seconds"] == pytest.approx(2.0, abs=1.0)
+
+
+# ---------------------------------------------------------------- FMI 3.0
+def test_fmi3_fmu_in_run_and_sweep(fmus, tmp_path):
+    f = fmus["fmi3"]
+    r = run(None, {"rate": 2.0}, fmu=f)
+    assert r.model == "Foreign.Fmi3Ramp" and r.status == "ok" and r.backend == "fmu-cs"
+    assert r.final["x"] == pytest.approx(2.0, abs=1e-12)  # x = rate * t at t = 1
+    assert (r.final["phase"], r.final["level"]) == ("high", "high")
+    low = r.time < 0.2 + 1e-9  # x = 2 t < 0.5 up to t = 0.2
+    assert set(r.values["phase"][low]) == {"low"} and set(r.values["level"][~low]) == {"high"}
+    t = run(None, {"tEnd": 0.3}, fmu=f)  # the FMU asks to terminate at tEnd
+    assert t.status == "terminated" and t.end_time == pytest.approx(0.3) and t.final["x"] == pytest.approx(0.3)
+    spec = tmp_path / "s.toml"
+    spec.write_text(f'fmu = "{f}"\n[parameters]\nrate = [0.2, 3.0]\n[run]\nstop_time = 0.5\n')
+    df = sweep(spec, tmp_path / "r.csv", workers=1, progress=False, plot=False).set_index("rate")
+    assert (df["status"] == "ok").all()
+    assert df.loc[0.2, "x"] == pytest.approx(0.1) and df.loc[0.2, "phase"] == "low"
+    assert df.loc[3.0, "x"] == pytest.approx(1.5) and df.loc[3.0, "level"] == "high"
+
+
+def test_cosim_refuses_fmi3_components_with_a_message(fmus, tmp_path):
+    p = tmp_path / "sys.toml"
+    p.write_text(f'[components.a]\nfmu = "{fmus["fmi3"]}"\n[components.b]\nfmu = "{fmus["fixedstep"]}"\n'
+                 '[[connections]]\nfrom = "a.x"\nto = "b.u"\n')
+    with pytest.raises(HarnessError, match="is an FMI 3.0 FMU; `landinggear cosim` couples FMI 2.0 FMUs only"):
+        prepare(load_system(p), progress=False)
 
 
 # ---------------------------------------------------------------- cosim

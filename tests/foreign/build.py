@@ -110,3 +110,58 @@ def build_fmu(kind: str, out_dir: Path | str, binaries: str | None = "linux64") 
         elif binaries:
             z.writestr(f"binaries/{binaries}/{ident}.dll", b"MZ not a real library")
     return fmu
+
+
+SOURCE3 = HERE / "foreign_fmu3.c"
+_FMI3 = """<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="3.0" modelName="Foreign.Fmi3Ramp" instantiationToken="{foreign-fmi3}"
+  generationTool="hand-written (tests/foreign)">
+  <CoSimulation modelIdentifier="Fmi3Ramp" canHandleVariableCommunicationStepSize="true"/>
+  <TypeDefinitions>
+    <EnumerationType name="Level"><Item name="low" value="1"/><Item name="high" value="2"/></EnumerationType>
+  </TypeDefinitions>
+  <DefaultExperiment startTime="0" stopTime="1" stepSize="0.1"/>
+  <ModelVariables>
+    <Float64 name="time" valueReference="0" causality="independent" variability="continuous"/>
+    <Float64 name="x" valueReference="1" causality="output" variability="continuous" initial="exact" start="0"/>
+    <Float64 name="rate" valueReference="2" causality="parameter" variability="fixed" initial="exact" start="1"/>
+    <Float64 name="tEnd" valueReference="3" causality="parameter" variability="fixed" initial="exact" start="1e300"/>
+    <String name="phase" valueReference="4" causality="output" variability="discrete"/>
+    <Enumeration name="level" valueReference="5" declaredType="Level" causality="output" variability="discrete"/>
+  </ModelVariables>
+  <ModelStructure>
+    <Output valueReference="1"/>
+    <Output valueReference="4"/>
+    <Output valueReference="5"/>
+  </ModelStructure>
+</fmiModelDescription>
+"""
+
+
+def _fmi3_stubs(header: Path) -> str:
+    """fmpy loads every FMI 3.0 function of the standard by name: the ones foreign_fmu3.c does not
+    define become stubs that return fmi3Error (a separate file, so their prototypes do not clash)."""
+    import re
+
+    names = sorted(set(re.findall(r"typedef\s+\w+\s*\(?\s*(fmi3\w+)TYPE", header.read_text())))
+    defined = set(re.findall(r"^\w[\w *]*?\b(fmi3\w+)\s*\(", SOURCE3.read_text(), re.M))
+    return "".join(f"int {n}(void) {{ return 3; }}\n" for n in names if n not in defined)
+
+
+def build_fmu3(out_dir: Path | str) -> Path:
+    """The FMI 3.0 Co-Simulation FMU of foreign_fmu3.c (binaries/x86_64-linux)."""
+    from landinggear.fmu import fmi_header_dir
+
+    out = Path(out_dir)
+    so = out / "fmi3-build" / "Fmi3Ramp.so"
+    so.parent.mkdir(parents=True, exist_ok=True)
+    stubs = so.parent / "fmi3_stubs.c"
+    stubs.write_text(_fmi3_stubs(fmi_header_dir() / "fmi3FunctionTypes.h"))
+    subprocess.run(["gcc", "-std=c99", "-O1", "-shared", "-fPIC", f"-I{fmi_header_dir()}", "-o", str(so),
+                    str(SOURCE3), str(stubs), "-lm"], check=True, capture_output=True, text=True)
+    fmu = out / "Fmi3Ramp.fmu"
+    with zipfile.ZipFile(fmu, "w", zipfile.ZIP_DEFLATED) as z:
+        z.writestr("modelDescription.xml", _FMI3)
+        z.write(SOURCE3, "sources/foreign_fmu3.c")
+        z.write(so, "binaries/x86_64-linux/Fmi3Ramp.so")
+    return fmu

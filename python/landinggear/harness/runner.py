@@ -107,7 +107,6 @@ class FMUSession:
         if self.fmi3:
             from fmpy.simulation import instantiate_fmu
 
-            from fmpy.fmi3 import fmi3LogMessageCallback  # noqa: F401  (fails early without fmi3)
             inst = instantiate_fmu(self.unzipdir, self.md, {"cs": "CoSimulation", "me": "ModelExchange"}[
                 self.interface], logger=_fmi3_log_message, require_functions=False)
         else:
@@ -182,9 +181,10 @@ class FMUSession:
         try:
             inst = self._ready_instance()
             if self.interface == "cs" and not self.fmi3:
-                times, cols, finished_early = self._cs2(inst, params, start_time, stop_time, output_interval,
+                times, cols, early = self._cs2(inst, params, start_time, stop_time, output_interval,
                                                         rec, relative_tolerance, timeout, t0, trajectories)
             else:
+                early = None  # fmpy does not say whether the FMU asked to stop
                 times, cols = self._fmpy(inst, params, start_time, stop_time, output_interval, rec,
                                          relative_tolerance, timeout)
         except Exception as exc:  # fmpy raises plain Exception / FMICallException on fmi2Error
@@ -206,6 +206,11 @@ class FMUSession:
         if timeout is not None and not finished and res.wall_seconds >= timeout:
             res.status, res.error = STATUS_FAILED, f"{model}: timeout after {timeout:g} s at t={res.end_time:g}"
             self._drop()
+        elif not finished and early is False:  # a fixed communication step that does not reach the stop time
+            res.status = STATUS_FAILED
+            res.error = (f"{model}: stopped at t={res.end_time:g}, short of the stop time {stop_time:g}: the FMU "
+                         f"takes only fixed communication steps ({output_interval:g} s) and cannot take the "
+                         f"shorter last step; choose a stop time that is a multiple of the output interval")
         else:
             res.status = STATUS_OK if finished else STATUS_TERMINATED
             if not finished:
