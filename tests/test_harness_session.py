@@ -86,4 +86,5 @@ def test_chunk_size():
     assert chunk_size(1000, 1, 1e-7) == 500  # at most half of the worker's share of what is left
     assert chunk_size(100000, 1, 1e-7) == 512  # and at most MAX_CHUNK
     assert chunk_size(10, 2, 0.001) == 3  # the tail: ceil(10 / 4)
-    assert chunk_size(50, 2, 0.2) == 1  # long runs go one by one
+    assert chunk_size(50, 2, 0.2) == 2  # 0.5 s of 0.2 s runs
+    assert chunk_size(50, 2, 0.6) == 1  # long runs go one by one
