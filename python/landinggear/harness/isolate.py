@@ -1,9 +1,13 @@
-"""Run one task in a child process with a timeout (what every Dask worker executes).
+"""Run tasks in a child process with a timeout (what every Dask worker executes).
 
-By default each Dask worker keeps one persistent child (``child --serve``) and sends it one task at
-a time; a run that exceeds its timeout gets the child killed (and a fresh one started for the next
-run); a run that crashes the child (segfault in an FMU) is reported with the signal. With
+By default each Dask worker keeps one persistent run process (``child --serve``, which keeps the FMU
+loaded and instantiated between runs) and sends it one chunk of runs at a time; a run that exceeds its
+timeout gets the process killed (and a fresh one started for the next run); a run that crashes it
+(segfault in an FMU) is reported with the signal. A Dask task carries a chunk of runs
+(:func:`run_chunk`), so the scheduler's cost per task is shared by the runs of the chunk. With
 ``isolation = "run"`` every run gets a fresh process (slower: ~0.5 s of Python start-up per run).
+The run process's stderr goes to a file (never a pipe nobody reads, which a chatty FMU would fill
+and block on); its last lines are quoted when the process dies.
 """
 
 from __future__ import annotations
@@ -23,14 +27,53 @@ from .child import MARK
 _lock = threading.Lock()
 _child: subprocess.Popen | None = None
 _buf = b""
+_ERR_KEEP = 1 << 20  # the stderr file of the persistent process is emptied beyond this size
+
+
+def _err_file() -> int:
+    """An unlinked temporary file in append mode for a run process's stderr."""
+    import tempfile
+
+    fd, path = tempfile.mkstemp(prefix="landinggear-run-", suffix=".err")
+    os.close(fd)
+    fd = os.open(path, os.O_RDWR | os.O_APPEND)
+    os.unlink(path)
+    return fd
 
 
 def _spawn(serve: bool) -> subprocess.Popen:
     env = dict(os.environ)
     env.setdefault("OMP_NUM_THREADS", "1")
     args = [sys.executable, "-m", "landinggear.harness.child"] + (["--serve"] if serve else [])
-    return subprocess.Popen(args, stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                            env=env, start_new_session=True, bufsize=0)
+    err = _err_file()
+    try:
+        proc = subprocess.Popen(args, stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=err,
+                                env=env, start_new_session=True, bufsize=0)
+    except BaseException:
+        os.close(err)
+        raise
+    proc.err_fd = err
+    return proc
+
+
+def _err_tail(proc: subprocess.Popen, n: int = 4096) -> str:
+    fd = getattr(proc, "err_fd", None)
+    if fd is None:
+        return ""
+    try:
+        size = os.fstat(fd).st_size
+        return os.pread(fd, n, max(0, size - n)).decode("utf-8", "replace")
+    except OSError:
+        return ""
+
+
+def _trim_err(proc: subprocess.Popen) -> None:
+    fd = getattr(proc, "err_fd", None)
+    try:
+        if fd is not None and os.fstat(fd).st_size > _ERR_KEEP:
+            os.ftruncate(fd, 0)
+    except OSError:
+        pass
 
 
 def _kill(proc: subprocess.Popen) -> str:
@@ -38,12 +81,19 @@ def _kill(proc: subprocess.Popen) -> str:
         os.killpg(proc.pid, signal.SIGKILL)
     except (ProcessLookupError, PermissionError):
         proc.kill()
-    err = b""
     try:
-        _, err = proc.communicate(timeout=5)
+        proc.communicate(timeout=5)
     except Exception:
         pass
-    return (err or b"").decode("utf-8", "replace")
+    err = _err_tail(proc)
+    fd = getattr(proc, "err_fd", None)
+    if fd is not None:
+        try:
+            os.close(fd)
+        except OSError:
+            pass
+        proc.err_fd = None
+    return err
 
 
 def _died(proc: subprocess.Popen, err: str) -> str:
@@ -92,6 +142,12 @@ def _local_fmu(blob: bytes, sha: str) -> str:
     return root
 
 
+def _unpacked(task: dict, fmu_blob) -> dict:
+    if fmu_blob is not None and task.get("fmu_sha"):
+        return {**task, "unzipdir": _local_fmu(fmu_blob, task["fmu_sha"])}
+    return task
+
+
 def run_isolated(task: dict, fmu_blob: bytes | None = None) -> dict:
     """Execute ``task`` (see :mod:`.child`) in a child process; never raises.
 
@@ -99,50 +155,79 @@ def run_isolated(task: dict, fmu_blob: bytes | None = None) -> dict:
     machines need no shared file system. Returns the child's result plus ``worker`` (host:pid) and
     ``wall_seconds`` measured here; a timeout or a crash gives status "failed" with the reason.
     """
+    return run_chunk({k: v for k, v in task.items() if k != "values"}, [(None, task.get("values"))],
+                     fmu_blob)[0][1]
+
+
+def run_chunk(base: dict, runs: list, fmu_blob: bytes | None = None) -> list:
+    """Execute the runs ``[(run_id, values), ...]`` of one Dask task in this worker's run process;
+    returns ``[(run_id, result), ...]``. The chunk goes to the process in one message and the
+    results stream back one line per run, each run with its own timeout. A run that crashes or
+    hangs fails alone: the process is killed, a fresh one started, and the rest of the chunk goes on."""
     worker = f"{socket.gethostname()}:{os.getpid()}"
-    if fmu_blob is not None and task.get("fmu_sha"):
-        try:
-            task = {**task, "unzipdir": _local_fmu(fmu_blob, task["fmu_sha"])}
-        except Exception as exc:
-            return _fail(worker, time.perf_counter(), f"could not unpack the FMU on {worker}: {exc}")
-    if task.get("isolation", "worker") == "run":
-        return _run_fresh(task, worker)
+    try:
+        base = _unpacked(base, fmu_blob)
+    except Exception as exc:
+        return [(rid, _fail(worker, time.perf_counter(), f"could not unpack the FMU on {worker}: {exc}"))
+                for rid, _ in runs]
+    if base.get("isolation", "worker") == "run":
+        return [(rid, _run_fresh({**base, "values": values}, worker)) for rid, values in runs]
+    out: list = []
     with _lock:
-        return _run_persistent(task, worker)
+        while len(out) < len(runs):
+            rest = runs[len(out):]
+            got = _stream(base, [v for _, v in rest], worker)
+            out.extend((rid, res) for (rid, _), res in zip(rest, got))
+    return out
 
 
-def _run_persistent(task: dict, worker: str) -> dict:
+def warm(base: dict, fmu_blob: bytes | None = None) -> dict:
+    """Start this worker's run process and load the FMU (a sweep's start-up, before the runs)."""
+    return run_isolated({**base, "warm": True, "values": {}}, fmu_blob)
+
+
+def _stream(base: dict, values: list, worker: str) -> list:
+    """Send the runs to the persistent process; collect their results until all are in, or until a
+    run times out or kills the process (that run is the last result: failed, with the reason)."""
     global _child, _buf
-    timeout = task.get("timeout_s")
+    timeout = base.get("timeout_s")
     t0 = time.perf_counter()
     if _child is None or _child.poll() is not None:
+        if _child is not None:
+            _kill(_child)
         _child, _buf = _spawn(True), b""
     proc = _child
+    _trim_err(proc)
+    results: list = []
     try:
-        proc.stdin.write((json.dumps(task) + "\n").encode())
+        proc.stdin.write((json.dumps({"base": base, "runs": values}) + "\n").encode())
         proc.stdin.flush()
     except (BrokenPipeError, OSError):
         err = _kill(proc)
         _child = None
-        return _fail(worker, t0, _died(proc, err))
-    deadline = None if timeout is None else t0 + timeout
+        return [_fail(worker, t0, _died(proc, err))]
     fd = proc.stdout.fileno()
-    while True:
+    while len(results) < len(values):
+        deadline = None if timeout is None else t0 + timeout
         nl = _buf.find(b"\n")
         if nl >= 0:
             line, _buf = _buf[:nl].decode("utf-8", "replace"), _buf[nl + 1:]
             if not line.startswith(MARK):
-                continue  # stray output of an FMU
+                continue  # not a result line
             res = json.loads(line[len(MARK):])
+            now = time.perf_counter()
             res["worker"] = worker
             res["run_seconds"] = res.get("wall_seconds")
-            res["wall_seconds"] = time.perf_counter() - t0
-            return res
+            res["wall_seconds"] = now - t0
+            results.append(res)
+            t0 = now  # the next run's time (and timeout) starts here
+            continue
         remaining = None if deadline is None else deadline - time.perf_counter()
         if remaining is not None and remaining <= 0:
             _kill(proc)
             _child = None
-            return _fail(worker, t0, _timeout_msg(timeout))
+            results.append(_fail(worker, t0, _timeout_msg(timeout)))
+            return results
         ready, _, _ = select.select([fd], [], [], remaining)
         if not ready:
             continue
@@ -150,8 +235,10 @@ def _run_persistent(task: dict, worker: str) -> dict:
         if not chunk:  # the child died
             err = _kill(proc)
             _child = None
-            return _fail(worker, t0, _died(proc, err))
+            results.append(_fail(worker, t0, _died(proc, err)))
+            return results
         _buf += chunk
+    return results
 
 
 def _run_fresh(task: dict, worker: str) -> dict:
@@ -159,11 +246,12 @@ def _run_fresh(task: dict, worker: str) -> dict:
     t0 = time.perf_counter()
     proc = _spawn(False)
     try:
-        out, err = proc.communicate(json.dumps(task).encode(), timeout=timeout)
+        out, _ = proc.communicate(json.dumps(task).encode(), timeout=timeout)
     except subprocess.TimeoutExpired:
         _kill(proc)
         return _fail(worker, t0, _timeout_msg(timeout))
-    out, err = out.decode("utf-8", "replace"), err.decode("utf-8", "replace")
+    err = _kill(proc)  # already exited: collects its stderr and closes the file
+    out = out.decode("utf-8", "replace")
     line = next((ln for ln in reversed(out.splitlines()) if ln.startswith(MARK)), None)
     if line is None:
         return _fail(worker, t0, _died(proc, err))
