@@ -301,6 +301,14 @@ def generate(ir: dict, model: str, identifier: str, param_values: dict, locate=N
     _int_array(out, "lg_rel_mem", [(_slotpair(m)[1] if m else -1) for m in mem] + [-1] * (nz - len(mem)))
     doms = ev.get("root_zero_domains", [])
     _int_array(out, "lg_rel_dom", [1 if d == "Negative" else 0 for d in doms] + [0] * (nz - len(doms)))
+    # relations on discrete-time values (parameters, discrete variables) have no zero-crossing
+    # function: the runtime evaluates them at initialization and in every round of an event
+    # iteration; the event indicators of the FMU are the relations on continuous values only
+    inputs = {sn for v in dae["variables"] if v["role"] == "input" for sn in (v.get("scalar_names") or [v["name"]])}
+    zmap, rel_names = _relation_tables(solve, progs, outs, nz, locate, inputs)
+    _int_array(out, "lg_zmap", zmap)
+    out.append(f"static const char *const lg_rel_name[{max(nz, 1)}] = {{"
+               + ", ".join(cstr(x) for x in rel_names or [""]) + "};")
     ste = sorted(ev.get("scheduled_time_events", []))
     _dbl_array(out, "lg_time_events", ste)
     for sr in ev.get("scheduled_root_conditions", []):
@@ -381,7 +389,7 @@ def generate(ir: dict, model: str, identifier: str, param_values: dict, locate=N
     _int_array(out, "lg_clock_act", acts)
 
     # ---- variables ------------------------------------------------------------------
-    info = ModelInfo(model, identifier, ny, nx, npar, nz)
+    info = ModelInfo(model, identifier, ny, nx, npar, len(zmap))
     info.n_time_events = len(ste) + n_dyn
     info.n_clocks = len(periods)
     bindings = solve["layout"]["bindings"]
@@ -570,8 +578,60 @@ def generate(ir: dict, model: str, identifier: str, param_values: dict, locate=N
     out.append("    lg_jac_pattern," if pat is not None else "    NULL,")
     out.append(f"    {len(strings)}, lg_str_start,")
     out.append("    lg_tear_vars, lg_tear_off, lg_tear_causal, lg_tear_causal_off, lg_tear_rows, lg_tear_rows_off,")
+    out.append(f"    {len(zmap)}, lg_zmap, lg_rel_name,")
     out.append("};")
     return "\n".join(out) + "\n", info
+
+
+def _relation_tables(solve, progs, outs, nz, locate, inputs):
+    """(zmap, names): the relation index of each event indicator (the relations that read a
+    continuous quantity: a state or algebraic variable, time, an input or a value the runtime
+    assignments compute), and per relation a text for messages: its source, location and the
+    variables it reads (the component is their prefix)."""
+    dis = solve["discrete"]
+    cont_p = {list(t.values())[0]["index"] for t in dis.get("runtime_assignment_targets", []) if "P" in t}
+    slot_name = {}
+    for name, b in solve["layout"]["bindings"].items():
+        slot_name.setdefault(_slotpair(b), name)
+    # inputs stored in P change continuously too
+    cont_p |= {i for (k, i), n in slot_name.items() if k == 1 and n in inputs}
+    per = split_outputs(progs, outs)
+    continuous = [False] * nz
+    names = [f"relation {i}" for i in range(nz)]
+    plan = ((solve["events"].get("root_plan") or {}).get("programs")) or []
+    for pi, (p, o) in enumerate(zip(progs, per)):
+        ys, ps = _prog_loads(p)
+        timed = _reads_time(p)
+        cont = bool(ys) or timed or bool(ps & cont_p)
+        read = sorted({slot_name[(0, y)] for y in ys if (0, y) in slot_name} |
+                      {slot_name[(1, q)] for q in ps if (1, q) in slot_name})
+        span = plan[pi].get("span") if pi < len(plan) else None
+        text = getattr(locate, "text", None)
+        src = (text(span) if (text and span) else None) or ""
+        where = locate(span) if (locate and span) else "unknown location"
+        desc = f"'{' '.join(src.split())[:80]}' ({where}" + (f", reads {', '.join(read[:4])}" if read else "") + ")"
+        for i in o:
+            if i < nz:
+                continuous[i] = cont
+                names[i] = desc
+    return [i for i in range(nz) if continuous[i]], names
+
+
+def _reads_time(ops) -> bool:
+    found = False
+
+    def walk(x):
+        nonlocal found
+        if isinstance(x, dict):
+            for k, v in x.items():
+                if k == "LoadTime":
+                    found = True
+                walk(v)
+        elif isinstance(x, list):
+            for v in x:
+                walk(v)
+    walk(ops)
+    return found
 
 
 _AFFINE_BINARY = ("Add", "Sub", "Mul", "Div")

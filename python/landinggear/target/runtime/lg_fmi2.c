@@ -61,6 +61,10 @@ typedef struct {
     int torn_block;     /* block whose tear unknowns solve_block is solving (-1: none) */
     double t_event;     /* time of the last event after initialization (-inf: none) */
     double *ysc;        /* per Y entry: largest |value| on a converged Newton solution */
+    int *zk;            /* per relation: its event indicator (-1: a discrete-time relation, none) */
+    double *zeno;       /* per relation: time it last became true, the interval before, run length */
+    int modes_changed;  /* the last event iteration changed a relation or a discrete variable */
+    int last_rel;       /* the relation that changed last (messages) */
     char **S;           /* values of the String parameters and constants (M->nstr) */
     lg_solver *solver;
     char msg[1024];
@@ -359,51 +363,111 @@ static int clock_ticks(inst_t *c, int i, double t)
     return fabs(ph + k * per - t) <= tol;
 }
 
+/* Relations and event indicators.
+ *
+ * Each relation has a memory in P (relation true <=> memory 1) and a root function z (relation
+ * true <=> z < 0, or z <= 0 for the Negative domain).  Between events the memories are frozen.
+ *
+ * A relation on parameters and discrete variables only changes at events: it has no event
+ * indicator and is evaluated, with the plain sign rule, at initialization and in every round of
+ * an event iteration (so it is never stale).
+ *
+ * A relation on continuous values is an event indicator with hysteresis: the FMU exports
+ *     h = z + eps   while the relation is false (it becomes true where z falls below -eps),
+ *     h = z - eps   while it is true            (it becomes false where z rises above +eps),
+ * eps = 1e-10 (1 + largest |z| seen).  The switching point is off zero by eps, so the relation
+ * changes exactly once per crossing: an indicator is never left at zero after its event (it
+ * jumps by 2 eps away from zero when the memory flips), and a quantity resting on the boundary
+ * (a stroke rate of 1e-17 m/s at the end of compression) cannot fire an event at every step.  At
+ * an event the memory flips when z is beyond the middle of the band on the other side
+ * (z < -eps/2 or z > eps/2), or when the CS solver saw h cross zero. */
+
 static double zeps(inst_t *c, int i) { return 1e-10 * (1.0 + c->zscale[i]); }
+
+static double rel_plain(int i, double z) { return (z < 0.0 || (z == 0.0 && M->rel_dom[i])) ? 1.0 : 0.0; }
+
+/* the exported indicators h (M->nzx) from the relation values z (M->nz) */
+static void export_indicators(inst_t *c, const double *z, double *h)
+{
+    int k;
+    for (k = 0; k < M->nzx; k++) {
+        int i = M->zmap[k], m = M->rel_mem[i];
+        double e = zeps(c, i);
+        h[k] = m < 0 ? z[i] : (c->P[m] != 0.0 ? z[i] - e : z[i] + e);
+    }
+}
 
 /* remember the indicators at the last accepted point (completed step, end of an event) */
 static void track_signs(inst_t *c, const double *z, int at_event)
 {
-    int i;
-    for (i = 0; i < M->nz; i++) {
+    int k;
+    for (k = 0; k < M->nzx; k++) {
+        int i = M->zmap[k];
         double a = fabs(z[i]);
         if (!isfinite(a)) continue;
         if (a > c->zscale[i]) c->zscale[i] = a;
-        /* at the end of an event: always; at an accepted step only when clearly off zero (an
-         * integrator may report the step that ends on a root before it enters event mode) */
-        if (at_event || a > zeps(c, i)) c->zlast[i] = z[i];
+        c->zlast[i] = z[i];
         if (at_event) c->zcross[i] = 0;
     }
 }
 
-/* Relation memories from the indicators (relation true <=> z < 0).  Outside the numerical band
- * around zero the sign decides.  Inside it (a root located on either side of zero):
- *   mode 0 (first pass of an event): an indicator that was clearly on one side at the last
- *          accepted point, or that the CS solver saw cross, takes the side it crosses to;
- *          otherwise the memory is kept (repeated event calls at the same point);
- *   mode 1 (later passes): plain sign rule when a state was reinitialised, else kept;
- *   mode 2 (initialization): plain sign rule. */
-static void refresh_relations(inst_t *c, int mode)
+/* Zeno detection: a relation that becomes true again and again at intervals that shrink
+ * geometrically (each below 0.8 of the one before, 6 times in a row) has events that
+ * accumulate at a finite time: past it the model has no solution.  Fails with the relation.
+ * (A bouncing ball with restitution e has the ratio e: e >= 0.8 is not flagged.) */
+#define ZENO_RUNS 6
+#define ZENO_RATIO 0.8
+static int zeno_note(inst_t *c, int i)
 {
-    int i;
-    if (M->nz == 0) return;
-    M->roots(c->t, c->Y, c->P, c->z);
+    double *zt = c->zeno + 3 * i, dt = c->t - zt[0];
+    if (isfinite(zt[0]) && dt < ZENO_RATIO * zt[1]) zt[2] += 1.0;
+    else zt[2] = 0.0;
+    if (zt[2] >= ZENO_RUNS) {
+        double q = dt / zt[1];
+        snprintf(c->msg, sizeof c->msg,
+                 "t=%.9g: Zeno behaviour: relation %s became true %d times in a row at intervals shrinking "
+                 "geometrically (last %.3g s, ratio %.3g); its events accumulate at t = %.9g, past which the "
+                 "model has no solution", c->t, M->rel_name[i], ZENO_RUNS + 1, dt, q, c->t + dt * q / (1.0 - q));
+        return -1;
+    }
+    zt[1] = dt;
+    zt[0] = c->t;
+    return 0;
+}
+
+/* Relation memories from the relation values at c->t (right limit at an event).  init: plain
+ * sign rule for all (initialization); first: the first evaluation of an event (crossings the CS
+ * solver reported decide).  Returns the number of memories that changed, -1 on Zeno. */
+static int refresh_relations(inst_t *c, int init, int first)
+{
+    int i, nchg = 0;
+    if (M->nz == 0) return 0;
+    M->roots(eval_time(c), c->Y, c->P, c->z);
     for (i = 0; i < M->nz; i++) {
         int m = M->rel_mem[i];
-        double z = c->z[i], eps = zeps(c, i);
-        double plain = (z < 0.0 || (z == 0.0 && M->rel_dom[i])) ? 1.0 : 0.0;
+        double z = c->z[i], old, nv;
         if (m < 0) continue;
-        if (fabs(z) > eps || mode == 2) { c->P[m] = plain; continue; }
-        if (mode == 0) {
-            int dir = c->zcross[i];
-            if (!dir && fabs(c->zlast[i]) > eps) dir = c->zlast[i] > 0 ? -1 : 1;
-            if (dir) c->P[m] = dir < 0 ? 1.0 : 0.0;
-        } else if (mode == 3) {
-            c->P[m] = plain;
+        old = c->P[m];
+        if (init || c->zk[i] < 0 || !isfinite(z)) {
+            nv = rel_plain(i, z);
+        } else {
+            double e = zeps(c, i);
+            nv = old;
+            if (old == 0.0 && z < -0.5 * e) nv = 1.0;
+            else if (old != 0.0 && z > 0.5 * e) nv = 0.0;
+            if (first && c->zcross[i]) nv = c->zcross[i] < 0 ? 1.0 : 0.0;
         }
-        if (c->logging)
-            logmsg(c, fmi2OK, "logEvents", "relation %d in band at t=%.12g: z=%g zlast=%g mode %d -> %g", i, c->t, z, c->zlast[i], mode, c->P[m]);
+        if (nv != old) {
+            c->P[m] = nv;
+            nchg++;
+            c->last_rel = i;
+            if (c->logging)
+                logmsg(c, fmi2OK, "logEvents", "t=%.12g: relation %d %s -> %s (z=%g)", c->t, i, M->rel_name[i],
+                       nv != 0.0 ? "true" : "false", z);
+            if (!init && nv != 0.0 && c->zk[i] >= 0 && zeno_note(c, i)) return -1;
+        }
     }
+    return nchg;
 }
 
 static int check_actions(inst_t *c, int asserts_only)
@@ -428,24 +492,38 @@ static int check_actions(inst_t *c, int asserts_only)
     return 0;
 }
 
-static int pre_is_entry(int b)
+/* pre(v) := v for every variable pre() reads; the number of values that changed */
+static int snapshot_pre(inst_t *c)
 {
-    /* pre() follows the iteration only for FollowCurrent rows; EventEntry and Fixed rows (and
-     * variables no discrete row writes) keep the value snapshot at event entry */
-    int k;
-    for (k = 0; k < M->ndisc; k++)
-        if (M->disc_kind[k] == M->pre_kind[b] && M->disc_index[k] == M->pre_src[b])
-            return M->disc_mode[k] != 2;
-    return 1;
+    int b, n = 0;
+    for (b = 0; b < M->npre; b++) {
+        double v = M->pre_kind[b] == 0 ? c->Y[M->pre_src[b]] : c->P[M->pre_src[b]];
+        double *d = &c->P[M->pre_dest[b]];
+        if (v != *d && !(isnan(v) && isnan(*d))) { *d = v; n++; }
+    }
+    return n;
 }
 
-static void snapshot_pre(inst_t *c, int entry)
+/* commit the discrete rows c->dout of one kind (internal: rumoca's when-condition memories, or
+ * the model's discrete variables); the number of values that changed */
+static int commit_rows(inst_t *c, const int *act, int nact, int internal, int *xchanged, int *last)
 {
-    int b;
-    for (b = 0; b < M->npre; b++) {
-        if (!entry && pre_is_entry(b)) continue;
-        c->P[M->pre_dest[b]] = M->pre_kind[b] == 0 ? c->Y[M->pre_src[b]] : c->P[M->pre_src[b]];
+    int k, n = 0;
+    for (k = 0; k < M->ndisc; k++) {
+        int ck = M->disc_clock[k];
+        double *dst, v;
+        if ((M->disc_internal[k] != 0) != (internal != 0)) continue;
+        if (ck >= 0 && (ck >= nact || !act[ck])) continue;
+        dst = M->disc_kind[k] == 0 ? &c->Y[M->disc_index[k]] : &c->P[M->disc_index[k]];
+        v = c->dout[k];
+        if (v != *dst && !(isnan(v) && isnan(*dst))) {
+            if (M->disc_kind[k] == 0 && M->disc_index[k] < M->nx) *xchanged = 1;
+            *dst = v;
+            n++;
+            if (last) *last = k;
+        }
     }
+    return n;
 }
 
 /* Event iteration at c->t; *xchanged set when a continuous state was reinitialised. */
@@ -457,15 +535,33 @@ static int event_iteration(inst_t *c, int *xchanged)
     c->in_event = 1;
     c->dirty = 1;
     c->t_event = c->init_mode ? -INFINITY : c->t;
+    c->modes_changed = 0;
     rc = event_iteration_body(c, xchanged);
     c->in_event = 0;
     c->dirty = 1;
     return rc;
 }
 
+static int fixed_point_failure(inst_t *c, int lastrel, int lastrow, const char *what)
+{
+    if (lastrel >= 0)
+        snprintf(c->msg, sizeof c->msg, "t=%g: event iteration did not converge after %d %s: relation %s keeps changing",
+                 c->t, MAX_EVENT_ITER, what, M->rel_name[lastrel]);
+    else
+        snprintf(c->msg, sizeof c->msg, "t=%g: event iteration did not converge after %d %s: discrete equation %d "
+                 "(P[%d]) keeps changing", c->t, MAX_EVENT_ITER, what, lastrow, lastrow >= 0 ? M->disc_index[lastrow] : -1);
+    return -1;
+}
+
+/* Modelica appendix B: with pre() values fixed, solve the equations of the instant (relations,
+ * when-conditions, edge/change/initial/sample, discrete equations), then if any v differs from
+ * pre(v) set pre(v) := v and solve again, until nothing changes.  Inner loop: the equations of
+ * one round, solved by repeated sweeps until relations and discrete variables are consistent
+ * (pre() and rumoca's when-condition memories fixed); outer loop: pre(v) := v and the
+ * when-condition memories take their values of the round. */
 static int event_iteration_body(inst_t *c, int *xchanged)
 {
-    int it, k, pass, i;
+    int outer, it, i, first = 1;
     int act[64];
     int nact = M->nclocks < 64 ? M->nclocks : 64;
     *xchanged = 0;
@@ -475,51 +571,38 @@ static int event_iteration_body(inst_t *c, int *xchanged)
         if (act[i]) c->clk_last[i] = c->t;
         c->P[M->clock_act[i]] = act[i] ? 1.0 : 0.0;
     }
-    for (pass = 0; pass < 2; pass++) {
-        snapshot_pre(c, 1);
-        for (it = 0; it < MAX_EVENT_ITER; it++) {
-            int changed = 0;
+    snapshot_pre(c);
+    for (outer = 0;; outer++) {
+        int nchg;
+        if (outer == MAX_EVENT_ITER) return fixed_point_failure(c, -1, -1, "rounds of pre(v) := v");
+        for (it = 0;; it++) {
+            int nrel, nrow, lastrow = -1;
             c->dirty = 1;
             if (compute(c)) return -1;
-            refresh_relations(c, c->init_mode ? 2 : (it == 0 && pass == 0 ? 0 : (*xchanged ? 3 : 1)));
+            nrel = refresh_relations(c, c->init_mode, first);
+            if (nrel < 0) return -1;
+            first = 0;
             c->dirty = 1;
             if (compute(c)) return -1;
-            /* assert/terminate conditions see the edges of this pass (before the commit) */
-            if (check_actions(c, 0)) return -1;
-            if (M->ndisc) M->discrete(c->t, c->Y, c->P, c->dout);
-            for (k = 0; k < M->ndisc; k++) {
-                int ck = M->disc_clock[k];
-                if (ck >= 0 && (ck >= nact || !act[ck])) continue;
-                {
-                double *dst = M->disc_kind[k] == 0 ? &c->Y[M->disc_index[k]] : &c->P[M->disc_index[k]];
-                double v = c->dout[k];
-                if (v != *dst && !(isnan(v) && isnan(*dst))) {
-                    if (M->disc_kind[k] == 0 && M->disc_index[k] < M->nx) *xchanged = 1;
-                    *dst = v;
-                    changed = 1;
-                }
-                }
-            }
+            if (M->ndisc) M->discrete(eval_time(c), c->Y, c->P, c->dout);
+            nrow = commit_rows(c, act, nact, 0, xchanged, &lastrow);
             c->dirty = 1;
-            if (!changed) break;
-            snapshot_pre(c, 0);
+            if (nrel == 0 && nrow == 0) break;
+            c->modes_changed = 1;
+            if (it + 1 == MAX_EVENT_ITER) return fixed_point_failure(c, nrel ? c->last_rel : -1, lastrow, "sweeps");
         }
-        if (it == MAX_EVENT_ITER) {
-            snprintf(c->msg, sizeof c->msg, "t=%g: event iteration did not converge after %d passes", c->t, MAX_EVENT_ITER);
-            return -1;
-        }
-        /* clock ticks last one instant: deactivate and settle once more */
+        /* assert/terminate conditions see the edges of this round */
+        if (check_actions(c, 0)) return -1;
+        nchg = commit_rows(c, act, nact, 1, xchanged, NULL) + snapshot_pre(c);
+        if (nchg) { c->modes_changed = 1; continue; }
         {
+            /* clock ticks last one instant: deactivate and settle once more */
             int any = 0;
             for (i = 0; i < nact; i++)
-                if (act[i]) { c->P[M->clock_act[i]] = 0.0; any = 1; }
+                if (act[i]) { c->P[M->clock_act[i]] = 0.0; act[i] = 0; any = 1; }
             if (!any) break;
-            for (i = 0; i < nact; i++) act[i] = 0;
         }
     }
-    /* leaving the event: pre(v) = v until the next one (root functions such as
-     * pre(dir)*w < 0 must see the new dir while integrating) */
-    snapshot_pre(c, 1);
     c->dirty = 1;
     if (compute(c)) return -1;
     if (check_actions(c, 1)) return -1;
@@ -563,16 +646,17 @@ static int initialize(inst_t *c)
         c->dirty = 1;
         if (compute(c)) return -1;
     }
-    if (M->initial_event_p >= 0) c->P[M->initial_event_p] = 1.0;
-    /* when-conditions true at the start do not fire: settle the internal condition memories
-     * (rows whose targets are no model variable) to their current values first */
+    /* when-conditions true at the start do not fire (only initial() does): settle the internal
+     * condition memories (rows whose targets are no model variable) to their current values
+     * with initial() false first */
+    if (M->initial_event_p >= 0) c->P[M->initial_event_p] = 0.0;
     {
         int it, k;
         for (it = 0; it < MAX_EVENT_ITER; it++) {
             int changed = 0;
             c->dirty = 1;
             if (compute(c)) return -1;
-            refresh_relations(c, 2);
+            refresh_relations(c, 1, 0);
             if (M->ndisc) M->discrete(c->t, c->Y, c->P, c->dout);
             for (k = 0; k < M->ndisc; k++) {
                 double *dst;
@@ -583,6 +667,7 @@ static int initialize(inst_t *c)
             if (!changed) break;
         }
     }
+    if (M->initial_event_p >= 0) c->P[M->initial_event_p] = 1.0;
     c->init_mode = 1;
     if (event_iteration(c, &xch)) { c->init_mode = 0; return -1; }
     if (M->initial_event_p >= 0) {
@@ -645,6 +730,7 @@ static void reset_values(inst_t *c)
     if (c->zcross) memset(c->zcross, 0, sizeof(int) * (size_t)(M->nz + 1));
     if (c->zlast) memset(c->zlast, 0, sizeof(double) * (size_t)(M->nz + 1));
     if (c->zscale) memset(c->zscale, 0, sizeof(double) * (size_t)(M->nz + 1));
+    if (c->zeno) memset(c->zeno, 0, sizeof(double) * (size_t)(3 * M->nz + 1));
     {
         int i;
         for (i = 0; i < 64; i++) c->clk_last[i] = -INFINITY;
@@ -677,6 +763,13 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
     c->zscale = (double *)xcalloc(c, (size_t)M->nz + 1, sizeof(double));
     c->zlast = (double *)xcalloc(c, (size_t)M->nz + 1, sizeof(double));
     c->zcross = (int *)xcalloc(c, (size_t)M->nz + 1, sizeof(int));
+    c->zk = (int *)xcalloc(c, (size_t)M->nz + 1, sizeof(int));
+    c->zeno = (double *)xcalloc(c, 3 * (size_t)M->nz + 1, sizeof(double));
+    {
+        int i;
+        for (i = 0; i < M->nz; i++) c->zk[i] = -1;
+        for (i = 0; i < M->nzx; i++) c->zk[M->zmap[i]] = i;
+    }
     {
         int nr = M->ny > M->ninitrows ? M->ny : M->ninitrows;
         c->res = (double *)xcalloc(c, (size_t)nr + 1, sizeof(double));
@@ -711,7 +804,7 @@ void fmi2FreeInstance(fmi2Component comp)
     inst_t *c = (inst_t *)comp;
     if (!c) return;
     if (c->solver) lg_solver_free(c->solver);
-    xfree(c, c->Y); xfree(c, c->P); xfree(c, c->dx); xfree(c, c->xsave); xfree(c, c->z); xfree(c, c->zpre); xfree(c, c->zscale); xfree(c, c->zlast); xfree(c, c->zcross);
+    xfree(c, c->Y); xfree(c, c->P); xfree(c, c->dx); xfree(c, c->xsave); xfree(c, c->z); xfree(c, c->zpre); xfree(c, c->zscale); xfree(c, c->zlast); xfree(c, c->zcross); xfree(c, c->zk); xfree(c, c->zeno);
     xfree(c, c->res); xfree(c, c->work); xfree(c, c->jac); xfree(c, c->piv); xfree(c, c->ijac); xfree(c, c->ipiv); xfree(c, c->iwork); xfree(c, c->dout); xfree(c, c->ysc);
     if (c->S) {
         free_strings(c);
@@ -759,7 +852,7 @@ static int cs_ind(void *user, double t, const double *x, double *z);
  * dense, for diagnosis and benchmarks) and the method. */
 static lg_solver *new_solver(inst_t *c)
 {
-    lg_solver *s = lg_solver_new(M->nx, M->nz, cs_rhs, M->nz ? cs_ind : NULL, c, c->rtol, c->rtol * 1e-2);
+    lg_solver *s = lg_solver_new(M->nx, M->nzx, cs_rhs, M->nzx ? cs_ind : NULL, c, c->rtol, c->rtol * 1e-2);
     int ngroups = M->nx; /* rhs evaluations per difference-quotient Jacobian */
     const char *meth = getenv("LG_CS_METHOD");
     int i, w;
@@ -1006,7 +1099,7 @@ fmi2Status fmi2SetString(fmi2Component comp, const fmi2ValueReference vr[], size
  *   body    mode and flags (dirty, terminate, error, stop_defined, nclk_active, init_mode,
  *           need_reset), t, next time event, rtol, tstop, clk_last[64], Y (states, algebraics,
  *           inputs), P (parameters, discrete variables, pre() snapshots, relation memories, clock
- *           activations), the indicator tracking z, zpre, zscale, zlast, zcross;
+ *           activations), the indicator tracking z, zpre, zscale, zlast, zcross, zeno;
  *   solver  for Co-Simulation after initialization: the embedded RODAS4 solver's snapshot
  *           (lg_solver_state_get: front, dense output of the last step, step-size controller,
  *           indicator references), so a restored CS instance continues bit for bit as the
@@ -1015,7 +1108,7 @@ fmi2Status fmi2SetString(fmi2Component comp, const fmi2ValueReference vr[], size
  * instance (callbacks, name, logging).  A field added to inst_t that carries information from
  * one call to the next must be added to st_body. */
 
-#define ST_VERSION 1u
+#define ST_VERSION 2u
 #define ST_BOM 0x01020304u
 #define ST_TAG 0x4c47464d55535431ull
 
@@ -1093,6 +1186,7 @@ static void st_body(inst_t *c, st_buf *b, int load)
     st_io(b, c->zscale, sizeof(double) * nz, load);
     st_io(b, c->zlast, sizeof(double) * nz, load);
     st_io(b, c->zcross, sizeof(int) * nz, load);
+    st_io(b, c->zeno, sizeof(double) * 3 * nz, load);
     st_io(b, c->ysc, sizeof(double) * (size_t)M->ny, load);
     if (load && b->p) {
         c->state = fl[0]; c->dirty = fl[1]; c->terminate = fl[2]; c->error = fl[3]; c->stop_defined = fl[4];
@@ -1460,7 +1554,10 @@ fmi2Status fmi2NewDiscreteStates(fmi2Component comp, fmi2EventInfo *info)
     info->newDiscreteStatesNeeded = fmi2False;
     info->terminateSimulation = c->terminate ? fmi2True : fmi2False;
     info->nominalsOfContinuousStatesChanged = fmi2False;
-    info->valuesOfContinuousStatesChanged = xch ? fmi2True : fmi2False;
+    /* true also when only a relation or a discrete variable changed: the right-hand side may
+     * then be discontinuous, and importers that restart their integrator only on this flag
+     * (the literal FMI 2.0 reading) must restart it (tests/me_driver.py is such an importer) */
+    info->valuesOfContinuousStatesChanged = (xch || c->modes_changed) ? fmi2True : fmi2False;
     info->nextEventTimeDefined = isfinite(c->next_time) ? fmi2True : fmi2False;
     info->nextEventTime = isfinite(c->next_time) ? c->next_time : 0.0;
     return fmi2OK;
@@ -1484,14 +1581,15 @@ fmi2Status fmi2CompletedIntegratorStep(fmi2Component comp, fmi2Boolean noSetFMUS
     *terminateSimulation = fmi2False;
     if (compute(c)) return fail(c);
     if (check_actions(c, 1)) return fail(c);
-    if (M->nz) {
-        int i;
+    if (M->nzx) {
+        int k;
         M->roots(c->t, c->Y, c->P, c->z);
-        /* a relation whose indicator left zero without a sign change (e.g. exactly 0 at the
-         * start, which integrators do not report as a root) is caught here as a step event */
-        for (i = 0; i < M->nz; i++) {
-            int m = M->rel_mem[i];
-            if (m >= 0 && fabs(c->z[i]) > zeps(c, i) && ((c->z[i] < 0.0) != (c->P[m] != 0.0)))
+        /* a relation that is clearly past its switching point without an indicator root
+         * (an importer that missed a sign change) is caught here as a step event */
+        for (k = 0; k < M->nzx; k++) {
+            int i = M->zmap[k], m = M->rel_mem[i];
+            double e = zeps(c, i);
+            if (m >= 0 && ((c->P[m] == 0.0 && c->z[i] < -2.0 * e) || (c->P[m] != 0.0 && c->z[i] > 2.0 * e)))
                 *enterEventMode = fmi2True;
         }
         track_signs(c, c->z, 0);
@@ -1532,10 +1630,11 @@ fmi2Status fmi2GetEventIndicators(fmi2Component comp, fmi2Real z[], size_t nz)
 {
     inst_t *c = (inst_t *)comp;
     if (!c) return fmi2Error;
-    if ((int)nz != M->nz) return fmi2Error;
+    if ((int)nz != M->nzx) return fmi2Error;
     if (nz == 0) return fmi2OK;
     if (compute(c)) return fail(c);
-    M->roots(c->t, c->Y, c->P, z);
+    M->roots(c->t, c->Y, c->P, c->z);
+    export_indicators(c, c->z, z);
     return fmi2OK;
 }
 
@@ -1581,7 +1680,8 @@ static int cs_ind(void *user, double t, const double *x, double *z)
     memcpy(c->Y, x, sizeof(double) * M->nx);
     c->dirty = 1;
     if (compute(c)) return 1;
-    M->roots(t, c->Y, c->P, z);
+    M->roots(t, c->Y, c->P, c->z);
+    export_indicators(c, c->z, z);
     return 0;
 }
 
@@ -1618,7 +1718,7 @@ fmi2Status fmi2DoStep(fmi2Component comp, fmi2Real currentCommunicationPoint, fm
         c->need_reset = 0;
     }
     c->t = currentCommunicationPoint;
-    if (M->nz) dirs = (int *)xcalloc(c, (size_t)M->nz, sizeof(int));
+    if (M->nzx) dirs = (int *)xcalloc(c, (size_t)M->nzx, sizeof(int));
     for (;;) {
         double tr = c->t, target = tend;
         int rc, xch = 0, time_ev = 0;
@@ -1638,17 +1738,9 @@ fmi2Status fmi2DoStep(fmi2Component comp, fmi2Real currentCommunicationPoint, fm
         if (rc == LG_SOLVER_OK && time_ev) c->t = target;
         if (rc == LG_SOLVER_ROOT && dirs) {
             int j, real = 0;
-            /* ... unless the step goes on clearly past zero: a pressure that touches its threshold
-             * at an event and turns back through it right away crosses for real */
-            const double *zend = lg_solver_root_step_end(c->solver);
-            M->roots(c->t, c->Y, c->P, c->z);
-            for (j = 0; j < M->nz; j++) {
-                /* an indicator that only moves inside the band around zero (e.g. from -1e-13
-                 * to 0 right after the event that put it there) has not crossed */
-                if (dirs[j] && fabs(c->z[j]) <= zeps(c, j) && fabs(c->zlast[j]) <= zeps(c, j) &&
-                    !(zend && fabs(zend[j]) > zeps(c, j)))
-                    dirs[j] = 0;
-                c->zcross[j] = dirs[j]; /* +1: - to +, -1: + to - */
+            /* the indicators have hysteresis (export_indicators): a root is a real crossing */
+            for (j = 0; j < M->nzx; j++) {
+                c->zcross[M->zmap[j]] = dirs[j]; /* +1: - to +, -1: + to - */
                 if (dirs[j]) real = 1;
             }
             if (!real && !time_ev) {

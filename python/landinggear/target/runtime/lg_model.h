@@ -42,6 +42,12 @@ typedef struct lg_model {
      * (0: solve all its unknowns together), causal steps (explicit_prog ids, in order) and
      * residual rows */
     const int *tear_vars, *tear_off, *tear_causal, *tear_causal_off, *tear_rows, *tear_rows_off;
+    /* event indicators: the nzx relations on continuous values (zmap[k]: relation of indicator
+     * k); the other nz - nzx relations (on parameters and discrete variables) have none and are
+     * evaluated at initialization and at events */
+    int nzx;
+    const int *zmap;
+    const char *const *rel_name;      /* per relation: source text, location, variables read */
 } lg_model;
 
 extern const lg_model LG_MODEL;
