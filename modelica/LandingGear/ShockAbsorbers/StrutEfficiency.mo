@@ -31,7 +31,9 @@ equation
   strokeMax = if compressionEnded then strokeAtEnd else max(stroke, 0);
   forceMax = if compressionEnded then forceHeld else max(force, forceHeld);
   energy = work;
-  efficiency = if forceMax*strokeMax > 1e-12 then work/(forceMax*strokeMax) else 0;
+  // the relation is frozen between events: the denominator is kept >= 1e-12 for the evaluations
+  // an integrator makes between the crossing of the guard and its event (same value elsewhere)
+  efficiency = if forceMax*strokeMax > 1e-12 then work/noEvent(max(forceMax*strokeMax, 1e-12)) else 0;
   annotation (Icon(graphics={
       Line(points={{-80,-70},{-80,70}}, color={0,0,0}), Line(points={{-80,-70},{80,-70}}, color={0,0,0}),
       Polygon(points={{-80,-70},{-60,40},{-20,30},{40,35},{60,-70},{-80,-70}}, lineColor={0,0,127},

@@ -375,14 +375,16 @@ static int clock_ticks(inst_t *c, int i, double t)
  * A relation on continuous values is an event indicator with hysteresis: the FMU exports
  *     h = z + eps   while the relation is false (it becomes true where z falls below -eps),
  *     h = z - eps   while it is true            (it becomes false where z rises above +eps),
- * eps = 1e-10 (1 + largest |z| seen).  The switching point is off zero by eps, so the relation
- * changes exactly once per crossing: an indicator is never left at zero after its event (it
- * jumps by 2 eps away from zero when the memory flips), and a quantity resting on the boundary
- * (a stroke rate of 1e-17 m/s at the end of compression) cannot fire an event at every step.  At
- * an event the memory flips when z is beyond the middle of the band on the other side
- * (z < -eps/2 or z > eps/2), or when the CS solver saw h cross zero. */
+ * eps = 1e-10 (largest |z| seen) + 1e-15.  The switching point is off zero by eps, so an
+ * indicator is never left at zero after its event (it jumps by 2 eps away from zero when the
+ * memory flips), and a quantity resting on the boundary (a stroke rate of 1e-17 m/s at the end of
+ * compression) cannot fire an event at every step.  The error of the switching point is eps.
+ * At an event every relation takes the plain sign rule of its current z (within the band the
+ * value of a relation that rests on its boundary is immaterial; between events only a crossing
+ * of the band changes it), except that a crossing the CS solver reported decides.  The floor
+ * is absolute (not 1e-10 (1 + |z|)): a guard such as F*s > 1e-12 must not stay true at F*s < 0. */
 
-static double zeps(inst_t *c, int i) { return 1e-10 * (1.0 + c->zscale[i]); }
+static double zeps(inst_t *c, int i) { return 1e-10 * c->zscale[i] + 1e-15; }
 
 static double rel_plain(int i, double z) { return (z < 0.0 || (z == 0.0 && M->rel_dom[i])) ? 1.0 : 0.0; }
 
@@ -448,15 +450,8 @@ static int refresh_relations(inst_t *c, int init, int first)
         double z = c->z[i], old, nv;
         if (m < 0) continue;
         old = c->P[m];
-        if (init || c->zk[i] < 0 || !isfinite(z)) {
-            nv = rel_plain(i, z);
-        } else {
-            double e = zeps(c, i);
-            nv = old;
-            if (old == 0.0 && z < -0.5 * e) nv = 1.0;
-            else if (old != 0.0 && z > 0.5 * e) nv = 0.0;
-            if (first && c->zcross[i]) nv = c->zcross[i] < 0 ? 1.0 : 0.0;
-        }
+        nv = rel_plain(i, z);
+        if (!init && first && c->zk[i] >= 0 && c->zcross[i]) nv = c->zcross[i] < 0 ? 1.0 : 0.0;
         if (nv != old) {
             c->P[m] = nv;
             nchg++;
@@ -594,14 +589,12 @@ static int event_iteration_body(inst_t *c, int *xchanged)
         /* assert/terminate conditions see the edges of this round */
         if (check_actions(c, 0)) return -1;
         nchg = commit_rows(c, act, nact, 1, xchanged, NULL) + snapshot_pre(c);
-        if (nchg) { c->modes_changed = 1; continue; }
-        {
-            /* clock ticks last one instant: deactivate and settle once more */
-            int any = 0;
-            for (i = 0; i < nact; i++)
-                if (act[i]) { c->P[M->clock_act[i]] = 0.0; act[i] = 0; any = 1; }
-            if (!any) break;
-        }
+        if (nchg) c->modes_changed = 1;
+        /* clock ticks last one round: the rows of a clocked partition are evaluated once per
+         * tick (with pre() of the tick), then the iteration settles without them */
+        for (i = 0; i < nact; i++)
+            if (act[i]) { c->P[M->clock_act[i]] = 0.0; act[i] = 0; nchg++; }
+        if (nchg == 0) break;
     }
     c->dirty = 1;
     if (compute(c)) return -1;
