@@ -375,7 +375,7 @@ static int clock_ticks(inst_t *c, int i, double t)
  * A relation on continuous values is an event indicator with hysteresis: the FMU exports
  *     h = z + eps   while the relation is false (it becomes true where z falls below -eps),
  *     h = z - eps   while it is true            (it becomes false where z rises above +eps),
- * eps = 1e-10 (largest |z| seen) + 1e-15.  The switching point is off zero by eps, so an
+ * eps = 1e-12 (largest |z| seen) + 1e-15 (above the rounding noise of z, about 1e-16 of its terms).  The switching point is off zero by eps, so an
  * indicator is never left at zero after its event (it jumps by 2 eps away from zero when the
  * memory flips), and a quantity resting on the boundary (a stroke rate of 1e-17 m/s at the end of
  * compression) cannot fire an event at every step.  The error of the switching point is eps.
@@ -384,7 +384,7 @@ static int clock_ticks(inst_t *c, int i, double t)
  * of the band changes it), except that a crossing the CS solver reported decides.  The floor
  * is absolute (not 1e-10 (1 + |z|)): a guard such as F*s > 1e-12 must not stay true at F*s < 0. */
 
-static double zeps(inst_t *c, int i) { return 1e-10 * c->zscale[i] + 1e-15; }
+static double zeps(inst_t *c, int i) { return 1e-12 * c->zscale[i] + 1e-15; }
 
 static double rel_plain(int i, double z) { return (z < 0.0 || (z == 0.0 && M->rel_dom[i])) ? 1.0 : 0.0; }
 
@@ -588,6 +588,7 @@ static int event_iteration_body(inst_t *c, int *xchanged)
         }
         /* assert/terminate conditions see the edges of this round */
         if (check_actions(c, 0)) return -1;
+        if (M->ndisc) M->discrete(eval_time(c), c->Y, c->P, c->dout); /* (check_actions used dout) */
         nchg = commit_rows(c, act, nact, 1, xchanged, NULL) + snapshot_pre(c);
         if (nchg) c->modes_changed = 1;
         /* clock ticks last one round: the rows of a clocked partition are evaluated once per
