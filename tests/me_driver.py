@@ -41,6 +41,7 @@ class Result:
     values: dict            # name -> array over time
     events: list = field(default_factory=list)      # (time, kind, valuesOfContinuousStatesChanged)
     restarts: int = 0
+    indicators: np.ndarray | None = None            # event indicators at the output points
 
 
 def _get(fn, n):
@@ -128,12 +129,17 @@ def _run(fmu, nx, nz, nominals, stop_time, dt, names, vrs, types, rtol, restart,
     if nx:
         nominals = np.maximum(np.abs(_get(fmu.getNominalsOfContinuousStates, nx)), 1e-12)
     grid = list(np.arange(0.0, stop_time + 0.5 * dt, dt))
-    times, rows, events = [], [], []
+    times, rows, events, zrows = [], [], [], []
     restarts = 0
 
     def record(tt):
         times.append(tt)
         rows.append(_values(fmu, vrs, types))
+        zrows.append(_get(fmu.getEventIndicators, nz))
+
+    def result():
+        return Result(np.array(times), {n: np.array([r[i] for r in rows]) for i, n in enumerate(names)},
+                      events, restarts, np.array(zrows).reshape(len(zrows), nz))
 
     def set_point(tt, xx):
         fmu.setTime(tt)
@@ -187,7 +193,7 @@ def _run(fmu, nx, nz, nominals, stop_time, dt, names, vrs, types, rtol, restart,
             events.append((tn, "time", changed))
             fmu.enterContinuousTimeMode()
             record(tn)
-        return Result(np.array(times), {n: np.array([r[i] for r in rows]) for i, n in enumerate(names)}, events)
+        return result()
 
     bound = min(t_next, stop_time)
     solver = new_solver(t, x, bound)
@@ -281,8 +287,7 @@ def _run(fmu, nx, nz, nominals, stop_time, dt, names, vrs, types, rtol, restart,
         set_point(grid[gi], solver.y)
         record(grid[gi])
         gi += 1
-    return Result(np.array(times), {n: np.array([r[i] for r in rows]) for i, n in enumerate(names)},
-                  events, restarts)
+    return result()
 
 
 def _locate(indicators, sol, t_lo, t_hi, z_lo, hit):

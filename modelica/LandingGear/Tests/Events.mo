@@ -12,8 +12,10 @@ package Events "Event semantics of the FMU export: discrete-time relations, edge
     output Real yDiscrete "-10 while d <= 1, 10 after";
     output Real e "0 until x > 0.25, then 2 x (jumps from 0 to 0.5)";
     output Real s "1 once e > 0.4 (from t = 0.25 on), else 0";
+    output Real w(start=0, fixed=true) "der(w) = 1, then 3 from x > 0.25 on: w(1) = 2.5";
   equation
     der(x) = 1;
+    der(w) = if x > 0.25 then 3 else 1;
     yParameter = if a*b - 1/3 > 1e-3 then 1/(a*b - 1/3) else 0;
     when x > 0.5 then
       d = 2;
@@ -30,7 +32,9 @@ on a discrete variable (<code>-10</code> before <code>t = 0.5</code>, <code>10</
 has a zero-crossing function: both are evaluated at initialization and at events. At
 <code>t = 0.25</code> the relation <code>x &gt; 0.25</code> switches <code>e</code> from 0 to 0.5, which
 makes <code>e - 0.4 &gt; 0</code> true at the same instant without a zero crossing: the event
-iteration must find <code>s = 1</code> from <code>t = 0.25</code> on.</p></html>"));
+iteration must find <code>s = 1</code> from <code>t = 0.25</code> on. The same event switches the
+right-hand side of <code>w</code> from 1 to 3: <code>w(t) = 0.25 + 3 (t - 0.25)</code> after it,
+<code>w(1) = 2.5</code>.</p></html>"));
   end DiscreteRelations;
 
   model EdgeChange "when edge(b) and when change(b) on b = time > 0.5, and a chain of when-clauses that needs three rounds of event iteration"
