@@ -11,9 +11,11 @@
  * with a gradient-descent fallback step), then the derivatives.
  *
  * Relations are frozen between events (their memory slot in P); the event indicators are the
- * root functions of the relations (relation true <=> indicator < 0).  At an event the runtime
- * snapshots pre(), refreshes the relation memories, evaluates all discrete equations and
- * when-clauses (Jacobi sweep), commits, and repeats until nothing changes.
+ * root functions of the relations on continuous values, with hysteresis (see refresh_relations).
+ * At an event the runtime iterates to the fixed point of Modelica appendix B: with pre() fixed,
+ * sweeps of relations, discrete equations and when-clauses until they agree, then pre(v) := v and
+ * the when-condition memories, until nothing changes (event_iteration_body).  rumoca's per-row
+ * pre modes (lg_disc_mode) are not needed by that scheme.
  */
 #include <float.h>
 #include <math.h>
@@ -375,9 +377,9 @@ static int clock_ticks(inst_t *c, int i, double t)
  * A relation on continuous values is an event indicator with hysteresis: the FMU exports
  *     h = z + eps   while the relation is false (it becomes true where z falls below -eps),
  *     h = z - eps   while it is true            (it becomes false where z rises above +eps),
- * eps = 1e-12 (largest |z| seen) + 1e-15 (above the rounding noise of z, about 1e-16 of its terms).  The switching point is off zero by eps, so an
- * indicator is never left at zero after its event (it jumps by 2 eps away from zero when the
- * memory flips), and a quantity resting on the boundary (a stroke rate of 1e-17 m/s at the end of
+ * eps = 1e-12 (largest |z| seen) + 1e-15, above the rounding noise of z (about 1e-16 of its
+ * terms).  The switching point is off zero by eps, so an indicator is never left at zero after
+ * its event (it jumps by 2 eps away from zero when the memory flips), and a quantity resting on the boundary (a stroke rate of 1e-17 m/s at the end of
  * compression) cannot fire an event at every step.  The error of the switching point is eps.
  * At an event every relation takes the plain sign rule of its current z (within the band the
  * value of a relation that rests on its boundary is immaterial; between events only a crossing
