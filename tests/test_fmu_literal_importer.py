@@ -35,7 +35,7 @@ def test_literal_importer_matches_cs_and_cvode(model):
     fmu = str(build_fmu(model))
     md = read_model_description(fmu)
     outs = [v.name for v in md.modelVariables if v.causality == "output" and v.type == "Real"]
-    stop = CASES[model] or md.defaultExperiment.stopTime
+    stop = float(CASES[model] or md.defaultExperiment.stopTime)
     lit = simulate_literal(fmu, stop_time=stop, outputs=outs)
     assert lit.time[-1] == pytest.approx(stop)
     assert all(changed for _, kind, changed in lit.events if kind == "state"), \
