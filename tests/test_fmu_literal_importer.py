@@ -37,11 +37,12 @@ def test_literal_importer_matches_cs_and_cvode(model):
     outs = [v.name for v in md.modelVariables if v.causality == "output" and v.type == "Real"]
     stop = float(CASES[model] or md.defaultExperiment.stopTime)
     lit = simulate_literal(fmu, stop_time=stop, outputs=outs)
-    assert lit.time[-1] == pytest.approx(stop)
     assert all(changed for _, kind, changed in lit.events if kind == "state"), \
         "a state event reported valuesOfContinuousStatesChanged = false"
     cs = simulate_fmu(fmu, fmi_type="CoSimulation", stop_time=stop, output=outs)
     me = simulate_fmu(fmu, fmi_type="ModelExchange", stop_time=stop, output=outs)
+    # to the stop time, or to the terminate() of the model (AntiSkidLanding at standstill)
+    assert lit.time[-1] == pytest.approx(cs["time"][-1], abs=1e-3) and lit.time[-1] <= stop + 1e-9
     bad = []
     for o in outs:
         scale = max(np.max(np.abs(cs[o])), 1e-9)
