@@ -1,0 +1,46 @@
+within LandingGear.Tests;
+package Seed000 "Verification models of the seed 000 systems: sideslip, wet runway, braking efficiency (checked by tests/test_seed000.py)"
+  extends LandingGear.Icons.TestsPackage;
+
+  model SideslipLaw "Side force at a slip angle (seed 000 eq. 5.24, fig. 5.19)"
+    extends LandingGear.Icons.TestCase;
+    parameter Real alphaDeg(unit="deg") = 2 "slip angle in degrees";
+    parameter LandingGear.Units.Force N = 1e4 "normal force";
+    LandingGear.Tyres.Sideslip.SideForce side(mu=0.8) "side force law"
+      annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
+  equation
+    side.alpha = alphaDeg*0.017453292519943295;
+    side.N = N;
+    annotation (experiment(StopTime=0.01, Interval=0.01), Documentation(info="<html><p>mu = 0.8,
+linear to 5 deg with nu(5 deg) = 0.4: slope 4.5837/rad, nu(2 deg) = 0.16, T_S = 1600 N at N = 10 kN;
+nu(10 deg) = 0.8*(1 - 0.5/e) = 0.65285; nu(30 deg) = 0.8*(1 - 0.5*exp(-5)) = 0.79730; odd in alpha.</p></html>"));
+  end SideslipLaw;
+
+  model SideslipBad "SideForce with a negative friction factor must be rejected"
+    extends LandingGear.Icons.TestCase;
+    LandingGear.Tyres.Sideslip.SideForce side(mu=-0.5) "invalid side force law"
+      annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
+  equation
+    side.alpha = 0.01;
+    side.N = 1e4;
+    annotation (experiment(StopTime=0.01, Interval=0.01), Documentation(info="<html><p>Must fail at
+initialization with \"mu must be &gt; 0, got -0.5\".</p></html>"));
+  end SideslipBad;
+
+  model ResultantSum "Vector sum of eq. 5.25 in wheel axes"
+    extends LandingGear.Icons.TestCase;
+    LandingGear.Tyres.Sideslip.Resultant sum "resultant"
+      annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
+  equation
+    sum.TM = 3000;
+    sum.TR = 400;
+    sum.TS = 4000;
+    sum.TF = 1000;
+    sum.alpha = 3*0.017453292519943295;
+    annotation (experiment(StopTime=0.01, Interval=0.01), Documentation(info="<html><p>Tx = 3400 +
+1000*cos(3 deg) = 4398.63 N, Ty = 4000 + 1000*sin(3 deg) = 4052.34 N, |T| = 5980.75 N.</p></html>"));
+  end ResultantSum;
+
+  annotation (Documentation(info="<html><p>Closed-form checks of the seed 000 systems (lecture
+notes &sect;5.13-5.16); checked by <code>tests/test_seed000.py</code>.</p></html>"));
+end Seed000;
