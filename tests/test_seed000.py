@@ -59,3 +59,49 @@ def test_resultant_vector_sum(sim):
     assert tr.final("sum.Tx") == pytest.approx(tx, rel=1e-9)  # 4398.63 N
     assert tr.final("sum.Ty") == pytest.approx(ty, rel=1e-9)  # 4052.34 N
     assert tr.final("sum.T") == pytest.approx(5980.7498, rel=1e-6)
+
+
+# --- 2. wet runway, seed 000 5.14 ----------------------------------------------------------------
+
+KNOT = 1852 / 3600
+V_AQUAPLANING = 9 * math.sqrt(1e6 / 6894.757293168) * KNOT  # Horne & Dreher, NASA TN D-2056: 55.76 m/s
+
+
+def test_aquaplaning_speed_is_nasa_rule(sim):
+    tr = sim(T + "WetRunwayDrag")
+    assert tr.final("vAquaplaning") == pytest.approx(V_AQUAPLANING, rel=1e-6)
+    assert V_AQUAPLANING == pytest.approx(55.76, abs=0.01)  # 108.39 kn at 145.04 psi
+
+
+def test_wet_drag_hand_number(sim):
+    tr = sim(T + "WetRunwayDrag")
+    assert tr.final("wet.TF") == pytest.approx(0.5 * 1000 * 0.75 * 0.3 * 0.0127 * 50**2, rel=1e-9)  # 3571.875 N
+    doubled = sim(T + "WetRunwayDrag", params={"h": 0.0254}).final("wet.TF")
+    assert doubled == pytest.approx(2 * 3571.875, rel=1e-9)  # linear in depth
+    slower = sim(T + "WetRunwayDrag", params={"v0": 25.0}).final("wet.TF")
+    assert slower == pytest.approx(3571.875 / 4, rel=1e-9)  # quadratic in speed
+
+
+def test_dry_runway_no_drag_no_grip_loss(sim):
+    tr = sim(T + "WetRunwayDrag", params={"h": 0.0})
+    assert tr.final("wet.TF") == 0.0
+    assert tr.final("wet.frictionRatio") == pytest.approx(1.0, abs=1e-12)
+
+
+def test_grip_falls_with_speed(sim):
+    half = sim(T + "WetRunwayDrag", params={"v0": V_AQUAPLANING / 2}).final("wet.frictionRatio")
+    assert half == pytest.approx(0.05 + 0.95 * 0.75**2, rel=1e-6)  # 0.584375
+    slow = sim(T + "WetRunwayDrag", params={"v0": 5.0}).final("wet.frictionRatio")
+    assert half < slow < 1.0
+
+
+@pytest.mark.parametrize("factor", [1.0, 1.2, 1.5])
+def test_grip_near_zero_above_aquaplaning(sim, factor):
+    tr = sim(T + "WetRunwayDrag", params={"v0": V_AQUAPLANING * factor})
+    assert tr.final("wet.frictionRatio") == pytest.approx(0.05, rel=1e-6)
+    assert tr.final("wet.mu") == pytest.approx(0.5 * 0.05, rel=1e-6)  # 0.025 of the wet 0.5
+
+
+def test_wet_runway_bad_depth_rejected(sim):
+    with pytest.raises(SimulationFailed, match=r"wet: waterDepth must be >= 0, got -0.01"):
+        sim(T + "WetRunwayBad")

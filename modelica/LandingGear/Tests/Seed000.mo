@@ -41,6 +41,32 @@ initialization with \"mu must be &gt; 0, got -0.5\".</p></html>"));
 1000*cos(3 deg) = 4398.63 N, Ty = 4000 + 1000*sin(3 deg) = 4052.34 N, |T| = 5980.75 N.</p></html>"));
   end ResultantSum;
 
+  model WetRunwayDrag "Fluid drag and grip of a wet runway at a given speed (seed 000 5.14)"
+    extends LandingGear.Icons.TestCase;
+    parameter LandingGear.Units.Velocity v0 = 50 "tyre ground speed";
+    parameter LandingGear.Units.Length h = 0.0127 "water depth";
+    LandingGear.Tyres.WetRunway wet(waterDepth=h, tyreWidth=0.3, tyrePressure=1e6) "wet runway"
+      annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
+    LandingGear.Units.Velocity vAquaplaning "the aquaplaning speed of the component";
+  equation
+    wet.v = v0;
+    vAquaplaning = wet.vAquaplaning;
+    annotation (experiment(StopTime=0.01, Interval=0.01), Documentation(info="<html><p>b = 0.3 m,
+h = 12.7 mm, 50 m/s, Cd = 0.75: T_F = 0.5*1000*0.75*0.3*0.0127*50^2 = 3571.875 N. p = 10 bar =
+145.04 psi: V_P = 9*sqrt(145.04) kn = 108.39 kn = 55.760 m/s. At v = V_P/2: frictionRatio =
+0.05 + 0.95*0.75^2 = 0.584375; above V_P: 0.05. With h = 0 (dry): no drag, ratio 1.</p></html>"));
+  end WetRunwayDrag;
+
+  model WetRunwayBad "WetRunway with a negative water depth must be rejected"
+    extends LandingGear.Icons.TestCase;
+    LandingGear.Tyres.WetRunway wet(waterDepth=-0.01) "invalid wet runway"
+      annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
+  equation
+    wet.v = 10;
+    annotation (experiment(StopTime=0.01, Interval=0.01), Documentation(info="<html><p>Must fail at
+initialization with \"waterDepth must be &gt;= 0, got -0.01\".</p></html>"));
+  end WetRunwayBad;
+
   annotation (Documentation(info="<html><p>Closed-form checks of the seed 000 systems (lecture
 notes &sect;5.13-5.16); checked by <code>tests/test_seed000.py</code>.</p></html>"));
 end Seed000;
