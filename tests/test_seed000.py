@@ -105,3 +105,29 @@ def test_grip_near_zero_above_aquaplaning(sim, factor):
 def test_wet_runway_bad_depth_rejected(sim):
     with pytest.raises(SimulationFailed, match=r"wet: waterDepth must be >= 0, got -0.01"):
         sim(T + "WetRunwayBad")
+
+
+# --- 3. braking efficiency (eq. 5.28) and the pilot braking law --------------------------------
+
+def test_braking_efficiency_window(sim):
+    tr = sim(T + "BrakingEfficiencyWindow")
+    assert tr.at("efficiency.eta", 0.3) == 0.0  # not braking yet
+    assert tr.at("efficiency.eta", 1.0) == pytest.approx(375 / 1000, rel=1e-4)
+    assert tr.final("efficiency.eta") == pytest.approx(0.5, rel=1e-4)  # 1000 N.s / 2000 N.s
+    assert tr.final("efficiency.TMmean") == pytest.approx(1000, rel=1e-4)
+
+
+def test_pilot_braking_cycle(sim):
+    tr = sim(T + "PilotBrakingCycle")
+    assert tr.at("pilot.y", 0.9) == 0.0  # reaction delay
+    assert tr.at("pilot.y", 1.5) == pytest.approx(5e6, rel=1e-3)
+    assert tr.at("pilot.y", 2.05) == pytest.approx(1.05e7, rel=1e-3)  # still applying during perception
+    assert tr.at("pilot.y", 2.13) == pytest.approx(1.1e7 - 1e8 * 0.03, rel=2e-3)  # releasing
+    assert min(tr["pilot.y"]) >= 0
+    assert tr.final("pilot.y") == pytest.approx(8.95e6, rel=2e-3)  # released to 5.5e6, reapplied
+    assert tr.final("pilot.releases") == 1
+
+
+def test_pilot_braking_bad_slip_rejected(sim):
+    with pytest.raises(SimulationFailed, match=r"pilot: skidSlip must be in \(0, 1\), got 1.5"):
+        sim(T + "PilotBrakingBad")

@@ -67,6 +67,40 @@ h = 12.7 mm, 50 m/s, Cd = 0.75: T_F = 0.5*1000*0.75*0.3*0.0127*50^2 = 3571.875 N
 initialization with \"waterDepth must be &gt;= 0, got -0.01\".</p></html>"));
   end WetRunwayBad;
 
+  model BrakingEfficiencyWindow "Braking efficiency of eq. 5.28 for a ramp of braking force in a window"
+    extends LandingGear.Icons.TestCase;
+    LandingGear.Controllers.BrakingEfficiency efficiency "eq. 5.28"
+      annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
+  equation
+    efficiency.TM = 1000*time;
+    efficiency.TMmax = 2000;
+    efficiency.braking = time >= 0.5;
+    annotation (experiment(StopTime=1.5, Interval=0.01), Documentation(info="<html><p>From 0.5 s to
+1.5 s: integral(1000*t) = 500*(1.5^2 - 0.5^2) = 1000 N.s, integral(2000) = 2000 N.s: eta = 0.5; at
+1.0 s: 375/1000 = 0.375; mean force at 1.5 s 1000 N.</p></html>"));
+  end BrakingEfficiencyWindow;
+
+  model PilotBrakingCycle "Pilot braking law: reaction delay, ramp, skid felt, release, reapplication"
+    extends LandingGear.Icons.TestCase;
+    LandingGear.Controllers.PilotBraking pilot "pilot law"
+      annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
+  equation
+    pilot.slip = if time >= 1.8 and time < 2.0 then 0.6 else 0;
+    annotation (experiment(StopTime=2.5, Interval=0.001), Documentation(info="<html><p>Pedals from
+1 s at 1e7 Pa/s: p(1.5) = 5e6 Pa; skid felt at 1.8 s, release at 2.1 s from 1.1e7 Pa to 5.5e6 Pa at
+1e8 Pa/s, reached at 2.155 s; then reapplied: p(2.5) = 5.5e6 + 1e7*0.345 = 8.95e6 Pa; one release.</p></html>"));
+  end PilotBrakingCycle;
+
+  model PilotBrakingBad "PilotBraking with skidSlip = 1.5 must be rejected"
+    extends LandingGear.Icons.TestCase;
+    LandingGear.Controllers.PilotBraking pilot(skidSlip=1.5) "invalid pilot law"
+      annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
+  equation
+    pilot.slip = 0;
+    annotation (experiment(StopTime=0.01, Interval=0.01), Documentation(info="<html><p>Must fail at
+initialization with \"skidSlip must be in (0, 1), got 1.5\".</p></html>"));
+  end PilotBrakingBad;
+
   annotation (Documentation(info="<html><p>Closed-form checks of the seed 000 systems (lecture
 notes &sect;5.13-5.16); checked by <code>tests/test_seed000.py</code>.</p></html>"));
 end Seed000;
