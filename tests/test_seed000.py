@@ -131,3 +131,16 @@ def test_pilot_braking_cycle(sim):
 def test_pilot_braking_bad_slip_rejected(sim):
     with pytest.raises(SimulationFailed, match=r"pilot: skidSlip must be in \(0, 1\), got 1.5"):
         sim(T + "PilotBrakingBad")
+
+
+def _burckhardt(s, c1=1.2801, c2=23.99, c3=0.52):
+    return c1 * (1 - math.exp(-c2 * s)) - c3 * s
+
+
+def test_antiskid_landing_braking_efficiency_near_seed_90_percent(sim):
+    tr = sim("LandingGear.Examples.AntiSkidLanding")
+    eta = tr.final("brakingEfficiency")
+    peak = _burckhardt(math.log(1.2801 * 23.99 / 0.52) / 23.99)  # 1.170 at slip 0.170
+    # at most the friction at the mean controlled slip over the peak (the pressure build-up costs some)
+    assert eta < _burckhardt(tr.final("slipMean")) / peak  # 0.986
+    assert 0.85 < eta < 0.97  # seed 000 5.16: about 90 % with a modern adaptive anti-skid

@@ -24,6 +24,7 @@ model AntiSkidLanding "Seed 001: anti-skid landing run of a 13.5 t business jet,
   output LandingGear.Units.Pressure linePressure "brake line pressure of the left inner wheel";
   output LandingGear.Units.Temperature discTemperature "disc temperature of the left inner wheel";
   output LandingGear.Units.Acceleration deceleration "aircraft deceleration";
+  output Real brakingEfficiency(unit="1") "braking efficiency of seed 000 eq. 5.28 while controlled: integral of the tyre forces over integral of mu_max*N";
 
   LandingGear.Airframe.Longitudinal.LongitudinalAircraft aircraft(M=aircraftMass, v_start=touchdownSpeed,
     S=data.wingArea, CL=data.CL, CD=data.CD, rho=data.rho, nWheels=4, vStop=stopSpeed) "aircraft mass, lift and drag (seed 001 eq. 3-5)"
@@ -83,8 +84,14 @@ model AntiSkidLanding "Seed 001: anti-skid landing run of a 13.5 t business jet,
   LandingGear.Units.Pressure pMaxNow "largest of the four line pressures now";
   LandingGear.Units.Temperature TMaxNow "largest of the four disc temperatures now";
   Boolean running "aircraft still above the stop speed";
+  Real brakingImpulse(start=0, fixed=true, unit="N.s") "time integral of the four tyre braking forces while controlled";
+  Real brakingImpulseMax(start=0, fixed=true, unit="N.s") "time integral of mu_max times the four normal forces while controlled";
 protected
   parameter LandingGear.Units.Time tTrack = 1e-3 "time constant of the running-maximum trackers";
+  parameter LandingGear.Units.SlipRatio slipPeak = if innerLeft.wheel.curve.c3 > 0 then min(1.0, log(innerLeft.wheel.curve.c1*innerLeft.wheel.curve.c2/innerLeft.wheel.curve.c3)/innerLeft.wheel.curve.c2) else 1.0
+    "slip of the Burckhardt friction peak";
+  parameter LandingGear.Units.FrictionCoefficient muPeak = innerLeft.wheel.curve.scale*(innerLeft.wheel.curve.wBurckhardt*(innerLeft.wheel.curve.c1*(1 - exp(-innerLeft.wheel.curve.c2*slipPeak)) - innerLeft.wheel.curve.c3*slipPeak)
+    + (1 - innerLeft.wheel.curve.wBurckhardt)*innerLeft.wheel.curve.D) "peak mu_max of the friction law (eq. 5.23a)";
 initial equation
   assert(failedSystem >= 0 and failedSystem <= 2, getInstanceName() + ": failedSystem must be 0, 1 or 2, got " + String(failedSystem));
   assert(aircraftMass > 0, getInstanceName() + ": aircraftMass must be > 0, got " + String(aircraftMass));
@@ -131,6 +138,10 @@ equation
   linePressure = innerLeft.pressure;
   discTemperature = innerLeft.discTemperature;
   deceleration = -aircraft.a;
+  // seed 000 eq. 5.28: T_M,mean/T_M,max with T_M,max = mu_max*N_M at the current load
+  der(brakingImpulse) = if running and innerLeft.active then innerLeft.wheel.Fx + innerRight.wheel.Fx + outerLeft.wheel.Fx + outerRight.wheel.Fx else 0;
+  der(brakingImpulseMax) = if running and innerLeft.active then muPeak*(innerLeft.wheel.N + innerRight.wheel.N + outerLeft.wheel.N + outerRight.wheel.N) else 0;
+  brakingEfficiency = brakingImpulse/noEvent(max(brakingImpulseMax, 1e-6));
   when not running then
     terminate("aircraft below the stop speed (seed 001: 15 km/h)");
   end when;
@@ -156,7 +167,10 @@ leaves open are in <a href=\"modelica://LandingGear.Examples.AntiSkidData\">Anti
 their sources; the piston area and heat-sink mass are calibrated to the dry case).</p>
 <p>Outputs: <code>stopTime</code>, <code>stopDistance</code> (time and distance to 15 km/h),
 <code>finalSpeed</code>, <code>linePressureMax</code>, <code>discTemperatureMax</code>,
-<code>slipMean</code> (mean of the four wheel slips while controlled), and the time histories
+<code>slipMean</code> (mean of the four wheel slips while controlled), <code>brakingEfficiency</code>
+(seed 000 eq. 5.28 while controlled: the integral of the four tyre forces over the integral of
+mu_max*N, mu_max the peak of the friction law; the seed gives about 90 % for a modern adaptive
+anti-skid system, 50-60 % for a well trained pilot), and the time histories
 <code>aircraftSpeed</code>, <code>wheelSpeed</code>, <code>slip</code>, <code>linePressure</code>,
 <code>discTemperature</code> of the left inner wheel.</p>
 <p>Published (seed 001 &sect;3.1, dry, set point 0.14): 7.6 s and 287 m (Amesim reference of
