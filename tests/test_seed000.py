@@ -144,3 +144,15 @@ def test_antiskid_landing_braking_efficiency_near_seed_90_percent(sim):
     # at most the friction at the mean controlled slip over the peak (the pressure build-up costs some)
     assert eta < _burckhardt(tr.final("slipMean")) / peak  # 0.986
     assert 0.85 < eta < 0.97  # seed 000 5.16: about 90 % with a modern adaptive anti-skid
+
+
+def test_pilot_braking_landing_against_antiskid(sim):
+    pilot = sim("LandingGear.Examples.PilotBrakingLanding")
+    eta_pilot = pilot.final("brakingEfficiency")
+    eta_abs = sim("LandingGear.Examples.AntiSkidLanding").final("brakingEfficiency")
+    assert pilot.final("pedalReleases") >= 3  # the pilot let the wheel lock, felt it and released
+    assert max(pilot["slip"]) > 0.9  # no anti-skid: the wheel locks
+    # a locked wheel gives mu(1)/mu_max = 0.760/1.170 = 0.65 of the peak; the pilot cycles around it
+    assert 0.55 < eta_pilot < 0.75  # seed 000 5.16: 50-60 % for a well trained pilot (ours: 0.67)
+    assert eta_pilot < eta_abs - 0.2
+    assert pilot.final("stopTime") > 9.0  # anti-skid: 7.41 s
