@@ -89,6 +89,8 @@ def test_example_matches_rumoca(example_fmus, model):
 FULL_RUN_VALUES = {
     "LandingGear.Examples.AntiSkidLanding": {"stopTime": 7.41, "stopDistance": 282.0},
     "LandingGear.Examples.AntiSkidLandingBondGraph": {"stopTime": 7.41, "stopDistance": 282.0},
+    # seed 000 5.16: the same run braked by a pilot without anti-skid (PilotBraking)
+    "LandingGear.Examples.PilotBrakingLanding": {"stopTime": 9.82, "stopDistance": 358.35},
 }
 
 
