@@ -156,3 +156,44 @@ def test_pilot_braking_landing_against_antiskid(sim):
     assert 0.55 < eta_pilot < 0.75  # seed 000 5.16: 50-60 % for a well trained pilot (ours: 0.67)
     assert eta_pilot < eta_abs - 0.2
     assert pilot.final("stopTime") > 9.0  # anti-skid: 7.41 s
+
+
+# --- 4. nose-wheel steering, seed 000 fig. 5.8 ---------------------------------------------------
+
+def _steering_rate_closed_form(theta, supply=2.07e7, tank=101325, cd=0.7, a_valve=5e-7, rho=850,
+                               area=2e-3, arm=0.1, c_damp=2000, c_spring=2000):
+    """Full-open valve rate: w = q/(A r), q = Cd Av sqrt((pS - pT - pL)/rho), pL = (c_d w + c_s theta)/(A r)."""
+    k = cd * a_valve / (area * arm * math.sqrt(rho))
+    b = k * k * c_damp / (area * arm)
+    c0 = k * k * (supply - tank - c_spring * theta / (area * arm))
+    return (-b + math.sqrt(b * b + 4 * c0)) / 2
+
+
+def test_steering_rate_limit_closed_form(sim):
+    tr = sim("LandingGear.Examples.NoseGearSteering")
+    unloaded = 0.7 * 5e-7 * math.sqrt((2.07e7 - 101325) / 850) / (2e-3 * 0.1)
+    assert unloaded == pytest.approx(0.2724, abs=1e-4)  # 15.6 deg/s
+    for t in (0.6, 0.8, 1.0):  # on the ramp: valves fully open
+        theta = tr.at("steeringAngle", t)
+        assert tr.at("steeringRate", t) == pytest.approx(_steering_rate_closed_form(theta), rel=0.01)
+    assert tr.final("steeringRateMax") == pytest.approx(_steering_rate_closed_form(0.0), rel=0.05)
+    assert tr.final("steeringRateMax") < unloaded
+
+
+def test_steering_step_response_and_centring(sim):
+    tr = sim("LandingGear.Examples.NoseGearSteering")
+    assert tr.final("steeringAngleMax") == pytest.approx(math.radians(20), rel=0.01)  # no overshoot past 1 %
+    assert 1.1 < tr.final("riseTime") < 1.4  # ramp at ~0.25 rad/s, then the 5-deg proportional band
+    assert tr.at("steeringAngle", 3.9) == pytest.approx(math.radians(20), rel=2e-3)
+    assert abs(tr.final("steeringAngle")) < math.radians(1)  # off at 4 s: bypass open, centred
+
+
+def test_steering_angle_limit(sim):
+    tr = sim("LandingGear.Examples.NoseGearSteering", stop_time=10,
+             params={"commandAngle": math.radians(90), "steeringOffTime": 9.5})
+    assert tr.final("steeringAngleMax") == pytest.approx(math.radians(70), abs=math.radians(0.5))
+
+
+def test_steering_bad_volume_rejected(sim):
+    with pytest.raises(SimulationFailed, match=r"actuators: V0 must be > A\*r\*thetaStop"):
+        sim(T + "SteeringBadVolume")

@@ -101,6 +101,18 @@ initialization with \"waterDepth must be &gt;= 0, got -0.01\".</p></html>"));
 initialization with \"skidSlip must be in (0, 1), got 1.5\".</p></html>"));
   end PilotBrakingBad;
 
+  model SteeringBadVolume "PushPullActuators whose chamber would empty before the stop must be rejected"
+    extends LandingGear.Icons.TestCase;
+    LandingGear.Steering.PushPullActuators actuators(V0=1e-4) "invalid actuators: A*r*thetaStop = 2.618e-4 m3"
+      annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
+    LandingGear.Mechanical.Rotational.Fixed strut "fixed collar"
+      annotation (Placement(transformation(extent={{30,-10},{50,10}})));
+  equation
+    connect(actuators.flange, strut.flange) annotation (Line(points={{10,0},{40,0}}, color={0,0,0}));
+    annotation (experiment(StopTime=0.01, Interval=0.01), Documentation(info="<html><p>Must fail at
+initialization with \"V0 must be &gt; A*r*thetaStop\".</p></html>"));
+  end SteeringBadVolume;
+
   annotation (Documentation(info="<html><p>Closed-form checks of the seed 000 systems (lecture
 notes &sect;5.13-5.16); checked by <code>tests/test_seed000.py</code>.</p></html>"));
 end Seed000;
