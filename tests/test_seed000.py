@@ -197,3 +197,55 @@ def test_steering_angle_limit(sim):
 def test_steering_bad_volume_rejected(sim):
     with pytest.raises(SimulationFailed, match=r"actuators: V0 must be > A\*r\*thetaStop"):
         sim(T + "SteeringBadVolume")
+
+
+# --- 5. extension and retraction, seed 000 5.3 ---------------------------------------------------
+
+def _leg_geometry(phi_deg, ax=-0.6, ay=-0.1, b=0.3):
+    p = math.radians(phi_deg)
+    bx, by = b * math.sin(p), -b * math.cos(p)
+    length = math.hypot(bx - ax, by - ay)
+    return length, b * (-ax * math.cos(p) - ay * math.sin(p)) / length
+
+
+@pytest.mark.parametrize("phi_deg, length, arm", [(0, 0.63246, 0.28460), (45, 0.81984, 0.18112),
+                                                   (90, 0.90554, 0.03313)])
+def test_leg_linkage_at_three_angles(sim, phi_deg, length, arm):
+    tr = sim(T + "LegGeometry", params={"phiDeg": float(phi_deg)})
+    assert tr.final("leg.L") == pytest.approx(length, abs=1e-5)  # worked by hand (docs of Retraction.Leg)
+    assert tr.final("leg.h") == pytest.approx(arm, abs=1e-5)
+    # the lever arm is the derivative of the length (the 1-DOF transmission)
+    dl = (_leg_geometry(phi_deg + 1e-4)[0] - _leg_geometry(phi_deg - 1e-4)[0]) / math.radians(2e-4)
+    assert tr.final("leg.h") == pytest.approx(dl, rel=1e-6)
+
+
+def test_leg_holding_torque_gravity_and_drag(sim):
+    tr = sim(T + "LegGeometry")
+    gravity = 150 * 9.81 * 1.0 * math.sin(math.radians(45))  # 1040.5 N.m
+    drag = 0.5 * 1.225 * 70**2 * 0.4 * 1.2 * 0.5  # 720.3 N.m
+    assert tr.final("leg.tauGravity") == pytest.approx(-gravity, rel=1e-9)
+    assert tr.final("leg.tauDrag") == pytest.approx(-drag, rel=1e-9)
+    assert tr.final("leg.pivot.tau") == pytest.approx(gravity + drag, rel=1e-4)
+
+
+def _elliptic_f(phi, k, n=2000):
+    h = phi / n
+    f = [1 / math.sqrt(1 - (k * math.sin(i * h)) ** 2) for i in range(n + 1)]
+    return h / 3 * (f[0] + f[-1] + 4 * sum(f[1:-1:2]) + 2 * sum(f[2:-1:2]))
+
+
+def test_free_fall_capture_by_downlock(sim):
+    tr = sim(T + "LegFreeFall")
+    k = math.sin(math.radians(45))
+    phi_c = math.asin(math.sin(math.radians(1)) / k)
+    t_hand = math.sqrt(1.0 / 9.81) * (_elliptic_f(math.pi / 2, k) - _elliptic_f(phi_c, k))
+    assert t_hand == pytest.approx(0.58408, abs=1e-4)
+    assert tr.final("tLocked") == pytest.approx(t_hand, rel=2e-3)
+    assert tr.final("wLocked") == pytest.approx(-math.sqrt(2 * 9.81 * math.cos(math.radians(2))), rel=2e-3)
+    assert tr.final("downlock.locked")
+    assert abs(tr.final("leg.phi")) < 1e-4  # held at the lock angle
+
+
+def test_latch_bad_tolerance_rejected(sim):
+    with pytest.raises(SimulationFailed, match=r"downlock: tolerance must be > 0, got -0.01"):
+        sim(T + "LatchBad")

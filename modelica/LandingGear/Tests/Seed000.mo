@@ -113,6 +113,60 @@ initialization with \"skidSlip must be in (0, 1), got 1.5\".</p></html>"));
 initialization with \"V0 must be &gt; A*r*thetaStop\".</p></html>"));
   end SteeringBadVolume;
 
+  model LegGeometry "Leg held at an angle: actuator length and lever arm, holding torque against gravity and drag"
+    extends LandingGear.Icons.TestCase;
+    parameter Real phiDeg(unit="deg") = 45 "leg angle in degrees";
+    parameter LandingGear.Units.Velocity V = 70 "airspeed";
+    LandingGear.Retraction.Leg leg(phi_start=phiDeg*0.017453292519943295) "leg with the default geometry, starting at the held angle"
+      annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
+    LandingGear.Mechanical.Rotational.Position holder "holds the leg at phiDeg"
+      annotation (Placement(transformation(extent={{-60,-10},{-40,10}})));
+  equation
+    holder.phi_ref = phiDeg*0.017453292519943295;
+    leg.airspeed = V;
+    connect(holder.flange, leg.pivot) annotation (Line(points={{-40,0},{0,0}}, color={0,0,0}));
+    annotation (experiment(StopTime=0.01, Interval=0.01), Documentation(info="<html><p>A = (-0.6, -0.1) m,
+b = 0.3 m: L = 0.63246, 0.81984, 0.90554 m and h = 0.28460, 0.18112, 0.03313 m at 0, 45, 90 deg. At 45 deg,
+70 m/s: gravity -150*9.81*1*sin(45) = -1040.5 N.m, drag -0.5*1.225*70^2*0.4*1.2*0.5 = -720.3 N.m: the
+holder carries 1760.8 N.m.</p></html>"));
+  end LegGeometry;
+
+  model LegFreeFall "Leg released from the up position with no drag swings down and is captured by the downlock"
+    extends LandingGear.Icons.TestCase;
+    LandingGear.Retraction.Leg leg(J=150, CdA=0, phi_start=1.5707963267948966) "leg retracted, point mass at lcg"
+      annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
+    LandingGear.Retraction.Latch downlock(phiLock=0) "downlock"
+      annotation (Placement(transformation(extent={{-60,-10},{-40,10}})));
+    discrete LandingGear.Units.Time tLocked(start=-1, fixed=true) "time of the capture";
+    discrete LandingGear.Units.AngularVelocity wLocked(start=0, fixed=true) "leg speed at the capture";
+  equation
+    leg.airspeed = 0;
+    downlock.release = false;
+    when downlock.locked then
+      tLocked = time;
+      wLocked = leg.w;
+    end when;
+    connect(downlock.flange, leg.pivot) annotation (Line(points={{-40,0},{0,0}}, color={0,0,0}));
+    annotation (experiment(StopTime=1.5, Interval=1e-3), Documentation(info="<html><p>A pendulum of
+J = m*lcg^2 released at 90 deg: the time to 2 deg is sqrt(lcg/g)*(K(k) - F(phi_c, k)) with
+k = sin(45 deg), sin(phi_c) = sin(1 deg)/k: 0.31928*(1.85407 - 0.02469) = 0.58408 s, at
+w = -sqrt(2*g*cos(2 deg)/lcg) = -4.4274 rad/s; then the latch holds the leg at 0.</p></html>"));
+  end LegFreeFall;
+
+  model LatchBad "Latch with a negative capture tolerance must be rejected"
+    extends LandingGear.Icons.TestCase;
+    LandingGear.Retraction.Leg leg "leg"
+      annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
+    LandingGear.Retraction.Latch downlock(tolerance=-0.01) "invalid downlock"
+      annotation (Placement(transformation(extent={{-60,-10},{-40,10}})));
+  equation
+    leg.airspeed = 0;
+    downlock.release = false;
+    connect(downlock.flange, leg.pivot) annotation (Line(points={{-40,0},{0,0}}, color={0,0,0}));
+    annotation (experiment(StopTime=0.01, Interval=0.01), Documentation(info="<html><p>Must fail at
+initialization with \"tolerance must be &gt; 0, got -0.01\".</p></html>"));
+  end LatchBad;
+
   annotation (Documentation(info="<html><p>Closed-form checks of the seed 000 systems (lecture
 notes &sect;5.13-5.16); checked by <code>tests/test_seed000.py</code>.</p></html>"));
 end Seed000;
