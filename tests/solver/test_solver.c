@@ -9,7 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* integration method of every solver of the run: test_solver CASE [rodas4|ros34pw2] */
+/* integration method of every solver of the run: test_solver CASE [rodas4|ros34pw2|cvode] */
 static int test_method = LG_SOLVER_ROS34PW2;
 static lg_solver *new_solver(int nx, int nz, lg_rhs_fn f, lg_ind_fn g, void *user, double rtol,
                              double atol) {
@@ -789,8 +789,11 @@ int main(int argc, char **argv) {
     int failed = 0, ran = 0;
     const char *which = argc > 1 ? argv[1] : "all";
     if (argc > 2 && strcmp(argv[2], "rodas4") == 0) test_method = LG_SOLVER_RODAS4;
+#ifdef LG_USE_CVODE
+    else if (argc > 2 && strcmp(argv[2], "cvode") == 0) test_method = LG_SOLVER_CVODE;
+#endif
     else if (argc > 2 && strcmp(argv[2], "ros34pw2") != 0) {
-        fprintf(stderr, "unknown method %s (rodas4 | ros34pw2)\n", argv[2]);
+        fprintf(stderr, "unknown method %s (rodas4 | ros34pw2 | cvode when built with -DLG_USE_CVODE)\n", argv[2]);
         return 2;
     }
     for (i = 0; i < n; i++) {

@@ -22,6 +22,7 @@ import zipfile
 from dataclasses import dataclass
 from pathlib import Path
 
+from . import sundials
 from .cgen import UnsupportedConstruct
 
 TARGET_DIR = Path(__file__).resolve().parents[1] / "target"
@@ -248,14 +249,32 @@ def generate_sources(model: str, out_dir: Path, file: Path | str | None = None):
     return m, ir, info
 
 
+def build_note(ident: str) -> str:
+    """sources/buildDescription.txt: how to rebuild the binary, with its CVODE dependency."""
+    return ("Rebuild on another platform.\n\n"
+            "The Co-Simulation solver is SUNDIALS CVODE (>= 6, BSD-3-Clause, https://github.com/LLNL/sundials),\n"
+            "linked statically: give its headers and the static archive libsundials_cvode.a (which holds\n"
+            "the serial vector, dense matrix, dense linear solver and Newton solver; Debian/Ubuntu:\n"
+            "`apt-get download libsundials-dev && dpkg -x libsundials-dev_*.deb sun`, prefix sun/usr):\n"
+            "  cc -O2 -shared -fPIC -std=c99 -DLG_USE_CVODE -I. -I<prefix>/include -o " + ident + ".so \\\n"
+            "     model.c lg_fmi2.c lg_solver.c <prefix>/lib/<arch>/libsundials_cvode.a -Wl,--exclude-libs,ALL -lm\n\n"
+            "Without CVODE (no -DLG_USE_CVODE, plain C99 and libm only) the CS solver is the embedded\n"
+            "Rosenbrock method (ROS34PW2 / RODAS4, slower on the larger models):\n"
+            "  cc -O2 -shared -fPIC -std=c99 -I. -o " + ident + ".so model.c lg_fmi2.c lg_solver.c -lm\n")
+
+
 def compile_so(src_dir: Path, so_path: Path, opt: str = "-O2") -> None:
     cc = os.environ.get("CC", "gcc")
     if shutil.which(cc) is None:
         raise BuildError(f"C compiler '{cc}' not found (apt-get install gcc)")
+    try:
+        sun = sundials.locate()
+    except sundials.SundialsError as exc:
+        raise BuildError(str(exc)) from exc
     so_path.parent.mkdir(parents=True, exist_ok=True)
     cmd = [cc, opt, "-shared", "-fPIC", "-std=c99", "-fvisibility=default",
-           "-I", str(src_dir), "-o", str(so_path),
-           str(src_dir / "model.c"), str(src_dir / "lg_fmi2.c"), str(src_dir / "lg_solver.c"), "-lm"]
+           "-I", str(src_dir), *sun.cflags(), "-o", str(so_path),
+           str(src_dir / "model.c"), str(src_dir / "lg_fmi2.c"), str(src_dir / "lg_solver.c"), *sun.libs(), "-lm"]
     r = subprocess.run(cmd, capture_output=True, text=True)
     if r.returncode != 0:
         raise BuildError(f"gcc failed for {so_path.name}:\n{r.stderr[-4000:]}")
@@ -278,9 +297,7 @@ def build_rumoca_fmu(model: str, fmu_path: Path, file: Path | str | None = None,
         from .. import library as _lib
         exp = _lib.experiment(model) if file is None else {}
         (tmp / "modelDescription.xml").write_text(xml.model_description(info, guid, exp, description))
-        (src / "buildDescription.txt").write_text(
-            "Rebuild on another platform:\n  cc -O2 -shared -fPIC -std=c99 -I. -o " + ident +
-            ".so model.c lg_fmi2.c lg_solver.c -lm\n")
+        (src / "buildDescription.txt").write_text(build_note(ident))
         fmu_path.parent.mkdir(parents=True, exist_ok=True)
         part = fmu_path.with_suffix(".fmu.part")
         with zipfile.ZipFile(part, "w", zipfile.ZIP_DEFLATED) as z:

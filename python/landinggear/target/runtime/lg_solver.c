@@ -242,6 +242,9 @@ struct lg_solver {
 
     lg_solver_stats st;
     char msg[512];
+#ifdef LG_USE_CVODE
+    struct lg_cv *cv;      /* LG_SOLVER_CVODE */
+#endif
 };
 
 /* ---- helpers ------------------------------------------------------------ */
@@ -377,6 +380,523 @@ static double *alloc_d(int n) {
     return (double *)calloc((size_t)(n > 0 ? n : 1), sizeof(double));
 }
 
+/* ---- SUNDIALS CVODE (LG_SOLVER_CVODE, compiled with -DLG_USE_CVODE) ------
+ * CVODE (Hindmarsh et al., ACM TOMS 31 (2005) 363; BSD-3-Clause) integrates
+ * with variable-order (1..5), variable-step BDF in Nordsieck form, modified
+ * Newton iterations and a Jacobian and LU of I - gamma J reused over many
+ * steps (refreshed on convergence trouble, after 20 steps (LU) / 51 steps
+ * (Jacobian), or when gamma changed by more than 30 %).  This is the solver
+ * OpenModelica's Co-Simulation FMUs embed.  What this section adds:
+ *  - the Jacobian by the same column-grouped difference quotients as the
+ *    Rosenbrock methods (one rhs evaluation per group of structurally
+ *    orthogonal columns, CVODE's increments), or the analytic callback;
+ *  - the lg_solver API on top: steps never pass t_stop (CVodeSetStopTime),
+ *    CVODE's root finding (Illinois, bracket 100 eps (|t| + |h|), the right
+ *    end returned, as in check_roots below), the indicators at the end of
+ *    the step of a root, an rhs failure at a trial state as a recoverable
+ *    error (CVODE retries with a smaller step), statistics accumulated over
+ *    the restarts;
+ *  - a restart (lg_solver_reset) is CVodeReInit: order 1, a new step-size
+ *    estimate and a new Jacobian (CVODE's own Jacobian refresh, so
+ *    lg_solver_refresh_jacobian has nothing to add);
+ *  - a snapshot that reproduces the continuation bit for bit without
+ *    CVODE's internals (which its API does not expose): the restart point
+ *    and the t_stop of every advance call since it.  Restoring one replays
+ *    those calls from the restart point (lazily, at the next advance call,
+ *    so that the caller has restored its own model state first); a
+ *    restart, which every event makes, empties the list.  The cost of a
+ *    restore is the integration since the last restart.
+ *  - nx == 0 keeps the code below (time in segments, indicators of t). */
+#ifdef LG_USE_CVODE
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+#define CV_SNAP_TAG (-2.0)
+#define CV_SNAP_SCALARS 8
+
+struct lg_cv {
+    SUNContext ctx;
+    void *mem;
+    N_Vector y, tmp, ewt, atol;
+    SUNMatrix A;
+    SUNLinearSolver LS;
+    int created;            /* CVodeInit done */
+    int pending;            /* replay the log at the next advance */
+    int replaying;
+    double t0;              /* restart point */
+    double *x0;
+    double *log;            /* t_stop of each advance since the restart */
+    long nlog, caplog;
+    int *rootsfound;
+    long base_steps, base_rej, base_lu; /* counters of CVODE before its last ReInit */
+};
+
+/* The linear solver behind CVODE: I - gamma J of these models is sparse (a few nonzeros
+ * per row), so its LU is computed by lu_factor above (partial pivoting; it skips zero
+ * multipliers, so its cost follows the fill, not n^3) and the factors are kept in
+ * compressed rows: a solve costs the nonzeros of L and U, not n^2.  (SUNDIALS' dense
+ * solver spent 70 % of AntiSkidLanding's CS time in its O(n^3) factorisation and O(n^2)
+ * solves with 64 states.) */
+typedef struct {
+    int n;
+    double *lu;            /* row-major LU (lu_factor) */
+    int *piv;
+    int *lp, *up;          /* row starts (n + 1) of L (strictly lower) and U (upper, diagonal first) */
+    int *li, *ui;          /* column indices */
+    double *lv, *uv;       /* values (the diagonal of U stored as its inverse) */
+    long last;
+} lg_ls;
+
+static SUNLinearSolver_Type lg_ls_type(SUNLinearSolver S) { (void)S; return SUNLINEARSOLVER_DIRECT; }
+static SUNLinearSolver_ID lg_ls_id(SUNLinearSolver S) { (void)S; return SUNLINEARSOLVER_CUSTOM; }
+static int lg_ls_init(SUNLinearSolver S) { ((lg_ls *)S->content)->last = 0; return SUNLS_SUCCESS; }
+static sunindextype lg_ls_lastflag(SUNLinearSolver S) { return (sunindextype)((lg_ls *)S->content)->last; }
+
+static int lg_ls_setup(SUNLinearSolver S, SUNMatrix A) {
+    lg_ls *L = (lg_ls *)S->content;
+    int n = L->n, i, j, nl = 0, nu = 0;
+    for (j = 0; j < n; j++) {
+        const double *col = SM_COLUMN_D(A, j);
+        for (i = 0; i < n; i++) L->lu[i * n + j] = col[i];
+    }
+    if (lu_factor(L->lu, n, L->piv)) { L->last = 1; return SUNLS_LUFACT_FAIL; }
+    for (i = 0; i < n; i++) {
+        const double *row = L->lu + (size_t)i * n;
+        L->lp[i] = nl;
+        for (j = 0; j < i; j++)
+            if (row[j] != 0.0) { L->li[nl] = j; L->lv[nl++] = row[j]; }
+        L->up[i] = nu;
+        L->ui[nu] = i; L->uv[nu++] = 1.0 / row[i];
+        for (j = i + 1; j < n; j++)
+            if (row[j] != 0.0) { L->ui[nu] = j; L->uv[nu++] = row[j]; }
+    }
+    L->lp[n] = nl;
+    L->up[n] = nu;
+    L->last = 0;
+    return SUNLS_SUCCESS;
+}
+
+static int lg_ls_solve(SUNLinearSolver S, SUNMatrix A, N_Vector xv, N_Vector bv, realtype tol) {
+    lg_ls *L = (lg_ls *)S->content;
+    int n = L->n, i, k;
+    double *x = N_VGetArrayPointer(xv);
+    (void)A; (void)tol;
+    if (xv != bv) memcpy(x, N_VGetArrayPointer(bv), (size_t)n * sizeof(double));
+    for (i = 0; i < n; i++) {
+        int p = L->piv[i];
+        if (p != i) { double tmp = x[i]; x[i] = x[p]; x[p] = tmp; }
+    }
+    for (i = 1; i < n; i++) {
+        double sum = x[i];
+        for (k = L->lp[i]; k < L->lp[i + 1]; k++) sum -= L->lv[k] * x[L->li[k]];
+        x[i] = sum;
+    }
+    for (i = n - 1; i >= 0; i--) {
+        double sum = x[i];
+        for (k = L->up[i] + 1; k < L->up[i + 1]; k++) sum -= L->uv[k] * x[L->ui[k]];
+        x[i] = sum * L->uv[L->up[i]];
+    }
+    L->last = 0;
+    return SUNLS_SUCCESS;
+}
+
+static int lg_ls_free(SUNLinearSolver S) {
+    lg_ls *L;
+    if (!S) return SUNLS_SUCCESS;
+    L = (lg_ls *)S->content;
+    if (L) {
+        free(L->lu); free(L->piv); free(L->lp); free(L->up);
+        free(L->li); free(L->ui); free(L->lv); free(L->uv);
+        free(L);
+    }
+    S->content = NULL;
+    SUNLinSolFreeEmpty(S);
+    return SUNLS_SUCCESS;
+}
+
+static SUNLinearSolver lg_ls_new(int n, SUNContext ctx) {
+    SUNLinearSolver S = SUNLinSolNewEmpty(ctx);
+    lg_ls *L;
+    size_t nn = (size_t)n * (size_t)n;
+    if (!S) return NULL;
+    S->ops->gettype = lg_ls_type;
+    S->ops->getid = lg_ls_id;
+    S->ops->initialize = lg_ls_init;
+    S->ops->setup = lg_ls_setup;
+    S->ops->solve = lg_ls_solve;
+    S->ops->lastflag = lg_ls_lastflag;
+    S->ops->free = lg_ls_free;
+    L = (lg_ls *)calloc(1, sizeof *L);
+    S->content = L;
+    if (!L) { lg_ls_free(S); return NULL; }
+    L->n = n;
+    L->lu = (double *)malloc(nn * sizeof(double));
+    L->lv = (double *)malloc(nn * sizeof(double));
+    L->uv = (double *)malloc(nn * sizeof(double));
+    L->li = (int *)malloc(nn * sizeof(int));
+    L->ui = (int *)malloc(nn * sizeof(int));
+    L->piv = (int *)malloc((size_t)n * sizeof(int));
+    L->lp = (int *)malloc(((size_t)n + 1) * sizeof(int));
+    L->up = (int *)malloc(((size_t)n + 1) * sizeof(int));
+    if (!L->lu || !L->lv || !L->uv || !L->li || !L->ui || !L->piv || !L->lp || !L->up) {
+        lg_ls_free(S);
+        return NULL;
+    }
+    return S;
+}
+
+static int cv_on(const lg_solver *s) { return s->method == LG_SOLVER_CVODE && s->cv && s->nx > 0; }
+
+static int cv_rhs(realtype t, N_Vector y, N_Vector yd, void *ud) {
+    lg_solver *s = (lg_solver *)ud;
+    int rc = call_f(s, t, N_VGetArrayPointer(y), N_VGetArrayPointer(yd));
+    if (rc != 0) { s->last_rhs_rc = rc; return 1; } /* recoverable: CVODE retries with a smaller step */
+    return 0;
+}
+
+static int cv_ind(realtype t, N_Vector y, realtype *z, void *ud) {
+    lg_solver *s = (lg_solver *)ud;
+    return call_g(s, t, N_VGetArrayPointer(y), z) != 0 ? -1 : 0;
+}
+
+static void cv_err(int code, const char *module, const char *function, char *msg, void *ud) {
+    lg_solver *s = (lg_solver *)ud;
+    (void)module;
+    if (code < 0) set_msg(s, "CVODE %s: %s", function, msg);
+}
+
+/* difference-quotient Jacobian by column groups (CVODE's increments:
+ * max(sqrt(eps)|y_j|, minInc/ewt_j), minInc = 1000 |h| eps N ||f||), or the
+ * analytic callback; a failing perturbed evaluation is retried with the
+ * opposite increment */
+static int cv_jac(realtype t, N_Vector yv, N_Vector fy, SUNMatrix Jm, void *ud,
+                  N_Vector t1, N_Vector t2, N_Vector t3) {
+    lg_solver *s = (lg_solver *)ud;
+    const double srur = sqrt(DBL_EPSILON);
+    const double *y = N_VGetArrayPointer(yv), *f0 = N_VGetArrayPointer(fy);
+    int n = s->nx, i, j, gi, rc = 0;
+    int ng = (s->pattern && s->ngroups > 0) ? s->ngroups : n;
+    double h = 0.0, fnorm, mininc, *ew, *incs = s->xi;
+    (void)t2; (void)t3;
+    s->st.n_jac++;
+    if (s->jac) {
+        rc = s->jac(s->user, t, y, s->J);
+        if (rc != 0) return 1;
+        for (j = 0; j < n; j++) {
+            double *col = SM_COLUMN_D(Jm, j);
+            for (i = 0; i < n; i++) {
+                if (!finite_d(s->J[i * n + j])) return 1;
+                col[i] = s->J[i * n + j];
+            }
+        }
+        return 0;
+    }
+    CVodeGetCurrentStep(s->cv->mem, &h);
+    CVodeGetErrWeights(s->cv->mem, t1);
+    ew = N_VGetArrayPointer(t1);
+    fnorm = N_VWrmsNorm(fy, t1);
+    mininc = (fnorm != 0.0) ? 1000.0 * fabs(h) * DBL_EPSILON * n * fnorm : 1.0;
+    for (j = 0; j < n; j++) {
+        s->yt[j] = y[j];
+        incs[j] = dmax(srur * fabs(y[j]), mininc / ew[j]);
+        if (!(incs[j] > 0.0)) incs[j] = srur;
+    }
+    for (gi = 0; gi < ng; gi++) {
+        int pass;
+        for (pass = 0; pass < 2; pass++) {
+            for (j = 0; j < n; j++) {
+                if (ng != n ? s->color[j] != gi : j != gi) continue;
+                s->yt[j] = y[j] + (pass == 0 ? incs[j] : -incs[j]);
+            }
+            rc = call_f(s, t, s->yt, s->ft);
+            for (j = 0; j < n; j++) {
+                double d, *col;
+                if (ng != n ? s->color[j] != gi : j != gi) continue;
+                d = s->yt[j] - y[j]; /* exactly representable increment */
+                s->yt[j] = y[j];
+                if (rc != 0) continue;
+                col = SM_COLUMN_D(Jm, j);
+                for (i = 0; i < n; i++)
+                    col[i] = (ng != n && !s->pattern[i * n + j]) ? 0.0 : (s->ft[i] - f0[i]) / d;
+            }
+            if (rc == 0) break;
+        }
+        if (rc != 0) return 1;
+    }
+    return 0;
+}
+
+static void cv_free(lg_solver *s) {
+    struct lg_cv *cv = s->cv;
+    if (!cv) return;
+    if (cv->mem) CVodeFree(&cv->mem);
+    if (cv->LS) SUNLinSolFree(cv->LS);
+    if (cv->A) SUNMatDestroy(cv->A);
+    if (cv->y) N_VDestroy(cv->y);
+    if (cv->tmp) N_VDestroy(cv->tmp);
+    if (cv->ewt) N_VDestroy(cv->ewt);
+    if (cv->atol) N_VDestroy(cv->atol);
+    if (cv->ctx) SUNContext_Free(&cv->ctx);
+    free(cv->x0); free(cv->log); free(cv->rootsfound);
+    free(cv);
+    s->cv = NULL;
+}
+
+static int cv_alloc(lg_solver *s) {
+    struct lg_cv *cv;
+    int n = s->nx;
+    if (s->cv) return 0;
+    if (n <= 0) return 0; /* nx == 0: time segments below, no CVODE */
+    cv = (struct lg_cv *)calloc(1, sizeof *cv);
+    if (!cv) return -1;
+    s->cv = cv;
+    if (SUNContext_Create(NULL, &cv->ctx) != 0) { cv_free(s); return -1; }
+    cv->y = N_VNew_Serial(n, cv->ctx);
+    cv->tmp = N_VNew_Serial(n, cv->ctx);
+    cv->ewt = N_VNew_Serial(n, cv->ctx);
+    cv->atol = N_VNew_Serial(n, cv->ctx);
+    cv->x0 = alloc_d(n);
+    cv->rootsfound = (int *)calloc((size_t)(s->nz > 0 ? s->nz : 1), sizeof(int));
+    cv->mem = CVodeCreate(CV_BDF, cv->ctx);
+    if (!cv->y || !cv->tmp || !cv->ewt || !cv->atol || !cv->x0 || !cv->rootsfound || !cv->mem) {
+        cv_free(s);
+        return -1;
+    }
+    return 0;
+}
+
+/* create (first time) or restart CVODE at (t, x), with the current settings */
+static int cv_restart(lg_solver *s, double t, const double *x) {
+    struct lg_cv *cv = s->cv;
+    int i, n = s->nx, flag;
+    double *yv = N_VGetArrayPointer(cv->y), *av = N_VGetArrayPointer(cv->atol);
+    for (i = 0; i < n; i++) { yv[i] = x ? x[i] : 0.0; av[i] = s->atol[i]; }
+    if (!cv->created) {
+        flag = CVodeInit(cv->mem, cv_rhs, t, cv->y);
+        if (flag == CV_SUCCESS) flag = CVodeSetUserData(cv->mem, s);
+        if (flag == CV_SUCCESS) flag = CVodeSetErrHandlerFn(cv->mem, cv_err, s);
+        if (flag == CV_SUCCESS && s->nz > 0) flag = CVodeRootInit(cv->mem, s->nz, cv_ind);
+        if (flag == CV_SUCCESS) flag = CVodeSetNoInactiveRootWarn(cv->mem);
+        if (flag == CV_SUCCESS) {
+            cv->A = SUNDenseMatrix(n, n, cv->ctx);
+            cv->LS = cv->A ? lg_ls_new(n, cv->ctx) : NULL;
+            flag = cv->LS ? CVodeSetLinearSolver(cv->mem, cv->LS, cv->A) : -1;
+        }
+        if (flag == CV_SUCCESS) flag = CVodeSetJacFn(cv->mem, cv_jac);
+        if (flag != CV_SUCCESS) {
+            if (!s->msg[0]) set_msg(s, "CVODE could not be set up (flag %d)", flag);
+            return -1;
+        }
+        cv->created = 1;
+    } else {
+        long v = 0;
+        CVodeGetNumSteps(cv->mem, &v); cv->base_steps += v;
+        CVodeGetNumErrTestFails(cv->mem, &v); cv->base_rej += v;
+        CVodeGetNumNonlinSolvConvFails(cv->mem, &v); cv->base_rej += v;
+        CVodeGetNumLinSolvSetups(cv->mem, &v); cv->base_lu += v;
+        flag = CVodeReInit(cv->mem, t, cv->y);
+        if (flag != CV_SUCCESS) return -1;
+    }
+    CVodeSVtolerances(cv->mem, s->rtol, cv->atol);
+    CVodeSetMaxStep(cv->mem, s->hmax > 0.0 ? s->hmax : 0.0);
+    CVodeSetInitStep(cv->mem, s->hinit_user > 0.0 ? s->hinit_user : 0.0);
+    CVodeSetMaxNumSteps(cv->mem, s->max_steps);
+    { const char *e = getenv("LGX_DGMAX"); if (e) CVodeSetDeltaGammaMaxLSetup(cv->mem, atof(e)); }
+    { const char *e = getenv("LGX_MSBP"); if (e) CVodeSetLSetupFrequency(cv->mem, atol(e)); }
+    { const char *e = getenv("LGX_MSBJ"); if (e) CVodeSetJacEvalFrequency(cv->mem, atol(e)); }
+    { const char *e = getenv("LGX_MAXORD"); if (e) CVodeSetMaxOrd(cv->mem, atoi(e)); }
+    return 0;
+}
+
+static void cv_reset(lg_solver *s, double t, const double *x) {
+    struct lg_cv *cv = s->cv;
+    int i;
+    s->st.n_resets++;
+    s->msg[0] = '\0';
+    s->last_rhs_rc = 0;
+    s->initialized = 0;
+    cv->pending = 0;
+    cv->nlog = 0;
+    cv->t0 = t;
+    for (i = 0; i < s->nx; i++) { cv->x0[i] = x ? x[i] : 0.0; s->y[i] = cv->x0[i]; }
+    s->tcur = t;
+    s->t = t;
+    if (cv_restart(s, t, cv->x0) != 0) return;
+    s->initialized = 1;
+}
+
+/* one advance call on CVODE (no log) */
+static int cv_advance_raw(lg_solver *s, double t_stop, double *x, int *root_dir) {
+    struct lg_cv *cv = s->cv;
+    realtype tret = s->tcur;
+    int i, flag;
+    long nst = 0;
+    if (t_stop <= s->tcur) {
+        if (x) memcpy(x, s->y, (size_t)s->nx * sizeof(double));
+        return LG_SOLVER_OK;
+    }
+    CVodeGetNumSteps(cv->mem, &nst);
+    if (nst == 0 &&
+        t_stop - s->tcur <= 64.0 * DBL_EPSILON * dmax(fabs(s->tcur), 1e-3)) {
+        /* a sliver below any step CVODE takes (a time event a few ulps after a
+         * restart): one explicit Euler step, then a restart there */
+        int rc = call_f(s, s->tcur, s->y, s->ft);
+        if (rc != 0) {
+            char b[64];
+            set_msg(s, "rhs failed at t=%.17g (%s)", s->tcur, rc_text(rc, b, sizeof b));
+            return LG_SOLVER_ERROR;
+        }
+        for (i = 0; i < s->nx; i++) s->y[i] += (t_stop - s->tcur) * s->ft[i];
+        s->tcur = t_stop;
+        s->st.n_steps++;
+        if (cv_restart(s, t_stop, s->y) != 0) return LG_SOLVER_ERROR;
+        /* (the log keeps the restart point before the sliver: a replay repeats this) */
+        if (x) memcpy(x, s->y, (size_t)s->nx * sizeof(double));
+        return LG_SOLVER_OK;
+    }
+    {
+        realtype tn = s->tcur;
+        CVodeGetCurrentTime(cv->mem, &tn);
+        /* (after a root the front may lie beyond t_stop: CVODE interpolates) */
+        if (t_stop >= tn) CVodeSetStopTime(cv->mem, t_stop);
+    }
+    flag = CVode(cv->mem, t_stop, cv->y, &tret, CV_NORMAL);
+    if (flag < 0) {
+        if (s->last_rhs_rc && (flag == CV_RHSFUNC_FAIL || flag == CV_FIRST_RHSFUNC_ERR ||
+                               flag == CV_REPTD_RHSFUNC_ERR || flag == CV_UNREC_RHSFUNC_ERR ||
+                               flag == CV_CONV_FAILURE)) {
+            char b[64], m[sizeof s->msg];
+            memcpy(m, s->msg, sizeof m);
+            set_msg(s, "rhs failed near t=%.17g (%s): %s", (double)tret, rc_text(s->last_rhs_rc, b, sizeof b), m);
+        } else if (!s->msg[0]) {
+            set_msg(s, "CVODE failed (flag %d) at t=%.17g", flag, (double)tret);
+        }
+        return LG_SOLVER_ERROR;
+    }
+    memcpy(s->y, N_VGetArrayPointer(cv->y), (size_t)s->nx * sizeof(double));
+    if (x) memcpy(x, s->y, (size_t)s->nx * sizeof(double));
+    if (flag == CV_ROOT_RETURN) {
+        double tn = tret;
+        s->tcur = tret;
+        CVodeGetRootInfo(cv->mem, cv->rootsfound);
+        if (root_dir)
+            for (i = 0; i < s->nz; i++) root_dir[i] = cv->rootsfound[i] > 0 ? 1 : (cv->rootsfound[i] < 0 ? -1 : 0);
+        /* the indicators at the end of the step in which the root lies */
+        CVodeGetCurrentTime(cv->mem, &tn);
+        if (CVodeGetDky(cv->mem, tn, 0, cv->tmp) == CV_SUCCESS &&
+            call_g(s, tn, N_VGetArrayPointer(cv->tmp), s->zend) != 0) {
+            set_msg(s, "event indicator evaluation failed at t=%.17g", tn);
+            return LG_SOLVER_ERROR;
+        }
+        if (!cv->replaying) s->st.n_roots++;
+        return LG_SOLVER_ROOT;
+    }
+    s->tcur = t_stop; /* CV_SUCCESS / CV_TSTOP_RETURN: tret == t_stop */
+    return LG_SOLVER_OK;
+}
+
+/* re-run the advance calls since the restart of a restored snapshot */
+static int cv_replay(lg_solver *s) {
+    struct lg_cv *cv = s->cv;
+    long k, n = cv->nlog;
+    double tcur = s->tcur;
+    cv->pending = 0;
+    if (cv_restart(s, cv->t0, cv->x0) != 0) return LG_SOLVER_ERROR;
+    s->tcur = cv->t0;
+    memcpy(s->y, cv->x0, (size_t)s->nx * sizeof(double));
+    cv->replaying = 1;
+    for (k = 0; k < n; k++) {
+        int rc = cv_advance_raw(s, cv->log[k], NULL, NULL);
+        if (rc == LG_SOLVER_ERROR) { cv->replaying = 0; return rc; }
+    }
+    cv->replaying = 0;
+    if (s->tcur != tcur) {
+        set_msg(s, "restored solver state: the replay reached t=%.17g, not %.17g", s->tcur, tcur);
+        return LG_SOLVER_ERROR;
+    }
+    return LG_SOLVER_OK;
+}
+
+static int cv_advance(lg_solver *s, double t_stop, double *t_reached, double *x, int *root_dir) {
+    struct lg_cv *cv = s->cv;
+    int rc;
+    s->msg[0] = '\0';
+    s->last_rhs_rc = 0;
+    if (cv->pending && cv_replay(s) != LG_SOLVER_OK) return LG_SOLVER_ERROR;
+    if (cv->nlog == cv->caplog) {
+        long cap = cv->caplog ? 2 * cv->caplog : 64;
+        double *nl = (double *)realloc(cv->log, (size_t)cap * sizeof(double));
+        if (!nl) { set_msg(s, "out of memory"); return LG_SOLVER_ERROR; }
+        cv->log = nl;
+        cv->caplog = cap;
+    }
+    cv->log[cv->nlog++] = t_stop;
+    rc = cv_advance_raw(s, t_stop, x, root_dir);
+    if (rc != LG_SOLVER_ERROR && t_reached) *t_reached = s->tcur;
+    return rc;
+}
+
+static void cv_stats(const lg_solver *s, lg_solver_stats *st) {
+    struct lg_cv *cv = s->cv;
+    long v = 0;
+    double h = 0.0;
+    if (!cv->created) return;
+    CVodeGetNumSteps(cv->mem, &v); st->n_steps += cv->base_steps + v;
+    CVodeGetNumErrTestFails(cv->mem, &v); st->n_rejected += cv->base_rej + v;
+    CVodeGetNumNonlinSolvConvFails(cv->mem, &v); st->n_rejected += v;
+    CVodeGetNumLinSolvSetups(cv->mem, &v); st->n_lu += cv->base_lu + v;
+    if (CVodeGetLastStep(cv->mem, &h) == CV_SUCCESS) st->h_last = h;
+    if (CVodeGetCurrentStep(cv->mem, &h) == CV_SUCCESS) st->h_next = h;
+}
+
+static size_t cv_state_size(const lg_solver *s) {
+    return (size_t)CV_SNAP_SCALARS + 2 * (size_t)s->nx + (size_t)s->cv->nlog;
+}
+
+static void cv_state_get(const lg_solver *s, double *b) {
+    struct lg_cv *cv = s->cv;
+    *b++ = (double)s->nx;
+    *b++ = (double)s->nz;
+    *b++ = CV_SNAP_TAG;
+    *b++ = (double)s->initialized;
+    *b++ = s->tcur;
+    *b++ = cv->t0;
+    *b++ = (double)cv->nlog;
+    *b++ = 0.0; /* reserved */
+    memcpy(b, cv->x0, (size_t)s->nx * sizeof(double)); b += s->nx;
+    memcpy(b, s->y, (size_t)s->nx * sizeof(double)); b += s->nx;
+    memcpy(b, cv->log, (size_t)cv->nlog * sizeof(double));
+}
+
+static int cv_state_set(lg_solver *s, const double *b, size_t n) {
+    struct lg_cv *cv = s->cv;
+    long nlog;
+    if (n < (size_t)CV_SNAP_SCALARS + 2 * (size_t)s->nx) return -1;
+    if (b[0] != (double)s->nx || b[1] != (double)s->nz || b[2] != CV_SNAP_TAG) return -1;
+    nlog = (long)b[6];
+    if (nlog < 0 || n != (size_t)CV_SNAP_SCALARS + 2 * (size_t)s->nx + (size_t)nlog) return -1;
+    if (nlog > cv->caplog) {
+        double *nl = (double *)realloc(cv->log, (size_t)nlog * sizeof(double));
+        if (!nl) return -1;
+        cv->log = nl;
+        cv->caplog = nlog;
+    }
+    s->initialized = (int)b[3];
+    s->tcur = b[4];
+    s->t = s->tcur;
+    cv->t0 = b[5];
+    cv->nlog = nlog;
+    b += CV_SNAP_SCALARS;
+    memcpy(cv->x0, b, (size_t)s->nx * sizeof(double)); b += s->nx;
+    memcpy(s->y, b, (size_t)s->nx * sizeof(double)); b += s->nx;
+    memcpy(cv->log, b, (size_t)nlog * sizeof(double));
+    cv->pending = s->initialized;
+    s->msg[0] = '\0';
+    return 0;
+}
+#endif /* LG_USE_CVODE */
+
 lg_solver *lg_solver_new(int nx, int nz, lg_rhs_fn f, lg_ind_fn g, void *user,
                          double rtol, double atol) {
     lg_solver *s;
@@ -433,6 +953,9 @@ void lg_solver_free(lg_solver *s) {
     free(s->xi); free(s->J); free(s->W); free(s->piv);
     free(s->pattern); free(s->color);
     free(s->zcur); free(s->zlo); free(s->zhi); free(s->zmid); free(s->zend);
+#ifdef LG_USE_CVODE
+    cv_free(s);
+#endif
     free(s);
 }
 
@@ -440,6 +963,9 @@ const char *lg_solver_error(const lg_solver *s) { return s ? s->msg : "null solv
 
 void lg_solver_get_stats(const lg_solver *s, lg_solver_stats *st) {
     if (s && st) *st = s->st;
+#ifdef LG_USE_CVODE
+    if (s && st && cv_on(s)) cv_stats(s, st);
+#endif
 }
 
 void lg_solver_clear_stats(lg_solver *s) {
@@ -475,6 +1001,14 @@ void lg_solver_set_jacobian(lg_solver *s, lg_jac_fn jac) {
 }
 
 int lg_solver_set_method(lg_solver *s, int method) {
+#ifdef LG_USE_CVODE
+    if (s && method == LG_SOLVER_CVODE) {
+        if (cv_alloc(s) != 0) return -1;
+        if (s->method != method && s->cv) s->initialized = 0; /* needs a reset */
+        s->method = method;
+        return 0;
+    }
+#endif
     if (!s || (method != LG_SOLVER_ROS34PW2 && method != LG_SOLVER_RODAS4)) return -1;
     if (method != s->method) {
         s->method = method;
@@ -537,6 +1071,9 @@ int lg_solver_set_sparsity(lg_solver *s, const unsigned char *pattern) {
 void lg_solver_reset(lg_solver *s, double t, const double *x) {
     int i, same = 0;
     if (!s) return;
+#ifdef LG_USE_CVODE
+    if (cv_on(s)) { cv_reset(s, t, x); return; }
+#endif
     s->st.n_resets++;
     /* A restart at the current time with the current state (e.g. at every
      * communication point, or an event that only switched a mode) keeps the
@@ -1099,6 +1636,9 @@ int lg_solver_advance(lg_solver *s, double t_stop, double *t_reached, double *x,
         set_msg(s, "t_stop=%.17g is before the current time %.17g", t_stop, s->tcur);
         return LG_SOLVER_ERROR;
     }
+#ifdef LG_USE_CVODE
+    if (cv_on(s)) return cv_advance(s, t_stop, t_reached, x, root_dir);
+#endif
     s->msg[0] = '\0';
     /* reference indicator values at the current time (inputs may have changed) */
     if (s->nz > 0 && !s->z_fresh) {
@@ -1156,6 +1696,9 @@ int lg_solver_advance(lg_solver *s, double t_stop, double *t_reached, double *x,
 
 size_t lg_solver_state_size(const lg_solver *s) {
     if (!s) return 0;
+#ifdef LG_USE_CVODE
+    if (cv_on(s)) return cv_state_size(s);
+#endif
     return (size_t)SNAP_SCALARS + 4 * (size_t)s->nx + (size_t)s->nz;
 }
 
@@ -1164,6 +1707,9 @@ const double *lg_solver_root_step_end(const lg_solver *s) { return s && s->nz ? 
 void lg_solver_state_get(const lg_solver *s, double *buf) {
     double *b = buf;
     if (!s || !buf) return;
+#ifdef LG_USE_CVODE
+    if (cv_on(s)) { cv_state_get(s, buf); return; }
+#endif
     *b++ = (double)s->nx;
     *b++ = (double)s->nz;
     *b++ = (double)s->initialized;
@@ -1190,6 +1736,9 @@ void lg_solver_state_get(const lg_solver *s, double *buf) {
 
 int lg_solver_state_set(lg_solver *s, const double *buf, size_t n) {
     const double *b = buf;
+#ifdef LG_USE_CVODE
+    if (s && buf && cv_on(s)) return cv_state_set(s, buf, n);
+#endif
     if (!s || !buf || n != lg_solver_state_size(s)) return -1;
     if (b[0] != (double)s->nx || b[1] != (double)s->nz) return -1;
     b += 2;

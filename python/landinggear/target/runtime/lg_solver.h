@@ -142,6 +142,16 @@ int lg_solver_set_sparsity(lg_solver *s, const unsigned char *pattern);
  * Takes effect at the next step. */
 #define LG_SOLVER_ROS34PW2 0
 #define LG_SOLVER_RODAS4 1
+/* LG_SOLVER_CVODE (only when lg_solver.c is compiled with -DLG_USE_CVODE and
+ *   linked with SUNDIALS CVODE >= 6; otherwise set_method returns -1):
+ *   CVODE's variable-order BDF with modified Newton and a Jacobian and LU
+ *   reused over many steps, the Jacobian by the grouped difference quotients
+ *   above (or the callback).  A reset is a CVODE restart (order 1, new
+ *   Jacobian).  The snapshot holds the restart point and the t_stop of every
+ *   advance call since; restoring it replays them at the next advance call
+ *   (bit for bit; its cost is the integration since the last reset).  With
+ *   nx == 0 the method changes nothing.  Takes effect at the next reset. */
+#define LG_SOLVER_CVODE 2
 #define LG_SOLVER_JAC_AGE 30
 int lg_solver_set_method(lg_solver *s, int method);
 /* Forget the stored Jacobian: the next step evaluates a new one (call after
