@@ -1,9 +1,10 @@
 """Embedded Co-Simulation solver (python/landinggear/target/runtime/lg_solver.c).
 
-Compiles the C test drivers in tests/solver/ with gcc and runs each case with both
-methods (the default Rosenbrock-W method ROS34PW2 and RODAS4); the
-numbers each case checks (closed forms and reference solutions) are in
-tests/solver/test_solver.c.
+Compiles the C test drivers in tests/solver/ with gcc and runs each case with every
+method: the Rosenbrock-W method ROS34PW2 (the default of lg_solver) and RODAS4 from the plain
+C99 build, and SUNDIALS CVODE (the FMUs' Co-Simulation solver) from the build with
+-DLG_USE_CVODE linked with libsundials_cvode.a (landinggear.fmu.sundials); the numbers each case
+checks (closed forms and reference solutions) are in tests/solver/test_solver.c.
 """
 
 from __future__ import annotations
@@ -44,16 +45,28 @@ CASES = [
     "w_order",
     "prothero_robinson",
 ]
-METHODS = ["ros34pw2", "rodas4"]  # the default (Rosenbrock-W, Jacobian reuse) and RODAS4
+METHODS = ["ros34pw2", "rodas4", "cvode"]  # Rosenbrock-W (Jacobian reuse), RODAS4, CVODE (BDF)
 
 pytestmark = pytest.mark.skipif(shutil.which("gcc") is None, reason="gcc not on PATH")
 
 
-def _build(tmp: Path, main: str, extra: tuple[str, ...] = ()) -> Path:
-    exe = tmp / Path(main).stem
+def _cvode():
+    """CVODE's compile and link flags (skips when SUNDIALS cannot be found or fetched)."""
+    from landinggear.fmu import sundials
+
+    try:
+        sun = sundials.locate()
+    except sundials.SundialsError as exc:
+        pytest.skip(str(exc))
+    return tuple(sun.cflags()), tuple(sun.libs())
+
+
+def _build(tmp: Path, main: str, extra: tuple[str, ...] = (), cvode: bool = False) -> Path:
+    exe = tmp / (Path(main).stem + ("_cvode" if cvode else ""))
+    cflags, libs = _cvode() if cvode else ((), ())
     cmd = [
-        "gcc", "-std=c99", "-O2", "-Wall", "-Wextra", "-pedantic", "-Werror", *extra,
-        f"-I{RUNTIME}", str(SOLVER_DIR / main), str(RUNTIME / "lg_solver.c"), "-lm", "-o", str(exe),
+        "gcc", "-std=c99", "-O2", "-Wall", "-Wextra", "-pedantic", "-Werror", *extra, *cflags,
+        f"-I{RUNTIME}", str(SOLVER_DIR / main), str(RUNTIME / "lg_solver.c"), *libs, "-lm", "-o", str(exe),
     ]
     res = subprocess.run(cmd, capture_output=True, text=True)
     assert res.returncode == 0, res.stderr
@@ -65,6 +78,11 @@ def test_exe(tmp_path_factory):
     return _build(tmp_path_factory.mktemp("lg_solver"), "test_solver.c")
 
 
+@pytest.fixture(scope="session")
+def test_exe_cvode(tmp_path_factory):
+    return _build(tmp_path_factory.mktemp("lg_solver_cvode"), "test_solver.c", cvode=True)
+
+
 def test_case_list_matches(test_exe):
     out = subprocess.run([str(test_exe), "list"], capture_output=True, text=True, check=True).stdout
     assert out.split() == CASES
@@ -72,8 +90,9 @@ def test_case_list_matches(test_exe):
 
 @pytest.mark.parametrize("method", METHODS)
 @pytest.mark.parametrize("case", CASES)
-def test_solver_case(test_exe, case, method):
-    res = subprocess.run([str(test_exe), case, method], capture_output=True, text=True, timeout=60)
+def test_solver_case(request, case, method):
+    exe = request.getfixturevalue("test_exe_cvode" if method == "cvode" else "test_exe")
+    res = subprocess.run([str(exe), case, method], capture_output=True, text=True, timeout=60)
     line = res.stdout.strip()
     print(line)
     assert res.returncode == 0 and f"{case} PASS" in line, line + res.stderr
@@ -111,22 +130,26 @@ def test_bench_runs(tmp_path):
     assert "robertson" in res.stdout and "hydraulic" in res.stdout
 
 
-def test_cases_under_sanitizers(tmp_path):
-    """All cases again with AddressSanitizer/UBSan: no out-of-bounds access, leak or UB."""
+@pytest.mark.parametrize("method", ["ros34pw2", "cvode"])
+def test_cases_under_sanitizers(tmp_path, method):
+    """All cases again with AddressSanitizer/UBSan: no out-of-bounds access, leak or UB (CVODE:
+    our part of the build; the archive itself is not instrumented)."""
     try:
         exe = _build(tmp_path, "test_solver.c", ("-fsanitize=address,undefined", "-fno-omit-frame-pointer",
-                                                 "-O1", "-g"))
+                                                 "-O1", "-g"), cvode=method == "cvode")
     except AssertionError as exc:  # toolchain without sanitizer runtimes
         pytest.skip(f"sanitizers unavailable: {str(exc)[:200]}")
-    res = subprocess.run([str(exe), "all"], capture_output=True, text=True, timeout=120,
+    res = subprocess.run([str(exe), "all", method], capture_output=True, text=True, timeout=120,
                          env={"ASAN_OPTIONS": "detect_leaks=1", "UBSAN_OPTIONS": "halt_on_error=1",
                               "PATH": "/usr/bin:/bin"})
     assert res.returncode == 0, res.stdout[-2000:] + res.stderr[-3000:]
     assert res.stdout.count(" PASS ") == len(CASES)
 
 
-def test_threads(tmp_path):
+@pytest.mark.parametrize("cvode", [False, True], ids=["rosenbrock", "cvode"])
+def test_threads(tmp_path, cvode):
     """Instances running concurrently in POSIX threads give bit-identical results."""
-    exe = _build(tmp_path, "test_threads.c", ("-pthread", "-Wno-unused-function", "-D_POSIX_C_SOURCE=200809L"))
+    exe = _build(tmp_path, "test_threads.c", ("-pthread", "-Wno-unused-function", "-D_POSIX_C_SOURCE=200809L"),
+                 cvode=cvode)
     res = subprocess.run([str(exe)], capture_output=True, text=True, timeout=60)
     assert res.returncode == 0 and "threads PASS" in res.stdout, res.stdout + res.stderr

@@ -21,6 +21,10 @@ static void run_job(job *j) {
     int d, k, rc;
     lg_solver *s = lg_solver_new(2, 0, vdp_rhs, NULL, &j->mu, 1e-7, 1e-9);
     lg_solver *b = lg_solver_new(2, 1, ball_rhs, ball_ind, NULL, 1e-7, 1e-9);
+#ifdef LG_USE_CVODE
+    lg_solver_set_method(s, LG_SOLVER_CVODE); /* (built with CVODE: its instances) */
+    lg_solver_set_method(b, LG_SOLVER_CVODE);
+#endif
     j->y[0] = 2.0;
     j->y[1] = 0.0;
     lg_solver_reset(s, 0.0, j->y);

@@ -1609,6 +1609,29 @@ fmi2Status fmi2GetRealOutputDerivatives(fmi2Component c, const fmi2ValueReferenc
     return fmi2Error;
 }
 
+/* Inputs set between communication steps restart the solver.  CVODE restarts at order 1 with a
+ * new step-size estimate (measured on a toy drop test with a restart every 1 ms: 6x the steps and
+ * 80x the error of a run without restarts), a one-step Rosenbrock method restarts for free: after
+ * the third such restart (a master that feeds inputs at every step) the instance changes to the
+ * Rosenbrock method for the rest of the run. */
+static void cs_input_restart(inst_t *c)
+{
+#ifdef LG_USE_CVODE
+    int ngroups, w;
+    const char *meth = getenv("LG_CS_METHOD");
+    if (lg_solver_get_method(c->solver) != LG_SOLVER_CVODE || (meth && strcmp(meth, "cvode") == 0)) return;
+    if (lg_solver_note_input_restart(c->solver) < 3) return;
+    ngroups = M->jac_pattern && M->nx > 1 ? lg_solver_set_sparsity(c->solver, M->jac_pattern) : M->nx;
+    w = ngroups >= 5;
+    lg_solver_set_method(c->solver, w ? LG_SOLVER_ROS34PW2 : LG_SOLVER_RODAS4);
+    if (c->logging)
+        logmsg(c, fmi2OK, "logEvents", "solver: inputs set at every communication step: %s from t=%g",
+               w ? "ROS34PW2" : "RODAS4", c->t);
+#else
+    (void)c;
+#endif
+}
+
 fmi2Status fmi2DoStep(fmi2Component comp, fmi2Real currentCommunicationPoint, fmi2Real communicationStepSize,
                       fmi2Boolean noSetFMUStatePriorToCurrentCommunicationPoint)
 {
@@ -1624,6 +1647,7 @@ fmi2Status fmi2DoStep(fmi2Component comp, fmi2Real currentCommunicationPoint, fm
     /* restart only when inputs/parameters were set or the master moved the time */
     if (c->need_reset || fabs(lg_solver_get_time(c->solver) - currentCommunicationPoint) >
                              1e-12 * (fabs(currentCommunicationPoint) > 1 ? fabs(currentCommunicationPoint) : 1)) {
+        if (c->need_reset) cs_input_restart(c);
         lg_solver_reset(c->solver, currentCommunicationPoint, x);
         c->need_reset = 0;
     }
@@ -1635,6 +1659,14 @@ fmi2Status fmi2DoStep(fmi2Component comp, fmi2Real currentCommunicationPoint, fm
         double tol = 1e-12 * (fabs(tend) > 1 ? fabs(tend) : 1);
         if (c->next_time <= tend + tol) { target = c->next_time; time_ev = 1; }
         if (target < c->t) target = c->t;
+        /* toward the communication point the steps may run on to the next time event or the
+         * stop time (CVODE: the state at tend from its dense output, its front stays ahead; an
+         * input set before the next step restarts the solver from that state) */
+        {
+            double horizon = c->next_time;
+            if (c->stop_defined && c->tstop < horizon) horizon = c->tstop;
+            lg_solver_set_horizon(c->solver, time_ev ? NAN : horizon);
+        }
         rc = lg_solver_advance(c->solver, target, &tr, x, dirs);
         if (rc < 0) {
             snprintf(c->msg, sizeof c->msg, "t=%g: ODE solver failed: %s", tr, lg_solver_error(c->solver));

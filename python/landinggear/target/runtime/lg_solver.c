@@ -241,6 +241,7 @@ struct lg_solver {
     double *zend;          /* indicators at the end of the step of the last root */
 
     lg_solver_stats st;
+    int input_restarts;    /* lg_solver_note_input_restart */
     char msg[512];
 #ifdef LG_USE_CVODE
     struct lg_cv *cv;      /* LG_SOLVER_CVODE */
@@ -426,10 +427,12 @@ struct lg_cv {
     int replaying;
     double t0;              /* restart point */
     double *x0;
-    double *log;            /* t_stop of each advance since the restart */
+    double *log;            /* (t_stop, horizon) of each advance since the restart */
     long nlog, caplog;
     int *rootsfound;
     long base_steps, base_rej, base_lu; /* counters of CVODE before its last ReInit */
+    double horizon;         /* lg_solver_set_horizon (NaN: none) */
+    double t_fail;          /* time of the last rhs failure */
 };
 
 /* The linear solver behind CVODE: I - gamma J of these models is sparse (a few nonzeros
@@ -551,7 +554,19 @@ static int cv_on(const lg_solver *s) { return s->method == LG_SOLVER_CVODE && s-
 static int cv_rhs(realtype t, N_Vector y, N_Vector yd, void *ud) {
     lg_solver *s = (lg_solver *)ud;
     int rc = call_f(s, t, N_VGetArrayPointer(y), N_VGetArrayPointer(yd));
-    if (rc != 0) { s->last_rhs_rc = rc; return 1; } /* recoverable: CVODE retries with a smaller step */
+    if (rc != 0) {
+        /* recoverable: CVODE retries with a smaller step.  Unless the front does not get past
+         * the failures (a region where the rhs fails ahead: CVODE would creep toward it in
+         * ever smaller steps): then fatal after MAX_REJECT failures. */
+        s->last_rhs_rc = rc;
+        s->cv->t_fail = t;
+        return ++s->rhs_fail_streak > MAX_REJECT ? -1 : 1;
+    }
+    if (s->rhs_fail_streak > 0) {
+        realtype tn = t;
+        CVodeGetCurrentTime(s->cv->mem, &tn);
+        if (tn > s->cv->t_fail) s->rhs_fail_streak = 0;
+    }
     return 0;
 }
 
@@ -657,6 +672,7 @@ static int cv_alloc(lg_solver *s) {
     cv->ewt = N_VNew_Serial(n, cv->ctx);
     cv->atol = N_VNew_Serial(n, cv->ctx);
     cv->x0 = alloc_d(n);
+    cv->horizon = NAN;
     cv->rootsfound = (int *)calloc((size_t)(s->nz > 0 ? s->nz : 1), sizeof(int));
     cv->mem = CVodeCreate(CV_BDF, cv->ctx);
     if (!cv->y || !cv->tmp || !cv->ewt || !cv->atol || !cv->x0 || !cv->rootsfound || !cv->mem) {
@@ -702,10 +718,6 @@ static int cv_restart(lg_solver *s, double t, const double *x) {
     CVodeSetMaxStep(cv->mem, s->hmax > 0.0 ? s->hmax : 0.0);
     CVodeSetInitStep(cv->mem, s->hinit_user > 0.0 ? s->hinit_user : 0.0);
     CVodeSetMaxNumSteps(cv->mem, s->max_steps);
-    { const char *e = getenv("LGX_DGMAX"); if (e) CVodeSetDeltaGammaMaxLSetup(cv->mem, atof(e)); }
-    { const char *e = getenv("LGX_MSBP"); if (e) CVodeSetLSetupFrequency(cv->mem, atol(e)); }
-    { const char *e = getenv("LGX_MSBJ"); if (e) CVodeSetJacEvalFrequency(cv->mem, atol(e)); }
-    { const char *e = getenv("LGX_MAXORD"); if (e) CVodeSetMaxOrd(cv->mem, atoi(e)); }
     return 0;
 }
 
@@ -715,6 +727,7 @@ static void cv_reset(lg_solver *s, double t, const double *x) {
     s->st.n_resets++;
     s->msg[0] = '\0';
     s->last_rhs_rc = 0;
+    s->rhs_fail_streak = 0;
     s->initialized = 0;
     cv->pending = 0;
     cv->nlog = 0;
@@ -726,8 +739,8 @@ static void cv_reset(lg_solver *s, double t, const double *x) {
     s->initialized = 1;
 }
 
-/* one advance call on CVODE (no log) */
-static int cv_advance_raw(lg_solver *s, double t_stop, double *x, int *root_dir) {
+/* one advance call on CVODE (no log); steps may go up to horizon when it lies beyond t_stop */
+static int cv_advance_raw(lg_solver *s, double t_stop, double horizon, double *x, int *root_dir) {
     struct lg_cv *cv = s->cv;
     realtype tret = s->tcur;
     int i, flag;
@@ -758,8 +771,10 @@ static int cv_advance_raw(lg_solver *s, double t_stop, double *x, int *root_dir)
     {
         realtype tn = s->tcur;
         CVodeGetCurrentTime(cv->mem, &tn);
-        /* (after a root the front may lie beyond t_stop: CVODE interpolates) */
-        if (t_stop >= tn) CVodeSetStopTime(cv->mem, t_stop);
+        double tlim = horizon > t_stop ? horizon : t_stop;
+        /* (after a root or with a horizon the front may lie beyond t_stop: CVODE
+         * interpolates) */
+        if (tlim >= tn) CVodeSetStopTime(cv->mem, tlim > DBL_MAX ? DBL_MAX : tlim);
     }
     flag = CVode(cv->mem, t_stop, cv->y, &tret, CV_NORMAL);
     if (flag < 0) {
@@ -807,7 +822,7 @@ static int cv_replay(lg_solver *s) {
     memcpy(s->y, cv->x0, (size_t)s->nx * sizeof(double));
     cv->replaying = 1;
     for (k = 0; k < n; k++) {
-        int rc = cv_advance_raw(s, cv->log[k], NULL, NULL);
+        int rc = cv_advance_raw(s, cv->log[2 * k], cv->log[2 * k + 1], NULL, NULL);
         if (rc == LG_SOLVER_ERROR) { cv->replaying = 0; return rc; }
     }
     cv->replaying = 0;
@@ -826,13 +841,15 @@ static int cv_advance(lg_solver *s, double t_stop, double *t_reached, double *x,
     if (cv->pending && cv_replay(s) != LG_SOLVER_OK) return LG_SOLVER_ERROR;
     if (cv->nlog == cv->caplog) {
         long cap = cv->caplog ? 2 * cv->caplog : 64;
-        double *nl = (double *)realloc(cv->log, (size_t)cap * sizeof(double));
+        double *nl = (double *)realloc(cv->log, 2 * (size_t)cap * sizeof(double));
         if (!nl) { set_msg(s, "out of memory"); return LG_SOLVER_ERROR; }
         cv->log = nl;
         cv->caplog = cap;
     }
-    cv->log[cv->nlog++] = t_stop;
-    rc = cv_advance_raw(s, t_stop, x, root_dir);
+    cv->log[2 * cv->nlog] = t_stop;
+    cv->log[2 * cv->nlog + 1] = cv->horizon;
+    cv->nlog++;
+    rc = cv_advance_raw(s, t_stop, cv->horizon, x, root_dir);
     if (rc != LG_SOLVER_ERROR && t_reached) *t_reached = s->tcur;
     return rc;
 }
@@ -851,7 +868,7 @@ static void cv_stats(const lg_solver *s, lg_solver_stats *st) {
 }
 
 static size_t cv_state_size(const lg_solver *s) {
-    return (size_t)CV_SNAP_SCALARS + 2 * (size_t)s->nx + (size_t)s->cv->nlog;
+    return (size_t)CV_SNAP_SCALARS + 2 * (size_t)s->nx + 2 * (size_t)s->cv->nlog;
 }
 
 static void cv_state_get(const lg_solver *s, double *b) {
@@ -866,7 +883,7 @@ static void cv_state_get(const lg_solver *s, double *b) {
     *b++ = 0.0; /* reserved */
     memcpy(b, cv->x0, (size_t)s->nx * sizeof(double)); b += s->nx;
     memcpy(b, s->y, (size_t)s->nx * sizeof(double)); b += s->nx;
-    memcpy(b, cv->log, (size_t)cv->nlog * sizeof(double));
+    memcpy(b, cv->log, 2 * (size_t)cv->nlog * sizeof(double));
 }
 
 static int cv_state_set(lg_solver *s, const double *b, size_t n) {
@@ -875,9 +892,9 @@ static int cv_state_set(lg_solver *s, const double *b, size_t n) {
     if (n < (size_t)CV_SNAP_SCALARS + 2 * (size_t)s->nx) return -1;
     if (b[0] != (double)s->nx || b[1] != (double)s->nz || b[2] != CV_SNAP_TAG) return -1;
     nlog = (long)b[6];
-    if (nlog < 0 || n != (size_t)CV_SNAP_SCALARS + 2 * (size_t)s->nx + (size_t)nlog) return -1;
+    if (nlog < 0 || n != (size_t)CV_SNAP_SCALARS + 2 * (size_t)s->nx + 2 * (size_t)nlog) return -1;
     if (nlog > cv->caplog) {
-        double *nl = (double *)realloc(cv->log, (size_t)nlog * sizeof(double));
+        double *nl = (double *)realloc(cv->log, 2 * (size_t)nlog * sizeof(double));
         if (!nl) return -1;
         cv->log = nl;
         cv->caplog = nlog;
@@ -890,7 +907,7 @@ static int cv_state_set(lg_solver *s, const double *b, size_t n) {
     b += CV_SNAP_SCALARS;
     memcpy(cv->x0, b, (size_t)s->nx * sizeof(double)); b += s->nx;
     memcpy(s->y, b, (size_t)s->nx * sizeof(double)); b += s->nx;
-    memcpy(cv->log, b, (size_t)nlog * sizeof(double));
+    memcpy(cv->log, b, 2 * (size_t)nlog * sizeof(double));
     cv->pending = s->initialized;
     s->msg[0] = '\0';
     return 0;
@@ -1019,6 +1036,18 @@ int lg_solver_set_method(lg_solver *s, int method) {
         s->first_step = 1;
     }
     return 0;
+}
+
+int lg_solver_get_method(const lg_solver *s) { return s ? s->method : -1; }
+
+int lg_solver_note_input_restart(lg_solver *s) { return s ? ++s->input_restarts : 0; }
+
+void lg_solver_set_horizon(lg_solver *s, double t_horizon) {
+#ifdef LG_USE_CVODE
+    if (s && s->cv) s->cv->horizon = t_horizon;
+#else
+    (void)s; (void)t_horizon;
+#endif
 }
 
 void lg_solver_refresh_jacobian(lg_solver *s) {
@@ -1725,8 +1754,8 @@ void lg_solver_state_get(const lg_solver *s, double *buf) {
     *b++ = (double)s->rhs_fail_streak;
     *b++ = (double)s->last_rhs_rc;
     *b++ = (double)s->z_fresh;
+    *b++ = (double)s->method; /* (was reserved: 0) */
     *b++ = 0.0; /* reserved */
-    *b++ = 0.0;
     memcpy(b, s->y, (size_t)s->nx * sizeof(double)); b += s->nx;
     memcpy(b, s->yprev, (size_t)s->nx * sizeof(double)); b += s->nx;
     memcpy(b, s->q1, (size_t)s->nx * sizeof(double)); b += s->nx;
@@ -1737,7 +1766,15 @@ void lg_solver_state_get(const lg_solver *s, double *buf) {
 int lg_solver_state_set(lg_solver *s, const double *buf, size_t n) {
     const double *b = buf;
 #ifdef LG_USE_CVODE
-    if (s && buf && cv_on(s)) return cv_state_set(s, buf, n);
+    /* the snapshot says which method took it (CVODE's carries a tag) */
+    if (s && buf && n > 2 && s->cv && s->nx > 0) {
+        if (buf[2] == CV_SNAP_TAG) {
+            s->method = LG_SOLVER_CVODE;
+            return cv_state_set(s, buf, n);
+        }
+        if (s->method == LG_SOLVER_CVODE)
+            s->method = buf[15] == (double)LG_SOLVER_RODAS4 ? LG_SOLVER_RODAS4 : LG_SOLVER_ROS34PW2;
+    }
 #endif
     if (!s || !buf || n != lg_solver_state_size(s)) return -1;
     if (b[0] != (double)s->nx || b[1] != (double)s->nz) return -1;

@@ -154,6 +154,20 @@ int lg_solver_set_sparsity(lg_solver *s, const unsigned char *pattern);
 #define LG_SOLVER_CVODE 2
 #define LG_SOLVER_JAC_AGE 30
 int lg_solver_set_method(lg_solver *s, int method);
+/* Steps of the following advance calls may go past t_stop up to t_horizon
+ * (the state at t_stop then comes from the dense output; the front stays
+ * ahead for the next call).  For when the right-hand side beyond t_stop is
+ * the same function (no input change or time event before t_horizon), or the
+ * caller resets at t_stop after changing it.  NaN or <= t_stop: none (the
+ * default: steps end on t_stop).  Used by LG_SOLVER_CVODE only; the Rosenbrock
+ * methods always end their steps on t_stop. */
+void lg_solver_set_horizon(lg_solver *s, double t_horizon);
+/* The current method (LG_SOLVER_*). */
+int lg_solver_get_method(const lg_solver *s);
+/* Counts the resets the caller makes because its inputs changed (not events);
+ * returns the count so far (a policy hook: CVODE restarts cost the order
+ * ramp-up, the Rosenbrock methods restart for free). */
+int lg_solver_note_input_restart(lg_solver *s);
 /* Forget the stored Jacobian: the next step evaluates a new one (call after
  * the right-hand side changed its form, e.g. an event switched a mode
  * without changing the state; a reset to a new state does this itself). */
