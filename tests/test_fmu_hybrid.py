@@ -112,8 +112,11 @@ def test_against_rumoca(hybrid_fmus, references, model, fmi_type):
     ref = references(model)
     states = _states(fmu)
     outs = states + ([MODELS[model]] if MODELS[model] else [])
+    # (rtol 1e-9 for both: states that pass through zero are compared at 1e-3 of their largest
+    # value, about 5e-7 absolute for StickSlip's v; CVODE in CS controls its local error, and
+    # at rtol 1e-8 its global error there was 9e-7)
     res = simulate_fmu(str(fmu), fmi_type=fmi_type, stop_time=stop, output_interval=dt,
-                       relative_tolerance=1e-9 if fmi_type == "ModelExchange" else 1e-6, output=outs)
+                       relative_tolerance=1e-9, output=outs)
     _compare_states(model, ref, res, states, dt, fmi_type)
     if MODELS[model] and fmi_type == "ModelExchange":
         # event times: every change of the discrete variable, within 1e-4 s
@@ -293,7 +296,9 @@ def test_torn_algebraic_block(tmp_path_factory, fmi_type):
     p = (pS + pT)/2 = 10400662.5 Pa."""
     fmu = build_fmu("LandingGear.Tests.BrakeHydraulics.ValveDivider", out_dir=tmp_path_factory.mktemp("divider"),
                     compiler="rumoca", opt="-O1")
-    r = simulate_fmu(str(fmu), fmi_type=fmi_type, output=["line.pm"])
+    # (1 Pa of 1e7 Pa is 1e-7: rtol 1e-8; with 1e-6 CVODE in CS ended 5 Pa short of it)
+    r = simulate_fmu(str(fmu), fmi_type=fmi_type, output=["line.pm"],
+                     relative_tolerance=1e-8 if fmi_type == "CoSimulation" else None)
     assert r["time"][-1] == pytest.approx(10.0)
     assert r["line.pm"][-1] == pytest.approx((2.07e7 + 101325) / 2, abs=1.0)
 

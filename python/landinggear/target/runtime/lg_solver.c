@@ -414,6 +414,11 @@ static double *alloc_d(int n) {
 #include <sunmatrix/sunmatrix_dense.h>
 
 #define CV_SNAP_TAG (-2.0)
+/* CVODE is given CV_TOL times the tolerances, as ROS34PW2 asks for W_TOL of them: at the
+ * tolerance itself its global errors were 3-10 times those of the Rosenbrock methods (the
+ * cases of tests/solver/test_solver.c, bouncing ball and stick-slip FMUs against rumoca at
+ * 1e-9); 1/4 costs 20 % more steps on AntiSkidLanding (1320 -> 1619) */
+#define CV_TOL 0.25
 #define CV_SNAP_SCALARS 8
 
 struct lg_cv {
@@ -714,7 +719,8 @@ static int cv_restart(lg_solver *s, double t, const double *x) {
         flag = CVodeReInit(cv->mem, t, cv->y);
         if (flag != CV_SUCCESS) return -1;
     }
-    CVodeSVtolerances(cv->mem, s->rtol, cv->atol);
+    N_VScale(CV_TOL, cv->atol, cv->atol);
+    CVodeSVtolerances(cv->mem, CV_TOL * s->rtol, cv->atol);
     CVodeSetMaxStep(cv->mem, s->hmax > 0.0 ? s->hmax : 0.0);
     CVodeSetInitStep(cv->mem, s->hinit_user > 0.0 ? s->hinit_user : 0.0);
     CVodeSetMaxNumSteps(cv->mem, s->max_steps);
@@ -803,6 +809,35 @@ static int cv_advance_raw(lg_solver *s, double t_stop, double horizon, double *x
             call_g(s, tn, N_VGetArrayPointer(cv->tmp), s->zend) != 0) {
             set_msg(s, "event indicator evaluation failed at t=%.17g", tn);
             return LG_SOLVER_ERROR;
+        }
+        /* the last evaluation at the root itself, as in check_roots: a caller's model keeps
+         * the values of its last evaluation (algebraic variables of the FMU) */
+        if (call_g(s, tret, s->y, s->zmid) != 0) {
+            set_msg(s, "event indicator evaluation failed at t=%.17g", (double)tret);
+            return LG_SOLVER_ERROR;
+        }
+        /* CVODE stops on an exact zero of a crossing indicator: the root is then moved just
+         * past it (a bracket width, within the step), where it has its new sign, unless
+         * another indicator changes sign there */
+        for (i = 0; i < s->nz; i++)
+            if (cv->rootsfound[i] && s->zmid[i] == 0.0) break;
+        if (i < s->nz) {
+            double t2 = tret + 100.0 * DBL_EPSILON * (fabs(tret) + fabs(tn - tret));
+            int j, ok2 = t2 < tn && CVodeGetDky(cv->mem, t2, 0, cv->tmp) == CV_SUCCESS &&
+                         call_g(s, t2, N_VGetArrayPointer(cv->tmp), s->zlo) == 0;
+            for (j = 0; ok2 && j < s->nz; j++)
+                if (cv->rootsfound[j] ? s->zlo[j] * (double)cv->rootsfound[j] < 0.0
+                                      : s->zlo[j] * s->zmid[j] < 0.0)
+                    ok2 = 0;
+            if (ok2) {
+                tret = t2;
+                s->tcur = t2;
+                memcpy(s->y, N_VGetArrayPointer(cv->tmp), (size_t)s->nx * sizeof(double));
+                if (x) memcpy(x, s->y, (size_t)s->nx * sizeof(double));
+            } else if (call_g(s, tret, s->y, s->zmid) != 0) {
+                set_msg(s, "event indicator evaluation failed at t=%.17g", (double)tret);
+                return LG_SOLVER_ERROR;
+            }
         }
         if (!cv->replaying) s->st.n_roots++;
         return LG_SOLVER_ROOT;
