@@ -169,6 +169,116 @@ def bench_examples(rebuild: bool, log) -> list[dict]:
     return rows
 
 
+CS_METHODS = (("rosenbrock", "before: Rosenbrock (ROS34PW2 / RODAS4 by Jacobian cost)"),
+              ("cvode", "after: CVODE (BDF, Jacobian reuse)"))
+_STATS = ("steps", "rejected", "rhs", "jacobians", "LU", "indicator evaluations", "roots", "resets")
+
+
+def _solver_stats(log_lines) -> dict:
+    """The counts of the FMU's last 'solver: N steps, ...' log line (fmi2Terminate)."""
+    import re
+
+    line = next((m for m in reversed(log_lines) if re.search(r"solver: \d+ steps", m)), "")
+    return {k: int(m.group(1)) for k in _STATS for m in [re.search(rf"(\d+) {k}\b", line)] if m}
+
+
+def _cpu_time(fn, repeats: int):
+    """Smallest process CPU time of repeats calls (robust to other load on a shared machine)."""
+    best, out = float("inf"), None
+    for _ in range(repeats):
+        t0 = time.process_time()
+        out = fn()
+        best = min(best, time.process_time() - t0)
+    return best, out
+
+
+def bench_cs_solver(log, repeats: int = 3, examples_rows: list[dict] | None = None) -> list[dict]:
+    """Per example: the CS solver before (LG_CS_METHOD=rosenbrock) and after (cvode): its
+    statistics (debug log of fmi2Terminate) and the CPU time of a run, with fmpy's ME + CVODE on
+    the same FMU for comparison."""
+    import os
+
+    import fmpy
+    from fmpy import extract, read_model_description
+
+    from . import build
+    from .harness.backends import run_fmu
+
+    rows = []
+    saved = os.environ.get("LG_CS_METHOD")
+    try:
+        for model in library.example_models():
+            try:
+                fmu = build.ensure_fmu(model)
+            except Exception as exc:  # a failed build is reported by the examples table
+                log(f"CS solver: {model}: {str(exc).splitlines()[0][:120]}")
+                continue
+            unz = extract(str(fmu))
+            md = read_model_description(str(fmu), validate=False)
+            log(f"CS solver: {model}")
+            row = {"model": model}
+            for meth, _ in CS_METHODS:
+                os.environ["LG_CS_METHOD"] = meth
+                lines: list[str] = []
+                exp = md.defaultExperiment
+                stop = float(exp.stopTime) if exp is not None and exp.stopTime else 1.0
+                step = float(exp.stepSize) if exp is not None and exp.stepSize else stop / 500
+                if stop / step > 20000:
+                    step = stop / 500
+                fmpy.simulate_fmu(unz, validate=False, fmi_type="CoSimulation", stop_time=stop,
+                                  output_interval=step, debug_logging=True, model_description=md,
+                                  logger=lambda c, i, st, cat, msg: lines.append(
+                                      msg.decode("utf-8", "replace") if isinstance(msg, bytes) else str(msg)))
+                secs, res = _cpu_time(lambda: run_fmu(fmu, model, interface="cs", unzipdir=unz, md=md), repeats)
+                row[meth] = {"seconds": secs, "stats": _solver_stats(lines), "status": res.status,
+                             "end_time": res.end_time, "final": res.final}
+            os.environ.pop("LG_CS_METHOD", None)
+            row["me_s"], _ = _cpu_time(lambda: run_fmu(fmu, model, interface="me", unzipdir=unz, md=md), repeats)
+            ru = next((r.get("rumoca_s") for r in examples_rows or [] if r.get("model") == model), None)
+            row["rumoca_s"] = ru
+            rows.append(row)
+    finally:
+        if saved is None:
+            os.environ.pop("LG_CS_METHOD", None)
+        else:
+            os.environ["LG_CS_METHOD"] = saved
+    return rows
+
+
+def _cs_solver_report(rows: list[dict]) -> list[str]:
+    L = ["## Co-Simulation solver: before / after (issue 10)", "",
+         "Each example's CS FMU with the embedded solver before (`LG_CS_METHOD=rosenbrock`: ROS34PW2 or "
+         "RODAS4, chosen by Jacobian cost) and after (the default: SUNDIALS CVODE, BDF with modified Newton "
+         "and Jacobian/LU reuse, linked statically). CPU seconds of one `run_fmu` (fmpy, output every "
+         "experiment interval; smallest of 3, process time), the real-time factor (simulated / CPU time), "
+         "fmpy's ME + CVODE on the same FMU, rumoca's simulator (wall time, from the table above) and the "
+         "solver's statistics from its log at fmi2Terminate (LU: factorisations of the iteration matrix; "
+         "ind.: indicator evaluations; resets: restarts after events and at the start).", "",
+         "| model | solver | CPU [s] | x real time | ME/CS | rumoca/CS | steps | rejected | rej. % | rhs | Jacobians | LU | ind. | roots | resets | max rel. change of outputs |",
+         "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
+    for r in rows:
+        base = r.get("rosenbrock", {}).get("final", {})
+        for meth, label in CS_METHODS:
+            d = r.get(meth)
+            if not d:
+                continue
+            st, secs = d["stats"], d["seconds"]
+            rej = 100.0 * st.get("rejected", 0) / max(1, st.get("steps", 0) + st.get("rejected", 0))
+            change = "—"
+            if meth != "rosenbrock" and base:
+                diffs = [abs(d["final"][k] - v) / max(abs(v), 1e-12) for k, v in base.items()
+                         if isinstance(v, float) and isinstance(d["final"].get(k), float) and np.isfinite(v)]
+                change = f"{max(diffs):.1e}" if diffs else "—"
+            ru = r.get("rumoca_s")
+            L.append(f"| `{r['model'].rsplit('.', 1)[-1]}` | {label.split(':')[0]} | {secs:.4f} | "
+                     f"{d['end_time'] / secs if secs > 0 else float('nan'):.0f} | {r['me_s'] / secs:.2f} | "
+                     f"{_f(ru / secs if ru else None, '{:.2f}')} | "
+                     + " | ".join(str(st.get(k, "—")) for k in ("steps", "rejected")) + f" | {rej:.1f} | "
+                     + " | ".join(str(st.get(k, "—")) for k in _STATS[2:]) + f" | {change} |")
+    L.append("")
+    return L
+
+
 def bench_solver(log) -> str | None:
     src = library.REPO_ROOT / "tests" / "solver" / "bench_solver.c"
     rt = library.REPO_ROOT / "python" / "landinggear" / "target" / "runtime"
@@ -189,7 +299,7 @@ def _f(x, fmt="{:.3g}"):
     return "—" if x is None or (isinstance(x, float) and np.isnan(x)) else fmt.format(x)
 
 
-def report(single, sweeps, examples, solver, seconds) -> str:
+def report(single, sweeps, examples, solver, seconds, cs_solver=None) -> str:
     import platform
 
     L = ["# Benchmark results", "",
@@ -239,6 +349,8 @@ def report(single, sweeps, examples, solver, seconds) -> str:
             L.append(f"| `{r['model']}` | {_f(r.get('build_s'), '{:.1f}')} | {cs} | {me} | {_f(ru, '{:.3f}')} | "
                      f"{cs_ratio} | {me_ratio} | {notes.replace('|', '/')} |")
         L.append("")
+    if cs_solver:
+        L += _cs_solver_report(cs_solver)
     if solver:
         L += ["## Embedded CS solver (tests/solver/bench_solver.c)", "", solver, ""]
     return "\n".join(L) + "\n"
@@ -251,8 +363,9 @@ def bench(runs: int = 40, repeats: int = 5, examples: bool = True, rebuild: bool
     sweeps = bench_sweep(runs, log) if runs else []
     single = bench_single(repeats, log) if repeats else []
     ex = bench_examples(rebuild, log) if examples else []
+    cs = bench_cs_solver(log, examples_rows=ex) if examples else []
     solver = bench_solver(log)
-    text = report(single, sweeps, ex, solver, time.perf_counter() - t0)
+    text = report(single, sweeps, ex, solver, time.perf_counter() - t0, cs)
     io.atomic_write_text(out, text)
     return text
 

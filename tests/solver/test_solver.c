@@ -620,9 +620,7 @@ static int t_zero_at_end(void) {
     nind = st.n_ind - st.n_steps; /* one call per step; the rest would be a search */
     rc2 = lg_solver_advance(s, 0.5, &t2, &x, d2); /* again: z0 == 0 is now the reference */
     rc3 = lg_solver_advance(s, 2.0, &t3, &x, d2);
-    /* (CVODE: 2 more, the indicators at the step end for lg_solver_root_step_end and again at
-     * the root, the caller's model's last evaluation) */
-    ok = rc1 == LG_SOLVER_ROOT && t1 == 0.5 && d1[0] == 1 && d1[1] == 0 && nind < (CV ? 6 : 4) &&
+    ok = rc1 == LG_SOLVER_ROOT && t1 == 0.5 && d1[0] == 1 && d1[1] == 0 && nind < 4 &&
          rc2 == LG_SOLVER_OK && t2 == 0.5 && rc3 == LG_SOLVER_ROOT &&
          fabs(t3 - log(4.0)) < 1e-7 && d2[1] == -1 && d2[0] == 0;
     lg_solver_free(s);

@@ -788,10 +788,12 @@ static lg_solver *new_solver(inst_t *c)
     w = ngroups >= 5;
     if (meth && strcmp(meth, "rodas4") == 0) w = 0;
     else if (meth && strcmp(meth, "ros34pw2") == 0) w = 1;
+    else if (meth && strcmp(meth, "rosenbrock") == 0) meth = "ros34pw2"; /* the choice by cost above */
 #ifdef LG_USE_CVODE
     /* built with SUNDIALS CVODE (the default build): CVODE's BDF with Jacobian and LU reuse
      * beats both Rosenbrock methods on every example (bench/RESULTS.md); LG_CS_METHOD=rodas4
-     * or ros34pw2 selects a Rosenbrock method, cvode (or nothing) CVODE */
+     * or ros34pw2 selects a Rosenbrock method, rosenbrock the one chosen by Jacobian cost as
+     * above, cvode (or nothing) CVODE */
     if (!(meth && (strcmp(meth, "rodas4") == 0 || strcmp(meth, "ros34pw2") == 0)) &&
         lg_solver_set_method(s, LG_SOLVER_CVODE) == 0) {
         if (c->logging) logmsg(c, fmi2OK, "logEvents", "solver: CVODE (BDF, Jacobian reuse)");

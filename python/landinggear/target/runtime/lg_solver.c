@@ -356,6 +356,11 @@ static void lu_solve(const double *a, int n, const int *piv, double *b) {
     }
 }
 
+#ifdef LG_USE_CVODE
+static int cv_on(const lg_solver *s);
+static void cv_interp(const lg_solver *s, double t, double *out);
+#endif
+
 /* state at time t within [tprev, t_front] into out */
 static void interp(const lg_solver *s, double t, double *out) {
     int i;
@@ -367,6 +372,9 @@ static void interp(const lg_solver *s, double t, double *out) {
         for (i = 0; i < s->nx; i++) out[i] = s->yprev[i];
         return;
     }
+#ifdef LG_USE_CVODE
+    if (cv_on(s)) { cv_interp(s, t, out); return; }
+#endif
     {
         double th = (t - s->tprev) / s->hlast, th1 = 1.0 - th;
         for (i = 0; i < s->nx; i++)
@@ -434,7 +442,6 @@ struct lg_cv {
     double *x0;
     double *log;            /* (t_stop, horizon) of each advance since the restart */
     long nlog, caplog;
-    int *rootsfound;
     long base_steps, base_rej, base_lu; /* counters of CVODE before its last ReInit */
     double horizon;         /* lg_solver_set_horizon (NaN: none) */
     double t_fail;          /* time of the last rhs failure */
@@ -554,6 +561,9 @@ static SUNLinearSolver lg_ls_new(int n, SUNContext ctx) {
     return S;
 }
 
+static int check_roots(lg_solver *s, double tb, double *x, int *root_dir);
+static int ind_at(lg_solver *s, double t, double *z);
+
 static int cv_on(const lg_solver *s) { return s->method == LG_SOLVER_CVODE && s->cv && s->nx > 0; }
 
 static int cv_rhs(realtype t, N_Vector y, N_Vector yd, void *ud) {
@@ -573,11 +583,6 @@ static int cv_rhs(realtype t, N_Vector y, N_Vector yd, void *ud) {
         if (tn > s->cv->t_fail) s->rhs_fail_streak = 0;
     }
     return 0;
-}
-
-static int cv_ind(realtype t, N_Vector y, realtype *z, void *ud) {
-    lg_solver *s = (lg_solver *)ud;
-    return call_g(s, t, N_VGetArrayPointer(y), z) != 0 ? -1 : 0;
 }
 
 static void cv_err(int code, const char *module, const char *function, char *msg, void *ud) {
@@ -658,7 +663,7 @@ static void cv_free(lg_solver *s) {
     if (cv->ewt) N_VDestroy(cv->ewt);
     if (cv->atol) N_VDestroy(cv->atol);
     if (cv->ctx) SUNContext_Free(&cv->ctx);
-    free(cv->x0); free(cv->log); free(cv->rootsfound);
+    free(cv->x0); free(cv->log);
     free(cv);
     s->cv = NULL;
 }
@@ -678,9 +683,8 @@ static int cv_alloc(lg_solver *s) {
     cv->atol = N_VNew_Serial(n, cv->ctx);
     cv->x0 = alloc_d(n);
     cv->horizon = NAN;
-    cv->rootsfound = (int *)calloc((size_t)(s->nz > 0 ? s->nz : 1), sizeof(int));
     cv->mem = CVodeCreate(CV_BDF, cv->ctx);
-    if (!cv->y || !cv->tmp || !cv->ewt || !cv->atol || !cv->x0 || !cv->rootsfound || !cv->mem) {
+    if (!cv->y || !cv->tmp || !cv->ewt || !cv->atol || !cv->x0 || !cv->mem) {
         cv_free(s);
         return -1;
     }
@@ -697,8 +701,6 @@ static int cv_restart(lg_solver *s, double t, const double *x) {
         flag = CVodeInit(cv->mem, cv_rhs, t, cv->y);
         if (flag == CV_SUCCESS) flag = CVodeSetUserData(cv->mem, s);
         if (flag == CV_SUCCESS) flag = CVodeSetErrHandlerFn(cv->mem, cv_err, s);
-        if (flag == CV_SUCCESS && s->nz > 0) flag = CVodeRootInit(cv->mem, s->nz, cv_ind);
-        if (flag == CV_SUCCESS) flag = CVodeSetNoInactiveRootWarn(cv->mem);
         if (flag == CV_SUCCESS) {
             cv->A = SUNDenseMatrix(n, n, cv->ctx);
             cv->LS = cv->A ? lg_ls_new(n, cv->ctx) : NULL;
@@ -741,109 +743,95 @@ static void cv_reset(lg_solver *s, double t, const double *x) {
     for (i = 0; i < s->nx; i++) { cv->x0[i] = x ? x[i] : 0.0; s->y[i] = cv->x0[i]; }
     s->tcur = t;
     s->t = t;
+    s->tprev = t;
+    s->have_interp = 0;
+    s->z_fresh = 0;
     if (cv_restart(s, t, cv->x0) != 0) return;
+    if (s->nz > 0) {
+        if (call_g(s, t, s->y, s->zcur) != 0) {
+            set_msg(s, "event indicator evaluation failed at t=%.17g (reset)", t);
+            return;
+        }
+        s->z_fresh = 1;
+    }
     s->initialized = 1;
 }
 
-/* one advance call on CVODE (no log); steps may go up to horizon when it lies beyond t_stop */
+/* state at t within the last step [tprev, t] from CVODE's interpolating polynomial */
+static void cv_interp(const lg_solver *s, double t, double *out) {
+    struct lg_cv *cv = s->cv;
+    if (CVodeGetDky(cv->mem, t, 0, cv->tmp) == CV_SUCCESS)
+        memcpy(out, N_VGetArrayPointer(cv->tmp), (size_t)s->nx * sizeof(double));
+    else
+        memcpy(out, s->y, (size_t)s->nx * sizeof(double));
+}
+
+/* one advance call on CVODE (no log): CVODE steps (CV_ONE_STEP, up to horizon when it lies
+ * beyond t_stop, else to t_stop) and the roots of each step by check_roots on CVODE's
+ * interpolating polynomial, the same root finding and indicator rules as the Rosenbrock
+ * methods (a zero reference, the right end of the bracket, the indicators at the step end) */
 static int cv_advance_raw(lg_solver *s, double t_stop, double horizon, double *x, int *root_dir) {
     struct lg_cv *cv = s->cv;
-    realtype tret = s->tcur;
-    int i, flag;
-    long nst = 0;
-    if (t_stop <= s->tcur) {
-        if (x) memcpy(x, s->y, (size_t)s->nx * sizeof(double));
-        return LG_SOLVER_OK;
-    }
-    CVodeGetNumSteps(cv->mem, &nst);
-    if (nst == 0 &&
-        t_stop - s->tcur <= 64.0 * DBL_EPSILON * dmax(fabs(s->tcur), 1e-3)) {
-        /* a sliver below any step CVODE takes (a time event a few ulps after a
-         * restart): one explicit Euler step, then a restart there */
-        int rc = call_f(s, s->tcur, s->y, s->ft);
-        if (rc != 0) {
-            char b[64];
-            set_msg(s, "rhs failed at t=%.17g (%s)", s->tcur, rc_text(rc, b, sizeof b));
+    long steps = 0;
+    int i, rc;
+    if (root_dir)
+        for (i = 0; i < s->nz; i++) root_dir[i] = 0;
+    if (s->nz > 0 && !s->z_fresh && ind_at(s, s->tcur, s->zcur)) return LG_SOLVER_ERROR;
+    s->z_fresh = 0;
+    for (;;) {
+        long nst = 0;
+        if (s->tcur >= t_stop) {
+            if (x) interp(s, t_stop, x);
+            s->tcur = t_stop;
+            return LG_SOLVER_OK;
+        }
+        if (s->tcur < s->t) {
+            rc = check_roots(s, s->t < t_stop ? s->t : t_stop, x, root_dir);
+            if (rc != LG_SOLVER_OK) return rc;
+            continue;
+        }
+        if (++steps > s->max_steps) {
+            set_msg(s, "too many steps (%ld) in one advance call at t=%.17g", s->max_steps, s->t);
             return LG_SOLVER_ERROR;
         }
-        for (i = 0; i < s->nx; i++) s->y[i] += (t_stop - s->tcur) * s->ft[i];
-        s->tcur = t_stop;
-        s->st.n_steps++;
-        if (cv_restart(s, t_stop, s->y) != 0) return LG_SOLVER_ERROR;
-        /* (the log keeps the restart point before the sliver: a replay repeats this) */
-        if (x) memcpy(x, s->y, (size_t)s->nx * sizeof(double));
-        return LG_SOLVER_OK;
-    }
-    {
-        realtype tn = s->tcur;
-        CVodeGetCurrentTime(cv->mem, &tn);
-        double tlim = horizon > t_stop ? horizon : t_stop;
-        /* (after a root or with a horizon the front may lie beyond t_stop: CVODE
-         * interpolates) */
-        if (tlim >= tn) CVodeSetStopTime(cv->mem, tlim > DBL_MAX ? DBL_MAX : tlim);
-    }
-    flag = CVode(cv->mem, t_stop, cv->y, &tret, CV_NORMAL);
-    if (flag < 0) {
-        if (s->last_rhs_rc && (flag == CV_RHSFUNC_FAIL || flag == CV_FIRST_RHSFUNC_ERR ||
-                               flag == CV_REPTD_RHSFUNC_ERR || flag == CV_UNREC_RHSFUNC_ERR ||
-                               flag == CV_CONV_FAILURE)) {
-            char b[64], m[sizeof s->msg];
-            memcpy(m, s->msg, sizeof m);
-            set_msg(s, "rhs failed near t=%.17g (%s): %s", (double)tret, rc_text(s->last_rhs_rc, b, sizeof b), m);
-        } else if (!s->msg[0]) {
-            set_msg(s, "CVODE failed (flag %d) at t=%.17g", flag, (double)tret);
-        }
-        return LG_SOLVER_ERROR;
-    }
-    memcpy(s->y, N_VGetArrayPointer(cv->y), (size_t)s->nx * sizeof(double));
-    if (x) memcpy(x, s->y, (size_t)s->nx * sizeof(double));
-    if (flag == CV_ROOT_RETURN) {
-        double tn = tret;
-        s->tcur = tret;
-        CVodeGetRootInfo(cv->mem, cv->rootsfound);
-        if (root_dir)
-            for (i = 0; i < s->nz; i++) root_dir[i] = cv->rootsfound[i] > 0 ? 1 : (cv->rootsfound[i] < 0 ? -1 : 0);
-        /* the indicators at the end of the step in which the root lies */
-        CVodeGetCurrentTime(cv->mem, &tn);
-        if (CVodeGetDky(cv->mem, tn, 0, cv->tmp) == CV_SUCCESS &&
-            call_g(s, tn, N_VGetArrayPointer(cv->tmp), s->zend) != 0) {
-            set_msg(s, "event indicator evaluation failed at t=%.17g", tn);
-            return LG_SOLVER_ERROR;
-        }
-        /* the last evaluation at the root itself, as in check_roots: a caller's model keeps
-         * the values of its last evaluation (algebraic variables of the FMU) */
-        if (call_g(s, tret, s->y, s->zmid) != 0) {
-            set_msg(s, "event indicator evaluation failed at t=%.17g", (double)tret);
-            return LG_SOLVER_ERROR;
-        }
-        /* CVODE stops on an exact zero of a crossing indicator: the root is then moved just
-         * past it (a bracket width, within the step), where it has its new sign, unless
-         * another indicator changes sign there */
-        for (i = 0; i < s->nz; i++)
-            if (cv->rootsfound[i] && s->zmid[i] == 0.0) break;
-        if (i < s->nz) {
-            double t2 = tret + 100.0 * DBL_EPSILON * (fabs(tret) + fabs(tn - tret));
-            int j, ok2 = t2 < tn && CVodeGetDky(cv->mem, t2, 0, cv->tmp) == CV_SUCCESS &&
-                         call_g(s, t2, N_VGetArrayPointer(cv->tmp), s->zlo) == 0;
-            for (j = 0; ok2 && j < s->nz; j++)
-                if (cv->rootsfound[j] ? s->zlo[j] * (double)cv->rootsfound[j] < 0.0
-                                      : s->zlo[j] * s->zmid[j] < 0.0)
-                    ok2 = 0;
-            if (ok2) {
-                tret = t2;
-                s->tcur = t2;
-                memcpy(s->y, N_VGetArrayPointer(cv->tmp), (size_t)s->nx * sizeof(double));
-                if (x) memcpy(x, s->y, (size_t)s->nx * sizeof(double));
-            } else if (call_g(s, tret, s->y, s->zmid) != 0) {
-                set_msg(s, "event indicator evaluation failed at t=%.17g", (double)tret);
+        memcpy(s->yprev, s->y, (size_t)s->nx * sizeof(double));
+        s->tprev = s->t;
+        CVodeGetNumSteps(cv->mem, &nst);
+        if (nst == 0 && t_stop - s->t <= 64.0 * DBL_EPSILON * dmax(fabs(s->t), 1e-3)) {
+            /* a sliver below any step CVODE takes (a time event a few ulps after a
+             * restart): one explicit Euler step, then a restart there (a replay repeats it) */
+            rc = call_f(s, s->t, s->y, s->ft);
+            if (rc != 0) {
+                char b[64];
+                set_msg(s, "rhs failed at t=%.17g (%s)", s->t, rc_text(rc, b, sizeof b));
                 return LG_SOLVER_ERROR;
             }
+            for (i = 0; i < s->nx; i++) s->y[i] += (t_stop - s->t) * s->ft[i];
+            s->t = t_stop;
+            s->have_interp = 0;
+            s->st.n_steps++;
+            if (cv_restart(s, t_stop, s->y) != 0) return LG_SOLVER_ERROR;
+        } else {
+            realtype tret = s->t, tlim = horizon > t_stop ? horizon : t_stop;
+            int flag;
+            CVodeSetStopTime(cv->mem, tlim > DBL_MAX ? DBL_MAX : tlim);
+            /* (tout = t_stop: CVODE's first step after a restart is estimated for it) */
+            flag = CVode(cv->mem, t_stop, cv->y, &tret, CV_ONE_STEP);
+            if (flag < 0) {
+                if (s->last_rhs_rc) {
+                    char b[64], m[sizeof s->msg];
+                    memcpy(m, s->msg, sizeof m);
+                    set_msg(s, "rhs failed near t=%.17g (%s): %s", (double)tret, rc_text(s->last_rhs_rc, b, sizeof b), m);
+                } else if (!s->msg[0]) {
+                    set_msg(s, "CVODE failed (flag %d) at t=%.17g", flag, (double)tret);
+                }
+                return LG_SOLVER_ERROR;
+            }
+            memcpy(s->y, N_VGetArrayPointer(cv->y), (size_t)s->nx * sizeof(double));
+            s->t = tret;
+            s->have_interp = 1;
         }
-        if (!cv->replaying) s->st.n_roots++;
-        return LG_SOLVER_ROOT;
     }
-    s->tcur = t_stop; /* CV_SUCCESS / CV_TSTOP_RETURN: tret == t_stop */
-    return LG_SOLVER_OK;
 }
 
 /* re-run the advance calls since the restart of a restored snapshot */
@@ -851,10 +839,9 @@ static int cv_replay(lg_solver *s) {
     struct lg_cv *cv = s->cv;
     long k, n = cv->nlog;
     double tcur = s->tcur;
-    cv->pending = 0;
-    if (cv_restart(s, cv->t0, cv->x0) != 0) return LG_SOLVER_ERROR;
-    s->tcur = cv->t0;
-    memcpy(s->y, cv->x0, (size_t)s->nx * sizeof(double));
+    cv_reset(s, cv->t0, cv->x0); /* (empties the log: its entries stay in the array) */
+    if (!s->initialized) return LG_SOLVER_ERROR;
+    cv->nlog = n;
     cv->replaying = 1;
     for (k = 0; k < n; k++) {
         int rc = cv_advance_raw(s, cv->log[2 * k], cv->log[2 * k + 1], NULL, NULL);
