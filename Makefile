@@ -10,7 +10,7 @@ JOBS   ?= 2
 .PHONY: help setup check test fmus validate bench clean
 
 help:
-	@echo "make setup     create .venv and install the landinggear package with its pinned dependencies"
+	@echo "make setup     create .venv, install the landinggear package with its pinned dependencies, fetch SUNDIALS CVODE (build/sundials)"
 	@echo "make check     compile every library class with rumoca and lint annotations"
 	@echo "make test      run the pytest suite"
 	@echo "make fmus      build FMI 2.0 FMUs (ME+CS) of every example into fmus/"
@@ -23,6 +23,7 @@ $(STAMP): pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install -q --upgrade pip
 	$(BIN)/python -m pip install -q -e ".[test]"
+	$(BIN)/python -c "from landinggear.fmu import sundials; print(sundials.locate())"
 	touch $(STAMP)
 
 setup: $(STAMP)

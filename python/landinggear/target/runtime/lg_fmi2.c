@@ -1019,10 +1019,11 @@ fmi2Status fmi2SetString(fmi2Component comp, const fmi2ValueReference vr[], size
  *           need_reset), t, next time event, rtol, tstop, clk_last[64], Y (states, algebraics,
  *           inputs), P (parameters, discrete variables, pre() snapshots, relation memories, clock
  *           activations), the indicator tracking z, zpre, zscale, zlast, zcross;
- *   solver  for Co-Simulation after initialization: the embedded RODAS4 solver's snapshot
- *           (lg_solver_state_get: front, dense output of the last step, step-size controller,
- *           indicator references), so a restored CS instance continues bit for bit as the
- *           original did (no solver restart, which would change the step sequence).
+ *   solver  for Co-Simulation after initialization: the embedded solver's snapshot
+ *           (lg_solver_state_get; Rosenbrock: front, dense output of the last step, step-size
+ *           controller, indicator references; CVODE: its last restart point and the advance
+ *           calls since, replayed on restore), so a restored CS instance continues bit for bit
+ *           as the original did (no solver restart, which would change the step sequence).
  * Everything else in inst_t is scratch (rebuilt on every evaluation) or a setting of the
  * instance (callbacks, name, logging).  A field added to inst_t that carries information from
  * one call to the next must be added to st_body. */

@@ -13,8 +13,10 @@
  * stiffly accurate Rosenbrock method of order 4 with an embedded order-3
  * error estimate, a dense output of order 3 and a Jacobian every step (see
  * lg_solver_set_method).  LU with partial pivoting; event location by
- * Illinois on the dense output.  See the
- * comment block at the top of lg_solver.c for the rationale and details.
+ * Illinois on the dense output.  Compiled with -DLG_USE_CVODE and linked with
+ * SUNDIALS CVODE: also LG_SOLVER_CVODE (variable-order BDF, Jacobian and LU
+ * reuse; the FMUs' Co-Simulation default), with the same root finding.  See the
+ * comment blocks in lg_solver.c for the rationale and details.
  *
  * Typical use (one communication step of fmi2DoStep):
  *
