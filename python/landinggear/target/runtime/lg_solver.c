@@ -726,6 +726,11 @@ static int cv_restart(lg_solver *s, double t, const double *x) {
     CVodeSetMaxStep(cv->mem, s->hmax > 0.0 ? s->hmax : 0.0);
     CVodeSetInitStep(cv->mem, s->hinit_user > 0.0 ? s->hinit_user : 0.0);
     CVodeSetMaxNumSteps(cv->mem, s->max_steps);
+    /* the right-hand sides are non-smooth (orifices, friction, tables): more error-test and
+     * convergence failures per step than CVODE's 7 and 10 before giving up (AntiSkidLanding
+     * with slip set point 0.10 stopped at t = 5.85 s with h = 5e-6 after 7) */
+    CVodeSetMaxErrTestFails(cv->mem, MAX_REJECT);
+    CVodeSetMaxConvFails(cv->mem, MAX_REJECT);
     return 0;
 }
 
