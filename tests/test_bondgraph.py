@@ -171,8 +171,10 @@ def bg_fmus(tmp_path_factory):
 def test_bond_graph_landing_fmu_matches_rumoca(sim, bg_fmus):
     from fmpy import simulate_fmu
 
+    # (rtol 1e-5: at 1e-4 CVODE, the CS solver, overshoots the line-pressure peak by 1.4 %;
+    # at 1e-5 it is within 1e-6 of rumoca's)
     res = simulate_fmu(str(bg_fmus[BG]), fmi_type="CoSimulation", stop_time=20, output_interval=0.05,
-                       relative_tolerance=1e-4, output=list(BG_OUTPUTS))
+                       relative_tolerance=1e-5, output=list(BG_OUTPUTS))
     ref = sim(BG, stop_time=20)
     for out in BG_OUTPUTS:
         assert float(res[out][-1]) == pytest.approx(ref.final(out), rel=0.01), out
