@@ -877,6 +877,18 @@ static lg_solver *new_solver(inst_t *c)
     w = ngroups >= 5;
     if (meth && strcmp(meth, "rodas4") == 0) w = 0;
     else if (meth && strcmp(meth, "ros34pw2") == 0) w = 1;
+    else if (meth && strcmp(meth, "rosenbrock") == 0) meth = "ros34pw2"; /* the choice by cost above */
+#ifdef LG_USE_CVODE
+    /* built with SUNDIALS CVODE (the default build): CVODE's BDF with Jacobian and LU reuse
+     * beats both Rosenbrock methods on every example (bench/RESULTS.md); LG_CS_METHOD=rodas4
+     * or ros34pw2 selects a Rosenbrock method, rosenbrock the one chosen by Jacobian cost as
+     * above, cvode (or nothing) CVODE */
+    if (!(meth && (strcmp(meth, "rodas4") == 0 || strcmp(meth, "ros34pw2") == 0)) &&
+        lg_solver_set_method(s, LG_SOLVER_CVODE) == 0) {
+        if (c->logging) logmsg(c, fmi2OK, "logEvents", "solver: CVODE (BDF, Jacobian reuse)");
+        return s;
+    }
+#endif
     lg_solver_set_method(s, w ? LG_SOLVER_ROS34PW2 : LG_SOLVER_RODAS4);
     if (c->logging)
         logmsg(c, fmi2OK, "logEvents", "solver: %s", w ? "ROS34PW2 (Rosenbrock-W, Jacobian reuse)" : "RODAS4");
@@ -1096,10 +1108,11 @@ fmi2Status fmi2SetString(fmi2Component comp, const fmi2ValueReference vr[], size
  *           need_reset), t, next time event, rtol, tstop, clk_last[64], Y (states, algebraics,
  *           inputs), P (parameters, discrete variables, pre() snapshots, relation memories, clock
  *           activations), the indicator tracking z, zpre, zscale, zlast, zcross, zeno;
- *   solver  for Co-Simulation after initialization: the embedded RODAS4 solver's snapshot
- *           (lg_solver_state_get: front, dense output of the last step, step-size controller,
- *           indicator references), so a restored CS instance continues bit for bit as the
- *           original did (no solver restart, which would change the step sequence).
+ *   solver  for Co-Simulation after initialization: the embedded solver's snapshot
+ *           (lg_solver_state_get; Rosenbrock: front, dense output of the last step, step-size
+ *           controller, indicator references; CVODE: its last restart point and the advance
+ *           calls since, replayed on restore), so a restored CS instance continues bit for bit
+ *           as the original did (no solver restart, which would change the step sequence).
  * Everything else in inst_t is scratch (rebuilt on every evaluation) or a setting of the
  * instance (callbacks, name, logging).  A field added to inst_t that carries information from
  * one call to the next must be added to st_body. */
@@ -1695,6 +1708,29 @@ fmi2Status fmi2GetRealOutputDerivatives(fmi2Component c, const fmi2ValueReferenc
     return fmi2Error;
 }
 
+/* Inputs set between communication steps restart the solver.  CVODE restarts at order 1 with a
+ * new step-size estimate (measured on a toy drop test with a restart every 1 ms: 6x the steps and
+ * 80x the error of a run without restarts), a one-step Rosenbrock method restarts for free: after
+ * the third such restart (a master that feeds inputs at every step) the instance changes to the
+ * Rosenbrock method for the rest of the run. */
+static void cs_input_restart(inst_t *c)
+{
+#ifdef LG_USE_CVODE
+    int ngroups, w;
+    const char *meth = getenv("LG_CS_METHOD");
+    if (lg_solver_get_method(c->solver) != LG_SOLVER_CVODE || (meth && strcmp(meth, "cvode") == 0)) return;
+    if (lg_solver_note_input_restart(c->solver) < 3) return;
+    ngroups = M->jac_pattern && M->nx > 1 ? lg_solver_set_sparsity(c->solver, M->jac_pattern) : M->nx;
+    w = ngroups >= 5;
+    lg_solver_set_method(c->solver, w ? LG_SOLVER_ROS34PW2 : LG_SOLVER_RODAS4);
+    if (c->logging)
+        logmsg(c, fmi2OK, "logEvents", "solver: inputs set at every communication step: %s from t=%g",
+               w ? "ROS34PW2" : "RODAS4", c->t);
+#else
+    (void)c;
+#endif
+}
+
 fmi2Status fmi2DoStep(fmi2Component comp, fmi2Real currentCommunicationPoint, fmi2Real communicationStepSize,
                       fmi2Boolean noSetFMUStatePriorToCurrentCommunicationPoint)
 {
@@ -1710,6 +1746,7 @@ fmi2Status fmi2DoStep(fmi2Component comp, fmi2Real currentCommunicationPoint, fm
     /* restart only when inputs/parameters were set or the master moved the time */
     if (c->need_reset || fabs(lg_solver_get_time(c->solver) - currentCommunicationPoint) >
                              1e-12 * (fabs(currentCommunicationPoint) > 1 ? fabs(currentCommunicationPoint) : 1)) {
+        if (c->need_reset) cs_input_restart(c);
         lg_solver_reset(c->solver, currentCommunicationPoint, x);
         c->need_reset = 0;
     }
@@ -1721,6 +1758,14 @@ fmi2Status fmi2DoStep(fmi2Component comp, fmi2Real currentCommunicationPoint, fm
         double tol = 1e-12 * (fabs(tend) > 1 ? fabs(tend) : 1);
         if (c->next_time <= tend + tol) { target = c->next_time; time_ev = 1; }
         if (target < c->t) target = c->t;
+        /* toward the communication point the steps may run on to the next time event or the
+         * stop time (CVODE: the state at tend from its dense output, its front stays ahead; an
+         * input set before the next step restarts the solver from that state) */
+        {
+            double horizon = c->next_time;
+            if (c->stop_defined && c->tstop < horizon) horizon = c->tstop;
+            lg_solver_set_horizon(c->solver, time_ev ? NAN : horizon);
+        }
         rc = lg_solver_advance(c->solver, target, &tr, x, dirs);
         if (rc < 0) {
             snprintf(c->msg, sizeof c->msg, "t=%g: ODE solver failed: %s", tr, lg_solver_error(c->solver));

@@ -13,8 +13,10 @@
  * stiffly accurate Rosenbrock method of order 4 with an embedded order-3
  * error estimate, a dense output of order 3 and a Jacobian every step (see
  * lg_solver_set_method).  LU with partial pivoting; event location by
- * Illinois on the dense output.  See the
- * comment block at the top of lg_solver.c for the rationale and details.
+ * Illinois on the dense output.  Compiled with -DLG_USE_CVODE and linked with
+ * SUNDIALS CVODE: also LG_SOLVER_CVODE (variable-order BDF, Jacobian and LU
+ * reuse; the FMUs' Co-Simulation default), with the same root finding.  See the
+ * comment blocks in lg_solver.c for the rationale and details.
  *
  * Typical use (one communication step of fmi2DoStep):
  *
@@ -142,8 +144,32 @@ int lg_solver_set_sparsity(lg_solver *s, const unsigned char *pattern);
  * Takes effect at the next step. */
 #define LG_SOLVER_ROS34PW2 0
 #define LG_SOLVER_RODAS4 1
+/* LG_SOLVER_CVODE (only when lg_solver.c is compiled with -DLG_USE_CVODE and
+ *   linked with SUNDIALS CVODE >= 6; otherwise set_method returns -1):
+ *   CVODE's variable-order BDF with modified Newton and a Jacobian and LU
+ *   reused over many steps, the Jacobian by the grouped difference quotients
+ *   above (or the callback).  A reset is a CVODE restart (order 1, new
+ *   Jacobian).  The snapshot holds the restart point and the t_stop of every
+ *   advance call since; restoring it replays them at the next advance call
+ *   (bit for bit; its cost is the integration since the last reset).  With
+ *   nx == 0 the method changes nothing.  Takes effect at the next reset. */
+#define LG_SOLVER_CVODE 2
 #define LG_SOLVER_JAC_AGE 30
 int lg_solver_set_method(lg_solver *s, int method);
+/* Steps of the following advance calls may go past t_stop up to t_horizon
+ * (the state at t_stop then comes from the dense output; the front stays
+ * ahead for the next call).  For when the right-hand side beyond t_stop is
+ * the same function (no input change or time event before t_horizon), or the
+ * caller resets at t_stop after changing it.  NaN or <= t_stop: none (the
+ * default: steps end on t_stop).  Used by LG_SOLVER_CVODE only; the Rosenbrock
+ * methods always end their steps on t_stop. */
+void lg_solver_set_horizon(lg_solver *s, double t_horizon);
+/* The current method (LG_SOLVER_*). */
+int lg_solver_get_method(const lg_solver *s);
+/* Counts the resets the caller makes because its inputs changed (not events);
+ * returns the count so far (a policy hook: CVODE restarts cost the order
+ * ramp-up, the Rosenbrock methods restart for free). */
+int lg_solver_note_input_restart(lg_solver *s);
 /* Forget the stored Jacobian: the next step evaluates a new one (call after
  * the right-hand side changed its form, e.g. an event switched a mode
  * without changing the state; a reset to a new state does this itself). */
