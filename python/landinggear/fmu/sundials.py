@@ -59,6 +59,15 @@ def _find(prefix: Path) -> Sundials | None:
     return Sundials(inc, libs[0], version)
 
 
+def _apt_download(tmp: Path) -> subprocess.CompletedProcess:
+    """`apt-get download`; on a fresh machine (no package lists yet) as root, `apt-get update` once and retry."""
+    r = subprocess.run(["apt-get", "download", PACKAGE], cwd=tmp, capture_output=True, text=True)
+    if r.returncode != 0 and hasattr(os, "geteuid") and os.geteuid() == 0:
+        subprocess.run(["apt-get", "update", "-qq"], capture_output=True, text=True)
+        r = subprocess.run(["apt-get", "download", PACKAGE], cwd=tmp, capture_output=True, text=True)
+    return r
+
+
 def _fetch(dest: Path) -> None:
     """apt-get download the package and unpack headers + the CVODE archive into dest."""
     for tool in ("apt-get", "dpkg"):
@@ -69,7 +78,7 @@ def _fetch(dest: Path) -> None:
                 "to its prefix")
     with tempfile.TemporaryDirectory(prefix="lg_sundials_") as tmp:
         tmp = Path(tmp)
-        r = subprocess.run(["apt-get", "download", PACKAGE], cwd=tmp, capture_output=True, text=True)
+        r = _apt_download(tmp)
         debs = sorted(tmp.glob(f"{PACKAGE}_*.deb"))
         if r.returncode != 0 or not debs:
             raise SundialsError(
