@@ -35,7 +35,7 @@ package NoseGear "Castoring nose gear in yaw (seed 003 trailing-wheel model) and
     LandingGear.Mechanical.Rotational.ShimmyDamper damper(d=damperCoefficient, useBlowOff=useBlowOff,
       tau_blowOff=tau_blowOff)
       annotation (Placement(transformation(origin={30,50}, extent={{-10,-10},{10,10}}, rotation=-90)));
-    LandingGear.Mechanical.Rotational.Inertia wheel(J=yawInertia, phi(start=psi_start, fixed=true),
+    LandingGear.Mechanical.Rotational.Inertia wheel(J=max(yawInertia, 1e-12), phi(start=psi_start, fixed=true),
       w(start=w_start, fixed=true))
       annotation (Placement(transformation(origin={0,10}, extent={{-10,-10},{10,10}}, rotation=-90)));
     LandingGear.Tyres.Lateral.StraightTangentTyre tyre(useMagicFormula=useMagicFormula, runway=runway,

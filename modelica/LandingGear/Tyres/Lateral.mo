@@ -75,13 +75,16 @@ wet 0.4, snow 0.19, ice/icy 0.2; the lateral magic formula uses it as <code>D = 
     parameter Real C(unit="1") = 1.3 "lateral shape factor (magic formula)";
     parameter Real E(unit="1") = 0 "lateral curvature factor (magic formula, <= 1)";
     parameter LandingGear.Units.Angle alpha_start = 0 "initial transient slip angle";
-    final parameter LandingGear.Units.Length pneumaticTrail = aligningStiffness/corneringStiffness "t_p = C_m/C_f";
+    final parameter LandingGear.Units.Length pneumaticTrail = aligningStiffness/max(corneringStiffness, 1e-12) "t_p = C_m/C_f";
     LandingGear.Interfaces.Rotational.Flange_a flange "swivel axis: yaw angle psi of the wheel, torque about the axis"
       annotation (Placement(transformation(extent={{-10,90},{10,110}})));
     LandingGear.Interfaces.Signals.RealInput forwardSpeed(unit="m/s") "forward speed V of the swivel axis (> 0)"
       annotation (Placement(transformation(extent={{-140,20},{-100,60}})));
     LandingGear.Interfaces.Signals.RealInput normalLoad(unit="N") "vertical tyre load Fz (from the vertical tyre)"
       annotation (Placement(transformation(extent={{-140,-60},{-100,-20}})));
+  protected
+    parameter LandingGear.Units.Length sigma = max(relaxationLength, 1e-12) "relaxation length (guarded: the assert reports a bad value)";
+  public
     LandingGear.Units.Angle psi "yaw angle of the wheel plane relative to the direction of travel";
     LandingGear.Units.AngularVelocity psiDot "yaw rate der(psi)";
     LandingGear.Units.Length deflection(start=alpha_start*relaxationLength, fixed=true)
@@ -109,8 +112,8 @@ wet 0.4, snow 0.19, ice/icy 0.2; the lateral magic formula uses it as <code>D = 
     // seed 003 straight-tangent string: sigma d(alpha')/dt + V alpha' = V psi + (e - a) der(psi)
     // (linearised; here the leading point's lateral slip velocity in the wheel frame, exact in psi)
     der(deflection) = forwardSpeed*sin(psi) + (trail - halfContactLength)*psiDot
-      - forwardSpeed*cos(psi)*deflection/relaxationLength;
-    alpha = deflection/relaxationLength;
+      - forwardSpeed*cos(psi)*deflection/sigma;
+    alpha = deflection/sigma;
     alphaKinematic = atan2(forwardSpeed*sin(psi) + trail*psiDot, forwardSpeed*cos(psi));
     corneringStiffnessLoad = LandingGear.Tyres.Lateral.corneringStiffness(normalLoad, c1, c2);
     if useMagicFormula then
