@@ -14,6 +14,7 @@ COMMANDS = [
     "landinggear.run",
     "landinggear.sweep",
     "landinggear.cosim",
+    "landinggear.linearize",
     "landinggear.plot",
     "landinggear.validate",
     "landinggear.bench",

@@ -35,8 +35,8 @@ package NoseGear "Castoring nose gear in yaw (seed 003 trailing-wheel model) and
     LandingGear.Mechanical.Rotational.ShimmyDamper damper(d=damperCoefficient, useBlowOff=useBlowOff,
       tau_blowOff=tau_blowOff)
       annotation (Placement(transformation(origin={30,50}, extent={{-10,-10},{10,10}}, rotation=-90)));
-    LandingGear.Mechanical.Rotational.Inertia wheel(J=max(yawInertia, 1e-12), phi(start=psi_start, fixed=true),
-      w(start=w_start, fixed=true))
+    LandingGear.Mechanical.Rotational.Inertia wheel(J=max(yawInertia, 1e-12), phi(start=psi_start),
+      w(start=w_start))
       annotation (Placement(transformation(origin={0,10}, extent={{-10,-10},{10,10}}, rotation=-90)));
     LandingGear.Tyres.Lateral.StraightTangentTyre tyre(useMagicFormula=useMagicFormula, runway=runway,
       trail=trail, halfContactLength=halfContactLength, relaxationLength=relaxationLength,
@@ -46,6 +46,8 @@ package NoseGear "Castoring nose gear in yaw (seed 003 trailing-wheel model) and
     LandingGear.Units.AngularVelocity psiDot "yaw rate";
   initial equation
     assert(yawInertia > 0, getInstanceName() + ": yawInertia must be > 0, got " + String(yawInertia));
+    wheel.phi = psi_start;
+    wheel.w = w_start;
   equation
     connect(flange_strut, torsion.flange_a) annotation (Line(points={{0,100},{0,80},{-30,80},{-30,60}}, color={0,0,0}));
     connect(flange_strut, damper.flange_a) annotation (Line(points={{0,100},{0,80},{30,80},{30,60}}, color={0,0,0}));

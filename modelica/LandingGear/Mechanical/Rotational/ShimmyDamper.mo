@@ -6,7 +6,7 @@ model ShimmyDamper "Shimmy damper: linear torsional damping up to a blow-off tor
   parameter Boolean useBlowOff = false "= true: relief valve opens at the blow-off torque";
   parameter LandingGear.Units.Torque tau_blowOff = 2000 "blow-off torque (relief-valve opening)";
   parameter LandingGear.Units.DimensionlessRatio blowOffSlopeRatio = 0.05 "slope beyond blow-off / d";
-  final parameter LandingGear.Units.AngularVelocity w_blowOff = if d > 0 then tau_blowOff/d else 0
+  final parameter LandingGear.Units.AngularVelocity w_blowOff = tau_blowOff/max(d, 1e-12)
     "relative speed at which the valve opens";
 initial equation
   assert(d >= 0, getInstanceName() + ": d must be >= 0, got " + String(d));
@@ -14,8 +14,12 @@ initial equation
   assert(not useBlowOff or (blowOffSlopeRatio >= 0 and blowOffSlopeRatio <= 1), getInstanceName()
     + ": blowOffSlopeRatio must be in [0, 1], got " + String(blowOffSlopeRatio));
 equation
-  tau = if not useBlowOff or noEvent(abs(w_rel) <= w_blowOff) then d*w_rel
-    else sign(w_rel)*(tau_blowOff + blowOffSlopeRatio*d*(abs(w_rel) - w_blowOff));
+  if useBlowOff then
+    tau = noEvent(if abs(w_rel) <= w_blowOff then d*w_rel
+      else sign(w_rel)*(tau_blowOff + blowOffSlopeRatio*d*(abs(w_rel) - w_blowOff)));
+  else
+    tau = d*w_rel;
+  end if;
   lossPower = tau*w_rel;
   annotation (
     Icon(coordinateSystem(preserveAspectRatio=true, extent={{-100,-100},{100,100}}), graphics={
