@@ -155,3 +155,17 @@ def test_structural_boolean_parameter_recompiles():
     assert tr.final("v") == pytest.approx(20.0)
     tr = simulate(MODEL, stop_time=1.0, params={"frictionless": 0.0})
     assert tr.final("v") == pytest.approx(20.0 - 0.8 * 9.81, rel=1e-3)
+
+
+def test_stability_entries_load_and_crossings():
+    """The shimmy case file's [[stability]] entry, and the zero crossing of the real part (hand numbers)."""
+    from landinggear import stability_report
+
+    validate.load_cases()
+    (entry,) = validate.STABILITY["shimmy.toml"]
+    assert entry.closed_form == "shimmy" and entry.critical_damper_at == 26.4
+    assert entry.states == {"nose.wheel.phi": 0.0}
+    pts = [{"value": 10.0, "re": 2.0}, {"value": 20.0, "re": -3.0}, {"value": 30.0, "re": -1.0}]
+    assert stability_report._crossings(pts) == [pytest.approx(14.0)]  # 10 + 10 * 2/5
+    with pytest.raises(ValueError, match="stability #1 has no 'vary'"):
+        stability_report.load({"stability": [{"id": "x", "model": "M"}]}, "f.toml")

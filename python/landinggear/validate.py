@@ -18,7 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
-from . import library
+from . import library, stability_report
 from .harness.io import atomic_write_json, atomic_write_text
 from .plot import save_figure
 
@@ -173,11 +173,17 @@ def load_cases(directory: Path | None = None) -> tuple[list[Case], list[Comparis
                 source=path.name, ylabel=e.get("ylabel", ""), xlabel=e.get("xlabel", "")))
         if "report" in data:
             SECTIONS[path.name] = dict(data["report"])
+        try:
+            STABILITY[path.name] = stability_report.load(data, path.name)
+        except ValueError as exc:
+            raise CaseError(str(exc)) from exc
     return cases, comparisons, plots
 
 
 # optional prose per case file: [report] title = "...", text = "..." (markdown)
 SECTIONS: dict[str, dict] = {}
+# [[stability]] entries per case file (linearisation charts and boundaries, landinggear.stability_report)
+STABILITY: dict[str, list] = {}
 
 
 # ---------------------------------------------------------------- running models
@@ -430,6 +436,7 @@ def validate(out_dir: Path = DEFAULT_OUT, backend: str = "auto", only: str | Non
     be = make_backend(backend)
     outcomes, comp_rows, results, errors, seconds = run(be, cases, comparisons, plots, progress, jobs=jobs)
     report = write_report(Path(out_dir), be.name, outcomes, comp_rows, plots, results, errors, seconds)
+    stab_failed = _stability_section(report, be.name, only)
     comp_fail = [r for r in comp_rows if r["error"] or (
         r["b"] and abs((r["a"] - r["b"]) / r["b"]) > r["comparison"].tolerance)]
     return {
@@ -440,9 +447,27 @@ def validate(out_dir: Path = DEFAULT_OUT, backend: str = "auto", only: str | Non
         "comparisons": [{"id": r["comparison"].id, "output": r["output"], "model": r["a"], "reference": r["b"],
                          "error": r["error"]} for r in comp_rows],
         "failed": [o.case.id for o in outcomes if o.status in ("fail", "error", "unexpected pass")]
-                  + [r["comparison"].id for r in comp_fail],
+                  + [r["comparison"].id for r in comp_fail] + stab_failed,
         "known_deviations": [o.case.id for o in outcomes if o.status == "known deviation"],
     }
+
+
+def _stability_section(report: Path, backend: str, only: str | None) -> list[str]:
+    """Append the [[stability]] entries (FMU linearisation) to the report; the ids that failed."""
+    entries = [e for group in STABILITY.values() for e in group
+               if not only or only in e.id or only in e.model]
+    if not entries:
+        return []
+    if backend != "fmu":
+        text = "\n## Linear stability\n\nNot computed: the linearisation needs the FMU backend.\n"
+        atomic_write_text(report, report.read_text() + text)
+        return []
+    lines, failed = stability_report.run(entries, report.parent)
+    text = "\n".join(["", "## Linear stability (FMU linearisation)", "",
+                      "Eigenvalues of the FMU's Jacobian (`landinggear linearize`) over a parameter range, and the "
+                      "stability boundary they give against the closed form.", "", *lines])
+    atomic_write_text(report, report.read_text() + text + "\n")
+    return failed
 
 
 def register(sub) -> None:
