@@ -137,7 +137,33 @@ initialization with \"freePlay must be &gt;= 0\".</p></html>"));
 initialization with \"yawInertia must be &gt; 0\".</p></html>"));
   end BadYawInertia;
 
+  model RunwayProfiles "1-cosine bump, step and table profiles rolled at 2 m/s"
+    extends LandingGear.Icons.TestCase;
+    LandingGear.Tyres.RunwayProfile.ProfileSource bump(shape=LandingGear.Tyres.RunwayProfile.Shape.oneMinusCosine,
+      speed=2, bumpStart=1, bumpLength=2, bumpHeight=0.04)
+      annotation (Placement(transformation(extent={{-60,-10},{-40,10}})));
+    LandingGear.Tyres.RunwayProfile.ProfileSource step(shape=LandingGear.Tyres.RunwayProfile.Shape.step,
+      speed=2, bumpStart=1, bumpLength=0.1, bumpHeight=0.02)
+      annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
+    LandingGear.Tyres.RunwayProfile.ProfileSource table(shape=LandingGear.Tyres.RunwayProfile.Shape.table,
+      speed=2, tableX={0, 2, 4, 6}, tableY={0, 0.01, -0.01, 0})
+      annotation (Placement(transformation(extent={{40,-10},{60,10}})));
+    annotation (experiment(StopTime=3, Interval=1e-3, Tolerance=1e-10), Documentation(info="<html><p>Free
+flanges (no load). Bump: h = 0.04 m over L = 2 m from x = 1 m at 2 m/s: h/2 (1 - cos(2 pi (x - 1)/2)) is
+0.04 at t = 1 s, 0.02 at 0.75 s. Step of 0.02 m rising over 0.1 m at x = 1: 0.01 at t = 0.525 s. Table
+(0, 0), (2, 0.01), (4, -0.01), (6, 0): 0 at x = 3, -0.005 at x = 5, rate 2*(-0.01) m/s on the middle
+segment.</p></html>"));
+  end RunwayProfiles;
+
+  model BadBumpLength "A runway profile with a zero bump length must be rejected"
+    extends LandingGear.Icons.TestCase;
+    LandingGear.Tyres.RunwayProfile.ProfileSource bump(bumpLength=0)
+      annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
+    annotation (experiment(StopTime=0.01, Interval=1e-3), Documentation(info="<html><p>Must fail at
+initialization with \"bumpLength must be &gt; 0\".</p></html>"));
+  end BadBumpLength;
+
   annotation (Documentation(info="<html><p>Closed-form checks of <code>Tyres.Lateral</code>,
 <code>Mechanical.Rotational.ShimmyDamper</code>, <code>TorsionFreePlay</code> and
-<code>Airframe.NoseGear</code>.</p></html>"));
+<code>Airframe.NoseGear</code> and <code>Tyres.RunwayProfile</code>.</p></html>"));
 end Shimmy;
