@@ -28,7 +28,7 @@ model TaxiBump "A main gear taxis over a 1-cosine bump: seed 003's linear two-ma
     annotation (Placement(transformation(origin={0,-50}, extent={{-10,-10},{10,10}}, rotation=90)));
   LandingGear.Tyres.RunwayProfile.ProfileSource runway(shape=LandingGear.Tyres.RunwayProfile.Shape.oneMinusCosine,
     speed=taxiSpeed, bumpStart=bumpStart, bumpLength=bumpLength, bumpHeight=bumpHeight)
-    annotation (Placement(transformation(origin={0,-82}, extent={{-10,-10},{10,10}}, rotation=90)));
+    annotation (Placement(transformation(origin={-20,-82}, extent={{-10,-10},{10,10}})));
   LandingGear.ShockAbsorbers.Utilities.PeakHold forcePeak annotation (Placement(transformation(extent={{40,20},{60,40}})));
   LandingGear.ShockAbsorbers.Utilities.PeakHold accelerationPeak annotation (Placement(transformation(extent={{40,60},{60,80}})));
   output LandingGear.Units.Force strutForceMax "maximum strut force (static M g included)";
@@ -39,7 +39,7 @@ equation
   connect(airframe.flange, strut.flange_b) annotation (Line(points={{0,60},{0,40}}, color={0,127,0}));
   connect(strut.flange_a, gear.flange_b) annotation (Line(points={{0,20},{0,0}}, color={0,127,0}));
   connect(gear.flange_a, tyre.flange_b) annotation (Line(points={{0,-20},{0,-40}}, color={0,127,0}));
-  connect(tyre.flange_a, runway.flange) annotation (Line(points={{0,-60},{0,-72}}, color={0,127,0}));
+  connect(tyre.flange_a, runway.flange) annotation (Line(points={{0,-60},{0,-82},{-10,-82}}, color={0,127,0}));
   strutForce = -strut.f;
   forcePeak.u = strutForce;
   strutForceMax = forcePeak.y;
