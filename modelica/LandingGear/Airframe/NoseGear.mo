@@ -35,12 +35,13 @@ package NoseGear "Castoring nose gear in yaw (seed 003 trailing-wheel model) and
     LandingGear.Mechanical.Rotational.ShimmyDamper damper(d=damperCoefficient, useBlowOff=useBlowOff,
       tau_blowOff=tau_blowOff)
       annotation (Placement(transformation(origin={30,50}, extent={{-10,-10},{10,10}}, rotation=-90)));
-    LandingGear.Mechanical.Rotational.Inertia wheel(J=max(yawInertia, 1e-12), phi(start=psi_start),
-      w(start=w_start))
+    LandingGear.Mechanical.Rotational.Inertia wheel(J=max(yawInertia, 1e-12), phi(start=psi_start,
+      nominal=1e-3), w(start=w_start, nominal=0.1))
       annotation (Placement(transformation(origin={0,10}, extent={{-10,-10},{10,10}}, rotation=-90)));
     LandingGear.Tyres.Lateral.StraightTangentTyre tyre(useMagicFormula=useMagicFormula, runway=runway,
       trail=trail, halfContactLength=halfContactLength, relaxationLength=relaxationLength,
-      corneringStiffness=corneringStiffness, aligningStiffness=aligningStiffness, c1=c1, c2=c2)
+      corneringStiffness=corneringStiffness, aligningStiffness=aligningStiffness, c1=c1, c2=c2,
+      deflection(nominal=1e-4))
       annotation (Placement(transformation(extent={{-10,-50},{10,-30}})));
     LandingGear.Units.Angle psi "yaw angle of the wheel";
     LandingGear.Units.AngularVelocity psiDot "yaw rate";
@@ -116,8 +117,10 @@ The vertical load of the tyre is the input <code>normalLoad</code> (connect the 
     end when;
     oscillating = nPeaks >= 3 and tPeak2 > tPeak1 and aPeak1 > 0 and aPeak2 > 0
       and time - tPeak2 < 2*(tPeak2 - tPeak1);
+    // du/u only for a signal that has not turned after tStart (aperiodic); 0 while the first peaks are
+    // collected, so that an oscillating u does not make du/u (and stable) switch at each zero of u
     growthRate = if oscillating then log(aPeak2/aPeak1)/(tPeak2 - tPeak1)
-      else (if noEvent(abs(u) > uSmall) then du/u else 0);
+      elseif nPeaks == 0 and time > tStart then (if noEvent(abs(u) > uSmall) then du/u else 0) else 0;
     frequency = if oscillating then 1/(2*(tPeak2 - tPeak1)) else 0;
     stable = growthRate < 0;
     annotation (Icon(graphics={
@@ -133,9 +136,9 @@ apart)</p>
 <p>For <code>u = A exp(s t) sin(w t + phi)</code> the peaks are exactly <code>pi/w</code> apart and the
 ratio of their magnitudes is <code>exp(s pi/w)</code>, so the growth rate is the real part <code>s</code> of
 the eigenvalue and the frequency <code>w/(2 pi)</code>, once the other modes have died out (peaks before
-<code>tStart</code> are ignored). When <code>u</code> does not oscillate (fewer than three peaks, or no peak
-in the last two half periods) the growth rate is <code>du/u</code>, which tends to the dominant real
-eigenvalue, and the frequency is 0. <code>stable = growthRate &lt; 0</code>.</p></html>"));
+<code>tStart</code> are ignored). When <code>u</code> does not turn after <code>tStart</code> the growth rate is
+<code>du/u</code>, which tends to the dominant real eigenvalue; while the first three peaks are collected,
+or when no peak came in the last two half periods, it is 0; the frequency is 0 when not oscillating. <code>stable = growthRate &lt; 0</code>.</p></html>"));
   end OscillationMonitor;
 
   annotation (Documentation(info="<html><p>Nose gear in yaw for shimmy analysis (seed 003 trailing-wheel

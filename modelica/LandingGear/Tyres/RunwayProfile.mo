@@ -36,16 +36,17 @@ step <code>y = h (x - x0)/L</code> rising to <code>h</code> at <code>x0 + L</cod
 interpolation, constant beyond the ends.</p></html>"));
   end height;
 
-  function slope "Runway slope dy/dx at a distance x (the derivative of height)"
+  function heightRate "Rate of the runway height under a tyre rolling at a speed: V dy/dx (the derivative of height)"
     extends LandingGear.Icons.Function;
     input Shape shape "profile shape";
+    input LandingGear.Units.Velocity speed "rolling speed V";
     input LandingGear.Units.Length x "distance along the runway";
     input LandingGear.Units.Length x0 "start of the bump or step";
     input LandingGear.Units.Length L "length of the bump, or rise length of the step (> 0)";
     input LandingGear.Units.Length h "height of the bump or step";
     input Real xs[:] "table: distances, strictly increasing";
     input Real ys[size(xs, 1)] "table: heights";
-    output Real dydx(unit="1") "runway slope";
+    output LandingGear.Units.Velocity yRate "V dy/dx";
   protected
     Real u "(x - x0)/L";
     Integer n "number of table points";
@@ -57,17 +58,17 @@ interpolation, constant beyond the ends.</p></html>"));
     for k in 1:n - 1 loop
       i := if x > xs[k] then k else i;
     end for;
-    dydx := if shape == Shape.oneMinusCosine then (if u <= 0 or u >= 1 then 0
+    yRate := speed*(if shape == Shape.oneMinusCosine then (if u <= 0 or u >= 1 then 0
         else 3.14159265358979*h/L*sin(2*3.14159265358979*u))
       elseif shape == Shape.step then (if u <= 0 or u >= 1 then 0 else h/L)
       elseif shape == Shape.table then (if n < 2 or x <= xs[1] or x >= xs[n] then 0
         else (ys[i + 1] - ys[i])/(xs[i + 1] - xs[i]))
-      else 0;
-    annotation (Documentation(info="<html><p>The derivative of
-<a href=\"modelica://LandingGear.Tyres.RunwayProfile.height\">height</a> with respect to the distance:
+      else 0);
+    annotation (Documentation(info="<html><p>The speed times the derivative of
+<a href=\"modelica://LandingGear.Tyres.RunwayProfile.height\">height</a> with respect to the distance, the slope
 <code>pi h/L sin(2 pi (x - x0)/L)</code> on the bump, <code>h/L</code> on the step's rise, the slope of the
 table segment.</p></html>"));
-  end slope;
+  end heightRate;
 
   function increasing "True if a vector is strictly increasing"
     extends LandingGear.Icons.Function;
@@ -93,7 +94,7 @@ table segment.</p></html>"));
     parameter Real tableY[size(tableX, 1)](each unit="m") = {0, 0} "table: heights";
     LandingGear.Units.Length x "distance rolled";
     LandingGear.Units.Position y "runway height (the flange position)";
-    LandingGear.Units.Velocity yRate "der(y) = speed*slope";
+    LandingGear.Units.Velocity yRate "der(y) = speed*dy/dx";
   protected
     parameter LandingGear.Units.Length L = max(bumpLength, 1e-12) "guarded length (the assert reports a bad value)";
   initial equation
@@ -105,7 +106,7 @@ table segment.</p></html>"));
     y = height(shape, x, bumpStart, L, bumpHeight, tableX, tableY);
   equation
     x = x_start + speed*time;
-    yRate = speed*slope(shape, x, bumpStart, L, bumpHeight, tableX, tableY);
+    yRate = heightRate(shape, speed, x, bumpStart, L, bumpHeight, tableX, tableY);
     der(y) = yRate;
     flange.s = y;
     annotation (Icon(coordinateSystem(preserveAspectRatio=true, extent={{-100,-100},{100,100}}), graphics={
