@@ -175,3 +175,12 @@ def test_drop_test_strut_tyre_frequencies(fmus):
     osc = sorted(m_["natural_frequency_hz"] for m_ in res.modes() if m_["im"] > 0)
     assert len(osc) == 2
     assert osc == pytest.approx(f_closed, rel=2e-3)
+
+
+def test_operating_point_from_a_run(fmus):
+    """--at T: the state a Co-Simulation run reaches (yaw swinging), the same linear dynamics."""
+    res = linearize(SHIMMY, {"damperCoefficient": 100.0}, at=0.05, fmu=fmus[SHIMMY])
+    assert res.time == 0.05 and abs(res.x[res.states.index("nose.wheel.phi")]) > 1e-5
+    assert res.fd_error < 1e-6
+    lam = shimmy.dominant_eigenvalue(shimmy.GearParameters(), 26.4, 100.0)
+    _match([lam], res.eigenvalues, 1e-5)  # cos(psi) of a 1e-3 rad swing
