@@ -2,11 +2,40 @@
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
 
 from .cgen import Ctx, ProgEmitter, UnsupportedConstruct, block_programs, cnum, cstr, slot, split_outputs
 from . import funcgen
 
+
+
+_SLOT_RE = re.compile(r"\b[YP]\[\d+\]")
+
+
+def _dependency_order(blocks):
+    """Order (lines, written slots) blocks so that each runs after the blocks writing the slots it reads.
+
+    rumoca lists the initial assignments of the states first, so a state start bound to a parameter
+    expression (``v(start = -sinkSpeedStart)`` with ``sinkSpeedStart = sinkSpeed``) read the compiled
+    default of that expression instead of the value set before initialisation. Stable: blocks keep their
+    order where no dependency decides; a cycle keeps the remaining blocks in their given order."""
+    writer = {}
+    for k, (_, written) in enumerate(blocks):
+        for sl in written:
+            writer.setdefault(sl, k)
+    deps = []
+    for k, (lines, written) in enumerate(blocks):
+        reads = set(_SLOT_RE.findall("\n".join(lines))) - written
+        deps.append({writer[r] for r in reads if r in writer and writer[r] != k})
+    done, order = set(), []
+    while len(order) < len(blocks):
+        ready = [k for k in range(len(blocks)) if k not in done and deps[k] <= done]
+        if not ready:  # a cycle: keep the given order for the rest
+            ready = [k for k in range(len(blocks)) if k not in done][:1]
+        done.add(ready[0])
+        order.append(ready[0])
+    return [blocks[k] for k in order]
 
 @dataclass
 class Var:
@@ -200,13 +229,17 @@ def generate(ir: dict, model: str, identifier: str, param_values: dict, locate=N
     targets = ini.get("update_targets", [])
     init_targets = set()
     out.append("static void lg_init_update(double t, double *Y, double *P)\n{\n    (void)t; (void)Y; (void)P;")
+    init_blocks = []
     for p, o, sp in zip(progs, per, spans):
         em = ProgEmitter(ctx, sp)
-        out.append("    {")
-        out.extend(em.program(p, lambda k, e, o=o: f"{slot(targets[o[k]])} = {e};", "        "))
-        out.append("    }")
+        lines = em.program(p, lambda k, e, o=o: f"{slot(targets[o[k]])} = {e};", "        ")
+        init_blocks.append((lines, {slot(targets[i]) for i in o}))
         for i in o:
             init_targets.add(_slotpair(targets[i]))
+    for lines, _ in _dependency_order(init_blocks):
+        out.append("    {")
+        out.extend(lines)
+        out.append("    }")
     out.append("}\n")
     # implicit initial equations (residual rows) solved by Newton on their projection blocks
     iprogs, iouts, ispans = block_programs(ini.get("residual"), "initial equations", ctx)
