@@ -199,3 +199,19 @@ def test_emergency_stroke_extends_stop(sim, extends):
     stroke = tr.final("strut.stroke")  # 4 m/s for 0.04 s = 0.16 m
     assert stroke == pytest.approx(0.16, abs=1e-3)
     assert tr.final("strut.stopForce") == pytest.approx(1e8 * max(stroke - limit, 0.0), rel=1e-6, abs=1.0)
+
+
+def test_extension_stop_force_and_free_stroke(sim):
+    """Seed 002 eq. 12: F_l = k_l*s beyond full extension (s < 0), zero between the stops; the strut
+    force there is the oil pressure force plus the stop force, and on the free stroke the gas force."""
+    tr = sim("LandingGear.Tests.ShockAbsorbers.ExtensionStop")
+    k, A = 1e8, 5e-3
+    s_out = tr.at("strut.stroke", 0.15)
+    assert s_out == pytest.approx(-1e-3, abs=1e-5)  # plus the 1 ms speed ramp
+    assert tr.at("strut.stopForce", 0.15) == pytest.approx(k * s_out, rel=1e-6)
+    p1 = tr.at("strut.chamberPressure", 0.15)
+    assert tr.at("strut.force", 0.15) == pytest.approx(A * (p1 - P_ATM) + k * s_out, rel=1e-6, abs=1.0)
+    s_in = tr.final("strut.stroke")  # 0.101 m/s for 1 s from -1 mm
+    assert s_in == pytest.approx(0.1, abs=2e-4)
+    assert tr.final("strut.stopForce") == 0.0
+    assert tr.final("strut.force") == pytest.approx(tr.final("strut.gasForce"), rel=1e-3)

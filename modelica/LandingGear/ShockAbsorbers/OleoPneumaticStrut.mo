@@ -127,7 +127,12 @@ equation
       oilDensity*recoilArea^3*strokeRate*abs(strokeRate)/(2*recoilDischargeCoefficient^2*recoilOrificeAreaExtension^2));
   // structural end stops (seed 002 eq. 12)
   strokeLimit = if emergencyStrokeExtendsStop then strokeMax + emergencyStroke else strokeMax;
-  stopForce = if stroke < 0 then stopStiffness*stroke elseif stroke > strokeLimit then stopStiffness*(stroke - strokeLimit) else 0;
+  // The stop force is continuous in the stroke (zero at both stop positions), so the stops are written
+  // without events: an event on `stroke < 0` fires again and again where the stroke, a difference of
+  // flange positions of order 1 m, is exactly 0.0 in floating point for a while (a strut that leaves its
+  // extension stop slowly, DropTest at low sink speed and high mass), or where the strut rests with its
+  // preload equal to the load. The kink is integrated by the step-size control; there is no regularisation.
+  stopForce = stopStiffness*(noEvent(min(stroke, 0)) + noEvent(max(stroke - strokeLimit, 0)));
   // seal (pressure dependent) and bearing friction, regularised Coulomb law
   frictionForceActual = (frictionForce + sealFrictionCoefficient*pistonArea*abs(chamberPressure - pAtm))
     *tanh(strokeRate/frictionVelocity);
@@ -186,7 +191,12 @@ compress the gas and never comes back (<code>emergencyStroke</code>). <code>reli
 and <code>emergencyValveOpened</code> latch once the cracking pressure has been exceeded.</p>
 <h4>End stops and friction</h4>
 <p>Structural stops (seed 002 eq. 12): <code>F_l = k_l*s</code> for <code>s &lt; 0</code>,
-<code>k_l*(s - s_max)</code> for <code>s &gt; s_max</code>; with <code>emergencyStrokeExtendsStop</code>
+<code>k_l*(s - s_max)</code> for <code>s &gt; s_max</code>, zero in between. The force is a continuous
+function of the stroke, so the stops switch without events (<code>noEvent</code>; the force is exact,
+not regularised): a strut that leaves its extension stop slowly, or rests where its preload equals
+the load, would otherwise sit on the event surface <code>s = 0</code>, where the stroke (a difference of
+flange positions of order 1 m) is exactly zero in floating point for many steps and the event fires
+again at each of them. With <code>emergencyStrokeExtendsStop</code>
 the compression stop moves to <code>s_max + emergencyStroke</code> (the emergency valve empties a unit in
 series, the NH90 main-gear retract actuator, whose travel adds to that of the strut: seed 004 &sect;3.3,
 fig. 3.2). Seal and bearing friction

@@ -37,6 +37,23 @@ closed at 0.1 m/s to 0.2 m and held. Checked: <code>gasForce = A*(P0*(V0/(V0 - A
 (seed 002 eq. 10) with the small stroke taken by the oil compressibility removed.</p></html>"));
   end GasSpring;
 
+  model ExtensionStop "Strut pulled 1 mm beyond full extension, then pushed to 0.1 m: end-stop force k_l*s, zero between the stops"
+    extends LandingGear.Icons.TestCase;
+    LandingGear.Airframe.Vertical.Ground ground annotation (Placement(transformation(extent={{-60,-60},{-40,-40}})));
+    LandingGear.ShockAbsorbers.OleoPneumaticStrut strut(pistonArea=5e-3, gasPressureExtended=30e5,
+      gasVolumeExtended=2e-3, polytropicExponent=1.3, mainOrificeArea=1e-4, strokeMax=0.3)
+      annotation (Placement(transformation(extent={{-10,-10},{10,10}}, rotation=90)));
+    PrescribedMotion drive(times={0, 0.1, 0.101, 0.2, 0.201, 1.2, 1.201, 2}, speeds={0.01, 0.01, 0, 0, -0.101, -0.101, 0, 0})
+      annotation (Placement(transformation(extent={{-10,40},{10,60}}, rotation=-90)));
+  equation
+    connect(ground.flange, strut.flange_a) annotation (Line(points={{-40,-50},{0,-50},{0,-10}}, color={0,127,0}));
+    connect(strut.flange_b, drive.flange) annotation (Line(points={{0,10},{0,40}}, color={0,127,0}));
+    annotation (experiment(StopTime=1.5, Interval=0.005), Documentation(info="<html><p>The strut is
+pulled at 10 mm/s for 0.1 s beyond its full extension (stroke about -1 mm) and held, then closed at
+0.101 m/s to a stroke of about 0.1 m and held. Checked: <code>stopForce = k_l*stroke</code> (seed 002
+eq. 12) on the extension stop and zero between the stops, where the strut force is the gas force.</p></html>"));
+  end ExtensionStop;
+
   model OrificeDamping "Constant closing and opening speed: damping force vs rho*A^3*v^2/(2*Cd^2*Ao^2)"
     extends LandingGear.Icons.TestCase;
     LandingGear.Airframe.Vertical.Ground ground annotation (Placement(transformation(extent={{-60,-60},{-40,-40}})));

@@ -1,0 +1,65 @@
+"""Landing-impact FMUs that switch cleanly where a user drives them (issue 9, deliverable 2).
+
+- DropTest with a slow departure from the extension stop chattered in Co-Simulation ("more than
+  100000 events in one communication step") and hung in Model Exchange: the stop force of
+  OleoPneumaticStrut was switched by the event `stroke < 0`, and the stroke (a difference of flange
+  positions of order 1 m) is exactly 0.0 in floating point for many steps as it leaves the stop.
+  The stop force is continuous, so the stops are now written without events.
+- Setting sinkSpeed on the FMU did not change the touchdown velocity (a state start bound to a
+  parameter expression was assigned before that expression was evaluated).
+"""
+
+from __future__ import annotations
+
+import pytest
+
+fmpy = pytest.importorskip("fmpy")
+from fmpy import simulate_fmu  # noqa: E402
+
+from landinggear.build import build_fmu  # noqa: E402
+from landinggear.simulate import simulate  # noqa: E402
+
+MODEL = "LandingGear.Examples.DropTest"
+INTERFACES = ("CoSimulation", "ModelExchange")
+
+
+@pytest.fixture(scope="module")
+def drop_fmu(tmp_path_factory):
+    return str(build_fmu(MODEL, out_dir=tmp_path_factory.mktemp("chatter"), compiler="rumoca", opt="-O1"))
+
+
+@pytest.mark.parametrize("fmi_type", INTERFACES)
+@pytest.mark.parametrize("params", [
+    {"sinkSpeed": 3.05, "aircraftMass": 6000, "liftRatio": 1.2},  # CS: 100000 events at t = 4.06 ms before
+    {"sinkSpeed": 3.05, "aircraftMass": 5000, "liftRatio": 1.2572349405238559},  # the issue's trajectory
+    {"sinkSpeed": 2.113938, "aircraftMass": 5000},  # the command of the issue
+])
+def test_drop_test_leaves_extension_stop_without_chattering(drop_fmu, fmi_type, params):
+    res = simulate_fmu(drop_fmu, fmi_type=fmi_type, start_values=params, output=["stroke", "strokeMax"],
+                       output_interval=5e-3, timeout=30)
+    assert res["time"][-1] == pytest.approx(0.6)
+    assert 0.2 < res["strokeMax"][-1] < 0.4
+
+
+def test_extension_stop_force_unchanged_at_touchdown(drop_fmu):
+    """On the extension stop at touchdown the stop force k_l*s balances the gas preload A*(P0 - pAtm)."""
+    res = simulate_fmu(drop_fmu, output=["stroke", "strut.stopForce", "strutForce"], stop_time=1e-3,
+                       output_interval=1e-3)
+    A, p0, k = 5e-3, 29e5, 1e8  # DropTestData: pistonArea, gasPressureExtended; strut stopStiffness
+    assert res["stroke"][0] == pytest.approx(-(p0 - 101325) * A / k, rel=1e-9)
+    assert res["strut.stopForce"][0] == pytest.approx(-(p0 - 101325) * A, rel=1e-9)
+    assert abs(res["strutForce"][0]) < 1e-6
+
+
+@pytest.mark.parametrize("fmi_type", INTERFACES)
+def test_sink_speed_sets_touchdown_velocity(drop_fmu, fmi_type):
+    """airframe.v(start = -sinkSpeedStart), sinkSpeedStart = sinkSpeed: the FMU started at the compiled
+    3.05 m/s whatever sinkSpeed was set to, so its results disagreed with rumoca's (strokeMax 0.325 m
+    against 0.296 m at 2.2 m/s, 5000 kg)."""
+    params = {"sinkSpeed": 2.2, "aircraftMass": 5000}
+    res = simulate_fmu(drop_fmu, fmi_type=fmi_type, start_values=params,
+                       output=["airframe.v", "gear.v", "strokeMax", "loadFactorMax"], output_interval=5e-3)
+    assert res["airframe.v"][0] == -2.2 and res["gear.v"][0] == -2.2
+    ref = simulate(MODEL, params=params, dt=5e-3, rtol=1e-8, atol=1e-10)
+    assert res["strokeMax"][-1] == pytest.approx(ref.final("strokeMax"), rel=1e-3)
+    assert res["loadFactorMax"][-1] == pytest.approx(ref.final("loadFactorMax"), rel=1e-3)
