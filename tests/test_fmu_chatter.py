@@ -5,6 +5,8 @@
   OleoPneumaticStrut was switched by the event `stroke < 0`, and the stroke (a difference of flange
   positions of order 1 m) is exactly 0.0 in floating point for many steps as it leaves the stop.
   The stop force is continuous, so the stops are now written without events.
+- StrutEfficiency's eta = W/(F_max*s_max) behind an event-switched `if E > 1e-12` could divide by
+  zero between events (ME); it is now W*E/(E^2 + E0^2), continuous and without events.
 - Setting sinkSpeed on the FMU did not change the touchdown velocity (a state start bound to a
   parameter expression was assigned before that expression was evaluated).
 """
@@ -33,6 +35,9 @@ def drop_fmu(tmp_path_factory):
     {"sinkSpeed": 3.05, "aircraftMass": 6000, "liftRatio": 1.2},  # CS: 100000 events at t = 4.06 ms before
     {"sinkSpeed": 3.05, "aircraftMass": 5000, "liftRatio": 1.2572349405238559},  # the issue's trajectory
     {"sinkSpeed": 2.113938, "aircraftMass": 5000},  # the command of the issue
+    # ME: "algebraic system has no finite solution" at 5.5 ms: StrutEfficiency divided by
+    # F_max*s_max behind an event-switched guard that a CVODE Jacobian perturbation made 0
+    {"sinkSpeed": 1.960626, "aircraftMass": 4307.676179, "liftRatio": 0.80126},
 ])
 def test_drop_test_leaves_extension_stop_without_chattering(drop_fmu, fmi_type, params):
     res = simulate_fmu(drop_fmu, fmi_type=fmi_type, start_values=params, output=["stroke", "strokeMax"],

@@ -215,3 +215,17 @@ def test_extension_stop_force_and_free_stroke(sim):
     assert s_in == pytest.approx(0.1, abs=2e-4)
     assert tr.final("strut.stopForce") == 0.0
     assert tr.final("strut.force") == pytest.approx(tr.final("strut.gasForce"), rel=1e-3)
+
+
+
+def test_efficiency_quotient_without_division_by_zero(sim):
+    """StrutEfficiency: eta = W*E/(E^2 + E0^2), E = F_max*s_max, E0 = 1 mJ: 0 where nothing has been
+    absorbed (E = 0, was W/E behind an event-switched guard), and W/E within (E0/E)^2 once it has."""
+    tr = sim("LandingGear.Tests.ShockAbsorbers.EfficiencyRectangle")
+    assert tr.at("eff.efficiency", 0.0) == 0.0
+    for t in (0.1, 0.3, 0.8):
+        w, f, s = tr.at("eff.energy", t), tr.at("eff.forceMax", t), tr.at("eff.strokeMax", t)
+        e = f * s
+        assert e > 1.0
+        # 1/(1 + x) with x = (E0/E)^2, plus the round-off of the quotient
+        assert tr.at("eff.efficiency", t) == pytest.approx(w / e, rel=1.01 * (1e-3 / e) ** 2 + 1e-13)

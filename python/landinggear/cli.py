@@ -13,6 +13,7 @@ COMMANDS = [
     "landinggear.build",
     "landinggear.run",
     "landinggear.sweep",
+    "landinggear.robust",
     "landinggear.cosim",
     "landinggear.plot",
     "landinggear.validate",

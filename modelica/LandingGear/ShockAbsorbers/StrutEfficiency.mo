@@ -3,6 +3,8 @@ block StrutEfficiency "Shock-absorber efficiency over the first compression stro
   extends LandingGear.Interfaces.Signals.Block;
   parameter LandingGear.Units.Length strokeThreshold = 1e-3 "stroke beyond which a reversal ends the first compression";
   parameter LandingGear.Units.Time T = 1e-4 "tracking time constant of the force maximum";
+  parameter LandingGear.Units.Energy energyFloor = 1e-3
+    "E0 of eta = W*E/(E^2 + E0^2), E = F_max*s_max: relative error (E0/E)^2, 1e-12 for E > 1 kJ";
   LandingGear.Interfaces.Signals.RealInput force(unit="N") "strut force"
     annotation (Placement(transformation(extent={{-140,40},{-100,80}})));
   LandingGear.Interfaces.Signals.RealInput stroke(unit="m") "strut stroke"
@@ -21,6 +23,8 @@ block StrutEfficiency "Shock-absorber efficiency over the first compression stro
   LandingGear.Units.Energy work(start=0, fixed=true) "integral of F ds while compressing";
   LandingGear.Units.Force forceHeld(start=0, fixed=true) "running maximum of the force";
   discrete LandingGear.Units.Length strokeAtEnd(start=0, fixed=true) "stroke at the end of the first compression";
+initial equation
+  assert(energyFloor > 0, getInstanceName() + ": energyFloor must be > 0, got " + String(energyFloor));
 equation
   der(work) = if compressionEnded then 0 else force*strokeRate;
   der(forceHeld) = if compressionEnded then 0 else noEvent(max(force - forceHeld, 0))/T;
@@ -31,7 +35,10 @@ equation
   strokeMax = if compressionEnded then strokeAtEnd else max(stroke, 0);
   forceMax = if compressionEnded then forceHeld else max(force, forceHeld);
   energy = work;
-  efficiency = if forceMax*strokeMax > 1e-12 then work/(forceMax*strokeMax) else 0;
+  // eta = W/E with E = F_max*s_max, written W*E/(E^2 + E0^2): no division by zero at the start of the
+  // stroke and no event (the former `if E > 1e-12` switched by an event: between events a Jacobian
+  // perturbation of an integrator could make E = 0 with the branch still taken, and W/0 stopped it)
+  efficiency = work*(forceMax*strokeMax)/((forceMax*strokeMax)^2 + energyFloor^2);
   annotation (Icon(graphics={
       Line(points={{-80,-70},{-80,70}}, color={0,0,0}), Line(points={{-80,-70},{80,-70}}, color={0,0,0}),
       Polygon(points={{-80,-70},{-60,40},{-20,30},{40,35},{60,-70},{-80,-70}}, lineColor={0,0,127},
@@ -46,5 +53,9 @@ during the first compression divided by the maximum force times the maximum stro
 the stroke first reverses (<code>strokeRate &lt; 0</code> after <code>strokeThreshold</code>), the
 stroke is sampled at that event (exact maximum). An ideal rigid-plastic absorber has eta = 1, a
 linear spring 0.5.</p>
+<p>The quotient is written <code>eta = W*E/(E^2 + E0^2)</code> with <code>E = F_max*s_max</code> and
+<code>E0 = energyFloor</code> (1 mJ): it is 0 before the stroke starts, continuous, needs no event,
+and differs from <code>W/E</code> by the factor <code>1/(1 + (E0/E)^2)</code>, a relative error
+below <code>(E0/E)^2</code>: 1e-6 at E = 1 J, 1e-12 at E = 1 kJ (a landing gear absorbs 10-1000 kJ).</p>
 </html>"));
 end StrutEfficiency;
