@@ -68,3 +68,34 @@ def test_sink_speed_sets_touchdown_velocity(drop_fmu, fmi_type):
     ref = simulate(MODEL, params=params, dt=5e-3, rtol=1e-8, atol=1e-10)
     assert res["strokeMax"][-1] == pytest.approx(ref.final("strokeMax"), rel=1e-3)
     assert res["loadFactorMax"][-1] == pytest.approx(ref.final("loadFactorMax"), rel=1e-3)
+
+
+@pytest.fixture(scope="module")
+def rest_fmu(tmp_path_factory):
+    return str(build_fmu("LandingGear.Tests.TyresVertical.RestOnBottoming",
+                         out_dir=tmp_path_factory.mktemp("rest"), compiler="rumoca", opt="-O1"))
+
+
+@pytest.mark.parametrize("fmi_type", INTERFACES)
+def test_tyre_resting_on_bottoming_threshold(rest_fmu, fmi_type):
+    """Static deflection m g/k = 0.1 m, exactly the bottoming deflection: the deflection settles on the
+    threshold of the `bottoming` relation; the run ends with few events and the closed-form force."""
+    import numpy as np
+
+    res = simulate_fmu(rest_fmu, fmi_type=fmi_type, output=["tyre.deflection", "tyre.normalForce"],
+                       output_interval=1e-3, timeout=30)
+    assert res["time"][-1] == pytest.approx(5.0)
+    assert res["tyre.deflection"][-1] == pytest.approx(0.1, abs=1e-6)
+    assert res["tyre.normalForce"][-1] == pytest.approx(8e5 * 0.1, rel=1e-5)
+    assert int(np.sum(np.diff(res["time"]) == 0)) < 100  # events (repeated output instants)
+
+
+@pytest.mark.xfail(reason="FMU event semantics (issue 9 deliverable 1, not this branch): after an event "
+                          "found with the indicator at 0, fmpy's ME loop keeps the relation's old value "
+                          "until the next output point", strict=False)
+def test_tyre_bottoming_flag_follows_deflection_in_me(rest_fmu):
+    res = simulate_fmu(rest_fmu, fmi_type="ModelExchange", output=["tyre.deflection", "tyre.bottoming"],
+                       output_interval=0.5)
+    for d, b in zip(res["tyre.deflection"], res["tyre.bottoming"]):
+        if abs(d - 0.1) > 1e-6:
+            assert bool(b) == (d > 0.1), (d, b)

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import argparse
 import math
+import os
 import sys
 import tempfile
 import time
@@ -287,6 +288,8 @@ def _main(args) -> int:
                 print(f"{r.name:28s} {r.spec.model:45s} {r.spec.samples or 'grid'} runs: {par}")
             return 0
         ifaces = INTERFACES if args.interface == "both" else (args.interface,)
+        # the local workers report the scheduler gone when each sweep's cluster closes: not an error
+        os.environ.setdefault("DASK_LOGGING__DISTRIBUTED", "critical")
         t0 = time.perf_counter()
         log = lambda msg: print(msg, file=sys.stderr, flush=True)  # noqa: E731
         outcomes = robust(args.examples, ifaces, args.workers, args.quick, args.out_dir, log=log)

@@ -36,5 +36,25 @@ D = 0.668 m, p0 = pr = 9 bar: <code>F = 2.4*(p0 + 0.08 pr)*sqrt(W D)*(delta - 0.
 0.05 m deflection (t = 0.6 s) and the quadratic branch below 0.012 m.</p></html>"));
   end ESDU;
 
+  model RestOnBottoming "Mass settling on a tyre whose static deflection is exactly the bottoming deflection"
+    extends LandingGear.Icons.TestCase;
+    parameter LandingGear.Units.Mass m = 8e5*0.1/9.80665 "mass whose weight the tyre carries at bottoming";
+    LandingGear.Airframe.Vertical.Ground ground annotation (Placement(transformation(extent={{-60,-60},{-40,-40}})));
+    LandingGear.Tyres.Vertical.TyreVertical tyre(radius=0.334, stiffness=8e5, bottomingDeflection=0.1,
+      rimStiffness=2e7, damping=5e4)
+      annotation (Placement(transformation(extent={{-10,-10},{10,10}}, rotation=90)));
+    LandingGear.Airframe.Vertical.UnsprungMass body(mass=m, s_start=0.334, v_start=0)
+      annotation (Placement(transformation(extent={{-10,40},{10,60}}, rotation=90)));
+  equation
+    connect(ground.flange, tyre.flange_a) annotation (Line(points={{-40,-50},{0,-50},{0,-10}}, color={0,127,0}));
+    connect(tyre.flange_b, body.flange_a) annotation (Line(points={{0,10},{0,40}}, color={0,127,0}));
+    annotation (experiment(StopTime=5, Interval=1e-3), Documentation(info="<html><p>A mass of
+<code>k*Delta RB/g</code> (8157 kg on 8e5 N/m, bottoming at 0.1 m, rim 2e7 N/m, damping 5e4 N s/m) is
+set on the unloaded tyre at rest and settles where its weight equals the tyre force, at exactly the
+bottoming deflection: the deflection rests on the bottoming threshold. Checked: static deflection
+<code>m g/k = 0.1 m</code>, force <code>m g</code>, and the run ends (the bottoming flag does not
+chatter).</p></html>"));
+  end RestOnBottoming;
+
   annotation (Documentation(info="<html><p>Closed-form checks of the vertical tyre models.</p></html>"));
 end TyresVertical;
