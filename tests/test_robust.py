@@ -99,3 +99,12 @@ def test_quick_subset_ends_in_both_interfaces(range_fmus, tmp_path):
     bad = [f"{o.name} [{o.interface}] {o.ended}/{o.total}: {o.failures}" for o in outcomes if o.ended != o.total]
     assert not bad, bad
     assert all(o.total == robust.QUICK_SAMPLES for o in outcomes)
+
+
+def test_bench_rewrite_keeps_the_robust_section(tmp_path):
+    path = tmp_path / "RESULTS.md"
+    path.write_text(f"# Benchmark results\n\nold tables\n\n{robust.BEGIN}\nrobust figures\n{robust.END}\n")
+    new = robust.keep_section(path, "# Benchmark results\n\nnew tables\n")
+    assert "new tables" in new and "old tables" not in new
+    assert f"{robust.BEGIN}\nrobust figures\n{robust.END}" in new
+    assert robust.keep_section(tmp_path / "none.md", "x\n") == "x\n"

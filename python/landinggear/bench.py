@@ -253,7 +253,9 @@ def bench(runs: int = 40, repeats: int = 5, examples: bool = True, rebuild: bool
     ex = bench_examples(rebuild, log) if examples else []
     solver = bench_solver(log)
     text = report(single, sweeps, ex, solver, time.perf_counter() - t0)
-    io.atomic_write_text(out, text)
+    from .robust import keep_section  # the section `landinggear robust` writes stays
+
+    io.atomic_write_text(out, keep_section(out, text))
     return text
 
 

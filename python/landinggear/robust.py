@@ -247,6 +247,17 @@ def merge_section(existing: str, section: str) -> str:
     return existing + sep + section
 
 
+def keep_section(path: str | Path, text: str) -> str:
+    """``text`` (a new RESULTS.md written by another command) with the robust section of the file at
+    ``path`` carried over, so that `landinggear bench` does not drop it."""
+    path = Path(path)
+    old = path.read_text(encoding="utf-8") if path.exists() else ""
+    if BEGIN not in old or END not in old:
+        return text
+    section = BEGIN + old.split(BEGIN, 1)[1].split(END, 1)[0] + END + "\n"
+    return merge_section(text, section)
+
+
 def write_results(section: str, path: str | Path = RESULTS) -> None:
     path = Path(path)
     old = path.read_text(encoding="utf-8") if path.exists() else ""
