@@ -48,11 +48,12 @@ def test_declared_ranges_are_those_of_issue_9():
     anti = rs["AntiSkidLanding"]
     assert _bounds(anti, "slipSetpoint") == (0.06, 0.18)
     assert {"aircraftMass", "touchdownSpeed"} <= set(anti.spec.parameters)
-    gw = rs["GearWalkBraking"]
-    assert gw.spec.design == "grid"
     decl = library.declarations("LandingGear.Examples.GearWalkBraking")
-    assert gw.spec.parameters["law"] == list(decl["law"][1].enumeration)
-    for name in ("AntiSkidLanding", "AntiSkidLandingBondGraph", "GearWalkBraking"):
+    laws = list(decl["law"][1].enumeration)
+    for law in laws:  # one grid per law, over every runway
+        assert rs[f"GearWalkBraking {law}"].spec.design == "grid"
+        assert rs[f"GearWalkBraking {law}"].spec.parameters["law"] == law
+    for name in ("AntiSkidLanding", "AntiSkidLandingBondGraph", *(f"GearWalkBraking {law}" for law in laws)):
         model = rs[name].spec.model
         assert list(library.declarations(model)["runway"][1].enumeration) == RUNWAYS
         assert rs[name].spec.parameters["runway"] == RUNWAYS

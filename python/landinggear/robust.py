@@ -34,7 +34,7 @@ MAX_RATIO = 10.0
 QUICK_SAMPLES = 3
 BEGIN = "<!-- robust: begin (written by `landinggear robust`; the rest of this file is left as it is) -->"
 END = "<!-- robust: end -->"
-RANGE_KEYS = {"name", "model", "design", "samples", "seed", "parameters", "run", "text"}
+RANGE_KEYS = {"name", "model", "design", "samples", "seed", "parameters", "run", "text", "quick_stop_time"}
 
 
 @dataclass
@@ -46,6 +46,7 @@ class Range:
     source: str
     text: str = ""
     interfaces: tuple = INTERFACES
+    quick_stop_time: float | None = None  # stop time of the `make test` subset (None: the spec's)
 
 
 @dataclass
@@ -77,9 +78,13 @@ def parse_range(entry: dict, source: str, index: int) -> Range:
     name = entry.get("name")
     if not isinstance(name, str) or not name:
         raise SpecError(f"{where}.name: missing; give the example a short name, e.g. name = \"DropTest\"")
-    data = {k: v for k, v in entry.items() if k not in ("name", "text")}
+    data = {k: v for k, v in entry.items() if k not in ("name", "text", "quick_stop_time")}
     data.setdefault("design", "lhs")
-    return Range(name, parse_spec(data, f"{where} ({name})"), source, str(entry.get("text", "")))
+    quick_t = entry.get("quick_stop_time")
+    if quick_t is not None and (not isinstance(quick_t, (int, float)) or quick_t <= 0):
+        raise SpecError(f"{where}.quick_stop_time: must be a positive number, got {quick_t!r}")
+    return Range(name, parse_spec(data, f"{where} ({name})"), source, str(entry.get("text", "")),
+                 quick_stop_time=quick_t)
 
 
 def load_ranges(cases_dir: Path = CASES, shipped=SHIPPED_SWEEPS) -> list[Range]:
@@ -113,9 +118,11 @@ def select(ranges: list[Range], wanted: list[str] | None) -> list[Range]:
     return keep
 
 
-def quick_spec(spec: Spec, samples: int = QUICK_SAMPLES) -> Spec:
-    """A small Latin hypercube over the same ranges and lists (the `make test` subset)."""
-    return replace(spec, design="lhs", samples=min(samples, spec.samples or samples), runs=[])
+def quick_spec(spec: Spec, samples: int = QUICK_SAMPLES, stop_time: float | None = None) -> Spec:
+    """A small Latin hypercube over the same ranges and lists (the `make test` subset), optionally
+    over the first ``stop_time`` seconds only."""
+    return replace(spec, design="lhs", samples=min(samples, spec.samples or samples), runs=[],
+                   stop_time=stop_time or spec.stop_time)
 
 
 def summarise(df, name: str, model: str, interface: str, params: list[str] = ()) -> Outcome:
@@ -159,8 +166,8 @@ def run_range(r: Range, interface: str, out_dir: Path, workers: int = 2, quick: 
     """Sweep one range in one interface; the table goes to OUT_DIR/<name>-<interface>.parquet."""
     spec = replace(r.spec, interface=interface)
     if quick:
-        spec = quick_spec(spec)
-    safe = r.name.replace("/", "_").replace(".toml", "")
+        spec = quick_spec(spec, stop_time=r.quick_stop_time)
+    safe = r.name.replace("/", "_").replace(".toml", "").replace(" ", "_")
     out = Path(out_dir) / f"{safe}-{interface}.parquet"
     t0 = time.perf_counter()
     df = sweep(spec, out, workers=workers, progress=False, plot=False, fmu=fmu)
