@@ -23,7 +23,7 @@ from pathlib import Path
 from . import library
 from .harness import io
 from .harness.model import HarnessError
-from .sweep import Spec, SpecError, load_spec, parse_spec, sweep
+from .sweep import Spec, SpecError, design, load_spec, parse_spec, sweep
 
 DATA = Path(__file__).parent / "data"
 CASES = DATA / "cases"
@@ -224,7 +224,7 @@ def report(outcomes: list[Outcome], ranges: list[Range], seconds: float, quick: 
         if r is None:
             continue
         par = ", ".join(f"`{k}` {_range_text(v)}" for k, v in r.spec.parameters.items())
-        L.append(f"- {name} ({r.source}; {r.spec.design}, {r.spec.samples or 'grid'} runs"
+        L.append(f"- {name} ({r.source}; {r.spec.design}, {len(design(r.spec))} runs"
                  f"{', stop time ' + format(r.spec.stop_time, 'g') + ' s' if r.spec.stop_time else ''}): {par}"
                  + (f". {r.text}" if r.text else ""))
     fails = [(o, f) for o in outcomes for f in o.failures]
@@ -303,7 +303,7 @@ def _main(args) -> int:
         if args.list:
             for r in ranges:
                 par = ", ".join(f"{k} {_range_text(v)}" for k, v in r.spec.parameters.items())
-                print(f"{r.name:28s} {r.spec.model:45s} {r.spec.samples or 'grid'} runs: {par}")
+                print(f"{r.name:28s} {r.spec.model:45s} {len(design(r.spec))} runs: {par}")
             return 0
         ifaces = INTERFACES if args.interface == "both" else (args.interface,)
         # the local workers report the scheduler gone when each sweep's cluster closes: not an error
