@@ -391,7 +391,9 @@ def bench(runs: int = 40, repeats: int = 5, examples: bool = True, rebuild: bool
     cs = bench_cs_solver(log, examples_rows=ex) if examples else []
     solver = bench_solver(log)
     text = report(single, sweeps, ex, solver, time.perf_counter() - t0, cs)
-    io.atomic_write_text(out, text)
+    from .robust import keep_section  # the section `landinggear robust` writes stays
+
+    io.atomic_write_text(out, keep_section(out, text))
     return text
 
 
