@@ -16,6 +16,7 @@ COMMANDS = [
     "landinggear.cosim",
     "landinggear.plot",
     "landinggear.validate",
+    "landinggear.conform",
     "landinggear.bench",
 ]
 

@@ -82,14 +82,18 @@ samples <code>e = ref - y</code>, integrates <code>I := pre(I) + Ts*e</code> and
       on = true;
       switches = pre(switches) + 1;
     end when;
-    annotation (experiment(StopTime=2000, Interval=2),
+    annotation (experiment(StopTime=2000, Interval=2, Tolerance=1e-8),
       Icon(graphics={Line(points={{-60,-40},{20,-40},{20,40},{60,40}}, color={0,0,127}),
         Line(points={{-20,-40},{-20,40},{60,40}}, color={0,0,127}, pattern=LinePattern.Dash),
         Text(extent={{-150,150},{150,110}}, textString="%name", textColor={0,0,255})}),
       Documentation(info="<html><p><code>C*der(T) = Q - G*(T - Tamb)</code>, <code>Q = Qheat</code> while
 <code>on</code>. The heater switches off when <code>T &gt; Thigh</code> and on again when
 <code>T &lt; Tlow</code>. Heating from Tlow to Thigh takes
-<code>C/G*ln((Tss - Tlow)/(Tss - Thigh))</code> with <code>Tss = Tamb + Qheat/G</code>.</p></html>"));
+<code>C/G*ln((Tss - Tlow)/(Tss - Thigh))</code> with <code>Tss = Tamb + Qheat/G</code>, cooling from
+Thigh to Tlow <code>C/G*ln((Thigh - Tamb)/(Tlow - Tamb))</code>: with the defaults 40 switches in
+2000 s, the last at 1973.44 s and the next at 2002.21 s. The experiment asks for a tolerance of
+1e-8: the temperature is near 300 K while the band is 10 K wide, so a relative 1e-5 (fmpy's default
+for Model Exchange) lets the switch times drift by about 1 s a cycle and gives a 41st switch.</p></html>"));
   end HysteresisRelay;
 
   model StickSlip "Mass on a moving belt held by a spring: Coulomb stick-slip with stuck/sliding mode logic"
@@ -312,7 +316,7 @@ again). Closed form: <code>above(1) = 1 - 2 sqrt(depth/K)</code> = 0.99998, <cod
     der(p) = k*dp;
     ps = pn + dn + dn^3/c^2;
     der(pn) = k*dn;
-    annotation (experiment(StopTime=2, Interval=0.005),
+    annotation (experiment(StopTime=2, Interval=0.005, Tolerance=1e-9),
       Icon(graphics={Line(points={{-80,0},{-40,40},{0,0},{40,-40},{80,0}}, color={0,0,127}, smooth=Smooth.Bezier),
         Line(points={{-80,-60},{80,-60}}, color={0,0,0}),
         Text(extent={{-150,150},{150,110}}, textString="%name", textColor={0,0,255})}),
@@ -321,7 +325,9 @@ again). Closed form: <code>above(1) = 1 - 2 sqrt(depth/K)</code> = 0.99998, <cod
 step scaled by the unknown alone (about 1e-12 Pa near zero) cannot be seen against the 2e7 Pa terms
 (their rounding is 4e-9 Pa). Closed form of the linear branch, with w = 2 pi f and p(0) = P0:
 <code>p = P0 + A k/(k^2 + w^2) (k sin wt - w cos wt + w e^(-kt))</code>, <code>dp = ps - p</code>.
-The nonlinear branch must satisfy <code>ps = pn + dn + dn^3/c^2</code> to rounding along the run.</p></html>"));
+The nonlinear branch must satisfy <code>ps = pn + dn + dn^3/c^2</code> to rounding along the run.
+The experiment asks for a tolerance of 1e-9: <code>dp</code> is the difference of two 2e7 Pa
+values, so its error is about the tolerance times 2e7 Pa (20 Pa at 1e-6).</p></html>"));
   end LargeEffortDifference;
 
   annotation (Documentation(info="<html><p>Small hybrid models exercising the FMU export: state events

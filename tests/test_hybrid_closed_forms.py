@@ -1,0 +1,219 @@
+"""Closed forms that decide the conformance disagreements of the hybrid test models
+(`landinggear conform`, python/landinggear/data/conform_explained.toml).
+
+- Tests.Hybrid.HysteresisRelay: the switch times follow from the two exponentials; 40 switches
+  in 2000 s. (Model Exchange gave 41 at fmpy's default tolerance 1e-5: its phase drifts by about
+  1 s a cycle, an accuracy matter the experiment's Tolerance=1e-8 settles.)
+- Tests.Hybrid.StickSlip: stuck and sliding phases in closed form; while sliding backwards
+  (v < vBelt) the friction force is +Fc. The ME FMU keeps the relation ``vrel > 0`` true after a
+  break-away (its indicator sat at exactly 0 while stuck), so the mass slides with -Fc until the
+  next output point: the result depends on the output interval (final v -0.227 instead of
+  -0.1448 with a 0.01 s interval).
+- Tests.Hybrid.BouncingBall: ``falling = v < 0`` is true during the first fall; the CS FMU keeps it
+  false until the apex after the first bounce (v(0) = 0 puts its indicator at exactly 0 at the
+  start, and the CS integrator never re-evaluates it).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+fmpy = pytest.importorskip("fmpy")
+from fmpy import simulate_fmu  # noqa: E402
+
+from landinggear.build import build_fmu  # noqa: E402
+from landinggear.simulate import simulate  # noqa: E402
+
+PKG = "LandingGear.Tests.Hybrid"
+
+
+@pytest.fixture(scope="module")
+def fmus(tmp_path_factory):
+    out = tmp_path_factory.mktemp("closed_form_fmus")
+    return {m: build_fmu(f"{PKG}.{m}", out_dir=out, compiler="rumoca", opt="-O1")
+            for m in ("HysteresisRelay", "StickSlip", "BouncingBall")}
+
+
+def _changes(t, v):
+    t, v = np.asarray(t, float), np.asarray(v, float)
+    return [float(t[i + 1]) for i in np.nonzero(np.diff(v) != 0)[0]]
+
+
+# ---- HysteresisRelay --------------------------------------------------------------------------
+C, G, QHEAT, TAMB, TLOW, THIGH, T0 = 1000.0, 10.0, 500.0, 280.0, 290.0, 300.0, 285.0
+
+
+def relay_switch_times(stop=2000.0):
+    """Heating towards Tss = Tamb + Qheat/G, cooling towards Tamb, both with C/G = 100 s."""
+    tau, tss = C / G, TAMB + QHEAT / G
+    heat_first = tau * math.log((tss - T0) / (tss - THIGH))  # 285 K -> 300 K: 40.5465 s
+    cool = tau * math.log((THIGH - TAMB) / (TLOW - TAMB))  # 300 K -> 290 K: 69.3147 s
+    heat = tau * math.log((tss - TLOW) / (tss - THIGH))  # 290 K -> 300 K: 28.7682 s
+    times, t, heating = [], heat_first, False
+    while t <= stop:
+        times.append(t)
+        t += heat if heating else cool
+        heating = not heating
+    return times
+
+
+def test_relay_closed_form_numbers():
+    ts = relay_switch_times()
+    assert len(ts) == 40
+    assert ts[0] == pytest.approx(100 * math.log(1.5), rel=1e-12)  # 40.5465 s
+    assert ts[-1] == pytest.approx(1973.437, abs=1e-3)
+    nxt = ts[-1] + 100 * math.log(40 / 30)
+    assert nxt > 2000  # the 41st switch would come at 2002.2 s
+
+
+@pytest.mark.parametrize("fmi_type", ["ModelExchange", "CoSimulation"])
+def test_relay_switch_times_fmu(fmus, fmi_type):
+    exact = relay_switch_times()
+    # the experiment's tolerance (1e-8); CS on a 0.5 s grid: each change lies in the step after it
+    r = simulate_fmu(str(fmus["HysteresisRelay"]), fmi_type=fmi_type, output_interval=0.5,
+                     output=["T", "switches"])
+    got = _changes(r["time"], r["switches"])
+    assert int(r["switches"][-1]) == 40
+    assert len(got) == 40
+    if fmi_type == "ModelExchange":  # (the phase error grows with the cycles: 4e-3 s at the end)
+        assert max(abs(a - b) for a, b in zip(got, exact)) < 1e-2
+    else:
+        assert all(0 <= g - e <= 0.5 + 1e-9 for g, e in zip(got, exact))
+
+
+def test_relay_switch_times_rumoca():
+    tr = simulate(f"{PKG}.HysteresisRelay")
+    got = _changes(tr.time, tr["switches"])
+    assert tr.final("switches") == 40
+    assert max(abs(a - b) for a, b in zip(got, relay_switch_times())) < 1e-3
+
+
+# ---- StickSlip --------------------------------------------------------------------------------
+M, K, VBELT, FS, FC = 1.0, 100.0, 0.2, 10.0, 6.0
+W = math.sqrt(K / M)
+X_BREAK = FS / K  # 0.1 m
+X_EQ = FC / K  # 0.06 m: the centre of the backward slide (friction +Fc)
+# sliding from x = 0.1, v = vBelt: v = vBelt cos(wt) - w (X_BREAK - X_EQ) sin(wt) returns to vBelt at
+T_SLIDE = (2 * math.pi - 2 * math.atan2(W * (X_BREAK - X_EQ), VBELT)) / W  # 0.40689 s
+X_STICK = X_EQ + (X_BREAK - X_EQ) * math.cos(W * T_SLIDE) + VBELT / W * math.sin(W * T_SLIDE)  # 0.02 m
+T_STUCK = (X_BREAK - X_STICK) / VBELT  # 0.4 s
+T_FIRST = X_BREAK / VBELT  # 0.5 s
+
+
+def stick_slip(t):
+    """(x, v, stuck) of the closed form at time t."""
+    if t <= T_FIRST:
+        return VBELT * t, VBELT, True
+    tau = (t - T_FIRST) % (T_SLIDE + T_STUCK)
+    if tau < T_SLIDE:
+        x = X_EQ + (X_BREAK - X_EQ) * math.cos(W * tau) + VBELT / W * math.sin(W * tau)
+        v = -W * (X_BREAK - X_EQ) * math.sin(W * tau) + VBELT * math.cos(W * tau)
+        return x, v, False
+    return X_STICK + VBELT * (tau - T_SLIDE), VBELT, True
+
+
+def stick_slip_mode_times(stop=3.0):
+    out, t, stuck = [], T_FIRST, True
+    while t <= stop:
+        out.append(t)
+        t += T_SLIDE if stuck else T_STUCK
+        stuck = not stuck
+    return out
+
+
+def test_stick_slip_closed_form_numbers():
+    assert X_STICK == pytest.approx(0.02, abs=1e-12)
+    assert T_SLIDE == pytest.approx(0.406889, abs=1e-6)
+    assert stick_slip_mode_times() == pytest.approx(
+        [0.5, 0.906889, 1.306889, 1.713778, 2.113778, 2.520667, 2.920667], abs=1e-6)
+    assert stick_slip(3.0)[1] == pytest.approx(-0.144785, abs=1e-6)
+
+
+def _check_stick_slip(t, x, v, f, stuck, where):
+    exact = stick_slip_mode_times()
+    got = _changes(t, stuck)
+    assert len(got) == len(exact), f"{where}: {len(got)} mode changes, closed form {len(exact)}"
+    assert max(abs(a - b) for a, b in zip(got, exact)) < 2e-4, f"{where}: mode change times {got}"
+    # the friction force while sliding backwards (v < vBelt) is +Fc at every output point
+    sliding = (~np.asarray(stuck, bool)) & (np.asarray(v) < VBELT - 1e-6)
+    assert sliding.sum() > 20
+    wrong = np.asarray(t)[sliding & (np.asarray(f) != FC)]
+    assert len(wrong) == 0, f"{where}: friction force -Fc while sliding backwards at t = {wrong[:5]}"
+    xe, ve, _ = stick_slip(3.0)
+    assert v[-1] == pytest.approx(ve, abs=1e-3), f"{where}: v(3) = {v[-1]:.4f}, closed form {ve:.4f}"
+    assert x[-1] == pytest.approx(xe, abs=1e-4)
+
+
+ME_RELATION_DEFECT = pytest.mark.xfail(strict=True, reason=(
+    "lg_fmi2.c refresh_relations: at a break-away the relation vrel > 0 (indicator exactly 0 while "
+    "stuck, also 0 at the last accepted point) keeps the value true it took at the earlier stick "
+    "event, instead of 0 > 0 = false; reported to the events helper"))
+
+
+@pytest.mark.parametrize("rtol, interval", [
+    (1e-9, 0.01),
+    pytest.param(1e-5, 0.005, marks=ME_RELATION_DEFECT),  # fmpy's defaults: v(3) = -0.2007
+    pytest.param(1e-8, 0.01, marks=ME_RELATION_DEFECT),  # v(3) = -0.2270
+])
+def test_stick_slip_phases_fmu_me(fmus, rtol, interval):
+    """Whether the defect shows depends on whether the located stick event leaves v exactly at
+    vBelt (then the indicator sits at 0 and the relation memory is stale at the next break-away)."""
+    r = simulate_fmu(str(fmus["StickSlip"]), fmi_type="ModelExchange", relative_tolerance=rtol,
+                     output_interval=interval, output=["x", "v", "f", "stuck"])
+    _check_stick_slip(r["time"], r["x"], r["v"], r["f"], r["stuck"], f"ME, rtol {rtol}, interval {interval}")
+
+
+@pytest.mark.parametrize("interval", [0.005, 0.01])
+def test_stick_slip_phases_fmu_cs(fmus, interval):
+    r = simulate_fmu(str(fmus["StickSlip"]), fmi_type="CoSimulation", relative_tolerance=1e-8,
+                     output_interval=interval, output=["x", "v", "f", "stuck"])
+    exact = stick_slip_mode_times()
+    got = _changes(r["time"], r["stuck"])
+    # CS shows a mode change at the first output point after it
+    assert len(got) == len(exact) and all(0 <= g - e <= interval + 1e-9 for g, e in zip(got, exact))
+    sliding = (~np.asarray(r["stuck"], bool)) & (np.asarray(r["v"]) < VBELT - 1e-6)
+    assert sliding.sum() > 20 and np.all(np.asarray(r["f"])[sliding] == FC)
+    xe, ve, _ = stick_slip(3.0)
+    assert r["v"][-1] == pytest.approx(ve, abs=1e-3)
+    assert r["x"][-1] == pytest.approx(xe, abs=1e-4)
+
+
+def test_stick_slip_phases_rumoca():
+    tr = simulate(f"{PKG}.StickSlip", rtol=1e-9, atol=1e-10)
+    _check_stick_slip(tr.time, tr["x"], tr["v"], tr["f"], tr["stuck"], "rumoca")
+
+
+# ---- BouncingBall -----------------------------------------------------------------------------
+T1 = math.sqrt(2 * 1.0 / 9.81)  # first impact, 0.45152 s
+V1 = 9.81 * T1
+T_APEX = T1 + 0.8 * V1 / 9.81  # top of the first rebound, 0.81274 s
+
+
+def _check_falling(t, falling, where):
+    t, falling = np.asarray(t), np.asarray(falling, bool)
+    fall = (t > 0.01) & (t < T1 - 0.01)
+    rise = (t > T1 + 0.01) & (t < T_APEX - 0.01)
+    assert fall.sum() > 50 and rise.sum() > 50
+    assert falling[fall].all(), f"{where}: falling is false during the first fall at t = {t[fall & ~falling][:3]}"
+    assert not falling[rise].any(), f"{where}: falling is true while rising"
+
+
+@pytest.mark.parametrize("fmi_type", [
+    "ModelExchange",
+    pytest.param("CoSimulation", marks=pytest.mark.xfail(strict=True, reason=(
+        "CS: the relation v < 0 starts with its indicator at exactly 0 (v(0) = 0) and is never "
+        "re-evaluated when it leaves zero without a sign change; ME catches it in "
+        "fmi2CompletedIntegratorStep, the CS integrator has no such check; reported"))),
+])
+def test_bouncing_ball_falling_flag_fmu(fmus, fmi_type):
+    r = simulate_fmu(str(fmus["BouncingBall"]), fmi_type=fmi_type, relative_tolerance=1e-8,
+                     output=["v", "falling"])
+    _check_falling(r["time"], r["falling"], fmi_type)
+
+
+def test_bouncing_ball_falling_flag_rumoca():
+    tr = simulate(f"{PKG}.BouncingBall", rtol=1e-9, atol=1e-10)
+    _check_falling(tr.time, tr["falling"], "rumoca")

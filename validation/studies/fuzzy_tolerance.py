@@ -1,0 +1,127 @@
+"""Tolerance and perturbation study of GearWalkBraking with the PBM + fuzzy law on snow and ice.
+
+Question (issue 9): with law = pbmFuzzy, runway = snow and a 120 s horizon, Co-Simulation stops the
+aircraft at 69.0 s and Model Exchange not within 120 s; on ice ME gives 54.2 s and CS 52.3 s. Is the
+law chaotic there (the stop time depends on every small perturbation), or is one interface wrong?
+
+Each backend runs at several relative tolerances; every backend also runs with the touchdown speed
+and the disc friction raised by one part in a million. If the stop time moves by seconds under
+these perturbations inside one backend, the spread between backends is that of the dynamics, not
+of an interface. Writes validation/studies/fuzzy-tolerance.json and prints a markdown table.
+
+    python validation/studies/fuzzy_tolerance.py [--fmu PATH] [--runways snow icy] [--quick]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+MODEL = "LandingGear.Examples.GearWalkBraking"
+HERE = Path(__file__).resolve().parent
+STOP = 120.0
+TOLERANCES = [1e-4, 1e-6, 1e-8]
+PERTURB = [("data.touchdownSpeed", 77.0), ("discFriction", 0.25)]
+
+
+def run_fmu(fmu, runway, interface, rtol, extra=None):
+    from landinggear.harness.backends import run_fmu as _run
+
+    params = {"law": 3, "runway": RUNWAYS[runway], **(extra or {})}
+    r = _run(fmu, MODEL, params, stop_time=STOP, interface=interface, output_interval=0.01,
+             relative_tolerance=rtol, record=["aircraftSpeed", "stopTime"], timeout=900)
+    return _summary(r)
+
+
+def run_rumoca(runway, rtol, extra=None):
+    from landinggear.simulate import SimulationFailed, simulate
+
+    t0 = time.perf_counter()
+    try:
+        tr = simulate(MODEL, stop_time=STOP, params={"law": 3.0, "runway": float(RUNWAYS[runway]),
+                                                     **(extra or {})}, dt=0.01, rtol=rtol, atol=rtol)
+    except SimulationFailed as exc:
+        return {"status": "failed", "error": str(exc)[:200], "wall": time.perf_counter() - t0}
+    return {"status": "ok", "stopTime": float(tr["stopTime"][-1]), "end": float(tr.time[-1]),
+            "vFinal": float(tr["aircraftSpeed"][-1]), "wall": time.perf_counter() - t0,
+            "v": _speed_marks(tr.time, tr["aircraftSpeed"])}
+
+
+def _speed_marks(t, v):
+    """The time the speed first falls below 40, 20, 10, 5 and 2 m/s (where the runs part)."""
+    out = {}
+    for level in (40, 20, 10, 5, 2):
+        idx = np.nonzero(np.asarray(v) < level)[0]
+        out[str(level)] = float(t[idx[0]]) if len(idx) else None
+    return out
+
+
+def _summary(r):
+    if r.time is None:
+        return {"status": "failed", "error": (r.error or "")[:200], "wall": r.wall_seconds}
+    return {"status": r.status, "stopTime": float(r.values["stopTime"][-1]), "end": r.end_time,
+            "vFinal": float(r.values["aircraftSpeed"][-1]), "wall": r.wall_seconds,
+            "v": _speed_marks(r.time, r.values["aircraftSpeed"])}
+
+
+RUNWAYS = {"dry": 1, "wet": 2, "snow": 3, "ice": 4, "icy": 5}
+
+
+def study(fmu, runways, tolerances, perturb=True):
+    rows = []
+    for runway in runways:
+        for interface in ("cs", "me"):
+            for rtol in tolerances:
+                rows.append({"runway": runway, "backend": f"fmu-{interface}", "rtol": rtol, "perturbation": "",
+                             **run_fmu(fmu, runway, interface, rtol)})
+                print(_line(rows[-1]), flush=True)
+        for rtol in (1e-6, 1e-8):
+            rows.append({"runway": runway, "backend": "rumoca", "rtol": rtol, "perturbation": "",
+                         **run_rumoca(runway, rtol)})
+            print(_line(rows[-1]), flush=True)
+        if perturb:
+            for name, base in PERTURB:
+                for sign in (+1,):
+                    value = base * (1 + sign * 1e-6)
+                    label = f"{name} {'+' if sign > 0 else '-'}1e-6"
+                    for interface in ("cs", "me"):
+                        rows.append({"runway": runway, "backend": f"fmu-{interface}", "rtol": 1e-6,
+                                     "perturbation": label, **run_fmu(fmu, runway, interface, 1e-6, {name: value})})
+                        print(_line(rows[-1]), flush=True)
+    return rows
+
+
+def _line(r):
+    st = f"{r['stopTime']:.2f}" if r.get("stopTime") is not None and r["stopTime"] < STOP - 1e-6 else "not stopped"
+    marks = r.get("v") or {}
+    m = " ".join(f"{k}:{v:.2f}" if v is not None else f"{k}:-" for k, v in marks.items())
+    return (f"| {r['runway']} | {r['backend']} | {r['rtol']:g} | {r['perturbation'] or '-'} | {st} | "
+            f"{r.get('vFinal', float('nan')):.3f} | {m} | {r['wall']:.1f} |")
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--fmu", default=None, help="the GearWalkBraking FMU (default: build/ensure it)")
+    ap.add_argument("--runways", nargs="*", default=["snow", "icy"])
+    ap.add_argument("--quick", action="store_true", help="one tolerance, no perturbations")
+    ap.add_argument("--out", default=str(HERE / "fuzzy-tolerance.json"))
+    args = ap.parse_args(argv)
+    fmu = args.fmu
+    if fmu is None:
+        from landinggear.build import ensure_fmu
+
+        fmu = str(ensure_fmu(MODEL))
+    print("| runway | backend | rtol | perturbation | stop time [s] | v(120 s) [m/s] | first below 40/20/10/5/2 m/s [s] | wall [s] |")
+    print("|---|---|---|---|---|---|---|---|")
+    rows = study(fmu, args.runways, [1e-6] if args.quick else TOLERANCES, perturb=not args.quick)
+    Path(args.out).write_text(json.dumps(rows, indent=1) + "\n")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
