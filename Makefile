@@ -7,7 +7,7 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 JOBS   ?= 2
 
-.PHONY: help setup check test fmus validate bench clean
+.PHONY: help setup check test fmus validate bench conform clean
 
 help:
 	@echo "make setup     create .venv and install the landinggear package with its pinned dependencies"
@@ -16,6 +16,7 @@ help:
 	@echo "make fmus      build FMI 2.0 FMUs (ME+CS) of every example into fmus/"
 	@echo "make validate  build the FMUs and run every published case; writes validation/report.md"
 	@echo "make bench     build, run and sweep benchmarks; writes bench/RESULTS.md"
+	@echo "make conform   every Examples/Tests model as FMU (CS, ME) and with rumoca, compared; writes build/conform/"
 	@echo "make clean     remove build output (fmus/*.fmu, build/, validation output)"
 
 $(STAMP): pyproject.toml
@@ -41,6 +42,9 @@ validate: fmus
 
 bench: fmus
 	$(BIN)/landinggear bench
+
+conform: setup
+	$(BIN)/landinggear conform --jobs $(JOBS) --out build/conform/conform.md --json build/conform/conform.json
 
 clean:
 	rm -rf build fmus/*.fmu fmus/manifest.json validation/*.png .pytest_cache

@@ -258,7 +258,7 @@ def _run_backend(backend: str, model: str, fmu: Path | None, settings: dict, nam
 
             try:
                 tr = simulate(model, stop_time=settings["stop_time"], dt=settings["interval"],
-                              rtol=settings["tolerance"])
+                              rtol=settings["tolerance"], atol=settings["tolerance"])  # as fmpy's CVODE
             except (SimulationFailed, library.LibraryError) as exc:
                 out["error"] = str(exc)
             else:
@@ -456,16 +456,17 @@ def markdown(report: Report) -> str:
             cells = [_cell(p) for p in r.pairs]
         final = _final_cell(r) if r.pairs else "–"
         lines.append(f"| {_short(r.model)} | {VERDICT_TEXT[r.verdict]} | {' | '.join(cells)} | {final} | {r.wall:.1f} |")
-    notes = [r for r in report.results if r.explained is not None or r.verdict in ("disagree", "error")]
-    if notes:
-        lines += ["", "Notes:", ""]
-    for r in notes:
+    notes = []
+    for r in report.results:
         if r.explained is not None:
-            lines.append(f"- {_short(r.model)}: {r.explained.wrong} is wrong, shown by `{r.explained.test}`: "
+            notes.append(f"- {_short(r.model)}: {r.explained.wrong} is wrong, shown by `{r.explained.test}`: "
                          f"{r.explained.reason}")
-        for b, run in r.runs.items():
-            if run.get("error") and run.get("status") not in ("ok", "terminated"):
-                lines.append(f"- {_short(r.model)} {b}: {run['status']}: {str(run['error']).splitlines()[0][:300]}")
+        if r.verdict in ("disagree", "explained"):
+            for b, run in r.runs.items():
+                if run.get("error") and run.get("status") not in ("ok", "terminated"):
+                    notes.append(f"- {_short(r.model)} {b}: {run['status']}: {str(run['error']).splitlines()[0][:300]}")
+    if notes:
+        lines += ["", "Notes:", "", *notes]
     return "\n".join(lines) + "\n"
 
 
