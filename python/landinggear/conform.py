@@ -47,6 +47,7 @@ import numpy as np
 from . import library
 
 BACKENDS = ("fmu-cs", "fmu-me", "rumoca")
+NOT_APPLICABLE = "n/a"  # rumoca 0.10.2 cannot drive a model's top-level inputs
 PAIRS = (("fmu-cs", "fmu-me"), ("fmu-cs", "rumoca"), ("fmu-me", "rumoca"))
 PACKAGES = ("LandingGear.Examples", "LandingGear.Tests")
 EXPLAINED_FILE = Path(__file__).resolve().parent / "data" / "conform_explained.toml"
@@ -149,11 +150,14 @@ class PairResult:
     compared: int = 0
     missing: list[str] = field(default_factory=list)
     note: str = ""
+    ratios: dict = field(default_factory=dict)  # signal -> [horizon ratio, final-time ratio]
 
 
 def compare_pair(ra: dict, rb: dict, names: list[str], settings: dict, limits: Limits) -> PairResult:
     """Compare two backend results (dicts of :func:`_run_backend`) over ``names``."""
     a, b = ra["backend"], rb["backend"]
+    if NOT_APPLICABLE in (ra["status"], rb["status"]):
+        return PairResult(a, b, "skipped", note="not applicable")
     ok_a, ok_b = ra["status"] in ("ok", "terminated"), rb["status"] in ("ok", "terminated")
     if not ok_a or not ok_b:
         if not ok_a and not ok_b:
@@ -178,6 +182,7 @@ def compare_pair(ra: dict, rb: dict, names: list[str], settings: dict, limits: L
             continue
         d = compare_signals(name, ra["time"], ra["values"][name], rb["time"], rb["values"][name], grid, k, limits)
         res.compared += 1
+        res.ratios[name] = [d.ratio, d.final_ratio]
         if res.worst is None or d.ratio > res.worst.ratio:
             res.worst = d
         if res.worst_final is None or d.final_ratio > res.worst_final.final_ratio:
@@ -191,7 +196,7 @@ def compare_pair(ra: dict, rb: dict, names: list[str], settings: dict, limits: L
 @dataclass
 class Explained:
     model: str
-    wrong: str  # the backend the closed-form test shows wrong
+    wrong: str  # the backend the closed-form test shows wrong; "fmu": the FMU export refuses the model
     test: str  # tests/file.py::test_name
     reason: str
 
@@ -204,8 +209,8 @@ def load_explained(path: Path = EXPLAINED_FILE) -> dict[str, Explained]:
     out = {}
     for entry in data.get("explained", []):
         e = Explained(entry["model"], entry["wrong"], entry["test"], entry.get("reason", ""))
-        if e.wrong not in BACKENDS:
-            raise ValueError(f"{path}: {e.model}: wrong = '{e.wrong}' is not one of {', '.join(BACKENDS)}")
+        if e.wrong not in (*BACKENDS, "fmu"):
+            raise ValueError(f"{path}: {e.model}: wrong = '{e.wrong}' is not one of {', '.join(BACKENDS)} or fmu")
         file, _, func = e.test.partition("::")
         test_file = library.REPO_ROOT / file
         if not func or not test_file.exists() or f"def {func}(" not in test_file.read_text():
@@ -233,7 +238,10 @@ def judge(model: str, runs: dict[str, dict], names: list[str], settings: dict, l
                       runs={b: {k: r.get(k) for k in ("status", "error", "end_time", "wall")} for b, r in runs.items()})
     if "build" in runs:
         res.verdict, res.error = "error", runs["build"]["error"]
-    elif all(runs[b]["status"] not in ("ok", "terminated") for b in BACKENDS):
+        e = explained.get(model)
+        if e is not None and e.wrong == "fmu":
+            res.verdict, res.explained = "explained", e
+    elif all(runs[b]["status"] not in ("ok", "terminated") for b in BACKENDS if runs[b]["status"] != NOT_APPLICABLE):
         res.verdict = "rejected"
     else:
         res.pairs = [compare_pair(runs[a], runs[b], names, settings, limits) for a, b in PAIRS]
@@ -248,12 +256,17 @@ def judge(model: str, runs: dict[str, dict], names: list[str], settings: dict, l
 
 # ---------------------------------------------------------------------------------- running
 def _run_backend(backend: str, model: str, fmu: Path | None, settings: dict, names: list[str],
-                 timeout: float) -> dict:
-    """One run; returns {backend, status, error, end_time, time, values, wall}. Never raises."""
+                 timeout: float, inputs: list[str] | None = None) -> dict:
+    """One run; returns {backend, status, error, end_time, time, values, wall}. Never raises.
+    A model with top-level inputs runs as FMU with the inputs at their start values; rumoca's
+    simulator (0.10.2) takes no inputs, so its run is not applicable."""
     t0 = time.perf_counter()
     out = {"backend": backend, "status": "failed", "error": None, "end_time": None, "time": None, "values": {}}
     try:
-        if backend == "rumoca":
+        if backend == "rumoca" and inputs:
+            out.update(status=NOT_APPLICABLE, error=f"top-level inputs ({', '.join(inputs)}): rumoca's "
+                                                    "simulator takes none; CS and ME compared with them at their start values")
+        elif backend == "rumoca":
             from .simulate import SimulationFailed, simulate
 
             try:
@@ -279,14 +292,15 @@ def _run_backend(backend: str, model: str, fmu: Path | None, settings: dict, nam
     return out
 
 
-def compared_names(fmu: Path) -> list[str]:
-    """Every output and every state of the FMU (numeric variables only)."""
+def compared_names(fmu: Path) -> tuple[list[str], list[str]]:
+    """Every output and every state of the FMU (numeric variables only), and its inputs."""
     from fmpy import read_model_description
 
     md = read_model_description(str(fmu), validate=False)
     states = [d.variable.derivative.name for d in md.derivatives if d.variable.derivative is not None]
     outs = [v.name for v in md.modelVariables if v.causality == "output" and v.type in ("Real", "Integer", "Boolean", "Enumeration")]
-    return list(dict.fromkeys(outs + states))
+    inputs = [v.name for v in md.modelVariables if v.causality == "input"]
+    return list(dict.fromkeys(outs + states)), inputs
 
 
 def _save(path: Path, run: dict) -> None:
@@ -320,11 +334,11 @@ def worker(model: str, fmu_dir: Path, result_dir: Path, tolerance: float | None,
     except Exception as exc:  # noqa: BLE001 -- a failing build is this model's result
         (result_dir / "build.json").write_text(json.dumps({"error": f"build failed: {exc}"}))
         return 0
-    names = compared_names(fmu)
+    names, inputs = compared_names(fmu)
     (result_dir / "names.json").write_text(json.dumps(names))
     for backend in BACKENDS:
         (result_dir / f"{backend}.started").write_text("")
-        _save(result_dir / backend, _run_backend(backend, model, fmu, settings, names, timeout))
+        _save(result_dir / backend, _run_backend(backend, model, fmu, settings, names, timeout, inputs))
     return 0
 
 
@@ -409,7 +423,7 @@ def _short(model: str) -> str:
 
 def _cell(p: PairResult) -> str:
     if p.verdict == "skipped":
-        return "–"
+        return "n/a" if p.note == "not applicable" else "–"
     if p.verdict == "status":
         return f"**{p.note}**"
     w = p.worst
@@ -441,13 +455,14 @@ def markdown(report: Report) -> str:
         "",
         f"Cells: worst difference over the horizon / (rtol * range + atol), rtol = {lim.rtol:g}, atol = {lim.atol:g}, "
         f"time tube {'one output interval' if lim.time_tol is None else f'{lim.time_tol:g} s'}; the signal and "
-        "the time [s] of the worst point. Final: the worst ratio at the final time. Above 1 (bold) is a difference.",
+        "the time [s] of the worst point. Final: the worst ratio at the final time. Above 1 (bold) is a difference. "
+        "n/a: the model has top-level inputs (a co-simulation part), which rumoca's simulator does not take.",
         "",
         "| model | result | CS–ME | CS–rumoca | ME–rumoca | final | wall [s] |",
         "|---|---|---|---|---|---|---|",
     ]
     for r in report.results:
-        if r.verdict == "error":
+        if r.error:
             cells = [f"{r.error.splitlines()[0][:120]}", "", ""]
         elif r.verdict == "rejected":
             msg = next((x["error"] for x in r.runs.values() if x.get("error")), "") or ""

@@ -9,7 +9,7 @@ and the disc friction raised by one part in a million. If the stop time moves by
 these perturbations inside one backend, the spread between backends is that of the dynamics, not
 of an interface. Writes validation/studies/fuzzy-tolerance.json and prints a markdown table.
 
-    python validation/studies/fuzzy_tolerance.py [--fmu PATH] [--runways snow icy] [--quick]
+    python validation/studies/fuzzy_tolerance.py [--fmu PATH] [--runs N]
 """
 
 from __future__ import annotations
@@ -25,7 +25,6 @@ import numpy as np
 MODEL = "LandingGear.Examples.GearWalkBraking"
 HERE = Path(__file__).resolve().parent
 STOP = 120.0
-TOLERANCES = [1e-4, 1e-6, 1e-8]
 PERTURB = [("data.touchdownSpeed", 77.0), ("discFriction", 0.25)]
 
 
@@ -72,27 +71,42 @@ def _summary(r):
 RUNWAYS = {"dry": 1, "wet": 2, "snow": 3, "ice": 4, "icy": 5}
 
 
-def study(fmu, runways, tolerances, perturb=True):
-    rows = []
-    for runway in runways:
-        for interface in ("cs", "me"):
-            for rtol in tolerances:
-                rows.append({"runway": runway, "backend": f"fmu-{interface}", "rtol": rtol, "perturbation": "",
-                             **run_fmu(fmu, runway, interface, rtol)})
-                print(_line(rows[-1]), flush=True)
-        for rtol in (1e-6, 1e-8):
-            rows.append({"runway": runway, "backend": "rumoca", "rtol": rtol, "perturbation": "",
-                         **run_rumoca(runway, rtol)})
-            print(_line(rows[-1]), flush=True)
-        if perturb:
-            for name, base in PERTURB:
-                for sign in (+1,):
-                    value = base * (1 + sign * 1e-6)
-                    label = f"{name} {'+' if sign > 0 else '-'}1e-6"
-                    for interface in ("cs", "me"):
-                        rows.append({"runway": runway, "backend": f"fmu-{interface}", "rtol": 1e-6,
-                                     "perturbation": label, **run_fmu(fmu, runway, interface, 1e-6, {name: value})})
-                        print(_line(rows[-1]), flush=True)
+# (runway, backend, relative tolerance, perturbed parameter or None), most telling first: the
+# machine is shared, a run takes one to three minutes, and rows are written as they finish
+PLAN = [
+    ("snow", "fmu-cs", 1e-6, None), ("snow", "fmu-me", 1e-6, None),
+    ("snow", "fmu-cs", 1e-6, "data.touchdownSpeed"), ("snow", "fmu-me", 1e-6, "data.touchdownSpeed"),
+    ("snow", "rumoca", 1e-6, None), ("snow", "fmu-cs", 1e-4, None), ("snow", "fmu-me", 1e-8, None),
+    ("snow", "fmu-cs", 1e-6, "discFriction"), ("snow", "fmu-me", 1e-6, "discFriction"),
+    ("icy", "fmu-cs", 1e-6, None), ("icy", "fmu-me", 1e-6, None),
+    ("icy", "fmu-cs", 1e-6, "data.touchdownSpeed"), ("icy", "fmu-me", 1e-6, "data.touchdownSpeed"),
+    ("snow", "fmu-me", 1e-4, None), ("snow", "fmu-cs", 1e-8, None), ("snow", "rumoca", 1e-8, None),
+    ("icy", "rumoca", 1e-6, None), ("icy", "fmu-cs", 1e-4, None), ("icy", "fmu-me", 1e-8, None),
+]
+BASE = dict(PERTURB)
+
+
+def one(fmu, runway, backend, rtol, perturbed):
+    extra = {perturbed: BASE[perturbed] * (1 + 1e-6)} if perturbed else None
+    if backend == "rumoca":
+        r = run_rumoca(runway, rtol, extra)
+    else:
+        r = run_fmu(fmu, runway, backend[4:], rtol, extra)
+    return {"runway": runway, "backend": backend, "rtol": rtol,
+            "perturbation": f"{perturbed} +1e-6" if perturbed else "", **r}
+
+
+def study(fmu, plan, out: Path):
+    rows = json.loads(out.read_text()) if out.exists() else []
+    done = {(r["runway"], r["backend"], r["rtol"], r["perturbation"]) for r in rows}
+    for runway, backend, rtol, perturbed in plan:
+        key = (runway, backend, rtol, f"{perturbed} +1e-6" if perturbed else "")
+        if key in done:
+            print(_line(next(r for r in rows if (r["runway"], r["backend"], r["rtol"], r["perturbation"]) == key)))
+            continue
+        rows.append(one(fmu, runway, backend, rtol, perturbed))
+        out.write_text(json.dumps(rows, indent=1) + "\n")
+        print(_line(rows[-1]), flush=True)
     return rows
 
 
@@ -107,9 +121,8 @@ def _line(r):
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--fmu", default=None, help="the GearWalkBraking FMU (default: build/ensure it)")
-    ap.add_argument("--runways", nargs="*", default=["snow", "icy"])
-    ap.add_argument("--quick", action="store_true", help="one tolerance, no perturbations")
-    ap.add_argument("--out", default=str(HERE / "fuzzy-tolerance.json"))
+    ap.add_argument("--runs", type=int, default=len(PLAN), help="the first RUNS runs of the plan only")
+    ap.add_argument("--out", default=str(HERE / "fuzzy-tolerance.json"), help="rows so far (resumed)")
     args = ap.parse_args(argv)
     fmu = args.fmu
     if fmu is None:
@@ -118,8 +131,7 @@ def main(argv=None):
         fmu = str(ensure_fmu(MODEL))
     print("| runway | backend | rtol | perturbation | stop time [s] | v(120 s) [m/s] | first below 40/20/10/5/2 m/s [s] | wall [s] |")
     print("|---|---|---|---|---|---|---|---|")
-    rows = study(fmu, args.runways, [1e-6] if args.quick else TOLERANCES, perturb=not args.quick)
-    Path(args.out).write_text(json.dumps(rows, indent=1) + "\n")
+    study(fmu, PLAN[:args.runs], Path(args.out))
     return 0
 
 

@@ -1,0 +1,176 @@
+"""`landinggear conform`: the comparison, the explained list, and the CI subset (a handful of small
+Tests models; the full suite runs under `make conform`)."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+from landinggear import conform as cf
+
+LIM = cf.Limits(rtol=2e-3, atol=1e-9)
+
+
+def _cmp(ta, a, tb, b, dt=0.01, k=1, limits=LIM):
+    grid = np.arange(0.0, 1.0 + dt / 2, dt)
+    return cf.compare_signals("s", np.asarray(ta), np.asarray(a), np.asarray(tb), np.asarray(b), grid, k, limits)
+
+
+# ---- the comparison ---------------------------------------------------------------------------
+def test_step_a_little_later_is_inside_the_time_tube():
+    # a Boolean switching at 0.503 (rumoca, event point kept) and at 0.507 (a grid backend)
+    t = np.linspace(0, 1, 101)
+    ta = np.sort(np.concatenate([t, [0.503, 0.503]]))
+    a = (ta > 0.503).astype(float)
+    a[np.nonzero(ta == 0.503)[0][-1]] = 1.0  # after the event
+    b = (t >= 0.51).astype(float)
+    d = _cmp(ta, a, t, b)
+    assert d.ratio == 0.0 and d.final_ratio == 0.0
+
+
+def test_step_two_intervals_later_is_a_difference():
+    t = np.linspace(0, 1, 101)
+    d = _cmp(t, (t >= 0.50).astype(float), t, (t >= 0.53).astype(float))
+    assert d.abs_diff == pytest.approx(1.0)
+    assert d.ratio == pytest.approx(1.0 / (2e-3 * 1.0 + 1e-9))
+    assert 0.50 <= d.at <= 0.53
+
+
+def test_ratio_is_relative_to_the_range_of_the_signal():
+    t = np.linspace(0, 1, 101)
+    a = 1e5 + 1e3 * np.sin(2 * np.pi * t)  # range 2e3 on a 1e5 level
+    bump = np.where(np.abs(t - 0.3) < 0.05, 3.0, 0.0)  # 3 (1.5e-3 of the range)
+    assert _cmp(t, a, t, a + bump).ratio == pytest.approx(3.0 / (2e-3 * 2e3 + 1e-9), rel=1e-6)  # 0.75
+    assert _cmp(t, a, t, a + 2 * bump).ratio > 1  # 6 > 4: a difference
+
+
+def test_constant_signal_scaled_by_its_magnitude():
+    t = np.linspace(0, 1, 11)
+    # a constant 5.0: 1e-3 of its magnitude is the range used (allowed 1e-5)
+    assert _cmp(t, 5.0 + 0 * t, t, 5.0 + 1e-9 + 0 * t).ratio < 1e-3
+    assert _cmp(t, 5.0 + 0 * t, t, 5.0001 + 0 * t).ratio == pytest.approx(1e-4 / (2e-3 * 5e-3 + 1e-9), rel=1e-6)
+
+
+def test_final_value_compared_without_the_tube():
+    t = np.linspace(0, 1, 101)
+    a = (t >= 0.995).astype(float)  # switches in the last interval
+    d = _cmp(t, a, t, 0 * t)
+    assert d.final_ratio > 1
+
+
+def test_nan_on_one_side_is_a_difference():
+    t = np.linspace(0, 1, 11)
+    b = t.copy()
+    b[5] = np.nan
+    assert _cmp(t, t, t, b, dt=0.1, k=0).ratio == np.inf
+
+
+def _run(backend, status="ok", end=1.0, values=None):
+    t = np.linspace(0, end, 101)
+    return {"backend": backend, "status": status, "error": None if status == "ok" else "assert",
+            "end_time": end if status == "ok" else None, "time": t if status == "ok" else None,
+            "values": {n: f(t) for n, f in (values or {}).items()}, "wall": 0.0}
+
+
+SETTINGS = {"stop_time": 1.0, "interval": 0.01, "tolerance": 1e-6}
+
+
+def test_judge_verdicts():
+    same = {"x": np.sin}
+    runs = {b: _run(b, values=same) for b in cf.BACKENDS}
+    assert cf.judge("M", runs, ["x"], SETTINGS, LIM, {}).verdict == "agree"
+    runs["rumoca"] = _run("rumoca", values={"x": lambda t: np.sin(t) + 0.01})
+    r = cf.judge("M", runs, ["x"], SETTINGS, LIM, {})
+    assert r.verdict == "disagree"
+    assert [p.verdict for p in r.pairs] == ["agree", "differ", "differ"]
+    e = cf.Explained("M", "rumoca", "tests/x.py::t", "")
+    assert cf.judge("M", runs, ["x"], SETTINGS, LIM, {"M": e}).verdict == "explained"
+    wrong_side = cf.Explained("M", "fmu-cs", "tests/x.py::t", "")  # CS-ME agree: CS is not the culprit
+    assert cf.judge("M", runs, ["x"], SETTINGS, LIM, {"M": wrong_side}).verdict == "disagree"
+    # every backend rejects the model (an invalid parameter on purpose): agreement
+    failed = {b: _run(b, status="failed") for b in cf.BACKENDS}
+    assert cf.judge("M", failed, ["x"], SETTINGS, LIM, {}).verdict == "rejected"
+    # one fails, the others run: a disagreement
+    runs = {b: _run(b, values=same) for b in cf.BACKENDS}
+    runs["fmu-me"] = _run("fmu-me", status="failed")
+    assert cf.judge("M", runs, ["x"], SETTINGS, LIM, {}).verdict == "disagree"
+    # terminate() at different times
+    runs = {b: _run(b, values=same) for b in cf.BACKENDS}
+    runs["fmu-cs"] = _run("fmu-cs", end=0.9, values=same)
+    r = cf.judge("M", runs, ["x"], SETTINGS, LIM, {})
+    assert r.verdict == "disagree" and "end times" in r.pairs[0].note
+    # a build failure is an error, unless the export refuses the model by design (listed as "fmu")
+    build = {"build": {"error": "build failed: x"}}
+    assert cf.judge("M", build, [], SETTINGS, LIM, {}).verdict == "error"
+    assert cf.judge("M", build, [], SETTINGS, LIM, {"M": cf.Explained("M", "fmu", "t", "")}).verdict == "explained"
+    assert cf.judge("M", build, [], SETTINGS, LIM, {"M": e}).verdict == "error"
+
+
+# ---- the explained list -----------------------------------------------------------------------
+def test_shipped_explained_entries_name_existing_tests():
+    entries = cf.load_explained()
+    assert "LandingGear.Tests.Hybrid.TouchAndReturn" in entries
+    for e in entries.values():
+        assert e.wrong in cf.BACKENDS and e.reason
+
+
+def test_explained_entry_without_its_test_is_refused(tmp_path):
+    f = tmp_path / "x.toml"
+    f.write_text('[[explained]]\nmodel = "M"\nwrong = "rumoca"\ntest = "tests/test_conform.py::test_nothing_here"\n')
+    with pytest.raises(ValueError, match="does not exist"):
+        cf.load_explained(f)
+    f.write_text('[[explained]]\nmodel = "M"\nwrong = "omc"\ntest = "tests/test_conform.py::test_judge_verdicts"\n')
+    with pytest.raises(ValueError, match="not one of"):
+        cf.load_explained(f)
+
+
+# ---- the CI subset ----------------------------------------------------------------------------
+CI_MODELS = [
+    "LandingGear.Tests.Hybrid.SampledPI",  # sampled control: every backend agrees
+    "LandingGear.Tests.Hybrid.TouchAndReturn",  # rumoca misses a 20 us dip: explained
+    "LandingGear.Tests.Translational.BadMass",  # invalid parameter: rejected by every backend
+    "LandingGear.Tests.Thermal.ConvectionCooling",
+]
+
+
+@pytest.fixture(scope="module")
+def fmu_dir(tmp_path_factory):
+    return tmp_path_factory.mktemp("conform_fmus")
+
+
+def test_conform_ci_subset(fmu_dir, tmp_path):
+    from landinggear.cli import main
+
+    out = tmp_path / "c.json"
+    rc = main(["conform", "LandingGear.Tests.Hybrid.SampledPI", "--fmus", str(fmu_dir), "--json", str(out)])
+    assert rc == 0
+    data = json.loads(out.read_text())
+    assert [m["verdict"] for m in data["models"]] == ["agree"]
+    report = cf.conform(models=CI_MODELS, jobs=2, fmu_dir=fmu_dir, timeout=120)
+    verdicts = {r.model.rsplit(".", 1)[1]: r.verdict for r in report.results}
+    assert verdicts == {"SampledPI": "agree", "TouchAndReturn": "explained", "BadMass": "rejected",
+                        "ConvectionCooling": "agree"}
+    assert not report.failed
+    pi = report.results[0]
+    # every output and every state compared, in all three pairs
+    assert all(p.compared >= 2 and not p.missing for p in pi.pairs)
+    assert "BadMass" in cf.markdown(report) and "rejected by all" in cf.markdown(report)
+    bad = next(r for r in report.results if r.verdict == "rejected")
+    assert all("m" in (x["error"] or "") for x in bad.runs.values())
+
+
+def test_conform_catches_a_real_difference(fmu_dir):
+    """HysteresisRelay at fmpy's default ME tolerance 1e-5: ME's phase drift gives a 41st switch
+    (closed form: 40, tests/test_hybrid_closed_forms.py); conform must report it."""
+    report = cf.conform(models=["LandingGear.Tests.Hybrid.HysteresisRelay"], fmu_dir=fmu_dir, tolerance=1e-5,
+                        timeout=120)
+    r = report.results[0]
+    assert r.verdict == "disagree" and report.failed
+    by_pair = {(p.a, p.b): p for p in r.pairs}
+    assert by_pair[("fmu-cs", "rumoca")].verdict == "agree"
+    me = by_pair[("fmu-me", "rumoca")]
+    assert me.verdict == "differ"
+    assert me.ratios["switches"][1] > 1  # 41 against 40 at the final time
+    assert by_pair[("fmu-cs", "rumoca")].ratios["switches"][1] == 0
