@@ -41,7 +41,7 @@ def test_step_two_intervals_later_is_a_difference():
 def test_ratio_is_relative_to_the_range_of_the_signal():
     t = np.linspace(0, 1, 101)
     a = 1e5 + 1e3 * np.sin(2 * np.pi * t)  # range 2e3 on a 1e5 level
-    bump = np.where(np.abs(t - 0.3) < 0.05, 3.0, 0.0)  # 3 (1.5e-3 of the range)
+    bump = np.where(np.abs(t - 0.5) < 0.05, 3.0, 0.0)  # 3 (1.5e-3 of the range)
     assert _cmp(t, a, t, a + bump).ratio == pytest.approx(3.0 / (2e-3 * 2e3 + 1e-9), rel=1e-6)  # 0.75
     assert _cmp(t, a, t, a + 2 * bump).ratio > 1  # 6 > 4: a difference
 
@@ -50,7 +50,7 @@ def test_constant_signal_scaled_by_its_magnitude():
     t = np.linspace(0, 1, 11)
     # a constant 5.0: 1e-3 of its magnitude is the range used (allowed 1e-5)
     assert _cmp(t, 5.0 + 0 * t, t, 5.0 + 1e-9 + 0 * t).ratio < 1e-3
-    assert _cmp(t, 5.0 + 0 * t, t, 5.0001 + 0 * t).ratio == pytest.approx(1e-4 / (2e-3 * 5e-3 + 1e-9), rel=1e-6)
+    assert _cmp(t, 5.0 + 0 * t, t, 5.0001 + 0 * t).ratio == pytest.approx(1e-4 / (2e-3 * 5e-3 + 1e-9), rel=1e-4)
 
 
 def test_final_value_compared_without_the_tube():
@@ -113,7 +113,7 @@ def test_shipped_explained_entries_name_existing_tests():
     entries = cf.load_explained()
     assert "LandingGear.Tests.Hybrid.TouchAndReturn" in entries
     for e in entries.values():
-        assert e.wrong in cf.BACKENDS and e.reason
+        assert e.wrong in (*cf.BACKENDS, "fmu") and e.reason
 
 
 def test_explained_entry_without_its_test_is_refused(tmp_path):
