@@ -41,7 +41,7 @@ def test_step_two_intervals_later_is_a_difference():
 def test_ratio_is_relative_to_the_range_of_the_signal():
     t = np.linspace(0, 1, 101)
     a = 1e5 + 1e3 * np.sin(2 * np.pi * t)  # range 2e3 on a 1e5 level
-    bump = np.where(np.abs(t - 0.5) < 0.05, 3.0, 0.0)  # 3 (1.5e-3 of the range)
+    bump = np.where(np.abs(t - 0.5) < 0.055, 3.0, 0.0)  # 3 (1.5e-3 of the range), 11 points wide
     assert _cmp(t, a, t, a + bump).ratio == pytest.approx(3.0 / (2e-3 * 2e3 + 1e-9), rel=1e-6)  # 0.75
     assert _cmp(t, a, t, a + 2 * bump).ratio > 1  # 6 > 4: a difference
 
