@@ -42,8 +42,10 @@ def test_ratio_is_relative_to_the_range_of_the_signal():
     t = np.linspace(0, 1, 101)
     a = 1e5 + 1e3 * np.sin(2 * np.pi * t)  # range 2e3 on a 1e5 level
     bump = np.where(np.abs(t - 0.5) < 0.055, 3.0, 0.0)  # 3 (1.5e-3 of the range), 11 points wide
-    assert _cmp(t, a, t, a + bump).ratio == pytest.approx(3.0 / (2e-3 * 2e3 + 1e-9), rel=1e-6)  # 0.75
-    assert _cmp(t, a, t, a + 2 * bump).ratio > 1  # 6 > 4: a difference
+    # (no time tube: on the steep flank a tube of one point would take up +-63)
+    assert _cmp(t, a, t, a + bump, k=0).ratio == pytest.approx(3.0 / (2e-3 * 2e3 + 1e-9), rel=1e-6)  # 0.75
+    assert _cmp(t, a, t, a + 2 * bump, k=0).ratio > 1  # 6 > 4: a difference
+    assert _cmp(t, a, t, a + 30 * bump, k=1).ratio > 1  # 90 is more than the tube takes up
 
 
 def test_constant_signal_scaled_by_its_magnitude():
