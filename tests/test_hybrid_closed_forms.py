@@ -217,3 +217,47 @@ def test_bouncing_ball_falling_flag_fmu(fmus, fmi_type):
 def test_bouncing_ball_falling_flag_rumoca():
     tr = simulate(f"{PKG}.BouncingBall", rtol=1e-9, atol=1e-10)
     _check_falling(tr.time, tr["falling"], "rumoca")
+
+
+# ---- a state that starts on its limit (Controllers.BrakingLaws PBM: VI(0) = Vmax) -------------
+LIMIT_MODEL = """
+model StartOnLimit "V starts on its upper limit; from tOn the rate pushes it up, the limit holds it"
+  parameter Real Vmax = 10;
+  parameter Real tOn = 1;
+  parameter Real K1 = 40;
+  Real V(start = Vmax, fixed = true);
+  Boolean active = time >= tOn;
+equation
+  der(V) = if not active then 0 elseif V >= Vmax and K1 > 0 then 0 else K1;
+end StartOnLimit;
+"""
+
+
+@pytest.fixture(scope="module")
+def limit_fmu(tmp_path_factory):
+    out = tmp_path_factory.mktemp("start_on_limit")
+    src = out / "StartOnLimit.mo"
+    src.write_text(LIMIT_MODEL)
+    return build_fmu("StartOnLimit", out_dir=out, file=src, compiler="rumoca", opt="-O1"), src
+
+
+@pytest.mark.parametrize("fmi_type", [
+    pytest.param("ModelExchange", marks=pytest.mark.xfail(strict=True, reason=(
+        "ME: at t = tOn the relation V >= Vmax (indicator exactly 0) is taken false; V rises at K1 "
+        "until the next fmi2CompletedIntegratorStep (10.4 V with a 0.01 s output interval); reported"))),
+    pytest.param("CoSimulation", marks=pytest.mark.xfail(strict=True, reason=(
+        "CS: at t = tOn the relation V >= Vmax (indicator exactly 0) is taken false and never "
+        "re-evaluated: V rises at K1 for ever (50 V at 2 s); reported"))),
+])
+def test_state_starting_on_its_limit_stays_there_fmu(limit_fmu, fmi_type):
+    """Closed form: V = Vmax throughout (10 >= 10 holds the limit). GearWalkBraking's PBM
+    integrator VI starts at Vmax like this: in CS it ran up to 50 V after the brake-on event and
+    held the brake off for 3 s longer than rumoca (law = pbm and pbmFuzzy)."""
+    r = simulate_fmu(str(limit_fmu[0]), fmi_type=fmi_type, stop_time=2.0, output_interval=0.01,
+                     relative_tolerance=1e-8, output=["V"])
+    assert np.max(np.abs(r["V"] - 10.0)) < 1e-9, f"{fmi_type}: V reaches {np.max(r['V']):.4g}"
+
+
+def test_state_starting_on_its_limit_stays_there_rumoca(limit_fmu):
+    tr = simulate("StartOnLimit", file=limit_fmu[1], stop_time=2.0, dt=0.01)
+    assert np.max(np.abs(tr["V"] - 10.0)) < 1e-9
