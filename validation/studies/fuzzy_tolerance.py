@@ -83,6 +83,8 @@ PLAN = [
     ("snow", "fmu-cs", 1e-6, "data.touchdownSpeed"), ("snow", "fmu-me", 1e-6, "data.touchdownSpeed"),
     ("snow", "fmu-me", 1e-8, None), ("snow", "fmu-cs", 1e-8, None),
 ]
+# the dry runway of the published case (validation: CS 17.48 s), for the same interface question
+DRY_PLAN = [("dry", "rumoca", 1e-6, None), ("dry", "fmu-me", 1e-6, None), ("dry", "fmu-cs", 1e-6, None)]
 BASE = dict(PERTURB)
 
 
@@ -121,7 +123,8 @@ def _line(r):
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--fmu", default=None, help="the GearWalkBraking FMU (default: build/ensure it)")
-    ap.add_argument("--runs", type=int, default=len(PLAN), help="the first RUNS runs of the plan only")
+    ap.add_argument("--runs", type=int, default=None, help="the first RUNS runs of the plan only")
+    ap.add_argument("--dry", action="store_true", help="the dry-runway runs instead")
     ap.add_argument("--out", default=str(HERE / "fuzzy-tolerance.json"), help="rows so far (resumed)")
     args = ap.parse_args(argv)
     fmu = args.fmu
@@ -131,7 +134,7 @@ def main(argv=None):
         fmu = str(ensure_fmu(MODEL))
     print("| runway | backend | rtol | perturbation | stop time [s] | v(120 s) [m/s] | first below 40/20/10/5/2 m/s [s] | wall [s] |")
     print("|---|---|---|---|---|---|---|---|")
-    study(fmu, PLAN[:args.runs], Path(args.out))
+    study(fmu, (DRY_PLAN if args.dry else PLAN)[:args.runs], Path(args.out))
     return 0
 
 
