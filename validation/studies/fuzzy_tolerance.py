@@ -125,8 +125,11 @@ def main(argv=None):
     ap.add_argument("--fmu", default=None, help="the GearWalkBraking FMU (default: build/ensure it)")
     ap.add_argument("--runs", type=int, default=None, help="the first RUNS runs of the plan only")
     ap.add_argument("--dry", action="store_true", help="the dry-runway runs instead")
+    ap.add_argument("--stop", type=float, default=STOP, help=f"stop time [s] (default {STOP:g})")
     ap.add_argument("--out", default=str(HERE / "fuzzy-tolerance.json"), help="rows so far (resumed)")
     args = ap.parse_args(argv)
+    global STOP
+    STOP = args.stop
     fmu = args.fmu
     if fmu is None:
         from landinggear.build import ensure_fmu
