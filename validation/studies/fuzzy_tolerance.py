@@ -128,8 +128,7 @@ def main(argv=None):
     ap.add_argument("--stop", type=float, default=STOP, help=f"stop time [s] (default {STOP:g})")
     ap.add_argument("--out", default=str(HERE / "fuzzy-tolerance.json"), help="rows so far (resumed)")
     args = ap.parse_args(argv)
-    global STOP
-    STOP = args.stop
+    globals()["STOP"] = args.stop
     fmu = args.fmu
     if fmu is None:
         from landinggear.build import ensure_fmu
