@@ -76,9 +76,9 @@ RUNWAYS = {"dry": 1, "wet": 2, "snow": 3, "ice": 4, "icy": 5}
 PLAN = [
     ("snow", "fmu-cs", 1e-6, None), ("snow", "fmu-me", 1e-6, None), ("snow", "fmu-cs", 1e-4, None),
     ("snow", "rumoca", 1e-6, None), ("icy", "rumoca", 1e-6, None),
-    ("snow", "rumoca", 1e-6, "data.touchdownSpeed"), ("icy", "rumoca", 1e-6, "data.touchdownSpeed"),
-    ("snow", "rumoca", 1e-8, None), ("icy", "rumoca", 1e-8, None),
-    ("snow", "rumoca", 1e-6, "discFriction"), ("icy", "rumoca", 1e-6, "discFriction"),
+    ("icy", "rumoca", 1e-6, "data.touchdownSpeed"), ("icy", "rumoca", 1e-8, None),
+    ("snow", "rumoca", 1e-6, "data.touchdownSpeed"), ("icy", "rumoca", 1e-6, "discFriction"),
+    ("snow", "rumoca", 1e-8, None),
     ("icy", "fmu-cs", 1e-6, None), ("icy", "fmu-me", 1e-6, None),
     ("snow", "fmu-cs", 1e-6, "data.touchdownSpeed"), ("snow", "fmu-me", 1e-6, "data.touchdownSpeed"),
     ("snow", "fmu-me", 1e-8, None), ("snow", "fmu-cs", 1e-8, None),
