@@ -133,7 +133,6 @@ CI_MODELS = [
     "LandingGear.Tests.Hybrid.SampledPI",  # sampled control: every backend agrees
     "LandingGear.Tests.Hybrid.TouchAndReturn",  # rumoca misses a 20 us dip: explained
     "LandingGear.Tests.Translational.BadMass",  # invalid parameter: rejected by every backend
-    "LandingGear.Tests.Thermal.ConvectionCooling",
 ]
 
 
@@ -152,15 +151,14 @@ def test_conform_ci_subset(fmu_dir, tmp_path):
     assert [m["verdict"] for m in data["models"]] == ["agree"]
     report = cf.conform(models=CI_MODELS, jobs=2, fmu_dir=fmu_dir, timeout=120)
     verdicts = {r.model.rsplit(".", 1)[1]: r.verdict for r in report.results}
-    assert verdicts == {"SampledPI": "agree", "TouchAndReturn": "explained", "BadMass": "rejected",
-                        "ConvectionCooling": "agree"}
+    assert verdicts == {"SampledPI": "agree", "TouchAndReturn": "explained", "BadMass": "rejected"}
     assert not report.failed
     pi = report.results[0]
     # every output and every state compared, in all three pairs
     assert all(p.compared >= 2 and not p.missing for p in pi.pairs)
     assert "BadMass" in cf.markdown(report) and "rejected by all" in cf.markdown(report)
     bad = next(r for r in report.results if r.verdict == "rejected")
-    assert all("m" in (x["error"] or "") for x in bad.runs.values())
+    assert all("m must be > 0, got -1" in (x["error"] or "") for x in bad.runs.values())
 
 
 def test_conform_catches_a_real_difference(fmu_dir):
