@@ -91,6 +91,12 @@ def test_judge_verdicts():
     assert cf.judge("M", runs, ["x"], SETTINGS, LIM, {"M": e}).verdict == "explained"
     wrong_side = cf.Explained("M", "fmu-cs", "tests/x.py::t", "")  # CS-ME agree: CS is not the culprit
     assert cf.judge("M", runs, ["x"], SETTINGS, LIM, {"M": wrong_side}).verdict == "disagree"
+    # both FMU interfaces wrong against rumoca
+    runs2 = {b: _run(b, values={"x": lambda t: np.sin(t) + 0.01}) for b in ("fmu-cs", "fmu-me")}
+    runs2["rumoca"] = _run("rumoca", values=same)
+    both = cf.Explained("M", "fmu-cs, fmu-me", "tests/x.py::t", "")
+    assert cf.judge("M", runs2, ["x"], SETTINGS, LIM, {"M": both}).verdict == "explained"
+    assert cf.judge("M", runs2, ["x"], SETTINGS, LIM, {"M": wrong_side}).verdict == "disagree"
     # every backend rejects the model (an invalid parameter on purpose): agreement
     failed = {b: _run(b, status="failed") for b in cf.BACKENDS}
     assert cf.judge("M", failed, ["x"], SETTINGS, LIM, {}).verdict == "rejected"
@@ -115,7 +121,7 @@ def test_shipped_explained_entries_name_existing_tests():
     entries = cf.load_explained()
     assert "LandingGear.Tests.Hybrid.TouchAndReturn" in entries
     for e in entries.values():
-        assert e.wrong in (*cf.BACKENDS, "fmu") and e.reason
+        assert set(e.wrongs) <= {*cf.BACKENDS, "fmu"} and e.reason
 
 
 def test_explained_entry_without_its_test_is_refused(tmp_path):

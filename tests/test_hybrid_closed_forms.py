@@ -261,3 +261,59 @@ def test_state_starting_on_its_limit_stays_there_fmu(limit_fmu, fmi_type):
 def test_state_starting_on_its_limit_stays_there_rumoca(limit_fmu):
     tr = simulate("StartOnLimit", file=limit_fmu[1], stop_time=2.0, dt=0.01)
     assert np.max(np.abs(tr["V"] - 10.0)) < 1e-9
+
+
+# ---- a contact relation on its boundary at the start (Hydraulic.SingleActingActuator F_stop) -----
+STOP_MODEL = """
+model StopAtStart "A piston pushed by its preload into an elastic stop it touches at t = 0"
+  parameter Real m = 0.1;
+  parameter Real c = 1e8;
+  parameter Real d = 1e3;
+  parameter Real F = 500;
+  Real x(start = 0, fixed = true);
+  Real v(start = 0, fixed = true);
+  Real F_stop = if x < 0 then max(0, -c*x - d*v) else 0;
+equation
+  der(x) = v;
+  m*der(v) = -F + F_stop;
+end StopAtStart;
+"""
+ZETA = 1e3 / (2 * math.sqrt(1e8 * 0.1))  # 0.1581
+X_MIN = -5e-6 * (1 + math.exp(-ZETA * math.pi / math.sqrt(1 - ZETA**2)))  # -8.023e-6 m, then -F/c
+
+
+@pytest.fixture(scope="module")
+def stop_fmu(tmp_path_factory):
+    out = tmp_path_factory.mktemp("stop_at_start")
+    src = out / "StopAtStart.mo"
+    src.write_text(STOP_MODEL)
+    return build_fmu("StopAtStart", out_dir=out, file=src, compiler="rumoca", opt="-O1"), src
+
+
+def _check_stop(x, where):
+    assert min(x) == pytest.approx(X_MIN, rel=2e-3), f"{where}: lowest x {min(x):.4g} m, closed form {X_MIN:.4g}"
+    assert x[-1] == pytest.approx(-5e-6, rel=1e-3)
+
+
+@pytest.mark.parametrize("fmi_type", [
+    pytest.param("ModelExchange", marks=pytest.mark.xfail(strict=True, reason=(
+        "ME: x < 0 starts with its indicator at exactly 0 and is caught only at the first "
+        "fmi2CompletedIntegratorStep: x reaches -2.5e-5 m (-F/(2m) t^2 for one output interval); reported"))),
+    pytest.param("CoSimulation", marks=pytest.mark.xfail(strict=True, reason=(
+        "CS: x < 0 (indicator exactly 0 at the start) is never re-evaluated: the stop never acts, "
+        "x = -0.25 m at 10 ms (free motion); reported"))),
+])
+def test_stop_touched_at_the_start_fmu(stop_fmu, fmi_type):
+    """Closed form: the mass-spring-damper on the stop (omega = 31623 rad/s, zeta = 0.158) dips to
+    -5e-6 (1 + exp(-zeta pi / sqrt(1 - zeta^2))) = -8.02e-6 m and settles at -F/c = -5e-6 m.
+    Hydraulic.SingleActingActuator's end stop starts like this (x(0) = 0): ServoActuator's piston
+    starts 58 us late in both FMUs and meets the wall late (actuator.v 0.064 against 0.037 m/s at
+    0.051 s)."""
+    r = simulate_fmu(str(stop_fmu[0]), fmi_type=fmi_type, stop_time=0.01, output_interval=1e-4,
+                     relative_tolerance=1e-8, output=["x"])
+    _check_stop(r["x"], fmi_type)
+
+
+def test_stop_touched_at_the_start_rumoca(stop_fmu):
+    tr = simulate("StopAtStart", file=stop_fmu[1], stop_time=0.01, dt=1e-4, rtol=1e-8, atol=1e-12)
+    _check_stop(tr["x"], "rumoca")

@@ -196,9 +196,14 @@ def compare_pair(ra: dict, rb: dict, names: list[str], settings: dict, limits: L
 @dataclass
 class Explained:
     model: str
-    wrong: str  # the backend the closed-form test shows wrong; "fmu": the FMU export refuses the model
+    wrong: str  # the backend the closed-form test shows wrong; "fmu": the FMU export refuses the model;
+    # "fmu-cs, fmu-me": both FMU interfaces
     test: str  # tests/file.py::test_name
     reason: str
+
+    @property
+    def wrongs(self) -> list[str]:
+        return [w.strip() for w in self.wrong.split(",")]
 
 
 def load_explained(path: Path = EXPLAINED_FILE) -> dict[str, Explained]:
@@ -208,8 +213,10 @@ def load_explained(path: Path = EXPLAINED_FILE) -> dict[str, Explained]:
     data = tomllib.loads(Path(path).read_text())
     out = {}
     for entry in data.get("explained", []):
-        e = Explained(entry["model"], entry["wrong"], entry["test"], entry.get("reason", ""))
-        if e.wrong not in (*BACKENDS, "fmu"):
+        wrong = entry["wrong"]
+        e = Explained(entry["model"], ", ".join(wrong) if isinstance(wrong, list) else wrong, entry["test"],
+                      entry.get("reason", ""))
+        if not set(e.wrongs) <= {*BACKENDS, "fmu"}:
             raise ValueError(f"{path}: {e.model}: wrong = '{e.wrong}' is not one of {', '.join(BACKENDS)} or fmu")
         file, _, func = e.test.partition("::")
         test_file = library.REPO_ROOT / file
@@ -239,7 +246,7 @@ def judge(model: str, runs: dict[str, dict], names: list[str], settings: dict, l
     if "build" in runs:
         res.verdict, res.error = "error", runs["build"]["error"]
         e = explained.get(model)
-        if e is not None and e.wrong == "fmu":
+        if e is not None and "fmu" in e.wrongs:
             res.verdict, res.explained = "explained", e
     elif all(runs[b]["status"] not in ("ok", "terminated") for b in BACKENDS if runs[b]["status"] != NOT_APPLICABLE):
         res.verdict = "rejected"
@@ -249,7 +256,7 @@ def judge(model: str, runs: dict[str, dict], names: list[str], settings: dict, l
         if bad:
             res.verdict = "disagree"
             e = explained.get(model)
-            if e is not None and all(e.wrong in (p.a, p.b) for p in bad):
+            if e is not None and all(set(e.wrongs) & {p.a, p.b} for p in bad):
                 res.verdict, res.explained = "explained", e
     return res
 
