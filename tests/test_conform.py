@@ -50,9 +50,10 @@ def test_ratio_is_relative_to_the_range_of_the_signal():
 
 def test_constant_signal_scaled_by_its_magnitude():
     t = np.linspace(0, 1, 11)
-    # a constant 5.0: 1e-3 of its magnitude is the range used (allowed 1e-5)
-    assert _cmp(t, 5.0 + 0 * t, t, 5.0 + 1e-9 + 0 * t).ratio < 1e-3
-    assert _cmp(t, 5.0 + 0 * t, t, 5.0001 + 0 * t).ratio == pytest.approx(1e-4 / (2e-3 * 5e-3 + 1e-9), rel=1e-4)
+    # a constant 5.0: 1e-2 of its magnitude is the range used (allowed 1e-4)
+    assert _cmp(t, 5.0 + 0 * t, t, 5.0 + 1e-9 + 0 * t).ratio < 1e-4
+    assert _cmp(t, 5.0 + 0 * t, t, 5.0001 + 0 * t).ratio == pytest.approx(1e-4 / (2e-3 * 5e-2 + 1e-9), rel=1e-4)
+    assert _cmp(t, 5.0 + 0 * t, t, 5.001 + 0 * t).ratio > 1
 
 
 def test_final_value_compared_without_the_tube():

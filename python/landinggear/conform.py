@@ -11,8 +11,8 @@ between each pair of backends over the whole horizon and at the final time:
   ``time_tol`` of that point (one output interval by default): an event that one backend places a
   little later than the other is not a difference, a different value is;
 - a difference counts against ``rtol * range + atol``, where ``range`` is the span of the signal
-  over the horizon (1e-3 of its peak magnitude when it hardly moves); the table gives the worst
-  ratio, so 1.0 is the limit.
+  over the horizon, at least 1e-2 of its peak magnitude (for a signal that hardly moves: 2e-5 of
+  its value, ten times a solver tolerance of 1e-6); the table gives the worst ratio, 1.0 is the limit.
 
 A model disagrees when a ratio exceeds 1, when one backend fails and another does not, or when the
 runs end at different times. A disagreement fails the command unless the model is listed in
@@ -62,6 +62,7 @@ class Limits:
 
     rtol: float = 2e-3
     atol: float = 1e-9
+    floor: float = 1e-2  # the range of a signal that hardly moves is taken as this share of its peak
     time_tol: float | None = None  # [s]; default: one output interval
     end_time_tol: float = 1e-3  # relative to the stop time, for runs that end early (terminate())
 
@@ -125,7 +126,7 @@ def compare_signals(name: str, ta, a, tb, b, grid: np.ndarray, k: int, limits: L
     finite = both[np.isfinite(both)]
     span = float(finite.max() - finite.min()) if len(finite) else 0.0
     peak = float(np.abs(finite).max()) if len(finite) else 0.0
-    allowed = limits.rtol * max(span, 1e-3 * peak) + limits.atol
+    allowed = limits.rtol * max(span, limits.floor * peak) + limits.atol
     lo_b, hi_b = _band(sb, k)
     lo_a, hi_a = _band(sa, k)
     d_ab = np.maximum.reduce([lo_b - sa, sa - hi_b, np.zeros_like(sa)])
