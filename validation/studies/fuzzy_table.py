@@ -1,4 +1,4 @@
-"""Print the markdown table of fuzzy_tolerance.py's rows (fuzzy-tolerance.json, fuzzy-dry.json)."""
+"""Print the markdown table of fuzzy_tolerance.py's rows (fuzzy-tolerance.json, fuzzy-dry.json) and fuzzy-extra.json (runs made by hand, each with its note)."""
 
 import json
 import sys
@@ -22,4 +22,4 @@ def table(files):
 
 
 if __name__ == "__main__":
-    print(table(sys.argv[1:] or [HERE / "fuzzy-tolerance.json", HERE / "fuzzy-dry.json"]))
+    print(table(sys.argv[1:] or [HERE / "fuzzy-tolerance.json", HERE / "fuzzy-extra.json", HERE / "fuzzy-dry.json"]))
