@@ -154,6 +154,16 @@ class PairResult:
     ratios: dict = field(default_factory=dict)  # signal -> [horizon ratio, final-time ratio]
 
 
+def common_grid(end: float, dt: float) -> np.ndarray:
+    """The output grid 0, dt, 2 dt, ... up to ``end`` (and ``end`` itself: a run that terminate()s
+    between two output points), where every backend has its own output points."""
+    n = int(math.floor(end / dt + 1e-9)) + 1
+    if n > MAX_GRID:
+        return np.linspace(0.0, end, MAX_GRID)
+    grid = np.arange(n) * dt
+    return grid if end - grid[-1] <= 1e-9 * max(1.0, end) else np.append(grid, end)
+
+
 def compare_pair(ra: dict, rb: dict, names: list[str], settings: dict, limits: Limits) -> PairResult:
     """Compare two backend results (dicts of :func:`_run_backend`) over ``names``."""
     a, b = ra["backend"], rb["backend"]
@@ -171,9 +181,8 @@ def compare_pair(ra: dict, rb: dict, names: list[str], settings: dict, limits: L
     if abs(ra["end_time"] - rb["end_time"]) > limits.end_time_tol * stop:
         res.verdict = "status"
         res.note = f"end times {ra['end_time']:.6g} s ({a}) and {rb['end_time']:.6g} s ({b})"
+    grid = common_grid(end, settings["interval"])
     dt = settings["interval"]
-    n = max(2, int(round(end / dt)) + 1)
-    grid = np.linspace(0.0, end, min(n, MAX_GRID))
     step = grid[1] - grid[0] if len(grid) > 1 else dt
     time_tol = limits.time_tol if limits.time_tol is not None else dt
     k = max(0, int(math.ceil(time_tol / step - 1e-9)))
@@ -383,7 +392,10 @@ def run_model(model: str, fmu_dir: Path, tolerance: float | None, timeout: float
                          "values": {}, "wall": None}
                 runs[backend] = r
         names = json.loads((tmp / "names.json").read_text()) if (tmp / "names.json").exists() else []
-    res = judge(model, runs, names, settings, limits, explained)
+    try:
+        res = judge(model, runs, names, settings, limits, explained)
+    except Exception as exc:  # noqa: BLE001 -- a comparison that fails is this model's error
+        res = ModelResult(model, "error", settings=settings, error=f"comparison failed: {type(exc).__name__}: {exc}")
     res.wall = time.perf_counter() - t0
     return res
 
@@ -542,7 +554,7 @@ def _main(args) -> int:
     def progress(r: ModelResult):
         print(f"{VERDICT_TEXT[r.verdict].strip('*'):>16}  {r.model} ({r.wall:.1f} s)", file=sys.stderr, flush=True)
 
-    limits = Limits(args.rtol, args.atol, args.time_tol)
+    limits = Limits(rtol=args.rtol, atol=args.atol, time_tol=args.time_tol)
     try:
         report = conform(jobs=args.jobs, fmu_dir=args.fmus, tolerance=args.tolerance, timeout=args.timeout,
                          limits=limits, models=models, progress=progress)
