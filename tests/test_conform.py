@@ -181,3 +181,10 @@ def test_conform_catches_a_real_difference(fmu_dir):
     assert me.verdict == "differ"
     assert me.ratios["switches"][1] > 1  # 41 against 40 at the final time
     assert by_pair[("fmu-cs", "rumoca")].ratios["switches"][1] == 0
+
+
+def test_common_grid_is_the_output_grid():
+    g = cf.common_grid(7.4076, 0.01)  # a run that terminate()s between two output points
+    assert len(g) == 742 and g[100] == pytest.approx(1.0, abs=1e-12) and g[-1] == 7.4076
+    g = cf.common_grid(30.0, 0.01)
+    assert len(g) == 3001 and g[-1] == pytest.approx(30.0)
