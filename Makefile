@@ -7,7 +7,7 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 JOBS   ?= 2
 
-.PHONY: help setup check test fmus validate bench robust clean
+.PHONY: help setup check test fmus validate bench robust conform clean
 
 help:
 	@echo "make setup     create .venv, install the landinggear package with its pinned dependencies, fetch SUNDIALS CVODE (build/sundials)"
@@ -17,6 +17,7 @@ help:
 	@echo "make validate  build the FMUs and run every published case; writes validation/report.md"
 	@echo "make bench     build, run and sweep benchmarks; writes bench/RESULTS.md"
 	@echo "make robust    sweep every example over its documented range, ME and CS; a section of bench/RESULTS.md"
+	@echo "make conform   every Examples/Tests model as FMU (CS, ME) and with rumoca, compared; writes build/conform/"
 	@echo "make clean     remove build output (fmus/*.fmu, build/, validation output)"
 
 $(STAMP): pyproject.toml
@@ -47,6 +48,9 @@ bench: fmus
 
 robust: fmus
 	$(BIN)/landinggear robust --workers $(JOBS)
+
+conform: setup
+	$(BIN)/landinggear conform --jobs $(JOBS) --out build/conform/conform.md --json build/conform/conform.json
 
 clean:
 	rm -rf build fmus/*.fmu fmus/manifest.json validation/*.png .pytest_cache

@@ -18,6 +18,7 @@ COMMANDS = [
     "landinggear.linearize",
     "landinggear.plot",
     "landinggear.validate",
+    "landinggear.conform",
     "landinggear.bench",
 ]
 
