@@ -42,9 +42,9 @@ closed at 0.1 m/s to 0.2 m and held. Checked: <code>gasForce = A*(P0*(V0/(V0 - A
     LandingGear.Airframe.Vertical.Ground ground annotation (Placement(transformation(extent={{-60,-60},{-40,-40}})));
     LandingGear.ShockAbsorbers.OleoPneumaticStrut strut(pistonArea=5e-3, gasPressureExtended=30e5,
       gasVolumeExtended=2e-3, polytropicExponent=1.3, mainOrificeArea=1e-4, strokeMax=0.3)
-      annotation (Placement(transformation(extent={{-10,-10},{10,10}}, rotation=90)));
+      annotation (Placement(transformation(origin={0,0}, extent={{-10,-10},{10,10}}, rotation=90)));
     PrescribedMotion drive(times={0, 0.1, 0.101, 0.2, 0.201, 1.2, 1.201, 2}, speeds={0.01, 0.01, 0, 0, -0.101, -0.101, 0, 0})
-      annotation (Placement(transformation(extent={{-10,40},{10,60}}, rotation=-90)));
+      annotation (Placement(transformation(origin={0,50}, extent={{-10,-10},{10,10}}, rotation=-90)));
   equation
     connect(ground.flange, strut.flange_a) annotation (Line(points={{-40,-50},{0,-50},{0,-10}}, color={0,127,0}));
     connect(strut.flange_b, drive.flange) annotation (Line(points={{0,10},{0,40}}, color={0,127,0}));

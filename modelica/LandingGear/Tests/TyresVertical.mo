@@ -42,9 +42,9 @@ D = 0.668 m, p0 = pr = 9 bar: <code>F = 2.4*(p0 + 0.08 pr)*sqrt(W D)*(delta - 0.
     LandingGear.Airframe.Vertical.Ground ground annotation (Placement(transformation(extent={{-60,-60},{-40,-40}})));
     LandingGear.Tyres.Vertical.TyreVertical tyre(radius=0.334, stiffness=8e5, bottomingDeflection=0.1,
       rimStiffness=2e7, damping=5e4)
-      annotation (Placement(transformation(extent={{-10,-10},{10,10}}, rotation=90)));
+      annotation (Placement(transformation(origin={0,0}, extent={{-10,-10},{10,10}}, rotation=90)));
     LandingGear.Airframe.Vertical.UnsprungMass body(mass=m, s_start=0.334, v_start=0)
-      annotation (Placement(transformation(extent={{-10,40},{10,60}}, rotation=90)));
+      annotation (Placement(transformation(origin={0,50}, extent={{-10,-10},{10,10}}, rotation=90)));
   equation
     connect(ground.flange, tyre.flange_a) annotation (Line(points={{-40,-50},{0,-50},{0,-10}}, color={0,127,0}));
     connect(tyre.flange_b, body.flange_a) annotation (Line(points={{0,10},{0,40}}, color={0,127,0}));
