@@ -169,18 +169,17 @@ def test_conform_ci_subset(fmu_dir, tmp_path):
 
 
 def test_conform_catches_a_real_difference(fmu_dir):
-    """HysteresisRelay at fmpy's default ME tolerance 1e-5: ME's phase drift gives a 41st switch
-    (closed form: 40, tests/test_hybrid_closed_forms.py); conform must report it."""
-    report = cf.conform(models=["LandingGear.Tests.Hybrid.HysteresisRelay"], fmu_dir=fmu_dir, tolerance=1e-5,
+    """HysteresisRelay at a loose tolerance 1e-3: the switch times drift by about a second a cycle, so
+    the FMUs' switch count leaves rumoca's (closed form: 40 at 1e-8, tests/test_hybrid_closed_forms.py);
+    conform must report it. (At fmpy's 1e-5 the FMUs now keep the closed form's 40 switches.)"""
+    report = cf.conform(models=["LandingGear.Tests.Hybrid.HysteresisRelay"], fmu_dir=fmu_dir, tolerance=1e-3,
                         timeout=120)
     r = report.results[0]
     assert r.verdict == "disagree" and report.failed
     by_pair = {(p.a, p.b): p for p in r.pairs}
-    assert by_pair[("fmu-cs", "rumoca")].verdict == "agree"
-    me = by_pair[("fmu-me", "rumoca")]
-    assert me.verdict == "differ"
-    assert me.ratios["switches"][1] > 1  # 41 against 40 at the final time
-    assert by_pair[("fmu-cs", "rumoca")].ratios["switches"][1] == 0
+    for pair in (("fmu-cs", "rumoca"), ("fmu-me", "rumoca")):
+        assert by_pair[pair].verdict == "differ"
+        assert by_pair[pair].ratios["switches"][1] > 1  # a switch more or less at the final time
 
 
 def test_common_grid_is_the_output_grid():

@@ -39,9 +39,7 @@ def _eq_5_7(sink_speed, n, eta):
 
 @pytest.mark.parametrize("fmi_type", [
     "ModelExchange",
-    pytest.param("CoSimulation", marks=pytest.mark.xfail(strict=True, reason=(
-        "CS: strokeEstimate = 0 (a relation on event-only values keeps its start value; issue 9, "
-        "events helper)"))),
+    "CoSimulation",  # was 0: a relation on event-only values kept its start value
 ])
 def test_drop_stroke_estimate_eq_5_7_fmu(fmus, fmi_type):
     r = simulate_fmu(str(fmus[DROP]), fmi_type=fmi_type, relative_tolerance=1e-6,

@@ -256,7 +256,8 @@ def test_inherited_algorithm_array_reads_and_standard_c(tmp_path, capfd):
     bad = lgbuild.build_fmu("BadIndex", out_dir=tmp_path / "out", file=src, compiler="rumoca", opt="-O1")
     with pytest.raises(Exception, match="status 3"):
         run(bad, "CoSimulation", ["y"], 1.0)
-    assert "BadIndex (" in capfd.readouterr().out  # "... an array index of the algorithm is out of range"
+    cap = capfd.readouterr()  # the FMU's log reaches stdout or stderr, by the logger in use
+    assert "BadIndex (" in cap.out + cap.err  # "... an array index of the algorithm is out of range"
     if shutil.which("gcc") is None:
         pytest.skip("gcc not on PATH")
     with zipfile.ZipFile(fmu) as z:

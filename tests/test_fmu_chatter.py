@@ -90,9 +90,6 @@ def test_tyre_resting_on_bottoming_threshold(rest_fmu, fmi_type):
     assert int(np.sum(np.diff(res["time"]) == 0)) < 100  # events (repeated output instants)
 
 
-@pytest.mark.xfail(reason="FMU event semantics (issue 9 deliverable 1, not this branch): after an event "
-                          "found with the indicator at 0, fmpy's ME loop keeps the relation's old value "
-                          "until the next output point", strict=False)
 def test_tyre_bottoming_flag_follows_deflection_in_me(rest_fmu):
     res = simulate_fmu(rest_fmu, fmi_type="ModelExchange", output=["tyre.deflection", "tyre.bottoming"],
                        output_interval=0.5)

@@ -148,15 +148,14 @@ def _check_stick_slip(t, x, v, f, stuck, where):
 
 
 ME_RELATION_DEFECT = pytest.mark.xfail(strict=True, reason=(
-    "lg_fmi2.c refresh_relations: at a break-away the relation vrel > 0 (indicator exactly 0 while "
-    "stuck, also 0 at the last accepted point) keeps the value true it took at the earlier stick "
-    "event, instead of 0 > 0 = false; reported to the events helper"))
+    "open (issue 9): at fmpy's default tolerance 1e-5 the ME run still leaves the closed form after "
+    "a break-away; at 1e-8 it follows it since the event iteration re-evaluates relations at events"))
 
 
 @pytest.mark.parametrize("rtol, interval", [
     (1e-9, 0.01),
     pytest.param(1e-5, 0.005, marks=ME_RELATION_DEFECT),  # fmpy's defaults: v(3) = -0.2007
-    pytest.param(1e-8, 0.01, marks=ME_RELATION_DEFECT),  # v(3) = -0.2270
+    (1e-8, 0.01),  # was v(3) = -0.2270 before relations were re-evaluated at events
 ])
 def test_stick_slip_phases_fmu_me(fmus, rtol, interval):
     """Whether the defect shows depends on whether the located stick event leaves v exactly at
@@ -203,10 +202,7 @@ def _check_falling(t, falling, where):
 
 @pytest.mark.parametrize("fmi_type", [
     "ModelExchange",
-    pytest.param("CoSimulation", marks=pytest.mark.xfail(strict=True, reason=(
-        "CS: the relation v < 0 starts with its indicator at exactly 0 (v(0) = 0) and is never "
-        "re-evaluated when it leaves zero without a sign change; ME catches it in "
-        "fmi2CompletedIntegratorStep, the CS integrator has no such check; reported"))),
+    "CoSimulation",
 ])
 def test_bouncing_ball_falling_flag_fmu(fmus, fmi_type):
     r = simulate_fmu(str(fmus["BouncingBall"]), fmi_type=fmi_type, relative_tolerance=1e-8,
@@ -242,12 +238,8 @@ def limit_fmu(tmp_path_factory):
 
 
 @pytest.mark.parametrize("fmi_type", [
-    pytest.param("ModelExchange", marks=pytest.mark.xfail(strict=True, reason=(
-        "ME: at t = tOn the relation V >= Vmax (indicator exactly 0) is taken false; V rises at K1 "
-        "until the next fmi2CompletedIntegratorStep (10.4 V with a 0.01 s output interval); reported"))),
-    pytest.param("CoSimulation", marks=pytest.mark.xfail(strict=True, reason=(
-        "CS: at t = tOn the relation V >= Vmax (indicator exactly 0) is taken false and never "
-        "re-evaluated: V rises at K1 for ever (50 V at 2 s); reported"))),
+    "ModelExchange",
+    "CoSimulation",
 ])
 def test_state_starting_on_its_limit_stays_there_fmu(limit_fmu, fmi_type):
     """Closed form: V = Vmax throughout (10 >= 10 holds the limit). GearWalkBraking's PBM
@@ -296,12 +288,8 @@ def _check_stop(x, where):
 
 
 @pytest.mark.parametrize("fmi_type", [
-    pytest.param("ModelExchange", marks=pytest.mark.xfail(strict=True, reason=(
-        "ME: x < 0 starts with its indicator at exactly 0 and is caught only at the first "
-        "fmi2CompletedIntegratorStep: x reaches -2.5e-5 m (-F/(2m) t^2 for one output interval); reported"))),
-    pytest.param("CoSimulation", marks=pytest.mark.xfail(strict=True, reason=(
-        "CS: x < 0 (indicator exactly 0 at the start) is never re-evaluated: the stop never acts, "
-        "x = -0.25 m at 10 ms (free motion); reported"))),
+    "ModelExchange",
+    "CoSimulation",
 ])
 def test_stop_touched_at_the_start_fmu(stop_fmu, fmi_type):
     """Closed form: the mass-spring-damper on the stop (omega = 31623 rad/s, zeta = 0.158) dips to

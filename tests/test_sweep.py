@@ -29,7 +29,7 @@ runway = "wet"
 [[runs]]
 m = -1              # fails its assert at initialization
 [[runs]]
-wHang = 1e6         # a forcing that makes the run take ~20 s or more: killed at the timeout
+wHang = 1e7         # a forcing that makes the run take ~20 s (CVODE: ~2 s at 1e6): killed at the timeout
 [run]
 stop_time = 0.2
 timeout_s = 3

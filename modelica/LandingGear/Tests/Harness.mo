@@ -51,7 +51,7 @@ package Harness "Tiny models for the harness tests: run, sweep, failures, timeou
 <p>Closed form (underdamped, zeta = d/(2 sqrt(k m)) &lt; 1): with w0 = sqrt(k/m), wd = w0 sqrt(1 - zeta^2),
 <code>x(t) = v0/wd exp(-zeta w0 t) sin(wd t)</code>. The harness tests compare the FMU's final
 <code>x</code> with it. <code>runway</code> is an enumeration parameter (dry 0.8, wet 0.5, ice 0.05 for
-<code>mu</code>) to test that the harness maps literal names. <code>wHang = 1e6</code> adds the forcing
+<code>mu</code>) to test that the harness maps literal names. <code>wHang = 1e6</code> (1e7 for the timeout tests) adds the forcing
 <code>der(z) = wHang cos(wHang t)</code>, which forces any error-controlled integrator into steps of
 a few 1e-8 s, so a run of 0.2 s takes tens of seconds (the sweep timeout test). <code>flag</code> is a Boolean
 parameter mirrored by <code>flagOut</code>.
