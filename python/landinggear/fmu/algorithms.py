@@ -44,27 +44,13 @@ import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from ..mosource import _TOKEN_RE, CLASS_KEYWORDS  # one Modelica lexer for the source scanner and this
+from ..mosource import PREFIXES as CLASS_PREFIXES
 from .cgen import UnsupportedConstruct, cnum
 
 FN_PREFIX = "lgAlgorithm_"
 WHILE_LIMIT = 10_000_000  # iterations of one while loop before the FMU stops with an error
 
-_TOKEN_RE = re.compile(
-    r"""
-    (?P<ws>\s+)
-  | (?P<lcomment>//[^\n]*)
-  | (?P<bcomment>/\*.*?\*/)
-  | (?P<string>"(?:[^"\\]|\\.)*")
-  | (?P<qident>'(?:[^'\\]|\\.)*')
-  | (?P<number>\d+(?:\.\d*)?(?:[eE][-+]?\d+)?|\.\d+(?:[eE][-+]?\d+)?)
-  | (?P<ident>[A-Za-z_][A-Za-z0-9_]*)
-  | (?P<op>\.\^|\.\*|\./|\.\+|\.-|:=|==|<>|<=|>=|[-+*/^=<>(){}\[\],;:.])
-    """,
-    re.S | re.X,
-)
-CLASS_KEYWORDS = {"model", "block", "connector", "record", "function", "package", "type", "class", "operator"}
-CLASS_PREFIXES = {"partial", "encapsulated", "final", "replaceable", "redeclare", "inner", "outer",
-                  "expandable", "impure", "pure"}
 SECTION_END = {"equation", "algorithm", "initial", "public", "protected", "annotation", "end", "external"}
 RELATIONS = {"<", "<=", ">", ">=", "==", "<>"}
 HOISTED_CALLS = {"edge", "change", "initial", "terminal", "sample"}
