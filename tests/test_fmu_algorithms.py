@@ -238,7 +238,7 @@ end BadIndex;
 """
 
 
-def test_inherited_algorithm_array_reads_and_standard_c(tmp_path, capfd):
+def test_inherited_algorithm_array_reads_and_standard_c(tmp_path):
     """An algorithm section inherited with a modified parameter, reading an array by a loop index
     (y = (3 + 4) t for i0 = 3) and its sum (z = 1 + 10 from t = 0.5); an index out of range stops
     the FMU with the model's message; the generated model.c is standard C99."""
@@ -254,10 +254,14 @@ def test_inherited_algorithm_array_reads_and_standard_c(tmp_path, capfd):
         assert at(r, "y", 0.4) == pytest.approx(7 * 0.4, rel=1e-12)
         assert at(r, "z", 0.4) == 1 and at(r, "z", 0.6) == 11
     bad = lgbuild.build_fmu("BadIndex", out_dir=tmp_path / "out", file=src, compiler="rumoca", opt="-O1")
+    messages = []
+
+    def logger(component, instance, status, category, message):  # the FMU formats its messages itself
+        messages.append(message.decode() if isinstance(message, bytes) else str(message))
+
     with pytest.raises(Exception, match="status 3"):
-        run(bad, "CoSimulation", ["y"], 1.0)
-    cap = capfd.readouterr()  # the FMU's log reaches stdout or stderr, by the logger in use
-    assert "BadIndex (" in cap.out + cap.err  # "... an array index of the algorithm is out of range"
+        run(bad, "CoSimulation", ["y"], 1.0, logger=logger)
+    assert any("BadIndex (" in m for m in messages), messages  # "... an array index ... is out of range"
     if shutil.which("gcc") is None:
         pytest.skip("gcc not on PATH")
     with zipfile.ZipFile(fmu) as z:
