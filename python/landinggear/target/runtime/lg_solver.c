@@ -272,6 +272,48 @@ static int call_f(lg_solver *s, double t, const double *x, double *dx) {
     return 0;
 }
 
+/* Difference-quotient Jacobian J (row-major, s->J layout) at (t, y), f0 = f(t, y),
+ * by groups of structurally orthogonal columns (without a sparsity pattern every
+ * column is its own group): one rhs evaluation per group, increments
+ * max(sqrt(eps)|y_j|, minInc/ew_j) with minInc = 1000 |h| eps N ||f||.  A failing
+ * perturbed evaluation is retried with the opposite increment (states at a domain
+ * boundary, e.g. sqrt(x) at x = 0).  incs: n doubles of scratch.  0 ok, else the
+ * rhs code.  Shared by the Rosenbrock methods and the CVODE backend. */
+static int dq_jacobian(lg_solver *s, double t, const double *y, const double *f0,
+                       const double *ew, double mininc, double *incs, double *J) {
+    const double srur = sqrt(DBL_EPSILON);
+    int n = s->nx, i, j, gi, rc = 0;
+    int ng = (s->pattern && s->ngroups > 0) ? s->ngroups : n;
+    for (j = 0; j < n; j++) {
+        s->yt[j] = y[j];
+        incs[j] = dmax(srur * fabs(y[j]), mininc / ew[j]);
+        if (!(incs[j] > 0.0)) incs[j] = srur;
+    }
+    for (gi = 0; gi < ng; gi++) {
+        int pass;
+        for (pass = 0; pass < 2; pass++) {
+            for (j = 0; j < n; j++) {
+                if (ng != n ? s->color[j] != gi : j != gi) continue;
+                s->yt[j] = y[j] + (pass == 0 ? incs[j] : -incs[j]);
+            }
+            rc = call_f(s, t, s->yt, s->ft);
+            for (j = 0; j < n; j++) {
+                double d;
+                if (ng != n ? s->color[j] != gi : j != gi) continue;
+                d = s->yt[j] - y[j]; /* exactly representable increment */
+                s->yt[j] = y[j];
+                if (rc != 0) continue;
+                for (i = 0; i < n; i++)
+                    J[i * n + j] = (ng != n && !s->pattern[i * n + j]) ? 0.0 : (s->ft[i] - f0[i]) / d;
+            }
+            if (rc == 0) break;
+        }
+        if (rc != 0) return rc;
+    }
+    return 0;
+}
+
+
 /* text for an rhs return code */
 static const char *rc_text(int rc, char *buf, size_t n) {
     if (rc <= -1000) snprintf(buf, n, "non-finite derivative dx[%d]", -1000 - rc);
@@ -598,56 +640,27 @@ static void cv_err(int code, const char *module, const char *function, char *msg
 static int cv_jac(realtype t, N_Vector yv, N_Vector fy, SUNMatrix Jm, void *ud,
                   N_Vector t1, N_Vector t2, N_Vector t3) {
     lg_solver *s = (lg_solver *)ud;
-    const double srur = sqrt(DBL_EPSILON);
     const double *y = N_VGetArrayPointer(yv), *f0 = N_VGetArrayPointer(fy);
-    int n = s->nx, i, j, gi, rc = 0;
-    int ng = (s->pattern && s->ngroups > 0) ? s->ngroups : n;
-    double h = 0.0, fnorm, mininc, *ew, *incs = s->xi;
+    int n = s->nx, i, j, rc = 0;
+    double h = 0.0, fnorm, mininc;
     (void)t2; (void)t3;
     s->st.n_jac++;
     if (s->jac) {
         rc = s->jac(s->user, t, y, s->J);
         if (rc != 0) return 1;
-        for (j = 0; j < n; j++) {
-            double *col = SM_COLUMN_D(Jm, j);
-            for (i = 0; i < n; i++) {
-                if (!finite_d(s->J[i * n + j])) return 1;
-                col[i] = s->J[i * n + j];
-            }
-        }
-        return 0;
+    } else {
+        CVodeGetCurrentStep(s->cv->mem, &h);
+        CVodeGetErrWeights(s->cv->mem, t1);
+        fnorm = N_VWrmsNorm(fy, t1);
+        mininc = (fnorm != 0.0) ? 1000.0 * fabs(h) * DBL_EPSILON * n * fnorm : 1.0;
+        if (dq_jacobian(s, t, y, f0, N_VGetArrayPointer(t1), mininc, s->xi, s->J) != 0) return 1;
     }
-    CVodeGetCurrentStep(s->cv->mem, &h);
-    CVodeGetErrWeights(s->cv->mem, t1);
-    ew = N_VGetArrayPointer(t1);
-    fnorm = N_VWrmsNorm(fy, t1);
-    mininc = (fnorm != 0.0) ? 1000.0 * fabs(h) * DBL_EPSILON * n * fnorm : 1.0;
     for (j = 0; j < n; j++) {
-        s->yt[j] = y[j];
-        incs[j] = dmax(srur * fabs(y[j]), mininc / ew[j]);
-        if (!(incs[j] > 0.0)) incs[j] = srur;
-    }
-    for (gi = 0; gi < ng; gi++) {
-        int pass;
-        for (pass = 0; pass < 2; pass++) {
-            for (j = 0; j < n; j++) {
-                if (ng != n ? s->color[j] != gi : j != gi) continue;
-                s->yt[j] = y[j] + (pass == 0 ? incs[j] : -incs[j]);
-            }
-            rc = call_f(s, t, s->yt, s->ft);
-            for (j = 0; j < n; j++) {
-                double d, *col;
-                if (ng != n ? s->color[j] != gi : j != gi) continue;
-                d = s->yt[j] - y[j]; /* exactly representable increment */
-                s->yt[j] = y[j];
-                if (rc != 0) continue;
-                col = SM_COLUMN_D(Jm, j);
-                for (i = 0; i < n; i++)
-                    col[i] = (ng != n && !s->pattern[i * n + j]) ? 0.0 : (s->ft[i] - f0[i]) / d;
-            }
-            if (rc == 0) break;
+        double *col = SM_COLUMN_D(Jm, j);
+        for (i = 0; i < n; i++) {
+            if (s->jac && !finite_d(s->J[i * n + j])) return 1; /* the callback's values are checked */
+            col[i] = s->J[i * n + j];
         }
-        if (rc != 0) return 1;
     }
     return 0;
 }
@@ -1202,7 +1215,7 @@ static double initial_step(lg_solver *s, double span) {
  * (states at a domain boundary, e.g. sqrt(x) at x = 0). */
 static int jacobian(lg_solver *s, double h, double span) {
     const double srur = sqrt(DBL_EPSILON);
-    int n = s->nx, i, j, rc = 0;
+    int n = s->nx, i, rc = 0;
     double fnorm, mininc, dt;
     s->st.n_jac++;
     weights(s, s->y, NULL);
@@ -1212,40 +1225,11 @@ static int jacobian(lg_solver *s, double h, double span) {
         for (i = 0; i < n * n; i++)
             if (!finite_d(s->J[i])) return -1000 - i / (n > 0 ? n : 1);
     } else {
-        double *incs = s->k[5]; /* scratch: the stages are computed later */
-        int ng = (s->pattern && s->ngroups > 0) ? s->ngroups : n, gi;
         fnorm = wrms(s, s->f0);
         mininc = (fnorm != 0.0) ? 1000.0 * fabs(h) * DBL_EPSILON * n * fnorm : 1.0;
-        for (i = 0; i < n; i++) s->yt[i] = s->y[i];
-        for (j = 0; j < n; j++) {
-            incs[j] = dmax(srur * fabs(s->y[j]), mininc / s->ew[j]);
-            if (!(incs[j] > 0.0)) incs[j] = srur;
-        }
-        /* one rhs evaluation per group of structurally orthogonal columns
-         * (without a sparsity pattern every column is its own group) */
-        for (gi = 0; gi < ng; gi++) {
-            int pass;
-            for (pass = 0; pass < 2; pass++) {
-                for (j = 0; j < n; j++) {
-                    if (ng != n ? s->color[j] != gi : j != gi) continue;
-                    s->yt[j] = s->y[j] + (pass == 0 ? incs[j] : -incs[j]);
-                }
-                rc = call_f(s, s->t, s->yt, s->ft);
-                for (j = 0; j < n; j++) {
-                    double d;
-                    if (ng != n ? s->color[j] != gi : j != gi) continue;
-                    d = s->yt[j] - s->y[j]; /* exactly representable increment */
-                    s->yt[j] = s->y[j];
-                    if (rc != 0) continue;
-                    for (i = 0; i < n; i++) {
-                        if (ng != n && !s->pattern[i * n + j]) s->J[i * n + j] = 0.0;
-                        else s->J[i * n + j] = (s->ft[i] - s->f0[i]) / d;
-                    }
-                }
-                if (rc == 0) break;
-            }
-            if (rc != 0) return rc;
-        }
+        /* s->k[5] is scratch here: the stages are computed later */
+        rc = dq_jacobian(s, s->t, s->y, s->f0, s->ew, mininc, s->k[5], s->J);
+        if (rc != 0) return rc;
     }
     /* forward in time and not beyond t_stop (time events sit there) */
     dt = srur * dmax(fabs(s->t), 1.0);
