@@ -51,7 +51,7 @@ typedef struct {
     double tstop;
     int stop_defined;
     int nclk_active;
-    double clk_last[64];
+    double clk_last[LG_MAX_CLOCKS];
     double *zscale, *zlast;
     int init_mode;
     int refresh_in_rows;
@@ -494,7 +494,7 @@ static int snapshot_pre(inst_t *c)
 {
     int b, n = 0;
     for (b = 0; b < M->npre; b++) {
-        double v = M->pre_kind[b] == 0 ? c->Y[M->pre_src[b]] : c->P[M->pre_src[b]];
+        double v = M->pre_kind[b] == LG_SLOT_Y ? c->Y[M->pre_src[b]] : c->P[M->pre_src[b]];
         double *d = &c->P[M->pre_dest[b]];
         if (v != *d && !(isnan(v) && isnan(*d))) { *d = v; n++; }
     }
@@ -511,10 +511,10 @@ static int commit_rows(inst_t *c, const int *act, int nact, int internal, int *x
         double *dst, v;
         if ((M->disc_internal[k] != 0) != (internal != 0)) continue;
         if (ck >= 0 && (ck >= nact || !act[ck])) continue;
-        dst = M->disc_kind[k] == 0 ? &c->Y[M->disc_index[k]] : &c->P[M->disc_index[k]];
+        dst = M->disc_kind[k] == LG_SLOT_Y ? &c->Y[M->disc_index[k]] : &c->P[M->disc_index[k]];
         v = c->dout[k];
         if (v != *dst && !(isnan(v) && isnan(*dst))) {
-            if (M->disc_kind[k] == 0 && M->disc_index[k] < M->nx) *xchanged = 1;
+            if (M->disc_kind[k] == LG_SLOT_Y && M->disc_index[k] < M->nx) *xchanged = 1;
             *dst = v;
             n++;
             if (last) *last = k;
@@ -559,8 +559,8 @@ static int fixed_point_failure(inst_t *c, int lastrel, int lastrow, const char *
 static int event_iteration_body(inst_t *c, int *xchanged)
 {
     int outer, it, i, first = 1;
-    int act[64];
-    int nact = M->nclocks < 64 ? M->nclocks : 64;
+    int act[LG_MAX_CLOCKS];
+    int nact = M->nclocks < LG_MAX_CLOCKS ? M->nclocks : LG_MAX_CLOCKS;
     *xchanged = 0;
     for (i = 0; i < nact; i++) {
         double tol = 1e-9 * (fabs(c->t) > 1.0 ? fabs(c->t) : 1.0);
@@ -656,7 +656,7 @@ static int initialize(inst_t *c)
             if (M->ndisc) M->discrete(c->t, c->Y, c->P, c->dout);
             for (k = 0; k < M->ndisc; k++) {
                 double *dst;
-                if (!M->disc_internal[k] || M->disc_kind[k] != 1) continue;
+                if (!M->disc_internal[k] || M->disc_kind[k] != LG_SLOT_P) continue;
                 dst = &c->P[M->disc_index[k]];
                 if (c->dout[k] != *dst && !(isnan(c->dout[k]) && isnan(*dst))) { *dst = c->dout[k]; changed = 1; }
             }
@@ -729,7 +729,7 @@ static void reset_values(inst_t *c)
     if (c->zeno) memset(c->zeno, 0, sizeof(double) * (size_t)(3 * M->nz + 1));
     {
         int i;
-        for (i = 0; i < 64; i++) c->clk_last[i] = -INFINITY;
+        for (i = 0; i < LG_MAX_CLOCKS; i++) c->clk_last[i] = -INFINITY;
     }
 }
 
@@ -948,9 +948,9 @@ static int check_vr(inst_t *c, fmi2ValueReference vr)
 static double get_value(inst_t *c, fmi2ValueReference vr)
 {
     int k = M->var_kind[vr], i = M->var_index[vr];
-    if (k == 0) return c->Y[i];
-    if (k == 1) return c->P[i];
-    if (k == 3) return NAN; /* a String (fmi2GetString) */
+    if (k == LG_SLOT_Y) return c->Y[i];
+    if (k == LG_SLOT_P) return c->P[i];
+    if (k == LG_SLOT_S) return NAN; /* a String (fmi2GetString) */
     M->deriv(eval_time(c), c->Y, c->P, c->dx);
     return c->dx[i];
 }
@@ -1018,7 +1018,7 @@ fmi2Status fmi2GetString(fmi2Component comp, const fmi2ValueReference vr[], size
     if (!c) return fmi2Error;
     for (i = 0; i < nvr; i++) {
         if (check_vr(c, vr[i])) return fmi2Error;
-        if (M->var_kind[vr[i]] != 3) {
+        if (M->var_kind[vr[i]] != LG_SLOT_S) {
             logmsg(c, fmi2Error, "logStatusError", "value reference %u is not a String", (unsigned)vr[i]);
             return fmi2Error;
         }
@@ -1037,8 +1037,8 @@ static fmi2Status set_value(inst_t *c, fmi2ValueReference vr, double v)
         logmsg(c, fmi2Warning, "logStatusWarning", "variable with value reference %u cannot be set", (unsigned)vr);
         return fmi2Error;
     }
-    if (k == 0) c->Y[i] = v;
-    else if (k == 1) c->P[i] = v;
+    if (k == LG_SLOT_Y) c->Y[i] = v;
+    else if (k == LG_SLOT_P) c->P[i] = v;
     else return fmi2Error;
     c->dirty = 1;
     c->need_reset = 1;
@@ -1083,7 +1083,7 @@ fmi2Status fmi2SetString(fmi2Component comp, const fmi2ValueReference vr[], size
     for (i = 0; i < nvr; i++) {
         char *d;
         if (check_vr(c, vr[i])) return fmi2Error;
-        if (M->var_kind[vr[i]] != 3 || !M->var_settable[vr[i]] ||
+        if (M->var_kind[vr[i]] != LG_SLOT_S || !M->var_settable[vr[i]] ||
             !(c->state == ST_INSTANTIATED || c->state == ST_INIT)) {
             logmsg(c, fmi2Error, "logStatusError", "value reference %u: not a String parameter that can be set now",
                    (unsigned)vr[i]);
@@ -1105,7 +1105,7 @@ fmi2Status fmi2SetString(fmi2Component comp, const fmi2ValueReference vr[], size
  *           model structure (FNV-1a of name, sizes, variable and relation tables), the sizes,
  *           FMU type (ME/CS), model name, size of the solver snapshot;
  *   body    mode and flags (dirty, terminate, error, stop_defined, nclk_active, init_mode,
- *           need_reset), t, next time event, rtol, tstop, clk_last[64], Y (states, algebraics,
+ *           need_reset), t, next time event, rtol, tstop, clk_last[LG_MAX_CLOCKS], Y (states, algebraics,
  *           inputs), P (parameters, discrete variables, pre() snapshots, relation memories, clock
  *           activations), the indicator tracking z, zpre, zscale, zlast, zcross, zeno;
  *   solver  for Co-Simulation after initialization: the embedded solver's snapshot
@@ -1441,13 +1441,13 @@ fmi2Status fmi2DeSerializeFMUstate(fmi2Component comp, const fmi2Byte serialized
 static int dd_known_ok(fmi2ValueReference vr)
 {
     int k = M->var_kind[vr], i = M->var_index[vr];
-    if (k == 0 && i < M->nx) return 1;
-    return (k == 0 || k == 1) && M->var_settable[vr];
+    if (k == LG_SLOT_Y && i < M->nx) return 1;
+    return (k == LG_SLOT_Y || k == LG_SLOT_P) && M->var_settable[vr];
 }
 
 static double *dd_ptr(inst_t *c, fmi2ValueReference vr)
 {
-    return M->var_kind[vr] == 0 ? &c->Y[M->var_index[vr]] : &c->P[M->var_index[vr]];
+    return M->var_kind[vr] == LG_SLOT_Y ? &c->Y[M->var_index[vr]] : &c->P[M->var_index[vr]];
 }
 
 fmi2Status fmi2GetDirectionalDerivative(fmi2Component comp, const fmi2ValueReference vUnknown_ref[], size_t nUnknown,
@@ -1498,7 +1498,7 @@ fmi2Status fmi2GetDirectionalDerivative(fmi2Component comp, const fmi2ValueRefer
         double x = *dd_ptr(c, vr), nom = 1.0, sc;
         if (dvKnown[j] == 0.0) continue;
         if (!isfinite(dvKnown[j])) { st = st_error(c, fn, "dvKnown[%lu] is not finite", (unsigned long)j); goto done; }
-        if (M->var_kind[vr] == 0 && M->var_index[vr] < M->nx && M->x_nominal[M->var_index[vr]] > 0)
+        if (M->var_kind[vr] == LG_SLOT_Y && M->var_index[vr] < M->nx && M->x_nominal[M->var_index[vr]] > 0)
             nom = M->x_nominal[M->var_index[vr]];
         sc = fabs(x) > nom ? fabs(x) : nom;
         sc = 6.0554544523933429e-6 * sc / fabs(dvKnown[j]); /* cbrt(DBL_EPSILON) */
