@@ -3,7 +3,7 @@
 1. Sweep throughput (runs/s) with 1 and 2 Dask workers, the scaling ratio, and peak memory per worker;
 2. single-run cost of the two-body drop test: FMU-CS vs FMU-ME (fmpy CVODE) vs rumoca's simulator vs a
    plain scipy integration of the same equations (LandingGear.Examples.CoSim.DropTestMonolithic);
-3. per example (issue 3's benchmark): build time, and ME / CS run time against rumoca's simulator as
+3. per example: build time, and ME / CS run time against rumoca's simulator as
    ratios measured in one run;
 4. the embedded CS solver's own benchmark (tests/solver/bench_solver.c), when it exists.
 """

@@ -15,7 +15,7 @@ BACKENDS = ("auto", "fmu", "rumoca")
 
 def pick_backend(backend: str) -> str:
     if backend == "auto":
-        return "fmu" if fmus.have_build() else "rumoca"
+        return "fmu"
     if backend not in BACKENDS:
         raise HarnessError(f"unknown backend '{backend}'; use one of {', '.join(BACKENDS)}")
     return backend
@@ -168,7 +168,7 @@ def register(sub) -> None:
                    help="cs: the FMU's own integrator; me: Model Exchange with fmpy's CVODE; auto (default): "
                         "cs if the FMU has it, else me")
     p.add_argument("--backend", choices=BACKENDS, default="auto",
-                   help="fmu, rumoca (its own simulator, no FMU) or auto (fmu when the FMU export is available)")
+                   help="fmu, rumoca (its own simulator, no FMU) or auto (the same as fmu)")
     p.add_argument("--fmu", default=None, help="use this FMU file instead of building one")
     p.add_argument("--file", default=None, help="a .mo file of your own that defines MODEL")
     p.add_argument("--output-interval", type=float, default=None, help="output interval [s]")

@@ -483,7 +483,7 @@ def register(sub) -> None:
     p.add_argument("--json", default=None, metavar="FILE", help="also write the results as JSON")
     p.add_argument("--out", default=str(DEFAULT_OUT), help="output folder (default validation/)")
     p.add_argument("--backend", choices=["auto", "fmu", "rumoca"], default="auto",
-                   help="run the FMUs (default when the FMU export is available) or rumoca's simulator")
+                   help="run the FMUs (auto, the default) or rumoca's simulator")
     p.add_argument("--only", default=None, help="only cases whose id or model contains this text")
     p.add_argument("--jobs", type=int, default=1, help="runs in parallel processes (default 1)")
     p.set_defaults(func=_main)

@@ -53,7 +53,6 @@ WHILE_LIMIT = 10_000_000  # iterations of one while loop before the FMU stops wi
 
 SECTION_END = {"equation", "algorithm", "initial", "public", "protected", "annotation", "end", "external"}
 RELATIONS = {"<", "<=", ">", ">=", "==", "<>"}
-HOISTED_CALLS = {"edge", "change", "initial", "terminal", "sample"}
 C_FUN1 = {
     "abs": "fabs", "sqrt": "sqrt", "sin": "sin", "cos": "cos", "tan": "tan", "asin": "asin",
     "acos": "acos", "atan": "atan", "sinh": "sinh", "cosh": "cosh", "tanh": "tanh", "exp": "exp",
@@ -1075,7 +1074,6 @@ class Plan:
 
     def replacement(self) -> str:
         """The text that takes the section's place in the class (same number of lines)."""
-        p = self.prefix
         fns = [self._stand_in(m) for m in self.modes]
         decls, eqs = [], []
         for o in self.outputs.values():

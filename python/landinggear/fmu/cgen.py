@@ -94,7 +94,7 @@ class ProgEmitter:
         self.n += 1
         return f"{prefix}{self.n}"
 
-    def program(self, ops, sink, indent="    ", reg="r", caps=None):
+    def program(self, ops, sink, indent="    ", reg="r"):
         """Return C lines for ops; sink(k, expr) -> C statement storing output number k."""
         nreg = _reg_count(ops)
         lines = [f"{indent}double {reg}[{max(nreg, 1)}];"] if nreg else []

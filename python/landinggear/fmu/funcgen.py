@@ -170,7 +170,6 @@ class _FnCtx:
         if k == "array":
             if elem is None:
                 self.fail("array constructor in scalar context", eid)
-            items = op.get("elements") or op.get("operands") or []
             # flat element of a (possibly nested) constructor
             if isinstance(elem, int):
                 sub = self._array_elem(op, eid, elem)

@@ -70,7 +70,6 @@ class ModelInfo:
     states: list[int] = field(default_factory=list)  # Y indices
     outputs: list[int] = field(default_factory=list)  # vrs
     derivatives: list[int] = field(default_factory=list)  # vrs
-    enum_types: dict = field(default_factory=dict)
     dependencies: dict = field(default_factory=dict)  # vr of a derivative/output -> vrs it depends on
     n_time_events: int = 0
     n_clocks: int = 0

@@ -1,27 +1,16 @@
-"""Getting the FMU of a model: helper-3's ``landinggear.build.ensure_fmu`` (build if missing or stale)."""
+"""Getting the FMU of a model for a run: :func:`landinggear.build.ensure_fmu` (built if missing or stale)."""
 
 from __future__ import annotations
 
+import sys
 from pathlib import Path
 
+from .. import build
 from .model import HarnessError
 
 
-def have_build() -> bool:
-    try:
-        from ..build import ensure_fmu  # noqa: F401
-    except ImportError:
-        return False
-    return True
-
-
-def ensure(model: str, file: str | Path | None = None, quiet: bool = False) -> Path:
+def ensure(model: str, file: str | Path | None = None) -> Path:
     """The FMU of ``model`` (built if missing or stale)."""
-    try:
-        from .. import build
-    except ImportError as exc:
-        raise HarnessError("the FMU export (landinggear.build) is not installed in this checkout; "
-                           "use --backend rumoca to run with rumoca's simulator instead") from exc
     try:
         if file is not None:
             return Path(build.build_fmu(model, file=file))
@@ -29,10 +18,8 @@ def ensure(model: str, file: str | Path | None = None, quiet: bool = False) -> P
     except HarnessError:
         raise
     except Exception as exc:  # build errors carry the model, construct and location
-        stale = Path(build.fmu_path_for(model)) if file is None and hasattr(build, "fmu_path_for") else None
+        stale = Path(build.fmu_path_for(model)) if file is None else None
         if stale is not None and stale.exists():
-            import sys
-
             first = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
             print(f"warning: rebuilding the FMU of {model} failed ({first}); using the existing FMU "
                   f"{stale}, which may be stale. Run `landinggear build {model}` for the full log.",
