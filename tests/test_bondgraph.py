@@ -159,12 +159,9 @@ BG_OUTPUTS = ("stopTime", "stopDistance", "finalSpeed", "linePressureMax", "disc
 
 
 @pytest.fixture(scope="module")
-def bg_fmus(tmp_path_factory):
+def bg_fmus(fmu_of):
     pytest.importorskip("fmpy")
-    from landinggear.build import build_fmu
-
-    out = tmp_path_factory.mktemp("bondgraph_fmus")
-    return {m: build_fmu(m, out_dir=out, compiler="rumoca") for m in (BG, P + "StrongBond")}
+    return {m: fmu_of(m, opt="-O2") for m in (BG, P + "StrongBond")}
 
 
 @pytest.mark.slow

@@ -18,7 +18,6 @@ import pytest
 fmpy = pytest.importorskip("fmpy")
 from fmpy import simulate_fmu  # noqa: E402
 
-from landinggear.build import build_fmu  # noqa: E402
 from landinggear.simulate import simulate  # noqa: E402
 
 G = 9.80665
@@ -27,9 +26,8 @@ EFF = "LandingGear.Tests.ShockAbsorbers.EfficiencyRectangle"
 
 
 @pytest.fixture(scope="module")
-def fmus(tmp_path_factory):
-    out = tmp_path_factory.mktemp("conform_closed_forms")
-    return {m: build_fmu(m, out_dir=out, compiler="rumoca", opt="-O1") for m in (DROP, EFF)}
+def fmus(fmu_of):
+    return {m: fmu_of(m) for m in (DROP, EFF)}
 
 
 def _eq_5_7(sink_speed, n, eta):

@@ -23,16 +23,14 @@ fmpy = pytest.importorskip("fmpy")
 from fmpy import extract, read_model_description, simulate_fmu  # noqa: E402
 from fmpy.fmi2 import FMU2Slave  # noqa: E402
 
-from landinggear.build import build_fmu  # noqa: E402
 
 BALL = "LandingGear.Tests.Hybrid.BouncingBall"
 TYRE = "LandingGear.Examples.CoSim.Tyre"
 
 
 @pytest.fixture(scope="module")
-def fmus(tmp_path_factory):
-    out = tmp_path_factory.mktemp("cvode_fmus")
-    return {m: build_fmu(m, out_dir=out, compiler="rumoca", opt="-O1") for m in (BALL, TYRE)}
+def fmus(fmu_of):
+    return {m: fmu_of(m) for m in (BALL, TYRE)}
 
 
 def _binary(fmu, tmp_path):

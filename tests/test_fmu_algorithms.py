@@ -21,15 +21,8 @@ BOTH = ("ModelExchange", "CoSimulation")
 
 
 @pytest.fixture(scope="module")
-def fmus(tmp_path_factory):
-    out = tmp_path_factory.mktemp("alg")
-    cache = {}
-
-    def get(name):
-        if name not in cache:
-            cache[name] = lgbuild.build_fmu(PKG + name, out_dir=out, compiler="rumoca", opt="-O1")
-        return cache[name]
-    return get
+def fmus(fmu_of):
+    return lambda name: fmu_of(PKG + name)
 
 
 def run(fmu, fmi_type, outs, stop, interval=0.01, **kw):

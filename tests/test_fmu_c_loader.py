@@ -14,7 +14,6 @@ import pytest
 fmpy = pytest.importorskip("fmpy")
 from fmpy import read_model_description, simulate_fmu  # noqa: E402
 
-from landinggear.build import build_fmu  # noqa: E402
 from landinggear.fmu import fmi_header_dir  # noqa: E402
 
 HERE = Path(__file__).resolve().parent
@@ -56,8 +55,8 @@ def _run(loader, fmu: Path, tmp: Path, stop: float, names: list[str]):
     return out, r.stdout
 
 
-def test_c_loader_bouncing_ball(loader, tmp_path):
-    fmu = build_fmu("LandingGear.Tests.Hybrid.BouncingBall", out_dir=tmp_path, compiler="rumoca", opt="-O1")
+def test_c_loader_bouncing_ball(loader, fmu_of, tmp_path):
+    fmu = fmu_of("LandingGear.Tests.Hybrid.BouncingBall")
     out, text = _run(loader, fmu, tmp_path, 1.0, ["h", "v", "bounces"])
     assert "version 2.0" in text
     ref = simulate_fmu(str(fmu), fmi_type="CoSimulation", stop_time=1.0, output_interval=0.01,
@@ -70,8 +69,8 @@ def test_c_loader_bouncing_ball(loader, tmp_path):
     assert abs(out["ME"]["v"] - ref["v"][-1]) < 2e-2
 
 
-def test_c_loader_terminate(loader, tmp_path):
-    fmu = build_fmu("LandingGear.Tests.Hybrid.TerminateOnGround", out_dir=tmp_path, compiler="rumoca", opt="-O1")
+def test_c_loader_terminate(loader, fmu_of, tmp_path):
+    fmu = fmu_of("LandingGear.Tests.Hybrid.TerminateOnGround")
     out, _ = _run(loader, fmu, tmp_path, 5.0, ["h"])
     t_hit = (10 + math.sqrt(100 + 2 * 9.81 * 0.5)) / 9.81
     assert abs(out["CS-terminated"] - t_hit) < 1e-4

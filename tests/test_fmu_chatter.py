@@ -18,7 +18,6 @@ import pytest
 fmpy = pytest.importorskip("fmpy")
 from fmpy import simulate_fmu  # noqa: E402
 
-from landinggear.build import build_fmu  # noqa: E402
 from landinggear.simulate import simulate  # noqa: E402
 
 MODEL = "LandingGear.Examples.DropTest"
@@ -26,8 +25,8 @@ INTERFACES = ("CoSimulation", "ModelExchange")
 
 
 @pytest.fixture(scope="module")
-def drop_fmu(tmp_path_factory):
-    return str(build_fmu(MODEL, out_dir=tmp_path_factory.mktemp("chatter"), compiler="rumoca", opt="-O1"))
+def drop_fmu(fmu_of):
+    return str(fmu_of(MODEL))
 
 
 @pytest.mark.parametrize("fmi_type", INTERFACES)
@@ -71,9 +70,8 @@ def test_sink_speed_sets_touchdown_velocity(drop_fmu, fmi_type):
 
 
 @pytest.fixture(scope="module")
-def rest_fmu(tmp_path_factory):
-    return str(build_fmu("LandingGear.Tests.TyresVertical.RestOnBottoming",
-                         out_dir=tmp_path_factory.mktemp("rest"), compiler="rumoca", opt="-O1"))
+def rest_fmu(fmu_of):
+    return str(fmu_of("LandingGear.Tests.TyresVertical.RestOnBottoming"))
 
 
 @pytest.mark.parametrize("fmi_type", INTERFACES)

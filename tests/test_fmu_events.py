@@ -34,10 +34,9 @@ BOTH = ["ModelExchange", "CoSimulation"]
 
 
 @pytest.fixture(scope="module")
-def fmus(tmp_path_factory):
-    out = tmp_path_factory.mktemp("event_fmus")
+def fmus(fmu_of):
     names = ["DiscreteRelations", "EdgeChange", "IntegerEquations", "ZenoBall"]
-    return {m: str(build_fmu(f"{PKG}.{m}", out_dir=out, compiler="rumoca", opt="-O1")) for m in names}
+    return {m: str(fmu_of(f"{PKG}.{m}")) for m in names}
 
 
 def _at(res, name, t):

@@ -13,7 +13,6 @@ from fmpy import read_model_description, simulate_fmu  # noqa: E402
 from fmpy.validation import validate_fmu  # noqa: E402
 
 from landinggear import library  # noqa: E402
-from landinggear.build import build_fmu  # noqa: E402
 from landinggear.simulate import simulate  # noqa: E402
 
 EXAMPLES = library.example_models()
@@ -22,12 +21,11 @@ RTOL = 1e-8  # of both integrators; a state's absolute tolerance is RTOL * its n
 
 
 @pytest.fixture(scope="session")
-def example_fmus(tmp_path_factory):
-    out = tmp_path_factory.mktemp("example_fmus")
+def example_fmus(fmu_of):
     built, errors = {}, {}
     for m in EXAMPLES:
         try:
-            built[m] = build_fmu(m, out_dir=out, compiler="rumoca", opt="-O1")
+            built[m] = fmu_of(m)
         except Exception as exc:  # noqa: BLE001 -- reported by the test of that model
             errors[m] = str(exc)
     return built, errors

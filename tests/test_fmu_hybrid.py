@@ -19,8 +19,6 @@ from fmpy import read_model_description, simulate_fmu  # noqa: E402
 from fmpy.validation import validate_fmu  # noqa: E402
 
 from landinggear import library  # noqa: E402
-from landinggear.build import build_fmu  # noqa: E402
-from landinggear.simulate import simulate  # noqa: E402
 
 PKG = "LandingGear.Tests.Hybrid"
 # model -> (discrete variable whose changes mark events, or None)
@@ -37,21 +35,8 @@ MODELS = {
 
 
 @pytest.fixture(scope="session")
-def hybrid_fmus(tmp_path_factory):
-    out = tmp_path_factory.mktemp("hybrid_fmus")
-    return {m: build_fmu(f"{PKG}.{m}", out_dir=out, compiler="rumoca", opt="-O1") for m in MODELS}
-
-
-@pytest.fixture(scope="session")
-def references():
-    cache = {}
-
-    def get(model):
-        if model not in cache:
-            cache[model] = simulate(f"{PKG}.{model}", rtol=1e-9, atol=1e-10)
-        return cache[model]
-
-    return get
+def hybrid_fmus(fmu_of):
+    return {m: fmu_of(f"{PKG}.{m}") for m in MODELS}
 
 
 def _states(fmu):
@@ -109,7 +94,7 @@ def test_against_rumoca(hybrid_fmus, references, model, fmi_type):
     fmu = hybrid_fmus[model]
     exp = library.experiment(f"{PKG}.{model}")
     stop, dt = exp["StopTime"], exp["Interval"]
-    ref = references(model)
+    ref = references(f"{PKG}.{model}")
     states = _states(fmu)
     outs = states + ([MODELS[model]] if MODELS[model] else [])
     # (rtol 1e-9 for both: states that pass through zero are compared at 1e-3 of their largest
@@ -151,7 +136,7 @@ def test_bouncing_ball_closed_form(hybrid_fmus):
 
 
 def test_terminate(hybrid_fmus, references):
-    ref = references("TerminateOnGround")
+    ref = references(f"{PKG}.TerminateOnGround")
     t_hit = (10 + math.sqrt(100 + 2 * 9.81 * 0.5)) / 9.81
     assert ref.termination and abs(ref.time[-1] - t_hit) < 1e-4
     for fmi_type in ("ModelExchange", "CoSimulation"):
@@ -262,9 +247,8 @@ print("survived")
 
 
 @pytest.fixture(scope="module")
-def friction_fmu(tmp_path_factory):
-    return build_fmu("LandingGear.Tests.Rotational.FrictionRigid", out_dir=tmp_path_factory.mktemp("friction"),
-                     compiler="rumoca", opt="-O1")
+def friction_fmu(fmu_of):
+    return fmu_of("LandingGear.Tests.Rotational.FrictionRigid")
 
 
 @pytest.mark.parametrize("fmi_type", ["ModelExchange", "CoSimulation"])
@@ -288,14 +272,13 @@ def test_stick_slip_with_pre_in_the_root_function(friction_fmu, fmi_type):
 
 
 @pytest.mark.parametrize("fmi_type", ["ModelExchange", "CoSimulation"])
-def test_torn_algebraic_block(tmp_path_factory, fmi_type):
+def test_torn_algebraic_block(fmu_of, fmi_type):
     """BrakeHydraulics.ValveDivider has a 7-unknown algebraic block (valve land flows and
     pressures) that rumoca tears to one unknown: the FMU solves Newton on the tear unknown with
     the six causal steps exact (a Newton on all seven, pressures of 1e7 Pa next to flows of
     1e-9 m3/s, did not converge). Closed form: the centred valve divides the pressure,
     p = (pS + pT)/2 = 10400662.5 Pa."""
-    fmu = build_fmu("LandingGear.Tests.BrakeHydraulics.ValveDivider", out_dir=tmp_path_factory.mktemp("divider"),
-                    compiler="rumoca", opt="-O1")
+    fmu = fmu_of("LandingGear.Tests.BrakeHydraulics.ValveDivider")
     # (1 Pa of 1e7 Pa is 1e-7: rtol 1e-8; with 1e-6 CVODE in CS ended 5 Pa short of it)
     r = simulate_fmu(str(fmu), fmi_type=fmi_type, output=["line.pm"],
                      relative_tolerance=1e-8 if fmi_type == "CoSimulation" else None)
@@ -303,15 +286,14 @@ def test_torn_algebraic_block(tmp_path_factory, fmi_type):
     assert r["line.pm"][-1] == pytest.approx((2.07e7 + 101325) / 2, abs=1.0)
 
 
-def test_break_away_located_exactly_on_the_limit(tmp_path_factory):
+def test_break_away_located_exactly_on_the_limit(fmu_of):
     """Rotational.BearingStickSlip: the spring load reaches tau_static linearly in time, so
     CVODE (fmpy, Model Exchange) locates the break-away root exactly on |tau| = tau_static. The
     friction's mode equations read the Boolean conditions that fired the event (not a comparison
     evaluated again on the boundary, which kept the bearing stuck for ever). Checked: the body
     breaks away and stick-slips (19 mode changes), the drive's work equals heat plus stored
     energy, and ME follows CS."""
-    fmu = build_fmu("LandingGear.Tests.Rotational.BearingStickSlip", out_dir=tmp_path_factory.mktemp("bss"),
-                    compiler="rumoca", opt="-O1")
+    fmu = fmu_of("LandingGear.Tests.Rotational.BearingStickSlip")
     out = ["body.w", "W_drive", "Q_heat", "E_stored", "nModeChanges"]
     me = simulate_fmu(str(fmu), fmi_type="ModelExchange", relative_tolerance=1e-9, output=out)
     cs = simulate_fmu(str(fmu), fmi_type="CoSimulation", relative_tolerance=1e-9, output=out)
@@ -324,12 +306,12 @@ def test_break_away_located_exactly_on_the_limit(tmp_path_factory):
 
 
 @pytest.mark.parametrize("fmi_type", ["ModelExchange", "CoSimulation"])
-def test_second_crossing_right_after_an_event(tmp_path_factory, fmi_type):
+def test_second_crossing_right_after_an_event(fmu_of, fmi_type):
     """The indicator is next to zero after the first event and crosses back 20 us later: a real
     crossing, not the numerical jitter of the event that put it there (the CS FMU used to drop
     it and kept y >= 1 false: GearWalkBraking's brake torque stayed off for 0.7 s)."""
     # (rumoca 0.10.2's own simulator misses both events of this model: compared with the closed form)
-    fmu = build_fmu(f"{PKG}.TouchAndReturn", out_dir=tmp_path_factory.mktemp("touch"), compiler="rumoca", opt="-O1")
+    fmu = fmu_of(f"{PKG}.TouchAndReturn")
     r = simulate_fmu(str(fmu), fmi_type=fmi_type, output=["above", "changes"])
     assert int(r["changes"][-1]) == 2
     assert r["above"][-1] == pytest.approx(1 - 2 * math.sqrt(1e-4 / 1e6), abs=1e-7)

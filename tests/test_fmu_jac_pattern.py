@@ -14,7 +14,6 @@ from fmpy import extract, read_model_description  # noqa: E402
 from fmpy.fmi2 import FMU2Model  # noqa: E402
 
 from landinggear import library  # noqa: E402
-from landinggear.build import build_fmu  # noqa: E402
 from landinggear.fmu import render_ir  # noqa: E402
 from landinggear.fmu.cgen import Ctx  # noqa: E402
 from landinggear.fmu.modelgen import state_jacobian_pattern  # noqa: E402
@@ -33,13 +32,13 @@ def _continuous_time_instance(fmu, md, name):
 
 
 @pytest.mark.parametrize("model", ["LandingGear.Examples.DropTest", "LandingGear.Examples.GearWalkBraking"])
-def test_pattern_covers_fd_jacobian(model, tmp_path):
+def test_pattern_covers_fd_jacobian(model, fmu_of):
     ir = render_ir(library.load(model))
     nx = ir["solve"]["solve_layout"]["state_scalar_count"]
     pat = state_jacobian_pattern(ir["solve"], nx, Ctx(model, "test"))
     assert pat is not None and len(pat) == nx
     nnz = sum(len(r) for r in pat)
-    fmu = build_fmu(model, out_dir=tmp_path, compiler="rumoca", opt="-O1")
+    fmu = fmu_of(model)
     md = read_model_description(str(fmu))
     m = _continuous_time_instance(fmu, md, "jac")
     assert md.numberOfContinuousStates == nx
@@ -83,11 +82,11 @@ def test_pattern_covers_fd_jacobian(model, tmp_path):
 
 
 @pytest.mark.parametrize("model", ["LandingGear.Examples.DropTest", "LandingGear.Examples.CoSim.BrakedWheel"])
-def test_model_structure_dependencies(model, tmp_path):
+def test_model_structure_dependencies(model, fmu_of):
     """modelDescription.xml lists, for every derivative and output, the states and inputs it
     depends on: perturbing any state or input NOT listed must leave it exactly unchanged
     (through the Model Exchange interface, at the initial point), and the lists must be sparse."""
-    fmu = build_fmu(model, out_dir=tmp_path, compiler="rumoca", opt="-O1")
+    fmu = fmu_of(model)
     md = read_model_description(str(fmu))
     unknowns = list(md.outputs) + list(md.derivatives)
     assert unknowns and all(u.dependencies is not None for u in unknowns)

@@ -24,7 +24,6 @@ fmpy = pytest.importorskip("fmpy")
 from fmpy import read_model_description, simulate_fmu  # noqa: E402
 from fmpy.validation import validate_fmu  # noqa: E402
 
-from landinggear.build import build_fmu  # noqa: E402
 from landinggear.simulate import simulate  # noqa: E402
 
 CLUTCH = "LandingGear.Tests.Rotational.ClutchMuTable"
@@ -98,27 +97,11 @@ USER_MODEL = textwrap.dedent("""
 
 
 @pytest.fixture(scope="module")
-def fmus(tmp_path_factory):
-    out = tmp_path_factory.mktemp("library_model_fmus")
-    src = out / "CG.mo"
-    src.write_text(USER_MODEL)
-    res = {m: build_fmu(m, out_dir=out, compiler="rumoca", opt="-O1") for m in (CLUTCH, LAWS, CURVE)}
-    res["CG.Cases"] = build_fmu("CG.Cases", out_dir=out, file=src, compiler="rumoca", opt="-O1")
-    res["CG.Cases.src"] = src
+def fmus(fmu_of):
+    res = {m: fmu_of(m) for m in (CLUTCH, LAWS, CURVE)}
+    res["CG.Cases"] = fmu_of("CG.Cases", source=USER_MODEL)
+    res["CG.Cases.src"] = fmu_of.write("CG", USER_MODEL)
     return res
-
-
-@pytest.fixture(scope="module")
-def references():
-    cache = {}
-
-    def get(model, **params):
-        key = (model, tuple(sorted(params.items())))
-        if key not in cache:
-            cache[key] = simulate(model, params=params or None, rtol=1e-9, atol=1e-10)
-        return cache[key]
-
-    return get
 
 
 def _final(fmu, fmi_type, stop, dt, names, **start):

@@ -34,7 +34,6 @@ from fmpy.fmi2 import (FMU2Model, FMU2Slave, fmi2CallbackAllocateMemoryTYPE,  # 
                        fmi2CallbackFreeMemoryTYPE, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE)
 from fmpy.validation import validate_fmu  # noqa: E402
 
-from landinggear.build import build_fmu  # noqa: E402
 
 DD = "LandingGear.Tests.FMUState.DirectionalDerivatives"
 MODELS = {
@@ -56,9 +55,8 @@ ROLLBACK = {
 
 
 @pytest.fixture(scope="session")
-def fmus(tmp_path_factory):
-    out = tmp_path_factory.mktemp("state_fmus")
-    return {k: build_fmu(m, out_dir=out, compiler="rumoca", opt="-O1") for k, m in MODELS.items()}
+def fmus(fmu_of):
+    return {k: fmu_of(m) for k, m in MODELS.items()}
 
 
 class Instance:

@@ -12,15 +12,14 @@ import pytest
 fmpy = pytest.importorskip("fmpy")
 from fmpy import simulate_fmu  # noqa: E402
 
-from landinggear.build import build_fmu  # noqa: E402
 
 MODEL = "LandingGear.Tests.Hybrid.TimeEventParameters"
 CHANGED = {"tOn": 0.5, "delay": 0.25, "tStop": 1.3, "tStart": 0.33, "period": 0.2}
 
 
 @pytest.fixture(scope="module")
-def fmu(tmp_path_factory):
-    return build_fmu(MODEL, out_dir=tmp_path_factory.mktemp("te_fmus"), compiler="rumoca", opt="-O1")
+def fmu(fmu_of):
+    return fmu_of(MODEL)
 
 
 def closed_form(p):
@@ -50,8 +49,8 @@ AFFINE = "LandingGear.Tests.Hybrid.AffineTimeThresholds"
 
 
 @pytest.fixture(scope="module")
-def affine_fmu(tmp_path_factory):
-    return build_fmu(AFFINE, out_dir=tmp_path_factory.mktemp("te_affine"), compiler="rumoca", opt="-O1")
+def affine_fmu(fmu_of):
+    return fmu_of(AFFINE)
 
 
 @pytest.mark.parametrize("fmi_type", ["ModelExchange", "CoSimulation"])

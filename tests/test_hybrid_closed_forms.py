@@ -24,17 +24,14 @@ import pytest
 fmpy = pytest.importorskip("fmpy")
 from fmpy import simulate_fmu  # noqa: E402
 
-from landinggear.build import build_fmu  # noqa: E402
 from landinggear.simulate import simulate  # noqa: E402
 
 PKG = "LandingGear.Tests.Hybrid"
 
 
 @pytest.fixture(scope="module")
-def fmus(tmp_path_factory):
-    out = tmp_path_factory.mktemp("closed_form_fmus")
-    return {m: build_fmu(f"{PKG}.{m}", out_dir=out, compiler="rumoca", opt="-O1")
-            for m in ("HysteresisRelay", "StickSlip", "BouncingBall")}
+def fmus(fmu_of):
+    return {m: fmu_of(f"{PKG}.{m}") for m in ("HysteresisRelay", "StickSlip", "BouncingBall")}
 
 
 def _changes(t, v):
@@ -230,11 +227,8 @@ end StartOnLimit;
 
 
 @pytest.fixture(scope="module")
-def limit_fmu(tmp_path_factory):
-    out = tmp_path_factory.mktemp("start_on_limit")
-    src = out / "StartOnLimit.mo"
-    src.write_text(LIMIT_MODEL)
-    return build_fmu("StartOnLimit", out_dir=out, file=src, compiler="rumoca", opt="-O1"), src
+def limit_fmu(fmu_of):
+    return fmu_of("StartOnLimit", source=LIMIT_MODEL), fmu_of.write("StartOnLimit", LIMIT_MODEL)
 
 
 @pytest.mark.parametrize("fmi_type", [
@@ -275,11 +269,8 @@ X_MIN = -5e-6 * (1 + math.exp(-ZETA * math.pi / math.sqrt(1 - ZETA**2)))  # -8.0
 
 
 @pytest.fixture(scope="module")
-def stop_fmu(tmp_path_factory):
-    out = tmp_path_factory.mktemp("stop_at_start")
-    src = out / "StopAtStart.mo"
-    src.write_text(STOP_MODEL)
-    return build_fmu("StopAtStart", out_dir=out, file=src, compiler="rumoca", opt="-O1"), src
+def stop_fmu(fmu_of):
+    return fmu_of("StopAtStart", source=STOP_MODEL), fmu_of.write("StopAtStart", STOP_MODEL)
 
 
 def _check_stop(x, where):

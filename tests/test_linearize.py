@@ -13,7 +13,6 @@ import pytest
 pytest.importorskip("fmpy")
 
 from landinggear import shimmy  # noqa: E402
-from landinggear.build import build_fmu  # noqa: E402
 from landinggear.cli import main  # noqa: E402
 from landinggear.linearize import least_damped, linearize, parse_range, stability_map  # noqa: E402
 
@@ -24,9 +23,8 @@ STRAIGHT = {"nose.wheel.phi": 0.0}  # the straight run (the example starts from 
 
 
 @pytest.fixture(scope="module")
-def fmus(tmp_path_factory):
-    out = tmp_path_factory.mktemp("lin_fmus")
-    return {m: str(build_fmu(m, out_dir=out, compiler="rumoca", opt="-O1")) for m in (SHIMMY, DROP)}
+def fmus(fmu_of):
+    return {m: str(fmu_of(m)) for m in (SHIMMY, DROP)}
 
 
 def _match(closed, fmu_ev, rel):

@@ -1,0 +1,137 @@
+"""The contract between generated model.c and the runtime: lg_model.h.
+
+The generator reads the slot kinds (enum lg_slot_kind) and LG_MAX_CLOCKS from the header; the
+model table names every field of struct lg_model by a designated initialiser."""
+
+from __future__ import annotations
+
+import re
+import shutil
+import subprocess
+from pathlib import Path
+
+import pytest
+
+from landinggear.fmu import RUNTIME_DIR, BuildError, generate_sources, modelgen
+
+HEADER = RUNTIME_DIR / "lg_model.h"
+PROBE = """#include "lg_model.h"
+int main(void)
+{
+    printf("Y %d\\nP %d\\nD %d\\nS %d\\nMAX %d\\n", LG_SLOT_Y, LG_SLOT_P, LG_SLOT_D, LG_SLOT_S, LG_MAX_CLOCKS);
+    return 0;
+}
+"""
+# y(0) = 2, der(y) = -a*y with a = 3; a String parameter: one variable of each slot kind
+SMALL = """model Small
+  parameter Real a = 3;
+  parameter String label = "gear";
+  Real y(start = 2, fixed = true);
+equation
+  der(y) = -a*y;
+end Small;
+"""
+TWO_CLOCKS = """model TwoClocks
+  discrete Real a(start = 0, fixed = true);
+  discrete Real b(start = 0, fixed = true);
+equation
+  when sample(0, 0.1) then
+    a = pre(a) + 1;
+  end when;
+  when sample(0, 0.25) then
+    b = pre(b) + 1;
+  end when;
+end TwoClocks;
+"""
+needs_cc = pytest.mark.skipif(shutil.which("gcc") is None, reason="gcc is needed")
+
+
+def struct_fields(header: Path) -> list[str]:
+    """Field names of struct lg_model in declaration order."""
+    text = re.sub(r"/\*.*?\*/", "", header.read_text(), flags=re.S)
+    body = re.search(r"typedef struct lg_model \{(.*?)\} lg_model;", text, re.S).group(1)
+    names = []
+    for decl in body.split(";"):
+        decl = " ".join(decl.split())
+        if decl:
+            fp = re.search(r"\(\*(\w+)\)", decl)  # a function pointer
+            assert fp or "," not in decl, f"one field per declaration: {decl}"
+            names.append(fp.group(1) if fp else re.findall(r"\w+", decl)[-1])
+    return names
+
+
+def table_fields(model_c: str) -> list[str]:
+    """The designated initialisers of LG_MODEL, in order."""
+    table = model_c.split("const lg_model LG_MODEL = {", 1)[1].split("};", 1)[0]
+    return re.findall(r"^\s*\.(\w+) = ", table, re.M)
+
+
+@needs_cc
+def test_slot_kinds_and_clock_limit_are_read_from_the_header(tmp_path):
+    """What gcc compiles from lg_model.h is what the generator writes."""
+    (tmp_path / "probe.c").write_text(PROBE)
+    exe = tmp_path / "probe"
+    subprocess.run(["gcc", "-std=c99", "-I", str(RUNTIME_DIR), "-o", str(exe), str(tmp_path / "probe.c")], check=True)
+    got = dict(line.split() for line in subprocess.run([str(exe)], capture_output=True, text=True,
+                                                       check=True).stdout.splitlines())
+    assert {k: int(got[k]) for k in "YPDS"} == modelgen.SLOT == {"Y": 0, "P": 1, "D": 2, "S": 3}
+    assert int(got["MAX"]) == modelgen.MAX_CLOCKS == 64
+
+
+@needs_cc
+def test_model_table_names_every_field_once_in_order(tmp_path):
+    """Every field of struct lg_model is initialised by name, in declaration order, and model.c
+    compiles without warnings against the header."""
+    src = tmp_path / "Small.mo"
+    src.write_text(SMALL)
+    _, _, info = generate_sources("Small", tmp_path / "c", file=src)
+    model_c = (tmp_path / "c" / "model.c").read_text()
+    fields = struct_fields(HEADER)
+    assert len(fields) == 69 and len(set(fields)) == 69
+    assert table_fields(model_c) == fields
+    r = subprocess.run(["gcc", "-std=c99", "-Wall", "-Wextra", "-Werror", "-Wno-unused-parameter", "-c",
+                        "-I", str(tmp_path / "c"), "-o", str(tmp_path / "model.o"), str(tmp_path / "c" / "model.c")],
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    # the variable kinds of the generator are the slot kinds the runtime reads
+    kinds = re.search(r"lg_var_kind\[\d+\] = \{([^}]*)\}", model_c).group(1)
+    assert [int(k) for k in kinds.split(",")] == [modelgen.SLOT[v.kind] for v in info.variables]
+    assert {v.name: v.kind for v in info.variables} == {"a": "P", "label": "S", "y": "Y", "der(y)": "D"}
+
+
+def test_derivative_slot_is_read_through_the_runtime(fmu_of):
+    """der(y) (slot kind D) is computed by the runtime on fmi2GetReal: der(y) = -a y at every
+    output point, y = 2 exp(-3 t); the String parameter (kind S) reads back its value."""
+    fmpy = pytest.importorskip("fmpy")
+    from fmpy.fmi2 import FMU2Slave
+
+    fmu = fmu_of("Small", source=SMALL)
+    r = fmpy.simulate_fmu(str(fmu), fmi_type="ModelExchange", stop_time=0.5, output_interval=0.05,
+                          relative_tolerance=1e-8, output=["y", "der(y)"])
+    assert r["der(y)"] == pytest.approx(-3.0 * r["y"], rel=1e-12)
+    assert r["y"][-1] == pytest.approx(2.0 * 2.718281828459045 ** -1.5, rel=1e-6)
+    md = fmpy.read_model_description(str(fmu))
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    unzipped = fmpy.extract(str(fmu))
+    s = FMU2Slave(guid=md.guid, unzipDirectory=unzipped, modelIdentifier=md.coSimulation.modelIdentifier)
+    s.instantiate()
+    try:
+        s.setupExperiment()
+        s.enterInitializationMode()
+        s.exitInitializationMode()
+        assert s.getString([vr["label"]]) == [b"gear"]
+        assert s.getReal([vr["der(y)"]]) == pytest.approx([-6.0])
+    finally:
+        s.terminate()
+        s.freeInstance()
+        shutil.rmtree(unzipped, ignore_errors=True)
+
+
+def test_more_clocks_than_the_runtime_keeps_are_rejected(tmp_path, monkeypatch):
+    """A model with more periodic clocks than LG_MAX_CLOCKS fails at build time, naming the limit
+    (the runtime would never activate the others); shown with the limit lowered to 1."""
+    src = tmp_path / "TwoClocks.mo"
+    src.write_text(TWO_CLOCKS)
+    monkeypatch.setattr(modelgen, "MAX_CLOCKS", 1)
+    with pytest.raises(BuildError, match=r"2 clocks \(the runtime keeps at most LG_MAX_CLOCKS = 1\)"):
+        generate_sources("TwoClocks", tmp_path / "c", file=src)
