@@ -41,7 +41,7 @@ def _dependency_order(blocks):
 class Var:
     name: str
     vr: int
-    kind: str  # Y, P, D, S (string table)
+    kind: str  # slot kind: "Y", "P", "D" or "S" (the letters of lg_slot_kind, see SLOT)
     index: int
     type: str  # Real, Integer, Boolean, Enumeration, String
     causality: str  # parameter, calculatedParameter, input, output, local
@@ -157,7 +157,7 @@ class _ModelEmitter:
     # ---- shared emitters ----------------------------------------------------------------
     def emit_block(self, fname, block, what, sinkfmt, sig):
         """``static void fname(sig)``: every program of ``block``, each output k stored by
-        ``sinkfmt(output index, expression)``; returns (programs, output indices per program)."""
+        ``sinkfmt(output index, expression)``; returns the programs and their output indices."""
         self.ctx.where = what
         progs, outs, spans = block_programs(block, what, self.ctx)
         per = split_outputs(progs, outs)
@@ -170,7 +170,7 @@ class _ModelEmitter:
             self.out.append("    }")
         self.out.append("}")
         self.out.append("")
-        return progs, per
+        return progs, outs
 
     def residual_switch(self, fname, progs, per, spans):
         """``static void fname(int prog, ...)``: residual rows, one switch case per program."""
@@ -395,7 +395,8 @@ class _ModelEmitter:
         rprogs, routs, rspans = block_programs(dis.get("runtime_assignment_rhs"), self.ctx.where, self.ctx)
         rper = split_outputs(rprogs, routs)
         rtargets = dis.get("runtime_assignment_targets", [])
-        self.out.append("static void lg_runtime_assign(double t, const double *Y, double *P)\n{\n    (void)t; (void)Y; (void)P;")
+        self.out.append("static void lg_runtime_assign(double t, const double *Y, double *P)")
+        self.out.append("{\n    (void)t; (void)Y; (void)P;")
         for p, o, sp in zip(rprogs, rper, rspans):
             em = ProgEmitter(self.ctx, sp)
             self.out.append("    {")
@@ -428,12 +429,10 @@ class _ModelEmitter:
     def _relations(self):
         """``lg_roots``, relation memories, zero domains, the indicator map and relation names."""
         ev = self.solve["events"]
-        self.emit_block("lg_roots", ev.get("root_conditions"), "event indicators (relations)",
-                        lambda i, e: f"z[{i}] = {e};",
-                        "double t, const double *Y, const double *P, double *z")
-        nz = len(ev.get("root_relation_memory_targets", []))
-        progs, outs, _ = block_programs(ev.get("root_conditions"), "roots", self.ctx)
-        nz = max(nz, max(outs) + 1 if outs else 0)
+        progs, outs = self.emit_block("lg_roots", ev.get("root_conditions"), "event indicators (relations)",
+                                      lambda i, e: f"z[{i}] = {e};",
+                                      "double t, const double *Y, const double *P, double *z")
+        nz = max(len(ev.get("root_relation_memory_targets", [])), max(outs) + 1 if outs else 0)
         mem = ev.get("root_relation_memory_targets", [])
         _int_array(self.out, "lg_rel_mem", [(_slotpair(m)[1] if m else -1) for m in mem] + [-1] * (nz - len(mem)))
         doms = ev.get("root_zero_domains", [])
@@ -456,10 +455,9 @@ class _ModelEmitter:
         self.ste = sorted(ev.get("scheduled_time_events", []))
         _dbl_array(self.out, "lg_time_events", self.ste)
         # roots that are sampled in time (scheduled_root_conditions) are still located as roots
-        self.emit_block("lg_dyn_time_ir", ev.get("dynamic_time_event_rhs"), "time events",
-                        lambda i, e: f"out[{i}] = {e};",
-                        "double t, const double *Y, const double *P, double *out")
-        _, douts, _ = block_programs(ev.get("dynamic_time_event_rhs"), "time events", self.ctx)
+        _, douts = self.emit_block("lg_dyn_time_ir", ev.get("dynamic_time_event_rhs"), "time events",
+                                   lambda i, e: f"out[{i}] = {e};",
+                                   "double t, const double *Y, const double *P, double *out")
         n_dyn = (max(douts) + 1) if douts else 0
         # time comparisons with parameter expressions: rumoca lists them in scheduled_time_events
         # folded with the default parameter values; evaluate them from the current P at run time
@@ -629,20 +627,14 @@ class _ModelEmitter:
             enum_lits = enum_info.get(v["name"])
             if enum_lits:
                 typ = "Enumeration"
-            if role == "parameter" and v["name"] in structural:
-                caus, var, initial = "local", "constant", "exact"
-                desc0 = a.get("description") or ""
-                a = {**a, "description": (desc0 + " " if desc0 else "") +
-                     "(constant of this FMU: it sets a loop range built into the code; rebuild to change it)"}
-            elif role == "parameter":
-                caus = "calculatedParameter" if idx in calc_params else "parameter"
-                var = "tunable" if a.get("tunable") and caus == "parameter" else "fixed"
-                initial = "calculated" if caus == "calculatedParameter" else "exact"
-            elif role == "constant":
-                caus, var, initial = "local", "constant", "exact"
-            else:
-                caus, var, initial = _causality(role, a, typ, kind, idx in calc_states)
-            vv = self._add(Var(sname, 0, kind, idx, typ, caus, var, st, initial, a.get("unit"), a.get("description"),
+            frozen = role == "parameter" and v["name"] in structural
+            calculated = idx in (calc_params if role == "parameter" else calc_states)
+            caus, var, initial = _causality(role, a, typ, kind, calculated, frozen)
+            desc = a.get("description")
+            if frozen:
+                desc = (desc + " " if desc else "") + \
+                    "(constant of this FMU: it sets a loop range built into the code; rebuild to change it)"
+            vv = self._add(Var(sname, 0, kind, idx, typ, caus, var, st, initial, a.get("unit"), desc,
                                min=_num(a.get("minimum_values"), si), max=_num(a.get("maximum_values"), si),
                                nominal=_num(a.get("nominal_values"), si), enum_literals=enum_lits))
             if initial == "calculated" or caus == "calculatedParameter":
@@ -779,13 +771,20 @@ class _ModelEmitter:
         self.out.append("};")
 
 
-def _causality(role, a, typ, kind, calculated_state):
-    """(causality, variability, initial) of a variable that is not a parameter or constant."""
+def _causality(role, a, typ, kind, calculated, frozen):
+    """(causality, variability, initial) of one scalar variable; ``calculated``: the initial
+    assignments set its slot; ``frozen``: a structural parameter exported as a constant."""
+    if frozen or role == "constant":
+        return "local", "constant", "exact"
+    if role == "parameter":
+        caus = "calculatedParameter" if calculated else "parameter"
+        var = "tunable" if a.get("tunable") and caus == "parameter" else "fixed"
+        return caus, var, "calculated" if calculated else "exact"
     caus = "output" if a.get("causality") == "output" or role == "output" else (
         "input" if role == "input" else "local")
     var = "continuous" if (typ == "Real" and (kind == "Y" or role == "input")) else "discrete"
     if role == "state":
-        initial = "calculated" if calculated_state else "exact"
+        initial = "calculated" if calculated else "exact"
     elif caus == "output":
         initial = "calculated"
     elif kind == "P":
