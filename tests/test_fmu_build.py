@@ -54,7 +54,8 @@ def test_fmu_contains_sources_and_binary(tmp_path):
     names = zipfile.ZipFile(fmu).namelist()
     ident = MODEL.replace(".", "_")
     assert f"binaries/linux64/{ident}.so" in names
-    for f in ("model.c", "lg_fmi2.c", "lg_solver.c", "lg_model.h", "fmi2Functions.h"):
+    from landinggear.fmu import C_SOURCES, RUNTIME_HEADERS
+    for f in (*C_SOURCES, *RUNTIME_HEADERS, "fmi2Functions.h"):
         assert f"sources/{f}" in names
     assert "modelDescription.xml" in names
 
@@ -169,7 +170,8 @@ def test_function_reductions_in_standard_c(tmp_path):
     d = tmp_path / "src"
     with zipfile.ZipFile(fmu) as z:
         z.extractall(d)
-    for c in ("model.c", "lg_fmi2.c", "lg_solver.c"):
+    from landinggear.fmu import C_SOURCES
+    for c in C_SOURCES:  # the generated model and every runtime file (core and API layer)
         r = subprocess.run(["gcc", "-std=c99", "-pedantic-errors", "-Wall", "-fsyntax-only", "-I",
                             str(d / "sources"), str(d / "sources" / c)], capture_output=True, text=True)
         assert r.returncode == 0, f"{c}: {r.stderr[:2000]}"

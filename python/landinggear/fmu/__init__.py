@@ -2,8 +2,10 @@
 
 Pipeline (rumoca compiler): rumoca compiles the model to its checked Solve IR; our own target
 (``landinggear/target``: target.toml + ir.jinja) dumps that IR as JSON; :mod:`.modelgen`
-translates it into ``model.c``; gcc compiles it together with the generic FMI runtime
-(``target/runtime/lg_fmi2.c``) and the embedded stiff solver (``lg_solver.c``) into
+translates it into ``model.c``; gcc compiles it together with the generic runtime (the
+version-independent core ``target/runtime/lg_core.c``, ``lg_events.c``, ``lg_cosim.c``,
+``lg_state.c``, ``lg_deriv.c``, one FMI API layer ``lg_fmi2.c``) and the embedded stiff solver
+(``lg_solver.c``) into
 ``binaries/linux64/<id>.so``; :mod:`.xml` writes ``modelDescription.xml``; all C sources go
 into ``sources/``.  The OpenModelica path is in :mod:`.omc`.
 """
@@ -27,7 +29,10 @@ from .cgen import UnsupportedConstruct
 
 TARGET_DIR = Path(__file__).resolve().parents[1] / "target"
 RUNTIME_DIR = TARGET_DIR / "runtime"
-RUNTIME_FILES = ["lg_fmi2.c", "lg_model.h", "lg_solver.c", "lg_solver.h"]
+RUNTIME_CORE = ["lg_core.c", "lg_events.c", "lg_cosim.c", "lg_state.c", "lg_deriv.c", "lg_solver.c"]
+RUNTIME_HEADERS = ["lg_model.h", "lg_runtime.h", "lg_solver.h"]
+RUNTIME_FILES = ["lg_fmi2.c", *RUNTIME_CORE, *RUNTIME_HEADERS]
+C_SOURCES = ["model.c", "lg_fmi2.c", *RUNTIME_CORE]  # compiled into the binary, in this order
 FMI_HEADERS = ["fmi2Functions.h", "fmi2FunctionTypes.h", "fmi2TypesPlatform.h"]
 
 
@@ -261,10 +266,10 @@ def build_note(ident: str) -> str:
             "the serial vector, dense matrix, dense linear solver and Newton solver; Debian/Ubuntu:\n"
             "`apt-get download libsundials-dev && dpkg -x libsundials-dev_*.deb sun`, prefix sun/usr):\n"
             "  cc -O2 -shared -fPIC -std=c99 -DLG_USE_CVODE -I. -I<prefix>/include -o " + ident + ".so \\\n"
-            "     model.c lg_fmi2.c lg_solver.c <prefix>/lib/<arch>/libsundials_cvode.a -Wl,--exclude-libs,ALL -lm\n\n"
+            "     " + " ".join(C_SOURCES) + " <prefix>/lib/<arch>/libsundials_cvode.a -Wl,--exclude-libs,ALL -lm\n\n"
             "Without CVODE (no -DLG_USE_CVODE, plain C99 and libm only) the CS solver is the embedded\n"
             "Rosenbrock method (ROS34PW2 / RODAS4, slower on the larger models):\n"
-            "  cc -O2 -shared -fPIC -std=c99 -I. -o " + ident + ".so model.c lg_fmi2.c lg_solver.c -lm\n")
+            "  cc -O2 -shared -fPIC -std=c99 -I. -o " + ident + ".so " + " ".join(C_SOURCES) + " -lm\n")
 
 
 def compile_so(src_dir: Path, so_path: Path, opt: str = "-O2") -> None:
@@ -278,7 +283,7 @@ def compile_so(src_dir: Path, so_path: Path, opt: str = "-O2") -> None:
     so_path.parent.mkdir(parents=True, exist_ok=True)
     cmd = [cc, opt, "-shared", "-fPIC", "-std=c99", "-fvisibility=default",
            "-I", str(src_dir), *sun.cflags(), "-o", str(so_path),
-           str(src_dir / "model.c"), str(src_dir / "lg_fmi2.c"), str(src_dir / "lg_solver.c"), *sun.libs(), "-lm"]
+           *(str(src_dir / f) for f in C_SOURCES), *sun.libs(), "-lm"]
     r = subprocess.run(cmd, capture_output=True, text=True)
     if r.returncode != 0:
         raise BuildError(f"gcc failed for {so_path.name}:\n{r.stderr[-4000:]}")

@@ -1,0 +1,490 @@
+/*
+ * lg_core.c -- version-independent core of the LandingGear FMU runtime (see lg_runtime.h):
+ * the instance, logging, values, and the continuous evaluation.  The model itself is the table
+ * LG_MODEL filled in by the generated model.c.
+ *
+ * Storage: Y = solver vector (continuous states first, then algebraic and output variables),
+ * P = parameter vector of rumoca's Solve IR (declared parameters, discrete variables, pre()
+ * snapshots, relation memories, clock activations).
+ *
+ * Continuous evaluation: runtime discrete assignments, then every algebraic block solved by
+ * Newton's method (finite-difference Jacobian, partial pivoting, backtracking line search,
+ * with a gradient-descent fallback step), then the derivatives.
+ */
+#include <float.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "lg_runtime.h"
+
+/* ------------------------------------------------------------------------------------ */
+
+/* The message is formatted here and handed to the API layer's logger as text (the FMI 2.0 layer
+ * doubles '%' for importers that read it as a format). */
+void logmsg(inst_t *c, int st, const char *cat, const char *fmt, ...)
+{
+    char buf[2048];
+    va_list ap;
+    if (!c->emit || !c->logger) return;
+    if (st == LG_OK && !c->logging) return;
+    va_start(ap, fmt);
+    vsnprintf(buf, sizeof buf, fmt, ap);
+    va_end(ap);
+    c->emit(c, st, cat, buf);
+}
+
+void *xcalloc(inst_t *c, size_t n, size_t sz)
+{
+    if (n == 0) n = 1;
+    return c->alloc ? c->alloc(n, sz) : calloc(n, sz);
+}
+
+void xfree(inst_t *c, void *p)
+{
+    if (!p) return;
+    if (c->dealloc) c->dealloc(p);
+    else free(p);
+}
+
+/* ---- dense linear algebra ------------------------------------------------------------ */
+
+static int lu_solve(int n, double *A, double *b, int *piv)
+{
+    int i, j, k;
+    for (k = 0; k < n; k++) {
+        int p = k;
+        double mx = fabs(A[k * n + k]);
+        for (i = k + 1; i < n; i++)
+            if (fabs(A[i * n + k]) > mx) { mx = fabs(A[i * n + k]); p = i; }
+        if (mx == 0.0 || !isfinite(mx)) return -1;
+        piv[k] = p;
+        if (p != k) {
+            for (j = 0; j < n; j++) { double tmp = A[k * n + j]; A[k * n + j] = A[p * n + j]; A[p * n + j] = tmp; }
+            { double tmp = b[k]; b[k] = b[p]; b[p] = tmp; }
+        }
+        for (i = k + 1; i < n; i++) {
+            double f = A[i * n + k] / A[k * n + k];
+            if (f == 0.0) continue;
+            for (j = k + 1; j < n; j++) A[i * n + j] -= f * A[k * n + j];
+            b[i] -= f * b[k];
+        }
+    }
+    for (i = n - 1; i >= 0; i--) {
+        double s = b[i];
+        for (j = i + 1; j < n; j++) s -= A[i * n + j] * b[j];
+        b[i] = s / A[i * n + i];
+    }
+    return 0;
+}
+
+/* ---- algebraic blocks ------------------------------------------------------------------ */
+
+static double *var_ptr(inst_t *c, int v) { return v >= 0 ? &c->Y[v] : &c->P[-1 - v]; }
+
+static void eval_rows(inst_t *c, res_prog_fn fn, const int *row_prog, const int *rows, int n, double *F)
+{
+    int i;
+    if (c->refresh_in_rows) {
+        /* initial equations: the algebraic variables follow the unknowns being solved for */
+        int bad;
+        c->refresh_in_rows = 0;
+        c->dirty = 1;
+        bad = compute(c);
+        c->refresh_in_rows = 1;
+        if (bad) { for (i = 0; i < n; i++) F[i] = NAN; return; }
+    }
+    if (c->torn_block >= 0) {
+        /* the causal steps of a torn block follow the tear unknowns, in order, exactly */
+        int b = c->torn_block, k;
+        for (k = M->tear_causal_off[b]; k < M->tear_causal_off[b + 1]; k++)
+            if (M->explicit_prog(M->tear_causal[k], c->t, c->Y, c->P) != 0) {
+                for (i = 0; i < n; i++) F[i] = NAN;
+                return;
+            }
+    }
+    for (i = 0; i < n; i++) {
+        int r = rows[i];
+        int pr = row_prog[r];
+        c->res[r] = 0.0;
+        if (pr >= 0) fn(pr, c->t, c->Y, c->P, c->res);
+    }
+    for (i = 0; i < n; i++) F[i] = c->res[rows[i]];
+}
+
+static double norm_inf(const double *v, int n)
+{
+    double m = 0.0;
+    int i;
+    for (i = 0; i < n; i++) {
+        double a = fabs(v[i]);
+        if (!(a <= m)) m = isnan(a) ? INFINITY : a;
+    }
+    return m;
+}
+
+/* Solve F(y_vars) = 0 for one block by Newton; 0 on success, 1 no convergence, 2 not finite.
+ *
+ * Finite-difference Jacobian: the step of an unknown is 1e-7 of the larger of its value and of
+ * the largest value it has had on a converged solution (ysc), so an unknown that is a small
+ * difference of large efforts (p = 2e7 Pa, dp near 0) is not stepped by 1e-12, a change its
+ * residual cannot show against the rounding of its 2e7 terms.  A column that still does not
+ * change is retried with steps 1e3, 1e6 and 1e9 times larger.  Converged when the Newton step is
+ * below 1e-9 relative, or below the resolution of the difference quotient while the residual
+ * cannot be decreased further (the rounding floor of the residual). */
+int solve_block(inst_t *c, res_prog_fn fn, const int *row_prog, const int *rows, const int *vars, int n)
+{
+    double *W = c->refresh_in_rows ? c->iwork : c->work;
+    double *F = W, *Fn = W + n, *dy = W + 2 * n, *y0 = W + 3 * n, *hs = W + 4 * n;
+    double *J = c->refresh_in_rows ? c->ijac : c->jac;
+    int *piv = c->refresh_in_rows ? c->ipiv : c->piv;
+    int it, i, j;
+    eval_rows(c, fn, row_prog, rows, n, F);
+    if (norm_inf(F, n) == 0.0) return 0;
+    for (it = 0; it < 60; it++) {
+        double fn0 = norm_inf(F, n), lam = 1.0, stepmax = 0.0;
+        int ok = 0, resolved = 1;
+        for (j = 0; j < n; j++) {
+            double *y = var_ptr(c, vars[j]);
+            double yj = *y, mag = fabs(yj);
+            double h;
+            int tries;
+            if (vars[j] >= 0 && c->ysc[vars[j]] > mag) mag = c->ysc[vars[j]];
+            h = 1e-7 * (mag > 1e-5 ? mag : 1e-5);
+            for (tries = 0;; tries++) {
+                int moved = 0;
+                *y = yj + h;
+                eval_rows(c, fn, row_prog, rows, n, Fn);
+                *y = yj;
+                for (i = 0; i < n; i++) {
+                    J[i * n + j] = (Fn[i] - F[i]) / h;
+                    if (Fn[i] != F[i]) moved = 1;
+                }
+                if (moved || tries == 3) break;
+                h *= 1e3;
+            }
+            hs[j] = h;
+        }
+        for (i = 0; i < n; i++) dy[i] = -F[i];
+        for (j = 0; j < n; j++) y0[j] = *var_ptr(c, vars[j]);
+        if (lu_solve(n, J, dy, piv) != 0) {
+            /* singular Jacobian: small steepest-descent-like perturbation fallback */
+            for (j = 0; j < n; j++) dy[j] = -F[j < n ? j : 0] * 1e-3;
+        }
+        for (; lam > 1e-6; lam *= 0.5) {
+            for (j = 0; j < n; j++) *var_ptr(c, vars[j]) = y0[j] + lam * dy[j];
+            eval_rows(c, fn, row_prog, rows, n, Fn);
+            if (norm_inf(Fn, n) < fn0 || norm_inf(Fn, n) == 0.0) { ok = 1; break; }
+        }
+        for (j = 0; j < n; j++)
+            if (!(fabs(dy[j]) <= 10.0 * hs[j])) resolved = 0;
+        if (!ok && resolved && isfinite(fn0)) {
+            /* the full step is within the resolution of the Jacobian and cannot lower the
+             * residual: y0 is the solution to rounding */
+            for (j = 0; j < n; j++) *var_ptr(c, vars[j]) = y0[j];
+            eval_rows(c, fn, row_prog, rows, n, F);
+            goto converged;
+        }
+        if (!ok) {
+            /* no decrease: take the full Newton step anyway (may leave a local plateau) */
+            for (j = 0; j < n; j++) *var_ptr(c, vars[j]) = y0[j] + dy[j];
+            eval_rows(c, fn, row_prog, rows, n, Fn);
+            lam = 1.0;
+        }
+        memcpy(F, Fn, sizeof(double) * n);
+        for (j = 0; j < n; j++) {
+            double s = fabs(lam * dy[j]) / (fabs(y0[j]) + 1e-9);
+            if (s > stepmax) stepmax = s;
+        }
+        if (norm_inf(F, n) == 0.0 || (stepmax < 1e-11 && isfinite(norm_inf(F, n)))) goto converged;
+        if (stepmax < 1e-9 && it > 0 && isfinite(norm_inf(F, n))) goto converged;
+    }
+    return isfinite(norm_inf(F, n)) ? 1 : 2;
+converged:
+    for (j = 0; j < n; j++)
+        if (vars[j] >= 0 && fabs(c->Y[vars[j]]) > c->ysc[vars[j]]) c->ysc[vars[j]] = fabs(c->Y[vars[j]]);
+    return 0;
+}
+
+/* The time the continuous equations see.  Relations on time (time >= tOn, k*time >= p) have
+ * no memory in the model: evaluated live at the instant of a pending time event they would
+ * already give their value after the event.  Until the event is handled (event mode / the
+ * event iteration of DoStep) the model is evaluated at the left limit, the largest double below
+ * the event time, so the step that ends at the event integrates the old right-hand side (an
+ * importer's trial point beyond a pending time event sees that left limit too). */
+double eval_time(inst_t *c)
+{
+    if (!c->in_event && c->t >= c->next_time) return nextafter(c->next_time, -INFINITY);
+    /* at the instant of the last event (handling it, and the first point of the integration
+     * that leaves it) the right limit: p - time < q is true from a time event at p - q on */
+    if (c->t == c->t_event) return nextafter(c->t, INFINITY);
+    return c->t;
+}
+
+static int compute_at(inst_t *c)
+{
+    int b;
+    M->runtime_assign(c->t, c->Y, c->P);
+    for (b = 0; b < M->nblocks; b++) {
+        int o = M->block_off[b], n = M->block_off[b + 1] - o;
+        int rc;
+        if (M->block_explicit[b] >= 0 && M->explicit_prog(M->block_explicit[b], c->t, c->Y, c->P) == 0)
+            continue;
+        rc = 1;
+        if (M->tear_off[b + 1] > M->tear_off[b]) {
+            /* Newton on the tear unknowns; on failure, on all unknowns of the block */
+            c->torn_block = b;
+            rc = solve_block(c, M->residual_prog, M->row_prog, M->tear_rows + M->tear_rows_off[b],
+                             M->tear_vars + M->tear_off[b], M->tear_off[b + 1] - M->tear_off[b]);
+            c->torn_block = -1;
+        }
+        if (rc != 0)
+            rc = solve_block(c, M->residual_prog, M->row_prog, M->block_rows + o, M->block_vars + o, n);
+        if (rc == 2) {
+            snprintf(c->msg, sizeof c->msg, "t=%g: algebraic system (block %d, %d unknowns) has no finite solution", c->t, b, n);
+            return -1;
+        }
+        if (rc == 1) {
+            snprintf(c->msg, sizeof c->msg, "t=%g: algebraic system (block %d, %d unknowns) did not converge", c->t, b, n);
+            return -1;
+        }
+    }
+    return 0;
+}
+
+int compute(inst_t *c)
+{
+    double t = c->t;
+    int rc;
+    if (!c->dirty) return 0;
+    c->t = eval_time(c);
+    rc = compute_at(c);
+    c->t = t;
+    if (rc == 0) c->dirty = 0;
+    return rc;
+}
+
+
+/* ---- instance ------------------------------------------------------------------------------ */
+
+char *dup_string(inst_t *c, const char *v)
+{
+    char *d = (char *)xcalloc(c, strlen(v ? v : "") + 1, 1);
+    if (d) strcpy(d, v ? v : "");
+    return d;
+}
+
+static void free_strings(inst_t *c)
+{
+    int i;
+    for (i = 0; i < M->nstr; i++) {
+        if (c->S[i]) xfree(c, c->S[i]);
+        c->S[i] = NULL;
+    }
+}
+
+static void reset_strings(inst_t *c)
+{
+    int i;
+    free_strings(c);
+    for (i = 0; i < M->nstr; i++) c->S[i] = dup_string(c, M->str_start[i]);
+}
+
+void reset_values(inst_t *c)
+{
+    if (c->S) reset_strings(c);
+    memcpy(c->P, M->p_start, sizeof(double) * M->np);
+    memcpy(c->Y, M->y_start, sizeof(double) * M->ny);
+    c->t = 0.0;
+    c->dirty = 1;
+    c->terminate = 0;
+    c->error = 0;
+    c->next_time = INFINITY;
+    c->t_event = -INFINITY;
+    c->state = ST_INSTANTIATED;
+    if (c->zcross) memset(c->zcross, 0, sizeof(int) * (size_t)(M->nz + 1));
+    if (c->zlast) memset(c->zlast, 0, sizeof(double) * (size_t)(M->nz + 1));
+    if (c->zscale) memset(c->zscale, 0, sizeof(double) * (size_t)(M->nz + 1));
+    if (c->zeno) memset(c->zeno, 0, sizeof(double) * (size_t)(3 * M->nz + 1));
+    {
+        int i;
+        for (i = 0; i < LG_MAX_CLOCKS; i++) c->clk_last[i] = -INFINITY;
+    }
+}
+
+inst_t *lg_new_instance(const char *name, int type, int logging, void *(*alloc)(size_t, size_t),
+                        void (*dealloc)(void *), lg_emit_fn emit, void *env, lg_any_fn logger)
+{
+    inst_t *c;
+    int n;
+    c = alloc ? (inst_t *)alloc(1, sizeof(inst_t)) : (inst_t *)calloc(1, sizeof(inst_t));
+    if (!c) return NULL;
+    memset(c, 0, sizeof *c);
+    c->alloc = alloc;
+    c->dealloc = dealloc;
+    c->emit = emit;
+    c->env = env;
+    c->logger = logger;
+    c->type = type;
+    c->logging = logging ? 1 : 0;
+    c->name = (char *)xcalloc(c, strlen(name ? name : "") + 1, 1);
+    strcpy(c->name, name ? name : "");
+    n = M->ny > M->nx ? M->ny : M->nx;
+    c->Y = (double *)xcalloc(c, (size_t)M->ny + 1, sizeof(double));
+    c->P = (double *)xcalloc(c, (size_t)M->np + 1, sizeof(double));
+    c->dx = (double *)xcalloc(c, (size_t)M->nx + 1, sizeof(double));
+    c->xsave = (double *)xcalloc(c, (size_t)M->nx + 1, sizeof(double));
+    c->z = (double *)xcalloc(c, (size_t)M->nz + 1, sizeof(double));
+    c->zpre = (double *)xcalloc(c, (size_t)M->nz + 1, sizeof(double));
+    c->zscale = (double *)xcalloc(c, (size_t)M->nz + 1, sizeof(double));
+    c->zlast = (double *)xcalloc(c, (size_t)M->nz + 1, sizeof(double));
+    c->zcross = (int *)xcalloc(c, (size_t)M->nz + 1, sizeof(int));
+    c->zk = (int *)xcalloc(c, (size_t)M->nz + 1, sizeof(int));
+    c->zeno = (double *)xcalloc(c, 3 * (size_t)M->nz + 1, sizeof(double));
+    {
+        int i;
+        for (i = 0; i < M->nz; i++) c->zk[i] = -1;
+        for (i = 0; i < M->nzx; i++) c->zk[M->zmap[i]] = i;
+    }
+    {
+        int nr = M->ny > M->ninitrows ? M->ny : M->ninitrows;
+        c->res = (double *)xcalloc(c, (size_t)nr + 1, sizeof(double));
+    }
+    c->work = (double *)xcalloc(c, 5 * (size_t)n + 5 + 5 * (size_t)M->ninitrows, sizeof(double));
+    c->ysc = (double *)xcalloc(c, (size_t)M->ny + 1, sizeof(double));
+    c->S = (char **)xcalloc(c, (size_t)M->nstr + 1, sizeof(char *));
+    {
+        int nb = 1, b;
+        for (b = 0; b < M->nblocks; b++) if (M->block_off[b + 1] - M->block_off[b] > nb) nb = M->block_off[b + 1] - M->block_off[b];
+        for (b = 0; b < M->niblocks; b++) if (M->iblock_off[b + 1] - M->iblock_off[b] > nb) nb = M->iblock_off[b + 1] - M->iblock_off[b];
+        c->jac = (double *)xcalloc(c, (size_t)nb * nb, sizeof(double));
+        c->piv = (int *)xcalloc(c, (size_t)nb, sizeof(int));
+        c->ijac = (double *)xcalloc(c, (size_t)nb * nb, sizeof(double));
+        c->ipiv = (int *)xcalloc(c, (size_t)nb, sizeof(int));
+        c->iwork = (double *)xcalloc(c, 5 * (size_t)nb + 5, sizeof(double));
+    }
+    {
+        int nd = M->ndisc;
+        if (M->nact > nd) nd = M->nact;
+        if (M->ndyntime > nd) nd = M->ndyntime;
+        c->dout = (double *)xcalloc(c, (size_t)nd + 1, sizeof(double));
+    }
+    c->rtol = 1e-6;
+    c->torn_block = -1;
+    reset_values(c);
+    return c;
+}
+
+void lg_free_instance(inst_t *c)
+{
+    if (!c) return;
+    if (c->solver) lg_solver_free(c->solver);
+    xfree(c, c->Y); xfree(c, c->P); xfree(c, c->dx); xfree(c, c->xsave); xfree(c, c->z); xfree(c, c->zpre); xfree(c, c->zscale); xfree(c, c->zlast); xfree(c, c->zcross); xfree(c, c->zk); xfree(c, c->zeno);
+    xfree(c, c->res); xfree(c, c->work); xfree(c, c->jac); xfree(c, c->piv); xfree(c, c->ijac); xfree(c, c->ipiv); xfree(c, c->iwork); xfree(c, c->dout); xfree(c, c->ysc);
+    if (c->S) {
+        free_strings(c);
+        xfree(c, c->S);
+    }
+    xfree(c, c->name);
+    if (c->dealloc) c->dealloc(c);
+    else free(c);
+}
+
+int fail(inst_t *c)
+{
+    c->state = ST_ERROR;
+    c->error = 1;
+    logmsg(c, LG_ERROR, "logStatusError", "%s", c->msg);
+    return LG_ERROR;
+}
+
+int check_vr(inst_t *c, unsigned int vr)
+{
+    if ((int)vr >= M->nvars) {
+        snprintf(c->msg, sizeof c->msg, "unknown value reference %u", (unsigned)vr);
+        logmsg(c, LG_ERROR, "logStatusError", "%s", c->msg);
+        return -1;
+    }
+    return 0;
+}
+
+double get_value(inst_t *c, unsigned int vr)
+{
+    int k = M->var_kind[vr], i = M->var_index[vr];
+    if (k == 0) return c->Y[i];
+    if (k == 1) return c->P[i];
+    if (k == 3) return NAN; /* a String (fmi2GetString) */
+    M->deriv(eval_time(c), c->Y, c->P, c->dx);
+    return c->dx[i];
+}
+
+int prepare_get(inst_t *c)
+{
+    if (c->state == ST_INSTANTIATED || c->state == ST_INIT) {
+        /* before initialisation: start values; derived quantities from the start point */
+        M->init_update(c->t, c->Y, c->P);
+        c->dirty = 1;
+    }
+    if (compute(c)) { logmsg(c, LG_WARNING, "logStatusWarning", "%s", c->msg); return LG_WARNING; }
+    return LG_OK;
+}
+
+int set_value(inst_t *c, unsigned int vr, double v)
+{
+    int k, i;
+    if (check_vr(c, vr)) return LG_ERROR;
+    k = M->var_kind[vr];
+    i = M->var_index[vr];
+    if (!M->var_settable[vr]) {
+        logmsg(c, LG_WARNING, "logStatusWarning", "variable with value reference %u cannot be set", (unsigned)vr);
+        return LG_ERROR;
+    }
+    if (k == 0) c->Y[i] = v;
+    else if (k == 1) c->P[i] = v;
+    else return LG_ERROR;
+    c->dirty = 1;
+    c->need_reset = 1;
+    return LG_OK;
+}
+
+/* String parameters have variability "fixed": settable until initialization ends.  The
+ * equations do not read them (rumoca folds String values into the code); an importer sees the
+ * value it set. */
+int set_string(inst_t *c, unsigned int vr, const char *v)
+{
+    char *d;
+    if (check_vr(c, vr)) return LG_ERROR;
+    if (M->var_kind[vr] != 3 || !M->var_settable[vr] ||
+        !(c->state == ST_INSTANTIATED || c->state == ST_INIT)) {
+        logmsg(c, LG_ERROR, "logStatusError", "value reference %u: not a String parameter that can be set now",
+               (unsigned)vr);
+        return LG_ERROR;
+    }
+    d = dup_string(c, v);
+    if (!d) return LG_ERROR;
+    xfree(c, c->S[M->var_index[vr]]);
+    c->S[M->var_index[vr]] = d;
+    return LG_OK;
+}
+
+const char *state_name(int state)
+{
+    static const char *names[] = {"Instantiated", "Initialization Mode", "Event Mode", "Continuous-Time Mode",
+                                  "Step Mode", "Terminated", "Error"};
+    return state >= 0 && state <= ST_ERROR ? names[state] : "unknown";
+}
+
+int st_error(inst_t *c, const char *fn, const char *fmt, ...)
+{
+    char buf[800];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(buf, sizeof buf, fmt, ap);
+    va_end(ap);
+    snprintf(c->msg, sizeof c->msg, "%s: %s", fn, buf);
+    logmsg(c, LG_ERROR, "logStatusError", "%s", c->msg);
+    return LG_ERROR;
+}
+

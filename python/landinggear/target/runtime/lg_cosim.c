@@ -1,0 +1,236 @@
+/*
+ * lg_cosim.c -- the Co-Simulation step of the LandingGear FMU runtime (see lg_runtime.h): the
+ * embedded solver (lg_solver.c) and the communication step with its events.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "lg_runtime.h"
+
+static int cs_rhs(void *user, double t, const double *x, double *dx);
+static int cs_ind(void *user, double t, const double *x, double *z);
+
+/* The embedded solver of a Co-Simulation instance: tolerances from c->rtol (absolute: rtol
+ * times the state nominals), the structural sparsity of the Jacobian from the generator
+ * (columns that share no row are perturbed together; LG_DENSE_JACOBIAN=1 in the environment:
+ * dense, for diagnosis and benchmarks) and the method. */
+lg_solver *new_solver(inst_t *c)
+{
+    lg_solver *s = lg_solver_new(M->nx, M->nzx, cs_rhs, M->nzx ? cs_ind : NULL, c, c->rtol, c->rtol * 1e-2);
+    int ngroups = M->nx; /* rhs evaluations per difference-quotient Jacobian */
+    const char *meth = getenv("LG_CS_METHOD");
+    int i, w;
+    if (!s) return NULL;
+    if (M->nx) {
+        double *at = (double *)xcalloc(c, (size_t)M->nx + 1, sizeof(double));
+        if (!at) { lg_solver_free(s); return NULL; }
+        for (i = 0; i < M->nx; i++) at[i] = c->rtol * M->x_nominal[i];
+        lg_solver_set_atol_vector(s, at);
+        xfree(c, at);
+    }
+    if (M->jac_pattern && M->nx > 1) {
+        const char *dense = getenv("LG_DENSE_JACOBIAN");
+        if (!(dense && dense[0] == '1')) {
+            ngroups = lg_solver_set_sparsity(s, M->jac_pattern);
+            if (c->logging) logmsg(c, LG_OK, "logEvents", "solver: %d Jacobian column groups for %d states", ngroups, M->nx);
+        }
+    }
+    /* method: RODAS4 (order 4) needs the exact Jacobian of every step; the Rosenbrock-W
+     * method ROS34PW2 (order 3, any matrix keeps its order) reuses one over many steps.
+     * When a Jacobian costs 5 or more rhs evaluations, its reuse wins (measured on the
+     * examples, CS run time RODAS4 / ROS34PW2: AntiSkidLanding 4.5 / 0.82 s, DropTest
+     * 0.29 / 0.04 s, NH90HardLanding 0.14 / 0.10 s; GearWalkBraking 0.72 / 1.42 s is the
+     * exception: smooth, where the higher order takes longer steps); small systems keep
+     * RODAS4.  LG_CS_METHOD=rodas4 or ros34pw2 in the environment overrides the choice. */
+    w = ngroups >= 5;
+    if (meth && strcmp(meth, "rodas4") == 0) w = 0;
+    else if (meth && strcmp(meth, "ros34pw2") == 0) w = 1;
+    else if (meth && strcmp(meth, "rosenbrock") == 0) meth = "ros34pw2"; /* the choice by cost above */
+#ifdef LG_USE_CVODE
+    /* built with SUNDIALS CVODE (the default build): CVODE's BDF with Jacobian and LU reuse
+     * beats both Rosenbrock methods on every example (bench/RESULTS.md); LG_CS_METHOD=rodas4
+     * or ros34pw2 selects a Rosenbrock method, rosenbrock the one chosen by Jacobian cost as
+     * above, cvode (or nothing) CVODE */
+    if (!(meth && (strcmp(meth, "rodas4") == 0 || strcmp(meth, "ros34pw2") == 0)) &&
+        lg_solver_set_method(s, LG_SOLVER_CVODE) == 0) {
+        if (c->logging) logmsg(c, LG_OK, "logEvents", "solver: CVODE (BDF, Jacobian reuse)");
+        return s;
+    }
+#endif
+    lg_solver_set_method(s, w ? LG_SOLVER_ROS34PW2 : LG_SOLVER_RODAS4);
+    if (c->logging)
+        logmsg(c, LG_OK, "logEvents", "solver: %s", w ? "ROS34PW2 (Rosenbrock-W, Jacobian reuse)" : "RODAS4");
+    return s;
+}
+
+int lg_exit_initialization(inst_t *c)
+{
+    if (initialize(c)) return fail(c);
+    if (c->type == LG_CS) {
+        c->solver = new_solver(c);
+        if (!c->solver) { snprintf(c->msg, sizeof c->msg, "cannot create the ODE solver"); return fail(c); }
+        lg_solver_reset(c->solver, c->t, c->Y);
+        c->state = ST_STEP;
+    } else {
+        c->state = ST_EVENT;
+    }
+    return LG_OK;
+}
+
+
+/* ---- Co-Simulation ---------------------------------------------------------------------------- */
+
+static int cs_rhs(void *user, double t, const double *x, double *dx)
+{
+    inst_t *c = (inst_t *)user;
+    c->t = t;
+    memcpy(c->Y, x, sizeof(double) * M->nx);
+    c->dirty = 1;
+    if (compute(c)) return 1;
+    M->deriv(eval_time(c), c->Y, c->P, dx);
+    {
+        int i;
+        for (i = 0; i < M->nx; i++) if (!isfinite(dx[i])) return 1;
+    }
+    return 0;
+}
+
+static int cs_ind(void *user, double t, const double *x, double *z)
+{
+    inst_t *c = (inst_t *)user;
+    c->t = t;
+    memcpy(c->Y, x, sizeof(double) * M->nx);
+    c->dirty = 1;
+    if (compute(c)) return 1;
+    M->roots(t, c->Y, c->P, c->z);
+    export_indicators(c, c->z, z);
+    return 0;
+}
+
+/* Inputs set between communication steps restart the solver.  CVODE restarts at order 1 with a
+ * new step-size estimate (measured on a toy drop test with a restart every 1 ms: 6x the steps and
+ * 80x the error of a run without restarts), a one-step Rosenbrock method restarts for free: after
+ * the third such restart (a master that feeds inputs at every step) the instance changes to the
+ * Rosenbrock method for the rest of the run. */
+static void cs_input_restart(inst_t *c)
+{
+#ifdef LG_USE_CVODE
+    int ngroups, w;
+    const char *meth = getenv("LG_CS_METHOD");
+    if (lg_solver_get_method(c->solver) != LG_SOLVER_CVODE || (meth && strcmp(meth, "cvode") == 0)) return;
+    if (lg_solver_note_input_restart(c->solver) < 3) return;
+    ngroups = M->jac_pattern && M->nx > 1 ? lg_solver_set_sparsity(c->solver, M->jac_pattern) : M->nx;
+    w = ngroups >= 5;
+    lg_solver_set_method(c->solver, w ? LG_SOLVER_ROS34PW2 : LG_SOLVER_RODAS4);
+    if (c->logging)
+        logmsg(c, LG_OK, "logEvents", "solver: inputs set at every communication step: %s from t=%g",
+               w ? "ROS34PW2" : "RODAS4", c->t);
+#else
+    (void)c;
+#endif
+}
+
+int lg_do_step(inst_t *c, double currentCommunicationPoint, double communicationStepSize, double *t_reached,
+               int *event_needed)
+{
+    double tend, *x;
+    int *dirs = NULL, nev = 0;
+    *event_needed = 0;
+    *t_reached = c->t;
+    if (!c->solver) return LG_ERROR;
+    if (c->terminate) return LG_DISCARD;
+    tend = currentCommunicationPoint + communicationStepSize;
+    x = c->xsave;
+    memcpy(x, c->Y, sizeof(double) * M->nx);
+    /* restart only when inputs/parameters were set or the master moved the time */
+    if (c->need_reset || fabs(lg_solver_get_time(c->solver) - currentCommunicationPoint) >
+                             1e-12 * (fabs(currentCommunicationPoint) > 1 ? fabs(currentCommunicationPoint) : 1)) {
+        if (c->need_reset) cs_input_restart(c);
+        lg_solver_reset(c->solver, currentCommunicationPoint, x);
+        c->need_reset = 0;
+    }
+    c->t = currentCommunicationPoint;
+    if (M->nzx) dirs = (int *)xcalloc(c, (size_t)M->nzx, sizeof(int));
+    for (;;) {
+        double tr = c->t, target = tend;
+        int rc, xch = 0, time_ev = 0;
+        double tol = 1e-12 * (fabs(tend) > 1 ? fabs(tend) : 1);
+        if (c->next_time <= tend + tol) { target = c->next_time; time_ev = 1; }
+        if (target < c->t) target = c->t;
+        /* toward the communication point the steps may run on to the next time event or the
+         * stop time (CVODE: the state at tend from its dense output, its front stays ahead; an
+         * input set before the next step restarts the solver from that state) */
+        {
+            double horizon = c->next_time;
+            if (c->stop_defined && c->tstop < horizon) horizon = c->tstop;
+            lg_solver_set_horizon(c->solver, time_ev ? NAN : horizon);
+        }
+        rc = lg_solver_advance(c->solver, target, &tr, x, dirs);
+        if (rc < 0) {
+            snprintf(c->msg, sizeof c->msg, "t=%g: ODE solver failed: %s", tr, lg_solver_error(c->solver));
+            xfree(c, dirs);
+            return fail(c);
+        }
+        c->t = tr;
+        memcpy(c->Y, x, sizeof(double) * M->nx);
+        c->dirty = 1;
+        if (rc == LG_SOLVER_OK && !time_ev) break;
+        if (rc == LG_SOLVER_OK && time_ev) c->t = target;
+        if (rc == LG_SOLVER_ROOT && dirs) {
+            int j, real = 0;
+            /* the indicators have hysteresis (export_indicators): a root is a real crossing */
+            for (j = 0; j < M->nzx; j++) {
+                c->zcross[M->zmap[j]] = dirs[j]; /* +1: - to +, -1: + to - */
+                if (dirs[j]) real = 1;
+            }
+            if (!real && !time_ev) {
+                if (c->t >= tend - tol) break;
+                continue;
+            }
+        }
+        if (c->event_mode_used && c->early_return) {
+            /* the event waits for the importer's Event Mode (fmi3UpdateDiscreteStates); the
+             * solver restarts in lg_cs_after_event */
+            c->event_pending = 1;
+            *event_needed = 1;
+            xfree(c, dirs);
+            c->dirty = 1;
+            *t_reached = c->t;
+            if (compute(c)) return fail(c);
+            return LG_OK;
+        }
+        if (event_iteration(c, &xch)) { xfree(c, dirs); return fail(c); }
+        if (++nev > 100000) {
+            snprintf(c->msg, sizeof c->msg, "t=%g: more than 100000 events in one communication step (chattering?)", c->t);
+            xfree(c, dirs);
+            return fail(c);
+        }
+        memcpy(x, c->Y, sizeof(double) * M->nx);
+        lg_solver_reset(c->solver, c->t, x);
+        lg_solver_refresh_jacobian(c->solver); /* the event may have switched modes */
+        if (c->terminate) { xfree(c, dirs); *t_reached = c->t; return LG_DISCARD; }
+        if (c->t >= tend - tol) break;
+        if (c->early_return) break; /* FMI 3.0 earlyReturnAllowed: the step ends at the event */
+    }
+    xfree(c, dirs);
+    c->dirty = 1;
+    if (compute(c)) return fail(c);
+    if (check_actions(c, 1)) return fail(c);
+    if (M->nz) {
+        M->roots(c->t, c->Y, c->P, c->z);
+        track_signs(c, c->z, 0);
+    }
+    *t_reached = c->t;
+    return LG_OK;
+}
+
+void lg_cs_after_event(inst_t *c)
+{
+    memcpy(c->xsave, c->Y, sizeof(double) * M->nx);
+    lg_solver_reset(c->solver, c->t, c->xsave);
+    lg_solver_refresh_jacobian(c->solver); /* the event may have switched modes */
+    c->event_pending = 0;
+}
+
