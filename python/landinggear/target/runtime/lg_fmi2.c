@@ -52,16 +52,30 @@ static void emit2(inst_t *c, int st, const char *cat, const char *text)
     log((fmi2ComponentEnvironment)c->env, c->name, (fmi2Status)st, cat, esc);
 }
 
+/* the state machine: 1 when fn may be called now, else the reason logged and 0 */
 static int allowed(inst_t *c, const char *fn, unsigned states, unsigned ifaces)
 {
-    (void)c; (void)fn; (void)states; (void)ifaces;
+    if (!(ifaces & (c->type == LG_CS ? IF_CS : IF_ME))) {
+        logmsg(c, LG_ERROR, "logStatusError", "%s: a %s function, this instance is %s", fn,
+               ifaces == IF_ME ? "Model Exchange" : "Co-Simulation",
+               c->type == LG_CS ? "Co-Simulation" : "Model Exchange");
+        return 0;
+    }
+    if (!(states & S_(c->state))) {
+        logmsg(c, LG_ERROR, "logStatusError", "%s: not allowed in %s (FMI 2.0 state machine)", fn,
+               c->type == LG_CS && c->state == ST_STEP ? "stepComplete" : state_name(c->state));
+        return 0;
+    }
     return 1;
 }
 
+/* calls that advance the simulation after the model's terminate() */
 static int not_terminated(inst_t *c, const char *fn)
 {
-    (void)c; (void)fn;
-    return 1;
+    if (!c->terminate) return 1;
+    logmsg(c, LG_ERROR, "logStatusError", "%s: the model called terminate() at t=%.17g (fmi2Terminated is true): "
+           "the simulation has ended; call fmi2Terminate, fmi2Reset or fmi2FreeInstance", fn, c->t);
+    return 0;
 }
 
 #define ENTER(fn, states, ifaces)                                                    \
