@@ -49,37 +49,6 @@ void xfree(inst_t *c, void *p)
     else free(p);
 }
 
-/* ---- dense linear algebra ------------------------------------------------------------ */
-
-static int lu_solve(int n, double *A, double *b, int *piv)
-{
-    int i, j, k;
-    for (k = 0; k < n; k++) {
-        int p = k;
-        double mx = fabs(A[k * n + k]);
-        for (i = k + 1; i < n; i++)
-            if (fabs(A[i * n + k]) > mx) { mx = fabs(A[i * n + k]); p = i; }
-        if (mx == 0.0 || !isfinite(mx)) return -1;
-        piv[k] = p;
-        if (p != k) {
-            for (j = 0; j < n; j++) { double tmp = A[k * n + j]; A[k * n + j] = A[p * n + j]; A[p * n + j] = tmp; }
-            { double tmp = b[k]; b[k] = b[p]; b[p] = tmp; }
-        }
-        for (i = k + 1; i < n; i++) {
-            double f = A[i * n + k] / A[k * n + k];
-            if (f == 0.0) continue;
-            for (j = k + 1; j < n; j++) A[i * n + j] -= f * A[k * n + j];
-            b[i] -= f * b[k];
-        }
-    }
-    for (i = n - 1; i >= 0; i--) {
-        double s = b[i];
-        for (j = i + 1; j < n; j++) s -= A[i * n + j] * b[j];
-        b[i] = s / A[i * n + i];
-    }
-    return 0;
-}
-
 /* ---- algebraic blocks ------------------------------------------------------------------ */
 
 static double *var_ptr(inst_t *c, int v) { return v >= 0 ? &c->Y[v] : &c->P[-1 - v]; }
@@ -169,7 +138,9 @@ int solve_block(inst_t *c, res_prog_fn fn, const int *row_prog, const int *rows,
         }
         for (i = 0; i < n; i++) dy[i] = -F[i];
         for (j = 0; j < n; j++) y0[j] = *var_ptr(c, vars[j]);
-        if (lu_solve(n, J, dy, piv) != 0) {
+        if (lg_lu_factor(J, n, piv) == 0) {
+            lg_lu_solve(J, n, piv, dy);
+        } else {
             /* singular Jacobian: small steepest-descent-like perturbation fallback */
             for (j = 0; j < n; j++) dy[j] = -F[j < n ? j : 0] * 1e-3;
         }

@@ -1812,3 +1812,7 @@ int lg_solver_state_set(lg_solver *s, const double *buf, size_t n) {
     s->msg[0] = '\0';
     return 0;
 }
+
+/* the LU routines for the rest of the runtime (lg_solver.h) */
+int lg_lu_factor(double *a, int n, int *piv) { return lu_factor(a, n, piv); }
+void lg_lu_solve(const double *a, int n, const int *piv, double *b) { lu_solve(a, n, piv, b); }

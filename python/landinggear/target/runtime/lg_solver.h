@@ -193,6 +193,16 @@ size_t lg_solver_state_size(const lg_solver *s);
 void lg_solver_state_get(const lg_solver *s, double *buf);
 int lg_solver_state_set(lg_solver *s, const double *buf, size_t n);
 
+/* ---- dense LU (the one LU routine of the runtime: W of the Rosenbrock methods and CVODE's
+ * linear solver here, the Newton steps of the algebraic blocks in lg_core.c) ------------------ */
+
+/* LU with partial pivoting of the row-major n x n matrix a, in place (unit lower triangle below
+ * the diagonal, U on and above); piv[k]: the row swapped with row k.  0 ok, 1 singular or not
+ * finite. */
+int lg_lu_factor(double *a, int n, int *piv);
+/* Solve (LU) x = b for a factor of lg_lu_factor; b is overwritten with x. */
+void lg_lu_solve(const double *a, int n, const int *piv, double *b);
+
 #ifdef __cplusplus
 }
 #endif
