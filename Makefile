@@ -7,13 +7,14 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 JOBS   ?= 2
 
-.PHONY: help setup check test fmus validate bench robust conform clean
+.PHONY: help setup check test fmus fmi3 validate bench robust conform clean
 
 help:
 	@echo "make setup     create .venv, install the landinggear package with its pinned dependencies, fetch SUNDIALS CVODE (build/sundials)"
 	@echo "make check     compile every library class with rumoca and lint annotations"
 	@echo "make test      run the pytest suite"
 	@echo "make fmus      build FMI 2.0 FMUs (ME+CS) of every example into fmus/"
+	@echo "make fmi3      build every example as FMI 3.0 too and compare it with its 2.0 FMU (CS within 1e-9, ME 1e-6)"
 	@echo "make validate  build the FMUs and run every published case; writes validation/report.md"
 	@echo "make bench     build, run and sweep benchmarks; writes bench/RESULTS.md"
 	@echo "make robust    sweep every example over its documented range, ME and CS; a section of bench/RESULTS.md"
@@ -39,6 +40,10 @@ test: setup
 
 fmus: setup
 	$(BIN)/landinggear build --jobs $(JOBS)
+
+fmi3: setup
+	$(BIN)/landinggear build --fmi both --jobs $(JOBS)
+	LG_FMI3_EXAMPLES=1 $(BIN)/python -m pytest -q -s -n $(JOBS) tests/test_fmi3_examples.py
 
 validate: fmus
 	$(BIN)/landinggear validate --jobs $(JOBS)

@@ -1,4 +1,4 @@
-"""`landinggear build`: FMI 2.0 FMUs (Model Exchange + Co-Simulation) of library models.
+"""`landinggear build`: FMI 2.0 and 3.0 FMUs (Model Exchange + Co-Simulation) of library models.
 
 Python API (used by the harness):
 
@@ -9,7 +9,10 @@ Python API (used by the harness):
 Compilers: ``rumoca`` (our own FMI target, always available), ``omc`` (OpenModelica's
 buildModelFMU, when omc is on PATH), ``auto`` (omc when on PATH, otherwise rumoca).
 Every build is registered in ``<out>/manifest.json``; an FMU whose model sources, build
-options and target sources are unchanged is not rebuilt.
+options and target sources are unchanged is not rebuilt.  FMI versions (``fmi=2`` or ``3``,
+``--fmi 2|3|both``): the FMI 2.0 FMU is ``<out>/<model>.fmu`` (manifest key: the model name), the
+FMI 3.0 FMU ``<out>/<model>.fmi3.fmu`` (manifest key ``<model>@fmi3``); every manifest entry
+records its ``fmi_version``.  Both are built from the same generated model.c and runtime.
 """
 
 from __future__ import annotations
@@ -33,9 +36,12 @@ from .fmu import omc as _omc
 MANIFEST = "manifest.json"
 
 
-def _resolve_compiler(compiler: str) -> str:
+def _resolve_compiler(compiler: str, fmi: int = 2) -> str:
     if compiler == "auto":
-        return "omc" if _omc.omc_path() else "rumoca"
+        # FMI 3.0: our rumoca target (the omc path exports FMI 2.0 here)
+        return "omc" if fmi == 2 and _omc.omc_path() else "rumoca"
+    if compiler == "omc" and fmi == 3:
+        raise BuildError("FMI 3.0 FMUs are built with --compiler rumoca (the omc path exports FMI 2.0)")
     if compiler not in ("rumoca", "omc"):
         raise BuildError(f"unknown compiler '{compiler}' (auto, rumoca or omc)")
     return compiler
@@ -49,10 +55,49 @@ def _compiler_version(compiler: str) -> str:
     return f"rumoca {rumoca.version()}"
 
 
-def source_hash(model: str, file: Path | str | None, compiler: str, opt: str) -> str:
+DEFAULT_FMI = 2  # the FMI version `build`, `run`, `sweep` and `validate` use unless told otherwise
+FMI_ENV = "LANDINGGEAR_FMI"  # set by `run/sweep/validate --fmi` (inherited by sweep workers)
+
+
+def default_fmi() -> int:
+    """The FMI version of the FMUs the harness builds and runs: $LANDINGGEAR_FMI (2 or 3), else DEFAULT_FMI."""
+    v = os.environ.get(FMI_ENV, "").strip()
+    return int(v) if v in ("2", "3") else DEFAULT_FMI
+
+
+def use_fmi(option: str | int | None) -> int:
+    """`run`, `sweep`, `validate --fmi 2|3`: the FMUs of this process and its workers."""
+    versions = fmi_versions(option)
+    if len(versions) != 1:
+        raise BuildError("--fmi both is for `landinggear build`; run, sweep and validate take 2 or 3")
+    os.environ[FMI_ENV] = str(versions[0])
+    return versions[0]
+
+
+def fmi_versions(option: str | int | None) -> list[int]:
+    """--fmi 2|3|both -> [2], [3] or [2, 3]."""
+    if option in (None, ""):
+        return [DEFAULT_FMI]
+    text = str(option).strip().lower()
+    if text == "both":
+        return [2, 3]
+    if text in ("2", "2.0"):
+        return [2]
+    if text in ("3", "3.0"):
+        return [3]
+    raise BuildError(f"--fmi {option}: choose 2, 3 or both")
+
+
+def manifest_key(model: str, fmi: int = 2) -> str:
+    return model if fmi == 2 else f"{model}@fmi3"
+
+
+def source_hash(model: str, file: Path | str | None, compiler: str, opt: str, fmi: int = 2) -> str:
     h = hashlib.sha256()
     h.update(library.library_stamp().encode())
     h.update(f"|{model}|{compiler}|{opt}|".encode())
+    if fmi != 2:
+        h.update(f"fmi{fmi}|".encode())
     if file is not None:
         h.update(Path(file).read_bytes())
     if compiler == "rumoca":
@@ -95,33 +140,33 @@ def _update_manifest(out_dir: Path, model: str, entry: dict | None) -> None:
         tmp.replace(out_dir / MANIFEST)
 
 
-def fmu_path_for(model: str, out_dir: Path | str = library.FMU_DIR) -> Path:
-    return Path(out_dir) / f"{model}.fmu"
+def fmu_path_for(model: str, out_dir: Path | str = library.FMU_DIR, fmi: int = 2) -> Path:
+    return Path(out_dir) / (f"{model}.fmu" if fmi == 2 else f"{model}.fmi3.fmu")
 
 
 def is_current(model: str, out_dir: Path | str = library.FMU_DIR, file=None, compiler: str = "auto",
-               opt: str = "-O2") -> bool:
+               opt: str = "-O2", fmi: int = 2) -> bool:
     out_dir = Path(out_dir)
-    comp = _resolve_compiler(compiler)
-    entry = read_manifest(out_dir)["fmus"].get(model)
-    path = fmu_path_for(model, out_dir)
-    return bool(entry and path.exists() and entry.get("source_hash") == source_hash(model, file, comp, opt))
+    comp = _resolve_compiler(compiler, fmi)
+    entry = read_manifest(out_dir)["fmus"].get(manifest_key(model, fmi))
+    path = fmu_path_for(model, out_dir, fmi)
+    return bool(entry and path.exists() and entry.get("source_hash") == source_hash(model, file, comp, opt, fmi))
 
 
 def build_fmu(model: str, out_dir: Path | str = library.FMU_DIR, file: Path | str | None = None,
-              force: bool = False, compiler: str = "auto", opt: str = "-O2") -> Path:
-    """Build the FMU of ``model`` into ``out_dir/<model>.fmu`` (skipped when up to date)."""
+              force: bool = False, compiler: str = "auto", opt: str = "-O2", fmi: int = 2) -> Path:
+    """Build the FMI ``fmi`` FMU of ``model`` into ``out_dir`` (skipped when up to date)."""
     out_dir = Path(out_dir)
-    comp = _resolve_compiler(compiler)
-    path = fmu_path_for(model, out_dir)
-    shash = source_hash(model, file, comp, opt)
-    entry = read_manifest(out_dir)["fmus"].get(model)
+    comp = _resolve_compiler(compiler, fmi)
+    path = fmu_path_for(model, out_dir, fmi)
+    shash = source_hash(model, file, comp, opt, fmi)
+    entry = read_manifest(out_dir)["fmus"].get(manifest_key(model, fmi))
     if not force and entry and path.exists() and entry.get("source_hash") == shash:
         return path
     t0 = time.perf_counter()
     messages = ""
     if comp == "rumoca":
-        res = build_rumoca_fmu(model, path, file=file, opt=opt)
+        res = build_rumoca_fmu(model, path, file=file, opt=opt, fmi=fmi)
         counts = {"states": res.n_states, "event_indicators": res.n_event_indicators,
                   "variables": res.n_variables}
     else:
@@ -133,6 +178,7 @@ def build_fmu(model: str, out_dir: Path | str = library.FMU_DIR, file: Path | st
         counts = _counts_from_fmu(path)
     entry = {
         "model": model,
+        "fmi_version": f"{fmi}.0",
         "compiler": comp,
         "compiler_version": _compiler_version(comp),
         "source_hash": shash,
@@ -145,14 +191,15 @@ def build_fmu(model: str, out_dir: Path | str = library.FMU_DIR, file: Path | st
     }
     if messages:
         entry["messages"] = messages
-    _update_manifest(out_dir, model, entry)
+    _update_manifest(out_dir, manifest_key(model, fmi), entry)
     return path
 
 
 def ensure_fmu(model: str, out_dir: Path | str = library.FMU_DIR, file: Path | str | None = None,
-               compiler: str = "rumoca", opt: str = "-O2") -> Path:
-    """The FMU of ``model``, built first if missing or stale."""
-    return build_fmu(model, out_dir=out_dir, file=file, force=False, compiler=compiler, opt=opt)
+               compiler: str = "rumoca", opt: str = "-O2", fmi: int | None = None) -> Path:
+    """The FMI ``fmi`` FMU of ``model`` (default: default_fmi()), built first if missing or stale."""
+    return build_fmu(model, out_dir=out_dir, file=file, force=False, compiler=compiler, opt=opt,
+                     fmi=fmi or default_fmi())
 
 
 def _counts_from_fmu(path: Path) -> dict:
@@ -167,11 +214,11 @@ def _counts_from_fmu(path: Path) -> dict:
 
 
 def _build_one(args):
-    model, out_dir, file, force, compiler, opt = args
+    model, out_dir, file, force, compiler, opt, fmi = args
     t0 = time.perf_counter()
     try:
-        was = is_current(model, out_dir, file, compiler, opt) and not force
-        path = build_fmu(model, out_dir, file, force, compiler, opt)
+        was = is_current(model, out_dir, file, compiler, opt, fmi) and not force
+        path = build_fmu(model, out_dir, file, force, compiler, opt, fmi)
         return model, str(path), None, time.perf_counter() - t0, was
     except (BuildError, library.LibraryError) as exc:
         return model, None, str(exc), time.perf_counter() - t0, False
@@ -182,10 +229,11 @@ def _build_one(args):
 def register(sub) -> None:
     p = sub.add_parser(
         "build",
-        help="build FMI 2.0 FMUs (Model Exchange + Co-Simulation) of library models",
-        description="Build FMI 2.0 FMUs (ME + CS) of models into OUT/<model>.fmu and register them in "
-                    "OUT/manifest.json. Without MODEL: every model of LandingGear.Examples. Up-to-date "
-                    "FMUs are skipped.\n\nExamples:\n  landinggear build\n  landinggear build "
+        help="build FMI 2.0 / 3.0 FMUs (Model Exchange + Co-Simulation) of library models",
+        description="Build FMI 2.0 FMUs (ME + CS) of models into OUT/<model>.fmu (FMI 3.0: "
+                    "OUT/<model>.fmi3.fmu) and register them in OUT/manifest.json. Without MODEL: every "
+                    "model of LandingGear.Examples. Up-to-date FMUs are skipped.\n\nExamples:\n  "
+                    "landinggear build\n  landinggear build --fmi both\n  landinggear build "
                     "LandingGear.Examples.DropTest --compiler rumoca\n  landinggear build My.Gear "
                     "--file my/Gear.mo --out myfmus",
         formatter_class=argparse.RawDescriptionHelpFormatter,
@@ -198,7 +246,17 @@ def register(sub) -> None:
     p.add_argument("--file", default=None, help="a .mo file of your own that defines MODEL")
     p.add_argument("--force", action="store_true", help="rebuild even when up to date")
     p.add_argument("--opt", default="-O2", help="C optimisation flag (default -O2)")
+    add_fmi_option(p)
     p.set_defaults(func=_main)
+
+
+def add_fmi_option(p, what: str = "build") -> None:
+    if what == "build":
+        p.add_argument("--fmi", default=str(DEFAULT_FMI), choices=["2", "3", "both"],
+                       help="FMI version: 2 (default), 3, or both (each model as a 2.0 and a 3.0 FMU)")
+    else:
+        p.add_argument("--fmi", default=None, choices=["2", "3"],
+                       help=f"FMI version of the FMUs to {what} (built if missing): 2 (default) or 3")
 
 
 def _main(args) -> int:
@@ -211,11 +269,12 @@ def _main(args) -> int:
         return 2
     out_dir = Path(args.out)
     try:
-        comp = _resolve_compiler(args.compiler)
+        versions = fmi_versions(getattr(args, "fmi", None))
+        comps = {v: _resolve_compiler(args.compiler, v) for v in versions}
     except BuildError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
-    jobs = [(m, out_dir, args.file, args.force, comp, args.opt) for m in models]
+    jobs = [(m, out_dir, args.file, args.force, comps[v], args.opt, v) for m in models for v in versions]
     failures = 0
     if args.jobs > 1 and len(jobs) > 1:
         # spawn, not fork: a forked child inherits rumoca's locks from a threaded parent and can hang
@@ -224,11 +283,12 @@ def _main(args) -> int:
             results = [f.result() for f in as_completed(futs)]
     else:
         results = [_build_one(j) for j in jobs]
-    for model, path, err, secs, was in sorted(results):
+    for model, path, err, secs, was in sorted(results, key=lambda r: (r[0], str(r[1]))):
         if err:
             failures += 1
             print(f"FAILED {model}: {err}", file=sys.stderr)
         else:
-            print(f"{'up to date' if was else 'built':>10}  {model} -> {path} ({secs:.1f} s, {comp})")
+            v = 3 if str(path).endswith(".fmi3.fmu") else 2
+            print(f"{'up to date' if was else 'built':>10}  {model} -> {path} ({secs:.1f} s, {comps[v]}, FMI {v}.0)")
     print(f"{len(results) - failures} FMU(s) ok, {failures} failed; manifest: {out_dir / MANIFEST}")
     return 1 if failures else 0

@@ -179,6 +179,8 @@ def register(sub) -> None:
     p.add_argument("--vars", nargs="+", default=None, help="with --plot: these variables instead (recorded too)")
     p.add_argument("--list", action="store_true", help="list the model's parameters and outputs, then exit")
     p.add_argument("--log", action="store_true", help="print the FMU's log messages")
+    from .build import add_fmi_option
+    add_fmi_option(p, "run")
     p.set_defaults(func=_main)
 
 
@@ -195,6 +197,12 @@ def _list(info: ModelInfo) -> None:
 
 def _main(args) -> int:
     try:
+        if getattr(args, "fmi", None):
+            from .build import BuildError, use_fmi
+            try:
+                use_fmi(args.fmi)
+            except BuildError as exc:
+                raise HarnessError(str(exc)) from exc
         if args.list:
             info, _ = model_info(args.model, args.backend, args.fmu, args.file, runnable=False)
             _list(info)

@@ -592,11 +592,19 @@ def register(sub) -> None:
     p.add_argument("--overwrite", action="store_true", help="start over even if OUT exists")
     p.add_argument("--fmu", default=None, help="use this FMU file instead of building the model")
     p.add_argument("--no-plot", action="store_true", help="skip the summary plot")
+    from .build import add_fmi_option
+    add_fmi_option(p, "sweep")
     p.set_defaults(func=_main)
 
 
 def _main(args) -> int:
     try:
+        if getattr(args, "fmi", None):
+            from .build import BuildError, use_fmi
+            try:
+                use_fmi(args.fmi)
+            except BuildError as exc:
+                raise HarnessError(str(exc)) from exc
         df = sweep(args.spec, args.out, args.scheduler, args.workers, args.resume, plot=not args.no_plot,
                    fmu=args.fmu, overwrite=args.overwrite)
     except HarnessError as exc:

@@ -486,6 +486,8 @@ def register(sub) -> None:
                    help="run the FMUs (default when the FMU export is available) or rumoca's simulator")
     p.add_argument("--only", default=None, help="only cases whose id or model contains this text")
     p.add_argument("--jobs", type=int, default=1, help="runs in parallel processes (default 1)")
+    from .build import add_fmi_option
+    add_fmi_option(p, "validate")
     p.set_defaults(func=_main)
 
 
@@ -494,6 +496,9 @@ def _main(args) -> int:
         ps = ", ".join(f"{k}={v}" for k, v in params.items())
         print(f"[{i + 1}/{n}] {model}({ps})", file=sys.stderr, flush=True)
 
+    if getattr(args, "fmi", None):
+        from .build import use_fmi
+        use_fmi(args.fmi)
     try:
         res = validate(Path(args.out), args.backend, args.only, progress, jobs=max(1, args.jobs))
     except CaseError as exc:

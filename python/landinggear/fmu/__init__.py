@@ -33,6 +33,17 @@ RUNTIME_CORE = ["lg_core.c", "lg_events.c", "lg_cosim.c", "lg_state.c", "lg_deri
 RUNTIME_HEADERS = ["lg_model.h", "lg_runtime.h", "lg_solver.h"]
 RUNTIME_FILES = ["lg_fmi2.c", *RUNTIME_CORE, *RUNTIME_HEADERS]
 C_SOURCES = ["model.c", "lg_fmi2.c", *RUNTIME_CORE]  # compiled into the binary, in this order
+# FMI 3.0: the same model.c and core with the FMI 3.0 layer, and headers of our own
+# (written from the FMI 3.0 specification; fmpy's copies are not used)
+FMI3_HEADERS = ["fmi3Functions.h", "fmi3FunctionTypes.h", "fmi3PlatformTypes.h"]
+RUNTIME_FILES3 = ["lg_fmi3.c", *RUNTIME_CORE, *RUNTIME_HEADERS, *FMI3_HEADERS]
+C_SOURCES3 = ["model.c", "lg_fmi3.c", *RUNTIME_CORE]
+FMI_VERSIONS = (2, 3)
+
+
+def c_sources(fmi: int = 2) -> list[str]:
+    """The C files of the binary of an FMI ``fmi`` FMU (model.c, the API layer, the core)."""
+    return C_SOURCES3 if fmi == 3 else C_SOURCES
 FMI_HEADERS = ["fmi2Functions.h", "fmi2FunctionTypes.h", "fmi2TypesPlatform.h"]
 
 
@@ -227,8 +238,8 @@ def make_locator(ir: dict, file_hint: Path | None = None):
     return locate
 
 
-def generate_sources(model: str, out_dir: Path, file: Path | str | None = None):
-    """Compile ``model`` with rumoca and write the C sources of its FMU to ``out_dir``."""
+def generate_sources(model: str, out_dir: Path, file: Path | str | None = None, fmi: int = 2):
+    """Compile ``model`` with rumoca and write the C sources of its FMI ``fmi`` FMU to ``out_dir``."""
     from .. import library
     from . import algorithms, modelgen
 
@@ -250,15 +261,16 @@ def generate_sources(model: str, out_dir: Path, file: Path | str | None = None):
         prepared.cleanup()
     out_dir.mkdir(parents=True, exist_ok=True)
     (out_dir / "model.c").write_text(src)
-    for f in RUNTIME_FILES:
+    for f in (RUNTIME_FILES3 if fmi == 3 else RUNTIME_FILES):
         (out_dir / f).write_bytes(runtime_bytes(f))
-    hd = fmi_header_dir()
-    for f in FMI_HEADERS:
-        shutil.copy2(hd / f, out_dir / f)
+    if fmi != 3:
+        hd = fmi_header_dir()
+        for f in FMI_HEADERS:
+            shutil.copy2(hd / f, out_dir / f)
     return m, ir, info
 
 
-def build_note(ident: str) -> str:
+def build_note(ident: str, fmi: int = 2) -> str:
     """sources/buildDescription.txt: how to rebuild the binary, with its CVODE dependency."""
     return ("Rebuild on another platform.\n\n"
             "The Co-Simulation solver is SUNDIALS CVODE (>= 6, BSD-3-Clause, https://github.com/LLNL/sundials),\n"
@@ -266,13 +278,13 @@ def build_note(ident: str) -> str:
             "the serial vector, dense matrix, dense linear solver and Newton solver; Debian/Ubuntu:\n"
             "`apt-get download libsundials-dev && dpkg -x libsundials-dev_*.deb sun`, prefix sun/usr):\n"
             "  cc -O2 -shared -fPIC -std=c99 -DLG_USE_CVODE -I. -I<prefix>/include -o " + ident + ".so \\\n"
-            "     " + " ".join(C_SOURCES) + " <prefix>/lib/<arch>/libsundials_cvode.a -Wl,--exclude-libs,ALL -lm\n\n"
+            "     " + " ".join(c_sources(fmi)) + " <prefix>/lib/<arch>/libsundials_cvode.a -Wl,--exclude-libs,ALL -lm\n\n"
             "Without CVODE (no -DLG_USE_CVODE, plain C99 and libm only) the CS solver is the embedded\n"
             "Rosenbrock method (ROS34PW2 / RODAS4, slower on the larger models):\n"
-            "  cc -O2 -shared -fPIC -std=c99 -I. -o " + ident + ".so " + " ".join(C_SOURCES) + " -lm\n")
+            "  cc -O2 -shared -fPIC -std=c99 -I. -o " + ident + ".so " + " ".join(c_sources(fmi)) + " -lm\n")
 
 
-def compile_so(src_dir: Path, so_path: Path, opt: str = "-O2") -> None:
+def compile_so(src_dir: Path, so_path: Path, opt: str = "-O2", fmi: int = 2) -> None:
     cc = os.environ.get("CC", "gcc")
     if shutil.which(cc) is None:
         raise BuildError(f"C compiler '{cc}' not found (apt-get install gcc)")
@@ -283,30 +295,37 @@ def compile_so(src_dir: Path, so_path: Path, opt: str = "-O2") -> None:
     so_path.parent.mkdir(parents=True, exist_ok=True)
     cmd = [cc, opt, "-shared", "-fPIC", "-std=c99", "-fvisibility=default",
            "-I", str(src_dir), *sun.cflags(), "-o", str(so_path),
-           *(str(src_dir / f) for f in C_SOURCES), *sun.libs(), "-lm"]
+           *(str(src_dir / f) for f in c_sources(fmi)), *sun.libs(), "-lm"]
     r = subprocess.run(cmd, capture_output=True, text=True)
     if r.returncode != 0:
         raise BuildError(f"gcc failed for {so_path.name}:\n{r.stderr[-4000:]}")
 
 
 def build_rumoca_fmu(model: str, fmu_path: Path, file: Path | str | None = None, opt: str = "-O2",
-                     description: str | None = None) -> BuildResult:
-    """Build ``fmu_path`` (an FMI 2.0 ME+CS FMU of ``model``) with rumoca + gcc."""
+                     description: str | None = None, fmi: int = 2) -> BuildResult:
+    """Build ``fmu_path`` (an FMI 2.0 or 3.0 ME+CS FMU of ``model``) with rumoca + gcc."""
+    if fmi not in FMI_VERSIONS:
+        raise BuildError(f"{model}: FMI version {fmi!r} is not supported (2 or 3)")
     from . import xml
 
     fmu_path = Path(fmu_path)
     with tempfile.TemporaryDirectory(prefix="lgfmu_") as tmp:
         tmp = Path(tmp)
         src = tmp / "sources"
-        m, ir, info = generate_sources(model, src, file=file)
+        m, ir, info = generate_sources(model, src, file=file, fmi=fmi)
         ident = info.identifier
-        compile_so(src, tmp / "binaries" / "linux64" / f"{ident}.so", opt)
-        guid = "{" + str(uuid.uuid5(uuid.NAMESPACE_URL, "landinggear:" + model + ":" +
+        platform = "x86_64-linux" if fmi == 3 else "linux64"
+        compile_so(src, tmp / "binaries" / platform / f"{ident}.so", opt, fmi=fmi)
+        guid = "{" + str(uuid.uuid5(uuid.NAMESPACE_URL, "landinggear:" + model + (":fmi3" if fmi == 3 else "") + ":" +
                                     hashlib.sha256((src / "model.c").read_bytes()).hexdigest())) + "}"
         from .. import library as _lib
         exp = _lib.experiment(model) if file is None else {}
-        (tmp / "modelDescription.xml").write_text(xml.model_description(info, guid, exp, description))
-        (src / "buildDescription.txt").write_text(build_note(ident))
+        if fmi == 3:
+            (tmp / "modelDescription.xml").write_text(xml.model_description3(info, guid, exp, description))
+            (src / "buildDescription.xml").write_text(xml.build_description3(ident, c_sources(3)))
+        else:
+            (tmp / "modelDescription.xml").write_text(xml.model_description(info, guid, exp, description))
+        (src / "buildDescription.txt").write_text(build_note(ident, fmi))
         fmu_path.parent.mkdir(parents=True, exist_ok=True)
         part = fmu_path.with_suffix(".fmu.part")
         with zipfile.ZipFile(part, "w", zipfile.ZIP_DEFLATED) as z:

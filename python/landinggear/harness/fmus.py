@@ -15,21 +15,22 @@ def have_build() -> bool:
     return True
 
 
-def ensure(model: str, file: str | Path | None = None, quiet: bool = False) -> Path:
-    """The FMU of ``model`` (built if missing or stale)."""
+def ensure(model: str, file: str | Path | None = None, quiet: bool = False, fmi: int | None = None) -> Path:
+    """The FMU of ``model`` (built if missing or stale), FMI ``fmi`` (default: build.default_fmi())."""
     try:
         from .. import build
     except ImportError as exc:
         raise HarnessError("the FMU export (landinggear.build) is not installed in this checkout; "
                            "use --backend rumoca to run with rumoca's simulator instead") from exc
+    fmi = fmi or build.default_fmi()
     try:
         if file is not None:
-            return Path(build.build_fmu(model, file=file))
-        return Path(build.ensure_fmu(model))
+            return Path(build.build_fmu(model, file=file, fmi=fmi))
+        return Path(build.ensure_fmu(model, fmi=fmi))
     except HarnessError:
         raise
     except Exception as exc:  # build errors carry the model, construct and location
-        stale = Path(build.fmu_path_for(model)) if file is None and hasattr(build, "fmu_path_for") else None
+        stale = Path(build.fmu_path_for(model, fmi=fmi)) if file is None and hasattr(build, "fmu_path_for") else None
         if stale is not None and stale.exists():
             import sys
 

@@ -183,6 +183,9 @@ class FMUSession:
             if self.interface == "cs" and not self.fmi3:
                 times, cols, early = self._cs2(inst, params, start_time, stop_time, output_interval,
                                                         rec, relative_tolerance, timeout, t0, trajectories)
+            elif self.interface == "cs" and self._own_fmi3_cs():
+                times, cols, early = self._cs3(inst, params, start_time, stop_time, output_interval,
+                                               rec, relative_tolerance, timeout, t0, trajectories)
             else:
                 early = None  # fmpy does not say whether the FMU asked to stop
                 times, cols = self._fmpy(inst, params, start_time, stop_time, output_interval, rec,
@@ -235,7 +238,8 @@ class FMUSession:
         groups: dict[str, list] = {}
         for n in names:
             t = self.vars[n].type
-            t = "Integer" if t == "Enumeration" else t
+            if t == "Enumeration":
+                t = "Int64" if self.fmi3 else "Integer"  # FMI 3.0 reads enumerations as Int64
             groups.setdefault(t, []).append(n)
         out = []
         for t, ns in groups.items():
@@ -298,6 +302,62 @@ class FMUSession:
                         sample(t)
                     break
                 raise
+            if trajectories:
+                sample(t)
+            if math.isclose(t, regular):
+                n += 1
+        if not trajectories:
+            sample(t)
+        inst.terminate()
+        names = [n for ns, _ in getters for n in ns]
+        cols = {n: [r[i] for r in rows] for i, n in enumerate(names)}
+        return times, cols, early
+
+    def _own_fmi3_cs(self) -> bool:
+        """An FMI 3.0 CS FMU with a variable communication step (ours, and most exporters'): run by
+        _cs3, which ends a terminated run at its lastSuccessfulTime."""
+        return bool(self.fmi3 and self.md.coSimulation.canHandleVariableCommunicationStepSize)
+
+    def _cs3(self, inst, params, start, stop, interval, rec, tol, timeout, t0, trajectories):
+        """FMI 3.0 Co-Simulation (eventModeUsed and earlyReturnAllowed false, as fmpy instantiates):
+        the communication points of fmpy.simulate_fmu; when fmi3DoStep returns terminateSimulation the
+        run ends at lastSuccessfulTime (fmpy records the communication point instead)."""
+        from fmpy.simulation import apply_start_values, settable_in_initialization_mode, \
+            settable_in_instantiated
+
+        md = self.md
+        left = apply_start_values(inst, md, params, settable=settable_in_instantiated)
+        inst.enterInitializationMode(tolerance=tol, startTime=start, stopTime=stop)
+        left = apply_start_values(inst, md, left, settable=settable_in_initialization_mode)
+        inst.exitInitializationMode()
+        if left:
+            raise ValueError("the start values of " + ", ".join(left) + " could not be set")
+        getters = self._getters(inst, rec)
+        times: list[float] = []
+        rows: list[list] = []
+
+        def sample(t):
+            times.append(t)
+            row = []
+            for _, get in getters:
+                row.extend(get())
+            rows.append(row)
+
+        if trajectories:
+            sample(start)
+        t, n, early = start, 0, False
+        while not (t > stop or math.isclose(t, stop)):
+            if timeout is not None and _time.perf_counter() - t0 > timeout:
+                break
+            regular = start + (n + 1) * interval
+            nxt = stop if (regular > stop and not math.isclose(regular, stop)) else regular
+            _event, terminate, _early, last = inst.doStep(currentCommunicationPoint=t, communicationStepSize=nxt - t)
+            if terminate:
+                t, early = last, True
+                if trajectories:
+                    sample(t)
+                break
+            t = nxt
             if trajectories:
                 sample(t)
             if math.isclose(t, regular):

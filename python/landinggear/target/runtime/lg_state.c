@@ -16,7 +16,7 @@
  *           model structure (FNV-1a of name, sizes, variable and relation tables), the sizes,
  *           FMU type (ME/CS), model name, size of the solver snapshot;
  *   body    mode and flags (dirty, terminate, error, stop_defined, nclk_active, init_mode,
- *           need_reset), t, next time event, rtol, tstop, clk_last[64], Y (states, algebraics,
+ *           need_reset, refresh_in_rows, event_pending of FMI 3.0 CS event mode), t, next time event, rtol, tstop, clk_last[64], Y (states, algebraics,
  *           inputs), P (parameters, discrete variables, pre() snapshots, relation memories, clock
  *           activations), the indicator tracking z, zpre, zscale, zlast, zcross, zeno;
  *   solver  for Co-Simulation after initialization: the embedded solver's snapshot
@@ -94,7 +94,7 @@ static void st_body(inst_t *c, st_buf *b, int load)
     double sc[5];
     size_t nz = (size_t)M->nz;
     fl[0] = c->state; fl[1] = c->dirty; fl[2] = c->terminate; fl[3] = c->error; fl[4] = c->stop_defined;
-    fl[5] = c->nclk_active; fl[6] = c->init_mode; fl[7] = c->need_reset; fl[8] = c->refresh_in_rows; fl[9] = 0;
+    fl[5] = c->nclk_active; fl[6] = c->init_mode; fl[7] = c->need_reset; fl[8] = c->refresh_in_rows; fl[9] = c->event_pending;
     sc[0] = c->t; sc[1] = c->next_time; sc[2] = c->rtol; sc[3] = c->tstop; sc[4] = c->t_event;
     st_io(b, fl, sizeof fl, load);
     st_io(b, sc, sizeof sc, load);
@@ -110,7 +110,7 @@ static void st_body(inst_t *c, st_buf *b, int load)
     st_io(b, c->ysc, sizeof(double) * (size_t)M->ny, load);
     if (load && b->p) {
         c->state = fl[0]; c->dirty = fl[1]; c->terminate = fl[2]; c->error = fl[3]; c->stop_defined = fl[4];
-        c->nclk_active = fl[5]; c->init_mode = fl[6]; c->need_reset = fl[7]; c->refresh_in_rows = fl[8];
+        c->nclk_active = fl[5]; c->init_mode = fl[6]; c->need_reset = fl[7]; c->refresh_in_rows = fl[8]; c->event_pending = fl[9];
         c->t = sc[0]; c->next_time = sc[1]; c->rtol = sc[2]; c->tstop = sc[3]; c->t_event = sc[4];
     }
 }

@@ -1,0 +1,816 @@
+/*
+ * lg_fmi3.c -- the FMI 3.0 API (Model Exchange + Co-Simulation) of the LandingGear rumoca
+ * target: a thin layer over the same version-independent runtime core as lg_fmi2.c
+ * (lg_runtime.h), for the same generated model.c.
+ *
+ * Variables: the value references of the model's variables are those of the FMI 2.0 FMU (they
+ * are unique across types); the FMI 3.0 FMU adds the independent variable time (value reference
+ * LG_MODEL.nvars) and one Float64 variable per event indicator (LG_MODEL.nvars + 1 + k), which
+ * <EventIndicator> in modelDescription.xml refers to.  Arrays are exported element by element
+ * (a[1], a[2], ... as scalars; no <Dimension>).  Real -> Float64, Integer -> Int32,
+ * Enumeration -> Int64 (Int32 is accepted too: the runtime stores both as one integer kind),
+ * Boolean, String.  Other types (Float32, Int8 ... UInt64, Binary, Clock) have no variables: a
+ * call with a value reference returns fmi3Error.
+ *
+ * State machine (FMI 3.0 sections 3.2, 4.2): every function checks the instance's state and
+ * interface; a call that is not allowed returns fmi3Error with a message and leaves the instance
+ * as it was.  Co-Simulation: eventModeUsed and earlyReturnAllowed as given to
+ * fmi3InstantiateCoSimulation:
+ *   earlyReturnAllowed, not eventModeUsed: fmi3DoStep handles a state or time event inside the
+ *       step and returns early at the event time (earlyReturn, lastSuccessfulTime = event time);
+ *   earlyReturnAllowed and eventModeUsed: fmi3DoStep stops at the event before handling it
+ *       (eventHandlingNeeded); the importer enters Event Mode, calls fmi3UpdateDiscreteStates and
+ *       fmi3EnterStepMode;
+ *   neither: as FMI 2.0 (events are handled inside the step, the step completes).
+ * Termination: when the model calls terminate(), fmi3DoStep returns fmi3OK with
+ * terminateSimulation true and lastSuccessfulTime the time reached (earlyReturn true when early
+ * return is allowed), fmi3UpdateDiscreteStates returns terminateSimulation true.  From then on the
+ * instance keeps that state: calls that would advance the simulation return fmi3Error with the
+ * message "the model called terminate() at t=..."; getters, fmi3Terminate, fmi3Reset,
+ * fmi3FreeInstance and the FMU state functions work.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "fmi3Functions.h"
+#include "lg_runtime.h"
+
+#define S_(s) (1u << (s))
+#define S_ANY (S_(ST_INSTANTIATED) | S_(ST_INIT) | S_(ST_EVENT) | S_(ST_CONT) | S_(ST_STEP) | S_(ST_TERMINATED) | S_(ST_ERROR))
+#define S_READ (S_(ST_INIT) | S_(ST_EVENT) | S_(ST_CONT) | S_(ST_STEP) | S_(ST_TERMINATED) | S_(ST_ERROR))
+#define S_SET (S_(ST_INSTANTIATED) | S_(ST_INIT) | S_(ST_EVENT) | S_(ST_CONT) | S_(ST_STEP))
+#define S_MODEL (S_(ST_INIT) | S_(ST_EVENT) | S_(ST_CONT) | S_(ST_TERMINATED) | S_(ST_ERROR))
+#define IF_ME 1u
+#define IF_CS 2u
+#define IF_BOTH 3u
+
+#define VR_TIME ((fmi3ValueReference)M->nvars)
+#define VR_IND0 ((fmi3ValueReference)M->nvars + 1u)
+
+static void emit3(inst_t *c, int st, const char *cat, const char *text)
+{
+    fmi3LogMessageCallback log = (fmi3LogMessageCallback)c->logger;
+    log((fmi3InstanceEnvironment)c->env, (fmi3Status)st, cat, text);
+}
+
+static int allowed(inst_t *c, const char *fn, unsigned states, unsigned ifaces)
+{
+    if (!(ifaces & (c->type == LG_CS ? IF_CS : IF_ME))) {
+        logmsg(c, LG_ERROR, "logStatusError", "%s: a %s function, this instance is %s", fn,
+               ifaces == IF_ME ? "Model Exchange" : "Co-Simulation",
+               c->type == LG_CS ? "Co-Simulation" : "Model Exchange");
+        return 0;
+    }
+    if (!(states & S_(c->state))) {
+        logmsg(c, LG_ERROR, "logStatusError", "%s: not allowed in %s (FMI 3.0 state machine)", fn, state_name(c->state));
+        return 0;
+    }
+    return 1;
+}
+
+static int not_terminated(inst_t *c, const char *fn)
+{
+    if (!c->terminate) return 1;
+    logmsg(c, LG_ERROR, "logStatusError", "%s: the model called terminate() at t=%.17g (terminateSimulation was "
+           "returned): the simulation has ended; call fmi3Terminate, fmi3Reset or fmi3FreeInstance", fn, c->t);
+    return 0;
+}
+
+#define ENTER(fn, states, ifaces)                                                    \
+    inst_t *c = (inst_t *)instance;                                                  \
+    if (!c) return fmi3Error;                                                        \
+    if (!allowed(c, fn, states, ifaces)) return fmi3Error
+
+/* ---- common ----------------------------------------------------------------------------------- */
+
+const char *fmi3GetVersion(void) { return fmi3Version; }
+
+fmi3Status fmi3SetDebugLogging(fmi3Instance instance, fmi3Boolean loggingOn, size_t nCategories,
+                               const fmi3String categories[])
+{
+    ENTER("fmi3SetDebugLogging", S_ANY, IF_BOTH);
+    (void)nCategories; (void)categories;
+    c->logging = loggingOn ? 1 : 0;
+    return fmi3OK;
+}
+
+fmi3Instance fmi3InstantiateModelExchange(fmi3String instanceName, fmi3String instantiationToken,
+                                          fmi3String resourcePath, fmi3Boolean visible, fmi3Boolean loggingOn,
+                                          fmi3InstanceEnvironment instanceEnvironment,
+                                          fmi3LogMessageCallback logMessage)
+{
+    (void)instantiationToken; (void)resourcePath; (void)visible;
+    return (fmi3Instance)lg_new_instance(instanceName, LG_ME, loggingOn, NULL, NULL, emit3, instanceEnvironment,
+                                         (lg_any_fn)logMessage);
+}
+
+fmi3Instance fmi3InstantiateCoSimulation(fmi3String instanceName, fmi3String instantiationToken,
+                                         fmi3String resourcePath, fmi3Boolean visible, fmi3Boolean loggingOn,
+                                         fmi3Boolean eventModeUsed, fmi3Boolean earlyReturnAllowed,
+                                         const fmi3ValueReference requiredIntermediateVariables[],
+                                         size_t nRequiredIntermediateVariables,
+                                         fmi3InstanceEnvironment instanceEnvironment,
+                                         fmi3LogMessageCallback logMessage,
+                                         fmi3IntermediateUpdateCallback intermediateUpdate)
+{
+    inst_t *c;
+    (void)instantiationToken; (void)resourcePath; (void)visible;
+    (void)requiredIntermediateVariables; (void)nRequiredIntermediateVariables; (void)intermediateUpdate;
+    c = lg_new_instance(instanceName, LG_CS, loggingOn, NULL, NULL, emit3, instanceEnvironment, (lg_any_fn)logMessage);
+    if (!c) return NULL;
+    c->event_mode_used = eventModeUsed ? 1 : 0;
+    c->early_return = earlyReturnAllowed ? 1 : 0;
+    return (fmi3Instance)c;
+}
+
+fmi3Instance fmi3InstantiateScheduledExecution(fmi3String instanceName, fmi3String instantiationToken,
+                                               fmi3String resourcePath, fmi3Boolean visible, fmi3Boolean loggingOn,
+                                               fmi3InstanceEnvironment instanceEnvironment,
+                                               fmi3LogMessageCallback logMessage, fmi3ClockUpdateCallback clockUpdate,
+                                               fmi3LockPreemptionCallback lockPreemption,
+                                               fmi3UnlockPreemptionCallback unlockPreemption)
+{
+    (void)instantiationToken; (void)resourcePath; (void)visible; (void)loggingOn; (void)clockUpdate;
+    (void)lockPreemption; (void)unlockPreemption;
+    if (logMessage)
+        logMessage(instanceEnvironment, fmi3Error, "logStatusError",
+                   "fmi3InstantiateScheduledExecution: this FMU has no Scheduled Execution interface");
+    (void)instanceName;
+    return NULL;
+}
+
+void fmi3FreeInstance(fmi3Instance instance) { lg_free_instance((inst_t *)instance); }
+
+fmi3Status fmi3EnterInitializationMode(fmi3Instance instance, fmi3Boolean toleranceDefined, fmi3Float64 tolerance,
+                                       fmi3Float64 startTime, fmi3Boolean stopTimeDefined, fmi3Float64 stopTime)
+{
+    ENTER("fmi3EnterInitializationMode", S_(ST_INSTANTIATED), IF_BOTH);
+    if (toleranceDefined && tolerance > 0) c->rtol = tolerance;
+    c->t = startTime;
+    c->stop_defined = stopTimeDefined ? 1 : 0;
+    c->tstop = stopTime;
+    c->state = ST_INIT;
+    return fmi3OK;
+}
+
+fmi3Status fmi3ExitInitializationMode(fmi3Instance instance)
+{
+    int st;
+    ENTER("fmi3ExitInitializationMode", S_(ST_INIT), IF_BOTH);
+    st = lg_exit_initialization(c);
+    if (st == LG_OK && c->type == LG_CS && c->event_mode_used) c->state = ST_EVENT;
+    return (fmi3Status)st;
+}
+
+fmi3Status fmi3EnterEventMode(fmi3Instance instance)
+{
+    ENTER("fmi3EnterEventMode", S_(ST_EVENT) | S_(ST_CONT) | S_(ST_STEP), IF_BOTH);
+    if (c->type == LG_CS && !c->event_mode_used) {
+        logmsg(c, LG_ERROR, "logStatusError", "fmi3EnterEventMode: the instance was created with eventModeUsed = false");
+        return fmi3Error;
+    }
+    if (!not_terminated(c, "fmi3EnterEventMode")) return fmi3Error;
+    c->state = ST_EVENT;
+    return fmi3OK;
+}
+
+fmi3Status fmi3Terminate(fmi3Instance instance)
+{
+    ENTER("fmi3Terminate", S_(ST_EVENT) | S_(ST_CONT) | S_(ST_STEP), IF_BOTH);
+    c->state = ST_TERMINATED;
+    if (c->solver && c->logging) {
+        lg_solver_stats st;
+        lg_solver_get_stats(c->solver, &st);
+        logmsg(c, LG_OK, "logEvents", "solver: %ld steps, %ld rejected, %ld rhs, %ld jacobians, %ld LU, %ld indicator evaluations, %ld roots, %ld resets",
+               st.n_steps, st.n_rejected, st.n_rhs, st.n_jac, st.n_lu, st.n_ind, st.n_roots, st.n_resets);
+    }
+    return fmi3OK;
+}
+
+fmi3Status fmi3Reset(fmi3Instance instance)
+{
+    ENTER("fmi3Reset", S_ANY, IF_BOTH);
+    if (c->solver) { lg_solver_free(c->solver); c->solver = NULL; }
+    reset_values(c);
+    c->rtol = 1e-6;
+    c->event_pending = 0;
+    return fmi3OK;
+}
+
+/* ---- values ------------------------------------------------------------------------------------ */
+
+enum { T_REAL = 0, T_INT = 1, T_BOOL = 2, T_STRING = 3 };
+
+static const char *type_name(int t)
+{
+    return t == T_REAL ? "Float64" : t == T_INT ? "Int32 / Int64 (Integer, Enumeration)" : t == T_BOOL ? "Boolean" : "String";
+}
+
+/* 0 when vr is a variable of type `want` (time and the indicators are Float64) */
+static int check_type(inst_t *c, const char *fn, fmi3ValueReference vr, int want)
+{
+    int t;
+    if (vr == VR_TIME || (vr >= VR_IND0 && vr < VR_IND0 + (fmi3ValueReference)M->nzx)) t = T_REAL;
+    else if (check_vr(c, vr)) return -1;
+    else t = M->var_type[vr];
+    if (t != want) {
+        logmsg(c, LG_ERROR, "logStatusError", "%s: value reference %u is a %s variable", fn, (unsigned)vr, type_name(t));
+        return -1;
+    }
+    return 0;
+}
+
+static int check_counts(inst_t *c, const char *fn, size_t nvr, size_t nValues)
+{
+    if (nvr == nValues) return 0;
+    logmsg(c, LG_ERROR, "logStatusError", "%s: %lu value references but nValues = %lu (every variable is a scalar)",
+           fn, (unsigned long)nvr, (unsigned long)nValues);
+    return -1;
+}
+
+static double get3(inst_t *c, fmi3ValueReference vr)
+{
+    if (vr == VR_TIME) return c->t;
+    if (vr >= VR_IND0) {
+        /* the exported (hysteresis) indicator, as fmi3GetEventIndicators */
+        int k = (int)(vr - VR_IND0);
+        double v, *h = (double *)xcalloc(c, (size_t)M->nzx + 1, sizeof(double));
+        if (!h) return NAN;
+        M->roots(c->t, c->Y, c->P, c->z);
+        export_indicators(c, c->z, h);
+        v = h[k];
+        xfree(c, h);
+        return v;
+    }
+    return get_value(c, vr);
+}
+
+/* the numeric getters: checks, then the values (compute once) */
+static fmi3Status get_numbers(inst_t *c, const char *fn, const fmi3ValueReference vr[], size_t nvr, size_t nValues,
+                              int type, double *out)
+{
+    size_t i;
+    int st;
+    if (check_counts(c, fn, nvr, nValues)) return fmi3Error;
+    for (i = 0; i < nvr; i++) if (check_type(c, fn, vr[i], type)) return fmi3Error;
+    if (nvr == 0) return fmi3OK;
+    st = prepare_get(c);
+    for (i = 0; i < nvr; i++) out[i] = get3(c, vr[i]);
+    return (fmi3Status)st;
+}
+
+fmi3Status fmi3GetFloat64(fmi3Instance instance, const fmi3ValueReference valueReferences[], size_t nValueReferences,
+                          fmi3Float64 values[], size_t nValues)
+{
+    ENTER("fmi3GetFloat64", S_READ, IF_BOTH);
+    return get_numbers(c, "fmi3GetFloat64", valueReferences, nValueReferences, nValues, T_REAL, values);
+}
+
+#define INT_GETTER(NAME, CTYPE)                                                                      \
+    fmi3Status NAME(fmi3Instance instance, const fmi3ValueReference valueReferences[], size_t nValueReferences, \
+                    CTYPE values[], size_t nValues)                                                  \
+    {                                                                                                \
+        size_t i;                                                                                    \
+        fmi3Status st;                                                                               \
+        double *tmp;                                                                                 \
+        ENTER(#NAME, S_READ, IF_BOTH);                                                               \
+        tmp = (double *)xcalloc(c, nValueReferences + 1, sizeof(double));                            \
+        if (!tmp) return fmi3Error;                                                                  \
+        st = get_numbers(c, #NAME, valueReferences, nValueReferences, nValues, T_INT, tmp);          \
+        if (st <= fmi3Warning)                                                                       \
+            for (i = 0; i < nValueReferences; i++) values[i] = (CTYPE)floor(tmp[i] + 0.5);           \
+        xfree(c, tmp);                                                                               \
+        return st;                                                                                   \
+    }
+
+INT_GETTER(fmi3GetInt32, fmi3Int32)
+INT_GETTER(fmi3GetInt64, fmi3Int64)
+
+fmi3Status fmi3GetBoolean(fmi3Instance instance, const fmi3ValueReference valueReferences[], size_t nValueReferences,
+                          fmi3Boolean values[], size_t nValues)
+{
+    size_t i;
+    fmi3Status st;
+    double *tmp;
+    ENTER("fmi3GetBoolean", S_READ, IF_BOTH);
+    tmp = (double *)xcalloc(c, nValueReferences + 1, sizeof(double));
+    if (!tmp) return fmi3Error;
+    st = get_numbers(c, "fmi3GetBoolean", valueReferences, nValueReferences, nValues, T_BOOL, tmp);
+    if (st <= fmi3Warning)
+        for (i = 0; i < nValueReferences; i++) values[i] = tmp[i] != 0.0 ? fmi3True : fmi3False;
+    xfree(c, tmp);
+    return st;
+}
+
+fmi3Status fmi3GetString(fmi3Instance instance, const fmi3ValueReference valueReferences[], size_t nValueReferences,
+                         fmi3String values[], size_t nValues)
+{
+    size_t i;
+    ENTER("fmi3GetString", S_READ, IF_BOTH);
+    if (check_counts(c, "fmi3GetString", nValueReferences, nValues)) return fmi3Error;
+    for (i = 0; i < nValueReferences; i++) {
+        if (check_type(c, "fmi3GetString", valueReferences[i], T_STRING)) return fmi3Error;
+        values[i] = c->S[M->var_index[valueReferences[i]]];
+    }
+    return fmi3OK;
+}
+
+/* a setter may only set the model's variables (not time or an indicator) */
+static fmi3Status set_numbers(inst_t *c, const char *fn, const fmi3ValueReference vr[], size_t nvr, size_t nValues,
+                              int type, const double *v)
+{
+    size_t i;
+    if (check_counts(c, fn, nvr, nValues)) return fmi3Error;
+    for (i = 0; i < nvr; i++) {
+        if (vr[i] >= VR_TIME) {
+            logmsg(c, LG_ERROR, "logStatusError", "%s: value reference %u (%s) cannot be set", fn, (unsigned)vr[i],
+                   vr[i] == VR_TIME ? "time" : "an event indicator");
+            return fmi3Error;
+        }
+        if (check_type(c, fn, vr[i], type)) return fmi3Error;
+    }
+    for (i = 0; i < nvr; i++) if (set_value(c, vr[i], v[i]) != LG_OK) return fmi3Error;
+    return fmi3OK;
+}
+
+fmi3Status fmi3SetFloat64(fmi3Instance instance, const fmi3ValueReference valueReferences[], size_t nValueReferences,
+                          const fmi3Float64 values[], size_t nValues)
+{
+    ENTER("fmi3SetFloat64", S_SET, IF_BOTH);
+    return set_numbers(c, "fmi3SetFloat64", valueReferences, nValueReferences, nValues, T_REAL, values);
+}
+
+#define CONV_SETTER(NAME, CTYPE, TYPE, EXPR)                                                         \
+    fmi3Status NAME(fmi3Instance instance, const fmi3ValueReference valueReferences[], size_t nValueReferences, \
+                    const CTYPE values[], size_t nValues)                                            \
+    {                                                                                                \
+        size_t i;                                                                                    \
+        fmi3Status st;                                                                               \
+        double *tmp;                                                                                 \
+        ENTER(#NAME, S_SET, IF_BOTH);                                                                \
+        tmp = (double *)xcalloc(c, nValueReferences + 1, sizeof(double));                            \
+        if (!tmp) return fmi3Error;                                                                  \
+        for (i = 0; i < nValueReferences && i < nValues; i++) tmp[i] = (EXPR);                       \
+        st = set_numbers(c, #NAME, valueReferences, nValueReferences, nValues, TYPE, tmp);           \
+        xfree(c, tmp);                                                                               \
+        return st;                                                                                   \
+    }
+
+CONV_SETTER(fmi3SetInt32, fmi3Int32, T_INT, (double)values[i])
+CONV_SETTER(fmi3SetInt64, fmi3Int64, T_INT, (double)values[i])
+CONV_SETTER(fmi3SetBoolean, fmi3Boolean, T_BOOL, values[i] ? 1.0 : 0.0)
+
+fmi3Status fmi3SetString(fmi3Instance instance, const fmi3ValueReference valueReferences[], size_t nValueReferences,
+                         const fmi3String values[], size_t nValues)
+{
+    size_t i;
+    ENTER("fmi3SetString", S_SET, IF_BOTH);
+    if (check_counts(c, "fmi3SetString", nValueReferences, nValues)) return fmi3Error;
+    for (i = 0; i < nValueReferences; i++) {
+        if (valueReferences[i] >= VR_TIME || check_type(c, "fmi3SetString", valueReferences[i], T_STRING)) return fmi3Error;
+        if (set_string(c, valueReferences[i], values[i]) != LG_OK) return fmi3Error;
+    }
+    return fmi3OK;
+}
+
+/* types without variables in this FMU: a call with value references is an error */
+static fmi3Status no_such_type(inst_t *c, const char *fn, size_t nvr)
+{
+    if (nvr == 0) return fmi3OK;
+    logmsg(c, LG_ERROR, "logStatusError", "%s: this FMU has no variables of that type", fn);
+    return fmi3Error;
+}
+
+#define NO_TYPE_GET(NAME, CTYPE)                                                                     \
+    fmi3Status NAME(fmi3Instance instance, const fmi3ValueReference valueReferences[], size_t nValueReferences, \
+                    CTYPE values[], size_t nValues)                                                  \
+    {                                                                                                \
+        ENTER(#NAME, S_READ, IF_BOTH);                                                               \
+        (void)valueReferences; (void)values; (void)nValues;                                          \
+        return no_such_type(c, #NAME, nValueReferences);                                             \
+    }
+#define NO_TYPE_SET(NAME, CTYPE)                                                                     \
+    fmi3Status NAME(fmi3Instance instance, const fmi3ValueReference valueReferences[], size_t nValueReferences, \
+                    const CTYPE values[], size_t nValues)                                            \
+    {                                                                                                \
+        ENTER(#NAME, S_SET, IF_BOTH);                                                                \
+        (void)valueReferences; (void)values; (void)nValues;                                          \
+        return no_such_type(c, #NAME, nValueReferences);                                             \
+    }
+
+NO_TYPE_GET(fmi3GetFloat32, fmi3Float32)
+NO_TYPE_GET(fmi3GetInt8, fmi3Int8)
+NO_TYPE_GET(fmi3GetUInt8, fmi3UInt8)
+NO_TYPE_GET(fmi3GetInt16, fmi3Int16)
+NO_TYPE_GET(fmi3GetUInt16, fmi3UInt16)
+NO_TYPE_GET(fmi3GetUInt32, fmi3UInt32)
+NO_TYPE_GET(fmi3GetUInt64, fmi3UInt64)
+NO_TYPE_SET(fmi3SetFloat32, fmi3Float32)
+NO_TYPE_SET(fmi3SetInt8, fmi3Int8)
+NO_TYPE_SET(fmi3SetUInt8, fmi3UInt8)
+NO_TYPE_SET(fmi3SetInt16, fmi3Int16)
+NO_TYPE_SET(fmi3SetUInt16, fmi3UInt16)
+NO_TYPE_SET(fmi3SetUInt32, fmi3UInt32)
+NO_TYPE_SET(fmi3SetUInt64, fmi3UInt64)
+
+fmi3Status fmi3GetBinary(fmi3Instance instance, const fmi3ValueReference valueReferences[], size_t nValueReferences,
+                         size_t valueSizes[], fmi3Binary values[], size_t nValues)
+{
+    ENTER("fmi3GetBinary", S_READ, IF_BOTH);
+    (void)valueReferences; (void)valueSizes; (void)values; (void)nValues;
+    return no_such_type(c, "fmi3GetBinary", nValueReferences);
+}
+
+fmi3Status fmi3SetBinary(fmi3Instance instance, const fmi3ValueReference valueReferences[], size_t nValueReferences,
+                         const size_t valueSizes[], const fmi3Binary values[], size_t nValues)
+{
+    ENTER("fmi3SetBinary", S_SET, IF_BOTH);
+    (void)valueReferences; (void)valueSizes; (void)values; (void)nValues;
+    return no_such_type(c, "fmi3SetBinary", nValueReferences);
+}
+
+fmi3Status fmi3GetClock(fmi3Instance instance, const fmi3ValueReference valueReferences[], size_t nValueReferences,
+                        fmi3Clock values[])
+{
+    ENTER("fmi3GetClock", S_ANY, IF_BOTH);
+    (void)valueReferences; (void)values;
+    return no_such_type(c, "fmi3GetClock", nValueReferences);
+}
+
+fmi3Status fmi3SetClock(fmi3Instance instance, const fmi3ValueReference valueReferences[], size_t nValueReferences,
+                        const fmi3Clock values[])
+{
+    ENTER("fmi3SetClock", S_ANY, IF_BOTH);
+    (void)valueReferences; (void)values;
+    return no_such_type(c, "fmi3SetClock", nValueReferences);
+}
+
+/* ---- variable dependencies (not provided: the <ModelStructure> lists them) ---------------------- */
+
+fmi3Status fmi3GetNumberOfVariableDependencies(fmi3Instance instance, fmi3ValueReference valueReference,
+                                               size_t *nDependencies)
+{
+    ENTER("fmi3GetNumberOfVariableDependencies", S_ANY, IF_BOTH);
+    (void)valueReference; (void)nDependencies;
+    logmsg(c, LG_ERROR, "logStatusError", "fmi3GetNumberOfVariableDependencies: not provided (providesPerElementDependencies=\"false\")");
+    return fmi3Error;
+}
+
+fmi3Status fmi3GetVariableDependencies(fmi3Instance instance, fmi3ValueReference dependent,
+                                       size_t elementIndicesOfDependent[], fmi3ValueReference independents[],
+                                       size_t elementIndicesOfIndependents[], fmi3DependencyKind dependencyKinds[],
+                                       size_t nDependencies)
+{
+    ENTER("fmi3GetVariableDependencies", S_ANY, IF_BOTH);
+    (void)dependent; (void)elementIndicesOfDependent; (void)independents; (void)elementIndicesOfIndependents;
+    (void)dependencyKinds; (void)nDependencies;
+    logmsg(c, LG_ERROR, "logStatusError", "fmi3GetVariableDependencies: not provided (providesPerElementDependencies=\"false\")");
+    return fmi3Error;
+}
+
+/* ---- FMU state (lg_state.c) ------------------------------------------------------------------ */
+
+fmi3Status fmi3GetFMUState(fmi3Instance instance, fmi3FMUState *FMUState)
+{
+    ENTER("fmi3GetFMUState", S_ANY, IF_BOTH);
+    return (fmi3Status)lg_get_state(c, "fmi3GetFMUState", FMUState);
+}
+
+fmi3Status fmi3SetFMUState(fmi3Instance instance, fmi3FMUState FMUState)
+{
+    ENTER("fmi3SetFMUState", S_ANY, IF_BOTH);
+    return (fmi3Status)lg_set_state(c, "fmi3SetFMUState", FMUState);
+}
+
+fmi3Status fmi3FreeFMUState(fmi3Instance instance, fmi3FMUState *FMUState)
+{
+    ENTER("fmi3FreeFMUState", S_ANY, IF_BOTH);
+    return (fmi3Status)lg_free_state(c, "fmi3FreeFMUState", FMUState);
+}
+
+fmi3Status fmi3SerializedFMUStateSize(fmi3Instance instance, fmi3FMUState FMUState, size_t *size)
+{
+    ENTER("fmi3SerializedFMUStateSize", S_ANY, IF_BOTH);
+    return (fmi3Status)lg_state_size(c, "fmi3SerializedFMUStateSize", FMUState, size);
+}
+
+fmi3Status fmi3SerializeFMUState(fmi3Instance instance, fmi3FMUState FMUState, fmi3Byte serializedState[], size_t size)
+{
+    ENTER("fmi3SerializeFMUState", S_ANY, IF_BOTH);
+    return (fmi3Status)lg_serialize_state(c, "fmi3SerializeFMUState", FMUState, serializedState, size);
+}
+
+fmi3Status fmi3DeserializeFMUState(fmi3Instance instance, const fmi3Byte serializedState[], size_t size,
+                                   fmi3FMUState *FMUState)
+{
+    ENTER("fmi3DeserializeFMUState", S_ANY, IF_BOTH);
+    return (fmi3Status)lg_deserialize_state(c, "fmi3DeserializeFMUState", serializedState, size, FMUState);
+}
+
+/* ---- directional and adjoint derivatives (lg_deriv.c) ----------------------------------------- */
+
+fmi3Status fmi3GetDirectionalDerivative(fmi3Instance instance, const fmi3ValueReference unknowns[], size_t nUnknowns,
+                                        const fmi3ValueReference knowns[], size_t nKnowns, const fmi3Float64 seed[],
+                                        size_t nSeed, fmi3Float64 sensitivity[], size_t nSensitivity)
+{
+    static const char *fn = "fmi3GetDirectionalDerivative";
+    ENTER(fn, S_READ, IF_BOTH);
+    if (nSeed != nKnowns || nSensitivity != nUnknowns)
+        return (fmi3Status)st_error(c, fn, "nSeed = %lu (must be nKnowns = %lu), nSensitivity = %lu (must be nUnknowns = %lu)",
+                                    (unsigned long)nSeed, (unsigned long)nKnowns, (unsigned long)nSensitivity,
+                                    (unsigned long)nUnknowns);
+    return (fmi3Status)lg_directional(c, fn, unknowns, nUnknowns, knowns, nKnowns, seed, sensitivity);
+}
+
+fmi3Status fmi3GetAdjointDerivative(fmi3Instance instance, const fmi3ValueReference unknowns[], size_t nUnknowns,
+                                    const fmi3ValueReference knowns[], size_t nKnowns, const fmi3Float64 seed[],
+                                    size_t nSeed, fmi3Float64 sensitivity[], size_t nSensitivity)
+{
+    static const char *fn = "fmi3GetAdjointDerivative";
+    ENTER(fn, S_READ, IF_BOTH);
+    if (nSeed != nUnknowns || nSensitivity != nKnowns)
+        return (fmi3Status)st_error(c, fn, "nSeed = %lu (must be nUnknowns = %lu), nSensitivity = %lu (must be nKnowns = %lu)",
+                                    (unsigned long)nSeed, (unsigned long)nUnknowns, (unsigned long)nSensitivity,
+                                    (unsigned long)nKnowns);
+    return (fmi3Status)lg_adjoint(c, fn, unknowns, nUnknowns, knowns, nKnowns, seed, sensitivity);
+}
+
+/* ---- configuration mode and clocks (none in this FMU) ---------------------------------------- */
+
+static fmi3Status unsupported(inst_t *c, const char *fn, const char *why)
+{
+    logmsg(c, LG_ERROR, "logStatusError", "%s: %s", fn, why);
+    return fmi3Error;
+}
+
+#define NO_STRUCT "the FMU has no structural parameters (no Configuration Mode)"
+#define NO_CLOCKS "the FMU exports no clocks"
+
+fmi3Status fmi3EnterConfigurationMode(fmi3Instance instance)
+{
+    ENTER("fmi3EnterConfigurationMode", S_ANY, IF_BOTH);
+    return unsupported(c, "fmi3EnterConfigurationMode", NO_STRUCT);
+}
+
+fmi3Status fmi3ExitConfigurationMode(fmi3Instance instance)
+{
+    ENTER("fmi3ExitConfigurationMode", S_ANY, IF_BOTH);
+    return unsupported(c, "fmi3ExitConfigurationMode", NO_STRUCT);
+}
+
+fmi3Status fmi3GetIntervalDecimal(fmi3Instance instance, const fmi3ValueReference valueReferences[],
+                                  size_t nValueReferences, fmi3Float64 intervals[], fmi3IntervalQualifier qualifiers[])
+{
+    ENTER("fmi3GetIntervalDecimal", S_ANY, IF_BOTH);
+    (void)valueReferences; (void)nValueReferences; (void)intervals; (void)qualifiers;
+    return unsupported(c, "fmi3GetIntervalDecimal", NO_CLOCKS);
+}
+
+fmi3Status fmi3GetIntervalFraction(fmi3Instance instance, const fmi3ValueReference valueReferences[],
+                                   size_t nValueReferences, fmi3UInt64 counters[], fmi3UInt64 resolutions[],
+                                   fmi3IntervalQualifier qualifiers[])
+{
+    ENTER("fmi3GetIntervalFraction", S_ANY, IF_BOTH);
+    (void)valueReferences; (void)nValueReferences; (void)counters; (void)resolutions; (void)qualifiers;
+    return unsupported(c, "fmi3GetIntervalFraction", NO_CLOCKS);
+}
+
+fmi3Status fmi3GetShiftDecimal(fmi3Instance instance, const fmi3ValueReference valueReferences[],
+                               size_t nValueReferences, fmi3Float64 shifts[])
+{
+    ENTER("fmi3GetShiftDecimal", S_ANY, IF_BOTH);
+    (void)valueReferences; (void)nValueReferences; (void)shifts;
+    return unsupported(c, "fmi3GetShiftDecimal", NO_CLOCKS);
+}
+
+fmi3Status fmi3GetShiftFraction(fmi3Instance instance, const fmi3ValueReference valueReferences[],
+                                size_t nValueReferences, fmi3UInt64 counters[], fmi3UInt64 resolutions[])
+{
+    ENTER("fmi3GetShiftFraction", S_ANY, IF_BOTH);
+    (void)valueReferences; (void)nValueReferences; (void)counters; (void)resolutions;
+    return unsupported(c, "fmi3GetShiftFraction", NO_CLOCKS);
+}
+
+fmi3Status fmi3SetIntervalDecimal(fmi3Instance instance, const fmi3ValueReference valueReferences[],
+                                  size_t nValueReferences, const fmi3Float64 intervals[])
+{
+    ENTER("fmi3SetIntervalDecimal", S_ANY, IF_BOTH);
+    (void)valueReferences; (void)nValueReferences; (void)intervals;
+    return unsupported(c, "fmi3SetIntervalDecimal", NO_CLOCKS);
+}
+
+fmi3Status fmi3SetIntervalFraction(fmi3Instance instance, const fmi3ValueReference valueReferences[],
+                                   size_t nValueReferences, const fmi3UInt64 counters[], const fmi3UInt64 resolutions[])
+{
+    ENTER("fmi3SetIntervalFraction", S_ANY, IF_BOTH);
+    (void)valueReferences; (void)nValueReferences; (void)counters; (void)resolutions;
+    return unsupported(c, "fmi3SetIntervalFraction", NO_CLOCKS);
+}
+
+fmi3Status fmi3SetShiftDecimal(fmi3Instance instance, const fmi3ValueReference valueReferences[],
+                               size_t nValueReferences, const fmi3Float64 shifts[])
+{
+    ENTER("fmi3SetShiftDecimal", S_ANY, IF_BOTH);
+    (void)valueReferences; (void)nValueReferences; (void)shifts;
+    return unsupported(c, "fmi3SetShiftDecimal", NO_CLOCKS);
+}
+
+fmi3Status fmi3SetShiftFraction(fmi3Instance instance, const fmi3ValueReference valueReferences[],
+                                size_t nValueReferences, const fmi3UInt64 counters[], const fmi3UInt64 resolutions[])
+{
+    ENTER("fmi3SetShiftFraction", S_ANY, IF_BOTH);
+    (void)valueReferences; (void)nValueReferences; (void)counters; (void)resolutions;
+    return unsupported(c, "fmi3SetShiftFraction", NO_CLOCKS);
+}
+
+fmi3Status fmi3EvaluateDiscreteStates(fmi3Instance instance)
+{
+    ENTER("fmi3EvaluateDiscreteStates", S_ANY, IF_BOTH);
+    return unsupported(c, "fmi3EvaluateDiscreteStates", NO_CLOCKS);
+}
+
+fmi3Status fmi3ActivateModelPartition(fmi3Instance instance, fmi3ValueReference clockReference,
+                                      fmi3Float64 activationTime)
+{
+    ENTER("fmi3ActivateModelPartition", S_ANY, IF_BOTH);
+    (void)clockReference; (void)activationTime;
+    return unsupported(c, "fmi3ActivateModelPartition", "the FMU has no Scheduled Execution interface");
+}
+
+/* ---- Event Mode (ME, and CS with eventModeUsed) ---------------------------------------------- */
+
+fmi3Status fmi3UpdateDiscreteStates(fmi3Instance instance, fmi3Boolean *discreteStatesNeedUpdate,
+                                    fmi3Boolean *terminateSimulation, fmi3Boolean *nominalsOfContinuousStatesChanged,
+                                    fmi3Boolean *valuesOfContinuousStatesChanged, fmi3Boolean *nextEventTimeDefined,
+                                    fmi3Float64 *nextEventTime)
+{
+    int xch = 0;
+    ENTER("fmi3UpdateDiscreteStates", S_(ST_EVENT), IF_BOTH);
+    if (!not_terminated(c, "fmi3UpdateDiscreteStates")) return fmi3Error;
+    if (event_iteration(c, &xch)) return (fmi3Status)fail(c);
+    *discreteStatesNeedUpdate = fmi3False;
+    *terminateSimulation = c->terminate ? fmi3True : fmi3False;
+    *nominalsOfContinuousStatesChanged = fmi3False;
+    /* also when only a relation or a discrete variable changed (see fmi2NewDiscreteStates) */
+    *valuesOfContinuousStatesChanged = (xch || c->modes_changed) ? fmi3True : fmi3False;
+    *nextEventTimeDefined = isfinite(c->next_time) ? fmi3True : fmi3False;
+    *nextEventTime = isfinite(c->next_time) ? c->next_time : 0.0;
+    return fmi3OK;
+}
+
+/* ---- Model Exchange -------------------------------------------------------------------------- */
+
+fmi3Status fmi3EnterContinuousTimeMode(fmi3Instance instance)
+{
+    ENTER("fmi3EnterContinuousTimeMode", S_(ST_EVENT), IF_ME);
+    if (!not_terminated(c, "fmi3EnterContinuousTimeMode")) return fmi3Error;
+    c->state = ST_CONT;
+    return fmi3OK;
+}
+
+fmi3Status fmi3CompletedIntegratorStep(fmi3Instance instance, fmi3Boolean noSetFMUStatePriorToCurrentPoint,
+                                       fmi3Boolean *enterEventMode, fmi3Boolean *terminateSimulation)
+{
+    int ev = 0, st;
+    ENTER("fmi3CompletedIntegratorStep", S_(ST_CONT), IF_ME);
+    (void)noSetFMUStatePriorToCurrentPoint;
+    if (!not_terminated(c, "fmi3CompletedIntegratorStep")) return fmi3Error;
+    st = lg_completed_step(c, &ev);
+    *enterEventMode = ev ? fmi3True : fmi3False;
+    *terminateSimulation = fmi3False;
+    return (fmi3Status)st;
+}
+
+fmi3Status fmi3SetTime(fmi3Instance instance, fmi3Float64 time)
+{
+    ENTER("fmi3SetTime", S_(ST_EVENT) | S_(ST_CONT), IF_ME);
+    if (!not_terminated(c, "fmi3SetTime")) return fmi3Error;
+    c->t = time;
+    c->dirty = 1;
+    return fmi3OK;
+}
+
+fmi3Status fmi3SetContinuousStates(fmi3Instance instance, const fmi3Float64 continuousStates[],
+                                   size_t nContinuousStates)
+{
+    ENTER("fmi3SetContinuousStates", S_(ST_CONT), IF_ME);
+    if (!not_terminated(c, "fmi3SetContinuousStates")) return fmi3Error;
+    if ((int)nContinuousStates != M->nx)
+        return (fmi3Status)st_error(c, "fmi3SetContinuousStates", "nContinuousStates = %lu, the model has %d",
+                                    (unsigned long)nContinuousStates, M->nx);
+    memcpy(c->Y, continuousStates, sizeof(double) * nContinuousStates);
+    c->dirty = 1;
+    return fmi3OK;
+}
+
+fmi3Status fmi3GetContinuousStateDerivatives(fmi3Instance instance, fmi3Float64 derivatives[], size_t nContinuousStates)
+{
+    ENTER("fmi3GetContinuousStateDerivatives", S_MODEL, IF_ME);
+    if ((int)nContinuousStates != M->nx)
+        return (fmi3Status)st_error(c, "fmi3GetContinuousStateDerivatives", "nContinuousStates = %lu, the model has %d",
+                                    (unsigned long)nContinuousStates, M->nx);
+    if (compute(c)) return (fmi3Status)fail(c);
+    M->deriv(eval_time(c), c->Y, c->P, derivatives);
+    return fmi3OK;
+}
+
+fmi3Status fmi3GetEventIndicators(fmi3Instance instance, fmi3Float64 eventIndicators[], size_t nEventIndicators)
+{
+    ENTER("fmi3GetEventIndicators", S_MODEL, IF_ME);
+    if ((int)nEventIndicators != M->nzx)
+        return (fmi3Status)st_error(c, "fmi3GetEventIndicators", "nEventIndicators = %lu, the model has %d",
+                                    (unsigned long)nEventIndicators, M->nzx);
+    if (nEventIndicators == 0) return fmi3OK;
+    if (compute(c)) return (fmi3Status)fail(c);
+    M->roots(c->t, c->Y, c->P, c->z);
+    export_indicators(c, c->z, eventIndicators);
+    return fmi3OK;
+}
+
+fmi3Status fmi3GetContinuousStates(fmi3Instance instance, fmi3Float64 continuousStates[], size_t nContinuousStates)
+{
+    ENTER("fmi3GetContinuousStates", S_MODEL, IF_ME);
+    if ((int)nContinuousStates != M->nx)
+        return (fmi3Status)st_error(c, "fmi3GetContinuousStates", "nContinuousStates = %lu, the model has %d",
+                                    (unsigned long)nContinuousStates, M->nx);
+    memcpy(continuousStates, c->Y, sizeof(double) * nContinuousStates);
+    return fmi3OK;
+}
+
+fmi3Status fmi3GetNominalsOfContinuousStates(fmi3Instance instance, fmi3Float64 nominals[], size_t nContinuousStates)
+{
+    ENTER("fmi3GetNominalsOfContinuousStates", S_ANY, IF_ME);
+    if ((int)nContinuousStates != M->nx)
+        return (fmi3Status)st_error(c, "fmi3GetNominalsOfContinuousStates", "nContinuousStates = %lu, the model has %d",
+                                    (unsigned long)nContinuousStates, M->nx);
+    memcpy(nominals, M->x_nominal, sizeof(double) * nContinuousStates);
+    return fmi3OK;
+}
+
+fmi3Status fmi3GetNumberOfEventIndicators(fmi3Instance instance, size_t *nEventIndicators)
+{
+    ENTER("fmi3GetNumberOfEventIndicators", S_ANY, IF_BOTH);
+    *nEventIndicators = (size_t)M->nzx;
+    return fmi3OK;
+}
+
+fmi3Status fmi3GetNumberOfContinuousStates(fmi3Instance instance, size_t *nContinuousStates)
+{
+    ENTER("fmi3GetNumberOfContinuousStates", S_ANY, IF_BOTH);
+    *nContinuousStates = (size_t)M->nx;
+    return fmi3OK;
+}
+
+/* ---- Co-Simulation ---------------------------------------------------------------------------- */
+
+fmi3Status fmi3EnterStepMode(fmi3Instance instance)
+{
+    ENTER("fmi3EnterStepMode", S_(ST_EVENT), IF_CS);
+    if (!not_terminated(c, "fmi3EnterStepMode")) return fmi3Error;
+    lg_cs_after_event(c);
+    c->state = ST_STEP;
+    return fmi3OK;
+}
+
+fmi3Status fmi3GetOutputDerivatives(fmi3Instance instance, const fmi3ValueReference valueReferences[],
+                                    size_t nValueReferences, const fmi3Int32 orders[], fmi3Float64 values[],
+                                    size_t nValues)
+{
+    ENTER("fmi3GetOutputDerivatives", S_ANY, IF_CS);
+    (void)valueReferences; (void)nValueReferences; (void)orders; (void)values; (void)nValues;
+    return unsupported(c, "fmi3GetOutputDerivatives", "not provided (maxOutputDerivativeOrder=\"0\")");
+}
+
+fmi3Status fmi3DoStep(fmi3Instance instance, fmi3Float64 currentCommunicationPoint, fmi3Float64 communicationStepSize,
+                      fmi3Boolean noSetFMUStatePriorToCurrentPoint, fmi3Boolean *eventHandlingNeeded,
+                      fmi3Boolean *terminateSimulation, fmi3Boolean *earlyReturn, fmi3Float64 *lastSuccessfulTime)
+{
+    double t_reached, tend = currentCommunicationPoint + communicationStepSize;
+    double tol = 1e-12 * (fabs(tend) > 1 ? fabs(tend) : 1);
+    int ev = 0, st;
+    ENTER("fmi3DoStep", S_(ST_STEP), IF_CS);
+    (void)noSetFMUStatePriorToCurrentPoint;
+    *eventHandlingNeeded = fmi3False;
+    *terminateSimulation = fmi3False;
+    *earlyReturn = fmi3False;
+    *lastSuccessfulTime = c->t;
+    if (!not_terminated(c, "fmi3DoStep")) return fmi3Error;
+    if (c->event_pending) {
+        logmsg(c, LG_ERROR, "logStatusError", "fmi3DoStep: an event at t=%.17g waits for Event Mode (fmi3EnterEventMode)", c->t);
+        return fmi3Error;
+    }
+    st = lg_do_step(c, currentCommunicationPoint, communicationStepSize, &t_reached, &ev);
+    *lastSuccessfulTime = t_reached;
+    if (st == LG_DISCARD) {
+        /* the model called terminate(): FMI 3.0 signals it by terminateSimulation */
+        *terminateSimulation = fmi3True;
+        *earlyReturn = c->early_return && t_reached < tend - tol ? fmi3True : fmi3False;
+        return fmi3OK;
+    }
+    if (st != LG_OK) return (fmi3Status)st;
+    *eventHandlingNeeded = ev ? fmi3True : fmi3False;
+    *earlyReturn = c->early_return && t_reached < tend - tol ? fmi3True : fmi3False;
+    return fmi3OK;
+}
