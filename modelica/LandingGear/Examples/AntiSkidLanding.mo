@@ -8,6 +8,8 @@ model AntiSkidLanding "Seed 001: anti-skid landing run of a 13.5 t business jet,
   parameter LandingGear.Units.Pressure supplyPressure = 2.07e7 "hydraulic supply pressure (3000 psi)";
   parameter LandingGear.Units.Velocity touchdownSpeed = 61.7 "ground speed at touchdown";
   parameter LandingGear.Units.Velocity stopSpeed = 15/3.6 "stop condition (seed 001: 15 km/h)";
+  parameter Boolean terminateAtStop = true "true: the run ends by terminate() below stopSpeed; false: no terminate(), the output stopped turns true instead (for importers that treat terminate() as an error)";
+  output Boolean stopped "the aircraft is below stopSpeed: the run is over (the summary outputs hold their values)";
   parameter LandingGear.Tyres.Friction.FrictionLaw law = LandingGear.Tyres.Friction.FrictionLaw.burckhardt "tyre-runway friction law (seed 001: Burckhardt)";
   parameter AntiSkidData data "open parameters (see AntiSkidData)"
     annotation (Placement(transformation(extent={{-90,70},{-70,90}})));
@@ -142,7 +144,8 @@ equation
   der(brakingImpulse) = if running and innerLeft.active then innerLeft.wheel.Fx + innerRight.wheel.Fx + outerLeft.wheel.Fx + outerRight.wheel.Fx else 0;
   der(brakingImpulseMax) = if running and innerLeft.active then muPeak*(innerLeft.wheel.N + innerRight.wheel.N + outerLeft.wheel.N + outerRight.wheel.N) else 0;
   brakingEfficiency = brakingImpulse/noEvent(max(brakingImpulseMax, 1e-6));
-  when not running then
+  stopped = not running;
+  when not running and terminateAtStop then
     terminate("aircraft below the stop speed (seed 001: 15 km/h)");
   end when;
   annotation (experiment(StopTime=60, Interval=0.01, Tolerance=1e-6),
@@ -159,7 +162,7 @@ the tyre with the Burckhardt friction law (seed 001 eq. 2). The aircraft
 (<a href=\"modelica://LandingGear.Airframe.Longitudinal.LongitudinalAircraft\">LongitudinalAircraft</a>)
 carries 85 % of its weight on the main gear, lift reduced to 20 % by the spoilers (eq. 3), drag
 (eq. 4) and the constant friction force of eq. 5. The run ends (terminate) when the speed falls
-below 15 km/h; the outputs hold their values at that moment.</p>
+below 15 km/h; the outputs hold their values at that moment. With <code>terminateAtStop = false</code> the model does not call terminate(): the output <code>stopped</code> turns true when the speed falls below <code>stopSpeed</code> and the simulation goes on to the stop time, for importers that treat terminate() as an error (some co-simulation masters; OpenModelica releases before late 2026, which turn terminate() in FMUs into fmi2Error).</p>
 <p>Parameters: <code>aircraftMass</code>, <code>slipSetpoint</code>, <code>runway</code> (dry, wet,
 snow, ice), <code>failedSystem</code> (0 none; 1 or 2: that system's supply pressure drops to the
 return pressure), <code>supplyPressure</code>, <code>touchdownSpeed</code>. The values the seed

@@ -8,6 +8,8 @@ model AntiSkidLandingBondGraph "Seed 001 §4: the anti-skid landing drawn as a b
   parameter LandingGear.Units.Pressure supplyPressure = 2.07e7 "hydraulic supply pressure (3000 psi)";
   parameter LandingGear.Units.Velocity touchdownSpeed = 61.7 "ground speed at touchdown";
   parameter LandingGear.Units.Velocity stopSpeed = 15/3.6 "stop condition (seed 001: 15 km/h)";
+  parameter Boolean terminateAtStop = true "true: the run ends by terminate() below stopSpeed; false: no terminate(), the output stopped turns true instead (for importers that treat terminate() as an error)";
+  output Boolean stopped "the aircraft is below stopSpeed: the run is over (the summary outputs hold their values)";
   parameter LandingGear.Tyres.Friction.FrictionLaw law = LandingGear.Tyres.Friction.FrictionLaw.burckhardt "tyre-runway friction law";
   parameter AntiSkidData data "open parameters (the same record as AntiSkidLanding)"
     annotation (Placement(transformation(origin={88,88}, extent={{-8,-8},{8,8}})));
@@ -134,7 +136,8 @@ equation
   slip = innerLeft.slip;
   linePressure = innerLeft.pressure;
   discTemperature = innerLeft.discTemperature;
-  when not running then
+  stopped = not running;
+  when not running and terminateAtStop then
     terminate("aircraft below the stop speed (seed 001: 15 km/h)");
   end when;
   connect(supply1.port, jSupply1.ports[1]) annotation (Line(points={{-84,76},{-72,76}}, color={255,170,0}, arrow={Arrow.None,Arrow.Half}, arrowSize=5));
@@ -189,7 +192,7 @@ brake, disc inertia I, Stribeck MR, thermal C, convection R and radiation MR; li
 C k_rel; tyre I3, R5, TF 1/R; tyre-runway friction). The aircraft is the 1-junction of the
 aircraft speed with the inertia I5, the drag R7 (eq. 4) and the constant friction (eq. 5); its four
 remaining bonds go to the ground 0-junctions of the wheels. Normal force per wheel (eq. 3) and
-slip are signals, as in Fig. 8 of the seed.</p>
+slip are signals, as in Fig. 8 of the seed. With <code>terminateAtStop = false</code> the model does not call terminate(): the output <code>stopped</code> turns true when the speed falls below <code>stopSpeed</code> and the simulation goes on to the stop time, for importers that treat terminate() as an error (some co-simulation masters; OpenModelica releases before late 2026, which turn terminate() in FMUs into fmi2Error).</p>
 <p>Same parameters (record <a href=\"modelica://LandingGear.Examples.AntiSkidData\">AntiSkidData</a>)
 and outputs as AntiSkidLanding. Seed 001 proposed the bond graph but never ran it (&sect;5: \"future
 studies will involve simulating Bond Graph model and comparing it to Amesim results\"); the

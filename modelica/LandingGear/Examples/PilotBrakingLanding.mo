@@ -5,6 +5,8 @@ model PilotBrakingLanding "Seed 000 5.16: the landing run of AntiSkidLanding bra
   parameter LandingGear.Tyres.Friction.RunwayCondition runway = LandingGear.Tyres.Friction.RunwayCondition.dry "runway condition";
   parameter LandingGear.Units.Velocity touchdownSpeed = 61.7 "ground speed at touchdown";
   parameter LandingGear.Units.Velocity stopSpeed = 15/3.6 "stop condition (seed 001: 15 km/h)";
+  parameter Boolean terminateAtStop = true "true: the run ends by terminate() below stopSpeed; false: no terminate(), the output stopped turns true instead (for importers that treat terminate() as an error)";
+  output Boolean stopped "the aircraft is below stopSpeed: the run is over (the summary outputs hold their values)";
   parameter LandingGear.Units.Pressure pedalPressureMax = 2.07e7 "largest pressure of the pedals (the 3000 psi supply)";
   parameter LandingGear.Units.Time reactionDelay = 1 "pilot reaction time after touchdown";
   parameter LandingGear.Units.Time perceptionDelay = 0.3 "time from the skid to the pedal release";
@@ -71,7 +73,8 @@ equation
   connect(wheel.flange, brake.flange_a) annotation (Line(points={{72,0},{50,0}}, color={0,0,0}));
   connect(brake.flange_b, stator.flange) annotation (Line(points={{30,0},{10,0}}, color={0,0,0}));
   connect(brake.heatPort, heatSink.port) annotation (Line(points={{40,-10},{40,-30}}, color={191,0,0}));
-  when not running then
+  stopped = not running;
+  when not running and terminateAtStop then
     terminate("aircraft below the stop speed (seed 001: 15 km/h)");
   end when;
   annotation (experiment(StopTime=60, Interval=0.01, Tolerance=1e-6),
@@ -88,7 +91,7 @@ touchdown, pressure built up at 1e7 Pa/s towards the 3000 psi supply, released t
 pilot feels the wheel skid (slip above 0.5) 0.3 s later, and reapplied. The four main wheels brake
 alike, so the model carries one wheel and a quarter of the aircraft (mass, wing area, one wheel
 sharing the main-gear load). The pedal pressure acts on the brake pistons directly (ideal metering
-valve, no line dynamics).</p>
+valve, no line dynamics). With <code>terminateAtStop = false</code> the model does not call terminate(): the output <code>stopped</code> turns true when the speed falls below <code>stopSpeed</code> and the simulation goes on to the stop time, for importers that treat terminate() as an error (some co-simulation masters; OpenModelica releases before late 2026, which turn terminate() in FMUs into fmi2Error).</p>
 <p>Output <code>brakingEfficiency</code>: eq. 5.28, the integral of the tyre braking force over the
 integral of mu_max*N while the pilot brakes
 (<a href=\"modelica://LandingGear.Controllers.BrakingEfficiency\">BrakingEfficiency</a>), to be
