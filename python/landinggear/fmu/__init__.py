@@ -130,6 +130,128 @@ def structural_loop_parameters(m, ir) -> set:
     return found
 
 
+_WRITE_RE = re.compile(r"\bP\[(\d+)\]\s*=(?!=)")
+_SLOT_P_RE = re.compile(r"\bP\[(\d+)\]")
+_TABLE_RE = re.compile(r"static const (?:double|int|unsigned char) lg_\w+\[\d+\] = \{[^}]*\};")
+
+
+def read_parameter_slots(src: str, ir: dict) -> set:
+    """Indices of the P slots that the generated ``model.c`` reads anywhere (a C expression of any
+    block, the pre() sources of the runtime's tables); a slot only written (a calculated parameter
+    nothing uses) or not mentioned at all is not read."""
+    body = _TABLE_RE.sub("", src)
+    reads = {int(i) for i in _SLOT_P_RE.findall(_WRITE_RE.sub("", body))}
+    for b in (ir["solve"]["solve_layout"].get("pre_param_bindings") or []):
+        if "P" in b.get("source", {}):
+            reads.add(b["source"]["P"]["index"])
+    return reads
+
+
+def _binding_refs(E, eid, acc, seen):
+    """Variable ids of the parameters a DAE expression refers to."""
+    if not isinstance(eid, int) or eid in seen or not 0 <= eid < len(E):
+        return acc
+    seen.add(eid)
+    op = E[eid].get("operation") or {}
+    if op.get("kind") == "coordinate":
+        c = op.get("coordinate") or {}
+        if c.get("kind") == "parameter":
+            acc.add(c.get("id"))
+        return acc
+    for f in ("lhs", "rhs", "operand", "base"):
+        _binding_refs(E, op.get(f), acc, seen)
+    for f in ("operands", "arguments", "elements"):
+        for x in op.get(f) or []:
+            _binding_refs(E, x, acc, seen)
+    for sub in op.get("subscripts") or []:
+        if isinstance(sub, dict):
+            _binding_refs(E, sub.get("expression"), acc, seen)
+    if op.get("kind") in ("function_value", "string_conversion"):
+        _binding_refs(E, op.get("value"), acc, seen)
+    return acc
+
+
+def _probe_value(v):
+    """Another value of the same type for a probe recompilation (None: not probeable)."""
+    if isinstance(v, bool):
+        return not v
+    if isinstance(v, int):
+        return v + 1
+    if isinstance(v, float):
+        return v * 1.1 + 0.1
+    return None
+
+
+def _solve_changes(m, ir, overrides) -> bool | None:
+    """Does recompiling ``m`` with ``overrides`` change the generated programs (the Solve IR)?
+    None when rumoca refuses the values."""
+    try:
+        other = render_ir(m.with_params(recompile=True, **overrides))
+    except Exception:  # noqa: BLE001 -- a value rumoca refuses: undecided
+        return None
+    return json.dumps(other["solve"], sort_keys=True) != json.dumps(ir["solve"], sort_keys=True)
+
+
+def folded_parameters(m, ir, src: str, param_values: dict) -> dict:
+    """{parameter name: reason} of the parameters whose value this FMU cannot change at run time.
+
+    rumoca evaluates a parameter at compile time where it decides the structure of the equations
+    (an if-equation or if-expression whose branches involve different variables, a conditional
+    component, an array size, ``Evaluate=true``); its value is then built into the code and
+    setting it in the FMU would be accepted and have no effect.  Found here:
+
+    - every declared parameter whose P slot no generated code reads (``model.c`` as generated):
+      its value reaches nothing at run time (folded, or an alias rumoca resolved to another
+      folded parameter; a parameter the model does not use at all is harmless either way);
+    - the parameters read at run time whose value also flows, through the bindings, into a
+      folded one: recompiled with another value (all of them together first), those that change
+      the generated programs.  A value rumoca refuses counts as structural (loud rather than
+      silent)."""
+    dae = ir["dae"]
+    E = dae.get("expressions") or []
+    bindings = ir["solve"]["layout"]["bindings"]
+    reads = read_parameter_slots(src, ir)
+    byid = {v["id"]: v for v in dae["variables"] if v["role"] == "parameter"}
+
+    def slots(v):
+        return [bindings[sn]["P"]["index"] for sn in (v.get("scalar_names") or [v["name"]])
+                if sn in bindings and "P" in bindings[sn]]
+
+    out, folded = {}, set()
+    for vid, v in byid.items():
+        sl = slots(v)
+        if sl and not any(i in reads for i in sl) and (v.get("value_type") or {}).get("scalar") != "string":
+            out[v["name"]] = "its value is built into the code (nothing in the FMU reads it at run time)"
+            if not (v.get("attributes") or {}).get("tunable"):
+                folded.add(vid)
+    feeders, work = set(), list(folded)
+    while work:
+        a = byid[work.pop()].get("attributes") or {}
+        for r in _binding_refs(E, a.get("binding"), set(), set()):
+            if r in byid and r not in folded and r not in feeders:
+                feeders.add(r)
+                work.append(r)
+    names = []
+    for r in sorted(feeders):
+        n = byid[r]["name"]
+        if n in out or n not in param_values:
+            continue
+        names.append(n)
+    probes = {n: _probe_value(param_values[n]) for n in names}
+    undecided = [n for n, v in probes.items() if v is None]
+    probes = {n: v for n, v in probes.items() if v is not None}
+    together = _solve_changes(m, ir, probes) if probes else False
+    if together is not False:
+        for n, v in probes.items():
+            ch = _solve_changes(m, ir, {n: v})
+            if ch is not False:
+                out[n] = ("its value is built into the code (it sets a folded parameter)" if ch
+                          else "rumoca refuses to recompile it with another value")
+    for n in undecided:
+        out[n] = "it sets a folded parameter and cannot be probed"
+    return out
+
+
 def _param_values(m) -> dict:
     out = {}
     try:
@@ -222,8 +344,45 @@ def make_locator(ir: dict, file_hint: Path | None = None):
     return locate
 
 
-def generate_sources(model: str, out_dir: Path, file: Path | str | None = None):
-    """Compile ``model`` with rumoca and write the C sources of its FMU to ``out_dir``."""
+def _with_overrides(m, model: str, overrides: dict):
+    """``m`` recompiled with structural parameter values (a variant FMU)."""
+    bad = [n for n, v in overrides.items() if not isinstance(v, (bool, int, float))]
+    if bad:
+        raise BuildError(f"{model}: cannot build a variant with {', '.join(f'{n} = {overrides[n]!r}' for n in bad)}: "
+                         f"rumoca recompiles Boolean, Integer and Real values only (an enumeration parameter "
+                         f"that is structural needs a model of its own that sets it, as "
+                         f"Examples.NoseGearShimmyLimitCycle does)")
+    try:
+        return m.with_params(recompile=True, **overrides)
+    except Exception as exc:  # noqa: BLE001 -- rumoca's own message names the value
+        raise BuildError(f"{model}: rumoca could not recompile with "
+                         f"{', '.join(f'{n} = {v!r}' for n, v in overrides.items())}: {exc}") from exc
+
+
+STRUCTURAL_RESOURCE = "resources/landinggear-structural.json"
+
+
+def structural_table(info, structural: dict, model: str, file, overrides) -> dict:
+    """The FMU's record of its structural parameters (resources/landinggear-structural.json): per
+    name its type, the value built in and why; and what the harness needs to rebuild a variant."""
+    params = {}
+    for v in info.variables:
+        base = v.name.split("[")[0]
+        if (v.name in structural or base in structural) and v.causality == "local" and v.variability == "constant":
+            val = v.start
+            if v.type == "Boolean" and val is not None:
+                val = bool(val)
+            elif v.type in ("Integer", "Enumeration") and val is not None:
+                val = int(round(val))
+            params[v.name] = {"type": v.type, "value": val,
+                              "reason": structural.get(v.name, structural.get(base, ""))}
+    return {"model": model, "file": str(Path(file).resolve()) if file else None,
+            "overrides": dict(overrides or {}), "parameters": params}
+
+
+def generate_sources(model: str, out_dir: Path, file: Path | str | None = None, overrides: dict | None = None):
+    """Compile ``model`` with rumoca and write the C sources of its FMU to ``out_dir``; ``overrides``:
+    parameter values to compile in (a variant FMU of structural values)."""
     from .. import library
     from . import algorithms, modelgen
 
@@ -233,16 +392,27 @@ def generate_sources(model: str, out_dir: Path, file: Path | str | None = None):
         raise BuildError(str(exc)) from exc
     m = prepared.model
     try:
+        if overrides:
+            m = _with_overrides(m, model, overrides)
         ir = render_ir(m)
         ident = identifier_for(model)
-        structural = structural_loop_parameters(m, ir)
-        src, info = modelgen.generate(ir, model, ident, _param_values(m), locate=make_locator(ir, Path(file) if file else None),
-                                      enum_info=_enum_info(m, ir["dae"]), structural=structural,
-                                      algorithms=prepared.plans)
+        loops = structural_loop_parameters(m, ir)
+        values = _param_values(m)
+        loc = make_locator(ir, Path(file) if file else None)
+        enums = _enum_info(m, ir["dae"])
+        src, info = modelgen.generate(ir, model, ident, values, locate=loc, enum_info=enums,
+                                      structural=loops, algorithms=prepared.plans)
+        # second pass: the parameters the generated code never reads are constants of the FMU
+        structural = {n: "it sets the range of a loop built into the code" for n in loops}
+        structural.update({n: r for n, r in folded_parameters(m, ir, src, values).items() if n not in structural})
+        if set(structural) != set(loops):
+            src, info = modelgen.generate(ir, model, ident, values, locate=loc, enum_info=enums,
+                                          structural=set(structural), algorithms=prepared.plans)
     except UnsupportedConstruct as exc:
         raise BuildError(str(exc)) from exc
     finally:
         prepared.cleanup()
+    info.structural = structural_table(info, structural, model, file, overrides)
     out_dir.mkdir(parents=True, exist_ok=True)
     (out_dir / "model.c").write_text(src)
     for f in RUNTIME_FILES:
@@ -285,15 +455,16 @@ def compile_so(src_dir: Path, so_path: Path, opt: str = "-O2") -> None:
 
 
 def build_rumoca_fmu(model: str, fmu_path: Path, file: Path | str | None = None, opt: str = "-O2",
-                     description: str | None = None) -> BuildResult:
-    """Build ``fmu_path`` (an FMI 2.0 ME+CS FMU of ``model``) with rumoca + gcc."""
+                     description: str | None = None, overrides: dict | None = None) -> BuildResult:
+    """Build ``fmu_path`` (an FMI 2.0 ME+CS FMU of ``model``) with rumoca + gcc; ``overrides``:
+    structural parameter values compiled in (see generate_sources)."""
     from . import xml
 
     fmu_path = Path(fmu_path)
     with tempfile.TemporaryDirectory(prefix="lgfmu_") as tmp:
         tmp = Path(tmp)
         src = tmp / "sources"
-        m, ir, info = generate_sources(model, src, file=file)
+        m, ir, info = generate_sources(model, src, file=file, overrides=overrides)
         ident = info.identifier
         compile_so(src, tmp / "binaries" / "linux64" / f"{ident}.so", opt)
         guid = "{" + str(uuid.uuid5(uuid.NAMESPACE_URL, "landinggear:" + model + ":" +
@@ -302,6 +473,9 @@ def build_rumoca_fmu(model: str, fmu_path: Path, file: Path | str | None = None,
         exp = _lib.experiment(model) if file is None else {}
         (tmp / "modelDescription.xml").write_text(xml.model_description(info, guid, exp, description))
         (src / "buildDescription.txt").write_text(build_note(ident))
+        res_file = tmp / STRUCTURAL_RESOURCE
+        res_file.parent.mkdir(parents=True, exist_ok=True)
+        res_file.write_text(json.dumps(info.structural, indent=1, sort_keys=True) + "\n")
         fmu_path.parent.mkdir(parents=True, exist_ok=True)
         part = fmu_path.with_suffix(".fmu.part")
         with zipfile.ZipFile(part, "w", zipfile.ZIP_DEFLATED) as z:

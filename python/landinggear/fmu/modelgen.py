@@ -488,11 +488,14 @@ def generate(ir: dict, model: str, identifier: str, param_values: dict, locate=N
             enum_lits = enum_info.get(v["name"])
             if enum_lits:
                 typ = "Enumeration"
-            if role == "parameter" and v["name"] in (structural or ()):
+            if role == "parameter" and v["name"] in (structural or ()) and idx not in calc_params:
+                # FMI 2.0 (2.2.7): a value the importer cannot change is causality local,
+                # variability constant, initial exact; fmi2Set* on it fails naming it
                 caus, var, initial = "local", "constant", "exact"
                 desc0 = a.get("description") or ""
                 a = {**a, "description": (desc0 + " " if desc0 else "") +
-                     "(constant of this FMU: it sets a loop range built into the code; rebuild to change it)"}
+                     "(constant of this FMU: rumoca built its value into the code; landinggear run/sweep "
+                     "rebuild the FMU for another value)"}
             elif role == "parameter":
                 caus = "calculatedParameter" if idx in calc_params else "parameter"
                 var = "tunable" if a.get("tunable") and caus == "parameter" else "fixed"
@@ -599,6 +602,7 @@ def generate(ir: dict, model: str, identifier: str, param_values: dict, locate=N
             for j in cols:
                 flat[i * nx + j] = 1
         out.append(f"static const unsigned char lg_jac_pattern[{nx * nx}] = {{" + ",".join(map(str, flat)) + "};")
+    _emit_var_names(out, info.variables)
     out.append("const lg_model LG_MODEL = {")
     out.append(f"    {cstr(model)}, {nx}, {ny}, {npar}, {nz}, {len(dtargets)}, {len(actions)},")
     out.append(f"    {len(blocks)}, {len(iblocks)}, {n_init_rows}, {len(pre)}, {len(ste)}, {n_dyn}, {len(periods)}, {len(info.variables)},")
@@ -617,6 +621,15 @@ def generate(ir: dict, model: str, identifier: str, param_values: dict, locate=N
     out.append(f"    {len(zmap)}, lg_zmap, lg_rel_name,")
     out.append("};")
     return "\n".join(out) + "\n", info
+
+
+def _emit_var_names(out, variables):
+    """lg_var_name(vr): the name of a variable, for the runtime's messages (lg_model.h)."""
+    out.append(f"static const char *const lg_var_names[{max(len(variables), 1)}] = {{"
+               + ", ".join(cstr(v.name) for v in variables or [Var("", 0, "Y", 0, "Real", "local", "continuous")])
+               + "};")
+    out.append("const char *lg_var_name(unsigned vr)\n{")
+    out.append(f"    return vr < {len(variables)}u ? lg_var_names[vr] : \"?\";\n}}\n")
 
 
 def _relation_tables(solve, progs, outs, nz, locate, inputs):

@@ -1034,7 +1034,10 @@ static fmi2Status set_value(inst_t *c, fmi2ValueReference vr, double v)
     k = M->var_kind[vr];
     i = M->var_index[vr];
     if (!M->var_settable[vr]) {
-        logmsg(c, fmi2Warning, "logStatusWarning", "variable with value reference %u cannot be set", (unsigned)vr);
+        /* a structural parameter (its value is built into the code), a calculated or output variable */
+        logmsg(c, fmi2Error, "logStatusError", "variable '%s' (value reference %u) cannot be set: %s", lg_var_name(vr),
+               (unsigned)vr, k == 1 ? "its value is built into this FMU's code (or calculated from other parameters); "
+               "build the FMU with the new value" : "it is not an input, parameter or state");
         return fmi2Error;
     }
     if (k == 0) c->Y[i] = v;

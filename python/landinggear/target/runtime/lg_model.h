@@ -51,6 +51,8 @@ typedef struct lg_model {
 } lg_model;
 
 extern const lg_model LG_MODEL;
+/* the name of the variable with value reference vr, for messages (generated in model.c) */
+const char *lg_var_name(unsigned vr);
 
 static inline double lg_pow(double a, double b) { return pow(a, b); }
 static inline double lg_sign(double a) { return (a > 0) - (a < 0); }
