@@ -149,6 +149,25 @@ def build_fmu(model: str, out_dir: Path | str = library.FMU_DIR, file: Path | st
     return path
 
 
+VARIANT_DIR = library.REPO_ROOT / "build" / "variants"
+
+
+def variant_fmu(model: str, overrides: dict, file: Path | str | None = None, opt: str = "-O2",
+                out_dir: Path | str | None = None) -> Path:
+    """The FMU of ``model`` with structural parameter values compiled in (``overrides``: name ->
+    bool/int/float), built once and cached under ``build/variants/<model>/`` by the hash of the
+    model's sources, the target and the values (a lock keeps parallel sweeps from building the
+    same variant twice)."""
+    key = hashlib.sha256((source_hash(model, file, "rumoca", opt) + json.dumps(
+        {k: overrides[k] for k in sorted(overrides)}, sort_keys=True)).encode()).hexdigest()[:20]
+    d = Path(out_dir) if out_dir else VARIANT_DIR / model
+    path = d / f"{key}.fmu"
+    with _locked(d):
+        if not path.exists():
+            build_rumoca_fmu(model, path, file=file, opt=opt, overrides=dict(overrides))
+    return path
+
+
 def ensure_fmu(model: str, out_dir: Path | str = library.FMU_DIR, file: Path | str | None = None,
                compiler: str = "rumoca", opt: str = "-O2") -> Path:
     """The FMU of ``model``, built first if missing or stale."""

@@ -186,6 +186,10 @@ def prepare(system: System, progress: bool = True) -> None:
             raise HarnessError(f"{system.path}: components.{c.name}: {Path(c.fmu).name} is an FMI 3.0 FMU; "
                                f"`landinggear cosim` couples FMI 2.0 FMUs only (run and sweep take FMI 3.0)")
         c.values = c.info.resolve(c.parameters)
+        if c.info.structural:  # a value built into the FMU's code: a variant FMU with it (harness.structural)
+            from .harness import structural
+
+            c.fmu, c.values = structural.apply(c.info, c.fmu, c.values)
     for cn in system.connections:
         src, dst = system.components[cn.src], system.components[cn.dst]
         if cn.src_var not in src.info.variables:

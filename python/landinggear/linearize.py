@@ -320,13 +320,33 @@ def open_model(model: str, fmu: str | None = None, file: str | None = None):
     return info, Linearizer(path, model)
 
 
+def prepare(info, lin: "Linearizer", parameters: dict | None) -> tuple["Linearizer", dict]:
+    """(Linearizer, values to set) for ``parameters``: a structural value (built into the FMU's
+    code) other than the built one selects a variant FMU with it (harness.structural)."""
+    from .harness import structural
+
+    values = info.resolve(parameters)
+    if not info.structural:
+        return lin, values
+    path, values = structural.apply(info, lin.path, values)
+    if Path(path) != Path(lin.path):
+        cache = getattr(lin, "_variants", None)
+        if cache is None:
+            cache = lin._variants = {}
+        if str(path) not in cache:
+            cache[str(path)] = Linearizer(path, lin.model)
+        lin = cache[str(path)]
+    return lin, values
+
+
 def linearize(model: str, parameters: dict | None = None, at: float = 0.0, steady: bool = False,
               fmu: str | None = None, file: str | None = None, check: bool = True,
               states: dict | None = None) -> Linearization:
     """Linearise ``model`` (its FMU) at ``at`` with ``parameters`` (names as for `landinggear run`);
     ``states`` overrides continuous states of the operating point by name."""
     info, lin = open_model(model, fmu, file)
-    return lin.linearize(info.resolve(parameters), at=at, steady=steady, check=check, states=states)
+    lin, values = prepare(info, lin, parameters)
+    return lin.linearize(values, at=at, steady=steady, check=check, states=states)
 
 
 # ---------------------------------------------------------------- stability map
@@ -362,7 +382,8 @@ def stability_map(model: str, vary: str, series: str | None = None, parameters: 
             p = {**base, name: float(xv)}
             if sname:
                 p[sname] = float(sv)
-            res = lin.linearize(info.resolve(p), at=at, steady=steady, check=False, states=states)
+            lin_p, values = prepare(info, lin, p)
+            res = lin_p.linearize(values, at=at, steady=steady, check=False, states=states)
             lam = least_damped(res.eigenvalues)
             rows.append({"value": float(xv),
                          "re": None if lam is None else float(lam.real),

@@ -66,7 +66,10 @@ def run(model: str | None, parameters: dict | None = None, stop_time: float | No
     values = info.resolve(parameters)
     if path is not None:
         _check_default_start(path, start_time, stop_time)
-        res = run_fmu(path, model, values, stop_time=stop_time, interface=interface, start_time=start_time,
+        from .harness import structural
+
+        path, fmu_values = structural.apply(info, path, values)
+        res = run_fmu(path, model, fmu_values, stop_time=stop_time, interface=interface, start_time=start_time,
                       output_interval=output_interval, outputs=info.outputs, record=record, timeout=timeout)
     else:
         if start_time not in (None, 0, 0.0):
@@ -187,6 +190,8 @@ def _list(info: ModelInfo) -> None:
     print("parameters:")
     for n, v in info.parameters.items():
         extra = f"  [{', '.join(v.literals)}]" if v.literals else ""
+        if v.variability == "structural":
+            extra += "  (structural: built into the FMU; another value builds a variant)"
         print(f"  {n:30s} {v.type:8s} = {v.start}{extra}")
     print("outputs:", ", ".join(info.outputs) or "(none)")
     if info.inputs:

@@ -65,13 +65,14 @@ def _crossings(points) -> list[float]:
 
 def _fmu_critical_damper(entry: StabilityEntry, speed: float, hi: float = 1e3) -> float:
     """Bisection of the least-damped real part over the damper coefficient, from the FMU's linearisation."""
-    from .linearize import least_damped, open_model
+    from .linearize import least_damped, open_model, prepare
 
     info, lin = open_model(entry.model)
 
     def re(c):
         p = {**entry.parameters, "forwardSpeed": speed, "damperCoefficient": c}
-        return least_damped(lin.linearize(info.resolve(p), check=False, states=entry.states).eigenvalues).real
+        lin_p, values = prepare(info, lin, p)
+        return least_damped(lin_p.linearize(values, check=False, states=entry.states).eigenvalues).real
 
     lo = 0.0
     if re(lo) < 0:

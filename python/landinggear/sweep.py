@@ -462,6 +462,29 @@ def _dispatch(client, todo: list, base: dict, blob_f, nworkers: int, outputs: li
         bar.close()
 
 
+def _structural_groups(info, path, todo: list, spec) -> list:
+    """[(FMU, runs)]: the runs grouped by the FMU they need. A run that sets a structural
+    parameter (a value built into the FMU's code) to another value runs on a variant FMU built
+    with it (harness.structural, built once per combination before the sweep starts); the values
+    left in each run are the ones set through FMI."""
+    from .harness import structural
+
+    if path is None or not info.structural:
+        return [(path, todo)] if todo else []
+    by_key: dict = {}
+    groups: dict = {}
+    for i, params, values in todo:
+        key = tuple(sorted((n, repr(v)) for n, v in structural.wanted(info, values).items()))
+        if key not in by_key:
+            try:
+                by_key[key] = structural.apply(info, path, values)[0]
+            except HarnessError as exc:
+                raise SpecError(f"{spec.path}: parameters: {exc}") from None
+        rest = {n: v for n, v in values.items() if n not in info.structural}
+        groups.setdefault(by_key[key], []).append((i, params, rest))
+    return list(groups.items())
+
+
 def sweep(spec: Spec | str | Path, out: str | Path = "results.parquet", scheduler: str | None = None,
           workers: int = 2, resume: bool = False, progress: bool = True, plot: bool = True,
           fmu: str | Path | None = None, overwrite: bool = True):
@@ -509,14 +532,9 @@ def sweep(spec: Spec | str | Path, out: str | Path = "results.parquet", schedule
         results.rows = [r for r in results.rows if r.get("key") in valid]
     done = results.done
     todo = [t for t in tasks if run_key(t[0], t[1]) not in done]
-    blob = sha = None
-    if path is not None:
-        import hashlib
-
-        blob = Path(path).read_bytes()
-        sha = hashlib.sha256(blob).hexdigest()
+    groups = _structural_groups(info, path, todo, spec)
     base = {"backend": "fmu" if path is not None else "rumoca", "fmu": str(path) if path else None,
-            "fmu_sha": sha, "model": spec.model, "stop_time": spec.stop_time, "start_time": spec.start_time,
+            "fmu_sha": None, "model": spec.model, "stop_time": spec.stop_time, "start_time": spec.start_time,
             "interface": spec.interface, "output_interval": spec.output_interval, "outputs": outputs,
             "timeout_s": spec.timeout_s}
     if progress:
@@ -528,14 +546,19 @@ def sweep(spec: Spec | str | Path, out: str | Path = "results.parquet", schedule
         if todo:
             client, cluster = make_client(scheduler, workers)
             client.wait_for_workers(1 if scheduler else workers, timeout=60)
-            t_start = time.perf_counter()
-            blob_f = client.scatter(blob, broadcast=True) if blob is not None else None
-            nworkers = _warm_workers(client, base, blob_f)
-            t_submit = time.perf_counter()
-            timing["startup_seconds"] = t_submit - t_start
-            _dispatch(client, todo, base, blob_f, nworkers, outputs, results, progress, len(tasks))
-            timing["runs_seconds"] = time.perf_counter() - t_submit
-            timing["runs"] = len(todo)
+            for gpath, gtodo in groups:
+                # one FMU per combination of structural values (harness.structural): most sweeps one
+                t_start = time.perf_counter()
+                blob = Path(gpath).read_bytes() if gpath is not None else None
+                gbase = {**base, "fmu": str(gpath) if gpath else None,
+                         "fmu_sha": __import__("hashlib").sha256(blob).hexdigest() if blob is not None else None}
+                blob_f = client.scatter(blob, broadcast=True) if blob is not None else None
+                nworkers = _warm_workers(client, gbase, blob_f)
+                t_submit = time.perf_counter()
+                timing["startup_seconds"] += t_submit - t_start
+                _dispatch(client, gtodo, gbase, blob_f, nworkers, outputs, results, progress, len(tasks))
+                timing["runs_seconds"] += time.perf_counter() - t_submit
+                timing["runs"] += len(gtodo)
     finally:
         results.close()
         if client is not None:

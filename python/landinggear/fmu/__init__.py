@@ -182,14 +182,39 @@ def _probe_value(v):
     return None
 
 
-def _solve_changes(m, ir, overrides) -> bool | None:
-    """Does recompiling ``m`` with ``overrides`` change the generated programs (the Solve IR)?
-    None when rumoca refuses the values."""
+def _semantic_solve(ir, reads) -> str:
+    """The Solve IR as text for comparison, without what cannot change a run: the initial
+    assignments of parameter slots nothing reads (rumoca computes an unused derived parameter at
+    initialization for some values and folds it for others), and the order of the others."""
+    solve = dict(ir["solve"])
+    ini = dict(solve.pop("initialization", None) or {})
+    rhs = ini.pop("update_rhs", None) or {}
+    targets = ini.pop("update_targets", None) or []
+    ini.pop("update_plan", None)
+    progs, idx = rhs.get("programs") or [], rhs.get("output_indices") or []
+    if len(progs) != len(idx):
+        kept = [json.dumps([targets, progs], sort_keys=True)]
+    else:
+        kept = []
+        for prog, i in zip(progs, idx):
+            t = targets[i] if isinstance(i, int) and i < len(targets) else None
+            if isinstance(t, dict) and "P" in t and t["P"]["index"] not in reads:
+                continue
+            kept.append(json.dumps([t, prog], sort_keys=True))
+    return json.dumps([solve, ini, sorted(kept)], sort_keys=True)
+
+
+def _solve_changes(m, base: dict, probe: dict, reads) -> bool | None:
+    """Does recompiling ``m`` with the values ``probe`` instead of ``base`` (the same names) change
+    the generated programs (the Solve IR)?  Both sides are recompiled with overrides: rumoca folds
+    the bindings below an overridden parameter into start values, so an override of the value the
+    model already has is the reference, not the model as loaded.  None when rumoca refuses."""
     try:
-        other = render_ir(m.with_params(recompile=True, **overrides))
+        a = render_ir(m.with_params(recompile=True, **base))
+        b = render_ir(m.with_params(recompile=True, **probe))
     except Exception:  # noqa: BLE001 -- a value rumoca refuses: undecided
         return None
-    return json.dumps(other["solve"], sort_keys=True) != json.dumps(ir["solve"], sort_keys=True)
+    return _semantic_solve(a, reads) != _semantic_solve(b, reads)
 
 
 def folded_parameters(m, ir, src: str, param_values: dict) -> dict:
@@ -240,10 +265,11 @@ def folded_parameters(m, ir, src: str, param_values: dict) -> dict:
     probes = {n: _probe_value(param_values[n]) for n in names}
     undecided = [n for n, v in probes.items() if v is None]
     probes = {n: v for n, v in probes.items() if v is not None}
-    together = _solve_changes(m, ir, probes) if probes else False
+    base = {n: param_values[n] for n in probes}
+    together = _solve_changes(m, base, probes, reads) if probes else False
     if together is not False:
         for n, v in probes.items():
-            ch = _solve_changes(m, ir, {n: v})
+            ch = _solve_changes(m, {n: param_values[n]}, {n: v}, reads)
             if ch is not False:
                 out[n] = ("its value is built into the code (it sets a folded parameter)" if ch
                           else "rumoca refuses to recompile it with another value")

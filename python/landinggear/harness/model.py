@@ -36,6 +36,7 @@ class ModelInfo:
     model: str
     variables: dict[str, VarInfo] = field(default_factory=dict)
     source: str = "fmu"  # fmu | rumoca
+    structural: dict = field(default_factory=dict)  # name -> {type, value, reason}: built into the FMU's code
 
     @property
     def parameters(self) -> dict[str, VarInfo]:
@@ -139,6 +140,15 @@ def from_fmu(fmu: Path | str, model: str | None = None) -> ModelInfo:
             literals = [it.name for it in items]
         info.variables[v.name] = VarInfo(v.name, vtype, v.causality, v.variability, v.start,
                                          v.description or "", literals, v.valueReference)
+    from .structural import read
+
+    # parameters whose value is built into the code are constants of the FMU; the harness still
+    # takes them (run/sweep/cosim build a variant FMU with the new value: harness.structural)
+    for n, entry in ((read(fmu) or {}).get("parameters") or {}).items():
+        var = info.variables.get(n)
+        if var is not None:
+            var.causality, var.variability = "parameter", "structural"
+            info.structural[n] = entry
     _add_source_literals(info)
     return info
 
