@@ -1435,11 +1435,19 @@ fmi2Status fmi2DeSerializeFMUstate(fmi2Component comp, const fmi2Byte serialized
  * dvUnknown = J dvKnown with J = d(unknowns)/d(knowns).  Unknowns: any Real variable (state
  * derivatives, outputs, algebraics, states); knowns: continuous states and settable variables
  * (inputs; parameters too, but their dependent parameters are not recomputed).  Central
- * difference along the direction dvKnown on the runtime's compute path (runtime assignments,
- * explicit and Newton blocks, derivatives): the step h makes each perturbed known move by at most
- * cbrt(eps) * max(|value|, nominal) (nominal: the state's nominal, else 1); when one side fails
- * (domain boundary) a one-sided difference.  Relations stay frozen (event mode semantics).  The
- * instance is restored exactly afterwards (Y, P, time, dirty flag): nothing observable changes. */
+ * differences along the direction dvKnown on the runtime's compute path (runtime assignments,
+ * explicit and Newton blocks, derivatives), extrapolated to step zero (Ridders' method: a
+ * Richardson tableau over steps shrinking by DD_CON, per unknown the entry with the smallest
+ * error estimate, stopped when the error grows).  A single difference with a step set by the
+ * state nominal was 8 % off where the scale of a state is far below its nominal (DropTest's gas
+ * volume: tests/test_fmu_directional.py).  The first step makes each perturbed known move by
+ * 1e-3 of max(|value|, nominal); where a step cannot be evaluated (a domain boundary) the
+ * tableau restarts at a smaller one, and where no central difference works a one-sided one is
+ * used.  Relations stay frozen (event mode semantics).  The instance is restored exactly
+ * afterwards (Y, P, time, dirty flag): nothing observable changes. */
+
+#define DD_LEVELS 14
+#define DD_CON 2.0
 
 static int dd_known_ok(fmi2ValueReference vr)
 {
@@ -1453,16 +1461,34 @@ static double *dd_ptr(inst_t *c, fmi2ValueReference vr)
     return M->var_kind[vr] == 0 ? &c->Y[M->var_index[vr]] : &c->P[M->var_index[vr]];
 }
 
+/* the unknowns at base + s*dvKnown into f; 0 when the model evaluates to finite values */
+static int dd_eval(inst_t *c, const double *Ybase, const double *Pbase, const fmi2ValueReference *kn, size_t nk,
+                   const fmi2Real *dv, double s, const fmi2ValueReference *un, size_t nu, double *f)
+{
+    size_t i, j;
+    memcpy(c->Y, Ybase, sizeof(double) * (size_t)M->ny);
+    memcpy(c->P, Pbase, sizeof(double) * (size_t)M->np);
+    for (j = 0; j < nk; j++) *dd_ptr(c, kn[j]) += s * dv[j];
+    c->dirty = 1;
+    if (compute(c)) return 1;
+    for (i = 0; i < nu; i++) {
+        f[i] = get_value(c, un[i]);
+        if (!isfinite(f[i])) return 1;
+    }
+    return 0;
+}
+
 fmi2Status fmi2GetDirectionalDerivative(fmi2Component comp, const fmi2ValueReference vUnknown_ref[], size_t nUnknown,
                                         const fmi2ValueReference vKnown_ref[], size_t nKnown,
                                         const fmi2Real dvKnown[], fmi2Real dvUnknown[])
 {
     static const char *fn = "fmi2GetDirectionalDerivative";
     inst_t *c = (inst_t *)comp;
-    size_t i, j, ny = (size_t)M->ny, np = (size_t)M->np;
-    double *Ysave, *Psave, *Ybase, *Pbase, *fp, *fm, h = INFINITY;
+    size_t i, j, ny = (size_t)M->ny, np = (size_t)M->np, nu = nUnknown;
+    double *Ysave, *Psave, *Ybase, *Pbase, *fp, *fm, *f0, *tab, *prev, *err, *best, h = INFINITY;
     double tsave;
-    int dirty_save, okp = 0, okm = 0, side;
+    int dirty_save, level, depth = 0, have_best = 0, done_all;
+    unsigned char *stop;
     fmi2Status st = fmi2OK;
     if (!c) return fmi2Error;
     if (nUnknown == 0) return fmi2OK;
@@ -1477,13 +1503,19 @@ fmi2Status fmi2GetDirectionalDerivative(fmi2Component comp, const fmi2ValueRefer
             return st_error(c, fn, "known with value reference %u is neither a continuous state nor a Real input/parameter",
                             (unsigned)vKnown_ref[j]);
     }
-    Ysave = (double *)xcalloc(c, 2 * (ny + np) + 2 * nUnknown + 2, sizeof(double));
-    if (!Ysave) return st_error(c, fn, "out of memory");
+    Ysave = (double *)xcalloc(c, 2 * (ny + np) + (6 + 2 * DD_LEVELS) * nu + 2, sizeof(double));
+    stop = (unsigned char *)xcalloc(c, nu, 1);
+    if (!Ysave || !stop) { xfree(c, Ysave); xfree(c, stop); return st_error(c, fn, "out of memory"); }
     Psave = Ysave + ny;
     Ybase = Psave + np;
     Pbase = Ybase + ny;
     fp = Pbase + np;
-    fm = fp + nUnknown + 1;
+    fm = fp + nu;
+    f0 = fm + nu;
+    err = f0 + nu;
+    best = err + nu;
+    tab = best + nu;                 /* this level's tableau row, DD_LEVELS entries per unknown */
+    prev = tab + DD_LEVELS * nu;     /* the previous level's row */
     memcpy(Ysave, c->Y, sizeof(double) * ny);
     memcpy(Psave, c->P, sizeof(double) * np);
     tsave = c->t;
@@ -1504,39 +1536,57 @@ fmi2Status fmi2GetDirectionalDerivative(fmi2Component comp, const fmi2ValueRefer
         if (M->var_kind[vr] == 0 && M->var_index[vr] < M->nx && M->x_nominal[M->var_index[vr]] > 0)
             nom = M->x_nominal[M->var_index[vr]];
         sc = fabs(x) > nom ? fabs(x) : nom;
-        sc = 6.0554544523933429e-6 * sc / fabs(dvKnown[j]); /* cbrt(DBL_EPSILON) */
+        sc = 1e-3 * sc / fabs(dvKnown[j]);
         if (sc < h) h = sc;
     }
     if (!isfinite(h)) {
-        for (i = 0; i < nUnknown; i++) dvUnknown[i] = 0.0;
+        for (i = 0; i < nu; i++) dvUnknown[i] = 0.0;
         goto done;
     }
-    for (side = 1; side >= -1; side -= 2) {
-        double *f = side > 0 ? fp : fm;
-        int bad;
-        memcpy(c->Y, Ybase, sizeof(double) * ny);
-        memcpy(c->P, Pbase, sizeof(double) * np);
-        for (j = 0; j < nKnown; j++) *dd_ptr(c, vKnown_ref[j]) += side * h * dvKnown[j];
-        c->dirty = 1;
-        bad = compute(c);
-        for (i = 0; !bad && i < nUnknown; i++) {
-            f[i] = get_value(c, vUnknown_ref[i]);
-            if (!isfinite(f[i])) bad = 1;
+    for (i = 0; i < nu; i++) { err[i] = INFINITY; best[i] = NAN; }
+    for (level = 0; level < DD_LEVELS; level++, h /= DD_CON) {
+        int k;
+        if (dd_eval(c, Ybase, Pbase, vKnown_ref, nKnown, dvKnown, h, vUnknown_ref, nu, fp) ||
+            dd_eval(c, Ybase, Pbase, vKnown_ref, nKnown, dvKnown, -h, vUnknown_ref, nu, fm)) {
+            depth = 0; /* a step that cannot be evaluated: restart the tableau at smaller steps */
+            continue;
         }
-        if (side > 0) okp = !bad;
-        else okm = !bad;
+        for (i = 0; i < nu; i++) {
+            double *row = tab + i * DD_LEVELS, *up = prev + i * DD_LEVELS, fac = DD_CON * DD_CON;
+            row[0] = (fp[i] - fm[i]) / (2.0 * h);
+            if (depth == 0 && !have_best) best[i] = row[0];
+            for (k = 1; k <= depth && k < DD_LEVELS; k++) {
+                double e;
+                row[k] = (row[k - 1] * fac - up[k - 1]) / (fac - 1.0);
+                fac *= DD_CON * DD_CON;
+                e = fmax(fabs(row[k] - row[k - 1]), fabs(row[k] - up[k - 1]));
+                if (!stop[i] && e <= err[i]) { err[i] = e; best[i] = row[k]; }
+            }
+            /* the error of the highest order grows: smaller steps only add rounding */
+            if (depth > 0 && depth < DD_LEVELS && fabs(row[depth] - up[depth - 1]) >= 2.0 * err[i]) stop[i] = 1;
+        }
+        have_best = 1;
+        memcpy(prev, tab, sizeof(double) * DD_LEVELS * nu);
+        depth++;
+        for (done_all = 1, i = 0; i < nu; i++) if (!stop[i]) done_all = 0;
+        if (done_all) break;
     }
-    if (!okp || !okm) {
-        /* one-sided difference from the base point */
-        double *f = okp ? fp : fm, sgn = okp ? 1.0 : -1.0;
-        if (!okp && !okm) { st = st_error(c, fn, "the model cannot be evaluated near the current point: %s", c->msg); goto done; }
-        memcpy(c->Y, Ybase, sizeof(double) * ny);
-        memcpy(c->P, Pbase, sizeof(double) * np);
-        c->dirty = 1;
-        if (compute(c)) { st = st_error(c, fn, "%s", c->msg); goto done; }
-        for (i = 0; i < nUnknown; i++) dvUnknown[i] = sgn * (f[i] - get_value(c, vUnknown_ref[i])) / h;
+    if (!have_best) {
+        /* no central difference at any step: one-sided from the base point at the smallest one */
+        double sgn = 1.0;
+        if (dd_eval(c, Ybase, Pbase, vKnown_ref, nKnown, dvKnown, 0.0, vUnknown_ref, nu, f0)) {
+            st = st_error(c, fn, "%s", c->msg); goto done;
+        }
+        h *= DD_CON;
+        if (dd_eval(c, Ybase, Pbase, vKnown_ref, nKnown, dvKnown, h, vUnknown_ref, nu, fp)) {
+            sgn = -1.0;
+            if (dd_eval(c, Ybase, Pbase, vKnown_ref, nKnown, dvKnown, -h, vUnknown_ref, nu, fp)) {
+                st = st_error(c, fn, "the model cannot be evaluated near the current point: %s", c->msg); goto done;
+            }
+        }
+        for (i = 0; i < nu; i++) dvUnknown[i] = sgn * (fp[i] - f0[i]) / h;
     } else {
-        for (i = 0; i < nUnknown; i++) dvUnknown[i] = (fp[i] - fm[i]) / (2.0 * h);
+        for (i = 0; i < nu; i++) dvUnknown[i] = best[i];
     }
 done:
     memcpy(c->Y, Ysave, sizeof(double) * ny);
@@ -1544,6 +1594,7 @@ done:
     c->t = tsave;
     c->dirty = dirty_save;
     xfree(c, Ysave);
+    xfree(c, stop);
     return st;
 }
 
