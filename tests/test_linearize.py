@@ -149,11 +149,11 @@ def test_drop_test_linearised_at_static_equilibrium(fmus, orifice):
               "data.mainOrificeAreaExtension": orifice}
     res = linearize(DROP, params, fmu=fmus[DROP], states=_drop_states(e))
     assert res.residual < 1e-6 * d["M"] * G  # the hand-worked state is the equilibrium
-    # the FMU's directional derivative is a central difference whose step follows the state nominal
-    # (1.0, for a gas volume of 1e-3 m3): d der(p1)/d oilTransferred comes out 8 % low, so linearize
-    # says so and uses its own differences (relative steps), which the closed form below confirms
-    if res.fd_error > 1e-4:
-        assert any("strut.oilTransferred" in n for n in res.notes)
+    # the FMU's directional derivative (differences extrapolated to step zero) agrees with the
+    # careful relative-step differences of linearize; before, a single central difference whose step
+    # followed the state nominal (1.0, for a gas volume of 1e-3 m3) gave d der(p1)/d oilTransferred
+    # 8 % low, and linearize had to fall back on its own differences
+    assert res.fd_error < 1e-4, res.notes
     closed = np.linalg.eigvals(_drop_matrix(d, e))
     _match([lam for lam in closed if abs(lam) > 1e-6], res.eigenvalues, 1e-6)
 

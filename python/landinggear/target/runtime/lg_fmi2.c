@@ -1440,8 +1440,9 @@ fmi2Status fmi2DeSerializeFMUstate(fmi2Component comp, const fmi2Byte serialized
  * Richardson tableau over steps shrinking by DD_CON, per unknown the entry with the smallest
  * error estimate, stopped when the error grows).  A single difference with a step set by the
  * state nominal was 8 % off where the scale of a state is far below its nominal (DropTest's gas
- * volume: tests/test_fmu_directional.py).  The first step makes each perturbed known move by
- * 1e-3 of max(|value|, nominal); where a step cannot be evaluated (a domain boundary) the
+ * volume: tests/test_linearize.py).  The first step makes each perturbed known move by
+ * cbrt(eps) max(|value|, nominal), and the steps shrink from there (a larger first step leaves
+ * the region where a regularised law is smooth, e.g. an orifice's laminar range); where a step cannot be evaluated (a domain boundary) the
  * tableau restarts at a smaller one, and where no central difference works a one-sided one is
  * used.  Relations stay frozen (event mode semantics).  The instance is restored exactly
  * afterwards (Y, P, time, dirty flag): nothing observable changes. */
@@ -1536,7 +1537,7 @@ fmi2Status fmi2GetDirectionalDerivative(fmi2Component comp, const fmi2ValueRefer
         if (M->var_kind[vr] == 0 && M->var_index[vr] < M->nx && M->x_nominal[M->var_index[vr]] > 0)
             nom = M->x_nominal[M->var_index[vr]];
         sc = fabs(x) > nom ? fabs(x) : nom;
-        sc = 1e-3 * sc / fabs(dvKnown[j]);
+        sc = 6.0554544523933429e-6 * sc / fabs(dvKnown[j]); /* cbrt(DBL_EPSILON) */
         if (sc < h) h = sc;
     }
     if (!isfinite(h)) {
