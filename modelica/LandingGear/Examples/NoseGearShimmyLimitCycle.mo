@@ -7,7 +7,9 @@ model NoseGearShimmyLimitCycle "Shimmy with the lateral magic formula: a weak da
 of seed 003 (dry runway, <code>D = mu Fz</code>) and a damper of 60 N m s/rad, below the closed-form critical
 value of 89.8 N m s/rad at 26.4 m/s: the linearised gear is unstable (growth rate 9.96 1/s), and the saturating
 side force ends the growth in a limit cycle (yaw amplitude about 0.32 rad at about 12 Hz, where the measured
-growth rate falls to zero). The FMU fixes Boolean parameters at build time, so the tyre law is chosen by this
-model rather than by a parameter set at run time.</p>
+growth rate falls to zero). <code>useMagicFormula</code> selects a branch of an if-equation, so rumoca builds
+its value into the FMU's code (a structural parameter, a constant of the FMU); <code>landinggear run
+NoseGearShimmy --set useMagicFormula=true</code> builds a variant FMU with it, and this model gives the case an
+FMU of its own.</p>
 </html>"));
 end NoseGearShimmyLimitCycle;
