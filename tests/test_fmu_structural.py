@@ -183,3 +183,24 @@ def test_sweep_over_a_structural_parameter_runs_each_value(probe, tmp_path):
         assert r["xOut"] == pytest.approx(x, rel=1e-4), r
         assert r["zOut"] == pytest.approx(z, rel=1e-4), r
         assert r["wOut"] == pytest.approx(math.exp(-r["a"] * 0.5), rel=1e-4), r
+
+
+def test_nose_gear_shimmy_magic_formula_switch_gives_the_limit_cycle_example():
+    """useMagicFormula selects a branch of an if-equation (structural): set on NoseGearShimmy it
+    used to be ignored (linear tyre, growth without bound); now the variant FMU gives exactly the
+    run of NoseGearShimmyLimitCycle, which extends NoseGearShimmy with these two values."""
+    import numpy as np
+
+    from landinggear.harness.model import from_fmu
+    from landinggear.harness import fmus
+
+    base = "LandingGear.Examples.NoseGearShimmy"
+    info = from_fmu(fmus.ensure(base), base)
+    assert "useMagicFormula" in info.structural and "damperCoefficient" not in info.structural
+    a = run(base, {"useMagicFormula": True, "damperCoefficient": 60.0}, stop_time=1.5, interface="cs",
+            record=["yawAngle"])
+    b = run("LandingGear.Examples.NoseGearShimmyLimitCycle", {}, stop_time=1.5, interface="cs", record=["yawAngle"])
+    assert a.status == b.status == "ok", (a.error, b.error)
+    ya, yb = np.max(np.abs(a.values["yawAngle"])), np.max(np.abs(b.values["yawAngle"]))
+    assert ya == pytest.approx(yb, rel=1e-6)
+    assert 0.2 < yb < 0.5  # the limit cycle of the example's documentation (about 0.32 rad)

@@ -336,7 +336,9 @@ def generate(ir: dict, model: str, identifier: str, param_values: dict, locate=N
     mem = ev.get("root_relation_memory_targets", [])
     _int_array(out, "lg_rel_mem", [(_slotpair(m)[1] if m else -1) for m in mem] + [-1] * (nz - len(mem)))
     doms = ev.get("root_zero_domains", [])
-    _int_array(out, "lg_rel_dom", [1 if d == "Negative" else 0 for d in doms] + [0] * (nz - len(doms)))
+    # rumoca's zero domain: the side z = 0 belongs to; "NonPositive" (a >= b, a <= b: z <= 0 is
+    # true) holds at z = 0, "Positive" (a > b, a < b) does not (tests/test_fmu_event_rounds.py)
+    _int_array(out, "lg_rel_dom", [1 if d in ("NonPositive", "Negative") else 0 for d in doms] + [0] * (nz - len(doms)))
     # relations on discrete-time values (parameters, discrete variables) have no zero-crossing
     # function: the runtime evaluates them at initialization and in every round of an event
     # iteration; the event indicators of the FMU are the relations on continuous values only
