@@ -436,7 +436,10 @@ class _ModelEmitter:
         mem = ev.get("root_relation_memory_targets", [])
         _int_array(self.out, "lg_rel_mem", [(_slotpair(m)[1] if m else -1) for m in mem] + [-1] * (nz - len(mem)))
         doms = ev.get("root_zero_domains", [])
-        _int_array(self.out, "lg_rel_dom", [1 if d == "Negative" else 0 for d in doms] + [0] * (nz - len(doms)))
+        # rumoca's zero domain: the side z = 0 belongs to; "NonPositive" (a >= b, a <= b: z <= 0 is
+        # true) holds at z = 0, "Positive" (a > b, a < b) does not (tests/test_fmu_event_rounds.py)
+        _int_array(self.out, "lg_rel_dom", [1 if d in ("NonPositive", "Negative") else 0 for d in doms]
+                   + [0] * (nz - len(doms)))
         # relations on discrete-time values (parameters, discrete variables) have no zero-crossing
         # function: the runtime evaluates them at initialization and in every round of an event
         # iteration; the event indicators of the FMU are the relations on continuous values only
@@ -627,13 +630,16 @@ class _ModelEmitter:
             enum_lits = enum_info.get(v["name"])
             if enum_lits:
                 typ = "Enumeration"
-            frozen = role == "parameter" and v["name"] in structural
             calculated = idx in (calc_params if role == "parameter" else calc_states)
+            # FMI 2.0 (2.2.7): a value the importer cannot change is causality local, variability
+            # constant, initial exact; fmi2Set* on it fails naming it
+            frozen = role == "parameter" and v["name"] in structural and not calculated
             caus, var, initial = _causality(role, a, typ, kind, calculated, frozen)
             desc = a.get("description")
             if frozen:
                 desc = (desc + " " if desc else "") + \
-                    "(constant of this FMU: it sets a loop range built into the code; rebuild to change it)"
+                    ("(constant of this FMU: rumoca built its value into the code; landinggear run/sweep "
+                     "rebuild the FMU for another value)")
             vv = self._add(Var(sname, 0, kind, idx, typ, caus, var, st, initial, a.get("unit"), desc,
                                min=_num(a.get("minimum_values"), si), max=_num(a.get("maximum_values"), si),
                                nominal=_num(a.get("nominal_values"), si), enum_literals=enum_lits))
@@ -766,9 +772,19 @@ class _ModelEmitter:
             ("tear_rows_off", "lg_tear_rows_off"),
             ("nzx", len(self.zmap)), ("zmap", "lg_zmap"), ("rel_name", "lg_rel_name"),
         ]
+        _emit_var_names(self.out, self.info.variables)
         self.out.append("const lg_model LG_MODEL = {")
         self.out.extend(f"    .{name} = {value}," for name, value in fields)
         self.out.append("};")
+
+
+def _emit_var_names(out, variables):
+    """lg_var_name(vr): the name of a variable, for the runtime's messages (lg_model.h)."""
+    out.append(f"static const char *const lg_var_names[{max(len(variables), 1)}] = {{"
+               + ", ".join(cstr(v.name) for v in variables or [Var("", 0, "Y", 0, "Real", "local", "continuous")])
+               + "};")
+    out.append("const char *lg_var_name(unsigned vr)\n{")
+    out.append(f"    return vr < {len(variables)}u ? lg_var_names[vr] : \"?\";\n}}\n")
 
 
 def _causality(role, a, typ, kind, calculated, frozen):

@@ -409,7 +409,10 @@ int set_value(inst_t *c, unsigned int vr, double v)
     k = M->var_kind[vr];
     i = M->var_index[vr];
     if (!M->var_settable[vr]) {
-        logmsg(c, LG_WARNING, "logStatusWarning", "variable with value reference %u cannot be set", (unsigned)vr);
+        /* a structural parameter (its value is built into the code), a calculated or output variable */
+        logmsg(c, LG_ERROR, "logStatusError", "variable '%s' (value reference %u) cannot be set: %s", lg_var_name(vr),
+               (unsigned)vr, k == LG_SLOT_P ? "its value is built into this FMU's code (or calculated from other "
+               "parameters); build the FMU with the new value" : "it is not an input, parameter or state");
         return LG_ERROR;
     }
     if (k == LG_SLOT_Y) c->Y[i] = v;
