@@ -191,7 +191,10 @@ goes to the servo valve (eq. 19) and the line (eq. 20).</p></html>"));
   equation
     eN = min(max(Ke*e, -3), 3);
     deN = min(max(Kde*(dVc - xD)/(Kc*Td), -3), 3);
-    uFuzzy = if active then fuzzyMamdani(eN, deN, sigma, halfWidth, nGrid) else 0;
+    // (if active then 1 else 0)*f rather than if active then f else 0: the same value, and the
+    // FMU code generator solves it explicitly (a call inside an if-branch became a Newton
+    // iteration that evaluated the inference three to six times per model evaluation)
+    uFuzzy = (if active then 1 else 0)*fuzzyMamdani(eN, deN, sigma, halfWidth, nGrid);
     Vextra = Ku*uFuzzy;
     annotation (Icon(graphics={
         Rectangle(extent={{-100,-100},{100,100}}, lineColor={0,0,127}),
@@ -243,8 +246,11 @@ icy), at the price of frequent reference resets on a dry runway (slip near 0.04)
     input Real c "centre (peak)";
     input Real w "half base (> 0)";
     output Real mu "membership in [0, 1]";
+  protected
+    Real d "1 - |x - c|/w";
   algorithm
-    mu := max(0, 1 - abs(x - c)/w);
+    d := 1 - abs(x - c)/w;
+    mu := if d > 0 then d else 0; // max(0, d) as an if-expression: C's fmax is a library call
     annotation (Documentation(info="<html><p>Triangular membership function
 <code>mu = max(0, 1 - |x - c|/w)</code> (the output memberships of seed 002 Fig. 10).</p></html>"));
   end triMF;
@@ -256,8 +262,12 @@ icy), at the price of frequent reference resets on a dry runway (slip near 0.04)
     input Real mu "membership of the output set at the grid point";
     input Real wMin "sets firing weaker than this are left out";
     output Real y "max(agg, min(strength, mu))";
+  protected
+    Real c "min(strength, mu)";
   algorithm
-    y := if strength > wMin then max(agg, min(strength, mu)) else agg;
+    // max(agg, min(strength, mu)) with if-expressions (C's fmin/fmax are library calls)
+    c := if mu < strength then mu else strength;
+    y := if strength > wMin and c > agg then c else agg;
     annotation (Documentation(info="<html><p>Mamdani min implication and max aggregation at one point
 of the output universe: <code>y = max(agg, min(strength, mu))</code>, skipping sets that fire below
 <code>wMin</code>.</p></html>"));
@@ -291,47 +301,53 @@ of the output universe: <code>y = max(agg, min(strength, mu))</code>, skipping s
     Real s5 "... PS";
     Real s6 "... PM";
     Real s7 "... PB";
-    Integer r "conclusion of a rule";
-    Real muDe "membership of e' in its set i";
-    Real muE "membership of e in its set j";
-    Real wij "firing strength of a rule";
+    Real mE1 "membership of e in NB";
+    Real mE2 "... NM";
+    Real mE3 "... NS";
+    Real mE4 "... ZE";
+    Real mE5 "... PS";
+    Real mE6 "... PM";
+    Real mE7 "... PB";
+    Real mD1 "membership of e' in NB";
+    Real mD2 "... NM";
+    Real mD3 "... NS";
+    Real mD4 "... ZE";
+    Real mD5 "... PS";
+    Real mD6 "... PM";
+    Real mD7 "... PB";
     Real x "grid point";
     Real agg "aggregated membership at x";
     Real num;
     Real den;
   algorithm
-    s1 := 0;
-    s2 := 0;
-    s3 := 0;
-    s4 := 0;
-    s5 := 0;
-    s6 := 0;
-    s7 := 0;
-    for i in 1:7 loop
-      muDe := gaussMF(de, i - 4, sigma);
-      for j in 1:7 loop
-        r := rules[i, j];
-        if r > 0 then
-          muE := gaussMF(e, j - 4, sigma);
-          wij := if muDe < muE then muDe else muE;
-          if r == 1 then
-            s1 := if wij > s1 then wij else s1;
-          elseif r == 2 then
-            s2 := if wij > s2 then wij else s2;
-          elseif r == 3 then
-            s3 := if wij > s3 then wij else s3;
-          elseif r == 4 then
-            s4 := if wij > s4 then wij else s4;
-          elseif r == 5 then
-            s5 := if wij > s5 then wij else s5;
-          elseif r == 6 then
-            s6 := if wij > s6 then wij else s6;
-          else
-            s7 := if wij > s7 then wij else s7;
-          end if;
-        end if;
-      end for;
-    end for;
+    // the 14 memberships once (a loop over the table evaluated them again for every rule)
+    mE1 := gaussMF(e, -3, sigma);
+    mE2 := gaussMF(e, -2, sigma);
+    mE3 := gaussMF(e, -1, sigma);
+    mE4 := gaussMF(e, 0, sigma);
+    mE5 := gaussMF(e, 1, sigma);
+    mE6 := gaussMF(e, 2, sigma);
+    mE7 := gaussMF(e, 3, sigma);
+    mD1 := gaussMF(de, -3, sigma);
+    mD2 := gaussMF(de, -2, sigma);
+    mD3 := gaussMF(de, -1, sigma);
+    mD4 := gaussMF(de, 0, sigma);
+    mD5 := gaussMF(de, 1, sigma);
+    mD6 := gaussMF(de, 2, sigma);
+    mD7 := gaussMF(de, 3, sigma);
+    // the 37 rules of `rules` grouped by conclusion: sK = max over the rules (i, j) concluding K
+    // of min(mD_i, mE_j) (min implication; rules with one conclusion merge by max aggregation)
+    s1 := max(max(min(mD1, mE3), min(mD1, mE4)), min(mD4, mE1));
+    s2 := max(max(max(min(mD2, mE3), min(mD2, mE4)), max(min(mD3, mE1), min(mD3, mE2))),
+              max(max(min(mD4, mE2), min(mD5, mE1)), min(mD5, mE2)));
+    s3 := max(max(max(min(mD2, mE2), min(mD3, mE3)), max(min(mD3, mE4), min(mD4, mE3))),
+              max(max(min(mD6, mE2), min(mD6, mE3)), min(mD7, mE3)));
+    s4 := max(max(min(mD3, mE5), min(mD4, mE4)), min(mD5, mE3));
+    s5 := max(max(max(min(mD1, mE5), min(mD2, mE5)), max(min(mD2, mE6), min(mD4, mE5))),
+              max(max(min(mD5, mE4), min(mD5, mE5)), min(mD6, mE6)));
+    s6 := max(max(max(min(mD3, mE6), min(mD3, mE7)), max(min(mD4, mE6), min(mD5, mE6))),
+              max(max(min(mD5, mE7), min(mD6, mE4)), min(mD6, mE5)));
+    s7 := max(max(min(mD4, mE7), min(mD7, mE4)), min(mD7, mE5));
     num := 0;
     den := 0;
     for k in 1:nGrid loop
