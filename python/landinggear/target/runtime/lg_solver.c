@@ -510,13 +510,11 @@ static SUNLinearSolver_ID lg_ls_id(SUNLinearSolver S) { (void)S; return SUNLINEA
 static int lg_ls_init(SUNLinearSolver S) { ((lg_ls *)S->content)->last = 0; return SUNLS_SUCCESS; }
 static sunindextype lg_ls_lastflag(SUNLinearSolver S) { return (sunindextype)((lg_ls *)S->content)->last; }
 
+/* (L->lu holds I - gamma J, row-major, written by cv_linsys: A is a 1 x 1 placeholder) */
 static int lg_ls_setup(SUNLinearSolver S, SUNMatrix A) {
     lg_ls *L = (lg_ls *)S->content;
     int n = L->n, i, j, nl = 0, nu = 0;
-    for (j = 0; j < n; j++) {
-        const double *col = SM_COLUMN_D(A, j);
-        for (i = 0; i < n; i++) L->lu[i * n + j] = col[i];
-    }
+    (void)A;
     if (lu_factor(L->lu, n, L->piv)) { L->last = 1; return SUNLS_LUFACT_FAIL; }
     for (i = 0; i < n; i++) {
         const double *row = L->lu + (size_t)i * n;
@@ -635,33 +633,46 @@ static void cv_err(int code, const char *module, const char *function, char *msg
 
 /* difference-quotient Jacobian by column groups (CVODE's increments:
  * max(sqrt(eps)|y_j|, minInc/ewt_j), minInc = 1000 |h| eps N ||f||), or the
- * analytic callback; a failing perturbed evaluation is retried with the
- * opposite increment */
-static int cv_jac(realtype t, N_Vector yv, N_Vector fy, SUNMatrix Jm, void *ud,
-                  N_Vector t1, N_Vector t2, N_Vector t3) {
-    lg_solver *s = (lg_solver *)ud;
+ * analytic callback, into s->J (row-major); a failing perturbed evaluation is
+ * retried with the opposite increment */
+static int cv_jac(lg_solver *s, realtype t, N_Vector yv, N_Vector fy, N_Vector t1) {
     const double *y = N_VGetArrayPointer(yv), *f0 = N_VGetArrayPointer(fy);
-    int n = s->nx, i, j, rc = 0;
+    int n = s->nx, i;
     double h = 0.0, fnorm, mininc;
-    (void)t2; (void)t3;
     s->st.n_jac++;
     if (s->jac) {
-        rc = s->jac(s->user, t, y, s->J);
-        if (rc != 0) return 1;
+        if (s->jac(s->user, t, y, s->J) != 0) return 1;
+        for (i = 0; i < n * n; i++)
+            if (!finite_d(s->J[i])) return 1; /* the callback's values are checked */
+        return 0;
+    }
+    CVodeGetCurrentStep(s->cv->mem, &h);
+    CVodeGetErrWeights(s->cv->mem, t1);
+    fnorm = N_VWrmsNorm(fy, t1);
+    mininc = (fnorm != 0.0) ? 1000.0 * fabs(h) * DBL_EPSILON * n * fnorm : 1.0;
+    return dq_jacobian(s, t, y, f0, N_VGetArrayPointer(t1), mininc, s->xi, s->J) != 0 ? 1 : 0;
+}
+
+/* CVODE's linear system I - gamma J (CVodeSetLinSysFn): the Jacobian kept in s->J between
+ * refreshes (jok: CVODE's reuse rules) and I - gamma J written row-major straight into the
+ * buffer lg_ls_setup factors.  The same values as CVODE's own linear system function, without
+ * its copies of two dense n x n matrices per setup (saved J -> A, A -> the row-major buffer:
+ * on AntiSkidLanding, 64 states, about a sixth of the solver's time) */
+static int cv_linsys(realtype t, N_Vector yv, N_Vector fy, SUNMatrix A, booleantype jok,
+                     booleantype *jcur, realtype gamma, void *ud, N_Vector t1, N_Vector t2, N_Vector t3) {
+    lg_solver *s = (lg_solver *)ud;
+    lg_ls *L = (lg_ls *)s->cv->LS->content;
+    int n = s->nx, i;
+    size_t k, nn = (size_t)n * (size_t)n;
+    (void)A; (void)t2; (void)t3;
+    if (!jok) {
+        if (cv_jac(s, t, yv, fy, t1) != 0) return 1;
+        *jcur = SUNTRUE;
     } else {
-        CVodeGetCurrentStep(s->cv->mem, &h);
-        CVodeGetErrWeights(s->cv->mem, t1);
-        fnorm = N_VWrmsNorm(fy, t1);
-        mininc = (fnorm != 0.0) ? 1000.0 * fabs(h) * DBL_EPSILON * n * fnorm : 1.0;
-        if (dq_jacobian(s, t, y, f0, N_VGetArrayPointer(t1), mininc, s->xi, s->J) != 0) return 1;
+        *jcur = SUNFALSE;
     }
-    for (j = 0; j < n; j++) {
-        double *col = SM_COLUMN_D(Jm, j);
-        for (i = 0; i < n; i++) {
-            if (s->jac && !finite_d(s->J[i * n + j])) return 1; /* the callback's values are checked */
-            col[i] = s->J[i * n + j];
-        }
-    }
+    for (k = 0; k < nn; k++) L->lu[k] = -gamma * s->J[k];
+    for (i = 0; i < n; i++) L->lu[(size_t)i * n + i] += 1.0;
     return 0;
 }
 
@@ -715,11 +726,11 @@ static int cv_restart(lg_solver *s, double t, const double *x) {
         if (flag == CV_SUCCESS) flag = CVodeSetUserData(cv->mem, s);
         if (flag == CV_SUCCESS) flag = CVodeSetErrHandlerFn(cv->mem, cv_err, s);
         if (flag == CV_SUCCESS) {
-            cv->A = SUNDenseMatrix(n, n, cv->ctx);
+            cv->A = SUNDenseMatrix(1, 1, cv->ctx); /* a placeholder: cv_linsys writes the LU buffer */
             cv->LS = cv->A ? lg_ls_new(n, cv->ctx) : NULL;
             flag = cv->LS ? CVodeSetLinearSolver(cv->mem, cv->LS, cv->A) : -1;
         }
-        if (flag == CV_SUCCESS) flag = CVodeSetJacFn(cv->mem, cv_jac);
+        if (flag == CV_SUCCESS) flag = CVodeSetLinSysFn(cv->mem, cv_linsys);
         if (flag != CV_SUCCESS) {
             if (!s->msg[0]) set_msg(s, "CVODE could not be set up (flag %d)", flag);
             return -1;
