@@ -69,6 +69,25 @@ def default_output_interval(md, stop_time: float, start_time: float = 0.0) -> fl
     return step if step and span / step <= 20000 else span / 500.0
 
 
+def _raw_do_step(inst):
+    """fmi2DoStep(t, h) straight through its ctypes function when fmpy exposes it (fmpy's
+    wrapper costs several microseconds of Python per call), raising FMICallException for a
+    status above fmi2Warning as fmpy does; fmpy's doStep otherwise."""
+    raw = getattr(inst, "_functions", {}).get("fmi2DoStep")
+    if raw is None:
+        return lambda t, h: inst.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+    from fmpy.fmi1 import FMICallException
+
+    comp = inst.component
+
+    def do_step(t, h):
+        st = raw(comp, t, h, 1)  # noSetFMUStatePriorToCurrentPoint = fmi2True, as fmpy passes
+        if st > 1:
+            raise FMICallException(function="fmi2DoStep", status=st)
+
+    return do_step
+
+
 class FMUSession:
     """One FMU, instantiated at the first run and reset (``fmi2Reset``) for every further run.
 
@@ -263,7 +282,8 @@ class FMUSession:
         inst.exitInitializationMode()
         if left:
             raise ValueError("the start values of " + ", ".join(left) + " could not be set")
-        getters = self._getters(inst, rec)
+        getters = self._fast_real_getters(inst, self._getters(inst, rec))
+        do_step = _raw_do_step(inst)
         times: list[float] = []
         rows: list[list] = []
 
@@ -288,7 +308,7 @@ class FMUSession:
                     break
                 nxt = stop
             try:
-                inst.doStep(currentCommunicationPoint=t, communicationStepSize=nxt - t)
+                do_step(t, nxt - t)
                 t = nxt
             except FMICallException as exc:
                 if exc.status == fmi2Discard and inst.getBooleanStatus(fmi2Terminated):
@@ -308,6 +328,31 @@ class FMUSession:
         names = [n for ns, _ in getters for n in ns]
         cols = {n: [r[i] for r in rows] for i, n in enumerate(names)}
         return times, cols, early
+
+    def _fast_real_getters(self, inst, getters):
+        """The Real getters of _getters with their value-reference and value arrays made once
+        (fmpy's getReal builds both at every call: a third of the Python time of a CS run with
+        output at every communication step); the same fmi2GetReal call and the same values."""
+        raw = getattr(inst, "_functions", {}).get("fmi2GetReal")
+        if raw is None:
+            return getters
+        from ctypes import c_double, c_uint
+
+        from fmpy.fmi1 import FMICallException
+
+        out = []
+        for ns, get in getters:
+            if ns and all(self.vars[n].type == "Real" for n in ns):
+                vr = (c_uint * len(ns))(*[self.vars[n].valueReference for n in ns])
+                val = (c_double * len(ns))()
+
+                def get(vr=vr, val=val, n=len(ns), comp=inst.component):
+                    st = raw(comp, vr, n, val)
+                    if st > 1:  # fmi2Discard or worse, as fmpy raises
+                        raise FMICallException(function="fmi2GetReal", status=st)
+                    return val[:]
+            out.append((ns, get))
+        return out
 
     def _fmpy(self, inst, params, start, stop, interval, rec, tol, timeout):
         """Model Exchange (fmpy's CVODE) and FMI 3.0: fmpy.simulate_fmu on the kept instance.
