@@ -107,3 +107,25 @@ NOT_AFFINE = {
 @pytest.mark.parametrize("name", list(NOT_AFFINE))
 def test_nonaffine_residual_left_to_newton(name):
     assert affine_path(NOT_AFFINE[name], 0) is None
+
+
+def test_array_equation_rows_solved_one_by_one():
+    """x = y of three elements as rumoca writes it (one program: tensor load, three loads,
+    tensor subtraction, a range of stores): each row, reduced by one_output, is affine in its
+    own unknown and its inverse gives that unknown exactly; another row's unknown is not in it."""
+    from landinggear.fmu.modelgen import one_output
+
+    ops = [{"TensorLoad": {"dst_start": 0, "input": "Y", "input_start": 0, "count": 3, "seed_start": None,
+                           "lanes": 1}},
+           Y(3, 10), Y(4, 11), Y(5, 12),
+           {"TensorBinary": {"dst_start": 6, "op": "Sub", "lhs_start": 0, "rhs_start": 3, "count": 3,
+                             "lhs_stride": 1, "rhs_stride": 1, "lanes": 1}},
+           {"StoreOutputRange": {"start": 6, "count": 3, "stride": 1}}]
+    Yv = {0: 1.5, 1: -2.25, 2: 1e6 + 0.125, 10: 0.0, 11: 0.0, 12: 0.0}
+    for k in range(3):
+        row = one_output(ops, k)
+        assert sum("StoreOutput" in op for op in row) == 1
+        path = affine_path(row, 10 + k)
+        assert path is not None, k
+        assert invert(row, path, Yv, []) == Yv[k]  # Y[10 + k] = Y[k], by hand
+        assert affine_path(row, 10 + (k + 1) % 3) is None

@@ -160,9 +160,34 @@ def generate(ir: dict, model: str, identifier: str, param_values: dict, locate=N
     out.append("{\n    (void)t; (void)Y; (void)P;\n    switch (prog) {")
     emitted = set()
 
+    multi = {}  # (program, row) -> case id of a row of a program with several outputs
+
+    def emit_explicit_multi(pi, row, y):
+        """emit_explicit for one row of a program that stores several residuals (an array
+        equation such as x = y): the program without its other stores, as a case of its own
+        (ids after the program indices); the rows were Newton iterations on the whole program."""
+        if (pi, row) in multi:
+            return multi[(pi, row)]
+        if row not in per[pi]:
+            return -1
+        ops = one_output(progs[pi], per[pi].index(row))
+        path = affine_path(ops, y)
+        if path is None:
+            return -1
+        cid = len(progs) + len(multi)
+        em = ProgEmitter(ctx, spans[pi])
+        out.append(f"    case {cid}: {{")
+        out.extend(em.program([op for op in ops if "StoreOutput" not in op], lambda k, x: "", "        "))
+        out.extend(_inverse_lines(path, y, "        "))
+        out.append("        }")
+        multi[(pi, row)] = cid
+        return cid
+
     def emit_explicit(row, y):
         """Case of lg_explicit solving row for Y[y] exactly; its program index, or -1."""
         pi = row_prog[row] if 0 <= row < len(row_prog) else -1
+        if pi >= 0 and len(per[pi]) > 1:
+            return emit_explicit_multi(pi, row, y)
         if pi < 0 or len(per[pi]) != 1:
             return -1
         if pi in emitted:
@@ -693,6 +718,40 @@ def _writes(kind, a):
         n = sum(o["value_type"].get("scalar_count", 1) for o in a["site"]["outputs"])
         return list(range(a["dst_start"], a["dst_start"] + n))
     return [a["dst"]] if "dst" in a else []
+
+
+def _scalar_ops(op):
+    """A TensorLoad or TensorBinary of one lane as the scalar LoadY/LoadP/Binary ops cgen emits
+    for it (so that affine_path can follow one element); any other op as it is."""
+    (kind, a), = op.items()
+    if a.get("lanes", 1) != 1 or a.get("seed_start") is not None:
+        return [op]
+    if kind == "TensorLoad" and a.get("input") in ("Y", "P"):
+        load = "LoadY" if a["input"] == "Y" else "LoadP"
+        return [{load: {"dst": a["dst_start"] + i, "index": a["input_start"] + i}} for i in range(a["count"])]
+    if kind == "TensorBinary":
+        return [{"Binary": {"dst": a["dst_start"] + i, "op": a["op"], "lhs": a["lhs_start"] + i * a["lhs_stride"],
+                            "rhs": a["rhs_start"] + i * a["rhs_stride"]}} for i in range(a["count"])]
+    return [op]
+
+
+def one_output(ops, k):
+    """The program ops of several outputs reduced to its output number k: its other stores
+    dropped, stores of ranges and one-lane tensor loads and binaries written per element."""
+    out, n = [], 0
+    for op in ops:
+        (kind, a), = op.items()
+        if kind == "StoreOutputRange":  # one store per element, as cgen emits it
+            srcs = [a["start"] + i * a["stride"] for i in range(a["count"])]
+        elif kind == "StoreOutput":
+            srcs = [a["src"]]
+        else:
+            out.extend(_scalar_ops(op))
+            continue
+        if n <= k < n + len(srcs):
+            out.append({"StoreOutput": {"src": srcs[k - n]}})
+        n += len(srcs)
+    return out
 
 
 def affine_path(ops, y):
