@@ -129,3 +129,22 @@ def test_array_equation_rows_solved_one_by_one():
         assert path is not None, k
         assert invert(row, path, Yv, []) == Yv[k]  # Y[10 + k] = Y[k], by hand
         assert affine_path(row, 10 + (k + 1) % 3) is None
+
+
+def _lazy_if(dst, y_index):
+    """f = if P[0] > 0 then Y[y_index] else 0 as rumoca writes it (a FunctionConditional whose arms
+    are programs of their own)."""
+    arm = {"condition": [P(0, 0), {"Const": {"dst": 1, "value": 0.0}}, {"Compare": {"op": "Gt", "dst": 2, "lhs": 0, "rhs": 1}},
+                         OUT(2)],
+           "result": [Y(0, y_index), OUT(0)]}
+    return {"FunctionConditional": {"dst_start": dst, "program": {"arms": [arm], "fallback": [
+        {"Const": {"dst": 0, "value": 0.0}}, OUT(0)]}}}
+
+
+def test_lazy_if_expression_is_a_value_of_the_residual():
+    """y - (if c then g else 0): affine in y when the branches do not read y (the PBM + fuzzy
+    law's uFuzzy, which Newton solved with three to six evaluations of the inference)."""
+    ops = [Y(0, 0), _lazy_if(1, 5), B("Sub", 2, 0, 1), OUT(2)]
+    path = affine_path(ops, 0)
+    assert path is not None and [k for k, _, _ in path] == ["LoadY", "Binary", "StoreOutput"]
+    assert affine_path([Y(0, 0), _lazy_if(1, 0), B("Sub", 2, 0, 1), OUT(2)], 0) is None  # a branch reads y

@@ -191,10 +191,7 @@ goes to the servo valve (eq. 19) and the line (eq. 20).</p></html>"));
   equation
     eN = min(max(Ke*e, -3), 3);
     deN = min(max(Kde*(dVc - xD)/(Kc*Td), -3), 3);
-    // (if active then 1 else 0)*f rather than if active then f else 0: the same value, and the
-    // FMU code generator solves it explicitly (a call inside an if-branch became a Newton
-    // iteration that evaluated the inference three to six times per model evaluation)
-    uFuzzy = (if active then 1 else 0)*fuzzyMamdani(eN, deN, sigma, halfWidth, nGrid);
+    uFuzzy = if active then fuzzyMamdani(eN, deN, sigma, halfWidth, nGrid) else 0;
     Vextra = Ku*uFuzzy;
     annotation (Icon(graphics={
         Rectangle(extent={{-100,-100},{100,100}}, lineColor={0,0,127}),

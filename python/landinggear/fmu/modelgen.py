@@ -713,7 +713,27 @@ def _reads(kind, a):
     return []
 
 
+def _loads_y(x, y) -> bool:
+    """Whether the nested programs of an op load Y[y]."""
+    if isinstance(x, dict):
+        ld = x.get("LoadY")
+        if isinstance(ld, dict) and ld.get("index") == y:
+            return True
+        if "TensorLoad" in x and x["TensorLoad"].get("input") == "Y":
+            t = x["TensorLoad"]
+            if t["input_start"] <= y < t["input_start"] + t["count"] * max(t.get("lanes", 1), 1):
+                return True
+        return any(_loads_y(v, y) for v in x.values())
+    if isinstance(x, list):
+        return any(_loads_y(v, y) for v in x)
+    return False
+
+
 def _writes(kind, a):
+    if kind == "FunctionConditional":  # its arms store their results from dst_start on
+        from .cgen import _store_count
+
+        return list(range(a["dst_start"], a["dst_start"] + _store_count(a["program"]["fallback"])))
     if kind == "PureCall":
         n = sum(o["value_type"].get("scalar_count", 1) for o in a["site"]["outputs"])
         return list(range(a["dst_start"], a["dst_start"] + n))
@@ -763,8 +783,10 @@ def affine_path(ops, y):
     for op in ops:
         (kind, a), = op.items()
         if kind not in ("LoadY", "LoadP", "LoadTime", "Const", "Binary", "Compare", "Unary",
-                        "Select", "Move", "PureCall", "StoreOutput"):
+                        "Select", "Move", "PureCall", "StoreOutput", "FunctionConditional"):
             return None
+        if kind == "FunctionConditional" and _loads_y(a, y):
+            return None  # (a lazy if-expression, f = if c then g(..) else h: a value unless it reads y)
         reads = _reads(kind, a)
         tainted = [r for r in reads if r in live or r in used]
         if kind == "LoadY" and a["index"] == y:
