@@ -110,3 +110,41 @@ def test_autobrake_holds_preset(sim, level, a_set):
 def test_autobrake_rejects_bad_presets(sim):
     with pytest.raises(SimulationFailed, match="aLow <= aMed"):
         sim(T + "BadAutoBrake")
+
+
+def mamdani_grid(e, de, sigma=0.5, half=1.0, n=61, w_min=1e-6):
+    """fuzzyMamdani's definition written out: the strongest rule per output set (max
+    aggregation), sets firing at most w_min left out, the 61-point centroid."""
+    c = np.arange(-3, 4)
+    mu_e = np.exp(-(e - c) ** 2 / (2 * sigma**2))
+    mu_de = np.exp(-(de - c) ** 2 / (2 * sigma**2))
+    s = np.zeros(7)
+    for i in range(7):
+        for j in range(7):
+            if RULES[i, j]:
+                s[RULES[i, j] - 1] = max(s[RULES[i, j] - 1], min(mu_de[i], mu_e[j]))
+    x = -3 + 6 * np.arange(n) / (n - 1)
+    agg = np.zeros(n)
+    for k in range(7):
+        if s[k] > w_min:
+            agg = np.maximum(agg, np.minimum(s[k], np.maximum(0, 1 - np.abs(x - c[k]) / half)))
+    return float((x * agg).sum() / agg.sum()) if agg.sum() > 1e-12 else 0.0
+
+
+def test_fuzzy_inference_in_the_fmu_to_1e9():
+    """The generated C of fuzzyMamdani (memberships once, Table 2 unrolled by conclusion, the
+    grid min/max as if-expressions) against its definition, to 1e-9 over the universe, edges
+    and the set centres included (the former table loop agreed with it to 5e-15 as well)."""
+    from landinggear.build import ensure_fmu
+    from landinggear.harness.backends import run_fmu
+
+    model = T + "FuzzyInference"
+    fmu = ensure_fmu(model)
+    pairs = [(0.0, 0.0), (3.0, 3.0), (-3.0, -3.0), (3.0, -3.0), (1.0, 1.0), (-2.0, 0.5),
+             (2.7, 0.2), (-0.45, 1.55), (1.3, -0.4), (-2.2, 2.6), (0.05, -2.95), (2.5, 2.5)]
+    for k in range(0, len(pairs), 3):
+        chunk = pairs[k:k + 3]
+        params = {f"{n}{i}": v for i, (e, de) in enumerate(chunk, 1) for n, v in (("e", e), ("de", de))}
+        r = run_fmu(fmu, model, params, interface="cs", outputs=["u1", "u2", "u3"])
+        for i, (e, de) in enumerate(chunk, 1):
+            assert r.final[f"u{i}"] == pytest.approx(mamdani_grid(e, de), abs=1e-9), (e, de)
