@@ -107,3 +107,44 @@ NOT_AFFINE = {
 @pytest.mark.parametrize("name", list(NOT_AFFINE))
 def test_nonaffine_residual_left_to_newton(name):
     assert affine_path(NOT_AFFINE[name], 0) is None
+
+
+def test_array_equation_rows_solved_one_by_one():
+    """x = y of three elements as rumoca writes it (one program: tensor load, three loads,
+    tensor subtraction, a range of stores): each row, reduced by one_output, is affine in its
+    own unknown and its inverse gives that unknown exactly; another row's unknown is not in it."""
+    from landinggear.fmu.modelgen import one_output
+
+    ops = [{"TensorLoad": {"dst_start": 0, "input": "Y", "input_start": 0, "count": 3, "seed_start": None,
+                           "lanes": 1}},
+           Y(3, 10), Y(4, 11), Y(5, 12),
+           {"TensorBinary": {"dst_start": 6, "op": "Sub", "lhs_start": 0, "rhs_start": 3, "count": 3,
+                             "lhs_stride": 1, "rhs_stride": 1, "lanes": 1}},
+           {"StoreOutputRange": {"start": 6, "count": 3, "stride": 1}}]
+    Yv = {0: 1.5, 1: -2.25, 2: 1e6 + 0.125, 10: 0.0, 11: 0.0, 12: 0.0}
+    for k in range(3):
+        row = one_output(ops, k)
+        assert sum("StoreOutput" in op for op in row) == 1
+        path = affine_path(row, 10 + k)
+        assert path is not None, k
+        assert invert(row, path, Yv, []) == Yv[k]  # Y[10 + k] = Y[k], by hand
+        assert affine_path(row, 10 + (k + 1) % 3) is None
+
+
+def _lazy_if(dst, y_index):
+    """f = if P[0] > 0 then Y[y_index] else 0 as rumoca writes it (a FunctionConditional whose arms
+    are programs of their own)."""
+    arm = {"condition": [P(0, 0), {"Const": {"dst": 1, "value": 0.0}}, {"Compare": {"op": "Gt", "dst": 2, "lhs": 0, "rhs": 1}},
+                         OUT(2)],
+           "result": [Y(0, y_index), OUT(0)]}
+    return {"FunctionConditional": {"dst_start": dst, "program": {"arms": [arm], "fallback": [
+        {"Const": {"dst": 0, "value": 0.0}}, OUT(0)]}}}
+
+
+def test_lazy_if_expression_is_a_value_of_the_residual():
+    """y - (if c then g else 0): affine in y when the branches do not read y (the PBM + fuzzy
+    law's uFuzzy, which Newton solved with three to six evaluations of the inference)."""
+    ops = [Y(0, 0), _lazy_if(1, 5), B("Sub", 2, 0, 1), OUT(2)]
+    path = affine_path(ops, 0)
+    assert path is not None and [k for k, _, _ in path] == ["LoadY", "Binary", "StoreOutput"]
+    assert affine_path([Y(0, 0), _lazy_if(1, 0), B("Sub", 2, 0, 1), OUT(2)], 0) is None  # a branch reads y
