@@ -50,10 +50,16 @@ def test_declared_ranges_are_those_of_issue_9():
     assert {"aircraftMass", "touchdownSpeed"} <= set(anti.spec.parameters)
     decl = library.declarations("LandingGear.Examples.GearWalkBraking")
     laws = list(decl["law"][1].enumeration)
-    for law in laws:  # one grid per law, over every runway
-        assert rs[f"GearWalkBraking {law}"].spec.design == "grid"
-        assert rs[f"GearWalkBraking {law}"].spec.parameters["law"] == law
-    for name in ("AntiSkidLanding", "AntiSkidLandingBondGraph", *(f"GearWalkBraking {law}" for law in laws)):
+    gear = [r for r in rs.values() if r.spec.model == "LandingGear.Examples.GearWalkBraking"]
+    assert list(decl["runway"][1].enumeration) == RUNWAYS
+    for law in laws:  # every law on every runway (the deceleration law in two regimes: dry, contaminated)
+        mine = [r for r in gear if r.spec.parameters["law"] == law]
+        assert mine, law
+        covered = [w for r in mine for w in (lambda v: v if isinstance(v, list) else [v])(r.spec.parameters["runway"])]
+        assert sorted(covered) == sorted(RUNWAYS), (law, covered)
+    dry = rs["GearWalkBraking deceleration dry"].spec.parameters  # the law cycles the brake only there
+    assert dry["runway"] == "dry" and {"discFriction", "strutStiffness"} <= set(dry)
+    for name in ("AntiSkidLanding", "AntiSkidLandingBondGraph"):
         model = rs[name].spec.model
         assert list(library.declarations(model)["runway"][1].enumeration) == RUNWAYS
         assert rs[name].spec.parameters["runway"] == RUNWAYS
@@ -74,6 +80,19 @@ def test_summary_counts_failures_and_ratio():
     o = robust.summarise(df, "n", "m", "me", ["x"])
     assert (o.ended, math.isinf(o.max_ratio), o.passed) == (3, True, False)
     assert o.failures == ["run 3 (x=4): timeout"]
+
+
+def test_summary_uses_cpu_time_when_recorded():
+    """A 1 ms run preempted by other jobs has a wall time of 30 ms but a CPU time of 1 ms: the rule
+    counts what the run costs (CPU time in its run process) when the sweep recorded it."""
+    df = pd.DataFrame({"run_id": [0, 1, 2], "status": ["ok"] * 3, "error": [None] * 3,
+                       "run_seconds": [0.001, 0.001, 0.030], "cpu_seconds": [0.001, 0.0011, 0.0012]})
+    o = robust.summarise(df, "n", "m", "cs")
+    assert o.median_s == pytest.approx(0.0011) and o.max_ratio == pytest.approx(0.0012 / 0.0011) and o.passed
+    df.loc[2, "cpu_seconds"] = 0.012  # a run that really does 11 x the work still fails
+    assert not robust.summarise(df, "n", "m", "cs").passed
+    df.loc[1, "cpu_seconds"] = None  # not recorded for every run (an older table): wall time
+    assert robust.time_column(df) == "run_seconds"
 
 
 def test_results_section_replaced_in_place_and_others_kept():

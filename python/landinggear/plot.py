@@ -67,7 +67,7 @@ def save_figure(fig, out) -> Path:
     return out
 
 
-META = {"run_id", "status", "error", "wall_seconds", "run_seconds", "end_time", "worker", "peak_rss_mb", "key"}
+META = {"run_id", "status", "error", "wall_seconds", "run_seconds", "cpu_seconds", "end_time", "worker", "peak_rss_mb", "key"}
 
 
 def plot_sweep(df, parameters, outputs, out, title: str | None = None) -> Path:

@@ -4,8 +4,8 @@ operating range, in Model Exchange and in Co-Simulation.
 The ranges are the ``[[range]]`` blocks of the published cases (``data/cases/*.toml``), next to the
 cases they extend; the shipped sweeps (``data/sweeps/*.toml``) are run in both interfaces with their
 ranges unchanged. The requirement (issue 9): every run ends (ok or terminated by the model), and no
-run takes more than ``MAX_RATIO`` times the median run time of its sweep (FMU time measured in the
-run's child process). The figures go into a delimited section of bench/RESULTS.md.
+run takes more than ``MAX_RATIO`` times the median run time of its sweep (the run's CPU time in its
+child process, see :func:`time_column`). The figures go into a delimited section of bench/RESULTS.md.
 """
 
 from __future__ import annotations
@@ -131,18 +131,29 @@ def summarise(df, name: str, model: str, interface: str, params: list[str] = ())
     if not total:
         return Outcome(name, model, interface, 0, 0, math.nan, 0.0)
     ended = df[df["status"] != "failed"]
-    times = [float(t) for t in ended["run_seconds"] if t is not None and not math.isnan(float(t))]
+    col = time_column(ended)
+    times = [float(t) for t in ended[col] if t is not None and not math.isnan(float(t))]
     median = _median(times)
     ratio = max(times) / median if times and median > 0 else math.inf
     if len(ended) < total:
         ratio = math.inf
     slowest = {}
     if len(ended):
-        row = ended.loc[ended["run_seconds"].astype(float).idxmax()]
+        row = ended.loc[ended[col].astype(float).idxmax()]
         slowest = {c: row[c] for c in params}
     failures = [f"run {int(r['run_id'])} ({_params_text(r, params)}): {r['error']}"
                 for _, r in df[df["status"] == "failed"].iterrows()]
     return Outcome(name, model, interface, total, len(ended), median, ratio, slowest, failures)
+
+
+def time_column(df) -> str:
+    """The cost of a run: its CPU time in the run process (``cpu_seconds``) when the sweep recorded
+    it, else the run's wall time there (``run_seconds``). On a machine other jobs share, a run of a few
+    milliseconds is preempted now and then and its wall time jumps by 10 ms and more without the run
+    doing more work (DropTestMonolithic CS: a 2.5 ms median, one run at 30 ms); CPU time does not."""
+    if "cpu_seconds" in df.columns and len(df) and df["cpu_seconds"].notna().all():
+        return "cpu_seconds"
+    return "run_seconds"
 
 
 def _median(xs: list[float]) -> float:
@@ -209,9 +220,10 @@ def report(outcomes: list[Outcome], ranges: list[Range], seconds: float, quick: 
          f"{seconds:.0f} s in total. Each example is swept over its declared range (the `[[range]]` "
          "blocks of `python/landinggear/data/cases/*.toml`; the shipped sweeps with their ranges unchanged) "
          "in Model Exchange (fmpy's CVODE) and Co-Simulation (the FMU's own solver). Requirement: every "
-         f"run ends, and no run takes more than {MAX_RATIO:g} x the median FMU time of its sweep.", "",
+         f"run ends, and no run takes more than {MAX_RATIO:g} x the median FMU time of its sweep (CPU time of "
+         "the run in its run process, so that other jobs on a shared machine do not count).", "",
          f"**{npass} of {len(outcomes)} sweeps pass.**", "",
-         "| example | model | interface | runs ended / total | median run [s] | max / median | result |",
+         "| example | model | interface | runs ended / total | median run CPU [s] | max / median | result |",
          "|---|---|---|---:|---:|---:|---|"]
     for o in outcomes:
         ratio = "—" if math.isinf(o.max_ratio) else f"{o.max_ratio:.2f}"

@@ -30,7 +30,7 @@ TOP_KEYS = {"model", "design", "samples", "seed", "parameters", "run", "runs", "
 RUN_KEYS = {"start_time", "stop_time", "timeout_s", "interface", "output_interval", "backend"}
 CHUNK_SECONDS = 0.5  # a Dask task carries about this much run time (its runs' rows land together)
 MAX_CHUNK = 512
-META_COLS = ("run_id", "status", "error", "wall_seconds", "run_seconds", "end_time", "worker",
+META_COLS = ("run_id", "status", "error", "wall_seconds", "run_seconds", "cpu_seconds", "end_time", "worker",
              "peak_rss_mb", "key")
 
 
@@ -329,7 +329,7 @@ def _row(run_id: int, params: dict, res: dict, outputs: list[str]) -> dict:
         col = o if o not in params else f"out.{o}"
         v = final.get(o)
         row[col] = float(v) if isinstance(v, (int, float)) else (None if v is None else v)
-    for k in ("status", "error", "wall_seconds", "run_seconds", "end_time", "worker", "peak_rss_mb"):
+    for k in ("status", "error", "wall_seconds", "run_seconds", "cpu_seconds", "end_time", "worker", "peak_rss_mb"):
         row[k] = res.get(k)
     row["key"] = run_key(run_id, params)
     return row

@@ -15,6 +15,7 @@ import json
 import os
 import resource
 import sys
+import time
 from collections import OrderedDict
 
 MARK = "@@RESULT@@ "
@@ -44,6 +45,7 @@ def execute(task: dict) -> dict:
         import signal
 
         os.kill(os.getpid(), signal.SIGSEGV)
+    cpu0 = time.process_time()  # CPU time of the run: what it costs, whatever else the machine runs
     if task.get("backend", "fmu") == "fmu":
         session = session_for(task)
         if task.get("warm"):  # load and instantiate the FMU before the first run (sweep start-up)
@@ -56,7 +58,7 @@ def execute(task: dict) -> dict:
         res = run_rumoca(task["model"], task.get("values"), stop_time=task.get("stop_time"),
                          output_interval=task.get("output_interval"), outputs=task.get("outputs"))
     return {"status": res.status, "error": res.error, "final": res.final,
-            "wall_seconds": res.wall_seconds, "end_time": res.end_time}
+            "wall_seconds": res.wall_seconds, "cpu_seconds": time.process_time() - cpu0, "end_time": res.end_time}
 
 
 _RSS = {"mb": None, "at": 0.0}
