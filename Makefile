@@ -7,7 +7,7 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 JOBS   ?= 2
 
-.PHONY: help setup check test fmus validate bench robust conform clean
+.PHONY: help setup check test fmus validate bench robust conform references clean
 
 help:
 	@echo "make setup     create .venv, install the landinggear package with its pinned dependencies, fetch SUNDIALS CVODE (build/sundials)"
@@ -17,7 +17,8 @@ help:
 	@echo "make validate  build the FMUs and run every published case; writes validation/report.md"
 	@echo "make bench     build, run and sweep benchmarks; writes bench/RESULTS.md"
 	@echo "make robust    sweep every example over its documented range, ME and CS; a section of bench/RESULTS.md"
-	@echo "make conform   every Examples/Tests model as FMU (CS, ME) and with rumoca, compared; writes build/conform/"
+	@echo "make conform   every Examples/Tests model as FMU (CS, ME) and with rumoca, compared, and CS against tests/references/; writes build/conform/"
+	@echo "make references  only the CS FMUs against the stored reference trajectories tests/references/ (worst difference per model and signal)"
 	@echo "make clean     remove build output (fmus/*.fmu, build/, validation output)"
 
 $(STAMP): pyproject.toml
@@ -51,6 +52,9 @@ robust: fmus
 
 conform: setup
 	$(BIN)/landinggear conform --jobs $(JOBS) --out build/conform/conform.md --json build/conform/conform.json
+
+references: setup
+	$(BIN)/landinggear conform --references check --jobs $(JOBS) --out build/conform/references.md --json build/conform/references.json
 
 clean:
 	rm -rf build fmus/*.fmu fmus/manifest.json validation/*.png .pytest_cache

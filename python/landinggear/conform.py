@@ -247,6 +247,7 @@ class ModelResult:
     error: str = ""
     explained: Explained | None = None
     wall: float = 0.0
+    reference: object = None  # references.ModelCheck of the CS run, when checked
 
 
 def judge(model: str, runs: dict[str, dict], names: list[str], settings: dict, limits: Limits,
@@ -340,8 +341,9 @@ def _load(path: Path) -> dict | None:
     return run
 
 
-def worker(model: str, fmu_dir: Path, result_dir: Path, tolerance: float | None, timeout: float) -> int:
-    """The per-model child: build, run the three backends, save each result as soon as it ends."""
+def worker(model: str, fmu_dir: Path, result_dir: Path, tolerance: float | None, timeout: float,
+           backends: tuple[str, ...] = BACKENDS) -> int:
+    """The per-model child: build, run the backends, save each result as soon as it ends."""
     from .build import build_fmu
 
     settings = run_settings(model, tolerance)
@@ -353,20 +355,20 @@ def worker(model: str, fmu_dir: Path, result_dir: Path, tolerance: float | None,
         return 0
     names, inputs = compared_names(fmu)
     (result_dir / "names.json").write_text(json.dumps(names))
-    for backend in BACKENDS:
+    for backend in backends:
         (result_dir / f"{backend}.started").write_text("")
         _save(result_dir / backend, _run_backend(backend, model, fmu, settings, names, timeout, inputs))
     return 0
 
 
-def run_model(model: str, fmu_dir: Path, tolerance: float | None, timeout: float, limits: Limits,
-              explained: dict[str, Explained]) -> ModelResult:
-    """Run ``model`` in a child process (killed after 3 * timeout) and judge its results."""
-    t0 = time.perf_counter()
+def run_backends(model: str, fmu_dir: Path, tolerance: float | None, timeout: float,
+                 backends: tuple[str, ...] = BACKENDS) -> tuple[dict, dict, list[str]]:
+    """Build ``model`` and run it on ``backends`` in a child process (killed after 3 * timeout);
+    returns (settings, runs, names): ``runs`` maps each backend to its result, or has ``build``."""
     with tempfile.TemporaryDirectory(prefix="lg-conform-") as tmp:
         tmp = Path(tmp)
         cmd = [sys.executable, "-m", "landinggear.conform", "--worker", model, str(fmu_dir), str(tmp),
-               repr(tolerance), repr(timeout)]
+               repr(tolerance), repr(timeout), ",".join(backends)]
         env = {**os.environ, "OMP_NUM_THREADS": "1"}
         why = None
         try:
@@ -384,7 +386,7 @@ def run_model(model: str, fmu_dir: Path, tolerance: float | None, timeout: float
         elif not (tmp / "names.json").exists():
             runs["build"] = {"error": f"the build {why or 'gave no result'}"}
         else:
-            for backend in BACKENDS:
+            for backend in backends:
                 r = _load(tmp / backend)
                 if r is None:
                     status = "crashed" if (tmp / f"{backend}.started").exists() and why else "not run"
@@ -392,10 +394,25 @@ def run_model(model: str, fmu_dir: Path, tolerance: float | None, timeout: float
                          "values": {}, "wall": None}
                 runs[backend] = r
         names = json.loads((tmp / "names.json").read_text()) if (tmp / "names.json").exists() else []
+    return settings, runs, names
+
+
+def run_model(model: str, fmu_dir: Path, tolerance: float | None, timeout: float, limits: Limits,
+              explained: dict[str, Explained], references: bool = False) -> ModelResult:
+    """Run ``model`` on every backend and judge its results; with ``references``, the CS run is also
+    compared with the model's stored reference trajectory (:mod:`landinggear.references`)."""
+    t0 = time.perf_counter()
+    settings, runs, names = run_backends(model, fmu_dir, tolerance, timeout)
     try:
         res = judge(model, runs, names, settings, limits, explained)
     except Exception as exc:  # noqa: BLE001 -- a comparison that fails is this model's error
         res = ModelResult(model, "error", settings=settings, error=f"comparison failed: {type(exc).__name__}: {exc}")
+    if references and tolerance is None:
+        from . import references as refs
+
+        cs = runs.get("fmu-cs") or {"status": "build failed", "error": runs.get("build", {}).get("error"),
+                                    "end_time": None, "time": None, "values": {}}
+        res.reference = refs.check_run(model, cs, settings)
     res.wall = time.perf_counter() - t0
     return res
 
@@ -405,19 +422,34 @@ class Report:
     results: list[ModelResult]
     limits: Limits
     seconds: float
+    unused: list[str] = field(default_factory=list)  # explained entries whose model now agrees
 
     def count(self, verdict: str) -> int:
         return sum(r.verdict == verdict for r in self.results)
 
     @property
     def failed(self) -> bool:
-        return any(r.verdict in ("disagree", "error") for r in self.results)
+        return any(r.verdict in ("disagree", "error") for r in self.results) or bool(self.reference_failures)
+
+    @property
+    def reference_failures(self) -> list:
+        """Reference checks that fail: a difference or an error (a model without a reference is listed
+        in the report, and fails nothing: `--references update MODEL` writes it)."""
+        return [r.reference for r in self.results if r.reference is not None
+                and r.reference.verdict in ("differ", "error")]
+
+    def unused_explanations(self, explained: dict[str, Explained]) -> list[str]:
+        """Entries of the explained file whose model ran here and no longer disagrees (to prune)."""
+        ran = {r.model: r for r in self.results}
+        return sorted(m for m in explained if m in ran and ran[m].verdict not in ("explained",))
 
 
 def conform(prefix: str | None = None, jobs: int = 1, fmu_dir: Path | str = DEFAULT_FMU_DIR,
             tolerance: float | None = None, timeout: float = 300.0, limits: Limits | None = None,
-            models: list[str] | None = None, explained_file: Path = EXPLAINED_FILE, progress=None) -> Report:
-    """Run and compare every selected model (see the module docstring)."""
+            models: list[str] | None = None, explained_file: Path = EXPLAINED_FILE, progress=None,
+            references: bool = False) -> Report:
+    """Run and compare every selected model (see the module docstring); with ``references`` each CS
+    run is also checked against its stored reference trajectory."""
     limits = limits or Limits()
     explained = load_explained(explained_file)
     models = models if models is not None else conform_models(prefix)
@@ -426,14 +458,16 @@ def conform(prefix: str | None = None, jobs: int = 1, fmu_dir: Path | str = DEFA
     t0 = time.perf_counter()
 
     def one(m):
-        r = run_model(m, fmu_dir, tolerance, timeout, limits, explained)
+        r = run_model(m, fmu_dir, tolerance, timeout, limits, explained, references)
         if progress:
             progress(r)
         return r
 
     with ThreadPoolExecutor(max_workers=max(1, jobs)) as pool:
         results = list(pool.map(one, models))
-    return Report(results, limits, time.perf_counter() - t0)
+    report = Report(results, limits, time.perf_counter() - t0)
+    report.unused = report.unused_explanations(explained)
+    return report
 
 
 # ---------------------------------------------------------------------------------- output
@@ -500,8 +534,16 @@ def markdown(report: Report) -> str:
             for b, run in r.runs.items():
                 if run.get("error") and run.get("status") not in ("ok", "terminated"):
                     notes.append(f"- {_short(r.model)} {b}: {run['status']}: {str(run['error']).splitlines()[0][:300]}")
+    if report.unused:
+        notes.append(f"- listed in {EXPLAINED_FILE.name} but no longer disagreeing (prune the entry): "
+                     f"{', '.join(_short(m) for m in report.unused)}")
     if notes:
         lines += ["", "Notes:", "", *notes]
+    checks = [r.reference for r in report.results if r.reference is not None]
+    if checks:
+        from . import references as refs
+
+        lines += ["", refs.markdown(checks, report.seconds).rstrip("\n")]
     return "\n".join(lines) + "\n"
 
 
@@ -514,7 +556,10 @@ def to_json(report: Report) -> dict:
             "counts": {v: report.count(v) for v in VERDICT_TEXT},
             "models": [{"model": r.model, "verdict": r.verdict, "settings": r.settings, "runs": r.runs,
                         "error": r.error, "wall": r.wall, "explained": asdict(r.explained) if r.explained else None,
-                        "pairs": [pair(p) for p in r.pairs]} for r in report.results]}
+                        "pairs": [pair(p) for p in r.pairs],
+                        "reference": asdict(r.reference) if r.reference is not None else None}
+                       for r in report.results],
+            "unused_explanations": report.unused}
 
 
 # ---------------------------------------------------------------------------------- CLI
@@ -542,6 +587,11 @@ def register(sub) -> None:
     p.add_argument("--atol", type=float, default=Limits.atol, help="allowed absolute difference")
     p.add_argument("--time-tol", type=float, default=None, help="time tube [s] (default: one output interval)")
     p.add_argument("--timeout", type=float, default=300.0, help="per run [s] (default 300)")
+    p.add_argument("--references", choices=("check", "update", "skip"), default=None,
+                   help="check: run only the CS FMUs and compare them with tests/references/ (worst difference "
+                        "per model and signal); update: rewrite those references from this tree (a deliberate, "
+                        "explained change only: tests/references/README.md); skip: a full conform without the "
+                        "reference check it otherwise does")
     p.set_defaults(func=_main)
 
 
@@ -550,6 +600,8 @@ def _main(args) -> int:
     if not models:
         print(f"no model with an experiment annotation under {args.prefix}", file=sys.stderr)
         return 2
+    if args.references in ("check", "update"):
+        return _references_main(args, models)
 
     def progress(r: ModelResult):
         print(f"{VERDICT_TEXT[r.verdict].strip('*'):>16}  {r.model} ({r.wall:.1f} s)", file=sys.stderr, flush=True)
@@ -557,7 +609,8 @@ def _main(args) -> int:
     limits = Limits(rtol=args.rtol, atol=args.atol, time_tol=args.time_tol)
     try:
         report = conform(jobs=args.jobs, fmu_dir=args.fmus, tolerance=args.tolerance, timeout=args.timeout,
-                         limits=limits, models=models, progress=progress)
+                         limits=limits, models=models, progress=progress,
+                         references=args.references != "skip" and args.tolerance is None)
     except ValueError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
@@ -571,9 +624,52 @@ def _main(args) -> int:
     return 1 if report.failed else 0
 
 
+def _references_main(args, models: list[str]) -> int:
+    """`--references check|update`: the CS FMU of every selected model against tests/references/."""
+    from . import references as refs
+
+    t0 = time.perf_counter()
+    tolerances = refs.load_tolerances()
+
+    def one(m):
+        if args.references == "update":
+            status, changed = refs.update_model(m, Path(args.fmus), args.timeout)
+            print(f"{'written' if changed else 'unchanged':>10}  {m} ({status})", file=sys.stderr, flush=True)
+            return None
+        c = refs.check_model(m, Path(args.fmus), args.timeout, tolerances=tolerances)
+        w = c.worst
+        print(f"{c.verdict:>10}  {m}" + (f"  worst {w.name} {max(w.ratio, w.final_ratio):.3g}" if w else ""),
+              file=sys.stderr, flush=True)
+        return c
+
+    with ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
+        checks = list(pool.map(one, models))
+    if args.references == "update":
+        gone = refs.stale(conform_models(None)) if args.prefix is None else []
+        for m in gone:
+            refs.ref_path(m).unlink()
+            print(f"{'removed':>10}  {m} (no longer a model with an experiment annotation)", file=sys.stderr)
+        print(f"{len(models)} references in {refs.REF_DIR}: review `git diff --stat tests/references` and say why "
+              "in the commit message (tests/references/README.md)", file=sys.stderr)
+        return 0
+    text = refs.markdown(checks, time.perf_counter() - t0)
+    gone = refs.stale(conform_models(None)) if args.prefix is None else []
+    if gone:
+        text += f"\nReferences of models that no longer exist: {', '.join(gone)}\n"
+    print(text)
+    if args.out:
+        Path(args.out).parent.mkdir(parents=True, exist_ok=True)
+        Path(args.out).write_text(text)
+    if args.json_file:
+        Path(args.json_file).write_text(json.dumps([asdict(c) for c in checks], indent=1, default=float) + "\n")
+    return 1 if any(c.verdict in ("differ", "error") for c in checks) or gone else 0
+
+
 def _worker_cli(argv: list[str]) -> int:
-    model, fmu_dir, result_dir, tol, timeout = argv
-    return worker(model, Path(fmu_dir), Path(result_dir), None if tol == "None" else float(tol), float(timeout))
+    model, fmu_dir, result_dir, tol, timeout, *rest = argv
+    backends = tuple(rest[0].split(",")) if rest else BACKENDS
+    return worker(model, Path(fmu_dir), Path(result_dir), None if tol == "None" else float(tol), float(timeout),
+                  backends)
 
 
 if __name__ == "__main__":
