@@ -13,6 +13,7 @@
 
 from __future__ import annotations
 
+import numpy as np
 import pytest
 
 fmpy = pytest.importorskip("fmpy")
@@ -66,3 +67,57 @@ def test_efficiency_rectangle_force_max_rumoca():
     tr = simulate(EFF, rtol=1e-6, atol=1e-6)
     assert tr["eff.forceMax"].max() <= 1000.0 * (1 + 1e-5)
     assert tr.final("eff.forceMax") == pytest.approx(1000.0, rel=1e-5)
+
+
+# ---- a non-strict relation on a discrete value at its boundary (Airframe.NoseGear.OscillationMonitor) --
+AT_LEAST_MODEL = """
+model AtLeast "n counts the crossings of x = 0.1, 0.2, 0.3, 0.4; n >= 3 from the third, n <= 1 until the second"
+  Real x(start = 0, fixed = true);
+  Integer n(start = 0, fixed = true);
+  Boolean three "n >= 3, in an expression with a relation on time (so it is a root relation)";
+  Boolean upToOne "n <= 1, likewise";
+equation
+  der(x) = 1;
+  when {x > 0.1, x > 0.2, x > 0.3, x > 0.4} then
+    n = pre(n) + 1;
+  end when;
+  three = n >= 3 and time - 0.05 > 0;
+  upToOne = n <= 1 and time - 0.05 > 0;
+end AtLeast;
+"""
+
+
+@pytest.fixture(scope="module")
+def at_least_fmu(tmp_path_factory):
+    out = tmp_path_factory.mktemp("at_least")
+    src = out / "AtLeast.mo"
+    src.write_text(AT_LEAST_MODEL)
+    return build_fmu("AtLeast", out_dir=out, file=src, compiler="rumoca", opt="-O1"), src
+
+
+def _check_at_least(t, n, three, up_to_one, where):
+    t, n = np.asarray(t), np.asarray(n)
+    three, up_to_one = np.asarray(three, bool), np.asarray(up_to_one, bool)
+    late = t > 0.06  # past the relation on time
+    for lo, hi, k in ((0.06, 0.1, 0), (0.1, 0.2, 1), (0.2, 0.3, 2), (0.3, 0.4, 3), (0.4, 0.5, 4)):
+        inside = (t > lo + 0.005) & (t < hi - 0.005)
+        assert inside.any() and np.all(n[inside] == k), f"{where}: n on ({lo}, {hi})"
+    assert np.array_equal(three[late], n[late] >= 3), f"{where}: n >= 3 false at n = 3 (t = {t[late & (n == 3) & ~three][:3]})"
+    assert np.array_equal(up_to_one[late], n[late] <= 1), f"{where}: n <= 1 false at n = 1"
+
+
+@pytest.mark.parametrize("fmi_type", ["ModelExchange", "CoSimulation"])
+def test_non_strict_relation_on_a_discrete_value_at_its_boundary_fmu(at_least_fmu, fmi_type):
+    """Closed form: n = k on (k/10, (k+1)/10), so n >= 3 from t = 0.3 and n <= 1 until t = 0.2. The
+    FMUs took every relation that sits exactly on its boundary as false (the generator read rumoca's
+    zero domain "NonPositive" of `a >= b`, `a <= b` as strict), so `n >= 3` turned true only at n = 4:
+    OscillationMonitor reported oscillating (and the frequency) one half period late in
+    NoseGearShimmy and NoseGearShimmyLimitCycle (conform: ratio 500 against rumoca)."""
+    r = simulate_fmu(str(at_least_fmu[0]), fmi_type=fmi_type, stop_time=0.5, output_interval=0.001,
+                     relative_tolerance=1e-8, output=["n", "three", "upToOne"])
+    _check_at_least(r["time"], r["n"], r["three"], r["upToOne"], fmi_type)
+
+
+def test_non_strict_relation_on_a_discrete_value_at_its_boundary_rumoca(at_least_fmu):
+    tr = simulate("AtLeast", file=at_least_fmu[1], stop_time=0.5, dt=0.001)
+    _check_at_least(tr.time, tr["n"], tr["three"], tr["upToOne"], "rumoca")

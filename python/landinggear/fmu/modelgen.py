@@ -336,7 +336,9 @@ def generate(ir: dict, model: str, identifier: str, param_values: dict, locate=N
     mem = ev.get("root_relation_memory_targets", [])
     _int_array(out, "lg_rel_mem", [(_slotpair(m)[1] if m else -1) for m in mem] + [-1] * (nz - len(mem)))
     doms = ev.get("root_zero_domains", [])
-    _int_array(out, "lg_rel_dom", [1 if d == "Negative" else 0 for d in doms] + [0] * (nz - len(doms)))
+    # rumoca's zero domain of a relation's root z: "NonPositive" for a >= b, a <= b (true at z = 0),
+    # "Positive" for a > b, a < b (false at z = 0); the runtime takes z = 0 as true where lg_rel_dom is 1
+    _int_array(out, "lg_rel_dom", [1 if d in ("NonPositive", "Negative") else 0 for d in doms] + [0] * (nz - len(doms)))
     # relations on discrete-time values (parameters, discrete variables) have no zero-crossing
     # function: the runtime evaluates them at initialization and in every round of an event
     # iteration; the event indicators of the FMU are the relations on continuous values only
