@@ -132,37 +132,39 @@ def test_stick_slip_closed_form_numbers():
     assert stick_slip(3.0)[1] == pytest.approx(-0.144785, abs=1e-6)
 
 
-def _check_stick_slip(t, x, v, f, stuck, where):
+def _check_stick_slip(t, x, v, f, stuck, where, t_tol=2e-4, v_tol=1e-3):
     exact = stick_slip_mode_times()
     got = _changes(t, stuck)
     assert len(got) == len(exact), f"{where}: {len(got)} mode changes, closed form {len(exact)}"
-    assert max(abs(a - b) for a, b in zip(got, exact)) < 2e-4, f"{where}: mode change times {got}"
+    assert max(abs(a - b) for a, b in zip(got, exact)) < t_tol, f"{where}: mode change times {got}"
     # the friction force while sliding backwards (v < vBelt) is +Fc at every output point
     sliding = (~np.asarray(stuck, bool)) & (np.asarray(v) < VBELT - 1e-6)
     assert sliding.sum() > 20
     wrong = np.asarray(t)[sliding & (np.asarray(f) != FC)]
     assert len(wrong) == 0, f"{where}: friction force -Fc while sliding backwards at t = {wrong[:5]}"
     xe, ve, _ = stick_slip(3.0)
-    assert v[-1] == pytest.approx(ve, abs=1e-3), f"{where}: v(3) = {v[-1]:.4f}, closed form {ve:.4f}"
+    assert v[-1] == pytest.approx(ve, abs=v_tol), f"{where}: v(3) = {v[-1]:.4f}, closed form {ve:.4f}"
     assert x[-1] == pytest.approx(xe, abs=1e-4)
 
 
-ME_RELATION_DEFECT = pytest.mark.xfail(strict=True, reason=(
-    "open (issue 9): at fmpy's default tolerance 1e-5 the ME run still leaves the closed form after "
-    "a break-away; at 1e-8 it follows it since the event iteration re-evaluates relations at events"))
-
-
-@pytest.mark.parametrize("rtol, interval", [
-    (1e-9, 0.01),
-    pytest.param(1e-5, 0.005, marks=ME_RELATION_DEFECT),  # fmpy's defaults: v(3) = -0.2007
-    (1e-8, 0.01),  # was v(3) = -0.2270 before relations were re-evaluated at events
+# At fmpy's default tolerance 1e-5 the mode changes follow the closed form up to CVODE's global
+# error: x at each re-stick is off by about 2.6e-5 m, which moves the next break-away (k x = Fs at
+# belt speed) by 2.6e-5/vBelt = 1.3e-4 s, so by the third cycle the mode times are 3.9e-4 s late
+# (measured: 1.30702, 2.11404, 2.92105 s against 1.30689, 2.11378, 2.92067 s). The times are then
+# checked to 1e-3 s there; the friction sign while sliding is checked exactly at every tolerance (the
+# defect this test was written for gave -Fc after a break-away and v(3) = -0.2007 against -0.1448).
+@pytest.mark.parametrize("rtol, interval, t_tol, v_tol", [
+    (1e-9, 0.01, 2e-4, 1e-3),
+    (1e-5, 0.005, 1e-3, 3e-3),  # fmpy's defaults: was v(3) = -0.2007 (friction -Fc after a break-away)
+    (1e-8, 0.01, 2e-4, 1e-3),  # was v(3) = -0.2270 before relations were re-evaluated at events
 ])
-def test_stick_slip_phases_fmu_me(fmus, rtol, interval):
-    """Whether the defect shows depends on whether the located stick event leaves v exactly at
-    vBelt (then the indicator sits at 0 and the relation memory is stale at the next break-away)."""
+def test_stick_slip_phases_fmu_me(fmus, rtol, interval, t_tol, v_tol):
+    """The defect showed when the located stick event left v exactly at vBelt (the indicator sat at
+    0 and the relation memory was stale at the next break-away)."""
     r = simulate_fmu(str(fmus["StickSlip"]), fmi_type="ModelExchange", relative_tolerance=rtol,
                      output_interval=interval, output=["x", "v", "f", "stuck"])
-    _check_stick_slip(r["time"], r["x"], r["v"], r["f"], r["stuck"], f"ME, rtol {rtol}, interval {interval}")
+    _check_stick_slip(r["time"], r["x"], r["v"], r["f"], r["stuck"], f"ME, rtol {rtol}, interval {interval}",
+                      t_tol, v_tol)
 
 
 @pytest.mark.parametrize("interval", [0.005, 0.01])
