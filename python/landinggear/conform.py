@@ -398,9 +398,10 @@ def run_backends(model: str, fmu_dir: Path, tolerance: float | None, timeout: fl
 
 
 def run_model(model: str, fmu_dir: Path, tolerance: float | None, timeout: float, limits: Limits,
-              explained: dict[str, Explained], references: bool = False) -> ModelResult:
+              explained: dict[str, Explained], references: bool | str = False) -> ModelResult:
     """Run ``model`` on every backend and judge its results; with ``references``, the CS run is also
-    compared with the model's stored reference trajectory (:mod:`landinggear.references`)."""
+    compared with the model's stored reference trajectory (:mod:`landinggear.references`), or with
+    ``references="record"`` the reference is written from it."""
     t0 = time.perf_counter()
     settings, runs, names = run_backends(model, fmu_dir, tolerance, timeout)
     try:
@@ -412,6 +413,8 @@ def run_model(model: str, fmu_dir: Path, tolerance: float | None, timeout: float
 
         cs = runs.get("fmu-cs") or {"status": "build failed", "error": runs.get("build", {}).get("error"),
                                     "end_time": None, "time": None, "values": {}}
+        if references == "record":
+            refs.write(model, cs, settings)
         res.reference = refs.check_run(model, cs, settings)
     res.wall = time.perf_counter() - t0
     return res
@@ -447,7 +450,7 @@ class Report:
 def conform(prefix: str | None = None, jobs: int = 1, fmu_dir: Path | str = DEFAULT_FMU_DIR,
             tolerance: float | None = None, timeout: float = 300.0, limits: Limits | None = None,
             models: list[str] | None = None, explained_file: Path = EXPLAINED_FILE, progress=None,
-            references: bool = False) -> Report:
+            references: bool | str = False) -> Report:
     """Run and compare every selected model (see the module docstring); with ``references`` each CS
     run is also checked against its stored reference trajectory."""
     limits = limits or Limits()
@@ -587,11 +590,12 @@ def register(sub) -> None:
     p.add_argument("--atol", type=float, default=Limits.atol, help="allowed absolute difference")
     p.add_argument("--time-tol", type=float, default=None, help="time tube [s] (default: one output interval)")
     p.add_argument("--timeout", type=float, default=300.0, help="per run [s] (default 300)")
-    p.add_argument("--references", choices=("check", "update", "skip"), default=None,
+    p.add_argument("--references", choices=("check", "update", "record", "skip"), default=None,
                    help="check: run only the CS FMUs and compare them with tests/references/ (worst difference "
                         "per model and signal); update: rewrite those references from this tree (a deliberate, "
-                        "explained change only: tests/references/README.md); skip: a full conform without the "
-                        "reference check it otherwise does")
+                        "explained change only: tests/references/README.md); record: a full conform that writes "
+                        "the references from its CS runs (the same update, in one pass); skip: a full conform "
+                        "without the reference check it otherwise does")
     p.set_defaults(func=_main)
 
 
@@ -610,7 +614,8 @@ def _main(args) -> int:
     try:
         report = conform(jobs=args.jobs, fmu_dir=args.fmus, tolerance=args.tolerance, timeout=args.timeout,
                          limits=limits, models=models, progress=progress,
-                         references=args.references != "skip" and args.tolerance is None)
+                         references=(False if args.references == "skip" or args.tolerance is not None
+                                     else "record" if args.references == "record" else True))
     except ValueError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
