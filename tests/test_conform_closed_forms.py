@@ -121,3 +121,42 @@ def test_non_strict_relation_on_a_discrete_value_at_its_boundary_fmu(at_least_fm
 def test_non_strict_relation_on_a_discrete_value_at_its_boundary_rumoca(at_least_fmu):
     tr = simulate("AtLeast", file=at_least_fmu[1], stop_time=0.5, dt=0.001)
     _check_at_least(tr.time, tr["n"], tr["three"], tr["upToOne"], "rumoca")
+
+
+# ---- disagreements that are integration error at the experiment's tolerance (no closed form) -----
+# A relay limit cycle (GearWalkBraking's deceleration law switching the brake near 10 Hz at the end
+# of the stop) and a crash-tube onset (NH90CrashLanding) have no closed form. What decides them is a
+# convergence study: at the experiment's tolerance 1e-6 the Model Exchange run under fmpy's CVODE
+# leaves the others (conform ratio above 1); at 1e-8 ME and CS agree well inside conform's limits,
+# and CS at 1e-6 is already close to its own 1e-8 result (or, for the relay, both carry the error).
+CONVERGENCE = [
+    # model, signal, stop time [s] (the disagreement lies before it), converged ratio ME-CS at 1e-8
+    ("LandingGear.Examples.GearWalkBraking", "actuator.dxValve", 21.0),
+    ("LandingGear.Examples.NH90CrashLanding", "_state_coordinates[8]", None),
+]
+
+
+@pytest.mark.timeout(900)
+@pytest.mark.parametrize("model, signal, stop", CONVERGENCE, ids=[c[0].rsplit(".", 1)[1] for c in CONVERGENCE])
+def test_me_difference_is_integration_error_that_converges(tmp_path, model, signal, stop):
+    from landinggear import conform as cf
+
+    fmu = str(build_fmu(model, out_dir=tmp_path, compiler="rumoca", opt="-O1"))
+    s = cf.run_settings(model)
+    stop = stop or s["stop_time"]
+
+    def run(fmi_type, rtol):
+        r = simulate_fmu(fmu, fmi_type=fmi_type, relative_tolerance=rtol, output=[signal],
+                         output_interval=s["interval"], stop_time=stop)
+        return r["time"], r[signal]
+
+    grid = cf.common_grid(stop, s["interval"])
+
+    def ratio(a, b):
+        return cf.compare_signals(signal, *a, *b, grid, 1, cf.Limits()).ratio
+
+    cs_tight, me_tight, me_exp, cs_exp = run("CoSimulation", 1e-8), run("ModelExchange", 1e-8), \
+        run("ModelExchange", s["tolerance"]), run("CoSimulation", s["tolerance"])
+    assert s["tolerance"] == 1e-6
+    assert ratio(me_exp, cs_exp) > 1.0  # the disagreement conform reports
+    assert ratio(me_tight, cs_tight) < 0.25  # gone at 1e-8: integration error, not a model difference
