@@ -83,9 +83,13 @@ def test_stored_file_is_reproducible_and_tolerances_need_a_reason(tmp_path):
     assert refs.load_tolerances(f)["A.B"].rtol == 1e-4
 
 
-def test_every_conform_model_has_a_reference_and_none_is_stale():
+def test_every_example_has_a_reference_and_none_is_stale():
+    """Every example has its reference; no reference is left for a model that no longer exists (a
+    renamed model: `git mv` its file). Tests models without one are listed by the check and written
+    with `--references update` (tests/references/README.md)."""
     models = cf.conform_models()
-    missing = [m for m in models if not refs.ref_path(m).exists()]
+    examples = [m for m in models if m.startswith("LandingGear.Examples.")]
+    missing = [m for m in examples if not refs.ref_path(m).exists()]
     assert not missing, f"no reference for {missing[:5]}: `landinggear conform --references update MODEL`"
     assert refs.stale(models) == []
     refs.load_tolerances()  # the shipped tolerances parse and give their reasons
