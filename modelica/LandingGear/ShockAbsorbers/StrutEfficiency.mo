@@ -27,10 +27,7 @@ initial equation
   assert(energyFloor > 0, getInstanceName() + ": energyFloor must be > 0, got " + String(energyFloor));
 equation
   der(work) = if compressionEnded then 0 else force*strokeRate;
-  // the tracker stops where the force falls below it: a relation with an event, so that an integrator
-  // that steps past the kink (the force approaching forceHeld from above, as for a constant force) is
-  // brought back to the crossing instead of leaving forceHeld above the force it tracked
-  der(forceHeld) = if compressionEnded or force <= forceHeld then 0 else (force - forceHeld)/T;
+  der(forceHeld) = if compressionEnded then 0 else noEvent(max(force - forceHeld, 0))/T;
   when stroke > strokeThreshold and strokeRate < 0 then
     compressionEnded = true;
     strokeAtEnd = stroke;
