@@ -8,11 +8,16 @@
   noEvent(max(F - forceHeld, 0))/T`` approaches F = 1000 N from below and never passes it
   (forceHeld = F (1 - exp(-t/T))). fmpy's CVODE (Model Exchange) steps over the kink at F and
   leaves it 0.115 N above, where the rate is zero: an integration error of the importer at
-  rtol 1e-6, not of the FMU's equations (CS and rumoca stay within 3e-6 relative).
+  rtol 1e-6, not of the FMU's equations (CS and rumoca stay within 3e-6 relative). An event on the
+  kink (``force <= forceHeld``) removes it in ME, but was reverted: it added 7 events to DropTest and
+  made one point of the shipped DropTest sweep cost 5 times its CPU in ME (16x the sweep median).
+- Disagreements that are integration error at the experiment's tolerance: see the convergence test
+  at the end.
 """
 
 from __future__ import annotations
 
+import numpy as np
 import pytest
 
 fmpy = pytest.importorskip("fmpy")
@@ -64,3 +69,96 @@ def test_efficiency_rectangle_force_max_rumoca():
     tr = simulate(EFF, rtol=1e-6, atol=1e-6)
     assert tr["eff.forceMax"].max() <= 1000.0 * (1 + 1e-5)
     assert tr.final("eff.forceMax") == pytest.approx(1000.0, rel=1e-5)
+
+
+# ---- a non-strict relation on a discrete value at its boundary (Airframe.NoseGear.OscillationMonitor) --
+AT_LEAST_MODEL = """
+model AtLeast "n counts the crossings of x = 0.1, 0.2, 0.3, 0.4; n >= 3 from the third, n <= 1 until the second"
+  Real x(start = 0, fixed = true);
+  Integer n(start = 0, fixed = true);
+  Boolean three "n >= 3, in an expression with a relation on time (so it is a root relation)";
+  Boolean upToOne "n <= 1, likewise";
+equation
+  der(x) = 1;
+  when {x > 0.1, x > 0.2, x > 0.3, x > 0.4} then
+    n = pre(n) + 1;
+  end when;
+  three = n >= 3 and time - 0.05 > 0;
+  upToOne = n <= 1 and time - 0.05 > 0;
+end AtLeast;
+"""
+
+
+@pytest.fixture(scope="module")
+def at_least_fmu(tmp_path_factory):
+    out = tmp_path_factory.mktemp("at_least")
+    src = out / "AtLeast.mo"
+    src.write_text(AT_LEAST_MODEL)
+    return build_fmu("AtLeast", out_dir=out, file=src, compiler="rumoca", opt="-O1"), src
+
+
+def _check_at_least(t, n, three, up_to_one, where):
+    t, n = np.asarray(t), np.asarray(n)
+    three, up_to_one = np.asarray(three, bool), np.asarray(up_to_one, bool)
+    late = t > 0.06  # past the relation on time
+    for lo, hi, k in ((0.06, 0.1, 0), (0.1, 0.2, 1), (0.2, 0.3, 2), (0.3, 0.4, 3), (0.4, 0.5, 4)):
+        inside = (t > lo + 0.005) & (t < hi - 0.005)
+        assert inside.any() and np.all(n[inside] == k), f"{where}: n on ({lo}, {hi})"
+    assert np.array_equal(three[late], n[late] >= 3), f"{where}: n >= 3 false at n = 3 (t = {t[late & (n == 3) & ~three][:3]})"
+    assert np.array_equal(up_to_one[late], n[late] <= 1), f"{where}: n <= 1 false at n = 1"
+
+
+@pytest.mark.parametrize("fmi_type", ["ModelExchange", "CoSimulation"])
+def test_non_strict_relation_on_a_discrete_value_at_its_boundary_fmu(at_least_fmu, fmi_type):
+    """Closed form: n = k on (k/10, (k+1)/10), so n >= 3 from t = 0.3 and n <= 1 until t = 0.2. The
+    FMUs took every relation that sits exactly on its boundary as false (the generator read rumoca's
+    zero domain "NonPositive" of `a >= b`, `a <= b` as strict), so `n >= 3` turned true only at n = 4:
+    OscillationMonitor reported oscillating (and the frequency) one half period late in
+    NoseGearShimmy and NoseGearShimmyLimitCycle (conform: ratio 500 against rumoca)."""
+    r = simulate_fmu(str(at_least_fmu[0]), fmi_type=fmi_type, stop_time=0.5, output_interval=0.001,
+                     relative_tolerance=1e-8, output=["n", "three", "upToOne"])
+    _check_at_least(r["time"], r["n"], r["three"], r["upToOne"], fmi_type)
+
+
+def test_non_strict_relation_on_a_discrete_value_at_its_boundary_rumoca(at_least_fmu):
+    tr = simulate("AtLeast", file=at_least_fmu[1], stop_time=0.5, dt=0.001)
+    _check_at_least(tr.time, tr["n"], tr["three"], tr["upToOne"], "rumoca")
+
+
+# ---- disagreements that are integration error at the experiment's tolerance (no closed form) -----
+# A relay limit cycle (GearWalkBraking's deceleration law switching the brake near 10 Hz at the end
+# of the stop) and a crash-tube onset (NH90CrashLanding) have no closed form. What decides them is a
+# convergence study: at the experiment's tolerance 1e-6 the Model Exchange run under fmpy's CVODE
+# leaves the others (conform ratio above 1); at 1e-8 ME and CS agree well inside conform's limits,
+# and CS at 1e-6 is already close to its own 1e-8 result (or, for the relay, both carry the error).
+CONVERGENCE = [
+    # model, signal, stop time [s] (the disagreement lies before it), converged ratio ME-CS at 1e-8
+    ("LandingGear.Examples.GearWalkBraking", "actuator.dxValve", 21.0),
+    ("LandingGear.Examples.NH90CrashLanding", "_state_coordinates[8]", None),
+]
+
+
+@pytest.mark.timeout(900)
+@pytest.mark.parametrize("model, signal, stop", CONVERGENCE, ids=[c[0].rsplit(".", 1)[1] for c in CONVERGENCE])
+def test_me_difference_is_integration_error_that_converges(tmp_path, model, signal, stop):
+    from landinggear import conform as cf
+
+    fmu = str(build_fmu(model, out_dir=tmp_path, compiler="rumoca", opt="-O1"))
+    s = cf.run_settings(model)
+    stop = stop or s["stop_time"]
+
+    def run(fmi_type, rtol):
+        r = simulate_fmu(fmu, fmi_type=fmi_type, relative_tolerance=rtol, output=[signal],
+                         output_interval=s["interval"], stop_time=stop)
+        return r["time"], r[signal]
+
+    grid = cf.common_grid(stop, s["interval"])
+
+    def ratio(a, b):
+        return cf.compare_signals(signal, *a, *b, grid, 1, cf.Limits()).ratio
+
+    cs_tight, me_tight, me_exp, cs_exp = run("CoSimulation", 1e-8), run("ModelExchange", 1e-8), \
+        run("ModelExchange", s["tolerance"]), run("CoSimulation", s["tolerance"])
+    assert s["tolerance"] == 1e-6
+    assert ratio(me_exp, cs_exp) > 1.0  # the disagreement conform reports
+    assert ratio(me_tight, cs_tight) < 0.25  # gone at 1e-8: integration error, not a model difference
