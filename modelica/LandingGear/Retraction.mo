@@ -129,9 +129,56 @@ parameters are rejected at initialization.</p>
 </html>"));
   end Latch;
 
+
+  block GearSelector "Gear lever logic: selector valve command and lock releases from the lever and the locks, free-fall (emergency) extension"
+    extends LandingGear.Interfaces.Signals.Block;
+    LandingGear.Interfaces.Signals.BooleanInput gearDown "gear lever down (false: up)"
+      annotation (Placement(transformation(extent={{-140,40},{-100,80}})));
+    LandingGear.Interfaces.Signals.BooleanInput freeFall "emergency extension: selector to neutral, uplock released, no hydraulic power"
+      annotation (Placement(transformation(extent={{-140,0},{-100,40}})));
+    LandingGear.Interfaces.Signals.BooleanInput upLocked "uplock closed"
+      annotation (Placement(transformation(extent={{-140,-40},{-100,0}})));
+    LandingGear.Interfaces.Signals.BooleanInput downLocked "downlock closed"
+      annotation (Placement(transformation(extent={{-140,-80},{-100,-40}})));
+    LandingGear.Interfaces.Signals.RealOutput u(unit="1") "selector command: 1 up, 0 neutral, -1 down"
+      annotation (Placement(transformation(extent={{100,50},{120,70}})));
+    LandingGear.Interfaces.Signals.BooleanOutput releaseUplock "release command of the uplock"
+      annotation (Placement(transformation(extent={{100,-10},{120,10}})));
+    LandingGear.Interfaces.Signals.BooleanOutput releaseDownlock "release command of the downlock"
+      annotation (Placement(transformation(extent={{100,-70},{120,-50}})));
+  equation
+    // lever up: downlock released, selector up until the uplock holds the gear, then neutral;
+    // lever down: uplock released, selector down until the downlock holds it, then neutral;
+    // free fall: uplock released, selector neutral (float), gravity and drag extend the gear
+    u = if freeFall then 0 elseif gearDown then (if downLocked then 0 else -1) else (if upLocked then 0 else 1);
+    releaseUplock = freeFall or gearDown;
+    releaseDownlock = not (freeFall or gearDown);
+    annotation (Icon(coordinateSystem(preserveAspectRatio=true, extent={{-100,-100},{100,100}}),
+      graphics={Rectangle(extent={{-20,70},{20,-70}}, lineColor={0,0,0}, fillColor={230,230,230}, fillPattern=FillPattern.Solid),
+        Line(points={{0,0},{40,50}}, color={0,0,0}, thickness=2),
+        Ellipse(extent={{30,60},{50,40}}, lineColor={0,0,0}, fillColor={255,0,0}, fillPattern=FillPattern.Solid),
+        Text(extent={{-90,-72},{90,-96}}, textString="UP/DN", textColor={0,0,0})}),
+      Documentation(info="<html>
+<p>The sequencing of a gear extension/retraction circuit (seed 000 &sect;5.3): the lever selects up or
+down; the selector valve (<a href=\"modelica://LandingGear.Hydraulic.SelectorValve\">Hydraulic.SelectorValve</a>)
+is driven until the lock of the selected position (<a href=\"modelica://LandingGear.Retraction.Latch\">Latch</a>)
+holds the gear, then returns to neutral, where the lines are depressurised and the locks carry the gear.
+The lock of the other position is released while that position is not selected.</p>
+<pre>  u = 0 if freeFall, else (gear down: -1 until downlocked, then 0), (gear up: 1 until uplocked, then 0)
+  releaseUplock = freeFall or gearDown,   releaseDownlock = not (freeFall or gearDown)</pre>
+<p><code>freeFall</code> is the emergency extension: the uplock is released mechanically and the selector
+stays in neutral, so that gravity and drag alone bring the gear down, throttled by the float path of
+the selector, and the downlock captures it.</p>
+</html>"));
+  end GearSelector;
+
   annotation (Documentation(info="<html>
 <p>Extension and retraction of seed 000 &sect;5.3: the gear leg with its actuator linkage and its
 gravity and drag loads (<a href=\"modelica://LandingGear.Retraction.Leg\">Leg</a>), and the uplock
-and downlock (<a href=\"modelica://LandingGear.Retraction.Latch\">Latch</a>).</p>
+and downlock (<a href=\"modelica://LandingGear.Retraction.Latch\">Latch</a>), and the lever logic
+(<a href=\"modelica://LandingGear.Retraction.GearSelector\">GearSelector</a>). The hydraulic parts are
+<a href=\"modelica://LandingGear.Hydraulic.DoubleActingActuator\">Hydraulic.DoubleActingActuator</a> and
+<a href=\"modelica://LandingGear.Hydraulic.SelectorValve\">Hydraulic.SelectorValve</a>; the example is
+<a href=\"modelica://LandingGear.Examples.GearRetraction\">Examples.GearRetraction</a>.</p>
 </html>"));
 end Retraction;
