@@ -143,5 +143,47 @@ equation
   connect(actuator.flange_b, leg.rod) annotation (Line(points={{40,70},{86,70},{86,36},{80,36}}, color={0,127,0}));
   connect(uplock.flange, leg.pivot) annotation (Line(points={{50,30},{70,30}}, color={0,0,0}));
   connect(downlock.flange, leg.pivot) annotation (Line(points={{50,0},{70,0},{70,30}}, color={0,0,0}));
-  annotation (experiment(StopTime=30, Interval=0.005, Tolerance=1e-6));
+  annotation (experiment(StopTime=30, Interval=0.005, Tolerance=1e-6),
+    Diagram(coordinateSystem(preserveAspectRatio=false, extent={{-100,-100},{100,100}}),
+      graphics={Text(extent={{-60,98},{60,88}}, textString="Seed 000 5.3: gear extension and retraction"),
+        Text(extent={{-100,-80},{100,-94}}, textString="lever up 1 s, down 9 s, up 15 s; supply lost and free fall 23 s")}),
+    Documentation(info="<html>
+<p>The extension and retraction system of seed 000 &sect;5.3 (figs. 5.6 and 5.7): a gear leg pivoting
+on the airframe (<a href=\"modelica://LandingGear.Retraction.Leg\">Retraction.Leg</a>, 150 kg at 1 m,
+drag area 0.4 m2 at 1.2 m) moved by a double-acting hydraulic actuator
+(<a href=\"modelica://LandingGear.Hydraulic.DoubleActingActuator\">Hydraulic.DoubleActingActuator</a>,
+50 mm bore, 30 mm rod) between an anchor on the airframe and an arm on the leg: airframe, leg and
+actuator form the four-bar linkage of fig. 5.6 (case B, the actuator its bar of variable length). A
+selector valve (<a href=\"modelica://LandingGear.Hydraulic.SelectorValve\">Hydraulic.SelectorValve</a>:
+up, neutral with both lines to return, down) is driven by the lever logic
+(<a href=\"modelica://LandingGear.Retraction.GearSelector\">Retraction.GearSelector</a>); the uplock and
+the downlock (<a href=\"modelica://LandingGear.Retraction.Latch\">Retraction.Latch</a>, capture within
+2&deg;) hold the gear at 90&deg; and 0&deg;. A check valve refills the down line from the return when the
+gear falls freely (anti-cavitation).</p>
+<p>Sequence: lever up at 1 s (retraction), down at 9 s (powered extension), up at 15 s, and at 23 s the
+hydraulic supply is lost and the uplock released with the selector in neutral: gravity and drag alone
+bring the gear down, throttled by the float path of the selector, and the downlock captures it.</p>
+<p><b>Linkage.</b> Anchor A = (-0.8, -0.4) m from the pivot, arm b = 0.2 m at 30&deg; behind the leg
+axis. Gravity m*g*lcg*sin(phi) and drag q*CdA*lcp*cos(phi)^2 both act towards extension, so the load
+line of fig. 5.7 keeps one sign (case C of the notes); reduced to the actuator it is
+F(phi) = (m*g*lcg*sin(phi) + q*CdA*lcp*cos(phi)^2)/h(phi). The area under it is the work
+m*g*lcg*(1 - cos(phi)) + q*CdA*lcp*(phi/2 + sin(2*phi)/4) (virtual work, F*dL = tau*dphi):
+1471.5 + 1477.8 = 2949.3 J to 90&deg; at 80 m/s; the largest load, about 14.0 kN, is at the extended
+end (drag), the stroke 0.283 m, so the kinematic efficiency is close to 0.74 (the notes: 70-80 %
+usual). The geometry was chosen for it: the default linkage of Leg (anchor ahead of the pivot, near its
+dead centre at full retraction) gives 0.24.</p>
+<p>Outputs: <code>retractionTime</code>, <code>extensionTime</code> (powered),
+<code>freeFallExtensionTime</code> (no supply), <code>actuatorForceMax</code> (largest actuator force
+of the powered retraction: the start, when the supply pressure meets the gear still at rest, gives
+about twice the static load), <code>kinematicEfficiency</code> (load line of the first retraction),
+<code>downlocked</code>, <code>uplocked</code>; histories <code>legAngle</code>,
+<code>actuatorStroke</code>, <code>actuatorForce</code>, <code>loadForce</code>,
+<code>capPressure</code>, <code>rodPressure</code>; and the energy bookkeeping
+<code>actuatorWork</code> = <code>potentialEnergy</code> + <code>dragWork</code> +
+<code>latchWork</code> + <code>kineticEnergy</code>, with <code>hydraulicWork</code> =
+actuatorWork + <code>frictionWork</code> + the compression energy of the oil
+(<code>tests/test_retraction.py</code>).</p>
+<p>Signals (what <code>landinggear run --plot</code> draws): <code>legAngle</code>,
+<code>actuatorForce</code>, <code>capPressure</code>, <code>rodPressure</code>.</p>
+</html>"));
 end GearRetraction;

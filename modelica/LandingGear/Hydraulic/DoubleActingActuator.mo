@@ -13,6 +13,10 @@ model DoubleActingActuator "Double-acting cylinder: cap and rod chambers with oi
   parameter LandingGear.Units.AbsolutePressure p_ambient = 101325 "pressure outside, on the rod section A_a - A_b";
   parameter LandingGear.Units.AbsolutePressure p_a_start = 101325 "cap chamber pressure at t = 0";
   parameter LandingGear.Units.AbsolutePressure p_b_start = 101325 "rod chamber pressure at t = 0";
+  parameter Boolean fixInitialPressure_a = true "= false if the cap pressure is imposed from outside (a pressure source on port_a)"
+    annotation (Evaluate=true, choices(checkBox=true));
+  parameter Boolean fixInitialPressure_b = true "= false if the rod pressure is imposed from outside (a pressure source on port_b)"
+    annotation (Evaluate=true, choices(checkBox=true));
   LandingGear.Interfaces.Hydraulic.PortA port_a "cap chamber (pressure extends the rod)"
     annotation (Placement(transformation(extent={{-70,-110},{-50,-90}})));
   LandingGear.Interfaces.Hydraulic.PortA port_b "rod chamber (pressure retracts the rod)"
@@ -23,8 +27,8 @@ model DoubleActingActuator "Double-acting cylinder: cap and rod chambers with oi
     annotation (Placement(transformation(extent={{90,-10},{110,10}})));
   LandingGear.Units.Position x "piston travel from fully in";
   LandingGear.Units.Velocity v "piston velocity (> 0: extending)";
-  LandingGear.Units.AbsolutePressure p_a(start=p_a_start, fixed=true) "cap chamber pressure";
-  LandingGear.Units.AbsolutePressure p_b(start=p_b_start, fixed=true) "rod chamber pressure";
+  LandingGear.Units.AbsolutePressure p_a(start=p_a_start) "cap chamber pressure";
+  LandingGear.Units.AbsolutePressure p_b(start=p_b_start) "rod chamber pressure";
   LandingGear.Units.Volume V_a "cap chamber volume";
   LandingGear.Units.Volume V_b "rod chamber volume";
   LandingGear.Units.Force F "force of the actuator on the load along +s (> 0: pushing the rod out)";
@@ -41,6 +45,12 @@ initial equation
   assert(d >= 0, getInstanceName() + ": d must be >= 0, got " + String(d));
   assert(c_stop > 0, getInstanceName() + ": c_stop must be > 0, got " + String(c_stop));
   assert(d_stop >= 0, getInstanceName() + ": d_stop must be >= 0, got " + String(d_stop));
+  if fixInitialPressure_a then
+    p_a = p_a_start;
+  end if;
+  if fixInitialPressure_b then
+    p_b = p_b_start;
+  end if;
 equation
   x = flange_b.s - flange_a.s - L0;
   v = der(x);

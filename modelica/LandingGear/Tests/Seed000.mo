@@ -167,6 +167,105 @@ w = -sqrt(2*g*cos(2 deg)/lcg) = -4.4274 rad/s; then the latch holds the leg at 0
 initialization with \"tolerance must be &gt; 0, got -0.01\".</p></html>"));
   end LatchBad;
 
+
+  model ActuatorForceAndCompliance "Double-acting actuator held at 0.1 m travel: force from the chamber pressures, pressure rise from a flow into the blocked cap chamber"
+    extends LandingGear.Icons.TestCase;
+    parameter Boolean pressurised = true "= true: both chambers on pressure sources; false: flow source into the cap, rod on a pressure source";
+    LandingGear.Hydraulic.DoubleActingActuator actuator(L0=0.5, stroke=0.3, p_a_start=101325,
+      fixInitialPressure_a=not pressurised, fixInitialPressure_b=false) "actuator, 50 mm bore, 30 mm rod"
+      annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
+    LandingGear.Mechanical.Translational.Fixed body(s0=0) "cylinder anchor"
+      annotation (Placement(transformation(extent={{-50,-10},{-30,10}})));
+    LandingGear.Mechanical.Translational.Fixed rodEnd(s0=0.6) "rod end held at 0.1 m travel"
+      annotation (Placement(transformation(extent={{30,-10},{50,10}})));
+    LandingGear.Hydraulic.PressureSource capSource(p=2.07e7) if pressurised "cap chamber at 20.7 MPa"
+      annotation (Placement(transformation(extent={{-60,-60},{-40,-40}})));
+    LandingGear.Hydraulic.FlowSource capFlow(q=1e-6) if not pressurised "1 cm3/s into the cap chamber"
+      annotation (Placement(transformation(extent={{-60,-90},{-40,-70}})));
+    LandingGear.Hydraulic.PressureSource rodSource(p=3e5) "rod chamber at 0.3 MPa"
+      annotation (Placement(transformation(extent={{40,-60},{20,-40}})));
+  equation
+    connect(body.flange, actuator.flange_a) annotation (Line(points={{-40,0},{-10,0}}, color={0,127,0}));
+    connect(actuator.flange_b, rodEnd.flange) annotation (Line(points={{10,0},{40,0}}, color={0,127,0}));
+    connect(capSource.port, actuator.port_a) annotation (Line(points={{-40,-50},{-6,-50},{-6,-10}}, color={0,0,255}));
+    connect(capFlow.port, actuator.port_a) annotation (Line(points={{-40,-80},{-6,-80},{-6,-10}}, color={0,0,255}));
+    connect(rodSource.port, actuator.port_b) annotation (Line(points={{20,-50},{6,-50},{6,-10}}, color={0,0,255}));
+    annotation (experiment(StopTime=0.1, Interval=0.01), Documentation(info="<html><p>x = 0.6 - 0 - 0.5 =
+0.1 m. Pressurised: F = 20.7e6*1.9635e-3 - 0.3e6*1.2566e-3 - 101325*(1.9635e-3 - 1.2566e-3) = 40195.8 N
+on the rod end. With 1e-6 m3/s into the blocked cap chamber of V_a = 5e-5 + 1.9635e-3*0.1 = 2.4635e-4 m3
+the pressure rises at beta*q/V_a = 1.5e9*1e-6/2.4635e-4 = 6.0889e6 Pa/s. V_b = 5e-5 + 1.2566e-3*0.2 =
+3.0132e-4 m3.</p></html>"));
+  end ActuatorForceAndCompliance;
+
+  model ActuatorBad "DoubleActingActuator with a negative piston area must be rejected"
+    extends LandingGear.Icons.TestCase;
+    LandingGear.Hydraulic.DoubleActingActuator actuator(A_a=-1e-3, fixInitialPressure_a=false, fixInitialPressure_b=false) "invalid actuator"
+      annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
+    LandingGear.Mechanical.Translational.Fixed body "anchor"
+      annotation (Placement(transformation(extent={{-50,-10},{-30,10}})));
+    LandingGear.Mechanical.Translational.Fixed rodEnd(s0=0.6) "rod end"
+      annotation (Placement(transformation(extent={{30,-10},{50,10}})));
+    LandingGear.Hydraulic.Tank tankA "cap side"
+      annotation (Placement(transformation(extent={{-30,-60},{-10,-40}})));
+    LandingGear.Hydraulic.Tank tankB "rod side"
+      annotation (Placement(transformation(extent={{10,-60},{30,-40}})));
+  equation
+    connect(body.flange, actuator.flange_a) annotation (Line(points={{-40,0},{-10,0}}, color={0,127,0}));
+    connect(actuator.flange_b, rodEnd.flange) annotation (Line(points={{10,0},{40,0}}, color={0,127,0}));
+    connect(tankA.port, actuator.port_a) annotation (Line(points={{-20,-40},{-20,-20},{-6,-20},{-6,-10}}, color={0,0,255}));
+    connect(tankB.port, actuator.port_b) annotation (Line(points={{20,-40},{20,-20},{6,-20},{6,-10}}, color={0,0,255}));
+    annotation (experiment(StopTime=0.01, Interval=0.01), Documentation(info="<html><p>Must fail at
+initialization with \"A_a must be &gt; 0, got -0.001\".</p></html>"));
+  end ActuatorBad;
+
+  model SelectorValveFlows "Selector valve between fixed pressures: flows of the up, neutral and down positions"
+    extends LandingGear.Icons.TestCase;
+    parameter Real command = 1 "selector command: 1 up, 0 neutral, -1 down";
+    LandingGear.Hydraulic.SelectorValve valve(A_max=1e-6, A_float=1e-5) "selector valve"
+      annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
+    LandingGear.Hydraulic.PressureSource supply(p=2.07e7) "P at 20.7 MPa"
+      annotation (Placement(transformation(extent={{-60,-50},{-40,-30}})));
+    LandingGear.Hydraulic.Tank tank(p=3e5) "T at 0.3 MPa"
+      annotation (Placement(transformation(extent={{30,-70},{50,-50}})));
+    LandingGear.Hydraulic.PressureSource lineA(p=1e7) "A at 10 MPa"
+      annotation (Placement(transformation(extent={{-60,30},{-40,50}})));
+    LandingGear.Hydraulic.PressureSource lineB(p=1e6) "B at 1 MPa"
+      annotation (Placement(transformation(extent={{60,30},{40,50}})));
+  equation
+    valve.u = command;
+    connect(supply.port, valve.port_P) annotation (Line(points={{-40,-40},{-6,-40},{-6,-10}}, color={0,0,255}));
+    connect(valve.port_T, tank.port) annotation (Line(points={{6,-10},{6,-40},{40,-40},{40,-50}}, color={0,0,255}));
+    connect(lineA.port, valve.port_A) annotation (Line(points={{-40,40},{-6,40},{-6,10}}, color={0,0,255}));
+    connect(lineB.port, valve.port_B) annotation (Line(points={{40,40},{6,40},{6,10}}, color={0,0,255}));
+    annotation (experiment(StopTime=1, Interval=0.01), Documentation(info="<html><p>Cd = 0.7, rho = 850:
+up: q_PA = 0.7*1e-6*sqrt(2*10.7e6/850) = 1.1107e-4 m3/s, q_BT = 0.7*1e-6*sqrt(2*0.7e6/850) = 2.841e-5 m3/s;
+neutral: q_AT = 0.7*1e-5*sqrt(2*9.7e6/850) = 1.0575e-3 m3/s, q_BT = 0.7*1e-5*sqrt(2*0.7e6/850) = 2.841e-4 m3/s;
+down: q_PB = 0.7*1e-6*sqrt(2*19.7e6/850) = 1.5071e-4 m3/s, q_AT = 0.7*1e-6*sqrt(2*9.7e6/850) = 1.0575e-4 m3/s
+(the laminar transition of orificeFlow changes these by less than 0.3 %; the test uses its formula).</p></html>"));
+  end SelectorValveFlows;
+
+  model SelectorValveBad "SelectorValve with a zero spool time constant must be rejected"
+    extends LandingGear.Icons.TestCase;
+    LandingGear.Hydraulic.SelectorValve valve(T=0) "invalid selector valve"
+      annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
+    LandingGear.Hydraulic.PressureSource supply "P"
+      annotation (Placement(transformation(extent={{-60,-50},{-40,-30}})));
+    LandingGear.Hydraulic.Tank tank "T"
+      annotation (Placement(transformation(extent={{30,-70},{50,-50}})));
+    LandingGear.Hydraulic.Tank tankA "A"
+      annotation (Placement(transformation(extent={{-50,20},{-30,40}})));
+    LandingGear.Hydraulic.Tank tankB "B"
+      annotation (Placement(transformation(extent={{30,20},{50,40}})));
+  equation
+    valve.u = 0;
+    connect(supply.port, valve.port_P) annotation (Line(points={{-40,-40},{-6,-40},{-6,-10}}, color={0,0,255}));
+    connect(valve.port_T, tank.port) annotation (Line(points={{6,-10},{6,-40},{40,-40},{40,-50}}, color={0,0,255}));
+    connect(tankA.port, valve.port_A) annotation (Line(points={{-40,40},{-40,50},{-6,50},{-6,10}}, color={0,0,255}));
+    connect(tankB.port, valve.port_B) annotation (Line(points={{40,40},{40,50},{6,50},{6,10}}, color={0,0,255}));
+    annotation (experiment(StopTime=0.01, Interval=0.01), Documentation(info="<html><p>Must fail at
+initialization with \"T must be &gt; 0, got 0\".</p></html>"));
+  end SelectorValveBad;
+
   annotation (Documentation(info="<html><p>Closed-form checks of the seed 000 systems (lecture
 notes &sect;5.13-5.16); checked by <code>tests/test_seed000.py</code>.</p></html>"));
 end Seed000;
