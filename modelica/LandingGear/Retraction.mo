@@ -98,7 +98,7 @@ actuator approaches its dead centre (h = 0 at 99.5&deg;) at full retraction.</p>
     LandingGear.Units.Angle phi "leg angle";
     LandingGear.Units.Torque tau "torque of the latch on the leg";
     Boolean inReach "leg within the capture tolerance";
-    Boolean closed(start=startLocked, fixed=true) "state of the latch";
+    Boolean closed(start=false, fixed=true) "state of the latch";
   initial equation
     assert(tolerance > 0, getInstanceName() + ": tolerance must be > 0, got " + String(tolerance));
     assert(c > 0, getInstanceName() + ": c must be > 0, got " + String(c));
@@ -106,7 +106,11 @@ actuator approaches its dead centre (h = 0 at 99.5&deg;) at full retraction.</p>
   equation
     phi = flange.phi;
     inReach = abs(phi - phiLock) < tolerance;
-    when release then
+    // the start state is set by an initial() branch: a start value bound to a parameter is not
+    // carried into every FMU build of a discrete variable
+    when initial() then
+      closed = startLocked;
+    elsewhen release then
       closed = false;
     elsewhen not release and inReach then
       closed = true;
