@@ -7,6 +7,9 @@ model AntiSkidBrakeChannel "One braked main wheel with its anti-skid loop: contr
   parameter LandingGear.Units.Length R = 0.3 "rolling radius" annotation (Dialog(group="Tyre"));
   parameter LandingGear.Units.Inertia J = 1.5 "wheel, tyre and rotor inertia" annotation (Dialog(group="Tyre"));
   parameter Real muRoll(unit="1") = 0.02 "rolling friction factor" annotation (Dialog(group="Tyre"));
+  parameter LandingGear.Units.Length waterDepth = 0 "depth of standing water on the runway (0: none; seed 000 5.14), >= 0" annotation (Dialog(group="Tyre"));
+  parameter LandingGear.Units.Length tyreWidth = 0.3 "tyre width at the water surface (zone-1 drag)" annotation (Dialog(group="Tyre"));
+  parameter LandingGear.Units.Pressure tyrePressure = 1e6 "tyre inflation pressure (aquaplaning speed 9*sqrt(p[psi]) kn)" annotation (Dialog(group="Tyre"));
   // controller
   parameter LandingGear.Units.SlipRatio slipSetpoint = 0.14 "slip set point" annotation (Dialog(group="Anti-skid"));
   parameter LandingGear.Units.Time pilotDelay = 1 "control starts this long after touchdown" annotation (Dialog(group="Anti-skid"));
@@ -78,9 +81,24 @@ model AntiSkidBrakeChannel "One braked main wheel with its anti-skid loop: contr
     annotation (Placement(transformation(origin={40,-40}, extent={{-10,-10},{10,10}})));
   LandingGear.Mechanical.Rotational.Fixed stator "stator discs keyed to the axle"
     annotation (Placement(transformation(origin={10,0}, extent={{-10,-10},{10,10}})));
-  LandingGear.Tyres.WheelContact wheel(law=law, runway=runway, R=R, J=J, muRoll=muRoll) "tyre on the runway"
+  LandingGear.Tyres.WheelContact wheel(law=law, runway=runway, R=R, J=J, muRoll=muRoll, useWetRunway=true) "tyre on the runway"
     annotation (Placement(transformation(origin={72,0}, extent={{-10,-10},{10,10}})));
+  LandingGear.Tyres.WetRunway wet(waterDepth=waterDepth, tyreWidth=tyreWidth, tyrePressure=tyrePressure)
+    "standing water: zone-1 drag and grip loss up to aquaplaning (none with waterDepth = 0)"
+    annotation (Placement(transformation(extent={{-38,-98},{-18,-78}})));
+  LandingGear.Control.Gain dragSign(k=-1) "the fluid drag acts backwards on the axle"
+    annotation (Placement(transformation(extent={{-6,-78},{14,-58}})));
+  LandingGear.Mechanical.Translational.Force fluidDrag "zone-1 fluid drag on the landing gear (seed 000 5.14), on the axle only"
+    annotation (Placement(transformation(extent={{20,-78},{40,-58}})));
+  LandingGear.Control.Constant noDragMoment(k=0) "no moment of the fluid drag on the wheel: a pressure drag on the tyre passes through the axle"
+    annotation (Placement(transformation(extent={{56,-36},{66,-26}})));
 equation
+  wet.v = wheel.v;
+  connect(wet.frictionRatio, wheel.frictionRatio) annotation (Line(points={{-17,-88},{-10,-88},{-10,-84},{52,-84},{52,-3},{60,-3}}, color={0,0,127}));
+  connect(wet.TF, dragSign.u) annotation (Line(points={{-17,-82},{-12,-82},{-12,-68},{-8,-68}}, color={0,0,127}));
+  connect(dragSign.y, fluidDrag.f) annotation (Line(points={{15,-68},{18,-68}}, color={0,0,127}));
+  connect(fluidDrag.flange, axle) annotation (Line(points={{40,-68},{96,-68},{96,0},{100,0}}, color={0,127,0}));
+  connect(noDragMoment.y, wheel.fluidDrag) annotation (Line(points={{66.5,-31},{68,-31},{68,-8},{60,-8}}, color={0,0,127}));
   connect(port_P, valve.port_P) annotation (Line(points={{-100,-60},{-56,-60},{-56,-40}}, color={0,0,255}));
   connect(port_T, valve.port_T) annotation (Line(points={{-100,-90},{-44,-90},{-44,-40}}, color={0,0,255}));
   connect(valve.port_A, line.port_a) annotation (Line(points={{-50,-20},{-50,30},{-40,30}}, color={0,0,255}));
@@ -121,7 +139,16 @@ spring and 1&nbsp;mm gap, whose contact force clamps the
 <a href=\"modelica://LandingGear.Brakes.ForceDiscBrake\">ForceDiscBrake</a> (temperature-dependent
 friction, heat into the <a href=\"modelica://LandingGear.Brakes.HeatSink\">HeatSink</a>);</li>
 <li><a href=\"modelica://LandingGear.Tyres.WheelContact\">WheelContact</a>: wheel inertia and
-tyre-runway friction versus slip, axle connected to the aircraft.</li>
+tyre-runway friction versus slip, axle connected to the aircraft;</li>
+<li><a href=\"modelica://LandingGear.Tyres.WetRunway\">WetRunway</a>: standing water of depth
+<code>waterDepth</code> (seed 000 &sect;5.14): the zone-1 fluid drag on the tyre and the friction ratio
+that falls with speed towards the aquaplaning speed. The ratio multiplies the wheel's friction; the
+drag acts on the axle (the tangential force of eq. 5.25) but not on the wheel's rotation: it is the
+pressure of the displaced water on the tyre front, whose line of action passes through the axle (the
+T_F term of eq. 5.26 taken with a zero arm). With it in the wheel's moment the tyre, whose grip falls
+to 5 % above the aquaplaning speed, would be spun up beyond its rolling speed by the drag (slip -1.9
+after 1 s on 12.7 mm of water). With <code>waterDepth = 0</code> (the default) the drag is zero and the
+ratio one, exactly.</li>
 </ul>
 </html>"));
 end AntiSkidBrakeChannel;

@@ -9,6 +9,12 @@ model AntiSkidLanding "Seed 001: anti-skid landing run of a 13.5 t business jet,
   parameter LandingGear.Units.Velocity touchdownSpeed = 61.7 "ground speed at touchdown";
   parameter LandingGear.Units.Velocity stopSpeed = 15/3.6 "stop condition (seed 001: 15 km/h)";
   parameter LandingGear.Tyres.Friction.FrictionLaw law = LandingGear.Tyres.Friction.FrictionLaw.burckhardt "tyre-runway friction law (seed 001: Burckhardt)";
+  parameter LandingGear.Units.Length waterDepth = 0 "standing water on the runway (seed 000 5.14): 0 none, above 2.5 mm flooded; with runway = wet"
+    annotation (Dialog(group="Wet runway"));
+  parameter LandingGear.Units.Pressure tyrePressure = 1e6 "main tyre inflation pressure (assumed 10 bar: aquaplaning at 9*sqrt(145 psi) kn = 55.8 m/s)"
+    annotation (Dialog(group="Wet runway"));
+  parameter LandingGear.Units.Length tyreWidth = 0.17 "main tyre width (assumed, 26x6.6 class tyre)"
+    annotation (Dialog(group="Wet runway"));
   parameter AntiSkidData data "open parameters (see AntiSkidData)"
     annotation (Placement(transformation(extent={{-90,70},{-70,90}})));
 
@@ -24,6 +30,8 @@ model AntiSkidLanding "Seed 001: anti-skid landing run of a 13.5 t business jet,
   output LandingGear.Units.Pressure linePressure "brake line pressure of the left inner wheel";
   output LandingGear.Units.Temperature discTemperature "disc temperature of the left inner wheel";
   output LandingGear.Units.Acceleration deceleration "aircraft deceleration";
+  output LandingGear.Units.Force fluidDrag "zone-1 fluid drag of the four tyres (seed 000 5.14; 0 without standing water)";
+  output Real frictionRatio(unit="1") "available friction of the left inner tyre over its dry-of-water value (1 without standing water)";
   output Real brakingEfficiency(unit="1") "braking efficiency of seed 000 eq. 5.28 while controlled: integral of the tyre forces over integral of mu_max*N";
 
   LandingGear.Airframe.Longitudinal.LongitudinalAircraft aircraft(M=aircraftMass, v_start=touchdownSpeed,
@@ -52,28 +60,32 @@ model AntiSkidLanding "Seed 001: anti-skid landing run of a 13.5 t business jet,
     qNom=data.qNom, dpNom=data.dpNom, RLine=data.RLine, VLine=data.VLine, beta=data.beta, APiston=data.APiston,
     V0=data.V0, mPiston=data.mPiston, dPiston=data.dPiston, kSpring=data.kSpring, F0=data.F0, gap=data.gap,
     kContact=data.kContact, nFaces=data.nFaces, rMean=data.rMean, muDisc=data.muDisc, fade=data.fade,
-    mSink=data.mSink, cv=data.cv, H=data.H, ADisc=data.ADisc, eps=data.eps, T_amb=data.T_amb) "left inner wheel (system 1)"
+    mSink=data.mSink, cv=data.cv, H=data.H, ADisc=data.ADisc, eps=data.eps, T_amb=data.T_amb,
+    waterDepth=waterDepth, tyreWidth=tyreWidth, tyrePressure=tyrePressure) "left inner wheel (system 1)"
     annotation (Placement(transformation(extent={{-20,40},{0,60}})));
   LandingGear.BrakeHydraulics.AntiSkidBrakeChannel innerRight(law=law, runway=runway, R=data.R, J=data.J, muRoll=data.muRoll,
     slipSetpoint=slipSetpoint, kp=data.kp, withI=data.withI, Ti=data.Ti, Td=data.Td, wn=data.wn, zeta=data.zeta,
     qNom=data.qNom, dpNom=data.dpNom, RLine=data.RLine, VLine=data.VLine, beta=data.beta, APiston=data.APiston,
     V0=data.V0, mPiston=data.mPiston, dPiston=data.dPiston, kSpring=data.kSpring, F0=data.F0, gap=data.gap,
     kContact=data.kContact, nFaces=data.nFaces, rMean=data.rMean, muDisc=data.muDisc, fade=data.fade,
-    mSink=data.mSink, cv=data.cv, H=data.H, ADisc=data.ADisc, eps=data.eps, T_amb=data.T_amb) "right inner wheel (system 1)"
+    mSink=data.mSink, cv=data.cv, H=data.H, ADisc=data.ADisc, eps=data.eps, T_amb=data.T_amb,
+    waterDepth=waterDepth, tyreWidth=tyreWidth, tyrePressure=tyrePressure) "right inner wheel (system 1)"
     annotation (Placement(transformation(extent={{-20,10},{0,30}})));
   LandingGear.BrakeHydraulics.AntiSkidBrakeChannel outerLeft(law=law, runway=runway, R=data.R, J=data.J, muRoll=data.muRoll,
     slipSetpoint=slipSetpoint, kp=data.kp, withI=data.withI, Ti=data.Ti, Td=data.Td, wn=data.wn, zeta=data.zeta,
     qNom=data.qNom, dpNom=data.dpNom, RLine=data.RLine, VLine=data.VLine, beta=data.beta, APiston=data.APiston,
     V0=data.V0, mPiston=data.mPiston, dPiston=data.dPiston, kSpring=data.kSpring, F0=data.F0, gap=data.gap,
     kContact=data.kContact, nFaces=data.nFaces, rMean=data.rMean, muDisc=data.muDisc, fade=data.fade,
-    mSink=data.mSink, cv=data.cv, H=data.H, ADisc=data.ADisc, eps=data.eps, T_amb=data.T_amb) "left outer wheel (system 2)"
+    mSink=data.mSink, cv=data.cv, H=data.H, ADisc=data.ADisc, eps=data.eps, T_amb=data.T_amb,
+    waterDepth=waterDepth, tyreWidth=tyreWidth, tyrePressure=tyrePressure) "left outer wheel (system 2)"
     annotation (Placement(transformation(extent={{-20,-30},{0,-10}})));
   LandingGear.BrakeHydraulics.AntiSkidBrakeChannel outerRight(law=law, runway=runway, R=data.R, J=data.J, muRoll=data.muRoll,
     slipSetpoint=slipSetpoint, kp=data.kp, withI=data.withI, Ti=data.Ti, Td=data.Td, wn=data.wn, zeta=data.zeta,
     qNom=data.qNom, dpNom=data.dpNom, RLine=data.RLine, VLine=data.VLine, beta=data.beta, APiston=data.APiston,
     V0=data.V0, mPiston=data.mPiston, dPiston=data.dPiston, kSpring=data.kSpring, F0=data.F0, gap=data.gap,
     kContact=data.kContact, nFaces=data.nFaces, rMean=data.rMean, muDisc=data.muDisc, fade=data.fade,
-    mSink=data.mSink, cv=data.cv, H=data.H, ADisc=data.ADisc, eps=data.eps, T_amb=data.T_amb) "right outer wheel (system 2)"
+    mSink=data.mSink, cv=data.cv, H=data.H, ADisc=data.ADisc, eps=data.eps, T_amb=data.T_amb,
+    waterDepth=waterDepth, tyreWidth=tyreWidth, tyrePressure=tyrePressure) "right outer wheel (system 2)"
     annotation (Placement(transformation(extent={{-20,-60},{0,-40}})));
   LandingGear.Units.Time tRun(start=0, fixed=true) "time run while above the stop speed";
   LandingGear.Units.Distance sRun(start=0, fixed=true) "distance run while above the stop speed";
@@ -95,6 +107,8 @@ protected
 initial equation
   assert(failedSystem >= 0 and failedSystem <= 2, getInstanceName() + ": failedSystem must be 0, 1 or 2, got " + String(failedSystem));
   assert(aircraftMass > 0, getInstanceName() + ": aircraftMass must be > 0, got " + String(aircraftMass));
+  assert(waterDepth == 0 or runway == LandingGear.Tyres.Friction.RunwayCondition.wet,
+    getInstanceName() + ": standing water needs runway = wet, got waterDepth = " + String(waterDepth) + " on another runway");
   assert(touchdownSpeed > stopSpeed, getInstanceName() + ": touchdownSpeed must be > stopSpeed, got " + String(touchdownSpeed));
 equation
   connect(supply1.port, supplyLine1.port_a) annotation (Line(points={{-80,40},{-70,40}}, color={0,0,255}));
@@ -138,6 +152,8 @@ equation
   linePressure = innerLeft.pressure;
   discTemperature = innerLeft.discTemperature;
   deceleration = -aircraft.a;
+  fluidDrag = innerLeft.wet.TF + innerRight.wet.TF + outerLeft.wet.TF + outerRight.wet.TF;
+  frictionRatio = innerLeft.wheel.gripRatio;
   // seed 000 eq. 5.28: T_M,mean/T_M,max with T_M,max = mu_max*N_M at the current load
   der(brakingImpulse) = if running and innerLeft.active then innerLeft.wheel.Fx + innerRight.wheel.Fx + outerLeft.wheel.Fx + outerRight.wheel.Fx else 0;
   der(brakingImpulseMax) = if running and innerLeft.active then muPeak*(innerLeft.wheel.N + innerRight.wheel.N + outerLeft.wheel.N + outerRight.wheel.N) else 0;
@@ -173,6 +189,14 @@ mu_max*N, mu_max the peak of the friction law; the seed gives about 90 % for a m
 anti-skid system, 50-60 % for a well trained pilot), and the time histories
 <code>aircraftSpeed</code>, <code>wheelSpeed</code>, <code>slip</code>, <code>linePressure</code>,
 <code>discTemperature</code> of the left inner wheel.</p>
+<p><b>Standing water</b> (seed 000 &sect;5.14): with <code>runway = wet</code> and
+<code>waterDepth</code> &gt; 0 each tyre gets the zone-1 fluid drag 1/2*rho*Cd*b*h*v^2 and its friction
+falls with speed to 5 % at the dynamic aquaplaning speed 9*sqrt(p[psi]) kn (NASA TN D-2056; 55.8 m/s at
+the assumed 10 bar, below the touchdown speed), in full above 2.5 mm of water (flooded) and in
+proportion below (<a href=\"modelica://LandingGear.Tyres.WetRunway\">Tyres.WetRunway</a>, in each brake
+channel). Outputs <code>fluidDrag</code> (four tyres) and <code>frictionRatio</code> (left inner tyre).
+With the default <code>waterDepth = 0</code> the runs are those of the table below; standing water on
+another runway than <code>wet</code> is rejected.</p>
 <p>Signals (what <code>landinggear run --plot</code> draws): <code>aircraftSpeed</code>,
 <code>wheelSpeed</code>, <code>slip</code>, <code>linePressure</code>, <code>discTemperature</code>.</p>
 <p>Published (seed 001 &sect;3.1, dry, set point 0.14): 7.6 s and 287 m (Amesim reference of
