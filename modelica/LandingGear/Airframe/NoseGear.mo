@@ -25,6 +25,9 @@ package NoseGear "Castoring nose gear in yaw (seed 003 trailing-wheel model) and
     parameter LandingGear.Units.AngularVelocity w_start = 0 "initial yaw rate";
     LandingGear.Interfaces.Rotational.Flange_b flange_strut "the strut (airframe side of the swivel)"
       annotation (Placement(transformation(extent={{-10,90},{10,110}})));
+    LandingGear.Interfaces.Rotational.Flange_a flange_steering
+      "steering collar on the swivelling part: the steering actuators act here (leave unconnected for a castoring gear)"
+      annotation (Placement(transformation(extent={{90,50},{110,70}})));
     LandingGear.Interfaces.Signals.RealInput forwardSpeed(unit="m/s") "forward speed V"
       annotation (Placement(transformation(extent={{-140,20},{-100,60}})));
     LandingGear.Interfaces.Signals.RealInput normalLoad(unit="N") "vertical tyre load Fz"
@@ -54,6 +57,7 @@ package NoseGear "Castoring nose gear in yaw (seed 003 trailing-wheel model) and
     connect(flange_strut, damper.flange_a) annotation (Line(points={{0,100},{0,80},{30,80},{30,60}}, color={0,0,0}));
     connect(torsion.flange_b, wheel.flange_a) annotation (Line(points={{-30,40},{-30,30},{0,30},{0,20}}, color={0,0,0}));
     connect(damper.flange_b, wheel.flange_a) annotation (Line(points={{30,40},{30,30},{0,30},{0,20}}, color={0,0,0}));
+    connect(flange_steering, wheel.flange_a) annotation (Line(points={{100,60},{60,60},{60,30},{0,30},{0,20}}, color={0,0,0}));
     connect(wheel.flange_b, tyre.flange) annotation (Line(points={{0,0},{0,-30}}, color={0,0,0}));
     connect(forwardSpeed, tyre.forwardSpeed) annotation (Line(points={{-120,40},{-60,40},{-60,-36},{-12,-36}}, color={0,0,127}));
     connect(normalLoad, tyre.normalLoad) annotation (Line(points={{-120,-40},{-60,-40},{-60,-44},{-12,-44}}, color={0,0,127}));
@@ -76,7 +80,12 @@ strut act the torsional spring (with free play, <code>TorsionFreePlay</code>) an
 (<code>ShimmyDamper</code>, linear or with blow-off); the runway acts through the straight-tangent lateral
 tyre (<code>Tyres.Lateral.StraightTangentTyre</code>) at the trail <code>e</code> behind the axis.
 The vertical load of the tyre is the input <code>normalLoad</code> (connect the vertical tyre's
-<code>normalForce</code>), the forward speed the input <code>forwardSpeed</code>.</p>
+<code>normalForce</code>), the forward speed the input <code>forwardSpeed</code>. The flange
+<code>flange_steering</code> is the steering collar on the swivelling part: the nose-wheel steering
+actuators of seed 000 fig. 5.8 (<a href=\"modelica://LandingGear.Steering.PushPullActuators\">Steering.PushPullActuators</a>)
+connect there, so that one nose-gear assembly serves steering and shimmy
+(<a href=\"modelica://LandingGear.Examples.NoseGearSteeringShimmy\">Examples.NoseGearSteeringShimmy</a>);
+unconnected, the gear castors freely.</p>
 <p>Linearised about the straight run (seed 003), with <code>x = (psi', psi, alpha')</code>:</p>
 <pre>  I_zz psi'' = -k psi - c psi' - C_f (e + t_p) alpha'
   sigma der(alpha') = (e - a) psi' + V psi - V alpha'</pre>
