@@ -42,7 +42,9 @@ def test_piston_friction_against_closed_form(sim, d_piston):
     """Steering off with the bypass wide open: the yaw axis sees the friction of the two pistons only,
     c = 2*d*r^2 (200 and 50 N.m.s/rad, either side of the critical 84 N.m.s/rad)."""
     c = 2 * d_piston * ARM**2
-    tr = sim(EXAMPLE, params={"steeringOn": False, "bypassArea": 1e-4, "dSteering": d_piston})
+    # over the first 0.15 s: the amplitude stays small, and the bypass flow laminar (the growing case
+    # reaches 0.05 rad by 0.3 s, where the turbulent bypass adds damping)
+    tr = sim(EXAMPLE, stop_time=0.15, params={"steeringOn": False, "bypassArea": 1e-4, "dSteering": d_piston})
     lam = shimmy.dominant_eigenvalue(shimmy.GearParameters(), V, c)
     assert tr.final("growthRate") == pytest.approx(lam.real, rel=0.02)  # -26.9 1/s and +13.3 1/s
     assert tr.final("frequency") == pytest.approx(abs(lam.imag) / (2 * math.pi), rel=0.005)
