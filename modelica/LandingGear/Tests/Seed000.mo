@@ -220,7 +220,7 @@ initialization with \"A_a must be &gt; 0, got -0.001\".</p></html>"));
 
   model SelectorValveFlows "Selector valve between fixed pressures: flows of the up, neutral and down positions"
     extends LandingGear.Icons.TestCase;
-    parameter Real command = 1 "selector command: 1 up, 0 neutral, -1 down";
+    parameter Real command(unit="1") = 1 "selector command: 1 up, 0 neutral, -1 down";
     LandingGear.Hydraulic.SelectorValve valve(A_max=1e-6, A_float=1e-5) "selector valve"
       annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
     LandingGear.Hydraulic.PressureSource supply(p=2.07e7) "P at 20.7 MPa"
