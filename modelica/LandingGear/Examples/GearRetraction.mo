@@ -17,14 +17,14 @@ model GearRetraction "Seed 000 5.3: gear retraction, powered extension and free-
   parameter LandingGear.Units.Angle armAngle = -0.5235987756 "attachment 30 deg behind the leg axis";
   parameter LandingGear.Units.Area valveArea = 1.2e-6 "selector valve: area of each land in up/down";
   parameter LandingGear.Units.Area floatArea = 3e-6 "selector valve: area of A->T and B->T in neutral (free-fall restrictor)";
-  final parameter LandingGear.Units.Length L0 = sqrt((armLength*sin(-0.0523598776 + armAngle) - anchorX)^2 + (-armLength*cos(-0.0523598776 + armAngle) - anchorY)^2)
-    "actuator length at -3 deg: closed length (the stop lies 3 deg past the downlock)";
-  final parameter LandingGear.Units.Length Lup = sqrt((armLength*sin(phiUp + 0.0523598776 + armAngle) - anchorX)^2 + (-armLength*cos(phiUp + 0.0523598776 + armAngle) - anchorY)^2)
-    "actuator length 3 deg past the uplock: open length";
+  final parameter LandingGear.Units.Length L0 = sqrt((armLength*sin(-0.0174532925 + armAngle) - anchorX)^2 + (-armLength*cos(-0.0174532925 + armAngle) - anchorY)^2)
+    "actuator length at -1 deg: closed length (the stop lies 1 deg past the downlock, within its capture tolerance)";
+  final parameter LandingGear.Units.Length Lup = sqrt((armLength*sin(phiUp + 0.0174532925 + armAngle) - anchorX)^2 + (-armLength*cos(phiUp + 0.0174532925 + armAngle) - anchorY)^2)
+    "actuator length 1 deg past the uplock: open length (within the capture tolerance)";
   output LandingGear.Units.Time retractionTime "lever up to uplock captured";
   output LandingGear.Units.Time extensionTime "lever down to downlock captured (powered)";
   output LandingGear.Units.Time freeFallExtensionTime "uplock released with no supply to downlock captured (gravity and drag)";
-  output LandingGear.Units.Force actuatorForceMax "largest actuator force during the powered retraction";
+  output LandingGear.Units.Force actuatorForceMax "largest hydraulic force of the actuator during the powered retraction";
   output Real kinematicEfficiency(unit="1") "area under the load-stroke line over max load x stroke (seed 000 fig. 5.7: 70-80 % usual)";
   output Boolean downlocked "downlock closed";
   output Boolean uplocked "uplock closed";
@@ -99,7 +99,7 @@ equation
   when downlock.locked and time > tFreeFall then
     tDownFree = time;
   end when;
-  der(forceTrack) = noEvent(if retracting and actuator.F > forceTrack then (actuator.F - forceTrack)/tTrack else 0);
+  der(forceTrack) = noEvent(if retracting and actuator.F_p > forceTrack then (actuator.F_p - forceTrack)/tTrack else 0);
   der(loadTrack) = noEvent(if retracting and loadForce > loadTrack then (loadForce - loadTrack)/tTrack else 0);
   der(loadWork) = if retracting then loadForce*leg.h*leg.w else 0;
   der(workAct) = actuator.F*leg.h*leg.w;
@@ -158,7 +158,9 @@ selector valve (<a href=\"modelica://LandingGear.Hydraulic.SelectorValve\">Hydra
 up, neutral with both lines to return, down) is driven by the lever logic
 (<a href=\"modelica://LandingGear.Retraction.GearSelector\">Retraction.GearSelector</a>); the uplock and
 the downlock (<a href=\"modelica://LandingGear.Retraction.Latch\">Retraction.Latch</a>, capture within
-2&deg;) hold the gear at 90&deg; and 0&deg;. A check valve refills the down line from the return when the
+2&deg;) hold the gear at 90&deg; and 0&deg;; the actuator's end stops lie 1&deg; beyond them, so that a gear
+pushed onto a stop (by drag at the extended end, by the actuator at the retracted end) is within reach of
+its lock. A check valve refills the down line from the return when the
 gear falls freely (anti-cavitation).</p>
 <p>Sequence: lever up at 1 s (retraction), down at 9 s (powered extension), up at 15 s, and at 23 s the
 hydraulic supply is lost and the uplock released with the selector in neutral: gravity and drag alone
@@ -173,9 +175,10 @@ end (drag), the stroke 0.283 m, so the kinematic efficiency is close to 0.74 (th
 usual). The geometry was chosen for it: the default linkage of Leg (anchor ahead of the pivot, near its
 dead centre at full retraction) gives 0.24.</p>
 <p>Outputs: <code>retractionTime</code>, <code>extensionTime</code> (powered),
-<code>freeFallExtensionTime</code> (no supply), <code>actuatorForceMax</code> (largest actuator force
-of the powered retraction: the start, when the supply pressure meets the gear still at rest, gives
-about twice the static load), <code>kinematicEfficiency</code> (load line of the first retraction),
+<code>freeFallExtensionTime</code> (no supply), <code>actuatorForceMax</code> (largest hydraulic force
+of the actuator in the powered retraction, the end-stop reaction excluded: the start, when the supply
+pressure meets the gear still at rest, gives about twice the static load; the times are 0 when the gear did not
+reach its lock, e.g. a supply too weak for the drag), <code>kinematicEfficiency</code> (load line of the first retraction),
 <code>downlocked</code>, <code>uplocked</code>; histories <code>legAngle</code>,
 <code>actuatorStroke</code>, <code>actuatorForce</code>, <code>loadForce</code>,
 <code>capPressure</code>, <code>rodPressure</code>; and the energy bookkeeping

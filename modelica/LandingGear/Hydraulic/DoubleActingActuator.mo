@@ -33,6 +33,7 @@ model DoubleActingActuator "Double-acting cylinder: cap and rod chambers with oi
   LandingGear.Units.Volume V_b "rod chamber volume";
   LandingGear.Units.Force F "force of the actuator on the load along +s (> 0: pushing the rod out)";
   LandingGear.Units.Force F_stop "end-stop force on the piston";
+  LandingGear.Units.Force F_p "hydraulic force on the piston p_a*A_a - p_b*A_b - p_ambient*(A_a - A_b)";
   LandingGear.Units.Power hydraulicPower "hydraulic power into the two ports p_a*q_a + p_b*q_b";
   LandingGear.Units.Power frictionPower "power dissipated in the seals d*v^2";
 initial equation
@@ -62,7 +63,8 @@ equation
   port_a.p = p_a;
   port_b.p = p_b;
   F_stop = if x < 0 then max(0, -c_stop*x - d_stop*v) elseif x > stroke then min(0, -c_stop*(x - stroke) - d_stop*v) else 0;
-  F = p_a*A_a - p_b*A_b - p_ambient*(A_a - A_b) - d*v + F_stop;
+  F_p = p_a*A_a - p_b*A_b - p_ambient*(A_a - A_b);
+  F = F_p - d*v + F_stop;
   flange_b.f = -F;
   flange_a.f = F;
   hydraulicPower = p_a*port_a.q + p_b*port_b.q;
