@@ -165,3 +165,18 @@ def test_actuator_force_max_exceeds_static_load(cycle):
     _, fmax = _efficiency_hand(math.pi / 2 - math.radians(2), 80.0)
     stall = 20.7e6 * A_CAP - 3e5 * A_ROD - 101325 * (A_CAP - A_ROD)
     assert fmax < tr.final("actuatorForceMax") < stall  # start transient above the load line, below stall
+
+
+def test_weak_supply_cannot_retract_against_drag(sim):
+    """10 MPa at 100 m/s: the drag moment at the extended end, q*CdA*lcp = 2940 N.m,
+    asks 21.95 kN of the actuator (h(0) = 0.1340 m); the stall force is 1e7*A_a - 3e5*A_b - p_amb*(A_a - A_b) = 19.19 kN.
+    The gear stays down (on the actuator stop, 1 deg past the downlock, which captures it again)."""
+    q = 0.5 * RHO * 100.0**2
+    _, h0 = _linkage(np.array([0.0]))
+    load = q * CDA * LCP / h0[0]
+    stall = 1e7 * A_CAP - 3e5 * A_ROD - 101325 * (A_CAP - A_ROD)
+    assert load == pytest.approx(21948, rel=1e-3) and stall == pytest.approx(19186, rel=1e-3)
+    tr = sim(EXAMPLE, params={"supplyPressure": 1e7, "airspeed": 100.0})
+    assert tr.final("retractionTime") == 0.0  # never uplocked
+    assert max(np.asarray(tr["legAngle"])) < math.radians(1)
+    assert tr.final("downlocked") == 1
