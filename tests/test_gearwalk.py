@@ -45,15 +45,37 @@ def test_leg_damping_log_decrement(sim):
     assert ratio == pytest.approx(math.exp(-2 * math.pi * zeta / math.sqrt(1 - zeta**2)), rel=0.02)
 
 
+def _g1g2_step(t, height, t0, wn=2 * math.pi * 40, zeta=0.7, tu=0.02):
+    """Closed-form step response of G1(s) G2(s) = wn^2/(s^2 + 2 zeta wn s + wn^2) * 1/(tu s + 1) (seed 002
+    eq. 19-20) to a step of ``height`` at ``t0``: partial fractions of H(s)/s."""
+    from scipy import signal
+
+    sys = signal.lti([wn**2], np.polymul([1, 2 * zeta * wn, wn**2], [tu, 1]))
+    tau = np.clip(np.asarray(t, dtype=float) - t0, 0, None)
+    _, y = signal.step(sys, T=np.concatenate(([0.0], tau)))
+    return height * y[1:]
+
+
 def test_brake_chain_torque(sim):
+    """Tests.GearWalk.BrakeChain: BrakeHydraulics.TransferFunctionBrakeLine into Brakes.ThresholdDiscBrake."""
     tr = sim(T + "BrakeChain")
-    k = 0.25 * 6 * 5.77e-3 * (0.19 + 0.12) / 2
-    assert tr.final("brake.y") == pytest.approx(k * 9.6899e6, rel=2e-3)
+    k = 0.25 * 6 * 5.77e-3 * (0.19 + 0.12) / 2  # eq. 22: 1.3415e-3 N.m/Pa
+    sign = 100 / math.sqrt(100**2 + 0.5**2)  # regularised Coulomb sign at 100 rad/s
     assert k * 9.6899e6 == pytest.approx(13000, rel=1e-3)
-    assert tr.at("brake.y", 0.09) == 0.0
-    # below the return-spring pressure P0 = 0.5 MPa the brake gives no torque (eq. 22)
-    i = np.where((tr["actuator.y"] > 1e4) & (tr["actuator.y"] < 4.9e5))[0]
-    assert len(i) > 0 and np.all(tr["brake.y"][i] == 0.0)
+    assert tr.final("actuator.y") == pytest.approx(9.6899e6, rel=1e-4)  # Ks*Ku*pStep after 0.5 s
+    assert tr.final("brake.tauMax") == pytest.approx(k * 9.6899e6, rel=1e-4)
+    # cut torque at flange_b (the stators): the stator.flange receives -tau = +k p, dragged along the rotation
+    assert tr.final("brake.tau") == pytest.approx(-k * 9.6899e6 * sign, rel=1e-4)
+    assert tr.at("brake.tauMax", 0.09) == 0.0
+    # the pressure is the step response of eq. 19-20 (closed form)
+    for t in (0.115, 0.13, 0.15, 0.2):
+        assert tr.at("actuator.y", t) == pytest.approx(float(_g1g2_step([t], 9.6899e6, 0.1)[0]), rel=2e-3, abs=2e3)
+    # below the return-spring pressure P0 = 0.5 MPa the brake gives no torque (eq. 22), above it all of k*p
+    p = tr["actuator.y"]
+    below = (p > 1e4) & (p < 4.9e5)
+    assert below.any() and np.all(tr["brake.tauMax"][below] == 0.0)
+    above = p > 5.1e5
+    assert np.allclose(tr["brake.tauMax"][above], k * p[above], rtol=1e-9)
 
 
 def test_friction_curves(sim):
@@ -65,6 +87,20 @@ def test_friction_curves(sim):
     assert tr.final("muIcy1") == pytest.approx(0.2 * math.sin(2.0875 * math.atan(7.201788 * s1)), rel=1e-9)
     assert tr.final("muDry2") == pytest.approx(0.8 * math.sin(1.5344 * math.atan(14.0326 * s2)), rel=1e-9)
     assert tr.final("muIcyNeg") == pytest.approx(-0.2 * math.sin(2.0875 * math.atan(7.201788 * s2)), rel=1e-9)
+
+
+def test_rolling_radius_eq2(sim):
+    """Tyres.Vertical.esduDeflection, the rolling radius of GearWalkBraking (seed 002 eq. 2)."""
+    tr = sim(T + "RollingRadius")
+    n_static = 0.9 * 5500 * 9.80665
+    delta = n_static / (2.4 * (1.0e6 + 0.08 * 1.0e6) * math.sqrt(0.31 * 0.86)) + 0.03 * 0.31
+    assert delta == pytest.approx(0.045571, abs=1e-6)
+    assert tr.final("delta") == pytest.approx(delta, rel=1e-12)
+    assert tr.final("FBack") == pytest.approx(n_static, rel=1e-12)  # the inverse of esduForce
+    fhat = 5000 / (1.08e6 * 0.31 * math.sqrt(0.31 * 0.86))
+    assert fhat < 0.072  # parabolic branch
+    assert tr.final("deltaSmall") == pytest.approx(0.31 * math.sqrt(fhat / 20), rel=1e-12)
+    assert tr.final("FSmallBack") == pytest.approx(5000, rel=1e-12)
 
 
 def test_leg_rejects_negative_stiffness(sim):

@@ -11,10 +11,12 @@ model GearWalkBraking "Seed 002: gear walk of a half-axle main gear braked from 
   parameter LandingGear.Units.Velocity stopSpeed = 1 "the aircraft counts as stopped below this ground speed";
   parameter GearWalkData data "aircraft, gear, brake and controller data"
     annotation (Placement(transformation(extent={{-140,80},{-120,100}})));
+  parameter LandingGear.Units.Length waterDepth = 0
+    "standing water on the runway (0: none); with runway = wet a flooded runway: zone-1 drag and grip loss of Tyres.WetRunway, >= 0";
   constant LandingGear.Units.Acceleration g = 9.80665;
   final parameter LandingGear.Units.Length rollingRadius = data.tyreDiameter/2
-    - LandingGear.Airframe.GearLeg.tyreDeflectionSeed002(data.mainGearShare*data.aircraftShare*g,
-      data.tyrePressure, data.tyrePressure, data.tyreWidth, data.tyreDiameter)
+    - LandingGear.Tyres.Vertical.esduDeflection(data.mainGearShare*data.aircraftShare*g,
+      data.tyreWidth, data.tyreDiameter, data.tyrePressure, data.tyrePressure)
     "rolling radius: D/2 minus the seed 002 eq. 2 deflection at the static load";
 
   LandingGear.Airframe.GearLeg.AircraftShare aircraft(m=data.aircraftShare, mainGearShare=data.mainGearShare,
@@ -24,8 +26,22 @@ model GearWalkBraking "Seed 002: gear walk of a half-axle main gear braked from 
   LandingGear.Airframe.GearLeg.GearLegForeAft leg(k=strutStiffness, c=data.legDamping, mAxle=data.axleMass,
     vStart=data.touchdownSpeed, useAttachmentSpeed=true)
     annotation (Placement(transformation(extent={{40,60},{80,100}})));
-  LandingGear.Airframe.GearLeg.HalfAxleWheel wheel(J=data.wheelInertia, R=rollingRadius, runway=runway)
+  LandingGear.Tyres.WheelContact wheel(law=LandingGear.Tyres.Friction.FrictionLaw.magicFormula, runway=runway,
+    R=rollingRadius, J=data.wheelInertia, muRoll=0, v_eps=1, w_start=0, useAxleSpeed=true, useWetRunway=true)
+    "seed 002 eq. 4-8 (magic formula eq. 5a-c, no rolling resistance), slip at the axle speed of the leg"
     annotation (Placement(transformation(extent={{80,-20},{120,20}})));
+  LandingGear.Tyres.WetRunway wetRunway(waterDepth=waterDepth, tyreWidth=data.tyreWidth, tyrePressure=data.tyrePressure)
+    "zone-1 drag and grip loss of standing water (none for waterDepth = 0)"
+    annotation (Placement(transformation(extent={{44,30},{64,50}})));
+  LandingGear.Brakes.ThresholdDiscBrake brake(nFaces=data.nSurfaces, rMean=(data.discOuterRadius + data.discInnerRadius)/2,
+    muDisc=discFriction, APiston=data.pistonArea, P0=data.returnSpringPressure, w_eps=0.5)
+    "seed 002 eq. 22: rotors (flange_a) on the wheel, stators (flange_b) on the axle"
+    annotation (Placement(transformation(extent={{-10,-10},{10,10}}, rotation=180, origin={50,0})));
+  LandingGear.Mechanical.Rotational.Fixed stator "the axle does not turn"
+    annotation (Placement(transformation(extent={{20,-10},{40,10}})));
+  LandingGear.Thermal.FixedTemperature discTemperature(T=288.15)
+    "heat sink not modelled: the disc friction does not fade (seed 002)"
+    annotation (Placement(transformation(extent={{24,14},{40,30}})));
   LandingGear.Controllers.BrakingLaws.DecelerationSensor decelerationSensor(Tf=data.decelerationFilter,
     vStart=if data.decelerationSensing == 3 then 0 else data.touchdownSpeed)
     annotation (Placement(transformation(extent={{-120,20},{-100,40}})));
@@ -46,12 +62,9 @@ model GearWalkBraking "Seed 002: gear walk of a half-axle main gear braked from 
     annotation (Placement(transformation(extent={{-60,-60},{-40,-40}})));
   LandingGear.Controllers.BrakingLaws.LawSelector selector(law=law)
     annotation (Placement(transformation(extent={{-20,-20},{0,0}})));
-  LandingGear.Airframe.GearLeg.BrakeActuator actuator(wn=2*3.14159265358979*data.valveFrequency,
-    Kv=data.valveDamping, Tu=data.lineTimeConstant)
-    annotation (Placement(transformation(extent={{10,-20},{30,0}})));
-  LandingGear.Airframe.GearLeg.DiscBrakeTorque brake(discFriction=discFriction, nSurfaces=data.nSurfaces,
-    pistonArea=data.pistonArea, Ro=data.discOuterRadius, Ri=data.discInnerRadius, P0=data.returnSpringPressure)
-    annotation (Placement(transformation(extent={{40,-20},{60,0}})));
+  LandingGear.BrakeHydraulics.TransferFunctionBrakeLine actuator(wn=2*3.14159265358979*data.valveFrequency,
+    Kv=data.valveDamping, Tu=data.lineTimeConstant) "servo valve (eq. 19) and line (eq. 20)"
+    annotation (Placement(transformation(extent={{10,-40},{30,-20}})));
 
   output LandingGear.Units.Time stopTime "time at which the ground speed falls below stopSpeed (current time until then)";
   output LandingGear.Units.Length axleDisplacement "fore-aft deflection of the axle (aft < 0)";
@@ -62,6 +75,7 @@ model GearWalkBraking "Seed 002: gear walk of a half-axle main gear braked from 
   LandingGear.Units.Velocity wheelSpeed "wheel linear speed omega*R";
   LandingGear.Units.Pressure brakePressure "brake pressure";
   LandingGear.Units.Acceleration deceleration "measured aircraft deceleration";
+  LandingGear.Units.Force fluidDrag "zone-1 water drag on the tyre (0 without standing water)";
   Real axleAccelerationG(unit="1") "axle acceleration in g";
   Real axleAccelerationLate(unit="m/s2") "|axle acceleration| from 1 s after the start of braking (0 before)";
   LandingGear.Units.SlipRatio slipMean "mean slip while braking";
@@ -75,20 +89,25 @@ model GearWalkBraking "Seed 002: gear walk of a half-axle main gear braked from 
   LandingGear.Units.Time brakingDuration(start=0, fixed=true) "time spent in the braking phase";
 equation
   connect(aircraft.flange, leg.flange_a) annotation (Line(points={{20,80},{40,80}}, color={0,127,0}));
-  connect(leg.flange_b, wheel.flange) annotation (Line(points={{80,80},{100,80},{100,20}}, color={0,127,0}));
+  connect(leg.flange_b, wheel.axle) annotation (Line(points={{80,80},{126,80},{126,12},{120,12}}, color={0,127,0}));
   connect(aircraft.speed, leg.attachmentSpeed) annotation (Line(points={{-22,92},{-30,92},{-30,56},{30,56},{30,68},{36,68}}, color={0,0,127}));
   connect(leg.axleSpeed, wheel.axleSpeed) annotation (Line(points={{82,68},{90,68},{90,30},{73,30},{73,12},{76,12}}, color={0,0,127}));
-  connect(aircraft.gearLoad, wheel.normalForce) annotation (Line(points={{-22,68},{-26,68},{-26,50},{64,50},{64,-12},{76,-12}}, color={0,0,127}));
+  connect(leg.axleSpeed, wetRunway.v) annotation (Line(points={{82,68},{90,68},{90,58},{38,58},{38,40},{42,40}}, color={0,0,127}));
+  connect(wetRunway.frictionRatio, wheel.frictionRatio) annotation (Line(points={{65,40},{66,40},{66,-6},{76,-6}}, color={0,0,127}));
+  connect(wetRunway.TF, wheel.fluidDrag) annotation (Line(points={{65,46},{68,46},{68,-16},{76,-16}}, color={0,0,127}));
+  connect(aircraft.gearLoad, wheel.N) annotation (Line(points={{-22,68},{-26,68},{-26,52},{70,52},{70,-40},{100,-40},{100,-24}}, color={0,0,127}));
+  connect(brake.flange_a, wheel.flange) annotation (Line(points={{60,0},{100,0}}, color={0,0,0}));
+  connect(brake.flange_b, stator.flange) annotation (Line(points={{40,0},{30,0}}, color={0,0,0}));
+  connect(discTemperature.port, brake.heatPort) annotation (Line(points={{40,22},{50,22},{50,10}}, color={191,0,0}));
   connect(decelerationSensor.y, decelerationLaw.u) annotation (Line(points={{-99,30},{-92,30}}, color={0,0,127}));
   connect(decelerationLaw.y, torqueToPressure.u) annotation (Line(points={{-69,30},{-62,30}}, color={0,0,127}));
   connect(torqueToPressure.y, selector.uDeceleration) annotation (Line(points={{-39,30},{-30,30},{-30,-4},{-22,-4}}, color={0,0,127}));
-  connect(wheel.wheelSpeed, pbm.u) annotation (Line(points={{122,12},{130,12},{130,-80},{-70,-80},{-70,-10},{-62,-10}}, color={0,0,127}));
-  connect(wheel.wheelSpeed, pbmFuzzy.u) annotation (Line(points={{122,12},{130,12},{130,-80},{-70,-80},{-70,-50},{-62,-50}}, color={0,0,127}));
+  connect(wheel.wheelSpeed, pbm.u) annotation (Line(points={{122,-4},{130,-4},{130,-80},{-70,-80},{-70,-10},{-62,-10}}, color={0,0,127}));
+  connect(wheel.wheelSpeed, pbmFuzzy.u) annotation (Line(points={{122,-4},{130,-4},{130,-80},{-70,-80},{-70,-50},{-62,-50}}, color={0,0,127}));
   connect(pbm.y, selector.uPBM) annotation (Line(points={{-39,-10},{-22,-10}}, color={0,0,127}));
   connect(pbmFuzzy.y, selector.uFuzzy) annotation (Line(points={{-39,-50},{-30,-50},{-30,-16},{-22,-16}}, color={0,0,127}));
-  connect(selector.y, actuator.u) annotation (Line(points={{1,-10},{8,-10}}, color={0,0,127}));
-  connect(actuator.y, brake.u) annotation (Line(points={{31,-10},{38,-10}}, color={0,0,127}));
-  connect(brake.y, wheel.brakeTorque) annotation (Line(points={{61,-10},{68,-10},{68,0},{76,0}}, color={0,0,127}));
+  connect(selector.y, actuator.u) annotation (Line(points={{1,-10},{4,-10},{4,-30},{8,-30}}, color={0,0,127}));
+  connect(actuator.y, brake.p) annotation (Line(points={{31,-30},{50,-30},{50,-12}}, color={0,0,127}));
 
   // velocity sensor of the deceleration law (seed 002 3.1): the airframe ground speed (data.decelerationSensing
   // = 1, default), the axle's fore-aft speed (2) or the braked wheel's speed (3); Lagrange weights keep it tunable
@@ -102,8 +121,9 @@ equation
   axleDisplacement = leg.deflection;
   axleAcceleration = leg.aAxle;
   axleAccelerationG = axleAcceleration/g;
-  brakeTorque = brake.y;
+  brakeTorque = brake.tauMax;
   slip = wheel.slip;
+  fluidDrag = wetRunway.TF;
   when aircraftSpeed < stopSpeed then
     stopped = true;
     tStop = time;

@@ -24,6 +24,28 @@ the same value and slope (seed 000 eq. 5.12a has a quadratic small-deflection br
 are not legible in our copy).</p></html>"));
   end esduForce;
 
+  function esduDeflection "Tyre deflection under a load: the inverse of esduForce (seed 002 eq. 2)"
+    extends LandingGear.Icons.Function;
+    input LandingGear.Units.Force F "vertical tyre force (>= 0)";
+    input LandingGear.Units.Length width "tyre section width W";
+    input LandingGear.Units.Length diameter "tyre outer diameter D";
+    input LandingGear.Units.Pressure inflationPressure "inflation pressure p0 (gauge)";
+    input LandingGear.Units.Pressure ratedPressure "rated inflation pressure pr (gauge)";
+    output LandingGear.Units.Length deflection "tyre deflection";
+  protected
+    Real fhat "dimensionless load F/((p0 + 0.08 pr) W sqrt(W D))";
+  algorithm
+    fhat := max(F, 0)/((inflationPressure + 0.08*ratedPressure)*width*sqrt(width*diameter));
+    deflection := width*(if fhat <= 0.072 then sqrt(fhat/20) else (fhat + 0.072)/2.4);
+    annotation (Documentation(info="<html><p>The deflection at which
+<a href=\"modelica://LandingGear.Tyres.Vertical.esduForce\">esduForce</a> gives the load <code>F</code>.
+Above the small-deflection range (<code>delta &gt; 0.06 W</code>) it is seed 002 eq. 2 as published,</p>
+<pre>  delta = F/(2.4 (p0 + 0.08 pr) sqrt(W D)) + 0.03 W</pre>
+<p>and below it the inverse of the parabola <code>20 (delta/W)^2</code>. Worked example (the tyre of
+<code>Examples.GearWalkData</code>): W = 0.31 m, D = 0.86 m, p0 = pr = 1.0 MPa, F = 0.9*5500*9.80665 =
+48543 N: fhat = 0.28081, delta = 0.31*(0.28081 + 0.072)/2.4 = 0.04557 m.</p></html>"));
+  end esduDeflection;
+
   model TyreVertical "Tyre normal force from deflection: linear or ESDU, bottoming on the rim, damping, no pull"
     extends LandingGear.Interfaces.Translational.PartialCompliantWithRelativeStates;
     parameter Integer nTyres(min=1) = 1 "number of identical tyres lumped in parallel";

@@ -10,6 +10,12 @@ model WheelContact "Braked wheel on the runway: wheel inertia, slip, friction la
   parameter LandingGear.Units.Velocity v_eps = 1 "speed below which the slip denominator is held (> 0)";
   parameter LandingGear.Units.AngularVelocity w_eps = 0.1 "angular speed regularising the rolling-resistance moment (> 0)";
   parameter LandingGear.Units.AngularVelocity w_start = 0 "wheel speed at t = 0 (0: spin-up at touchdown)";
+  parameter Boolean useAxleSpeed = false
+    "= true: the axle speed is the input axleSpeed (causal form, e.g. from Airframe.GearLeg.GearLegForeAft.axleSpeed), else der(axle.s)"
+    annotation (Evaluate=true, choices(checkBox=true));
+  parameter Boolean useWetRunway = false
+    "= true: the inputs frictionRatio and fluidDrag (from a Tyres.WetRunway) act on the contact (seed 000 eq. 5.25-5.26)"
+    annotation (Evaluate=true, choices(checkBox=true));
   LandingGear.Interfaces.Rotational.Flange_a flange "wheel hub (brake rotor side)"
     annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
   LandingGear.Interfaces.Translational.Flange_b axle "axle, longitudinal (positive forward)"
@@ -20,6 +26,15 @@ model WheelContact "Braked wheel on the runway: wheel inertia, slip, friction la
     annotation (Placement(transformation(extent={{100,-70},{120,-50}})));
   LandingGear.Interfaces.Signals.RealOutput wheelSpeed(unit="m/s") "wheel circumferential speed omega*R"
     annotation (Placement(transformation(extent={{100,-30},{120,-10}})));
+  LandingGear.Interfaces.Signals.RealInput axleSpeed(unit="m/s") if useAxleSpeed
+    "forward speed of the axle over the ground (useAxleSpeed = true)"
+    annotation (Placement(transformation(extent={{-140,40},{-100,80}})));
+  LandingGear.Interfaces.Signals.RealInput frictionRatio(unit="1") if useWetRunway
+    "available friction over that of the runway curve, e.g. Tyres.WetRunway.frictionRatio (useWetRunway = true)"
+    annotation (Placement(transformation(extent={{-140,-50},{-100,-10}})));
+  LandingGear.Interfaces.Signals.RealInput fluidDrag(unit="N") if useWetRunway
+    "fluid displacement drag T_F on the tyre, positive backwards, e.g. Tyres.WetRunway.TF (useWetRunway = true)"
+    annotation (Placement(transformation(extent={{-140,-100},{-100,-60}})));
   LandingGear.Units.Velocity v "axle (aircraft) speed";
   LandingGear.Units.AngularVelocity w(start=w_start, fixed=true) "wheel angular speed";
   LandingGear.Units.Angle phi(start=0, fixed=true) "wheel rotation angle";
@@ -29,8 +44,14 @@ model WheelContact "Braked wheel on the runway: wheel inertia, slip, friction la
   LandingGear.Units.Torque tauRoll "rolling-resistance moment N*x_c on the wheel (seed 000 eq. 5.14)";
   LandingGear.Units.Length xc "centre-of-pressure offset x_c = mu_R*R (seed 000 eq. 5.14)";
   LandingGear.Units.Power slipPower "power dissipated in the contact patch Fx*(v - omega*R)";
+  LandingGear.Units.Force TF "fluid displacement drag on the tyre, positive backwards (0 unless useWetRunway)";
+  Real gripRatio(unit="1") "available friction / runway curve (1 unless useWetRunway)";
   LandingGear.Tyres.FrictionCurve curve(final law=law, final runway=runway, final scale=frictionScale) "mu(slip)"
     annotation (Placement(transformation(extent={{-60,-60},{-40,-40}})));
+protected
+  LandingGear.Interfaces.Signals.RealInput vAxle "axle speed (internal: input or der(axle.s))";
+  LandingGear.Interfaces.Signals.RealInput ratioIn "friction ratio (internal: input or 1)";
+  LandingGear.Interfaces.Signals.RealInput dragIn "fluid drag (internal: input or 0)";
 initial equation
   assert(R > 0, getInstanceName() + ": R must be > 0, got " + String(R));
   assert(J > 0, getInstanceName() + ": J must be > 0, got " + String(J));
@@ -39,19 +60,31 @@ initial equation
   assert(w_eps > 0, getInstanceName() + ": w_eps must be > 0, got " + String(w_eps));
   assert(frictionScale > 0, getInstanceName() + ": frictionScale must be > 0, got " + String(frictionScale));
 equation
-  v = der(axle.s);
+  connect(axleSpeed, vAxle);
+  connect(frictionRatio, ratioIn);
+  connect(fluidDrag, dragIn);
+  if not useAxleSpeed then
+    vAxle = der(axle.s);
+  end if;
+  if not useWetRunway then
+    ratioIn = 1;
+    dragIn = 0;
+  end if;
+  v = vAxle;
+  gripRatio = ratioIn;
+  TF = dragIn;
   flange.phi = phi;
   w = der(phi);
   wheelSpeed = w*R;
   slip = (v - w*R)/noEvent(max(abs(v), v_eps));
   curve.u = slip;
-  mu = curve.y;
+  mu = curve.y*gripRatio;
   Fx = mu*N;
   xc = muRoll*R;
   tauRoll = N*xc*w/sqrt(w*w + w_eps*w_eps);
   a_w = der(w);
-  J*a_w = Fx*R - tauRoll + flange.tau;
-  axle.f = Fx;
+  J*a_w = (Fx + TF)*R - tauRoll + flange.tau;
+  axle.f = Fx + TF;
   slipPower = Fx*(v - w*R);
   annotation (Icon(coordinateSystem(preserveAspectRatio=true, extent={{-100,-100},{100,100}}),
     graphics={Ellipse(extent={{-80,80},{80,-80}}, lineColor={0,0,0}, fillColor={64,64,64},
@@ -82,6 +115,20 @@ slip stays defined as the aircraft stops; the friction laws are odd in the slip,
 turns faster than the aircraft is pulled back.</p>
 <p><b>Spin-up.</b> With <code>w_start = 0</code> the wheel touches down locked (slip 1) and is spun
 up by the ground friction in a few hundredths of a second.</p>
+<p><b>Causal axle speed.</b> With <code>useAxleSpeed = true</code> the slip takes the axle speed
+from the input <code>axleSpeed</code> instead of <code>der(axle.s)</code>; the force still acts on
+<code>axle</code>. A leg model that has the axle speed as a state and an output
+(<code>Airframe.GearLeg.GearLegForeAft.axleSpeed</code>) then needs no differentiation of its
+position, which keeps the exported model free of an alias state and of an algebraic loop through the
+friction law (<code>Examples.GearWalkBraking</code>).</p>
+<p><b>Wet runway.</b> With <code>useWetRunway = true</code> the friction coefficient of the runway
+curve is multiplied by the input <code>frictionRatio</code> (grip falling towards aquaplaning) and the
+fluid displacement drag <code>fluidDrag</code> (zone 1) is added to the tangential force on the axle
+and to the moment on the wheel, as T_F in eq. 5.25 and 5.26 of seed 000 (no sideslip:
+cos(alpha) = 1); both come from <a href=\"modelica://LandingGear.Tyres.WetRunway\">WetRunway</a>:</p>
+<pre>  mu = mu(slip; law, runway)*frictionRatio
+  axle.f = Fx + T_F,   J*der(omega) = (Fx + T_F)*R - tauRoll + tau_hub</pre>
+<p>Without it, <code>frictionRatio</code> = 1 and <code>T_F</code> = 0.</p>
 <p>Invalid R, J, muRoll, v_eps, w_eps or frictionScale are rejected at initialization.</p>
 </html>"));
 end WheelContact;
