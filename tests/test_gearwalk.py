@@ -210,3 +210,31 @@ def test_gearwalk_fuzzy_keeps_wet_wheel_rolling(sim):
     tp = pbm.time
     assert pbm.final("slip") > 0.3  # PBM alone: past the peak, on the way to a lock
     assert _tmean(tp, pbm["aircraftSpeed"] - pbm["pbm.vRef"], (tp > 3) & (tp < 8)) > 3 * gap_fuzzy
+
+
+def test_gearwalk_dry_runway_has_no_water(gearwalk_deceleration):
+    """waterDepth = 0 (default): Tyres.WetRunway adds no drag and keeps the full grip, exactly."""
+    tr = gearwalk_deceleration
+    assert np.all(tr["fluidDrag"] == 0.0)
+    assert np.all(tr["wheel.gripRatio"] == 1.0)
+
+
+def test_gearwalk_flooded_runway_drag_and_grip(sim):
+    """runway = wet with 12.7 mm of standing water (seed 000 5.14, Tyres.WetRunway): zone-1 drag
+    T_F = rho Cd b h v^2/2 on the tyre, and the grip falls towards the aquaplaning speed 9 sqrt(p) kn."""
+    h, b, cd, rho = 0.0127, 0.31, 0.75, 1000.0
+    tr = sim("LandingGear.Examples.GearWalkBraking", stop_time=3, dt=0.01,
+             params={"law": 2, "runway": 2, "waterDepth": h})
+    # at touchdown, 77 m/s: 0.5*1000*0.75*0.31*0.0127*77^2 = 8753.4 N
+    assert 0.5 * rho * cd * b * h * 77.0**2 == pytest.approx(8753.43, abs=0.01)
+    assert tr["fluidDrag"][0] == pytest.approx(8753.43, rel=1e-4)
+    v = tr["leg.vAxle"]
+    assert np.allclose(tr["fluidDrag"], 0.5 * rho * cd * b * h * v * np.abs(v), rtol=1e-9)
+    # the drag acts on the axle with the friction force (eq. 5.25)
+    assert np.allclose(tr["wheel.axle.f"], tr["wheel.Fx"] + tr["fluidDrag"], rtol=1e-9, atol=1e-6)
+    # aquaplaning speed of a 1.0 MPa (145.04 psi) tyre: 9 sqrt(145.04) kn = 108.39 kn = 55.76 m/s
+    v_p = 9 * math.sqrt(1.0e6 / 6894.757293168) * 0.514444444444
+    assert v_p == pytest.approx(55.76, abs=0.01)
+    x = np.minimum(np.abs(v) / v_p, 1.0)
+    assert np.allclose(tr["wheel.gripRatio"], 1 - 0.95 * (1 - (1 - x**2) ** 2), rtol=1e-9)
+    assert tr["wheel.gripRatio"][0] == pytest.approx(0.05, rel=1e-9)  # 77 m/s > V_P: residual grip only

@@ -174,3 +174,21 @@ def test_servo_valve_drives_actuator_apply_and_release(sim):
     assert tr.at("actuator.p", 0.19) == pytest.approx(101325 + 3e6, rel=1e-3)
     assert tr.final("forceSensor.f") == pytest.approx(0.0, abs=1e-6)
     assert tr.final("actuator.x") == pytest.approx(-500 / 1e8, abs=2e-6)  # back on its stop
+
+
+def test_orifice_fixed_transition_rated_land(sim):
+    """Hydraulic.orificeFlow with dpTransition (the form of BrakeServoValve and BondGraphOrifice): a land
+    rated 10 l/min at 70 bar with the 1 bar transition gives qNom/sqrt(dpNom)*dp/(dp^2 + dpTurb^2)^(1/4)."""
+    tr = sim(H + "RatedOrificeFlow")
+    q_nom, dp_nom, dp_t = 10 / 60000, 7e6, 1e5
+    area = q_nom / (0.7 * math.sqrt(2 * dp_nom / RHO))
+    assert area == pytest.approx(1.8552e-6, rel=1e-4)
+    assert tr.final("q") == pytest.approx(q_nom * (1 + (dp_t / dp_nom) ** 2) ** -0.25, rel=1e-12)  # 0.999949 qNom
+    assert tr.final("qLaminar") == pytest.approx(q_nom / math.sqrt(dp_nom) * 7000 / (7000**2 + dp_t**2) ** 0.25,
+                                                 rel=1e-12)  # 1.3927e-6 m3/s
+    # the default transition is the flow number's: 35265 Pa for this area, so more flow at 7000 Pa
+    dh = math.sqrt(4 * area / math.pi)
+    dp_tr = RHO / 2 * (1000 * NU / dh) ** 2
+    assert dp_tr == pytest.approx(35265, rel=1e-4)
+    assert tr.final("qFlowNumber") == pytest.approx(0.7 * area * math.sqrt(2 / RHO) * 7000 / (7000**2 + dp_tr**2) ** 0.25,
+                                                    rel=1e-12)

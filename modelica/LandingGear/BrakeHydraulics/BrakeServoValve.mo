@@ -7,6 +7,10 @@ model BrakeServoValve "3-way pressure-control servo valve with second-order spoo
   parameter LandingGear.Units.PressureDifference dpNom = 7e6 "pressure drop at which qNom is rated (> 0)";
   parameter Real xLeak(unit="1") = 0.005 "underlap/leakage opening of each land, fraction of full opening (>= 0)";
   parameter LandingGear.Units.PressureDifference dpTurb = 1e5 "laminar-turbulent transition pressure drop (> 0)";
+  parameter LandingGear.Hydraulic.OilProperties oil "oil (its density turns the rating into a land area)";
+  parameter Real Cd(unit="1") = 0.7 "discharge coefficient of a land (turns the rating into a land area), > 0";
+  final parameter LandingGear.Units.Area AFull = qNom/(Cd*sqrt(2*dpNom/oil.rho))
+    "area of a fully open land: Cd*AFull*sqrt(2*dpNom/rho) = qNom";
   LandingGear.Interfaces.Hydraulic.PortA port_P "supply port (pressure line)"
     annotation (Placement(transformation(extent={{-70,-110},{-50,-90}})));
   LandingGear.Interfaces.Hydraulic.PortA port_T "return port (tank line)"
@@ -24,6 +28,8 @@ model BrakeServoValve "3-way pressure-control servo valve with second-order spoo
   LandingGear.Units.VolumeFlowRate qAT "flow control port -> return";
   LandingGear.Units.PressureDifference dpPA "pressure drop supply -> control port";
   LandingGear.Units.PressureDifference dpAT "pressure drop control port -> return";
+  LandingGear.Units.Area APA "open area supply -> control port";
+  LandingGear.Units.Area AAT "open area control port -> return";
 initial equation
   assert(wn > 0, getInstanceName() + ": wn must be > 0, got " + String(wn));
   assert(zeta > 0, getInstanceName() + ": zeta must be > 0, got " + String(zeta));
@@ -31,6 +37,7 @@ initial equation
   assert(dpNom > 0, getInstanceName() + ": dpNom must be > 0, got " + String(dpNom));
   assert(xLeak >= 0, getInstanceName() + ": xLeak must be >= 0, got " + String(xLeak));
   assert(dpTurb > 0, getInstanceName() + ": dpTurb must be > 0, got " + String(dpTurb));
+  assert(Cd > 0, getInstanceName() + ": Cd must be > 0, got " + String(Cd));
 equation
   der(x) = vx;
   der(vx) = wn*wn*(Ks*u - x) - 2*zeta*wn*vx;
@@ -38,8 +45,11 @@ equation
   spool = xs;
   dpPA = port_P.p - port_A.p;
   dpAT = port_A.p - port_T.p;
-  qPA = qNom/sqrt(dpNom)*(noEvent(max(xs, 0)) + xLeak)*dpPA/sqrt(sqrt(dpPA*dpPA + dpTurb*dpTurb));
-  qAT = qNom/sqrt(dpNom)*(noEvent(max(-xs, 0)) + xLeak)*dpAT/sqrt(sqrt(dpAT*dpAT + dpTurb*dpTurb));
+  APA = AFull*(noEvent(max(xs, 0)) + xLeak);
+  AAT = AFull*(noEvent(max(-xs, 0)) + xLeak);
+  // the library's orifice law with the fixed transition dpTurb (Hydraulic.orificeFlow; nu, lambda_crit unused)
+  qPA = LandingGear.Hydraulic.orificeFlow(dpPA, APA, Cd, oil.rho, oil.nu, 1000, dpTurb);
+  qAT = LandingGear.Hydraulic.orificeFlow(dpAT, AAT, Cd, oil.rho, oil.nu, 1000, dpTurb);
   port_P.q = qPA;
   port_T.q = -qAT;
   port_A.q = qAT - qPA;
@@ -61,10 +71,10 @@ return line\"). The spool follows the command through the second-order dynamics 
   xs  = min(max(x, -1), 1)
   qPA = k*(max(xs, 0) + xLeak)*sqrt(|pP - pA|)*sign(pP - pA)
   qAT = k*(max(-xs, 0) + xLeak)*sqrt(|pA - pT|)*sign(pA - pT),   k = qNom/sqrt(dpNom)</pre>
-<p>(square roots regularised below <code>dpTurb</code> as in
-<a href=\"modelica://LandingGear.BrakeHydraulics.regularisedOrificeFlow\">regularisedOrificeFlow</a>, written
-out in the equations because the FMU code generator of the project cannot yet translate several call
-sites of one function).
+<p>(the orifice law of <a href=\"modelica://LandingGear.Hydraulic.orificeFlow\">Hydraulic.orificeFlow</a>
+with the fixed transition <code>dpTurb</code>: the square roots are regularised below it; the land area
+<code>AFull = qNom/(Cd*sqrt(2*dpNom/rho))</code> passes the rated flow, so <code>Cd</code> and the oil
+density only convert the rating and do not change the flow).
 The small underlap <code>xLeak</code> of both lands makes the centred valve a pressure divider, so the
 control pressure is always defined. Commands beyond &plusmn;1 saturate the spool.</p>
 </html>"));

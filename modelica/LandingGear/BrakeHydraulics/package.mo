@@ -13,6 +13,9 @@ pressure servo valve with second-order spool dynamics;</li>
 compressibility (first-order lag of seed 002 eq. 20);</li>
 <li><a href=\"modelica://LandingGear.BrakeHydraulics.BrakeActuator\">BrakeActuator</a>: pistons with
 return spring, 1 mm running clearance and disc-stack contact;</li>
+<li><a href=\"modelica://LandingGear.BrakeHydraulics.TransferFunctionBrakeLine\">TransferFunctionBrakeLine</a>:
+the causal reduced form of seed 002 eq. 19-20, servo valve and line as transfer functions from the
+pressure command to the brake pressure (braking-law studies);</li>
 <li><a href=\"modelica://LandingGear.BrakeHydraulics.AntiSkidBrakeChannel\">AntiSkidBrakeChannel</a>:
 one braked wheel with its anti-skid loop (controller, valve, line, actuator, brake, heat sink,
 tyre), and its bond-graph drawing

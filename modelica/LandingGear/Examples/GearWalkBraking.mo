@@ -147,13 +147,25 @@ equation
 <li><code>law = pbm</code>: reference speed / speed difference with pressure-bias modulation,
 eq. 14-18 (<code>ReferenceSpeedPBM</code>);</li>
 <li><code>law = pbmFuzzy</code>: PBM plus the Mamdani fuzzy controller of Table 2 (<code>FuzzyPBM</code>).</li></ul>
-<p>Plant: the aircraft share (seed 000 eq. 5.9, drag and lift) pulls the axle through the fore-aft
-compliance of the leg (<code>GearLegForeAft</code>, <code>strutStiffness</code> = 1.04e6 N/m, 200 kg axle:
-11.5 Hz; its damper takes the airframe speed as a signal); the wheel
-(seed 002 eq. 4-8, magic-formula friction eq. 5a-c) spins up from rest at touchdown (t = 0) under the
-strut's impact load (a 0.2 s half sine up to 2.2 times the static wheel load) and is braked
-from <code>tBrake</code> = 1 s by the disc brake (eq. 22, <code>discFriction</code> = 0.25) through the
-servo valve (eq. 19) and the line (eq. 20). After the impact the vertical load is the static share of
+<p>Plant, built from the library's parts: the aircraft share (<code>Airframe.GearLeg.AircraftShare</code>,
+seed 000 eq. 5.9, drag and lift) pulls the axle through the fore-aft compliance of the leg
+(<code>Airframe.GearLeg.GearLegForeAft</code>, <code>strutStiffness</code> = 1.04e6 N/m, 200 kg axle:
+11.5 Hz; its damper takes the airframe speed as a signal); the wheel (<code>Tyres.WheelContact</code>
+with the magic formula, seed 002 eq. 4-8 and 5a-c, no rolling resistance, the slip taken at the
+leg's axle speed, rolling radius from eq. 2 by <code>Tyres.Vertical.esduDeflection</code>) spins up
+from rest at touchdown (t = 0) under the strut's impact load (a 0.2 s half sine up to 2.2 times the
+static wheel load) and is braked from <code>tBrake</code> = 1 s by the disc brake of eq. 22
+(<code>Brakes.ThresholdDiscBrake</code>, <code>discFriction</code> = 0.25, its stators on the fixed axle,
+no fade) through the servo valve (eq. 19) and the line (eq. 20)
+(<code>BrakeHydraulics.TransferFunctionBrakeLine</code>).</p>
+<p><b>Runway.</b> <code>runway</code> selects the friction curve of eq. 5 (dry, wet, icy; snow and
+ice as in <code>Tyres.Friction</code>). A <b>flooded</b> runway is <code>runway = wet</code> with
+standing water, <code>waterDepth</code> &gt; 0 (e.g. 0.0127 m): <code>Tyres.WetRunway</code> (seed 000
+&sect;5.14) adds the zone-1 displacement drag <code>0.5*rho*Cd*b*h*v^2</code> to the tyre force and the
+wheel moment (eq. 5.25-5.26) and scales the friction down towards the residual grip at the dynamic
+aquaplaning speed 9 sqrt(p) kn (55.8 m/s for the 1.0 MPa tyre: the touchdown at 77 m/s is above it).
+With <code>waterDepth</code> = 0 (default) it adds nothing (output <code>fluidDrag</code> = 0).</p>
+<p>After the impact the vertical load is the static share of
 weight minus lift (no strut dynamics). Only the selected law is active (the others get a start time
 of 1e6 s). The data that seed 002 leaves open are in <code>GearWalkData</code>, with their sources and
 the four calibrations (aircraft share on the 20 s stop, impact load on the -0.06 m spin-up

@@ -23,6 +23,34 @@ q = Cd*A*sqrt(2*dp/rho) = 1.0738e-4 m3/s (6.44 L/min). Laminar: dp = 1000 Pa (we
 dp_tr = rho/2*(lambda_crit*nu/Dh)^2 = 0.655 bar): q = Cd*A*2*Dh*dp/(rho*lambda_crit*nu) = 1.3273e-7 m3/s.</p></html>"));
   end OrificeFlow;
 
+  model RatedOrificeFlow "Hydraulic.orificeFlow with a fixed transition pressure: a valve land rated by its flow"
+    extends LandingGear.Icons.TestCase;
+    parameter LandingGear.Units.VolumeFlowRate qNom = 10/60000 "rated flow of the open land";
+    parameter LandingGear.Units.PressureDifference dpNom = 7e6 "pressure drop of the rating";
+    parameter LandingGear.Units.PressureDifference dpTurb = 1e5 "transition pressure drop";
+    parameter LandingGear.Units.PressureDifference dp = 7e6 "pressure drop";
+    parameter Real opening(unit="1") = 1 "land opening";
+    parameter LandingGear.Hydraulic.OilProperties oil "oil";
+    parameter Real Cd(unit="1") = 0.7 "discharge coefficient";
+    final parameter LandingGear.Units.Area AFull = qNom/(Cd*sqrt(2*dpNom/oil.rho)) "land area of the rating";
+    Real q(unit="m3/s") "orifice flow at dp";
+    Real qLaminar(unit="m3/s") "orifice flow at dp/1000";
+    Real qFlowNumber(unit="m3/s") "orifice flow at dp with the flow-number transition (dpTransition = 0)";
+    Real x(start=0, fixed=true) "dummy state";
+  equation
+    der(x) = 1;
+    q = LandingGear.Hydraulic.orificeFlow(dp, AFull*opening, Cd, oil.rho, oil.nu, 1000, dpTurb);
+    qLaminar = LandingGear.Hydraulic.orificeFlow(dp/1000, AFull*opening, Cd, oil.rho, oil.nu, 1000, dpTurb);
+    qFlowNumber = LandingGear.Hydraulic.orificeFlow(dp/1000, AFull*opening, Cd, oil.rho, oil.nu, 1000);
+    annotation (experiment(StopTime=0.01, Interval=0.001),
+      Documentation(info="<html><p>Hand result: the land area of a 10 l/min at 70 bar land is
+AFull = qNom/(Cd*sqrt(2*dpNom/rho)) = 1.6667e-4/(0.7*sqrt(2*7e6/850)) = 1.8552e-6 m2; the flow at
+dp = dpNom is qNom*(1 + (dpTurb/dpNom)^2)^(-1/4) = 0.999949*qNom = 1.66658e-4 m3/s, independent of Cd
+and rho; at 7000 Pa (laminar) qNom/sqrt(dpNom)*7000/(7000^2 + 1e10)^(1/4) = 1.3927e-6 m3/s. Without
+dpTransition the transition is that of the flow number 1000 (Dh = 1.5369 mm, nu = 1.4e-5 m2/s:
+dp_tr = 850/2*(1000*1.4e-5/1.5369e-3)^2 = 35265 Pa).</p></html>"));
+  end RatedOrificeFlow;
+
   model VolumePressureRise "Flow injected into a closed volume"
     extends LandingGear.Icons.TestCase;
     LandingGear.Hydraulic.FlowSource pump(q=1e-6)
