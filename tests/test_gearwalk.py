@@ -238,3 +238,12 @@ def test_gearwalk_flooded_runway_drag_and_grip(sim):
     x = np.minimum(np.abs(v) / v_p, 1.0)
     assert np.allclose(tr["wheel.gripRatio"], 1 - 0.95 * (1 - (1 - x**2) ** 2), rtol=1e-9)
     assert tr["wheel.gripRatio"][0] == pytest.approx(0.05, rel=1e-9)  # 77 m/s > V_P: residual grip only
+    # and spins the wheel up with the friction (seed 000 eq. 5.26): J dw/dt = (Fx + T_F) R + tau_brake
+    r = 0.43 - 0.045571106520063  # D/2 - eq. 2 deflection (test_rolling_radius_eq2)
+    assert np.allclose(10.0 * tr["wheel.a_w"], (tr["wheel.Fx"] + tr["fluidDrag"]) * r + tr["wheel.flange.tau"],
+                       rtol=1e-6, atol=1e-3)
+
+
+def test_gearwalk_rejects_negative_water_depth(sim):
+    with pytest.raises(SimulationFailed, match="waterDepth must be >= 0"):
+        sim("LandingGear.Examples.GearWalkBraking", stop_time=0.1, params={"waterDepth": -0.01})
