@@ -93,7 +93,7 @@ def range_fmus(tmp_path_factory):
     return {m: str(build_fmu(m, out_dir=out, compiler="rumoca", opt="-O1")) for m in models}
 
 
-@pytest.mark.timeout(1500)  # 7 FMU builds and 66 short runs; about 3 minutes on an idle 2-core machine
+@pytest.mark.timeout(1500)  # 7 FMU builds and 72 short runs; about 3 minutes on an idle 2-core machine
 def test_quick_subset_ends_in_both_interfaces(range_fmus, tmp_path):
     """3 Latin-hypercube runs of every range (and of the shipped sweep) in ME and in CS: all end."""
     outcomes = robust.robust(quick=True, workers=2, out_dir=tmp_path, fmus=range_fmus)
