@@ -45,15 +45,37 @@ def test_leg_damping_log_decrement(sim):
     assert ratio == pytest.approx(math.exp(-2 * math.pi * zeta / math.sqrt(1 - zeta**2)), rel=0.02)
 
 
+def _g1g2_step(t, height, t0, wn=2 * math.pi * 40, zeta=0.7, tu=0.02):
+    """Closed-form step response of G1(s) G2(s) = wn^2/(s^2 + 2 zeta wn s + wn^2) * 1/(tu s + 1) (seed 002
+    eq. 19-20) to a step of ``height`` at ``t0``: partial fractions of H(s)/s."""
+    from scipy import signal
+
+    sys = signal.lti([wn**2], np.polymul([1, 2 * zeta * wn, wn**2], [tu, 1]))
+    tau = np.clip(np.asarray(t, dtype=float) - t0, 0, None)
+    _, y = signal.step(sys, T=np.concatenate(([0.0], tau)))
+    return height * y[1:]
+
+
 def test_brake_chain_torque(sim):
+    """Tests.GearWalk.BrakeChain: BrakeHydraulics.TransferFunctionBrakeLine into Brakes.ThresholdDiscBrake."""
     tr = sim(T + "BrakeChain")
-    k = 0.25 * 6 * 5.77e-3 * (0.19 + 0.12) / 2
-    assert tr.final("brake.y") == pytest.approx(k * 9.6899e6, rel=2e-3)
+    k = 0.25 * 6 * 5.77e-3 * (0.19 + 0.12) / 2  # eq. 22: 1.3415e-3 N.m/Pa
+    sign = 100 / math.sqrt(100**2 + 0.5**2)  # regularised Coulomb sign at 100 rad/s
     assert k * 9.6899e6 == pytest.approx(13000, rel=1e-3)
-    assert tr.at("brake.y", 0.09) == 0.0
-    # below the return-spring pressure P0 = 0.5 MPa the brake gives no torque (eq. 22)
-    i = np.where((tr["actuator.y"] > 1e4) & (tr["actuator.y"] < 4.9e5))[0]
-    assert len(i) > 0 and np.all(tr["brake.y"][i] == 0.0)
+    assert tr.final("actuator.y") == pytest.approx(9.6899e6, rel=1e-4)  # Ks*Ku*pStep after 0.5 s
+    assert tr.final("brake.tauMax") == pytest.approx(k * 9.6899e6, rel=1e-4)
+    # cut torque at flange_b (the stators): the stator.flange receives -tau = +k p, dragged along the rotation
+    assert tr.final("brake.tau") == pytest.approx(-k * 9.6899e6 * sign, rel=1e-4)
+    assert tr.at("brake.tauMax", 0.09) == 0.0
+    # the pressure is the step response of eq. 19-20 (closed form)
+    for t in (0.115, 0.13, 0.15, 0.2):
+        assert tr.at("actuator.y", t) == pytest.approx(float(_g1g2_step([t], 9.6899e6, 0.1)[0]), rel=2e-3, abs=2e3)
+    # below the return-spring pressure P0 = 0.5 MPa the brake gives no torque (eq. 22), above it all of k*p
+    p = tr["actuator.y"]
+    below = (p > 1e4) & (p < 4.9e5)
+    assert below.any() and np.all(tr["brake.tauMax"][below] == 0.0)
+    above = p > 5.1e5
+    assert np.allclose(tr["brake.tauMax"][above], k * p[above], rtol=1e-9)
 
 
 def test_friction_curves(sim):
@@ -65,6 +87,20 @@ def test_friction_curves(sim):
     assert tr.final("muIcy1") == pytest.approx(0.2 * math.sin(2.0875 * math.atan(7.201788 * s1)), rel=1e-9)
     assert tr.final("muDry2") == pytest.approx(0.8 * math.sin(1.5344 * math.atan(14.0326 * s2)), rel=1e-9)
     assert tr.final("muIcyNeg") == pytest.approx(-0.2 * math.sin(2.0875 * math.atan(7.201788 * s2)), rel=1e-9)
+
+
+def test_rolling_radius_eq2(sim):
+    """Tyres.Vertical.esduDeflection, the rolling radius of GearWalkBraking (seed 002 eq. 2)."""
+    tr = sim(T + "RollingRadius")
+    n_static = 0.9 * 5500 * 9.80665
+    delta = n_static / (2.4 * (1.0e6 + 0.08 * 1.0e6) * math.sqrt(0.31 * 0.86)) + 0.03 * 0.31
+    assert delta == pytest.approx(0.045571, abs=1e-6)
+    assert tr.final("delta") == pytest.approx(delta, rel=1e-12)
+    assert tr.final("FBack") == pytest.approx(n_static, rel=1e-12)  # the inverse of esduForce
+    fhat = 5000 / (1.08e6 * 0.31 * math.sqrt(0.31 * 0.86))
+    assert fhat < 0.072  # parabolic branch
+    assert tr.final("deltaSmall") == pytest.approx(0.31 * math.sqrt(fhat / 20), rel=1e-12)
+    assert tr.final("FSmallBack") == pytest.approx(5000, rel=1e-12)
 
 
 def test_leg_rejects_negative_stiffness(sim):
@@ -174,3 +210,40 @@ def test_gearwalk_fuzzy_keeps_wet_wheel_rolling(sim):
     tp = pbm.time
     assert pbm.final("slip") > 0.3  # PBM alone: past the peak, on the way to a lock
     assert _tmean(tp, pbm["aircraftSpeed"] - pbm["pbm.vRef"], (tp > 3) & (tp < 8)) > 3 * gap_fuzzy
+
+
+def test_gearwalk_dry_runway_has_no_water(gearwalk_deceleration):
+    """waterDepth = 0 (default): Tyres.WetRunway adds no drag and keeps the full grip, exactly."""
+    tr = gearwalk_deceleration
+    assert np.all(tr["fluidDrag"] == 0.0)
+    assert np.all(tr["wheel.gripRatio"] == 1.0)
+
+
+def test_gearwalk_flooded_runway_drag_and_grip(sim):
+    """runway = wet with 12.7 mm of standing water (seed 000 5.14, Tyres.WetRunway): zone-1 drag
+    T_F = rho Cd b h v^2/2 on the tyre, and the grip falls towards the aquaplaning speed 9 sqrt(p) kn."""
+    h, b, cd, rho = 0.0127, 0.31, 0.75, 1000.0
+    tr = sim("LandingGear.Examples.GearWalkBraking", stop_time=3, dt=0.01,
+             params={"law": 2, "runway": 2, "waterDepth": h})
+    # at touchdown, 77 m/s: 0.5*1000*0.75*0.31*0.0127*77^2 = 8753.4 N
+    assert 0.5 * rho * cd * b * h * 77.0**2 == pytest.approx(8753.43, abs=0.01)
+    assert tr["fluidDrag"][0] == pytest.approx(8753.43, rel=1e-4)
+    v = tr["leg.vAxle"]
+    assert np.allclose(tr["fluidDrag"], 0.5 * rho * cd * b * h * v * np.abs(v), rtol=1e-9)
+    # the drag acts on the axle with the friction force (eq. 5.25)
+    assert np.allclose(tr["wheel.axle.f"], tr["wheel.Fx"] + tr["fluidDrag"], rtol=1e-9, atol=1e-6)
+    # aquaplaning speed of a 1.0 MPa (145.04 psi) tyre: 9 sqrt(145.04) kn = 108.39 kn = 55.76 m/s
+    v_p = 9 * math.sqrt(1.0e6 / 6894.757293168) * 0.514444444444
+    assert v_p == pytest.approx(55.76, abs=0.01)
+    x = np.minimum(np.abs(v) / v_p, 1.0)
+    assert np.allclose(tr["wheel.gripRatio"], 1 - 0.95 * (1 - (1 - x**2) ** 2), rtol=1e-9)
+    assert tr["wheel.gripRatio"][0] == pytest.approx(0.05, rel=1e-9)  # 77 m/s > V_P: residual grip only
+    # and spins the wheel up with the friction (seed 000 eq. 5.26): J dw/dt = (Fx + T_F) R + tau_brake
+    r = 0.43 - 0.045571106520063  # D/2 - eq. 2 deflection (test_rolling_radius_eq2)
+    assert np.allclose(10.0 * tr["wheel.a_w"], (tr["wheel.Fx"] + tr["fluidDrag"]) * r + tr["wheel.flange.tau"],
+                       rtol=1e-6, atol=1e-3)
+
+
+def test_gearwalk_rejects_negative_water_depth(sim):
+    with pytest.raises(SimulationFailed, match="waterDepth must be >= 0"):
+        sim("LandingGear.Examples.GearWalkBraking", stop_time=0.1, params={"waterDepth": -0.01})
