@@ -13,7 +13,7 @@ help:
 	@echo "make setup     create .venv, install the landinggear package with its pinned dependencies, fetch SUNDIALS CVODE (build/sundials)"
 	@echo "make check     compile every library class with rumoca and lint annotations"
 	@echo "make test      run the pytest suite"
-	@echo "make fmus      build FMI 2.0 FMUs (ME+CS) of every example into fmus/"
+	@echo "make fmus      build FMI 2.0 and 3.0 FMUs (ME+CS) of every example into fmus/"
 	@echo "make fmi3      build every example as FMI 3.0 too and compare it with its 2.0 FMU (CS within 1e-9, ME 1e-6)"
 	@echo "make validate  build the FMUs and run every published case; writes validation/report.md"
 	@echo "make bench     build, run and sweep benchmarks; writes bench/RESULTS.md"

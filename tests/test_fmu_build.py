@@ -32,6 +32,11 @@ def test_cli_build_manifest_and_incremental(tmp_path, capsys):
     assert e["compiler"] == "rumoca" and e["compiler_version"].startswith("rumoca 0.10")
     assert e["states"] == 1 and e["event_indicators"] == 0 and e["variables"] >= 4
     assert e["fmu"] == str(fmu) and e["build_seconds"] > 0 and len(e["source_hash"]) == 64
+    # `build` without --fmi: a 2.0 and a 3.0 FMU, each with its version in the manifest
+    assert e["fmi_version"] == "2.0"
+    e3 = man["fmus"][f"{MODEL}@fmi3"]
+    assert e3["fmi_version"] == "3.0" and e3["fmu"] == str(out / f"{MODEL}.fmi3.fmu")
+    assert read_model_description(e3["fmu"]).fmiVersion == "3.0"
     md = read_model_description(str(fmu))
     assert md.modelExchange is not None and md.coSimulation is not None
     assert md.coSimulation.canHandleVariableCommunicationStepSize

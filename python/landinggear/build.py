@@ -55,7 +55,10 @@ def _compiler_version(compiler: str) -> str:
     return f"rumoca {rumoca.version()}"
 
 
-DEFAULT_FMI = 2  # the FMI version `build`, `run`, `sweep` and `validate` use unless told otherwise
+DEFAULT_FMI = 2  # the FMI version `run`, `sweep`, `validate` and the Python API use unless told otherwise
+# `landinggear build` without --fmi: both versions (issue 15: 2.0 until 3.0 passed its tests, then both;
+# test_fmi3.py and `make fmi3`, every example, pass)
+BUILD_DEFAULT = "both"
 FMI_ENV = "LANDINGGEAR_FMI"  # set by `run/sweep/validate --fmi` (inherited by sweep workers)
 
 
@@ -252,8 +255,8 @@ def register(sub) -> None:
 
 def add_fmi_option(p, what: str = "build") -> None:
     if what == "build":
-        p.add_argument("--fmi", default=str(DEFAULT_FMI), choices=["2", "3", "both"],
-                       help="FMI version: 2 (default), 3, or both (each model as a 2.0 and a 3.0 FMU)")
+        p.add_argument("--fmi", default=BUILD_DEFAULT, choices=["2", "3", "both"],
+                       help="FMI version: 2, 3, or both (default: each model as a 2.0 and a 3.0 FMU)")
     else:
         p.add_argument("--fmi", default=None, choices=["2", "3"],
                        help=f"FMI version of the FMUs to {what} (built if missing): 2 (default) or 3")
