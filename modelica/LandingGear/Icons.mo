@@ -56,6 +56,15 @@ package Icons "Icons shared by the classes of the library"
       Documentation(info="<html><p>Icon for a package of sources.</p></html>"));
   end SourcesPackage;
 
+  partial package BaseClassesPackage "Icon for a package of partial models shared by the components"
+    extends Icons.Package;
+    annotation (Icon(graphics={
+      Ellipse(extent={{-30,30},{30,-30}}, lineColor={128,128,128}, pattern=LinePattern.Dash),
+      Line(points={{-60,0},{-30,0}}, color={128,128,128}), Line(points={{30,0},{60,0}}, color={128,128,128})}),
+      Documentation(info="<html><p>Icon for a package of base classes (partial models the components of a
+package extend; not for direct use in a diagram).</p></html>"));
+  end BaseClassesPackage;
+
   partial package UnitsPackage "Icon for the package of units"
     extends Icons.Package;
     annotation (Icon(graphics={Text(extent={{-80,60},{80,-60}}, textString="SI", textColor={0,0,0})}),
