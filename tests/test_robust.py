@@ -12,7 +12,7 @@ import pytest
 from landinggear import library, robust
 from landinggear.build import build_fmu
 
-RUNWAYS = ["dry", "wet", "snow", "ice", "icy"]
+RUNWAYS = ["dry", "wet", "snow", "ice"]
 # co-simulation parts with top-level inputs: driven by `landinggear cosim` (tests/test_cosim.py)
 PARTS_WITH_INPUTS = {"LandingGear.Examples.CoSim.BrakedWheel", "LandingGear.Examples.CoSim.StrutAirframe",
                      "LandingGear.Examples.CoSim.Tyre"}

@@ -4,7 +4,7 @@ model GearWalkBraking "Seed 002: gear walk of a half-axle main gear braked from 
   parameter LandingGear.Controllers.BrakingLaws.Law law = LandingGear.Controllers.BrakingLaws.Law.deceleration
     "braking control law";
   parameter LandingGear.Tyres.Friction.RunwayCondition runway = LandingGear.Tyres.Friction.RunwayCondition.dry
-    "runway condition (seed 002: dry, wet, icy; snow and ice are also accepted)";
+    "runway condition (seed 002: dry, wet, icy = ice; snow is also accepted)";
   parameter LandingGear.Units.FrictionCoefficient discFriction = 0.25 "friction coefficient of the brake discs (seed 002: 0.25)";
   parameter LandingGear.Units.TranslationalSpringConstant strutStiffness = 1.04e6
     "equivalent longitudinal stiffness of the strut (seed 002: 1.04e6 N/m)";

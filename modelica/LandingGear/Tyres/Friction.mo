@@ -6,21 +6,22 @@ package Friction "Tyre-runway friction laws: runway condition, Burckhardt law, P
       dry "dry asphalt / dry runway",
       wet "wet asphalt / wet runway",
       snow "snow-covered runway",
-      ice "ice (seed 001 naming); identical to icy",
-      icy "icy runway (seed 002 naming); identical to ice")
+      ice "ice-covered runway (seed 002 says icy)")
     "Runway surface condition (selects the friction-law constants)"
     annotation (Documentation(info="<html>
 <p>Runway condition. Seed 001 (anti-skid, Burckhardt law) names the conditions dry, wet, snow and
-ice; seed 002 (gear walk, magic formula) names them dry, wet and icy. Both namings are literals of
-this one enumeration: <code>ice</code> and <code>icy</code> select exactly the same constants in
-both laws, so an example can use the literal of its own seed.</p>
+ice; seed 002 (gear walk, magic formula) names them dry, wet and <i>icy</i>. The library has one
+literal for the frozen runway, <code>ice</code>; the seeds' <i>icy</i> is an alias in the text only
+(up to version 0.1.0 the enumeration also had a literal <code>icy</code> that gave exactly the same
+constants; the conversion script of
+<a href=\"modelica://LandingGear.UsersGuide.ReleaseNotes\">ReleaseNotes</a> maps it to
+<code>ice</code>, and the harness's case files use <code>ice</code>).</p>
 <table border=\"1\" cellpadding=\"2\">
 <tr><th>literal</th><th>index (rumoca, 1-based)</th><th>seed 001</th><th>seed 002</th></tr>
 <tr><td>dry</td><td>1</td><td>dry</td><td>dry (eq. 5a)</td></tr>
 <tr><td>wet</td><td>2</td><td>wet</td><td>wet (eq. 5b)</td></tr>
 <tr><td>snow</td><td>3</td><td>snowy</td><td>&ndash; (derived, see magicFormulaConstants)</td></tr>
 <tr><td>ice</td><td>4</td><td>ice</td><td>icy (eq. 5c)</td></tr>
-<tr><td>icy</td><td>5</td><td>ice</td><td>icy (eq. 5c)</td></tr>
 </table>
 </html>"));
 
@@ -108,7 +109,7 @@ Vogel, 1993), the set that Kiametis-Filho and seed 001 use for eq. 2
 <tr><td>dry (asphalt)</td><td>1.2801</td><td>23.99</td><td>0.52</td><td>0.170</td><td>1.17</td></tr>
 <tr><td>wet (asphalt)</td><td>0.857</td><td>33.822</td><td>0.347</td><td>0.131</td><td>0.80</td></tr>
 <tr><td>snow</td><td>0.1946</td><td>94.129</td><td>0.0646</td><td>0.060</td><td>0.19</td></tr>
-<tr><td>ice / icy</td><td>0.05</td><td>306.39</td><td>0</td><td>&ndash;</td><td>0.05</td></tr>
+<tr><td>ice</td><td>0.05</td><td>306.39</td><td>0</td><td>&ndash;</td><td>0.05</td></tr>
 </table>
 <p>(Multiple outputs rather than a record: the FMU code generator of rumoca 0.10.2 cannot
 translate record constructors inside functions.)</p>
@@ -158,8 +159,8 @@ Odd in s; the peak D is reached where C*atan(B*s) = pi/2.</p>
 <p>Seed 002 eq. 5a-5c (<code>(B, C, D, E) := magicFormulaConstants(runway)</code>):</p>
 <pre>  dry:  mu = 0.8*sin(1.5344*atan(14.0326*s))     (5a)
   wet:  mu = 0.4*sin(2.0192*atan(8.2098*s))      (5b)
-  icy:  mu = 0.2*sin(2.0875*atan(7.201788*s))    (5c)</pre>
-<p><code>ice</code> and <code>icy</code> both give eq. 5c. Seed 002 has no snow curve: for
+  ice:  mu = 0.2*sin(2.0875*atan(7.201788*s))    (5c, the seed's icy runway)</pre>
+<p>Seed 002 has no snow curve: for
 <code>snow</code> this library uses D = 0.19, C = 2, B = 16.67 (not published), i.e. the peak value
 0.19 and the peak slip 0.06 of the Burckhardt snow curve (C = 2 puts the peak at B*s = 1).</p>
 </html>"));
@@ -194,7 +195,7 @@ ratio <code>s = (V - omega*R)/V</code> (seed 001 eq. 1, seed 002 eq. 4, seed 000
 <ul>
 <li>Burckhardt law, seed 001 eq. 2, with Burckhardt's published constants for dry asphalt, wet
 asphalt, snow and ice;</li>
-<li>Pacejka magic formula, seed 002 eq. 1 and 5a-5c (dry, wet, icy).</li>
+<li>Pacejka magic formula, seed 002 eq. 1 and 5a-5c (dry, wet, icy: the literal <code>ice</code>).</li>
 </ul>
 <p>The component that uses them is <a href=\"modelica://LandingGear.Tyres.WheelContact\">WheelContact</a>.</p>
 </html>"));

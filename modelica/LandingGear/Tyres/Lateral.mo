@@ -58,7 +58,7 @@ derivative of <code>x - E (x - atan x)</code> is 1 at <code>x = 0</code>) and th
     (B, C, mu, E) := LandingGear.Tyres.Friction.magicFormulaConstants(runway);
     annotation (Documentation(info="<html><p>The peak value <code>D</code> of
 <a href=\"modelica://LandingGear.Tyres.Friction.magicFormulaConstants\">magicFormulaConstants</a>: dry 0.8,
-wet 0.4, snow 0.19, ice/icy 0.2; the lateral magic formula uses it as <code>D = mu Fz</code>.</p></html>"));
+wet 0.4, snow 0.19, ice 0.2; the lateral magic formula uses it as <code>D = mu Fz</code>.</p></html>"));
   end peakFriction;
 
   model StraightTangentTyre "Lateral tyre of a trailing wheel: slip angle, straight-tangent string (relaxation length), side force and aligning moment"

@@ -7,7 +7,7 @@ package Tyres "Tyre vertical models, rolling resistance and tyre-runway friction
 <p>Tyre models of the library:</p>
 <ul>
 <li><a href=\"modelica://LandingGear.Tyres.Friction\">Friction</a>: the runway-condition enumeration
-(dry, wet, snow, ice, icy), the Burckhardt law with its published constants (seed 001 eq. 2) and the
+(dry, wet, snow, ice), the Burckhardt law with its published constants (seed 001 eq. 2) and the
 magic formula with the constants of seed 002 eq. 5a-5c;</li>
 <li><a href=\"modelica://LandingGear.Tyres.WheelContact\">WheelContact</a>: braked wheel on the runway
 (wheel inertia, slip ratio regularised at low speed, friction law, rolling resistance of seed 000
