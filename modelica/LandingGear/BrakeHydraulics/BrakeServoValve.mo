@@ -63,8 +63,7 @@ return line\"). The spool follows the command through the second-order dynamics 
   qAT = k*(max(-xs, 0) + xLeak)*sqrt(|pA - pT|)*sign(pA - pT),   k = qNom/sqrt(dpNom)</pre>
 <p>(square roots regularised below <code>dpTurb</code> as in
 <a href=\"modelica://LandingGear.BrakeHydraulics.regularisedOrificeFlow\">regularisedOrificeFlow</a>, written
-out in the equations because the FMU code generator of the project cannot yet translate several call
-sites of one function).
+out in the equations).
 The small underlap <code>xLeak</code> of both lands makes the centred valve a pressure divider, so the
 control pressure is always defined. Commands beyond &plusmn;1 saturate the spool.</p>
 </html>"));

@@ -28,8 +28,8 @@ equation
 <pre>  exp(-sT) ~ Q(-sT)/Q(sT),  Q(z) = sum_k  (2n-k)! n! / ((2n)! k! (n-k)!) z^k</pre>
 <p>realised in controllable canonical form with ascending states x[k] = v^(k-1), where a(s)v = u:
 <code>der(x[k]) = x[k+1]</code>, <code>der(x[n]) = (u - sum(a[k]*x[k]))/a[n+1]</code>,
-<code>y = sum((b[k] - d*a[k])*x[k]) + d*u</code>; the coefficients come from scalar function calls (no
-array-valued functions, which the FMU generator does not translate). Started in steady state. Order 1:
+<code>y = sum((b[k] - d*a[k])*x[k]) + d*u</code>; the coefficients come from one call of
+<code>Internal.padePolynomials</code>. Started in steady state. Order 1:
 (1 - sT/2)/(1 + sT/2). The step response first dips (non-minimum phase) and then follows the
 delayed step; the approximation is good for frequencies below about n/T. Use
 <code>FixedDelay</code> (exact) when the tool supports <code>delay()</code>.</p></html>"));

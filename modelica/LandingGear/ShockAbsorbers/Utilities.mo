@@ -22,7 +22,7 @@ package Utilities "Functions and blocks shared by the shock-absorber models (tab
     annotation (Documentation(info="<html><p>Piecewise-linear interpolation of the points
 <code>(xs[i], ys[i])</code>, held constant outside the table (DADS curve elements with
 <code>SLOPE.LEFT = SLOPE.RIGHT = 0</code>, seed 004 PRESSCU/EMERCU). Written with a for loop and
-if-expressions (rumoca 0.10.2 rejects while loops and if statements in functions).</p></html>"));
+if-expressions (rumoca 0.10.2 cannot lower general while loops in functions).</p></html>"));
   end interpolate;
 
   function firstOpening "Abscissa after which the ordinate of a table first becomes positive"

@@ -55,9 +55,9 @@ package Harness "Tiny models for the harness tests: run, sweep, failures, timeou
 <code>der(z) = wHang cos(wHang t)</code>, which forces any error-controlled integrator into steps of
 a few 1e-8 s, so a run of 0.2 s takes tens of seconds (the sweep timeout test). <code>flag</code> is a Boolean
 parameter mirrored by <code>flagOut</code>.
-<code>tStop</code> ends the run by <code>terminate()</code> (compared with the state <code>clock</code>
-rather than with <code>time</code>, because the rumoca FMU target evaluated a time event
-<code>time &gt;= tStop</code> with the compiled default of <code>tStop</code>). <code>m &le; 0</code>, <code>k &le; 0</code>
+<code>tStop</code> ends the run by <code>terminate()</code> (compared with the state <code>clock</code>,
+a state event; the FMU target also places a time event <code>time &gt;= tStop</code> from the value of
+<code>tStop</code> set before initialization). <code>m &le; 0</code>, <code>k &le; 0</code>
 or <code>d &lt; 0</code> fail at initialization with an assert (the failing-run test).</p>
 </html>"));
   end DampedDrop;

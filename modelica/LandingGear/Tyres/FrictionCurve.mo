@@ -44,9 +44,7 @@ equation
 <p>The friction laws of <a href=\"modelica://LandingGear.Tyres.Friction\">Tyres.Friction</a> as a
 block: <code>y = mu(u)</code> with the slip ratio <code>u</code>, for the Burckhardt law (seed 001
 eq. 2, Burckhardt's constants) or the magic formula (seed 002 eq. 5a-5c), odd in the slip. The
-constants are selected by parameter bindings rather than by calling the functions, so that models
-using it also export to FMUs with rumoca 0.10.2 (its FMU code generator cannot translate
-enumeration literals inside functions). The values are those of
+constants are selected by parameter bindings (evaluated once, at initialization). The values are those of
 <code>Friction.burckhardtConstants</code> and <code>Friction.magicFormulaConstants</code>; the test
 suite checks that both give the same coefficients.</p>
 </html>"));

@@ -66,8 +66,8 @@ deceleration, and at break-away the relative acceleration has the sliding direct
 drops from <code>tau_static</code> to <code>tau_coulomb</code>), so a mode is never left in the
 instant it is entered. At the start the surfaces stick if their relative speed is zero, else they
 slide; a time event at <code>t_check</code> = 1 ns re-checks break-away for a load that is already
-above <code>tau_static</code> at t = 0 (rumoca does not fire a when-condition that is true at the
-start). While stuck <code>lossPower = 0</code>; sliding, the friction power <code>tau*w_rel</code>
+above <code>tau_static</code> at t = 0 (a when-clause does not fire on a condition that is already
+true at the start, MLS 8.3.5). While stuck <code>lossPower = 0</code>; sliding, the friction power <code>tau*w_rel</code>
 leaves through the heat port. Limitation (as in the MSL): two stuck friction elements in a rigid
 loop or in parallel make the holding torques indeterminate (singular system).</p></html>"));
 end PartialFriction;

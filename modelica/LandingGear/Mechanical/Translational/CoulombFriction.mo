@@ -100,7 +100,7 @@ chattering: break-away needs <code>|f| &gt; F_static</code>, sliding ends only a
 <code>v_rel</code> with a deceleration, and at break-away the relative acceleration has the sliding
 direction. At the start the surfaces stick if their relative speed is zero, else they slide; a time
 event at <code>t_check</code> = 1 ns re-checks break-away for a load above <code>F_static</code> at
-t = 0 (rumoca does not fire a when-condition that is already true at the start). Friction power
+t = 0 (a when-clause does not fire on a condition that is already true at the start, MLS 8.3.5). Friction power
 <code>f*v_rel</code> (zero while stuck) leaves through the heat port. Limitation (as in the MSL): two
 stuck friction elements in parallel or in a rigid loop make the holding forces indeterminate.
 Rotational counterparts: <code>Rotational.BearingFriction</code>, <code>Rotational.Clutch</code>.</p></html>"));
