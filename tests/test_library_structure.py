@@ -23,8 +23,12 @@ def _strip(text: str) -> str:
     return re.sub(r"//[^\n]*", "", text)
 
 
+RESOURCES = ROOT / "Resources"  # modelica://LandingGear/Resources/... (conversion scripts): no package
+
+
 def _dirs() -> list[Path]:
-    return [ROOT, *sorted(p for p in ROOT.rglob("*") if p.is_dir())]
+    return [ROOT, *sorted(p for p in ROOT.rglob("*") if p.is_dir() and p != RESOURCES
+                          and RESOURCES not in p.parents)]
 
 
 def _order(d: Path) -> list[str]:

@@ -65,6 +65,17 @@ package Icons "Icons shared by the classes of the library"
 package extend; not for direct use in a diagram).</p></html>"));
   end BaseClassesPackage;
 
+  partial class Information "Icon for an information-only class (users' guide)"
+    annotation (Icon(coordinateSystem(preserveAspectRatio=true, extent={{-100,-100},{100,100}}),
+      graphics={Ellipse(extent={{-100,100},{100,-100}}, lineColor={75,138,73}, fillColor={75,138,73},
+        fillPattern=FillPattern.Solid),
+        Ellipse(extent={{-12,74},{12,50}}, lineColor={255,255,255}, fillColor={255,255,255},
+        fillPattern=FillPattern.Solid),
+        Rectangle(extent={{-10,36},{10,-70}}, lineColor={255,255,255}, fillColor={255,255,255},
+        fillPattern=FillPattern.Solid)}),
+      Documentation(info="<html><p>Icon for a class that only carries documentation.</p></html>"));
+  end Information;
+
   partial package UnitsPackage "Icon for the package of units"
     extends Icons.Package;
     annotation (Icon(graphics={Text(extent={{-80,60},{80,-60}}, textString="SI", textColor={0,0,0})}),

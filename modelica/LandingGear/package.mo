@@ -3,8 +3,10 @@ package LandingGear "Acausal library for aircraft landing-gear and braking syste
   extends LandingGear.Icons.Library;
 
   annotation (
-    version="0.1.0",
+    version="0.2.0",
     uses(),
+    conversion(from(version="0.1.0",
+      script="modelica://LandingGear/Resources/Scripts/Conversion/ConvertLandingGear_from_0.1.0_to_0.2.0.mos")),
     preferredView="info",
     Documentation(info="<html>
 <p><b>LandingGear</b> is an acausal Modelica&nbsp;3 library for aircraft landing-gear and
