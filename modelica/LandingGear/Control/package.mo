@@ -24,6 +24,9 @@ Modelica 3.3);</li>
 <code>BooleanConstant</code>, <code>BooleanStep</code>, <code>Timer</code>, <code>OnDelay</code>
 (the 1 s pilot reaction time of seed 001).</li>
 </ul>
+<p>Sub-packages: <code>Sources</code> (the sources), <code>Components</code> (all other blocks) and
+<code>Interfaces</code> (the signal connectors and partial blocks); see
+<a href=\"modelica://LandingGear.UsersGuide.Conventions\">UsersGuide.Conventions</a>.</p>
 <p>Verified in <code>LandingGear.Tests.Control</code> (tests/test_control.py).</p>
 </html>"));
 end Control;

@@ -19,5 +19,8 @@ a pressure source is connected to them directly).</li>
 valves; the orifice law with a smooth laminar transition is the function <code>orificeFlow</code>.
 Dissipated power goes to the optional heat port.</li>
 </ul>
+<p>Sub-packages as in the Modelica Standard Library: <code>Components</code>, <code>Sources</code>,
+<code>Sensors</code>, <code>Interfaces</code> (connectors and partial models); see
+<a href=\"modelica://LandingGear.UsersGuide.Conventions\">UsersGuide.Conventions</a>.</p>
 <p>Verification models: <code>LandingGear.Tests.Hydraulic</code>.</p></html>"));
 end Hydraulic;

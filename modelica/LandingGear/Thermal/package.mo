@@ -16,6 +16,9 @@ package Thermal "Lumped thermal components: capacitors, conduction, convection, 
 heat-flow sources push Q_flow into the connected component;</li>
 <li><code>TemperatureSensor</code> (output T), <code>HeatFlowSensor</code> (output Q_flow, in series).</li>
 </ul>
+<p>Sub-packages as in the Modelica Standard Library: <code>Components</code>, <code>Sources</code>,
+<code>Sensors</code>, <code>Interfaces</code> (connectors and partial models); see
+<a href=\"modelica://LandingGear.UsersGuide.Conventions\">UsersGuide.Conventions</a>.</p>
 <p>Seed 001 &sect;4 models the disc temperature with exactly these elements: disc body heat capacity
 (C), convection with air (R) and the braking heat input. Verified in
 <code>LandingGear.Tests.Thermal</code> (tests/test_thermal.py).</p>

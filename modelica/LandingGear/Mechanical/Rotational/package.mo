@@ -9,9 +9,12 @@ stuck, see <code>PartialFriction</code>): <code>BearingFriction</code> (shaft to
 <code>Clutch</code> (between two flanges, normal-force input; a brake with one flange fixed).
 Compliant: <code>Spring</code>, <code>Damper</code>,
 <code>SpringDamper</code>. Transmissions: <code>IdealGear</code>, <code>IdealGearR2T</code>
-(rack/screw, rotation to translation), <code>IdealRollingWheel</code> (radius R). Sources:
-<code>Fixed</code>, <code>Torque</code>, <code>ConstantTorque</code>, <code>Position</code>,
+(rack/screw, rotation to translation), <code>IdealRollingWheel</code> (radius R), and the support
+<code>Fixed</code>. Sources: <code>Torque</code>, <code>ConstantTorque</code>, <code>Position</code>,
 <code>Speed</code>. Sensors: <code>AngleSensor</code>, <code>SpeedSensor</code>,
 <code>TorqueSensor</code>, <code>PowerSensor</code>.</p>
+<p>Sub-packages as in the Modelica Standard Library: <code>Components</code>, <code>Sources</code>,
+<code>Sensors</code>, <code>Interfaces</code> (connectors and partial models), <code>BaseClasses</code>; see
+<a href=\"modelica://LandingGear.UsersGuide.Conventions\">UsersGuide.Conventions</a>.</p>
 <p>Verification models: <code>LandingGear.Tests.Rotational</code>.</p></html>"));
 end Rotational;
