@@ -136,6 +136,7 @@ TEXT_GLOBS = ["python/landinggear/**/*.py", "python/landinggear/**/*.toml", "pyt
               "validation/*.md", "validation/**/*.py", "validation/**/*.md", "bench/*.md", "docs/**/*.md",
               "*.md", "Makefile"]
 SKIP_PARTS = {".venv", "build", "fmus", "__pycache__", ".git", "tools"}
+SKIP_FILES = {"tests/test_relayout.py"}  # its synthetic library is written in the old names on purpose
 BEGIN, END = "<!-- relayout:begin -->", "<!-- relayout:end -->"
 
 # ---------------------------------------------------------------------------------------------
@@ -870,7 +871,8 @@ def text_files(root: Path) -> list[Path]:
     seen = []
     for g in TEXT_GLOBS:
         for p in root.glob(g):
-            if p.is_file() and not (set(p.relative_to(root).parts) & SKIP_PARTS) and p not in seen:
+            if p.is_file() and not (set(p.relative_to(root).parts) & SKIP_PARTS) and p not in seen \
+                    and p.relative_to(root).as_posix() not in SKIP_FILES:
                 seen.append(p)
     return seen
 
