@@ -8,6 +8,16 @@ are listed at the end (exit status 0 unless --strict and something was left).
 
     python tools/relayout.py [--root .] [--dry-run] [--strict]
 
+After merging branches that edit the library in the old layout (drop the commit "relayout: applied"
+first, or merge the commit before it):
+
+    python tools/relayout.py --dry-run | tail -20     # what it will do, and the notes
+    python tools/relayout.py && git add -A && git commit -m "relayout: applied (python tools/relayout.py)"
+    python tools/relayout.py --dry-run                 # "relayout: 0 changes (dry run)"
+    landinggear check && make fmus && landinggear validate && make test
+
+A class added by a merged branch keeps its place; add it to CLASS_MOVES to move it too.
+
 What it rewrites:
 - Modelica (modelica/LandingGear/**.mo): the class moves (files are moved with `git mv`, `within`
   lines and package.order files follow, new sub-packages get package.mo/package.order), renames of
