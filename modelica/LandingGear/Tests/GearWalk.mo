@@ -61,7 +61,7 @@ the step response of G1(s) G2(s) (40 Hz, damping 0.7, 20 ms).</p></html>"));
       runway=LandingGear.Tyres.Friction.RunwayCondition.wet)
       annotation (Placement(transformation(extent={{-10,10},{10,30}})));
     LandingGear.Tyres.FrictionCurve icy(law=LandingGear.Tyres.Friction.FrictionLaw.magicFormula,
-      runway=LandingGear.Tyres.Friction.RunwayCondition.icy)
+      runway=LandingGear.Tyres.Friction.RunwayCondition.ice)
       annotation (Placement(transformation(extent={{-10,-30},{10,-10}})));
     Real muDry1 "dry, slip1";
     Real muWet1 "wet, slip1";
