@@ -76,7 +76,7 @@ CLASS_MOVES: dict[str, str] = {
     **_into("Hydraulic", "Sources", "PressureSource FlowSource Tank"),
     **_into("Hydraulic", "Sensors", "PressureSensor FlowSensor"),
     **_into("Hydraulic", "Components", "Volume Orifice VariableOrifice LaminarResistance Line CheckValve "
-                                       "ReliefValve ServoValve3Way SingleActingActuator GasAccumulator"),
+                                       "ReliefValve ServoValve3Way SingleActingActuator DoubleActingActuator SelectorValve GasAccumulator"),
     # Mechanical.Translational
     **_into("Mechanical.Translational", "Components", "Mass Spring Damper SpringDamper Fixed ElastoGap "
                                                       "MassWithStops MassWithFriction CoulombFriction"),
