@@ -399,7 +399,7 @@ def test_string_parameter(tmp_path):
 
 
 def test_pade_delay_and_delay_operator(tmp_path):
-    """Control.PadeDelay exports (one call of padePolynomials: rumoca's per-call copies of a
+    """Control.Components.PadeDelay exports (one call of padePolynomials: rumoca's per-call copies of a
     function with folded constant arguments cannot be told apart at an FMU call site, so such a
     call fails the build instead of calling the wrong copy); its third-order output of sin(pi t)
     follows sin(pi (t - 0.3)) within 5e-3 after the start transient. delay() itself has no
@@ -407,15 +407,15 @@ def test_pade_delay_and_delay_operator(tmp_path):
     src = tmp_path / "Delays.mo"
     src.write_text(textwrap.dedent("""
         model PadeOnly
-          LandingGear.Control.Sine sine(amplitude=1, f=0.5);
-          LandingGear.Control.PadeDelay pade(delayTime=0.3, n=3);
+          LandingGear.Control.Sources.Sine sine(amplitude=1, f=0.5);
+          LandingGear.Control.Components.PadeDelay pade(delayTime=0.3, n=3);
           output Real y = pade.y;
         equation
           connect(sine.y, pade.u);
         end PadeOnly;
         model ExactDelay
-          LandingGear.Control.Sine sine(amplitude=1, f=0.5);
-          LandingGear.Control.FixedDelay fixed(delayTime=0.3);
+          LandingGear.Control.Sources.Sine sine(amplitude=1, f=0.5);
+          LandingGear.Control.Components.FixedDelay fixed(delayTime=0.3);
           output Real y = fixed.y;
         equation
           connect(sine.y, fixed.u);

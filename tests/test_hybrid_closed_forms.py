@@ -251,7 +251,7 @@ def test_state_starting_on_its_limit_stays_there_rumoca(limit_fmu):
     assert np.max(np.abs(tr["V"] - 10.0)) < 1e-9
 
 
-# ---- a contact relation on its boundary at the start (Hydraulic.SingleActingActuator F_stop) -----
+# ---- a contact relation on its boundary at the start (Hydraulic.Components.SingleActingActuator F_stop) -----
 STOP_MODEL = """
 model StopAtStart "A piston pushed by its preload into an elastic stop it touches at t = 0"
   parameter Real m = 0.1;
@@ -287,7 +287,7 @@ def _check_stop(x, where):
 def test_stop_touched_at_the_start_fmu(stop_fmu, fmi_type):
     """Closed form: the mass-spring-damper on the stop (omega = 31623 rad/s, zeta = 0.158) dips to
     -5e-6 (1 + exp(-zeta pi / sqrt(1 - zeta^2))) = -8.02e-6 m and settles at -F/c = -5e-6 m.
-    Hydraulic.SingleActingActuator's end stop starts like this (x(0) = 0): ServoActuator's piston
+    Hydraulic.Components.SingleActingActuator's end stop starts like this (x(0) = 0): ServoActuator's piston
     starts 58 us late in both FMUs and meets the wall late (actuator.v 0.064 against 0.037 m/s at
     0.051 s)."""
     r = simulate_fmu(str(stop_fmu[0]), fmi_type=fmi_type, stop_time=0.01, output_interval=1e-4,

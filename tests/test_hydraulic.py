@@ -177,7 +177,7 @@ def test_servo_valve_drives_actuator_apply_and_release(sim):
 
 
 def test_orifice_fixed_transition_rated_land(sim):
-    """Hydraulic.orificeFlow with dpTransition (the form of BrakeServoValve and BondGraphOrifice): a land
+    """Hydraulic.orificeFlow with dpTransition (the form of BrakeHydraulics.ServoValve and BondGraphOrifice): a land
     rated 10 l/min at 70 bar with the 1 bar transition gives qNom/sqrt(dpNom)*dp/(dp^2 + dpTurb^2)^(1/4)."""
     tr = sim(H + "RatedOrificeFlow")
     q_nom, dp_nom, dp_t = 10 / 60000, 7e6, 1e5

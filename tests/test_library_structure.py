@@ -240,8 +240,8 @@ def _conditional_members(q: str, classes: dict[str, str], depth: int = 0) -> set
 def test_conditional_components_only_in_connect():
     """Spec 4.4.5: a conditional component may only be modified or used in connect()."""
     classes = _class_texts()
-    assert "LandingGear.Interfaces.Thermal.PartialConditionalHeatPort" in classes
-    assert "heatPort" in _conditional_members("LandingGear.Mechanical.Rotational.Clutch", classes)
+    assert "LandingGear.Thermal.Interfaces.PartialConditionalHeatPort" in classes
+    assert "heatPort" in _conditional_members("LandingGear.Mechanical.Rotational.Components.Clutch", classes)
     bad = []
     for q, text in classes.items():
         scope = q.rpartition(".")[0]

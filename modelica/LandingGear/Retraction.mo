@@ -15,13 +15,13 @@ package Retraction "Landing-gear extension and retraction (seed 000 §5.3): gear
     parameter LandingGear.Units.Density rho = 1.225 "air density (> 0)";
     parameter LandingGear.Units.Acceleration g = 9.81 "gravity";
     parameter LandingGear.Units.Angle phi_start = 0 "leg angle at t = 0 (0: extended, down)";
-    LandingGear.Interfaces.Rotational.Flange_a pivot "leg pivot on the airframe (for the uplock and downlock)"
+    LandingGear.Mechanical.Rotational.Interfaces.Flange_a pivot "leg pivot on the airframe (for the uplock and downlock)"
       annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
-    LandingGear.Interfaces.Translational.Flange_b rod "actuator end on the leg: s = actuator length L(phi), f = actuator force along it"
+    LandingGear.Mechanical.Translational.Interfaces.Flange_b rod "actuator end on the leg: s = actuator length L(phi), f = actuator force along it"
       annotation (Placement(transformation(extent={{90,50},{110,70}})));
-    LandingGear.Interfaces.Signals.RealInput airspeed(unit="m/s") "true airspeed"
+    LandingGear.Control.Interfaces.RealInput airspeed(unit="m/s") "true airspeed"
       annotation (Placement(transformation(extent={{-140,-80},{-100,-40}})));
-    LandingGear.Interfaces.Signals.RealOutput angle(unit="rad") "leg angle (0 down, positive towards retracted)"
+    LandingGear.Control.Interfaces.RealOutput angle(unit="rad") "leg angle (0 down, positive towards retracted)"
       annotation (Placement(transformation(extent={{100,-70},{120,-50}})));
     LandingGear.Units.Angle phi(start=phi_start, fixed=true) "leg angle";
     LandingGear.Units.AngularVelocity w(start=0, fixed=true) "leg angular speed";
@@ -89,11 +89,11 @@ actuator approaches its dead centre (h = 0 at 99.5&deg;) at full retraction.</p>
     parameter LandingGear.Units.RotationalSpringConstant c = 1e7 "stiffness of the closed latch (> 0)";
     parameter LandingGear.Units.RotationalDampingConstant d = 1e5 "damping of the closed latch (>= 0)";
     parameter Boolean startLocked = false "latch closed at t = 0";
-    LandingGear.Interfaces.Rotational.Flange_b flange "to the leg pivot"
+    LandingGear.Mechanical.Rotational.Interfaces.Flange_b flange "to the leg pivot"
       annotation (Placement(transformation(extent={{90,-10},{110,10}})));
-    LandingGear.Interfaces.Signals.BooleanInput release "release command (true: open and stay open)"
+    LandingGear.Control.Interfaces.BooleanInput release "release command (true: open and stay open)"
       annotation (Placement(transformation(extent={{-140,-20},{-100,20}})));
-    LandingGear.Interfaces.Signals.BooleanOutput locked "latch closed"
+    LandingGear.Control.Interfaces.BooleanOutput locked "latch closed"
       annotation (Placement(transformation(origin={0,-110}, extent={{-10,-10},{10,10}}, rotation=-90)));
     LandingGear.Units.Angle phi "leg angle";
     LandingGear.Units.Torque tau "torque of the latch on the leg";
@@ -135,20 +135,20 @@ parameters are rejected at initialization.</p>
 
 
   block GearSelector "Gear lever logic: selector valve command and lock releases from the lever and the locks, free-fall (emergency) extension"
-    extends LandingGear.Interfaces.Signals.Block;
-    LandingGear.Interfaces.Signals.BooleanInput gearDown "gear lever down (false: up)"
+    extends LandingGear.Control.Interfaces.Block;
+    LandingGear.Control.Interfaces.BooleanInput gearDown "gear lever down (false: up)"
       annotation (Placement(transformation(extent={{-140,40},{-100,80}})));
-    LandingGear.Interfaces.Signals.BooleanInput freeFall "emergency extension: selector to neutral, uplock released, no hydraulic power"
+    LandingGear.Control.Interfaces.BooleanInput freeFall "emergency extension: selector to neutral, uplock released, no hydraulic power"
       annotation (Placement(transformation(extent={{-140,0},{-100,40}})));
-    LandingGear.Interfaces.Signals.BooleanInput upLocked "uplock closed"
+    LandingGear.Control.Interfaces.BooleanInput upLocked "uplock closed"
       annotation (Placement(transformation(extent={{-140,-40},{-100,0}})));
-    LandingGear.Interfaces.Signals.BooleanInput downLocked "downlock closed"
+    LandingGear.Control.Interfaces.BooleanInput downLocked "downlock closed"
       annotation (Placement(transformation(extent={{-140,-80},{-100,-40}})));
-    LandingGear.Interfaces.Signals.RealOutput u(unit="1") "selector command: 1 up, 0 neutral, -1 down"
+    LandingGear.Control.Interfaces.RealOutput u(unit="1") "selector command: 1 up, 0 neutral, -1 down"
       annotation (Placement(transformation(extent={{100,50},{120,70}})));
-    LandingGear.Interfaces.Signals.BooleanOutput releaseUplock "release command of the uplock"
+    LandingGear.Control.Interfaces.BooleanOutput releaseUplock "release command of the uplock"
       annotation (Placement(transformation(extent={{100,-10},{120,10}})));
-    LandingGear.Interfaces.Signals.BooleanOutput releaseDownlock "release command of the downlock"
+    LandingGear.Control.Interfaces.BooleanOutput releaseDownlock "release command of the downlock"
       annotation (Placement(transformation(extent={{100,-70},{120,-50}})));
   equation
     // lever up: downlock released, selector up until the uplock holds the gear, then neutral;
@@ -164,7 +164,7 @@ parameters are rejected at initialization.</p>
         Text(extent={{-90,-72},{90,-96}}, textString="UP/DN", textColor={0,0,0})}),
       Documentation(info="<html>
 <p>The sequencing of a gear extension/retraction circuit (seed 000 &sect;5.3): the lever selects up or
-down; the selector valve (<a href=\"modelica://LandingGear.Hydraulic.SelectorValve\">Hydraulic.SelectorValve</a>)
+down; the selector valve (<a href=\"modelica://LandingGear.Hydraulic.Components.SelectorValve\">Hydraulic.Components.SelectorValve</a>)
 is driven until the lock of the selected position (<a href=\"modelica://LandingGear.Retraction.Latch\">Latch</a>)
 holds the gear, then returns to neutral, where the lines are depressurised and the locks carry the gear.
 The lock of the other position is released while that position is not selected.</p>
@@ -181,8 +181,8 @@ the selector, and the downlock captures it.</p>
 gravity and drag loads (<a href=\"modelica://LandingGear.Retraction.Leg\">Leg</a>), and the uplock
 and downlock (<a href=\"modelica://LandingGear.Retraction.Latch\">Latch</a>), and the lever logic
 (<a href=\"modelica://LandingGear.Retraction.GearSelector\">GearSelector</a>). The hydraulic parts are
-<a href=\"modelica://LandingGear.Hydraulic.DoubleActingActuator\">Hydraulic.DoubleActingActuator</a> and
-<a href=\"modelica://LandingGear.Hydraulic.SelectorValve\">Hydraulic.SelectorValve</a>; the example is
+<a href=\"modelica://LandingGear.Hydraulic.Components.DoubleActingActuator\">Hydraulic.Components.DoubleActingActuator</a> and
+<a href=\"modelica://LandingGear.Hydraulic.Components.SelectorValve\">Hydraulic.Components.SelectorValve</a>; the example is
 <a href=\"modelica://LandingGear.Examples.GearRetraction\">Examples.GearRetraction</a>.</p>
 </html>"));
 end Retraction;

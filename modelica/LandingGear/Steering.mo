@@ -11,15 +11,15 @@ package Steering "Nose-wheel steering (seed 000 §5.3, fig. 5.8): push-pull line
     parameter LandingGear.Units.Angle thetaStop = 1.308996939 "mechanical steering stops at +-thetaStop (75 deg), > 0";
     parameter LandingGear.Units.RotationalSpringConstant cStop = 1e6 "stiffness of the steering stops (> 0)";
     parameter LandingGear.Units.AbsolutePressure p_start = 101325 "chamber pressures at t = 0";
-    LandingGear.Interfaces.Hydraulic.PortA port_1 "chamber of actuator 1 (pressure turns the collar positive)"
+    LandingGear.Hydraulic.Interfaces.Port_a port_1 "chamber of actuator 1 (pressure turns the collar positive)"
       annotation (Placement(transformation(extent={{-110,50},{-90,70}})));
-    LandingGear.Interfaces.Hydraulic.PortA port_2 "chamber of actuator 2 (pressure turns the collar negative)"
+    LandingGear.Hydraulic.Interfaces.Port_a port_2 "chamber of actuator 2 (pressure turns the collar negative)"
       annotation (Placement(transformation(extent={{-110,-70},{-90,-50}})));
-    LandingGear.Interfaces.Rotational.Flange_b flange "steering collar (nose-gear yaw axis)"
+    LandingGear.Mechanical.Rotational.Interfaces.Flange_b flange "steering collar (nose-gear yaw axis)"
       annotation (Placement(transformation(extent={{90,-10},{110,10}})));
-    LandingGear.Interfaces.Signals.RealOutput theta(unit="rad") "steering angle"
+    LandingGear.Control.Interfaces.RealOutput theta(unit="rad") "steering angle"
       annotation (Placement(transformation(origin={-40,-110}, extent={{-10,-10},{10,10}}, rotation=-90)));
-    LandingGear.Interfaces.Signals.RealOutput rate(unit="rad/s") "steering rate"
+    LandingGear.Control.Interfaces.RealOutput rate(unit="rad/s") "steering rate"
       annotation (Placement(transformation(origin={40,-110}, extent={{-10,-10},{10,10}}, rotation=-90)));
     LandingGear.Units.AbsolutePressure p1(start=p_start, fixed=true) "pressure in chamber 1";
     LandingGear.Units.AbsolutePressure p2(start=p_start, fixed=true) "pressure in chamber 2";
@@ -72,21 +72,21 @@ rejected at initialization.</p>
   end PushPullActuators;
 
   block SteeringControl "Steering command: angle limit, proportional position loop on the servo valves, bypass when steering is off"
-    extends LandingGear.Interfaces.Signals.Block;
+    extends LandingGear.Control.Interfaces.Block;
     parameter LandingGear.Units.Angle thetaMax = 1.221730476 "steering angle limit of the command (70 deg), > 0";
     parameter Real K(unit="1/rad") = 11.459 "valve command per radian of angle error (full opening beyond 5 deg), > 0";
     parameter LandingGear.Units.Area bypassArea = 2e-6 "bypass orifice area when steering is off (> 0)";
-    LandingGear.Interfaces.Signals.RealInput thetaCmd(unit="rad") "steering command (tiller or pedals)"
+    LandingGear.Control.Interfaces.RealInput thetaCmd(unit="rad") "steering command (tiller or pedals)"
       annotation (Placement(transformation(extent={{-140,40},{-100,80}})));
-    LandingGear.Interfaces.Signals.RealInput theta(unit="rad") "measured steering angle"
+    LandingGear.Control.Interfaces.RealInput theta(unit="rad") "measured steering angle"
       annotation (Placement(transformation(extent={{-140,-80},{-100,-40}})));
-    LandingGear.Interfaces.Signals.BooleanInput on "steering engaged (false: valves closed, bypass open: castoring and centring)"
+    LandingGear.Control.Interfaces.BooleanInput on "steering engaged (false: valves closed, bypass open: castoring and centring)"
       annotation (Placement(transformation(origin={0,-120}, extent={{-20,-20},{20,20}}, rotation=90)));
-    LandingGear.Interfaces.Signals.RealOutput uPush(unit="1") "command of the servo valve of chamber 1, -1..1"
+    LandingGear.Control.Interfaces.RealOutput uPush(unit="1") "command of the servo valve of chamber 1, -1..1"
       annotation (Placement(transformation(extent={{100,50},{120,70}})));
-    LandingGear.Interfaces.Signals.RealOutput uPull(unit="1") "command of the servo valve of chamber 2 (= -uPush)"
+    LandingGear.Control.Interfaces.RealOutput uPull(unit="1") "command of the servo valve of chamber 2 (= -uPush)"
       annotation (Placement(transformation(extent={{100,-10},{120,10}})));
-    LandingGear.Interfaces.Signals.RealOutput bypass(unit="m2") "area of the bypass between the chambers"
+    LandingGear.Control.Interfaces.RealOutput bypass(unit="m2") "area of the bypass between the chambers"
       annotation (Placement(transformation(extent={{100,-70},{120,-50}})));
     LandingGear.Units.Angle thetaLimited "command after the angle limit";
   initial equation

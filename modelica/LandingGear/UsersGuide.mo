@@ -135,6 +135,137 @@ Models of 0.1.0 convert with the conversion script
 <code>Resources/Scripts/Conversion/ConvertLandingGear_from_0.1.0_to_0.2.0.mos</code>, referenced by the
 <code>conversion</code> annotation of the library (MLS 18.8). The renames (old name, new name):</p>
 <!-- relayout:begin -->
+<table border=\"1\" cellpadding=\"2\">
+<tr><th>0.1.0</th><th>0.2.0</th></tr>
+<tr><td>Interfaces.Hydraulic</td><td>Hydraulic.Interfaces</td></tr>
+<tr><td>Interfaces.Hydraulic.PortA</td><td>Hydraulic.Interfaces.Port_a</td></tr>
+<tr><td>Interfaces.Hydraulic.PortB</td><td>Hydraulic.Interfaces.Port_b</td></tr>
+<tr><td>Interfaces.Translational</td><td>Mechanical.Translational.Interfaces</td></tr>
+<tr><td>Interfaces.Rotational</td><td>Mechanical.Rotational.Interfaces</td></tr>
+<tr><td>Interfaces.Thermal</td><td>Thermal.Interfaces</td></tr>
+<tr><td>Interfaces.Signals</td><td>Control.Interfaces</td></tr>
+<tr><td>Interfaces.BondGraph</td><td>BondGraph.Interfaces</td></tr>
+<tr><td>Hydraulic.PressureSource</td><td>Hydraulic.Sources.PressureSource</td></tr>
+<tr><td>Hydraulic.FlowSource</td><td>Hydraulic.Sources.FlowSource</td></tr>
+<tr><td>Hydraulic.Tank</td><td>Hydraulic.Sources.Tank</td></tr>
+<tr><td>Hydraulic.PressureSensor</td><td>Hydraulic.Sensors.PressureSensor</td></tr>
+<tr><td>Hydraulic.FlowSensor</td><td>Hydraulic.Sensors.FlowSensor</td></tr>
+<tr><td>Hydraulic.Volume</td><td>Hydraulic.Components.Volume</td></tr>
+<tr><td>Hydraulic.Orifice</td><td>Hydraulic.Components.Orifice</td></tr>
+<tr><td>Hydraulic.VariableOrifice</td><td>Hydraulic.Components.VariableOrifice</td></tr>
+<tr><td>Hydraulic.LaminarResistance</td><td>Hydraulic.Components.LaminarResistance</td></tr>
+<tr><td>Hydraulic.Line</td><td>Hydraulic.Components.Line</td></tr>
+<tr><td>Hydraulic.CheckValve</td><td>Hydraulic.Components.CheckValve</td></tr>
+<tr><td>Hydraulic.ReliefValve</td><td>Hydraulic.Components.ReliefValve</td></tr>
+<tr><td>Hydraulic.ServoValve3Way</td><td>Hydraulic.Components.ServoValve3Way</td></tr>
+<tr><td>Hydraulic.SingleActingActuator</td><td>Hydraulic.Components.SingleActingActuator</td></tr>
+<tr><td>Hydraulic.DoubleActingActuator</td><td>Hydraulic.Components.DoubleActingActuator</td></tr>
+<tr><td>Hydraulic.SelectorValve</td><td>Hydraulic.Components.SelectorValve</td></tr>
+<tr><td>Hydraulic.GasAccumulator</td><td>Hydraulic.Components.GasAccumulator</td></tr>
+<tr><td>Mechanical.Translational.Mass</td><td>Mechanical.Translational.Components.Mass</td></tr>
+<tr><td>Mechanical.Translational.Spring</td><td>Mechanical.Translational.Components.Spring</td></tr>
+<tr><td>Mechanical.Translational.Damper</td><td>Mechanical.Translational.Components.Damper</td></tr>
+<tr><td>Mechanical.Translational.SpringDamper</td><td>Mechanical.Translational.Components.SpringDamper</td></tr>
+<tr><td>Mechanical.Translational.Fixed</td><td>Mechanical.Translational.Components.Fixed</td></tr>
+<tr><td>Mechanical.Translational.ElastoGap</td><td>Mechanical.Translational.Components.ElastoGap</td></tr>
+<tr><td>Mechanical.Translational.MassWithStops</td><td>Mechanical.Translational.Components.MassWithStops</td></tr>
+<tr><td>Mechanical.Translational.MassWithFriction</td><td>Mechanical.Translational.Components.MassWithFriction</td></tr>
+<tr><td>Mechanical.Translational.CoulombFriction</td><td>Mechanical.Translational.Components.CoulombFriction</td></tr>
+<tr><td>Mechanical.Translational.Force</td><td>Mechanical.Translational.Sources.Force</td></tr>
+<tr><td>Mechanical.Translational.ConstantForce</td><td>Mechanical.Translational.Sources.ConstantForce</td></tr>
+<tr><td>Mechanical.Translational.Position</td><td>Mechanical.Translational.Sources.Position</td></tr>
+<tr><td>Mechanical.Translational.Speed</td><td>Mechanical.Translational.Sources.Speed</td></tr>
+<tr><td>Mechanical.Translational.PositionSensor</td><td>Mechanical.Translational.Sensors.PositionSensor</td></tr>
+<tr><td>Mechanical.Translational.SpeedSensor</td><td>Mechanical.Translational.Sensors.SpeedSensor</td></tr>
+<tr><td>Mechanical.Translational.AccelerationSensor</td><td>Mechanical.Translational.Sensors.AccelerationSensor</td></tr>
+<tr><td>Mechanical.Translational.ForceSensor</td><td>Mechanical.Translational.Sensors.ForceSensor</td></tr>
+<tr><td>Mechanical.Rotational.Inertia</td><td>Mechanical.Rotational.Components.Inertia</td></tr>
+<tr><td>Mechanical.Rotational.Spring</td><td>Mechanical.Rotational.Components.Spring</td></tr>
+<tr><td>Mechanical.Rotational.Damper</td><td>Mechanical.Rotational.Components.Damper</td></tr>
+<tr><td>Mechanical.Rotational.SpringDamper</td><td>Mechanical.Rotational.Components.SpringDamper</td></tr>
+<tr><td>Mechanical.Rotational.TorsionFreePlay</td><td>Mechanical.Rotational.Components.TorsionFreePlay</td></tr>
+<tr><td>Mechanical.Rotational.ShimmyDamper</td><td>Mechanical.Rotational.Components.ShimmyDamper</td></tr>
+<tr><td>Mechanical.Rotational.Fixed</td><td>Mechanical.Rotational.Components.Fixed</td></tr>
+<tr><td>Mechanical.Rotational.InertiaWithFriction</td><td>Mechanical.Rotational.Components.InertiaWithFriction</td></tr>
+<tr><td>Mechanical.Rotational.BearingFriction</td><td>Mechanical.Rotational.Components.BearingFriction</td></tr>
+<tr><td>Mechanical.Rotational.Clutch</td><td>Mechanical.Rotational.Components.Clutch</td></tr>
+<tr><td>Mechanical.Rotational.IdealGear</td><td>Mechanical.Rotational.Components.IdealGear</td></tr>
+<tr><td>Mechanical.Rotational.IdealRollingWheel</td><td>Mechanical.Rotational.Components.IdealRollingWheel</td></tr>
+<tr><td>Mechanical.Rotational.IdealGearR2T</td><td>Mechanical.Rotational.Components.IdealGearR2T</td></tr>
+<tr><td>Mechanical.Rotational.PartialFriction</td><td>Mechanical.Rotational.BaseClasses.PartialFriction</td></tr>
+<tr><td>Mechanical.Rotational.Torque</td><td>Mechanical.Rotational.Sources.Torque</td></tr>
+<tr><td>Mechanical.Rotational.ConstantTorque</td><td>Mechanical.Rotational.Sources.ConstantTorque</td></tr>
+<tr><td>Mechanical.Rotational.Position</td><td>Mechanical.Rotational.Sources.Position</td></tr>
+<tr><td>Mechanical.Rotational.Speed</td><td>Mechanical.Rotational.Sources.Speed</td></tr>
+<tr><td>Mechanical.Rotational.AngleSensor</td><td>Mechanical.Rotational.Sensors.AngleSensor</td></tr>
+<tr><td>Mechanical.Rotational.SpeedSensor</td><td>Mechanical.Rotational.Sensors.SpeedSensor</td></tr>
+<tr><td>Mechanical.Rotational.TorqueSensor</td><td>Mechanical.Rotational.Sensors.TorqueSensor</td></tr>
+<tr><td>Mechanical.Rotational.PowerSensor</td><td>Mechanical.Rotational.Sensors.PowerSensor</td></tr>
+<tr><td>Thermal.HeatCapacitor</td><td>Thermal.Components.HeatCapacitor</td></tr>
+<tr><td>Thermal.ThermalConductor</td><td>Thermal.Components.ThermalConductor</td></tr>
+<tr><td>Thermal.Convection</td><td>Thermal.Components.Convection</td></tr>
+<tr><td>Thermal.BodyRadiation</td><td>Thermal.Components.BodyRadiation</td></tr>
+<tr><td>Thermal.FixedTemperature</td><td>Thermal.Sources.FixedTemperature</td></tr>
+<tr><td>Thermal.PrescribedTemperature</td><td>Thermal.Sources.PrescribedTemperature</td></tr>
+<tr><td>Thermal.FixedHeatFlow</td><td>Thermal.Sources.FixedHeatFlow</td></tr>
+<tr><td>Thermal.PrescribedHeatFlow</td><td>Thermal.Sources.PrescribedHeatFlow</td></tr>
+<tr><td>Thermal.TemperatureSensor</td><td>Thermal.Sensors.TemperatureSensor</td></tr>
+<tr><td>Thermal.HeatFlowSensor</td><td>Thermal.Sensors.HeatFlowSensor</td></tr>
+<tr><td>Control.Constant</td><td>Control.Sources.Constant</td></tr>
+<tr><td>Control.Step</td><td>Control.Sources.Step</td></tr>
+<tr><td>Control.Ramp</td><td>Control.Sources.Ramp</td></tr>
+<tr><td>Control.Sine</td><td>Control.Sources.Sine</td></tr>
+<tr><td>Control.TimeTable</td><td>Control.Sources.TimeTable</td></tr>
+<tr><td>Control.ContinuousClock</td><td>Control.Sources.ContinuousClock</td></tr>
+<tr><td>Control.BooleanConstant</td><td>Control.Sources.BooleanConstant</td></tr>
+<tr><td>Control.BooleanStep</td><td>Control.Sources.BooleanStep</td></tr>
+<tr><td>Control.Gain</td><td>Control.Components.Gain</td></tr>
+<tr><td>Control.Add</td><td>Control.Components.Add</td></tr>
+<tr><td>Control.Sum</td><td>Control.Components.Sum</td></tr>
+<tr><td>Control.Product</td><td>Control.Components.Product</td></tr>
+<tr><td>Control.Feedback</td><td>Control.Components.Feedback</td></tr>
+<tr><td>Control.Integrator</td><td>Control.Components.Integrator</td></tr>
+<tr><td>Control.Derivative</td><td>Control.Components.Derivative</td></tr>
+<tr><td>Control.PID</td><td>Control.Components.PID</td></tr>
+<tr><td>Control.Limiter</td><td>Control.Components.Limiter</td></tr>
+<tr><td>Control.DeadZone</td><td>Control.Components.DeadZone</td></tr>
+<tr><td>Control.FirstOrder</td><td>Control.Components.FirstOrder</td></tr>
+<tr><td>Control.SecondOrder</td><td>Control.Components.SecondOrder</td></tr>
+<tr><td>Control.TransferFunction</td><td>Control.Components.TransferFunction</td></tr>
+<tr><td>Control.Hysteresis</td><td>Control.Components.Hysteresis</td></tr>
+<tr><td>Control.SampleHold</td><td>Control.Components.SampleHold</td></tr>
+<tr><td>Control.FixedDelay</td><td>Control.Components.FixedDelay</td></tr>
+<tr><td>Control.PadeDelay</td><td>Control.Components.PadeDelay</td></tr>
+<tr><td>Control.Table1D</td><td>Control.Components.Table1D</td></tr>
+<tr><td>Control.GreaterThreshold</td><td>Control.Components.GreaterThreshold</td></tr>
+<tr><td>Control.LessThreshold</td><td>Control.Components.LessThreshold</td></tr>
+<tr><td>Control.Greater</td><td>Control.Components.Greater</td></tr>
+<tr><td>Control.And</td><td>Control.Components.And</td></tr>
+<tr><td>Control.Or</td><td>Control.Components.Or</td></tr>
+<tr><td>Control.Not</td><td>Control.Components.Not</td></tr>
+<tr><td>Control.Switch</td><td>Control.Components.Switch</td></tr>
+<tr><td>Control.Timer</td><td>Control.Components.Timer</td></tr>
+<tr><td>Control.OnDelay</td><td>Control.Components.OnDelay</td></tr>
+<tr><td>Tyres.Vertical.TyreVertical</td><td>Tyres.Vertical.LoadDeflection</td></tr>
+<tr><td>Tyres.BondGraphTyreContact</td><td>Tyres.BondGraphContact</td></tr>
+<tr><td>Airframe.Vertical.VerticalAirframe</td><td>Airframe.Vertical.SprungMass</td></tr>
+<tr><td>Airframe.Longitudinal.LongitudinalAircraft</td><td>Airframe.Longitudinal.Aircraft</td></tr>
+<tr><td>Airframe.GearLeg.GearLegForeAft</td><td>Airframe.GearLeg.ForeAftCompliance</td></tr>
+<tr><td>Airframe.NoseGear.CastoringNoseGear</td><td>Airframe.NoseGear.Castoring</td></tr>
+<tr><td>BrakeHydraulics.BrakeServoValve</td><td>BrakeHydraulics.ServoValve</td></tr>
+<tr><td>BrakeHydraulics.BrakeLine</td><td>BrakeHydraulics.Line</td></tr>
+<tr><td>BrakeHydraulics.BrakeActuator</td><td>BrakeHydraulics.Actuator</td></tr>
+<tr><td>Brakes.PartialDiscBrake</td><td>Brakes.BaseClasses.PartialDiscBrake</td></tr>
+<tr><td>BrakeHydraulics.BrakeServoValve.wn</td><td>BrakeHydraulics.BrakeServoValve.w_n (element)</td></tr>
+<tr><td>BrakeHydraulics.AntiSkidBrakeChannel.wn</td><td>BrakeHydraulics.AntiSkidBrakeChannel.w_n (element)</td></tr>
+<tr><td>BrakeHydraulics.BondGraphBrakeChannel.wn</td><td>BrakeHydraulics.BondGraphBrakeChannel.w_n (element)</td></tr>
+<tr><td>Airframe.GearLeg.BrakeActuator.wn</td><td>Airframe.GearLeg.BrakeActuator.w_n (element)</td></tr>
+<tr><td>Controllers.BrakingLaws.DecelerationSensor.vStart</td><td>Controllers.BrakingLaws.DecelerationSensor.v_start (element)</td></tr>
+<tr><td>Controllers.BrakingLaws.PartialReferenceSpeed.vStart</td><td>Controllers.BrakingLaws.PartialReferenceSpeed.v_start (element)</td></tr>
+<tr><td>Airframe.GearLeg.GearLegForeAft.vStart</td><td>Airframe.GearLeg.GearLegForeAft.v_start (element)</td></tr>
+<tr><td>Airframe.GearLeg.AircraftShare.vStart</td><td>Airframe.GearLeg.AircraftShare.v_start (element)</td></tr>
+<tr><td>Tyres.Friction.RunwayCondition.icy</td><td>Tyres.Friction.RunwayCondition.ice (literal)</td></tr>
+</table>
 <!-- relayout:end -->
 <p>The classes of <code>Examples</code> and <code>Tests</code> keep their names, and the examples'
 outputs keep their FMU variable names. Parameters of components inside the examples that were renamed

@@ -14,11 +14,11 @@ braking systems, written in the spirit of Amesim and of bond graphs: every physi
 carries a power pair.</p>
 <table border=\"1\" cellpadding=\"3\">
 <tr><th>Domain</th><th>Connector</th><th>Effort (potential)</th><th>Flow</th></tr>
-<tr><td>Hydraulic</td><td>Interfaces.Hydraulic.Port</td><td>pressure p [Pa]</td><td>volume flow q [m3/s]</td></tr>
-<tr><td>Translational</td><td>Interfaces.Translational.Flange</td><td>position s [m]</td><td>force f [N]</td></tr>
-<tr><td>Rotational</td><td>Interfaces.Rotational.Flange</td><td>angle phi [rad]</td><td>torque tau [N.m]</td></tr>
-<tr><td>Thermal</td><td>Interfaces.Thermal.HeatPort</td><td>temperature T [K]</td><td>heat flow Q_flow [W]</td></tr>
-<tr><td>Bond graph</td><td>Interfaces.BondGraph.BondPort</td><td>effort e</td><td>flow f</td></tr>
+<tr><td>Hydraulic</td><td>Hydraulic.Interfaces.Port</td><td>pressure p [Pa]</td><td>volume flow q [m3/s]</td></tr>
+<tr><td>Translational</td><td>Mechanical.Translational.Interfaces.Flange</td><td>position s [m]</td><td>force f [N]</td></tr>
+<tr><td>Rotational</td><td>Mechanical.Rotational.Interfaces.Flange</td><td>angle phi [rad]</td><td>torque tau [N.m]</td></tr>
+<tr><td>Thermal</td><td>Thermal.Interfaces.HeatPort</td><td>temperature T [K]</td><td>heat flow Q_flow [W]</td></tr>
+<tr><td>Bond graph</td><td>BondGraph.Interfaces.BondPort</td><td>effort e</td><td>flow f</td></tr>
 </table>
 <p>Flow variables are positive when they enter the component. The library depends on nothing
 but itself (own <code>Units</code>, interfaces and blocks), so it loads in OpenModelica, OMEdit and

@@ -25,7 +25,7 @@ from .harness.io import atomic_write_json
 
 BUILTIN_NO_UNIT = {"Integer", "Boolean", "String"}
 COMPILED = ("model", "block", "class")
-SIGNAL_PACKAGES = ("LandingGear.Control.", "LandingGear.Interfaces.Signals.")
+SIGNAL_PACKAGES = ("LandingGear.Control.", "LandingGear.Control.Interfaces.")
 GENERIC_DOMAIN_PACKAGES = ("LandingGear.BondGraph.",)
 
 

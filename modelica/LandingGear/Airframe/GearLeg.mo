@@ -2,14 +2,14 @@ within LandingGear.Airframe;
 package GearLeg "Fore-aft compliance of a main-gear leg and the half-axle gear-walk plant of seed 002"
   extends LandingGear.Icons.Package;
 
-  model GearLegForeAft "Fore-aft compliance of the gear leg: axle mass on a spring-damper to the airframe"
-    extends LandingGear.Interfaces.Translational.PartialTwoFlanges;
+  model ForeAftCompliance "Fore-aft compliance of the gear leg: axle mass on a spring-damper to the airframe"
+    extends LandingGear.Mechanical.Translational.Interfaces.PartialTwoFlanges;
     parameter LandingGear.Units.TranslationalSpringConstant k = 1.04e6
       "equivalent longitudinal stiffness of the strut (seed 002: 1.04e6 N/m)";
     parameter LandingGear.Units.TranslationalDampingConstant c = 1500 "structural damping of the leg";
     parameter LandingGear.Units.Mass mAxle = 200 "effective fore-aft mass at the axle (wheel, brake, lower leg)";
     parameter LandingGear.Units.Length x0 = 0 "initial deflection (axle ahead of its rest position > 0)";
-    parameter LandingGear.Units.Velocity vStart = 0 "initial forward speed of the axle (= that of the airframe)";
+    parameter LandingGear.Units.Velocity v_start = 0 "initial forward speed of the axle (= that of the airframe)";
     parameter LandingGear.Units.Position sAttachmentStart = 0 "initial position of the attachment (flange_a)";
     parameter Boolean useAttachmentSpeed = false
       "= true: the attachment speed comes from the input attachmentSpeed (else der(flange_a.s))";
@@ -17,15 +17,15 @@ package GearLeg "Fore-aft compliance of a main-gear leg and the half-axle gear-w
       "undamped natural frequency sqrt(k/m)/(2 pi) of the axle on a fixed airframe";
     LandingGear.Units.Length deflection "fore-aft deflection s_axle - s_attachment";
     LandingGear.Units.Position sAxle(start=sAttachmentStart + x0, fixed=true) "absolute axle position (= flange_b.s)";
-    LandingGear.Units.Velocity vAxle(start=vStart, fixed=true) "absolute axle speed";
+    LandingGear.Units.Velocity vAxle(start=v_start, fixed=true) "absolute axle speed";
     LandingGear.Units.Acceleration aAxle "absolute axle acceleration";
-    LandingGear.Interfaces.Signals.RealOutput axleSpeed "absolute axle speed [m/s] (for the wheel)"
+    LandingGear.Control.Interfaces.RealOutput axleSpeed "absolute axle speed [m/s] (for the wheel)"
       annotation (Placement(transformation(extent={{100,-70},{120,-50}})));
-    LandingGear.Interfaces.Signals.RealInput attachmentSpeed if useAttachmentSpeed
+    LandingGear.Control.Interfaces.RealInput attachmentSpeed if useAttachmentSpeed
       "speed of the airframe attachment [m/s] (useAttachmentSpeed = true)"
       annotation (Placement(transformation(extent={{-140,-80},{-100,-40}})));
   protected
-    LandingGear.Interfaces.Signals.RealInput vAttachment "speed of the attachment (internal)";
+    LandingGear.Control.Interfaces.RealInput vAttachment "speed of the attachment (internal)";
   public
     LandingGear.Units.Force legForce "force of the leg on the axle (spring + damper)";
   initial equation
@@ -75,27 +75,27 @@ loops through the tyre friction. <code>axleSpeed</code> gives the axle speed to 
 <code>omega^2 = a/x</code> of roughly 3300..6500 1/s2, i.e. 9..13 Hz, i.e. 160..320 kg for k = 1.04e6 N/m.
 The 72..92 Hz first longitudinal mode of seed 002 Table 1 is a mode of the flexible structure that this
 one-degree-of-freedom model does not represent.</p></html>"));
-  end GearLegForeAft;
+  end ForeAftCompliance;
 
   model AircraftShare "Share of the aircraft carried by one braked main wheel: longitudinal mass, drag and lift"
-    extends LandingGear.Interfaces.Translational.PartialOneFlange;
+    extends LandingGear.Mechanical.Translational.Interfaces.PartialOneFlange;
     parameter LandingGear.Units.Mass m = 8000 "aircraft mass decelerated by this wheel";
     parameter Real mainGearShare(unit="1") = 0.9 "share of (weight - lift) carried by this main wheel";
     parameter LandingGear.Units.Area S = 30 "reference wing area of this share";
     parameter Real CD(unit="1") = 0.08 "drag coefficient on the ground (flaps, spoilers)";
     parameter Real CL(unit="1") = 0.2 "lift coefficient on the ground after lift dump";
     parameter LandingGear.Units.Density rho = 1.225 "air density";
-    parameter LandingGear.Units.Velocity vStart = 77 "speed at touchdown";
+    parameter LandingGear.Units.Velocity v_start = 77 "speed at touchdown";
     parameter Real impactLoadFactor(unit="1") = 1
       "peak wheel load of the touchdown impact / static wheel load (1: no impact)";
     parameter LandingGear.Units.Time impactDuration = 0.3 "duration of the half-sine touchdown impact pulse (> 0)";
     constant LandingGear.Units.Acceleration g = 9.80665;
-    LandingGear.Interfaces.Signals.RealOutput speed "ground speed [m/s]"
+    LandingGear.Control.Interfaces.RealOutput speed "ground speed [m/s]"
       annotation (Placement(transformation(extent={{-100,50},{-120,70}})));
-    LandingGear.Interfaces.Signals.RealOutput gearLoad "vertical load on the main wheel [N]"
+    LandingGear.Control.Interfaces.RealOutput gearLoad "vertical load on the main wheel [N]"
       annotation (Placement(transformation(extent={{-100,-70},{-120,-50}})));
     LandingGear.Units.Position s(start=0, fixed=true) "position";
-    LandingGear.Units.Velocity v(start=vStart, fixed=true) "ground speed";
+    LandingGear.Units.Velocity v(start=v_start, fixed=true) "ground speed";
     LandingGear.Units.Acceleration a "acceleration";
     LandingGear.Units.Force drag "aerodynamic drag";
     LandingGear.Units.Force lift "aerodynamic lift";
@@ -131,7 +131,7 @@ spin-up at touchdown happens under the impact load, not under the static weight)
 <code>impactLoadFactor = 1</code> switches it off.</p></html>"));
   end AircraftShare;
 
-  annotation (Documentation(info="<html><p><code>GearLegForeAft</code> is the fore-aft compliance of a
+  annotation (Documentation(info="<html><p><code>GearLeg.ForeAftCompliance</code> is the fore-aft compliance of a
 main-gear leg (seed 002, equivalent longitudinal stiffness 1.04e6 N/m), through which brake torque
 oscillations become gear walk; <code>AircraftShare</code> is the part of the aircraft one braked main
 wheel decelerates, with drag, lift and the touchdown impact load. <code>Examples.GearWalkBraking</code>

@@ -2,7 +2,7 @@ within LandingGear.Airframe;
 package Longitudinal "Longitudinal (runway) motion of the aircraft"
   extends LandingGear.Icons.Package;
 
-model LongitudinalAircraft "Aircraft as a point mass on the runway: lift, drag, spoiler lift dump, main-gear normal force (seed 000 eq. 5.9, seed 001 eq. 3-5)"
+model Aircraft "Aircraft as a point mass on the runway: lift, drag, spoiler lift dump, main-gear normal force (seed 000 eq. 5.9, seed 001 eq. 3-5)"
   parameter LandingGear.Units.Mass M = 13500 "aircraft mass (> 0)";
   parameter LandingGear.Units.Velocity v_start = 61.7 "ground speed at t = 0 (touchdown)";
   parameter LandingGear.Units.Area S = 45 "wing reference area (> 0)";
@@ -16,15 +16,15 @@ model LongitudinalAircraft "Aircraft as a point mass on the runway: lift, drag, 
   parameter LandingGear.Units.Velocity vStop = 15/3.6 "stop condition: speed below which the landing run is over";
   parameter LandingGear.Units.Velocity v_eps = 0.1 "regularisation speed of the constant friction force (> 0)";
   parameter LandingGear.Units.Acceleration g = 9.81 "gravity";
-  LandingGear.Interfaces.Translational.Flange_a flange "main-gear axles (all wheel axles connect here)"
+  LandingGear.Mechanical.Translational.Interfaces.Flange_a flange "main-gear axles (all wheel axles connect here)"
     annotation (Placement(transformation(extent={{-110,-10},{-90,10}})));
-  LandingGear.Interfaces.Signals.RealOutput normalForce(unit="N") "normal force per main wheel (seed 001 eq. 3)"
+  LandingGear.Control.Interfaces.RealOutput normalForce(unit="N") "normal force per main wheel (seed 001 eq. 3)"
     annotation (Placement(transformation(extent={{100,50},{120,70}})));
-  LandingGear.Interfaces.Signals.RealOutput speed(unit="m/s") "ground speed"
+  LandingGear.Control.Interfaces.RealOutput speed(unit="m/s") "ground speed"
     annotation (Placement(transformation(extent={{100,10},{120,30}})));
-  LandingGear.Interfaces.Signals.RealOutput distance(unit="m") "distance run since touchdown"
+  LandingGear.Control.Interfaces.RealOutput distance(unit="m") "distance run since touchdown"
     annotation (Placement(transformation(extent={{100,-30},{120,-10}})));
-  LandingGear.Interfaces.Signals.BooleanOutput stopped "true once the speed is below vStop"
+  LandingGear.Control.Interfaces.BooleanOutput stopped "true once the speed is below vStop"
     annotation (Placement(transformation(extent={{100,-70},{120,-50}})));
   LandingGear.Units.Position s(start=0, fixed=true) "position along the runway";
   LandingGear.Units.Velocity v(start=v_start, fixed=true) "ground speed";
@@ -79,7 +79,7 @@ forces of the wheels arrive as <code>flange.f</code>. F_F is regularised at
 |v| &lt; v_eps so that the model stays defined at rest. <code>stopped</code> becomes true at the
 stop condition of seed 001 (15&nbsp;km/h).</p>
 </html>"));
-end LongitudinalAircraft;
+end Aircraft;
 
   annotation (Documentation(info="<html><p>Point-mass longitudinal aircraft models for landing-run and braking studies (seed 001 eq. 3-5, seed 000 eq. 5.9).</p></html>"));
 end Longitudinal;

@@ -2,7 +2,7 @@ within LandingGear.Airframe;
 package NoseGear "Castoring nose gear in yaw (seed 003 trailing-wheel model) and a monitor of its oscillation"
   extends LandingGear.Icons.Package;
 
-  model CastoringNoseGear "Castoring nose gear: swivelling wheel with trail, yaw inertia, strut torsion with free play, shimmy damper, lateral tyre"
+  model Castoring "Castoring nose gear: swivelling wheel with trail, yaw inertia, strut torsion with free play, shimmy damper, lateral tyre"
     parameter LandingGear.Units.Inertia yawInertia = 1.0 "yaw inertia I_zz of the swivelling part about the swivel axis";
     parameter LandingGear.Units.Length trail = 0.0762 "mechanical trail e";
     parameter LandingGear.Units.RotationalSpringConstant torsionalStiffness = 0
@@ -23,22 +23,22 @@ package NoseGear "Castoring nose gear in yaw (seed 003 trailing-wheel model) and
     parameter LandingGear.Units.Force c2 = 4e4 "magic formula: load of maximum cornering stiffness";
     parameter LandingGear.Units.Angle psi_start = 0 "initial yaw angle (disturbance)";
     parameter LandingGear.Units.AngularVelocity w_start = 0 "initial yaw rate";
-    LandingGear.Interfaces.Rotational.Flange_b flange_strut "the strut (airframe side of the swivel)"
+    LandingGear.Mechanical.Rotational.Interfaces.Flange_b flange_strut "the strut (airframe side of the swivel)"
       annotation (Placement(transformation(extent={{-10,90},{10,110}})));
-    LandingGear.Interfaces.Rotational.Flange_a flange_steering
+    LandingGear.Mechanical.Rotational.Interfaces.Flange_a flange_steering
       "steering collar on the swivelling part: the steering actuators act here (leave unconnected for a castoring gear)"
       annotation (Placement(transformation(extent={{90,50},{110,70}})));
-    LandingGear.Interfaces.Signals.RealInput forwardSpeed(unit="m/s") "forward speed V"
+    LandingGear.Control.Interfaces.RealInput forwardSpeed(unit="m/s") "forward speed V"
       annotation (Placement(transformation(extent={{-140,20},{-100,60}})));
-    LandingGear.Interfaces.Signals.RealInput normalLoad(unit="N") "vertical tyre load Fz"
+    LandingGear.Control.Interfaces.RealInput normalLoad(unit="N") "vertical tyre load Fz"
       annotation (Placement(transformation(extent={{-140,-60},{-100,-20}})));
-    LandingGear.Mechanical.Rotational.TorsionFreePlay torsion(c=torsionalStiffness, d=structuralDamping,
+    LandingGear.Mechanical.Rotational.Components.TorsionFreePlay torsion(c=torsionalStiffness, d=structuralDamping,
       freePlay=freePlay)
       annotation (Placement(transformation(origin={-30,50}, extent={{-10,-10},{10,10}}, rotation=-90)));
-    LandingGear.Mechanical.Rotational.ShimmyDamper damper(d=damperCoefficient, useBlowOff=useBlowOff,
+    LandingGear.Mechanical.Rotational.Components.ShimmyDamper damper(d=damperCoefficient, useBlowOff=useBlowOff,
       tau_blowOff=tau_blowOff)
       annotation (Placement(transformation(origin={30,50}, extent={{-10,-10},{10,10}}, rotation=-90)));
-    LandingGear.Mechanical.Rotational.Inertia wheel(J=max(yawInertia, 1e-12), phi(start=psi_start,
+    LandingGear.Mechanical.Rotational.Components.Inertia wheel(J=max(yawInertia, 1e-12), phi(start=psi_start,
       nominal=1e-3), w(start=w_start, nominal=0.1))
       annotation (Placement(transformation(origin={0,10}, extent={{-10,-10},{10,10}}, rotation=-90)));
     LandingGear.Tyres.Lateral.StraightTangentTyre tyre(useMagicFormula=useMagicFormula, runway=runway,
@@ -92,21 +92,21 @@ unconnected, the gear castors freely.</p>
 <p>The stability boundary of this third-order system is worked out in
 <a href=\"modelica://LandingGear.Examples.NoseGearShimmy\">Examples.NoseGearShimmy</a>.</p>
 </html>"));
-  end CastoringNoseGear;
+  end Castoring;
 
   block OscillationMonitor "Growth rate and frequency of an oscillation from successive peaks (exponential rate when it does not oscillate)"
-    extends LandingGear.Interfaces.Signals.Block;
+    extends LandingGear.Control.Interfaces.Block;
     parameter LandingGear.Units.Time tStart = 0 "peaks before this time are ignored (transients)";
     parameter Real uSmall(unit="1") = 1e-12 "below this |u| the rate du/u is not formed";
-    LandingGear.Interfaces.Signals.RealInput u "oscillating signal"
+    LandingGear.Control.Interfaces.RealInput u "oscillating signal"
       annotation (Placement(transformation(extent={{-140,20},{-100,60}})));
-    LandingGear.Interfaces.Signals.RealInput du "its time derivative"
+    LandingGear.Control.Interfaces.RealInput du "its time derivative"
       annotation (Placement(transformation(extent={{-140,-60},{-100,-20}})));
-    LandingGear.Interfaces.Signals.RealOutput growthRate(unit="1/s") "growth rate of the amplitude (< 0: decaying)"
+    LandingGear.Control.Interfaces.RealOutput growthRate(unit="1/s") "growth rate of the amplitude (< 0: decaying)"
       annotation (Placement(transformation(extent={{100,50},{120,70}})));
-    LandingGear.Interfaces.Signals.RealOutput frequency(unit="Hz") "oscillation frequency (0: not oscillating)"
+    LandingGear.Control.Interfaces.RealOutput frequency(unit="Hz") "oscillation frequency (0: not oscillating)"
       annotation (Placement(transformation(extent={{100,-10},{120,10}})));
-    LandingGear.Interfaces.Signals.BooleanOutput stable "growthRate < 0"
+    LandingGear.Control.Interfaces.BooleanOutput stable "growthRate < 0"
       annotation (Placement(transformation(extent={{100,-70},{120,-50}})));
     discrete LandingGear.Units.Time tPeak1(start=0, fixed=true) "time of the last-but-one peak";
     discrete LandingGear.Units.Time tPeak2(start=0, fixed=true) "time of the last peak";
@@ -152,6 +152,6 @@ or when no peak came in the last two half periods, it is 0; the frequency is 0 w
 
   annotation (Documentation(info="<html><p>Nose gear in yaw for shimmy analysis (seed 003 trailing-wheel
 model; seed 004 &sect;2.4: the NH90 nose gear is shimmy-sensitive and is damped by a shimmy damper on the
-TTH): the <code>CastoringNoseGear</code> assembly and an <code>OscillationMonitor</code> that measures the
+TTH): the <code>NoseGear.Castoring</code> assembly and an <code>OscillationMonitor</code> that measures the
 growth rate and frequency of the yaw oscillation of a time simulation.</p></html>"));
 end NoseGear;

@@ -2,8 +2,8 @@ within LandingGear.Airframe;
 package Vertical "Vertical landing-impact pieces: sprung airframe with lift, unsprung mass, planar fuselage, trailing arm, runway"
   extends LandingGear.Icons.Package;
 
-  model VerticalAirframe "Sprung mass (airframe less landing gear) with gravity and lift: constant fraction of weight or from the trajectory"
-    extends LandingGear.Interfaces.Translational.PartialOneFlange;
+  model SprungMass "Sprung mass (airframe less landing gear) with gravity and lift: constant fraction of weight or from the trajectory"
+    extends LandingGear.Mechanical.Translational.Interfaces.PartialOneFlange;
     parameter LandingGear.Units.Mass mass = 5000 "sprung mass M (aircraft less landing gear)";
     parameter LandingGear.Units.Acceleration g = 9.80665 "gravity";
     parameter LandingGear.Units.DimensionlessRatio liftRatio = 1 "lift at touchdown / weight of the lifted mass";
@@ -57,10 +57,10 @@ or, with <code>liftFromTrajectory</code>, proportional to the angle of attack of
 touchdown. With <code>pitchAngle = sinkSpeedStart/(2*forwardSpeed)</code> the lift falls from the
 weight to one third of it when the sink speed is zero, the assumption behind seed 000 eq. 5.6.</p>
 </html>"));
-  end VerticalAirframe;
+  end SprungMass;
 
   model UnsprungMass "Point mass moving vertically under gravity (landing gear: wheel, axle, piston)"
-    extends LandingGear.Interfaces.Translational.PartialTwoFlanges;
+    extends LandingGear.Mechanical.Translational.Interfaces.PartialTwoFlanges;
     parameter LandingGear.Units.Mass mass = 100 "unsprung mass m";
     parameter LandingGear.Units.Acceleration g = 9.80665 "gravity";
     parameter LandingGear.Units.Position s_start = 0 "initial position (up positive)";
@@ -99,9 +99,9 @@ flanges at the mass. Connect the tyre to one flange and the shock absorber to th
     parameter LandingGear.Units.Force lift = 0 "rotor/wing lift acting at the centre of gravity";
     parameter LandingGear.Units.Position z_start = 0 "initial height of the centre of gravity";
     parameter LandingGear.Units.Velocity sinkSpeedStart = 4 "initial sink speed";
-    LandingGear.Interfaces.Translational.Flange_a flangeNose "nose-gear attachment point"
+    LandingGear.Mechanical.Translational.Interfaces.Flange_a flangeNose "nose-gear attachment point"
       annotation (Placement(transformation(extent={{-110,-110},{-90,-90}})));
-    LandingGear.Interfaces.Translational.Flange_b flangeMain "main-gear attachment point"
+    LandingGear.Mechanical.Translational.Interfaces.Flange_b flangeMain "main-gear attachment point"
       annotation (Placement(transformation(extent={{90,-110},{110,-90}})));
     LandingGear.Units.Position z(start=z_start, fixed=true) "height of the centre of gravity";
     LandingGear.Units.Velocity vz(start=-sinkSpeedStart, fixed=true) "vertical velocity of the centre of gravity";
@@ -143,11 +143,11 @@ fuselage mass 8500 kg, pitch inertia 50000 kg m<sup>2</sup>.</p>
 
   model TrailingArm "Massless trailing arm: wheel travel = leverRatio x shock-absorber travel"
     parameter LandingGear.Units.DimensionlessRatio leverRatio = 1.282 "wheel vertical travel / strut attachment travel";
-    LandingGear.Interfaces.Translational.Flange_a flangeFuselage "pivot on the fuselage"
+    LandingGear.Mechanical.Translational.Interfaces.Flange_a flangeFuselage "pivot on the fuselage"
       annotation (Placement(transformation(extent={{-10,90},{10,110}})));
-    LandingGear.Interfaces.Translational.Flange_b flangeStrut "attachment of the shock absorber"
+    LandingGear.Mechanical.Translational.Interfaces.Flange_b flangeStrut "attachment of the shock absorber"
       annotation (Placement(transformation(extent={{90,-10},{110,10}})));
-    LandingGear.Interfaces.Translational.Flange_b flangeWheel "wheel axle"
+    LandingGear.Mechanical.Translational.Interfaces.Flange_b flangeWheel "wheel axle"
       annotation (Placement(transformation(extent={{-10,-110},{10,-90}})));
     LandingGear.Units.Length wheelTravel "wheel position relative to the pivot";
   initial equation
@@ -176,7 +176,7 @@ relative to the pivot and forces follow from the lever ratio <code>r</code> (vir
   end TrailingArm;
 
   model Ground "Runway surface: fixed flange at a given height"
-    extends LandingGear.Interfaces.Translational.PartialOneFlange;
+    extends LandingGear.Mechanical.Translational.Interfaces.PartialOneFlange;
     parameter LandingGear.Units.Position height = 0 "runway height";
   equation
     flange.s = height;
@@ -189,7 +189,7 @@ relative to the pivot and forces follow from the lever ratio <code>r</code> (vir
   end Ground;
 
   annotation (Documentation(info="<html><p>Pieces of the vertical landing-impact models: the two-body
-drop model of seed 000 &sect;5.7 (<code>VerticalAirframe</code> on top of the shock absorber,
+drop model of seed 000 &sect;5.7 (<code>Vertical.SprungMass</code> on top of the shock absorber,
 <code>UnsprungMass</code> between shock absorber and tyre, <code>Ground</code>), and the planar
 tricycle model of seed 004 (<code>PlanarFuselage</code>, <code>TrailingArm</code>).</p></html>"));
 end Vertical;

@@ -1,6 +1,6 @@
 within LandingGear.BondGraph;
 model C "Capacitance: der(q) = f, e = q/C"
-  extends LandingGear.Interfaces.BondGraph.PartialOnePort;
+  extends LandingGear.BondGraph.Interfaces.PartialOnePort;
   parameter Real C = 1 "capacitance (> 0), e.g. V/beta for oil, 1/k for a spring";
   parameter Real q_start = 0 "initial displacement (charge, volume, spring deflection)";
   Real q(start=q_start, fixed=true) "generalised displacement, integral of the flow";

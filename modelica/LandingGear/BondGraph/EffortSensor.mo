@@ -1,7 +1,7 @@
 within LandingGear.BondGraph;
 model EffortSensor "Measures the effort at a bond node (draws no flow)"
-  LandingGear.Interfaces.BondGraph.BondPort port "measured node" annotation (Placement(transformation(extent={{-110,-10},{-90,10}})));
-  LandingGear.Interfaces.Signals.RealOutput e "effort at the node" annotation (Placement(transformation(extent={{100,-10},{120,10}})));
+  LandingGear.BondGraph.Interfaces.BondPort port "measured node" annotation (Placement(transformation(extent={{-110,-10},{-90,10}})));
+  LandingGear.Control.Interfaces.RealOutput e "effort at the node" annotation (Placement(transformation(extent={{100,-10},{120,10}})));
 equation
   e = port.e;
   port.f = 0;

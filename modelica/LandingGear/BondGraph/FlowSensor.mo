@@ -1,8 +1,8 @@
 within LandingGear.BondGraph;
 model FlowSensor "Measures the flow through a bond (inserted in series, no effort drop)"
-  LandingGear.Interfaces.BondGraph.BondPort port_a "bond in" annotation (Placement(transformation(extent={{-110,-10},{-90,10}})));
-  LandingGear.Interfaces.BondGraph.BondPort port_b "bond out" annotation (Placement(transformation(extent={{90,-10},{110,10}})));
-  LandingGear.Interfaces.Signals.RealOutput f "flow from port_a to port_b"
+  LandingGear.BondGraph.Interfaces.BondPort port_a "bond in" annotation (Placement(transformation(extent={{-110,-10},{-90,10}})));
+  LandingGear.BondGraph.Interfaces.BondPort port_b "bond out" annotation (Placement(transformation(extent={{90,-10},{110,10}})));
+  LandingGear.Control.Interfaces.RealOutput f "flow from port_a to port_b"
     annotation (Placement(transformation(extent={{-10,-10},{10,10}}, rotation=-90, origin={0,-110})));
 equation
   port_a.e = port_b.e;

@@ -1,6 +1,6 @@
 within LandingGear.BondGraph;
 model GY "Gyrator: e1 = r*f2, e2 = r*f1"
-  extends LandingGear.Interfaces.BondGraph.PartialTwoPort;
+  extends LandingGear.BondGraph.Interfaces.PartialTwoPort;
   parameter Real r = 1 "gyrator modulus";
 equation
   e1 = r*f2;

@@ -1,7 +1,7 @@
 within LandingGear.BondGraph;
 model HydraulicAdapter "Bond port to hydraulic port: e = p, f = volume flow into the hydraulic network"
-  LandingGear.Interfaces.BondGraph.BondPort port "bond side" annotation (Placement(transformation(extent={{-110,-10},{-90,10}})));
-  LandingGear.Interfaces.Hydraulic.PortB port_h "hydraulic side" annotation (Placement(transformation(extent={{90,-10},{110,10}})));
+  LandingGear.BondGraph.Interfaces.BondPort port "bond side" annotation (Placement(transformation(extent={{-110,-10},{-90,10}})));
+  LandingGear.Hydraulic.Interfaces.Port_b port_h "hydraulic side" annotation (Placement(transformation(extent={{90,-10},{110,10}})));
   Real P "power passing from the bond graph into the domain network, port.e*port.f";
 
 equation

@@ -1,6 +1,6 @@
 within LandingGear.BondGraph;
 model I "Inertance: der(p) = e, f = p/I"
-  extends LandingGear.Interfaces.BondGraph.PartialOnePort;
+  extends LandingGear.BondGraph.Interfaces.PartialOnePort;
   parameter Real I = 1 "inertance (> 0): mass, moment of inertia, fluid inertance";
   parameter Real p_start = 0 "initial momentum";
   Real p(start=p_start, fixed=true) "generalised momentum, integral of the effort";

@@ -1,7 +1,7 @@
 within LandingGear.BondGraph;
 model MGY "Modulated gyrator: e1 = r*f2, e2 = r*f1 with r from a signal"
-  extends LandingGear.Interfaces.BondGraph.PartialTwoPort;
-  LandingGear.Interfaces.Signals.RealInput r "gyrator modulus"
+  extends LandingGear.BondGraph.Interfaces.PartialTwoPort;
+  LandingGear.Control.Interfaces.RealInput r "gyrator modulus"
     annotation (Placement(transformation(extent={{-20,-20},{20,20}}, rotation=-90, origin={0,100})));
 equation
   e1 = r*f2;

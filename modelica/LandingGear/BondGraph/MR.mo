@@ -1,7 +1,7 @@
 within LandingGear.BondGraph;
 model MR "Modulated resistance: e = u*f"
-  extends LandingGear.Interfaces.BondGraph.PartialOnePort;
-  LandingGear.Interfaces.Signals.RealInput u "resistance (>= 0)"
+  extends LandingGear.BondGraph.Interfaces.PartialOnePort;
+  LandingGear.Control.Interfaces.RealInput u "resistance (>= 0)"
     annotation (Placement(transformation(extent={{-20,-20},{20,20}}, rotation=-90, origin={0,100})));
   Real P_loss "dissipated power e*f";
 equation

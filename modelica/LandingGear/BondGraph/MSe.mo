@@ -1,7 +1,7 @@
 within LandingGear.BondGraph;
 model MSe "Modulated effort source e = u"
-  extends LandingGear.Interfaces.BondGraph.PartialOnePort;
-  LandingGear.Interfaces.Signals.RealInput u "imposed effort"
+  extends LandingGear.BondGraph.Interfaces.PartialOnePort;
+  LandingGear.Control.Interfaces.RealInput u "imposed effort"
     annotation (Placement(transformation(extent={{-20,-20},{20,20}}, rotation=-90, origin={0,100})));
 equation
   e = u;

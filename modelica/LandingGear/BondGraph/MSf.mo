@@ -1,7 +1,7 @@
 within LandingGear.BondGraph;
 model MSf "Modulated flow source: delivers the flow u into the graph"
-  extends LandingGear.Interfaces.BondGraph.PartialOnePort;
-  LandingGear.Interfaces.Signals.RealInput u "flow delivered into the graph"
+  extends LandingGear.BondGraph.Interfaces.PartialOnePort;
+  LandingGear.Control.Interfaces.RealInput u "flow delivered into the graph"
     annotation (Placement(transformation(extent={{-20,-20},{20,20}}, rotation=-90, origin={0,100})));
 equation
   f = -u;

@@ -1,7 +1,7 @@
 within LandingGear.BondGraph;
 model MTF "Modulated transformer: e1 = m*e2, f2 = m*f1 with m from a signal"
-  extends LandingGear.Interfaces.BondGraph.PartialTwoPort;
-  LandingGear.Interfaces.Signals.RealInput m "transformer modulus"
+  extends LandingGear.BondGraph.Interfaces.PartialTwoPort;
+  LandingGear.Control.Interfaces.RealInput m "transformer modulus"
     annotation (Placement(transformation(extent={{-20,-20},{20,20}}, rotation=-90, origin={0,100})));
 equation
   e1 = m*e2;

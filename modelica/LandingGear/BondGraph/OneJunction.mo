@@ -6,7 +6,7 @@ model OneJunction "1-junction: common flow, signed efforts sum to zero"
   parameter Integer strongBond(min=0) = 0
     "bond that sets the common flow (the causal stroke of the 1-junction: e.g. an I, or an R fed by efforts); 0: not given"
     annotation (Evaluate=true);
-  LandingGear.Interfaces.BondGraph.BondPort ports[n] "bonds" annotation (Placement(transformation(extent={{-10,-10},{10,10}}), iconTransformation(extent={{-5,-5},{5,5}})));
+  LandingGear.BondGraph.Interfaces.BondPort ports[n] "bonds" annotation (Placement(transformation(extent={{-10,-10},{10,10}}), iconTransformation(extent={{-5,-5},{5,5}})));
   Real f "common flow (flow along bonds pointing out of the junction)";
 initial equation
   assert(max(abs(abs(s) - ones(n))) < 1e-12, getInstanceName() + ": every s[i] must be +1 or -1, got s[1] = " + String(s[1]));

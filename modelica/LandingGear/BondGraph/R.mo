@@ -1,6 +1,6 @@
 within LandingGear.BondGraph;
 model R "Resistance: e = R*f"
-  extends LandingGear.Interfaces.BondGraph.PartialOnePort;
+  extends LandingGear.BondGraph.Interfaces.PartialOnePort;
   parameter Real R = 1 "resistance (>= 0)";
   Real P_loss "dissipated power e*f";
 initial equation

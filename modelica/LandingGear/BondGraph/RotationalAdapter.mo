@@ -1,7 +1,7 @@
 within LandingGear.BondGraph;
 model RotationalAdapter "Bond port to rotational flange: e = torque on the network, f = angular velocity"
-  LandingGear.Interfaces.BondGraph.BondPort port "bond side" annotation (Placement(transformation(extent={{-110,-10},{-90,10}})));
-  LandingGear.Interfaces.Rotational.Flange_b flange "rotational side" annotation (Placement(transformation(extent={{90,-10},{110,10}})));
+  LandingGear.BondGraph.Interfaces.BondPort port "bond side" annotation (Placement(transformation(extent={{-110,-10},{-90,10}})));
+  LandingGear.Mechanical.Rotational.Interfaces.Flange_b flange "rotational side" annotation (Placement(transformation(extent={{90,-10},{110,10}})));
   Real P "power passing from the bond graph into the domain network, port.e*port.f";
   LandingGear.Units.AngularVelocity w "flange angular velocity der(flange.phi)";
 equation

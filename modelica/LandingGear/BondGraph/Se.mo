@@ -1,6 +1,6 @@
 within LandingGear.BondGraph;
 model Se "Effort source e = e0"
-  extends LandingGear.Interfaces.BondGraph.PartialOnePort;
+  extends LandingGear.BondGraph.Interfaces.PartialOnePort;
   parameter Real e0 = 1 "imposed effort";
 equation
   e = e0;

@@ -1,6 +1,6 @@
 within LandingGear.BondGraph;
 model Sf "Flow source: delivers the flow f0 into the graph"
-  extends LandingGear.Interfaces.BondGraph.PartialOnePort;
+  extends LandingGear.BondGraph.Interfaces.PartialOnePort;
   parameter Real f0 = 1 "flow delivered into the graph";
 equation
   f = -f0;

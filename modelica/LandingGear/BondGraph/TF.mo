@@ -1,6 +1,6 @@
 within LandingGear.BondGraph;
 model TF "Transformer: e1 = m*e2, f2 = m*f1"
-  extends LandingGear.Interfaces.BondGraph.PartialTwoPort;
+  extends LandingGear.BondGraph.Interfaces.PartialTwoPort;
   parameter Real m = 1 "transformer modulus";
 equation
   e1 = m*e2;

@@ -2,8 +2,8 @@ within LandingGear.BondGraph;
 model ThermalAdapter "Bond port to heat port: e = T, f = heat flow (pseudo-bond) or entropy flow (true bond)"
   parameter Boolean entropyFlow = false "= false: pseudo-bond f = Q_flow; = true: true bond f = Q_flow/T (entropy flow)"
     annotation (Evaluate=true, choices(checkBox=true));
-  LandingGear.Interfaces.BondGraph.BondPort port "bond side" annotation (Placement(transformation(extent={{-110,-10},{-90,10}})));
-  LandingGear.Interfaces.Thermal.HeatPort_b port_h "thermal side" annotation (Placement(transformation(extent={{90,-10},{110,10}})));
+  LandingGear.BondGraph.Interfaces.BondPort port "bond side" annotation (Placement(transformation(extent={{-110,-10},{-90,10}})));
+  LandingGear.Thermal.Interfaces.HeatPort_b port_h "thermal side" annotation (Placement(transformation(extent={{90,-10},{110,10}})));
   LandingGear.Units.HeatFlowRate Q_flow "heat flow from the bond graph into the thermal network";
 equation
   port.e = port_h.T;

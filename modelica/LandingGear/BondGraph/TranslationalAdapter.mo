@@ -1,7 +1,7 @@
 within LandingGear.BondGraph;
 model TranslationalAdapter "Bond port to translational flange: e = force on the network, f = flange velocity"
-  LandingGear.Interfaces.BondGraph.BondPort port "bond side" annotation (Placement(transformation(extent={{-110,-10},{-90,10}})));
-  LandingGear.Interfaces.Translational.Flange_b flange "translational side" annotation (Placement(transformation(extent={{90,-10},{110,10}})));
+  LandingGear.BondGraph.Interfaces.BondPort port "bond side" annotation (Placement(transformation(extent={{-110,-10},{-90,10}})));
+  LandingGear.Mechanical.Translational.Interfaces.Flange_b flange "translational side" annotation (Placement(transformation(extent={{90,-10},{110,10}})));
   Real P "power passing from the bond graph into the domain network, port.e*port.f";
   LandingGear.Units.Velocity v "flange velocity der(flange.s)";
 equation

@@ -1,7 +1,7 @@
 within LandingGear.BondGraph;
 model ZeroJunction "0-junction: common effort, flows into the junction sum to zero"
   parameter Integer n(min=1) = 3 "number of bonds";
-  LandingGear.Interfaces.BondGraph.BondPort ports[n] "bonds (flow positive into the junction)"
+  LandingGear.BondGraph.Interfaces.BondPort ports[n] "bonds (flow positive into the junction)"
     annotation (Placement(transformation(extent={{-10,-10},{10,10}}), iconTransformation(extent={{-5,-5},{5,5}})));
   Real e "common effort";
 equation

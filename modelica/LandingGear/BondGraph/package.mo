@@ -4,7 +4,7 @@ package BondGraph "Bond-graph elements, junctions and adapters to the domain con
   annotation (Icon(coordinateSystem(preserveAspectRatio=false, extent={{-100,-100},{100,100}}),
     graphics={Ellipse(extent={{-30,30},{30,-30}}, lineColor={0,0,0}, fillColor={255,255,255}, fillPattern=FillPattern.Solid), Text(extent={{-20,20},{20,-20}}, textString="1", textColor={0,0,0}), Line(points={{-80,0},{-30,0}}, color={255,170,0}, thickness=0.5, arrow={Arrow.None,Arrow.Half}, arrowSize=14), Line(points={{30,0},{80,0}}, color={255,170,0}, thickness=0.5, arrow={Arrow.None,Arrow.Half}, arrowSize=14), Line(points={{0,30},{0,80}}, color={255,170,0}, thickness=0.5, arrow={Arrow.None,Arrow.Half}, arrowSize=14), Line(points={{0,-30},{0,-80}}, color={255,170,0}, thickness=0.5, arrow={Arrow.None,Arrow.Half}, arrowSize=14)}),
     Documentation(info="<html>
-<p>Acausal bond graphs on <code>Interfaces.BondGraph.BondPort</code> (effort e, flow f positive into
+<p>Acausal bond graphs on <code>BondGraph.Interfaces.BondPort</code> (effort e, flow f positive into
 the element, power e*f), as in the 20-sim model of seed 001 &sect;4:</p>
 <ul>
 <li>sources <code>Se(e0)</code>, <code>Sf(f0)</code>, <code>MSe</code>, <code>MSf</code> (input u);</li>

@@ -18,7 +18,7 @@ model AntiSkidBrakeChannel "One braked main wheel with its anti-skid loop: contr
   parameter LandingGear.Units.Time Ti = 1 "integral time" annotation (Dialog(group="Anti-skid"));
   parameter LandingGear.Units.Time Td = 0 "derivative time" annotation (Dialog(group="Anti-skid"));
   // servo valve and line
-  parameter LandingGear.Units.AngularFrequency wn = 2*3.14159265358979*50 "spool natural frequency" annotation (Dialog(group="Servo valve"));
+  parameter LandingGear.Units.AngularFrequency w_n = 2*3.14159265358979*50 "spool natural frequency" annotation (Dialog(group="Servo valve"));
   parameter LandingGear.Units.DampingRatio zeta = 0.7 "spool damping ratio" annotation (Dialog(group="Servo valve"));
   parameter LandingGear.Units.VolumeFlowRate qNom = 10/60000 "rated flow per land at dpNom" annotation (Dialog(group="Servo valve"));
   parameter LandingGear.Units.PressureDifference dpNom = 7e6 "rated pressure drop" annotation (Dialog(group="Servo valve"));
@@ -46,51 +46,51 @@ model AntiSkidBrakeChannel "One braked main wheel with its anti-skid loop: contr
   parameter LandingGear.Units.Emissivity eps = 0.6 "emissivity" annotation (Dialog(group="Brake"));
   parameter LandingGear.Units.Temperature T_amb = 288.15 "ambient and initial disc temperature" annotation (Dialog(group="Brake"));
 
-  LandingGear.Interfaces.Hydraulic.PortA port_P "supply of the hydraulic system"
+  LandingGear.Hydraulic.Interfaces.Port_a port_P "supply of the hydraulic system"
     annotation (Placement(transformation(extent={{-110,-70},{-90,-50}})));
-  LandingGear.Interfaces.Hydraulic.PortA port_T "return of the hydraulic system"
+  LandingGear.Hydraulic.Interfaces.Port_a port_T "return of the hydraulic system"
     annotation (Placement(transformation(extent={{-110,-100},{-90,-80}})));
-  LandingGear.Interfaces.Translational.Flange_b axle "wheel axle (to the aircraft)"
+  LandingGear.Mechanical.Translational.Interfaces.Flange_b axle "wheel axle (to the aircraft)"
     annotation (Placement(transformation(extent={{90,-10},{110,10}})));
-  LandingGear.Interfaces.Signals.RealInput N(unit="N") "normal force on the tyre"
+  LandingGear.Control.Interfaces.RealInput N(unit="N") "normal force on the tyre"
     annotation (Placement(transformation(extent={{-140,40},{-100,80}})));
-  LandingGear.Interfaces.Signals.RealOutput slip "slip ratio of the wheel"
+  LandingGear.Control.Interfaces.RealOutput slip "slip ratio of the wheel"
     annotation (Placement(transformation(extent={{100,70},{120,90}})));
-  LandingGear.Interfaces.Signals.RealOutput wheelSpeed(unit="m/s") "wheel circumferential speed"
+  LandingGear.Control.Interfaces.RealOutput wheelSpeed(unit="m/s") "wheel circumferential speed"
     annotation (Placement(transformation(extent={{100,50},{120,70}})));
-  LandingGear.Interfaces.Signals.RealOutput pressure(unit="Pa") "brake (line) pressure at the actuator"
+  LandingGear.Control.Interfaces.RealOutput pressure(unit="Pa") "brake (line) pressure at the actuator"
     annotation (Placement(transformation(extent={{100,30},{120,50}})));
-  LandingGear.Interfaces.Signals.RealOutput discTemperature(unit="K") "disc temperature"
+  LandingGear.Control.Interfaces.RealOutput discTemperature(unit="K") "disc temperature"
     annotation (Placement(transformation(extent={{100,-50},{120,-30}})));
-  LandingGear.Interfaces.Signals.BooleanOutput active "anti-skid control active"
+  LandingGear.Control.Interfaces.BooleanOutput active "anti-skid control active"
     annotation (Placement(transformation(extent={{100,-90},{120,-70}})));
 
   LandingGear.Controllers.AntiSkid.SlipController controller(slipSetpoint=slipSetpoint,
     pilotDelay=pilotDelay, kp=kp, withI=withI, Ti=Ti, Td=Td) "anti-skid controller"
     annotation (Placement(transformation(extent={{-80,60},{-60,80}})));
-  LandingGear.BrakeHydraulics.BrakeServoValve valve(wn=wn, zeta=zeta, qNom=qNom, dpNom=dpNom) "3-way servo valve"
+  LandingGear.BrakeHydraulics.ServoValve valve(w_n=w_n, zeta=zeta, qNom=qNom, dpNom=dpNom) "3-way servo valve"
     annotation (Placement(transformation(origin={-50,-30}, extent={{-10,-10},{10,10}})));
-  LandingGear.BrakeHydraulics.BrakeLine line(R=RLine, V=VLine, beta=beta, layout=1) "actuator line (volume at the valve)"
+  LandingGear.BrakeHydraulics.Line line(R=RLine, V=VLine, beta=beta, layout=1) "actuator line (volume at the valve)"
     annotation (Placement(transformation(extent={{-40,20},{-20,40}})));
-  LandingGear.BrakeHydraulics.BrakeActuator actuator(A=APiston, V0=V0, beta=beta, m=mPiston, d=dPiston,
+  LandingGear.BrakeHydraulics.Actuator actuator(A=APiston, V0=V0, beta=beta, m=mPiston, d=dPiston,
     kSpring=kSpring, F0=F0, gap=gap, kContact=kContact) "brake pistons"
     annotation (Placement(transformation(extent={{-10,20},{10,40}})));
   LandingGear.Brakes.ForceDiscBrake brake(nFaces=nFaces, rMean=rMean, muDisc=muDisc, fade=fade, T_ref=T_amb) "disc brake"
     annotation (Placement(transformation(origin={40,0}, extent={{10,-10},{-10,10}})));
   LandingGear.Brakes.HeatSink heatSink(m=mSink, cv=cv, H=H, ADisc=ADisc, eps=eps, T_amb=T_amb, T_start=T_amb) "disc stack heat sink"
     annotation (Placement(transformation(origin={40,-40}, extent={{-10,-10},{10,10}})));
-  LandingGear.Mechanical.Rotational.Fixed stator "stator discs keyed to the axle"
+  LandingGear.Mechanical.Rotational.Components.Fixed stator "stator discs keyed to the axle"
     annotation (Placement(transformation(origin={10,0}, extent={{-10,-10},{10,10}})));
   LandingGear.Tyres.WheelContact wheel(law=law, runway=runway, R=R, J=J, muRoll=muRoll, useWetRunway=true) "tyre on the runway"
     annotation (Placement(transformation(origin={72,0}, extent={{-10,-10},{10,10}})));
   LandingGear.Tyres.WetRunway wet(waterDepth=waterDepth, tyreWidth=tyreWidth, tyrePressure=tyrePressure)
     "standing water: zone-1 drag and grip loss up to aquaplaning (none with waterDepth = 0)"
     annotation (Placement(transformation(extent={{-38,-98},{-18,-78}})));
-  LandingGear.Control.Gain dragSign(k=-1) "the fluid drag acts backwards on the axle"
+  LandingGear.Control.Components.Gain dragSign(k=-1) "the fluid drag acts backwards on the axle"
     annotation (Placement(transformation(extent={{-6,-78},{14,-58}})));
-  LandingGear.Mechanical.Translational.Force fluidDrag "zone-1 fluid drag on the landing gear (seed 000 5.14), on the axle only"
+  LandingGear.Mechanical.Translational.Sources.Force fluidDrag "zone-1 fluid drag on the landing gear (seed 000 5.14), on the axle only"
     annotation (Placement(transformation(extent={{20,-78},{40,-58}})));
-  LandingGear.Control.Constant noDragMoment(k=0) "no moment of the fluid drag on the wheel: a pressure drag on the tyre passes through the axle"
+  LandingGear.Control.Sources.Constant noDragMoment(k=0) "no moment of the fluid drag on the wheel: a pressure drag on the tyre passes through the axle"
     annotation (Placement(transformation(extent={{56,-36},{66,-26}})));
 equation
   wet.v = wheel.v;
@@ -131,10 +131,10 @@ equation
 <ul>
 <li><a href=\"modelica://LandingGear.Controllers.AntiSkid.SlipController\">SlipController</a>: slip
 set-point control starting <code>pilotDelay</code> (1&nbsp;s) after touchdown;</li>
-<li><a href=\"modelica://LandingGear.BrakeHydraulics.BrakeServoValve\">BrakeServoValve</a> between the
+<li><a href=\"modelica://LandingGear.BrakeHydraulics.ServoValve\">ServoValve</a> between the
 supply and return of its hydraulic system, and the actuator
-<a href=\"modelica://LandingGear.BrakeHydraulics.BrakeLine\">BrakeLine</a>;</li>
-<li><a href=\"modelica://LandingGear.BrakeHydraulics.BrakeActuator\">BrakeActuator</a> with return
+<a href=\"modelica://LandingGear.BrakeHydraulics.Line\">Line</a>;</li>
+<li><a href=\"modelica://LandingGear.BrakeHydraulics.Actuator\">Actuator</a> with return
 spring and 1&nbsp;mm gap, whose contact force clamps the
 <a href=\"modelica://LandingGear.Brakes.ForceDiscBrake\">ForceDiscBrake</a> (temperature-dependent
 friction, heat into the <a href=\"modelica://LandingGear.Brakes.HeatSink\">HeatSink</a>);</li>

@@ -19,7 +19,7 @@ model BondGraphBrakeChannel "One braked wheel with its anti-skid loop drawn as t
   parameter Boolean withI = false "integral action" annotation (Dialog(group="Anti-skid"));
   parameter LandingGear.Units.Time Ti = 1 "integral time" annotation (Dialog(group="Anti-skid"));
   parameter LandingGear.Units.Time Td = 0 "derivative time" annotation (Dialog(group="Anti-skid"));
-  parameter LandingGear.Units.AngularFrequency wn = 2*3.14159265358979*50 "spool natural frequency" annotation (Dialog(group="Servo valve"));
+  parameter LandingGear.Units.AngularFrequency w_n = 2*3.14159265358979*50 "spool natural frequency" annotation (Dialog(group="Servo valve"));
   parameter LandingGear.Units.DampingRatio zeta = 0.7 "spool damping ratio" annotation (Dialog(group="Servo valve"));
   parameter LandingGear.Units.VolumeFlowRate qNom = 1.2/60000 "rated flow per land at dpNom" annotation (Dialog(group="Servo valve"));
   parameter LandingGear.Units.PressureDifference dpNom = 7e6 "rated pressure drop" annotation (Dialog(group="Servo valve"));
@@ -48,25 +48,25 @@ model BondGraphBrakeChannel "One braked wheel with its anti-skid loop drawn as t
   parameter LandingGear.Units.Emissivity eps = 0.6 "disc emissivity (radiation)" annotation (Dialog(group="Brake"));
   parameter LandingGear.Units.Temperature T_amb = 288.15 "ambient and initial disc temperature" annotation (Dialog(group="Brake"));
 
-  LandingGear.Interfaces.BondGraph.BondPort supply "bond from the supply node of the hydraulic system"
+  LandingGear.BondGraph.Interfaces.BondPort supply "bond from the supply node of the hydraulic system"
     annotation (Placement(transformation(origin={-200,30}, extent={{-10,-10},{10,10}}), iconTransformation(origin={-100,50}, extent={{-10,-10},{10,10}})));
-  LandingGear.Interfaces.BondGraph.BondPort ret "bond to the return node of the hydraulic system"
+  LandingGear.BondGraph.Interfaces.BondPort ret "bond to the return node of the hydraulic system"
     annotation (Placement(transformation(origin={-200,0}, extent={{-10,-10},{10,10}}), iconTransformation(origin={-100,-50}, extent={{-10,-10},{10,10}})));
-  LandingGear.Interfaces.BondGraph.BondPort axle "bond from the aircraft 1-junction (flow = aircraft speed)"
+  LandingGear.BondGraph.Interfaces.BondPort axle "bond from the aircraft 1-junction (flow = aircraft speed)"
     annotation (Placement(transformation(origin={-200,-45}, extent={{-10,-10},{10,10}}), iconTransformation(origin={100,0}, extent={{-10,-10},{10,10}})));
-  LandingGear.Interfaces.Signals.RealInput N(unit="N") "normal force on the tyre"
+  LandingGear.Control.Interfaces.RealInput N(unit="N") "normal force on the tyre"
     annotation (Placement(transformation(origin={-200,-60}, extent={{-6,-6},{6,6}}), iconTransformation(origin={-40,-120}, extent={{-20,-20},{20,20}}, rotation=90)));
-  LandingGear.Interfaces.Signals.RealInput v(unit="m/s") "aircraft speed"
+  LandingGear.Control.Interfaces.RealInput v(unit="m/s") "aircraft speed"
     annotation (Placement(transformation(origin={-200,-100}, extent={{-6,-6},{6,6}}), iconTransformation(origin={40,-120}, extent={{-20,-20},{20,20}}, rotation=90)));
-  LandingGear.Interfaces.Signals.RealOutput slip "slip ratio"
+  LandingGear.Control.Interfaces.RealOutput slip "slip ratio"
     annotation (Placement(transformation(origin={200,90}, extent={{-6,-6},{6,6}}), iconTransformation(origin={110,80}, extent={{-10,-10},{10,10}})));
-  LandingGear.Interfaces.Signals.RealOutput wheelSpeed(unit="m/s") "tyre circumferential speed"
+  LandingGear.Control.Interfaces.RealOutput wheelSpeed(unit="m/s") "tyre circumferential speed"
     annotation (Placement(transformation(origin={200,70}, extent={{-6,-6},{6,6}}), iconTransformation(origin={110,60}, extent={{-10,-10},{10,10}})));
-  LandingGear.Interfaces.Signals.RealOutput pressure(unit="Pa") "piston chamber (brake) pressure"
+  LandingGear.Control.Interfaces.RealOutput pressure(unit="Pa") "piston chamber (brake) pressure"
     annotation (Placement(transformation(origin={200,50}, extent={{-6,-6},{6,6}}), iconTransformation(origin={110,40}, extent={{-10,-10},{10,10}})));
-  LandingGear.Interfaces.Signals.RealOutput discTemperature(unit="K") "disc temperature"
+  LandingGear.Control.Interfaces.RealOutput discTemperature(unit="K") "disc temperature"
     annotation (Placement(transformation(origin={200,-50}, extent={{-6,-6},{6,6}}), iconTransformation(origin={110,-40}, extent={{-10,-10},{10,10}})));
-  LandingGear.Interfaces.Signals.BooleanOutput active "anti-skid control active"
+  LandingGear.Control.Interfaces.BooleanOutput active "anti-skid control active"
     annotation (Placement(transformation(origin={200,-90}, extent={{-6,-6},{6,6}}), iconTransformation(origin={110,-80}, extent={{-10,-10},{10,10}})));
   LandingGear.Controllers.AntiSkid.SlipController controller(slipSetpoint=slipSetpoint, pilotDelay=pilotDelay, kp=kp, withI=withI, Ti=Ti, Td=Td) "PID on the slip (electrical domain)"
     annotation (Placement(transformation(origin={-168,88}, extent={{-10,-10},{10,10}})));
@@ -76,9 +76,9 @@ model BondGraphBrakeChannel "One braked wheel with its anti-skid loop drawn as t
     annotation (Placement(transformation(origin={-105,88}, extent={{-10,-10},{10,10}})));
   LandingGear.BondGraph.OneJunction jSpool(n=4, s={1, -1, -1, -1}, strongBond=2) "spool velocity (1-junction)"
     annotation (Placement(transformation(origin={-75,88}, extent={{-6,-6},{6,6}})));
-  LandingGear.BondGraph.I spoolMass(I=1/wn^2) "spool inertia I1 (normalised stroke)"
+  LandingGear.BondGraph.I spoolMass(I=1/w_n^2) "spool inertia I1 (normalised stroke)"
     annotation (Placement(transformation(origin={-50,110}, extent={{-10,-10},{10,10}})));
-  LandingGear.BondGraph.R spoolDamping(R=2*zeta/wn) "spool damping R1"
+  LandingGear.BondGraph.R spoolDamping(R=2*zeta/w_n) "spool damping R1"
     annotation (Placement(transformation(origin={-50,88}, extent={{-10,-10},{10,10}})));
   LandingGear.BondGraph.C spoolSpring(C=1) "spool centring spring C1 (its displacement is the spool position)"
     annotation (Placement(transformation(origin={-50,66}, extent={{-10,-10},{10,10}})));
@@ -166,7 +166,7 @@ model BondGraphBrakeChannel "One braked wheel with its anti-skid loop drawn as t
     annotation (Placement(transformation(origin={-140,-45}, extent={{-10,-10},{10,10}})));
   LandingGear.BondGraph.ZeroJunction contact(n=3) "ground force (0-junction): slip velocity v - omega*R"
     annotation (Placement(transformation(origin={-170,-45}, extent={{-6,-6},{6,6}})));
-  LandingGear.Tyres.BondGraphTyreContact tyreContact(law=law, runway=runway) "tyre-runway friction (friction coeff table)"
+  LandingGear.Tyres.BondGraphContact tyreContact(law=law, runway=runway) "tyre-runway friction (friction coeff table)"
     annotation (Placement(transformation(origin={-140,-85}, extent={{-10,-10},{10,10}})));
   LandingGear.Units.Position spool "spool position, limited to -1..1";
   LandingGear.Units.Position stroke "piston stroke (return-spring displacement)";
@@ -275,7 +275,7 @@ equation
 <ul>
 <li><b>Electrical/spool</b>: the PID output is the current of an MSf; the torque motor GY turns
 it into force on the spool 1-junction with the spool inertia I1, damping R1 and centring spring C1
-(normalised stroke: I1 = 1/wn^2, R1 = 2*zeta/wn, C1 = 1, so the spool position, the displacement of
+(normalised stroke: I1 = 1/w_n^2, R1 = 2*zeta/w_n, C1 = 1, so the spool position, the displacement of
 C1, follows the command with the second-order dynamics of seed 002 eq. 19).</li>
 <li><b>Hydraulic</b>: supply bond &rarr; 1-junction with the land P-A (MR, turbulent orifice
 modulated by the spool position) &rarr; 0-junction of the control port with the line
@@ -298,7 +298,7 @@ by the piston, so the clamp force is the effort of the body 0-junction. The patc
 discs when the body would have to pull (kContact*q5 + dBody*vPiston &lt; 0); at that instant the
 free patch speed is zero, so vPatch is continuous on release and no chattering can occur. The
 stroke needed for a clamp force F is gap + F/kContact, as in the Hunt-Crossley contact of
-<a href=\"modelica://LandingGear.BrakeHydraulics.BrakeActuator\">BrakeActuator</a>, whose
+<a href=\"modelica://LandingGear.BrakeHydraulics.Actuator\">Actuator</a>, whose
 nonlinear contact damping is replaced by the linear R5.</li>
 <li><b>Disc and thermal</b>: the brake is an MR on the disc 1-junction (disc inertia I, bearing
 Stribeck MR) whose resistance is mu(T)*nFaces*fClamp*rMean/sqrt(w^2 + w_eps^2); its dissipated power

@@ -1,6 +1,6 @@
 within LandingGear.BrakeHydraulics;
 model BondGraphOrifice "Bond-graph R element of a servo-valve land: turbulent orifice modulated by the spool opening"
-  extends LandingGear.Interfaces.BondGraph.PartialOnePort;
+  extends LandingGear.BondGraph.Interfaces.PartialOnePort;
   parameter LandingGear.Units.VolumeFlowRate qNom = 1.2/60000 "flow of the fully open land at dpNom (> 0)";
   parameter LandingGear.Units.PressureDifference dpNom = 7e6 "pressure drop at which qNom is rated (> 0)";
   parameter LandingGear.Units.PressureDifference dpTurb = 1e5 "laminar-turbulent transition (> 0)";
@@ -8,7 +8,7 @@ model BondGraphOrifice "Bond-graph R element of a servo-valve land: turbulent or
   parameter Real Cd(unit="1") = 0.7 "discharge coefficient of the land (turns the rating into a land area), > 0";
   final parameter LandingGear.Units.Area AFull = qNom/(Cd*sqrt(2*dpNom/oil.rho))
     "area of the fully open land: Cd*AFull*sqrt(2*dpNom/rho) = qNom";
-  LandingGear.Interfaces.Signals.RealInput opening "land opening, fraction of full opening (>= 0)"
+  LandingGear.Control.Interfaces.RealInput opening "land opening, fraction of full opening (>= 0)"
     annotation (Placement(transformation(extent={{-20,-20},{20,20}}, rotation=-90, origin={0,120})));
   LandingGear.Units.Power P_loss "dissipated power e*f";
   LandingGear.Units.Area A "open area of the land";
@@ -33,7 +33,7 @@ the effort e is the pressure drop across the land, the flow f the volume flow th
 <p>the orifice law of <a href=\"modelica://LandingGear.Hydraulic.orificeFlow\">Hydraulic.orificeFlow</a>
 with the fixed transition <code>dpTurb</code> and the land area <code>AFull*opening</code>,
 <code>AFull = qNom/(Cd*sqrt(2*dpNom/rho))</code>, as in
-<a href=\"modelica://LandingGear.BrakeHydraulics.BrakeServoValve\">BrakeServoValve</a>.
+<a href=\"modelica://LandingGear.BrakeHydraulics.ServoValve\">ServoValve</a>.
 Attach it to a 1-junction between the two pressure nodes (0-junctions).</p>
 </html>"));
 end BondGraphOrifice;

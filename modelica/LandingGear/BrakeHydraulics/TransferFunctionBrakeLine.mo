@@ -1,15 +1,15 @@
 within LandingGear.BrakeHydraulics;
 block TransferFunctionBrakeLine "Causal reduced brake hydraulics: servo valve (seed 002 eq. 19) and brake line (eq. 20) as transfer functions from pressure command to brake pressure"
-  extends LandingGear.Interfaces.Signals.SISO;
+  extends LandingGear.Control.Interfaces.SISO;
   parameter Real Ks(unit="1") = 1 "static gain of the servo valve (eq. 19 K_s)";
   parameter LandingGear.Units.DampingRatio Kv = 0.7 "damping ratio of the servo valve (eq. 19 K_v, >= 0)";
   parameter LandingGear.Units.AngularFrequency wn = 2*3.14159265358979*40 "natural frequency of the servo valve (eq. 19 w_n, > 0)";
   parameter Real Ku(unit="1") = 1 "static gain of the line (eq. 20 K_u)";
   parameter LandingGear.Units.Time Tu = 0.02 "time constant of the line (eq. 20 T_u, > 0)";
   parameter LandingGear.Units.Pressure pNominal = 1e7 "pressure scale of the internal states (numerics only, > 0)";
-  LandingGear.Control.SecondOrder valve(final k=Ks, final w=wn, final D=Kv) "G1(s), on pressure / pNominal"
+  LandingGear.Control.Components.SecondOrder valve(final k=Ks, final w=wn, final D=Kv) "G1(s), on pressure / pNominal"
     annotation (Placement(transformation(extent={{-40,-10},{-20,10}})));
-  LandingGear.Control.FirstOrder line(final k=Ku, final T=Tu) "G2(s), on pressure / pNominal"
+  LandingGear.Control.Components.FirstOrder line(final k=Ku, final T=Tu) "G2(s), on pressure / pNominal"
     annotation (Placement(transformation(extent={{20,-10},{40,10}})));
   LandingGear.Units.Pressure pValve "valve output pressure";
 initial equation
@@ -31,12 +31,12 @@ equation
 <p>The brake hydraulics of seed 002 &sect;4.1.2 in the reduced, causal form the paper uses: the
 metered pressure command <code>u</code> passes the servo valve, eq. 19, and the brake line, eq. 20,
 and gives the brake pressure <code>y</code>:</p>
-<pre>  G1(s) = Ks*wn^2/(s^2 + 2*Kv*wn*s + wn^2)     (servo valve, Control.SecondOrder)
-  G2(s) = Ku/(Tu*s + 1)                         (line, Control.FirstOrder)
+<pre>  G1(s) = Ks*wn^2/(s^2 + 2*Kv*wn*s + wn^2)     (servo valve, Control.Components.SecondOrder)
+  G2(s) = Ku/(Tu*s + 1)                         (line, Control.Components.FirstOrder)
   y = G1(s)*G2(s)*u</pre>
-<p>It replaces the acausal chain <a href=\"modelica://LandingGear.BrakeHydraulics.BrakeServoValve\">BrakeServoValve</a>,
-<a href=\"modelica://LandingGear.BrakeHydraulics.BrakeLine\">BrakeLine</a> and
-<a href=\"modelica://LandingGear.BrakeHydraulics.BrakeActuator\">BrakeActuator</a> where only the
+<p>It replaces the acausal chain <a href=\"modelica://LandingGear.BrakeHydraulics.ServoValve\">ServoValve</a>,
+<a href=\"modelica://LandingGear.BrakeHydraulics.Line\">Line</a> and
+<a href=\"modelica://LandingGear.BrakeHydraulics.Actuator\">Actuator</a> where only the
 pressure response matters (braking-law studies; <code>Examples.GearWalkBraking</code>) and feeds a
 pressure-driven brake (<code>Brakes.ThresholdDiscBrake</code>, <code>Brakes.MultiDiscBrake</code>).
 The acausal line reduces to G2 with <code>Tu = (R/2)*V/beta</code> between a pressure source and a

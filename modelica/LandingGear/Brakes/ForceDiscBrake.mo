@@ -1,7 +1,7 @@
 within LandingGear.Brakes;
 model ForceDiscBrake "Multi-disc brake driven by the clamping force of a brake actuator (seed 001 §2, §4)"
-  extends LandingGear.Brakes.PartialDiscBrake;
-  LandingGear.Interfaces.Signals.RealInput fClamp(unit="N") "clamping force of the piston on the disc stack"
+  extends LandingGear.Brakes.BaseClasses.PartialDiscBrake;
+  LandingGear.Control.Interfaces.RealInput fClamp(unit="N") "clamping force of the piston on the disc stack"
     annotation (Placement(transformation(extent={{-20,-20},{20,20}}, rotation=-90, origin={0,120})));
 equation
   fn = noEvent(max(fClamp, 0));
@@ -18,7 +18,7 @@ equation
       Text(extent={{-150,-110},{150,-140}}, textString="%name", textColor={0,0,255})}),
     Documentation(info="<html>
 <p>Multi-disc brake whose clamping force is the contact force <code>fClamp</code> of a brake
-actuator (<a href=\"modelica://LandingGear.BrakeHydraulics.BrakeActuator\">BrakeActuator</a>, which
+actuator (<a href=\"modelica://LandingGear.BrakeHydraulics.Actuator\">Actuator</a>, which
 already contains the return spring and the 1&nbsp;mm running clearance of seed 001 &sect;4):</p>
 <pre>  fn  = max(fClamp, 0)
   tau = mu(T)*nFaces*fn*rMean*w_rel/sqrt(w_rel^2 + w_eps^2)</pre>

@@ -8,9 +8,9 @@ model HeatSink "Brake heat sink: disc-stack heat capacity with convection and ra
   parameter LandingGear.Units.Temperature T_amb = 288.15 "ambient temperature";
   parameter LandingGear.Units.Temperature T_start = 288.15 "disc temperature at t = 0";
   constant Real sigma(unit="W/(m2.K4)") = 5.670374419e-8 "Stefan-Boltzmann constant";
-  LandingGear.Interfaces.Thermal.HeatPort_a port "heat from the brake friction faces"
+  LandingGear.Thermal.Interfaces.HeatPort_a port "heat from the brake friction faces"
     annotation (Placement(transformation(extent={{-10,90},{10,110}})));
-  LandingGear.Interfaces.Signals.RealOutput T(unit="K", start=T_start, fixed=true) "disc temperature"
+  LandingGear.Control.Interfaces.RealOutput T(unit="K", start=T_start, fixed=true) "disc temperature"
     annotation (Placement(transformation(extent={{100,-10},{120,10}})));
   LandingGear.Units.HeatCapacity C "heat capacity m*cv";
   LandingGear.Units.HeatFlowRate Q_conv "convection to ambient, H*A*(T - T_amb) (eq. 5.17d)";

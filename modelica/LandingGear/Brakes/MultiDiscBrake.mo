@@ -1,9 +1,9 @@
 within LandingGear.Brakes;
 model MultiDiscBrake "Multi-disc brake driven by the brake pressure (seed 000 eq. 5.19, seed 002 eq. 22)"
-  extends LandingGear.Brakes.PartialDiscBrake;
+  extends LandingGear.Brakes.BaseClasses.PartialDiscBrake;
   parameter LandingGear.Units.Area APiston = 7.5e-3 "total piston area of the brake housing (> 0)";
   parameter LandingGear.Units.Pressure P0 = 0 "pressure taken by the return springs and the running clearance (>= 0)";
-  LandingGear.Interfaces.Signals.RealInput p(unit="Pa") "brake (piston) pressure"
+  LandingGear.Control.Interfaces.RealInput p(unit="Pa") "brake (piston) pressure"
     annotation (Placement(transformation(extent={{-20,-20},{20,20}}, rotation=-90, origin={0,120})));
 initial equation
   assert(APiston > 0, getInstanceName() + ": APiston must be > 0, got " + String(APiston));
@@ -30,7 +30,7 @@ seed 002 eq. 22 (M_b = mu_m*N_m*P_b*(R + r)/2 for P_b &ge; P0, zero below P0), w
 that the return-spring threshold P0 is subtracted, so the torque rises continuously from zero at
 P0 instead of jumping (a jump would make the anti-skid loop chatter). The friction
 coefficient depends on the disc temperature of the heat port (see
-<a href=\"modelica://LandingGear.Brakes.PartialDiscBrake\">PartialDiscBrake</a>); connect the port to a
+<a href=\"modelica://LandingGear.Brakes.BaseClasses.PartialDiscBrake\">PartialDiscBrake</a>); connect the port to a
 <a href=\"modelica://LandingGear.Brakes.HeatSink\">HeatSink</a>.</p>
 </html>"));
 end MultiDiscBrake;

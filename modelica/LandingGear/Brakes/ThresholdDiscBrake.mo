@@ -1,9 +1,9 @@
 within LandingGear.Brakes;
 model ThresholdDiscBrake "Multi-disc brake of seed 002 eq. 22: no torque below the return-spring pressure P0, the full pressure clamps from P0 on"
-  extends LandingGear.Brakes.PartialDiscBrake;
+  extends LandingGear.Brakes.BaseClasses.PartialDiscBrake;
   parameter LandingGear.Units.Area APiston = 5.77e-3 "total piston area of the brake housing (> 0)";
   parameter LandingGear.Units.Pressure P0 = 5e5 "pressure taken by the return springs and the running clearance (>= 0)";
-  LandingGear.Interfaces.Signals.RealInput p(unit="Pa") "brake (piston) pressure"
+  LandingGear.Control.Interfaces.RealInput p(unit="Pa") "brake (piston) pressure"
     annotation (Placement(transformation(extent={{-20,-20},{20,20}}, rotation=-90, origin={0,120})));
   Boolean engaged "p >= P0: the pistons hold the disc stack";
 initial equation
@@ -34,7 +34,7 @@ clearance (<code>P0</code>), nothing below: the torque steps from zero to
 <code>mu*nFaces*APiston*P0*rMean</code> at <code>P0</code>. Eq. 22 multiplies the pressure by the disc
 data only; the piston area <code>A_p</code> makes the clamp force a force. The torque, its regularised
 sign, the temperature fade and the heat port are those of
-<a href=\"modelica://LandingGear.Brakes.PartialDiscBrake\">PartialDiscBrake</a>
+<a href=\"modelica://LandingGear.Brakes.BaseClasses.PartialDiscBrake\">PartialDiscBrake</a>
 (<code>rMean = (R + r)/2</code>, <code>nFaces = N_m</code>, <code>muDisc = mu_m</code>).</p>
 <p><a href=\"modelica://LandingGear.Brakes.MultiDiscBrake\">MultiDiscBrake</a> subtracts
 <code>P0</code> instead, so that its torque rises continuously (an anti-skid loop chatters on a step);

@@ -9,7 +9,7 @@ package Brakes "Multi-disc brakes with temperature-dependent friction and heat s
 <li><a href=\"modelica://LandingGear.Brakes.MultiDiscBrake\">MultiDiscBrake</a>: torque
 mu(T)*nFaces*A*(p - P0)*rMean from the brake pressure, zero below the return-spring threshold P0;</li>
 <li><a href=\"modelica://LandingGear.Brakes.ForceDiscBrake\">ForceDiscBrake</a>: the same from the
-clamping force of a <a href=\"modelica://LandingGear.BrakeHydraulics.BrakeActuator\">BrakeActuator</a>;</li>
+clamping force of a <a href=\"modelica://LandingGear.BrakeHydraulics.Actuator\">Actuator</a>;</li>
 <li><a href=\"modelica://LandingGear.Brakes.ThresholdDiscBrake\">ThresholdDiscBrake</a>: seed 002 eq. 22
 as written, no torque below P0 and mu(T)*nFaces*A*p*rMean from P0 on;</li>
 <li><a href=\"modelica://LandingGear.Brakes.HeatSink\">HeatSink</a>: heat capacity of the disc stack

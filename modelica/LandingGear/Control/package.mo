@@ -4,7 +4,7 @@ package Control "Signal blocks: math, continuous, discrete, nonlinear, sources, 
   annotation (Icon(coordinateSystem(preserveAspectRatio=false, extent={{-100,-100},{100,100}}),
     graphics={Line(points={{-70,70},{-70,-70},{74,-70}}, color={0,0,0}), Line(points={{-70,-70},{-40,-70},{-40,30},{74,30}}, color={0,0,127}, pattern=LinePattern.Dash), Line(points={{-40,-70},{-28,0},{-16,40},{-2,44},{14,30},{30,26},{50,30},{74,30}}, color={0,0,127}, thickness=0.5, smooth=Smooth.Bezier)}),
     Documentation(info="<html>
-<p>Causal blocks on <code>Interfaces.Signals</code> connectors (u, u1, u2, y):</p>
+<p>Causal blocks on <code>Control.Interfaces</code> connectors (u, u1, u2, y):</p>
 <ul>
 <li>math: <code>Gain(k)</code>, <code>Add(k1, k2)</code>, <code>Sum(nin, k)</code>, <code>Product</code>,
 <code>Feedback</code> (y = u1 - u2);</li>

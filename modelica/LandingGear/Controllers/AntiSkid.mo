@@ -3,7 +3,7 @@ package AntiSkid "Slip-ratio anti-skid controllers (seed 001, seed 000 fig. 5.21
   extends LandingGear.Icons.Package;
 
   block SlipController "Slip-ratio PID anti-skid controller with pilot-reaction delay (seed 001 §2-§4, seed 000 fig. 5.21)"
-    extends LandingGear.Interfaces.Signals.Block;
+    extends LandingGear.Control.Interfaces.Block;
     parameter LandingGear.Units.SlipRatio slipSetpoint = 0.14 "slip-ratio set point (0 < . < 1)";
     parameter LandingGear.Units.Time tTouchdown = 0 "time of touchdown";
     parameter LandingGear.Units.Time pilotDelay = 1 "pilot reaction time: control starts pilotDelay after touchdown (>= 0)";
@@ -13,11 +13,11 @@ package AntiSkid "Slip-ratio anti-skid controllers (seed 001, seed 000 fig. 5.21
     parameter LandingGear.Units.Time Td = 0 "derivative time (0: no derivative action)";
     parameter Real uOff(unit="1") = -1 "valve command before the control starts (-1: brakes vented to return)";
     parameter Real uMax(unit="1") = 1 "command limit (servo-valve full opening)";
-    LandingGear.Interfaces.Signals.RealInput slip "measured slip ratio of the wheel"
+    LandingGear.Control.Interfaces.RealInput slip "measured slip ratio of the wheel"
       annotation (Placement(transformation(extent={{-140,-20},{-100,20}})));
-    LandingGear.Interfaces.Signals.RealOutput y "servo-valve command, -uMax .. uMax"
+    LandingGear.Control.Interfaces.RealOutput y "servo-valve command, -uMax .. uMax"
       annotation (Placement(transformation(extent={{100,-10},{120,10}})));
-    LandingGear.Interfaces.Signals.BooleanOutput active "true while the anti-skid control acts"
+    LandingGear.Control.Interfaces.BooleanOutput active "true while the anti-skid control acts"
       annotation (Placement(transformation(extent={{100,-70},{120,-50}})));
     parameter Real Nd(unit="1") = 10 "derivative filter: time constant Td/Nd (> 0)";
     LandingGear.Units.SlipRatio slipError "slipSetpoint - slip while active, else 0";
@@ -67,7 +67,7 @@ brake volume, the proportional controller already has integral action on the pre
 integral part (with back-calculation anti-windup) and the derivative part (on the measured slip,
 filtered with Td/Nd) are optional (<code>withI</code>, <code>Td</code>). Before activation the error is
 held at zero, so the controller starts from rest. (The equations are written out here rather than
-instantiating <code>Control.PID</code>: with the PID block inside the wheel loop rumoca 0.10.2 failed
+instantiating <code>Control.Components.PID</code>: with the PID block inside the wheel loop rumoca 0.10.2 failed
 to initialise the model.)</p>
 </html>"));
   end SlipController;

@@ -1,14 +1,14 @@
 within LandingGear.Controllers;
 block BrakingEfficiency "Braking efficiency eta = T_M,mean/T_M,max over the braking time (seed 000 eq. 5.28)"
-  extends LandingGear.Interfaces.Signals.Block;
+  extends LandingGear.Control.Interfaces.Block;
   parameter LandingGear.Units.Force TMmaxMin = 1 "smallest integral of TMmax per second taken as 'braking has started' (> 0)";
-  LandingGear.Interfaces.Signals.RealInput TM(unit="N") "braking force T_M delivered by the tyre"
+  LandingGear.Control.Interfaces.RealInput TM(unit="N") "braking force T_M delivered by the tyre"
     annotation (Placement(transformation(extent={{-140,40},{-100,80}})));
-  LandingGear.Interfaces.Signals.RealInput TMmax(unit="N") "largest braking force available, mu_max*N_M at the current load (eq. 5.23a)"
+  LandingGear.Control.Interfaces.RealInput TMmax(unit="N") "largest braking force available, mu_max*N_M at the current load (eq. 5.23a)"
     annotation (Placement(transformation(extent={{-140,-80},{-100,-40}})));
-  LandingGear.Interfaces.Signals.BooleanInput braking "true while the brakes are applied (the averaging window)"
+  LandingGear.Control.Interfaces.BooleanInput braking "true while the brakes are applied (the averaging window)"
     annotation (Placement(transformation(extent={{-20,-20},{20,20}}, rotation=90, origin={0,-120})));
-  LandingGear.Interfaces.Signals.RealOutput eta(unit="1") "braking efficiency: integral of TM over integral of TMmax in the window"
+  LandingGear.Control.Interfaces.RealOutput eta(unit="1") "braking efficiency: integral of TM over integral of TMmax in the window"
     annotation (Placement(transformation(extent={{100,-10},{120,10}})));
   Real impulse(start=0, fixed=true, unit="N.s") "time integral of TM while braking";
   Real impulseMax(start=0, fixed=true, unit="N.s") "time integral of TMmax while braking";

@@ -15,10 +15,10 @@ package BrakingLaws "Braking control laws of seed 002 (deceleration, reference-s
     "Auto-brake deceleration preset selected by the crew (seed 000 5.16)";
 
   block DecelerationSensor "Deceleration from a speed signal: filtered derivative a = -dv/dt"
-    extends LandingGear.Interfaces.Signals.SISO;
+    extends LandingGear.Control.Interfaces.SISO;
     parameter LandingGear.Units.Time Tf = 0.05 "filter time constant of the derivative (> 0)";
-    parameter LandingGear.Units.Velocity vStart = 0 "initial filtered speed (set it to the initial input)";
-    Real vf(start=vStart, fixed=true) "filtered speed [m/s]";
+    parameter LandingGear.Units.Velocity v_start = 0 "initial filtered speed (set it to the initial input)";
+    Real vf(start=v_start, fixed=true) "filtered speed [m/s]";
   initial equation
     assert(Tf > 0, getInstanceName() + ": Tf must be > 0, got " + String(Tf));
   equation
@@ -32,14 +32,14 @@ package BrakingLaws "Braking control laws of seed 002 (deceleration, reference-s
       Documentation(info="<html><p>Deceleration computed from a speed signal by the filtered
 derivative <code>y = -s/(Tf*s + 1) u</code>: <code>der(vf) = (u - vf)/Tf</code>,
 <code>y = -(u - vf)/Tf</code>. For a speed falling at a constant rate <code>a</code> the output settles
-to <code>a</code> with the time constant <code>Tf</code>; the filter starts at <code>vStart</code> (give it
+to <code>a</code> with the time constant <code>Tf</code>; the filter starts at <code>v_start</code> (give it
 the initial speed to start without a transient). This is how the deceleration braking system of
 seed 002 (section 3.1) &quot;detects the forward velocity through the velocity sensor and calculates
 the deceleration&quot;.</p></html>"));
   end DecelerationSensor;
 
   block DecelerationLaw "Seed 002 eq. 13: brake torque on/off on the deceleration error, with hysteresis"
-    extends LandingGear.Interfaces.Signals.SISO;
+    extends LandingGear.Control.Interfaces.SISO;
     parameter LandingGear.Units.Acceleration aSet = 5 "deceleration threshold (seed 002: 5 m/s2)";
     parameter LandingGear.Units.Acceleration hysteresis = 0.2
       "width of the hysteresis band around aSet (not published; 0 gives eq. 13 literally)";
@@ -79,7 +79,7 @@ hysteresis is not published; <code>hysteresis = 0</code> gives eq. 13 literally.
   end DecelerationLaw;
 
   partial block PartialReferenceSpeed "Reference speed, comparator, P and D modules and PBM integrator of seed 002 eq. 14-18"
-    extends LandingGear.Interfaces.Signals.SISO;
+    extends LandingGear.Control.Interfaces.SISO;
     parameter LandingGear.Units.Acceleration aRef = 7 "reference deceleration a_r (eq. 14)";
     parameter Real kTrack(unit="1/s") = 200 "tracking rate of the reference speed when the wheel is faster (eq. 14)";
     parameter Real Kc(unit="V.s/m") = 1 "comparator gain (eq. 15)";
@@ -96,13 +96,13 @@ hysteresis is not published; <code>hysteresis = 0</code> gives eq. 13 literally.
     parameter LandingGear.Units.Pressure pMax = 2.0684e7
       "metered pressure at zero anti-skid voltage (B of eq. 21; 3000 psi)";
     parameter LandingGear.Units.Time tStart = 1 "braking starts at this time";
-    parameter LandingGear.Units.Velocity vStart = 77 "initial reference speed";
-    LandingGear.Units.Velocity vRef(start=vStart, fixed=true) "reference speed v_r (eq. 14)";
+    parameter LandingGear.Units.Velocity v_start = 77 "initial reference speed";
+    LandingGear.Units.Velocity vRef(start=v_start, fixed=true) "reference speed v_r (eq. 14)";
     LandingGear.Units.Velocity e "speed difference v_r - v_w";
     Real dVc(unit="V") "comparator output (eq. 15)";
     Real dVp(unit="V") "proportional module (eq. 16)";
     Real dVD(unit="V") "derivative module (eq. 17)";
-    Real xD(unit="V", start=0, fixed=true) "state of the filtered derivative (the comparator output at t = 0 is 0 when vStart is the initial wheel speed)";
+    Real xD(unit="V", start=0, fixed=true) "state of the filtered derivative (the comparator output at t = 0 is 0 when v_start is the initial wheel speed)";
     Real VI(unit="V", start=Vmax, fixed=true) "PBM output V_I (eq. 18)";
     Real rateI(unit="V/s", start=0, fixed=true) "rate of the double integral of the third PBM mode";
     Real e1(unit="V") "dVc - dV_T1";
@@ -374,7 +374,7 @@ the centroid by less than about wMin).</li></ul></html>"));
   end fuzzyMamdani;
 
   block AutoBrake "Auto-brake (seed 000 5.16): PI control of the aircraft deceleration to a crew-selected preset"
-    extends LandingGear.Interfaces.Signals.SISO;
+    extends LandingGear.Control.Interfaces.SISO;
     parameter AutoBrakeLevel level = AutoBrakeLevel.MED "preset selected before landing";
     parameter LandingGear.Units.Acceleration aLow = 1.7 "LOW deceleration";
     parameter LandingGear.Units.Acceleration aMed = 3.0 "MED deceleration";
@@ -419,7 +419,7 @@ airliner presets, not from the seeds). PI law <code>p = kP e + kI &int;e dt</cod
   end AutoBrake;
 
   block LawSelector "Selects the pressure command of the active braking law"
-    extends LandingGear.Interfaces.Signals.Block;
+    extends LandingGear.Control.Interfaces.Block;
     parameter Law law = Law.deceleration "active braking law";
     final parameter Integer lawIndex = Integer(law) "index of the law: 1 deceleration, 2 pbm, 3 pbmFuzzy";
     // Lagrange weights of the index (1 for the selected law, 0 for the others): keeps `law` a tunable
@@ -427,13 +427,13 @@ airliner presets, not from the seeds). PI law <code>p = kP e + kI &int;e dt</cod
     final parameter Real w1(unit="1") = (2 - lawIndex)*(3 - lawIndex)/2 "weight of the deceleration law";
     final parameter Real w2(unit="1") = (lawIndex - 1)*(3 - lawIndex) "weight of the PBM law";
     final parameter Real w3(unit="1") = (lawIndex - 1)*(lawIndex - 2)/2 "weight of the PBM + fuzzy law";
-    LandingGear.Interfaces.Signals.RealInput uDeceleration "command of the deceleration law"
+    LandingGear.Control.Interfaces.RealInput uDeceleration "command of the deceleration law"
       annotation (Placement(transformation(extent={{-140,40},{-100,80}})));
-    LandingGear.Interfaces.Signals.RealInput uPBM "command of the PBM law"
+    LandingGear.Control.Interfaces.RealInput uPBM "command of the PBM law"
       annotation (Placement(transformation(extent={{-140,-20},{-100,20}})));
-    LandingGear.Interfaces.Signals.RealInput uFuzzy "command of the PBM + fuzzy law"
+    LandingGear.Control.Interfaces.RealInput uFuzzy "command of the PBM + fuzzy law"
       annotation (Placement(transformation(extent={{-140,-80},{-100,-40}})));
-    LandingGear.Interfaces.Signals.RealOutput y "command of the active law"
+    LandingGear.Control.Interfaces.RealOutput y "command of the active law"
       annotation (Placement(transformation(extent={{100,-10},{120,10}})));
   equation
     y = w1*uDeceleration + w2*uPBM + w3*uFuzzy;

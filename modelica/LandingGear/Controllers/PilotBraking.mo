@@ -1,6 +1,6 @@
 within LandingGear.Controllers;
 block PilotBraking "Pilot braking without anti-skid: pedal pressure after a reaction delay, released on a felt skid and reapplied (seed 000 5.16)"
-  extends LandingGear.Interfaces.Signals.Block;
+  extends LandingGear.Control.Interfaces.Block;
   parameter LandingGear.Units.Time tTouchdown = 0 "time of touchdown";
   parameter LandingGear.Units.Time reactionDelay = 1 "pilot reaction time from touchdown to the first pedal input (>= 0)";
   parameter LandingGear.Units.Pressure pMax = 2.07e7 "largest brake pressure the pedals command (> 0)";
@@ -10,11 +10,11 @@ block PilotBraking "Pilot braking without anti-skid: pedal pressure after a reac
   parameter LandingGear.Units.Time perceptionDelay = 0.3 "time from the skid to the pedal release (>= 0)";
   parameter Real releaseFraction(unit="1") = 0.5 "the pilot releases down to this fraction of the pressure at release, in [0, 1)";
   parameter Real releaseRate(unit="Pa/s") = 1e8 "rate of the pedal release (> 0)";
-  LandingGear.Interfaces.Signals.RealInput slip "slip ratio of the wheel (what the pilot feels as a skid)"
+  LandingGear.Control.Interfaces.RealInput slip "slip ratio of the wheel (what the pilot feels as a skid)"
     annotation (Placement(transformation(extent={{-140,-20},{-100,20}})));
-  LandingGear.Interfaces.Signals.RealOutput y(unit="Pa") "brake pressure commanded by the pedals"
+  LandingGear.Control.Interfaces.RealOutput y(unit="Pa") "brake pressure commanded by the pedals"
     annotation (Placement(transformation(extent={{100,-10},{120,10}})));
-  LandingGear.Interfaces.Signals.BooleanOutput braking "true once the pilot brakes"
+  LandingGear.Control.Interfaces.BooleanOutput braking "true once the pilot brakes"
     annotation (Placement(transformation(extent={{100,-70},{120,-50}})));
   LandingGear.Units.Pressure p(start=0, fixed=true) "pedal pressure";
   Integer phase(start=0, fixed=true) "0 applying, 1 skid felt (still applying), 2 releasing";

@@ -36,29 +36,29 @@ model AntiSkidLanding "Seed 001: anti-skid landing run of a 13.5 t business jet,
   output Real frictionRatio(unit="1") "available friction of the left inner tyre over its dry-of-water value (1 without standing water)";
   output Real brakingEfficiency(unit="1") "braking efficiency of seed 000 eq. 5.28 while controlled: integral of the tyre forces over integral of mu_max*N";
 
-  LandingGear.Airframe.Longitudinal.LongitudinalAircraft aircraft(M=aircraftMass, v_start=touchdownSpeed,
+  LandingGear.Airframe.Longitudinal.Aircraft aircraft(M=aircraftMass, v_start=touchdownSpeed,
     S=data.wingArea, CL=data.CL, CD=data.CD, rho=data.rho, nWheels=4, vStop=stopSpeed) "aircraft mass, lift and drag (seed 001 eq. 3-5)"
     annotation (Placement(transformation(extent={{60,-10},{80,10}})));
-  LandingGear.Hydraulic.PressureSource supply1(p=if failedSystem == 1 then data.pReturn else supplyPressure)
+  LandingGear.Hydraulic.Sources.PressureSource supply1(p=if failedSystem == 1 then data.pReturn else supplyPressure)
     "hydraulic system 1 (inner wheels)"
     annotation (Placement(transformation(extent={{-100,30},{-80,50}})));
-  LandingGear.Hydraulic.PressureSource supply2(p=if failedSystem == 2 then data.pReturn else supplyPressure)
+  LandingGear.Hydraulic.Sources.PressureSource supply2(p=if failedSystem == 2 then data.pReturn else supplyPressure)
     "hydraulic system 2 (outer wheels)"
     annotation (Placement(transformation(extent={{-100,-50},{-80,-30}})));
-  LandingGear.Hydraulic.Tank tank1(p=data.pReturn) "return of system 1"
+  LandingGear.Hydraulic.Sources.Tank tank1(p=data.pReturn) "return of system 1"
     annotation (Placement(transformation(extent={{-100,0},{-80,20}})));
-  LandingGear.Hydraulic.Tank tank2(p=data.pReturn) "return of system 2"
+  LandingGear.Hydraulic.Sources.Tank tank2(p=data.pReturn) "return of system 2"
     annotation (Placement(transformation(extent={{-100,-80},{-80,-60}})));
-  LandingGear.BrakeHydraulics.BrakeLine supplyLine1(R=data.RSupply, V=data.VSupply, beta=data.beta, p_start=supply1.p, layout=2) "supply line 1"
+  LandingGear.BrakeHydraulics.Line supplyLine1(R=data.RSupply, V=data.VSupply, beta=data.beta, p_start=supply1.p, layout=2) "supply line 1"
     annotation (Placement(transformation(extent={{-70,30},{-50,50}})));
-  LandingGear.BrakeHydraulics.BrakeLine supplyLine2(R=data.RSupply, V=data.VSupply, beta=data.beta, p_start=supply2.p, layout=2) "supply line 2"
+  LandingGear.BrakeHydraulics.Line supplyLine2(R=data.RSupply, V=data.VSupply, beta=data.beta, p_start=supply2.p, layout=2) "supply line 2"
     annotation (Placement(transformation(extent={{-70,-50},{-50,-30}})));
-  LandingGear.BrakeHydraulics.BrakeLine returnLine1(R=data.RSupply, V=data.VSupply, beta=data.beta, p_start=data.pReturn, layout=1) "return line 1"
+  LandingGear.BrakeHydraulics.Line returnLine1(R=data.RSupply, V=data.VSupply, beta=data.beta, p_start=data.pReturn, layout=1) "return line 1"
     annotation (Placement(transformation(extent={{-50,10},{-70,30}})));
-  LandingGear.BrakeHydraulics.BrakeLine returnLine2(R=data.RSupply, V=data.VSupply, beta=data.beta, p_start=data.pReturn, layout=1) "return line 2"
+  LandingGear.BrakeHydraulics.Line returnLine2(R=data.RSupply, V=data.VSupply, beta=data.beta, p_start=data.pReturn, layout=1) "return line 2"
     annotation (Placement(transformation(extent={{-50,-70},{-70,-50}})));
   LandingGear.BrakeHydraulics.AntiSkidBrakeChannel innerLeft(law=law, runway=runway, R=data.R, J=data.J, muRoll=data.muRoll,
-    slipSetpoint=slipSetpoint, kp=data.kp, withI=data.withI, Ti=data.Ti, Td=data.Td, wn=data.wn, zeta=data.zeta,
+    slipSetpoint=slipSetpoint, kp=data.kp, withI=data.withI, Ti=data.Ti, Td=data.Td, w_n=data.wn, zeta=data.zeta,
     qNom=data.qNom, dpNom=data.dpNom, RLine=data.RLine, VLine=data.VLine, beta=data.beta, APiston=data.APiston,
     V0=data.V0, mPiston=data.mPiston, dPiston=data.dPiston, kSpring=data.kSpring, F0=data.F0, gap=data.gap,
     kContact=data.kContact, nFaces=data.nFaces, rMean=data.rMean, muDisc=data.muDisc, fade=data.fade,
@@ -66,7 +66,7 @@ model AntiSkidLanding "Seed 001: anti-skid landing run of a 13.5 t business jet,
     waterDepth=waterDepth, tyreWidth=tyreWidth, tyrePressure=tyrePressure) "left inner wheel (system 1)"
     annotation (Placement(transformation(extent={{-20,40},{0,60}})));
   LandingGear.BrakeHydraulics.AntiSkidBrakeChannel innerRight(law=law, runway=runway, R=data.R, J=data.J, muRoll=data.muRoll,
-    slipSetpoint=slipSetpoint, kp=data.kp, withI=data.withI, Ti=data.Ti, Td=data.Td, wn=data.wn, zeta=data.zeta,
+    slipSetpoint=slipSetpoint, kp=data.kp, withI=data.withI, Ti=data.Ti, Td=data.Td, w_n=data.wn, zeta=data.zeta,
     qNom=data.qNom, dpNom=data.dpNom, RLine=data.RLine, VLine=data.VLine, beta=data.beta, APiston=data.APiston,
     V0=data.V0, mPiston=data.mPiston, dPiston=data.dPiston, kSpring=data.kSpring, F0=data.F0, gap=data.gap,
     kContact=data.kContact, nFaces=data.nFaces, rMean=data.rMean, muDisc=data.muDisc, fade=data.fade,
@@ -74,7 +74,7 @@ model AntiSkidLanding "Seed 001: anti-skid landing run of a 13.5 t business jet,
     waterDepth=waterDepth, tyreWidth=tyreWidth, tyrePressure=tyrePressure) "right inner wheel (system 1)"
     annotation (Placement(transformation(extent={{-20,10},{0,30}})));
   LandingGear.BrakeHydraulics.AntiSkidBrakeChannel outerLeft(law=law, runway=runway, R=data.R, J=data.J, muRoll=data.muRoll,
-    slipSetpoint=slipSetpoint, kp=data.kp, withI=data.withI, Ti=data.Ti, Td=data.Td, wn=data.wn, zeta=data.zeta,
+    slipSetpoint=slipSetpoint, kp=data.kp, withI=data.withI, Ti=data.Ti, Td=data.Td, w_n=data.wn, zeta=data.zeta,
     qNom=data.qNom, dpNom=data.dpNom, RLine=data.RLine, VLine=data.VLine, beta=data.beta, APiston=data.APiston,
     V0=data.V0, mPiston=data.mPiston, dPiston=data.dPiston, kSpring=data.kSpring, F0=data.F0, gap=data.gap,
     kContact=data.kContact, nFaces=data.nFaces, rMean=data.rMean, muDisc=data.muDisc, fade=data.fade,
@@ -82,7 +82,7 @@ model AntiSkidLanding "Seed 001: anti-skid landing run of a 13.5 t business jet,
     waterDepth=waterDepth, tyreWidth=tyreWidth, tyrePressure=tyrePressure) "left outer wheel (system 2)"
     annotation (Placement(transformation(extent={{-20,-30},{0,-10}})));
   LandingGear.BrakeHydraulics.AntiSkidBrakeChannel outerRight(law=law, runway=runway, R=data.R, J=data.J, muRoll=data.muRoll,
-    slipSetpoint=slipSetpoint, kp=data.kp, withI=data.withI, Ti=data.Ti, Td=data.Td, wn=data.wn, zeta=data.zeta,
+    slipSetpoint=slipSetpoint, kp=data.kp, withI=data.withI, Ti=data.Ti, Td=data.Td, w_n=data.wn, zeta=data.zeta,
     qNom=data.qNom, dpNom=data.dpNom, RLine=data.RLine, VLine=data.VLine, beta=data.beta, APiston=data.APiston,
     V0=data.V0, mPiston=data.mPiston, dPiston=data.dPiston, kSpring=data.kSpring, F0=data.F0, gap=data.gap,
     kContact=data.kContact, nFaces=data.nFaces, rMean=data.rMean, muDisc=data.muDisc, fade=data.fade,
@@ -175,7 +175,7 @@ channel (<a href=\"modelica://LandingGear.BrakeHydraulics.AntiSkidBrakeChannel\"
 slip controller starting 1 s after touchdown (pilot reaction), 3-way servo valve, line, actuator with
 return spring and 1 mm gap, multi-disc brake with temperature-dependent friction and heat sink, and
 the tyre with the Burckhardt friction law (seed 001 eq. 2). The aircraft
-(<a href=\"modelica://LandingGear.Airframe.Longitudinal.LongitudinalAircraft\">LongitudinalAircraft</a>)
+(<a href=\"modelica://LandingGear.Airframe.Longitudinal.Aircraft\">Aircraft</a>)
 carries 85 % of its weight on the main gear, lift reduced to 20 % by the spoilers (eq. 3), drag
 (eq. 4) and the constant friction force of eq. 5. The run ends (terminate) when the speed falls
 below 15 km/h; the outputs hold their values at that moment. With <code>terminateAtStop = false</code> the model does not call terminate(): the output <code>stopped</code> turns true when the speed falls below <code>stopSpeed</code> and the simulation goes on to the stop time, for importers that treat terminate() as an error (some co-simulation masters; OpenModelica releases before late 2026, which turn terminate() in FMUs into fmi2Error).</p>

@@ -10,7 +10,7 @@ model DropTest "Two-body drop test of a main gear (seed 000 5.6-5.8): stroke, lo
   final parameter LandingGear.Units.Length preloadStroke = -(data.gasPressureExtended - 101325)*data.pistonArea/1e8
     "stroke at which the extension stop balances the gas preload";
 
-  LandingGear.Airframe.Vertical.VerticalAirframe airframe(mass=aircraftMass, liftRatio=liftRatio,
+  LandingGear.Airframe.Vertical.SprungMass airframe(mass=aircraftMass, liftRatio=liftRatio,
     liftFromTrajectory=data.liftFromTrajectory, pitchAngle=data.pitchAngle, forwardSpeed=data.forwardSpeed,
     sinkSpeedStart=sinkSpeed, s_start=data.tyreRadius + strutLength - preloadStroke)
     annotation (Placement(transformation(origin={0,70}, extent={{-10,-10},{10,10}}, rotation=-90)));
@@ -22,7 +22,7 @@ model DropTest "Two-body drop test of a main gear (seed 000 5.6-5.8): stroke, lo
     annotation (Placement(transformation(origin={0,30}, extent={{-10,-10},{10,10}}, rotation=90)));
   LandingGear.Airframe.Vertical.UnsprungMass gear(mass=data.gearMass, s_start=data.tyreRadius, v_start=-sinkSpeed)
     annotation (Placement(transformation(origin={0,-10}, extent={{-10,-10},{10,10}}, rotation=90)));
-  LandingGear.Tyres.Vertical.TyreVertical tyre(radius=data.tyreRadius, stiffness=data.tyreStiffness,
+  LandingGear.Tyres.Vertical.LoadDeflection tyre(radius=data.tyreRadius, stiffness=data.tyreStiffness,
     bottomingDeflection=data.tyreBottomingDeflection, rimStiffness=data.rimStiffness)
     annotation (Placement(transformation(origin={0,-50}, extent={{-10,-10},{10,10}}, rotation=90)));
   LandingGear.Airframe.Vertical.Ground ground annotation (Placement(transformation(extent={{-10,-90},{10,-70}})));

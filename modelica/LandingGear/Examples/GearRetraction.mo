@@ -41,21 +41,21 @@ model GearRetraction "Seed 000 5.3: gear retraction, powered extension and free-
   output LandingGear.Units.Energy latchWork "work done against the latches";
   output LandingGear.Units.Energy potentialEnergy "potential energy of the gear above the extended position";
   output LandingGear.Units.Energy kineticEnergy "kinetic energy of the gear";
-  LandingGear.Control.Step supplyLoss(height=returnPressure - supplyPressure, offset=supplyPressure, startTime=tFreeFall) "supply pressure, lost at tFreeFall"
+  LandingGear.Control.Sources.Step supplyLoss(height=returnPressure - supplyPressure, offset=supplyPressure, startTime=tFreeFall) "supply pressure, lost at tFreeFall"
     annotation (Placement(transformation(extent={{-100,-50},{-80,-30}})));
-  LandingGear.Hydraulic.PressureSource supply(useInput=true) "hydraulic system"
+  LandingGear.Hydraulic.Sources.PressureSource supply(useInput=true) "hydraulic system"
     annotation (Placement(transformation(extent={{-70,-50},{-50,-30}})));
-  LandingGear.Hydraulic.Tank tank(p=returnPressure) "reservoir"
+  LandingGear.Hydraulic.Sources.Tank tank(p=returnPressure) "reservoir"
     annotation (Placement(transformation(extent={{-10,-70},{10,-50}})));
-  LandingGear.Hydraulic.SelectorValve valve(A_max=valveArea, A_float=floatArea) "selector valve"
+  LandingGear.Hydraulic.Components.SelectorValve valve(A_max=valveArea, A_float=floatArea) "selector valve"
     annotation (Placement(transformation(extent={{-40,0},{-20,20}})));
-  LandingGear.Hydraulic.CheckValve refill(A_max=2e-5, dp_crack=2e4, dp_open=1e5) "anti-cavitation: refills the down line from the return"
+  LandingGear.Hydraulic.Components.CheckValve refill(A_max=2e-5, dp_crack=2e4, dp_open=1e5) "anti-cavitation: refills the down line from the return"
     annotation (Placement(transformation(extent={{-4,0},{16,20}})));
   LandingGear.Retraction.GearSelector selector "lever logic"
     annotation (Placement(transformation(extent={{-80,40},{-60,60}})));
-  LandingGear.Mechanical.Translational.Fixed anchor "actuator anchor on the airframe (s = 0)"
+  LandingGear.Mechanical.Translational.Components.Fixed anchor "actuator anchor on the airframe (s = 0)"
     annotation (Placement(transformation(extent={{-10,60},{10,80}})));
-  LandingGear.Hydraulic.DoubleActingActuator actuator(L0=L0, stroke=Lup - L0, p_a_start=returnPressure, p_b_start=returnPressure)
+  LandingGear.Hydraulic.Components.DoubleActingActuator actuator(L0=L0, stroke=Lup - L0, p_a_start=returnPressure, p_b_start=returnPressure)
     "gear actuator, 50 mm bore, 30 mm rod"
     annotation (Placement(transformation(extent={{20,60},{40,80}})));
   LandingGear.Retraction.Leg leg(m=legMass, lcg=1.0, J=180, ax=anchorX, ay=anchorY, b=armLength, gamma=armAngle, CdA=dragArea, lcp=1.2)
@@ -151,10 +151,10 @@ equation
 <p>The extension and retraction system of seed 000 &sect;5.3 (figs. 5.6 and 5.7): a gear leg pivoting
 on the airframe (<a href=\"modelica://LandingGear.Retraction.Leg\">Retraction.Leg</a>, 150 kg at 1 m,
 drag area 0.4 m2 at 1.2 m) moved by a double-acting hydraulic actuator
-(<a href=\"modelica://LandingGear.Hydraulic.DoubleActingActuator\">Hydraulic.DoubleActingActuator</a>,
+(<a href=\"modelica://LandingGear.Hydraulic.Components.DoubleActingActuator\">Hydraulic.Components.DoubleActingActuator</a>,
 50 mm bore, 30 mm rod) between an anchor on the airframe and an arm on the leg: airframe, leg and
 actuator form the four-bar linkage of fig. 5.6 (case B, the actuator its bar of variable length). A
-selector valve (<a href=\"modelica://LandingGear.Hydraulic.SelectorValve\">Hydraulic.SelectorValve</a>:
+selector valve (<a href=\"modelica://LandingGear.Hydraulic.Components.SelectorValve\">Hydraulic.Components.SelectorValve</a>:
 up, neutral with both lines to return, down) is driven by the lever logic
 (<a href=\"modelica://LandingGear.Retraction.GearSelector\">Retraction.GearSelector</a>); the uplock and
 the downlock (<a href=\"modelica://LandingGear.Retraction.Latch\">Retraction.Latch</a>, capture within

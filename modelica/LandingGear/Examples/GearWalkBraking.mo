@@ -20,11 +20,11 @@ model GearWalkBraking "Seed 002: gear walk of a half-axle main gear braked from 
     "rolling radius: D/2 minus the seed 002 eq. 2 deflection at the static load";
 
   LandingGear.Airframe.GearLeg.AircraftShare aircraft(m=data.aircraftShare, mainGearShare=data.mainGearShare,
-    S=data.wingAreaShare, CD=data.CD, CL=data.CL, vStart=data.touchdownSpeed,
+    S=data.wingAreaShare, CD=data.CD, CL=data.CL, v_start=data.touchdownSpeed,
     impactLoadFactor=data.impactLoadFactor, impactDuration=data.impactDuration)
     annotation (Placement(transformation(extent={{-20,60},{20,100}})));
-  LandingGear.Airframe.GearLeg.GearLegForeAft leg(k=strutStiffness, c=data.legDamping, mAxle=data.axleMass,
-    vStart=data.touchdownSpeed, useAttachmentSpeed=true)
+  LandingGear.Airframe.GearLeg.ForeAftCompliance leg(k=strutStiffness, c=data.legDamping, mAxle=data.axleMass,
+    v_start=data.touchdownSpeed, useAttachmentSpeed=true)
     annotation (Placement(transformation(extent={{40,60},{80,100}})));
   LandingGear.Tyres.WheelContact wheel(law=LandingGear.Tyres.Friction.FrictionLaw.magicFormula, runway=runway,
     R=rollingRadius, J=data.wheelInertia, muRoll=0, v_eps=1, w_start=0, useAxleSpeed=true, useWetRunway=true)
@@ -37,28 +37,28 @@ model GearWalkBraking "Seed 002: gear walk of a half-axle main gear braked from 
     muDisc=discFriction, APiston=data.pistonArea, P0=data.returnSpringPressure, w_eps=0.5)
     "seed 002 eq. 22: rotors (flange_a) on the wheel, stators (flange_b) on the axle"
     annotation (Placement(transformation(extent={{-10,-10},{10,10}}, rotation=180, origin={50,0})));
-  LandingGear.Mechanical.Rotational.Fixed stator "the axle does not turn"
+  LandingGear.Mechanical.Rotational.Components.Fixed stator "the axle does not turn"
     annotation (Placement(transformation(extent={{20,-10},{40,10}})));
-  LandingGear.Thermal.FixedTemperature discTemperature(T=288.15)
+  LandingGear.Thermal.Sources.FixedTemperature discTemperature(T=288.15)
     "heat sink not modelled: the disc friction does not fade (seed 002)"
     annotation (Placement(transformation(extent={{24,14},{40,30}})));
   LandingGear.Controllers.BrakingLaws.DecelerationSensor decelerationSensor(Tf=data.decelerationFilter,
-    vStart=if data.decelerationSensing == 3 then 0 else data.touchdownSpeed)
+    v_start=if data.decelerationSensing == 3 then 0 else data.touchdownSpeed)
     annotation (Placement(transformation(extent={{-120,20},{-100,40}})));
   LandingGear.Controllers.BrakingLaws.DecelerationLaw decelerationLaw(aSet=data.aSet,
     hysteresis=data.hysteresis, brakeTorqueOn=data.brakeTorqueOn,
     tStart=if law == LandingGear.Controllers.BrakingLaws.Law.deceleration then data.tBrake else 1e6)
     annotation (Placement(transformation(extent={{-90,20},{-70,40}})));
-  LandingGear.Control.Gain torqueToPressure(k=1/(0.25*data.nSurfaces*data.pistonArea
+  LandingGear.Control.Components.Gain torqueToPressure(k=1/(0.25*data.nSurfaces*data.pistonArea
     *(data.discOuterRadius + data.discInnerRadius)/2))
     "pressure that gives the demanded torque with the nominal disc friction 0.25"
     annotation (Placement(transformation(extent={{-60,20},{-40,40}})));
   LandingGear.Controllers.BrakingLaws.ReferenceSpeedPBM pbm(aRef=data.aRef, pMax=data.maxPressure,
-    tStart=if law == LandingGear.Controllers.BrakingLaws.Law.pbm then data.tBrake else 1e6, vStart=data.touchdownSpeed)
+    tStart=if law == LandingGear.Controllers.BrakingLaws.Law.pbm then data.tBrake else 1e6, v_start=data.touchdownSpeed)
     "(the laws that are not selected stay inactive: fewer events)"
     annotation (Placement(transformation(extent={{-60,-20},{-40,0}})));
   LandingGear.Controllers.BrakingLaws.FuzzyPBM pbmFuzzy(aRef=data.aRef, pMax=data.maxPressure,
-    tStart=if law == LandingGear.Controllers.BrakingLaws.Law.pbmFuzzy then data.tBrake else 1e6, vStart=data.touchdownSpeed)
+    tStart=if law == LandingGear.Controllers.BrakingLaws.Law.pbmFuzzy then data.tBrake else 1e6, v_start=data.touchdownSpeed)
     annotation (Placement(transformation(extent={{-60,-60},{-40,-40}})));
   LandingGear.Controllers.BrakingLaws.LawSelector selector(law=law)
     annotation (Placement(transformation(extent={{-20,-20},{0,0}})));
@@ -149,7 +149,7 @@ eq. 14-18 (<code>ReferenceSpeedPBM</code>);</li>
 <li><code>law = pbmFuzzy</code>: PBM plus the Mamdani fuzzy controller of Table 2 (<code>FuzzyPBM</code>).</li></ul>
 <p>Plant, built from the library's parts: the aircraft share (<code>Airframe.GearLeg.AircraftShare</code>,
 seed 000 eq. 5.9, drag and lift) pulls the axle through the fore-aft compliance of the leg
-(<code>Airframe.GearLeg.GearLegForeAft</code>, <code>strutStiffness</code> = 1.04e6 N/m, 200 kg axle:
+(<code>Airframe.GearLeg.ForeAftCompliance</code>, <code>strutStiffness</code> = 1.04e6 N/m, 200 kg axle:
 11.5 Hz; its damper takes the airframe speed as a signal); the wheel (<code>Tyres.WheelContact</code>
 with the magic formula, seed 002 eq. 4-8 and 5a-c, no rolling resistance, the slip taken at the
 leg's axle speed, rolling radius from eq. 2 by <code>Tyres.Vertical.esduDeflection</code>) spins up

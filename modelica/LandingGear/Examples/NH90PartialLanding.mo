@@ -77,7 +77,7 @@ partial model NH90PartialLanding "NH90 level landing: planar fuselage (heave + p
     annotation (Placement(transformation(origin={-60,-10}, extent={{-10,-10},{10,10}}, rotation=90)));
   LandingGear.Airframe.Vertical.UnsprungMass noseWheel(mass=data.noseUnsprungMass, s_start=data.noseTyreRadius,
     v_start=-sinkSpeed) annotation (Placement(transformation(origin={-60,-40}, extent={{-10,-10},{10,10}}, rotation=90)));
-  LandingGear.Tyres.Vertical.TyreVertical noseTyre(nTyres=2, radius=data.noseTyreRadius, stiffness=noseTyreStiffness,
+  LandingGear.Tyres.Vertical.LoadDeflection noseTyre(nTyres=2, radius=data.noseTyreRadius, stiffness=noseTyreStiffness,
     bottomingDeflection=data.bottomingFraction*data.sectionAspectRatio*data.noseTyreWidth,
     rimStiffness=data.rimStiffness, width=data.noseTyreWidth, inflationPressure=data.noseTyrePressure,
     ratedPressure=data.noseTyrePressure)
@@ -95,7 +95,7 @@ partial model NH90PartialLanding "NH90 level landing: planar fuselage (heave + p
     annotation (Placement(transformation(extent={{30,10},{50,30}})));
   LandingGear.Airframe.Vertical.UnsprungMass mainWheel(mass=mainUnsprungMass, s_start=data.mainTyreRadius,
     v_start=-sinkSpeed) annotation (Placement(transformation(origin={40,-40}, extent={{-10,-10},{10,10}}, rotation=90)));
-  LandingGear.Tyres.Vertical.TyreVertical mainTyre(nTyres=2, radius=data.mainTyreRadius, stiffness=mainTyreStiffness,
+  LandingGear.Tyres.Vertical.LoadDeflection mainTyre(nTyres=2, radius=data.mainTyreRadius, stiffness=mainTyreStiffness,
     bottomingDeflection=data.bottomingFraction*data.sectionAspectRatio*data.mainTyreWidth,
     rimStiffness=data.rimStiffness, width=data.mainTyreWidth, inflationPressure=data.mainTyrePressure,
     ratedPressure=data.mainTyrePressure)

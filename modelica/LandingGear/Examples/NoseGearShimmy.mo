@@ -29,18 +29,18 @@ model NoseGearShimmy "Shimmy of a castoring NH90-class nose gear (seed 003 trail
   final parameter Real hA2(unit="1/s") = p2 "coefficient of p^2 of the boundary H(p) = 0";
   final parameter Real hA1(unit="1/s2") = q + r*b/relaxationLength + p2^2 "coefficient of p";
   final parameter Real hA0(unit="1/s3") = r*p2*(b - relaxationLength)/relaxationLength "constant term";
-  LandingGear.Mechanical.Rotational.Fixed strut annotation (Placement(transformation(extent={{-50,70},{-30,90}})));
-  LandingGear.Airframe.NoseGear.CastoringNoseGear nose(yawInertia=yawInertia, trail=trail,
+  LandingGear.Mechanical.Rotational.Components.Fixed strut annotation (Placement(transformation(extent={{-50,70},{-30,90}})));
+  LandingGear.Airframe.NoseGear.Castoring nose(yawInertia=yawInertia, trail=trail,
     torsionalStiffness=torsionalStiffness, damperCoefficient=damperCoefficient, useMagicFormula=useMagicFormula,
     runway=runway, halfContactLength=halfContactLength, relaxationLength=relaxationLength,
     corneringStiffness=corneringStiffness, aligningStiffness=aligningStiffness, psi_start=yawDisturbance)
     annotation (Placement(transformation(extent={{-50,0},{-30,20}})));
-  LandingGear.Mechanical.Translational.ConstantForce load(f_constant=-noseLoad)
+  LandingGear.Mechanical.Translational.Sources.ConstantForce load(f_constant=-noseLoad)
     annotation (Placement(transformation(origin={40,80}, extent={{-10,-10},{10,10}}, rotation=-90)));
   LandingGear.Airframe.Vertical.UnsprungMass wheels(mass=noseUnsprungMass,
     s_start=tyreRadius - (noseLoad + noseUnsprungMass*g)/(2*tyreStiffness), v_start=0)
     annotation (Placement(transformation(origin={40,40}, extent={{-10,-10},{10,10}}, rotation=90)));
-  LandingGear.Tyres.Vertical.TyreVertical tyres(nTyres=2, radius=tyreRadius, stiffness=tyreStiffness,
+  LandingGear.Tyres.Vertical.LoadDeflection tyres(nTyres=2, radius=tyreRadius, stiffness=tyreStiffness,
     damping=tyreDamping, bottomingDeflection=0.115, rimStiffness=5e6)
     annotation (Placement(transformation(origin={40,0}, extent={{-10,-10},{10,10}}, rotation=90)));
   LandingGear.Airframe.Vertical.Ground ground annotation (Placement(transformation(extent={{30,-50},{50,-30}})));

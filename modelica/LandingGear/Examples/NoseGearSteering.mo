@@ -17,30 +17,30 @@ model NoseGearSteering "Seed 000 fig. 5.8: hydraulic nose-wheel steering, respon
   output LandingGear.Units.AngularVelocity steeringRateMax "largest steering rate while the steering is engaged";
   output LandingGear.Units.Angle steeringAngle "steering angle";
   output LandingGear.Units.AngularVelocity steeringRate "steering rate";
-  LandingGear.Control.Step command(height=commandAngle, startTime=commandTime) "steering command (tiller)"
+  LandingGear.Control.Sources.Step command(height=commandAngle, startTime=commandTime) "steering command (tiller)"
     annotation (Placement(transformation(extent={{-100,40},{-80,60}})));
-  LandingGear.Control.BooleanStep steeringOn(startTime=steeringOffTime, startValue=true) "steering engaged until steeringOffTime"
+  LandingGear.Control.Sources.BooleanStep steeringOn(startTime=steeringOffTime, startValue=true) "steering engaged until steeringOffTime"
     annotation (Placement(transformation(extent={{-100,0},{-80,20}})));
   LandingGear.Steering.SteeringControl control(thetaMax=thetaMax) "angle limit, position loop, bypass"
     annotation (Placement(transformation(extent={{-60,20},{-40,40}})));
-  LandingGear.Hydraulic.PressureSource supply(p=supplyPressure) "hydraulic supply"
+  LandingGear.Hydraulic.Sources.PressureSource supply(p=supplyPressure) "hydraulic supply"
     annotation (Placement(transformation(extent={{-60,-60},{-40,-40}})));
-  LandingGear.Hydraulic.Tank tank "return"
+  LandingGear.Hydraulic.Sources.Tank tank "return"
     annotation (Placement(transformation(extent={{10,-80},{30,-60}})));
-  LandingGear.Hydraulic.ServoValve3Way valvePush(A_max=valveArea) "servo valve of actuator 1"
+  LandingGear.Hydraulic.Components.ServoValve3Way valvePush(A_max=valveArea) "servo valve of actuator 1"
     annotation (Placement(transformation(extent={{-20,40},{0,60}})));
-  LandingGear.Hydraulic.ServoValve3Way valvePull(A_max=valveArea) "servo valve of actuator 2"
+  LandingGear.Hydraulic.Components.ServoValve3Way valvePull(A_max=valveArea) "servo valve of actuator 2"
     annotation (Placement(transformation(extent={{-20,-20},{0,0}})));
-  LandingGear.Hydraulic.VariableOrifice bypass "bypass between the chambers (open when steering is off)"
+  LandingGear.Hydraulic.Components.VariableOrifice bypass "bypass between the chambers (open when steering is off)"
     annotation (Placement(transformation(origin={24,10}, extent={{-10,-10},{10,10}}, rotation=90)));
   LandingGear.Steering.PushPullActuators actuators(A=pistonArea, r=arm, d=dSteering, p_start=(supplyPressure + tank.p)/2)
     "two actuators in push-pull on the steering collar"
     annotation (Placement(transformation(extent={{40,0},{60,20}})));
-  LandingGear.Mechanical.Rotational.Inertia collar(J=J) "steering collar, lower strut and wheels (yaw)"
+  LandingGear.Mechanical.Rotational.Components.Inertia collar(J=J) "steering collar, lower strut and wheels (yaw)"
     annotation (Placement(transformation(extent={{70,0},{90,20}})));
-  LandingGear.Mechanical.Rotational.Spring centring(c=cCentring) "centring spring"
+  LandingGear.Mechanical.Rotational.Components.Spring centring(c=cCentring) "centring spring"
     annotation (Placement(transformation(extent={{70,-40},{90,-20}})));
-  LandingGear.Mechanical.Rotational.Fixed strut "upper strut (airframe)"
+  LandingGear.Mechanical.Rotational.Components.Fixed strut "upper strut (airframe)"
     annotation (Placement(transformation(extent={{70,-70},{90,-50}})));
   LandingGear.Units.Angle angleTrack(start=0, fixed=true) "running maximum of the steering angle";
   LandingGear.Units.AngularVelocity rateTrack(start=0, fixed=true) "running maximum of the steering rate";

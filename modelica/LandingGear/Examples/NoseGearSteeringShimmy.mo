@@ -23,35 +23,35 @@ model NoseGearSteeringShimmy "Seed 000 fig. 5.8 on the shimmy nose gear (seed 00
   output Boolean stable "the yaw motion decays";
   output LandingGear.Units.Angle yawAngle "yaw angle of the wheel";
   output LandingGear.Units.Torque steeringTorque "torque of the steering actuators on the yaw axis";
-  LandingGear.Control.Constant command(k=commandAngle) "steering command (tiller)"
+  LandingGear.Control.Sources.Constant command(k=commandAngle) "steering command (tiller)"
     annotation (Placement(transformation(extent={{-100,40},{-80,60}})));
-  LandingGear.Control.BooleanConstant engaged(k=steeringOn) "steering engaged"
+  LandingGear.Control.Sources.BooleanConstant engaged(k=steeringOn) "steering engaged"
     annotation (Placement(transformation(extent={{-100,0},{-80,20}})));
   LandingGear.Steering.SteeringControl control(bypassArea=bypassArea) "angle limit, position loop, bypass"
     annotation (Placement(transformation(extent={{-60,20},{-40,40}})));
-  LandingGear.Hydraulic.PressureSource supply(p=supplyPressure) "hydraulic supply"
+  LandingGear.Hydraulic.Sources.PressureSource supply(p=supplyPressure) "hydraulic supply"
     annotation (Placement(transformation(extent={{-60,-60},{-40,-40}})));
-  LandingGear.Hydraulic.Tank tank "return"
+  LandingGear.Hydraulic.Sources.Tank tank "return"
     annotation (Placement(transformation(extent={{10,-80},{30,-60}})));
-  LandingGear.Hydraulic.ServoValve3Way valvePush(A_max=valveArea) "servo valve of actuator 1"
+  LandingGear.Hydraulic.Components.ServoValve3Way valvePush(A_max=valveArea) "servo valve of actuator 1"
     annotation (Placement(transformation(extent={{-20,40},{0,60}})));
-  LandingGear.Hydraulic.ServoValve3Way valvePull(A_max=valveArea) "servo valve of actuator 2"
+  LandingGear.Hydraulic.Components.ServoValve3Way valvePull(A_max=valveArea) "servo valve of actuator 2"
     annotation (Placement(transformation(extent={{-20,-20},{0,0}})));
-  LandingGear.Hydraulic.VariableOrifice bypass "bypass between the chambers (open when steering is off)"
+  LandingGear.Hydraulic.Components.VariableOrifice bypass "bypass between the chambers (open when steering is off)"
     annotation (Placement(transformation(origin={24,10}, extent={{-10,-10},{10,10}}, rotation=90)));
   LandingGear.Steering.PushPullActuators actuators(A=pistonArea, r=arm, d=dSteering, p_start=(supplyPressure + tank.p)/2)
     "two actuators in push-pull on the steering collar"
     annotation (Placement(transformation(extent={{40,0},{60,20}})));
-  LandingGear.Airframe.NoseGear.CastoringNoseGear nose(psi_start=yawDisturbance) "the nose gear of NoseGearShimmy (NH90 TTH numbers)"
+  LandingGear.Airframe.NoseGear.Castoring nose(psi_start=yawDisturbance) "the nose gear of NoseGearShimmy (NH90 TTH numbers)"
     annotation (Placement(transformation(extent={{70,20},{90,40}})));
-  LandingGear.Mechanical.Rotational.Fixed strut "upper strut (airframe)"
+  LandingGear.Mechanical.Rotational.Components.Fixed strut "upper strut (airframe)"
     annotation (Placement(transformation(extent={{70,60},{90,80}})));
-  LandingGear.Mechanical.Translational.ConstantForce load(f_constant=-noseLoad) "airframe load on the nose gear"
+  LandingGear.Mechanical.Translational.Sources.ConstantForce load(f_constant=-noseLoad) "airframe load on the nose gear"
     annotation (Placement(transformation(origin={-90,-25}, extent={{-10,-10},{10,10}}, rotation=-90)));
   LandingGear.Airframe.Vertical.UnsprungMass wheels(mass=noseUnsprungMass,
     s_start=tyreRadius - (noseLoad + noseUnsprungMass*g)/(2*tyreStiffness), v_start=0) "wheels and sliding member"
     annotation (Placement(transformation(origin={-90,-50}, extent={{-10,-10},{10,10}}, rotation=90)));
-  LandingGear.Tyres.Vertical.TyreVertical tyres(nTyres=2, radius=tyreRadius, stiffness=tyreStiffness,
+  LandingGear.Tyres.Vertical.LoadDeflection tyres(nTyres=2, radius=tyreRadius, stiffness=tyreStiffness,
     damping=3000, bottomingDeflection=0.115, rimStiffness=5e6) "twin nose tyres, vertical"
     annotation (Placement(transformation(origin={-90,-75}, extent={{-10,-10},{10,10}}, rotation=90)));
   LandingGear.Airframe.Vertical.Ground ground "runway"

@@ -21,7 +21,7 @@ model PilotBrakingLanding "Seed 000 5.16: the landing run of AntiSkidLanding bra
   output LandingGear.Units.Velocity wheelSpeed "wheel circumferential speed";
   output LandingGear.Units.SlipRatio slip "slip ratio of the wheel";
   output LandingGear.Units.Pressure brakePressure "brake pressure commanded by the pedals";
-  LandingGear.Airframe.Longitudinal.LongitudinalAircraft aircraft(M=aircraftMass/4, v_start=touchdownSpeed,
+  LandingGear.Airframe.Longitudinal.Aircraft aircraft(M=aircraftMass/4, v_start=touchdownSpeed,
     S=data.wingArea/4, CL=data.CL, CD=data.CD, rho=data.rho, nWheels=1, vStop=stopSpeed)
     "a quarter of the aircraft per braked wheel (the four wheels brake alike)"
     annotation (Placement(transformation(extent={{-40,-80},{-20,-60}})));
@@ -34,7 +34,7 @@ model PilotBrakingLanding "Seed 000 5.16: the landing run of AntiSkidLanding bra
   LandingGear.Brakes.HeatSink heatSink(m=data.mSink, cv=data.cv, H=data.H, ADisc=data.ADisc, eps=data.eps,
     T_amb=data.T_amb, T_start=data.T_amb) "disc stack heat sink"
     annotation (Placement(transformation(origin={40,-40}, extent={{-10,-10},{10,10}})));
-  LandingGear.Mechanical.Rotational.Fixed stator "stator discs keyed to the axle"
+  LandingGear.Mechanical.Rotational.Components.Fixed stator "stator discs keyed to the axle"
     annotation (Placement(transformation(origin={10,0}, extent={{-10,-10},{10,10}})));
   LandingGear.Tyres.WheelContact wheel(runway=runway, R=data.R, J=data.J, muRoll=data.muRoll) "tyre on the runway"
     annotation (Placement(transformation(origin={72,0}, extent={{-10,-10},{10,10}})));

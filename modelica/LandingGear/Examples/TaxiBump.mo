@@ -15,15 +15,15 @@ model TaxiBump "A main gear taxis over a 1-cosine bump: seed 003's linear two-ma
   parameter LandingGear.Units.Length tyreRadius = 0.38 "tyre radius (DropTest)";
   final parameter LandingGear.Units.Length strutLength = 1.0 "unstretched strut length";
   final parameter LandingGear.Units.Acceleration g = 9.80665 "gravity";
-  LandingGear.Airframe.Vertical.VerticalAirframe airframe(mass=sprungMass, liftRatio=0, sinkSpeedStart=0,
+  LandingGear.Airframe.Vertical.SprungMass airframe(mass=sprungMass, liftRatio=0, sinkSpeedStart=0,
     s_start=tyreRadius - (sprungMass + unsprungMass)*g/tyreStiffness + strutLength - sprungMass*g/strutStiffness)
     annotation (Placement(transformation(origin={0,70}, extent={{-10,-10},{10,10}}, rotation=-90)));
-  LandingGear.Mechanical.Translational.SpringDamper strut(c=strutStiffness, d=strutDamping, s_rel0=strutLength)
+  LandingGear.Mechanical.Translational.Components.SpringDamper strut(c=strutStiffness, d=strutDamping, s_rel0=strutLength)
     annotation (Placement(transformation(origin={0,30}, extent={{-10,-10},{10,10}}, rotation=90)));
   LandingGear.Airframe.Vertical.UnsprungMass gear(mass=unsprungMass,
     s_start=tyreRadius - (sprungMass + unsprungMass)*g/tyreStiffness, v_start=0)
     annotation (Placement(transformation(origin={0,-10}, extent={{-10,-10},{10,10}}, rotation=90)));
-  LandingGear.Tyres.Vertical.TyreVertical tyre(radius=tyreRadius, stiffness=tyreStiffness, damping=tyreDamping,
+  LandingGear.Tyres.Vertical.LoadDeflection tyre(radius=tyreRadius, stiffness=tyreStiffness, damping=tyreDamping,
     bottomingDeflection=0.11, rimStiffness=2e7)
     annotation (Placement(transformation(origin={0,-50}, extent={{-10,-10},{10,10}}, rotation=90)));
   LandingGear.Tyres.RunwayProfile.ProfileSource runway(shape=LandingGear.Tyres.RunwayProfile.Shape.oneMinusCosine,

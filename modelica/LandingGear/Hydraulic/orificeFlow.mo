@@ -32,6 +32,6 @@ opening instead (<code>nu</code> and <code>lambda_crit</code> are then not used)
 servo valve rated by its flow <code>qNom</code> at <code>dpNom</code>, whose land area
 <code>A = opening*qNom/(Cd*sqrt(2*dpNom/rho))</code> gives
 <code>q = opening*qNom/sqrt(dpNom)*dp/(dp^2 + dpTransition^2)^(1/4)</code>
-(<code>BrakeHydraulics.BrakeServoValve</code>, <code>BrakeHydraulics.BondGraphOrifice</code>).
+(<code>BrakeHydraulics.ServoValve</code>, <code>BrakeHydraulics.BondGraphOrifice</code>).
 This is the one orifice law of the hydraulic components.</p></html>"));
 end orificeFlow;

@@ -9,7 +9,7 @@ flow: volume flow rate). Conventions:</p>
 <ul>
 <li>Port pressures are <b>absolute</b> [Pa]; <code>Tank</code> defaults to 101325 Pa; components that
 need an ambient pressure (actuator, air in a volume) have a parameter for it.</li>
-<li>Flows are positive into a component (<code>Interfaces.Hydraulic.Port</code>).</li>
+<li>Flows are positive into a component (<code>Hydraulic.Interfaces.Port</code>).</li>
 <li>Every component takes the fluid as <code>parameter Hydraulic.OilProperties oil</code>
 (MIL-H-5606 defaults).</li>
 <li>Storage (C): <code>Volume</code>, <code>Line</code>, <code>GasAccumulator</code>, the actuator

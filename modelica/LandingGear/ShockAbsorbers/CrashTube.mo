@@ -1,6 +1,6 @@
 within LandingGear.ShockAbsorbers;
 model CrashTube "Crash tube load limiter: elastic, then crushing at a constant force over a limited stroke; the crush is permanent"
-  extends LandingGear.Interfaces.Translational.PartialCompliant;
+  extends LandingGear.Mechanical.Translational.Interfaces.PartialCompliant;
   parameter LandingGear.Units.Length lengthUndeformed = 0 "flange_b.s - flange_a.s of the unloaded, uncrushed tube";
   parameter LandingGear.Units.TranslationalSpringConstant stiffness = 5e7 "elastic stiffness of the tube";
   parameter LandingGear.Units.Force crushForce = 130e3 "crush (initiation and plateau) force F_int (seed 004: 130 kN)";

@@ -1,7 +1,7 @@
 within LandingGear.ShockAbsorbers;
 model OleoPneumaticStrut
   "Oleo-pneumatic shock absorber: polytropic gas spring, compressible oil chamber, main/recoil orifices, metering pin, relief and emergency valves, end stops, seal friction"
-  extends LandingGear.Interfaces.Translational.PartialCompliant;
+  extends LandingGear.Mechanical.Translational.Interfaces.PartialCompliant;
   import SI = LandingGear.Units;
 
   parameter Integer nParallel(min=1) = 1 "number of identical struts lumped in parallel (forces are multiplied)";

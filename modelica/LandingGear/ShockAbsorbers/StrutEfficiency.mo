@@ -1,23 +1,23 @@
 within LandingGear.ShockAbsorbers;
 block StrutEfficiency "Shock-absorber efficiency over the first compression stroke, eta = integral F ds/(F_max s_max) (seed 000 eq. 5.2)"
-  extends LandingGear.Interfaces.Signals.Block;
+  extends LandingGear.Control.Interfaces.Block;
   parameter LandingGear.Units.Length strokeThreshold = 1e-3 "stroke beyond which a reversal ends the first compression";
   parameter LandingGear.Units.Time T = 1e-4 "tracking time constant of the force maximum";
   parameter LandingGear.Units.Energy energyFloor = 1e-3
     "E0 of eta = W*E/(E^2 + E0^2), E = F_max*s_max: relative error (E0/E)^2, 1e-12 for E > 1 kJ";
-  LandingGear.Interfaces.Signals.RealInput force(unit="N") "strut force"
+  LandingGear.Control.Interfaces.RealInput force(unit="N") "strut force"
     annotation (Placement(transformation(extent={{-140,40},{-100,80}})));
-  LandingGear.Interfaces.Signals.RealInput stroke(unit="m") "strut stroke"
+  LandingGear.Control.Interfaces.RealInput stroke(unit="m") "strut stroke"
     annotation (Placement(transformation(extent={{-140,-20},{-100,20}})));
-  LandingGear.Interfaces.Signals.RealInput strokeRate(unit="m/s") "strut stroke rate der(stroke)"
+  LandingGear.Control.Interfaces.RealInput strokeRate(unit="m/s") "strut stroke rate der(stroke)"
     annotation (Placement(transformation(extent={{-140,-80},{-100,-40}})));
-  LandingGear.Interfaces.Signals.RealOutput efficiency(unit="1") "efficiency of the first compression"
+  LandingGear.Control.Interfaces.RealOutput efficiency(unit="1") "efficiency of the first compression"
     annotation (Placement(transformation(extent={{100,50},{120,70}})));
-  LandingGear.Interfaces.Signals.RealOutput energy(unit="J") "energy absorbed in the first compression"
+  LandingGear.Control.Interfaces.RealOutput energy(unit="J") "energy absorbed in the first compression"
     annotation (Placement(transformation(extent={{100,10},{120,30}})));
-  LandingGear.Interfaces.Signals.RealOutput strokeMax(unit="m") "maximum stroke of the first compression"
+  LandingGear.Control.Interfaces.RealOutput strokeMax(unit="m") "maximum stroke of the first compression"
     annotation (Placement(transformation(extent={{100,-30},{120,-10}})));
-  LandingGear.Interfaces.Signals.RealOutput forceMax(unit="N") "maximum force of the first compression"
+  LandingGear.Control.Interfaces.RealOutput forceMax(unit="N") "maximum force of the first compression"
     annotation (Placement(transformation(extent={{100,-70},{120,-50}})));
   Boolean compressionEnded(start=false, fixed=true) "the first compression stroke has ended";
   LandingGear.Units.Energy work(start=0, fixed=true) "integral of F ds while compressing";

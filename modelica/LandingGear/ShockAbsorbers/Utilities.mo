@@ -63,7 +63,7 @@ smooth and its derivative finite.</p></html>"));
   end orificeFlow;
 
   block PeakHold "Running maximum of a signal (exact at the peak, no events)"
-    extends LandingGear.Interfaces.Signals.SISO;
+    extends LandingGear.Control.Interfaces.SISO;
     parameter LandingGear.Units.Time T = 1e-4 "tracking time constant while the input rises";
     Real yState(start=0) "held maximum";
   initial equation

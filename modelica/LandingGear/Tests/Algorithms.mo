@@ -192,8 +192,8 @@ equations. Closed form: <code>x = cos(w t)</code>, <code>v = -w sin(w t)</code>,
 
   block GeometricSum "Block with an algorithm: y = u + u^2 + ... + u^n"
     parameter Integer n = 3 "number of terms";
-    LandingGear.Interfaces.Signals.RealInput u "input" annotation (Placement(transformation(extent={{-140,-20},{-100,20}})));
-    LandingGear.Interfaces.Signals.RealOutput y "sum of the powers of u" annotation (Placement(transformation(extent={{100,-10},{120,10}})));
+    LandingGear.Control.Interfaces.RealInput u "input" annotation (Placement(transformation(extent={{-140,-20},{-100,20}})));
+    LandingGear.Control.Interfaces.RealOutput y "sum of the powers of u" annotation (Placement(transformation(extent={{100,-10},{120,10}})));
   protected
     Real p "power of u";
   algorithm

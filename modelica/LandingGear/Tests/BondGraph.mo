@@ -25,12 +25,12 @@ package BondGraph "Verification models of LandingGear.BondGraph against closed f
 
   model MassSpringDamper "The series RLC of SeriesRLC drawn with LandingGear"
     extends LandingGear.Icons.TestCase;
-    LandingGear.Control.Constant forceValue(k=1) annotation (Placement(transformation(extent={{-90,-10},{-70,10}})));
-    LandingGear.Mechanical.Translational.Force force annotation (Placement(transformation(extent={{-60,-10},{-40,10}})));
-    LandingGear.Mechanical.Translational.Mass mass(m=1, s(start=0, fixed=true), v(start=0, fixed=true)) annotation (Placement(transformation(extent={{-20,-10},{0,10}})));
-    LandingGear.Mechanical.Translational.Spring spring(c=4) annotation (Placement(transformation(extent={{20,10},{40,30}})));
-    LandingGear.Mechanical.Translational.Damper damper(d=0.5) annotation (Placement(transformation(extent={{20,-30},{40,-10}})));
-    LandingGear.Mechanical.Translational.Fixed ground annotation (Placement(transformation(extent={{60,-10},{80,10}})));
+    LandingGear.Control.Sources.Constant forceValue(k=1) annotation (Placement(transformation(extent={{-90,-10},{-70,10}})));
+    LandingGear.Mechanical.Translational.Sources.Force force annotation (Placement(transformation(extent={{-60,-10},{-40,10}})));
+    LandingGear.Mechanical.Translational.Components.Mass mass(m=1, s(start=0, fixed=true), v(start=0, fixed=true)) annotation (Placement(transformation(extent={{-20,-10},{0,10}})));
+    LandingGear.Mechanical.Translational.Components.Spring spring(c=4) annotation (Placement(transformation(extent={{20,10},{40,30}})));
+    LandingGear.Mechanical.Translational.Components.Damper damper(d=0.5) annotation (Placement(transformation(extent={{20,-30},{40,-10}})));
+    LandingGear.Mechanical.Translational.Components.Fixed ground annotation (Placement(transformation(extent={{60,-10},{80,10}})));
     LandingGear.Units.Length x = -spring.s_rel "spring compression (analogue of the charge)";
   equation
     connect(forceValue.y, force.f) annotation (Line(points={{-69,0},{-62,0}}));
@@ -50,13 +50,13 @@ package BondGraph "Verification models of LandingGear.BondGraph against closed f
     LandingGear.BondGraph.R resistor(R=0.5) annotation (Placement(transformation(origin={20,70}, extent={{-10,-10},{10,10}})));
     LandingGear.BondGraph.C capacitor(C=0.25) annotation (Placement(transformation(origin={20,40}, extent={{-10,-10},{10,10}})));
     LandingGear.BondGraph.TranslationalAdapter toFlange annotation (Placement(transformation(extent={{10,0},{30,20}})));
-    LandingGear.Mechanical.Translational.Mass mass(m=1, v(start=0, fixed=true)) annotation (Placement(transformation(extent={{50,0},{70,20}})));
+    LandingGear.Mechanical.Translational.Components.Mass mass(m=1, v(start=0, fixed=true)) annotation (Placement(transformation(extent={{50,0},{70,20}})));
     LandingGear.BondGraph.Se source2(e0=1) annotation (Placement(transformation(origin={-60,-40}, extent={{10,-10},{-10,10}})));
     LandingGear.BondGraph.OneJunction mesh2(n=4, s={1, -1, -1, -1}) annotation (Placement(transformation(extent={{-30,-50},{-10,-30}})));
     LandingGear.BondGraph.R resistor2(R=0.5) annotation (Placement(transformation(origin={20,-10}, extent={{-10,-10},{10,10}})));
     LandingGear.BondGraph.C capacitor2(C=0.25) annotation (Placement(transformation(origin={20,-40}, extent={{-10,-10},{10,10}})));
     LandingGear.BondGraph.RotationalAdapter toShaft annotation (Placement(transformation(extent={{10,-80},{30,-60}})));
-    LandingGear.Mechanical.Rotational.Inertia inertia(J=1, w(start=0, fixed=true)) annotation (Placement(transformation(extent={{50,-80},{70,-60}})));
+    LandingGear.Mechanical.Rotational.Components.Inertia inertia(J=1, w(start=0, fixed=true)) annotation (Placement(transformation(extent={{50,-80},{70,-60}})));
   initial equation
     mass.s = 0;
     inertia.phi = 0;
@@ -81,9 +81,9 @@ package BondGraph "Verification models of LandingGear.BondGraph against closed f
     LandingGear.BondGraph.OneJunction node(n=3) annotation (Placement(transformation(extent={{-30,-10},{-10,10}})));
     LandingGear.BondGraph.R loss(R=1) annotation (Placement(transformation(origin={8,35}, extent={{-10,-10},{10,10}})));
     LandingGear.BondGraph.TranslationalAdapter adapter annotation (Placement(transformation(origin={15,0}, extent={{-10,-10},{10,10}})));
-    LandingGear.Mechanical.Translational.Mass mass(m=0.5, s(start=0, fixed=true), v(start=0, fixed=true)) annotation (Placement(transformation(origin={42,0}, extent={{-10,-10},{10,10}})));
-    LandingGear.Mechanical.Translational.Spring spring(c=8) annotation (Placement(transformation(origin={66,0}, extent={{-10,-10},{10,10}})));
-    LandingGear.Mechanical.Translational.Fixed ground annotation (Placement(transformation(origin={90,0}, extent={{-8,-8},{8,8}})));
+    LandingGear.Mechanical.Translational.Components.Mass mass(m=0.5, s(start=0, fixed=true), v(start=0, fixed=true)) annotation (Placement(transformation(origin={42,0}, extent={{-10,-10},{10,10}})));
+    LandingGear.Mechanical.Translational.Components.Spring spring(c=8) annotation (Placement(transformation(origin={66,0}, extent={{-10,-10},{10,10}})));
+    LandingGear.Mechanical.Translational.Components.Fixed ground annotation (Placement(transformation(origin={90,0}, extent={{-8,-8},{8,8}})));
     LandingGear.Units.Energy W_source(start=0, fixed=true) "energy delivered by the source";
     LandingGear.Units.Energy W_loss(start=0, fixed=true) "energy dissipated in R";
     LandingGear.Units.Energy W_adapter(start=0, fixed=true) "energy through the adapter";
@@ -115,7 +115,7 @@ package BondGraph "Verification models of LandingGear.BondGraph against closed f
     LandingGear.BondGraph.OneJunction line2(n=3) annotation (Placement(transformation(origin={-20,-30}, extent={{-10,-10},{10,10}})));
     LandingGear.BondGraph.R orifice2(R=1e11) annotation (Placement(transformation(origin={10,-5}, extent={{-10,-10},{10,10}})));
     LandingGear.BondGraph.HydraulicAdapter adapter annotation (Placement(transformation(origin={20,-30}, extent={{-10,-10},{10,10}})));
-    LandingGear.Hydraulic.Volume volume(V=1e-3, oil(beta=1.5e9), p_start=1e5) annotation (Placement(transformation(origin={60,-30}, extent={{-10,-10},{10,10}})));
+    LandingGear.Hydraulic.Components.Volume volume(V=1e-3, oil(beta=1.5e9), p_start=1e5) annotation (Placement(transformation(origin={60,-30}, extent={{-10,-10},{10,10}})));
     LandingGear.Units.Energy W_adapter(start=0, fixed=true) "energy through the adapter";
   equation
     connect(supply.port, line.ports[1]) annotation (Line(points={{-50,40},{-20,40}}));
@@ -127,17 +127,17 @@ package BondGraph "Verification models of LandingGear.BondGraph against closed f
     connect(adapter.port_h, volume.port) annotation (Line(points={{30,-30},{40,-30},{40,-50},{60,-50},{60,-40}}));
     der(W_adapter) = adapter.P;
     annotation (experiment(StopTime=0.3, Interval=0.0005),
-      Documentation(info="<html><p>Hydraulic RC charge drawn both ways: a supply Se = 100 bar through a resistance R = 1e11 Pa.s/m3 fills (a) a bond-graph capacitance C = V/beta and (b) a LandingGear.Hydraulic.Volume (V = 1 L, beta = 1.5e9 Pa) behind a HydraulicAdapter, both from 1 bar: p = p_s - (p_s - p0)*exp(-t/(R*C)), R*C = 0.0667 s. The energy through the adapter equals V/beta*(p^2 - p0^2)/2.</p></html>"));
+      Documentation(info="<html><p>Hydraulic RC charge drawn both ways: a supply Se = 100 bar through a resistance R = 1e11 Pa.s/m3 fills (a) a bond-graph capacitance C = V/beta and (b) a LandingGear.Hydraulic.Components.Volume (V = 1 L, beta = 1.5e9 Pa) behind a HydraulicAdapter, both from 1 bar: p = p_s - (p_s - p0)*exp(-t/(R*C)), R*C = 0.0667 s. The energy through the adapter equals V/beta*(p^2 - p0^2)/2.</p></html>"));
   end HydraulicRC;
 
   model ThermalPseudoBond "Thermal adapter: (a) pseudo-bond, a flow source of 100 W of heat into a HeatCapacitor C = 50 J/K at 300 K: T = 300 + 2*t; (b) true bond, an entropy flow source 0"
     extends LandingGear.Icons.TestCase;
     LandingGear.BondGraph.Sf heat(f0=100) annotation (Placement(transformation(extent={{-50,10},{-30,30}})));
     LandingGear.BondGraph.ThermalAdapter pseudo annotation (Placement(transformation(extent={{-10,10},{10,30}})));
-    LandingGear.Thermal.HeatCapacitor body(C=50, T_start=300) annotation (Placement(transformation(extent={{30,10},{50,30}})));
+    LandingGear.Thermal.Components.HeatCapacitor body(C=50, T_start=300) annotation (Placement(transformation(extent={{30,10},{50,30}})));
     LandingGear.BondGraph.Sf entropy(f0=0.5) annotation (Placement(transformation(extent={{-50,-30},{-30,-10}})));
     LandingGear.BondGraph.ThermalAdapter trueBond(entropyFlow=true) annotation (Placement(transformation(extent={{-10,-30},{10,-10}})));
-    LandingGear.Thermal.HeatCapacitor body2(C=100, T_start=300) annotation (Placement(transformation(extent={{30,-30},{50,-10}})));
+    LandingGear.Thermal.Components.HeatCapacitor body2(C=100, T_start=300) annotation (Placement(transformation(extent={{30,-30},{50,-10}})));
     LandingGear.Units.Energy W_bond(start=0, fixed=true) "integral of e*f on the true bond";
   equation
     connect(heat.port, pseudo.port) annotation (Line(points={{-50,20},{-10,20}}));
@@ -163,9 +163,9 @@ package BondGraph "Verification models of LandingGear.BondGraph against closed f
     LandingGear.BondGraph.ZeroJunction node(n=3) annotation (Placement(transformation(extent={{-30,10},{-10,30}})));
     LandingGear.BondGraph.R ra(R=1) annotation (Placement(transformation(origin={20,30}, extent={{-10,-10},{10,10}})));
     LandingGear.BondGraph.R rb(R=2) annotation (Placement(transformation(origin={20,10}, extent={{-10,-10},{10,10}})));
-    LandingGear.Control.Constant six(k=6) annotation (Placement(transformation(origin={-115,-20}, extent={{-10,-10},{10,10}})));
-    LandingGear.Control.Constant two(k=2) annotation (Placement(transformation(origin={-115,-60}, extent={{-10,-10},{10,10}})));
-    LandingGear.Control.Constant three(k=3) annotation (Placement(transformation(origin={-115,-100}, extent={{-10,-10},{10,10}})));
+    LandingGear.Control.Sources.Constant six(k=6) annotation (Placement(transformation(origin={-115,-20}, extent={{-10,-10},{10,10}})));
+    LandingGear.Control.Sources.Constant two(k=2) annotation (Placement(transformation(origin={-115,-60}, extent={{-10,-10},{10,10}})));
+    LandingGear.Control.Sources.Constant three(k=3) annotation (Placement(transformation(origin={-115,-100}, extent={{-10,-10},{10,10}})));
     LandingGear.BondGraph.MSe mse1 annotation (Placement(transformation(origin={-80,-20}, extent={{10,-10},{-10,10}})));
     LandingGear.BondGraph.MTF mtf annotation (Placement(transformation(origin={-20,-20}, extent={{-10,-10},{10,10}})));
     LandingGear.BondGraph.MR mr1 annotation (Placement(transformation(origin={20,-20}, extent={{-10,-10},{10,10}})));

@@ -5,12 +5,12 @@ package BrakeHydraulics "Verification models of LandingGear.BrakeHydraulics and 
   model ActuatorGap "Brake actuator at a constant pressure: clamping force after the 1 mm gap"
     extends LandingGear.Icons.TestCase;
     parameter LandingGear.Units.Pressure pTest = 1e7 "pressure applied";
-    LandingGear.Hydraulic.PressureSource source(p=pTest) "pressure"
+    LandingGear.Hydraulic.Sources.PressureSource source(p=pTest) "pressure"
       annotation (Placement(transformation(extent={{-60,-10},{-40,10}})));
-    LandingGear.BrakeHydraulics.BrakeActuator actuator(A=7e-3, F0=2000, kSpring=2e5, gap=1e-3, kContact=5e7)
+    LandingGear.BrakeHydraulics.Actuator actuator(A=7e-3, F0=2000, kSpring=2e5, gap=1e-3, kContact=5e7)
       "actuator"
       annotation (Placement(transformation(extent={{0,-10},{20,10}})));
-    LandingGear.BrakeHydraulics.BrakeLine line(R=1e9, V=1e-5, p_start=source.p) "short line"
+    LandingGear.BrakeHydraulics.Line line(R=1e9, V=1e-5, p_start=source.p) "short line"
       annotation (Placement(transformation(extent={{-30,-10},{-10,10}})));
   equation
     connect(source.port, line.port_a) annotation (Line(points={{-40,0},{-30,0}}, color={0,0,255}));
@@ -25,13 +25,13 @@ stop, i.e. x &asymp; 0.</p></html>"));
 
   model ValveDivider "Centred 3-way servo valve: control pressure half-way between supply and return"
     extends LandingGear.Icons.TestCase;
-    LandingGear.Hydraulic.PressureSource supply(p=2.07e7) "supply"
+    LandingGear.Hydraulic.Sources.PressureSource supply(p=2.07e7) "supply"
       annotation (Placement(transformation(extent={{-80,-50},{-60,-30}})));
-    LandingGear.Hydraulic.Tank tank(p=101325) "return"
+    LandingGear.Hydraulic.Sources.Tank tank(p=101325) "return"
       annotation (Placement(transformation(extent={{40,-70},{60,-50}})));
-    LandingGear.BrakeHydraulics.BrakeServoValve valve "valve"
+    LandingGear.BrakeHydraulics.ServoValve valve "valve"
       annotation (Placement(transformation(extent={{-20,-10},{0,10}})));
-    LandingGear.BrakeHydraulics.BrakeLine line(V=5e-5, R=1e10) "closed line"
+    LandingGear.BrakeHydraulics.Line line(V=5e-5, R=1e10) "closed line"
       annotation (Placement(transformation(extent={{-20,30},{0,50}})));
   equation
     valve.u = 0;
@@ -45,13 +45,13 @@ lands leak through the same opening xLeak, so in steady state the control pressu
 
   model SpoolStep "Servo-valve spool response to a step command (seed 002 eq. 19)"
     extends LandingGear.Icons.TestCase;
-    LandingGear.Hydraulic.PressureSource supply(p=2.07e7) "supply"
+    LandingGear.Hydraulic.Sources.PressureSource supply(p=2.07e7) "supply"
       annotation (Placement(transformation(extent={{-80,-50},{-60,-30}})));
-    LandingGear.Hydraulic.Tank tank(p=101325) "return"
+    LandingGear.Hydraulic.Sources.Tank tank(p=101325) "return"
       annotation (Placement(transformation(extent={{40,-70},{60,-50}})));
-    LandingGear.BrakeHydraulics.BrakeServoValve valve(wn=100, zeta=0.5) "valve"
+    LandingGear.BrakeHydraulics.ServoValve valve(w_n=100, zeta=0.5) "valve"
       annotation (Placement(transformation(extent={{-20,-10},{0,10}})));
-    LandingGear.Hydraulic.Tank load(p=1e7) "load at 100 bar"
+    LandingGear.Hydraulic.Sources.Tank load(p=1e7) "load at 100 bar"
       annotation (Placement(transformation(extent={{-20,30},{0,50}})));
   equation
     valve.u = 0.5;
@@ -66,10 +66,10 @@ qNom/sqrt(dpNom)*(0.5 + 0.005)*sqrt(2.07e7 - 1e7) minus the leak to return.</p><
 
   model LineLag "Brake line filled from a pressure source: first-order lag (seed 002 eq. 20)"
     extends LandingGear.Icons.TestCase;
-    parameter Integer layout = 0 "BrakeLine layout: 0 middle, 2 volume at the closed end";
-    LandingGear.Hydraulic.PressureSource supply(p=1e7) "pressure step at t = 0"
+    parameter Integer layout = 0 "BrakeHydraulics.Line layout: 0 middle, 2 volume at the closed end";
+    LandingGear.Hydraulic.Sources.PressureSource supply(p=1e7) "pressure step at t = 0"
       annotation (Placement(transformation(extent={{-60,-10},{-40,10}})));
-    LandingGear.BrakeHydraulics.BrakeLine line(R=2e10, V=5e-5, beta=1e9, p_start=0, layout=layout) "closed line"
+    LandingGear.BrakeHydraulics.Line line(R=2e10, V=5e-5, beta=1e9, p_start=0, layout=layout) "closed line"
       annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
   equation
     connect(supply.port, line.port_a) annotation (Line(points={{-40,0},{-10,0}}, color={0,0,255}));
@@ -92,11 +92,11 @@ y = -1 for t &lt; 1 s; after 1 s y = kp*(0.14 - 0.1) = 0.4.</p></html>"));
 
   model BadGap "Brake actuator with a negative gap must be rejected"
     extends LandingGear.Icons.TestCase;
-    LandingGear.Hydraulic.PressureSource source(p=1e6) "pressure"
+    LandingGear.Hydraulic.Sources.PressureSource source(p=1e6) "pressure"
       annotation (Placement(transformation(extent={{-60,-10},{-40,10}})));
-    LandingGear.BrakeHydraulics.BrakeActuator actuator(gap=-1e-3) "invalid actuator"
+    LandingGear.BrakeHydraulics.Actuator actuator(gap=-1e-3) "invalid actuator"
       annotation (Placement(transformation(extent={{0,-10},{20,10}})));
-    LandingGear.BrakeHydraulics.BrakeLine line(R=1e9, V=1e-5, p_start=source.p) "short line"
+    LandingGear.BrakeHydraulics.Line line(R=1e9, V=1e-5, p_start=source.p) "short line"
       annotation (Placement(transformation(extent={{-30,-10},{-10,10}})));
   equation
     connect(source.port, line.port_a) annotation (Line(points={{-40,0},{-30,0}}, color={0,0,255}));

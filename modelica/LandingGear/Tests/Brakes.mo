@@ -8,11 +8,11 @@ package Brakes "Verification models of LandingGear.Brakes"
     LandingGear.Brakes.MultiDiscBrake brake(nFaces=4, rMean=0.1, muDisc=0.3, APiston=7e-3, P0=5e5, w_eps=0.05)
       "brake under test"
       annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
-    LandingGear.Mechanical.Rotational.Speed wheel "wheel turning at 20 rad/s"
+    LandingGear.Mechanical.Rotational.Sources.Speed wheel "wheel turning at 20 rad/s"
       annotation (Placement(transformation(extent={{-60,-10},{-40,10}})));
-    LandingGear.Mechanical.Rotational.Fixed axle "stator side"
+    LandingGear.Mechanical.Rotational.Components.Fixed axle "stator side"
       annotation (Placement(transformation(extent={{40,-10},{60,10}})));
-    LandingGear.Thermal.FixedTemperature disc(T=288.15) "disc held at T_ref"
+    LandingGear.Thermal.Sources.FixedTemperature disc(T=288.15) "disc held at T_ref"
       annotation (Placement(transformation(extent={{-30,-50},{-10,-30}})));
   equation
     wheel.w_ref = 20;
@@ -30,11 +30,11 @@ tau = mu*nFaces*APiston*(p - P0)*rMean = 0.3*4*7e-3*(1e7 - 5e5)*0.1 = 7980 N.m (
     LandingGear.Brakes.MultiDiscBrake brake(nFaces=4, rMean=0.1, muDisc=0.3, APiston=7e-3, P0=0, fade=-1e-3, T_ref=288.15)
       "brake under test"
       annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
-    LandingGear.Mechanical.Rotational.Speed wheel "wheel turning at 20 rad/s"
+    LandingGear.Mechanical.Rotational.Sources.Speed wheel "wheel turning at 20 rad/s"
       annotation (Placement(transformation(extent={{-60,-10},{-40,10}})));
-    LandingGear.Mechanical.Rotational.Fixed axle "stator side"
+    LandingGear.Mechanical.Rotational.Components.Fixed axle "stator side"
       annotation (Placement(transformation(extent={{40,-10},{60,10}})));
-    LandingGear.Thermal.FixedTemperature disc(T=588.15) "disc at 588.15 K"
+    LandingGear.Thermal.Sources.FixedTemperature disc(T=588.15) "disc at 588.15 K"
       annotation (Placement(transformation(extent={{-30,-50},{-10,-30}})));
   equation
     wheel.w_ref = 20;
@@ -48,13 +48,13 @@ T_ref with fade -1e-3/K: mu = 0.3*(1 - 0.3) = 0.21.</p></html>"));
 
   model BrakeEnergyBalance "Braked flywheel: brake work = heat stored + heat lost = kinetic energy lost"
     extends LandingGear.Icons.TestCase;
-    LandingGear.Mechanical.Rotational.Inertia wheel(J=5, phi(start=0, fixed=true), w(start=100, fixed=true))
+    LandingGear.Mechanical.Rotational.Components.Inertia wheel(J=5, phi(start=0, fixed=true), w(start=100, fixed=true))
       "wheel inertia"
       annotation (Placement(transformation(extent={{-60,-10},{-40,10}})));
     LandingGear.Brakes.MultiDiscBrake brake(nFaces=4, rMean=0.1, muDisc=0.3, APiston=7e-3, P0=5e5, fade=-5e-4)
       "brake"
       annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
-    LandingGear.Mechanical.Rotational.Fixed axle "stator side"
+    LandingGear.Mechanical.Rotational.Components.Fixed axle "stator side"
       annotation (Placement(transformation(extent={{40,-10},{60,10}})));
     LandingGear.Brakes.HeatSink sink(m=5, cv=460, H=200, ADisc=0.3, eps=0.8) "heat sink"
       annotation (Placement(transformation(extent={{-10,-60},{10,-40}})));
@@ -75,11 +75,11 @@ and the temperature rise 25 kJ/(5*460) = 10.9 K minus the small losses.</p></htm
     extends LandingGear.Icons.TestCase;
     LandingGear.Brakes.MultiDiscBrake brake(nFaces=0) "invalid brake"
       annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
-    LandingGear.Mechanical.Rotational.Fixed axle "stator side"
+    LandingGear.Mechanical.Rotational.Components.Fixed axle "stator side"
       annotation (Placement(transformation(extent={{40,-10},{60,10}})));
-    LandingGear.Mechanical.Rotational.Fixed hub "rotor side"
+    LandingGear.Mechanical.Rotational.Components.Fixed hub "rotor side"
       annotation (Placement(transformation(extent={{-60,-10},{-40,10}})));
-    LandingGear.Thermal.FixedTemperature disc "disc temperature"
+    LandingGear.Thermal.Sources.FixedTemperature disc "disc temperature"
       annotation (Placement(transformation(extent={{-30,-50},{-10,-30}})));
   equation
     brake.p = 1e6;

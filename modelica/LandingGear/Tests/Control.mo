@@ -4,9 +4,9 @@ package Control "Verification models of LandingGear.Control against closed-form 
 
   model FirstOrderStep "Unit step into FirstOrder(k = 2, T = 0"
     extends LandingGear.Icons.TestCase;
-    LandingGear.Control.Step step(height=1, startTime=0) annotation (Placement(transformation(extent={{-60,-10},{-40,10}})));
-    LandingGear.Control.FirstOrder lag(k=2, T=0.5) annotation (Placement(transformation(extent={{-10,10},{10,30}})));
-    LandingGear.Control.TransferFunction tf(b={2}, a={0.5, 1}) annotation (Placement(transformation(extent={{-10,-30},{10,-10}})));
+    LandingGear.Control.Sources.Step step(height=1, startTime=0) annotation (Placement(transformation(extent={{-60,-10},{-40,10}})));
+    LandingGear.Control.Components.FirstOrder lag(k=2, T=0.5) annotation (Placement(transformation(extent={{-10,10},{10,30}})));
+    LandingGear.Control.Components.TransferFunction tf(b={2}, a={0.5, 1}) annotation (Placement(transformation(extent={{-10,-30},{10,-10}})));
   equation
     connect(step.y, lag.u) annotation (Line(points={{-39,0},{-12,0},{-12,20}}));
     connect(step.y, tf.u) annotation (Line(points={{-39,0},{-12,0},{-12,-20}}));
@@ -16,9 +16,9 @@ package Control "Verification models of LandingGear.Control against closed-form 
 
   model SecondOrderStep "Unit step into SecondOrder(w = 10 rad/s, D = 0"
     extends LandingGear.Icons.TestCase;
-    LandingGear.Control.Step step(height=1, startTime=0) annotation (Placement(transformation(extent={{-60,-10},{-40,10}})));
-    LandingGear.Control.SecondOrder pt2(w=10, D=0.3) annotation (Placement(transformation(extent={{-10,10},{10,30}})));
-    LandingGear.Control.TransferFunction tf(b={100}, a={1, 6, 100}) annotation (Placement(transformation(extent={{-10,-30},{10,-10}})));
+    LandingGear.Control.Sources.Step step(height=1, startTime=0) annotation (Placement(transformation(extent={{-60,-10},{-40,10}})));
+    LandingGear.Control.Components.SecondOrder pt2(w=10, D=0.3) annotation (Placement(transformation(extent={{-10,10},{10,30}})));
+    LandingGear.Control.Components.TransferFunction tf(b={100}, a={1, 6, 100}) annotation (Placement(transformation(extent={{-10,-30},{10,-10}})));
   equation
     connect(step.y, pt2.u) annotation (Line(points={{-39,0},{-12,0},{-12,20}}));
     connect(step.y, tf.u) annotation (Line(points={{-39,0},{-12,0},{-12,-20}}));
@@ -28,17 +28,17 @@ package Control "Verification models of LandingGear.Control against closed-form 
 
   model PIDLoops "Four loops on the plant 2/(0"
     extends LandingGear.Icons.TestCase;
-    LandingGear.Control.Step up(height=1, startTime=0) annotation (Placement(transformation(origin={-88,28}, extent={{-10,-10},{10,10}})));
-    LandingGear.Control.Step down(height=-1, startTime=5) annotation (Placement(transformation(origin={-88,-12}, extent={{-10,-10},{10,10}})));
-    LandingGear.Control.Add setpoint annotation (Placement(transformation(origin={-60,8}, extent={{-10,-10},{10,10}})));
-    LandingGear.Control.PID pid_p(kp=4, withI=false) annotation (Placement(transformation(origin={-20,60}, extent={{-10,-10},{10,10}})));
-    LandingGear.Control.FirstOrder plant_p(k=2, T=0.5) annotation (Placement(transformation(origin={30,60}, extent={{-10,-10},{10,10}})));
-    LandingGear.Control.PID pid_pi(kp=1, Ti=0.2) annotation (Placement(transformation(origin={-20,25}, extent={{-10,-10},{10,10}})));
-    LandingGear.Control.FirstOrder plant_pi(k=2, T=0.5) annotation (Placement(transformation(origin={30,25}, extent={{-10,-10},{10,10}})));
-    LandingGear.Control.PID pid_aw(kp=1, Ti=0.2, yMax=0.4, Ni=0.9) annotation (Placement(transformation(origin={-20,-10}, extent={{-10,-10},{10,10}})));
-    LandingGear.Control.FirstOrder plant_aw(k=2, T=0.5) annotation (Placement(transformation(origin={30,-10}, extent={{-10,-10},{10,10}})));
-    LandingGear.Control.PID pid_wind(kp=1, Ti=0.2, yMax=0.4, Ni=1e6) annotation (Placement(transformation(origin={-20,-45}, extent={{-10,-10},{10,10}})));
-    LandingGear.Control.FirstOrder plant_wind(k=2, T=0.5) annotation (Placement(transformation(origin={30,-45}, extent={{-10,-10},{10,10}})));
+    LandingGear.Control.Sources.Step up(height=1, startTime=0) annotation (Placement(transformation(origin={-88,28}, extent={{-10,-10},{10,10}})));
+    LandingGear.Control.Sources.Step down(height=-1, startTime=5) annotation (Placement(transformation(origin={-88,-12}, extent={{-10,-10},{10,10}})));
+    LandingGear.Control.Components.Add setpoint annotation (Placement(transformation(origin={-60,8}, extent={{-10,-10},{10,10}})));
+    LandingGear.Control.Components.PID pid_p(kp=4, withI=false) annotation (Placement(transformation(origin={-20,60}, extent={{-10,-10},{10,10}})));
+    LandingGear.Control.Components.FirstOrder plant_p(k=2, T=0.5) annotation (Placement(transformation(origin={30,60}, extent={{-10,-10},{10,10}})));
+    LandingGear.Control.Components.PID pid_pi(kp=1, Ti=0.2) annotation (Placement(transformation(origin={-20,25}, extent={{-10,-10},{10,10}})));
+    LandingGear.Control.Components.FirstOrder plant_pi(k=2, T=0.5) annotation (Placement(transformation(origin={30,25}, extent={{-10,-10},{10,10}})));
+    LandingGear.Control.Components.PID pid_aw(kp=1, Ti=0.2, yMax=0.4, Ni=0.9) annotation (Placement(transformation(origin={-20,-10}, extent={{-10,-10},{10,10}})));
+    LandingGear.Control.Components.FirstOrder plant_aw(k=2, T=0.5) annotation (Placement(transformation(origin={30,-10}, extent={{-10,-10},{10,10}})));
+    LandingGear.Control.Components.PID pid_wind(kp=1, Ti=0.2, yMax=0.4, Ni=1e6) annotation (Placement(transformation(origin={-20,-45}, extent={{-10,-10},{10,10}})));
+    LandingGear.Control.Components.FirstOrder plant_wind(k=2, T=0.5) annotation (Placement(transformation(origin={30,-45}, extent={{-10,-10},{10,10}})));
   equation
     connect(up.y, setpoint.u1) annotation (Line(points={{-77,28},{-74,28},{-74,14},{-72,14}}));
     connect(down.y, setpoint.u2) annotation (Line(points={{-77,-12},{-74,-12},{-74,2},{-72,2}}));
@@ -60,10 +60,10 @@ package Control "Verification models of LandingGear.Control against closed-form 
 
   model PIDDerivative "PID with only derivative action visible: kp = 1, no integral, Td = 0"
     extends LandingGear.Icons.TestCase;
-    LandingGear.Control.Ramp ramp(height=2, duration=1) annotation (Placement(transformation(extent={{-60,-10},{-40,10}})));
-    LandingGear.Control.Constant zero(k=0) annotation (Placement(transformation(extent={{-60,-50},{-40,-30}})));
-    LandingGear.Control.PID pid(kp=1, withI=false, Td=0.1, N=10, wp=0, wd=1, steadyDerivativeInit=true) annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
-    LandingGear.Control.Derivative der1(k=0.1, T=0.01, steadyStateInit=true) annotation (Placement(transformation(extent={{-10,30},{10,50}})));
+    LandingGear.Control.Sources.Ramp ramp(height=2, duration=1) annotation (Placement(transformation(extent={{-60,-10},{-40,10}})));
+    LandingGear.Control.Sources.Constant zero(k=0) annotation (Placement(transformation(extent={{-60,-50},{-40,-30}})));
+    LandingGear.Control.Components.PID pid(kp=1, withI=false, Td=0.1, N=10, wp=0, wd=1, steadyDerivativeInit=true) annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
+    LandingGear.Control.Components.Derivative der1(k=0.1, T=0.01, steadyStateInit=true) annotation (Placement(transformation(extent={{-10,30},{10,50}})));
   equation
     connect(ramp.y, pid.u_s) annotation (Line(points={{-39,0},{-12,0}}));
     connect(zero.y, pid.u_m) annotation (Line(points={{-39,-40},{0,-40},{0,-12}}));
@@ -74,11 +74,11 @@ package Control "Verification models of LandingGear.Control against closed-form 
 
   model IntegratorLimitsReset "Integrator k = 2 of a unit input, limited to [-0"
     extends LandingGear.Icons.TestCase;
-    LandingGear.Control.Constant one(k=1) annotation (Placement(transformation(extent={{-60,10},{-40,30}})));
-    LandingGear.Control.BooleanStep resetAt1(startTime=1) annotation (Placement(transformation(extent={{-60,-20},{-40,0}})));
-    LandingGear.Control.Integrator itg(k=2, useLimits=true, yMax=0.5, useReset=true, y_reset=-0.2) annotation (Placement(transformation(extent={{-10,10},{10,30}})));
-    LandingGear.Control.Sine sine(amplitude=1, f=1) annotation (Placement(transformation(extent={{-60,-50},{-40,-30}})));
-    LandingGear.Control.Integrator free annotation (Placement(transformation(extent={{-10,-50},{10,-30}})));
+    LandingGear.Control.Sources.Constant one(k=1) annotation (Placement(transformation(extent={{-60,10},{-40,30}})));
+    LandingGear.Control.Sources.BooleanStep resetAt1(startTime=1) annotation (Placement(transformation(extent={{-60,-20},{-40,0}})));
+    LandingGear.Control.Components.Integrator itg(k=2, useLimits=true, yMax=0.5, useReset=true, y_reset=-0.2) annotation (Placement(transformation(extent={{-10,10},{10,30}})));
+    LandingGear.Control.Sources.Sine sine(amplitude=1, f=1) annotation (Placement(transformation(extent={{-60,-50},{-40,-30}})));
+    LandingGear.Control.Components.Integrator free annotation (Placement(transformation(extent={{-10,-50},{10,-30}})));
   equation
     connect(one.y, itg.u) annotation (Line(points={{-39,20},{-12,20}}));
     connect(resetAt1.y, itg.reset) annotation (Line(points={{-39,-10},{6,-10},{6,8}}));
@@ -89,8 +89,8 @@ package Control "Verification models of LandingGear.Control against closed-form 
 
   model HysteresisSwitching "Relay uLow = -0"
     extends LandingGear.Icons.TestCase;
-    LandingGear.Control.Sine sine(amplitude=1, f=1) annotation (Placement(transformation(extent={{-50,-10},{-30,10}})));
-    LandingGear.Control.Hysteresis relay(uLow=-0.5, uHigh=0.5, yLow=-1, yHigh=3) annotation (Placement(transformation(extent={{0,-10},{20,10}})));
+    LandingGear.Control.Sources.Sine sine(amplitude=1, f=1) annotation (Placement(transformation(extent={{-50,-10},{-30,10}})));
+    LandingGear.Control.Components.Hysteresis relay(uLow=-0.5, uHigh=0.5, yLow=-1, yHigh=3) annotation (Placement(transformation(extent={{0,-10},{20,10}})));
   equation
     connect(sine.y, relay.u) annotation (Line(points={{-29,0},{-2,0}}));
     annotation (experiment(StopTime=1.5, Interval=0.001),
@@ -99,8 +99,8 @@ package Control "Verification models of LandingGear.Control against closed-form 
 
   model SampleHoldClock "Sample-and-hold of the clock signal (y = t) with period 0"
     extends LandingGear.Icons.TestCase;
-    LandingGear.Control.ContinuousClock clock annotation (Placement(transformation(extent={{-50,-10},{-30,10}})));
-    LandingGear.Control.SampleHold zoh(samplePeriod=0.1, startTime=0.05, y_start=-1) annotation (Placement(transformation(extent={{0,-10},{20,10}})));
+    LandingGear.Control.Sources.ContinuousClock clock annotation (Placement(transformation(extent={{-50,-10},{-30,10}})));
+    LandingGear.Control.Components.SampleHold zoh(samplePeriod=0.1, startTime=0.05, y_start=-1) annotation (Placement(transformation(extent={{0,-10},{20,10}})));
   equation
     connect(clock.y, zoh.u) annotation (Line(points={{-29,0},{-2,0}}));
     annotation (experiment(StopTime=0.5, Interval=0.001),
@@ -109,11 +109,11 @@ package Control "Verification models of LandingGear.Control against closed-form 
 
   model DelayShift "FixedDelay 0"
     extends LandingGear.Icons.TestCase;
-    LandingGear.Control.Sine sine(amplitude=1, f=0.5) annotation (Placement(transformation(extent={{-50,10},{-30,30}})));
-    LandingGear.Control.FixedDelay fixedDelay(delayTime=0.3) annotation (Placement(transformation(extent={{0,30},{20,50}})));
-    LandingGear.Control.PadeDelay pade(delayTime=0.3, n=3) annotation (Placement(transformation(extent={{0,-10},{20,10}})));
-    LandingGear.Control.Step step(startTime=0.2) annotation (Placement(transformation(extent={{-50,-50},{-30,-30}})));
-    LandingGear.Control.FixedDelay delayStep(delayTime=0.3) annotation (Placement(transformation(extent={{0,-50},{20,-30}})));
+    LandingGear.Control.Sources.Sine sine(amplitude=1, f=0.5) annotation (Placement(transformation(extent={{-50,10},{-30,30}})));
+    LandingGear.Control.Components.FixedDelay fixedDelay(delayTime=0.3) annotation (Placement(transformation(extent={{0,30},{20,50}})));
+    LandingGear.Control.Components.PadeDelay pade(delayTime=0.3, n=3) annotation (Placement(transformation(extent={{0,-10},{20,10}})));
+    LandingGear.Control.Sources.Step step(startTime=0.2) annotation (Placement(transformation(extent={{-50,-50},{-30,-30}})));
+    LandingGear.Control.Components.FixedDelay delayStep(delayTime=0.3) annotation (Placement(transformation(extent={{0,-50},{20,-30}})));
   equation
     connect(sine.y, fixedDelay.u) annotation (Line(points={{-29,20},{-2,20},{-2,40}}));
     connect(sine.y, pade.u) annotation (Line(points={{-29,20},{-2,20},{-2,0}}));
@@ -124,22 +124,22 @@ package Control "Verification models of LandingGear.Control against closed-form 
 
   model StaticBlocks "Sources and static blocks on a ramp r = 2*t (0"
     extends LandingGear.Icons.TestCase;
-    LandingGear.Control.Ramp ramp(height=4, duration=2) annotation (Placement(transformation(origin={-80,20}, extent={{-10,-10},{10,10}})));
-    LandingGear.Control.Constant one(k=1) annotation (Placement(transformation(origin={-80,-20}, extent={{-10,-10},{10,10}})));
-    LandingGear.Control.Gain gain(k=3) annotation (Placement(transformation(origin={-20,80}, extent={{-10,-10},{10,10}})));
-    LandingGear.Control.Add add(k1=1, k2=-2) annotation (Placement(transformation(origin={-20,54}, extent={{-10,-10},{10,10}})));
-    LandingGear.Control.Sum sum3(nin=3, k={1, 2, 3}) annotation (Placement(transformation(origin={-20,28}, extent={{-10,-10},{10,10}})));
-    LandingGear.Control.Product prod annotation (Placement(transformation(origin={-20,2}, extent={{-10,-10},{10,10}})));
-    LandingGear.Control.Feedback fb annotation (Placement(transformation(origin={-20,-24}, extent={{-10,-10},{10,10}})));
-    LandingGear.Control.Limiter lim(uMax=2, uMin=-1) annotation (Placement(transformation(origin={20,-24}, extent={{-10,-10},{10,10}})));
-    LandingGear.Control.DeadZone dz(uMax=0.5) annotation (Placement(transformation(origin={20,-50}, extent={{-10,-10},{10,10}})));
-    LandingGear.Control.TimeTable tt(table={{0, 0}, {1, 2}, {3, -2}}) annotation (Placement(transformation(origin={20,80}, extent={{-10,-10},{10,10}})));
-    LandingGear.Control.Table1D tab(table={{0, 1}, {2, 5}, {4, 5}}) annotation (Placement(transformation(origin={20,54}, extent={{-10,-10},{10,10}})));
-    LandingGear.Control.GreaterThreshold above1(threshold=1) annotation (Placement(transformation(origin={20,28}, extent={{-10,-10},{10,10}})));
-    LandingGear.Control.Gain neg(k=-1) annotation (Placement(transformation(origin={20,2}, extent={{-10,-10},{10,10}})));
-    LandingGear.Control.Switch sw annotation (Placement(transformation(origin={62,12}, extent={{-10,-10},{10,10}})));
-    LandingGear.Control.Sine sine(amplitude=2, f=0.25, phase=0.5, offset=1, startTime=0.5) annotation (Placement(transformation(origin={60,-50}, extent={{-10,-10},{10,10}})));
-    LandingGear.Control.ContinuousClock clock(offset=10, startTime=1) annotation (Placement(transformation(origin={60,-76}, extent={{-10,-10},{10,10}})));
+    LandingGear.Control.Sources.Ramp ramp(height=4, duration=2) annotation (Placement(transformation(origin={-80,20}, extent={{-10,-10},{10,10}})));
+    LandingGear.Control.Sources.Constant one(k=1) annotation (Placement(transformation(origin={-80,-20}, extent={{-10,-10},{10,10}})));
+    LandingGear.Control.Components.Gain gain(k=3) annotation (Placement(transformation(origin={-20,80}, extent={{-10,-10},{10,10}})));
+    LandingGear.Control.Components.Add add(k1=1, k2=-2) annotation (Placement(transformation(origin={-20,54}, extent={{-10,-10},{10,10}})));
+    LandingGear.Control.Components.Sum sum3(nin=3, k={1, 2, 3}) annotation (Placement(transformation(origin={-20,28}, extent={{-10,-10},{10,10}})));
+    LandingGear.Control.Components.Product prod annotation (Placement(transformation(origin={-20,2}, extent={{-10,-10},{10,10}})));
+    LandingGear.Control.Components.Feedback fb annotation (Placement(transformation(origin={-20,-24}, extent={{-10,-10},{10,10}})));
+    LandingGear.Control.Components.Limiter lim(uMax=2, uMin=-1) annotation (Placement(transformation(origin={20,-24}, extent={{-10,-10},{10,10}})));
+    LandingGear.Control.Components.DeadZone dz(uMax=0.5) annotation (Placement(transformation(origin={20,-50}, extent={{-10,-10},{10,10}})));
+    LandingGear.Control.Sources.TimeTable tt(table={{0, 0}, {1, 2}, {3, -2}}) annotation (Placement(transformation(origin={20,80}, extent={{-10,-10},{10,10}})));
+    LandingGear.Control.Components.Table1D tab(table={{0, 1}, {2, 5}, {4, 5}}) annotation (Placement(transformation(origin={20,54}, extent={{-10,-10},{10,10}})));
+    LandingGear.Control.Components.GreaterThreshold above1(threshold=1) annotation (Placement(transformation(origin={20,28}, extent={{-10,-10},{10,10}})));
+    LandingGear.Control.Components.Gain neg(k=-1) annotation (Placement(transformation(origin={20,2}, extent={{-10,-10},{10,10}})));
+    LandingGear.Control.Components.Switch sw annotation (Placement(transformation(origin={62,12}, extent={{-10,-10},{10,10}})));
+    LandingGear.Control.Sources.Sine sine(amplitude=2, f=0.25, phase=0.5, offset=1, startTime=0.5) annotation (Placement(transformation(origin={60,-50}, extent={{-10,-10},{10,10}})));
+    LandingGear.Control.Sources.ContinuousClock clock(offset=10, startTime=1) annotation (Placement(transformation(origin={60,-76}, extent={{-10,-10},{10,10}})));
   equation
     connect(ramp.y, gain.u) annotation (Line(points={{-69,20},{-50,20},{-50,80},{-32,80}}));
     connect(ramp.y, add.u1) annotation (Line(points={{-69,20},{-50,20},{-50,60},{-32,60}}));
@@ -165,17 +165,17 @@ package Control "Verification models of LandingGear.Control against closed-form 
 
   model LogicBlocks "Touchdown logic: a Boolean step at t = 0"
     extends LandingGear.Icons.TestCase;
-    LandingGear.Control.BooleanStep touchdown(startTime=0.5) annotation (Placement(transformation(origin={-70,0}, extent={{-10,-10},{10,10}})));
-    LandingGear.Control.OnDelay reaction(delayTime=1) annotation (Placement(transformation(origin={-20,30}, extent={{-10,-10},{10,10}})));
-    LandingGear.Control.Timer timer annotation (Placement(transformation(origin={-20,0}, extent={{-10,-10},{10,10}})));
-    LandingGear.Control.Not notTd annotation (Placement(transformation(origin={-20,-30}, extent={{-10,-10},{10,10}})));
-    LandingGear.Control.BooleanConstant yes(k=true) annotation (Placement(transformation(origin={-70,-60}, extent={{-10,-10},{10,10}})));
-    LandingGear.Control.And and1 annotation (Placement(transformation(origin={30,10}, extent={{-10,-10},{10,10}})));
-    LandingGear.Control.Or or1 annotation (Placement(transformation(origin={30,-30}, extent={{-10,-10},{10,10}})));
-    LandingGear.Control.ContinuousClock clock annotation (Placement(transformation(origin={-70,60}, extent={{-10,-10},{10,10}})));
-    LandingGear.Control.Constant two(k=2) annotation (Placement(transformation(origin={-70,88}, extent={{-10,-10},{10,10}})));
-    LandingGear.Control.Greater later annotation (Placement(transformation(origin={-20,80}, extent={{-10,-10},{10,10}})));
-    LandingGear.Control.LessThreshold early(threshold=1) annotation (Placement(transformation(origin={30,55}, extent={{-10,-10},{10,10}})));
+    LandingGear.Control.Sources.BooleanStep touchdown(startTime=0.5) annotation (Placement(transformation(origin={-70,0}, extent={{-10,-10},{10,10}})));
+    LandingGear.Control.Components.OnDelay reaction(delayTime=1) annotation (Placement(transformation(origin={-20,30}, extent={{-10,-10},{10,10}})));
+    LandingGear.Control.Components.Timer timer annotation (Placement(transformation(origin={-20,0}, extent={{-10,-10},{10,10}})));
+    LandingGear.Control.Components.Not notTd annotation (Placement(transformation(origin={-20,-30}, extent={{-10,-10},{10,10}})));
+    LandingGear.Control.Sources.BooleanConstant yes(k=true) annotation (Placement(transformation(origin={-70,-60}, extent={{-10,-10},{10,10}})));
+    LandingGear.Control.Components.And and1 annotation (Placement(transformation(origin={30,10}, extent={{-10,-10},{10,10}})));
+    LandingGear.Control.Components.Or or1 annotation (Placement(transformation(origin={30,-30}, extent={{-10,-10},{10,10}})));
+    LandingGear.Control.Sources.ContinuousClock clock annotation (Placement(transformation(origin={-70,60}, extent={{-10,-10},{10,10}})));
+    LandingGear.Control.Sources.Constant two(k=2) annotation (Placement(transformation(origin={-70,88}, extent={{-10,-10},{10,10}})));
+    LandingGear.Control.Components.Greater later annotation (Placement(transformation(origin={-20,80}, extent={{-10,-10},{10,10}})));
+    LandingGear.Control.Components.LessThreshold early(threshold=1) annotation (Placement(transformation(origin={30,55}, extent={{-10,-10},{10,10}})));
   equation
     connect(touchdown.y, reaction.u) annotation (Line(points={{-59,0},{-40,0},{-40,30},{-32,30}}));
     connect(touchdown.y, timer.u) annotation (Line(points={{-59,0},{-32,0}}));

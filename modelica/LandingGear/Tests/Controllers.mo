@@ -27,7 +27,7 @@ start delay) until the deceleration passes 5.1 m/s2 at t = 2.1 s; back on when i
 
   model DecelerationSensorRamp "Filtered derivative of a speed falling at 4 m/s2"
     extends LandingGear.Icons.TestCase;
-    LandingGear.Controllers.BrakingLaws.DecelerationSensor sensor(Tf=0.05, vStart=60)
+    LandingGear.Controllers.BrakingLaws.DecelerationSensor sensor(Tf=0.05, v_start=60)
       annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
   equation
     sensor.u = 60 - 4*time;
@@ -40,7 +40,7 @@ t = Tf = 0.05 s and 4.000 m/s2 at t = 1 s.</p></html>"));
     extends LandingGear.Icons.TestCase;
     parameter LandingGear.Units.Velocity dv = 1.5 "step in speed difference at t = 1.5 s";
     LandingGear.Units.Velocity vWheel "prescribed wheel speed";
-    LandingGear.Controllers.BrakingLaws.ReferenceSpeedPBM pbm(tStart=0.5, vStart=70, aRef=7, Kc=1,
+    LandingGear.Controllers.BrakingLaws.ReferenceSpeedPBM pbm(tStart=0.5, v_start=70, aRef=7, Kc=1,
       Kp=0.5, KD=0, dVT1=0.5, dVT2=2, Ki=5, K1=40, K2=10, Vmax=10, kTrack=200)
       annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
   equation

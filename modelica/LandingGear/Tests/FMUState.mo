@@ -8,7 +8,7 @@ package FMUState "Test models for FMU state save/restore and directional derivat
     parameter LandingGear.Units.TranslationalSpringConstant c = 50 "spring stiffness";
     parameter LandingGear.Units.TranslationalDampingConstant d = 3 "damping coefficient";
     parameter Real kq(unit="1/s") = 1.5 "rate of the nonlinear state";
-    LandingGear.Interfaces.Signals.RealInput F(unit="N", start=1) "external force on the mass"
+    LandingGear.Control.Interfaces.RealInput F(unit="N", start=1) "external force on the mass"
       annotation (Placement(transformation(extent={{-140,-20},{-100,20}})));
     output LandingGear.Units.Position x(start=0.1, fixed=true) "position of the mass";
     output LandingGear.Units.Velocity v(start=0.2, fixed=true) "velocity of the mass";

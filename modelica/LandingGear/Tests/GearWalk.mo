@@ -5,9 +5,9 @@ package GearWalk "Verification models of the gear-leg compliance and the seed 00
   model LegFreeVibration "Axle released from a 10 mm deflection on a fixed airframe"
     extends LandingGear.Icons.TestCase;
     parameter LandingGear.Units.TranslationalDampingConstant c = 0 "leg damping";
-    LandingGear.Airframe.GearLeg.GearLegForeAft leg(k=1.04e6, mAxle=200, c=c, x0=0.01)
+    LandingGear.Airframe.GearLeg.ForeAftCompliance leg(k=1.04e6, mAxle=200, c=c, x0=0.01)
       annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
-    LandingGear.Mechanical.Translational.Fixed fixed
+    LandingGear.Mechanical.Translational.Components.Fixed fixed
       annotation (Placement(transformation(extent={{-50,-10},{-30,10}})));
   equation
     connect(fixed.flange, leg.flange_a) annotation (Line(points={{-40,0},{-10,0}}, color={0,127,0}));
@@ -20,20 +20,20 @@ c = 0 the amplitude stays 10 mm.</p></html>"));
     extends LandingGear.Icons.TestCase;
     parameter LandingGear.Units.Pressure pStep = 9.6899e6 "commanded pressure";
     parameter LandingGear.Units.AngularVelocity wWheel = 100 "constant wheel speed";
-    LandingGear.Control.Step command(height=pStep, startTime=0.1)
+    LandingGear.Control.Sources.Step command(height=pStep, startTime=0.1)
       annotation (Placement(transformation(extent={{-90,20},{-70,40}})));
     LandingGear.BrakeHydraulics.TransferFunctionBrakeLine actuator
       annotation (Placement(transformation(extent={{-50,20},{-30,40}})));
     LandingGear.Brakes.ThresholdDiscBrake brake(nFaces=6, rMean=(0.19 + 0.12)/2, muDisc=0.25, APiston=5.77e-3,
       P0=5e5, w_eps=0.5)
       annotation (Placement(transformation(extent={{-10,-10},{10,10}}, rotation=180, origin={0,0})));
-    LandingGear.Mechanical.Rotational.Speed wheel(f_crit=1000)
+    LandingGear.Mechanical.Rotational.Sources.Speed wheel(f_crit=1000)
       annotation (Placement(transformation(extent={{-10,-10},{10,10}}, rotation=180, origin={50,0})));
-    LandingGear.Control.Constant wheelSpeed(k=wWheel)
+    LandingGear.Control.Sources.Constant wheelSpeed(k=wWheel)
       annotation (Placement(transformation(extent={{-10,-10},{10,10}}, rotation=180, origin={80,0})));
-    LandingGear.Mechanical.Rotational.Fixed stator
+    LandingGear.Mechanical.Rotational.Components.Fixed stator
       annotation (Placement(transformation(extent={{-50,-10},{-30,10}})));
-    LandingGear.Thermal.FixedTemperature ambient(T=288.15)
+    LandingGear.Thermal.Sources.FixedTemperature ambient(T=288.15)
       annotation (Placement(transformation(extent={{-50,-50},{-30,-30}})));
   equation
     connect(command.y, actuator.u) annotation (Line(points={{-69,30},{-52,30}}, color={0,0,127}));
@@ -107,9 +107,9 @@ the step response of G1(s) G2(s) (40 Hz, damping 0.7, 20 ms).</p></html>"));
 
   model BadLeg "Negative stiffness rejected at initialization"
     extends LandingGear.Icons.TestCase;
-    LandingGear.Airframe.GearLeg.GearLegForeAft leg(k=-1)
+    LandingGear.Airframe.GearLeg.ForeAftCompliance leg(k=-1)
       annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
-    LandingGear.Mechanical.Translational.Fixed fixed
+    LandingGear.Mechanical.Translational.Components.Fixed fixed
       annotation (Placement(transformation(extent={{-50,-10},{-30,10}})));
   equation
     connect(fixed.flange, leg.flange_a) annotation (Line(points={{-40,0},{-10,0}}, color={0,127,0}));
@@ -120,7 +120,7 @@ the step response of G1(s) G2(s) (40 Hz, damping 0.7, 20 ms).</p></html>"));
   model TouchdownImpactLoad "Aircraft share without drag and lift: the half-sine touchdown impact on the wheel load"
     extends LandingGear.Icons.TestCase;
     parameter Real impactLoadFactor(unit="1") = 2.1 "peak load / static load";
-    LandingGear.Airframe.GearLeg.AircraftShare aircraft(m=5500, mainGearShare=0.9, CD=0, CL=0, vStart=77,
+    LandingGear.Airframe.GearLeg.AircraftShare aircraft(m=5500, mainGearShare=0.9, CD=0, CL=0, v_start=77,
       impactLoadFactor=impactLoadFactor, impactDuration=0.2)
       annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
     annotation (experiment(StopTime=0.4, Interval=0.001),

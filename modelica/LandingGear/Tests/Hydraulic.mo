@@ -5,13 +5,13 @@ package Hydraulic "Verification models of LandingGear.Hydraulic"
   model OrificeFlow "Orifice between two pressure sources"
     extends LandingGear.Icons.TestCase;
     parameter LandingGear.Units.PressureDifference dp = 1e7 "imposed pressure drop";
-    LandingGear.Hydraulic.PressureSource high(p=1e5 + dp)
+    LandingGear.Hydraulic.Sources.PressureSource high(p=1e5 + dp)
       annotation (Placement(transformation(extent={{-80,-10},{-60,10}})));
-    LandingGear.Hydraulic.Orifice orifice(A=1e-6, Cd=0.7, lambda_crit=1000)
+    LandingGear.Hydraulic.Components.Orifice orifice(A=1e-6, Cd=0.7, lambda_crit=1000)
       annotation (Placement(transformation(extent={{-20,-10},{0,10}})));
-    LandingGear.Hydraulic.FlowSensor flowSensor
+    LandingGear.Hydraulic.Sensors.FlowSensor flowSensor
       annotation (Placement(transformation(extent={{20,-10},{40,10}})));
-    LandingGear.Hydraulic.Tank tank(p=1e5)
+    LandingGear.Hydraulic.Sources.Tank tank(p=1e5)
       annotation (Placement(transformation(extent={{60,-30},{80,-10}})));
   equation
     connect(high.port, orifice.port_a) annotation (Line(points={{-60,0},{-20,0}}, color={0,0,255}));
@@ -53,11 +53,11 @@ dp_tr = 850/2*(1000*1.4e-5/1.5369e-3)^2 = 35265 Pa).</p></html>"));
 
   model VolumePressureRise "Flow injected into a closed volume"
     extends LandingGear.Icons.TestCase;
-    LandingGear.Hydraulic.FlowSource pump(q=1e-6)
+    LandingGear.Hydraulic.Sources.FlowSource pump(q=1e-6)
       annotation (Placement(transformation(extent={{-60,-10},{-40,10}})));
-    LandingGear.Hydraulic.Volume volume(V=1e-3, p_start=1e5)
+    LandingGear.Hydraulic.Components.Volume volume(V=1e-3, p_start=1e5)
       annotation (Placement(transformation(extent={{0,10},{20,30}})));
-    LandingGear.Hydraulic.PressureSensor pressure
+    LandingGear.Hydraulic.Sensors.PressureSensor pressure
       annotation (Placement(transformation(extent={{40,-10},{60,10}})));
   equation
     connect(pump.port, volume.port) annotation (Line(points={{-40,0},{10,0},{10,10}}, color={0,0,255}));
@@ -69,15 +69,15 @@ dp = beta*dV/V = 1.5e9*1e-6/1e-3 = 15 bar (pressure 1 bar to 16 bar).</p></html>
 
   model ResistancesInParallel "Laminar resistance, fixed and variable orifice between two pressures"
     extends LandingGear.Icons.TestCase;
-    LandingGear.Hydraulic.PressureSource supply(p=2.1e6)
+    LandingGear.Hydraulic.Sources.PressureSource supply(p=2.1e6)
       annotation (Placement(transformation(extent={{-80,-10},{-60,10}})));
-    LandingGear.Hydraulic.LaminarResistance laminar(R=1e10)
+    LandingGear.Hydraulic.Components.LaminarResistance laminar(R=1e10)
       annotation (Placement(transformation(extent={{-20,30},{0,50}})));
-    LandingGear.Hydraulic.Orifice orifice(A=1e-6)
+    LandingGear.Hydraulic.Components.Orifice orifice(A=1e-6)
       annotation (Placement(transformation(extent={{-20,-10},{0,10}})));
-    LandingGear.Hydraulic.VariableOrifice variableOrifice
+    LandingGear.Hydraulic.Components.VariableOrifice variableOrifice
       annotation (Placement(transformation(extent={{-20,-50},{0,-30}})));
-    LandingGear.Hydraulic.Tank tank(p=1e5)
+    LandingGear.Hydraulic.Sources.Tank tank(p=1e5)
       annotation (Placement(transformation(extent={{40,-70},{60,-50}})));
   equation
     variableOrifice.A = 1e-6;
@@ -95,9 +95,9 @@ and the variable orifice (input area 1 mm2) pass the same flow 0.7e-6*sqrt(2*2e6
 
   model AiryVolume "Volume with entrained air: pressure-dependent effective bulk modulus"
     extends LandingGear.Icons.TestCase;
-    LandingGear.Hydraulic.FlowSource pump(q=1e-6)
+    LandingGear.Hydraulic.Sources.FlowSource pump(q=1e-6)
       annotation (Placement(transformation(extent={{-60,-10},{-40,10}})));
-    LandingGear.Hydraulic.Volume volume(V=1e-3, x_air=0.01, n_air=1, p_start=101325)
+    LandingGear.Hydraulic.Components.Volume volume(V=1e-3, x_air=0.01, n_air=1, p_start=101325)
       annotation (Placement(transformation(extent={{0,10},{20,30}})));
   equation
     connect(pump.port, volume.port) annotation (Line(points={{-40,0},{10,0},{10,10}}, color={0,0,255}));
@@ -111,11 +111,11 @@ so about 9.58 cm3 of oil (9.58 s) must be pumped to reach 10 bar (0.6 s without 
 
   model LineRinging "Line with inertance closed at its end: R-I-C step response"
     extends LandingGear.Icons.TestCase;
-    LandingGear.Hydraulic.PressureSource supply(p=1.01e7)
+    LandingGear.Hydraulic.Sources.PressureSource supply(p=1.01e7)
       annotation (Placement(transformation(extent={{-80,-10},{-60,10}})));
-    LandingGear.Hydraulic.Line line(L=5, D=0.002, useInertance=true, p_start=1e5)
+    LandingGear.Hydraulic.Components.Line line(L=5, D=0.002, useInertance=true, p_start=1e5)
       annotation (Placement(transformation(extent={{-20,-10},{0,10}})));
-    LandingGear.Hydraulic.PressureSensor pressure
+    LandingGear.Hydraulic.Sensors.PressureSensor pressure
       annotation (Placement(transformation(extent={{50,0},{70,20}})));
   equation
     connect(supply.port, line.port_a) annotation (Line(points={{-60,0},{-20,0}}, color={0,0,255}));
@@ -129,13 +129,13 @@ overshoot exp(-zeta*pi/sqrt(1-zeta^2)) = 62.3 % at t_p = pi/(w_n*sqrt(1-zeta^2))
 
   model OrificeHeating "Orifice losses heat a capacitor through the heat port"
     extends LandingGear.Icons.TestCase;
-    LandingGear.Hydraulic.PressureSource high(p=1.01e7)
+    LandingGear.Hydraulic.Sources.PressureSource high(p=1.01e7)
       annotation (Placement(transformation(extent={{-80,-10},{-60,10}})));
-    LandingGear.Hydraulic.Orifice orifice(A=1e-6, useHeatPort=true)
+    LandingGear.Hydraulic.Components.Orifice orifice(A=1e-6, useHeatPort=true)
       annotation (Placement(transformation(extent={{-20,-10},{0,10}})));
-    LandingGear.Hydraulic.Tank tank(p=1e5)
+    LandingGear.Hydraulic.Sources.Tank tank(p=1e5)
       annotation (Placement(transformation(extent={{40,-30},{60,-10}})));
-    LandingGear.Thermal.HeatCapacitor body(C=1000, T_start=293.15)
+    LandingGear.Thermal.Components.HeatCapacitor body(C=1000, T_start=293.15)
       annotation (Placement(transformation(extent={{-20,-60},{0,-40}})));
   equation
     connect(high.port, orifice.port_a) annotation (Line(points={{-60,0},{-20,0}}, color={0,0,255}));
@@ -148,7 +148,7 @@ dp*q = 1073.7 W; in 1 s a 1000 J/K body warms by 1.0737 K.</p></html>"));
 
   model BadVolume "Volume with V < 0: initialisation must fail naming the volume and the value"
     extends LandingGear.Icons.TestCase;
-    LandingGear.Hydraulic.Volume volume(V=-1e-3)
+    LandingGear.Hydraulic.Components.Volume volume(V=-1e-3)
       annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
     annotation (experiment(StopTime=0.01, Interval=0.001),
       Documentation(info="<html><p>Expected error: <code>volume: V must be &gt; 0, got -0.001</code>.</p></html>"));
@@ -156,11 +156,11 @@ dp*q = 1073.7 W; in 1 s a 1000 J/K body warms by 1.0737 K.</p></html>"));
 
   model BadOrifice "Orifice with zero area: initialisation must fail naming the orifice and the value"
     extends LandingGear.Icons.TestCase;
-    LandingGear.Hydraulic.PressureSource high(p=2e6)
+    LandingGear.Hydraulic.Sources.PressureSource high(p=2e6)
       annotation (Placement(transformation(extent={{-60,-10},{-40,10}})));
-    LandingGear.Hydraulic.Orifice orifice(A=0)
+    LandingGear.Hydraulic.Components.Orifice orifice(A=0)
       annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
-    LandingGear.Hydraulic.Tank tank
+    LandingGear.Hydraulic.Sources.Tank tank
       annotation (Placement(transformation(extent={{40,-30},{60,-10}})));
   equation
     connect(high.port, orifice.port_a) annotation (Line(points={{-40,0},{-10,0}}, color={0,0,255}));
@@ -171,9 +171,9 @@ dp*q = 1073.7 W; in 1 s a 1000 J/K body warms by 1.0737 K.</p></html>"));
 
   model AccumulatorCharge "Gas accumulator charged with a known oil volume"
     extends LandingGear.Icons.TestCase;
-    LandingGear.Hydraulic.FlowSource pump(q=5e-4)
+    LandingGear.Hydraulic.Sources.FlowSource pump(q=5e-4)
       annotation (Placement(transformation(extent={{-60,-10},{-40,10}})));
-    LandingGear.Hydraulic.GasAccumulator accumulator(p_precharge=5e6, V_gas0=1e-3, n=1.4)
+    LandingGear.Hydraulic.Components.GasAccumulator accumulator(p_precharge=5e6, V_gas0=1e-3, n=1.4)
       annotation (Placement(transformation(extent={{0,10},{20,30}})));
   equation
     connect(pump.port, accumulator.port) annotation (Line(points={{-40,0},{10,0},{10,10}}, color={0,0,255}));
@@ -184,11 +184,11 @@ precharge pressure; 0.5 L of oil in 1 s halves the gas volume: p = 50 bar*2^1.4 
 
   model LineFilling "Line closed at its end filled from a pressure step: time constant R*C/2"
     extends LandingGear.Icons.TestCase;
-    LandingGear.Hydraulic.PressureSource supply(p=1.01e7)
+    LandingGear.Hydraulic.Sources.PressureSource supply(p=1.01e7)
       annotation (Placement(transformation(extent={{-80,-10},{-60,10}})));
-    LandingGear.Hydraulic.Line line(L=5, D=0.002, useInertance=false, p_start=1e5)
+    LandingGear.Hydraulic.Components.Line line(L=5, D=0.002, useInertance=false, p_start=1e5)
       annotation (Placement(transformation(extent={{-20,-10},{0,10}})));
-    LandingGear.Hydraulic.PressureSensor pressure
+    LandingGear.Hydraulic.Sensors.PressureSensor pressure
       annotation (Placement(transformation(extent={{30,0},{50,20}})));
   equation
     connect(supply.port, line.port_a) annotation (Line(points={{-60,0},{-20,0}}, color={0,0,255}));
@@ -201,11 +201,11 @@ p(t) = 1e5 + 1e7*(1 - exp(-t/tau)).</p></html>"));
 
   model LineIntoVolume "Line with inertance feeding a volume: oil conservation"
     extends LandingGear.Icons.TestCase;
-    LandingGear.Hydraulic.PressureSource supply(p=1.01e7)
+    LandingGear.Hydraulic.Sources.PressureSource supply(p=1.01e7)
       annotation (Placement(transformation(extent={{-80,-10},{-60,10}})));
-    LandingGear.Hydraulic.Line line(L=2, D=0.002, useInertance=true, p_start=1e5)
+    LandingGear.Hydraulic.Components.Line line(L=2, D=0.002, useInertance=true, p_start=1e5)
       annotation (Placement(transformation(extent={{-20,-10},{0,10}})));
-    LandingGear.Hydraulic.Volume chamber(V=1e-5, p_start=1e5)
+    LandingGear.Hydraulic.Components.Volume chamber(V=1e-5, p_start=1e5)
       annotation (Placement(transformation(extent={{20,10},{40,30}})));
     LandingGear.Units.Volume V_in(start=0, fixed=true) "oil volume that entered the line";
   equation
@@ -220,13 +220,13 @@ compression of the line oil and the chamber oil: (A*L + V)*dp/beta = (6.2832e-6 
 
   model ReliefHysteresis "Relief valve under a rising then falling pressure"
     extends LandingGear.Icons.TestCase;
-    LandingGear.Hydraulic.PressureSource supply(useInput=true)
+    LandingGear.Hydraulic.Sources.PressureSource supply(useInput=true)
       annotation (Placement(transformation(extent={{-80,-10},{-60,10}})));
-    LandingGear.Hydraulic.ReliefValve relief(p_crack=1e7, p_full=1.5e7, dp_hys=2e6, A_max=1e-6, T_valve=1e-4)
+    LandingGear.Hydraulic.Components.ReliefValve relief(p_crack=1e7, p_full=1.5e7, dp_hys=2e6, A_max=1e-6, T_valve=1e-4)
       annotation (Placement(transformation(extent={{-20,-10},{0,10}})));
-    LandingGear.Hydraulic.Tank tank(p=1e5)
+    LandingGear.Hydraulic.Sources.Tank tank(p=1e5)
       annotation (Placement(transformation(extent={{30,-30},{50,-10}})));
-    LandingGear.Control.TimeTable pressure(table={{0, 1e5}, {1, 2.01e7}, {2, 1e5}}) "supply pressure [Pa]"
+    LandingGear.Control.Sources.TimeTable pressure(table={{0, 1e5}, {1, 2.01e7}, {2, 1e5}}) "supply pressure [Pa]"
       annotation (Placement(transformation(extent={{-100,30},{-80,50}})));
   equation
     connect(pressure.y, supply.p_in) annotation (Line(points={{-79,40},{-82,40},{-82,0}}, color={0,0,127}));
@@ -240,13 +240,13 @@ open down to 150 - 20 = 130 bar (t = 1.35 s) and reseats at 100 - 20 = 80 bar (t
 
   model CheckValveFlow "Check valve forward and reverse"
     extends LandingGear.Icons.TestCase;
-    LandingGear.Hydraulic.PressureSource supply(useInput=true)
+    LandingGear.Hydraulic.Sources.PressureSource supply(useInput=true)
       annotation (Placement(transformation(extent={{-80,-10},{-60,10}})));
-    LandingGear.Hydraulic.CheckValve check(A_max=1e-6, dp_crack=1e5, dp_open=3e5)
+    LandingGear.Hydraulic.Components.CheckValve check(A_max=1e-6, dp_crack=1e5, dp_open=3e5)
       annotation (Placement(transformation(extent={{-20,-10},{0,10}})));
-    LandingGear.Hydraulic.Tank tank(p=1e5)
+    LandingGear.Hydraulic.Sources.Tank tank(p=1e5)
       annotation (Placement(transformation(extent={{30,-30},{50,-10}})));
-    LandingGear.Control.Step pressure(offset=1e5 - 1e6, height=2e6, startTime=1) "supply pressure [Pa]"
+    LandingGear.Control.Sources.Step pressure(offset=1e5 - 1e6, height=2e6, startTime=1) "supply pressure [Pa]"
       annotation (Placement(transformation(extent={{-100,30},{-80,50}})));
   equation
     connect(pressure.y, supply.p_in) annotation (Line(points={{-79,40},{-82,40},{-82,0}}, color={0,0,127}));
@@ -259,13 +259,13 @@ dp_open = 3 bar): fully open, q = Cd*A_max*sqrt(2*1e6/rho) = 3.3955e-5 m3/s.</p>
 
   model ServoValveStep "Servo-valve spool step response and steady flow P->A"
     extends LandingGear.Icons.TestCase;
-    LandingGear.Hydraulic.PressureSource supply(p=2.07e7)
+    LandingGear.Hydraulic.Sources.PressureSource supply(p=2.07e7)
       annotation (Placement(transformation(extent={{-80,-50},{-60,-30}})));
-    LandingGear.Hydraulic.ServoValve3Way valve(A_max=2e-6, A_leak=0, f_n=50, zeta=0.3)
+    LandingGear.Hydraulic.Components.ServoValve3Way valve(A_max=2e-6, A_leak=0, f_n=50, zeta=0.3)
       annotation (Placement(transformation(extent={{-20,-10},{0,10}})));
-    LandingGear.Hydraulic.PressureSource load(p=1.07e7)
+    LandingGear.Hydraulic.Sources.PressureSource load(p=1.07e7)
       annotation (Placement(transformation(extent={{40,30},{20,50}})));
-    LandingGear.Hydraulic.Tank tank(p=1e5)
+    LandingGear.Hydraulic.Sources.Tank tank(p=1e5)
       annotation (Placement(transformation(extent={{20,-60},{40,-40}})));
   equation
     valve.u = if time < 0.01 then 0 else 0.5;
@@ -280,19 +280,19 @@ overshoot exp(-zeta*pi/sqrt(1-zeta^2)) = 37.23 % (peak x = 0.6862) at t_p = pi/(
 
   model ServoActuator "Servo valve driving a single-acting actuator against a wall: apply and release"
     extends LandingGear.Icons.TestCase;
-    LandingGear.Hydraulic.PressureSource supply(p=101325 + 3e6)
+    LandingGear.Hydraulic.Sources.PressureSource supply(p=101325 + 3e6)
       annotation (Placement(transformation(extent={{-90,-50},{-70,-30}})));
-    LandingGear.Hydraulic.Tank tank
+    LandingGear.Hydraulic.Sources.Tank tank
       annotation (Placement(transformation(extent={{-10,-70},{10,-50}})));
-    LandingGear.Hydraulic.ServoValve3Way valve(A_max=2e-6, f_n=80, zeta=0.7)
+    LandingGear.Hydraulic.Components.ServoValve3Way valve(A_max=2e-6, f_n=80, zeta=0.7)
       annotation (Placement(transformation(extent={{-50,-10},{-30,10}})));
-    LandingGear.Hydraulic.Line line(L=1, D=0.004, useInertance=true)
+    LandingGear.Hydraulic.Components.Line line(L=1, D=0.004, useInertance=true)
       annotation (Placement(transformation(extent={{-30,30},{-10,50}})));
-    LandingGear.Hydraulic.SingleActingActuator actuator(A_p=1e-3, F_preload=500, k_spring=1e4, gap=0.005)
+    LandingGear.Hydraulic.Components.SingleActingActuator actuator(A_p=1e-3, F_preload=500, k_spring=1e4, gap=0.005)
       annotation (Placement(transformation(extent={{10,30},{30,50}})));
-    LandingGear.Mechanical.Translational.ForceSensor forceSensor
+    LandingGear.Mechanical.Translational.Sensors.ForceSensor forceSensor
       annotation (Placement(transformation(extent={{40,30},{60,50}})));
-    LandingGear.Mechanical.Translational.Fixed wall
+    LandingGear.Mechanical.Translational.Components.Fixed wall
       annotation (Placement(transformation(extent={{70,30},{90,50}})));
   equation
     valve.u = if time < 0.2 then 1 else -1;
@@ -312,16 +312,16 @@ the tank, the return spring pulls the piston back to x = 0 and the force vanishe
   model ActuatorStatic "Single-acting actuator: preload, gap, and force on a fixed load"
     extends LandingGear.Icons.TestCase;
     parameter LandingGear.Units.PressureDifference dp = 1e6 "chamber pressure above ambient";
-    LandingGear.Hydraulic.PressureSource supply(p=101325 + dp)
+    LandingGear.Hydraulic.Sources.PressureSource supply(p=101325 + dp)
       annotation (Placement(transformation(extent={{-80,-10},{-60,10}})));
-    LandingGear.Hydraulic.Orifice restrictor(A=1e-5)
+    LandingGear.Hydraulic.Components.Orifice restrictor(A=1e-5)
       annotation (Placement(transformation(extent={{-50,-10},{-30,10}})));
-    LandingGear.Hydraulic.SingleActingActuator actuator(A_p=1e-3, F_preload=500, k_spring=1e4, gap=0.005,
+    LandingGear.Hydraulic.Components.SingleActingActuator actuator(A_p=1e-3, F_preload=500, k_spring=1e4, gap=0.005,
       c_contact=1e7, m_piston=0.1, d_piston=200)
       annotation (Placement(transformation(extent={{-20,-10},{0,10}})));
-    LandingGear.Mechanical.Translational.ForceSensor forceSensor
+    LandingGear.Mechanical.Translational.Sensors.ForceSensor forceSensor
       annotation (Placement(transformation(extent={{20,-10},{40,10}})));
-    LandingGear.Mechanical.Translational.Fixed wall
+    LandingGear.Mechanical.Translational.Components.Fixed wall
       annotation (Placement(transformation(extent={{50,-10},{70,10}})));
   equation
     connect(supply.port, restrictor.port_a) annotation (Line(points={{-60,0},{-50,0}}, color={0,0,255}));

@@ -4,13 +4,13 @@ package Rotational "Verification models of LandingGear.Mechanical.Rotational"
 
   model SpinDown "Inertia decelerated by a constant torque"
     extends LandingGear.Icons.TestCase;
-    LandingGear.Mechanical.Rotational.ConstantTorque brake(tau_constant=-4)
+    LandingGear.Mechanical.Rotational.Sources.ConstantTorque brake(tau_constant=-4)
       annotation (Placement(transformation(extent={{-60,-10},{-40,10}})));
-    LandingGear.Mechanical.Rotational.Inertia wheel(J=2, phi(start=0, fixed=true), w(start=10, fixed=true))
+    LandingGear.Mechanical.Rotational.Components.Inertia wheel(J=2, phi(start=0, fixed=true), w(start=10, fixed=true))
       annotation (Placement(transformation(extent={{0,-10},{20,10}})));
-    LandingGear.Mechanical.Rotational.SpeedSensor speed
+    LandingGear.Mechanical.Rotational.Sensors.SpeedSensor speed
       annotation (Placement(transformation(extent={{60,-10},{40,10}})));
-    LandingGear.Mechanical.Rotational.AngleSensor angle
+    LandingGear.Mechanical.Rotational.Sensors.AngleSensor angle
       annotation (Placement(transformation(extent={{60,-40},{40,-20}})));
   equation
     connect(brake.flange, wheel.flange_a) annotation (Line(points={{-40,0},{0,0}}, color={0,0,0}));
@@ -23,17 +23,17 @@ w(2) = 6 rad/s and phi(2) = 10*2 - 2^2 = 16 rad.</p></html>"));
 
   model Gear "Ideal gear between a prescribed speed and a load torque"
     extends LandingGear.Icons.TestCase;
-    LandingGear.Mechanical.Rotational.Speed motor(f_crit=100)
+    LandingGear.Mechanical.Rotational.Sources.Speed motor(f_crit=100)
       annotation (Placement(transformation(extent={{-80,-10},{-60,10}})));
-    LandingGear.Mechanical.Rotational.TorqueSensor torqueIn
+    LandingGear.Mechanical.Rotational.Sensors.TorqueSensor torqueIn
       annotation (Placement(transformation(extent={{-50,-10},{-30,10}})));
-    LandingGear.Mechanical.Rotational.IdealGear gear(ratio=4)
+    LandingGear.Mechanical.Rotational.Components.IdealGear gear(ratio=4)
       annotation (Placement(transformation(extent={{-20,-10},{0,10}})));
-    LandingGear.Mechanical.Rotational.PowerSensor powerOut
+    LandingGear.Mechanical.Rotational.Sensors.PowerSensor powerOut
       annotation (Placement(transformation(extent={{10,-10},{30,10}})));
-    LandingGear.Mechanical.Rotational.Inertia load(J=0.5, phi(start=0, fixed=true))
+    LandingGear.Mechanical.Rotational.Components.Inertia load(J=0.5, phi(start=0, fixed=true))
       annotation (Placement(transformation(extent={{40,-10},{60,10}})));
-    LandingGear.Mechanical.Rotational.ConstantTorque loadTorque(tau_constant=-8)
+    LandingGear.Mechanical.Rotational.Sources.ConstantTorque loadTorque(tau_constant=-8)
       annotation (Placement(transformation(extent={{90,-10},{70,10}})));
   equation
     motor.w_ref = 100;
@@ -50,9 +50,9 @@ the load torque of 8 N.m needs 8/4 = 2 N.m at the motor; output power 8*25 = 200
   model Friction "Inertia with bearing stiction under a constant torque"
     extends LandingGear.Icons.TestCase;
     parameter LandingGear.Units.Torque tau = 5 "applied torque";
-    LandingGear.Mechanical.Rotational.ConstantTorque drive(tau_constant=tau)
+    LandingGear.Mechanical.Rotational.Sources.ConstantTorque drive(tau_constant=tau)
       annotation (Placement(transformation(extent={{-60,-10},{-40,10}})));
-    LandingGear.Mechanical.Rotational.InertiaWithFriction body(J=0.5, tau_coulomb=3, tau_static=6, phi(start=0, fixed=true))
+    LandingGear.Mechanical.Rotational.Components.InertiaWithFriction body(J=0.5, tau_coulomb=3, tau_static=6, phi(start=0, fixed=true))
       annotation (Placement(transformation(extent={{0,-10},{20,10}})));
   equation
     connect(drive.flange, body.flange_a) annotation (Line(points={{-40,0},{0,0}}, color={0,0,0}));
@@ -63,13 +63,13 @@ tau = 5 N.m keeps it stuck; tau = 7 N.m accelerates it at (7 - 3)/0.5 = 8 rad/s2
 
   model RollingWheel "Wheel rolling without slip pushes a mass"
     extends LandingGear.Icons.TestCase;
-    LandingGear.Mechanical.Rotational.ConstantTorque drive(tau_constant=30)
+    LandingGear.Mechanical.Rotational.Sources.ConstantTorque drive(tau_constant=30)
       annotation (Placement(transformation(extent={{-80,-10},{-60,10}})));
-    LandingGear.Mechanical.Rotational.Inertia wheel(J=0.1, phi(start=0, fixed=true), w(start=0, fixed=true))
+    LandingGear.Mechanical.Rotational.Components.Inertia wheel(J=0.1, phi(start=0, fixed=true), w(start=0, fixed=true))
       annotation (Placement(transformation(extent={{-50,-10},{-30,10}})));
-    LandingGear.Mechanical.Rotational.IdealRollingWheel roll(R=0.5)
+    LandingGear.Mechanical.Rotational.Components.IdealRollingWheel roll(R=0.5)
       annotation (Placement(transformation(extent={{-20,-10},{0,10}})));
-    LandingGear.Mechanical.Translational.Mass body(m=9.6)
+    LandingGear.Mechanical.Translational.Components.Mass body(m=9.6)
       annotation (Placement(transformation(extent={{20,-10},{40,10}})));
   equation
     connect(drive.flange, wheel.flange_a) annotation (Line(points={{-60,0},{-50,0}}, color={0,0,0}));
@@ -83,17 +83,17 @@ equivalent inertia is J + m*R^2 = 2.5 kg.m2, so the wheel accelerates at 12 rad/
 
   model TorsionOscillators "Spring-damper element and spring + damper in parallel give the same motion"
     extends LandingGear.Icons.TestCase;
-    LandingGear.Mechanical.Rotational.Fixed fixed
+    LandingGear.Mechanical.Rotational.Components.Fixed fixed
       annotation (Placement(transformation(extent={{-80,-10},{-60,10}})));
-    LandingGear.Mechanical.Rotational.SpringDamper springDamper(c=4, d=0.02)
+    LandingGear.Mechanical.Rotational.Components.SpringDamper springDamper(c=4, d=0.02)
       annotation (Placement(transformation(extent={{-40,20},{-20,40}})));
-    LandingGear.Mechanical.Rotational.Inertia inertia1(J=0.01, phi(start=0.1, fixed=true), w(start=0, fixed=true))
+    LandingGear.Mechanical.Rotational.Components.Inertia inertia1(J=0.01, phi(start=0.1, fixed=true), w(start=0, fixed=true))
       annotation (Placement(transformation(extent={{0,20},{20,40}})));
-    LandingGear.Mechanical.Rotational.Spring spring(c=4)
+    LandingGear.Mechanical.Rotational.Components.Spring spring(c=4)
       annotation (Placement(transformation(extent={{-40,-20},{-20,0}})));
-    LandingGear.Mechanical.Rotational.Damper damper(d=0.02)
+    LandingGear.Mechanical.Rotational.Components.Damper damper(d=0.02)
       annotation (Placement(transformation(extent={{-40,-50},{-20,-30}})));
-    LandingGear.Mechanical.Rotational.Inertia inertia2(J=0.01, phi(start=0.1, fixed=true), w(start=0, fixed=true))
+    LandingGear.Mechanical.Rotational.Components.Inertia inertia2(J=0.01, phi(start=0.1, fixed=true), w(start=0, fixed=true))
       annotation (Placement(transformation(extent={{0,-30},{20,-10}})));
   equation
     connect(fixed.flange, springDamper.flange_a) annotation (Line(points={{-70,0},{-50,0},{-50,30},{-40,30}}, color={0,0,0}));
@@ -110,15 +110,15 @@ exp(-zeta*w_n*t) = exp(-t). Both oscillators move identically.</p></html>"));
 
   model RackDrive "Torque through a rack (IdealGearR2T) accelerates a mass; prescribed angle"
     extends LandingGear.Icons.TestCase;
-    LandingGear.Mechanical.Rotational.ConstantTorque motor(tau_constant=0.1)
+    LandingGear.Mechanical.Rotational.Sources.ConstantTorque motor(tau_constant=0.1)
       annotation (Placement(transformation(extent={{-80,20},{-60,40}})));
-    LandingGear.Mechanical.Rotational.IdealGearR2T rack(ratio=100)
+    LandingGear.Mechanical.Rotational.Components.IdealGearR2T rack(ratio=100)
       annotation (Placement(transformation(extent={{-40,20},{-20,40}})));
-    LandingGear.Mechanical.Translational.Mass slider(m=2, s(start=0, fixed=true), v(start=0, fixed=true))
+    LandingGear.Mechanical.Translational.Components.Mass slider(m=2, s(start=0, fixed=true), v(start=0, fixed=true))
       annotation (Placement(transformation(extent={{0,20},{20,40}})));
-    LandingGear.Mechanical.Rotational.Position position(f_crit=10)
+    LandingGear.Mechanical.Rotational.Sources.Position position(f_crit=10)
       annotation (Placement(transformation(extent={{-80,-30},{-60,-10}})));
-    LandingGear.Mechanical.Rotational.Inertia inertia(J=1)
+    LandingGear.Mechanical.Rotational.Components.Inertia inertia(J=1)
       annotation (Placement(transformation(extent={{-40,-30},{-20,-10}})));
   equation
     position.phi_ref = 2*time;
@@ -133,11 +133,11 @@ lag 2*2/(2*pi*10) = 0.06366 rad.</p></html>"));
 
   model FrictionRigid "Inertia rigidly coupled to a friction inertia, oscillating torque: stick-slip"
     extends LandingGear.Icons.TestCase;
-    LandingGear.Mechanical.Rotational.Torque drive
+    LandingGear.Mechanical.Rotational.Sources.Torque drive
       annotation (Placement(transformation(extent={{-80,-10},{-60,10}})));
-    LandingGear.Mechanical.Rotational.Inertia rotor(J=0.4, phi(start=0, fixed=true), w(start=0, fixed=true))
+    LandingGear.Mechanical.Rotational.Components.Inertia rotor(J=0.4, phi(start=0, fixed=true), w(start=0, fixed=true))
       annotation (Placement(transformation(extent={{-40,-10},{-20,10}})));
-    LandingGear.Mechanical.Rotational.InertiaWithFriction bearing(J=0.1, tau_coulomb=3, tau_static=6)
+    LandingGear.Mechanical.Rotational.Components.InertiaWithFriction bearing(J=0.1, tau_coulomb=3, tau_static=6)
       annotation (Placement(transformation(extent={{0,-10},{20,10}})));
   equation
     drive.tau = 0.5 + 7*sin(2*time);
@@ -152,7 +152,7 @@ it is 3 N.m.</p></html>"));
 
   model BadInertia "Inertia with J <= 0: initialisation must fail naming the inertia and the value"
     extends LandingGear.Icons.TestCase;
-    LandingGear.Mechanical.Rotational.Inertia inertia(J=-0.5, phi(start=0, fixed=true), w(start=0, fixed=true))
+    LandingGear.Mechanical.Rotational.Components.Inertia inertia(J=-0.5, phi(start=0, fixed=true), w(start=0, fixed=true))
       annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
     annotation (experiment(StopTime=0.1, Interval=0.01),
       Documentation(info="<html><p>Expected error: <code>inertia: J must be &gt; 0, got -0.5</code>.</p></html>"));
@@ -164,18 +164,18 @@ it is 3 N.m.</p></html>"));
     parameter LandingGear.Units.Force fN = 100 "clutch normal force";
     parameter LandingGear.Units.AngularVelocity w2_start = 0 "initial speed of J2";
     parameter LandingGear.Units.Angle phi2_start = 0 "initial angle of J2";
-    LandingGear.Mechanical.Rotational.ConstantTorque drive(tau_constant=T)
+    LandingGear.Mechanical.Rotational.Sources.ConstantTorque drive(tau_constant=T)
       annotation (Placement(transformation(extent={{-80,-10},{-60,10}})));
-    LandingGear.Mechanical.Rotational.Inertia J1(J=0.4, phi(start=0, fixed=true), w(start=0, fixed=true))
+    LandingGear.Mechanical.Rotational.Components.Inertia J1(J=0.4, phi(start=0, fixed=true), w(start=0, fixed=true))
       annotation (Placement(transformation(extent={{-50,-10},{-30,10}})));
-    LandingGear.Mechanical.Rotational.Clutch clutch(mu_coulomb=0.3, mu_static=0.4, r_eff=0.1, nSurfaces=2,
+    LandingGear.Mechanical.Rotational.Components.Clutch clutch(mu_coulomb=0.3, mu_static=0.4, r_eff=0.1, nSurfaces=2,
       useHeatPort=true)
       annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
-    LandingGear.Mechanical.Rotational.Inertia J2(J=0.1, phi(start=phi2_start, fixed=true), w(start=w2_start, fixed=true))
+    LandingGear.Mechanical.Rotational.Components.Inertia J2(J=0.1, phi(start=phi2_start, fixed=true), w(start=w2_start, fixed=true))
       annotation (Placement(transformation(extent={{30,-10},{50,10}})));
-    LandingGear.Thermal.HeatFlowSensor heatFlow "heat leaving the clutch"
+    LandingGear.Thermal.Sensors.HeatFlowSensor heatFlow "heat leaving the clutch"
       annotation (Placement(transformation(extent={{-10,-50},{10,-30}})));
-    LandingGear.Thermal.FixedTemperature ambient
+    LandingGear.Thermal.Sources.FixedTemperature ambient
       annotation (Placement(transformation(extent={{50,-50},{30,-30}})));
     LandingGear.Units.Energy W_drive(start=0, fixed=true) "work of the drive torque";
     LandingGear.Units.Energy Q_heat(start=0, fixed=true) "heat that left through the clutch heat port";
@@ -213,19 +213,19 @@ u(t) = 300*(exp(0.25 t) - 1): u(0.5) = 39.944 rad/s (37.5 with a constant mu).</
   model BearingStickSlip "Inertia on a bearing with friction pulled through a spring at constant speed: stick-slip"
     extends LandingGear.Icons.TestCase;
     parameter LandingGear.Units.AngularVelocity w0 = 1 "drive speed";
-    LandingGear.Mechanical.Rotational.Speed drive(f_crit=200)
+    LandingGear.Mechanical.Rotational.Sources.Speed drive(f_crit=200)
       annotation (Placement(transformation(extent={{-80,-10},{-60,10}})));
-    LandingGear.Mechanical.Rotational.Spring spring(c=100)
+    LandingGear.Mechanical.Rotational.Components.Spring spring(c=100)
       annotation (Placement(transformation(extent={{-50,-10},{-30,10}})));
-    LandingGear.Mechanical.Rotational.Inertia body(J=0.1, phi(start=0, fixed=true), w(start=0, fixed=true))
+    LandingGear.Mechanical.Rotational.Components.Inertia body(J=0.1, phi(start=0, fixed=true), w(start=0, fixed=true))
       annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
-    LandingGear.Mechanical.Rotational.BearingFriction bearing(tau_coulomb=3, tau_static=5, useHeatPort=true)
+    LandingGear.Mechanical.Rotational.Components.BearingFriction bearing(tau_coulomb=3, tau_static=5, useHeatPort=true)
       annotation (Placement(transformation(extent={{30,-10},{50,10}})));
-    LandingGear.Mechanical.Rotational.Fixed ground
+    LandingGear.Mechanical.Rotational.Components.Fixed ground
       annotation (Placement(transformation(origin={16,-40}, extent={{-10,-10},{10,10}})));
-    LandingGear.Thermal.HeatFlowSensor heatFlow "heat leaving the bearing"
+    LandingGear.Thermal.Sensors.HeatFlowSensor heatFlow "heat leaving the bearing"
       annotation (Placement(transformation(extent={{50,-80},{70,-60}})));
-    LandingGear.Thermal.FixedTemperature ambient
+    LandingGear.Thermal.Sources.FixedTemperature ambient
       annotation (Placement(transformation(extent={{100,-80},{80,-60}})));
     LandingGear.Units.Energy W_drive(start=0, fixed=true) "work of the drive on the spring";
     LandingGear.Units.Energy Q_heat(start=0, fixed=true) "heat that left through the bearing heat port";
@@ -256,17 +256,17 @@ Two mode changes per cycle; W_drive = E_stored + Q_heat.</p></html>"));
 
   model BearingReversal "Oscillating torque on an inertia in a friction bearing: stick, slip both ways; same as InertiaWithFriction"
     extends LandingGear.Icons.TestCase;
-    LandingGear.Mechanical.Rotational.Torque drive
+    LandingGear.Mechanical.Rotational.Sources.Torque drive
       annotation (Placement(transformation(extent={{-80,-10},{-60,10}})));
-    LandingGear.Mechanical.Rotational.Inertia rotor(J=0.5, phi(start=0, fixed=true), w(start=0, fixed=true))
+    LandingGear.Mechanical.Rotational.Components.Inertia rotor(J=0.5, phi(start=0, fixed=true), w(start=0, fixed=true))
       annotation (Placement(transformation(extent={{-40,-10},{-20,10}})));
-    LandingGear.Mechanical.Rotational.BearingFriction bearing(tau_coulomb=3, tau_static=6)
+    LandingGear.Mechanical.Rotational.Components.BearingFriction bearing(tau_coulomb=3, tau_static=6)
       annotation (Placement(transformation(extent={{0,-10},{20,10}})));
-    LandingGear.Mechanical.Rotational.Fixed ground
+    LandingGear.Mechanical.Rotational.Components.Fixed ground
       annotation (Placement(transformation(extent={{-20,-50},{0,-30}})));
-    LandingGear.Mechanical.Rotational.Torque drive2
+    LandingGear.Mechanical.Rotational.Sources.Torque drive2
       annotation (Placement(transformation(extent={{-80,-90},{-60,-70}})));
-    LandingGear.Mechanical.Rotational.InertiaWithFriction reference(J=0.5, tau_coulomb=3, tau_static=6, phi(start=0, fixed=true))
+    LandingGear.Mechanical.Rotational.Components.InertiaWithFriction reference(J=0.5, tau_coulomb=3, tau_static=6, phi(start=0, fixed=true))
       annotation (Placement(transformation(extent={{-40,-90},{-20,-70}})));
     Integer nModeChanges(start=0, fixed=true) "number of stuck/sliding changes of the bearing";
   equation
@@ -289,11 +289,11 @@ torque (|tau| &le; 6 N.m), sliding it is 3 N.m. The body with friction
 
   model BadClutch "Clutch with mu_static < mu_coulomb: initialisation must fail naming it"
     extends LandingGear.Icons.TestCase;
-    LandingGear.Mechanical.Rotational.Clutch clutch(mu_coulomb=0.5, mu_static=0.4)
+    LandingGear.Mechanical.Rotational.Components.Clutch clutch(mu_coulomb=0.5, mu_static=0.4)
       annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
-    LandingGear.Mechanical.Rotational.Inertia J1(J=1, phi(start=0, fixed=true), w(start=0, fixed=true))
+    LandingGear.Mechanical.Rotational.Components.Inertia J1(J=1, phi(start=0, fixed=true), w(start=0, fixed=true))
       annotation (Placement(transformation(extent={{-50,-10},{-30,10}})));
-    LandingGear.Mechanical.Rotational.Fixed ground
+    LandingGear.Mechanical.Rotational.Components.Fixed ground
       annotation (Placement(transformation(extent={{30,-10},{50,10}})));
   equation
     clutch.fn = 10;

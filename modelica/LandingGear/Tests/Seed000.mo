@@ -105,7 +105,7 @@ initialization with \"skidSlip must be in (0, 1), got 1.5\".</p></html>"));
     extends LandingGear.Icons.TestCase;
     LandingGear.Steering.PushPullActuators actuators(V0=1e-4) "invalid actuators: A*r*thetaStop = 2.618e-4 m3"
       annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
-    LandingGear.Mechanical.Rotational.Fixed strut "fixed collar"
+    LandingGear.Mechanical.Rotational.Components.Fixed strut "fixed collar"
       annotation (Placement(transformation(extent={{30,-10},{50,10}})));
   equation
     connect(actuators.flange, strut.flange) annotation (Line(points={{10,0},{40,0}}, color={0,0,0}));
@@ -119,7 +119,7 @@ initialization with \"V0 must be &gt; A*r*thetaStop\".</p></html>"));
     parameter LandingGear.Units.Velocity V = 70 "airspeed";
     LandingGear.Retraction.Leg leg(phi_start=phiDeg*0.017453292519943295) "leg with the default geometry, starting at the held angle"
       annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
-    LandingGear.Mechanical.Rotational.Position holder "holds the leg at phiDeg"
+    LandingGear.Mechanical.Rotational.Sources.Position holder "holds the leg at phiDeg"
       annotation (Placement(transformation(extent={{-60,-10},{-40,10}})));
   equation
     holder.phi_ref = phiDeg*0.017453292519943295;
@@ -171,18 +171,18 @@ initialization with \"tolerance must be &gt; 0, got -0.01\".</p></html>"));
   model ActuatorForceAndCompliance "Double-acting actuator held at 0.1 m travel: force from the chamber pressures, pressure rise from a flow into the blocked cap chamber"
     extends LandingGear.Icons.TestCase;
     parameter Boolean pressurised = true "= true: both chambers on pressure sources; false: flow source into the cap, rod on a pressure source";
-    LandingGear.Hydraulic.DoubleActingActuator actuator(L0=0.5, stroke=0.3, p_a_start=101325,
+    LandingGear.Hydraulic.Components.DoubleActingActuator actuator(L0=0.5, stroke=0.3, p_a_start=101325,
       fixInitialPressure_a=not pressurised, fixInitialPressure_b=false) "actuator, 50 mm bore, 30 mm rod"
       annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
-    LandingGear.Mechanical.Translational.Fixed body(s0=0) "cylinder anchor"
+    LandingGear.Mechanical.Translational.Components.Fixed body(s0=0) "cylinder anchor"
       annotation (Placement(transformation(extent={{-50,-10},{-30,10}})));
-    LandingGear.Mechanical.Translational.Fixed rodEnd(s0=0.6) "rod end held at 0.1 m travel"
+    LandingGear.Mechanical.Translational.Components.Fixed rodEnd(s0=0.6) "rod end held at 0.1 m travel"
       annotation (Placement(transformation(extent={{30,-10},{50,10}})));
-    LandingGear.Hydraulic.PressureSource capSource(p=2.07e7) if pressurised "cap chamber at 20.7 MPa"
+    LandingGear.Hydraulic.Sources.PressureSource capSource(p=2.07e7) if pressurised "cap chamber at 20.7 MPa"
       annotation (Placement(transformation(extent={{-60,-60},{-40,-40}})));
-    LandingGear.Hydraulic.FlowSource capFlow(q=1e-6) if not pressurised "1 cm3/s into the cap chamber"
+    LandingGear.Hydraulic.Sources.FlowSource capFlow(q=1e-6) if not pressurised "1 cm3/s into the cap chamber"
       annotation (Placement(transformation(extent={{-60,-90},{-40,-70}})));
-    LandingGear.Hydraulic.PressureSource rodSource(p=3e5) "rod chamber at 0.3 MPa"
+    LandingGear.Hydraulic.Sources.PressureSource rodSource(p=3e5) "rod chamber at 0.3 MPa"
       annotation (Placement(transformation(extent={{40,-60},{20,-40}})));
   equation
     connect(body.flange, actuator.flange_a) annotation (Line(points={{-40,0},{-10,0}}, color={0,127,0}));
@@ -199,15 +199,15 @@ the pressure rises at beta*q/V_a = 1.5e9*1e-6/2.4635e-4 = 6.0889e6 Pa/s. V_b = 5
 
   model ActuatorBad "DoubleActingActuator with a negative piston area must be rejected"
     extends LandingGear.Icons.TestCase;
-    LandingGear.Hydraulic.DoubleActingActuator actuator(A_a=-1e-3, fixInitialPressure_a=false, fixInitialPressure_b=false) "invalid actuator"
+    LandingGear.Hydraulic.Components.DoubleActingActuator actuator(A_a=-1e-3, fixInitialPressure_a=false, fixInitialPressure_b=false) "invalid actuator"
       annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
-    LandingGear.Mechanical.Translational.Fixed body "anchor"
+    LandingGear.Mechanical.Translational.Components.Fixed body "anchor"
       annotation (Placement(transformation(extent={{-50,-10},{-30,10}})));
-    LandingGear.Mechanical.Translational.Fixed rodEnd(s0=0.6) "rod end"
+    LandingGear.Mechanical.Translational.Components.Fixed rodEnd(s0=0.6) "rod end"
       annotation (Placement(transformation(extent={{30,-10},{50,10}})));
-    LandingGear.Hydraulic.Tank tankA "cap side"
+    LandingGear.Hydraulic.Sources.Tank tankA "cap side"
       annotation (Placement(transformation(extent={{-30,-60},{-10,-40}})));
-    LandingGear.Hydraulic.Tank tankB "rod side"
+    LandingGear.Hydraulic.Sources.Tank tankB "rod side"
       annotation (Placement(transformation(extent={{10,-60},{30,-40}})));
   equation
     connect(body.flange, actuator.flange_a) annotation (Line(points={{-40,0},{-10,0}}, color={0,127,0}));
@@ -221,15 +221,15 @@ initialization with \"A_a must be &gt; 0, got -0.001\".</p></html>"));
   model SelectorValveFlows "Selector valve between fixed pressures: flows of the up, neutral and down positions"
     extends LandingGear.Icons.TestCase;
     parameter Real command(unit="1") = 1 "selector command: 1 up, 0 neutral, -1 down";
-    LandingGear.Hydraulic.SelectorValve valve(A_max=1e-6, A_float=1e-5) "selector valve"
+    LandingGear.Hydraulic.Components.SelectorValve valve(A_max=1e-6, A_float=1e-5) "selector valve"
       annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
-    LandingGear.Hydraulic.PressureSource supply(p=2.07e7) "P at 20.7 MPa"
+    LandingGear.Hydraulic.Sources.PressureSource supply(p=2.07e7) "P at 20.7 MPa"
       annotation (Placement(transformation(extent={{-60,-50},{-40,-30}})));
-    LandingGear.Hydraulic.Tank tank(p=3e5) "T at 0.3 MPa"
+    LandingGear.Hydraulic.Sources.Tank tank(p=3e5) "T at 0.3 MPa"
       annotation (Placement(transformation(extent={{30,-70},{50,-50}})));
-    LandingGear.Hydraulic.PressureSource lineA(p=1e7) "A at 10 MPa"
+    LandingGear.Hydraulic.Sources.PressureSource lineA(p=1e7) "A at 10 MPa"
       annotation (Placement(transformation(extent={{-60,30},{-40,50}})));
-    LandingGear.Hydraulic.PressureSource lineB(p=1e6) "B at 1 MPa"
+    LandingGear.Hydraulic.Sources.PressureSource lineB(p=1e6) "B at 1 MPa"
       annotation (Placement(transformation(extent={{60,30},{40,50}})));
   equation
     valve.u = command;
@@ -246,15 +246,15 @@ down: q_PB = 0.7*1e-6*sqrt(2*19.7e6/850) = 1.5071e-4 m3/s, q_AT = 0.7*1e-6*sqrt(
 
   model SelectorValveBad "SelectorValve with a zero spool time constant must be rejected"
     extends LandingGear.Icons.TestCase;
-    LandingGear.Hydraulic.SelectorValve valve(T=0) "invalid selector valve"
+    LandingGear.Hydraulic.Components.SelectorValve valve(T=0) "invalid selector valve"
       annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
-    LandingGear.Hydraulic.PressureSource supply "P"
+    LandingGear.Hydraulic.Sources.PressureSource supply "P"
       annotation (Placement(transformation(extent={{-60,-50},{-40,-30}})));
-    LandingGear.Hydraulic.Tank tank "T"
+    LandingGear.Hydraulic.Sources.Tank tank "T"
       annotation (Placement(transformation(extent={{30,-70},{50,-50}})));
-    LandingGear.Hydraulic.Tank tankA "A"
+    LandingGear.Hydraulic.Sources.Tank tankA "A"
       annotation (Placement(transformation(extent={{-50,20},{-30,40}})));
-    LandingGear.Hydraulic.Tank tankB "B"
+    LandingGear.Hydraulic.Sources.Tank tankB "B"
       annotation (Placement(transformation(extent={{30,20},{50,40}})));
   equation
     valve.u = 0;

@@ -6,7 +6,7 @@ package Shimmy "Verification models of the lateral tyre, the torsion parts and t
     extends LandingGear.Icons.TestCase;
     parameter LandingGear.Units.Angle psi0 = 0.01 "fixed yaw angle";
     parameter LandingGear.Units.Velocity V = 20 "forward speed";
-    LandingGear.Mechanical.Rotational.Fixed axis(phi0=psi0) annotation (Placement(transformation(extent={{-10,40},{10,60}})));
+    LandingGear.Mechanical.Rotational.Components.Fixed axis(phi0=psi0) annotation (Placement(transformation(extent={{-10,40},{10,60}})));
     LandingGear.Tyres.Lateral.StraightTangentTyre tyre(trail=0.08, halfContactLength=0.09, relaxationLength=0.25,
       corneringStiffness=1.5e5, aligningStiffness=4.5e3)
       annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
@@ -26,7 +26,7 @@ torque on the wheel -(0.08 + 0.03) Fy = -165.0 N m.</p></html>"));
     parameter LandingGear.Units.Angle psi0 = 0.08 "fixed yaw angle";
     parameter LandingGear.Units.Force Fz = 2.4e4 "normal load";
     parameter LandingGear.Tyres.Friction.RunwayCondition runway = LandingGear.Tyres.Friction.RunwayCondition.wet "runway";
-    LandingGear.Mechanical.Rotational.Fixed axis(phi0=psi0) annotation (Placement(transformation(extent={{-10,40},{10,60}})));
+    LandingGear.Mechanical.Rotational.Components.Fixed axis(phi0=psi0) annotation (Placement(transformation(extent={{-10,40},{10,60}})));
     LandingGear.Tyres.Lateral.StraightTangentTyre tyre(useMagicFormula=true, runway=runway, trail=0.08,
       relaxationLength=0.25, c1=1.69e5, c2=4e4, C=1.3, E=0)
       annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
@@ -59,10 +59,10 @@ at 0.08 rad settles at alpha' = tan(0.08) = 0.080171, Fy = D sin(1.3 atan(0.9579
 
   model DamperBlowOff "Shimmy damper driven at a rising speed: d w below the blow-off, tau_b + r d (w - w_b) above"
     extends LandingGear.Icons.TestCase;
-    LandingGear.Mechanical.Rotational.Fixed strut annotation (Placement(transformation(extent={{-60,-10},{-40,10}})));
-    LandingGear.Mechanical.Rotational.ShimmyDamper damper(d=1000, useBlowOff=true, tau_blowOff=200,
+    LandingGear.Mechanical.Rotational.Components.Fixed strut annotation (Placement(transformation(extent={{-60,-10},{-40,10}})));
+    LandingGear.Mechanical.Rotational.Components.ShimmyDamper damper(d=1000, useBlowOff=true, tau_blowOff=200,
       blowOffSlopeRatio=0.1) annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
-    LandingGear.Mechanical.Rotational.Speed drive(f_crit=100) annotation (Placement(transformation(extent={{50,-10},{30,10}})));
+    LandingGear.Mechanical.Rotational.Sources.Speed drive(f_crit=100) annotation (Placement(transformation(extent={{50,-10},{30,10}})));
   equation
     connect(strut.flange, damper.flange_a) annotation (Line(points={{-50,0},{-10,0}}, color={0,0,0}));
     connect(damper.flange_b, drive.flange) annotation (Line(points={{10,0},{30,0}}, color={0,0,0}));
@@ -74,10 +74,10 @@ tau = 200 + 0.1*1000*(0.5 - 0.2) = 230 N m.</p></html>"));
 
   model TorsionPlay "Strut torsion with free play twisted at a constant rate: damping only inside the play, spring beyond"
     extends LandingGear.Icons.TestCase;
-    LandingGear.Mechanical.Rotational.Fixed strut annotation (Placement(transformation(extent={{-60,-10},{-40,10}})));
-    LandingGear.Mechanical.Rotational.TorsionFreePlay torsion(c=1e4, d=10, freePlay=0.02)
+    LandingGear.Mechanical.Rotational.Components.Fixed strut annotation (Placement(transformation(extent={{-60,-10},{-40,10}})));
+    LandingGear.Mechanical.Rotational.Components.TorsionFreePlay torsion(c=1e4, d=10, freePlay=0.02)
       annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
-    LandingGear.Mechanical.Rotational.Speed drive(f_crit=100) annotation (Placement(transformation(extent={{50,-10},{30,10}})));
+    LandingGear.Mechanical.Rotational.Sources.Speed drive(f_crit=100) annotation (Placement(transformation(extent={{50,-10},{30,10}})));
   equation
     connect(strut.flange, torsion.flange_a) annotation (Line(points={{-50,0},{-10,0}}, color={0,0,0}));
     connect(torsion.flange_b, drive.flange) annotation (Line(points={{10,0},{30,0}}, color={0,0,0}));
@@ -89,7 +89,7 @@ d w = 1 N m; at 0.03 rad it is 1e4 (0.03 - 0.01) + 1 = 201 N m.</p></html>"));
 
   model BadRelaxationLength "A lateral tyre with zero relaxation length must be rejected"
     extends LandingGear.Icons.TestCase;
-    LandingGear.Mechanical.Rotational.Fixed axis annotation (Placement(transformation(extent={{-10,40},{10,60}})));
+    LandingGear.Mechanical.Rotational.Components.Fixed axis annotation (Placement(transformation(extent={{-10,40},{10,60}})));
     LandingGear.Tyres.Lateral.StraightTangentTyre tyre(relaxationLength=0) annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
   equation
     connect(axis.flange, tyre.flange) annotation (Line(points={{0,50},{0,10}}, color={0,0,0}));
@@ -101,9 +101,9 @@ initialization with \"relaxationLength must be &gt; 0\".</p></html>"));
 
   model BadDamper "A shimmy damper with a negative coefficient must be rejected"
     extends LandingGear.Icons.TestCase;
-    LandingGear.Mechanical.Rotational.Fixed strut annotation (Placement(transformation(extent={{-60,-10},{-40,10}})));
-    LandingGear.Mechanical.Rotational.ShimmyDamper damper(d=-5) annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
-    LandingGear.Mechanical.Rotational.Speed drive annotation (Placement(transformation(extent={{50,-10},{30,10}})));
+    LandingGear.Mechanical.Rotational.Components.Fixed strut annotation (Placement(transformation(extent={{-60,-10},{-40,10}})));
+    LandingGear.Mechanical.Rotational.Components.ShimmyDamper damper(d=-5) annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
+    LandingGear.Mechanical.Rotational.Sources.Speed drive annotation (Placement(transformation(extent={{50,-10},{30,10}})));
   equation
     connect(strut.flange, damper.flange_a) annotation (Line(points={{-50,0},{-10,0}}, color={0,0,0}));
     connect(damper.flange_b, drive.flange) annotation (Line(points={{10,0},{30,0}}, color={0,0,0}));
@@ -114,9 +114,9 @@ initialization with \"d must be &gt;= 0\".</p></html>"));
 
   model BadFreePlay "A torsion spring with a negative free play must be rejected"
     extends LandingGear.Icons.TestCase;
-    LandingGear.Mechanical.Rotational.Fixed strut annotation (Placement(transformation(extent={{-60,-10},{-40,10}})));
-    LandingGear.Mechanical.Rotational.TorsionFreePlay torsion(freePlay=-0.01) annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
-    LandingGear.Mechanical.Rotational.Speed drive annotation (Placement(transformation(extent={{50,-10},{30,10}})));
+    LandingGear.Mechanical.Rotational.Components.Fixed strut annotation (Placement(transformation(extent={{-60,-10},{-40,10}})));
+    LandingGear.Mechanical.Rotational.Components.TorsionFreePlay torsion(freePlay=-0.01) annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
+    LandingGear.Mechanical.Rotational.Sources.Speed drive annotation (Placement(transformation(extent={{50,-10},{30,10}})));
   equation
     connect(strut.flange, torsion.flange_a) annotation (Line(points={{-50,0},{-10,0}}, color={0,0,0}));
     connect(torsion.flange_b, drive.flange) annotation (Line(points={{10,0},{30,0}}, color={0,0,0}));
@@ -127,8 +127,8 @@ initialization with \"freePlay must be &gt;= 0\".</p></html>"));
 
   model BadYawInertia "A castoring nose gear with zero yaw inertia must be rejected"
     extends LandingGear.Icons.TestCase;
-    LandingGear.Mechanical.Rotational.Fixed strut annotation (Placement(transformation(extent={{-10,40},{10,60}})));
-    LandingGear.Airframe.NoseGear.CastoringNoseGear nose(yawInertia=0) annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
+    LandingGear.Mechanical.Rotational.Components.Fixed strut annotation (Placement(transformation(extent={{-10,40},{10,60}})));
+    LandingGear.Airframe.NoseGear.Castoring nose(yawInertia=0) annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
   equation
     connect(strut.flange, nose.flange_strut) annotation (Line(points={{0,50},{0,10}}, color={0,0,0}));
     nose.forwardSpeed = 20;
@@ -164,6 +164,6 @@ initialization with \"bumpLength must be &gt; 0\".</p></html>"));
   end BadBumpLength;
 
   annotation (Documentation(info="<html><p>Closed-form checks of <code>Tyres.Lateral</code>,
-<code>Mechanical.Rotational.ShimmyDamper</code>, <code>TorsionFreePlay</code> and
+<code>Mechanical.Rotational.Components.ShimmyDamper</code>, <code>TorsionFreePlay</code> and
 <code>Airframe.NoseGear</code> and <code>Tyres.RunwayProfile</code>.</p></html>"));
 end Shimmy;

@@ -3,7 +3,7 @@ package ShockAbsorbers "Verification models of LandingGear.ShockAbsorbers (check
   extends LandingGear.Icons.Package;
 
   model PrescribedMotion "Test driver: flange moved with a speed interpolated in a time table"
-    extends LandingGear.Interfaces.Translational.PartialOneFlange;
+    extends LandingGear.Mechanical.Translational.Interfaces.PartialOneFlange;
     parameter LandingGear.Units.Time times[:] = {0, 1} "time points of the speed table";
     parameter LandingGear.Units.Velocity speeds[size(times, 1)] = {0, 0} "speeds at those times";
     parameter LandingGear.Units.Position s_start = 0 "initial position";
@@ -117,7 +117,7 @@ through 0.4 cm<sup>2</sup> gives 4.34 kN on top of the main orifice; the bearing
       gasVolumeExtended=2e-3, polytropicExponent=1.3, mainOrificeArea=5e-6, dpLaminar=1e6, strokeMax=0.3,
       lengthExtended=0.3)
       annotation (Placement(transformation(origin={0,0}, extent={{-10,-10},{10,10}}, rotation=90)));
-    LandingGear.Airframe.Vertical.VerticalAirframe body(mass=5000, liftRatio=0, sinkSpeedStart=0, s_start=0.3
+    LandingGear.Airframe.Vertical.SprungMass body(mass=5000, liftRatio=0, sinkSpeedStart=0, s_start=0.3
       - (30e5 - 101325)*5e-3/1e8)
       annotation (Placement(transformation(origin={0,50}, extent={{-10,-10},{10,10}}, rotation=-90)));
   equation

@@ -6,11 +6,11 @@ package Translational "Verification models of LandingGear.Mechanical.Translation
     extends LandingGear.Icons.TestCase;
     parameter LandingGear.Units.Mass m = 10 "mass";
     parameter LandingGear.Units.TranslationalSpringConstant c = 1e4 "spring constant";
-    LandingGear.Mechanical.Translational.Fixed fixed
+    LandingGear.Mechanical.Translational.Components.Fixed fixed
       annotation (Placement(transformation(extent={{-80,-10},{-60,10}})));
-    LandingGear.Mechanical.Translational.Spring spring(c=c)
+    LandingGear.Mechanical.Translational.Components.Spring spring(c=c)
       annotation (Placement(transformation(extent={{-40,-10},{-20,10}})));
-    LandingGear.Mechanical.Translational.Mass mass(m=m, s(start=0.01, fixed=true), v(start=0, fixed=true))
+    LandingGear.Mechanical.Translational.Components.Mass mass(m=m, s(start=0.01, fixed=true), v(start=0, fixed=true))
       annotation (Placement(transformation(extent={{0,-10},{20,10}})));
   equation
     connect(fixed.flange, spring.flange_a) annotation (Line(points={{-70,0},{-40,0}}, color={0,127,0}));
@@ -23,11 +23,11 @@ T = 2*pi*sqrt(m/c) = 0.19869 s for m = 10 kg, c = 1e4 N/m.</p></html>"));
   model DamperEnergy "Moving mass stopped by a damper: dissipated energy = initial kinetic energy"
     extends LandingGear.Icons.TestCase;
     parameter LandingGear.Units.Velocity v0 = 2 "initial speed";
-    LandingGear.Mechanical.Translational.Fixed fixed
+    LandingGear.Mechanical.Translational.Components.Fixed fixed
       annotation (Placement(transformation(extent={{-80,-10},{-60,10}})));
-    LandingGear.Mechanical.Translational.Damper damper(d=50)
+    LandingGear.Mechanical.Translational.Components.Damper damper(d=50)
       annotation (Placement(transformation(extent={{-40,-10},{-20,10}})));
-    LandingGear.Mechanical.Translational.Mass mass(m=5, s(start=0, fixed=true), v(start=v0, fixed=true))
+    LandingGear.Mechanical.Translational.Components.Mass mass(m=5, s(start=0, fixed=true), v(start=v0, fixed=true))
       annotation (Placement(transformation(extent={{0,-10},{20,10}})));
     LandingGear.Units.Energy E_diss(start=0, fixed=true) "energy dissipated by the damper";
   equation
@@ -42,9 +42,9 @@ after 3 s the damper has dissipated m*v0^2/2 = 10 J and the mass has travelled m
   model Friction "Mass with stiction under a constant force"
     extends LandingGear.Icons.TestCase;
     parameter LandingGear.Units.Force F = 11 "applied force";
-    LandingGear.Mechanical.Translational.ConstantForce force(f_constant=F)
+    LandingGear.Mechanical.Translational.Sources.ConstantForce force(f_constant=F)
       annotation (Placement(transformation(extent={{-60,-10},{-40,10}})));
-    LandingGear.Mechanical.Translational.MassWithFriction body(m=2, F_coulomb=10, F_static=12, s(start=0, fixed=true))
+    LandingGear.Mechanical.Translational.Components.MassWithFriction body(m=2, F_coulomb=10, F_static=12, s(start=0, fixed=true))
       annotation (Placement(transformation(extent={{0,-10},{20,10}})));
   equation
     connect(force.flange, body.flange_a) annotation (Line(points={{-40,0},{0,0}}, color={0,127,0}));
@@ -56,9 +56,9 @@ accelerates at (20 - 10)/2 = 5 m/s2.</p></html>"));
 
   model FrictionStickSlip "Mass with stiction under an oscillating force: sticks, slips, reverses"
     extends LandingGear.Icons.TestCase;
-    LandingGear.Mechanical.Translational.Force force
+    LandingGear.Mechanical.Translational.Sources.Force force
       annotation (Placement(transformation(extent={{-60,-10},{-40,10}})));
-    LandingGear.Mechanical.Translational.MassWithFriction body(m=1, F_coulomb=8, F_static=10, s(start=0, fixed=true), useHeatPort=false)
+    LandingGear.Mechanical.Translational.Components.MassWithFriction body(m=1, F_coulomb=8, F_static=10, s(start=0, fixed=true), useHeatPort=false)
       annotation (Placement(transformation(extent={{0,-10},{20,10}})));
     LandingGear.Units.Energy E_fric(start=0, fixed=true) "energy dissipated by friction";
   equation
@@ -73,10 +73,10 @@ speed returns to zero, and repeats; the friction force never exceeds F_static wh
 
   model FrictionHeating "Sliding mass stopped by Coulomb friction heats a body through the heat port"
     extends LandingGear.Icons.TestCase;
-    LandingGear.Mechanical.Translational.MassWithFriction body(m=2, F_coulomb=10, F_static=12,
+    LandingGear.Mechanical.Translational.Components.MassWithFriction body(m=2, F_coulomb=10, F_static=12,
       useHeatPort=true, s(start=0, fixed=true), v(start=3, fixed=true))
       annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
-    LandingGear.Thermal.HeatCapacitor pad(C=9, T_start=293.15)
+    LandingGear.Thermal.Components.HeatCapacitor pad(C=9, T_start=293.15)
       annotation (Placement(transformation(extent={{-10,-50},{10,-30}})));
   equation
     connect(body.heatPort, pad.port) annotation (Line(points={{0,-10},{0,-50}}, color={191,0,0}));
@@ -88,13 +88,13 @@ through the heat port into a 9 J/K body: +1 K.</p></html>"));
 
   model Gap "Mass resting on an elasto-gap contact under its weight"
     extends LandingGear.Icons.TestCase;
-    LandingGear.Mechanical.Translational.Fixed ground
+    LandingGear.Mechanical.Translational.Components.Fixed ground
       annotation (Placement(transformation(extent={{-80,-10},{-60,10}})));
-    LandingGear.Mechanical.Translational.ElastoGap gap(c=1e5, d=2e3, s_rel0=0.1)
+    LandingGear.Mechanical.Translational.Components.ElastoGap gap(c=1e5, d=2e3, s_rel0=0.1)
       annotation (Placement(transformation(extent={{-40,-10},{-20,10}})));
-    LandingGear.Mechanical.Translational.Mass mass(m=10, s(start=0.15, fixed=true), v(start=0, fixed=true))
+    LandingGear.Mechanical.Translational.Components.Mass mass(m=10, s(start=0.15, fixed=true), v(start=0, fixed=true))
       annotation (Placement(transformation(extent={{0,-10},{20,10}})));
-    LandingGear.Mechanical.Translational.ConstantForce weight(f_constant=-98.1)
+    LandingGear.Mechanical.Translational.Sources.ConstantForce weight(f_constant=-98.1)
       annotation (Placement(transformation(extent={{60,-10},{40,10}})));
   equation
     connect(ground.flange, gap.flange_a) annotation (Line(points={{-70,0},{-40,0}}, color={0,127,0}));
@@ -108,9 +108,9 @@ s_rel0 = 0.1 m). At rest the contact carries the weight: f = -98.1 N, compressio
 
   model Stops "Mass pushed against its upper elastic stop"
     extends LandingGear.Icons.TestCase;
-    LandingGear.Mechanical.Translational.ConstantForce force(f_constant=1000)
+    LandingGear.Mechanical.Translational.Sources.ConstantForce force(f_constant=1000)
       annotation (Placement(transformation(extent={{-60,-10},{-40,10}})));
-    LandingGear.Mechanical.Translational.MassWithStops body(m=1, s_min=-0.1, s_max=0.1, c_stop=1e6, d_stop=2e3,
+    LandingGear.Mechanical.Translational.Components.MassWithStops body(m=1, s_min=-0.1, s_max=0.1, c_stop=1e6, d_stop=2e3,
       s(start=0, fixed=true), v(start=0, fixed=true))
       annotation (Placement(transformation(extent={{0,-10},{20,10}})));
   equation
@@ -122,17 +122,17 @@ s_rel0 = 0.1 m). At rest the contact carries the weight: f = -98.1 N, compressio
 
   model SpringDamperSensors "Damped oscillator with position, speed and acceleration sensors"
     extends LandingGear.Icons.TestCase;
-    LandingGear.Mechanical.Translational.Fixed fixed
+    LandingGear.Mechanical.Translational.Components.Fixed fixed
       annotation (Placement(transformation(extent={{-80,-10},{-60,10}})));
-    LandingGear.Mechanical.Translational.SpringDamper springDamper(c=100, d=2)
+    LandingGear.Mechanical.Translational.Components.SpringDamper springDamper(c=100, d=2)
       annotation (Placement(transformation(extent={{-40,-10},{-20,10}})));
-    LandingGear.Mechanical.Translational.Mass mass(m=1, s(start=0.1, fixed=true), v(start=0, fixed=true))
+    LandingGear.Mechanical.Translational.Components.Mass mass(m=1, s(start=0.1, fixed=true), v(start=0, fixed=true))
       annotation (Placement(transformation(extent={{0,-10},{20,10}})));
-    LandingGear.Mechanical.Translational.PositionSensor positionSensor
+    LandingGear.Mechanical.Translational.Sensors.PositionSensor positionSensor
       annotation (Placement(transformation(extent={{60,20},{40,40}})));
-    LandingGear.Mechanical.Translational.SpeedSensor speedSensor
+    LandingGear.Mechanical.Translational.Sensors.SpeedSensor speedSensor
       annotation (Placement(transformation(extent={{60,-10},{40,10}})));
-    LandingGear.Mechanical.Translational.AccelerationSensor accelerationSensor
+    LandingGear.Mechanical.Translational.Sensors.AccelerationSensor accelerationSensor
       annotation (Placement(transformation(extent={{60,-40},{40,-20}})));
   equation
     connect(fixed.flange, springDamper.flange_a) annotation (Line(points={{-70,0},{-40,0}}, color={0,127,0}));
@@ -147,17 +147,17 @@ s(t) = 0.1*exp(-t)*(cos(wd*t) + sin(wd*t)/wd), wd = sqrt(99) rad/s.</p></html>")
 
   model PrescribedMotion "Position and speed sources with a force sensor"
     extends LandingGear.Icons.TestCase;
-    LandingGear.Mechanical.Translational.Position position(f_crit=10)
+    LandingGear.Mechanical.Translational.Sources.Position position(f_crit=10)
       annotation (Placement(transformation(extent={{-80,20},{-60,40}})));
-    LandingGear.Mechanical.Translational.Mass mass(m=2)
+    LandingGear.Mechanical.Translational.Components.Mass mass(m=2)
       annotation (Placement(transformation(extent={{-40,20},{-20,40}})));
-    LandingGear.Mechanical.Translational.Speed speed(f_crit=50)
+    LandingGear.Mechanical.Translational.Sources.Speed speed(f_crit=50)
       annotation (Placement(transformation(extent={{-80,-40},{-60,-20}})));
-    LandingGear.Mechanical.Translational.ForceSensor forceSensor
+    LandingGear.Mechanical.Translational.Sensors.ForceSensor forceSensor
       annotation (Placement(transformation(extent={{-40,-40},{-20,-20}})));
-    LandingGear.Mechanical.Translational.Damper damper(d=40)
+    LandingGear.Mechanical.Translational.Components.Damper damper(d=40)
       annotation (Placement(transformation(extent={{0,-40},{20,-20}})));
-    LandingGear.Mechanical.Translational.Fixed fixed
+    LandingGear.Mechanical.Translational.Components.Fixed fixed
       annotation (Placement(transformation(extent={{30,-40},{50,-20}})));
   equation
     position.s_ref = 0.2*time;
@@ -174,7 +174,7 @@ Speed source at 0.5 m/s pushing a damper d = 40 N.s/m: the force sensor reads 40
 
   model BadMass "Mass with m <= 0: initialisation must fail naming the mass and the value"
     extends LandingGear.Icons.TestCase;
-    LandingGear.Mechanical.Translational.Mass mass(m=-1, s(start=0, fixed=true), v(start=0, fixed=true))
+    LandingGear.Mechanical.Translational.Components.Mass mass(m=-1, s(start=0, fixed=true), v(start=0, fixed=true))
       annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
     annotation (experiment(StopTime=0.1, Interval=0.01),
       Documentation(info="<html><p>Expected error: <code>mass: m must be &gt; 0, got -1</code>.</p></html>"));
@@ -184,17 +184,17 @@ Speed source at 0.5 m/s pushing a damper d = 40 N.s/m: the force sensor reads 40
     extends LandingGear.Icons.TestCase;
     parameter LandingGear.Units.Force F = 30 "force driving m1";
     parameter LandingGear.Units.Position s2_start = 0 "initial position of m2";
-    LandingGear.Mechanical.Translational.ConstantForce drive(f_constant=F)
+    LandingGear.Mechanical.Translational.Sources.ConstantForce drive(f_constant=F)
       annotation (Placement(transformation(extent={{-80,-10},{-60,10}})));
-    LandingGear.Mechanical.Translational.Mass m1(m=2, s(start=0, fixed=true), v(start=0, fixed=true))
+    LandingGear.Mechanical.Translational.Components.Mass m1(m=2, s(start=0, fixed=true), v(start=0, fixed=true))
       annotation (Placement(transformation(extent={{-50,-10},{-30,10}})));
-    LandingGear.Mechanical.Translational.CoulombFriction friction(F_coulomb=10, F_static=12, useHeatPort=true)
+    LandingGear.Mechanical.Translational.Components.CoulombFriction friction(F_coulomb=10, F_static=12, useHeatPort=true)
       annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
-    LandingGear.Mechanical.Translational.Mass m2(m=1, s(start=s2_start, fixed=true), v(start=0, fixed=true))
+    LandingGear.Mechanical.Translational.Components.Mass m2(m=1, s(start=s2_start, fixed=true), v(start=0, fixed=true))
       annotation (Placement(transformation(extent={{30,-10},{50,10}})));
-    LandingGear.Thermal.HeatFlowSensor heatFlow "heat leaving the friction element"
+    LandingGear.Thermal.Sensors.HeatFlowSensor heatFlow "heat leaving the friction element"
       annotation (Placement(transformation(extent={{-10,-50},{10,-30}})));
-    LandingGear.Thermal.FixedTemperature ambient
+    LandingGear.Thermal.Sources.FixedTemperature ambient
       annotation (Placement(transformation(extent={{50,-50},{30,-30}})));
     LandingGear.Units.Energy W_drive(start=0, fixed=true) "work of the drive force";
     LandingGear.Units.Energy Q_heat(start=0, fixed=true) "heat that left through the friction heat port";
@@ -218,15 +218,15 @@ F &le; 36 N (F = 30: 10 m/s2, 10 N transmitted). F = 60 N slips: m1 at (60 - 10)
   model CoulombNormalForce "Mass on the ground with friction scaled by a normal-force input, pulled by a ramp force"
     extends LandingGear.Icons.TestCase;
     parameter Real rate(unit="N/s") = 10 "slope of the pulling force";
-    LandingGear.Mechanical.Translational.Fixed ground
+    LandingGear.Mechanical.Translational.Components.Fixed ground
       annotation (Placement(transformation(extent={{-60,-10},{-40,10}})));
-    LandingGear.Mechanical.Translational.CoulombFriction friction(useNormalForceInput=true, mu_coulomb=0.3, mu_static=0.4)
+    LandingGear.Mechanical.Translational.Components.CoulombFriction friction(useNormalForceInput=true, mu_coulomb=0.3, mu_static=0.4)
       annotation (Placement(transformation(extent={{-30,-10},{-10,10}})));
-    LandingGear.Mechanical.Translational.Mass body(m=2, s(start=0, fixed=true), v(start=0, fixed=true))
+    LandingGear.Mechanical.Translational.Components.Mass body(m=2, s(start=0, fixed=true), v(start=0, fixed=true))
       annotation (Placement(transformation(extent={{10,-10},{30,10}})));
-    LandingGear.Mechanical.Translational.Force pull
+    LandingGear.Mechanical.Translational.Sources.Force pull
       annotation (Placement(transformation(extent={{60,-10},{40,10}})));
-    LandingGear.Control.Constant normalForce(k=100) "normal force [N]"
+    LandingGear.Control.Sources.Constant normalForce(k=100) "normal force [N]"
       annotation (Placement(transformation(extent={{-60,30},{-40,50}})));
   equation
     connect(normalForce.y, friction.fN) annotation (Line(points={{-39,40},{-20,40},{-20,12}}, color={0,0,127}));
@@ -242,11 +242,11 @@ v(t) = (5 t^2 - 30 t + 40)/2, v(6) = 20 m/s and s(6) = 0.5*[5 t^3/3 - 15 t^2 + 4
 
   model BadCoulombFriction "CoulombFriction with F_static < F_coulomb: initialisation must fail naming it"
     extends LandingGear.Icons.TestCase;
-    LandingGear.Mechanical.Translational.Fixed ground
+    LandingGear.Mechanical.Translational.Components.Fixed ground
       annotation (Placement(transformation(extent={{-60,-10},{-40,10}})));
-    LandingGear.Mechanical.Translational.CoulombFriction friction(F_coulomb=10, F_static=5)
+    LandingGear.Mechanical.Translational.Components.CoulombFriction friction(F_coulomb=10, F_static=5)
       annotation (Placement(transformation(extent={{-30,-10},{-10,10}})));
-    LandingGear.Mechanical.Translational.Mass body(m=1, s(start=0, fixed=true), v(start=0, fixed=true))
+    LandingGear.Mechanical.Translational.Components.Mass body(m=1, s(start=0, fixed=true), v(start=0, fixed=true))
       annotation (Placement(transformation(extent={{10,-10},{30,10}})));
   equation
     connect(ground.flange, friction.flange_a) annotation (Line(points={{-50,0},{-30,0}}, color={0,127,0}));

@@ -33,7 +33,7 @@ Burckhardt mu = 1.2801*(1 - exp(-23.99*0.14)) - 0.52*0.14 = 1.1628, peak at ln(1
     parameter LandingGear.Units.AngularVelocity w0 = 1 "initial wheel speed";
     LandingGear.Tyres.WheelContact wheel(R=0.3, J=1.2, w_start=w0, v_eps=1) "wheel"
       annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
-    LandingGear.Mechanical.Translational.Speed axle "prescribed axle speed"
+    LandingGear.Mechanical.Translational.Sources.Speed axle "prescribed axle speed"
       annotation (Placement(transformation(extent={{60,-10},{40,10}})));
   equation
     axle.v_ref = v0;
@@ -50,7 +50,7 @@ slip = (v0 - w0*R)/max(|v0|, v_eps). v0 = 0.5 m/s, w0 = 1 rad/s, R = 0.3 m, v_ep
     parameter LandingGear.Units.Force N = 2e4 "normal force";
     LandingGear.Tyres.WheelContact wheel(R=0.3, J=1.2, muRoll=0.02, w_start=v0/0.3) "free wheel"
       annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
-    LandingGear.Mechanical.Translational.Speed axle "prescribed axle speed"
+    LandingGear.Mechanical.Translational.Sources.Speed axle "prescribed axle speed"
       annotation (Placement(transformation(extent={{60,-10},{40,10}})));
   equation
     axle.v_ref = v0;
@@ -66,7 +66,7 @@ rolling: Fx*R = N*x_c with x_c = mu_R*R (seed 000 eq. 5.14), so the axle drag is
     parameter LandingGear.Units.Velocity v0 = 60 "axle speed";
     LandingGear.Tyres.WheelContact wheel(R=0.3, J=1.2, w_start=0) "wheel at rest"
       annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
-    LandingGear.Mechanical.Translational.Speed axle "prescribed axle speed"
+    LandingGear.Mechanical.Translational.Sources.Speed axle "prescribed axle speed"
       annotation (Placement(transformation(extent={{60,-10},{40,10}})));
   equation
     axle.v_ref = v0;
@@ -81,7 +81,7 @@ Burckhardt: mu(1) = 1.2801*(1 - exp(-23.99)) - 0.52). After about 0.1 s the whee
     extends LandingGear.Icons.TestCase;
     LandingGear.Tyres.WheelContact wheel(R=-0.3) "invalid wheel"
       annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
-    LandingGear.Mechanical.Translational.Speed axle "prescribed axle speed"
+    LandingGear.Mechanical.Translational.Sources.Speed axle "prescribed axle speed"
       annotation (Placement(transformation(extent={{60,-10},{40,10}})));
   equation
     axle.v_ref = 10;
@@ -93,7 +93,7 @@ initialization with \"R must be &gt; 0\".</p></html>"));
 
   model CoastDown "Aircraft rolling out without brakes: drag, constant friction and normal force"
     extends LandingGear.Icons.TestCase;
-    LandingGear.Airframe.Longitudinal.LongitudinalAircraft aircraft(M=13500, v_start=61.7, S=45, CL=1.0, CD=0.1)
+    LandingGear.Airframe.Longitudinal.Aircraft aircraft(M=13500, v_start=61.7, S=45, CL=1.0, CD=0.1)
       "aircraft, no wheels connected"
       annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
     annotation (experiment(StopTime=1, Interval=0.01), Documentation(info="<html><p>At t = 0,
@@ -104,7 +104,7 @@ force per wheel (eq. 3) N = (9.81*0.85*13500 - 0.2*L)/4 = 22896.1 N.</p></html>"
 
   model CoastDownWheels "Aircraft on four free-rolling wheels: rolling resistance adds mu_R*N per wheel"
     extends LandingGear.Icons.TestCase;
-    LandingGear.Airframe.Longitudinal.LongitudinalAircraft aircraft(M=13500, v_start=61.7, S=45, CL=1.0, CD=0.1)
+    LandingGear.Airframe.Longitudinal.Aircraft aircraft(M=13500, v_start=61.7, S=45, CL=1.0, CD=0.1)
       "aircraft"
       annotation (Placement(transformation(extent={{40,-10},{60,10}})));
     LandingGear.Tyres.WheelContact wheel1(R=0.3, J=1.2, w_start=61.7/0.3) "wheel 1"

@@ -5,7 +5,7 @@ package TyresVertical "Verification models of LandingGear.Tyres.Vertical (checke
   model LinearBottoming "Axle pushed down 0.15 m: linear force, then the rim stiffness after bottoming; lifted off: no pull"
     extends LandingGear.Icons.TestCase;
     LandingGear.Airframe.Vertical.Ground ground annotation (Placement(transformation(extent={{-60,-60},{-40,-40}})));
-    LandingGear.Tyres.Vertical.TyreVertical tyre(radius=0.334, stiffness=8e5, bottomingDeflection=0.1,
+    LandingGear.Tyres.Vertical.LoadDeflection tyre(radius=0.334, stiffness=8e5, bottomingDeflection=0.1,
       rimStiffness=2e7, nTyres=2)
       annotation (Placement(transformation(origin={0,0}, extent={{-10,-10},{10,10}}, rotation=90)));
     LandingGear.Tests.ShockAbsorbers.PrescribedMotion axle(s_start=0.334,
@@ -23,7 +23,7 @@ package TyresVertical "Verification models of LandingGear.Tyres.Vertical (checke
   model ESDU "ESDU law: force at 0.05 m and 0.005 m deflection (seed 002 eq. 2)"
     extends LandingGear.Icons.TestCase;
     LandingGear.Airframe.Vertical.Ground ground annotation (Placement(transformation(extent={{-60,-60},{-40,-40}})));
-    LandingGear.Tyres.Vertical.TyreVertical tyre(radius=0.334, useESDU=true, width=0.2, inflationPressure=9e5,
+    LandingGear.Tyres.Vertical.LoadDeflection tyre(radius=0.334, useESDU=true, width=0.2, inflationPressure=9e5,
       ratedPressure=9e5, bottomingDeflection=0.12)
       annotation (Placement(transformation(origin={0,0}, extent={{-10,-10},{10,10}}, rotation=90)));
     LandingGear.Tests.ShockAbsorbers.PrescribedMotion axle(s_start=0.334 + 0.01, times={0, 1}, speeds={-0.1, -0.1})
@@ -40,7 +40,7 @@ D = 0.668 m, p0 = pr = 9 bar: <code>F = 2.4*(p0 + 0.08 pr)*sqrt(W D)*(delta - 0.
     extends LandingGear.Icons.TestCase;
     parameter LandingGear.Units.Mass m = 8e5*0.1/9.80665 "mass whose weight the tyre carries at bottoming";
     LandingGear.Airframe.Vertical.Ground ground annotation (Placement(transformation(extent={{-60,-60},{-40,-40}})));
-    LandingGear.Tyres.Vertical.TyreVertical tyre(radius=0.334, stiffness=8e5, bottomingDeflection=0.1,
+    LandingGear.Tyres.Vertical.LoadDeflection tyre(radius=0.334, stiffness=8e5, bottomingDeflection=0.1,
       rimStiffness=2e7, damping=5e4)
       annotation (Placement(transformation(origin={0,0}, extent={{-10,-10},{10,10}}, rotation=90)));
     LandingGear.Airframe.Vertical.UnsprungMass body(mass=m, s_start=0.334, v_start=0)

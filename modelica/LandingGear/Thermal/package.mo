@@ -4,7 +4,7 @@ package Thermal "Lumped thermal components: capacitors, conduction, convection, 
   annotation (Icon(coordinateSystem(preserveAspectRatio=false, extent={{-100,-100},{100,100}}),
     graphics={Rectangle(extent={{-12,70},{12,-30}}, lineColor={0,0,0}, fillColor={255,255,255}, fillPattern=FillPattern.Solid, radius=10), Rectangle(extent={{-6,30},{6,-40}}, lineColor={191,0,0}, fillColor={191,0,0}, fillPattern=FillPattern.Solid), Ellipse(extent={{-28,-30},{28,-80}}, lineColor={0,0,0}, fillColor={191,0,0}, fillPattern=FillPattern.Solid)}),
     Documentation(info="<html>
-<p>Lumped-parameter heat transfer with the connector <code>Interfaces.Thermal.HeatPort</code>
+<p>Lumped-parameter heat transfer with the connector <code>Thermal.Interfaces.HeatPort</code>
 (temperature T [K], heat flow Q_flow [W] positive into the component):</p>
 <ul>
 <li><code>HeatCapacitor(C, T_start)</code>: C*der(T) = port.Q_flow (brake heat sink, disc stack);</li>

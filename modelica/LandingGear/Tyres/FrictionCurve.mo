@@ -1,6 +1,6 @@
 within LandingGear.Tyres;
 block FrictionCurve "Friction coefficient versus slip for a law and runway condition (block form of Tyres.Friction)"
-  extends LandingGear.Interfaces.Signals.SISO;
+  extends LandingGear.Control.Interfaces.SISO;
   parameter LandingGear.Tyres.Friction.FrictionLaw law = LandingGear.Tyres.Friction.FrictionLaw.burckhardt "friction law";
   parameter LandingGear.Tyres.Friction.RunwayCondition runway = LandingGear.Tyres.Friction.RunwayCondition.dry "runway condition";
   parameter Real scale(unit="1") = 1 "multiplier on the friction coefficient";

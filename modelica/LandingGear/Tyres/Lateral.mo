@@ -76,11 +76,11 @@ wet 0.4, snow 0.19, ice 0.2; the lateral magic formula uses it as <code>D = mu F
     parameter Real E(unit="1") = 0 "lateral curvature factor (magic formula, <= 1)";
     parameter LandingGear.Units.Angle alpha_start = 0 "initial transient slip angle";
     final parameter LandingGear.Units.Length pneumaticTrail = aligningStiffness/max(corneringStiffness, 1e-12) "t_p = C_m/C_f";
-    LandingGear.Interfaces.Rotational.Flange_a flange "swivel axis: yaw angle psi of the wheel, torque about the axis"
+    LandingGear.Mechanical.Rotational.Interfaces.Flange_a flange "swivel axis: yaw angle psi of the wheel, torque about the axis"
       annotation (Placement(transformation(extent={{-10,90},{10,110}})));
-    LandingGear.Interfaces.Signals.RealInput forwardSpeed(unit="m/s") "forward speed V of the swivel axis (> 0)"
+    LandingGear.Control.Interfaces.RealInput forwardSpeed(unit="m/s") "forward speed V of the swivel axis (> 0)"
       annotation (Placement(transformation(extent={{-140,20},{-100,60}})));
-    LandingGear.Interfaces.Signals.RealInput normalLoad(unit="N") "vertical tyre load Fz (from the vertical tyre)"
+    LandingGear.Control.Interfaces.RealInput normalLoad(unit="N") "vertical tyre load Fz (from the vertical tyre)"
       annotation (Placement(transformation(extent={{-140,-60},{-100,-20}})));
   protected
     parameter LandingGear.Units.Length sigma = max(relaxationLength, 1e-12) "relaxation length (guarded: the assert reports a bad value)";
@@ -164,8 +164,8 @@ axis held at a fixed <code>psi</code>, <code>alpha'</code> tends to <code>psi</c
 <li>Torque of the tyre on the wheel about the swivel axis: <code>-e Fy - Mz = -(e + t_p) Fy</code>.</li>
 </ul>
 <p>The vertical load <code>normalLoad</code> is the input the vertical tyre feeds
-(<code>TyreVertical.normalForce</code>, see
-<a href=\"modelica://LandingGear.Airframe.NoseGear.CastoringNoseGear\">CastoringNoseGear</a>).
+(<code>Vertical.LoadDeflection.normalForce</code>, see
+<a href=\"modelica://LandingGear.Airframe.NoseGear.Castoring\">Castoring</a>).
 The sign convention: a positive <code>psi</code> (wheel turned left while the axis goes straight) gives a
 positive <code>alpha</code> and a side force to the left that turns the wheel back.</p>
 </html>"));

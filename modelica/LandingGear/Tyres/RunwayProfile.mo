@@ -83,7 +83,7 @@ table segment.</p></html>"));
   end increasing;
 
   model ProfileSource "Runway height under a tyre rolling at a constant speed: a prescribed vertical position (ground input y_g)"
-    extends LandingGear.Interfaces.Translational.PartialOneFlange;
+    extends LandingGear.Mechanical.Translational.Interfaces.PartialOneFlange;
     parameter Shape shape = Shape.oneMinusCosine "profile shape";
     parameter LandingGear.Units.Velocity speed = 10 "rolling (taxi) speed";
     parameter LandingGear.Units.Length x_start = 0 "distance rolled at t = 0";
@@ -121,7 +121,7 @@ table segment.</p></html>"));
       Documentation(info="<html>
 <p>The ground under a tyre that rolls along the runway at <code>speed</code>: the vertical position
 <code>y_g(t) = y(x_start + V t)</code> of seed 003's two-mass model, for the flange that the vertical tyre
-stands on (<code>TyreVertical.flange_a</code>). Shapes
+stands on (<code>Vertical.LoadDeflection.flange_a</code>). Shapes
 (<a href=\"modelica://LandingGear.Tyres.RunwayProfile.height\">height</a>): a 1-cosine bump, a step
 rising over <code>bumpLength</code>, or a table of measured (distance, height) points. The height is
 integrated from its rate <code>V dy/dx</code>, which is known in closed form, so that the tyre's damping

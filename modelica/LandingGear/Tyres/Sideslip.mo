@@ -3,16 +3,16 @@ package Sideslip "Sideslip force of a yawed tyre (seed 000 eq. 5.24, fig. 5.19) 
   extends LandingGear.Icons.Package;
 
   block SideForce "Side force T_S = nu(alpha)*N_M: nu linear below alphaLinear, then tending to the friction factor (seed 000 eq. 5.24)"
-    extends LandingGear.Interfaces.Signals.Block;
+    extends LandingGear.Control.Interfaces.Block;
     parameter LandingGear.Units.FrictionCoefficient mu = 0.8 "ground friction factor mu that nu tends to at large slip angle (> 0)";
     parameter LandingGear.Units.Angle alphaLinear = 0.0872664626 "end of the linear range of nu (seed 000: about 5 deg), > 0";
     parameter Real linearFraction(unit="1") = 0.5 "nu(alphaLinear)/mu, the fraction of the friction factor reached at the end of the linear range (fig. 5.19: 0.5), in (0, 1)";
     final parameter Real slope(unit="1/rad") = linearFraction*mu/alphaLinear "d nu/d alpha in the linear range";
-    LandingGear.Interfaces.Signals.RealInput alpha(unit="rad") "slip angle of the tyre: angle between the wheel plane and the velocity of the contact point"
+    LandingGear.Control.Interfaces.RealInput alpha(unit="rad") "slip angle of the tyre: angle between the wheel plane and the velocity of the contact point"
       annotation (Placement(transformation(extent={{-140,40},{-100,80}})));
-    LandingGear.Interfaces.Signals.RealInput N(unit="N") "normal force N_M on the tyre (>= 0)"
+    LandingGear.Control.Interfaces.RealInput N(unit="N") "normal force N_M on the tyre (>= 0)"
       annotation (Placement(transformation(extent={{-140,-80},{-100,-40}})));
-    LandingGear.Interfaces.Signals.RealOutput TS(unit="N") "side force T_S, same sign as alpha (perpendicular to the wheel plane, against the lateral sliding)"
+    LandingGear.Control.Interfaces.RealOutput TS(unit="N") "side force T_S, same sign as alpha (perpendicular to the wheel plane, against the lateral sliding)"
       annotation (Placement(transformation(extent={{100,-10},{120,10}})));
     LandingGear.Units.FrictionCoefficient nu "side friction coefficient nu(alpha), odd in alpha";
   protected
@@ -51,22 +51,22 @@ linearFraction are rejected at initialization.</p>
   end SideForce;
 
   block Resultant "Resultant tangential force T = T_M + T_R + T_S + T_F in wheel axes (seed 000 eq. 5.25)"
-    extends LandingGear.Interfaces.Signals.Block;
-    LandingGear.Interfaces.Signals.RealInput TM(unit="N") "braking force T_M, in the wheel plane, positive backwards"
+    extends LandingGear.Control.Interfaces.Block;
+    LandingGear.Control.Interfaces.RealInput TM(unit="N") "braking force T_M, in the wheel plane, positive backwards"
       annotation (Placement(transformation(extent={{-140,60},{-100,100}})));
-    LandingGear.Interfaces.Signals.RealInput TR(unit="N") "rolling resistance T_R, in the wheel plane, positive backwards"
+    LandingGear.Control.Interfaces.RealInput TR(unit="N") "rolling resistance T_R, in the wheel plane, positive backwards"
       annotation (Placement(transformation(extent={{-140,10},{-100,50}})));
-    LandingGear.Interfaces.Signals.RealInput TS(unit="N") "side force T_S, perpendicular to the wheel plane"
+    LandingGear.Control.Interfaces.RealInput TS(unit="N") "side force T_S, perpendicular to the wheel plane"
       annotation (Placement(transformation(extent={{-140,-50},{-100,-10}})));
-    LandingGear.Interfaces.Signals.RealInput TF(unit="N") "fluid drag T_F, along the velocity (at the slip angle from the wheel plane), positive backwards"
+    LandingGear.Control.Interfaces.RealInput TF(unit="N") "fluid drag T_F, along the velocity (at the slip angle from the wheel plane), positive backwards"
       annotation (Placement(transformation(extent={{-140,-100},{-100,-60}})));
-    LandingGear.Interfaces.Signals.RealInput alpha(unit="rad") "slip angle (angle of the velocity from the wheel plane)"
+    LandingGear.Control.Interfaces.RealInput alpha(unit="rad") "slip angle (angle of the velocity from the wheel plane)"
       annotation (Placement(transformation(extent={{-20,-20},{20,20}}, rotation=90, origin={0,-120})));
-    LandingGear.Interfaces.Signals.RealOutput Tx(unit="N") "component in the wheel plane: T_M + T_R + T_F*cos(alpha)"
+    LandingGear.Control.Interfaces.RealOutput Tx(unit="N") "component in the wheel plane: T_M + T_R + T_F*cos(alpha)"
       annotation (Placement(transformation(extent={{100,50},{120,70}})));
-    LandingGear.Interfaces.Signals.RealOutput Ty(unit="N") "component perpendicular to the wheel plane: T_S + T_F*sin(alpha)"
+    LandingGear.Control.Interfaces.RealOutput Ty(unit="N") "component perpendicular to the wheel plane: T_S + T_F*sin(alpha)"
       annotation (Placement(transformation(extent={{100,-10},{120,10}})));
-    LandingGear.Interfaces.Signals.RealOutput T(unit="N") "magnitude of the resultant |T|"
+    LandingGear.Control.Interfaces.RealOutput T(unit="N") "magnitude of the resultant |T|"
       annotation (Placement(transformation(extent={{100,-70},{120,-50}})));
   equation
     // seed 000 eq. 5.25 as a vector sum; T_F lies along the velocity, hence the cos(alpha) of eq. 5.26

@@ -46,8 +46,8 @@ Above the small-deflection range (<code>delta &gt; 0.06 W</code>) it is seed 002
 48543 N: fhat = 0.28081, delta = 0.31*(0.28081 + 0.072)/2.4 = 0.04557 m.</p></html>"));
   end esduDeflection;
 
-  model TyreVertical "Tyre normal force from deflection: linear or ESDU, bottoming on the rim, damping, no pull"
-    extends LandingGear.Interfaces.Translational.PartialCompliantWithRelativeStates;
+  model LoadDeflection "Tyre normal force from deflection: linear or ESDU, bottoming on the rim, damping, no pull"
+    extends LandingGear.Mechanical.Translational.Interfaces.PartialCompliantWithRelativeStates;
     parameter Integer nTyres(min=1) = 1 "number of identical tyres lumped in parallel";
     parameter LandingGear.Units.Length radius = 0.334 "unloaded tyre radius R (axle height at first contact)";
     parameter Boolean useESDU = false "= true: ESDU load-deflection law instead of the linear stiffness";
@@ -124,7 +124,7 @@ and the latched <code>tyreBottomed</code>.</li>
 </ul>
 <p><code>nTyres</code> identical tyres (twin wheels, or both main gears of a planar model) are lumped.</p>
 </html>"));
-  end TyreVertical;
+  end LoadDeflection;
 
   annotation (Documentation(info="<html><p>Vertical (radial) tyre models for landing impact.</p></html>"));
 end Vertical;

@@ -1,6 +1,6 @@
 within LandingGear.Tyres;
 block WetRunway "Wet runway (seed 000 §5.14): fluid displacement drag of zone 1 and loss of grip with speed up to dynamic aquaplaning"
-  extends LandingGear.Interfaces.Signals.Block;
+  extends LandingGear.Control.Interfaces.Block;
   parameter LandingGear.Units.Length waterDepth = 0.0127 "depth h of the water layer on the runway (0: dry), >= 0";
   parameter LandingGear.Units.Length tyreWidth = 0.3 "width b of the tyre at the water surface (> 0)";
   parameter LandingGear.Units.Pressure tyrePressure = 1e6 "tyre inflation pressure p (> 0)";
@@ -12,13 +12,13 @@ block WetRunway "Wet runway (seed 000 §5.14): fluid displacement drag of zone 1
   final parameter Real pPsi(unit="1") = tyrePressure/6894.757293168 "tyre pressure in psi";
   final parameter LandingGear.Units.Velocity vAquaplaning = 9*sqrt(pPsi)*0.514444444444 "dynamic aquaplaning speed 9*sqrt(p[psi]) knots (Horne and Dreher, NASA TN D-2056)";
   final parameter Real depthWeight(unit="1") = min(waterDepth/criticalDepth, 1) "share of the speed-dependent grip loss, 0 on a dry runway";
-  LandingGear.Interfaces.Signals.RealInput v(unit="m/s") "ground speed of the tyre"
+  LandingGear.Control.Interfaces.RealInput v(unit="m/s") "ground speed of the tyre"
     annotation (Placement(transformation(extent={{-140,-20},{-100,20}})));
-  LandingGear.Interfaces.Signals.RealOutput TF(unit="N") "fluid displacement drag T_F, against the motion (positive backwards for v > 0)"
+  LandingGear.Control.Interfaces.RealOutput TF(unit="N") "fluid displacement drag T_F, against the motion (positive backwards for v > 0)"
     annotation (Placement(transformation(extent={{100,50},{120,70}})));
-  LandingGear.Interfaces.Signals.RealOutput frictionRatio(unit="1") "available friction over its low-speed value (1 at rest, residualGrip above aquaplaning)"
+  LandingGear.Control.Interfaces.RealOutput frictionRatio(unit="1") "available friction over its low-speed value (1 at rest, residualGrip above aquaplaning)"
     annotation (Placement(transformation(extent={{100,-10},{120,10}})));
-  LandingGear.Interfaces.Signals.RealOutput mu(unit="1") "available friction factor muWet0*frictionRatio"
+  LandingGear.Control.Interfaces.RealOutput mu(unit="1") "available friction factor muWet0*frictionRatio"
     annotation (Placement(transformation(extent={{100,-70},{120,-50}})));
   Real speedRatio(unit="1") "|v|/vAquaplaning, held at 1 above";
 initial equation

@@ -11,28 +11,28 @@ model WheelContact "Braked wheel on the runway: wheel inertia, slip, friction la
   parameter LandingGear.Units.AngularVelocity w_eps = 0.1 "angular speed regularising the rolling-resistance moment (> 0)";
   parameter LandingGear.Units.AngularVelocity w_start = 0 "wheel speed at t = 0 (0: spin-up at touchdown)";
   parameter Boolean useAxleSpeed = false
-    "= true: the axle speed is the input axleSpeed (causal form, e.g. from Airframe.GearLeg.GearLegForeAft.axleSpeed), else der(axle.s)"
+    "= true: the axle speed is the input axleSpeed (causal form, e.g. from Airframe.GearLeg.ForeAftCompliance.axleSpeed), else der(axle.s)"
     annotation (Evaluate=true, choices(checkBox=true));
   parameter Boolean useWetRunway = false
     "= true: the inputs frictionRatio and fluidDrag (from a Tyres.WetRunway) act on the contact (seed 000 eq. 5.25-5.26)"
     annotation (Evaluate=true, choices(checkBox=true));
-  LandingGear.Interfaces.Rotational.Flange_a flange "wheel hub (brake rotor side)"
+  LandingGear.Mechanical.Rotational.Interfaces.Flange_a flange "wheel hub (brake rotor side)"
     annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
-  LandingGear.Interfaces.Translational.Flange_b axle "axle, longitudinal (positive forward)"
+  LandingGear.Mechanical.Translational.Interfaces.Flange_b axle "axle, longitudinal (positive forward)"
     annotation (Placement(transformation(extent={{90,50},{110,70}})));
-  LandingGear.Interfaces.Signals.RealInput N(unit="N") "normal (vertical) force on the tyre, >= 0"
+  LandingGear.Control.Interfaces.RealInput N(unit="N") "normal (vertical) force on the tyre, >= 0"
     annotation (Placement(transformation(extent={{-20,-20},{20,20}}, rotation=90, origin={0,-120})));
-  LandingGear.Interfaces.Signals.RealOutput slip "slip ratio (V - omega*R)/max(|V|, v_eps)"
+  LandingGear.Control.Interfaces.RealOutput slip "slip ratio (V - omega*R)/max(|V|, v_eps)"
     annotation (Placement(transformation(extent={{100,-70},{120,-50}})));
-  LandingGear.Interfaces.Signals.RealOutput wheelSpeed(unit="m/s") "wheel circumferential speed omega*R"
+  LandingGear.Control.Interfaces.RealOutput wheelSpeed(unit="m/s") "wheel circumferential speed omega*R"
     annotation (Placement(transformation(extent={{100,-30},{120,-10}})));
-  LandingGear.Interfaces.Signals.RealInput axleSpeed(unit="m/s") if useAxleSpeed
+  LandingGear.Control.Interfaces.RealInput axleSpeed(unit="m/s") if useAxleSpeed
     "forward speed of the axle over the ground (useAxleSpeed = true)"
     annotation (Placement(transformation(extent={{-140,40},{-100,80}})));
-  LandingGear.Interfaces.Signals.RealInput frictionRatio(unit="1") if useWetRunway
+  LandingGear.Control.Interfaces.RealInput frictionRatio(unit="1") if useWetRunway
     "available friction over that of the runway curve, e.g. Tyres.WetRunway.frictionRatio (useWetRunway = true)"
     annotation (Placement(transformation(extent={{-140,-50},{-100,-10}})));
-  LandingGear.Interfaces.Signals.RealInput fluidDrag(unit="N") if useWetRunway
+  LandingGear.Control.Interfaces.RealInput fluidDrag(unit="N") if useWetRunway
     "fluid displacement drag T_F on the tyre, positive backwards, e.g. Tyres.WetRunway.TF (useWetRunway = true)"
     annotation (Placement(transformation(extent={{-140,-100},{-100,-60}})));
   LandingGear.Units.Velocity v "axle (aircraft) speed";
@@ -49,9 +49,9 @@ model WheelContact "Braked wheel on the runway: wheel inertia, slip, friction la
   LandingGear.Tyres.FrictionCurve curve(final law=law, final runway=runway, final scale=frictionScale) "mu(slip)"
     annotation (Placement(transformation(extent={{-60,-60},{-40,-40}})));
 protected
-  LandingGear.Interfaces.Signals.RealInput vAxle "axle speed (internal: input or der(axle.s))";
-  LandingGear.Interfaces.Signals.RealInput ratioIn "friction ratio (internal: input or 1)";
-  LandingGear.Interfaces.Signals.RealInput dragIn "fluid drag (internal: input or 0)";
+  LandingGear.Control.Interfaces.RealInput vAxle "axle speed (internal: input or der(axle.s))";
+  LandingGear.Control.Interfaces.RealInput ratioIn "friction ratio (internal: input or 1)";
+  LandingGear.Control.Interfaces.RealInput dragIn "fluid drag (internal: input or 0)";
 initial equation
   assert(R > 0, getInstanceName() + ": R must be > 0, got " + String(R));
   assert(J > 0, getInstanceName() + ": J must be > 0, got " + String(J));
@@ -118,7 +118,7 @@ up by the ground friction in a few hundredths of a second.</p>
 <p><b>Causal axle speed.</b> With <code>useAxleSpeed = true</code> the slip takes the axle speed
 from the input <code>axleSpeed</code> instead of <code>der(axle.s)</code>; the force still acts on
 <code>axle</code>. A leg model that has the axle speed as a state and an output
-(<code>Airframe.GearLeg.GearLegForeAft.axleSpeed</code>) then needs no differentiation of its
+(<code>Airframe.GearLeg.ForeAftCompliance.axleSpeed</code>) then needs no differentiation of its
 position, which keeps the exported model free of an alias state and of an algebraic loop through the
 friction law (<code>Examples.GearWalkBraking</code>).</p>
 <p><b>Wet runway.</b> With <code>useWetRunway = true</code> the friction coefficient of the runway

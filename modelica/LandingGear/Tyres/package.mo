@@ -12,7 +12,7 @@ magic formula with the constants of seed 002 eq. 5a-5c;</li>
 <li><a href=\"modelica://LandingGear.Tyres.WheelContact\">WheelContact</a>: braked wheel on the runway
 (wheel inertia, slip ratio regularised at low speed, friction law, rolling resistance of seed 000
 eq. 5.13-5.14, spin-up at touchdown);</li>
-<li><a href=\"modelica://LandingGear.Tyres.BondGraphTyreContact\">BondGraphTyreContact</a>: the same
+<li><a href=\"modelica://LandingGear.Tyres.BondGraphContact\">BondGraphContact</a>: the same
 friction as a bond-graph resistance (seed 001 &sect;4);</li>
 <li><code>Vertical</code>: vertical tyre force from deflection.</li>
 </ul>

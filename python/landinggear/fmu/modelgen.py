@@ -149,9 +149,9 @@ class _ModelEmitter:
         delays = ((self.dae.get("systems") or {}).get("temporal") or {}).get("delays") or []
         if delays:
             # rumoca's solve IR leaves delayed values to the host (an unfilled parameter slot): the
-            # FMU would see 0 for delay(u, T); Control.PadeDelay is the exportable approximation
+            # FMU would see 0 for delay(u, T); Control.Components.PadeDelay is the exportable approximation
             self.ctx.where = "equations"
-            self.ctx.fail("delay() (the target keeps no delay buffers; use Control.PadeDelay)",
+            self.ctx.fail("delay() (the target keeps no delay buffers; use Control.Components.PadeDelay)",
                           (delays[0].get("provenance") or {}).get("span"))
 
     # ---- shared emitters ----------------------------------------------------------------

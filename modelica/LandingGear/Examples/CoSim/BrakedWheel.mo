@@ -1,6 +1,6 @@
 within LandingGear.Examples.CoSim;
 block BrakedWheel "Aircraft share on one braked main wheel: valve command in, slip out (the plant of the anti-skid split)"
-  extends LandingGear.Interfaces.Signals.Block;
+  extends LandingGear.Control.Interfaces.Block;
   parameter LandingGear.Units.Mass aircraftMass = 13500 "aircraft mass (seed 001: 13,500 kg)";
   parameter Integer nWheels = 4 "braked main wheels sharing the aircraft";
   parameter LandingGear.Units.DimensionlessRatio weightShare = 0.85 "share of the weight on the main gear (seed 001 eq. 3)";
@@ -18,15 +18,15 @@ block BrakedWheel "Aircraft share on one braked main wheel: valve command in, sl
   parameter LandingGear.Units.Acceleration g = 9.81 "gravitational acceleration";
   parameter LandingGear.Units.Velocity vEps = 1 "speed below which the slip definition is regularised";
   parameter LandingGear.Units.AngularVelocity wEps = 0.1 "wheel speed below which the brake torque is regularised";
-  LandingGear.Interfaces.Signals.RealInput u "servo-valve command, -1 (vent) .. 1 (full supply)"
+  LandingGear.Control.Interfaces.RealInput u "servo-valve command, -1 (vent) .. 1 (full supply)"
     annotation (Placement(transformation(extent={{-140,-20},{-100,20}})));
-  LandingGear.Interfaces.Signals.RealOutput slip "slip ratio (v - omega*R)/v"
+  LandingGear.Control.Interfaces.RealOutput slip "slip ratio (v - omega*R)/v"
     annotation (Placement(transformation(extent={{100,50},{120,70}})));
-  LandingGear.Interfaces.Signals.RealOutput aircraftSpeed(unit="m/s") "aircraft ground speed"
+  LandingGear.Control.Interfaces.RealOutput aircraftSpeed(unit="m/s") "aircraft ground speed"
     annotation (Placement(transformation(extent={{100,10},{120,30}})));
-  LandingGear.Interfaces.Signals.RealOutput wheelSpeed(unit="m/s") "circumferential wheel speed omega*R"
+  LandingGear.Control.Interfaces.RealOutput wheelSpeed(unit="m/s") "circumferential wheel speed omega*R"
     annotation (Placement(transformation(extent={{100,-30},{120,-10}})));
-  LandingGear.Interfaces.Signals.RealOutput pressure(unit="Pa") "brake pressure"
+  LandingGear.Control.Interfaces.RealOutput pressure(unit="Pa") "brake pressure"
     annotation (Placement(transformation(extent={{100,-70},{120,-50}})));
   LandingGear.Units.Velocity v(start=touchdownSpeed, fixed=true) "aircraft ground speed (state)";
   LandingGear.Units.AngularVelocity w(start=touchdownSpeed/R, fixed=true) "wheel angular velocity (state)";

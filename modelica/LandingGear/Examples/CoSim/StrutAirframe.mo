@@ -1,6 +1,6 @@
 within LandingGear.Examples.CoSim;
 block StrutAirframe "Airframe (sprung mass), linear strut and axle (unsprung mass); input tyre force, output axle velocity"
-  extends LandingGear.Interfaces.Signals.Block;
+  extends LandingGear.Control.Interfaces.Block;
   parameter LandingGear.Units.Mass airframeMass = 1000 "sprung mass on this gear leg (> 0)";
   parameter LandingGear.Units.Mass axleMass = 100 "unsprung mass: axle, wheel, lower strut (> 0)";
   parameter LandingGear.Units.TranslationalSpringConstant strutStiffness = 2e5 "linearised strut stiffness (> 0)";
@@ -8,11 +8,11 @@ block StrutAirframe "Airframe (sprung mass), linear strut and axle (unsprung mas
   parameter LandingGear.Units.Velocity sinkSpeed = 3 "sink speed at touchdown (both masses)";
   parameter LandingGear.Units.DimensionlessRatio liftRatio = 1 "wing lift as a fraction of the airframe weight";
   parameter LandingGear.Units.Acceleration g = 9.81 "gravitational acceleration";
-  LandingGear.Interfaces.Signals.RealInput fTyre(unit="N") "vertical tyre force on the axle, upward positive"
+  LandingGear.Control.Interfaces.RealInput fTyre(unit="N") "vertical tyre force on the axle, upward positive"
     annotation (Placement(transformation(extent={{-140,-20},{-100,20}})));
-  LandingGear.Interfaces.Signals.RealOutput vAxle(unit="m/s") "axle vertical velocity, upward positive"
+  LandingGear.Control.Interfaces.RealOutput vAxle(unit="m/s") "axle vertical velocity, upward positive"
     annotation (Placement(transformation(extent={{100,30},{120,50}})));
-  LandingGear.Interfaces.Signals.RealOutput stroke(unit="m") "strut compression"
+  LandingGear.Control.Interfaces.RealOutput stroke(unit="m") "strut compression"
     annotation (Placement(transformation(extent={{100,-50},{120,-30}})));
   LandingGear.Units.Velocity vAirframe(start=-sinkSpeed, fixed=true) "airframe vertical velocity, upward positive";
   LandingGear.Units.Velocity vUnsprung(start=-sinkSpeed, fixed=true) "axle vertical velocity (state)";

@@ -1,13 +1,13 @@
 within LandingGear.Examples.CoSim;
 block Tyre "Vertical tyre with stiffness and damping; input axle velocity, output tyre force"
-  extends LandingGear.Interfaces.Signals.Block;
+  extends LandingGear.Control.Interfaces.Block;
   parameter LandingGear.Units.TranslationalSpringConstant tyreStiffness = 1e6 "vertical tyre stiffness (> 0)";
   parameter LandingGear.Units.TranslationalDampingConstant tyreDamping = 2e3 "vertical tyre damping (>= 0)";
-  LandingGear.Interfaces.Signals.RealInput vAxle(unit="m/s") "axle vertical velocity, upward positive"
+  LandingGear.Control.Interfaces.RealInput vAxle(unit="m/s") "axle vertical velocity, upward positive"
     annotation (Placement(transformation(extent={{-140,-20},{-100,20}})));
-  LandingGear.Interfaces.Signals.RealOutput fTyre(unit="N") "vertical ground force on the axle, upward positive"
+  LandingGear.Control.Interfaces.RealOutput fTyre(unit="N") "vertical ground force on the axle, upward positive"
     annotation (Placement(transformation(extent={{100,30},{120,50}})));
-  LandingGear.Interfaces.Signals.RealOutput deflection(unit="m") "tyre deflection"
+  LandingGear.Control.Interfaces.RealOutput deflection(unit="m") "tyre deflection"
     annotation (Placement(transformation(extent={{100,-50},{120,-30}})));
   LandingGear.Units.Position delta(start=0, fixed=true) "tyre deflection (state), positive when compressed";
 initial equation

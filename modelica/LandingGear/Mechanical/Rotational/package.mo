@@ -2,7 +2,7 @@ within LandingGear.Mechanical;
 package Rotational "Rotational mechanics: inertias, springs, dampers, friction, gears, sources, sensors"
   extends LandingGear.Icons.Package;
   annotation (Documentation(info="<html>
-<p>One-dimensional rotational mechanics on <code>Interfaces.Rotational.Flange</code> (angle phi,
+<p>One-dimensional rotational mechanics on <code>Rotational.Interfaces.Flange</code> (angle phi,
 cut torque tau). Bodies: <code>Inertia</code>, <code>InertiaWithFriction</code> (bearing friction
 with stiction, hybrid stuck/sliding). Massless friction (stuck/sliding hybrid, relative acceleration zero while
 stuck, see <code>PartialFriction</code>): <code>BearingFriction</code> (shaft to support),

@@ -2,7 +2,7 @@ within LandingGear.Mechanical;
 package Translational "Translational mechanics: masses, springs, dampers, stops, friction, sources, sensors"
   extends LandingGear.Icons.Package;
   annotation (Documentation(info="<html>
-<p>One-dimensional translational mechanics on <code>Interfaces.Translational.Flange</code>
+<p>One-dimensional translational mechanics on <code>Translational.Interfaces.Flange</code>
 (position s, cut force f, positive along +s acting on the component). Bodies: <code>Mass</code>,
 <code>MassWithStops</code> (elastic end stops), <code>MassWithFriction</code> (Coulomb friction with
 stiction, hybrid stuck/sliding). Massless friction between two flanges: <code>CoulombFriction</code>

@@ -1,0 +1,67 @@
+within LandingGear.Hydraulic.Components;
+model Line "Lumped hydraulic line: laminar resistance, inertance and compressibility"
+  parameter LandingGear.Hydraulic.OilProperties oil "oil properties";
+  parameter LandingGear.Units.Length L = 1 "line length";
+  parameter LandingGear.Units.Length D = 0.006 "inner diameter";
+  parameter Boolean useInertance = true "= true to include the fluid inertance rho*L/A"
+    annotation (Evaluate=true, choices(checkBox=true));
+  parameter LandingGear.Units.AbsolutePressure p_start = 101325 "initial pressure";
+  parameter LandingGear.Units.VolumeFlowRate q_start = 0 "initial flow (with inertance)";
+  parameter Boolean fixInitialPressure = true "= false if the line pressure is imposed from outside"
+    annotation (Evaluate=true, choices(checkBox=true));
+  final parameter LandingGear.Units.Area A = 3.14159265358979*D^2/4 "flow section";
+  final parameter LandingGear.Units.Volume V = A*L "oil volume of the line";
+  final parameter LandingGear.Units.HydraulicResistance R = 128*oil.rho*oil.nu*L/(3.14159265358979*D^4)
+    "Hagen-Poiseuille resistance";
+  final parameter LandingGear.Units.HydraulicInertance I = oil.rho*L/A "fluid inertance";
+  LandingGear.Hydraulic.Interfaces.Port_a port_a "inlet"
+    annotation (Placement(transformation(extent={{-110,-10},{-90,10}})));
+  LandingGear.Hydraulic.Interfaces.Port_b port_b "outlet"
+    annotation (Placement(transformation(extent={{90,-10},{110,10}})));
+  LandingGear.Units.VolumeFlowRate q_a "flow from port_a into the lumped volume";
+  LandingGear.Units.VolumeFlowRate q_b "flow from the lumped volume out of port_b";
+  LandingGear.Units.Pressure p "pressure of the lumped volume (middle of the line)";
+initial equation
+  assert(L > 0, getInstanceName() + ": L must be > 0, got " + String(L));
+  assert(D > 0, getInstanceName() + ": D must be > 0, got " + String(D));
+  if fixInitialPressure then
+    p = p_start;
+  end if;
+  if useInertance then
+    q_a = q_start;
+  end if;
+  if useInertance then
+    q_b = q_start;
+  end if;
+equation
+  port_a.q = q_a;
+  port_b.q = -q_b;
+  if useInertance then
+    I/2*der(q_a) = port_a.p - p - R/2*q_a;
+  else
+    port_a.p - p = R/2*q_a;
+  end if;
+  if useInertance then
+    I/2*der(q_b) = p - port_b.p - R/2*q_b;
+  else
+    p - port_b.p = R/2*q_b;
+  end if;
+  V/oil.beta*der(p) = q_a - q_b;
+  annotation (
+    Icon(coordinateSystem(preserveAspectRatio=true, extent={{-100,-100},{100,100}}), graphics={
+      Rectangle(extent={{-90,15},{90,-15}}, lineColor={0,0,255}, fillColor={170,213,255}, fillPattern=FillPattern.HorizontalCylinder),
+      Text(extent={{-150,70},{150,30}}, textString="%name", textColor={0,0,255}),
+      Text(extent={{-150,-30},{150,-60}}, textString="L=%L")}),
+    Documentation(info="<html><p>One lumped segment of a hydraulic line (seed: brake line between
+servo-valve and brake), drawn as a T: half the resistance and inertance on each side of the
+lumped compressibility, so either port may face a pressure source, a valve or a volume:</p>
+<pre>  I/2*der(q_a) = port_a.p - p - R/2*q_a        (R/2*q_a = port_a.p - p without inertance)
+  I/2*der(q_b) = p - port_b.p - R/2*q_b
+  C*der(p) = q_a - q_b
+  R = 128*rho*nu*L/(pi*D^4),  I = rho*L/A,  C = A*L/beta</pre>
+<p>Fed by a pressure step and closed at port_b (no inertance) the line fills with the time
+constant <code>tau = R*C/2</code>; with inertance it rings at <code>w_n = 1/sqrt(I*C/2)</code>
+with damping <code>zeta = R/4*sqrt(2*C/I)</code>. A dead end or a flow source at a port with
+inertance, or two lines in series, constrain an inertance flow: the tool reduces the index
+(rumoca does); start such a line with <code>q_start = 0</code> or the imposed flow.</p></html>"));
+end Line;
