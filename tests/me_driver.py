@@ -249,6 +249,10 @@ def _run(fmu, nx, nz, nominals, stop_time, dt, names, vrs, types, rtol, restart,
                 break
             fmu.enterEventMode()
             changed, term, t_next = _event_mode(fmu)
+            if term:  # terminateSimulation from the event iteration: no continuous-time mode after it
+                events.append((t, kind, changed))
+                record(t)
+                break
             fmu.enterContinuousTimeMode()
             events.append((t, kind, changed))
             if len(events) > max_events:

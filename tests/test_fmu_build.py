@@ -383,10 +383,12 @@ def test_string_parameter(tmp_path):
     s = FMU2Slave(guid=md.guid, unzipDirectory=extract(str(fmu)), modelIdentifier=md.coSimulation.modelIdentifier,
                   instanceName="s")
     s.instantiate()
-    assert s.getString([v.valueReference]) == [b"nose gear"]
-    s.setString([v.valueReference], ["main gear"])
+    with pytest.raises(Exception):  # FMI 2.0 4.2.4: no fmi2GetXXX in the instantiated state
+        s.getString([v.valueReference])
     s.setupExperiment(startTime=0)
     s.enterInitializationMode()
+    assert s.getString([v.valueReference]) == [b"nose gear"]
+    s.setString([v.valueReference], ["main gear"])
     s.exitInitializationMode()
     assert s.getString([v.valueReference]) == [b"main gear"]
     with pytest.raises(Exception):

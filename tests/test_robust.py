@@ -55,8 +55,8 @@ def test_declared_ranges_are_those_of_issue_9():
     for law in laws:  # every law on every runway (the deceleration law in two regimes: dry, contaminated)
         mine = [r for r in gear if r.spec.parameters["law"] == law]
         assert mine, law
-        covered = [w for r in mine for w in (lambda v: v if isinstance(v, list) else [v])(r.spec.parameters["runway"])]
-        assert sorted(covered) == sorted(RUNWAYS), (law, covered)
+        covered = {w for r in mine for w in (lambda v: v if isinstance(v, list) else [v])(r.spec.parameters["runway"])}
+        assert covered == set(RUNWAYS), (law, covered)  # (a flooded range repeats "wet" with water depths)
     dry = rs["GearWalkBraking deceleration dry"].spec.parameters  # the law cycles the brake only there
     assert dry["runway"] == "dry" and {"discFriction", "strutStiffness"} <= set(dry)
     for name in ("AntiSkidLanding", "AntiSkidLandingBondGraph"):
