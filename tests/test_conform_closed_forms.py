@@ -134,7 +134,7 @@ def test_non_strict_relation_on_a_discrete_value_at_its_boundary_rumoca(at_least
 # and CS at 1e-6 is already close to its own 1e-8 result (or, for the relay, both carry the error).
 CONVERGENCE = [
     # model, signal, stop time [s] (the disagreement lies before it), converged ratio ME-CS at 1e-8
-    ("LandingGear.Examples.GearWalkBraking", "actuator.dxValve", 21.0),
+    ("LandingGear.Examples.GearWalkBraking", "actuator.valve.yd", 21.0),
     ("LandingGear.Examples.NH90CrashLanding", "_state_coordinates[8]", None),
 ]
 
