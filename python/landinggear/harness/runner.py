@@ -288,6 +288,24 @@ class FMUSession:
             raise ValueError("the start values of " + ", ".join(left) + " could not be set")
         getters = self._fast_real_getters(inst, self._getters(inst, rec))
         do_step = _raw_do_step(inst)
+
+        def step(t, h):
+            try:
+                do_step(t, h)
+            except FMICallException as exc:
+                if exc.status == fmi2Discard and inst.getBooleanStatus(fmi2Terminated):
+                    return inst.getRealStatus(fmi2LastSuccessfulTime)
+                raise
+            return None
+
+        variable = bool(md.coSimulation.canHandleVariableCommunicationStepSize)
+        return self._communicate(inst, getters, step, variable, start, stop, interval, timeout, t0, trajectories)
+
+    @staticmethod
+    def _communicate(inst, getters, step, variable, start, stop, interval, timeout, t0, trajectories):
+        """The communication loop of fmpy.simulate_fmu shared by both FMI versions: steps to
+        start + n*interval (the last one shortened to the stop time when ``variable``), sampling the
+        getters; ``step(t, h)`` returns None, or the last successful time when the FMU terminated."""
         times: list[float] = []
         rows: list[list] = []
 
@@ -300,7 +318,6 @@ class FMUSession:
 
         if trajectories:
             sample(start)
-        variable = bool(md.coSimulation.canHandleVariableCommunicationStepSize)
         t, n, early = start, 0, False
         while not (t > stop or math.isclose(t, stop)):
             if timeout is not None and _time.perf_counter() - t0 > timeout:
@@ -311,17 +328,13 @@ class FMUSession:
                 if not variable:
                     break
                 nxt = stop
-            try:
-                do_step(t, nxt - t)
-                t = nxt
-            except FMICallException as exc:
-                if exc.status == fmi2Discard and inst.getBooleanStatus(fmi2Terminated):
-                    t = inst.getRealStatus(fmi2LastSuccessfulTime)
-                    early = True
-                    if trajectories:
-                        sample(t)
-                    break
-                raise
+            last = step(t, nxt - t)
+            if last is not None:
+                t, early = last, True
+                if trajectories:
+                    sample(t)
+                break
+            t = nxt
             if trajectories:
                 sample(t)
             if math.isclose(t, regular):
@@ -353,41 +366,12 @@ class FMUSession:
         if left:
             raise ValueError("the start values of " + ", ".join(left) + " could not be set")
         getters = self._getters(inst, rec)
-        times: list[float] = []
-        rows: list[list] = []
 
-        def sample(t):
-            times.append(t)
-            row = []
-            for _, get in getters:
-                row.extend(get())
-            rows.append(row)
+        def step(t, h):
+            _event, terminate, _early, last = inst.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+            return last if terminate else None
 
-        if trajectories:
-            sample(start)
-        t, n, early = start, 0, False
-        while not (t > stop or math.isclose(t, stop)):
-            if timeout is not None and _time.perf_counter() - t0 > timeout:
-                break
-            regular = start + (n + 1) * interval
-            nxt = stop if (regular > stop and not math.isclose(regular, stop)) else regular
-            _event, terminate, _early, last = inst.doStep(currentCommunicationPoint=t, communicationStepSize=nxt - t)
-            if terminate:
-                t, early = last, True
-                if trajectories:
-                    sample(t)
-                break
-            t = nxt
-            if trajectories:
-                sample(t)
-            if math.isclose(t, regular):
-                n += 1
-        if not trajectories:
-            sample(t)
-        inst.terminate()
-        names = [n for ns, _ in getters for n in ns]
-        cols = {n: [r[i] for r in rows] for i, n in enumerate(names)}
-        return times, cols, early
+        return self._communicate(inst, getters, step, True, start, stop, interval, timeout, t0, trajectories)
     def _fast_real_getters(self, inst, getters):
         """The Real getters of _getters with their value-reference and value arrays made once
         (fmpy's getReal builds both at every call: a third of the Python time of a CS run with
