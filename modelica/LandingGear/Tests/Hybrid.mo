@@ -330,6 +330,50 @@ The experiment asks for a tolerance of 1e-9: <code>dp</code> is the difference o
 values, so its error is about the tolerance times 2e7 Pa (20 Pa at 1e-6).</p></html>"));
   end LargeEffortDifference;
 
+  model ParameterStarts "Discrete Boolean, Integer and Real variables whose start values are parameters (start = p, fixed = true)"
+    extends LandingGear.Icons.TestCase;
+    parameter Boolean startLocked = true "start value of closed";
+    parameter Integer n0 = 3 "start value of count";
+    parameter Real r0(unit="1") = 2.5 "start value of level";
+    parameter Integer nNext = n0 + 1 "a parameter bound to n0";
+    parameter LandingGear.Units.Time tSwitch = 0.5 "time of the one event";
+    parameter LandingGear.Units.Time tRelease = 2 "latched opens and following drops to 0 from here on (after StopTime: never)";
+    discrete output Boolean closed(start=startLocked, fixed=true) "not startLocked from tSwitch on";
+    discrete output Integer count(start=n0, fixed=true) "n0, then n0 + 1 from tSwitch on";
+    discrete output Integer twice(start=2*n0, fixed=true) "2 n0, then 2 n0 + 5 from tSwitch on (start bound to a parameter expression)";
+    discrete output Real level(start=r0, fixed=true) "r0, then 2 r0 from tSwitch on";
+    discrete output Integer following(start=nNext, fixed=true) "nNext = n0 + 1 until tRelease (start bound to a bound parameter)";
+    discrete output Boolean latched(start=startLocked, fixed=true) "startLocked until tRelease (its when-clause does not fire before)";
+    output Real x(start=0, fixed=true) "integral of (if closed then level else -level)";
+  equation
+    when time >= tSwitch then
+      closed = not pre(closed);
+      count = pre(count) + 1;
+      twice = pre(twice) + 5;
+      level = 2*pre(level);
+    end when;
+    when time >= tRelease then
+      latched = false;
+      following = 0;
+    end when;
+    der(x) = if closed then level else -level;
+    annotation (experiment(StopTime=1, Interval=0.01),
+      Icon(graphics={Line(points={{-80,-40},{0,-40},{0,40},{80,40}}, color={255,0,255}),
+        Ellipse(extent={{-90,-30},{-70,-50}}, lineColor={0,0,0}, fillColor={0,0,0}, fillPattern=FillPattern.Solid),
+        Text(extent={{-150,150},{150,110}}, textString="%name", textColor={0,0,255})}),
+      Documentation(info="<html><p>Discrete variables of each type whose start value is a parameter or a
+parameter expression, with <code>fixed = true</code>: their value before the first event is that
+parameter's value (the one set before initialisation, not the compiled default), as for the latch of
+<a href=\"modelica://LandingGear.Retraction.Latch\">Retraction.Latch</a> whose <code>startLocked</code>
+gives the state of the latch at t = 0. Closed form, with s = startLocked:
+<code>closed = s</code>, <code>count = n0</code>, <code>twice = 2 n0</code>, <code>level = r0</code> before
+<code>tSwitch</code>; <code>closed = not s</code>, <code>count = n0 + 1</code>, <code>twice = 2 n0 + 5</code>,
+<code>level = 2 r0</code> from it on; <code>latched = s</code> and <code>following = n0 + 1</code> until
+<code>tRelease</code>;
+<code>x = &plusmn;r0 tSwitch &plusmn; 2 r0 (t - tSwitch)</code> (+ while closed): for the defaults
+<code>x(1) = 2.5*0.5 - 5*0.5 = -1.25</code>.</p></html>"));
+  end ParameterStarts;
+
   annotation (Documentation(info="<html><p>Small hybrid models exercising the FMU export: state events
 with reinit, sampled control, hysteresis, stick-slip friction, a stiff relief-valve volume, terminate()
 and a nonlinear algebraic loop. The FMU tests (tests/test_fmu_*.py) compare Model Exchange and

@@ -557,6 +557,42 @@ class _FnCtx:
         return out
 
 
+class _ParamExprCtx(_FnCtx):
+    """A DAE expression of parameters outside a function (a start value bound to parameters):
+    a parameter's coordinate reads its P slot, ``slot_of(variable id, element)``."""
+
+    def __init__(self, dae, ctx, names, slot_of, what):
+        super().__init__(dae, {"name": what}, ctx, names)
+        self.slot_of = slot_of
+        self.what = what
+
+    def fail(self, what, eid=None):
+        span = (self.E[eid].get("provenance") or {}).get("span") if eid is not None else None
+        self.ctx.where = self.what
+        self.ctx.fail(what, span)
+
+    def expr(self, eid, elem=None):
+        op = self.E[eid]["operation"]
+        c = op.get("coordinate") or {}
+        if op["kind"] == "coordinate" and c.get("kind") in ("parameter", "constant"):
+            s = self.slot_of(c.get("id"), elem or 0)
+            if s is None:
+                self.fail(f"reference to a {c.get('kind')} without a value slot", eid)
+            return s
+        return super().expr(eid, elem)
+
+
+def parameter_expression(dae: dict, ctx, names: dict, eid: int, slot_of, what: str, elem=None):
+    """(statements, C expression) of the DAE expression ``eid`` of parameters, element ``elem``
+    of an array; the statements (reductions) go before it. UnsupportedConstruct (through ``ctx``)
+    for what it cannot translate, naming ``what``."""
+    fc = _ParamExprCtx(dae, ctx, names, slot_of, what)
+    e = fc.expr(eid, elem)
+    if fc.helpers:
+        fc.fail("a call of one output of a function with several outputs", eid)
+    return list(fc.pre), e
+
+
 def result_dims(dae, fn, types=None):
     """Dimensions of each output of function fn (in the order of its results)."""
     if types is None:

@@ -355,11 +355,49 @@ class _ModelEmitter:
             init_blocks.append((lines, {slot(targets[i]) for i in o}))
             for i in o:
                 self.init_targets.add(_slotpair(targets[i]))
+        init_blocks += self._discrete_starts()
         for lines, _ in _dependency_order(init_blocks):
             self.out.append("    {")
             self.out.extend(lines)
             self.out.append("    }")
         self.out.append("}\n")
+
+    def _discrete_starts(self):
+        """Initial assignments of the discrete variables whose start value is an expression of
+        parameters (``Boolean closed(start = startLocked, fixed = true)``): rumoca 0.10.2 gives
+        them no initial assignment and at most the compiled default of the expression, so their
+        value before the first event is computed here from the parameters as set before
+        initialisation (MLS 8.6: pre(v) = v.start at the initial event). Returns (lines,
+        written slots) blocks and records the slots in ``init_targets``."""
+        E = self.dae["expressions"]
+        bindings = self.solve["layout"]["bindings"]
+        byid = {v["id"]: v for v in self.dae["variables"]}
+
+        def slot_of(vid, elem):
+            v = byid.get(vid)
+            names = (v.get("scalar_names") or [v["name"]]) if v else []
+            b = bindings.get(names[elem]) if elem < len(names) else None
+            return slot(b) if b is not None else None
+
+        blocks = []
+        for v in self.dae["variables"]:
+            if not v["role"].startswith("discrete"):
+                continue
+            st = (v.get("attributes") or {}).get("start")
+            if not isinstance(st, int) or not 0 <= st < len(E) or E[st].get("variability") != "parameter":
+                continue
+            names = v.get("scalar_names") or [v["name"]]
+            dims = (E[st].get("value_type") or {}).get("dimensions") or []
+            for si, sname in enumerate(names):
+                b = bindings.get(sname)
+                if b is None or _slotpair(b) in self.init_targets:
+                    continue
+                pre, e = funcgen.parameter_expression(self.dae, self.ctx, self.ctx.fn_names, st, slot_of,
+                                                      f"start value of {v['name']}", si if dims else None)
+                lines = [f"        {x}" for x in pre] + [f"        {slot(b)} = {e};"]
+                blocks.append((lines, {slot(b)}))
+                self.init_targets.add(_slotpair(b))
+        return blocks
 
     def _initial_blocks(self, ini):
         """Rows and unknowns of the blocks of initial equations (lg_iblock_*); an unknown in P
@@ -632,7 +670,6 @@ class _ModelEmitter:
         role = v["role"]
         starts = self._start_values(v, a)
         calc_params = {i for k, i in self.init_targets if k == SLOT_P}
-        calc_states = {i for k, i in self.init_targets if k == SLOT_Y}
         for si, sname in enumerate(v.get("scalar_names") or [v["name"]]):
             b = self.solve["layout"]["bindings"].get(sname)
             if b is None:
@@ -654,7 +691,8 @@ class _ModelEmitter:
             enum_lits = enum_info.get(v["name"])
             if enum_lits:
                 typ = "Enumeration"
-            calculated = idx in (calc_params if role == "parameter" else calc_states)
+            calculated = idx in calc_params if role == "parameter" else \
+                (SLOT_Y if kind == "Y" else SLOT_P, idx) in self.init_targets
             # FMI 2.0 (2.2.7): a value the importer cannot change is causality local, variability
             # constant, initial exact; fmi2Set* on it fails naming it
             frozen = role == "parameter" and v["name"] in structural and not calculated
@@ -828,7 +866,7 @@ def _causality(role, a, typ, kind, calculated, frozen):
     elif caus == "output":
         initial = "calculated"
     elif kind == "P":
-        initial = "exact"
+        initial = "calculated" if calculated else "exact"
     else:
         initial = "calculated"
     if caus == "input":
