@@ -96,3 +96,31 @@ def test_set_before_initialisation_by_hand(fmu):
 def test_rumoca_agrees(sim, values):
     res = sim(MODEL, params=dict(values))
     _check(res, values, res.time)
+
+
+LATCH = "LandingGear.Tests.Hybrid.LatchAtStart"
+
+
+def latch_closed_form(startLocked, t, tRelease=0.5, tCapture=0.75):
+    closed = startLocked if t < tRelease else t >= tCapture
+    closed_time = (min(t, tRelease) if startLocked else 0.0) + max(0.0, t - tCapture)
+    return closed, closed_time
+
+
+@pytest.mark.parametrize("fmi_type", ["CoSimulation", "ModelExchange"])
+@pytest.mark.parametrize("locked", [True, False])
+def test_when_equation_keeps_pre_while_the_event_settles(fmu_of, fmi_type, locked):
+    """``release = not lever`` is true for one sweep of the initial event iteration (lever still at
+    its start value); the when-equation's value is pre(closed) unless its condition is true at the
+    solution of the event. The FMU read the value of the previous sweep instead and the latch
+    opened at t = 0 (GearRetraction's downlock without its initial() branch)."""
+    fmu = fmu_of(LATCH)
+    res = simulate_fmu(str(fmu), fmi_type=fmi_type, output=["closed", "release", "closedTime"],
+                       start_values={} if locked else {"startLocked": False}, output_interval=0.01)
+    for i in (0, 10, len(res["time"]) - 1):
+        t = float(res["time"][i])
+        closed, closed_time = latch_closed_form(locked, t)
+        assert bool(res["closed"][i]) == closed, (t, locked)
+        assert bool(res["release"][i]) == (t >= 0.5)
+        assert float(res["closedTime"][i]) == pytest.approx(closed_time, abs=2e-9)
+

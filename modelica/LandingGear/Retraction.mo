@@ -106,8 +106,9 @@ actuator approaches its dead centre (h = 0 at 99.5&deg;) at full retraction.</p>
   equation
     phi = flange.phi;
     inReach = abs(phi - phiLock) < tolerance;
-    // the start state is set by an initial() branch: a start value bound to a parameter is not
-    // carried into every FMU build of a discrete variable
+    // the start state is set by an initial() branch, not by start = startLocked alone: rumoca
+    // 0.10.2's simulator opens the latch at t = 0 when the release command passes through true
+    // while the initial event settles (Tests.Hybrid.LatchAtStart; the FMUs keep it closed)
     when initial() then
       closed = startLocked;
     elsewhen release then

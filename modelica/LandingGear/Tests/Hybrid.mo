@@ -374,6 +374,40 @@ gives the state of the latch at t = 0. Closed form, with s = startLocked:
 <code>x(1) = 2.5*0.5 - 5*0.5 = -1.25</code>.</p></html>"));
   end ParameterStarts;
 
+  model LatchAtStart "A latch closed at the start whose release condition passes through true while the initial event iteration settles"
+    extends LandingGear.Icons.TestCase;
+    parameter Boolean startLocked = true "latch closed at t = 0";
+    parameter LandingGear.Units.Time tRelease = 0.5 "the lever is released here";
+    parameter LandingGear.Units.Time tCapture = 0.75 "the latch is captured again here";
+    discrete output Boolean lever "true until tRelease";
+    discrete output Boolean release "not lever";
+    discrete output Boolean closed(start=startLocked, fixed=true) "state of the latch";
+    output Real closedTime(start=0, fixed=true) "time spent closed";
+  equation
+    lever = not time >= tRelease;
+    release = not lever;
+    when release then
+      closed = false;
+    elsewhen time >= tCapture then
+      closed = true;
+    end when;
+    der(closedTime) = if closed then 1 else 0;
+    annotation (experiment(StopTime=1, Interval=0.01),
+      Icon(graphics={Rectangle(extent={{-60,40},{40,-40}}, lineColor={0,0,0}),
+        Line(points={{-40,20},{20,20},{20,-20},{-40,-20}}, color={0,0,0}, thickness=1),
+        Text(extent={{-150,150},{150,110}}, textString="%name", textColor={0,0,255})}),
+      Documentation(info="<html><p>The pattern of
+<a href=\"modelica://LandingGear.Retraction.Latch\">Retraction.Latch</a> in
+<a href=\"modelica://LandingGear.Examples.GearRetraction\">Examples.GearRetraction</a>: the release
+command is computed from another discrete variable (<code>lever</code>), which holds its start value
+(false) until the equations of the initial event have been solved, so a solver that sweeps the
+discrete equations sees <code>release = true</code> once on the way to the solution. A when-equation
+keeps <code>pre(closed)</code> unless its condition becomes true at the solution of the event (MLS
+8.3.5 and appendix B), so the latch stays closed. Closed form: <code>closed</code> = startLocked on
+[0, tRelease), false on [tRelease, tCapture), true from tCapture on;
+<code>closedTime(1) = tRelease + 1 - tCapture</code> = 0.75 (0.25 with startLocked = false).</p></html>"));
+  end LatchAtStart;
+
   annotation (Documentation(info="<html><p>Small hybrid models exercising the FMU export: state events
 with reinit, sampled control, hysteresis, stick-slip friction, a stiff relief-valve volume, terminate()
 and a nonlinear algebraic loop. The FMU tests (tests/test_fmu_*.py) compare Model Exchange and
