@@ -87,7 +87,7 @@ def test_model_table_names_every_field_once_in_order(tmp_path):
     _, _, info = generate_sources("Small", tmp_path / "c", file=src)
     model_c = (tmp_path / "c" / "model.c").read_text()
     fields = struct_fields(HEADER)
-    assert len(fields) == 69 and len(set(fields)) == 69
+    assert len(fields) == 68 and len(set(fields)) == 68
     assert table_fields(model_c) == fields
     r = subprocess.run(["gcc", "-std=c99", "-Wall", "-Wextra", "-Werror", "-Wno-unused-parameter", "-c",
                         "-I", str(tmp_path / "c"), "-o", str(tmp_path / "model.o"), str(tmp_path / "c" / "model.c")],
@@ -97,6 +97,14 @@ def test_model_table_names_every_field_once_in_order(tmp_path):
     kinds = re.search(r"lg_var_kind\[\d+\] = \{([^}]*)\}", model_c).group(1)
     assert [int(k) for k in kinds.split(",")] == [modelgen.SLOT[v.kind] for v in info.variables]
     assert {v.name: v.kind for v in info.variables} == {"a": "P", "label": "S", "y": "Y", "der(y)": "D"}
+
+
+def test_every_field_is_read_by_the_runtime():
+    """No field of struct lg_model is generated for nothing: each is read (``M->field``) by a
+    runtime file (lg_disc_mode, rumoca's per-row pre() modes, was filled in and never read)."""
+    src = "\n".join(p.read_text() for p in sorted(RUNTIME_DIR.glob("*.c")))
+    unread = [f for f in struct_fields(HEADER) if not re.search(r"->" + f + r"\b", src)]
+    assert unread == []
 
 
 def test_derivative_slot_is_read_through_the_runtime(fmu_of):

@@ -445,8 +445,6 @@ class _ModelEmitter:
         _int_array(self.out, "lg_disc_clock", [slot_clock.get(p, -1) for p in tk])
         user_slots = {_slotpair(b) for b in self.solve["layout"]["bindings"].values()}
         _int_array(self.out, "lg_disc_internal", [0 if p in user_slots else 1 for p in tk])
-        modes = {"EventEntry": 0, "Fixed": 1, "FollowCurrent": 2}
-        _int_array(self.out, "lg_disc_mode", [modes.get(m, 2) for m in dis.get("pre_modes", [])])
         _int_array(self.out, "lg_pre_dest", [b["dest_p_index"] for b in self.pre])
         _int_array(self.out, "lg_pre_kind", [SLOT_Y if "Y" in b["source"] else SLOT_P for b in self.pre])
         _int_array(self.out, "lg_pre_src", [list(b["source"].values())[0]["index"] for b in self.pre])
@@ -866,7 +864,7 @@ class _ModelEmitter:
             ("init_row_prog", "lg_init_row_prog"), ("iblock_rows", "lg_iblock_rows"),
             ("iblock_vars", "lg_iblock_vars"), ("iblock_off", "lg_iblock_off"),
             ("runtime_assign", "lg_runtime_assign"), ("discrete", "lg_discrete"),
-            ("disc_kind", "lg_disc_kind"), ("disc_index", "lg_disc_index"), ("disc_mode", "lg_disc_mode"),
+            ("disc_kind", "lg_disc_kind"), ("disc_index", "lg_disc_index"),
             ("disc_clock", "lg_disc_clock"), ("disc_internal", "lg_disc_internal"),
             ("pre_dest", "lg_pre_dest"), ("pre_kind", "lg_pre_kind"), ("pre_src", "lg_pre_src"),
             ("roots", "lg_roots"), ("rel_mem", "lg_rel_mem"), ("rel_dom", "lg_rel_dom"),

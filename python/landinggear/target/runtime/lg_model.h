@@ -68,8 +68,6 @@ typedef struct lg_model {
     void (*discrete)(double t, const double *Y, const double *P, double *out);
     const int *disc_kind;       /* per discrete row: LG_SLOT_Y or LG_SLOT_P of its target */
     const int *disc_index;      /* per discrete row: index of its target in Y or P */
-    const int *disc_mode;       /* per discrete row: rumoca's pre() mode 0 event entry, 1 fixed, 2 follow
-                                 * current (not read: the event iteration needs no modes) */
     const int *disc_clock;      /* per discrete row: clock that activates it, -1: unclocked */
     const int *disc_internal;   /* per discrete row: 1 if its target is rumoca's own (when memory) */
     const int *pre_dest;        /* per pre() snapshot: P index receiving the value */
