@@ -149,6 +149,28 @@ int solve_block(inst_t *c, res_prog_fn fn, const int *row_prog, const int *rows,
             eval_rows(c, fn, row_prog, rows, n, Fn);
             if (norm_inf(Fn, n) < fn0 || norm_inf(Fn, n) == 0.0) { ok = 1; break; }
         }
+        if (ok && norm_inf(Fn, n) > 0.5 * fn0) {
+            /* a step that barely lowers the residual: shorter steps while they lower it more.
+             * Newton on a square-root law (a turbulent orifice whose flow is given: the port
+             * pressure of a servo valve whose spool crosses its centre) overshoots to the mirror
+             * point, -(p - p0), and back; each full step lowers the residual a little, so the
+             * iteration cycled between +-2e9 Pa (Tests.Hydraulic.ServoActuator, CS with CVODE) */
+            double best = norm_inf(Fn, n), lb = lam, l;
+            for (l = 0.5 * lam; l > 1e-6; l *= 0.5) {
+                double r;
+                for (j = 0; j < n; j++) *var_ptr(c, vars[j]) = y0[j] + l * dy[j];
+                eval_rows(c, fn, row_prog, rows, n, Fn);
+                r = norm_inf(Fn, n);
+                if (!(r < best)) break;
+                best = r;
+                lb = l;
+            }
+            if (lb != l) {
+                for (j = 0; j < n; j++) *var_ptr(c, vars[j]) = y0[j] + lb * dy[j];
+                eval_rows(c, fn, row_prog, rows, n, Fn);
+            }
+            lam = lb;
+        }
         for (j = 0; j < n; j++)
             if (!(fabs(dy[j]) <= 10.0 * hs[j])) resolved = 0;
         if (!ok && resolved && isfinite(fn0)) {
