@@ -163,3 +163,37 @@ def test_me_difference_is_integration_error_that_converges(tmp_path, model, sign
     assert s["tolerance"] == 1e-6
     assert ratio(me_exp, cs_exp) > 1.0  # the disagreement conform reports
     assert ratio(me_tight, cs_tight) < 0.25  # gone at 1e-8: integration error, not a model difference
+
+
+# GearRetraction: the leg swings into the downlock at 12.56 s with its kinetic energy at a sharp
+# peak. At the experiment's tolerance 1e-6 rumoca's simulator is the farthest from the converged
+# solution (CS at 1e-8): ratio 1.6 against 0.89 (CS) and 0.14 (ME); at 1e-8 every backend is within
+# 0.03 of it. An integration error of rumoca's simulator at the experiment's tolerance.
+@pytest.mark.timeout(900)
+def test_rumoca_difference_is_integration_error_that_converges(tmp_path):
+    from landinggear import conform as cf
+
+    model, signal, stop = "LandingGear.Examples.GearRetraction", "kineticEnergy", 13.0
+    fmu = str(build_fmu(model, out_dir=tmp_path, compiler="rumoca", opt="-O1"))
+    s = cf.run_settings(model)
+    assert s["tolerance"] == 1e-6
+    grid = cf.common_grid(stop, s["interval"])
+
+    def fmu_run(fmi_type, rtol):
+        r = simulate_fmu(fmu, fmi_type=fmi_type, relative_tolerance=rtol, output=[signal],
+                         output_interval=s["interval"], stop_time=stop)
+        return r["time"], r[signal]
+
+    def rumoca_run(rtol):
+        tr = simulate(model, stop_time=stop, dt=s["interval"], rtol=rtol, atol=rtol)  # as conform runs it
+        return tr.time, tr[signal]
+
+    def ratio(a, b):
+        return cf.compare_signals(signal, *a, *b, grid, 1, cf.Limits()).ratio
+
+    converged = fmu_run("CoSimulation", 1e-8)
+    rumoca_exp, rumoca_tight = rumoca_run(s["tolerance"]), rumoca_run(1e-8)
+    assert ratio(rumoca_exp, converged) > 1.0  # the disagreement conform reports
+    assert ratio(fmu_run("CoSimulation", s["tolerance"]), converged) < 1.0
+    assert ratio(fmu_run("ModelExchange", s["tolerance"]), converged) < 1.0
+    assert ratio(rumoca_tight, converged) < 0.25  # gone at 1e-8: integration error
