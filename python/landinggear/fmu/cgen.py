@@ -74,7 +74,7 @@ class Ctx:
     spans: list = field(default_factory=list)
     fn_names: dict = field(default_factory=dict)  # DAE function id -> C name
     locate: object = None  # callable(span) -> "file:line:col"
-    fn_resolve: object = None  # callable(owner, site) -> C name, for call sites of other tables
+    fn_resolve: object = None  # callable(owner, site, text=None) -> C name, for call sites of other tables
 
     def fail(self, what: str, span=None):
         loc = self.locate(span) if (self.locate and span) else "unknown location"
@@ -304,6 +304,12 @@ class ProgEmitter:
         owner = site.get("owner")
         # call-site owners are not function ids: the callee is identified by its signature
         name = self.ctx.fn_resolve(owner, site) if self.ctx.fn_resolve is not None else None
+        if isinstance(name, tuple):
+            # functions of one signature: the one the source of this equation calls by name
+            text_of = getattr(self.ctx.locate, "text", None)
+            text = text_of(self.span) if (text_of is not None and self.span) else None
+            if text:
+                name = self.ctx.fn_resolve(owner, site, text)
         if isinstance(name, tuple):
             self.ctx.fail(f"call of a function whose signature is shared by {', '.join(name)} "
                           "(cannot tell which one is called)", self.span)

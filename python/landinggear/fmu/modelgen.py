@@ -197,7 +197,8 @@ class _ModelEmitter:
         """The Modelica functions the equations call (fmu.funcgen)."""
         fn_src, fn_names, fn_code = funcgen.generate(self.dae, self.ctx)
         self.ctx.fn_names = fn_names
-        self.ctx.fn_resolve = lambda owner, site: _resolve_call(self.dae, fn_names, owner, site, fn_code)
+        self.ctx.fn_resolve = lambda owner, site, text=None: _resolve_call(self.dae, fn_names, owner, site, fn_code,
+                                                                           text)
         self.out.append(fn_src)
 
     # ---- continuous -----------------------------------------------------------------
@@ -1144,9 +1145,11 @@ def _signature(dae, fn):
     return ins, outs
 
 
-def _resolve_call(dae, names, owner, site, code=None):
+def _resolve_call(dae, names, owner, site, code=None, text=None):
     """The C function of a PureCall site, found by the callee's signature (input shapes and
-    scalar kinds, output shapes); a tuple of names when several functions share it."""
+    scalar kinds, output shapes); a tuple of names when several functions share it. ``text``:
+    the source of the equation that makes the call; of functions that share the signature, the
+    one whose name is called there (``esduForce(`` or ``Vertical.esduForce(``), when only one is."""
     fns = dae.get("functions", []) or []
     kind = {"real": "real", "integer": "integer", "boolean": "boolean"}
     ins = tuple((tuple(i.get("dimensions") or []), kind.get((i.get("scalar") or {}).get("kind"), "integer"))
@@ -1163,6 +1166,12 @@ def _resolve_call(dae, names, owner, site, code=None):
         return (sp.get("source"), sp.get("start"), sp.get("end")) if sp else f["name"]
 
     distinct = {ident(f): f["name"] for f in cands}
+    if len(distinct) > 1 and text:
+        called = [f for f in cands
+                  if re.search(r"(?<![\w.])(?:\w+\.)*" + re.escape(f["name"].rsplit(".", 1)[-1]) + r"\s*\(", text)]
+        if len({ident(f) for f in called}) == 1:
+            cands = called
+            distinct = {ident(f): f["name"] for f in cands}
     if len(distinct) == 1:
         # ... but rumoca also specialises a function per call (loop ranges folded with the
         # arguments): those copies are one function only when their C code is the same
