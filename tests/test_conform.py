@@ -63,6 +63,24 @@ def test_final_value_compared_without_the_tube():
     assert d.final_ratio > 1
 
 
+def test_final_values_at_each_runs_own_end():
+    """Two runs that terminate() 4 us apart (within the end-time tolerance), a Boolean turning true
+    at the terminating event: at the final time each run's own final value counts. The later run
+    interpolated at the earlier end read 0.998 against 1 (PilotBrakingLanding.stopped, ratio 1.1)."""
+    def run(name, end):
+        t = np.append(np.arange(0.0, 9.82 + 1e-9, 0.01), [end, end])
+        v = np.append(np.zeros(len(t) - 1), 1.0)
+        return {"backend": name, "status": "terminated", "end_time": end, "time": t, "values": {"stopped": v}}
+
+    settings = {"stop_time": 10.0, "interval": 0.01}
+    a, b = run("fmu-cs", 9.821845), run("rumoca", 9.821841)
+    p = cf.compare_pair(a, b, ["stopped"], settings, LIM)
+    assert p.verdict == "agree" and p.worst_final.final_a == p.worst_final.final_b == 1.0
+    late = run("fmu-me", 9.821841)
+    late["values"]["stopped"][-1] = 0.0  # the final value differs: still a difference
+    assert cf.compare_pair(a, late, ["stopped"], settings, LIM).verdict == "differ"
+
+
 def test_nan_on_one_side_is_a_difference():
     t = np.linspace(0, 1, 11)
     b = t.copy()

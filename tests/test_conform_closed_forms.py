@@ -197,3 +197,28 @@ def test_rumoca_difference_is_integration_error_that_converges(tmp_path):
     assert ratio(fmu_run("CoSimulation", s["tolerance"]), converged) < 1.0
     assert ratio(fmu_run("ModelExchange", s["tolerance"]), converged) < 1.0
     assert ratio(rumoca_tight, converged) < 0.25  # gone at 1e-8: integration error
+
+
+# PilotBrakingLanding ends by terminate() at the event where the speed falls below stopSpeed; the
+# output ``stopped = not running`` is true from that event on, so its final value is true (rumoca
+# and CS: 1). fmpy's Model Exchange loop records the values before the event and leaves its loop on
+# terminateSimulation without the values after it, so conform's ME run ends with stopped = 0. An
+# importer that records after the event iteration (tests/me_driver.py) reads stopped = true from the
+# same ME FMU at the same instant.
+@pytest.mark.timeout(900)
+def test_terminating_event_values_of_the_me_fmu(tmp_path):
+    from me_driver import simulate_literal
+
+    model = "LandingGear.Examples.PilotBrakingLanding"
+    fmu = str(build_fmu(model, out_dir=tmp_path, compiler="rumoca", opt="-O1"))
+    out = ["stopped", "aircraftSpeed", "stopTime"]
+    lit = simulate_literal(fmu, output_interval=0.01, outputs=out)
+    cs = simulate_fmu(fmu, fmi_type="CoSimulation", output=out)
+    me = simulate_fmu(fmu, fmi_type="ModelExchange", output=out)
+    t_stop = float(cs["time"][-1])
+    assert 5.0 < t_stop < 60.0  # terminate() before the stop time
+    assert lit.time[-1] == pytest.approx(t_stop, abs=1e-4) and me["time"][-1] == pytest.approx(t_stop, abs=1e-4)
+    assert lit.values["aircraftSpeed"][-1] == pytest.approx(15 / 3.6, rel=1e-6)  # the event: v = stopSpeed
+    assert lit.values["stopped"][-1] == 1.0 and bool(cs["stopped"][-1])  # true after the event
+    assert lit.values["stopped"][-2] == 0.0  # ... and not before it
+    assert not bool(me["stopped"][-1])  # fmpy's ME loop: the last row is the one before the event

@@ -98,6 +98,20 @@ def _sample(t: np.ndarray, v: np.ndarray, grid: np.ndarray) -> np.ndarray:
     return np.interp(grid, t[keep], v[keep])
 
 
+def _end_at(t, end: float) -> np.ndarray:
+    """The output times of a run that ended at ``t[-1]``, within the end-time tolerance of the
+    common end ``end``, with its final point (and the points at that instant) moved to ``end``:
+    "at the final time" is each run's own final value. Interpolated 4 us before a run's end,
+    a Boolean that turns true at a terminate() event read 0.998 (PilotBrakingLanding.stopped)."""
+    t = np.array(t, float)
+    last = t[-1]
+    if last > end:
+        before = t[t < last]
+        if len(before) == 0 or before[-1] < end:
+            t[t == last] = end
+    return t
+
+
 def _band(x: np.ndarray, k: int) -> tuple[np.ndarray, np.ndarray]:
     """Running minimum and maximum of ``x`` over the ``k`` neighbours on each side."""
     if k <= 0:
@@ -186,11 +200,14 @@ def compare_pair(ra: dict, rb: dict, names: list[str], settings: dict, limits: L
     step = grid[1] - grid[0] if len(grid) > 1 else dt
     time_tol = limits.time_tol if limits.time_tol is not None else dt
     k = max(0, int(math.ceil(time_tol / step - 1e-9)))
+    ta, tb = ra["time"], rb["time"]
+    if res.verdict == "agree":  # end times within the tolerance: compare the final values at the end
+        ta, tb = _end_at(ta, end), _end_at(tb, end)
     for name in names:
         if name not in ra["values"] or name not in rb["values"]:
             res.missing.append(name)
             continue
-        d = compare_signals(name, ra["time"], ra["values"][name], rb["time"], rb["values"][name], grid, k, limits)
+        d = compare_signals(name, ta, ra["values"][name], tb, rb["values"][name], grid, k, limits)
         res.compared += 1
         res.ratios[name] = [d.ratio, d.final_ratio]
         if res.worst is None or d.ratio > res.worst.ratio:
