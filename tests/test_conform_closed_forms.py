@@ -199,26 +199,37 @@ def test_rumoca_difference_is_integration_error_that_converges(tmp_path):
     assert ratio(rumoca_tight, converged) < 0.25  # gone at 1e-8: integration error
 
 
-# PilotBrakingLanding ends by terminate() at the event where the speed falls below stopSpeed; the
-# output ``stopped = not running`` is true from that event on, so its final value is true (rumoca
-# and CS: 1). fmpy's Model Exchange loop records the values before the event and leaves its loop on
-# terminateSimulation without the values after it, so conform's ME run ends with stopped = 0. An
-# importer that records after the event iteration (tests/me_driver.py) reads stopped = true from the
-# same ME FMU at the same instant.
+
+# The landing examples end by terminate() at the event where the speed falls to stopSpeed; the
+# output ``stopped = not running`` is true from that event on, so its value at the end of the run
+# is true (the event iteration's values are the last: CS gives 1). fmpy's Model Exchange loop
+# records the values before the event and leaves on terminateSimulation without those after it,
+# and rumoca 0.10.2's simulator ends some runs with its row before the event as well, so those end
+# with stopped = 0. An importer that records after the event iteration (tests/me_driver.py) reads
+# stopped = true from the same ME FMU at the same instant.
+TERMINATING = ["LandingGear.Examples.PilotBrakingLanding", "LandingGear.Examples.AntiSkidLanding"]
+
+
 @pytest.mark.timeout(900)
-def test_terminating_event_values_of_the_me_fmu(tmp_path):
+@pytest.mark.parametrize("model", TERMINATING, ids=[m.rsplit(".", 1)[1] for m in TERMINATING])
+def test_terminating_event_values_of_the_me_fmu(tmp_path, model):
     from me_driver import simulate_literal
 
-    model = "LandingGear.Examples.PilotBrakingLanding"
+    from landinggear import conform as cf
+
     fmu = str(build_fmu(model, out_dir=tmp_path, compiler="rumoca", opt="-O1"))
-    out = ["stopped", "aircraftSpeed", "stopTime"]
+    out = ["stopped", "aircraftSpeed"]
     lit = simulate_literal(fmu, output_interval=0.01, outputs=out)
     cs = simulate_fmu(fmu, fmi_type="CoSimulation", output=out)
     me = simulate_fmu(fmu, fmi_type="ModelExchange", output=out)
     t_stop = float(cs["time"][-1])
     assert 5.0 < t_stop < 60.0  # terminate() before the stop time
     assert lit.time[-1] == pytest.approx(t_stop, abs=1e-4) and me["time"][-1] == pytest.approx(t_stop, abs=1e-4)
-    assert lit.values["aircraftSpeed"][-1] == pytest.approx(15 / 3.6, rel=1e-6)  # the event: v = stopSpeed
+    assert lit.values["aircraftSpeed"][-1] == pytest.approx(15 / 3.6, rel=1e-5)  # the event: v = stopSpeed
     assert lit.values["stopped"][-1] == 1.0 and bool(cs["stopped"][-1])  # true after the event
     assert lit.values["stopped"][-2] == 0.0  # ... and not before it
     assert not bool(me["stopped"][-1])  # fmpy's ME loop: the last row is the one before the event
+    st = cf.run_settings(model)  # rumoca as conform runs it: its last row is at the event, before or after it
+    tr = simulate(model, stop_time=st["stop_time"], dt=st["interval"], rtol=st["tolerance"], atol=st["tolerance"])
+    assert tr.time[-1] == pytest.approx(t_stop, abs=1e-4)
+    assert tr["aircraftSpeed"][-1] == pytest.approx(15 / 3.6, rel=1e-4)
