@@ -285,7 +285,7 @@ void reset_values(inst_t *c)
     }
 }
 
-inst_t *lg_new_instance(const char *name, int type, int logging, void *(*alloc)(size_t, size_t),
+inst_t *lg_new_instance(int fmi, const char *name, int type, int logging, void *(*alloc)(size_t, size_t),
                         void (*dealloc)(void *), lg_emit_fn emit, void *env, lg_any_fn logger)
 {
     inst_t *c;
@@ -298,6 +298,7 @@ inst_t *lg_new_instance(const char *name, int type, int logging, void *(*alloc)(
     c->emit = emit;
     c->env = env;
     c->logger = logger;
+    c->fmi = fmi;
     c->type = type;
     c->logging = logging ? 1 : 0;
     c->name = (char *)xcalloc(c, strlen(name ? name : "") + 1, 1);
@@ -462,3 +463,172 @@ int st_error(inst_t *c, const char *fn, const char *fmt, ...)
     return LG_ERROR;
 }
 
+
+/* ---- the API calls both FMI versions share -------------------------------------------------- */
+
+int lg_allowed(inst_t *c, const char *fn, unsigned states, unsigned ifaces)
+{
+    if (!(ifaces & (c->type == LG_CS ? IF_CS : IF_ME))) {
+        logmsg(c, LG_ERROR, "logStatusError", "%s: a %s function, this instance is %s", fn,
+               ifaces == IF_ME ? "Model Exchange" : "Co-Simulation",
+               c->type == LG_CS ? "Co-Simulation" : "Model Exchange");
+        return 0;
+    }
+    if (!(states & S_(c->state))) {
+        /* FMI 2.0 calls the Co-Simulation Step Mode stepComplete */
+        const char *st = c->fmi == 2 && c->type == LG_CS && c->state == ST_STEP ? "stepComplete" : state_name(c->state);
+        logmsg(c, LG_ERROR, "logStatusError", "%s: not allowed in %s (FMI %d.0 state machine)", fn, st, c->fmi);
+        return 0;
+    }
+    return 1;
+}
+
+int lg_not_terminated(inst_t *c, const char *fn)
+{
+    if (!c->terminate) return 1;
+    logmsg(c, LG_ERROR, "logStatusError", "%s: the model called terminate() at t=%.17g (%s): the simulation has "
+           "ended; call fmi%dTerminate, fmi%dReset or fmi%dFreeInstance", fn, c->t,
+           c->fmi == 2 ? "fmi2Terminated is true" : "terminateSimulation was returned", c->fmi, c->fmi, c->fmi);
+    return 0;
+}
+
+int lg_enter(inst_t *c, const char *fn, unsigned states, unsigned ifaces, int advances)
+{
+    return c && lg_allowed(c, fn, states, ifaces) && (!advances || lg_not_terminated(c, fn));
+}
+
+int lg_set_debug_logging(inst_t *c, const char *fn, int on)
+{
+    if (!lg_enter(c, fn, S_ANY, IF_BOTH, 0)) return LG_ERROR;
+    c->logging = on ? 1 : 0;
+    return LG_OK;
+}
+
+int lg_setup_experiment(inst_t *c, const char *fn, int tol_defined, double tol, double start, int stop_defined,
+                        double stop)
+{
+    if (!lg_enter(c, fn, S_(ST_INSTANTIATED), IF_BOTH, 0)) return LG_ERROR;
+    if (tol_defined && tol > 0) c->rtol = tol;
+    c->t = start;
+    c->stop_defined = stop_defined ? 1 : 0;
+    c->tstop = stop;
+    return LG_OK;
+}
+
+int lg_enter_initialization(inst_t *c, const char *fn)
+{
+    if (!lg_enter(c, fn, S_(ST_INSTANTIATED), IF_BOTH, 0)) return LG_ERROR;
+    c->state = ST_INIT;
+    return LG_OK;
+}
+
+int lg_terminate(inst_t *c, const char *fn)
+{
+    if (!lg_enter(c, fn, S_(ST_EVENT) | S_(ST_CONT) | S_(ST_STEP), IF_BOTH, 0)) return LG_ERROR;
+    c->state = ST_TERMINATED;
+    if (c->solver && c->logging) {
+        lg_solver_stats st;
+        lg_solver_get_stats(c->solver, &st);
+        logmsg(c, LG_OK, "logEvents", "solver: %ld steps, %ld rejected, %ld rhs, %ld jacobians, %ld LU, %ld indicator evaluations, %ld roots, %ld resets",
+               st.n_steps, st.n_rejected, st.n_rhs, st.n_jac, st.n_lu, st.n_ind, st.n_roots, st.n_resets);
+    }
+    return LG_OK;
+}
+
+int lg_reset(inst_t *c, const char *fn)
+{
+    if (!lg_enter(c, fn, S_ANY, IF_BOTH, 0)) return LG_ERROR;
+    if (c->solver) { lg_solver_free(c->solver); c->solver = NULL; }
+    reset_values(c);
+    c->rtol = 1e-6;
+    c->event_pending = 0;
+    return LG_OK;
+}
+
+int lg_enter_event_mode(inst_t *c, const char *fn, unsigned states, unsigned ifaces)
+{
+    if (!lg_enter(c, fn, states, ifaces, 0)) return LG_ERROR;
+    if ((ifaces & IF_CS) && c->type == LG_CS && !c->event_mode_used) {
+        logmsg(c, LG_ERROR, "logStatusError", "%s: the instance was created with eventModeUsed = false", fn);
+        return LG_ERROR;
+    }
+    if (!lg_not_terminated(c, fn)) return LG_ERROR;
+    c->state = ST_EVENT;
+    return LG_OK;
+}
+
+int lg_update_discrete(inst_t *c, const char *fn, unsigned ifaces, lg_event_info *info)
+{
+    int xch = 0;
+    if (!lg_enter(c, fn, S_(ST_EVENT), ifaces, 1)) return LG_ERROR;
+    if (event_iteration(c, &xch)) return fail(c);
+    info->need_update = 0;
+    info->terminate = c->terminate ? 1 : 0;
+    info->nominals_changed = 0;
+    /* true also when only a relation or a discrete variable changed: the right-hand side may
+     * then be discontinuous, and importers that restart their integrator only on this flag
+     * (the literal FMI 2.0 reading) must restart it (tests/me_driver.py is such an importer) */
+    info->values_changed = (xch || c->modes_changed) ? 1 : 0;
+    info->next_defined = isfinite(c->next_time) ? 1 : 0;
+    info->next_time = isfinite(c->next_time) ? c->next_time : 0.0;
+    return LG_OK;
+}
+
+int lg_enter_continuous_mode(inst_t *c, const char *fn)
+{
+    if (!lg_enter(c, fn, S_(ST_EVENT), IF_ME, 1)) return LG_ERROR;
+    c->state = ST_CONT;
+    return LG_OK;
+}
+
+int lg_api_completed_step(inst_t *c, const char *fn, int *enter_event, int *terminate)
+{
+    *enter_event = 0;
+    *terminate = 0;
+    if (!lg_enter(c, fn, S_(ST_CONT), IF_ME, 1)) return LG_ERROR;
+    return lg_completed_step(c, enter_event);
+}
+
+int lg_set_time(inst_t *c, const char *fn, double t)
+{
+    if (!lg_enter(c, fn, S_(ST_EVENT) | S_(ST_CONT), IF_ME, 1)) return LG_ERROR;
+    c->t = t;
+    c->dirty = 1;
+    return LG_OK;
+}
+
+/* 0 when n is the model's count `have` of `noun`, else the error logged and -1 */
+static int check_count(inst_t *c, const char *fn, const char *what, size_t n, int have, const char *noun)
+{
+    if ((int)n == have) return 0;
+    st_error(c, fn, "%s = %lu, the model has %d %s", what, (unsigned long)n, have, noun);
+    return -1;
+}
+
+int lg_set_continuous_states(inst_t *c, const char *fn, const char *what, const double *x, size_t nx)
+{
+    if (!lg_enter(c, fn, S_(ST_CONT), IF_ME, 1)) return LG_ERROR;
+    if (check_count(c, fn, what, nx, M->nx, "states")) return LG_ERROR;
+    memcpy(c->Y, x, sizeof(double) * nx);
+    c->dirty = 1;
+    return LG_OK;
+}
+
+int lg_get_vector(inst_t *c, const char *fn, int which, const char *what, double *out, size_t n)
+{
+    int have = which == LG_VEC_INDICATORS ? M->nzx : M->nx;
+    if (!lg_enter(c, fn, which == LG_VEC_NOMINALS ? S_ANY : S_MODEL, IF_ME, 0)) return LG_ERROR;
+    if (check_count(c, fn, what, n, have, which == LG_VEC_INDICATORS ? "event indicators" : "states")) return LG_ERROR;
+    if (n == 0 && which == LG_VEC_INDICATORS) return LG_OK;
+    if (which == LG_VEC_STATES) memcpy(out, c->Y, sizeof(double) * n);
+    else if (which == LG_VEC_NOMINALS) memcpy(out, M->x_nominal, sizeof(double) * n);
+    else {
+        if (compute(c)) return fail(c);
+        if (which == LG_VEC_DERIVATIVES) M->deriv(eval_time(c), c->Y, c->P, out);
+        else {
+            M->roots(c->t, c->Y, c->P, c->z);
+            export_indicators(c, c->z, out);
+        }
+    }
+    return LG_OK;
+}

@@ -29,13 +29,6 @@
 #include "fmi2Functions.h"
 #include "lg_runtime.h"
 
-#define S_(s) (1u << (s))
-#define S_ANY (S_(ST_INSTANTIATED) | S_(ST_INIT) | S_(ST_EVENT) | S_(ST_CONT) | S_(ST_STEP) | S_(ST_TERMINATED) | S_(ST_ERROR))
-#define S_READ (S_(ST_INIT) | S_(ST_EVENT) | S_(ST_CONT) | S_(ST_STEP) | S_(ST_TERMINATED) | S_(ST_ERROR))
-#define IF_ME 1u
-#define IF_CS 2u
-#define IF_BOTH 3u
-
 /* The message goes to the importer's logger as the format string with no arguments ('%'
  * doubled): importers that cannot read variadic arguments (Python ctypes loggers) get the text,
  * C importers that format it get the same text. */
@@ -52,36 +45,10 @@ static void emit2(inst_t *c, int st, const char *cat, const char *text)
     log((fmi2ComponentEnvironment)c->env, c->name, (fmi2Status)st, cat, esc);
 }
 
-/* the state machine: 1 when fn may be called now, else the reason logged and 0 */
-static int allowed(inst_t *c, const char *fn, unsigned states, unsigned ifaces)
-{
-    if (!(ifaces & (c->type == LG_CS ? IF_CS : IF_ME))) {
-        logmsg(c, LG_ERROR, "logStatusError", "%s: a %s function, this instance is %s", fn,
-               ifaces == IF_ME ? "Model Exchange" : "Co-Simulation",
-               c->type == LG_CS ? "Co-Simulation" : "Model Exchange");
-        return 0;
-    }
-    if (!(states & S_(c->state))) {
-        logmsg(c, LG_ERROR, "logStatusError", "%s: not allowed in %s (FMI 2.0 state machine)", fn,
-               c->type == LG_CS && c->state == ST_STEP ? "stepComplete" : state_name(c->state));
-        return 0;
-    }
-    return 1;
-}
-
-/* calls that advance the simulation after the model's terminate() */
-static int not_terminated(inst_t *c, const char *fn)
-{
-    if (!c->terminate) return 1;
-    logmsg(c, LG_ERROR, "logStatusError", "%s: the model called terminate() at t=%.17g (fmi2Terminated is true): "
-           "the simulation has ended; call fmi2Terminate, fmi2Reset or fmi2FreeInstance", fn, c->t);
-    return 0;
-}
-
 #define ENTER(fn, states, ifaces)                                                    \
     inst_t *c = (inst_t *)comp;                                                      \
     if (!c) return fmi2Error;                                                        \
-    if (!allowed(c, fn, states, ifaces)) return fmi2Error
+    if (!lg_allowed(c, fn, states, ifaces)) return fmi2Error
 
 /* ---- FMI 2.0 common ------------------------------------------------------------------------ */
 
@@ -90,10 +57,8 @@ const char *fmi2GetVersion(void) { return fmi2Version; }
 
 fmi2Status fmi2SetDebugLogging(fmi2Component comp, fmi2Boolean on, size_t n, const fmi2String cats[])
 {
-    ENTER("fmi2SetDebugLogging", S_ANY, IF_BOTH);
     (void)n; (void)cats;
-    c->logging = on ? 1 : 0;
-    return fmi2OK;
+    return (fmi2Status)lg_set_debug_logging((inst_t *)comp, "fmi2SetDebugLogging", on);
 }
 
 fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2String guid,
@@ -102,7 +67,7 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
 {
     (void)guid; (void)resourceLocation; (void)visible;
     if (!functions) return NULL;
-    return (fmi2Component)lg_new_instance(instanceName, fmuType == fmi2CoSimulation ? LG_CS : LG_ME, loggingOn,
+    return (fmi2Component)lg_new_instance(2, instanceName, fmuType == fmi2CoSimulation ? LG_CS : LG_ME, loggingOn,
                                           functions->allocateMemory, functions->freeMemory, emit2,
                                           functions->componentEnvironment, (lg_any_fn)functions->logger);
 }
@@ -115,19 +80,13 @@ void fmi2FreeInstance(fmi2Component comp)
 fmi2Status fmi2SetupExperiment(fmi2Component comp, fmi2Boolean toleranceDefined, fmi2Real tolerance,
                                fmi2Real startTime, fmi2Boolean stopTimeDefined, fmi2Real stopTime)
 {
-    ENTER("fmi2SetupExperiment", S_(ST_INSTANTIATED), IF_BOTH);
-    if (toleranceDefined && tolerance > 0) c->rtol = tolerance;
-    c->t = startTime;
-    c->stop_defined = stopTimeDefined;
-    c->tstop = stopTime;
-    return fmi2OK;
+    return (fmi2Status)lg_setup_experiment((inst_t *)comp, "fmi2SetupExperiment", toleranceDefined, tolerance,
+                                           startTime, stopTimeDefined, stopTime);
 }
 
 fmi2Status fmi2EnterInitializationMode(fmi2Component comp)
 {
-    ENTER("fmi2EnterInitializationMode", S_(ST_INSTANTIATED), IF_BOTH);
-    c->state = ST_INIT;
-    return fmi2OK;
+    return (fmi2Status)lg_enter_initialization((inst_t *)comp, "fmi2EnterInitializationMode");
 }
 
 fmi2Status fmi2ExitInitializationMode(fmi2Component comp)
@@ -138,31 +97,15 @@ fmi2Status fmi2ExitInitializationMode(fmi2Component comp)
 
 fmi2Status fmi2Terminate(fmi2Component comp)
 {
-    ENTER("fmi2Terminate", S_(ST_EVENT) | S_(ST_CONT) | S_(ST_STEP), IF_BOTH);
-    c->state = ST_TERMINATED;
-    if (c->solver && c->logging) {
-        lg_solver_stats st;
-        lg_solver_get_stats(c->solver, &st);
-        logmsg(c, LG_OK, "logEvents", "solver: %ld steps, %ld rejected, %ld rhs, %ld jacobians, %ld LU, %ld indicator evaluations, %ld roots, %ld resets",
-               st.n_steps, st.n_rejected, st.n_rhs, st.n_jac, st.n_lu, st.n_ind, st.n_roots, st.n_resets);
-    }
-    return fmi2OK;
+    return (fmi2Status)lg_terminate((inst_t *)comp, "fmi2Terminate");
 }
 
 fmi2Status fmi2Reset(fmi2Component comp)
 {
-    ENTER("fmi2Reset", S_ANY, IF_BOTH);
-    if (c->solver) { lg_solver_free(c->solver); c->solver = NULL; }
-    reset_values(c);
-    c->rtol = 1e-6;
-    return fmi2OK;
+    return (fmi2Status)lg_reset((inst_t *)comp, "fmi2Reset");
 }
 
 /* ---- values ------------------------------------------------------------------------------------ */
-
-#define S_SET_ME (S_(ST_INSTANTIATED) | S_(ST_INIT) | S_(ST_EVENT) | S_(ST_CONT))
-#define S_SET_CS (S_(ST_INSTANTIATED) | S_(ST_INIT) | S_(ST_STEP))
-#define S_SET (S_SET_ME | S_SET_CS)
 
 fmi2Status fmi2GetReal(fmi2Component comp, const fmi2ValueReference vr[], size_t nvr, fmi2Real value[])
 {
@@ -260,43 +203,8 @@ fmi2Status fmi2SetString(fmi2Component comp, const fmi2ValueReference vr[], size
 
 /* ---- FMU state (lg_state.c) ------------------------------------------------------------------ */
 
-fmi2Status fmi2GetFMUstate(fmi2Component comp, fmi2FMUstate *FMUstate)
-{
-    ENTER("fmi2GetFMUstate", S_ANY, IF_BOTH);
-    return (fmi2Status)lg_get_state(c, "fmi2GetFMUstate", FMUstate);
-}
-
-fmi2Status fmi2SetFMUstate(fmi2Component comp, fmi2FMUstate FMUstate)
-{
-    ENTER("fmi2SetFMUstate", S_ANY, IF_BOTH);
-    return (fmi2Status)lg_set_state(c, "fmi2SetFMUstate", FMUstate);
-}
-
-fmi2Status fmi2FreeFMUstate(fmi2Component comp, fmi2FMUstate *FMUstate)
-{
-    ENTER("fmi2FreeFMUstate", S_ANY, IF_BOTH);
-    return (fmi2Status)lg_free_state(c, "fmi2FreeFMUstate", FMUstate);
-}
-
-fmi2Status fmi2SerializedFMUstateSize(fmi2Component comp, fmi2FMUstate FMUstate, size_t *size)
-{
-    ENTER("fmi2SerializedFMUstateSize", S_ANY, IF_BOTH);
-    return (fmi2Status)lg_state_size(c, "fmi2SerializedFMUstateSize", FMUstate, size);
-}
-
-fmi2Status fmi2SerializeFMUstate(fmi2Component comp, fmi2FMUstate FMUstate, fmi2Byte serializedState[], size_t size)
-{
-    ENTER("fmi2SerializeFMUstate", S_ANY, IF_BOTH);
-    return (fmi2Status)lg_serialize_state(c, "fmi2SerializeFMUstate", FMUstate, (unsigned char *)serializedState, size);
-}
-
-fmi2Status fmi2DeSerializeFMUstate(fmi2Component comp, const fmi2Byte serializedState[], size_t size,
-                                   fmi2FMUstate *FMUstate)
-{
-    ENTER("fmi2DeSerializeFMUstate", S_ANY, IF_BOTH);
-    return (fmi2Status)lg_deserialize_state(c, "fmi2DeSerializeFMUstate", (const unsigned char *)serializedState,
-                                            size, FMUstate);
-}
+LG_FMU_STATE_API(fmi2Status, fmi2Component, fmi2FMUstate, fmi2Byte, fmi2GetFMUstate, fmi2SetFMUstate,
+                 fmi2FreeFMUstate, fmi2SerializedFMUstateSize, fmi2SerializeFMUstate, fmi2DeSerializeFMUstate)
 
 /* ---- directional derivatives (lg_deriv.c) ------------------------------------------------------ */
 
@@ -313,107 +221,23 @@ fmi2Status fmi2GetDirectionalDerivative(fmi2Component comp, const fmi2ValueRefer
 
 fmi2Status fmi2EnterEventMode(fmi2Component comp)
 {
-    ENTER("fmi2EnterEventMode", S_(ST_EVENT) | S_(ST_CONT), IF_ME);
-    if (!not_terminated(c, "fmi2EnterEventMode")) return fmi2Error;
-    c->state = ST_EVENT;
-    return fmi2OK;
+    return (fmi2Status)lg_enter_event_mode((inst_t *)comp, "fmi2EnterEventMode", S_(ST_EVENT) | S_(ST_CONT), IF_ME);
 }
 
 fmi2Status fmi2NewDiscreteStates(fmi2Component comp, fmi2EventInfo *info)
 {
-    int xch = 0;
-    ENTER("fmi2NewDiscreteStates", S_(ST_EVENT), IF_ME);
-    if (!not_terminated(c, "fmi2NewDiscreteStates")) return fmi2Error;
-    if (event_iteration(c, &xch)) return (fmi2Status)fail(c);
-    info->newDiscreteStatesNeeded = fmi2False;
-    info->terminateSimulation = c->terminate ? fmi2True : fmi2False;
-    info->nominalsOfContinuousStatesChanged = fmi2False;
-    /* true also when only a relation or a discrete variable changed: the right-hand side may
-     * then be discontinuous, and importers that restart their integrator only on this flag
-     * (the literal FMI 2.0 reading) must restart it (tests/me_driver.py is such an importer) */
-    info->valuesOfContinuousStatesChanged = (xch || c->modes_changed) ? fmi2True : fmi2False;
-    info->nextEventTimeDefined = isfinite(c->next_time) ? fmi2True : fmi2False;
-    info->nextEventTime = isfinite(c->next_time) ? c->next_time : 0.0;
+    lg_event_info e;
+    int st = lg_update_discrete((inst_t *)comp, "fmi2NewDiscreteStates", IF_ME, &e);
+    if (st != LG_OK) return (fmi2Status)st;
+    /* fmi2EventInfo has lg_event_info's fields in its order; fmi2Boolean is 0/1 */
+    *info = (fmi2EventInfo){e.need_update, e.terminate, e.nominals_changed, e.values_changed, e.next_defined,
+                            e.next_time};
     return fmi2OK;
 }
 
-fmi2Status fmi2EnterContinuousTimeMode(fmi2Component comp)
-{
-    ENTER("fmi2EnterContinuousTimeMode", S_(ST_EVENT), IF_ME);
-    if (!not_terminated(c, "fmi2EnterContinuousTimeMode")) return fmi2Error;
-    c->state = ST_CONT;
-    return fmi2OK;
-}
-
-fmi2Status fmi2CompletedIntegratorStep(fmi2Component comp, fmi2Boolean noSetFMUStatePriorToCurrentPoint,
-                                       fmi2Boolean *enterEventMode, fmi2Boolean *terminateSimulation)
-{
-    int ev = 0, st;
-    ENTER("fmi2CompletedIntegratorStep", S_(ST_CONT), IF_ME);
-    (void)noSetFMUStatePriorToCurrentPoint;
-    if (!not_terminated(c, "fmi2CompletedIntegratorStep")) return fmi2Error;
-    st = lg_completed_step(c, &ev);
-    *enterEventMode = ev ? fmi2True : fmi2False;
-    *terminateSimulation = fmi2False;
-    return (fmi2Status)st;
-}
-
-fmi2Status fmi2SetTime(fmi2Component comp, fmi2Real time)
-{
-    ENTER("fmi2SetTime", S_(ST_EVENT) | S_(ST_CONT), IF_ME);
-    if (!not_terminated(c, "fmi2SetTime")) return fmi2Error;
-    c->t = time;
-    c->dirty = 1;
-    return fmi2OK;
-}
-
-fmi2Status fmi2SetContinuousStates(fmi2Component comp, const fmi2Real x[], size_t nx)
-{
-    ENTER("fmi2SetContinuousStates", S_(ST_CONT), IF_ME);
-    if (!not_terminated(c, "fmi2SetContinuousStates")) return fmi2Error;
-    if ((int)nx != M->nx) return (fmi2Status)st_error(c, "fmi2SetContinuousStates", "nx = %lu, the model has %d states", (unsigned long)nx, M->nx);
-    memcpy(c->Y, x, sizeof(double) * nx);
-    c->dirty = 1;
-    return fmi2OK;
-}
-
-#define S_MODEL (S_(ST_INIT) | S_(ST_EVENT) | S_(ST_CONT) | S_(ST_TERMINATED) | S_(ST_ERROR))
-
-fmi2Status fmi2GetDerivatives(fmi2Component comp, fmi2Real dx[], size_t nx)
-{
-    ENTER("fmi2GetDerivatives", S_MODEL, IF_ME);
-    if ((int)nx != M->nx) return (fmi2Status)st_error(c, "fmi2GetDerivatives", "nx = %lu, the model has %d states", (unsigned long)nx, M->nx);
-    if (compute(c)) return (fmi2Status)fail(c);
-    M->deriv(eval_time(c), c->Y, c->P, dx);
-    return fmi2OK;
-}
-
-fmi2Status fmi2GetEventIndicators(fmi2Component comp, fmi2Real z[], size_t nz)
-{
-    ENTER("fmi2GetEventIndicators", S_MODEL, IF_ME);
-    if ((int)nz != M->nzx) return (fmi2Status)st_error(c, "fmi2GetEventIndicators", "nz = %lu, the model has %d event indicators", (unsigned long)nz, M->nzx);
-    if (nz == 0) return fmi2OK;
-    if (compute(c)) return (fmi2Status)fail(c);
-    M->roots(c->t, c->Y, c->P, c->z);
-    export_indicators(c, c->z, z);
-    return fmi2OK;
-}
-
-fmi2Status fmi2GetContinuousStates(fmi2Component comp, fmi2Real x[], size_t nx)
-{
-    ENTER("fmi2GetContinuousStates", S_MODEL, IF_ME);
-    if ((int)nx != M->nx) return (fmi2Status)st_error(c, "fmi2GetContinuousStates", "nx = %lu, the model has %d states", (unsigned long)nx, M->nx);
-    memcpy(x, c->Y, sizeof(double) * nx);
-    return fmi2OK;
-}
-
-fmi2Status fmi2GetNominalsOfContinuousStates(fmi2Component comp, fmi2Real x_nominal[], size_t nx)
-{
-    ENTER("fmi2GetNominalsOfContinuousStates", S_ANY, IF_ME);
-    if ((int)nx != M->nx) return (fmi2Status)st_error(c, "fmi2GetNominalsOfContinuousStates", "nx = %lu, the model has %d states", (unsigned long)nx, M->nx);
-    memcpy(x_nominal, M->x_nominal, sizeof(double) * nx);
-    return fmi2OK;
-}
+LG_ME_API(fmi2Status, fmi2Component, fmi2Real, fmi2Boolean, fmi2True, fmi2False, "nx", "nz",
+          fmi2EnterContinuousTimeMode, fmi2CompletedIntegratorStep, fmi2SetTime, fmi2SetContinuousStates,
+          fmi2GetDerivatives, fmi2GetEventIndicators, fmi2GetContinuousStates, fmi2GetNominalsOfContinuousStates)
 
 /* ---- Co-Simulation ---------------------------------------------------------------------------- */
 
@@ -442,7 +266,7 @@ fmi2Status fmi2DoStep(fmi2Component comp, fmi2Real currentCommunicationPoint, fm
     int ev;
     ENTER("fmi2DoStep", S_(ST_STEP), IF_CS);
     (void)noSetFMUStatePriorToCurrentCommunicationPoint;
-    if (!not_terminated(c, "fmi2DoStep")) return fmi2Error;
+    if (!lg_not_terminated(c, "fmi2DoStep")) return fmi2Error;
     return (fmi2Status)lg_do_step(c, currentCommunicationPoint, communicationStepSize, &t_reached, &ev);
 }
 

@@ -37,15 +37,6 @@
 #include "fmi3Functions.h"
 #include "lg_runtime.h"
 
-#define S_(s) (1u << (s))
-#define S_ANY (S_(ST_INSTANTIATED) | S_(ST_INIT) | S_(ST_EVENT) | S_(ST_CONT) | S_(ST_STEP) | S_(ST_TERMINATED) | S_(ST_ERROR))
-#define S_READ (S_(ST_INIT) | S_(ST_EVENT) | S_(ST_CONT) | S_(ST_STEP) | S_(ST_TERMINATED) | S_(ST_ERROR))
-#define S_SET (S_(ST_INSTANTIATED) | S_(ST_INIT) | S_(ST_EVENT) | S_(ST_CONT) | S_(ST_STEP))
-#define S_MODEL (S_(ST_INIT) | S_(ST_EVENT) | S_(ST_CONT) | S_(ST_TERMINATED) | S_(ST_ERROR))
-#define IF_ME 1u
-#define IF_CS 2u
-#define IF_BOTH 3u
-
 #define VR_TIME ((fmi3ValueReference)M->nvars)
 #define VR_IND0 ((fmi3ValueReference)M->nvars + 1u)
 
@@ -55,33 +46,10 @@ static void emit3(inst_t *c, int st, const char *cat, const char *text)
     log((fmi3InstanceEnvironment)c->env, (fmi3Status)st, cat, text);
 }
 
-static int allowed(inst_t *c, const char *fn, unsigned states, unsigned ifaces)
-{
-    if (!(ifaces & (c->type == LG_CS ? IF_CS : IF_ME))) {
-        logmsg(c, LG_ERROR, "logStatusError", "%s: a %s function, this instance is %s", fn,
-               ifaces == IF_ME ? "Model Exchange" : "Co-Simulation",
-               c->type == LG_CS ? "Co-Simulation" : "Model Exchange");
-        return 0;
-    }
-    if (!(states & S_(c->state))) {
-        logmsg(c, LG_ERROR, "logStatusError", "%s: not allowed in %s (FMI 3.0 state machine)", fn, state_name(c->state));
-        return 0;
-    }
-    return 1;
-}
-
-static int not_terminated(inst_t *c, const char *fn)
-{
-    if (!c->terminate) return 1;
-    logmsg(c, LG_ERROR, "logStatusError", "%s: the model called terminate() at t=%.17g (terminateSimulation was "
-           "returned): the simulation has ended; call fmi3Terminate, fmi3Reset or fmi3FreeInstance", fn, c->t);
-    return 0;
-}
-
 #define ENTER(fn, states, ifaces)                                                    \
     inst_t *c = (inst_t *)instance;                                                  \
     if (!c) return fmi3Error;                                                        \
-    if (!allowed(c, fn, states, ifaces)) return fmi3Error
+    if (!lg_allowed(c, fn, states, ifaces)) return fmi3Error
 
 /* ---- common ----------------------------------------------------------------------------------- */
 
@@ -90,10 +58,8 @@ const char *fmi3GetVersion(void) { return fmi3Version; }
 fmi3Status fmi3SetDebugLogging(fmi3Instance instance, fmi3Boolean loggingOn, size_t nCategories,
                                const fmi3String categories[])
 {
-    ENTER("fmi3SetDebugLogging", S_ANY, IF_BOTH);
     (void)nCategories; (void)categories;
-    c->logging = loggingOn ? 1 : 0;
-    return fmi3OK;
+    return (fmi3Status)lg_set_debug_logging((inst_t *)instance, "fmi3SetDebugLogging", loggingOn);
 }
 
 fmi3Instance fmi3InstantiateModelExchange(fmi3String instanceName, fmi3String instantiationToken,
@@ -102,7 +68,7 @@ fmi3Instance fmi3InstantiateModelExchange(fmi3String instanceName, fmi3String in
                                           fmi3LogMessageCallback logMessage)
 {
     (void)instantiationToken; (void)resourcePath; (void)visible;
-    return (fmi3Instance)lg_new_instance(instanceName, LG_ME, loggingOn, NULL, NULL, emit3, instanceEnvironment,
+    return (fmi3Instance)lg_new_instance(3, instanceName, LG_ME, loggingOn, NULL, NULL, emit3, instanceEnvironment,
                                          (lg_any_fn)logMessage);
 }
 
@@ -118,7 +84,7 @@ fmi3Instance fmi3InstantiateCoSimulation(fmi3String instanceName, fmi3String ins
     inst_t *c;
     (void)instantiationToken; (void)resourcePath; (void)visible;
     (void)requiredIntermediateVariables; (void)nRequiredIntermediateVariables; (void)intermediateUpdate;
-    c = lg_new_instance(instanceName, LG_CS, loggingOn, NULL, NULL, emit3, instanceEnvironment, (lg_any_fn)logMessage);
+    c = lg_new_instance(3, instanceName, LG_CS, loggingOn, NULL, NULL, emit3, instanceEnvironment, (lg_any_fn)logMessage);
     if (!c) return NULL;
     c->event_mode_used = eventModeUsed ? 1 : 0;
     c->early_return = earlyReturnAllowed ? 1 : 0;
@@ -146,13 +112,10 @@ void fmi3FreeInstance(fmi3Instance instance) { lg_free_instance((inst_t *)instan
 fmi3Status fmi3EnterInitializationMode(fmi3Instance instance, fmi3Boolean toleranceDefined, fmi3Float64 tolerance,
                                        fmi3Float64 startTime, fmi3Boolean stopTimeDefined, fmi3Float64 stopTime)
 {
-    ENTER("fmi3EnterInitializationMode", S_(ST_INSTANTIATED), IF_BOTH);
-    if (toleranceDefined && tolerance > 0) c->rtol = tolerance;
-    c->t = startTime;
-    c->stop_defined = stopTimeDefined ? 1 : 0;
-    c->tstop = stopTime;
-    c->state = ST_INIT;
-    return fmi3OK;
+    static const char *fn = "fmi3EnterInitializationMode";
+    inst_t *c = (inst_t *)instance;
+    int st = lg_setup_experiment(c, fn, toleranceDefined, tolerance, startTime, stopTimeDefined, stopTime);
+    return (fmi3Status)(st == LG_OK ? lg_enter_initialization(c, fn) : st);
 }
 
 fmi3Status fmi3ExitInitializationMode(fmi3Instance instance)
@@ -166,37 +129,18 @@ fmi3Status fmi3ExitInitializationMode(fmi3Instance instance)
 
 fmi3Status fmi3EnterEventMode(fmi3Instance instance)
 {
-    ENTER("fmi3EnterEventMode", S_(ST_EVENT) | S_(ST_CONT) | S_(ST_STEP), IF_BOTH);
-    if (c->type == LG_CS && !c->event_mode_used) {
-        logmsg(c, LG_ERROR, "logStatusError", "fmi3EnterEventMode: the instance was created with eventModeUsed = false");
-        return fmi3Error;
-    }
-    if (!not_terminated(c, "fmi3EnterEventMode")) return fmi3Error;
-    c->state = ST_EVENT;
-    return fmi3OK;
+    return (fmi3Status)lg_enter_event_mode((inst_t *)instance, "fmi3EnterEventMode",
+                                           S_(ST_EVENT) | S_(ST_CONT) | S_(ST_STEP), IF_BOTH);
 }
 
 fmi3Status fmi3Terminate(fmi3Instance instance)
 {
-    ENTER("fmi3Terminate", S_(ST_EVENT) | S_(ST_CONT) | S_(ST_STEP), IF_BOTH);
-    c->state = ST_TERMINATED;
-    if (c->solver && c->logging) {
-        lg_solver_stats st;
-        lg_solver_get_stats(c->solver, &st);
-        logmsg(c, LG_OK, "logEvents", "solver: %ld steps, %ld rejected, %ld rhs, %ld jacobians, %ld LU, %ld indicator evaluations, %ld roots, %ld resets",
-               st.n_steps, st.n_rejected, st.n_rhs, st.n_jac, st.n_lu, st.n_ind, st.n_roots, st.n_resets);
-    }
-    return fmi3OK;
+    return (fmi3Status)lg_terminate((inst_t *)instance, "fmi3Terminate");
 }
 
 fmi3Status fmi3Reset(fmi3Instance instance)
 {
-    ENTER("fmi3Reset", S_ANY, IF_BOTH);
-    if (c->solver) { lg_solver_free(c->solver); c->solver = NULL; }
-    reset_values(c);
-    c->rtol = 1e-6;
-    c->event_pending = 0;
-    return fmi3OK;
+    return (fmi3Status)lg_reset((inst_t *)instance, "fmi3Reset");
 }
 
 /* ---- values ------------------------------------------------------------------------------------ */
@@ -472,42 +416,8 @@ fmi3Status fmi3GetVariableDependencies(fmi3Instance instance, fmi3ValueReference
 
 /* ---- FMU state (lg_state.c) ------------------------------------------------------------------ */
 
-fmi3Status fmi3GetFMUState(fmi3Instance instance, fmi3FMUState *FMUState)
-{
-    ENTER("fmi3GetFMUState", S_ANY, IF_BOTH);
-    return (fmi3Status)lg_get_state(c, "fmi3GetFMUState", FMUState);
-}
-
-fmi3Status fmi3SetFMUState(fmi3Instance instance, fmi3FMUState FMUState)
-{
-    ENTER("fmi3SetFMUState", S_ANY, IF_BOTH);
-    return (fmi3Status)lg_set_state(c, "fmi3SetFMUState", FMUState);
-}
-
-fmi3Status fmi3FreeFMUState(fmi3Instance instance, fmi3FMUState *FMUState)
-{
-    ENTER("fmi3FreeFMUState", S_ANY, IF_BOTH);
-    return (fmi3Status)lg_free_state(c, "fmi3FreeFMUState", FMUState);
-}
-
-fmi3Status fmi3SerializedFMUStateSize(fmi3Instance instance, fmi3FMUState FMUState, size_t *size)
-{
-    ENTER("fmi3SerializedFMUStateSize", S_ANY, IF_BOTH);
-    return (fmi3Status)lg_state_size(c, "fmi3SerializedFMUStateSize", FMUState, size);
-}
-
-fmi3Status fmi3SerializeFMUState(fmi3Instance instance, fmi3FMUState FMUState, fmi3Byte serializedState[], size_t size)
-{
-    ENTER("fmi3SerializeFMUState", S_ANY, IF_BOTH);
-    return (fmi3Status)lg_serialize_state(c, "fmi3SerializeFMUState", FMUState, serializedState, size);
-}
-
-fmi3Status fmi3DeserializeFMUState(fmi3Instance instance, const fmi3Byte serializedState[], size_t size,
-                                   fmi3FMUState *FMUState)
-{
-    ENTER("fmi3DeserializeFMUState", S_ANY, IF_BOTH);
-    return (fmi3Status)lg_deserialize_state(c, "fmi3DeserializeFMUState", serializedState, size, FMUState);
-}
+LG_FMU_STATE_API(fmi3Status, fmi3Instance, fmi3FMUState, fmi3Byte, fmi3GetFMUState, fmi3SetFMUState,
+                 fmi3FreeFMUState, fmi3SerializedFMUStateSize, fmi3SerializeFMUState, fmi3DeserializeFMUState)
 
 /* ---- directional and adjoint derivatives (lg_deriv.c) ----------------------------------------- */
 
@@ -646,108 +556,24 @@ fmi3Status fmi3UpdateDiscreteStates(fmi3Instance instance, fmi3Boolean *discrete
                                     fmi3Boolean *valuesOfContinuousStatesChanged, fmi3Boolean *nextEventTimeDefined,
                                     fmi3Float64 *nextEventTime)
 {
-    int xch = 0;
-    ENTER("fmi3UpdateDiscreteStates", S_(ST_EVENT), IF_BOTH);
-    if (!not_terminated(c, "fmi3UpdateDiscreteStates")) return fmi3Error;
-    if (event_iteration(c, &xch)) return (fmi3Status)fail(c);
-    *discreteStatesNeedUpdate = fmi3False;
-    *terminateSimulation = c->terminate ? fmi3True : fmi3False;
-    *nominalsOfContinuousStatesChanged = fmi3False;
-    /* also when only a relation or a discrete variable changed (see fmi2NewDiscreteStates) */
-    *valuesOfContinuousStatesChanged = (xch || c->modes_changed) ? fmi3True : fmi3False;
-    *nextEventTimeDefined = isfinite(c->next_time) ? fmi3True : fmi3False;
-    *nextEventTime = isfinite(c->next_time) ? c->next_time : 0.0;
+    lg_event_info e;
+    int st = lg_update_discrete((inst_t *)instance, "fmi3UpdateDiscreteStates", IF_BOTH, &e);
+    if (st != LG_OK) return (fmi3Status)st;
+    *discreteStatesNeedUpdate = e.need_update ? fmi3True : fmi3False;
+    *terminateSimulation = e.terminate ? fmi3True : fmi3False;
+    *nominalsOfContinuousStatesChanged = e.nominals_changed ? fmi3True : fmi3False;
+    *valuesOfContinuousStatesChanged = e.values_changed ? fmi3True : fmi3False;
+    *nextEventTimeDefined = e.next_defined ? fmi3True : fmi3False;
+    *nextEventTime = e.next_time;
     return fmi3OK;
 }
 
 /* ---- Model Exchange -------------------------------------------------------------------------- */
 
-fmi3Status fmi3EnterContinuousTimeMode(fmi3Instance instance)
-{
-    ENTER("fmi3EnterContinuousTimeMode", S_(ST_EVENT), IF_ME);
-    if (!not_terminated(c, "fmi3EnterContinuousTimeMode")) return fmi3Error;
-    c->state = ST_CONT;
-    return fmi3OK;
-}
-
-fmi3Status fmi3CompletedIntegratorStep(fmi3Instance instance, fmi3Boolean noSetFMUStatePriorToCurrentPoint,
-                                       fmi3Boolean *enterEventMode, fmi3Boolean *terminateSimulation)
-{
-    int ev = 0, st;
-    ENTER("fmi3CompletedIntegratorStep", S_(ST_CONT), IF_ME);
-    (void)noSetFMUStatePriorToCurrentPoint;
-    if (!not_terminated(c, "fmi3CompletedIntegratorStep")) return fmi3Error;
-    st = lg_completed_step(c, &ev);
-    *enterEventMode = ev ? fmi3True : fmi3False;
-    *terminateSimulation = fmi3False;
-    return (fmi3Status)st;
-}
-
-fmi3Status fmi3SetTime(fmi3Instance instance, fmi3Float64 time)
-{
-    ENTER("fmi3SetTime", S_(ST_EVENT) | S_(ST_CONT), IF_ME);
-    if (!not_terminated(c, "fmi3SetTime")) return fmi3Error;
-    c->t = time;
-    c->dirty = 1;
-    return fmi3OK;
-}
-
-fmi3Status fmi3SetContinuousStates(fmi3Instance instance, const fmi3Float64 continuousStates[],
-                                   size_t nContinuousStates)
-{
-    ENTER("fmi3SetContinuousStates", S_(ST_CONT), IF_ME);
-    if (!not_terminated(c, "fmi3SetContinuousStates")) return fmi3Error;
-    if ((int)nContinuousStates != M->nx)
-        return (fmi3Status)st_error(c, "fmi3SetContinuousStates", "nContinuousStates = %lu, the model has %d",
-                                    (unsigned long)nContinuousStates, M->nx);
-    memcpy(c->Y, continuousStates, sizeof(double) * nContinuousStates);
-    c->dirty = 1;
-    return fmi3OK;
-}
-
-fmi3Status fmi3GetContinuousStateDerivatives(fmi3Instance instance, fmi3Float64 derivatives[], size_t nContinuousStates)
-{
-    ENTER("fmi3GetContinuousStateDerivatives", S_MODEL, IF_ME);
-    if ((int)nContinuousStates != M->nx)
-        return (fmi3Status)st_error(c, "fmi3GetContinuousStateDerivatives", "nContinuousStates = %lu, the model has %d",
-                                    (unsigned long)nContinuousStates, M->nx);
-    if (compute(c)) return (fmi3Status)fail(c);
-    M->deriv(eval_time(c), c->Y, c->P, derivatives);
-    return fmi3OK;
-}
-
-fmi3Status fmi3GetEventIndicators(fmi3Instance instance, fmi3Float64 eventIndicators[], size_t nEventIndicators)
-{
-    ENTER("fmi3GetEventIndicators", S_MODEL, IF_ME);
-    if ((int)nEventIndicators != M->nzx)
-        return (fmi3Status)st_error(c, "fmi3GetEventIndicators", "nEventIndicators = %lu, the model has %d",
-                                    (unsigned long)nEventIndicators, M->nzx);
-    if (nEventIndicators == 0) return fmi3OK;
-    if (compute(c)) return (fmi3Status)fail(c);
-    M->roots(c->t, c->Y, c->P, c->z);
-    export_indicators(c, c->z, eventIndicators);
-    return fmi3OK;
-}
-
-fmi3Status fmi3GetContinuousStates(fmi3Instance instance, fmi3Float64 continuousStates[], size_t nContinuousStates)
-{
-    ENTER("fmi3GetContinuousStates", S_MODEL, IF_ME);
-    if ((int)nContinuousStates != M->nx)
-        return (fmi3Status)st_error(c, "fmi3GetContinuousStates", "nContinuousStates = %lu, the model has %d",
-                                    (unsigned long)nContinuousStates, M->nx);
-    memcpy(continuousStates, c->Y, sizeof(double) * nContinuousStates);
-    return fmi3OK;
-}
-
-fmi3Status fmi3GetNominalsOfContinuousStates(fmi3Instance instance, fmi3Float64 nominals[], size_t nContinuousStates)
-{
-    ENTER("fmi3GetNominalsOfContinuousStates", S_ANY, IF_ME);
-    if ((int)nContinuousStates != M->nx)
-        return (fmi3Status)st_error(c, "fmi3GetNominalsOfContinuousStates", "nContinuousStates = %lu, the model has %d",
-                                    (unsigned long)nContinuousStates, M->nx);
-    memcpy(nominals, M->x_nominal, sizeof(double) * nContinuousStates);
-    return fmi3OK;
-}
+LG_ME_API(fmi3Status, fmi3Instance, fmi3Float64, fmi3Boolean, fmi3True, fmi3False, "nContinuousStates",
+          "nEventIndicators", fmi3EnterContinuousTimeMode, fmi3CompletedIntegratorStep, fmi3SetTime,
+          fmi3SetContinuousStates, fmi3GetContinuousStateDerivatives, fmi3GetEventIndicators, fmi3GetContinuousStates,
+          fmi3GetNominalsOfContinuousStates)
 
 fmi3Status fmi3GetNumberOfEventIndicators(fmi3Instance instance, size_t *nEventIndicators)
 {
@@ -768,7 +594,7 @@ fmi3Status fmi3GetNumberOfContinuousStates(fmi3Instance instance, size_t *nConti
 fmi3Status fmi3EnterStepMode(fmi3Instance instance)
 {
     ENTER("fmi3EnterStepMode", S_(ST_EVENT), IF_CS);
-    if (!not_terminated(c, "fmi3EnterStepMode")) return fmi3Error;
+    if (!lg_not_terminated(c, "fmi3EnterStepMode")) return fmi3Error;
     lg_cs_after_event(c);
     c->state = ST_STEP;
     return fmi3OK;
@@ -796,7 +622,7 @@ fmi3Status fmi3DoStep(fmi3Instance instance, fmi3Float64 currentCommunicationPoi
     *terminateSimulation = fmi3False;
     *earlyReturn = fmi3False;
     *lastSuccessfulTime = c->t;
-    if (!not_terminated(c, "fmi3DoStep")) return fmi3Error;
+    if (!lg_not_terminated(c, "fmi3DoStep")) return fmi3Error;
     if (c->event_pending) {
         logmsg(c, LG_ERROR, "logStatusError", "fmi3DoStep: an event at t=%.17g waits for Event Mode (fmi3EnterEventMode)", c->t);
         return fmi3Error;

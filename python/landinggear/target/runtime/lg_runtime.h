@@ -44,6 +44,19 @@ enum { LG_ME = 0, LG_CS = 1 };
  * terminate set; FMI 3.0 adds ConfigurationMode, not supported).  Stored in FMU states: append. */
 enum { ST_INSTANTIATED, ST_INIT, ST_EVENT, ST_CONT, ST_STEP, ST_TERMINATED, ST_ERROR };
 
+/* sets of states (one bit per ST_ state) in which an API function may be called */
+#define S_(s) (1u << (s))
+#define S_ANY (S_(ST_INSTANTIATED) | S_(ST_INIT) | S_(ST_EVENT) | S_(ST_CONT) | S_(ST_STEP) | S_(ST_TERMINATED) | S_(ST_ERROR))
+#define S_READ (S_(ST_INIT) | S_(ST_EVENT) | S_(ST_CONT) | S_(ST_STEP) | S_(ST_TERMINATED) | S_(ST_ERROR))
+#define S_MODEL (S_(ST_INIT) | S_(ST_EVENT) | S_(ST_CONT) | S_(ST_TERMINATED) | S_(ST_ERROR))
+#define S_SET_ME (S_(ST_INSTANTIATED) | S_(ST_INIT) | S_(ST_EVENT) | S_(ST_CONT))
+#define S_SET_CS (S_(ST_INSTANTIATED) | S_(ST_INIT) | S_(ST_STEP))
+#define S_SET (S_SET_ME | S_SET_CS)
+/* the interfaces an API function belongs to */
+#define IF_ME 1u
+#define IF_CS 2u
+#define IF_BOTH 3u
+
 struct lg_inst;
 /* the API layer's logger: text is the final message (not a format) */
 typedef void (*lg_emit_fn)(struct lg_inst *c, int status, const char *category, const char *text);
@@ -58,6 +71,7 @@ typedef struct lg_inst {
     lg_any_fn logger;   /* importer's logger callback (the API layer knows its type) */
     char *name;
     int type;           /* LG_ME / LG_CS */
+    int fmi;            /* FMI version of the API layer (2 or 3): the wording of its messages */
     int logging;
     int state;
     double t;
@@ -106,7 +120,7 @@ LG_INTERNAL double eval_time(inst_t *c);
 typedef void (*res_prog_fn)(int, double, const double *, const double *, double *);
 LG_INTERNAL int solve_block(inst_t *c, res_prog_fn fn, const int *row_prog, const int *rows, const int *vars, int n);
 /* a new instance with the start values (NULL: out of memory) */
-LG_INTERNAL inst_t *lg_new_instance(const char *name, int type, int logging, void *(*alloc)(size_t, size_t),
+LG_INTERNAL inst_t *lg_new_instance(int fmi, const char *name, int type, int logging, void *(*alloc)(size_t, size_t),
                                     void (*dealloc)(void *), lg_emit_fn emit, void *env, lg_any_fn logger);
 LG_INTERNAL void lg_free_instance(inst_t *c);
 LG_INTERNAL void reset_values(inst_t *c);
@@ -119,6 +133,38 @@ LG_INTERNAL int prepare_get(inst_t *c);
 LG_INTERNAL int set_value(inst_t *c, unsigned int vr, double v);
 LG_INTERNAL int set_string(inst_t *c, unsigned int vr, const char *v);
 LG_INTERNAL const char *state_name(int state);
+
+/* ---- lg_core.c: the API calls both FMI versions share ---------------------------------------
+ * Each takes the instance (NULL: LG_ERROR), the API function's name for messages, checks the
+ * state machine and returns an LG_ status; the API layers only convert types. */
+/* 1 when fn may be called in the current state and interface, else the reason logged and 0 */
+LG_INTERNAL int lg_allowed(inst_t *c, const char *fn, unsigned states, unsigned ifaces);
+/* 1 unless the model called terminate() (then the reason logged and 0): calls that advance time */
+LG_INTERNAL int lg_not_terminated(inst_t *c, const char *fn);
+/* lg_allowed and, for calls that advance the simulation, lg_not_terminated */
+LG_INTERNAL int lg_enter(inst_t *c, const char *fn, unsigned states, unsigned ifaces, int advances);
+LG_INTERNAL int lg_set_debug_logging(inst_t *c, const char *fn, int on);
+LG_INTERNAL int lg_setup_experiment(inst_t *c, const char *fn, int tol_defined, double tol, double start,
+                                    int stop_defined, double stop);
+LG_INTERNAL int lg_enter_initialization(inst_t *c, const char *fn);
+LG_INTERNAL int lg_terminate(inst_t *c, const char *fn);
+LG_INTERNAL int lg_reset(inst_t *c, const char *fn);
+/* Event Mode from the given states; a CS instance (when ifaces has IF_CS) needs eventModeUsed */
+LG_INTERNAL int lg_enter_event_mode(inst_t *c, const char *fn, unsigned states, unsigned ifaces);
+typedef struct {
+    int need_update, terminate, nominals_changed, values_changed, next_defined;
+    double next_time;
+} lg_event_info;
+/* fmi2NewDiscreteStates / fmi3UpdateDiscreteStates: the event iteration */
+LG_INTERNAL int lg_update_discrete(inst_t *c, const char *fn, unsigned ifaces, lg_event_info *info);
+LG_INTERNAL int lg_enter_continuous_mode(inst_t *c, const char *fn);
+LG_INTERNAL int lg_api_completed_step(inst_t *c, const char *fn, int *enter_event, int *terminate);
+LG_INTERNAL int lg_set_time(inst_t *c, const char *fn, double t);
+/* Model Exchange vectors; what: the name of the count argument in messages */
+LG_INTERNAL int lg_set_continuous_states(inst_t *c, const char *fn, const char *what, const double *x, size_t nx);
+enum { LG_VEC_STATES, LG_VEC_DERIVATIVES, LG_VEC_INDICATORS, LG_VEC_NOMINALS };
+/* the vector `which` into out[n] (n: the count argument `what`, checked against the model) */
+LG_INTERNAL int lg_get_vector(inst_t *c, const char *fn, int which, const char *what, double *out, size_t n);
 
 /* ---- lg_events.c --------------------------------------------------------------------------- */
 LG_INTERNAL double zeps(inst_t *c, int i);
@@ -156,5 +202,47 @@ LG_INTERNAL int lg_directional(inst_t *c, const char *fn, const unsigned int *un
                                const unsigned int *knowns, size_t nk, const double *seed, double *sens);
 LG_INTERNAL int lg_adjoint(inst_t *c, const char *fn, const unsigned int *unknowns, size_t nu,
                            const unsigned int *knowns, size_t nk, const double *seed, double *sens);
+
+/* The six FMU state functions of an API layer: FMI 2.0 and 3.0 differ only in their names and
+ * types (STATUS, the instance type INST, the state type STATE, BYTE), so one definition serves
+ * both; each layer names its functions in one LG_FMU_STATE_API(...) line. */
+#define LG_FMU_STATE_API(STATUS, INST, STATE, BYTE, GET, SET, FREE, SIZE, SER, DESER)                       \
+    STATUS GET(INST inst, STATE *s) { return (STATUS)lg_get_state((inst_t *)inst, #GET, s); }                 \
+    STATUS SET(INST inst, STATE s) { return (STATUS)lg_set_state((inst_t *)inst, #SET, s); }                  \
+    STATUS FREE(INST inst, STATE *s) { return (STATUS)lg_free_state((inst_t *)inst, #FREE, s); }              \
+    STATUS SIZE(INST inst, STATE s, size_t *n) { return (STATUS)lg_state_size((inst_t *)inst, #SIZE, s, n); } \
+    STATUS SER(INST inst, STATE s, BYTE buf[], size_t n)                                                    \
+    {                                                                                                       \
+        return (STATUS)lg_serialize_state((inst_t *)inst, #SER, s, (unsigned char *)buf, n);                \
+    }                                                                                                       \
+    STATUS DESER(INST inst, const BYTE buf[], size_t n, STATE *s)                                           \
+    {                                                                                                       \
+        return (STATUS)lg_deserialize_state((inst_t *)inst, #DESER, (const unsigned char *)buf, n, s);      \
+    }
+
+/* The Model Exchange functions from Continuous-Time Mode to the nominals, for both versions: the
+ * same calls but for names and types (STATUS, INST, REAL, BOOL with its B_TRUE and B_FALSE, NX and NZ
+ * the names of the count arguments in messages). */
+#define LG_ME_API(STATUS, INST, REAL, BOOL, B_TRUE, B_FALSE, NX, NZ, ENTER_CT, COMPLETED, SET_TIME, SET_X, GET_DX,  \
+                  GET_Z, GET_X, GET_NOMINALS)                                                               \
+    STATUS ENTER_CT(INST inst) { return (STATUS)lg_enter_continuous_mode((inst_t *)inst, #ENTER_CT); }        \
+    STATUS COMPLETED(INST inst, BOOL noSetPrior, BOOL *enterEventMode, BOOL *terminateSimulation)             \
+    {                                                                                                       \
+        int ev, term, st = lg_api_completed_step((inst_t *)inst, #COMPLETED, &ev, &term);                    \
+        (void)noSetPrior;                                                                                   \
+        if (st == LG_ERROR || st == LG_FATAL) return (STATUS)st;                                            \
+        *enterEventMode = ev ? B_TRUE : B_FALSE;                                                            \
+        *terminateSimulation = term ? B_TRUE : B_FALSE;                                                     \
+        return (STATUS)st;                                                                                  \
+    }                                                                                                       \
+    STATUS SET_TIME(INST inst, REAL time) { return (STATUS)lg_set_time((inst_t *)inst, #SET_TIME, time); }    \
+    STATUS SET_X(INST inst, const REAL x[], size_t n)                                                       \
+    {                                                                                                       \
+        return (STATUS)lg_set_continuous_states((inst_t *)inst, #SET_X, NX, x, n);                          \
+    }                                                                                                       \
+    STATUS GET_DX(INST inst, REAL v[], size_t n) { return (STATUS)lg_get_vector((inst_t *)inst, #GET_DX, LG_VEC_DERIVATIVES, NX, v, n); } \
+    STATUS GET_Z(INST inst, REAL v[], size_t n) { return (STATUS)lg_get_vector((inst_t *)inst, #GET_Z, LG_VEC_INDICATORS, NZ, v, n); } \
+    STATUS GET_X(INST inst, REAL v[], size_t n) { return (STATUS)lg_get_vector((inst_t *)inst, #GET_X, LG_VEC_STATES, NX, v, n); } \
+    STATUS GET_NOMINALS(INST inst, REAL v[], size_t n) { return (STATUS)lg_get_vector((inst_t *)inst, #GET_NOMINALS, LG_VEC_NOMINALS, NX, v, n); }
 
 #endif

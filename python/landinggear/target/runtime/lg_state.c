@@ -198,6 +198,7 @@ int lg_get_state(inst_t *c, const char *fn, void **FMUstate)
     st_buf b;
     int sn = c && c->solver ? (int)lg_solver_state_size(c->solver) : 0;
     size_t n;
+    if (!c) return LG_ERROR;   /* the API layer checks nothing else: allowed in every state */
     if (!FMUstate) return st_error(c, fn, "FMUstate pointer is NULL");
     n = sizeof h + st_body_size(c) + sizeof(double) * (size_t)sn;
     box = (st_box *)*FMUstate;
@@ -264,6 +265,7 @@ static int st_apply(inst_t *c, const char *fn, const unsigned char *img, size_t 
 int lg_set_state(inst_t *c, const char *fn, void *FMUstate)
 {
     st_box *box = (st_box *)FMUstate;
+    if (!c) return LG_ERROR;   /* the API layer checks nothing else: allowed in every state */
     if (!st_valid_box(box)) return st_error(c, fn, "not an FMUstate of this FMU (NULL or freed)");
     return st_apply(c, fn, st_image(box), box->n);
 }
@@ -271,6 +273,7 @@ int lg_set_state(inst_t *c, const char *fn, void *FMUstate)
 int lg_free_state(inst_t *c, const char *fn, void **FMUstate)
 {
     st_box *box;
+    if (!c) return LG_ERROR;   /* the API layer checks nothing else: allowed in every state */
     if (!FMUstate || !*FMUstate) return LG_OK;   /* NULL: ignored */
     box = (st_box *)*FMUstate;
     if (!st_valid_box(box)) return st_error(c, fn, "not an FMUstate of this FMU");
@@ -283,6 +286,7 @@ int lg_free_state(inst_t *c, const char *fn, void **FMUstate)
 int lg_state_size(inst_t *c, const char *fn, void *FMUstate, size_t *size)
 {
     st_box *box = (st_box *)FMUstate;
+    if (!c) return LG_ERROR;   /* the API layer checks nothing else: allowed in every state */
     if (!st_valid_box(box) || !size) return st_error(c, fn, "not an FMUstate of this FMU");
     *size = box->n;
     return LG_OK;
@@ -291,6 +295,7 @@ int lg_state_size(inst_t *c, const char *fn, void *FMUstate, size_t *size)
 int lg_serialize_state(inst_t *c, const char *fn, void *FMUstate, unsigned char *serializedState, size_t size)
 {
     st_box *box = (st_box *)FMUstate;
+    if (!c) return LG_ERROR;   /* the API layer checks nothing else: allowed in every state */
     if (!st_valid_box(box)) return st_error(c, fn, "not an FMUstate of this FMU");
     if (!serializedState || size < box->n)
         return st_error(c, fn, "buffer of %lu bytes, the FMU state needs %lu",
@@ -303,6 +308,7 @@ int lg_deserialize_state(inst_t *c, const char *fn, const unsigned char *seriali
 {
     st_header h;
     st_box *box;
+    if (!c) return LG_ERROR;   /* the API layer checks nothing else: allowed in every state */
     if (!FMUstate) return st_error(c, fn, "FMUstate pointer is NULL");
     if (st_check(c, fn, (const unsigned char *)serializedState, size, &h)) return LG_ERROR;
     /* always a new copy (*FMUstate on entry is not read: importers may pass anything) */
