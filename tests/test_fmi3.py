@@ -33,6 +33,7 @@ from fmpy.fmi3 import FMU3Model, FMU3Slave  # noqa: E402
 from fmpy.validation import validate_fmu  # noqa: E402
 
 from landinggear.build import build_fmu  # noqa: E402
+from landinggear.harness import arrays  # noqa: E402
 from landinggear.run import run  # noqa: E402
 
 HERE = Path(__file__).resolve().parent
@@ -102,6 +103,8 @@ def test_fmi3_fmus_validate_and_carry_build_description(fmus):
     md3 = read_model_description(str(fmus[("DropTest", 3)]))
     v2 = {v.name: v.valueReference for v in md2.modelVariables}
     v3 = {v.name: v.valueReference for v in md3.modelVariables}
+    # an array of the 3.0 FMU has the value reference of its first element, its elements follow
+    v3.update({n: var.valueReference + k for n, (var, k) in arrays.elements(md3).items()})
     assert all(v3[n] == vr for n, vr in v2.items())
     assert len(md3.eventIndicators) == md2.numberOfEventIndicators
 

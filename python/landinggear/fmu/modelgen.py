@@ -7,7 +7,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from .cgen import Ctx, ProgEmitter, block_programs, cnum, cstr, slot, split_outputs
-from . import funcgen
+from . import funcgen, xml
 
 
 _SLOT_RE = re.compile(r"\b[YP]\[\d+\]")
@@ -713,6 +713,7 @@ class _ModelEmitter:
         _dbl_array(out, "lg_x_nominal", nominals)
         out.append(f"static const char *const lg_str_start[{max(len(self.strings), 1)}] = {{"
                    + ", ".join(cstr(x) for x in self.strings or [""]) + "};")
+        _int_array(out, "lg_var_elements", xml.fmi3_element_counts(self.info))
 
     # ---- dependencies ---------------------------------------------------------------
     def dependencies(self):
@@ -795,6 +796,7 @@ class _ModelEmitter:
             ("tear_causal_off", "lg_tear_causal_off"), ("tear_rows", "lg_tear_rows"),
             ("tear_rows_off", "lg_tear_rows_off"),
             ("nzx", len(self.zmap)), ("zmap", "lg_zmap"), ("rel_name", "lg_rel_name"),
+            ("var_elements", "lg_var_elements"),
         ]
         _emit_var_names(self.out, self.info.variables)
         self.out.append("const lg_model LG_MODEL = {")

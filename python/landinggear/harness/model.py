@@ -13,6 +13,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from .. import library
+from . import arrays
 
 
 class HarnessError(RuntimeError):
@@ -138,6 +139,11 @@ def from_fmu(fmu: Path | str, model: str | None = None) -> ModelInfo:
         if v.type == "Enumeration" and v.declaredType is not None and getattr(v.declaredType, "items", None):
             items = sorted(v.declaredType.items, key=lambda it: int(it.value))
             literals = [it.name for it in items]
+        if arrays.shape(v):  # an FMI 3.0 array: its elements, named as the FMI 2.0 scalars
+            for n, start in zip(arrays.element_names(v), arrays.start_values(v)):
+                info.variables[n] = VarInfo(n, vtype, v.causality, v.variability, start, v.description or "",
+                                            literals, v.valueReference)
+            continue
         info.variables[v.name] = VarInfo(v.name, vtype, v.causality, v.variability, v.start,
                                          v.description or "", literals, v.valueReference)
     from .structural import read

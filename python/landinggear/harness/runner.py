@@ -18,6 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
+from . import arrays
 from .backends import STATUS_FAILED, STATUS_OK, STATUS_TERMINATED, RunResult, _clean, _json_params, \
     explain_fmu_error
 
@@ -105,6 +106,9 @@ class FMUSession:
         self.unzipdir = unzipdir or extract(str(fmu))
         self.fmi3 = self.md.fmiVersion.startswith("3")
         self.vars = {v.name: v for v in self.md.modelVariables}
+        # FMI 3.0 arrays: recorded and set element by element, by the names of the 2.0 scalars
+        self.elements = arrays.elements(self.md)
+        self.vars.update({n: v for n, (v, _) in self.elements.items()})
         self.inst = None
         self._fresh = False
         self.runs = 0
@@ -176,7 +180,7 @@ class FMUSession:
         md = self.md
         exp = md.defaultExperiment
         if outputs is None:
-            outputs = [v.name for v in md.modelVariables if v.causality == "output"]
+            outputs = [n for v in md.modelVariables if v.causality == "output" for n in arrays.element_names(v)]
         if start_time is None:
             start_time = float(exp.startTime) if exp is not None and exp.startTime else 0.0
         if stop_time is None:
@@ -199,6 +203,7 @@ class FMUSession:
         self.runs += 1
         try:
             inst = self._ready_instance()
+            params = arrays.whole_arrays(params, self.elements) if self.elements else params
             if self.interface == "cs" and not self.fmi3:
                 times, cols, early = self._cs2(inst, params, start_time, stop_time, output_interval,
                                                         rec, relative_tolerance, timeout, t0, trajectories)
@@ -264,12 +269,31 @@ class FMUSession:
         for t, ns in groups.items():
             vrs = [self.vars[n].valueReference for n in ns]
             get = getattr(inst, "get" + t)
-            if t == "String":
+            if any(n in self.elements for n in ns):
+                out.append((ns, self._array_getter(ns, get)))
+            elif t == "String":
                 out.append((ns, lambda vrs=vrs, get=get: [s.decode("utf-8", "replace") if isinstance(s, bytes)
                                                           else s for s in get(vrs)]))
             else:
                 out.append((ns, lambda vrs=vrs, get=get: get(vrs)))
         return out
+
+    def _array_getter(self, names, get):
+        """A getter of ``names`` (scalars and elements of FMI 3.0 arrays): each variable once, with
+        nValues counting the elements, then the values of ``names`` picked from the flat list."""
+        variables = list(dict.fromkeys(self.vars[n].name for n in names))
+        offset, n_values = {}, 0
+        for name in variables:
+            offset[name] = n_values
+            n_values += max(1, int(np.prod(arrays.shape(self.vars[name]))))
+        pick = [offset[self.vars[n].name] + (self.elements[n][1] if n in self.elements else 0) for n in names]
+        vrs = [self.vars[n].valueReference for n in variables]
+
+        def getter():
+            values = get(vrs, n_values)
+            return [values[i] for i in pick]
+
+        return getter
 
     def _cs2(self, inst, params, start, stop, interval, rec, tol, timeout, t0, trajectories):
         """FMI 2.0 Co-Simulation: the communication points and call sequence of fmpy.simulate_fmu."""
@@ -405,7 +429,7 @@ class FMUSession:
         import fmpy.simulation as fsim
 
         strings = [n for n in rec if self.vars[n].type == "String"]
-        numeric = [n for n in rec if n not in strings]
+        numeric = list(dict.fromkeys(self.vars[n].name for n in rec if n not in strings))
         text_rows: list[list] = []
         str_get = self._getters(inst, strings)[0][1] if strings else None
         plain = fsim.Recorder
@@ -425,10 +449,22 @@ class FMUSession:
                                     fmu_instance=inst)
         finally:
             fsim.Recorder = plain
-        cols = {n: list(out[n]) for n in out.dtype.names if n != "time"}
+        cols = {}
+        for n in out.dtype.names:
+            if n != "time":
+                cols.update(self._columns(n, out[n]))
         for i, n in enumerate(strings):
             cols[n] = [r[i] for r in text_rows]
         return list(out["time"]), cols
+
+
+    def _columns(self, name, column) -> dict:
+        """{name: values} of a recorded variable; an array (rows of its shape) element by element."""
+        var = self.vars.get(name)
+        if var is None or not arrays.shape(var):
+            return {name: list(column)}
+        flat = np.asarray(column).reshape(len(column), -1)
+        return {n: list(flat[:, k]) for k, n in enumerate(arrays.element_names(var))}
 
 
 def _final(x):

@@ -152,12 +152,25 @@ static const char *type_name(int t)
     return t == T_REAL ? "Float64" : t == T_INT ? "Int32 / Int64 (Integer, Enumeration)" : t == T_BOOL ? "Boolean" : "String";
 }
 
+/* the number of values of the FMI 3.0 variable vr: 1 for a scalar, time and an indicator, the
+ * element count of an array (LG_MODEL.var_elements), 0 when vr is an array's further element */
+static size_t n_elements(fmi3ValueReference vr)
+{
+    if (vr >= VR_TIME || !M->var_elements) return 1;
+    return (size_t)M->var_elements[vr];
+}
+
 /* 0 when vr is a variable of type `want` (time and the indicators are Float64) */
 static int check_type(inst_t *c, const char *fn, fmi3ValueReference vr, int want)
 {
     int t;
     if (vr == VR_TIME || (vr >= VR_IND0 && vr < VR_IND0 + (fmi3ValueReference)M->nzx)) t = T_REAL;
     else if (check_vr(c, vr)) return -1;
+    else if (n_elements(vr) == 0) {
+        logmsg(c, LG_ERROR, "logStatusError", "%s: value reference %u is not a variable of this FMU (an element "
+               "inside the array %s)", fn, (unsigned)vr, lg_var_name(vr));
+        return -1;
+    }
     else t = M->var_type[vr];
     if (t != want) {
         logmsg(c, LG_ERROR, "logStatusError", "%s: value reference %u is a %s variable", fn, (unsigned)vr, type_name(t));
@@ -166,11 +179,17 @@ static int check_type(inst_t *c, const char *fn, fmi3ValueReference vr, int want
     return 0;
 }
 
-static int check_counts(inst_t *c, const char *fn, size_t nvr, size_t nValues)
+/* 0 when the value references (their types checked) have nValues values in all */
+static int check_vrs(inst_t *c, const char *fn, const fmi3ValueReference vr[], size_t nvr, size_t nValues, int type)
 {
-    if (nvr == nValues) return 0;
-    logmsg(c, LG_ERROR, "logStatusError", "%s: %lu value references but nValues = %lu (every variable is a scalar)",
-           fn, (unsigned long)nvr, (unsigned long)nValues);
+    size_t i, n = 0;
+    for (i = 0; i < nvr; i++) {
+        if (check_type(c, fn, vr[i], type)) return -1;
+        n += n_elements(vr[i]);
+    }
+    if (n == nValues) return 0;
+    logmsg(c, LG_ERROR, "logStatusError", "%s: %lu value references with %lu values (arrays count their elements) "
+           "but nValues = %lu", fn, (unsigned long)nvr, (unsigned long)n, (unsigned long)nValues);
     return -1;
 }
 
@@ -191,17 +210,18 @@ static double get3(inst_t *c, fmi3ValueReference vr)
     return get_value(c, vr);
 }
 
-/* the numeric getters: checks, then the values (compute once) */
+/* the numeric getters: checks, then the values (compute once); an array gives its elements,
+ * which are the value references vr .. vr + n - 1 of the runtime */
 static fmi3Status get_numbers(inst_t *c, const char *fn, const fmi3ValueReference vr[], size_t nvr, size_t nValues,
                               int type, double *out)
 {
-    size_t i;
+    size_t i, k, j = 0;
     int st;
-    if (check_counts(c, fn, nvr, nValues)) return fmi3Error;
-    for (i = 0; i < nvr; i++) if (check_type(c, fn, vr[i], type)) return fmi3Error;
+    if (check_vrs(c, fn, vr, nvr, nValues, type)) return fmi3Error;
     if (nvr == 0) return fmi3OK;
     st = prepare_get(c);
-    for (i = 0; i < nvr; i++) out[i] = get3(c, vr[i]);
+    for (i = 0; i < nvr; i++)
+        for (k = 0; k < n_elements(vr[i]); k++) out[j++] = get3(c, vr[i] + (fmi3ValueReference)k);
     return (fmi3Status)st;
 }
 
@@ -212,7 +232,8 @@ fmi3Status fmi3GetFloat64(fmi3Instance instance, const fmi3ValueReference valueR
     return get_numbers(c, "fmi3GetFloat64", valueReferences, nValueReferences, nValues, T_REAL, values);
 }
 
-#define INT_GETTER(NAME, CTYPE)                                                                      \
+/* the other numeric getters: the values as doubles, then converted by EXPR (of tmp[i]) */
+#define CONV_GETTER(NAME, CTYPE, TYPE, EXPR)                                                         \
     fmi3Status NAME(fmi3Instance instance, const fmi3ValueReference valueReferences[], size_t nValueReferences, \
                     CTYPE values[], size_t nValues)                                                  \
     {                                                                                                \
@@ -220,44 +241,26 @@ fmi3Status fmi3GetFloat64(fmi3Instance instance, const fmi3ValueReference valueR
         fmi3Status st;                                                                               \
         double *tmp;                                                                                 \
         ENTER(#NAME, S_READ, IF_BOTH);                                                               \
-        tmp = (double *)xcalloc(c, nValueReferences + 1, sizeof(double));                            \
+        tmp = (double *)xcalloc(c, nValues + 1, sizeof(double));                                     \
         if (!tmp) return fmi3Error;                                                                  \
-        st = get_numbers(c, #NAME, valueReferences, nValueReferences, nValues, T_INT, tmp);          \
+        st = get_numbers(c, #NAME, valueReferences, nValueReferences, nValues, TYPE, tmp);           \
         if (st <= fmi3Warning)                                                                       \
-            for (i = 0; i < nValueReferences; i++) values[i] = (CTYPE)floor(tmp[i] + 0.5);           \
+            for (i = 0; i < nValues; i++) values[i] = (EXPR);                                        \
         xfree(c, tmp);                                                                               \
         return st;                                                                                   \
     }
 
-INT_GETTER(fmi3GetInt32, fmi3Int32)
-INT_GETTER(fmi3GetInt64, fmi3Int64)
-
-fmi3Status fmi3GetBoolean(fmi3Instance instance, const fmi3ValueReference valueReferences[], size_t nValueReferences,
-                          fmi3Boolean values[], size_t nValues)
-{
-    size_t i;
-    fmi3Status st;
-    double *tmp;
-    ENTER("fmi3GetBoolean", S_READ, IF_BOTH);
-    tmp = (double *)xcalloc(c, nValueReferences + 1, sizeof(double));
-    if (!tmp) return fmi3Error;
-    st = get_numbers(c, "fmi3GetBoolean", valueReferences, nValueReferences, nValues, T_BOOL, tmp);
-    if (st <= fmi3Warning)
-        for (i = 0; i < nValueReferences; i++) values[i] = tmp[i] != 0.0 ? fmi3True : fmi3False;
-    xfree(c, tmp);
-    return st;
-}
+CONV_GETTER(fmi3GetInt32, fmi3Int32, T_INT, (fmi3Int32)floor(tmp[i] + 0.5))
+CONV_GETTER(fmi3GetInt64, fmi3Int64, T_INT, (fmi3Int64)floor(tmp[i] + 0.5))
+CONV_GETTER(fmi3GetBoolean, fmi3Boolean, T_BOOL, tmp[i] != 0.0 ? fmi3True : fmi3False)
 
 fmi3Status fmi3GetString(fmi3Instance instance, const fmi3ValueReference valueReferences[], size_t nValueReferences,
                          fmi3String values[], size_t nValues)
 {
     size_t i;
     ENTER("fmi3GetString", S_READ, IF_BOTH);
-    if (check_counts(c, "fmi3GetString", nValueReferences, nValues)) return fmi3Error;
-    for (i = 0; i < nValueReferences; i++) {
-        if (check_type(c, "fmi3GetString", valueReferences[i], T_STRING)) return fmi3Error;
-        values[i] = c->S[M->var_index[valueReferences[i]]];
-    }
+    if (check_vrs(c, "fmi3GetString", valueReferences, nValueReferences, nValues, T_STRING)) return fmi3Error;
+    for (i = 0; i < nValueReferences; i++) values[i] = c->S[M->var_index[valueReferences[i]]];
     return fmi3OK;
 }
 
@@ -265,17 +268,17 @@ fmi3Status fmi3GetString(fmi3Instance instance, const fmi3ValueReference valueRe
 static fmi3Status set_numbers(inst_t *c, const char *fn, const fmi3ValueReference vr[], size_t nvr, size_t nValues,
                               int type, const double *v)
 {
-    size_t i;
-    if (check_counts(c, fn, nvr, nValues)) return fmi3Error;
-    for (i = 0; i < nvr; i++) {
+    size_t i, k, j = 0;
+    for (i = 0; i < nvr; i++)
         if (vr[i] >= VR_TIME) {
             logmsg(c, LG_ERROR, "logStatusError", "%s: value reference %u (%s) cannot be set", fn, (unsigned)vr[i],
                    vr[i] == VR_TIME ? "time" : "an event indicator");
             return fmi3Error;
         }
-        if (check_type(c, fn, vr[i], type)) return fmi3Error;
-    }
-    for (i = 0; i < nvr; i++) if (set_value(c, vr[i], v[i]) != LG_OK) return fmi3Error;
+    if (check_vrs(c, fn, vr, nvr, nValues, type)) return fmi3Error;
+    for (i = 0; i < nvr; i++)
+        for (k = 0; k < n_elements(vr[i]); k++)
+            if (set_value(c, vr[i] + (fmi3ValueReference)k, v[j++]) != LG_OK) return fmi3Error;
     return fmi3OK;
 }
 
@@ -294,9 +297,9 @@ fmi3Status fmi3SetFloat64(fmi3Instance instance, const fmi3ValueReference valueR
         fmi3Status st;                                                                               \
         double *tmp;                                                                                 \
         ENTER(#NAME, S_SET, IF_BOTH);                                                                \
-        tmp = (double *)xcalloc(c, nValueReferences + 1, sizeof(double));                            \
+        tmp = (double *)xcalloc(c, nValues + 1, sizeof(double));                                     \
         if (!tmp) return fmi3Error;                                                                  \
-        for (i = 0; i < nValueReferences && i < nValues; i++) tmp[i] = (EXPR);                       \
+        for (i = 0; i < nValues; i++) tmp[i] = (EXPR);                                               \
         st = set_numbers(c, #NAME, valueReferences, nValueReferences, nValues, TYPE, tmp);           \
         xfree(c, tmp);                                                                               \
         return st;                                                                                   \
@@ -311,11 +314,11 @@ fmi3Status fmi3SetString(fmi3Instance instance, const fmi3ValueReference valueRe
 {
     size_t i;
     ENTER("fmi3SetString", S_SET, IF_BOTH);
-    if (check_counts(c, "fmi3SetString", nValueReferences, nValues)) return fmi3Error;
-    for (i = 0; i < nValueReferences; i++) {
-        if (valueReferences[i] >= VR_TIME || check_type(c, "fmi3SetString", valueReferences[i], T_STRING)) return fmi3Error;
+    for (i = 0; i < nValueReferences; i++)
+        if (valueReferences[i] >= VR_TIME) return (fmi3Status)st_error(c, "fmi3SetString", "value reference %u is not a String", (unsigned)valueReferences[i]);
+    if (check_vrs(c, "fmi3SetString", valueReferences, nValueReferences, nValues, T_STRING)) return fmi3Error;
+    for (i = 0; i < nValueReferences; i++)
         if (set_string(c, valueReferences[i], values[i]) != LG_OK) return fmi3Error;
-    }
     return fmi3OK;
 }
 
@@ -421,30 +424,64 @@ LG_FMU_STATE_API(fmi3Status, fmi3Instance, fmi3FMUState, fmi3Byte, fmi3GetFMUSta
 
 /* ---- directional and adjoint derivatives (lg_deriv.c) ----------------------------------------- */
 
+/* the runtime's (scalar) value references of the FMI 3.0 variables vr[0..n-1], arrays element
+ * by element, in *out (xcalloc'ed; the caller frees it) and their number in *nout */
+static int expand_vrs(inst_t *c, const char *fn, const fmi3ValueReference vr[], size_t n, unsigned **out, size_t *nout)
+{
+    size_t i, k, m = 0;
+    for (i = 0; i < n; i++) {
+        if (vr[i] < VR_TIME && check_type(c, fn, vr[i], T_REAL)) return LG_ERROR;
+        m += n_elements(vr[i]);
+    }
+    *out = (unsigned *)xcalloc(c, m + 1, sizeof(unsigned));
+    if (!*out) return st_error(c, fn, "out of memory");
+    for (i = 0, m = 0; i < n; i++)
+        for (k = 0; k < n_elements(vr[i]); k++) (*out)[m++] = vr[i] + (unsigned)k;
+    *nout = m;
+    return LG_OK;
+}
+
+typedef int (*lg_derivative_fn)(inst_t *, const char *, const unsigned *, size_t, const unsigned *, size_t,
+                                const double *, double *);
+
+/* directional (adjoint = 0) or adjoint derivative of FMI 3.0 variables: arrays count their
+ * elements in nSeed and nSensitivity (seed over the knowns, or the unknowns for the adjoint) */
+static fmi3Status derivative3(fmi3Instance instance, const char *fn, int adjoint, const fmi3ValueReference unknowns[],
+                              size_t nUnknowns, const fmi3ValueReference knowns[], size_t nKnowns,
+                              const fmi3Float64 seed[], size_t nSeed, fmi3Float64 sensitivity[], size_t nSensitivity)
+{
+    unsigned *u = NULL, *k = NULL;
+    size_t nu = 0, nk = 0;
+    int st;
+    lg_derivative_fn f = adjoint ? lg_adjoint : lg_directional;
+    ENTER(fn, S_READ, IF_BOTH);
+    st = expand_vrs(c, fn, unknowns, nUnknowns, &u, &nu);
+    if (st == LG_OK) st = expand_vrs(c, fn, knowns, nKnowns, &k, &nk);
+    if (st == LG_OK && (nSeed != (adjoint ? nu : nk) || nSensitivity != (adjoint ? nk : nu)))
+        st = st_error(c, fn, "nSeed = %lu (must be the number of values of the %s, %lu), nSensitivity = %lu (must be "
+                      "that of the %s, %lu)", (unsigned long)nSeed, adjoint ? "unknowns" : "knowns",
+                      (unsigned long)(adjoint ? nu : nk), (unsigned long)nSensitivity,
+                      adjoint ? "knowns" : "unknowns", (unsigned long)(adjoint ? nk : nu));
+    if (st == LG_OK) st = f(c, fn, u, nu, k, nk, seed, sensitivity);
+    xfree(c, u);
+    xfree(c, k);
+    return (fmi3Status)st;
+}
+
 fmi3Status fmi3GetDirectionalDerivative(fmi3Instance instance, const fmi3ValueReference unknowns[], size_t nUnknowns,
                                         const fmi3ValueReference knowns[], size_t nKnowns, const fmi3Float64 seed[],
                                         size_t nSeed, fmi3Float64 sensitivity[], size_t nSensitivity)
 {
-    static const char *fn = "fmi3GetDirectionalDerivative";
-    ENTER(fn, S_READ, IF_BOTH);
-    if (nSeed != nKnowns || nSensitivity != nUnknowns)
-        return (fmi3Status)st_error(c, fn, "nSeed = %lu (must be nKnowns = %lu), nSensitivity = %lu (must be nUnknowns = %lu)",
-                                    (unsigned long)nSeed, (unsigned long)nKnowns, (unsigned long)nSensitivity,
-                                    (unsigned long)nUnknowns);
-    return (fmi3Status)lg_directional(c, fn, unknowns, nUnknowns, knowns, nKnowns, seed, sensitivity);
+    return derivative3(instance, "fmi3GetDirectionalDerivative", 0, unknowns, nUnknowns, knowns, nKnowns, seed,
+                       nSeed, sensitivity, nSensitivity);
 }
 
 fmi3Status fmi3GetAdjointDerivative(fmi3Instance instance, const fmi3ValueReference unknowns[], size_t nUnknowns,
                                     const fmi3ValueReference knowns[], size_t nKnowns, const fmi3Float64 seed[],
                                     size_t nSeed, fmi3Float64 sensitivity[], size_t nSensitivity)
 {
-    static const char *fn = "fmi3GetAdjointDerivative";
-    ENTER(fn, S_READ, IF_BOTH);
-    if (nSeed != nUnknowns || nSensitivity != nKnowns)
-        return (fmi3Status)st_error(c, fn, "nSeed = %lu (must be nUnknowns = %lu), nSensitivity = %lu (must be nKnowns = %lu)",
-                                    (unsigned long)nSeed, (unsigned long)nUnknowns, (unsigned long)nSensitivity,
-                                    (unsigned long)nKnowns);
-    return (fmi3Status)lg_adjoint(c, fn, unknowns, nUnknowns, knowns, nKnowns, seed, sensitivity);
+    return derivative3(instance, "fmi3GetAdjointDerivative", 1, unknowns, nUnknowns, knowns, nKnowns, seed, nSeed,
+                       sensitivity, nSensitivity);
 }
 
 /* ---- configuration mode and clocks (none in this FMU) ---------------------------------------- */

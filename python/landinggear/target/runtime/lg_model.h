@@ -116,6 +116,10 @@ typedef struct lg_model {
     int nzx;                    /* event indicators of the FMU (fmi2GetEventIndicators) */
     const int *zmap;            /* per indicator: the relation it tracks */
     const char *const *rel_name;      /* per relation: source text, location, variables read */
+    /* FMI 3.0 arrays: per value reference, the number of elements of the FMI 3.0 variable with
+     * that value reference (1: a scalar; n: an array whose elements are value references vr ..
+     * vr + n - 1, row-major), 0 for the further elements of an array (no FMI 3.0 variable) */
+    const int *var_elements;
 } lg_model;
 
 extern const lg_model LG_MODEL;
