@@ -507,70 +507,28 @@ fmi3Status fmi3ExitConfigurationMode(fmi3Instance instance)
     return unsupported(c, "fmi3ExitConfigurationMode", NO_STRUCT);
 }
 
-fmi3Status fmi3GetIntervalDecimal(fmi3Instance instance, const fmi3ValueReference valueReferences[],
-                                  size_t nValueReferences, fmi3Float64 intervals[], fmi3IntervalQualifier qualifiers[])
-{
-    ENTER("fmi3GetIntervalDecimal", S_ANY, IF_BOTH);
-    (void)valueReferences; (void)nValueReferences; (void)intervals; (void)qualifiers;
-    return unsupported(c, "fmi3GetIntervalDecimal", NO_CLOCKS);
-}
+/* the interval and shift functions of clocks: USE marks the further parameters (__VA_ARGS__) used */
+#define NO_CLOCK_FN(NAME, USE, ...)                                                                  \
+    fmi3Status NAME(fmi3Instance instance, const fmi3ValueReference valueReferences[], size_t nValueReferences, \
+                    __VA_ARGS__)                                                                     \
+    {                                                                                                \
+        ENTER(#NAME, S_ANY, IF_BOTH);                                                                \
+        (void)valueReferences; (void)nValueReferences; USE;                                          \
+        return unsupported(c, #NAME, NO_CLOCKS);                                                     \
+    }
 
-fmi3Status fmi3GetIntervalFraction(fmi3Instance instance, const fmi3ValueReference valueReferences[],
-                                   size_t nValueReferences, fmi3UInt64 counters[], fmi3UInt64 resolutions[],
-                                   fmi3IntervalQualifier qualifiers[])
-{
-    ENTER("fmi3GetIntervalFraction", S_ANY, IF_BOTH);
-    (void)valueReferences; (void)nValueReferences; (void)counters; (void)resolutions; (void)qualifiers;
-    return unsupported(c, "fmi3GetIntervalFraction", NO_CLOCKS);
-}
-
-fmi3Status fmi3GetShiftDecimal(fmi3Instance instance, const fmi3ValueReference valueReferences[],
-                               size_t nValueReferences, fmi3Float64 shifts[])
-{
-    ENTER("fmi3GetShiftDecimal", S_ANY, IF_BOTH);
-    (void)valueReferences; (void)nValueReferences; (void)shifts;
-    return unsupported(c, "fmi3GetShiftDecimal", NO_CLOCKS);
-}
-
-fmi3Status fmi3GetShiftFraction(fmi3Instance instance, const fmi3ValueReference valueReferences[],
-                                size_t nValueReferences, fmi3UInt64 counters[], fmi3UInt64 resolutions[])
-{
-    ENTER("fmi3GetShiftFraction", S_ANY, IF_BOTH);
-    (void)valueReferences; (void)nValueReferences; (void)counters; (void)resolutions;
-    return unsupported(c, "fmi3GetShiftFraction", NO_CLOCKS);
-}
-
-fmi3Status fmi3SetIntervalDecimal(fmi3Instance instance, const fmi3ValueReference valueReferences[],
-                                  size_t nValueReferences, const fmi3Float64 intervals[])
-{
-    ENTER("fmi3SetIntervalDecimal", S_ANY, IF_BOTH);
-    (void)valueReferences; (void)nValueReferences; (void)intervals;
-    return unsupported(c, "fmi3SetIntervalDecimal", NO_CLOCKS);
-}
-
-fmi3Status fmi3SetIntervalFraction(fmi3Instance instance, const fmi3ValueReference valueReferences[],
-                                   size_t nValueReferences, const fmi3UInt64 counters[], const fmi3UInt64 resolutions[])
-{
-    ENTER("fmi3SetIntervalFraction", S_ANY, IF_BOTH);
-    (void)valueReferences; (void)nValueReferences; (void)counters; (void)resolutions;
-    return unsupported(c, "fmi3SetIntervalFraction", NO_CLOCKS);
-}
-
-fmi3Status fmi3SetShiftDecimal(fmi3Instance instance, const fmi3ValueReference valueReferences[],
-                               size_t nValueReferences, const fmi3Float64 shifts[])
-{
-    ENTER("fmi3SetShiftDecimal", S_ANY, IF_BOTH);
-    (void)valueReferences; (void)nValueReferences; (void)shifts;
-    return unsupported(c, "fmi3SetShiftDecimal", NO_CLOCKS);
-}
-
-fmi3Status fmi3SetShiftFraction(fmi3Instance instance, const fmi3ValueReference valueReferences[],
-                                size_t nValueReferences, const fmi3UInt64 counters[], const fmi3UInt64 resolutions[])
-{
-    ENTER("fmi3SetShiftFraction", S_ANY, IF_BOTH);
-    (void)valueReferences; (void)nValueReferences; (void)counters; (void)resolutions;
-    return unsupported(c, "fmi3SetShiftFraction", NO_CLOCKS);
-}
+NO_CLOCK_FN(fmi3GetIntervalDecimal, (void)intervals; (void)qualifiers, fmi3Float64 intervals[],
+            fmi3IntervalQualifier qualifiers[])
+NO_CLOCK_FN(fmi3GetIntervalFraction, (void)counters; (void)resolutions; (void)qualifiers, fmi3UInt64 counters[],
+            fmi3UInt64 resolutions[], fmi3IntervalQualifier qualifiers[])
+NO_CLOCK_FN(fmi3GetShiftDecimal, (void)shifts, fmi3Float64 shifts[])
+NO_CLOCK_FN(fmi3GetShiftFraction, (void)counters; (void)resolutions, fmi3UInt64 counters[], fmi3UInt64 resolutions[])
+NO_CLOCK_FN(fmi3SetIntervalDecimal, (void)intervals, const fmi3Float64 intervals[])
+NO_CLOCK_FN(fmi3SetIntervalFraction, (void)counters; (void)resolutions, const fmi3UInt64 counters[],
+            const fmi3UInt64 resolutions[])
+NO_CLOCK_FN(fmi3SetShiftDecimal, (void)shifts, const fmi3Float64 shifts[])
+NO_CLOCK_FN(fmi3SetShiftFraction, (void)counters; (void)resolutions, const fmi3UInt64 counters[],
+            const fmi3UInt64 resolutions[])
 
 fmi3Status fmi3EvaluateDiscreteStates(fmi3Instance instance)
 {
