@@ -6,8 +6,10 @@
  * Variables: the value references of the model's variables are those of the FMI 2.0 FMU (they
  * are unique across types); the FMI 3.0 FMU adds the independent variable time (value reference
  * LG_MODEL.nvars) and one Float64 variable per event indicator (LG_MODEL.nvars + 1 + k), which
- * <EventIndicator> in modelDescription.xml refers to.  Arrays are exported element by element
- * (a[1], a[2], ... as scalars; no <Dimension>).  Real -> Float64, Integer -> Int32,
+ * <EventIndicator> in modelDescription.xml refers to.  An array of the model is one FMI 3.0
+ * variable (<Dimension>) with the value reference vr of its first element; its elements are the
+ * runtime's value references vr .. vr + n - 1 (LG_MODEL.var_elements[vr] = n), in row-major
+ * order, and nValues counts them.  Real -> Float64, Integer -> Int32,
  * Enumeration -> Int64 (Int32 is accepted too: the runtime stores both as one integer kind),
  * Boolean, String.  Other types (Float32, Int8 ... UInt64, Binary, Clock) have no variables: a
  * call with a value reference returns fmi3Error.
