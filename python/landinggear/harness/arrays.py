@@ -5,6 +5,13 @@ reference, values in row-major order); the FMI 2.0 FMU of the same model has one
 element, named ``x[1]``, ``x[2]`` (``A[1,2]`` for a matrix, ``der(x[1])`` for a derivative).
 The harness records, reports and takes parameters by those element names for both versions, so
 the results of a 2.0 and a 3.0 FMU compare column by column.
+
+What fmpy 0.3.x does with arrays: ``read_model_description`` gives the array variable a
+``shape`` (from ``<Dimension start>``, or from the start of the variable a ``<Dimension
+valueReference>`` names) and keeps its ``start`` as the space-separated text of the XML;
+``simulate_fmu`` records an array as one column of that shape (rows of ``shape`` per time) and
+``apply_start_values`` takes an array as a list of all its elements; ``getFloat64(vrs, nValues)``
+needs ``nValues`` when an array is among ``vrs``.
 """
 
 from __future__ import annotations
