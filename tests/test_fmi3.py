@@ -277,6 +277,7 @@ def test_terminate_in_fmi3_cs(fmus):
         with pytest.raises(Exception):
             s.f.doStep(last, 0.01)
         assert "fmi3DoStep: the model called terminate()" in " ".join(s.log[n:])
+        assert "(terminateSimulation was returned)" in " ".join(s.log[n:]) and "call fmi3Terminate" in s.log[-1]
         assert s.get(["h"])[0] == h
         s.f.terminate()
         s.close()
@@ -286,7 +287,7 @@ def test_calls_out_of_order_fmi3(fmus):
     s = Slave(fmus[("BouncingBall", 3)])
     with pytest.raises(Exception):
         s.f.doStep(0.0, 0.1)
-    assert "fmi3DoStep: not allowed in Instantiated" in s.log[-1]
+    assert "fmi3DoStep: not allowed in Instantiated (FMI 3.0 state machine)" in s.log[-1]
     s.f.enterInitializationMode(startTime=0.0)
     with pytest.raises(Exception):
         s.f.enterStepMode()

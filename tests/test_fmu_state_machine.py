@@ -71,7 +71,7 @@ class Inst:
 
 def test_cs_calls_out_of_order_are_refused_and_the_instance_stays_usable(fmu):
     a = Inst(fmu, "CS")
-    a.refused(a.f.doStep, 0.0, 0.1, words=("fmi2DoStep", "not allowed in Instantiated"))
+    a.refused(a.f.doStep, 0.0, 0.1, words=("fmi2DoStep", "not allowed in Instantiated (FMI 2.0 state machine)"))
     a.refused(a.f.exitInitializationMode, words=("fmi2ExitInitializationMode", "Instantiated"))
     a.f.setupExperiment(startTime=0.0)
     a.f.enterInitializationMode()
@@ -114,7 +114,7 @@ def test_cs_after_terminate_every_step_is_refused_values_kept(fmu):
     assert abs(t_end - T_HIT) < 1e-6
     h = a.f.getReal([a.vr["h"]])[0]
     for _ in range(3):                       # a master that keeps stepping gets fmi2Error each time
-        msg = a.refused(a.f.doStep, t_end, 0.01, words=("fmi2DoStep", "terminate()", "fmi2Terminate"))
+        msg = a.refused(a.f.doStep, t_end, 0.01, words=("fmi2DoStep", "terminate()", "(fmi2Terminated is true)", "fmi2Terminate"))
         assert f"t={t_end:.17g}" in msg
     assert a.f.getBooleanStatus(3) and a.f.getRealStatus(2) == t_end
     assert a.f.getReal([a.vr["h"]])[0] == h
