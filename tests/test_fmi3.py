@@ -33,6 +33,7 @@ from fmpy.fmi3 import FMU3Model, FMU3Slave  # noqa: E402
 from fmpy.validation import validate_fmu  # noqa: E402
 
 from landinggear.build import build_fmu  # noqa: E402
+from landinggear.harness import arrays  # noqa: E402
 from landinggear.run import run  # noqa: E402
 
 HERE = Path(__file__).resolve().parent
@@ -102,6 +103,8 @@ def test_fmi3_fmus_validate_and_carry_build_description(fmus):
     md3 = read_model_description(str(fmus[("DropTest", 3)]))
     v2 = {v.name: v.valueReference for v in md2.modelVariables}
     v3 = {v.name: v.valueReference for v in md3.modelVariables}
+    # an array of the 3.0 FMU has the value reference of its first element, its elements follow
+    v3.update({n: var.valueReference + k for n, (var, k) in arrays.elements(md3).items()})
     assert all(v3[n] == vr for n, vr in v2.items())
     assert len(md3.eventIndicators) == md2.numberOfEventIndicators
 
@@ -274,6 +277,7 @@ def test_terminate_in_fmi3_cs(fmus):
         with pytest.raises(Exception):
             s.f.doStep(last, 0.01)
         assert "fmi3DoStep: the model called terminate()" in " ".join(s.log[n:])
+        assert "(terminateSimulation was returned)" in " ".join(s.log[n:]) and "call fmi3Terminate" in s.log[-1]
         assert s.get(["h"])[0] == h
         s.f.terminate()
         s.close()
@@ -283,7 +287,7 @@ def test_calls_out_of_order_fmi3(fmus):
     s = Slave(fmus[("BouncingBall", 3)])
     with pytest.raises(Exception):
         s.f.doStep(0.0, 0.1)
-    assert "fmi3DoStep: not allowed in Instantiated" in s.log[-1]
+    assert "fmi3DoStep: not allowed in Instantiated (FMI 3.0 state machine)" in s.log[-1]
     s.f.enterInitializationMode(startTime=0.0)
     with pytest.raises(Exception):
         s.f.enterStepMode()

@@ -6,8 +6,10 @@
  * Variables: the value references of the model's variables are those of the FMI 2.0 FMU (they
  * are unique across types); the FMI 3.0 FMU adds the independent variable time (value reference
  * LG_MODEL.nvars) and one Float64 variable per event indicator (LG_MODEL.nvars + 1 + k), which
- * <EventIndicator> in modelDescription.xml refers to.  Arrays are exported element by element
- * (a[1], a[2], ... as scalars; no <Dimension>).  Real -> Float64, Integer -> Int32,
+ * <EventIndicator> in modelDescription.xml refers to.  An array of the model is one FMI 3.0
+ * variable (<Dimension>) with the value reference vr of its first element; its elements are the
+ * runtime's value references vr .. vr + n - 1 (LG_MODEL.var_elements[vr] = n), in row-major
+ * order, and nValues counts them.  Real -> Float64, Integer -> Int32,
  * Enumeration -> Int64 (Int32 is accepted too: the runtime stores both as one integer kind),
  * Boolean, String.  Other types (Float32, Int8 ... UInt64, Binary, Clock) have no variables: a
  * call with a value reference returns fmi3Error.
@@ -37,15 +39,6 @@
 #include "fmi3Functions.h"
 #include "lg_runtime.h"
 
-#define S_(s) (1u << (s))
-#define S_ANY (S_(ST_INSTANTIATED) | S_(ST_INIT) | S_(ST_EVENT) | S_(ST_CONT) | S_(ST_STEP) | S_(ST_TERMINATED) | S_(ST_ERROR))
-#define S_READ (S_(ST_INIT) | S_(ST_EVENT) | S_(ST_CONT) | S_(ST_STEP) | S_(ST_TERMINATED) | S_(ST_ERROR))
-#define S_SET (S_(ST_INSTANTIATED) | S_(ST_INIT) | S_(ST_EVENT) | S_(ST_CONT) | S_(ST_STEP))
-#define S_MODEL (S_(ST_INIT) | S_(ST_EVENT) | S_(ST_CONT) | S_(ST_TERMINATED) | S_(ST_ERROR))
-#define IF_ME 1u
-#define IF_CS 2u
-#define IF_BOTH 3u
-
 #define VR_TIME ((fmi3ValueReference)M->nvars)
 #define VR_IND0 ((fmi3ValueReference)M->nvars + 1u)
 
@@ -55,33 +48,10 @@ static void emit3(inst_t *c, int st, const char *cat, const char *text)
     log((fmi3InstanceEnvironment)c->env, (fmi3Status)st, cat, text);
 }
 
-static int allowed(inst_t *c, const char *fn, unsigned states, unsigned ifaces)
-{
-    if (!(ifaces & (c->type == LG_CS ? IF_CS : IF_ME))) {
-        logmsg(c, LG_ERROR, "logStatusError", "%s: a %s function, this instance is %s", fn,
-               ifaces == IF_ME ? "Model Exchange" : "Co-Simulation",
-               c->type == LG_CS ? "Co-Simulation" : "Model Exchange");
-        return 0;
-    }
-    if (!(states & S_(c->state))) {
-        logmsg(c, LG_ERROR, "logStatusError", "%s: not allowed in %s (FMI 3.0 state machine)", fn, state_name(c->state));
-        return 0;
-    }
-    return 1;
-}
-
-static int not_terminated(inst_t *c, const char *fn)
-{
-    if (!c->terminate) return 1;
-    logmsg(c, LG_ERROR, "logStatusError", "%s: the model called terminate() at t=%.17g (terminateSimulation was "
-           "returned): the simulation has ended; call fmi3Terminate, fmi3Reset or fmi3FreeInstance", fn, c->t);
-    return 0;
-}
-
 #define ENTER(fn, states, ifaces)                                                    \
     inst_t *c = (inst_t *)instance;                                                  \
     if (!c) return fmi3Error;                                                        \
-    if (!allowed(c, fn, states, ifaces)) return fmi3Error
+    if (!lg_allowed(c, fn, states, ifaces)) return fmi3Error
 
 /* ---- common ----------------------------------------------------------------------------------- */
 
@@ -90,10 +60,8 @@ const char *fmi3GetVersion(void) { return fmi3Version; }
 fmi3Status fmi3SetDebugLogging(fmi3Instance instance, fmi3Boolean loggingOn, size_t nCategories,
                                const fmi3String categories[])
 {
-    ENTER("fmi3SetDebugLogging", S_ANY, IF_BOTH);
     (void)nCategories; (void)categories;
-    c->logging = loggingOn ? 1 : 0;
-    return fmi3OK;
+    return (fmi3Status)lg_set_debug_logging((inst_t *)instance, "fmi3SetDebugLogging", loggingOn);
 }
 
 fmi3Instance fmi3InstantiateModelExchange(fmi3String instanceName, fmi3String instantiationToken,
@@ -102,7 +70,7 @@ fmi3Instance fmi3InstantiateModelExchange(fmi3String instanceName, fmi3String in
                                           fmi3LogMessageCallback logMessage)
 {
     (void)instantiationToken; (void)resourcePath; (void)visible;
-    return (fmi3Instance)lg_new_instance(instanceName, LG_ME, loggingOn, NULL, NULL, emit3, instanceEnvironment,
+    return (fmi3Instance)lg_new_instance(3, instanceName, LG_ME, loggingOn, NULL, NULL, emit3, instanceEnvironment,
                                          (lg_any_fn)logMessage);
 }
 
@@ -118,7 +86,7 @@ fmi3Instance fmi3InstantiateCoSimulation(fmi3String instanceName, fmi3String ins
     inst_t *c;
     (void)instantiationToken; (void)resourcePath; (void)visible;
     (void)requiredIntermediateVariables; (void)nRequiredIntermediateVariables; (void)intermediateUpdate;
-    c = lg_new_instance(instanceName, LG_CS, loggingOn, NULL, NULL, emit3, instanceEnvironment, (lg_any_fn)logMessage);
+    c = lg_new_instance(3, instanceName, LG_CS, loggingOn, NULL, NULL, emit3, instanceEnvironment, (lg_any_fn)logMessage);
     if (!c) return NULL;
     c->event_mode_used = eventModeUsed ? 1 : 0;
     c->early_return = earlyReturnAllowed ? 1 : 0;
@@ -146,13 +114,10 @@ void fmi3FreeInstance(fmi3Instance instance) { lg_free_instance((inst_t *)instan
 fmi3Status fmi3EnterInitializationMode(fmi3Instance instance, fmi3Boolean toleranceDefined, fmi3Float64 tolerance,
                                        fmi3Float64 startTime, fmi3Boolean stopTimeDefined, fmi3Float64 stopTime)
 {
-    ENTER("fmi3EnterInitializationMode", S_(ST_INSTANTIATED), IF_BOTH);
-    if (toleranceDefined && tolerance > 0) c->rtol = tolerance;
-    c->t = startTime;
-    c->stop_defined = stopTimeDefined ? 1 : 0;
-    c->tstop = stopTime;
-    c->state = ST_INIT;
-    return fmi3OK;
+    static const char *fn = "fmi3EnterInitializationMode";
+    inst_t *c = (inst_t *)instance;
+    int st = lg_setup_experiment(c, fn, toleranceDefined, tolerance, startTime, stopTimeDefined, stopTime);
+    return (fmi3Status)(st == LG_OK ? lg_enter_initialization(c, fn) : st);
 }
 
 fmi3Status fmi3ExitInitializationMode(fmi3Instance instance)
@@ -166,37 +131,18 @@ fmi3Status fmi3ExitInitializationMode(fmi3Instance instance)
 
 fmi3Status fmi3EnterEventMode(fmi3Instance instance)
 {
-    ENTER("fmi3EnterEventMode", S_(ST_EVENT) | S_(ST_CONT) | S_(ST_STEP), IF_BOTH);
-    if (c->type == LG_CS && !c->event_mode_used) {
-        logmsg(c, LG_ERROR, "logStatusError", "fmi3EnterEventMode: the instance was created with eventModeUsed = false");
-        return fmi3Error;
-    }
-    if (!not_terminated(c, "fmi3EnterEventMode")) return fmi3Error;
-    c->state = ST_EVENT;
-    return fmi3OK;
+    return (fmi3Status)lg_enter_event_mode((inst_t *)instance, "fmi3EnterEventMode",
+                                           S_(ST_EVENT) | S_(ST_CONT) | S_(ST_STEP), IF_BOTH);
 }
 
 fmi3Status fmi3Terminate(fmi3Instance instance)
 {
-    ENTER("fmi3Terminate", S_(ST_EVENT) | S_(ST_CONT) | S_(ST_STEP), IF_BOTH);
-    c->state = ST_TERMINATED;
-    if (c->solver && c->logging) {
-        lg_solver_stats st;
-        lg_solver_get_stats(c->solver, &st);
-        logmsg(c, LG_OK, "logEvents", "solver: %ld steps, %ld rejected, %ld rhs, %ld jacobians, %ld LU, %ld indicator evaluations, %ld roots, %ld resets",
-               st.n_steps, st.n_rejected, st.n_rhs, st.n_jac, st.n_lu, st.n_ind, st.n_roots, st.n_resets);
-    }
-    return fmi3OK;
+    return (fmi3Status)lg_terminate((inst_t *)instance, "fmi3Terminate");
 }
 
 fmi3Status fmi3Reset(fmi3Instance instance)
 {
-    ENTER("fmi3Reset", S_ANY, IF_BOTH);
-    if (c->solver) { lg_solver_free(c->solver); c->solver = NULL; }
-    reset_values(c);
-    c->rtol = 1e-6;
-    c->event_pending = 0;
-    return fmi3OK;
+    return (fmi3Status)lg_reset((inst_t *)instance, "fmi3Reset");
 }
 
 /* ---- values ------------------------------------------------------------------------------------ */
@@ -208,12 +154,25 @@ static const char *type_name(int t)
     return t == T_REAL ? "Float64" : t == T_INT ? "Int32 / Int64 (Integer, Enumeration)" : t == T_BOOL ? "Boolean" : "String";
 }
 
+/* the number of values of the FMI 3.0 variable vr: 1 for a scalar, time and an indicator, the
+ * element count of an array (LG_MODEL.var_elements), 0 when vr is an array's further element */
+static size_t n_elements(fmi3ValueReference vr)
+{
+    if (vr >= VR_TIME || !M->var_elements) return 1;
+    return (size_t)M->var_elements[vr];
+}
+
 /* 0 when vr is a variable of type `want` (time and the indicators are Float64) */
 static int check_type(inst_t *c, const char *fn, fmi3ValueReference vr, int want)
 {
     int t;
     if (vr == VR_TIME || (vr >= VR_IND0 && vr < VR_IND0 + (fmi3ValueReference)M->nzx)) t = T_REAL;
     else if (check_vr(c, vr)) return -1;
+    else if (n_elements(vr) == 0) {
+        logmsg(c, LG_ERROR, "logStatusError", "%s: value reference %u is not a variable of this FMU (an element "
+               "inside the array %s)", fn, (unsigned)vr, lg_var_name(vr));
+        return -1;
+    }
     else t = M->var_type[vr];
     if (t != want) {
         logmsg(c, LG_ERROR, "logStatusError", "%s: value reference %u is a %s variable", fn, (unsigned)vr, type_name(t));
@@ -222,11 +181,17 @@ static int check_type(inst_t *c, const char *fn, fmi3ValueReference vr, int want
     return 0;
 }
 
-static int check_counts(inst_t *c, const char *fn, size_t nvr, size_t nValues)
+/* 0 when the value references (their types checked) have nValues values in all */
+static int check_vrs(inst_t *c, const char *fn, const fmi3ValueReference vr[], size_t nvr, size_t nValues, int type)
 {
-    if (nvr == nValues) return 0;
-    logmsg(c, LG_ERROR, "logStatusError", "%s: %lu value references but nValues = %lu (every variable is a scalar)",
-           fn, (unsigned long)nvr, (unsigned long)nValues);
+    size_t i, n = 0;
+    for (i = 0; i < nvr; i++) {
+        if (check_type(c, fn, vr[i], type)) return -1;
+        n += n_elements(vr[i]);
+    }
+    if (n == nValues) return 0;
+    logmsg(c, LG_ERROR, "logStatusError", "%s: %lu value references with %lu values (arrays count their elements) "
+           "but nValues = %lu", fn, (unsigned long)nvr, (unsigned long)n, (unsigned long)nValues);
     return -1;
 }
 
@@ -247,17 +212,18 @@ static double get3(inst_t *c, fmi3ValueReference vr)
     return get_value(c, vr);
 }
 
-/* the numeric getters: checks, then the values (compute once) */
+/* the numeric getters: checks, then the values (compute once); an array gives its elements,
+ * which are the value references vr .. vr + n - 1 of the runtime */
 static fmi3Status get_numbers(inst_t *c, const char *fn, const fmi3ValueReference vr[], size_t nvr, size_t nValues,
                               int type, double *out)
 {
-    size_t i;
+    size_t i, k, j = 0;
     int st;
-    if (check_counts(c, fn, nvr, nValues)) return fmi3Error;
-    for (i = 0; i < nvr; i++) if (check_type(c, fn, vr[i], type)) return fmi3Error;
+    if (check_vrs(c, fn, vr, nvr, nValues, type)) return fmi3Error;
     if (nvr == 0) return fmi3OK;
     st = prepare_get(c);
-    for (i = 0; i < nvr; i++) out[i] = get3(c, vr[i]);
+    for (i = 0; i < nvr; i++)
+        for (k = 0; k < n_elements(vr[i]); k++) out[j++] = get3(c, vr[i] + (fmi3ValueReference)k);
     return (fmi3Status)st;
 }
 
@@ -268,7 +234,8 @@ fmi3Status fmi3GetFloat64(fmi3Instance instance, const fmi3ValueReference valueR
     return get_numbers(c, "fmi3GetFloat64", valueReferences, nValueReferences, nValues, T_REAL, values);
 }
 
-#define INT_GETTER(NAME, CTYPE)                                                                      \
+/* the other numeric getters: the values as doubles, then converted by EXPR (of tmp[i]) */
+#define CONV_GETTER(NAME, CTYPE, TYPE, EXPR)                                                         \
     fmi3Status NAME(fmi3Instance instance, const fmi3ValueReference valueReferences[], size_t nValueReferences, \
                     CTYPE values[], size_t nValues)                                                  \
     {                                                                                                \
@@ -276,44 +243,26 @@ fmi3Status fmi3GetFloat64(fmi3Instance instance, const fmi3ValueReference valueR
         fmi3Status st;                                                                               \
         double *tmp;                                                                                 \
         ENTER(#NAME, S_READ, IF_BOTH);                                                               \
-        tmp = (double *)xcalloc(c, nValueReferences + 1, sizeof(double));                            \
+        tmp = (double *)xcalloc(c, nValues + 1, sizeof(double));                                     \
         if (!tmp) return fmi3Error;                                                                  \
-        st = get_numbers(c, #NAME, valueReferences, nValueReferences, nValues, T_INT, tmp);          \
+        st = get_numbers(c, #NAME, valueReferences, nValueReferences, nValues, TYPE, tmp);           \
         if (st <= fmi3Warning)                                                                       \
-            for (i = 0; i < nValueReferences; i++) values[i] = (CTYPE)floor(tmp[i] + 0.5);           \
+            for (i = 0; i < nValues; i++) values[i] = (EXPR);                                        \
         xfree(c, tmp);                                                                               \
         return st;                                                                                   \
     }
 
-INT_GETTER(fmi3GetInt32, fmi3Int32)
-INT_GETTER(fmi3GetInt64, fmi3Int64)
-
-fmi3Status fmi3GetBoolean(fmi3Instance instance, const fmi3ValueReference valueReferences[], size_t nValueReferences,
-                          fmi3Boolean values[], size_t nValues)
-{
-    size_t i;
-    fmi3Status st;
-    double *tmp;
-    ENTER("fmi3GetBoolean", S_READ, IF_BOTH);
-    tmp = (double *)xcalloc(c, nValueReferences + 1, sizeof(double));
-    if (!tmp) return fmi3Error;
-    st = get_numbers(c, "fmi3GetBoolean", valueReferences, nValueReferences, nValues, T_BOOL, tmp);
-    if (st <= fmi3Warning)
-        for (i = 0; i < nValueReferences; i++) values[i] = tmp[i] != 0.0 ? fmi3True : fmi3False;
-    xfree(c, tmp);
-    return st;
-}
+CONV_GETTER(fmi3GetInt32, fmi3Int32, T_INT, (fmi3Int32)floor(tmp[i] + 0.5))
+CONV_GETTER(fmi3GetInt64, fmi3Int64, T_INT, (fmi3Int64)floor(tmp[i] + 0.5))
+CONV_GETTER(fmi3GetBoolean, fmi3Boolean, T_BOOL, tmp[i] != 0.0 ? fmi3True : fmi3False)
 
 fmi3Status fmi3GetString(fmi3Instance instance, const fmi3ValueReference valueReferences[], size_t nValueReferences,
                          fmi3String values[], size_t nValues)
 {
     size_t i;
     ENTER("fmi3GetString", S_READ, IF_BOTH);
-    if (check_counts(c, "fmi3GetString", nValueReferences, nValues)) return fmi3Error;
-    for (i = 0; i < nValueReferences; i++) {
-        if (check_type(c, "fmi3GetString", valueReferences[i], T_STRING)) return fmi3Error;
-        values[i] = c->S[M->var_index[valueReferences[i]]];
-    }
+    if (check_vrs(c, "fmi3GetString", valueReferences, nValueReferences, nValues, T_STRING)) return fmi3Error;
+    for (i = 0; i < nValueReferences; i++) values[i] = c->S[M->var_index[valueReferences[i]]];
     return fmi3OK;
 }
 
@@ -321,17 +270,17 @@ fmi3Status fmi3GetString(fmi3Instance instance, const fmi3ValueReference valueRe
 static fmi3Status set_numbers(inst_t *c, const char *fn, const fmi3ValueReference vr[], size_t nvr, size_t nValues,
                               int type, const double *v)
 {
-    size_t i;
-    if (check_counts(c, fn, nvr, nValues)) return fmi3Error;
-    for (i = 0; i < nvr; i++) {
+    size_t i, k, j = 0;
+    for (i = 0; i < nvr; i++)
         if (vr[i] >= VR_TIME) {
             logmsg(c, LG_ERROR, "logStatusError", "%s: value reference %u (%s) cannot be set", fn, (unsigned)vr[i],
                    vr[i] == VR_TIME ? "time" : "an event indicator");
             return fmi3Error;
         }
-        if (check_type(c, fn, vr[i], type)) return fmi3Error;
-    }
-    for (i = 0; i < nvr; i++) if (set_value(c, vr[i], v[i]) != LG_OK) return fmi3Error;
+    if (check_vrs(c, fn, vr, nvr, nValues, type)) return fmi3Error;
+    for (i = 0; i < nvr; i++)
+        for (k = 0; k < n_elements(vr[i]); k++)
+            if (set_value(c, vr[i] + (fmi3ValueReference)k, v[j++]) != LG_OK) return fmi3Error;
     return fmi3OK;
 }
 
@@ -350,9 +299,9 @@ fmi3Status fmi3SetFloat64(fmi3Instance instance, const fmi3ValueReference valueR
         fmi3Status st;                                                                               \
         double *tmp;                                                                                 \
         ENTER(#NAME, S_SET, IF_BOTH);                                                                \
-        tmp = (double *)xcalloc(c, nValueReferences + 1, sizeof(double));                            \
+        tmp = (double *)xcalloc(c, nValues + 1, sizeof(double));                                     \
         if (!tmp) return fmi3Error;                                                                  \
-        for (i = 0; i < nValueReferences && i < nValues; i++) tmp[i] = (EXPR);                       \
+        for (i = 0; i < nValues; i++) tmp[i] = (EXPR);                                               \
         st = set_numbers(c, #NAME, valueReferences, nValueReferences, nValues, TYPE, tmp);           \
         xfree(c, tmp);                                                                               \
         return st;                                                                                   \
@@ -367,11 +316,11 @@ fmi3Status fmi3SetString(fmi3Instance instance, const fmi3ValueReference valueRe
 {
     size_t i;
     ENTER("fmi3SetString", S_SET, IF_BOTH);
-    if (check_counts(c, "fmi3SetString", nValueReferences, nValues)) return fmi3Error;
-    for (i = 0; i < nValueReferences; i++) {
-        if (valueReferences[i] >= VR_TIME || check_type(c, "fmi3SetString", valueReferences[i], T_STRING)) return fmi3Error;
+    for (i = 0; i < nValueReferences; i++)
+        if (valueReferences[i] >= VR_TIME) return (fmi3Status)st_error(c, "fmi3SetString", "value reference %u is not a String", (unsigned)valueReferences[i]);
+    if (check_vrs(c, "fmi3SetString", valueReferences, nValueReferences, nValues, T_STRING)) return fmi3Error;
+    for (i = 0; i < nValueReferences; i++)
         if (set_string(c, valueReferences[i], values[i]) != LG_OK) return fmi3Error;
-    }
     return fmi3OK;
 }
 
@@ -472,69 +421,69 @@ fmi3Status fmi3GetVariableDependencies(fmi3Instance instance, fmi3ValueReference
 
 /* ---- FMU state (lg_state.c) ------------------------------------------------------------------ */
 
-fmi3Status fmi3GetFMUState(fmi3Instance instance, fmi3FMUState *FMUState)
-{
-    ENTER("fmi3GetFMUState", S_ANY, IF_BOTH);
-    return (fmi3Status)lg_get_state(c, "fmi3GetFMUState", FMUState);
-}
-
-fmi3Status fmi3SetFMUState(fmi3Instance instance, fmi3FMUState FMUState)
-{
-    ENTER("fmi3SetFMUState", S_ANY, IF_BOTH);
-    return (fmi3Status)lg_set_state(c, "fmi3SetFMUState", FMUState);
-}
-
-fmi3Status fmi3FreeFMUState(fmi3Instance instance, fmi3FMUState *FMUState)
-{
-    ENTER("fmi3FreeFMUState", S_ANY, IF_BOTH);
-    return (fmi3Status)lg_free_state(c, "fmi3FreeFMUState", FMUState);
-}
-
-fmi3Status fmi3SerializedFMUStateSize(fmi3Instance instance, fmi3FMUState FMUState, size_t *size)
-{
-    ENTER("fmi3SerializedFMUStateSize", S_ANY, IF_BOTH);
-    return (fmi3Status)lg_state_size(c, "fmi3SerializedFMUStateSize", FMUState, size);
-}
-
-fmi3Status fmi3SerializeFMUState(fmi3Instance instance, fmi3FMUState FMUState, fmi3Byte serializedState[], size_t size)
-{
-    ENTER("fmi3SerializeFMUState", S_ANY, IF_BOTH);
-    return (fmi3Status)lg_serialize_state(c, "fmi3SerializeFMUState", FMUState, serializedState, size);
-}
-
-fmi3Status fmi3DeserializeFMUState(fmi3Instance instance, const fmi3Byte serializedState[], size_t size,
-                                   fmi3FMUState *FMUState)
-{
-    ENTER("fmi3DeserializeFMUState", S_ANY, IF_BOTH);
-    return (fmi3Status)lg_deserialize_state(c, "fmi3DeserializeFMUState", serializedState, size, FMUState);
-}
+LG_FMU_STATE_API(fmi3Status, fmi3Instance, fmi3FMUState, fmi3Byte, fmi3GetFMUState, fmi3SetFMUState,
+                 fmi3FreeFMUState, fmi3SerializedFMUStateSize, fmi3SerializeFMUState, fmi3DeserializeFMUState)
 
 /* ---- directional and adjoint derivatives (lg_deriv.c) ----------------------------------------- */
+
+/* the runtime's (scalar) value references of the FMI 3.0 variables vr[0..n-1], arrays element
+ * by element, in *out (xcalloc'ed; the caller frees it) and their number in *nout */
+static int expand_vrs(inst_t *c, const char *fn, const fmi3ValueReference vr[], size_t n, unsigned **out, size_t *nout)
+{
+    size_t i, k, m = 0;
+    for (i = 0; i < n; i++) {
+        if (vr[i] < VR_TIME && check_type(c, fn, vr[i], T_REAL)) return LG_ERROR;
+        m += n_elements(vr[i]);
+    }
+    *out = (unsigned *)xcalloc(c, m + 1, sizeof(unsigned));
+    if (!*out) return st_error(c, fn, "out of memory");
+    for (i = 0, m = 0; i < n; i++)
+        for (k = 0; k < n_elements(vr[i]); k++) (*out)[m++] = vr[i] + (unsigned)k;
+    *nout = m;
+    return LG_OK;
+}
+
+typedef int (*lg_derivative_fn)(inst_t *, const char *, const unsigned *, size_t, const unsigned *, size_t,
+                                const double *, double *);
+
+/* directional (adjoint = 0) or adjoint derivative of FMI 3.0 variables: arrays count their
+ * elements in nSeed and nSensitivity (seed over the knowns, or the unknowns for the adjoint) */
+static fmi3Status derivative3(fmi3Instance instance, const char *fn, int adjoint, const fmi3ValueReference unknowns[],
+                              size_t nUnknowns, const fmi3ValueReference knowns[], size_t nKnowns,
+                              const fmi3Float64 seed[], size_t nSeed, fmi3Float64 sensitivity[], size_t nSensitivity)
+{
+    unsigned *u = NULL, *k = NULL;
+    size_t nu = 0, nk = 0;
+    int st;
+    lg_derivative_fn f = adjoint ? lg_adjoint : lg_directional;
+    ENTER(fn, S_READ, IF_BOTH);
+    st = expand_vrs(c, fn, unknowns, nUnknowns, &u, &nu);
+    if (st == LG_OK) st = expand_vrs(c, fn, knowns, nKnowns, &k, &nk);
+    if (st == LG_OK && (nSeed != (adjoint ? nu : nk) || nSensitivity != (adjoint ? nk : nu)))
+        st = st_error(c, fn, "nSeed = %lu (must be the number of values of the %s, %lu), nSensitivity = %lu (must be "
+                      "that of the %s, %lu)", (unsigned long)nSeed, adjoint ? "unknowns" : "knowns",
+                      (unsigned long)(adjoint ? nu : nk), (unsigned long)nSensitivity,
+                      adjoint ? "knowns" : "unknowns", (unsigned long)(adjoint ? nk : nu));
+    if (st == LG_OK) st = f(c, fn, u, nu, k, nk, seed, sensitivity);
+    xfree(c, u);
+    xfree(c, k);
+    return (fmi3Status)st;
+}
 
 fmi3Status fmi3GetDirectionalDerivative(fmi3Instance instance, const fmi3ValueReference unknowns[], size_t nUnknowns,
                                         const fmi3ValueReference knowns[], size_t nKnowns, const fmi3Float64 seed[],
                                         size_t nSeed, fmi3Float64 sensitivity[], size_t nSensitivity)
 {
-    static const char *fn = "fmi3GetDirectionalDerivative";
-    ENTER(fn, S_READ, IF_BOTH);
-    if (nSeed != nKnowns || nSensitivity != nUnknowns)
-        return (fmi3Status)st_error(c, fn, "nSeed = %lu (must be nKnowns = %lu), nSensitivity = %lu (must be nUnknowns = %lu)",
-                                    (unsigned long)nSeed, (unsigned long)nKnowns, (unsigned long)nSensitivity,
-                                    (unsigned long)nUnknowns);
-    return (fmi3Status)lg_directional(c, fn, unknowns, nUnknowns, knowns, nKnowns, seed, sensitivity);
+    return derivative3(instance, "fmi3GetDirectionalDerivative", 0, unknowns, nUnknowns, knowns, nKnowns, seed,
+                       nSeed, sensitivity, nSensitivity);
 }
 
 fmi3Status fmi3GetAdjointDerivative(fmi3Instance instance, const fmi3ValueReference unknowns[], size_t nUnknowns,
                                     const fmi3ValueReference knowns[], size_t nKnowns, const fmi3Float64 seed[],
                                     size_t nSeed, fmi3Float64 sensitivity[], size_t nSensitivity)
 {
-    static const char *fn = "fmi3GetAdjointDerivative";
-    ENTER(fn, S_READ, IF_BOTH);
-    if (nSeed != nUnknowns || nSensitivity != nKnowns)
-        return (fmi3Status)st_error(c, fn, "nSeed = %lu (must be nUnknowns = %lu), nSensitivity = %lu (must be nKnowns = %lu)",
-                                    (unsigned long)nSeed, (unsigned long)nUnknowns, (unsigned long)nSensitivity,
-                                    (unsigned long)nKnowns);
-    return (fmi3Status)lg_adjoint(c, fn, unknowns, nUnknowns, knowns, nKnowns, seed, sensitivity);
+    return derivative3(instance, "fmi3GetAdjointDerivative", 1, unknowns, nUnknowns, knowns, nKnowns, seed, nSeed,
+                       sensitivity, nSensitivity);
 }
 
 /* ---- configuration mode and clocks (none in this FMU) ---------------------------------------- */
@@ -560,70 +509,28 @@ fmi3Status fmi3ExitConfigurationMode(fmi3Instance instance)
     return unsupported(c, "fmi3ExitConfigurationMode", NO_STRUCT);
 }
 
-fmi3Status fmi3GetIntervalDecimal(fmi3Instance instance, const fmi3ValueReference valueReferences[],
-                                  size_t nValueReferences, fmi3Float64 intervals[], fmi3IntervalQualifier qualifiers[])
-{
-    ENTER("fmi3GetIntervalDecimal", S_ANY, IF_BOTH);
-    (void)valueReferences; (void)nValueReferences; (void)intervals; (void)qualifiers;
-    return unsupported(c, "fmi3GetIntervalDecimal", NO_CLOCKS);
-}
+/* the interval and shift functions of clocks: USE marks the further parameters (__VA_ARGS__) used */
+#define NO_CLOCK_FN(NAME, USE, ...)                                                                  \
+    fmi3Status NAME(fmi3Instance instance, const fmi3ValueReference valueReferences[], size_t nValueReferences, \
+                    __VA_ARGS__)                                                                     \
+    {                                                                                                \
+        ENTER(#NAME, S_ANY, IF_BOTH);                                                                \
+        (void)valueReferences; (void)nValueReferences; USE;                                          \
+        return unsupported(c, #NAME, NO_CLOCKS);                                                     \
+    }
 
-fmi3Status fmi3GetIntervalFraction(fmi3Instance instance, const fmi3ValueReference valueReferences[],
-                                   size_t nValueReferences, fmi3UInt64 counters[], fmi3UInt64 resolutions[],
-                                   fmi3IntervalQualifier qualifiers[])
-{
-    ENTER("fmi3GetIntervalFraction", S_ANY, IF_BOTH);
-    (void)valueReferences; (void)nValueReferences; (void)counters; (void)resolutions; (void)qualifiers;
-    return unsupported(c, "fmi3GetIntervalFraction", NO_CLOCKS);
-}
-
-fmi3Status fmi3GetShiftDecimal(fmi3Instance instance, const fmi3ValueReference valueReferences[],
-                               size_t nValueReferences, fmi3Float64 shifts[])
-{
-    ENTER("fmi3GetShiftDecimal", S_ANY, IF_BOTH);
-    (void)valueReferences; (void)nValueReferences; (void)shifts;
-    return unsupported(c, "fmi3GetShiftDecimal", NO_CLOCKS);
-}
-
-fmi3Status fmi3GetShiftFraction(fmi3Instance instance, const fmi3ValueReference valueReferences[],
-                                size_t nValueReferences, fmi3UInt64 counters[], fmi3UInt64 resolutions[])
-{
-    ENTER("fmi3GetShiftFraction", S_ANY, IF_BOTH);
-    (void)valueReferences; (void)nValueReferences; (void)counters; (void)resolutions;
-    return unsupported(c, "fmi3GetShiftFraction", NO_CLOCKS);
-}
-
-fmi3Status fmi3SetIntervalDecimal(fmi3Instance instance, const fmi3ValueReference valueReferences[],
-                                  size_t nValueReferences, const fmi3Float64 intervals[])
-{
-    ENTER("fmi3SetIntervalDecimal", S_ANY, IF_BOTH);
-    (void)valueReferences; (void)nValueReferences; (void)intervals;
-    return unsupported(c, "fmi3SetIntervalDecimal", NO_CLOCKS);
-}
-
-fmi3Status fmi3SetIntervalFraction(fmi3Instance instance, const fmi3ValueReference valueReferences[],
-                                   size_t nValueReferences, const fmi3UInt64 counters[], const fmi3UInt64 resolutions[])
-{
-    ENTER("fmi3SetIntervalFraction", S_ANY, IF_BOTH);
-    (void)valueReferences; (void)nValueReferences; (void)counters; (void)resolutions;
-    return unsupported(c, "fmi3SetIntervalFraction", NO_CLOCKS);
-}
-
-fmi3Status fmi3SetShiftDecimal(fmi3Instance instance, const fmi3ValueReference valueReferences[],
-                               size_t nValueReferences, const fmi3Float64 shifts[])
-{
-    ENTER("fmi3SetShiftDecimal", S_ANY, IF_BOTH);
-    (void)valueReferences; (void)nValueReferences; (void)shifts;
-    return unsupported(c, "fmi3SetShiftDecimal", NO_CLOCKS);
-}
-
-fmi3Status fmi3SetShiftFraction(fmi3Instance instance, const fmi3ValueReference valueReferences[],
-                                size_t nValueReferences, const fmi3UInt64 counters[], const fmi3UInt64 resolutions[])
-{
-    ENTER("fmi3SetShiftFraction", S_ANY, IF_BOTH);
-    (void)valueReferences; (void)nValueReferences; (void)counters; (void)resolutions;
-    return unsupported(c, "fmi3SetShiftFraction", NO_CLOCKS);
-}
+NO_CLOCK_FN(fmi3GetIntervalDecimal, (void)intervals; (void)qualifiers, fmi3Float64 intervals[],
+            fmi3IntervalQualifier qualifiers[])
+NO_CLOCK_FN(fmi3GetIntervalFraction, (void)counters; (void)resolutions; (void)qualifiers, fmi3UInt64 counters[],
+            fmi3UInt64 resolutions[], fmi3IntervalQualifier qualifiers[])
+NO_CLOCK_FN(fmi3GetShiftDecimal, (void)shifts, fmi3Float64 shifts[])
+NO_CLOCK_FN(fmi3GetShiftFraction, (void)counters; (void)resolutions, fmi3UInt64 counters[], fmi3UInt64 resolutions[])
+NO_CLOCK_FN(fmi3SetIntervalDecimal, (void)intervals, const fmi3Float64 intervals[])
+NO_CLOCK_FN(fmi3SetIntervalFraction, (void)counters; (void)resolutions, const fmi3UInt64 counters[],
+            const fmi3UInt64 resolutions[])
+NO_CLOCK_FN(fmi3SetShiftDecimal, (void)shifts, const fmi3Float64 shifts[])
+NO_CLOCK_FN(fmi3SetShiftFraction, (void)counters; (void)resolutions, const fmi3UInt64 counters[],
+            const fmi3UInt64 resolutions[])
 
 fmi3Status fmi3EvaluateDiscreteStates(fmi3Instance instance)
 {
@@ -646,108 +553,24 @@ fmi3Status fmi3UpdateDiscreteStates(fmi3Instance instance, fmi3Boolean *discrete
                                     fmi3Boolean *valuesOfContinuousStatesChanged, fmi3Boolean *nextEventTimeDefined,
                                     fmi3Float64 *nextEventTime)
 {
-    int xch = 0;
-    ENTER("fmi3UpdateDiscreteStates", S_(ST_EVENT), IF_BOTH);
-    if (!not_terminated(c, "fmi3UpdateDiscreteStates")) return fmi3Error;
-    if (event_iteration(c, &xch)) return (fmi3Status)fail(c);
-    *discreteStatesNeedUpdate = fmi3False;
-    *terminateSimulation = c->terminate ? fmi3True : fmi3False;
-    *nominalsOfContinuousStatesChanged = fmi3False;
-    /* also when only a relation or a discrete variable changed (see fmi2NewDiscreteStates) */
-    *valuesOfContinuousStatesChanged = (xch || c->modes_changed) ? fmi3True : fmi3False;
-    *nextEventTimeDefined = isfinite(c->next_time) ? fmi3True : fmi3False;
-    *nextEventTime = isfinite(c->next_time) ? c->next_time : 0.0;
+    lg_event_info e;
+    int st = lg_update_discrete((inst_t *)instance, "fmi3UpdateDiscreteStates", IF_BOTH, &e);
+    if (st != LG_OK) return (fmi3Status)st;
+    *discreteStatesNeedUpdate = e.need_update ? fmi3True : fmi3False;
+    *terminateSimulation = e.terminate ? fmi3True : fmi3False;
+    *nominalsOfContinuousStatesChanged = e.nominals_changed ? fmi3True : fmi3False;
+    *valuesOfContinuousStatesChanged = e.values_changed ? fmi3True : fmi3False;
+    *nextEventTimeDefined = e.next_defined ? fmi3True : fmi3False;
+    *nextEventTime = e.next_time;
     return fmi3OK;
 }
 
 /* ---- Model Exchange -------------------------------------------------------------------------- */
 
-fmi3Status fmi3EnterContinuousTimeMode(fmi3Instance instance)
-{
-    ENTER("fmi3EnterContinuousTimeMode", S_(ST_EVENT), IF_ME);
-    if (!not_terminated(c, "fmi3EnterContinuousTimeMode")) return fmi3Error;
-    c->state = ST_CONT;
-    return fmi3OK;
-}
-
-fmi3Status fmi3CompletedIntegratorStep(fmi3Instance instance, fmi3Boolean noSetFMUStatePriorToCurrentPoint,
-                                       fmi3Boolean *enterEventMode, fmi3Boolean *terminateSimulation)
-{
-    int ev = 0, st;
-    ENTER("fmi3CompletedIntegratorStep", S_(ST_CONT), IF_ME);
-    (void)noSetFMUStatePriorToCurrentPoint;
-    if (!not_terminated(c, "fmi3CompletedIntegratorStep")) return fmi3Error;
-    st = lg_completed_step(c, &ev);
-    *enterEventMode = ev ? fmi3True : fmi3False;
-    *terminateSimulation = fmi3False;
-    return (fmi3Status)st;
-}
-
-fmi3Status fmi3SetTime(fmi3Instance instance, fmi3Float64 time)
-{
-    ENTER("fmi3SetTime", S_(ST_EVENT) | S_(ST_CONT), IF_ME);
-    if (!not_terminated(c, "fmi3SetTime")) return fmi3Error;
-    c->t = time;
-    c->dirty = 1;
-    return fmi3OK;
-}
-
-fmi3Status fmi3SetContinuousStates(fmi3Instance instance, const fmi3Float64 continuousStates[],
-                                   size_t nContinuousStates)
-{
-    ENTER("fmi3SetContinuousStates", S_(ST_CONT), IF_ME);
-    if (!not_terminated(c, "fmi3SetContinuousStates")) return fmi3Error;
-    if ((int)nContinuousStates != M->nx)
-        return (fmi3Status)st_error(c, "fmi3SetContinuousStates", "nContinuousStates = %lu, the model has %d",
-                                    (unsigned long)nContinuousStates, M->nx);
-    memcpy(c->Y, continuousStates, sizeof(double) * nContinuousStates);
-    c->dirty = 1;
-    return fmi3OK;
-}
-
-fmi3Status fmi3GetContinuousStateDerivatives(fmi3Instance instance, fmi3Float64 derivatives[], size_t nContinuousStates)
-{
-    ENTER("fmi3GetContinuousStateDerivatives", S_MODEL, IF_ME);
-    if ((int)nContinuousStates != M->nx)
-        return (fmi3Status)st_error(c, "fmi3GetContinuousStateDerivatives", "nContinuousStates = %lu, the model has %d",
-                                    (unsigned long)nContinuousStates, M->nx);
-    if (compute(c)) return (fmi3Status)fail(c);
-    M->deriv(eval_time(c), c->Y, c->P, derivatives);
-    return fmi3OK;
-}
-
-fmi3Status fmi3GetEventIndicators(fmi3Instance instance, fmi3Float64 eventIndicators[], size_t nEventIndicators)
-{
-    ENTER("fmi3GetEventIndicators", S_MODEL, IF_ME);
-    if ((int)nEventIndicators != M->nzx)
-        return (fmi3Status)st_error(c, "fmi3GetEventIndicators", "nEventIndicators = %lu, the model has %d",
-                                    (unsigned long)nEventIndicators, M->nzx);
-    if (nEventIndicators == 0) return fmi3OK;
-    if (compute(c)) return (fmi3Status)fail(c);
-    M->roots(c->t, c->Y, c->P, c->z);
-    export_indicators(c, c->z, eventIndicators);
-    return fmi3OK;
-}
-
-fmi3Status fmi3GetContinuousStates(fmi3Instance instance, fmi3Float64 continuousStates[], size_t nContinuousStates)
-{
-    ENTER("fmi3GetContinuousStates", S_MODEL, IF_ME);
-    if ((int)nContinuousStates != M->nx)
-        return (fmi3Status)st_error(c, "fmi3GetContinuousStates", "nContinuousStates = %lu, the model has %d",
-                                    (unsigned long)nContinuousStates, M->nx);
-    memcpy(continuousStates, c->Y, sizeof(double) * nContinuousStates);
-    return fmi3OK;
-}
-
-fmi3Status fmi3GetNominalsOfContinuousStates(fmi3Instance instance, fmi3Float64 nominals[], size_t nContinuousStates)
-{
-    ENTER("fmi3GetNominalsOfContinuousStates", S_ANY, IF_ME);
-    if ((int)nContinuousStates != M->nx)
-        return (fmi3Status)st_error(c, "fmi3GetNominalsOfContinuousStates", "nContinuousStates = %lu, the model has %d",
-                                    (unsigned long)nContinuousStates, M->nx);
-    memcpy(nominals, M->x_nominal, sizeof(double) * nContinuousStates);
-    return fmi3OK;
-}
+LG_ME_API(fmi3Status, fmi3Instance, fmi3Float64, fmi3Boolean, fmi3True, fmi3False, "nContinuousStates",
+          "nEventIndicators", fmi3EnterContinuousTimeMode, fmi3CompletedIntegratorStep, fmi3SetTime,
+          fmi3SetContinuousStates, fmi3GetContinuousStateDerivatives, fmi3GetEventIndicators, fmi3GetContinuousStates,
+          fmi3GetNominalsOfContinuousStates)
 
 fmi3Status fmi3GetNumberOfEventIndicators(fmi3Instance instance, size_t *nEventIndicators)
 {
@@ -768,7 +591,7 @@ fmi3Status fmi3GetNumberOfContinuousStates(fmi3Instance instance, size_t *nConti
 fmi3Status fmi3EnterStepMode(fmi3Instance instance)
 {
     ENTER("fmi3EnterStepMode", S_(ST_EVENT), IF_CS);
-    if (!not_terminated(c, "fmi3EnterStepMode")) return fmi3Error;
+    if (!lg_not_terminated(c, "fmi3EnterStepMode")) return fmi3Error;
     lg_cs_after_event(c);
     c->state = ST_STEP;
     return fmi3OK;
@@ -796,7 +619,7 @@ fmi3Status fmi3DoStep(fmi3Instance instance, fmi3Float64 currentCommunicationPoi
     *terminateSimulation = fmi3False;
     *earlyReturn = fmi3False;
     *lastSuccessfulTime = c->t;
-    if (!not_terminated(c, "fmi3DoStep")) return fmi3Error;
+    if (!lg_not_terminated(c, "fmi3DoStep")) return fmi3Error;
     if (c->event_pending) {
         logmsg(c, LG_ERROR, "logStatusError", "fmi3DoStep: an event at t=%.17g waits for Event Mode (fmi3EnterEventMode)", c->t);
         return fmi3Error;
