@@ -471,6 +471,7 @@ class _ModelEmitter:
                   for sn in (v.get("scalar_names") or [v["name"]])}
         self.nz = nz
         self.zmap, rel_names = _relation_tables(self.solve, progs, outs, nz, self.locate, inputs)
+        self.roots_states_only = _roots_read_states_only(self.solve, progs, self.nx)
         _int_array(self.out, "lg_zmap", self.zmap)
         self.out.append(f"static const char *const lg_rel_name[{max(nz, 1)}] = {{"
                         + ", ".join(cstr(x) for x in rel_names or [""]) + "};")
@@ -795,6 +796,7 @@ class _ModelEmitter:
             ("tear_causal_off", "lg_tear_causal_off"), ("tear_rows", "lg_tear_rows"),
             ("tear_rows_off", "lg_tear_rows_off"),
             ("nzx", len(self.zmap)), ("zmap", "lg_zmap"), ("rel_name", "lg_rel_name"),
+            ("roots_states_only", int(self.roots_states_only)),
         ]
         _emit_var_names(self.out, self.info.variables)
         self.out.append("const lg_model LG_MODEL = {")
@@ -834,6 +836,20 @@ def _causality(role, a, typ, kind, calculated, frozen):
     if caus == "input":
         initial = None
     return caus, var, initial
+
+
+def _roots_read_states_only(solve, progs, nx) -> bool:
+    """True when the relation functions read nothing that an evaluation of the continuous
+    equations computes: only states (Y[0..nx-1]), time and P slots other than the runtime
+    assignments' targets.  The Co-Simulation solver then evaluates its event indicators without
+    solving the algebraic blocks (AntiSkidLanding: v < vStop, a state against a parameter)."""
+    dis = solve["discrete"]
+    computed_p = {list(t.values())[0]["index"] for t in dis.get("runtime_assignment_targets", []) if "P" in t}
+    for p in progs:
+        ys, ps = _prog_loads(p)
+        if any(y >= nx for y in ys) or ps & computed_p:
+            return False
+    return True
 
 
 def _relation_tables(solve, progs, outs, nz, locate, inputs):

@@ -103,7 +103,9 @@ static int cs_ind(void *user, double t, const double *x, double *z)
     c->t = t;
     memcpy(c->Y, x, sizeof(double) * M->nx);
     c->dirty = 1;
-    if (compute(c)) return 1;
+    /* relations on states, time and parameters only: no need to solve the continuous equations
+     * (the algebraics stay marked for recomputation) */
+    if (!M->roots_states_only && compute(c)) return 1;
     M->roots(t, c->Y, c->P, c->z);
     export_indicators(c, c->z, z);
     return 0;

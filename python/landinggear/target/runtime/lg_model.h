@@ -116,6 +116,9 @@ typedef struct lg_model {
     int nzx;                    /* event indicators of the FMU (fmi2GetEventIndicators) */
     const int *zmap;            /* per indicator: the relation it tracks */
     const char *const *rel_name;      /* per relation: source text, location, variables read */
+    /* 1 when roots reads only states, time and P slots that runtime_assign does not write: the
+     * relations can be evaluated at a new state without solving the continuous equations */
+    int roots_states_only;
 } lg_model;
 
 extern const lg_model LG_MODEL;

@@ -238,7 +238,6 @@ struct lg_solver {
     double *k[6], *yt, *ft, *f0, *dfdt, *ew, *J, *W, *xi;
     int *piv;
     double *zcur, *zlo, *zhi, *zmid;
-    double *zend;          /* indicators at the end of the step of the last root */
 
     lg_solver_stats st;
     int input_restarts;    /* lg_solver_note_input_restart */
@@ -443,8 +442,7 @@ static double *alloc_d(int n) {
  *    orthogonal columns, CVODE's increments), or the analytic callback;
  *  - the lg_solver API on top: steps never pass t_stop (CVodeSetStopTime),
  *    CVODE's root finding (Illinois, bracket 100 eps (|t| + |h|), the right
- *    end returned, as in check_roots below), the indicators at the end of
- *    the step of a root, an rhs failure at a trial state as a recoverable
+ *    end returned, as in check_roots below), an rhs failure at a trial state as a recoverable
  *    error (CVODE retries with a smaller step), statistics accumulated over
  *    the restarts;
  *  - a restart (lg_solver_reset) is CVodeReInit: order 1, a new step-size
@@ -487,7 +485,15 @@ struct lg_cv {
     long base_steps, base_rej, base_lu; /* counters of CVODE before its last ReInit */
     double horizon;         /* lg_solver_set_horizon (NaN: none) */
     double t_fail;          /* time of the last rhs failure */
+    int jvalid;             /* s->J holds a Jacobian of this run */
+    int reuse_j;            /* the first setup after a restart may keep s->J */
+    double hlast;           /* last accepted step before the restart */
 };
+
+static double cv_knob(const char *name, double def) {
+    const char *v = getenv(name);
+    return v && v[0] ? atof(v) : def;
+}
 
 /* The linear solver behind CVODE: I - gamma J of these models is sparse (a few nonzeros
  * per row), so its LU is computed by lu_factor above (partial pivoting; it skips zero
@@ -665,12 +671,16 @@ static int cv_linsys(realtype t, N_Vector yv, N_Vector fy, SUNMatrix A, booleant
     int n = s->nx, i;
     size_t k, nn = (size_t)n * (size_t)n;
     (void)A; (void)t2; (void)t3;
-    if (!jok) {
+    if (!jok && s->cv->reuse_j && s->cv->jvalid) {
+        *jcur = SUNFALSE; /* CVODE evaluates a new one if the Newton iteration fails */
+    } else if (!jok) {
         if (cv_jac(s, t, yv, fy, t1) != 0) return 1;
+        s->cv->jvalid = 1;
         *jcur = SUNTRUE;
     } else {
         *jcur = SUNFALSE;
     }
+    s->cv->reuse_j = 0;
     for (k = 0; k < nn; k++) L->lu[k] = -gamma * s->J[k];
     for (i = 0; i < n; i++) L->lu[(size_t)i * n + i] += 1.0;
     return 0;
@@ -719,7 +729,9 @@ static int cv_alloc(lg_solver *s) {
 static int cv_restart(lg_solver *s, double t, const double *x) {
     struct lg_cv *cv = s->cv;
     int i, n = s->nx, flag;
+    realtype h = 0.0;
     double *yv = N_VGetArrayPointer(cv->y), *av = N_VGetArrayPointer(cv->atol);
+    double cvtol = cv_knob("LG_CV_TOL", CV_TOL);
     for (i = 0; i < n; i++) { yv[i] = x ? x[i] : 0.0; av[i] = s->atol[i]; }
     if (!cv->created) {
         flag = CVodeInit(cv->mem, cv_rhs, t, cv->y);
@@ -742,13 +754,24 @@ static int cv_restart(lg_solver *s, double t, const double *x) {
         CVodeGetNumErrTestFails(cv->mem, &v); cv->base_rej += v;
         CVodeGetNumNonlinSolvConvFails(cv->mem, &v); cv->base_rej += v;
         CVodeGetNumLinSolvSetups(cv->mem, &v); cv->base_lu += v;
+        if (CVodeGetLastStep(cv->mem, &h) == CV_SUCCESS && v > 0) cv->hlast = h;
         flag = CVodeReInit(cv->mem, t, cv->y);
         if (flag != CV_SUCCESS) return -1;
     }
-    N_VScale(CV_TOL, cv->atol, cv->atol);
-    CVodeSVtolerances(cv->mem, CV_TOL * s->rtol, cv->atol);
+    N_VScale(cvtol, cv->atol, cv->atol);
+    CVodeSVtolerances(cv->mem, cvtol * s->rtol, cv->atol);
     CVodeSetMaxStep(cv->mem, s->hmax > 0.0 ? s->hmax : 0.0);
-    CVodeSetInitStep(cv->mem, s->hinit_user > 0.0 ? s->hinit_user : 0.0);
+    {
+        double h0 = s->hinit_user, fac = cv_knob("LG_CV_H0FAC", 0.0);
+        if (!(h0 > 0.0) && fac > 0.0 && cv->hlast > 0.0) h0 = fac * cv->hlast;
+        CVodeSetInitStep(cv->mem, h0 > 0.0 ? h0 : 0.0);
+    }
+    CVodeSetMaxOrd(cv->mem, (int)cv_knob("LG_CV_MAXORD", 5));
+    CVodeSetNonlinConvCoef(cv->mem, cv_knob("LG_CV_NLCOEF", 0.1));
+    CVodeSetStabLimDet(cv->mem, cv_knob("LG_CV_STLD", 0) != 0);
+    CVodeSetLSetupFrequency(cv->mem, (long)cv_knob("LG_CV_MSBP", 20));
+    CVodeSetJacEvalFrequency(cv->mem, (long)cv_knob("LG_CV_MSBJ", 51));
+    cv->reuse_j = cv_knob("LG_CV_KEEPJ", 0) != 0;
     CVodeSetMaxNumSteps(cv->mem, s->max_steps);
     /* the right-hand sides are non-smooth (orifices, friction, tables): more error-test and
      * convergence failures per step than CVODE's 7 and 10 before giving up (AntiSkidLanding
@@ -798,7 +821,7 @@ static void cv_interp(const lg_solver *s, double t, double *out) {
 /* one advance call on CVODE (no log): CVODE steps (CV_ONE_STEP, up to horizon when it lies
  * beyond t_stop, else to t_stop) and the roots of each step by check_roots on CVODE's
  * interpolating polynomial, the same root finding and indicator rules as the Rosenbrock
- * methods (a zero reference, the right end of the bracket, the indicators at the step end) */
+ * methods (a zero reference, the right end of the bracket) */
 static int cv_advance_raw(lg_solver *s, double t_stop, double horizon, double *x, int *root_dir) {
     struct lg_cv *cv = s->cv;
     long steps = 0;
@@ -1002,7 +1025,6 @@ lg_solver *lg_solver_new(int nx, int nz, lg_rhs_fn f, lg_ind_fn g, void *user,
     AL(s->zlo, nz);
     AL(s->zhi, nz);
     AL(s->zmid, nz);
-    AL(s->zend, nz);
 #undef AL
     s->piv = (int *)calloc((size_t)(nx > 0 ? nx : 1), sizeof(int));
     if (!s->piv) ok = 0;
@@ -1020,7 +1042,7 @@ void lg_solver_free(lg_solver *s) {
     free(s->yt); free(s->ft); free(s->f0); free(s->dfdt); free(s->ew);
     free(s->xi); free(s->J); free(s->W); free(s->piv);
     free(s->pattern); free(s->color);
-    free(s->zcur); free(s->zlo); free(s->zhi); free(s->zmid); free(s->zend);
+    free(s->zcur); free(s->zlo); free(s->zhi); free(s->zmid);
 #ifdef LG_USE_CVODE
     cv_free(s);
 #endif
@@ -1597,7 +1619,6 @@ static int check_roots(lg_solver *s, double tb, double *x, int *root_dir) {
     double alpha = 1.0;
     if (nz == 0) { s->tcur = tb; return LG_SOLVER_OK; }
     if (ind_at(s, tb, s->zhi)) return LG_SOLVER_ERROR;
-    memcpy(s->zend, s->zhi, (size_t)nz * sizeof(double));
     for (i = 0; i < nz; i++)
         if (crosses(s->zcur[i], s->zhi[i])) { any = 1; break; }
     if (!any) {
@@ -1752,8 +1773,6 @@ size_t lg_solver_state_size(const lg_solver *s) {
 #endif
     return (size_t)SNAP_SCALARS + 4 * (size_t)s->nx + (size_t)s->nz;
 }
-
-const double *lg_solver_root_step_end(const lg_solver *s) { return s && s->nz ? s->zend : NULL; }
 
 void lg_solver_state_get(const lg_solver *s, double *buf) {
     double *b = buf;

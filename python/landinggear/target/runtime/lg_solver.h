@@ -84,10 +84,6 @@ int lg_solver_advance(lg_solver *s, double t_stop, double *t_reached, double *x,
 /* Last error message ("" when none). */
 const char *lg_solver_error(const lg_solver *s);
 
-/* After LG_SOLVER_ROOT: the indicators at the end of the step in which the root was located
- * (where the indicator went, not only where it crossed); NULL when nz == 0. */
-const double *lg_solver_root_step_end(const lg_solver *s);
-
 void lg_solver_free(lg_solver *s);
 
 /* ---- additions (optional settings and statistics) ---------------------- */
