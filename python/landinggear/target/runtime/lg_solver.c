@@ -445,9 +445,10 @@ static double *alloc_d(int n) {
  *    end returned, as in check_roots below), an rhs failure at a trial state as a recoverable
  *    error (CVODE retries with a smaller step), statistics accumulated over
  *    the restarts;
- *  - a restart (lg_solver_reset) is CVodeReInit: order 1, a new step-size
- *    estimate and a new Jacobian (CVODE's own Jacobian refresh, so
- *    lg_solver_refresh_jacobian has nothing to add);
+ *  - a restart (lg_solver_reset) is CVodeReInit: order 1 and a new step-size
+ *    estimate; the Jacobian of the run before is kept for the first Newton
+ *    iteration (a new one when that iteration does not converge, as CVODE
+ *    does with any outdated Jacobian, or after lg_solver_refresh_jacobian);
  *  - a snapshot that reproduces the continuation bit for bit without
  *    CVODE's internals (which its API does not expose): the restart point
  *    and the t_stop of every advance call since it.  Restoring one replays
@@ -483,11 +484,13 @@ struct lg_cv {
     double *log;            /* (t_stop, horizon) of each advance since the restart */
     long nlog, caplog;
     long base_steps, base_rej, base_lu; /* counters of CVODE before its last ReInit */
+    long base_netf, base_nni;
     double horizon;         /* lg_solver_set_horizon (NaN: none) */
     double t_fail;          /* time of the last rhs failure */
     int jvalid;             /* s->J holds a Jacobian of this run */
-    int reuse_j;            /* the first setup after a restart may keep s->J */
-    double hlast;           /* last accepted step before the restart */
+    int reuse_j;            /* the first setup after the restart keeps s->J */
+    double *J0;             /* s->J at the restart (the snapshot replays from it) */
+    int j0valid;            /* J0 holds a Jacobian: the restart reuses it */
 };
 
 static double cv_knob(const char *name, double def) {
@@ -672,7 +675,10 @@ static int cv_linsys(realtype t, N_Vector yv, N_Vector fy, SUNMatrix A, booleant
     size_t k, nn = (size_t)n * (size_t)n;
     (void)A; (void)t2; (void)t3;
     if (!jok && s->cv->reuse_j && s->cv->jvalid) {
-        *jcur = SUNFALSE; /* CVODE evaluates a new one if the Newton iteration fails */
+        /* the first setup after a restart (CVODE asks for a new Jacobian there): the kept one.
+         * *jcur = false tells CVODE it is not current: a Newton iteration that does not
+         * converge calls this again with jok false and gets a new one, without a smaller step */
+        *jcur = SUNFALSE;
     } else if (!jok) {
         if (cv_jac(s, t, yv, fy, t1) != 0) return 1;
         s->cv->jvalid = 1;
@@ -697,7 +703,7 @@ static void cv_free(lg_solver *s) {
     if (cv->ewt) N_VDestroy(cv->ewt);
     if (cv->atol) N_VDestroy(cv->atol);
     if (cv->ctx) SUNContext_Free(&cv->ctx);
-    free(cv->x0); free(cv->log);
+    free(cv->x0); free(cv->J0); free(cv->log);
     free(cv);
     s->cv = NULL;
 }
@@ -716,9 +722,10 @@ static int cv_alloc(lg_solver *s) {
     cv->ewt = N_VNew_Serial(n, cv->ctx);
     cv->atol = N_VNew_Serial(n, cv->ctx);
     cv->x0 = alloc_d(n);
+    cv->J0 = alloc_d(n * n);
     cv->horizon = NAN;
     cv->mem = CVodeCreate(CV_BDF, cv->ctx);
-    if (!cv->y || !cv->tmp || !cv->ewt || !cv->atol || !cv->x0 || !cv->mem) {
+    if (!cv->y || !cv->tmp || !cv->ewt || !cv->atol || !cv->x0 || !cv->J0 || !cv->mem) {
         cv_free(s);
         return -1;
     }
@@ -729,7 +736,6 @@ static int cv_alloc(lg_solver *s) {
 static int cv_restart(lg_solver *s, double t, const double *x) {
     struct lg_cv *cv = s->cv;
     int i, n = s->nx, flag;
-    realtype h = 0.0;
     double *yv = N_VGetArrayPointer(cv->y), *av = N_VGetArrayPointer(cv->atol);
     double cvtol = cv_knob("LG_CV_TOL", CV_TOL);
     for (i = 0; i < n; i++) { yv[i] = x ? x[i] : 0.0; av[i] = s->atol[i]; }
@@ -751,27 +757,23 @@ static int cv_restart(lg_solver *s, double t, const double *x) {
     } else {
         long v = 0;
         CVodeGetNumSteps(cv->mem, &v); cv->base_steps += v;
-        CVodeGetNumErrTestFails(cv->mem, &v); cv->base_rej += v;
+        CVodeGetNumErrTestFails(cv->mem, &v); cv->base_rej += v; cv->base_netf += v;
         CVodeGetNumNonlinSolvConvFails(cv->mem, &v); cv->base_rej += v;
+        CVodeGetNumNonlinSolvIters(cv->mem, &v); cv->base_nni += v;
         CVodeGetNumLinSolvSetups(cv->mem, &v); cv->base_lu += v;
-        if (CVodeGetLastStep(cv->mem, &h) == CV_SUCCESS && v > 0) cv->hlast = h;
         flag = CVodeReInit(cv->mem, t, cv->y);
         if (flag != CV_SUCCESS) return -1;
     }
     N_VScale(cvtol, cv->atol, cv->atol);
     CVodeSVtolerances(cv->mem, cvtol * s->rtol, cv->atol);
     CVodeSetMaxStep(cv->mem, s->hmax > 0.0 ? s->hmax : 0.0);
-    {
-        double h0 = s->hinit_user, fac = cv_knob("LG_CV_H0FAC", 0.0);
-        if (!(h0 > 0.0) && fac > 0.0 && cv->hlast > 0.0) h0 = fac * cv->hlast;
-        CVodeSetInitStep(cv->mem, h0 > 0.0 ? h0 : 0.0);
-    }
+    CVodeSetInitStep(cv->mem, s->hinit_user > 0.0 ? s->hinit_user : 0.0);
     CVodeSetMaxOrd(cv->mem, (int)cv_knob("LG_CV_MAXORD", 5));
     CVodeSetNonlinConvCoef(cv->mem, cv_knob("LG_CV_NLCOEF", 0.1));
     CVodeSetStabLimDet(cv->mem, cv_knob("LG_CV_STLD", 0) != 0);
     CVodeSetLSetupFrequency(cv->mem, (long)cv_knob("LG_CV_MSBP", 20));
     CVodeSetJacEvalFrequency(cv->mem, (long)cv_knob("LG_CV_MSBJ", 51));
-    cv->reuse_j = cv_knob("LG_CV_KEEPJ", 0) != 0;
+    cv->reuse_j = cv->j0valid;
     CVodeSetMaxNumSteps(cv->mem, s->max_steps);
     /* the right-hand sides are non-smooth (orifices, friction, tables): more error-test and
      * convergence failures per step than CVODE's 7 and 10 before giving up (AntiSkidLanding
@@ -784,6 +786,10 @@ static int cv_restart(lg_solver *s, double t, const double *x) {
 static void cv_reset(lg_solver *s, double t, const double *x) {
     struct lg_cv *cv = s->cv;
     int i;
+    /* the Jacobian of the last run carries over a restart at the current time (an event, an
+     * input change: see cv_linsys), not a restart elsewhere; the snapshot keeps it, so that a
+     * replay starts from the same matrix */
+    if (!cv->replaying) cv->j0valid = cv->jvalid && s->initialized && t == s->tcur;
     s->st.n_resets++;
     s->msg[0] = '\0';
     s->last_rhs_rc = 0;
@@ -792,6 +798,7 @@ static void cv_reset(lg_solver *s, double t, const double *x) {
     cv->pending = 0;
     cv->nlog = 0;
     cv->t0 = t;
+    if (cv->j0valid && !cv->replaying) memcpy(cv->J0, s->J, (size_t)s->nx * (size_t)s->nx * sizeof(double));
     for (i = 0; i < s->nx; i++) { cv->x0[i] = x ? x[i] : 0.0; s->y[i] = cv->x0[i]; }
     s->tcur = t;
     s->t = t;
@@ -891,10 +898,12 @@ static int cv_replay(lg_solver *s) {
     struct lg_cv *cv = s->cv;
     long k, n = cv->nlog;
     double tcur = s->tcur;
-    cv_reset(s, cv->t0, cv->x0); /* (empties the log: its entries stay in the array) */
-    if (!s->initialized) return LG_SOLVER_ERROR;
-    cv->nlog = n;
+    cv->jvalid = cv->j0valid;
+    if (cv->j0valid) memcpy(s->J, cv->J0, (size_t)s->nx * (size_t)s->nx * sizeof(double));
     cv->replaying = 1;
+    cv_reset(s, cv->t0, cv->x0); /* (empties the log: its entries stay in the array) */
+    if (!s->initialized) { cv->replaying = 0; return LG_SOLVER_ERROR; }
+    cv->nlog = n;
     for (k = 0; k < n; k++) {
         int rc = cv_advance_raw(s, cv->log[2 * k], cv->log[2 * k + 1], NULL, NULL);
         if (rc == LG_SOLVER_ERROR) { cv->replaying = 0; return rc; }
@@ -937,12 +946,21 @@ static void cv_stats(const lg_solver *s, lg_solver_stats *st) {
     CVodeGetNumErrTestFails(cv->mem, &v); st->n_rejected += cv->base_rej + v;
     CVodeGetNumNonlinSolvConvFails(cv->mem, &v); st->n_rejected += v;
     CVodeGetNumLinSolvSetups(cv->mem, &v); st->n_lu += cv->base_lu + v;
+    if (getenv("LG_CV_DEBUG")) {
+        long netf = 0, ncfn = 0, nni = 0;
+        CVodeGetNumErrTestFails(cv->mem, &netf);
+        CVodeGetNumNonlinSolvConvFails(cv->mem, &ncfn);
+        CVodeGetNumNonlinSolvIters(cv->mem, &nni);
+        fprintf(stderr, "cvode: %ld error-test failures, %ld convergence failures, %ld Newton iterations\n",
+                netf + cv->base_netf, ncfn + cv->base_rej - cv->base_netf, nni + cv->base_nni);
+    }
     if (CVodeGetLastStep(cv->mem, &h) == CV_SUCCESS) st->h_last = h;
     if (CVodeGetCurrentStep(cv->mem, &h) == CV_SUCCESS) st->h_next = h;
 }
 
 static size_t cv_state_size(const lg_solver *s) {
-    return (size_t)CV_SNAP_SCALARS + 2 * (size_t)s->nx + 2 * (size_t)s->cv->nlog;
+    return (size_t)CV_SNAP_SCALARS + 2 * (size_t)s->nx + 2 * (size_t)s->cv->nlog +
+           (s->cv->j0valid ? (size_t)s->nx * (size_t)s->nx : 0);
 }
 
 static void cv_state_get(const lg_solver *s, double *b) {
@@ -954,19 +972,23 @@ static void cv_state_get(const lg_solver *s, double *b) {
     *b++ = s->tcur;
     *b++ = cv->t0;
     *b++ = (double)cv->nlog;
-    *b++ = 0.0; /* reserved */
+    *b++ = (double)cv->j0valid;
     memcpy(b, cv->x0, (size_t)s->nx * sizeof(double)); b += s->nx;
     memcpy(b, s->y, (size_t)s->nx * sizeof(double)); b += s->nx;
-    memcpy(b, cv->log, 2 * (size_t)cv->nlog * sizeof(double));
+    memcpy(b, cv->log, 2 * (size_t)cv->nlog * sizeof(double)); b += 2 * cv->nlog;
+    if (cv->j0valid) memcpy(b, cv->J0, (size_t)s->nx * (size_t)s->nx * sizeof(double));
 }
 
 static int cv_state_set(lg_solver *s, const double *b, size_t n) {
     struct lg_cv *cv = s->cv;
     long nlog;
+    int j0;
+    size_t nn = (size_t)s->nx * (size_t)s->nx;
     if (n < (size_t)CV_SNAP_SCALARS + 2 * (size_t)s->nx) return -1;
     if (b[0] != (double)s->nx || b[1] != (double)s->nz || b[2] != CV_SNAP_TAG) return -1;
     nlog = (long)b[6];
-    if (nlog < 0 || n != (size_t)CV_SNAP_SCALARS + 2 * (size_t)s->nx + 2 * (size_t)nlog) return -1;
+    j0 = b[7] != 0.0;
+    if (nlog < 0 || n != (size_t)CV_SNAP_SCALARS + 2 * (size_t)s->nx + 2 * (size_t)nlog + (j0 ? nn : 0)) return -1;
     if (nlog > cv->caplog) {
         double *nl = (double *)realloc(cv->log, 2 * (size_t)nlog * sizeof(double));
         if (!nl) return -1;
@@ -981,7 +1003,9 @@ static int cv_state_set(lg_solver *s, const double *b, size_t n) {
     b += CV_SNAP_SCALARS;
     memcpy(cv->x0, b, (size_t)s->nx * sizeof(double)); b += s->nx;
     memcpy(s->y, b, (size_t)s->nx * sizeof(double)); b += s->nx;
-    memcpy(cv->log, b, 2 * (size_t)nlog * sizeof(double));
+    memcpy(cv->log, b, 2 * (size_t)nlog * sizeof(double)); b += 2 * nlog;
+    cv->j0valid = j0;
+    if (j0) memcpy(cv->J0, b, nn * sizeof(double));
     cv->pending = s->initialized;
     s->msg[0] = '\0';
     return 0;
@@ -1127,6 +1151,13 @@ void lg_solver_refresh_jacobian(lg_solver *s) {
     if (!s) return;
     s->jac_ok = 0;
     s->lu_ok = 0;
+#ifdef LG_USE_CVODE
+    if (s->cv) {
+        s->cv->jvalid = 0; /* (also for the restart that was just made) */
+        s->cv->reuse_j = 0;
+        s->cv->j0valid = 0;
+    }
+#endif
 }
 
 int lg_solver_set_sparsity(lg_solver *s, const unsigned char *pattern) {

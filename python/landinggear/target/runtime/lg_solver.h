@@ -144,8 +144,10 @@ int lg_solver_set_sparsity(lg_solver *s, const unsigned char *pattern);
  *   linked with SUNDIALS CVODE >= 6; otherwise set_method returns -1):
  *   CVODE's variable-order BDF with modified Newton and a Jacobian and LU
  *   reused over many steps, the Jacobian by the grouped difference quotients
- *   above (or the callback).  A reset is a CVODE restart (order 1, new
- *   Jacobian).  The snapshot holds the restart point and the t_stop of every
+ *   above (or the callback).  A reset is a CVODE restart (order 1; the
+ *   Jacobian of the run before serves the first Newton iteration, a new one
+ *   is evaluated when it does not converge or after
+ *   lg_solver_refresh_jacobian).  The snapshot holds the restart point and the t_stop of every
  *   advance call since; restoring it replays them at the next advance call
  *   (bit for bit; its cost is the integration since the last reset).  With
  *   nx == 0 the method changes nothing.  Takes effect at the next reset. */
@@ -168,7 +170,9 @@ int lg_solver_get_method(const lg_solver *s);
 int lg_solver_note_input_restart(lg_solver *s);
 /* Forget the stored Jacobian: the next step evaluates a new one (call after
  * the right-hand side changed its form, e.g. an event switched a mode
- * without changing the state; a reset to a new state does this itself). */
+ * without changing the state; for the Rosenbrock methods a reset to a new
+ * state does this itself; CVODE keeps its Jacobian over resets unless this
+ * is called after the reset). */
 void lg_solver_refresh_jacobian(lg_solver *s);
 /* Current time (time of the state last returned / reset). */
 double lg_solver_get_time(const lg_solver *s);
