@@ -88,6 +88,7 @@ static int cs_rhs(void *user, double t, const double *x, double *dx)
     c->t = t;
     memcpy(c->Y, x, sizeof(double) * M->nx);
     c->dirty = 1;
+    c->zmemo_cur = 0;
     if (compute(c)) return 1;
     M->deriv(eval_time(c), c->Y, c->P, dx);
     {
@@ -97,16 +98,62 @@ static int cs_rhs(void *user, double t, const double *x, double *dx)
     return 0;
 }
 
+/* The relation values at the point of the last indicator evaluation that solved the continuous
+ * equations.  The solver asks for the indicators at the communication point twice (at the end of
+ * the step that reaches it and, as the reference, at the start of the next DoStep) and DoStep
+ * evaluates the outputs there in between: one evaluation of the model serves all three (NH90
+ * models: 1500 communication points).  The key is everything the evaluation reads: the time, the
+ * time-event state (eval_time), the states and all of P (so a change of a parameter, an input,
+ * a discrete variable or an FMU state restore is a miss). */
+static double *zmemo_key(inst_t *c)
+{
+    if (!c->zmemo) c->zmemo = (double *)xcalloc(c, 4 + (size_t)M->nx + (size_t)M->np + (size_t)M->nz + 1, sizeof(double));
+    return c->zmemo;
+}
+
+static int zmemo_hit(inst_t *c, double t, const double *x)
+{
+    const double *m = c->zmemo;
+    return c->zmemo_ok && m && m[0] == t && m[1] == c->next_time && m[2] == c->t_event &&
+           m[3] == (double)c->in_event && memcmp(m + 4, x, sizeof(double) * M->nx) == 0 &&
+           memcmp(m + 4 + M->nx, c->P, sizeof(double) * M->np) == 0;
+}
+
+/* after compute() and M->roots at (t, c->Y): remember the point and c->z */
+static void zmemo_store(inst_t *c, double t)
+{
+    double *m = zmemo_key(c);
+    c->zmemo_ok = 0;
+    if (!m) return;
+    m[0] = t; m[1] = c->next_time; m[2] = c->t_event; m[3] = (double)c->in_event;
+    memcpy(m + 4, c->Y, sizeof(double) * M->nx);
+    memcpy(m + 4 + M->nx, c->P, sizeof(double) * M->np);
+    memcpy(m + 4 + M->nx + M->np, c->z, sizeof(double) * M->nz);
+    c->zmemo_ok = 1;
+    c->zmemo_cur = 1;
+}
+
 static int cs_ind(void *user, double t, const double *x, double *z)
 {
     inst_t *c = (inst_t *)user;
+    if (!M->roots_states_only && zmemo_hit(c, t, x)) {
+        memcpy(c->z, c->zmemo + 4 + M->nx + M->np, sizeof(double) * M->nz);
+        export_indicators(c, c->z, z);
+        return 0;
+    }
     c->t = t;
     memcpy(c->Y, x, sizeof(double) * M->nx);
     c->dirty = 1;
+    c->zmemo_cur = 0;
     /* relations on states, time and parameters only: no need to solve the continuous equations
      * (the algebraics stay marked for recomputation) */
-    if (!M->roots_states_only && compute(c)) return 1;
-    M->roots(t, c->Y, c->P, c->z);
+    if (M->roots_states_only) {
+        M->roots(t, c->Y, c->P, c->z);
+    } else {
+        if (compute(c)) return 1;
+        M->roots(t, c->Y, c->P, c->z);
+        zmemo_store(c, t);
+    }
     export_indicators(c, c->z, z);
     return 0;
 }
@@ -186,8 +233,12 @@ int lg_do_step(inst_t *c, double currentCommunicationPoint, double communication
             return fail(c);
         }
         c->t = tr;
-        memcpy(c->Y, x, sizeof(double) * M->nx);
-        c->dirty = 1;
+        /* (at the communication point: Y may already hold it, evaluated, see zmemo_hit) */
+        if (!(rc == LG_SOLVER_OK && !time_ev && c->zmemo_cur && !c->dirty && zmemo_hit(c, tr, x))) {
+            memcpy(c->Y, x, sizeof(double) * M->nx);
+            c->dirty = 1;
+            c->zmemo_cur = 0;
+        }
         if (rc == LG_SOLVER_OK && !time_ev) break;
         if (rc == LG_SOLVER_OK && time_ev) c->t = target;
         if (rc == LG_SOLVER_ROOT && dirs) {
@@ -227,13 +278,20 @@ int lg_do_step(inst_t *c, double currentCommunicationPoint, double communication
         if (c->early_return) break; /* FMI 3.0 earlyReturnAllowed: the step ends at the event */
     }
     xfree(c, dirs);
-    c->dirty = 1;
-    if (compute(c)) return fail(c);
-    if (check_actions(c, 1)) return fail(c);
-    if (M->nz) {
-        M->roots(c->t, c->Y, c->P, c->z);
-        track_signs(c, c->z, 0);
+    if (M->nz && !M->roots_states_only && c->zmemo_cur && !c->dirty && zmemo_hit(c, c->t, c->Y)) {
+        /* the last evaluation of the model was at this point (the indicators at the end of the
+         * step): the algebraics in Y and the relations are those */
+        memcpy(c->z, c->zmemo + 4 + M->nx + M->np, sizeof(double) * M->nz);
+    } else {
+        c->dirty = 1;
+        if (compute(c)) return fail(c);
+        if (M->nz) {
+            M->roots(c->t, c->Y, c->P, c->z);
+            if (!M->roots_states_only) zmemo_store(c, c->t);
+        }
     }
+    if (check_actions(c, 1)) return fail(c);
+    if (M->nz) track_signs(c, c->z, 0);
     *t_reached = c->t;
     return LG_OK;
 }

@@ -90,6 +90,11 @@ typedef struct lg_inst {
     int last_rel;       /* the relation that changed last (messages) */
     char **S;           /* values of the String parameters and constants (M->nstr) */
     lg_solver *solver;
+    /* CS: the point (t, next_time, t_event, in_event, states, P) of the last indicator evaluation
+     * that solved the continuous equations, and its relation values (lg_cosim.c); NULL until used */
+    double *zmemo;
+    int zmemo_ok;
+    int zmemo_cur;      /* Y holds the algebraics of that point (no evaluation elsewhere since) */
     /* Co-Simulation options (FMI 3.0 fmi3InstantiateCoSimulation; FMI 2.0: both 0) */
     int event_mode_used;     /* the importer handles events in Event Mode */
     int early_return;        /* fmi3DoStep may return before the end of the step */

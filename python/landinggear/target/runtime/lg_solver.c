@@ -484,7 +484,6 @@ struct lg_cv {
     double *log;            /* (t_stop, horizon) of each advance since the restart */
     long nlog, caplog;
     long base_steps, base_rej, base_lu; /* counters of CVODE before its last ReInit */
-    long base_netf, base_nni;
     double horizon;         /* lg_solver_set_horizon (NaN: none) */
     double t_fail;          /* time of the last rhs failure */
     int jvalid;             /* s->J holds a Jacobian of this run */
@@ -493,10 +492,6 @@ struct lg_cv {
     int j0valid;            /* J0 holds a Jacobian: the restart reuses it */
 };
 
-static double cv_knob(const char *name, double def) {
-    const char *v = getenv(name);
-    return v && v[0] ? atof(v) : def;
-}
 
 /* The linear solver behind CVODE: I - gamma J of these models is sparse (a few nonzeros
  * per row), so its LU is computed by lu_factor above (partial pivoting; it skips zero
@@ -737,7 +732,6 @@ static int cv_restart(lg_solver *s, double t, const double *x) {
     struct lg_cv *cv = s->cv;
     int i, n = s->nx, flag;
     double *yv = N_VGetArrayPointer(cv->y), *av = N_VGetArrayPointer(cv->atol);
-    double cvtol = cv_knob("LG_CV_TOL", CV_TOL);
     for (i = 0; i < n; i++) { yv[i] = x ? x[i] : 0.0; av[i] = s->atol[i]; }
     if (!cv->created) {
         flag = CVodeInit(cv->mem, cv_rhs, t, cv->y);
@@ -757,22 +751,16 @@ static int cv_restart(lg_solver *s, double t, const double *x) {
     } else {
         long v = 0;
         CVodeGetNumSteps(cv->mem, &v); cv->base_steps += v;
-        CVodeGetNumErrTestFails(cv->mem, &v); cv->base_rej += v; cv->base_netf += v;
+        CVodeGetNumErrTestFails(cv->mem, &v); cv->base_rej += v;
         CVodeGetNumNonlinSolvConvFails(cv->mem, &v); cv->base_rej += v;
-        CVodeGetNumNonlinSolvIters(cv->mem, &v); cv->base_nni += v;
         CVodeGetNumLinSolvSetups(cv->mem, &v); cv->base_lu += v;
         flag = CVodeReInit(cv->mem, t, cv->y);
         if (flag != CV_SUCCESS) return -1;
     }
-    N_VScale(cvtol, cv->atol, cv->atol);
-    CVodeSVtolerances(cv->mem, cvtol * s->rtol, cv->atol);
+    N_VScale(CV_TOL, cv->atol, cv->atol);
+    CVodeSVtolerances(cv->mem, CV_TOL * s->rtol, cv->atol);
     CVodeSetMaxStep(cv->mem, s->hmax > 0.0 ? s->hmax : 0.0);
     CVodeSetInitStep(cv->mem, s->hinit_user > 0.0 ? s->hinit_user : 0.0);
-    CVodeSetMaxOrd(cv->mem, (int)cv_knob("LG_CV_MAXORD", 5));
-    CVodeSetNonlinConvCoef(cv->mem, cv_knob("LG_CV_NLCOEF", 0.1));
-    CVodeSetStabLimDet(cv->mem, cv_knob("LG_CV_STLD", 0) != 0);
-    CVodeSetLSetupFrequency(cv->mem, (long)cv_knob("LG_CV_MSBP", 20));
-    CVodeSetJacEvalFrequency(cv->mem, (long)cv_knob("LG_CV_MSBJ", 51));
     cv->reuse_j = cv->j0valid;
     CVodeSetMaxNumSteps(cv->mem, s->max_steps);
     /* the right-hand sides are non-smooth (orifices, friction, tables): more error-test and
@@ -946,14 +934,6 @@ static void cv_stats(const lg_solver *s, lg_solver_stats *st) {
     CVodeGetNumErrTestFails(cv->mem, &v); st->n_rejected += cv->base_rej + v;
     CVodeGetNumNonlinSolvConvFails(cv->mem, &v); st->n_rejected += v;
     CVodeGetNumLinSolvSetups(cv->mem, &v); st->n_lu += cv->base_lu + v;
-    if (getenv("LG_CV_DEBUG")) {
-        long netf = 0, ncfn = 0, nni = 0;
-        CVodeGetNumErrTestFails(cv->mem, &netf);
-        CVodeGetNumNonlinSolvConvFails(cv->mem, &ncfn);
-        CVodeGetNumNonlinSolvIters(cv->mem, &nni);
-        fprintf(stderr, "cvode: %ld error-test failures, %ld convergence failures, %ld Newton iterations\n",
-                netf + cv->base_netf, ncfn + cv->base_rej - cv->base_netf, nni + cv->base_nni);
-    }
     if (CVodeGetLastStep(cv->mem, &h) == CV_SUCCESS) st->h_last = h;
     if (CVodeGetCurrentStep(cv->mem, &h) == CV_SUCCESS) st->h_next = h;
 }
