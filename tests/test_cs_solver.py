@@ -44,6 +44,7 @@ CASES = [
     "drop_test",
     "w_order",
     "prothero_robinson",
+    "event_jacobian",
 ]
 METHODS = ["ros34pw2", "rodas4", "cvode"]  # Rosenbrock-W (Jacobian reuse), RODAS4, CVODE (BDF)
 

@@ -755,6 +755,83 @@ static int t_w_order(void) {
                   steps[1]);
 }
 
+/* an event that switches the rhs without moving the state (as the FMUs' mode switches): the
+ * decay rate of x0 jumps from K1 = 10 to K2 = 1e4 (J changes by 1000x) when x0 falls to 0.5 at
+ * t1 = ln 2 / K1; x1 integrates x0.  Closed form at t > t1: x0 = 0.5 exp(-K2 (t - t1)),
+ * x1 = 0.5 / K1 + 0.5 (1 - exp(-K2 (t - t1))) / K2.  The restart after the event keeps the
+ * Jacobian of the old mode (CVODE) or refreshes it (lg_solver_refresh_jacobian after the
+ * reset, what the FMU does for the Rosenbrock methods): both within the tolerance of the closed
+ * form, and of each other; with CVODE the kept one costs no more Jacobians; a snapshot taken
+ * after the event restores bit for bit (the replay restarts from the kept Jacobian). */
+#define EJ_K1 10.0
+#define EJ_K2 1e4
+static int ej_rhs(void *u, double t, const double *x, double *dx) {
+    double k = *(const int *)u ? EJ_K2 : EJ_K1;
+    (void)t;
+    dx[0] = -k * x[0];
+    dx[1] = x[0];
+    return 0;
+}
+static int ej_ind(void *u, double t, const double *x, double *z) {
+    (void)u; (void)t;
+    z[0] = x[0] - 0.5;
+    return 0;
+}
+/* integrate to 1 s in steps of 0.01 s (a communication grid), switching the mode at the root;
+ * refresh: lg_solver_refresh_jacobian after the reset of the event; snap: a snapshot at 0.2 s
+ * is restored at the end and the run from it repeated into xr */
+static void ej_run(int refresh, double *x, long *njac, double *xr) {
+    int mode = 0, k, dir = 0;
+    double tr, *buf = NULL;
+    size_t nb = 0;
+    lg_solver_stats st;
+    lg_solver *s = lg_solver_new(2, 1, ej_rhs, ej_ind, &mode, 1e-6, 1e-10);
+    x[0] = 1.0; x[1] = 0.0;
+    lg_solver_reset(s, 0.0, x);
+    for (k = 1; k <= 100; k++) {
+        while (lg_solver_advance(s, k * 0.01, &tr, x, &dir) == LG_SOLVER_ROOT) {
+            mode = 1;
+            lg_solver_reset(s, tr, x);
+            if (refresh) lg_solver_refresh_jacobian(s);
+        }
+        if (k == 20 && xr) {
+            nb = lg_solver_state_size(s);
+            buf = (double *)malloc(nb * sizeof(double));
+            lg_solver_state_get(s, buf);
+        }
+    }
+    lg_solver_get_stats(s, &st);
+    *njac = st.n_jac;
+    if (xr && buf) {
+        if (lg_solver_state_set(s, buf, nb) == 0) {
+            for (k = 21; k <= 100; k++) lg_solver_advance(s, k * 0.01, &tr, xr, NULL);
+        } else {
+            xr[0] = xr[1] = NAN;
+        }
+    }
+    free(buf);
+    lg_solver_free(s);
+}
+static int t_event_jacobian(void) {
+    double xa[2], xb[2], xr[2] = {NAN, NAN}, t1 = log(2.0) / EJ_K1, e0, e1, ea, d;
+    long ja = 0, jb = 0;
+    int ok;
+    double x1 = 0.5 / EJ_K1 + 0.5 * (1.0 - exp(-EJ_K2 * (1.0 - t1))) / EJ_K2;
+    ej_run(0, xa, &ja, xr);
+    ej_run(1, xb, &jb, NULL);
+    e0 = fabs(xa[0]);
+    e1 = fabs(xa[1] - x1);
+    ea = fabs(xb[1] - x1);
+    d = fabs(xa[1] - xb[1]);
+    ok = e0 < 1e-8 && e1 < 2e-7 && ea < 2e-7 && d < 2e-7 && fabs(xr[1] - xa[1]) < 2e-7;
+    /* CVODE: the replay of a restored snapshot is bit for bit, from the kept Jacobian (the
+     * Rosenbrock methods evaluate a new one after a restore: within the tolerance) */
+    if (CV) ok = ok && ja <= jb && xr[0] == xa[0] && xr[1] == xa[1];
+    return report("event_jacobian", ok, "kept: x1 err %.2e (%ld Jacobians), refreshed: err %.2e (%ld), "
+                  "difference %.2e, restored run %s", e1, ja, ea, jb, d,
+                  xr[0] == xa[0] && xr[1] == xa[1] ? "bit for bit" : "differs");
+}
+
 /* Prothero-Robinson, stiff: y' = lam (y - phi) + phi', phi = sin t, lam = -1e6,
  * y(0) = phi(0) + 1: y = sin t + exp(lam t).  rtol 1e-6, atol 1e-8 to t = 10
  * with a communication step of 0.01 (1000 advance calls): |y - sin t| at each
@@ -799,6 +876,7 @@ static const struct { const char *name; case_fn fn; } CASES[] = {
     {"tol_proportional", t_tol_proportional}, {"sparsity", t_sparsity},
     {"zero_at_end", t_zero_at_end}, {"drop_test", t_drop},
     {"w_order", t_w_order},       {"prothero_robinson", t_prothero},
+    {"event_jacobian", t_event_jacobian},
 };
 
 int main(int argc, char **argv) {
