@@ -118,6 +118,9 @@ typedef struct lg_model {
      * that value reference (1: a scalar; n: an array whose elements are value references vr ..
      * vr + n - 1, row-major), 0 for the further elements of an array (no FMI 3.0 variable) */
     const int *var_elements;
+    /* 1 when roots reads only states, time and P slots that runtime_assign does not write: the
+     * relations can be evaluated at a new state without solving the continuous equations */
+    int roots_states_only;
 } lg_model;
 
 extern const lg_model LG_MODEL;

@@ -238,7 +238,6 @@ struct lg_solver {
     double *k[6], *yt, *ft, *f0, *dfdt, *ew, *J, *W, *xi;
     int *piv;
     double *zcur, *zlo, *zhi, *zmid;
-    double *zend;          /* indicators at the end of the step of the last root */
 
     lg_solver_stats st;
     int input_restarts;    /* lg_solver_note_input_restart */
@@ -443,13 +442,13 @@ static double *alloc_d(int n) {
  *    orthogonal columns, CVODE's increments), or the analytic callback;
  *  - the lg_solver API on top: steps never pass t_stop (CVodeSetStopTime),
  *    CVODE's root finding (Illinois, bracket 100 eps (|t| + |h|), the right
- *    end returned, as in check_roots below), the indicators at the end of
- *    the step of a root, an rhs failure at a trial state as a recoverable
+ *    end returned, as in check_roots below), an rhs failure at a trial state as a recoverable
  *    error (CVODE retries with a smaller step), statistics accumulated over
  *    the restarts;
- *  - a restart (lg_solver_reset) is CVodeReInit: order 1, a new step-size
- *    estimate and a new Jacobian (CVODE's own Jacobian refresh, so
- *    lg_solver_refresh_jacobian has nothing to add);
+ *  - a restart (lg_solver_reset) is CVodeReInit: order 1 and a new step-size
+ *    estimate; the Jacobian of the run before is kept for the first Newton
+ *    iteration (a new one when that iteration does not converge, as CVODE
+ *    does with any outdated Jacobian, or after lg_solver_refresh_jacobian);
  *  - a snapshot that reproduces the continuation bit for bit without
  *    CVODE's internals (which its API does not expose): the restart point
  *    and the t_stop of every advance call since it.  Restoring one replays
@@ -487,7 +486,12 @@ struct lg_cv {
     long base_steps, base_rej, base_lu; /* counters of CVODE before its last ReInit */
     double horizon;         /* lg_solver_set_horizon (NaN: none) */
     double t_fail;          /* time of the last rhs failure */
+    int jvalid;             /* s->J holds a Jacobian of this run */
+    int reuse_j;            /* the first setup after the restart keeps s->J */
+    double *J0;             /* s->J at the restart (the snapshot replays from it) */
+    int j0valid;            /* J0 holds a Jacobian: the restart reuses it */
 };
+
 
 /* The linear solver behind CVODE: I - gamma J of these models is sparse (a few nonzeros
  * per row), so its LU is computed by lu_factor above (partial pivoting; it skips zero
@@ -665,12 +669,19 @@ static int cv_linsys(realtype t, N_Vector yv, N_Vector fy, SUNMatrix A, booleant
     int n = s->nx, i;
     size_t k, nn = (size_t)n * (size_t)n;
     (void)A; (void)t2; (void)t3;
-    if (!jok) {
+    if (!jok && s->cv->reuse_j && s->cv->jvalid) {
+        /* the first setup after a restart (CVODE asks for a new Jacobian there): the kept one.
+         * *jcur = false tells CVODE it is not current: a Newton iteration that does not
+         * converge calls this again with jok false and gets a new one, without a smaller step */
+        *jcur = SUNFALSE;
+    } else if (!jok) {
         if (cv_jac(s, t, yv, fy, t1) != 0) return 1;
+        s->cv->jvalid = 1;
         *jcur = SUNTRUE;
     } else {
         *jcur = SUNFALSE;
     }
+    s->cv->reuse_j = 0;
     for (k = 0; k < nn; k++) L->lu[k] = -gamma * s->J[k];
     for (i = 0; i < n; i++) L->lu[(size_t)i * n + i] += 1.0;
     return 0;
@@ -687,7 +698,7 @@ static void cv_free(lg_solver *s) {
     if (cv->ewt) N_VDestroy(cv->ewt);
     if (cv->atol) N_VDestroy(cv->atol);
     if (cv->ctx) SUNContext_Free(&cv->ctx);
-    free(cv->x0); free(cv->log);
+    free(cv->x0); free(cv->J0); free(cv->log);
     free(cv);
     s->cv = NULL;
 }
@@ -706,9 +717,10 @@ static int cv_alloc(lg_solver *s) {
     cv->ewt = N_VNew_Serial(n, cv->ctx);
     cv->atol = N_VNew_Serial(n, cv->ctx);
     cv->x0 = alloc_d(n);
+    cv->J0 = alloc_d(n * n);
     cv->horizon = NAN;
     cv->mem = CVodeCreate(CV_BDF, cv->ctx);
-    if (!cv->y || !cv->tmp || !cv->ewt || !cv->atol || !cv->x0 || !cv->mem) {
+    if (!cv->y || !cv->tmp || !cv->ewt || !cv->atol || !cv->x0 || !cv->J0 || !cv->mem) {
         cv_free(s);
         return -1;
     }
@@ -749,6 +761,7 @@ static int cv_restart(lg_solver *s, double t, const double *x) {
     CVodeSVtolerances(cv->mem, CV_TOL * s->rtol, cv->atol);
     CVodeSetMaxStep(cv->mem, s->hmax > 0.0 ? s->hmax : 0.0);
     CVodeSetInitStep(cv->mem, s->hinit_user > 0.0 ? s->hinit_user : 0.0);
+    cv->reuse_j = cv->j0valid;
     CVodeSetMaxNumSteps(cv->mem, s->max_steps);
     /* the right-hand sides are non-smooth (orifices, friction, tables): more error-test and
      * convergence failures per step than CVODE's 7 and 10 before giving up (AntiSkidLanding
@@ -761,6 +774,10 @@ static int cv_restart(lg_solver *s, double t, const double *x) {
 static void cv_reset(lg_solver *s, double t, const double *x) {
     struct lg_cv *cv = s->cv;
     int i;
+    /* the Jacobian of the last run carries over a restart at the current time (an event, an
+     * input change: see cv_linsys), not a restart elsewhere; the snapshot keeps it, so that a
+     * replay starts from the same matrix */
+    if (!cv->replaying) cv->j0valid = cv->jvalid && s->initialized && t == s->tcur;
     s->st.n_resets++;
     s->msg[0] = '\0';
     s->last_rhs_rc = 0;
@@ -769,6 +786,7 @@ static void cv_reset(lg_solver *s, double t, const double *x) {
     cv->pending = 0;
     cv->nlog = 0;
     cv->t0 = t;
+    if (cv->j0valid && !cv->replaying) memcpy(cv->J0, s->J, (size_t)s->nx * (size_t)s->nx * sizeof(double));
     for (i = 0; i < s->nx; i++) { cv->x0[i] = x ? x[i] : 0.0; s->y[i] = cv->x0[i]; }
     s->tcur = t;
     s->t = t;
@@ -798,7 +816,7 @@ static void cv_interp(const lg_solver *s, double t, double *out) {
 /* one advance call on CVODE (no log): CVODE steps (CV_ONE_STEP, up to horizon when it lies
  * beyond t_stop, else to t_stop) and the roots of each step by check_roots on CVODE's
  * interpolating polynomial, the same root finding and indicator rules as the Rosenbrock
- * methods (a zero reference, the right end of the bracket, the indicators at the step end) */
+ * methods (a zero reference, the right end of the bracket) */
 static int cv_advance_raw(lg_solver *s, double t_stop, double horizon, double *x, int *root_dir) {
     struct lg_cv *cv = s->cv;
     long steps = 0;
@@ -868,10 +886,12 @@ static int cv_replay(lg_solver *s) {
     struct lg_cv *cv = s->cv;
     long k, n = cv->nlog;
     double tcur = s->tcur;
-    cv_reset(s, cv->t0, cv->x0); /* (empties the log: its entries stay in the array) */
-    if (!s->initialized) return LG_SOLVER_ERROR;
-    cv->nlog = n;
+    cv->jvalid = cv->j0valid;
+    if (cv->j0valid) memcpy(s->J, cv->J0, (size_t)s->nx * (size_t)s->nx * sizeof(double));
     cv->replaying = 1;
+    cv_reset(s, cv->t0, cv->x0); /* (empties the log: its entries stay in the array) */
+    if (!s->initialized) { cv->replaying = 0; return LG_SOLVER_ERROR; }
+    cv->nlog = n;
     for (k = 0; k < n; k++) {
         int rc = cv_advance_raw(s, cv->log[2 * k], cv->log[2 * k + 1], NULL, NULL);
         if (rc == LG_SOLVER_ERROR) { cv->replaying = 0; return rc; }
@@ -919,7 +939,8 @@ static void cv_stats(const lg_solver *s, lg_solver_stats *st) {
 }
 
 static size_t cv_state_size(const lg_solver *s) {
-    return (size_t)CV_SNAP_SCALARS + 2 * (size_t)s->nx + 2 * (size_t)s->cv->nlog;
+    return (size_t)CV_SNAP_SCALARS + 2 * (size_t)s->nx + 2 * (size_t)s->cv->nlog +
+           (s->cv->j0valid ? (size_t)s->nx * (size_t)s->nx : 0);
 }
 
 static void cv_state_get(const lg_solver *s, double *b) {
@@ -931,19 +952,23 @@ static void cv_state_get(const lg_solver *s, double *b) {
     *b++ = s->tcur;
     *b++ = cv->t0;
     *b++ = (double)cv->nlog;
-    *b++ = 0.0; /* reserved */
+    *b++ = (double)cv->j0valid;
     memcpy(b, cv->x0, (size_t)s->nx * sizeof(double)); b += s->nx;
     memcpy(b, s->y, (size_t)s->nx * sizeof(double)); b += s->nx;
-    memcpy(b, cv->log, 2 * (size_t)cv->nlog * sizeof(double));
+    memcpy(b, cv->log, 2 * (size_t)cv->nlog * sizeof(double)); b += 2 * cv->nlog;
+    if (cv->j0valid) memcpy(b, cv->J0, (size_t)s->nx * (size_t)s->nx * sizeof(double));
 }
 
 static int cv_state_set(lg_solver *s, const double *b, size_t n) {
     struct lg_cv *cv = s->cv;
     long nlog;
+    int j0;
+    size_t nn = (size_t)s->nx * (size_t)s->nx;
     if (n < (size_t)CV_SNAP_SCALARS + 2 * (size_t)s->nx) return -1;
     if (b[0] != (double)s->nx || b[1] != (double)s->nz || b[2] != CV_SNAP_TAG) return -1;
     nlog = (long)b[6];
-    if (nlog < 0 || n != (size_t)CV_SNAP_SCALARS + 2 * (size_t)s->nx + 2 * (size_t)nlog) return -1;
+    j0 = b[7] != 0.0;
+    if (nlog < 0 || n != (size_t)CV_SNAP_SCALARS + 2 * (size_t)s->nx + 2 * (size_t)nlog + (j0 ? nn : 0)) return -1;
     if (nlog > cv->caplog) {
         double *nl = (double *)realloc(cv->log, 2 * (size_t)nlog * sizeof(double));
         if (!nl) return -1;
@@ -958,7 +983,9 @@ static int cv_state_set(lg_solver *s, const double *b, size_t n) {
     b += CV_SNAP_SCALARS;
     memcpy(cv->x0, b, (size_t)s->nx * sizeof(double)); b += s->nx;
     memcpy(s->y, b, (size_t)s->nx * sizeof(double)); b += s->nx;
-    memcpy(cv->log, b, 2 * (size_t)nlog * sizeof(double));
+    memcpy(cv->log, b, 2 * (size_t)nlog * sizeof(double)); b += 2 * nlog;
+    cv->j0valid = j0;
+    if (j0) memcpy(cv->J0, b, nn * sizeof(double));
     cv->pending = s->initialized;
     s->msg[0] = '\0';
     return 0;
@@ -1002,7 +1029,6 @@ lg_solver *lg_solver_new(int nx, int nz, lg_rhs_fn f, lg_ind_fn g, void *user,
     AL(s->zlo, nz);
     AL(s->zhi, nz);
     AL(s->zmid, nz);
-    AL(s->zend, nz);
 #undef AL
     s->piv = (int *)calloc((size_t)(nx > 0 ? nx : 1), sizeof(int));
     if (!s->piv) ok = 0;
@@ -1020,7 +1046,7 @@ void lg_solver_free(lg_solver *s) {
     free(s->yt); free(s->ft); free(s->f0); free(s->dfdt); free(s->ew);
     free(s->xi); free(s->J); free(s->W); free(s->piv);
     free(s->pattern); free(s->color);
-    free(s->zcur); free(s->zlo); free(s->zhi); free(s->zmid); free(s->zend);
+    free(s->zcur); free(s->zlo); free(s->zhi); free(s->zmid);
 #ifdef LG_USE_CVODE
     cv_free(s);
 #endif
@@ -1105,6 +1131,13 @@ void lg_solver_refresh_jacobian(lg_solver *s) {
     if (!s) return;
     s->jac_ok = 0;
     s->lu_ok = 0;
+#ifdef LG_USE_CVODE
+    if (s->cv) {
+        s->cv->jvalid = 0; /* (also for the restart that was just made) */
+        s->cv->reuse_j = 0;
+        s->cv->j0valid = 0;
+    }
+#endif
 }
 
 int lg_solver_set_sparsity(lg_solver *s, const unsigned char *pattern) {
@@ -1597,7 +1630,6 @@ static int check_roots(lg_solver *s, double tb, double *x, int *root_dir) {
     double alpha = 1.0;
     if (nz == 0) { s->tcur = tb; return LG_SOLVER_OK; }
     if (ind_at(s, tb, s->zhi)) return LG_SOLVER_ERROR;
-    memcpy(s->zend, s->zhi, (size_t)nz * sizeof(double));
     for (i = 0; i < nz; i++)
         if (crosses(s->zcur[i], s->zhi[i])) { any = 1; break; }
     if (!any) {
@@ -1752,8 +1784,6 @@ size_t lg_solver_state_size(const lg_solver *s) {
 #endif
     return (size_t)SNAP_SCALARS + 4 * (size_t)s->nx + (size_t)s->nz;
 }
-
-const double *lg_solver_root_step_end(const lg_solver *s) { return s && s->nz ? s->zend : NULL; }
 
 void lg_solver_state_get(const lg_solver *s, double *buf) {
     double *b = buf;

@@ -84,10 +84,6 @@ int lg_solver_advance(lg_solver *s, double t_stop, double *t_reached, double *x,
 /* Last error message ("" when none). */
 const char *lg_solver_error(const lg_solver *s);
 
-/* After LG_SOLVER_ROOT: the indicators at the end of the step in which the root was located
- * (where the indicator went, not only where it crossed); NULL when nz == 0. */
-const double *lg_solver_root_step_end(const lg_solver *s);
-
 void lg_solver_free(lg_solver *s);
 
 /* ---- additions (optional settings and statistics) ---------------------- */
@@ -148,8 +144,10 @@ int lg_solver_set_sparsity(lg_solver *s, const unsigned char *pattern);
  *   linked with SUNDIALS CVODE >= 6; otherwise set_method returns -1):
  *   CVODE's variable-order BDF with modified Newton and a Jacobian and LU
  *   reused over many steps, the Jacobian by the grouped difference quotients
- *   above (or the callback).  A reset is a CVODE restart (order 1, new
- *   Jacobian).  The snapshot holds the restart point and the t_stop of every
+ *   above (or the callback).  A reset is a CVODE restart (order 1; the
+ *   Jacobian of the run before serves the first Newton iteration, a new one
+ *   is evaluated when it does not converge or after
+ *   lg_solver_refresh_jacobian).  The snapshot holds the restart point and the t_stop of every
  *   advance call since; restoring it replays them at the next advance call
  *   (bit for bit; its cost is the integration since the last reset).  With
  *   nx == 0 the method changes nothing.  Takes effect at the next reset. */
@@ -172,7 +170,9 @@ int lg_solver_get_method(const lg_solver *s);
 int lg_solver_note_input_restart(lg_solver *s);
 /* Forget the stored Jacobian: the next step evaluates a new one (call after
  * the right-hand side changed its form, e.g. an event switched a mode
- * without changing the state; a reset to a new state does this itself). */
+ * without changing the state; for the Rosenbrock methods a reset to a new
+ * state does this itself; CVODE keeps its Jacobian over resets unless this
+ * is called after the reset). */
 void lg_solver_refresh_jacobian(lg_solver *s);
 /* Current time (time of the state last returned / reset). */
 double lg_solver_get_time(const lg_solver *s);
