@@ -119,9 +119,11 @@ def test_sweep_of_foreign_fmus_with_crashes_and_hangs(fmus, tmp_path):
     (tmp_path / fmus["fixedstep"].name).write_bytes(fmus["fixedstep"].read_bytes())  # relative to the spec
     df = sweep(spec, tmp_path / "r.parquet", workers=2, progress=False, plot=False).set_index("run_id")
     assert len(df) == 14
+    serial = {a: run(None, {"a": a}, fmu=fmus["fixedstep"]).final for a in (1.0, 2.0)}  # one by one, in this process
     for i, r in df.iterrows():
         if r["misbehave"] == 0:
             assert r["status"] == "ok" and r["x"] == pytest.approx((1 - r["a"] * 0.01) ** 100, rel=1e-12), i
+            assert (r["x"], r["steps"]) == (serial[r["a"]]["x"], serial[r["a"]]["steps"]), i  # bit for bit
         elif r["misbehave"] == 1:
             assert r["status"] == "failed" and "crashed with signal SIGSEGV" in r["error"]
         elif r["misbehave"] == 2:

@@ -88,3 +88,99 @@ def test_chunk_size():
     assert chunk_size(10, 2, 0.001) == 3  # the tail: ceil(10 / 4)
     assert chunk_size(50, 2, 0.2) == 2  # 0.5 s of 0.2 s runs
     assert chunk_size(50, 2, 0.6) == 1  # long runs go one by one
+
+
+# ---------------------------------------------------------------- the C communication loop
+@pytest.fixture(scope="module")
+def loop_fmus(tmp_path_factory):
+    d = tmp_path_factory.mktemp("loop")
+    return {k: build_fmu(k, d) for k in ("fixedstep", "terminator")}
+
+
+def _both_loops(monkeypatch, fn):
+    """fn() with the C loop (harness/cloop.c) and with the Python loop (LG_HARNESS_CLOOP=0)."""
+    from landinggear.harness import cloop
+
+    assert cloop.function() is not None  # gcc builds the FMUs here: the C loop must build too
+    c = fn()
+    monkeypatch.setenv("LG_HARNESS_CLOOP", "0")
+    assert cloop.function() is None
+    py = fn()
+    monkeypatch.delenv("LG_HARNESS_CLOOP")
+    return c, py
+
+
+def _session_run(path, model, params, **kw):
+    s = FMUSession(path, "cs")
+    try:
+        return s.run(model, params, **kw)
+    finally:
+        s.close()
+
+
+def _same(a, b):
+    assert (a.status, a.error, a.end_time) == (b.status, b.error, b.end_time)
+    assert np.array_equal(a.time, b.time)
+    assert a.final == b.final
+    assert set(a.values) == set(b.values)
+    for n in a.values:
+        assert np.array_equal(np.asarray(a.values[n]), np.asarray(b.values[n])), n
+
+
+@pytest.mark.parametrize("stop, interval", [(0.15, 0.004), (0.2, None), (0.1, 0.1), (0.3, 0.07)])
+def test_c_loop_equals_python_loop(fmu, monkeypatch, stop, interval):
+    """The same communication points (a last short step when the span is not a whole number of
+    intervals), the same recorded values bit for bit, with and without trajectories."""
+    p = {"k": 8e4, "d": 700.0}
+    for traj in (True, False):
+        def one():
+            s = FMUSession(fmu, "cs")
+            try:
+                return s.run(M, p, stop_time=stop, output_interval=interval, trajectories=traj)
+            finally:
+                s.close()
+        c, py = _both_loops(monkeypatch, one)
+        _same(c, py)
+        assert c.status == "ok" and c.end_time == pytest.approx(stop, rel=1e-12)
+        if traj and interval:
+            n = int(np.ceil(stop / interval - 1e-9))
+            assert len(c.time) == n + 1 and c.time[-1] == stop  # start, n - 1 regular points, the stop
+
+
+def test_c_loop_fixed_step_terminate_and_timeout(loop_fmus, monkeypatch):
+    """A fixed-step FMU that cannot take the short last step (fails at the last whole step), an FMU
+    that terminates inside a step (fmi2Discard + fmi2Terminated: ends at fmi2LastSuccessfulTime),
+    an FMU error in a step, and a run stopped by its timeout give the same in both loops."""
+    fx, term = str(loop_fmus["fixedstep"]), str(loop_fmus["terminator"])
+    cases = [
+        (fx, "Foreign.FixedStepEuler", {"a": 3.0}, dict(stop_time=0.105, output_interval=0.01)),
+        (fx, "Foreign.FixedStepEuler", {"h": 0.003}, dict(stop_time=0.1, output_interval=0.01)),  # not a multiple
+        (term, "Foreign.EarlyTerminator", {"tEnd": 0.33}, dict(stop_time=1.0, output_interval=0.01)),
+        (term, "Foreign.EarlyTerminator", {"tEnd": 0.33}, dict(stop_time=1.0, output_interval=0.01,
+                                                             trajectories=False)),
+    ]
+    for path, model, params, kw in cases:
+        c, py = _both_loops(monkeypatch, lambda: _session_run(path, model, params, **kw))
+        _same(c, py)
+    fixed, bad, t_early, t_final = (run_fmu(fx, "Foreign.FixedStepEuler", {"a": 3.0}, stop_time=0.105,
+                                            output_interval=0.01),
+                                    run_fmu(fx, "Foreign.FixedStepEuler", {"h": 0.003}, stop_time=0.1,
+                                            output_interval=0.01),
+                                    run_fmu(term, "Foreign.EarlyTerminator", {"tEnd": 0.33}, stop_time=1.0,
+                                            output_interval=0.01),
+                                    _session_run(term, "Foreign.EarlyTerminator", {"tEnd": 0.33}, stop_time=1.0,
+                                                 trajectories=False))
+    assert fixed.status == "failed" and fixed.end_time == pytest.approx(0.1) and "short of the stop time" in fixed.error
+    assert fixed.final["x"] == pytest.approx((1 - 3.0 * 0.01) ** 10, rel=1e-12)
+    assert bad.status == "failed" and "not a multiple of the internal step" in bad.error
+    for t in (t_early, t_final):
+        assert t.status == "terminated" and t.end_time == pytest.approx(0.33, abs=1e-9)
+        assert t.final["x"] == pytest.approx(0.33, abs=1e-9)
+    assert t_early.time[-1] == pytest.approx(0.33) and t_early.time[-2] == pytest.approx(0.32)  # the last regular point
+    # the timeout: a run far too long for it stops early in both loops, failed with the reason
+    for loop_off in (False, True):
+        if loop_off:
+            monkeypatch.setenv("LG_HARNESS_CLOOP", "0")
+        r = run_fmu(fx, "Foreign.FixedStepEuler", {"h": 1e-9}, stop_time=1.0, output_interval=0.01, timeout=0.3)
+        assert r.status == "failed" and "timeout after 0.3 s" in r.error and r.end_time < 1.0, loop_off
+    monkeypatch.delenv("LG_HARNESS_CLOOP")

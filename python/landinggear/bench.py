@@ -29,17 +29,11 @@ SWEEP_MODEL = "LandingGear.Tests.Harness.DampedDrop"
 RESULTS = library.REPO_ROOT / "bench" / "RESULTS.md"
 
 
-def _median_time(fn, repeats: int) -> tuple[float, object]:
-    times, out = [], None
-    for _ in range(repeats):
-        t0 = time.perf_counter()
-        out = fn()
-        times.append(time.perf_counter() - t0)
-    return statistics.median(times), out
-
-
-def scipy_drop(stop_time: float = 0.5, rtol: float = 1e-6):
-    """The equations of DropTestMonolithic (StrutAirframe + Tyre, default parameters) with scipy."""
+def scipy_drop(stop_time: float = 0.5, rtol: float = 1e-6, atol: float = 1e-6, t_eval=None):
+    """The equations of DropTestMonolithic (StrutAirframe + Tyre, default parameters) with scipy's
+    LSODA; with ``t_eval`` its outputs (stroke, tyre force and deflection, axle velocity) at those
+    times, as the FMU's are, in ``sol.outputs``. The FMU's tolerances by default: rtol 1e-6 and
+    atol = rtol x state nominal (1) = 1e-6 (target/runtime/lg_cosim.c new_solver)."""
     from scipy.integrate import solve_ivp
 
     M, m, ks, cs, kt, ct, v0, lift, g = 1000.0, 100.0, 2e5, 1e4, 1e6, 2e3, 3.0, 1.0, 9.81
@@ -51,34 +45,84 @@ def scipy_drop(stop_time: float = 0.5, rtol: float = 1e-6):
         ft = max(0.0, kt * dl - ct * vu)
         return [(-(1 - lift) * M * g + fs) / M, (-m * g - fs + ft) / m, ds, -vu]
 
-    sol = solve_ivp(f, (0.0, stop_time), [-v0, -v0, 0.0, 0.0], method="LSODA", rtol=rtol, atol=1e-9,
-                    dense_output=False, max_step=stop_time / 50)
+    sol = solve_ivp(f, (0.0, stop_time), [-v0, -v0, 0.0, 0.0], method="LSODA", rtol=rtol, atol=atol,
+                    t_eval=t_eval, dense_output=False)
+    va, vu, s, dl = sol.y
+    sol.outputs = {"stroke": s, "deflection": dl, "vAxle": vu, "fTyre": np.maximum(0.0, kt * dl - ct * vu)}
     return sol
 
 
+def _timed(fn, repeats: int) -> tuple[float, float, object]:
+    """(median wall time, smallest CPU time, last result) of ``repeats`` calls."""
+    walls, cpus, out = [], [], None
+    for _ in range(repeats):
+        w, c = time.perf_counter(), time.process_time()
+        out = fn()
+        cpus.append(time.process_time() - c)
+        walls.append(time.perf_counter() - w)
+    return statistics.median(walls), min(cpus), out
+
+
 def bench_single(repeats: int, log) -> list[dict]:
-    from fmpy import extract
+    """DropTestMonolithic to 0.5 s, output every 1 ms (the FMU's default experiment: 501 points).
+    The FMU as a user's sweep runs it: loaded and instantiated once (FMUSession), reset for every
+    run, the harness's own Co-Simulation loop; also one `landinggear run` (load, instantiate, run,
+    free: what a single run costs) and fmpy's ME + CVODE. LSODA: the same equations in Python at
+    the same output points and tolerances, the same outputs computed. The rows alternate run by
+    run (a shared machine: each gets the same load)."""
+    from fmpy import extract, read_model_description
 
     from .harness.backends import run_fmu
     from .harness.fmus import ensure
+    from .harness.runner import FMUSession
     from .simulate import simulate
 
     fmu = ensure(DROP)
     unz = extract(str(fmu))
+    md = read_model_description(str(fmu), validate=False)
     stop = 0.5
-    rows = []
-    log(f"single run: {DROP} to t={stop} s, median of {repeats}")
-    t_cs, r_cs = _median_time(lambda: run_fmu(fmu, DROP, stop_time=stop, interface="cs", unzipdir=unz), repeats)
-    t_me, r_me = _median_time(lambda: run_fmu(fmu, DROP, stop_time=stop, interface="me", unzipdir=unz), repeats)
+    outs = ["stroke", "fTyre", "deflection", "vAxle"]
+    log(f"single run: {DROP} to t={stop} s, {repeats * 4} runs of each, alternating")
+    cs = FMUSession(fmu, "cs", unzipdir=unz, md=md)
+    me = FMUSession(fmu, "me", unzipdir=unz, md=md)
+    try:
+        first = cs.run(DROP, stop_time=stop, outputs=outs, record=[])
+        grid = np.asarray(first.time)
+        cases = [
+            ("FMU co-simulation (embedded solver), loaded once, reset per run",
+             lambda: cs.run(DROP, stop_time=stop, outputs=outs, record=[])),
+            ("FMU co-simulation, one `landinggear run` (load + instantiate + run)",
+             lambda: run_fmu(fmu, DROP, stop_time=stop, interface="cs", unzipdir=unz, md=md, outputs=outs,
+                             record=[])),
+            ("FMU model exchange (fmpy CVODE), loaded once, reset per run",
+             lambda: me.run(DROP, stop_time=stop, outputs=outs, record=[])),
+            ("scipy solve_ivp LSODA, same equations, outputs and points",
+             lambda: scipy_drop(stop, t_eval=grid)),
+        ]
+        samples: dict[str, list] = {name: [] for name, _ in cases}
+        last: dict = {}
+        for _ in range(repeats * 4):
+            for name, fn in cases:
+                w, c = time.perf_counter(), time.process_time()
+                last[name] = fn()
+                samples[name].append((time.perf_counter() - w, time.process_time() - c))
+    finally:
+        cs.close()
+        me.close()
     simulate(DROP, stop_time=stop)  # warm the compile cache once
-    t_ru, r_ru = _median_time(lambda: simulate(DROP, stop_time=stop), repeats)
-    t_sp, sol = _median_time(lambda: scipy_drop(stop), repeats)
-    peak_sp = float(np.max(sol.y[2]))
-    for name, t, peak in (("FMU co-simulation (embedded solver)", t_cs, float(np.max(r_cs.values["stroke"]))),
-                          ("FMU model exchange (fmpy CVODE)", t_me, float(np.max(r_me.values["stroke"]))),
-                          ("rumoca simulator", t_ru, float(np.max(r_ru["stroke"]))),
-                          ("scipy solve_ivp LSODA, same equations", t_sp, peak_sp)):
-        rows.append({"what": name, "seconds": t, "peak_stroke": peak})
+    t_ru, c_ru, r_ru = _timed(lambda: simulate(DROP, stop_time=stop), repeats)
+    ref = scipy_drop(stop, rtol=1e-11, atol=1e-13, t_eval=grid)  # the error of every row against this
+    rows = []
+    for name, _ in cases:
+        out = last[name]
+        stroke = np.asarray(out.outputs["stroke"] if hasattr(out, "outputs") else out.values["stroke"], float)
+        err = float(np.max(np.abs(stroke - ref.outputs["stroke"]))) if len(stroke) == len(grid) else float("nan")
+        rows.append({"what": name, "seconds": statistics.median(w for w, _ in samples[name]),
+                     "cpu_seconds": min(c for _, c in samples[name]), "peak_stroke": float(np.max(stroke)),
+                     "points": len(stroke), "stroke_error": err})
+    rows.append({"what": "rumoca simulator", "seconds": t_ru, "cpu_seconds": c_ru,
+                 "peak_stroke": float(np.max(r_ru["stroke"])), "points": len(r_ru["stroke"]),
+                 "stroke_error": float("nan")})
     return rows
 
 
@@ -313,6 +357,31 @@ def _f(x, fmt="{:.3g}"):
     return "—" if x is None or (isinstance(x, float) and np.isnan(x)) else fmt.format(x)
 
 
+def _single_report(single: list[dict]) -> list[str]:
+    base_w, base_c = single[0]["seconds"], single[0]["cpu_seconds"]
+    L = ["## Single-run cost: two-body drop test", "",
+         f"`{DROP}` (airframe, linear strut, axle, tyre; 4 states) to t = 0.5 s with output every 1 ms (the "
+         "FMU's default experiment: 501 points of stroke, tyre force, tyre deflection and axle velocity). "
+         "The FMU as a sweep (`landinggear sweep`) runs it: loaded and instantiated once, fmi2Reset per run, "
+         "the harness's Co-Simulation loop in C (harness/cloop.c); a single `landinggear run` also loads and "
+         "instantiates the FMU. LSODA runs the same equations in Python at the FMU's tolerances (rtol 1e-6, "
+         "atol 1e-6 = rtol x state nominal) with the same outputs at the same 501 points (`t_eval`). The "
+         "rows alternate run by run; *wall* is the median, *CPU* the smallest process time (robust to "
+         "other load on the shared machine). *stroke error*: the largest difference of the stroke from "
+         "LSODA at rtol 1e-11 over the 501 points.", "",
+         "| simulator | wall [s] | CPU [s] | CPU relative to FMU-CS | points | peak stroke [m] | stroke error [m] |",
+         "|---|---:|---:|---:|---:|---:|---:|"]
+    for r in single:
+        L.append(f"| {r['what']} | {r['seconds']:.5f} | {r['cpu_seconds']:.5f} | {r['cpu_seconds'] / base_c:.2f} | "
+                 f"{r.get('points', '—')} | {r['peak_stroke']:.5f} | {_f(r.get('stroke_error'), '{:.1e}')} |")
+    lsoda = next((r for r in single if r["what"].startswith("scipy")), None)
+    if lsoda:
+        L += ["", f"- LSODA / FMU-CS (loaded once): **{lsoda['cpu_seconds'] / base_c:.1f}x** in CPU time, "
+                  f"**{lsoda['seconds'] / base_w:.1f}x** in wall time"]
+    L.append("")
+    return L
+
+
 def report(single, sweeps, examples, solver, seconds, cs_solver=None) -> str:
     import platform
 
@@ -352,14 +421,7 @@ def report(single, sweeps, examples, solver, seconds, cs_solver=None) -> str:
                      f"**{tiny[-1]['runs_per_s'] / tiny[-1]['workers']:.0f}** (2 workers)")
         L.append("")
     if single:
-        base = single[0]["seconds"]
-        L += ["## Single-run cost: two-body drop test", "",
-              f"`{DROP}` (airframe, linear strut, axle, tyre; 4 states) to t = 0.5 s, median of repeated runs. "
-              "The FMU rows exclude unzipping (pre-extracted, as in a sweep).", "",
-              "| simulator | seconds | relative to FMU-CS | peak stroke [m] |", "|---|---:|---:|---:|"]
-        for r in single:
-            L.append(f"| {r['what']} | {r['seconds']:.4f} | {r['seconds'] / base:.2f} | {r['peak_stroke']:.5f} |")
-        L.append("")
+        L += _single_report(single)
     if examples:
         L += ["## Examples: build time and FMU run time against rumoca's simulator", "",
               "| model | build [s] | CS [s] | ME [s] | rumoca [s] | CS/rumoca | ME/rumoca | notes |",

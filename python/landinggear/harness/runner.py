@@ -280,13 +280,14 @@ class FMUSession:
 
         md = self.md
         inst.setupExperiment(tolerance=tol, startTime=start, stopTime=stop)
-        left = apply_start_values(inst, md, params, settable=settable_in_instantiated)
+        # no start values: apply_start_values would make no FMI call (and costs tens of us)
+        left = apply_start_values(inst, md, params, settable=settable_in_instantiated) if params else {}
         inst.enterInitializationMode()
-        left = apply_start_values(inst, md, left, settable=settable_in_initialization_mode)
+        left = apply_start_values(inst, md, left, settable=settable_in_initialization_mode) if left else {}
         inst.exitInitializationMode()
         if left:
             raise ValueError("the start values of " + ", ".join(left) + " could not be set")
-        getters = self._fast_real_getters(inst, self._getters(inst, rec))
+        getters = self._cs2_getters(inst, rec)
         do_step = _raw_do_step(inst)
 
         def step(t, h):
@@ -299,7 +300,82 @@ class FMUSession:
             return None
 
         variable = bool(md.coSimulation.canHandleVariableCommunicationStepSize)
+        loop = _c_loop(inst) if not trajectories or all(self.vars[n].type == "Real" for n in rec) else None
+        if loop is not None:
+            return self._communicate_c(inst, loop, getters, variable, start, stop, interval, timeout, t0,
+                                       trajectories)
         return self._communicate(inst, getters, step, variable, start, stop, interval, timeout, t0, trajectories)
+
+    def _cs2_getters(self, inst, rec):
+        """The getters of ``rec`` for ``inst``, made once per instance and recorded set (a sweep's
+        runs record the same outputs)."""
+        key = tuple(rec)
+        cached = getattr(self, "_getter_cache", None)
+        if cached is not None and cached[0] is inst and cached[1] == key:
+            return cached[2]
+        getters = self._fast_real_getters(inst, self._getters(inst, rec))
+        self._getter_cache = (inst, key, getters)
+        return getters
+
+    @staticmethod
+    def _communicate_c(inst, loop, getters, variable, start, stop, interval, timeout, t0, trajectories):
+        """_communicate with the loop in C (harness/cloop.c): the same communication points, FMI
+        calls and values, one ctypes call per run. ``getters`` (all Real when ``trajectories``)
+        sample the start, the end of a terminated run and, without trajectories, the final point."""
+        from fmpy.fmi1 import FMICallException
+        from fmpy.fmi2 import fmi2Discard, fmi2LastSuccessfulTime, fmi2Terminated
+
+        from . import cloop
+
+        run, do_step, get_real = loop
+        names = [n for ns, _ in getters for n in ns]
+        vrs = [v for ns, get in getters for v in getattr(get, "vrs", ())]
+        if trajectories and len(vrs) != len(names):  # a getter without its value references
+            raise RuntimeError("internal: the C loop needs the value references of every recorded Real")
+
+        def sample():
+            row = []
+            for _, get in getters:
+                row.extend(get())
+            return row
+
+        nv = len(names)
+        vr = np.asarray(vrs, dtype=np.uintc)
+        cap = int(math.ceil((stop - start) / interval)) + 2 if trajectories else 0
+        tbuf, vbuf = np.empty(max(cap, 1)), np.empty((max(cap, 1), max(nv, 1)))
+        state = np.array([start, 0.0, 0.0, 0.0])
+        first = [sample()] if trajectories else []
+        deadline = t0 + timeout if timeout is not None else 0.0
+        comp = inst.component.value if hasattr(inst.component, "value") else inst.component
+        while True:
+            rc = run(do_step, get_real, comp, start, stop, interval, int(variable), vr.ctypes.data, nv,
+                     int(trajectories), tbuf.ctypes.data, vbuf.ctypes.data, cap, deadline, state.ctypes.data)
+            if rc != cloop.FULL:
+                break
+            cap *= 2  # more points than ceil(span / interval) + 2 (never with a variable step): grow
+            tbuf, vbuf = np.resize(tbuf, cap), np.resize(vbuf, (cap, max(nv, 1)))
+        t, rows, early = float(state[0]), int(state[2]), False
+        last: list = []
+        if rc == cloop.STEP_STATUS:
+            status = int(state[3])
+            if status == fmi2Discard and inst.getBooleanStatus(fmi2Terminated):
+                t, early = inst.getRealStatus(fmi2LastSuccessfulTime), True
+                if trajectories:
+                    last = [sample()]
+            else:
+                raise FMICallException(function="fmi2DoStep", status=status)
+        elif rc == cloop.GET_STATUS:
+            raise FMICallException(function="fmi2GetReal", status=int(state[3]))
+        if trajectories:
+            times = np.concatenate([[start], tbuf[:rows], [t] if last else []])
+            table = np.vstack([np.asarray(first, float).reshape(1, nv), vbuf[:rows, :nv],
+                               np.asarray(last, float).reshape(len(last), nv)])
+            cols = {n: table[:, i] for i, n in enumerate(names)}
+        else:
+            times, row = [t], sample()
+            cols = {n: [row[i]] for i, n in enumerate(names)}
+        inst.terminate()
+        return times, cols, early
 
     @staticmethod
     def _communicate(inst, getters, step, variable, start, stop, interval, timeout, t0, trajectories):
@@ -394,6 +470,8 @@ class FMUSession:
                     if st > 1:  # fmi2Discard or worse, as fmpy raises
                         raise FMICallException(function="fmi2GetReal", status=st)
                     return val[:]
+
+                get.vrs = list(vr)  # for the C loop (_communicate_c)
             out.append((ns, get))
         return out
 
@@ -429,6 +507,19 @@ class FMUSession:
         for i, n in enumerate(strings):
             cols[n] = [r[i] for r in text_rows]
         return list(out["time"]), cols
+
+
+def _c_loop(inst):
+    """(lg_cloop_run, fmi2DoStep address, fmi2GetReal address) when the C loop can drive ``inst``."""
+    from . import cloop
+
+    fns = getattr(inst, "_functions", {})
+    if "fmi2DoStep" not in fns or "fmi2GetReal" not in fns:
+        return None
+    run = cloop.function()
+    if run is None:
+        return None
+    return run, cloop.address(fns["fmi2DoStep"]), cloop.address(fns["fmi2GetReal"])
 
 
 def _final(x):
