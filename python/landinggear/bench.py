@@ -163,7 +163,8 @@ def bench_sweep(n_runs: int, log, tiny_runs: int = 2000, rounds: int = 3) -> lis
                        "runs_per_s": len(df) / phase,
                        "busy": float(df["run_seconds"].sum()) / (workers * phase),
                        "peak_mb": float(mem.max()) if len(mem) else float("nan"),
-                       "median_run_s": float(df["run_seconds"].median())}
+                       "median_run_s": float(df["run_seconds"].median()),
+                       "cpu": dict(tm.get("cpu_seconds") or {})}
                 if workers not in best or row["runs_per_s"] > best[workers]["runs_per_s"]:
                     best[workers] = row
         rows += [best[1], best[2]]
@@ -357,6 +358,39 @@ def _f(x, fmt="{:.3g}"):
     return "—" if x is None or (isinstance(x, float) and np.isnan(x)) else fmt.format(x)
 
 
+def _cpu_per_run(r: dict) -> float | None:
+    cpu = r.get("cpu") or {}
+    return sum(cpu.values()) / r["runs"] if cpu and r.get("runs") else None
+
+
+def _cpu_scaling(pair: list[dict]) -> float | None:
+    """The 2-worker / 1-worker scaling that the CPU time implies on two free cores: 2 x (CPU per
+    run with 1 worker) / (CPU per run with 2 workers), i.e. what the second worker would add if
+    both cores were free; the wall-time ratio is that bounded by the other load of the machine."""
+    one, two = _cpu_per_run(pair[0]), _cpu_per_run(pair[1])
+    return 2.0 * one / two if one and two else None
+
+
+def _sweep_cpu_table(sweeps: list[dict]) -> list[str]:
+    if not any(r.get("cpu") for r in sweeps):
+        return []
+    L = ["CPU time of the run phase by process (psutil: user + system), per run: the run processes "
+         "(the FMU and the run's Python), the Dask workers (chunks, pipes to the run process) and this "
+         "process (client and scheduler). The machine's other load does not inflate these much, so "
+         "they carry the comparison when the wall times are noisy.", "",
+         "| workload | workers | CPU per run [ms] | run processes [ms] | Dask workers [ms] | client + scheduler [ms] | runs per CPU second |",
+         "|---|---:|---:|---:|---:|---:|---:|"]
+    for r in sweeps:
+        cpu, n = r.get("cpu") or {}, max(1, r["runs"])
+        tot = _cpu_per_run(r)
+        if tot is None:
+            continue
+        L.append(f"| {r['workload']} | {r['workers']} | {1e3 * tot:.3f} | {1e3 * cpu.get('run processes', 0) / n:.3f} | "
+                 f"{1e3 * cpu.get('workers', 0) / n:.3f} | {1e3 * cpu.get('client', 0) / n:.3f} | {1 / tot:.0f} |")
+    L.append("")
+    return L
+
+
 def _single_report(single: list[dict]) -> list[str]:
     base_w, base_c = single[0]["seconds"], single[0]["cpu_seconds"]
     L = ["## Single-run cost: two-body drop test", "",
@@ -410,11 +444,14 @@ def report(single, sweeps, examples, solver, seconds, cs_solver=None) -> str:
                      f"{_f(r['median_run_s'], '{:.4f}')} | {_f(r.get('busy'), '{:.2f}')} | "
                      f"{_f(r.get('load'), '{:.1f}')} | {_f(r['peak_mb'], '{:.0f}')} |")
         L.append("")
+        L += _sweep_cpu_table(sweeps)
         for label in dict.fromkeys(r["workload"] for r in sweeps):
             pair = [r for r in sweeps if r["workload"] == label]
             if len(pair) == 2:
+                proj = _cpu_scaling(pair)
                 L.append(f"- scaling ratio 2 workers / 1 worker, {label}: "
-                         f"**{pair[1]['runs_per_s'] / pair[0]['runs_per_s']:.2f}**")
+                         f"**{pair[1]['runs_per_s'] / pair[0]['runs_per_s']:.2f}** in wall time"
+                         + (f"; from CPU time: **{proj:.2f}**" if proj else ""))
         tiny = [r for r in sweeps if r["workload"] == "tiny runs"]
         if tiny:
             L.append(f"- tiny runs per second per worker: **{tiny[0]['runs_per_s']:.0f}** (1 worker), "

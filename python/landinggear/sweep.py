@@ -335,6 +335,21 @@ def _row(run_id: int, params: dict, res: dict, outputs: list[str]) -> dict:
     return row
 
 
+# A local cluster's own background work, which takes CPU from the runs: idle, a 2-worker
+# LocalCluster with dask's defaults uses about 12 % of a core (the workers' statistical profiler
+# every 10 ms, event-loop health checks every 20 ms, the nannies' memory checks every 100 ms, the
+# system monitors every 0.5 s), about 1.3 % with these (measured with psutil, bench/RESULTS.md).
+# Only the dashboard's diagnostics use them; the memory limit is still enforced (checked every second).
+QUIET_CLUSTER = {
+    "distributed.worker.profile.enabled": False,
+    "distributed.worker.profile.interval": "1s",
+    "distributed.worker.profile.cycle": "10s",
+    "distributed.admin.tick.interval": "1s",
+    "distributed.admin.system-monitor.interval": "5s",
+    "distributed.worker.memory.monitor-interval": "1s",
+}
+
+
 def make_client(scheduler: str | None, workers: int):
     import logging
 
@@ -351,7 +366,7 @@ def make_client(scheduler: str | None, workers: int):
 
     # the sweep keeps two chunks in flight per worker itself: the scheduler hands both to the worker
     # at once (no round trip through the scheduler between chunks)
-    with dask.config.set({"distributed.scheduler.worker-saturation": float("inf")}):
+    with dask.config.set({"distributed.scheduler.worker-saturation": float("inf"), **QUIET_CLUSTER}):
         cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
                                dashboard_address=None, silence_logs=logging.ERROR)
     return Client(cluster), cluster
@@ -485,6 +500,38 @@ def _structural_groups(info, path, todo: list, spec) -> list:
     return list(groups.items())
 
 
+def cpu_snapshot() -> dict:
+    """CPU seconds (user + system) so far of this process (the client, and a LocalCluster's
+    scheduler) and of each descendant process by pid: {"client": s, pid: (kind, s)}, kind "run
+    process" (harness.child) or "worker" (Dask). Empty without psutil."""
+    try:
+        import psutil
+    except ImportError:  # pragma: no cover - psutil comes with distributed
+        return {}
+    snap: dict = {"client": time.process_time()}
+    for p in psutil.Process().children(recursive=True):
+        try:
+            with p.oneshot():
+                ct = p.cpu_times()
+                kind = "run processes" if "landinggear.harness.child" in " ".join(p.cmdline()) else "workers"
+        except psutil.Error:
+            continue
+        snap[p.pid] = (kind, ct.user + ct.system)
+    return snap
+
+
+def cpu_delta(before: dict, after: dict) -> dict:
+    """CPU seconds spent between two snapshots by the client, the Dask workers and the run
+    processes (a process that ended in between is not counted: its time is lost to psutil)."""
+    if not before or not after:
+        return {}
+    out = {"client": after["client"] - before["client"], "workers": 0.0, "run processes": 0.0}
+    for pid, (kind, secs) in ((k, v) for k, v in after.items() if k != "client"):
+        prev = before.get(pid)
+        out[kind] += secs - (prev[1] if prev and prev[0] == kind else 0.0)
+    return out
+
+
 def sweep(spec: Spec | str | Path, out: str | Path = "results.parquet", scheduler: str | None = None,
           workers: int = 2, resume: bool = False, progress: bool = True, plot: bool = True,
           fmu: str | Path | None = None, overwrite: bool = True):
@@ -556,9 +603,13 @@ def sweep(spec: Spec | str | Path, out: str | Path = "results.parquet", schedule
                 nworkers = _warm_workers(client, gbase, blob_f)
                 t_submit = time.perf_counter()
                 timing["startup_seconds"] += t_submit - t_start
+                cpu0 = cpu_snapshot()
                 _dispatch(client, gtodo, gbase, blob_f, nworkers, outputs, results, progress, len(tasks))
                 timing["runs_seconds"] += time.perf_counter() - t_submit
                 timing["runs"] += len(gtodo)
+                for k, v in cpu_delta(cpu0, cpu_snapshot()).items():
+                    timing.setdefault("cpu_seconds", {}).setdefault(k, 0.0)
+                    timing["cpu_seconds"][k] += v
     finally:
         results.close()
         if client is not None:
