@@ -288,7 +288,7 @@ class FMUSession:
         if left:
             raise ValueError("the start values of " + ", ".join(left) + " could not be set")
         getters = self._cs2_getters(inst, rec)
-        do_step = _raw_do_step(inst)
+        do_step = self._per_instance(inst, "do_step", _raw_do_step)
 
         def step(t, h):
             try:
@@ -300,11 +300,21 @@ class FMUSession:
             return None
 
         variable = bool(md.coSimulation.canHandleVariableCommunicationStepSize)
-        loop = _c_loop(inst) if not trajectories or all(self.vars[n].type == "Real" for n in rec) else None
+        loop = self._per_instance(inst, "c_loop", _c_loop) \
+            if not trajectories or all(self.vars[n].type == "Real" for n in rec) else None
         if loop is not None:
             return self._communicate_c(inst, loop, getters, variable, start, stop, interval, timeout, t0,
                                        trajectories)
         return self._communicate(inst, getters, step, variable, start, stop, interval, timeout, t0, trajectories)
+
+    def _per_instance(self, inst, what: str, make):
+        """make(inst), made once per instance (the FMI functions of an instance do not change)."""
+        cache = getattr(self, "_inst_cache", None)
+        if cache is None or cache[0] is not inst:
+            cache = self._inst_cache = (inst, {})
+        if what not in cache[1]:
+            cache[1][what] = make(inst)
+        return cache[1][what]
 
     def _cs2_getters(self, inst, rec):
         """The getters of ``rec`` for ``inst``, made once per instance and recorded set (a sweep's
