@@ -84,13 +84,28 @@ def bench_single(repeats: int, log) -> list[dict]:
     outs = ["stroke", "fTyre", "deflection", "vAxle"]
     log(f"single run: {DROP} to t={stop} s, {repeats * 4} runs of each, alternating")
     cs = FMUSession(fmu, "cs", unzipdir=unz, md=md)
+    cs_py = FMUSession(fmu, "cs", unzipdir=unz, md=md)  # the same with the harness's Python loop
     me = FMUSession(fmu, "me", unzipdir=unz, md=md)
+
+    def python_loop():
+        import os
+
+        saved = os.environ.get("LG_HARNESS_CLOOP")
+        os.environ["LG_HARNESS_CLOOP"] = "0"  # read when the instance's loop is chosen (its first run)
+        try:
+            return cs_py.run(DROP, stop_time=stop, outputs=outs, record=[])
+        finally:
+            if saved is None:
+                os.environ.pop("LG_HARNESS_CLOOP", None)
+            else:
+                os.environ["LG_HARNESS_CLOOP"] = saved
     try:
         first = cs.run(DROP, stop_time=stop, outputs=outs, record=[])
         grid = np.asarray(first.time)
         cases = [
             ("FMU co-simulation (embedded solver), loaded once, reset per run",
              lambda: cs.run(DROP, stop_time=stop, outputs=outs, record=[])),
+            ("FMU co-simulation, loaded once, the harness's Python loop (LG_HARNESS_CLOOP=0)", python_loop),
             ("FMU co-simulation, one `landinggear run` (load + instantiate + run)",
              lambda: run_fmu(fmu, DROP, stop_time=stop, interface="cs", unzipdir=unz, md=md, outputs=outs,
                              record=[])),
@@ -108,6 +123,7 @@ def bench_single(repeats: int, log) -> list[dict]:
                 samples[name].append((time.perf_counter() - w, time.process_time() - c))
     finally:
         cs.close()
+        cs_py.close()
         me.close()
     simulate(DROP, stop_time=stop)  # warm the compile cache once
     t_ru, c_ru, r_ru = _timed(lambda: simulate(DROP, stop_time=stop), repeats)
