@@ -184,3 +184,26 @@ def test_c_loop_fixed_step_terminate_and_timeout(loop_fmus, monkeypatch):
         r = run_fmu(fx, "Foreign.FixedStepEuler", {"h": 1e-9}, stop_time=1.0, output_interval=0.01, timeout=0.3)
         assert r.status == "failed" and "timeout after 0.3 s" in r.error and r.end_time < 1.0, loop_off
     monkeypatch.delenv("LG_HARNESS_CLOOP")
+
+
+def test_c_loop_in_time_slices_equals_one_call(fmu, monkeypatch):
+    """The C loop returns to Python every SLICE_SECONDS (so Ctrl-C is handled) and goes on from
+    where it stopped: slices of a few communication steps give the same run bit for bit."""
+    from landinggear.harness import cloop
+
+    def one():
+        s = FMUSession(fmu, "cs")
+        try:
+            return s.run(M, {"k": 1.5e5}, stop_time=0.2, output_interval=1e-4)
+        finally:
+            s.close()
+
+    whole = one()
+    calls = []
+    real = cloop.function()
+    monkeypatch.setattr(cloop, "SLICE_SECONDS", 1e-5)
+    monkeypatch.setattr(cloop, "_LIB", [lambda *a: calls.append(1) or real(*a)])
+    sliced = one()
+    assert len(calls) > 10  # it did come back to Python in between
+    _same(whole, sliced)
+    assert len(sliced.time) == 2001

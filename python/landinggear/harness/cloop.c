@@ -39,7 +39,8 @@ static double now_seconds(void)
 /* state[0] = t, state[1] = n (the index of the regular points reached), state[2] = rows written,
  * state[3] = the FMI status of a failed call. Samples the nvr Reals after each step into
  * values[rows * nvr ...] with the time in times[rows] when record != 0 (at most cap rows).
- * deadline: the perf_counter time to stop at (<= 0: none). */
+ * deadline: the perf_counter time to return at (LG_LOOP_TIMEOUT; the caller goes on when it was
+ * only the end of a time slice). */
 int lg_cloop_run(void *do_step_p, void *get_real_p, void *comp, double start, double stop,
                  double interval, int variable, const unsigned int *vr, size_t nvr, int record,
                  double *times, double *values, long cap, double deadline, double *state)
@@ -54,7 +55,7 @@ int lg_cloop_run(void *do_step_p, void *get_real_p, void *comp, double start, do
     while (!(t > stop || isclose(t, stop))) {
         double regular, nxt;
         int st;
-        if (deadline > 0 && now_seconds() > deadline) {
+        if (now_seconds() > deadline) {
             rc = LG_LOOP_TIMEOUT;
             break;
         }

@@ -20,6 +20,7 @@ from pathlib import Path
 
 SOURCE = Path(__file__).with_name("cloop.c")
 DONE, STEP_STATUS, GET_STATUS, TIMEOUT, FULL = range(5)  # lg_cloop_run's return codes
+SLICE_SECONDS = 0.2  # the loop comes back to Python this often (signals, Ctrl-C), then goes on
 _LIB: list = []  # [the loaded function, or None when it could not be built]
 
 

@@ -355,15 +355,18 @@ class FMUSession:
         tbuf, vbuf = np.empty(max(cap, 1)), np.empty((max(cap, 1), max(nv, 1)))
         state = np.array([start, 0.0, 0.0, 0.0])
         first = [sample()] if trajectories else []
-        deadline = t0 + timeout if timeout is not None else 0.0
+        deadline = t0 + timeout if timeout is not None else math.inf
         comp = inst.component.value if hasattr(inst.component, "value") else inst.component
         while True:
+            # the loop returns to Python at least every SLICE_SECONDS (Ctrl-C is handled there)
+            until = min(deadline, _time.perf_counter() + cloop.SLICE_SECONDS)
             rc = run(do_step, get_real, comp, start, stop, interval, int(variable), vr.ctypes.data, nv,
-                     int(trajectories), tbuf.ctypes.data, vbuf.ctypes.data, cap, deadline, state.ctypes.data)
-            if rc != cloop.FULL:
-                break
-            cap *= 2  # more points than ceil(span / interval) + 2 (never with a variable step): grow
-            tbuf, vbuf = np.resize(tbuf, cap), np.resize(vbuf, (cap, max(nv, 1)))
+                     int(trajectories), tbuf.ctypes.data, vbuf.ctypes.data, cap, until, state.ctypes.data)
+            if rc == cloop.FULL:
+                cap *= 2  # more points than ceil(span / interval) + 2 (never with a variable step): grow
+                tbuf, vbuf = np.resize(tbuf, cap), np.resize(vbuf, (cap, max(nv, 1)))
+            elif not (rc == cloop.TIMEOUT and _time.perf_counter() <= deadline):
+                break  # done, an FMI status, or the run's timeout
         t, rows, early = float(state[0]), int(state[2]), False
         last: list = []
         if rc == cloop.STEP_STATUS:
