@@ -232,7 +232,7 @@ def run_key(run_id: int, params: dict) -> str:
 class Results:
     """Rows appended as runs finish: a journal (fsync per row) and the table, rewritten atomically."""
 
-    def __init__(self, out: Path, resume: bool, min_interval: float = 1.0):
+    def __init__(self, out: Path, resume: bool, min_interval: float = 2.0):
         self.out = Path(out)
         self.journal = self.out.with_name(self.out.name + ".journal.jsonl")
         self.rows: list[dict] = []
@@ -280,12 +280,14 @@ class Results:
 
     def add_many(self, rows: list[dict]) -> None:
         """Append rows to the journal (one write and fsync for all) and, at most every
-        ``min_interval`` (or ten times as long as the last rewrite took), rewrite the table."""
+        ``min_interval`` (or 50 times as long as the last rewrite took: rewriting the table takes at
+        most 2 % of the client's time, which it shares with the runs on a small machine), rewrite
+        the table; the journal has every row at once."""
         self.rows.extend(rows)
         self._fh.write("".join(json.dumps(row, default=str) + "\n" for row in rows))
         self._fh.flush()
         os.fsync(self._fh.fileno())
-        if time.monotonic() - self._last >= max(self.min_interval, 10 * self._cost):
+        if time.monotonic() - self._last >= max(self.min_interval, 50 * self._cost):
             self.flush()
 
     def frame(self):
