@@ -30,7 +30,7 @@ from concurrent.futures import ProcessPoolExecutor, as_completed
 from pathlib import Path
 
 from . import library
-from .fmu import BuildError, build_rumoca_fmu, target_hash
+from .fmu import RUMOCA_RENDERS, BuildError, build_rumoca_fmu, target_hash
 from .fmu import omc as _omc
 
 MANIFEST = "manifest.json"
@@ -167,6 +167,7 @@ def build_fmu(model: str, out_dir: Path | str = library.FMU_DIR, file: Path | st
     if not force and entry and path.exists() and entry.get("source_hash") == shash:
         return path
     t0 = time.perf_counter()
+    renders0 = RUMOCA_RENDERS[0]
     messages = ""
     if comp == "rumoca":
         res = build_rumoca_fmu(model, path, file=file, opt=opt, fmi=fmi)
@@ -189,6 +190,7 @@ def build_fmu(model: str, out_dir: Path | str = library.FMU_DIR, file: Path | st
         "options": {"opt": opt, "file": str(file) if file else None},
         "fmu": str(path),
         "build_seconds": round(time.perf_counter() - t0, 3),
+        "rumoca_compiles": RUMOCA_RENDERS[0] - renders0,
         "built_at": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
         **counts,
     }

@@ -89,9 +89,14 @@ def identifier_for(model: str) -> str:
     return re.sub(r"[^A-Za-z0-9_]", "_", model)
 
 
+RUMOCA_RENDERS = [0]  # rumoca lowerings (a compile, or a recompile with other values, then a render) in this process
+
+
 def render_ir(m) -> dict:
     """Render our target for a loaded rumoca Model and parse the IR dump."""
     import rumoca
+
+    RUMOCA_RENDERS[0] += 1
 
     try:
         text = m.render(str(TARGET_DIR))
