@@ -101,8 +101,10 @@ def source_hash(model: str, file: Path | str | None, compiler: str, opt: str, fm
     h.update(f"|{model}|{compiler}|{opt}|".encode())
     if fmi != 2:
         h.update(f"fmi{fmi}|".encode())
-    if file is not None:
-        h.update(Path(file).read_bytes())
+    if file is not None:  # the user's file and the other classes of its directory (on rumoca's path)
+        from .fmu.codecache import user_sources
+
+        h.update(user_sources(file))
     if compiler == "rumoca":
         h.update(target_hash().encode())
     return h.hexdigest()
@@ -157,8 +159,13 @@ def is_current(model: str, out_dir: Path | str = library.FMU_DIR, file=None, com
 
 
 def build_fmu(model: str, out_dir: Path | str = library.FMU_DIR, file: Path | str | None = None,
-              force: bool = False, compiler: str = "auto", opt: str = "-O2", fmi: int = 2) -> Path:
-    """Build the FMI ``fmi`` FMU of ``model`` into ``out_dir`` (skipped when up to date)."""
+              force: bool = False, compiler: str = "auto", opt: str = "-O2", fmi: int = 2,
+              refresh_code: bool | None = None) -> Path:
+    """Build the FMI ``fmi`` FMU of ``model`` into ``out_dir`` (skipped when up to date).
+
+    The rumoca part (compile, structural parameters, model.c) comes from the code cache when the
+    sources, rumoca and the generator are unchanged (:mod:`landinggear.fmu.codecache`), so the 2.0
+    and 3.0 FMUs of a model share it; ``refresh_code`` (default: ``force``) compiles it again."""
     out_dir = Path(out_dir)
     comp = _resolve_compiler(compiler, fmi)
     path = fmu_path_for(model, out_dir, fmi)
@@ -170,7 +177,8 @@ def build_fmu(model: str, out_dir: Path | str = library.FMU_DIR, file: Path | st
     renders0 = RUMOCA_RENDERS[0]
     messages = ""
     if comp == "rumoca":
-        res = build_rumoca_fmu(model, path, file=file, opt=opt, fmi=fmi)
+        res = build_rumoca_fmu(model, path, file=file, opt=opt, fmi=fmi,
+                               refresh=force if refresh_code is None else refresh_code)
         counts = {"states": res.n_states, "event_indicators": res.n_event_indicators,
                   "variables": res.n_variables}
     else:
@@ -190,7 +198,7 @@ def build_fmu(model: str, out_dir: Path | str = library.FMU_DIR, file: Path | st
         "options": {"opt": opt, "file": str(file) if file else None},
         "fmu": str(path),
         "build_seconds": round(time.perf_counter() - t0, 3),
-        "rumoca_compiles": RUMOCA_RENDERS[0] - renders0,
+        "rumoca_compiles": RUMOCA_RENDERS[0] - renders0,  # 0: model.c from the code cache
         "built_at": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
         **counts,
     }
@@ -238,16 +246,22 @@ def _counts_from_fmu(path: Path) -> dict:
 
 
 def _build_one(args):
-    model, out_dir, file, force, compiler, opt, fmi = args
-    t0 = time.perf_counter()
-    try:
-        was = is_current(model, out_dir, file, compiler, opt, fmi) and not force
-        path = build_fmu(model, out_dir, file, force, compiler, opt, fmi)
-        return model, str(path), None, time.perf_counter() - t0, was
-    except (BuildError, library.LibraryError) as exc:
-        return model, None, str(exc), time.perf_counter() - t0, False
-    except Exception as exc:  # noqa: BLE001 -- report, keep building the others
-        return model, None, f"{type(exc).__name__}: {exc}", time.perf_counter() - t0, False
+    """The FMUs of one model, one per FMI version in turn (the first compiles, the others read the
+    code cache): a list of (model, path, error, seconds, was up to date)."""
+    model, out_dir, file, force, compilers, opt, versions = args
+    out = []
+    for i, fmi in enumerate(versions):
+        t0 = time.perf_counter()
+        compiler = compilers[fmi]
+        try:
+            was = is_current(model, out_dir, file, compiler, opt, fmi) and not force
+            path = build_fmu(model, out_dir, file, force, compiler, opt, fmi, refresh_code=force and i == 0)
+            out.append((model, str(path), None, time.perf_counter() - t0, was))
+        except (BuildError, library.LibraryError) as exc:
+            out.append((model, None, str(exc), time.perf_counter() - t0, False))
+        except Exception as exc:  # noqa: BLE001 -- report, keep building the others
+            out.append((model, None, f"{type(exc).__name__}: {exc}", time.perf_counter() - t0, False))
+    return out
 
 
 def register(sub) -> None:
@@ -298,15 +312,20 @@ def _main(args) -> int:
     except BuildError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
-    jobs = [(m, out_dir, args.file, args.force, comps[v], args.opt, v) for m in models for v in versions]
+    # one job per model: its FMI versions share one rumoca compile (fmu.codecache); the models that took
+    # longest last time first, so that the parallel workers finish together
+    last = read_manifest(out_dir)["fmus"]
+    models = sorted(models, key=lambda m: -sum(last.get(manifest_key(m, v), {}).get("build_seconds", 0.0)
+                                               for v in versions))
+    jobs = [(m, out_dir, args.file, args.force, comps, args.opt, versions) for m in models]
     failures = 0
     if args.jobs > 1 and len(jobs) > 1:
         # spawn, not fork: a forked child inherits rumoca's locks from a threaded parent and can hang
         with ProcessPoolExecutor(max_workers=args.jobs, mp_context=multiprocessing.get_context("spawn")) as ex:
             futs = [ex.submit(_build_one, j) for j in jobs]
-            results = [f.result() for f in as_completed(futs)]
+            results = [r for f in as_completed(futs) for r in f.result()]
     else:
-        results = [_build_one(j) for j in jobs]
+        results = [r for j in jobs for r in _build_one(j)]
     for model, path, err, secs, was in sorted(results, key=lambda r: (r[0], str(r[1]))):
         if err:
             failures += 1

@@ -427,10 +427,9 @@ def structural_table(info, structural: dict, model: str, file, overrides) -> dic
             "overrides": dict(overrides or {}), "parameters": params}
 
 
-def generate_sources(model: str, out_dir: Path, file: Path | str | None = None, fmi: int = 2,
-                     overrides: dict | None = None):
-    """Compile ``model`` with rumoca and write the C sources of its FMI ``fmi`` FMU to ``out_dir``;
-    ``overrides``: parameter values to compile in (a variant FMU of structural values)."""
+def _generate_code(model: str, file: Path | str | None = None, overrides: dict | None = None):
+    """The rumoca part of a build: compile ``model``, find its structural parameters (recompiles) and
+    generate ``model.c``; (C source, ModelInfo with its structural table)."""
     from .. import library
     from . import algorithms, modelgen
 
@@ -461,6 +460,26 @@ def generate_sources(model: str, out_dir: Path, file: Path | str | None = None, 
     finally:
         prepared.cleanup()
     info.structural = structural_table(info, structural, model, file, overrides)
+    return src, info
+
+
+def generated_code(model: str, file: Path | str | None = None, overrides: dict | None = None,
+                   refresh: bool = False):
+    """(model.c source, ModelInfo) of ``model``: from the code cache when its sources, rumoca and the
+    generator are unchanged, else compiled (:mod:`.codecache`; ``refresh``: compile again). The same
+    for the FMI 2.0 and 3.0 FMUs."""
+    from . import codecache
+
+    return codecache.cached(model, lambda: _generate_code(model, file, overrides), file=file,
+                            overrides=overrides, refresh=refresh)
+
+
+def generate_sources(model: str, out_dir: Path, file: Path | str | None = None, fmi: int = 2,
+                     overrides: dict | None = None, refresh: bool = False):
+    """Write the C sources of the FMI ``fmi`` FMU of ``model`` to ``out_dir`` (the generated code of
+    :func:`generated_code`, compiled with rumoca or from the cache) and return (None, None, info): the
+    rumoca model and IR are not kept (``overrides``: parameter values compiled in, a variant FMU)."""
+    src, info = generated_code(model, file=file, overrides=overrides, refresh=refresh)
     out_dir.mkdir(parents=True, exist_ok=True)
     (out_dir / "model.c").write_text(src)
     for f in (RUNTIME_FILES3 if fmi == 3 else RUNTIME_FILES):
@@ -469,7 +488,7 @@ def generate_sources(model: str, out_dir: Path, file: Path | str | None = None, 
         hd = fmi_header_dir()
         for f in FMI_HEADERS:
             shutil.copy2(hd / f, out_dir / f)
-    return m, ir, info
+    return None, None, info
 
 
 def build_note(ident: str, fmi: int = 2) -> str:
@@ -504,9 +523,11 @@ def compile_so(src_dir: Path, so_path: Path, opt: str = "-O2", fmi: int = 2) -> 
 
 
 def build_rumoca_fmu(model: str, fmu_path: Path, file: Path | str | None = None, opt: str = "-O2",
-                     description: str | None = None, fmi: int = 2, overrides: dict | None = None) -> BuildResult:
+                     description: str | None = None, fmi: int = 2, overrides: dict | None = None,
+                     refresh: bool = False) -> BuildResult:
     """Build ``fmu_path`` (an FMI 2.0 or 3.0 ME+CS FMU of ``model``) with rumoca + gcc; ``overrides``:
-    structural parameter values compiled in (see generate_sources)."""
+    structural parameter values compiled in (see generate_sources); ``refresh``: compile with rumoca
+    even when the code cache has the model."""
     if fmi not in FMI_VERSIONS:
         raise BuildError(f"{model}: FMI version {fmi!r} is not supported (2 or 3)")
     from . import xml
@@ -515,7 +536,7 @@ def build_rumoca_fmu(model: str, fmu_path: Path, file: Path | str | None = None,
     with tempfile.TemporaryDirectory(prefix="lgfmu_") as tmp:
         tmp = Path(tmp)
         src = tmp / "sources"
-        m, ir, info = generate_sources(model, src, file=file, fmi=fmi, overrides=overrides)
+        _, _, info = generate_sources(model, src, file=file, fmi=fmi, overrides=overrides, refresh=refresh)
         ident = info.identifier
         platform = "x86_64-linux" if fmi == 3 else "linux64"
         compile_so(src, tmp / "binaries" / platform / f"{ident}.so", opt, fmi=fmi)
