@@ -52,6 +52,31 @@ def test_orifice_damping_both_directions(sim):
     assert fh(2.0, 2e-4) == pytest.approx(10842, rel=1e-3)  # hand value
 
 
+def _strut_dp(q, ao, dp_laminar=1e5):
+    """Pressure drop of Q = Cd*Ao*sqrt(2/rho)*dp/(dp^2 + dpL^2)^(1/4), solved in closed form (quadratic in dp^2)."""
+    k = CD * ao * math.sqrt(2 / RHO)
+    u = (q**4 + math.sqrt(q**8 + 4 * k**4 * q**4 * dp_laminar**2)) / (2 * k**4)
+    return math.copysign(math.sqrt(u), q)
+
+
+def test_strut_orifice_law_laminar_transition_and_sign(sim):
+    """The strut's orifices use Hydraulic.orificeFlow with dpTransition = dpLaminar: at a steady speed the
+    flow A*v passes at the pressure drop of the closed form (hand values in Tests.ShockAbsorbers.OrificeLaw)."""
+    tr = sim("LandingGear.Tests.ShockAbsorbers.OrificeLaw")
+    A = 5e-3
+    assert _strut_dp(5e-5, 2e-4) == pytest.approx(2328.6, rel=1e-4)  # laminar region (turbulent: 54.2 Pa)
+    assert _strut_dp(2e-3, 2e-4) == pytest.approx(114958, rel=1e-5)  # transition (turbulent: 86735 Pa)
+    for t, v, ao in ((0.25, 0.01, 2e-4), (0.39, 0.4, 2e-4), (0.49, -0.2, 1e-4)):
+        q = A * v
+        assert tr.at("strut.mainFlow", t) == pytest.approx(q, rel=1e-3)
+        assert tr.at("strut.dpMain", t) == pytest.approx(_strut_dp(q, ao), rel=1e-3)
+        # the law itself at the simulated pressure drop (no compressibility term)
+        dp = tr.at("strut.dpMain", t)
+        assert tr.at("strut.mainFlow", t) == pytest.approx(
+            CD * ao * math.sqrt(2 / RHO) * dp / (dp * dp + 1e10) ** 0.25, rel=1e-6)
+    assert tr.at("strut.dpMain", 0.49) < 0 < tr.at("strut.dpMain", 0.25)
+
+
 def test_metering_pin(sim):
     """Metering pin: the compression orifice area is interpolated in stroke (2 -> 1 cm2 over 0.1 m)."""
     tr = sim("LandingGear.Tests.ShockAbsorbers.MeteringPin")

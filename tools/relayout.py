@@ -129,6 +129,21 @@ LITERAL_MERGES: dict[tuple[str, str], str] = {
     (f"{L}.Tyres.Friction.RunwayCondition", "icy"): "ice",
 }
 
+# classes of OLD_VERSION deleted in NEW_VERSION with no class that takes their place one to one: the
+# conversion script reports each use (convertMessage, MLS 18.8.2) with what to use instead
+REMOVED: dict[str, str] = {
+    f"{L}.Airframe.GearLeg.frictionSeed002": f"removed (a private stand-in): use {L}.Tyres.Friction.magicFormulaFriction",
+    f"{L}.Airframe.GearLeg.tyreDeflectionSeed002": f"removed (a private stand-in): use {L}.Tyres.Vertical.esduDeflection",
+    f"{L}.Airframe.GearLeg.HalfAxleWheel": f"removed (a private stand-in): use {L}.Tyres.WheelContact",
+    f"{L}.Airframe.GearLeg.BrakeActuator": f"removed (a private stand-in): use {L}.BrakeHydraulics.TransferFunctionBrakeLine",
+    f"{L}.Airframe.GearLeg.DiscBrakeTorque": f"removed (a private stand-in): use {L}.Brakes.ThresholdDiscBrake",
+    f"{L}.BrakeHydraulics.regularisedOrificeFlow": f"removed (a copy of the orifice law): use {L}.Hydraulic.orificeFlow "
+                                                   f"with dpTransition",
+    f"{L}.ShockAbsorbers.Utilities.orificeFlow": f"removed (a copy of the orifice law): orificeFlow(dp, A, Cd, rho, "
+                                                 f"dpLaminar) is {L}.Hydraulic.orificeFlow(dp, A, Cd, rho, nu, "
+                                                 f"lambda_crit, dpTransition=dpLaminar), nu and lambda_crit unused",
+}
+
 # new packages: icon and description
 PACKAGE_KINDS = {
     "Components": ("LandingGear.Icons.Package", "Components"),
@@ -854,11 +869,18 @@ def conversion_lines(plan: Plan, all_moves: dict) -> list[str]:
     for old, new in sorted(all_moves.items(), key=lambda kv: -kv[0].count(".")):
         out.append(f'convertClass("{old}",\n             "{new}");')
     for (cls, elem), new in ELEMENT_RENAMES.items():
+        if cls in REMOVED:  # reported by its convertMessage
+            continue
         subs = sorted(c for c in plan.subclasses.get(cls, []) if c != cls) if plan else []
         names = ", ".join(f'"{c}"' for c in [cls, *subs])
         out.append(f'convertElement({{{names}}}, "{elem}", "{new}");')
+    # an enumeration literal is converted as a hierarchical class name (the MLS defines no rule of its own
+    # for literals; convertElement is for components and class parameters): the form of the MSL 4.0.0
+    # script, convertClass("Modelica.Blocks.Types.Init.DoNotUse_InitialIntegratorState", "...Init.NoInit")
     for (enum, lit), new in LITERAL_MERGES.items():
-        out.append(f'convertElement("{enum}", "{lit}", "{new}");')
+        out.append(f'convertClass("{enum}.{lit}",\n             "{enum}.{new}");')
+    for cls, why in REMOVED.items():
+        out.append(f'convertMessage("{cls}",\n               "{cls} {why}");')
     return out
 
 
@@ -868,6 +890,7 @@ def release_table() -> str:
              for (c, e), n in ELEMENT_RENAMES.items()]
     rows += [f"<tr><td>{c[len(L) + 1:]}.{e}</td><td>{c[len(L) + 1:]}.{n} (literal)</td></tr>"
              for (c, e), n in LITERAL_MERGES.items()]
+    rows += [f"<tr><td>{c[len(L) + 1:]}</td><td>{why} (convertMessage)</td></tr>" for c, why in REMOVED.items()]
     return (f"{BEGIN}\n<table border=\\\"1\\\" cellpadding=\\\"2\\\">\n<tr><th>{OLD_VERSION}</th>"
             f"<th>{NEW_VERSION}</th></tr>\n" + "\n".join(rows) + f"\n</table>\n{END}")
 

@@ -265,8 +265,37 @@ Models of 0.1.0 convert with the conversion script
 <tr><td>Airframe.GearLeg.GearLegForeAft.vStart</td><td>Airframe.GearLeg.GearLegForeAft.v_start (element)</td></tr>
 <tr><td>Airframe.GearLeg.AircraftShare.vStart</td><td>Airframe.GearLeg.AircraftShare.v_start (element)</td></tr>
 <tr><td>Tyres.Friction.RunwayCondition.icy</td><td>Tyres.Friction.RunwayCondition.ice (literal)</td></tr>
+<tr><td>Airframe.GearLeg.frictionSeed002</td><td>removed (a private stand-in): use LandingGear.Tyres.Friction.magicFormulaFriction (convertMessage)</td></tr>
+<tr><td>Airframe.GearLeg.tyreDeflectionSeed002</td><td>removed (a private stand-in): use LandingGear.Tyres.Vertical.esduDeflection (convertMessage)</td></tr>
+<tr><td>Airframe.GearLeg.HalfAxleWheel</td><td>removed (a private stand-in): use LandingGear.Tyres.WheelContact (convertMessage)</td></tr>
+<tr><td>Airframe.GearLeg.BrakeActuator</td><td>removed (a private stand-in): use LandingGear.BrakeHydraulics.TransferFunctionBrakeLine (convertMessage)</td></tr>
+<tr><td>Airframe.GearLeg.DiscBrakeTorque</td><td>removed (a private stand-in): use LandingGear.Brakes.ThresholdDiscBrake (convertMessage)</td></tr>
+<tr><td>BrakeHydraulics.regularisedOrificeFlow</td><td>removed (a copy of the orifice law): use LandingGear.Hydraulic.orificeFlow with dpTransition (convertMessage)</td></tr>
+<tr><td>ShockAbsorbers.Utilities.orificeFlow</td><td>removed (a copy of the orifice law): orificeFlow(dp, A, Cd, rho, dpLaminar) is LandingGear.Hydraulic.orificeFlow(dp, A, Cd, rho, nu, lambda_crit, dpTransition=dpLaminar), nu and lambda_crit unused (convertMessage)</td></tr>
 </table>
 <!-- relayout:end -->
+<p>What the conversion does not do by itself, and how each case is written in the script (checked
+against the specification's rules and both library versions by <code>tests/test_conversion_script.py</code>):</p>
+<ul>
+<li><b>The runway literal</b> <code>RunwayCondition.icy</code> is converted to <code>RunwayCondition.ice</code>
+with <code>convertClass</code> on the literal's full name. The specification has no conversion rule of
+its own for enumeration literals (<code>convertElement</code> renames components and class parameters,
+<code>convertModifiers</code> rewrites modifiers only, not other uses of a literal); the full-name form is
+the one the Modelica Standard Library uses in its 4.0.0 script
+(<code>Modelica.Blocks.Types.Init.DoNotUse_InitialIntegratorState</code> to <code>...Init.NoInit</code>).
+A tool that does not apply it to literals leaves <code>icy</code> in place: replace it by
+<code>ice</code> by hand (the results are the same).</li>
+<li><b>Removed classes</b> (the private stand-ins of <code>Airframe.GearLeg</code> and the copies of the
+orifice law, listed above with their replacement) have no class that takes their place one to one:
+the script reports each use with <code>convertMessage</code>. Replace them as the message says;
+<code>ShockAbsorbers.Utilities.orificeFlow(dp, A, Cd, rho, dpLaminar)</code> is
+<code>Hydraulic.orificeFlow(dp, A, Cd, rho, nu, lambda_crit, dpTransition=dpLaminar)</code> with any
+<code>nu</code> and <code>lambda_crit</code> (not used when <code>dpTransition &gt; 0</code>), and it
+clips a negative area to zero.</li>
+<li><b>Element renames</b> (<code>wn</code>, <code>vStart</code>) are listed for every class of 0.1.0 that
+had the element, its subclasses included, because a conversion does not follow the library's
+inheritance; a model of your own that extends one of them is converted with it.</li>
+</ul>
 <p>The classes of <code>Examples</code> and <code>Tests</code> keep their names, and the examples'
 outputs keep their FMU variable names. Parameters of components inside the examples that were renamed
 (<code>valve.wn</code>, <code>aircraft.vStart</code>, ...) carry the new names in the FMUs.</p>

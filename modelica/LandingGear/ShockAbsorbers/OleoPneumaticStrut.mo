@@ -106,15 +106,19 @@ equation
   // polytropic gas spring (seed 002 eq. 10, seed 000 eq. 5.1, seed 004 P_ext*V_ext^n = P2*V2^n)
   gasVolume = gasVolumeExtended - oilTransferred;
   gasPressure = gasPressureExtended*(gasVolumeExtended/gasVolume)^polytropicExponent;
-  // orifices and valves between lower chamber (P1) and gas chamber (P2) (seed 004 Bernoulli law)
+  // orifices and valves between lower chamber (P1) and gas chamber (P2) (seed 004 Bernoulli law): the
+  // library's orifice law with the fixed transition dpLaminar (nu and lambda_crit unused when dpTransition > 0)
   dpMain = chamberPressure - gasPressure;
   orificeArea = noEvent(if dpMain >= 0 then (if useMeteringPin then Utilities.interpolate(meteringPinStrokes, meteringPinAreas, stroke)
     else mainOrificeArea) else mainOrificeAreaExtension);
-  mainFlow = Utilities.orificeFlow(dpMain, orificeArea, dischargeCoefficient, oilDensity, dpLaminar);
+  mainFlow = LandingGear.Hydraulic.orificeFlow(dpMain, orificeArea, dischargeCoefficient, oilDensity,
+    nu=0, lambda_crit=0, dpTransition=dpLaminar);
   reliefValveArea = if useReliefValve then Utilities.interpolate(reliefValvePressures, reliefValveAreas, dpMain) else 0;
-  reliefFlow = Utilities.orificeFlow(dpMain, reliefValveArea, dischargeCoefficient, oilDensity, dpLaminar);
+  reliefFlow = LandingGear.Hydraulic.orificeFlow(dpMain, reliefValveArea, dischargeCoefficient, oilDensity,
+    nu=0, lambda_crit=0, dpTransition=dpLaminar);
   emergencyValveArea = if useEmergencyValve then Utilities.interpolate(emergencyValvePressures, emergencyValveAreas, chamberPressure - pAtm) else 0;
-  emergencyFlow = Utilities.orificeFlow(chamberPressure - pAtm, emergencyValveArea, dischargeCoefficient, oilDensity, dpLaminar);
+  emergencyFlow = LandingGear.Hydraulic.orificeFlow(chamberPressure - pAtm, emergencyValveArea, dischargeCoefficient,
+    oilDensity, nu=0, lambda_crit=0, dpTransition=dpLaminar);
   der(oilTransferred) = mainFlow + reliefFlow;
   der(emergencyVolume) = emergencyFlow;
   emergencyStroke = emergencyVolume/pistonArea;
@@ -174,6 +178,10 @@ acts on both flanges.</p>
 (bulk modulus, <code>oilVolume</code>):</p>
 <pre>  der(P1) = beta/V1*(A*der(s) - Q_main - Q_relief - Q_emergency)
   Q = Cd*A_o*sqrt(2*|dp|/rho)*sign(dp)          (regularised below dpLaminar)</pre>
+<p>The flows are the library's orifice law
+<a href=\"modelica://LandingGear.Hydraulic.orificeFlow\">Hydraulic.orificeFlow</a> with the transition
+pressure drop <code>dpTransition = dpLaminar</code>:
+<code>Q = Cd*A_o*sqrt(2/rho)*dp/(dp^2 + dpLaminar^2)^(1/4)</code>, linear (laminar) around zero.</p>
 <p>so that at a steady closing speed <code>v</code> the damping force is exactly the quadratic law of
 seed 002 eq. 11, <code>F_h = rho*A^3*v|v|/(2*Cd^2*A_o^2)</code>, with <code>A_o</code> the
 compression area (<code>mainOrificeArea</code>, or <code>meteringPinAreas(stroke)</code> with the

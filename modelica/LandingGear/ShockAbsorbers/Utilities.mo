@@ -1,5 +1,5 @@
 within LandingGear.ShockAbsorbers;
-package Utilities "Functions and blocks shared by the shock-absorber models (tables, orifice law, peak hold)"
+package Utilities "Functions and blocks shared by the shock-absorber models (tables, peak hold)"
   extends LandingGear.Icons.Package;
 
   function interpolate "Linear interpolation in a table given as abscissa and ordinate vectors, constant beyond the ends"
@@ -44,24 +44,6 @@ table: the abscissa of the last zero-area point before the area becomes positive
 (170 bar for PRESSCU, 230 bar for EMERCU, seed 004).</p></html>"));
   end firstOpening;
 
-  function orificeFlow "Turbulent orifice flow with a laminar region around zero pressure drop"
-    extends LandingGear.Icons.Function;
-    input LandingGear.Units.PressureDifference dp "pressure drop upstream - downstream";
-    input LandingGear.Units.Area A "orifice area (>= 0)";
-    input Real Cd "discharge coefficient";
-    input LandingGear.Units.Density rho "oil density";
-    input LandingGear.Units.PressureDifference dpLaminar "pressure drop of the laminar-turbulent transition";
-    output LandingGear.Units.VolumeFlowRate Q "volume flow, positive from upstream to downstream";
-  algorithm
-    Q := Cd*A*sqrt(2/rho)*dp/sqrt(sqrt(dp*dp + dpLaminar*dpLaminar));
-    annotation (Documentation(info="<html><p>Bernoulli orifice law of seed 004 &sect;2.2,
-<code>dp = rho/2*(Q/(Cd*A))^2</code>, solved for the flow and regularised:</p>
-<pre>  Q = Cd*A*sqrt(2/rho)*dp/(dp^2 + dpLaminar^2)^(1/4)</pre>
-<p>For <code>|dp| &gt;&gt; dpLaminar</code> it is the turbulent law
-<code>Q = Cd*A*sqrt(2|dp|/rho)*sign(dp)</code>; around zero it is linear (laminar), so the flow is
-smooth and its derivative finite.</p></html>"));
-  end orificeFlow;
-
   block PeakHold "Running maximum of a signal (exact at the peak, no events)"
     extends LandingGear.Control.Interfaces.SISO;
     parameter LandingGear.Units.Time T = 1e-4 "tracking time constant while the input rises";
@@ -82,7 +64,9 @@ the output is <code>y = max(u, yState)</code>, which is exactly the current inpu
 and therefore exact at the peak itself.</p></html>"));
   end PeakHold;
 
-  annotation (Documentation(info="<html><p>Table interpolation, the regularised orifice law and a
-running-maximum block used by <code>OleoPneumaticStrut</code>, <code>CrashTube</code> and the
-landing-impact examples.</p></html>"));
+  annotation (Documentation(info="<html><p>Table interpolation and a running-maximum block used by
+<code>OleoPneumaticStrut</code>, <code>CrashTube</code> and the landing-impact examples. The orifice
+law of the struts is the library's
+<a href=\"modelica://LandingGear.Hydraulic.orificeFlow\">Hydraulic.orificeFlow</a> (with
+<code>dpTransition = dpLaminar</code>).</p></html>"));
 end Utilities;

@@ -13,7 +13,7 @@ parallel with the main orifice (PRESSCU) and two-stage emergency valve (EMERCU) 
 structural end stops (seed 002 eq. 12), seal and bearing friction;</li>
 <li><code>CrashTube</code>: elastic-plastic load limiter with permanent crush (seed 004 &sect;2.4, 3.5);</li>
 <li><code>StrutEfficiency</code>: efficiency of the first compression (seed 000 eq. 5.2);</li>
-<li><code>Utilities</code>: table interpolation, the regularised orifice law, a running-maximum block.</li>
+<li><code>Utilities</code>: table interpolation, a running-maximum block (the orifice law is <code>Hydraulic.orificeFlow</code>).</li>
 </ul>
 <p>Verification models: <code>LandingGear.Tests.ShockAbsorbers</code>; examples:
 <code>LandingGear.Examples.DropTest</code>, <code>NH90HardLanding</code>, <code>NH90CrashLanding</code>.</p>

@@ -72,6 +72,32 @@ eq. 12) on the extension stop and zero between the stops, where the strut force 
 in both directions.</p></html>"));
   end OrificeDamping;
 
+  model OrificeLaw "Strut orifice law at three steady flows: laminar, transition and extension (Hydraulic.orificeFlow with dpTransition = dpLaminar)"
+    extends LandingGear.Icons.TestCase;
+    LandingGear.Airframe.Vertical.Ground ground annotation (Placement(transformation(extent={{-60,-60},{-40,-40}})));
+    LandingGear.ShockAbsorbers.OleoPneumaticStrut strut(pistonArea=5e-3, gasPressureExtended=30e5,
+      gasVolumeExtended=20e-3, polytropicExponent=1.3, mainOrificeArea=2e-4, mainOrificeAreaExtension=1e-4,
+      strokeMax=0.5, dpLaminar=1e5)
+      annotation (Placement(transformation(origin={0,0}, extent={{-10,-10},{10,10}}, rotation=90)));
+    PrescribedMotion drive(times={0, 0.3, 0.301, 0.4, 0.401, 0.5}, speeds={-0.01, -0.01, -0.4, -0.4, 0.2, 0.2})
+      annotation (Placement(transformation(origin={0,50}, extent={{-10,-10},{10,10}}, rotation=-90)));
+  equation
+    connect(ground.flange, strut.flange_a) annotation (Line(points={{-40,-50},{0,-50},{0,-10}}, color={0,127,0}));
+    connect(strut.flange_b, drive.flange) annotation (Line(points={{0,10},{0,40}}, color={0,127,0}));
+    annotation (experiment(StopTime=0.5, Interval=1e-3), Documentation(info="<html><p>The strut is
+closed at 0.01 m/s, then at 0.4 m/s, then opened at 0.2 m/s; at each steady speed the oil flow through
+the main orifice is <code>Q = A*v</code> (A = 5e-3 m<sup>2</sup>). The orifice law of the strut,
+<code>Q = Cd*Ao*sqrt(2/rho)*dp/(dp^2 + dpLaminar^2)^(1/4)</code>
+(<a href=\"modelica://LandingGear.Hydraulic.orificeFlow\">Hydraulic.orificeFlow</a> with
+<code>dpTransition = dpLaminar</code>), solved for the pressure drop with <code>K = Cd*Ao*sqrt(2/rho)</code>:
+<code>dp^2 = (Q^4 + sqrt(Q^8 + 4*K^4*Q^4*dpLaminar^2))/(2*K^4)</code>. Hand values:</p>
+<ul><li>0.01 m/s, Ao = 2 cm<sup>2</sup>: Q = 5e-5 m<sup>3</sup>/s, dp = 2328.6 Pa (laminar region;
+the turbulent law alone would give 54.2 Pa);</li>
+<li>0.4 m/s: Q = 2e-3 m<sup>3</sup>/s, dp = 114958 Pa (transition; turbulent alone 86735 Pa);</li>
+<li>-0.2 m/s, extension area 1 cm<sup>2</sup>: Q = -1e-3 m<sup>3</sup>/s, dp = -114958 Pa (the sign
+follows the flow).</li></ul></html>"));
+  end OrificeLaw;
+
   model MeteringPin "Constant closing speed with a metering pin: orifice area and damping force follow the stroke"
     extends LandingGear.Icons.TestCase;
     LandingGear.Airframe.Vertical.Ground ground annotation (Placement(transformation(extent={{-60,-60},{-40,-40}})));
