@@ -22,7 +22,7 @@ model ServoValve "3-way pressure-control servo valve with second-order spool dyn
   LandingGear.Control.Interfaces.RealOutput spool "spool position, -1 .. 1"
     annotation (Placement(transformation(extent={{100,-10},{120,10}})));
   Real x(start=0, fixed=true) "spool position (fraction of full stroke), unlimited";
-  Real vx(start=0, fixed=true, unit="1/s") "spool velocity";
+  Real vx(start=0, fixed=true, unit="1/s", nominal=w_n) "spool velocity (nominal w_n: a full stroke in 1/w_n, the scale of x times w_n)";
   Real xs "spool position limited to the stroke -1..1";
   LandingGear.Units.VolumeFlowRate qPA "flow supply -> control port";
   LandingGear.Units.VolumeFlowRate qAT "flow control port -> return";
@@ -77,5 +77,14 @@ with the fixed transition <code>dpTurb</code>: the square roots are regularised 
 density only convert the rating and do not change the flow).
 The small underlap <code>xLeak</code> of both lands makes the centred valve a pressure divider, so the
 control pressure is always defined. Commands beyond &plusmn;1 saturate the spool.</p>
+<p><b>Scaling of the spool states.</b> The spool velocity <code>vx</code> has the nominal value
+<code>w_n</code>: a full stroke in 1/w_n, the scale of the position <code>x</code> (nominal 1) times the
+spool frequency. An importer that sets its absolute tolerances from the state nominals (fmpy's CVODE:
+atol = rtol*nominal) then asks the same relative accuracy of the spool position and velocity. With the
+unit nominal the velocity tolerance was w_n (314) times tighter than that of the position: in a slip
+control loop the wheel speed's own tolerance, through the command gain, moves the spool by more than
+that, the spool velocity alone decided the error test of most steps and, after a rejected long step,
+failed it repeatedly (CVODE &quot;error test failed repeatedly or with |h| = hmin&quot; in AntiSkidLanding, ME).
+The equations are unchanged.</p>
 </html>"));
 end ServoValve;
