@@ -496,7 +496,7 @@ def report(single, sweeps, examples, solver, seconds, cs_solver=None) -> str:
     return "\n".join(L) + "\n"
 
 
-def bench(runs: int = 40, repeats: int = 5, examples: bool = True, rebuild: bool = False,
+def bench(runs: int = 80, repeats: int = 5, examples: bool = True, rebuild: bool = False,
           out: Path | str = RESULTS, log=None, tiny_runs: int = 2000, rounds: int = 3) -> str:
     log = log or (lambda msg: print(msg, file=sys.stderr, flush=True))
     t0 = time.perf_counter()
@@ -524,7 +524,9 @@ def register(sub) -> None:
                                    "FMU-ME, rumoca, scipy), per-example build and run times, and the CS solver; "
                                    "print the tables and write bench/RESULTS.md.",
                        epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--runs", type=int, default=40, help="runs per sweep of 0.2 s runs (default 40)")
+    p.add_argument("--runs", type=int, default=80,
+                   help="runs per sweep of 0.2 s runs (default 80: the last run of a 2-worker sweep, which one "
+                        "worker finishes alone, is then a small share of its time)")
     p.add_argument("--tiny-runs", type=int, default=2000, help="runs per sweep of tiny runs (default 2000)")
     p.add_argument("--rounds", type=int, default=3, help="alternating 1/2-worker rounds per sweep workload (default 3)")
     p.add_argument("--repeats", type=int, default=5, help="repetitions of each single run (default 5)")
