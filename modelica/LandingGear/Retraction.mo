@@ -107,8 +107,8 @@ actuator approaches its dead centre (h = 0 at 99.5&deg;) at full retraction.</p>
     phi = flange.phi;
     inReach = abs(phi - phiLock) < tolerance;
     // the start state is set by an initial() branch, not by start = startLocked alone: rumoca
-    // 0.10.2's simulator opens the latch at t = 0 when the release command passes through true
-    // while the initial event settles (Tests.Hybrid.LatchAtStart; the FMUs keep it closed)
+    // 0.10.2's simulator and the FMUs open the latch at t = 0 when the release command passes
+    // through true while the initial event settles (Tests.Hybrid.LatchAtStart, an open defect)
     when initial() then
       closed = startLocked;
     elsewhen release then

@@ -437,7 +437,7 @@ class _ModelEmitter:
         self.dtargets = dis.get("update_targets", [])
         tk = [_slotpair(s) for s in self.dtargets]
         self.pre = [dict(b) for b in self.L.get("pre_param_bindings", [])]
-        self.emit_block("lg_discrete", self._hold_from_pre(dis.get("rhs"), tk), "when-clauses and discrete equations",
+        self.emit_block("lg_discrete", dis.get("rhs"), "when-clauses and discrete equations",
                         lambda i, e: f"out[{i}] = {e};",
                         "double t, const double *Y, const double *P, double *out")
         _int_array(self.out, "lg_disc_kind", [k for k, _ in tk])
@@ -449,55 +449,6 @@ class _ModelEmitter:
         _int_array(self.out, "lg_pre_dest", [b["dest_p_index"] for b in self.pre])
         _int_array(self.out, "lg_pre_kind", [SLOT_Y if "Y" in b["source"] else SLOT_P for b in self.pre])
         _int_array(self.out, "lg_pre_src", [list(b["source"].values())[0]["index"] for b in self.pre])
-
-    def _hold_from_pre(self, block, tk):
-        """The discrete rows with the value a when-equation keeps when none of its branches is
-        active read from pre(v), not from v (MLS 8.3.5: v = pre(v) unless the when-clause fires).
-
-        rumoca writes the ``else`` of a when-equation as a load of the variable itself, which is
-        pre(v) only before anything of the event has been committed. The runtime solves each
-        round of the event iteration by repeated sweeps with pre() fixed (Modelica appendix B),
-        so a branch that fired in one sweep on a value that was still settling (a relation or a
-        discrete variable of the previous sweep) stayed fired: Retraction.Latch opened at t = 0
-        without its initial() branch. The loads of a row's own targets in the fallback of its
-        when-conditional are redirected to their pre() snapshots; a target without one gets a
-        snapshot slot of its own, appended to P (taken with the others at each round)."""
-        import copy
-
-        progs, outs, _ = block_programs(block, "when-clauses and discrete equations", self.ctx)
-        if not progs:
-            return block
-        block = copy.deepcopy(block)
-        progs, outs, _ = block_programs(block, "when-clauses and discrete equations", self.ctx)
-        pre_of = {b["source"]["P"]["index"]: b["dest_p_index"] for b in self.pre if "P" in b["source"]}
-
-        def pre_slot(i):
-            if i not in pre_of:
-                pre_of[i] = self.npar
-                self.pre.append({"clock_schedule": None, "dest_p_index": self.npar, "source": {"P": {"index": i}}})
-                self.npar += 1
-            return pre_of[i]
-
-        for prog, o in zip(progs, split_outputs(progs, outs)):
-            own = {tk[i][1] for i in o if i < len(tk) and tk[i][0] == SLOT_P}
-            for op in prog:
-                (kind, a), = op.items()
-                if kind != "FunctionConditional" or not own:
-                    continue
-                fb, new = a["program"]["fallback"], []
-                for fop in fb:
-                    (fk, fa), = fop.items()
-                    if fk == "LoadP" and fa["index"] in own:
-                        new.append({"LoadP": dict(fa, index=pre_slot(fa["index"]))})
-                    elif (fk == "TensorLoad" and fa.get("input") == "P" and fa.get("lanes", 1) == 1
-                          and fa.get("seed_start") is None
-                          and all(fa["input_start"] + i in own for i in range(fa["count"]))):
-                        new += [{"LoadP": {"dst": fa["dst_start"] + i, "index": pre_slot(fa["input_start"] + i)}}
-                                for i in range(fa["count"])]
-                    else:
-                        new.append(fop)
-                fb[:] = new
-        return block
 
     def _runtime_assignments(self, dis):
         """``lg_runtime_assign``: the values computed into P at every evaluation."""

@@ -8,8 +8,8 @@
  * At an event the runtime iterates to the fixed point of Modelica appendix B: with pre() fixed,
  * sweeps of relations, discrete equations and when-clauses until they agree, then pre(v) := v and
  * the when-condition memories, until nothing changes (event_iteration_body).  rumoca's per-row
- * pre modes (Solve IR discrete.pre_modes) are not needed by that scheme: the value a
- * when-equation keeps is read from pre() (modelgen._hold_from_pre).
+ * pre modes (Solve IR discrete.pre_modes) are not read by that scheme (lg_model.h has no field
+ * for them).
  */
 #include <math.h>
 #include <stdio.h>
