@@ -181,14 +181,17 @@ static void cs_input_restart(inst_t *c)
 #endif
 }
 
-/* After an event (the solver was just reset): the event may have switched modes.  The Rosenbrock
- * methods evaluate a new Jacobian.  CVODE keeps the one it has: its modified Newton iteration
- * only converges more slowly with an outdated matrix, and when it does not converge CVODE
- * evaluates a new one and retries the step (GearWalkBraking, 1642 events: 2469 -> 830 Jacobians,
- * 10 % fewer rhs evaluations, the same steps). */
+/* After an event (the solver was just reset): the event may have switched modes, every method
+ * evaluates a new Jacobian.  (CVODE could keep the one it has, lg_solver_reset does that unless
+ * told otherwise: its modified Newton iteration only converges more slowly with an outdated
+ * matrix and CVODE evaluates a new one when it does not converge.  Measured on GearWalkBraking,
+ * 1642 events: 2469 -> 830 Jacobians, 10 % fewer rhs evaluations, the same steps; but the brake
+ * pads of AntiSkidLandingBondGraph, which touch their gap on a knife edge, then chatter on
+ * 'xPatch >= gap' every few microseconds from t = 1.226 s (thousands of events per ms instead of
+ * 164 in the run): kept off until such a contact is treated as a sliding mode.) */
 static void refresh_after_event(inst_t *c)
 {
-    if (lg_solver_get_method(c->solver) != LG_SOLVER_CVODE) lg_solver_refresh_jacobian(c->solver);
+    lg_solver_refresh_jacobian(c->solver);
 }
 
 int lg_do_step(inst_t *c, double currentCommunicationPoint, double communicationStepSize, double *t_reached,
