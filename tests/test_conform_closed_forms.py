@@ -128,14 +128,14 @@ def test_non_strict_relation_on_a_discrete_value_at_its_boundary_rumoca(at_least
 
 # ---- disagreements that are integration error at the experiment's tolerance (no closed form) -----
 # A relay limit cycle (GearWalkBraking's deceleration law switching the brake near 10 Hz at the end
-# of the stop) and a crash-tube onset (NH90CrashLanding) have no closed form. What decides them is a
+# of the stop) has no closed form. (NH90CrashLanding's crash-tube onset was here until the strut's
+# orifices moved to Hydraulic.orificeFlow: ME and CS now agree at 1e-6, ratio 0.067.) What decides them is a
 # convergence study: at the experiment's tolerance 1e-6 the Model Exchange run under fmpy's CVODE
 # leaves the others (conform ratio above 1); at 1e-8 ME and CS agree well inside conform's limits,
 # and CS at 1e-6 is already close to its own 1e-8 result (or, for the relay, both carry the error).
 CONVERGENCE = [
     # model, signal, stop time [s] (the disagreement lies before it), converged ratio ME-CS at 1e-8
     ("LandingGear.Examples.GearWalkBraking", "actuator.valve.yd", 21.0),
-    ("LandingGear.Examples.NH90CrashLanding", "_state_coordinates[8]", None),
 ]
 
 
