@@ -524,14 +524,22 @@ class FMUSession:
         text_rows: list[list] = []
         str_get = self._getters(inst, strings)[0][1] if strings else None
         plain = fsim.Recorder
+        recorders: list = []  # the run's recorder (for the row after a terminating event)
 
-        class TextRecorder(plain):
+        class RunRecorder(plain):
+            def __init__(self, *args, **kwargs):
+                super().__init__(*args, **kwargs)
+                recorders.append(self)
+                self.last_time = start
+
             def sample(self, time, force=False):
                 super().sample(time, force)
-                text_rows.append(str_get())
+                self.last_time = time
+                if str_get is not None:
+                    text_rows.append(str_get())
 
-        if strings:
-            fsim.Recorder = TextRecorder
+        fsim.Recorder = RunRecorder
+        undo = _record_after_terminating_event(inst, recorders)
         try:
             out = fmpy.simulate_fmu(self.unzipdir, validate=False, start_time=start, stop_time=stop,
                                     fmi_type={"cs": "CoSimulation", "me": "ModelExchange"}[self.interface],
@@ -540,6 +548,7 @@ class FMUSession:
                                     fmu_instance=inst)
         finally:
             fsim.Recorder = plain
+            undo()
         cols = {}
         for n in out.dtype.names:
             if n != "time":
@@ -556,6 +565,31 @@ class FMUSession:
             return {name: list(column)}
         flat = np.asarray(column).reshape(len(column), -1)
         return {n: list(flat[:, k]) for k, n in enumerate(arrays.element_names(var))}
+def _record_after_terminating_event(inst, recorders: list):
+    """Make fmpy's Model Exchange loop record the row after a terminating event; returns the undo.
+
+    At an event fmpy's loop records the values before the event iteration and, when the FMU asks
+    to stop (fmi2NewDiscreteStates / fmi3UpdateDiscreteStates with terminateSimulation), leaves
+    without the values after it, so a run that ends by terminate() would end with its row from
+    before that event (the Co-Simulation path and tests/me_driver.py end with the values after
+    it). The instance's event-update call is wrapped: on terminateSimulation the recorder samples
+    once more at the event instant, in Event Mode, where the FMU's values are those of the event
+    iteration's last round (FMI 2.0 sect. 3.2.2)."""
+    name = next((n for n in ("newDiscreteStates", "updateDiscreteStates") if hasattr(inst, n)), None)
+    if name is None:
+        return lambda: None
+    update = getattr(inst, name)
+
+    def wrapped(*args, **kwargs):
+        result = update(*args, **kwargs)
+        if result[1] and recorders:  # (newDiscreteStatesNeeded, terminateSimulation, ...)
+            recorders[-1].sample(recorders[-1].last_time, force=True)
+        return result
+
+    setattr(inst, name, wrapped)
+    return lambda: inst.__dict__.pop(name, None)
+
+
 def _c_loop(inst):
     """(lg_cloop_run, fmi2DoStep address, fmi2GetReal address) when the C loop can drive ``inst``."""
     from . import cloop
