@@ -55,6 +55,13 @@ lg_solver *new_solver(inst_t *c)
      * above, cvode (or nothing) CVODE */
     if (!(meth && (strcmp(meth, "rodas4") == 0 || strcmp(meth, "ros34pw2") == 0)) &&
         lg_solver_set_method(s, LG_SOLVER_CVODE) == 0) {
+        /* steps no longer than 1/50 of the experiment (fmpy's Model Exchange loop sets the same
+         * CVodeSetMaxStep): the steps run past the communication points (the horizon, below),
+         * and after a stretch where the derivatives vanish the BDF step grows tenfold per step;
+         * unbounded, one step jumped from a state at rest to where the right-hand side vanishes
+         * again and stepped over the whole excursion between (Tests.Hydraulic.ReliefHysteresis:
+         * the valve never opened, tests/test_relief_hysteresis.py) */
+        if (c->stop_defined && c->tstop > c->t) lg_solver_set_max_step(s, (c->tstop - c->t) / 50.0);
         if (c->logging) logmsg(c, LG_OK, "logEvents", "solver: CVODE (BDF, Jacobian reuse)");
         return s;
     }
