@@ -340,7 +340,20 @@ class _ModelEmitter:
         self.n_init_rows = max([max(o) + 1 for o in iper if o] + [0])
         self.residual_switch("lg_init_residual_prog", iprogs, iper, ispans)
         _int_array(self.out, "lg_init_row_prog", self.row_programs(iper, self.n_init_rows))
+        self._init_row_text = self._row_texts(iper, ispans, self.n_init_rows)
         self._initial_blocks(ini)
+
+    def _row_texts(self, per, spans, nrows):
+        """Per row: its source text and location, for messages."""
+        texts = [f"row {r}" for r in range(nrows)]
+        text = getattr(self.locate, "text", None)
+        for o, sp in zip(per, spans):
+            src = (text(sp) if (text and sp) else None) or ""
+            where = self.locate(sp) if (self.locate and sp) else "unknown location"
+            for r in o:
+                if r < nrows:
+                    texts[r] = f"'{' '.join(src.split())[:80]}' ({where})"
+        return texts
 
     def _initial_assignments(self, ini):
         """``lg_init_update``; records the (kind, index) slots it sets in ``init_targets``."""
@@ -406,12 +419,25 @@ class _ModelEmitter:
         n = self.n_init_rows
         iblocks = (ini.get("projection_plan") or {}).get("blocks", [])
         row_targets = ini.get("row_targets") or []
+        roles = ini.get("row_roles") or []
+        self.init_checks = []
         if n and not iblocks:
             # one block: every row, unknowns from row_targets
             if len(row_targets) == n and all(rt for rt in row_targets):
                 iblocks = [{"rows": list(range(n)), "y_indices": [_slotpair(rt) for rt in row_targets]}]
+            elif len(roles) == n and all(r == "SurplusAlgebraicCheck" for r in roles):
+                # an over-determined initial system (MLS 8.6: it must be consistent): rumoca's
+                # index reduction made the start conditions of the dummy states (a flange angle
+                # fixed both by its own initial equation and by the state it is tied to) surplus
+                # rows with no unknown; the initial assignments determine every unknown, and the
+                # rows are checked after them (lg_events.c initialize: inconsistent fails)
+                self.init_checks = list(range(n))
             else:
                 self.ctx.fail("implicit initial equations without a solvable unknown set")
+        _int_array(self.out, "lg_init_check_rows", self.init_checks)
+        self.out.append(f"static const char *const lg_init_check_text[{max(len(self.init_checks), 1)}] = {{"
+                        + ", ".join(cstr(x) for x in [self._init_row_text[r] for r in self.init_checks] or [""])
+                        + "};")
         ib_rows, ib_vars, ib_off = [], [], [0]
         for b in iblocks:
             if "unknowns" in b:
@@ -809,6 +835,8 @@ class _ModelEmitter:
             ("name", cstr(self.model)), ("nx", self.nx), ("ny", self.ny), ("np", self.npar), ("nz", self.nz),
             ("ndisc", len(self.dtargets)), ("nact", len(self.actions)), ("nblocks", len(self.blocks)),
             ("niblocks", len(self.iblocks)), ("ninitrows", self.n_init_rows), ("npre", len(self.pre)),
+            ("ninitchecks", len(self.init_checks)), ("init_check_rows", "lg_init_check_rows"),
+            ("init_check_text", "lg_init_check_text"),
             ("ntimeev", len(self.ste)), ("ndyntime", self.n_dyn), ("nclocks", self.nclocks),
             ("nvars", len(self.info.variables)),
             ("deriv", "lg_deriv"), ("residual_prog", "lg_residual_prog"), ("row_prog", "lg_row_prog"),

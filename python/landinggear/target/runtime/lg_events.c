@@ -311,6 +311,30 @@ static int event_iteration_body(inst_t *c, int *xchanged)
 
 /* ---- initialization ------------------------------------------------------------------------ */
 
+/* The surplus rows of an over-determined initial system (MLS 8.6: consistent, or an error):
+ * each must vanish, within 1e-8 of the largest |Y| (at least 1), once the initial assignments and
+ * blocks are solved. */
+static int check_surplus_rows(inst_t *c)
+{
+    double *r, scale = 1.0;
+    int k, bad = -1, which = -1;
+    if (!M->ninitchecks) return 0;
+    r = (double *)xcalloc(c, (size_t)M->ninitrows + 1, sizeof(double));
+    if (!r) return -1;
+    for (k = 0; k < M->ny; k++) if (fabs(c->Y[k]) > scale) scale = fabs(c->Y[k]);
+    for (k = 0; k < M->ninitchecks && bad < 0; k++) {
+        int row = M->init_check_rows[k];
+        M->init_residual_prog(M->init_row_prog[row], c->t, c->Y, c->P, r);
+        if (!(fabs(r[row]) <= 1e-8 * scale)) { bad = row; which = k; }
+    }
+    if (bad >= 0)
+        snprintf(c->msg, sizeof c->msg, "the initial equations are over-determined and inconsistent: "
+                 "the surplus initial equation %s has residual %g at the start",
+                 M->init_check_text[which], r[bad]);
+    xfree(c, r);
+    return bad >= 0 ? -1 : 0;
+}
+
 int initialize(inst_t *c)
 {
     int b, xch;
@@ -330,6 +354,7 @@ int initialize(inst_t *c)
         c->dirty = 1;
         if (compute(c)) return -1;
     }
+    if (check_surplus_rows(c)) return -1;
     /* when-conditions true at the start do not fire (only initial() does): settle the internal
      * condition memories (rows whose targets are no model variable) to their current values
      * with initial() false first */

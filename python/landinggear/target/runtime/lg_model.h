@@ -62,6 +62,9 @@ typedef struct lg_model {
     const int *iblock_rows;     /* rows of all initial blocks, offsets iblock_off */
     const int *iblock_vars;     /* their unknowns: i >= 0 is Y[i], i < 0 is P[-1 - i] */
     const int *iblock_off;      /* niblocks+1 offsets into iblock_rows and iblock_vars */
+    int ninitchecks;            /* surplus initial rows (no unknown: an over-determined start) */
+    const int *init_check_rows; /* their rows: must vanish after the initial blocks, or init fails */
+    const char *const *init_check_text; /* per check: the equation and its location (messages) */
     /* P slots recomputed from Y and P at every evaluation (continuous values kept in P) */
     void (*runtime_assign)(double t, const double *Y, double *P);
     /* out[0..ndisc-1]: new values of the discrete rows (when-clauses, discrete equations) */
