@@ -24,6 +24,7 @@ fmpy = pytest.importorskip("fmpy")
 from fmpy import simulate_fmu  # noqa: E402
 
 from landinggear.build import build_fmu  # noqa: E402
+from landinggear.harness.backends import run_fmu  # noqa: E402
 from landinggear.simulate import simulate  # noqa: E402
 
 G = 9.80665
@@ -206,7 +207,8 @@ def test_rumoca_difference_is_integration_error_that_converges(tmp_path):
 # records the values before the event and leaves on terminateSimulation without those after it,
 # and rumoca 0.10.2's simulator ends some runs with its row before the event as well, so those end
 # with stopped = 0. An importer that records after the event iteration (tests/me_driver.py) reads
-# stopped = true from the same ME FMU at the same instant.
+# stopped = true from the same ME FMU at the same instant, and so does the harness's ME run (what
+# conform runs: it records the row after a terminating event, tests/test_harness_me_terminate.py).
 TERMINATING = ["LandingGear.Examples.PilotBrakingLanding", "LandingGear.Examples.AntiSkidLanding"]
 
 
@@ -229,6 +231,9 @@ def test_terminating_event_values_of_the_me_fmu(tmp_path, model):
     assert lit.values["stopped"][-1] == 1.0 and bool(cs["stopped"][-1])  # true after the event
     assert lit.values["stopped"][-2] == 0.0  # ... and not before it
     assert not bool(me["stopped"][-1])  # fmpy's ME loop: the last row is the one before the event
+    hm = run_fmu(fmu, model, interface="me", outputs=out)  # the harness's ME run (conform's)
+    assert hm.status == "terminated" and hm.end_time == pytest.approx(t_stop, abs=1e-4)
+    assert bool(hm.values["stopped"][-1]) and hm.final["stopped"] in (True, 1, 1.0)  # after the event
     st = cf.run_settings(model)  # rumoca as conform runs it: its last row is at the event, before or after it
     tr = simulate(model, stop_time=st["stop_time"], dt=st["interval"], rtol=st["tolerance"], atol=st["tolerance"])
     assert tr.time[-1] == pytest.approx(t_stop, abs=1e-4)
