@@ -238,3 +238,35 @@ def test_terminating_event_values_of_the_me_fmu(tmp_path, model):
     tr = simulate(model, stop_time=st["stop_time"], dt=st["interval"], rtol=st["tolerance"], atol=st["tolerance"])
     assert tr.time[-1] == pytest.approx(t_stop, abs=1e-4)
     assert tr["aircraftSpeed"][-1] == pytest.approx(15 / 3.6, rel=1e-4)
+
+
+
+BOND_GRAPH = "LandingGear.Examples.AntiSkidLandingBondGraph"
+
+
+@pytest.mark.timeout(900)
+def test_terminating_event_values_of_the_bond_graph_landing(tmp_path):
+    """AntiSkidLandingBondGraph ends like AntiSkidLanding, by terminate() at v = stopSpeed
+    (7.408 s). Its Co-Simulation run is left out here (on this branch it does not reach the stop
+    in conform's 300 s: reported); the literal ME importer, the harness's ME run and rumoca's
+    simulator run as conform runs it all end with stopped = true, the value after the event (fmpy's
+    own ME loop ends with the row before it, which conform's ME run used to report)."""
+    from me_driver import simulate_literal
+
+    from landinggear import conform as cf
+
+    fmu = str(build_fmu(BOND_GRAPH, out_dir=tmp_path, compiler="rumoca", opt="-O1"))
+    out = ["stopped", "aircraftSpeed"]
+    lit = simulate_literal(fmu, output_interval=0.01, outputs=out)
+    t_stop = float(lit.time[-1])
+    assert 5.0 < t_stop < 60.0  # terminate() before the stop time
+    assert lit.values["aircraftSpeed"][-1] == pytest.approx(15 / 3.6, rel=1e-5)  # the event: v = stopSpeed
+    assert lit.values["stopped"][-1] == 1.0 and lit.values["stopped"][-2] == 0.0  # true from the event on
+    hm = run_fmu(fmu, BOND_GRAPH, interface="me", outputs=out)  # the harness's ME run (conform's)
+    assert hm.status == "terminated" and hm.end_time == pytest.approx(t_stop, abs=1e-4)
+    assert bool(hm.values["stopped"][-1])
+    st = cf.run_settings(BOND_GRAPH)
+    tr = simulate(BOND_GRAPH, stop_time=st["stop_time"], dt=st["interval"], rtol=st["tolerance"], atol=st["tolerance"])
+    assert tr.time[-1] == pytest.approx(t_stop, abs=1e-4)
+    assert tr["aircraftSpeed"][-1] == pytest.approx(15 / 3.6, rel=1e-4)
+    assert bool(tr["stopped"][-1])  # rumoca's last row here is the one after the event: ME agrees now
