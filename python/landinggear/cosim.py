@@ -11,7 +11,8 @@ System file (TOML)::
     [components.airframe]                  # components, in Gauss-Seidel order
     model = "LandingGear.Examples.CoSim.StrutAirframe"
     parameters = { sinkSpeed = 3.0 }
-    fmu = "path/to/other-tool.fmu"         # optional: an FMU from another tool instead of a model
+    fmi = 3                                # optional: the model's FMI 3.0 FMU (default: 2, or $LANDINGGEAR_FMI)
+    fmu = "path/to/other-tool.fmu"         # optional: an FMU (FMI 2.0 or 3.0 CS) instead of a model
     [components.tyre]
     model = "LandingGear.Examples.CoSim.Tyre"
     [[connections]]
@@ -58,6 +59,7 @@ class Component:
     parameters: dict = field(default_factory=dict)
     fmu: Path | None = None
     info: ModelInfo | None = None
+    fmi: int | None = None  # the FMI version of the model's own FMU (None: build.default_fmi())
 
 
 @dataclass
@@ -110,15 +112,21 @@ def load_system(path: str | Path) -> System:
     for name, c in comps.items():
         if not isinstance(c, dict) or ("model" not in c and "fmu" not in c):
             raise _e(p, f"components.{name}.model", "missing: the library model (or fmu = \"file.fmu\")")
-        bad = set(c) - {"model", "parameters", "fmu"}
+        bad = set(c) - {"model", "parameters", "fmu", "fmi"}
         if bad:
-            raise _e(p, f"components.{name}.{sorted(bad)[0]}", "unknown key (model, parameters, fmu)")
+            raise _e(p, f"components.{name}.{sorted(bad)[0]}", "unknown key (model, parameters, fmu, fmi)")
+        fmi = c.get("fmi")
+        if fmi is not None and (fmi not in (2, 3) or isinstance(fmi, bool)):
+            raise _e(p, f"components.{name}.fmi", f"must be 2 or 3, got {fmi!r}")
+        if fmi is not None and "fmu" in c:
+            raise _e(p, f"components.{name}.fmi", "applies to a model; an fmu file has its own FMI version")
         if not isinstance(c.get("parameters", {}), dict):
             raise _e(p, f"components.{name}.parameters", "must be a table { name = value }")
         fmu = Path(c["fmu"]) if "fmu" in c else None
         if fmu is not None and not fmu.is_absolute():
             fmu = (p.parent / fmu).resolve()
-        components[name] = Component(name, c.get("model", fmu.stem if fmu else name), dict(c.get("parameters", {})), fmu)
+        components[name] = Component(name, c.get("model", fmu.stem if fmu else name), dict(c.get("parameters", {})), fmu,
+                                     fmi=fmi)
     conns = []
     for i, c in enumerate(d.get("connections", [])):
         for k in ("from", "to"):
@@ -173,7 +181,7 @@ def prepare(system: System, progress: bool = True) -> None:
         if own:
             if progress:
                 print(f"  FMU of {c.name}: {c.model}", file=sys.stderr, flush=True)
-            c.fmu = fmus.ensure(c.model)
+            c.fmu = fmus.ensure(c.model, fmi=c.fmi)
         elif not Path(c.fmu).exists():
             raise HarnessError(f"{system.path}: components.{c.name}.fmu: {c.fmu} does not exist")
         check_binaries(c.fmu)
@@ -182,9 +190,6 @@ def prepare(system: System, progress: bool = True) -> None:
         if not _has_cs(c.fmu):
             raise HarnessError(f"{system.path}: components.{c.name}: {Path(c.fmu).name} has no Co-Simulation "
                                f"interface (Model Exchange only); the co-simulation master needs CS FMUs")
-        if _fmi_version(c.fmu).startswith("3"):
-            raise HarnessError(f"{system.path}: components.{c.name}: {Path(c.fmu).name} is an FMI 3.0 FMU; "
-                               f"`landinggear cosim` couples FMI 2.0 FMUs only (run and sweep take FMI 3.0)")
         c.values = c.info.resolve(c.parameters)
         if c.info.structural:  # a value built into the FMU's code: a variant FMU with it (harness.structural)
             from .harness import structural
@@ -218,24 +223,59 @@ def _has_cs(fmu) -> bool:
 
 
 class _Slave:
-    """One CS FMU instance driven by the master."""
+    """One CS FMU instance driven by the master: what the coupling loop needs of it, whatever its
+    FMI version (:class:`_Slave2`, :class:`_Slave3` do the API calls)."""
 
     def __init__(self, comp: Component, start: float, stop: float):
         from fmpy import extract, read_model_description
-        from fmpy.fmi2 import FMU2Slave
 
         self.comp = comp
+        self.start, self.stop = start, stop
         self.md = read_model_description(str(comp.fmu), validate=False)
         self.unzip = extract(str(comp.fmu))
         self.vars = {v.name: v for v in self.md.modelVariables}
         self.log: list[str] = []
+        self.fmu = None
+
+    def _logged(self, msg) -> None:
+        self.log.append(msg.decode("utf-8", "replace") if isinstance(msg, bytes) else str(msg))
+
+    def _set_values(self) -> None:
+        for n, v in getattr(self.comp, "values", {}).items():
+            self.set(n, v)
+
+    def value(self, name: str):
+        """A recorded value: enumerations as their literal names, Strings as text."""
+        x = self.get(name)
+        lits = self.comp.info.variables[name].literals if self.comp.info is not None else None
+        if self.vars[name].type == "Enumeration" and lits and 1 <= int(x) <= len(lits):
+            return lits[int(x) - 1]
+        return x
+
+    def last_messages(self, n: int = 3) -> str:
+        return "; ".join(m.strip() for m in self.log[-n:] if m.strip())
+
+    def close(self) -> None:
+        try:
+            if self.fmu is not None:
+                self.fmu.terminate()
+                self.fmu.freeInstance()
+        except Exception:
+            pass
+        shutil.rmtree(self.unzip, ignore_errors=True)
+
+
+class _Slave2(_Slave):
+    """An FMI 2.0 Co-Simulation instance (fmi2Instantiate, fmi2SetupExperiment, fmi2DoStep)."""
+
+    def __init__(self, comp: Component, start: float, stop: float):
+        super().__init__(comp, start, stop)
+        from fmpy import calloc, free
+        from fmpy.fmi2 import FMU2Slave, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE, \
+            fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
 
         def logger(env, inst, status, cat, msg):
-            self.log.append(msg.decode("utf-8", "replace") if isinstance(msg, bytes) else str(msg))
-
-        from fmpy.fmi2 import fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, fmi2CallbackAllocateMemoryTYPE, \
-            fmi2CallbackFreeMemoryTYPE
-        from fmpy import calloc, free
+            self._logged(msg)
 
         cb = fmi2CallbackFunctions()
         cb.logger = fmi2CallbackLoggerTYPE(logger)
@@ -249,8 +289,18 @@ class _Slave:
                              modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=comp.name)
         self.fmu.instantiate(callbacks=cb, loggingOn=False)
         self.fmu.setupExperiment(startTime=start, stopTime=stop)
-        for n, v in getattr(comp, "values", {}).items():
-            self.set(n, v)
+        self._set_values()
+
+    def enter_initialization(self) -> None:
+        self.fmu.enterInitializationMode()
+
+    def exit_initialization(self) -> None:
+        self.fmu.exitInitializationMode()
+
+    def do_step(self, t: float, h: float):
+        """None: the step is done (fmpy raises on fmi2Discard and worse)."""
+        self.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+        return None
 
     def get(self, name: str):
         v = self.vars[name]
@@ -265,14 +315,6 @@ class _Slave:
             return s.decode("utf-8", "replace") if isinstance(s, bytes) else s
         raise HarnessError(f"{self.comp.name}.{name}: type {v.type} cannot be read")
 
-    def value(self, name: str):
-        """A recorded value: enumerations as their literal names, Strings as text."""
-        x = self.get(name)
-        lits = self.comp.info.variables[name].literals if self.comp.info is not None else None
-        if self.vars[name].type == "Enumeration" and lits and 1 <= int(x) <= len(lits):
-            return lits[int(x) - 1]
-        return x
-
     def set(self, name: str, value) -> None:
         v = self.vars[name]
         if v.type == "Real":
@@ -286,13 +328,102 @@ class _Slave:
         else:
             raise HarnessError(f"{self.comp.name}.{name}: type {v.type} cannot be set")
 
-    def close(self) -> None:
-        try:
-            self.fmu.terminate()
-            self.fmu.freeInstance()
-        except Exception:
-            pass
-        shutil.rmtree(self.unzip, ignore_errors=True)
+
+_FMI3_INTS = ("Int8", "UInt8", "Int16", "UInt16", "Int32", "UInt32", "Int64", "UInt64")
+
+
+class _Slave3(_Slave):
+    """An FMI 3.0 Co-Simulation instance (fmi3InstantiateCoSimulation with eventModeUsed and
+    earlyReturnAllowed false: the FMU handles its events inside fmi3DoStep, and a step ends early
+    only when the FMU asks to terminate). Value references are per variable; an array is one
+    variable of nValues elements, read and set here by the element names of the FMI 2.0 scalars
+    (``y[1]``, harness.arrays)."""
+
+    def __init__(self, comp: Component, start: float, stop: float):
+        super().__init__(comp, start, stop)
+        from fmpy.fmi3 import FMU3Slave
+
+        from .harness import arrays
+
+        self.elements = arrays.elements(self.md)  # "y[2]" -> (array variable y, row-major offset)
+        self.vars.update({n: v for n, (v, _) in self.elements.items()})
+
+        def logger(env, status, cat, msg):
+            self._logged(msg)
+
+        self.fmu = FMU3Slave(guid=self.md.guid, unzipDirectory=self.unzip, requireFunctions=False,
+                             modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=comp.name)
+        self.fmu.instantiate(visible=False, loggingOn=False, eventModeUsed=False, earlyReturnAllowed=False,
+                             logMessage=logger)
+        self._set_values()
+
+    def enter_initialization(self) -> None:
+        self.fmu.enterInitializationMode(startTime=self.start, stopTime=self.stop)
+
+    def exit_initialization(self) -> None:
+        self.fmu.exitInitializationMode()  # to Step Mode (eventModeUsed false)
+
+    def do_step(self, t: float, h: float):
+        """None when the step reached t + h; (lastSuccessfulTime, reason) when the FMU asks to
+        terminate. eventHandlingNeeded is not acted on: without Event Mode the FMU handles its
+        events in the step."""
+        _event, terminate, early, last = self.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+        if terminate:
+            msg = self.last_messages()
+            return last, (f"{self.comp.name} ({self.comp.model}) asked to terminate at t={last:g}"
+                          f"{': ' + msg if msg else ''}")
+        if early:
+            raise RuntimeError(f"fmi3DoStep returned early at t={last:g} (before t={t + h:g}) although "
+                               f"early return was not allowed")
+        return None
+
+    def _api(self, vtype: str) -> str:
+        if vtype == "Enumeration":
+            return "Int64"  # FMI 3.0 reads and sets enumerations as Int64
+        if vtype in ("Float64", "Float32", "Boolean", "String") or vtype in _FMI3_INTS:
+            return vtype
+        raise HarnessError(f"{self.comp.name}: FMI 3.0 type {vtype} cannot be read or set by the master")
+
+    def _array(self, name: str):
+        """(getter, setter, value reference, nValues, offset) of ``name``."""
+        v = self.vars[name]
+        api = self._api(v.type)
+        get, put = getattr(self.fmu, "get" + api), getattr(self.fmu, "set" + api)
+        if name in self.elements:
+            from .harness import arrays
+
+            return get, put, v.valueReference, len(arrays.element_names(v)), self.elements[name][1]
+        return get, put, v.valueReference, 1, 0
+
+    def get(self, name: str):
+        get, _, vr, n, k = self._array(name)
+        x = get([vr], n)[k]
+        if self.vars[name].type == "Boolean":
+            return bool(x)
+        return x.decode("utf-8", "replace") if isinstance(x, bytes) else x
+
+    def set(self, name: str, value) -> None:
+        get, put, vr, n, k = self._array(name)
+        vtype = self.vars[name].type
+        if vtype.startswith("Float"):
+            value = float(value)
+        elif vtype == "Boolean":
+            value = bool(value)
+        elif vtype == "String":
+            value = str(value)
+        else:
+            value = int(value)
+        if n == 1:
+            put([vr], [value])
+        else:  # an element of an array: the array is set as a whole
+            values = list(get([vr], n))
+            values[k] = value
+            put([vr], values)
+
+
+def _slave(comp: Component, start: float, stop: float) -> _Slave:
+    md_version = _fmi_version(comp.fmu)
+    return (_Slave3 if md_version.startswith("3") else _Slave2)(comp, start, stop)
 
 
 @dataclass
@@ -302,6 +433,12 @@ class CoSimResult:
     step: float
     method: str
     wall_seconds: float
+    status: str = "ok"  # ok | terminated (a part asked to end the run: reason says which, and when)
+    reason: str = ""
+
+    @property
+    def end_time(self) -> float:
+        return float(self.time[-1])
 
     def frame(self):
         import pandas as pd
@@ -311,7 +448,11 @@ class CoSimResult:
 
 def cosimulate(system: System, step: float | None = None, method: str | None = None,
                stop_time: float | None = None) -> CoSimResult:
-    """Run the coupled system with a fixed communication step; record every output of every component."""
+    """Run the coupled system with a fixed communication step; record every output of every component.
+    Parts may be FMI 2.0 and FMI 3.0 FMUs in any mix (a per-version adapter, _Slave2/_Slave3, under
+    one coupling loop). When a part asks to terminate (FMI 3.0 terminateSimulation), the
+    communication step in progress is finished by the other parts, the last row is recorded at the
+    part's lastSuccessfulTime and the result has status "terminated" with the reason."""
     step = float(system.step if step is None else step)
     method = method or system.method
     stop = float(system.stop_time if stop_time is None else stop_time)
@@ -328,12 +469,16 @@ def cosimulate(system: System, step: float | None = None, method: str | None = N
     order = list(system.components)
     into = {n: [c for c in system.connections if c.dst == n] for n in order}
     t0 = time.perf_counter()
-    slaves = {n: _Slave(system.components[n], start, stop) for n in order}
+    slaves: dict[str, _Slave] = {}
     recorded = {n: [v for v in system.components[n].info.outputs] for n in order}
     rec: dict[str, list] = {f"{n}.{v}": [] for n in order for v in recorded[n]}
     times: list[float] = []
 
+    stopped: dict[str, tuple] = {}  # part -> (lastSuccessfulTime, reason)
+
     def feed(name: str) -> None:
+        if name in stopped:  # a terminated part takes no more inputs (its outputs stay readable)
+            return
         for c in into[name]:
             slaves[name].set(c.dst_var, slaves[c.src].get(c.src_var))
 
@@ -343,14 +488,22 @@ def cosimulate(system: System, step: float | None = None, method: str | None = N
             for v in recorded[n]:
                 rec[f"{n}.{v}"].append(slaves[n].value(v))
 
+    def advance(name: str, t: float, h: float) -> None:
+        if name not in stopped:
+            stop_ = _do_step(slaves[name], t, h)
+            if stop_ is not None:
+                stopped[name] = stop_
+
     try:
+        for n in order:
+            slaves[n] = _slave(system.components[n], start, stop)
         for s in slaves.values():
-            s.fmu.enterInitializationMode()
+            s.enter_initialization()
         for _ in range(len(order)):  # settle the coupled initial values (feedthrough chains)
             for n in order:
                 feed(n)
         for s in slaves.values():
-            s.fmu.exitInitializationMode()
+            s.exit_initialization()
         for n in order:
             feed(n)
         record(start)
@@ -362,19 +515,24 @@ def cosimulate(system: System, step: float | None = None, method: str | None = N
                 for n in order:  # inputs at t (outputs of feedthrough parts updated in order)
                     feed(n)
                 for n in order:
-                    _do_step(slaves[n], t, h)
+                    advance(n, t, h)
             else:
                 for n in order:  # each part sees the parts before it already at t+h
                     feed(n)
-                    _do_step(slaves[n], t, h)
+                    advance(n, t, h)
             for n in order:
                 feed(n)
+            if stopped:
+                end = min(last for last, _ in stopped.values())
+                record(end)
+                break
             record(t + h)
     finally:
         for s in slaves.values():
             s.close()
+    reason = "; ".join(r for _, r in stopped.values())
     return CoSimResult(np.asarray(times), {k: _column(v) for k, v in rec.items()}, step, method,
-                       time.perf_counter() - t0)
+                       time.perf_counter() - t0, "terminated" if stopped else "ok", reason)
 
 
 def _column(values: list) -> np.ndarray:
@@ -384,11 +542,12 @@ def _column(values: list) -> np.ndarray:
     return np.asarray(values, float)
 
 
-def _do_step(slave: _Slave, t: float, h: float) -> None:
+def _do_step(slave: _Slave, t: float, h: float):
+    """None, or (lastSuccessfulTime, reason) when the part asks to terminate."""
     try:
-        slave.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+        return slave.do_step(t, h)
     except Exception as exc:
-        msg = "; ".join(m for m in slave.log[-3:] if m.strip())
+        msg = slave.last_messages()
         raise HarnessError(f"{slave.comp.name} ({slave.comp.model}) failed in doStep at t={t:g}: {exc}"
                            f"{': ' + msg if msg else ''}. Try a smaller --step, or run the part alone with "
                            f"`landinggear run {slave.comp.model}`") from exc
@@ -561,6 +720,8 @@ def _main(args) -> int:
         prepare(system)
         res = cosimulate(system, args.step, args.method)
         print(f"co-simulated to t={res.time[-1]:g} s with step {res.step:g} ({res.method}) in {res.wall_seconds:.2f} s")
+        if res.status == "terminated":
+            print(f"  terminated: {res.reason}")
         if args.out:
             io.atomic_write_table(args.out, res.frame())
             print(f"  -> {args.out}")

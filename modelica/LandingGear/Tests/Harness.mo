@@ -62,6 +62,36 @@ or <code>d &lt; 0</code> fail at initialization with an assert (the failing-run 
 </html>"));
   end DampedDrop;
 
+  model CoupledLag "First-order part der(x) = a*x + b*u with an input u and the output x (co-simulation test part)"
+    extends LandingGear.Icons.TestCase;
+    parameter Real a = -1 "rate coefficient of x [1/s]";
+    parameter Real b = 1 "gain of the input u [1/s]";
+    parameter Real x0 = 0 "initial value of x";
+    input Real u "input (another part's output in a co-simulation system)";
+    output Real x(start=x0, fixed=true) "state and output";
+  equation
+    der(x) = a*x + b*u;
+    annotation (experiment(StopTime=1, Interval=0.001),
+      Icon(graphics={Rectangle(extent={{-60,40},{60,-40}}, lineColor={0,0,0}, fillColor={255,255,255},
+          fillPattern=FillPattern.Solid),
+        Line(points={{-40,-20},{-20,10},{10,22},{40,26}}, color={0,0,0}),
+        Line(points={{-100,0},{-60,0}}, color={0,0,127}),
+        Line(points={{60,0},{100,0}}, color={0,0,127}),
+        Text(extent={{-150,150},{150,110}}, textString="%name", textColor={0,0,255})}),
+      Diagram(graphics={Text(extent={{-80,20},{80,-20}}, textString="der(x) = a*x + b*u")}),
+      Documentation(info="<html>
+<p>One part of a co-simulation test system: <code>der(x) = a*x + b*u</code>, <code>x(0) = x0</code>,
+with the input <code>u</code> and the output <code>x</code>. Two parts coupled both ways
+(<code>u1 = x2</code>, <code>u2 = x1</code>) with <code>a = 0</code>, <code>b1 = 1</code>,
+<code>b2 = -w^2</code> make the harmonic oscillator split across two FMUs:
+<code>x1(t) = x0 cos(w t)</code>. With the input held over each communication step
+<code>h</code> (zero-order hold) a part advances exactly as
+<code>x(t+h) = exp(a h) x(t) + b u (exp(a h) - 1)/a</code> (<code>x + b u h</code> for <code>a = 0</code>),
+which is the closed form of the co-simulation the tests compare with
+(<code>tests/test_cosim_fmi3.py</code>).</p>
+</html>"));
+  end CoupledLag;
+
   annotation (Documentation(info="<html><p>Tiny models that the harness tests (run, sweep, co-simulation
 plumbing) build to FMUs: cheap to build and to run, with an enumeration parameter, a parameter that
 fails an assert, a parameter that makes the run hang, and a terminate().</p></html>"));
