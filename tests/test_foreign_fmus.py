@@ -175,12 +175,17 @@ def test_fmi3_fmu_in_run_and_sweep(fmus, tmp_path):
     assert df.loc[3.0, "x"] == pytest.approx(1.5) and df.loc[3.0, "level"] == "high"
 
 
-def test_cosim_refuses_fmi3_components_with_a_message(fmus, tmp_path):
+def test_cosim_takes_fmi3_components(fmus, tmp_path):
+    """An FMI 3.0 part next to an FMI 2.0 part (more in test_cosim_fmi3.py)."""
     p = tmp_path / "sys.toml"
-    p.write_text(f'[components.a]\nfmu = "{fmus["fmi3"]}"\n[components.b]\nfmu = "{fmus["fixedstep"]}"\n'
-                 '[[connections]]\nfrom = "a.x"\nto = "b.u"\n')
-    with pytest.raises(HarnessError, match="is an FMI 3.0 FMU; `landinggear cosim` couples FMI 2.0 FMUs only"):
-        prepare(load_system(p), progress=False)
+    p.write_text(f'stop_time = 1.0\nstep = 0.1\n[components.a]\nfmu = "{fmus["fmi3"]}"\n'
+                 f'[components.b]\nfmu = "{fmus["fixedstep"]}"\n[[connections]]\nfrom = "a.x"\nto = "b.u"\n')
+    system = load_system(p)
+    prepare(system, progress=False)
+    res = cosimulate(system)
+    assert system.components["a"].model == "Foreign.Fmi3Ramp" and res.status == "ok"
+    np.testing.assert_allclose(res.values["a.x"], res.time, atol=1e-12)  # x = rate t, rate = 1
+    assert res.values["a.phase"][-1] == "high" and res.values["a.level"][0] == "low"
 
 
 # ---------------------------------------------------------------- cosim
