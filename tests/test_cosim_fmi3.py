@@ -157,3 +157,61 @@ def test_own_fmi3_part_that_calls_terminate(tmp_path):
     wd = w0 * math.sqrt(1 - zeta ** 2)
     assert res.values["drop.x"][-1] == pytest.approx(3 / wd * math.exp(-zeta * w0 * 0.055) * math.sin(wd * 0.055),
                                                      abs=1e-6)
+
+
+# ---------------------------------------------------------------- arrays
+ARRAY_MODEL = """
+model ArrayLag "two integrators of array inputs: der(x[i]) = b[i]*u[i]"
+  parameter Real b[2] = {1, 1} "gains";
+  parameter Real x0[2] = {0, 0} "initial values";
+  input Real u[2] "inputs";
+  output Real x[2](each start = 0, each fixed = false) "states";
+initial equation
+  x = x0;
+equation
+  for i in 1:2 loop
+    der(x[i]) = b[i] * u[i];
+  end for;
+end ArrayLag;
+"""
+
+
+@pytest.fixture(scope="module")
+def array_fmu(tmp_path_factory):
+    from landinggear.build import build_fmu as build_model
+
+    d = tmp_path_factory.mktemp("cosim_arrays")
+    src = d / "ArrayLag.mo"
+    src.write_text(ARRAY_MODEL)
+    return build_model("ArrayLag", out_dir=d, file=src, compiler="rumoca", opt="-O1", fmi=3)
+
+
+def _vel_part(array_fmu, kind):
+    """The velocity part: element 2 of another ArrayLag (3.0), or the scalar CoupledLag (2.0)."""
+    if kind == "array":
+        return f'fmu = "{array_fmu}"\nparameters = {{ "b[2]" = {-W * W!r} }}\n', "vel.x[2]", "vel.u[2]"
+    return f'model = "{LAG}"\nfmi = 2\nparameters = {{ a = 0.0, b = {-W * W!r} }}\n', "vel.x", "vel.u"
+
+
+@pytest.mark.parametrize("kind", ["array", "scalar"])
+def test_array_elements_connect(array_fmu, tmp_path, kind):
+    """The oscillator again, on elements of FMI 3.0 array variables: pos.x[1]' = pos.u[1] = vel's
+    x, vel's x' = -w^2 pos.x[1]; element parameters b[1], x0[1]; the other elements (u[2] of pos,
+    u[1] of an array vel) stay 0 while their neighbours are set. vel is a 3.0 ArrayLag or the
+    2.0 CoupledLag."""
+    vel, vel_out, vel_in = _vel_part(array_fmu, kind)
+    p = tmp_path / "arr.toml"
+    p.write_text(f'stop_time = {T}\nstep = {H}\nmethod = "gauss-seidel"\n'
+                 f'[components.pos]\nfmu = "{array_fmu}"\nparameters = {{ "b[1]" = 1.0, "x0[1]" = 1.0 }}\n'
+                 f'[components.vel]\n{vel}'
+                 f'[[connections]]\nfrom = "{vel_out}"\nto = "pos.u[1]"\n'
+                 f'[[connections]]\nfrom = "pos.x[1]"\nto = "{vel_in}"\n')
+    system = load_system(p)
+    prepare(system, progress=False)
+    res = cosimulate(system)
+    x, v = _recursion("gauss-seidel")
+    np.testing.assert_allclose(res.values["pos.x[1]"], x, rtol=0, atol=1e-9)
+    np.testing.assert_allclose(res.values[vel_out], v, rtol=0, atol=1e-9 * W)
+    np.testing.assert_allclose(res.values["pos.x[2]"], 0.0, atol=1e-15)  # its input u[2] stays 0
+    if kind == "array":
+        np.testing.assert_allclose(res.values["vel.x[1]"], 0.0, atol=1e-15)

@@ -347,6 +347,8 @@ class _Slave3(_Slave):
 
         self.elements = arrays.elements(self.md)  # "y[2]" -> (array variable y, row-major offset)
         self.vars.update({n: v for n, (v, _) in self.elements.items()})
+        self._sent: dict[int, list] = {}  # array value reference -> the values last set (inputs, parameters)
+        self._initializing = False
 
         def logger(env, status, cat, msg):
             self._logged(msg)
@@ -359,6 +361,7 @@ class _Slave3(_Slave):
 
     def enter_initialization(self) -> None:
         self.fmu.enterInitializationMode(startTime=self.start, stopTime=self.stop)
+        self._initializing = True
 
     def exit_initialization(self) -> None:
         self.fmu.exitInitializationMode()  # to Step Mode (eventModeUsed false)
@@ -415,10 +418,24 @@ class _Slave3(_Slave):
             value = int(value)
         if n == 1:
             put([vr], [value])
-        else:  # an element of an array: the array is set as a whole
-            values = list(get([vr], n))
-            values[k] = value
-            put([vr], values)
+            return
+        # an element of an array: the array is set as a whole, its other elements at the values
+        # last set, else the FMU's (fmi3Get is not allowed before Initialization Mode: the start values)
+        values = self._sent.get(vr)
+        if values is None:
+            values = list(get([vr], n)) if self._initializing else self._start_values(name)
+        values[k] = value
+        put([vr], values)
+        self._sent[vr] = values
+
+    def _start_values(self, name: str) -> list:
+        from .harness import arrays
+
+        var = self.vars[name]
+        conv = float if var.type.startswith("Float") else str if var.type == "String" else \
+            (lambda x: str(x).lower() in ("true", "1")) if var.type == "Boolean" else (lambda x: int(float(x)))
+        zero = "" if var.type == "String" else 0
+        return [conv(zero if x is None else x) for x in arrays.start_values(var)]
 
 
 def _slave(comp: Component, start: float, stop: float) -> _Slave:
@@ -607,6 +624,8 @@ SSV_NS = "http://ssp-standard.org/SSP1/SystemStructureParameterValues"
 
 
 def _ssc_type(vtype: str) -> str:
+    if vtype in _FMI3_INTS:  # FMI 3.0 integer types
+        return "ssc:Integer"
     return {"Real": "ssc:Real", "Integer": "ssc:Integer", "Boolean": "ssc:Boolean", "String": "ssc:String",
             "Enumeration": "ssc:Integer"}.get(vtype, "ssc:Real")
 
@@ -636,7 +655,7 @@ def ssd_xml(system: System, sources: dict) -> str:
                 var = c.info.variables[pn]
                 if var.type == "Boolean":
                     val = f'<ssv:Boolean value="{str(bool(pv)).lower()}"/>'
-                elif var.type in ("Integer", "Enumeration") or var.literals:
+                elif var.type in ("Integer", "Enumeration", *_FMI3_INTS) or var.literals:
                     val = f'<ssv:Integer value="{int(pv)}"/>'
                 else:
                     val = f'<ssv:Real value="{float(pv)!r}"/>'
