@@ -64,11 +64,11 @@ or <code>d &lt; 0</code> fail at initialization with an assert (the failing-run 
 
   model CoupledLag "First-order part der(x) = a*x + b*u with an input u and the output x (co-simulation test part)"
     extends LandingGear.Icons.TestCase;
-    parameter Real a = -1 "rate coefficient of x [1/s]";
-    parameter Real b = 1 "gain of the input u [1/s]";
-    parameter Real x0 = 0 "initial value of x";
-    input Real u "input (another part's output in a co-simulation system)";
-    output Real x(start=x0, fixed=true) "state and output";
+    parameter Real a(unit="1/s") = -1 "rate coefficient of x";
+    parameter Real b(unit="1/s") = 1 "gain of the input u (x and u dimensionless signals)";
+    parameter Real x0(unit="1") = 0 "initial value of x";
+    input Real u(unit="1") "input (another part's output in a co-simulation system)";
+    output Real x(unit="1", start=x0, fixed=true) "state and output";
   equation
     der(x) = a*x + b*u;
     annotation (experiment(StopTime=1, Interval=0.001),
