@@ -48,7 +48,7 @@ def _fmu_store(tmp_path_factory) -> Path:
 
 @pytest.fixture(scope="session")
 def fmu_of(tmp_path_factory):
-    """fmu_of(model, file=None, opt="-O1", source=None) -> Path of the FMU of ``model`` (rumoca export).
+    """fmu_of(model, file=None, opt="-O1", source=None, fmi=2) -> Path of the FMU of ``model`` (rumoca export).
 
     A library model, or with ``file`` a class of that Modelica file, or with ``source`` a class of
     that Modelica text (``fmu_of.write(name, source)`` gives the file it is written to). Each FMU is built once per
@@ -70,10 +70,11 @@ def fmu_of(tmp_path_factory):
             tmp.replace(f)
         return f
 
-    def get(model: str, file: str | Path | None = None, opt: str = "-O1", source: str | None = None) -> Path:
+    def get(model: str, file: str | Path | None = None, opt: str = "-O1", source: str | None = None,
+            fmi: int = 2) -> Path:
         if source is not None:  # the class ``model`` of this Modelica text
             file = write(model.split(".")[0], source)
-        h = hashlib.sha256(f"{model}\0{opt}\0".encode())
+        h = hashlib.sha256(f"{model}\0{opt}\0{fmi}\0".encode())
         if file is not None:
             h.update(Path(file).read_bytes())
         key = re.sub(r"[^A-Za-z0-9_.]", "_", model) + "-" + h.hexdigest()[:12]
@@ -81,7 +82,7 @@ def fmu_of(tmp_path_factory):
         with open(root / f"{key}.lock", "w") as lock:
             fcntl.flock(lock, fcntl.LOCK_EX)
             try:
-                return build_fmu(model, out_dir=out, file=file, compiler="rumoca", opt=opt)
+                return build_fmu(model, out_dir=out, file=file, compiler="rumoca", opt=opt, fmi=fmi)
             finally:
                 fcntl.flock(lock, fcntl.LOCK_UN)
 

@@ -92,11 +92,9 @@ end AtLeast;
 
 
 @pytest.fixture(scope="module")
-def at_least_fmu(tmp_path_factory):
-    out = tmp_path_factory.mktemp("at_least")
-    src = out / "AtLeast.mo"
-    src.write_text(AT_LEAST_MODEL)
-    return build_fmu("AtLeast", out_dir=out, file=src, compiler="rumoca", opt="-O1"), src
+def at_least_fmu(fmu_of):
+    src = fmu_of.write("AtLeast", AT_LEAST_MODEL)
+    return fmu_of("AtLeast", file=src), src
 
 
 def _check_at_least(t, n, three, up_to_one, where):

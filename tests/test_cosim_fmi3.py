@@ -27,17 +27,23 @@ H = 1e-3
 T = 1.0
 
 
-def _oscillator(tmp_path, fmi_pos, fmi_vel, method, h=H):
-    p = tmp_path / f"osc-{fmi_pos}{fmi_vel}-{method}.toml"
-    p.write_text(f'name = "SplitOscillator"\nstop_time = {T}\nstep = {h}\nmethod = "{method}"\n'
-                 f'[components.pos]\nmodel = "{LAG}"\nfmi = {fmi_pos}\n'
-                 'parameters = { a = 0.0, b = 1.0, x0 = 1.0 }\n'
-                 f'[components.vel]\nmodel = "{LAG}"\nfmi = {fmi_vel}\n'
-                 f'parameters = {{ a = 0.0, b = {-W * W!r}, x0 = 0.0 }}\n'
-                 '[[connections]]\nfrom = "pos.x"\nto = "vel.u"\n'
-                 '[[connections]]\nfrom = "vel.x"\nto = "pos.u"\n')
-    system = load_system(p)
+def _system(path, text):
+    """The co-simulation system of the TOML ``text``, written to ``path``, loaded and prepared."""
+    path.write_text(text)
+    system = load_system(path)
     prepare(system, progress=False)
+    return system
+
+
+def _oscillator(tmp_path, fmi_pos, fmi_vel, method, h=H):
+    system = _system(tmp_path / f"osc-{fmi_pos}{fmi_vel}-{method}.toml",
+                     f'name = "SplitOscillator"\nstop_time = {T}\nstep = {h}\nmethod = "{method}"\n'
+                     f'[components.pos]\nmodel = "{LAG}"\nfmi = {fmi_pos}\n'
+                     'parameters = { a = 0.0, b = 1.0, x0 = 1.0 }\n'
+                     f'[components.vel]\nmodel = "{LAG}"\nfmi = {fmi_vel}\n'
+                     f'parameters = {{ a = 0.0, b = {-W * W!r}, x0 = 0.0 }}\n'
+                     '[[connections]]\nfrom = "pos.x"\nto = "vel.u"\n'
+                     '[[connections]]\nfrom = "vel.x"\nto = "pos.u"\n')
     return system
 
 
@@ -112,13 +118,11 @@ def foreign(tmp_path_factory):
 def test_fmi3_part_that_terminates_ends_the_system_and_its_strings_are_recorded(foreign, tmp_path):
     """Foreign FMI 3.0 Fmi3Ramp (x = rate t, String phase, Enumeration level, terminates at tEnd)
     drives the FMI 2.0 FixedStepEuler lag (x' = -a x + u, Euler at h = 0.01)."""
-    p = tmp_path / "sys.toml"
-    p.write_text(f'stop_time = 1.0\nstep = 0.01\n[components.ramp]\nfmu = "{foreign["fmi3"]}"\n'
-                 'parameters = { rate = 2.0, tEnd = 0.3 }\n'
-                 f'[components.lag]\nfmu = "{foreign["fixedstep"]}"\nparameters = {{ a = 2.0 }}\n'
-                 '[[connections]]\nfrom = "ramp.x"\nto = "lag.u"\n')
-    system = load_system(p)
-    prepare(system, progress=False)
+    system = _system(tmp_path / "sys.toml",
+                     f'stop_time = 1.0\nstep = 0.01\n[components.ramp]\nfmu = "{foreign["fmi3"]}"\n'
+                     'parameters = { rate = 2.0, tEnd = 0.3 }\n'
+                     f'[components.lag]\nfmu = "{foreign["fixedstep"]}"\nparameters = {{ a = 2.0 }}\n'
+                     '[[connections]]\nfrom = "ramp.x"\nto = "lag.u"\n')
     res = cosimulate(system)
     assert res.status == "terminated"
     assert res.end_time == pytest.approx(0.3, abs=1e-12) and len(res.time) == 31
@@ -141,13 +145,11 @@ def test_own_fmi3_part_that_calls_terminate(tmp_path):
     """Our FMI 3.0 FMU of Tests.Harness.DampedDrop calls terminate() at tStop (between
     communication points): the system ends there. (With logging off, as the master instantiates,
     our FMU does not log the message of the terminate().)"""
-    p = tmp_path / "sys.toml"
-    p.write_text('stop_time = 0.2\nstep = 0.01\n[components.drop]\nmodel = "LandingGear.Tests.Harness.DampedDrop"\n'
-                 'fmi = 3\nparameters = { tStop = 0.055 }\n'
-                 f'[components.lag]\nmodel = "{LAG}"\nfmi = 2\nparameters = {{ a = 0.0, b = 1.0 }}\n'
-                 '[[connections]]\nfrom = "drop.x"\nto = "lag.u"\n')
-    system = load_system(p)
-    prepare(system, progress=False)
+    system = _system(tmp_path / "sys.toml",
+                     'stop_time = 0.2\nstep = 0.01\n[components.drop]\nmodel = "LandingGear.Tests.Harness.DampedDrop"\n'
+                     'fmi = 3\nparameters = { tStop = 0.055 }\n'
+                     f'[components.lag]\nmodel = "{LAG}"\nfmi = 2\nparameters = {{ a = 0.0, b = 1.0 }}\n'
+                     '[[connections]]\nfrom = "drop.x"\nto = "lag.u"\n')
     res = cosimulate(system)
     assert res.status == "terminated"
     assert res.reason == "drop (LandingGear.Tests.Harness.DampedDrop) asked to terminate at t=0.055"
@@ -177,13 +179,8 @@ end ArrayLag;
 
 
 @pytest.fixture(scope="module")
-def array_fmu(tmp_path_factory):
-    from landinggear.build import build_fmu as build_model
-
-    d = tmp_path_factory.mktemp("cosim_arrays")
-    src = d / "ArrayLag.mo"
-    src.write_text(ARRAY_MODEL)
-    return build_model("ArrayLag", out_dir=d, file=src, compiler="rumoca", opt="-O1", fmi=3)
+def array_fmu(fmu_of):
+    return fmu_of("ArrayLag", source=ARRAY_MODEL, fmi=3)
 
 
 def _vel_part(array_fmu, kind):
@@ -200,14 +197,12 @@ def test_array_elements_connect(array_fmu, tmp_path, kind):
     u[1] of an array vel) stay 0 while their neighbours are set. vel is a 3.0 ArrayLag or the
     2.0 CoupledLag."""
     vel, vel_out, vel_in = _vel_part(array_fmu, kind)
-    p = tmp_path / "arr.toml"
-    p.write_text(f'stop_time = {T}\nstep = {H}\nmethod = "gauss-seidel"\n'
-                 f'[components.pos]\nfmu = "{array_fmu}"\nparameters = {{ "b[1]" = 1.0, "x0[1]" = 1.0 }}\n'
-                 f'[components.vel]\n{vel}'
-                 f'[[connections]]\nfrom = "{vel_out}"\nto = "pos.u[1]"\n'
-                 f'[[connections]]\nfrom = "pos.x[1]"\nto = "{vel_in}"\n')
-    system = load_system(p)
-    prepare(system, progress=False)
+    system = _system(tmp_path / "arr.toml",
+                     f'stop_time = {T}\nstep = {H}\nmethod = "gauss-seidel"\n'
+                     f'[components.pos]\nfmu = "{array_fmu}"\nparameters = {{ "b[1]" = 1.0, "x0[1]" = 1.0 }}\n'
+                     f'[components.vel]\n{vel}'
+                     f'[[connections]]\nfrom = "{vel_out}"\nto = "pos.u[1]"\n'
+                     f'[[connections]]\nfrom = "pos.x[1]"\nto = "{vel_in}"\n')
     res = cosimulate(system)
     x, v = _recursion("gauss-seidel")
     np.testing.assert_allclose(res.values["pos.x[1]"], x, rtol=0, atol=1e-9)
