@@ -59,10 +59,12 @@ def test_declared_ranges_are_those_of_issue_9():
         assert covered == set(RUNWAYS), (law, covered)  # (a flooded range repeats "wet" with water depths)
     dry = rs["GearWalkBraking deceleration dry"].spec.parameters  # the law cycles the brake only there
     assert dry["runway"] == "dry" and {"discFriction", "strutStiffness"} <= set(dry)
-    for name in ("AntiSkidLanding", "AntiSkidLandingBondGraph"):
-        model = rs[name].spec.model
+    for model in ("LandingGear.Examples.AntiSkidLanding", "LandingGear.Examples.AntiSkidLandingBondGraph"):
         assert list(library.declarations(model)["runway"][1].enumeration) == RUNWAYS
-        assert rs[name].spec.parameters["runway"] == RUNWAYS
+        # every runway, in one sweep or in two (the bond graph: dry/wet and snow/ice apart)
+        covered = [w for r in rs.values() if r.spec.model == model and "waterDepth" not in r.spec.parameters
+                   for w in r.spec.parameters["runway"]]
+        assert sorted(covered) == sorted(RUNWAYS), (model, covered)
     shipped = rs["sweeps/droptest.toml"].spec  # unchanged, run in both interfaces
     assert (shipped.samples, _bounds(rs["sweeps/droptest.toml"], "sinkSpeed")) == (40, (2.0, 3.5))
     assert shipped.parameters["aircraftMass"] == [3000, 4000, 5000]
