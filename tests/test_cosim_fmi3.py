@@ -141,13 +141,15 @@ def test_fmi3_part_that_terminates_ends_the_system_and_its_strings_are_recorded(
     assert res.frame()["ramp.phase"].iloc[-1] == "high"
 
 
-def test_own_fmi3_part_that_calls_terminate(tmp_path):
-    """Our FMI 3.0 FMU of Tests.Harness.DampedDrop calls terminate() at tStop (between
-    communication points): the system ends there. (With logging off, as the master instantiates,
-    our FMU does not log the message of the terminate().)"""
+@pytest.mark.parametrize("fmi", [3, 2])
+def test_own_part_that_calls_terminate(tmp_path, fmi):
+    """Our FMU of Tests.Harness.DampedDrop calls terminate() at tStop (between communication
+    points): the system ends there, as FMI 3.0 terminateSimulation or as FMI 2.0 fmi2Discard with
+    fmi2Terminated true. (With logging off, as the master instantiates, our FMU does not log the
+    message of the terminate().)"""
     system = _system(tmp_path / "sys.toml",
                      'stop_time = 0.2\nstep = 0.01\n[components.drop]\nmodel = "LandingGear.Tests.Harness.DampedDrop"\n'
-                     'fmi = 3\nparameters = { tStop = 0.055 }\n'
+                     f'fmi = {fmi}\nparameters = {{ tStop = 0.055 }}\n'
                      f'[components.lag]\nmodel = "{LAG}"\nfmi = 2\nparameters = {{ a = 0.0, b = 1.0 }}\n'
                      '[[connections]]\nfrom = "drop.x"\nto = "lag.u"\n')
     res = cosimulate(system)

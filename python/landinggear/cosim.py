@@ -298,8 +298,21 @@ class _Slave2(_Slave):
         self.fmu.exitInitializationMode()
 
     def do_step(self, t: float, h: float):
-        """None: the step is done (fmpy raises on fmi2Discard and worse)."""
-        self.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+        """None when the step is done; (lastSuccessfulTime, reason) when it returned fmi2Discard
+        with fmi2Terminated true (the FMU asks to terminate, FMI 2.0 section 4.2.3). Any other
+        failure raises (fmpy raises on fmi2Discard and worse)."""
+        from fmpy.fmi1 import FMICallException
+        from fmpy.fmi2 import fmi2Discard, fmi2LastSuccessfulTime, fmi2Terminated
+
+        try:
+            self.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+        except FMICallException as exc:
+            if exc.status != fmi2Discard or not self.fmu.getBooleanStatus(fmi2Terminated):
+                raise
+            last = self.fmu.getRealStatus(fmi2LastSuccessfulTime)
+            msg = self.last_messages()
+            return last, (f"{self.comp.name} ({self.comp.model}) asked to terminate at t={last:g}"
+                          f"{': ' + msg if msg else ''}")
         return None
 
     def get(self, name: str):
