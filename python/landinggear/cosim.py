@@ -252,6 +252,11 @@ class _Slave:
             return lits[int(x) - 1]
         return x
 
+    def terminate_reason(self, last: float) -> str:
+        """The reason a part that asked to terminate at ``last`` gives (with its log, if any)."""
+        msg = self.last_messages()
+        return f"{self.comp.name} ({self.comp.model}) asked to terminate at t={last:g}{': ' + msg if msg else ''}"
+
     def last_messages(self, n: int = 3) -> str:
         return "; ".join(m.strip() for m in self.log[-n:] if m.strip())
 
@@ -310,9 +315,7 @@ class _Slave2(_Slave):
             if exc.status != fmi2Discard or not self.fmu.getBooleanStatus(fmi2Terminated):
                 raise
             last = self.fmu.getRealStatus(fmi2LastSuccessfulTime)
-            msg = self.last_messages()
-            return last, (f"{self.comp.name} ({self.comp.model}) asked to terminate at t={last:g}"
-                          f"{': ' + msg if msg else ''}")
+            return last, self.terminate_reason(last)
         return None
 
     def get(self, name: str):
@@ -385,9 +388,7 @@ class _Slave3(_Slave):
         events in the step."""
         _event, terminate, early, last = self.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
         if terminate:
-            msg = self.last_messages()
-            return last, (f"{self.comp.name} ({self.comp.model}) asked to terminate at t={last:g}"
-                          f"{': ' + msg if msg else ''}")
+            return last, self.terminate_reason(last)
         if early:
             raise RuntimeError(f"fmi3DoStep returned early at t={last:g} (before t={t + h:g}) although "
                                f"early return was not allowed")
