@@ -135,6 +135,49 @@ def test_judge_verdicts():
     assert cf.judge("M", build, [], SETTINGS, LIM, {"M": e}).verdict == "error"
 
 
+# ---- the report ---------------------------------------------------------------------------------
+def _report():
+    same = {"x": np.sin, "y": np.cos}
+    agree = {b: _run(b, values=same) for b in cf.BACKENDS}
+    off = {b: _run(b, values=same) for b in cf.BACKENDS}
+    off["rumoca"] = _run("rumoca", values={"x": np.sin, "y": lambda t: np.cos(t) + 0.01})  # ratio 0.01 / (2e-3 * 0.47)
+    failed = {b: _run(b, values=same) for b in cf.BACKENDS}
+    failed["fmu-me"] = _run("fmu-me", status="failed")
+    results = [cf.judge(m, runs, ["x", "y"], SETTINGS, LIM, {}) for m, runs in
+               (("P.Agree", agree), ("P.Off", off), ("P.Failed", failed))]
+    return cf.Report(results, LIM, 12.0)
+
+
+def test_report_opens_with_the_counts_and_the_worst_differences():
+    report = _report()
+    text = cf.markdown(report)
+    first = text.splitlines()[0]
+    assert first.startswith("3 models: 1 agree, 0 rejected") and "0 explained, 2 disagree, 0 errors (12 s)" in first
+    rows = cf.worst_rows(report)
+    # the failed run first, then the difference of y (its pair's worst, 0.01 against 2e-3 * range(cos)),
+    # then the model that agrees
+    assert [r[0].model for r in rows] == ["P.Failed", "P.Off", "P.Agree"]
+    off = rows[1][2]
+    assert off.name == "y" and off.abs_diff == pytest.approx(0.01, rel=1e-6)
+    assert rows[1][3] == pytest.approx(0.01 / (2e-3 * (1 - np.cos(1.0) + 0.01) + 1e-9), rel=1e-3)  # range of both
+    assert rows[2][3] == 0.0
+    worst = text[text.index("Worst differences"):text.index("Every model")]
+    assert worst.index("P.Failed") < worst.index("P.Off") < worst.index("P.Agree")
+    assert "fmu-me failed" in worst and "`y`" in worst
+
+
+def test_report_written_again_from_its_json(tmp_path):
+    report = _report()
+    data = json.loads(json.dumps(cf.to_json(report), default=float))
+    assert cf.markdown(cf.from_json(data)) == cf.markdown(report)
+    f = tmp_path / "c.json"
+    f.write_text(json.dumps(cf.to_json(report), default=float))
+    from landinggear.cli import main
+
+    assert main(["conform", "--from-json", str(f), "--out", str(tmp_path / "c.md")]) == 0
+    assert (tmp_path / "c.md").read_text() == cf.markdown(report)
+
+
 # ---- the explained list -----------------------------------------------------------------------
 def test_shipped_explained_entries_name_existing_tests():
     entries = cf.load_explained()

@@ -61,6 +61,14 @@ def test_status_end_time_and_signal_set_are_compared():
     assert refs.compare("M", None, refs.compact(_run(SIGNALS))).verdict == "missing"
 
 
+def test_models_without_a_reference_are_one_line_of_the_report():
+    """147 Tests models have no reference: one line names them, the table keeps the checked ones."""
+    gone = [refs.compare(f"LandingGear.Tests.P.M{i}", None, refs.compact(_run(SIGNALS))) for i in range(3)]
+    text = refs.markdown([_check(_run(SIGNALS), _run(SIGNALS)), *gone], 1.0)
+    assert "3 without a reference" in text and "Tests.P.M0, Tests.P.M1, Tests.P.M2." in text
+    assert "MISSING" not in text and sum(line.startswith("| ") for line in text.splitlines()) == 2  # header, M
+
+
 def test_event_value_after_the_event_is_stored():
     t = np.array([0.0, 0.5, 0.5, 1.0])  # a jump from 0 to 1 at 0.5
     ref = refs.compact({"status": "ok", "error": None, "end_time": 1.0, "time": t,

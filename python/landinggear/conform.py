@@ -520,12 +520,63 @@ VERDICT_TEXT = {"agree": "agree", "rejected": "rejected by all", "explained": "e
                 "disagree": "**DISAGREE**", "error": "**ERROR**"}
 
 
+def worst_rows(report: Report, top: int = 15) -> list[tuple]:
+    """The largest differences: per model its worst pair (over the horizon or at the final time,
+    whichever ratio is larger; a failed run, build or different end time counts as infinite), the
+    disagreements and errors first (all of them), then the ``top`` largest others; rows (model result, pair or None,
+    SignalDiff or None, ratio, note)."""
+    rows = []
+    for r in report.results:
+        if r.error:  # a build (or comparison) that failed: no pair to compare
+            rows.append((r, None, None, math.inf, r.error.splitlines()[0][:160]))
+        for p in r.pairs:
+            if p.verdict == "status":
+                rows.append((r, p, None, math.inf, p.note))
+            elif p.worst is not None:
+                d = max((p.worst, p.worst_final), key=lambda x: max(x.ratio, x.final_ratio))
+                rows.append((r, p, d, max(d.ratio, d.final_ratio), ""))
+    best: dict[str, tuple] = {}
+    for row in rows:  # one row per model: its worst pair
+        m = row[0].model
+        if m not in best or row[3] > best[m][3]:
+            best[m] = row
+    ordered = sorted(best.values(), key=lambda row: (row[0].verdict not in ("disagree", "error"), -row[3]))
+    failing = sum(row[0].verdict in ("disagree", "error") for row in ordered)
+    return ordered[:failing + top]
+
+
+def _worst_table(report: Report, top: int = 15) -> list[str]:
+    rows = worst_rows(report, top)
+    if not rows:
+        return []
+    lines = [f"Worst differences (every disagreement and error first, then the {top} others farthest apart; each "
+             "model by its worst pair of backends; ratio = |difference| / allowed, 1 is the limit; `final`: at "
+             "the final time):", "",
+             "| model | result | pair | ratio | signal | at [s] | difference | allowed |",
+             "|---|---|---|---|---|---|---|---|"]
+    for r, p, d, ratio, note in rows:
+        pair = f"{p.a.removeprefix('fmu-')}–{p.b.removeprefix('fmu-')}" if p else "–"
+        if d is None:
+            lines.append(f"| {_short(r.model)} | {VERDICT_TEXT[r.verdict]} | {pair} | – | {note} | | | |")
+            continue
+        final = d.final_ratio >= d.ratio
+        at = "final" if final else f"{d.at:.4g}"
+        diff = abs(d.final_a - d.final_b) if final else d.abs_diff
+        text = f"{ratio:.3g}"
+        lines.append(f"| {_short(r.model)} | {VERDICT_TEXT[r.verdict]} | {pair} | {f'**{text}**' if ratio > 1 else text} "
+                     f"| `{d.name}` | {at} | {diff:.3g} | {d.allowed:.3g} |")
+    return lines + [""]
+
+
 def markdown(report: Report) -> str:
     lim = report.limits
     lines = [
         f"{len(report.results)} models: {report.count('agree')} agree, {report.count('rejected')} rejected by every "
         f"backend (invalid parameters on purpose), {report.count('explained')} explained, "
         f"{report.count('disagree')} disagree, {report.count('error')} errors ({report.seconds:.0f} s).",
+        "",
+        *_worst_table(report),
+        "Every model:",
         "",
         f"Cells: worst difference over the horizon / (rtol * range + atol), rtol = {lim.rtol:g}, atol = {lim.atol:g}, "
         f"time tube {'one output interval' if lim.time_tol is None else f'{lim.time_tol:g} s'}; the signal and "
@@ -582,6 +633,29 @@ def to_json(report: Report) -> dict:
             "unused_explanations": report.unused}
 
 
+def from_json(data: dict) -> Report:
+    """The :class:`Report` of a :func:`to_json` dict (to write the markdown again from a saved run)."""
+    from . import references as refs
+
+    def diff(d):
+        return SignalDiff(**d) if d else None
+
+    def check(c):
+        if not c:
+            return None
+        return refs.ModelCheck(c["model"], c["verdict"], list(c["notes"]), [refs.VarDiff(**v) for v in c["diffs"]],
+                               refs.Tolerances(**c["tol"]))
+
+    results = []
+    for m in data["models"]:
+        pairs = [PairResult(**{**p, "worst": diff(p["worst"]), "worst_final": diff(p["worst_final"])})
+                 for p in m["pairs"]]
+        results.append(ModelResult(m["model"], m["verdict"], m["settings"], m["runs"], pairs, m["error"],
+                                   Explained(**m["explained"]) if m["explained"] else None, m["wall"],
+                                   check(m.get("reference"))))
+    return Report(results, Limits(**data["limits"]), data["seconds"], list(data.get("unused_explanations", [])))
+
+
 # ---------------------------------------------------------------------------------- CLI
 def register(sub) -> None:
     p = sub.add_parser(
@@ -613,10 +687,19 @@ def register(sub) -> None:
                         "explained change only: tests/references/README.md); record: a full conform that writes "
                         "the references from its CS runs (the same update, in one pass); skip: a full conform "
                         "without the reference check it otherwise does")
+    p.add_argument("--from-json", default=None, metavar="FILE.json",
+                   help="run nothing: write the table again from the --json file of an earlier run")
     p.set_defaults(func=_main)
 
 
 def _main(args) -> int:
+    if args.from_json:
+        text = markdown(from_json(json.loads(Path(args.from_json).read_text())))
+        print(text)
+        if args.out:
+            Path(args.out).parent.mkdir(parents=True, exist_ok=True)
+            Path(args.out).write_text(text)
+        return 0
     models = conform_models(args.prefix)
     if not models:
         print(f"no model with an experiment annotation under {args.prefix}", file=sys.stderr)
@@ -625,7 +708,11 @@ def _main(args) -> int:
         return _references_main(args, models)
 
     def progress(r: ModelResult):
-        print(f"{VERDICT_TEXT[r.verdict].strip('*'):>16}  {r.model} ({r.wall:.1f} s)", file=sys.stderr, flush=True)
+        worst = ""
+        if r.verdict in ("disagree", "explained", "error"):
+            worst = "  " + ("; ".join(f"{p.a}-{p.b}: {_cell(p).replace('**', '')}" for p in r.pairs
+                                      if p.verdict in ("differ", "status")) or (r.error.splitlines() or [""])[0][:200])
+        print(f"{VERDICT_TEXT[r.verdict].strip('*'):>16}  {r.model} ({r.wall:.1f} s){worst}", file=sys.stderr, flush=True)
 
     limits = Limits(rtol=args.rtol, atol=args.atol, time_tol=args.time_tol)
     try:

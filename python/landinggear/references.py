@@ -278,7 +278,10 @@ def markdown(checks: list[ModelCheck], seconds: float, top: int = 3) -> str:
              f"{Tolerances.rtol:g}, atol = {Tolerances.atol:g}, or tests/references/tolerances.toml.", "",
              "| model | result | worst signal | ratio @ t [s] | abs. difference | allowed | end-time ratio (ref → new) |",
              "|---|---|---|---|---|---|---|"]
+    missing = sorted(c.model for c in checks if c.verdict == "missing")
     for c in sorted(checks, key=lambda c: (c.verdict == "same", c.model)):
+        if c.verdict == "missing":  # listed in one line below the table
+            continue
         verdict = c.verdict if c.verdict == "same" else f"**{c.verdict.upper()}**"
         for j, d in enumerate(c.diffs[:top] if c.verdict != "same" else c.diffs[:1]):
             name = _short(c.model) if j == 0 else ""
@@ -289,6 +292,9 @@ def markdown(checks: list[ModelCheck], seconds: float, top: int = 3) -> str:
             lines.append(f"| {_short(c.model)} | {verdict} | – | – | – | – | – |")
         for note in c.notes:
             lines.append(f"| | | {note} | | | | |")
+    if missing:
+        lines += ["", f"Without a reference ({len(missing)}; `landinggear conform --references update MODEL` writes "
+                      f"one): {', '.join(_short(m) for m in missing)}."]
     return "\n".join(lines) + "\n"
 
 
