@@ -81,6 +81,24 @@ def test_final_values_at_each_runs_own_end():
     assert cf.compare_pair(a, late, ["stopped"], settings, LIM).verdict == "differ"
 
 
+def test_event_rows_a_round_off_apart_are_one_instant():
+    """rumoca's simulator wrote the rows before and after the terminating event of
+    AntiSkidLandingBondGraph 1.3e-13 s apart (7.407657623292383: stopped = 0, ...512: 1); CS ended
+    7e-6 s earlier with stopped = 1. Only rumoca's very last row was moved to the common end, so
+    its row before the event was read there: stopped 1 against 0, ratio 500 (full conform run)."""
+    grid_t = np.arange(0.0, 7.40 + 1e-9, 0.01)
+    cs = {"backend": "fmu-cs", "status": "terminated", "end_time": 7.407650610838455,
+          "time": np.append(grid_t, 7.407650610838455), "values": {"stopped": np.append(0 * grid_t, 1.0)}}
+    rum_t = np.append(grid_t, [7.407657623292383, 7.407657623292512])
+    rum = {"backend": "rumoca", "status": "terminated", "end_time": 7.407657623292512, "time": rum_t,
+           "values": {"stopped": np.append(0 * grid_t, [0.0, 1.0])}}
+    settings = {"stop_time": 60.0, "interval": 0.01}
+    p = cf.compare_pair(cs, rum, ["stopped"], settings, LIM)
+    assert p.verdict == "agree" and p.worst.ratio == 0.0 and p.worst_final.final_b == 1.0
+    rum["values"]["stopped"][-1] = 0.0  # a final value that really differs is still found
+    assert cf.compare_pair(cs, rum, ["stopped"], settings, LIM).verdict == "differ"
+
+
 def test_nan_on_one_side_is_a_difference():
     t = np.linspace(0, 1, 11)
     b = t.copy()

@@ -54,6 +54,7 @@ EXPLAINED_FILE = Path(__file__).resolve().parent / "data" / "conform_explained.t
 DEFAULT_FMU_DIR = library.REPO_ROOT / "build" / "conform" / "fmus"
 DEFAULT_TOLERANCE = 1e-6  # solver tolerance of a model whose experiment annotation gives none
 MAX_GRID = 20001
+INSTANT = 1e-9  # relative: output rows this close in time are one instant (an event's rows before and after)
 
 
 @dataclass
@@ -102,13 +103,17 @@ def _end_at(t, end: float) -> np.ndarray:
     """The output times of a run that ended at ``t[-1]``, within the end-time tolerance of the
     common end ``end``, with its final point (and the points at that instant) moved to ``end``:
     "at the final time" is each run's own final value. Interpolated 4 us before a run's end,
-    a Boolean that turns true at a terminate() event read 0.998 (PilotBrakingLanding.stopped)."""
+    a Boolean that turns true at a terminate() event read 0.998 (PilotBrakingLanding.stopped).
+    Rows within ``INSTANT`` (relative) of the last are that instant: rumoca 0.10.2's simulator writes
+    the rows before and after a terminating event 1.3e-13 s apart (AntiSkidLandingBondGraph at
+    7.4076576 s), and only its row before the event was left in place: stopped = 0 against 1."""
     t = np.array(t, float)
     last = t[-1]
     if last > end:
-        before = t[t < last]
+        at_last = t >= last - INSTANT * max(1.0, abs(last))
+        before = t[~at_last]
         if len(before) == 0 or before[-1] < end:
-            t[t == last] = end
+            t[at_last] = end
     return t
 
 
