@@ -268,3 +268,36 @@ def test_terminating_event_values_of_the_bond_graph_landing(tmp_path):
     assert tr.time[-1] == pytest.approx(t_stop, abs=1e-4)
     assert tr["aircraftSpeed"][-1] == pytest.approx(15 / 3.6, rel=1e-4)
     assert bool(tr["stopped"][-1])  # rumoca's last row here is the one after the event: ME agrees now
+
+# Tests.Hydraulic.ServoActuator: after the release (0.2 s) the return spring pulls the piston back
+# onto its end stop at x = 0, where it bounces (events on x < 0 at 0.3202, 0.3243, 0.3306 s, ...).
+# A bouncing contact has no closed form here; the converged solution (CS at 1e-10, which CS at 1e-9,
+# ME at 1e-9 and rumoca at 1e-9 all meet within 1e-4 of conform's limit) decides: at the experiment's
+# tolerance 1e-6 the Co-Simulation FMU's embedded CVODE is the one far from it (actuator.v at 0.325 s
+# 0.01811 against 0.01885 m/s: ratio 2.3), ME (0.11) and rumoca (0.11) are close. Integration error
+# of the CS solver at rtol 1e-6 on the bounce, gone at 1e-8.
+@pytest.mark.timeout(900)
+def test_cs_difference_is_integration_error_that_converges(tmp_path):
+    from landinggear import conform as cf
+
+    model, signal, stop = "LandingGear.Tests.Hydraulic.ServoActuator", "actuator.v", 0.4
+    fmu = str(build_fmu(model, out_dir=tmp_path, compiler="rumoca"))  # -O2, as conform builds it
+    s = cf.run_settings(model)
+    assert s["tolerance"] == 1e-6 and s["stop_time"] == stop
+    grid = cf.common_grid(stop, s["interval"])
+
+    def fmu_run(fmi_type, rtol):
+        r = simulate_fmu(fmu, fmi_type=fmi_type, relative_tolerance=rtol, output=[signal],
+                         output_interval=s["interval"], stop_time=stop)
+        return r["time"], r[signal]
+
+    def ratio(a, b):
+        return cf.compare_signals(signal, *a, *b, grid, 1, cf.Limits()).ratio
+
+    converged = fmu_run("CoSimulation", 1e-10)
+    tr = simulate(model, stop_time=stop, dt=s["interval"], rtol=s["tolerance"], atol=s["tolerance"])  # as conform
+    assert ratio(fmu_run("CoSimulation", s["tolerance"]), converged) > 1.0  # the disagreement conform reports
+    assert ratio(fmu_run("ModelExchange", s["tolerance"]), converged) < 0.5
+    assert ratio((tr.time, tr[signal]), converged) < 0.5
+    assert ratio(fmu_run("CoSimulation", 1e-8), converged) < 0.25  # gone at 1e-8: integration error
+    assert ratio(fmu_run("ModelExchange", 1e-9), converged) < 0.05  # the same solution in ME
