@@ -219,6 +219,14 @@ CI_MODELS = [
     "LandingGear.Tests.Hybrid.SampledPI",  # sampled control: every backend agrees
     "LandingGear.Tests.Hybrid.TouchAndReturn",  # rumoca misses a 20 us dip: explained
     "LandingGear.Tests.Translational.BadMass",  # invalid parameter: rejected by every backend
+    # the hybrid Tests models whose own tests check the FMUs against closed forms but never against
+    # rumoca's simulator (Tests.Hybrid's others are compared with it in tests/test_fmu_hybrid.py and
+    # test_fmu_discrete_starts.py); small, 1-2 s horizons
+    "LandingGear.Tests.Events.DiscreteRelations",
+    "LandingGear.Tests.Events.EdgeChange",
+    "LandingGear.Tests.Events.IntegerEquations",
+    "LandingGear.Tests.Hybrid.TimeEventParameters",
+    "LandingGear.Tests.Hybrid.AffineTimeThresholds",
 ]
 
 
@@ -237,7 +245,9 @@ def test_conform_ci_subset(fmu_dir, tmp_path):
     assert [m["verdict"] for m in data["models"]] == ["agree"]
     report = cf.conform(models=CI_MODELS, jobs=2, fmu_dir=fmu_dir, timeout=120)
     verdicts = {r.model.rsplit(".", 1)[1]: r.verdict for r in report.results}
-    assert verdicts == {"SampledPI": "agree", "TouchAndReturn": "explained", "BadMass": "rejected"}
+    assert verdicts == {"SampledPI": "agree", "TouchAndReturn": "explained", "BadMass": "rejected",
+                        "DiscreteRelations": "agree", "EdgeChange": "agree", "IntegerEquations": "agree",
+                        "TimeEventParameters": "agree", "AffineTimeThresholds": "agree"}, cf.markdown(report)
     assert not report.failed
     pi = report.results[0]
     # every output and every state compared, in all three pairs

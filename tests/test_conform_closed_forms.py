@@ -245,10 +245,11 @@ BOND_GRAPH = "LandingGear.Examples.AntiSkidLandingBondGraph"
 @pytest.mark.timeout(900)
 def test_terminating_event_values_of_the_bond_graph_landing(tmp_path):
     """AntiSkidLandingBondGraph ends like AntiSkidLanding, by terminate() at v = stopSpeed
-    (7.408 s). Its Co-Simulation run is left out here (on this branch it does not reach the stop
-    in conform's 300 s: reported); the literal ME importer, the harness's ME run and rumoca's
-    simulator run as conform runs it all end with stopped = true, the value after the event (fmpy's
-    own ME loop ends with the row before it, which conform's ME run used to report)."""
+    (7.408 s). The literal ME importer, the harness's ME and CS runs and rumoca's simulator run as
+    conform runs it all end with stopped = true, the value after the event (fmpy's own ME loop ends
+    with the row before it, which conform's ME run used to report). rumoca writes its rows before
+    and after the event 1.3e-13 s apart (conform takes them as one instant:
+    tests/test_conform.py::test_event_rows_a_round_off_apart_are_one_instant)."""
     from me_driver import simulate_literal
 
     from landinggear import conform as cf
@@ -263,6 +264,9 @@ def test_terminating_event_values_of_the_bond_graph_landing(tmp_path):
     hm = run_fmu(fmu, BOND_GRAPH, interface="me", outputs=out)  # the harness's ME run (conform's)
     assert hm.status == "terminated" and hm.end_time == pytest.approx(t_stop, abs=1e-4)
     assert bool(hm.values["stopped"][-1])
+    hc = run_fmu(fmu, BOND_GRAPH, interface="cs", outputs=out)  # the CS run (conform's)
+    assert hc.status == "terminated" and hc.end_time == pytest.approx(t_stop, abs=1e-4)
+    assert bool(hc.values["stopped"][-1]) and hc.values["aircraftSpeed"][-1] == pytest.approx(15 / 3.6, rel=1e-5)
     st = cf.run_settings(BOND_GRAPH)
     tr = simulate(BOND_GRAPH, stop_time=st["stop_time"], dt=st["interval"], rtol=st["tolerance"], atol=st["tolerance"])
     assert tr.time[-1] == pytest.approx(t_stop, abs=1e-4)
