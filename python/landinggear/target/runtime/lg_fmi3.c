@@ -234,28 +234,6 @@ fmi3Status fmi3GetFloat64(fmi3Instance instance, const fmi3ValueReference valueR
     return get_numbers(c, "fmi3GetFloat64", valueReferences, nValueReferences, nValues, T_REAL, values);
 }
 
-/* the other numeric getters: the values as doubles, then converted by EXPR (of tmp[i]) */
-#define CONV_GETTER(NAME, CTYPE, TYPE, EXPR)                                                         \
-    fmi3Status NAME(fmi3Instance instance, const fmi3ValueReference valueReferences[], size_t nValueReferences, \
-                    CTYPE values[], size_t nValues)                                                  \
-    {                                                                                                \
-        size_t i;                                                                                    \
-        fmi3Status st;                                                                               \
-        double *tmp;                                                                                 \
-        ENTER(#NAME, S_READ, IF_BOTH);                                                               \
-        tmp = (double *)xcalloc(c, nValues + 1, sizeof(double));                                     \
-        if (!tmp) return fmi3Error;                                                                  \
-        st = get_numbers(c, #NAME, valueReferences, nValueReferences, nValues, TYPE, tmp);           \
-        if (st <= fmi3Warning)                                                                       \
-            for (i = 0; i < nValues; i++) values[i] = (EXPR);                                        \
-        xfree(c, tmp);                                                                               \
-        return st;                                                                                   \
-    }
-
-CONV_GETTER(fmi3GetInt32, fmi3Int32, T_INT, (fmi3Int32)floor(tmp[i] + 0.5))
-CONV_GETTER(fmi3GetInt64, fmi3Int64, T_INT, (fmi3Int64)floor(tmp[i] + 0.5))
-CONV_GETTER(fmi3GetBoolean, fmi3Boolean, T_BOOL, tmp[i] != 0.0 ? fmi3True : fmi3False)
-
 fmi3Status fmi3GetString(fmi3Instance instance, const fmi3ValueReference valueReferences[], size_t nValueReferences,
                          fmi3String values[], size_t nValues)
 {
@@ -291,25 +269,65 @@ fmi3Status fmi3SetFloat64(fmi3Instance instance, const fmi3ValueReference valueR
     return set_numbers(c, "fmi3SetFloat64", valueReferences, nValueReferences, nValues, T_REAL, values);
 }
 
-#define CONV_SETTER(NAME, CTYPE, TYPE, EXPR)                                                         \
-    fmi3Status NAME(fmi3Instance instance, const fmi3ValueReference valueReferences[], size_t nValueReferences, \
-                    const CTYPE values[], size_t nValues)                                            \
+/* The Int32, Int64 and Boolean accessors: their values pass through a buffer of doubles, the
+ * runtime's values, converted element by element (load: values[i] as a double, for a setter;
+ * store: a double into values[i], for a getter) */
+typedef struct {
+    int type; /* T_INT or T_BOOL */
+    double (*load)(const void *values, size_t i);
+    void (*store)(void *values, size_t i, double v);
+} conv_t;
+
+static double load_i32(const void *v, size_t i) { return (double)((const fmi3Int32 *)v)[i]; }
+static void store_i32(void *v, size_t i, double x) { ((fmi3Int32 *)v)[i] = (fmi3Int32)floor(x + 0.5); }
+static double load_i64(const void *v, size_t i) { return (double)((const fmi3Int64 *)v)[i]; }
+static void store_i64(void *v, size_t i, double x) { ((fmi3Int64 *)v)[i] = (fmi3Int64)floor(x + 0.5); }
+static double load_bool(const void *v, size_t i) { return ((const fmi3Boolean *)v)[i] ? 1.0 : 0.0; }
+static void store_bool(void *v, size_t i, double x) { ((fmi3Boolean *)v)[i] = x != 0.0 ? fmi3True : fmi3False; }
+
+static const conv_t CONV_INT32 = {T_INT, load_i32, store_i32};
+static const conv_t CONV_INT64 = {T_INT, load_i64, store_i64};
+static const conv_t CONV_BOOL = {T_BOOL, load_bool, store_bool};
+
+/* a setter (set: in -> doubles -> set_numbers) or a getter (get_numbers -> doubles -> out; nothing
+ * is written when the values could not be computed) */
+static fmi3Status convert_numbers(inst_t *c, const char *fn, const fmi3ValueReference vr[], size_t nvr,
+                                  size_t nValues, const conv_t *conv, int set, void *out, const void *in)
+{
+    size_t i;
+    fmi3Status st;
+    double *tmp = (double *)xcalloc(c, nValues + 1, sizeof(double));
+    if (!tmp) return fmi3Error;
+    if (set) {
+        for (i = 0; i < nValues; i++) tmp[i] = conv->load(in, i);
+        st = set_numbers(c, fn, vr, nvr, nValues, conv->type, tmp);
+    } else {
+        st = get_numbers(c, fn, vr, nvr, nValues, conv->type, tmp);
+        if (st <= fmi3Warning)
+            for (i = 0; i < nValues; i++) conv->store(out, i, tmp[i]);
+    }
+    xfree(c, tmp);
+    return st;
+}
+
+/* fmi3Get<T> and fmi3Set<T> of a type converted through doubles */
+#define CONV_ACCESSORS(T, CTYPE, CONV)                                                               \
+    fmi3Status fmi3Get##T(fmi3Instance instance, const fmi3ValueReference valueReferences[], size_t nValueReferences, \
+                          CTYPE values[], size_t nValues)                                            \
     {                                                                                                \
-        size_t i;                                                                                    \
-        fmi3Status st;                                                                               \
-        double *tmp;                                                                                 \
-        ENTER(#NAME, S_SET, IF_BOTH);                                                                \
-        tmp = (double *)xcalloc(c, nValues + 1, sizeof(double));                                     \
-        if (!tmp) return fmi3Error;                                                                  \
-        for (i = 0; i < nValues; i++) tmp[i] = (EXPR);                                               \
-        st = set_numbers(c, #NAME, valueReferences, nValueReferences, nValues, TYPE, tmp);           \
-        xfree(c, tmp);                                                                               \
-        return st;                                                                                   \
+        ENTER("fmi3Get" #T, S_READ, IF_BOTH);                                                        \
+        return convert_numbers(c, "fmi3Get" #T, valueReferences, nValueReferences, nValues, &CONV, 0, values, NULL); \
+    }                                                                                                \
+    fmi3Status fmi3Set##T(fmi3Instance instance, const fmi3ValueReference valueReferences[], size_t nValueReferences, \
+                          const CTYPE values[], size_t nValues)                                      \
+    {                                                                                                \
+        ENTER("fmi3Set" #T, S_SET, IF_BOTH);                                                         \
+        return convert_numbers(c, "fmi3Set" #T, valueReferences, nValueReferences, nValues, &CONV, 1, NULL, values); \
     }
 
-CONV_SETTER(fmi3SetInt32, fmi3Int32, T_INT, (double)values[i])
-CONV_SETTER(fmi3SetInt64, fmi3Int64, T_INT, (double)values[i])
-CONV_SETTER(fmi3SetBoolean, fmi3Boolean, T_BOOL, values[i] ? 1.0 : 0.0)
+CONV_ACCESSORS(Int32, fmi3Int32, CONV_INT32)
+CONV_ACCESSORS(Int64, fmi3Int64, CONV_INT64)
+CONV_ACCESSORS(Boolean, fmi3Boolean, CONV_BOOL)
 
 fmi3Status fmi3SetString(fmi3Instance instance, const fmi3ValueReference valueReferences[], size_t nValueReferences,
                          const fmi3String values[], size_t nValues)
