@@ -89,13 +89,19 @@ int lg_exit_initialization(inst_t *c)
 
 /* ---- Co-Simulation ---------------------------------------------------------------------------- */
 
-static int cs_rhs(void *user, double t, const double *x, double *dx)
+/* the solver's point (t, x) into the instance: the algebraics and the indicator memo are stale */
+static void cs_set_point(inst_t *c, double t, const double *x)
 {
-    inst_t *c = (inst_t *)user;
     c->t = t;
     memcpy(c->Y, x, sizeof(double) * M->nx);
     c->dirty = 1;
     c->zmemo_cur = 0;
+}
+
+static int cs_rhs(void *user, double t, const double *x, double *dx)
+{
+    inst_t *c = (inst_t *)user;
+    cs_set_point(c, t, x);
     if (compute(c)) return 1;
     M->deriv(eval_time(c), c->Y, c->P, dx);
     {
@@ -148,10 +154,7 @@ static int cs_ind(void *user, double t, const double *x, double *z)
         export_indicators(c, c->z, z);
         return 0;
     }
-    c->t = t;
-    memcpy(c->Y, x, sizeof(double) * M->nx);
-    c->dirty = 1;
-    c->zmemo_cur = 0;
+    cs_set_point(c, t, x);
     /* relations on states, time and parameters only: no need to solve the continuous equations
      * (the algebraics stay marked for recomputation) */
     if (M->roots_states_only) {
