@@ -17,6 +17,7 @@
 #include <string.h>
 
 #include "fmi2Functions.h"
+#include "loader_common.h"
 
 static void logger(fmi2ComponentEnvironment env, fmi2String name, fmi2Status status, fmi2String category,
                    fmi2String message, ...)
@@ -30,35 +31,26 @@ static void logger(fmi2ComponentEnvironment env, fmi2String name, fmi2Status sta
     fputc('\n', stderr);
 }
 
-#define LOAD(name) \
-    name##TYPE *name = (name##TYPE *)dlsym(lib, #name); \
-    if (!name) { fprintf(stderr, "missing symbol %s\n", #name); return 3; }
-
-#define CHECK(call) \
-    do { fmi2Status st_ = (call); \
-         if (st_ > fmi2Warning) { fprintf(stderr, "%s failed: %d\n", #call, (int)st_); return 4; } } while (0)
-
 int main(int argc, char **argv)
 {
     void *lib;
     const char *guid, *res;
     double tstop;
-    int nx, nz, nvr, i;
-    fmi2ValueReference vr[64];
+    int nx, nz, nvr;
+    fmi2ValueReference vr[MAX_VRS];
     fmi2CallbackFunctions cb = {logger, calloc, free, NULL, NULL};
     if (argc < 9) {
         fprintf(stderr, "usage: %s BINARY.so MODEL_IDENTIFIER GUID RESOURCE_URI STOP_TIME NX NZ VR...\n", argv[0]);
         return 2;
     }
-    lib = dlopen(argv[1], RTLD_NOW | RTLD_LOCAL);
-    if (!lib) { fprintf(stderr, "dlopen: %s\n", dlerror()); return 3; }
+    lib = open_library(argv[1]);
+    if (!lib) return 3;
     guid = argv[3];
     res = argv[4];
     tstop = atof(argv[5]);
     nx = atoi(argv[6]);
     nz = atoi(argv[7]);
-    nvr = argc - 8 < 64 ? argc - 8 : 64;
-    for (i = 0; i < nvr; i++) vr[i] = (fmi2ValueReference)strtoul(argv[8 + i], NULL, 10);
+    nvr = read_vrs(argc, argv, 8, vr);
     {
         LOAD(fmi2GetVersion)
         LOAD(fmi2GetTypesPlatform)
@@ -82,7 +74,7 @@ int main(int argc, char **argv)
         LOAD(fmi2GetDerivatives)
         LOAD(fmi2GetEventIndicators)
         fmi2Component c;
-        double t, h, values[64];
+        double t, h, values[MAX_VRS];
         printf("version %s platform %s\n", fmi2GetVersion(), fmi2GetTypesPlatform());
 
         /* ---- Co-Simulation ---- */
@@ -108,7 +100,7 @@ int main(int argc, char **argv)
             t += step;
         }
         CHECK(fmi2GetReal(c, vr, (size_t)nvr, values));
-        for (i = 0; i < nvr; i++) printf("CS %u %.12g\n", (unsigned)vr[i], values[i]);
+        print_values("CS", vr, nvr, values);
         fmi2Terminate(c);
         fmi2FreeInstance(c);
 
@@ -132,19 +124,16 @@ int main(int argc, char **argv)
             t = 0.0;
             h = 1e-4;
             while (t < tstop - 1e-12 && !term) {
-                int state_event = 0, time_event;
-                double tn = t + h;
+                int state_event, time_event;
+                double tn = euler_step_end(t, h, ev.nextEventTimeDefined, ev.nextEventTime, tstop);
                 fmi2Boolean enter = fmi2False, stop = fmi2False;
-                if (ev.nextEventTimeDefined && ev.nextEventTime < tn) tn = ev.nextEventTime;
-                if (tn > tstop) tn = tstop;
                 CHECK(fmi2GetDerivatives(c, dx, (size_t)nx));
-                for (i = 0; i < nx; i++) x[i] += (tn - t) * dx[i];
+                euler_update(x, dx, (size_t)nx, tn - t);
                 t = tn;
                 CHECK(fmi2SetTime(c, t));
                 CHECK(fmi2SetContinuousStates(c, x, (size_t)nx));
                 CHECK(fmi2GetEventIndicators(c, z, (size_t)nz));
-                for (i = 0; i < nz; i++)
-                    if ((zp[i] > 0 && z[i] <= 0) || (zp[i] < 0 && z[i] >= 0)) state_event = 1;
+                state_event = sign_changed(zp, z, (size_t)nz);
                 CHECK(fmi2CompletedIntegratorStep(c, fmi2True, &enter, &stop));
                 if (stop) break;
                 time_event = ev.nextEventTimeDefined && fabs(t - ev.nextEventTime) < 1e-12;
@@ -160,7 +149,7 @@ int main(int argc, char **argv)
                 memcpy(zp, z, sizeof(double) * (size_t)nz);
             }
             CHECK(fmi2GetReal(c, vr, (size_t)nvr, values));
-            for (i = 0; i < nvr; i++) printf("ME %u %.12g\n", (unsigned)vr[i], values[i]);
+            print_values("ME", vr, nvr, values);
             fmi2Terminate(c);
             fmi2FreeInstance(c);
             free(x); free(dx); free(z); free(zp);

@@ -17,6 +17,7 @@
 #include <string.h>
 
 #include "fmi3Functions.h"
+#include "loader_common.h"
 
 static void logger(fmi3InstanceEnvironment env, fmi3Status status, fmi3String category, fmi3String message)
 {
@@ -24,31 +25,22 @@ static void logger(fmi3InstanceEnvironment env, fmi3Status status, fmi3String ca
     fprintf(stderr, "[%d %s] %s\n", (int)status, category ? category : "", message ? message : "");
 }
 
-#define LOAD(name) \
-    name##TYPE *name = (name##TYPE *)dlsym(lib, #name); \
-    if (!name) { fprintf(stderr, "missing symbol %s\n", #name); return 3; }
-
-#define CHECK(call) \
-    do { fmi3Status st_ = (call); \
-         if (st_ > fmi3Warning) { fprintf(stderr, "%s failed: %d\n", #call, (int)st_); return 4; } } while (0)
-
 int main(int argc, char **argv)
 {
     void *lib;
     const char *token;
     double tstop;
-    int nvr, i;
-    fmi3ValueReference vr[64];
+    int nvr;
+    fmi3ValueReference vr[MAX_VRS];
     if (argc < 5) {
         fprintf(stderr, "usage: %s BINARY.so INSTANTIATION_TOKEN STOP_TIME VR...\n", argv[0]);
         return 2;
     }
-    lib = dlopen(argv[1], RTLD_NOW | RTLD_LOCAL);
-    if (!lib) { fprintf(stderr, "dlopen: %s\n", dlerror()); return 3; }
+    lib = open_library(argv[1]);
+    if (!lib) return 3;
     token = argv[2];
     tstop = atof(argv[3]);
-    nvr = argc - 4 < 64 ? argc - 4 : 64;
-    for (i = 0; i < nvr; i++) vr[i] = (fmi3ValueReference)strtoul(argv[4 + i], NULL, 10);
+    nvr = read_vrs(argc, argv, 4, vr);
     {
         LOAD(fmi3GetVersion)
         LOAD(fmi3InstantiateCoSimulation)
@@ -71,7 +63,7 @@ int main(int argc, char **argv)
         LOAD(fmi3GetNumberOfContinuousStates)
         LOAD(fmi3GetNumberOfEventIndicators)
         fmi3Instance c;
-        double t, h, values[64];
+        double t, h, values[MAX_VRS];
         printf("version %s\n", fmi3GetVersion());
 
         /* ---- Co-Simulation ---- */
@@ -90,7 +82,7 @@ int main(int argc, char **argv)
             t += step;
         }
         CHECK(fmi3GetFloat64(c, vr, (size_t)nvr, values, (size_t)nvr));
-        for (i = 0; i < nvr; i++) printf("CS %u %.12g\n", (unsigned)vr[i], values[i]);
+        print_values("CS", vr, nvr, values);
         fmi3Terminate(c);
         fmi3FreeInstance(c);
 
@@ -115,19 +107,16 @@ int main(int argc, char **argv)
             t = 0.0;
             h = 1e-4;
             while (t < tstop - 1e-12 && !term) {
-                int state_event = 0, time_event;
-                double tn = t + h;
+                int state_event, time_event;
+                double tn = euler_step_end(t, h, tdef, tnext, tstop);
                 fmi3Boolean enter = fmi3False, stop = fmi3False;
-                if (tdef && tnext < tn) tn = tnext;
-                if (tn > tstop) tn = tstop;
                 CHECK(fmi3GetContinuousStateDerivatives(c, dx, nx));
-                for (i = 0; i < (int)nx; i++) x[i] += (tn - t) * dx[i];
+                euler_update(x, dx, nx, tn - t);
                 t = tn;
                 CHECK(fmi3SetTime(c, t));
                 CHECK(fmi3SetContinuousStates(c, x, nx));
                 CHECK(fmi3GetEventIndicators(c, z, nz));
-                for (i = 0; i < (int)nz; i++)
-                    if ((zp[i] > 0 && z[i] <= 0) || (zp[i] < 0 && z[i] >= 0)) state_event = 1;
+                state_event = sign_changed(zp, z, nz);
                 CHECK(fmi3CompletedIntegratorStep(c, fmi3True, &enter, &stop));
                 if (stop) break;
                 time_event = tdef && fabs(t - tnext) < 1e-12;
@@ -143,7 +132,7 @@ int main(int argc, char **argv)
                 memcpy(zp, z, sizeof(double) * nz);
             }
             CHECK(fmi3GetFloat64(c, vr, (size_t)nvr, values, (size_t)nvr));
-            for (i = 0; i < nvr; i++) printf("ME %u %.12g\n", (unsigned)vr[i], values[i]);
+            print_values("ME", vr, nvr, values);
             fmi3Terminate(c);
             fmi3FreeInstance(c);
             free(x); free(dx); free(z); free(zp);
