@@ -28,9 +28,9 @@ import numpy as np
 import pytest
 
 fmpy = pytest.importorskip("fmpy")
-from fmpy import extract, read_model_description  # noqa: E402
-from fmpy.fmi3 import FMU3Model, FMU3Slave  # noqa: E402
+from fmpy import read_model_description  # noqa: E402
 from fmpy.validation import validate_fmu  # noqa: E402
+from fmu_instance import FMUInstance  # noqa: E402
 
 from landinggear.build import build_fmu  # noqa: E402
 from landinggear.harness import arrays  # noqa: E402
@@ -55,32 +55,10 @@ def fmus(tmp_path_factory):
             for k, m in MODELS.items() for v in (2, 3)}
 
 
-class Slave:
-    """An fmpy FMU3Slave with a logger that keeps the messages."""
-
-    def __init__(self, fmu, event_mode=False, early_return=False, kind="CS"):
-        self.md = read_model_description(str(fmu))
-        self.dir = extract(str(fmu))
-        self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
-        self.log: list[str] = []
-        cls = FMU3Slave if kind == "CS" else FMU3Model
-        ident = (self.md.coSimulation if kind == "CS" else self.md.modelExchange).modelIdentifier
-        self.f = cls(guid=self.md.guid, unzipDirectory=self.dir, modelIdentifier=ident, instanceName="t3")
-
-        def logger(env, status, category, message):
-            self.log.append(message.decode() if isinstance(message, bytes) else str(message))
-
-        if kind == "CS":
-            self.f.instantiate(eventModeUsed=event_mode, earlyReturnAllowed=early_return, logMessage=logger)
-        else:
-            self.f.instantiate(logMessage=logger)
-
-    def get(self, names):
-        return self.f.getFloat64([self.vr[n] for n in names])
-
-    def close(self):
-        self.f.freeInstance()
-        shutil.rmtree(self.dir, ignore_errors=True)
+def Slave(fmu, event_mode=False, early_return=False, kind="CS") -> FMUInstance:
+    """An instance of a 3.0 FMU (fmpy FMU3Slave, or FMU3Model for kind "ME") that keeps its log."""
+    flags = {"eventModeUsed": event_mode, "earlyReturnAllowed": early_return} if kind == "CS" else {}
+    return FMUInstance(fmu, kind, "t3", **flags)
 
 
 def test_fmi3_fmus_validate_and_carry_build_description(fmus):

@@ -22,17 +22,15 @@ from __future__ import annotations
 
 import ctypes
 import math
-import shutil
 
 import numpy as np
 import pytest
 
 fmpy = pytest.importorskip("fmpy")
-from fmpy import calloc, extract, free, read_model_description  # noqa: E402
+from fmpy import read_model_description  # noqa: E402
 from fmpy.fmi1 import FMICallException  # noqa: E402
-from fmpy.fmi2 import (FMU2Model, FMU2Slave, fmi2CallbackAllocateMemoryTYPE,  # noqa: E402
-                       fmi2CallbackFreeMemoryTYPE, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE)
 from fmpy.validation import validate_fmu  # noqa: E402
+from fmu_instance import FMUInstance  # noqa: E402
 
 
 DD = "LandingGear.Tests.FMUState.DirectionalDerivatives"
@@ -59,29 +57,11 @@ def fmus(fmu_of):
     return {k: fmu_of(m) for k, m in MODELS.items()}
 
 
-class Instance:
-    """An instantiated FMU (fmpy) with a logger that keeps the messages."""
+class Instance(FMUInstance):
+    """An instantiated 2.0 FMU (fmpy) with a logger that keeps the messages."""
 
     def __init__(self, fmu, kind="CS", name="inst"):
-        self.md = read_model_description(str(fmu))
-        self.dir = extract(str(fmu))
-        self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
-        self.messages = []
-        cls = FMU2Slave if kind == "CS" else FMU2Model
-        ident = (self.md.coSimulation if kind == "CS" else self.md.modelExchange).modelIdentifier
-        self.f = cls(guid=self.md.guid, unzipDirectory=self.dir, modelIdentifier=ident, instanceName=name)
-
-        def logger(env, inst, status, cat, msg):
-            self.messages.append((status, msg.decode() if isinstance(msg, bytes) else str(msg)))
-
-        cb = fmi2CallbackFunctions()
-        cb.logger = fmi2CallbackLoggerTYPE(logger)
-        cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-        cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-        # (no fmpy.logging.addLoggerProxy: it replaces one process-wide logger; our FMUs pass the
-        # message already formatted)
-        self._cb = cb
-        self.f.instantiate(callbacks=cb)
+        super().__init__(fmu, kind, name)
         self.nx = self.md.numberOfContinuousStates
         self.nz = self.md.numberOfEventIndicators
 
@@ -91,9 +71,6 @@ class Instance:
         for k, v in (params or {}).items():
             self.f.setReal([self.vr[k]], [v])
         self.f.exitInitializationMode()
-
-    def get(self, names):
-        return list(self.f.getReal([self.vr[n] for n in names]))
 
     def get_discrete(self, name):
         typ = next(v.type for v in self.md.modelVariables if v.name == name)
@@ -108,8 +85,7 @@ class Instance:
             self.f.terminate()
         except Exception:
             pass
-        self.f.freeInstance()
-        shutil.rmtree(self.dir, ignore_errors=True)
+        super().close()
 
 
 def _cs_run(inst, t, t_end, dt, outs, disc=None):

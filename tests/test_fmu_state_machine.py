@@ -11,16 +11,13 @@ from __future__ import annotations
 
 import ctypes
 import math
-import shutil
 
 import numpy as np
 import pytest
 
 fmpy = pytest.importorskip("fmpy")
-from fmpy import calloc, extract, free, read_model_description  # noqa: E402
 from fmpy.fmi1 import FMICallException  # noqa: E402
-from fmpy.fmi2 import (FMU2Model, FMU2Slave, fmi2CallbackAllocateMemoryTYPE,  # noqa: E402
-                       fmi2CallbackFreeMemoryTYPE, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE)
+from fmu_instance import FMUInstance  # noqa: E402
 
 from landinggear.build import build_fmu  # noqa: E402
 
@@ -33,25 +30,9 @@ def fmu(tmp_path_factory):
     return build_fmu(MODEL, out_dir=tmp_path_factory.mktemp("sm_fmus"), compiler="rumoca", opt="-O1")
 
 
-class Inst:
+class Inst(FMUInstance):
     def __init__(self, fmu, kind):
-        self.md = read_model_description(str(fmu))
-        self.dir = extract(str(fmu))
-        self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
-        self.log: list[str] = []
-        cls = FMU2Slave if kind == "CS" else FMU2Model
-        ident = (self.md.coSimulation if kind == "CS" else self.md.modelExchange).modelIdentifier
-        self.f = cls(guid=self.md.guid, unzipDirectory=self.dir, modelIdentifier=ident, instanceName="sm")
-
-        def logger(env, inst, status, cat, msg):
-            self.log.append(msg.decode() if isinstance(msg, bytes) else str(msg))
-
-        cb = fmi2CallbackFunctions()
-        cb.logger = fmi2CallbackLoggerTYPE(logger)
-        cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-        cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-        self._cb = cb
-        self.f.instantiate(callbacks=cb)
+        super().__init__(fmu, kind, "sm")
 
     def refused(self, call, *args, words=()):
         """call(*args) returns fmi2Error (3) and the last message names the function and words"""
@@ -63,10 +44,6 @@ class Inst:
         for w in words:
             assert w in msg, (w, msg)
         return msg
-
-    def close(self):
-        self.f.freeInstance()
-        shutil.rmtree(self.dir, ignore_errors=True)
 
 
 def test_cs_calls_out_of_order_are_refused_and_the_instance_stays_usable(fmu):
