@@ -49,6 +49,9 @@ import sys
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from landinggear.fmu.algorithms import tokenize  # one Modelica lexer (tokens: kind, text, start, end, line)
+from landinggear.mosource import within_clause
+
 OLD_VERSION = "0.1.0"
 NEW_VERSION = "0.2.0"
 L = "LandingGear"
@@ -168,11 +171,6 @@ BEGIN, END = "<!-- relayout:begin -->", "<!-- relayout:end -->"
 # Modelica source: tokens with offsets, and the class table
 # ---------------------------------------------------------------------------------------------
 
-TOKEN_RE = re.compile(r"""
-    (?P<ws>\s+) | (?P<lcomment>//[^\n]*) | (?P<bcomment>/\*.*?\*/) | (?P<string>"(?:[^"\\]|\\.)*")
-  | (?P<qident>'(?:[^'\\]|\\.)*') | (?P<number>\d+(?:\.\d*)?(?:[eE][-+]?\d+)?|\.\d+(?:[eE][-+]?\d+)?)
-  | (?P<ident>[A-Za-z_][A-Za-z0-9_]*) | (?P<op>==|<>|<=|>=|:=|\.[-+*/^]|.)
-""", re.S | re.X)
 CLASS_KW = {"model", "block", "connector", "record", "function", "package", "type", "class"}
 PREFIX_KW = {"partial", "encapsulated", "final", "replaceable", "redeclare", "inner", "outer", "expandable",
              "impure", "pure", "operator"}
@@ -182,22 +180,6 @@ NOT_NAMES = {"end", "if", "then", "else", "elseif", "for", "loop", "in", "while"
              "equation", "algorithm", "protected", "public", "within", "import", "extends", "connect",
              "return", "break", "assert", "terminate", "reinit", "noEvent", "smooth", "String", "Integer",
              "Real", "Boolean", "enumeration", "inner", "outer", "redeclare", "replaceable", "constrainedby"}
-
-
-@dataclass
-class Tok:
-    kind: str
-    text: str
-    start: int
-    end: int
-
-
-def tokenize(text: str) -> list[Tok]:
-    out = []
-    for m in TOKEN_RE.finditer(text):
-        if m.lastgroup not in ("ws", "lcomment", "bcomment"):
-            out.append(Tok(m.lastgroup, m.group(0), m.start(), m.end()))
-    return out
 
 
 @dataclass
@@ -227,16 +209,7 @@ class Scan:
 def scan_file(path: Path, classes: dict[str, Cls], lib_dir: Path) -> Scan:
     text = path.read_text(encoding="utf-8")
     toks = tokenize(text)
-    within = ""
-    i = 0
-    if toks and toks[0].text == "within":
-        j = 1
-        parts = []
-        while j < len(toks) and toks[j].text != ";":
-            parts.append(toks[j].text)
-            j += 1
-        within = "".join(parts)
-        i = j + 1
+    within, i = within_clause(toks)
     rel = path.relative_to(lib_dir.parent).with_suffix("")
     own = ".".join(rel.parts[:-1] if rel.parts[-1] == "package" else rel.parts)
     stack: list[str] = []

@@ -106,6 +106,19 @@ def tokenize(text: str) -> list[Token]:
     return out
 
 
+def within_clause(toks) -> tuple[str, int]:
+    """The package named by a leading ``within A.B;`` of a token list (any tokens with ``.text``)
+    and the index of the token after its ``;``: ("", 0) when the file has no within clause."""
+    if not toks or toks[0].text != "within":
+        return "", 0
+    j = 1
+    parts = []
+    while j < len(toks) and toks[j].text != ";":
+        parts.append(toks[j].text)
+        j += 1
+    return "".join(parts), j + 1
+
+
 class _Reader:
     def __init__(self, tokens: list[Token], file: Path):
         self.t = tokens
@@ -355,8 +368,9 @@ def _parse_component(r: _Reader, cls: ClassDef, protected: bool) -> None:
         return
 
 
-def parse_file(path: Path, scope: str) -> list[ClassDef]:
-    tokens = tokenize(path.read_text(encoding="utf-8"))
+def parse_file(path: Path, scope: str, text: str | None = None) -> list[ClassDef]:
+    """The classes of a file (``text``: its content when the caller has read it already)."""
+    tokens = tokenize(path.read_text(encoding="utf-8") if text is None else text)
     r = _Reader(tokens, path)
     out: list[ClassDef] = []
     # skip 'within X;'

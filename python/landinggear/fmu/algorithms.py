@@ -46,6 +46,7 @@ from pathlib import Path
 
 from ..mosource import _TOKEN_RE, CLASS_KEYWORDS  # one Modelica lexer for the source scanner and this
 from ..mosource import PREFIXES as CLASS_PREFIXES
+from ..mosource import within_clause
 from .cgen import UnsupportedConstruct, cnum
 
 FN_PREFIX = "lgAlgorithm_"
@@ -518,23 +519,20 @@ def display_path(p: Path) -> str:
         return str(p)
 
 
-def scan_file(path: Path, scope: str = "") -> list[Section]:
-    """The algorithm sections of the models/blocks/classes of a file (functions' are rumoca's)."""
-    text = path.read_text(encoding="utf-8")
+def scan_file(path: Path, scope: str = "", text: str | None = None) -> list[Section]:
+    """The algorithm sections of the models/blocks/classes of a file (functions' are rumoca's);
+    ``text``: the file's content when the caller has read it already."""
+    if text is None:
+        text = path.read_text(encoding="utf-8")
     if "algorithm" not in text:
         return []
     toks = tokenize(text)
     out: list[Section] = []
     stack: list[tuple[str, str]] = []  # (full name, restriction)
-    i, opened = 0, -1
-    if toks and toks[0].text == "within":
-        j = 1
-        parts = []
-        while j < len(toks) and toks[j].text != ";":
-            parts.append(toks[j].text)
-            j += 1
-        scope = "".join(parts)
-        i = j + 1
+    opened = -1
+    within, i = within_clause(toks)
+    if i:
+        scope = within
     while i < len(toks):
         s = toks[i].text
         if s == "end" and i + 2 < len(toks) and toks[i + 2].text == ";" and stack \
