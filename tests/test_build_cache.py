@@ -12,7 +12,7 @@ import pytest
 pytest.importorskip("rumoca")
 
 from landinggear import build  # noqa: E402
-from landinggear.fmu import RUMOCA_RENDERS, codecache  # noqa: E402
+from landinggear.fmu import RUMOCA_RENDERS, codecache, sourcedeps  # noqa: E402
 
 LIB = '''package TinyLib "a tiny library next to the model"
   function decay "rate of an exponential decay"
@@ -128,3 +128,147 @@ def test_forced_build_compiles_again(tiny):
     _build(file, tmp / "a")
     _, n = _build(file, tmp / "a", force=True)
     assert n >= 1
+
+
+# ---- per-model dependency sets (fmu.sourcedeps) ------------------------------------------------
+
+OTHER = '''package Other "a library next to the model that Tiny does not use"
+  function grow "rate of an exponential growth"
+    input Real x;
+    output Real r;
+  algorithm
+    r := x;
+  end grow;
+end Other;
+'''
+
+
+def test_editing_a_file_the_model_does_not_use_keeps_its_entry(tiny):
+    file, tmp = tiny
+    other = file.parent / "Other.mo"
+    other.write_text(OTHER)
+    _, n = _build(file, tmp / "a")
+    assert n >= 1
+    k0 = codecache.key("Tiny", file)
+    # Other.mo is on the model's library path, but no class of it is named by Tiny or TinyLib
+    other.write_text(OTHER.replace("r := x;", "r := 2*x;"))
+    assert codecache.key("Tiny", file) == k0
+    codecache._MEMO.clear()
+    _, n = _build(file, tmp / "a")
+    assert n == 0
+    assert len(list((tmp / "cache").glob("Tiny-*.pkl"))) == 1
+    # TinyLib.mo declares TinyLib, which Tiny.mo names: its edit compiles again
+    (file.parent / "TinyLib.mo").write_text(LIB.replace("r := -k*x;", "r := -2*k*x;"))
+    assert codecache.key("Tiny", file) != k0
+    _, n = _build(file, tmp / "a")
+    assert n >= 1
+
+
+def test_a_class_appearing_under_a_name_the_model_uses_changes_the_key(tiny):
+    """A new top-level class ``decay`` next to the model could change what ``TinyLib.decay`` or a
+    plain ``decay`` resolves to: the set follows names, so the new file joins it."""
+    file, _ = tiny
+    k0 = codecache.key("Tiny", file)
+    (file.parent / "decay.mo").write_text('function decay\n  input Real x;\n  input Real k;\n  output Real r;\n'
+                                          'algorithm\n  r := 0;\nend decay;\n')
+    assert codecache.key("Tiny", file) != k0
+    (file.parent / "Unrelated.mo").write_text("model Unrelated\n  Real y = 1;\nend Unrelated;\n")
+    k1 = codecache.key("Tiny", file)
+    (file.parent / "Unrelated.mo").write_text("model Unrelated\n  Real y = 2;\nend Unrelated;\n")
+    assert codecache.key("Tiny", file) == k1
+
+
+def test_without_a_dependency_set_every_source_counts(tiny, monkeypatch):
+    file, _ = tiny
+    other = file.parent / "Other.mo"
+    other.write_text(OTHER)
+    monkeypatch.setattr(sourcedeps, "dependencies", lambda model, file=None: None)
+    k0 = codecache.key("Tiny", file)
+    other.write_text(OTHER.replace("r := x;", "r := 2*x;"))
+    assert codecache.key("Tiny", file) != k0
+    monkeypatch.undo()
+    # a library model that no file declares has no set either: the whole library counts
+    assert sourcedeps.dependencies("LandingGear.NoSuchModel") is None
+    assert sourcedeps.dependencies("LandingGear.Examples.DropTest") is not None
+
+
+@pytest.fixture
+def library_copy(tmp_path, monkeypatch):
+    """The library copied to a folder of its own, which the build reads instead of modelica/."""
+    import shutil
+
+    from landinggear import library
+
+    root = tmp_path / "modelica"
+    shutil.copytree(library.MODELICA_ROOT, root, ignore=shutil.ignore_patterns("__pycache__"))
+    monkeypatch.setattr(library, "MODELICA_ROOT", root)
+    monkeypatch.setattr(library, "LIBRARY_DIR", root / "LandingGear")
+    return root / "LandingGear"
+
+
+def _labels(model):
+    return {label for label, _ in sourcedeps.dependencies(model)}
+
+
+def test_a_library_model_keeps_its_key_when_a_component_it_does_not_use_changes(library_copy):
+    drop = "LandingGear.Examples.DropTest"
+    labels = _labels(drop)
+    # the model, the classes it instantiates and their packages (Examples/DropTest.mo: a strut,
+    # the tyre's load-deflection law, sprung and unsprung masses, Units)
+    for f in ("Examples/DropTest.mo", "Examples/DropTestData.mo", "Examples/package.mo", "package.mo",
+              "ShockAbsorbers/OleoPneumaticStrut.mo", "Tyres/Vertical.mo", "Airframe/Vertical.mo", "Units.mo"):
+        assert "lib:LandingGear/" + f in labels, f
+    # not the brakes, the steering or the test models
+    for f in ("Brakes/MultiDiscBrake.mo", "Steering.mo", "Tests/Hybrid.mo", "BrakeHydraulics/ServoValve.mo"):
+        assert "lib:LandingGear/" + f not in labels, f
+    d0 = codecache.sources_digest(drop)
+    brake = library_copy / "Brakes" / "MultiDiscBrake.mo"
+    brake.write_text(brake.read_text().replace("end MultiDiscBrake;", "  Real unused = 0;\nend MultiDiscBrake;"))
+    assert codecache.sources_digest(drop) == d0
+    strut = library_copy / "ShockAbsorbers" / "OleoPneumaticStrut.mo"
+    strut.write_text(strut.read_text() + "\n")
+    assert codecache.sources_digest(drop) != d0
+
+
+def test_a_class_that_would_shadow_a_name_of_the_model_changes_its_key(library_copy):
+    """DropTest (within LandingGear.Examples) names LandingGear.ShockAbsorbers.OleoPneumaticStrut:
+    a class LandingGear.Examples.LandingGear would be found first (inner scopes first, MLS 5.3.1)
+    and take that name over; its file joins the set. A class of the same name in a package the
+    lookup does not pass through does not."""
+    drop = "LandingGear.Examples.DropTest"
+    d0 = codecache.sources_digest(drop)
+    (library_copy / "Brakes" / "LandingGear.mo").write_text("within LandingGear.Brakes;\npackage LandingGear\n"
+                                                            "end LandingGear;\n")
+    assert codecache.sources_digest(drop) == d0
+    (library_copy / "Examples" / "LandingGear.mo").write_text("within LandingGear.Examples;\npackage LandingGear\n"
+                                                              "end LandingGear;\n")
+    assert "lib:LandingGear/Examples/LandingGear.mo" in _labels(drop)
+    assert codecache.sources_digest(drop) != d0
+
+
+def test_every_file_the_build_reads_is_in_the_set():
+    """Against the build's own resolution: the files of the classes fmu.algorithms finds a model
+    uses (components, extends, redeclared choices), and for a few models the files rumoca compiled
+    (each source of the IR matches a file of the set)."""
+    from landinggear import library
+    from landinggear.fmu import algorithms, make_locator, render_ir
+
+    classes = library.parsed_classes()
+    models = library.models("LandingGear.Examples") + library.models("LandingGear.Tests")
+    sizes = []
+    for model in models:
+        deps = set(sourcedeps.dependency_files(model))
+        used = {classes[c].file for c in algorithms._used_classes(classes, model) if c in classes}
+        assert used <= deps, (model, sorted(map(str, used - deps)))
+        sizes.append(len(deps))
+    n_all = len(sourcedeps.library_sources())
+    assert max(sizes) < n_all / 2  # (7 to 76 of 281 files)
+    for model in ("LandingGear.Examples.DropTest", "LandingGear.Examples.AntiSkidLanding",
+                  "LandingGear.Tests.Hybrid.BouncingBall"):
+        deps = [f for f in sourcedeps.dependency_files(model) if f.suffix == ".mo"]
+        ir = render_ir(library.load(model))
+        locate = make_locator(ir, None, deps)
+        spans = [(v.get("declaration") or {}).get("span") for v in ir["dae"]["variables"]]
+        spans += [(f.get("declaration") or {}).get("span") for f in ir["dae"].get("functions", []) or []]
+        for sp in filter(None, spans):
+            assert locate(sp).startswith("modelica/"), (model, sp)  # found among the set's files

@@ -322,12 +322,14 @@ def _enum_info(m, dae) -> dict:
     return info
 
 
-def make_locator(ir: dict, file_hint: Path | None = None):
+def make_locator(ir: dict, file_hint: Path | None = None, files: list | None = None):
     """Map a rumoca span {source, start, end} to 'file:line:col'.
 
     rumoca identifies a source by a hash; we find the file by checking, for the variables
     declared in that source, that the library file's text at the declaration span holds the
-    variable's name."""
+    variable's name. ``files``: the library files to search (default: all), so that a build
+    reads only the files of the model's dependency set (:mod:`.sourcedeps`; a file outside it
+    could otherwise match by chance and give its text to the messages in ``model.c``)."""
     from .. import library
 
     samples: dict = {}
@@ -342,7 +344,8 @@ def make_locator(ir: dict, file_hint: Path | None = None):
         sp = (f.get("declaration") or {}).get("span") or {}
         if sp.get("source") is not None:
             samples.setdefault(sp["source"], []).append((f["name"].split(".")[-1], sp.get("start", 0), sp.get("end", 0)))
-    files = ([Path(file_hint)] if file_hint else []) + sorted(library.LIBRARY_DIR.rglob("*.mo"))
+    files = ([Path(file_hint)] if file_hint else []) + sorted(library.LIBRARY_DIR.rglob("*.mo") if files is None
+                                                               else files)
     cache: dict = {}
 
     def find(src):
@@ -431,7 +434,7 @@ def _generate_code(model: str, file: Path | str | None = None, overrides: dict |
     """The rumoca part of a build: compile ``model``, find its structural parameters (recompiles) and
     generate ``model.c``; (C source, ModelInfo with its structural table)."""
     from .. import library
-    from . import algorithms, modelgen
+    from . import algorithms, modelgen, sourcedeps
 
     try:
         prepared = algorithms.load(model, file=file)  # algorithm sections taken over (fmu.algorithms)
@@ -445,7 +448,10 @@ def _generate_code(model: str, file: Path | str | None = None, overrides: dict |
         ident = identifier_for(model)
         loops = structural_loop_parameters(m, ir)
         values = _param_values(m)
-        loc = make_locator(ir, Path(file) if file else None)
+        deps = sourcedeps.dependency_files(model, Path(file) if file else None)
+        loc = make_locator(ir, Path(file) if file else None,
+                           None if deps is None else [f for f in deps if f.suffix == ".mo"
+                                                      and Path(library.LIBRARY_DIR) in f.parents])
         enums = _enum_info(m, ir["dae"])
         src, info = modelgen.generate(ir, model, ident, values, locate=loc, enum_info=enums,
                                       structural=loops, algorithms=prepared.plans)

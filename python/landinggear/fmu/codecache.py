@@ -7,9 +7,12 @@ done once per model and kept under ``build/codegen/`` keyed by a hash of exactly
 
 - the FMI 2.0 and 3.0 FMUs of a model share one compile (the second build reads the first's entry);
 - a build after a change of the C runtime, the XML writer or the FMI layer does no rumoca work;
-- a change of any ``.mo`` file of the library (or of the user's file and its directory), of the
-  rumoca version, of the generator (``fmu/*.py``), the target templates or the runtime headers the
-  generator reads gives another key: the model is compiled again.
+- a change of a ``.mo`` file the model can depend on (its dependency set, :mod:`.sourcedeps`: the
+  files of the classes it names, transitively, their enclosing packages, and the algorithm sections
+  the build numbers library-wide; every source of the library and of the user's directory when the
+  set cannot be determined), of the rumoca version, of the generator (``fmu/*.py``), the target
+  templates or the runtime headers the generator reads gives another key: the model is compiled
+  again. Editing a component compiles again only the models whose set holds its file.
 
 ``LANDINGGEAR_CODEGEN_CACHE=off`` disables the cache (every build compiles); the directory is
 ``$LANDINGGEAR_CODEGEN_CACHE`` when that names one.
@@ -71,18 +74,31 @@ def user_sources(file: Path) -> bytes:
     return b"\0".join(out)
 
 
+def sources_digest(model: str, file=None) -> bytes:
+    """The Modelica sources the generated code of ``model`` depends on: the files of its dependency
+    set (:func:`.sourcedeps.dependencies`, labels and contents), or, when that set cannot be
+    determined, every source of the library and of the user's directory."""
+    from .. import library
+    from . import sourcedeps
+
+    deps = sourcedeps.dependencies(model, Path(file) if file is not None else None)
+    if deps is None:
+        out = [b"all", library.library_stamp(library.LIBRARY_DIR).encode()]
+        return b"\0".join(out + ([user_sources(file)] if file is not None else []))
+    h = hashlib.sha256(b"deps")
+    for label, data in deps:
+        h.update(label.encode() + b"\0" + hashlib.sha256(data).digest())
+    return h.hexdigest().encode()
+
+
 def key(model: str, file=None, overrides: dict | None = None) -> str:
     """Hash of everything the generated code depends on."""
     import rumoca
 
-    from .. import library
-
     h = hashlib.sha256()
     h.update(f"model={model}\0rumoca={rumoca.version()}\0".encode())
-    h.update(library.library_stamp().encode())
+    h.update(sources_digest(model, file))
     h.update(generator_hash().encode())
-    if file is not None:
-        h.update(user_sources(file))
     h.update(json.dumps(sorted((overrides or {}).items()), default=repr).encode())
     return h.hexdigest()
 
