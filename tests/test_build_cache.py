@@ -272,3 +272,22 @@ def test_every_file_the_build_reads_is_in_the_set():
         spans += [(f.get("declaration") or {}).get("span") for f in ir["dae"].get("functions", []) or []]
         for sp in filter(None, spans):
             assert locate(sp).startswith("modelica/"), (model, sp)  # found among the set's files
+
+
+def test_the_scans_kept_between_processes_give_the_same_set(tiny, monkeypatch):
+    """The per-file scans are kept next to the cache, keyed by file content: a new process (an empty
+    memo in memory) reads them instead of scanning again and finds the same set; a damaged file is
+    scanned again."""
+    file, _ = tiny
+    monkeypatch.setattr(sourcedeps, "_INFO", {})
+    first = sourcedeps.dependencies("Tiny", file)
+    memo = sourcedeps._memo_file()
+    assert memo is not None and memo.exists()
+    monkeypatch.setattr(sourcedeps, "_INFO", {})
+    scanned = sourcedeps._SCANNED[0]
+    assert sourcedeps.dependencies("Tiny", file) == first
+    assert sourcedeps._SCANNED[0] == scanned  # nothing scanned again
+    memo.write_bytes(b"not a pickle")
+    monkeypatch.setattr(sourcedeps, "_INFO", {})
+    assert sourcedeps.dependencies("Tiny", file) == first
+    assert sourcedeps._SCANNED[0] > scanned

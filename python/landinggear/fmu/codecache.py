@@ -10,7 +10,7 @@ done once per model and kept under ``build/codegen/`` keyed by a hash of exactly
 - a change of a ``.mo`` file the model can depend on (its dependency set, :mod:`.sourcedeps`: the
   files of the classes it names, transitively, their enclosing packages, and the algorithm sections
   the build numbers library-wide; every source of the library and of the user's directory when the
-  set cannot be determined), of the rumoca version, of the generator (``fmu/*.py``), the target
+  set cannot be determined), of the rumoca version, of the generator (``fmu/*.py``, ``mosource.py``), the target
   templates or the runtime headers the generator reads gives another key: the model is compiled
   again. Editing a component compiles again only the models whose set holds its file.
 
@@ -46,12 +46,13 @@ def cache_dir() -> Path | None:
 
 
 def generator_hash() -> str:
-    """The generator: fmu/*.py, the target templates and the runtime headers modelgen reads (not the C
-    runtime sources, which only the gcc step uses)."""
+    """The generator: fmu/*.py, mosource.py, the target templates and the runtime headers modelgen reads
+    (not the C runtime sources, which only the gcc step uses)."""
     from . import RUNTIME_DIR, TARGET_DIR
 
     h = hashlib.sha256()
     files = sorted(Path(__file__).resolve().parent.glob("*.py"))
+    files.append(Path(__file__).resolve().parents[1] / "mosource.py")  # the Modelica reader of fmu.algorithms
     files += sorted(p for p in TARGET_DIR.rglob("*") if p.is_file() and "__pycache__" not in p.parts
                     and not (p.parent == RUNTIME_DIR and p.suffix == ".c"))
     for p in files:

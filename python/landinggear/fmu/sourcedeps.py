@@ -9,7 +9,8 @@ user's file: that file) it takes, transitively:
   component type, an extends, a function call, a modifier, an enumeration literal), every class it
   can denote under Modelica's lookup (MLS sect. 5.3): for ``A``, a class ``A`` declared in the file's
   class or an enclosing package of it, a top-level ``A``, the classes of the file's import
-  clauses, and any class ``A`` nested in a class that something extends (an inherited member);
+  clauses, and any class ``A`` nested in a class that something extends, constrains or defines a
+  short class of (an inherited member);
   for ``B``, a class ``B`` declared in a candidate for ``A`` or nested in an extended class; and so
   on. A name whose first part is no class (a component) has its other parts looked up anywhere;
 - the ``package.mo`` and ``package.order`` of every package that encloses a file of the set;
@@ -26,7 +27,10 @@ every source.
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
+import os
+import pickle
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -46,7 +50,7 @@ class FileInfo:
     loose: frozenset  # short names the token scan sees declared that mosource does not place
     refs: frozenset  # the dotted names of the file, as tuples of their parts
     imports: tuple  # (alias or "", full name, unqualified: ``.*`` or ``.{...}``) per import clause
-    bases: frozenset  # short names of the classes the file extends
+    bases: frozenset  # short names of the classes the file extends (or defines a short class of)
     sections: bool  # has an algorithm section of a model/block (numbered library-wide by the build)
 
 
@@ -61,13 +65,64 @@ class Source:
 
 
 _INFO: dict = {}  # (path, scope, sha256 of the content) -> FileInfo
+_SCANNED = [0]  # files scanned by this process (not found in the memo)
+
+
+def _memo_file() -> Path | None:
+    """Where the scans are kept between processes: next to the code cache (None: cache off), one
+    file per version of the scanners (this module, mosource, fmu.algorithms)."""
+    from .. import mosource
+    from . import algorithms
+    from .codecache import cache_dir
+
+    d = cache_dir()
+    if d is None:
+        return None
+    h = hashlib.sha256()
+    for m in (mosource, algorithms):
+        h.update(Path(m.__file__).read_bytes())
+    h.update(Path(__file__).read_bytes())
+    return d / f"sourcedeps-{h.hexdigest()[:16]}.pkl"
+
+
+def _load_memo() -> None:
+    f = _memo_file()
+    if _INFO or f is None or not f.exists():
+        return
+    try:
+        stored = pickle.loads(f.read_bytes())
+    except Exception:  # noqa: BLE001 -- a damaged memo is scanned again
+        return
+    if isinstance(stored, dict):
+        _INFO.update({k: v for k, v in stored.items() if isinstance(v, FileInfo)})
+
+
+def _store_memo(keys: list) -> None:
+    """Keep the scans of ``keys`` (the files of the last call) for the next process. Entries are
+    keyed by the file's content, so whichever process writes last, every entry stays true."""
+    f = _memo_file()
+    if f is None:
+        return
+    with contextlib.suppress(OSError):
+        f.parent.mkdir(parents=True, exist_ok=True)
+        tmp = f.with_suffix(f".{os.getpid()}.tmp")
+        tmp.write_bytes(pickle.dumps({k: _INFO[k] for k in keys}, protocol=pickle.HIGHEST_PROTOCOL))
+        tmp.replace(f)
+        for old in f.parent.glob("sourcedeps-*.pkl"):  # the scans of other scanner versions
+            if old != f:
+                old.unlink()
+
+
+def _key(path: Path, data: bytes, scope: str) -> tuple:
+    return str(path), scope, hashlib.sha256(data).hexdigest()
 
 
 def file_info(path: Path, data: bytes, scope: str) -> FileInfo:
     """What a file declares and names (``scope``: the package the file is within)."""
-    k = (str(path), scope, hashlib.sha256(data).hexdigest())
+    k = _key(path, data, scope)
     if k not in _INFO:
         _INFO[k] = _scan(path, data.decode("utf-8"), scope)
+        _SCANNED[0] += 1
     return _INFO[k]
 
 
@@ -100,8 +155,8 @@ def _scan(path: Path, text: str, scope: str) -> FileInfo:
             parts.append(toks[j + 1].text)
             j += 2
         refs.add(tuple(parts))
-        if prev == "extends":
-            bases.add(parts[-1])
+        if prev in ("extends", "constrainedby") or (prev == "=" and i > 2 and toks[i - 3].text in _NAMED_AFTER):
+            bases.add(parts[-1])  # extends B, constrainedby B, model X = B (X has B's members)
         i = j
     try:
         sections = "algorithm" in text and bool(algorithms.scan_file(path, scope, text))
@@ -186,14 +241,18 @@ def dependency_files(model: str, file: Path | None = None) -> list[Path] | None:
 
 
 def _dependencies(model: str, file: Path | None):
+    _load_memo()
+    scanned = _SCANNED[0]
     try:
         user = user_dir_sources(file) if file is not None else []
         sources = library_sources() + user
         data = {s.path: s.path.read_bytes() for s in sources}
-        infos = {s.path: file_info(s.path, data[s.path], ".".join(d.name for d in s.packages))
-                 for s in sources if s.path.suffix == ".mo"}
+        scopes = {s.path: ".".join(d.name for d in s.packages) for s in sources if s.path.suffix == ".mo"}
+        infos = {p: file_info(p, data[p], scope) for p, scope in scopes.items()}
     except (OSError, UnicodeDecodeError, ValueError):
         return None
+    if _SCANNED[0] != scanned:
+        _store_memo([_key(p, data[p], scope) for p, scope in scopes.items()])
     seed = user[0] if user else _model_file(model, sources, infos)
     if seed is None:
         return None
