@@ -107,19 +107,15 @@ def latch_closed_form(startLocked, t, tRelease=0.5, tCapture=0.75):
     return closed, closed_time
 
 
-# OPEN DEFECT (issue 9): the runtime's sweeps of one round of the event iteration commit each
-# discrete row at once, and rumoca writes the else of a when-equation as a load of the variable
-# itself, so a branch fired by a value still settling stays fired. Reading pre(v) there instead
-# fixes this model but breaks Tests.Hybrid.StickSlip (chattering at 0.907 s), whose reinit(v, vBelt)
-# is committed inside the round instead of between rounds (MLS 8.3.6): both need to change together.
-@pytest.mark.xfail(strict=True, reason="open defect: a when-branch fired in one sweep of the event iteration stays fired")
 @pytest.mark.parametrize("fmi_type", ["CoSimulation", "ModelExchange"])
-@pytest.mark.parametrize("locked", [True])
+@pytest.mark.parametrize("locked", [True, False])
 def test_when_equation_keeps_pre_while_the_event_settles(fmu_of, fmi_type, locked):
     """``release = not lever`` is true for one sweep of the initial event iteration (lever still at
     its start value); the when-equation's value is pre(closed) unless its condition is true at the
     solution of the event. The FMU read the value of the previous sweep instead and the latch
-    opened at t = 0 (GearRetraction's downlock without its initial() branch)."""
+    opened at t = 0 (GearRetraction's downlock without its initial() branch); the when-equation's
+    else now reads pre(closed) (fmu/modelgen.py _hold_from_pre). With startLocked = false the
+    latch is open until tCapture either way."""
     fmu = fmu_of(LATCH)
     res = simulate_fmu(str(fmu), fmi_type=fmi_type, output=["closed", "release", "closedTime"],
                        start_values={} if locked else {"startLocked": False}, output_interval=0.01)

@@ -6,7 +6,7 @@ import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from .cgen import Ctx, ProgEmitter, block_programs, cnum, cstr, slot, split_outputs
+from .cgen import Ctx, ProgEmitter, _reg_count, block_programs, cnum, cstr, slot, split_outputs
 from . import funcgen, xml
 
 
@@ -139,6 +139,7 @@ class _ModelEmitter:
         self.nx = self.L["state_scalar_count"]
         self.ny = self.solve["layout"]["y_scalars"]
         self.npar = max(self.solve["layout"]["p_scalars"], self.L["compiled_parameter_len"])
+        self.hold_p = -1  # P slot of the runtime's flag: when-equations keep v, not pre(v) (_hold_from_pre)
         self.ctx = Ctx(model, "model", locate=locate)
         self.ctx.algorithms = algorithms or {}
         self._reject_delays()
@@ -463,7 +464,7 @@ class _ModelEmitter:
         self.dtargets = dis.get("update_targets", [])
         tk = [_slotpair(s) for s in self.dtargets]
         self.pre = [dict(b) for b in self.L.get("pre_param_bindings", [])]
-        self.emit_block("lg_discrete", dis.get("rhs"), "when-clauses and discrete equations",
+        self.emit_block("lg_discrete", self._hold_from_pre(dis.get("rhs"), tk), "when-clauses and discrete equations",
                         lambda i, e: f"out[{i}] = {e};",
                         "double t, const double *Y, const double *P, double *out")
         _int_array(self.out, "lg_disc_kind", [k for k, _ in tk])
@@ -475,6 +476,56 @@ class _ModelEmitter:
         _int_array(self.out, "lg_pre_dest", [b["dest_p_index"] for b in self.pre])
         _int_array(self.out, "lg_pre_kind", [SLOT_Y if "Y" in b["source"] else SLOT_P for b in self.pre])
         _int_array(self.out, "lg_pre_src", [list(b["source"].values())[0]["index"] for b in self.pre])
+
+    def _hold_from_pre(self, block, tk):
+        """The discrete rows with the value a when-equation keeps when none of its branches is
+        active read from pre(v), not from v (MLS 8.3.5.1: ``v = if edge(c) then e else pre(v)``).
+
+        rumoca writes the ``else`` of a when-equation as a load of the variable itself, which is
+        pre(v) only before anything of the event has been committed. The runtime solves each
+        round of the event iteration by repeated sweeps with pre() fixed (MLS appendix B), so a
+        branch that fired in one sweep on a value that was still settling (a relation or a
+        discrete variable of the sweep before) stayed fired: Tests.Hybrid.LatchAtStart opened at
+        t = 0. The loads of a row's own discrete targets in the fallback of its when-conditional
+        are redirected to their pre() snapshots; a target without one gets a snapshot slot of its
+        own, appended to P (taken with the others at each round). A reinit row (a state target)
+        keeps its load of the state: the state is not written inside a round (lg_events.c
+        commits reinit between rounds, MLS 8.3.6), so within the round it is its value before.
+
+        A round whose equations have no solution with pre(v) (a when-condition that its own
+        branch makes false: InertiaWithFriction's ``sticks = ... pre(dir)*a < 0`` with a = 0 once
+        stuck) is solved again by the runtime with the branch that fired kept for the rest of the
+        round, the reading of rumoca's simulator: the kept value is ``P[hold] ? v : pre(v)``, with
+        ``hold_p`` (a P slot appended here, 0 outside that second solution) in the model table."""
+        import copy
+
+        progs, outs, _ = block_programs(block, "when-clauses and discrete equations", self.ctx)
+        if not progs:
+            return block
+        block = copy.deepcopy(block)
+        progs, outs, _ = block_programs(block, "when-clauses and discrete equations", self.ctx)
+        pre_of = {b["source"]["P"]["index"]: b["dest_p_index"] for b in self.pre if "P" in b["source"]}
+
+        def pre_slot(i):
+            if self.hold_p < 0:
+                self.hold_p = self.npar
+                self.npar += 1
+            if i not in pre_of:
+                pre_of[i] = self.npar
+                self.pre.append({"clock_schedule": None, "dest_p_index": self.npar, "source": {"P": {"index": i}}})
+                self.npar += 1
+            return pre_of[i]
+
+        for prog, o in zip(progs, split_outputs(progs, outs)):
+            own = {tk[i][1] for i in o if i < len(tk) and tk[i][0] == SLOT_P}
+            if not own:
+                continue
+            for op in prog:
+                (kind, a), = op.items()
+                if kind == "FunctionConditional":
+                    fb = a["program"]["fallback"]
+                    fb[:] = _loads_redirected(fb, own, pre_slot, lambda: self.hold_p)
+        return block
 
     def _runtime_assignments(self, dis):
         """``lg_runtime_assign``: the values computed into P at every evaluation."""
@@ -864,6 +915,7 @@ class _ModelEmitter:
             ("nzx", len(self.zmap)), ("zmap", "lg_zmap"), ("rel_name", "lg_rel_name"),
             ("var_elements", "lg_var_elements"),
             ("roots_states_only", int(self.roots_states_only)),
+            ("hold_p", self.hold_p),
         ]
         _emit_var_names(self.out, self.info.variables)
         self.out.append("const lg_model LG_MODEL = {")
@@ -951,6 +1003,34 @@ def _relation_tables(solve, progs, outs, nz, locate, inputs):
                 continuous[i] = cont
                 names[i] = desc
     return [i for i in range(nz) if continuous[i]], names
+
+
+def _loads_redirected(ops, own, pre_slot, hold):
+    """``ops`` with each scalar load of a P slot ``i`` in ``own`` replaced by the kept value
+    ``P[hold()] ? P[i] : P[pre_slot(i)]`` (registers past those of ``ops``)."""
+    base = _reg_count(ops)
+
+    def kept(dst, i):
+        pi = pre_slot(i)
+        return [{"LoadP": {"dst": base, "index": hold()}}, {"LoadP": {"dst": base + 1, "index": i}},
+                {"LoadP": {"dst": base + 2, "index": pi}},
+                {"Select": {"dst": dst, "cond": base, "if_true": base + 1, "if_false": base + 2}}]
+
+    new = []
+    for op in ops:
+        (k, a), = op.items()
+        if k == "LoadP" and a["index"] in own:
+            new += kept(a["dst"], a["index"])
+        elif (k == "TensorLoad" and a.get("input") == "P" and a.get("lanes", 1) == 1
+              and a.get("seed_start") is None and all(a["input_start"] + i in own for i in range(a["count"]))):
+            for i in range(a["count"]):
+                new += kept(a["dst_start"] + i, a["input_start"] + i)
+        else:
+            if k == "FunctionConditional":  # an else that is itself a conditional: its own else keeps too
+                fb = a["program"]["fallback"]
+                fb[:] = _loads_redirected(fb, own, pre_slot, hold)
+            new.append(op)
+    return new
 
 
 def _reads_time(ops) -> bool:

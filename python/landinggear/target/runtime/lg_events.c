@@ -7,9 +7,10 @@
  * root functions of the relations on continuous values, with hysteresis (see refresh_relations).
  * At an event the runtime iterates to the fixed point of Modelica appendix B: with pre() fixed,
  * sweeps of relations, discrete equations and when-clauses until they agree, then pre(v) := v and
- * the when-condition memories, until nothing changes (event_iteration_body).  rumoca's per-row
- * pre modes (Solve IR discrete.pre_modes) are not read by that scheme (lg_model.h has no field
- * for them).
+ * the when-condition memories, until nothing changes (event_iteration_body); reinit() is
+ * assigned between rounds.  rumoca's per-row pre modes (Solve IR discrete.pre_modes) are not
+ * needed by that scheme: the value a when-equation keeps is read from pre()
+ * (modelgen._hold_from_pre).
  */
 #include <math.h>
 #include <stdio.h>
@@ -189,15 +190,26 @@ static int snapshot_pre(inst_t *c)
     return n;
 }
 
-/* commit the discrete rows c->dout of one kind (internal: rumoca's when-condition memories, or
- * the model's discrete variables); the number of values that changed */
-static int commit_rows(inst_t *c, const int *act, int nact, int internal, int *xchanged, int *last)
+/* A row committed between the rounds of the event iteration, not inside one: rumoca's
+ * when-condition memories (the pre() of a when-condition), and reinit(x, expr) of a state, whose
+ * value MLS 8.3.6 assigns "at the end of the current event iteration step ... after all other
+ * evaluations of the model and before copying x to pre(x)".  Within a round the state keeps its
+ * value, so the relations and when-conditions of the round see the state before the reinit
+ * (Tests.Hybrid.StickSlip: the mass sticks on vrel > 0 of the left limit, v := vBelt after). */
+static int between_rounds(int k)
+{
+    return M->disc_internal[k] != 0 || (M->disc_kind[k] == LG_SLOT_Y && M->disc_index[k] < M->nx);
+}
+
+/* commit the discrete rows c->dout of one kind (round_end: the rows of between_rounds, or the
+ * model's discrete variables); the number of values that changed */
+static int commit_rows(inst_t *c, const int *act, int nact, int round_end, int *xchanged, int *last)
 {
     int k, n = 0;
     for (k = 0; k < M->ndisc; k++) {
         int ck = M->disc_clock[k];
         double *dst, v;
-        if ((M->disc_internal[k] != 0) != (internal != 0)) continue;
+        if (between_rounds(k) != (round_end != 0)) continue;
         if (ck >= 0 && (ck >= nact || !act[ck])) continue;
         dst = M->disc_kind[k] == LG_SLOT_Y ? &c->Y[M->disc_index[k]] : &c->P[M->disc_index[k]];
         v = c->dout[k];
@@ -212,16 +224,23 @@ static int commit_rows(inst_t *c, const int *act, int nact, int internal, int *x
 }
 
 /* Event iteration at c->t; *xchanged set when a continuous state was reinitialised. */
-static int event_iteration_body(inst_t *c, int *xchanged);
+static int event_iteration_body(inst_t *c, int *xchanged, double *pround);
 
 int event_iteration(inst_t *c, int *xchanged)
 {
     int rc;
+    double *pround = NULL;
+    if (M->hold_p >= 0) {
+        pround = (double *)xcalloc(c, (size_t)M->np + 1, sizeof(double));
+        if (!pround) return -1;
+    }
     c->in_event = 1;
     c->dirty = 1;
     c->t_event = c->init_mode ? -INFINITY : c->t;
     c->modes_changed = 0;
-    rc = event_iteration_body(c, xchanged);
+    rc = event_iteration_body(c, xchanged, pround);
+    if (M->hold_p >= 0) c->P[M->hold_p] = 0.0;
+    xfree(c, pround);
     c->in_event = 0;
     c->dirty = 1;
     return rc;
@@ -238,17 +257,39 @@ static int fixed_point_failure(inst_t *c, int lastrel, int lastrow, const char *
     return -1;
 }
 
+/* FNV-1a hash of P: the sweeps of a round are a function of P (the states are fixed within a
+ * round and the algebraics are computed from them and P), so a hash seen before in the round is
+ * a cycle that no further sweep leaves */
+static unsigned long long hash_p(const inst_t *c)
+{
+    const unsigned char *b = (const unsigned char *)c->P;
+    size_t i, n = sizeof(double) * (size_t)M->np;
+    unsigned long long h = 1469598103934665603ULL;
+    for (i = 0; i < n; i++) { h ^= b[i]; h *= 1099511628211ULL; }
+    return h;
+}
+
 /* Modelica appendix B: with pre() values fixed, solve the equations of the instant (relations,
  * when-conditions, edge/change/initial/sample, discrete equations), then if any v differs from
  * pre(v) set pre(v) := v and solve again, until nothing changes.  Inner loop: the equations of
  * one round, solved by repeated sweeps until relations and discrete variables are consistent
- * (pre() and rumoca's when-condition memories fixed); outer loop: pre(v) := v and the
- * when-condition memories take their values of the round. */
-static int event_iteration_body(inst_t *c, int *xchanged)
+ * (pre(), the states and rumoca's when-condition memories fixed; a when-equation that does not
+ * fire has the value pre(v), modelgen._hold_from_pre, so a branch fired by a value of an earlier
+ * sweep is undone when that value settles); outer loop: the reinit values are assigned to the
+ * states, then pre(v) := v and the when-condition memories take their values of the round
+ * (MLS 8.3.6).
+ *
+ * A round can have no solution: a when-condition that its own branch makes false
+ * (InertiaWithFriction: sticks = not pre(stuck) and pre(dir)*a < 0, and a = 0 once stuck).  Its
+ * sweeps then cycle (a value of P seen before in the round); the round is solved again from its
+ * start with a branch that fired kept for the rest of the round (P[hold_p] = 1: a when-equation
+ * that does not fire keeps v), the reading of rumoca's simulator (and of the runtime before). */
+static int event_iteration_body(inst_t *c, int *xchanged, double *pround)
 {
     int outer, it, i, first = 1;
     int act[LG_MAX_CLOCKS];
     int nact = M->nclocks < LG_MAX_CLOCKS ? M->nclocks : LG_MAX_CLOCKS;
+    unsigned long long seen[MAX_EVENT_ITER];
     *xchanged = 0;
     for (i = 0; i < nact; i++) {
         double tol = 1e-9 * (fabs(c->t) > 1.0 ? fabs(c->t) : 1.0);
@@ -258,8 +299,9 @@ static int event_iteration_body(inst_t *c, int *xchanged)
     }
     snapshot_pre(c);
     for (outer = 0;; outer++) {
-        int nchg;
+        int nchg, first_round = first, hold = 0;
         if (outer == MAX_EVENT_ITER) return fixed_point_failure(c, -1, -1, "rounds of pre(v) := v");
+        if (pround) memcpy(pround, c->P, sizeof(double) * M->np);
         for (it = 0;; it++) {
             int nrel, nrow, lastrow = -1;
             c->dirty = 1;
@@ -274,12 +316,31 @@ static int event_iteration_body(inst_t *c, int *xchanged)
             c->dirty = 1;
             if (nrel == 0 && nrow == 0) break;
             c->modes_changed = 1;
+            if (pround && !hold) {
+                int j, cycle = it + 1 == MAX_EVENT_ITER;
+                seen[it] = hash_p(c);
+                for (j = 0; j < it && !cycle; j++) cycle = seen[j] == seen[it];
+                if (cycle) {
+                    /* no solution with pre(v): again from the start of the round, holding */
+                    if (c->logging)
+                        logmsg(c, LG_OK, "logEvents", "t=%.12g: the equations of round %d have no solution with "
+                               "pre() (the sweeps cycle); solved again keeping the when-branches that fire", c->t, outer);
+                    memcpy(c->P, pround, sizeof(double) * M->np);
+                    c->P[M->hold_p] = 1.0;
+                    hold = 1;
+                    first = first_round;
+                    it = -1;
+                    continue;
+                }
+            }
             if (it + 1 == MAX_EVENT_ITER) return fixed_point_failure(c, nrel ? c->last_rel : -1, lastrow, "sweeps");
         }
         /* assert/terminate conditions see the edges of this round */
         if (check_actions(c, 0)) return -1;
         if (M->ndisc) M->discrete(eval_time(c), c->Y, c->P, c->dout); /* (check_actions used dout) */
-        nchg = commit_rows(c, act, nact, 1, xchanged, NULL) + snapshot_pre(c);
+        if (hold) c->P[M->hold_p] = 0.0;
+        nchg = commit_rows(c, act, nact, 1, xchanged, NULL); /* reinit and the condition memories, */
+        nchg += snapshot_pre(c);                             /* then pre(v) := v (this order) */
         if (nchg) c->modes_changed = 1;
         /* clock ticks last one round: the rows of a clocked partition are evaluated once per
          * tick (with pre() of the tick), then the iteration settles without them */

@@ -124,6 +124,10 @@ typedef struct lg_model {
     /* 1 when roots reads only states, time and P slots that runtime_assign does not write: the
      * relations can be evaluated at a new state without solving the continuous equations */
     int roots_states_only;
+    /* P index of the flag under which a when-equation that does not fire keeps v instead of
+     * pre(v) (set only while a round of the event iteration without a solution is solved again,
+     * lg_events.c), -1: no when-equation keeps a value */
+    int hold_p;
 } lg_model;
 
 extern const lg_model LG_MODEL;
