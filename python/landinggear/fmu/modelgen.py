@@ -421,20 +421,26 @@ class _ModelEmitter:
         iblocks = (ini.get("projection_plan") or {}).get("blocks", [])
         row_targets = ini.get("row_targets") or []
         roles = ini.get("row_roles") or []
-        self.init_checks = []
+        # surplus rows (MLS 8.6: an over-determined initial system must be consistent): rumoca's
+        # index reduction can make start conditions surplus rows with no unknown (a flange angle
+        # fixed both by its own initial equation and by the state it is tied to). Every such row
+        # is checked after the initial assignments and blocks (lg_events.c check_surplus_rows:
+        # an inconsistent start fails naming the equation), also next to blocks that solve rows
+        # (Tests: TiedMixed in test_fmu_surplus_init.py), and taken out of a block it was put in.
+        surplus = [r for r in range(n) if r < len(roles) and roles[r] in SURPLUS_ROLES]
         if n and not iblocks:
-            # one block: every row, unknowns from row_targets
-            if len(row_targets) == n and all(rt for rt in row_targets):
-                iblocks = [{"rows": list(range(n)), "y_indices": [_slotpair(rt) for rt in row_targets]}]
-            elif len(roles) == n and all(r == "SurplusAlgebraicCheck" for r in roles):
-                # an over-determined initial system (MLS 8.6: it must be consistent): rumoca's
-                # index reduction made the start conditions of the dummy states (a flange angle
-                # fixed both by its own initial equation and by the state it is tied to) surplus
-                # rows with no unknown; the initial assignments determine every unknown, and the
-                # rows are checked after them (lg_events.c initialize: inconsistent fails)
-                self.init_checks = list(range(n))
-            else:
+            # one block: every row that is not surplus, unknowns from row_targets
+            rows = [r for r in range(n) if r not in surplus]
+            if rows and len(row_targets) == n and all(row_targets[r] for r in rows):
+                iblocks = [{"rows": rows, "y_indices": [_slotpair(row_targets[r]) for r in rows]}]
+            elif rows:
                 self.ctx.fail("implicit initial equations without a solvable unknown set")
+        else:
+            iblocks = [dict(b, rows=[r for r in b["rows"] if r not in surplus])
+                       if len(b["rows"]) > len(b.get("unknowns", b.get("y_indices", []))) else b for b in iblocks]
+            iblocks = [b for b in iblocks if b["rows"]]
+        solved = {r for b in iblocks for r in b["rows"]}
+        self.init_checks = [r for r in surplus if r not in solved]
         _int_array(self.out, "lg_init_check_rows", self.init_checks)
         self.out.append(f"static const char *const lg_init_check_text[{max(len(self.init_checks), 1)}] = {{"
                         + ", ".join(cstr(x) for x in [self._init_row_text[r] for r in self.init_checks] or [""])
@@ -921,6 +927,10 @@ class _ModelEmitter:
         self.out.append("const lg_model LG_MODEL = {")
         self.out.extend(f"    .{name} = {value}," for name, value in fields)
         self.out.append("};")
+
+
+# rumoca's roles of initial rows with no unknown of their own (checked, not solved)
+SURPLUS_ROLES = ("SurplusAlgebraicCheck", "SurplusCheck")
 
 
 def _emit_var_names(out, variables):
