@@ -98,7 +98,7 @@ actuator approaches its dead centre (h = 0 at 99.5&deg;) at full retraction.</p>
     LandingGear.Units.Angle phi "leg angle";
     LandingGear.Units.Torque tau "torque of the latch on the leg";
     Boolean inReach "leg within the capture tolerance";
-    Boolean closed(start=false, fixed=true) "state of the latch";
+    Boolean closed(start=startLocked, fixed=true) "state of the latch";
   initial equation
     assert(tolerance > 0, getInstanceName() + ": tolerance must be > 0, got " + String(tolerance));
     assert(c > 0, getInstanceName() + ": c must be > 0, got " + String(c));
@@ -106,12 +106,10 @@ actuator approaches its dead centre (h = 0 at 99.5&deg;) at full retraction.</p>
   equation
     phi = flange.phi;
     inReach = abs(phi - phiLock) < tolerance;
-    // the start state is set by an initial() branch, not by start = startLocked alone: rumoca
-    // 0.10.2's simulator and the FMUs open the latch at t = 0 when the release command passes
-    // through true while the initial event settles (Tests.Hybrid.LatchAtStart, an open defect)
-    when initial() then
-      closed = startLocked;
-    elsewhen release then
+    // closed keeps pre(closed) (from start = startLocked) unless a branch fires at the solution of
+    // the event: a release command that passes through true while the initial event settles does
+    // not open it (MLS 8.3.5.1, Tests.Hybrid.LatchAtStart)
+    when release then
       closed = false;
     elsewhen not release and inReach then
       closed = true;
