@@ -37,6 +37,9 @@ model BondGraphBrakeChannel "One braked wheel with its anti-skid loop drawn as t
   parameter LandingGear.Units.Length gap = 1e-3 "running clearance" annotation (Dialog(group="Actuator"));
   parameter LandingGear.Units.TranslationalSpringConstant kContact = 5e7 "disc-stack stiffness" annotation (Dialog(group="Actuator"));
   parameter LandingGear.Units.TranslationalDampingConstant dBody = 2e4 "damping along the actuator body and disc stack (R5, > 0)" annotation (Dialog(group="Actuator"));
+  parameter LandingGear.Units.Force fRelease = 10 "tension the closed contact bears before the patch leaves the discs (hysteresis of MSf1, >= 0)" annotation (Dialog(group="Actuator"));
+  parameter LandingGear.Units.Pressure pScale = 1e7 "pressure scale of the oil volumes C6, C7 (numerics only: their nominal charge V/beta*pScale)" annotation (Dialog(tab="Advanced"));
+  parameter LandingGear.Units.Force fScale = 1e4 "force scale of the actuator (numerics only: nominal stroke and body compression fScale/kSpring, fScale/kContact)" annotation (Dialog(tab="Advanced"));
   parameter Integer nFaces = 4 "friction faces" annotation (Dialog(group="Brake"));
   parameter LandingGear.Units.Length rMean = 0.1 "mean friction radius" annotation (Dialog(group="Brake"));
   parameter LandingGear.Units.FrictionCoefficient muDisc = 0.3 "disc friction coefficient at T_amb" annotation (Dialog(group="Brake"));
@@ -76,7 +79,7 @@ model BondGraphBrakeChannel "One braked wheel with its anti-skid loop drawn as t
     annotation (Placement(transformation(origin={-105,88}, extent={{-10,-10},{10,10}})));
   LandingGear.BondGraph.OneJunction jSpool(n=4, s={1, -1, -1, -1}, strongBond=2) "spool velocity (1-junction)"
     annotation (Placement(transformation(origin={-75,88}, extent={{-6,-6},{6,6}})));
-  LandingGear.BondGraph.I spoolMass(I=1/w_n^2) "spool inertia I1 (normalised stroke)"
+  LandingGear.BondGraph.I spoolMass(I=1/w_n^2, p_nominal=1/w_n) "spool inertia I1 (normalised stroke)"
     annotation (Placement(transformation(origin={-50,110}, extent={{-10,-10},{10,10}})));
   LandingGear.BondGraph.R spoolDamping(R=2*zeta/w_n) "spool damping R1"
     annotation (Placement(transformation(origin={-50,88}, extent={{-10,-10},{10,10}})));
@@ -88,7 +91,7 @@ model BondGraphBrakeChannel "One braked wheel with its anti-skid loop drawn as t
     annotation (Placement(transformation(origin={-150,50}, extent={{-10,-10},{10,10}})));
   LandingGear.BondGraph.ZeroJunction nodeA(n=4) "control port pressure (0-junction)"
     annotation (Placement(transformation(origin={-130,30}, extent={{-6,-6},{6,6}})));
-  LandingGear.BondGraph.C lineVolume(C=VLine/beta, q_start=VLine/beta*pReturn) "actuator line compressibility C6"
+  LandingGear.BondGraph.C lineVolume(C=VLine/beta, q_start=VLine/beta*pReturn, q_nominal=VLine/beta*pScale) "actuator line compressibility C6"
     annotation (Placement(transformation(origin={-110,50}, extent={{-10,-10},{10,10}})));
   LandingGear.BondGraph.OneJunction jAT(n=3, s={1, -1, -1}, strongBond=2) "flow control port -> return"
     annotation (Placement(transformation(origin={-130,0}, extent={{-6,-6},{6,6}})));
@@ -100,7 +103,7 @@ model BondGraphBrakeChannel "One braked wheel with its anti-skid loop drawn as t
     annotation (Placement(transformation(origin={-70,50}, extent={{-10,-10},{10,10}})));
   LandingGear.BondGraph.ZeroJunction nodeC(n=3) "piston chamber pressure (0-junction)"
     annotation (Placement(transformation(origin={-50,30}, extent={{-6,-6},{6,6}})));
-  LandingGear.BondGraph.C chamber(C=(V0 + APiston*gap)/beta, q_start=(V0 + APiston*gap)/beta*pReturn) "piston chamber compressibility C7"
+  LandingGear.BondGraph.C chamber(C=(V0 + APiston*gap)/beta, q_start=(V0 + APiston*gap)/beta*pReturn, q_nominal=(V0 + APiston*gap)/beta*pScale) "piston chamber compressibility C7"
     annotation (Placement(transformation(origin={-30,50}, extent={{-10,-10},{10,10}})));
   LandingGear.BondGraph.TF area(m=1/APiston) "piston area: force = p*A, flow = A*v"
     annotation (Placement(transformation(origin={-15,30}, extent={{-10,-10},{10,10}})));
@@ -110,7 +113,7 @@ model BondGraphBrakeChannel "One braked wheel with its anti-skid loop drawn as t
     annotation (Placement(transformation(origin={45,70}, extent={{-10,-10},{10,10}})));
   LandingGear.BondGraph.R pistonDamping(R=dPiston) "piston damping R4"
     annotation (Placement(transformation(origin={45,48}, extent={{-10,-10},{10,10}})));
-  LandingGear.BondGraph.C returnSpring(C=1/kSpring) "return spring C1 (its displacement is the piston stroke)"
+  LandingGear.BondGraph.C returnSpring(C=1/kSpring, q_nominal=fScale/kSpring) "return spring C1 (its displacement is the piston stroke)"
     annotation (Placement(transformation(origin={45,14}, extent={{-10,-10},{10,10}})));
   LandingGear.BondGraph.MSe pistonLoad "spring preload, back pressure and retracted end stop"
     annotation (Placement(transformation(origin={45,-10}, extent={{-10,-10},{10,10}})));
@@ -118,7 +121,7 @@ model BondGraphBrakeChannel "One braked wheel with its anti-skid loop drawn as t
     annotation (Placement(transformation(origin={80,30}, extent={{-6,-6},{6,6}})));
   LandingGear.BondGraph.OneJunction jBody(n=3, s={1, -1, -1}, strongBond=1) "compression rate of the actuator body"
     annotation (Placement(transformation(origin={120,30}, extent={{-6,-6},{6,6}})));
-  LandingGear.BondGraph.C bodyStiffness(C=1/kContact) "actuator body and disc-stack stiffness C5"
+  LandingGear.BondGraph.C bodyStiffness(C=1/kContact, q_nominal=fScale/kContact) "actuator body and disc-stack stiffness C5"
     annotation (Placement(transformation(origin={150,42}, extent={{-10,-10},{10,10}})));
   LandingGear.BondGraph.R bodyDamping(R=dBody) "actuator body damping R5"
     annotation (Placement(transformation(origin={150,18}, extent={{-10,-10},{10,10}})));
@@ -171,9 +174,10 @@ model BondGraphBrakeChannel "One braked wheel with its anti-skid loop drawn as t
   LandingGear.Units.Position spool "spool position, limited to -1..1";
   LandingGear.Units.Position stroke "piston stroke (return-spring displacement)";
   LandingGear.Units.Force fClamp "clamping force on the disc stack";
-  LandingGear.Units.Position xPatch(start=0, fixed=true) "contact-patch position (pressure-plate end of the actuator body)";
+  LandingGear.Units.Position xPatch(start=0, fixed=true, nominal=gap) "contact-patch position (pressure-plate end of the actuator body)";
   LandingGear.Units.Velocity vPatch "contact-patch speed imposed by MSf1";
   Boolean inContact "contact patch on the disc stack (1 mm gap closed)";
+  LandingGear.Units.Force fHeld "body force kContact*q5 + dBody*vPiston if the patch stands still (MSf1 switch function)";
   LandingGear.Units.FrictionCoefficient mu "disc friction coefficient at the disc temperature";
   LandingGear.Units.Torque brakeTorqueMax "sliding brake torque mu*nFaces*fClamp*rMean";
   LandingGear.Units.AngularVelocity wDisc "rotor disc speed";
@@ -182,16 +186,26 @@ initial equation
   assert(JDisc > 0 and JDisc < J, getInstanceName() + ": JDisc must be in (0, J), got " + String(JDisc));
   assert(dBody > 0, getInstanceName() + ": dBody must be > 0, got " + String(dBody));
   assert(kContact > 0, getInstanceName() + ": kContact must be > 0, got " + String(kContact));
+  assert(fRelease >= 0, getInstanceName() + ": fRelease must be >= 0, got " + String(fRelease));
+  assert(gap > 0, getInstanceName() + ": gap must be > 0, got " + String(gap));
+  pre(inContact) = false;
 equation
   spool = noEvent(min(max(spoolSpring.q, -1), 1));
   landPA.opening = noEvent(max(spool, 0)) + xLeak;
   landAT.opening = noEvent(max(-spool, 0)) + xLeak;
   stroke = returnSpring.q;
-  // MSf1: the contact patch is free (massless: the body force relaxes to zero) until it reaches the
-  // disc stack 1 mm away; then it stops. It leaves the discs when the body would have to pull.
+  // MSf1 (seed 001 section 4, Fig. 6): the contact patch is free (massless: the body force relaxes to
+  // zero) until it reaches the disc stack 1 mm away; then it stops. It leaves the discs when the body
+  // would have to pull by more than fRelease (hysteresis: a patch resting on the discs with a body
+  // force near zero switches once, not at every step); it comes back when it reaches the discs moving
+  // forward (fHeld = dBody*vPatch >= 0 while free).
   der(xPatch) = vPatch;
-  inContact = xPatch >= gap and bodyStiffness.q*kContact + dBody*jPiston.f >= 0;
-  vPatch = if inContact then 0 else jPiston.f + kContact/dBody*bodyStiffness.q;
+  fHeld = kContact*bodyStiffness.q + dBody*jPiston.f;
+  // one relation per switch function, its threshold set by the mode (a relation that only matters in
+  // the other mode must not fire events either: in contact xPatch stands still within the solver's
+  // error of gap, and fHeld rests near 0 while the pad touches lightly)
+  inContact = xPatch >= (if pre(inContact) then 0 else gap) and fHeld >= (if pre(inContact) then -fRelease else 0);
+  vPatch = if inContact then 0 else fHeld/dBody;
   contactPatch.u = -vPatch;
   fClamp = if inContact then noEvent(max(0, bodyNode.e)) else 0;
   pistonLoad.u = F0 + pReturn*APiston + kContact*noEvent(min(stroke, 0));
@@ -288,18 +302,43 @@ actuator has two points, the hydraulic side (the piston) and the contact patch: 
 actuator body and disc stack) and damping R5 (dBody); the patch speed is imposed by the modulated
 flow source <b>MSf1</b>:
 <pre>  der(xPatch) = vPatch
-  inContact   = xPatch &gt;= gap and kContact*q5 + dBody*vPiston &gt;= 0
-  vPatch      = if inContact then 0 else vPiston + kContact/dBody*q5
+  fHeld       = kContact*q5 + dBody*vPiston        (the body force if the patch stands still)
+  inContact   = if pre(inContact) then fHeld &gt;= -fRelease        (closed: stays until the body pulls)
+                else xPatch &gt;= gap and fHeld &gt;= 0                (open: closes on reaching the discs)
+  vPatch      = if inContact then 0 else fHeld/dBody   (= vPiston + kContact/dBody*q5)
   fClamp      = if inContact then max(0, e_body) else 0</pre>
 While the 1 mm gap is open the patch moves with the piston (a free, massless patch: the body
 force <code>kContact*q5 + dBody*der(q5)</code> is zero, any compression q5 relaxes with
-dBody/kContact); once the patch reaches the discs it stops (vPatch = 0) and the body is compressed
-by the piston, so the clamp force is the effort of the body 0-junction. The patch leaves the
-discs when the body would have to pull (kContact*q5 + dBody*vPiston &lt; 0); at that instant the
-free patch speed is zero, so vPatch is continuous on release and no chattering can occur. The
-stroke needed for a clamp force F is gap + F/kContact, as in the Hunt-Crossley contact of
-<a href=\"modelica://LandingGear.BrakeHydraulics.Actuator\">Actuator</a>, whose
-nonlinear contact damping is replaced by the linear R5.</li>
+dBody/kContact, and <code>fHeld = dBody*vPatch</code>); once the patch reaches the discs it stops
+(vPatch = 0) and the body is compressed by the piston, so the clamp force is the effort of the body
+0-junction. The stroke needed for a clamp force F is gap + F/kContact, as in the Hunt-Crossley
+contact of <a href=\"modelica://LandingGear.BrakeHydraulics.Actuator\">Actuator</a>, whose
+nonlinear contact damping is replaced by the linear R5.
+<p><b>Switching of MSf1 (hysteresis <code>fRelease</code>).</b> The patch leaves the discs when the
+body would have to pull by more than <code>fRelease</code> (default 10 N); it closes again only when
+it reaches the discs while moving forward. Without the band (the law <code>inContact = xPatch &gt;=
+gap and fHeld &gt;= 0</code>) a patch that rests on the discs with a body force near zero (the
+pressure at which the return spring holds the piston exactly at the gap, 420 kPa with the
+defaults) switches on every sign change of the integration error of <code>fHeld</code>: driven
+slowly across that pressure (<code>Tests.Switching.PadContactDriven</code>, 5 s, 10 physical
+switches) fmpy's CVODE made 47419 switches in the first 0.5 s, and the Co-Simulation FMU with its
+Jacobian kept across events 28012. With the band a resting patch switches once, and the driven case
+10 times in either interface. Each switch function is one relation whose threshold the mode sets
+(<code>xPatch &gt;= (if pre(inContact) then 0 else gap)</code>, <code>fHeld &gt;= (if pre(inContact)
+then -fRelease else 0)</code>), so a relation that only matters in the other mode fires no events
+either (in contact xPatch stands still within the solver's error of gap). Error of the band: while the body pulls by less than <code>fRelease</code> the patch stays on
+the discs and the piston is held by that tension (its position error is at most
+<code>fRelease/kContact</code> = 0.2 &micro;m, the clamp force max(0, e_body) is 0 and exact); the
+release comes later by <code>fRelease</code>/(rate of fall of the body force), 7 &micro;s in an
+anti-skid release at 1.4e6 N/s; at the release the patch speed jumps from 0 to
+<code>-fRelease/dBody</code> (0.5 mm/s) instead of leaving continuously. <code>fRelease = 0</code>
+gives the exact law back.</p>
+<p><b>Scaling.</b> The oil volumes C6, C7 hold charges of order V/beta*pScale (8e-7 m&sup3; at
+20 MPa) and the spool inertia a momentum of order 1/w_n: their states get those nominals, and the
+stroke, body compression and patch position the nominals fScale/kSpring, fScale/kContact and gap,
+so that an integrator that scales its absolute tolerance by the nominal (atol = rtol*nominal)
+controls the pressures and the contact force (with the unit nominal the oil charges lay below their
+own absolute tolerance).</p></li>
 <li><b>Disc and thermal</b>: the brake is an MR on the disc 1-junction (disc inertia I, bearing
 Stribeck MR) whose resistance is mu(T)*nFaces*fClamp*rMean/sqrt(w^2 + w_eps^2); its dissipated power
 enters the thermal 0-junction (MSf) with the disc heat capacity C, the convection R to the

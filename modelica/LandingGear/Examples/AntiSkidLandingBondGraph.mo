@@ -35,11 +35,11 @@ model AntiSkidLandingBondGraph "Seed 001 §4: the anti-skid landing drawn as a b
     annotation (Placement(transformation(origin={-58,88}, extent={{-6,-6},{6,6}})));
   LandingGear.BondGraph.ZeroJunction nodeS1(n=4) "supply pressure node, system 1"
     annotation (Placement(transformation(origin={-45,76}, extent={{-5,-5},{5,5}})));
-  LandingGear.BondGraph.C supplyVolume1(C=data.VSupply/data.beta, q_start=data.VSupply/data.beta*supply1.e0) "supply line compressibility C, system 1"
+  LandingGear.BondGraph.C supplyVolume1(C=data.VSupply/data.beta, q_start=data.VSupply/data.beta*supply1.e0, q_nominal=data.VSupply/data.beta*1e7) "supply line compressibility C, system 1"
     annotation (Placement(transformation(origin={-30,88}, extent={{-6,-6},{6,6}})));
   LandingGear.BondGraph.ZeroJunction nodeT1(n=4) "return pressure node, system 1"
     annotation (Placement(transformation(origin={-30,24}, extent={{-5,-5},{5,5}})));
-  LandingGear.BondGraph.C returnVolume1(C=data.VSupply/data.beta, q_start=data.VSupply/data.beta*data.pReturn) "return line compressibility, system 1"
+  LandingGear.BondGraph.C returnVolume1(C=data.VSupply/data.beta, q_start=data.VSupply/data.beta*data.pReturn, q_nominal=data.VSupply/data.beta*1e7) "return line compressibility, system 1"
     annotation (Placement(transformation(origin={-45,10}, extent={{6,-6},{-6,6}})));
   LandingGear.BondGraph.OneJunction jReturn1(n=3, s={1, -1, -1}, strongBond=2) "return line flow, system 1"
     annotation (Placement(transformation(origin={-62,24}, extent={{-5,-5},{5,5}})));
@@ -55,11 +55,11 @@ model AntiSkidLandingBondGraph "Seed 001 §4: the anti-skid landing drawn as a b
     annotation (Placement(transformation(origin={-58,-6}, extent={{-6,-6},{6,6}})));
   LandingGear.BondGraph.ZeroJunction nodeS2(n=4) "supply pressure node, system 2"
     annotation (Placement(transformation(origin={-45,-18}, extent={{-5,-5},{5,5}})));
-  LandingGear.BondGraph.C supplyVolume2(C=data.VSupply/data.beta, q_start=data.VSupply/data.beta*supply2.e0) "supply line compressibility C, system 2"
+  LandingGear.BondGraph.C supplyVolume2(C=data.VSupply/data.beta, q_start=data.VSupply/data.beta*supply2.e0, q_nominal=data.VSupply/data.beta*1e7) "supply line compressibility C, system 2"
     annotation (Placement(transformation(origin={-30,-6}, extent={{-6,-6},{6,6}})));
   LandingGear.BondGraph.ZeroJunction nodeT2(n=4) "return pressure node, system 2"
     annotation (Placement(transformation(origin={-30,-70}, extent={{-5,-5},{5,5}})));
-  LandingGear.BondGraph.C returnVolume2(C=data.VSupply/data.beta, q_start=data.VSupply/data.beta*data.pReturn) "return line compressibility, system 2"
+  LandingGear.BondGraph.C returnVolume2(C=data.VSupply/data.beta, q_start=data.VSupply/data.beta*data.pReturn, q_nominal=data.VSupply/data.beta*1e7) "return line compressibility, system 2"
     annotation (Placement(transformation(origin={-45,-84}, extent={{6,-6},{-6,6}})));
   LandingGear.BondGraph.OneJunction jReturn2(n=3, s={1, -1, -1}, strongBond=2) "return line flow, system 2"
     annotation (Placement(transformation(origin={-62,-70}, extent={{-5,-5},{5,5}})));
