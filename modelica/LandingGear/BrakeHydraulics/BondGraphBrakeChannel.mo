@@ -39,7 +39,7 @@ model BondGraphBrakeChannel "One braked wheel with its anti-skid loop drawn as t
   parameter LandingGear.Units.TranslationalDampingConstant dBody = 2e4 "damping along the actuator body and disc stack (R5, > 0)" annotation (Dialog(group="Actuator"));
   parameter LandingGear.Units.Force fRelease = 10 "tension the closed contact bears before the patch leaves the discs (hysteresis of MSf1, >= 0)" annotation (Dialog(group="Actuator"));
   parameter LandingGear.Units.Pressure pScale = 1e7 "pressure scale of the oil volumes C6, C7 (numerics only: their nominal charge V/beta*pScale)" annotation (Dialog(tab="Advanced"));
-  parameter LandingGear.Units.Force fScale = 1e4 "force scale of the actuator (numerics only: nominal stroke and body compression fScale/kSpring, fScale/kContact)" annotation (Dialog(tab="Advanced"));
+  parameter LandingGear.Units.Force fScale = 1e4 "force scale of the disc stack (numerics only: nominal body compression fScale/kContact)" annotation (Dialog(tab="Advanced"));
   parameter Integer nFaces = 4 "friction faces" annotation (Dialog(group="Brake"));
   parameter LandingGear.Units.Length rMean = 0.1 "mean friction radius" annotation (Dialog(group="Brake"));
   parameter LandingGear.Units.FrictionCoefficient muDisc = 0.3 "disc friction coefficient at T_amb" annotation (Dialog(group="Brake"));
@@ -113,7 +113,7 @@ model BondGraphBrakeChannel "One braked wheel with its anti-skid loop drawn as t
     annotation (Placement(transformation(origin={45,70}, extent={{-10,-10},{10,10}})));
   LandingGear.BondGraph.R pistonDamping(R=dPiston) "piston damping R4"
     annotation (Placement(transformation(origin={45,48}, extent={{-10,-10},{10,10}})));
-  LandingGear.BondGraph.C returnSpring(C=1/kSpring, q_nominal=fScale/kSpring) "return spring C1 (its displacement is the piston stroke)"
+  LandingGear.BondGraph.C returnSpring(C=1/kSpring, q_nominal=gap) "return spring C1 (its displacement is the piston stroke)"
     annotation (Placement(transformation(origin={45,14}, extent={{-10,-10},{10,10}})));
   LandingGear.BondGraph.MSe pistonLoad "spring preload, back pressure and retracted end stop"
     annotation (Placement(transformation(origin={45,-10}, extent={{-10,-10},{10,10}})));
@@ -335,7 +335,7 @@ anti-skid release at 1.4e6 N/s; at the release the patch speed jumps from 0 to
 gives the exact law back.</p>
 <p><b>Scaling.</b> The oil volumes C6, C7 hold charges of order V/beta*pScale (8e-7 m&sup3; at
 20 MPa) and the spool inertia a momentum of order 1/w_n: their states get those nominals, and the
-stroke, body compression and patch position the nominals fScale/kSpring, fScale/kContact and gap,
+stroke, body compression and patch position the nominals gap, fScale/kContact and gap,
 so that an integrator that scales its absolute tolerance by the nominal (atol = rtol*nominal)
 controls the pressures and the contact force (with the unit nominal the oil charges lay below their
 own absolute tolerance).</p></li>

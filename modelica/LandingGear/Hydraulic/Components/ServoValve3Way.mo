@@ -17,7 +17,7 @@ model ServoValve3Way "Three-way servo valve (P, T, A) with second-order spool dy
   LandingGear.Control.Interfaces.RealInput u(unit="1") "normalised spool command -1..1 (+: P->A, -: A->T)"
     annotation (Placement(transformation(extent={{-140,-20},{-100,20}})));
   Real x(unit="1", start=0) "normalised spool position";
-  Real v_x(unit="1/s", start=0) "spool velocity";
+  Real v_x(unit="1/s", start=0, nominal=2*3.14159265358979*f_n) "spool velocity (nominal w_n: a full stroke in 1/w_n)";
   LandingGear.Units.VolumeFlowRate q_PA "flow from P to A";
   LandingGear.Units.VolumeFlowRate q_AT "flow from A to T";
   LandingGear.Units.Area A_PA "open area P->A";
@@ -57,5 +57,9 @@ servo valve of the anti-skid seed (Amesim model). The spool follows the command 
 <p>so a step gives the overshoot <code>exp(-zeta*pi/sqrt(1-zeta^2))</code> at
 <code>t_p = pi/(w_n*sqrt(1-zeta^2))</code>. Positive <code>x</code> opens P&rarr;A, negative opens
 A&rarr;T; each land is a turbulent orifice of area <code>A_max*|x| + A_leak</code>
-(<code>orificeFlow</code>).</p></html>"));
+(<code>orificeFlow</code>).</p>
+<p>Scaling: the spool velocity <code>v_x</code> has the nominal w_n (a full stroke, the scale of
+<code>x</code>, in 1/w_n), as in <code>BrakeHydraulics.ServoValve</code>: an importer that takes its
+absolute tolerances from the nominals (atol = rtol*nominal) then holds position and velocity to the
+same relative accuracy; with the unit nominal the velocity was held w_n = 503 times tighter (80 Hz).</p></html>"));
 end ServoValve3Way;
