@@ -5,7 +5,14 @@
    plain scipy integration of the same equations (LandingGear.Examples.CoSim.DropTestMonolithic);
 3. per example: build time, and ME / CS run time against rumoca's simulator as
    ratios measured in one run;
-4. the embedded CS solver's own benchmark (tests/solver/bench_solver.c), when it exists.
+4. per example: the CS solver's statistics and CPU time, before (the Rosenbrock methods) and after
+   (CVODE), against fmpy's ME + CVODE;
+5. the landing runs of issue 10: AntiSkidLanding and GearWalkBraking with every law on every runway,
+   in CS (CPU time, real-time factor, solver statistics);
+6. the embedded CS solver's own benchmark (tests/solver/bench_solver.c), when it exists;
+7. issue 10's goals, each with its target, the figure of this run and whether it is met.
+
+``--only`` runs some of these (the goals table is written from what ran) into a separate file.
 """
 
 from __future__ import annotations
@@ -267,13 +274,111 @@ def _cpu_time(fn, repeats: int):
     return best, out
 
 
+def _experiment(md) -> tuple[float, float]:
+    """(stop time, communication step) of the default experiment (at most 20000 steps)."""
+    exp = md.defaultExperiment
+    stop = float(exp.stopTime) if exp is not None and exp.stopTime else 1.0
+    step = float(exp.stepSize) if exp is not None and exp.stepSize else stop / 500
+    return stop, (stop / 500 if stop / step > 20000 else step)
+
+
+def _logged_stats(unz: str, md, start_values: dict | None = None) -> dict:
+    """The solver statistics of one CS run of the default experiment with debug logging (the FMU
+    logs them at fmi2Terminate)."""
+    import fmpy
+
+    lines: list[str] = []
+    stop, step = _experiment(md)
+    fmpy.simulate_fmu(unz, validate=False, fmi_type="CoSimulation", stop_time=stop, output_interval=step,
+                      debug_logging=True, model_description=md, start_values=start_values or {},
+                      logger=lambda c, i, st, cat, msg: lines.append(
+                          msg.decode("utf-8", "replace") if isinstance(msg, bytes) else str(msg)))
+    return _solver_stats(lines)
+
+
+LANDING = "LandingGear.Examples.AntiSkidLanding"
+GEAR_WALK = "LandingGear.Examples.GearWalkBraking"
+LAWS = ("deceleration", "pbm", "pbmFuzzy")   # Controllers.BrakingLaws.Law, values 1..3
+RUNWAYS = ("dry", "wet", "snow", "ice")       # Tyres.Friction.RunwayCondition, values 1..4
+
+
+def landing_cases() -> list[tuple[str, str, dict]]:
+    """(label, model, parameters) of the landing runs of issue 10: AntiSkidLanding's default stop and
+    GearWalkBraking with every braking law on every runway."""
+    cases = [("AntiSkidLanding", LANDING, {})]
+    for i, law in enumerate(LAWS, 1):
+        cases += [(f"GearWalkBraking {law} {rw}", GEAR_WALK, {"law": i, "runway": j})
+                  for j, rw in enumerate(RUNWAYS, 1)]
+    return cases
+
+
+def bench_landing(log, repeats: int = 5, long_cpu: float = 1.0) -> list[dict]:
+    """The landing runs in CS: the CPU time of a run with the FMU loaded once and reset per run (as
+    a sweep runs it; the smallest of ``repeats``, a run of more than ``long_cpu`` s once), the
+    simulated time (the runs stop when the aircraft does) and the solver statistics of a logged run."""
+    from fmpy import extract, read_model_description
+
+    from . import build
+    from .harness.runner import FMUSession
+
+    rows = []
+    for model in dict.fromkeys(m for _, m, _ in landing_cases()):
+        try:
+            fmu = build.ensure_fmu(model)
+        except Exception as exc:  # a failed build is reported by the examples table
+            log(f"landing runs: {model}: {str(exc).splitlines()[0][:120]}")
+            continue
+        unz = extract(str(fmu))
+        md = read_model_description(str(fmu), validate=False)
+        session = FMUSession(fmu, "cs", unzipdir=unz, md=md)
+        try:
+            for label, m, params in (c for c in landing_cases() if c[1] == model):
+                log(f"landing runs: {label}")
+                best, res = float("inf"), None
+                for k in range(repeats):
+                    t0 = time.process_time()
+                    res = session.run(model, params or None, outputs=[], record=[])
+                    best = min(best, time.process_time() - t0)
+                    if best > long_cpu:
+                        break
+                rows.append({"case": label, "model": model, "parameters": params, "cpu_s": best,
+                             "end_time": res.end_time, "status": res.status,
+                             "stats": _logged_stats(unz, md, params)})
+        finally:
+            session.close()
+    return rows
+
+
+def _rej_pct(st: dict) -> float:
+    return 100.0 * st.get("rejected", 0) / max(1, st.get("steps", 0) + st.get("rejected", 0))
+
+
+def _landing_report(rows: list[dict]) -> list[str]:
+    L = ["## Landing runs in Co-Simulation (issue 10)", "",
+         "AntiSkidLanding (its default stop) and GearWalkBraking with every braking law on every runway, "
+         "the CS FMU with its embedded CVODE: CPU seconds of one run with the FMU loaded once and reset "
+         "per run (as a sweep runs it; the smallest of 5, a run over 1 s once), the simulated time (the "
+         "runs end when the aircraft has stopped), the real-time factor (simulated / CPU time) and the "
+         "solver's statistics from a logged run (columns as in the CS solver table).", "",
+         "| case | simulated [s] | CPU [s] | x real time | steps | rejected | rej. % | rhs | Jacobians | LU | roots | resets |",
+         "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
+    for r in rows:
+        st = r["stats"]
+        rt = r["end_time"] / r["cpu_s"] if r["cpu_s"] > 0 else float("nan")
+        status = "" if r["status"] != "failed" else " (failed)"
+        L.append(f"| {r['case']}{status} | {r['end_time']:.2f} | {r['cpu_s']:.4f} | {rt:.0f} | "
+                 + " | ".join(str(st.get(k, "—")) for k in ("steps", "rejected")) + f" | {_rej_pct(st):.1f} | "
+                 + " | ".join(str(st.get(k, "—")) for k in ("rhs", "jacobians", "LU", "roots", "resets")) + " |")
+    L.append("")
+    return L
+
+
 def bench_cs_solver(log, repeats: int = 3, examples_rows: list[dict] | None = None) -> list[dict]:
     """Per example: the CS solver before (LG_CS_METHOD=rosenbrock) and after (cvode): its
     statistics (debug log of fmi2Terminate) and the CPU time of a run, with fmpy's ME + CVODE on
     the same FMU for comparison."""
     import os
 
-    import fmpy
     from fmpy import extract, read_model_description
 
     from . import build
@@ -294,18 +399,9 @@ def bench_cs_solver(log, repeats: int = 3, examples_rows: list[dict] | None = No
             row = {"model": model}
             for meth, _ in CS_METHODS:
                 os.environ["LG_CS_METHOD"] = meth
-                lines: list[str] = []
-                exp = md.defaultExperiment
-                stop = float(exp.stopTime) if exp is not None and exp.stopTime else 1.0
-                step = float(exp.stepSize) if exp is not None and exp.stepSize else stop / 500
-                if stop / step > 20000:
-                    step = stop / 500
-                fmpy.simulate_fmu(unz, validate=False, fmi_type="CoSimulation", stop_time=stop,
-                                  output_interval=step, debug_logging=True, model_description=md,
-                                  logger=lambda c, i, st, cat, msg: lines.append(
-                                      msg.decode("utf-8", "replace") if isinstance(msg, bytes) else str(msg)))
+                stats = _logged_stats(unz, md)
                 secs, res = _cpu_time(lambda: run_fmu(fmu, model, interface="cs", unzipdir=unz, md=md), repeats)
-                row[meth] = {"seconds": secs, "stats": _solver_stats(lines), "status": res.status,
+                row[meth] = {"seconds": secs, "stats": stats, "status": res.status,
                              "end_time": res.end_time, "final": res.final}
             os.environ.pop("LG_CS_METHOD", None)
             row["me_s"], _ = _cpu_time(lambda: run_fmu(fmu, model, interface="me", unzipdir=unz, md=md), repeats)
@@ -338,7 +434,7 @@ def _cs_solver_report(rows: list[dict]) -> list[str]:
             if not d:
                 continue
             st, secs = d["stats"], d["seconds"]
-            rej = 100.0 * st.get("rejected", 0) / max(1, st.get("steps", 0) + st.get("rejected", 0))
+            rej = _rej_pct(st)
             change = "—"
             if meth != "rosenbrock" and base:
                 diffs = [abs(d["final"][k] - v) / max(abs(v), 1e-12) for k, v in base.items()
@@ -350,6 +446,115 @@ def _cs_solver_report(rows: list[dict]) -> list[str]:
                      f"{_f(ru / secs if ru else None, '{:.2f}')} | "
                      + " | ".join(str(st.get(k, "—")) for k in ("steps", "rejected")) + f" | {rej:.1f} | "
                      + " | ".join(str(st.get(k, "—")) for k in _STATS[2:]) + f" | {change} |")
+    L.append("")
+    return L
+
+
+IMPACT = ("LandingGear.Examples.DropTest", "LandingGear.Examples.NH90HardLanding",
+          "LandingGear.Examples.NH90CrashLanding")
+
+
+def _goal(goal: str, target: str, measured: str | None, met: bool | None) -> dict:
+    return {"goal": goal, "target": target, "measured": measured or "not measured in this run",
+            "met": None if measured is None else met}
+
+
+def _short(model: str) -> str:
+    return model.rsplit(".", 1)[-1]
+
+
+def goals(single=None, sweeps=None, cs_solver=None, landing=None) -> list[dict]:
+    """Issue 10's goals from this run's tables: goal, target, the measured figure and whether it is
+    met (None: not measured in this run)."""
+    single, sweeps, cs_solver, landing = single or [], sweeps or [], cs_solver or [], landing or []
+    G = []
+    asl = next((r for r in landing if r["model"] == LANDING and not r["parameters"]), None)
+    rt = asl and asl["end_time"] / asl["cpu_s"]
+    G.append(_goal("AntiSkidLanding CS real-time factor", ">= 300x (<= 25 ms CPU for the 7.4 s stop)",
+                   asl and f"{rt:.0f}x ({1e3 * asl['cpu_s']:.1f} ms CPU for {asl['end_time']:.2f} s)", bool(rt and rt >= 300)))
+    after = [r for r in cs_solver if r.get("cvode") and r["cvode"]["seconds"] > 0]
+    if after:
+        worst = min(after, key=lambda r: r["me_s"] / r["cvode"]["seconds"])
+        x = worst["me_s"] / worst["cvode"]["seconds"]
+        G.append(_goal("every example's CS FMU faster than fmpy ME + CVODE on the same FMU", "ME / CS > 1",
+                       f"lowest ME / CS {x:.2f} (`{_short(worst['model'])}`)", x > 1))
+    else:
+        G.append(_goal("every example's CS FMU faster than fmpy ME + CVODE on the same FMU", "ME / CS > 1", None, None))
+    ru = [r for r in after if r.get("rumoca_s")]
+    if ru:
+        worst = min(ru, key=lambda r: r["rumoca_s"] / r["cvode"]["seconds"])
+        x = worst["rumoca_s"] / worst["cvode"]["seconds"]
+        G.append(_goal("every example's CS FMU faster than rumoca's simulator", ">= 3x",
+                       f"lowest rumoca / CS {x:.1f} (`{_short(worst['model'])}`; rumoca wall time, CS CPU time)", x >= 3))
+    else:
+        G.append(_goal("every example's CS FMU faster than rumoca's simulator", ">= 3x", None, None))
+    if landing:
+        worst = min(landing, key=lambda r: r["end_time"] / r["cpu_s"] if r["cpu_s"] > 0 else 0.0)
+        x = worst["end_time"] / worst["cpu_s"]
+        failed = [r["case"] for r in landing if r["status"] == "failed"]
+        G.append(_goal("landing runs (AntiSkidLanding, GearWalkBraking: every law and runway) in CS", ">= 50x real time",
+                       f"lowest {x:.0f}x ({worst['case']})" + (f"; failed: {', '.join(failed)}" if failed else ""),
+                       x >= 50 and not failed))
+    else:
+        G.append(_goal("landing runs (AntiSkidLanding, GearWalkBraking: every law and runway) in CS", ">= 50x real time",
+                       None, None))
+    imp = [r for r in cs_solver if r["model"] in IMPACT and r.get("cvode") and r.get("rosenbrock")]
+    if imp:
+        ratios = {_short(r["model"]): r["rosenbrock"]["seconds"] / r["cvode"]["seconds"] for r in imp}
+        G.append(_goal("impact cases (DropTest, NH90HardLanding, NH90CrashLanding) faster than at the issue's filing",
+                       ">= 3x (CS CPU time against the Rosenbrock solver of that time, `LG_CS_METHOD=rosenbrock`, same run)",
+                       ", ".join(f"{k} {v:.1f}x" for k, v in ratios.items()), min(ratios.values()) >= 3))
+    else:
+        G.append(_goal("impact cases (DropTest, NH90HardLanding, NH90CrashLanding) faster than at the issue's filing",
+                       ">= 3x", None, None))
+    rej = [(f"`{_short(r['model'])}`", _rej_pct(r["cvode"]["stats"])) for r in after if r["cvode"]["stats"]]
+    rej += [(r["case"], _rej_pct(r["stats"])) for r in landing if r["stats"]]
+    if rej:
+        over = [f"{k} {v:.1f} %" for k, v in rej if v >= 10]
+        top = max(rej, key=lambda kv: kv[1])
+        G.append(_goal("rejected steps on every example and landing run", "< 10 % of the step attempts",
+                       f"highest {top[1]:.1f} % ({top[0]})" + (f"; at or over 10 %: {', '.join(over)}" if over else ""),
+                       not over))
+    else:
+        G.append(_goal("rejected steps on every example and landing run", "< 10 % of the step attempts", None, None))
+    n_stats = sum(1 for r in after if r["cvode"]["stats"])
+    G.append(_goal("solver statistics per example in bench/RESULTS.md", "a table: steps, rejected, rhs, Jacobians, LU, events, roots",
+                   f"{n_stats} of {len(after)} examples in the CS solver table" if after else None,
+                   bool(after) and n_stats == len(after)))
+    fmu = next((r for r in single if r["what"].startswith("FMU co-simulation (embedded solver)")), None)
+    lsoda = next((r for r in single if r["what"].startswith("scipy")), None)
+    if fmu and lsoda and fmu["cpu_seconds"] > 0:
+        x = lsoda["cpu_seconds"] / fmu["cpu_seconds"]
+        G.append(_goal("DropTestMonolithic CS against scipy LSODA on the same equations", ">= 10x faster (CPU time)",
+                       f"{x:.1f}x", x >= 10))
+    else:
+        G.append(_goal("DropTestMonolithic CS against scipy LSODA on the same equations", ">= 10x faster (CPU time)", None, None))
+    tiny = [r for r in sweeps if r["workload"] == "tiny runs"]
+    if tiny:
+        per = {r["workers"]: r["runs_per_s"] / r["workers"] for r in tiny}
+        G.append(_goal("sweep overhead: tiny runs per worker", ">= 300 runs/s",
+                       ", ".join(f"{v:.0f} runs/s per worker with {k}" for k, v in sorted(per.items())),
+                       min(per.values()) >= 300))
+    else:
+        G.append(_goal("sweep overhead: tiny runs per worker", ">= 300 runs/s", None, None))
+    fmu_bound = [r for r in sweeps if r["workload"] == "0.2 s runs"]
+    if len(fmu_bound) == 2:
+        x = fmu_bound[1]["runs_per_s"] / fmu_bound[0]["runs_per_s"]
+        G.append(_goal("sweep scaling from 1 to 2 workers on FMU-bound runs", ">= 1.8", f"{x:.2f} (wall time)", x >= 1.8))
+    else:
+        G.append(_goal("sweep scaling from 1 to 2 workers on FMU-bound runs", ">= 1.8", None, None))
+    return G
+
+
+def _goals_report(G: list[dict]) -> list[str]:
+    L = ["## Issue 10's goals in this run", "",
+         "Written by `landinggear bench` from the tables of this file (this run): each goal of issue 10, its "
+         "target, the figure measured and whether it is met. The machine is shared: the figures are those "
+         "of this run at the load given at the top.", "",
+         "| goal | target | measured | met |", "|---|---|---|---|"]
+    for g in G:
+        met = "—" if g["met"] is None else ("met" if g["met"] else "**not met**")
+        L.append(f"| {g['goal']} | {g['target']} | {g['measured']} | {met} |")
     L.append("")
     return L
 
@@ -432,13 +637,18 @@ def _single_report(single: list[dict]) -> list[str]:
     return L
 
 
-def report(single, sweeps, examples, solver, seconds, cs_solver=None) -> str:
+def report(single, sweeps, examples, solver, seconds, cs_solver=None, landing=None, loads=None,
+           only=None) -> str:
     import platform
 
     L = ["# Benchmark results", "",
          f"`landinggear bench` on {platform.node()} ({platform.machine()}, {__import__('os').cpu_count()} CPUs, "
          f"Python {platform.python_version()}), {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}, "
-         f"{seconds:.0f} s in total.", ""]
+         f"{seconds:.0f} s in total"
+         + (f"; only {', '.join(only)} (`--only`)" if only else "") + "."
+         + (f" Machine load (1-minute average, `os.getloadavg`): {loads[0]:.1f} at the start, {loads[1]:.1f} at "
+            "the end; compare ratios within one run." if loads else ""), ""]
+    L += _goals_report(goals(single, sweeps, cs_solver, landing))
     if sweeps:
         L += ["## Sweep throughput", "",
               f"Latin-hypercube sweeps of `{SWEEP_MODEL}` on a Dask LocalCluster. Each worker keeps one isolated "
@@ -491,31 +701,55 @@ def report(single, sweeps, examples, solver, seconds, cs_solver=None) -> str:
         L.append("")
     if cs_solver:
         L += _cs_solver_report(cs_solver)
+    if landing:
+        L += _landing_report(landing)
     if solver:
         L += ["## Embedded CS solver (tests/solver/bench_solver.c)", "", solver, ""]
     return "\n".join(L) + "\n"
 
 
+SECTIONS = ("sweep", "single", "examples", "cs-solver", "landing", "solver")
+PARTIAL = library.REPO_ROOT / "build" / "bench" / "RESULTS-partial.md"
+
+
 def bench(runs: int = 80, repeats: int = 5, examples: bool = True, rebuild: bool = False,
-          out: Path | str = RESULTS, log=None, tiny_runs: int = 2000, rounds: int = 3) -> str:
+          out: Path | str | None = RESULTS, log=None, tiny_runs: int = 2000, rounds: int = 3,
+          only: list[str] | None = None) -> str:
+    """Every section (``only``: those named, from SECTIONS; the goals table is written from what
+    ran; ``examples=False`` leaves out the examples, CS solver and landing tables)."""
+    import os
+
     log = log or (lambda msg: print(msg, file=sys.stderr, flush=True))
-    t0 = time.perf_counter()
-    sweeps = bench_sweep(runs, log, tiny_runs, rounds) if runs else []
-    single = bench_single(repeats, log) if repeats else []
-    ex = bench_examples(rebuild, log) if examples else []
-    cs = bench_cs_solver(log, examples_rows=ex) if examples else []
-    solver = bench_solver(log)
-    text = report(single, sweeps, ex, solver, time.perf_counter() - t0, cs)
+    want = set(only or SECTIONS)
+    if not examples:
+        want -= {"examples", "cs-solver", "landing"}
+    unknown = want - set(SECTIONS)
+    if unknown:
+        raise HarnessError(f"unknown bench section(s) {', '.join(sorted(unknown))}: choose from {', '.join(SECTIONS)}")
+    t0, load0 = time.perf_counter(), os.getloadavg()[0]
+    sweeps = bench_sweep(runs, log, tiny_runs, rounds) if runs and "sweep" in want else []
+    single = bench_single(repeats, log) if repeats and "single" in want else []
+    ex = bench_examples(rebuild, log) if "examples" in want else []
+    cs = bench_cs_solver(log, examples_rows=ex) if "cs-solver" in want else []
+    landing = bench_landing(log) if "landing" in want else []
+    solver = bench_solver(log) if "solver" in want else None
+    text = report(single, sweeps, ex, solver, time.perf_counter() - t0, cs, landing,
+                  (load0, os.getloadavg()[0]), [k for k in SECTIONS if k in want] if only else None)
+    if out is None:
+        out = PARTIAL if only else RESULTS
+    out = Path(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
     from .robust import keep_section  # the section `landinggear robust` writes stays
 
-    io.atomic_write_text(out, keep_section(out, text))
+    io.atomic_write_text(out, text if only else keep_section(out, text))
     return text
 
 
 EPILOG = """Examples:
   make bench                                  # the same as: landinggear bench
   landinggear bench --runs 100 --repeats 10
-  landinggear bench --no-examples             # skip the per-example build/run table (faster)"""
+  landinggear bench --no-examples             # skip the per-example tables (faster)
+  landinggear bench --only landing,cs-solver  # some sections, into build/bench/RESULTS-partial.md"""
 
 
 def register(sub) -> None:
@@ -534,17 +768,22 @@ def register(sub) -> None:
     p.add_argument("--rebuild", action="store_true",
                    help="rebuild every example to measure its build time (default: the build seconds that "
                         "fmus/manifest.json recorded when `make fmus` built the current FMU)")
-    p.add_argument("--out", default=str(RESULTS), help="Markdown file (default bench/RESULTS.md)")
+    p.add_argument("--out", default=None,
+                   help="Markdown file (default bench/RESULTS.md; with --only build/bench/RESULTS-partial.md)")
+    p.add_argument("--only", default=None, metavar="SECTIONS",
+                   help="comma-separated sections to run, of " + ", ".join(SECTIONS) + " (the goals table is "
+                        "written from them; the file is build/bench/RESULTS-partial.md unless --out is given)")
     p.set_defaults(func=_main)
 
 
 def _main(args) -> int:
     try:
+        only = [k.strip() for k in args.only.split(",") if k.strip()] if args.only else None
         text = bench(args.runs, args.repeats, not args.no_examples, args.rebuild, args.out,
-                     tiny_runs=args.tiny_runs, rounds=args.rounds)
+                     tiny_runs=args.tiny_runs, rounds=args.rounds, only=only)
     except HarnessError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
     print(text)
-    print(f"-> {args.out}")
+    print(f"-> {args.out or (PARTIAL if args.only else RESULTS)}")
     return 0
