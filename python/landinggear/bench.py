@@ -315,7 +315,7 @@ def landing_cases() -> list[tuple[str, str, dict]]:
 def bench_landing(log, repeats: int = 5, long_cpu: float = 1.0) -> list[dict]:
     """The landing runs in CS: the CPU time of a run with the FMU loaded once and reset per run (as
     a sweep runs it; the smallest of ``repeats``, a run of more than ``long_cpu`` s once), the
-    simulated time (the runs stop when the aircraft does) and the solver statistics of a logged run."""
+    simulated time (the default experiment) and the solver statistics of a logged run."""
     from fmpy import extract, read_model_description
 
     from . import build
@@ -358,7 +358,8 @@ def _landing_report(rows: list[dict]) -> list[str]:
          "AntiSkidLanding (its default stop) and GearWalkBraking with every braking law on every runway, "
          "the CS FMU with its embedded CVODE: CPU seconds of one run with the FMU loaded once and reset "
          "per run (as a sweep runs it; the smallest of 5, a run over 1 s once), the simulated time (the "
-         "runs end when the aircraft has stopped), the real-time factor (simulated / CPU time) and the "
+         "default experiment: AntiSkidLanding ends when the aircraft has stopped, GearWalkBraking runs its "
+         "30 s, which holds the whole stop on the dry runway), the real-time factor (simulated / CPU time) and the "
          "solver's statistics from a logged run (columns as in the CS solver table).", "",
          "| case | simulated [s] | CPU [s] | x real time | steps | rejected | rej. % | rhs | Jacobians | LU | roots | resets |",
          "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
