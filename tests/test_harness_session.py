@@ -186,6 +186,35 @@ def test_c_loop_fixed_step_terminate_and_timeout(loop_fmus, monkeypatch):
     monkeypatch.delenv("LG_HARNESS_CLOOP")
 
 
+def test_c_loop_records_integer_and_boolean_outputs(loop_fmus, monkeypatch):
+    """Integer and Boolean outputs (fmi2GetInteger, fmi2GetBoolean) are recorded by the C loop too,
+    with the values and types of the Python loop: the Euler FMU counts its internal steps (h = 0.01,
+    one per 0.01 s interval: steps = 10 n at t = 0.1 n) and the terminator's flag turns true at tEnd."""
+    from landinggear.harness import cloop
+
+    real, calls = cloop.function(), []
+    fx, term = str(loop_fmus["fixedstep"]), str(loop_fmus["terminator"])
+    cases = [(fx, "Foreign.FixedStepEuler", {}, dict(stop_time=0.5, output_interval=0.1)),
+             (term, "Foreign.EarlyTerminator", {"tEnd": 0.33}, dict(stop_time=1.0, output_interval=0.01))]
+    for path, model, params, kw in cases:
+        monkeypatch.setattr(cloop, "_LIB", [lambda *a: calls.append(1) or real(*a)])
+        c = _session_run(path, model, params, **kw)
+        monkeypatch.setattr(cloop, "_LIB", [])
+        assert calls, model  # the run went through the C loop
+        calls.clear()
+        monkeypatch.setenv("LG_HARNESS_CLOOP", "0")
+        py = _session_run(path, model, params, **kw)
+        monkeypatch.delenv("LG_HARNESS_CLOOP")
+        _same(c, py)
+        for n in c.values:
+            assert np.asarray(c.values[n]).dtype == np.asarray(py.values[n]).dtype, n
+            assert type(c.final[n]) is type(py.final[n]), n
+    steps = _session_run(fx, "Foreign.FixedStepEuler", {}, stop_time=0.5, output_interval=0.1)
+    assert list(steps.values["steps"]) == [0, 10, 20, 30, 40, 50] and steps.values["steps"].dtype.kind == "i"
+    done = _session_run(term, "Foreign.EarlyTerminator", {"tEnd": 0.33}, stop_time=1.0, output_interval=0.01)
+    assert done.values["done"].dtype == bool and done.final["done"] is True and not done.values["done"][0]
+
+
 def test_c_loop_in_time_slices_equals_one_call(fmu, monkeypatch):
     """The C loop returns to Python every SLICE_SECONDS (so Ctrl-C is handled) and goes on from
     where it stopped: slices of a few communication steps give the same run bit for bit."""

@@ -66,8 +66,8 @@ def function():
         else:
             d, p = ctypes.c_double, ctypes.c_void_p
             fn.restype = ctypes.c_int
-            fn.argtypes = [p, p, p, d, d, d, ctypes.c_int, p, ctypes.c_size_t, ctypes.c_int, p, p,
-                           ctypes.c_long, d, p]
+            i = ctypes.c_int
+            fn.argtypes = [p, i, p, p, p, p, d, d, d, i, p, ctypes.c_size_t, i, p, p, ctypes.c_long, d, p, p]
         _LIB.append(fn)
     return _LIB[0]
 

@@ -11,6 +11,7 @@ Enumeration as its literal name.
 
 from __future__ import annotations
 
+import ctypes
 import math
 import shutil
 import time as _time
@@ -52,8 +53,11 @@ def _fmi2_callbacks():
         _LOGGER = fmi2CallbackLoggerTYPE(_log_message)
     cb = fmi2CallbackFunctions()
     cb.logger = _LOGGER
-    cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-    cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+    # the C library's calloc and free themselves (a cast of their addresses): wrapped as Python
+    # callbacks (fmi2CallbackAllocateMemoryTYPE(calloc)) every allocation of the FMU would go
+    # through the interpreter, a few microseconds each
+    cb.allocateMemory = ctypes.cast(calloc, fmi2CallbackAllocateMemoryTYPE)
+    cb.freeMemory = ctypes.cast(free, fmi2CallbackFreeMemoryTYPE)
     try:
         from fmpy.logging import addLoggerProxy
 
@@ -325,7 +329,7 @@ class FMUSession:
 
         variable = bool(md.coSimulation.canHandleVariableCommunicationStepSize)
         loop = self._per_instance(inst, "c_loop", _c_loop) \
-            if not trajectories or all(self.vars[n].type == "Real" for n in rec) else None
+            if not trajectories or all(self.vars[n].type in _C_LOOP_TYPES for n in rec) else None
         if loop is not None:
             return self._communicate_c(inst, loop, getters, variable, start, stop, interval, timeout, t0,
                                        trajectories)
@@ -361,11 +365,17 @@ class FMUSession:
 
         from . import cloop
 
-        run, do_step, get_real = loop
+        run, do_step, fns = loop
         names = [n for ns, _ in getters for n in ns]
         vrs = [v for ns, get in getters for v in getattr(get, "vrs", ())]
         if trajectories and len(vrs) != len(names):  # a getter without its value references
-            raise RuntimeError("internal: the C loop needs the value references of every recorded Real")
+            raise RuntimeError("internal: the C loop needs the value references of every recorded variable")
+        # the groups of getters as the C loop reads them: the FMI function, ints or doubles, how many
+        kinds = [_C_LOOP_TYPES.get(getattr(get, "fmi_type", ""), "Real") for _, get in getters]
+        g_fns = (ctypes.c_void_p * max(len(getters), 1))(*[fns[k] for k in kinds])
+        g_kinds = (ctypes.c_int * max(len(getters), 1))(*[0 if k == "Real" else 1 for k in kinds])
+        g_counts = (ctypes.c_size_t * max(len(getters), 1))(*[len(ns) for ns, _ in getters])
+        iscratch = (ctypes.c_int * max([len(ns) for ns, _ in getters] + [1]))()
 
         def sample():
             row = []
@@ -384,8 +394,9 @@ class FMUSession:
         while True:
             # the loop returns to Python at least every SLICE_SECONDS (Ctrl-C is handled there)
             until = min(deadline, _time.perf_counter() + cloop.SLICE_SECONDS)
-            rc = run(do_step, get_real, comp, start, stop, interval, int(variable), vr.ctypes.data, nv,
-                     int(trajectories), tbuf.ctypes.data, vbuf.ctypes.data, cap, until, state.ctypes.data)
+            rc = run(do_step, len(getters) if trajectories else 0, g_fns, g_kinds, g_counts, comp, start, stop,
+                     interval, int(variable), vr.ctypes.data, nv, int(trajectories), tbuf.ctypes.data,
+                     vbuf.ctypes.data, cap, until, state.ctypes.data, iscratch)
             if rc == cloop.FULL:
                 cap *= 2  # more points than ceil(span / interval) + 2 (never with a variable step): grow
                 tbuf, vbuf = np.resize(tbuf, cap), np.resize(vbuf, (cap, max(nv, 1)))
@@ -402,12 +413,16 @@ class FMUSession:
             else:
                 raise FMICallException(function="fmi2DoStep", status=status)
         elif rc == cloop.GET_STATUS:
-            raise FMICallException(function="fmi2GetReal", status=int(state[3]))
+            raise FMICallException(function="fmi2Get" + ("Real" if len(set(kinds)) == 1 and kinds[0] == "Real"
+                                                         else "Real/Integer/Boolean"), status=int(state[3]))
         if trajectories:
             times = np.concatenate([[start], tbuf[:rows], [t] if last else []])
             table = np.vstack([np.asarray(first, float).reshape(1, nv), vbuf[:rows, :nv],
                                np.asarray(last, float).reshape(len(last), nv)])
             cols = {n: table[:, i] for i, n in enumerate(names)}
+            for (ns, _), k in zip(getters, kinds):
+                if k == "Integer":  # the values of fmi2GetInteger as integers, as the Python loop has them
+                    cols.update({n: cols[n].astype(np.int64) for n in ns})
         else:
             times, row = [t], sample()
             cols = {n: [row[i]] for i, n in enumerate(names)}
@@ -486,29 +501,33 @@ class FMUSession:
 
         return self._communicate(inst, getters, step, True, start, stop, interval, timeout, t0, trajectories)
     def _fast_real_getters(self, inst, getters):
-        """The Real getters of _getters with their value-reference and value arrays made once
-        (fmpy's getReal builds both at every call: a third of the Python time of a CS run with
-        output at every communication step); the same fmi2GetReal call and the same values."""
-        raw = getattr(inst, "_functions", {}).get("fmi2GetReal")
-        if raw is None:
-            return getters
-        from ctypes import c_double, c_uint
+        """The Real, Integer and Boolean getters of _getters with their value-reference and value
+        arrays made once (fmpy's getReal builds both at every call: a third of the Python time of a
+        CS run with output at every communication step); the same FMI calls and the same values
+        (Integer and Boolean as ints, as fmpy gives them). Each keeps its value references and FMI
+        type for the C loop (_communicate_c)."""
+        fns = getattr(inst, "_functions", {})
+        from ctypes import c_double, c_int, c_uint
 
         from fmpy.fmi1 import FMICallException
 
         out = []
         for ns, get in getters:
-            if ns and all(self.vars[n].type == "Real" for n in ns):
+            types = {self.vars[n].type for n in ns}
+            kind = "Integer" if types <= {"Integer", "Enumeration"} else types.pop() if len(types) == 1 else None
+            raw = fns.get(f"fmi2Get{kind}") if kind in _C_LOOP_TYPES else None
+            if ns and raw is not None and not any(n in self.elements for n in ns):
                 vr = (c_uint * len(ns))(*[self.vars[n].valueReference for n in ns])
-                val = (c_double * len(ns))()
+                val = ((c_double if kind == "Real" else c_int) * len(ns))()
 
-                def get(vr=vr, val=val, n=len(ns), comp=inst.component):
+                def get(vr=vr, val=val, n=len(ns), comp=inst.component, raw=raw, what=f"fmi2Get{kind}"):
                     st = raw(comp, vr, n, val)
                     if st > 1:  # fmi2Discard or worse, as fmpy raises
-                        raise FMICallException(function="fmi2GetReal", status=st)
+                        raise FMICallException(function=what, status=st)
                     return val[:]
 
-                get.vrs = list(vr)  # for the C loop (_communicate_c)
+                get.vrs = list(vr)
+                get.fmi_type = kind
             out.append((ns, get))
         return out
 
@@ -590,17 +609,24 @@ def _record_after_terminating_event(inst, recorders: list):
     return lambda: inst.__dict__.pop(name, None)
 
 
+# the FMI 2.0 types the C loop records (Enumeration through fmi2GetInteger), with the getter each uses
+_C_LOOP_TYPES = {"Real": "Real", "Integer": "Integer", "Enumeration": "Integer", "Boolean": "Boolean"}
+
+
 def _c_loop(inst):
-    """(lg_cloop_run, fmi2DoStep address, fmi2GetReal address) when the C loop can drive ``inst``."""
+    """(lg_cloop_run, fmi2DoStep address, {"Real": fmi2GetReal address, "Integer": ..., "Boolean": ...})
+    when the C loop can drive ``inst``."""
     from . import cloop
 
     fns = getattr(inst, "_functions", {})
-    if "fmi2DoStep" not in fns or "fmi2GetReal" not in fns:
+    names = ("fmi2DoStep", "fmi2GetReal", "fmi2GetInteger", "fmi2GetBoolean")
+    if any(n not in fns for n in names):
         return None
     run = cloop.function()
     if run is None:
         return None
-    return run, cloop.address(fns["fmi2DoStep"]), cloop.address(fns["fmi2GetReal"])
+    return run, cloop.address(fns["fmi2DoStep"]), {k: cloop.address(fns[f"fmi2Get{k}"])
+                                                   for k in ("Real", "Integer", "Boolean")}
 
 
 def _final(x):
