@@ -215,6 +215,33 @@ def test_c_loop_records_integer_and_boolean_outputs(loop_fmus, monkeypatch):
     assert done.values["done"].dtype == bool and done.final["done"] is True and not done.values["done"][0]
 
 
+def test_loaded_library_serves_the_next_session(fmu, tmp_path):
+    """run_fmu on an unpacked FMU leaves its library loaded for the next session on it (_LOADED):
+    the next run instantiates the same bound library again and gives the same run bit for bit; a
+    failed run frees its library instead."""
+    from fmpy import extract
+
+    from landinggear.harness import runner
+
+    unz = extract(str(fmu), unzipdir=str(tmp_path / "unz"))
+    p = {"k": 9e4, "d": 1200.0}
+    first = run_fmu(fmu, M, p, stop_time=0.1, unzipdir=unz)
+    pool = [v for k, v in runner._LOADED.items() if k[0] == unz]
+    assert len(pool) == 1 and len(pool[0]) == 1
+    kept = pool[0][0]
+    s = FMUSession(fmu, "cs", unzipdir=unz)
+    try:
+        again = s.run(M, p, stop_time=0.1)
+        assert s.inst is kept and not pool[0]  # the kept library, taken out while in use
+    finally:
+        s.close()
+    assert pool[0] == [kept]
+    _same(first, again)
+    bad = run_fmu(fmu, M, {"m": -1.0}, stop_time=0.1, unzipdir=unz)
+    assert bad.status == "failed" and pool[0] == []  # the failed run's library was freed, not kept
+    assert run_fmu(fmu, M, p, stop_time=0.1, unzipdir=unz).final == first.final
+
+
 def test_c_loop_in_time_slices_equals_one_call(fmu, monkeypatch):
     """The C loop returns to Python every SLICE_SECONDS (so Ctrl-C is handled) and goes on from
     where it stopped: slices of a few communication steps give the same run bit for bit."""

@@ -24,6 +24,13 @@ from .backends import STATUS_FAILED, STATUS_OK, STATUS_TERMINATED, RunResult, _c
     explain_fmu_error
 
 _LOG: list[str] = []  # the log of the run in progress (one run at a time per process)
+# FMI 2.0 libraries without an instance, loaded and with their functions bound (fmpy's binding of
+# ~40 functions costs about 1 ms), by (unpacked directory, interface, guid, model identifier): the
+# next FMUSession on the same unpacked FMU (run_fmu with unzipdir, as a benchmark or a script
+# calls it) instantiates one of these instead of loading the library again. Only a library whose
+# last instance ran and was freed cleanly comes back here.
+_LOADED: dict[tuple, list] = {}
+_LOADED_PER_FMU = 2
 _LOGGER = None  # the ctypes callback of _log_message; lives as long as the process
 
 
@@ -138,9 +145,15 @@ class FMUSession:
                 self.interface], logger=_fmi3_log_message, require_functions=False)
         else:
             cls = FMU2Slave if self.interface == "cs" else FMU2Model
-            inst = cls(guid=self.md.guid, unzipDirectory=self.unzipdir, requireFunctions=False,
-                       modelIdentifier=self._kind.modelIdentifier, instanceName=self._kind.modelIdentifier)
-            inst.instantiate(callbacks=_fmi2_callbacks(), loggingOn=False)
+            pooled = _LOADED.get(self._pool_key())
+            inst = pooled.pop() if pooled else \
+                cls(guid=self.md.guid, unzipDirectory=self.unzipdir, requireFunctions=False,
+                    modelIdentifier=self._kind.modelIdentifier, instanceName=self._kind.modelIdentifier)
+            try:
+                inst.instantiate(callbacks=_fmi2_callbacks(), loggingOn=False)
+            except Exception:
+                inst.freeLibrary()
+                raise
         self.instantiations += 1
         return inst
 
@@ -160,16 +173,30 @@ class FMUSession:
         self._fresh = False
         return self.inst
 
-    def _drop(self) -> None:
+    def _pool_key(self) -> tuple:
+        return (self.unzipdir, self.interface, self.md.guid, self._kind.modelIdentifier)
+
+    def _drop(self, keep_library: bool = False) -> None:
+        """Free the instance; ``keep_library``: an FMI 2.0 library that ran cleanly stays loaded, with its
+        functions bound, for the next session on the same unpacked FMU (``_LOADED``)."""
         inst, self.inst = self.inst, None
-        if inst is not None:
-            try:
-                inst.freeInstance()
-            except Exception:  # noqa: BLE001 -- an instance in error may refuse to be freed
-                pass
+        self._inst_cache = self._getter_cache = None  # their functions hold the freed instance
+        if inst is None:
+            return
+        keep = keep_library and not self.fmi3 and not self._own_dir
+        try:
+            inst.fmi2FreeInstance(inst.component) if keep else inst.freeInstance()
+        except Exception:  # noqa: BLE001 -- an instance in error may refuse to be freed
+            return
+        if keep:
+            pool = _LOADED.setdefault(self._pool_key(), [])
+            if len(pool) < _LOADED_PER_FMU:
+                pool.append(inst)
+            else:
+                inst.freeLibrary()
 
     def close(self) -> None:
-        self._drop()
+        self._drop(keep_library=True)
         if self._own_dir:
             shutil.rmtree(self.unzipdir, ignore_errors=True)
 
