@@ -221,7 +221,11 @@ int lg_do_step(inst_t *c, double currentCommunicationPoint, double communication
         c->need_reset = 0;
     }
     c->t = currentCommunicationPoint;
-    if (M->nzx) dirs = (int *)xcalloc(c, (size_t)M->nzx, sizeof(int));
+    /* (made once per instance: an allocation per communication step goes through the importer's
+     * allocateMemory callback, which for a Python importer is a call into the interpreter) */
+    if (M->nzx && !c->cs_dirs) c->cs_dirs = (int *)xcalloc(c, (size_t)M->nzx, sizeof(int));
+    if (M->nzx && !c->cs_dirs) { snprintf(c->msg, sizeof c->msg, "out of memory"); return fail(c); }
+    dirs = c->cs_dirs;
     for (;;) {
         double tr = c->t, target = tend;
         int rc, xch = 0, time_ev = 0;
@@ -239,7 +243,6 @@ int lg_do_step(inst_t *c, double currentCommunicationPoint, double communication
         rc = lg_solver_advance(c->solver, target, &tr, x, dirs);
         if (rc < 0) {
             snprintf(c->msg, sizeof c->msg, "t=%g: ODE solver failed: %s", tr, lg_solver_error(c->solver));
-            xfree(c, dirs);
             return fail(c);
         }
         c->t = tr;
@@ -268,26 +271,23 @@ int lg_do_step(inst_t *c, double currentCommunicationPoint, double communication
              * solver restarts in lg_cs_after_event */
             c->event_pending = 1;
             *event_needed = 1;
-            xfree(c, dirs);
             c->dirty = 1;
             *t_reached = c->t;
             if (compute(c)) return fail(c);
             return LG_OK;
         }
-        if (event_iteration(c, &xch)) { xfree(c, dirs); return fail(c); }
+        if (event_iteration(c, &xch)) return fail(c);
         if (++nev > 100000) {
             snprintf(c->msg, sizeof c->msg, "t=%g: more than 100000 events in one communication step (chattering?)", c->t);
-            xfree(c, dirs);
             return fail(c);
         }
         memcpy(x, c->Y, sizeof(double) * M->nx);
         lg_solver_reset(c->solver, c->t, x);
         refresh_after_event(c);
-        if (c->terminate) { xfree(c, dirs); *t_reached = c->t; return LG_DISCARD; }
+        if (c->terminate) { *t_reached = c->t; return LG_DISCARD; }
         if (c->t >= tend - tol) break;
         if (c->early_return) break; /* FMI 3.0 earlyReturnAllowed: the step ends at the event */
     }
-    xfree(c, dirs);
     if (M->nz && !M->roots_states_only && c->zmemo_cur && !c->dirty && zmemo_hit(c, c->t, c->Y)) {
         /* the last evaluation of the model was at this point (the indicators at the end of the
          * step): the algebraics in Y and the relations are those */
