@@ -6,7 +6,7 @@ block SecondOrder "Second-order system k*w^2/(s^2 + 2*D*w*s + w^2)"
   parameter LandingGear.Units.DampingRatio D = 0.7 "damping ratio (>= 0)";
   parameter Real y_start = 0 "initial output";
   parameter Real yd_start = 0 "initial derivative of the output";
-  Real yd(nominal=w) "derivative of the output (nominal w: the output's unit scale over 1/w)";
+  Real yd(nominal=if w > 0 then w else 1) "derivative of the output (nominal w: the output's unit scale over 1/w)";
 initial equation
   assert(w > 0, getInstanceName() + ": w must be > 0, got " + String(w));
   assert(D >= 0, getInstanceName() + ": D must be >= 0, got " + String(D));
