@@ -464,8 +464,7 @@ static int t_atol_vector(void) {
     lg_solver_reset(s, 0.0, x);
     lg_solver_advance(s, 1.0, &t, x, NULL);
     e_fine = relerr(x[1], 1e-6 * exp(-10.0));
-    /* (CVODE at the tolerance as given: 1.2e-2 over ten time constants of x2 at rtol 1e-4) */
-    ok = e_fine < (CV ? 2.5e-2 : 1e-3) && e_coarse > 10.0 * e_fine;
+    ok = e_fine < (CV ? 5e-3 : 1e-3) && e_coarse > 10.0 * e_fine;
     lg_solver_free(s);
     return report("atol_vector", ok, "rtol 1e-4, rel_err(x2(1)): scalar atol 1e-4 -> %.2e, atol_2 1e-14 -> %.2e",
                   e_coarse, e_fine);

@@ -463,18 +463,11 @@ static double *alloc_d(int n) {
 #include <sunmatrix/sunmatrix_dense.h>
 
 #define CV_SNAP_TAG (-2.0)
-/* CVODE is given the tolerances as they are (CV_TOL 1), as OpenModelica's Co-Simulation FMUs give
- * it the experiment's tolerance (before: 1/4 of them, as ROS34PW2 asks for W_TOL).  Against 1/4,
- * with CV_ETA_KEEP: GearWalkBraking pbmFuzzy dry 372948 -> 254937 steps (1.56x less CPU),
- * PilotBrakingLanding 1.13x, AntiSkidLanding 1287 -> 1267 steps and 296 -> 195 LU (1.06x).  Peaks
- * are caught less closely: AntiSkidLanding (30000 kg) linePressureMax 0.32 % above its converged
- * value (0.065 % before).
- * CV_ETA_KEEP: the step is kept (and with it gamma and the LU) unless the step-size controller
- * proposes at least this growth (CVODE's default 1.5).  On these non-smooth models a smaller
- * growth was often followed by an error-test failure: rejected steps PilotBrakingLanding
- * 11.1 -> 8.5 %, pbmFuzzy 9.2 -> 6.6 %, LU factorisations -25 %, the same CPU time within 5 %. */
-#define CV_TOL 1.0
-#define CV_ETA_KEEP 2.0
+/* CVODE is given CV_TOL times the tolerances, as ROS34PW2 asks for W_TOL of them: at the
+ * tolerance itself its global errors were 3-10 times those of the Rosenbrock methods (the
+ * cases of tests/solver/test_solver.c, bouncing ball and stick-slip FMUs against rumoca at
+ * 1e-9); 1/4 costs 20 % more steps on AntiSkidLanding (1320 -> 1619) */
+#define CV_TOL 0.25
 #define CV_SNAP_SCALARS 8
 
 struct lg_cv {
@@ -767,7 +760,6 @@ static int cv_restart(lg_solver *s, double t, const double *x) {
     N_VScale(CV_TOL, cv->atol, cv->atol);
     CVodeSVtolerances(cv->mem, CV_TOL * s->rtol, cv->atol);
     CVodeSetMaxStep(cv->mem, s->hmax > 0.0 ? s->hmax : 0.0);
-    CVodeSetEtaFixedStepBounds(cv->mem, 0.0, CV_ETA_KEEP);
     CVodeSetInitStep(cv->mem, s->hinit_user > 0.0 ? s->hinit_user : 0.0);
     cv->reuse_j = cv->j0valid;
     CVodeSetMaxNumSteps(cv->mem, s->max_steps);
