@@ -312,24 +312,32 @@ def landing_cases() -> list[tuple[str, str, dict]]:
     return cases
 
 
+def _built_example(model: str, log, section: str):
+    """(fmu, unzipped directory, model description) of an example built from this tree, or None
+    when its build fails (logged; the examples table reports the failure)."""
+    from fmpy import extract, read_model_description
+
+    from . import build
+    try:
+        fmu = build.ensure_fmu(model)
+    except Exception as exc:
+        log(f"{section}: {model}: {str(exc).splitlines()[0][:120]}")
+        return None
+    return fmu, extract(str(fmu)), read_model_description(str(fmu), validate=False)
+
+
 def bench_landing(log, repeats: int = 5, long_cpu: float = 1.0) -> list[dict]:
     """The landing runs in CS: the CPU time of a run with the FMU loaded once and reset per run (as
     a sweep runs it; the smallest of ``repeats``, a run of more than ``long_cpu`` s once), the
     simulated time (the default experiment) and the solver statistics of a logged run."""
-    from fmpy import extract, read_model_description
-
-    from . import build
     from .harness.runner import FMUSession
 
     rows = []
     for model in dict.fromkeys(m for _, m, _ in landing_cases()):
-        try:
-            fmu = build.ensure_fmu(model)
-        except Exception as exc:  # a failed build is reported by the examples table
-            log(f"landing runs: {model}: {str(exc).splitlines()[0][:120]}")
+        built = _built_example(model, log, "landing runs")
+        if built is None:
             continue
-        unz = extract(str(fmu))
-        md = read_model_description(str(fmu), validate=False)
+        fmu, unz, md = built
         session = FMUSession(fmu, "cs", unzipdir=unz, md=md)
         try:
             for label, m, params in (c for c in landing_cases() if c[1] == model):
@@ -380,22 +388,16 @@ def bench_cs_solver(log, repeats: int = 3, examples_rows: list[dict] | None = No
     the same FMU for comparison."""
     import os
 
-    from fmpy import extract, read_model_description
-
-    from . import build
     from .harness.backends import run_fmu
 
     rows = []
     saved = os.environ.get("LG_CS_METHOD")
     try:
         for model in library.example_models():
-            try:
-                fmu = build.ensure_fmu(model)
-            except Exception as exc:  # a failed build is reported by the examples table
-                log(f"CS solver: {model}: {str(exc).splitlines()[0][:120]}")
+            built = _built_example(model, log, "CS solver")
+            if built is None:
                 continue
-            unz = extract(str(fmu))
-            md = read_model_description(str(fmu), validate=False)
+            fmu, unz, md = built
             log(f"CS solver: {model}")
             row = {"model": model}
             for meth, _ in CS_METHODS:
