@@ -605,6 +605,168 @@ static SUNLinearSolver lg_ls_new(int n, SUNContext ctx) {
     return S;
 }
 
+/* The serial vector operations CVODE spends its time in, as our own loops.  Debian's
+ * libsundials_cvode.a (6.4.1) is compiled without optimisation (every loop index and pointer
+ * goes through the stack): on DropTestMonolithic (4 states) its N_VLinearSum alone was 31 % of
+ * the CS run's instructions (callgrind), 118 instructions for a sum of 4 elements.  Each
+ * operation below does the arithmetic of the serial vector's operation (and, for the fused
+ * ones, of CVODE's fallback when they are off, which the serial vector has by default) in the
+ * same order with the same special cases, so the results are the same to the bit: z = a x + b y
+ * is a (x + y) when a == b and a (x - y) when a == -b (neither +-1), and a x + b y otherwise
+ * (a coefficient +-1 multiplies exactly). */
+#define LV_N(v) ((int)NV_LENGTH_S(v))
+#define LV_D(v) NV_DATA_S(v)
+
+static void lv_linearsum(realtype a, N_Vector x, realtype b, N_Vector y, N_Vector z) {
+    const double *xd = LV_D(x), *yd = LV_D(y);
+    double *zd = LV_D(z);
+    int i, n = LV_N(x);
+    int unit = a == 1.0 || a == -1.0 || b == 1.0 || b == -1.0;
+    if (!unit && a == b)
+        for (i = 0; i < n; i++) zd[i] = a * (xd[i] + yd[i]);
+    else if (!unit && a == -b)
+        for (i = 0; i < n; i++) zd[i] = a * (xd[i] - yd[i]);
+    else
+        for (i = 0; i < n; i++) zd[i] = a * xd[i] + b * yd[i];
+}
+
+static void lv_const(realtype c, N_Vector z) {
+    double *zd = LV_D(z);
+    int i, n = LV_N(z);
+    for (i = 0; i < n; i++) zd[i] = c;
+}
+
+static void lv_prod(N_Vector x, N_Vector y, N_Vector z) {
+    const double *xd = LV_D(x), *yd = LV_D(y);
+    double *zd = LV_D(z);
+    int i, n = LV_N(x);
+    for (i = 0; i < n; i++) zd[i] = xd[i] * yd[i];
+}
+
+static void lv_div(N_Vector x, N_Vector y, N_Vector z) {
+    const double *xd = LV_D(x), *yd = LV_D(y);
+    double *zd = LV_D(z);
+    int i, n = LV_N(x);
+    for (i = 0; i < n; i++) zd[i] = xd[i] / yd[i];
+}
+
+static void lv_scale(realtype c, N_Vector x, N_Vector z) {
+    const double *xd = LV_D(x);
+    double *zd = LV_D(z);
+    int i, n = LV_N(x);
+    for (i = 0; i < n; i++) zd[i] = c * xd[i];
+}
+
+static void lv_abs(N_Vector x, N_Vector z) {
+    const double *xd = LV_D(x);
+    double *zd = LV_D(z);
+    int i, n = LV_N(x);
+    for (i = 0; i < n; i++) zd[i] = fabs(xd[i]);
+}
+
+static void lv_inv(N_Vector x, N_Vector z) {
+    const double *xd = LV_D(x);
+    double *zd = LV_D(z);
+    int i, n = LV_N(x);
+    for (i = 0; i < n; i++) zd[i] = 1.0 / xd[i];
+}
+
+static void lv_addconst(N_Vector x, realtype b, N_Vector z) {
+    const double *xd = LV_D(x);
+    double *zd = LV_D(z);
+    int i, n = LV_N(x);
+    for (i = 0; i < n; i++) zd[i] = xd[i] + b;
+}
+
+static realtype lv_wsqrsum(N_Vector x, N_Vector w) {
+    const double *xd = LV_D(x), *wd = LV_D(w);
+    double sum = 0.0;
+    int i, n = LV_N(x);
+    for (i = 0; i < n; i++) {
+        double p = xd[i] * wd[i];
+        sum += p * p;
+    }
+    return sum;
+}
+
+static realtype lv_wrmsnorm(N_Vector x, N_Vector w) {
+    double q = lv_wsqrsum(x, w) / (double)LV_N(x);
+    return q <= 0.0 ? 0.0 : sqrt(q);
+}
+
+static realtype lv_maxnorm(N_Vector x) {
+    const double *xd = LV_D(x);
+    double m = 0.0;
+    int i, n = LV_N(x);
+    for (i = 0; i < n; i++)
+        if (fabs(xd[i]) > m) m = fabs(xd[i]);
+    return m;
+}
+
+static realtype lv_min(N_Vector x) {
+    const double *xd = LV_D(x);
+    double m = xd[0];
+    int i, n = LV_N(x);
+    for (i = 1; i < n; i++)
+        if (xd[i] < m) m = xd[i];
+    return m;
+}
+
+static void lv_compare(realtype c, N_Vector x, N_Vector z) {
+    const double *xd = LV_D(x);
+    double *zd = LV_D(z);
+    int i, n = LV_N(x);
+    for (i = 0; i < n; i++) zd[i] = fabs(xd[i]) >= c ? 1.0 : 0.0;
+}
+
+/* z = sum c[k] X[k], as the fallback: z = c[0] X[0], then z += c[k] X[k] vector by vector
+ * (the same result also when z is one of the X[k]) */
+static int lv_linearcombination(int nv, realtype *c, N_Vector *X, N_Vector z) {
+    double *zd = LV_D(z);
+    int i, k, n = LV_N(z);
+    const double *xd = LV_D(X[0]);
+    for (i = 0; i < n; i++) zd[i] = c[0] * xd[i];
+    for (k = 1; k < nv; k++) {
+        xd = LV_D(X[k]);
+        for (i = 0; i < n; i++) zd[i] = c[k] * xd[i] + zd[i];
+    }
+    return 0;
+}
+
+/* Z[k] = a[k] x + Y[k] */
+static int lv_scaleaddmulti(int nv, realtype *a, N_Vector x, N_Vector *Y, N_Vector *Z) {
+    const double *xd = LV_D(x);
+    int i, k, n = LV_N(x);
+    for (k = 0; k < nv; k++) {
+        const double *yd = LV_D(Y[k]);
+        double *zd = LV_D(Z[k]);
+        for (i = 0; i < n; i++) zd[i] = a[k] * xd[i] + yd[i];
+    }
+    return 0;
+}
+
+/* on a vector CVODE clones its own from (the clones copy the operations) */
+static void lv_install(N_Vector v) {
+    N_Vector_Ops o = v->ops;
+    o->nvlinearsum = lv_linearsum;
+    o->nvconst = lv_const;
+    o->nvprod = lv_prod;
+    o->nvdiv = lv_div;
+    o->nvscale = lv_scale;
+    o->nvabs = lv_abs;
+    o->nvinv = lv_inv;
+    o->nvaddconst = lv_addconst;
+    o->nvwrmsnorm = lv_wrmsnorm;
+    o->nvwsqrsumlocal = lv_wsqrsum;
+    o->nvmaxnorm = lv_maxnorm;
+    o->nvmaxnormlocal = lv_maxnorm;
+    o->nvmin = lv_min;
+    o->nvminlocal = lv_min;
+    o->nvcompare = lv_compare;
+    o->nvlinearcombination = lv_linearcombination;
+    o->nvscaleaddmulti = lv_scaleaddmulti;
+}
+
 static int check_roots(lg_solver *s, double tb, double *x, int *root_dir);
 static int ind_at(lg_solver *s, double t, double *z);
 
@@ -723,6 +885,12 @@ static int cv_alloc(lg_solver *s) {
     if (!cv->y || !cv->tmp || !cv->ewt || !cv->atol || !cv->x0 || !cv->J0 || !cv->mem) {
         cv_free(s);
         return -1;
+    }
+    if (!getenv("LG_CVODE_SERIAL_OPS")) { /* (set: SUNDIALS' own operations, for comparison) */
+        lv_install(cv->y);
+        lv_install(cv->tmp);
+        lv_install(cv->ewt);
+        lv_install(cv->atol);
     }
     return 0;
 }
