@@ -93,6 +93,24 @@ def test_nh90_hard_landing_no_valve_no_bottoming(nh90):
     assert tr["noseStroke"].max() < 0.40 and tr["mainStroke"].max() < 0.35  # no strut bottoming
 
 
+def test_nh90_nfh_nose_oleo_on_the_fuselage(nh90):
+    """Without the crash tube (NFH, NH90HardLanding) the nose oleo hangs from the fuselage's nose attachment and
+    the 1 kg inner cylinder is part of the fuselage: no crash-tube or inner-cylinder variables, the oleo's upper
+    flange moves with the attachment, and at touchdown, where every body has the sink speed and the pitch rate is
+    0, the kinetic energy is 1/2 M v0^2 with the whole M (nothing lost or counted twice): 1/2 9100 4^2 = 72800 J;
+    with the tube (TTH, 8700 kg at 11 m/s, the inner cylinder a body of its own) 1/2 8700 11^2 = 526350 J."""
+    hard, crash = nh90["hard"], nh90["crash11"]
+    assert not [n for n in hard.names if n.startswith(("crashTube.", "innerCylinder."))]
+    assert np.array_equal(hard["noseStrut.flange_b.s"], hard["fuselage.flangeNose.s"])
+    assert np.all(hard["crashTubeCrushTotal"] == 0.0)
+    bodies = ["fuselage", "noseWheel", "mainWheel"]
+    assert sum(hard[f"{b}.kineticEnergy"][0] for b in bodies) == pytest.approx(72800.0, rel=1e-12)
+    assert sum(crash[f"{b}.kineticEnergy"][0] for b in bodies + ["innerCylinder"]) == pytest.approx(526350.0, rel=1e-12)
+    # both oleos start on their extension stop with the same deflection (the same strut geometry)
+    assert hard["noseStroke"][0] == pytest.approx(crash["noseStroke"][0], rel=1e-9)
+    assert hard["noseStroke"][0] < 0
+
+
 def test_nh90_crash_11(nh90):
     """Seed 004 4.2, 11 m/s: emergency valve (230 bar) opens, relief valve opens, tyres bottom, tube crushes."""
     tr = nh90["crash11"]

@@ -4,7 +4,9 @@ partial model NH90PartialLanding "NH90 level landing: planar fuselage (heave + p
   parameter LandingGear.Units.Mass helicopterMass = 8700 "total helicopter mass";
   parameter LandingGear.Units.Velocity sinkSpeed = 4.0 "sink speed at touchdown";
   parameter LandingGear.Units.DimensionlessRatio liftRatio = 2/3 "rotor lift / weight";
-  parameter Boolean crashTubeFitted = false "= true: nose-gear crash tube (TTH); false: rigid (NFH)";
+  parameter Boolean crashTubeFitted = false
+    "= true: nose-gear crash tube on the inner cylinder (TTH); false: the nose oleo on the fuselage (NFH)"
+    annotation (Evaluate=true, choices(checkBox=true));
   parameter NH90Data data "seed 004 deck and open strut/tyre data" annotation (Placement(transformation(extent={{70,70},{90,90}})));
   final parameter LandingGear.Units.Acceleration g = 9.80665 "gravity (seed 004 deck)";
   final parameter LandingGear.Units.AbsolutePressure pAtm = 101325 "atmospheric pressure";
@@ -15,8 +17,12 @@ partial model NH90PartialLanding "NH90 level landing: planar fuselage (heave + p
     + data.armMassFactor*data.trailingArmMass + data.pistonMassFactor*data.mainPistonMass
     + data.upperMainMassFactor*data.upperMainMass
     "main unsprung mass seen at the axles (same kinetic energy as the trailing-arm bodies of the deck)";
-  final parameter LandingGear.Units.Mass fuselageMass = helicopterMass - data.noseUnsprungMass - data.innerCylinderMass
-    - mainUnsprungMass "sprung mass";
+  final parameter LandingGear.Units.Mass fuselageMass = helicopterMass - data.noseUnsprungMass
+    - (if crashTubeFitted then data.innerCylinderMass else 0) - mainUnsprungMass
+    "sprung mass (without the crash tube, the inner cylinder is fixed to the fuselage and part of it)";
+  final parameter LandingGear.Units.Inertia fuselagePitchInertia = data.pitchInertia
+    + (if crashTubeFitted then 0 else data.innerCylinderMass*xNose^2)
+    "pitch inertia of the sprung mass (the inner cylinder at the nose attachment when it is fixed to the fuselage)";
   // strut design (see NH90Data)
   final parameter LandingGear.Units.Force noseStaticForce = data.designMass*g*noseShare - data.noseUnsprungMass*g;
   final parameter LandingGear.Units.Force mainStaticForce = data.leverRatio*(data.designMass*g*(1 - noseShare)
@@ -56,18 +62,21 @@ partial model NH90PartialLanding "NH90 level landing: planar fuselage (heave + p
   final parameter LandingGear.Units.Length noseStrutLength = 0.5 "nose oleo flange distance at full extension";
   final parameter LandingGear.Units.Position zInner0 = data.noseTyreRadius + noseStrutLength
     + noseArea*(noseP0 - pAtm)/1e8 "inner cylinder height (strut on its extension stop)";
+  final parameter LandingGear.Units.Length noseStrutLengthExtended = if crashTubeFitted then noseStrutLength
+    else noseStrutLength + z0 - zInner0 "nose oleo flange distance at full extension (without the crash tube its
+    upper flange is the fuselage attachment, z0 - zInner0 higher)";
   final parameter LandingGear.Units.Length mainStrutLength = (z0 - data.mainTyreRadius)/data.leverRatio
     - mainArea*(p0 - pAtm)/1e8 "main oleo length at full extension";
 
-  LandingGear.Airframe.Vertical.PlanarFuselage fuselage(mass=fuselageMass, pitchInertia=data.pitchInertia,
+  LandingGear.Airframe.Vertical.PlanarFuselage fuselage(mass=fuselageMass, pitchInertia=fuselagePitchInertia,
     xNose=xNose, xMain=xMain, lift=liftRatio*helicopterMass*g, z_start=z0, sinkSpeedStart=sinkSpeed)
     annotation (Placement(transformation(extent={{-20,60},{20,100}})));
   LandingGear.ShockAbsorbers.CrashTube crashTube(lengthUndeformed=z0 - zInner0, stiffness=data.crashTubeStiffness,
-    crushForce=if crashTubeFitted then data.crushForce else 1e10, crushStrokeMax=data.crushStrokeMax)
-    annotation (Placement(transformation(origin={-60,50}, extent={{-10,-10},{10,10}}, rotation=90)));
+    crushForce=data.crushForce, crushStrokeMax=data.crushStrokeMax) if crashTubeFitted
+    "crash tube (TTH only)" annotation (Placement(transformation(origin={-60,50}, extent={{-10,-10},{10,10}}, rotation=90)));
   LandingGear.Airframe.Vertical.UnsprungMass innerCylinder(mass=data.innerCylinderMass, s_start=zInner0,
-    v_start=-sinkSpeed) annotation (Placement(transformation(origin={-60,20}, extent={{-10,-10},{10,10}}, rotation=90)));
-  LandingGear.ShockAbsorbers.OleoPneumaticStrut noseStrut(lengthExtended=noseStrutLength,
+    v_start=-sinkSpeed) if crashTubeFitted "inner cylinder between crash tube and oleo (TTH only)" annotation (Placement(transformation(origin={-60,20}, extent={{-10,-10},{10,10}}, rotation=90)));
+  LandingGear.ShockAbsorbers.OleoPneumaticStrut noseStrut(lengthExtended=noseStrutLengthExtended,
     strokeMax=data.noseStrokeMax, pistonArea=noseArea, gasPressureExtended=noseP0, gasVolumeExtended=noseV0,
     polytropicExponent=data.polytropicExponent, pAtm=pAtm, oilDensity=data.oilDensity,
     dischargeCoefficient=data.dischargeCoefficient, bulkModulus=data.bulkModulus, oilVolume=data.noseOilVolume,
@@ -131,6 +140,8 @@ partial model NH90PartialLanding "NH90 level landing: planar fuselage (heave + p
   LandingGear.Units.Length emergencyStroke "main oleo stroke given by the emergency valve";
   Boolean reached8p5(start=false, fixed=true) "fuselage has been decelerated to 8.5 m/s";
   discrete LandingGear.Units.Length crushAt8p5(start=0, fixed=true) "crash tube crush at 8.5 m/s";
+protected
+  LandingGear.Control.Interfaces.RealInput crushIn(unit="m") "crash-tube crush (internal: the tube's signal, or 0 without the tube)";
 initial equation
   assert(data.noseMeteringPinLoad > noseMeteringPinGasForces[nPin], getInstanceName()
     + ": data.noseMeteringPinLoad must exceed the nose gas force at full stroke ("
@@ -140,6 +151,11 @@ equation
   connect(fuselage.flangeNose, crashTube.flange_b) annotation (Line(points={{-20,60},{-60,60}}, color={0,127,0}));
   connect(crashTube.flange_a, innerCylinder.flange_b) annotation (Line(points={{-60,40},{-60,30}}, color={0,127,0}));
   connect(innerCylinder.flange_a, noseStrut.flange_b) annotation (Line(points={{-60,10},{-60,0}}, color={0,127,0}));
+  if not crashTubeFitted then
+    connect(fuselage.flangeNose, noseStrut.flange_b) annotation (Line(points={{-20,60},{-40,60},{-40,0},{-60,0}}, color={0,127,0}));
+    crushIn = 0;
+  end if;
+  connect(crashTube.crushOutput, crushIn);
   connect(noseStrut.flange_a, noseWheel.flange_b) annotation (Line(points={{-60,-20},{-60,-30}}, color={0,127,0}));
   connect(noseWheel.flange_a, noseTyre.flange_b) annotation (Line(points={{-60,-50},{-60,-60}}, color={0,127,0}));
   connect(noseTyre.flange_a, groundNose.flange) annotation (Line(points={{-60,-80},{-50,-80},{-50,-90}}, color={0,127,0}));
@@ -160,7 +176,7 @@ equation
   mainGasPressure = mainStrut.gasPressure;
   noseChamberPressure = noseStrut.chamberPressure;
   noseGasPressure = noseStrut.gasPressure;
-  crashTubeCrushTotal = crashTube.crush;
+  crashTubeCrushTotal = crushIn;
   emergencyStroke = mainStrut.emergencyStroke;
   noseForcePeak.u = noseTyre.normalForce;
   mainForcePeak.u = mainTyre.normalForce;
@@ -176,9 +192,9 @@ equation
   when fuselage.sinkSpeed < 8.5 then
     reached8p5 = true;
     timeTo8p5 = time;
-    crushAt8p5 = crashTube.crush;
+    crushAt8p5 = crushIn;
   end when;
-  crashTubeCrush = if reached8p5 then crushAt8p5 else crashTube.crush;
+  crashTubeCrush = if reached8p5 then crushAt8p5 else crushIn;
   annotation (Diagram(coordinateSystem(extent={{-100,-100},{100,100}})),
     Documentation(info="<html>
 <p>Level landing of the NH90 on its tricycle gear, reduced from the 2-D DADS model of seed 004 &sect;3
@@ -193,6 +209,12 @@ the fore-aft motion of the frictionless main wheels (200.7 kg for 115.2 kg of bo
 with the wheels touching the ground and the struts on their extension stops. A per-gear vertical
 model would miss the pitch coupling that loads the nose gear; the fore-aft compliance of the nose gear
 (drag brace TSDA) and forward speed are not needed for the vertical level landings.</p>
+<p>The crash tube and the inner cylinder are there only with <code>crashTubeFitted</code> (the TTH). Without
+it (the NFH) the oleo hangs from the fuselage's nose attachment and the 1 kg inner cylinder is part of the
+fuselage (its mass, and its moment about the CG in the pitch inertia): the NFH has no crash tube (seed 004
+&sect;2.4), and the deck's TTH tube is rigid below its 130 kN (a friction element in stick, &sect;3.5), so an
+elastic tube where none is fitted would only add the mode of the inner cylinder on the tube's 5e7 N/m (above
+1 kHz), which sets the integrator's step in a hard landing and is no part of the gear.</p>
 <p>Outputs: <code>noseGearForceMax</code>, <code>mainGearForceMax</code> (maximum vertical ground forces),
 <code>mainChamberPressureMax</code> (main oleo P1), the latched <code>emergencyValveOpened</code>,
 <code>reliefValveOpened</code> and <code>tyreBottomed</code> flags, <code>timeTo8p5</code> and

@@ -12,6 +12,8 @@ model CrashTube "Crash tube load limiter: elastic, then crushing at a constant f
   LandingGear.Units.Energy energyAbsorbed(start=0, fixed=true) "energy dissipated by crushing";
   Boolean crushing "tube is crushing now";
   Boolean crushed(start=false, fixed=true) "tube has started to crush";
+  LandingGear.Control.Interfaces.RealOutput crushOutput(unit="m") "permanent crush as a signal (= crush)"
+    annotation (Placement(transformation(origin={0,-110}, extent={{-10,-10},{10,10}}, rotation=-90)));
 protected
   LandingGear.Units.Velocity crushRate "der(crush), never negative";
 initial equation
@@ -28,6 +30,7 @@ equation
   der(energyAbsorbed) = force*crushRate;
   f = -force;
   crushing = noEvent(crushRate > 0);
+  crushOutput = crush;
   when force > crushForce then
     crushed = true;
   end when;
@@ -50,6 +53,8 @@ flat plateau, as in fig. 3.4. <code>der(c) &ge; 0</code>: the crush never recove
 tube springs back elastically only by <code>F/k</code>. After the usable crush stroke (230 mm) the tube
 is solid again (elastic). No events are needed (the law is continuous), which avoids the stiction
 lock-up and relaxation problems that seed 004 &sect;3.5 reports for the DADS friction and damper elements.
-<code>energyAbsorbed</code> is the plastic work, the shaded area of fig. 3.4.</p>
+<code>energyAbsorbed</code> is the plastic work, the shaded area of fig. 3.4. <code>crushOutput</code> is the
+crush as a signal, for a model that fits the tube conditionally and reads the crush through a connector
+(<code>Examples.NH90PartialLanding</code>).</p>
 </html>"));
 end CrashTube;
