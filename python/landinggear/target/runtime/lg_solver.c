@@ -490,6 +490,8 @@ struct lg_cv {
     int reuse_j;            /* the first setup after the restart keeps s->J */
     double *J0;             /* s->J at the restart (the snapshot replays from it) */
     int j0valid;            /* J0 holds a Jacobian: the restart reuses it */
+    int dky_ok;             /* tmp holds the state at dky_t from the current polynomial */
+    double dky_t;
 };
 
 
@@ -901,6 +903,7 @@ static int cv_restart(lg_solver *s, double t, const double *x) {
     int i, n = s->nx, flag;
     double *yv = N_VGetArrayPointer(cv->y), *av = N_VGetArrayPointer(cv->atol);
     for (i = 0; i < n; i++) { yv[i] = x ? x[i] : 0.0; av[i] = s->atol[i]; }
+    cv->dky_ok = 0;
     if (!cv->created) {
         flag = CVodeInit(cv->mem, cv_rhs, t, cv->y);
         if (flag == CV_SUCCESS) flag = CVodeSetUserData(cv->mem, s);
@@ -972,13 +975,21 @@ static void cv_reset(lg_solver *s, double t, const double *x) {
     s->initialized = 1;
 }
 
-/* state at t within the last step [tprev, t] from CVODE's interpolating polynomial */
+/* state at t within the last step [tprev, t] from CVODE's interpolating polynomial.  The last
+ * one is kept until the next step or restart: a communication point inside a step is
+ * interpolated for its indicators (check_roots) and again as the state the advance returns
+ * (DropTest: 11 % of the CS run's instructions in CVodeGetDky, half of them repeats) */
 static void cv_interp(const lg_solver *s, double t, double *out) {
     struct lg_cv *cv = s->cv;
-    if (CVodeGetDky(cv->mem, t, 0, cv->tmp) == CV_SUCCESS)
-        memcpy(out, N_VGetArrayPointer(cv->tmp), (size_t)s->nx * sizeof(double));
-    else
-        memcpy(out, s->y, (size_t)s->nx * sizeof(double));
+    if (!(cv->dky_ok && cv->dky_t == t)) {
+        if (CVodeGetDky(cv->mem, t, 0, cv->tmp) != CV_SUCCESS) {
+            memcpy(out, s->y, (size_t)s->nx * sizeof(double));
+            return;
+        }
+        cv->dky_ok = 1;
+        cv->dky_t = t;
+    }
+    memcpy(out, N_VGetArrayPointer(cv->tmp), (size_t)s->nx * sizeof(double));
 }
 
 /* one advance call on CVODE (no log): CVODE steps (CV_ONE_STEP, up to horizon when it lies
@@ -1030,6 +1041,7 @@ static int cv_advance_raw(lg_solver *s, double t_stop, double horizon, double *x
             realtype tret = s->t, tlim = horizon > t_stop ? horizon : t_stop;
             int flag;
             CVodeSetStopTime(cv->mem, tlim > DBL_MAX ? DBL_MAX : tlim);
+            cv->dky_ok = 0;
             /* (tout = t_stop: CVODE's first step after a restart is estimated for it) */
             flag = CVode(cv->mem, t_stop, cv->y, &tret, CV_ONE_STEP);
             if (flag < 0) {
@@ -1154,6 +1166,7 @@ static int cv_state_set(lg_solver *s, const double *b, size_t n) {
     memcpy(cv->log, b, 2 * (size_t)nlog * sizeof(double)); b += 2 * nlog;
     cv->j0valid = j0;
     if (j0) memcpy(cv->J0, b, nn * sizeof(double));
+    cv->dky_ok = 0;
     cv->pending = s->initialized;
     s->msg[0] = '\0';
     return 0;
