@@ -32,6 +32,29 @@ _LOG: list[str] = []  # the log of the run in progress (one run at a time per pr
 _LOADED: dict[tuple, list] = {}
 _LOADED_PER_FMU = 2
 _LOGGER = None  # the ctypes callback of _log_message; lives as long as the process
+_FMPY: dict = {}  # fmpy's names of a run (_fmpy_names)
+
+
+def _fmpy_names() -> dict:
+    """The fmpy names the FMI 2.0 Co-Simulation run needs, imported once: an import statement in
+    the run's functions costs about 3 us each time (seven of them: a twentieth of the harness's
+    Python time of a 4-state run)."""
+    if not _FMPY:
+        from fmpy.fmi1 import FMICallException
+        from fmpy.fmi2 import fmi2Discard, fmi2LastSuccessfulTime, fmi2Terminated
+        from fmpy.simulation import apply_start_values, settable_in_initialization_mode, \
+            settable_in_instantiated
+
+        from . import cloop
+        from .model import check_experiment
+
+        _FMPY.update(FMICallException=FMICallException, fmi2Discard=fmi2Discard,
+                     fmi2LastSuccessfulTime=fmi2LastSuccessfulTime, fmi2Terminated=fmi2Terminated,
+                     apply_start_values=apply_start_values,
+                     settable_in_initialization_mode=settable_in_initialization_mode,
+                     settable_in_instantiated=settable_in_instantiated, cloop=cloop,
+                     check_experiment=check_experiment)
+    return _FMPY
 
 
 def _log_message(env, instance, status, category, message):
@@ -219,9 +242,7 @@ class FMUSession:
         stop_time = float(stop_time)
         if output_interval is None:
             output_interval = default_output_interval(md, stop_time, start_time)
-        from .model import check_experiment
-
-        check_experiment(start_time, stop_time, output_interval, timeout)
+        _fmpy_names()["check_experiment"](start_time, stop_time, output_interval, timeout)
         if relative_tolerance is None and exp is not None and exp.tolerance is not None:
             relative_tolerance = float(exp.tolerance)
         rec = [n for n in dict.fromkeys([*(record or []), *outputs]) if n in self.vars] if trajectories \
@@ -328,10 +349,11 @@ class FMUSession:
 
     def _cs2(self, inst, params, start, stop, interval, rec, tol, timeout, t0, trajectories):
         """FMI 2.0 Co-Simulation: the communication points and call sequence of fmpy.simulate_fmu."""
-        from fmpy.fmi1 import FMICallException
-        from fmpy.fmi2 import fmi2Discard, fmi2LastSuccessfulTime, fmi2Terminated
-        from fmpy.simulation import apply_start_values, settable_in_initialization_mode, \
-            settable_in_instantiated
+        F = _fmpy_names()
+        FMICallException, fmi2Discard, fmi2Terminated = F["FMICallException"], F["fmi2Discard"], F["fmi2Terminated"]
+        fmi2LastSuccessfulTime, apply_start_values = F["fmi2LastSuccessfulTime"], F["apply_start_values"]
+        settable_in_instantiated = F["settable_in_instantiated"]
+        settable_in_initialization_mode = F["settable_in_initialization_mode"]
 
         md = self.md
         inst.setupExperiment(tolerance=tol, startTime=start, stopTime=stop)
@@ -358,8 +380,10 @@ class FMUSession:
         loop = self._per_instance(inst, "c_loop", _c_loop) \
             if not trajectories or all(self.vars[n].type in _C_LOOP_TYPES for n in rec) else None
         if loop is not None:
+            args = self._per_instance(inst, ("c_loop_args", tuple(rec), trajectories),
+                                      lambda _: _c_loop_args(loop, getters, trajectories))
             return self._communicate_c(inst, loop, getters, variable, start, stop, interval, timeout, t0,
-                                       trajectories)
+                                       trajectories, args)
         return self._communicate(inst, getters, step, variable, start, stop, interval, timeout, t0, trajectories)
 
     def _per_instance(self, inst, what: str, make):
@@ -383,26 +407,16 @@ class FMUSession:
         return getters
 
     @staticmethod
-    def _communicate_c(inst, loop, getters, variable, start, stop, interval, timeout, t0, trajectories):
+    def _communicate_c(inst, loop, getters, variable, start, stop, interval, timeout, t0, trajectories, args):
         """_communicate with the loop in C (harness/cloop.c): the same communication points, FMI
         calls and values, one ctypes call per run. ``getters`` (all Real when ``trajectories``)
-        sample the start, the end of a terminated run and, without trajectories, the final point."""
-        from fmpy.fmi1 import FMICallException
-        from fmpy.fmi2 import fmi2Discard, fmi2LastSuccessfulTime, fmi2Terminated
-
-        from . import cloop
-
-        run, do_step, fns = loop
-        names = [n for ns, _ in getters for n in ns]
-        vrs = [v for ns, get in getters for v in getattr(get, "vrs", ())]
-        if trajectories and len(vrs) != len(names):  # a getter without its value references
-            raise RuntimeError("internal: the C loop needs the value references of every recorded variable")
-        # the groups of getters as the C loop reads them: the FMI function, ints or doubles, how many
-        kinds = [_C_LOOP_TYPES.get(getattr(get, "fmi_type", ""), "Real") for _, get in getters]
-        g_fns = (ctypes.c_void_p * max(len(getters), 1))(*[fns[k] for k in kinds])
-        g_kinds = (ctypes.c_int * max(len(getters), 1))(*[0 if k == "Real" else 1 for k in kinds])
-        g_counts = (ctypes.c_size_t * max(len(getters), 1))(*[len(ns) for ns, _ in getters])
-        iscratch = (ctypes.c_int * max([len(ns) for ns, _ in getters] + [1]))()
+        sample the start, the end of a terminated run and, without trajectories, the final point;
+        ``args``: their C arrays (_c_loop_args, made once per instance and recorded set). The start
+        is row 0 of the buffers, the loop writes the communication points after it."""
+        F = _fmpy_names()
+        cloop = F["cloop"]
+        run, do_step, _ = loop
+        names, kinds, g_fns, g_kinds, g_counts, iscratch, vr = args
 
         def sample():
             row = []
@@ -411,19 +425,22 @@ class FMUSession:
             return row
 
         nv = len(names)
-        vr = np.asarray(vrs, dtype=np.uintc)
-        cap = int(math.ceil((stop - start) / interval)) + 2 if trajectories else 0
+        cap = int(math.ceil((stop - start) / interval)) + 3 if trajectories else 0
         tbuf, vbuf = np.empty(max(cap, 1)), np.empty((max(cap, 1), max(nv, 1)))
         state = np.array([start, 0.0, 0.0, 0.0])
-        first = [sample()] if trajectories else []
+        if trajectories:
+            tbuf[0] = start
+            vbuf[0, :nv] = sample()
+            state[2] = 1.0
         deadline = t0 + timeout if timeout is not None else math.inf
         comp = inst.component.value if hasattr(inst.component, "value") else inst.component
+        ngroups = len(getters) if trajectories else 0
         while True:
             # the loop returns to Python at least every SLICE_SECONDS (Ctrl-C is handled there)
             until = min(deadline, _time.perf_counter() + cloop.SLICE_SECONDS)
-            rc = run(do_step, len(getters) if trajectories else 0, g_fns, g_kinds, g_counts, comp, start, stop,
-                     interval, int(variable), vr.ctypes.data, nv, int(trajectories), tbuf.ctypes.data,
-                     vbuf.ctypes.data, cap, until, state.ctypes.data, iscratch)
+            rc = run(do_step, ngroups, g_fns, g_kinds, g_counts, comp, start, stop, interval, int(variable),
+                     vr.ctypes.data, nv, int(trajectories), tbuf.ctypes.data, vbuf.ctypes.data, cap, until,
+                     state.ctypes.data, iscratch)
             if rc == cloop.FULL:
                 cap *= 2  # more points than ceil(span / interval) + 2 (never with a variable step): grow
                 tbuf, vbuf = np.resize(tbuf, cap), np.resize(vbuf, (cap, max(nv, 1)))
@@ -433,19 +450,20 @@ class FMUSession:
         last: list = []
         if rc == cloop.STEP_STATUS:
             status = int(state[3])
-            if status == fmi2Discard and inst.getBooleanStatus(fmi2Terminated):
-                t, early = inst.getRealStatus(fmi2LastSuccessfulTime), True
+            if status == F["fmi2Discard"] and inst.getBooleanStatus(F["fmi2Terminated"]):
+                t, early = inst.getRealStatus(F["fmi2LastSuccessfulTime"]), True
                 if trajectories:
                     last = [sample()]
             else:
-                raise FMICallException(function="fmi2DoStep", status=status)
+                raise F["FMICallException"](function="fmi2DoStep", status=status)
         elif rc == cloop.GET_STATUS:
-            raise FMICallException(function="fmi2Get" + ("Real" if len(set(kinds)) == 1 and kinds[0] == "Real"
-                                                         else "Real/Integer/Boolean"), status=int(state[3]))
+            raise F["FMICallException"](function="fmi2Get" + ("Real" if len(set(kinds)) == 1 and kinds[0] == "Real"
+                                                               else "Real/Integer/Boolean"), status=int(state[3]))
         if trajectories:
-            times = np.concatenate([[start], tbuf[:rows], [t] if last else []])
-            table = np.vstack([np.asarray(first, float).reshape(1, nv), vbuf[:rows, :nv],
-                               np.asarray(last, float).reshape(len(last), nv)])
+            times, table = tbuf[:rows], vbuf[:rows, :nv]
+            if last:
+                times = np.concatenate([times, [t]])
+                table = np.vstack([table, np.asarray(last, float).reshape(1, nv)])
             cols = {n: table[:, i] for i, n in enumerate(names)}
             for (ns, _), k in zip(getters, kinds):
                 if k == "Integer":  # the values of fmi2GetInteger as integers, as the Python loop has them
@@ -654,6 +672,24 @@ def _c_loop(inst):
         return None
     return run, cloop.address(fns["fmi2DoStep"]), {k: cloop.address(fns[f"fmi2Get{k}"])
                                                    for k in ("Real", "Integer", "Boolean")}
+
+
+def _c_loop_args(loop, getters, trajectories: bool) -> tuple:
+    """What lg_cloop_run reads of the getters, as C arrays (made once per instance and recorded set):
+    (names, FMI types, the getter functions, ints or doubles, counts per group, an int scratch, the
+    value references)."""
+    _, _, fns = loop
+    names = [n for ns, _ in getters for n in ns]
+    vrs = [v for ns, get in getters for v in getattr(get, "vrs", ())]
+    if trajectories and len(vrs) != len(names):  # a getter without its value references
+        raise RuntimeError("internal: the C loop needs the value references of every recorded variable")
+    # the groups of getters as the C loop reads them: the FMI function, ints or doubles, how many
+    kinds = [_C_LOOP_TYPES.get(getattr(get, "fmi_type", ""), "Real") for _, get in getters]
+    g_fns = (ctypes.c_void_p * max(len(getters), 1))(*[fns[k] for k in kinds])
+    g_kinds = (ctypes.c_int * max(len(getters), 1))(*[0 if k == "Real" else 1 for k in kinds])
+    g_counts = (ctypes.c_size_t * max(len(getters), 1))(*[len(ns) for ns, _ in getters])
+    iscratch = (ctypes.c_int * max([len(ns) for ns, _ in getters] + [1]))()
+    return names, kinds, g_fns, g_kinds, g_counts, iscratch, np.asarray(vrs, dtype=np.uintc)
 
 
 def _final(x):
