@@ -121,3 +121,25 @@ def test_inputs_every_step_change_to_rosenbrock(fmus, monkeypatch):
     switch = [m for m in solver if "inputs set at every communication step" in m]
     assert len(switch) == 1 and "from t=0.002" in switch[0], solver  # the third restart: t = 2 h
     assert delta == pytest.approx(exact, rel=1e-9)
+
+
+def test_own_vector_operations_are_sundials_to_the_bit(fmus, monkeypatch):
+    """lg_solver.c runs CVODE on its own serial vector operations (Debian's archive is unoptimised);
+    they keep SUNDIALS' arithmetic and special cases, so a run gives the same numbers to the bit as
+    with SUNDIALS' own operations (LG_CVODE_SERIAL_OPS=1): the bouncing ball (impacts, restarts after
+    each event) and the tyre with its input set at every step (CVODE until the third restart)."""
+    monkeypatch.delenv("LG_CS_METHOD", raising=False)
+    for model, kw in ((BALL, dict(stop_time=1.0, output_interval=1e-3)),
+                      (TYRE, dict(stop_time=0.05, output_interval=1e-3))):
+        runs = []
+        for serial in (False, True):
+            if serial:
+                monkeypatch.setenv("LG_CVODE_SERIAL_OPS", "1")
+            else:
+                monkeypatch.delenv("LG_CVODE_SERIAL_OPS", raising=False)
+            runs.append(simulate_fmu(str(fmus[model]), fmi_type="CoSimulation", **kw))
+        own, serial = runs
+        assert own.dtype.names == serial.dtype.names
+        for name in own.dtype.names:
+            assert (own[name] == serial[name]).all(), (model, name)
+        assert len(own) > 40
