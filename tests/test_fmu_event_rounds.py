@@ -91,3 +91,51 @@ def test_equality_relations_on_integers(cascade):
     assert res.values["n"][-1] == 3
     # after the event pre(n) = n = 3: >= 1 true, > 1 true, <= 1 false, < 1 false
     assert [bool(res.values[k][-1]) for k in ("geq", "gt", "leq", "lt")] == [True, True, False, False]
+
+
+def test_event_iterations_allocate_nothing_after_the_first(cascade):
+    """The event iteration of a model with when-equations keeps a copy of P per round (to solve a
+    round again holding the branches that fire, lg_events.c). It was allocated and freed on every
+    fmi2NewDiscreteStates call (one importer allocation per event iteration); now once per
+    instance, at the first event iteration, and freed with the instance."""
+    import shutil
+
+    from fmpy import calloc, extract, free, read_model_description
+    from fmpy.fmi2 import (FMU2Model, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
+                           fmi2CallbackFunctions, fmi2CallbackLoggerTYPE)
+
+    _, fmu = cascade
+    md = read_model_description(str(fmu))
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    allocs = []
+
+    def allocate(n, size):
+        allocs.append(n * size)
+        return calloc(n, size)
+
+    cb = fmi2CallbackFunctions()
+    cb.logger = fmi2CallbackLoggerTYPE(lambda env, inst, status, cat, msg: None)
+    cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(allocate)
+    cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+    unz = extract(str(fmu))
+    try:
+        m = FMU2Model(guid=md.guid, unzipDirectory=unz, modelIdentifier=md.modelExchange.modelIdentifier,
+                      instanceName="cascade")
+        m.instantiate(callbacks=cb)
+        m.setupExperiment(startTime=0.0)
+        m.enterInitializationMode()
+        m.exitInitializationMode()
+        m.newDiscreteStates()
+        m.enterContinuousTimeMode()
+        after_first = len(allocs)
+        for k in range(20):  # the event at t = 0.5 (n: 0 -> 3), then 19 event iterations that change nothing
+            m.setTime(0.5 + 0.01 * k)
+            m.enterEventMode()
+            assert not m.newDiscreteStates()[0]
+            m.enterContinuousTimeMode()
+        assert m.getInteger([vr["n"]]) == [3]
+        assert len(allocs) == after_first  # was after_first + 20: one (np + 1 doubles) per call
+        m.terminate()
+        m.freeInstance()
+    finally:
+        shutil.rmtree(unz, ignore_errors=True)

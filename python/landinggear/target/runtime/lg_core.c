@@ -377,6 +377,7 @@ void lg_free_instance(inst_t *c)
     if (c->solver) lg_solver_free(c->solver);
     if (c->zmemo) xfree(c, c->zmemo);
     if (c->cs_dirs) xfree(c, c->cs_dirs);
+    if (c->ev_pround) xfree(c, c->ev_pround);
     xfree(c, c->Y); xfree(c, c->P); xfree(c, c->dx); xfree(c, c->xsave); xfree(c, c->z); xfree(c, c->zpre); xfree(c, c->zscale); xfree(c, c->zlast); xfree(c, c->zcross); xfree(c, c->zk); xfree(c, c->zeno);
     xfree(c, c->res); xfree(c, c->work); xfree(c, c->jac); xfree(c, c->piv); xfree(c, c->ijac); xfree(c, c->ipiv); xfree(c, c->iwork); xfree(c, c->dout); xfree(c, c->ysc);
     if (c->S) {

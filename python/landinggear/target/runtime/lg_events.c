@@ -229,18 +229,16 @@ static int event_iteration_body(inst_t *c, int *xchanged, double *pround);
 int event_iteration(inst_t *c, int *xchanged)
 {
     int rc;
-    double *pround = NULL;
-    if (M->hold_p >= 0) {
-        pround = (double *)xcalloc(c, (size_t)M->np + 1, sizeof(double));
-        if (!pround) return -1;
+    if (M->hold_p >= 0 && !c->ev_pround) {
+        c->ev_pround = (double *)xcalloc(c, (size_t)M->np + 1, sizeof(double));
+        if (!c->ev_pround) { snprintf(c->msg, sizeof c->msg, "t=%g: event iteration: out of memory", c->t); return -1; }
     }
     c->in_event = 1;
     c->dirty = 1;
     c->t_event = c->init_mode ? -INFINITY : c->t;
     c->modes_changed = 0;
-    rc = event_iteration_body(c, xchanged, pround);
+    rc = event_iteration_body(c, xchanged, M->hold_p >= 0 ? c->ev_pround : NULL);
     if (M->hold_p >= 0) c->P[M->hold_p] = 0.0;
-    xfree(c, pround);
     c->in_event = 0;
     c->dirty = 1;
     return rc;

@@ -110,6 +110,8 @@ typedef struct lg_inst {
     int zmemo_ok;
     int zmemo_cur;      /* Y holds the algebraics of that point (no evaluation elsewhere since) */
     int *cs_dirs;       /* CS: the crossing directions of lg_solver_advance (M->nzx), made at the first DoStep */
+    double *ev_pround;  /* the event iteration's copy of P at the start of a round (M->np; models with
+                         * M->hold_p >= 0), made at the first event iteration */
     /* Co-Simulation options (FMI 3.0 fmi3InstantiateCoSimulation; FMI 2.0: both 0) */
     int event_mode_used;     /* the importer handles events in Event Mode */
     int early_return;        /* fmi3DoStep may return before the end of the step */
