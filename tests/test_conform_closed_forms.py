@@ -277,39 +277,54 @@ def test_terminating_event_values_of_the_bond_graph_landing(tmp_path):
     assert tr["aircraftSpeed"][-1] == pytest.approx(15 / 3.6, rel=1e-4)
     assert bool(tr["stopped"][-1])  # rumoca's last row here is the one after the event: ME agrees now
 
-# Tests.Hydraulic.ServoActuator: after the release (0.2 s) the return spring pulls the piston back
-# onto its end stop at x = 0, where it bounces (events on x < 0 at 0.3202, 0.3243, 0.3306 s, ...).
-# A bouncing contact has no closed form here; the converged solution (CS at 1e-10, which CS at 1e-9,
-# ME at 1e-9 and rumoca at 1e-9 all meet within 1e-4 of conform's limit) decides: at the experiment's
-# tolerance 1e-6 the Co-Simulation FMU's embedded CVODE is the one far from it (actuator.v at 0.325 s
-# 0.01811 against 0.01885 m/s: ratio 2.3), ME (0.11) and rumoca (0.11) are close. Integration error
-# of the CS solver at rtol 1e-6 on the bounce, gone at 1e-8.
+# Tests.Hydraulic.ServoActuator: after the release (0.2 s) the chamber vents through the line and the
+# valve, the return spring pulls the piston back onto its end stop x = 0, where it bounces (the stop
+# relation x < 0 flips at 0.32023, 0.32431, 0.33064, 0.33521 s, ...). A bouncing contact has no
+# closed form; what decides is an integration of the same equations that shares nothing with the
+# FMU or rumoca (tests/servo_actuator_ode.py: the equations written out by hand, scipy's Radau with
+# the three relations as located events; its event times are the FMUs' to 1e-6 s). On it:
+# - CS at 1e-10 is 1.3e-4 of conform's limit from it (Radau at 1e-7), so the FMU's equations are the
+#   model's;
+# - at the experiment's tolerance 1e-6: CS 0.034, fmpy's ME 0.10, the literal ME importer 0.10,
+#   rumoca 0.11 (conform: every pair agrees, 0.095 at most).
+# fmpy's ME at 1e-6 was 9.96 from it (conform: ME against CS and rumoca 54 on line.p at 0.205 s),
+# an integration error at the absolute tolerance the FMU gave: the line's inertance flows had the
+# unit nominal, so fmpy's CVODE (atol = rtol*nominal) held them to 1e-6 m3/s against flows of 6e-5
+# m3/s, and the line pressure (C*der(p) = q_a - q_b, C = 8.4e-15 m3/Pa) came out 0.5 MPa and 1 ms off
+# while the spool crosses its centre. The same ME run converged (1e-7: 0.016, 1e-8: 0.003, 1e-9:
+# 4e-4) and the literal ME importer at 1e-6 was at 0.11, so the FMU's event handling was not the
+# cause (it was 0.11 until ServoValve3Way's v_x got its nominal w_n: a 503 times looser absolute
+# tolerance on the spool velocity tipped it over). Line.q_a/q_b now have the nominal A*1 m/s
+# (1.26e-5 m3/s), and fmpy's ME at 1e-6 is at 0.10.
 @pytest.mark.timeout(900)
-@pytest.mark.xfail(strict=True, reason=(
-    "open (issue 9): written on main 1bb619b; on the merged tree (reinit between rounds of the event "
-    "iteration) CS at 1e-6 is 0.035 from CS at 1e-10, but ME at 1e-6 is 9.96 from it (was 0.11): decide "
-    "with a closed form of the bounce on the end stop which side moved"))
-def test_cs_difference_is_integration_error_that_converges(tmp_path):
+def test_servo_actuator_against_an_independent_integration(tmp_path):
+    import servo_actuator_ode as ode
+    from me_driver import simulate_literal
+
     from landinggear import conform as cf
 
     model, signal, stop = "LandingGear.Tests.Hydraulic.ServoActuator", "actuator.v", 0.4
     fmu = str(build_fmu(model, out_dir=tmp_path, compiler="rumoca"))  # -O2, as conform builds it
     s = cf.run_settings(model)
-    assert s["tolerance"] == 1e-6 and s["stop_time"] == stop
+    assert s["tolerance"] == 1e-6 and s["stop_time"] == stop and s["interval"] == 1e-3
     grid = cf.common_grid(stop, s["interval"])
+    t_ref, y_ref, events = ode.simulate(rtol=1e-7, stop_time=stop, interval=s["interval"])
+    reference = (t_ref, y_ref[:, ode.V])
+    assert [round(t, 4) for t, k, _ in events if k == 0][1:4] == [0.3202, 0.3243, 0.3306]  # the bounces
 
     def fmu_run(fmi_type, rtol):
         r = simulate_fmu(fmu, fmi_type=fmi_type, relative_tolerance=rtol, output=[signal],
                          output_interval=s["interval"], stop_time=stop)
         return r["time"], r[signal]
 
-    def ratio(a, b):
-        return cf.compare_signals(signal, *a, *b, grid, 1, cf.Limits()).ratio
+    def ratio(a):
+        return cf.compare_signals(signal, *a, *reference, grid, 1, cf.Limits()).ratio
 
-    converged = fmu_run("CoSimulation", 1e-10)
+    assert ratio(fmu_run("CoSimulation", 1e-10)) < 0.01  # the FMU's equations are the model's
     tr = simulate(model, stop_time=stop, dt=s["interval"], rtol=s["tolerance"], atol=s["tolerance"])  # as conform
-    assert ratio(fmu_run("CoSimulation", s["tolerance"]), converged) > 1.0  # the disagreement conform reports
-    assert ratio(fmu_run("ModelExchange", s["tolerance"]), converged) < 0.5
-    assert ratio((tr.time, tr[signal]), converged) < 0.5
-    assert ratio(fmu_run("CoSimulation", 1e-8), converged) < 0.25  # gone at 1e-8: integration error
-    assert ratio(fmu_run("ModelExchange", 1e-9), converged) < 0.05  # the same solution in ME
+    lit = simulate_literal(fmu, stop_time=stop, output_interval=s["interval"], rtol=s["tolerance"], outputs=[signal])
+    assert ratio(fmu_run("CoSimulation", s["tolerance"])) < 0.5
+    assert ratio(fmu_run("ModelExchange", s["tolerance"])) < 0.5  # was 9.96 with the flows' unit nominal
+    assert ratio((lit.time, lit.values[signal])) < 0.5
+    assert ratio((tr.time, tr[signal])) < 0.5
+    assert ratio(fmu_run("ModelExchange", 1e-9)) < 0.05  # the same solution in ME

@@ -40,6 +40,11 @@ NOMINALS = [
     # the actuator: stroke and patch position on the 1 mm gap, body compression 1e4 N/kContact
     ("LandingGear.Examples.AntiSkidLandingBondGraph", "innerLeft.returnSpring.q", 1e-3, "innerLeft.xPatch", 1e-3),
     ("LandingGear.Examples.AntiSkidLandingBondGraph", "innerLeft.bodyStiffness.q", 1e4 / 5e7, None, None),
+    # the inertance flows of a hydraulic line: the flow at 1 m/s mean velocity, pi D^2/4 * 1 m/s (D = 4 mm);
+    # with the unit nominal fmpy's CVODE at rtol 1e-6 left the line pressure 0.5 MPa off
+    # (tests/test_conform_closed_forms.py::test_servo_actuator_against_an_independent_integration)
+    ("LandingGear.Tests.Hydraulic.ServoActuator", "line.q_a", TWO_PI / 8 * 0.004**2, "line.p", 1e5),
+    ("LandingGear.Tests.Hydraulic.ServoActuator", "line.q_b", TWO_PI / 8 * 0.004**2, None, None),
 ]
 
 

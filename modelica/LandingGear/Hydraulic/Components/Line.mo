@@ -18,8 +18,10 @@ model Line "Lumped hydraulic line: laminar resistance, inertance and compressibi
     annotation (Placement(transformation(extent={{-110,-10},{-90,10}})));
   LandingGear.Hydraulic.Interfaces.Port_b port_b "outlet"
     annotation (Placement(transformation(extent={{90,-10},{110,10}})));
-  LandingGear.Units.VolumeFlowRate q_a "flow from port_a into the lumped volume";
-  LandingGear.Units.VolumeFlowRate q_b "flow from the lumped volume out of port_b";
+  LandingGear.Units.VolumeFlowRate q_a(nominal=if D > 0 then 3.14159265358979*D^2/4 else 1)
+    "flow from port_a into the lumped volume (nominal: the flow at 1 m/s mean velocity)";
+  LandingGear.Units.VolumeFlowRate q_b(nominal=if D > 0 then 3.14159265358979*D^2/4 else 1)
+    "flow from the lumped volume out of port_b (nominal: the flow at 1 m/s mean velocity)";
   LandingGear.Units.Pressure p "pressure of the lumped volume (middle of the line)";
 initial equation
   assert(L > 0, getInstanceName() + ": L must be > 0, got " + String(L));
@@ -63,5 +65,12 @@ lumped compressibility, so either port may face a pressure source, a valve or a 
 constant <code>tau = R*C/2</code>; with inertance it rings at <code>w_n = 1/sqrt(I*C/2)</code>
 with damping <code>zeta = R/4*sqrt(2*C/I)</code>. A dead end or a flow source at a port with
 inertance, or two lines in series, constrain an inertance flow: the tool reduces the index
-(rumoca does); start such a line with <code>q_start = 0</code> or the imposed flow.</p></html>"));
+(rumoca does); start such a line with <code>q_start = 0</code> or the imposed flow.</p>
+<p>Scaling: the inertance flows <code>q_a</code>, <code>q_b</code> have the nominal <code>A*1 m/s</code>
+(the flow at a mean oil velocity of 1 m/s: 1.26e-5 m3/s for D = 4 mm). An importer that takes its
+absolute tolerances from the nominals (atol = rtol*nominal, as fmpy's CVODE does) then holds the
+flows to the accuracy the line pressure needs (C*der(p) = q_a - q_b with C = 8.4e-15 m3/Pa for
+1 m of 4 mm line): with the unit nominal (atol 1e-6 m3/s at rtol 1e-6, against flows of 6e-5 m3/s)
+fmpy's CVODE at rtol 1e-6 put the line pressure of <code>Tests.Hydraulic.ServoActuator</code>
+0.5 MPa and 1 ms off the converged solution while the valve vents.</p></html>"));
 end Line;
