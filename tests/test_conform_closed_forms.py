@@ -11,8 +11,9 @@
   rtol 1e-6, not of the FMU's equations (CS and rumoca stay within 3e-6 relative). An event on the
   kink (``force <= forceHeld``) removes it in ME, but was reverted: it added 7 events to DropTest and
   made one point of the shipped DropTest sweep cost 5 times its CPU in ME (16x the sweep median).
-- Disagreements that are integration error at the experiment's tolerance: see the convergence test
-  at the end.
+- Disagreements that are integration error at the experiment's tolerance: see the convergence
+  studies (GearWalkBraking, GearRetraction) further down; Tests.Hydraulic.ServoActuator against an
+  integration of its equations written out by hand (tests/servo_actuator_ode.py) at the end.
 """
 
 from __future__ import annotations
@@ -126,46 +127,47 @@ def test_non_strict_relation_on_a_discrete_value_at_its_boundary_rumoca(at_least
 
 
 # ---- disagreements that are integration error at the experiment's tolerance (no closed form) -----
-# A relay limit cycle (GearWalkBraking's deceleration law switching the brake near 10 Hz at the end
-# of the stop) has no closed form. (NH90CrashLanding's crash-tube onset was here until the strut's
-# orifices moved to Hydraulic.orificeFlow: ME and CS now agree at 1e-6, ratio 0.067.) What decides them is a
-# convergence study: at the experiment's tolerance 1e-6 the Model Exchange run under fmpy's CVODE
-# leaves the others (conform ratio above 1); at 1e-8 ME and CS agree well inside conform's limits,
-# and CS at 1e-6 is already close to its own 1e-8 result (or, for the relay, both carry the error).
-CONVERGENCE = [
-    # model, signal, stop time [s] (the disagreement lies before it), converged ratio ME-CS at 1e-8
-    ("LandingGear.Examples.GearWalkBraking", "actuator.valve.yd", 21.0),
-]
-
-
+# A relay limit cycle has no closed form. (NH90CrashLanding's crash-tube onset was here until the
+# strut's orifices moved to Hydraulic.orificeFlow: ME and CS now agree at 1e-6, ratio 0.067.) What
+# decides is a convergence study against the converged solution (CS at 1e-10).
+#
+# GearWalkBraking: from 20.45 s the deceleration law switches the brake near 10 Hz, and the phase of
+# the switching, seen in the 40 Hz valve rate actuator.valve.yd, carries each integrator's error at
+# the experiment's tolerance 1e-6. Against CS at 1e-10 (yd, 0-21 s): CS at 1e-6 1.9, ME 2.4, rumoca
+# 5.8; CS and ME at 1e-6 agree with each other (0.52), rumoca is the farthest and is what conform
+# reports (CS-rumoca 7.7, ME-rumoca 8.2 at 20.6 s). At 1e-9 CS 0.0075, ME 0.077, rumoca 0.006: every
+# backend converges to the one solution (1e-8: CS 0.12, ME 0.41, rumoca 0.059; ME-CS at 1e-8 0.29).
+# (Before SecondOrder's yd got its nominal w, ME was the one out at 1e-6: ME-CS 1.29.)
 @pytest.mark.timeout(900)
-@pytest.mark.parametrize("model, signal, stop", CONVERGENCE, ids=[c[0].rsplit(".", 1)[1] for c in CONVERGENCE])
-@pytest.mark.xfail(strict=True, reason=(
-    "open (issue 9): written on main 1bb619b; on the merged tree ME and CS at 1e-6 agree on "
-    "GearWalkBraking's valve rate (0.52, with SecondOrder.yd nominal = w) but ME and CS at 1e-8 are 0.29 "
-    "apart (the test wants < 0.25): the study and the explained entry need redoing"))
-def test_me_difference_is_integration_error_that_converges(tmp_path, model, signal, stop):
+def test_gear_walk_braking_relay_phase_converges(tmp_path):
     from landinggear import conform as cf
 
+    model, signal, stop = "LandingGear.Examples.GearWalkBraking", "actuator.valve.yd", 21.0
     fmu = str(build_fmu(model, out_dir=tmp_path, compiler="rumoca", opt="-O1"))
     s = cf.run_settings(model)
-    stop = stop or s["stop_time"]
+    assert s["tolerance"] == 1e-6
+    grid = cf.common_grid(stop, s["interval"])
 
-    def run(fmi_type, rtol):
+    def fmu_run(fmi_type, rtol):
         r = simulate_fmu(fmu, fmi_type=fmi_type, relative_tolerance=rtol, output=[signal],
                          output_interval=s["interval"], stop_time=stop)
         return r["time"], r[signal]
 
-    grid = cf.common_grid(stop, s["interval"])
+    def rumoca_run(rtol):
+        tr = simulate(model, stop_time=stop, dt=s["interval"], rtol=rtol, atol=rtol)  # as conform runs it
+        return tr.time, tr[signal]
 
     def ratio(a, b):
         return cf.compare_signals(signal, *a, *b, grid, 1, cf.Limits()).ratio
 
-    cs_tight, me_tight, me_exp, cs_exp = run("CoSimulation", 1e-8), run("ModelExchange", 1e-8), \
-        run("ModelExchange", s["tolerance"]), run("CoSimulation", s["tolerance"])
-    assert s["tolerance"] == 1e-6
-    assert ratio(me_exp, cs_exp) > 1.0  # the disagreement conform reports
-    assert ratio(me_tight, cs_tight) < 0.25  # gone at 1e-8: integration error, not a model difference
+    converged = fmu_run("CoSimulation", 1e-10)
+    cs, me, ru = fmu_run("CoSimulation", s["tolerance"]), fmu_run("ModelExchange", s["tolerance"]), \
+        rumoca_run(s["tolerance"])
+    assert ratio(cs, me) < 1.0  # the FMUs agree at the experiment's tolerance
+    assert ratio(ru, cs) > 1.0 and ratio(ru, me) > 1.0  # the disagreement conform reports
+    assert ratio(ru, converged) > max(ratio(cs, converged), ratio(me, converged))  # rumoca the farthest
+    for tight in (fmu_run("CoSimulation", 1e-9), fmu_run("ModelExchange", 1e-9), rumoca_run(1e-9)):
+        assert ratio(tight, converged) < 0.25  # gone at 1e-9: integration error, one solution
 
 
 # GearRetraction: the leg swings into the downlock at 12.56 s with its kinetic energy at a sharp
