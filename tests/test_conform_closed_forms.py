@@ -11,8 +11,9 @@
   rtol 1e-6, not of the FMU's equations (CS and rumoca stay within 3e-6 relative). An event on the
   kink (``force <= forceHeld``) removes it in ME, but was reverted: it added 7 events to DropTest and
   made one point of the shipped DropTest sweep cost 5 times its CPU in ME (16x the sweep median).
-- Disagreements that are integration error at the experiment's tolerance: see the convergence test
-  at the end.
+- Disagreements that are integration error at the experiment's tolerance: see the convergence
+  studies (GearWalkBraking, GearRetraction) further down; Tests.Hydraulic.ServoActuator against an
+  integration of its equations written out by hand (tests/servo_actuator_ode.py) at the end.
 """
 
 from __future__ import annotations
@@ -126,46 +127,47 @@ def test_non_strict_relation_on_a_discrete_value_at_its_boundary_rumoca(at_least
 
 
 # ---- disagreements that are integration error at the experiment's tolerance (no closed form) -----
-# A relay limit cycle (GearWalkBraking's deceleration law switching the brake near 10 Hz at the end
-# of the stop) has no closed form. (NH90CrashLanding's crash-tube onset was here until the strut's
-# orifices moved to Hydraulic.orificeFlow: ME and CS now agree at 1e-6, ratio 0.067.) What decides them is a
-# convergence study: at the experiment's tolerance 1e-6 the Model Exchange run under fmpy's CVODE
-# leaves the others (conform ratio above 1); at 1e-8 ME and CS agree well inside conform's limits,
-# and CS at 1e-6 is already close to its own 1e-8 result (or, for the relay, both carry the error).
-CONVERGENCE = [
-    # model, signal, stop time [s] (the disagreement lies before it), converged ratio ME-CS at 1e-8
-    ("LandingGear.Examples.GearWalkBraking", "actuator.valve.yd", 21.0),
-]
-
-
+# A relay limit cycle has no closed form. (NH90CrashLanding's crash-tube onset was here until the
+# strut's orifices moved to Hydraulic.orificeFlow: ME and CS now agree at 1e-6, ratio 0.067.) What
+# decides is a convergence study against the converged solution (CS at 1e-10).
+#
+# GearWalkBraking: from 20.45 s the deceleration law switches the brake near 10 Hz, and the phase of
+# the switching, seen in the 40 Hz valve rate actuator.valve.yd, carries each integrator's error at
+# the experiment's tolerance 1e-6. Against CS at 1e-10 (yd, 0-21 s): CS at 1e-6 1.9, ME 2.4, rumoca
+# 5.8; CS and ME at 1e-6 agree with each other (0.52), rumoca is the farthest and is what conform
+# reports (CS-rumoca 7.7, ME-rumoca 8.2 at 20.6 s). At 1e-9 CS 0.0075, ME 0.077, rumoca 0.006: every
+# backend converges to the one solution (1e-8: CS 0.12, ME 0.41, rumoca 0.059; ME-CS at 1e-8 0.29).
+# (Before SecondOrder's yd got its nominal w, ME was the one out at 1e-6: ME-CS 1.29.)
 @pytest.mark.timeout(900)
-@pytest.mark.parametrize("model, signal, stop", CONVERGENCE, ids=[c[0].rsplit(".", 1)[1] for c in CONVERGENCE])
-@pytest.mark.xfail(strict=True, reason=(
-    "open (issue 9): written on main 1bb619b; on the merged tree ME and CS at 1e-6 agree on "
-    "GearWalkBraking's valve rate (0.52, with SecondOrder.yd nominal = w) but ME and CS at 1e-8 are 0.29 "
-    "apart (the test wants < 0.25): the study and the explained entry need redoing"))
-def test_me_difference_is_integration_error_that_converges(tmp_path, model, signal, stop):
+def test_gear_walk_braking_relay_phase_converges(tmp_path):
     from landinggear import conform as cf
 
+    model, signal, stop = "LandingGear.Examples.GearWalkBraking", "actuator.valve.yd", 21.0
     fmu = str(build_fmu(model, out_dir=tmp_path, compiler="rumoca", opt="-O1"))
     s = cf.run_settings(model)
-    stop = stop or s["stop_time"]
+    assert s["tolerance"] == 1e-6
+    grid = cf.common_grid(stop, s["interval"])
 
-    def run(fmi_type, rtol):
+    def fmu_run(fmi_type, rtol):
         r = simulate_fmu(fmu, fmi_type=fmi_type, relative_tolerance=rtol, output=[signal],
                          output_interval=s["interval"], stop_time=stop)
         return r["time"], r[signal]
 
-    grid = cf.common_grid(stop, s["interval"])
+    def rumoca_run(rtol):
+        tr = simulate(model, stop_time=stop, dt=s["interval"], rtol=rtol, atol=rtol)  # as conform runs it
+        return tr.time, tr[signal]
 
     def ratio(a, b):
         return cf.compare_signals(signal, *a, *b, grid, 1, cf.Limits()).ratio
 
-    cs_tight, me_tight, me_exp, cs_exp = run("CoSimulation", 1e-8), run("ModelExchange", 1e-8), \
-        run("ModelExchange", s["tolerance"]), run("CoSimulation", s["tolerance"])
-    assert s["tolerance"] == 1e-6
-    assert ratio(me_exp, cs_exp) > 1.0  # the disagreement conform reports
-    assert ratio(me_tight, cs_tight) < 0.25  # gone at 1e-8: integration error, not a model difference
+    converged = fmu_run("CoSimulation", 1e-10)
+    cs, me, ru = fmu_run("CoSimulation", s["tolerance"]), fmu_run("ModelExchange", s["tolerance"]), \
+        rumoca_run(s["tolerance"])
+    assert ratio(cs, me) < 1.0  # the FMUs agree at the experiment's tolerance
+    assert ratio(ru, cs) > 1.0 and ratio(ru, me) > 1.0  # the disagreement conform reports
+    assert ratio(ru, converged) > max(ratio(cs, converged), ratio(me, converged))  # rumoca the farthest
+    for tight in (fmu_run("CoSimulation", 1e-9), fmu_run("ModelExchange", 1e-9), rumoca_run(1e-9)):
+        assert ratio(tight, converged) < 0.25  # gone at 1e-9: integration error, one solution
 
 
 # GearRetraction: the leg swings into the downlock at 12.56 s with its kinetic energy at a sharp
@@ -277,39 +279,54 @@ def test_terminating_event_values_of_the_bond_graph_landing(tmp_path):
     assert tr["aircraftSpeed"][-1] == pytest.approx(15 / 3.6, rel=1e-4)
     assert bool(tr["stopped"][-1])  # rumoca's last row here is the one after the event: ME agrees now
 
-# Tests.Hydraulic.ServoActuator: after the release (0.2 s) the return spring pulls the piston back
-# onto its end stop at x = 0, where it bounces (events on x < 0 at 0.3202, 0.3243, 0.3306 s, ...).
-# A bouncing contact has no closed form here; the converged solution (CS at 1e-10, which CS at 1e-9,
-# ME at 1e-9 and rumoca at 1e-9 all meet within 1e-4 of conform's limit) decides: at the experiment's
-# tolerance 1e-6 the Co-Simulation FMU's embedded CVODE is the one far from it (actuator.v at 0.325 s
-# 0.01811 against 0.01885 m/s: ratio 2.3), ME (0.11) and rumoca (0.11) are close. Integration error
-# of the CS solver at rtol 1e-6 on the bounce, gone at 1e-8.
+# Tests.Hydraulic.ServoActuator: after the release (0.2 s) the chamber vents through the line and the
+# valve, the return spring pulls the piston back onto its end stop x = 0, where it bounces (the stop
+# relation x < 0 flips at 0.32023, 0.32431, 0.33064, 0.33521 s, ...). A bouncing contact has no
+# closed form; what decides is an integration of the same equations that shares nothing with the
+# FMU or rumoca (tests/servo_actuator_ode.py: the equations written out by hand, scipy's Radau with
+# the three relations as located events; its event times are the FMUs' to 1e-6 s). On it:
+# - CS at 1e-10 is 1.3e-4 of conform's limit from it (Radau at 1e-7), so the FMU's equations are the
+#   model's;
+# - at the experiment's tolerance 1e-6: CS 0.034, fmpy's ME 0.10, the literal ME importer 0.10,
+#   rumoca 0.11 (conform: every pair agrees, 0.095 at most).
+# fmpy's ME at 1e-6 was 9.96 from it (conform: ME against CS and rumoca 54 on line.p at 0.205 s),
+# an integration error at the absolute tolerance the FMU gave: the line's inertance flows had the
+# unit nominal, so fmpy's CVODE (atol = rtol*nominal) held them to 1e-6 m3/s against flows of 6e-5
+# m3/s, and the line pressure (C*der(p) = q_a - q_b, C = 8.4e-15 m3/Pa) came out 0.5 MPa and 1 ms off
+# while the spool crosses its centre. The same ME run converged (1e-7: 0.016, 1e-8: 0.003, 1e-9:
+# 4e-4) and the literal ME importer at 1e-6 was at 0.11, so the FMU's event handling was not the
+# cause (it was 0.11 until ServoValve3Way's v_x got its nominal w_n: a 503 times looser absolute
+# tolerance on the spool velocity tipped it over). Line.q_a/q_b now have the nominal A*1 m/s
+# (1.26e-5 m3/s), and fmpy's ME at 1e-6 is at 0.10.
 @pytest.mark.timeout(900)
-@pytest.mark.xfail(strict=True, reason=(
-    "open (issue 9): written on main 1bb619b; on the merged tree (reinit between rounds of the event "
-    "iteration) CS at 1e-6 is 0.035 from CS at 1e-10, but ME at 1e-6 is 9.96 from it (was 0.11): decide "
-    "with a closed form of the bounce on the end stop which side moved"))
-def test_cs_difference_is_integration_error_that_converges(tmp_path):
+def test_servo_actuator_against_an_independent_integration(tmp_path):
+    import servo_actuator_ode as ode
+    from me_driver import simulate_literal
+
     from landinggear import conform as cf
 
     model, signal, stop = "LandingGear.Tests.Hydraulic.ServoActuator", "actuator.v", 0.4
     fmu = str(build_fmu(model, out_dir=tmp_path, compiler="rumoca"))  # -O2, as conform builds it
     s = cf.run_settings(model)
-    assert s["tolerance"] == 1e-6 and s["stop_time"] == stop
+    assert s["tolerance"] == 1e-6 and s["stop_time"] == stop and s["interval"] == 1e-3
     grid = cf.common_grid(stop, s["interval"])
+    t_ref, y_ref, events = ode.simulate(rtol=1e-7, stop_time=stop, interval=s["interval"])
+    reference = (t_ref, y_ref[:, ode.V])
+    assert [round(t, 4) for t, k, _ in events if k == 0][1:4] == [0.3202, 0.3243, 0.3306]  # the bounces
 
     def fmu_run(fmi_type, rtol):
         r = simulate_fmu(fmu, fmi_type=fmi_type, relative_tolerance=rtol, output=[signal],
                          output_interval=s["interval"], stop_time=stop)
         return r["time"], r[signal]
 
-    def ratio(a, b):
-        return cf.compare_signals(signal, *a, *b, grid, 1, cf.Limits()).ratio
+    def ratio(a):
+        return cf.compare_signals(signal, *a, *reference, grid, 1, cf.Limits()).ratio
 
-    converged = fmu_run("CoSimulation", 1e-10)
+    assert ratio(fmu_run("CoSimulation", 1e-10)) < 0.01  # the FMU's equations are the model's
     tr = simulate(model, stop_time=stop, dt=s["interval"], rtol=s["tolerance"], atol=s["tolerance"])  # as conform
-    assert ratio(fmu_run("CoSimulation", s["tolerance"]), converged) > 1.0  # the disagreement conform reports
-    assert ratio(fmu_run("ModelExchange", s["tolerance"]), converged) < 0.5
-    assert ratio((tr.time, tr[signal]), converged) < 0.5
-    assert ratio(fmu_run("CoSimulation", 1e-8), converged) < 0.25  # gone at 1e-8: integration error
-    assert ratio(fmu_run("ModelExchange", 1e-9), converged) < 0.05  # the same solution in ME
+    lit = simulate_literal(fmu, stop_time=stop, output_interval=s["interval"], rtol=s["tolerance"], outputs=[signal])
+    assert ratio(fmu_run("CoSimulation", s["tolerance"])) < 0.5
+    assert ratio(fmu_run("ModelExchange", s["tolerance"])) < 0.5  # was 9.96 with the flows' unit nominal
+    assert ratio((lit.time, lit.values[signal])) < 0.5
+    assert ratio((tr.time, tr[signal])) < 0.5
+    assert ratio(fmu_run("ModelExchange", 1e-9)) < 0.05  # the same solution in ME
