@@ -78,6 +78,89 @@ pad closes once and opens once in every period: <code>nSwitch</code> = 2*f*StopT
 (the clamp force amplitude pAmplitude*A = 138 N exceeds the release band fRelease = 10 N).</p></html>"));
   end PadContactDriven;
 
+  model ActuatorContactAtRest "Single-acting hydraulic actuator held at a constant pressure near the one at which the piston just reaches its load: at rest on the contact boundary"
+    extends LandingGear.Icons.TestCase;
+    parameter LandingGear.Units.PressureDifference dpTest = 0.1 "chamber pressure above pTouch (0.1 Pa: a contact force of 1e-4 N)";
+    final parameter LandingGear.Units.AbsolutePressure pTouch = actuator.p_ambient
+      + (actuator.F_preload + actuator.k_spring*actuator.gap)/actuator.A_p
+      "pressure at which the return spring holds the piston exactly at the gap";
+    LandingGear.Hydraulic.Sources.PressureSource supply(p=pTouch + dpTest) "supply at the test pressure"
+      annotation (Placement(transformation(extent={{-80,-10},{-60,10}})));
+    LandingGear.Hydraulic.Components.Orifice restrictor(A=1e-5) "inlet restrictor"
+      annotation (Placement(transformation(extent={{-50,-10},{-30,10}})));
+    LandingGear.Hydraulic.Components.SingleActingActuator actuator(A_p=1e-3, F_preload=500, k_spring=1e4, gap=0.005,
+      c_contact=1e7, m_piston=0.1, d_piston=200) "brake piston, 5 mm from its load"
+      annotation (Placement(transformation(extent={{-20,-10},{0,10}})));
+    LandingGear.Mechanical.Translational.Sensors.ForceSensor forceSensor "force on the load"
+      annotation (Placement(transformation(extent={{20,-10},{40,10}})));
+    LandingGear.Mechanical.Translational.Components.Fixed wall "load at rest"
+      annotation (Placement(transformation(extent={{50,-10},{70,10}})));
+    final parameter LandingGear.Units.Force forceExpected = max(0, dpTest*actuator.A_p)/(1 + actuator.k_spring/actuator.c_contact)
+      "closed form of the force on the load at rest";
+    final parameter LandingGear.Units.Position xExpected = if dpTest > 0 then actuator.gap + forceExpected/actuator.c_contact
+      else actuator.gap + dpTest*actuator.A_p/actuator.k_spring "closed form of the rest position";
+    discrete Integer nSwitch(start=0, fixed=true) "changes of actuator.contact";
+  equation
+    when change(actuator.contact) then
+      nSwitch = pre(nSwitch) + 1;
+    end when;
+    connect(supply.port, restrictor.port_a) annotation (Line(points={{-60,0},{-50,0}}, color={0,0,255}));
+    connect(restrictor.port_b, actuator.port) annotation (Line(points={{-30,0},{-26,0},{-26,-20},{-18,-20},{-18,-10}}, color={0,0,255}));
+    connect(actuator.flange, forceSensor.flange_a) annotation (Line(points={{0,0},{20,0}}, color={0,127,0}));
+    connect(forceSensor.flange_b, wall.flange) annotation (Line(points={{40,0},{60,0}}, color={0,127,0}));
+    annotation (experiment(StopTime=10, Interval=0.001), Documentation(info="<html>
+<p>The actuator of <a href=\"modelica://LandingGear.Tests.Hydraulic.ActuatorStatic\">Tests.Hydraulic.ActuatorStatic</a>
+(A_p = 10 cm2, preload 500 N, spring 1e4 N/m, gap 5 mm, contact stiffness 1e7 N/m) fed through the
+restrictor at the constant pressure <code>pTouch + dpTest</code>, where <code>pTouch = p_ambient +
+(F_preload + k_spring*gap)/A_p</code> = 651325 Pa (5.5 bar above ambient) holds the piston exactly at
+the load. Static equilibrium <code>(p - p_ambient)*A_p = F_preload + k_spring*x + F_contact</code>
+with <code>F_contact = c_contact*(x - gap)</code> in contact:</p>
+<pre>  F_contact = max(0, (p - pTouch)*A_p)/(1 + k_spring/c_contact),   x = gap + F_contact/c_contact
+  x = gap + (p - pTouch)*A_p/k_spring                              below pTouch (no contact)</pre>
+<p>At the default dpTest = 0.1 Pa the piston rests on the load with 1e-4/1.001 N, 1e-11 m into
+it: on the boundary of the contact switch. The contact switches at most once
+(<code>nSwitch</code> &le; 1), whatever dpTest.</p></html>"));
+  end ActuatorContactAtRest;
+
+  model ActuatorContactDriven "Single-acting hydraulic actuator driven by a pressure oscillating about the one at which the piston just reaches its load: two switches of the contact per period"
+    extends LandingGear.Icons.TestCase;
+    parameter LandingGear.Units.PressureDifference pAmplitude = 2e4 "amplitude of the pressure about pTouch";
+    parameter LandingGear.Units.Frequency f = 1 "frequency of the pressure";
+    final parameter LandingGear.Units.AbsolutePressure pTouch = actuator.p_ambient
+      + (actuator.F_preload + actuator.k_spring*actuator.gap)/actuator.A_p
+      "pressure at which the return spring holds the piston exactly at the gap";
+    LandingGear.Hydraulic.Sources.PressureSource supply(useInput=true) "supply at the test pressure"
+      annotation (Placement(transformation(extent={{-80,-10},{-60,10}})));
+    LandingGear.Hydraulic.Components.Orifice restrictor(A=1e-5) "inlet restrictor"
+      annotation (Placement(transformation(extent={{-50,-10},{-30,10}})));
+    LandingGear.Hydraulic.Components.SingleActingActuator actuator(A_p=1e-3, F_preload=500, k_spring=1e4, gap=0.005,
+      c_contact=1e7, m_piston=0.1, d_piston=200) "brake piston, 5 mm from its load"
+      annotation (Placement(transformation(extent={{-20,-10},{0,10}})));
+    LandingGear.Mechanical.Translational.Sensors.ForceSensor forceSensor "force on the load"
+      annotation (Placement(transformation(extent={{20,-10},{40,10}})));
+    LandingGear.Mechanical.Translational.Components.Fixed wall "load at rest"
+      annotation (Placement(transformation(extent={{50,-10},{70,10}})));
+    LandingGear.Units.AbsolutePressure p "supply pressure applied";
+    discrete Integer nSwitch(start=0, fixed=true) "changes of actuator.contact";
+  equation
+    p = pTouch + pAmplitude*sin(2*3.14159265358979*f*time);
+    supply.p_in = p;
+    when change(actuator.contact) then
+      nSwitch = pre(nSwitch) + 1;
+    end when;
+    connect(supply.port, restrictor.port_a) annotation (Line(points={{-60,0},{-50,0}}, color={0,0,255}));
+    connect(restrictor.port_b, actuator.port) annotation (Line(points={{-30,0},{-26,0},{-26,-20},{-18,-20},{-18,-10}}, color={0,0,255}));
+    connect(actuator.flange, forceSensor.flange_a) annotation (Line(points={{0,0},{20,0}}, color={0,127,0}));
+    connect(forceSensor.flange_b, wall.flange) annotation (Line(points={{40,0},{60,0}}, color={0,127,0}));
+    annotation (experiment(StopTime=5, Interval=0.001), Documentation(info="<html>
+<p>As <a href=\"modelica://LandingGear.Tests.Switching.ActuatorContactAtRest\">ActuatorContactAtRest</a>,
+with the supply pressure <code>p = pTouch + pAmplitude*sin(2 pi f t)</code>: the free equilibrium of
+the piston moves &plusmn;pAmplitude*A_p/k_spring = &plusmn;2 mm about the gap, slowly against the
+time constant of the piston behind its restrictor (about 0.04 s). The piston reaches the load once and
+leaves it once in every period, <code>nSwitch</code> = 2*f*StopTime = 10 after 5 s, and presses it
+with up to pAmplitude*A_p/(1 + k_spring/c_contact) = 19.98 N at the pressure peaks.</p></html>"));
+  end ActuatorContactDriven;
+
   annotation (Documentation(info="<html><p>Components at rest on a switching boundary, or driven
 slowly across it, must switch once per physical switch and not at every integrator step (issue 9);
 checked by <code>tests/test_switching.py</code>.</p></html>"));
