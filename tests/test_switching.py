@@ -11,6 +11,8 @@ run hit its timeout. With the release band fRelease = 10 N the pad closes and op
 
 from __future__ import annotations
 
+import math
+
 import pytest
 
 fmpy = pytest.importorskip("fmpy")
@@ -155,3 +157,59 @@ def test_actuator_driven_across_its_load_switches_twice_per_period(actuator_driv
     for k in range(5):
         i = int(abs(res["time"] - (k + 0.25)).argmin())
         assert res["forceSensor.f"][i] == pytest.approx(peak, rel=0.02)
+
+
+# ---- ShockAbsorbers.StrutEfficiency: the end of the first compression, latched ---------------------------
+# `when stroke > strokeThreshold and strokeRate < 0` fired again at every later reversal, so strokeMax took
+# the stroke of the last one (EfficiencyLatch: 0.2008 m instead of 0.32285 m, efficiency 0.804 instead of
+# 0.5), and a strut at rest fired an event on every sign change of the integration error of strokeRate
+# (DropTest sinkSpeed 0.1 m/s, liftRatio 0.67, 10 s: 182 events in CS and 40 in ME, efficiency 2.58 > 1).
+
+
+def events_logged(fmu: str, fmi_type: str, **kwargs):
+    """(result, number of 'event at' messages) of one run with the FMU's debug log."""
+    lines: list[str] = []
+
+    def logger(component, instance, status, category, message):
+        lines.append(message.decode("utf-8", "replace") if isinstance(message, bytes) else str(message))
+
+    res = simulate_fmu(fmu, fmi_type=fmi_type, debug_logging=True, logger=logger, timeout=60, **kwargs)
+    return res, sum(1 for m in lines if m.startswith("event at"))
+
+
+@pytest.mark.parametrize("fmi_type", INTERFACES)
+def test_efficiency_latched_at_the_first_reversal(fmu_of, fmi_type):
+    """s = 0.2*(1 - exp(-t/0.5)*cos(4 pi t)), F = 1e5*s: the first reversal at tan(w t) = -1/(w tau),
+    t1 = 0.23744 s, s1 = 0.32285 m; a linear spring has efficiency 0.5, the work k*s1^2/2. Six reversals
+    in 3 s, after which strokeMax was the stroke of the last one (0.2008 m, efficiency 0.804)."""
+    s0, tau, w, k = 0.2, 0.5, 2 * math.pi * 2, 1e5
+    t1 = (math.pi - math.atan(1 / (w * tau))) / w
+    s1 = s0 * (1 - math.exp(-t1 / tau) * math.cos(w * t1))
+    assert (t1, s1) == pytest.approx((0.2374402, 0.3228458), rel=1e-6)
+    res = simulate_fmu(str(fmu_of(P + "EfficiencyLatch")), fmi_type=fmi_type, output_interval=1e-3, timeout=60,
+                       output=["nReversal", "eff.strokeMax", "eff.forceMax", "eff.energy", "eff.efficiency"])
+    final = res[-1]
+    assert final["nReversal"] == 6
+    assert final["eff.strokeMax"] == pytest.approx(s1, rel=1e-9)
+    # ME: fmpy's CVODE at its default rtol 1e-5 (work 6e-5 low, the force tracker over its kink 1e-5 high)
+    rel = 1e-6 if fmi_type == "CoSimulation" else 1e-4
+    assert final["eff.forceMax"] == pytest.approx(k * s1, rel=rel)
+    assert final["eff.energy"] == pytest.approx(k * s1 ** 2 / 2, rel=rel)
+    assert final["eff.efficiency"] == pytest.approx(0.5, rel=rel)
+
+
+@pytest.mark.parametrize("fmi_type", INTERFACES)
+def test_droptest_at_rest_fires_no_events_after_the_first_compression(fmu_of, fmi_type):
+    """DropTest at 0.1 m/s with lift 0.67 of the weight, 10 s: the strut compresses once (to about
+    0.032 m), rebounds and settles on its static stroke 0.0121 m. The efficiency of that first
+    compression is at most 1 and strokeMax is the maximum of the history; the run has the
+    latch and the strokeEstimate relation as events (was 182 in CS, 40 in ME)."""
+    fmu = str(fmu_of("LandingGear.Examples.DropTest"))
+    res, n_events = events_logged(fmu, fmi_type, stop_time=10, output_interval=1e-3,
+                                  start_values={"sinkSpeed": 0.1, "liftRatio": 0.67},
+                                  output=["stroke", "strokeMax", "efficiency"])
+    assert res["time"][-1] == pytest.approx(10.0)
+    assert n_events <= (4 if fmi_type == "CoSimulation" else 5)  # measured 4 and 5
+    assert res["strokeMax"][-1] == pytest.approx(max(res["stroke"]), rel=1e-4)
+    assert 0.5 < res["efficiency"][-1] < 1.0
+    assert res["stroke"][-1] < 0.5 * res["strokeMax"][-1]  # at rest well below the first peak

@@ -25,10 +25,20 @@ block StrutEfficiency "Shock-absorber efficiency over the first compression stro
   discrete LandingGear.Units.Length strokeAtEnd(start=0, fixed=true) "stroke at the end of the first compression";
 initial equation
   assert(energyFloor > 0, getInstanceName() + ": energyFloor must be > 0, got " + String(energyFloor));
+  assert(strokeThreshold > 0, getInstanceName() + ": strokeThreshold must be > 0, got " + String(strokeThreshold));
 equation
   der(work) = if compressionEnded then 0 else force*strokeRate;
   der(forceHeld) = if compressionEnded then 0 else noEvent(max(force - forceHeld, 0))/T;
-  when stroke > strokeThreshold and strokeRate < 0 then
+  // the first reversal beyond strokeThreshold (stroke > strokeThreshold and strokeRate < 0), latched: the
+  // functions of both relations are negative constants once the compression has ended, so the when fires
+  // once and a strut at rest after it fires no events; the rate relation is min(stroke - strokeThreshold,
+  // -strokeRate*T), so it does not switch either while the strut rests on its extension stop before the
+  // stroke. The former `when stroke > strokeThreshold and strokeRate < 0` fired again at every later
+  // reversal (strokeMax took the stroke of the last one) and on every sign change of the integration error
+  // of strokeRate at rest: DropTest sinkSpeed 0.1, liftRatio 0.67, 10 s: 180 events (CS), efficiency
+  // 2.58 (Tests.Switching.EfficiencyLatch, tests/test_switching.py)
+  when (if pre(compressionEnded) then -strokeThreshold else stroke - strokeThreshold) > 0
+    and (if pre(compressionEnded) then -strokeThreshold else min(stroke - strokeThreshold, -strokeRate*T)) > 0 then
     compressionEnded = true;
     strokeAtEnd = stroke;
   end when;
@@ -53,6 +63,16 @@ during the first compression divided by the maximum force times the maximum stro
 the stroke first reverses (<code>strokeRate &lt; 0</code> after <code>strokeThreshold</code>), the
 stroke is sampled at that event (exact maximum). An ideal rigid-plastic absorber has eta = 1, a
 linear spring 0.5.</p>
+<p>The end of the first compression is latched: the two relations of the condition are written
+<code>(if pre(compressionEnded) then -strokeThreshold else stroke - strokeThreshold) &gt; 0</code> and
+<code>(if pre(compressionEnded) then -strokeThreshold else min(stroke - strokeThreshold,
+-strokeRate*T)) &gt; 0</code>, whose functions are negative constants once the compression has ended
+(the second one stays negative while the strut rests on its extension stop before the stroke, where the
+stroke rate is zero to rounding). The condition fires
+once, at the first reversal; later reversals (the rebound, a strut that settles at rest, where the
+stroke rate changes sign with the integration error) leave <code>strokeMax</code>,
+<code>forceMax</code> and the work alone and fire no events. The law has no regularisation: the
+outputs are exact to the integration error.</p>
 <p>The quotient is written <code>eta = W*E/(E^2 + E0^2)</code> with <code>E = F_max*s_max</code> and
 <code>E0 = energyFloor</code> (1 mJ): it is 0 before the stroke starts, continuous, needs no event,
 and differs from <code>W/E</code> by the factor <code>1/(1 + (E0/E)^2)</code>, a relative error

@@ -161,6 +161,39 @@ leaves it once in every period, <code>nSwitch</code> = 2*f*StopTime = 10 after 5
 with up to pAmplitude*A_p/(1 + k_spring/c_contact) = 19.98 N at the pressure peaks.</p></html>"));
   end ActuatorContactDriven;
 
+  model EfficiencyLatch "Strut efficiency block on a decaying stroke oscillation: the first compression is latched once, later reversals and the strut at rest leave it alone"
+    extends LandingGear.Icons.TestCase;
+    parameter LandingGear.Units.Length s0 = 0.2 "stroke at rest";
+    parameter LandingGear.Units.Time tau = 0.5 "decay time of the oscillation";
+    parameter LandingGear.Units.AngularFrequency w = 2*3.14159265358979*2 "angular frequency of the oscillation";
+    parameter LandingGear.Units.TranslationalSpringConstant k = 1e5 "strut stiffness (linear spring)";
+    final parameter LandingGear.Units.Time tFirst = (3.14159265358979 - atan(1/(w*tau)))/w "time of the first reversal";
+    final parameter LandingGear.Units.Length sFirst = s0*(1 - exp(-tFirst/tau)*cos(w*tFirst)) "stroke of the first reversal";
+    LandingGear.ShockAbsorbers.StrutEfficiency eff "efficiency of the first compression"
+      annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
+    LandingGear.Units.Length s "stroke";
+    LandingGear.Units.Velocity v "stroke rate";
+    discrete Integer nReversal(start=0, fixed=true) "compression strokes that have ended (v from > 0 to < 0)";
+  equation
+    s = s0*(1 - exp(-time/tau)*cos(w*time));
+    v = s0*exp(-time/tau)*(cos(w*time)/tau + w*sin(w*time));
+    eff.force = k*s;
+    eff.stroke = s;
+    eff.strokeRate = v;
+    when v < 0 then
+      nReversal = pre(nReversal) + 1;
+    end when;
+    annotation (experiment(StopTime=3, Interval=1e-3), Documentation(info="<html>
+<p>A prescribed stroke <code>s = s0*(1 - exp(-t/tau)*cos(w t))</code> (s0 = 0.2 m, tau = 0.5 s,
+w = 2 pi 2 rad/s), the motion of a strut that lands, rebounds and settles at rest, with the force of
+a linear spring <code>F = k*s</code>. The stroke rate <code>v = s0*exp(-t/tau)*(cos(w t)/tau + w sin(w t))</code>
+first changes sign at <code>tan(w t) = -1/(w tau)</code>, t1 = 0.23744 s, at the stroke
+s1 = 0.32285 m; the next reversals, 0.5 s apart, come at lower strokes (0.24519 m at 0.73744 s).
+Closed form of the block: <code>strokeMax</code> = s1, <code>forceMax</code> = k*s1, the work of the
+first compression k*s1^2/2 and <code>efficiency</code> = 0.5 (a linear spring), unchanged by the six
+later reversals (<code>nReversal</code> = 6 after 3 s).</p></html>"));
+  end EfficiencyLatch;
+
   annotation (Documentation(info="<html><p>Components at rest on a switching boundary, or driven
 slowly across it, must switch once per physical switch and not at every integrator step (issue 9);
 checked by <code>tests/test_switching.py</code>.</p></html>"));
