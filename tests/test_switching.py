@@ -11,6 +11,8 @@ run hit its timeout. With the release band fRelease = 10 N the pad closes and op
 
 from __future__ import annotations
 
+import math
+
 import pytest
 
 fmpy = pytest.importorskip("fmpy")
@@ -84,3 +86,130 @@ def test_pad_driven_across_contact_switches_twice_per_period(driven_fmu, fmi_typ
     # clamped around each pressure peak: the force follows the static law within the line lag
     peak = max(res["ch.fClamp"])
     assert peak == pytest.approx(clamp_force(P_CONTACT + 2e4), rel=0.05)  # 137.5 N
+
+
+# ---- Hydraulic.Components.SingleActingActuator: the piston at rest on its load -------------------------
+# Tests.Switching.ActuatorContactAtRest / ActuatorContactDriven: A_p = 10 cm2, preload 500 N, spring 1e4 N/m,
+# gap 5 mm, contact stiffness 1e7 N/m. The contact was `contact = delta > 0`: at 0.1 Pa above the touching
+# pressure (contact force 1e-4 N) it switched 7 times in CS and 2727 times in ME (fmpy CVODE, 1 ms output)
+# in 10 s; driven across the touching pressure 10 (CS) and 426 (ME) times in 5 s instead of 10. With the
+# release band deltaRelease = 1 um: at most once in CS; ME's free piston drifts within the band by its
+# absolute tolerance (1e-5 x nominal) a few times, and does not chatter.
+A_P, F_PRE, K_RET, GAP_ACT, C_CONTACT = 1e-3, 500.0, 1e4, 5e-3, 1e7
+P_TOUCH = 101325.0 + (F_PRE + K_RET * GAP_ACT) / A_P  # 651325 Pa: the spring holds the piston at the load
+ME_SWITCHES_MAX = 5  # measured at most 5 (dp = 0.1 Pa), 2727 before the band
+
+
+def actuator_rest(dp: float) -> tuple[float, float]:
+    """Rest position and force on the load at the chamber pressure P_TOUCH + dp, from
+    (p - p_ambient)*A_p = F_preload + k_spring*x + F_contact, F_contact = c_contact*(x - gap) >= 0."""
+    force = max(0.0, dp * A_P) / (1 + K_RET / C_CONTACT)
+    x = GAP_ACT + force / C_CONTACT if dp > 0 else GAP_ACT + dp * A_P / K_RET
+    return x, force
+
+
+@pytest.fixture(scope="module")
+def actuator_rest_fmu(fmu_of):
+    return str(fmu_of(P + "ActuatorContactAtRest"))
+
+
+@pytest.fixture(scope="module")
+def actuator_driven_fmu(fmu_of):
+    return str(fmu_of(P + "ActuatorContactDriven"))
+
+
+def test_actuator_touch_pressure_closed_form():
+    assert P_TOUCH == pytest.approx(651325.0, abs=1e-9)
+    assert actuator_rest(1e4) == pytest.approx((GAP_ACT + 10 / 1.001 / C_CONTACT, 10 / 1.001), rel=1e-12)
+    assert actuator_rest(-100.0) == pytest.approx((GAP_ACT - 1e-5, 0.0), rel=1e-12)
+
+
+@pytest.mark.parametrize("fmi_type", INTERFACES)
+@pytest.mark.parametrize("dp", [-1.0, -0.1, 0.0, 0.1, 1.0, 1e4])
+def test_actuator_at_rest_on_its_load_switches_a_bounded_number_of_times(actuator_rest_fmu, fmi_type, dp):
+    """Held for 10 s at pressures within 1e-4 N of touching the load (and 10 N above): the closed-form rest
+    position and force, the contact switched once in CS and a bounded number of times in ME."""
+    res = simulate_fmu(actuator_rest_fmu, fmi_type=fmi_type, start_values={"dpTest": dp}, timeout=60,
+                       output_interval=1e-3,
+                       output=["nSwitch", "actuator.x", "forceSensor.f", "xExpected", "forceExpected"])
+    assert res["time"][-1] == pytest.approx(10.0)
+    x, force = actuator_rest(dp)
+    assert (res["xExpected"][-1], res["forceExpected"][-1]) == pytest.approx((x, force), rel=1e-12, abs=1e-15)
+    n = res["nSwitch"][-1]
+    # ME: the free piston (dp <= 0) rests within fmpy's absolute tolerance of x, 1e-5 x nominal 0.02 m
+    assert res["actuator.x"][-1] == pytest.approx(x, abs=1e-8 if fmi_type == "CoSimulation" else 1e-6)
+    assert res["forceSensor.f"][-1] == pytest.approx(force, rel=1e-4, abs=1e-8)
+    assert n <= (1 if fmi_type == "CoSimulation" else ME_SWITCHES_MAX)
+    if dp > 0:
+        assert n % 2 == 1  # ends in contact
+
+
+@pytest.mark.parametrize("fmi_type", INTERFACES)
+def test_actuator_driven_across_its_load_switches_twice_per_period(actuator_driven_fmu, fmi_type):
+    """p = pTouch + 2e4*sin(2 pi t) through the restrictor for 5 s: 5 closings and 5 openings (ME made 426
+    switches without the band). At the pressure peaks the piston presses the load with the static
+    force 2e4*A_p/(1 + k_spring/c_contact) = 19.98 N, within the lag of the restrictor."""
+    res = simulate_fmu(actuator_driven_fmu, fmi_type=fmi_type, timeout=60, output_interval=1e-3,
+                       output=["nSwitch", "forceSensor.f", "p"])
+    assert res["time"][-1] == pytest.approx(5.0)
+    assert res["nSwitch"][-1] == 10
+    peak = 2e4 * A_P / (1 + K_RET / C_CONTACT)
+    for k in range(5):
+        i = int(abs(res["time"] - (k + 0.25)).argmin())
+        assert res["forceSensor.f"][i] == pytest.approx(peak, rel=0.02)
+
+
+# ---- ShockAbsorbers.StrutEfficiency: the end of the first compression, latched ---------------------------
+# `when stroke > strokeThreshold and strokeRate < 0` fired again at every later reversal, so strokeMax took
+# the stroke of the last one (EfficiencyLatch: 0.2008 m instead of 0.32285 m, efficiency 0.804 instead of
+# 0.5), and a strut at rest fired an event on every sign change of the integration error of strokeRate
+# (DropTest sinkSpeed 0.1 m/s, liftRatio 0.67, 10 s: 182 events in CS and 40 in ME, efficiency 2.58 > 1).
+
+
+def events_logged(fmu: str, fmi_type: str, **kwargs):
+    """(result, number of 'event at' messages) of one run with the FMU's debug log."""
+    lines: list[str] = []
+
+    def logger(component, instance, status, category, message):
+        lines.append(message.decode("utf-8", "replace") if isinstance(message, bytes) else str(message))
+
+    res = simulate_fmu(fmu, fmi_type=fmi_type, debug_logging=True, logger=logger, timeout=60, **kwargs)
+    return res, sum(1 for m in lines if m.startswith("event at"))
+
+
+@pytest.mark.parametrize("fmi_type", INTERFACES)
+def test_efficiency_latched_at_the_first_reversal(fmu_of, fmi_type):
+    """s = 0.2*(1 - exp(-t/0.5)*cos(4 pi t)), F = 1e5*s: the first reversal at tan(w t) = -1/(w tau),
+    t1 = 0.23744 s, s1 = 0.32285 m; a linear spring has efficiency 0.5, the work k*s1^2/2. Six reversals
+    in 3 s, after which strokeMax was the stroke of the last one (0.2008 m, efficiency 0.804)."""
+    s0, tau, w, k = 0.2, 0.5, 2 * math.pi * 2, 1e5
+    t1 = (math.pi - math.atan(1 / (w * tau))) / w
+    s1 = s0 * (1 - math.exp(-t1 / tau) * math.cos(w * t1))
+    assert (t1, s1) == pytest.approx((0.2374402, 0.3228458), rel=1e-6)
+    res = simulate_fmu(str(fmu_of(P + "EfficiencyLatch")), fmi_type=fmi_type, output_interval=1e-3, timeout=60,
+                       output=["nReversal", "eff.strokeMax", "eff.forceMax", "eff.energy", "eff.efficiency"])
+    final = res[-1]
+    assert final["nReversal"] == 6
+    assert final["eff.strokeMax"] == pytest.approx(s1, rel=1e-9)
+    # ME: fmpy's CVODE at its default rtol 1e-5 (work 6e-5 low, the force tracker over its kink 1e-5 high)
+    rel = 1e-6 if fmi_type == "CoSimulation" else 1e-4
+    assert final["eff.forceMax"] == pytest.approx(k * s1, rel=rel)
+    assert final["eff.energy"] == pytest.approx(k * s1 ** 2 / 2, rel=rel)
+    assert final["eff.efficiency"] == pytest.approx(0.5, rel=rel)
+
+
+@pytest.mark.parametrize("fmi_type", INTERFACES)
+def test_droptest_at_rest_fires_no_events_after_the_first_compression(fmu_of, fmi_type):
+    """DropTest at 0.1 m/s with lift 0.67 of the weight, 10 s: the strut compresses once (to about
+    0.032 m), rebounds and settles on its static stroke 0.0121 m. The efficiency of that first
+    compression is at most 1 and strokeMax is the maximum of the history; the run has the
+    latch and the strokeEstimate relation as events (was 182 in CS, 40 in ME)."""
+    fmu = str(fmu_of("LandingGear.Examples.DropTest"))
+    res, n_events = events_logged(fmu, fmi_type, stop_time=10, output_interval=1e-3,
+                                  start_values={"sinkSpeed": 0.1, "liftRatio": 0.67},
+                                  output=["stroke", "strokeMax", "efficiency"])
+    assert res["time"][-1] == pytest.approx(10.0)
+    assert n_events <= (4 if fmi_type == "CoSimulation" else 5)  # measured 4 and 5
+    assert res["strokeMax"][-1] == pytest.approx(max(res["stroke"]), rel=1e-4)
+    assert 0.5 < res["efficiency"][-1] < 1.0
+    assert res["stroke"][-1] < 0.5 * res["strokeMax"][-1]  # at rest well below the first peak
