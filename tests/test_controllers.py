@@ -148,3 +148,67 @@ def test_fuzzy_inference_in_the_fmu_to_1e9():
         r = run_fmu(fmu, model, params, interface="cs", outputs=["u1", "u2", "u3"])
         for i, (e, de) in enumerate(chunk, 1):
             assert r.final[f"u{i}"] == pytest.approx(mamdani_grid(e, de), abs=1e-9), (e, de)
+
+
+def mamdani_integral(e, de, sigma=0.5, half=1.0, n=600001):
+    """Eq. 26 as an integral: the aggregated set of the Table 2 rules (min implication, max
+    aggregation, no set left out) on n points of [-3, 3], centroid by the trapezoid rule (its
+    error against the exact integral is below 1e-8 at 600001 points)."""
+    c = np.arange(-3, 4)
+    mu_e = np.exp(-(e - c) ** 2 / (2 * sigma**2))
+    mu_de = np.exp(-(de - c) ** 2 / (2 * sigma**2))
+    s = np.zeros(7)
+    for i in range(7):
+        for j in range(7):
+            if RULES[i, j]:
+                s[RULES[i, j] - 1] = max(s[RULES[i, j] - 1], min(mu_de[i], mu_e[j]))
+    x = np.linspace(-3, 3, n)
+    agg = np.zeros(n)
+    for k in range(7):
+        agg = np.maximum(agg, np.minimum(s[k], np.maximum(0, 1 - np.abs(x - c[k]) / half)))
+    return float(np.trapezoid(x * agg, x) / np.trapezoid(agg, x))
+
+
+EXACT_PAIRS = [(0.0, 0.0), (3.0, 3.0), (-3.0, -3.0), (3.0, -3.0), (1.0, 1.0), (-2.0, 0.5),
+               (2.7, 0.2), (-0.45, 1.55), (1.3, -0.4), (-2.2, 2.6), (0.05, -2.95), (2.5, 2.5)]
+
+
+def test_fuzzy_exact_centroid_in_the_fmu_to_1e7():
+    """nGrid = 0: the closed-form centroid (clipped-set areas minus the overlaps of neighbours,
+    edgeMoment at the ends) against the integral on 600001 points, to 1e-7 over the universe, its
+    edges and the set centres; and against the 61-point sums it replaces, which differ from it by
+    0.089 at (0.05, -2.95) (the sums weight the ends of the universe, where NB fires, as a whole
+    grid interval) and by 2e-4 to 0.04 elsewhere: the grid is not what is computed."""
+    from landinggear.build import ensure_fmu
+    from landinggear.harness.backends import run_fmu
+
+    model = T + "FuzzyInference"
+    fmu = ensure_fmu(model)
+    grid_gap = []
+    for k in range(0, len(EXACT_PAIRS), 3):
+        chunk = EXACT_PAIRS[k:k + 3]
+        params = {f"{n}{i}": v for i, (e, de) in enumerate(chunk, 1) for n, v in (("e", e), ("de", de))}
+        r = run_fmu(fmu, model, {**params, "nGrid": 0}, interface="cs", outputs=["u1", "u2", "u3"])
+        for i, (e, de) in enumerate(chunk, 1):
+            assert r.final[f"u{i}"] == pytest.approx(mamdani_integral(e, de), abs=1e-7), (e, de)
+            grid_gap.append(abs(r.final[f"u{i}"] - mamdani_grid(e, de)))
+    assert 0.05 < max(grid_gap) < 0.1
+
+
+def test_fuzzy_exact_centroid_with_rumoca(sim):
+    tr = sim(T + "FuzzyInference", params={"nGrid": 0, "e1": -0.45, "de1": 1.55})
+    for k, (e, de) in enumerate([(-0.45, 1.55), (1.3, -0.4), (-2.2, 2.6)], 1):
+        assert tr.final(f"u{k}") == pytest.approx(mamdani_integral(e, de), abs=1e-7), (e, de)
+
+
+def test_fuzzy_exact_centroid_rejects_wide_sets():
+    """FuzzyPBM with the exact centroid (nGrid = 0, default) and halfWidth > 1, where three output
+    sets overlap and the closed form does not hold: initialisation fails naming the value."""
+    from landinggear.build import ensure_fmu
+    from landinggear.harness.backends import run_fmu
+
+    model = "LandingGear.Examples.GearWalkBraking"
+    r = run_fmu(ensure_fmu(model), model, {"law": 3, "pbmFuzzy.halfWidth": 1.5}, interface="cs",
+                stop_time=0.1, outputs=["slip"])
+    assert r.status == "failed"
+    assert "pbmFuzzy" in r.error and "halfWidth = 1.5" in r.error

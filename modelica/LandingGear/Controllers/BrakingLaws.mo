@@ -181,12 +181,17 @@ goes to the servo valve (eq. 19) and the line (eq. 20).</p></html>"));
     parameter Real Ku(unit="V") = 1.5 "anti-skid voltage per unit of the fuzzy output";
     parameter Real sigma(unit="1") = 0.5 "standard deviation of the Gaussian input memberships (universe units)";
     parameter Real halfWidth(unit="1") = 1 "half base of the triangular output memberships (universe units)";
-    parameter Integer nGrid = 61 "points of the discretised output universe";
+    parameter Integer nGrid = 0
+      "0: exact centroid of the aggregated output set (needs halfWidth <= 1); >= 3: centroid on that many points of the output universe";
     Real eN "normalised speed difference";
     Real deN "normalised rate of the speed difference";
     Real uFuzzy "defuzzified output on [-3, 3]";
   initial equation
-    assert(nGrid >= 3, getInstanceName() + ": nGrid must be >= 3, got " + String(nGrid));
+    assert(nGrid == 0 or nGrid >= 3, getInstanceName() + ": nGrid must be 0 (exact centroid) or >= 3, got " + String(nGrid));
+    assert(nGrid >= 3 or halfWidth <= 1, getInstanceName()
+      + ": the exact centroid (nGrid = 0) needs halfWidth <= 1 (at most two output sets overlap), got halfWidth = "
+      + String(halfWidth) + "; give nGrid >= 3 for wider sets");
+    assert(halfWidth > 0, getInstanceName() + ": halfWidth must be > 0, got " + String(halfWidth));
     assert(sigma > 0, getInstanceName() + ": sigma must be > 0, got " + String(sigma));
   equation
     eN = min(max(Ke*e, -3), 3);
@@ -208,7 +213,8 @@ controller whose inputs are the speed difference <code>e = v_r - v_w</code> and 
 <code>V = V_I + dVp + dVD + Ku*U</code>.</p>
 <p>The inputs are scaled by <code>Ke</code>, <code>Kde</code> onto the universe [-3, 3] and saturated;
 the inference is in <code>fuzzyMamdani</code> (seven Gaussian input sets NB..PB, seven triangular output
-sets, rule base of Table 2, min implication, max aggregation, centroid, eq. 26). Seed 002 gives the
+sets, rule base of Table 2, min implication, max aggregation, centroid, eq. 26: by default the exact
+integral of the aggregated set, <code>nGrid = 0</code>). Seed 002 gives the
 membership shapes only as a figure (Fig. 10); centres at -3..3, <code>sigma</code> and
 <code>halfWidth</code> are our choice.</p>
 <p>Reading of section 5 (checked): the fuzzy output is an anti-skid voltage like the PBM output (both are
@@ -270,14 +276,49 @@ of the output universe: <code>y = max(agg, min(strength, mu))</code>, skipping s
 <code>wMin</code>.</p></html>"));
   end clippedMax;
 
+  function overlapIntegral "Area of min(m, tent) where two output sets one unit apart overlap"
+    extends LandingGear.Icons.Function;
+    input Real m "min of the two firing strengths";
+    input Real w "half base of the triangles (0 < w <= 1)";
+    output Real area "integral of min(m, falling edge of the left set, rising edge of the right set)";
+  protected
+    Real b "half base of the tent min(left, right): w - 1/2";
+    Real H "height of the tent, b/w";
+  algorithm
+    b := w - 0.5;
+    H := if b > 0 then b/w else 0;
+    area := if b <= 0 then 0 elseif m >= H then b*H else b*H - (H - m)^2*w;
+    annotation (Documentation(info="<html><p>Two triangles of half base <code>w</code> whose centres
+are one unit apart overlap on a tent <code>min(tri_left, tri_right)</code> of half base
+<code>b = w - 1/2</code> and height <code>H = b/w</code> (slopes 1/w). Clipped at <code>m</code> its
+area is <code>b H</code> for <code>m &ge; H</code>, else <code>b H - w (H - m)^2</code> (the cut-off top
+is a triangle of height <code>H - m</code> and half base <code>w (H - m)</code>); no overlap for
+<code>w &le; 1/2</code>. The tent is symmetric about the midpoint of the two centres, so its first
+moment is the midpoint times the area.</p></html>"));
+  end overlapIntegral;
+
+  function edgeMoment "First moment about its centre of the inner half of a clipped edge set"
+    extends LandingGear.Icons.Function;
+    input Real s "firing strength in [0, 1]";
+    input Real w "half base of the triangle";
+    output Real moment "integral of u*min(s, 1 - u/w) for u from 0 to w";
+  algorithm
+    moment := w^2*(1 - (1 - s)^3)/6;
+    annotation (Documentation(info="<html><p>For the output sets at the ends of the universe
+(centres -3 and 3) only the half inside [-3, 3] counts. With <code>u</code> the distance from the
+centre, <code>int_0^w u min(s, 1 - u/w) du = w^2 (1 - (1 - s)^3)/6</code> (the plateau up to
+<code>u1 = w (1 - s)</code> gives <code>s u1^2/2</code>, the falling edge the rest).</p></html>"));
+  end edgeMoment;
+
   function fuzzyMamdani "Mamdani inference with the rule base of seed 002 Table 2 and centroid defuzzification"
     extends LandingGear.Icons.Function;
     input Real e "normalised speed difference on [-3, 3]";
     input Real de "normalised rate of the speed difference on [-3, 3]";
     input Real sigma = 0.5 "standard deviation of the Gaussian input sets";
     input Real halfWidth = 1 "half base of the triangular output sets";
-    input Integer nGrid = 61 "points of the discretised output universe [-3, 3]";
-    input Real wMin = 1e-6 "rules that fire weaker than this are skipped (speed only)";
+    input Integer nGrid = 0
+      "0: exact centroid of the aggregated set (halfWidth <= 1); >= 3: centroid on that many points of [-3, 3]";
+    input Real wMin = 1e-6 "on the grid, rules that fire weaker than this are skipped (speed only)";
     output Real u "centroid of the aggregated output set";
   protected
     constant Integer rules[7, 7] = {
@@ -316,6 +357,14 @@ of the output universe: <code>y = max(agg, min(strength, mu))</code>, skipping s
     Real agg "aggregated membership at x";
     Real num;
     Real den;
+    Real o1 "overlap of the clipped NB and NM sets (nGrid = 0)";
+    Real o2 "... NM and NS";
+    Real o3 "... NS and ZE";
+    Real o4 "... ZE and PS";
+    Real o5 "... PS and PM";
+    Real o6 "... PM and PB";
+    Real area "integral of the aggregated set over [-3, 3] (nGrid = 0)";
+    Real moment "its first moment (nGrid = 0)";
   algorithm
     // the 14 memberships once (a loop over the table evaluated them again for every rule)
     mE1 := gaussMF(e, -3, sigma);
@@ -359,7 +408,24 @@ of the output universe: <code>y = max(agg, min(strength, mu))</code>, skipping s
       num := num + x*agg;
       den := den + agg;
     end for;
-    u := if den > 1e-12 then num/den else 0;
+    // nGrid = 0, eq. 26 exactly: for halfWidth <= 1 at most two neighbouring sets are nonzero at any
+    // point, so the area of max(A_1, ..., A_7) is the sum of the clipped sets min(sK, tri_K) (area
+    // w sK (2 - sK), halved at the ends of the universe) minus the overlaps of neighbours
+    o1 := overlapIntegral(min(s1, s2), halfWidth);
+    o2 := overlapIntegral(min(s2, s3), halfWidth);
+    o3 := overlapIntegral(min(s3, s4), halfWidth);
+    o4 := overlapIntegral(min(s4, s5), halfWidth);
+    o5 := overlapIntegral(min(s5, s6), halfWidth);
+    o6 := overlapIntegral(min(s6, s7), halfWidth);
+    area := halfWidth*(s1*(2 - s1)/2 + s2*(2 - s2) + s3*(2 - s3) + s4*(2 - s4) + s5*(2 - s5)
+      + s6*(2 - s6) + s7*(2 - s7)/2) - (o1 + o2 + o3 + o4 + o5 + o6);
+    // first moments: the sets about their centres -3 .. 3, the overlaps about the midpoints
+    moment := halfWidth*(-3*s1*(2 - s1)/2 - 2*s2*(2 - s2) - s3*(2 - s3) + s5*(2 - s5) + 2*s6*(2 - s6)
+      + 3*s7*(2 - s7)/2) + edgeMoment(s1, halfWidth) - edgeMoment(s7, halfWidth)
+      + 2.5*o1 + 1.5*o2 + 0.5*o3 - 0.5*o4 - 1.5*o5 - 2.5*o6;
+    // (no condition on nGrid: the build folds one with the value of the caller's parameter, while
+    // the loop bound stays tunable; for nGrid = 0 the loop is empty and den = 0)
+    u := if den > 1e-12 then num/den elseif area > 1e-12 then moment/area else 0;
     annotation (Documentation(info="<html><p>Two-input Mamdani fuzzy controller of seed 002 section 5.1:</p>
 <ul><li>seven sets NB, NM, NS, ZE, PS, PM, PB for <code>e</code>, <code>e'</code> and the output
 <code>U</code>, centred at -3, -2, ..., 3;</li>
@@ -368,9 +434,19 @@ output memberships (<code>triMF</code>, half base <code>halfWidth</code>);</li>
 <li>rule base of Table 2 (rows <code>e'</code>, columns <code>e</code>; blank cells have no rule),
 firing strength <code>min(mu_e'(i), mu_e(j))</code>, min implication, max aggregation (rules with the
 same conclusion merge into the strongest one, which gives the same aggregated set);</li>
-<li>centre of area (eq. 26) <code>u = sum(x A(x))/sum(A(x))</code> on <code>nGrid</code> equally spaced
-points of [-3, 3]. Output sets firing below <code>wMin</code> are left out (a speed-up that changes
-the centroid by less than about wMin).</li></ul></html>"));
+<li>centre of area (eq. 26) <code>u = int(x A(x) dx)/int(A(x) dx)</code> over [-3, 3]:
+<ul><li><code>nGrid = 0</code> (default): the integrals exactly, for <code>halfWidth &le; 1</code>
+(at most two neighbouring output sets overlap): the clipped sets <code>min(s_K, tri_K)</code> have the
+area <code>w s_K (2 - s_K)</code> (half of it for the sets at -3 and 3, with the moment of
+<code>edgeMoment</code>), and where two neighbours overlap the smaller of them is subtracted once
+(<code>overlapIntegral</code>). The result is continuous with a continuous derivative in the firing
+strengths except where two neighbouring strengths cross (the max aggregation itself);</li>
+<li><code>nGrid &ge; 3</code>: the sums on <code>nGrid</code> equally spaced points of [-3, 3], sets
+firing below <code>wMin</code> left out (a speed-up that changes the centroid by less than about wMin).
+Every grid point at which a clipped set meets its strength is a kink of the centroid in the inputs
+(with 61 points several hundred per second in <code>Examples.GearWalkBraking</code>, each one a
+shorter step of the integrator), and the 61-point sums differ from the integrals by up to 0.09 (they
+weight the ends of the universe as a whole grid interval; median 0.003 over the inputs).</li></ul></li></ul></html>"));
   end fuzzyMamdani;
 
   block AutoBrake "Auto-brake (seed 000 5.16): PI control of the aircraft deceleration to a crew-selected preset"
