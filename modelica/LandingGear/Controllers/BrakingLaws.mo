@@ -228,7 +228,16 @@ one of section 4 (&quot;the same as Section 4&quot;). Centring <code>e</code> on
 no setting gives both the slip near 0.15 and the 5 g of Fig. 11 while the wet-runway stop of section
 6.1 still works (see <code>Examples.GearWalkData</code> for the scan). The defaults are strong enough
 to keep the wheel rolling when <code>aRef</code> exceeds the runway's peak-friction deceleration (wet,
-icy), at the price of frequent reference resets on a dry runway (slip near 0.04).</p></html>"));
+icy), at the price of frequent reference resets on a dry runway (slip near 0.04).</p>
+<p>Cost of a simulation. In <code>Examples.GearWalkBraking</code> the law settles into a 30 Hz cycle
+(command 0.9-14.7 MPa) with two mode events (<code>e1 &gt; 0</code>) per cycle, and the min/max of the
+rule base (Mamdani min implication and max aggregation) put about 500 kinks per second into the
+output, slope changes of up to 40 % that reach the servo valve unfiltered (its rate state carries
+80 % of the integrator's weighted local error). At the experiment's tolerance the integrator needs
+about 10000 steps per simulated second for this; its steps grow as rtol^-0.22 (92000, 163000, 271000
+steps at 1e-5, 1e-6, 1e-7 for the dry stop, all with the same stop time to 1e-4 s), the scaling of
+the cycle's harmonics at order 4, not of the events. A smooth min/max would change the law: with a
+0.1 rounding the dry stop moves from 17.4 to 14.4 s and still takes 7000 steps per second.</p></html>"));
   end FuzzyPBM;
 
   function gaussMF "Gaussian membership exp(-(x - c)^2/(2 sigma^2))"
