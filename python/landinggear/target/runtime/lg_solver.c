@@ -605,6 +605,117 @@ static SUNLinearSolver lg_ls_new(int n, SUNContext ctx) {
     return S;
 }
 
+/* The serial vector's operations, compiled with the FMU.  The libsundials_cvode.a of Debian's
+ * libsundials-dev 6.4.1 is built without optimisation (its Vaxpy_Serial keeps the loop index on
+ * the stack): on AntiSkidLanding (66 states) its vector operations took about a quarter of the
+ * run.  These give the same values bit for bit: each element is computed with the same
+ * operations as N_VLinearSum_Serial's special cases (a (x + y) when a == b, a (x - y) when
+ * a == -b, a x + b y otherwise: the other special cases, x + y, a x + y, a x - y, y + a x, are
+ * the same roundings), the reductions sum in the same order.  CVODE's own vectors are clones of
+ * the ones it is given, so they inherit these operations. */
+#define NVD(v) NV_DATA_S(v)
+#define NVN(v) NV_LENGTH_S(v)
+static void lg_nv_linearsum(realtype a, N_Vector x, realtype b, N_Vector y, N_Vector z) {
+    const double *xd = NVD(x), *yd = NVD(y);
+    double *zd = NVD(z);
+    sunindextype i, n = NVN(x);
+    if (a == b) for (i = 0; i < n; i++) zd[i] = a * (xd[i] + yd[i]);
+    else if (a == -b) for (i = 0; i < n; i++) zd[i] = a * (xd[i] - yd[i]);
+    else for (i = 0; i < n; i++) zd[i] = a * xd[i] + b * yd[i];
+}
+static void lg_nv_const(realtype c, N_Vector z) {
+    double *zd = NVD(z);
+    sunindextype i, n = NVN(z);
+    for (i = 0; i < n; i++) zd[i] = c;
+}
+static void lg_nv_prod(N_Vector x, N_Vector y, N_Vector z) {
+    const double *xd = NVD(x), *yd = NVD(y);
+    double *zd = NVD(z);
+    sunindextype i, n = NVN(x);
+    for (i = 0; i < n; i++) zd[i] = xd[i] * yd[i];
+}
+static void lg_nv_div(N_Vector x, N_Vector y, N_Vector z) {
+    const double *xd = NVD(x), *yd = NVD(y);
+    double *zd = NVD(z);
+    sunindextype i, n = NVN(x);
+    for (i = 0; i < n; i++) zd[i] = xd[i] / yd[i];
+}
+static void lg_nv_scale(realtype c, N_Vector x, N_Vector z) {
+    const double *xd = NVD(x);
+    double *zd = NVD(z);
+    sunindextype i, n = NVN(x);
+    for (i = 0; i < n; i++) zd[i] = c * xd[i];
+}
+static void lg_nv_abs(N_Vector x, N_Vector z) {
+    const double *xd = NVD(x);
+    double *zd = NVD(z);
+    sunindextype i, n = NVN(x);
+    for (i = 0; i < n; i++) zd[i] = fabs(xd[i]);
+}
+static void lg_nv_inv(N_Vector x, N_Vector z) {
+    const double *xd = NVD(x);
+    double *zd = NVD(z);
+    sunindextype i, n = NVN(x);
+    for (i = 0; i < n; i++) zd[i] = 1.0 / xd[i];
+}
+static void lg_nv_addconst(N_Vector x, realtype b, N_Vector z) {
+    const double *xd = NVD(x);
+    double *zd = NVD(z);
+    sunindextype i, n = NVN(x);
+    for (i = 0; i < n; i++) zd[i] = xd[i] + b;
+}
+static realtype lg_nv_wsqrsum(N_Vector x, N_Vector w) {
+    const double *xd = NVD(x), *wd = NVD(w);
+    sunindextype i, n = NVN(x);
+    double sum = 0.0;
+    for (i = 0; i < n; i++) {
+        double p = xd[i] * wd[i];
+        sum += p * p;
+    }
+    return sum;
+}
+static realtype lg_nv_wrmsnorm(N_Vector x, N_Vector w) {
+    double m = lg_nv_wsqrsum(x, w) / (double)NVN(x);
+    return m <= 0.0 ? 0.0 : sqrt(m);
+}
+static realtype lg_nv_maxnorm(N_Vector x) {
+    const double *xd = NVD(x);
+    sunindextype i, n = NVN(x);
+    double m = 0.0;
+    for (i = 0; i < n; i++)
+        if (fabs(xd[i]) > m) m = fabs(xd[i]);
+    return m;
+}
+static realtype lg_nv_min(N_Vector x) {
+    const double *xd = NVD(x);
+    sunindextype i, n = NVN(x);
+    double m = xd[0];
+    for (i = 1; i < n; i++)
+        if (xd[i] < m) m = xd[i];
+    return m;
+}
+static N_Vector lg_nv_new(int n, SUNContext ctx) {
+    N_Vector v = N_VNew_Serial(n, ctx);
+    if (!v) return NULL;
+    v->ops->nvlinearsum = lg_nv_linearsum;
+    v->ops->nvconst = lg_nv_const;
+    v->ops->nvprod = lg_nv_prod;
+    v->ops->nvdiv = lg_nv_div;
+    v->ops->nvscale = lg_nv_scale;
+    v->ops->nvabs = lg_nv_abs;
+    v->ops->nvinv = lg_nv_inv;
+    v->ops->nvaddconst = lg_nv_addconst;
+    v->ops->nvwrmsnorm = lg_nv_wrmsnorm;
+    v->ops->nvwsqrsumlocal = lg_nv_wsqrsum;
+    v->ops->nvmaxnorm = lg_nv_maxnorm;
+    v->ops->nvmaxnormlocal = lg_nv_maxnorm;
+    v->ops->nvmin = lg_nv_min;
+    v->ops->nvminlocal = lg_nv_min;
+    return v;
+}
+#undef NVD
+#undef NVN
+
 static int check_roots(lg_solver *s, double tb, double *x, int *root_dir);
 static int ind_at(lg_solver *s, double t, double *z);
 
@@ -712,10 +823,10 @@ static int cv_alloc(lg_solver *s) {
     if (!cv) return -1;
     s->cv = cv;
     if (SUNContext_Create(NULL, &cv->ctx) != 0) { cv_free(s); return -1; }
-    cv->y = N_VNew_Serial(n, cv->ctx);
-    cv->tmp = N_VNew_Serial(n, cv->ctx);
-    cv->ewt = N_VNew_Serial(n, cv->ctx);
-    cv->atol = N_VNew_Serial(n, cv->ctx);
+    cv->y = lg_nv_new(n, cv->ctx);
+    cv->tmp = lg_nv_new(n, cv->ctx);
+    cv->ewt = lg_nv_new(n, cv->ctx);
+    cv->atol = lg_nv_new(n, cv->ctx);
     cv->x0 = alloc_d(n);
     cv->J0 = alloc_d(n * n);
     cv->horizon = NAN;
