@@ -219,6 +219,7 @@ class _ModelEmitter:
         self.blocks = cont["algebraic_projection_plan"]["blocks"]
         _int_array(self.out, "lg_row_prog", row_prog)
         explicit, torn = self._explicit_solves(progs, per, spans, row_prog)
+        self.all_explicit = all(e >= 0 for e in explicit)
         _int_array(self.out, "lg_block_explicit", explicit)
         self._block_tables()
         self._tear_tables(torn)
@@ -539,6 +540,7 @@ class _ModelEmitter:
         rprogs, routs, rspans = block_programs(dis.get("runtime_assignment_rhs"), self.ctx.where, self.ctx)
         rper = split_outputs(rprogs, routs)
         rtargets = dis.get("runtime_assignment_targets", [])
+        self.runtime_assign_states_only = not any(y >= self.nx for p in rprogs for y in _prog_loads(p)[0])
         self.out.append("static void lg_runtime_assign(double t, const double *Y, double *P)")
         self.out.append("{\n    (void)t; (void)Y; (void)P;")
         for p, o, sp in zip(rprogs, rper, rspans):
@@ -622,9 +624,12 @@ class _ModelEmitter:
         """assert / terminate: their conditions, messages and kinds."""
         out = self.out
         self.actions = self.solve["events"].get("actions", [])
-        self.emit_block("lg_action_cond", self.solve["events"].get("action_conditions"), "assert/terminate conditions",
-                        lambda i, e: f"out[{i}] = {e};",
-                        "double t, const double *Y, const double *P, double *out")
+        aprogs, _ = self.emit_block("lg_action_cond", self.solve["events"].get("action_conditions"),
+                                    "assert/terminate conditions", lambda i, e: f"out[{i}] = {e};",
+                                    "double t, const double *Y, const double *P, double *out")
+        # (the values runtime_assign computes into P count when their programs read no algebraics:
+        # the runtime evaluates them before the conditions, see step_end_lazy)
+        self.actions_states_only = not any(y >= self.nx for p in aprogs for y in _prog_loads(p)[0])
         out.append("static void lg_action_msg(int i, double t, const double *Y, const double *P, char *buf, size_t n)")
         out.append("{\n    size_t pos = 0; buf[0] = 0; (void)t; (void)Y; (void)P;\n    switch (i) {")
         for ai, act in enumerate(self.actions):
@@ -921,6 +926,8 @@ class _ModelEmitter:
             ("nzx", len(self.zmap)), ("zmap", "lg_zmap"), ("rel_name", "lg_rel_name"),
             ("var_elements", "lg_var_elements"),
             ("roots_states_only", int(self.roots_states_only)),
+            ("step_end_lazy", int(self.roots_states_only and self.actions_states_only and self.all_explicit
+                                  and self.runtime_assign_states_only)),
             ("hold_p", self.hold_p),
         ]
         _emit_var_names(self.out, self.info.variables)

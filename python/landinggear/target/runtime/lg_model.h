@@ -124,6 +124,11 @@ typedef struct lg_model {
     /* 1 when roots reads only states, time and P slots that runtime_assign does not write: the
      * relations can be evaluated at a new state without solving the continuous equations */
     int roots_states_only;
+    /* 1 when roots_states_only, the assert/terminate conditions read no algebraic variable
+     * (states, time, P), runtime_assign reads none either, and every algebraic block is solved
+     * explicitly (block_explicit): the end of a Co-Simulation step needs runtime_assign but no
+     * solution of the continuous equations, which are solved when a value is read (prepare_get) */
+    int step_end_lazy;
     /* P index of the flag under which a when-equation that does not fire keeps v instead of
      * pre(v) (set only while a round of the event iteration without a solution is solved again,
      * lg_events.c), -1: no when-equation keeps a value */
