@@ -95,6 +95,7 @@
 #include <float.h>
 #include <math.h>
 #include <stdarg.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -379,6 +380,85 @@ static int lu_factor(double *a, int n, int *piv) {
     return 0;
 }
 
+#ifdef LG_USE_CVODE
+/* lu_factor for a matrix whose nonzeros lie in a known structure (nzc: n ints of scratch): cb holds per column j the
+ * rows that may be nonzero (W 64-bit words per column, a superset of the nonzeros: the pattern
+ * of J and the diagonal), and the factorization keeps it one (the rows an update fills are
+ * added).  The pivot search and the multipliers visit only those rows, in increasing order, so
+ * the pivots, and every nonzero value of the factors, are those of lu_factor (the rows it skips
+ * hold exact zeros: their multiplier is 0 and their update subtracts 0).  On return cb holds
+ * the structure of L and U (row swaps included). */
+static int ctz64(uint64_t b) { /* b != 0: the index of its lowest set bit */
+#if defined(__GNUC__) || defined(__clang__)
+    return __builtin_ctzll(b);
+#else
+    int i = 0;
+    while (!(b & 1)) { b >>= 1; i++; }
+    return i;
+#endif
+}
+
+static int lu_factor_cols(double *a, int n, int *piv, uint64_t *cb, int W, int *nzc) {
+    int i, j, k;
+    for (k = 0; k < n; k++) {
+        const uint64_t *ck = cb + (size_t)k * W;
+        int p = k, w;
+        double amax = fabs(a[k * n + k]);
+        for (w = (k + 1) / 64; w < W; w++) {
+            uint64_t bits = ck[w];
+            if (w == (k + 1) / 64) bits &= ~(uint64_t)0 << ((k + 1) % 64);
+            while (bits) {
+                double v;
+                i = w * 64 + ctz64(bits);
+                bits &= bits - 1;
+                v = fabs(a[i * n + k]);
+                if (v > amax) { amax = v; p = i; }
+            }
+        }
+        piv[k] = p;
+        if (amax == 0.0 || !finite_d(amax)) return 1;
+        if (p != k) {
+            uint64_t mk = (uint64_t)1 << (k % 64), mp = (uint64_t)1 << (p % 64);
+            int wk = k / 64, wp = p / 64;
+            for (j = 0; j < n; j++) {
+                double tmp = a[k * n + j];
+                a[k * n + j] = a[p * n + j];
+                a[p * n + j] = tmp;
+            }
+            for (j = 0; j < n; j++) {
+                uint64_t *cj = cb + (size_t)j * W;
+                if (!(cj[wk] & mk) != !(cj[wp] & mp)) { cj[wk] ^= mk; cj[wp] ^= mp; }
+            }
+        }
+        {
+            double inv = 1.0 / a[k * n + k];
+            const double *rk = a + (size_t)k * n;
+            int m = 0, q;
+            for (j = k + 1; j < n; j++)
+                if (rk[j] != 0.0) nzc[m++] = j;
+            for (w = (k + 1) / 64; w < W; w++) {
+                uint64_t bits = ck[w];
+                if (w == (k + 1) / 64) bits &= ~(uint64_t)0 << ((k + 1) % 64);
+                while (bits) {
+                    double *ri, l;
+                    i = w * 64 + ctz64(bits);
+                    bits &= bits - 1;
+                    ri = a + (size_t)i * n;
+                    l = ri[k] * inv;
+                    ri[k] = l;
+                    if (l != 0.0)
+                        for (q = 0; q < m; q++) {
+                            ri[nzc[q]] -= l * rk[nzc[q]];
+                            cb[(size_t)nzc[q] * W + i / 64] |= (uint64_t)1 << (i % 64);
+                        }
+                }
+            }
+        }
+    }
+    return 0;
+}
+#endif
+
 static void lu_solve(const double *a, int n, const int *piv, double *b) {
     int i, j;
     for (i = 0; i < n; i++) {
@@ -507,6 +587,15 @@ typedef struct {
     int *li, *ui;          /* column indices */
     double *lv, *uv;       /* values (the diagonal of U stored as its inverse) */
     long last;
+    /* the structure of I - gamma J when J has the solver's sparsity pattern (cv_linsys):
+     * per column the rows of the pattern and the diagonal (cb0, W words a column; cb: the
+     * copy lu_factor_cols fills in), and the pattern's entries by rows (jp row starts, jc
+     * columns); NULL: dense */
+    uint64_t *cb0, *cb;
+    int W, *jp, *jc;
+    int *iw;               /* 2 n ints of scratch */
+    const unsigned char *from; /* the pattern cb0 was built from */
+    int structured;        /* this setup: cv_linsys wrote I - gamma J from the structure */
 } lg_ls;
 
 static SUNLinearSolver_Type lg_ls_type(SUNLinearSolver S) { (void)S; return SUNLINEARSOLVER_DIRECT; }
@@ -518,8 +607,52 @@ static sunindextype lg_ls_lastflag(SUNLinearSolver S) { return (sunindextype)((l
 static int lg_ls_setup(SUNLinearSolver S, SUNMatrix A) {
     lg_ls *L = (lg_ls *)S->content;
     int n = L->n, i, j, nl = 0, nu = 0;
+    int rc;
     (void)A;
-    if (lu_factor(L->lu, n, L->piv)) { L->last = 1; return SUNLS_LUFACT_FAIL; }
+    if (L->structured) {
+        memcpy(L->cb, L->cb0, (size_t)n * (size_t)L->W * sizeof(uint64_t));
+        rc = lu_factor_cols(L->lu, n, L->piv, L->cb, L->W, L->iw);
+    } else {
+        rc = lu_factor(L->lu, n, L->piv);
+    }
+    if (rc) { L->last = 1; return SUNLS_LUFACT_FAIL; }
+    if (L->structured) {
+        /* the compressed rows from the structure lu_factor_cols left in cb: by columns in
+         * increasing order, so each row lists its columns in increasing order as below */
+        int *cl = L->iw, *cu = L->iw + n, w, W = L->W;
+        for (i = 0; i < n; i++) cl[i] = cu[i] = 0;
+        for (j = 0; j < n; j++)
+            for (w = 0; w < W; w++) {
+                uint64_t bits = L->cb[(size_t)j * W + w];
+                while (bits) {
+                    i = w * 64 + ctz64(bits);
+                    bits &= bits - 1;
+                    if (i != j && L->lu[(size_t)i * n + j] != 0.0) { if (i > j) cl[i]++; else cu[i]++; }
+                }
+            }
+        for (i = 0; i < n; i++) {
+            L->lp[i] = nl; nl += cl[i]; cl[i] = L->lp[i];
+            L->up[i] = nu; L->ui[nu] = i; L->uv[nu] = 1.0 / L->lu[(size_t)i * n + i];
+            nu += 1 + cu[i]; cu[i] = L->up[i] + 1;
+        }
+        for (j = 0; j < n; j++)
+            for (w = 0; w < W; w++) {
+                uint64_t bits = L->cb[(size_t)j * W + w];
+                while (bits) {
+                    double v;
+                    i = w * 64 + ctz64(bits);
+                    bits &= bits - 1;
+                    v = L->lu[(size_t)i * n + j];
+                    if (i == j || v == 0.0) continue;
+                    if (i > j) { L->li[cl[i]] = j; L->lv[cl[i]++] = v; }
+                    else { L->ui[cu[i]] = j; L->uv[cu[i]++] = v; }
+                }
+            }
+        L->lp[n] = nl;
+        L->up[n] = nu;
+        L->last = 0;
+        return SUNLS_SUCCESS;
+    }
     for (i = 0; i < n; i++) {
         const double *row = L->lu + (size_t)i * n;
         L->lp[i] = nl;
@@ -567,6 +700,7 @@ static int lg_ls_free(SUNLinearSolver S) {
     if (L) {
         free(L->lu); free(L->piv); free(L->lp); free(L->up);
         free(L->li); free(L->ui); free(L->lv); free(L->uv);
+        free(L->cb0); free(L->cb); free(L->jp); free(L->jc); free(L->iw);
         free(L);
     }
     S->content = NULL;
@@ -768,6 +902,39 @@ static int cv_jac(lg_solver *s, realtype t, N_Vector yv, N_Vector fy, N_Vector t
     return dq_jacobian(s, t, y, f0, N_VGetArrayPointer(t1), mininc, s->xi, s->J) != 0 ? 1 : 0;
 }
 
+/* 1 when J has the solver's sparsity pattern (difference quotients by column groups, which
+ * store zeros outside it; not the analytic callback), with the structure of lu_factor_cols
+ * built (once, for that pattern); 0: the dense factorization */
+static int lg_ls_structure(lg_ls *L, const lg_solver *s) {
+    int n = s->nx, i, j, q = 0;
+    if (!s->pattern || s->ngroups <= 0 || s->ngroups == n || s->jac) return 0;
+    if (L->cb0 && L->from == s->pattern) return 1;
+    free(L->cb0); free(L->cb); free(L->jp); free(L->jc); free(L->iw);
+    L->from = NULL;
+    L->W = (n + 63) / 64;
+    L->cb0 = (uint64_t *)calloc((size_t)n * (size_t)L->W, sizeof(uint64_t));
+    L->cb = (uint64_t *)calloc((size_t)n * (size_t)L->W, sizeof(uint64_t));
+    L->jp = (int *)malloc(((size_t)n + 1) * sizeof(int));
+    L->jc = (int *)malloc((size_t)n * (size_t)n * sizeof(int));
+    L->iw = (int *)malloc(2 * (size_t)n * sizeof(int));
+    if (!L->cb0 || !L->cb || !L->jp || !L->jc || !L->iw) {
+        free(L->cb0); free(L->cb); free(L->jp); free(L->jc); free(L->iw);
+        L->cb0 = L->cb = NULL; L->jp = L->jc = L->iw = NULL;
+        return 0;
+    }
+    for (i = 0; i < n; i++) {
+        L->jp[i] = q;
+        for (j = 0; j < n; j++)
+            if (s->pattern[(size_t)i * n + j] || i == j) {
+                L->jc[q++] = j;
+                L->cb0[(size_t)j * L->W + i / 64] |= (uint64_t)1 << (i % 64);
+            }
+    }
+    L->jp[n] = q;
+    L->from = s->pattern;
+    return 1;
+}
+
 /* CVODE's linear system I - gamma J (CVodeSetLinSysFn): the Jacobian kept in s->J between
  * refreshes (jok: CVODE's reuse rules) and I - gamma J written row-major straight into the
  * buffer lg_ls_setup factors.  The same values as CVODE's own linear system function, without
@@ -793,7 +960,20 @@ static int cv_linsys(realtype t, N_Vector yv, N_Vector fy, SUNMatrix A, booleant
         *jcur = SUNFALSE;
     }
     s->cv->reuse_j = 0;
-    for (k = 0; k < nn; k++) L->lu[k] = -gamma * s->J[k];
+    L->structured = lg_ls_structure(L, s);
+    if (L->structured) {
+        /* J is zero outside its pattern (dq_jacobian with column groups): I - gamma J from the
+         * pattern's entries */
+        int q;
+        memset(L->lu, 0, nn * sizeof(double));
+        for (i = 0; i < n; i++)
+            for (q = L->jp[i]; q < L->jp[i + 1]; q++) {
+                k = (size_t)i * n + (size_t)L->jc[q];
+                L->lu[k] = -gamma * s->J[k];
+            }
+    } else {
+        for (k = 0; k < nn; k++) L->lu[k] = -gamma * s->J[k];
+    }
     for (i = 0; i < n; i++) L->lu[(size_t)i * n + i] += 1.0;
     return 0;
 }
