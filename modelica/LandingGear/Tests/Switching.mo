@@ -140,11 +140,13 @@ it: on the boundary of the contact switch. The contact switches at most once
       annotation (Placement(transformation(extent={{20,-10},{40,10}})));
     LandingGear.Mechanical.Translational.Components.Fixed wall "load at rest"
       annotation (Placement(transformation(extent={{50,-10},{70,10}})));
+    LandingGear.Control.Sources.Sine pressure(amplitude=pAmplitude, f=f, offset=pTouch) "supply pressure pTouch + pAmplitude*sin(2 pi f t)"
+      annotation (Placement(transformation(extent={{-80,30},{-60,50}})));
     LandingGear.Units.AbsolutePressure p "supply pressure applied";
     discrete Integer nSwitch(start=0, fixed=true) "changes of actuator.contact";
   equation
-    p = pTouch + pAmplitude*sin(2*3.14159265358979*f*time);
-    supply.p_in = p;
+    p = pressure.y;
+    connect(pressure.y, supply.p_in) annotation (Line(points={{-59,40},{-50,40},{-50,20},{-90,20},{-90,0},{-82,0}}, color={0,0,127}));
     when change(actuator.contact) then
       nSwitch = pre(nSwitch) + 1;
     end when;
