@@ -112,9 +112,9 @@ def test_autobrake_rejects_bad_presets(sim):
         sim(T + "BadAutoBrake")
 
 
-def mamdani_grid(e, de, sigma=0.5, half=1.0, n=61, w_min=1e-6):
-    """fuzzyMamdani's definition written out: the strongest rule per output set (max
-    aggregation), sets firing at most w_min left out, the 61-point centroid."""
+def rule_strengths(e, de, sigma):
+    """Table 2's rules with Gaussian memberships at the set centres -3..3: the strongest rule per
+    output set (min implication, max aggregation)."""
     c = np.arange(-3, 4)
     mu_e = np.exp(-(e - c) ** 2 / (2 * sigma**2))
     mu_de = np.exp(-(de - c) ** 2 / (2 * sigma**2))
@@ -123,6 +123,13 @@ def mamdani_grid(e, de, sigma=0.5, half=1.0, n=61, w_min=1e-6):
         for j in range(7):
             if RULES[i, j]:
                 s[RULES[i, j] - 1] = max(s[RULES[i, j] - 1], min(mu_de[i], mu_e[j]))
+    return c, s
+
+
+def mamdani_grid(e, de, sigma=0.5, half=1.0, n=61, w_min=1e-6):
+    """fuzzyMamdani's definition written out: the strongest rule per output set (max
+    aggregation), sets firing at most w_min left out, the 61-point centroid."""
+    c, s = rule_strengths(e, de, sigma)
     x = -3 + 6 * np.arange(n) / (n - 1)
     agg = np.zeros(n)
     for k in range(7):
@@ -154,14 +161,7 @@ def mamdani_integral(e, de, sigma=0.5, half=1.0, n=600001):
     """Eq. 26 as an integral: the aggregated set of the Table 2 rules (min implication, max
     aggregation, no set left out) on n points of [-3, 3], centroid by the trapezoid rule (its
     error against the exact integral is below 1e-8 at 600001 points)."""
-    c = np.arange(-3, 4)
-    mu_e = np.exp(-(e - c) ** 2 / (2 * sigma**2))
-    mu_de = np.exp(-(de - c) ** 2 / (2 * sigma**2))
-    s = np.zeros(7)
-    for i in range(7):
-        for j in range(7):
-            if RULES[i, j]:
-                s[RULES[i, j] - 1] = max(s[RULES[i, j] - 1], min(mu_de[i], mu_e[j]))
+    c, s = rule_strengths(e, de, sigma)
     x = np.linspace(-3, 3, n)
     agg = np.zeros(n)
     for k in range(7):
