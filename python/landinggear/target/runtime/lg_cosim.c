@@ -295,20 +295,17 @@ int lg_do_step(inst_t *c, double currentCommunicationPoint, double communication
         /* the last evaluation of the model was at this point (the indicators at the end of the
          * step): the algebraics in Y and the relations are those */
         memcpy(c->z, c->zmemo + 4 + M->nx + M->np, sizeof(double) * M->nz);
-    } else if (M->step_end_lazy) {
-        /* the relations and the asserts read only states, time and P (with the values
-         * runtime_assign computes from those): the algebraics are solved when a value is read
-         * (prepare_get), not at every communication point (AntiSkidLanding: 741 of 2778
-         * solutions of its 477 blocks in a run that reads no output before its end) */
-        double t = c->t;
-        c->dirty = 1;
-        c->t = eval_time(c);
-        M->runtime_assign(c->t, c->Y, c->P);
-        c->t = t;
-        if (M->nz) M->roots(c->t, c->Y, c->P, c->z);
     } else {
         c->dirty = 1;
-        if (compute(c)) return fail(c);
+        if (M->step_end_lazy)
+            /* the relations and the asserts read only states, time and P (with the values
+             * runtime_assign computes from those): the algebraics are solved when a value is
+             * read (prepare_get), not at every communication point (AntiSkidLanding: 741 of
+             * 2778 solutions of its 477 blocks in a run that reads no output before its end);
+             * step_end_lazy implies roots_states_only, so no indicator memo is stored */
+            M->runtime_assign(eval_time(c), c->Y, c->P);
+        else if (compute(c))
+            return fail(c);
         if (M->nz) {
             M->roots(c->t, c->Y, c->P, c->z);
             if (!M->roots_states_only) zmemo_store(c, c->t);
