@@ -98,6 +98,10 @@ def test_pad_driven_across_contact_switches_twice_per_period(driven_fmu, fmi_typ
 A_P, F_PRE, K_RET, GAP_ACT, C_CONTACT = 1e-3, 500.0, 1e4, 5e-3, 1e7
 P_TOUCH = 101325.0 + (F_PRE + K_RET * GAP_ACT) / A_P  # 651325 Pa: the spring holds the piston at the load
 ME_SWITCHES_MAX = 5  # measured at most 5 (dp = 0.1 Pa), 2727 before the band
+# The tolerances an importer uses when it is given none (fmpy's CVODE in ME, the FMU's own solver in CS): the
+# switch counts are measured there, not at the tighter Tolerance of the models' experiments (set so that the
+# three simulators of `landinggear conform` resolve the instant the contact closes or opens).
+IMPORTER_RTOL = {"ModelExchange": 1e-5, "CoSimulation": 1e-6}
 
 
 def actuator_rest(dp: float) -> tuple[float, float]:
@@ -130,7 +134,7 @@ def test_actuator_at_rest_on_its_load_switches_a_bounded_number_of_times(actuato
     """Held for 10 s at pressures within 1e-4 N of touching the load (and 10 N above): the closed-form rest
     position and force, the contact switched once in CS and a bounded number of times in ME."""
     res = simulate_fmu(actuator_rest_fmu, fmi_type=fmi_type, start_values={"dpTest": dp}, timeout=60,
-                       output_interval=1e-3,
+                       output_interval=1e-3, relative_tolerance=IMPORTER_RTOL[fmi_type],
                        output=["nSwitch", "actuator.x", "forceSensor.f", "xExpected", "forceExpected"])
     assert res["time"][-1] == pytest.approx(10.0)
     x, force = actuator_rest(dp)
@@ -150,7 +154,7 @@ def test_actuator_driven_across_its_load_switches_twice_per_period(actuator_driv
     switches without the band). At the pressure peaks the piston presses the load with the static
     force 2e4*A_p/(1 + k_spring/c_contact) = 19.98 N, within the lag of the restrictor."""
     res = simulate_fmu(actuator_driven_fmu, fmi_type=fmi_type, timeout=60, output_interval=1e-3,
-                       output=["nSwitch", "forceSensor.f", "p"])
+                       relative_tolerance=IMPORTER_RTOL[fmi_type], output=["nSwitch", "forceSensor.f", "p"])
     assert res["time"][-1] == pytest.approx(5.0)
     assert res["nSwitch"][-1] == 10
     peak = 2e4 * A_P / (1 + K_RET / C_CONTACT)

@@ -108,7 +108,7 @@ pad closes once and opens once in every period: <code>nSwitch</code> = 2*f*StopT
     connect(restrictor.port_b, actuator.port) annotation (Line(points={{-30,0},{-26,0},{-26,-20},{-18,-20},{-18,-10}}, color={0,0,255}));
     connect(actuator.flange, forceSensor.flange_a) annotation (Line(points={{0,0},{20,0}}, color={0,127,0}));
     connect(forceSensor.flange_b, wall.flange) annotation (Line(points={{40,0},{60,0}}, color={0,127,0}));
-    annotation (experiment(StopTime=10, Interval=0.001), Documentation(info="<html>
+    annotation (experiment(StopTime=10, Interval=0.001, Tolerance=1e-10), Documentation(info="<html>
 <p>The actuator of <a href=\"modelica://LandingGear.Tests.Hydraulic.ActuatorStatic\">Tests.Hydraulic.ActuatorStatic</a>
 (A_p = 10 cm2, preload 500 N, spring 1e4 N/m, gap 5 mm, contact stiffness 1e7 N/m) fed through the
 restrictor at the constant pressure <code>pTouch + dpTest</code>, where <code>pTouch = p_ambient +
@@ -119,7 +119,13 @@ with <code>F_contact = c_contact*(x - gap)</code> in contact:</p>
   x = gap + (p - pTouch)*A_p/k_spring                              below pTouch (no contact)</pre>
 <p>At the default dpTest = 0.1 Pa the piston rests on the load with 1e-4/1.001 N, 1e-11 m into
 it: on the boundary of the contact switch. The contact switches at most once
-(<code>nSwitch</code> &le; 1), whatever dpTest.</p></html>"));
+(<code>nSwitch</code> &le; 1), whatever dpTest.</p>
+<p><b>Tolerance 1e-10.</b> The piston creeps to its rest <code>x = gap + 1e-11 m</code> as
+exp(-t/T), T &asymp; 0.03 s, so the instant the contact closes (and the contact force steps from 0 to
+1e-4 N) moves by about T*&epsilon;/1e-11 m for an error &epsilon; of x. At the tolerance 1e-6
+(&epsilon; of order rtol*nominal = 5e-9 m) it is not determined: three simulators closed it at 0.59,
+0.63 and 0.66 s. At 1e-10 they agree within 2 ms (the comparison of <code>landinggear conform</code>).
+The rest values and the switch counts do not depend on it.</p></html>"));
   end ActuatorContactAtRest;
 
   model ActuatorContactDriven "Single-acting hydraulic actuator driven by a pressure oscillating about the one at which the piston just reaches its load: two switches of the contact per period"
@@ -154,13 +160,18 @@ it: on the boundary of the contact switch. The contact switches at most once
     connect(restrictor.port_b, actuator.port) annotation (Line(points={{-30,0},{-26,0},{-26,-20},{-18,-20},{-18,-10}}, color={0,0,255}));
     connect(actuator.flange, forceSensor.flange_a) annotation (Line(points={{0,0},{20,0}}, color={0,127,0}));
     connect(forceSensor.flange_b, wall.flange) annotation (Line(points={{40,0},{60,0}}, color={0,127,0}));
-    annotation (experiment(StopTime=5, Interval=0.001), Documentation(info="<html>
+    annotation (experiment(StopTime=5, Interval=0.001, Tolerance=1e-8), Documentation(info="<html>
 <p>As <a href=\"modelica://LandingGear.Tests.Switching.ActuatorContactAtRest\">ActuatorContactAtRest</a>,
 with the supply pressure <code>p = pTouch + pAmplitude*sin(2 pi f t)</code>: the free equilibrium of
 the piston moves &plusmn;pAmplitude*A_p/k_spring = &plusmn;2 mm about the gap, slowly against the
 time constant of the piston behind its restrictor (about 0.04 s). The piston reaches the load once and
 leaves it once in every period, <code>nSwitch</code> = 2*f*StopTime = 10 after 5 s, and presses it
-with up to pAmplitude*A_p/(1 + k_spring/c_contact) = 19.98 N at the pressure peaks.</p></html>"));
+with up to pAmplitude*A_p/(1 + k_spring/c_contact) = 19.98 N at the pressure peaks.</p>
+<p><b>Tolerance 1e-8.</b> Inside the release band the contact force <code>max(0, fHeld)</code> has a
+kink without an event where the piston starts to lift off (t &asymp; 0.5 s, 1.5 s, ...), which the
+integrators step over. At the tolerance 1e-6 they place the lift-off up to 2 ms apart (the piston
+speed just after it differs by 1.8e-3 m/s at 0.507 s, 12 times the limit of <code>landinggear
+conform</code>); at 1e-8 the three simulators agree within 5e-4 of that limit.</p></html>"));
   end ActuatorContactDriven;
 
   model EfficiencyLatch "Strut efficiency block on a decaying stroke oscillation: the first compression is latched once, later reversals and the strut at rest leave it alone"
