@@ -43,6 +43,21 @@ equation
   end when;
 end TwoClocks;
 """
+# u = a y and v = w + 1 solved exactly, w^3 + w = u by Newton between them: at y = 1 (a = 2)
+# u = 2, w = 1 (the real root of w^3 + w - 2), v = 2 and der(y) = -v = -2
+CHAIN = """model Chain
+  parameter Real a = 2;
+  Real y(start = 1, fixed = true);
+  Real u;
+  Real w(start = 0.5);
+  Real v;
+equation
+  u = a*y;
+  w^3 + w = u;
+  v = w + 1;
+  der(y) = -v;
+end Chain;
+"""
 needs_cc = pytest.mark.skipif(shutil.which("gcc") is None, reason="gcc is needed")
 
 
@@ -87,7 +102,7 @@ def test_model_table_names_every_field_once_in_order(tmp_path):
     _, _, info = generate_sources("Small", tmp_path / "c", file=src)
     model_c = (tmp_path / "c" / "model.c").read_text()
     fields = struct_fields(HEADER)
-    assert len(fields) == 75 and len(set(fields)) == 75
+    assert len(fields) == 76 and len(set(fields)) == 76
     assert table_fields(model_c) == fields
     r = subprocess.run(["gcc", "-std=c99", "-Wall", "-Wextra", "-Werror", "-Wno-unused-parameter", "-c",
                         "-I", str(tmp_path / "c"), "-o", str(tmp_path / "model.o"), str(tmp_path / "c" / "model.c")],
@@ -133,6 +148,34 @@ def test_derivative_slot_is_read_through_the_runtime(fmu_of):
         s.terminate()
         s.freeInstance()
         shutil.rmtree(unzipped, ignore_errors=True)
+
+
+def explicit_run_cases(model_c: str) -> list[tuple[int, int | None]]:
+    """(block, explicit program or None: returns the block) of every case of lg_explicit_run."""
+    body = model_c.split("static int lg_explicit_run(", 1)[1].split("\n}\n", 1)[0]
+    return [(int(b), int(e) if e else None) for b, e in
+            re.findall(r"case (\d+): (?:if \(lg_ex(\d+)\(t, Y, P\)\) return \1;|return \1;)", body)]
+
+
+def test_explicit_run_solves_the_explicit_blocks_and_stops_at_newton(tmp_path, fmu_of):
+    """lg_explicit_run has one case per block, in order: the block's exact solution
+    (lg_block_explicit) falling through to the next, or a return at a Newton block; the runtime
+    solves the Newton block and resumes after it: u, w, v and der(y) at y = 1 as worked by hand."""
+    fmpy = pytest.importorskip("fmpy")
+    src = tmp_path / "Chain.mo"
+    src.write_text(CHAIN)
+    generate_sources("Chain", tmp_path / "c", file=src)
+    model_c = (tmp_path / "c" / "model.c").read_text()
+    explicit = [int(v) for v in re.search(r"lg_block_explicit\[\d+\] = \{([^}]*)\}", model_c).group(1).split(",")]
+    cases = explicit_run_cases(model_c)
+    assert [b for b, _ in cases] == list(range(len(explicit)))
+    assert [e if e is not None else -1 for _, e in cases] == explicit
+    assert -1 in explicit and sum(e >= 0 for e in explicit) >= 2  # Newton between exact solutions
+    assert f"return {len(explicit)};" in model_c.split("static int lg_explicit_run(", 1)[1].split("\n}\n", 1)[0]
+    fmu = fmu_of("Chain", source=CHAIN)
+    r = fmpy.simulate_fmu(str(fmu), fmi_type="CoSimulation", stop_time=0.0, output_interval=0.1,
+                          output=["u", "w", "v", "der(y)"])
+    assert [r[k][0] for k in ("u", "w", "v", "der(y)")] == pytest.approx([2.0, 1.0, 2.0, -2.0], rel=1e-9)
 
 
 def test_more_clocks_than_the_runtime_keeps_are_rejected(tmp_path, monkeypatch):

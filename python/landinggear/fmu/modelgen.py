@@ -231,8 +231,10 @@ class _ModelEmitter:
         # scalar blocks whose residual is affine in its unknown along one path (y - f, f - y, y + d,
         # k*y - f, (y - a)/k ...; y appears once): solved exactly by undoing the path (a Newton
         # iteration on  f - y  loses y when f and y are large and their difference is small)
-        out.append("static int lg_explicit(int prog, double t, double *Y, const double *P)")
-        out.append("{\n    (void)t; (void)Y; (void)P;\n    switch (prog) {")
+        # each exact solution is a function of its own (lg_exN), called by lg_explicit (one
+        # program by its id: the causal steps of torn blocks) and inlined into lg_explicit_run
+        out = []
+        cases = []
         emitted = set()
         multi = {}  # (program, row) -> case id of a row of a program with several outputs
 
@@ -250,10 +252,12 @@ class _ModelEmitter:
                 return -1
             cid = len(progs) + len(multi)
             em = ProgEmitter(self.ctx, spans[pi])
-            out.append(f"    case {cid}: {{")
-            out.extend(em.program([op for op in ops if "StoreOutput" not in op], lambda k, x: "", "        "))
-            out.extend(_inverse_lines(path, y, "        "))
-            out.append("        }")
+            out.append(f"static inline int lg_ex{cid}(double t, double *Y, const double *P)\n{{")
+            out.append("    (void)t; (void)Y; (void)P;")
+            out.extend(em.program([op for op in ops if "StoreOutput" not in op], lambda k, x: "", "    "))
+            out.extend(_inverse_lines(path, y, "    "))
+            out.append("}")
+            cases.append(cid)
             multi[(pi, row)] = cid
             return cid
 
@@ -271,10 +275,12 @@ class _ModelEmitter:
                 return -1
             em = ProgEmitter(self.ctx, spans[pi])
             ops = [op for op in progs[pi] if "StoreOutput" not in op]
-            out.append(f"    case {pi}: {{")
-            out.extend(em.program(ops, lambda k, x: "", "        "))
-            out.extend(_inverse_lines(path, y, "        "))
-            out.append("        }")
+            out.append(f"static inline int lg_ex{pi}(double t, double *Y, const double *P)\n{{")
+            out.append("    (void)t; (void)Y; (void)P;")
+            out.extend(em.program(ops, lambda k, x: "", "    "))
+            out.extend(_inverse_lines(path, y, "    "))
+            out.append("}")
+            cases.append(pi)
             emitted.add(pi)
             return pi
 
@@ -296,7 +302,12 @@ class _ModelEmitter:
                 if all(x >= 0 for x in cp):
                     t = (list(tvars), cp, list(resid))
             torn.append(t)
-        out.append("    default: break;\n    }\n    return 1;\n}\n")
+        out.append("static int lg_explicit(int prog, double t, double *Y, const double *P)")
+        out.append("{\n    switch (prog) {")
+        out.extend(f"    case {cid}: return lg_ex{cid}(t, Y, P);" for cid in cases)
+        out.append("    default: break;\n    }\n    (void)t; (void)Y; (void)P;\n    return 1;\n}\n")
+        out.extend(_explicit_run_lines(explicit))
+        self.out.extend(out)
         return explicit, torn
 
     def _block_tables(self):
@@ -902,6 +913,7 @@ class _ModelEmitter:
             ("deriv", "lg_deriv"), ("residual_prog", "lg_residual_prog"), ("row_prog", "lg_row_prog"),
             ("block_rows", "lg_block_rows"), ("block_vars", "lg_block_vars"), ("block_off", "lg_block_off"),
             ("explicit_prog", "lg_explicit"), ("block_explicit", "lg_block_explicit"),
+            ("explicit_run", "lg_explicit_run"),
             ("init_update", "lg_init_update"), ("init_residual_prog", "lg_init_residual_prog"),
             ("init_row_prog", "lg_init_row_prog"), ("iblock_rows", "lg_iblock_rows"),
             ("iblock_vars", "lg_iblock_vars"), ("iblock_off", "lg_iblock_off"),
@@ -1189,6 +1201,21 @@ def affine_path(ops, y):
     if len(path) < 2 or path[-1][0] != "StoreOutput":
         return None
     return path
+
+
+def _explicit_run_lines(explicit):
+    """``lg_explicit_run(b, ...)``: the blocks from b on solved in order by their exact solutions
+    (lg_exN inlined, one straight run instead of a call and a dispatch per block) up to the first
+    block that is not explicit or whose exact solution fails; returns that block (nblocks: all
+    solved).  The same arithmetic in the same order as lg_explicit block by block."""
+    nb = len(explicit)
+    lines = ["static int lg_explicit_run(int b, double t, double *Y, const double *P)", "{",
+             "    (void)t; (void)Y; (void)P;", "    switch (b) {"]
+    for b, e in enumerate(explicit):
+        lines.append(f"    case {b}: if (lg_ex{e}(t, Y, P)) return {b}; /* fall through */" if e >= 0
+                     else f"    case {b}: return {b};")
+    lines += ["    default: break;", "    }", f"    return {nb};", "}", ""]
+    return lines
 
 
 def _inverse_lines(path, y, ind):

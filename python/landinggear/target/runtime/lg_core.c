@@ -221,10 +221,17 @@ static int compute_at(inst_t *c)
     int b;
     M->runtime_assign(c->t, c->Y, c->P);
     for (b = 0; b < M->nblocks; b++) {
-        int o = M->block_off[b], n = M->block_off[b + 1] - o;
+        int o, n;
         int rc;
-        if (M->block_explicit[b] >= 0 && M->explicit_prog(M->block_explicit[b], c->t, c->Y, c->P) == 0)
+        if (M->explicit_run) {
+            /* the explicit blocks from b on in one run: b is then the first one it did not solve */
+            b = M->explicit_run(b, c->t, c->Y, c->P);
+            if (b >= M->nblocks) break;
+        } else if (M->block_explicit[b] >= 0 && M->explicit_prog(M->block_explicit[b], c->t, c->Y, c->P) == 0) {
             continue;
+        }
+        o = M->block_off[b];
+        n = M->block_off[b + 1] - o;
         rc = 1;
         if (M->tear_off[b + 1] > M->tear_off[b]) {
             /* Newton on the tear unknowns; on failure, on all unknowns of the block */

@@ -54,6 +54,11 @@ typedef struct lg_model {
     const int *block_off;       /* nblocks+1 offsets into block_rows and block_vars */
     int (*explicit_prog)(int prog, double t, double *Y, const double *P); /* 0: solved; else Newton */
     const int *block_explicit;  /* per block: explicit_prog program solving it exactly, -1: Newton */
+    /* the blocks b, b+1, ... solved in order by their explicit programs (the same arithmetic as
+     * explicit_prog(block_explicit[k]) for each, without a call per block) up to the first one
+     * that has none (block_explicit -1) or whose program returns nonzero; returns that block,
+     * nblocks when all are solved.  NULL: the runtime calls explicit_prog block by block */
+    int (*explicit_run)(int b, double t, double *Y, const double *P);
     /* initial assignments (start values bound to expressions, calculated parameters) */
     void (*init_update)(double t, double *Y, double *P);
     /* res[rows of program prog] of the implicit initial equations */
