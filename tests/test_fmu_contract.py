@@ -178,6 +178,24 @@ def test_explicit_run_solves_the_explicit_blocks_and_stops_at_newton(tmp_path, f
     assert [r[k][0] for k in ("u", "w", "v", "der(y)")] == pytest.approx([2.0, 1.0, 2.0, -2.0], rel=1e-9)
 
 
+def test_block_by_block_evaluation_gives_the_same_values(fmu_of, monkeypatch):
+    """LG_EXPLICIT_RUN=0 (the benchmarks' "before"): one explicit_prog call per block, the same
+    values to the bit as lg_explicit_run over the whole run; y follows der(y) = -(w + 1) with
+    w^3 + w = 2 y from y = 1 (y decreases, w stays below 1)."""
+    fmpy = pytest.importorskip("fmpy")
+    fmu = fmu_of("Chain", source=CHAIN)
+    runs = {}
+    for flag in ("1", "0"):
+        monkeypatch.setenv("LG_EXPLICIT_RUN", flag)
+        runs[flag] = fmpy.simulate_fmu(str(fmu), fmi_type="CoSimulation", stop_time=0.5, output_interval=0.05,
+                                       output=["y", "w", "v"])
+    for k in ("y", "w", "v"):
+        assert list(runs["0"][k]) == list(runs["1"][k])
+    y, w = runs["1"]["y"], runs["1"]["w"]
+    assert list(w ** 3 + w) == pytest.approx(list(2.0 * y), rel=1e-9)
+    assert y[-1] < 1.0 and w[-1] < 1.0
+
+
 def test_more_clocks_than_the_runtime_keeps_are_rejected(tmp_path, monkeypatch):
     """A model with more periodic clocks than LG_MAX_CLOCKS fails at build time, naming the limit
     (the runtime would never activate the others); shown with the limit lowered to 1."""

@@ -392,6 +392,7 @@ def bench_cs_solver(log, repeats: int = 3, examples_rows: list[dict] | None = No
 
     rows = []
     saved = os.environ.get("LG_CS_METHOD")
+    saved_er = os.environ.get("LG_EXPLICIT_RUN")
     try:
         for model in library.example_models():
             built = _built_example(model, log, "CS solver")
@@ -402,11 +403,15 @@ def bench_cs_solver(log, repeats: int = 3, examples_rows: list[dict] | None = No
             row = {"model": model}
             for meth, _ in CS_METHODS:
                 os.environ["LG_CS_METHOD"] = meth
+                # before: also the generated code's evaluation of that time, one call per explicit
+                # block (the runtime reads LG_EXPLICIT_RUN when the FMU is instantiated)
+                os.environ["LG_EXPLICIT_RUN"] = "0" if meth == "rosenbrock" else "1"
                 stats = _logged_stats(unz, md)
                 secs, res = _cpu_time(lambda: run_fmu(fmu, model, interface="cs", unzipdir=unz, md=md), repeats)
                 row[meth] = {"seconds": secs, "stats": stats, "status": res.status,
                              "end_time": res.end_time, "final": res.final}
             os.environ.pop("LG_CS_METHOD", None)
+            os.environ.pop("LG_EXPLICIT_RUN", None)
             row["me_s"], _ = _cpu_time(lambda: run_fmu(fmu, model, interface="me", unzipdir=unz, md=md), repeats)
             ru = next((r.get("rumoca_s") for r in examples_rows or [] if r.get("model") == model), None)
             row["rumoca_s"] = ru
@@ -416,13 +421,18 @@ def bench_cs_solver(log, repeats: int = 3, examples_rows: list[dict] | None = No
             os.environ.pop("LG_CS_METHOD", None)
         else:
             os.environ["LG_CS_METHOD"] = saved
+        if saved_er is None:
+            os.environ.pop("LG_EXPLICIT_RUN", None)
+        else:
+            os.environ["LG_EXPLICIT_RUN"] = saved_er
     return rows
 
 
 def _cs_solver_report(rows: list[dict]) -> list[str]:
     L = ["## Co-Simulation solver: before / after (issue 10)", "",
          "Each example's CS FMU with the embedded solver before (`LG_CS_METHOD=rosenbrock`: ROS34PW2 or "
-         "RODAS4, chosen by Jacobian cost) and after (the default: SUNDIALS CVODE, BDF with modified Newton "
+         "RODAS4, chosen by Jacobian cost; with `LG_EXPLICIT_RUN=0`, the explicit algebraic blocks solved by one "
+         "call each as the generated code of the filing did, the same values to the bit) and after (the default: SUNDIALS CVODE, BDF with modified Newton "
          "and Jacobian/LU reuse, linked statically). CPU seconds of one `run_fmu` (fmpy, output every "
          "experiment interval; smallest of 3, process time), the real-time factor (simulated / CPU time), "
          "fmpy's ME + CVODE on the same FMU, rumoca's simulator (wall time, from the table above) and the "
@@ -505,7 +515,7 @@ def goals(single=None, sweeps=None, cs_solver=None, landing=None) -> list[dict]:
     if imp:
         ratios = {_short(r["model"]): r["rosenbrock"]["seconds"] / r["cvode"]["seconds"] for r in imp}
         G.append(_goal("impact cases (DropTest, NH90HardLanding, NH90CrashLanding) faster than at the issue's filing",
-                       ">= 3x (CS CPU time against the Rosenbrock solver of that time, `LG_CS_METHOD=rosenbrock`, same run)",
+                       ">= 3x (CS CPU time against the Rosenbrock solver and block-by-block evaluation of that time, `LG_CS_METHOD=rosenbrock LG_EXPLICIT_RUN=0`, same run)",
                        ", ".join(f"{k} {v:.1f}x" for k, v in ratios.items()), min(ratios.values()) >= 3))
     else:
         G.append(_goal("impact cases (DropTest, NH90HardLanding, NH90CrashLanding) faster than at the issue's filing",

@@ -223,7 +223,7 @@ static int compute_at(inst_t *c)
     for (b = 0; b < M->nblocks; b++) {
         int o, n;
         int rc;
-        if (M->explicit_run) {
+        if (M->explicit_run && !c->per_block) {
             /* the explicit blocks from b on in one run: b is then the first one it did not solve */
             b = M->explicit_run(b, c->t, c->Y, c->P);
             if (b >= M->nblocks) break;
@@ -330,6 +330,12 @@ inst_t *lg_new_instance(int fmi, const char *name, int type, int logging, void *
     c->fmi = fmi;
     c->type = type;
     c->logging = logging ? 1 : 0;
+    {
+        /* LG_EXPLICIT_RUN=0: the explicit blocks solved by one explicit_prog call each, as the
+         * generated code of issue 10's filing did (the "before" of bench/RESULTS.md) */
+        const char *er = getenv("LG_EXPLICIT_RUN");
+        c->per_block = er && er[0] == '0';
+    }
     c->name = (char *)xcalloc(c, strlen(name ? name : "") + 1, 1);
     strcpy(c->name, name ? name : "");
     n = M->ny > M->nx ? M->ny : M->nx;

@@ -208,7 +208,7 @@ int lg_do_step(inst_t *c, double currentCommunicationPoint, double communication
                int *event_needed)
 {
     double tend, *x;
-    int *dirs = NULL, nev = 0;
+    int *dirs = NULL, nev = 0, at_memo;
     *event_needed = 0;
     *t_reached = c->t;
     if (!c->solver) return LG_ERROR;
@@ -229,6 +229,7 @@ int lg_do_step(inst_t *c, double currentCommunicationPoint, double communication
     if (M->nzx && !c->cs_dirs) c->cs_dirs = (int *)xcalloc(c, (size_t)M->nzx, sizeof(int));
     if (M->nzx && !c->cs_dirs) { snprintf(c->msg, sizeof c->msg, "out of memory"); return fail(c); }
     dirs = c->cs_dirs;
+    at_memo = 0;
     for (;;) {
         double tr = c->t, target = tend;
         int rc, xch = 0, time_ev = 0;
@@ -250,12 +251,14 @@ int lg_do_step(inst_t *c, double currentCommunicationPoint, double communication
         }
         c->t = tr;
         /* (at the communication point: Y may already hold it, evaluated, see zmemo_hit) */
-        if (!(rc == LG_SOLVER_OK && !time_ev && c->zmemo_cur && !c->dirty && zmemo_hit(c, tr, x))) {
+        at_memo = rc == LG_SOLVER_OK && !time_ev && c->zmemo_cur && !c->dirty && zmemo_hit(c, tr, x);
+        if (!at_memo) {
             memcpy(c->Y, x, sizeof(double) * M->nx);
             c->dirty = 1;
             c->zmemo_cur = 0;
         }
         if (rc == LG_SOLVER_OK && !time_ev) break;
+        at_memo = 0;
         if (rc == LG_SOLVER_OK && time_ev) c->t = target;
         if (rc == LG_SOLVER_ROOT && dirs) {
             int j, real = 0;
@@ -291,9 +294,11 @@ int lg_do_step(inst_t *c, double currentCommunicationPoint, double communication
         if (c->t >= tend - tol) break;
         if (c->early_return) break; /* FMI 3.0 earlyReturnAllowed: the step ends at the event */
     }
-    if (M->nz && !M->roots_states_only && c->zmemo_cur && !c->dirty && zmemo_hit(c, c->t, c->Y)) {
+    if (M->nz && !M->roots_states_only &&
+        (at_memo || (c->zmemo_cur && !c->dirty && zmemo_hit(c, c->t, c->Y)))) {
         /* the last evaluation of the model was at this point (the indicators at the end of the
-         * step): the algebraics in Y and the relations are those */
+         * step): the algebraics in Y and the relations are those (at_memo: the loop above found
+         * so at the communication point it ended on, nothing evaluated since) */
         memcpy(c->z, c->zmemo + 4 + M->nx + M->np, sizeof(double) * M->nz);
     } else {
         c->dirty = 1;

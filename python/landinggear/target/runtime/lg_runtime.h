@@ -96,6 +96,7 @@ typedef struct lg_inst {
     int *zcross;
     int in_event;       /* the event iteration is running (relations on time take their new value) */
     int torn_block;     /* block whose tear unknowns solve_block is solving (-1: none) */
+    int per_block;      /* LG_EXPLICIT_RUN=0 at instantiation: explicit blocks one explicit_prog call each (benchmarks) */
     double t_event;     /* time of the last event after initialization (-inf: none) */
     double *ysc;        /* per Y entry: largest |value| on a converged Newton solution */
     int *zk;            /* per relation: its event indicator (-1: a discrete-time relation, none) */
