@@ -221,10 +221,17 @@ static int compute_at(inst_t *c)
     int b;
     M->runtime_assign(c->t, c->Y, c->P);
     for (b = 0; b < M->nblocks; b++) {
-        int o = M->block_off[b], n = M->block_off[b + 1] - o;
+        int o, n;
         int rc;
-        if (M->block_explicit[b] >= 0 && M->explicit_prog(M->block_explicit[b], c->t, c->Y, c->P) == 0)
+        if (M->explicit_run && !c->per_block) {
+            /* the explicit blocks from b on in one run: b is then the first one it did not solve */
+            b = M->explicit_run(b, c->t, c->Y, c->P);
+            if (b >= M->nblocks) break;
+        } else if (M->block_explicit[b] >= 0 && M->explicit_prog(M->block_explicit[b], c->t, c->Y, c->P) == 0) {
             continue;
+        }
+        o = M->block_off[b];
+        n = M->block_off[b + 1] - o;
         rc = 1;
         if (M->tear_off[b + 1] > M->tear_off[b]) {
             /* Newton on the tear unknowns; on failure, on all unknowns of the block */
@@ -323,6 +330,12 @@ inst_t *lg_new_instance(int fmi, const char *name, int type, int logging, void *
     c->fmi = fmi;
     c->type = type;
     c->logging = logging ? 1 : 0;
+    {
+        /* LG_EXPLICIT_RUN=0: the explicit blocks solved by one explicit_prog call each, as the
+         * generated code of issue 10's filing did (the "before" of bench/RESULTS.md) */
+        const char *er = getenv("LG_EXPLICIT_RUN");
+        c->per_block = er && er[0] == '0';
+    }
     c->name = (char *)xcalloc(c, strlen(name ? name : "") + 1, 1);
     strcpy(c->name, name ? name : "");
     n = M->ny > M->nx ? M->ny : M->nx;
