@@ -254,3 +254,80 @@ def test_efficiency_quotient_without_division_by_zero(sim):
         assert e > 1.0
         # 1/(1 + x) with x = (E0/E)^2, plus the round-off of the quotient
         assert tr.at("eff.efficiency", t) == pytest.approx(w / e, rel=1.01 * (1e-3 / e) ** 2 + 1e-13)
+
+
+def _peaks(t, x):
+    """Times and values of the local maxima of x (parabola through each sampled maximum)."""
+    i = np.where((x[1:-1] > x[:-2]) & (x[1:-1] >= x[2:]))[0] + 1
+    out = []
+    for j in i:
+        y0, y1, y2 = x[j - 1], x[j], x[j + 1]
+        den = y0 - 2 * y1 + y2
+        d = 0.5 * (y0 - y2) / den if den else 0.0
+        out.append((t[j] + d * (t[j + 1] - t[j]), y1 - 0.25 * (y0 - y2) * d))
+    return out
+
+
+def test_stop_damping_log_decrement_and_static_deflection():
+    """OleoPneumaticStrut's stop damper: a 100 kg mass released on the extension stop (k_l = 1e7,
+    zeta_l = 0.2) 1.5 static deflections deep is m*x'' + d_l*x' + k_l*x = m*g. Static deflection
+    m*g/k_l = 98.07 um, damped period 2*pi/(w_n*sqrt(1 - zeta^2)) = 20.31 ms, logarithmic decrement of
+    the deviation from the static deflection 2*pi*zeta/sqrt(1 - zeta^2) = 1.2825 (undamped stop: 0)."""
+    from landinggear.simulate import simulate
+
+    tr = simulate("LandingGear.Tests.ShockAbsorbers.StopDamping", rtol=1e-9, atol=1e-12, dt=2e-5)
+    m, k, zeta, g = 100.0, 1e7, 0.2, 9.80665
+    x_static = m * g / k
+    pen = tr["strut.extensionPenetration"]
+    assert tr.final("strut.extensionPenetration") == pytest.approx(x_static, rel=1e-4)
+    assert tr.final("strut.stopForce") == pytest.approx(-m * g, rel=1e-4)
+    assert pen.min() > 1e-5  # the linear range of the law (above stopDampingPenetration)
+    dev = pen - x_static
+    pk = _peaks(tr.time, np.abs(dev))[:4]  # |deviation| peaks: every half period
+    assert len(pk) == 4
+    half_periods = np.diff([p[0] for p in pk])
+    wd = math.sqrt(k / m) * math.sqrt(1 - zeta**2)
+    assert half_periods == pytest.approx(math.pi / wd, rel=2e-3)
+    delta = math.log(pk[0][1] / pk[2][1])  # one full period apart
+    assert delta == pytest.approx(2 * math.pi * zeta / math.sqrt(1 - zeta**2), rel=5e-3)
+
+
+def test_stop_damping_continuous_at_contact_and_never_pulls():
+    """The stop force with its damper is zero at contact and never pulls: a mass thrown up off the
+    stop at 0.5 m/s falls back and bounces; the extension-stop force is <= 0 at every sample, 0 off
+    the stop, and small just after contact (continuous). The first bounce loses energy: the rebound
+    speed is below the impact speed."""
+    from landinggear.simulate import simulate
+
+    tr = simulate("LandingGear.Tests.ShockAbsorbers.StopDamping", params={"v_start": 0.5, "release": 0.0},
+                  stop_time=0.2, rtol=1e-9, atol=1e-12, dt=1e-5)
+    f, s, v = tr["strut.stopForce"], tr["strut.stroke"], tr["body.v"]
+    assert f.max() <= 0.0
+    assert np.all(f[s > 0] == 0.0)
+    touch = np.where((s[:-1] > 0) & (s[1:] <= 0))[0]
+    assert len(touch) >= 2  # it bounced
+    k_l, d_l, delta_d = 1e7, 2 * 0.2 * math.sqrt(1e7 * 100.0), 1e-5
+    for j in touch[:2]:
+        assert abs(f[j]) == 0.0
+        # one sample into contact the force is at most (k_l + d_l*v/delta_d)*penetration: it rises
+        # from zero (a damper without the weight would jump to d_l*v, 6.3 kN at 0.5 m/s)
+        pen, v_j = -s[j + 1], abs(v[j])
+        assert 0.0 < pen < delta_d
+        assert abs(f[j + 1]) <= 1.05 * (k_l + d_l * v_j / delta_d) * pen
+        assert abs(f[j + 1]) < 0.6 * d_l * v_j
+    v_in = abs(v[touch[0]])
+    leave = np.where((s[:-1] <= 0) & (s[1:] > 0))[0]
+    leave = leave[leave > touch[0]][0]
+    v_out = abs(v[leave])
+    assert 0.3 * v_in < v_out < 0.8 * v_in  # restitution near exp(-pi*zeta/sqrt(1 - zeta^2)) = 0.53
+
+
+@pytest.mark.parametrize("params, message", [
+    ({"zeta": -0.1}, r"strut: stopDampingRatio must be in \[0, 1\) .*got -0\.1"),
+    ({"zeta": 1.0}, r"strut: stopDampingRatio must be in \[0, 1\) .*got 1"),
+    ({"strut.stopMass": 0.0}, r"strut: stopMass must be > 0, got 0"),
+])
+def test_stop_damping_bad_parameters_rejected(sim, params, message):
+    """Invalid stop-damping parameters stop the run at initialisation, naming the strut and the value."""
+    with pytest.raises(SimulationFailed, match=message):
+        sim("LandingGear.Tests.ShockAbsorbers.StopDamping", params=params, stop_time=0.01)

@@ -18,7 +18,8 @@ model DropTest "Two-body drop test of a main gear (seed 000 5.6-5.8): stroke, lo
     pistonArea=data.pistonArea, gasPressureExtended=data.gasPressureExtended,
     gasVolumeExtended=data.gasVolumeExtended, polytropicExponent=data.polytropicExponent,
     mainOrificeArea=data.mainOrificeArea, mainOrificeAreaExtension=data.mainOrificeAreaExtension,
-    oilVolume=data.oilVolume, dischargeCoefficient=data.dischargeCoefficient, oilDensity=data.oilDensity)
+    oilVolume=data.oilVolume, dischargeCoefficient=data.dischargeCoefficient, oilDensity=data.oilDensity,
+    stopMass=data.gearMass*aircraftMass/(data.gearMass + aircraftMass))
     annotation (Placement(transformation(origin={0,30}, extent={{-10,-10},{10,10}}, rotation=90)));
   LandingGear.Airframe.Vertical.UnsprungMass gear(mass=data.gearMass, s_start=data.tyreRadius, v_start=-sinkSpeed)
     annotation (Placement(transformation(origin={0,-10}, extent={{-10,-10},{10,10}}, rotation=90)));

@@ -82,7 +82,9 @@ partial model NH90PartialLanding "NH90 level landing: planar fuselage (heave + p
     dischargeCoefficient=data.dischargeCoefficient, bulkModulus=data.bulkModulus, oilVolume=data.noseOilVolume,
     mainOrificeArea=noseOrifice, mainOrificeAreaExtension=data.extensionAreaRatio*noseOrifice,
     useMeteringPin=data.noseMeteringPin, meteringPinStrokes=noseMeteringPinStrokes, meteringPinAreas=noseMeteringPinAreas,
-    useReliefValve=true, reliefValvePressures=data.reliefValvePressures, reliefValveAreas=data.reliefValveAreas)
+    useReliefValve=true, reliefValvePressures=data.reliefValvePressures, reliefValveAreas=data.reliefValveAreas,
+    stopMass=if crashTubeFitted then data.innerCylinderMass*data.noseUnsprungMass/(data.innerCylinderMass
+      + data.noseUnsprungMass) else data.noseUnsprungMass)
     annotation (Placement(transformation(origin={-60,-10}, extent={{-10,-10},{10,10}}, rotation=90)));
   LandingGear.Airframe.Vertical.UnsprungMass noseWheel(mass=data.noseUnsprungMass, s_start=data.noseTyreRadius,
     v_start=-sinkSpeed) annotation (Placement(transformation(origin={-60,-40}, extent={{-10,-10},{10,10}}, rotation=90)));
@@ -98,7 +100,7 @@ partial model NH90PartialLanding "NH90 level landing: planar fuselage (heave + p
     dischargeCoefficient=data.dischargeCoefficient, bulkModulus=data.bulkModulus, oilVolume=data.mainOilVolume,
     mainOrificeArea=mainOrifice, mainOrificeAreaExtension=data.extensionAreaRatio*mainOrifice,
     useEmergencyValve=true, emergencyStrokeExtendsStop=true, emergencyValvePressures=data.emergencyValvePressures,
-    emergencyValveAreas=data.emergencyValveAreas)
+    emergencyValveAreas=data.emergencyValveAreas, stopMass=mainUnsprungMass*data.leverRatio^2/2)
     annotation (Placement(transformation(origin={80,20}, extent={{-10,-10},{10,10}}, rotation=90)));
   LandingGear.Airframe.Vertical.TrailingArm trailingArm(leverRatio=data.leverRatio)
     annotation (Placement(transformation(extent={{30,10},{50,30}})));

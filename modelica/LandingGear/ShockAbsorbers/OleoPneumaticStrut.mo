@@ -40,6 +40,14 @@ model OleoPneumaticStrut
     annotation (Dialog(enable=useEmergencyValve));
   parameter SI.PressureDifference dpLaminar = 1e5 "laminar-turbulent transition pressure drop of the orifices";
   parameter SI.TranslationalSpringConstant stopStiffness = 1e8 "structural end-stop stiffness k_l (seed 002 eq. 12)";
+  parameter Real stopDampingRatio(unit="1") = 0.2
+    "damping ratio zeta_l of the end-stop mode (stopMass on stopStiffness): coefficient of restitution exp(-pi*zeta_l/sqrt(1 - zeta_l^2)) = 0.53";
+  parameter SI.Mass stopMass = 100
+    "mass of one strut's end-stop mode: the reduced mass m*M/(m + M) of the bodies on the two flanges (about the unsprung mass seen at the strut), divided by nParallel";
+  parameter SI.Length stopDampingPenetration = 1e-5
+    "penetration of a stop over which its damping rises linearly from zero to d_l (the stop force is continuous at contact)";
+  final parameter SI.TranslationalDampingConstant stopDamping = 2*stopDampingRatio*sqrt(stopStiffness*stopMass)
+    "end-stop damping coefficient d_l = 2*zeta_l*sqrt(k_l*stopMass)";
   parameter SI.Force frictionForce = 0 "constant bearing friction force";
   parameter Real sealFrictionCoefficient(unit="1") = 0 "seal friction as a fraction of the pressure force A*(P1 - pAtm)";
   parameter SI.Velocity frictionVelocity = 0.01 "regularisation speed of the friction (tanh)";
@@ -63,6 +71,9 @@ model OleoPneumaticStrut
   SI.Force recoilForce "damping force of the recoil/snubber chamber";
   SI.Force stopForce "structural end-stop force (seed 002 eq. 12)";
   SI.Length strokeLimit "stroke of the compression end stop (strokeMax, plus emergencyStroke if it extends the stop)";
+  SI.Velocity strokeLimitRate "rate of change of strokeLimit";
+  SI.Length extensionPenetration "penetration of the extension stop, max(-stroke, 0)";
+  SI.Length compressionPenetration "penetration of the compression stop, max(stroke - strokeLimit, 0)";
   SI.Force frictionForceActual "seal and bearing friction force";
   SI.Force force "total strut force, > 0 pushing the flanges apart";
   Boolean reliefValveOpen "relief valve currently open";
@@ -98,6 +109,11 @@ initial equation
     + String(recoilOrificeAreaExtension));
   assert(dpLaminar > 0, getInstanceName() + ": dpLaminar must be > 0, got " + String(dpLaminar));
   assert(stopStiffness > 0, getInstanceName() + ": stopStiffness must be > 0, got " + String(stopStiffness));
+  assert(stopDampingRatio >= 0 and stopDampingRatio < 1, getInstanceName()
+    + ": stopDampingRatio must be in [0, 1) (an underdamped stop mode), got " + String(stopDampingRatio));
+  assert(stopMass > 0, getInstanceName() + ": stopMass must be > 0, got " + String(stopMass));
+  assert(stopDampingPenetration > 0, getInstanceName() + ": stopDampingPenetration must be > 0, got "
+    + String(stopDampingPenetration));
   assert(frictionVelocity > 0, getInstanceName() + ": frictionVelocity must be > 0, got " + String(frictionVelocity));
 equation
   // kinematics
@@ -131,12 +147,21 @@ equation
       oilDensity*recoilArea^3*strokeRate*abs(strokeRate)/(2*recoilDischargeCoefficient^2*recoilOrificeAreaExtension^2));
   // structural end stops (seed 002 eq. 12)
   strokeLimit = if emergencyStrokeExtendsStop then strokeMax + emergencyStroke else strokeMax;
+  strokeLimitRate = if emergencyStrokeExtendsStop then emergencyFlow/pistonArea else 0;
   // The stop force is continuous in the stroke (zero at both stop positions), so the stops are written
   // without events: an event on `stroke < 0` fires again and again where the stroke, a difference of
   // flange positions of order 1 m, is exactly 0.0 in floating point for a while (a strut that leaves its
   // extension stop slowly, DropTest at low sink speed and high mass), or where the strut rests with its
   // preload equal to the load. The kink is integrated by the step-size control; there is no regularisation.
-  stopForce = stopStiffness*(noEvent(min(stroke, 0)) + noEvent(max(stroke - strokeLimit, 0)));
+  // Seed 002 eq. 12 is the elastic term k_l*penetration; the damping d_l*der(penetration) added to it is
+  // weighted by min(penetration/stopDampingPenetration, 1), so the force is zero at contact and
+  // continuous, and the max(.., 0) lets a stop push only (it never holds a strut that leaves it fast).
+  extensionPenetration = noEvent(max(-stroke, 0));
+  compressionPenetration = noEvent(max(stroke - strokeLimit, 0));
+  stopForce = -noEvent(max(stopStiffness*extensionPenetration - stopDamping
+      *min(extensionPenetration/stopDampingPenetration, 1)*strokeRate, 0))
+    + noEvent(max(stopStiffness*compressionPenetration + stopDamping
+      *min(compressionPenetration/stopDampingPenetration, 1)*(strokeRate - strokeLimitRate), 0));
   // seal (pressure dependent) and bearing friction, regularised Coulomb law
   frictionForceActual = (frictionForce + sealFrictionCoefficient*pistonArea*abs(chamberPressure - pAtm))
     *tanh(strokeRate/frictionVelocity);
@@ -199,7 +224,8 @@ compress the gas and never comes back (<code>emergencyStroke</code>). <code>reli
 and <code>emergencyValveOpened</code> latch once the cracking pressure has been exceeded.</p>
 <h4>End stops and friction</h4>
 <p>Structural stops (seed 002 eq. 12): <code>F_l = k_l*s</code> for <code>s &lt; 0</code>,
-<code>k_l*(s - s_max)</code> for <code>s &gt; s_max</code>, zero in between. The force is a continuous
+<code>k_l*(s - s_max)</code> for <code>s &gt; s_max</code>, zero in between, with a damping term added
+(below). The force is a continuous
 function of the stroke, so the stops switch without events (<code>noEvent</code>; the force is exact,
 not regularised): a strut that leaves its extension stop slowly, or rests where its preload equals
 the load, would otherwise sit on the event surface <code>s = 0</code>, where the stroke (a difference of
@@ -207,12 +233,38 @@ flange positions of order 1 m) is exactly zero in floating point for many steps 
 again at each of them. With <code>emergencyStrokeExtendsStop</code>
 the compression stop moves to <code>s_max + emergencyStroke</code> (the emergency valve empties a unit in
 series, the NH90 main-gear retract actuator, whose travel adds to that of the strut: seed 004 &sect;3.3,
-fig. 3.2). Seal and bearing friction
+fig. 3.2).</p>
+<p>Stop damping. Seed 002 eq. 12 is a spring only. With it (and tyres without damping, as in the
+NH90 deck of seed 004) the stop mode, the unsprung mass ringing on <code>k_l = 1e8 N/m</code> at
+100-300 Hz, is undamped: a strut resting on its extension stop, or touching it in each bounce of
+the aircraft on its tyres, rings for the whole run and the integrator follows the ringing
+(NH90 at rest with lift 2/3: 5.8k steps per simulated second, 79k over 10 s). Each stop therefore
+has a damper in parallel with its spring, with penetration <code>delta</code> (<code>-s</code> at the
+extension stop, <code>s - strokeLimit</code> at the compression stop):</p>
+<pre>  F_stop = max(k_l*delta + d_l*min(delta/delta_d, 1)*der(delta), 0),   d_l = 2*zeta_l*sqrt(k_l*m_l)</pre>
+<p>The weight <code>min(delta/delta_d, 1)</code> (<code>delta_d = stopDampingPenetration</code>,
+10 &micro;m: the stop carries k_l*delta_d = 1 kN when it is fully damped) makes the force zero at
+contact and continuous, and the <code>max(.., 0)</code> lets the stop only push: a strut that
+leaves its stop faster than the spring relaxes is not held back. At rest on a stop (penetration above
+<code>delta_d</code>) the stop mode of a mass <code>m_l</code> is the linear oscillator
+<code>m_l*der(delta, 2) + d_l*der(delta) + k_l*delta = F</code>: static deflection <code>F/k_l</code>,
+damping ratio <code>zeta_l</code>, logarithmic decrement <code>2*pi*zeta_l/sqrt(1 - zeta_l^2)</code>
+(<code>Tests.ShockAbsorbers.StopDamping</code>). The static equilibria are those of the spring alone.
+The default <code>zeta_l = 0.2</code> (coefficient of restitution 0.53 for an impact on the stop) is
+that of a metal stop cushioned by the oil trapped between the bearings, between a bare steel contact
+(restitution about 0.9, <code>zeta_l</code> about 0.03) and a critically damped one; it damps the stop
+mode within a few periods (time constant <code>1/(zeta_l*w_l)</code>, 3-10 ms), far faster than the
+body modes on the tyres (1-3 Hz), so the motion of the bodies is that of the undamped stop except for
+the ringing. <code>stopMass</code> is the mass of the mode per strut: the reduced mass of the bodies
+on the two flanges (about the unsprung mass seen at the strut, times the square of a lever ratio if
+the strut acts through one), divided by <code>nParallel</code>; the examples set it from their masses.
+Seal and bearing friction
 <code>(F_f0 + mu_seal*A*|P1 - pAtm|)*tanh(v/v_f)</code> (a regularised Coulomb law; stiction of the
 strut is not modelled).</p>
 <p><code>nParallel</code> identical struts can be lumped into one element (e.g. both main gears of a
 planar model). Cavitation of the oil in fast extension is not modelled.</p>
 <p>Invalid parameters (areas, volumes or pressures &le; 0, <code>n &lt; 1</code>,
-<code>V0 &le; A*s_max</code>, <code>Cd</code> outside (0, 1]) stop the simulation at initialisation.</p>
+<code>V0 &le; A*s_max</code>, <code>Cd</code> outside (0, 1], <code>zeta_l</code> outside [0, 1),
+<code>stopMass</code> or <code>stopDampingPenetration</code> &le; 0) stop the simulation at initialisation.</p>
 </html>"));
 end OleoPneumaticStrut;

@@ -54,6 +54,38 @@ pulled at 10 mm/s for 0.1 s beyond its full extension (stroke about -1 mm) and h
 eq. 12) on the extension stop and zero between the stops, where the strut force is the gas force.</p></html>"));
   end ExtensionStop;
 
+  model StopDamping "Mass hanging on the extension stop, released 50 % beyond its static deflection: damped stop mode"
+    extends LandingGear.Icons.TestCase;
+    parameter LandingGear.Units.Mass mass = 100 "hanging mass";
+    parameter LandingGear.Units.TranslationalSpringConstant k = 1e7 "stop stiffness k_l";
+    parameter Real zeta(unit="1") = 0.2 "stop damping ratio";
+    parameter Real release(unit="1") = 1.5 "initial penetration / static deflection";
+    parameter LandingGear.Units.Velocity v_start = 0 "initial speed of the mass (up positive)";
+    final parameter LandingGear.Units.Length staticDeflection = mass*9.80665/k "m*g/k_l";
+    LandingGear.Airframe.Vertical.Ground ceiling(height=1) annotation (Placement(transformation(extent={{-10,70},{10,90}})));
+    LandingGear.ShockAbsorbers.OleoPneumaticStrut strut(lengthExtended=0.5, pistonArea=1e-6,
+      gasPressureExtended=101325, gasVolumeExtended=2e-3, mainOrificeArea=1e-4, strokeMax=0.3, stopStiffness=k,
+      stopDampingRatio=zeta, stopMass=mass) "gas at atmospheric pressure and a tiny piston: only the stop acts"
+      annotation (Placement(transformation(origin={0,30}, extent={{-10,-10},{10,10}}, rotation=90)));
+    LandingGear.Airframe.Vertical.UnsprungMass body(mass=mass, s_start=0.5 - release*staticDeflection,
+      v_start=v_start)
+      annotation (Placement(transformation(origin={0,-20}, extent={{-10,-10},{10,10}}, rotation=90)));
+  equation
+    connect(body.flange_b, strut.flange_a) annotation (Line(points={{0,-10},{0,20}}, color={0,127,0}));
+    connect(strut.flange_b, ceiling.flange) annotation (Line(points={{0,40},{0,60},{10,60},{10,80}}, color={0,127,0}));
+    annotation (experiment(StopTime=0.2, Interval=1e-4), Documentation(info="<html><p>A 100 kg mass
+hangs from a strut fixed to the ceiling (gas at atmospheric pressure, piston area 1 mm<sup>2</sup>: the gas
+and oil forces are negligible) and pulls it onto its extension stop, <code>k_l = 1e7 N/m</code>,
+<code>zeta_l = 0.2</code>. Released at rest 1.5 times its static deflection beyond full extension, the
+penetration is the damped oscillator <code>m*der(d, 2) + d_l*der(d) + k_l*d = m*g</code>: static
+deflection <code>m*g/k_l = 98.07 &micro;m</code>, damped period
+<code>2*pi/(sqrt(k_l/m)*sqrt(1 - zeta_l^2)) = 20.31 ms</code>, logarithmic decrement of the
+successive peaks <code>2*pi*zeta_l/sqrt(1 - zeta_l^2) = 1.2825</code> (the penetration stays above
+the 10 &micro;m of <code>stopDampingPenetration</code>, where the law is linear). With
+<code>v_start</code> upwards the mass hits the stop from free flight: the stop force is zero at
+contact and never pulls.</p></html>"));
+  end StopDamping;
+
   model OrificeDamping "Constant closing and opening speed: damping force vs rho*A^3*v^2/(2*Cd^2*Ao^2)"
     extends LandingGear.Icons.TestCase;
     LandingGear.Airframe.Vertical.Ground ground annotation (Placement(transformation(extent={{-60,-60},{-40,-40}})));
