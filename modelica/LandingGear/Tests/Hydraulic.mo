@@ -306,7 +306,18 @@ overshoot exp(-zeta*pi/sqrt(1-zeta^2)) = 37.23 % (peak x = 0.6862) at t_p = pi/(
       Documentation(info="<html><p>Command +1 (P to A) for 0.2 s: the chamber reaches the supply
 pressure (30 bar above ambient) and the piston presses the wall with
 (3e6*1e-3 - 500 - 1e4*0.005)/(1 + 1e4/1e7) = 2447.55 N. Command -1 (A to T): the chamber vents to
-the tank, the return spring pulls the piston back to x = 0 and the force vanishes.</p></html>"));
+the tank, the return spring pulls the piston back to x = 0 and the force vanishes.</p>
+<p>Return to the stop: the piston hits its x = 0 stop at 0.320 s at 43 mm/s; the oil column of the
+line (3.5 m/s) runs on and the pressure rings at the line's modes (452 Hz and 140 Hz,
+<code>zeta</code> 0.022 and 0.067, see <code>Components.Line</code>). Three times the chamber rises to
+the pressure at which the piston force beats the preload, <code>(p - p_ambient)*A_p = 500 N</code>, and
+the piston lifts off (at 0.3243, 0.3352 and 0.3440 s, with 517, 509 and 503 N) and falls back, so the
+relation <code>x &lt; 0</code> changes 9 times in a run (twice at the start, where the preload seats
+the piston 5 &micro;m into its stop before the pressure lifts it); from 0.345 s it rests. These
+switches are the motion of the model, not chattering. The same swing takes the chamber to -1.9 MPa
+absolute for 19 ms after the impact: the components have no cavitation (a real chamber would hold
+near vapour pressure and the column would separate), so the rebounds are those of a liquid that
+takes tension.</p></html>"));
   end ServoActuator;
 
   model ActuatorStatic "Single-acting actuator: preload, gap, and force on a fixed load"

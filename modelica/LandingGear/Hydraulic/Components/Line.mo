@@ -72,5 +72,23 @@ absolute tolerances from the nominals (atol = rtol*nominal, as fmpy's CVODE does
 flows to the accuracy the line pressure needs (C*der(p) = q_a - q_b with C = 8.4e-15 m3/Pa for
 1 m of 4 mm line): with the unit nominal (atol 1e-6 m3/s at rtol 1e-6, against flows of 6e-5 m3/s)
 fmpy's CVODE at rtol 1e-6 put the line pressure of <code>Tests.Hydraulic.ServoActuator</code>
-0.5 MPa and 1 ms off the converged solution while the valve vents.</p></html>"));
+0.5 MPa and 1 ms off the converged solution while the valve vents.</p>
+<p>Damping of the line modes. The only loss of the line is the steady (Hagen-Poiseuille) laminar
+resistance <code>R</code>, split over the two inertances, so its modes are lightly damped: 1 m of
+4 mm line closed at port_b rings at 299 Hz with <code>zeta = 0.0075</code>; in
+<code>Tests.Hydraulic.ServoActuator</code> at rest (valve land open to the tank, piston on its stop) the
+line with the valve land's laminar conductance and the actuator chamber has modes at 452 Hz,
+<code>zeta = 0.022</code>, and 140 Hz, <code>zeta = 0.067</code> (the FMU's eigenvalues equal those of
+the network assembled by hand from R, I, C: <code>tests/test_line_modes.py</code>). No term is missing
+from the lumped model; the damping is what its laminar resistance gives. It is low: after each valve
+switch or piston impact the mode rings for about <code>ln(1/rtol)/(zeta*w_n)</code> (0.2 s at
+rtol 1e-6), and an integrator must resolve it (ServoActuator: 13.6k CS steps in the 0.4 s of its
+experiment, 30 in the following 9.6 s at rest). An importer that limits the steps per output interval
+needs room for that: fmpy's CVODE (500 steps per output interval, not settable through
+<code>simulate_fmu</code>) needs an output interval of about 2 ms or less here (10 ms stops with
+\"mxstep steps taken\" at 5 ms); with CVODE of its own, set <code>CVodeSetMaxNumSteps</code> to some
+thousands per 10 ms. The real line loses more: at 452 Hz the Womersley number
+<code>D/2*sqrt(w/nu)</code> is 28, where the oscillating wall shear of a pipe flow is several times the
+steady laminar one (frequency-dependent friction); that is not modelled (a lumped line with a
+frequency-dependent resistance would be a separate component).</p></html>"));
 end Line;
