@@ -57,8 +57,10 @@ model OleoPneumaticStrut
   SI.AbsolutePressure chamberPressure(start=gasPressureExtended, fixed=true) "oil pressure P1 in the lower chamber";
   SI.AbsolutePressure gasPressure "gas pressure P2";
   SI.Volume gasVolume "gas volume";
-  SI.Volume oilTransferred(start=0, fixed=true) "oil volume that has flowed into the gas chamber";
-  SI.Volume emergencyVolume(start=0, fixed=true) "oil volume discharged through the emergency valve";
+  SI.Volume oilTransferred(start=0, fixed=true, nominal=if pistonArea*strokeMax > 0 then pistonArea*strokeMax else 1)
+    "oil volume that has flowed into the gas chamber (nominal: the swept volume A*s_max)";
+  SI.Volume emergencyVolume(start=0, fixed=true, nominal=if pistonArea*strokeMax > 0 then pistonArea*strokeMax else 1)
+    "oil volume discharged through the emergency valve (nominal: the swept volume A*s_max)";
   SI.Length emergencyStroke "extra stroke given by the emergency valve, emergencyVolume/pistonArea";
   SI.Area orificeArea "active main orifice area";
   SI.Area reliefValveArea "open area of the relief valve";
@@ -261,6 +263,12 @@ the strut acts through one), divided by <code>nParallel</code>; the examples set
 Seal and bearing friction
 <code>(F_f0 + mu_seal*A*|P1 - pAtm|)*tanh(v/v_f)</code> (a regularised Coulomb law; stiction of the
 strut is not modelled).</p>
+<p>Scaling: the oil volumes <code>oilTransferred</code> and <code>emergencyVolume</code> have the
+nominal <code>A*s_max</code>, the volume the piston sweeps (1.5e-3 m3 for the defaults), instead of 1
+m3: an importer that takes its absolute tolerances from the nominals (atol = rtol*nominal) held them
+to 1e-6 m3 at rtol 1e-6, 0.06 % of the 1.55e-3 m3 of DropTest, which allows a local error of
+0.24 % in its gas pressure <code>P0*(V0/(V0 - V_t))^n</code> near full stroke
+(<code>V0 - V_t</code> = 0.55e-3 m3).</p>
 <p><code>nParallel</code> identical struts can be lumped into one element (e.g. both main gears of a
 planar model). Cavitation of the oil in fast extension is not modelled.</p>
 <p>Invalid parameters (areas, volumes or pressures &le; 0, <code>n &lt; 1</code>,
