@@ -223,7 +223,12 @@ def test_emergency_stroke_extends_stop(sim, extends):
     assert tr.final("strut.strokeLimit") == pytest.approx(limit, abs=1e-9)
     stroke = tr.final("strut.stroke")  # 4 m/s for 0.04 s = 0.16 m
     assert stroke == pytest.approx(0.16, abs=1e-3)
-    assert tr.final("strut.stopForce") == pytest.approx(1e8 * max(stroke - limit, 0.0), rel=1e-6, abs=1.0)
+    # seed 002 eq. 12 plus the stop damper d_l*der(penetration), full beyond 10 um of penetration
+    # (d_l = 2*0.2*sqrt(1e8*100) = 4e4 N s/m; the stop moves at strokeLimitRate with the emergency stroke)
+    pen = max(stroke - limit, 0.0)
+    rate = tr.final("strut.strokeRate") - tr.final("strut.strokeLimitRate")
+    assert pen > 1e-5
+    assert tr.final("strut.stopForce") == pytest.approx(1e8 * pen + 4e4 * rate, rel=1e-6, abs=1.0)
 
 
 def test_extension_stop_force_and_free_stroke(sim):
