@@ -87,7 +87,7 @@ def test_model_table_names_every_field_once_in_order(tmp_path):
     _, _, info = generate_sources("Small", tmp_path / "c", file=src)
     model_c = (tmp_path / "c" / "model.c").read_text()
     fields = struct_fields(HEADER)
-    assert len(fields) == 75 and len(set(fields)) == 75
+    assert len(fields) == 77 and len(set(fields)) == 77
     assert table_fields(model_c) == fields
     r = subprocess.run(["gcc", "-std=c99", "-Wall", "-Wextra", "-Werror", "-Wno-unused-parameter", "-c",
                         "-I", str(tmp_path / "c"), "-o", str(tmp_path / "model.o"), str(tmp_path / "c" / "model.c")],

@@ -594,6 +594,12 @@ class _ModelEmitter:
         self.nz = nz
         self.zmap, rel_names = _relation_tables(self.solve, progs, outs, nz, self.locate, inputs)
         self.roots_states_only = _roots_read_states_only(self.solve, progs, self.nx)
+        # the algebraic blocks the relations read (when they read algebraics): the Co-Simulation
+        # solver evaluates its event indicators on those only (cs_ind, compute_roots)
+        self.root_blocks = None
+        if not self.roots_states_only and self.runtime_assign_states_only:
+            self.root_blocks = _root_blocks(self.solve, progs, self.nx, self.blocks, self.ctx)
+        _int_array(self.out, "lg_root_blocks", self.root_blocks or [-1])
         _int_array(self.out, "lg_zmap", self.zmap)
         self.out.append(f"static const char *const lg_rel_name[{max(nz, 1)}] = {{"
                         + ", ".join(cstr(x) for x in rel_names or [""]) + "};")
@@ -929,6 +935,8 @@ class _ModelEmitter:
             ("step_end_lazy", int(self.roots_states_only and self.actions_states_only and self.all_explicit
                                   and self.runtime_assign_states_only)),
             ("hold_p", self.hold_p),
+            ("nroot_blocks", len(self.root_blocks) if self.root_blocks is not None else -1),
+            ("root_blocks", "lg_root_blocks"),
         ]
         _emit_var_names(self.out, self.info.variables)
         self.out.append("const lg_model LG_MODEL = {")
@@ -986,6 +994,31 @@ def _roots_read_states_only(solve, progs, nx) -> bool:
         if any(y >= nx for y in ys) or ps & computed_p:
             return False
     return True
+
+
+def _root_blocks(solve, root_progs, nx, blocks, ctx) -> list[int] | None:
+    """The algebraic blocks (ascending) that the relation programs ``root_progs`` read, with the
+    blocks those read in turn, or None when a block row has no residual program.  The blocks are
+    in evaluation order (each reads only itself and earlier blocks), so one pass from the last
+    block back collects them.  GearWalkBraking: the relations read the wheel speed, the PBM
+    mode quantities, the brake pressure and the sensed deceleration, a few of the model's blocks
+    (the tyre, the brake and the fuzzy inference are not among them)."""
+    rblock = solve["continuous"]["residual"] if solve["continuous"].get("residual") \
+        else solve["continuous"]["implicit_rhs"]
+    progs, outs, _ = block_programs(rblock, "algebraic equations", ctx)
+    row_prog = {r: pi for pi, o in enumerate(split_outputs(progs, outs)) for r in o}
+    need = {y for p in root_progs for y in _prog_loads(p)[0] if y >= nx}
+    picked = []
+    for b in reversed(range(len(blocks))):
+        ys = {y if isinstance(y, int) else _slotpair(y)[1] for y in blocks[b]["y_indices"]}
+        if not ys & need:
+            continue
+        if any(r not in row_prog for r in blocks[b]["rows"]):
+            return None
+        picked.append(b)
+        for r in blocks[b]["rows"]:
+            need |= {y for y in _prog_loads(progs[row_prog[r]])[0] if y >= nx}
+    return sorted(picked)
 
 
 def _relation_tables(solve, progs, outs, nz, locate, inputs):

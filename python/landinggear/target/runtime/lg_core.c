@@ -259,6 +259,43 @@ int compute(inst_t *c)
     return rc;
 }
 
+/* block b of the continuous equations, as compute_at solves it (0: solved, -1: c->msg set) */
+static int compute_block(inst_t *c, int b)
+{
+    int o = M->block_off[b], n = M->block_off[b + 1] - o;
+    int rc = 1;
+    if (M->block_explicit[b] >= 0 && M->explicit_prog(M->block_explicit[b], c->t, c->Y, c->P) == 0)
+        return 0;
+    if (M->tear_off[b + 1] > M->tear_off[b]) {
+        c->torn_block = b;
+        rc = solve_block(c, M->residual_prog, M->row_prog, M->tear_rows + M->tear_rows_off[b],
+                         M->tear_vars + M->tear_off[b], M->tear_off[b + 1] - M->tear_off[b]);
+        c->torn_block = -1;
+    }
+    if (rc != 0)
+        rc = solve_block(c, M->residual_prog, M->row_prog, M->block_rows + o, M->block_vars + o, n);
+    if (rc == 0) return 0;
+    snprintf(c->msg, sizeof c->msg, "t=%g: algebraic system (block %d, %d unknowns) %s", c->t, b, n,
+             rc == 2 ? "has no finite solution" : "did not converge");
+    return -1;
+}
+
+/* What the relations read at the current point: runtime_assign and the blocks of root_blocks
+ * (M->nroot_blocks >= 0), not the whole model.  The other algebraics are not brought up to date,
+ * so c->dirty stays set (the next compute solves everything).  GearWalkBraking pbmFuzzy: the
+ * indicators at the solver's trial points were 21 % of a Co-Simulation run's instructions with
+ * the whole model solved for them. */
+int compute_roots(inst_t *c)
+{
+    double t = c->t;
+    int k, rc = 0;
+    if (!c->dirty) return 0;
+    c->t = eval_time(c);
+    M->runtime_assign(c->t, c->Y, c->P);
+    for (k = 0; k < M->nroot_blocks && rc == 0; k++) rc = compute_block(c, M->root_blocks[k]);
+    c->t = t;
+    return rc;
+}
 
 /* ---- instance ------------------------------------------------------------------------------ */
 

@@ -159,6 +159,14 @@ static int cs_ind(void *user, double t, const double *x, double *z)
      * (the algebraics stay marked for recomputation) */
     if (M->roots_states_only) {
         M->roots(t, c->Y, c->P, c->z);
+    } else if (M->nroot_blocks >= 0) {
+        /* only the blocks the relations read: the relations are those of a full evaluation
+         * and go into the memo, but Y does not hold the point's other algebraics (zmemo_cur
+         * stays 0, c->dirty set) */
+        if (compute_roots(c)) return 1;
+        M->roots(t, c->Y, c->P, c->z);
+        zmemo_store(c, t);
+        c->zmemo_cur = 0;
     } else {
         if (compute(c)) return 1;
         M->roots(t, c->Y, c->P, c->z);

@@ -133,6 +133,12 @@ typedef struct lg_model {
      * pre(v) (set only while a round of the event iteration without a solution is solved again,
      * lg_events.c), -1: no when-equation keeps a value */
     int hold_p;
+    /* the algebraic blocks (ascending indices, nroot_blocks of them) that the relations read,
+     * directly or through other blocks: the Co-Simulation solver evaluates its event indicators
+     * on those only (compute_roots); -1: every block (roots_states_only, or runtime_assign reads
+     * algebraics) */
+    int nroot_blocks;
+    const int *root_blocks;
 } lg_model;
 
 extern const lg_model LG_MODEL;

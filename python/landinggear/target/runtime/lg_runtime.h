@@ -124,6 +124,7 @@ LG_INTERNAL void logmsg(inst_t *c, int st, const char *cat, const char *fmt, ...
 LG_INTERNAL void *xcalloc(inst_t *c, size_t n, size_t sz);
 LG_INTERNAL void xfree(inst_t *c, void *p);
 LG_INTERNAL int compute(inst_t *c);
+LG_INTERNAL int compute_roots(inst_t *c);
 LG_INTERNAL double eval_time(inst_t *c);
 typedef void (*res_prog_fn)(int, double, const double *, const double *, double *);
 LG_INTERNAL int solve_block(inst_t *c, res_prog_fn fn, const int *row_prog, const int *rows, const int *vars, int n);
