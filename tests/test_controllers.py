@@ -195,6 +195,28 @@ def test_fuzzy_exact_centroid_in_the_fmu_to_1e7():
     assert 0.05 < max(grid_gap) < 0.1
 
 
+@pytest.mark.parametrize("sigma", [0.3, 0.1])
+def test_fuzzy_memberships_by_neighbour_ratios_in_the_fmu(sigma):
+    """fuzzyMamdani computes the Gaussian memberships from the one at the centre 0 by the ratios
+    of neighbours (7 exp instead of 14) where exp(-(|x| + 1)^2 / (2 sigma^2)) stays a normal
+    double, else each one on its own. sigma = 0.3: the ratios everywhere; sigma = 0.1: the ratios
+    for |x| < 2.74, each membership on its own beyond (the pairs at 2.9 and 3). Either way the
+    exact centroid against the integral on 600001 points, to 1e-7."""
+    from landinggear.build import ensure_fmu
+    from landinggear.harness.backends import run_fmu
+
+    model = T + "FuzzyInference"
+    fmu = ensure_fmu(model)
+    pairs = [(0.3, -0.2), (1.4, 0.6), (-2.6, 2.2), (2.9, -0.1), (-0.1, 3.0), (3.0, 0.0)]
+    for k in range(0, len(pairs), 3):
+        chunk = pairs[k:k + 3]
+        params = {f"{n}{i}": v for i, (e, de) in enumerate(chunk, 1) for n, v in (("e", e), ("de", de))}
+        r = run_fmu(fmu, model, {**params, "nGrid": 0, "sigma": sigma}, interface="cs",
+                    outputs=["u1", "u2", "u3"])
+        for i, (e, de) in enumerate(chunk, 1):
+            assert r.final[f"u{i}"] == pytest.approx(mamdani_integral(e, de, sigma=sigma), abs=1e-7), (e, de)
+
+
 def test_fuzzy_exact_centroid_with_rumoca(sim):
     tr = sim(T + "FuzzyInference", params={"nGrid": 0, "e1": -0.45, "de1": 1.55})
     for k, (e, de) in enumerate([(-0.45, 1.55), (1.3, -0.4), (-2.2, 2.6)], 1):

@@ -229,14 +229,33 @@ no setting gives both the slip near 0.15 and the 5 g of Fig. 11 while the wet-ru
 6.1 still works (see <code>Examples.GearWalkData</code> for the scan). The defaults are strong enough
 to keep the wheel rolling when <code>aRef</code> exceeds the runway's peak-friction deceleration (wet,
 icy), at the price of frequent reference resets on a dry runway (slip near 0.04).</p>
-<p>Cost of a simulation. In <code>Examples.GearWalkBraking</code> the law settles into a 30 Hz cycle
-(command 0.9-14.7 MPa) with two mode events (<code>e1 &gt; 0</code>) per cycle, and the min/max of the
-rule base (Mamdani min implication and max aggregation) put about 500 kinks per second into the
-output, slope changes of up to 40 % that reach the servo valve unfiltered (its rate state carries
-80 % of the integrator's weighted local error). At the experiment's tolerance the integrator needs
-about 10000 steps per simulated second for this; its steps grow as rtol^-0.22 (92000, 163000, 271000
-steps at 1e-5, 1e-6, 1e-7 for the dry stop, all with the same stop time to 1e-4 s), the scaling of
-the cycle's harmonics at order 4, not of the events. A smooth min/max would change the law: with a
+<p>The 30 Hz cycle. In <code>Examples.GearWalkBraking</code> (dry runway) the law settles into a
+30 Hz cycle: the command swings from 0 (held there, V &gt; Vmax, for about 30 % of each cycle) to 13
+MPa, the brake pressure behind the valve and the line between 3.4 and 6.5 MPa, the slip between
+0.021 and 0.031. It is a solution of the model's equations, not of the integrator (the same stop
+time to 1e-4 s at rtol 1e-5, 1e-6 and 1e-7), and it comes from the gains: near e = e' = 0 the rule
+base has a slope of about one output unit per input unit, so the fuzzy term adds a proportional
+gain of about Ke*Ku = 4.5 V per m/s of speed difference to the PBM's Kc*Kp = 0.5, and that loop,
+closed through the 40 Hz servo valve, the 20 ms line and the wheel, oscillates until the command
+saturates at zero pressure. The e' input is not what drives it: with <code>Kde</code> = 0 the cycle
+is still there (24 Hz), and it is gone with <code>Ku</code> = 0.3 V or with <code>Ke</code> = 1 s/m
+and <code>Kde</code> = 0 (0.3 Hz, slip 0.093); <code>Kde</code> = 0.02, 0.05, 0.1 s2/m give 26,
+28, 30 Hz. Seed 002 reports a braking frequency of 1-2 Hz for its law (Fig. 11d), whose gains and
+membership functions are not published; the defaults here are those that keep the wet-runway
+wheel rolling (see <code>Examples.GearWalkData</code>).</p>
+<p>Cost of a simulation. The cycle has two mode events (<code>e1 &gt; 0</code>) per period, and the
+min/max of the rule base (Mamdani min implication and max aggregation) put about 500 kinks per
+second into the command, slope changes of up to 40 % that reach the servo valve unfiltered (its
+rate state carries 87 % of the integrator's weighted local error, the mode-3 rate <code>rateI</code>
+8 %). At the experiment's tolerance CVODE needs about 10000 steps per simulated second, 330 per
+period: about 60 while the command is held at zero (steps of 0.25-0.5 ms at order 4-5), the rest
+while it moves (0.05-0.1 ms, order 2-4, the order falling at every kink); 46 % of the steps are at
+order 3 or below, and the 10 % rejected steps are spread over the orders. Its steps grow as
+rtol^-0.22 (92000, 163000, 271000 steps at 1e-5, 1e-6, 1e-7 for the dry stop), the scaling of the
+cycle's harmonics at order 4, not of the events. Neither CVODE's own settings help (maximum order 3
+or 4, refactorisation at a larger change of the step size) nor leaving the mode events to the
+error control (noEvent: 4 % more steps, 14 % rejected), nor restarting the mode-3 rate at zero by a
+reinit at each entry (3-5 % fewer steps, more events). A smooth min/max would change the law: with a
 0.1 rounding the dry stop moves from 17.4 to 14.4 s and still takes 7000 steps per second.</p></html>"));
   end FuzzyPBM;
 
@@ -266,6 +285,29 @@ the cycle's harmonics at order 4, not of the events. A smooth min/max would chan
     annotation (Documentation(info="<html><p>Triangular membership function
 <code>mu = max(0, 1 - |x - c|/w)</code> (the output memberships of seed 002 Fig. 10).</p></html>"));
   end triMF;
+
+  function smaller "min(a, b) as an if-expression"
+    extends LandingGear.Icons.Function;
+    input Real a "first value";
+    input Real b "second value";
+    output Real y "the smaller of a and b";
+  algorithm
+    y := if a < b then a else b;
+    annotation (Documentation(info="<html><p><code>y = min(a, b)</code>, written as an if-expression:
+the FMU's C translates <code>min</code> into a call of the C library's <code>fmin</code>, which the
+compiler does not inline (the 74 min/max of the Table 2 rules in <code>fuzzyMamdani</code>).</p></html>"));
+  end smaller;
+
+  function larger "max(a, b) as an if-expression"
+    extends LandingGear.Icons.Function;
+    input Real a "first value";
+    input Real b "second value";
+    output Real y "the larger of a and b";
+  algorithm
+    y := if a > b then a else b;
+    annotation (Documentation(info="<html><p><code>y = max(a, b)</code>, written as an if-expression
+(see <code>smaller</code>).</p></html>"));
+  end larger;
 
   function clippedMax "Max aggregation of one output set clipped at its firing strength"
     extends LandingGear.Icons.Function;
@@ -311,8 +353,11 @@ moment is the midpoint times the area.</p></html>"));
     input Real s "firing strength in [0, 1]";
     input Real w "half base of the triangle";
     output Real moment "integral of u*min(s, 1 - u/w) for u from 0 to w";
+  protected
+    Real d "1 - s";
   algorithm
-    moment := w^2*(1 - (1 - s)^3)/6;
+    d := 1 - s;
+    moment := w*w*(1 - d*d*d)/6; // (products: C's pow(d, 3) is a library call)
     annotation (Documentation(info="<html><p>For the output sets at the ends of the universe
 (centres -3 and 3) only the half inside [-3, 3] counts. With <code>u</code> the distance from the
 centre, <code>int_0^w u min(s, 1 - u/w) du = w^2 (1 - (1 - s)^3)/6</code> (the plateau up to
@@ -374,35 +419,56 @@ centre, <code>int_0^w u min(s, 1 - u/w) du = w^2 (1 - (1 - s)^3)/6</code> (the p
     Real o6 "... PM and PB";
     Real area "integral of the aggregated set over [-3, 3] (nGrid = 0)";
     Real moment "its first moment (nGrid = 0)";
+    Real a "1/(2 sigma^2)";
+    Real q "exp(-2 a): the factor between the ratios of successive neighbours";
+    Boolean byRatioE "the memberships of e from the one at the centre 0";
+    Boolean byRatioD "the memberships of e' from the one at the centre 0";
+    Real rUp "ratio of the membership at centre 1 to the one at 0";
+    Real rDown "ratio of the membership at centre -1 to the one at 0";
   algorithm
-    // the 14 memberships once (a loop over the table evaluated them again for every rule)
-    mE1 := gaussMF(e, -3, sigma);
-    mE2 := gaussMF(e, -2, sigma);
-    mE3 := gaussMF(e, -1, sigma);
-    mE4 := gaussMF(e, 0, sigma);
-    mE5 := gaussMF(e, 1, sigma);
-    mE6 := gaussMF(e, 2, sigma);
-    mE7 := gaussMF(e, 3, sigma);
-    mD1 := gaussMF(de, -3, sigma);
-    mD2 := gaussMF(de, -2, sigma);
-    mD3 := gaussMF(de, -1, sigma);
-    mD4 := gaussMF(de, 0, sigma);
-    mD5 := gaussMF(de, 1, sigma);
-    mD6 := gaussMF(de, 2, sigma);
-    mD7 := gaussMF(de, 3, sigma);
+    // the 14 memberships once (a loop over the table evaluated them again for every rule), from
+    // the one at the centre 0 by the ratios of neighbours: with a = 1/(2 sigma^2),
+    // mu(c + 1)/mu(c) = exp(a (2 (x - c) - 1)) and mu(c - 1)/mu(c) = exp(-a (2 (x - c) + 1)),
+    // each ratio falling by q = exp(-2 a) from one centre to the next (7 exp instead of 14).
+    // Where exp(-a (|x| + 1)^2) would leave the normal doubles (sigma below about 0.11 on
+    // [-3, 3]) each membership is evaluated on its own.  (Straight-line assignments with
+    // if-expressions: each value is computed once in the generated C.)
+    a := 1/(2*sigma*sigma);
+    q := exp(-2*a);
+    byRatioE := a*(abs(e) + 1)*(abs(e) + 1) < 700;
+    mE4 := exp(-a*e*e);
+    rUp := exp(a*(2*e - 1));
+    rDown := exp(-a*(2*e + 1));
+    mE5 := if byRatioE then mE4*rUp else gaussMF(e, 1, sigma);
+    mE6 := if byRatioE then mE5*rUp*q else gaussMF(e, 2, sigma);
+    mE7 := if byRatioE then mE6*rUp*(q*q) else gaussMF(e, 3, sigma);
+    mE3 := if byRatioE then mE4*rDown else gaussMF(e, -1, sigma);
+    mE2 := if byRatioE then mE3*rDown*q else gaussMF(e, -2, sigma);
+    mE1 := if byRatioE then mE2*rDown*(q*q) else gaussMF(e, -3, sigma);
+    byRatioD := a*(abs(de) + 1)*(abs(de) + 1) < 700;
+    mD4 := exp(-a*de*de);
+    rUp := exp(a*(2*de - 1));
+    rDown := exp(-a*(2*de + 1));
+    mD5 := if byRatioD then mD4*rUp else gaussMF(de, 1, sigma);
+    mD6 := if byRatioD then mD5*rUp*q else gaussMF(de, 2, sigma);
+    mD7 := if byRatioD then mD6*rUp*(q*q) else gaussMF(de, 3, sigma);
+    mD3 := if byRatioD then mD4*rDown else gaussMF(de, -1, sigma);
+    mD2 := if byRatioD then mD3*rDown*q else gaussMF(de, -2, sigma);
+    mD1 := if byRatioD then mD2*rDown*(q*q) else gaussMF(de, -3, sigma);
     // the 37 rules of `rules` grouped by conclusion: sK = max over the rules (i, j) concluding K
-    // of min(mD_i, mE_j) (min implication; rules with one conclusion merge by max aggregation)
-    s1 := max(max(min(mD1, mE3), min(mD1, mE4)), min(mD4, mE1));
-    s2 := max(max(max(min(mD2, mE3), min(mD2, mE4)), max(min(mD3, mE1), min(mD3, mE2))),
-              max(max(min(mD4, mE2), min(mD5, mE1)), min(mD5, mE2)));
-    s3 := max(max(max(min(mD2, mE2), min(mD3, mE3)), max(min(mD3, mE4), min(mD4, mE3))),
-              max(max(min(mD6, mE2), min(mD6, mE3)), min(mD7, mE3)));
-    s4 := max(max(min(mD3, mE5), min(mD4, mE4)), min(mD5, mE3));
-    s5 := max(max(max(min(mD1, mE5), min(mD2, mE5)), max(min(mD2, mE6), min(mD4, mE5))),
-              max(max(min(mD5, mE4), min(mD5, mE5)), min(mD6, mE6)));
-    s6 := max(max(max(min(mD3, mE6), min(mD3, mE7)), max(min(mD4, mE6), min(mD5, mE6))),
-              max(max(min(mD5, mE7), min(mD6, mE4)), min(mD6, mE5)));
-    s7 := max(max(min(mD4, mE7), min(mD7, mE4)), min(mD7, mE5));
+    // of min(mD_i, mE_j) (min implication; rules with one conclusion merge by max aggregation;
+    // larger/smaller: max/min as if-expressions)
+    s1 := larger(larger(smaller(mD1, mE3), smaller(mD1, mE4)), smaller(mD4, mE1));
+    s2 := larger(larger(larger(smaller(mD2, mE3), smaller(mD2, mE4)), larger(smaller(mD3, mE1), smaller(mD3, mE2))),
+              larger(larger(smaller(mD4, mE2), smaller(mD5, mE1)), smaller(mD5, mE2)));
+    s3 := larger(larger(larger(smaller(mD2, mE2), smaller(mD3, mE3)), larger(smaller(mD3, mE4), smaller(mD4, mE3))),
+              larger(larger(smaller(mD6, mE2), smaller(mD6, mE3)), smaller(mD7, mE3)));
+    s4 := larger(larger(smaller(mD3, mE5), smaller(mD4, mE4)), smaller(mD5, mE3));
+    s5 := larger(larger(larger(smaller(mD1, mE5), smaller(mD2, mE5)), larger(smaller(mD2, mE6), smaller(mD4, mE5))),
+              larger(larger(smaller(mD5, mE4), smaller(mD5, mE5)), smaller(mD6, mE6)));
+    s6 := larger(larger(larger(smaller(mD3, mE6), smaller(mD3, mE7)), larger(smaller(mD4, mE6), smaller(mD5, mE6))),
+              larger(larger(smaller(mD5, mE7), smaller(mD6, mE4)), smaller(mD6, mE5)));
+    s7 := larger(larger(smaller(mD4, mE7), smaller(mD7, mE4)), smaller(mD7, mE5));
     num := 0;
     den := 0;
     for k in 1:nGrid loop
@@ -420,12 +486,12 @@ centre, <code>int_0^w u min(s, 1 - u/w) du = w^2 (1 - (1 - s)^3)/6</code> (the p
     // nGrid = 0, eq. 26 exactly: for halfWidth <= 1 at most two neighbouring sets are nonzero at any
     // point, so the area of max(A_1, ..., A_7) is the sum of the clipped sets min(sK, tri_K) (area
     // w sK (2 - sK), halved at the ends of the universe) minus the overlaps of neighbours
-    o1 := overlapIntegral(min(s1, s2), halfWidth);
-    o2 := overlapIntegral(min(s2, s3), halfWidth);
-    o3 := overlapIntegral(min(s3, s4), halfWidth);
-    o4 := overlapIntegral(min(s4, s5), halfWidth);
-    o5 := overlapIntegral(min(s5, s6), halfWidth);
-    o6 := overlapIntegral(min(s6, s7), halfWidth);
+    o1 := overlapIntegral(smaller(s1, s2), halfWidth);
+    o2 := overlapIntegral(smaller(s2, s3), halfWidth);
+    o3 := overlapIntegral(smaller(s3, s4), halfWidth);
+    o4 := overlapIntegral(smaller(s4, s5), halfWidth);
+    o5 := overlapIntegral(smaller(s5, s6), halfWidth);
+    o6 := overlapIntegral(smaller(s6, s7), halfWidth);
     area := halfWidth*(s1*(2 - s1)/2 + s2*(2 - s2) + s3*(2 - s3) + s4*(2 - s4) + s5*(2 - s5)
       + s6*(2 - s6) + s7*(2 - s7)/2) - (o1 + o2 + o3 + o4 + o5 + o6);
     // first moments: the sets about their centres -3 .. 3, the overlaps about the midpoints
@@ -439,7 +505,12 @@ centre, <code>int_0^w u min(s, 1 - u/w) du = w^2 (1 - (1 - s)^3)/6</code> (the p
 <ul><li>seven sets NB, NM, NS, ZE, PS, PM, PB for <code>e</code>, <code>e'</code> and the output
 <code>U</code>, centred at -3, -2, ..., 3;</li>
 <li>Gaussian input memberships (<code>gaussMF</code>, standard deviation <code>sigma</code>), triangular
-output memberships (<code>triMF</code>, half base <code>halfWidth</code>);</li>
+output memberships (<code>triMF</code>, half base <code>halfWidth</code>); the seven memberships of an
+input are computed from the one at the centre 0 by the ratios of neighbours,
+<code>mu(c+1)/mu(c) = exp(a (2 (x - c) - 1))</code> with <code>a = 1/(2 sigma^2)</code>, each ratio
+falling by <code>exp(-2 a)</code> from one centre to the next (7 exponentials per call instead of 14),
+and each on its own where <code>exp(-a (|x| + 1)^2)</code> would leave the normal doubles (sigma
+below about 0.11);</li>
 <li>rule base of Table 2 (rows <code>e'</code>, columns <code>e</code>; blank cells have no rule),
 firing strength <code>min(mu_e'(i), mu_e(j))</code>, min implication, max aggregation (rules with the
 same conclusion merge into the strongest one, which gives the same aggregated set);</li>

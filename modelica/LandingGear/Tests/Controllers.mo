@@ -64,15 +64,16 @@ V = 7.75 V and the pressure command is pMax (1 - 0.775).</p></html>"));
     parameter Real e3(unit="1") = -2.2 "third pair: e";
     parameter Real de3(unit="1") = 2.6 "third pair: e'";
     parameter Integer nGrid = 61 "0: exact centroid; >= 3: centroid on that many points";
+    parameter Real sigma(unit="1") = 0.5 "standard deviation of the Gaussian input sets";
     Real u1 "output for pair 1";
     Real u2 "output for pair 2";
     Real u3 "output for pair 3";
     Real x(start=0, fixed=true) "dummy state";
   equation
     der(x) = 1;
-    u1 = LandingGear.Controllers.BrakingLaws.fuzzyMamdani(e1, de1, 0.5, 1, nGrid);
-    u2 = LandingGear.Controllers.BrakingLaws.fuzzyMamdani(e2, de2, 0.5, 1, nGrid);
-    u3 = LandingGear.Controllers.BrakingLaws.fuzzyMamdani(e3, de3, 0.5, 1, nGrid);
+    u1 = LandingGear.Controllers.BrakingLaws.fuzzyMamdani(e1, de1, sigma, 1, nGrid);
+    u2 = LandingGear.Controllers.BrakingLaws.fuzzyMamdani(e2, de2, sigma, 1, nGrid);
+    u3 = LandingGear.Controllers.BrakingLaws.fuzzyMamdani(e3, de3, sigma, 1, nGrid);
     annotation (experiment(StopTime=0.1, Interval=0.05),
       Documentation(info="<html><p>The centroids are recomputed in the test with numpy from the
 Table 2 rules (min implication, max aggregation, 61-point universe; with <code>nGrid = 0</code> the exact
