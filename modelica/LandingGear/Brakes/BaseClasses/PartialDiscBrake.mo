@@ -7,7 +7,8 @@ partial model PartialDiscBrake "Multi-disc friction brake between wheel (flange_
   parameter LandingGear.Units.Temperature T_ref = 288.15 "temperature at which mu = muDisc";
   parameter Real fade(unit="1/K") = 0 "linear fade d(mu)/dT / muDisc (negative: friction falls with heat)";
   parameter LandingGear.Units.FrictionCoefficient muMin = 0.05 "lower bound of the faded coefficient (> 0)";
-  parameter LandingGear.Units.AngularVelocity w_eps = 0.05 "regularisation speed of the Coulomb torque (> 0)";
+  parameter LandingGear.Units.AngularVelocity w_eps = 0
+    "0: Coulomb law with a locked mode (exact stiction, events at lock and break-away); > 0: regularisation speed of a smooth Coulomb law (>= 0)";
   LandingGear.Thermal.Interfaces.HeatPort_b heatPort "disc stack: the dissipated power leaves here"
     annotation (Placement(transformation(extent={{-10,-110},{10,-90}})));
   LandingGear.Units.Force fn "clamping (normal) force on the disc stack, >= 0";
@@ -16,19 +17,52 @@ partial model PartialDiscBrake "Multi-disc friction brake between wheel (flange_
   LandingGear.Units.AngularVelocity w_rel "relative speed der(flange_b.phi - flange_a.phi)";
   LandingGear.Units.Power lossPower "power dissipated into heat, tau*w_rel >= 0";
   LandingGear.Units.Temperature T "disc temperature (from heatPort)";
+  LandingGear.Units.AngularAcceleration a_rel "relative angular acceleration der(w_rel)";
+  Boolean locked "rotor and stator discs stick (w_eps = 0): w_rel is held, tau is the holding torque";
+  Integer dir "sliding direction of the exact law: +1 (w_rel > 0), -1 (w_rel < 0), 0 while locked or not yet moving";
+  Real sa(unit="1") "mode curve parameter: holding torque [N.m] while locked, relative acceleration [rad/s2] while sliding";
+protected
+  parameter Boolean exact = not w_eps > 0 "the Coulomb law with a locked mode (w_eps = 0)";
+  // the mode conditions as Boolean variables read by the when-condition and its body (as in
+  // Mechanical.Rotational.BaseClasses.PartialFriction): the body sees the condition that fired it
+  Boolean breakForward "locked and the holding torque above +tauMax";
+  Boolean breakBackward "locked and the holding torque below -tauMax";
+  Boolean sticks "sliding, and w_rel crosses zero against the sliding direction while decelerating";
+  Boolean starts "sliding with no direction yet (a free wheel at rest at t = 0), and w_rel leaves zero";
+  constant LandingGear.Units.Torque unitTorque = 1 "1 N.m";
+  constant LandingGear.Units.AngularAcceleration unitAngularAcceleration = 1 "1 rad/s2";
+  parameter LandingGear.Units.Time t_check = 1e-9 "time of the start-up break-away check";
 initial equation
   assert(nFaces >= 1, getInstanceName() + ": nFaces must be >= 1, got " + String(nFaces));
   assert(rMean > 0, getInstanceName() + ": rMean must be > 0, got " + String(rMean));
   assert(muDisc > 0, getInstanceName() + ": muDisc must be > 0, got " + String(muDisc));
   assert(muMin > 0, getInstanceName() + ": muMin must be > 0, got " + String(muMin));
-  assert(w_eps > 0, getInstanceName() + ": w_eps must be > 0, got " + String(w_eps));
+  assert(w_eps >= 0, getInstanceName() + ": w_eps must be >= 0, got " + String(w_eps));
+  // exact law: a clamped disc stack at rest starts locked; a free one (tauMax = 0) or a turning
+  // one slides (a free wheel at rest gets its direction when it starts to turn)
+  pre(locked) = exact and not (w_rel > 0 or w_rel < 0) and tauMax > 0;
+  pre(dir) = if not exact then 0 elseif w_rel > 0 then 1 elseif w_rel < 0 then -1 else 0;
 equation
   w_rel = der(phi_rel);
+  a_rel = der(w_rel);
   T = heatPort.T;
   mu = noEvent(max(muMin, muDisc*(1 + fade*(T - T_ref))));
   tauMax = mu*nFaces*fn*rMean;
-  tau = tauMax*w_rel/sqrt(w_rel*w_rel + w_eps*w_eps);
-  lossPower = tau*w_rel;
+  // locked: the discs do not turn against each other and tau is whatever holds them; sliding:
+  // the Coulomb torque tauMax against the sliding direction (seed 000 eq. 5.19, seed 002 eq. 22)
+  a_rel = if locked then 0 else sa*unitAngularAcceleration;
+  tau = if locked then sa*unitTorque elseif exact then tauMax*dir
+        else tauMax*w_rel/sqrt(w_rel*w_rel + max(w_eps, 1e-300)^2);
+  breakForward = exact and pre(locked) and sa*unitTorque > tauMax;
+  breakBackward = exact and pre(locked) and sa*unitTorque < -tauMax;
+  sticks = exact and not pre(locked) and (pre(dir) > 0 and w_rel < 0 and a_rel < 0 or pre(dir) < 0 and w_rel > 0 and a_rel > 0);
+  starts = exact and not pre(locked) and pre(dir) == 0 and (w_rel > 0 or w_rel < 0);
+  when {breakForward, breakBackward, sticks, starts, time >= t_check} then
+    locked = if pre(locked) then not (breakForward or breakBackward) else sticks;
+    dir = if pre(locked) then (if breakForward then 1 elseif breakBackward then -1 else 0)
+          elseif sticks then 0 elseif starts then (if w_rel > 0 then 1 else -1) else pre(dir);
+  end when;
+  lossPower = if locked then 0 else tau*w_rel;
   heatPort.Q_flow = -lossPower;
   annotation (Documentation(info="<html>
 <p>Common part of the disc brakes: a Coulomb friction torque between the rotor discs (keyed to the
