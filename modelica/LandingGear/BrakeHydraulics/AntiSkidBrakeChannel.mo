@@ -45,6 +45,9 @@ model AntiSkidBrakeChannel "One braked main wheel with its anti-skid loop: contr
   parameter LandingGear.Units.Area ADisc = 0.3 "disc surface area" annotation (Dialog(group="Brake"));
   parameter LandingGear.Units.Emissivity eps = 0.6 "emissivity" annotation (Dialog(group="Brake"));
   parameter LandingGear.Units.Temperature T_amb = 288.15 "ambient and initial disc temperature" annotation (Dialog(group="Brake"));
+  parameter LandingGear.Units.AngularVelocity w_eps = 0.05
+    "brake friction law: > 0 regularised Coulomb law of this width (the anti-skid keeps the wheel from locking), 0 the exact law with a locked mode"
+    annotation (Evaluate=true, Dialog(group="Brake"));
 
   LandingGear.Hydraulic.Interfaces.Port_a port_P "supply of the hydraulic system"
     annotation (Placement(transformation(extent={{-110,-70},{-90,-50}})));
@@ -75,7 +78,7 @@ model AntiSkidBrakeChannel "One braked main wheel with its anti-skid loop: contr
   LandingGear.BrakeHydraulics.Actuator actuator(A=APiston, V0=V0, beta=beta, m=mPiston, d=dPiston,
     kSpring=kSpring, F0=F0, gap=gap, kContact=kContact) "brake pistons"
     annotation (Placement(transformation(extent={{-10,20},{10,40}})));
-  LandingGear.Brakes.ForceDiscBrake brake(nFaces=nFaces, rMean=rMean, muDisc=muDisc, fade=fade, T_ref=T_amb) "disc brake"
+  LandingGear.Brakes.ForceDiscBrake brake(nFaces=nFaces, rMean=rMean, muDisc=muDisc, fade=fade, T_ref=T_amb, w_eps=w_eps) "disc brake"
     annotation (Placement(transformation(origin={40,0}, extent={{10,-10},{-10,10}})));
   LandingGear.Brakes.HeatSink heatSink(m=mSink, cv=cv, H=H, ADisc=ADisc, eps=eps, T_amb=T_amb, T_start=T_amb) "disc stack heat sink"
     annotation (Placement(transformation(origin={40,-40}, extent={{-10,-10},{10,10}})));

@@ -17,18 +17,21 @@ partial model PartialDiscBrake "Multi-disc friction brake between wheel (flange_
   LandingGear.Units.AngularVelocity w_rel "relative speed der(flange_b.phi - flange_a.phi)";
   LandingGear.Units.Power lossPower "power dissipated into heat, tau*w_rel >= 0";
   LandingGear.Units.Temperature T "disc temperature (from heatPort)";
-  LandingGear.Units.AngularAcceleration a_rel "relative angular acceleration der(w_rel)";
+  LandingGear.Units.AngularAcceleration a_rel "relative angular acceleration der(w_rel) (exact law; 0 with w_eps > 0)";
   Boolean locked "rotor and stator discs stick (w_eps = 0): w_rel is held, tau is the holding torque";
   Integer dir "sliding direction of the exact law: +1 (w_rel > 0), -1 (w_rel < 0), 0 while locked or not yet moving";
   Real sa(unit="1") "mode curve parameter: holding torque [N.m] while locked, relative acceleration [rad/s2] while sliding";
 protected
-  parameter Boolean exact = not w_eps > 0 "the Coulomb law with a locked mode (w_eps = 0)";
+  final parameter Boolean exact = not w_eps > 0 "the Coulomb law with a locked mode (w_eps = 0)"
+    annotation (Evaluate=true);
   // the mode conditions as Boolean variables read by the when-condition and its body (as in
   // Mechanical.Rotational.BaseClasses.PartialFriction): the body sees the condition that fired it
   Boolean breakForward "locked and the holding torque above +tauMax";
   Boolean breakBackward "locked and the holding torque below -tauMax";
-  Boolean sticks "sliding, and w_rel crosses zero against the sliding direction while decelerating";
-  Boolean starts "sliding with no direction yet (a free wheel at rest at t = 0), and w_rel leaves zero";
+  Boolean armed "sliding, and w_rel has been on the side of dir since the mode began";
+  Boolean sticks "sliding and armed, and w_rel crosses zero against the sliding direction";
+  Boolean turnsBack "sliding, not yet armed (w_rel still at its locked value), and accelerating against dir";
+  Boolean arms "sliding, not yet armed, and w_rel reaches the side of dir (or, with no direction yet, leaves zero)";
   constant LandingGear.Units.Torque unitTorque = 1 "1 N.m";
   constant LandingGear.Units.AngularAcceleration unitAngularAcceleration = 1 "1 rad/s2";
   parameter LandingGear.Units.Time t_check = 1e-9 "time of the start-up break-away check";
@@ -42,26 +45,47 @@ initial equation
   // one slides (a free wheel at rest gets its direction when it starts to turn)
   pre(locked) = exact and not (w_rel > 0 or w_rel < 0) and tauMax > 0;
   pre(dir) = if not exact then 0 elseif w_rel > 0 then 1 elseif w_rel < 0 then -1 else 0;
+  pre(armed) = exact and (w_rel > 0 or w_rel < 0);
 equation
   w_rel = der(phi_rel);
-  a_rel = der(w_rel);
   T = heatPort.T;
   mu = noEvent(max(muMin, muDisc*(1 + fade*(T - T_ref))));
   tauMax = mu*nFaces*fn*rMean;
-  // locked: the discs do not turn against each other and tau is whatever holds them; sliding:
-  // the Coulomb torque tauMax against the sliding direction (seed 000 eq. 5.19, seed 002 eq. 22)
-  a_rel = if locked then 0 else sa*unitAngularAcceleration;
-  tau = if locked then sa*unitTorque elseif exact then tauMax*dir
-        else tauMax*w_rel/sqrt(w_rel*w_rel + max(w_eps, 1e-300)^2);
-  breakForward = exact and pre(locked) and sa*unitTorque > tauMax;
-  breakBackward = exact and pre(locked) and sa*unitTorque < -tauMax;
-  sticks = exact and not pre(locked) and (pre(dir) > 0 and w_rel < 0 and a_rel < 0 or pre(dir) < 0 and w_rel > 0 and a_rel > 0);
-  starts = exact and not pre(locked) and pre(dir) == 0 and (w_rel > 0 or w_rel < 0);
-  when {breakForward, breakBackward, sticks, starts, time >= t_check} then
-    locked = if pre(locked) then not (breakForward or breakBackward) else sticks;
-    dir = if pre(locked) then (if breakForward then 1 elseif breakBackward then -1 else 0)
-          elseif sticks then 0 elseif starts then (if w_rel > 0 then 1 else -1) else pre(dir);
-  end when;
+  if exact then
+    // locked: the discs do not turn against each other and tau is whatever holds them; sliding:
+    // the Coulomb torque tauMax against the sliding direction (seed 000 eq. 5.19, seed 002 eq. 22)
+    a_rel = der(w_rel);
+    a_rel = if locked then 0 else sa*unitAngularAcceleration;
+    tau = if locked then sa*unitTorque else tauMax*dir;
+    // each zero-crossing function matters in one mode only and is a constant away from zero in the
+    // others (no event while the wheel slides from a comparison of its acceleration with tauMax,
+    // none from the sign of a_rel while it turns)
+    breakForward = pre(locked) and (if pre(locked) then sa*unitTorque - tauMax else -unitTorque) > 0;
+    breakBackward = pre(locked) and (if pre(locked) then sa*unitTorque + tauMax else unitTorque) < 0;
+    sticks = not pre(locked) and pre(armed) and (pre(dir) > 0 and w_rel < 0 or pre(dir) < 0 and w_rel > 0);
+    turnsBack = not pre(locked) and not pre(armed) and pre(dir) <> 0
+      and (if pre(locked) or pre(armed) or pre(dir) == 0 then unitAngularAcceleration else pre(dir)*a_rel) < 0;
+    arms = not pre(locked) and not pre(armed) and (pre(dir) >= 0 and w_rel > 0 or pre(dir) <= 0 and w_rel < 0);
+    when {breakForward, breakBackward, sticks, turnsBack, arms, time >= t_check} then
+      locked = if pre(locked) then not (breakForward or breakBackward) else sticks or turnsBack;
+      dir = if pre(locked) then (if breakForward then 1 elseif breakBackward then -1 else 0)
+            elseif sticks or turnsBack then 0 elseif arms then (if w_rel > 0 then 1 else -1) else pre(dir);
+      armed = not pre(locked) and not (sticks or turnsBack) and (pre(armed) or arms);
+    end when;
+  else
+    // regularised law: no modes, no events, no relative acceleration
+    tau = tauMax*w_rel/sqrt(w_rel*w_rel + w_eps*w_eps);
+    a_rel = 0;
+    sa = 0;
+    breakForward = false;
+    breakBackward = false;
+    sticks = false;
+    turnsBack = false;
+    arms = false;
+    locked = false;
+    dir = 0;
+    armed = false;
+  end if;
   lossPower = if locked then 0 else tau*w_rel;
   heatPort.Q_flow = -lossPower;
   annotation (Documentation(info="<html>
