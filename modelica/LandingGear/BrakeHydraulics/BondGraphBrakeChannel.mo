@@ -12,7 +12,7 @@ model BondGraphBrakeChannel "One braked wheel with its anti-skid loop drawn as t
   parameter LandingGear.Units.Torque TCoulomb = 1 "bearing Coulomb friction (Stribeck MR)" annotation (Dialog(group="Tyre"));
   parameter LandingGear.Units.Torque TStatic = 2 "bearing break-away friction (Stribeck MR)" annotation (Dialog(group="Tyre"));
   parameter LandingGear.Units.AngularVelocity wStribeck = 1 "Stribeck speed" annotation (Dialog(group="Tyre"));
-  parameter LandingGear.Units.AngularVelocity w_eps = 0.05 "regularisation speed of the bearing and rolling Coulomb torques (the brake torque is exact)" annotation (Dialog(group="Tyre"));
+  parameter LandingGear.Units.AngularVelocity w_eps = 0.05 "regularisation speed of the Coulomb torques" annotation (Dialog(group="Tyre"));
   parameter LandingGear.Units.SlipRatio slipSetpoint = 0.14 "slip set point" annotation (Dialog(group="Anti-skid"));
   parameter LandingGear.Units.Time pilotDelay = 1 "control starts this long after touchdown" annotation (Dialog(group="Anti-skid"));
   parameter Real kp(unit="1") = 10 "controller gain" annotation (Dialog(group="Anti-skid"));
@@ -131,7 +131,7 @@ model BondGraphBrakeChannel "One braked wheel with its anti-skid loop drawn as t
     annotation (Placement(transformation(origin={-15,-45}, extent={{-6,-6},{6,6}})));
   LandingGear.BondGraph.I discInertia(I=JDisc) "rotor disc inertia I"
     annotation (Placement(transformation(origin={10,-22}, extent={{-10,-10},{10,10}})));
-  LandingGear.BondGraph.MSe brake "brake friction torque: Coulomb torque while the disc slides, holding torque while it is locked"
+  LandingGear.BondGraph.MR brake "brake friction torque (modulated by clamp force and disc temperature)"
     annotation (Placement(transformation(origin={10,-45}, extent={{-10,-10},{10,10}})));
   LandingGear.BondGraph.MR stribeck "bearing Stribeck friction MR"
     annotation (Placement(transformation(origin={10,-68}, extent={{-10,-10},{10,10}})));
@@ -182,23 +182,7 @@ model BondGraphBrakeChannel "One braked wheel with its anti-skid loop drawn as t
   LandingGear.Units.Torque brakeTorqueMax "sliding brake torque mu*nFaces*fClamp*rMean";
   LandingGear.Units.AngularVelocity wDisc "rotor disc speed";
   LandingGear.Units.AngularVelocity wTyre "tyre speed";
-  LandingGear.Units.Torque brakeTorque "effort of the brake MSe on the disc 1-junction";
-  LandingGear.Units.Torque holdingTorque "brake torque that keeps the disc at rest: link torque minus bearing friction";
-  LandingGear.Units.Power brakePower "power the brake dissipates into the disc body (0 while locked)";
-  Boolean discLocked "the rotor discs stick to the stators: wDisc is held, the brake bears holdingTorque";
-  Integer discDir "sliding direction of the disc: +1 (wDisc > 0), -1, 0 while locked or not yet turning";
-protected
-  // mode conditions as variables read by the when-condition and its body (as in Brakes.BaseClasses.PartialDiscBrake)
-  Boolean breakForward "locked and the holding torque above +brakeTorqueMax";
-  Boolean breakBackward "locked and the holding torque below -brakeTorqueMax";
-  Boolean armed "sliding, and wDisc has been on the side of discDir since the mode began";
-  Boolean sticks "sliding and armed, and wDisc crosses zero against the sliding direction";
-  Boolean turnsBack "sliding, not yet armed (wDisc still at its locked value), and accelerating against discDir";
-  Boolean arms "sliding, not yet armed, and wDisc reaches the side of discDir (or, with no direction yet, leaves zero)";
 initial equation
-  pre(discLocked) = false;
-  pre(discDir) = if wDisc > 0 then 1 elseif wDisc < 0 then -1 else 0;
-  pre(armed) = wDisc > 0 or wDisc < 0;
   assert(JDisc > 0 and JDisc < J, getInstanceName() + ": JDisc must be in (0, J), got " + String(JDisc));
   assert(dBody > 0, getInstanceName() + ": dBody must be > 0, got " + String(dBody));
   assert(kContact > 0, getInstanceName() + ": kContact must be > 0, got " + String(kContact));
@@ -230,28 +214,10 @@ equation
   brakeTorqueMax = mu*nFaces*fClamp*rMean;
   wDisc = jDisc.f;
   wTyre = jTyre.f;
-  // brake (seed 000 eq. 5.19, seed 002 eq. 22): Coulomb torque against the sliding direction; locked,
-  // the effort that keeps the disc momentum constant (I: der(p) = e_link - e_brake - e_bearing = 0)
-  holdingTorque = jDisc.ports[1].e - stribeck.e;
-  brakeTorque = if discLocked then holdingTorque else brakeTorqueMax*discDir;
-  brake.u = brakeTorque;
-  // each zero-crossing function matters in one mode only and is a constant away from zero in the other
-  breakForward = pre(discLocked) and (if pre(discLocked) then holdingTorque - brakeTorqueMax else -1) > 0;
-  breakBackward = pre(discLocked) and (if pre(discLocked) then holdingTorque + brakeTorqueMax else 1) < 0;
-  sticks = not pre(discLocked) and pre(armed) and (pre(discDir) > 0 and wDisc < 0 or pre(discDir) < 0 and wDisc > 0);
-  turnsBack = not pre(discLocked) and not pre(armed) and pre(discDir) <> 0
-    and (if pre(discLocked) or pre(armed) or pre(discDir) == 0 then 1 else pre(discDir)*discInertia.e) < 0;
-  arms = not pre(discLocked) and not pre(armed) and (pre(discDir) >= 0 and wDisc > 0 or pre(discDir) <= 0 and wDisc < 0);
-  when {breakForward, breakBackward, sticks, turnsBack, arms} then
-    discLocked = if pre(discLocked) then not (breakForward or breakBackward) else sticks or turnsBack;
-    discDir = if pre(discLocked) then (if breakForward then 1 elseif breakBackward then -1 else 0)
-              elseif sticks or turnsBack then 0 elseif arms then (if wDisc > 0 then 1 else -1) else pre(discDir);
-    armed = not pre(discLocked) and not (sticks or turnsBack) and (pre(armed) or arms);
-  end when;
-  brakePower = if discLocked then 0 else brakeTorque*wDisc;
+  brake.u = brakeTorqueMax/sqrt(wDisc*wDisc + w_eps*w_eps);
   stribeck.u = (TCoulomb + (TStatic - TCoulomb)*exp(-(wDisc/wStribeck)^2))/sqrt(wDisc*wDisc + w_eps*w_eps);
   rolling.u = N*muRoll*R/sqrt(wTyre*wTyre + w_eps*w_eps);
-  heat.u = brakePower;
+  heat.u = brake.P_loss;
   slip = tyreContact.slip;
   wheelSpeed = wTyre*R;
   pressure = nodeC.e;
@@ -373,22 +339,8 @@ stroke, body compression and patch position the nominals gap, fScale/kContact an
 so that an integrator that scales its absolute tolerance by the nominal (atol = rtol*nominal)
 controls the pressures and the contact force (with the unit nominal the oil charges lay below their
 own absolute tolerance).</p></li>
-<li><b>Disc and thermal</b>: the brake is a modulated effort source on the disc 1-junction
-(disc inertia I, bearing Stribeck MR) with the Coulomb law and a locked mode of
-<a href=\"modelica://LandingGear.Brakes.BaseClasses.PartialDiscBrake\">PartialDiscBrake</a>
-(seed 000 eq. 5.19, seed 002 eq. 22):
-<pre>  sliding: e_brake = brakeTorqueMax*discDir,   brakeTorqueMax = mu(T)*nFaces*fClamp*rMean
-  locked:  e_brake = holdingTorque = e_link - e_bearing    (so der(p_disc) = 0: the disc is held)
-  lock:    wDisc crosses zero against discDir while decelerating
-  release: |holdingTorque| &gt; brakeTorqueMax, sliding in the direction of holdingTorque</pre>
-The holding torque is an explicit function of the states (the link spring and damper and the
-bearing friction), so the locked mode needs no algebraic loop. A locked disc holds its speed (the
-event locates the zero crossing, so it is held within the event tolerance of zero, not reset); it
-fires one event when it locks and one when it is released, none while it is held. (The former
-regularised law e_brake = brakeTorqueMax*w/sqrt(w^2 + w_eps^2) made a locked wheel creep at
-w_eps*holdingTorque/brakeTorqueMax and forced the integrator to steps of a few microseconds at every
-lock: 1.1 s CPU for a wet-runway landing with a locking wheel against 0.1 s for the others.) The bearing
-friction and the rolling resistance keep the regularised law with <code>w_eps</code>; the dissipated power
+<li><b>Disc and thermal</b>: the brake is an MR on the disc 1-junction (disc inertia I, bearing
+Stribeck MR) whose resistance is mu(T)*nFaces*fClamp*rMean/sqrt(w^2 + w_eps^2); its dissipated power
 enters the thermal 0-junction (MSf) with the disc heat capacity C, the convection R to the
 ambient Se and, on a second 1-junction to the same Se, the radiation as a nonlinear MR
 (seed 000 eq. 5.17b: Q = eps*sigma*A*(T^4 - T_amb^4), so the resistance is
