@@ -92,3 +92,82 @@ def test_line_with_volume_at_closed_end(sim):
     tr = sim(H + "LineLag", params={"layout": 2})
     assert tr.at("line.pm", 1e-3) == pytest.approx(1e7 * (1 - math.exp(-1)), rel=2e-3)
     assert tr.at("line.port_b.p", 1e-3) == pytest.approx(tr.at("line.pm", 1e-3), rel=1e-9)
+
+
+# ---- exact Coulomb law with a locked mode (PartialDiscBrake, w_eps = 0) ----------------------
+
+LOCK = B + "BrakeLockBreakaway"
+HELD = B + "BrakeHeldAtRest"
+TAU_MAX = 0.3 * 4 * 1000 * 0.1  # muDisc*nFaces*fClamp*rMean = 120 N.m
+
+
+def _lock_time(t, w):
+    return t[np.argmax(np.abs(w) < 1e-9)]
+
+
+@pytest.mark.parametrize("tau0", [0.0, 50.0])
+def test_wheel_braked_to_lock(sim, tau0):
+    # sliding: J dw/dt = tau0 - tauMax, locks at t = J*w0/(tauMax - tau0) (0.5 s, 0.857 s)
+    tr = sim(LOCK, params={"tau0": tau0, "tauRate": 0.0})
+    t, w = np.asarray(tr.time), tr["wheel.w"]
+    t_lock = 2 * 30 / (TAU_MAX - tau0)
+    assert _lock_time(t, w) == pytest.approx(t_lock, abs=0.011)      # output grid 0.01 s
+    assert tr.at("wheel.w", 0.3) == pytest.approx(30 - (TAU_MAX - tau0) / 2 * 0.3, rel=1e-6)
+    held = t > t_lock + 0.02
+    assert np.all(tr["brake.locked"][held] > 0.5)
+    assert np.max(np.abs(w[held])) < 1e-9                            # held, no creep
+    assert np.allclose(tr["brake.tau"][held], -tau0, atol=1e-6)      # holds the driving torque
+    assert tr.final("nModeChanges") == 1                             # one lock, no chattering
+    assert tr.final("brake.lossPower") == 0.0
+
+
+def test_held_then_breakaway(sim):
+    # driving torque 50 + 100 (t - 1.5): breaks away at 120 N.m, t = 2.2 s; then
+    # J dw/dt = 100 (t - 2.2), w(3) = 25*0.8^2 = 16 rad/s
+    tr = sim(LOCK)
+    t = np.asarray(tr.time)
+    assert tr.at("brake.tau", 2.0) == pytest.approx(-(50 + 100 * 0.5), rel=1e-9)  # held below tauMax
+    unlocked = (t > 1.0) & (tr["brake.locked"] < 0.5)
+    assert t[np.argmax(unlocked)] == pytest.approx(2.2, abs=0.011)
+    assert tr.final("wheel.w") == pytest.approx(16.0, rel=1e-5)
+    assert tr.final("brake.tau") == pytest.approx(-TAU_MAX, rel=1e-9)    # sliding: the full Coulomb torque
+    assert tr.final("nModeChanges") == 2                                 # lock, break-away
+    # energy: heat = kinetic energy lost + work of the drive
+    e_kin = 0.5 * 2 * (30**2 - tr.final("wheel.w") ** 2)
+    assert tr.final("E_heat") == pytest.approx(e_kin + tr.final("W_drive"), rel=1e-5)
+
+
+def test_held_at_rest_without_events(sim):
+    # 100 sin(20 t) < tauMax = 120: the wheel never turns, the brake torque is the load, no event
+    tr = sim(HELD)
+    t = np.asarray(tr.time)
+    assert np.max(np.abs(tr["wheel.w"])) == 0.0
+    assert np.allclose(tr["brake.tau"], -100 * np.sin(20 * t), atol=1e-9)
+    assert tr.final("nModeChanges") == 0
+    assert np.all(tr["brake.locked"] > 0.5)
+
+
+def test_breakaway_above_tau_max(sim):
+    # 150 sin(20 t) reaches 120 N.m at sin(20 t) = 0.8: t = asin(0.8)/20 = 0.04636 s
+    tr = sim(HELD, params={"tauAmp": 150.0})
+    t = np.asarray(tr.time)
+    t_break = t[np.argmax(tr["brake.locked"] < 0.5)]
+    assert t_break == pytest.approx(math.asin(0.8) / 20, abs=0.0051)
+    assert tr.at("wheel.w", 0.03) == 0.0
+    # each half period of the load at most one break-away and one lock (no chattering)
+    assert 1 <= tr.final("nModeChanges") <= 2 * math.ceil(2 * 20 / math.pi) + 1
+
+
+@pytest.mark.parametrize("fmi_type", ["CoSimulation", "ModelExchange"])
+def test_lock_breakaway_fmu(fmu_of, fmi_type):
+    # the same closed forms in the FMU, both interfaces
+    from fmpy import simulate_fmu
+    fmu = fmu_of(LOCK)
+    r = simulate_fmu(str(fmu), fmi_type=fmi_type, output_interval=0.01,
+                     output=["wheel.w", "brake.tau", "brake.locked", "nModeChanges", "E_heat", "W_drive"])
+    t, w = r["time"], r["wheel.w"]
+    assert _lock_time(t, w) == pytest.approx(2 * 30 / 70, abs=0.011)
+    assert np.interp(2.0, t, r["brake.tau"]) == pytest.approx(-100.0, rel=1e-6)
+    assert w[-1] == pytest.approx(16.0, rel=1e-4)
+    assert r["nModeChanges"][-1] == 2
+    assert r["E_heat"][-1] == pytest.approx(0.5 * 2 * (900 - w[-1] ** 2) + r["W_drive"][-1], rel=1e-4)

@@ -21,7 +21,7 @@ equation
 actuator (<a href=\"modelica://LandingGear.BrakeHydraulics.Actuator\">Actuator</a>, which
 already contains the return spring and the 1&nbsp;mm running clearance of seed 001 &sect;4):</p>
 <pre>  fn  = max(fClamp, 0)
-  tau = mu(T)*nFaces*fn*rMean*w_rel/sqrt(w_rel^2 + w_eps^2)</pre>
+  tau = mu(T)*nFaces*fn*rMean*dir (sliding; locked: the holding torque up to that value)</pre>
 <p>This is the chain of seed 001 &sect;2: \"the effective contact force is multiplied by a gain that
 represents the number of rotor-stator contact surfaces and then it is converted into a torque\"
 with a temperature-dependent friction coefficient.</p>

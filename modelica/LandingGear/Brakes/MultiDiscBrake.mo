@@ -24,7 +24,7 @@ equation
     Documentation(info="<html>
 <p>Multi-disc brake whose clamping force comes from the brake pressure <code>p</code>:</p>
 <pre>  fn  = APiston*max(p - P0, 0)
-  tau = mu(T)*nFaces*fn*rMean*w_rel/sqrt(w_rel^2 + w_eps^2)</pre>
+  tau = mu(T)*nFaces*fn*rMean*dir (sliding; locked: the holding torque up to that value)</pre>
 <p>which is seed 000 eq. 5.19 (C = p*A*mu_disc*R_B, with A the lining area loaded by the pistons) and
 seed 002 eq. 22 (M_b = mu_m*N_m*P_b*(R + r)/2 for P_b &ge; P0, zero below P0), with the difference
 that the return-spring threshold P0 is subtracted, so the torque rises continuously from zero at

@@ -32,8 +32,8 @@ equation
 <p>i.e. <code>fn = APiston*p</code> once the pressure has overcome the return springs and the running
 clearance (<code>P0</code>), nothing below: the torque steps from zero to
 <code>mu*nFaces*APiston*P0*rMean</code> at <code>P0</code>. Eq. 22 multiplies the pressure by the disc
-data only; the piston area <code>A_p</code> makes the clamp force a force. The torque, its regularised
-sign, the temperature fade and the heat port are those of
+data only; the piston area <code>A_p</code> makes the clamp force a force. The Coulomb torque and its
+locked mode (or, with <code>w_eps &gt; 0</code>, its regularised sign), the temperature fade and the heat port are those of
 <a href=\"modelica://LandingGear.Brakes.BaseClasses.PartialDiscBrake\">PartialDiscBrake</a>
 (<code>rMean = (R + r)/2</code>, <code>nFaces = N_m</code>, <code>muDisc = mu_m</code>).</p>
 <p><a href=\"modelica://LandingGear.Brakes.MultiDiscBrake\">MultiDiscBrake</a> subtracts

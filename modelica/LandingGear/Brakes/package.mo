@@ -15,8 +15,9 @@ as written, no torque below P0 and mu(T)*nFaces*A*p*rMean from P0 on;</li>
 <li><a href=\"modelica://LandingGear.Brakes.HeatSink\">HeatSink</a>: heat capacity of the disc stack
 with convection and radiation to ambient (eq. 5.15-5.17).</li>
 </ul>
-<p>The friction torque is a regularised Coulomb law between the wheel (rotors) and the axle
-(stators); all its power tau*w leaves through the heat port, so the brake energy equals the heat
+<p>The friction torque is a Coulomb law between the wheel (rotors) and the axle (stators), with a
+locked mode for a wheel at rest (<code>w_eps = 0</code>, the default) or regularised with the width
+<code>w_eps &gt; 0</code> (see <a href=\"modelica://LandingGear.Brakes.BaseClasses.PartialDiscBrake\">PartialDiscBrake</a>); all its power tau*w leaves through the heat port, so the brake energy equals the heat
 (checked in <code>Tests.Brakes.BrakeEnergyBalance</code>).</p>
 </html>"));
 end Brakes;

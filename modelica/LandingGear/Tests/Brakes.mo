@@ -27,8 +27,8 @@ tau = mu*nFaces*APiston*(p - P0)*rMean = 0.3*4*7e-3*(1e7 - 5e5)*0.1 = 7980 N.m (
 
   model BrakeFade "Disc friction coefficient at a hot disc (linear fade)"
     extends LandingGear.Icons.TestCase;
-    LandingGear.Brakes.MultiDiscBrake brake(nFaces=4, rMean=0.1, muDisc=0.3, APiston=7e-3, P0=0, fade=-1e-3, T_ref=288.15)
-      "brake under test"
+    LandingGear.Brakes.MultiDiscBrake brake(nFaces=4, rMean=0.1, muDisc=0.3, APiston=7e-3, P0=0, fade=-1e-3, T_ref=288.15, w_eps=0.05)
+      "brake under test (regularised law: rumoca's simulator does not project the exact law's relative acceleration at an event when a Speed source drives the wheel)"
       annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
     LandingGear.Mechanical.Rotational.Sources.Speed wheel "wheel turning at 20 rad/s"
       annotation (Placement(transformation(extent={{-60,-10},{-40,10}})));
@@ -67,7 +67,7 @@ T_ref with fade -1e-3/K: mu = 0.3*(1 - 0.3) = 0.21.</p></html>"));
     connect(brake.heatPort, sink.port) annotation (Line(points={{0,-10},{0,-40}}, color={191,0,0}));
     annotation (experiment(StopTime=4, Interval=0.01), Documentation(info="<html><p>A 5 kg.m2
 flywheel at 100 rad/s (25 kJ) is braked by a 5e5 Pa effective pressure (about 420 N.m), stops in
-about 1.2 s and creeps afterwards. Checks: E_brake = sink.E_stored + sink.E_lost = 0.5*J*(100^2 - w^2),
+about 1.2 s and stays locked afterwards (exact law: w = 0, no creep). Checks: E_brake = sink.E_stored + sink.E_lost = 0.5*J*(100^2 - w^2),
 and the temperature rise 25 kJ/(5*460) = 10.9 K minus the small losses.</p></html>"));
   end BrakeEnergyBalance;
 

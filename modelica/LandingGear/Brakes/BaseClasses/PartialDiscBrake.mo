@@ -90,14 +90,50 @@ equation
   heatPort.Q_flow = -lossPower;
   annotation (Documentation(info="<html>
 <p>Common part of the disc brakes: a Coulomb friction torque between the rotor discs (keyed to the
-wheel, <code>flange_a</code>) and the stator discs (keyed to the axle, <code>flange_b</code>):</p>
+wheel, <code>flange_a</code>) and the stator discs (keyed to the axle, <code>flange_b</code>),
+<code>w_rel = der(flange_b.phi - flange_a.phi)</code>, <code>tau</code> acting on <code>flange_b</code>:</p>
 <pre>  tauMax = mu(T)*nFaces*fn*rMean                    (seed 000 eq. 5.19, seed 002 eq. 22)
-  tau    = tauMax*w_rel/sqrt(w_rel^2 + w_eps^2)     (regularised Coulomb law)
   mu(T)  = max(muMin, muDisc*(1 + fade*(T - T_ref))) (temperature-dependent friction, seed 001 &sect;2, &sect;4)
   heatPort.Q_flow = -tau*w_rel                       (all the friction power goes to the heat sink)</pre>
-<p>The regularisation (a smooth sign function with the width <code>w_eps</code>) replaces
-stick/slip switching: a locked wheel under a large clamping force creeps at an angular speed of
-order w_eps*tau/tauMax instead of chattering between stuck and sliding. Extensions define the
-clamping force <code>fn</code>.</p>
+<p><b>Friction law, w_eps = 0 (default): Coulomb law with a locked mode.</b> The seeds give the
+sliding torque only; at rest the discs stick and carry whatever torque holds them, up to the same
+limit (no separate static coefficient):</p>
+<pre>  sliding (dir = &plusmn;1):  tau = tauMax*dir                 w_rel has the sign of dir
+  locked  (dir = 0):      a_rel = der(w_rel) = 0,  tau = sa   the holding torque, |sa| &le; tauMax
+  lock:        w_rel crosses zero against dir (the wheel decelerated through rest)
+  break-away:  |sa| &gt; tauMax; sliding starts in the direction of sa</pre>
+<p>The mode logic is that of
+<a href=\"modelica://LandingGear.Mechanical.Rotational.BaseClasses.PartialFriction\">PartialFriction</a>
+(one curve parameter <code>sa</code>: holding torque while locked, relative acceleration while
+sliding, so the equation structure does not change; the holding torque comes from the rest of the
+system, e.g. the tyre torque on the wheel inertia). It has no error of its own: a locked wheel
+does not turn (the former regularised law made it creep at
+<code>w_eps*|tau|/tauMax</code>) and a sliding one gets the full Coulomb torque. Each lock and each
+break-away is one event. There is no chattering: a held wheel leaves the locked mode only when
+the load exceeds tauMax, and after a break-away the wheel has to turn past zero in its sliding
+direction (the event <code>arms</code>) before a zero crossing of <code>w_rel</code> can lock it
+again; a wheel that accelerates back before that is locked again at once (<code>turnsBack</code>).
+A locked wheel under a large clamping force therefore fires no event at all while it is held.
+Each zero-crossing function matters in one mode and is a constant away from zero in the other
+(no events from the sliding acceleration). The locked speed is the value of <code>w_rel</code>
+at the located zero crossing (zero within the event tolerance; it is not reset).</p>
+<p>Start: a clamped disc stack (<code>tauMax &gt; 0</code>) at <code>w_rel = 0</code> starts
+locked, a time event at <code>t_check</code> = 1 ns checks the break-away of a load present from
+t = 0; a free one (a wheel spun up at touchdown before the brake closes) slides with no direction
+and takes the direction in which it starts to turn.</p>
+<p><b>w_eps &gt; 0: regularised Coulomb law</b> (a structural choice, evaluated at translation):</p>
+<pre>  tau = tauMax*w_rel/sqrt(w_rel^2 + w_eps^2)</pre>
+<p>with no modes and no events. Its error: the torque is below tauMax by the factor
+<code>|w_rel|/sqrt(w_rel^2 + w_eps^2)</code> (1 - 1e-6 at w_rel = 700*w_eps), and a wheel that
+should be held creeps at <code>w_rel = w_eps*tau/sqrt(tauMax^2 - tau^2)</code>, about
+<code>w_eps*tau/tauMax</code>. Near a locked wheel the law is a near-kink of width w_eps with the
+stiffness <code>tauMax/w_eps</code>: a braked wheel passing through lock forced CVODE to steps of a
+few microseconds (PilotBrakingLanding, 4003 steps with the regularised law, 2466 with the exact
+one). It suits a wheel that does not lock (AntiSkidBrakeChannel under anti-skid control, w_eps =
+0.05) or a model that wants no events (GearWalkBraking, w_eps = 0.5).</p>
+<p>Extensions define the clamping force <code>fn</code>. Tests: <code>Tests.Brakes.BrakeLockBreakaway</code>
+(time to lock J*w0/(tauMax - tau), held torque, break-away time, speed after it, energy) and
+<code>Tests.Brakes.BrakeHeldAtRest</code> (held under an oscillating load with no event), checked by
+<code>tests/test_brakes.py</code>.</p>
 </html>"));
 end PartialDiscBrake;
