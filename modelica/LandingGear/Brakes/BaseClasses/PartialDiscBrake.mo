@@ -43,9 +43,11 @@ initial equation
   assert(w_eps >= 0, getInstanceName() + ": w_eps must be >= 0, got " + String(w_eps));
   // exact law: a clamped disc stack at rest starts locked; a free one (tauMax = 0) or a turning
   // one slides (a free wheel at rest gets its direction when it starts to turn)
-  pre(locked) = exact and not (w_rel > 0 or w_rel < 0) and tauMax > 0;
-  pre(dir) = if not exact then 0 elseif w_rel > 0 then 1 elseif w_rel < 0 then -1 else 0;
-  pre(armed) = exact and (w_rel > 0 or w_rel < 0);
+  if exact then
+    pre(locked) = not (w_rel > 0 or w_rel < 0) and tauMax > 0;
+    pre(dir) = if w_rel > 0 then 1 elseif w_rel < 0 then -1 else 0;
+    pre(armed) = w_rel > 0 or w_rel < 0;
+  end if;
 equation
   w_rel = der(phi_rel);
   T = heatPort.T;
