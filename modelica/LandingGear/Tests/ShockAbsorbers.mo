@@ -73,7 +73,7 @@ eq. 12) on the extension stop and zero between the stops, where the strut force 
   equation
     connect(body.flange_b, strut.flange_a) annotation (Line(points={{0,-10},{0,20}}, color={0,127,0}));
     connect(strut.flange_b, ceiling.flange) annotation (Line(points={{0,40},{0,60},{10,60},{10,80}}, color={0,127,0}));
-    annotation (experiment(StopTime=0.2, Interval=1e-4), Documentation(info="<html><p>A 100 kg mass
+    annotation (experiment(StopTime=0.2, Interval=1e-4, Tolerance=1e-8), Documentation(info="<html><p>A 100 kg mass
 hangs from a strut fixed to the ceiling (gas at atmospheric pressure, piston area 1 mm<sup>2</sup>: the gas
 and oil forces are negligible) and pulls it onto its extension stop, <code>k_l = 1e7 N/m</code>,
 <code>zeta_l = 0.2</code>. Released at rest 1.5 times its static deflection beyond full extension, the
@@ -83,7 +83,12 @@ deflection <code>m*g/k_l = 98.07 &micro;m</code>, damped period
 successive peaks <code>2*pi*zeta_l/sqrt(1 - zeta_l^2) = 1.2825</code> (the penetration stays above
 the 10 &micro;m of <code>stopDampingPenetration</code>, where the law is linear). With
 <code>v_start</code> upwards the mass hits the stop from free flight: the stop force is zero at
-contact and never pulls.</p></html>"));
+contact and never pulls.</p>
+<p>Tolerance 1e-8: the oscillation (49 &micro;m about the static deflection) is 1e-4 of the stroke, the
+scale of the strut's state nominals, so at the tolerance 1e-6 the integrators' absolute error on the
+stroke is of the order of 1 % of the signal (fmpy's CVODE and rumoca's simulator 1.3 times the limit
+of <code>landinggear conform</code> apart on <code>body.v</code> at 14.6 ms); at 1e-8 they agree within
+0.012 of it.</p></html>"));
   end StopDamping;
 
   model OrificeDamping "Constant closing and opening speed: damping force vs rho*A^3*v^2/(2*Cd^2*Ao^2)"
