@@ -216,13 +216,31 @@ double eval_time(inst_t *c)
     return c->t;
 }
 
+/* block b by Newton: on the tear unknowns first and, on failure, on all unknowns of the block
+ * (0: solved, -1: c->msg set) */
+static int newton_block(inst_t *c, int b)
+{
+    int o = M->block_off[b], n = M->block_off[b + 1] - o;
+    int rc = 1;
+    if (M->tear_off[b + 1] > M->tear_off[b]) {
+        c->torn_block = b;
+        rc = solve_block(c, M->residual_prog, M->row_prog, M->tear_rows + M->tear_rows_off[b],
+                         M->tear_vars + M->tear_off[b], M->tear_off[b + 1] - M->tear_off[b]);
+        c->torn_block = -1;
+    }
+    if (rc != 0)
+        rc = solve_block(c, M->residual_prog, M->row_prog, M->block_rows + o, M->block_vars + o, n);
+    if (rc == 0) return 0;
+    snprintf(c->msg, sizeof c->msg, "t=%g: algebraic system (block %d, %d unknowns) %s", c->t, b, n,
+             rc == 2 ? "has no finite solution" : "did not converge");
+    return -1;
+}
+
 static int compute_at(inst_t *c)
 {
     int b;
     M->runtime_assign(c->t, c->Y, c->P);
     for (b = 0; b < M->nblocks; b++) {
-        int o, n;
-        int rc;
         if (M->explicit_run && !c->per_block) {
             /* the explicit blocks from b on in one run: b is then the first one it did not solve */
             b = M->explicit_run(b, c->t, c->Y, c->P);
@@ -230,26 +248,7 @@ static int compute_at(inst_t *c)
         } else if (M->block_explicit[b] >= 0 && M->explicit_prog(M->block_explicit[b], c->t, c->Y, c->P) == 0) {
             continue;
         }
-        o = M->block_off[b];
-        n = M->block_off[b + 1] - o;
-        rc = 1;
-        if (M->tear_off[b + 1] > M->tear_off[b]) {
-            /* Newton on the tear unknowns; on failure, on all unknowns of the block */
-            c->torn_block = b;
-            rc = solve_block(c, M->residual_prog, M->row_prog, M->tear_rows + M->tear_rows_off[b],
-                             M->tear_vars + M->tear_off[b], M->tear_off[b + 1] - M->tear_off[b]);
-            c->torn_block = -1;
-        }
-        if (rc != 0)
-            rc = solve_block(c, M->residual_prog, M->row_prog, M->block_rows + o, M->block_vars + o, n);
-        if (rc == 2) {
-            snprintf(c->msg, sizeof c->msg, "t=%g: algebraic system (block %d, %d unknowns) has no finite solution", c->t, b, n);
-            return -1;
-        }
-        if (rc == 1) {
-            snprintf(c->msg, sizeof c->msg, "t=%g: algebraic system (block %d, %d unknowns) did not converge", c->t, b, n);
-            return -1;
-        }
+        if (newton_block(c, b) != 0) return -1;
     }
     return 0;
 }
@@ -269,22 +268,9 @@ int compute(inst_t *c)
 /* block b of the continuous equations, as compute_at solves it (0: solved, -1: c->msg set) */
 static int compute_block(inst_t *c, int b)
 {
-    int o = M->block_off[b], n = M->block_off[b + 1] - o;
-    int rc = 1;
     if (M->block_explicit[b] >= 0 && M->explicit_prog(M->block_explicit[b], c->t, c->Y, c->P) == 0)
         return 0;
-    if (M->tear_off[b + 1] > M->tear_off[b]) {
-        c->torn_block = b;
-        rc = solve_block(c, M->residual_prog, M->row_prog, M->tear_rows + M->tear_rows_off[b],
-                         M->tear_vars + M->tear_off[b], M->tear_off[b + 1] - M->tear_off[b]);
-        c->torn_block = -1;
-    }
-    if (rc != 0)
-        rc = solve_block(c, M->residual_prog, M->row_prog, M->block_rows + o, M->block_vars + o, n);
-    if (rc == 0) return 0;
-    snprintf(c->msg, sizeof c->msg, "t=%g: algebraic system (block %d, %d unknowns) %s", c->t, b, n,
-             rc == 2 ? "has no finite solution" : "did not converge");
-    return -1;
+    return newton_block(c, b);
 }
 
 /* What the relations read at the current point: runtime_assign and the blocks of root_blocks
