@@ -105,7 +105,7 @@ flanges at the mass. Connect the tyre to one flange and the shock absorber to th
       annotation (Placement(transformation(extent={{90,-110},{110,-90}})));
     LandingGear.Units.Position z(start=z_start, fixed=true) "height of the centre of gravity";
     LandingGear.Units.Velocity vz(start=-sinkSpeedStart, fixed=true) "vertical velocity of the centre of gravity";
-    LandingGear.Units.Angle theta(start=0, fixed=true) "pitch angle, nose up positive";
+    LandingGear.Units.Angle theta(start=0, fixed=true, nominal=0.1) "pitch angle, nose up positive (nominal: 6 degrees)";
     LandingGear.Units.AngularVelocity omega(start=0, fixed=true) "pitch rate";
     LandingGear.Units.Velocity sinkSpeed "sink speed of the centre of gravity, -vz";
     LandingGear.Units.Acceleration az "vertical acceleration of the centre of gravity";

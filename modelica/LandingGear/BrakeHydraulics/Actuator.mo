@@ -19,8 +19,8 @@ model Actuator "Brake piston with return spring, 1 mm running clearance and disc
   LandingGear.Control.Interfaces.RealOutput pressure(unit="Pa") "chamber (brake) pressure"
     annotation (Placement(transformation(extent={{100,-70},{120,-50}})));
   LandingGear.Units.Pressure p(start=p_start, fixed=true) "chamber pressure";
-  LandingGear.Units.Position x(start=0, fixed=true) "piston stroke (0: fully retracted)";
-  LandingGear.Units.Velocity v(start=0, fixed=true) "piston speed";
+  LandingGear.Units.Position x(start=0, fixed=true, nominal=1e-3) "piston stroke (0: fully retracted; nominal: the 1 mm clearance)";
+  LandingGear.Units.Velocity v(start=0, fixed=true, nominal=1e-2) "piston speed (nominal: the clearance closed in 0.1 s)";
   LandingGear.Units.Length penetration "compression of the disc stack, max(x - gap, 0)";
   LandingGear.Units.Force fSpring "return-spring force";
   LandingGear.Units.Force fStop "force of the retracted end stop (x < 0)";

@@ -109,7 +109,7 @@ model BondGraphBrakeChannel "One braked wheel with its anti-skid loop drawn as t
     annotation (Placement(transformation(origin={-15,30}, extent={{-10,-10},{10,10}})));
   LandingGear.BondGraph.OneJunction jPiston(n=6, s={1, -1, -1, -1, -1, -1}, strongBond=2) "piston velocity (1-junction)"
     annotation (Placement(transformation(origin={20,30}, extent={{-6,-6},{6,6}})));
-  LandingGear.BondGraph.I pistonMass(I=mPiston) "piston inertia I2"
+  LandingGear.BondGraph.I pistonMass(I=mPiston, p_nominal=mPiston*1e-2) "piston inertia I2 (momentum scale: 1 cm/s)"
     annotation (Placement(transformation(origin={45,70}, extent={{-10,-10},{10,10}})));
   LandingGear.BondGraph.R pistonDamping(R=dPiston) "piston damping R4"
     annotation (Placement(transformation(origin={45,48}, extent={{-10,-10},{10,10}})));
@@ -139,7 +139,7 @@ model BondGraphBrakeChannel "One braked wheel with its anti-skid loop drawn as t
     annotation (Placement(transformation(origin={45,-80}, extent={{8,-8},{-8,8}})));
   LandingGear.BondGraph.ZeroJunction nodeTh(n=4) "disc temperature (0-junction, pseudo bond)"
     annotation (Placement(transformation(origin={80,-80}, extent={{-6,-6},{6,6}})));
-  LandingGear.BondGraph.C discHeat(C=mSink*cv, q_start=mSink*cv*T_amb) "disc body heat capacity C"
+  LandingGear.BondGraph.C discHeat(C=mSink*cv, q_start=mSink*cv*T_amb, q_nominal=mSink*cv*T_amb) "disc body heat capacity C (heat scale: the heat held at ambient)"
     annotation (Placement(transformation(origin={105,-62}, extent={{-10,-10},{10,10}})));
   LandingGear.BondGraph.OneJunction jConv(n=3, s={1, -1, -1}, strongBond=2) "convection heat flow"
     annotation (Placement(transformation(origin={115,-80}, extent={{-6,-6},{6,6}})));

@@ -15,7 +15,7 @@ model HeatSink "Brake heat sink: disc-stack heat capacity with convection and ra
   LandingGear.Units.HeatCapacity C "heat capacity m*cv";
   LandingGear.Units.HeatFlowRate Q_conv "convection to ambient, H*A*(T - T_amb) (eq. 5.17d)";
   LandingGear.Units.HeatFlowRate Q_rad "radiation to ambient, eps*sigma*A*(T^4 - T_amb^4) (eq. 5.17b)";
-  LandingGear.Units.Energy E_in(start=0, fixed=true) "heat received through the port";
+  LandingGear.Units.Energy E_in(start=0, fixed=true, nominal=100*m*cv) "heat received through the port (nominal: a 100 K rise)";
   LandingGear.Units.Energy E_lost(start=0, fixed=true) "heat lost to ambient (convection + radiation)";
   LandingGear.Units.Energy E_stored "heat stored, C*(T - T_start)";
 initial equation

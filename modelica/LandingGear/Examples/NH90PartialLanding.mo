@@ -112,9 +112,9 @@ partial model NH90PartialLanding "NH90 level landing: planar fuselage (heave + p
     ratedPressure=data.mainTyrePressure)
     annotation (Placement(transformation(origin={40,-70}, extent={{-10,-10},{10,10}}, rotation=90)));
   LandingGear.Airframe.Vertical.Ground groundMain annotation (Placement(transformation(extent={{30,-100},{50,-80}})));
-  LandingGear.ShockAbsorbers.Utilities.PeakHold noseForcePeak annotation (Placement(transformation(extent={{-30,-50},{-10,-30}})));
-  LandingGear.ShockAbsorbers.Utilities.PeakHold mainForcePeak annotation (Placement(transformation(extent={{0,-50},{20,-30}})));
-  LandingGear.ShockAbsorbers.Utilities.PeakHold mainPressurePeak annotation (Placement(transformation(extent={{0,-20},{20,0}})));
+  LandingGear.ShockAbsorbers.Utilities.PeakHold noseForcePeak(yNominal=1e5) annotation (Placement(transformation(extent={{-30,-50},{-10,-30}})));
+  LandingGear.ShockAbsorbers.Utilities.PeakHold mainForcePeak(yNominal=1e5) annotation (Placement(transformation(extent={{0,-50},{20,-30}})));
+  LandingGear.ShockAbsorbers.Utilities.PeakHold mainPressurePeak(yNominal=1e7) annotation (Placement(transformation(extent={{0,-20},{20,0}})));
 
   output LandingGear.Units.Force noseGearForceMax "maximum vertical ground force on the nose gear (both tyres)";
   output LandingGear.Units.Force mainGearForceMax "maximum vertical ground force on the main gear (both gears)";

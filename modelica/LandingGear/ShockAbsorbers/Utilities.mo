@@ -47,9 +47,11 @@ table: the abscissa of the last zero-area point before the area becomes positive
   block PeakHold "Running maximum of a signal (exact at the peak, no events)"
     extends LandingGear.Control.Interfaces.SISO;
     parameter LandingGear.Units.Time T = 1e-4 "tracking time constant while the input rises";
-    Real yState(start=0) "held maximum";
+    parameter Real yNominal = 1 "scale of the signal (numerics only, > 0): the solver's absolute tolerance on yState is rtol*yNominal";
+    Real yState(start=0, nominal=yNominal) "held maximum";
   initial equation
     assert(T > 0, getInstanceName() + ": T must be > 0, got " + String(T));
+    assert(yNominal > 0, getInstanceName() + ": yNominal must be > 0, got " + String(yNominal));
     yState = u;
   equation
     der(yState) = noEvent(max(u - yState, 0))/T;
@@ -61,7 +63,8 @@ table: the abscissa of the last zero-area point before the area becomes positive
 value <code>yState</code> follows the input with time constant <code>T</code> while the input is
 above it (<code>der(yState) = max(u - yState, 0)/T</code>, continuous, so no event is needed), and
 the output is <code>y = max(u, yState)</code>, which is exactly the current input while it rises
-and therefore exact at the peak itself.</p></html>"));
+and therefore exact at the peak itself. <code>yNominal</code> is the size of the signal (e.g. 1e5 N
+for a gear force): importers scale their absolute tolerance on <code>yState</code> by it.</p></html>"));
   end PeakHold;
 
   annotation (Documentation(info="<html><p>Table interpolation and a running-maximum block used by

@@ -821,14 +821,18 @@ class _ModelEmitter:
         """A variable per state rumoca introduced itself, and der(x) of every state."""
         names = self.L.get("solver_maps", {}).get("names", [])
         info = self.info
+        self.coordinate_of = _coordinate_rows(self.solve, self.nx)
+        y_var = {v.index: v for v in info.variables if v.kind == "Y"}
         for i in range(self.nx):
             if i not in self.state_vr:
                 # a state rumoca introduced itself (e.g. a state coordinate of a selected subset)
                 nm = (names[i] if i < len(names) else f"x{i}").replace("$", "_")
                 calc = (SLOT_Y, i) in self.init_targets
+                of = y_var.get(self.coordinate_of.get(i))  # the variable it stands for: its nominal too
                 vv = self._add(Var(nm, 0, "Y", i, "Real", "local", "continuous",
                                    None if calc else self.ystart[i], "calculated" if calc else "exact",
-                                   description="state introduced by the compiler"))
+                                   description="state introduced by the compiler" + (f": {of.name}" if of else ""),
+                                   nominal=of.nominal if of else None))
                 self.state_vr[i] = vv.vr
             sname = next(x.name for x in info.variables if x.vr == self.state_vr[i])
             dv = self._add(Var(f"der({sname})", 0, "D", i, "Real", "local", "continuous",
@@ -1370,6 +1374,39 @@ def _const_eval(E, eid):
             out += sub
         return out
     return None
+
+
+def _coordinate_rows(solve: dict, nx: int) -> dict:
+    """{coordinate slot: variable slot} from the identity rows of the continuous residual,
+    ``$state_coordinates[k] - v = 0``: rumoca writes them as one tensor row (a TensorLoad of the
+    coordinates, LoadY of the variables, a TensorBinary Sub) or as scalar rows (LoadY, LoadY, Sub)."""
+    progs = ((((solve.get("continuous") or {}).get("residual") or {}).get("scalar_programs") or {})
+             .get("programs") or [])
+    out = {}
+    for prog in progs:
+        reg = {}  # register -> Y slot of a plain load
+        for op in prog:
+            (kind, a), = op.items()
+            if kind == "LoadY":
+                reg[a["dst"]] = a["index"]
+            elif kind == "TensorLoad" and a.get("input") == "Y" and a.get("lanes", 1) == 1:
+                for k in range(a["count"]):
+                    reg[a["dst_start"] + k] = a["input_start"] + k
+            elif kind == "TensorBinary" and a.get("op") == "Sub" and a.get("lanes", 1) == 1:
+                for k in range(a["count"]):
+                    _identity_pair(out, reg.get(a["lhs_start"] + k * a["lhs_stride"]),
+                                   reg.get(a["rhs_start"] + k * a["rhs_stride"]), nx)
+            elif kind == "Binary" and a.get("op") == "Sub" and len(prog) == 4:
+                _identity_pair(out, reg.get(a["lhs"]), reg.get(a["rhs"]), nx)
+    return out
+
+
+def _identity_pair(out: dict, a, b, nx: int) -> None:
+    """Record a residual ``Y[a] - Y[b]`` that ties a coordinate (slot < nx) to a variable."""
+    if a is None or b is None or (a < nx) == (b < nx):
+        return
+    i, j = (a, b) if a < nx else (b, a)
+    out.setdefault(i, j)
 
 
 def _num(vals, i):

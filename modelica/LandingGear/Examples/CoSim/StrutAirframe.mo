@@ -16,7 +16,7 @@ block StrutAirframe "Airframe (sprung mass), linear strut and axle (unsprung mas
     annotation (Placement(transformation(extent={{100,-50},{120,-30}})));
   LandingGear.Units.Velocity vAirframe(start=-sinkSpeed, fixed=true) "airframe vertical velocity, upward positive";
   LandingGear.Units.Velocity vUnsprung(start=-sinkSpeed, fixed=true) "axle vertical velocity (state)";
-  LandingGear.Units.Position s(start=0, fixed=true) "strut compression (state)";
+  LandingGear.Units.Position s(start=0, fixed=true, nominal=0.1) "strut compression (state; nominal: the drop's 0.14 m stroke scale)";
   LandingGear.Units.Force fStrut "strut force, pushing the airframe up and the axle down";
 initial equation
   assert(airframeMass > 0, getInstanceName() + ": airframeMass must be > 0, got " + String(airframeMass));
