@@ -336,3 +336,12 @@ def test_stop_damping_bad_parameters_rejected(sim, params, message):
     """Invalid stop-damping parameters stop the run at initialisation, naming the strut and the value."""
     with pytest.raises(SimulationFailed, match=message):
         sim("LandingGear.Tests.ShockAbsorbers.StopDamping", params=params, stop_time=0.01)
+
+
+def test_end_stop_force_at_hand_worked_points(sim):
+    """Utilities.endStopForce (both stops of OleoPneumaticStrut): k_l = 1e8, d_l = 4e4, delta_d = 1e-5."""
+    tr = sim("LandingGear.Tests.ShockAbsorbers.EndStopForceValues")
+    assert tr.final("fClosing") == pytest.approx(1e8 * 5e-6 + 4e4 * 0.5 * 0.1, rel=1e-12)
+    assert tr.final("fOpening") == 0.0
+    assert tr.final("fDeep") == pytest.approx(6000.0, rel=1e-12)
+    assert tr.final("fContact") == 0.0

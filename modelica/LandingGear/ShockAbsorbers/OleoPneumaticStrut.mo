@@ -160,10 +160,10 @@ equation
   // continuous, and the max(.., 0) lets a stop push only (it never holds a strut that leaves it fast).
   extensionPenetration = noEvent(max(-stroke, 0));
   compressionPenetration = noEvent(max(stroke - strokeLimit, 0));
-  stopForce = -noEvent(max(stopStiffness*extensionPenetration - stopDamping
-      *min(extensionPenetration/stopDampingPenetration, 1)*strokeRate, 0))
-    + noEvent(max(stopStiffness*compressionPenetration + stopDamping
-      *min(compressionPenetration/stopDampingPenetration, 1)*(strokeRate - strokeLimitRate), 0));
+  stopForce = -Utilities.endStopForce(extensionPenetration, -strokeRate, stopStiffness, stopDamping,
+      stopDampingPenetration)
+    + Utilities.endStopForce(compressionPenetration, strokeRate - strokeLimitRate, stopStiffness, stopDamping,
+      stopDampingPenetration);
   // seal (pressure dependent) and bearing friction, regularised Coulomb law
   frictionForceActual = (frictionForce + sealFrictionCoefficient*pistonArea*abs(chamberPressure - pAtm))
     *tanh(strokeRate/frictionVelocity);

@@ -44,6 +44,24 @@ table: the abscissa of the last zero-area point before the area becomes positive
 (170 bar for PRESSCU, 230 bar for EMERCU, seed 004).</p></html>"));
   end firstOpening;
 
+  function endStopForce "Push of a damped end stop: max(k*delta + d*min(delta/deltaD, 1)*der(delta), 0)"
+    extends LandingGear.Icons.Function;
+    input Real delta(unit="m") "penetration of the stop (>= 0)";
+    input Real deltaRate(unit="m/s") "rate of the penetration";
+    input Real k(unit="N/m") "stop stiffness k_l";
+    input Real d(unit="N.s/m") "stop damping d_l";
+    input Real deltaD(unit="m") "penetration over which the damping rises from zero to d_l (> 0)";
+    output Real f(unit="N") "force of the stop, >= 0 (it pushes only)";
+  algorithm
+    f := max(k*delta + d*min(delta/deltaD, 1)*deltaRate, 0);
+    annotation (Documentation(info="<html><p>The end-stop law of
+<a href=\"modelica://LandingGear.ShockAbsorbers.OleoPneumaticStrut\">OleoPneumaticStrut</a> (seed 002
+eq. 12 with its damping): <code>F = max(k_l*delta + d_l*min(delta/delta_d, 1)*der(delta), 0)</code>,
+zero at contact (<code>delta = 0</code>), continuous, and never pulling. Both stops use it, each with its
+own penetration and penetration rate. Example: <code>k = 1e8</code>, <code>d = 4e4</code> (zeta_l = 0.2 on 100 kg),
+<code>delta_d = 1e-5</code>, <code>delta = 5e-6</code> closing at 0.1 m/s: 500 + 2000 = 2500 N; opening at 1 m/s: 0 (not -19500).</p></html>"));
+  end endStopForce;
+
   block PeakHold "Running maximum of a signal (exact at the peak, no events)"
     extends LandingGear.Control.Interfaces.SISO;
     parameter LandingGear.Units.Time T = 1e-4 "tracking time constant while the input rises";

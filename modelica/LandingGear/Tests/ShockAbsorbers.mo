@@ -91,6 +91,24 @@ of <code>landinggear conform</code> apart on <code>body.v</code> at 14.6 ms); at
 0.012 of it.</p></html>"));
   end StopDamping;
 
+  model EndStopForceValues "Utilities.endStopForce at hand-worked points: 2500 N, 0 N (opening), 6000 N (full damping), 0 N (no contact)"
+    extends LandingGear.Icons.TestCase;
+    parameter Real k(unit="N/m") = 1e8 "stop stiffness k_l";
+    parameter Real d(unit="N.s/m") = 4e4 "stop damping d_l (zeta_l = 0.2 on 100 kg)";
+    parameter Real deltaD(unit="m") = 1e-5 "damping penetration delta_d";
+    Real fClosing(unit="N") = LandingGear.ShockAbsorbers.Utilities.endStopForce(5e-6, 0.1, k, d, deltaD)
+      "half-weighted damping: 1e8*5e-6 + 4e4*0.5*0.1 = 2500 N";
+    Real fOpening(unit="N") = LandingGear.ShockAbsorbers.Utilities.endStopForce(5e-6, -1, k, d, deltaD)
+      "500 - 20000 < 0: the stop does not pull, 0 N";
+    Real fDeep(unit="N") = LandingGear.ShockAbsorbers.Utilities.endStopForce(2e-5, 0.1, k, d, deltaD)
+      "full damping beyond delta_d: 2000 + 4000 = 6000 N";
+    Real fContact(unit="N") = LandingGear.ShockAbsorbers.Utilities.endStopForce(0, 2, k, d, deltaD)
+      "zero at contact whatever the speed: 0 N";
+    annotation (experiment(StopTime=0.01, Interval=0.005), Documentation(info="<html><p>The damped end-stop
+law of OleoPneumaticStrut, <code>F = max(k_l*delta + d_l*min(delta/delta_d, 1)*der(delta), 0)</code>,
+evaluated at four points worked by hand (in the comments of the variables).</p></html>"));
+  end EndStopForceValues;
+
   model OrificeDamping "Constant closing and opening speed: damping force vs rho*A^3*v^2/(2*Cd^2*Ao^2)"
     extends LandingGear.Icons.TestCase;
     LandingGear.Airframe.Vertical.Ground ground annotation (Placement(transformation(extent={{-60,-60},{-40,-40}})));
