@@ -25,7 +25,8 @@ from .harness.io import atomic_write_json
 
 BUILTIN_NO_UNIT = {"Integer", "Boolean", "String"}
 COMPILED = ("model", "block", "class")
-SIGNAL_PACKAGES = ("LandingGear.Control.", "LandingGear.Control.Interfaces.")
+SIGNAL_PACKAGES = ("LandingGear.Control.", "LandingGear.Control.Interfaces.",
+                   "LandingGear.ShockAbsorbers.Utilities.PeakHold")  # a signal block outside Control
 GENERIC_DOMAIN_PACKAGES = ("LandingGear.BondGraph.",)
 
 
