@@ -177,7 +177,8 @@ goes to the servo valve (eq. 19) and the line (eq. 20).</p></html>"));
   block FuzzyPBM "Seed 002 section 5: PBM law plus a Mamdani fuzzy controller on the speed difference and its rate"
     extends PartialReferenceSpeed;
     parameter Real Ke(unit="s/m") = 3 "scale of the speed difference onto the universe [-3, 3]";
-    parameter Real Kde(unit="s2/m") = 0.1 "scale of the rate of the speed difference onto [-3, 3]";
+    parameter Real Kde(unit="s2/m") = 0.01
+      "scale of the rate of the speed difference onto [-3, 3] (the edge at 300 m/s2: see the documentation)";
     parameter Real Ku(unit="V") = 1.5 "anti-skid voltage per unit of the fuzzy output";
     parameter Real sigma(unit="1") = 0.5 "standard deviation of the Gaussian input memberships (universe units)";
     parameter Real halfWidth(unit="1") = 1 "half base of the triangular output memberships (universe units)";
@@ -229,34 +230,41 @@ no setting gives both the slip near 0.15 and the 5 g of Fig. 11 while the wet-ru
 6.1 still works (see <code>Examples.GearWalkData</code> for the scan). The defaults are strong enough
 to keep the wheel rolling when <code>aRef</code> exceeds the runway's peak-friction deceleration (wet,
 icy), at the price of frequent reference resets on a dry runway (slip near 0.04).</p>
-<p>The 30 Hz cycle. In <code>Examples.GearWalkBraking</code> (dry runway) the law settles into a
-30 Hz cycle: the command swings from 0 (held there, V &gt; Vmax, for about 30 % of each cycle) to 13
-MPa, the brake pressure behind the valve and the line between 3.4 and 6.5 MPa, the slip between
-0.021 and 0.031. It is a solution of the model's equations, not of the integrator (the same stop
-time to 1e-4 s at rtol 1e-5, 1e-6 and 1e-7), and it comes from the gains: near e = e' = 0 the rule
-base has a slope of about one output unit per input unit, so the fuzzy term adds a proportional
-gain of about Ke*Ku = 4.5 V per m/s of speed difference to the PBM's Kc*Kp = 0.5, and that loop,
-closed through the 40 Hz servo valve, the 20 ms line and the wheel, oscillates until the command
-saturates at zero pressure. The e' input is not what drives it: with <code>Kde</code> = 0 the cycle
-is still there (24 Hz), and it is gone with <code>Ku</code> = 0.3 V or with <code>Ke</code> = 1 s/m
-and <code>Kde</code> = 0 (0.3 Hz, slip 0.093); <code>Kde</code> = 0.02, 0.05, 0.1 s2/m give 26,
-28, 30 Hz. Seed 002 reports a braking frequency of 1-2 Hz for its law (Fig. 11d), whose gains and
-membership functions are not published; the defaults here are those that keep the wet-runway
-wheel rolling (see <code>Examples.GearWalkData</code>).</p>
-<p>Cost of a simulation. The cycle has two mode events (<code>e1 &gt; 0</code>) per period, and the
-min/max of the rule base (Mamdani min implication and max aggregation) put about 500 kinks per
-second into the command, slope changes of up to 40 % that reach the servo valve unfiltered (its
-rate state carries 87 % of the integrator's weighted local error, the mode-3 rate <code>rateI</code>
-8 %). At the experiment's tolerance CVODE needs about 10000 steps per simulated second, 330 per
-period: about 60 while the command is held at zero (steps of 0.25-0.5 ms at order 4-5), the rest
-while it moves (0.05-0.1 ms, order 2-4, the order falling at every kink); 46 % of the steps are at
-order 3 or below, and the 10 % rejected steps are spread over the orders. Its steps grow as
-rtol^-0.22 (92000, 163000, 271000 steps at 1e-5, 1e-6, 1e-7 for the dry stop), the scaling of the
-cycle's harmonics at order 4, not of the events. Neither CVODE's own settings help (maximum order 3
-or 4, refactorisation at a larger change of the step size) nor leaving the mode events to the
-error control (noEvent: 4 % more steps, 14 % rejected), nor restarting the mode-3 rate at zero by a
-reinit at each entry (3-5 % fewer steps, more events). A smooth min/max would change the law: with a
-0.1 rounding the dry stop moves from 17.4 to 14.4 s and still takes 7000 steps per second.</p></html>"));
+<p>Scale of e' (<code>Kde</code> = 0.01 s2/m). A scaling factor maps the range an input takes onto
+the universe. In <code>Examples.GearWalkBraking</code> the speed difference moves at |e'| = 35-60
+m/s2 (median and 90th percentile, 3-8 s, every runway) in the regulation cycle, while a wheel
+running into a lock at full pressure decelerates at several hundred m/s2 (27.7 kN.m of brake torque at
+pMax against 13 kN.m of dry tyre torque, on J = 10 kg.m2 and R = 0.36 m: 530 m/s2). With
+<code>Kde</code> = 0.01 the edge of the universe (3, PB) is at 300 m/s2: the cycle stays within the
+sets NS..PS and e' reaches the outer sets only when the wheel runs into a lock. The former 0.1 s2/m
+put the edge at 30 m/s2, below the cycle's own rates: e' sat on the universe's edge 7 % (dry) to 39 %
+(ice) of the time and switched between the outer sets twice per cycle, which added a derivative
+action of Kde*Ku = 0.15 V per m/s2 and sharpened the cycle (30 Hz on the dry runway, 163000
+integrator steps in the 30 s experiment). Ke (the edge at 1 m/s; the cycle's |e| is below 0.86 m/s
+99 % of the time) and Ku are unchanged: Ku = 1.5 V is what keeps the wheel rolling on the flooded
+runway (with Ku = 1 V it locks there, slip 0.39-0.49; dry, wet and icy stop with Ku = 1 V too).</p>
+<p>The cycle. Near e = e' = 0 the rule base has a slope of about one output unit per input unit, so the
+fuzzy term adds a proportional gain of about Ke*Ku = 4.5 V per m/s of speed difference to the PBM's
+Kc*Kp = 0.5; that loop, closed through the 40 Hz servo valve, the 20 ms line and the wheel (phase
+-180 degrees near 14.5 Hz for the valve, the line and the wheel's integration), cycles until the
+command saturates at zero pressure. It is this cycle that keeps the wheel rolling on the wet and icy
+runways (a_r = 6.3 m/s2 is above their peak-friction deceleration: each release lets the wheel overtake
+the eq. 14 reference, which resets it): in a scan of Ke 1-4 s/m, Kde 0-0.05 s2/m, Ku 0.5-1.5 V every
+setting that stops on the icy runway cycles at 17-26 Hz, and every setting without the cycle locks the
+wet wheel. Seed 002 reports 1-2 Hz for its law (Fig. 11d), whose gains and membership functions are not
+published; that is not reached with this rule base and reference. Results with <code>Kde</code> = 0.01
+(Co-Simulation FMU, against 0.1): dry stop 14.7 s (17.4 s), mean slip 0.059 (0.043), gear-walk
+amplitude 1.37 mm (1.13 mm), cycle about 23 Hz (30 Hz); wet 29.4 s (31.8 s), icy 48.3 s (50.5 s),
+flooded 47.1 s (49.9 s).</p>
+<p>Cost of a simulation. Each cycle has two mode events (<code>e1 &gt; 0</code>), and the min/max of the
+rule base (Mamdani min implication and max aggregation, as published) put kinks into the command that
+reach the servo valve unfiltered; CVODE needs about 150 steps per cycle. In the 30 s experiment that is
+59000 steps on the dry runway, 146000 wet, 139000 icy (163000, 265000, 200000 with Kde = 0.1). Neither
+CVODE's own settings help (maximum order 3 or 4, refactorisation at a larger change of the step size)
+nor leaving the mode events to the error control (noEvent: 4 % more steps, 14 % rejected), nor
+restarting the mode-3 rate at zero by a reinit at each entry (3-5 % fewer steps, more events). A smooth
+min/max would change the published method: with a 0.1 rounding the dry stop moves from 17.4 to 14.4 s
+(with Kde = 0.1) and still takes 7000 steps per second.</p></html>"));
   end FuzzyPBM;
 
   function gaussMF "Gaussian membership exp(-(x - c)^2/(2 sigma^2))"
