@@ -234,3 +234,18 @@ def test_fuzzy_exact_centroid_rejects_wide_sets():
                 stop_time=0.1, outputs=["slip"])
     assert r.status == "failed"
     assert "pbmFuzzy" in r.error and "halfWidth = 1.5" in r.error
+
+
+@pytest.mark.parametrize("rate, expected", [(50.0, 0.5), (300.0, 3 * (1 - math.exp(-10))), (600.0, 3.0)])
+def test_fuzzy_rate_scale_spans_the_cycle_to_a_lock(sim, rate, expected):
+    """FuzzyPBM's e' scale Kde = 0.01 s2/m (GearWalkBraking's law): for e = r t the filtered derivative
+    (Td = 10 ms) gives deN = Kde r (1 - exp(-t/Td)), 0.5 at t = 0.1 s for the 50 m/s2 of the regulation
+    cycle, just inside the universe's edge for 300 m/s2 and held at the edge 3 for the 600 m/s2 of a
+    wheel running into a lock at full pressure; eN = min(Ke r t, 3) with Ke = 3 s/m."""
+    tr = sim(T + "FuzzyRateScale", params={"r": rate})
+    assert _pbm_value(tr, "fuzzy.deN", 0.1) == pytest.approx(expected, rel=1e-4)
+    assert _pbm_value(tr, "fuzzy.deN", 0.005) == pytest.approx(min(0.01 * rate * (1 - math.exp(-0.5)), 3.0), rel=1e-3)
+    t_e = 0.5 / (3 * rate)  # eN = 0.5 here
+    assert _pbm_value(tr, "fuzzy.eN", 0.1) == 3.0
+    if t_e >= 0.002:
+        assert _pbm_value(tr, "fuzzy.eN", round(t_e, 3)) == pytest.approx(3 * rate * round(t_e, 3), rel=1e-3)

@@ -229,7 +229,7 @@ one of section 4 (&quot;the same as Section 4&quot;). Centring <code>e</code> on
 no setting gives both the slip near 0.15 and the 5 g of Fig. 11 while the wet-runway stop of section
 6.1 still works (see <code>Examples.GearWalkData</code> for the scan). The defaults are strong enough
 to keep the wheel rolling when <code>aRef</code> exceeds the runway's peak-friction deceleration (wet,
-icy), at the price of frequent reference resets on a dry runway (slip near 0.04).</p>
+icy), at the price of frequent reference resets on a dry runway (slip near 0.06).</p>
 <p>Scale of e' (<code>Kde</code> = 0.01 s2/m). A scaling factor maps the range an input takes onto
 the universe. In <code>Examples.GearWalkBraking</code> the speed difference moves at |e'| = 35-60
 m/s2 (median and 90th percentile, 3-8 s, every runway) in the regulation cycle, while a wheel

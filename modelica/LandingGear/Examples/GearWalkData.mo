@@ -82,9 +82,13 @@ with a_r above it (7 m/s2) the reference drifts below the aircraft speed and the
 6.0 m/s2 the slip stays near 0.08. PBM and fuzzy gains are the defaults of
 <code>Controllers.BrakingLaws</code>.</li>
 <li>fuzzy gains of the combined law (<code>FuzzyPBM</code>: input scales <code>Ke</code> = 3 s/m,
-<code>Kde</code> = 0.1 s2/m, output gain <code>Ku</code> = 1.5 V, Gaussian width <code>sigma</code> = 0.5,
+<code>Kde</code> = 0.01 s2/m, output gain <code>Ku</code> = 1.5 V, Gaussian width <code>sigma</code> = 0.5,
 triangle half base <code>halfWidth</code> = 1; Fig. 10 gives neither universes nor gains): <b>not
-calibrated</b>. A sequential scan against the two published numbers of Fig. 11 (mean slip 0.15 &plusmn;
+calibrated</b>. <code>Kde</code> puts the edge of the e' universe at 300 m/s2, above the 35-60 m/s2
+of the regulation cycle and below the rate of a wheel running into a lock (see
+<code>Controllers.BrakingLaws.FuzzyPBM</code>); the scan below was made with the former 0.1 s2/m.
+With 0.01 (FMU, Co-Simulation): dry slip 0.059, 46 m/s2, 1.37 mm, stop 14.7 s; wet 29.4 s, icy 48.3 s,
+flooded 47.1 s. A sequential scan against the two published numbers of Fig. 11 (mean slip 0.15 &plusmn;
 0.03, peak axle acceleration after 2 s 49 m/s2 &plusmn; 25 %) found no setting that meets both and
 still stops on the wet runway (seed 002 6.1). Dry-runway results (rumoca; slip mean, late peak, gear-walk
 amplitude), Ke = 3 and Kde = 0.1 unless stated: Ku = 1.5 (kept): 0.043, 33 m/s2, 1.1 mm;

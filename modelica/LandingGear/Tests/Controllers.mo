@@ -80,6 +80,26 @@ Table 2 rules (min implication, max aggregation, 61-point universe; with <code>n
 centroid against a trapezoid sum on 600001 points).</p></html>"));
   end FuzzyInference;
 
+  model FuzzyRateScale "Normalised inputs of the PBM + fuzzy law for a wheel falling away from the reference at a constant rate"
+    extends LandingGear.Icons.TestCase;
+    parameter Real r(unit="m/s2") = 50 "rate at which the speed difference grows";
+    LandingGear.Controllers.BrakingLaws.FuzzyPBM fuzzy(tStart=0.5, v_start=70, aRef=7)
+      "default scales Ke, Kde (the ones of Examples.GearWalkBraking)"
+      annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
+  equation
+    // wheel below the reference from t = 0 on: the reference falls at aRef (eq. 14, no tracking),
+    // so the speed difference is e = r*t
+    fuzzy.u = 70 - (7 + r)*time;
+    annotation (experiment(StopTime=0.2, Interval=0.001),
+      Documentation(info="<html><p>Hand result. The wheel stays below the reference, which falls at
+a_r = 7 m/s2 (eq. 14), so <code>e = r t</code>; the derivative filter (Td = 10 ms) of the comparator
+output Kc e gives <code>e' = r (1 - exp(-t/Td))</code> and
+<code>deN = Kde r (1 - exp(-t/Td))</code>, <code>eN = min(Ke r t, 3)</code>. With the default
+Kde = 0.01 s2/m: r = 50 m/s2 (the regulation cycle of <code>Examples.GearWalkBraking</code>) gives
+deN = 0.5 at t = 0.1 s, r = 300 m/s2 gives 3 (1 - exp(-10)) = 2.99986, just inside the edge of the
+universe, and r = 600 m/s2 (a wheel running into a lock) is held at the edge, 3.</p></html>"));
+  end FuzzyRateScale;
+
   model AutoBrakeMass "Auto-brake holding its preset deceleration on a point mass"
     extends LandingGear.Icons.TestCase;
     parameter LandingGear.Controllers.BrakingLaws.AutoBrakeLevel level =
