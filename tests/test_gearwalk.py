@@ -247,3 +247,50 @@ def test_gearwalk_flooded_runway_drag_and_grip(sim):
 def test_gearwalk_rejects_negative_water_depth(sim):
     with pytest.raises(SimulationFailed, match="waterDepth must be >= 0"):
         sim("LandingGear.Examples.GearWalkBraking", stop_time=0.1, params={"waterDepth": -0.01})
+
+
+def _brake_loop_phase_crossover(a, kp, kd, td=0.01, wn=2 * math.pi * 40, zeta=0.7, tu=0.02):
+    """Lowest frequency [Hz] at which the linearised brake loop reaches -180 degrees: controller
+    kp + kd s/(td s + 1) (speed difference -> anti-skid voltage), servo valve (eq. 19), line (eq. 20)
+    and the braked wheel, a lag 1/(s + a) in the wheel speed (a = N mu'(s) R^2 / (J v), the tyre's
+    slip stiffness); the static gains do not move the phase."""
+    f = np.linspace(2.0, 60.0, 58001)
+    s = 2j * np.pi * f
+    loop = (kp + kd * s / (td * s + 1)) * wn**2 / (s**2 + 2 * zeta * wn * s + wn**2) / (tu * s + 1) / (s + a)
+    phase = np.unwrap(np.angle(loop))
+    return float(f[np.argmax(phase < -np.pi)])
+
+
+@pytest.mark.parametrize("kde", [0.01, 0.1])
+def test_gearwalk_fuzzy_cycle_at_the_linear_phase_crossover(kde):
+    """PBM + fuzzy law, dry runway, Co-Simulation: the brake cycle (the command saturating at zero
+    pressure) runs at the frequency where the linearised loop has a phase of -180 degrees (a
+    describing-function estimate: saturation adds no phase). Hand estimate at the operating point of
+    4-7 s: controller kp = Kc Kp + Ke Ku k = 0.5 + 4.5 k, kd = Kc KD + Kde Ku k = 0.02 + 1.5 Kde k,
+    with k = 0.61 the slope of the Table 2 surface at the origin (Gaussian sigma 0.5, exact centroid);
+    wheel lag a = N mu'(s) R^2/(J v) with the dry magic formula mu = 0.8 sin(1.5344 atan(14.0326 s))
+    (eq. 5a) at the mean slip, load and speed of the run. Kde = 0.01 s2/m (default) against the former
+    0.1 s2/m, which saturated e' inside the cycle and ran it faster."""
+    from landinggear.run import run
+
+    model = "LandingGear.Examples.GearWalkBraking"
+    r = run(model, {"law": "pbmFuzzy", "pbmFuzzy.Kde": kde}, stop_time=7.0, output_interval=5e-4,
+            record=["brakePressure", "slip", "wheel.N", "leg.vAxle", "rollingRadius"], interface="cs")
+    assert r.status == "ok", r.error
+    t = np.asarray(r.time)
+    w = (t > 4) & (t < 7)
+    p = np.asarray(r.values["brakePressure"])[w]
+    spectrum = np.abs(np.fft.rfft((p - p.mean()) * np.hanning(p.size)))
+    freqs = np.fft.rfftfreq(p.size, 5e-4)
+    f_cycle = float(freqs[1 + np.argmax(spectrum[1:])])
+    s0 = float(np.median(np.asarray(r.values["slip"])[w]))
+    n_load = float(np.mean(np.asarray(r.values["wheel.N"])[w]))
+    v = float(np.mean(np.asarray(r.values["leg.vAxle"])[w]))
+    radius = float(np.asarray(r.values["rollingRadius"])[-1])
+    b, c, d = 14.0326, 1.5344, 0.8
+    mu_slope = d * math.cos(c * math.atan(b * s0)) * c * b / (1 + (b * s0) ** 2)
+    a = n_load * mu_slope * radius**2 / (10.0 * v)
+    k = 0.61
+    f_lin = _brake_loop_phase_crossover(a, 0.5 + 4.5 * k, 0.02 + 1.5 * kde * k)
+    assert f_cycle == pytest.approx(f_lin, rel=0.1)
+    assert (f_cycle < 27.0) if kde == 0.01 else (f_cycle > 28.0)

@@ -234,7 +234,8 @@ icy), at the price of frequent reference resets on a dry runway (slip near 0.06)
 the universe. In <code>Examples.GearWalkBraking</code> the speed difference moves at |e'| = 35-60
 m/s2 (median and 90th percentile, 3-8 s, every runway) in the regulation cycle, while a wheel
 running into a lock at full pressure decelerates at several hundred m/s2 (27.7 kN.m of brake torque at
-pMax against 13 kN.m of dry tyre torque, on J = 10 kg.m2 and R = 0.36 m: 530 m/s2). With
+pMax against 13 kN.m of dry tyre torque, 0.8 N R with N = 42.5 kN, on J = 10 kg.m2 and R = 0.384 m:
+560 m/s2). With
 <code>Kde</code> = 0.01 the edge of the universe (3, PB) is at 300 m/s2: the cycle stays within the
 sets NS..PS and e' reaches the outer sets only when the wheel runs into a lock. The former 0.1 s2/m
 put the edge at 30 m/s2, below the cycle's own rates: e' sat on the universe's edge 7 % (dry) to 39 %
@@ -243,22 +244,26 @@ action of Kde*Ku = 0.15 V per m/s2 and sharpened the cycle (30 Hz on the dry run
 integrator steps in the 30 s experiment). Ke (the edge at 1 m/s; the cycle's |e| is below 0.86 m/s
 99 % of the time) and Ku are unchanged: Ku = 1.5 V is what keeps the wheel rolling on the flooded
 runway (with Ku = 1 V it locks there, slip 0.39-0.49; dry, wet and icy stop with Ku = 1 V too).</p>
-<p>The cycle. Near e = e' = 0 the rule base has a slope of about one output unit per input unit, so the
-fuzzy term adds a proportional gain of about Ke*Ku = 4.5 V per m/s of speed difference to the PBM's
-Kc*Kp = 0.5; that loop, closed through the 40 Hz servo valve, the 20 ms line and the wheel (phase
--180 degrees near 14.5 Hz for the valve, the line and the wheel's integration), cycles until the
-command saturates at zero pressure. It is this cycle that keeps the wheel rolling on the wet and icy
+<p>The cycle. At e = e' = 0 the rule base has a slope of 0.61 output units per input unit in each
+input (sigma = 0.5, exact centroid; 0.77 at e = 1), so the fuzzy term adds a proportional gain of
+0.61*Ke*Ku = 2.7 V per m/s of speed difference to the PBM's Kc*Kp = 0.5, and a derivative gain of
+0.61*Kde*Ku to its Kc*KD = 0.02 V.s/m. That loop, closed through the 40 Hz servo valve (eq. 19), the
+20 ms line (eq. 20) and the wheel (a lag 1/(s + a) in the wheel speed, a = N mu'(s) R^2/(J v) from the
+tyre's slip stiffness), cycles until the command saturates at zero pressure, at the frequency where
+its linearisation has a phase of -180 degrees: on the dry runway at 4-7 s (a = 86 1/s) 26.2 Hz
+against the 25.3 Hz of the cycle (Kde = 0.1: 30.8 Hz against 29.7 Hz), a check in
+<code>tests/test_gearwalk.py</code>. It is this cycle that keeps the wheel rolling on the wet and icy
 runways (a_r = 6.3 m/s2 is above their peak-friction deceleration: each release lets the wheel overtake
 the eq. 14 reference, which resets it): in a scan of Ke 1-4 s/m, Kde 0-0.05 s2/m, Ku 0.5-1.5 V every
 setting that stops on the icy runway cycles at 17-26 Hz, and every setting without the cycle locks the
 wet wheel. Seed 002 reports 1-2 Hz for its law (Fig. 11d), whose gains and membership functions are not
 published; that is not reached with this rule base and reference. Results with <code>Kde</code> = 0.01
 (Co-Simulation FMU, against 0.1): dry stop 14.7 s (17.4 s), mean slip 0.059 (0.043), gear-walk
-amplitude 1.37 mm (1.13 mm), cycle about 23 Hz (30 Hz); wet 29.4 s (31.8 s), icy 48.3 s (50.5 s),
+amplitude 1.37 mm (1.13 mm), cycle 25 Hz (30 Hz); wet 29.4 s (31.8 s), icy 48.3 s (50.5 s),
 flooded 47.1 s (49.9 s).</p>
 <p>Cost of a simulation. Each cycle has two mode events (<code>e1 &gt; 0</code>), and the min/max of the
 rule base (Mamdani min implication and max aggregation, as published) put kinks into the command that
-reach the servo valve unfiltered; CVODE needs about 150 steps per cycle. In the 30 s experiment that is
+reach the servo valve unfiltered; CVODE needs 150-200 steps per cycle. In the 30 s experiment that is
 59000 steps on the dry runway, 146000 wet, 139000 icy (163000, 265000, 200000 with Kde = 0.1). Neither
 CVODE's own settings help (maximum order 3 or 4, refactorisation at a larger change of the step size)
 nor leaving the mode events to the error control (noEvent: 4 % more steps, 14 % rejected), nor

@@ -192,7 +192,7 @@ the constant reference gap makes the slip large and the wheel locks just before 
 is positive; the brake torque then cycles, every release lets the wheel spin up above the reference,
 which resets it to the aircraft speed (eq. 14), and the slip stays near 0.06 instead of the published
 0.15 (not reproduced: the membership functions of Fig. 10 and the gains are not published). This law
-is a limit cycle (about 23 Hz on the dry runway; Fig. 11d: 1-2 Hz): its numbers depend on the
+is a limit cycle (25 Hz on the dry runway; Fig. 11d: 1-2 Hz): its numbers depend on the
 integrator; its peak acceleration after 2 s comes from the last second of the stop (below about 3 m/s
 the wheel locks and releases), 46 m/s2 in Co-Simulation. Weaker fuzzy gains raise the dry-runway slip only to about 0.11
 before the wet-runway wheel locks (<code>GearWalkData</code> has the scan): in the middle of the stop the
