@@ -5,6 +5,10 @@ package AntiSkid "Slip-ratio anti-skid controllers (seed 001, seed 000 fig. 5.21
   block SlipController "Slip-ratio PID anti-skid controller with pilot-reaction delay (seed 001 §2-§4, seed 000 fig. 5.21)"
     extends LandingGear.Control.Interfaces.Block;
     parameter LandingGear.Units.SlipRatio slipSetpoint = 0.14 "slip-ratio set point (0 < . < 1)";
+    parameter LandingGear.Units.SlipRatio slipMax = 1
+      "largest slip the loop holds: the stable side of the tyre's friction peak (1: no limit; 0 < . <= 1)";
+    final parameter LandingGear.Units.SlipRatio slipTarget = min(slipSetpoint, slipMax)
+      "slip the loop holds: the set point, limited to slipMax";
     parameter LandingGear.Units.Time tTouchdown = 0 "time of touchdown";
     parameter LandingGear.Units.Time pilotDelay = 1 "pilot reaction time: control starts pilotDelay after touchdown (>= 0)";
     parameter Real kp(unit="1") = 10 "proportional gain: valve command per unit slip error (> 0)";
@@ -20,7 +24,7 @@ package AntiSkid "Slip-ratio anti-skid controllers (seed 001, seed 000 fig. 5.21
     LandingGear.Control.Interfaces.BooleanOutput active "true while the anti-skid control acts"
       annotation (Placement(transformation(extent={{100,-70},{120,-50}})));
     parameter Real Nd(unit="1") = 10 "derivative filter: time constant Td/Nd (> 0)";
-    LandingGear.Units.SlipRatio slipError "slipSetpoint - slip while active, else 0";
+    LandingGear.Units.SlipRatio slipError "slipTarget - slip while active, else 0";
     Real I(start=0, fixed=true) "integral part (slip units)";
     Real D "derivative part (slip units)";
     Real yUnlimited "kp*(slipError + I + D) before the limit";
@@ -28,6 +32,7 @@ package AntiSkid "Slip-ratio anti-skid controllers (seed 001, seed 000 fig. 5.21
     Real xD(start=0, fixed=true) "state of the derivative filter (follows the slip)";
   initial equation
     assert(slipSetpoint > 0 and slipSetpoint < 1, getInstanceName() + ": slipSetpoint must be in (0, 1), got " + String(slipSetpoint));
+    assert(slipMax > 0 and slipMax <= 1, getInstanceName() + ": slipMax must be in (0, 1], got " + String(slipMax));
     assert(pilotDelay >= 0, getInstanceName() + ": pilotDelay must be >= 0, got " + String(pilotDelay));
     assert(kp > 0, getInstanceName() + ": kp must be > 0, got " + String(kp));
     assert(not withI or Ti > 0, getInstanceName() + ": Ti must be > 0, got " + String(Ti));
@@ -35,7 +40,7 @@ package AntiSkid "Slip-ratio anti-skid controllers (seed 001, seed 000 fig. 5.21
     assert(Nd > 0, getInstanceName() + ": Nd must be > 0, got " + String(Nd));
   equation
     active = time >= tTouchdown + pilotDelay;
-    slipError = if active then slipSetpoint - slip else 0;
+    slipError = if active then slipTarget - slip else 0;
     if Td > 0 then
       der(xD) = (slip - xD)*Nd/Td;
       D = if active then -Nd*(slip - xD) else 0;
@@ -57,7 +62,7 @@ valve based on the error signal between the system slip and the set point after 
 waiting, corresponding to the pilot's reaction time\" (&sect;2), a PID in the bond-graph version
 (&sect;4); the block diagram is seed 000 fig. 5.21 (SR, kp, kd, ki, I_abs).</p>
 <pre>  active = time &ge; tTouchdown + pilotDelay
-  e      = slipSetpoint - slip                  (while active, else 0)
+  e      = min(slipSetpoint, slipMax) - slip    (while active, else 0)
   y      = kp*(e + I + D) limited to &plusmn;uMax   (while active),   y = uOff before
   der(I) = (e + (y - y_unlimited)/kp)/Ti        (withI)
   D      = -Td*s/(1 + s*Td/Nd)*slip             (Td &gt; 0)</pre>
@@ -69,6 +74,28 @@ filtered with Td/Nd) are optional (<code>withI</code>, <code>Td</code>). Before 
 held at zero, so the controller starts from rest. (The equations are written out here rather than
 instantiating <code>Control.Components.PID</code>: with the PID block inside the wheel loop rumoca 0.10.2 failed
 to initialise the model.)</p>
+<p><b>Set point beyond the friction peak.</b> Past the peak of the tyre's mu-slip curve more slip
+gives less friction (seed 000 &sect;5.15): the wheel's own slip dynamics are then unstable, the
+wheel runs towards lock, and no set point there can be held. Linearised about a slip s0 (aircraft
+speed V, normal load N, wheel inertia J, rolling radius R):</p>
+<pre>  d(delta s)/dt = (R/(J*V))*(delta T_brake - N*R*mu'(s0)*delta s)</pre>
+<p>the ground gives the wheel a restoring rate N*R^2*mu'(s0)/(J*V) that vanishes at the peak and
+turns negative beyond it. With the servo valve integrating the command into the brake pressure, the
+proportional loop is then a double integrator with a lag: seed 001's controller with the set point
+0.149 on the wet runway (peak 0.131) goes into a limit cycle between slip 0.06 and 0.28 at 4 Hz for
+the whole stop, the valve at its full opening half of each period (14700 CVODE steps in 10 s
+against 800 when the set point is on the stable side). A real anti-skid does not hold a slip past the
+peak: it detects the incipient skid (wheel deceleration, the mu-slip slope) and releases the brake
+to the slip of the peak or below (seed 000 &sect;5.16, seed 001 &sect;1). Here the set point is limited
+to <code>slipMax</code>, which the brake channels set to <code>(1 - peakMargin)*slipPeak</code> of
+their tyre's own curve (<a href=\"modelica://LandingGear.Tyres.FrictionCurve\">FrictionCurve</a>
+<code>slipPeak</code>: the controller knows the runway condition, as from the runway recognition of an
+adaptive anti-skid). At the default margin 0.1 the friction given up is second order in the
+margin (mu* - mu((1 - m)*s*) &asymp; 0.5*c2*c3*(m*s*)^2 for the Burckhardt law): at m = 0.1, 0.18 % of
+the peak on dry (mu 1.1679 at slip 0.1530 against 1.1700 at 0.1700), 0.15 % on wet (0.8002 at 0.1178
+against 0.8013 at 0.1308), while mu' stays positive (0.26 dry, 0.19 wet), so the loop is damped.
+Set points on the stable side are not changed (<code>min</code>: the published cases of seed 001,
+0.08-0.15 on dry, 0.08 on wet, 0.03 on snow, are below the limits 0.153, 0.118, 0.054).</p>
 </html>"));
   end SlipController;
 

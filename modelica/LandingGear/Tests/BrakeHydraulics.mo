@@ -90,6 +90,63 @@ whole R is in front of the volume: time constant 1e-3 s.</p></html>"));
 y = -1 for t &lt; 1 s; after 1 s y = kp*(0.14 - 0.1) = 0.4.</p></html>"));
   end SlipControllerDelay;
 
+  model SlipControllerLimit "Anti-skid controller with a set point above slipMax: the loop holds slipMax"
+    extends LandingGear.Icons.TestCase;
+    LandingGear.Controllers.AntiSkid.SlipController controller(slipSetpoint=0.2, slipMax=0.15, pilotDelay=0, kp=10)
+      "controller, set point 0.2 limited to 0.15"
+      annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
+  equation
+    controller.slip = 0.1;
+    annotation (experiment(StopTime=1, Interval=0.01), Documentation(info="<html><p>Slip 0.1 held, set
+point 0.2 above slipMax = 0.15: y = kp*(min(0.2, 0.15) - 0.1) = 0.5 (without the limit 1, the valve's
+full opening).</p></html>"));
+  end SlipControllerLimit;
+
+  model SlipPeakWet "Bond-graph brake channel on the wet runway at constant speed, slip set point beyond the friction peak: the slip settles below the peak"
+    extends LandingGear.Icons.TestCase;
+    parameter LandingGear.Units.SlipRatio slipSetpoint = 0.149 "set point, above the wet runway's peak slip 0.1308";
+    parameter Real peakMargin(unit="1") = 0.1 "margin of the set-point limit below the peak";
+    parameter LandingGear.Units.Velocity v = 40 "aircraft speed, held";
+    parameter LandingGear.Units.Force N = 25000 "normal force on the tyre";
+    final parameter LandingGear.Units.SlipRatio slipPeakExpected = log(0.857*33.822/0.347)/33.822
+      "closed form: peak of the wet Burckhardt curve, ln(c1*c2/c3)/c2 = 0.130839";
+    LandingGear.BrakeHydraulics.BondGraphBrakeChannel ch(runway=LandingGear.Tyres.Friction.RunwayCondition.wet,
+      slipSetpoint=slipSetpoint, peakMargin=peakMargin, pilotDelay=0.2, dPiston=2e5)
+      "one wheel of AntiSkidLandingBondGraph (seed 001 parameters)"
+      annotation (Placement(transformation(origin={0,0}, extent={{-20,-20},{20,20}})));
+    LandingGear.BondGraph.Se supply(e0=2.07e7) "3000 psi supply"
+      annotation (Placement(transformation(origin={-60,10}, extent={{10,-10},{-10,10}})));
+    LandingGear.BondGraph.Se ret(e0=ch.pReturn) "return"
+      annotation (Placement(transformation(origin={-60,-30}, extent={{10,-10},{-10,10}})));
+    LandingGear.BondGraph.Sf ground(f0=v) "axle speed held at v"
+      annotation (Placement(transformation(origin={60,0}, extent={{-10,-10},{10,10}})));
+    discrete Integer nReversal(start=0, fixed=true) "reversals of the valve command (sign changes of controller.y) after the control starts";
+    LandingGear.Units.FrictionCoefficient mu "tyre friction coefficient";
+    Boolean opening "valve command towards the supply (controller.y > 0)";
+  equation
+    ch.N = N;
+    ch.v = v;
+    mu = ch.tyreContact.curve.y;
+    opening = ch.controller.y > 0;
+    when ch.active and change(opening) then
+      nReversal = pre(nReversal) + 1;
+    end when;
+    connect(supply.port, ch.supply) annotation (Line(points={{-50,10},{-20,10}}, color={255,170,0}));
+    connect(ret.port, ch.ret) annotation (Line(points={{-50,-30},{-30,-30},{-30,-10},{-20,-10}}, color={255,170,0}));
+    connect(ground.port, ch.axle) annotation (Line(points={{50,0},{20,0}}, color={255,170,0}));
+    annotation (experiment(StopTime=4, Interval=0.002), Documentation(info="<html>
+<p>One channel of <a href=\"modelica://LandingGear.Examples.AntiSkidLandingBondGraph\">AntiSkidLandingBondGraph</a>
+on the wet runway at a held speed of 40 m/s and normal force 25 kN, the control starting at 0.2 s,
+with the set point 0.149 of the robustness sweep's slow run: above the peak of the wet curve,
+s* = ln(c1*c2/c3)/c2 = ln(0.857*33.822/0.347)/33.822 = 0.130839 (mu* = 0.80134). The controller holds
+min(0.149, 0.9*s*) = 0.117755, where mu = 0.80017 (0.15 % below the peak) and
+d(mu)/d(slip) = c1*c2*exp(-c2*s) - c3 = 0.193 &gt; 0: the loop is damped, the slip settles there
+(within 2e-3: the proportional loop leaves slip error y/kp with the small valve command that holds
+the pressure), and the valve command reverses a few times while it settles (nReversal). Without the
+limit the set point lies where d(mu)/d(slip) &lt; 0 and the loop goes into a limit cycle of slip
+0.06-0.28, reversing at about 8 times a second.</p></html>"));
+  end SlipPeakWet;
+
   model BadGap "Brake actuator with a negative gap must be rejected"
     extends LandingGear.Icons.TestCase;
     LandingGear.Hydraulic.Sources.PressureSource source(p=1e6) "pressure"

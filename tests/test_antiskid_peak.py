@@ -1,0 +1,115 @@
+"""Anti-skid set point beyond the runway's friction peak (issue 9: AntiSkidLandingBondGraph dry/wet
+failed the 10 x median rule of `make robust` in ME at 15.1).
+
+Past the peak of the tyre's mu-slip curve more slip gives less friction, so the wheel's slip dynamics
+are unstable there (seed 000 section 5.15). With the wet runway's peak at slip 0.1308, the set point
+0.149 of the sweep's slow run put seed 001's proportional loop into a limit cycle between slip 0.06
+and 0.28 for the whole stop, the valve at full opening half of each period (14672 CVODE steps in
+10.4 s against 794 for a set point of 0.062). SlipController now holds min(slipSetpoint, slipMax), and
+the brake channels set slipMax = (1 - peakMargin)*slipPeak of their own tyre curve
+(Tyres.FrictionCurve.slipPeak, closed forms below).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+fmpy = pytest.importorskip("fmpy")
+from fmpy import simulate_fmu  # noqa: E402
+
+H = "LandingGear.Tests.BrakeHydraulics."
+INTERFACES = ("CoSimulation", "ModelExchange")
+WET = (0.857, 33.822, 0.347)  # Burckhardt c1, c2, c3 of the wet runway (seed 001 eq. 2)
+MARGIN = 0.1
+
+
+def burckhardt(s: float, c1: float, c2: float, c3: float) -> float:
+    return c1 * (1 - math.exp(-c2 * s)) - c3 * s
+
+
+def burckhardt_peak(c1: float, c2: float, c3: float) -> float:
+    """d(mu)/ds = c1*c2*exp(-c2*s) - c3 = 0."""
+    return math.log(c1 * c2 / c3) / c2
+
+
+def test_wet_peak_and_limit_closed_form():
+    s_peak = burckhardt_peak(*WET)
+    assert s_peak == pytest.approx(0.130839, abs=1e-6)
+    s_hold = (1 - MARGIN) * s_peak
+    assert s_hold == pytest.approx(0.117755, abs=1e-6)
+    # the friction given up at the limit: 0.15 % of the peak, the slope still positive (the loop damped)
+    assert 1 - burckhardt(s_hold, *WET) / burckhardt(s_peak, *WET) == pytest.approx(1.461e-3, rel=1e-3)
+    c1, c2, c3 = WET
+    assert c1 * c2 * math.exp(-c2 * s_hold) - c3 == pytest.approx(0.1932, abs=1e-4)
+
+
+@pytest.fixture(scope="module")
+def limit_fmu(fmu_of):
+    return str(fmu_of(H + "SlipControllerLimit"))
+
+
+@pytest.mark.parametrize("fmi_type", INTERFACES)
+def test_controller_holds_slip_max(limit_fmu, fmi_type):
+    """Set point 0.2 above slipMax 0.15, slip 0.1 held: y = kp*(0.15 - 0.1) = 0.5, not the 1 of 0.2."""
+    res = simulate_fmu(limit_fmu, fmi_type=fmi_type, output=["controller.y", "controller.slipTarget"])
+    assert res["controller.slipTarget"][-1] == pytest.approx(0.15, rel=1e-12)
+    assert res["controller.y"][-1] == pytest.approx(10 * (0.15 - 0.1), rel=1e-9)
+
+
+def test_controller_rejects_bad_slip_max(limit_fmu):
+    messages = []
+    with pytest.raises(Exception, match="ExitInitializationMode"):
+        simulate_fmu(limit_fmu, fmi_type="CoSimulation", start_values={"controller.slipMax": 0.0},
+                     logger=lambda env, name, status, category, message: messages.append(message))
+    assert any(b"controller: slipMax must be in (0, 1], got 0" in m for m in messages), messages
+
+
+@pytest.fixture(scope="module")
+def peak_fmu(fmu_of):
+    return str(fmu_of(H + "SlipPeakWet"))
+
+
+def _run_peak(fmu, fmi_type, **start):
+    return simulate_fmu(fmu, fmi_type=fmi_type, start_values=start, output_interval=0.002, timeout=60,
+                        output=["ch.slip", "ch.controller.y", "ch.controller.slipTarget", "mu", "nReversal",
+                                "slipPeakExpected", "ch.tyreContact.curve.slipPeak"])
+
+
+def _window(res, name, a, b):
+    t = res["time"]
+    return res[name][(t >= a) & (t <= b)]
+
+
+@pytest.mark.parametrize("fmi_type", INTERFACES)
+def test_set_point_beyond_peak_settles_below_peak(peak_fmu, fmi_type):
+    """One wet channel at 40 m/s, set point 0.149 > peak 0.1308: the slip settles at 0.9*peak.
+
+    Before (set point held at 0.149 where d(mu)/ds < 0): a limit cycle of slip 0.054-0.289 with 9-10
+    reversals of the valve command a second from 1 s to 4 s, slip 0.26 at 4 s. Now the oscillation
+    decays (slip range 0.101-0.135 in the first second after the rise, 0.117-0.119 in the third) and the slip
+    ends within 2e-4 of 0.117755 (the proportional loop's error y/kp with y 1e-3)."""
+    res = _run_peak(peak_fmu, fmi_type)
+    s_peak = burckhardt_peak(*WET)
+    assert res["ch.tyreContact.curve.slipPeak"][-1] == pytest.approx(s_peak, rel=1e-9)
+    assert res["slipPeakExpected"][-1] == pytest.approx(s_peak, rel=1e-12)
+    target = (1 - MARGIN) * s_peak
+    assert res["ch.controller.slipTarget"][-1] == pytest.approx(target, rel=1e-9)
+    assert res["time"][-1] == pytest.approx(4.0)
+    assert res["ch.slip"][-1] == pytest.approx(target, abs=2e-4)
+    late = _window(res, "ch.slip", 3.0, 4.0)
+    assert late.max() - late.min() < 5e-3  # settled (before: 0.235)
+    assert late.max() < s_peak  # on the stable side of the peak
+    assert res["mu"][-1] == pytest.approx(burckhardt(target, *WET), rel=1e-3)
+    # the valve never goes to its full opening once settled (before: at -1 or +1 in every period)
+    assert np.abs(_window(res, "ch.controller.y", 2.0, 4.0)).max() < 0.5
+
+
+@pytest.mark.parametrize("fmi_type", INTERFACES)
+def test_set_point_below_peak_unchanged(peak_fmu, fmi_type):
+    """A set point on the stable side (0.1) is held as it is: the limit does not act."""
+    res = _run_peak(peak_fmu, fmi_type, slipSetpoint=0.1)
+    assert res["ch.controller.slipTarget"][-1] == pytest.approx(0.1, rel=1e-12)
+    assert res["ch.slip"][-1] == pytest.approx(0.1, abs=1e-3)
