@@ -74,6 +74,46 @@ def test_pad_at_rest_clamp_force_and_one_switch(rest_fmu, fmi_type, dp, in_conta
         assert stroke == pytest.approx(GAP, abs=1e-7)
 
 
+def cvode_state_events(monkeypatch) -> list:
+    """Patch fmpy's CVODE driver to count the state events it finds (roots of the event indicators):
+    a one-element list, its count so far."""
+    import fmpy.sundials as sundials
+
+    count = [0]
+    step = sundials.CVodeSolver.step
+
+    def counting_step(self, t, t_next):
+        state_event, roots, t_ret = step(self, t, t_next)
+        count[0] += bool(state_event)
+        return state_event, roots, t_ret
+
+    monkeypatch.setattr(sundials.CVodeSolver, "step", counting_step)
+    return count
+
+
+@pytest.mark.parametrize("p, n_switch", [(P_RETURN, 0), (P_CONTACT - 2e4, 0), (P_CONTACT + 1e5, 1)],
+                         ids=["vented-on-stop", "below", "above"])
+def test_pad_off_the_discs_fires_no_events(rest_fmu, monkeypatch, p, n_switch):
+    """Off the discs fHeld = dBody*vPatch rests near 0 (vented: the piston on its retracted stop, as
+    before the anti-skid starts in AntiSkidLandingBondGraph). With fHeld >= 0 as a relation of its own
+    it crossed zero at every sign change of the integration error: vented for 3 s, fmpy's CVODE found
+    1922 state events (rtol 1e-4; 489 at 1e-6) and the Co-Simulation FMU logged 285 events; in the
+    sweep's wet run 712 events in the first second, 19 x the median CPU time. Written as one relation
+    min(kContact*(xPatch - gap), fHeld) >= 0 the switch function stays near -5e4 N there: 0 state
+    events, and the closing above the contact pressure is its one event."""
+    count = cvode_state_events(monkeypatch)
+    res = simulate_fmu(rest_fmu, fmi_type="ModelExchange", start_values={"pTest": p}, timeout=60,
+                       output=["nSwitch", "ch.stroke"])
+    assert res["time"][-1] == pytest.approx(3.0)
+    assert res["nSwitch"][-1] == n_switch
+    assert count[0] == n_switch  # old: 1922, 4, 5
+    if p == P_RETURN:  # on the retracted stop: the preload F0 against the stop stiffness kContact
+        assert res["ch.stroke"][-1] == pytest.approx(-F0 / (K_SPRING + K_CONTACT), rel=1e-6)
+    res, n_events = events_logged(rest_fmu, "CoSimulation", start_values={"pTest": p}, output=["nSwitch"])
+    assert res["nSwitch"][-1] == n_switch
+    assert n_events <= 1 + n_switch  # the initial event and the closing (old: 285, 5, 6)
+
+
 @pytest.mark.timeout(300)
 @pytest.mark.parametrize("fmi_type", INTERFACES)
 def test_pad_driven_across_contact_switches_twice_per_period(driven_fmu, fmi_type):

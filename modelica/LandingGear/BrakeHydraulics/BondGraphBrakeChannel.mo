@@ -203,10 +203,11 @@ equation
   // forward (fHeld = dBody*vPatch >= 0 while free).
   der(xPatch) = vPatch;
   fHeld = kContact*bodyStiffness.q + dBody*jPiston.f;
-  // one relation per switch function, its threshold set by the mode (a relation that only matters in
-  // the other mode must not fire events either: in contact xPatch stands still within the solver's
-  // error of gap, and fHeld rests near 0 while the pad touches lightly)
-  inContact = xPatch >= (if pre(inContact) then 0 else gap) and fHeld >= (if pre(inContact) then -fRelease else 0);
+  // one relation, one switch function: a >= 0 and b >= 0 written as min(a, b) >= 0 with the thresholds
+  // set by the mode (in contact xPatch stands still within the solver's error of gap, and fHeld rests
+  // near 0 while the pad touches lightly; off the discs fHeld = dBody*vPatch rests near 0 while the
+  // vented piston stands on its stop, and min(a, b) stays at kContact*(xPatch - gap) < 0 there)
+  inContact = noEvent(min(kContact*(xPatch - (if pre(inContact) then 0 else gap)), fHeld - (if pre(inContact) then -fRelease else 0))) >= 0;
   vPatch = if inContact then 0 else fHeld/dBody;
   contactPatch.u = -vPatch;
   fClamp = if inContact then noEvent(max(0, bodyNode.e)) else 0;
@@ -327,10 +328,17 @@ defaults) switches on every sign change of the integration error of <code>fHeld<
 slowly across that pressure (<code>Tests.Switching.PadContactDriven</code>, 5 s, 10 physical
 switches) fmpy's CVODE made 47419 switches in the first 0.5 s, and the Co-Simulation FMU with its
 Jacobian kept across events 28012. With the band a resting patch switches once, and the driven case
-10 times in either interface. Each switch function is one relation whose threshold the mode sets
-(<code>xPatch &gt;= (if pre(inContact) then 0 else gap)</code>, <code>fHeld &gt;= (if pre(inContact)
-then -fRelease else 0)</code>), so a relation that only matters in the other mode fires no events
-either (in contact xPatch stands still within the solver's error of gap). Error of the band: while the body pulls by less than <code>fRelease</code> the patch stays on
+10 times in either interface. The two conditions are one relation, one switch function, whose
+thresholds the mode sets:</p>
+<pre>  inContact = min(kContact*(xPatch - (if pre(inContact) then 0 else gap)),
+                  fHeld - (if pre(inContact) then -fRelease else 0)) &gt;= 0</pre>
+<p>(min(a, b) &ge; 0 is a &ge; 0 and b &ge; 0, the same law). A condition that only matters in the
+other mode fires no events: in contact xPatch stands still within the solver's error of gap; off the
+discs, while the vented piston stands on its retracted stop before the anti-skid starts, fHeld =
+dBody*vPatch rests near 0, and as a relation of its own (<code>fHeld &gt;= 0</code>) it crossed zero
+at every sign change of the integration error: 712 events in the first second of the wet run of the
+robustness sweep (set point 0.062, fmpy's CVODE at rtol 1e-6; 1.13 s of CPU, 19 times the sweep's median),
+where min(a, b) stays at kContact*(xPatch - gap), about -5e4 N. Error of the band: while the body pulls by less than <code>fRelease</code> the patch stays on
 the discs and the piston is held by that tension (its position error is at most
 <code>fRelease/kContact</code> = 0.2 &micro;m, the clamp force max(0, e_body) is 0 and exact); the
 release comes later by <code>fRelease</code>/(rate of fall of the body force), 7 &micro;s in an
