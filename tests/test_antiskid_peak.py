@@ -113,3 +113,39 @@ def test_set_point_below_peak_unchanged(peak_fmu, fmi_type):
     res = _run_peak(peak_fmu, fmi_type, slipSetpoint=0.1)
     assert res["ch.controller.slipTarget"][-1] == pytest.approx(0.1, rel=1e-12)
     assert res["ch.slip"][-1] == pytest.approx(0.1, abs=1e-3)
+
+
+BURCKHARDT = {1: (1.2801, 23.99, 0.52), 2: (0.857, 33.822, 0.347), 3: (0.1946, 94.129, 0.0646), 4: (0.05, 306.39, 0.0)}
+MAGIC = {1: (14.0326, 1.5344), 2: (8.2098, 2.0192), 3: (16.67, 2.0), 4: (7.201788, 2.0875)}  # B, C (E = 0)
+
+
+def expected_slip_peak(law: int, runway: int) -> float:
+    """Burckhardt: ln(c1*c2/c3)/c2, or without a peak (ice, c3 = 0) the knee ln(100)/c2 where mu is
+    99 % of c1; magic formula: C*atan(B*s) = pi/2, s = tan(pi/(2C))/B."""
+    if law == 1:
+        c1, c2, c3 = BURCKHARDT[runway]
+        return burckhardt_peak(c1, c2, c3) if c3 > 0 else math.log(100) / c2
+    b, c = MAGIC[runway]
+    return math.tan(math.pi / (2 * c)) / b
+
+
+@pytest.mark.parametrize("law", [1, 2], ids=["burckhardt", "magicFormula"])
+@pytest.mark.parametrize("runway", [1, 2, 3, 4], ids=["dry", "wet", "snow", "ice"])
+def test_friction_curve_peak_slip(sim, law, runway):
+    """FrictionCurve.slipPeak against its closed form, and the curve (slip ramp 0..0.3 in steps of
+    3e-4, rumoca's simulator) is highest at the sample next to it (on the saturating ice curve mu is
+    99 % of c1 there)."""
+    res = sim("LandingGear.Tests.Tyres.FrictionPeak", params={"law": law, "runway": runway})
+    s_peak = expected_slip_peak(law, runway)
+    assert res.final("slipPeak") == pytest.approx(s_peak, rel=1e-9)
+    table = {(1, 1): 0.1700, (1, 2): 0.1308, (1, 3): 0.0600, (1, 4): 0.0150,
+             (2, 1): 0.1170, (2, 2): 0.1200, (2, 3): 0.0600, (2, 4): 0.1300}
+    assert s_peak == pytest.approx(table[law, runway], abs=1e-4)
+    slip, mu = res["slip"], res["curve.y"]
+    pos = slip >= 0
+    if law == 1 and runway == 4:
+        mu_knee = np.interp(s_peak, slip, mu)
+        assert mu_knee == pytest.approx(0.99 * 0.05, rel=2e-3)
+    else:
+        s_best = slip[pos][np.argmax(mu[pos])]
+        assert abs(s_best - s_peak) <= 3e-4 + 1e-9

@@ -138,8 +138,8 @@ equation
 <li><a href=\"modelica://LandingGear.Controllers.AntiSkid.SlipController\">SlipController</a>: slip
 set-point control starting <code>pilotDelay</code> (1&nbsp;s) after touchdown; the set point is limited to
 <code>(1 - peakMargin)*wheel.curve.slipPeak</code>, the stable side of the friction peak of the tyre's
-curve (0.153 dry, 0.118 wet, 0.054 snow with the Burckhardt law; see SlipController for why and for
-the friction given up, at most 0.18 %);</li>
+curve (0.153 dry, 0.118 wet, 0.054 snow, 0.0135 ice with the Burckhardt law; see SlipController for
+why and for the friction given up: at most 0.18 % where the curve has a peak, 1.6 % on ice);</li>
 <li><a href=\"modelica://LandingGear.BrakeHydraulics.ServoValve\">ServoValve</a> between the
 supply and return of its hydraulic system, and the actuator
 <a href=\"modelica://LandingGear.BrakeHydraulics.Line\">Line</a>;</li>

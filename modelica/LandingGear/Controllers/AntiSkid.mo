@@ -94,8 +94,12 @@ adaptive anti-skid). At the default margin 0.1 the friction given up is second o
 margin (mu* - mu((1 - m)*s*) &asymp; 0.5*c2*c3*(m*s*)^2 for the Burckhardt law): at m = 0.1, 0.18 % of
 the peak on dry (mu 1.1679 at slip 0.1530 against 1.1700 at 0.1700), 0.15 % on wet (0.8002 at 0.1178
 against 0.8013 at 0.1308), while mu' stays positive (0.26 dry, 0.19 wet), so the loop is damped.
-Set points on the stable side are not changed (<code>min</code>: the published cases of seed 001,
-0.08-0.15 on dry, 0.08 on wet, 0.03 on snow, are below the limits 0.153, 0.118, 0.054).</p>
+On ice, whose Burckhardt curve has no peak but saturates at c1 (slope 2e-7 at slip 0.06), the
+ground gives the wheel no restoring rate either and the wheel slid at slip 0.3-0.85 for most of
+the 60 s run; <code>slipPeak</code> is there the knee where mu reaches 99 % of c1 (slip 0.0150), and the
+limit 0.0135 gives up 1.6 % of the friction (mu' = 0.24). Set points on the stable side are not changed
+(<code>min</code>: the published cases of seed 001, 0.08-0.15 on dry, 0.08 on wet, 0.03 on snow, are
+below the limits 0.153, 0.118, 0.054).</p>
 </html>"));
   end SlipController;
 

@@ -149,6 +149,25 @@ selects its constants by parameter bindings (for the FMU export), the functions 
 difference must be zero over the slip range -1..1 for every law and runway.</p></html>"));
   end FrictionCurveConsistency;
 
+  model FrictionPeak "Slip of the friction peak of FrictionCurve (slipPeak) against the curve itself"
+    extends LandingGear.Icons.TestCase;
+    parameter LandingGear.Tyres.Friction.RunwayCondition runway = LandingGear.Tyres.Friction.RunwayCondition.wet "runway";
+    parameter LandingGear.Tyres.Friction.FrictionLaw law = LandingGear.Tyres.Friction.FrictionLaw.burckhardt "law";
+    LandingGear.Tyres.FrictionCurve curve(law=law, runway=runway) "block under test"
+      annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
+    Real slip "slip ramp 0 .. 0.3";
+    Real slipPeak "curve.slipPeak";
+  equation
+    slip = 0.3*time;
+    curve.u = slip;
+    slipPeak = curve.slipPeak;
+    annotation (experiment(StopTime=1, Interval=0.001), Documentation(info="<html><p>Closed forms of
+<code>slipPeak</code>: Burckhardt ln(c1*c2/c3)/c2 (dry 0.1700, wet 0.1308, snow 0.0600), on ice (c3 = 0,
+no peak) the knee ln(100)/c2 = 0.0150 where mu = 0.99*c1; magic formula tan(pi/(2*C))/B (dry 0.1170,
+wet 0.1200, snow 0.0600, ice 0.1300). The curve y(slip) over the ramp is highest at the sample next to
+slipPeak (steps of 3e-4).</p></html>"));
+  end FrictionPeak;
+
   annotation (Documentation(info="<html><p>Verification models of the tyre friction laws, the wheel
 contact and the longitudinal aircraft; checked by <code>tests/test_tyres.py</code>.</p></html>"));
 end Tyres;

@@ -31,9 +31,9 @@ block FrictionCurve "Friction coefficient versus slip for a law and runway condi
   final parameter Real E(unit="1") = 0 "magic formula E (seed 002: 0)";
   final parameter Real slipPeak(unit="1") =
     if law == LandingGear.Tyres.Friction.FrictionLaw.burckhardt then
-      (if c3 > 0 then min(1.0, log(c1*c2/c3)/c2) else 1.0)
+      (if c3 > 0 then min(1.0, log(c1*c2/c3)/c2) else min(1.0, log(100)/c2))
     else (if C > 1 then min(1.0, tan(0.5*3.14159265358979/C)/B) else 1.0)
-    "slip of the friction peak of the curve (1 when it has none below slip 1)";
+    "slip of the friction peak of the curve (Burckhardt without a peak, c3 = 0: where mu reaches 99 % of c1)";
   final parameter Real wBurckhardt(unit="1") = if law == LandingGear.Tyres.Friction.FrictionLaw.burckhardt then 1 else 0
     "1 for the Burckhardt law, 0 for the magic formula (a Real weight, not a Boolean, so that the law can be changed without recompiling)";
 initial equation
@@ -54,8 +54,10 @@ constants are selected by parameter bindings (evaluated once, at initialization)
 suite checks that both give the same coefficients.</p>
 <p><code>slipPeak</code> is the slip of the friction peak, where d(mu)/d(slip) = 0 and beyond which
 more slip gives less friction (seed 000 &sect;5.15: the wheel then runs towards lock): for the
-Burckhardt law <code>ln(c1*c2/c3)/c2</code> (dry 0.170, wet 0.131, snow 0.060; ice, c3 = 0, has no
-peak: 1), for the magic formula with E = 0 the slip where C*atan(B*s) = pi/2,
+Burckhardt law <code>ln(c1*c2/c3)/c2</code> (dry 0.170, wet 0.131, snow 0.060). The ice curve (c3 = 0) has no
+peak: it saturates at c1, and beyond its knee more slip gives no more friction (d(mu)/d(slip) =
+c1*c2*exp(-c2*s) is 2e-7 at slip 0.06); there <code>slipPeak</code> is the slip at which mu reaches
+99 % of c1, <code>ln(100)/c2</code> = 0.0150. For the magic formula with E = 0 it is the slip where C*atan(B*s) = pi/2,
 <code>tan(pi/(2*C))/B</code> (dry 0.117, wet 0.120, snow 0.060, ice 0.130; C &le; 1 has no peak: 1).
 The anti-skid channels limit their slip set point to the stable side of it
 (<a href=\"modelica://LandingGear.Controllers.AntiSkid.SlipController\">SlipController</a>
