@@ -14,7 +14,6 @@ model AntiSkidBrakeChannel "One braked main wheel with its anti-skid loop: contr
   parameter LandingGear.Units.SlipRatio slipSetpoint = 0.14 "slip set point" annotation (Dialog(group="Anti-skid"));
   parameter LandingGear.Units.Time pilotDelay = 1 "control starts this long after touchdown" annotation (Dialog(group="Anti-skid"));
   parameter Real kp(unit="1") = 10 "controller gain" annotation (Dialog(group="Anti-skid"));
-  parameter Real peakMargin(unit="1") = 0.1 "the set point is limited to (1 - peakMargin) times the slip of the tyre's friction peak (0 <= . < 1)" annotation (Dialog(group="Anti-skid"));
   parameter Boolean withI = false "integral action" annotation (Dialog(group="Anti-skid"));
   parameter LandingGear.Units.Time Ti = 1 "integral time" annotation (Dialog(group="Anti-skid"));
   parameter LandingGear.Units.Time Td = 0 "derivative time" annotation (Dialog(group="Anti-skid"));
@@ -70,7 +69,7 @@ model AntiSkidBrakeChannel "One braked main wheel with its anti-skid loop: contr
     annotation (Placement(transformation(extent={{100,-90},{120,-70}})));
 
   LandingGear.Controllers.AntiSkid.SlipController controller(slipSetpoint=slipSetpoint,
-    slipMax=(1 - peakMargin)*wheel.curve.slipPeak, pilotDelay=pilotDelay, kp=kp, withI=withI, Ti=Ti, Td=Td) "anti-skid controller"
+    slipMax=wheel.curve.slipStable, pilotDelay=pilotDelay, kp=kp, withI=withI, Ti=Ti, Td=Td) "anti-skid controller"
     annotation (Placement(transformation(extent={{-80,60},{-60,80}})));
   LandingGear.BrakeHydraulics.ServoValve valve(w_n=w_n, zeta=zeta, qNom=qNom, dpNom=dpNom) "3-way servo valve"
     annotation (Placement(transformation(origin={-50,-30}, extent={{-10,-10},{10,10}})));
@@ -96,8 +95,6 @@ model AntiSkidBrakeChannel "One braked main wheel with its anti-skid loop: contr
     annotation (Placement(transformation(extent={{20,-78},{40,-58}})));
   LandingGear.Control.Sources.Constant noDragMoment(k=0) "no moment of the fluid drag on the wheel: a pressure drag on the tyre passes through the axle"
     annotation (Placement(transformation(extent={{56,-36},{66,-26}})));
-initial equation
-  assert(peakMargin >= 0 and peakMargin < 1, getInstanceName() + ": peakMargin must be in [0, 1), got " + String(peakMargin));
 equation
   wet.v = wheel.v;
   connect(wet.frictionRatio, wheel.frictionRatio) annotation (Line(points={{-17,-88},{-10,-88},{-10,-84},{52,-84},{52,-3},{60,-3}}, color={0,0,127}));
@@ -137,9 +134,10 @@ equation
 <ul>
 <li><a href=\"modelica://LandingGear.Controllers.AntiSkid.SlipController\">SlipController</a>: slip
 set-point control starting <code>pilotDelay</code> (1&nbsp;s) after touchdown; the set point is limited to
-<code>(1 - peakMargin)*wheel.curve.slipPeak</code>, the stable side of the friction peak of the tyre's
-curve (0.153 dry, 0.118 wet, 0.054 snow, 0.0135 ice with the Burckhardt law; see SlipController for
-why and for the friction given up: at most 0.18 % where the curve has a peak, 1.6 % on ice);</li>
+<code>wheel.curve.slipStable</code>, the stable side of the friction peak of the tyre's curve (0.1509
+dry, 0.1131 wet, 0.0457 snow, 0.0150 ice with the Burckhardt law; see SlipController for why, and
+<a href=\"modelica://LandingGear.Tyres.FrictionCurve\">FrictionCurve</a> for the friction given up,
+0.2-1 %);</li>
 <li><a href=\"modelica://LandingGear.BrakeHydraulics.ServoValve\">ServoValve</a> between the
 supply and return of its hydraulic system, and the actuator
 <a href=\"modelica://LandingGear.BrakeHydraulics.Line\">Line</a>;</li>

@@ -87,19 +87,17 @@ the whole stop, the valve at its full opening half of each period (14700 CVODE s
 against 800 when the set point is on the stable side). A real anti-skid does not hold a slip past the
 peak: it detects the incipient skid (wheel deceleration, the mu-slip slope) and releases the brake
 to the slip of the peak or below (seed 000 &sect;5.16, seed 001 &sect;1). Here the set point is limited
-to <code>slipMax</code>, which the brake channels set to <code>(1 - peakMargin)*slipPeak</code> of
-their tyre's own curve (<a href=\"modelica://LandingGear.Tyres.FrictionCurve\">FrictionCurve</a>
-<code>slipPeak</code>: the controller knows the runway condition, as from the runway recognition of an
-adaptive anti-skid). At the default margin 0.1 the friction given up is second order in the
-margin (mu* - mu((1 - m)*s*) &asymp; 0.5*c2*c3*(m*s*)^2 for the Burckhardt law): at m = 0.1, 0.18 % of
-the peak on dry (mu 1.1679 at slip 0.1530 against 1.1700 at 0.1700), 0.15 % on wet (0.8002 at 0.1178
-against 0.8013 at 0.1308), while mu' stays positive (0.26 dry, 0.19 wet), so the loop is damped.
-On ice, whose Burckhardt curve has no peak but saturates at c1 (slope 2e-7 at slip 0.06), the
-ground gives the wheel no restoring rate either and the wheel slid at slip 0.3-0.85 for most of
-the 60 s run; <code>slipPeak</code> is there the knee where mu reaches 99 % of c1 (slip 0.0150), and the
-limit 0.0135 gives up 1.6 % of the friction (mu' = 0.24). Set points on the stable side are not changed
-(<code>min</code>: the published cases of seed 001, 0.08-0.15 on dry, 0.08 on wet, 0.03 on snow, are
-below the limits 0.153, 0.118, 0.054).</p>
+to <code>slipMax</code>, which the brake channels set to <code>slipStable</code> of their tyre's own
+curve (<a href=\"modelica://LandingGear.Tyres.FrictionCurve\">FrictionCurve</a>: the controller knows the
+runway condition, as from the runway recognition of an adaptive anti-skid): the slip where the
+slope d(mu)/d(slip) has fallen to 1 % of its value at zero slip, 0.1509 on dry, 0.1131 wet, 0.0457
+snow, 0.0150 ice with the Burckhardt law, giving up 0.23 %, 0.29 %, 0.54 % and 1.0 % of the largest
+friction. A limit at a fixed fraction of the peak slip is not enough: at 0.9 of it the slope on
+snow is only 0.05 (the curve is low and sharp), and the loop went on oscillating across the peak
+(slip mean 0.066 with the limit 0.054, 0.48 s of CPU for a 34 s stop against 0.06 s at 0.045); on
+ice, whose curve has no peak but saturates at c1 (slope 2e-7 at slip 0.06), the wheel slid at slip
+0.3-0.85 for most of the 60 s run. Set points on the stable side are not changed (<code>min</code>:
+the published cases of seed 001, 0.08-0.15 on dry, 0.08 on wet, 0.03 on snow, are below the limits).</p>
 </html>"));
   end SlipController;
 

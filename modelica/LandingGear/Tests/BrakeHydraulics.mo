@@ -105,13 +105,12 @@ full opening).</p></html>"));
   model SlipPeakWet "Bond-graph brake channel on the wet runway at constant speed, slip set point beyond the friction peak: the slip settles below the peak"
     extends LandingGear.Icons.TestCase;
     parameter LandingGear.Units.SlipRatio slipSetpoint = 0.149 "set point, above the wet runway's peak slip 0.1308";
-    parameter Real peakMargin(unit="1") = 0.1 "margin of the set-point limit below the peak";
     parameter LandingGear.Units.Velocity v = 40 "aircraft speed, held";
     parameter LandingGear.Units.Force N = 25000 "normal force on the tyre";
-    final parameter LandingGear.Units.SlipRatio slipPeakExpected = log(0.857*33.822/0.347)/33.822
-      "closed form: peak of the wet Burckhardt curve, ln(c1*c2/c3)/c2 = 0.130839";
+    final parameter LandingGear.Units.SlipRatio slipStableExpected = log(0.857*33.822/(0.347 + 0.01*(0.857*33.822 - 0.347)))/33.822
+      "closed form: slip of 1 % of the initial slope of the wet Burckhardt curve, ln(c1*c2/(c3 + 0.01*(c1*c2 - c3)))/c2 = 0.113047";
     LandingGear.BrakeHydraulics.BondGraphBrakeChannel ch(runway=LandingGear.Tyres.Friction.RunwayCondition.wet,
-      slipSetpoint=slipSetpoint, peakMargin=peakMargin, pilotDelay=0.2, dPiston=2e5)
+      slipSetpoint=slipSetpoint, pilotDelay=0.2, dPiston=2e5)
       "one wheel of AntiSkidLandingBondGraph (seed 001 parameters)"
       annotation (Placement(transformation(origin={0,0}, extent={{-20,-20},{20,20}})));
     LandingGear.BondGraph.Se supply(e0=2.07e7) "3000 psi supply"
@@ -139,12 +138,12 @@ full opening).</p></html>"));
 on the wet runway at a held speed of 40 m/s and normal force 25 kN, the control starting at 0.2 s,
 with the set point 0.149 of the robustness sweep's slow run: above the peak of the wet curve,
 s* = ln(c1*c2/c3)/c2 = ln(0.857*33.822/0.347)/33.822 = 0.130839 (mu* = 0.80134). The controller holds
-min(0.149, 0.9*s*) = 0.117755, where mu = 0.80017 (0.15 % below the peak) and
-d(mu)/d(slip) = c1*c2*exp(-c2*s) - c3 = 0.193 &gt; 0: the loop is damped, the slip settles there
-(within 2e-3: the proportional loop leaves slip error y/kp with the small valve command that holds
-the pressure), and the valve command reverses a few times while it settles (nReversal). Without the
-limit the set point lies where d(mu)/d(slip) &lt; 0 and the loop goes into a limit cycle of slip
-0.06-0.28, reversing at about 8 times a second.</p></html>"));
+min(0.149, slipStable) with slipStable = ln(c1*c2/(c3 + 0.01*(c1*c2 - c3)))/c2 = 0.113047, where the
+slope d(mu)/d(slip) = c1*c2*exp(-c2*s) - c3 = 0.286 is 1 % of its value at zero slip and mu = 0.79905
+(0.29 % below the peak): the loop is damped and the slip settles there (the proportional loop leaves
+the slip error y/kp with the small valve command that holds the pressure). Without the limit the set
+point lies where d(mu)/d(slip) &lt; 0 and the loop goes into a limit cycle of slip 0.054-0.289, the
+valve command reversing 9-10 times a second (nReversal).</p></html>"));
   end SlipPeakWet;
 
   model BadGap "Brake actuator with a negative gap must be rejected"

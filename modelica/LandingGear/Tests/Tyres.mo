@@ -149,7 +149,7 @@ selects its constants by parameter bindings (for the FMU export), the functions 
 difference must be zero over the slip range -1..1 for every law and runway.</p></html>"));
   end FrictionCurveConsistency;
 
-  model FrictionPeak "Slip of the friction peak of FrictionCurve (slipPeak) against the curve itself"
+  model FrictionPeak "Slip of the friction peak (slipPeak) and of the stable limit (slipStable) of FrictionCurve against the curve itself"
     extends LandingGear.Icons.TestCase;
     parameter LandingGear.Tyres.Friction.RunwayCondition runway = LandingGear.Tyres.Friction.RunwayCondition.wet "runway";
     parameter LandingGear.Tyres.Friction.FrictionLaw law = LandingGear.Tyres.Friction.FrictionLaw.burckhardt "law";
@@ -157,15 +157,19 @@ difference must be zero over the slip range -1..1 for every law and runway.</p><
       annotation (Placement(transformation(extent={{-10,-10},{10,10}})));
     Real slip "slip ramp 0 .. 0.3";
     Real slipPeak "curve.slipPeak";
+    Real slipStable "curve.slipStable";
   equation
     slip = 0.3*time;
     curve.u = slip;
     slipPeak = curve.slipPeak;
+    slipStable = curve.slipStable;
     annotation (experiment(StopTime=1, Interval=0.001), Documentation(info="<html><p>Closed forms of
-<code>slipPeak</code>: Burckhardt ln(c1*c2/c3)/c2 (dry 0.1700, wet 0.1308, snow 0.0600), on ice (c3 = 0,
-no peak) the knee ln(100)/c2 = 0.0150 where mu = 0.99*c1; magic formula tan(pi/(2*C))/B (dry 0.1170,
-wet 0.1200, snow 0.0600, ice 0.1300). The curve y(slip) over the ramp is highest at the sample next to
-slipPeak (steps of 3e-4).</p></html>"));
+<code>slipPeak</code>: Burckhardt ln(c1*c2/c3)/c2 (dry 0.1700, wet 0.1308, snow 0.0600; ice, c3 = 0,
+none: 1); magic formula tan(pi/(2*C))/B (dry 0.1170, wet 0.1200, snow 0.0600, ice 0.1300). The curve
+y(slip) over the ramp is highest at the sample next to slipPeak (steps of 3e-4). <code>slipStable</code>,
+where the slope has fallen to 1 % of its value at zero slip: Burckhardt ln(c1*c2/(c3 + 0.01*(c1*c2 -
+c3)))/c2 (dry 0.1509, wet 0.1130, snow 0.0457, ice 0.0150), magic formula the one-step approximation
+of the root (within 0.4 %, below it).</p></html>"));
   end FrictionPeak;
 
   annotation (Documentation(info="<html><p>Verification models of the tyre friction laws, the wheel
