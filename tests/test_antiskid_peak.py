@@ -6,7 +6,7 @@ are unstable there (seed 000 section 5.15). With the wet runway's peak at slip 0
 0.149 of the sweep's slow run put seed 001's proportional loop into a limit cycle between slip 0.06
 and 0.28 for the whole stop, the valve at full opening half of each period (14672 CVODE steps in
 10.4 s against 794 for a set point of 0.062). SlipController now holds min(slipSetpoint, slipMax), and
-the brake channels set slipMax = slipStable of their own tyre curve (Tyres.FrictionCurve: the slip
+the brake channels set slipMax = slipStable of their own tyre curve (AntiSkidBrakeChannel: the slip
 where d(mu)/d(slip) has fallen to 1 % of its value at zero slip; closed forms below).
 """
 
@@ -23,7 +23,7 @@ from fmpy import simulate_fmu  # noqa: E402
 H = "LandingGear.Tests.BrakeHydraulics."
 INTERFACES = ("CoSimulation", "ModelExchange")
 WET = (0.857, 33.822, 0.347)  # Burckhardt c1, c2, c3 of the wet runway (seed 001 eq. 2)
-FRACTION = 0.01  # FrictionCurve.slopeFraction
+FRACTION = 0.01  # the brake channels' slopeFraction
 
 
 def burckhardt(s: float, c1: float, c2: float, c3: float) -> float:
@@ -80,7 +80,7 @@ def peak_fmu(fmu_of):
 def _run_peak(fmu, fmi_type, **start):
     return simulate_fmu(fmu, fmi_type=fmi_type, start_values=start, output_interval=0.002, timeout=60,
                         output=["ch.slip", "ch.controller.y", "ch.controller.slipTarget", "mu", "nReversal",
-                                "slipStableExpected", "ch.tyreContact.curve.slipStable"])
+                                "slipStableExpected", "ch.slipStable"])
 
 
 def _window(res, name, a, b):
@@ -97,7 +97,7 @@ def test_set_point_beyond_peak_settles_below_peak(peak_fmu, fmi_type):
     in every period. Now the slip ends within 2e-4 of 0.113047 (the proportional loop's error y/kp)."""
     res = _run_peak(peak_fmu, fmi_type)
     s_peak, target = burckhardt_peak(*WET), burckhardt_stable(*WET)
-    assert res["ch.tyreContact.curve.slipStable"][-1] == pytest.approx(target, rel=1e-9)
+    assert res["ch.slipStable"][-1] == pytest.approx(target, rel=1e-9)
     assert res["slipStableExpected"][-1] == pytest.approx(target, rel=1e-12)
     assert res["ch.controller.slipTarget"][-1] == pytest.approx(target, rel=1e-9)
     assert res["time"][-1] == pytest.approx(4.0)

@@ -14,6 +14,14 @@ model AntiSkidBrakeChannel "One braked main wheel with its anti-skid loop: contr
   parameter LandingGear.Units.SlipRatio slipSetpoint = 0.14 "slip set point" annotation (Dialog(group="Anti-skid"));
   parameter LandingGear.Units.Time pilotDelay = 1 "control starts this long after touchdown" annotation (Dialog(group="Anti-skid"));
   parameter Real kp(unit="1") = 10 "controller gain" annotation (Dialog(group="Anti-skid"));
+  parameter Real slopeFraction(unit="1") = 0.01
+    "the set point is limited to slipStable, where the slope d(mu)/d(slip) of the tyre curve has fallen to this fraction of its value at zero slip (0 < . < 1)"
+    annotation (Dialog(group="Anti-skid"));
+  final parameter LandingGear.Units.SlipRatio slipStable =
+    if law == Friction.FrictionLaw.burckhardt then
+      min(1.0, log(wheel.curve.c1*wheel.curve.c2/(wheel.curve.c3 + slopeFraction*(wheel.curve.c1*wheel.curve.c2 - wheel.curve.c3)))/wheel.curve.c2)
+    else (if wheel.curve.C > 1 then min(1.0, tan((0.5*3.14159265358979 - slopeFraction*(1 + tan(0.5*3.14159265358979/wheel.curve.C)^2))/wheel.curve.C)/wheel.curve.B) else 1.0)
+    "largest slip the anti-skid holds: the stable side of the tyre curve's friction peak (see the documentation)";
   parameter Boolean withI = false "integral action" annotation (Dialog(group="Anti-skid"));
   parameter LandingGear.Units.Time Ti = 1 "integral time" annotation (Dialog(group="Anti-skid"));
   parameter LandingGear.Units.Time Td = 0 "derivative time" annotation (Dialog(group="Anti-skid"));
@@ -69,7 +77,7 @@ model AntiSkidBrakeChannel "One braked main wheel with its anti-skid loop: contr
     annotation (Placement(transformation(extent={{100,-90},{120,-70}})));
 
   LandingGear.Controllers.AntiSkid.SlipController controller(slipSetpoint=slipSetpoint,
-    slipMax=wheel.curve.slipStable, pilotDelay=pilotDelay, kp=kp, withI=withI, Ti=Ti, Td=Td) "anti-skid controller"
+    slipMax=slipStable, pilotDelay=pilotDelay, kp=kp, withI=withI, Ti=Ti, Td=Td) "anti-skid controller"
     annotation (Placement(transformation(extent={{-80,60},{-60,80}})));
   LandingGear.BrakeHydraulics.ServoValve valve(w_n=w_n, zeta=zeta, qNom=qNom, dpNom=dpNom) "3-way servo valve"
     annotation (Placement(transformation(origin={-50,-30}, extent={{-10,-10},{10,10}})));
@@ -95,6 +103,8 @@ model AntiSkidBrakeChannel "One braked main wheel with its anti-skid loop: contr
     annotation (Placement(transformation(extent={{20,-78},{40,-58}})));
   LandingGear.Control.Sources.Constant noDragMoment(k=0) "no moment of the fluid drag on the wheel: a pressure drag on the tyre passes through the axle"
     annotation (Placement(transformation(extent={{56,-36},{66,-26}})));
+initial equation
+  assert(slopeFraction > 0 and slopeFraction < 1, getInstanceName() + ": slopeFraction must be in (0, 1), got " + String(slopeFraction));
 equation
   wet.v = wheel.v;
   connect(wet.frictionRatio, wheel.frictionRatio) annotation (Line(points={{-17,-88},{-10,-88},{-10,-84},{52,-84},{52,-3},{60,-3}}, color={0,0,127}));
@@ -134,10 +144,8 @@ equation
 <ul>
 <li><a href=\"modelica://LandingGear.Controllers.AntiSkid.SlipController\">SlipController</a>: slip
 set-point control starting <code>pilotDelay</code> (1&nbsp;s) after touchdown; the set point is limited to
-<code>wheel.curve.slipStable</code>, the stable side of the friction peak of the tyre's curve (0.1509
-dry, 0.1131 wet, 0.0457 snow, 0.0150 ice with the Burckhardt law; see SlipController for why, and
-<a href=\"modelica://LandingGear.Tyres.FrictionCurve\">FrictionCurve</a> for the friction given up,
-0.2-1 %);</li>
+<code>slipStable</code>, the stable side of the friction peak of the tyre's curve (see SlipController
+for why, and below);</li>
 <li><a href=\"modelica://LandingGear.BrakeHydraulics.ServoValve\">ServoValve</a> between the
 supply and return of its hydraulic system, and the actuator
 <a href=\"modelica://LandingGear.BrakeHydraulics.Line\">Line</a>;</li>
@@ -157,5 +165,18 @@ to 5 % above the aquaplaning speed, would be spun up beyond its rolling speed by
 after 1 s on 12.7 mm of water). With <code>waterDepth = 0</code> (the default) the drag is zero and the
 ratio one, exactly.</li>
 </ul>
+<p><b>Set-point limit.</b> <code>slipStable</code> is the largest slip the anti-skid holds: the slip where
+the slope of the tyre curve (<a href=\"modelica://LandingGear.Tyres.FrictionCurve\">FrictionCurve</a>)
+has fallen to <code>slopeFraction</code> f (1 %) of its slope at zero slip, so that the ground still gives
+the wheel a restoring rate N*R^2*mu'/(J*V). Burckhardt, from c1*c2*exp(-c2*s) - c3 = f*(c1*c2 - c3):</p>
+<pre>  slipStable = ln(c1*c2/(c3 + f*(c1*c2 - c3)))/c2</pre>
+<p>dry 0.1509 (mu 1.1674, 0.23 % below the peak 1.1700 at 0.1700), wet 0.1130 (0.7991, 0.29 %), snow
+0.0457 (0.1890, 0.54 %), ice 0.0150 (0.0495, within f of the saturation c1: the ice curve has no
+peak). Magic formula (E = 0), from cos(C*atan(x))/(1 + x^2) = f with x = B*s, near the peak
+cos(C*atan(x)) &asymp; pi/2 - C*atan(x):</p>
+<pre>  slipStable = tan((pi/2 - f*(1 + x*^2))/C)/B,   x* = tan(pi/(2*C))</pre>
+<p>(dry 0.1109, wet 0.1177, snow 0.0588, ice 0.1277; within 0.4 % below the exact root of the slope
+condition). <a href=\"modelica://LandingGear.BrakeHydraulics.BondGraphBrakeChannel\">BondGraphBrakeChannel</a>
+has the same limit; <code>Tests.Tyres.FrictionPeak</code> checks both closed forms against the curve.</p>
 </html>"));
 end AntiSkidBrakeChannel;

@@ -16,6 +16,14 @@ model BondGraphBrakeChannel "One braked wheel with its anti-skid loop drawn as t
   parameter LandingGear.Units.SlipRatio slipSetpoint = 0.14 "slip set point" annotation (Dialog(group="Anti-skid"));
   parameter LandingGear.Units.Time pilotDelay = 1 "control starts this long after touchdown" annotation (Dialog(group="Anti-skid"));
   parameter Real kp(unit="1") = 10 "controller gain" annotation (Dialog(group="Anti-skid"));
+  parameter Real slopeFraction(unit="1") = 0.01
+    "the set point is limited to slipStable, where the slope d(mu)/d(slip) of the tyre curve has fallen to this fraction of its value at zero slip (0 < . < 1)"
+    annotation (Dialog(group="Anti-skid"));
+  final parameter LandingGear.Units.SlipRatio slipStable =
+    if law == Friction.FrictionLaw.burckhardt then
+      min(1.0, log(tyreContact.curve.c1*tyreContact.curve.c2/(tyreContact.curve.c3 + slopeFraction*(tyreContact.curve.c1*tyreContact.curve.c2 - tyreContact.curve.c3)))/tyreContact.curve.c2)
+    else (if tyreContact.curve.C > 1 then min(1.0, tan((0.5*3.14159265358979 - slopeFraction*(1 + tan(0.5*3.14159265358979/tyreContact.curve.C)^2))/tyreContact.curve.C)/tyreContact.curve.B) else 1.0)
+    "largest slip the anti-skid holds: the stable side of the tyre curve's friction peak (see the documentation)";
   parameter Boolean withI = false "integral action" annotation (Dialog(group="Anti-skid"));
   parameter LandingGear.Units.Time Ti = 1 "integral time" annotation (Dialog(group="Anti-skid"));
   parameter LandingGear.Units.Time Td = 0 "derivative time" annotation (Dialog(group="Anti-skid"));
@@ -71,7 +79,7 @@ model BondGraphBrakeChannel "One braked wheel with its anti-skid loop drawn as t
     annotation (Placement(transformation(origin={200,-50}, extent={{-6,-6},{6,6}}), iconTransformation(origin={110,-40}, extent={{-10,-10},{10,10}})));
   LandingGear.Control.Interfaces.BooleanOutput active "anti-skid control active"
     annotation (Placement(transformation(origin={200,-90}, extent={{-6,-6},{6,6}}), iconTransformation(origin={110,-80}, extent={{-10,-10},{10,10}})));
-  LandingGear.Controllers.AntiSkid.SlipController controller(slipSetpoint=slipSetpoint, slipMax=tyreContact.curve.slipStable, pilotDelay=pilotDelay, kp=kp, withI=withI, Ti=Ti, Td=Td) "PID on the slip (electrical domain)"
+  LandingGear.Controllers.AntiSkid.SlipController controller(slipSetpoint=slipSetpoint, slipMax=slipStable, pilotDelay=pilotDelay, kp=kp, withI=withI, Ti=Ti, Td=Td) "PID on the slip (electrical domain)"
     annotation (Placement(transformation(origin={-168,88}, extent={{-10,-10},{10,10}})));
   LandingGear.BondGraph.MSf current "servo-valve current, i = controller output"
     annotation (Placement(transformation(origin={-135,88}, extent={{8,-8},{-8,8}})));
@@ -183,6 +191,7 @@ model BondGraphBrakeChannel "One braked wheel with its anti-skid loop drawn as t
   LandingGear.Units.AngularVelocity wDisc "rotor disc speed";
   LandingGear.Units.AngularVelocity wTyre "tyre speed";
 initial equation
+  assert(slopeFraction > 0 and slopeFraction < 1, getInstanceName() + ": slopeFraction must be in (0, 1), got " + String(slopeFraction));
   assert(JDisc > 0 and JDisc < J, getInstanceName() + ": JDisc must be in (0, J), got " + String(JDisc));
   assert(dBody > 0, getInstanceName() + ": dBody must be > 0, got " + String(dBody));
   assert(kContact > 0, getInstanceName() + ": kContact must be > 0, got " + String(kContact));
@@ -289,8 +298,9 @@ equation
 <a href=\"modelica://LandingGear.BondGraph\">LandingGear.BondGraph</a>:</p>
 <ul>
 <li><b>Electrical/spool</b>: the PID output (its set point limited to
-<code>tyreContact.curve.slipStable</code>, the stable side of the tyre's friction peak, as
-in <a href=\"modelica://LandingGear.Controllers.AntiSkid.SlipController\">SlipController</a>) is the current of an MSf; the torque motor GY turns
+<code>slipStable</code>, the stable side of the tyre's friction peak, as in
+<a href=\"modelica://LandingGear.BrakeHydraulics.AntiSkidBrakeChannel\">AntiSkidBrakeChannel</a>; see
+<a href=\"modelica://LandingGear.Controllers.AntiSkid.SlipController\">SlipController</a>) is the current of an MSf; the torque motor GY turns
 it into force on the spool 1-junction with the spool inertia I1, damping R1 and centring spring C1
 (normalised stroke: I1 = 1/w_n^2, R1 = 2*zeta/w_n, C1 = 1, so the spool position, the displacement of
 C1, follows the command with the second-order dynamics of seed 002 eq. 19).</li>
