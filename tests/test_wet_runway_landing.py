@@ -48,7 +48,9 @@ def test_dry_runway_no_drag_no_grip_loss(fmu):
 def test_wet_runway_without_water_unchanged(fmu):
     r, _ = _run(fmu, {"runway": "wet"})
     assert np.all(np.asarray(r.values["fluidDrag"]) == 0.0)
-    assert r.final["stopTime"] == pytest.approx(10.450, abs=0.005)  # before standing water: 10.450 s
+    # the default set point 0.14 lies beyond the wet curve's peak (0.1308): the anti-skid holds its limit
+    # slipStable = 0.1130 (BrakeHydraulics.AntiSkidBrakeChannel), 9.920 s; holding 0.14 it took 10.450 s
+    assert r.final["stopTime"] == pytest.approx(9.920, abs=0.005)
 
 
 def test_flooded_drag_hand_number(fmu):
