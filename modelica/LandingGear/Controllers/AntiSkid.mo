@@ -90,7 +90,7 @@ to the slip of the peak or below (seed 000 &sect;5.16, seed 001 &sect;1). Here t
 to <code>slipMax</code>, which the brake channels set to <code>slipStable</code> of their tyre's own
 curve (<a href=\"modelica://LandingGear.BrakeHydraulics.AntiSkidBrakeChannel\">AntiSkidBrakeChannel</a>: the
 controller knows the runway condition, as from the runway recognition of an adaptive anti-skid): the slip where the
-slope d(mu)/d(slip) has fallen to 1 % of its value at zero slip, 0.1509 on dry, 0.1131 wet, 0.0457
+slope d(mu)/d(slip) has fallen to 1 % of its value at zero slip, 0.1509 on dry, 0.1130 wet, 0.0457
 snow, 0.0150 ice with the Burckhardt law, giving up 0.23 %, 0.29 %, 0.54 % and 1.0 % of the largest
 friction. A limit at a fixed fraction of the peak slip is not enough: at 0.9 of it the slope on
 snow is only 0.05 (the curve is low and sharp), and the loop went on oscillating across the peak
