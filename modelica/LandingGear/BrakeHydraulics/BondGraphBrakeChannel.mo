@@ -16,6 +16,14 @@ model BondGraphBrakeChannel "One braked wheel with its anti-skid loop drawn as t
   parameter LandingGear.Units.SlipRatio slipSetpoint = 0.14 "slip set point" annotation (Dialog(group="Anti-skid"));
   parameter LandingGear.Units.Time pilotDelay = 1 "control starts this long after touchdown" annotation (Dialog(group="Anti-skid"));
   parameter Real kp(unit="1") = 10 "controller gain" annotation (Dialog(group="Anti-skid"));
+  parameter Real slopeFraction(unit="1") = 0.01
+    "the set point is limited to slipStable, where the slope d(mu)/d(slip) of the tyre curve has fallen to this fraction of its value at zero slip (0 < . < 1)"
+    annotation (Dialog(group="Anti-skid"));
+  final parameter LandingGear.Units.SlipRatio slipStable =
+    if law == Friction.FrictionLaw.burckhardt then
+      min(1.0, log(tyreContact.curve.c1*tyreContact.curve.c2/(tyreContact.curve.c3 + slopeFraction*(tyreContact.curve.c1*tyreContact.curve.c2 - tyreContact.curve.c3)))/tyreContact.curve.c2)
+    else (if tyreContact.curve.C > 1 then min(1.0, tan((0.5*3.14159265358979 - slopeFraction*(1 + tan(0.5*3.14159265358979/tyreContact.curve.C)^2))/tyreContact.curve.C)/tyreContact.curve.B) else 1.0)
+    "largest slip the anti-skid holds: the stable side of the tyre curve's friction peak (see the documentation)";
   parameter Boolean withI = false "integral action" annotation (Dialog(group="Anti-skid"));
   parameter LandingGear.Units.Time Ti = 1 "integral time" annotation (Dialog(group="Anti-skid"));
   parameter LandingGear.Units.Time Td = 0 "derivative time" annotation (Dialog(group="Anti-skid"));
@@ -71,7 +79,7 @@ model BondGraphBrakeChannel "One braked wheel with its anti-skid loop drawn as t
     annotation (Placement(transformation(origin={200,-50}, extent={{-6,-6},{6,6}}), iconTransformation(origin={110,-40}, extent={{-10,-10},{10,10}})));
   LandingGear.Control.Interfaces.BooleanOutput active "anti-skid control active"
     annotation (Placement(transformation(origin={200,-90}, extent={{-6,-6},{6,6}}), iconTransformation(origin={110,-80}, extent={{-10,-10},{10,10}})));
-  LandingGear.Controllers.AntiSkid.SlipController controller(slipSetpoint=slipSetpoint, pilotDelay=pilotDelay, kp=kp, withI=withI, Ti=Ti, Td=Td) "PID on the slip (electrical domain)"
+  LandingGear.Controllers.AntiSkid.SlipController controller(slipSetpoint=slipSetpoint, slipMax=slipStable, pilotDelay=pilotDelay, kp=kp, withI=withI, Ti=Ti, Td=Td) "PID on the slip (electrical domain)"
     annotation (Placement(transformation(origin={-168,88}, extent={{-10,-10},{10,10}})));
   LandingGear.BondGraph.MSf current "servo-valve current, i = controller output"
     annotation (Placement(transformation(origin={-135,88}, extent={{8,-8},{-8,8}})));
@@ -183,6 +191,7 @@ model BondGraphBrakeChannel "One braked wheel with its anti-skid loop drawn as t
   LandingGear.Units.AngularVelocity wDisc "rotor disc speed";
   LandingGear.Units.AngularVelocity wTyre "tyre speed";
 initial equation
+  assert(slopeFraction > 0 and slopeFraction < 1, getInstanceName() + ": slopeFraction must be in (0, 1), got " + String(slopeFraction));
   assert(JDisc > 0 and JDisc < J, getInstanceName() + ": JDisc must be in (0, J), got " + String(JDisc));
   assert(dBody > 0, getInstanceName() + ": dBody must be > 0, got " + String(dBody));
   assert(kContact > 0, getInstanceName() + ": kContact must be > 0, got " + String(kContact));
@@ -201,10 +210,11 @@ equation
   // forward (fHeld = dBody*vPatch >= 0 while free).
   der(xPatch) = vPatch;
   fHeld = kContact*bodyStiffness.q + dBody*jPiston.f;
-  // one relation per switch function, its threshold set by the mode (a relation that only matters in
-  // the other mode must not fire events either: in contact xPatch stands still within the solver's
-  // error of gap, and fHeld rests near 0 while the pad touches lightly)
-  inContact = xPatch >= (if pre(inContact) then 0 else gap) and fHeld >= (if pre(inContact) then -fRelease else 0);
+  // one relation, one switch function: a >= 0 and b >= 0 written as min(a, b) >= 0 with the thresholds
+  // set by the mode (in contact xPatch stands still within the solver's error of gap, and fHeld rests
+  // near 0 while the pad touches lightly; off the discs fHeld = dBody*vPatch rests near 0 while the
+  // vented piston stands on its stop, and min(a, b) stays at kContact*(xPatch - gap) < 0 there)
+  inContact = noEvent(min(kContact*(xPatch - (if pre(inContact) then 0 else gap)), fHeld - (if pre(inContact) then -fRelease else 0))) >= 0;
   vPatch = if inContact then 0 else fHeld/dBody;
   contactPatch.u = -vPatch;
   fClamp = if inContact then noEvent(max(0, bodyNode.e)) else 0;
@@ -287,7 +297,10 @@ equation
 <p>One braked wheel of seed 001 drawn as the bond graph of &sect;4 (Fig. 5-8) with the elements of
 <a href=\"modelica://LandingGear.BondGraph\">LandingGear.BondGraph</a>:</p>
 <ul>
-<li><b>Electrical/spool</b>: the PID output is the current of an MSf; the torque motor GY turns
+<li><b>Electrical/spool</b>: the PID output (its set point limited to
+<code>slipStable</code>, the stable side of the tyre's friction peak, as in
+<a href=\"modelica://LandingGear.BrakeHydraulics.AntiSkidBrakeChannel\">AntiSkidBrakeChannel</a>; see
+<a href=\"modelica://LandingGear.Controllers.AntiSkid.SlipController\">SlipController</a>) is the current of an MSf; the torque motor GY turns
 it into force on the spool 1-junction with the spool inertia I1, damping R1 and centring spring C1
 (normalised stroke: I1 = 1/w_n^2, R1 = 2*zeta/w_n, C1 = 1, so the spool position, the displacement of
 C1, follows the command with the second-order dynamics of seed 002 eq. 19).</li>
@@ -323,10 +336,17 @@ defaults) switches on every sign change of the integration error of <code>fHeld<
 slowly across that pressure (<code>Tests.Switching.PadContactDriven</code>, 5 s, 10 physical
 switches) fmpy's CVODE made 47419 switches in the first 0.5 s, and the Co-Simulation FMU with its
 Jacobian kept across events 28012. With the band a resting patch switches once, and the driven case
-10 times in either interface. Each switch function is one relation whose threshold the mode sets
-(<code>xPatch &gt;= (if pre(inContact) then 0 else gap)</code>, <code>fHeld &gt;= (if pre(inContact)
-then -fRelease else 0)</code>), so a relation that only matters in the other mode fires no events
-either (in contact xPatch stands still within the solver's error of gap). Error of the band: while the body pulls by less than <code>fRelease</code> the patch stays on
+10 times in either interface. The two conditions are one relation, one switch function, whose
+thresholds the mode sets:</p>
+<pre>  inContact = min(kContact*(xPatch - (if pre(inContact) then 0 else gap)),
+                  fHeld - (if pre(inContact) then -fRelease else 0)) &gt;= 0</pre>
+<p>(min(a, b) &ge; 0 is a &ge; 0 and b &ge; 0, the same law). A condition that only matters in the
+other mode fires no events: in contact xPatch stands still within the solver's error of gap; off the
+discs, while the vented piston stands on its retracted stop before the anti-skid starts, fHeld =
+dBody*vPatch rests near 0, and as a relation of its own (<code>fHeld &gt;= 0</code>) it crossed zero
+at every sign change of the integration error: 712 events in the first second of the wet run of the
+robustness sweep (set point 0.062, fmpy's CVODE at rtol 1e-6; 1.13 s of CPU, 19 times the sweep's median),
+where min(a, b) stays at kContact*(xPatch - gap), about -5e4 N. Error of the band: while the body pulls by less than <code>fRelease</code> the patch stays on
 the discs and the piston is held by that tension (its position error is at most
 <code>fRelease/kContact</code> = 0.2 &micro;m, the clamp force max(0, e_body) is 0 and exact); the
 release comes later by <code>fRelease</code>/(rate of fall of the body force), 7 &micro;s in an

@@ -47,5 +47,16 @@ eq. 2, Burckhardt's constants) or the magic formula (seed 002 eq. 5a-5c), odd in
 constants are selected by parameter bindings (evaluated once, at initialization). The values are those of
 <code>Friction.burckhardtConstants</code> and <code>Friction.magicFormulaConstants</code>; the test
 suite checks that both give the same coefficients.</p>
+<p>The slip of the friction peak s*, where d(mu)/d(slip) = 0 and beyond which more slip gives less
+friction (seed 000 &sect;5.15: the wheel then runs towards lock), is for the Burckhardt law
+<code>ln(c1*c2/c3)/c2</code> (dry 0.170, wet 0.131, snow 0.060; the ice curve, c3 = 0, has none: it
+saturates at c1), for the magic formula with E = 0 the slip where C*atan(B*s) = pi/2,
+<code>tan(pi/(2*C))/B</code> (dry 0.117, wet 0.120, snow 0.060, ice 0.130; C &le; 1 has no peak).
+The anti-skid brake channels limit their slip set point to the stable side of it, where the slope
+of this curve has fallen to 1 % of its value at zero slip
+(<a href=\"modelica://LandingGear.BrakeHydraulics.AntiSkidBrakeChannel\">AntiSkidBrakeChannel</a>
+<code>slipStable</code>, with the closed forms and the friction given up). (No parameter of this block holds
+these slips: a parameter that no equation of a model reads is folded by rumoca, and its binding
+would make <code>runway</code> and <code>law</code> structural in the FMU of every model with a tyre.)</p>
 </html>"));
 end FrictionCurve;
