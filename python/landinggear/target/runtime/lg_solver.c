@@ -549,6 +549,10 @@ static double *alloc_d(int n) {
  * 1e-9); 1/4 costs 20 % more steps on AntiSkidLanding (1320 -> 1619) */
 #define CV_TOL 0.25
 #define CV_SNAP_SCALARS 8
+/* the largest step growth of the first CV_EARLY_STEPS steps after the first one after a
+ * restart (cv_restart) */
+#define CV_ETA_EARLY 3.0
+#define CV_EARLY_STEPS 1
 
 struct lg_cv {
     SUNContext ctx;
@@ -1119,6 +1123,15 @@ static int cv_restart(lg_solver *s, double t, const double *x) {
      * with slip set point 0.10 stopped at t = 5.85 s with h = 5e-6 after 7) */
     CVodeSetMaxErrTestFails(cv->mem, MAX_REJECT);
     CVodeSetMaxConvFails(cv->mem, MAX_REJECT);
+    /* the growth of the second step after a restart: CVODE restarts at order 1 with its
+     * estimate of the first step, lets the step after it grow up to 10^4-fold and then raises
+     * the order to 2 with the largest growth allowed, 10x.  That third step failed its error
+     * test after 969 of the 978 restarts of GearWalkBraking pbmFuzzy dry and 44 of the 75 of
+     * PilotBrakingLanding (the retry took 2.7-3x); with at most 3x there (for that one step,
+     * CV_EARLY_STEPS, then 10x again as before) none failed: rejected steps 10.3 -> 9.9 % and
+     * 10.1 -> 8.0 % of the attempts */
+    CVodeSetEtaMaxEarlyStep(cv->mem, CV_ETA_EARLY);
+    CVodeSetNumStepsEtaMaxEarlyStep(cv->mem, CV_EARLY_STEPS);
     return 0;
 }
 
