@@ -319,6 +319,7 @@ void reset_values(inst_t *c)
 {
     if (c->S) reset_strings(c);
     memcpy(c->P, M->p_start, sizeof(double) * M->np);
+    c->p_version++;
     memcpy(c->Y, M->y_start, sizeof(double) * M->ny);
     c->t = 0.0;
     c->dirty = 1;
@@ -458,6 +459,7 @@ int prepare_get(inst_t *c)
     if (c->state == ST_INSTANTIATED || c->state == ST_INIT) {
         /* before initialisation: start values; derived quantities from the start point */
         M->init_update(c->t, c->Y, c->P);
+        c->p_version++;
         c->dirty = 1;
     }
     if (compute(c)) { logmsg(c, LG_WARNING, "logStatusWarning", "%s", c->msg); return LG_WARNING; }
@@ -478,7 +480,7 @@ int set_value(inst_t *c, unsigned int vr, double v)
         return LG_ERROR;
     }
     if (k == LG_SLOT_Y) c->Y[i] = v;
-    else if (k == LG_SLOT_P) c->P[i] = v;
+    else if (k == LG_SLOT_P) { c->P[i] = v; c->p_version++; }
     else return LG_ERROR;
     c->dirty = 1;
     c->need_reset = 1;

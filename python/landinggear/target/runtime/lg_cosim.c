@@ -116,20 +116,26 @@ static int cs_rhs(void *user, double t, const double *x, double *dx)
  * the step that reaches it and, as the reference, at the start of the next DoStep) and DoStep
  * evaluates the outputs there in between: one evaluation of the model serves all three (NH90
  * models: 1500 communication points).  The key is everything the evaluation reads: the time, the
- * time-event state (eval_time), the states and all of P (so a change of a parameter, an input,
- * a discrete variable or an FMU state restore is a miss). */
+ * time-event state (eval_time), the states and P, the last by its version (c->p_version, bumped
+ * by every write of a parameter, an input, a discrete variable or an FMU state restore: each is
+ * a miss).  (A copy and a comparison of all of P, 640 values on DropTest, took 7-8 % of its CS
+ * run.)  Layout: t, next_time, t_event, in_event, p_version, the states, the relations. */
+#define ZMEMO_HEAD 5
+
 static double *zmemo_key(inst_t *c)
 {
-    if (!c->zmemo) c->zmemo = (double *)xcalloc(c, 4 + (size_t)M->nx + (size_t)M->np + (size_t)M->nz + 1, sizeof(double));
+    if (!c->zmemo) c->zmemo = (double *)xcalloc(c, ZMEMO_HEAD + (size_t)M->nx + (size_t)M->nz + 1, sizeof(double));
     return c->zmemo;
 }
+
+static const double *zmemo_z(const inst_t *c) { return c->zmemo + ZMEMO_HEAD + M->nx; }
 
 static int zmemo_hit(inst_t *c, double t, const double *x)
 {
     const double *m = c->zmemo;
     return c->zmemo_ok && m && m[0] == t && m[1] == c->next_time && m[2] == c->t_event &&
-           m[3] == (double)c->in_event && memcmp(m + 4, x, sizeof(double) * M->nx) == 0 &&
-           memcmp(m + 4 + M->nx, c->P, sizeof(double) * M->np) == 0;
+           m[3] == (double)c->in_event && m[4] == (double)c->p_version &&
+           memcmp(m + ZMEMO_HEAD, x, sizeof(double) * M->nx) == 0;
 }
 
 /* after compute() and M->roots at (t, c->Y): remember the point and c->z */
@@ -138,10 +144,9 @@ static void zmemo_store(inst_t *c, double t)
     double *m = zmemo_key(c);
     c->zmemo_ok = 0;
     if (!m) return;
-    m[0] = t; m[1] = c->next_time; m[2] = c->t_event; m[3] = (double)c->in_event;
-    memcpy(m + 4, c->Y, sizeof(double) * M->nx);
-    memcpy(m + 4 + M->nx, c->P, sizeof(double) * M->np);
-    memcpy(m + 4 + M->nx + M->np, c->z, sizeof(double) * M->nz);
+    m[0] = t; m[1] = c->next_time; m[2] = c->t_event; m[3] = (double)c->in_event; m[4] = (double)c->p_version;
+    memcpy(m + ZMEMO_HEAD, c->Y, sizeof(double) * M->nx);
+    memcpy(m + ZMEMO_HEAD + M->nx, c->z, sizeof(double) * M->nz);
     c->zmemo_ok = 1;
     c->zmemo_cur = 1;
 }
@@ -150,7 +155,7 @@ static int cs_ind(void *user, double t, const double *x, double *z)
 {
     inst_t *c = (inst_t *)user;
     if (!M->roots_states_only && zmemo_hit(c, t, x)) {
-        memcpy(c->z, c->zmemo + 4 + M->nx + M->np, sizeof(double) * M->nz);
+        memcpy(c->z, zmemo_z(c), sizeof(double) * M->nz);
         export_indicators(c, c->z, z);
         return 0;
     }
@@ -307,7 +312,7 @@ int lg_do_step(inst_t *c, double currentCommunicationPoint, double communication
         /* the last evaluation of the model was at this point (the indicators at the end of the
          * step): the algebraics in Y and the relations are those (at_memo: the loop above found
          * so at the communication point it ended on, nothing evaluated since) */
-        memcpy(c->z, c->zmemo + 4 + M->nx + M->np, sizeof(double) * M->nz);
+        memcpy(c->z, zmemo_z(c), sizeof(double) * M->nz);
     } else {
         c->dirty = 1;
         if (M->step_end_lazy)

@@ -47,6 +47,7 @@ static int dd_eval(inst_t *c, const double *Ybase, const double *Pbase, const un
     size_t i, j;
     memcpy(c->Y, Ybase, sizeof(double) * (size_t)M->ny);
     memcpy(c->P, Pbase, sizeof(double) * (size_t)M->np);
+    c->p_version++;
     for (j = 0; j < nk; j++) *dd_ptr(c, kn[j]) += s * dv[j];
     c->dirty = 1;
     if (compute(c)) return 1;
@@ -98,6 +99,7 @@ int lg_directional(inst_t *c, const char *fn, const unsigned int *vUnknown_ref, 
     /* base point: the values a get of the value would see now */
     if (c->state == ST_INSTANTIATED || c->state == ST_INIT) {
         M->init_update(c->t, c->Y, c->P);
+        c->p_version++;
         c->dirty = 1;
     }
     if (compute(c)) { st = st_error(c, fn, "%s", c->msg); goto done; }
@@ -166,6 +168,7 @@ int lg_directional(inst_t *c, const char *fn, const unsigned int *vUnknown_ref, 
 done:
     memcpy(c->Y, Ysave, sizeof(double) * ny);
     memcpy(c->P, Psave, sizeof(double) * np);
+    c->p_version++;
     c->t = tsave;
     c->dirty = dirty_save;
     xfree(c, Ysave);

@@ -145,6 +145,7 @@ static int refresh_relations(inst_t *c, int init, int first)
         if (!init && first && c->zk[i] >= 0 && c->zcross[i]) nv = c->zcross[i] < 0 ? 1.0 : 0.0;
         if (nv != old) {
             c->P[m] = nv;
+            c->p_version++;
             nchg++;
             c->last_rel = i;
             if (c->logging)
@@ -239,6 +240,7 @@ int event_iteration(inst_t *c, int *xchanged)
     c->modes_changed = 0;
     rc = event_iteration_body(c, xchanged, M->hold_p >= 0 ? c->ev_pround : NULL);
     if (M->hold_p >= 0) c->P[M->hold_p] = 0.0;
+    c->p_version++;
     c->in_event = 0;
     c->dirty = 1;
     return rc;
@@ -398,6 +400,7 @@ int initialize(inst_t *c)
 {
     int b, xch;
     M->init_update(c->t, c->Y, c->P);
+    c->p_version++;
     c->dirty = 1;
     if (compute(c)) return -1;
     for (b = 0; b < M->niblocks; b++) {
@@ -436,6 +439,7 @@ int initialize(inst_t *c)
         }
     }
     if (M->initial_event_p >= 0) c->P[M->initial_event_p] = 1.0;
+    c->p_version++;
     c->init_mode = 1;
     if (event_iteration(c, &xch)) { c->init_mode = 0; return -1; }
     if (M->initial_event_p >= 0) {

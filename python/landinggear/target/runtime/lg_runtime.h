@@ -109,6 +109,10 @@ typedef struct lg_inst {
      * that solved the continuous equations, and its relation values (lg_cosim.c); NULL until used */
     double *zmemo;
     int zmemo_ok;
+    /* bumped at every write of P other than the continuous evaluation's (runtime_assign, a
+     * function of t, the states and P): setters, events, initialization, FMU state restore,
+     * directional derivatives, reset.  Part of the memo's key in place of a copy of all of P */
+    unsigned long p_version;
     int zmemo_cur;      /* Y holds the algebraics of that point (no evaluation elsewhere since) */
     int *cs_dirs;       /* CS: the crossing directions of lg_solver_advance (M->nzx), made at the first DoStep */
     double *ev_pround;  /* the event iteration's copy of P at the start of a round (M->np; models with

@@ -101,6 +101,7 @@ static void st_body(inst_t *c, st_buf *b, int load)
     st_io(b, c->clk_last, sizeof c->clk_last, load);
     st_io(b, c->Y, sizeof(double) * (size_t)M->ny, load);
     st_io(b, c->P, sizeof(double) * (size_t)M->np, load);
+    if (load) c->p_version++;
     st_io(b, c->z, sizeof(double) * nz, load);
     st_io(b, c->zpre, sizeof(double) * nz, load);
     st_io(b, c->zscale, sizeof(double) * nz, load);
