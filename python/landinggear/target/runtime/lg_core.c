@@ -236,6 +236,15 @@ static int newton_block(inst_t *c, int b)
     return -1;
 }
 
+/* block b of the continuous equations, as compute_at solves it (0: solved, -1: c->msg set) */
+static int compute_block(inst_t *c, int b)
+{
+    if (M->block_explicit[b] >= 0 && M->explicit_prog(M->block_explicit[b], c->t, c->Y, c->P) == 0)
+        return 0;
+    return newton_block(c, b);
+}
+
+/* the continuous equations at c->t: runtime_assign, then every block */
 static int compute_at(inst_t *c)
 {
     int b;
@@ -245,49 +254,52 @@ static int compute_at(inst_t *c)
             /* the explicit blocks from b on in one run: b is then the first one it did not solve */
             b = M->explicit_run(b, c->t, c->Y, c->P);
             if (b >= M->nblocks) break;
-        } else if (M->block_explicit[b] >= 0 && M->explicit_prog(M->block_explicit[b], c->t, c->Y, c->P) == 0) {
-            continue;
+            if (newton_block(c, b) != 0) return -1;
+        } else if (compute_block(c, b) != 0) {
+            return -1;
         }
-        if (newton_block(c, b) != 0) return -1;
     }
     return 0;
 }
 
-int compute(inst_t *c)
+/* What the relations read at c->t: runtime_assign and the blocks of root_blocks
+ * (M->nroot_blocks >= 0), not the whole model */
+static int compute_root_blocks_at(inst_t *c)
+{
+    int k, rc = 0;
+    M->runtime_assign(c->t, c->Y, c->P);
+    for (k = 0; k < M->nroot_blocks && rc == 0; k++) rc = compute_block(c, M->root_blocks[k]);
+    return rc;
+}
+
+/* fn with c->t at the time the equations see (eval_time), c->t restored after */
+static int at_eval_time(inst_t *c, int (*fn)(inst_t *))
 {
     double t = c->t;
     int rc;
-    if (!c->dirty) return 0;
     c->t = eval_time(c);
-    rc = compute_at(c);
+    rc = fn(c);
     c->t = t;
+    return rc;
+}
+
+int compute(inst_t *c)
+{
+    int rc;
+    if (!c->dirty) return 0;
+    rc = at_eval_time(c, compute_at);
     if (rc == 0) c->dirty = 0;
     return rc;
 }
 
-/* block b of the continuous equations, as compute_at solves it (0: solved, -1: c->msg set) */
-static int compute_block(inst_t *c, int b)
-{
-    if (M->block_explicit[b] >= 0 && M->explicit_prog(M->block_explicit[b], c->t, c->Y, c->P) == 0)
-        return 0;
-    return newton_block(c, b);
-}
-
-/* What the relations read at the current point: runtime_assign and the blocks of root_blocks
- * (M->nroot_blocks >= 0), not the whole model.  The other algebraics are not brought up to date,
- * so c->dirty stays set (the next compute solves everything).  GearWalkBraking pbmFuzzy: the
- * indicators at the solver's trial points were 21 % of a Co-Simulation run's instructions with
- * the whole model solved for them. */
+/* The relations' blocks only (compute_root_blocks_at).  The other algebraics are not brought up
+ * to date, so c->dirty stays set (the next compute solves everything).  GearWalkBraking
+ * pbmFuzzy: the indicators at the solver's trial points were 21 % of a Co-Simulation run's
+ * instructions with the whole model solved for them. */
 int compute_roots(inst_t *c)
 {
-    double t = c->t;
-    int k, rc = 0;
     if (!c->dirty) return 0;
-    c->t = eval_time(c);
-    M->runtime_assign(c->t, c->Y, c->P);
-    for (k = 0; k < M->nroot_blocks && rc == 0; k++) rc = compute_block(c, M->root_blocks[k]);
-    c->t = t;
-    return rc;
+    return at_eval_time(c, compute_root_blocks_at);
 }
 
 /* ---- instance ------------------------------------------------------------------------------ */
