@@ -218,6 +218,9 @@ double eval_time(inst_t *c)
 
 /* block b by Newton: on the tear unknowns first and, on failure, on all unknowns of the block
  * (0: solved, -1: c->msg set) */
+#if defined(__GNUC__) || defined(__clang__)
+__attribute__((noinline)) /* (out of line: compute_block, inlined per block into the loops below, stays small) */
+#endif
 static int newton_block(inst_t *c, int b)
 {
     int o = M->block_off[b], n = M->block_off[b + 1] - o;
@@ -237,7 +240,7 @@ static int newton_block(inst_t *c, int b)
 }
 
 /* block b of the continuous equations, as compute_at solves it (0: solved, -1: c->msg set) */
-static int compute_block(inst_t *c, int b)
+static inline int compute_block(inst_t *c, int b)
 {
     if (M->block_explicit[b] >= 0 && M->explicit_prog(M->block_explicit[b], c->t, c->Y, c->P) == 0)
         return 0;
