@@ -45,7 +45,6 @@ CASES = [
     "w_order",
     "prothero_robinson",
     "event_jacobian",
-    "restart_growth",
 ]
 METHODS = ["ros34pw2", "rodas4", "cvode"]  # Rosenbrock-W (Jacobian reuse), RODAS4, CVODE (BDF)
 

@@ -862,34 +862,6 @@ static int t_prothero(void) {
                   worst, st.n_steps, st.n_rejected, st.n_jac, st.n_lu, st.n_rhs);
 }
 
-/* restarts at the current point with the same state (what an event that switches a mode without
- * moving the state makes the FMU do): the oscillator x'' = -x over 4 periods, restarted at the
- * start of every call of 0.2 s (126 restarts).  Closed form x0 = cos t.  CVODE restarts at order 1;
- * its third step, the first at order 2, may grow at most 3x (with CVODE's 10x: 148 rejected steps
- * here, 28 with 3x).  Checked: fewer rejected steps than restarts / 4 (every method) and the
- * solution near the closed form (within 1e-5; CVODE, restarted at order 1 at every call as in
- * comm_steps, within 1e-4: 1.7e-5). */
-static int t_restart_growth(void) {
-    double x[2] = {1.0, 0.0}, t = 0.0, err = 0.0, tend = 25.132741228718345; /* 8 pi */
-    int k, n = 0, ok = 1;
-    lg_solver_stats st;
-    lg_solver *s = lg_solver_new(2, 0, osc_rhs, NULL, NULL, 1e-6, 1e-8);
-    lg_solver_set_method(s, test_method);
-    lg_solver_reset(s, 0.0, x);
-    for (k = 1; t < tend; k++) {
-        double tk = k * 0.2 < tend ? k * 0.2 : tend;
-        lg_solver_reset(s, t, x);
-        n++;
-        if (lg_solver_advance(s, tk, &t, x, NULL) != LG_SOLVER_OK || t != tk) { ok = 0; break; }
-        if (fabs(x[0] - cos(t)) > err) err = fabs(x[0] - cos(t));
-    }
-    lg_solver_get_stats(s, &st);
-    ok = ok && err < (CV ? 1e-4 : 1e-5) && 4 * st.n_rejected < n;
-    lg_solver_free(s);
-    return report("restart_growth", ok, "restarts=%d max|x - cos t|=%.2e steps=%ld rejected=%ld rhs=%ld", n, err,
-                  st.n_steps, st.n_rejected, st.n_rhs);
-}
-
 typedef int (*case_fn)(void);
 static const struct { const char *name; case_fn fn; } CASES[] = {
     {"decay", t_decay},           {"oscillator", t_oscillator},
@@ -904,7 +876,7 @@ static const struct { const char *name; case_fn fn; } CASES[] = {
     {"tol_proportional", t_tol_proportional}, {"sparsity", t_sparsity},
     {"zero_at_end", t_zero_at_end}, {"drop_test", t_drop},
     {"w_order", t_w_order},       {"prothero_robinson", t_prothero},
-    {"event_jacobian", t_event_jacobian}, {"restart_growth", t_restart_growth},
+    {"event_jacobian", t_event_jacobian},
 };
 
 int main(int argc, char **argv) {

@@ -549,11 +549,6 @@ static double *alloc_d(int n) {
  * 1e-9); 1/4 costs 20 % more steps on AntiSkidLanding (1320 -> 1619) */
 #define CV_TOL 0.25
 #define CV_SNAP_SCALARS 8
-/* the largest step growth of the first CV_EARLY_STEPS steps after the first one after a
- * restart (cv_restart) */
-#define CV_ETA_EARLY 3.0
-#define CV_ETA_DEFAULT 10.0 /* (CVODE's) */
-#define CV_EARLY_STEPS 1
 
 struct lg_cv {
     SUNContext ctx;
@@ -575,7 +570,6 @@ struct lg_cv {
     int reuse_j;            /* the first setup after the restart keeps s->J */
     double *J0;             /* s->J at the restart (the snapshot replays from it) */
     int j0valid;            /* J0 holds a Jacobian: the restart reuses it */
-    int at_event;           /* the restart is at the current point (an event, an input change), not a start */
     int dky_ok;             /* tmp holds the state at dky_t from the current polynomial */
     double dky_t;
 };
@@ -1125,16 +1119,6 @@ static int cv_restart(lg_solver *s, double t, const double *x) {
      * with slip set point 0.10 stopped at t = 5.85 s with h = 5e-6 after 7) */
     CVodeSetMaxErrTestFails(cv->mem, MAX_REJECT);
     CVodeSetMaxConvFails(cv->mem, MAX_REJECT);
-    /* the growth of the second step after a restart at an event: CVODE restarts at order 1 with
-     * its estimate of the first step, lets the step after it grow up to 10^4-fold and then
-     * raises the order to 2 with the largest growth allowed, 10x.  That third step failed its
-     * error test after 969 of the 978 restarts of GearWalkBraking pbmFuzzy dry and 44 of the 75
-     * of PilotBrakingLanding (the retry took 2.7-3x); with at most 3x there (for that one step,
-     * CV_EARLY_STEPS, then 10x again as before) none failed: rejected steps 10.3 -> 9.9 % and
-     * 10.1 -> 8.0 % of the attempts.  Not at the start of a run: there the failed step cost less
-     * than the limit (DropTestMonolithic, no events: 6 % more instructions with it) */
-    CVodeSetEtaMaxEarlyStep(cv->mem, cv->at_event ? CV_ETA_EARLY : CV_ETA_DEFAULT);
-    CVodeSetNumStepsEtaMaxEarlyStep(cv->mem, CV_EARLY_STEPS);
     return 0;
 }
 
@@ -1144,10 +1128,7 @@ static void cv_reset(lg_solver *s, double t, const double *x) {
     /* the Jacobian of the last run carries over a restart at the current time (an event, an
      * input change: see cv_linsys), not a restart elsewhere; the snapshot keeps it, so that a
      * replay starts from the same matrix */
-    if (!cv->replaying) {
-        cv->at_event = s->initialized && t == s->tcur;
-        cv->j0valid = cv->jvalid && cv->at_event;
-    }
+    if (!cv->replaying) cv->j0valid = cv->jvalid && s->initialized && t == s->tcur;
     s->st.n_resets++;
     s->msg[0] = '\0';
     s->last_rhs_rc = 0;
@@ -1331,7 +1312,7 @@ static void cv_state_get(const lg_solver *s, double *b) {
     *b++ = s->tcur;
     *b++ = cv->t0;
     *b++ = (double)cv->nlog;
-    *b++ = (double)(cv->j0valid + 2 * cv->at_event);
+    *b++ = (double)cv->j0valid;
     memcpy(b, cv->x0, (size_t)s->nx * sizeof(double)); b += s->nx;
     memcpy(b, s->y, (size_t)s->nx * sizeof(double)); b += s->nx;
     memcpy(b, cv->log, 2 * (size_t)cv->nlog * sizeof(double)); b += 2 * cv->nlog;
@@ -1341,13 +1322,12 @@ static void cv_state_get(const lg_solver *s, double *b) {
 static int cv_state_set(lg_solver *s, const double *b, size_t n) {
     struct lg_cv *cv = s->cv;
     long nlog;
-    int j0, flags;
+    int j0;
     size_t nn = (size_t)s->nx * (size_t)s->nx;
     if (n < (size_t)CV_SNAP_SCALARS + 2 * (size_t)s->nx) return -1;
     if (b[0] != (double)s->nx || b[1] != (double)s->nz || b[2] != CV_SNAP_TAG) return -1;
     nlog = (long)b[6];
-    flags = (int)b[7];
-    j0 = flags & 1;
+    j0 = b[7] != 0.0;
     if (nlog < 0 || n != (size_t)CV_SNAP_SCALARS + 2 * (size_t)s->nx + 2 * (size_t)nlog + (j0 ? nn : 0)) return -1;
     if (nlog > cv->caplog) {
         double *nl = (double *)realloc(cv->log, 2 * (size_t)nlog * sizeof(double));
@@ -1365,7 +1345,6 @@ static int cv_state_set(lg_solver *s, const double *b, size_t n) {
     memcpy(s->y, b, (size_t)s->nx * sizeof(double)); b += s->nx;
     memcpy(cv->log, b, 2 * (size_t)nlog * sizeof(double)); b += 2 * nlog;
     cv->j0valid = j0;
-    cv->at_event = (flags >> 1) & 1;
     if (j0) memcpy(cv->J0, b, nn * sizeof(double));
     cv->dky_ok = 0;
     cv->pending = s->initialized;
