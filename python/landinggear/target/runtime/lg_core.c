@@ -218,6 +218,9 @@ double eval_time(inst_t *c)
 
 /* block b by Newton: on the tear unknowns first and, on failure, on all unknowns of the block
  * (0: solved, -1: c->msg set) */
+#if defined(__GNUC__) || defined(__clang__)
+__attribute__((noinline)) /* (out of line: compute_block, inlined per block into the loops below, stays small) */
+#endif
 static int newton_block(inst_t *c, int b)
 {
     int o = M->block_off[b], n = M->block_off[b + 1] - o;
@@ -236,6 +239,15 @@ static int newton_block(inst_t *c, int b)
     return -1;
 }
 
+/* block b of the continuous equations, as compute_at solves it (0: solved, -1: c->msg set) */
+static inline int compute_block(inst_t *c, int b)
+{
+    if (M->block_explicit[b] >= 0 && M->explicit_prog(M->block_explicit[b], c->t, c->Y, c->P) == 0)
+        return 0;
+    return newton_block(c, b);
+}
+
+/* the continuous equations at c->t: runtime_assign, then every block */
 static int compute_at(inst_t *c)
 {
     int b;
@@ -245,49 +257,52 @@ static int compute_at(inst_t *c)
             /* the explicit blocks from b on in one run: b is then the first one it did not solve */
             b = M->explicit_run(b, c->t, c->Y, c->P);
             if (b >= M->nblocks) break;
-        } else if (M->block_explicit[b] >= 0 && M->explicit_prog(M->block_explicit[b], c->t, c->Y, c->P) == 0) {
-            continue;
+            if (newton_block(c, b) != 0) return -1;
+        } else if (compute_block(c, b) != 0) {
+            return -1;
         }
-        if (newton_block(c, b) != 0) return -1;
     }
     return 0;
 }
 
-int compute(inst_t *c)
+/* What the relations read at c->t: runtime_assign and the blocks of root_blocks
+ * (M->nroot_blocks >= 0), not the whole model */
+static int compute_root_blocks_at(inst_t *c)
+{
+    int k, rc = 0;
+    M->runtime_assign(c->t, c->Y, c->P);
+    for (k = 0; k < M->nroot_blocks && rc == 0; k++) rc = compute_block(c, M->root_blocks[k]);
+    return rc;
+}
+
+/* fn with c->t at the time the equations see (eval_time), c->t restored after */
+static int at_eval_time(inst_t *c, int (*fn)(inst_t *))
 {
     double t = c->t;
     int rc;
-    if (!c->dirty) return 0;
     c->t = eval_time(c);
-    rc = compute_at(c);
+    rc = fn(c);
     c->t = t;
+    return rc;
+}
+
+int compute(inst_t *c)
+{
+    int rc;
+    if (!c->dirty) return 0;
+    rc = at_eval_time(c, compute_at);
     if (rc == 0) c->dirty = 0;
     return rc;
 }
 
-/* block b of the continuous equations, as compute_at solves it (0: solved, -1: c->msg set) */
-static int compute_block(inst_t *c, int b)
-{
-    if (M->block_explicit[b] >= 0 && M->explicit_prog(M->block_explicit[b], c->t, c->Y, c->P) == 0)
-        return 0;
-    return newton_block(c, b);
-}
-
-/* What the relations read at the current point: runtime_assign and the blocks of root_blocks
- * (M->nroot_blocks >= 0), not the whole model.  The other algebraics are not brought up to date,
- * so c->dirty stays set (the next compute solves everything).  GearWalkBraking pbmFuzzy: the
- * indicators at the solver's trial points were 21 % of a Co-Simulation run's instructions with
- * the whole model solved for them. */
+/* The relations' blocks only (compute_root_blocks_at).  The other algebraics are not brought up
+ * to date, so c->dirty stays set (the next compute solves everything).  GearWalkBraking
+ * pbmFuzzy: the indicators at the solver's trial points were 21 % of a Co-Simulation run's
+ * instructions with the whole model solved for them. */
 int compute_roots(inst_t *c)
 {
-    double t = c->t;
-    int k, rc = 0;
     if (!c->dirty) return 0;
-    c->t = eval_time(c);
-    M->runtime_assign(c->t, c->Y, c->P);
-    for (k = 0; k < M->nroot_blocks && rc == 0; k++) rc = compute_block(c, M->root_blocks[k]);
-    c->t = t;
-    return rc;
+    return at_eval_time(c, compute_root_blocks_at);
 }
 
 /* ---- instance ------------------------------------------------------------------------------ */
@@ -319,6 +334,7 @@ void reset_values(inst_t *c)
 {
     if (c->S) reset_strings(c);
     memcpy(c->P, M->p_start, sizeof(double) * M->np);
+    c->p_version++;
     memcpy(c->Y, M->y_start, sizeof(double) * M->ny);
     c->t = 0.0;
     c->dirty = 1;
@@ -458,6 +474,7 @@ int prepare_get(inst_t *c)
     if (c->state == ST_INSTANTIATED || c->state == ST_INIT) {
         /* before initialisation: start values; derived quantities from the start point */
         M->init_update(c->t, c->Y, c->P);
+        c->p_version++;
         c->dirty = 1;
     }
     if (compute(c)) { logmsg(c, LG_WARNING, "logStatusWarning", "%s", c->msg); return LG_WARNING; }
@@ -478,7 +495,7 @@ int set_value(inst_t *c, unsigned int vr, double v)
         return LG_ERROR;
     }
     if (k == LG_SLOT_Y) c->Y[i] = v;
-    else if (k == LG_SLOT_P) c->P[i] = v;
+    else if (k == LG_SLOT_P) { c->P[i] = v; c->p_version++; }
     else return LG_ERROR;
     c->dirty = 1;
     c->need_reset = 1;
