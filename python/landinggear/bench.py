@@ -70,13 +70,19 @@ def _timed(fn, repeats: int) -> tuple[float, float, object]:
     return statistics.median(walls), min(cpus), out
 
 
+# runs of one simulator back to back in the single-run table (a sweep runs its FMU back to back); the
+# first of each block follows the other simulators and pays for their use of the caches
+SINGLE_BLOCK = 4
+
+
 def bench_single(repeats: int, log) -> list[dict]:
     """DropTestMonolithic to 0.5 s, output every 1 ms (the FMU's default experiment: 501 points).
     The FMU as a user's sweep runs it: loaded and instantiated once (FMUSession), reset for every
     run, the harness's own Co-Simulation loop; also one `landinggear run` (load, instantiate, run,
     free: what a single run costs) and fmpy's ME + CVODE. LSODA: the same equations in Python at
-    the same output points and tolerances, the same outputs computed. The rows alternate run by
-    run (a shared machine: each gets the same load)."""
+    the same output points and tolerances, the same outputs computed. The rows alternate in blocks
+    of SINGLE_BLOCK runs (a shared machine: each gets the same load); the first run of a block is
+    also kept apart (cold caches)."""
     from fmpy import extract, read_model_description
 
     from .harness.backends import run_fmu
@@ -89,7 +95,7 @@ def bench_single(repeats: int, log) -> list[dict]:
     md = read_model_description(str(fmu), validate=False)
     stop = 0.5
     outs = ["stroke", "fTyre", "deflection", "vAxle"]
-    log(f"single run: {DROP} to t={stop} s, {repeats * 4} runs of each, alternating")
+    log(f"single run: {DROP} to t={stop} s, {repeats * SINGLE_BLOCK} runs of each, alternating in blocks")
     cs = FMUSession(fmu, "cs", unzipdir=unz, md=md)
     cs_py = FMUSession(fmu, "cs", unzipdir=unz, md=md)  # the same with the harness's Python loop
     me = FMUSession(fmu, "me", unzipdir=unz, md=md)
@@ -122,12 +128,16 @@ def bench_single(repeats: int, log) -> list[dict]:
              lambda: scipy_drop(stop, t_eval=grid)),
         ]
         samples: dict[str, list] = {name: [] for name, _ in cases}
+        cold: dict[str, list] = {name: [] for name, _ in cases}  # CPU of the first run of each block
         last: dict = {}
-        for _ in range(repeats * 4):
+        for _ in range(repeats):
             for name, fn in cases:
-                w, c = time.perf_counter(), time.process_time()
-                last[name] = fn()
-                samples[name].append((time.perf_counter() - w, time.process_time() - c))
+                for k in range(SINGLE_BLOCK):
+                    w, c = time.perf_counter(), time.process_time()
+                    last[name] = fn()
+                    samples[name].append((time.perf_counter() - w, time.process_time() - c))
+                    if k == 0:
+                        cold[name].append(samples[name][-1][1])
     finally:
         cs.close()
         cs_py.close()
@@ -141,7 +151,8 @@ def bench_single(repeats: int, log) -> list[dict]:
         stroke = np.asarray(out.outputs["stroke"] if hasattr(out, "outputs") else out.values["stroke"], float)
         err = float(np.max(np.abs(stroke - ref.outputs["stroke"]))) if len(stroke) == len(grid) else float("nan")
         rows.append({"what": name, "seconds": statistics.median(w for w, _ in samples[name]),
-                     "cpu_seconds": min(c for _, c in samples[name]), "peak_stroke": float(np.max(stroke)),
+                     "cpu_seconds": min(c for _, c in samples[name]), "cpu_seconds_cold": min(cold[name]),
+                     "peak_stroke": float(np.max(stroke)),
                      "points": len(stroke), "stroke_error": err})
     rows.append({"what": "rumoca simulator", "seconds": t_ru, "cpu_seconds": c_ru,
                  "peak_stroke": float(np.max(r_ru["stroke"])), "points": len(r_ru["stroke"]),
@@ -634,18 +645,25 @@ def _single_report(single: list[dict]) -> list[str]:
          "the harness's Co-Simulation loop in C (harness/cloop.c); a single `landinggear run` also loads and "
          "instantiates the FMU. LSODA runs the same equations in Python at the FMU's tolerances (rtol 1e-6, "
          "atol 1e-6 = rtol x state nominal) with the same outputs at the same 501 points (`t_eval`). The "
-         "rows alternate run by run; *wall* is the median, *CPU* the smallest process time (robust to "
-         "other load on the shared machine). *stroke error*: the largest difference of the stroke from "
-         "LSODA at rtol 1e-11 over the 501 points.", "",
-         "| simulator | wall [s] | CPU [s] | CPU relative to FMU-CS | points | peak stroke [m] | stroke error [m] |",
-         "|---|---:|---:|---:|---:|---:|---:|"]
+         f"rows alternate in blocks of {SINGLE_BLOCK} runs of one simulator back to back, as a sweep runs its "
+         "FMU; *wall* is the median, *CPU* the smallest process time (robust to other load on the shared "
+         "machine); *CPU, cold* the smallest of the first runs of the blocks, each right after the other "
+         "simulators (their use of the caches costs the small runs most). *stroke error*: the largest "
+         "difference of the stroke from LSODA at rtol 1e-11 over the 501 points.", "",
+         "| simulator | wall [s] | CPU [s] | CPU relative to FMU-CS | CPU, cold [s] | points | peak stroke [m] "
+         "| stroke error [m] |",
+         "|---|---:|---:|---:|---:|---:|---:|---:|"]
     for r in single:
         L.append(f"| {r['what']} | {r['seconds']:.5f} | {r['cpu_seconds']:.5f} | {r['cpu_seconds'] / base_c:.2f} | "
-                 f"{r.get('points', '—')} | {r['peak_stroke']:.5f} | {_f(r.get('stroke_error'), '{:.1e}')} |")
+                 f"{_f(r.get('cpu_seconds_cold'), '{:.5f}')} | {r.get('points', '—')} | {r['peak_stroke']:.5f} | "
+                 f"{_f(r.get('stroke_error'), '{:.1e}')} |")
     lsoda = next((r for r in single if r["what"].startswith("scipy")), None)
     if lsoda:
         L += ["", f"- LSODA / FMU-CS (loaded once): **{lsoda['cpu_seconds'] / base_c:.1f}x** in CPU time, "
                   f"**{lsoda['seconds'] / base_w:.1f}x** in wall time"]
+        if lsoda.get("cpu_seconds_cold") and single[0].get("cpu_seconds_cold"):
+            L.append(f"- the first runs of the blocks only (cold caches): "
+                     f"**{lsoda['cpu_seconds_cold'] / single[0]['cpu_seconds_cold']:.1f}x** in CPU time")
     L.append("")
     return L
 
