@@ -39,7 +39,8 @@ def test_flagged_finds_a_unit_nominal_volume():
 def test_coordinate_rows_pair_each_coordinate_with_its_variable():
     """The identity rows rumoca writes for its state coordinates, as one tensor row
     (coordinates 0..1 against Y[5], Y[7]) and as a scalar row (Y[2] - Y[9]); a row that is not a
-    plain difference of a coordinate and a variable (Y[3] - 2*Y[8], Y[5] - Y[6]) pairs nothing."""
+    plain difference of a coordinate and a variable (Y[3] - 2*Y[8], Y[5] - Y[6], a coordinate minus
+    Y[5]*Y[5] in a register a load had filled) pairs nothing."""
     from landinggear.fmu.modelgen import _coordinate_rows
 
     tensor = [{"TensorLoad": {"dst_start": 0, "input": "Y", "input_start": 0, "count": 2, "lanes": 1}},
@@ -54,5 +55,14 @@ def test_coordinate_rows_pair_each_coordinate_with_its_variable():
               {"Binary": {"dst": 4, "op": "Sub", "lhs": 0, "rhs": 3}}, {"StoreOutput": {"src": 4}}]
     algebraic = [{"LoadY": {"dst": 0, "index": 5}}, {"LoadY": {"dst": 1, "index": 6}},
                  {"Binary": {"dst": 2, "op": "Sub", "lhs": 0, "rhs": 1}}, {"StoreOutput": {"src": 2}}]
-    solve = {"continuous": {"residual": {"scalar_programs": {"programs": [tensor, scalar, scaled, algebraic]}}}}
+    # registers a load filled and an operation overwrote: coordinates 2..3 against Y[5]*Y[5], Y[6]*Y[6]
+    reused = [{"TensorLoad": {"dst_start": 0, "input": "Y", "input_start": 2, "count": 2, "lanes": 1}},
+              {"LoadY": {"dst": 2, "index": 5}}, {"LoadY": {"dst": 3, "index": 6}},
+              {"TensorBinary": {"dst_start": 2, "op": "Mul", "lhs_start": 2, "rhs_start": 2, "count": 2,
+                                "lhs_stride": 1, "rhs_stride": 1, "lanes": 1}},
+              {"TensorBinary": {"dst_start": 4, "op": "Sub", "lhs_start": 0, "rhs_start": 2, "count": 2,
+                                "lhs_stride": 1, "rhs_stride": 1, "lanes": 1}},
+              {"StoreOutputRange": {"start": 4, "count": 2, "stride": 1}}]
+    solve = {"continuous": {"residual": {"scalar_programs": {"programs": [tensor, scalar, scaled, algebraic,
+                                                                          reused]}}}}
     assert _coordinate_rows(solve, 4) == {0: 5, 1: 7, 2: 9}

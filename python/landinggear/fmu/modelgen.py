@@ -1398,6 +1398,10 @@ def _coordinate_rows(solve: dict, nx: int) -> dict:
                                    reg.get(a["rhs_start"] + k * a["rhs_stride"]), nx)
             elif kind == "Binary" and a.get("op") == "Sub" and len(prog) == 4:
                 _identity_pair(out, reg.get(a["lhs"]), reg.get(a["rhs"]), nx)
+            if kind not in ("LoadY", "TensorLoad"):  # a register written otherwise holds no plain load
+                reg.pop(a.get("dst"), None)
+                for k in range(a.get("count", 0) if "dst_start" in a else 0):
+                    reg.pop(a["dst_start"] + k, None)
     return out
 
 
