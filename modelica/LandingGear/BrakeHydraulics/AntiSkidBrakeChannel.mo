@@ -17,10 +17,8 @@ model AntiSkidBrakeChannel "One braked main wheel with its anti-skid loop: contr
   parameter Real slopeFraction(unit="1") = 0.01
     "the set point is limited to slipStable, where the slope d(mu)/d(slip) of the tyre curve has fallen to this fraction of its value at zero slip (0 < . < 1)"
     annotation (Dialog(group="Anti-skid"));
-  final parameter LandingGear.Units.SlipRatio slipStable =
-    if law == Friction.FrictionLaw.burckhardt then
-      min(1.0, log(wheel.curve.c1*wheel.curve.c2/(wheel.curve.c3 + slopeFraction*(wheel.curve.c1*wheel.curve.c2 - wheel.curve.c3)))/wheel.curve.c2)
-    else (if wheel.curve.C > 1 then min(1.0, tan((0.5*3.14159265358979 - slopeFraction*(1 + tan(0.5*3.14159265358979/wheel.curve.C)^2))/wheel.curve.C)/wheel.curve.B) else 1.0)
+  final parameter LandingGear.Units.SlipRatio slipStable = LandingGear.Tyres.Friction.stableSlip(law,
+    wheel.curve.c1, wheel.curve.c2, wheel.curve.c3, wheel.curve.B, wheel.curve.C, slopeFraction)
     "largest slip the anti-skid holds: the stable side of the tyre curve's friction peak (see the documentation)";
   parameter Boolean withI = false "integral action" annotation (Dialog(group="Anti-skid"));
   parameter LandingGear.Units.Time Ti = 1 "integral time" annotation (Dialog(group="Anti-skid"));

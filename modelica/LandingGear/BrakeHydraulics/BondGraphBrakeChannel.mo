@@ -19,10 +19,9 @@ model BondGraphBrakeChannel "One braked wheel with its anti-skid loop drawn as t
   parameter Real slopeFraction(unit="1") = 0.01
     "the set point is limited to slipStable, where the slope d(mu)/d(slip) of the tyre curve has fallen to this fraction of its value at zero slip (0 < . < 1)"
     annotation (Dialog(group="Anti-skid"));
-  final parameter LandingGear.Units.SlipRatio slipStable =
-    if law == Friction.FrictionLaw.burckhardt then
-      min(1.0, log(tyreContact.curve.c1*tyreContact.curve.c2/(tyreContact.curve.c3 + slopeFraction*(tyreContact.curve.c1*tyreContact.curve.c2 - tyreContact.curve.c3)))/tyreContact.curve.c2)
-    else (if tyreContact.curve.C > 1 then min(1.0, tan((0.5*3.14159265358979 - slopeFraction*(1 + tan(0.5*3.14159265358979/tyreContact.curve.C)^2))/tyreContact.curve.C)/tyreContact.curve.B) else 1.0)
+  final parameter LandingGear.Units.SlipRatio slipStable = LandingGear.Tyres.Friction.stableSlip(law,
+    tyreContact.curve.c1, tyreContact.curve.c2, tyreContact.curve.c3, tyreContact.curve.B, tyreContact.curve.C,
+    slopeFraction)
     "largest slip the anti-skid holds: the stable side of the tyre curve's friction peak (see the documentation)";
   parameter Boolean withI = false "integral action" annotation (Dialog(group="Anti-skid"));
   parameter LandingGear.Units.Time Ti = 1 "integral time" annotation (Dialog(group="Anti-skid"));

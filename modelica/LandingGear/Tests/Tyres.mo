@@ -164,9 +164,7 @@ difference must be zero over the slip range -1..1 for every law and runway.</p><
     slipPeak = if law == LandingGear.Tyres.Friction.FrictionLaw.burckhardt then
       (if curve.c3 > 0 then log(curve.c1*curve.c2/curve.c3)/curve.c2 else 1)
       else (if curve.C > 1 then tan(0.5*3.14159265358979/curve.C)/curve.B else 1);
-    slipStable = if law == LandingGear.Tyres.Friction.FrictionLaw.burckhardt then
-      min(1.0, log(curve.c1*curve.c2/(curve.c3 + 0.01*(curve.c1*curve.c2 - curve.c3)))/curve.c2)
-      else (if curve.C > 1 then min(1.0, tan((0.5*3.14159265358979 - 0.01*(1 + tan(0.5*3.14159265358979/curve.C)^2))/curve.C)/curve.B) else 1.0);
+    slipStable = LandingGear.Tyres.Friction.stableSlip(law, curve.c1, curve.c2, curve.c3, curve.B, curve.C, 0.01);
     annotation (experiment(StopTime=1, Interval=0.001), Documentation(info="<html><p>Closed forms of the
 peak slip <code>slipPeak</code>: Burckhardt ln(c1*c2/c3)/c2 (dry 0.1700, wet 0.1308, snow 0.0600; ice, c3 = 0,
 none: 1); magic formula tan(pi/(2*C))/B (dry 0.1170, wet 0.1200, snow 0.0600, ice 0.1300). The curve

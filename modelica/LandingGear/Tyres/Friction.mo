@@ -84,6 +84,30 @@ for c3 = 0 (ice) the curve saturates at c1.</p>
 snow: 0.060, 0.19.</p></html>"));
   end burckhardtPeakSlip;
 
+  function stableSlip "Slip where the slope of a friction curve has fallen to a fraction of its value at zero slip"
+    extends LandingGear.Icons.Function;
+    input FrictionLaw law "friction law";
+    input Real c1 "Burckhardt constant c1";
+    input Real c2 "Burckhardt constant c2";
+    input Real c3 "Burckhardt constant c3";
+    input Real B "magic formula stiffness factor";
+    input Real C "magic formula shape factor";
+    input Real slopeFraction "f: the slope d(mu)/d(slip) there is f times its value at zero slip (0 < f < 1)";
+    output Real slip "slip ratio on the stable side of the friction peak (at most 1)";
+  algorithm
+    slip := if law == FrictionLaw.burckhardt then
+        min(1.0, log(c1*c2/(c3 + slopeFraction*(c1*c2 - c3)))/c2)
+      elseif C > 1 then min(1.0, tan((0.5*3.14159265358979 - slopeFraction*(1 + tan(0.5*3.14159265358979/C)^2))/C)/B)
+      else 1.0;
+    annotation (Documentation(info="<html><p>The set-point limit <code>slipStable</code> of the anti-skid
+brake channels (<a href=\"modelica://LandingGear.BrakeHydraulics.AntiSkidBrakeChannel\">AntiSkidBrakeChannel</a>,
+<a href=\"modelica://LandingGear.BrakeHydraulics.BondGraphBrakeChannel\">BondGraphBrakeChannel</a>).
+Burckhardt, from c1*c2*exp(-c2*s) - c3 = f*(c1*c2 - c3): <code>s = ln(c1*c2/(c3 + f*(c1*c2 - c3)))/c2</code>
+(f = 0.01: dry 0.1509, wet 0.1130, snow 0.0457, ice 0.0150). Magic formula (E = 0), from
+cos(C*atan(x))/(1 + x^2) = f with x = B*s, one step from the peak x* = tan(pi/(2*C)):
+<code>s = tan((pi/2 - f*(1 + x*^2))/C)/B</code> (within 0.4 % below the exact root; C &le; 1: no peak, 1).</p></html>"));
+  end stableSlip;
+
   function burckhardtConstants "Published Burckhardt constants for a runway condition"
     extends LandingGear.Icons.Function;
     input RunwayCondition runway "runway condition";
