@@ -107,6 +107,12 @@ def source_hash(model: str, file: Path | str | None, compiler: str, opt: str, fm
         h.update(user_sources(file))
     if compiler == "rumoca":
         h.update(target_hash().encode())
+        from .fmu.sundials import SundialsError, archive_digest
+
+        try:  # the CVODE archive the binary links: a rebuilt archive rebuilds the FMUs
+            h.update(archive_digest().encode())
+        except SundialsError:
+            pass  # compile_so reports it
     return h.hexdigest()
 
 
