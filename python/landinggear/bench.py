@@ -163,46 +163,56 @@ def bench_single(repeats: int, log) -> list[dict]:
 def bench_sweep(n_runs: int, log, tiny_runs: int = 2000, rounds: int = 3) -> list[dict]:
     """Two workloads: tiny runs (the harness overhead dominates; ``tiny_runs`` of them, enough to
     last seconds at hundreds of runs/s) and ~0.2 s runs (the FMU dominates; a forcing wHang in the
-    test model makes its integrator take small steps). Each workload runs on 1 and 2 workers,
-    alternating, ``rounds`` times; the best round of each counts (the machine is shared: the best
-    round is the one least disturbed by other load)."""
-    import os
-
+    test model makes its integrator take small steps). Each workload runs on the local workers (the
+    default) and on a Dask LocalCluster, on 1 and 2 workers, alternating, ``rounds`` times; the best
+    round of each counts (the machine is shared: the best round is the one least disturbed by other
+    load)."""
     from .harness.fmus import ensure
-    from .sweep import parse_spec, sweep
+    from .sweep import EXECUTORS
 
     fmu = ensure(SWEEP_MODEL)
     rows = []
     for label, extra, n in (("tiny runs", {}, tiny_runs or n_runs), ("0.2 s runs", {"wHang": 1e5}, n_runs)):
-        best: dict[int, dict] = {}
-        for rnd in range(rounds):
-            for workers in (1, 2):
-                spec = parse_spec({"model": SWEEP_MODEL, "design": "lhs", "samples": n, "seed": 1 + rnd,
-                                   "parameters": {"k": {"min": 5e4, "max": 2e5}, "d": {"min": 500.0, "max": 4000.0},
-                                                  **extra},
-                                   "run": {"stop_time": 0.2 if not extra else 0.08, "timeout_s": 60}}, "bench")
-                with tempfile.TemporaryDirectory() as d:
-                    log(f"sweep ({label}, round {rnd + 1}/{rounds}): {n} runs of {SWEEP_MODEL} on {workers} worker(s)")
-                    load = os.getloadavg()[0]
-                    t0 = time.perf_counter()
-                    df = sweep(spec, Path(d) / "r.parquet", workers=workers, progress=False, plot=False, fmu=fmu)
-                    total = time.perf_counter() - t0
-                tm = df.attrs.get("timing", {})
-                mem = df.groupby("worker")["peak_rss_mb"].max()
-                phase = tm.get("runs_seconds", total)
-                row = {"workload": label, "workers": workers, "runs": len(df), "rounds": rounds,
-                       "ok": int((df["status"] == "ok").sum()), "load": load,
-                       "runs_seconds": phase, "total_seconds": total,
-                       "startup_seconds": tm.get("startup_seconds", float("nan")),
-                       "runs_per_s": len(df) / phase,
-                       "busy": float(df["run_seconds"].sum()) / (workers * phase),
-                       "peak_mb": float(mem.max()) if len(mem) else float("nan"),
-                       "median_run_s": float(df["run_seconds"].median()),
-                       "cpu": dict(tm.get("cpu_seconds") or {})}
-                if workers not in best or row["runs_per_s"] > best[workers]["runs_per_s"]:
-                    best[workers] = row
-        rows += [best[1], best[2]]
+        for executor in EXECUTORS:
+            best: dict[int, dict] = {}
+            for rnd in range(rounds):
+                for workers in (1, 2):
+                    row = _sweep_row(fmu, label, extra, n, rnd, workers, executor, log)
+                    row["rounds"] = rounds
+                    if workers not in best or row["runs_per_s"] > best[workers]["runs_per_s"]:
+                        best[workers] = row
+            rows += [best[1], best[2]]
     return rows
+
+
+def _sweep_row(fmu, label: str, extra: dict, n: int, rnd: int, workers: int, executor: str, log) -> dict:
+    """One sweep of ``n`` runs of SWEEP_MODEL on ``workers`` workers of ``executor``, as a table row."""
+    import os
+
+    from .sweep import parse_spec, sweep
+
+    spec = parse_spec({"model": SWEEP_MODEL, "design": "lhs", "samples": n, "seed": 1 + rnd,
+                       "parameters": {"k": {"min": 5e4, "max": 2e5}, "d": {"min": 500.0, "max": 4000.0}, **extra},
+                       "run": {"stop_time": 0.2 if not extra else 0.08, "timeout_s": 60}}, "bench")
+    with tempfile.TemporaryDirectory() as d:
+        log(f"sweep ({label}, {executor}, round {rnd + 1}): {n} runs of {SWEEP_MODEL} on {workers} worker(s)")
+        load = os.getloadavg()[0]
+        t0 = time.perf_counter()
+        df = sweep(spec, Path(d) / "r.parquet", workers=workers, progress=False, plot=False, fmu=fmu,
+                   executor=executor)
+        total = time.perf_counter() - t0
+    tm = df.attrs.get("timing", {})
+    mem = df.groupby("worker")["peak_rss_mb"].max()
+    phase = tm.get("runs_seconds", total)
+    return {"workload": label, "executor": executor, "workers": workers, "runs": len(df),
+            "ok": int((df["status"] == "ok").sum()), "load": load,
+            "runs_seconds": phase, "total_seconds": total,
+            "startup_seconds": tm.get("startup_seconds", float("nan")),
+            "runs_per_s": len(df) / phase,
+            "busy": float(df["run_seconds"].sum()) / (workers * phase),
+            "peak_mb": float(mem.max()) if len(mem) else float("nan"),
+            "median_run_s": float(df["run_seconds"].median()),
+            "cpu": dict(tm.get("cpu_seconds") or {})}
 
 
 def bench_examples(rebuild: bool, log) -> list[dict]:
@@ -553,6 +563,7 @@ def goals(single=None, sweeps=None, cs_solver=None, landing=None) -> list[dict]:
                        f"{x:.1f}x", x >= 10))
     else:
         G.append(_goal("DropTestMonolithic CS against scipy LSODA on the same equations", ">= 10x faster (CPU time)", None, None))
+    sweeps = [r for r in sweeps if r.get("executor", "local") == "local"]  # the goals are the default's
     tiny = [r for r in sweeps if r["workload"] == "tiny runs"]
     if tiny:
         per = {r["workers"]: r["runs_per_s"] / r["workers"] for r in tiny}
@@ -620,17 +631,18 @@ def _sweep_cpu_table(sweeps: list[dict]) -> list[str]:
     if not any(r.get("cpu") for r in sweeps):
         return []
     L = ["CPU time of the run phase by process (psutil: user + system), per run: the run processes "
-         "(the FMU and the run's Python), the Dask workers (chunks, pipes to the run process) and this "
-         "process (client and scheduler). The machine's other load does not inflate these much, so "
-         "they carry the comparison when the wall times are noisy.", "",
-         "| workload | workers | CPU per run [ms] | run processes [ms] | Dask workers [ms] | client + scheduler [ms] | runs per CPU second |",
-         "|---|---:|---:|---:|---:|---:|---:|"]
+         "(the FMU and the run's Python), the Dask workers (chunks, pipes to the run process; none with the "
+         "local workers) and this process (the sweep: with the local workers their threads, with Dask the "
+         "client and the scheduler). The machine's other load does not inflate these much, so they carry "
+         "the comparison when the wall times are noisy.", "",
+         "| workload | executor | workers | CPU per run [ms] | run processes [ms] | Dask workers [ms] | sweep process [ms] | runs per CPU second |",
+         "|---|---|---:|---:|---:|---:|---:|---:|"]
     for r in sweeps:
         cpu, n = r.get("cpu") or {}, max(1, r["runs"])
         tot = _cpu_per_run(r)
         if tot is None:
             continue
-        L.append(f"| {r['workload']} | {r['workers']} | {1e3 * tot:.3f} | {1e3 * cpu.get('run processes', 0) / n:.3f} | "
+        L.append(f"| {r['workload']} | {r.get('executor', 'local')} | {r['workers']} | {1e3 * tot:.3f} | {1e3 * cpu.get('run processes', 0) / n:.3f} | "
                  f"{1e3 * cpu.get('workers', 0) / n:.3f} | {1e3 * cpu.get('client', 0) / n:.3f} | {1 / tot:.0f} |")
     L.append("")
     return L
@@ -682,9 +694,11 @@ def report(single, sweeps, examples, solver, seconds, cs_solver=None, landing=No
     L += _goals_report(goals(single, sweeps, cs_solver, landing))
     if sweeps:
         L += ["## Sweep throughput", "",
-              f"Latin-hypercube sweeps of `{SWEEP_MODEL}` on a Dask LocalCluster. Each worker keeps one isolated "
-              "run process that loads and instantiates the FMU once (fmi2Reset between runs) and is replaced "
-              "when a run crashes or hangs; a Dask task carries a chunk of about 0.5 s of runs. runs/s from "
+              f"Latin-hypercube sweeps of `{SWEEP_MODEL}` on the local workers (`--executor local`, the "
+              "default: threads of the sweep's process) and on a Dask LocalCluster (`--executor dask`). Each "
+              "worker keeps one isolated run process that loads and instantiates the FMU once (fmi2Reset "
+              "between runs) and is replaced when a run crashes or hangs; a chunk carries about 0.5 s of "
+              "runs. The goals are measured on the local workers. runs/s from "
               "the first submission to the last result; the start-up (cluster, run processes, loading the "
               "FMU) is in the total only. *Tiny runs* (well under 1 ms of FMU time) measure the harness "
               "overhead; *0.2 s runs* (a fast forcing, `wHang = 1e5`, makes the FMU's integrator work) "
@@ -693,26 +707,27 @@ def report(single, sweeps, examples, solver, seconds, cs_solver=None, landing=No
               "load average when the row started). *busy* = summed run time / (workers x run phase): the "
               "share of the workers' time spent inside runs. Peak memory is the largest resident set of a "
               "worker's run process.", "",
-              "| workload | workers | runs | ok | runs/s | run phase [s] | start-up [s] | total [s] | median run [s] | busy | load | peak memory per worker [MB] |",
-              "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
+              "| workload | executor | workers | runs | ok | runs/s | run phase [s] | start-up [s] | total [s] | median run [s] | busy | load | peak memory per worker [MB] |",
+              "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
         for r in sweeps:
-            L.append(f"| {r['workload']} | {r['workers']} | {r['runs']} | {r['ok']} | {r['runs_per_s']:.1f} | "
+            L.append(f"| {r['workload']} | {r.get('executor', 'local')} | {r['workers']} | {r['runs']} | {r['ok']} | {r['runs_per_s']:.1f} | "
                      f"{r['runs_seconds']:.2f} | {_f(r.get('startup_seconds'), '{:.2f}')} | {r['total_seconds']:.2f} | "
                      f"{_f(r['median_run_s'], '{:.4f}')} | {_f(r.get('busy'), '{:.2f}')} | "
                      f"{_f(r.get('load'), '{:.1f}')} | {_f(r['peak_mb'], '{:.0f}')} |")
         L.append("")
         L += _sweep_cpu_table(sweeps)
-        for label in dict.fromkeys(r["workload"] for r in sweeps):
-            pair = [r for r in sweeps if r["workload"] == label]
+        for label, ex in dict.fromkeys((r["workload"], r.get("executor", "local")) for r in sweeps):
+            pair = [r for r in sweeps if r["workload"] == label and r.get("executor", "local") == ex]
             if len(pair) == 2:
                 proj = _cpu_scaling(pair)
-                L.append(f"- scaling ratio 2 workers / 1 worker, {label}: "
+                L.append(f"- scaling ratio 2 workers / 1 worker, {label}, {ex}: "
                          f"**{pair[1]['runs_per_s'] / pair[0]['runs_per_s']:.2f}** in wall time"
                          + (f"; from CPU time: **{proj:.2f}**" if proj else ""))
-        tiny = [r for r in sweeps if r["workload"] == "tiny runs"]
-        if tiny:
-            L.append(f"- tiny runs per second per worker: **{tiny[0]['runs_per_s']:.0f}** (1 worker), "
-                     f"**{tiny[-1]['runs_per_s'] / tiny[-1]['workers']:.0f}** (2 workers)")
+        for ex in dict.fromkeys(r.get("executor", "local") for r in sweeps):
+            tiny = [r for r in sweeps if r["workload"] == "tiny runs" and r.get("executor", "local") == ex]
+            if tiny:
+                L.append(f"- tiny runs per second per worker, {ex}: **{tiny[0]['runs_per_s']:.0f}** (1 worker), "
+                         f"**{tiny[-1]['runs_per_s'] / tiny[-1]['workers']:.0f}** (2 workers)")
         L.append("")
     if single:
         L += _single_report(single)
@@ -785,7 +800,7 @@ EPILOG = """Examples:
 
 def register(sub) -> None:
     p = sub.add_parser("bench", help="benchmark sweeps, single runs, builds; writes bench/RESULTS.md",
-                       description="Measure sweep throughput (1 and 2 Dask workers), single-run cost (FMU-CS, "
+                       description="Measure sweep throughput (1 and 2 workers, local and on Dask), single-run cost (FMU-CS, "
                                    "FMU-ME, rumoca, scipy), per-example build and run times, and the CS solver; "
                                    "print the tables and write bench/RESULTS.md.",
                        epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter)

@@ -1,8 +1,10 @@
-"""`landinggear sweep`: grid / random / Latin-hypercube designs over any parameters, on Dask.
+"""`landinggear sweep`: grid / random / Latin-hypercube designs over any parameters, on local
+workers or Dask.
 
-Every run executes in a run process apart from the Dask worker (a LocalCluster by default, or an
-existing cluster): a crashing or hanging FMU fails that run only, and the process is replaced. The
-run process keeps the FMU loaded and instantiated between runs (fmi2Reset), and a Dask task carries
+Every run executes in a run process apart from its worker (by default a thread of this process,
+harness.localpool; with ``executor="dask"`` a Dask LocalCluster's worker, or an existing Dask
+cluster's): a crashing or hanging FMU fails that run only, and the process is replaced. The
+run process keeps the FMU loaded and instantiated between runs (fmi2Reset), and a task carries
 a chunk of runs (:func:`chunk_size`), so a small run costs little more than the FMU's own work. One
 row per run is appended as chunks finish: to a journal (``OUT.journal.jsonl``, fsync'ed per chunk)
 and to the table OUT (.parquet or .csv, rewritten atomically), so a sweep killed at any moment
@@ -26,6 +28,7 @@ from .harness import io
 from .harness.model import HarnessError
 
 DESIGNS = ("grid", "random", "lhs")
+EXECUTORS = ("local", "dask")
 TOP_KEYS = {"model", "design", "samples", "seed", "parameters", "run", "runs", "file", "outputs", "name", "fmu"}
 RUN_KEYS = {"start_time", "stop_time", "timeout_s", "interface", "output_interval", "backend"}
 CHUNK_SECONDS = 0.5  # a Dask task carries about this much run time (its runs' rows land together)
@@ -422,11 +425,53 @@ def _warm_workers(client, base: dict, blob_f) -> int:
     return max(1, len(addrs))
 
 
-def _dispatch(client, todo: list, base: dict, blob_f, nworkers: int, outputs: list, results: "Results",
-              progress: bool, total: int) -> None:
-    """Submit the runs in chunks (see chunk_size), two chunks in flight per worker; append each
-    chunk's rows as it finishes."""
-    import statistics
+class _Collector:
+    """The finished chunks of a sweep: their rows into the results, the run times that size the
+    next chunks (:func:`chunk_size`), the progress bar."""
+
+    def __init__(self, todo: list, outputs: list, results: "Results", progress: bool, total: int) -> None:
+        import threading
+        from collections import deque
+
+        self.params_of = {i: p for i, p, _ in todo}
+        self.outputs, self.results = outputs, results
+        self.recent: deque = deque(maxlen=64)  # seconds per run of the last runs
+        self._lock = threading.Lock()  # recent: local workers size their chunks while rows are added
+        self.nfail = 0
+        self.bar = None
+        if progress:
+            from tqdm import tqdm
+
+            self.bar = tqdm(total=total, initial=total - len(todo), unit="run", file=sys.stderr, dynamic_ncols=True)
+
+    def run_seconds(self) -> float | None:
+        import statistics
+
+        with self._lock:
+            times = list(self.recent)
+        return statistics.median(times) if times else None
+
+    def add(self, pairs: list) -> None:
+        with self._lock:
+            for _, res in pairs:
+                if res.get("wall_seconds") is not None and res.get("status") != "failed":
+                    self.recent.append(float(res["wall_seconds"]))
+            if not self.recent and pairs:  # every run failed so far: size the chunks by their time anyway
+                self.recent.extend(float(r.get("wall_seconds") or 0.0) for _, r in pairs)
+        self.nfail += sum(res.get("status") == "failed" for _, res in pairs)
+        self.results.add_many([_row(i, self.params_of[i], res, self.outputs) for i, res in pairs])
+        if self.bar is not None:
+            self.bar.update(len(pairs))
+            self.bar.set_postfix(failed=self.nfail)
+
+    def close(self) -> None:
+        if self.bar is not None:
+            self.bar.close()
+
+
+def _dispatch(client, todo: list, base: dict, blob_f, nworkers: int, collect: _Collector) -> None:
+    """Submit the runs to Dask in chunks (see chunk_size), two chunks in flight per worker; hand
+    each chunk's results to ``collect`` as it finishes."""
     from collections import deque
 
     from dask.distributed import as_completed
@@ -435,11 +480,10 @@ def _dispatch(client, todo: list, base: dict, blob_f, nworkers: int, outputs: li
 
     pending = deque(todo)
     inflight: dict = {}
-    recent: deque = deque(maxlen=64)  # seconds per run of the last runs
     ac = as_completed()
 
     def submit_next():
-        n = chunk_size(len(pending), nworkers, statistics.median(recent) if recent else None)
+        n = chunk_size(len(pending), nworkers, collect.run_seconds())
         chunk = [pending.popleft() for _ in range(min(n, len(pending)))]
         f = client.submit(run_chunk, base, [(i, values) for i, _, values in chunk], blob_f, pure=False,
                           key=f"lg-runs-{chunk[0][0]}-{os.getpid()}-{time.time_ns()}")
@@ -449,12 +493,6 @@ def _dispatch(client, todo: list, base: dict, blob_f, nworkers: int, outputs: li
     for _ in range(2 * nworkers):
         if pending:
             submit_next()
-    bar = None
-    if progress:
-        from tqdm import tqdm
-
-        bar = tqdm(total=total, initial=total - len(todo), unit="run", file=sys.stderr, dynamic_ncols=True)
-    nfail = 0
     for f in ac:
         chunk = inflight.pop(f)
         try:
@@ -462,21 +500,28 @@ def _dispatch(client, todo: list, base: dict, blob_f, nworkers: int, outputs: li
         except Exception as exc:  # the worker itself died
             err = {"status": "failed", "error": f"worker error: {type(exc).__name__}: {exc}"}
             pairs = [(i, err) for i, _, _ in chunk]
-        params_of = {i: p for i, p, _ in chunk}
-        results.add_many([_row(i, params_of[i], res, outputs) for i, res in pairs])
-        for _, res in pairs:
-            nfail += res.get("status") == "failed"
-            if res.get("wall_seconds") is not None and res.get("status") != "failed":
-                recent.append(float(res["wall_seconds"]))
-        if not recent and pairs:  # every run failed so far: size the chunks by their time anyway
-            recent.extend(float(r.get("wall_seconds") or 0.0) for _, r in pairs)
+        collect.add(pairs)
         if pending:
             submit_next()
-        if bar is not None:
-            bar.update(len(pairs))
-            bar.set_postfix(failed=nfail)
-    if bar is not None:
-        bar.close()
+
+
+def _dispatch_local(pool, todo: list, base: dict, collect: _Collector) -> None:
+    """The runs on the local pool's threads (harness.localpool), in the same chunks as on Dask:
+    each thread takes the next chunk when its last one is done."""
+    import threading
+    from collections import deque
+
+    pending = deque(todo)
+    lock = threading.Lock()
+
+    def take():
+        with lock:
+            if not pending:
+                return None
+            n = min(chunk_size(len(pending), pool.size, collect.run_seconds()), len(pending))
+            return [(i, values) for i, _, values in (pending.popleft() for _ in range(n))]
+
+    pool.drain(base, take, collect.add)
 
 
 def _structural_groups(info, path, todo: list, spec) -> list:
@@ -534,11 +579,84 @@ def cpu_delta(before: dict, after: dict) -> dict:
     return out
 
 
+def _run_groups(groups: list, base: dict, timing: dict, prepare, dispatch) -> None:
+    """Each group's runs (one FMU per combination of structural values, harness.structural; most
+    sweeps have one): ``prepare(gbase, blob)`` loads the FMU on the workers and returns what
+    ``dispatch(prepared, gtodo)`` needs; the start-up, the run phase and its CPU time by process
+    go into ``timing``."""
+    import hashlib
+
+    for gpath, gtodo in groups:
+        t_start = time.perf_counter()
+        blob = Path(gpath).read_bytes() if gpath is not None else None
+        gbase = {**base, "fmu": str(gpath) if gpath else None,
+                 "fmu_sha": hashlib.sha256(blob).hexdigest() if blob is not None else None}
+        prepared = prepare(gbase, blob)
+        t_submit = time.perf_counter()
+        timing["startup_seconds"] += t_submit - t_start
+        cpu0 = cpu_snapshot()
+        dispatch(prepared, gtodo)
+        timing["runs_seconds"] += time.perf_counter() - t_submit
+        timing["runs"] += len(gtodo)
+        for k, v in cpu_delta(cpu0, cpu_snapshot()).items():
+            timing.setdefault("cpu_seconds", {}).setdefault(k, 0.0)
+            timing["cpu_seconds"][k] += v
+
+
+def _run_on_dask(scheduler: str | None, workers: int, groups: list, base: dict, collect: _Collector,
+                 timing: dict) -> None:
+    """On a Dask cluster (``scheduler``) or a LocalCluster of ``workers`` processes: the FMU is
+    scattered to every worker, whose run process loads it."""
+    client, cluster = make_client(scheduler, workers)
+    try:
+        client.wait_for_workers(1 if scheduler else workers, timeout=60)
+
+        def prepare(gbase, blob):
+            blob_f = client.scatter(blob, broadcast=True) if blob is not None else None
+            return gbase, blob_f, _warm_workers(client, gbase, blob_f)
+
+        def dispatch(prepared, gtodo):
+            gbase, blob_f, nworkers = prepared
+            _dispatch(client, gtodo, gbase, blob_f, nworkers, collect)
+        _run_groups(groups, base, timing, prepare, dispatch)
+    finally:
+        client.close()
+        if cluster is not None:
+            cluster.close()
+
+
+def _run_local(workers: int, groups: list, base: dict, collect: _Collector, timing: dict) -> None:
+    """On ``workers`` threads of this process, each with its own run process (harness.localpool);
+    the FMU is unpacked once into this machine's cache."""
+    from .harness.isolate import local_fmu
+    from .harness.localpool import LocalPool
+
+    pool = LocalPool(workers)
+    try:
+        def prepare(gbase, blob):
+            if blob is not None:
+                gbase = {**gbase, "unzipdir": local_fmu(blob, gbase["fmu_sha"])}
+            pool.warm(gbase)
+            return gbase
+
+        def dispatch(gbase, gtodo):
+            _dispatch_local(pool, gtodo, gbase, collect)
+        _run_groups(groups, base, timing, prepare, dispatch)
+    finally:
+        pool.close()
+
+
 def sweep(spec: Spec | str | Path, out: str | Path = "results.parquet", scheduler: str | None = None,
           workers: int = 2, resume: bool = False, progress: bool = True, plot: bool = True,
-          fmu: str | Path | None = None, overwrite: bool = True):
-    """Run the design of ``spec``; returns the results DataFrame (also written to ``out``)."""
+          fmu: str | Path | None = None, overwrite: bool = True, executor: str = "local"):
+    """Run the design of ``spec``; returns the results DataFrame (also written to ``out``).
+    ``executor``: "local" (worker threads of this process, each with its run process:
+    harness.localpool) or "dask" (a Dask LocalCluster); with ``scheduler`` the runs go to that
+    Dask cluster."""
     from .run import model_info, pick_backend
+
+    if executor not in EXECUTORS:
+        raise HarnessError(f"executor {executor!r}: choose one of {', '.join(EXECUTORS)}")
 
     if not isinstance(spec, Spec):
         spec = load_spec(spec)
@@ -588,36 +706,17 @@ def sweep(spec: Spec | str | Path, out: str | Path = "results.parquet", schedule
             "timeout_s": spec.timeout_s}
     if progress:
         print(f"sweep {spec.model}: {len(tasks)} runs ({spec.design}), {len(tasks) - len(todo)} already done, "
-              f"{len(todo)} to run on {scheduler or f'{workers} local workers'} -> {out}", file=sys.stderr)
-    client = cluster = None
+              f"{len(todo)} to run on {scheduler or f'{workers} local workers ({executor})'} -> {out}", file=sys.stderr)
     timing = {"runs": 0, "runs_seconds": 0.0, "startup_seconds": 0.0}
+    collect = _Collector(todo, outputs, results, progress, len(tasks))
     try:
-        if todo:
-            client, cluster = make_client(scheduler, workers)
-            client.wait_for_workers(1 if scheduler else workers, timeout=60)
-            for gpath, gtodo in groups:
-                # one FMU per combination of structural values (harness.structural): most sweeps one
-                t_start = time.perf_counter()
-                blob = Path(gpath).read_bytes() if gpath is not None else None
-                gbase = {**base, "fmu": str(gpath) if gpath else None,
-                         "fmu_sha": __import__("hashlib").sha256(blob).hexdigest() if blob is not None else None}
-                blob_f = client.scatter(blob, broadcast=True) if blob is not None else None
-                nworkers = _warm_workers(client, gbase, blob_f)
-                t_submit = time.perf_counter()
-                timing["startup_seconds"] += t_submit - t_start
-                cpu0 = cpu_snapshot()
-                _dispatch(client, gtodo, gbase, blob_f, nworkers, outputs, results, progress, len(tasks))
-                timing["runs_seconds"] += time.perf_counter() - t_submit
-                timing["runs"] += len(gtodo)
-                for k, v in cpu_delta(cpu0, cpu_snapshot()).items():
-                    timing.setdefault("cpu_seconds", {}).setdefault(k, 0.0)
-                    timing["cpu_seconds"][k] += v
+        if todo and (scheduler or executor == "dask"):
+            _run_on_dask(scheduler, workers, groups, base, collect, timing)
+        elif todo:
+            _run_local(workers, groups, base, collect, timing)
     finally:
+        collect.close()
         results.close()
-        if client is not None:
-            client.close()
-        if cluster is not None:
-            cluster.close()
     df = results.frame()
     df.attrs["timing"] = timing  # wall time from the first submission to the last result
     if plot and len(df):
@@ -655,15 +754,18 @@ Examples:
 
 
 def register(sub) -> None:
-    p = sub.add_parser("sweep", help="run a design of experiments over parameters on Dask",
+    p = sub.add_parser("sweep", help="run a design of experiments over parameters (local workers or Dask)",
                        description="Run a grid, random or Latin-hypercube design over a model's parameters "
-                                   "on Dask, each run isolated in a child process with a timeout; one row per "
+                                   "on local workers or Dask, each run isolated in a child process with a timeout; one row per "
                                    "run appended to OUT as runs finish; a summary plot OUT.png.",
                        epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("spec", help="the sweep spec (TOML), see below")
     p.add_argument("--out", default="results.parquet", help="results table, .parquet or .csv (default results.parquet)")
     p.add_argument("--scheduler", default=None, metavar="ADDRESS", help="an existing Dask scheduler, e.g. tcp://host:8786")
-    p.add_argument("--workers", type=int, default=2, help="local worker processes (default 2)")
+    p.add_argument("--workers", type=int, default=2, help="local workers, one run process each (default 2)")
+    p.add_argument("--executor", choices=EXECUTORS, default="local",
+                   help="local workers: threads of this process (local, the default) or a Dask LocalCluster "
+                        "(dask); --scheduler sends the runs to that Dask cluster")
     p.add_argument("--resume", action="store_true", help="continue a sweep: rerun nothing already in OUT")
     p.add_argument("--overwrite", action="store_true", help="start over even if OUT exists")
     p.add_argument("--fmu", default=None, help="use this FMU file instead of building the model")
@@ -682,7 +784,7 @@ def _main(args) -> int:
             except BuildError as exc:
                 raise HarnessError(str(exc)) from exc
         df = sweep(args.spec, args.out, args.scheduler, args.workers, args.resume, plot=not args.no_plot,
-                   fmu=args.fmu, overwrite=args.overwrite)
+                   fmu=args.fmu, overwrite=args.overwrite, executor=args.executor)
     except HarnessError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2

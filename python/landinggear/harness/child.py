@@ -65,14 +65,28 @@ _RSS = {"mb": None, "at": 0.0}
 
 
 def _peak_rss_mb(now: bool) -> float:
-    """The process's peak resident set so far. getrusage can cost milliseconds (more than a small
+    """The process's peak resident set so far. Reading it can cost milliseconds (more than a small
     run), so within a chunk it is read at most every 0.5 s and always for the chunk's last run."""
     import time
 
     t = time.monotonic()
     if now or _RSS["mb"] is None or t - _RSS["at"] > 0.5:
-        _RSS["mb"], _RSS["at"] = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0, t
+        _RSS["mb"], _RSS["at"] = _high_water_mb(), t
     return _RSS["mb"]
+
+
+def _high_water_mb() -> float:
+    """VmHWM of /proc/self/status (Linux): this process image's own peak. getrusage's ru_maxrss
+    keeps the parent's peak across fork and exec, so a run process started by a large sweep
+    process would report the sweep's memory; it is the fallback elsewhere."""
+    try:
+        with open("/proc/self/status") as fh:
+            for line in fh:
+                if line.startswith("VmHWM:"):
+                    return int(line.split()[1]) / 1024.0
+    except (OSError, ValueError, IndexError):
+        pass
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
 
 
 def _one(task: dict, last: bool = True) -> dict:
