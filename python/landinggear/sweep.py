@@ -636,7 +636,8 @@ def _run_local(workers: int, groups: list, base: dict, collect: _Collector, timi
         def prepare(gbase, blob):
             if blob is not None:
                 gbase = {**gbase, "unzipdir": local_fmu(blob, gbase["fmu_sha"])}
-            pool.warm(gbase)
+            if gbase.get("backend") == "fmu":  # rumoca's runs have nothing to load first
+                pool.warm(gbase)
             return gbase
 
         def dispatch(gbase, gtodo):
