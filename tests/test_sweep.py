@@ -127,6 +127,19 @@ def test_designs():
     assert {r["runway"] for r in lhs} == {"dry", "wet"}
 
 
+def test_latin_hypercube_is_scipys_to_the_bit():
+    """sweep.latin_hypercube draws as scipy.stats.qmc.LatinHypercube does: seeded designs stay."""
+    from scipy.stats import qmc
+
+    from landinggear.sweep import latin_hypercube
+
+    for n, d, seed in ((40, 3, 1), (200, 2, 7), (5, 1, 0), (1, 4, 3)):
+        u = latin_hypercube(n, d, seed)
+        assert np.array_equal(u, qmc.LatinHypercube(d=d, seed=seed).random(n)), (n, d, seed)
+        for axis in range(d):  # one point in each of the n strata of every axis
+            assert sorted(np.floor(u[:, axis] * n).astype(int)) == list(range(n))
+
+
 def _journal_rows(path: Path) -> int:
     if not path.exists():
         return 0

@@ -112,8 +112,39 @@ def parsed_classes() -> dict:
     stamp = library_stamp()
     if stamp not in _PARSED:
         _PARSED.clear()
-        _PARSED[stamp] = mosource.parse_library(LIBRARY_DIR)
+        _PARSED[stamp] = _parse_cached(stamp)
     return _PARSED[stamp]
+
+
+PARSE_CACHE = REPO_ROOT / "build" / "cache"
+
+
+def _parse_cached(stamp: str) -> dict:
+    """mosource.parse_library, kept on disk per library stamp and parser source (parsing the whole
+    library takes seconds; every sweep and run of a library model reads its declarations)."""
+    import pickle
+
+    from . import mosource
+
+    parser = hashlib.sha256(Path(mosource.__file__).read_bytes()).hexdigest()[:16]
+    path = PARSE_CACHE / f"classes-{stamp[:24]}-{parser}.pickle"
+    try:
+        with open(path, "rb") as fh:
+            return pickle.load(fh)
+    except (OSError, pickle.PickleError, EOFError, AttributeError, ImportError):
+        pass
+    classes = mosource.parse_library(LIBRARY_DIR)
+    try:
+        PARSE_CACHE.mkdir(parents=True, exist_ok=True)
+        for old in PARSE_CACHE.glob("classes-*.pickle"):
+            old.unlink(missing_ok=True)
+        tmp = path.with_suffix(f".{os.getpid()}.tmp")
+        with open(tmp, "wb") as fh:
+            pickle.dump(classes, fh, protocol=pickle.HIGHEST_PROTOCOL)
+        tmp.replace(path)
+    except OSError:  # a read-only checkout: parse every time
+        pass
+    return classes
 
 
 BUILTIN_TYPES = ("Real", "Integer", "Boolean", "String")

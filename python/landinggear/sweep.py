@@ -188,6 +188,22 @@ def _range_values(r: dict, n: int):
     return list(np.linspace(r["min"], r["max"], n))
 
 
+def latin_hypercube(n: int, d: int, seed: int):
+    """n points of a Latin hypercube in [0, 1)^d (McKay, Beckman and Conover 1979): each of the n
+    equal strata of every axis holds one point, at a uniform random place in it, the strata paired
+    across the axes by random permutations. The draws are made in the order of scipy's
+    ``qmc.LatinHypercube(d, seed=seed).random(n)`` (scipy 1.17: the offsets, then one shuffle per
+    axis), so a seed gives the designs it gave before, without importing scipy.stats (seconds)."""
+    import numpy as np
+
+    rng = np.random.default_rng(seed)
+    offsets = rng.uniform(size=(n, d))
+    strata = np.tile(np.arange(1, n + 1), (d, 1))
+    for axis in range(d):
+        rng.shuffle(strata[axis, :])
+    return (strata.T - offsets) / n
+
+
 def design(spec: Spec) -> list[dict]:
     """The list of runs: parameter dicts (values as the user wrote them; literals stay names)."""
     import numpy as np
@@ -205,9 +221,7 @@ def design(spec: Spec) -> list[dict]:
         n, d = spec.samples, len(varying)
         rng = np.random.default_rng(spec.seed)
         if spec.design == "lhs" and d:
-            from scipy.stats import qmc
-
-            u = qmc.LatinHypercube(d=d, seed=spec.seed).random(n)
+            u = latin_hypercube(n, d, spec.seed)
         else:
             u = rng.random((n, d))
         for i in range(n):
