@@ -181,9 +181,15 @@ class FMUSession:
         return inst
 
     def load(self) -> None:
-        """Load and instantiate the FMU now (a sweep's start-up), not at the first run."""
+        """Load and instantiate the FMU now (a sweep's start-up), not at the first run; with it the
+        run path's one-time work (its imports, the C loop's library), which would otherwise make
+        the first run of a run process several times dearer than the others (4 ms against 0.3 ms
+        for a 4-state drop)."""
         if self.inst is None:
             self.inst, self._fresh = self._instantiate(), True
+        F = _fmpy_names()
+        if self.interface == "cs":
+            F["cloop"].function()
 
     def _ready_instance(self):
         """The instance, in the state fmi2Instantiate leaves it in: fresh, or reset after a run."""
