@@ -128,6 +128,62 @@ def test_pad_driven_across_contact_switches_twice_per_period(driven_fmu, fmi_typ
     assert peak == pytest.approx(clamp_force(P_CONTACT + 2e4), rel=0.05)  # 137.5 N
 
 
+
+# ---- Examples.AntiSkidLandingBondGraph: roots of the pad contacts under perturbed step sequences -------------
+# The landing has four physical pad events, one closing per wheel (t = 1.226 s dry; the pads never open again:
+# the clamp force stays above 11 kN dry, 1.1 kN on ice once closed), and the stop relation (terminate() at
+# 15 km/h), so at most 4 + 1 roots, however the solver groups the four closings, which fall within 1e-9 s of
+# each other. With the former pair of relations `xPatch >= gap and fHeld >= 0` the free pads on their
+# retracted stops crossed fHeld = 0 on integration noise before the control starts: the CS run of the bench
+# (output interval 0.01 s) made 4 roots, and 53 with a small change of CVODE's step sequence (at most 3x growth
+# of the third step after a restart, fc94eaf); fmpy's CVODE at rtol 1e-4 54; the 60 s ice run 2730 (CS) and
+# 3904 (ME, rtol 1e-4). The one switch function min(kContact*(xPatch - gap), fHeld) stays near -5e4 N there.
+BG_LANDING = "LandingGear.Examples.AntiSkidLandingBondGraph"
+BG_WHEELS = ("innerLeft", "innerRight", "outerLeft", "outerRight")
+ICE_RUN = {"aircraftMass": 17364.1, "slipSetpoint": 0.0769, "touchdownSpeed": 67.58, "runway": 4}  # robust sweep
+
+
+def solver_roots_logged(fmu: str, **kwargs):
+    """(result, roots) of a CS run: the count of the FMU's 'solver: ... N roots' line at fmi2Terminate."""
+    import re
+
+    lines: list[str] = []
+
+    def logger(component, instance, status, category, message):
+        lines.append(message.decode("utf-8", "replace") if isinstance(message, bytes) else str(message))
+
+    res = simulate_fmu(fmu, fmi_type="CoSimulation", debug_logging=True, logger=logger, timeout=60, **kwargs)
+    found = [re.search(r"solver: \d+ steps.* (\d+) roots", m) for m in lines]
+    return res, int([m for m in found if m][-1].group(1))
+
+
+@pytest.mark.parametrize("fmi_type, settings, stops", [
+    ("CoSimulation", {}, True),                                              # the experiment: rtol 1e-6, 0.01 s
+    ("CoSimulation", {"relative_tolerance": 1e-4}, True),
+    ("CoSimulation", {"relative_tolerance": 5e-5, "output_interval": 1.3e-3}, True),
+    ("ModelExchange", {"relative_tolerance": 1e-4}, True),                   # former relation: 54 roots
+    ("ModelExchange", {"output_interval": 1e-3}, True),
+    ("CoSimulation", {"start_values": ICE_RUN}, False),                      # former: 2730 roots
+    ("ModelExchange", {"start_values": ICE_RUN, "relative_tolerance": 1e-4}, False),  # former: 3904
+], ids=["cs", "cs-rtol1e-4", "cs-rtol5e-5-dt1.3ms", "me-rtol1e-4", "me-dt1ms", "cs-ice", "me-ice-rtol1e-4"])
+def test_bond_graph_landing_pads_close_once_under_perturbed_step_sequences(fmu_of, monkeypatch, fmi_type,
+                                                                          settings, stops):
+    """Each pad closes once and stays closed, and the solver finds at most one root per physical event:
+    the four closings and, when the aircraft stops within the 60 s, the stop."""
+    fmu = str(fmu_of(BG_LANDING, opt="-O2"))
+    output = [f"{w}.inContact" for w in BG_WHEELS]
+    if fmi_type == "CoSimulation":
+        res, roots = solver_roots_logged(fmu, output=output, **settings)
+    else:
+        count = cvode_state_events(monkeypatch)
+        res = simulate_fmu(fmu, fmi_type=fmi_type, timeout=60, output=output, **settings)
+        roots = count[0]
+    assert (res["time"][-1] < 59.0) == stops  # terminate() at 15 km/h (dry 7.41 s), else the 60 s horizon
+    for w in BG_WHEELS:
+        closed = res[f"{w}.inContact"].astype(bool)
+        assert closed[-1] and int(abs(closed[1:].astype(int) - closed[:-1].astype(int)).sum()) == 1, w
+    assert 1 <= roots <= len(BG_WHEELS) + int(stops)  # measured 1-5
+
 # ---- Hydraulic.Components.SingleActingActuator: the piston at rest on its load -------------------------
 # Tests.Switching.ActuatorContactAtRest / ActuatorContactDriven: A_p = 10 cm2, preload 500 N, spring 1e4 N/m,
 # gap 5 mm, contact stiffness 1e7 N/m. The contact was `contact = delta > 0`: at 0.1 Pa above the touching

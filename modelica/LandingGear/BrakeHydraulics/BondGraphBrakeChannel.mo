@@ -345,7 +345,13 @@ discs, while the vented piston stands on its retracted stop before the anti-skid
 dBody*vPatch rests near 0, and as a relation of its own (<code>fHeld &gt;= 0</code>) it crossed zero
 at every sign change of the integration error: 712 events in the first second of the wet run of the
 robustness sweep (set point 0.062, fmpy's CVODE at rtol 1e-6; 1.13 s of CPU, 19 times the sweep's median),
-where min(a, b) stays at kContact*(xPatch - gap), about -5e4 N. Error of the band: while the body pulls by less than <code>fRelease</code> the patch stays on
+where min(a, b) stays at kContact*(xPatch - gap), about -5e4 N. How often the former relation fired
+depended on the solver's step sequence: the Co-Simulation run of AntiSkidLandingBondGraph with a
+0.01 s output interval found 4 roots, and 53 when CVODE's third step after a restart was limited to
+3x growth; fmpy's CVODE at rtol 1e-4 54, the 60 s ice run 2730 (CS) and 3904 (ME). With the one
+relation the same runs find 1-5 roots: the four closings (one per wheel, within 1e-9 s of each other,
+grouped by the solver into 1-4 roots) and the stop, over rtol 1e-4 to 1e-7, output intervals of 1 ms
+to 50 ms and the points of the robustness sweep, in either interface. Error of the band: while the body pulls by less than <code>fRelease</code> the patch stays on
 the discs and the piston is held by that tension (its position error is at most
 <code>fRelease/kContact</code> = 0.2 &micro;m, the clamp force max(0, e_body) is 0 and exact); the
 release comes later by <code>fRelease</code>/(rate of fall of the body force), 7 &micro;s in an
