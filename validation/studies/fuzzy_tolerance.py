@@ -68,7 +68,7 @@ def _summary(r):
             "v": _speed_marks(r.time, r.values["aircraftSpeed"])}
 
 
-RUNWAYS = {"dry": 1, "wet": 2, "snow": 3, "ice": 4, "icy": 5}
+RUNWAYS = {"dry": 1, "wet": 2, "snow": 3, "ice": 4, "icy": 4}  # seed 002's icy is the literal ice
 
 
 # (runway, backend, relative tolerance, perturbed parameter or None), most telling first: the
@@ -127,6 +127,8 @@ def main(argv=None):
     ap.add_argument("--dry", action="store_true", help="the dry-runway runs instead")
     ap.add_argument("--stop", type=float, default=STOP, help=f"stop time [s] (default {STOP:g})")
     ap.add_argument("--out", default=str(HERE / "fuzzy-tolerance.json"), help="rows so far (resumed)")
+    ap.add_argument("--backend", action="append", choices=("fmu-cs", "fmu-me", "rumoca"),
+                    help="only the plan's runs of this backend (repeatable; default: all)")
     args = ap.parse_args(argv)
     globals()["STOP"] = args.stop
     fmu = args.fmu
@@ -136,7 +138,8 @@ def main(argv=None):
         fmu = str(ensure_fmu(MODEL))
     print("| runway | backend | rtol | perturbation | stop time [s] | v(120 s) [m/s] | first below 40/20/10/5/2 m/s [s] | wall [s] |")
     print("|---|---|---|---|---|---|---|---|")
-    study(fmu, (DRY_PLAN if args.dry else PLAN)[:args.runs], Path(args.out))
+    plan = [p for p in (DRY_PLAN if args.dry else PLAN) if not args.backend or p[1] in args.backend]
+    study(fmu, plan[:args.runs], Path(args.out))
     return 0
 
 
