@@ -129,6 +129,23 @@ def test_pad_driven_across_contact_switches_twice_per_period(driven_fmu, fmi_typ
 
 
 
+
+@pytest.mark.parametrize("fmi_type, settings", [
+    ("CoSimulation", {"relative_tolerance": 1e-4, "output_interval": 0.01}),
+    ("CoSimulation", {"relative_tolerance": 1e-7, "output_interval": 1e-3}),
+    ("ModelExchange", {"relative_tolerance": 1e-4, "output_interval": 0.0037}),
+    ("ModelExchange", {"relative_tolerance": 1e-7, "output_interval": 0.01}),
+], ids=["cs-rtol1e-4", "cs-rtol1e-7-dt1ms", "me-rtol1e-4-dt3.7ms", "me-rtol1e-7"])
+def test_pad_driven_one_root_per_switch_under_perturbed_step_sequences(driven_fmu, monkeypatch, fmi_type, settings):
+    """The closings and the releases (through the band fRelease) of the driven pad under other step
+    sequences: 5 + 5 switches, and in ME one CVODE root per switch (measured 10 and 10 at each setting)."""
+    count = cvode_state_events(monkeypatch)
+    res = simulate_fmu(driven_fmu, fmi_type=fmi_type, timeout=60, output=["nSwitch"], **settings)
+    assert res["time"][-1] == pytest.approx(5.0)
+    assert res["nSwitch"][-1] == 10
+    if fmi_type == "ModelExchange":
+        assert count[0] == 10
+
 # ---- Examples.AntiSkidLandingBondGraph: roots of the pad contacts under perturbed step sequences -------------
 # The landing has four physical pad events, one closing per wheel (t = 1.226 s dry; the pads never open again:
 # the clamp force stays above 11 kN dry, 1.1 kN on ice once closed), and the stop relation (terminate() at
