@@ -51,7 +51,8 @@ void xfree(inst_t *c, void *p)
 
 /* ---- algebraic blocks ------------------------------------------------------------------ */
 
-static double *var_ptr(inst_t *c, int v) { return v >= 0 ? &c->Y[v] : &c->P[-1 - v]; }
+/* the unknown v of a block: Y[v], or P[-1 - v] (initial blocks; written: lg_p_write) */
+static double *var_ptr(inst_t *c, int v) { return v >= 0 ? &c->Y[v] : lg_p_write(c) + (-1 - v); }
 
 static void eval_rows(inst_t *c, res_prog_fn fn, const int *row_prog, const int *rows, int n, double *F)
 {
@@ -251,7 +252,7 @@ static inline int compute_block(inst_t *c, int b)
 static int compute_at(inst_t *c)
 {
     int b;
-    M->runtime_assign(c->t, c->Y, c->P);
+    M->runtime_assign(c->t, c->Y, lg_p_eval(c));
     for (b = 0; b < M->nblocks; b++) {
         if (M->explicit_run && !c->per_block) {
             /* the explicit blocks from b on in one run: b is then the first one it did not solve */
@@ -270,7 +271,7 @@ static int compute_at(inst_t *c)
 static int compute_root_blocks_at(inst_t *c)
 {
     int k, rc = 0;
-    M->runtime_assign(c->t, c->Y, c->P);
+    M->runtime_assign(c->t, c->Y, lg_p_eval(c));
     for (k = 0; k < M->nroot_blocks && rc == 0; k++) rc = compute_block(c, M->root_blocks[k]);
     return rc;
 }
@@ -333,8 +334,7 @@ static void reset_strings(inst_t *c)
 void reset_values(inst_t *c)
 {
     if (c->S) reset_strings(c);
-    memcpy(c->P, M->p_start, sizeof(double) * M->np);
-    c->p_version++;
+    memcpy(lg_p_write(c), M->p_start, sizeof(double) * M->np);
     memcpy(c->Y, M->y_start, sizeof(double) * M->ny);
     c->t = 0.0;
     c->dirty = 1;
@@ -430,7 +430,7 @@ void lg_free_instance(inst_t *c)
     if (c->zmemo) xfree(c, c->zmemo);
     if (c->cs_dirs) xfree(c, c->cs_dirs);
     if (c->ev_pround) xfree(c, c->ev_pround);
-    xfree(c, c->Y); xfree(c, c->P); xfree(c, c->dx); xfree(c, c->xsave); xfree(c, c->z); xfree(c, c->zpre); xfree(c, c->zscale); xfree(c, c->zlast); xfree(c, c->zcross); xfree(c, c->zk); xfree(c, c->zeno);
+    xfree(c, c->Y); xfree(c, lg_p_write(c)); xfree(c, c->dx); xfree(c, c->xsave); xfree(c, c->z); xfree(c, c->zpre); xfree(c, c->zscale); xfree(c, c->zlast); xfree(c, c->zcross); xfree(c, c->zk); xfree(c, c->zeno);
     xfree(c, c->res); xfree(c, c->work); xfree(c, c->jac); xfree(c, c->piv); xfree(c, c->ijac); xfree(c, c->ipiv); xfree(c, c->iwork); xfree(c, c->dout); xfree(c, c->ysc);
     if (c->S) {
         free_strings(c);
@@ -473,8 +473,7 @@ int prepare_get(inst_t *c)
 {
     if (c->state == ST_INSTANTIATED || c->state == ST_INIT) {
         /* before initialisation: start values; derived quantities from the start point */
-        M->init_update(c->t, c->Y, c->P);
-        c->p_version++;
+        M->init_update(c->t, c->Y, lg_p_write(c));
         c->dirty = 1;
     }
     if (compute(c)) { logmsg(c, LG_WARNING, "logStatusWarning", "%s", c->msg); return LG_WARNING; }
@@ -494,8 +493,10 @@ int set_value(inst_t *c, unsigned int vr, double v)
                "parameters); build the FMU with the new value" : "it is not an input, parameter or state");
         return LG_ERROR;
     }
-    if (k == LG_SLOT_Y) c->Y[i] = v;
-    else if (k == LG_SLOT_P) { c->P[i] = v; c->p_version++; }
+    /* (a Y value too changes the version: the memo's key holds the states, not the other
+     * values of Y an importer may set) */
+    if (k == LG_SLOT_Y) { c->Y[i] = v; lg_values_changed(c); }
+    else if (k == LG_SLOT_P) lg_p_set(c, i, v);
     else return LG_ERROR;
     c->dirty = 1;
     c->need_reset = 1;

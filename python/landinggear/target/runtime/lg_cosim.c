@@ -116,10 +116,11 @@ static int cs_rhs(void *user, double t, const double *x, double *dx)
  * the step that reaches it and, as the reference, at the start of the next DoStep) and DoStep
  * evaluates the outputs there in between: one evaluation of the model serves all three (NH90
  * models: 1500 communication points).  The key is everything the evaluation reads: the time, the
- * time-event state (eval_time), the states and P, the last by its version (c->p_version, bumped
- * by every write of a parameter, an input, a discrete variable or an FMU state restore: each is
- * a miss).  (A copy and a comparison of all of P, 640 values on DropTest, took 7-8 % of its CS
- * run.)  Layout: t, next_time, t_event, in_event, p_version, the states, the relations. */
+ * time-event state (eval_time), the states and P, the last by its version (c->p_version, changed
+ * by every write of P but runtime_assign's and by every set of a Y value: each is a miss; the
+ * const P of inst_t and its writers lg_p_set / lg_p_write, lg_runtime.h, make a write that
+ * misses it a compile error).  (A copy and a comparison of all of P, 640 values on DropTest,
+ * took 7-8 % of its CS run.)  Layout: t, next_time, t_event, in_event, p_version, the states, the relations. */
 #define ZMEMO_HEAD 5
 
 static double *zmemo_key(inst_t *c)
@@ -321,7 +322,7 @@ int lg_do_step(inst_t *c, double currentCommunicationPoint, double communication
              * read (prepare_get), not at every communication point (AntiSkidLanding: 741 of
              * 2778 solutions of its 477 blocks in a run that reads no output before its end);
              * step_end_lazy implies roots_states_only, so no indicator memo is stored */
-            M->runtime_assign(eval_time(c), c->Y, c->P);
+            M->runtime_assign(eval_time(c), c->Y, lg_p_eval(c));
         else if (compute(c))
             return fail(c);
         if (M->nz) {

@@ -35,9 +35,10 @@ static int dd_known_ok(unsigned int vr)
     return (k == LG_SLOT_Y || k == LG_SLOT_P) && M->var_settable[vr];
 }
 
+/* the known vr, to be perturbed (a P slot: lg_p_write) */
 static double *dd_ptr(inst_t *c, unsigned int vr)
 {
-    return M->var_kind[vr] == LG_SLOT_Y ? &c->Y[M->var_index[vr]] : &c->P[M->var_index[vr]];
+    return M->var_kind[vr] == LG_SLOT_Y ? &c->Y[M->var_index[vr]] : lg_p_write(c) + M->var_index[vr];
 }
 
 /* the unknowns at base + s*dvKnown into f; 0 when the model evaluates to finite values */
@@ -46,8 +47,7 @@ static int dd_eval(inst_t *c, const double *Ybase, const double *Pbase, const un
 {
     size_t i, j;
     memcpy(c->Y, Ybase, sizeof(double) * (size_t)M->ny);
-    memcpy(c->P, Pbase, sizeof(double) * (size_t)M->np);
-    c->p_version++;
+    memcpy(lg_p_write(c), Pbase, sizeof(double) * (size_t)M->np);
     for (j = 0; j < nk; j++) *dd_ptr(c, kn[j]) += s * dv[j];
     c->dirty = 1;
     if (compute(c)) return 1;
@@ -98,8 +98,7 @@ int lg_directional(inst_t *c, const char *fn, const unsigned int *vUnknown_ref, 
     dirty_save = c->dirty;
     /* base point: the values a get of the value would see now */
     if (c->state == ST_INSTANTIATED || c->state == ST_INIT) {
-        M->init_update(c->t, c->Y, c->P);
-        c->p_version++;
+        M->init_update(c->t, c->Y, lg_p_write(c));
         c->dirty = 1;
     }
     if (compute(c)) { st = st_error(c, fn, "%s", c->msg); goto done; }
@@ -167,8 +166,7 @@ int lg_directional(inst_t *c, const char *fn, const unsigned int *vUnknown_ref, 
     }
 done:
     memcpy(c->Y, Ysave, sizeof(double) * ny);
-    memcpy(c->P, Psave, sizeof(double) * np);
-    c->p_version++;
+    memcpy(lg_p_write(c), Psave, sizeof(double) * np);
     c->t = tsave;
     c->dirty = dirty_save;
     xfree(c, Ysave);

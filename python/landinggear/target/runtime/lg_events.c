@@ -144,8 +144,7 @@ static int refresh_relations(inst_t *c, int init, int first)
         nv = rel_plain(i, z);
         if (!init && first && c->zk[i] >= 0 && c->zcross[i]) nv = c->zcross[i] < 0 ? 1.0 : 0.0;
         if (nv != old) {
-            c->P[m] = nv;
-            c->p_version++;
+            lg_p_set(c, m, nv);
             nchg++;
             c->last_rel = i;
             if (c->logging)
@@ -185,8 +184,8 @@ static int snapshot_pre(inst_t *c)
     int b, n = 0;
     for (b = 0; b < M->npre; b++) {
         double v = M->pre_kind[b] == LG_SLOT_Y ? c->Y[M->pre_src[b]] : c->P[M->pre_src[b]];
-        double *d = &c->P[M->pre_dest[b]];
-        if (v != *d && !(isnan(v) && isnan(*d))) { *d = v; n++; }
+        double d = c->P[M->pre_dest[b]];
+        if (v != d && !(isnan(v) && isnan(d))) { lg_p_set(c, M->pre_dest[b], v); n++; }
     }
     return n;
 }
@@ -208,15 +207,16 @@ static int commit_rows(inst_t *c, const int *act, int nact, int round_end, int *
 {
     int k, n = 0;
     for (k = 0; k < M->ndisc; k++) {
-        int ck = M->disc_clock[k];
-        double *dst, v;
+        int ck = M->disc_clock[k], in_y = M->disc_kind[k] == LG_SLOT_Y, j = M->disc_index[k];
+        double old, v;
         if (between_rounds(k) != (round_end != 0)) continue;
         if (ck >= 0 && (ck >= nact || !act[ck])) continue;
-        dst = M->disc_kind[k] == LG_SLOT_Y ? &c->Y[M->disc_index[k]] : &c->P[M->disc_index[k]];
+        old = in_y ? c->Y[j] : c->P[j];
         v = c->dout[k];
-        if (v != *dst && !(isnan(v) && isnan(*dst))) {
-            if (M->disc_kind[k] == LG_SLOT_Y && M->disc_index[k] < M->nx) *xchanged = 1;
-            *dst = v;
+        if (v != old && !(isnan(v) && isnan(old))) {
+            if (in_y && j < M->nx) *xchanged = 1;
+            if (in_y) c->Y[j] = v;
+            else lg_p_set(c, j, v);
             n++;
             if (last) *last = k;
         }
@@ -239,8 +239,8 @@ int event_iteration(inst_t *c, int *xchanged)
     c->t_event = c->init_mode ? -INFINITY : c->t;
     c->modes_changed = 0;
     rc = event_iteration_body(c, xchanged, M->hold_p >= 0 ? c->ev_pround : NULL);
-    if (M->hold_p >= 0) c->P[M->hold_p] = 0.0;
-    c->p_version++;
+    if (M->hold_p >= 0) lg_p_set(c, M->hold_p, 0.0);
+    lg_values_changed(c); /* (the discrete rows into Y other than the states, too) */
     c->in_event = 0;
     c->dirty = 1;
     return rc;
@@ -295,7 +295,7 @@ static int event_iteration_body(inst_t *c, int *xchanged, double *pround)
         double tol = 1e-9 * (fabs(c->t) > 1.0 ? fabs(c->t) : 1.0);
         act[i] = clock_ticks(c, i, c->t) && !(c->clk_last[i] >= c->t - tol);
         if (act[i]) c->clk_last[i] = c->t;
-        c->P[M->clock_act[i]] = act[i] ? 1.0 : 0.0;
+        lg_p_set(c, M->clock_act[i], act[i] ? 1.0 : 0.0);
     }
     snapshot_pre(c);
     for (outer = 0;; outer++) {
@@ -325,8 +325,8 @@ static int event_iteration_body(inst_t *c, int *xchanged, double *pround)
                     if (c->logging)
                         logmsg(c, LG_OK, "logEvents", "t=%.12g: the equations of round %d have no solution with "
                                "pre() (the sweeps cycle); solved again keeping the when-branches that fire", c->t, outer);
-                    memcpy(c->P, pround, sizeof(double) * M->np);
-                    c->P[M->hold_p] = 1.0;
+                    memcpy(lg_p_write(c), pround, sizeof(double) * M->np);
+                    lg_p_set(c, M->hold_p, 1.0);
                     hold = 1;
                     first = first_round;
                     it = -1;
@@ -338,14 +338,14 @@ static int event_iteration_body(inst_t *c, int *xchanged, double *pround)
         /* assert/terminate conditions see the edges of this round */
         if (check_actions(c, 0)) return -1;
         if (M->ndisc) M->discrete(eval_time(c), c->Y, c->P, c->dout); /* (check_actions used dout) */
-        if (hold) c->P[M->hold_p] = 0.0;
+        if (hold) lg_p_set(c, M->hold_p, 0.0);
         nchg = commit_rows(c, act, nact, 1, xchanged, NULL); /* reinit and the condition memories, */
         nchg += snapshot_pre(c);                             /* then pre(v) := v (this order) */
         if (nchg) c->modes_changed = 1;
         /* clock ticks last one round: the rows of a clocked partition are evaluated once per
          * tick (with pre() of the tick), then the iteration settles without them */
         for (i = 0; i < nact; i++)
-            if (act[i]) { c->P[M->clock_act[i]] = 0.0; act[i] = 0; nchg++; }
+            if (act[i]) { lg_p_set(c, M->clock_act[i], 0.0); act[i] = 0; nchg++; }
         if (nchg == 0) break;
     }
     c->dirty = 1;
@@ -399,8 +399,7 @@ static int check_surplus_rows(inst_t *c)
 int initialize(inst_t *c)
 {
     int b, xch;
-    M->init_update(c->t, c->Y, c->P);
-    c->p_version++;
+    M->init_update(c->t, c->Y, lg_p_write(c));
     c->dirty = 1;
     if (compute(c)) return -1;
     for (b = 0; b < M->niblocks; b++) {
@@ -420,7 +419,7 @@ int initialize(inst_t *c)
     /* when-conditions true at the start do not fire (only initial() does): settle the internal
      * condition memories (rows whose targets are no model variable) to their current values
      * with initial() false first */
-    if (M->initial_event_p >= 0) c->P[M->initial_event_p] = 0.0;
+    if (M->initial_event_p >= 0) lg_p_set(c, M->initial_event_p, 0.0);
     {
         int it, k;
         for (it = 0; it < MAX_EVENT_ITER; it++) {
@@ -430,20 +429,22 @@ int initialize(inst_t *c)
             refresh_relations(c, 1, 0);
             if (M->ndisc) M->discrete(c->t, c->Y, c->P, c->dout);
             for (k = 0; k < M->ndisc; k++) {
-                double *dst;
+                double old;
                 if (!M->disc_internal[k] || M->disc_kind[k] != LG_SLOT_P) continue;
-                dst = &c->P[M->disc_index[k]];
-                if (c->dout[k] != *dst && !(isnan(c->dout[k]) && isnan(*dst))) { *dst = c->dout[k]; changed = 1; }
+                old = c->P[M->disc_index[k]];
+                if (c->dout[k] != old && !(isnan(c->dout[k]) && isnan(old))) {
+                    lg_p_set(c, M->disc_index[k], c->dout[k]);
+                    changed = 1;
+                }
             }
             if (!changed) break;
         }
     }
-    if (M->initial_event_p >= 0) c->P[M->initial_event_p] = 1.0;
-    c->p_version++;
+    if (M->initial_event_p >= 0) lg_p_set(c, M->initial_event_p, 1.0);
     c->init_mode = 1;
     if (event_iteration(c, &xch)) { c->init_mode = 0; return -1; }
     if (M->initial_event_p >= 0) {
-        c->P[M->initial_event_p] = 0.0;
+        lg_p_set(c, M->initial_event_p, 0.0);
         if (event_iteration(c, &xch)) { c->init_mode = 0; return -1; }
     }
     c->init_mode = 0;

@@ -70,7 +70,10 @@ typedef struct lg_model {
     int ninitchecks;            /* surplus initial rows (no unknown: an over-determined start) */
     const int *init_check_rows; /* their rows: must vanish after the initial blocks, or init fails */
     const char *const *init_check_text; /* per check: the equation and its location (messages) */
-    /* P slots recomputed from Y and P at every evaluation (continuous values kept in P) */
+    /* P slots recomputed from Y and P at every evaluation (continuous values kept in P); the only
+     * function besides init_update that writes P.  Its slots must be a function of t, Y and the
+     * other slots of P: the runtime calls it without changing the version of P that keys the CS
+     * indicator memo (lg_runtime.h, lg_p_eval) */
     void (*runtime_assign)(double t, const double *Y, double *P);
     /* out[0..ndisc-1]: new values of the discrete rows (when-clauses, discrete equations) */
     void (*discrete)(double t, const double *Y, const double *P, double *out);

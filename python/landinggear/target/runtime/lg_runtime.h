@@ -75,7 +75,8 @@ typedef struct lg_inst {
     int logging;
     int state;
     double t;
-    double *Y, *P, *dx, *z, *zpre, *res, *work, *dout, *jac, *xsave;
+    double *Y, *dx, *z, *zpre, *res, *work, *dout, *jac, *xsave;
+    const double *P;    /* read-only: every write goes through lg_p_set / lg_p_write / lg_p_eval below */
     double *ystart, *pstart;
     int *piv;
     int dirty;          /* algebraics need recomputing */
@@ -109,9 +110,11 @@ typedef struct lg_inst {
      * that solved the continuous equations, and its relation values (lg_cosim.c); NULL until used */
     double *zmemo;
     int zmemo_ok;
-    /* bumped at every write of P other than the continuous evaluation's (runtime_assign, a
-     * function of t, the states and P): setters, events, initialization, FMU state restore,
-     * directional derivatives, reset.  Part of the memo's key in place of a copy of all of P */
+    /* the version of P and of the other values the memo's key does not hold (a settable Y value
+     * that is not a state): changed by lg_values_changed only, which the writers of P below
+     * call (setters, events, initialization, FMU state restore, directional derivatives,
+     * reset); not by runtime_assign (lg_p_eval).  Part of the memo's key in place of a copy of
+     * all of P */
     unsigned long p_version;
     int zmemo_cur;      /* Y holds the algebraics of that point (no evaluation elsewhere since) */
     int *cs_dirs;       /* CS: the crossing directions of lg_solver_advance (M->nzx), made at the first DoStep */
@@ -123,6 +126,44 @@ typedef struct lg_inst {
     int event_pending;       /* CS: a located event waits for Event Mode (event_mode_used) */
     char msg[1024];
 } inst_t;
+
+/* ---- writes of P -----------------------------------------------------------------------------
+ * The CS indicator memo (lg_cosim.c) is keyed by c->p_version instead of a copy of P, so a write
+ * of P that did not change the version would make it return stale relations without a message.
+ * inst_t.P is therefore const: `c->P[i] = v` does not compile, and neither do memcpy(c->P, ...),
+ * `double *p = c->P` or passing c->P to a function that writes it (a generated init_update or
+ * runtime_assign, whose P is `double *`): the pragma below makes a discarded const an error.
+ * Every write goes through one of these three, the only places that cast the const away
+ * (tests/test_fmu_p_writes.py checks that and that the three are used as documented):
+ *   lg_p_set(c, i, v)  P[i] = v, the version changed
+ *   lg_p_write(c)      P writable for a bulk write (memcpy, a loop, a pointer into P, the
+ *                      generated init_update), the version changed; the pointer is for the
+ *                      writes that follow at once (no indicator evaluation between them)
+ *   lg_p_eval(c)       P writable for the generated runtime_assign ONLY, the version unchanged:
+ *                      its slots are a function of t, Y and the rest of P, recomputed at every
+ *                      evaluation (compute_at, compute_root_blocks_at, the end of a CS step)
+ * The generated code (model.c, lg_model.h) never sees inst_t: of its functions only init_update
+ * and runtime_assign take a writable P, and the runtime calls them with lg_p_write and
+ * lg_p_eval. */
+#if defined(__clang__)
+#pragma clang diagnostic error "-Wincompatible-pointer-types-discards-qualifiers"
+#elif defined(__GNUC__) && !defined(__cplusplus)
+#pragma GCC diagnostic error "-Wdiscarded-qualifiers"
+#endif
+
+/* a value the memo's key does not hold changed (P, or a settable Y value that is no state) */
+static inline void lg_values_changed(inst_t *c) { c->p_version++; }
+static inline void lg_p_set(inst_t *c, int i, double v)
+{
+    ((double *)c->P)[i] = v;
+    lg_values_changed(c);
+}
+static inline double *lg_p_write(inst_t *c)
+{
+    lg_values_changed(c);
+    return (double *)c->P;
+}
+static inline double *lg_p_eval(inst_t *c) { return (double *)c->P; }
 
 /* ---- lg_core.c ----------------------------------------------------------------------------- */
 LG_INTERNAL void logmsg(inst_t *c, int st, const char *cat, const char *fmt, ...);

@@ -88,6 +88,13 @@ static void st_io(st_buf *b, void *v, size_t n, int load)
     b->n += n;
 }
 
+/* write n bytes of v (a read-only vector) */
+static void st_out(st_buf *b, const void *v, size_t n)
+{
+    if (n && b->p) memcpy(b->p + b->n, v, n);
+    b->n += n;
+}
+
 static void st_body(inst_t *c, st_buf *b, int load)
 {
     int fl[10];
@@ -100,8 +107,8 @@ static void st_body(inst_t *c, st_buf *b, int load)
     st_io(b, sc, sizeof sc, load);
     st_io(b, c->clk_last, sizeof c->clk_last, load);
     st_io(b, c->Y, sizeof(double) * (size_t)M->ny, load);
-    st_io(b, c->P, sizeof(double) * (size_t)M->np, load);
-    if (load) c->p_version++;
+    if (load) st_io(b, lg_p_write(c), sizeof(double) * (size_t)M->np, 1);
+    else st_out(b, c->P, sizeof(double) * (size_t)M->np);
     st_io(b, c->z, sizeof(double) * nz, load);
     st_io(b, c->zpre, sizeof(double) * nz, load);
     st_io(b, c->zscale, sizeof(double) * nz, load);
