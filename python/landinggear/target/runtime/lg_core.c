@@ -347,6 +347,12 @@ void reset_values(inst_t *c)
     if (c->zlast) memset(c->zlast, 0, sizeof(double) * (size_t)(M->nz + 1));
     if (c->zscale) memset(c->zscale, 0, sizeof(double) * (size_t)(M->nz + 1));
     if (c->zeno) memset(c->zeno, 0, sizeof(double) * (size_t)(3 * M->nz + 1));
+    /* the Newton scales and the flags a fresh instance starts with: a run after fmi2Reset is
+     * bit for bit a fresh instance's (ysc sets the difference steps of the Jacobians) */
+    if (c->ysc) memset(c->ysc, 0, sizeof(double) * (size_t)(M->ny + 1));
+    c->need_reset = 0;
+    c->zmemo_ok = 0;
+    c->zmemo_cur = 0;
     {
         int i;
         for (i = 0; i < LG_MAX_CLOCKS; i++) c->clk_last[i] = -INFINITY;
