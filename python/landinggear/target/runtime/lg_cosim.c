@@ -218,11 +218,21 @@ static void refresh_after_event(inst_t *c)
     lg_solver_refresh_jacobian(c->solver);
 }
 
+/* After values were set since the last step and the solver's reset (which evaluated the
+ * relations into c->z, through cs_ind, when the model has event indicators): 1 when a relation
+ * no longer has the value its memory holds */
+static int cs_relations_moved(inst_t *c)
+{
+    if (M->nz == 0) return 0;
+    if (M->nzx == 0) M->roots(eval_time(c), c->Y, c->P, c->z);
+    return relations_moved(c);
+}
+
 int lg_do_step(inst_t *c, double currentCommunicationPoint, double communicationStepSize, double *t_reached,
                int *event_needed)
 {
     double tend, *x;
-    int *dirs = NULL, nev = 0, at_memo;
+    int *dirs = NULL, nev = 0, at_memo, set = c->need_reset;
     *event_needed = 0;
     *t_reached = c->t;
     if (!c->solver) return LG_ERROR;
@@ -244,6 +254,27 @@ int lg_do_step(inst_t *c, double currentCommunicationPoint, double communication
     if (M->nzx && !c->cs_dirs) { snprintf(c->msg, sizeof c->msg, "out of memory"); return fail(c); }
     dirs = c->cs_dirs;
     at_memo = 0;
+    if (set && cs_relations_moved(c)) {
+        /* a value set since the last step (a tunable parameter, an input, a state) moved a
+         * relation past its switching point: no indicator crosses zero in the step, it is past
+         * at its start, so the event is at the communication point (the end of a Model
+         * Exchange step finds it the same way, lg_completed_step).  Without this the relation
+         * kept its old value to the next event (a parameter k set below x in `der(x) = if x > k
+         * ...`: the old branch for ever, tests/test_fmu_p_writes.py) */
+        int xch = 0;
+        if (c->event_mode_used && c->early_return) {
+            c->event_pending = 1;
+            *event_needed = 1;
+            c->dirty = 1;
+            if (compute(c)) return fail(c);
+            return LG_OK;
+        }
+        if (event_iteration(c, &xch)) return fail(c);
+        memcpy(x, c->Y, sizeof(double) * M->nx);
+        lg_solver_reset(c->solver, c->t, x);
+        refresh_after_event(c);
+        if (c->terminate) { *t_reached = c->t; return LG_DISCARD; }
+    }
     for (;;) {
         double tr = c->t, target = tend;
         int rc, xch = 0, time_ev = 0;

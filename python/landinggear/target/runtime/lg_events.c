@@ -79,6 +79,27 @@ double zeps(inst_t *c, int i) { return 1e-12 * c->zscale[i] + 1e-15; }
 
 static double rel_plain(int i, double z) { return (z < 0.0 || (z == 0.0 && M->rel_dom[i])) ? 1.0 : 0.0; }
 
+/* relation i at the value z is past its switching point while its memory says otherwise: by more
+ * than twice its band for a relation with an event indicator (a crossing no indicator root
+ * reported, not noise on the boundary), by the plain sign rule for one without */
+static int rel_moved(inst_t *c, int i, double z)
+{
+    int m = M->rel_mem[i];
+    double e;
+    if (m < 0) return 0;
+    if (c->zk[i] < 0) return rel_plain(i, z) != c->P[m];
+    e = zeps(c, i);
+    return (c->P[m] == 0.0 && z < -2.0 * e) || (c->P[m] != 0.0 && z > 2.0 * e);
+}
+
+int relations_moved(inst_t *c)
+{
+    int i;
+    for (i = 0; i < M->nz; i++)
+        if (rel_moved(c, i, c->z[i])) return 1;
+    return 0;
+}
+
 /* the exported indicators h (M->nzx) from the relation values z (M->nz) */
 void export_indicators(inst_t *c, const double *z, double *h)
 {
@@ -462,12 +483,8 @@ int lg_completed_step(inst_t *c, int *enterEventMode)
         M->roots(c->t, c->Y, c->P, c->z);
         /* a relation that is clearly past its switching point without an indicator root
          * (an importer that missed a sign change) is caught here as a step event */
-        for (k = 0; k < M->nzx; k++) {
-            int i = M->zmap[k], m = M->rel_mem[i];
-            double e = zeps(c, i);
-            if (m >= 0 && ((c->P[m] == 0.0 && c->z[i] < -2.0 * e) || (c->P[m] != 0.0 && c->z[i] > 2.0 * e)))
-                *enterEventMode = 1;
-        }
+        for (k = 0; k < M->nzx; k++)
+            if (rel_moved(c, M->zmap[k], c->z[M->zmap[k]])) *enterEventMode = 1;
         track_signs(c, c->z, 0);
     }
     return LG_OK;

@@ -227,6 +227,9 @@ LG_INTERNAL void export_indicators(inst_t *c, const double *z, double *h);
 LG_INTERNAL void track_signs(inst_t *c, const double *z, int at_event);
 LG_INTERNAL int check_actions(inst_t *c, int asserts_only);
 LG_INTERNAL int event_iteration(inst_t *c, int *xchanged);
+/* 1 when a relation's memory disagrees with its value in c->z (a relation with an event
+ * indicator: beyond twice its band), i.e. a value set since the last event moved it */
+LG_INTERNAL int relations_moved(inst_t *c);
 LG_INTERNAL int initialize(inst_t *c);
 /* ME: after an accepted integrator step; *enter_event set for a missed indicator crossing */
 LG_INTERNAL int lg_completed_step(inst_t *c, int *enter_event);
