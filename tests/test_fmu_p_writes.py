@@ -257,3 +257,31 @@ def test_set_state_after_a_continuation_with_sets(fmu):
     assert got == want
     xs = x_switch(2.0)
     assert got[-1][:3] == pytest.approx([xs + 2 * (2.0 - xs), 0.0, 0.0], abs=1e-6)
+
+
+def test_fmi3_event_mode_at_the_communication_point_of_a_set(fmu3):
+    """FMI 3.0 CS with eventModeUsed and earlyReturnAllowed: k := 0.5 at t = 0.5 moves v > k, so
+    the next fmi3DoStep returns at once (t = 0.5, eventHandlingNeeded) and the importer's Event
+    Mode switches the relation: slope 2 from t = 0.5, x(2) = 0.5 + 2 * 1.5."""
+    inst = FMUInstance(fmu3, "CS", eventModeUsed=True, earlyReturnAllowed=True)
+    f = inst.f
+    try:
+        f.enterInitializationMode(startTime=0.0, stopTime=2.0)
+        f.exitInitializationMode()
+        f.updateDiscreteStates()
+        f.enterStepMode()
+        t, events = 0.0, []
+        while t < 2.0 - 1e-9:
+            if abs(t - 0.5) < 1e-9 and not events:
+                f.setFloat64([inst.vr["k"]], [0.5])
+            event, terminate, _, t = f.doStep(t, min(H, 2.0 - t))
+            assert not terminate
+            if event:
+                events.append((t, inst.get(["x"])[0]))
+                f.enterEventMode()
+                f.updateDiscreteStates()
+                f.enterStepMode()
+        assert events == [(0.5, pytest.approx(0.5, abs=1e-12))]
+        assert inst.get(["x"])[0] == pytest.approx(3.5, abs=1e-9)
+    finally:
+        inst.close()
