@@ -120,7 +120,8 @@ static int cs_rhs(void *user, double t, const double *x, double *dx)
  * by every write of P but runtime_assign's and by every set of a Y value: each is a miss; the
  * const P of inst_t and its writers lg_p_set / lg_p_write, lg_runtime.h, make a write that
  * misses it a compile error).  (A copy and a comparison of all of P, 640 values on DropTest,
- * took 7-8 % of its CS run.)  Layout: t, next_time, t_event, in_event, p_version, the states, the relations. */
+ * took 7-8 % of its CS run.)  Layout: t, next_time, t_event, in_event, p_version, the states,
+ * the relations. */
 #define ZMEMO_HEAD 5
 
 static double *zmemo_key(inst_t *c)
@@ -265,6 +266,7 @@ int lg_do_step(inst_t *c, double currentCommunicationPoint, double communication
         if (c->event_mode_used && c->early_return) {
             c->event_pending = 1;
             *event_needed = 1;
+            *t_reached = c->t;
             c->dirty = 1;
             if (compute(c)) return fail(c);
             return LG_OK;
