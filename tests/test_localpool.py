@@ -100,7 +100,17 @@ def test_unknown_executor_is_refused(fmu, tmp_path):
               progress=False, plot=False, fmu=fmu, executor="threads")
 
 
+def _run_processes() -> set:
+    """pids of this process's run processes (an earlier test's run_isolated keeps one, the
+    module's own worker process)"""
+    import psutil
+
+    return {c.pid for c in psutil.Process().children(recursive=False)
+            if "landinggear.harness.child" in " ".join(c.cmdline())}
+
+
 def test_a_failing_delivery_stops_the_pool_and_kills_its_processes(fmu):
+    before = _run_processes()
     pool = LocalPool(2)
     runs = iter([[(i, {"k": 1e5})] for i in range(1000)])
     lock = threading.Lock()
@@ -122,11 +132,7 @@ def test_a_failing_delivery_stops_the_pool_and_kills_its_processes(fmu):
     assert len(taken) == n < 1000  # the workers stopped taking chunks
     assert not [t for t in threading.enumerate() if t.name in pool.names]
     assert all(p._proc is None for p in pool.procs)
-    import psutil
-
-    left = [c for c in psutil.Process().children(recursive=False)
-            if "landinggear.harness.child" in " ".join(c.cmdline())]
-    assert not left, left  # no run process left behind
+    assert not _run_processes() - before  # no run process of the pool left behind
 
 
 def test_a_run_process_reports_its_own_peak_memory_not_its_parents(fmu):
