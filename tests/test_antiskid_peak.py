@@ -120,7 +120,7 @@ def test_set_point_below_peak_unchanged(peak_fmu, fmi_type):
 
 
 BURCKHARDT = {1: (1.2801, 23.99, 0.52), 2: (0.857, 33.822, 0.347), 3: (0.1946, 94.129, 0.0646), 4: (0.05, 306.39, 0.0)}
-MAGIC = {1: (14.0326, 1.5344), 2: (8.2098, 2.0192), 3: (16.67, 2.0), 4: (7.201788, 2.0875)}  # B, C (E = 0)
+MAGIC = {1: (14.0326, 1.5344), 2: (8.2098, 2.0192), 3: (26.44, 1.558), 4: (7.201788, 2.0875)}  # B, C (E = 0)
 
 
 def expected_slip_peak(law: int, runway: int) -> float:
@@ -159,7 +159,7 @@ def test_friction_curve_peak_and_stable_slip(sim, law, runway):
     s_peak = expected_slip_peak(law, runway)
     assert res.final("slipPeak") == pytest.approx(s_peak, rel=1e-9)
     table = {(1, 1): (0.1700, 0.1509), (1, 2): (0.1308, 0.1130), (1, 3): (0.0600, 0.0457), (1, 4): (1.0, 0.0150),
-             (2, 1): (0.1170, 0.1109), (2, 2): (0.1200, 0.1177), (2, 3): (0.0600, 0.0588), (2, 4): (0.1300, 0.1277)}
+             (2, 1): (0.1170, 0.1109), (2, 2): (0.1200, 0.1177), (2, 3): (0.0600, 0.0571), (2, 4): (0.1300, 0.1277)}
     assert (s_peak, res.final("slipStable")) == pytest.approx(table[law, runway], abs=1e-4)
     exact = exact_slip_stable(law, runway)
     if law == 1:

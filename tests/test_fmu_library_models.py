@@ -187,8 +187,8 @@ def burckhardt(s, c1, c2, c3):
 
 BURCKHARDT = {1: (1.2801, 23.99, 0.52), 2: (0.857, 33.822, 0.347), 3: (0.1946, 94.129, 0.0646),
               4: (0.05, 306.39, 0.0), 5: (0.05, 306.39, 0.0)}
-# magicFormulaConstants (snow: derived from the Burckhardt snow peak, see its documentation)
-MAGIC = {1: (14.0326, 1.5344, 0.8), 2: (8.2098, 2.0192, 0.4), 3: (16.67, 2.0, 0.19),
+# magicFormulaConstants (snow: fitted to the Burckhardt snow curve's peak and lock, see its documentation)
+MAGIC = {1: (14.0326, 1.5344, 0.8), 2: (8.2098, 2.0192, 0.4), 3: (26.44, 1.558, 0.19),
          4: (7.201788, 2.0875, 0.2), 5: (7.201788, 2.0875, 0.2)}
 LAW_OUTS = ["c1", "c2", "c3", "muBurckhardt", "muBurckhardtNegative", "muMagic", "slipPeak", "muPeak"]
 

@@ -17,7 +17,8 @@ def burckhardt(s, c1, c2, c3):
 
 BURCKHARDT = {1: (1.2801, 23.99, 0.52), 2: (0.857, 33.822, 0.347), 3: (0.1946, 94.129, 0.0646),
               4: (0.05, 306.39, 0.0), 5: (0.05, 306.39, 0.0)}
-MAGIC = {1: (14.0326, 1.5344, 0.8), 2: (8.2098, 2.0192, 0.4), 4: (7.201788, 2.0875, 0.2), 5: (7.201788, 2.0875, 0.2)}
+MAGIC = {1: (14.0326, 1.5344, 0.8), 2: (8.2098, 2.0192, 0.4), 3: (26.44, 1.558, 0.19), 4: (7.201788, 2.0875, 0.2),
+         5: (7.201788, 2.0875, 0.2)}
 
 
 @pytest.mark.parametrize("runway", [1, 2, 3, 4, 5])
@@ -35,6 +36,36 @@ def test_burckhardt_and_magic_formula(sim, runway):
     if runway in MAGIC:
         B, C, D = MAGIC[runway]
         assert tr.final("muMagic") == pytest.approx(D * math.sin(C * math.atan(B * s)), rel=1e-9)
+
+
+SNOW, ICE = 3, 4
+
+
+def test_magic_formula_snow_matches_burckhardt_peak_and_lock(sim):
+    """magicFormulaConstants(snow) = (26.44, 1.558, 0.19, 0) is fitted in closed form to the Burckhardt
+    snow curve (0.1946, 94.129, 0.0646): peak C*atan(B*s*) = pi/2 with D = mu*, lock D*sin(C*atan(B)) =
+    c1*(1 - exp(-c2)) - c3 on the falling side. Rounding B, C to four digits leaves the three figures
+    within 1e-3 (relative) of the Burckhardt ones: 0.05998 / 0.05999, 0.1900 / 0.19004, 0.12995 / 0.1300."""
+    c1, c2, c3 = BURCKHARDT[SNOW]
+    s_peak = math.log(c1 * c2 / c3) / c2
+    assert s_peak == pytest.approx(0.05999, abs=1e-5)
+    assert burckhardt(s_peak, c1, c2, c3) == pytest.approx(0.19004, abs=1e-5)
+    assert burckhardt(1.0, c1, c2, c3) == pytest.approx(0.1300, abs=1e-6)  # exp(-94.129) = 1e-41
+    tr = sim(T + "FrictionLaws", params={"runway": SNOW})
+    B, C, D = MAGIC[SNOW]
+    assert (tr.final("B"), tr.final("C"), tr.final("D"), tr.final("E")) == (B, C, D, 0.0)
+    assert tr.final("slipPeakMagic") == pytest.approx(math.tan(math.pi / (2 * C)) / B, rel=1e-12)
+    assert tr.final("muPeakMagic") == pytest.approx(D, rel=1e-12)  # sin(pi/2)
+    assert tr.final("muLockMagic") == pytest.approx(D * math.sin(C * math.atan(B)), rel=1e-12)
+    assert tr.final("muLockBurckhardt") == pytest.approx(burckhardt(1.0, c1, c2, c3), rel=1e-12)
+    assert tr.final("slipPeakMagic") == pytest.approx(tr.final("slipPeak"), rel=1e-3)
+    assert tr.final("muPeakMagic") == pytest.approx(tr.final("muPeak"), rel=1e-3)
+    assert tr.final("muLockMagic") == pytest.approx(tr.final("muLockBurckhardt"), rel=1e-3)
+    # the locked wheel grips more on snow than on ice (the former B = 16.67, C = 2 gave 0.023 < 0.030)
+    ice = sim(T + "FrictionLaws", params={"runway": ICE})
+    assert ice.final("muLockMagic") == pytest.approx(0.2 * math.sin(2.0875 * math.atan(7.201788)), rel=1e-12)
+    assert ice.final("muLockMagic") == pytest.approx(0.0300, abs=1e-5)
+    assert tr.final("muLockMagic") > 4 * ice.final("muLockMagic")
 
 
 def test_published_dry_numbers(sim):

@@ -173,7 +173,7 @@ the wheel a restoring rate N*R^2*mu'/(J*V). Burckhardt, from c1*c2*exp(-c2*s) - 
 peak). Magic formula (E = 0), from cos(C*atan(x))/(1 + x^2) = f with x = B*s, near the peak
 cos(C*atan(x)) &asymp; pi/2 - C*atan(x):</p>
 <pre>  slipStable = tan((pi/2 - f*(1 + x*^2))/C)/B,   x* = tan(pi/(2*C))</pre>
-<p>(dry 0.1109, wet 0.1177, snow 0.0588, ice 0.1277; within 0.4 % below the exact root of the slope
+<p>(dry 0.1109, wet 0.1177, snow 0.0571, ice 0.1277; within 0.4 % below the exact root of the slope
 condition). <a href=\"modelica://LandingGear.BrakeHydraulics.BondGraphBrakeChannel\">BondGraphBrakeChannel</a>
 has the same limit; <code>Tests.Tyres.FrictionPeak</code> checks both closed forms against the curve.</p>
 </html>"));

@@ -15,6 +15,14 @@ package Tyres "Verification models of LandingGear.Tyres (friction laws, wheel co
     Real c1 "Burckhardt c1 of the runway";
     Real c2 "Burckhardt c2 of the runway";
     Real c3 "Burckhardt c3 of the runway";
+    Real muLockBurckhardt "Burckhardt mu at lock (slip 1)";
+    Real B "magic formula B of the runway";
+    Real C "magic formula C of the runway";
+    Real D "magic formula D of the runway";
+    Real E "magic formula E of the runway";
+    Real slipPeakMagic "magic-formula peak slip tan(pi/(2*C))/B (1 for C <= 1: no peak)";
+    Real muPeakMagic "magic formula mu at slipPeakMagic";
+    Real muLockMagic "magic formula mu at lock (slip 1)";
   equation
     (c1, c2, c3) = Friction.burckhardtConstants(runway);
     muBurckhardt = Friction.frictionCoefficient(slipTest, Friction.FrictionLaw.burckhardt, runway);
@@ -22,9 +30,20 @@ package Tyres "Verification models of LandingGear.Tyres (friction laws, wheel co
     muMagic = Friction.frictionCoefficient(slipTest, Friction.FrictionLaw.magicFormula, runway);
     slipPeak = Friction.burckhardtPeakSlip(c1, c2, c3);
     muPeak = Friction.burckhardtFriction(slipPeak, c1, c2, c3);
+    muLockBurckhardt = Friction.frictionCoefficient(1, Friction.FrictionLaw.burckhardt, runway);
+    (B, C, D, E) = Friction.magicFormulaConstants(runway);
+    slipPeakMagic = if C > 1 then tan(0.5*3.14159265358979/C)/B else 1;
+    muPeakMagic = Friction.magicFormulaFriction(slipPeakMagic, B, C, D, E);
+    muLockMagic = Friction.frictionCoefficient(1, Friction.FrictionLaw.magicFormula, runway);
     annotation (experiment(StopTime=0.01, Interval=0.01), Documentation(info="<html><p>Dry, slip 0.14:
 Burckhardt mu = 1.2801*(1 - exp(-23.99*0.14)) - 0.52*0.14 = 1.1628, peak at ln(1.2801*23.99/0.52)/23.99
-= 0.1700; magic formula (seed 002 eq. 5a) 0.8*sin(1.5344*atan(14.0326*0.14)) = 0.7945.</p></html>"));
+= 0.1700; magic formula (seed 002 eq. 5a) 0.8*sin(1.5344*atan(14.0326*0.14)) = 0.7945.</p>
+<p>Peak and lock of both laws: on snow the magic-formula curve of
+<a href=\"modelica://LandingGear.Tyres.Friction.magicFormulaConstants\">magicFormulaConstants</a>
+(B = 26.44, C = 1.558, D = 0.19, fitted to the Burckhardt snow curve) peaks at slipPeakMagic
+= tan(pi/(2*1.558))/26.44 = 0.05998 with muPeakMagic = 0.1900 (Burckhardt: 0.05999, 0.1900) and gives
+muLockMagic = 0.19*sin(1.558*atan(26.44)) = 0.12995 at lock (Burckhardt: 0.1946 - 0.0646 = 0.1300;
+the icy runway, eq. 5c: 0.0300).</p></html>"));
   end FrictionLaws;
 
   model SlipDefinition "Slip ratio of a wheel at a prescribed axle speed, also at low speed"

@@ -103,9 +103,10 @@ snow: 0.060, 0.19.</p></html>"));
 brake channels (<a href=\"modelica://LandingGear.BrakeHydraulics.AntiSkidBrakeChannel\">AntiSkidBrakeChannel</a>,
 <a href=\"modelica://LandingGear.BrakeHydraulics.BondGraphBrakeChannel\">BondGraphBrakeChannel</a>).
 Burckhardt, from c1*c2*exp(-c2*s) - c3 = f*(c1*c2 - c3): <code>s = ln(c1*c2/(c3 + f*(c1*c2 - c3)))/c2</code>
-(f = 0.01: dry 0.1509, wet 0.1130, snow 0.0457, ice 0.0150). Magic formula (E = 0), from
+(f = 0.01, the Burckhardt constants: dry 0.1509, wet 0.1130, snow 0.0457, ice 0.0150). Magic formula (E = 0), from
 cos(C*atan(x))/(1 + x^2) = f with x = B*s, one step from the peak x* = tan(pi/(2*C)):
-<code>s = tan((pi/2 - f*(1 + x*^2))/C)/B</code> (within 0.4 % below the exact root; C &le; 1: no peak, 1).</p></html>"));
+<code>s = tan((pi/2 - f*(1 + x*^2))/C)/B</code> (f = 0.01, the magic-formula constants: dry 0.1109,
+wet 0.1177, snow 0.0571, ice 0.1277; within 0.4 % below the exact root; C &le; 1: no peak, 1).</p></html>"));
   end stableSlip;
 
   function burckhardtConstants "Published Burckhardt constants for a runway condition"
@@ -175,7 +176,7 @@ Odd in s; the peak D is reached where C*atan(B*s) = pi/2.</p>
     elseif runway == RunwayCondition.wet then
       B := 8.2098; C := 2.0192; D := 0.4; E := 0;
     elseif runway == RunwayCondition.snow then
-      B := 16.67; C := 2.0; D := 0.19; E := 0;
+      B := 26.44; C := 1.558; D := 0.19; E := 0;
     else
       B := 7.201788; C := 2.0875; D := 0.2; E := 0;
     end if;
@@ -184,9 +185,29 @@ Odd in s; the peak D is reached where C*atan(B*s) = pi/2.</p>
 <pre>  dry:  mu = 0.8*sin(1.5344*atan(14.0326*s))     (5a)
   wet:  mu = 0.4*sin(2.0192*atan(8.2098*s))      (5b)
   ice:  mu = 0.2*sin(2.0875*atan(7.201788*s))    (5c, the seed's icy runway)</pre>
-<p>Seed 002 has no snow curve: for
-<code>snow</code> this library uses D = 0.19, C = 2, B = 16.67 (not published), i.e. the peak value
-0.19 and the peak slip 0.06 of the Burckhardt snow curve (C = 2 puts the peak at B*s = 1).</p>
+<p>Seed 002 has no snow curve. For <code>snow</code> this library uses (not published)</p>
+<pre>  snow: mu = 0.19*sin(1.558*atan(26.44*s))</pre>
+<p>fitted by closed forms to the Burckhardt snow curve of
+<a href=\"modelica://LandingGear.Tyres.Friction.burckhardtConstants\">burckhardtConstants</a>
+(c1 = 0.1946, c2 = 94.129, c3 = 0.0646, seed 001 eq. 2) at two points, its peak and the locked wheel:</p>
+<ul>
+<li>peak: s* = ln(c1*c2/c3)/c2 = ln(283.55)/94.129 = 0.05999, mu* = c1*(1 - c3/(c1*c2)) - c3*s*
+= 0.19391 - 0.00388 = 0.1900. With E = 0 the magic formula peaks at D where C*atan(B*s*) = pi/2, so
+D = mu* = 0.19 and B*s* = tan(pi/(2*C));</li>
+<li>lock: mu(1) = c1*(1 - exp(-94.129)) - c3 = 0.1300. On the falling side of the peak
+D*sin(C*atan(B)) = 0.1300 gives C*atan(B) = pi - asin(0.1300/0.19) = pi - 0.7535 = 2.3881.</li>
+</ul>
+<p>The two conditions give one equation in C, C*atan(tan(pi/(2*C))/0.05999) = 2.3881, solved by
+the fixed point C := 2.3881/atan(B), B := tan(pi/(2*C))/s*: from C = 2.3881/(pi/2) = 1.5203 (B = 27.96)
+it gives C = 1.5557 (B = 26.52), 1.5577 (26.45), 1.5578 (26.442), where it stays to four digits. Rounded, B = 26.44, C = 1.558, D = 0.19: peak 0.1900 at
+s = 0.05998, lock 0.1300 (0.12995; ice, eq. 5c, 0.0300; the Burckhardt ice curve 0.0500). Between the two
+points the fit lies below the Burckhardt curve (slip 0.02: 0.131 against 0.164; 0.2: 0.158 against
+0.182; 0.5: 0.138 against 0.162).</p>
+<p>These replace B = 16.67, C = 2 (library version 0.2.0 and before), which matched only the peak
+(C = 2 puts it at B*s = 1): their curve falls to D*sin(2*atan(16.67)) = 0.023 at lock, below the
+icy runway's 0.030 and a sixth of the Burckhardt snow curve's 0.130, so that a wheel braked into the
+lock on snow had less grip than on ice (<code>Examples.GearWalkBraking</code> with the deceleration
+law on snow, whose wheel locks, still ran at 19 m/s after 120 s; on ice it stops).</p>
 </html>"));
   end magicFormulaConstants;
 

@@ -19,11 +19,11 @@ block FrictionCurve "Friction coefficient versus slip for a law and runway condi
   final parameter Real B(unit="1") =
     if runway == LandingGear.Tyres.Friction.RunwayCondition.dry then 14.0326
     elseif runway == LandingGear.Tyres.Friction.RunwayCondition.wet then 8.2098
-    elseif runway == LandingGear.Tyres.Friction.RunwayCondition.snow then 16.67 else 7.201788 "magic formula B";
+    elseif runway == LandingGear.Tyres.Friction.RunwayCondition.snow then 26.44 else 7.201788 "magic formula B";
   final parameter Real C(unit="1") =
     if runway == LandingGear.Tyres.Friction.RunwayCondition.dry then 1.5344
     elseif runway == LandingGear.Tyres.Friction.RunwayCondition.wet then 2.0192
-    elseif runway == LandingGear.Tyres.Friction.RunwayCondition.snow then 2.0 else 2.0875 "magic formula C";
+    elseif runway == LandingGear.Tyres.Friction.RunwayCondition.snow then 1.558 else 2.0875 "magic formula C";
   final parameter Real D(unit="1") =
     if runway == LandingGear.Tyres.Friction.RunwayCondition.dry then 0.8
     elseif runway == LandingGear.Tyres.Friction.RunwayCondition.wet then 0.4
