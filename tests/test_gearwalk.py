@@ -212,6 +212,42 @@ def test_gearwalk_fuzzy_keeps_wet_wheel_rolling(sim):
     assert _tmean(tp, pbm["aircraftSpeed"] - pbm["pbm.vRef"], (tp > 3) & (tp < 8)) > 3 * gap_fuzzy
 
 
+def _locked_stop_time(mu, aero=True, m_tot=5700.0, v0=77.0, v1=1.0):
+    """Closed form of m_tot dv/dt = -(mu*0.9*(m*g - L) + Dr), L, Dr = rho*S*(CL, CD)*v^2/2 (GearWalkData:
+    m = 5500 kg, the 200 kg axle in m_tot, S = 17.4 m2, CD 0.08, CL 0.2): a = a0 + k*v^2,
+    t = (atan(v0*sqrt(k/a0)) - atan(v1*sqrt(k/a0)))/sqrt(a0*k); (v0 - v1)/a0 without aero."""
+    g, m, rho, area, cd, cl, share = 9.80665, 5500.0, 1.225, 17.4, 0.08, 0.2, 0.9
+    a0 = mu * share * m * g / m_tot
+    if not aero:
+        return (v0 - v1) / a0
+    k = rho * area * (cd - share * mu * cl) / (2 * m_tot)
+    r = math.sqrt(k / a0)
+    return (math.atan(v0 * r) - math.atan(v1 * r)) / math.sqrt(a0 * k)
+
+
+def test_gearwalk_deceleration_law_stops_on_snow(sim):
+    """Snow (magic formula 0.19*sin(1.558*atan(26.44*s)), Tyres.Friction): the deceleration law's 13 kN.m
+    is more than the tyre can take (0.19*48.5 kN*0.385 m = 3.5 kN.m), the wheel locks and the aircraft is
+    braked by the lock friction 0.12995 (Burckhardt snow: 0.1300) from touchdown on (the wheel starts at
+    rest). Closed forms: 58.73 s with drag and lift, inside the bracket 41.26 s (peak friction 0.19 from
+    t = 0, drag, no axle mass: no tyre force is larger) - 69.67 s (lock friction from the 1 s brake-on,
+    no drag). Measured 58.70 s; the former B = 16.67, C = 2 (lock 0.023) left 19 m/s after 120 s
+    (closed form 209 s, later than the icy runway's 174 s)."""
+    mu_lock = 0.19 * math.sin(1.558 * math.atan(26.44))
+    assert mu_lock == pytest.approx(0.12995, abs=1e-5)
+    t_lock = _locked_stop_time(mu_lock)
+    assert t_lock == pytest.approx(58.73, abs=0.01)
+    t_fast = _locked_stop_time(0.19, m_tot=5500.0)
+    t_slow = 1.0 + _locked_stop_time(mu_lock, aero=False)
+    assert (t_fast, t_slow) == pytest.approx((41.26, 69.67), abs=0.01)
+    tr = sim("LandingGear.Examples.GearWalkBraking", stop_time=60, params={"runway": 3})
+    assert tr.final("aircraftSpeed") < 1.0
+    assert t_fast < tr.final("stopTime") < t_slow
+    assert tr.final("slipMean") > 0.99  # locked: the lock friction applies
+    # neglected in the closed form: the spin-up of the wheel and the touchdown impact load (first 0.2 s)
+    assert tr.final("stopTime") == pytest.approx(t_lock, rel=0.01)
+
+
 def test_gearwalk_dry_runway_has_no_water(gearwalk_deceleration):
     """waterDepth = 0 (default): Tyres.WetRunway adds no drag and keeps the full grip, exactly."""
     tr = gearwalk_deceleration

@@ -206,8 +206,10 @@ points the fit lies below the Burckhardt curve (slip 0.02: 0.131 against 0.164; 
 <p>These replace B = 16.67, C = 2 (library version 0.2.0 and before), which matched only the peak
 (C = 2 puts it at B*s = 1): their curve falls to D*sin(2*atan(16.67)) = 0.023 at lock, below the
 icy runway's 0.030 and a sixth of the Burckhardt snow curve's 0.130, so that a wheel braked into the
-lock on snow had less grip than on ice (<code>Examples.GearWalkBraking</code> with the deceleration
-law on snow, whose wheel locks, still ran at 19 m/s after 120 s; on ice it stops).</p>
+lock on snow had less grip than on ice. <code>Examples.GearWalkBraking</code> with the deceleration
+law, whose 13 kN.m lock the wheel on snow and ice, still ran at 19 m/s after 120 s on snow (closed form
+of the locked stop with drag and lift: 209 s, against 174 s on ice); with these constants it stops in
+58.70 s (closed form 58.73 s).</p>
 </html>"));
   end magicFormulaConstants;
 
