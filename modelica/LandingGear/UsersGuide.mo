@@ -299,6 +299,13 @@ inheritance; a model of your own that extends one of them is converted with it.<
 <p>The classes of <code>Examples</code> and <code>Tests</code> keep their names, and the examples'
 outputs keep their FMU variable names. Parameters of components inside the examples that were renamed
 (<code>valve.wn</code>, <code>aircraft.vStart</code>, ...) carry the new names in the FMUs.</p>
+<p><b>Results that change.</b> The magic formula on snow
+(<code>Tyres.Friction.magicFormulaConstants</code>, <code>Tyres.FrictionCurve</code>; seed 002 has no
+snow curve) is B = 26.44, C = 1.558, D = 0.19 instead of B = 16.67, C = 2: fitted to the Burckhardt snow
+curve at its peak (0.19 at slip 0.06) and at lock (0.130, where the former curve gave 0.023, less than
+the icy runway's 0.030). Models with <code>law = magicFormula</code> and <code>runway = snow</code> brake
+harder once the wheel slips past the peak (<code>Examples.GearWalkBraking</code> on snow: the deceleration
+law stops in 58.7 s, the PBM + fuzzy law in 45.4 s; before, neither within 120 s).</p>
 
 <h4>Version 0.1.0 (history)</h4>
 <ul>

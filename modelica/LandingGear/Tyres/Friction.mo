@@ -203,7 +203,8 @@ it gives C = 1.5557 (B = 26.52), 1.5577 (26.45), 1.5578 (26.442), where it stays
 s = 0.05998, lock 0.1300 (0.12995; ice, eq. 5c, 0.0300; the Burckhardt ice curve 0.0500). Between the two
 points the fit lies below the Burckhardt curve (slip 0.02: 0.131 against 0.164; 0.2: 0.158 against
 0.182; 0.5: 0.138 against 0.162).</p>
-<p>These replace B = 16.67, C = 2 (library version 0.2.0 and before), which matched only the peak
+<p>These replace B = 16.67, C = 2 (earlier versions; see
+<a href=\"modelica://LandingGear.UsersGuide.ReleaseNotes\">ReleaseNotes</a>), which matched only the peak
 (C = 2 puts it at B*s = 1): their curve falls to D*sin(2*atan(16.67)) = 0.023 at lock, below the
 icy runway's 0.030 and a sixth of the Burckhardt snow curve's 0.130, so that a wheel braked into the
 lock on snow had less grip than on ice. <code>Examples.GearWalkBraking</code> with the deceleration
