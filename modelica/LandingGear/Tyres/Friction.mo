@@ -199,10 +199,11 @@ D*sin(C*atan(B)) = 0.1300 gives C*atan(B) = pi - asin(0.1300/0.19) = pi - 0.7535
 </ul>
 <p>The two conditions give one equation in C, C*atan(tan(pi/(2*C))/0.05999) = 2.3881, solved by
 the fixed point C := 2.3881/atan(B), B := tan(pi/(2*C))/s*: from C = 2.3881/(pi/2) = 1.5203 (B = 27.96)
-it gives C = 1.5557 (B = 26.52), 1.5577 (26.45), 1.5578 (26.442), where it stays to four digits. Rounded, B = 26.44, C = 1.558, D = 0.19: peak 0.1900 at
-s = 0.05998, lock 0.1300 (0.12995; ice, eq. 5c, 0.0300; the Burckhardt ice curve 0.0500). Between the two
-points the fit lies below the Burckhardt curve (slip 0.02: 0.131 against 0.164; 0.2: 0.158 against
-0.182; 0.5: 0.138 against 0.162).</p>
+it gives C = 1.5557 (B = 26.52), 1.5577 (26.45), 1.5578 (26.442), where it stays to four digits.
+Rounded, B = 26.44, C = 1.558, D = 0.19: peak 0.1900 at s = 0.05998, lock 0.1300 (0.12995; ice,
+eq. 5c, 0.0300; the Burckhardt ice curve 0.0500); the anti-skid limit <code>stableSlip</code> 0.0571
+(exact root 0.0573). Away from the two points the fit lies below the Burckhardt curve (slip 0.02: 0.131
+against 0.164; 0.2: 0.158 against 0.182; 0.5: 0.138 against 0.162).</p>
 <p>These replace B = 16.67, C = 2 (earlier versions; see
 <a href=\"modelica://LandingGear.UsersGuide.ReleaseNotes\">ReleaseNotes</a>), which matched only the peak
 (C = 2 puts it at B*s = 1): their curve falls to D*sin(2*atan(16.67)) = 0.023 at lock, below the
