@@ -229,6 +229,18 @@ static int cs_relations_moved(inst_t *c)
     return relations_moved(c);
 }
 
+/* FMI 3.0 eventModeUsed + earlyReturn: DoStep returns at the event (c->t), which waits for the
+ * importer's Event Mode (fmi3UpdateDiscreteStates); the solver restarts in lg_cs_after_event */
+static int defer_event(inst_t *c, double *t_reached, int *event_needed)
+{
+    c->event_pending = 1;
+    *event_needed = 1;
+    *t_reached = c->t;
+    c->dirty = 1;
+    if (compute(c)) return fail(c);
+    return LG_OK;
+}
+
 int lg_do_step(inst_t *c, double currentCommunicationPoint, double communicationStepSize, double *t_reached,
                int *event_needed)
 {
@@ -263,14 +275,7 @@ int lg_do_step(inst_t *c, double currentCommunicationPoint, double communication
          * kept its old value to the next event (a parameter k set below x in `der(x) = if x > k
          * ...`: the old branch for ever, tests/test_fmu_p_writes.py) */
         int xch = 0;
-        if (c->event_mode_used && c->early_return) {
-            c->event_pending = 1;
-            *event_needed = 1;
-            *t_reached = c->t;
-            c->dirty = 1;
-            if (compute(c)) return fail(c);
-            return LG_OK;
-        }
+        if (c->event_mode_used && c->early_return) return defer_event(c, t_reached, event_needed);
         if (event_iteration(c, &xch)) return fail(c);
         memcpy(x, c->Y, sizeof(double) * M->nx);
         lg_solver_reset(c->solver, c->t, x);
@@ -319,16 +324,7 @@ int lg_do_step(inst_t *c, double currentCommunicationPoint, double communication
                 continue;
             }
         }
-        if (c->event_mode_used && c->early_return) {
-            /* the event waits for the importer's Event Mode (fmi3UpdateDiscreteStates); the
-             * solver restarts in lg_cs_after_event */
-            c->event_pending = 1;
-            *event_needed = 1;
-            c->dirty = 1;
-            *t_reached = c->t;
-            if (compute(c)) return fail(c);
-            return LG_OK;
-        }
+        if (c->event_mode_used && c->early_return) return defer_event(c, t_reached, event_needed);
         if (event_iteration(c, &xch)) return fail(c);
         if (++nev > 100000) {
             snprintf(c->msg, sizeof c->msg, "t=%g: more than 100000 events in one communication step (chattering?)", c->t);
