@@ -1,6 +1,6 @@
 """`landinggear bench` (`make bench`): throughput and cost of the harness, written to bench/RESULTS.md.
 
-1. Sweep throughput (runs/s) with 1 and 2 Dask workers, the scaling ratio, and peak memory per worker;
+1. Sweep throughput (runs/s) with 1 and 2 workers, local and on Dask, the scaling ratio, and peak memory per worker;
 2. single-run cost of the two-body drop test: FMU-CS vs FMU-ME (fmpy CVODE) vs rumoca's simulator vs a
    plain scipy integration of the same equations (LandingGear.Examples.CoSim.DropTestMonolithic);
 3. per example: build time, and ME / CS run time against rumoca's simulator as

@@ -301,7 +301,7 @@ def register(sub) -> None:
     p.add_argument("examples", nargs="*", metavar="EXAMPLE", help="range names or model names (default: all)")
     p.add_argument("--interface", choices=("me", "cs", "both"), default="both")
     p.add_argument("--quick", action="store_true", help=f"{QUICK_SAMPLES} runs per range and interface")
-    p.add_argument("--workers", type=int, default=2, help="local worker processes (default 2)")
+    p.add_argument("--workers", type=int, default=2, help="local sweep workers, one run process each (default 2)")
     p.add_argument("--out-dir", default=None, help="where the sweep tables go (default: a temporary directory)")
     p.add_argument("--results", default=str(RESULTS), help="Markdown file to update (default bench/RESULTS.md)")
     p.add_argument("--no-results", action="store_true", help="do not write the Markdown section")

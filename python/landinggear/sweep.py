@@ -31,7 +31,7 @@ DESIGNS = ("grid", "random", "lhs")
 EXECUTORS = ("local", "dask")
 TOP_KEYS = {"model", "design", "samples", "seed", "parameters", "run", "runs", "file", "outputs", "name", "fmu"}
 RUN_KEYS = {"start_time", "stop_time", "timeout_s", "interface", "output_interval", "backend"}
-CHUNK_SECONDS = 0.5  # a Dask task carries about this much run time (its runs' rows land together)
+CHUNK_SECONDS = 0.5  # a chunk (a Dask task on Dask) carries about this much run time (its runs' rows land together)
 MAX_CHUNK = 512
 META_COLS = ("run_id", "status", "error", "wall_seconds", "run_seconds", "cpu_seconds", "end_time", "worker",
              "peak_rss_mb", "key")

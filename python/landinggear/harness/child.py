@@ -1,12 +1,12 @@
 """The isolated run process of sweeps: ``python -m landinggear.harness.child < task.json``
-(one run), or ``... --serve`` (one task per stdin line; the Dask worker keeps it alive between runs).
+(one run), or ``... --serve`` (one task per stdin line; the sweep worker keeps it alive between runs).
 
 It prints one line ``@@RESULT@@ {json}`` per run on its original stdout; the FMU's own prints are sent
 to stderr (fd 1 is pointed at stderr), so they can never cut a result line. A serving process keeps
 each FMU it has run loaded and instantiated (:class:`~.runner.FMUSession`, ``fmi2Reset`` between
 runs), so a run costs only the FMU's own work. Running in a separate process means a crashing FMU
-(segfault) or a hanging one (killed at the timeout) only fails that run; the Dask worker starts a
-fresh process for the next.
+(segfault) or a hanging one (killed at the timeout) only fails that run; the sweep worker (a local
+worker thread or a Dask worker, harness.isolate.RunProcess) starts a fresh process for the next.
 """
 
 from __future__ import annotations

@@ -4,8 +4,8 @@ By default each worker (a Dask worker, or a thread of a local sweep: harness.loc
 persistent run process (:class:`RunProcess`: ``child --serve``, which keeps the FMU loaded and
 instantiated between runs) and sends it one chunk of runs at a time; a run that exceeds its
 timeout gets the process killed (and a fresh one started for the next run); a run that crashes it
-(segfault in an FMU) is reported with the signal. A Dask task carries a chunk of runs
-(:func:`run_chunk`), so the scheduler's cost per task is shared by the runs of the chunk. With
+(segfault in an FMU) is reported with the signal. A task carries a chunk of runs
+(:func:`run_chunk`, :meth:`RunProcess.run_chunk`), so the cost per task is shared by the runs of the chunk. With
 ``isolation = "run"`` every run gets a fresh process (slower: ~0.5 s of Python start-up per run).
 The run process's stderr goes to a file (never a pipe nobody reads, which a chatty FMU would fill
 and block on); its last lines are quoted when the process dies.
