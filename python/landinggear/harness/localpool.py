@@ -40,21 +40,20 @@ class LocalPool:
     def warm(self, base: dict) -> None:
         """Start every run process and load the FMU in it, in parallel (a failure to load shows
         again, with its reason, in the runs)."""
-        runs = iter([[(None, {})] for _ in self.procs])
-        lock = threading.Lock()
+        warm = {**base, "warm": True}
+        threads = [threading.Thread(target=proc.run_chunk, args=(warm, [(None, {})], name), daemon=True)
+                   for proc, name in zip(self.procs, self.names)]
+        for t in threads:
+            t.start()
+        for t in threads:
+            t.join()
 
-        def take():
-            with lock:
-                return next(runs, None)
-        self.drain({**base, "warm": True}, take, lambda pairs: None, once=True)
-
-    def drain(self, base: dict, take, deliver, once: bool = False) -> None:
+    def drain(self, base: dict, take, deliver) -> None:
         """Every thread calls ``take()`` (thread-safe: a list of (run_id, values), or None when
         nothing is left) and runs what it gets in its run process; ``deliver(pairs)`` is called in
-        the calling thread for each finished chunk, in the order they finish. ``once``: each
-        thread takes at most one chunk."""
+        the calling thread for each finished chunk, in the order they finish."""
         done: queue.Queue = queue.Queue()
-        threads = [threading.Thread(target=self._work, args=(k, base, take, done, once), daemon=True,
+        threads = [threading.Thread(target=self._work, args=(k, base, take, done), daemon=True,
                                     name=self.names[k]) for k in range(self.size)]
         self._stop.clear()
         for t in threads:
@@ -76,7 +75,7 @@ class LocalPool:
         for t in threads:
             t.join()
 
-    def _work(self, k: int, base: dict, take, done: queue.Queue, once: bool) -> None:
+    def _work(self, k: int, base: dict, take, done: queue.Queue) -> None:
         try:
             while not self._stop.is_set() and (runs := take()) is not None:
                 try:
@@ -86,8 +85,6 @@ class LocalPool:
                     pairs = [(rid, failed_run(self.names[k], t0, f"worker error: {type(exc).__name__}: {exc}"))
                              for rid, _ in runs]
                 done.put(pairs)
-                if once:
-                    break
         finally:
             done.put(_DONE)
 
