@@ -10,7 +10,7 @@ JOBS   ?= 2
 .PHONY: help setup check test fmus fmi3 validate bench robust conform references clean
 
 help:
-	@echo "make setup     create .venv, install the landinggear package with its pinned dependencies, fetch SUNDIALS CVODE (build/sundials)"
+	@echo "make setup     create .venv, install the landinggear package with its pinned dependencies, fetch SUNDIALS CVODE (build/sundials: headers from libsundials-dev, the archive compiled -O2 from its source)"
 	@echo "make check     compile every library class with rumoca and lint annotations"
 	@echo "make test      run the pytest suite"
 	@echo "make fmus      build FMI 2.0 and 3.0 FMUs (ME+CS) of every example into fmus/"
